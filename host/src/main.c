@@ -1,0 +1,600 @@
+/* hanimkit: the command line. */
+#include <getopt.h>
+#include <math.h>
+#include <signal.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+#include "hk_core.h"
+
+enum { EXIT_BAD = 1, EXIT_USAGE = 2 };
+
+typedef struct cli {
+    const char *plugin_paths[64];
+    size_t plugin_path_count;
+    const char *argv0;
+} cli;
+
+static const char *const usage_main =
+    "usage: hanimkit [--plugin-path DIRS] [-q|-v] COMMAND [ARGS]\n"
+    "\n"
+    "Turns body scans into animated H-Anim humanoids by running YAML pipelines of plugin "
+    "stages.\n"
+    "\n"
+    "commands:\n"
+    "  run PIPELINE       run a pipeline\n"
+    "  validate PIPELINE  check a pipeline without running it\n"
+    "  plugins            list the stages of every plugin found\n"
+    "  info FILE          counts and bounds of a mesh, landmark or motion file\n"
+    "\n"
+    "options:\n"
+    "  --plugin-path DIRS  extra plugin folders or .so files, colon-separated (repeatable);\n"
+    "                      HANIMKIT_PLUGIN_PATH adds more, then the build tree and install dir\n"
+    "  -q, --quiet         only warnings and errors\n"
+    "  -v, --verbose       also debug messages and progress\n"
+    "  --version           print the version and exit\n"
+    "  -h, --help          this help; 'hanimkit COMMAND --help' for a command\n";
+
+static const char *const usage_run =
+    "usage: hanimkit run PIPELINE [-i NAME=PATH]... [-o OUTDIR] [--set STAGE.OPTION=VALUE]...\n"
+    "                    [--report FILE.json] [-q|-v] [--plugin-path DIRS]\n"
+    "\n"
+    "Runs PIPELINE. Outputs go to OUTDIR (default ./out) and appear only when the whole\n"
+    "pipeline succeeded; a failed run leaves earlier outputs untouched.\n"
+    "\n"
+    "  -i, --input NAME=PATH      set a pipeline input (overrides the pipeline's default)\n"
+    "  -o, --outdir OUTDIR        output folder (default ./out)\n"
+    "  -s, --set STAGE.OPTION=V   override a stage option; STAGE is the label or the id\n"
+    "  -r, --report FILE.json     write the run report (times, memory, metrics)\n";
+
+static const char *const usage_validate =
+    "usage: hanimkit validate PIPELINE [-i NAME=PATH]... [--set STAGE.OPTION=VALUE]...\n"
+    "                         [--plugin-path DIRS]\n"
+    "\n"
+    "Checks PIPELINE against the plugins' option specs without running anything.\n";
+
+static const char *const usage_plugins =
+    "usage: hanimkit plugins [--json] [--plugin-path DIRS]\n"
+    "\n"
+    "Lists every stage: id, kind, version, description and options with their defaults.\n"
+    "Exits 1 when a plugin was found but refused.\n";
+
+static const char *const usage_info =
+    "usage: hanimkit info FILE [--plugin-path DIRS]\n"
+    "\n"
+    "Reads FILE with the reader stage for its extension and prints counts and bounds.\n";
+
+static void on_signal(int sig)
+{
+    (void)sig;
+    hk_request_cancel();
+}
+
+static void install_signals(void)
+{
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_signal;
+    sa.sa_flags = SA_RESETHAND; /* a second signal kills at once */
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+}
+
+static int usage_error(const char *usage, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+
+static int usage_error(const char *usage, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    hk_vdiag(HK_LOG_ERROR, NULL, fmt, ap);
+    va_end(ap);
+    fputs(usage, stderr);
+    return EXIT_USAGE;
+}
+
+static int add_plugin_path(cli *c, const char *p)
+{
+    if (c->plugin_path_count >= 64)
+        return -1;
+    c->plugin_paths[c->plugin_path_count++] = p;
+    return 0;
+}
+
+static void discover(cli *c, hk_registry *reg)
+{
+    hk_registry_init(reg);
+    hk_registry_discover(reg, c->plugin_paths, c->plugin_path_count, c->argv0);
+}
+
+static int split_kv(const char *arg, hk_kv *kv)
+{
+    const char *eq = strchr(arg, '=');
+    if (!eq || eq == arg)
+        return -1;
+    kv->key = hk_strndup(arg, (size_t)(eq - arg));
+    kv->value = hk_strdup(eq + 1);
+    return 0;
+}
+
+static void free_kvs(hk_kv *kv, size_t n)
+{
+    for (size_t i = 0; i < n; i++) {
+        free(kv[i].key);
+        free(kv[i].value);
+    }
+    free(kv);
+}
+
+enum { OPT_PLUGIN_PATH = 1000, OPT_JSON, OPT_VERSION };
+
+/* run and validate share their argument handling. */
+static int cmd_run_or_validate(cli *c, int argc, char **argv, int validate_only)
+{
+    static const struct option longopts[] = {
+        {"input", required_argument, NULL, 'i'},   {"outdir", required_argument, NULL, 'o'},
+        {"set", required_argument, NULL, 's'},     {"report", required_argument, NULL, 'r'},
+        {"quiet", no_argument, NULL, 'q'},         {"verbose", no_argument, NULL, 'v'},
+        {"help", no_argument, NULL, 'h'},          {"plugin-path", required_argument, NULL, OPT_PLUGIN_PATH},
+        {NULL, 0, NULL, 0}};
+    const char *usage = validate_only ? usage_validate : usage_run;
+    hk_kv *inputs = hk_xcalloc((size_t)argc + 1, sizeof *inputs);
+    hk_kv *sets = hk_xcalloc((size_t)argc + 1, sizeof *sets);
+    size_t ni = 0, ns = 0;
+    const char *outdir = "out", *report = NULL;
+    int rc = 0, opt;
+    optind = 0; /* 0 makes glibc reset its state, including the main parse's "+" mode */
+    while ((opt = getopt_long(argc, argv, "i:o:s:r:qvh", longopts, NULL)) != -1) {
+        switch (opt) {
+        case 'i':
+            if (split_kv(optarg, &inputs[ni]) != 0) {
+                rc = usage_error(usage, "-i expects NAME=PATH, got '%s'", optarg);
+                goto done;
+            }
+            ni++;
+            break;
+        case 's':
+            if (split_kv(optarg, &sets[ns]) != 0 || !strchr(sets[ns].key, '.')) {
+                if (sets[ns].key)
+                    ns++;
+                rc = usage_error(usage, "--set expects STAGE.OPTION=VALUE, got '%s'", optarg);
+                goto done;
+            }
+            ns++;
+            break;
+        case 'o': outdir = optarg; break;
+        case 'r': report = optarg; break;
+        case 'q': hk_log_verbosity = HK_LOG_WARN; break;
+        case 'v': hk_log_verbosity = HK_LOG_DEBUG; break;
+        case 'h': fputs(usage, stdout); goto done;
+        case OPT_PLUGIN_PATH:
+            if (add_plugin_path(c, optarg)) {
+                rc = usage_error(usage, "too many --plugin-path options");
+                goto done;
+            }
+            break;
+        default: rc = usage_error(usage, "unknown option"); goto done;
+        }
+    }
+    if (optind != argc - 1) {
+        if (optind >= argc)
+            rc = usage_error(usage, "missing the PIPELINE file");
+        else
+            rc = usage_error(usage, "expected one PIPELINE file, got also '%s'", argv[optind + 1]);
+        goto done;
+    }
+    const char *path = argv[optind];
+    hk_pipeline pl;
+    char *err = NULL;
+    if (hk_pipeline_load(path, &pl, &err) != 0) {
+        hk_diag(HK_LOG_ERROR, "%s", err);
+        free(err);
+        hk_pipeline_free(&pl);
+        rc = EXIT_BAD;
+        goto done;
+    }
+    hk_registry reg;
+    discover(c, &reg);
+    hk_plan plan;
+    hk_plan_request req = {inputs, ni, sets, ns, outdir, 1};
+    rc = hk_plan_build(&plan, &pl, &reg, &req, &err);
+    if (rc != 0) {
+        hk_diag(HK_LOG_ERROR, "%s", err);
+        free(err);
+        if (rc == EXIT_USAGE)
+            fputs(usage, stderr);
+    } else if (validate_only) {
+        size_t active = 0;
+        for (size_t i = 0; i < plan.stage_count; i++)
+            active += plan.stages[i].active != 0;
+        printf("%s: ok (%zu stages, %zu would run)\n", path, plan.stage_count, active);
+    } else {
+        install_signals();
+        hk_run_result res;
+        hk_run_plan(&plan, NULL, &res);
+        if (!res.ok) {
+            hk_diag(HK_LOG_ERROR, "%s", res.error ? res.error : "the pipeline failed");
+            rc = EXIT_BAD;
+        } else {
+            for (size_t i = 0; i < res.output_count; i++)
+                hk_diag(HK_LOG_INFO, "wrote %s", res.outputs[i]);
+            hk_diag(HK_LOG_INFO, "done in %.2f s", res.wall_s);
+        }
+        if (report) {
+            char *json = hk_run_report_json(&plan, &res);
+            if (hk_write_file_atomic(report, json, strlen(json)) != 0) {
+                hk_diag(HK_LOG_ERROR, "cannot write the report '%s'", report);
+                rc = EXIT_BAD;
+            }
+            free(json);
+        }
+        hk_run_result_free(&res);
+    }
+    hk_plan_free(&plan);
+    hk_registry_free(&reg);
+    hk_pipeline_free(&pl);
+done:
+    free_kvs(inputs, ni);
+    free_kvs(sets, ns);
+    return rc;
+}
+
+static void print_options_text(const hk_stage *s)
+{
+    for (uint32_t k = 0; k < s->option_count; k++) {
+        const hk_option_spec *o = &s->options[k];
+        printf("    %-22s %-7s", o->name, hk_option_type_name(o->type));
+        if (o->default_value)
+            printf(" default %s", *o->default_value ? o->default_value : "\"\"");
+        else
+            printf(" required");
+        if ((o->type == HK_OPT_INT || o->type == HK_OPT_DOUBLE) && o->min <= o->max)
+            printf(", %g..%g", o->min, o->max);
+        if (o->type == HK_OPT_ENUM)
+            printf(", one of %s", o->choices);
+        printf("\n      %s\n", o->help ? o->help : "");
+    }
+}
+
+static int cmd_plugins(cli *c, int argc, char **argv)
+{
+    static const struct option longopts[] = {{"json", no_argument, NULL, OPT_JSON},
+                                             {"help", no_argument, NULL, 'h'},
+                                             {"plugin-path", required_argument, NULL, OPT_PLUGIN_PATH},
+                                             {"quiet", no_argument, NULL, 'q'},
+                                             {"verbose", no_argument, NULL, 'v'},
+                                             {NULL, 0, NULL, 0}};
+    int json = 0, opt;
+    optind = 0; /* 0 makes glibc reset its state, including the main parse's "+" mode */
+    while ((opt = getopt_long(argc, argv, "hqv", longopts, NULL)) != -1) {
+        switch (opt) {
+        case OPT_JSON: json = 1; break;
+        case 'h': fputs(usage_plugins, stdout); return 0;
+        case 'q': hk_log_verbosity = HK_LOG_WARN; break;
+        case 'v': hk_log_verbosity = HK_LOG_DEBUG; break;
+        case OPT_PLUGIN_PATH:
+            if (add_plugin_path(c, optarg))
+                return usage_error(usage_plugins, "too many --plugin-path options");
+            break;
+        default: return usage_error(usage_plugins, "unknown option");
+        }
+    }
+    if (optind != argc)
+        return usage_error(usage_plugins, "unexpected argument '%s'", argv[optind]);
+    hk_registry reg;
+    discover(c, &reg);
+    if (json) {
+        hk_json j = {0};
+        j.pretty = 1;
+        hk_json_begin_object(&j);
+        hk_json_key(&j, "hanimkit");
+        hk_json_string(&j, HANIMKIT_VERSION);
+        hk_json_key(&j, "abi");
+        char abi[32];
+        snprintf(abi, sizeof abi, "%d.%d", HK_ABI_MAJOR, HK_ABI_MINOR);
+        hk_json_string(&j, abi);
+        hk_json_key(&j, "plugins");
+        hk_json_begin_array(&j);
+        for (size_t i = 0; i < reg.lib_count; i++) {
+            hk_json_begin_object(&j);
+            hk_json_key(&j, "name");
+            hk_json_string(&j, reg.libs[i]->entry->name);
+            hk_json_key(&j, "version");
+            hk_json_string(&j, reg.libs[i]->entry->version);
+            hk_json_key(&j, "file");
+            hk_json_string(&j, reg.libs[i]->path);
+            hk_json_end_object(&j);
+        }
+        hk_json_end_array(&j);
+        hk_json_key(&j, "stages");
+        hk_json_begin_array(&j);
+        for (size_t i = 0; i < reg.stage_count; i++) {
+            const hk_stage *s = reg.stages[i].stage;
+            char b1[128];
+            hk_json_begin_object(&j);
+            hk_json_key(&j, "id");
+            hk_json_string(&j, s->id);
+            hk_json_key(&j, "kind");
+            hk_json_string(&j, s->kind);
+            hk_json_key(&j, "version");
+            hk_json_string(&j, s->version);
+            hk_json_key(&j, "description");
+            hk_json_string(&j, s->description);
+            hk_json_key(&j, "plugin");
+            hk_json_string(&j, reg.stages[i].lib->entry->name);
+            hk_json_key(&j, "requires");
+            hk_json_string(&j, hk_slot_names(s->requires, b1, sizeof b1));
+            hk_json_key(&j, "provides");
+            hk_json_string(&j, hk_slot_names(s->provides, b1, sizeof b1));
+            hk_json_key(&j, "extensions");
+            hk_json_string(&j, s->extensions);
+            hk_json_key(&j, "options");
+            hk_json_begin_array(&j);
+            for (uint32_t k = 0; k < s->option_count; k++) {
+                const hk_option_spec *o = &s->options[k];
+                hk_json_begin_object(&j);
+                hk_json_key(&j, "name");
+                hk_json_string(&j, o->name);
+                hk_json_key(&j, "type");
+                hk_json_string(&j, hk_option_type_name(o->type));
+                hk_json_key(&j, "default");
+                hk_json_string(&j, o->default_value);
+                hk_json_key(&j, "required");
+                hk_json_bool(&j, o->default_value == NULL);
+                if ((o->type == HK_OPT_INT || o->type == HK_OPT_DOUBLE) && o->min <= o->max) {
+                    hk_json_key(&j, "min");
+                    hk_json_number(&j, o->min);
+                    hk_json_key(&j, "max");
+                    hk_json_number(&j, o->max);
+                }
+                if (o->type == HK_OPT_ENUM) {
+                    hk_json_key(&j, "choices");
+                    hk_json_begin_array(&j);
+                    const char *p = o->choices;
+                    while (*p) {
+                        const char *bar = strchr(p, '|');
+                        size_t len = bar ? (size_t)(bar - p) : strlen(p);
+                        char *one = hk_strndup(p, len);
+                        hk_json_string(&j, one);
+                        free(one);
+                        p = bar ? bar + 1 : p + len;
+                    }
+                    hk_json_end_array(&j);
+                }
+                hk_json_key(&j, "help");
+                hk_json_string(&j, o->help);
+                hk_json_end_object(&j);
+            }
+            hk_json_end_array(&j);
+            hk_json_end_object(&j);
+        }
+        hk_json_end_array(&j);
+        hk_json_end_object(&j);
+        fputs(j.out.s, stdout);
+        fputc('\n', stdout);
+        hk_sb_free(&j.out);
+    } else {
+        for (size_t i = 0; i < reg.stage_count; i++) {
+            const hk_stage *s = reg.stages[i].stage;
+            printf("%-24s %-9s %-8s %s\n", s->id, s->kind, s->version, s->description);
+            print_options_text(s);
+        }
+        if (reg.stage_count == 0)
+            hk_diag(HK_LOG_WARN, "no plugins found; use --plugin-path or HANIMKIT_PLUGIN_PATH");
+    }
+    int rc = reg.refused ? EXIT_BAD : 0;
+    hk_registry_free(&reg);
+    return rc;
+}
+
+/* ---- info ---------------------------------------------------------------------------------- */
+
+static int ends_with_ci(const char *s, const char *suffix)
+{
+    size_t a = strlen(s), b = strlen(suffix);
+    return a > b && s[a - b - 1] == '.' && !strcasecmp(s + a - b, suffix);
+}
+
+/* The reader whose longest extension matches the file name. */
+static const hk_stage_ref *find_reader(const hk_registry *reg, const char *file)
+{
+    const hk_stage_ref *best = NULL;
+    size_t best_len = 0;
+    for (size_t i = 0; i < reg->stage_count; i++) {
+        const char *exts = reg->stages[i].stage->extensions;
+        while (exts && *exts) {
+            const char *bar = strchr(exts, '|');
+            size_t len = bar ? (size_t)(bar - exts) : strlen(exts);
+            char *ext = hk_strndup(exts, len);
+            if (ends_with_ci(file, ext) && len > best_len) {
+                best = &reg->stages[i];
+                best_len = len;
+            }
+            free(ext);
+            exts = bar ? bar + 1 : exts + len;
+        }
+    }
+    return best;
+}
+
+static void print_bounds(const double *pts, size_t stride, size_t n, const uint32_t *flags,
+                         uint32_t need)
+{
+    double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+    size_t used = 0;
+    for (size_t i = 0; i < n; i++) {
+        if (flags && !(flags[i * (stride / sizeof(uint32_t))] & need))
+            continue;
+        const double *p = (const double *)((const char *)pts + i * stride);
+        for (int k = 0; k < 3; k++) {
+            lo[k] = p[k] < lo[k] ? p[k] : lo[k];
+            hi[k] = p[k] > hi[k] ? p[k] : hi[k];
+        }
+        used++;
+    }
+    if (!used)
+        return;
+    printf("  bounds: min (%.6g %.6g %.6g) max (%.6g %.6g %.6g) size (%.6g %.6g %.6g)\n", lo[0],
+           lo[1], lo[2], hi[0], hi[1], hi[2], hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]);
+}
+
+static void info_inspect(const hk_body *b, const hk_kv *meta, size_t nmeta, void *user)
+{
+    (void)user;
+    if (b->mesh) {
+        const hk_mesh *m = b->mesh;
+        printf("mesh: %u vertices, %u triangles%s%s\n", m->vertex_count, m->triangle_count,
+               m->colors ? ", colours" : "", m->normals ? ", normals" : "");
+        print_bounds(m->positions, 3 * sizeof(double), m->vertex_count, NULL, 0);
+    }
+    if (b->landmarks) {
+        const hk_landmarks *l = b->landmarks;
+        uint32_t present = 0, unmatched = 0, dup = 0;
+        for (uint32_t i = 0; i < l->count; i++) {
+            present += (l->items[i].flags & HK_LANDMARK_PRESENT) != 0;
+            unmatched += (l->items[i].flags & HK_LANDMARK_UNMATCHED) != 0;
+            dup += (l->items[i].flags & HK_LANDMARK_DUPLICATE) != 0;
+        }
+        printf("landmarks: %u (%u present, %u absent, %u unmatched, %u duplicate)\n", l->count,
+               present, l->count - present, unmatched, dup);
+        /* Bounds over present landmarks only: points sit inside hk_landmark records. */
+        double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+        for (uint32_t i = 0; i < l->count; i++) {
+            if (!(l->items[i].flags & HK_LANDMARK_PRESENT))
+                continue;
+            for (int k = 0; k < 3; k++) {
+                double v = l->items[i].point[k];
+                lo[k] = v < lo[k] ? v : lo[k];
+                hi[k] = v > hi[k] ? v : hi[k];
+            }
+        }
+        if (present)
+            printf("  bounds: min (%.6g %.6g %.6g) max (%.6g %.6g %.6g)\n", lo[0], lo[1], lo[2],
+                   hi[0], hi[1], hi[2]);
+    }
+    if (b->skeleton)
+        printf("skeleton: %u joints, loa %u\n", b->skeleton->joint_count, b->skeleton->loa);
+    if (b->motion) {
+        const hk_motion *m = b->motion;
+        printf("motion: %u joints, %u channels, %u frames, frame time %.6g s (%.6g Hz), %.3f s\n",
+               m->joint_count, m->channel_count, m->frame_count, m->frame_time,
+               1.0 / m->frame_time, m->frame_time * m->frame_count);
+    }
+    for (size_t i = 0; i < nmeta; i++)
+        printf("meta: %s = %s\n", meta[i].key, meta[i].value);
+}
+
+static int cmd_info(cli *c, int argc, char **argv)
+{
+    static const struct option longopts[] = {{"help", no_argument, NULL, 'h'},
+                                             {"plugin-path", required_argument, NULL, OPT_PLUGIN_PATH},
+                                             {"quiet", no_argument, NULL, 'q'},
+                                             {"verbose", no_argument, NULL, 'v'},
+                                             {NULL, 0, NULL, 0}};
+    int opt;
+    optind = 0; /* 0 makes glibc reset its state, including the main parse's "+" mode */
+    while ((opt = getopt_long(argc, argv, "hqv", longopts, NULL)) != -1) {
+        switch (opt) {
+        case 'h': fputs(usage_info, stdout); return 0;
+        case 'q': hk_log_verbosity = HK_LOG_WARN; break;
+        case 'v': hk_log_verbosity = HK_LOG_DEBUG; break;
+        case OPT_PLUGIN_PATH:
+            if (add_plugin_path(c, optarg))
+                return usage_error(usage_info, "too many --plugin-path options");
+            break;
+        default: return usage_error(usage_info, "unknown option");
+        }
+    }
+    if (optind != argc - 1)
+        return usage_error(usage_info, "expected one FILE");
+    const char *file = argv[optind];
+    hk_registry reg;
+    discover(c, &reg);
+    const hk_stage_ref *reader = find_reader(&reg, file);
+    int rc = 0;
+    if (!reader) {
+        hk_diag(HK_LOG_ERROR, "%s: no reader stage handles this file's extension "
+                              "(`hanimkit plugins` lists the readers)",
+                file);
+        hk_registry_free(&reg);
+        return EXIT_BAD;
+    }
+    /* A one-stage pipeline: the reader with path = FILE. */
+    hk_pl_option opt_path = {"path", (char *)file, 0, 0};
+    hk_pl_stage st = {(char *)reader->stage->id, (char *)reader->stage->id, NULL, NULL,
+                      &opt_path, 1, 0, 0};
+    hk_pipeline pl = {0};
+    pl.path = "(info)";
+    pl.dir = ".";
+    pl.name = "info";
+    pl.stages = &st;
+    pl.stage_count = 1;
+    hk_plan plan;
+    char *err = NULL;
+    hk_plan_request req = {NULL, 0, NULL, 0, ".", 1};
+    if (hk_plan_build(&plan, &pl, &reg, &req, &err) != 0) {
+        hk_diag(HK_LOG_ERROR, "%s", err);
+        free(err);
+        rc = EXIT_BAD;
+    } else {
+        printf("file: %s\nreader: %s\n", file, reader->stage->id);
+        hk_run_options ro = {0, info_inspect, NULL};
+        hk_run_result res;
+        if (hk_run_plan(&plan, &ro, &res) != 0) {
+            hk_diag(HK_LOG_ERROR, "%s", res.error);
+            rc = EXIT_BAD;
+        }
+        hk_run_result_free(&res);
+    }
+    hk_plan_free(&plan);
+    hk_registry_free(&reg);
+    return rc;
+}
+
+int main(int argc, char **argv)
+{
+    static const struct option longopts[] = {
+        {"plugin-path", required_argument, NULL, OPT_PLUGIN_PATH},
+        {"quiet", no_argument, NULL, 'q'},
+        {"verbose", no_argument, NULL, 'v'},
+        {"version", no_argument, NULL, OPT_VERSION},
+        {"help", no_argument, NULL, 'h'},
+        {NULL, 0, NULL, 0}};
+    cli c = {{0}, 0, argv[0]};
+    int opt;
+    while ((opt = getopt_long(argc, argv, "+qvh", longopts, NULL)) != -1) {
+        switch (opt) {
+        case OPT_PLUGIN_PATH:
+            if (add_plugin_path(&c, optarg))
+                return usage_error(usage_main, "too many --plugin-path options");
+            break;
+        case 'q': hk_log_verbosity = HK_LOG_WARN; break;
+        case 'v': hk_log_verbosity = HK_LOG_DEBUG; break;
+        case OPT_VERSION:
+            printf("hanimkit %s (plugin ABI %d.%d)\n", HANIMKIT_VERSION, HK_ABI_MAJOR,
+                   HK_ABI_MINOR);
+            return 0;
+        case 'h': fputs(usage_main, stdout); return 0;
+        default: return usage_error(usage_main, "unknown option");
+        }
+    }
+    if (optind >= argc)
+        return usage_error(usage_main, "missing a COMMAND");
+    const char *cmd = argv[optind];
+    int sub_argc = argc - optind;
+    char **sub_argv = argv + optind;
+    if (!strcmp(cmd, "run"))
+        return cmd_run_or_validate(&c, sub_argc, sub_argv, 0);
+    if (!strcmp(cmd, "validate"))
+        return cmd_run_or_validate(&c, sub_argc, sub_argv, 1);
+    if (!strcmp(cmd, "plugins"))
+        return cmd_plugins(&c, sub_argc, sub_argv);
+    if (!strcmp(cmd, "info"))
+        return cmd_info(&c, sub_argc, sub_argv);
+    static const char *const cmds[] = {"run", "validate", "plugins", "info"};
+    const char *s = hk_suggest(cmd, cmds, 4);
+    if (s)
+        return usage_error(usage_main, "unknown command '%s' (did you mean '%s'?)", cmd, s);
+    return usage_error(usage_main, "unknown command '%s'", cmd);
+}

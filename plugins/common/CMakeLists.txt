@@ -1,0 +1,6 @@
+# hk_common: shared algorithms for plugins (not part of the public ABI).
+file(GLOB _common_src CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.c")
+add_library(hk_common STATIC ${_common_src})
+target_include_directories(hk_common PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(hk_common PUBLIC hanimkit::sdk m)
+set_target_properties(hk_common PROPERTIES C_VISIBILITY_PRESET hidden)

@@ -1,0 +1,19 @@
+# Core tests: ABI checks, pipelines, options, CLI exit codes, atomic outputs.
+set(FX_DIR "${CMAKE_BINARY_DIR}/test-plugins")
+hanimkit_add_plugin(fx_stages SOURCES fixtures/fx_stages.c LIBRARIES m
+                    OUTPUT_DIRECTORY "${FX_DIR}/good" NO_INSTALL)
+set(_fx_targets fx_stages)
+foreach(_case IN ITEMS 1 2 3 4)
+  set(_n fx_broken${_case})
+  add_library(${_n} MODULE fixtures/fx_broken.c)
+  target_link_libraries(${_n} PRIVATE hanimkit::sdk)
+  target_compile_definitions(${_n} PRIVATE FX_CASE=${_case})
+  set_target_properties(${_n} PROPERTIES PREFIX "" C_VISIBILITY_PRESET hidden
+                        LIBRARY_OUTPUT_DIRECTORY "${FX_DIR}/broken")
+  list(APPEND _fx_targets ${_n})
+endforeach()
+
+hk_add_test(test_core_cli SOURCES test_cli.c DEPENDS hanimkit ${_fx_targets}
+            LIBRARIES hanimkit_core)
+target_compile_definitions(test_core_cli PRIVATE HK_FX_DIR="${FX_DIR}")
+hk_add_test(test_core_units SOURCES test_units.c LIBRARIES hanimkit_core)

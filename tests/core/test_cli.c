@@ -1,0 +1,498 @@
+/* The host through its command line: plugin ABI checks, stage failures and invalid data, option
+ * checking, exit codes and atomic outputs, with the fixture plugins. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+#include <dirent.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "hk_testutil.h"
+
+#define FX_GOOD HK_FX_DIR "/good"
+#define FX_BROKEN HK_FX_DIR "/broken"
+
+typedef struct fixture {
+    char *dir;
+} fixture;
+
+static int setup(void **state)
+{
+    fixture *f = calloc(1, sizeof *f);
+    f->dir = hk_tmpdir("core-cli");
+    *state = f;
+    return 0;
+}
+
+static int teardown(void **state)
+{
+    fixture *f = *state;
+    hk_tmpdir_remove(f->dir);
+    free(f);
+    return 0;
+}
+
+/* Writes a pipeline file into the scratch folder and returns its path (malloc'd). */
+static char *pipeline(fixture *f, const char *name, const char *text)
+{
+    char *p = hk_path(f->dir, name);
+    assert_int_equal(hk_write_file(p, text), 0);
+    return p;
+}
+
+static hk_cmd_result run_fx(const char *pl, const char *a1, const char *a2, const char *a3,
+                            const char *a4)
+{
+    return hk_run_hostv("--plugin-path", FX_GOOD, "run", pl, a1, a2, a3, a4, NULL);
+}
+
+static void test_refuses_other_major(void **state)
+{
+    (void)state;
+    hk_cmd_result r = hk_run_hostv("--plugin-path", FX_BROKEN "/fx_broken1.so", "plugins", NULL);
+    HK_ASSERT_EXIT(r, 1);
+    HK_ASSERT_CONTAINS(r.err, "fx_broken1.so");
+    HK_ASSERT_CONTAINS(r.err, "built for ABI 2.0");
+    HK_ASSERT_CONTAINS(r.err, "major version must match");
+    assert_null(strstr(r.out, "broken.noop"));
+    hk_cmd_free(&r);
+}
+
+static void test_refuses_wrong_sizes(void **state)
+{
+    (void)state;
+    hk_cmd_result r = hk_run_hostv("--plugin-path", FX_BROKEN "/fx_broken2.so", "plugins", NULL);
+    HK_ASSERT_EXIT(r, 1);
+    HK_ASSERT_CONTAINS(r.err, "fx_broken2.so");
+    HK_ASSERT_CONTAINS(r.err, "struct sizes differ");
+    hk_cmd_free(&r);
+}
+
+static void test_refuses_newer_minor(void **state)
+{
+    (void)state;
+    hk_cmd_result r = hk_run_hostv("--plugin-path", FX_BROKEN "/fx_broken3.so", "plugins", NULL);
+    HK_ASSERT_EXIT(r, 1);
+    HK_ASSERT_CONTAINS(r.err, "fx_broken3.so");
+    HK_ASSERT_CONTAINS(r.err, "newer than this host");
+    hk_cmd_free(&r);
+}
+
+static void test_refuses_missing_symbol(void **state)
+{
+    (void)state;
+    hk_cmd_result r = hk_run_hostv("--plugin-path", FX_BROKEN "/fx_broken4.so", "plugins", NULL);
+    HK_ASSERT_EXIT(r, 1);
+    HK_ASSERT_CONTAINS(r.err, "fx_broken4.so");
+    HK_ASSERT_CONTAINS(r.err, "does not export the entry symbol 'hanimkit_plugin_entry'");
+    hk_cmd_free(&r);
+}
+
+static void test_plugins_lists_fixtures(void **state)
+{
+    (void)state;
+    hk_cmd_result r = hk_run_hostv("--plugin-path", FX_GOOD, "plugins", NULL);
+    HK_ASSERT_EXIT(r, 0);
+    HK_ASSERT_CONTAINS(r.out, "test.tet");
+    HK_ASSERT_CONTAINS(r.out, "none|index|nan|inf|count");
+    hk_cmd_free(&r);
+}
+
+static void test_plugins_json_is_valid(void **state)
+{
+    fixture *f = *state;
+    char *out = hk_path(f->dir, "plugins.json");
+    hk_cmd_result r = hk_run_hostv("--plugin-path", FX_GOOD, "plugins", "--json", NULL);
+    HK_ASSERT_EXIT(r, 0);
+    assert_int_equal(hk_write_file(out, r.out), 0);
+    hk_cmd_free(&r);
+    /* A third-party parser is the judge, and the content must be there. */
+    char cmd[4096];
+    snprintf(cmd, sizeof cmd,
+             "python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); "
+             "s={x[\"id\"]:x for x in d[\"stages\"]}; t=s[\"test.tet\"]; "
+             "o={x[\"name\"]:x for x in t[\"options\"]}; "
+             "assert o[\"count\"][\"min\"]==1 and o[\"count\"][\"max\"]==10, o; "
+             "assert o[\"break\"][\"choices\"][1]==\"index\"; "
+             "assert s[\"test.write\"][\"options\"][0][\"required\"] is True; print(len(s))' %s",
+             out);
+    r = hk_run_shell(cmd);
+    HK_ASSERT_EXIT(r, 0);
+    assert_true(atoi(r.out) >= 9);
+    hk_cmd_free(&r);
+    free(out);
+}
+
+static void test_stage_failure_names_stage(void **state)
+{
+    fixture *f = *state;
+    char *pl = pipeline(f, "fail.yaml",
+                        "hanimkit: 1\nstages:\n  - id: test.tet\n  - id: test.fail\n"
+                        "    label: checker\n    options: {message: the scan is upside down}\n");
+    hk_cmd_result r = run_fx(pl, NULL, NULL, NULL, NULL);
+    HK_ASSERT_EXIT(r, 1);
+    HK_ASSERT_CONTAINS(r.err, "stage 'checker' failed (bad input): fixture: the scan is upside down");
+    hk_cmd_free(&r);
+    free(pl);
+}
+
+static void expect_invalid(fixture *f, const char *stage_yaml, const char *what)
+{
+    char text[2048];
+    snprintf(text, sizeof text, "hanimkit: 1\nstages:\n%s", stage_yaml);
+    char *pl = pipeline(f, "invalid.yaml", text);
+    hk_cmd_result r = run_fx(pl, NULL, NULL, NULL, NULL);
+    HK_ASSERT_EXIT(r, 1);
+    HK_ASSERT_CONTAINS(r.err, what);
+    hk_cmd_free(&r);
+    free(pl);
+}
+
+static void test_out_of_range_index(void **state)
+{
+    expect_invalid(*state, "  - id: test.tet\n    options: {break: index}\n",
+                   "stage 'test.tet' wrote invalid data: mesh: triangle 2 uses vertex 4, but "
+                   "there are only 4 vertices");
+}
+
+static void test_nan_and_inf(void **state)
+{
+    expect_invalid(*state, "  - id: test.tet\n    options: {break: nan}\n",
+                   "mesh: vertex 1 has a non-finite coordinate (nan)");
+    expect_invalid(*state, "  - id: test.tet\n    options: {break: inf}\n",
+                   "mesh: vertex 1 has a non-finite coordinate (inf)");
+}
+
+static void test_count_beyond_allocation(void **state)
+{
+    expect_invalid(*state, "  - id: test.tet\n    options: {break: count}\n",
+                   "5 vertices / 4 triangles exceed the 4 / 4 allocated");
+}
+
+static void test_weight_checks(void **state)
+{
+    expect_invalid(*state,
+                   "  - id: test.tet\n  - id: test.weights\n    options: {break: range}\n",
+                   "joint 0 vertex 0 has weight 1.5, outside [0,1]");
+    expect_invalid(*state, "  - id: test.tet\n  - id: test.weights\n    options: {break: sum}\n",
+                   "the weights of vertex 1 sum to 0.5, expected 1");
+}
+
+static void test_foreign_memory_and_api_misuse(void **state)
+{
+    expect_invalid(*state, "  - id: test.foreign\n", "memory the host did not allocate");
+    expect_invalid(*state, "  - id: test.undeclared\n",
+                   "misused the host API: opt_int('no_such_option')");
+}
+
+static void test_unknown_stage_and_option_suggest(void **state)
+{
+    fixture *f = *state;
+    char *pl = pipeline(f, "typo.yaml", "hanimkit: 1\nstages:\n  - id: test.tte\n");
+    hk_cmd_result r = run_fx(pl, NULL, NULL, NULL, NULL);
+    HK_ASSERT_EXIT(r, 1);
+    HK_ASSERT_CONTAINS(r.err, "typo.yaml:3:9: unknown stage 'test.tte' (did you mean 'test.tet'?)");
+    hk_cmd_free(&r);
+    free(pl);
+    pl = pipeline(f, "typo2.yaml",
+                  "hanimkit: 1\nstages:\n  - id: test.tet\n    options:\n      scael: 2\n");
+    r = run_fx(pl, NULL, NULL, NULL, NULL);
+    HK_ASSERT_EXIT(r, 1);
+    HK_ASSERT_CONTAINS(r.err, "typo2.yaml:5:14: stage 'test.tet' has no option 'scael' "
+                              "(did you mean 'scale'?)");
+    hk_cmd_free(&r);
+    free(pl);
+}
+
+static void test_option_values_checked_before_running(void **state)
+{
+    fixture *f = *state;
+    char *out = hk_path(f->dir, "never.txt");
+    char text[2048];
+    /* The bad value is in the last stage; the first stage's output must not appear. */
+    snprintf(text, sizeof text,
+             "hanimkit: 1\nstages:\n  - id: test.write\n    options: {path: %s}\n"
+             "  - id: test.tet\n    options: {count: 11}\n",
+             out);
+    char *pl = pipeline(f, "range.yaml", text);
+    hk_cmd_result r = run_fx(pl, NULL, NULL, NULL, NULL);
+    HK_ASSERT_EXIT(r, 1);
+    HK_ASSERT_CONTAINS(r.err, "range.yaml:6:22: stage 'test.tet' option 'count': 11 is out of "
+                              "range; expected 1 to 10");
+    assert_false(hk_file_exists(out));
+    hk_cmd_free(&r);
+    r = hk_run_hostv("--plugin-path", FX_GOOD, "validate", pl, NULL);
+    HK_ASSERT_EXIT(r, 1);
+    HK_ASSERT_CONTAINS(r.err, "out of range");
+    hk_cmd_free(&r);
+    free(pl);
+    pl = pipeline(f, "enum.yaml",
+                  "hanimkit: 1\nstages:\n  - id: test.tet\n    options: {break: nann}\n");
+    r = run_fx(pl, NULL, NULL, NULL, NULL);
+    HK_ASSERT_EXIT(r, 1);
+    HK_ASSERT_CONTAINS(r.err, "'nann' is not one of none|index|nan|inf|count (did you mean 'nan'?)");
+    hk_cmd_free(&r);
+    free(pl);
+    pl = pipeline(f, "bool.yaml",
+                  "hanimkit: 1\nstages:\n  - id: test.tet\n    options: {flag: maybe}\n");
+    r = run_fx(pl, NULL, NULL, NULL, NULL);
+    HK_ASSERT_EXIT(r, 1);
+    HK_ASSERT_CONTAINS(r.err, "'maybe' is not a boolean");
+    hk_cmd_free(&r);
+    free(pl);
+    pl = pipeline(f, "required.yaml", "hanimkit: 1\nstages:\n  - id: test.write\n");
+    r = run_fx(pl, NULL, NULL, NULL, NULL);
+    HK_ASSERT_EXIT(r, 1);
+    HK_ASSERT_CONTAINS(r.err, "stage 'test.write' needs the option 'path'");
+    hk_cmd_free(&r);
+    free(pl);
+    pl = pipeline(f, "needs.yaml", "hanimkit: 1\nstages:\n  - id: test.weights\n");
+    r = run_fx(pl, NULL, NULL, NULL, NULL);
+    HK_ASSERT_EXIT(r, 1);
+    HK_ASSERT_CONTAINS(r.err, "stage 'test.weights' needs mesh, but no earlier stage provides it");
+    hk_cmd_free(&r);
+    free(pl);
+    free(out);
+}
+
+static void test_set_and_inputs(void **state)
+{
+    fixture *f = *state;
+    char *pl = pipeline(f, "io.yaml",
+                        "hanimkit: 1\ninputs:\n  mesh: {required: false}\noutputs:\n"
+                        "  note: note.txt\nstages:\n  - id: test.tet\n    unless: mesh\n"
+                        "  - id: test.read_tet\n    if: mesh\n    options: {path: \"${input.mesh}\"}\n"
+                        "  - id: test.write\n    options: {path: \"${output.note}\"}\n");
+    char *outdir = hk_path(f->dir, "out");
+    char *note = hk_path(outdir, "note.txt");
+    char *report = hk_path(f->dir, "report.json");
+    hk_cmd_result r = hk_run_hostv("--plugin-path", FX_GOOD, "run", pl, "-o", outdir, "--set",
+                                   "test.write.text=from the command line", "--report", report,
+                                   NULL);
+    HK_ASSERT_EXIT(r, 0);
+    char *text = hk_read_file(note, NULL);
+    assert_non_null(text);
+    assert_string_equal(text, "from the command line\nvertices 4\n");
+    free(text);
+    hk_cmd_free(&r);
+    /* The report: valid JSON with the stage's metric, the skipped stage marked. */
+    char cmd[4096];
+    snprintf(cmd, sizeof cmd,
+             "python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); "
+             "assert d[\"status\"]==\"ok\"; s=d[\"stages\"]; "
+             "assert s[0][\"metrics\"][\"test.tet.vertices\"][\"value\"]==4; "
+             "assert s[1][\"status\"]==\"skipped\"; assert s[2][\"wall_s\"]>=0; "
+             "assert s[2][\"peak_rss_kb\"]>0'"
+             " %s",
+             report);
+    r = hk_run_shell(cmd);
+    HK_ASSERT_EXIT(r, 0);
+    hk_cmd_free(&r);
+    /* An input that does not exist, then an unknown input name, then a bad --set. */
+    r = hk_run_hostv("--plugin-path", FX_GOOD, "run", pl, "-o", outdir, "-i",
+                     "mesh=/nonexistent/body.tet", NULL);
+    HK_ASSERT_EXIT(r, 1);
+    HK_ASSERT_CONTAINS(r.err, "cannot read '/nonexistent/body.tet'");
+    hk_cmd_free(&r);
+    r = hk_run_hostv("--plugin-path", FX_GOOD, "run", pl, "-i", "mseh=x.tet", NULL);
+    HK_ASSERT_EXIT(r, 2);
+    HK_ASSERT_CONTAINS(r.err, "no input 'mseh' (did you mean 'mesh'?)");
+    hk_cmd_free(&r);
+    r = hk_run_hostv("--plugin-path", FX_GOOD, "run", pl, "--set", "test.wirte.text=x", NULL);
+    HK_ASSERT_EXIT(r, 2);
+    HK_ASSERT_CONTAINS(r.err, "no stage 'test.wirte' in the pipeline (did you mean 'test.write'?)");
+    hk_cmd_free(&r);
+    r = hk_run_hostv("--plugin-path", FX_GOOD, "run", pl, "--set", "test.tet.scale=-1", NULL);
+    HK_ASSERT_EXIT(r, 2);
+    HK_ASSERT_CONTAINS(r.err, "--set test.tet.scale: stage 'test.tet' option 'scale'");
+    hk_cmd_free(&r);
+    r = hk_run_hostv("--plugin-path", FX_GOOD, "run", pl, "--set", "novalue", NULL);
+    HK_ASSERT_EXIT(r, 2);
+    hk_cmd_free(&r);
+    /* With the input given, the reader runs instead of the source. */
+    char *tet = hk_path(f->dir, "body.tet");
+    assert_int_equal(hk_write_file(tet, "tet\n"), 0);
+    r = hk_run_hostv("--plugin-path", FX_GOOD, "run", pl, "-o", outdir, "-i", "mesh=", NULL);
+    HK_ASSERT_EXIT(r, 1);
+    hk_cmd_free(&r);
+    char arg[4096];
+    snprintf(arg, sizeof arg, "mesh=%s", tet);
+    r = hk_run_hostv("--plugin-path", FX_GOOD, "run", pl, "-o", outdir, "-i", arg, "--report",
+                     report, NULL);
+    HK_ASSERT_EXIT(r, 0);
+    hk_cmd_free(&r);
+    snprintf(cmd, sizeof cmd,
+             "python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); s=d[\"stages\"]; "
+             "assert s[0][\"status\"]==\"skipped\" and s[1][\"status\"]==\"ok\"' %s",
+             report);
+    r = hk_run_shell(cmd);
+    HK_ASSERT_EXIT(r, 0);
+    hk_cmd_free(&r);
+    free(tet);
+    free(report);
+    free(note);
+    free(outdir);
+    free(pl);
+}
+
+static int count_entries(const char *dir)
+{
+    DIR *d = opendir(dir);
+    int n = 0;
+    struct dirent *e;
+    while (d && (e = readdir(d)))
+        n += strcmp(e->d_name, ".") && strcmp(e->d_name, "..");
+    if (d)
+        closedir(d);
+    return n;
+}
+
+static void test_atomic_outputs(void **state)
+{
+    fixture *f = *state;
+    char *outdir = hk_path(f->dir, "atomic");
+    char *file = hk_path(outdir, "a.txt");
+    char text[4096];
+    snprintf(text, sizeof text,
+             "hanimkit: 1\noutputs:\n  a: a.txt\nstages:\n  - id: test.write\n"
+             "    options: {path: \"${output.a}\", text: first}\n");
+    char *pl = pipeline(f, "atomic1.yaml", text);
+    hk_cmd_result r = hk_run_hostv("--plugin-path", FX_GOOD, "run", pl, "-o", outdir, NULL);
+    HK_ASSERT_EXIT(r, 0);
+    hk_cmd_free(&r);
+    char *got = hk_read_file(file, NULL);
+    assert_string_equal(got, "first\n");
+    free(got);
+    /* A writer that fails after writing half leaves the old file untouched and no debris. */
+    r = hk_run_hostv("--plugin-path", FX_GOOD, "run", pl, "-o", outdir, "--set",
+                     "test.write.text=second", "--set", "test.write.fail=true", NULL);
+    HK_ASSERT_EXIT(r, 1);
+    HK_ASSERT_CONTAINS(r.err, "failing after a partial write");
+    hk_cmd_free(&r);
+    got = hk_read_file(file, NULL);
+    assert_string_equal(got, "first\n");
+    free(got);
+    assert_int_equal(count_entries(outdir), 1);
+    /* A later stage failing keeps an earlier stage's new output from replacing the old one. */
+    char *pl2 = pipeline(f, "atomic2.yaml",
+                         "hanimkit: 1\noutputs:\n  a: a.txt\nstages:\n  - id: test.write\n"
+                         "    options: {path: \"${output.a}\", text: third}\n"
+                         "  - id: test.fail\n");
+    r = hk_run_hostv("--plugin-path", FX_GOOD, "run", pl2, "-o", outdir, NULL);
+    HK_ASSERT_EXIT(r, 1);
+    hk_cmd_free(&r);
+    got = hk_read_file(file, NULL);
+    assert_string_equal(got, "first\n");
+    free(got);
+    assert_int_equal(count_entries(outdir), 1);
+    free(pl2);
+    free(pl);
+    free(file);
+    free(outdir);
+}
+
+static void test_cancel_on_sigint(void **state)
+{
+    fixture *f = *state;
+    char *outdir = hk_path(f->dir, "cancel");
+    char text[4096];
+    snprintf(text, sizeof text,
+             "hanimkit: 1\nstages:\n  - id: test.write\n    options: {path: %s/x.txt}\n"
+             "  - id: test.hang\n",
+             outdir);
+    char *pl = pipeline(f, "hang.yaml", text);
+    char cmd[8192];
+    snprintf(cmd, sizeof cmd, "timeout --preserve-status -s INT 1 %s --plugin-path %s run %s",
+             HK_TEST_HOST, FX_GOOD, pl);
+    hk_cmd_result r = hk_run_shell(cmd);
+    HK_ASSERT_EXIT(r, 1);
+    HK_ASSERT_CONTAINS(r.err, "stage 'test.hang' was cancelled");
+    assert_int_equal(count_entries(outdir), 0);
+    hk_cmd_free(&r);
+    free(pl);
+    free(outdir);
+}
+
+static void test_usage_exit_codes(void **state)
+{
+    (void)state;
+    hk_cmd_result r = hk_run_hostv(NULL);
+    HK_ASSERT_EXIT(r, 2);
+    HK_ASSERT_CONTAINS(r.err, "missing a COMMAND");
+    hk_cmd_free(&r);
+    r = hk_run_hostv("rnu", NULL);
+    HK_ASSERT_EXIT(r, 2);
+    HK_ASSERT_CONTAINS(r.err, "unknown command 'rnu' (did you mean 'run'?)");
+    hk_cmd_free(&r);
+    r = hk_run_hostv("run", NULL);
+    HK_ASSERT_EXIT(r, 2);
+    hk_cmd_free(&r);
+    r = hk_run_hostv("run", "--bogus", "x.yaml", NULL);
+    HK_ASSERT_EXIT(r, 2);
+    hk_cmd_free(&r);
+    r = hk_run_hostv("--version", NULL);
+    HK_ASSERT_EXIT(r, 0);
+    HK_ASSERT_CONTAINS(r.out, "hanimkit 0.");
+    HK_ASSERT_CONTAINS(r.out, "plugin ABI 1.0");
+    assert_string_equal(r.err, "");
+    hk_cmd_free(&r);
+    static const char *const verbs[] = {"run", "validate", "plugins", "info"};
+    for (int i = 0; i < 4; i++) {
+        r = hk_run_hostv(verbs[i], "--help", NULL);
+        HK_ASSERT_EXIT(r, 0);
+        HK_ASSERT_CONTAINS(r.out, "usage: hanimkit ");
+        hk_cmd_free(&r);
+    }
+    r = hk_run_hostv("run", "/nonexistent.yaml", NULL);
+    HK_ASSERT_EXIT(r, 1);
+    HK_ASSERT_CONTAINS(r.err, "/nonexistent.yaml: cannot open the pipeline file");
+    hk_cmd_free(&r);
+}
+
+static void test_info_uses_reader(void **state)
+{
+    fixture *f = *state;
+    char *tet = hk_path(f->dir, "shape.TET");
+    assert_int_equal(hk_write_file(tet, "tet\n"), 0);
+    hk_cmd_result r = hk_run_hostv("--plugin-path", FX_GOOD, "info", tet, NULL);
+    HK_ASSERT_EXIT(r, 0);
+    HK_ASSERT_CONTAINS(r.out, "reader: test.read_tet");
+    HK_ASSERT_CONTAINS(r.out, "mesh: 4 vertices, 4 triangles, colours");
+    HK_ASSERT_CONTAINS(r.out, "size (1 1 1)");
+    hk_cmd_free(&r);
+    r = hk_run_hostv("--plugin-path", FX_GOOD, "info", "/x/unknown.zzz", NULL);
+    HK_ASSERT_EXIT(r, 1);
+    HK_ASSERT_CONTAINS(r.err, "no reader stage");
+    hk_cmd_free(&r);
+    free(tet);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test_setup_teardown(test_refuses_other_major, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_refuses_wrong_sizes, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_refuses_newer_minor, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_refuses_missing_symbol, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_plugins_lists_fixtures, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_plugins_json_is_valid, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_stage_failure_names_stage, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_out_of_range_index, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_nan_and_inf, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_count_beyond_allocation, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_weight_checks, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_foreign_memory_and_api_misuse, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_unknown_stage_and_option_suggest, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_option_values_checked_before_running, setup,
+                                        teardown),
+        cmocka_unit_test_setup_teardown(test_set_and_inputs, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_atomic_outputs, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_cancel_on_sigint, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_usage_exit_codes, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_info_uses_reader, setup, teardown),
+    };
+    return cmocka_run_group_tests_name("core_cli", tests, NULL, NULL);
+}

@@ -1,0 +1,57 @@
+/* Shared helpers for hanimkit's cmocka tests: run the real `hanimkit` binary, make scratch
+ * folders, read files. Include after <setjmp.h>, <stdarg.h>, <stddef.h> and <cmocka.h>. */
+#ifndef HK_TESTUTIL_H
+#define HK_TESTUTIL_H
+
+#include <stddef.h>
+
+typedef struct hk_cmd_result {
+    int exit_code;   /* exit status, or 128 + signal number */
+    char *out;       /* everything written to stdout, NUL-terminated */
+    char *err;       /* everything written to stderr */
+} hk_cmd_result;
+
+/* Runs HK_TEST_HOST with the given arguments (NULL-terminated) and the build's plugin folder on
+ * --plugin-path (unless no_plugin_path), capturing both streams. */
+hk_cmd_result hk_run_host(const char *const *args);
+hk_cmd_result hk_run_hostv(const char *first, ...); /* args..., NULL */
+/* Runs any program through /bin/sh -c. */
+hk_cmd_result hk_run_shell(const char *command);
+void hk_cmd_free(hk_cmd_result *r);
+
+/* A fresh, empty scratch folder under the build tree, removed by hk_tmpdir_remove. The returned
+ * string is malloc'd. */
+char *hk_tmpdir(const char *tag);
+void hk_tmpdir_remove(char *dir);
+/* dir + "/" + name, malloc'd. */
+char *hk_path(const char *dir, const char *name);
+
+/* Whole file into a malloc'd NUL-terminated buffer; NULL when it cannot be read. */
+char *hk_read_file(const char *path, size_t *size);
+int hk_write_file(const char *path, const char *text);
+int hk_file_exists(const char *path);
+
+/* The shared test data folder (../shared/data), or NULL when it is not there, in which case the
+ * caller skips: outside CI a user's checkout has no ../shared. */
+const char *hk_shared_data_dir(void);
+
+/* Fails the test (with both streams printed) unless the result has the given exit code. */
+#define HK_ASSERT_EXIT(r, code)                                                            \
+    do {                                                                                   \
+        if ((r).exit_code != (code)) {                                                     \
+            print_error("exit %d, expected %d\n--- stdout\n%s\n--- stderr\n%s\n",          \
+                        (r).exit_code, (code), (r).out, (r).err);                          \
+            fail();                                                                        \
+        }                                                                                  \
+    } while (0)
+
+/* Fails unless haystack contains needle. */
+#define HK_ASSERT_CONTAINS(haystack, needle)                                               \
+    do {                                                                                   \
+        if (!strstr((haystack), (needle))) {                                               \
+            print_error("expected to find \"%s\" in:\n%s\n", (needle), (haystack));        \
+            fail();                                                                        \
+        }                                                                                  \
+    } while (0)
+
+#endif
