@@ -211,7 +211,8 @@ void hk_registry_load_dir(hk_registry *r, const char *dir)
         }
     }
     closedir(d);
-    qsort(names, n, sizeof *names, cmp_str);
+    if (n)
+        qsort(names, n, sizeof *names, cmp_str);
     for (size_t i = 0; i < n; i++) {
         char *path = hk_sprintf("%s/%s", dir, names[i]);
         char real[PATH_MAX];

@@ -1,0 +1,19 @@
+#!/bin/sh
+# Installs what hanimkit needs to build and test, from Debian packages. Safe to run again: it
+# only calls apt-get when something is missing.
+set -eu
+PACKAGES="cmake make gcc pkg-config libyaml-dev zlib1g-dev libcmocka-dev python3 binutils
+clang libclang-rt-14-dev"
+missing=""
+for p in $PACKAGES; do
+    dpkg -s "$p" >/dev/null 2>&1 || missing="$missing $p"
+done
+if [ -n "$missing" ]; then
+    echo "setup: installing$missing"
+    SUDO=""
+    [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+    export DEBIAN_FRONTEND=noninteractive
+    $SUDO apt-get update -qq
+    # shellcheck disable=SC2086
+    $SUDO apt-get install -y -qq --no-install-recommends $missing
+fi
