@@ -6,6 +6,9 @@
 #include <string.h>
 #include <strings.h>
 
+#include <unistd.h>
+
+#include "hk_batch.h"
 #include "hk_core.h"
 
 enum { EXIT_BAD = 1, EXIT_USAGE = 2 };
@@ -27,6 +30,8 @@ static const char *const usage_main =
     "  validate PIPELINE  check a pipeline without running it\n"
     "  plugins            list the stages of every plugin found\n"
     "  info FILE          counts and bounds of a mesh, landmark or motion file\n"
+    "  batch PIPELINE     run a pipeline over many bodies, one worker process each\n"
+    "  report OUTDIR...   merge batch summaries (e.g. of Slurm shards)\n"
     "\n"
     "options:\n"
     "  --plugin-path DIRS  extra plugin folders or .so files, colon-separated (repeatable);\n"
@@ -64,6 +69,31 @@ static const char *const usage_info =
     "usage: hanimkit info FILE [--plugin-path DIRS]\n"
     "\n"
     "Reads FILE with the reader stage for its extension and prints counts and bounds.\n";
+
+static const char *const usage_batch =
+    "usage: hanimkit batch PIPELINE (--manifest FILE | --glob PATTERN) -o OUTDIR [-j N]\n"
+    "                      [--timeout SECONDS] [--retries K] [--resume] [--shard I/N]\n"
+    "                      [--set STAGE.OPTION=VALUE]... [-q] [--plugin-path DIRS]\n"
+    "\n"
+    "Runs PIPELINE once per body, each in its own worker process, N at a time. A body that\n"
+    "fails, crashes or times out is recorded and the others still finish. Outputs go to\n"
+    "OUTDIR/<id>/; OUTDIR/summary.csv and summary.json have one row per body.\n"
+    "\n"
+    "  --manifest FILE   TSV with a header 'id<TAB>input...' (e.g. id, mesh, landmarks)\n"
+    "  --glob PATTERN    mesh files; landmarks pair by stem (a.ply.gz with a.lnd)\n"
+    "  -j, --jobs N      workers at a time (default: the number of cores)\n"
+    "  --timeout S       kill a body's worker after S seconds (status timeout)\n"
+    "  --retries K       run a crashed or timed-out body up to K more times\n"
+    "  --resume          skip bodies already complete with the same pipeline, options, inputs\n"
+    "  --shard I/N       only bodies whose index mod N is I (Slurm array tasks); the summary\n"
+    "                    is then summary.shard-I-of-N.*\n";
+
+static const char *const usage_report =
+    "usage: hanimkit report OUTDIR... [-o MERGED_DIR]\n"
+    "\n"
+    "Merges the batch summaries found in the folders (one per shard, or several runs), prints\n"
+    "the bodies that never completed and the shards without a completion record, and writes\n"
+    "MERGED_DIR/summary.csv and summary.json. Exits 1 when anything never completed.\n";
 
 static void on_signal(int sig)
 {
@@ -127,7 +157,17 @@ static void free_kvs(hk_kv *kv, size_t n)
     free(kv);
 }
 
-enum { OPT_PLUGIN_PATH = 1000, OPT_JSON, OPT_VERSION };
+enum {
+    OPT_PLUGIN_PATH = 1000,
+    OPT_JSON,
+    OPT_VERSION,
+    OPT_MANIFEST,
+    OPT_GLOB,
+    OPT_TIMEOUT,
+    OPT_RETRIES,
+    OPT_RESUME,
+    OPT_SHARD
+};
 
 /* run and validate share their argument handling. */
 static int cmd_run_or_validate(cli *c, int argc, char **argv, int validate_only)
@@ -552,6 +592,163 @@ static int cmd_info(cli *c, int argc, char **argv)
     return rc;
 }
 
+static int parse_int(const char *s, long lo, long hi, long *out)
+{
+    char *end;
+    long v = strtol(s, &end, 10);
+    if (!*s || *end || v < lo || v > hi)
+        return -1;
+    *out = v;
+    return 0;
+}
+
+static int cmd_batch(cli *c, int argc, char **argv)
+{
+    static const struct option longopts[] = {
+        {"manifest", required_argument, NULL, OPT_MANIFEST},
+        {"glob", required_argument, NULL, OPT_GLOB},
+        {"outdir", required_argument, NULL, 'o'},
+        {"jobs", required_argument, NULL, 'j'},
+        {"timeout", required_argument, NULL, OPT_TIMEOUT},
+        {"retries", required_argument, NULL, OPT_RETRIES},
+        {"resume", no_argument, NULL, OPT_RESUME},
+        {"shard", required_argument, NULL, OPT_SHARD},
+        {"set", required_argument, NULL, 's'},
+        {"quiet", no_argument, NULL, 'q'},
+        {"verbose", no_argument, NULL, 'v'},
+        {"help", no_argument, NULL, 'h'},
+        {"plugin-path", required_argument, NULL, OPT_PLUGIN_PATH},
+        {NULL, 0, NULL, 0}};
+    hk_batch_opts o = {0};
+    long nproc = sysconf(_SC_NPROCESSORS_ONLN);
+    o.jobs = nproc > 0 ? (int)nproc : 1;
+    o.shard_n = 1;
+    hk_kv *sets = hk_xcalloc((size_t)argc + 1, sizeof *sets);
+    size_t ns = 0;
+    int rc = 0, opt;
+    long v;
+    optind = 0;
+    while ((opt = getopt_long(argc, argv, "o:j:s:qvh", longopts, NULL)) != -1) {
+        switch (opt) {
+        case OPT_MANIFEST: o.manifest = optarg; break;
+        case OPT_GLOB: o.glob = optarg; break;
+        case 'o': o.outdir = optarg; break;
+        case 'j':
+            if (parse_int(optarg, 1, 1024, &v)) {
+                rc = usage_error(usage_batch, "-j expects a number of workers, got '%s'", optarg);
+                goto done;
+            }
+            o.jobs = (int)v;
+            break;
+        case OPT_TIMEOUT: {
+            char *end;
+            o.timeout = strtod(optarg, &end);
+            if (*end || !(o.timeout > 0)) {
+                rc = usage_error(usage_batch, "--timeout expects seconds, got '%s'", optarg);
+                goto done;
+            }
+            break;
+        }
+        case OPT_RETRIES:
+            if (parse_int(optarg, 0, 100, &v)) {
+                rc = usage_error(usage_batch, "--retries expects 0..100, got '%s'", optarg);
+                goto done;
+            }
+            o.retries = (int)v;
+            break;
+        case OPT_RESUME: o.resume = 1; break;
+        case OPT_SHARD: {
+            long si, sn;
+            char *slash = strchr(optarg, '/');
+            char *a = slash ? hk_strndup(optarg, (size_t)(slash - optarg)) : NULL;
+            int bad = !slash || parse_int(a, 0, 1000000, &si) || parse_int(slash + 1, 1, 1000000, &sn) ||
+                      si >= sn;
+            free(a);
+            if (bad) {
+                rc = usage_error(usage_batch, "--shard expects I/N with 0 <= I < N, got '%s'",
+                                 optarg);
+                goto done;
+            }
+            o.shard_i = (int)si;
+            o.shard_n = (int)sn;
+            break;
+        }
+        case 's':
+            if (split_kv(optarg, &sets[ns]) != 0 || !strchr(sets[ns].key, '.')) {
+                if (sets[ns].key)
+                    ns++;
+                rc = usage_error(usage_batch, "--set expects STAGE.OPTION=VALUE, got '%s'", optarg);
+                goto done;
+            }
+            ns++;
+            break;
+        case 'q': o.quiet = 1; hk_log_verbosity = HK_LOG_WARN; break;
+        case 'v': hk_log_verbosity = HK_LOG_DEBUG; break;
+        case 'h': fputs(usage_batch, stdout); goto done;
+        case OPT_PLUGIN_PATH:
+            if (add_plugin_path(c, optarg)) {
+                rc = usage_error(usage_batch, "too many --plugin-path options");
+                goto done;
+            }
+            break;
+        default: rc = usage_error(usage_batch, "unknown option"); goto done;
+        }
+    }
+    if (optind != argc - 1) {
+        rc = usage_error(usage_batch, optind >= argc ? "missing the PIPELINE file"
+                                                     : "expected one PIPELINE file");
+        goto done;
+    }
+    if (!o.manifest == !o.glob) {
+        rc = usage_error(usage_batch, "give exactly one of --manifest and --glob");
+        goto done;
+    }
+    if (!o.outdir) {
+        rc = usage_error(usage_batch, "-o OUTDIR is required");
+        goto done;
+    }
+    static char self[4096];
+    ssize_t n = readlink("/proc/self/exe", self, sizeof self - 1);
+    if (n <= 0) {
+        hk_diag(HK_LOG_ERROR, "cannot find the hanimkit binary for the workers");
+        rc = EXIT_BAD;
+        goto done;
+    }
+    self[n] = 0;
+    o.pipeline = argv[optind];
+    o.sets = sets;
+    o.set_count = ns;
+    o.plugin_paths = c->plugin_paths;
+    o.plugin_path_count = c->plugin_path_count;
+    o.self_exe = self;
+    o.tty = isatty(2);
+    rc = hk_batch_run(&o);
+done:
+    free_kvs(sets, ns);
+    return rc;
+}
+
+static int cmd_report(cli *c, int argc, char **argv)
+{
+    (void)c;
+    static const struct option longopts[] = {{"outdir", required_argument, NULL, 'o'},
+                                             {"help", no_argument, NULL, 'h'},
+                                             {NULL, 0, NULL, 0}};
+    const char *out = NULL;
+    int opt;
+    optind = 0;
+    while ((opt = getopt_long(argc, argv, "o:h", longopts, NULL)) != -1) {
+        switch (opt) {
+        case 'o': out = optarg; break;
+        case 'h': fputs(usage_report, stdout); return 0;
+        default: return usage_error(usage_report, "unknown option");
+        }
+    }
+    if (optind >= argc)
+        return usage_error(usage_report, "expected at least one OUTDIR");
+    return hk_batch_report((const char *const *)argv + optind, (size_t)(argc - optind), out);
+}
+
 int main(int argc, char **argv)
 {
     static const struct option longopts[] = {
@@ -592,8 +789,12 @@ int main(int argc, char **argv)
         return cmd_plugins(&c, sub_argc, sub_argv);
     if (!strcmp(cmd, "info"))
         return cmd_info(&c, sub_argc, sub_argv);
-    static const char *const cmds[] = {"run", "validate", "plugins", "info"};
-    const char *s = hk_suggest(cmd, cmds, 4);
+    if (!strcmp(cmd, "batch"))
+        return cmd_batch(&c, sub_argc, sub_argv);
+    if (!strcmp(cmd, "report"))
+        return cmd_report(&c, sub_argc, sub_argv);
+    static const char *const cmds[] = {"run", "validate", "plugins", "info", "batch", "report"};
+    const char *s = hk_suggest(cmd, cmds, 6);
     if (s)
         return usage_error(usage_main, "unknown command '%s' (did you mean '%s'?)", cmd, s);
     return usage_error(usage_main, "unknown command '%s'", cmd);

@@ -1,0 +1,1009 @@
+/* hanimkit batch / report: many bodies, one worker process each, resumable and shardable. */
+#define _DEFAULT_SOURCE 1 /* wait4() */
+#include <errno.h>
+#include <fcntl.h>
+#include <glob.h>
+#include <math.h>
+#include <signal.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/prctl.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "hk_batch.h"
+#include "hk_jsonp.h"
+
+/* ---- bodies ------------------------------------------------------------------------------ */
+
+typedef struct body {
+    char *id;
+    hk_kv *inputs;
+    size_t input_count;
+    /* run state */
+    int skip;      /* resumed: already complete */
+    int state;     /* 0 pending, 1 running, 2 finished */
+    int attempts;
+    pid_t pid;
+    double started;
+    int timed_out;
+    char *key;
+    hk_batch_row row;
+} body;
+
+static void free_row(hk_batch_row *r)
+{
+    free(r->id);
+    free(r->status);
+    free(r->reason);
+    free(r->stderr_tail);
+    for (size_t i = 0; i < r->value_count; i++)
+        free(r->names[i]);
+    free(r->names);
+    free(r->values);
+    memset(r, 0, sizeof *r);
+}
+
+static void row_add(hk_batch_row *r, const char *name, double v)
+{
+    r->names = hk_xrealloc(r->names, (r->value_count + 1) * sizeof *r->names);
+    r->values = hk_xrealloc(r->values, (r->value_count + 1) * sizeof *r->values);
+    r->names[r->value_count] = hk_strdup(name);
+    r->values[r->value_count] = v;
+    r->value_count++;
+}
+
+static int valid_id(const char *id)
+{
+    if (!*id || id[0] == '.' || strlen(id) > 200)
+        return 0;
+    for (const char *p = id; *p; p++)
+        if (!((*p >= 'a' && *p <= 'z') || (*p >= 'A' && *p <= 'Z') || (*p >= '0' && *p <= '9') ||
+              *p == '_' || *p == '-' || *p == '.'))
+            return 0;
+    return 1;
+}
+
+static void free_bodies(body *b, size_t n)
+{
+    for (size_t i = 0; i < n; i++) {
+        free(b[i].id);
+        for (size_t k = 0; k < b[i].input_count; k++) {
+            free(b[i].inputs[k].key);
+            free(b[i].inputs[k].value);
+        }
+        free(b[i].inputs);
+        free(b[i].key);
+        free_row(&b[i].row);
+    }
+    free(b);
+}
+
+static int has_input(const hk_pipeline *pl, const char *name)
+{
+    for (size_t i = 0; i < pl->input_count; i++)
+        if (!strcmp(pl->inputs[i].name, name))
+            return 1;
+    return 0;
+}
+
+/* A manifest: a TSV whose header is "id" plus input names; one body per line. */
+static int read_manifest(const char *path, const hk_pipeline *pl, body **out, size_t *count,
+                         char **err)
+{
+    size_t size;
+    FILE *f = fopen(path, "rb");
+    if (!f) {
+        *err = hk_sprintf("%s: cannot open the manifest: %s", path, strerror(errno));
+        return -1;
+    }
+    hk_strbuf text = {0};
+    char buf[65536];
+    while ((size = fread(buf, 1, sizeof buf, f)) > 0)
+        hk_sb_addn(&text, buf, size);
+    fclose(f);
+    hk_sb_add(&text, "");
+    char *dir = hk_dirname(path);
+    char *save = NULL;
+    char **cols = NULL;
+    size_t ncols = 0;
+    body *bodies = NULL;
+    size_t n = 0, cap = 0;
+    int line_no = 0, rc = 0;
+    for (char *line = strtok_r(text.s, "\n", &save); line; line = strtok_r(NULL, "\n", &save)) {
+        line_no++;
+        size_t len = strlen(line);
+        if (len && line[len - 1] == '\r')
+            line[--len] = 0;
+        if (!len || line[0] == '#')
+            continue;
+        char *fields[64];
+        size_t nf = 0;
+        for (char *p = line;;) {
+            if (nf == 64)
+                break;
+            fields[nf++] = p;
+            char *tab = strchr(p, '\t');
+            if (!tab)
+                break;
+            *tab = 0;
+            p = tab + 1;
+        }
+        if (!cols) {
+            cols = hk_xcalloc(nf, sizeof *cols);
+            ncols = nf;
+            int has_id = 0;
+            for (size_t i = 0; i < nf; i++) {
+                cols[i] = hk_strdup(fields[i]);
+                if (!strcmp(fields[i], "id"))
+                    has_id = 1;
+                else if (!has_input(pl, fields[i])) {
+                    *err = hk_sprintf("%s:%d: column '%s' is not an input of the pipeline '%s'",
+                                      path, line_no, fields[i], pl->path);
+                    rc = -1;
+                    goto done;
+                }
+            }
+            if (!has_id) {
+                *err = hk_sprintf("%s:%d: the header needs an 'id' column (id<TAB>mesh<TAB>...)",
+                                  path, line_no);
+                rc = -1;
+                goto done;
+            }
+            continue;
+        }
+        if (nf != ncols) {
+            *err = hk_sprintf("%s:%d: expected %zu tab-separated columns, found %zu", path,
+                              line_no, ncols, nf);
+            rc = -1;
+            goto done;
+        }
+        hk_grow(&bodies, &cap, n, sizeof *bodies);
+        body *b = &bodies[n++];
+        b->inputs = hk_xcalloc(ncols, sizeof *b->inputs);
+        for (size_t i = 0; i < ncols; i++) {
+            if (!strcmp(cols[i], "id")) {
+                b->id = hk_strdup(fields[i]);
+            } else if (*fields[i]) {
+                b->inputs[b->input_count].key = hk_strdup(cols[i]);
+                b->inputs[b->input_count].value = hk_path_join(dir, fields[i]);
+                b->input_count++;
+            }
+        }
+        if (!valid_id(b->id)) {
+            *err = hk_sprintf("%s:%d: body id '%s' must be letters, digits, '_', '-' or '.', "
+                              "not starting with '.'",
+                              path, line_no, b->id);
+            rc = -1;
+            goto done;
+        }
+        for (size_t i = 0; i + 1 < n; i++)
+            if (!strcmp(bodies[i].id, b->id)) {
+                *err = hk_sprintf("%s:%d: body id '%s' is listed twice", path, line_no, b->id);
+                rc = -1;
+                goto done;
+            }
+    }
+    if (!cols) {
+        *err = hk_sprintf("%s: the manifest is empty; expected a header line", path);
+        rc = -1;
+    }
+done:
+    for (size_t i = 0; i < ncols; i++)
+        free(cols[i]);
+    free(cols);
+    free(dir);
+    hk_sb_free(&text);
+    if (rc) {
+        free_bodies(bodies, n);
+        bodies = NULL;
+        n = 0;
+    }
+    *out = bodies;
+    *count = n;
+    return rc;
+}
+
+static char *strip_ext(const char *base)
+{
+    static const char *const exts[] = {".ply.gz", ".obj.gz", ".ply", ".obj", ".PLY", ".OBJ"};
+    size_t len = strlen(base);
+    for (size_t i = 0; i < sizeof exts / sizeof exts[0]; i++) {
+        size_t el = strlen(exts[i]);
+        if (len > el && !strcmp(base + len - el, exts[i]))
+            return hk_strndup(base, len - el);
+    }
+    const char *dot = strrchr(base, '.');
+    return dot && dot != base ? hk_strndup(base, (size_t)(dot - base)) : hk_strdup(base);
+}
+
+/* A glob over mesh files; landmarks pair by stem (csr0001a.ply.gz + csr0001a.lnd). */
+static int read_glob(const char *pattern, const hk_pipeline *pl, body **out, size_t *count,
+                     char **err)
+{
+    glob_t g;
+    int grc = glob(pattern, 0, NULL, &g);
+    if (grc == GLOB_NOMATCH || (grc == 0 && g.gl_pathc == 0)) {
+        *err = hk_sprintf("--glob '%s' matches no file", pattern);
+        globfree(&g);
+        return -1;
+    }
+    if (grc != 0) {
+        *err = hk_sprintf("--glob '%s': cannot read the folders", pattern);
+        return -1;
+    }
+    if (!has_input(pl, "mesh")) {
+        *err = hk_sprintf("--glob needs a pipeline with a 'mesh' input; '%s' has none", pl->path);
+        globfree(&g);
+        return -1;
+    }
+    size_t n = g.gl_pathc;
+    body *bodies = hk_xcalloc(n, sizeof *bodies);
+    char **stems = hk_xcalloc(n, sizeof *stems);
+    for (size_t i = 0; i < n; i++) {
+        const char *path = g.gl_pathv[i];
+        const char *base = strrchr(path, '/');
+        base = base ? base + 1 : path;
+        stems[i] = strip_ext(base);
+    }
+    for (size_t i = 0; i < n; i++) {
+        const char *path = g.gl_pathv[i];
+        int clash = 0;
+        for (size_t k = 0; k < n; k++)
+            clash |= k != i && !strcmp(stems[k], stems[i]);
+        char *dir = hk_dirname(path);
+        /* Same stem everywhere (bodies/<name>/scan.ply): the folder names the body. */
+        if (clash) {
+            const char *dbase = strrchr(dir, '/');
+            bodies[i].id = hk_strdup(dbase ? dbase + 1 : dir);
+        } else {
+            bodies[i].id = hk_strdup(stems[i]);
+        }
+        bodies[i].inputs = hk_xcalloc(2, sizeof *bodies[i].inputs);
+        bodies[i].inputs[0].key = hk_strdup("mesh");
+        bodies[i].inputs[0].value = hk_strdup(path);
+        bodies[i].input_count = 1;
+        if (has_input(pl, "landmarks")) {
+            static const char *const lext[] = {".lnd", ".LND", ".tsv", ".csv"};
+            for (size_t e = 0; e < 4; e++) {
+                char *lp = hk_sprintf("%s/%s%s", dir, stems[i], lext[e]);
+                struct stat st;
+                if (stat(lp, &st) == 0) {
+                    bodies[i].inputs[1].key = hk_strdup("landmarks");
+                    bodies[i].inputs[1].value = lp;
+                    bodies[i].input_count = 2;
+                    break;
+                }
+                free(lp);
+            }
+        }
+        free(dir);
+    }
+    int rc = 0;
+    for (size_t i = 0; i < n && !rc; i++) {
+        if (!valid_id(bodies[i].id)) {
+            *err = hk_sprintf("%s: body id '%s' (from the file name) is not usable as a folder "
+                              "name",
+                              g.gl_pathv[i], bodies[i].id);
+            rc = -1;
+        }
+        for (size_t k = 0; k < i && !rc; k++)
+            if (!strcmp(bodies[k].id, bodies[i].id)) {
+                *err = hk_sprintf("--glob: '%s' and '%s' both give the body id '%s'; use a "
+                                  "manifest",
+                                  g.gl_pathv[k], g.gl_pathv[i], bodies[i].id);
+                rc = -1;
+            }
+    }
+    for (size_t i = 0; i < n; i++)
+        free(stems[i]);
+    free(stems);
+    globfree(&g);
+    if (rc) {
+        free_bodies(bodies, n);
+        bodies = NULL;
+        n = 0;
+    }
+    *out = bodies;
+    *count = n;
+    return rc;
+}
+
+/* ---- hashing: what a completed body's outputs depend on ------------------------------------ */
+
+static uint64_t fnv(uint64_t h, const void *data, size_t n)
+{
+    const unsigned char *p = data;
+    for (size_t i = 0; i < n; i++) {
+        h ^= p[i];
+        h *= 1099511628211ull;
+    }
+    return h;
+}
+
+static uint64_t fnv_str(uint64_t h, const char *s)
+{
+    return fnv(h, s, strlen(s) + 1);
+}
+
+static int fnv_file(uint64_t *h, const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return -1;
+    unsigned char buf[1 << 16];
+    size_t k;
+    while ((k = fread(buf, 1, sizeof buf, f)) > 0)
+        *h = fnv(*h, buf, k);
+    fclose(f);
+    return 0;
+}
+
+static char *body_key(const hk_batch_opts *o, const hk_pipeline *pl, const hk_registry *reg,
+                      const body *b)
+{
+    uint64_t h = 1469598103934665603ull;
+    h = fnv_str(h, "hanimkit " HANIMKIT_VERSION);
+    fnv_file(&h, o->pipeline);
+    for (size_t i = 0; i < pl->stage_count; i++) {
+        const hk_stage_ref *r = hk_registry_find(reg, pl->stages[i].id);
+        h = fnv_str(h, pl->stages[i].id);
+        h = fnv_str(h, r ? r->stage->version : "?");
+    }
+    for (size_t i = 0; i < o->set_count; i++) {
+        h = fnv_str(h, o->sets[i].key);
+        h = fnv_str(h, o->sets[i].value);
+    }
+    for (size_t i = 0; i < b->input_count; i++) {
+        h = fnv_str(h, b->inputs[i].key);
+        if (fnv_file(&h, b->inputs[i].value) != 0)
+            h = fnv_str(h, "(unreadable)");
+    }
+    return hk_sprintf("%016llx", (unsigned long long)h);
+}
+
+/* ---- per-body files ------------------------------------------------------------------------- */
+
+static char *body_dir(const hk_batch_opts *o, const body *b)
+{
+    return hk_sprintf("%s/%s", o->outdir, b->id);
+}
+
+static char *meta_path(const hk_batch_opts *o, const body *b, const char *name)
+{
+    return hk_sprintf("%s/%s/.hanimkit/%s", o->outdir, b->id, name);
+}
+
+static char *slurp(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return NULL;
+    hk_strbuf s = {0};
+    hk_sb_add(&s, "");
+    char buf[65536];
+    size_t k;
+    while ((k = fread(buf, 1, sizeof buf, f)) > 0)
+        hk_sb_addn(&s, buf, k);
+    fclose(f);
+    return s.s;
+}
+
+/* The last lines of a worker's stderr, and its last error line as the reason. */
+static void read_stderr(const char *path, char **tail, char **reason)
+{
+    char *text = slurp(path);
+    *tail = NULL;
+    *reason = NULL;
+    if (!text)
+        return;
+    size_t len = strlen(text);
+    size_t start = len > 1500 ? len - 1500 : 0;
+    while (start > 0 && start < len && text[start - 1] != '\n')
+        start++;
+    *tail = hk_strdup(text + start);
+    const char *last = NULL;
+    for (const char *p = text; (p = strstr(p, "error: ")); p++)
+        last = p + 7;
+    if (last) {
+        const char *nl = strchr(last, '\n');
+        *reason = hk_strndup(last, nl ? (size_t)(nl - last) : strlen(last));
+    }
+    free(text);
+}
+
+/* Stage times and metrics from the worker's run report. */
+static void add_report(hk_batch_row *r, const char *report_path)
+{
+    char *text = slurp(report_path);
+    if (!text)
+        return;
+    hk_jv *j = hk_jv_parse(text, NULL);
+    free(text);
+    const hk_jv *stages = hk_jv_get(j, "stages");
+    for (size_t i = 0; stages && stages->type == HK_JV_ARRAY && i < stages->count; i++) {
+        const hk_jv *s = stages->items[i];
+        const char *label = hk_jv_str(hk_jv_get(s, "label"));
+        const hk_jv *wall = hk_jv_get(s, "wall_s");
+        if (label && wall) {
+            char *n = hk_sprintf("%s.wall_s", label);
+            row_add(r, n, hk_jv_num(wall, NAN));
+            free(n);
+        }
+        const hk_jv *m = hk_jv_get(s, "metrics");
+        for (size_t k = 0; m && m->type == HK_JV_OBJECT && k < m->count; k++)
+            row_add(r, m->keys[k], hk_jv_num(hk_jv_get(m->items[k], "value"), NAN));
+    }
+    hk_jv_free(j);
+}
+
+static void fill_row_from_done(body *b, const hk_batch_opts *o, const hk_jv *done)
+{
+    hk_batch_row *r = &b->row;
+    r->id = hk_strdup(b->id);
+    r->status = hk_strdup("ok");
+    r->attempts = (int)hk_jv_num(hk_jv_get(done, "attempts"), 1);
+    r->wall_s = hk_jv_num(hk_jv_get(done, "wall_s"), NAN);
+    r->peak_rss_kb = (long)hk_jv_num(hk_jv_get(done, "peak_rss_kb"), 0);
+    char *rp = meta_path(o, b, "report.json");
+    add_report(r, rp);
+    free(rp);
+}
+
+/* Resume: a body is complete when its done record's key matches. */
+static int load_done(body *b, const hk_batch_opts *o)
+{
+    char *dp = meta_path(o, b, "done.json");
+    char *text = slurp(dp);
+    free(dp);
+    if (!text)
+        return 0;
+    hk_jv *j = hk_jv_parse(text, NULL);
+    free(text);
+    const char *key = hk_jv_str(hk_jv_get(j, "key"));
+    int ok = key && !strcmp(key, b->key);
+    if (ok)
+        fill_row_from_done(b, o, j);
+    hk_jv_free(j);
+    return ok;
+}
+
+static void write_done(body *b, const hk_batch_opts *o)
+{
+    hk_json j = {0};
+    j.pretty = 1;
+    hk_json_begin_object(&j);
+    hk_json_key(&j, "id");
+    hk_json_string(&j, b->id);
+    hk_json_key(&j, "key");
+    hk_json_string(&j, b->key);
+    hk_json_key(&j, "attempts");
+    hk_json_int(&j, b->row.attempts);
+    hk_json_key(&j, "wall_s");
+    hk_json_number(&j, b->row.wall_s);
+    hk_json_key(&j, "peak_rss_kb");
+    hk_json_int(&j, b->row.peak_rss_kb);
+    hk_json_end_object(&j);
+    hk_sb_add(&j.out, "\n");
+    char *dp = meta_path(o, b, "done.json");
+    if (hk_write_file_atomic(dp, j.out.s, j.out.len) != 0)
+        hk_diag(HK_LOG_WARN, "cannot write '%s'", dp);
+    free(dp);
+    hk_sb_free(&j.out);
+}
+
+/* ---- workers -------------------------------------------------------------------------------- */
+
+static pid_t spawn(const hk_batch_opts *o, body *b)
+{
+    char *dir = body_dir(o, b);
+    char *hk = hk_sprintf("%s/.hanimkit", dir);
+    hk_mkdirs(hk);
+    char *log = meta_path(o, b, "stderr.log");
+    char *report = meta_path(o, b, "report.json");
+    unlink(report);
+    size_t nargs = 16 + 2 * o->plugin_path_count + 2 * b->input_count + 2 * o->set_count;
+    char **argv = hk_xcalloc(nargs, sizeof *argv);
+    size_t a = 0;
+    argv[a++] = (char *)o->self_exe;
+    for (size_t i = 0; i < o->plugin_path_count; i++) {
+        argv[a++] = "--plugin-path";
+        argv[a++] = (char *)o->plugin_paths[i];
+    }
+    argv[a++] = "run";
+    argv[a++] = (char *)o->pipeline;
+    argv[a++] = "-q";
+    argv[a++] = "-o";
+    argv[a++] = dir;
+    argv[a++] = "--report";
+    argv[a++] = report;
+    char **owned = hk_xcalloc(b->input_count + o->set_count + 1, sizeof *owned);
+    size_t no = 0;
+    for (size_t i = 0; i < b->input_count; i++) {
+        argv[a++] = "-i";
+        argv[a++] = owned[no++] = hk_sprintf("%s=%s", b->inputs[i].key, b->inputs[i].value);
+    }
+    for (size_t i = 0; i < o->set_count; i++) {
+        argv[a++] = "--set";
+        argv[a++] = owned[no++] = hk_sprintf("%s=%s", o->sets[i].key, o->sets[i].value);
+    }
+    argv[a] = NULL;
+    char *env_body = hk_sprintf("HANIMKIT_BODY_ID=%s", b->id);
+    fflush(NULL);
+    pid_t pid = fork();
+    if (pid == 0) {
+        setpgid(0, 0);
+        /* A worker must not outlive a batch killed with SIGKILL. */
+        prctl(PR_SET_PDEATHSIG, SIGKILL);
+        if (getppid() == 1)
+            _exit(127);
+        int fd = open(log, O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        if (fd >= 0) {
+            dup2(fd, 1);
+            dup2(fd, 2);
+            close(fd);
+        }
+        int devnull = open("/dev/null", O_RDONLY);
+        if (devnull >= 0)
+            dup2(devnull, 0);
+        putenv(env_body);
+        signal(SIGINT, SIG_DFL);
+        signal(SIGTERM, SIG_DFL);
+        execv(o->self_exe, argv);
+        fprintf(stderr, "hanimkit: error: cannot start the worker '%s': %s\n", o->self_exe,
+                strerror(errno));
+        _exit(127);
+    }
+    if (pid > 0)
+        setpgid(pid, pid);
+    for (size_t i = 0; i < no; i++)
+        free(owned[i]);
+    free(owned);
+    free(argv);
+    free(env_body);
+    free(log);
+    free(report);
+    free(hk);
+    free(dir);
+    return pid;
+}
+
+static const char *signal_name(int sig)
+{
+    switch (sig) {
+    case SIGSEGV: return "SIGSEGV (segmentation fault)";
+    case SIGABRT: return "SIGABRT (abort)";
+    case SIGBUS: return "SIGBUS (bus error)";
+    case SIGFPE: return "SIGFPE (arithmetic error)";
+    case SIGILL: return "SIGILL (illegal instruction)";
+    case SIGKILL: return "SIGKILL";
+    case SIGTERM: return "SIGTERM";
+    default: return "a signal";
+    }
+}
+
+static void finish(const hk_batch_opts *o, body *b, int st, const struct rusage *ru, double now)
+{
+    hk_batch_row *r = &b->row;
+    free_row(r);
+    r->id = hk_strdup(b->id);
+    r->attempts = b->attempts;
+    r->wall_s = now - b->started;
+    r->peak_rss_kb = ru->ru_maxrss;
+    char *log = meta_path(o, b, "stderr.log");
+    char *tail = NULL, *reason = NULL;
+    read_stderr(log, &tail, &reason);
+    free(log);
+    r->stderr_tail = tail;
+    if (b->timed_out) {
+        r->status = hk_strdup("timeout");
+        r->reason = hk_sprintf("still running after %g s; killed", o->timeout);
+        free(reason);
+    } else if (WIFSIGNALED(st)) {
+        r->status = hk_strdup("crashed");
+        r->reason = hk_sprintf("the worker died of %s", signal_name(WTERMSIG(st)));
+        free(reason);
+    } else if (WIFEXITED(st) && WEXITSTATUS(st) == 0) {
+        r->status = hk_strdup("ok");
+        free(reason);
+    } else {
+        r->status = hk_strdup("failed");
+        r->reason = reason ? reason
+                           : hk_sprintf("the worker exited with status %d",
+                                        WIFEXITED(st) ? WEXITSTATUS(st) : -1);
+        /* A run that dies in a sanitizer report or by _exit(127) still counts as failed. */
+    }
+    char *rp = meta_path(o, b, "report.json");
+    add_report(r, rp);
+    free(rp);
+}
+
+/* ---- summaries ------------------------------------------------------------------------------ */
+
+static int cmp_cstr(const void *a, const void *b)
+{
+    return strcmp(*(char *const *)a, *(char *const *)b);
+}
+
+static void csv_field(hk_strbuf *s, const char *v)
+{
+    if (!v)
+        return;
+    int quote = strpbrk(v, ",\"\n\r") != NULL;
+    if (!quote) {
+        hk_sb_add(s, v);
+        return;
+    }
+    hk_sb_add(s, "\"");
+    for (const char *p = v; *p; p++) {
+        if (*p == '"')
+            hk_sb_add(s, "\"\"");
+        else
+            hk_sb_addn(s, p, 1);
+    }
+    hk_sb_add(s, "\"");
+}
+
+int hk_batch_write_summary(const char *dir, const char *stem, const hk_batch_row *rows,
+                           size_t n, const char *const *all_ids, size_t all_count,
+                           const char *pipeline, int shard_i, int shard_n, int complete)
+{
+    /* Column set: union of every row's values, in name order so the file is stable. */
+    char **cols = NULL;
+    size_t nc = 0, cap = 0;
+    for (size_t i = 0; i < n; i++)
+        for (size_t k = 0; k < rows[i].value_count; k++) {
+            int seen = 0;
+            for (size_t c = 0; c < nc && !seen; c++)
+                seen = !strcmp(cols[c], rows[i].names[k]);
+            if (!seen) {
+                hk_grow(&cols, &cap, nc, sizeof *cols);
+                cols[nc++] = rows[i].names[k];
+            }
+        }
+    if (nc)
+        qsort(cols, nc, sizeof *cols, cmp_cstr);
+    hk_strbuf csv = {0};
+    hk_sb_add(&csv, "id,status,reason,attempts,wall_s,peak_rss_kb");
+    for (size_t c = 0; c < nc; c++) {
+        hk_sb_add(&csv, ",");
+        csv_field(&csv, cols[c]);
+    }
+    hk_sb_add(&csv, "\n");
+    hk_json j = {0};
+    j.pretty = 1;
+    hk_json_begin_object(&j);
+    hk_json_key(&j, "hanimkit");
+    hk_json_string(&j, HANIMKIT_VERSION);
+    hk_json_key(&j, "pipeline");
+    hk_json_string(&j, pipeline);
+    hk_json_key(&j, "shard_index");
+    hk_json_int(&j, shard_i);
+    hk_json_key(&j, "shard_count");
+    hk_json_int(&j, shard_n);
+    hk_json_key(&j, "complete");
+    hk_json_bool(&j, complete);
+    const char *names[] = {"ok", "failed", "crashed", "timeout", "not run"};
+    hk_json_key(&j, "counts");
+    hk_json_begin_object(&j);
+    for (int s = 0; s < 5; s++) {
+        long cnt = 0;
+        for (size_t i = 0; i < n; i++)
+            cnt += rows[i].status && !strcmp(rows[i].status, names[s]);
+        hk_json_key(&j, names[s]);
+        hk_json_int(&j, cnt);
+    }
+    hk_json_end_object(&j);
+    hk_json_key(&j, "all_ids");
+    hk_json_begin_array(&j);
+    for (size_t i = 0; i < all_count; i++)
+        hk_json_string(&j, all_ids[i]);
+    hk_json_end_array(&j);
+    hk_json_key(&j, "bodies");
+    hk_json_begin_array(&j);
+    for (size_t i = 0; i < n; i++) {
+        const hk_batch_row *r = &rows[i];
+        csv_field(&csv, r->id);
+        hk_sb_add(&csv, ",");
+        csv_field(&csv, r->status);
+        hk_sb_add(&csv, ",");
+        csv_field(&csv, r->reason);
+        hk_sb_printf(&csv, ",%d,", r->attempts);
+        if (isfinite(r->wall_s))
+            hk_sb_printf(&csv, "%.3f", r->wall_s);
+        hk_sb_printf(&csv, ",%ld", r->peak_rss_kb);
+        for (size_t c = 0; c < nc; c++) {
+            hk_sb_add(&csv, ",");
+            for (size_t k = 0; k < r->value_count; k++)
+                if (!strcmp(r->names[k], cols[c]) && isfinite(r->values[k]))
+                    hk_sb_printf(&csv, "%.9g", r->values[k]);
+        }
+        hk_sb_add(&csv, "\n");
+        hk_json_begin_object(&j);
+        hk_json_key(&j, "id");
+        hk_json_string(&j, r->id);
+        hk_json_key(&j, "status");
+        hk_json_string(&j, r->status);
+        hk_json_key(&j, "reason");
+        hk_json_string(&j, r->reason);
+        hk_json_key(&j, "attempts");
+        hk_json_int(&j, r->attempts);
+        hk_json_key(&j, "wall_s");
+        hk_json_number(&j, r->wall_s);
+        hk_json_key(&j, "peak_rss_kb");
+        hk_json_int(&j, r->peak_rss_kb);
+        hk_json_key(&j, "stderr_tail");
+        hk_json_string(&j, r->stderr_tail);
+        hk_json_key(&j, "values");
+        hk_json_begin_object(&j);
+        for (size_t k = 0; k < r->value_count; k++) {
+            hk_json_key(&j, r->names[k]);
+            hk_json_number(&j, r->values[k]);
+        }
+        hk_json_end_object(&j);
+        hk_json_end_object(&j);
+    }
+    hk_json_end_array(&j);
+    hk_json_end_object(&j);
+    hk_sb_add(&j.out, "\n");
+    char *pc = hk_sprintf("%s/%s.csv", dir, stem);
+    char *pj = hk_sprintf("%s/%s.json", dir, stem);
+    int rc = hk_write_file_atomic(pc, csv.s, csv.len) | hk_write_file_atomic(pj, j.out.s, j.out.len);
+    free(pc);
+    free(pj);
+    hk_sb_free(&csv);
+    hk_sb_free(&j.out);
+    free(cols);
+    return rc ? -1 : 0;
+}
+
+static char *summary_stem(const hk_batch_opts *o)
+{
+    if (o->shard_n > 1)
+        return hk_sprintf("summary.shard-%d-of-%d", o->shard_i, o->shard_n);
+    return hk_strdup("summary");
+}
+
+static void write_batch_summary(const hk_batch_opts *o, body *bodies, size_t n,
+                                const size_t *mine, size_t nmine, int complete)
+{
+    hk_batch_row *rows = hk_xcalloc(nmine + 1, sizeof *rows);
+    for (size_t i = 0; i < nmine; i++) {
+        body *b = &bodies[mine[i]];
+        rows[i] = b->row;
+        if (!rows[i].status) {
+            rows[i].id = b->id;
+            rows[i].status = (char *)(b->state == 1 ? "running" : "not run");
+        }
+    }
+    const char **ids = hk_xcalloc(n + 1, sizeof *ids);
+    for (size_t i = 0; i < n; i++)
+        ids[i] = bodies[i].id;
+    char *stem = summary_stem(o);
+    if (hk_mkdirs(o->outdir) != 0 ||
+        hk_batch_write_summary(o->outdir, stem, rows, nmine, ids, n, o->pipeline, o->shard_i,
+                               o->shard_n, complete) != 0)
+        hk_diag(HK_LOG_WARN, "cannot write the summary into '%s'", o->outdir);
+    free(stem);
+    free(ids);
+    free(rows);
+}
+
+/* ---- the batch ------------------------------------------------------------------------------ */
+
+static volatile sig_atomic_t batch_stop;
+
+static void on_batch_signal(int sig)
+{
+    (void)sig;
+    batch_stop = 1;
+}
+
+static void progress_line(const hk_batch_opts *o, size_t done, size_t failed, size_t running,
+                          size_t total, double elapsed, int final)
+{
+    if (o->quiet)
+        return;
+    double eta = done ? elapsed / (double)done * (double)(total - done) : NAN;
+    char etas[32] = "--";
+    if (isfinite(eta))
+        snprintf(etas, sizeof etas, "%dm%02ds", (int)eta / 60, (int)eta % 60);
+    if (o->tty) {
+        int width = 30, fill = total ? (int)((double)width * (double)done / (double)total) : width;
+        char bar[64];
+        for (int i = 0; i < width; i++)
+            bar[i] = i < fill ? '#' : '.';
+        bar[width] = 0;
+        fprintf(stderr, "\r[%s] %zu/%zu done, %zu failed, %zu running, ETA %s  ", bar, done,
+                total, failed, running, etas);
+        if (final)
+            fputc('\n', stderr);
+        fflush(stderr);
+    }
+}
+
+int hk_batch_run(const hk_batch_opts *o)
+{
+    hk_pipeline pl;
+    char *err = NULL;
+    if (hk_pipeline_load(o->pipeline, &pl, &err) != 0) {
+        hk_diag(HK_LOG_ERROR, "%s", err);
+        free(err);
+        hk_pipeline_free(&pl);
+        return 1;
+    }
+    body *bodies = NULL;
+    size_t n = 0;
+    int rc = o->manifest ? read_manifest(o->manifest, &pl, &bodies, &n, &err)
+                         : read_glob(o->glob, &pl, &bodies, &n, &err);
+    if (rc != 0) {
+        hk_diag(HK_LOG_ERROR, "%s", err);
+        free(err);
+        hk_pipeline_free(&pl);
+        return 1;
+    }
+    hk_registry reg;
+    hk_registry_init(&reg);
+    hk_registry_discover(&reg, o->plugin_paths, o->plugin_path_count, o->self_exe);
+    /* Check the pipeline once with the first body's inputs, before any worker starts. */
+    if (n > 0) {
+        hk_plan plan;
+        hk_plan_request req = {bodies[0].inputs, bodies[0].input_count, o->sets, o->set_count,
+                               o->outdir, 0};
+        int prc = hk_plan_build(&plan, &pl, &reg, &req, &err);
+        hk_plan_free(&plan);
+        if (prc != 0) {
+            hk_diag(HK_LOG_ERROR, "%s", err);
+            free(err);
+            free_bodies(bodies, n);
+            hk_registry_free(&reg);
+            hk_pipeline_free(&pl);
+            return prc;
+        }
+    }
+    if (hk_mkdirs(o->outdir) != 0) {
+        hk_diag(HK_LOG_ERROR, "cannot create the output folder '%s': %s", o->outdir,
+                strerror(errno));
+        free_bodies(bodies, n);
+        hk_registry_free(&reg);
+        hk_pipeline_free(&pl);
+        return 1;
+    }
+    size_t *mine = hk_xcalloc(n + 1, sizeof *mine);
+    size_t nmine = 0;
+    for (size_t i = 0; i < n; i++)
+        if ((int)(i % (size_t)o->shard_n) == o->shard_i)
+            mine[nmine++] = i;
+    size_t skipped = 0;
+    for (size_t k = 0; k < nmine; k++) {
+        body *b = &bodies[mine[k]];
+        b->key = body_key(o, &pl, &reg, b);
+        if (o->resume && load_done(b, o)) {
+            b->skip = 1;
+            b->state = 2;
+            skipped++;
+        }
+    }
+    hk_registry_free(&reg);
+    if (skipped)
+        hk_diag(HK_LOG_INFO, "resume: %zu of %zu bodies are already complete", skipped, nmine);
+
+    struct sigaction sa, old_int, old_term;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_batch_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &old_int);
+    sigaction(SIGTERM, &sa, &old_term);
+    batch_stop = 0;
+
+    double t0 = hk_now(), last_summary = t0;
+    size_t next = 0, running = 0, done = skipped, failed = 0;
+    while (!batch_stop) {
+        while (running < (size_t)o->jobs && next < nmine) {
+            body *b = &bodies[mine[next]];
+            if (b->state != 0) {
+                next++;
+                continue;
+            }
+            b->attempts++;
+            b->timed_out = 0;
+            b->started = hk_now();
+            b->pid = spawn(o, b);
+            if (b->pid < 0) {
+                hk_diag(HK_LOG_ERROR, "cannot start a worker: %s", strerror(errno));
+                batch_stop = 1;
+                break;
+            }
+            b->state = 1;
+            running++;
+            next++;
+        }
+        if (running == 0 && next >= nmine)
+            break;
+        int st;
+        struct rusage ru;
+        pid_t pid = wait4(-1, &st, WNOHANG, &ru);
+        double now = hk_now();
+        if (pid > 0) {
+            for (size_t k = 0; k < nmine; k++) {
+                body *b = &bodies[mine[k]];
+                if (b->state != 1 || b->pid != pid)
+                    continue;
+                running--;
+                finish(o, b, st, &ru, now);
+                int transient = !strcmp(b->row.status, "crashed") ||
+                                !strcmp(b->row.status, "timeout");
+                if (transient && b->attempts <= o->retries) {
+                    hk_diag(HK_LOG_WARN, "%s: %s (%s); retrying", b->id, b->row.status,
+                            b->row.reason);
+                    b->state = 0;
+                    /* Put it back at the front of the queue. */
+                    for (size_t q = 0; q < nmine; q++)
+                        if (&bodies[mine[q]] == b && q < next)
+                            next = q;
+                    break;
+                }
+                b->state = 2;
+                done++;
+                if (!strcmp(b->row.status, "ok")) {
+                    write_done(b, o);
+                } else {
+                    failed++;
+                    if (!o->tty && !o->quiet)
+                        hk_diag(HK_LOG_WARN, "%s: %s: %s", b->id, b->row.status,
+                                b->row.reason ? b->row.reason : "");
+                }
+                if (!o->tty && !o->quiet)
+                    hk_diag(HK_LOG_INFO, "%zu/%zu %s %s (%.1f s)", done, nmine, b->id,
+                            b->row.status, b->row.wall_s);
+                break;
+            }
+            continue;
+        }
+        for (size_t k = 0; o->timeout > 0 && k < nmine; k++) {
+            body *b = &bodies[mine[k]];
+            if (b->state == 1 && !b->timed_out && now - b->started > o->timeout) {
+                b->timed_out = 1;
+                kill(-b->pid, SIGKILL);
+            }
+        }
+        if (now - last_summary > 5.0) {
+            write_batch_summary(o, bodies, n, mine, nmine, 0);
+            last_summary = now;
+        }
+        progress_line(o, done, failed, running, nmine, now - t0, 0);
+        struct timespec ts = {0, 20000000};
+        nanosleep(&ts, NULL);
+    }
+    if (batch_stop) {
+        for (size_t k = 0; k < nmine; k++) {
+            body *b = &bodies[mine[k]];
+            if (b->state == 1) {
+                kill(-b->pid, SIGKILL);
+                waitpid(b->pid, NULL, 0);
+                b->state = 0;
+            }
+        }
+        hk_diag(HK_LOG_ERROR, "batch interrupted: %zu of %zu bodies finished; run again with "
+                              "--resume to complete it",
+                done, nmine);
+    }
+    progress_line(o, done, failed, running, nmine, hk_now() - t0, 1);
+    int complete = !batch_stop;
+    write_batch_summary(o, bodies, n, mine, nmine, complete);
+    size_t ok = 0;
+    for (size_t k = 0; k < nmine; k++)
+        ok += bodies[mine[k]].row.status && !strcmp(bodies[mine[k]].row.status, "ok");
+    if (!o->quiet)
+        hk_diag(HK_LOG_INFO, "%zu ok, %zu not ok, of %zu bodies (%.1f s); summary in %s/", ok,
+                nmine - ok, nmine, hk_now() - t0, o->outdir);
+    sigaction(SIGINT, &old_int, NULL);
+    sigaction(SIGTERM, &old_term, NULL);
+    free(mine);
+    free_bodies(bodies, n);
+    hk_pipeline_free(&pl);
+    return batch_stop || ok != nmine ? 1 : 0;
+}

@@ -1,0 +1,253 @@
+/* hanimkit batch and report with the fixture plugins: one body segfaults, one hangs, the rest
+ * must finish; a batch killed with SIGKILL resumes to byte-identical outputs; shards merge. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "hk_testutil.h"
+
+typedef struct fx {
+    char *dir;
+    char *pipeline;
+    char *manifest;
+} fx;
+
+#define BODIES 8
+
+/* Bodies b0..b7; b2 crashes, b5 hangs (its path holds "hang"), the others sleep `nap` s. */
+static int setup(void **state)
+{
+    fx *f = calloc(1, sizeof *f);
+    f->dir = hk_tmpdir("batch");
+    char *data = hk_path(f->dir, "data");
+    char cmd[4096];
+    snprintf(cmd, sizeof cmd, "mkdir -p %s", data);
+    hk_cmd_result r = hk_run_shell(cmd);
+    hk_cmd_free(&r);
+    char manifest[8192] = "id\tmesh\n";
+    for (int i = 0; i < BODIES; i++) {
+        char name[64], path[4096], line[4200];
+        snprintf(name, sizeof name, "b%d%s.tet", i, i == 2 ? "-crash" : i == 5 ? "-hang" : "");
+        snprintf(path, sizeof path, "%s/%s", data, name);
+        assert_int_equal(hk_write_file(path, "tet\n"), 0);
+        snprintf(line, sizeof line, "b%d\tdata/%s\n", i, name);
+        strcat(manifest, line);
+    }
+    f->manifest = hk_path(f->dir, "bodies.tsv");
+    assert_int_equal(hk_write_file(f->manifest, manifest), 0);
+    f->pipeline = hk_path(f->dir, "p.yaml");
+    assert_int_equal(
+        hk_write_file(f->pipeline,
+                      "hanimkit: 1\ninputs:\n  mesh: {required: true}\noutputs:\n  note: note.txt\n"
+                      "stages:\n  - id: test.read_tet\n    options: {path: \"${input.mesh}\"}\n"
+                      "  - id: test.crash\n    options: {path: \"${input.mesh}\", match: crash}\n"
+                      "  - id: test.hang\n    label: nap\n    options: {path: \"${input.mesh}\", "
+                      "match: b, seconds: 0.3}\n"
+                      "  - id: test.hang\n    options: {path: \"${input.mesh}\", match: hang}\n"
+                      "  - id: test.write\n    options: {path: \"${output.note}\", text: body}\n"),
+        0);
+    free(data);
+    *state = f;
+    return 0;
+}
+
+static int teardown(void **state)
+{
+    fx *f = *state;
+    hk_tmpdir_remove(f->dir);
+    free(f->pipeline);
+    free(f->manifest);
+    free(f);
+    return 0;
+}
+
+/* Status of body `id` in summary.csv (the second column), or "" */
+static void status_of(const char *csv, const char *id, char *out, size_t n)
+{
+    char key[64];
+    snprintf(key, sizeof key, "\n%s,", id);
+    const char *p = strstr(csv, key);
+    out[0] = 0;
+    if (!p)
+        return;
+    p += strlen(key);
+    size_t k = 0;
+    while (p[k] && p[k] != ',' && k + 1 < n) {
+        out[k] = p[k];
+        k++;
+    }
+    out[k] = 0;
+}
+
+static void expect_statuses(const char *outdir)
+{
+    char *sp = hk_path(outdir, "summary.csv");
+    char *csv = hk_read_file(sp, NULL);
+    assert_non_null(csv);
+    for (int i = 0; i < BODIES; i++) {
+        char id[16], st[32];
+        snprintf(id, sizeof id, "b%d", i);
+        status_of(csv, id, st, sizeof st);
+        const char *want = i == 2 ? "crashed" : i == 5 ? "timeout" : "ok";
+        if (strcmp(st, want)) {
+            print_error("body %s: status '%s', expected '%s'\n%s\n", id, st, want, csv);
+            fail();
+        }
+    }
+    HK_ASSERT_CONTAINS(csv, "SIGSEGV");
+    HK_ASSERT_CONTAINS(csv, "nap.wall_s");
+    HK_ASSERT_CONTAINS(csv, "test.read_tet.vertices");
+    free(csv);
+    free(sp);
+}
+
+static void test_isolation_and_summary(void **state)
+{
+    fx *f = *state;
+    char *out = hk_path(f->dir, "run1");
+    hk_cmd_result r = hk_run_hostv("--plugin-path", HK_FX_GOOD, "batch", f->pipeline, "--manifest",
+                                   f->manifest, "-o", out, "-j", "2", "--timeout", "3",
+                                   "--retries", "1", NULL);
+    HK_ASSERT_EXIT(r, 1);
+    hk_cmd_free(&r);
+    expect_statuses(out);
+    /* ok bodies have their output, written whole; the crashed one has none. */
+    char *note = hk_path(out, "b0/note.txt");
+    char *text = hk_read_file(note, NULL);
+    assert_non_null(text);
+    assert_string_equal(text, "body\nvertices 4\n");
+    free(text);
+    free(note);
+    note = hk_path(out, "b2/note.txt");
+    assert_false(hk_file_exists(note));
+    free(note);
+    /* The crashed body was retried once, then given up. */
+    char cmd[4096];
+    snprintf(cmd, sizeof cmd,
+             "python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); "
+             "b={x[\"id\"]:x for x in d[\"bodies\"]}; assert b[\"b2\"][\"attempts\"]==2, b[\"b2\"]; "
+             "assert b[\"b0\"][\"attempts\"]==1; assert d[\"counts\"][\"ok\"]==6; "
+             "assert b[\"b0\"][\"peak_rss_kb\"]>0' %s/summary.json",
+             out);
+    r = hk_run_shell(cmd);
+    HK_ASSERT_EXIT(r, 0);
+    hk_cmd_free(&r);
+    /* Resume skips the six complete bodies and reruns only the two that failed. */
+    r = hk_run_hostv("--plugin-path", HK_FX_GOOD, "batch", f->pipeline, "--manifest", f->manifest,
+                     "-o", out, "-j", "2", "--timeout", "2", "--resume", NULL);
+    HK_ASSERT_EXIT(r, 1);
+    HK_ASSERT_CONTAINS(r.err, "resume: 6 of 8 bodies are already complete");
+    hk_cmd_free(&r);
+    expect_statuses(out);
+    free(out);
+}
+
+static void test_resume_after_kill9(void **state)
+{
+    fx *f = *state;
+    char *ref = hk_path(f->dir, "ref");
+    char *out = hk_path(f->dir, "killed");
+    /* Reference: uninterrupted. */
+    hk_cmd_result r = hk_run_hostv("--plugin-path", HK_FX_GOOD, "batch", f->pipeline, "--manifest",
+                                   f->manifest, "-o", ref, "-j", "1", "--timeout", "2", NULL);
+    HK_ASSERT_EXIT(r, 1);
+    hk_cmd_free(&r);
+    /* Killed midway with SIGKILL, then resumed with another -j. */
+    char cmd[8192];
+    snprintf(cmd, sizeof cmd,
+             "%s --plugin-path %s batch %s --manifest %s -o %s -j 1 --timeout 2 -q & pid=$!; "
+             "sleep 1.2; kill -9 $pid; wait $pid; exit 0",
+             HK_TEST_HOST, HK_FX_GOOD, f->pipeline, f->manifest, out);
+    r = hk_run_shell(cmd);
+    hk_cmd_free(&r);
+    r = hk_run_hostv("--plugin-path", HK_FX_GOOD, "batch", f->pipeline, "--manifest", f->manifest,
+                     "-o", out, "-j", "2", "--timeout", "2", "--resume", NULL);
+    HK_ASSERT_EXIT(r, 1);
+    HK_ASSERT_CONTAINS(r.err, "resume: ");
+    hk_cmd_free(&r);
+    expect_statuses(out);
+    /* Every body output byte-identical to the uninterrupted run's, and no temporaries left. */
+    snprintf(cmd, sizeof cmd,
+             "cd %s && for d in b*; do cmp -s $d/note.txt %s/$d/note.txt 2>/dev/null || "
+             "{ [ ! -e $d/note.txt ] && [ ! -e %s/$d/note.txt ]; } || { echo differs $d; exit 1; }; "
+             "done; ! find . -name '*.hk-tmp-*' | grep -q .",
+             ref, out, out);
+    r = hk_run_shell(cmd);
+    HK_ASSERT_EXIT(r, 0);
+    hk_cmd_free(&r);
+    free(ref);
+    free(out);
+}
+
+static void test_shards_and_report(void **state)
+{
+    fx *f = *state;
+    char *out = hk_path(f->dir, "shards");
+    char *merged = hk_path(f->dir, "merged");
+    for (int i = 0; i < 3; i++) {
+        char shard[16];
+        snprintf(shard, sizeof shard, "%d/3", i);
+        hk_cmd_result r = hk_run_hostv("--plugin-path", HK_FX_GOOD, "batch", f->pipeline,
+                                       "--manifest", f->manifest, "-o", out, "-j", "2",
+                                       "--timeout", "2", "--shard", shard, "-q", NULL);
+        assert_true(r.exit_code == 0 || r.exit_code == 1);
+        hk_cmd_free(&r);
+        /* Before the last shard ran, the report must name what is missing. */
+        if (i == 1) {
+            r = hk_run_hostv("report", out, NULL);
+            HK_ASSERT_EXIT(r, 1);
+            HK_ASSERT_CONTAINS(r.out, "never completed:\n  b2\n");
+            HK_ASSERT_CONTAINS(r.out, "shard 2/3 has no completion record");
+            hk_cmd_free(&r);
+        }
+    }
+    hk_cmd_result r = hk_run_hostv("report", out, "-o", merged, NULL);
+    HK_ASSERT_EXIT(r, 0);
+    HK_ASSERT_CONTAINS(r.out, "ok 6, failed 2, never completed 0, shards complete 3/3");
+    hk_cmd_free(&r);
+    expect_statuses(merged);
+    free(out);
+    free(merged);
+}
+
+static void test_bad_manifest(void **state)
+{
+    fx *f = *state;
+    char *m = hk_path(f->dir, "bad.tsv");
+    assert_int_equal(hk_write_file(m, "id\tmesh\na\tx.tet\nb\n"), 0);
+    hk_cmd_result r = hk_run_hostv("--plugin-path", HK_FX_GOOD, "batch", f->pipeline,
+                                   "--manifest", m, "-o", f->dir, NULL);
+    HK_ASSERT_EXIT(r, 1);
+    HK_ASSERT_CONTAINS(r.err, "bad.tsv:3: expected 2 tab-separated columns, found 1");
+    hk_cmd_free(&r);
+    assert_int_equal(hk_write_file(m, "id\tmseh\n"), 0);
+    r = hk_run_hostv("--plugin-path", HK_FX_GOOD, "batch", f->pipeline, "--manifest", m, "-o",
+                     f->dir, NULL);
+    HK_ASSERT_EXIT(r, 1);
+    HK_ASSERT_CONTAINS(r.err, "column 'mseh' is not an input");
+    hk_cmd_free(&r);
+    r = hk_run_hostv("batch", f->pipeline, "-o", f->dir, NULL);
+    HK_ASSERT_EXIT(r, 2);
+    HK_ASSERT_CONTAINS(r.err, "exactly one of --manifest and --glob");
+    hk_cmd_free(&r);
+    r = hk_run_hostv("batch", f->pipeline, "--glob", "x", "--shard", "3/3", "-o", f->dir, NULL);
+    HK_ASSERT_EXIT(r, 2);
+    hk_cmd_free(&r);
+    free(m);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test_setup_teardown(test_isolation_and_summary, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_resume_after_kill9, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_shards_and_report, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_bad_manifest, setup, teardown),
+    };
+    return cmocka_run_group_tests_name("batch", tests, NULL, NULL);
+}
