@@ -25,6 +25,10 @@ install(FILES "${CMAKE_CURRENT_BINARY_DIR}/hanimkitConfig.cmake"
               "${CMAKE_CURRENT_BINARY_DIR}/hanimkitConfigVersion.cmake"
         DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/hanimkit")
 
+file(STRINGS include/hanimkit/hanimkit.h _abi_major REGEX "^#define HK_ABI_MAJOR ")
+string(REGEX REPLACE ".* ([0-9]+)$" "\\1" HANIMKIT_ABI_MAJOR "${_abi_major}")
+# Relocatable: the prefix is found relative to the .pc file, so --prefix at install time works.
+file(RELATIVE_PATH HANIMKIT_PC_TO_PREFIX "/root/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/root")
 configure_file(cmake/hanimkit.pc.in "${CMAKE_CURRENT_BINARY_DIR}/hanimkit.pc" @ONLY)
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/hanimkit.pc"
         DESTINATION "${CMAKE_INSTALL_LIBDIR}/pkgconfig")

@@ -1,0 +1,137 @@
+/* Small vector and triangle helpers on double[3], all static inline (no state, no allocation). */
+#ifndef HK_GEOM_H
+#define HK_GEOM_H
+
+#include <math.h>
+
+static inline void hk_v3_set(double r[3], double x, double y, double z)
+{
+    r[0] = x;
+    r[1] = y;
+    r[2] = z;
+}
+static inline void hk_v3_copy(double r[3], const double a[3])
+{
+    r[0] = a[0];
+    r[1] = a[1];
+    r[2] = a[2];
+}
+static inline void hk_v3_add(double r[3], const double a[3], const double b[3])
+{
+    r[0] = a[0] + b[0];
+    r[1] = a[1] + b[1];
+    r[2] = a[2] + b[2];
+}
+static inline void hk_v3_sub(double r[3], const double a[3], const double b[3])
+{
+    r[0] = a[0] - b[0];
+    r[1] = a[1] - b[1];
+    r[2] = a[2] - b[2];
+}
+static inline void hk_v3_scale(double r[3], const double a[3], double s)
+{
+    r[0] = a[0] * s;
+    r[1] = a[1] * s;
+    r[2] = a[2] * s;
+}
+/* r = a + s * b */
+static inline void hk_v3_madd(double r[3], const double a[3], const double b[3], double s)
+{
+    r[0] = a[0] + s * b[0];
+    r[1] = a[1] + s * b[1];
+    r[2] = a[2] + s * b[2];
+}
+static inline double hk_v3_dot(const double a[3], const double b[3])
+{
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+static inline void hk_v3_cross(double r[3], const double a[3], const double b[3])
+{
+    double x = a[1] * b[2] - a[2] * b[1];
+    double y = a[2] * b[0] - a[0] * b[2];
+    double z = a[0] * b[1] - a[1] * b[0];
+    r[0] = x;
+    r[1] = y;
+    r[2] = z;
+}
+static inline double hk_v3_len2(const double a[3]) { return hk_v3_dot(a, a); }
+static inline double hk_v3_len(const double a[3]) { return sqrt(hk_v3_dot(a, a)); }
+static inline double hk_v3_dist2(const double a[3], const double b[3])
+{
+    double d[3];
+    hk_v3_sub(d, a, b);
+    return hk_v3_dot(d, d);
+}
+static inline double hk_v3_dist(const double a[3], const double b[3])
+{
+    return sqrt(hk_v3_dist2(a, b));
+}
+/* Normalises in place; returns the old length (0 leaves the vector untouched). */
+static inline double hk_v3_normalize(double a[3])
+{
+    double l = hk_v3_len(a);
+    if (l > 0.0)
+        hk_v3_scale(a, a, 1.0 / l);
+    return l;
+}
+
+/* (b - a) x (c - a): twice the area, along the counter-clockwise normal. */
+static inline void hk_tri_cross(double r[3], const double a[3], const double b[3],
+                                const double c[3])
+{
+    double e1[3], e2[3];
+    hk_v3_sub(e1, b, a);
+    hk_v3_sub(e2, c, a);
+    hk_v3_cross(r, e1, e2);
+}
+static inline double hk_tri_area(const double a[3], const double b[3], const double c[3])
+{
+    double n[3];
+    hk_tri_cross(n, a, b, c);
+    return 0.5 * hk_v3_len(n);
+}
+/* Unit normal; returns twice the area (0: degenerate, n set to 0). */
+static inline double hk_tri_normal(double n[3], const double a[3], const double b[3],
+                                   const double c[3])
+{
+    hk_tri_cross(n, a, b, c);
+    double l = hk_v3_normalize(n);
+    if (l == 0.0)
+        hk_v3_set(n, 0, 0, 0);
+    return l;
+}
+/* Signed volume of the tetrahedron (o, a, b, c): positive when abc is counter-clockwise seen
+ * from outside a closed surface around o. */
+static inline double hk_tet_volume(const double o[3], const double a[3], const double b[3],
+                                   const double c[3])
+{
+    double u[3], v[3], w[3], x[3];
+    hk_v3_sub(u, a, o);
+    hk_v3_sub(v, b, o);
+    hk_v3_sub(w, c, o);
+    hk_v3_cross(x, v, w);
+    return hk_v3_dot(u, x) / 6.0;
+}
+
+/* 3x3 row-major matrix times vector. */
+static inline void hk_m3_mul_v3(double r[3], const double m[9], const double v[3])
+{
+    double x = m[0] * v[0] + m[1] * v[1] + m[2] * v[2];
+    double y = m[3] * v[0] + m[4] * v[1] + m[5] * v[2];
+    double z = m[6] * v[0] + m[7] * v[1] + m[8] * v[2];
+    r[0] = x;
+    r[1] = y;
+    r[2] = z;
+}
+/* 4x4 row-major affine transform of a point (the last row is assumed 0 0 0 1). */
+static inline void hk_m4_mul_point(double r[3], const double m[16], const double p[3])
+{
+    double x = m[0] * p[0] + m[1] * p[1] + m[2] * p[2] + m[3];
+    double y = m[4] * p[0] + m[5] * p[1] + m[6] * p[2] + m[7];
+    double z = m[8] * p[0] + m[9] * p[1] + m[10] * p[2] + m[11];
+    r[0] = x;
+    r[1] = y;
+    r[2] = z;
+}
+
+#endif

@@ -1,0 +1,54 @@
+/* Watertight isosurface extraction from a scalar grid (marching tetrahedra).
+ *
+ * Each grid cube is split into the 6 tetrahedra of the Kuhn (Freudenthal) triangulation around
+ * its main diagonal (0,0,0)-(1,1,1). Every cube uses the same split, so neighbouring cubes agree
+ * on their shared face diagonals and the piecewise-linear level set is a closed 2-manifold by
+ * construction. One vertex is made per crossed lattice edge (axis, face diagonal or body
+ * diagonal) and shared by every tetrahedron that uses the edge.
+ *
+ * Convention: a sample is INSIDE when value < iso and OUTSIDE when value >= iso (signed distance
+ * style, negative inside). Triangles are counter-clockwise seen from the outside, i.e. their
+ * normals point towards increasing values. The grid is treated as surrounded by one layer of
+ * outside samples, so the result is always closed, even where inside samples touch the border.
+ *
+ * Narrow band: only samples at the ends of a crossed edge are interpolated; every other sample
+ * only needs the right sign, so a caller may fill samples far from the surface with any value of
+ * the correct sign (e.g. +-band).
+ */
+#ifndef HK_ISOSURFACE_H
+#define HK_ISOSURFACE_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+typedef struct hk_iso_grid {
+    uint32_t n[3];       /* samples per axis, each >= 1 */
+    double origin[3];    /* position of sample (0,0,0) */
+    double spacing[3];   /* distance between neighbouring samples per axis, > 0 */
+    const float *values; /* n[0]*n[1]*n[2] finite values, x fastest, then y, then z */
+} hk_iso_grid;
+
+typedef struct hk_iso_mesh {
+    uint32_t vertex_count;
+    uint32_t triangle_count;
+    double *positions;   /* 3 * vertex_count, malloc'd */
+    uint32_t *triangles; /* 3 * triangle_count, malloc'd, CCW seen from outside */
+} hk_iso_mesh;
+
+typedef enum hk_iso_status {
+    HK_ISO_OK = 0,
+    HK_ISO_BAD_INPUT = 1, /* see err: zero size, non-positive spacing, non-finite value */
+    HK_ISO_NOMEM = 2,
+    HK_ISO_TOO_BIG = 3 /* more than 2^32-1 vertices or triangles */
+} hk_iso_status;
+
+/* Extracts the iso level set of grid into out (zeroed first; free with hk_iso_mesh_free also on
+ * failure). Deterministic: the output order depends only on the grid values. Every triangle has
+ * three distinct vertices, no two triangles share the same vertex set, and every vertex is used.
+ * err (may be NULL) receives a message naming the offending sample on HK_ISO_BAD_INPUT. */
+hk_iso_status hk_isosurface_extract(const hk_iso_grid *grid, float iso, hk_iso_mesh *out,
+                                    char *err, size_t err_size);
+
+void hk_iso_mesh_free(hk_iso_mesh *mesh);
+
+#endif

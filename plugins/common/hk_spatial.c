@@ -1,0 +1,504 @@
+#include "hk_spatial.h"
+
+#include "hk_geom.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* Both structures share one median-split tree over item centroids; a node's box bounds its
+ * items completely (points: the points, triangles: all three corners). */
+typedef struct hk_sp_node {
+    double lo[3], hi[3];
+    uint32_t begin, end;  /* items [begin, end) in tree order */
+    uint32_t left, right; /* children, HK_SPATIAL_NONE for a leaf */
+} hk_sp_node;
+
+typedef struct hk_sp_tree {
+    hk_sp_node *nodes;
+    uint32_t node_count;
+    uint32_t *ids; /* tree order -> caller's index */
+} hk_sp_tree;
+
+struct hk_point_index {
+    hk_sp_tree tree;
+    uint32_t count;
+    double *pts; /* 3 per point, tree order */
+};
+
+struct hk_tri_index {
+    hk_sp_tree tree;
+    uint32_t count;
+    double *corners; /* 9 per triangle, tree order */
+};
+
+#define HK_SP_LEAF 8
+#define HK_SP_STACK 128
+
+typedef struct hk_sp_build {
+    const double *cen; /* 3 per item, caller order */
+    const double *lo;  /* item boxes, caller order (== cen for points) */
+    const double *hi;
+    uint32_t *ids;
+    hk_sp_node *nodes;
+    uint32_t node_count;
+} hk_sp_build;
+
+static int hk_sp_less(const hk_sp_build *b, uint32_t i, uint32_t j, int axis)
+{
+    double x = b->cen[3 * (size_t)i + (uint32_t)axis], y = b->cen[3 * (size_t)j + (uint32_t)axis];
+    return x < y || (x == y && i < j);
+}
+
+/* Quickselect: afterwards ids[k] is the k-th item along axis, smaller ones before it. */
+static void hk_sp_select(hk_sp_build *b, uint32_t lo, uint32_t hi, uint32_t k, int axis)
+{
+    uint32_t *a = b->ids;
+    while (hi - lo > 1) {
+        uint32_t mid = lo + (hi - lo) / 2;
+        /* median of three as pivot, moved to hi-1 */
+        uint32_t x = a[lo], y = a[mid], z = a[hi - 1], piv;
+        if (hk_sp_less(b, x, y, axis))
+            piv = hk_sp_less(b, y, z, axis) ? y : (hk_sp_less(b, x, z, axis) ? z : x);
+        else
+            piv = hk_sp_less(b, x, z, axis) ? x : (hk_sp_less(b, y, z, axis) ? z : y);
+        uint32_t pi = (piv == x) ? lo : (piv == y) ? mid : hi - 1;
+        a[pi] = a[hi - 1];
+        a[hi - 1] = piv;
+        uint32_t store = lo;
+        for (uint32_t i = lo; i < hi - 1; i++)
+            if (hk_sp_less(b, a[i], piv, axis)) {
+                uint32_t s = a[i];
+                a[i] = a[store];
+                a[store] = s;
+                store++;
+            }
+        a[hi - 1] = a[store];
+        a[store] = piv;
+        if (store == k)
+            return;
+        if (k < store)
+            hi = store;
+        else
+            lo = store + 1;
+    }
+}
+
+static uint32_t hk_sp_build_node(hk_sp_build *b, uint32_t begin, uint32_t end, int leaf)
+{
+    uint32_t id = b->node_count++;
+    hk_sp_node *n = &b->nodes[id];
+    n->begin = begin;
+    n->end = end;
+    n->left = n->right = HK_SPATIAL_NONE;
+    double clo[3] = {INFINITY, INFINITY, INFINITY}, chi[3] = {-INFINITY, -INFINITY, -INFINITY};
+    for (int k = 0; k < 3; k++) {
+        n->lo[k] = INFINITY;
+        n->hi[k] = -INFINITY;
+    }
+    for (uint32_t i = begin; i < end; i++) {
+        size_t it = b->ids[i];
+        for (int k = 0; k < 3; k++) {
+            n->lo[k] = fmin(n->lo[k], b->lo[3 * it + (size_t)k]);
+            n->hi[k] = fmax(n->hi[k], b->hi[3 * it + (size_t)k]);
+            clo[k] = fmin(clo[k], b->cen[3 * it + (size_t)k]);
+            chi[k] = fmax(chi[k], b->cen[3 * it + (size_t)k]);
+        }
+    }
+    if (end - begin <= (uint32_t)leaf)
+        return id;
+    int axis = 0;
+    for (int k = 1; k < 3; k++)
+        if (chi[k] - clo[k] > chi[axis] - clo[axis])
+            axis = k;
+    uint32_t mid = begin + (end - begin) / 2;
+    hk_sp_select(b, begin, end, mid, axis);
+    uint32_t l = hk_sp_build_node(b, begin, mid, leaf);
+    uint32_t r = hk_sp_build_node(b, mid, end, leaf);
+    b->nodes[id].left = l;
+    b->nodes[id].right = r;
+    return id;
+}
+
+static int hk_sp_tree_build(hk_sp_tree *t, const double *cen, const double *lo, const double *hi,
+                            uint32_t count, int leaf)
+{
+    memset(t, 0, sizeof *t);
+    /* a median split tree over n items with leaves of <= leaf items has < 4n/leaf + 1 nodes */
+    size_t cap = 2 * ((size_t)count / 1 + 1);
+    t->nodes = malloc(cap * sizeof *t->nodes);
+    t->ids = malloc(((size_t)count + 1) * sizeof *t->ids);
+    if (!t->nodes || !t->ids) {
+        free(t->nodes);
+        free(t->ids);
+        return -1;
+    }
+    for (uint32_t i = 0; i < count; i++)
+        t->ids[i] = i;
+    if (count == 0) {
+        t->node_count = 0;
+        return 0;
+    }
+    hk_sp_build b = {cen, lo, hi, t->ids, t->nodes, 0};
+    hk_sp_build_node(&b, 0, count, leaf);
+    t->node_count = b.node_count;
+    hk_sp_node *shrunk = realloc(t->nodes, (size_t)t->node_count * sizeof *t->nodes);
+    if (shrunk)
+        t->nodes = shrunk;
+    return 0;
+}
+
+static double hk_sp_box_dist2(const hk_sp_node *n, const double q[3])
+{
+    double d2 = 0;
+    for (int k = 0; k < 3; k++) {
+        double d = 0;
+        if (q[k] < n->lo[k])
+            d = n->lo[k] - q[k];
+        else if (q[k] > n->hi[k])
+            d = q[k] - n->hi[k];
+        d2 += d * d;
+    }
+    return d2;
+}
+
+/* ---- points ------------------------------------------------------------------------------ */
+
+hk_point_index *hk_point_index_build(const double *points, uint32_t count)
+{
+    hk_point_index *ix = calloc(1, sizeof *ix);
+    if (!ix)
+        return NULL;
+    ix->count = count;
+    if (hk_sp_tree_build(&ix->tree, points, points, points, count, HK_SP_LEAF) != 0) {
+        free(ix);
+        return NULL;
+    }
+    ix->pts = malloc(((size_t)count * 3 + 1) * sizeof(double));
+    if (!ix->pts) {
+        hk_point_index_free(ix);
+        return NULL;
+    }
+    for (uint32_t i = 0; i < count; i++)
+        memcpy(ix->pts + 3 * (size_t)i, points + 3 * (size_t)ix->tree.ids[i], 3 * sizeof(double));
+    return ix;
+}
+
+void hk_point_index_free(hk_point_index *ix)
+{
+    if (!ix)
+        return;
+    free(ix->tree.nodes);
+    free(ix->tree.ids);
+    free(ix->pts);
+    free(ix);
+}
+
+uint32_t hk_point_index_nearest(const hk_point_index *ix, const double q[3], double max_dist,
+                                double *dist)
+{
+    uint32_t best = HK_SPATIAL_NONE;
+    double best_d2 = max_dist * max_dist;
+    if (ix->count == 0) {
+        if (dist)
+            *dist = INFINITY;
+        return best;
+    }
+    uint32_t stack[HK_SP_STACK];
+    int sp = 0;
+    stack[sp++] = 0;
+    while (sp > 0) {
+        const hk_sp_node *n = &ix->tree.nodes[stack[--sp]];
+        if (hk_sp_box_dist2(n, q) > best_d2)
+            continue;
+        if (n->left == HK_SPATIAL_NONE) {
+            for (uint32_t i = n->begin; i < n->end; i++) {
+                double d2 = hk_v3_dist2(ix->pts + 3 * (size_t)i, q);
+                uint32_t id = ix->tree.ids[i];
+                if (d2 < best_d2 || (d2 == best_d2 && id < best)) {
+                    best_d2 = d2;
+                    best = id;
+                }
+            }
+            continue;
+        }
+        double dl = hk_sp_box_dist2(&ix->tree.nodes[n->left], q);
+        double dr = hk_sp_box_dist2(&ix->tree.nodes[n->right], q);
+        /* push the farther child first so the nearer one is searched first */
+        if (dl <= dr) {
+            stack[sp++] = n->right;
+            stack[sp++] = n->left;
+        } else {
+            stack[sp++] = n->left;
+            stack[sp++] = n->right;
+        }
+    }
+    if (dist)
+        *dist = best == HK_SPATIAL_NONE ? INFINITY : sqrt(best_d2);
+    return best;
+}
+
+static int hk_u32_cmp(const void *a, const void *b)
+{
+    uint32_t x = *(const uint32_t *)a, y = *(const uint32_t *)b;
+    return (x > y) - (x < y);
+}
+
+uint32_t hk_point_index_radius(const hk_point_index *ix, const double q[3], double radius,
+                               uint32_t *out, uint32_t cap)
+{
+    if (ix->count == 0 || !(radius >= 0))
+        return 0;
+    double r2 = radius * radius;
+    uint32_t total = 0;
+    uint32_t stack[HK_SP_STACK];
+    int sp = 0;
+    stack[sp++] = 0;
+    while (sp > 0) {
+        const hk_sp_node *n = &ix->tree.nodes[stack[--sp]];
+        if (hk_sp_box_dist2(n, q) > r2)
+            continue;
+        if (n->left == HK_SPATIAL_NONE) {
+            for (uint32_t i = n->begin; i < n->end; i++)
+                if (hk_v3_dist2(ix->pts + 3 * (size_t)i, q) <= r2) {
+                    if (total < cap)
+                        out[total] = ix->tree.ids[i];
+                    total++;
+                }
+            continue;
+        }
+        stack[sp++] = n->right;
+        stack[sp++] = n->left;
+    }
+    qsort(out, total < cap ? total : cap, sizeof *out, hk_u32_cmp);
+    return total;
+}
+
+/* ---- triangles --------------------------------------------------------------------------- */
+
+static double hk_closest_point_segment(const double p[3], const double a[3], const double b[3],
+                                       double out[3], double *t_out)
+{
+    double ab[3], ap[3];
+    hk_v3_sub(ab, b, a);
+    hk_v3_sub(ap, p, a);
+    double l2 = hk_v3_dot(ab, ab), t = 0;
+    if (l2 > 0) {
+        t = hk_v3_dot(ap, ab) / l2;
+        t = t < 0 ? 0 : t > 1 ? 1 : t;
+    }
+    hk_v3_madd(out, a, ab, t);
+    *t_out = t;
+    return hk_v3_dist2(out, p);
+}
+
+double hk_closest_point_triangle(const double p[3], const double a[3], const double b[3],
+                                 const double c[3], double out[3], double bary[3])
+{
+    /* Voronoi-region walk (as in Ericson, Real-Time Collision Detection, 5.1.5). */
+    double ab[3], ac[3], ap[3], bp[3], cp[3];
+    hk_v3_sub(ab, b, a);
+    hk_v3_sub(ac, c, a);
+    hk_v3_sub(ap, p, a);
+    double d1 = hk_v3_dot(ab, ap), d2 = hk_v3_dot(ac, ap);
+    double n[3];
+    hk_v3_cross(n, ab, ac);
+    double scale = hk_v3_dot(ab, ab) + hk_v3_dot(ac, ac);
+    if (hk_v3_dot(n, n) <= 1e-24 * scale * scale) {
+        /* degenerate: best of the three edges */
+        double best = INFINITY, q[3], t;
+        const double *P[3] = {a, b, c};
+        for (int k = 0; k < 3; k++) {
+            double d = hk_closest_point_segment(p, P[k], P[(k + 1) % 3], q, &t);
+            if (d < best) {
+                best = d;
+                hk_v3_copy(out, q);
+                bary[k] = 1 - t;
+                bary[(k + 1) % 3] = t;
+                bary[(k + 2) % 3] = 0;
+            }
+        }
+        return best;
+    }
+    if (d1 <= 0 && d2 <= 0) {
+        hk_v3_copy(out, a);
+        hk_v3_set(bary, 1, 0, 0);
+        return hk_v3_dist2(out, p);
+    }
+    hk_v3_sub(bp, p, b);
+    double d3 = hk_v3_dot(ab, bp), d4 = hk_v3_dot(ac, bp);
+    if (d3 >= 0 && d4 <= d3) {
+        hk_v3_copy(out, b);
+        hk_v3_set(bary, 0, 1, 0);
+        return hk_v3_dist2(out, p);
+    }
+    double vc = d1 * d4 - d3 * d2;
+    if (vc <= 0 && d1 >= 0 && d3 <= 0) {
+        double v = d1 / (d1 - d3);
+        hk_v3_madd(out, a, ab, v);
+        hk_v3_set(bary, 1 - v, v, 0);
+        return hk_v3_dist2(out, p);
+    }
+    hk_v3_sub(cp, p, c);
+    double d5 = hk_v3_dot(ab, cp), d6 = hk_v3_dot(ac, cp);
+    if (d6 >= 0 && d5 <= d6) {
+        hk_v3_copy(out, c);
+        hk_v3_set(bary, 0, 0, 1);
+        return hk_v3_dist2(out, p);
+    }
+    double vb = d5 * d2 - d1 * d6;
+    if (vb <= 0 && d2 >= 0 && d6 <= 0) {
+        double w = d2 / (d2 - d6);
+        hk_v3_madd(out, a, ac, w);
+        hk_v3_set(bary, 1 - w, 0, w);
+        return hk_v3_dist2(out, p);
+    }
+    double va = d3 * d6 - d5 * d4;
+    if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
+        double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
+        double bc[3];
+        hk_v3_sub(bc, c, b);
+        hk_v3_madd(out, b, bc, w);
+        hk_v3_set(bary, 0, 1 - w, w);
+        return hk_v3_dist2(out, p);
+    }
+    double denom = 1.0 / (va + vb + vc);
+    double v = vb * denom, w = vc * denom;
+    for (int k = 0; k < 3; k++)
+        out[k] = a[k] + ab[k] * v + ac[k] * w;
+    hk_v3_set(bary, 1 - v - w, v, w);
+    return hk_v3_dist2(out, p);
+}
+
+hk_tri_index *hk_tri_index_build(const double *P, uint32_t vertex_count, const uint32_t *tris,
+                                 uint32_t count)
+{
+    for (size_t i = 0; i < 3 * (size_t)count; i++)
+        if (tris[i] >= vertex_count)
+            return NULL;
+    hk_tri_index *ix = calloc(1, sizeof *ix);
+    double *tmp = malloc(((size_t)count * 9 + 1) * sizeof(double));
+    if (!ix || !tmp) {
+        free(ix);
+        free(tmp);
+        return NULL;
+    }
+    ix->count = count;
+    double *cen = tmp, *lo = tmp + 3 * (size_t)count, *hi = tmp + 6 * (size_t)count;
+    for (size_t f = 0; f < count; f++)
+        for (int k = 0; k < 3; k++) {
+            double x = P[3 * (size_t)tris[3 * f] + (size_t)k];
+            double y = P[3 * (size_t)tris[3 * f + 1] + (size_t)k];
+            double z = P[3 * (size_t)tris[3 * f + 2] + (size_t)k];
+            cen[3 * f + (size_t)k] = (x + y + z) / 3.0;
+            lo[3 * f + (size_t)k] = fmin(x, fmin(y, z));
+            hi[3 * f + (size_t)k] = fmax(x, fmax(y, z));
+        }
+    int rc = hk_sp_tree_build(&ix->tree, cen, lo, hi, count, 4);
+    free(tmp);
+    if (rc != 0) {
+        free(ix);
+        return NULL;
+    }
+    ix->corners = malloc(((size_t)count * 9 + 1) * sizeof(double));
+    if (!ix->corners) {
+        hk_tri_index_free(ix);
+        return NULL;
+    }
+    for (size_t i = 0; i < count; i++) {
+        size_t f = ix->tree.ids[i];
+        for (int c = 0; c < 3; c++)
+            memcpy(ix->corners + 9 * i + 3 * (size_t)c, P + 3 * (size_t)tris[3 * f + (size_t)c],
+                   3 * sizeof(double));
+    }
+    return ix;
+}
+
+void hk_tri_index_free(hk_tri_index *ix)
+{
+    if (!ix)
+        return;
+    free(ix->tree.nodes);
+    free(ix->tree.ids);
+    free(ix->corners);
+    free(ix);
+}
+
+int hk_tri_index_closest(const hk_tri_index *ix, const double q[3], double max_dist,
+                         hk_closest *out)
+{
+    out->triangle = HK_SPATIAL_NONE;
+    out->distance = INFINITY;
+    if (ix->count == 0)
+        return 0;
+    double best_d2 = max_dist * max_dist;
+    uint32_t stack[HK_SP_STACK];
+    int sp = 0;
+    stack[sp++] = 0;
+    while (sp > 0) {
+        const hk_sp_node *n = &ix->tree.nodes[stack[--sp]];
+        if (hk_sp_box_dist2(n, q) > best_d2)
+            continue;
+        if (n->left == HK_SPATIAL_NONE) {
+            for (uint32_t i = n->begin; i < n->end; i++) {
+                const double *c = ix->corners + 9 * (size_t)i;
+                double pt[3], bary[3];
+                double d2 = hk_closest_point_triangle(q, c, c + 3, c + 6, pt, bary);
+                uint32_t id = ix->tree.ids[i];
+                if (d2 < best_d2 || (d2 == best_d2 && id < out->triangle)) {
+                    best_d2 = d2;
+                    out->triangle = id;
+                    hk_v3_copy(out->point, pt);
+                    hk_v3_copy(out->bary, bary);
+                }
+            }
+            continue;
+        }
+        double dl = hk_sp_box_dist2(&ix->tree.nodes[n->left], q);
+        double dr = hk_sp_box_dist2(&ix->tree.nodes[n->right], q);
+        if (dl <= dr) {
+            stack[sp++] = n->right;
+            stack[sp++] = n->left;
+        } else {
+            stack[sp++] = n->left;
+            stack[sp++] = n->right;
+        }
+    }
+    if (out->triangle == HK_SPATIAL_NONE)
+        return 0;
+    out->distance = sqrt(best_d2);
+    return 1;
+}
+
+uint32_t hk_tri_index_radius(const hk_tri_index *ix, const double q[3], double radius,
+                             uint32_t *out, uint32_t cap)
+{
+    if (ix->count == 0 || !(radius >= 0))
+        return 0;
+    double r2 = radius * radius;
+    uint32_t total = 0;
+    uint32_t stack[HK_SP_STACK];
+    int sp = 0;
+    stack[sp++] = 0;
+    while (sp > 0) {
+        const hk_sp_node *n = &ix->tree.nodes[stack[--sp]];
+        if (hk_sp_box_dist2(n, q) > r2)
+            continue;
+        if (n->left == HK_SPATIAL_NONE) {
+            for (uint32_t i = n->begin; i < n->end; i++) {
+                const double *c = ix->corners + 9 * (size_t)i;
+                double pt[3], bary[3];
+                if (hk_closest_point_triangle(q, c, c + 3, c + 6, pt, bary) <= r2) {
+                    if (total < cap)
+                        out[total] = ix->tree.ids[i];
+                    total++;
+                }
+            }
+            continue;
+        }
+        stack[sp++] = n->right;
+        stack[sp++] = n->left;
+    }
+    qsort(out, total < cap ? total : cap, sizeof *out, hk_u32_cmp);
+    return total;
+}

@@ -1,0 +1,57 @@
+/* Static 3-D search structures: a kd-tree over points and a bounding-volume hierarchy over
+ * triangles. Both are built once (a few arrays, no per-element malloc), are read-only after the
+ * build, and answer deterministically: among equally distant candidates the lowest index wins,
+ * and radius queries return indices in ascending order. */
+#ifndef HK_SPATIAL_H
+#define HK_SPATIAL_H
+
+#include <stdint.h>
+
+#define HK_SPATIAL_NONE UINT32_MAX
+
+/* ---- points ------------------------------------------------------------------------------ */
+typedef struct hk_point_index hk_point_index;
+
+/* Copies the points (3 * count doubles). NULL on no memory. count may be 0. */
+hk_point_index *hk_point_index_build(const double *points, uint32_t count);
+void hk_point_index_free(hk_point_index *ix);
+
+/* The point nearest to q within max_dist (INFINITY: no limit), or HK_SPATIAL_NONE; *dist (may be
+ * NULL) receives its distance. */
+uint32_t hk_point_index_nearest(const hk_point_index *ix, const double q[3], double max_dist,
+                                double *dist);
+/* Points with |p - q| <= radius. Writes up to cap indices (ascending) to out and returns how many
+ * there are in total, so a caller can retry with a larger buffer. */
+uint32_t hk_point_index_radius(const hk_point_index *ix, const double q[3], double radius,
+                               uint32_t *out, uint32_t cap);
+
+/* ---- triangles --------------------------------------------------------------------------- */
+typedef struct hk_tri_index hk_tri_index;
+
+typedef struct hk_closest {
+    uint32_t triangle; /* HK_SPATIAL_NONE when nothing was within reach */
+    double distance;
+    double point[3];   /* closest point on the surface */
+    double bary[3];    /* point = bary[0]*a + bary[1]*b + bary[2]*c of the triangle's corners */
+} hk_closest;
+
+/* Copies the triangle corners it needs. Indices must be < vertex_count (else NULL, as on no
+ * memory). */
+hk_tri_index *hk_tri_index_build(const double *positions, uint32_t vertex_count,
+                                 const uint32_t *tris, uint32_t triangle_count);
+void hk_tri_index_free(hk_tri_index *ix);
+
+/* Closest point on the mesh to q within max_dist (INFINITY: no limit). Returns 1 when found. */
+int hk_tri_index_closest(const hk_tri_index *ix, const double q[3], double max_dist,
+                         hk_closest *out);
+/* Triangles whose closest point to q is within radius: up to cap ascending ids into out, returns
+ * the total count. */
+uint32_t hk_tri_index_radius(const hk_tri_index *ix, const double q[3], double radius,
+                             uint32_t *out, uint32_t cap);
+
+/* Closest point to p on triangle abc, with barycentrics; returns the squared distance. Handles
+ * degenerate triangles (falls back to the closest of the edges). */
+double hk_closest_point_triangle(const double p[3], const double a[3], const double b[3],
+                                 const double c[3], double out[3], double bary[3]);
+
+#endif

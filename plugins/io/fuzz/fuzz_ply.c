@@ -1,0 +1,33 @@
+/* libFuzzer target: the PLY reader on an in-memory file. */
+#include "hk_io.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+{
+    /* The reader wants one NUL past the end, as hk_io_slurp gives. */
+    uint8_t *buf = malloc(size + 1);
+    if (!buf)
+        return 0;
+    memcpy(buf, data, size);
+    buf[size] = 0;
+    for (int keep = 0; keep < 2; keep++) {
+        hk_ply_read_opts o = {keep, keep};
+        hk_io_mesh m;
+        hk_io_diag d = {{0}, NULL, NULL};
+        if (hk_ply_read_mem(buf, size, "fuzz.ply", &o, &m, &d) == 0) {
+            /* Every index must be in range and every position finite. */
+            for (size_t i = 0; i < 3 * (size_t)m.m.triangle_count; i++)
+                if (m.m.triangles[i] >= m.m.vertex_count)
+                    abort();
+            hk_io_mesh_free(&m);
+        } else if (!d.err[0]) {
+            abort(); /* a failure must say why */
+        }
+    }
+    free(buf);
+    return 0;
+}

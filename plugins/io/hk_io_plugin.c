@@ -1,0 +1,218 @@
+/* hanimkit-io: the stage wrappers around the format core in hk_io.h. */
+#include "hk_io.h"
+
+#include <hanimkit/hanimkit_plugin.h>
+
+#include <string.h>
+
+typedef struct warn_ctx {
+    hk_ctx *ctx;
+    const hk_host *host;
+} warn_ctx;
+
+static void warn_to_host(void *user, const char *msg)
+{
+    warn_ctx *w = user;
+    w->host->log(w->ctx, HK_LOG_WARN, "%s", msg);
+}
+
+static hk_status store_mesh(hk_ctx *ctx, const hk_host *host, hk_body *body, hk_io_mesh *io)
+{
+    const hk_mesh *src = &io->m;
+    hk_mesh *m = host->mesh_new(ctx, src->vertex_count, src->triangle_count, src->flags);
+    if (!m)
+        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for a mesh of %u vertices",
+                src->vertex_count);
+    size_t nv = src->vertex_count;
+    memcpy(m->positions, src->positions, 3 * nv * sizeof(double));
+    if ((src->flags & HK_MESH_NORMALS) && m->normals)
+        memcpy(m->normals, src->normals, 3 * nv * sizeof(float));
+    if ((src->flags & HK_MESH_COLORS) && m->colors)
+        memcpy(m->colors, src->colors, 3 * nv);
+    memcpy(m->triangles, src->triangles, 3 * (size_t)src->triangle_count * sizeof(uint32_t));
+    body->mesh = m;
+    if (!body->reference) {
+        body->reference = host->mesh_copy(ctx, m);
+        if (!body->reference)
+            HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the reference mesh copy");
+    }
+    if (io->units[0])
+        host->meta_set(ctx, "units.mesh", io->units);
+    host->metric(ctx, "vertices", (double)src->vertex_count, "");
+    host->metric(ctx, "triangles", (double)src->triangle_count, "");
+    host->log(ctx, HK_LOG_INFO, "%u vertices, %u triangles%s%s%s%s", src->vertex_count,
+              src->triangle_count, (src->flags & HK_MESH_NORMALS) ? ", normals" : "",
+              (src->flags & HK_MESH_COLORS) ? ", colours" : "", io->units[0] ? ", units " : "",
+              io->units);
+    return HK_OK;
+}
+
+static hk_status run_read_ply(hk_ctx *ctx, const hk_host *host, hk_body *body)
+{
+    warn_ctx w = {ctx, host};
+    hk_io_diag diag = {{0}, warn_to_host, &w};
+    hk_ply_read_opts o = {host->opt_bool(ctx, "keep_normals"), host->opt_bool(ctx, "keep_colors")};
+    hk_io_mesh io;
+    if (hk_ply_read_file(host->opt_string(ctx, "path"), &o, &io, &diag))
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "%s", diag.err);
+    hk_status s = store_mesh(ctx, host, body, &io);
+    hk_io_mesh_free(&io);
+    return s;
+}
+
+static hk_status run_read_obj(hk_ctx *ctx, const hk_host *host, hk_body *body)
+{
+    warn_ctx w = {ctx, host};
+    hk_io_diag diag = {{0}, warn_to_host, &w};
+    hk_io_mesh io;
+    if (hk_obj_read_file(host->opt_string(ctx, "path"), &io, &diag))
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "%s", diag.err);
+    hk_status s = store_mesh(ctx, host, body, &io);
+    hk_io_mesh_free(&io);
+    return s;
+}
+
+static hk_status run_write_ply(hk_ctx *ctx, const hk_host *host, hk_body *body)
+{
+    const char *tmp = host->output_path(ctx, host->opt_string(ctx, "path"));
+    if (!tmp)
+        return HK_ERR_INPUT;
+    hk_ply_write_opts o = {0};
+    o.ascii = strcmp(host->opt_string(ctx, "format"), "ascii") == 0;
+    o.normals = host->opt_bool(ctx, "normals");
+    o.colors = host->opt_bool(ctx, "colors");
+    o.doubles = strcmp(host->opt_string(ctx, "precision"), "double") == 0;
+    o.units = host->meta_get(ctx, "units.mesh");
+    hk_io_diag diag = {{0}, NULL, NULL};
+    if (hk_ply_write_file(tmp, body->mesh, &o, &diag))
+        HK_FAIL(host, ctx, HK_ERR_FAILED, "%s", diag.err);
+    return HK_OK;
+}
+
+static hk_status run_write_obj(hk_ctx *ctx, const hk_host *host, hk_body *body)
+{
+    const char *tmp = host->output_path(ctx, host->opt_string(ctx, "path"));
+    if (!tmp)
+        return HK_ERR_INPUT;
+    hk_obj_write_opts o = {host->opt_bool(ctx, "normals"), host->opt_bool(ctx, "colors"),
+                           strcmp(host->opt_string(ctx, "precision"), "double") == 0};
+    hk_io_diag diag = {{0}, NULL, NULL};
+    if (hk_obj_write_file(tmp, body->mesh, &o, &diag))
+        HK_FAIL(host, ctx, HK_ERR_FAILED, "%s", diag.err);
+    return HK_OK;
+}
+
+static hk_status store_landmarks(hk_ctx *ctx, const hk_host *host, hk_body *body,
+                                 hk_io_landmarks *io)
+{
+    hk_landmarks *l = host->landmarks_new(ctx, io->count);
+    if (!l)
+        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for %u landmarks", io->count);
+    memcpy(l->items, io->items, io->count * sizeof(hk_landmark));
+    body->landmarks = l;
+    host->meta_set(ctx, "units.landmarks", io->units);
+    uint32_t present = 0;
+    for (uint32_t i = 0; i < io->count; i++)
+        present += (io->items[i].flags & HK_LANDMARK_PRESENT) != 0;
+    host->metric(ctx, "landmarks_present", present, "");
+    host->metric(ctx, "landmarks_unmatched", io->unmatched, "");
+    host->log(ctx, HK_LOG_INFO, "%u landmarks (%u present, %u unmatched, %u duplicates), %s",
+              io->count, present, io->unmatched, io->duplicates, io->units);
+    return HK_OK;
+}
+
+static hk_status run_read_lnd(hk_ctx *ctx, const hk_host *host, hk_body *body)
+{
+    warn_ctx w = {ctx, host};
+    hk_io_diag diag = {{0}, warn_to_host, &w};
+    hk_io_landmarks io;
+    if (hk_lnd_read_file(host->opt_string(ctx, "path"), &io, &diag))
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "%s", diag.err);
+    hk_status s = store_landmarks(ctx, host, body, &io);
+    hk_io_landmarks_free(&io);
+    return s;
+}
+
+static hk_status run_read_landmarks(hk_ctx *ctx, const hk_host *host, hk_body *body)
+{
+    warn_ctx w = {ctx, host};
+    hk_io_diag diag = {{0}, warn_to_host, &w};
+    const char *u = host->opt_string(ctx, "units");
+    double scale = strcmp(u, "cm") == 0 ? 10.0 : 1.0;
+    const char *units = strcmp(u, "m") == 0 ? "m" : "mm";
+    hk_io_landmarks io;
+    if (hk_lmcsv_read_file(host->opt_string(ctx, "path"), scale, units, &io, &diag))
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "%s", diag.err);
+    hk_status s = store_landmarks(ctx, host, body, &io);
+    hk_io_landmarks_free(&io);
+    return s;
+}
+
+static hk_status run_write_landmarks(hk_ctx *ctx, const hk_host *host, hk_body *body)
+{
+    const char *tmp = host->output_path(ctx, host->opt_string(ctx, "path"));
+    if (!tmp)
+        return HK_ERR_INPUT;
+    const char *u = host->meta_get(ctx, "units.landmarks");
+    double scale = 1.0;
+    if (u && strcmp(u, "mm") == 0)
+        scale = 0.001;
+    else if (!u || strcmp(u, "m") != 0)
+        host->log(ctx, HK_LOG_WARN, "landmark units %s%s%s; writing the values as metres",
+                  u ? "'" : "not set", u ? u : "", u ? "' unknown" : "");
+    hk_io_diag diag = {{0}, NULL, NULL};
+    if (hk_lm_write_tsv(tmp, body->landmarks->items, body->landmarks->count, scale, &diag))
+        HK_FAIL(host, ctx, HK_ERR_FAILED, "%s", diag.err);
+    return HK_OK;
+}
+
+static const hk_option_spec read_ply_opts[] = {
+    HK_OPTION_PATH("path", NULL, "PLY file to read (.ply or gzip-compressed .ply.gz)"),
+    HK_OPTION_BOOL("keep_normals", "true", "keep per-vertex normals nx/ny/nz when present"),
+    HK_OPTION_BOOL("keep_colors", "true", "keep per-vertex colours when present"),
+};
+static const hk_option_spec write_ply_opts[] = {
+    HK_OPTION_OUTPUT("path", NULL, "PLY file to write"),
+    HK_OPTION_ENUM("format", "binary", "binary|ascii", "binary (little endian) or ascii"),
+    HK_OPTION_BOOL("normals", "true", "write normals when the mesh has them"),
+    HK_OPTION_BOOL("colors", "true", "write colours when the mesh has them"),
+    HK_OPTION_ENUM("precision", "float", "float|double", "type of the written positions"),
+};
+static const hk_option_spec read_obj_opts[] = {
+    HK_OPTION_PATH("path", NULL, "Wavefront OBJ file to read"),
+};
+static const hk_option_spec write_obj_opts[] = {
+    HK_OPTION_OUTPUT("path", NULL, "Wavefront OBJ file to write"),
+    HK_OPTION_BOOL("normals", "true", "write vn lines when the mesh has normals"),
+    HK_OPTION_BOOL("colors", "true", "write 'v x y z r g b' (0..1) when the mesh has colours"),
+    HK_OPTION_ENUM("precision", "float", "float|double", "digits: float (9) or double (17)"),
+};
+static const hk_option_spec read_lnd_opts[] = {
+    HK_OPTION_PATH("path", NULL, "CAESAR landmark file (.lnd, latin-1, mm)"),
+};
+static const hk_option_spec read_landmarks_opts[] = {
+    HK_OPTION_PATH("path", NULL, "landmark table: name,x,y,z (CSV) or tab-separated"),
+    HK_OPTION_ENUM("units", "m", "m|mm|cm", "units of the coordinates in the file"),
+};
+static const hk_option_spec write_landmarks_opts[] = {
+    HK_OPTION_OUTPUT("path", NULL, "TSV file: name<TAB>x<TAB>y<TAB>z in metres"),
+};
+
+static const hk_stage stages[] = {
+    HK_STAGE_READER("read.ply", "1.0.0", "read a PLY mesh (ascii/binary, .ply.gz)", read_ply_opts,
+                    HK_SLOT_MESH | HK_SLOT_REFERENCE, "ply|ply.gz", run_read_ply),
+    HK_STAGE("write.ply", "write", "1.0.0", "write the mesh as PLY (binary or ascii)",
+             write_ply_opts, HK_SLOT_MESH, 0, run_write_ply),
+    HK_STAGE_READER("read.obj", "1.0.0", "read a Wavefront OBJ mesh", read_obj_opts,
+                    HK_SLOT_MESH | HK_SLOT_REFERENCE, "obj", run_read_obj),
+    HK_STAGE("write.obj", "write", "1.0.0", "write the mesh as Wavefront OBJ", write_obj_opts,
+             HK_SLOT_MESH, 0, run_write_obj),
+    HK_STAGE_READER("read.lnd", "1.0.0", "read CAESAR landmarks (.lnd)", read_lnd_opts,
+                    HK_SLOT_LANDMARKS, "lnd", run_read_lnd),
+    HK_STAGE_READER("read.landmarks", "1.0.0", "read landmarks from CSV/TSV name,x,y,z",
+                    read_landmarks_opts, HK_SLOT_LANDMARKS, "csv|tsv", run_read_landmarks),
+    HK_STAGE("write.landmarks", "write", "1.0.0", "write landmarks as TSV in metres",
+             write_landmarks_opts, HK_SLOT_LANDMARKS, 0, run_write_landmarks),
+};
+
+HK_PLUGIN_DEFINE("hanimkit-io", "1.0.0", stages)
