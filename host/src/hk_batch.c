@@ -20,9 +20,7 @@
 /* ---- bodies ------------------------------------------------------------------------------ */
 
 typedef struct body {
-    char *id;
-    hk_kv *inputs;
-    size_t input_count;
+    hk_batch_job job;
     /* run state */
     int skip;      /* resumed: already complete */
     int state;     /* 0 pending, 1 running, 2 finished */
@@ -67,19 +65,32 @@ static int valid_id(const char *id)
     return 1;
 }
 
-static void free_bodies(body *b, size_t n)
+static void free_kv_list(hk_kv *kv, size_t n)
+{
+    for (size_t k = 0; k < n; k++) {
+        free(kv[k].key);
+        free(kv[k].value);
+    }
+    free(kv);
+}
+
+void hk_batch_jobs_free(hk_batch_job *jobs, size_t n)
 {
     for (size_t i = 0; i < n; i++) {
-        free(b[i].id);
-        for (size_t k = 0; k < b[i].input_count; k++) {
-            free(b[i].inputs[k].key);
-            free(b[i].inputs[k].value);
-        }
-        free(b[i].inputs);
-        free(b[i].key);
-        free_row(&b[i].row);
+        free(jobs[i].id);
+        free(jobs[i].pipeline);
+        free_kv_list(jobs[i].inputs, jobs[i].input_count);
+        free_kv_list(jobs[i].sets, jobs[i].set_count);
+        free(jobs[i].versions);
     }
-    free(b);
+    free(jobs);
+}
+
+void hk_batch_rows_free(hk_batch_row *rows, size_t n)
+{
+    for (size_t i = 0; i < n; i++)
+        free_row(&rows[i]);
+    free(rows);
 }
 
 static int has_input(const hk_pipeline *pl, const char *name)
@@ -90,8 +101,9 @@ static int has_input(const hk_pipeline *pl, const char *name)
     return 0;
 }
 
-/* A manifest: a TSV whose header is "id" plus input names; one body per line. */
-static int read_manifest(const char *path, const hk_pipeline *pl, body **out, size_t *count,
+/* A manifest: a TSV whose header is "id" plus input names (and STAGE.OPTION columns for
+ * per-body options); one body per line. */
+static int read_manifest(const char *path, const hk_pipeline *pl, hk_batch_job **out, size_t *count,
                          char **err)
 {
     size_t size;
@@ -110,7 +122,7 @@ static int read_manifest(const char *path, const hk_pipeline *pl, body **out, si
     char *save = NULL;
     char **cols = NULL;
     size_t ncols = 0;
-    body *bodies = NULL;
+    hk_batch_job *bodies = NULL;
     size_t n = 0, cap = 0;
     int line_no = 0, rc = 0;
     for (char *line = strtok_r(text.s, "\n", &save); line; line = strtok_r(NULL, "\n", &save)) {
@@ -140,8 +152,9 @@ static int read_manifest(const char *path, const hk_pipeline *pl, body **out, si
                 cols[i] = hk_strdup(fields[i]);
                 if (!strcmp(fields[i], "id"))
                     has_id = 1;
-                else if (!has_input(pl, fields[i])) {
-                    *err = hk_sprintf("%s:%d: column '%s' is not an input of the pipeline '%s'",
+                else if (!strchr(fields[i], '.') && !has_input(pl, fields[i])) {
+                    *err = hk_sprintf("%s:%d: column '%s' is not an input of the pipeline '%s' "
+                                      "(or a STAGE.OPTION override)",
                                       path, line_no, fields[i], pl->path);
                     rc = -1;
                     goto done;
@@ -162,21 +175,29 @@ static int read_manifest(const char *path, const hk_pipeline *pl, body **out, si
             goto done;
         }
         hk_grow(&bodies, &cap, n, sizeof *bodies);
-        body *b = &bodies[n++];
+        hk_batch_job *b = &bodies[n++];
         b->inputs = hk_xcalloc(ncols, sizeof *b->inputs);
+        b->sets = hk_xcalloc(ncols, sizeof *b->sets);
         for (size_t i = 0; i < ncols; i++) {
             if (!strcmp(cols[i], "id")) {
                 b->id = hk_strdup(fields[i]);
+            } else if (strchr(cols[i], '.')) {
+                /* A STAGE.OPTION column: a per-body option, e.g. synth.body.seed. */
+                if (*fields[i]) {
+                    b->sets[b->set_count].key = hk_strdup(cols[i]);
+                    b->sets[b->set_count].value = hk_strdup(fields[i]);
+                    b->set_count++;
+                }
             } else if (*fields[i]) {
                 b->inputs[b->input_count].key = hk_strdup(cols[i]);
                 b->inputs[b->input_count].value = hk_path_join(dir, fields[i]);
                 b->input_count++;
             }
         }
-        if (!valid_id(b->id)) {
+        if (!b->id || !valid_id(b->id)) {
             *err = hk_sprintf("%s:%d: body id '%s' must be letters, digits, '_', '-' or '.', "
                               "not starting with '.'",
-                              path, line_no, b->id);
+                              path, line_no, b->id ? b->id : "");
             rc = -1;
             goto done;
         }
@@ -198,7 +219,7 @@ done:
     free(dir);
     hk_sb_free(&text);
     if (rc) {
-        free_bodies(bodies, n);
+        hk_batch_jobs_free(bodies, n);
         bodies = NULL;
         n = 0;
     }
@@ -221,7 +242,7 @@ static char *strip_ext(const char *base)
 }
 
 /* A glob over mesh files; landmarks pair by stem (csr0001a.ply.gz + csr0001a.lnd). */
-static int read_glob(const char *pattern, const hk_pipeline *pl, body **out, size_t *count,
+static int read_glob(const char *pattern, const hk_pipeline *pl, hk_batch_job **out, size_t *count,
                      char **err)
 {
     glob_t g;
@@ -241,7 +262,7 @@ static int read_glob(const char *pattern, const hk_pipeline *pl, body **out, siz
         return -1;
     }
     size_t n = g.gl_pathc;
-    body *bodies = hk_xcalloc(n, sizeof *bodies);
+    hk_batch_job *bodies = hk_xcalloc(n, sizeof *bodies);
     char **stems = hk_xcalloc(n, sizeof *stems);
     for (size_t i = 0; i < n; i++) {
         const char *path = g.gl_pathv[i];
@@ -303,7 +324,7 @@ static int read_glob(const char *pattern, const hk_pipeline *pl, body **out, siz
     free(stems);
     globfree(&g);
     if (rc) {
-        free_bodies(bodies, n);
+        hk_batch_jobs_free(bodies, n);
         bodies = NULL;
         n = 0;
     }
@@ -342,20 +363,28 @@ static int fnv_file(uint64_t *h, const char *path)
     return 0;
 }
 
-static char *body_key(const hk_batch_opts *o, const hk_pipeline *pl, const hk_registry *reg,
-                      const body *b)
+char *hk_batch_stage_versions(const hk_pipeline *pl, const hk_registry *reg)
+{
+    hk_strbuf b = {0};
+    hk_sb_add(&b, "");
+    for (size_t i = 0; i < pl->stage_count; i++) {
+        const hk_stage_ref *r = hk_registry_find(reg, pl->stages[i].id);
+        hk_sb_printf(&b, "%s%s %s", i ? " " : "", pl->stages[i].id, r ? r->stage->version : "?");
+    }
+    return b.s;
+}
+
+/* Everything a completed body's outputs depend on: the pipeline file, the stages' versions,
+ * the option overrides and the input files' contents. */
+static char *body_key(const hk_batch_job *b)
 {
     uint64_t h = 1469598103934665603ull;
     h = fnv_str(h, "hanimkit " HANIMKIT_VERSION);
-    fnv_file(&h, o->pipeline);
-    for (size_t i = 0; i < pl->stage_count; i++) {
-        const hk_stage_ref *r = hk_registry_find(reg, pl->stages[i].id);
-        h = fnv_str(h, pl->stages[i].id);
-        h = fnv_str(h, r ? r->stage->version : "?");
-    }
-    for (size_t i = 0; i < o->set_count; i++) {
-        h = fnv_str(h, o->sets[i].key);
-        h = fnv_str(h, o->sets[i].value);
+    fnv_file(&h, b->pipeline);
+    h = fnv_str(h, b->versions ? b->versions : "");
+    for (size_t i = 0; i < b->set_count; i++) {
+        h = fnv_str(h, b->sets[i].key);
+        h = fnv_str(h, b->sets[i].value);
     }
     for (size_t i = 0; i < b->input_count; i++) {
         h = fnv_str(h, b->inputs[i].key);
@@ -369,12 +398,12 @@ static char *body_key(const hk_batch_opts *o, const hk_pipeline *pl, const hk_re
 
 static char *body_dir(const hk_batch_opts *o, const body *b)
 {
-    return hk_sprintf("%s/%s", o->outdir, b->id);
+    return hk_sprintf("%s/%s", o->outdir, b->job.id);
 }
 
 static char *meta_path(const hk_batch_opts *o, const body *b, const char *name)
 {
-    return hk_sprintf("%s/%s/.hanimkit/%s", o->outdir, b->id, name);
+    return hk_sprintf("%s/%s/.hanimkit/%s", o->outdir, b->job.id, name);
 }
 
 static char *slurp(const char *path)
@@ -443,7 +472,7 @@ static void add_report(hk_batch_row *r, const char *report_path)
 static void fill_row_from_done(body *b, const hk_batch_opts *o, const hk_jv *done)
 {
     hk_batch_row *r = &b->row;
-    r->id = hk_strdup(b->id);
+    r->id = hk_strdup(b->job.id);
     r->status = hk_strdup("ok");
     r->attempts = (int)hk_jv_num(hk_jv_get(done, "attempts"), 1);
     r->wall_s = hk_jv_num(hk_jv_get(done, "wall_s"), NAN);
@@ -477,7 +506,7 @@ static void write_done(body *b, const hk_batch_opts *o)
     j.pretty = 1;
     hk_json_begin_object(&j);
     hk_json_key(&j, "id");
-    hk_json_string(&j, b->id);
+    hk_json_string(&j, b->job.id);
     hk_json_key(&j, "key");
     hk_json_string(&j, b->key);
     hk_json_key(&j, "attempts");
@@ -505,7 +534,8 @@ static pid_t spawn(const hk_batch_opts *o, body *b)
     char *log = meta_path(o, b, "stderr.log");
     char *report = meta_path(o, b, "report.json");
     unlink(report);
-    size_t nargs = 16 + 2 * o->plugin_path_count + 2 * b->input_count + 2 * o->set_count;
+    const hk_batch_job *jb = &b->job;
+    size_t nargs = 16 + 2 * o->plugin_path_count + 2 * jb->input_count + 2 * jb->set_count;
     char **argv = hk_xcalloc(nargs, sizeof *argv);
     size_t a = 0;
     argv[a++] = (char *)o->self_exe;
@@ -514,24 +544,24 @@ static pid_t spawn(const hk_batch_opts *o, body *b)
         argv[a++] = (char *)o->plugin_paths[i];
     }
     argv[a++] = "run";
-    argv[a++] = (char *)o->pipeline;
+    argv[a++] = jb->pipeline;
     argv[a++] = "-q";
     argv[a++] = "-o";
     argv[a++] = dir;
     argv[a++] = "--report";
     argv[a++] = report;
-    char **owned = hk_xcalloc(b->input_count + o->set_count + 1, sizeof *owned);
+    char **owned = hk_xcalloc(jb->input_count + jb->set_count + 1, sizeof *owned);
     size_t no = 0;
-    for (size_t i = 0; i < b->input_count; i++) {
+    for (size_t i = 0; i < jb->input_count; i++) {
         argv[a++] = "-i";
-        argv[a++] = owned[no++] = hk_sprintf("%s=%s", b->inputs[i].key, b->inputs[i].value);
+        argv[a++] = owned[no++] = hk_sprintf("%s=%s", jb->inputs[i].key, jb->inputs[i].value);
     }
-    for (size_t i = 0; i < o->set_count; i++) {
+    for (size_t i = 0; i < jb->set_count; i++) {
         argv[a++] = "--set";
-        argv[a++] = owned[no++] = hk_sprintf("%s=%s", o->sets[i].key, o->sets[i].value);
+        argv[a++] = owned[no++] = hk_sprintf("%s=%s", jb->sets[i].key, jb->sets[i].value);
     }
     argv[a] = NULL;
-    char *env_body = hk_sprintf("HANIMKIT_BODY_ID=%s", b->id);
+    char *env_body = hk_sprintf("HANIMKIT_BODY_ID=%s", b->job.id);
     fflush(NULL);
     pid_t pid = fork();
     if (pid == 0) {
@@ -589,7 +619,7 @@ static void finish(const hk_batch_opts *o, body *b, int st, const struct rusage 
 {
     hk_batch_row *r = &b->row;
     free_row(r);
-    r->id = hk_strdup(b->id);
+    r->id = hk_strdup(b->job.id);
     r->attempts = b->attempts;
     r->wall_s = now - b->started;
     r->peak_rss_kb = ru->ru_maxrss;
@@ -775,13 +805,13 @@ static void write_batch_summary(const hk_batch_opts *o, body *bodies, size_t n,
         body *b = &bodies[mine[i]];
         rows[i] = b->row;
         if (!rows[i].status) {
-            rows[i].id = b->id;
+            rows[i].id = b->job.id;
             rows[i].status = (char *)(b->state == 1 ? "running" : "not run");
         }
     }
     const char **ids = hk_xcalloc(n + 1, sizeof *ids);
     for (size_t i = 0; i < n; i++)
-        ids[i] = bodies[i].id;
+        ids[i] = bodies[i].job.id;
     char *stem = summary_stem(o);
     if (hk_mkdirs(o->outdir) != 0 ||
         hk_batch_write_summary(o->outdir, stem, rows, nmine, ids, n, o->pipeline, o->shard_i,
@@ -825,6 +855,13 @@ static void progress_line(const hk_batch_opts *o, size_t done, size_t failed, si
     }
 }
 
+int hk_batch_read_bodies(const char *manifest, const char *glob_pattern, const hk_pipeline *pl,
+                         hk_batch_job **out, size_t *count, char **err)
+{
+    return manifest ? read_manifest(manifest, pl, out, count, err)
+                    : read_glob(glob_pattern, pl, out, count, err);
+}
+
 int hk_batch_run(const hk_batch_opts *o)
 {
     hk_pipeline pl;
@@ -835,11 +872,9 @@ int hk_batch_run(const hk_batch_opts *o)
         hk_pipeline_free(&pl);
         return 1;
     }
-    body *bodies = NULL;
+    hk_batch_job *jobs = NULL;
     size_t n = 0;
-    int rc = o->manifest ? read_manifest(o->manifest, &pl, &bodies, &n, &err)
-                         : read_glob(o->glob, &pl, &bodies, &n, &err);
-    if (rc != 0) {
+    if (hk_batch_read_bodies(o->manifest, o->glob, &pl, &jobs, &n, &err) != 0) {
         hk_diag(HK_LOG_ERROR, "%s", err);
         free(err);
         hk_pipeline_free(&pl);
@@ -848,30 +883,57 @@ int hk_batch_run(const hk_batch_opts *o)
     hk_registry reg;
     hk_registry_init(&reg);
     hk_registry_discover(&reg, o->plugin_paths, o->plugin_path_count, o->self_exe);
-    /* Check the pipeline once with the first body's inputs, before any worker starts. */
-    if (n > 0) {
+    char *versions = hk_batch_stage_versions(&pl, &reg);
+    int rc = 0;
+    for (size_t i = 0; i < n; i++) {
+        hk_batch_job *j = &jobs[i];
+        j->pipeline = hk_strdup(o->pipeline);
+        j->versions = hk_strdup(versions);
+        /* The command line's --set first, so a manifest's per-body column wins. */
+        hk_kv *sets = hk_xcalloc(o->set_count + j->set_count + 1, sizeof *sets);
+        for (size_t k = 0; k < o->set_count; k++) {
+            sets[k].key = hk_strdup(o->sets[k].key);
+            sets[k].value = hk_strdup(o->sets[k].value);
+        }
+        if (j->set_count)
+            memcpy(sets + o->set_count, j->sets, j->set_count * sizeof *sets);
+        free(j->sets);
+        j->sets = sets;
+        j->set_count += o->set_count;
+    }
+    free(versions);
+    /* Check the pipeline once, with the first body, before any worker starts; a problem of
+     * one body's own (a missing file) only fails that body, in its worker. */
+    for (size_t i = 0; i < n && i < 1 && rc == 0; i++) {
         hk_plan plan;
-        hk_plan_request req = {bodies[0].inputs, bodies[0].input_count, o->sets, o->set_count,
-                               o->outdir, 0};
-        int prc = hk_plan_build(&plan, &pl, &reg, &req, &err);
+        hk_plan_request req = {jobs[i].inputs, jobs[i].input_count, jobs[i].sets,
+                               jobs[i].set_count, o->outdir, 0};
+        rc = hk_plan_build(&plan, &pl, &reg, &req, &err);
         hk_plan_free(&plan);
-        if (prc != 0) {
-            hk_diag(HK_LOG_ERROR, "%s", err);
+        if (rc != 0) {
+            hk_diag(HK_LOG_ERROR, "body '%s': %s", jobs[i].id, err);
             free(err);
-            free_bodies(bodies, n);
-            hk_registry_free(&reg);
-            hk_pipeline_free(&pl);
-            return prc;
         }
     }
+    hk_registry_free(&reg);
+    hk_pipeline_free(&pl);
+    if (rc == 0)
+        rc = hk_batch_run_jobs(o, jobs, n, NULL);
+    hk_batch_jobs_free(jobs, n);
+    return rc;
+}
+
+int hk_batch_run_jobs(const hk_batch_opts *o, hk_batch_job *jobs, size_t n,
+                      hk_batch_row **rows_out)
+{
     if (hk_mkdirs(o->outdir) != 0) {
         hk_diag(HK_LOG_ERROR, "cannot create the output folder '%s': %s", o->outdir,
                 strerror(errno));
-        free_bodies(bodies, n);
-        hk_registry_free(&reg);
-        hk_pipeline_free(&pl);
         return 1;
     }
+    body *bodies = hk_xcalloc(n + 1, sizeof *bodies);
+    for (size_t i = 0; i < n; i++)
+        bodies[i].job = jobs[i];
     size_t *mine = hk_xcalloc(n + 1, sizeof *mine);
     size_t nmine = 0;
     for (size_t i = 0; i < n; i++)
@@ -880,14 +942,13 @@ int hk_batch_run(const hk_batch_opts *o)
     size_t skipped = 0;
     for (size_t k = 0; k < nmine; k++) {
         body *b = &bodies[mine[k]];
-        b->key = body_key(o, &pl, &reg, b);
+        b->key = body_key(&b->job);
         if (o->resume && load_done(b, o)) {
             b->skip = 1;
             b->state = 2;
             skipped++;
         }
     }
-    hk_registry_free(&reg);
     if (skipped)
         hk_diag(HK_LOG_INFO, "resume: %zu of %zu bodies are already complete", skipped, nmine);
 
@@ -937,7 +998,7 @@ int hk_batch_run(const hk_batch_opts *o)
                 int transient = !strcmp(b->row.status, "crashed") ||
                                 !strcmp(b->row.status, "timeout");
                 if (transient && b->attempts <= o->retries) {
-                    hk_diag(HK_LOG_WARN, "%s: %s (%s); retrying", b->id, b->row.status,
+                    hk_diag(HK_LOG_WARN, "%s: %s (%s); retrying", b->job.id, b->row.status,
                             b->row.reason);
                     b->state = 0;
                     /* Put it back at the front of the queue. */
@@ -953,11 +1014,11 @@ int hk_batch_run(const hk_batch_opts *o)
                 } else {
                     failed++;
                     if (!o->tty && !o->quiet)
-                        hk_diag(HK_LOG_WARN, "%s: %s: %s", b->id, b->row.status,
+                        hk_diag(HK_LOG_WARN, "%s: %s: %s", b->job.id, b->row.status,
                                 b->row.reason ? b->row.reason : "");
                 }
                 if (!o->tty && !o->quiet)
-                    hk_diag(HK_LOG_INFO, "%zu/%zu %s %s (%.1f s)", done, nmine, b->id,
+                    hk_diag(HK_LOG_INFO, "%zu/%zu %s %s (%.1f s)", done, nmine, b->job.id,
                             b->row.status, b->row.wall_s);
                 break;
             }
@@ -1002,8 +1063,20 @@ int hk_batch_run(const hk_batch_opts *o)
                 nmine - ok, nmine, hk_now() - t0, o->outdir);
     sigaction(SIGINT, &old_int, NULL);
     sigaction(SIGTERM, &old_term, NULL);
+    if (rows_out) {
+        hk_batch_row *rows = hk_xcalloc(n + 1, sizeof *rows);
+        for (size_t i = 0; i < n; i++) {
+            rows[i] = bodies[i].row;
+            memset(&bodies[i].row, 0, sizeof bodies[i].row);
+        }
+        *rows_out = rows;
+    }
+    int stopped = batch_stop;
     free(mine);
-    free_bodies(bodies, n);
-    hk_pipeline_free(&pl);
-    return batch_stop || ok != nmine ? 1 : 0;
+    for (size_t i = 0; i < n; i++) {
+        free(bodies[i].key);
+        free_row(&bodies[i].row);
+    }
+    free(bodies);
+    return stopped || ok != nmine ? 1 : 0;
 }

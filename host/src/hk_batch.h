@@ -37,8 +37,30 @@ typedef struct hk_batch_row {
     size_t value_count;
 } hk_batch_row;
 
+/* One worker run: a body under a pipeline. Experiments make one per variant and body. */
+typedef struct hk_batch_job {
+    char *id;       /* also the output folder below OUTDIR; may hold one '/' (variant/body) */
+    char *pipeline; /* pipeline file */
+    hk_kv *inputs;  /* -i NAME=PATH */
+    size_t input_count;
+    hk_kv *sets; /* --set STAGE.OPTION=VALUE */
+    size_t set_count;
+    char *versions; /* stage ids and versions of the pipeline, part of the resume key */
+} hk_batch_job;
+
 /* Runs the batch; returns 0 when every body of the shard is ok, 1 otherwise, 2 on usage. */
 int hk_batch_run(const hk_batch_opts *o);
+/* Runs jobs (this shard's share of them) and writes the summary; rows_out (optional) receives
+ * one row per job in job order (free with hk_batch_rows_free). Returns as hk_batch_run. */
+int hk_batch_run_jobs(const hk_batch_opts *o, hk_batch_job *jobs, size_t n,
+                      hk_batch_row **rows_out);
+void hk_batch_rows_free(hk_batch_row *rows, size_t n);
+void hk_batch_jobs_free(hk_batch_job *jobs, size_t n);
+/* "id version id version ..." of a pipeline's stages, as the registry has them. */
+char *hk_batch_stage_versions(const hk_pipeline *pl, const hk_registry *reg);
+/* Reads a manifest or glob into jobs (pipeline and sets left empty). */
+int hk_batch_read_bodies(const char *manifest, const char *glob, const hk_pipeline *pl,
+                         hk_batch_job **out, size_t *count, char **err);
 /* Writes <dir>/<stem>.csv and .json. */
 int hk_batch_write_summary(const char *dir, const char *stem, const hk_batch_row *rows, size_t n,
                            const char *const *all_ids, size_t all_count, const char *pipeline,

@@ -106,7 +106,9 @@ static void install_signals(void)
     struct sigaction sa;
     memset(&sa, 0, sizeof sa);
     sa.sa_handler = on_signal;
-    sa.sa_flags = SA_RESETHAND; /* a second signal kills at once */
+    /* Repeated signals only repeat the request (`timeout` and shells may send two); the run
+     * stops at the next progress check and removes its temporaries. SIGKILL still works. */
+    sa.sa_flags = 0;
     sigemptyset(&sa.sa_mask);
     sigaction(SIGINT, &sa, NULL);
     sigaction(SIGTERM, &sa, NULL);
