@@ -5,8 +5,4 @@ target_include_directories(hk_prep_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(hk_prep_core PUBLIC hk_common)
 set_target_properties(hk_prep_core PROPERTIES C_VISIBILITY_PRESET hidden)
 
-# HanimkitPlugin.cmake sets this only in sdk/'s scope at the moment; harmless once fixed.
-if(NOT DEFINED _HANIMKIT_PLUGIN_CMAKE_DIR)
-  set(_HANIMKIT_PLUGIN_CMAKE_DIR "${PROJECT_SOURCE_DIR}/sdk/cmake")
-endif()
 hanimkit_add_plugin(hanimkit-prep SOURCES prep_plugin.c LIBRARIES hk_prep_core)
