@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "hk_batch.h"
+#include "hk_experiment.h"
 #include "hk_core.h"
 
 enum { EXIT_BAD = 1, EXIT_USAGE = 2 };
@@ -32,6 +33,7 @@ static const char *const usage_main =
     "  info FILE          counts and bounds of a mesh, landmark or motion file\n"
     "  batch PIPELINE     run a pipeline over many bodies, one worker process each\n"
     "  report OUTDIR...   merge batch summaries (e.g. of Slurm shards)\n"
+    "  experiment FILE    run pipeline variants over bodies and tabulate their metrics\n"
     "\n"
     "options:\n"
     "  --plugin-path DIRS  extra plugin folders or .so files, colon-separated (repeatable);\n"
@@ -87,6 +89,14 @@ static const char *const usage_batch =
     "  --resume          skip bodies already complete with the same pipeline, options, inputs\n"
     "  --shard I/N       only bodies whose index mod N is I (Slurm array tasks); the summary\n"
     "                    is then summary.shard-I-of-N.*\n";
+
+static const char *const usage_experiment =
+    "usage: hanimkit experiment EXPERIMENT.yaml -o OUTDIR [-j N] [--timeout SECONDS]\n"
+    "                           [--retries K] [--resume] [--shard I/N] [-q]\n"
+    "\n"
+    "Runs the cross product of the experiment's variant axes over its bodies as one batch,\n"
+    "then writes OUTDIR/results.csv and results.md (mean, median and worst of every chosen\n"
+    "metric per variant, with the worst body named) and OUTDIR/plots/<metric>.svg.\n";
 
 static const char *const usage_report =
     "usage: hanimkit report OUTDIR... [-o MERGED_DIR]\n"
@@ -604,8 +614,9 @@ static int parse_int(const char *s, long lo, long hi, long *out)
     return 0;
 }
 
-static int cmd_batch(cli *c, int argc, char **argv)
+static int cmd_batch(cli *c, int argc, char **argv, int experiment)
 {
+    const char *usage_batch_or_exp = experiment ? usage_experiment : usage_batch;
     static const struct option longopts[] = {
         {"manifest", required_argument, NULL, OPT_MANIFEST},
         {"glob", required_argument, NULL, OPT_GLOB},
@@ -637,7 +648,7 @@ static int cmd_batch(cli *c, int argc, char **argv)
         case 'o': o.outdir = optarg; break;
         case 'j':
             if (parse_int(optarg, 1, 1024, &v)) {
-                rc = usage_error(usage_batch, "-j expects a number of workers, got '%s'", optarg);
+                rc = usage_error(usage_batch_or_exp, "-j expects a number of workers, got '%s'", optarg);
                 goto done;
             }
             o.jobs = (int)v;
@@ -646,14 +657,14 @@ static int cmd_batch(cli *c, int argc, char **argv)
             char *end;
             o.timeout = strtod(optarg, &end);
             if (*end || !(o.timeout > 0)) {
-                rc = usage_error(usage_batch, "--timeout expects seconds, got '%s'", optarg);
+                rc = usage_error(usage_batch_or_exp, "--timeout expects seconds, got '%s'", optarg);
                 goto done;
             }
             break;
         }
         case OPT_RETRIES:
             if (parse_int(optarg, 0, 100, &v)) {
-                rc = usage_error(usage_batch, "--retries expects 0..100, got '%s'", optarg);
+                rc = usage_error(usage_batch_or_exp, "--retries expects 0..100, got '%s'", optarg);
                 goto done;
             }
             o.retries = (int)v;
@@ -667,7 +678,7 @@ static int cmd_batch(cli *c, int argc, char **argv)
                       si >= sn;
             free(a);
             if (bad) {
-                rc = usage_error(usage_batch, "--shard expects I/N with 0 <= I < N, got '%s'",
+                rc = usage_error(usage_batch_or_exp, "--shard expects I/N with 0 <= I < N, got '%s'",
                                  optarg);
                 goto done;
             }
@@ -679,34 +690,39 @@ static int cmd_batch(cli *c, int argc, char **argv)
             if (split_kv(optarg, &sets[ns]) != 0 || !strchr(sets[ns].key, '.')) {
                 if (sets[ns].key)
                     ns++;
-                rc = usage_error(usage_batch, "--set expects STAGE.OPTION=VALUE, got '%s'", optarg);
+                rc = usage_error(usage_batch_or_exp, "--set expects STAGE.OPTION=VALUE, got '%s'", optarg);
                 goto done;
             }
             ns++;
             break;
         case 'q': o.quiet = 1; hk_log_verbosity = HK_LOG_WARN; break;
         case 'v': hk_log_verbosity = HK_LOG_DEBUG; break;
-        case 'h': fputs(usage_batch, stdout); goto done;
+        case 'h': fputs(usage_batch_or_exp, stdout); goto done;
         case OPT_PLUGIN_PATH:
             if (add_plugin_path(c, optarg)) {
-                rc = usage_error(usage_batch, "too many --plugin-path options");
+                rc = usage_error(usage_batch_or_exp, "too many --plugin-path options");
                 goto done;
             }
             break;
-        default: rc = usage_error(usage_batch, "unknown option"); goto done;
+        default: rc = usage_error(usage_batch_or_exp, "unknown option"); goto done;
         }
     }
     if (optind != argc - 1) {
-        rc = usage_error(usage_batch, optind >= argc ? "missing the PIPELINE file"
-                                                     : "expected one PIPELINE file");
+        rc = usage_error(usage_batch_or_exp, optind >= argc ? "missing the file argument"
+                                                            : "expected one file argument");
         goto done;
     }
-    if (!o.manifest == !o.glob) {
-        rc = usage_error(usage_batch, "give exactly one of --manifest and --glob");
+    if (!experiment && !o.manifest == !o.glob) {
+        rc = usage_error(usage_batch_or_exp, "give exactly one of --manifest and --glob");
+        goto done;
+    }
+    if (experiment && (o.manifest || o.glob)) {
+        rc = usage_error(usage_batch_or_exp, "the experiment file names its bodies; no "
+                                             "--manifest or --glob");
         goto done;
     }
     if (!o.outdir) {
-        rc = usage_error(usage_batch, "-o OUTDIR is required");
+        rc = usage_error(usage_batch_or_exp, "-o OUTDIR is required");
         goto done;
     }
     static char self[4096];
@@ -724,7 +740,7 @@ static int cmd_batch(cli *c, int argc, char **argv)
     o.plugin_path_count = c->plugin_path_count;
     o.self_exe = self;
     o.tty = isatty(2);
-    rc = hk_batch_run(&o);
+    rc = experiment ? hk_experiment_run(&o, argv[optind]) : hk_batch_run(&o);
 done:
     free_kvs(sets, ns);
     return rc;
@@ -792,11 +808,14 @@ int main(int argc, char **argv)
     if (!strcmp(cmd, "info"))
         return cmd_info(&c, sub_argc, sub_argv);
     if (!strcmp(cmd, "batch"))
-        return cmd_batch(&c, sub_argc, sub_argv);
+        return cmd_batch(&c, sub_argc, sub_argv, 0);
+    if (!strcmp(cmd, "experiment"))
+        return cmd_batch(&c, sub_argc, sub_argv, 1);
     if (!strcmp(cmd, "report"))
         return cmd_report(&c, sub_argc, sub_argv);
-    static const char *const cmds[] = {"run", "validate", "plugins", "info", "batch", "report"};
-    const char *s = hk_suggest(cmd, cmds, 6);
+    static const char *const cmds[] = {"run",   "validate", "plugins",   "info",
+                                       "batch", "report",   "experiment"};
+    const char *s = hk_suggest(cmd, cmds, 7);
     if (s)
         return usage_error(usage_main, "unknown command '%s' (did you mean '%s'?)", cmd, s);
     return usage_error(usage_main, "unknown command '%s'", cmd);

@@ -241,6 +241,71 @@ static void test_bad_manifest(void **state)
     free(m);
 }
 
+static void test_experiment(void **state)
+{
+    fx *f = *state;
+    /* Three bodies of different sizes; two axes: a stage swap and an option sweep. */
+    char *m = hk_path(f->dir, "exp.tsv");
+    assert_int_equal(hk_write_file(m, "id\tmesh\ttest.read_tet.scale\n"
+                                      "small\tdata/b0.tet\t1\nbig\tdata/b1.tet\t3\n"
+                                      "mid\tdata/b3.tet\t2\n"),
+                     0);
+    char *pl = hk_path(f->dir, "exp-pipeline.yaml");
+    assert_int_equal(hk_write_file(pl, "hanimkit: 1\ninputs:\n  mesh: {required: true}\n"
+                                       "outputs:\n  note: note.txt\nstages:\n"
+                                       "  - id: test.read_tet\n    options: {path: \"${input.mesh}\"}\n"
+                                       "  - id: test.hang\n    label: check\n    options: {seconds: 0}\n"
+                                       "  - id: test.write\n    options: {path: \"${output.note}\"}\n"),
+                     0);
+    char *ex = hk_path(f->dir, "exp.yaml");
+    assert_int_equal(hk_write_file(ex, "hanimkit: 1\nexperiment: fixture\npipeline: exp-pipeline.yaml\n"
+                                       "bodies: {manifest: exp.tsv}\n"
+                                       "variants:\n  check: [test.hang, test.fail]\n"
+                                       "  test.write.text: [one, two]\n"
+                                       "metrics:\n  - test.read_tet.scale\n"
+                                       "  - {name: test.read_tet.vertices, better: higher}\n"),
+                     0);
+    char *out = hk_path(f->dir, "exp-out");
+    hk_cmd_result r = hk_run_hostv("--plugin-path", HK_FX_GOOD, "experiment", ex, "-o", out, "-j",
+                                   "2", "-q", NULL);
+    /* The test.fail variants fail every body, so the experiment as a whole is not ok. */
+    HK_ASSERT_EXIT(r, 1);
+    hk_cmd_free(&r);
+    char *csvp = hk_path(out, "results.csv");
+    char *csv = hk_read_file(csvp, NULL);
+    assert_non_null(csv);
+    HK_ASSERT_CONTAINS(csv, "check-hang__text-one,test.read_tet.scale,lower,3,3,2,2,3,big\n");
+    HK_ASSERT_CONTAINS(csv, "check-fail__text-two,test.read_tet.scale,lower,0,3,,,,\n");
+    HK_ASSERT_CONTAINS(csv, "check-hang__text-two,test.read_tet.vertices,higher,3,3,4,4,4,");
+    free(csv);
+    /* Each variant's runs used its option value; swapped variants got a derived pipeline. */
+    char *note = hk_path(out, "runs/check-hang__text-two/mid/note.txt");
+    char *text = hk_read_file(note, NULL);
+    assert_non_null(text);
+    assert_string_equal(text, "two\nvertices 4\n");
+    free(text);
+    free(note);
+    char *md = hk_path(out, "results.md");
+    text = hk_read_file(md, NULL);
+    assert_non_null(text);
+    HK_ASSERT_CONTAINS(text, "| check-fail__text-one | 0 / 3 |");
+    HK_ASSERT_CONTAINS(text, "![test.read_tet.scale](plots/test.read_tet.scale.svg)");
+    free(text);
+    free(md);
+    char cmd[4096];
+    snprintf(cmd, sizeof cmd, "xmllint --noout %s/plots/test.read_tet.scale.svg && "
+             "grep -c '<circle' %s/plots/test.read_tet.scale.svg", out, out);
+    r = hk_run_shell(cmd);
+    HK_ASSERT_EXIT(r, 0);
+    assert_int_equal(atoi(r.out), 6); /* 3 bodies x the 2 variants that ran */
+    hk_cmd_free(&r);
+    free(csvp);
+    free(out);
+    free(ex);
+    free(pl);
+    free(m);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -248,6 +313,7 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_resume_after_kill9, setup, teardown),
         cmocka_unit_test_setup_teardown(test_shards_and_report, setup, teardown),
         cmocka_unit_test_setup_teardown(test_bad_manifest, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_experiment, setup, teardown),
     };
     return cmocka_run_group_tests_name("batch", tests, NULL, NULL);
 }

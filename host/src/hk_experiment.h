@@ -1,0 +1,12 @@
+/* hk_experiment.h - comparative experiments: variants x bodies as one batch, then a table. */
+#ifndef HK_EXPERIMENT_H
+#define HK_EXPERIMENT_H
+
+#include "hk_batch.h"
+
+/* Runs the experiment file with the batch options (outdir, jobs, timeout, resume, ...; the
+ * pipeline, manifest and glob fields are ignored: the experiment names them). Writes
+ * OUTDIR/results.csv, results.md, plots/<metric>.svg, variants.tsv and the batch summary. */
+int hk_experiment_run(const hk_batch_opts *o, const char *path);
+
+#endif
