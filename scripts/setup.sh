@@ -2,8 +2,10 @@
 # Installs what hanimkit needs to build and test, from Debian packages. Safe to run again: it
 # only calls apt-get when something is missing.
 set -eu
-PACKAGES="cmake make gcc pkg-config libyaml-dev zlib1g-dev libcmocka-dev python3 binutils
-clang libclang-rt-14-dev"
+# build: cmake gcc libyaml zlib; tests: cmocka python3 binutils (nm) xmllint; fuzzing: clang;
+# batch scale-out tests: a real single-node Slurm (slurmctld slurmd munge).
+PACKAGES="cmake make gcc g++ pkg-config libyaml-dev zlib1g-dev libcmocka-dev python3 binutils
+libxml2-utils clang libclang-rt-14-dev slurmctld slurmd slurm-client munge"
 missing=""
 for p in $PACKAGES; do
     dpkg -s "$p" >/dev/null 2>&1 || missing="$missing $p"

@@ -65,6 +65,9 @@ int hk_batch_read_bodies(const char *manifest, const char *glob, const hk_pipeli
 int hk_batch_write_summary(const char *dir, const char *stem, const hk_batch_row *rows, size_t n,
                            const char *const *all_ids, size_t all_count, const char *pipeline,
                            int shard_i, int shard_n, int complete);
+/* Writes OUTDIR/slurm/batch.sbatch, a job array of `shards` tasks that each run this batch with
+ * --shard I/shards --resume; with submit, hands it to sbatch. Prints the script's path. */
+int hk_batch_write_slurm(const hk_batch_opts *o, int shards, int submit);
 /* hanimkit report: merges the summaries in dirs; writes the merge into out_dir when given. */
 int hk_batch_report(const char *const *dirs, size_t ndirs, const char *out_dir);
 

@@ -88,7 +88,10 @@ static const char *const usage_batch =
     "  --retries K       run a crashed or timed-out body up to K more times\n"
     "  --resume          skip bodies already complete with the same pipeline, options, inputs\n"
     "  --shard I/N       only bodies whose index mod N is I (Slurm array tasks); the summary\n"
-    "                    is then summary.shard-I-of-N.*\n";
+    "                    is then summary.shard-I-of-N.*\n"
+    "  --slurm N         write OUTDIR/slurm/batch.sbatch, an N-task job array of --shard runs\n"
+    "                    (-j becomes --cpus-per-task), instead of running\n"
+    "  --submit          with --slurm: also submit it with sbatch\n";
 
 static const char *const usage_experiment =
     "usage: hanimkit experiment EXPERIMENT.yaml -o OUTDIR [-j N] [--timeout SECONDS]\n"
@@ -178,7 +181,9 @@ enum {
     OPT_TIMEOUT,
     OPT_RETRIES,
     OPT_RESUME,
-    OPT_SHARD
+    OPT_SHARD,
+    OPT_SLURM,
+    OPT_SUBMIT
 };
 
 /* run and validate share their argument handling. */
@@ -626,6 +631,8 @@ static int cmd_batch(cli *c, int argc, char **argv, int experiment)
         {"retries", required_argument, NULL, OPT_RETRIES},
         {"resume", no_argument, NULL, OPT_RESUME},
         {"shard", required_argument, NULL, OPT_SHARD},
+        {"slurm", required_argument, NULL, OPT_SLURM},
+        {"submit", no_argument, NULL, OPT_SUBMIT},
         {"set", required_argument, NULL, 's'},
         {"quiet", no_argument, NULL, 'q'},
         {"verbose", no_argument, NULL, 'v'},
@@ -638,11 +645,20 @@ static int cmd_batch(cli *c, int argc, char **argv, int experiment)
     o.shard_n = 1;
     hk_kv *sets = hk_xcalloc((size_t)argc + 1, sizeof *sets);
     size_t ns = 0;
-    int rc = 0, opt;
+    int rc = 0, opt, slurm = 0, submit = 0;
     long v;
     optind = 0;
     while ((opt = getopt_long(argc, argv, "o:j:s:qvh", longopts, NULL)) != -1) {
         switch (opt) {
+        case OPT_SLURM:
+            if (experiment || parse_int(optarg, 1, 100000, &v)) {
+                rc = usage_error(usage_batch_or_exp, "--slurm expects a number of shards, got '%s'",
+                                 optarg);
+                goto done;
+            }
+            slurm = (int)v;
+            break;
+        case OPT_SUBMIT: submit = 1; break;
         case OPT_MANIFEST: o.manifest = optarg; break;
         case OPT_GLOB: o.glob = optarg; break;
         case 'o': o.outdir = optarg; break;
@@ -740,7 +756,14 @@ static int cmd_batch(cli *c, int argc, char **argv, int experiment)
     o.plugin_path_count = c->plugin_path_count;
     o.self_exe = self;
     o.tty = isatty(2);
-    rc = experiment ? hk_experiment_run(&o, argv[optind]) : hk_batch_run(&o);
+    if (submit && !slurm) {
+        rc = usage_error(usage_batch_or_exp, "--submit goes with --slurm N");
+        goto done;
+    }
+    if (slurm)
+        rc = hk_batch_write_slurm(&o, slurm, submit);
+    else
+        rc = experiment ? hk_experiment_run(&o, argv[optind]) : hk_batch_run(&o);
 done:
     free_kvs(sets, ns);
     return rc;
