@@ -1,14 +1,34 @@
 #!/bin/sh
 # Fresh machine to a verdict: install dependencies, then build and run the whole test suite in
 # two configurations: a normal build, and AddressSanitizer + UndefinedBehaviorSanitizer.
-# HANIMKIT_TEST_CONFIGS="release" (or "sanitize") runs only one of them.
+# Then each parser fuzz target (libFuzzer, clang) runs briefly on the seed corpus.
+# HANIMKIT_TEST_CONFIGS="release" (or "sanitize", "fuzz") runs only those.
 set -eu
 cd "$(dirname "$0")/.."
 sh scripts/setup.sh
-CONFIGS=${HANIMKIT_TEST_CONFIGS:-"release sanitize"}
+CONFIGS=${HANIMKIT_TEST_CONFIGS:-"release sanitize fuzz"}
+FUZZ_SECONDS=${HANIMKIT_FUZZ_SECONDS:-20}
 JOBS=$(nproc)
 status=0
 for c in $CONFIGS; do
+    if [ "$c" = fuzz ]; then
+        passed=0
+        failed=0
+        for t in ply obj lnd; do
+            echo "=== fuzz $t (${FUZZ_SECONDS} s)"
+            if BUILD_DIR="$PWD/build-fuzz" sh tests/fuzz/run.sh "$t" "$FUZZ_SECONDS" \
+                   > "build-fuzz-$t.log" 2>&1; then
+                passed=$((passed + 1))
+                grep -E "stat::number_of_executed_units|Done [0-9]+ runs" "build-fuzz-$t.log" | tail -n 1
+            else
+                failed=$((failed + 1))
+                tail -n 40 "build-fuzz-$t.log"
+                status=1
+            fi
+        done
+        echo "fuzz: $passed passed, $failed failed"
+        continue
+    fi
     case "$c" in
     release) dir=build-test; flags="-DCMAKE_BUILD_TYPE=RelWithDebInfo" ;;
     sanitize) dir=build-asan; flags="-DCMAKE_BUILD_TYPE=Debug -DHANIMKIT_SANITIZE=ON" ;;
