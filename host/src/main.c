@@ -577,16 +577,18 @@ static int cmd_info(cli *c, int argc, char **argv)
         hk_registry_free(&reg);
         return EXIT_BAD;
     }
-    /* A one-stage pipeline: the reader with path = FILE. */
+    /* The reader with path = FILE, then the mesh summary stage when there is one. */
     hk_pl_option opt_path = {"path", (char *)file, 0, 0};
-    hk_pl_stage st = {(char *)reader->stage->id, (char *)reader->stage->id, NULL, NULL,
-                      &opt_path, 1, 0, 0};
+    hk_pl_stage st[2] = {{(char *)reader->stage->id, (char *)reader->stage->id, NULL, NULL,
+                          &opt_path, 1, 0, 0},
+                         {"metrics.mesh_info", "mesh", NULL, NULL, NULL, 0, 0, 0}};
+    const hk_stage_ref *summary = hk_registry_find(&reg, "metrics.mesh_info");
     hk_pipeline pl = {0};
     pl.path = "(info)";
     pl.dir = ".";
     pl.name = "info";
-    pl.stages = &st;
-    pl.stage_count = 1;
+    pl.stages = st;
+    pl.stage_count = summary && (reader->stage->provides & HK_SLOT_MESH) ? 2 : 1;
     hk_plan plan;
     char *err = NULL;
     hk_plan_request req = {NULL, 0, NULL, 0, ".", 1};
@@ -601,6 +603,11 @@ static int cmd_info(cli *c, int argc, char **argv)
         if (hk_run_plan(&plan, &ro, &res) != 0) {
             hk_diag(HK_LOG_ERROR, "%s", res.error);
             rc = EXIT_BAD;
+        } else if (plan.stage_count > 1) {
+            const hk_stage_result *sr = &res.stages[1];
+            for (size_t k = 0; k < sr->metric_count; k++)
+                printf("%s: %.10g%s%s\n", sr->metrics[k].name, sr->metrics[k].value,
+                       *sr->metrics[k].unit ? " " : "", sr->metrics[k].unit);
         }
         hk_run_result_free(&res);
     }

@@ -7,3 +7,4 @@ hk_add_test(test_prep_orient SOURCES test_orient.c LIBRARIES prep_testdata LABEL
 # End to end through the host (needs the io plugin's read.ply / read.lnd / write.ply).
 hk_add_test(test_prep_cli SOURCES test_prep_cli.c LIBRARIES prep_testdata hk_common
             DEPENDS hanimkit hk_all_plugins LABELS prep TIMEOUT 300)
+hk_add_test(test_prep_info SOURCES test_info.c DEPENDS hanimkit hk_all_plugins LABELS prep)
