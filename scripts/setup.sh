@@ -3,9 +3,11 @@
 # only calls apt-get when something is missing.
 set -eu
 # build: cmake gcc libyaml zlib; tests: cmocka python3 binutils (nm) xmllint; fuzzing: clang;
-# batch scale-out tests: a real single-node Slurm (slurmctld slurmd munge).
+# batch scale-out tests: a real single-node Slurm (slurmctld slurmd munge); benchmark anchors:
+# meshoptimizer.
 PACKAGES="cmake make gcc g++ pkg-config libyaml-dev zlib1g-dev libcmocka-dev python3 binutils
-libxml2-utils clang libclang-rt-14-dev slurmctld slurmd slurm-client munge"
+libxml2-utils clang libclang-rt-14-dev slurmctld slurmd slurm-client munge
+libmeshoptimizer-dev"
 missing=""
 for p in $PACKAGES; do
     dpkg -s "$p" >/dev/null 2>&1 || missing="$missing $p"

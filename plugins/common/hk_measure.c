@@ -1,0 +1,223 @@
+/* See hk_measure.h. */
+#include "hk_measure.h"
+
+#include "hk_geom.h"
+#include "hk_mesh_topo.h"
+#include "hk_spatial.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static uint64_t hk_ms_next(uint64_t *s)
+{
+    /* splitmix64 */
+    uint64_t z = (*s += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+}
+
+static double hk_ms_unit(uint64_t *s) { return (double)(hk_ms_next(s) >> 11) * 0x1.0p-53; }
+
+static int hk_ms_valid(const hk_mesh *m)
+{
+    if (!m || m->vertex_count == 0 || m->triangle_count == 0 || !m->positions || !m->triangles)
+        return 0;
+    for (size_t i = 0; i < 3 * (size_t)m->triangle_count; i++)
+        if (m->triangles[i] >= m->vertex_count)
+            return 0;
+    return 1;
+}
+
+static void hk_ms_color(const hk_mesh *m, uint32_t t, const double bary[3], double out[3])
+{
+    const uint32_t *v = m->triangles + 3 * (size_t)t;
+    for (int k = 0; k < 3; k++)
+        out[k] = bary[0] * m->colors[3 * (size_t)v[0] + k] +
+                 bary[1] * m->colors[3 * (size_t)v[1] + k] +
+                 bary[2] * m->colors[3 * (size_t)v[2] + k];
+}
+
+typedef struct hk_ms_acc {
+    double sum2, sum, max, csum2;
+    uint64_t n;
+} hk_ms_acc;
+
+static void hk_ms_point(const hk_tri_index *ix, const hk_mesh *other, const double q[3],
+                        const double *qcol, double scale, hk_ms_acc *acc)
+{
+    hk_closest c;
+    if (!hk_tri_index_closest(ix, q, INFINITY, &c))
+        return;
+    double d = c.distance * scale;
+    acc->sum2 += d * d;
+    acc->sum += d;
+    if (d > acc->max)
+        acc->max = d;
+    acc->n++;
+    if (qcol) {
+        double oc[3];
+        hk_ms_color(other, c.triangle, c.bary, oc);
+        for (int k = 0; k < 3; k++)
+            acc->csum2 += (oc[k] - qcol[k]) * (oc[k] - qcol[k]);
+    }
+}
+
+/* Points of a (vertices + samples) against mesh b. */
+static int hk_ms_side(const hk_mesh *a, const hk_mesh *b, const hk_tri_index *ixb,
+                      const hk_measure_opts *o, uint64_t seed, hk_ms_acc *acc)
+{
+    int colors = a->colors && b->colors && (a->flags & HK_MESH_COLORS) &&
+                 (b->flags & HK_MESH_COLORS);
+    memset(acc, 0, sizeof(*acc));
+    /* Only vertices some triangle uses: stray points are not part of the surface. */
+    uint8_t *used = calloc(a->vertex_count, 1);
+    double *cdf = malloc((size_t)a->triangle_count * sizeof(double));
+    if (!used || !cdf) {
+        free(used);
+        free(cdf);
+        return -2;
+    }
+    double total = 0.0;
+    for (uint32_t t = 0; t < a->triangle_count; t++) {
+        const uint32_t *v = a->triangles + 3 * (size_t)t;
+        used[v[0]] = used[v[1]] = used[v[2]] = 1;
+        total += hk_tri_area(a->positions + 3 * (size_t)v[0], a->positions + 3 * (size_t)v[1],
+                                a->positions + 3 * (size_t)v[2]);
+        cdf[t] = total;
+    }
+    for (uint32_t i = 0; i < a->vertex_count; i++) {
+        if (!used[i])
+            continue;
+        double col[3];
+        if (colors)
+            for (int k = 0; k < 3; k++)
+                col[k] = a->colors[3 * (size_t)i + k];
+        hk_ms_point(ixb, b, a->positions + 3 * (size_t)i, colors ? col : NULL, o->scale, acc);
+    }
+    uint64_t rng = seed;
+    for (uint32_t s = 0; s < o->samples && total > 0.0; s++) {
+        double r = hk_ms_unit(&rng) * total;
+        uint32_t lo = 0, hi = a->triangle_count - 1;
+        while (lo < hi) {
+            uint32_t mid = lo + (hi - lo) / 2;
+            if (cdf[mid] < r)
+                lo = mid + 1;
+            else
+                hi = mid;
+        }
+        double u = hk_ms_unit(&rng), w = hk_ms_unit(&rng);
+        double su = sqrt(u);
+        double bary[3] = {1.0 - su, su * (1.0 - w), su * w};
+        const uint32_t *v = a->triangles + 3 * (size_t)lo;
+        double q[3];
+        for (int k = 0; k < 3; k++)
+            q[k] = bary[0] * a->positions[3 * (size_t)v[0] + k] +
+                   bary[1] * a->positions[3 * (size_t)v[1] + k] +
+                   bary[2] * a->positions[3 * (size_t)v[2] + k];
+        double col[3];
+        if (colors)
+            hk_ms_color(a, lo, bary, col);
+        hk_ms_point(ixb, b, q, colors ? col : NULL, o->scale, acc);
+    }
+    free(used);
+    free(cdf);
+    return 0;
+}
+
+static void hk_ms_finish(const hk_ms_acc *a, int colors, hk_measure_side *s)
+{
+    s->count = a->n;
+    s->rms = a->n ? sqrt(a->sum2 / (double)a->n) : 0.0;
+    s->mean = a->n ? a->sum / (double)a->n : 0.0;
+    s->max = a->max;
+    s->color_rms = colors && a->n ? sqrt(a->csum2 / (3.0 * (double)a->n)) : NAN;
+}
+
+int hk_measure_meshes(const hk_mesh *a, const hk_mesh *b, const hk_measure_opts *opts,
+                      hk_measure_result *out)
+{
+    memset(out, 0, sizeof(*out));
+    if (!hk_ms_valid(a) || !hk_ms_valid(b))
+        return -1;
+    hk_measure_opts o = *opts;
+    if (!(o.scale > 0.0))
+        o.scale = 1.0;
+    hk_tri_index *ia = hk_tri_index_build(a->positions, a->vertex_count, a->triangles,
+                                          a->triangle_count);
+    hk_tri_index *ib = hk_tri_index_build(b->positions, b->vertex_count, b->triangles,
+                                          b->triangle_count);
+    if (!ia || !ib) {
+        hk_tri_index_free(ia);
+        hk_tri_index_free(ib);
+        return -2;
+    }
+    hk_ms_acc sab, sba;
+    int rc = hk_ms_side(a, b, ib, &o, o.seed, &sab);
+    if (!rc)
+        rc = hk_ms_side(b, a, ia, &o, o.seed ^ 0x5851F42D4C957F2Dull, &sba);
+    hk_tri_index_free(ia);
+    hk_tri_index_free(ib);
+    if (rc)
+        return rc;
+    int colors = a->colors && b->colors && (a->flags & HK_MESH_COLORS) &&
+                 (b->flags & HK_MESH_COLORS);
+    hk_ms_finish(&sab, colors, &out->ab);
+    hk_ms_finish(&sba, colors, &out->ba);
+    double n = (double)(sab.n + sba.n);
+    out->rms = n > 0 ? sqrt((sab.sum2 + sba.sum2) / n) : 0.0;
+    out->mean = n > 0 ? (sab.sum + sba.sum) / n : 0.0;
+    out->hausdorff = sab.max > sba.max ? sab.max : sba.max;
+    out->color_rms = colors && n > 0 ? sqrt((sab.csum2 + sba.csum2) / (3.0 * n)) : NAN;
+    return 0;
+}
+
+typedef struct hk_ms_tri {
+    uint32_t s[3];
+} hk_ms_tri;
+
+static int hk_ms_cmp_tri(const void *x, const void *y)
+{
+    const hk_ms_tri *a = x, *b = y;
+    for (int k = 0; k < 3; k++)
+        if (a->s[k] != b->s[k])
+            return a->s[k] < b->s[k] ? -1 : 1;
+    return 0;
+}
+
+int hk_measure_defects(const hk_mesh *m, uint32_t *nonmanifold_edges, uint32_t *duplicate_faces)
+{
+    *nonmanifold_edges = 0;
+    *duplicate_faces = 0;
+    if (!m || m->triangle_count == 0)
+        return 0;
+    hk_mesh_topo t;
+    int rc = hk_topo_build(&t, m->vertex_count, m->triangles, m->triangle_count, NULL);
+    if (rc)
+        return rc == -1 ? -1 : -2;
+    for (uint32_t e = 0; e < t.edge_count; e++)
+        if (t.edge_flags[e] & HK_EDGE_NONMANIFOLD)
+            (*nonmanifold_edges)++;
+    hk_topo_free(&t);
+    hk_ms_tri *k = malloc((size_t)m->triangle_count * sizeof(*k));
+    if (!k)
+        return -2;
+    for (uint32_t i = 0; i < m->triangle_count; i++) {
+        uint32_t a = m->triangles[3 * (size_t)i], b = m->triangles[3 * (size_t)i + 1],
+                 c = m->triangles[3 * (size_t)i + 2];
+        uint32_t x;
+        if (a > b) { x = a; a = b; b = x; }
+        if (b > c) { x = b; b = c; c = x; }
+        if (a > b) { x = a; a = b; b = x; }
+        k[i].s[0] = a;
+        k[i].s[1] = b;
+        k[i].s[2] = c;
+    }
+    qsort(k, m->triangle_count, sizeof(*k), hk_ms_cmp_tri);
+    for (uint32_t i = 1; i < m->triangle_count; i++)
+        if (!hk_ms_cmp_tri(&k[i], &k[i - 1]))
+            (*duplicate_faces)++;
+    free(k);
+    return 0;
+}

@@ -1,0 +1,1263 @@
+/* Quadric-error edge collapse with colour, Hoppe 1999 form. See hk_simplify.h.
+ *
+ * Data layout, chosen for speed on ~400k-triangle scans:
+ *  - positions are normalised (centred, divided by the mean edge length) so that geometric and
+ *    colour errors are comparable and quadric sums stay well conditioned;
+ *  - per-vertex triangle lists are singly linked through triangle corners (cnext), spliced in
+ *    O(degree) on a collapse; dead triangles are unlinked lazily while walking a list;
+ *  - an indexed binary heap over vertices holds each vertex's cheapest edge. After a collapse
+ *    only the survivor is rescanned; a neighbour whose best edge pointed at the merged pair is
+ *    marked stale and keeps its old key, which is a lower bound (costs only grow when quadrics
+ *    are summed), and is rescanned only when it reaches the top of the heap.
+ * Determinism: ties in the heap go to the lower vertex index, ties between edges to the lower
+ * neighbour index; nothing depends on addresses or hashing. */
+#include "hk_simplify.h"
+
+#include <float.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define NONE UINT32_MAX
+#define NATTR 3
+
+enum {
+    VF_BOUNDARY = 1u << 0, /* on a boundary edge */
+    VF_FROZEN = 1u << 1,   /* non-manifold surroundings: no collapse touches it */
+    VF_LOCKED = 1u << 2,   /* may absorb a neighbour but never moves or disappears */
+    VF_DEAD = 1u << 3,
+    VF_MOVED = 1u << 4, /* position/colour no longer the input's */
+    VF_STALE = 1u << 5, /* heap key is only a lower bound; rescan before use */
+};
+
+/* Minimum cosine between a triangle's normal before and after a collapse (about 84 degrees). */
+#define QEM_MIN_COS 0.1
+/* Triangles below this quality (1 = equilateral) may not be created unless already worse. */
+#define QEM_MIN_QUALITY 0.05
+
+/* (3+m)-dim quadric Q(p,s) = [p s]^T [[B, C],[C^T, area*I]] [p s] + 2 [bp bs].[p s] + cc. */
+typedef struct quadric {
+    double b[6]; /* symmetric 3x3: xx xy xz yy yz zz */
+    double c[3 * NATTR]; /* C[i*NATTR+j]: position row i, attribute column j */
+    double bp[3];
+    double bs[NATTR];
+    double cc;
+    double area;
+    double pad;
+} quadric;
+
+_Static_assert(sizeof(quadric) % 64 == 0, "quadrics fill whole cache lines");
+
+typedef struct heap_item {
+    double key;
+    uint32_t v;
+    uint32_t pad;
+} heap_item;
+
+typedef struct scratch {
+    uint32_t *v;
+    double *cost;
+    uint32_t n, cap;
+} scratch;
+
+/* Hot per-vertex and per-triangle fields packed together: the collapses visit the mesh in
+ * cost order, i.e. at random, so every separate array would cost its own cache miss. */
+typedef struct vert {
+    double pos[3]; /* normalised */
+    double sec;    /* lower bound of the costs of the edges other than best */
+    uint32_t best; /* cheapest neighbour, or NONE */
+    uint32_t hpos; /* heap slot, or NONE */
+    uint32_t mark;
+    uint32_t first; /* first corner of the triangle list */
+    uint32_t flag;
+    uint32_t pad;
+} vert;
+
+typedef struct tri {
+    uint32_t v[3];
+    uint32_t next[3]; /* next corner of the same vertex */
+    uint32_t dead;
+    uint32_t pad;
+} tri;
+
+typedef struct qem {
+    uint32_t nv, nt, alive_faces;
+    vert *vx;
+    tri *tx;
+    float *attr; /* 3 nv, colour * weight */
+    quadric *q;  /* 64-byte aligned, padded to whole cache lines */
+    uint32_t stamp;
+    heap_item *heap; /* heap_mem + 3 */
+    heap_item *heap_mem;
+    uint32_t hn;
+    scratch ring; /* ring of the survivor */
+    scratch cand; /* candidates of a validity rescan */
+    hk_qem_opts o;
+    double scale, center[3], weight;
+    double max_err2; /* normalised, squared; 0 = unbounded */
+    double worst;    /* largest error done, normalised squared */
+    uint32_t collapses;
+#ifdef HK_QEM_STATS /* -DHK_QEM_STATS prints work counters to stderr, for tuning */
+    uint64_t n_cost, n_stale, n_reject, n_pop;
+#endif
+} qem;
+
+static void set_err(char *err, size_t n, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+static void set_err(char *err, size_t n, const char *fmt, ...)
+{
+    if (!err || !n)
+        return;
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(err, n, fmt, ap);
+    va_end(ap);
+}
+
+void hk_simplify_result_free(hk_simplify_result *r)
+{
+    if (!r)
+        return;
+    free(r->positions);
+    free(r->colors);
+    free(r->triangles);
+    free(r->source_vertex);
+    memset(r, 0, sizeof(*r));
+}
+
+void hk_qem_opts_default(hk_qem_opts *o)
+{
+    o->target_faces = 50000;
+    o->ratio = 0.0;
+    o->max_error = 0.0;
+    o->color_weight = 1.0;
+    o->boundary_weight = 1000.0;
+    o->lock_boundary = 1;
+    o->check_flips = 1;
+    o->preserve_topology = 1;
+}
+
+/* ---- heap ---------------------------------------------------------------------------------- */
+static inline int item_less(const heap_item *a, const heap_item *b)
+{
+    return a->key < b->key || (a->key == b->key && a->v < b->v);
+}
+
+/* A 4-ary heap: half the depth of a binary one, and the four children of a node share a cache
+ * line (the array starts 3 items before a 64-byte boundary, see hk_qem_simplify). */
+static void heap_up(qem *s, uint32_t i)
+{
+    heap_item it = s->heap[i];
+    while (i > 0) {
+        uint32_t p = (i - 1) / 4;
+        if (!item_less(&it, &s->heap[p]))
+            break;
+        s->heap[i] = s->heap[p];
+        s->vx[s->heap[i].v].hpos = i;
+        i = p;
+    }
+    s->heap[i] = it;
+    s->vx[it.v].hpos = i;
+}
+
+static void heap_down(qem *s, uint32_t i)
+{
+    heap_item it = s->heap[i];
+    uint32_t n = s->hn;
+    for (;;) {
+        uint32_t l = 4 * i + 1;
+        if (l >= n)
+            break;
+        uint32_t m = l, e = l + 4 < n ? l + 4 : n;
+        for (uint32_t j = l + 1; j < e; j++)
+            if (item_less(&s->heap[j], &s->heap[m]))
+                m = j;
+        if (!item_less(&s->heap[m], &it))
+            break;
+        s->heap[i] = s->heap[m];
+        s->vx[s->heap[i].v].hpos = i;
+        i = m;
+    }
+    s->heap[i] = it;
+    s->vx[it.v].hpos = i;
+}
+
+static void heap_remove(qem *s, uint32_t v)
+{
+    uint32_t i = s->vx[v].hpos;
+    if (i == NONE)
+        return;
+    s->vx[v].hpos = NONE;
+    s->hn--;
+    if (i == s->hn)
+        return;
+    heap_item last = s->heap[s->hn];
+    s->heap[i] = last;
+    s->vx[last.v].hpos = i;
+    heap_up(s, i);
+    heap_down(s, s->vx[last.v].hpos);
+}
+
+/* Sets v's key (INFINITY removes it). */
+static void heap_set(qem *s, uint32_t v, double key)
+{
+    if (!(key < INFINITY)) {
+        heap_remove(s, v);
+        return;
+    }
+    uint32_t i = s->vx[v].hpos;
+    if (i == NONE) {
+        i = s->hn++;
+        s->heap[i].key = key;
+        s->heap[i].v = v;
+        s->vx[v].hpos = i;
+        heap_up(s, i);
+        return;
+    }
+    double old = s->heap[i].key;
+    s->heap[i].key = key;
+    if (key < old)
+        heap_up(s, i);
+    else if (key > old)
+        heap_down(s, i);
+}
+
+static inline double heap_key(const qem *s, uint32_t v)
+{
+    return s->vx[v].hpos == NONE ? INFINITY : s->heap[s->vx[v].hpos].key;
+}
+
+/* ---- scratch --------------------------------------------------------------------------------- */
+static int scratch_push(scratch *sc, uint32_t v, double cost)
+{
+    if (sc->n == sc->cap) {
+        uint32_t cap = sc->cap ? 2 * sc->cap : 64;
+        uint32_t *nv = realloc(sc->v, cap * sizeof(*nv));
+        if (!nv)
+            return -1;
+        sc->v = nv;
+        double *nc = realloc(sc->cost, cap * sizeof(*nc));
+        if (!nc)
+            return -1;
+        sc->cost = nc;
+        sc->cap = cap;
+    }
+    sc->v[sc->n] = v;
+    sc->cost[sc->n] = cost;
+    sc->n++;
+    return 0;
+}
+
+static uint32_t next_stamp(qem *s)
+{
+    if (s->stamp >= UINT32_MAX - 4) {
+        for (uint32_t i = 0; i < s->nv; i++)
+            s->vx[i].mark = 0;
+        s->stamp = 0;
+    }
+    return ++s->stamp;
+}
+
+/* Iterates the live triangles of v, unlinking dead ones on the way:
+ *   FOR_TRIS(s, v, c) { uint32_t t = c / 3; ... }   (c is the corner of v in t). */
+#define FOR_TRIS(s, vtx, cvar)                                                                 \
+    for (uint32_t *link_ = &(s)->vx[vtx].first, cvar; (cvar = *link_) != NONE;                 \
+         link_ = ((s)->tx[cvar / 3].dead ? link_ : &(s)->tx[cvar / 3].next[cvar % 3]))         \
+        if ((s)->tx[cvar / 3].dead) {                                                          \
+            *link_ = (s)->tx[cvar / 3].next[cvar % 3];                                         \
+        } else
+
+/* ---- quadrics -------------------------------------------------------------------------------- */
+static void quad_add(quadric *r, const quadric *a)
+{
+    double *x = (double *)r;
+    const double *y = (const double *)a;
+    for (size_t i = 0; i < sizeof(quadric) / sizeof(double); i++)
+        x[i] += y[i];
+}
+
+/* Quadric of the colour-free part reduced by eliminating the attributes at their optimum:
+ * E(p) = p^T M p + 2 r.p + k. */
+typedef struct reduced {
+    double m[6], r[3], k;
+} reduced;
+
+/* The attributes eliminated at their optimum from qa + qb (without forming the sum). */
+static void quad_reduce2(const quadric *qa, const quadric *qb, reduced *o)
+{
+    for (int i = 0; i < 6; i++)
+        o->m[i] = qa->b[i] + qb->b[i];
+    for (int i = 0; i < 3; i++)
+        o->r[i] = qa->bp[i] + qb->bp[i];
+    o->k = qa->cc + qb->cc;
+    double area = qa->area + qb->area;
+    if (area <= 0.0)
+        return;
+    double ia = 1.0 / area;
+    for (int j = 0; j < NATTR; j++) {
+        double c0 = qa->c[0 * NATTR + j] + qb->c[0 * NATTR + j];
+        double c1 = qa->c[1 * NATTR + j] + qb->c[1 * NATTR + j];
+        double c2 = qa->c[2 * NATTR + j] + qb->c[2 * NATTR + j];
+        double bs = qa->bs[j] + qb->bs[j];
+        double c0a = c0 * ia, c1a = c1 * ia, c2a = c2 * ia;
+        o->m[0] -= c0 * c0a;
+        o->m[1] -= c0 * c1a;
+        o->m[2] -= c0 * c2a;
+        o->m[3] -= c1 * c1a;
+        o->m[4] -= c1 * c2a;
+        o->m[5] -= c2 * c2a;
+        o->r[0] -= bs * c0a;
+        o->r[1] -= bs * c1a;
+        o->r[2] -= bs * c2a;
+        o->k -= bs * bs * ia;
+    }
+}
+
+static inline double reduced_eval(const reduced *e, const double p[3])
+{
+    const double *m = e->m;
+    double x = p[0], y = p[1], z = p[2];
+    double v = m[0] * x * x + m[3] * y * y + m[5] * z * z +
+               2.0 * (m[1] * x * y + m[2] * x * z + m[4] * y * z) +
+               2.0 * (e->r[0] * x + e->r[1] * y + e->r[2] * z) + e->k;
+    return v > 0.0 ? v : 0.0;
+}
+
+static inline void sym_mul(const double m[6], const double v[3], double r[3])
+{
+    r[0] = m[0] * v[0] + m[1] * v[1] + m[2] * v[2];
+    r[1] = m[1] * v[0] + m[3] * v[1] + m[4] * v[2];
+    r[2] = m[2] * v[0] + m[4] * v[1] + m[5] * v[2];
+}
+
+/* Minimum of E along the segment pa..pb. */
+static void line_min(const reduced *e, const double pa[3], const double pb[3], double p[3])
+{
+    double d[3] = {pb[0] - pa[0], pb[1] - pa[1], pb[2] - pa[2]};
+    double md[3], ma[3];
+    sym_mul(e->m, d, md);
+    sym_mul(e->m, pa, ma);
+    double den = d[0] * md[0] + d[1] * md[1] + d[2] * md[2];
+    double num = -(d[0] * (ma[0] + e->r[0]) + d[1] * (ma[1] + e->r[1]) + d[2] * (ma[2] + e->r[2]));
+    double t = 0.5;
+    if (den > 1e-300) {
+        t = num / den;
+        t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
+    }
+    for (int i = 0; i < 3; i++)
+        p[i] = pa[i] + t * d[i];
+}
+
+/* Cost of collapsing edge (a,b) and where the vertex goes. INFINITY when not allowed. */
+static double edge_cost(const qem *s, uint32_t a, uint32_t b, double p[3])
+{
+    uint8_t fa = s->vx[a].flag, fb = s->vx[b].flag;
+#ifdef HK_QEM_STATS
+    ((qem *)s)->n_cost++;
+#endif
+    if ((fa | fb) & (VF_FROZEN | VF_DEAD))
+        return INFINITY;
+    if ((fa & VF_LOCKED) && (fb & VF_LOCKED))
+        return INFINITY;
+    reduced e;
+    quad_reduce2(&s->q[a], &s->q[b], &e);
+    const double *pa = s->vx[a].pos, *pb = s->vx[b].pos;
+    if (fa & VF_LOCKED) {
+        memcpy(p, pa, 3 * sizeof(double));
+    } else if (fb & VF_LOCKED) {
+        memcpy(p, pb, 3 * sizeof(double));
+    } else {
+        const double *m = e.m;
+        double i00 = m[3] * m[5] - m[4] * m[4];
+        double i01 = m[2] * m[4] - m[1] * m[5];
+        double i02 = m[1] * m[4] - m[2] * m[3];
+        double det = m[0] * i00 + m[1] * i01 + m[2] * i02;
+        double tr = m[0] + m[3] + m[5];
+        int ok = 0;
+        if (tr > 0.0 && fabs(det) > 1e-9 * tr * tr * tr) {
+            double i11 = m[0] * m[5] - m[2] * m[2];
+            double i12 = m[1] * m[2] - m[0] * m[4];
+            double i22 = m[0] * m[3] - m[1] * m[1];
+            double id = -1.0 / det;
+            p[0] = (i00 * e.r[0] + i01 * e.r[1] + i02 * e.r[2]) * id;
+            p[1] = (i01 * e.r[0] + i11 * e.r[1] + i12 * e.r[2]) * id;
+            p[2] = (i02 * e.r[0] + i12 * e.r[1] + i22 * e.r[2]) * id;
+            /* A solution far off the edge means a nearly singular system: distrust it. */
+            double mid[3], d2 = 0.0, l2 = 0.0;
+            for (int i = 0; i < 3; i++) {
+                mid[i] = 0.5 * (pa[i] + pb[i]);
+                d2 += (p[i] - mid[i]) * (p[i] - mid[i]);
+                l2 += (pb[i] - pa[i]) * (pb[i] - pa[i]);
+            }
+            ok = d2 <= l2 && isfinite(p[0] + p[1] + p[2]);
+        }
+        if (!ok)
+            line_min(&e, pa, pb, p);
+    }
+    return reduced_eval(&e, p);
+}
+
+/* Optimal attributes at p for quadric q. */
+static void quad_attr(const quadric *q, const double p[3], float out[NATTR])
+{
+    if (q->area <= 0.0)
+        return;
+    for (int j = 0; j < NATTR; j++) {
+        double v = q->c[0 * NATTR + j] * p[0] + q->c[1 * NATTR + j] * p[1] +
+                   q->c[2 * NATTR + j] * p[2] + q->bs[j];
+        out[j] = (float)(-v / q->area);
+    }
+}
+
+/* Area-weighted face quadric with linear colour gradients, added to each corner. */
+static void add_face_quadric(qem *s, uint32_t t)
+{
+    const uint32_t *v = s->tx[t].v;
+    const double *p0 = s->vx[v[0]].pos, *p1 = s->vx[v[1]].pos,
+                 *p2 = s->vx[v[2]].pos;
+    double e1[3], e2[3], n[3];
+    for (int i = 0; i < 3; i++) {
+        e1[i] = p1[i] - p0[i];
+        e2[i] = p2[i] - p0[i];
+    }
+    n[0] = e1[1] * e2[2] - e1[2] * e2[1];
+    n[1] = e1[2] * e2[0] - e1[0] * e2[2];
+    n[2] = e1[0] * e2[1] - e1[1] * e2[0];
+    double len2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+    if (!(len2 > 1e-24))
+        return;
+    double len = sqrt(len2), area = 0.5 * len;
+    for (int i = 0; i < 3; i++)
+        n[i] /= len;
+    double d0 = -(n[0] * p0[0] + n[1] * p0[1] + n[2] * p0[2]);
+    quadric f;
+    memset(&f, 0, sizeof(f));
+    f.b[0] = n[0] * n[0];
+    f.b[1] = n[0] * n[1];
+    f.b[2] = n[0] * n[2];
+    f.b[3] = n[1] * n[1];
+    f.b[4] = n[1] * n[2];
+    f.b[5] = n[2] * n[2];
+    f.bp[0] = d0 * n[0];
+    f.bp[1] = d0 * n[1];
+    f.bp[2] = d0 * n[2];
+    f.cc = d0 * d0;
+    /* g.e1 = ds1, g.e2 = ds2 with g in the plane: g = al e1 + be e2 (Gram system, det = len2). */
+    double g11 = e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2];
+    double g12 = e1[0] * e2[0] + e1[1] * e2[1] + e1[2] * e2[2];
+    double g22 = e2[0] * e2[0] + e2[1] * e2[1] + e2[2] * e2[2];
+    double idet = 1.0 / len2;
+    const float *s0 = s->attr + 3 * (size_t)v[0], *s1 = s->attr + 3 * (size_t)v[1],
+                *s2 = s->attr + 3 * (size_t)v[2];
+    for (int j = 0; j < NATTR; j++) {
+        double ds1 = (double)s1[j] - s0[j], ds2 = (double)s2[j] - s0[j];
+        double al = (g22 * ds1 - g12 * ds2) * idet;
+        double be = (g11 * ds2 - g12 * ds1) * idet;
+        double g[3] = {al * e1[0] + be * e2[0], al * e1[1] + be * e2[1], al * e1[2] + be * e2[2]};
+        double dj = s0[j] - (g[0] * p0[0] + g[1] * p0[1] + g[2] * p0[2]);
+        f.b[0] += g[0] * g[0];
+        f.b[1] += g[0] * g[1];
+        f.b[2] += g[0] * g[2];
+        f.b[3] += g[1] * g[1];
+        f.b[4] += g[1] * g[2];
+        f.b[5] += g[2] * g[2];
+        f.c[0 * NATTR + j] = -g[0];
+        f.c[1 * NATTR + j] = -g[1];
+        f.c[2 * NATTR + j] = -g[2];
+        f.bp[0] += dj * g[0];
+        f.bp[1] += dj * g[1];
+        f.bp[2] += dj * g[2];
+        f.bs[j] = -dj;
+        f.cc += dj * dj;
+    }
+    f.area = 1.0;
+    double *fx = (double *)&f;
+    for (size_t i = 0; i < sizeof(quadric) / sizeof(double); i++)
+        fx[i] *= area;
+    for (int k = 0; k < 3; k++)
+        quad_add(&s->q[v[k]], &f);
+}
+
+/* Plane through boundary edge a->b perpendicular to its triangle, weighted by |ab|^2. */
+static void add_boundary_plane(qem *s, uint32_t t, uint32_t a, uint32_t b)
+{
+    const uint32_t *v = s->tx[t].v;
+    const double *p0 = s->vx[v[0]].pos, *p1 = s->vx[v[1]].pos,
+                 *p2 = s->vx[v[2]].pos;
+    const double *pa = s->vx[a].pos, *pb = s->vx[b].pos;
+    double e1[3], e2[3], n[3], e[3], m[3];
+    for (int i = 0; i < 3; i++) {
+        e1[i] = p1[i] - p0[i];
+        e2[i] = p2[i] - p0[i];
+        e[i] = pb[i] - pa[i];
+    }
+    n[0] = e1[1] * e2[2] - e1[2] * e2[1];
+    n[1] = e1[2] * e2[0] - e1[0] * e2[2];
+    n[2] = e1[0] * e2[1] - e1[1] * e2[0];
+    m[0] = e[1] * n[2] - e[2] * n[1];
+    m[1] = e[2] * n[0] - e[0] * n[2];
+    m[2] = e[0] * n[1] - e[1] * n[0];
+    double ml = sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
+    if (!(ml > 1e-300))
+        return;
+    for (int i = 0; i < 3; i++)
+        m[i] /= ml;
+    double w = s->o.boundary_weight * (e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+    double d = -(m[0] * pa[0] + m[1] * pa[1] + m[2] * pa[2]);
+    uint32_t ends[2] = {a, b};
+    for (int k = 0; k < 2; k++) {
+        quadric *q = &s->q[ends[k]];
+        q->b[0] += w * m[0] * m[0];
+        q->b[1] += w * m[0] * m[1];
+        q->b[2] += w * m[0] * m[2];
+        q->b[3] += w * m[1] * m[1];
+        q->b[4] += w * m[1] * m[2];
+        q->b[5] += w * m[2] * m[2];
+        q->bp[0] += w * d * m[0];
+        q->bp[1] += w * d * m[1];
+        q->bp[2] += w * d * m[2];
+        q->cc += w * d * d;
+    }
+}
+
+/* ---- neighbourhoods ------------------------------------------------------------------------ */
+/* Rescans v's edges; sets best[v] and the heap key. */
+/* Distinct neighbours of v into sc (costs unset), prefetching their quadrics: the evaluations
+ * that follow then overlap their cache misses instead of taking them one by one. */
+static int gather_ring(qem *s, uint32_t v, scratch *sc)
+{
+    sc->n = 0;
+    uint32_t st = next_stamp(s);
+    s->vx[v].mark = st;
+    FOR_TRIS(s, v, c)
+    {
+        const uint32_t *t = s->tx[c / 3].v;
+        for (int k = 0; k < 3; k++) {
+            uint32_t w = t[k];
+            if (s->vx[w].mark == st)
+                continue;
+            s->vx[w].mark = st;
+            const char *qa = (const char *)&s->q[w];
+            __builtin_prefetch(qa);
+            __builtin_prefetch(qa + 64);
+            __builtin_prefetch(qa + 128);
+            if (scratch_push(sc, w, 0.0))
+                return -1;
+        }
+    }
+    return 0;
+}
+
+/* Costs of all edges of v into sc; sets best, sec and the heap key of v. */
+static int rescan_into(qem *s, uint32_t v, scratch *sc)
+{
+    if (gather_ring(s, v, sc))
+        return -1;
+    double bestc = INFINITY, secc = INFINITY;
+    uint32_t bestw = NONE;
+    double p[3];
+    for (uint32_t i = 0; i < sc->n; i++) {
+        uint32_t w = sc->v[i];
+        double cost = edge_cost(s, v, w, p);
+        sc->cost[i] = cost;
+        if (cost < bestc || (cost == bestc && w < bestw)) {
+            secc = bestc;
+            bestc = cost;
+            bestw = w;
+        } else if (cost < secc) {
+            secc = cost;
+        }
+    }
+    s->vx[v].best = bestw;
+    s->vx[v].sec = secc;
+    s->vx[v].flag &= ~(uint32_t)VF_STALE;
+    heap_set(s, v, bestc);
+    return 0;
+}
+
+static int rescan(qem *s, uint32_t v) { return rescan_into(s, v, &s->cand); }
+
+/* Link condition and boundary rules for collapsing (x,y). */
+static int link_ok(qem *s, uint32_t x, uint32_t y)
+{
+    uint32_t s1 = next_stamp(s);
+    uint32_t s2 = next_stamp(s);
+    uint32_t nx = 0, wings = 0, common = 0, yonly = 0;
+    s->vx[x].mark = s1;
+    FOR_TRIS(s, x, c)
+    {
+        const uint32_t *t = s->tx[c / 3].v;
+        if (t[0] == y || t[1] == y || t[2] == y)
+            wings++;
+        for (int k = 0; k < 3; k++)
+            if (s->vx[t[k]].mark != s1) {
+                s->vx[t[k]].mark = s1;
+                nx++;
+            }
+    }
+    FOR_TRIS(s, y, c)
+    {
+        const uint32_t *t = s->tx[c / 3].v;
+        for (int k = 0; k < 3; k++) {
+            uint32_t w = t[k];
+            if (w == x || w == y)
+                continue;
+            if (s->vx[w].mark == s1) {
+                common++;
+                s->vx[w].mark = s2;
+            } else if (s->vx[w].mark != s2) {
+                s->vx[w].mark = s2;
+                yonly++;
+            }
+        }
+    }
+    if (wings == 0 || wings > 2 || common != wings)
+        return 0;
+    uint32_t ring = (nx - 1) + yonly; /* nx counted y */
+    if (wings == 2) {
+        if ((s->vx[x].flag & VF_BOUNDARY) && (s->vx[y].flag & VF_BOUNDARY))
+            return 0;
+        return ring >= 3;
+    }
+    return ring >= 2;
+}
+
+/* No neighbouring triangle of x (other than those on edge xy) may fold or turn into a sliver
+ * when x moves to p. */
+static int flips_ok(qem *s, uint32_t x, uint32_t y, const double p[3])
+{
+    FOR_TRIS(s, x, c)
+    {
+        uint32_t t = c / 3, k = c % 3;
+        const uint32_t *tv = s->tx[t].v;
+        if (tv[0] == y || tv[1] == y || tv[2] == y)
+            continue;
+        const double *a = s->vx[tv[(k + 1) % 3]].pos;
+        const double *b = s->vx[tv[(k + 2) % 3]].pos;
+        const double *o = s->vx[x].pos;
+        double ab[3], ao[3], ap[3], n0[3], n1[3];
+        for (int i = 0; i < 3; i++) {
+            ab[i] = b[i] - a[i];
+            ao[i] = o[i] - a[i];
+            ap[i] = p[i] - a[i];
+        }
+        n0[0] = ab[1] * ao[2] - ab[2] * ao[1];
+        n0[1] = ab[2] * ao[0] - ab[0] * ao[2];
+        n0[2] = ab[0] * ao[1] - ab[1] * ao[0];
+        n1[0] = ab[1] * ap[2] - ab[2] * ap[1];
+        n1[1] = ab[2] * ap[0] - ab[0] * ap[2];
+        n1[2] = ab[0] * ap[1] - ab[1] * ap[0];
+        double l0 = n0[0] * n0[0] + n0[1] * n0[1] + n0[2] * n0[2];
+        double l1 = n1[0] * n1[0] + n1[1] * n1[1] + n1[2] * n1[2];
+        if (!(l1 > 0.0))
+            return 0;
+        double dot = n0[0] * n1[0] + n0[1] * n1[1] + n0[2] * n1[2];
+        if (l0 > 0.0 && dot < QEM_MIN_COS * sqrt(l0 * l1))
+            return 0;
+        /* quality 2*sqrt(3)*|n| / sum of squared edges */
+        double ab2 = ab[0] * ab[0] + ab[1] * ab[1] + ab[2] * ab[2];
+        double e1 = ap[0] * ap[0] + ap[1] * ap[1] + ap[2] * ap[2];
+        double bp2 = (p[0] - b[0]) * (p[0] - b[0]) + (p[1] - b[1]) * (p[1] - b[1]) +
+                     (p[2] - b[2]) * (p[2] - b[2]);
+        double q1 = 3.4641016151377544 * sqrt(l1) / (ab2 + e1 + bp2);
+        if (q1 < QEM_MIN_QUALITY) {
+            double e0 = ao[0] * ao[0] + ao[1] * ao[1] + ao[2] * ao[2];
+            double bo2 = (o[0] - b[0]) * (o[0] - b[0]) + (o[1] - b[1]) * (o[1] - b[1]) +
+                         (o[2] - b[2]) * (o[2] - b[2]);
+            double q0 = 3.4641016151377544 * sqrt(l0) / (ab2 + e0 + bo2);
+            if (q1 < q0)
+                return 0;
+        }
+    }
+    return 1;
+}
+
+/* Whether (x,y) may collapse now; p receives the position. */
+static int collapse_ok(qem *s, uint32_t x, uint32_t y, double p[3], double *cost)
+{
+    *cost = edge_cost(s, x, y, p);
+    if (!(*cost < INFINITY))
+        return 0;
+    if (s->max_err2 > 0.0) {
+        double a = s->q[x].area + s->q[y].area;
+        if (a > 0.0 && *cost / a > s->max_err2)
+            return 0;
+    }
+    if (s->o.preserve_topology && !link_ok(s, x, y))
+        return 0;
+    if (s->o.check_flips && (!flips_ok(s, x, y, p) || !flips_ok(s, y, x, p)))
+        return 0;
+    return 1;
+}
+
+/* Collapses (x,y) into the survivor at p. Returns the survivor. */
+static uint32_t collapse(qem *s, uint32_t x, uint32_t y, const double p[3], double cost)
+{
+    uint32_t u = x, v = y;
+    if ((s->vx[y].flag & VF_LOCKED) && !(s->vx[x].flag & VF_LOCKED)) {
+        u = y;
+        v = x;
+    }
+    double area = s->q[u].area + s->q[v].area;
+    if (area > 0.0 && cost / area > s->worst)
+        s->worst = cost / area;
+    quad_add(&s->q[u], &s->q[v]);
+    double *pu = s->vx[u].pos;
+    if (pu[0] != p[0] || pu[1] != p[1] || pu[2] != p[2] || !(s->vx[u].flag & VF_LOCKED)) {
+        memcpy(pu, p, 3 * sizeof(double));
+        s->vx[u].flag |= VF_MOVED;
+    }
+    /* The survivor's colour becomes the quadric optimum unless it kept its input position. */
+    if (s->vx[u].flag & VF_MOVED)
+        quad_attr(&s->q[u], p, s->attr + 3 * (size_t)u);
+    s->vx[u].flag |= (uint8_t)(s->vx[v].flag & VF_BOUNDARY);
+
+    uint32_t *tail = NULL;
+    FOR_TRIS(s, v, c)
+    {
+        uint32_t t = c / 3;
+        uint32_t *tv = s->tx[t].v;
+        if (tv[0] == u || tv[1] == u || tv[2] == u) {
+            s->tx[t].dead = 1;
+            s->alive_faces--;
+            continue; /* the macro unlinks it */
+        }
+        tv[c % 3] = u;
+        tail = &s->tx[(c) / 3].next[(c) % 3];
+    }
+    if (tail) {
+        *tail = s->vx[u].first;
+        s->vx[u].first = s->vx[v].first;
+    }
+    s->vx[v].first = NONE;
+    s->vx[v].flag |= VF_DEAD;
+    heap_remove(s, v);
+    s->collapses++;
+
+    /* Survivor: all its edges changed. */
+    if (rescan_into(s, u, &s->ring))
+        return NONE;
+    for (uint32_t i = 0; i < s->ring.n; i++) {
+        uint32_t w = s->ring.v[i];
+        double cw = s->ring.cost[i];
+        if (s->vx[w].flag & (VF_DEAD | VF_FROZEN))
+            continue;
+        double kw = heap_key(s, w);
+        uint32_t bw = s->vx[w].best;
+        if (bw == u || bw == v) {
+            /* Its best edge changed; its other edges cost at least sec[w]. */
+            if (cw <= s->vx[w].sec) {
+                s->vx[w].best = u;
+                heap_set(s, w, cw);
+            } else {
+                s->vx[w].flag |= VF_STALE;
+                heap_set(s, w, s->vx[w].sec);
+            }
+        } else if (cw < kw || (cw == kw && cw < INFINITY && u < bw)) {
+            s->vx[w].best = u;
+            s->vx[w].sec = kw;
+            s->vx[w].flag &= ~(uint32_t)VF_STALE;
+            heap_set(s, w, cw);
+        } else if (cw < s->vx[w].sec) {
+            s->vx[w].sec = cw;
+        }
+    }
+    return u;
+}
+
+/* After (x, best[x]) was refused: the cheapest edge of x that is allowed now, or none. */
+static int rescan_valid(qem *s, uint32_t x)
+{
+    s->cand.n = 0;
+    uint32_t st = next_stamp(s);
+    s->vx[x].mark = st;
+    double p[3];
+    FOR_TRIS(s, x, c)
+    {
+        const uint32_t *t = s->tx[c / 3].v;
+        for (int k = 0; k < 3; k++) {
+            uint32_t w = t[k];
+            if (s->vx[w].mark == st)
+                continue;
+            s->vx[w].mark = st;
+            double cw = edge_cost(s, x, w, p);
+            if (cw < INFINITY && scratch_push(&s->cand, w, cw))
+                return -1;
+        }
+    }
+    /* Candidates in ascending (cost, index) order: tiny lists, insertion sort. */
+    for (uint32_t i = 1; i < s->cand.n; i++) {
+        uint32_t vi = s->cand.v[i];
+        double ci = s->cand.cost[i];
+        uint32_t j = i;
+        while (j > 0 && (s->cand.cost[j - 1] > ci ||
+                         (s->cand.cost[j - 1] == ci && s->cand.v[j - 1] > vi))) {
+            s->cand.v[j] = s->cand.v[j - 1];
+            s->cand.cost[j] = s->cand.cost[j - 1];
+            j--;
+        }
+        s->cand.v[j] = vi;
+        s->cand.cost[j] = ci;
+    }
+    s->vx[x].flag &= ~(uint32_t)VF_STALE;
+    for (uint32_t i = 0; i < s->cand.n; i++) {
+        uint32_t w = s->cand.v[i];
+        double cw;
+        /* candidate list is consumed in order; collapse_ok reuses marks, not cand */
+        if (collapse_ok(s, x, w, p, &cw)) {
+            s->vx[x].best = w;
+            heap_set(s, x, cw);
+            return 0;
+        }
+    }
+    s->vx[x].best = NONE;
+    heap_remove(s, x);
+    return 0;
+}
+
+/* ---- setup ------------------------------------------------------------------------------------ */
+/* Classifies every vertex from its triangle fan: boundary, or frozen when an edge has more than
+ * two triangles or inconsistent orientation, or the fan is pinched. */
+static int classify(qem *s)
+{
+    uint32_t *cnt_f = NULL; /* per ring vertex: edges v->w and w->v seen */
+    uint32_t *cnt_b = NULL;
+    uint32_t *ringv = NULL, *tris = NULL;
+    uint32_t cap = 0;
+    int rc = 0;
+    for (uint32_t v = 0; v < s->nv; v++) {
+        uint32_t st = next_stamp(s);
+        uint32_t nr = 0, ntri = 0;
+        FOR_TRIS(s, v, c)
+        {
+            const uint32_t *t = s->tx[c / 3].v;
+            uint32_t k = c % 3;
+            uint32_t ws[2] = {t[(k + 1) % 3], t[(k + 2) % 3]};
+            if (ntri + 1 > cap || nr + 2 > cap) {
+                uint32_t ncap = cap ? 2 * cap : 64;
+                uint32_t *a = realloc(cnt_f, ncap * sizeof(*a));
+                if (a)
+                    cnt_f = a;
+                uint32_t *b = realloc(cnt_b, ncap * sizeof(*b));
+                if (b)
+                    cnt_b = b;
+                uint32_t *r = realloc(ringv, ncap * sizeof(*r));
+                if (r)
+                    ringv = r;
+                uint32_t *tt = realloc(tris, ncap * sizeof(*tt));
+                if (tt)
+                    tris = tt;
+                if (!a || !b || !r || !tt) {
+                    rc = -2;
+                    goto done;
+                }
+                cap = ncap;
+            }
+            tris[ntri++] = c;
+            for (int j = 0; j < 2; j++) {
+                uint32_t w = ws[j];
+                if (s->vx[w].mark != st) {
+                    s->vx[w].mark = st;
+                    ringv[nr] = w;
+                    cnt_f[nr] = cnt_b[nr] = 0;
+                    nr++;
+                }
+                /* find w's slot: ring lists are short */
+                for (uint32_t i = 0; i < nr; i++)
+                    if (ringv[i] == w) {
+                        if (j == 0)
+                            cnt_f[i]++;
+                        else
+                            cnt_b[i]++;
+                        break;
+                    }
+            }
+        }
+        if (ntri == 0)
+            continue;
+        uint32_t nbound = 0;
+        int frozen = 0;
+        for (uint32_t i = 0; i < nr; i++) {
+            uint32_t tot = cnt_f[i] + cnt_b[i];
+            if (tot == 1)
+                nbound++;
+            else if (!(cnt_f[i] == 1 && cnt_b[i] == 1))
+                frozen = 1;
+        }
+        if (nbound > 2)
+            frozen = 1;
+        if (!frozen) {
+            /* Walk the fan from a triangle whose incoming edge (prev->v) is a boundary, or from
+             * the first; a single fan visits every triangle. */
+            uint32_t start = 0;
+            if (nbound) {
+                for (uint32_t i = 0; i < ntri; i++) {
+                    const uint32_t *t = s->tx[tris[i] / 3].v;
+                    uint32_t pv = t[(tris[i] % 3 + 2) % 3];
+                    int has_pair = 0;
+                    for (uint32_t j = 0; j < ntri && !has_pair; j++) {
+                        const uint32_t *u = s->tx[tris[j] / 3].v;
+                        if (u[(tris[j] % 3 + 1) % 3] == pv)
+                            has_pair = 1;
+                    }
+                    if (!has_pair) {
+                        start = i;
+                        break;
+                    }
+                }
+            }
+            uint32_t cur = start, steps = 1;
+            for (;;) {
+                const uint32_t *t = s->tx[tris[cur] / 3].v;
+                uint32_t nx = t[(tris[cur] % 3 + 1) % 3];
+                uint32_t nxt = NONE;
+                for (uint32_t j = 0; j < ntri; j++) {
+                    const uint32_t *u = s->tx[tris[j] / 3].v;
+                    if (u[(tris[j] % 3 + 2) % 3] == nx) {
+                        nxt = j;
+                        break;
+                    }
+                }
+                if (nxt == NONE || nxt == start || steps > ntri)
+                    break;
+                cur = nxt;
+                steps++;
+            }
+            if (steps != ntri)
+                frozen = 1;
+        }
+        if (nbound)
+            s->vx[v].flag |= VF_BOUNDARY;
+        if (frozen)
+            s->vx[v].flag |= VF_FROZEN;
+        if (nbound && s->o.lock_boundary)
+            s->vx[v].flag |= VF_LOCKED;
+    }
+done:
+    free(cnt_f);
+    free(cnt_b);
+    free(ringv);
+    free(tris);
+    return rc;
+}
+
+static void qem_free(qem *s)
+{
+    free(s->vx);
+    free(s->tx);
+    free(s->attr);
+    free(s->q);
+    free(s->heap_mem);
+    free(s->ring.v);
+    free(s->ring.cost);
+    free(s->cand.v);
+    free(s->cand.cost);
+}
+
+int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t vertex_count,
+                    const uint32_t *triangles, uint32_t triangle_count, const hk_qem_opts *opts,
+                    hk_simplify_result *out, char *err, size_t err_size)
+{
+    memset(out, 0, sizeof(*out));
+    if (!opts || !(opts->color_weight >= 0.0) || !(opts->boundary_weight >= 0.0) ||
+        !(opts->ratio >= 0.0 && opts->ratio <= 1.0) || !(opts->max_error >= 0.0)) {
+        set_err(err, err_size, "simplify.qem: invalid options (weights and max_error must be "
+                               ">= 0, ratio in [0,1])");
+        return -1;
+    }
+    if (vertex_count > 0 && !positions) {
+        set_err(err, err_size, "simplify.qem: mesh has %u vertices but no positions", vertex_count);
+        return -1;
+    }
+    if ((size_t)triangle_count * 3 >= (size_t)UINT32_MAX) {
+        set_err(err, err_size, "simplify.qem: too many triangles (%u)", triangle_count);
+        return -1;
+    }
+    for (uint32_t t = 0; t < triangle_count; t++)
+        for (int k = 0; k < 3; k++)
+            if (triangles[3 * (size_t)t + k] >= vertex_count) {
+                set_err(err, err_size,
+                        "simplify.qem: triangle %u corner %d references vertex %u, expected an "
+                        "index below the vertex count %u",
+                        t, k, triangles[3 * (size_t)t + k], vertex_count);
+                return -1;
+            }
+    for (size_t i = 0; i < 3 * (size_t)vertex_count; i++)
+        if (!isfinite(positions[i])) {
+            set_err(err, err_size, "simplify.qem: vertex %zu has a non-finite coordinate", i / 3);
+            return -1;
+        }
+
+    qem s;
+    memset(&s, 0, sizeof(s));
+    s.o = *opts;
+    s.nv = vertex_count;
+    s.nt = triangle_count;
+    size_t nv = vertex_count, nt = triangle_count;
+    s.vx = calloc(nv ? nv : 1, sizeof(vert));
+    s.tx = calloc(nt ? nt : 1, sizeof(tri));
+    s.attr = calloc(nv ? nv * 3 : 1, sizeof(float));
+    s.q = aligned_alloc(64, (nv ? nv : 1) * sizeof(quadric));
+    /* C11 aligned_alloc wants a size that is a multiple of the alignment. */
+    s.heap_mem = aligned_alloc(64, (((nv ? nv : 1) + 4) * sizeof(heap_item) + 63) / 64 * 64);
+    s.heap = s.heap_mem ? s.heap_mem + 3 : NULL;
+    if (!s.vx || !s.tx || !s.attr || !s.q || !s.heap) {
+        qem_free(&s);
+        set_err(err, err_size, "simplify.qem: out of memory for %u vertices", vertex_count);
+        return -2;
+    }
+    memset(s.q, 0, (nv ? nv : 1) * sizeof(quadric));
+    for (size_t t = 0; t < nt; t++)
+        for (int k = 0; k < 3; k++)
+            s.tx[t].v[k] = triangles[3 * t + k];
+
+    /* Normalise: centre of the bounding box, unit = mean edge length. */
+    double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+    for (size_t i = 0; i < nv; i++)
+        for (int k = 0; k < 3; k++) {
+            double x = positions[3 * i + k];
+            lo[k] = x < lo[k] ? x : lo[k];
+            hi[k] = x > hi[k] ? x : hi[k];
+        }
+    for (int k = 0; k < 3; k++)
+        s.center[k] = nv ? 0.5 * (lo[k] + hi[k]) : 0.0;
+    double esum = 0.0;
+    size_t ecount = 0;
+    s.alive_faces = 0;
+    for (size_t t = 0; t < nt; t++) {
+        const uint32_t *v = s.tx[t].v;
+        if (v[0] == v[1] || v[1] == v[2] || v[0] == v[2]) {
+            s.tx[t].dead = 1;
+            continue;
+        }
+        s.alive_faces++;
+        for (int k = 0; k < 3; k++) {
+            const double *a = positions + 3 * (size_t)v[k], *b = positions + 3 * (size_t)v[(k + 1) % 3];
+            double d2 = (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                        (a[2] - b[2]) * (a[2] - b[2]);
+            esum += sqrt(d2);
+            ecount++;
+        }
+    }
+    s.scale = ecount && esum > 0.0 ? esum / (double)ecount : 1.0;
+    double inv = 1.0 / s.scale;
+    for (size_t i = 0; i < nv; i++)
+        for (int k = 0; k < 3; k++)
+            s.vx[i].pos[k] = (positions[3 * i + k] - s.center[k]) * inv;
+    /* A zero weight would lose the colours entirely; a tiny one keeps them solvable. */
+    s.weight = opts->color_weight > 1e-6 ? opts->color_weight : 1e-6;
+    if (colors)
+        for (size_t i = 0; i < 3 * nv; i++)
+            s.attr[i] = (float)(colors[i] / 255.0 * s.weight);
+    s.max_err2 = opts->max_error > 0.0 ? (opts->max_error * inv) * (opts->max_error * inv) : 0.0;
+
+    /* Corner lists in ascending corner order. */
+    for (size_t i = 0; i < nv; i++)
+        s.vx[i].first = NONE;
+    for (size_t c = 3 * nt; c-- > 0;) {
+        if (s.tx[c / 3].dead) {
+            s.tx[(c) / 3].next[(c) % 3] = NONE;
+            continue;
+        }
+        uint32_t v = s.tx[c / 3].v[c % 3];
+        s.tx[(c) / 3].next[(c) % 3] = s.vx[v].first;
+        s.vx[v].first = (uint32_t)c;
+    }
+    int rc = classify(&s);
+    if (rc) {
+        qem_free(&s);
+        set_err(err, err_size, "simplify.qem: out of memory");
+        return rc;
+    }
+    for (size_t t = 0; t < nt; t++)
+        if (!s.tx[t].dead)
+            add_face_quadric(&s, (uint32_t)t);
+    if (opts->boundary_weight > 0.0) {
+        /* A directed edge a->b is on the boundary when no triangle of b runs b->a. */
+        for (size_t t = 0; t < nt; t++) {
+            if (s.tx[t].dead)
+                continue;
+            const uint32_t *v = s.tx[t].v;
+            for (int k = 0; k < 3; k++) {
+                uint32_t a = v[k], b = v[(k + 1) % 3];
+                if (!(s.vx[a].flag & VF_BOUNDARY) || !(s.vx[b].flag & VF_BOUNDARY))
+                    continue;
+                int twin = 0;
+                for (uint32_t c = s.vx[b].first; c != NONE && !twin; c = s.tx[(c) / 3].next[(c) % 3]) {
+                    const uint32_t *u = s.tx[c / 3].v;
+                    if (u[(c % 3 + 1) % 3] == a)
+                        twin = 1;
+                }
+                if (!twin)
+                    add_boundary_plane(&s, (uint32_t)t, a, b);
+            }
+        }
+    }
+
+    /* Initial keys: every edge once (from its lower vertex), minimum kept at both ends. */
+    for (size_t i = 0; i < nv; i++) {
+        s.vx[i].best = NONE;
+        s.vx[i].hpos = NONE;
+    }
+    double *key = malloc((nv ? nv : 1) * sizeof(double));
+    if (!key) {
+        qem_free(&s);
+        set_err(err, err_size, "simplify.qem: out of memory");
+        return -2;
+    }
+    for (size_t i = 0; i < nv; i++)
+        key[i] = s.vx[i].sec = INFINITY;
+    for (uint32_t v = 0; v < s.nv; v++) {
+        uint32_t st = next_stamp(&s);
+        s.vx[v].mark = st;
+        double p[3];
+        for (uint32_t c = s.vx[v].first; c != NONE; c = s.tx[(c) / 3].next[(c) % 3]) {
+            const uint32_t *t = s.tx[c / 3].v;
+            for (int k = 0; k < 3; k++) {
+                uint32_t w = t[k];
+                if (w < v || s.vx[w].mark == st)
+                    continue;
+                s.vx[w].mark = st;
+                double cost = edge_cost(&s, v, w, p);
+                if (cost < key[v] || (cost == key[v] && w < s.vx[v].best)) {
+                    s.vx[v].sec = key[v];
+                    key[v] = cost;
+                    s.vx[v].best = w;
+                } else if (cost < s.vx[v].sec) {
+                    s.vx[v].sec = cost;
+                }
+                if (cost < key[w] || (cost == key[w] && v < s.vx[w].best)) {
+                    s.vx[w].sec = key[w];
+                    key[w] = cost;
+                    s.vx[w].best = v;
+                } else if (cost < s.vx[w].sec) {
+                    s.vx[w].sec = cost;
+                }
+            }
+        }
+    }
+    s.hn = 0;
+    for (uint32_t v = 0; v < s.nv; v++)
+        if (key[v] < INFINITY) {
+            s.heap[s.hn].key = key[v];
+            s.heap[s.hn].v = v;
+            s.vx[v].hpos = s.hn++;
+        }
+    free(key);
+    if (s.hn > 1)
+        for (uint32_t i = (s.hn - 2) / 4 + 1; i-- > 0;)
+            heap_down(&s, i);
+
+    uint32_t target = opts->target_faces;
+    if (opts->ratio > 0.0)
+        target = (uint32_t)floor(opts->ratio * (double)s.alive_faces + 0.5);
+
+    while (s.alive_faces > target && s.hn > 0) {
+        uint32_t x = s.heap[0].v;
+#ifdef HK_QEM_STATS
+        s.n_pop++;
+        if (s.vx[x].flag & VF_STALE)
+            s.n_stale++;
+#endif
+        if (s.vx[x].flag & VF_STALE) {
+            if (rescan(&s, x)) {
+                rc = -2;
+                break;
+            }
+            continue;
+        }
+        uint32_t y = s.vx[x].best;
+        double p[3], cost;
+        if (y == NONE || !collapse_ok(&s, x, y, p, &cost)) {
+#ifdef HK_QEM_STATS
+            s.n_reject++;
+#endif
+            if (rescan_valid(&s, x)) {
+                rc = -2;
+                break;
+            }
+            continue;
+        }
+        if (collapse(&s, x, y, p, cost) == NONE) {
+            rc = -2;
+            break;
+        }
+    }
+    if (rc) {
+        qem_free(&s);
+        set_err(err, err_size, "simplify.qem: out of memory");
+        return rc;
+    }
+
+    /* Compact: live vertices in input order, live triangles in input order. */
+    uint32_t *remap = malloc((nv ? nv : 1) * sizeof(uint32_t));
+    if (!remap) {
+        qem_free(&s);
+        set_err(err, err_size, "simplify.qem: out of memory");
+        return -2;
+    }
+    for (size_t i = 0; i < nv; i++)
+        remap[i] = NONE;
+    uint32_t nfo = 0;
+    for (size_t t = 0; t < nt; t++)
+        if (!s.tx[t].dead) {
+            nfo++;
+            for (int k = 0; k < 3; k++)
+                remap[s.tx[t].v[k]] = 0;
+        }
+    uint32_t nvo = 0;
+    for (size_t i = 0; i < nv; i++)
+        if (remap[i] == 0)
+            remap[i] = nvo++;
+    out->positions = malloc((nvo ? nvo : 1) * 3 * sizeof(double));
+    out->triangles = malloc((nfo ? nfo : 1) * 3 * sizeof(uint32_t));
+    out->source_vertex = malloc((nvo ? nvo : 1) * sizeof(uint32_t));
+    out->colors = colors ? malloc((nvo ? nvo : 1) * 3) : NULL;
+    if (!out->positions || !out->triangles || !out->source_vertex || (colors && !out->colors)) {
+        hk_simplify_result_free(out);
+        free(remap);
+        qem_free(&s);
+        set_err(err, err_size, "simplify.qem: out of memory");
+        return -2;
+    }
+    for (size_t i = 0; i < nv; i++) {
+        uint32_t o = remap[i];
+        if (o == NONE)
+            continue;
+        out->source_vertex[o] = (uint32_t)i;
+        int moved = (s.vx[i].flag & VF_MOVED) != 0;
+        for (int k = 0; k < 3; k++)
+            out->positions[3 * (size_t)o + k] =
+                moved ? s.vx[i].pos[k] * s.scale + s.center[k] : positions[3 * i + k];
+        if (colors)
+            for (int k = 0; k < 3; k++) {
+                if (!moved) {
+                    out->colors[3 * (size_t)o + k] = colors[3 * i + k];
+                    continue;
+                }
+                double c = s.attr[3 * i + k] / s.weight * 255.0;
+                c = c < 0.0 ? 0.0 : (c > 255.0 ? 255.0 : c);
+                out->colors[3 * (size_t)o + k] = (uint8_t)(c + 0.5);
+            }
+    }
+    uint32_t j = 0;
+    for (size_t t = 0; t < nt; t++)
+        if (!s.tx[t].dead) {
+            for (int k = 0; k < 3; k++)
+                out->triangles[3 * (size_t)j + k] = remap[s.tx[t].v[k]];
+            j++;
+        }
+#ifdef HK_QEM_STATS
+    fprintf(stderr, "qem: pops %llu stale %llu rejects %llu costs %llu collapses %u\n",
+            (unsigned long long)s.n_pop, (unsigned long long)s.n_stale,
+            (unsigned long long)s.n_reject, (unsigned long long)s.n_cost, s.collapses);
+#endif
+    out->vertex_count = nvo;
+    out->triangle_count = nfo;
+    out->max_error = sqrt(s.worst) * s.scale;
+    out->collapses = s.collapses;
+    free(remap);
+    qem_free(&s);
+    return 0;
+}

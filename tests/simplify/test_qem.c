@@ -1,0 +1,281 @@
+/* simplify.qem core: geometry, boundaries, colour, topology and determinism on synthetic
+ * meshes whose exact answer is known. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <cmocka.h>
+
+#include "hk_simplify_testutil.h"
+
+#include <stdio.h>
+
+static void test_sphere_radius(void **state)
+{
+    (void)state;
+    stm_mesh m;
+    assert_int_equal(stm_icosphere(&m, 6), 0); /* 81920 triangles */
+    hk_qem_opts o;
+    hk_qem_opts_default(&o);
+    o.ratio = 0.01;
+    hk_simplify_result r;
+    char err[256];
+    assert_int_equal(hk_qem_simplify(m.pos, NULL, m.nv, m.tri, m.nt, &o, &r, err, sizeof(err)), 0);
+    assert_true(r.triangle_count <= 820 && r.triangle_count >= 810);
+    /* Stated tolerance: every vertex within 1% of the unit radius. */
+    double worst = 0;
+    for (uint32_t i = 0; i < r.vertex_count; i++) {
+        const double *p = r.positions + 3 * (size_t)i;
+        double d = fabs(sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]) - 1.0);
+        worst = d > worst ? d : worst;
+    }
+    print_message("sphere 81920 -> %u faces, max |r-1| = %.5f\n", r.triangle_count, worst);
+    assert_true(worst <= 0.01);
+    /* No flipped triangle: every normal points outwards. */
+    uint32_t flipped = 0;
+    for (uint32_t t = 0; t < r.triangle_count; t++) {
+        double n[3], c[3];
+        stt_tri_normal(&r, t, n, c);
+        if (n[0] * c[0] + n[1] * c[1] + n[2] * c[2] <= 0)
+            flipped++;
+    }
+    assert_int_equal(flipped, 0);
+    stt_topo t;
+    assert_int_equal(stt_topology(r.positions, r.vertex_count, r.triangles, r.triangle_count, &t), 0);
+    assert_int_equal(t.euler, 2);
+    assert_int_equal(t.components, 1);
+    assert_int_equal(t.boundary_loops, 0);
+    assert_int_equal(t.nonmanifold_edges, 0);
+    assert_int_equal(t.duplicate_faces, 0);
+    hk_simplify_result_free(&r);
+    stm_free(&m);
+}
+
+static void test_plane_stays_planar(void **state)
+{
+    (void)state;
+    stm_mesh m;
+    assert_int_equal(stm_plane(&m, 200), 0); /* 80000 triangles, 800 boundary vertices */
+    hk_qem_opts o;
+    hk_qem_opts_default(&o);
+    o.target_faces = 2500;
+    hk_simplify_result r;
+    char err[256];
+    assert_int_equal(hk_qem_simplify(m.pos, NULL, m.nv, m.tri, m.nt, &o, &r, err, sizeof(err)), 0);
+    assert_true(r.triangle_count <= 2500);
+    double zmax = 0;
+    for (uint32_t i = 0; i < r.vertex_count; i++)
+        zmax = fmax(zmax, fabs(r.positions[3 * (size_t)i + 2]));
+    print_message("plane 80000 -> %u faces, max |z| = %g\n", r.triangle_count, zmax);
+    assert_true(zmax <= 1e-9);
+    /* Boundary unchanged: the same 800 border vertices, bit for bit. */
+    stt_boundary bi, bo;
+    assert_int_equal(stt_boundary_get(m.pos, m.nv, m.tri, m.nt, &bi), 0);
+    assert_int_equal(stt_boundary_get(r.positions, r.vertex_count, r.triangles, r.triangle_count,
+                                      &bo), 0);
+    assert_int_equal(bi.count, 800);
+    assert_int_equal(bo.count, bi.count);
+    assert_int_equal(bo.loops, 1);
+    assert_memory_equal(bi.sorted, bo.sorted, 3 * sizeof(double) * bi.count);
+    /* Area preserved exactly up to rounding (no folds). */
+    double area = 0;
+    for (uint32_t t = 0; t < r.triangle_count; t++) {
+        double n[3], c[3];
+        stt_tri_normal(&r, t, n, c);
+        assert_true(n[2] > 0);
+        area += 0.5 * n[2];
+    }
+    assert_true(fabs(area - 4.0) < 1e-9);
+    stt_boundary_free(&bi);
+    stt_boundary_free(&bo);
+    hk_simplify_result_free(&r);
+
+    /* Unlocked boundary: the border may be simplified but stays on the square. */
+    o.lock_boundary = 0;
+    o.target_faces = 400;
+    assert_int_equal(hk_qem_simplify(m.pos, NULL, m.nv, m.tri, m.nt, &o, &r, err, sizeof(err)), 0);
+    assert_true(r.triangle_count <= 400);
+    assert_int_equal(stt_boundary_get(r.positions, r.vertex_count, r.triangles, r.triangle_count,
+                                      &bo), 0);
+    double off = 0, zm = 0;
+    int corners = 0;
+    for (uint32_t i = 0; i < bo.count; i++) {
+        const double *p = bo.sorted + 3 * (size_t)i;
+        off = fmax(off, fmin(fabs(fabs(p[0]) - 1.0), fabs(fabs(p[1]) - 1.0)));
+        corners += fabs(fabs(p[0]) - 1.0) <= 1e-9 && fabs(fabs(p[1]) - 1.0) <= 1e-9;
+    }
+    for (uint32_t i = 0; i < r.vertex_count; i++)
+        zm = fmax(zm, fabs(r.positions[3 * (size_t)i + 2]));
+    print_message("unlocked plane -> %u faces, %u boundary vertices, off-border %g, corners %d\n",
+                  r.triangle_count, bo.count, off, corners);
+    assert_true(bo.count < 800);
+    assert_true(off <= 1e-9);
+    assert_true(zm <= 1e-9);
+    assert_int_equal(corners, 4);
+    stt_boundary_free(&bo);
+    hk_simplify_result_free(&r);
+    stm_free(&m);
+}
+
+/* Half red (z > 0), half blue sphere: the colour edge must stay sharp. */
+static void test_color_edge_sharp(void **state)
+{
+    (void)state;
+    stm_mesh m;
+    assert_int_equal(stm_icosphere(&m, 6), 0);
+    m.col = malloc(3 * (size_t)m.nv);
+    assert_non_null(m.col);
+    for (uint32_t i = 0; i < m.nv; i++) {
+        int red = m.pos[3 * (size_t)i + 2] > 0.0;
+        m.col[3 * i] = red ? 255 : 0;
+        m.col[3 * i + 1] = 0;
+        m.col[3 * i + 2] = red ? 0 : 255;
+    }
+    hk_qem_opts o;
+    hk_qem_opts_default(&o);
+    o.target_faces = 2000;
+    hk_simplify_result r;
+    char err[256];
+    double rms[2];
+    for (int pass = 0; pass < 2; pass++) {
+        o.color_weight = pass == 0 ? 1.0 : 0.0;
+        assert_int_equal(hk_qem_simplify(m.pos, m.col, m.nv, m.tri, m.nt, &o, &r, err,
+                                         sizeof(err)), 0);
+        assert_non_null(r.colors);
+        rms[pass] = stt_color_rms(&m, &r);
+        hk_simplify_result_free(&r);
+    }
+    print_message("colour RMS against the input: %.2f/255 with colour, %.2f/255 colour-blind\n",
+                  rms[0], rms[1]);
+    /* Stated bound: below 12/255 overall (the edge is 1/40 of the surface) and clearly better
+     * than ignoring colour. */
+    assert_true(rms[0] < 12.0);
+    assert_true(rms[0] < 0.7 * rms[1]);
+    stm_free(&m);
+}
+
+static stm_mesh holey_mesh(void)
+{
+    stm_mesh m, b;
+    assert_int_equal(stm_icosphere(&m, 5), 0); /* 20480 */
+    const double dirs[9] = {0, 0, 1, 1, 0, 0, 0, -0.6, -0.8};
+    assert_int_equal(stm_cut_holes(&m, dirs, 3, 0.35), 0);
+    assert_int_equal(stm_icosphere(&b, 4), 0);
+    const double off[3] = {3, 0, 0};
+    assert_int_equal(stm_append(&m, &b, off), 0);
+    stm_free(&b);
+    m.col = malloc(3 * (size_t)m.nv);
+    assert_non_null(m.col);
+    for (uint32_t i = 0; i < m.nv; i++)
+        for (int k = 0; k < 3; k++)
+            m.col[3 * i + k] = (uint8_t)(127.5 + 127 * sin(3 * m.pos[3 * (size_t)i + k]));
+    return m;
+}
+
+static void test_holes_and_topology(void **state)
+{
+    (void)state;
+    stm_mesh m = holey_mesh();
+    hk_qem_opts o;
+    hk_qem_opts_default(&o);
+    o.target_faces = 1500;
+    hk_simplify_result r;
+    char err[256];
+    assert_int_equal(hk_qem_simplify(m.pos, m.col, m.nv, m.tri, m.nt, &o, &r, err, sizeof(err)), 0);
+    stt_topo ti, to;
+    assert_int_equal(stt_topology(m.pos, m.nv, m.tri, m.nt, &ti), 0);
+    assert_int_equal(stt_topology(r.positions, r.vertex_count, r.triangles, r.triangle_count, &to),
+                     0);
+    print_message("holes: %u -> %u faces; euler %lld/%lld, loops %u/%u, components %u/%u\n", m.nt,
+                  r.triangle_count, ti.euler, to.euler, ti.boundary_loops, to.boundary_loops,
+                  ti.components, to.components);
+    assert_true(r.triangle_count <= 1500);
+    assert_int_equal(ti.boundary_loops, 3);
+    assert_int_equal(to.boundary_loops, ti.boundary_loops);
+    assert_int_equal(to.components, ti.components);
+    assert_int_equal(to.euler, ti.euler);
+    assert_int_equal(to.nonmanifold_edges, 0);
+    assert_int_equal(to.duplicate_faces, 0);
+    /* Exactly the same boundary vertices, bit for bit. */
+    stt_boundary bi, bo;
+    assert_int_equal(stt_boundary_get(m.pos, m.nv, m.tri, m.nt, &bi), 0);
+    assert_int_equal(stt_boundary_get(r.positions, r.vertex_count, r.triangles, r.triangle_count,
+                                      &bo), 0);
+    assert_int_equal(bo.count, bi.count);
+    assert_memory_equal(bi.sorted, bo.sorted, 3 * sizeof(double) * bi.count);
+    stt_boundary_free(&bi);
+    stt_boundary_free(&bo);
+    hk_simplify_result_free(&r);
+    stm_free(&m);
+}
+
+static void test_deterministic(void **state)
+{
+    (void)state;
+    stm_mesh m = holey_mesh();
+    hk_qem_opts o;
+    hk_qem_opts_default(&o);
+    o.target_faces = 3000;
+    hk_simplify_result a, b;
+    char err[256];
+    assert_int_equal(hk_qem_simplify(m.pos, m.col, m.nv, m.tri, m.nt, &o, &a, err, sizeof(err)), 0);
+    assert_int_equal(hk_qem_simplify(m.pos, m.col, m.nv, m.tri, m.nt, &o, &b, err, sizeof(err)), 0);
+    assert_int_equal(a.vertex_count, b.vertex_count);
+    assert_int_equal(a.triangle_count, b.triangle_count);
+    assert_memory_equal(a.positions, b.positions, 3 * sizeof(double) * a.vertex_count);
+    assert_memory_equal(a.colors, b.colors, 3 * (size_t)a.vertex_count);
+    assert_memory_equal(a.triangles, b.triangles, 3 * sizeof(uint32_t) * a.triangle_count);
+    hk_simplify_result_free(&a);
+    hk_simplify_result_free(&b);
+    stm_free(&m);
+}
+
+static void test_max_error_stops(void **state)
+{
+    (void)state;
+    stm_mesh m;
+    assert_int_equal(stm_icosphere(&m, 5), 0);
+    hk_qem_opts o;
+    hk_qem_opts_default(&o);
+    o.target_faces = 100;
+    o.max_error = 1e-3;
+    hk_simplify_result r;
+    char err[256];
+    assert_int_equal(hk_qem_simplify(m.pos, NULL, m.nv, m.tri, m.nt, &o, &r, err, sizeof(err)), 0);
+    print_message("max_error 1e-3: %u faces, largest collapse error %g\n", r.triangle_count,
+                  r.max_error);
+    assert_true(r.triangle_count > 100 && r.triangle_count < m.nt);
+    assert_true(r.max_error <= 1e-3);
+    hk_simplify_result_free(&r);
+    stm_free(&m);
+}
+
+static void test_bad_input(void **state)
+{
+    (void)state;
+    double pos[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+    uint32_t tri[6] = {0, 1, 2, 0, 2, 7};
+    hk_qem_opts o;
+    hk_qem_opts_default(&o);
+    hk_simplify_result r;
+    char err[256] = "";
+    assert_int_equal(hk_qem_simplify(pos, NULL, 3, tri, 2, &o, &r, err, sizeof(err)), -1);
+    assert_non_null(strstr(err, "triangle 1"));
+    pos[4] = NAN;
+    assert_int_equal(hk_qem_simplify(pos, NULL, 3, tri, 1, &o, &r, err, sizeof(err)), -1);
+    assert_non_null(strstr(err, "vertex 1"));
+    /* Empty mesh is fine. */
+    assert_int_equal(hk_qem_simplify(pos, NULL, 0, tri, 0, &o, &r, err, sizeof(err)), 0);
+    assert_int_equal(r.triangle_count, 0);
+    hk_simplify_result_free(&r);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_sphere_radius),      cmocka_unit_test(test_plane_stays_planar),
+        cmocka_unit_test(test_color_edge_sharp),   cmocka_unit_test(test_holes_and_topology),
+        cmocka_unit_test(test_deterministic),      cmocka_unit_test(test_max_error_stops),
+        cmocka_unit_test(test_bad_input),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

@@ -1,0 +1,66 @@
+/* simplify through the real host: the stages are listed, and pipelines/simplify.yaml
+ * (read.ply -> simplify.qem -> write.ply) on a shared scan gives 50000 faces +-1%. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <cmocka.h>
+
+#include "hk_io.h"
+#include "hk_testutil.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static void test_plugins_listed(void **state)
+{
+    (void)state;
+    hk_cmd_result r = hk_run_hostv("plugins", NULL);
+    HK_ASSERT_EXIT(r, 0);
+    HK_ASSERT_CONTAINS(r.out, "simplify.qem");
+    HK_ASSERT_CONTAINS(r.out, "simplify.cluster");
+    hk_cmd_free(&r);
+}
+
+static void test_pipeline_on_scan(void **state)
+{
+    (void)state;
+    const char *shared = hk_shared_data_dir();
+    if (!shared)
+        skip();
+    char scan[1024], pipe[1024];
+    snprintf(scan, sizeof(scan), "%s/bodies/avg_female/scan.ply", shared);
+    snprintf(pipe, sizeof(pipe), "%s/pipelines/simplify.yaml", HK_TEST_SOURCE_DIR);
+    char *dir = hk_tmpdir("simplify_cli");
+    char in_arg[1100];
+    snprintf(in_arg, sizeof(in_arg), "mesh=%s", scan);
+    hk_cmd_result r = hk_run_hostv("run", pipe, "-i", in_arg, "-o", dir, NULL);
+    HK_ASSERT_EXIT(r, 0);
+    hk_cmd_free(&r);
+    char *out = hk_path(dir, "simplified.ply");
+    hk_io_mesh m;
+    hk_io_diag diag = {{0}, NULL, NULL};
+    hk_ply_read_opts ro = {1, 1};
+    if (hk_ply_read_file(out, &ro, &m, &diag)) {
+        print_error("%s\n", diag.err);
+        fail();
+    }
+    print_message("simplified.ply: %u vertices, %u faces\n", m.m.vertex_count, m.m.triangle_count);
+    assert_true(m.m.triangle_count >= 49500 && m.m.triangle_count <= 50500);
+    assert_true(m.m.flags & HK_MESH_COLORS);
+    hk_io_mesh_free(&m);
+    free(out);
+
+    /* Bad option value: a clear error and exit 1. */
+    r = hk_run_hostv("run", pipe, "-i", in_arg, "-o", dir, "--set", "simplify.qem.ratio=2", NULL);
+    assert_int_not_equal(r.exit_code, 0);
+    hk_cmd_free(&r);
+    hk_tmpdir_remove(dir);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {cmocka_unit_test(test_plugins_listed),
+                                       cmocka_unit_test(test_pipeline_on_scan)};
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
