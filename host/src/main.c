@@ -34,6 +34,8 @@ static const char *const usage_main =
     "  batch PIPELINE     run a pipeline over many bodies, one worker process each\n"
     "  report OUTDIR...   merge batch summaries (e.g. of Slurm shards)\n"
     "  experiment FILE    run pipeline variants over bodies and tabulate their metrics\n"
+    "  measure A B        surface distance (Hausdorff, mean, RMS in mm), colour RMS and mesh\n"
+    "                     quality of mesh A against mesh B\n"
     "\n"
     "options:\n"
     "  --plugin-path DIRS  extra plugin folders or .so files, colon-separated (repeatable);\n"
@@ -100,6 +102,16 @@ static const char *const usage_experiment =
     "Runs the cross product of the experiment's variant axes over its bodies as one batch,\n"
     "then writes OUTDIR/results.csv and results.md (mean, median and worst of every chosen\n"
     "metric per variant, with the worst body named) and OUTDIR/plots/<metric>.svg.\n";
+
+static const char *const usage_measure =
+    "usage: hanimkit measure A B [--report FILE.json] [--set measure.OPTION=VALUE]...\n"
+    "                        [--plugin-path DIRS]\n"
+    "\n"
+    "Reads both meshes with the readers for their extensions and runs metrics.distance on them:\n"
+    "the two-sided surface distance (Hausdorff, mean, RMS, in mm) from area-weighted samples and\n"
+    "all vertices, colour RMS against the nearest point of the other mesh, and a quality summary\n"
+    "of A (minimum-angle histogram, non-manifold edges, duplicate faces). Prints one metric a\n"
+    "line.\n";
 
 static const char *const usage_report =
     "usage: hanimkit report OUTDIR... [-o MERGED_DIR]\n"
@@ -797,6 +809,112 @@ static int cmd_report(cli *c, int argc, char **argv)
     return hk_batch_report((const char *const *)argv + optind, (size_t)(argc - optind), out);
 }
 
+static int cmd_measure(cli *c, int argc, char **argv)
+{
+    static const struct option longopts[] = {{"help", no_argument, NULL, 'h'},
+                                             {"report", required_argument, NULL, 'r'},
+                                             {"set", required_argument, NULL, 's'},
+                                             {"plugin-path", required_argument, NULL, OPT_PLUGIN_PATH},
+                                             {"quiet", no_argument, NULL, 'q'},
+                                             {"verbose", no_argument, NULL, 'v'},
+                                             {NULL, 0, NULL, 0}};
+    const char *report = NULL;
+    hk_kv *sets = hk_xcalloc((size_t)argc + 1, sizeof *sets);
+    size_t ns = 0;
+    int opt, rc = 0;
+    optind = 0;
+    while ((opt = getopt_long(argc, argv, "hr:s:qv", longopts, NULL)) != -1) {
+        switch (opt) {
+        case 'h': fputs(usage_measure, stdout); goto done;
+        case 'r': report = optarg; break;
+        case 's':
+            if (split_kv(optarg, &sets[ns]) != 0 || !strchr(sets[ns].key, '.')) {
+                if (sets[ns].key)
+                    ns++;
+                rc = usage_error(usage_measure, "--set expects measure.OPTION=VALUE, got '%s'",
+                                 optarg);
+                goto done;
+            }
+            ns++;
+            break;
+        case 'q': hk_log_verbosity = HK_LOG_WARN; break;
+        case 'v': hk_log_verbosity = HK_LOG_DEBUG; break;
+        case OPT_PLUGIN_PATH:
+            if (add_plugin_path(c, optarg)) {
+                rc = usage_error(usage_measure, "too many --plugin-path options");
+                goto done;
+            }
+            break;
+        default: rc = usage_error(usage_measure, "unknown option"); goto done;
+        }
+    }
+    if (optind != argc - 2) {
+        rc = usage_error(usage_measure, "expected two mesh files, A and B");
+        goto done;
+    }
+    const char *a = argv[optind], *b = argv[optind + 1];
+    hk_registry reg;
+    discover(c, &reg);
+    const hk_stage_ref *ra = find_reader(&reg, a), *rb = find_reader(&reg, b);
+    const hk_stage_ref *dist = hk_registry_find(&reg, "metrics.distance");
+    if (!ra || !rb || !dist) {
+        if (!ra || !rb)
+            hk_diag(HK_LOG_ERROR, "%s: no reader stage handles this file's extension "
+                                  "(`hanimkit plugins` lists the readers)",
+                    !ra ? a : b);
+        else
+            hk_diag(HK_LOG_ERROR, "no metrics.distance stage is installed (plugins/metrics)");
+        hk_registry_free(&reg);
+        rc = EXIT_BAD;
+        goto done;
+    }
+    /* Reading B first makes it the reference (readers set it only when empty); A is the mesh. */
+    hk_pl_option pa = {"path", (char *)a, 0, 0}, pb = {"path", (char *)b, 0, 0};
+    hk_pl_stage st[3] = {{(char *)rb->stage->id, "read_b", NULL, NULL, &pb, 1, 0, 0},
+                         {(char *)ra->stage->id, "read_a", NULL, NULL, &pa, 1, 0, 0},
+                         {"metrics.distance", "measure", NULL, NULL, NULL, 0, 0, 0}};
+    hk_pipeline pl = {0};
+    pl.path = "(measure)";
+    pl.dir = ".";
+    pl.name = "measure";
+    pl.stages = st;
+    pl.stage_count = 3;
+    hk_plan plan;
+    char *err = NULL;
+    hk_plan_request req = {NULL, 0, sets, ns, ".", 1};
+    int prc = hk_plan_build(&plan, &pl, &reg, &req, &err);
+    if (prc != 0) {
+        hk_diag(HK_LOG_ERROR, "%s", err);
+        free(err);
+        rc = prc;
+    } else {
+        hk_run_result res;
+        if (hk_run_plan(&plan, NULL, &res) != 0) {
+            hk_diag(HK_LOG_ERROR, "%s", res.error);
+            rc = EXIT_BAD;
+        } else {
+            const hk_stage_result *sr = &res.stages[2];
+            for (size_t k = 0; k < sr->metric_count; k++)
+                printf("%s: %.10g%s%s\n", sr->metrics[k].name, sr->metrics[k].value,
+                       *sr->metrics[k].unit ? " " : "", sr->metrics[k].unit);
+        }
+        if (report) {
+            char *json = hk_run_report_json(&plan, &res);
+            if (hk_write_file_atomic(report, json, strlen(json)) != 0) {
+                hk_diag(HK_LOG_ERROR, "cannot write the report '%s'", report);
+                rc = EXIT_BAD;
+            }
+            free(json);
+        }
+        hk_run_result_free(&res);
+    }
+    hk_plan_free(&plan);
+    hk_registry_free(&reg);
+done:
+    free_kvs(sets, ns);
+    return rc;
+}
+
 int main(int argc, char **argv)
 {
     static const struct option longopts[] = {
@@ -841,11 +959,13 @@ int main(int argc, char **argv)
         return cmd_batch(&c, sub_argc, sub_argv, 0);
     if (!strcmp(cmd, "experiment"))
         return cmd_batch(&c, sub_argc, sub_argv, 1);
+    if (!strcmp(cmd, "measure"))
+        return cmd_measure(&c, sub_argc, sub_argv);
     if (!strcmp(cmd, "report"))
         return cmd_report(&c, sub_argc, sub_argv);
-    static const char *const cmds[] = {"run",   "validate", "plugins",   "info",
-                                       "batch", "report",   "experiment"};
-    const char *s = hk_suggest(cmd, cmds, 7);
+    static const char *const cmds[] = {"run",    "validate",   "plugins", "info",
+                                       "batch",  "report",     "experiment", "measure"};
+    const char *s = hk_suggest(cmd, cmds, 8);
     if (s)
         return usage_error(usage_main, "unknown command '%s' (did you mean '%s'?)", cmd, s);
     return usage_error(usage_main, "unknown command '%s'", cmd);
