@@ -33,7 +33,7 @@ typedef struct body {
     hk_batch_row row;
 } body;
 
-static void free_row(hk_batch_row *r)
+void hk_batch_row_free(hk_batch_row *r)
 {
     free(r->id);
     free(r->status);
@@ -90,7 +90,7 @@ void hk_batch_jobs_free(hk_batch_job *jobs, size_t n)
 void hk_batch_rows_free(hk_batch_row *rows, size_t n)
 {
     for (size_t i = 0; i < n; i++)
-        free_row(&rows[i]);
+        hk_batch_row_free(&rows[i]);
     free(rows);
 }
 
@@ -619,7 +619,7 @@ static const char *signal_name(int sig)
 static void finish(const hk_batch_opts *o, body *b, int st, const struct rusage *ru, double now)
 {
     hk_batch_row *r = &b->row;
-    free_row(r);
+    hk_batch_row_free(r);
     r->id = hk_strdup(b->job.id);
     r->attempts = b->attempts;
     r->wall_s = now - b->started;
@@ -1076,7 +1076,7 @@ int hk_batch_run_jobs(const hk_batch_opts *o, hk_batch_job *jobs, size_t n,
     free(mine);
     for (size_t i = 0; i < n; i++) {
         free(bodies[i].key);
-        free_row(&bodies[i].row);
+        hk_batch_row_free(&bodies[i].row);
     }
     free(bodies);
     return stopped || ok != nmine ? 1 : 0;

@@ -55,6 +55,7 @@ int hk_batch_run(const hk_batch_opts *o);
 int hk_batch_run_jobs(const hk_batch_opts *o, hk_batch_job *jobs, size_t n,
                       hk_batch_row **rows_out);
 void hk_batch_rows_free(hk_batch_row *rows, size_t n);
+void hk_batch_row_free(hk_batch_row *r); /* its fields; zeroes it */
 void hk_batch_jobs_free(hk_batch_job *jobs, size_t n);
 /* "id version id version ..." of a pipeline's stages, as the registry has them. */
 char *hk_batch_stage_versions(const hk_pipeline *pl, const hk_registry *reg);

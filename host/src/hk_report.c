@@ -43,15 +43,7 @@ static void add_body(merged *m, const hk_jv *b)
         hk_grow(&m->rows, &m->cap, m->n, sizeof *m->rows);
         m->n++;
     } else {
-        hk_batch_row *r = &m->rows[i];
-        free(r->id);
-        free(r->status);
-        free(r->reason);
-        free(r->stderr_tail);
-        for (size_t k = 0; k < r->value_count; k++)
-            free(r->names[k]);
-        free(r->names);
-        free(r->values);
+        hk_batch_row_free(&m->rows[i]);
     }
     hk_batch_row *r = &m->rows[i];
     memset(r, 0, sizeof *r);
@@ -222,17 +214,8 @@ int hk_batch_report(const char *const *dirs, size_t ndirs, const char *out_dir)
         }
     }
     free(rows);
-    for (size_t k = 0; k < m.n; k++) {
-        hk_batch_row *r = &m.rows[k];
-        free(r->id);
-        free(r->status);
-        free(r->reason);
-        free(r->stderr_tail);
-        for (size_t q = 0; q < r->value_count; q++)
-            free(r->names[q]);
-        free(r->names);
-        free(r->values);
-    }
+    for (size_t k = 0; k < m.n; k++)
+        hk_batch_row_free(&m.rows[k]);
     free(m.rows);
     for (size_t i = 0; i < m.nall; i++)
         free(m.all[i]);
