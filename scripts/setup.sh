@@ -7,7 +7,7 @@ set -eu
 # meshoptimizer.
 PACKAGES="cmake make gcc g++ pkg-config libyaml-dev zlib1g-dev libcmocka-dev python3 binutils
 libxml2-utils clang libclang-rt-14-dev slurmctld slurmd slurm-client munge
-libmeshoptimizer-dev"
+libmeshoptimizer-dev valgrind"
 missing=""
 for p in $PACKAGES; do
     dpkg -s "$p" >/dev/null 2>&1 || missing="$missing $p"

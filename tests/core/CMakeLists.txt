@@ -17,3 +17,12 @@ hk_add_test(test_core_cli SOURCES test_cli.c DEPENDS hanimkit ${_fx_targets}
             LIBRARIES hanimkit_core)
 target_compile_definitions(test_core_cli PRIVATE HK_FX_DIR="${FX_DIR}")
 hk_add_test(test_core_units SOURCES test_units.c LIBRARIES hanimkit_core)
+
+# valgrind cannot run sanitizer builds; the release configuration runs it.
+if(NOT HANIMKIT_SANITIZE)
+  add_test(NAME test_core_valgrind
+           COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/test_valgrind.sh" "$<TARGET_FILE:hanimkit>"
+                   "${FX_DIR}/good" "${CMAKE_SOURCE_DIR}" "${CMAKE_BINARY_DIR}/test-tmp/valgrind")
+  set_tests_properties(test_core_valgrind PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77
+                       ENVIRONMENT "HANIMKIT_PLUGIN_PATH=")
+endif()
