@@ -1,0 +1,522 @@
+/* The hanim plugin: from landmarks and a prepared mesh to an animatable H-Anim humanoid. */
+#include <hanimkit/hanimkit_plugin.h>
+
+#include "hk_geom.h"
+#include "hk_hanim.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static int hk_is_hanim_frame(hk_ctx *ctx, const hk_host *host)
+{
+    const char *fr = host->meta_get(ctx, "frame");
+    return fr && !strcmp(fr, "hanim");
+}
+
+static char *hk_slurp(const char *path, char *err, size_t n)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f) {
+        snprintf(err, n, "%s: cannot open: %s", path, strerror(errno));
+        return NULL;
+    }
+    size_t cap = 4096, len = 0;
+    char *buf = malloc(cap);
+    while (buf) {
+        size_t got = fread(buf + len, 1, cap - len - 1, f);
+        len += got;
+        if (len + 1 < cap)
+            break;
+        cap *= 2;
+        char *nb = realloc(buf, cap);
+        if (!nb) {
+            free(buf);
+            buf = NULL;
+        }
+        buf = nb;
+    }
+    fclose(f);
+    if (!buf)
+        snprintf(err, n, "%s: out of memory", path);
+    else
+        buf[len] = 0;
+    return buf;
+}
+
+/* hk_skel from the body's skeleton (names must be ones skeleton.landmarks makes). */
+static hk_status hk_skel_from_body(hk_ctx *ctx, const hk_host *host, const hk_body *body,
+                                   hk_skel *s)
+{
+    const hk_skeleton *k = body->skeleton;
+    memset(s, 0, sizeof *s);
+    if (k->joint_count > HK_HANIM_MAX_JOINTS)
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "the skeleton has %u joints, more than the %d this "
+                "stage knows (use skeleton.landmarks)", k->joint_count, HK_HANIM_MAX_JOINTS);
+    for (uint32_t j = 0; j < k->joint_count; j++) {
+        int t = hk_hanim_joint_index(k->joints[j].name);
+        if (t < 0)
+            HK_FAIL(host, ctx, HK_ERR_INPUT,
+                    "skeleton joint %u '%s' is not one of the H-Anim joints this stage "
+                    "segments (LOA 1 and the LOA-2 spine/clavicle joints)",
+                    j, k->joints[j].name);
+        hk_skel_joint *o = &s->joints[j];
+        snprintf(o->name, sizeof o->name, "%s", k->joints[j].name);
+        o->parent = k->joints[j].parent;
+        o->table = t;
+        hk_v3_copy(o->center, k->joints[j].center);
+    }
+    s->count = k->joint_count;
+    s->loa = k->loa;
+    double top = 0;
+    const hk_mesh *m = body->mesh;
+    for (uint32_t v = 0; v < m->vertex_count; v++)
+        if (m->positions[3 * (size_t)v + 1] > top)
+            top = m->positions[3 * (size_t)v + 1];
+    s->stature = top > 0 ? top : 1.7;
+    return HK_OK;
+}
+
+/* ---- skeleton.landmarks ------------------------------------------------------------------ */
+static const hk_option_spec hk_skel_opts[] = {
+    HK_OPTION_STRING("rules", "default",
+                     "joint rule file (TSV): 'default' (shipped joints_default.tsv), 'original' "
+                     "(joints_original.tsv) or a path"),
+    HK_OPTION_BOOL("loa2", "false",
+                   "also estimate the LOA-2 spine and shoulder-girdle joints vt10, vt1, vc7, "
+                   "l/r_sternoclavicular, l/r_acromioclavicular"),
+    HK_OPTION_DOUBLE("inside_margin", "0.01", 0, 0.2,
+                     "a joint found outside the body moves this far beneath the surface (m)"),
+    HK_OPTION_STRING("reference", "",
+                     "reference_joints.tsv to measure the joint error against (empty: none)"),
+    HK_OPTION_ENUM("reference_frame", "scanner", "scanner|hanim",
+                   "frame of the reference: the scan's (uses orient.transform) or H-Anim"),
+};
+
+static hk_status hk_skel_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
+{
+    if (!hk_is_hanim_frame(ctx, host))
+        HK_FAIL(host, ctx, HK_ERR_INPUT,
+                "skeleton.landmarks: the body is not in the H-Anim frame (run orient.landmarks "
+                "first)");
+    const hk_mesh *m = body->mesh;
+    const char *rules_opt = host->opt_string(ctx, "rules");
+    char err[512] = "";
+    char *text = NULL;
+    const char *src = rules_opt;
+    const char *rt;
+    if (!strcmp(rules_opt, "default")) {
+        rt = hk_hanim_joints_default_tsv;
+        src = "joints_default.tsv";
+    } else if (!strcmp(rules_opt, "original")) {
+        rt = hk_hanim_joints_original_tsv;
+        src = "joints_original.tsv";
+    } else {
+        text = hk_slurp(rules_opt, err, sizeof err);
+        if (!text)
+            HK_FAIL(host, ctx, HK_ERR_INPUT, "skeleton.landmarks: rules: %s", err);
+        rt = text;
+    }
+    hk_rules rules;
+    int prc = hk_rules_parse(rt, src, &rules, err, sizeof err);
+    free(text);
+    if (prc)
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "skeleton.landmarks: %s", err);
+    hk_skel_params p = {host->opt_bool(ctx, "loa2"), host->opt_double(ctx, "inside_margin")};
+    hk_skel s;
+    int rc = hk_skeleton_from_rules(&rules, body->landmarks->items, body->landmarks->count,
+                                    m->positions, m->vertex_count, m->triangles,
+                                    m->triangle_count, &p, &s, err, sizeof err);
+    hk_rules_free(&rules);
+    if (rc)
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "skeleton.landmarks: %s", err);
+    hk_skeleton *k = host->skeleton_new(ctx, s.count);
+    if (!k)
+        HK_FAIL(host, ctx, HK_ERR_NOMEM, "skeleton.landmarks: out of memory");
+    k->loa = s.loa;
+    for (uint32_t j = 0; j < s.count; j++) {
+        snprintf(k->joints[j].name, HK_NAME_MAX, "%s", s.joints[j].name);
+        k->joints[j].parent = s.joints[j].parent;
+        hk_v3_copy(k->joints[j].center, s.joints[j].center);
+        if (s.joints[j].fallback)
+            host->log(ctx, HK_LOG_INFO, "%s: fallback rule at %s:%d", s.joints[j].name, src,
+                      s.joints[j].rule_line);
+        if (s.joints[j].pushed > 0)
+            host->log(ctx, HK_LOG_WARN, "%s was outside the body: moved %.1f mm inside",
+                      s.joints[j].name, s.joints[j].pushed * 1e3);
+    }
+    body->skeleton = k;
+    host->metric(ctx, "joints", s.count, "joints");
+    host->metric(ctx, "loa", s.loa, "");
+    host->metric(ctx, "fallback_rules", s.fallbacks, "joints");
+    host->metric(ctx, "joints_pushed_inside", s.pushed_count, "joints");
+    host->metric(ctx, "push_max_mm", s.pushed_max * 1e3, "mm");
+    host->metric(ctx, "stature_m", s.stature, "m");
+    host->log(ctx, HK_LOG_INFO, "%u joints (LOA %u) from %s, %u by fallback rules, %u moved "
+              "inside", s.count, s.loa, src, s.fallbacks, s.pushed_count);
+
+    const char *ref = host->opt_string(ctx, "reference");
+    if (!*ref)
+        return HK_OK;
+    char names[64][HK_NAME_MAX];
+    double pts[64][3];
+    int loa[64];
+    int nr = hk_reference_joints_read(ref, names, pts, loa, 64, err, sizeof err);
+    if (nr < 0)
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "skeleton.landmarks: reference: %s", err);
+    if (!strcmp(host->opt_string(ctx, "reference_frame"), "scanner")) {
+        const char *tm = host->meta_get(ctx, "orient.transform");
+        const char *sc = host->meta_get(ctx, "orient.scale");
+        double M[16], scale = sc ? atof(sc) : 1.0;
+        int got = 0;
+        if (tm) {
+            const char *c = tm;
+            char *end;
+            for (got = 0; got < 16; got++) {
+                M[got] = strtod(c, &end);
+                if (end == c)
+                    break;
+                c = end;
+                while (*c == ' ' || *c == ',')
+                    c++;
+            }
+        }
+        if (got != 16 || !(scale > 0))
+            HK_FAIL(host, ctx, HK_ERR_INPUT,
+                    "skeleton.landmarks: reference_frame scanner needs the metadata "
+                    "orient.transform (16 numbers) and orient.scale from orient.landmarks");
+        for (int i = 0; i < nr; i++) {
+            double q[3];
+            hk_v3_scale(q, pts[i], 1.0 / scale); /* reference metres -> mesh units */
+            hk_m4_mul_point(pts[i], M, q);
+        }
+    }
+    double sum = 0, mx = 0, sum2 = 0;
+    int cnt = 0, cnt2 = 0;
+    for (uint32_t j = 0; j < k->joint_count; j++)
+        for (int i = 0; i < nr; i++) {
+            if (strcmp(names[i], k->joints[j].name))
+                continue;
+            double e = hk_v3_dist(pts[i], k->joints[j].center) * 1e3;
+            char mn[HK_NAME_MAX + 32];
+            snprintf(mn, sizeof mn, "joint_error_%s_mm", k->joints[j].name);
+            host->metric(ctx, mn, e, "mm");
+            if (loa[i] <= 1) {
+                sum += e;
+                cnt++;
+                if (e > mx)
+                    mx = e;
+            } else {
+                sum2 += e;
+                cnt2++;
+            }
+        }
+    if (!cnt)
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "skeleton.landmarks: reference %s names none of the "
+                "skeleton's LOA-1 joints", ref);
+    host->metric(ctx, "joint_error_mean_mm", sum / cnt, "mm");
+    host->metric(ctx, "joint_error_max_mm", mx, "mm");
+    host->metric(ctx, "joint_error_count", cnt, "joints");
+    if (cnt2)
+        host->metric(ctx, "joint_error_loa2_mean_mm", sum2 / cnt2, "mm");
+    host->log(ctx, HK_LOG_INFO, "joint error vs %s: mean %.1f mm, max %.1f mm over %d joints",
+              ref, sum / cnt, mx, cnt);
+    return HK_OK;
+}
+
+/* ---- segmentation ------------------------------------------------------------------------ */
+static hk_status hk_seg_store(hk_ctx *ctx, const hk_host *host, hk_body *body,
+                              hk_seg_result *r)
+{
+    uint32_t V = body->mesh->vertex_count;
+    hk_segmentation *sg = host->segmentation_new(ctx, V, r->segment_count);
+    if (!sg) {
+        hk_seg_result_free(r);
+        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the segmentation");
+    }
+    for (uint32_t s = 0; s < r->segment_count; s++) {
+        snprintf(sg->segments[s].name, HK_NAME_MAX, "%s", r->names[s]);
+        sg->segments[s].joint = r->joint[s];
+    }
+    memcpy(sg->vertex_segment, r->vertex_segment, V * sizeof(uint32_t));
+    body->segmentation = sg;
+    uint32_t *cnt = calloc(r->segment_count, sizeof *cnt);
+    uint32_t *pieces = calloc(r->segment_count, sizeof *pieces);
+    if (cnt && pieces) {
+        for (uint32_t v = 0; v < V; v++)
+            cnt[r->vertex_segment[v]]++;
+        uint32_t empty = 0, multi = 0;
+        for (uint32_t s = 0; s < r->segment_count; s++) {
+            empty += cnt[s] == 0;
+            char mn[HK_NAME_MAX + 16];
+            snprintf(mn, sizeof mn, "vertices_%s", r->names[s]);
+            host->metric(ctx, mn, cnt[s], "vertices");
+        }
+        if (!hk_segment_pieces(body->mesh->triangles, body->mesh->triangle_count, V,
+                               r->segment_count, r->vertex_segment, pieces))
+            for (uint32_t s = 0; s < r->segment_count; s++)
+                multi += pieces[s] > 1;
+        host->metric(ctx, "empty_segments", empty, "segments");
+        host->metric(ctx, "segments_in_several_pieces", multi, "segments");
+    }
+    free(cnt);
+    free(pieces);
+    host->metric(ctx, "segments", r->segment_count, "segments");
+    host->metric(ctx, "stray_pieces_moved", r->pieces_moved, "pieces");
+    host->metric(ctx, "stray_vertices_moved", r->strays_moved, "vertices");
+    hk_seg_result_free(r);
+    return HK_OK;
+}
+
+static const hk_option_spec hk_planes_opts[] = {
+    HK_OPTION_STRING("planes", "",
+                     "per-body YAML plane file: replaces planes of the same name, adds others "
+                     "(empty: none)"),
+    HK_OPTION_STRING("write_planes", "",
+                     "write the planes used to this YAML file, as a starting file to edit "
+                     "(empty: none)"),
+};
+
+static hk_status hk_planes_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
+{
+    if (!hk_is_hanim_frame(ctx, host))
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "segment.planes: the body is not in the H-Anim frame");
+    hk_skel s;
+    hk_status st = hk_skel_from_body(ctx, host, body, &s);
+    if (st)
+        return st;
+    const hk_mesh *m = body->mesh;
+    hk_seg_input in = {m->positions, m->vertex_count, m->triangles, m->triangle_count, &s,
+                       body->landmarks->items, body->landmarks->count};
+    char err[512] = "";
+    hk_planes pl;
+    if (hk_planes_compute(&in, &pl, err, sizeof err))
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "segment.planes: %s", err);
+    const char *po = host->opt_string(ctx, "planes");
+    if (*po) {
+        hk_planes over;
+        if (hk_planes_read_yaml(po, &over, err, sizeof err))
+            HK_FAIL(host, ctx, HK_ERR_INPUT, "segment.planes: %s", err);
+        hk_planes_merge(&pl, &over);
+        host->metric(ctx, "override_planes", over.count, "planes");
+    }
+    const char *wp = host->opt_string(ctx, "write_planes");
+    if (*wp) {
+        const char *tmp = host->output_path(ctx, wp);
+        if (!tmp)
+            return HK_ERR_INPUT;
+        FILE *f = fopen(tmp, "w");
+        if (!f)
+            HK_FAIL(host, ctx, HK_ERR_INPUT, "segment.planes: %s: cannot write: %s", wp,
+                    strerror(errno));
+        int bad = hk_planes_write_yaml(f, &pl);
+        if (fclose(f) || bad)
+            HK_FAIL(host, ctx, HK_ERR_FAILED, "segment.planes: %s: write error", wp);
+    }
+    hk_seg_result r;
+    if (hk_segment_planes(&in, &pl, &r, err, sizeof err))
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "segment.planes: %s", err);
+    host->metric(ctx, "planes", pl.count, "planes");
+    host->metric(ctx, "override_vertices", r.override_moved, "vertices");
+    return hk_seg_store(ctx, host, body, &r);
+}
+
+static hk_status hk_nearest_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
+{
+    hk_skel s;
+    hk_status st = hk_skel_from_body(ctx, host, body, &s);
+    if (st)
+        return st;
+    const hk_mesh *m = body->mesh;
+    hk_seg_input in = {m->positions, m->vertex_count, m->triangles, m->triangle_count, &s,
+                       body->landmarks ? body->landmarks->items : NULL,
+                       body->landmarks ? body->landmarks->count : 0};
+    char err[512] = "";
+    hk_seg_result r;
+    if (hk_segment_nearest(&in, &r, err, sizeof err))
+        HK_FAIL(host, ctx, HK_ERR_FAILED, "segment.nearest: %s", err);
+    return hk_seg_store(ctx, host, body, &r);
+}
+
+/* ---- weights ----------------------------------------------------------------------------- */
+static hk_status hk_weights_store(hk_ctx *ctx, const hk_host *host, hk_body *body, hk_wts *w)
+{
+    hk_weights *o = host->weights_new(ctx, w->joint_count, w->vertex_count, w->entry_count);
+    if (!o) {
+        hk_wts_free(w);
+        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for %u weights", w->entry_count);
+    }
+    memcpy(o->joint_offset, w->joint_offset, ((size_t)w->joint_count + 1) * sizeof(uint32_t));
+    memcpy(o->vertex_index, w->vertex_index, (size_t)w->entry_count * sizeof(uint32_t));
+    memcpy(o->weight, w->weight, (size_t)w->entry_count * sizeof(float));
+    body->weights = o;
+    host->metric(ctx, "entries", w->entry_count, "weights");
+    hk_wts_free(w);
+    return HK_OK;
+}
+
+static hk_status hk_seg_joints(hk_ctx *ctx, const hk_host *host, const hk_body *body,
+                               int *seg_joint)
+{
+    const hk_segmentation *sg = body->segmentation;
+    if (sg->vertex_count != body->mesh->vertex_count)
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "the segmentation has %u vertices, the mesh %u (did a "
+                "stage change the mesh after segmenting?)", sg->vertex_count,
+                body->mesh->vertex_count);
+    if (sg->segment_count > HK_HANIM_MAX_JOINTS)
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "%u segments, more than %d", sg->segment_count,
+                HK_HANIM_MAX_JOINTS);
+    for (uint32_t s = 0; s < sg->segment_count; s++) {
+        seg_joint[s] = sg->segments[s].joint;
+        if (seg_joint[s] < 0 || (uint32_t)seg_joint[s] >= body->skeleton->joint_count)
+            HK_FAIL(host, ctx, HK_ERR_INPUT, "segment %u '%s' has no skeleton joint", s,
+                    sg->segments[s].name);
+    }
+    return HK_OK;
+}
+
+static hk_status hk_rigid_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
+{
+    hk_skel s;
+    int sj[HK_HANIM_MAX_JOINTS];
+    hk_status st = hk_skel_from_body(ctx, host, body, &s);
+    if (st || (st = hk_seg_joints(ctx, host, body, sj)))
+        return st;
+    hk_wts w;
+    if (hk_weights_rigid(&s, body->mesh->vertex_count, body->segmentation->vertex_segment, sj,
+                         &w))
+        HK_FAIL(host, ctx, HK_ERR_NOMEM, "weights.rigid: out of memory");
+    return hk_weights_store(ctx, host, body, &w);
+}
+
+static const hk_option_spec hk_linear_opts[] = {
+    HK_OPTION_DOUBLE("region", "0.5", 0, 2,
+                     "deformable region around a joint, as a fraction of its segment's length"),
+    HK_OPTION_INT("max_influences", "4", 1, 8, "joints per vertex kept (largest, renormalised)"),
+};
+
+static hk_status hk_linear_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
+{
+    hk_skel s;
+    int sj[HK_HANIM_MAX_JOINTS];
+    hk_status st = hk_skel_from_body(ctx, host, body, &s);
+    if (st || (st = hk_seg_joints(ctx, host, body, sj)))
+        return st;
+    const hk_mesh *m = body->mesh;
+    hk_wts w;
+    uint32_t blended = 0;
+    if (hk_weights_linear(&s, m->positions, m->vertex_count, m->triangles, m->triangle_count,
+                          body->segmentation->vertex_segment, body->segmentation->segment_count,
+                          sj, host->opt_double(ctx, "region"),
+                          (uint32_t)host->opt_int(ctx, "max_influences"), &w, &blended))
+        HK_FAIL(host, ctx, HK_ERR_NOMEM, "weights.linear: out of memory");
+    host->metric(ctx, "blended_vertices", blended, "vertex-joint pairs");
+    return hk_weights_store(ctx, host, body, &w);
+}
+
+/* ---- export ------------------------------------------------------------------------------ */
+static const hk_option_spec hk_x3d_opts[] = {
+    HK_OPTION_OUTPUT("path", NULL, "X3D file to write"),
+    HK_OPTION_BOOL("aids", "true",
+                   "viewing aids: landmarks as green spheres (name and coordinates on "
+                   "mouse-over), joints as yellow boxes"),
+    HK_OPTION_STRING("title", "hanimkit body", "title in the file's head"),
+};
+
+static hk_status hk_export_run(hk_ctx *ctx, const hk_host *host, hk_body *body, int vrml)
+{
+    const char *path = host->opt_string(ctx, "path");
+    const hk_segmentation *sg = body->segmentation;
+    if (sg && sg->vertex_count != body->mesh->vertex_count)
+        sg = NULL;
+    const hk_weights *w = body->weights;
+    if (w && (w->vertex_count != body->mesh->vertex_count ||
+              w->joint_count != body->skeleton->joint_count))
+        w = NULL;
+    hk_export_input in = {body->mesh, body->skeleton, sg, w, body->landmarks,
+                          host->opt_bool(ctx, "aids"), host->opt_string(ctx, "title")};
+    const char *tmp = host->output_path(ctx, path);
+    if (!tmp)
+        return HK_ERR_INPUT;
+    FILE *f = fopen(tmp, "w");
+    if (!f)
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "%s: cannot write: %s", path, strerror(errno));
+    char err[256] = "";
+    int rc = vrml ? hk_export_vrml(f, &in, err, sizeof err) : hk_export_x3d(f, &in, err, sizeof err);
+    if (fclose(f) || rc)
+        HK_FAIL(host, ctx, HK_ERR_FAILED, "%s: %s", path, err[0] ? err : "write error");
+    host->metric(ctx, "vertices", body->mesh->vertex_count, "vertices");
+    host->metric(ctx, "joints", body->skeleton->joint_count, "joints");
+    return HK_OK;
+}
+
+static hk_status hk_x3d_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
+{
+    return hk_export_run(ctx, host, body, 0);
+}
+
+static hk_status hk_vrml_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
+{
+    return hk_export_run(ctx, host, body, 1);
+}
+
+static const hk_option_spec hk_vrml_opts[] = {
+    HK_OPTION_OUTPUT("path", NULL, "VRML97 file to write"),
+    HK_OPTION_BOOL("aids", "true", "viewing aids: landmark spheres and joint boxes"),
+    HK_OPTION_STRING("title", "hanimkit body", "world title"),
+};
+
+static const hk_option_spec hk_joints_opts[] = {
+    HK_OPTION_OUTPUT("path", NULL, "TSV file to write: name, x, y, z (metres)"),
+};
+
+static hk_status hk_joints_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
+{
+    const char *path = host->opt_string(ctx, "path");
+    const char *tmp = host->output_path(ctx, path);
+    if (!tmp)
+        return HK_ERR_INPUT;
+    FILE *f = fopen(tmp, "w");
+    if (!f)
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "%s: cannot write: %s", path, strerror(errno));
+    const hk_skeleton *k = body->skeleton;
+    const char *fr = host->meta_get(ctx, "frame");
+    fprintf(f, "# joint centres, metres, %s frame\n", fr ? fr : "unknown");
+    for (uint32_t j = 0; j < k->joint_count; j++)
+        fprintf(f, "%s\t%.6f\t%.6f\t%.6f\n", k->joints[j].name, k->joints[j].center[0],
+                k->joints[j].center[1], k->joints[j].center[2]);
+    if (fclose(f))
+        HK_FAIL(host, ctx, HK_ERR_FAILED, "%s: write error", path);
+    return HK_OK;
+}
+
+static const hk_stage hk_hanim_stages[] = {
+    HK_STAGE("skeleton.landmarks", "skeleton", "1.0.0",
+             "H-Anim 2.0 LOA-1 (optionally LOA-2 spine) joint centres from landmark rules",
+             hk_skel_opts, HK_SLOT_MESH | HK_SLOT_LANDMARKS, HK_SLOT_SKELETON, hk_skel_run),
+    HK_STAGE("segment.planes", "segment", "1.0.0",
+             "H-Anim segments from joint separation planes plus armpit/crotch/head planes",
+             hk_planes_opts, HK_SLOT_MESH | HK_SLOT_SKELETON | HK_SLOT_LANDMARKS,
+             HK_SLOT_SEGMENTATION, hk_planes_run),
+    HK_STAGE_NOOPT("segment.nearest", "segment", "1.0.0",
+                   "H-Anim segments by nearest bone, grown over the mesh so gaps are respected",
+                   HK_SLOT_MESH | HK_SLOT_SKELETON, HK_SLOT_SEGMENTATION, hk_nearest_run),
+    HK_STAGE_NOOPT("weights.rigid", "weights", "1.0.0",
+                   "skin weights: 1 for the joint of each vertex's segment",
+                   HK_SLOT_MESH | HK_SLOT_SKELETON | HK_SLOT_SEGMENTATION, HK_SLOT_WEIGHTS,
+                   hk_rigid_run),
+    HK_STAGE("weights.linear", "weights", "1.0.0",
+             "skin weights blended linearly across each joint's separation",
+             hk_linear_opts, HK_SLOT_MESH | HK_SLOT_SKELETON | HK_SLOT_SEGMENTATION,
+             HK_SLOT_WEIGHTS, hk_linear_run),
+    HK_STAGE("export.x3d", "export", "1.0.0", "X3D 4.0 HAnimHumanoid (H-Anim 2.0)", hk_x3d_opts,
+             HK_SLOT_MESH | HK_SLOT_SKELETON, 0, hk_x3d_run),
+    HK_STAGE("export.vrml", "export", "1.0.0", "VRML97 humanoid with the H-Anim 1.1 PROTOs",
+             hk_vrml_opts, HK_SLOT_MESH | HK_SLOT_SKELETON, 0, hk_vrml_run),
+    HK_STAGE("write.joints", "write", "1.0.0", "joint centres as TSV (name x y z, metres)",
+             hk_joints_opts, HK_SLOT_SKELETON, 0, hk_joints_run),
+};
+
+HK_PLUGIN_DEFINE("hanimkit-hanim", "1.0.0", hk_hanim_stages)

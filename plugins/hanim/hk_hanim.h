@@ -1,0 +1,200 @@
+/* Algorithm cores of the hanim plugin (skeleton from landmarks, segmentation, skin weights,
+ * X3D/VRML export) over plain arrays, so the tests call them without a host. Everything works
+ * in the H-Anim frame: metres, +Y up, facing +Z, the subject's left +X, feet at y = 0. */
+#ifndef HK_HANIM_H
+#define HK_HANIM_H
+
+#include <hanimkit/hanimkit.h>
+
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+
+/* ---- the H-Anim tables (hk_hanim_tables.c) ------------------------------------------------ */
+#define HK_HANIM_MAX_JOINTS 25
+
+typedef struct hk_hanim_joint_info {
+    const char *name;     /* H-Anim 2.0 joint name */
+    const char *name11;   /* H-Anim 1.1 name (alias), e.g. "l_ankle" */
+    const char *segment;  /* H-Anim 2.0 name of the segment it moves */
+    const char *segment11;
+    int loa;              /* 0/1: in every skeleton; 2: only with loa2 */
+    int parent;           /* index into the table, -1 for humanoid_root */
+    double default_center[3]; /* H-Anim 2.0 default position (metres) */
+} hk_hanim_joint_info;
+
+extern const hk_hanim_joint_info hk_hanim_joints[HK_HANIM_MAX_JOINTS];
+int hk_hanim_joint_index(const char *name); /* table index or -1 */
+
+/* H-Anim site name (with the 2.0 "_pt" suffix) and standard segment for a CAESAR landmark
+ * name; the name is made from the CAESAR name when H-Anim has none. Returns 1 when it is a
+ * standard site. */
+int hk_hanim_site_for(const char *caesar, char *site, size_t site_size, const char **segment);
+
+/* ---- skeleton.landmarks (hk_rules.c) ------------------------------------------------------ */
+typedef struct hk_rule_term {
+    double w;
+    char name[HK_NAME_MAX]; /* landmark name, or a joint name when is_joint */
+    int is_joint;
+} hk_rule_term;
+
+#define HK_RULE_MAX_TERMS 8
+
+typedef struct hk_rule {
+    char joint[HK_NAME_MAX];
+    int line;
+    uint32_t term_count;
+    hk_rule_term terms[HK_RULE_MAX_TERMS];
+    int scale_kind; /* 0 number, 1 stature, 2 distance */
+    double scale_value;
+    hk_rule_term scale_a, scale_b;
+    double off[3]; /* lat, up, ant */
+} hk_rule;
+
+typedef struct hk_rules {
+    uint32_t count;
+    hk_rule *rules;
+    char source[256];
+} hk_rules;
+
+/* Parses a rule file's text; source names it in messages. Returns 0, or -1 with err naming the
+ * line and what was expected. */
+int hk_rules_parse(const char *text, const char *source, hk_rules *out, char *err, size_t n);
+void hk_rules_free(hk_rules *r);
+
+/* Compiled-in copies of data/joints_default.tsv and data/joints_original.tsv. */
+extern const char hk_hanim_joints_default_tsv[];
+extern const char hk_hanim_joints_original_tsv[];
+
+typedef struct hk_skel_joint {
+    char name[HK_NAME_MAX];
+    int parent; /* index into the output, -1 for the root */
+    int table;  /* index into hk_hanim_joints */
+    double center[3];
+    int rule_line; /* line of the rule used */
+    int fallback;  /* 1 when it was not the joint's first rule */
+    double pushed; /* distance moved to get inside the body (m) */
+} hk_skel_joint;
+
+typedef struct hk_skel {
+    uint32_t count;
+    uint32_t loa;
+    hk_skel_joint joints[HK_HANIM_MAX_JOINTS];
+    uint32_t fallbacks;
+    uint32_t pushed_count;
+    double pushed_max;
+    double stature;
+} hk_skel;
+
+typedef struct hk_skel_params {
+    int loa2;
+    double inside_margin; /* minimal depth inside the surface after the push (m) */
+} hk_skel_params;
+
+/* Evaluates the rules on the landmarks and the mesh (for the stature and the inside check).
+ * Returns 0, or -1 with err naming the joint whose rules all lack a landmark. */
+int hk_skeleton_from_rules(const hk_rules *rules, const hk_landmark *lm, uint32_t lm_count,
+                           const double *positions, uint32_t vertex_count,
+                           const uint32_t *tris, uint32_t tri_count, const hk_skel_params *p,
+                           hk_skel *out, char *err, size_t n);
+
+/* Winding number of the closed-ish surface around q (about 1 inside, 0 outside). */
+double hk_winding_number(const double *positions, const uint32_t *tris, uint32_t tri_count,
+                         const double q[3]);
+
+/* Reference joints (reference_joints.tsv: name x y z [loa ...]); returns the number of rows,
+ * -1 with err on a bad file. Names and points go into names/points (cap rows). */
+int hk_reference_joints_read(const char *path, char (*names)[HK_NAME_MAX], double (*points)[3],
+                             int *loa, int cap, char *err, size_t n);
+
+/* ---- segmentation (hk_segment.c) ---------------------------------------------------------- */
+typedef struct hk_plane {
+    char name[HK_NAME_MAX];
+    double point[3];
+    double normal[3]; /* unit */
+    /* for added planes: vertices on the positive side (within radius of point when radius > 0)
+     * currently in one of `only` (all when only_count is 0) move to segment `assign` */
+    char assign[HK_NAME_MAX];
+    double radius;
+    uint32_t only_count;
+    char only[8][HK_NAME_MAX];
+} hk_plane;
+
+typedef struct hk_planes {
+    uint32_t count;
+    hk_plane items[64];
+} hk_planes;
+
+typedef struct hk_seg_input {
+    const double *positions;
+    uint32_t vertex_count;
+    const uint32_t *tris;
+    uint32_t tri_count;
+    const hk_skel *skel;
+    const hk_landmark *lm;
+    uint32_t lm_count;
+} hk_seg_input;
+
+typedef struct hk_seg_result {
+    uint32_t segment_count;
+    char names[HK_HANIM_MAX_JOINTS][HK_NAME_MAX];
+    int joint[HK_HANIM_MAX_JOINTS];   /* skeleton joint of each segment */
+    uint32_t *vertex_segment;         /* malloc'd, vertex_count */
+    uint32_t strays_moved;            /* vertices moved by the connectivity pass */
+    uint32_t pieces_moved;
+    uint32_t override_moved;          /* vertices moved by added planes */
+} hk_seg_result;
+
+/* The planes segment.planes uses (joint planes and the extra armpit/crotch/head planes). */
+int hk_planes_compute(const hk_seg_input *in, hk_planes *out, char *err, size_t n);
+/* Replaces planes of the same name and appends the others. */
+void hk_planes_merge(hk_planes *base, const hk_planes *over);
+int hk_planes_read_yaml(const char *path, hk_planes *out, char *err, size_t n);
+int hk_planes_write_yaml(FILE *f, const hk_planes *p);
+
+int hk_segment_planes(const hk_seg_input *in, const hk_planes *planes, hk_seg_result *out,
+                      char *err, size_t n);
+int hk_segment_nearest(const hk_seg_input *in, hk_seg_result *out, char *err, size_t n);
+void hk_seg_result_free(hk_seg_result *r);
+
+/* Moves every piece of a segment but its largest (over mesh edges) to the neighbouring segment
+ * it shares most edges with, until each segment is one piece per mesh component. */
+int hk_segment_make_connected(const uint32_t *tris, uint32_t tri_count, uint32_t vertex_count,
+                              uint32_t segment_count, uint32_t *vertex_segment,
+                              uint32_t *pieces_moved, uint32_t *vertices_moved);
+/* Number of pieces (edge-connected vertex sets) of each segment; counts has segment_count. */
+int hk_segment_pieces(const uint32_t *tris, uint32_t tri_count, uint32_t vertex_count,
+                      uint32_t segment_count, const uint32_t *vertex_segment, uint32_t *counts);
+
+/* ---- weights (hk_weights.c) --------------------------------------------------------------- */
+typedef struct hk_wts {
+    uint32_t joint_count, vertex_count, entry_count;
+    uint32_t *joint_offset; /* joint_count + 1 */
+    uint32_t *vertex_index;
+    float *weight;
+} hk_wts;
+
+/* seg_joint[s]: the skeleton joint of segment s. */
+int hk_weights_rigid(const hk_skel *skel, uint32_t vertex_count, const uint32_t *vertex_segment,
+                     const int *seg_joint, hk_wts *out);
+int hk_weights_linear(const hk_skel *skel, const double *positions, uint32_t vertex_count,
+                      const uint32_t *tris, uint32_t tri_count, const uint32_t *vertex_segment,
+                      uint32_t segment_count, const int *seg_joint, double region,
+                      uint32_t max_influences, hk_wts *out, uint32_t *blended);
+void hk_wts_free(hk_wts *w);
+
+/* ---- export (hk_export.c) ----------------------------------------------------------------- */
+typedef struct hk_export_input {
+    const hk_mesh *mesh;
+    const hk_skeleton *skel;
+    const hk_segmentation *seg;    /* may be NULL */
+    const hk_weights *weights;     /* may be NULL: rigid from seg, or all on the root */
+    const hk_landmarks *landmarks; /* may be NULL */
+    int aids;
+    const char *title;
+} hk_export_input;
+
+int hk_export_x3d(FILE *f, const hk_export_input *in, char *err, size_t n);
+int hk_export_vrml(FILE *f, const hk_export_input *in, char *err, size_t n);
+
+#endif

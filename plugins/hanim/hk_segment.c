@@ -1,0 +1,798 @@
+/* segment.planes and segment.nearest: every vertex to exactly one H-Anim segment, then each
+ * segment made one connected piece. */
+#include "hk_hanim.h"
+
+#include "hk_caesar.h"
+#include "hk_geom.h"
+#include "hk_mesh_topo.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static const double *hk_sk(const hk_skel *s, const char *name)
+{
+    for (uint32_t j = 0; j < s->count; j++)
+        if (!strcmp(s->joints[j].name, name))
+            return s->joints[j].center;
+    return NULL;
+}
+
+static const double *hk_lm(const hk_seg_input *in, const char *name)
+{
+    for (uint32_t i = 0; i < in->lm_count; i++)
+        if ((in->lm[i].flags & HK_LANDMARK_PRESENT) && !strcmp(in->lm[i].name, name))
+            return in->lm[i].point;
+    return NULL;
+}
+
+static void hk_dir(double r[3], const double from[3], const double to[3])
+{
+    hk_v3_sub(r, to, from);
+    if (hk_v3_normalize(r) == 0)
+        hk_v3_set(r, 0, 1, 0);
+}
+
+static hk_plane *hk_plane_add(hk_planes *p, const char *name, const double pt[3],
+                              const double nrm[3])
+{
+    if (p->count >= sizeof p->items / sizeof p->items[0])
+        return NULL;
+    hk_plane *o = &p->items[p->count++];
+    memset(o, 0, sizeof *o);
+    snprintf(o->name, sizeof o->name, "%s", name);
+    hk_v3_copy(o->point, pt);
+    hk_v3_copy(o->normal, nrm);
+    hk_v3_normalize(o->normal);
+    return o;
+}
+
+static const hk_plane *hk_plane_find(const hk_planes *p, const char *name)
+{
+    for (uint32_t i = 0; i < p->count; i++)
+        if (!strcmp(p->items[i].name, name) && !p->items[i].assign[0])
+            return &p->items[i];
+    return NULL;
+}
+
+static double hk_sd(const hk_plane *pl, const double p[3])
+{
+    double d[3];
+    hk_v3_sub(d, p, pl->point);
+    return hk_v3_dot(d, pl->normal);
+}
+
+int hk_planes_compute(const hk_seg_input *in, hk_planes *out, char *err, size_t n)
+{
+    memset(out, 0, sizeof *out);
+    const hk_skel *s = in->skel;
+    static const char *const need[] = {"humanoid_root", "sacroiliac", "l_hip", "l_knee",
+                                       "l_talocrural", "l_metatarsophalangeal_2", "r_hip",
+                                       "r_knee", "r_talocrural", "r_metatarsophalangeal_2",
+                                       "vl5", "skullbase", "l_shoulder", "l_elbow",
+                                       "l_radiocarpal", "r_shoulder", "r_elbow",
+                                       "r_radiocarpal"};
+    for (size_t i = 0; i < sizeof need / sizeof need[0]; i++)
+        if (!hk_sk(s, need[i])) {
+            snprintf(err, n, "the skeleton has no joint '%s' (expected an H-Anim LOA-1 "
+                             "skeleton from skeleton.landmarks)", need[i]);
+            return -1;
+        }
+    const double up[3] = {0, 1, 0};
+    for (int side = 0; side < 2; side++) {
+        const char *P = side ? "r_" : "l_";
+        const char *L = side ? "Rt. " : "Lt. ";
+        double lat = side ? -1.0 : 1.0;
+        char nm[HK_NAME_MAX], nm2[HK_NAME_MAX];
+#define HK_J(var, jn)                                                                          \
+    snprintf(nm, sizeof nm, "%s%s", P, jn);                                                    \
+    const double *var = hk_sk(s, nm)
+        HK_J(hip, "hip");
+        HK_J(knee, "knee");
+        HK_J(ankle, "talocrural");
+        HK_J(mtp, "metatarsophalangeal_2");
+        HK_J(sho, "shoulder");
+        HK_J(elb, "elbow");
+        HK_J(wri, "radiocarpal");
+#undef HK_J
+        double a[3], b[3], nrm[3];
+        snprintf(nm, sizeof nm, "%ship", P);
+        hk_dir(a, hip, knee);
+        hk_plane_add(out, nm, hip, a);
+        hk_dir(b, knee, ankle);
+        hk_v3_add(nrm, a, b);
+        snprintf(nm, sizeof nm, "%sknee", P);
+        hk_plane_add(out, nm, knee, nrm);
+        snprintf(nm, sizeof nm, "%stalocrural", P);
+        hk_plane_add(out, nm, ankle, b);
+        /* toes: a vertical plane across the ball of the foot */
+        hk_dir(a, ankle, mtp);
+        a[1] = 0;
+        if (hk_v3_normalize(a) == 0)
+            hk_v3_set(a, 0, 0, 1);
+        snprintf(nm, sizeof nm, "%smetatarsophalangeal_2", P);
+        hk_plane_add(out, nm, mtp, a);
+        double ua[3], fa[3];
+        hk_dir(ua, sho, elb);
+        hk_dir(fa, elb, wri);
+        snprintf(nm, sizeof nm, "%sshoulder", P);
+        hk_plane_add(out, nm, sho, ua);
+        hk_v3_add(nrm, ua, fa);
+        snprintf(nm, sizeof nm, "%selbow", P);
+        hk_plane_add(out, nm, elb, nrm);
+        snprintf(nm, sizeof nm, "%sradiocarpal", P);
+        hk_plane_add(out, nm, wri, fa);
+        /* armpit: through the axillary folds, parallel to the upper arm, facing the arm */
+        snprintf(nm, sizeof nm, "%sAxilla, Ant.", L);
+        snprintf(nm2, sizeof nm2, "%sAxilla, Post.", L);
+        const double *aa = hk_lm(in, nm), *ap = hk_lm(in, nm2);
+        double pt[3];
+        if (aa && ap) {
+            hk_v3_add(pt, aa, ap);
+            hk_v3_scale(pt, pt, 0.5);
+            double fb[3];
+            hk_v3_sub(fb, ap, aa);
+            hk_v3_cross(nrm, fb, ua);
+        } else {
+            const double z[3] = {0, 0, 1};
+            hk_v3_cross(nrm, z, ua);
+            hk_v3_copy(pt, sho);
+            pt[0] -= lat * 0.03 * s->stature;
+        }
+        if (hk_v3_normalize(nrm) == 0)
+            hk_v3_set(nrm, lat, 0, 0);
+        if (nrm[0] * lat < 0)
+            hk_v3_scale(nrm, nrm, -1);
+        snprintf(nm, sizeof nm, "%sarmpit", P);
+        hk_plane_add(out, nm, pt, nrm);
+        /* LOA 2 shoulder girdle: sagittal planes through the clavicle joints */
+        const double lx[3] = {lat, 0, 0};
+        snprintf(nm, sizeof nm, "%ssternoclavicular", P);
+        const double *sc = hk_sk(s, nm);
+        if (sc)
+            hk_plane_add(out, nm, sc, lx);
+        snprintf(nm, sizeof nm, "%sacromioclavicular", P);
+        const double *ac = hk_sk(s, nm);
+        if (ac)
+            hk_plane_add(out, nm, ac, lx);
+    }
+    const char *spine[] = {"sacroiliac", "vl5", "vt10", "vt1", "vc7"};
+    for (size_t i = 0; i < sizeof spine / sizeof spine[0]; i++) {
+        const double *c = hk_sk(s, spine[i]);
+        if (c)
+            hk_plane_add(out, spine[i], c, up);
+    }
+    /* head: through skullbase and a point under the chin, so the jaw stays with the skull */
+    const double *sb = hk_sk(s, "skullbase");
+    const double *sm = hk_lm(in, "Supramenton");
+    double hn[3] = {0, 1, 0};
+    if (sm) {
+        double d[3];
+        hk_v3_sub(d, sm, sb);
+        d[1] -= 0.012 * s->stature;
+        d[0] = 0;
+        hk_v3_set(hn, 0, d[2], -d[1]);
+        if (hk_v3_normalize(hn) == 0 || hn[1] <= 0.2)
+            hk_v3_set(hn, 0, 1, 0);
+    }
+    hk_plane_add(out, "skullbase", sb, hn);
+    const double *cr = hk_lm(in, "Crotch");
+    double cp[3];
+    if (cr) {
+        hk_v3_copy(cp, cr);
+    } else {
+        hk_v3_add(cp, hk_sk(s, "l_hip"), hk_sk(s, "r_hip"));
+        hk_v3_scale(cp, cp, 0.5);
+    }
+    const double lx[3] = {1, 0, 0};
+    hk_plane_add(out, "crotch", cp, lx);
+    return 0;
+}
+
+void hk_planes_merge(hk_planes *base, const hk_planes *over)
+{
+    for (uint32_t i = 0; i < over->count; i++) {
+        const hk_plane *o = &over->items[i];
+        uint32_t k;
+        for (k = 0; k < base->count; k++)
+            if (!strcmp(base->items[k].name, o->name))
+                break;
+        if (k < base->count)
+            base->items[k] = *o;
+        else if (base->count < sizeof base->items / sizeof base->items[0])
+            base->items[base->count++] = *o;
+    }
+}
+
+static int hk_seg_setup(const hk_seg_input *in, hk_seg_result *out, char *err, size_t n)
+{
+    memset(out, 0, sizeof *out);
+    out->segment_count = in->skel->count;
+    for (uint32_t j = 0; j < in->skel->count; j++) {
+        snprintf(out->names[j], HK_NAME_MAX, "%s",
+                 hk_hanim_joints[in->skel->joints[j].table].segment);
+        out->joint[j] = (int)j;
+    }
+    out->vertex_segment = calloc(in->vertex_count ? in->vertex_count : 1, sizeof(uint32_t));
+    if (!out->vertex_segment) {
+        snprintf(err, n, "out of memory for %u vertices", in->vertex_count);
+        return -1;
+    }
+    return 0;
+}
+
+static int hk_seg_of(const hk_seg_result *r, const char *name)
+{
+    for (uint32_t i = 0; i < r->segment_count; i++)
+        if (!strcmp(r->names[i], name))
+            return (int)i;
+    return -1;
+}
+
+void hk_seg_result_free(hk_seg_result *r)
+{
+    free(r->vertex_segment);
+    r->vertex_segment = NULL;
+}
+
+/* Segment of one vertex by the plane tests; names are looked up in the result's list. */
+static int hk_classify(const hk_planes *pl, const hk_seg_result *r, const double p[3])
+{
+#define SD(nm) (hk_plane_find(pl, nm) ? hk_sd(hk_plane_find(pl, nm), p) : -1.0)
+#define SEG(nm) hk_seg_of(r, nm)
+    int armL = SD("l_armpit") > 0 && SD("l_shoulder") > 0;
+    int armR = SD("r_armpit") > 0 && SD("r_shoulder") > 0;
+    if (armL && armR) {
+        armL = p[0] >= 0;
+        armR = !armL;
+    }
+    if (armL || armR) {
+        const char *P = armL ? "l_" : "r_";
+        char a[HK_NAME_MAX], b[HK_NAME_MAX];
+        snprintf(a, sizeof a, "%sradiocarpal", P);
+        snprintf(b, sizeof b, "%selbow", P);
+        const char *seg = SD(a) > 0 ? "carpal" : SD(b) > 0 ? "forearm" : "upperarm";
+        snprintf(a, sizeof a, "%s%s", P, seg);
+        return SEG(a);
+    }
+    int left = SD("crotch") >= 0;
+    const char *P = left ? "l_" : "r_";
+    char a[HK_NAME_MAX], b[HK_NAME_MAX], c[HK_NAME_MAX], d[HK_NAME_MAX];
+    snprintf(a, sizeof a, "%ship", P);
+    if (SD(a) > 0) {
+        snprintf(b, sizeof b, "%sknee", P);
+        snprintf(c, sizeof c, "%stalocrural", P);
+        snprintf(d, sizeof d, "%smetatarsophalangeal_2", P);
+        const char *seg = SD(c) > 0 ? (SD(d) > 0 ? "tarsal_proximal_phalanx_2" : "talus")
+                          : SD(b) > 0 ? "calf"
+                                      : "thigh";
+        snprintf(a, sizeof a, "%s%s", P, seg);
+        return SEG(a);
+    }
+    if (SD("skullbase") > 0)
+        return SEG("skull");
+    if (SEG("c7") >= 0 && SD("vc7") > 0)
+        return SEG("c7");
+    if (SEG("t1") >= 0 && SD("vt1") > 0) {
+        const char *S = p[0] >= 0 ? "l_" : "r_";
+        snprintf(a, sizeof a, "%sacromioclavicular", S);
+        snprintf(b, sizeof b, "%ssternoclavicular", S);
+        snprintf(c, sizeof c, "%sscapula", S);
+        snprintf(d, sizeof d, "%sclavicle", S);
+        if (SEG(c) >= 0 && SD(a) > 0)
+            return SEG(c);
+        if (SEG(d) >= 0 && SD(b) > 0)
+            return SEG(d);
+        return SEG("t1");
+    }
+    if (SEG("t10") >= 0 && SD("vt10") > 0)
+        return SEG("t10");
+    if (SD("vl5") > 0)
+        return SEG("l5");
+    if (SD("sacroiliac") > 0)
+        return SEG("pelvis");
+    return SEG("sacrum");
+#undef SD
+#undef SEG
+}
+
+int hk_segment_planes(const hk_seg_input *in, const hk_planes *planes, hk_seg_result *out,
+                      char *err, size_t n)
+{
+    if (hk_seg_setup(in, out, err, n))
+        return -1;
+    for (uint32_t i = 0; i < planes->count; i++) {
+        const hk_plane *pl = &planes->items[i];
+        if (pl->assign[0] && hk_seg_of(out, pl->assign) < 0) {
+            snprintf(err, n, "plane '%s': assign: '%s' is not a segment of this skeleton",
+                     pl->name, pl->assign);
+            hk_seg_result_free(out);
+            return -1;
+        }
+        for (uint32_t k = 0; k < pl->only_count; k++)
+            if (hk_seg_of(out, pl->only[k]) < 0) {
+                snprintf(err, n, "plane '%s': only: '%s' is not a segment of this skeleton",
+                         pl->name, pl->only[k]);
+                hk_seg_result_free(out);
+                return -1;
+            }
+    }
+    for (uint32_t v = 0; v < in->vertex_count; v++) {
+        const double *p = in->positions + 3 * (size_t)v;
+        int s = hk_classify(planes, out, p);
+        if (s < 0) {
+            snprintf(err, n, "vertex %u: no segment (internal)", v);
+            hk_seg_result_free(out);
+            return -1;
+        }
+        for (uint32_t i = 0; i < planes->count; i++) {
+            const hk_plane *pl = &planes->items[i];
+            if (!pl->assign[0] || hk_sd(pl, p) <= 0)
+                continue;
+            if (pl->radius > 0 && hk_v3_dist(p, pl->point) > pl->radius)
+                continue;
+            int ok = pl->only_count == 0;
+            for (uint32_t k = 0; k < pl->only_count && !ok; k++)
+                ok = hk_seg_of(out, pl->only[k]) == s;
+            if (ok) {
+                s = hk_seg_of(out, pl->assign);
+                out->override_moved++;
+            }
+        }
+        out->vertex_segment[v] = (uint32_t)s;
+    }
+    if (hk_segment_make_connected(in->tris, in->tri_count, in->vertex_count,
+                                  out->segment_count, out->vertex_segment, &out->pieces_moved,
+                                  &out->strays_moved)) {
+        snprintf(err, n, "out of memory in the connectivity pass");
+        hk_seg_result_free(out);
+        return -1;
+    }
+    return 0;
+}
+
+/* ---- connectivity ------------------------------------------------------------------------ */
+static uint32_t hk_uf_find(uint32_t *par, uint32_t x)
+{
+    while (par[x] != x) {
+        par[x] = par[par[x]];
+        x = par[x];
+    }
+    return x;
+}
+
+static void hk_uf_union(uint32_t *par, uint32_t a, uint32_t b)
+{
+    a = hk_uf_find(par, a);
+    b = hk_uf_find(par, b);
+    if (a != b) {
+        if (a < b)
+            par[b] = a;
+        else
+            par[a] = b;
+    }
+}
+
+/* Unique undirected edges of the triangles (a < b), malloc'd. */
+static uint32_t *hk_edges(const uint32_t *tris, uint32_t tri_count, uint32_t vertex_count,
+                          uint32_t *edge_count)
+{
+    hk_mesh_topo t;
+    if (hk_topo_build(&t, vertex_count, tris, tri_count, NULL))
+        return NULL;
+    uint32_t *e = malloc(2 * (size_t)(t.edge_count ? t.edge_count : 1) * sizeof *e);
+    if (e)
+        memcpy(e, t.edge_v, 2 * (size_t)t.edge_count * sizeof *e);
+    *edge_count = t.edge_count;
+    hk_topo_free(&t);
+    return e;
+}
+
+int hk_segment_pieces(const uint32_t *tris, uint32_t tri_count, uint32_t vertex_count,
+                      uint32_t segment_count, const uint32_t *vs, uint32_t *counts)
+{
+    uint32_t ne;
+    uint32_t *e = hk_edges(tris, tri_count, vertex_count, &ne);
+    uint32_t *par = malloc((size_t)(vertex_count ? vertex_count : 1) * sizeof *par);
+    if (!e || !par) {
+        free(e);
+        free(par);
+        return -1;
+    }
+    for (uint32_t v = 0; v < vertex_count; v++)
+        par[v] = v;
+    for (uint32_t i = 0; i < ne; i++)
+        if (vs[e[2 * i]] == vs[e[2 * i + 1]])
+            hk_uf_union(par, e[2 * i], e[2 * i + 1]);
+    memset(counts, 0, segment_count * sizeof *counts);
+    for (uint32_t v = 0; v < vertex_count; v++)
+        if (hk_uf_find(par, v) == v)
+            counts[vs[v]]++;
+    free(e);
+    free(par);
+    return 0;
+}
+
+int hk_segment_make_connected(const uint32_t *tris, uint32_t tri_count, uint32_t vertex_count,
+                              uint32_t segment_count, uint32_t *vs, uint32_t *pieces_moved,
+                              uint32_t *vertices_moved)
+{
+    *pieces_moved = *vertices_moved = 0;
+    if (!vertex_count)
+        return 0;
+    uint32_t ne;
+    uint32_t *e = hk_edges(tris, tri_count, vertex_count, &ne);
+    uint32_t *par = malloc((size_t)vertex_count * sizeof *par);
+    uint32_t *comp = malloc((size_t)vertex_count * sizeof *comp);
+    uint32_t *size = malloc((size_t)vertex_count * sizeof *size);
+    uint32_t *best = malloc((size_t)vertex_count * sizeof *best); /* piece is its group's largest */
+    uint32_t *votes = calloc((size_t)vertex_count, sizeof *votes);
+    int rc = -1;
+    if (!e || !par || !comp || !size || !best || !votes)
+        goto done;
+    /* mesh components */
+    for (uint32_t v = 0; v < vertex_count; v++)
+        comp[v] = v;
+    for (uint32_t i = 0; i < ne; i++)
+        hk_uf_union(comp, e[2 * i], e[2 * i + 1]);
+    for (uint32_t v = 0; v < vertex_count; v++)
+        comp[v] = hk_uf_find(comp, v);
+    for (int iter = 0; iter < 64; iter++) {
+        for (uint32_t v = 0; v < vertex_count; v++) {
+            par[v] = v;
+            size[v] = 0;
+        }
+        for (uint32_t i = 0; i < ne; i++)
+            if (vs[e[2 * i]] == vs[e[2 * i + 1]])
+                hk_uf_union(par, e[2 * i], e[2 * i + 1]);
+        for (uint32_t v = 0; v < vertex_count; v++)
+            size[hk_uf_find(par, v)]++;
+        /* best[piece root] = 1 when it is the largest piece of its (mesh component, segment) */
+        typedef struct {
+            uint32_t comp, seg, piece, size;
+        } hk_pc;
+        uint32_t np = 0;
+        for (uint32_t v = 0; v < vertex_count; v++)
+            if (par[v] == v)
+                np++;
+        hk_pc *pcs = malloc((size_t)np * sizeof *pcs);
+        if (!pcs)
+            goto done;
+        np = 0;
+        for (uint32_t v = 0; v < vertex_count; v++)
+            if (par[v] == v)
+                pcs[np++] = (hk_pc){comp[v], vs[v], v, size[v]};
+        /* sort by (comp, seg, size desc, piece) */
+        for (uint32_t gap = np / 2; gap > 0; gap /= 2)
+            for (uint32_t i = gap; i < np; i++) {
+                hk_pc x = pcs[i];
+                uint32_t j = i;
+                while (j >= gap) {
+                    hk_pc *y = &pcs[j - gap];
+                    int less = x.comp != y->comp   ? x.comp < y->comp
+                               : x.seg != y->seg   ? x.seg < y->seg
+                               : x.size != y->size ? x.size > y->size
+                                                   : x.piece < y->piece;
+                    if (!less)
+                        break;
+                    pcs[j] = *y;
+                    j -= gap;
+                }
+                pcs[j] = x;
+            }
+        for (uint32_t i = 0; i < np; i++)
+            best[pcs[i].piece] = i == 0 || pcs[i].comp != pcs[i - 1].comp ||
+                                 pcs[i].seg != pcs[i - 1].seg;
+        free(pcs);
+        /* strays vote for their neighbours' segments; the winner takes the whole piece */
+        uint32_t changed = 0;
+        uint32_t *vote_seg = malloc((size_t)vertex_count * sizeof *vote_seg);
+        uint32_t *cnt = calloc((size_t)segment_count * 1, sizeof *cnt);
+        if (!vote_seg || !cnt) {
+            free(vote_seg);
+            free(cnt);
+            goto done;
+        }
+        /* per stray piece: edges to each segment; pieces are processed one at a time by
+         * bucketing edges by piece root */
+        uint32_t *off = calloc((size_t)vertex_count + 1, sizeof *off);
+        uint32_t *lst = malloc(2 * (size_t)(ne ? ne : 1) * sizeof *lst);
+        if (!off || !lst) {
+            free(vote_seg);
+            free(cnt);
+            free(off);
+            free(lst);
+            goto done;
+        }
+        for (uint32_t i = 0; i < ne; i++) {
+            uint32_t a = e[2 * i], b = e[2 * i + 1];
+            if (vs[a] == vs[b])
+                continue;
+            uint32_t ra = hk_uf_find(par, a), rb = hk_uf_find(par, b);
+            if (!best[ra])
+                off[ra + 1]++;
+            if (!best[rb])
+                off[rb + 1]++;
+        }
+        for (uint32_t v = 0; v < vertex_count; v++)
+            off[v + 1] += off[v];
+        memset(votes, 0, (size_t)vertex_count * sizeof *votes);
+        for (uint32_t i = 0; i < ne; i++) {
+            uint32_t a = e[2 * i], b = e[2 * i + 1];
+            if (vs[a] == vs[b])
+                continue;
+            uint32_t ra = hk_uf_find(par, a), rb = hk_uf_find(par, b);
+            if (!best[ra])
+                lst[off[ra] + votes[ra]++] = vs[b];
+            if (!best[rb])
+                lst[off[rb] + votes[rb]++] = vs[a];
+        }
+        for (uint32_t v = 0; v < vertex_count; v++) {
+            vote_seg[v] = UINT32_MAX;
+            if (par[v] != v || best[v] || off[v + 1] == off[v])
+                continue;
+            for (uint32_t k = off[v]; k < off[v + 1]; k++)
+                cnt[lst[k]]++;
+            uint32_t win = UINT32_MAX, wc = 0;
+            for (uint32_t k = off[v]; k < off[v + 1]; k++) {
+                uint32_t s = lst[k];
+                if (cnt[s] > wc || (cnt[s] == wc && s < win)) {
+                    wc = cnt[s];
+                    win = s;
+                }
+            }
+            for (uint32_t k = off[v]; k < off[v + 1]; k++)
+                cnt[lst[k]] = 0;
+            vote_seg[v] = win;
+            (*pieces_moved)++;
+            changed++;
+        }
+        for (uint32_t v = 0; v < vertex_count; v++) {
+            uint32_t r = hk_uf_find(par, v);
+            if (vote_seg[r] != UINT32_MAX) {
+                vs[v] = vote_seg[r];
+                (*vertices_moved)++;
+            }
+        }
+        free(vote_seg);
+        free(cnt);
+        free(off);
+        free(lst);
+        if (!changed)
+            break;
+    }
+    rc = 0;
+done:
+    free(e);
+    free(par);
+    free(comp);
+    free(size);
+    free(best);
+    free(votes);
+    return rc;
+}
+
+/* ---- segment.nearest --------------------------------------------------------------------- */
+static double hk_seg_dist(const double p[3], const double a[3], const double b[3])
+{
+    double ab[3], ap[3];
+    hk_v3_sub(ab, b, a);
+    hk_v3_sub(ap, p, a);
+    double l2 = hk_v3_len2(ab);
+    double t = l2 > 0 ? hk_v3_dot(ap, ab) / l2 : 0;
+    t = t < 0 ? 0 : t > 1 ? 1 : t;
+    double q[3];
+    hk_v3_madd(q, a, ab, t);
+    return hk_v3_dist(p, q);
+}
+
+typedef struct hk_heap_item {
+    double key;
+    uint32_t v, s;
+} hk_heap_item;
+
+typedef struct hk_heap {
+    hk_heap_item *a;
+    size_t n, cap;
+} hk_heap;
+
+static int hk_heap_push(hk_heap *h, hk_heap_item it)
+{
+    if (h->n == h->cap) {
+        size_t nc = h->cap ? 2 * h->cap : 1024;
+        hk_heap_item *na = realloc(h->a, nc * sizeof *na);
+        if (!na)
+            return -1;
+        h->a = na;
+        h->cap = nc;
+    }
+    size_t i = h->n++;
+    while (i > 0) {
+        size_t p = (i - 1) / 2;
+        if (h->a[p].key <= it.key)
+            break;
+        h->a[i] = h->a[p];
+        i = p;
+    }
+    h->a[i] = it;
+    return 0;
+}
+
+static hk_heap_item hk_heap_pop(hk_heap *h)
+{
+    hk_heap_item top = h->a[0], last = h->a[--h->n];
+    size_t i = 0;
+    for (;;) {
+        size_t c = 2 * i + 1;
+        if (c >= h->n)
+            break;
+        if (c + 1 < h->n && h->a[c + 1].key < h->a[c].key)
+            c++;
+        if (h->a[c].key >= last.key)
+            break;
+        h->a[i] = h->a[c];
+        i = c;
+    }
+    if (h->n)
+        h->a[i] = last;
+    return top;
+}
+
+static int hk_cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return x < y ? -1 : x > y;
+}
+
+int hk_segment_nearest(const hk_seg_input *in, hk_seg_result *out, char *err, size_t n)
+{
+    if (hk_seg_setup(in, out, err, n))
+        return -1;
+    const hk_skel *s = in->skel;
+    uint32_t S = out->segment_count, V = in->vertex_count;
+    double bone[HK_HANIM_MAX_JOINTS][2][3];
+    for (uint32_t j = 0; j < S; j++) {
+        const hk_skel_joint *J = &s->joints[j];
+        hk_v3_copy(bone[j][0], J->center);
+        int child = -1;
+        int midline = !(J->name[1] == '_' && (J->name[0] == 'l' || J->name[0] == 'r'));
+        for (uint32_t k = j + 1; k < S && child < 0; k++)
+            if (s->joints[k].parent == (int)j) {
+                const char *cn = s->joints[k].name;
+                int cmid = !(cn[1] == '_' && (cn[0] == 'l' || cn[0] == 'r'));
+                if (!midline || cmid)
+                    child = (int)k;
+            }
+        if (child >= 0) {
+            hk_v3_copy(bone[j][1], s->joints[child].center);
+        } else if (!strcmp(J->name, "skullbase")) {
+            hk_v3_set(bone[j][1], J->center[0], s->stature - 0.06 * s->stature / 1.7,
+                      J->center[2]);
+        } else if (J->parent >= 0) {
+            /* hands and toes: extend the parent bone */
+            double d[3];
+            hk_v3_sub(d, J->center, s->joints[J->parent].center);
+            double f = strstr(J->name, "metatarso") ? 0.3 : 0.6;
+            if (strstr(J->name, "metatarso"))
+                d[1] = 0;
+            hk_v3_madd(bone[j][1], J->center, d, f);
+        } else {
+            hk_v3_copy(bone[j][1], J->center);
+        }
+    }
+    double *radius = malloc(S * sizeof *radius);
+    double *tmp = malloc((size_t)(V ? V : 1) * sizeof *tmp);
+    uint32_t *near = malloc((size_t)(V ? V : 1) * sizeof *near);
+    uint8_t *done = calloc(V ? V : 1, 1);
+    uint32_t ne = 0;
+    uint32_t *e = hk_edges(in->tris, in->tri_count, V, &ne);
+    uint32_t *off = calloc((size_t)V + 1, sizeof *off);
+    uint32_t *adj = malloc(2 * (size_t)(ne ? ne : 1) * sizeof *adj);
+    hk_heap h = {0};
+    int rc = -1;
+    if (!radius || !tmp || !near || !done || !e || !off || !adj) {
+        snprintf(err, n, "out of memory for %u vertices", V);
+        goto done;
+    }
+    for (uint32_t v = 0; v < V; v++) {
+        const double *p = in->positions + 3 * (size_t)v;
+        double bd = INFINITY;
+        for (uint32_t j = 0; j < S; j++) {
+            double d = hk_seg_dist(p, bone[j][0], bone[j][1]);
+            if (d < bd) {
+                bd = d;
+                near[v] = j;
+            }
+        }
+    }
+    /* typical radius of each segment: median distance of its nearest vertices to its bone */
+    for (uint32_t j = 0; j < S; j++) {
+        uint32_t c = 0;
+        for (uint32_t v = 0; v < V; v++)
+            if (near[v] == j)
+                tmp[c++] = hk_seg_dist(in->positions + 3 * (size_t)v, bone[j][0], bone[j][1]);
+        if (c) {
+            qsort(tmp, c, sizeof *tmp, hk_cmp_double);
+            radius[j] = tmp[c / 2] > 1e-3 ? tmp[c / 2] : 1e-3;
+        } else {
+            radius[j] = 0.05;
+        }
+    }
+    /* nearest by normalised distance, then grow regions from the confident vertices */
+    for (uint32_t v = 0; v < V; v++) {
+        const double *p = in->positions + 3 * (size_t)v;
+        double bd = INFINITY;
+        for (uint32_t j = 0; j < S; j++) {
+            double d = hk_seg_dist(p, bone[j][0], bone[j][1]) / radius[j];
+            if (d < bd) {
+                bd = d;
+                near[v] = j;
+            }
+        }
+        tmp[v] = bd;
+    }
+    for (uint32_t i = 0; i < ne; i++) {
+        off[e[2 * i] + 1]++;
+        off[e[2 * i + 1] + 1]++;
+    }
+    for (uint32_t v = 0; v < V; v++)
+        off[v + 1] += off[v];
+    {
+        uint32_t *fill = calloc((size_t)(V ? V : 1), sizeof *fill);
+        if (!fill) {
+            snprintf(err, n, "out of memory");
+            goto done;
+        }
+        for (uint32_t i = 0; i < ne; i++) {
+            uint32_t a = e[2 * i], b = e[2 * i + 1];
+            adj[off[a] + fill[a]++] = b;
+            adj[off[b] + fill[b]++] = a;
+        }
+        free(fill);
+    }
+    for (uint32_t v = 0; v < V; v++)
+        if (tmp[v] < 1.0 && hk_heap_push(&h, (hk_heap_item){tmp[v], v, near[v]})) {
+            snprintf(err, n, "out of memory");
+            goto done;
+        }
+    while (h.n) {
+        hk_heap_item it = hk_heap_pop(&h);
+        if (done[it.v])
+            continue;
+        done[it.v] = 1;
+        out->vertex_segment[it.v] = it.s;
+        for (uint32_t k = off[it.v]; k < off[it.v + 1]; k++) {
+            uint32_t u = adj[k];
+            if (done[u])
+                continue;
+            double d = hk_seg_dist(in->positions + 3 * (size_t)u, bone[it.s][0],
+                                   bone[it.s][1]) /
+                       radius[it.s];
+            if (hk_heap_push(&h, (hk_heap_item){d, u, it.s})) {
+                snprintf(err, n, "out of memory");
+                goto done;
+            }
+        }
+    }
+    for (uint32_t v = 0; v < V; v++)
+        if (!done[v])
+            out->vertex_segment[v] = near[v];
+    if (hk_segment_make_connected(in->tris, in->tri_count, V, S, out->vertex_segment,
+                                  &out->pieces_moved, &out->strays_moved)) {
+        snprintf(err, n, "out of memory in the connectivity pass");
+        goto done;
+    }
+    rc = 0;
+done:
+    free(radius);
+    free(tmp);
+    free(near);
+    free(done);
+    free(e);
+    free(off);
+    free(adj);
+    free(h.a);
+    if (rc)
+        hk_seg_result_free(out);
+    return rc;
+}

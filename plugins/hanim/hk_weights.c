@@ -1,0 +1,272 @@
+/* weights.rigid and weights.linear. */
+#include "hk_hanim.h"
+
+#include "hk_geom.h"
+#include "hk_mesh_topo.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define HK_W_SLOTS 8
+
+typedef struct hk_vw {
+    uint32_t n;
+    uint32_t joint[HK_W_SLOTS];
+    double w[HK_W_SLOTS];
+} hk_vw;
+
+void hk_wts_free(hk_wts *w)
+{
+    free(w->joint_offset);
+    free(w->vertex_index);
+    free(w->weight);
+    memset(w, 0, sizeof *w);
+}
+
+static double *hk_vw_slot(hk_vw *x, uint32_t j)
+{
+    for (uint32_t k = 0; k < x->n; k++)
+        if (x->joint[k] == j)
+            return &x->w[k];
+    if (x->n == HK_W_SLOTS)
+        return NULL;
+    x->joint[x->n] = j;
+    x->w[x->n] = 0;
+    return &x->w[x->n++];
+}
+
+static void hk_vw_move(hk_vw *x, uint32_t from, uint32_t to, double amount)
+{
+    double *f = hk_vw_slot(x, from);
+    if (!f || amount <= 0)
+        return;
+    if (amount > *f)
+        amount = *f;
+    double *t = hk_vw_slot(x, to);
+    if (!t)
+        return;
+    f = hk_vw_slot(x, from); /* the array did not move, but keep the lookup honest */
+    *f -= amount;
+    *t += amount;
+}
+
+/* CSR rows from per-vertex lists (kept to max_influences, renormalised). */
+static int hk_vw_pack(const hk_vw *vw, uint32_t vertex_count, uint32_t joint_count,
+                      uint32_t max_inf, hk_wts *out)
+{
+    memset(out, 0, sizeof *out);
+    out->joint_count = joint_count;
+    out->vertex_count = vertex_count;
+    out->joint_offset = calloc((size_t)joint_count + 1, sizeof(uint32_t));
+    if (!out->joint_offset)
+        return -1;
+    hk_vw *tmp = malloc((size_t)(vertex_count ? vertex_count : 1) * sizeof *tmp);
+    if (!tmp) {
+        hk_wts_free(out);
+        return -1;
+    }
+    size_t total = 0;
+    for (uint32_t v = 0; v < vertex_count; v++) {
+        hk_vw x = vw[v];
+        /* selection sort by weight, descending (at most 8 entries) */
+        for (uint32_t a = 0; a < x.n; a++)
+            for (uint32_t b = a + 1; b < x.n; b++)
+                if (x.w[b] > x.w[a] || (x.w[b] == x.w[a] && x.joint[b] < x.joint[a])) {
+                    double tw = x.w[a];
+                    uint32_t tj = x.joint[a];
+                    x.w[a] = x.w[b];
+                    x.joint[a] = x.joint[b];
+                    x.w[b] = tw;
+                    x.joint[b] = tj;
+                }
+        if (x.n > max_inf)
+            x.n = max_inf;
+        while (x.n > 1 && x.w[x.n - 1] < 1e-6)
+            x.n--;
+        double s = 0;
+        for (uint32_t k = 0; k < x.n; k++)
+            s += x.w[k];
+        for (uint32_t k = 0; k < x.n; k++)
+            x.w[k] = s > 0 ? x.w[k] / s : 1.0 / x.n;
+        tmp[v] = x;
+        for (uint32_t k = 0; k < x.n; k++)
+            out->joint_offset[x.joint[k] + 1]++;
+        total += x.n;
+    }
+    for (uint32_t j = 0; j < joint_count; j++)
+        out->joint_offset[j + 1] += out->joint_offset[j];
+    out->entry_count = (uint32_t)total;
+    out->vertex_index = malloc((total ? total : 1) * sizeof(uint32_t));
+    out->weight = malloc((total ? total : 1) * sizeof(float));
+    uint32_t *fill = calloc((size_t)joint_count + 1, sizeof *fill);
+    if (!out->vertex_index || !out->weight || !fill) {
+        free(tmp);
+        free(fill);
+        hk_wts_free(out);
+        return -1;
+    }
+    for (uint32_t v = 0; v < vertex_count; v++)
+        for (uint32_t k = 0; k < tmp[v].n; k++) {
+            uint32_t j = tmp[v].joint[k];
+            uint32_t at = out->joint_offset[j] + fill[j]++;
+            out->vertex_index[at] = v;
+            out->weight[at] = (float)tmp[v].w[k];
+        }
+    free(tmp);
+    free(fill);
+    return 0;
+}
+
+int hk_weights_rigid(const hk_skel *skel, uint32_t vertex_count, const uint32_t *vs,
+                     const int *seg_joint, hk_wts *out)
+{
+    hk_vw *vw = calloc(vertex_count ? vertex_count : 1, sizeof *vw);
+    if (!vw)
+        return -1;
+    for (uint32_t v = 0; v < vertex_count; v++) {
+        vw[v].n = 1;
+        vw[v].joint[0] = (uint32_t)seg_joint[vs[v]];
+        vw[v].w[0] = 1;
+    }
+    int rc = hk_vw_pack(vw, vertex_count, skel->count, 1, out);
+    free(vw);
+    return rc;
+}
+
+int hk_weights_linear(const hk_skel *skel, const double *pos, uint32_t vertex_count,
+                      const uint32_t *tris, uint32_t tri_count, const uint32_t *vs,
+                      uint32_t segment_count, const int *seg_joint, double region,
+                      uint32_t max_influences, hk_wts *out, uint32_t *blended)
+{
+    uint32_t J = skel->count;
+    *blended = 0;
+    int seg_of_joint[HK_HANIM_MAX_JOINTS];
+    for (uint32_t j = 0; j < J; j++)
+        seg_of_joint[j] = -1;
+    for (uint32_t s = 0; s < segment_count; s++)
+        if (seg_joint[s] >= 0 && (uint32_t)seg_joint[s] < J)
+            seg_of_joint[seg_joint[s]] = (int)s;
+    hk_mesh_topo t;
+    if (hk_topo_build(&t, vertex_count, tris, tri_count, NULL))
+        return -1;
+    /* edges between each pair of segments, and their midpoints */
+    uint32_t S = segment_count;
+    uint32_t *pair = calloc((size_t)S * S, sizeof *pair);
+    double *mid = calloc((size_t)S * S * 3, sizeof *mid);
+    hk_vw *vw = calloc(vertex_count ? vertex_count : 1, sizeof *vw);
+    if (!pair || !mid || !vw) {
+        free(pair);
+        free(mid);
+        free(vw);
+        hk_topo_free(&t);
+        return -1;
+    }
+    for (uint32_t e = 0; e < t.edge_count; e++) {
+        uint32_t a = t.edge_v[2 * e], b = t.edge_v[2 * e + 1];
+        uint32_t sa = vs[a], sb = vs[b];
+        if (sa == sb)
+            continue;
+        for (int k = 0; k < 2; k++) {
+            size_t ix = k ? (size_t)sb * S + sa : (size_t)sa * S + sb;
+            pair[ix]++;
+            for (int c = 0; c < 3; c++)
+                mid[3 * ix + c] += 0.5 * (pos[3 * (size_t)a + c] + pos[3 * (size_t)b + c]);
+        }
+    }
+    for (uint32_t v = 0; v < vertex_count; v++) {
+        vw[v].n = 1;
+        vw[v].joint[0] = (uint32_t)seg_joint[vs[v]];
+        vw[v].w[0] = 1;
+    }
+    for (uint32_t c = 0; c < J; c++) {
+        int s1 = seg_of_joint[c];
+        if (skel->joints[c].parent < 0 || s1 < 0)
+            continue;
+        /* the segment across the cut: the one S1 shares most edges with, children excluded;
+         * normally the parent joint's segment */
+        int a = -1;
+        uint32_t best = 0;
+        for (uint32_t s = 0; s < S; s++) {
+            int sj = seg_joint[s];
+            if ((int)s == s1 || sj < 0 || skel->joints[sj].parent == (int)c)
+                continue;
+            if (pair[(size_t)s1 * S + s] > best) {
+                best = pair[(size_t)s1 * S + s];
+                a = (int)s;
+            }
+        }
+        if (a < 0)
+            continue;
+        uint32_t ja = (uint32_t)seg_joint[a];
+        const double *cc = skel->joints[c].center;
+        /* segment length: to the first child, or the segment's extent for end segments */
+        double len = 0;
+        for (uint32_t k = c + 1; k < J && len == 0; k++)
+            if (skel->joints[k].parent == (int)c)
+                len = hk_v3_dist(cc, skel->joints[k].center);
+        if (len == 0)
+            for (uint32_t v = 0; v < vertex_count; v++)
+                if ((int)vs[v] == s1) {
+                    double d = hk_v3_dist(cc, pos + 3 * (size_t)v);
+                    if (d > len)
+                        len = d;
+                }
+        double R = region * len;
+        if (R <= 0)
+            continue;
+        /* the cut: through the mean of the boundary edges, normal from the S2 side to S1 */
+        size_t ix = (size_t)s1 * S + (uint32_t)a;
+        double bp[3];
+        hk_v3_scale(bp, mid + 3 * ix, 1.0 / pair[ix]);
+        double c1[3] = {0, 0, 0}, c2[3] = {0, 0, 0};
+        uint32_t n1 = 0, n2 = 0;
+        for (uint32_t v = 0; v < vertex_count; v++) {
+            const double *p = pos + 3 * (size_t)v;
+            if (hk_v3_dist(p, cc) >= R)
+                continue;
+            if ((int)vs[v] == s1) {
+                hk_v3_add(c1, c1, p);
+                n1++;
+            } else if ((int)vs[v] == a) {
+                hk_v3_add(c2, c2, p);
+                n2++;
+            }
+        }
+        double nrm[3];
+        if (n1 && n2) {
+            hk_v3_scale(c1, c1, 1.0 / n1);
+            hk_v3_scale(c2, c2, 1.0 / n2);
+            hk_v3_sub(nrm, c1, c2);
+        } else {
+            hk_v3_sub(nrm, cc, skel->joints[skel->joints[c].parent].center);
+        }
+        if (hk_v3_normalize(nrm) == 0)
+            continue;
+        for (uint32_t v = 0; v < vertex_count; v++) {
+            const double *p = pos + 3 * (size_t)v;
+            if (((int)vs[v] != s1 && (int)vs[v] != a) || hk_v3_dist(p, cc) >= R)
+                continue;
+            double d[3];
+            hk_v3_sub(d, p, bp);
+            double w = 0.5 + 0.5 * hk_v3_dot(d, nrm) / R;
+            w = w < 0 ? 0 : w > 1 ? 1 : w;
+            if ((int)vs[v] == s1) {
+                if (w < 0.5)
+                    w = 0.5;
+                hk_vw_move(&vw[v], c, ja, 1.0 - w);
+            } else {
+                if (w > 0.5)
+                    w = 0.5;
+                hk_vw_move(&vw[v], ja, c, w);
+            }
+            (*blended)++;
+        }
+    }
+    int rc = hk_vw_pack(vw, vertex_count, J, max_influences, out);
+    free(pair);
+    free(mid);
+    free(vw);
+    hk_topo_free(&t);
+    return rc;
+}
