@@ -11,6 +11,25 @@
 
 #include "hk_testutil.h"
 
+/* The 26-body manifest: six shared scans (mesh and landmarks) and 20 synthetic bodies (a seed
+ * column); synth05 is chosen to crash and heavy_male to hang, through the fixtures' path
+ * options. */
+static char *hk_xmanifest(const char *data, const char *const *shared)
+{
+    size_t cap = 16384;
+    char *t = malloc(cap);
+    size_t n = (size_t)snprintf(t, cap, "id\tmesh\tlandmarks\tsynth.body.seed\ttest.crash.path\t"
+                                        "test.hang.path\n");
+    for (int i = 0; i < 6; i++)
+        n += (size_t)snprintf(t + n, cap - n, "%s\t%s/bodies/%s/scan.ply\t%s/bodies/%s/scan.lnd\t\t\t%s\n",
+                              shared[i], data, shared[i], data, shared[i],
+                              strcmp(shared[i], "heavy_male") ? "" : "chosen");
+    for (int i = 1; i <= 20; i++)
+        n += (size_t)snprintf(t + n, cap - n, "synth%02d\t\t\t%d\t%s\t\n", i, i,
+                              i == 5 ? "chosen" : "");
+    return t;
+}
+
 typedef struct fx {
     char *dir;
     char *pipeline;
@@ -306,6 +325,66 @@ static void test_experiment(void **state)
     free(m);
 }
 
+/* The issue's own check: the six shared scans plus 20 synthetic bodies, -j 2; one body's worker
+ * segfaults inside a plugin, another hangs; exactly those two are crashed and timeout. */
+static void test_shared_and_synthetic_bodies(void **state)
+{
+    fx *f = *state;
+    const char *data = hk_shared_data_dir();
+    if (!data) {
+        print_message("../shared/data is absent: skipping\n");
+        skip();
+    }
+    static const char *const shared[] = {"avg_female", "avg_male", "heavy_male", "tall_thin_female",
+                                         "short_muscular_male", "armsdown_female_ascii"};
+    char *manifest = hk_xmanifest(data, shared);
+    char *m = hk_path(f->dir, "bodies26.tsv");
+    assert_int_equal(hk_write_file(m, manifest), 0);
+    free(manifest);
+    char *pl = hk_path(f->dir, "p26.yaml");
+    char text[4096];
+    snprintf(text, sizeof text,
+             "hanimkit: 1\ninputs:\n  mesh: {}\n  landmarks: {}\noutputs:\n"
+             "  mesh: prepared.ply\n  landmarks: landmarks.tsv\nstages:\n"
+             "  - id: synth.body\n    unless: mesh\n    options: {target_triangles: 20000}\n"
+             "  - id: read.ply\n    if: mesh\n    options: {path: \"${input.mesh}\"}\n"
+             "  - id: read.lnd\n    if: landmarks\n    options: {path: \"${input.landmarks}\"}\n"
+             "  - id: test.crash\n    options: {match: chosen}\n"
+             "  - id: test.hang\n    options: {match: chosen}\n"
+             "  - id: orient.landmarks\n  - id: clean.mesh\n"
+             "  - id: write.ply\n    options: {path: \"${output.mesh}\"}\n"
+             "  - id: write.landmarks\n    options: {path: \"${output.landmarks}\"}\n");
+    assert_int_equal(hk_write_file(pl, text), 0);
+    char *out = hk_path(f->dir, "run26");
+    hk_cmd_result r = hk_run_hostv("--plugin-path", HK_FX_GOOD, "batch", pl, "--manifest", m,
+                                   "-o", out, "-j", "2", "--timeout", "20", NULL);
+    HK_ASSERT_EXIT(r, 1);
+    hk_cmd_free(&r);
+    char cmd[4096];
+    snprintf(cmd, sizeof cmd,
+             "python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); "
+             "st={x[\"id\"]:x[\"status\"] for x in d[\"bodies\"]}; assert len(st)==26, len(st); "
+             "bad={k:v for k,v in st.items() if v!=\"ok\"}; "
+             "assert bad=={\"synth05\":\"crashed\",\"heavy_male\":\"timeout\"}, bad; "
+             "print(\"ok\")' %s/summary.json",
+             out);
+    r = hk_run_shell(cmd);
+    HK_ASSERT_EXIT(r, 0);
+    hk_cmd_free(&r);
+    /* Every ok body's outputs are complete. */
+    snprintf(cmd, sizeof cmd,
+             "cd %s && n=0; for d in */; do d=${d%%/}; [ \"$d\" = synth05 ] || [ \"$d\" = heavy_male ] "
+             "&& continue; [ -s $d/prepared.ply ] && [ -s $d/landmarks.tsv ] || exit 1; n=$((n+1)); "
+             "done; [ $n -eq 24 ]",
+             out);
+    r = hk_run_shell(cmd);
+    HK_ASSERT_EXIT(r, 0);
+    hk_cmd_free(&r);
+    free(out);
+    free(pl);
+    free(m);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -314,6 +393,7 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_shards_and_report, setup, teardown),
         cmocka_unit_test_setup_teardown(test_bad_manifest, setup, teardown),
         cmocka_unit_test_setup_teardown(test_experiment, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_shared_and_synthetic_bodies, setup, teardown),
     };
     return cmocka_run_group_tests_name("batch", tests, NULL, NULL);
 }
