@@ -21,10 +21,10 @@ set(HANIMKIT_PLUGIN_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/hanimkit/plugins")
 # Every in-tree plugin lands in one folder so the host finds them from the build tree.
 set(HANIMKIT_BUILD_PLUGIN_DIR "${CMAKE_BINARY_DIR}/plugins")
 
-add_compile_options(-Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes
-                    -Wformat=2 -Wno-unused-parameter)
+# C only: the C++ benchmark harnesses compile third-party headers (CGAL) with their defaults.
+add_compile_options("$<$<COMPILE_LANGUAGE:C>:-Wall;-Wextra;-Wshadow;-Wstrict-prototypes;-Wmissing-prototypes;-Wformat=2;-Wno-unused-parameter>")
 if(HANIMKIT_WERROR)
-  add_compile_options(-Werror)
+  add_compile_options("$<$<COMPILE_LANGUAGE:C>:-Werror>")
 endif()
 add_compile_definitions(_XOPEN_SOURCE=700)
 if(HANIMKIT_SANITIZE)

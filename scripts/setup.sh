@@ -4,10 +4,10 @@
 set -eu
 # build: cmake gcc libyaml zlib; tests: cmocka python3 binutils (nm) xmllint; fuzzing: clang;
 # batch scale-out tests: a real single-node Slurm (slurmctld slurmd munge); benchmark anchors:
-# meshoptimizer.
+# meshoptimizer, CGAL (+Eigen). Sparse solves: SuiteSparse CHOLMOD.
 PACKAGES="cmake make gcc g++ pkg-config libyaml-dev zlib1g-dev libcmocka-dev python3 binutils
 libxml2-utils clang libclang-rt-14-dev slurmctld slurmd slurm-client munge
-libmeshoptimizer-dev valgrind"
+libmeshoptimizer-dev valgrind libsuitesparse-dev libcgal-dev libeigen3-dev"
 missing=""
 for p in $PACKAGES; do
     dpkg -s "$p" >/dev/null 2>&1 || missing="$missing $p"

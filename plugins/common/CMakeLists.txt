@@ -4,3 +4,7 @@ add_library(hk_common STATIC ${_common_src})
 target_include_directories(hk_common PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(hk_common PUBLIC hanimkit::sdk m)
 set_target_properties(hk_common PROPERTIES C_VISIBILITY_PRESET hidden)
+# Sparse solves (hk_sparse) use SuiteSparse CHOLMOD (Debian: libsuitesparse-dev).
+find_path(HK_CHOLMOD_INCLUDE suitesparse/cholmod.h REQUIRED)
+find_library(HK_CHOLMOD_LIBRARY cholmod REQUIRED)
+target_link_libraries(hk_common PUBLIC ${HK_CHOLMOD_LIBRARY})

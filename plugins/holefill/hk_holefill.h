@@ -1,0 +1,132 @@
+/* hk_holefill: algorithm cores of the hanimkit-holefill plugin, plain functions over malloc'd
+ * arrays (no hk_host), so the tests and the benchmark call them directly.
+ *
+ *  - hk_liepa_fill: Liepa 2003 hole filling (minimum-weight triangulation, density-controlled
+ *    refinement with edge relaxation, harmonic / biharmonic fairing).
+ *  - hk_volfill: volumetric filling after Davis et al. 2002 (narrow-band signed distance,
+ *    diffusion into unobserved space, marching tetrahedra).
+ *  - hk_colour_*: colour of new or changed vertices (nearest reference vertex, harmonic).
+ *  - hk_hf_closed_check / hk_patch_error: metrics.
+ * Functions return 0 on success, -1 with err set on bad input or failure, -2 on no memory. */
+#ifndef HK_HOLEFILL_H
+#define HK_HOLEFILL_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#define HK_HF_ERR_MAX 256
+
+/* A mesh owned by the caller: arrays are malloc'd, colors may be NULL. */
+typedef struct hk_hf_mesh {
+    uint32_t vertex_count, triangle_count;
+    double *positions;   /* 3 * vertex_count */
+    uint8_t *colors;     /* 3 * vertex_count or NULL */
+    uint32_t *triangles; /* 3 * triangle_count, CCW seen from outside */
+} hk_hf_mesh;
+
+void hk_hf_mesh_free(hk_hf_mesh *m);
+
+/* ---- Liepa ------------------------------------------------------------------------------- */
+typedef enum { HK_FAIR_NONE = 0, HK_FAIR_HARMONIC = 1, HK_FAIR_BIHARMONIC = 2 } hk_fair_mode;
+typedef enum { HK_WEIGHTS_UNIFORM = 0, HK_WEIGHTS_COTANGENT = 1 } hk_weight_mode;
+
+typedef struct hk_liepa_opts {
+    uint32_t max_hole_edges;  /* loops with more edges stay open */
+    double max_hole_diameter; /* loops wider than this (mesh units) stay open; 0 = no limit */
+    double density;           /* refinement factor alpha (Liepa: sqrt 2); 0 = no refinement */
+    hk_fair_mode fairing;
+    hk_weight_mode weights;
+    uint32_t dp_max;          /* loops longer than this are split by chords first (>= 8) */
+    double island_fraction;   /* open components below this x largest area are removed first */
+} hk_liepa_opts;
+
+void hk_liepa_opts_default(hk_liepa_opts *o);
+
+typedef struct hk_liepa_stats {
+    uint32_t loops;           /* simple boundary loops found (after splitting pinched ones) */
+    uint32_t holes_filled, holes_left;
+    uint32_t new_vertices, new_triangles;
+    uint32_t max_patch_edges; /* boundary edges of the largest filled hole */
+    uint32_t chord_splits;    /* large loops cut by a chord before triangulation */
+    uint32_t islands_removed, island_triangles;
+    uint32_t forced_chords;   /* chords that duplicate an existing edge (no valid alternative) */
+    uint32_t first_new_vertex;/* output vertices >= this are new */
+} hk_liepa_stats;
+
+/* in: borrowed. out: malloc'd, the input's vertices (minus removed islands, compacted, in
+ * order) followed by the new ones. patch_of_triangle (may be NULL): receives a malloc'd array,
+ * one entry per output triangle: the patch (0..holes_filled-1) or UINT32_MAX for input ones. */
+int hk_liepa_fill(const hk_hf_mesh *in, const hk_liepa_opts *o, hk_hf_mesh *out,
+                  uint32_t **patch_of_triangle, hk_liepa_stats *st, char *err, size_t errlen);
+
+/* Fairing alone (also used after volumetric filling): moves the vertices with free[v] != 0 so
+ * that the Laplacian (harmonic) or bi-Laplacian (biharmonic) vanishes there, all other vertices
+ * fixed. Returns 0, -1 (err: not positive definite), -2. */
+int hk_fair_vertices(double *positions, uint32_t vertex_count, const uint32_t *tris,
+                     uint32_t triangle_count, const uint8_t *free_vertex, hk_fair_mode mode,
+                     hk_weight_mode weights, char *err, size_t errlen);
+
+/* ---- volumetric -------------------------------------------------------------------------- */
+typedef struct hk_volfill_opts {
+    double voxel;        /* grid spacing, mesh units (> 0) */
+    int keep_original;   /* keep the scan's triangles, use the extracted surface only in holes */
+    double reproject;    /* keep_original = 0: snap extracted vertices to the scan within this */
+    uint32_t diffusion_iterations;
+    uint64_t max_voxels; /* refuse bigger grids */
+} hk_volfill_opts;
+
+void hk_volfill_opts_default(hk_volfill_opts *o, double mesh_units_per_m);
+
+typedef struct hk_volfill_stats {
+    uint32_t grid[3];
+    uint64_t known_voxels, unknown_voxels;
+    uint32_t iso_vertices, iso_triangles;
+    uint32_t kept_triangles, patch_triangles; /* keep_original: scan and extracted parts */
+    uint32_t reprojected;
+    uint32_t holes_before;
+    double seconds_sdf, seconds_diffuse, seconds_extract, seconds_stitch;
+} hk_volfill_stats;
+
+int hk_volfill(const hk_hf_mesh *in, const hk_volfill_opts *o, hk_hf_mesh *out,
+               hk_volfill_stats *st, char *err, size_t errlen);
+
+/* ---- colour ------------------------------------------------------------------------------ */
+/* Marks vertices of mesh farther than tolerance from the reference surface (is_new[v] = 1).
+ * Returns the number marked, or -1/-2. */
+int64_t hk_colour_mark_new(const hk_hf_mesh *mesh, const hk_hf_mesh *reference, double tolerance,
+                           uint8_t *is_new);
+/* method nearest: colour of the nearest reference vertex, for the marked vertices. */
+int hk_colour_nearest(hk_hf_mesh *mesh, const hk_hf_mesh *reference, const uint8_t *is_new);
+/* method harmonic: the marked vertices get the harmonic interpolation of the colours of the
+ * unmarked ones around them (Laplace solve, cotangent-free uniform weights so colours never
+ * overshoot). Unmarked vertices keep their colour; those not on the reference get the nearest
+ * reference colour first when refresh_known is set. */
+int hk_colour_harmonic(hk_hf_mesh *mesh, const uint8_t *is_new, char *err, size_t errlen);
+
+/* ---- metrics ----------------------------------------------------------------------------- */
+typedef struct hk_closed_report {
+    uint32_t boundary_loops, boundary_edges, nonmanifold_edges, nonmanifold_vertices;
+    uint32_t inconsistent_edges, components;
+    int64_t euler, genus; /* genus over the whole mesh when it is one closed component */
+    int closed_manifold;  /* no boundary, edge-manifold, no bow-tie, consistently oriented */
+} hk_closed_report;
+
+int hk_hf_closed_check(const hk_hf_mesh *m, hk_closed_report *r);
+
+/* Per patch (connected set of new vertices' triangles, or the given patch labels) distance from
+ * the patch vertices and triangle samples to the truth surface. */
+typedef struct hk_patch_error {
+    uint32_t patch_count;
+    double *max, *rms;   /* patch_count each, malloc'd, mesh units */
+    uint32_t *vertices;  /* sample count per patch */
+    double overall_max, overall_rms;
+} hk_patch_error;
+
+/* patch_of_triangle: label per triangle of m (UINT32_MAX = not a patch), labels < patch_count. */
+int hk_patch_error_compute(const hk_hf_mesh *m, const uint32_t *patch_of_triangle,
+                           uint32_t patch_count, const hk_hf_mesh *truth, hk_patch_error *out);
+void hk_patch_error_free(hk_patch_error *e);
+/* Labels the triangles touching a new vertex (is_new) by connected patch; returns the count. */
+int64_t hk_patch_labels_from_new(const hk_hf_mesh *m, const uint8_t *is_new, uint32_t *label);
+
+#endif

@@ -1,0 +1,962 @@
+/* Hole filling after P. Liepa, "Filling holes in meshes", SGP 2003:
+ *  1. boundary loops (hk_mesh_topo), pinched loops split at their repeated vertex;
+ *  2. each loop triangulated by the O(n^3) minimum-weight dynamic programme of Barequet & Sharir
+ *     with Liepa's lexicographic weight (largest dihedral angle, then total area); loops longer
+ *     than dp_max are first cut recursively by the shortest chord that splits them into parts of
+ *     at least a third each (bounded time: O(dp_max^2 n) overall);
+ *  3. density-controlled refinement: a patch triangle is split at its centroid when
+ *     alpha * |centroid - corner| exceeds the local edge scale of the centroid and of every
+ *     corner, followed by Delaunay-style edge relaxation (swaps);
+ *  4. fairing of the new vertices (hk_fair.c).
+ * Chords that duplicate an existing edge are forbidden, so adjacent holes (loops sharing a
+ * vertex or an edge-connected vertex pair) stay manifold. */
+#include "hk_geom.h"
+#include "hk_hf_internal.h"
+#include "hk_holefill.h"
+#include "hk_mesh_topo.h"
+
+#include <float.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define HK_NONE UINT32_MAX
+
+void hk_liepa_opts_default(hk_liepa_opts *o)
+{
+    o->max_hole_edges = 1000000;
+    o->max_hole_diameter = 0;
+    o->density = sqrt(2.0);
+    o->fairing = HK_FAIR_BIHARMONIC;
+    o->weights = HK_WEIGHTS_COTANGENT;
+    o->dp_max = 200;
+    o->island_fraction = 0.01;
+}
+
+/* Growing vertex store: positions, colours and the Liepa edge scale sigma. */
+typedef struct hk_vstore {
+    double *pos;
+    double *col; /* 3 per vertex, 0..255, or NULL */
+    double *sigma;
+    uint32_t count, cap;
+} hk_vstore;
+
+static int hk_vstore_add(hk_vstore *s, const double p[3], const double c[3], double sigma)
+{
+    if (s->count == s->cap) {
+        uint32_t nc = s->cap ? s->cap * 2 : 1024;
+        double *np = realloc(s->pos, 3 * (size_t)nc * sizeof *np);
+        if (!np)
+            return -2;
+        s->pos = np;
+        double *ns = realloc(s->sigma, (size_t)nc * sizeof *ns);
+        if (!ns)
+            return -2;
+        s->sigma = ns;
+        if (s->col) {
+            double *ncol = realloc(s->col, 3 * (size_t)nc * sizeof *ncol);
+            if (!ncol)
+                return -2;
+            s->col = ncol;
+        }
+        s->cap = nc;
+    }
+    hk_v3_copy(s->pos + 3 * (size_t)s->count, p);
+    if (s->col)
+        hk_v3_copy(s->col + 3 * (size_t)s->count, c);
+    s->sigma[s->count] = sigma;
+    s->count++;
+    return 0;
+}
+
+/* ---- minimum-weight triangulation -------------------------------------------------------- */
+
+typedef struct hk_mwt_ctx {
+    const hk_vstore *vs;
+    hk_u64map *edges; /* every edge of the mesh so far: chords must not repeat one */
+    hk_hf_tribuf *out;
+    uint32_t *forced;
+} hk_mwt_ctx;
+
+static const double *hk_P(const hk_vstore *vs, uint32_t v) { return vs->pos + 3 * (size_t)v; }
+
+/* Unit normal of (a, b, c); 0 when degenerate. */
+static int hk_normal3(double n[3], const double *a, const double *b, const double *c)
+{
+    return hk_tri_normal(n, a, b, c) > 1e-300;
+}
+
+static double hk_dihedral(const double n1[3], const double n2[3])
+{
+    double d = hk_v3_dot(n1, n2);
+    d = d > 1 ? 1 : d < -1 ? -1 : d;
+    return acos(d);
+}
+
+/* Triangulates the simple polygon poly[0..n) (each poly[e] -> poly[e+1] a boundary edge whose
+ * outside triangle has third vertex opp[e], or HK_NONE). Emits triangles in patch orientation
+ * (against the polygon order) and returns through *top the third vertex of the triangle on the
+ * closing edge poly[n-1] -> poly[0]. */
+static int hk_mwt_dp(hk_mwt_ctx *cx, const uint32_t *poly, const uint32_t *opp, uint32_t n,
+                     uint32_t *top)
+{
+    if (n < 3) {
+        *top = HK_NONE;
+        return 0;
+    }
+    if (n > 1500) /* n^2 tables would not fit comfortably: leave such a loop open */
+        return -1;
+    size_t nn = (size_t)n * n;
+    double *wa = malloc(nn * sizeof *wa), *wr = malloc(nn * sizeof *wr);
+    double *nrm = malloc(3 * nn * sizeof *nrm);
+    uint16_t *om = malloc(nn * sizeof *om);
+    double *side = malloc(3 * (size_t)n * sizeof *side); /* outside normal per polygon edge */
+    uint8_t *has_side = malloc(n);
+    uint32_t *stack = malloc(2 * (size_t)n * sizeof *stack);
+    int rc = -2;
+    if (!wa || !wr || !nrm || !om || !side || !has_side || !stack)
+        goto done;
+    for (uint32_t e = 0; e < n; e++) {
+        uint32_t b = poly[(e + 1) % n];
+        has_side[e] = opp[e] != HK_NONE &&
+                      hk_normal3(side + 3 * e, hk_P(cx->vs, poly[e]), hk_P(cx->vs, b),
+                                 hk_P(cx->vs, opp[e]));
+    }
+    for (int pass = 0; pass < 2; pass++) {
+        int enforce = pass == 0; /* second pass only if no chord-respecting solution exists */
+        for (uint32_t i = 0; i + 1 < n; i++) {
+            wa[(size_t)i * n + i + 1] = 0;
+            wr[(size_t)i * n + i + 1] = 0;
+        }
+        for (uint32_t gap = 2; gap < n; gap++) {
+            for (uint32_t i = 0; i + gap < n; i++) {
+                uint32_t k = i + gap;
+                size_t ik = (size_t)i * n + k;
+                wa[ik] = INFINITY;
+                wr[ik] = INFINITY;
+                om[ik] = 0;
+                int closing = i == 0 && k == n - 1;
+                if (enforce && !closing && hk_hf_edge_has(cx->edges, poly[i], poly[k]))
+                    continue;
+                const double *pi = hk_P(cx->vs, poly[i]), *pk = hk_P(cx->vs, poly[k]);
+                for (uint32_t m = i + 1; m < k; m++) {
+                    size_t im = (size_t)i * n + m, mk = (size_t)m * n + k;
+                    if (wa[im] == INFINITY || wa[mk] == INFINITY)
+                        continue;
+                    const double *pm = hk_P(cx->vs, poly[m]);
+                    double nt[3];
+                    double area2 = hk_tri_normal(nt, pi, pk, pm);
+                    double ang = fmax(wa[im], wa[mk]);
+                    if (!(area2 > 1e-300)) {
+                        ang = M_PI;
+                    } else {
+                        const double *n1 = m == i + 1 ? (has_side[i] ? side + 3 * i : NULL)
+                                                      : nrm + 3 * im;
+                        const double *n2 = k == m + 1 ? (has_side[m] ? side + 3 * m : NULL)
+                                                      : nrm + 3 * mk;
+                        if (n1)
+                            ang = fmax(ang, hk_dihedral(nt, n1));
+                        if (n2)
+                            ang = fmax(ang, hk_dihedral(nt, n2));
+                        if (closing && has_side[n - 1])
+                            ang = fmax(ang, hk_dihedral(nt, side + 3 * (size_t)(n - 1)));
+                    }
+                    double area = wr[im] + wr[mk] + 0.5 * area2;
+                    if (ang < wa[ik] || (ang == wa[ik] && area < wr[ik])) {
+                        wa[ik] = ang;
+                        wr[ik] = area;
+                        om[ik] = (uint16_t)(m - i);
+                        hk_v3_copy(nrm + 3 * ik, nt);
+                    }
+                }
+            }
+        }
+        if (wa[n - 1] != INFINITY)
+            break;
+        if (!enforce) {
+            rc = -1;
+            goto done;
+        }
+        (*cx->forced)++;
+    }
+    /* Walk the optimal subdivision. */
+    uint32_t sp = 0;
+    stack[sp++] = 0;
+    stack[sp++] = n - 1;
+    *top = poly[om[n - 1]];
+    while (sp) {
+        uint32_t k = stack[--sp], i = stack[--sp];
+        if (k < i + 2)
+            continue;
+        uint32_t m = i + om[(size_t)i * n + k];
+        if (hk_hf_tribuf_push(cx->out, poly[i], poly[k], poly[m]) ||
+            hk_hf_edge_put(cx->edges, poly[i], poly[k]) ||
+            hk_hf_edge_put(cx->edges, poly[m], poly[k]) ||
+            hk_hf_edge_put(cx->edges, poly[i], poly[m]))
+            goto done;
+        stack[sp++] = i;
+        stack[sp++] = m;
+        stack[sp++] = m;
+        stack[sp++] = k;
+    }
+    rc = 0;
+done:
+    free(wa);
+    free(wr);
+    free(nrm);
+    free(om);
+    free(side);
+    free(has_side);
+    free(stack);
+    return rc;
+}
+
+/* Splits polygons longer than dp_max by the shortest admissible chord, then triangulates. */
+static int hk_mwt_polygon(hk_mwt_ctx *cx, const uint32_t *poly, const uint32_t *opp, uint32_t n,
+                          uint32_t dp_max, uint32_t *splits)
+{
+    uint32_t top;
+    if (n <= dp_max)
+        return hk_mwt_dp(cx, poly, opp, n, &top);
+    uint32_t bi = HK_NONE, bj = HK_NONE, minsep = n / 3;
+    double best = INFINITY;
+    for (uint32_t i = 0; i < n; i++)
+        for (uint32_t j = i + minsep; j < n; j++) {
+            if (n - (j - i) < minsep)
+                break;
+            double d = hk_v3_dist2(hk_P(cx->vs, poly[i]), hk_P(cx->vs, poly[j]));
+            if (d < best && !hk_hf_edge_has(cx->edges, poly[i], poly[j])) {
+                best = d;
+                bi = i;
+                bj = j;
+            }
+        }
+    if (bi == HK_NONE) /* every balanced chord is an existing edge: give the DP the whole loop */
+        return hk_mwt_dp(cx, poly, opp, n, &top);
+    (*splits)++;
+    uint32_t na = bj - bi + 1, nb = n - (bj - bi) + 1;
+    uint32_t *buf = malloc(2 * (size_t)(na > nb ? na : nb) * sizeof *buf);
+    if (!buf)
+        return -2;
+    uint32_t *p2 = buf, *o2 = buf + (na > nb ? na : nb);
+    for (uint32_t k = 0; k < na; k++) {
+        p2[k] = poly[bi + k];
+        o2[k] = opp[bi + k];
+    }
+    o2[na - 1] = HK_NONE; /* the chord */
+    /* The first part's triangle on the chord becomes the second part's outside neighbour, so
+     * the dihedral weight sees across the cut. */
+    size_t before = cx->out->count;
+    int rc = hk_mwt_polygon(cx, p2, o2, na, dp_max, splits);
+    uint32_t across = HK_NONE;
+    for (size_t t = before; rc == 0 && t < cx->out->count && across == HK_NONE; t++) {
+        const uint32_t *tv = cx->out->v + 3 * t;
+        for (int c = 0; c < 3; c++)
+            if (tv[c] == poly[bi] && tv[(c + 1) % 3] == poly[bj])
+                across = tv[(c + 2) % 3];
+    }
+    if (rc == 0) {
+        for (uint32_t k = 0; k < nb; k++) {
+            uint32_t src = (bj + k) % n;
+            p2[k] = poly[src];
+            o2[k] = opp[src];
+        }
+        o2[nb - 1] = across;
+        rc = hk_mwt_polygon(cx, p2, o2, nb, dp_max, splits);
+    }
+    free(buf);
+    return rc;
+}
+
+/* ---- refinement -------------------------------------------------------------------------- */
+
+typedef struct hk_ptri {
+    uint32_t v[3];
+    int32_t n[3]; /* neighbour across edge v[k] -> v[k+1] inside the patch, or -1 */
+} hk_ptri;
+
+typedef struct hk_patch {
+    hk_ptri *t;
+    uint32_t count, cap;
+    uint32_t first_new; /* vertices >= this are new (interior) */
+    int32_t *vtri;      /* per new vertex (index - first_new): one incident triangle */
+    uint32_t vtri_cap;
+} hk_patch;
+
+static int hk_patch_reserve(hk_patch *p, uint32_t extra)
+{
+    if (p->count + extra <= p->cap)
+        return 0;
+    uint32_t nc = p->cap ? p->cap : 64;
+    while (nc < p->count + extra)
+        nc *= 2;
+    hk_ptri *t = realloc(p->t, (size_t)nc * sizeof *t);
+    if (!t)
+        return -2;
+    p->t = t;
+    p->cap = nc;
+    return 0;
+}
+
+static int hk_patch_set_vtri(hk_patch *p, uint32_t v, int32_t t)
+{
+    if (v < p->first_new)
+        return 0;
+    uint32_t k = v - p->first_new;
+    if (k >= p->vtri_cap) {
+        uint32_t nc = p->vtri_cap ? p->vtri_cap : 64;
+        while (nc <= k)
+            nc *= 2;
+        int32_t *a = realloc(p->vtri, (size_t)nc * sizeof *a);
+        if (!a)
+            return -2;
+        p->vtri = a;
+        p->vtri_cap = nc;
+    }
+    p->vtri[k] = t;
+    return 0;
+}
+
+static int hk_corner(const hk_ptri *t, uint32_t v)
+{
+    for (int k = 0; k < 3; k++)
+        if (t->v[k] == v)
+            return k;
+    return -1;
+}
+
+static void hk_patch_repoint(hk_patch *p, int32_t t, int32_t from, int32_t to)
+{
+    if (t < 0)
+        return;
+    for (int k = 0; k < 3; k++)
+        if (p->t[t].n[k] == from)
+            p->t[t].n[k] = to;
+}
+
+/* Whether edge (c, d) exists in the patch or the mesh. A new vertex has its full umbrella
+ * inside the patch; between two old vertices the edge set answers (a superset: safe). */
+static int hk_patch_edge_exists(const hk_patch *p, const hk_u64map *edges, uint32_t c, uint32_t d)
+{
+    uint32_t v = c >= p->first_new ? c : d, w = v == c ? d : c;
+    if (v < p->first_new)
+        return hk_hf_edge_has(edges, c, d);
+    int32_t t = p->vtri[v - p->first_new], start = t;
+    for (uint32_t guard = 0; t >= 0 && guard < 10000; guard++) {
+        int k = hk_corner(&p->t[t], v);
+        if (k < 0)
+            return 1; /* inconsistent bookkeeping: refuse the swap */
+        if (p->t[t].v[(k + 1) % 3] == w || p->t[t].v[(k + 2) % 3] == w)
+            return 1;
+        t = p->t[t].n[k];
+        if (t == start)
+            return 0;
+    }
+    return 1;
+}
+
+static double hk_angle_at(const double *o, const double *a, const double *b)
+{
+    double u[3], w[3];
+    hk_v3_sub(u, a, o);
+    hk_v3_sub(w, b, o);
+    double lu = hk_v3_len(u), lw = hk_v3_len(w);
+    if (lu == 0 || lw == 0)
+        return M_PI;
+    double c = hk_v3_dot(u, w) / (lu * lw);
+    return acos(c > 1 ? 1 : c < -1 ? -1 : c);
+}
+
+/* Swaps the edge k of triangle t when the two opposite angles sum to more than pi (the
+ * circumcircle test). Returns 1 when swapped, 0 if not, -2 on no memory. */
+static int hk_try_swap(hk_patch *p, hk_u64map *edges, const hk_vstore *vs, int32_t ti, int k)
+{
+    hk_ptri *t = &p->t[ti];
+    int32_t ui = t->n[k];
+    if (ui < 0)
+        return 0;
+    hk_ptri *u = &p->t[ui];
+    uint32_t a = t->v[k], b = t->v[(k + 1) % 3], c = t->v[(k + 2) % 3];
+    int j = hk_corner(u, b);
+    if (j < 0 || u->v[(j + 1) % 3] != a)
+        return 0;
+    uint32_t d = u->v[(j + 2) % 3];
+    if (c == d)
+        return 0;
+    const double *pa = hk_P(vs, a), *pb = hk_P(vs, b), *pc = hk_P(vs, c), *pd = hk_P(vs, d);
+    if (hk_angle_at(pc, pa, pb) + hk_angle_at(pd, pa, pb) <= M_PI + 1e-9)
+        return 0;
+    /* Do not fold: both new triangles must face the way the old pair did. */
+    double n0[3], n1[3], na[3], nb[3];
+    hk_tri_normal(n0, pa, pb, pc);
+    hk_tri_normal(n1, pb, pa, pd);
+    hk_v3_add(n0, n0, n1);
+    if (!(hk_tri_normal(na, pa, pd, pc) > 0) || !(hk_tri_normal(nb, pd, pb, pc) > 0) ||
+        hk_v3_dot(na, n0) <= 0 || hk_v3_dot(nb, n0) <= 0)
+        return 0;
+    if (hk_patch_edge_exists(p, edges, c, d))
+        return 0;
+    int32_t tbc = t->n[(k + 1) % 3], tca = t->n[(k + 2) % 3];
+    int32_t uad = u->n[(j + 1) % 3], udb = u->n[(j + 2) % 3];
+    t->v[0] = a, t->v[1] = d, t->v[2] = c;
+    t->n[0] = uad, t->n[1] = ui, t->n[2] = tca;
+    u->v[0] = d, u->v[1] = b, u->v[2] = c;
+    u->n[0] = udb, u->n[1] = tbc, u->n[2] = ti;
+    hk_patch_repoint(p, uad, ui, ti);
+    hk_patch_repoint(p, tbc, ti, ui);
+    if (hk_patch_set_vtri(p, a, ti) || hk_patch_set_vtri(p, b, ui) ||
+        hk_patch_set_vtri(p, c, ti) || hk_patch_set_vtri(p, d, ti))
+        return -2;
+    if (c < p->first_new && d < p->first_new && hk_hf_edge_put(edges, c, d))
+        return -2;
+    return 1;
+}
+
+static int hk_patch_relax_all(hk_patch *p, hk_u64map *edges, const hk_vstore *vs)
+{
+    for (int pass = 0; pass < 50; pass++) {
+        uint32_t swapped = 0;
+        for (uint32_t t = 0; t < p->count; t++)
+            for (int k = 0; k < 3; k++)
+                if (p->t[t].n[k] > (int32_t)t) {
+                    int r = hk_try_swap(p, edges, vs, (int32_t)t, k);
+                    if (r < 0)
+                        return r;
+                    swapped += (uint32_t)r;
+                }
+        if (!swapped)
+            break;
+    }
+    return 0;
+}
+
+/* Liepa's density control: split at centroids until the patch matches the boundary's scale. */
+static int hk_patch_refine(hk_patch *p, hk_u64map *edges, hk_vstore *vs, double alpha,
+                           uint32_t max_vertices)
+{
+    if (alpha <= 0)
+        return 0;
+    int rc = hk_patch_relax_all(p, edges, vs);
+    if (rc)
+        return rc;
+    for (int pass = 0; pass < 200; pass++) {
+        int any = 0;
+        uint32_t tcount = p->count;
+        for (uint32_t ti = 0; ti < tcount; ti++) {
+            if (vs->count >= max_vertices)
+                break;
+            uint32_t v[3] = {p->t[ti].v[0], p->t[ti].v[1], p->t[ti].v[2]};
+            double c[3] = {0, 0, 0}, col[3] = {0, 0, 0}, sc = 0;
+            for (int k = 0; k < 3; k++) {
+                hk_v3_add(c, c, hk_P(vs, v[k]));
+                if (vs->col)
+                    hk_v3_add(col, col, vs->col + 3 * (size_t)v[k]);
+                sc += vs->sigma[v[k]];
+            }
+            hk_v3_scale(c, c, 1.0 / 3);
+            hk_v3_scale(col, col, 1.0 / 3);
+            sc /= 3;
+            int split = 1;
+            for (int k = 0; k < 3 && split; k++) {
+                double d = alpha * hk_v3_dist(c, hk_P(vs, v[k]));
+                split = d > sc && d > vs->sigma[v[k]];
+            }
+            if (!split)
+                continue;
+            if (hk_patch_reserve(p, 2) || hk_vstore_add(vs, c, col, sc))
+                return -2;
+            uint32_t pv = vs->count - 1;
+            int32_t t0 = (int32_t)ti, t1 = (int32_t)p->count, t2 = (int32_t)p->count + 1;
+            p->count += 2;
+            hk_ptri old = p->t[ti];
+            p->t[t0] = (hk_ptri){{v[0], v[1], pv}, {old.n[0], t1, t2}};
+            p->t[t1] = (hk_ptri){{v[1], v[2], pv}, {old.n[1], t2, t0}};
+            p->t[t2] = (hk_ptri){{v[2], v[0], pv}, {old.n[2], t0, t1}};
+            hk_patch_repoint(p, old.n[1], t0, t1);
+            hk_patch_repoint(p, old.n[2], t0, t2);
+            if (hk_patch_set_vtri(p, pv, t0) || hk_patch_set_vtri(p, v[0], t0) ||
+                hk_patch_set_vtri(p, v[1], t1) || hk_patch_set_vtri(p, v[2], t2))
+                return -2;
+            int32_t tt[3] = {t0, t1, t2};
+            for (int k = 0; k < 3; k++)
+                if ((rc = hk_try_swap(p, edges, vs, tt[k], 0)) < 0)
+                    return rc;
+            any = 1;
+        }
+        if (!any)
+            break;
+        if ((rc = hk_patch_relax_all(p, edges, vs)))
+            return rc;
+    }
+    return 0;
+}
+
+/* Builds the in-patch neighbours of freshly triangulated patch triangles. */
+static int hk_patch_link(hk_patch *p)
+{
+    hk_u64map m;
+    if (hk_u64map_init(&m, 3 * (size_t)p->count + 8))
+        return -2;
+    for (uint32_t t = 0; t < p->count; t++)
+        for (int k = 0; k < 3; k++) {
+            p->t[t].n[k] = -1;
+            uint64_t key = (uint64_t)p->t[t].v[k] << 32 | p->t[t].v[(k + 1) % 3];
+            hk_u64map_put(&m, key, 3 * t + (uint32_t)k);
+        }
+    for (uint32_t t = 0; t < p->count; t++)
+        for (int k = 0; k < 3; k++) {
+            uint64_t key = (uint64_t)p->t[t].v[(k + 1) % 3] << 32 | p->t[t].v[k];
+            uint32_t o = hk_u64map_get(&m, key);
+            if (o != HK_TOPO_NONE)
+                p->t[t].n[k] = (int32_t)(o / 3);
+        }
+    hk_u64map_free(&m);
+    return 0;
+}
+
+/* ---- islands ----------------------------------------------------------------------------- */
+
+/* Removes open components smaller than fraction x the largest area; compacts the vertices. */
+static int hk_remove_islands(const hk_hf_mesh *in, double fraction, hk_hf_mesh *out,
+                             uint32_t *removed, uint32_t *removed_tris)
+{
+    *removed = 0;
+    *removed_tris = 0;
+    memset(out, 0, sizeof *out);
+    hk_mesh_topo t;
+    if (hk_topo_build(&t, in->vertex_count, in->triangles, in->triangle_count, NULL))
+        return -2;
+    uint32_t *tc = malloc(((size_t)in->triangle_count + 1) * sizeof *tc);
+    hk_topo_loops loops = {0};
+    hk_topo_component *cs = NULL;
+    uint32_t *remap = NULL;
+    int rc = -2;
+    uint32_t nc = tc ? hk_topo_components(&t, HK_TOPO_BY_EDGE, tc) : HK_TOPO_NONE;
+    if (nc == HK_TOPO_NONE || hk_topo_boundary_loops(&t, &loops))
+        goto done;
+    cs = calloc(nc ? nc : 1, sizeof *cs);
+    if (!cs || hk_topo_component_stats(&t, tc, nc, &loops, in->positions, cs))
+        goto done;
+    double amax = 0;
+    for (uint32_t c = 0; c < nc; c++)
+        amax = fmax(amax, cs[c].area);
+    uint8_t *drop = calloc(nc ? nc : 1, 1);
+    if (!drop)
+        goto done;
+    for (uint32_t c = 0; c < nc; c++)
+        if (cs[c].boundary_edges > 0 && cs[c].area < fraction * amax) {
+            drop[c] = 1;
+            (*removed)++;
+            *removed_tris += cs[c].triangles;
+        }
+    remap = malloc(((size_t)in->vertex_count + 1) * sizeof *remap);
+    out->triangles = malloc(3 * ((size_t)in->triangle_count + 1) * sizeof(uint32_t));
+    if (!remap || !out->triangles) {
+        free(drop);
+        goto done;
+    }
+    for (uint32_t v = 0; v < in->vertex_count; v++)
+        remap[v] = HK_NONE;
+    /* Keep every vertex that a kept triangle uses, or that no triangle uses at all (those are
+     * not ours to drop), in input order. */
+    uint8_t *used = calloc((size_t)in->vertex_count + 1, 1);
+    if (!used) {
+        free(drop);
+        goto done;
+    }
+    for (uint32_t f = 0; f < in->triangle_count; f++)
+        for (int k = 0; k < 3; k++)
+            used[in->triangles[3 * f + k]] |= drop[tc[f]] ? 1 : 2;
+    uint32_t nv = 0;
+    for (uint32_t v = 0; v < in->vertex_count; v++)
+        if (used[v] != 1)
+            remap[v] = nv++;
+    free(used);
+    out->positions = malloc(3 * ((size_t)nv + 1) * sizeof(double));
+    if (in->colors)
+        out->colors = malloc(3 * ((size_t)nv + 1));
+    if (!out->positions || (in->colors && !out->colors)) {
+        free(drop);
+        goto done;
+    }
+    for (uint32_t v = 0; v < in->vertex_count; v++)
+        if (remap[v] != HK_NONE) {
+            memcpy(out->positions + 3 * (size_t)remap[v], in->positions + 3 * (size_t)v,
+                   3 * sizeof(double));
+            if (in->colors)
+                memcpy(out->colors + 3 * (size_t)remap[v], in->colors + 3 * (size_t)v, 3);
+        }
+    out->vertex_count = nv;
+    uint32_t nt = 0;
+    for (uint32_t f = 0; f < in->triangle_count; f++)
+        if (!drop[tc[f]]) {
+            for (int k = 0; k < 3; k++)
+                out->triangles[3 * nt + k] = remap[in->triangles[3 * f + k]];
+            nt++;
+        }
+    out->triangle_count = nt;
+    free(drop);
+    rc = 0;
+done:
+    if (rc)
+        hk_hf_mesh_free(out);
+    free(remap);
+    free(cs);
+    free(tc);
+    hk_topo_loops_free(&loops);
+    hk_topo_free(&t);
+    return rc;
+}
+
+/* ---- the whole fill ---------------------------------------------------------------------- */
+
+static double hk_loop_diameter(const double *P, const uint32_t *v, uint32_t n)
+{
+    double d2 = 0;
+    if (n <= 4096) {
+        for (uint32_t i = 0; i < n; i++)
+            for (uint32_t j = i + 1; j < n; j++)
+                d2 = fmax(d2, hk_v3_dist2(P + 3 * (size_t)v[i], P + 3 * (size_t)v[j]));
+        return sqrt(d2);
+    }
+    double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+    for (uint32_t i = 0; i < n; i++)
+        for (int a = 0; a < 3; a++) {
+            lo[a] = fmin(lo[a], P[3 * (size_t)v[i] + a]);
+            hi[a] = fmax(hi[a], P[3 * (size_t)v[i] + a]);
+        }
+    double d[3];
+    hk_v3_sub(d, hi, lo);
+    return hk_v3_len(d);
+}
+
+typedef struct hk_simple_loops {
+    uint32_t *v, *opp;  /* concatenated */
+    uint32_t *offset;   /* count + 1 */
+    uint32_t count, cap, len, lcap;
+} hk_simple_loops;
+
+static int hk_sl_push_vertex(hk_simple_loops *s, uint32_t v, uint32_t o)
+{
+    if (s->len == s->lcap) {
+        uint32_t nc = s->lcap ? 2 * s->lcap : 1024;
+        uint32_t *a = realloc(s->v, (size_t)nc * sizeof *a);
+        if (!a)
+            return -2;
+        s->v = a;
+        a = realloc(s->opp, (size_t)nc * sizeof *a);
+        if (!a)
+            return -2;
+        s->opp = a;
+        s->lcap = nc;
+    }
+    s->v[s->len] = v;
+    s->opp[s->len] = o;
+    s->len++;
+    return 0;
+}
+
+static int hk_sl_close(hk_simple_loops *s)
+{
+    if (s->count + 2 > s->cap) {
+        uint32_t nc = s->cap ? 2 * s->cap : 64;
+        uint32_t *a = realloc(s->offset, (size_t)nc * sizeof *a);
+        if (!a)
+            return -2;
+        s->offset = a;
+        s->cap = nc;
+    }
+    if (s->count == 0)
+        s->offset[0] = 0;
+    s->offset[++s->count] = s->len;
+    return 0;
+}
+
+/* Splits every closed loop at repeated vertices into simple loops. */
+static int hk_simple_loops_build(const hk_mesh_topo *t, const hk_topo_loops *L,
+                                 hk_simple_loops *s, uint32_t *open_loops)
+{
+    memset(s, 0, sizeof *s);
+    *open_loops = 0;
+    uint32_t *where = malloc(((size_t)t->vertex_count + 1) * sizeof *where);
+    uint32_t maxlen = 0;
+    for (uint32_t l = 0; l < L->count; l++)
+        maxlen = L->offset[l + 1] - L->offset[l] > maxlen ? L->offset[l + 1] - L->offset[l]
+                                                          : maxlen;
+    uint32_t *sv = malloc(((size_t)maxlen + 1) * sizeof *sv);
+    uint32_t *so = malloc(((size_t)maxlen + 1) * sizeof *so);
+    int rc = -2;
+    if (!where || !sv || !so)
+        goto done;
+    for (uint32_t v = 0; v < t->vertex_count; v++)
+        where[v] = HK_NONE;
+    for (uint32_t l = 0; l < L->count; l++) {
+        if (!L->closed[l]) {
+            (*open_loops)++;
+            continue;
+        }
+        uint32_t a = L->offset[l], n = L->offset[l + 1] - a, top = 0;
+        for (uint32_t j = 0; j < n; j++) {
+            uint32_t v = L->vertices[a + j], e = L->edges[a + j];
+            /* third vertex of the one triangle on boundary edge e */
+            uint32_t tri = t->et_tri[t->et_offset[e]], o = HK_NONE;
+            for (int k = 0; k < 3; k++) {
+                uint32_t c = t->tris[3 * tri + k];
+                if (c != t->edge_v[2 * e] && c != t->edge_v[2 * e + 1])
+                    o = c;
+            }
+            if (where[v] != HK_NONE) {
+                uint32_t p = where[v];
+                if (top - p >= 3) {
+                    for (uint32_t q = p; q < top; q++)
+                        if (hk_sl_push_vertex(s, sv[q], so[q]))
+                            goto done;
+                    if (hk_sl_close(s))
+                        goto done;
+                }
+                for (uint32_t q = p + 1; q < top; q++)
+                    where[sv[q]] = HK_NONE;
+                top = p;
+            }
+            where[v] = top;
+            sv[top] = v;
+            so[top] = o;
+            top++;
+        }
+        if (top >= 3) {
+            for (uint32_t q = 0; q < top; q++)
+                if (hk_sl_push_vertex(s, sv[q], so[q]))
+                    goto done;
+            if (hk_sl_close(s))
+                goto done;
+        }
+        for (uint32_t q = 0; q < top; q++)
+            where[sv[q]] = HK_NONE;
+    }
+    rc = 0;
+done:
+    free(where);
+    free(sv);
+    free(so);
+    return rc;
+}
+
+int hk_liepa_fill(const hk_hf_mesh *in0, const hk_liepa_opts *o, hk_hf_mesh *out,
+                  uint32_t **patch_of_triangle, hk_liepa_stats *st, char *err, size_t errlen)
+{
+    memset(out, 0, sizeof *out);
+    memset(st, 0, sizeof *st);
+    if (errlen)
+        err[0] = 0;
+    if (patch_of_triangle)
+        *patch_of_triangle = NULL;
+    for (uint32_t f = 0; f < in0->triangle_count; f++)
+        for (int k = 0; k < 3; k++)
+            if (in0->triangles[3 * f + k] >= in0->vertex_count) {
+                snprintf(err, errlen, "triangle %u: vertex index %u >= vertex count %u", f,
+                         in0->triangles[3 * f + k], in0->vertex_count);
+                return -1;
+            }
+    for (uint32_t v = 0; v < 3 * in0->vertex_count; v++)
+        if (!isfinite(in0->positions[v])) {
+            snprintf(err, errlen, "vertex %u: non-finite coordinate", v / 3);
+            return -1;
+        }
+    hk_hf_mesh in;
+    int rc = hk_remove_islands(in0, o->island_fraction, &in, &st->islands_removed,
+                               &st->island_triangles);
+    if (rc) {
+        snprintf(err, errlen, "out of memory");
+        return rc;
+    }
+    hk_mesh_topo t;
+    hk_topo_loops L = {0};
+    hk_simple_loops S = {0};
+    hk_vstore vs = {0};
+    hk_u64map edges = {0};
+    hk_hf_tribuf tb = {0};
+    hk_patch P = {0};
+    uint32_t *patch_id = NULL;
+    uint8_t *freev = NULL;
+    int topo_ok = 0;
+    rc = -2;
+    if (hk_topo_build(&t, in.vertex_count, in.triangles, in.triangle_count, NULL))
+        goto done;
+    topo_ok = 1;
+    uint32_t open_loops = 0;
+    if (hk_topo_boundary_loops(&t, &L) || hk_simple_loops_build(&t, &L, &S, &open_loops))
+        goto done;
+    st->loops = S.count;
+    st->holes_left = open_loops;
+    /* Vertex store with Liepa's sigma: the mean length of a vertex's edges. */
+    vs.cap = in.vertex_count + 1024;
+    vs.pos = malloc(3 * (size_t)vs.cap * sizeof *vs.pos);
+    vs.sigma = calloc(vs.cap, sizeof *vs.sigma);
+    if (in.colors)
+        vs.col = malloc(3 * (size_t)vs.cap * sizeof *vs.col);
+    uint32_t *deg = calloc((size_t)in.vertex_count + 1, sizeof *deg);
+    if (!vs.pos || !vs.sigma || (in.colors && !vs.col) || !deg) {
+        free(deg);
+        goto done;
+    }
+    vs.count = in.vertex_count;
+    memcpy(vs.pos, in.positions, 3 * (size_t)in.vertex_count * sizeof(double));
+    for (size_t i = 0; in.colors && i < 3 * (size_t)in.vertex_count; i++)
+        vs.col[i] = in.colors[i];
+    if (hk_u64map_init(&edges, (size_t)t.edge_count + 4096)) {
+        free(deg);
+        goto done;
+    }
+    for (uint32_t e = 0; e < t.edge_count; e++) {
+        uint32_t a = t.edge_v[2 * e], b = t.edge_v[2 * e + 1];
+        double len = hk_v3_dist(vs.pos + 3 * (size_t)a, vs.pos + 3 * (size_t)b);
+        vs.sigma[a] += len;
+        vs.sigma[b] += len;
+        deg[a]++;
+        deg[b]++;
+        if (hk_hf_edge_put(&edges, a, b)) {
+            free(deg);
+            goto done;
+        }
+    }
+    for (uint32_t v = 0; v < in.vertex_count; v++)
+        if (deg[v])
+            vs.sigma[v] /= deg[v];
+    free(deg);
+
+    /* Output triangles: the input's, then each patch's. */
+    for (uint32_t f = 0; f < in.triangle_count; f++)
+        if (hk_hf_tribuf_push(&tb, in.triangles[3 * f], in.triangles[3 * f + 1],
+                              in.triangles[3 * f + 2]))
+            goto done;
+    hk_mwt_ctx cx = {&vs, &edges, NULL, &st->forced_chords};
+    hk_hf_tribuf ptb = {0};
+    size_t pid_cap = 0;
+    for (uint32_t l = 0; l < S.count; l++) {
+        uint32_t a = S.offset[l], n = S.offset[l + 1] - a;
+        if (n > o->max_hole_edges ||
+            (o->max_hole_diameter > 0 &&
+             hk_loop_diameter(vs.pos, S.v + a, n) > o->max_hole_diameter)) {
+            st->holes_left++;
+            continue;
+        }
+        ptb.count = 0;
+        cx.out = &ptb;
+        int r = hk_mwt_polygon(&cx, S.v + a, S.opp + a, n, o->dp_max < 8 ? 8 : o->dp_max,
+                               &st->chord_splits);
+        if (r == -1) {
+            st->holes_left++;
+            continue;
+        }
+        if (r) {
+            free(ptb.v);
+            goto done;
+        }
+        P.count = 0;
+        P.first_new = in.vertex_count;
+        if (hk_patch_reserve(&P, (uint32_t)ptb.count)) {
+            free(ptb.v);
+            goto done;
+        }
+        for (size_t k = 0; k < ptb.count; k++)
+            memcpy(P.t[k].v, ptb.v + 3 * k, 3 * sizeof(uint32_t));
+        P.count = (uint32_t)ptb.count;
+        if (hk_patch_link(&P)) {
+            free(ptb.v);
+            goto done;
+        }
+        /* new vertices of earlier patches are never corners of this one: no stale vtri */
+        uint32_t cap_v = vs.count + 50u * n + 100000u;
+        if (hk_patch_refine(&P, &edges, &vs, o->density, cap_v)) {
+            free(ptb.v);
+            goto done;
+        }
+        if (tb.count + P.count > pid_cap) {
+            pid_cap = 2 * (tb.count + P.count);
+            uint32_t *np = realloc(patch_id, pid_cap * sizeof *np);
+            if (!np) {
+                free(ptb.v);
+                goto done;
+            }
+            patch_id = np;
+        }
+        for (uint32_t k = 0; k < P.count; k++) {
+            patch_id[tb.count] = st->holes_filled;
+            if (hk_hf_tribuf_push(&tb, P.t[k].v[0], P.t[k].v[1], P.t[k].v[2])) {
+                free(ptb.v);
+                goto done;
+            }
+        }
+        st->holes_filled++;
+        if (n > st->max_patch_edges)
+            st->max_patch_edges = n;
+    }
+    free(ptb.v);
+    st->first_new_vertex = in.vertex_count;
+    st->new_vertices = vs.count - in.vertex_count;
+    st->new_triangles = (uint32_t)(tb.count - in.triangle_count);
+
+    freev = calloc((size_t)vs.count + 1, 1);
+    if (!freev)
+        goto done;
+    for (uint32_t v = in.vertex_count; v < vs.count; v++)
+        freev[v] = 1;
+    if (st->new_vertices && o->fairing != HK_FAIR_NONE) {
+        int fr = hk_fair_vertices(vs.pos, vs.count, tb.v, (uint32_t)tb.count, freev, o->fairing,
+                                  o->weights, err, errlen);
+        if (fr) {
+            rc = fr;
+            if (fr == -2)
+                snprintf(err, errlen, "out of memory in fairing");
+            goto done;
+        }
+    }
+    out->vertex_count = vs.count;
+    out->triangle_count = (uint32_t)tb.count;
+    out->positions = vs.pos;
+    vs.pos = NULL;
+    out->triangles = tb.v;
+    tb.v = NULL;
+    if (vs.col) {
+        out->colors = malloc(3 * (size_t)vs.count + 1);
+        if (!out->colors)
+            goto done;
+        for (size_t i = 0; i < 3 * (size_t)vs.count; i++) {
+            double c = floor(vs.col[i] + 0.5);
+            out->colors[i] = (uint8_t)(c < 0 ? 0 : c > 255 ? 255 : c);
+        }
+    }
+    if (patch_of_triangle) {
+        uint32_t *pt = malloc(((size_t)out->triangle_count + 1) * sizeof *pt);
+        if (!pt)
+            goto done;
+        for (uint32_t f = 0; f < out->triangle_count; f++)
+            pt[f] = f < in.triangle_count ? HK_NONE : patch_id[f];
+        *patch_of_triangle = pt;
+    }
+    rc = 0;
+done:
+    if (rc) {
+        hk_hf_mesh_free(out);
+        if (rc == -2 && (!err[0]))
+            snprintf(err, errlen, "out of memory");
+    }
+    free(freev);
+    free(patch_id);
+    free(P.t);
+    free(P.vtri);
+    free(tb.v);
+    free(vs.pos);
+    free(vs.col);
+    free(vs.sigma);
+    hk_u64map_free(&edges);
+    free(S.v);
+    free(S.opp);
+    free(S.offset);
+    hk_topo_loops_free(&L);
+    if (topo_ok)
+        hk_topo_free(&t);
+    hk_hf_mesh_free(&in);
+    return rc;
+}

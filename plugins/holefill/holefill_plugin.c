@@ -1,0 +1,372 @@
+/* The holefill plugin: holefill.liepa, holefill.volumetric, colour.transfer, metrics.closed and
+ * metrics.patch_error. Thin wrappers over hk_holefill.h. */
+#include <hanimkit/hanimkit_plugin.h>
+
+#include "hk_holefill.h"
+#include "hk_io.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* Mesh units per metre, from meta units.mesh, else guessed from the bounding box (a body is
+ * 1-2.5 m tall: a diagonal above 20 units means millimetres). */
+static double hk_units_per_m(hk_ctx *ctx, const hk_host *host, const hk_mesh *m)
+{
+    const char *u = host->meta_get(ctx, "units.mesh");
+    if (u && strcmp(u, "mm") == 0)
+        return 1000.0;
+    if (u && strcmp(u, "m") == 0)
+        return 1.0;
+    double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+    for (uint32_t v = 0; v < m->vertex_count; v++)
+        for (int a = 0; a < 3; a++) {
+            lo[a] = fmin(lo[a], m->positions[3 * (size_t)v + a]);
+            hi[a] = fmax(hi[a], m->positions[3 * (size_t)v + a]);
+        }
+    double d = m->vertex_count ? sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) +
+                                      (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                                      (hi[2] - lo[2]) * (hi[2] - lo[2]))
+                               : 0;
+    return d > 20 ? 1000.0 : 1.0;
+}
+
+static hk_hf_mesh hk_borrow(const hk_mesh *m)
+{
+    hk_hf_mesh h = {m->vertex_count, m->triangle_count, m->positions,
+                    (m->flags & HK_MESH_COLORS) ? m->colors : NULL, m->triangles};
+    return h;
+}
+
+/* Copies r into a new host mesh (no normals: they would be stale) and frees r. */
+static hk_mesh *hk_to_host(hk_ctx *ctx, const hk_host *host, hk_hf_mesh *r)
+{
+    hk_mesh *o = host->mesh_new(ctx, r->vertex_count, r->triangle_count,
+                                r->colors ? HK_MESH_COLORS : 0);
+    if (o) {
+        memcpy(o->positions, r->positions, 3 * (size_t)r->vertex_count * sizeof(double));
+        memcpy(o->triangles, r->triangles, 3 * (size_t)r->triangle_count * sizeof(uint32_t));
+        if (r->colors)
+            memcpy(o->colors, r->colors, 3 * (size_t)r->vertex_count);
+    }
+    hk_hf_mesh_free(r);
+    return o;
+}
+
+/* ---- holefill.liepa ------------------------------------------------------------------------ */
+
+static const hk_option_spec hk_liepa_opt[] = {
+    HK_OPTION_INT("max_hole_edges", "1000000", 3, 1e9, "loops with more boundary edges stay open"),
+    HK_OPTION_DOUBLE("max_hole_diameter", "0", 0, 1e12,
+                     "loops wider than this (mesh units) stay open; 0 = no limit"),
+    HK_OPTION_DOUBLE("density", "1.4142135623730951", 0, 100,
+                     "Liepa's refinement factor alpha; 0 = no refinement"),
+    HK_OPTION_ENUM("fairing", "biharmonic", "none|harmonic|biharmonic",
+                   "fairing of the new vertices"),
+    HK_OPTION_ENUM("weights", "cotangent", "uniform|cotangent", "Laplacian weights for fairing"),
+    HK_OPTION_INT("dp_max", "200", 8, 1500,
+                  "loops longer than this are cut by chords before the O(n^3) triangulation"),
+    HK_OPTION_DOUBLE("island_fraction", "0.01", 0, 1,
+                     "open components below this x the largest area are removed before filling"),
+};
+
+static hk_status hk_liepa_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
+{
+    hk_mesh *m = body->mesh;
+    if (!m)
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "holefill.liepa: the body has no mesh");
+    hk_liepa_opts o;
+    hk_liepa_opts_default(&o);
+    o.max_hole_edges = (uint32_t)host->opt_int(ctx, "max_hole_edges");
+    o.max_hole_diameter = host->opt_double(ctx, "max_hole_diameter");
+    o.density = host->opt_double(ctx, "density");
+    const char *f = host->opt_string(ctx, "fairing");
+    o.fairing = strcmp(f, "none") == 0       ? HK_FAIR_NONE
+                : strcmp(f, "harmonic") == 0 ? HK_FAIR_HARMONIC
+                                             : HK_FAIR_BIHARMONIC;
+    o.weights = strcmp(host->opt_string(ctx, "weights"), "uniform") == 0 ? HK_WEIGHTS_UNIFORM
+                                                                          : HK_WEIGHTS_COTANGENT;
+    o.dp_max = (uint32_t)host->opt_int(ctx, "dp_max");
+    o.island_fraction = host->opt_double(ctx, "island_fraction");
+    if (host->progress(ctx, 0.0))
+        return HK_ERR_CANCELLED;
+    hk_hf_mesh in = hk_borrow(m), out;
+    hk_liepa_stats st;
+    char err[HK_HF_ERR_MAX] = "";
+    int rc = hk_liepa_fill(&in, &o, &out, NULL, &st, err, sizeof err);
+    if (rc)
+        HK_FAIL(host, ctx, rc == -2 ? HK_ERR_NOMEM : HK_ERR_FAILED, "holefill.liepa: %s", err);
+    hk_mesh *om = hk_to_host(ctx, host, &out);
+    if (!om)
+        HK_FAIL(host, ctx, HK_ERR_NOMEM, "holefill.liepa: out of memory for the output mesh");
+    body->mesh = om;
+    char buf[32];
+    snprintf(buf, sizeof buf, "%u", st.first_new_vertex);
+    host->meta_set(ctx, "holefill.first_new_vertex", buf);
+    host->metric(ctx, "holes_filled", st.holes_filled, "holes");
+    host->metric(ctx, "holes_left", st.holes_left, "holes");
+    host->metric(ctx, "patches", st.holes_filled, "patches");
+    host->metric(ctx, "new_vertices", st.new_vertices, "vertices");
+    host->metric(ctx, "new_triangles", st.new_triangles, "triangles");
+    host->metric(ctx, "max_patch_edges", st.max_patch_edges, "edges");
+    host->metric(ctx, "chord_splits", st.chord_splits, "chords");
+    host->metric(ctx, "islands_removed", st.islands_removed, "components");
+    host->log(ctx, HK_LOG_INFO,
+              "liepa: %u loops, %u filled (largest %u edges), %u left open; +%u vertices, +%u "
+              "triangles; %u islands removed (%u triangles), %u chord splits",
+              st.loops, st.holes_filled, st.max_patch_edges, st.holes_left, st.new_vertices,
+              st.new_triangles, st.islands_removed, st.island_triangles, st.chord_splits);
+    if (st.forced_chords)
+        host->log(ctx, HK_LOG_WARN, "liepa: %u loops needed a chord that repeats an edge",
+                  st.forced_chords);
+    host->progress(ctx, 1.0);
+    return HK_OK;
+}
+
+/* ---- holefill.volumetric ------------------------------------------------------------------- */
+
+static const hk_option_spec hk_vol_opt[] = {
+    HK_OPTION_DOUBLE("voxel", "0", 0, 1e9, "grid spacing in mesh units; 0 = 4 mm"),
+    HK_OPTION_BOOL("keep_original", "true",
+                   "keep the scan's triangles and patch only the holes (else output the "
+                   "extracted surface)"),
+    HK_OPTION_DOUBLE("reproject", "-1", -1, 1e9,
+                     "keep_original false: snap extracted vertices to the scan within this "
+                     "distance (mesh units); -1 = one voxel, 0 = off"),
+    HK_OPTION_INT("iterations", "40", 1, 100000, "Gauss-Seidel sweeps per grid level"),
+    HK_OPTION_INT("max_voxels", "80000000", 1000, 2e9, "refuse larger grids"),
+};
+
+static hk_status hk_vol_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
+{
+    hk_mesh *m = body->mesh;
+    if (!m)
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "holefill.volumetric: the body has no mesh");
+    double upm = hk_units_per_m(ctx, host, m);
+    hk_volfill_opts o;
+    hk_volfill_opts_default(&o, upm);
+    double vx = host->opt_double(ctx, "voxel");
+    if (vx > 0)
+        o.voxel = vx;
+    o.keep_original = host->opt_bool(ctx, "keep_original");
+    double rp = host->opt_double(ctx, "reproject");
+    o.reproject = rp < 0 ? o.voxel : rp;
+    o.diffusion_iterations = (uint32_t)host->opt_int(ctx, "iterations");
+    o.max_voxels = (uint64_t)host->opt_int(ctx, "max_voxels");
+    hk_hf_mesh in = hk_borrow(m), out;
+    hk_volfill_stats st;
+    char err[HK_HF_ERR_MAX] = "";
+    int rc = hk_volfill(&in, &o, &out, &st, err, sizeof err);
+    if (rc)
+        HK_FAIL(host, ctx, rc == -2 ? HK_ERR_NOMEM : HK_ERR_FAILED, "holefill.volumetric: %s",
+                err);
+    uint32_t first_new = o.keep_original ? m->vertex_count : 0;
+    hk_mesh *om = hk_to_host(ctx, host, &out);
+    if (!om)
+        HK_FAIL(host, ctx, HK_ERR_NOMEM, "holefill.volumetric: out of memory");
+    body->mesh = om;
+    char buf[32];
+    snprintf(buf, sizeof buf, "%u", first_new);
+    host->meta_set(ctx, "holefill.first_new_vertex", buf);
+    host->metric(ctx, "grid_samples", (double)st.grid[0] * st.grid[1] * st.grid[2], "samples");
+    host->metric(ctx, "unknown_fraction",
+                 (double)st.unknown_voxels / (double)(st.known_voxels + st.unknown_voxels), "");
+    host->metric(ctx, "iso_triangles", st.iso_triangles, "triangles");
+    host->metric(ctx, "new_triangles", st.patch_triangles, "triangles");
+    host->metric(ctx, "seconds", st.seconds_sdf + st.seconds_diffuse + st.seconds_extract +
+                                     st.seconds_stitch, "s");
+    host->log(ctx, HK_LOG_INFO,
+              "volumetric: grid %u x %u x %u at %g, sdf %.2f s, diffusion %.2f s, extraction "
+              "%.2f s, stitch %.2f s; %u extracted triangles",
+              st.grid[0], st.grid[1], st.grid[2], o.voxel, st.seconds_sdf, st.seconds_diffuse,
+              st.seconds_extract, st.seconds_stitch, st.iso_triangles);
+    return HK_OK;
+}
+
+/* ---- colour.transfer ----------------------------------------------------------------------- */
+
+static const hk_option_spec hk_col_opt[] = {
+    HK_OPTION_ENUM("method", "harmonic", "nearest|harmonic",
+                   "nearest: colour of the nearest scan vertex; harmonic: Laplace interpolation "
+                   "of each patch's boundary colours"),
+    HK_OPTION_DOUBLE("tolerance_mm", "0.5", 0, 1e6,
+                     "vertices farther than this from the reference surface are new"),
+};
+
+static hk_status hk_col_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
+{
+    hk_mesh *m = body->mesh, *r = body->reference;
+    if (!m || !r)
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "colour.transfer: needs a mesh and a reference mesh");
+    if (!(r->flags & HK_MESH_COLORS) || !r->colors)
+        HK_FAIL(host, ctx, HK_ERR_INPUT,
+                "colour.transfer: the reference mesh has no colours to transfer");
+    if (!(m->flags & HK_MESH_COLORS) || !m->colors) {
+        hk_mesh *c = host->mesh_new(ctx, m->vertex_count, m->triangle_count, HK_MESH_COLORS);
+        if (!c)
+            HK_FAIL(host, ctx, HK_ERR_NOMEM, "colour.transfer: out of memory");
+        memcpy(c->positions, m->positions, 3 * (size_t)m->vertex_count * sizeof(double));
+        memcpy(c->triangles, m->triangles, 3 * (size_t)m->triangle_count * sizeof(uint32_t));
+        memset(c->colors, 128, 3 * (size_t)m->vertex_count);
+        body->mesh = m = c;
+    }
+    double tol = host->opt_double(ctx, "tolerance_mm") * hk_units_per_m(ctx, host, m) / 1000.0;
+    hk_hf_mesh mm = hk_borrow(m), rr = hk_borrow(r);
+    uint8_t *is_new = calloc((size_t)m->vertex_count + 1, 1);
+    if (!is_new)
+        HK_FAIL(host, ctx, HK_ERR_NOMEM, "colour.transfer: out of memory");
+    int64_t n = hk_colour_mark_new(&mm, &rr, tol, is_new);
+    if (n < 0) {
+        free(is_new);
+        HK_FAIL(host, ctx, HK_ERR_NOMEM, "colour.transfer: out of memory");
+    }
+    int harmonic = strcmp(host->opt_string(ctx, "method"), "harmonic") == 0;
+    char err[HK_HF_ERR_MAX] = "";
+    /* Nearest first in both methods: vertices the harmonic solve cannot reach keep it. */
+    int rc = hk_colour_nearest(&mm, &rr, is_new);
+    if (rc == 0 && harmonic)
+        rc = hk_colour_harmonic(&mm, is_new, err, sizeof err);
+    free(is_new);
+    if (rc)
+        HK_FAIL(host, ctx, rc == -2 ? HK_ERR_NOMEM : HK_ERR_FAILED, "colour.transfer: %s",
+                err[0] ? err : "failed");
+    host->metric(ctx, "recoloured_vertices", (double)n, "vertices");
+    return HK_OK;
+}
+
+/* ---- metrics.closed ------------------------------------------------------------------------ */
+
+static const hk_option_spec hk_closed_opt[] = {
+    HK_OPTION_BOOL("require", "false", "fail the pipeline unless the mesh is a closed 2-manifold"),
+    HK_OPTION_INT("require_genus", "-1", -1, 1e9,
+                  "with require: also fail unless the genus is this (-1: any)"),
+};
+
+static hk_status hk_closed_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
+{
+    hk_mesh *m = body->mesh;
+    if (!m)
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "metrics.closed: the body has no mesh");
+    hk_hf_mesh mm = hk_borrow(m);
+    hk_closed_report r;
+    int rc = hk_hf_closed_check(&mm, &r);
+    if (rc)
+        HK_FAIL(host, ctx, rc == -2 ? HK_ERR_NOMEM : HK_ERR_INPUT,
+                "metrics.closed: bad triangle index or out of memory");
+    host->metric(ctx, "boundary_loops", r.boundary_loops, "loops");
+    host->metric(ctx, "nonmanifold_edges", r.nonmanifold_edges, "edges");
+    host->metric(ctx, "nonmanifold_vertices", r.nonmanifold_vertices, "vertices");
+    host->metric(ctx, "components", r.components, "components");
+    host->metric(ctx, "euler", (double)r.euler, "");
+    host->metric(ctx, "genus", (double)r.genus, "");
+    host->metric(ctx, "watertight", r.closed_manifold, "bool");
+    host->log(ctx, HK_LOG_INFO,
+              "closed: %s; %u boundary loops, %u non-manifold edges, %u bow-ties, %u components, "
+              "euler %lld, genus %lld",
+              r.closed_manifold ? "closed 2-manifold" : "NOT closed", r.boundary_loops,
+              r.nonmanifold_edges, r.nonmanifold_vertices, r.components, (long long)r.euler,
+              (long long)r.genus);
+    int64_t g = host->opt_int(ctx, "require_genus");
+    if (host->opt_bool(ctx, "require") && (!r.closed_manifold || (g >= 0 && r.genus != g)))
+        HK_FAIL(host, ctx, HK_ERR_FAILED,
+                "metrics.closed: mesh is not a closed 2-manifold%s (boundary loops %u, "
+                "non-manifold edges %u, components %u, genus %lld)",
+                g >= 0 ? " of the required genus" : "", r.boundary_loops, r.nonmanifold_edges,
+                r.components, (long long)r.genus);
+    return HK_OK;
+}
+
+/* ---- metrics.patch_error ------------------------------------------------------------------- */
+
+static const hk_option_spec hk_perr_opt[] = {
+    HK_OPTION_PATH("truth", NULL, "ground-truth surface (PLY), same frame and units"),
+    HK_OPTION_DOUBLE("tolerance_mm", "0.5", 0, 1e6,
+                     "vertices farther than this from the reference are new (patch members)"),
+    HK_OPTION_INT("report_patches", "20", 0, 100000, "per-patch metrics for the largest N"),
+};
+
+static hk_status hk_perr_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
+{
+    hk_mesh *m = body->mesh, *r = body->reference;
+    if (!m || !r)
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "metrics.patch_error: needs a mesh and a reference");
+    const char *path = host->opt_string(ctx, "truth");
+    hk_ply_read_opts po = {0, 0};
+    hk_io_mesh truth;
+    hk_io_diag dg;
+    memset(&dg, 0, sizeof dg);
+    memset(&truth, 0, sizeof truth);
+    if (hk_ply_read_file(path, &po, &truth, &dg)) {
+        hk_io_mesh_free(&truth);
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "metrics.patch_error: %s", dg.err);
+    }
+    double upm = hk_units_per_m(ctx, host, m), mm = 1000.0 / upm;
+    hk_hf_mesh a = hk_borrow(m), ref = hk_borrow(r);
+    hk_hf_mesh tm = {truth.m.vertex_count, truth.m.triangle_count, truth.m.positions, NULL,
+                     truth.m.triangles};
+    uint8_t *is_new = calloc((size_t)m->vertex_count + 1, 1);
+    uint32_t *label = malloc(((size_t)m->triangle_count + 1) * sizeof *label);
+    hk_patch_error pe = {0};
+    hk_status st = HK_ERR_NOMEM;
+    int64_t np;
+    if (!is_new || !label)
+        goto done;
+    if (hk_colour_mark_new(&a, &ref, host->opt_double(ctx, "tolerance_mm") / mm, is_new) < 0)
+        goto done;
+    np = hk_patch_labels_from_new(&a, is_new, label);
+    if (np < 0 || hk_patch_error_compute(&a, label, (uint32_t)np, &tm, &pe))
+        goto done;
+    host->metric(ctx, "patches", (double)np, "patches");
+    host->metric(ctx, "patch_max_mm", pe.overall_max * mm, "mm");
+    host->metric(ctx, "patch_rms_mm", pe.overall_rms * mm, "mm");
+    int64_t want = host->opt_int(ctx, "report_patches");
+    for (int64_t k = 0; k < want && k < np; k++) {
+        /* the k-th largest patch by sample count */
+        uint32_t best = UINT32_MAX;
+        for (uint32_t p = 0; p < (uint32_t)np; p++)
+            if (pe.vertices[p] && (best == UINT32_MAX || pe.vertices[p] > pe.vertices[best]))
+                best = p;
+        if (best == UINT32_MAX)
+            break;
+        char name[64];
+        snprintf(name, sizeof name, "patch%lld_max_mm", (long long)k);
+        host->metric(ctx, name, pe.max[best] * mm, "mm");
+        snprintf(name, sizeof name, "patch%lld_rms_mm", (long long)k);
+        host->metric(ctx, name, pe.rms[best] * mm, "mm");
+        pe.vertices[best] = 0;
+    }
+    host->log(ctx, HK_LOG_INFO, "patch error: %lld patches, max %.3f mm, rms %.3f mm",
+              (long long)np, pe.overall_max * mm, pe.overall_rms * mm);
+    st = HK_OK;
+done:
+    hk_patch_error_free(&pe);
+    free(is_new);
+    free(label);
+    hk_io_mesh_free(&truth);
+    if (st != HK_OK)
+        HK_FAIL(host, ctx, st, "metrics.patch_error: out of memory");
+    return HK_OK;
+}
+
+static const hk_stage hk_holefill_stages[] = {
+    HK_STAGE("holefill.liepa", "holefill", "1.0.0",
+             "fill holes: minimum-weight triangulation, refinement, biharmonic fairing (Liepa "
+             "2003)",
+             hk_liepa_opt, HK_SLOT_MESH, HK_SLOT_MESH, hk_liepa_run),
+    HK_STAGE("holefill.volumetric", "holefill", "1.0.0",
+             "fill holes by signed-distance diffusion and marching tetrahedra (Davis et al. 2002)",
+             hk_vol_opt, HK_SLOT_MESH, HK_SLOT_MESH, hk_vol_run),
+    HK_STAGE("colour.transfer", "holefill", "1.0.0",
+             "colour new or moved vertices from the reference scan (nearest or harmonic)",
+             hk_col_opt, HK_SLOT_MESH | HK_SLOT_REFERENCE, HK_SLOT_MESH, hk_col_run),
+    HK_STAGE("metrics.closed", "metrics", "1.0.0",
+             "report whether the mesh is a closed 2-manifold: loops, non-manifold edges, "
+             "components, Euler characteristic, genus",
+             hk_closed_opt, HK_SLOT_MESH, 0, hk_closed_run),
+    HK_STAGE("metrics.patch_error", "metrics", "1.0.0",
+             "distance of filled patches to a ground-truth surface, per patch and overall (mm)",
+             hk_perr_opt, HK_SLOT_MESH | HK_SLOT_REFERENCE, 0, hk_perr_run),
+};
+
+HK_PLUGIN_DEFINE("hanimkit-holefill", "1.0.0", hk_holefill_stages)

@@ -1,0 +1,16 @@
+/* Test meshes for the holefill tests: icospheres with holes cut into them. */
+#ifndef HF_TESTMESH_H
+#define HF_TESTMESH_H
+
+#include "hk_holefill.h"
+
+/* Unit icosphere (radius r, centre 0) subdivided `levels` times, with colours (grey). */
+int hf_icosphere(hk_hf_mesh *m, int levels, double r);
+/* Removes triangles whose centroid satisfies dot(c, dir) > h * |dir| (a cap), compacting. */
+int hf_cut_cap(hk_hf_mesh *m, const double dir[3], double h);
+/* Removes the triangles with all three corners flagged, compacting. */
+int hf_remove_triangles(hk_hf_mesh *m, const unsigned char *drop_triangle);
+/* Largest |(|p| - r)| over vertices v >= first. */
+double hf_max_radial_error(const hk_hf_mesh *m, uint32_t first, double r);
+
+#endif

@@ -1,0 +1,125 @@
+/* holefill end to end through the host: the fill pipeline on the synthetic body, and every
+ * shared body closed after clean -> simplify -> fill. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <cmocka.h>
+
+#include "hk_testutil.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* The value of metric "name" in a JSON report: the number after "value": following "name". */
+static double metric(const char *report, const char *name)
+{
+    char key[160];
+    snprintf(key, sizeof key, "\"%s\":", name);
+    const char *p = strstr(report, key);
+    if (!p) {
+        print_error("metric %s not in report\n", name);
+        fail();
+    }
+    p = strstr(p, "\"value\":");
+    assert_non_null(p);
+    return strtod(p + strlen("\"value\":"), NULL);
+}
+
+static void test_fill_pipeline_synth(void **state)
+{
+    (void)state;
+    char *dir = hk_tmpdir("holefill_synth");
+    char *rep = hk_path(dir, "r.json");
+    char pipe[1024];
+    snprintf(pipe, sizeof pipe, "%s/pipelines/fill.yaml", HK_TEST_SOURCE_DIR);
+    hk_cmd_result r = hk_run_hostv("run", pipe, "-o", dir, "--report", rep, "--set",
+                                   "metrics.closed.require=true", "--set",
+                                   "metrics.closed.require_genus=0", NULL);
+    HK_ASSERT_EXIT(r, 0);
+    char *out = hk_path(dir, "filled.ply");
+    assert_true(hk_file_exists(out));
+    char *js = hk_read_file(rep, NULL);
+    assert_non_null(js);
+    assert_true(metric(js, "holefill.liepa.holes_filled") > 0);
+    assert_true(metric(js, "holefill.liepa.holes_left") == 0);
+    assert_true(metric(js, "metrics.closed.watertight") == 1);
+    assert_true(metric(js, "metrics.closed.boundary_loops") == 0);
+    free(js);
+    free(out);
+    hk_cmd_free(&r);
+    free(rep);
+    hk_tmpdir_remove(dir);
+}
+
+static const char *k_body_pipeline =
+    "hanimkit: 1\n"
+    "name: fill_test\n"
+    "description: clean, simplify, fill, check closed and measure against the truth\n"
+    "inputs:\n"
+    "  mesh: {required: true, help: scan}\n"
+    "  truth: {required: true, help: clean surface}\n"
+    "outputs:\n"
+    "  filled: filled.ply\n"
+    "stages:\n"
+    "  - id: read.ply\n"
+    "    options: {path: \"${input.mesh}\"}\n"
+    "  - id: clean.mesh\n"
+    "  - id: simplify.qem\n"
+    "    options: {target_faces: 60000}\n"
+    "  - id: holefill.liepa\n"
+    "  - id: colour.transfer\n"
+    "  - id: metrics.closed\n"
+    "    options: {require: true, require_genus: 0}\n"
+    "  - id: metrics.patch_error\n"
+    "    options: {truth: \"${input.truth}\", report_patches: 0}\n"
+    "  - id: write.ply\n"
+    "    options: {path: \"${output.filled}\"}\n";
+
+static void test_shared_bodies_closed(void **state)
+{
+    (void)state;
+    const char *data = hk_shared_data_dir();
+    if (!data)
+        skip();
+    const char *bodies[] = {"avg_female",       "avg_male",           "heavy_male",
+                            "tall_thin_female", "short_muscular_male", "armsdown_female_ascii"};
+    char *dir = hk_tmpdir("holefill_bodies");
+    char *pipe = hk_path(dir, "fill_test.yaml");
+    assert_int_equal(hk_write_file(pipe, k_body_pipeline), 0);
+    for (size_t b = 0; b < sizeof bodies / sizeof bodies[0]; b++) {
+        char mesh[1024], truth[1024], mi[1100], ti[1100], odir[1024], rep[1100];
+        snprintf(mesh, sizeof mesh, "%s/bodies/%s/scan.ply", data, bodies[b]);
+        snprintf(truth, sizeof truth, "%s/bodies/%s/clean.ply", data, bodies[b]);
+        if (!hk_file_exists(mesh))
+            continue;
+        snprintf(mi, sizeof mi, "mesh=%s", mesh);
+        snprintf(ti, sizeof ti, "truth=%s", truth);
+        snprintf(odir, sizeof odir, "%s/%s", dir, bodies[b]);
+        snprintf(rep, sizeof rep, "%s/%s.json", dir, bodies[b]);
+        hk_cmd_result r =
+            hk_run_hostv("run", pipe, "-i", mi, "-i", ti, "-o", odir, "--report", rep, NULL);
+        HK_ASSERT_EXIT(r, 0);
+        char *js = hk_read_file(rep, NULL);
+        assert_non_null(js);
+        double rms = metric(js, "metrics.patch_error.patch_rms_mm");
+        double mx = metric(js, "metrics.patch_error.patch_max_mm");
+        print_message("%s: closed genus 0; %g holes filled; patch rms %.2f mm, max %.2f mm\n",
+                      bodies[b], metric(js, "holefill.liepa.holes_filled"), rms, mx);
+        assert_true(metric(js, "metrics.closed.components") == 1);
+        assert_true(rms < 5.0); /* scan noise alone is 0.7 mm */
+        free(js);
+        hk_cmd_free(&r);
+    }
+    free(pipe);
+    hk_tmpdir_remove(dir);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_fill_pipeline_synth),
+        cmocka_unit_test(test_shared_bodies_closed),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

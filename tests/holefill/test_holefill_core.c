@@ -1,0 +1,275 @@
+/* Cores of the holefill plugin on spheres with holes cut into them. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <cmocka.h>
+
+#include "hf_testmesh.h"
+#include "hk_holefill.h"
+#include "hk_mesh_topo.h"
+#include "hk_sparse.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static void assert_closed_genus0(const hk_hf_mesh *m)
+{
+    hk_closed_report r;
+    assert_int_equal(hk_hf_closed_check(m, &r), 0);
+    assert_int_equal(r.boundary_loops, 0);
+    assert_int_equal(r.nonmanifold_edges, 0);
+    assert_int_equal(r.nonmanifold_vertices, 0);
+    assert_int_equal(r.inconsistent_edges, 0);
+    assert_int_equal(r.components, 1);
+    assert_int_equal(r.euler, 2);
+    assert_int_equal(r.genus, 0);
+    assert_true(r.closed_manifold);
+}
+
+static double fill_caps(hk_fair_mode mode, hk_hf_mesh *out, hk_liepa_stats *st)
+{
+    hk_hf_mesh m;
+    assert_int_equal(hf_icosphere(&m, 5, 1.0), 0);
+    const double up[3] = {0, 0.1, 1}, side[3] = {1, 0.3, -0.2};
+    hf_cut_cap(&m, up, 0.9);
+    hf_cut_cap(&m, side, 0.95);
+    hk_closed_report r;
+    assert_int_equal(hk_hf_closed_check(&m, &r), 0);
+    assert_int_equal(r.boundary_loops, 2);
+    hk_liepa_opts o;
+    hk_liepa_opts_default(&o);
+    o.fairing = mode;
+    char err[HK_HF_ERR_MAX];
+    assert_int_equal(hk_liepa_fill(&m, &o, out, NULL, st, err, sizeof err), 0);
+    assert_int_equal(st->holes_filled, 2);
+    assert_int_equal(st->holes_left, 0);
+    assert_true(st->new_vertices > 100); /* refined to the surrounding density */
+    double e = hf_max_radial_error(out, st->first_new_vertex, 1.0);
+    hk_hf_mesh_free(&m);
+    return e;
+}
+
+/* A cap of height 0.1 (radius 0.44) removed from a unit sphere comes back within 1.2% of the
+ * radius with biharmonic fairing (measured 0.75%); flat (harmonic) lies ~0.1 off. */
+static void test_sphere_caps_biharmonic(void **state)
+{
+    (void)state;
+    hk_hf_mesh out;
+    hk_liepa_stats st;
+    double eb = fill_caps(HK_FAIR_BIHARMONIC, &out, &st);
+    assert_closed_genus0(&out);
+    hk_hf_mesh_free(&out);
+    double eh = fill_caps(HK_FAIR_HARMONIC, &out, &st);
+    assert_closed_genus0(&out);
+    hk_hf_mesh_free(&out);
+    print_message("sphere caps: biharmonic %.4f, harmonic %.4f (radius 1)\n", eb, eh);
+    assert_true(eb < 0.012);
+    assert_true(eh > 0.05);
+    assert_true(eb < eh / 4);
+}
+
+/* Holes touching at one vertex (a pinched loop through it), holes one edge apart, and a large
+ * loop that needs chord splits: all closed into one genus-0 manifold. */
+static void test_pinched_and_adjacent(void **state)
+{
+    (void)state;
+    hk_hf_mesh m;
+    assert_int_equal(hf_icosphere(&m, 4, 1.0), 0);
+    hk_mesh_topo t;
+    assert_int_equal(hk_topo_build(&t, m.vertex_count, m.triangles, m.triangle_count, NULL), 0);
+    unsigned char *drop = calloc(m.triangle_count, 1);
+    /* vertex 0: remove triangles 0 and 3 of its fan (non-adjacent): two holes meeting at 0 */
+    uint32_t v = 0, nf = t.vt_offset[v + 1] - t.vt_offset[v];
+    assert_true(nf >= 5);
+    drop[t.vt_tri[t.vt_offset[v]]] = 1;
+    /* the fan is ascending by id, not by angle: pick a triangle that shares no edge with it */
+    uint32_t f0 = t.vt_tri[t.vt_offset[v]];
+    for (uint32_t k = 1; k < nf; k++) {
+        uint32_t f = t.vt_tri[t.vt_offset[v] + k];
+        int shares = 0;
+        for (int e = 0; e < 3; e++)
+            if (t.tri_nbr[3 * f0 + e] == f)
+                shares = 1;
+        if (!shares) {
+            drop[f] = 1;
+            break;
+        }
+    }
+    /* vertex 1: its whole fan minus nothing, plus the fan of a neighbour: holes sharing an edge
+     * ring; vertex 5 and its neighbour's fan make one bigger hole with an interior edge. */
+    for (uint32_t w = 1; w <= 2; w++)
+        for (uint32_t k = t.vt_offset[w]; k < t.vt_offset[w + 1]; k++)
+            drop[t.vt_tri[k]] = 1;
+    /* a large ring-shaped band hole: triangles with 0.2 < z < 0.3 on the far side */
+    for (uint32_t f = 0; f < m.triangle_count; f++) {
+        double z = 0, x = 0;
+        for (int k = 0; k < 3; k++) {
+            z += m.positions[3 * m.triangles[3 * f + k] + 2] / 3;
+            x += m.positions[3 * m.triangles[3 * f + k]] / 3;
+        }
+        if (z > -0.35 && z < -0.2 && x < 0.3)
+            drop[f] = 1;
+    }
+    hk_topo_free(&t);
+    hf_remove_triangles(&m, drop);
+    free(drop);
+    hk_closed_report r;
+    assert_int_equal(hk_hf_closed_check(&m, &r), 0);
+    assert_true(r.boundary_loops >= 3);
+    hk_liepa_opts o;
+    hk_liepa_opts_default(&o);
+    o.dp_max = 16; /* force chord splitting of the band hole */
+    hk_hf_mesh out;
+    hk_liepa_stats st;
+    char err[HK_HF_ERR_MAX];
+    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, err, sizeof err), 0);
+    assert_true(st.chord_splits > 0);
+    assert_int_equal(st.holes_left, 0);
+    assert_closed_genus0(&out);
+    assert_true(hf_max_radial_error(&out, st.first_new_vertex, 1.0) < 0.05);
+    hk_hf_mesh_free(&out);
+    /* limits leave holes open */
+    o.max_hole_edges = 5;
+    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, err, sizeof err), 0);
+    assert_true(st.holes_left > 0);
+    assert_int_equal(hk_hf_closed_check(&out, &r), 0);
+    assert_int_equal(r.boundary_loops, st.holes_left);
+    hk_hf_mesh_free(&out);
+    hk_hf_mesh_free(&m);
+}
+
+/* Bad indices are rejected with a message naming the triangle. */
+static void test_bad_input(void **state)
+{
+    (void)state;
+    double P[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+    uint32_t T[3] = {0, 1, 7};
+    hk_hf_mesh m = {3, 1, P, NULL, T}, out;
+    hk_liepa_opts o;
+    hk_liepa_opts_default(&o);
+    hk_liepa_stats st;
+    char err[HK_HF_ERR_MAX] = "";
+    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, err, sizeof err), -1);
+    assert_non_null(strstr(err, "triangle 0"));
+}
+
+static void test_volumetric_watertight(void **state)
+{
+    (void)state;
+    for (int keep = 0; keep < 2; keep++) {
+        hk_hf_mesh m;
+        assert_int_equal(hf_icosphere(&m, 4, 0.1), 0);
+        const double up[3] = {0, 0.2, 1}, down[3] = {0.1, 0, -1};
+        hf_cut_cap(&m, up, 0.08);
+        hf_cut_cap(&m, down, 0.085);
+        hk_volfill_opts o;
+        hk_volfill_opts_default(&o, 1.0);
+        o.voxel = 0.006;
+        o.keep_original = keep;
+        hk_hf_mesh out;
+        hk_volfill_stats st;
+        char err[HK_HF_ERR_MAX];
+        assert_int_equal(hk_volfill(&m, &o, &out, &st, err, sizeof err), 0);
+        assert_true(st.unknown_voxels > 0);
+        assert_closed_genus0(&out);
+        /* the filled surface stays near the sphere */
+        double e = hf_max_radial_error(&out, keep ? m.vertex_count : 0, 0.1);
+        print_message("volumetric keep_original=%d: %u triangles, max radial error %.4f\n", keep,
+                      out.triangle_count, e);
+        /* caps of height 0.02 at voxel 0.006: the diffused surface may sag a little below the
+         * flat fill (measured 0.025 extracted, less when the scan is kept) */
+        assert_true(e < 0.03);
+        hk_hf_mesh_free(&out);
+        hk_hf_mesh_free(&m);
+    }
+}
+
+/* A band of new vertices between a colour-200 cap and a colour-50 cap: harmonic colours stay in
+ * [50, 200] and never decrease towards the bright side along an edge. */
+static void test_harmonic_colour_monotone(void **state)
+{
+    (void)state;
+    hk_hf_mesh m;
+    assert_int_equal(hf_icosphere(&m, 4, 1.0), 0);
+    uint8_t *is_new = calloc(m.vertex_count, 1);
+    for (uint32_t v = 0; v < m.vertex_count; v++) {
+        double z = m.positions[3 * v + 2];
+        is_new[v] = fabs(z) < 0.4;
+        uint8_t c = z >= 0.4 ? 200 : z <= -0.4 ? 50 : 0;
+        memset(m.colors + 3 * v, c, 3);
+    }
+    char err[HK_HF_ERR_MAX];
+    assert_int_equal(hk_colour_harmonic(&m, is_new, err, sizeof err), 0);
+    uint32_t checked = 0;
+    for (uint32_t f = 0; f < m.triangle_count; f++)
+        for (int k = 0; k < 3; k++) {
+            uint32_t a = m.triangles[3 * f + k], b = m.triangles[3 * f + (k + 1) % 3];
+            if (!is_new[a])
+                continue;
+            assert_true(m.colors[3 * a] >= 50 && m.colors[3 * a] <= 200);
+            double za = m.positions[3 * a + 2], zb = m.positions[3 * b + 2];
+            if (is_new[b] && za > zb + 0.03) {
+                assert_true(m.colors[3 * a] + 2 >= m.colors[3 * b]);
+                checked++;
+            }
+        }
+    assert_true(checked > 100);
+    /* the middle is mid-grey */
+    for (uint32_t v = 0; v < m.vertex_count; v++)
+        if (fabs(m.positions[3 * v + 2]) < 0.02)
+            assert_true(abs((int)m.colors[3 * v] - 125) <= 12);
+    free(is_new);
+    hk_hf_mesh_free(&m);
+}
+
+static void test_sparse_solver(void **state)
+{
+    (void)state;
+    /* 1-D Poisson: tridiagonal 2,-1 */
+    uint32_t n = 1000;
+    hk_sparse *s = hk_sparse_new(n, 3 * n);
+    for (uint32_t i = 0; i < n; i++) {
+        hk_sparse_add(s, i, i, 2.0);
+        if (i + 1 < n) {
+            hk_sparse_add(s, i, i + 1, -1.0);
+            hk_sparse_add(s, i + 1, i, -1.0);
+        }
+    }
+    assert_int_equal(hk_sparse_add(s, n, 0, 1.0), -1);
+    char err[200];
+    hk_sparse_factor *f = hk_sparse_factorize(s, err, sizeof err);
+    assert_non_null(f);
+    double *b = calloc(2 * n, sizeof *b), *x = calloc(2 * n, sizeof *x);
+    b[0] = 1;         /* x_i = (n - i) / (n + 1) */
+    b[n + n - 1] = 1; /* x_i = (i + 1) / (n + 1) */
+    assert_int_equal(hk_sparse_solve(f, b, x, 2), 0);
+    for (uint32_t i = 0; i < n; i++) {
+        assert_true(fabs(x[i] - (double)(n - i) / (n + 1)) < 1e-9);
+        assert_true(fabs(x[n + i] - (double)(i + 1) / (n + 1)) < 1e-9);
+    }
+    hk_sparse_factor_free(f);
+    hk_sparse_free(s);
+    /* not positive definite */
+    s = hk_sparse_new(2, 4);
+    hk_sparse_add(s, 0, 0, 1.0);
+    hk_sparse_add(s, 1, 1, -1.0);
+    assert_null(hk_sparse_factorize(s, err, sizeof err));
+    assert_non_null(strstr(err, "positive definite"));
+    hk_sparse_free(s);
+    free(b);
+    free(x);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_sparse_solver),
+        cmocka_unit_test(test_sphere_caps_biharmonic),
+        cmocka_unit_test(test_pinched_and_adjacent),
+        cmocka_unit_test(test_bad_input),
+        cmocka_unit_test(test_volumetric_watertight),
+        cmocka_unit_test(test_harmonic_colour_monotone),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
