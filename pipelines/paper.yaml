@@ -2,8 +2,9 @@ hanimkit: 1
 name: paper
 description: >-
   The original pipeline: a scan and its CAESAR landmarks (or the built-in synthetic body) to an
-  animatable H-Anim 2.0 humanoid: orient, clean, simplify to 50k faces, joints from landmark
-  rules, plane segmentation, linear skin weights, X3D and VRML export.
+  animatable H-Anim 2.0 humanoid: orient, clean, simplify to 50k faces, fill the holes (Liepa)
+  and colour the patches from the scan, joints from landmark rules, plane segmentation, linear
+  skin weights, X3D and VRML export.
 inputs:
   mesh:
     help: "scan mesh (PLY, PLY.GZ); without it, the built-in synthetic body"
@@ -29,6 +30,12 @@ stages:
   - id: clean.mesh
   - id: simplify.qem
     options: {target_faces: 50000}
+  - id: holefill.liepa
+  # The original work took the nearest scan vertex's colour; --set colour.transfer.method=harmonic
+  # blends each patch from its border instead (no shirt colour in the armpits).
+  - id: colour.transfer
+    options: {method: nearest}
+  - id: metrics.closed
   - id: skeleton.landmarks
     options: {rules: default}
   - id: segment.planes
