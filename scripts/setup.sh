@@ -4,10 +4,12 @@
 set -eu
 # build: cmake gcc libyaml zlib; tests: cmocka python3 binutils (nm) xmllint; fuzzing: clang;
 # batch scale-out tests: a real single-node Slurm (slurmctld slurmd munge); benchmark anchors:
-# meshoptimizer, CGAL (+Eigen). Sparse solves: SuiteSparse CHOLMOD.
+# meshoptimizer, CGAL (+Eigen). Sparse solves: SuiteSparse CHOLMOD. Motion test data: CMU BVH
+# files in assimp-testmodels; node + npm for the three.js and X_ITE cross-checks.
 PACKAGES="cmake make gcc g++ pkg-config libyaml-dev zlib1g-dev libcmocka-dev python3 binutils
 libxml2-utils clang libclang-rt-14-dev slurmctld slurmd slurm-client munge
-libmeshoptimizer-dev valgrind libsuitesparse-dev libcgal-dev libeigen3-dev"
+libmeshoptimizer-dev valgrind libsuitesparse-dev libcgal-dev libeigen3-dev
+assimp-testmodels nodejs"
 missing=""
 for p in $PACKAGES; do
     dpkg -s "$p" >/dev/null 2>&1 || missing="$missing $p"
@@ -21,3 +23,5 @@ if [ -n "$missing" ]; then
     # shellcheck disable=SC2086
     $SUDO apt-get install -y -qq --no-install-recommends $missing
 fi
+# Node packages for the third-party cross-checks (three.js BVHLoader), from the npm registry.
+sh "$(dirname "$0")/setup-node-motion.sh"

@@ -1,0 +1,203 @@
+/* Joint-name tables: mocap joint name -> H-Anim joint name. */
+#include "hk_motion.h"
+
+#include <ctype.h>
+#include <errno.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+void hk_map_free(hk_map *m)
+{
+    if (!m)
+        return;
+    free(m->rows);
+    memset(m, 0, sizeof *m);
+}
+
+int hk_map_parse(const char *text, const char *source, hk_map *out, char *err, size_t n)
+{
+    memset(out, 0, sizeof *out);
+    snprintf(out->name, sizeof out->name, "%s", source);
+    uint32_t cap = 0;
+    unsigned line = 0;
+    const char *p = text;
+    while (*p) {
+        line++;
+        const char *e = strchr(p, '\n');
+        size_t len = e ? (size_t)(e - p) : strlen(p);
+        char buf[512];
+        if (len >= sizeof buf) {
+            snprintf(err, n, "%s:%u: line longer than %zu characters", source, line,
+                     sizeof buf - 1);
+            hk_map_free(out);
+            return -1;
+        }
+        memcpy(buf, p, len);
+        buf[len] = 0;
+        p = e ? e + 1 : p + len;
+        char *c = strchr(buf, '#');
+        if (c)
+            *c = 0;
+        size_t l = strlen(buf);
+        while (l && isspace((unsigned char)buf[l - 1]))
+            buf[--l] = 0;
+        char *s = buf;
+        while (*s == ' ')
+            s++;
+        if (!*s)
+            continue;
+        char *tab = strchr(s, '\t');
+        char *b = tab ? tab + 1 : NULL;
+        if (tab) {
+            *tab = 0;
+            while (*b == '\t' || *b == ' ')
+                b++;
+        }
+        size_t la = strlen(s), lb = b ? strlen(b) : 0;
+        while (la && s[la - 1] == ' ')
+            s[--la] = 0;
+        if (!b || !lb || strchr(b, '\t')) {
+            snprintf(err, n, "%s:%u: expected 'mocap_joint<TAB>hanim_joint'", source, line);
+            hk_map_free(out);
+            return -1;
+        }
+        if (la >= HK_NAME_MAX || lb >= HK_NAME_MAX) {
+            snprintf(err, n, "%s:%u: joint name longer than %d characters", source, line,
+                     HK_NAME_MAX - 1);
+            hk_map_free(out);
+            return -1;
+        }
+        if (out->count == cap) {
+            uint32_t nc = cap ? 2 * cap : 32;
+            hk_map_row *r = realloc(out->rows, nc * sizeof *r);
+            if (!r) {
+                snprintf(err, n, "%s: out of memory", source);
+                hk_map_free(out);
+                return -1;
+            }
+            out->rows = r;
+            cap = nc;
+        }
+        memcpy(out->rows[out->count].mocap, s, la + 1);
+        memcpy(out->rows[out->count].hanim, b, lb + 1);
+        out->count++;
+    }
+    if (out->count == 0) {
+        snprintf(err, n, "%s: no 'mocap_joint<TAB>hanim_joint' rows", source);
+        hk_map_free(out);
+        return -1;
+    }
+    return 0;
+}
+
+int hk_map_read_file(const char *path, hk_map *out, char *err, size_t n)
+{
+    memset(out, 0, sizeof *out);
+    FILE *f = fopen(path, "rb");
+    if (!f) {
+        snprintf(err, n, "%s: cannot open: %s", path, strerror(errno));
+        return -1;
+    }
+    size_t cap = 1 << 20; /* a name table is small; refuse anything bigger */
+    char *buf = malloc(cap + 1);
+    if (!buf) {
+        fclose(f);
+        snprintf(err, n, "%s: out of memory", path);
+        return -1;
+    }
+    size_t len = fread(buf, 1, cap + 1, f);
+    fclose(f);
+    if (len > cap) {
+        free(buf);
+        snprintf(err, n, "%s: larger than 1 MiB; not a joint-name table", path);
+        return -1;
+    }
+    buf[len] = 0;
+    if (strlen(buf) != len) {
+        free(buf);
+        snprintf(err, n, "%s: contains NUL bytes; expected a text table", path);
+        return -1;
+    }
+    int rc = hk_map_parse(buf, path, out, err, n);
+    free(buf);
+    return rc;
+}
+
+static const char *strip_ns(const char *s)
+{
+    const char *c = strrchr(s, ':');
+    return c ? c + 1 : s;
+}
+
+/* 2: the same name, 1: equal without case and namespace, 0: different */
+static int name_match(const char *table, const char *joint)
+{
+    if (!strcmp(table, joint))
+        return 2;
+    return strcasecmp(strip_ns(table), strip_ns(joint)) == 0;
+}
+
+int hk_map_find(const hk_map *map, const hk_motion *m, const char *hanim)
+{
+    for (int pass = 2; pass >= 1; pass--)
+        for (uint32_t r = 0; r < map->count; r++) {
+            if (strcmp(map->rows[r].hanim, hanim))
+                continue;
+            for (uint32_t j = 0; j < m->joint_count; j++)
+                if (name_match(map->rows[r].mocap, m->joints[j].name) >= pass)
+                    return (int)j;
+        }
+    return -1;
+}
+
+uint32_t hk_map_score(const hk_map *map, const hk_motion *m)
+{
+    uint32_t s = 0;
+    for (uint32_t j = 0; j < m->joint_count; j++) {
+        int best = 0;
+        for (uint32_t r = 0; r < map->count; r++) {
+            int k = name_match(map->rows[r].mocap, m->joints[j].name);
+            if (k > best)
+                best = k;
+        }
+        s += (uint32_t)best;
+    }
+    return s;
+}
+
+int hk_map_resolve(const char *spec, const hk_motion *m, hk_map *out, char *err, size_t n)
+{
+    memset(out, 0, sizeof *out);
+    if (strcmp(spec, "auto") == 0) {
+        uint32_t best = 0;
+        int bi = -1;
+        for (int i = 0; i < 4; i++) {
+            hk_map t;
+            if (hk_map_parse(hk_map_builtin_text(hk_map_builtin_names[i]),
+                             hk_map_builtin_names[i], &t, err, n))
+                return -1;
+            uint32_t s = hk_map_score(&t, m);
+            if (s > best) {
+                best = s;
+                bi = i;
+                hk_map_free(out);
+                *out = t;
+            } else {
+                hk_map_free(&t);
+            }
+        }
+        if (bi < 0) {
+            snprintf(err, n,
+                     "no joint-name table (cmu, makehuman, biovision, mixamo) matches any of the "
+                     "motion's %u joints (the first is '%s'); give map: PATH to a table",
+                     m->joint_count, m->joint_count ? m->joints[0].name : "");
+            return -1;
+        }
+        return 0;
+    }
+    const char *text = hk_map_builtin_text(spec);
+    if (text)
+        return hk_map_parse(text, spec, out, err, n);
+    return hk_map_read_file(spec, out, err, n);
+}

@@ -1,0 +1,114 @@
+/* hk_motion core of the hanimkit-motion plugin: BVH reading and writing, forward kinematics,
+ * joint-name mapping tables and retargeting onto an H-Anim skeleton. Plain functions over
+ * malloc'd arrays, no hk_host dependency, so tests and the fuzzer call them directly. Functions
+ * returning int give 0 on success or -1 with a message in err naming the file and line (or the
+ * joint) and what was expected. */
+#ifndef HK_MOTION_CORE_H
+#define HK_MOTION_CORE_H
+
+#include <hanimkit/hanimkit.h>
+
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+
+#define HK_MOTION_ERR_MAX 512
+/* Limits that keep a hostile header from asking for absurd memory. */
+#define HK_BVH_MAX_JOINTS 4096
+#define HK_BVH_MAX_FILE ((size_t)1 << 30)
+
+typedef void (*hk_motion_warn_fn)(void *user, const char *msg);
+
+typedef struct hk_motion_diag {
+    char err[HK_MOTION_ERR_MAX];
+    hk_motion_warn_fn warn; /* may be NULL */
+    void *warn_user;
+} hk_motion_diag;
+
+/* A motion whose joints/frames arrays are malloc'd (free with hk_motion_free). */
+void hk_motion_free(hk_motion *m);
+/* Deep copy into malloc'd arrays. */
+int hk_motion_clone(const hk_motion *src, hk_motion *dst);
+
+/* ---- BVH (hk_bvh.c) ---- */
+/* buf need not be NUL-terminated; name is used in messages. Extra or missing data rows compared
+ * with "Frames:" give a warning and the rows win. */
+int hk_bvh_read_mem(const char *buf, size_t size, const char *name, hk_motion *out,
+                    hk_motion_diag *diag);
+int hk_bvh_read_file(const char *path, hk_motion *out, hk_motion_diag *diag);
+/* Offsets and channel values with `decimals` digits after the point (6 is BVH-usual). */
+int hk_bvh_write(FILE *f, const hk_motion *m, int decimals);
+int hk_bvh_write_file(const char *path, const hk_motion *m, int decimals, hk_motion_diag *diag);
+
+/* ---- forward kinematics (hk_fk.c) ---- */
+/* Local rotation (quaternion w,x,y,z) and translation of joint j in frame f: translation is the
+ * offset plus any position channels (as three.js and most players do). */
+void hk_motion_local(const hk_motion *m, uint32_t f, uint32_t j, double q[4], double t[3]);
+/* World rotations (4 per joint), joint positions (3 per joint) and, when endpos is not NULL,
+ * end-site positions (3 per joint, 0 where there is none) for frame f. f == UINT32_MAX means
+ * the rest pose (all channels zero). Needs parents before children. */
+void hk_motion_fk(const hk_motion *m, uint32_t f, double *wq, double *pos, double *endpos);
+
+/* ---- joint-name tables (hk_map.c) ---- */
+typedef struct hk_map_row {
+    char mocap[HK_NAME_MAX];
+    char hanim[HK_NAME_MAX];
+} hk_map_row;
+
+typedef struct hk_map {
+    char name[HK_NAME_MAX];
+    uint32_t count;
+    hk_map_row *rows; /* malloc'd */
+} hk_map;
+
+/* The tables shipped in plugins/motion/data, compiled in: "cmu", "makehuman", "biovision",
+ * "mixamo". Returns NULL for another name. */
+const char *hk_map_builtin_text(const char *name);
+extern const char *const hk_map_builtin_names[4];
+/* Parses a table: '#' comments, rows "mocap_name<TAB>hanim_name". */
+int hk_map_parse(const char *text, const char *source, hk_map *out, char *err, size_t n);
+int hk_map_read_file(const char *path, hk_map *out, char *err, size_t n);
+void hk_map_free(hk_map *m);
+/* Index of the mocap joint the table maps to H-Anim joint `hanim`, or -1. Names compare
+ * case-insensitively and without a "namespace:" prefix (mixamorig:Hips == Hips). */
+int hk_map_find(const hk_map *map, const hk_motion *m, const char *hanim);
+/* Number of the motion's joints the table names. */
+uint32_t hk_map_score(const hk_map *map, const hk_motion *m);
+/* map_spec: auto|cmu|makehuman|biovision|mixamo or a file path. */
+int hk_map_resolve(const char *map_spec, const hk_motion *m, hk_map *out, char *err, size_t n);
+
+/* ---- retargeting (hk_retarget.c) ---- */
+typedef struct hk_retarget_params {
+    int64_t first_frame; /* 0-based, inclusive */
+    int64_t last_frame;  /* inclusive; < 0: the last frame */
+    double fps;          /* output rate; 0 keeps the source frame times */
+    double time_scale;   /* > 1 plays slower */
+    int root_xz_absolute; /* 0: the first frame stands where the skeleton stands */
+} hk_retarget_params;
+
+typedef struct hk_retarget_info {
+    uint32_t mapped;          /* H-Anim joints with a mocap joint */
+    int map_index[256];       /* per H-Anim joint: mocap joint index or -1 (first 256) */
+    double frame[9];          /* rotation mocap world -> H-Anim frame (row-major) */
+    double scale;             /* mocap units -> metres for the root translation */
+    double ground_shift;      /* metres added to the root height to ground the feet */
+    uint32_t frames_in, frames_out;
+} hk_retarget_info;
+
+/* joints: the H-Anim skeleton in the H-Anim frame (metres, +Y up, facing +Z, parents first).
+ * out gets the motion on that skeleton: same joints, offsets = centre - parent centre (root:
+ * its centre), root channels Xposition Yposition Zposition Zrotation Xrotation Yrotation (the
+ * position channels are the root's displacement from its centre), the others Zrotation
+ * Xrotation Yrotation, degrees. */
+int hk_retarget(const hk_motion *src, const hk_joint *joints, uint32_t joint_count,
+                const hk_map *map, const hk_retarget_params *p, hk_motion *out,
+                hk_retarget_info *info, char *err, size_t n);
+
+/* Angles between each retargeted bone on out and the same mocap bone, over all frames (out must
+ * not be resampled: its frame f is the source frame first + f). The bones are the limb and spine
+ * bones whose two ends are mapped (not the pelvis-to-hip or chest-to-shoulder offsets). */
+int hk_retarget_bone_angles(const hk_motion *src, const hk_motion *out,
+                            const hk_retarget_info *info, int64_t first, double *mean_deg,
+                            double *max_deg, uint32_t *bone_count);
+
+#endif
