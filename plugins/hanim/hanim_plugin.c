@@ -423,6 +423,10 @@ static const hk_option_spec hk_x3d_opts[] = {
                    "viewing aids: landmarks as green spheres (name and coordinates on "
                    "mouse-over), joints as yellow boxes"),
     HK_OPTION_STRING("title", "hanimkit body", "title in the file's head"),
+    HK_OPTION_ENUM("animation", "auto", "auto|none|interpolators|hanim_motion",
+                   "with a motion: TimeSensor + OrientationInterpolator ROUTEs, or an "
+                   "HAnimMotion node; auto = interpolators when there is a motion"),
+    HK_OPTION_BOOL("loop", "true", "loop the animation"),
 };
 
 static hk_status hk_export_run(hk_ctx *ctx, const hk_host *host, hk_body *body, int vrml)
@@ -435,8 +439,34 @@ static hk_status hk_export_run(hk_ctx *ctx, const hk_host *host, hk_body *body, 
     if (w && (w->vertex_count != body->mesh->vertex_count ||
               w->joint_count != body->skeleton->joint_count))
         w = NULL;
-    hk_export_input in = {body->mesh, body->skeleton, sg, w, body->landmarks,
-                          host->opt_bool(ctx, "aids"), host->opt_string(ctx, "title")};
+    const char *anim = host->opt_string(ctx, "animation");
+    const hk_motion *mo = strcmp(anim, "none") ? body->motion : NULL;
+    if (mo) {
+        /* The joints the motion drives must be this body's: motion.retarget makes them so. */
+        for (uint32_t j = 0; j < mo->joint_count; j++) {
+            uint32_t k = 0;
+            while (k < body->skeleton->joint_count &&
+                   strcmp(body->skeleton->joints[k].name, mo->joints[j].name))
+                k++;
+            if (k == body->skeleton->joint_count)
+                HK_FAIL(host, ctx, HK_ERR_INPUT,
+                        "the motion's joint '%s' is not in the body's skeleton: put "
+                        "motion.retarget before %s, or set animation: none",
+                        mo->joints[j].name, vrml ? "export.vrml" : "export.x3d");
+        }
+    }
+    hk_export_input in = {body->mesh,
+                          body->skeleton,
+                          sg,
+                          w,
+                          body->landmarks,
+                          host->opt_bool(ctx, "aids"),
+                          host->opt_string(ctx, "title"),
+                          mo,
+                          !mo                                 ? HK_ANIM_NONE
+                          : !strcmp(anim, "hanim_motion")     ? HK_ANIM_HANIM_MOTION
+                                                              : HK_ANIM_INTERPOLATORS,
+                          host->opt_bool(ctx, "loop")};
     const char *tmp = host->output_path(ctx, path);
     if (!tmp)
         return HK_ERR_INPUT;
@@ -449,6 +479,8 @@ static hk_status hk_export_run(hk_ctx *ctx, const hk_host *host, hk_body *body, 
         HK_FAIL(host, ctx, HK_ERR_FAILED, "%s: %s", path, err[0] ? err : "write error");
     host->metric(ctx, "vertices", body->mesh->vertex_count, "vertices");
     host->metric(ctx, "joints", body->skeleton->joint_count, "joints");
+    if (mo)
+        host->metric(ctx, "animation_frames", mo->frame_count, "frames");
     return HK_OK;
 }
 
@@ -466,6 +498,9 @@ static const hk_option_spec hk_vrml_opts[] = {
     HK_OPTION_OUTPUT("path", NULL, "VRML97 file to write"),
     HK_OPTION_BOOL("aids", "true", "viewing aids: landmark spheres and joint boxes"),
     HK_OPTION_STRING("title", "hanimkit body", "world title"),
+    HK_OPTION_ENUM("animation", "auto", "auto|none|interpolators",
+                   "with a motion: TimeSensor + interpolators ROUTEd to the joints"),
+    HK_OPTION_BOOL("loop", "true", "loop the animation"),
 };
 
 static const hk_option_spec hk_joints_opts[] = {

@@ -1,4 +1,5 @@
 /* export.x3d (X3D 4.0 XML, H-Anim 2.0) and export.vrml (VRML97 with the H-Anim 1.1 PROTOs). */
+#include "hk_anim_export.h"
 #include "hk_hanim.h"
 
 #include "hk_geom.h"
@@ -375,7 +376,23 @@ int hk_export_x3d(FILE *f, const hk_export_input *in, char *err, size_t n)
         if (x.site_joint[i] >= 0)
             fprintf(f, "      <HAnimSite USE='hanim_%s' containerField='sites'/>\n",
                     x.site_name[i]);
-    fputs("    </HAnimHumanoid>\n  </Scene>\n</X3D>\n", f);
+    hk_anim_export_opts ao = {"hanim_", NULL, NULL, "hanim_motion", in->loop, 6};
+    if (in->motion && in->anim == HK_ANIM_HANIM_MOTION &&
+        hk_anim_x3d_hanim_motion(f, in->motion, &ao) != 0) {
+        snprintf(err, n, "cannot write the HAnimMotion");
+        hk_ex_free(&x);
+        return -1;
+    }
+    fputs("    </HAnimHumanoid>\n", f);
+    ao.indent = 4;
+    /* ROUTEs name the joints' DEFs, so the interpolators follow the humanoid. */
+    if (in->motion && in->anim == HK_ANIM_INTERPOLATORS &&
+        hk_anim_x3d_interpolators(f, in->motion, &ao) != 0) {
+        snprintf(err, n, "cannot write the animation interpolators");
+        hk_ex_free(&x);
+        return -1;
+    }
+    fputs("  </Scene>\n</X3D>\n", f);
     hk_ex_free(&x);
     return ferror(f) ? -1 : 0;
 }
@@ -471,6 +488,14 @@ static const char hk_vrml_protos[] =
     "    ]\n"
     "  }\n"
     "}\n\n";
+
+/* VRML joints carry their H-Anim 1.1 names (l_ankle), the motion the 2.0 ones. */
+static void hk_vrml_def(void *user, const hk_motion *m, uint32_t j, char *buf, size_t n)
+{
+    (void)user;
+    int t = hk_hanim_joint_index(m->joints[j].name);
+    snprintf(buf, n, "hanim_%s", t >= 0 ? hk_hanim_joints[t].name11 : m->joints[j].name);
+}
 
 static void hk_vrml_str(FILE *f, const char *s)
 {
@@ -604,6 +629,13 @@ int hk_export_vrml(FILE *f, const hk_export_input *in, char *err, size_t n)
         if (x.site_joint[i] >= 0)
             fprintf(f, "    USE hanim_%s\n", x.site_name[i]);
     fputs("  ]\n}\n", f);
+    hk_anim_export_opts ao = {NULL, hk_vrml_def, NULL, "hanim_motion", in->loop, 0};
+    if (in->motion && in->anim != HK_ANIM_NONE &&
+        hk_anim_vrml_interpolators(f, in->motion, &ao) != 0) {
+        snprintf(err, n, "cannot write the animation interpolators");
+        hk_ex_free(&x);
+        return -1;
+    }
     hk_ex_free(&x);
     return ferror(f) ? -1 : 0;
 }

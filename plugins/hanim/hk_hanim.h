@@ -192,7 +192,13 @@ typedef struct hk_export_input {
     const hk_landmarks *landmarks; /* may be NULL */
     int aids;
     const char *title;
+    /* Animation: a motion on this skeleton (motion.retarget's output), or NULL. */
+    const hk_motion *motion;
+    int anim; /* HK_ANIM_* */
+    int loop;
 } hk_export_input;
+
+enum { HK_ANIM_NONE = 0, HK_ANIM_INTERPOLATORS = 1, HK_ANIM_HANIM_MOTION = 2 };
 
 int hk_export_x3d(FILE *f, const hk_export_input *in, char *err, size_t n);
 int hk_export_vrml(FILE *f, const hk_export_input *in, char *err, size_t n);
