@@ -5,11 +5,12 @@ set -eu
 # build: cmake gcc libyaml zlib; tests: cmocka python3 binutils (nm) xmllint; fuzzing: clang;
 # batch scale-out tests: a real single-node Slurm (slurmctld slurmd munge); benchmark anchors:
 # meshoptimizer, CGAL (+Eigen). Sparse solves: SuiteSparse CHOLMOD. Motion test data: CMU BVH
-# files in assimp-testmodels; node + npm for the three.js and X_ITE cross-checks.
+# files in assimp-testmodels; node for the three.js and X_ITE cross-checks; view3dscene under
+# Xvfb renders our X3D.
 PACKAGES="cmake make gcc g++ pkg-config libyaml-dev zlib1g-dev libcmocka-dev python3 binutils
 libxml2-utils clang libclang-rt-14-dev slurmctld slurmd slurm-client munge
 libmeshoptimizer-dev valgrind libsuitesparse-dev libcgal-dev libeigen3-dev
-assimp-testmodels nodejs"
+assimp-testmodels nodejs view3dscene xvfb xauth"
 missing=""
 for p in $PACKAGES; do
     dpkg -s "$p" >/dev/null 2>&1 || missing="$missing $p"
@@ -23,5 +24,5 @@ if [ -n "$missing" ]; then
     # shellcheck disable=SC2086
     $SUDO apt-get install -y -qq --no-install-recommends $missing
 fi
-# Node packages for the third-party cross-checks (three.js BVHLoader), from the npm registry.
-sh "$(dirname "$0")/setup-node-motion.sh"
+# Node packages for the third-party cross-checks (X_ITE, three.js), from the npm registry.
+sh "$(dirname "$0")/setup-node.sh"

@@ -319,7 +319,7 @@ static void test_threejs(void **state)
     (void)state;
     char script[1024], path[512];
     if (!threejs_ready(script, sizeof script)) {
-        print_message("node >= 18 or three.js missing (scripts/setup-node-motion.sh): skipped\n");
+        print_message("node >= 18 or three.js missing (scripts/setup-node.sh): skipped\n");
         skip();
     }
     if (!bvh_path("01_01.bvh", path, sizeof path))
