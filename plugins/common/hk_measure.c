@@ -221,3 +221,80 @@ int hk_measure_defects(const hk_mesh *m, uint32_t *nonmanifold_edges, uint32_t *
     free(k);
     return 0;
 }
+
+double hk_triangle_min_angle_deg(const double a[3], const double b[3], const double c[3])
+{
+    const double *p[3] = {a, b, c};
+    double best = INFINITY;
+    for (int k = 0; k < 3; k++) {
+        const double *o = p[k], *u = p[(k + 1) % 3], *w = p[(k + 2) % 3];
+        double e1[3] = {u[0] - o[0], u[1] - o[1], u[2] - o[2]};
+        double e2[3] = {w[0] - o[0], w[1] - o[1], w[2] - o[2]};
+        double cr[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+                        e1[0] * e2[1] - e1[1] * e2[0]};
+        double sn = sqrt(cr[0] * cr[0] + cr[1] * cr[1] + cr[2] * cr[2]);
+        double cs = e1[0] * e2[0] + e1[1] * e2[1] + e1[2] * e2[2];
+        if (!(sn > 0.0))
+            return 0.0;
+        /* atan2 keeps full precision for tiny and near-straight angles alike. */
+        double ang = atan2(sn, cs) * (180.0 / 3.14159265358979323846);
+        if (ang < best)
+            best = ang;
+    }
+    return best;
+}
+
+int hk_measure_angles(const hk_mesh *m, hk_angle_summary *out)
+{
+    memset(out, 0, sizeof(*out));
+    if (!m || m->triangle_count == 0)
+        return 0;
+    if (!hk_ms_valid(m))
+        return -1;
+    uint64_t count[HK_ANGLE_BINS] = {0};
+    double lo = INFINITY;
+    for (uint32_t t = 0; t < m->triangle_count; t++) {
+        const uint32_t *v = m->triangles + 3 * (size_t)t;
+        double ang = hk_triangle_min_angle_deg(m->positions + 3 * (size_t)v[0],
+                                               m->positions + 3 * (size_t)v[1],
+                                               m->positions + 3 * (size_t)v[2]);
+        if (ang < lo)
+            lo = ang;
+        int bin = (int)(ang / 10.0);
+        /* The minimum angle never exceeds 60; rounding may put an equilateral one just over. */
+        bin = bin < 0 ? 0 : (bin >= HK_ANGLE_BINS ? HK_ANGLE_BINS - 1 : bin);
+        count[bin]++;
+    }
+    for (int b = 0; b < HK_ANGLE_BINS; b++)
+        out->fraction[b] = (double)count[b] / (double)m->triangle_count;
+    out->min_deg = lo;
+    out->triangles = m->triangle_count;
+    return 0;
+}
+
+double hk_measure_mm_scale(const char *units, const hk_mesh *m, int *guessed)
+{
+    if (guessed)
+        *guessed = 0;
+    if (units && units[0]) {
+        if (strcmp(units, "m") == 0)
+            return 1000.0;
+        if (strcmp(units, "mm") == 0)
+            return 1.0;
+        return 0.0;
+    }
+    if (guessed)
+        *guessed = 1;
+    double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+    for (uint32_t i = 0; m && i < m->vertex_count; i++)
+        for (int k = 0; k < 3; k++) {
+            double x = m->positions[3 * (size_t)i + k];
+            lo[k] = x < lo[k] ? x : lo[k];
+            hi[k] = x > hi[k] ? x : hi[k];
+        }
+    double extent = 0.0;
+    for (int k = 0; k < 3; k++)
+        if (hi[k] - lo[k] > extent)
+            extent = hi[k] - lo[k];
+    return extent > 50.0 ? 1.0 : 1000.0;
+}

@@ -35,4 +35,26 @@ int hk_measure_meshes(const hk_mesh *a, const hk_mesh *b, const hk_measure_opts 
  * one (either orientation). 0, -1 bad index, -2 no memory. */
 int hk_measure_defects(const hk_mesh *m, uint32_t *nonmanifold_edges, uint32_t *duplicate_faces);
 
+/* Minimum-angle quality of a mesh's triangles: the smallest interior angle of each triangle,
+ * binned by 10 degrees (fractions of the triangles; bin 5 is [50,60], which holds an
+ * equilateral triangle's 60), and the smallest over the mesh. A triangle with zero area counts
+ * as 0 degrees. */
+#define HK_ANGLE_BINS 6
+typedef struct hk_angle_summary {
+    double fraction[HK_ANGLE_BINS]; /* [0,10) [10,20) [20,30) [30,40) [40,50) [50,60] */
+    double min_deg;                 /* over all triangles; 0 for an empty mesh */
+    uint32_t triangles;
+} hk_angle_summary;
+
+/* 0, or -1 on a bad index. */
+int hk_measure_angles(const hk_mesh *m, hk_angle_summary *out);
+
+/* Smallest interior angle of triangle abc in degrees (0 when degenerate). */
+double hk_triangle_min_angle_deg(const double a[3], const double b[3], const double c[3]);
+
+/* Factor from mesh units to millimetres: units "m" -> 1000, "mm" -> 1; NULL or "" guesses from
+ * the bounding-box extent of m (largest side > 50 -> mm, else m; a standing adult is 1-2.5 m).
+ * Returns 0 for any other units string. *guessed (may be NULL) says whether it was guessed. */
+double hk_measure_mm_scale(const char *units, const hk_mesh *m, int *guessed);
+
 #endif

@@ -5,10 +5,12 @@
  *    colour errors are comparable and quadric sums stay well conditioned;
  *  - per-vertex triangle lists are singly linked through triangle corners (cnext), spliced in
  *    O(degree) on a collapse; dead triangles are unlinked lazily while walking a list;
- *  - an indexed binary heap over vertices holds each vertex's cheapest edge. After a collapse
- *    only the survivor is rescanned; a neighbour whose best edge pointed at the merged pair is
- *    marked stale and keeps its old key, which is a lower bound (costs only grow when quadrics
- *    are summed), and is rescanned only when it reaches the top of the heap.
+ *  - every triangle stores the collapse cost of its three edges (both triangles of an interior
+ *    edge hold the same value), so a vertex's cheapest edge is a walk over its own fan without
+ *    touching any quadric. Only edges at the survivor change on a collapse: those are evaluated
+ *    (about eight per collapse); a neighbour's key then follows exactly, from that one new cost
+ *    or, when its cheapest edge went to the merged pair, from a walk over its stored costs;
+ *  - an indexed 4-ary heap over vertices holds each vertex's cheapest edge, with exact keys.
  * Determinism: ties in the heap go to the lower vertex index, ties between edges to the lower
  * neighbour index; nothing depends on addresses or hashing. */
 #include "hk_simplify.h"
@@ -19,6 +21,12 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#ifdef HK_QEM_STATS
+#include <time.h>
+#define QSTAT_T(var) double var = (double)clock() / CLOCKS_PER_SEC
+#else
+#define QSTAT_T(var) (void)0
+#endif
 
 #define NONE UINT32_MAX
 #define NATTR 3
@@ -29,7 +37,7 @@ enum {
     VF_LOCKED = 1u << 2,   /* may absorb a neighbour but never moves or disappears */
     VF_DEAD = 1u << 3,
     VF_MOVED = 1u << 4, /* position/colour no longer the input's */
-    VF_STALE = 1u << 5, /* heap key is only a lower bound; rescan before use */
+    VF_STALE = 1u << 5, /* key is a lower bound: its cheapest edge changed; re-read on pop */
 };
 
 /* Minimum cosine between a triangle's normal before and after a collapse (about 84 degrees). */
@@ -50,11 +58,6 @@ typedef struct quadric {
 
 _Static_assert(sizeof(quadric) % 64 == 0, "quadrics fill whole cache lines");
 
-typedef struct heap_item {
-    double key;
-    uint32_t v;
-    uint32_t pad;
-} heap_item;
 
 typedef struct scratch {
     uint32_t *v;
@@ -66,21 +69,28 @@ typedef struct scratch {
  * cost order, i.e. at random, so every separate array would cost its own cache miss. */
 typedef struct vert {
     double pos[3]; /* normalised */
-    double sec;    /* lower bound of the costs of the edges other than best */
+    double key;    /* cost of the edge to best, INFINITY when not in the heap */
     uint32_t best; /* cheapest neighbour, or NONE */
     uint32_t hpos; /* heap slot, or NONE */
     uint32_t mark;
     uint32_t first; /* first corner of the triangle list */
     uint32_t flag;
-    uint32_t pad;
+    uint32_t slot; /* index in the ring being built (valid while mark is current) */
+    uint32_t pad[2];
 } vert;
 
+_Static_assert(sizeof(vert) == 64, "a vertex fills one cache line");
+
+/* One cache line: the fan walks read the corners, links and edge costs together. */
 typedef struct tri {
+    double cost[3];   /* collapse cost of edge v[k] - v[k+1]; INFINITY: not allowed */
     uint32_t v[3];
     uint32_t next[3]; /* next corner of the same vertex */
     uint32_t dead;
-    uint32_t pad;
+    uint32_t pad[3];
 } tri;
+
+_Static_assert(sizeof(tri) == 64, "a triangle fills one cache line");
 
 typedef struct qem {
     uint32_t nv, nt, alive_faces;
@@ -89,18 +99,17 @@ typedef struct qem {
     float *attr; /* 3 nv, colour * weight */
     quadric *q;  /* 64-byte aligned, padded to whole cache lines */
     uint32_t stamp;
-    heap_item *heap; /* heap_mem + 3 */
-    heap_item *heap_mem;
+    uint64_t *heap; /* heap_mem + 3, see heap_pack */
+    uint64_t *heap_mem;
     uint32_t hn;
     scratch ring; /* ring of the survivor */
-    scratch cand; /* candidates of a validity rescan */
     hk_qem_opts o;
     double scale, center[3], weight;
     double max_err2; /* normalised, squared; 0 = unbounded */
     double worst;    /* largest error done, normalised squared */
     uint32_t collapses;
 #ifdef HK_QEM_STATS /* -DHK_QEM_STATS prints work counters to stderr, for tuning */
-    uint64_t n_cost, n_stale, n_reject, n_pop;
+    uint64_t n_cost, n_reject, n_pop, n_stale;
 #endif
 } qem;
 
@@ -113,6 +122,13 @@ static void set_err(char *err, size_t n, const char *fmt, ...)
     va_start(ap, fmt);
     vsnprintf(err, n, fmt, ap);
     va_end(ap);
+}
+
+/* Cache-line aligned; C11 aligned_alloc wants a size that is a multiple of the alignment. */
+static void *line_alloc(size_t bytes)
+{
+    size_t n = (bytes + 63) / 64 * 64;
+    return aligned_alloc(64, n ? n : 64);
 }
 
 void hk_simplify_result_free(hk_simplify_result *r)
@@ -139,48 +155,66 @@ void hk_qem_opts_default(hk_qem_opts *o)
 }
 
 /* ---- heap ---------------------------------------------------------------------------------- */
-static inline int item_less(const heap_item *a, const heap_item *b)
+/* Heap entries pack the cost, rounded to float (whose bit pattern orders like the value for
+ * non-negative numbers), above the vertex index: one integer compare orders by cost and breaks
+ * ties by the lower vertex. The exact double key stays in vx[v].key. */
+static inline uint64_t heap_pack(double key, uint32_t v)
 {
-    return a->key < b->key || (a->key == b->key && a->v < b->v);
+    float f = (float)key;
+    uint32_t bits;
+    memcpy(&bits, &f, sizeof(bits));
+    return (uint64_t)bits << 32 | v;
 }
 
-/* A 4-ary heap: half the depth of a binary one, and the four children of a node share a cache
- * line (the array starts 3 items before a 64-byte boundary, see hk_qem_simplify). */
+/* A 4-ary heap: half the depth of a binary one, and the four children of a node share half a
+ * cache line (the array starts 3 items before a 64-byte boundary, see hk_qem_simplify). */
 static void heap_up(qem *s, uint32_t i)
 {
-    heap_item it = s->heap[i];
+    uint64_t it = s->heap[i];
     while (i > 0) {
         uint32_t p = (i - 1) / 4;
-        if (!item_less(&it, &s->heap[p]))
+        if (it >= s->heap[p])
             break;
         s->heap[i] = s->heap[p];
-        s->vx[s->heap[i].v].hpos = i;
+        s->vx[(uint32_t)s->heap[i]].hpos = i;
         i = p;
     }
     s->heap[i] = it;
-    s->vx[it.v].hpos = i;
+    s->vx[(uint32_t)it].hpos = i;
 }
 
 static void heap_down(qem *s, uint32_t i)
 {
-    heap_item it = s->heap[i];
+    uint64_t it = s->heap[i];
     uint32_t n = s->hn;
+    const uint64_t *h = s->heap;
     for (;;) {
         uint32_t l = 4 * i + 1;
         if (l >= n)
             break;
-        uint32_t m = l, e = l + 4 < n ? l + 4 : n;
-        for (uint32_t j = l + 1; j < e; j++)
-            if (item_less(&s->heap[j], &s->heap[m]))
-                m = j;
-        if (!item_less(&s->heap[m], &it))
+        uint32_t m = l;
+        uint64_t mk = h[l];
+        if (l + 4 <= n) {
+            /* Branch-free minimum of the four children. */
+            uint32_t m2 = h[l + 3] < h[l + 2] ? l + 3 : l + 2;
+            m = h[l + 1] < h[l] ? l + 1 : l;
+            m = h[m2] < h[m] ? m2 : m;
+            mk = h[m];
+        } else {
+            for (uint32_t j = l + 1; j < n; j++)
+                if (h[j] < mk) {
+                    mk = h[j];
+                    m = j;
+                }
+        }
+        if (mk >= it)
             break;
-        s->heap[i] = s->heap[m];
-        s->vx[s->heap[i].v].hpos = i;
+        s->heap[i] = mk;
+        s->vx[(uint32_t)mk].hpos = i;
         i = m;
     }
     s->heap[i] = it;
-    s->vx[it.v].hpos = i;
+    s->vx[(uint32_t)it].hpos = i;
 }
 
 static void heap_remove(qem *s, uint32_t v)
@@ -189,14 +223,17 @@ static void heap_remove(qem *s, uint32_t v)
     if (i == NONE)
         return;
     s->vx[v].hpos = NONE;
+    s->vx[v].key = INFINITY;
     s->hn--;
     if (i == s->hn)
         return;
-    heap_item last = s->heap[s->hn];
+    uint64_t last = s->heap[s->hn];
     s->heap[i] = last;
-    s->vx[last.v].hpos = i;
-    heap_up(s, i);
-    heap_down(s, s->vx[last.v].hpos);
+    s->vx[(uint32_t)last].hpos = i;
+    if (i > 0 && last < s->heap[(i - 1) / 4])
+        heap_up(s, i);
+    else
+        heap_down(s, i);
 }
 
 /* Sets v's key (INFINITY removes it). */
@@ -206,27 +243,25 @@ static void heap_set(qem *s, uint32_t v, double key)
         heap_remove(s, v);
         return;
     }
+    s->vx[v].key = key;
+    uint64_t k = heap_pack(key, v);
     uint32_t i = s->vx[v].hpos;
     if (i == NONE) {
         i = s->hn++;
-        s->heap[i].key = key;
-        s->heap[i].v = v;
+        s->heap[i] = k;
         s->vx[v].hpos = i;
         heap_up(s, i);
         return;
     }
-    double old = s->heap[i].key;
-    s->heap[i].key = key;
-    if (key < old)
+    uint64_t old = s->heap[i];
+    s->heap[i] = k;
+    if (k < old)
         heap_up(s, i);
-    else if (key > old)
+    else if (k > old)
         heap_down(s, i);
 }
 
-static inline double heap_key(const qem *s, uint32_t v)
-{
-    return s->vx[v].hpos == NONE ? INFINITY : s->heap[s->vx[v].hpos].key;
-}
+static inline double heap_key(const qem *s, uint32_t v) { return s->vx[v].key; }
 
 /* ---- scratch --------------------------------------------------------------------------------- */
 static int scratch_push(scratch *sc, uint32_t v, double cost)
@@ -522,15 +557,49 @@ static void add_boundary_plane(qem *s, uint32_t t, uint32_t a, uint32_t b)
 }
 
 /* ---- neighbourhoods ------------------------------------------------------------------------ */
-/* Rescans v's edges; sets best[v] and the heap key. */
-/* Distinct neighbours of v into sc (costs unset), prefetching their quadrics: the evaluations
- * that follow then overlap their cache misses instead of taking them one by one. */
-static int gather_ring(qem *s, uint32_t v, scratch *sc)
+/* Edge costs are always evaluated from the lower vertex so both triangles of an edge and every
+ * later re-evaluation give bit-identical values (the segment fallback is not symmetric). */
+static inline double edge_cost_sym(const qem *s, uint32_t a, uint32_t b, double p[3])
 {
+    return a < b ? edge_cost(s, a, b, p) : edge_cost(s, b, a, p);
+}
+
+static inline int better(double c, uint32_t w, double bc, uint32_t bw)
+{
+    return c < bc || (c == bc && w < bw);
+}
+
+/* Cheapest stored edge of v (its fan holds every edge of v: v->next at the corner, prev->v two
+ * corners on). Sets best; returns the cost (INFINITY when none is allowed). */
+static double vertex_min(qem *s, uint32_t v)
+{
+    double bc = INFINITY;
+    uint32_t bw = NONE;
+    FOR_TRIS(s, v, c)
+    {
+        const tri *t = &s->tx[c / 3];
+        uint32_t k = c % 3, k1 = k == 2 ? 0 : k + 1, k2 = k == 0 ? 2 : k - 1;
+        if (better(t->cost[k], t->v[k1], bc, bw)) {
+            bc = t->cost[k];
+            bw = t->v[k1];
+        }
+        if (better(t->cost[k2], t->v[k2], bc, bw)) {
+            bc = t->cost[k2];
+            bw = t->v[k2];
+        }
+    }
+    s->vx[v].best = bc < INFINITY ? bw : NONE;
+    return bc;
+}
+
+/* Evaluates every edge of u into the ring (neighbour, cost) and stores the costs in u's fan. */
+static int eval_ring(qem *s, uint32_t u)
+{
+    scratch *sc = &s->ring;
     sc->n = 0;
     uint32_t st = next_stamp(s);
-    s->vx[v].mark = st;
-    FOR_TRIS(s, v, c)
+    s->vx[u].mark = st;
+    FOR_TRIS(s, u, c)
     {
         const uint32_t *t = s->tx[c / 3].v;
         for (int k = 0; k < 3; k++) {
@@ -538,6 +607,8 @@ static int gather_ring(qem *s, uint32_t v, scratch *sc)
             if (s->vx[w].mark == st)
                 continue;
             s->vx[w].mark = st;
+            s->vx[w].slot = sc->n;
+            /* Prefetch the quadrics so the evaluations below overlap their cache misses. */
             const char *qa = (const char *)&s->q[w];
             __builtin_prefetch(qa);
             __builtin_prefetch(qa + 64);
@@ -546,37 +617,31 @@ static int gather_ring(qem *s, uint32_t v, scratch *sc)
                 return -1;
         }
     }
-    return 0;
-}
-
-/* Costs of all edges of v into sc; sets best, sec and the heap key of v. */
-static int rescan_into(qem *s, uint32_t v, scratch *sc)
-{
-    if (gather_ring(s, v, sc))
-        return -1;
-    double bestc = INFINITY, secc = INFINITY;
-    uint32_t bestw = NONE;
     double p[3];
-    for (uint32_t i = 0; i < sc->n; i++) {
-        uint32_t w = sc->v[i];
-        double cost = edge_cost(s, v, w, p);
-        sc->cost[i] = cost;
-        if (cost < bestc || (cost == bestc && w < bestw)) {
-            secc = bestc;
-            bestc = cost;
-            bestw = w;
-        } else if (cost < secc) {
-            secc = cost;
-        }
+    for (uint32_t i = 0; i < sc->n; i++)
+        sc->cost[i] = edge_cost_sym(s, u, sc->v[i], p);
+    for (uint32_t c = s->vx[u].first; c != NONE; c = s->tx[c / 3].next[c % 3]) {
+        tri *t = &s->tx[c / 3];
+        uint32_t k = c % 3, k1 = k == 2 ? 0 : k + 1, k2 = k == 0 ? 2 : k - 1;
+        t->cost[k] = sc->cost[s->vx[t->v[k1]].slot];
+        t->cost[k2] = sc->cost[s->vx[t->v[k2]].slot];
     }
-    s->vx[v].best = bestw;
-    s->vx[v].sec = secc;
-    s->vx[v].flag &= ~(uint32_t)VF_STALE;
-    heap_set(s, v, bestc);
     return 0;
 }
 
-static int rescan(qem *s, uint32_t v) { return rescan_into(s, v, &s->cand); }
+/* Stores cost for edge (x,y) in the triangles on it. */
+static void set_edge_cost(qem *s, uint32_t x, uint32_t y, double cost)
+{
+    FOR_TRIS(s, x, c)
+    {
+        tri *t = &s->tx[c / 3];
+        uint32_t k = c % 3, k1 = k == 2 ? 0 : k + 1, k2 = k == 0 ? 2 : k - 1;
+        if (t->v[k1] == y)
+            t->cost[k] = cost;
+        if (t->v[k2] == y)
+            t->cost[k2] = cost;
+    }
+}
 
 /* Link condition and boundary rules for collapsing (x,y). */
 static int link_ok(qem *s, uint32_t x, uint32_t y)
@@ -676,7 +741,7 @@ static int flips_ok(qem *s, uint32_t x, uint32_t y, const double p[3])
 /* Whether (x,y) may collapse now; p receives the position. */
 static int collapse_ok(qem *s, uint32_t x, uint32_t y, double p[3], double *cost)
 {
-    *cost = edge_cost(s, x, y, p);
+    *cost = edge_cost_sym(s, x, y, p);
     if (!(*cost < INFINITY))
         return 0;
     if (s->max_err2 > 0.0) {
@@ -689,6 +754,13 @@ static int collapse_ok(qem *s, uint32_t x, uint32_t y, double p[3], double *cost
     if (s->o.check_flips && (!flips_ok(s, x, y, p) || !flips_ok(s, y, x, p)))
         return 0;
     return 1;
+}
+
+/* Re-keys v from its stored edge costs. */
+static void rekey(qem *s, uint32_t v)
+{
+    s->vx[v].flag &= ~(uint32_t)VF_STALE;
+    heap_set(s, v, vertex_min(s, v));
 }
 
 /* Collapses (x,y) into the survivor at p. Returns the survivor. */
@@ -735,85 +807,55 @@ static uint32_t collapse(qem *s, uint32_t x, uint32_t y, const double p[3], doub
     heap_remove(s, v);
     s->collapses++;
 
-    /* Survivor: all its edges changed. */
-    if (rescan_into(s, u, &s->ring))
+    /* Only the edges at the survivor changed. */
+    if (eval_ring(s, u))
         return NONE;
+    double bc = INFINITY;
+    uint32_t bw = NONE;
+    for (uint32_t i = 0; i < s->ring.n; i++)
+        if (better(s->ring.cost[i], s->ring.v[i], bc, bw)) {
+            bc = s->ring.cost[i];
+            bw = s->ring.v[i];
+        }
+    s->vx[u].best = bc < INFINITY ? bw : NONE;
+    s->vx[u].flag &= ~(uint32_t)VF_STALE;
+    heap_set(s, u, bc);
     for (uint32_t i = 0; i < s->ring.n; i++) {
         uint32_t w = s->ring.v[i];
-        double cw = s->ring.cost[i];
         if (s->vx[w].flag & (VF_DEAD | VF_FROZEN))
             continue;
-        double kw = heap_key(s, w);
-        uint32_t bw = s->vx[w].best;
-        if (bw == u || bw == v) {
-            /* Its best edge changed; its other edges cost at least sec[w]. */
-            if (cw <= s->vx[w].sec) {
+        uint32_t bw2 = s->vx[w].best;
+        double cw = s->ring.cost[i];
+        if ((s->vx[w].flag & VF_STALE) || bw2 == u || bw2 == v) {
+            /* Its cheapest edge changed (or had already). Its other edges cost at least its key,
+             * so a new edge no dearer than that is the cheapest; otherwise the key stays as a
+             * lower bound (collapse costs do not fall) and its stored costs are read once when
+             * it is popped, however many collapses happen around it meanwhile. */
+            if (cw <= s->vx[w].key) {
                 s->vx[w].best = u;
+                s->vx[w].flag &= ~(uint32_t)VF_STALE;
                 heap_set(s, w, cw);
             } else {
                 s->vx[w].flag |= VF_STALE;
-                heap_set(s, w, s->vx[w].sec);
             }
-        } else if (cw < kw || (cw == kw && cw < INFINITY && u < bw)) {
+            continue;
+        }
+        /* Its other edges are unchanged: the new edge to u can only lower its key. */
+        if (bw2 == NONE ? cw < INFINITY : better(cw, u, s->vx[w].key, bw2)) {
             s->vx[w].best = u;
-            s->vx[w].sec = kw;
-            s->vx[w].flag &= ~(uint32_t)VF_STALE;
             heap_set(s, w, cw);
-        } else if (cw < s->vx[w].sec) {
-            s->vx[w].sec = cw;
         }
     }
     return u;
 }
 
-/* After (x, best[x]) was refused: the cheapest edge of x that is allowed now, or none. */
-static int rescan_valid(qem *s, uint32_t x)
+/* (x, best[x]) was refused: the edge is not offered again until one of its ends changes. */
+static void refuse(qem *s, uint32_t x, uint32_t y)
 {
-    s->cand.n = 0;
-    uint32_t st = next_stamp(s);
-    s->vx[x].mark = st;
-    double p[3];
-    FOR_TRIS(s, x, c)
-    {
-        const uint32_t *t = s->tx[c / 3].v;
-        for (int k = 0; k < 3; k++) {
-            uint32_t w = t[k];
-            if (s->vx[w].mark == st)
-                continue;
-            s->vx[w].mark = st;
-            double cw = edge_cost(s, x, w, p);
-            if (cw < INFINITY && scratch_push(&s->cand, w, cw))
-                return -1;
-        }
-    }
-    /* Candidates in ascending (cost, index) order: tiny lists, insertion sort. */
-    for (uint32_t i = 1; i < s->cand.n; i++) {
-        uint32_t vi = s->cand.v[i];
-        double ci = s->cand.cost[i];
-        uint32_t j = i;
-        while (j > 0 && (s->cand.cost[j - 1] > ci ||
-                         (s->cand.cost[j - 1] == ci && s->cand.v[j - 1] > vi))) {
-            s->cand.v[j] = s->cand.v[j - 1];
-            s->cand.cost[j] = s->cand.cost[j - 1];
-            j--;
-        }
-        s->cand.v[j] = vi;
-        s->cand.cost[j] = ci;
-    }
-    s->vx[x].flag &= ~(uint32_t)VF_STALE;
-    for (uint32_t i = 0; i < s->cand.n; i++) {
-        uint32_t w = s->cand.v[i];
-        double cw;
-        /* candidate list is consumed in order; collapse_ok reuses marks, not cand */
-        if (collapse_ok(s, x, w, p, &cw)) {
-            s->vx[x].best = w;
-            heap_set(s, x, cw);
-            return 0;
-        }
-    }
-    s->vx[x].best = NONE;
-    heap_remove(s, x);
-    return 0;
+    set_edge_cost(s, x, y, INFINITY);
+    rekey(s, x);
+    if (s->vx[y].best == x)
+        rekey(s, y);
 }
 
 /* ---- setup ------------------------------------------------------------------------------------ */
@@ -859,19 +901,15 @@ static int classify(qem *s)
                 uint32_t w = ws[j];
                 if (s->vx[w].mark != st) {
                     s->vx[w].mark = st;
+                    s->vx[w].slot = nr;
                     ringv[nr] = w;
                     cnt_f[nr] = cnt_b[nr] = 0;
                     nr++;
                 }
-                /* find w's slot: ring lists are short */
-                for (uint32_t i = 0; i < nr; i++)
-                    if (ringv[i] == w) {
-                        if (j == 0)
-                            cnt_f[i]++;
-                        else
-                            cnt_b[i]++;
-                        break;
-                    }
+                if (j == 0)
+                    cnt_f[s->vx[w].slot]++;
+                else
+                    cnt_b[s->vx[w].slot]++;
             }
         }
         if (ntri == 0)
@@ -951,8 +989,6 @@ static void qem_free(qem *s)
     free(s->heap_mem);
     free(s->ring.v);
     free(s->ring.cost);
-    free(s->cand.v);
-    free(s->cand.cost);
 }
 
 int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t vertex_count,
@@ -989,18 +1025,19 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
             return -1;
         }
 
+    QSTAT_T(t_start);
     qem s;
     memset(&s, 0, sizeof(s));
     s.o = *opts;
     s.nv = vertex_count;
     s.nt = triangle_count;
     size_t nv = vertex_count, nt = triangle_count;
-    s.vx = calloc(nv ? nv : 1, sizeof(vert));
-    s.tx = calloc(nt ? nt : 1, sizeof(tri));
+    s.vx = line_alloc((nv ? nv : 1) * sizeof(vert));
+    s.tx = line_alloc((nt ? nt : 1) * sizeof(tri));
     s.attr = calloc(nv ? nv * 3 : 1, sizeof(float));
-    s.q = aligned_alloc(64, (nv ? nv : 1) * sizeof(quadric));
+    s.q = line_alloc((nv ? nv : 1) * sizeof(quadric));
     /* C11 aligned_alloc wants a size that is a multiple of the alignment. */
-    s.heap_mem = aligned_alloc(64, (((nv ? nv : 1) + 4) * sizeof(heap_item) + 63) / 64 * 64);
+    s.heap_mem = aligned_alloc(64, (((nv ? nv : 1) + 4) * sizeof(uint64_t) + 63) / 64 * 64);
     s.heap = s.heap_mem ? s.heap_mem + 3 : NULL;
     if (!s.vx || !s.tx || !s.attr || !s.q || !s.heap) {
         qem_free(&s);
@@ -1008,9 +1045,13 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
         return -2;
     }
     memset(s.q, 0, (nv ? nv : 1) * sizeof(quadric));
+    memset(s.vx, 0, (nv ? nv : 1) * sizeof(vert));
+    memset(s.tx, 0, (nt ? nt : 1) * sizeof(tri));
     for (size_t t = 0; t < nt; t++)
-        for (int k = 0; k < 3; k++)
+        for (int k = 0; k < 3; k++) {
             s.tx[t].v[k] = triangles[3 * t + k];
+            s.tx[t].cost[k] = INFINITY;
+        }
 
     /* Normalise: centre of the bounding box, unit = mean edge length. */
     double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
@@ -1064,7 +1105,9 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
         s.tx[(c) / 3].next[(c) % 3] = s.vx[v].first;
         s.vx[v].first = (uint32_t)c;
     }
+    QSTAT_T(t_lists);
     int rc = classify(&s);
+    QSTAT_T(t_class);
     if (rc) {
         qem_free(&s);
         set_err(err, err_size, "simplify.qem: out of memory");
@@ -1095,10 +1138,13 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
         }
     }
 
-    /* Initial keys: every edge once (from its lower vertex), minimum kept at both ends. */
+    QSTAT_T(t_quad);
+    /* Initial costs: every edge once, from its lower vertex, whose fan holds both triangles of
+     * the edge; by the time v is reached all its edges are stored, so its key follows. */
     for (size_t i = 0; i < nv; i++) {
         s.vx[i].best = NONE;
         s.vx[i].hpos = NONE;
+        s.vx[i].key = INFINITY;
     }
     double *key = malloc((nv ? nv : 1) * sizeof(double));
     if (!key) {
@@ -1106,42 +1152,40 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
         set_err(err, err_size, "simplify.qem: out of memory");
         return -2;
     }
-    for (size_t i = 0; i < nv; i++)
-        key[i] = s.vx[i].sec = INFINITY;
     for (uint32_t v = 0; v < s.nv; v++) {
         uint32_t st = next_stamp(&s);
         s.vx[v].mark = st;
+        s.ring.n = 0;
         double p[3];
-        for (uint32_t c = s.vx[v].first; c != NONE; c = s.tx[(c) / 3].next[(c) % 3]) {
-            const uint32_t *t = s.tx[c / 3].v;
-            for (int k = 0; k < 3; k++) {
-                uint32_t w = t[k];
-                if (w < v || s.vx[w].mark == st)
+        for (uint32_t c = s.vx[v].first; c != NONE; c = s.tx[c / 3].next[c % 3]) {
+            tri *t = &s.tx[c / 3];
+            uint32_t k = c % 3, k1 = k == 2 ? 0 : k + 1, k2 = k == 0 ? 2 : k - 1;
+            uint32_t ends[2] = {t->v[k1], t->v[k2]};
+            uint32_t slots[2] = {k, k2};
+            for (int j = 0; j < 2; j++) {
+                uint32_t w = ends[j];
+                if (w < v)
                     continue;
-                s.vx[w].mark = st;
-                double cost = edge_cost(&s, v, w, p);
-                if (cost < key[v] || (cost == key[v] && w < s.vx[v].best)) {
-                    s.vx[v].sec = key[v];
-                    key[v] = cost;
-                    s.vx[v].best = w;
-                } else if (cost < s.vx[v].sec) {
-                    s.vx[v].sec = cost;
+                if (s.vx[w].mark != st) {
+                    s.vx[w].mark = st;
+                    s.vx[w].slot = s.ring.n;
+                    if (scratch_push(&s.ring, w, edge_cost(&s, v, w, p))) {
+                        free(key);
+                        qem_free(&s);
+                        set_err(err, err_size, "simplify.qem: out of memory");
+                        return -2;
+                    }
                 }
-                if (cost < key[w] || (cost == key[w] && v < s.vx[w].best)) {
-                    s.vx[w].sec = key[w];
-                    key[w] = cost;
-                    s.vx[w].best = v;
-                } else if (cost < s.vx[w].sec) {
-                    s.vx[w].sec = cost;
-                }
+                t->cost[slots[j]] = s.ring.cost[s.vx[w].slot];
             }
         }
+        key[v] = vertex_min(&s, v);
     }
     s.hn = 0;
     for (uint32_t v = 0; v < s.nv; v++)
         if (key[v] < INFINITY) {
-            s.heap[s.hn].key = key[v];
-            s.heap[s.hn].v = v;
+            s.vx[v].key = key[v];
+            s.heap[s.hn] = heap_pack(key[v], v);
             s.vx[v].hpos = s.hn++;
         }
     free(key);
@@ -1149,34 +1193,34 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
         for (uint32_t i = (s.hn - 2) / 4 + 1; i-- > 0;)
             heap_down(&s, i);
 
+    QSTAT_T(t_keys);
     uint32_t target = opts->target_faces;
     if (opts->ratio > 0.0)
         target = (uint32_t)floor(opts->ratio * (double)s.alive_faces + 0.5);
 
     while (s.alive_faces > target && s.hn > 0) {
-        uint32_t x = s.heap[0].v;
+        uint32_t x = (uint32_t)s.heap[0];
 #ifdef HK_QEM_STATS
         s.n_pop++;
-        if (s.vx[x].flag & VF_STALE)
-            s.n_stale++;
 #endif
         if (s.vx[x].flag & VF_STALE) {
-            if (rescan(&s, x)) {
-                rc = -2;
-                break;
-            }
+#ifdef HK_QEM_STATS
+            s.n_stale++;
+#endif
+            rekey(&s, x);
             continue;
         }
         uint32_t y = s.vx[x].best;
         double p[3], cost;
-        if (y == NONE || !collapse_ok(&s, x, y, p, &cost)) {
+        if (y == NONE) { /* cannot happen with exact keys; kept as a guard */
+            heap_remove(&s, x);
+            continue;
+        }
+        if (!collapse_ok(&s, x, y, p, &cost)) {
 #ifdef HK_QEM_STATS
             s.n_reject++;
 #endif
-            if (rescan_valid(&s, x)) {
-                rc = -2;
-                break;
-            }
+            refuse(&s, x, y);
             continue;
         }
         if (collapse(&s, x, y, p, cost) == NONE) {
@@ -1184,6 +1228,7 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
             break;
         }
     }
+    QSTAT_T(t_loop);
     if (rc) {
         qem_free(&s);
         set_err(err, err_size, "simplify.qem: out of memory");
@@ -1252,6 +1297,9 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
     fprintf(stderr, "qem: pops %llu stale %llu rejects %llu costs %llu collapses %u\n",
             (unsigned long long)s.n_pop, (unsigned long long)s.n_stale,
             (unsigned long long)s.n_reject, (unsigned long long)s.n_cost, s.collapses);
+    fprintf(stderr, "qem: time init %.3f classify %.3f quadrics %.3f keys %.3f loop %.3f out %.3f\n",
+            t_lists - t_start, t_class - t_lists, t_quad - t_class, t_keys - t_quad,
+            t_loop - t_keys, (double)clock() / CLOCKS_PER_SEC - t_loop);
 #endif
     out->vertex_count = nvo;
     out->triangle_count = nfo;

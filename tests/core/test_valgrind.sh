@@ -10,7 +10,7 @@ WORK=$4
 command -v valgrind >/dev/null 2>&1 || { echo "valgrind is not installed: skipped"; exit 77; }
 rm -rf "$WORK"
 mkdir -p "$WORK"
-VG="valgrind -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect"
+VG="valgrind -q --error-exitcode=99 --leak-check=full --errors-for-leak-kinds=definite,indirect --suppressions=$(dirname "$0")/valgrind.supp"
 fail=0
 check() {
     want=$1

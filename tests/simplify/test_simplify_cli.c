@@ -1,5 +1,6 @@
 /* simplify through the real host: the stages are listed, and pipelines/simplify.yaml
- * (read.ply -> simplify.qem -> write.ply) on a shared scan gives 50000 faces +-1%. */
+ * (read.ply -> simplify.qem -> metrics.distance -> write.ply) on a shared scan gives 50000
+ * faces +-1% and reports the distances to the original scan. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -34,9 +35,19 @@ static void test_pipeline_on_scan(void **state)
     char *dir = hk_tmpdir("simplify_cli");
     char in_arg[1100];
     snprintf(in_arg, sizeof(in_arg), "mesh=%s", scan);
-    hk_cmd_result r = hk_run_hostv("run", pipe, "-i", in_arg, "-o", dir, NULL);
+    char *report = hk_path(dir, "report.json");
+    hk_cmd_result r = hk_run_hostv("run", pipe, "-i", in_arg, "-o", dir, "--report", report, NULL);
     HK_ASSERT_EXIT(r, 0);
     hk_cmd_free(&r);
+    /* metrics.distance (label simplify) measured the result against the original scan. */
+    char *json = hk_read_file(report, NULL);
+    assert_non_null(json);
+    HK_ASSERT_CONTAINS(json, "simplify.rms_mm");
+    HK_ASSERT_CONTAINS(json, "simplify.hausdorff_mm");
+    HK_ASSERT_CONTAINS(json, "simplify.color_rms");
+    HK_ASSERT_CONTAINS(json, "simplify.min_angle_50_60");
+    free(json);
+    free(report);
     char *out = hk_path(dir, "simplified.ply");
     hk_io_mesh m;
     hk_io_diag diag = {{0}, NULL, NULL};

@@ -1,0 +1,65 @@
+/* See hk_metrics.h. */
+#include "hk_metrics.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+/* Names the first problem of a mesh for the error message, or returns NULL. */
+static const char *mesh_problem(const hk_mesh *m, char *buf, size_t n)
+{
+    if (!m || m->vertex_count == 0 || !m->positions)
+        return "has no vertices";
+    if (m->triangle_count == 0 || !m->triangles)
+        return "has no triangles";
+    for (size_t i = 0; i < 3 * (size_t)m->triangle_count; i++)
+        if (m->triangles[i] >= m->vertex_count) {
+            snprintf(buf, n, "triangle %zu corner %zu references vertex %u, expected an index "
+                     "below the vertex count %u", i / 3, i % 3, m->triangles[i], m->vertex_count);
+            return buf;
+        }
+    for (size_t i = 0; i < 3 * (size_t)m->vertex_count; i++)
+        if (!isfinite(m->positions[i])) {
+            snprintf(buf, n, "vertex %zu has a non-finite coordinate", i / 3);
+            return buf;
+        }
+    return NULL;
+}
+
+int hk_distance_compare(const hk_mesh *a, const hk_mesh *b, const hk_distance_opts *o,
+                        hk_distance_report *out, char *err, size_t err_size)
+{
+    memset(out, 0, sizeof(*out));
+    char buf[200];
+    const char *why = mesh_problem(a, buf, sizeof(buf));
+    if (why) {
+        snprintf(err, err_size, "metrics.distance: the mesh %s", why);
+        return -1;
+    }
+    why = mesh_problem(b, buf, sizeof(buf));
+    if (why) {
+        snprintf(err, err_size, "metrics.distance: the reference %s", why);
+        return -1;
+    }
+    out->mm_per_unit = hk_measure_mm_scale(o->units, a, &out->units_guessed);
+    if (!(out->mm_per_unit > 0.0)) {
+        snprintf(err, err_size, "metrics.distance: units '%s' unknown, expected m or mm",
+                 o->units);
+        return -1;
+    }
+    hk_measure_opts mo = {o->samples, o->seed, out->mm_per_unit};
+    int rc = hk_measure_meshes(a, b, &mo, &out->d);
+    if (!rc)
+        rc = hk_measure_defects(a, &out->nonmanifold_edges, &out->duplicate_faces);
+    if (!rc)
+        rc = hk_measure_angles(a, &out->angles);
+    if (rc == -2) {
+        snprintf(err, err_size, "metrics.distance: out of memory");
+        return -2;
+    }
+    if (rc) {
+        snprintf(err, err_size, "metrics.distance: measurement failed on a bad mesh");
+        return -1;
+    }
+    return 0;
+}
