@@ -370,26 +370,6 @@ int hk_topo_boundary_loops(const hk_mesh_topo *t, hk_topo_loops *L)
 
 /* ---- components -------------------------------------------------------------------------- */
 
-static uint32_t hk_uf_find(uint32_t *p, uint32_t x)
-{
-    while (p[x] != x) {
-        p[x] = p[p[x]];
-        x = p[x];
-    }
-    return x;
-}
-
-/* The smaller root wins, so every root is its component's lowest triangle. */
-static void hk_uf_union(uint32_t *p, uint32_t a, uint32_t b)
-{
-    a = hk_uf_find(p, a);
-    b = hk_uf_find(p, b);
-    if (a < b)
-        p[b] = a;
-    else if (b < a)
-        p[a] = b;
-}
-
 uint32_t hk_topo_components(const hk_mesh_topo *t, hk_topo_connectivity mode,
                             uint32_t *tri_component)
 {

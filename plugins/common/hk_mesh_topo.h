@@ -34,6 +34,28 @@ uint32_t hk_u64map_get(const hk_u64map *m, uint64_t key);
  * existed). Returns HK_TOPO_NONE when the map is full (init with a larger count). */
 uint32_t hk_u64map_put(hk_u64map *m, uint64_t key, uint32_t value);
 
+/* ---- union-find over uint32 ids --------------------------------------------------------- */
+/* par[i] = i initially. Path halving; the smaller root wins, so a root is its set's lowest id
+ * and labellings do not depend on the order of the unions. */
+static inline uint32_t hk_uf_find(uint32_t *par, uint32_t x)
+{
+    while (par[x] != x) {
+        par[x] = par[par[x]];
+        x = par[x];
+    }
+    return x;
+}
+
+static inline void hk_uf_union(uint32_t *par, uint32_t a, uint32_t b)
+{
+    a = hk_uf_find(par, a);
+    b = hk_uf_find(par, b);
+    if (a < b)
+        par[b] = a;
+    else if (b < a)
+        par[a] = b;
+}
+
 /* ---- the topology ------------------------------------------------------------------------ */
 enum {
     HK_EDGE_BOUNDARY = 1u << 0,     /* exactly one triangle */

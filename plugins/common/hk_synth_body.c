@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "hk_isosurface.h"
+#include "hk_mesh_topo.h"
 
 #define PI 3.14159265358979323846
 #define MAX_PRIMS 96
@@ -855,27 +856,6 @@ static void tri_centroid_normal(const hk_iso_mesh *mesh, uint32_t t, double *c, 
     norm3(nrm);
 }
 
-static uint32_t uf_find(uint32_t *par, uint32_t x)
-{
-    while (par[x] != x) {
-        par[x] = par[par[x]];
-        x = par[x];
-    }
-    return x;
-}
-
-static void uf_union(uint32_t *par, uint32_t a, uint32_t b)
-{
-    a = uf_find(par, a);
-    b = uf_find(par, b);
-    if (a == b)
-        return;
-    if (a < b)
-        par[b] = a;
-    else
-        par[a] = b;
-}
-
 /* Vertex -> kept-triangle lists (CSR). */
 static int build_vt(const hk_iso_mesh *mesh, const uint8_t *removed, uint32_t **off_out,
                     uint32_t **list_out)
@@ -950,10 +930,10 @@ static int cleanup_after_removal(const hk_iso_mesh *mesh, uint8_t *removed)
                 for (uint32_t j = i + 1; j < deg; j++)
                     if (share_edge_at(mesh->triangles + 3 * (size_t)L[i],
                                       mesh->triangles + 3 * (size_t)L[j], v))
-                        uf_union(par, i, j);
+                        hk_uf_union(par, i, j);
             uint32_t groups = 0, best = 0;
             for (uint32_t i = 0; i < deg; i++)
-                if (cnt[uf_find(par, i)]++ == 0)
+                if (cnt[hk_uf_find(par, i)]++ == 0)
                     groups++;
             if (groups < 2)
                 continue;
@@ -961,7 +941,7 @@ static int cleanup_after_removal(const hk_iso_mesh *mesh, uint8_t *removed)
                 if (cnt[i] > cnt[best])
                     best = i;
             for (uint32_t i = 0; i < deg; i++)
-                if (uf_find(par, i) != best)
+                if (hk_uf_find(par, i) != best)
                     removed[L[i]] = 1;
             changed = 1;
         }
@@ -984,17 +964,17 @@ static int cleanup_after_removal(const hk_iso_mesh *mesh, uint8_t *removed)
             tp[t] = t;
         for (uint32_t v = 0; v < nv; v++)
             for (uint32_t i = off[v] + 1; i < off[v + 1]; i++)
-                uf_union(tp, list[off[v]], list[i]);
+                hk_uf_union(tp, list[off[v]], list[i]);
         uint32_t best = UINT32_MAX;
         for (uint32_t t = 0; t < nt; t++)
             if (!removed[t]) {
-                uint32_t rt = uf_find(tp, t);
+                uint32_t rt = hk_uf_find(tp, t);
                 sz[rt]++;
                 if (best == UINT32_MAX || sz[rt] > sz[best])
                     best = rt;
             }
         for (uint32_t t = 0; t < nt; t++)
-            if (!removed[t] && uf_find(tp, t) != best)
+            if (!removed[t] && hk_uf_find(tp, t) != best)
                 removed[t] = 1;
         free(tp);
         free(sz);

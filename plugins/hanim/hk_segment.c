@@ -351,28 +351,6 @@ int hk_segment_planes(const hk_seg_input *in, const hk_planes *planes, hk_seg_re
     return 0;
 }
 
-/* ---- connectivity ------------------------------------------------------------------------ */
-static uint32_t hk_uf_find(uint32_t *par, uint32_t x)
-{
-    while (par[x] != x) {
-        par[x] = par[par[x]];
-        x = par[x];
-    }
-    return x;
-}
-
-static void hk_uf_union(uint32_t *par, uint32_t a, uint32_t b)
-{
-    a = hk_uf_find(par, a);
-    b = hk_uf_find(par, b);
-    if (a != b) {
-        if (a < b)
-            par[b] = a;
-        else
-            par[a] = b;
-    }
-}
-
 /* Unique undirected edges of the triangles (a < b), malloc'd. */
 static uint32_t *hk_edges(const uint32_t *tris, uint32_t tri_count, uint32_t vertex_count,
                           uint32_t *edge_count)
