@@ -1,20 +1,47 @@
-// Cuts holes of radius 2.5/5/10 cm around a back point of each clean.ply, fills them with
-// hk_liepa_fill and with CGAL::Polygon_mesh_processing::triangulate_refine_and_fair_hole, and
-// prints time and deviation (new vertices and patch centroids to the clean surface) as Markdown.
+// holefill.liepa's core (hk_liepa_fill) against CGAL::Polygon_mesh_processing::
+// triangulate_refine_and_fair_hole, side by side in one run.
+//
+// Part 1, accuracy: holes of radius 2.5/5/10/20 cm around a back point (largest y at 70 % of
+// the height, the subject faces -y) are cut into a truth surface (every triangle whose three
+// corners lie in the ball is removed) and filled by both; deviation = distance of each new
+// vertex to the truth surface (max / RMS, mm). Two truths per body:
+//   - "clean": the shared ground-truth clean.ply itself (~1 cm edges: few boundary edges);
+//   - "loop2": clean.ply after two Loop subdivision steps (CGAL::Subdivision_method_3), ~2.5 mm
+//     edges, so a hole has about as many boundary edges as on a real scan (the project's
+//     reference figures: 100 / 230 / 500 edges at 5 / 10 / 20 cm). Loop subdivision keeps the
+//     truth smooth and noise-free (it converges to a C2 surface away from extraordinary
+//     vertices), so the deviation measures the filler, not scan noise; the subdivided mesh is
+//     both the holed input and the truth.
+// To keep the per-hole cost local (and equal for both) the input is the shell of triangles
+// within R + 5 cm of the centre; only the loops inside the ball are filled (ours: loops wider
+// than 2R stay open; CGAL: the border cycles whose vertices all lie in the ball).
+//
+// Part 2, whole body: scan.ply -> hk_clean_mesh (the clean.mesh core, default parameters) ->
+// every hole filled by hk_liepa_fill (one call) and by CGAL (one call per border cycle); time,
+// hole count, and the new vertices' deviation from clean.ply (includes the scan's ~0.7 mm noise).
+//
 // usage: bench_holefill DATA_DIR [body...]
+// Environment knobs for experiments: HF_FAIR (0/1/2), HF_W (0 uniform, 1 cotangent), HF_D
+// (density), HF_DP (dp_max) change our options; HF_DENSE_ONLY, HF_NO_WHOLE, HF_WHOLE_ONLY pick
+// parts.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/subdivision_method_3.h>
 
 extern "C" {
 #include "hk_holefill.h"
 #include "hk_io.h"
+#include "hk_prep.h"
 #include "hk_spatial.h"
 }
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <queue>
 #include <string>
 #include <vector>
 
@@ -26,7 +53,7 @@ static double now() {
     return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-struct Dev { double max = 0, rms = 0; };
+struct Dev { double max = 0, rms = 0; size_t n = 0; };
 
 static Dev deviation(const hk_tri_index *ix, const std::vector<double> &pts, double scale) {
     Dev d; double s2 = 0;
@@ -34,9 +61,159 @@ static Dev deviation(const hk_tri_index *ix, const std::vector<double> &pts, dou
         hk_closest c;
         if (!hk_tri_index_closest(ix, &pts[3 * i], INFINITY, &c)) continue;
         d.max = std::fmax(d.max, c.distance * scale); s2 += c.distance * c.distance * scale * scale;
+        d.n++;
     }
-    d.rms = pts.empty() ? 0 : std::sqrt(s2 / (pts.size() / 3));
+    d.rms = d.n ? std::sqrt(s2 / d.n) : 0;
     return d;
+}
+
+struct Mesh { std::vector<double> P; std::vector<uint32_t> T; };
+
+static void loop_subdivide(Mesh &m, int steps) {
+    SM sm; std::vector<SM::Vertex_index> vi(m.P.size() / 3);
+    for (size_t v = 0; v < vi.size(); v++) vi[v] = sm.add_vertex(K::Point_3(m.P[3*v], m.P[3*v+1], m.P[3*v+2]));
+    for (size_t f = 0; f < m.T.size() / 3; f++) sm.add_face(vi[m.T[3*f]], vi[m.T[3*f+1]], vi[m.T[3*f+2]]);
+    CGAL::Subdivision_method_3::Loop_subdivision(sm, CGAL::parameters::number_of_iterations(steps));
+    m.P.clear(); m.T.clear();
+    for (auto v : sm.vertices()) { auto p = sm.point(v); m.P.push_back(p.x()); m.P.push_back(p.y()); m.P.push_back(p.z()); }
+    for (auto f : sm.faces())
+        for (auto v : CGAL::vertices_around_face(sm.halfedge(f), sm)) m.T.push_back((uint32_t)v.idx());
+}
+
+struct CgalRun { double seconds = 0, build_seconds = 0; uint32_t cycles = 0, edges = 0, failed = 0; std::vector<double> newp; };
+
+// Fills the border cycles of (P, T) accepted by keep (all cycles when null) with CGAL.
+template <class Keep>
+static CgalRun cgal_fill(const double *P, uint32_t nv, const std::vector<uint32_t> &T, Keep keep) {
+    CgalRun r;
+    double tb = now();
+    SM sm; std::vector<SM::Vertex_index> vi(nv);
+    for (uint32_t v = 0; v < nv; v++) vi[v] = sm.add_vertex(K::Point_3(P[3*v], P[3*v+1], P[3*v+2]));
+    for (size_t f = 0; f < T.size() / 3; f++)
+        if (sm.add_face(vi[T[3*f]], vi[T[3*f+1]], vi[T[3*f+2]]) == SM::null_face()) r.failed++;
+    std::vector<SM::Halfedge_index> starts;
+    std::vector<bool> seen(sm.number_of_halfedges(), false);
+    for (auto h : sm.halfedges()) {
+        if (!sm.is_border(h) || seen[h.idx()]) continue;
+        bool ok = true; uint32_t n = 0;
+        for (auto g : CGAL::halfedges_around_face(h, sm)) {
+            seen[g.idx()] = true; n++;
+            ok = ok && keep(sm.target(g).idx());
+        }
+        if (ok) { starts.push_back(h); r.edges += n; }
+    }
+    r.build_seconds = now() - tb; // the halfedge structure from arrays, as ours builds its topology
+    std::vector<SM::Vertex_index> newv; std::vector<SM::Face_index> newf;
+    double t0 = now();
+    for (auto h : starts) { PMP::triangulate_refine_and_fair_hole(sm, h, std::back_inserter(newf), std::back_inserter(newv)); r.cycles++; }
+    r.seconds = now() - t0;
+    for (auto v : newv) { auto p = sm.point(v); r.newp.push_back(p.x()); r.newp.push_back(p.y()); r.newp.push_back(p.z()); }
+    return r;
+}
+
+// Edge-path (Dijkstra) distance from the vertex nearest to centre: the hole is a geodesic disk,
+// so a 20 cm hole on the back is one loop and not a ball that also cuts the arms apart.
+static std::vector<double> geodesic(const Mesh &m, const double centre[3]) {
+    size_t nv = m.P.size() / 3;
+    std::vector<std::vector<uint32_t>> adj(nv);
+    for (size_t f = 0; f < m.T.size() / 3; f++)
+        for (int k = 0; k < 3; k++) adj[m.T[3*f+k]].push_back(m.T[3*f+(k+1)%3]), adj[m.T[3*f+(k+1)%3]].push_back(m.T[3*f+k]);
+    auto dist = [&](size_t a, size_t b) {
+        double s = 0; for (int c = 0; c < 3; c++) s += (m.P[3*a+c] - m.P[3*b+c]) * (m.P[3*a+c] - m.P[3*b+c]);
+        return std::sqrt(s);
+    };
+    size_t s0 = 0; double best = INFINITY;
+    for (size_t v = 0; v < nv; v++) {
+        double s = 0; for (int c = 0; c < 3; c++) s += (m.P[3*v+c] - centre[c]) * (m.P[3*v+c] - centre[c]);
+        if (s < best) { best = s; s0 = v; }
+    }
+    std::vector<double> g(nv, INFINITY);
+    typedef std::pair<double, uint32_t> QE;
+    std::priority_queue<QE, std::vector<QE>, std::greater<QE>> q;
+    g[s0] = 0; q.push({0, (uint32_t)s0});
+    while (!q.empty()) {
+        QE e = q.top(); q.pop();
+        if (e.first > g[e.second]) continue;
+        for (uint32_t w : adj[e.second]) {
+            double d = e.first + dist(e.second, w);
+            if (d < g[w]) { g[w] = d; q.push({d, w}); }
+        }
+    }
+    return g;
+}
+
+static int accuracy(const char *body, const char *truth_name, const Mesh &m, double scale,
+                    const double centre[3]) {
+    uint32_t nv = (uint32_t)(m.P.size() / 3), nt = (uint32_t)(m.T.size() / 3);
+    const double *P = m.P.data();
+    hk_tri_index *ix = hk_tri_index_build(P, nv, m.T.data(), nt);
+    if (!ix) return 1;
+    std::vector<double> geo = geodesic(m, centre);
+    for (double rcm : {2.5, 5.0, 10.0, 20.0}) {
+        double R = rcm / 100.0 * 1000.0 / scale, Ro = R + 5.0 / 100.0 * 1000.0 / scale;
+        std::vector<uint32_t> tris;
+        for (uint32_t f = 0; f < nt; f++) {
+            bool in = true, near = true;
+            for (int k = 0; k < 3; k++) {
+                double d = geo[m.T[3*f+k]];
+                in = in && d < R; near = near && d < Ro;
+            }
+            if (near && !in) for (int k = 0; k < 3; k++) tris.push_back(m.T[3*f+k]);
+        }
+        hk_hf_mesh hm = {nv, (uint32_t)(tris.size() / 3), const_cast<double *>(P), nullptr, tris.data()};
+        hk_liepa_opts o; hk_liepa_opts_default(&o); o.island_fraction = 0;
+        std::vector<uint8_t> mask(nv);
+        for (uint32_t v = 0; v < nv; v++) mask[v] = geo[v] < R;
+        o.fill_mask = mask.data();
+        if (getenv("HF_FAIR")) o.fairing = (hk_fair_mode)atoi(getenv("HF_FAIR"));
+        if (getenv("HF_W")) o.weights = (hk_weight_mode)atoi(getenv("HF_W"));
+        if (getenv("HF_D")) o.density = atof(getenv("HF_D"));
+        if (getenv("HF_DP")) o.dp_max = (uint32_t)atoi(getenv("HF_DP"));
+        hk_hf_mesh out; hk_liepa_stats st; char err[256];
+        double t0 = now();
+        if (hk_liepa_fill(&hm, &o, &out, nullptr, &st, err, sizeof err)) { std::fprintf(stderr, "%s\n", err); return 1; }
+        double th = now() - t0;
+        std::vector<double> hp(out.positions + 3 * (size_t)st.first_new_vertex, out.positions + 3 * (size_t)out.vertex_count);
+        Dev dh = deviation(ix, hp, scale);
+        hk_hf_mesh_free(&out);
+        CgalRun cr = cgal_fill(P, nv, tris, [&](uint32_t v) { return geo[v] < R; });
+        Dev dc = deviation(ix, cr.newp, scale);
+        std::printf("| %s | %s | %.1f cm | %u / %u | %u | %u / %zu | %.3f | %.2f / %.2f | %.3f | %.2f / %.2f |\n",
+                    body, truth_name, rcm, st.holes_filled, cr.cycles, cr.edges, st.new_vertices,
+                    cr.newp.size() / 3, th, dh.max, dh.rms, cr.seconds, dc.max, dc.rms);
+        std::fflush(stdout);
+    }
+    hk_tri_index_free(ix);
+    return 0;
+}
+
+struct WholeRow { std::string body; uint32_t faces, loops, maxloop; double th, tc, tcb; Dev dh, dc; uint32_t hleft, cfailed; };
+
+static int whole_body(const std::string &dir, const std::string &b, const hk_tri_index *truth, double scale, WholeRow &row) {
+    std::string path = dir + "/bodies/" + b + "/scan.ply";
+    hk_ply_read_opts po = {0, 0}; hk_io_mesh im; hk_io_diag dg = {};
+    if (hk_ply_read_file(path.c_str(), &po, &im, &dg)) { std::fprintf(stderr, "%s\n", dg.err); return 1; }
+    hk_prep_mesh pin = {im.m.vertex_count, im.m.triangle_count, im.m.positions, nullptr, nullptr, im.m.triangles};
+    hk_clean_params cp; hk_clean_params_default(&cp);
+    hk_prep_mesh pm; hk_clean_stats cs; char err[256];
+    if (hk_clean_mesh(&pin, &cp, &pm, &cs, err, sizeof err) != HK_OK) { std::fprintf(stderr, "%s: %s\n", path.c_str(), err); return 1; }
+    hk_io_mesh_free(&im);
+    hk_hf_mesh hm = {pm.vertex_count, pm.triangle_count, pm.positions, nullptr, pm.triangles};
+    hk_liepa_opts o; hk_liepa_opts_default(&o); o.island_fraction = 0; // CGAL keeps islands too
+    hk_hf_mesh out; hk_liepa_stats st;
+    double t0 = now();
+    if (hk_liepa_fill(&hm, &o, &out, nullptr, &st, err, sizeof err)) { std::fprintf(stderr, "%s\n", err); return 1; }
+    row.th = now() - t0;
+    std::vector<double> hp(out.positions + 3 * (size_t)st.first_new_vertex, out.positions + 3 * (size_t)out.vertex_count);
+    row.dh = deviation(truth, hp, scale);
+    hk_hf_mesh_free(&out);
+    std::vector<uint32_t> T(pm.triangles, pm.triangles + 3 * (size_t)pm.triangle_count);
+    CgalRun cr = cgal_fill(pm.positions, pm.vertex_count, T, [](uint32_t) { return true; });
+    row.tc = cr.seconds; row.tcb = cr.build_seconds; row.dc = deviation(truth, cr.newp, scale);
+    row.body = b; row.faces = pm.triangle_count; row.loops = st.holes_filled; row.maxloop = st.max_patch_edges;
+    row.hleft = st.holes_left; row.cfailed = cr.cycles;
+    hk_prep_mesh_free(&pm);
+    return 0;
 }
 
 int main(int argc, char **argv) {
@@ -44,64 +221,43 @@ int main(int argc, char **argv) {
     std::vector<std::string> bodies;
     for (int i = 2; i < argc; i++) bodies.push_back(argv[i]);
     if (bodies.empty()) bodies = {"avg_female", "avg_male", "heavy_male"};
-    std::printf("| body | hole radius | boundary edges | hanimkit time s | hanimkit max / RMS mm | CGAL time s | CGAL max / RMS mm |\n|---|---|---|---|---|---|---|\n");
+    std::printf("| body | truth | hole radius | loops filled (ours / CGAL) | boundary edges | new vertices (ours / CGAL) | hanimkit time s | hanimkit max / RMS mm | CGAL time s | CGAL max / RMS mm |\n|---|---|---|---|---|---|---|---|---|---|\n");
+    std::vector<WholeRow> rows;
     for (auto &b : bodies) {
         std::string path = std::string(argv[1]) + "/bodies/" + b + "/clean.ply";
         hk_ply_read_opts po = {0, 0}; hk_io_mesh im; hk_io_diag dg = {};
         if (hk_ply_read_file(path.c_str(), &po, &im, &dg)) { std::fprintf(stderr, "%s\n", dg.err); return 1; }
         double scale = std::string(im.units) == "mm" ? 1.0 : 1000.0; // to mm
-        const double *P = im.m.positions; uint32_t nv = im.m.vertex_count, nt = im.m.triangle_count;
-        hk_tri_index *ix = hk_tri_index_build(P, nv, im.m.triangles, nt);
-        // back point: the subject faces -Y, so the back is the largest y at 70% of the height
+        Mesh m;
+        m.P.assign(im.m.positions, im.m.positions + 3 * (size_t)im.m.vertex_count);
+        m.T.assign(im.m.triangles, im.m.triangles + 3 * (size_t)im.m.triangle_count);
+        uint32_t nv = im.m.vertex_count;
+        const double *P = m.P.data();
         double zlo = INFINITY, zhi = -INFINITY;
         for (uint32_t v = 0; v < nv; v++) { zlo = std::fmin(zlo, P[3*v+2]); zhi = std::fmax(zhi, P[3*v+2]); }
         double zc = zlo + 0.7 * (zhi - zlo), best = -INFINITY; uint32_t bv = 0;
         for (uint32_t v = 0; v < nv; v++)
             if (std::fabs(P[3*v+2] - zc) < 0.02 * (zhi - zlo) && std::fabs(P[3*v]) < 0.05 * (zhi - zlo) && P[3*v+1] > best) { best = P[3*v+1]; bv = v; }
-        for (double rcm : {2.5, 5.0, 10.0}) {
-            double R = rcm / 100.0 * 1000.0 / scale;
-            std::vector<uint32_t> tris; tris.reserve(3 * (size_t)nt);
-            for (uint32_t f = 0; f < nt; f++) {
-                bool in = true;
-                for (int k = 0; k < 3; k++) {
-                    const double *q = P + 3 * (size_t)im.m.triangles[3*f+k];
-                    double d2 = 0; for (int a = 0; a < 3; a++) d2 += (q[a]-P[3*bv+a])*(q[a]-P[3*bv+a]);
-                    in = in && d2 < R * R;
-                }
-                if (!in) for (int k = 0; k < 3; k++) tris.push_back(im.m.triangles[3*f+k]);
-            }
-            hk_hf_mesh hm = {nv, (uint32_t)(tris.size() / 3), const_cast<double *>(P), nullptr, tris.data()};
-            // hanimkit
-            hk_liepa_opts o; hk_liepa_opts_default(&o); o.island_fraction = 0;
-            hk_hf_mesh out; hk_liepa_stats st; char err[256];
-            double t0 = now();
-            if (hk_liepa_fill(&hm, &o, &out, nullptr, &st, err, sizeof err)) { std::fprintf(stderr, "%s\n", err); return 1; }
-            double th = now() - t0;
-            std::vector<double> hp(out.positions + 3 * (size_t)st.first_new_vertex, out.positions + 3 * (size_t)out.vertex_count);
-            Dev dh = deviation(ix, hp, scale);
-            hk_hf_mesh_free(&out);
-            // CGAL on the same holed mesh
-            SM sm; std::vector<SM::Vertex_index> vi(nv);
-            for (uint32_t v = 0; v < nv; v++) vi[v] = sm.add_vertex(K::Point_3(P[3*v], P[3*v+1], P[3*v+2]));
-            for (size_t f = 0; f < tris.size() / 3; f++) sm.add_face(vi[tris[3*f]], vi[tris[3*f+1]], vi[tris[3*f+2]]);
-            std::vector<SM::Halfedge_index> border;
-            for (auto h : sm.halfedges()) if (sm.is_border(h)) border.push_back(h);
-            std::vector<bool> seen(sm.number_of_halfedges(), false);
-            std::vector<SM::Vertex_index> newv; std::vector<SM::Face_index> newf;
-            uint32_t edges = 0; double t1 = now();
-            for (auto h : border) {
-                if (seen[h.idx()] || !sm.is_border(h)) continue;
-                for (auto g : CGAL::halfedges_around_face(h, sm)) { seen[g.idx()] = true; edges++; }
-                PMP::triangulate_refine_and_fair_hole(sm, h, std::back_inserter(newf), std::back_inserter(newv));
-            }
-            double tc = now() - t1;
-            std::vector<double> cp;
-            for (auto v : newv) { auto p = sm.point(v); cp.push_back(p.x()); cp.push_back(p.y()); cp.push_back(p.z()); }
-            Dev dc = deviation(ix, cp, scale);
-            std::printf("| %s | %.1f cm | %u | %.3f | %.2f / %.2f | %.3f | %.2f / %.2f |\n", b.c_str(), rcm, edges, th, dh.max, dh.rms, tc, dc.max, dc.rms);
-            std::fflush(stdout);
+        double centre[3] = {P[3*bv], P[3*bv+1], P[3*bv+2]};
+        bool whole_only = getenv("HF_WHOLE_ONLY") != nullptr;
+        if (!whole_only && !getenv("HF_DENSE_ONLY") && accuracy(b.c_str(), "clean", m, scale, centre)) return 1;
+        if (!whole_only) {
+            Mesh d = m;
+            loop_subdivide(d, 2);
+            if (accuracy(b.c_str(), "loop2", d, scale, centre)) return 1;
         }
-        hk_tri_index_free(ix); hk_io_mesh_free(&im);
+        hk_tri_index *ix = hk_tri_index_build(m.P.data(), nv, m.T.data(), (uint32_t)(m.T.size() / 3));
+        WholeRow row;
+        if (getenv("HF_NO_WHOLE")) { hk_tri_index_free(ix); hk_io_mesh_free(&im); continue; }
+        if (!ix || whole_body(argv[1], b, ix, scale, row)) return 1;
+        rows.push_back(row);
+        hk_tri_index_free(ix);
+        hk_io_mesh_free(&im);
     }
+    std::printf("\nWhole body: scan.ply after hk_clean_mesh, every hole filled (ours: one hk_liepa_fill call; CGAL: one call per border cycle); deviation of the new vertices from clean.ply (includes scan noise).\n\n");
+    std::printf("| body | faces after clean | holes ours / CGAL | largest loop (edges) | hanimkit time s (whole call) | hanimkit max / RMS mm | CGAL time s: fills / + Surface_mesh build | CGAL max / RMS mm |\n|---|---|---|---|---|---|---|---|\n");
+    for (auto &r : rows)
+        std::printf("| %s | %u | %u / %u | %u | %.2f | %.2f / %.2f | %.2f / %.2f | %.2f / %.2f |\n", r.body.c_str(), r.faces,
+                    r.loops, r.cfailed, r.maxloop, r.th, r.dh.max, r.dh.rms, r.tc, r.tc + r.tcb, r.dc.max, r.dc.rms);
     return 0;
 }

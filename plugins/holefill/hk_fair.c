@@ -29,7 +29,7 @@ static int hk_trip_cmp(const void *a, const void *b)
     return 0;
 }
 
-static double hk_cot(const double *o, const double *a, const double *b)
+static double hk_cot(const double *o, const double *a, const double *b, int clamp)
 {
     double u[3], v[3], c[3];
     hk_v3_sub(u, a, o);
@@ -39,13 +39,48 @@ static double hk_cot(const double *o, const double *a, const double *b)
     if (s <= 1e-300)
         return 0;
     double ct = hk_v3_dot(u, v) / s;
-    /* clamped: obtuse angles would make negative weights and can break definiteness */
-    return ct < 1e-3 ? 1e-3 : ct > 1e3 ? 1e3 : ct;
+    /* Harmonic: obtuse angles would make negative weights and can break definiteness, so clamp.
+     * Biharmonic: L_RU^T M^-1 L_RU is positive semi-definite whatever the signs, and the true
+     * (negative) cotangents of obtuse angles fit the surface better; only slivers are capped. */
+    if (clamp)
+        return ct < 1e-3 ? 1e-3 : ct > 1e3 ? 1e3 : ct;
+    return ct < -1e3 ? -1e3 : ct > 1e3 ? 1e3 : ct;
 }
 
-int hk_fair_vertices(double *P, uint32_t vc, const uint32_t *tris, uint32_t tc,
-                     const uint8_t *freev, hk_fair_mode mode, hk_weight_mode wmode, char *err,
-                     size_t errlen)
+/* Per-corner share of a triangle's area: a third each (barycentric), or Meyer et al.'s mixed
+ * Voronoi areas (Voronoi cell for non-obtuse triangles; half / quarter when obtuse). */
+static void hk_mixed_areas(double va[3], const double *p0, const double *p1, const double *p2,
+                           double area, int voronoi)
+{
+    const double *p[3] = {p0, p1, p2};
+    if (!voronoi || !(area > 0)) {
+        va[0] = va[1] = va[2] = area / 3;
+        return;
+    }
+    double d[3]; /* dot at each corner */
+    for (int k = 0; k < 3; k++) {
+        double u[3], w[3];
+        hk_v3_sub(u, p[(k + 1) % 3], p[k]);
+        hk_v3_sub(w, p[(k + 2) % 3], p[k]);
+        d[k] = hk_v3_dot(u, w);
+    }
+    for (int k = 0; k < 3; k++)
+        if (d[k] < 0) {
+            for (int j = 0; j < 3; j++)
+                va[j] = j == k ? area / 2 : area / 4;
+            return;
+        }
+    for (int k = 0; k < 3; k++) {
+        /* 1/8 (|pk pj|^2 cot(angle at pl) + |pk pl|^2 cot(angle at pj)), cot = dot / (2 area) */
+        int j = (k + 1) % 3, l = (k + 2) % 3;
+        double ej = hk_v3_dist2(p[k], p[j]), el = hk_v3_dist2(p[k], p[l]);
+        va[k] = (ej * d[l] + el * d[j]) / (16 * area);
+    }
+}
+
+static int hk_fair_once(double *P, uint32_t vc, const uint32_t *tris, uint32_t tc,
+                        const uint8_t *freev, hk_fair_mode mode, hk_weight_mode wmode, int clamp,
+                        char *err, size_t errlen)
 {
     if (mode == HK_FAIR_NONE)
         return 0;
@@ -100,12 +135,16 @@ int hk_fair_vertices(double *P, uint32_t vc, const uint32_t *tris, uint32_t tc,
             tr = n2;
         }
         double area = hk_tri_area(P + 3 * (size_t)t[0], P + 3 * (size_t)t[1], P + 3 * (size_t)t[2]);
+        double va[3];
+        hk_mixed_areas(va, P + 3 * (size_t)t[0], P + 3 * (size_t)t[1], P + 3 * (size_t)t[2], area,
+                       0);
         for (int k = 0; k < 3; k++) {
             uint32_t a = t[k], c = t[(k + 1) % 3], o = t[(k + 2) % 3];
             if (inR[a])
-                mass[ridx[a]] += area / 3;
+                mass[ridx[a]] += va[k];
             double w = wmode == HK_WEIGHTS_COTANGENT
-                           ? 0.5 * hk_cot(P + 3 * (size_t)o, P + 3 * (size_t)a, P + 3 * (size_t)c)
+                           ? 0.5 * hk_cot(P + 3 * (size_t)o, P + 3 * (size_t)a,
+                                          P + 3 * (size_t)c, clamp)
                            : 0.5;
             if (inR[a]) {
                 tr[ntr++] = (hk_trip){ridx[a], c, w};
@@ -211,5 +250,16 @@ done:
     free(inR);
     free(ridx);
     free(col);
+    return rc;
+}
+
+int hk_fair_vertices(double *P, uint32_t vc, const uint32_t *tris, uint32_t tc,
+                     const uint8_t *freev, hk_fair_mode mode, hk_weight_mode wmode, char *err,
+                     size_t errlen)
+{
+    int clamp = mode != HK_FAIR_BIHARMONIC;
+    int rc = hk_fair_once(P, vc, tris, tc, freev, mode, wmode, clamp, err, errlen);
+    if (rc == -1 && !clamp) /* singular (degenerate patch): the clamped weights are definite */
+        rc = hk_fair_once(P, vc, tris, tc, freev, mode, wmode, 1, err, errlen);
     return rc;
 }

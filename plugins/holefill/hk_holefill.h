@@ -37,7 +37,10 @@ typedef struct hk_liepa_opts {
     hk_fair_mode fairing;
     hk_weight_mode weights;
     uint32_t dp_max;          /* loops longer than this are split by chords first (>= 8) */
+    uint32_t fair_iterations; /* fairing solves, each with weights from the previous result */
     double island_fraction;   /* open components below this x largest area are removed first */
+    const uint8_t *fill_mask; /* NULL, or per input vertex: only loops whose vertices all have
+                                 fill_mask[v] != 0 are filled (the rest stay open) */
 } hk_liepa_opts;
 
 void hk_liepa_opts_default(hk_liepa_opts *o);

@@ -30,8 +30,10 @@ void hk_liepa_opts_default(hk_liepa_opts *o)
     o->density = sqrt(2.0);
     o->fairing = HK_FAIR_BIHARMONIC;
     o->weights = HK_WEIGHTS_COTANGENT;
-    o->dp_max = 200;
+    o->dp_max = 800;
+    o->fair_iterations = 3;
     o->island_fraction = 0.01;
+    o->fill_mask = NULL;
 }
 
 /* Growing vertex store: positions, colours and the Liepa edge scale sigma. */
@@ -87,17 +89,13 @@ static int hk_normal3(double n[3], const double *a, const double *b, const doubl
     return hk_tri_normal(n, a, b, c) > 1e-300;
 }
 
-static double hk_dihedral(const double n1[3], const double n2[3])
-{
-    double d = hk_v3_dot(n1, n2);
-    d = d > 1 ? 1 : d < -1 ? -1 : d;
-    return acos(d);
-}
-
 /* Triangulates the simple polygon poly[0..n) (each poly[e] -> poly[e+1] a boundary edge whose
  * outside triangle has third vertex opp[e], or HK_NONE). Emits triangles in patch orientation
  * (against the polygon order) and returns through *top the third vertex of the triangle on the
  * closing edge poly[n-1] -> poly[0]. */
+/* Inline (fmin is a library call at -O2, and this sits in the O(n^3) loop). */
+static inline double hk_min2(double a, double b) { return b < a ? b : a; }
+
 static int hk_mwt_dp(hk_mwt_ctx *cx, const uint32_t *poly, const uint32_t *opp, uint32_t n,
                      uint32_t *top)
 {
@@ -107,18 +105,26 @@ static int hk_mwt_dp(hk_mwt_ctx *cx, const uint32_t *poly, const uint32_t *opp, 
     }
     if (n > 1500) /* n^2 tables would not fit comfortably: leave such a loop open */
         return -1;
+    /* Weights of sub-polygon (i, k): wc = cosine of the largest dihedral angle (the angle order
+     * reversed, so no acos in the O(n^3) loop; -inf = no admissible triangulation), wr = area,
+     * nrm = unit normal of its triangle on chord (i, k). Each is stored twice, by rows (i, m)
+     * and by columns (m, k), so the inner loop over m reads both halves contiguously. */
     size_t nn = (size_t)n * n;
-    double *wa = malloc(nn * sizeof *wa), *wr = malloc(nn * sizeof *wr);
-    double *nrm = malloc(3 * nn * sizeof *nrm);
+    double *wc = malloc(nn * sizeof *wc), *wr = malloc(nn * sizeof *wr);
+    double *wcT = malloc(nn * sizeof *wcT), *wrT = malloc(nn * sizeof *wrT);
+    double *nrm = malloc(3 * nn * sizeof *nrm), *nrmT = malloc(3 * nn * sizeof *nrmT);
     uint16_t *om = malloc(nn * sizeof *om);
+    double *pts = malloc(3 * (size_t)n * sizeof *pts);
     double *side = malloc(3 * (size_t)n * sizeof *side); /* outside normal per polygon edge */
     uint8_t *has_side = malloc(n);
     uint32_t *stack = malloc(2 * (size_t)n * sizeof *stack);
     int rc = -2;
-    if (!wa || !wr || !nrm || !om || !side || !has_side || !stack)
+    if (!wc || !wr || !wcT || !wrT || !nrm || !nrmT || !om || !pts || !side || !has_side ||
+        !stack)
         goto done;
     for (uint32_t e = 0; e < n; e++) {
         uint32_t b = poly[(e + 1) % n];
+        hk_v3_copy(pts + 3 * (size_t)e, hk_P(cx->vs, poly[e]));
         has_side[e] = opp[e] != HK_NONE &&
                       hk_normal3(side + 3 * e, hk_P(cx->vs, poly[e]), hk_P(cx->vs, b),
                                  hk_P(cx->vs, opp[e]));
@@ -126,53 +132,79 @@ static int hk_mwt_dp(hk_mwt_ctx *cx, const uint32_t *poly, const uint32_t *opp, 
     for (int pass = 0; pass < 2; pass++) {
         int enforce = pass == 0; /* second pass only if no chord-respecting solution exists */
         for (uint32_t i = 0; i + 1 < n; i++) {
-            wa[(size_t)i * n + i + 1] = 0;
-            wr[(size_t)i * n + i + 1] = 0;
+            size_t a = (size_t)i * n + i + 1, at = (size_t)(i + 1) * n + i;
+            wc[a] = wcT[at] = 2; /* an edge: no triangle, no constraint */
+            wr[a] = wrT[at] = 0;
         }
         for (uint32_t gap = 2; gap < n; gap++) {
             for (uint32_t i = 0; i + gap < n; i++) {
                 uint32_t k = i + gap;
-                size_t ik = (size_t)i * n + k;
-                wa[ik] = INFINITY;
-                wr[ik] = INFINITY;
-                om[ik] = 0;
+                size_t ik = (size_t)i * n + k, ki = (size_t)k * n + i;
+                double bc = -INFINITY, br = INFINITY;
+                uint32_t bm = 0;
+                double bn[3] = {0, 0, 0};
                 int closing = i == 0 && k == n - 1;
-                if (enforce && !closing && hk_hf_edge_has(cx->edges, poly[i], poly[k]))
-                    continue;
-                const double *pi = hk_P(cx->vs, poly[i]), *pk = hk_P(cx->vs, poly[k]);
-                for (uint32_t m = i + 1; m < k; m++) {
-                    size_t im = (size_t)i * n + m, mk = (size_t)m * n + k;
-                    if (wa[im] == INFINITY || wa[mk] == INFINITY)
-                        continue;
-                    const double *pm = hk_P(cx->vs, poly[m]);
-                    double nt[3];
-                    double area2 = hk_tri_normal(nt, pi, pk, pm);
-                    double ang = fmax(wa[im], wa[mk]);
-                    if (!(area2 > 1e-300)) {
-                        ang = M_PI;
-                    } else {
-                        const double *n1 = m == i + 1 ? (has_side[i] ? side + 3 * i : NULL)
-                                                      : nrm + 3 * im;
-                        const double *n2 = k == m + 1 ? (has_side[m] ? side + 3 * m : NULL)
-                                                      : nrm + 3 * mk;
-                        if (n1)
-                            ang = fmax(ang, hk_dihedral(nt, n1));
-                        if (n2)
-                            ang = fmax(ang, hk_dihedral(nt, n2));
-                        if (closing && has_side[n - 1])
-                            ang = fmax(ang, hk_dihedral(nt, side + 3 * (size_t)(n - 1)));
-                    }
-                    double area = wr[im] + wr[mk] + 0.5 * area2;
-                    if (ang < wa[ik] || (ang == wa[ik] && area < wr[ik])) {
-                        wa[ik] = ang;
-                        wr[ik] = area;
-                        om[ik] = (uint16_t)(m - i);
-                        hk_v3_copy(nrm + 3 * ik, nt);
+                if (!(enforce && !closing && hk_hf_edge_has(cx->edges, poly[i], poly[k]))) {
+                    const double *pi = pts + 3 * (size_t)i, *pk = pts + 3 * (size_t)k;
+                    double e1[3];
+                    hk_v3_sub(e1, pk, pi);
+                    const double *rowc = wc + (size_t)i * n, *rowr = wr + (size_t)i * n;
+                    const double *colc = wcT + (size_t)k * n, *colr = wrT + (size_t)k * n;
+                    const double *rown = nrm + 3 * (size_t)i * n, *coln = nrmT + 3 * (size_t)k * n;
+                    const double *s_i = has_side[i] ? side + 3 * (size_t)i : NULL;
+                    const double *s_close =
+                        closing && has_side[n - 1] ? side + 3 * (size_t)(n - 1) : NULL;
+                    /* the middle vertex first: a good early best lets the bound below
+                     * skip most of the others */
+                    uint32_t mid = i + gap / 2;
+                    for (uint32_t q = 0; q + 1 < gap; q++) {
+                        uint32_t m = q == 0 ? mid : i + q < mid ? i + q : i + q + 1;
+                        double c1 = rowc[m], c2 = colc[m];
+                        if (c1 == -INFINITY || c2 == -INFINITY)
+                            continue;
+                        double cv = c1 < c2 ? c1 : c2;
+                        if (cv < bc)
+                            continue; /* cannot beat the best even before its own angles */
+                        double e2[3], nt[3];
+                        hk_v3_sub(e2, pts + 3 * (size_t)m, pi);
+                        hk_v3_cross(nt, e1, e2);
+                        double len = hk_v3_len(nt);
+                        if (!(len > 1e-300)) {
+                            cv = -1;
+                        } else {
+                            hk_v3_scale(nt, nt, 1.0 / len);
+                            const double *n1 = m == i + 1 ? s_i : rown + 3 * (size_t)m;
+                            const double *n2 = k == m + 1 ? (has_side[m] ? side + 3 * (size_t)m
+                                                                         : NULL)
+                                                          : coln + 3 * (size_t)m;
+                            if (n1)
+                                cv = hk_min2(cv, hk_v3_dot(nt, n1));
+                            if (n2)
+                                cv = hk_min2(cv, hk_v3_dot(nt, n2));
+                            if (s_close)
+                                cv = hk_min2(cv, hk_v3_dot(nt, s_close));
+                            cv = cv < -1 ? -1 : cv;
+                        }
+                        double area = rowr[m] + colr[m] + 0.5 * len;
+                        if (cv > bc || (cv == bc && area < br)) {
+                            bc = cv;
+                            br = area;
+                            bm = m - i;
+                            if (len > 1e-300)
+                                hk_v3_copy(bn, nt);
+                            else
+                                hk_v3_set(bn, 0, 0, 0);
+                        }
                     }
                 }
+                wc[ik] = wcT[ki] = bc;
+                wr[ik] = wrT[ki] = br;
+                om[ik] = (uint16_t)bm;
+                hk_v3_copy(nrm + 3 * ik, bn);
+                hk_v3_copy(nrmT + 3 * ki, bn);
             }
         }
-        if (wa[n - 1] != INFINITY)
+        if (wc[n - 1] != -INFINITY)
             break;
         if (!enforce) {
             rc = -1;
@@ -202,9 +234,13 @@ static int hk_mwt_dp(hk_mwt_ctx *cx, const uint32_t *poly, const uint32_t *opp, 
     }
     rc = 0;
 done:
-    free(wa);
+    free(wc);
     free(wr);
+    free(wcT);
+    free(wrT);
     free(nrm);
+    free(nrmT);
+    free(pts);
     free(om);
     free(side);
     free(has_side);
@@ -518,13 +554,19 @@ static int hk_patch_link(hk_patch *p)
 /* ---- islands ----------------------------------------------------------------------------- */
 
 /* Removes open components smaller than fraction x the largest area; compacts the vertices. */
+/* When nothing is removed the output has the input's indices and *topo_out receives the topology
+ * already built (*topo_valid = 1), so the caller need not build it again. */
 static int hk_remove_islands(const hk_hf_mesh *in, double fraction, hk_hf_mesh *out,
-                             uint32_t *removed, uint32_t *removed_tris)
+                             uint32_t *removed, uint32_t *removed_tris, uint32_t **old_of_new,
+                             hk_mesh_topo *topo_out, int *topo_valid)
 {
+    *old_of_new = NULL;
     *removed = 0;
     *removed_tris = 0;
+    *topo_valid = 0;
     memset(out, 0, sizeof *out);
     hk_mesh_topo t;
+    int t_given = 0;
     if (hk_topo_build(&t, in->vertex_count, in->triangles, in->triangle_count, NULL))
         return -2;
     uint32_t *tc = malloc(((size_t)in->triangle_count + 1) * sizeof *tc);
@@ -588,6 +630,14 @@ static int hk_remove_islands(const hk_hf_mesh *in, double fraction, hk_hf_mesh *
                 memcpy(out->colors + 3 * (size_t)remap[v], in->colors + 3 * (size_t)v, 3);
         }
     out->vertex_count = nv;
+    *old_of_new = malloc(((size_t)nv + 1) * sizeof **old_of_new);
+    if (!*old_of_new) {
+        free(drop);
+        goto done;
+    }
+    for (uint32_t v = 0; v < in->vertex_count; v++)
+        if (remap[v] != HK_NONE)
+            (*old_of_new)[remap[v]] = v;
     uint32_t nt = 0;
     for (uint32_t f = 0; f < in->triangle_count; f++)
         if (!drop[tc[f]]) {
@@ -597,15 +647,24 @@ static int hk_remove_islands(const hk_hf_mesh *in, double fraction, hk_hf_mesh *
         }
     out->triangle_count = nt;
     free(drop);
+    if (*removed == 0 && nv == in->vertex_count) {
+        *topo_out = t;
+        *topo_valid = 1;
+        t_given = 1;
+    }
     rc = 0;
 done:
-    if (rc)
+    if (rc) {
         hk_hf_mesh_free(out);
+        free(*old_of_new);
+        *old_of_new = NULL;
+    }
     free(remap);
     free(cs);
     free(tc);
     hk_topo_loops_free(&loops);
-    hk_topo_free(&t);
+    if (!t_given)
+        hk_topo_free(&t);
     return rc;
 }
 
@@ -764,13 +823,15 @@ int hk_liepa_fill(const hk_hf_mesh *in0, const hk_liepa_opts *o, hk_hf_mesh *out
             return -1;
         }
     hk_hf_mesh in;
+    uint32_t *old_of_new = NULL;
+    hk_mesh_topo t;
+    int have_topo = 0;
     int rc = hk_remove_islands(in0, o->island_fraction, &in, &st->islands_removed,
-                               &st->island_triangles);
+                               &st->island_triangles, &old_of_new, &t, &have_topo);
     if (rc) {
         snprintf(err, errlen, "out of memory");
         return rc;
     }
-    hk_mesh_topo t;
     hk_topo_loops L = {0};
     hk_simple_loops S = {0};
     hk_vstore vs = {0};
@@ -779,9 +840,9 @@ int hk_liepa_fill(const hk_hf_mesh *in0, const hk_liepa_opts *o, hk_hf_mesh *out
     hk_patch P = {0};
     uint32_t *patch_id = NULL;
     uint8_t *freev = NULL;
-    int topo_ok = 0;
+    int topo_ok = have_topo;
     rc = -2;
-    if (hk_topo_build(&t, in.vertex_count, in.triangles, in.triangle_count, NULL))
+    if (!topo_ok && hk_topo_build(&t, in.vertex_count, in.triangles, in.triangle_count, NULL))
         goto done;
     topo_ok = 1;
     uint32_t open_loops = 0;
@@ -804,10 +865,16 @@ int hk_liepa_fill(const hk_hf_mesh *in0, const hk_liepa_opts *o, hk_hf_mesh *out
     memcpy(vs.pos, in.positions, 3 * (size_t)in.vertex_count * sizeof(double));
     for (size_t i = 0; in.colors && i < 3 * (size_t)in.vertex_count; i++)
         vs.col[i] = in.colors[i];
-    if (hk_u64map_init(&edges, (size_t)t.edge_count + 4096)) {
+    /* Chords and swaps only ever join two loop vertices, so the "existing edge" set needs
+     * just the edges between loop vertices (a few thousand, not the whole mesh's). */
+    uint8_t *on_loop = calloc((size_t)in.vertex_count + 1, 1);
+    if (!on_loop || hk_u64map_init(&edges, 2 * (size_t)S.len + 4096)) {
+        free(on_loop);
         free(deg);
         goto done;
     }
+    for (uint32_t k = 0; k < S.len; k++)
+        on_loop[S.v[k]] = 1;
     for (uint32_t e = 0; e < t.edge_count; e++) {
         uint32_t a = t.edge_v[2 * e], b = t.edge_v[2 * e + 1];
         double len = hk_v3_dist(vs.pos + 3 * (size_t)a, vs.pos + 3 * (size_t)b);
@@ -815,11 +882,13 @@ int hk_liepa_fill(const hk_hf_mesh *in0, const hk_liepa_opts *o, hk_hf_mesh *out
         vs.sigma[b] += len;
         deg[a]++;
         deg[b]++;
-        if (hk_hf_edge_put(&edges, a, b)) {
+        if (on_loop[a] && on_loop[b] && hk_hf_edge_put(&edges, a, b)) {
+            free(on_loop);
             free(deg);
             goto done;
         }
     }
+    free(on_loop);
     for (uint32_t v = 0; v < in.vertex_count; v++)
         if (deg[v])
             vs.sigma[v] /= deg[v];
@@ -835,7 +904,10 @@ int hk_liepa_fill(const hk_hf_mesh *in0, const hk_liepa_opts *o, hk_hf_mesh *out
     size_t pid_cap = 0;
     for (uint32_t l = 0; l < S.count; l++) {
         uint32_t a = S.offset[l], n = S.offset[l + 1] - a;
-        if (n > o->max_hole_edges ||
+        int masked = 0;
+        for (uint32_t k = 0; o->fill_mask && k < n && !masked; k++)
+            masked = !o->fill_mask[old_of_new[S.v[a + k]]];
+        if (masked || n > o->max_hole_edges ||
             (o->max_hole_diameter > 0 &&
              hk_loop_diameter(vs.pos, S.v + a, n) > o->max_hole_diameter)) {
             st->holes_left++;
@@ -868,7 +940,8 @@ int hk_liepa_fill(const hk_hf_mesh *in0, const hk_liepa_opts *o, hk_hf_mesh *out
         }
         /* new vertices of earlier patches are never corners of this one: no stale vtri */
         uint32_t cap_v = vs.count + 50u * n + 100000u;
-        if (hk_patch_refine(&P, &edges, &vs, o->density, cap_v)) {
+        int rr = hk_patch_refine(&P, &edges, &vs, o->density, cap_v);
+        if (rr) {
             free(ptb.v);
             goto done;
         }
@@ -903,8 +976,49 @@ int hk_liepa_fill(const hk_hf_mesh *in0, const hk_liepa_opts *o, hk_hf_mesh *out
     for (uint32_t v = in.vertex_count; v < vs.count; v++)
         freev[v] = 1;
     if (st->new_vertices && o->fairing != HK_FAIR_NONE) {
-        int fr = hk_fair_vertices(vs.pos, vs.count, tb.v, (uint32_t)tb.count, freev, o->fairing,
+        int fr = 0;
+        /* The cotangent weights come from the current geometry, at first the flat
+         * triangulation; re-solving with weights from the faired surface makes the result
+         * depend on its own shape rather than on the flat initial one. */
+        uint32_t iters = o->fair_iterations ? o->fair_iterations : 1;
+        if (o->weights == HK_WEIGHTS_UNIFORM)
+            iters = 1; /* the weights do not depend on the geometry */
+        /* Only the triangles within two rings of a new vertex enter the systems: hand those
+         * over once instead of the whole mesh on every solve. */
+        uint8_t *ring = calloc((size_t)vs.count + 1, 1);
+        uint32_t *sub = malloc((3 * (size_t)(tb.count - in.triangle_count) * 8 + 3) *
+                               sizeof *sub);
+        size_t ns = 0, subcap = 3 * (size_t)(tb.count - in.triangle_count) * 8 + 3;
+        if (!ring || !sub) {
+            free(ring);
+            free(sub);
+            goto done;
+        }
+        for (size_t f = in.triangle_count; f < tb.count; f++)
+            for (int k = 0; k < 3; k++)
+                ring[tb.v[3 * f + k]] = 1;
+        for (size_t f = 0; f < tb.count; f++) {
+            const uint32_t *tv = tb.v + 3 * f;
+            if (!(ring[tv[0]] | ring[tv[1]] | ring[tv[2]]))
+                continue;
+            if (ns + 3 > subcap) {
+                subcap *= 2;
+                uint32_t *g = realloc(sub, subcap * sizeof *g);
+                if (!g) {
+                    free(ring);
+                    free(sub);
+                    goto done;
+                }
+                sub = g;
+            }
+            memcpy(sub + ns, tv, 3 * sizeof *sub);
+            ns += 3;
+        }
+        free(ring);
+        for (uint32_t it = 0; it < iters && !fr; it++)
+            fr = hk_fair_vertices(vs.pos, vs.count, sub, (uint32_t)(ns / 3), freev, o->fairing,
                                   o->weights, err, errlen);
+        free(sub);
         if (fr) {
             rc = fr;
             if (fr == -2)
@@ -943,6 +1057,7 @@ done:
             snprintf(err, errlen, "out of memory");
     }
     free(freev);
+    free(old_of_new);
     free(patch_id);
     free(P.t);
     free(P.vtri);

@@ -65,8 +65,10 @@ static const hk_option_spec hk_liepa_opt[] = {
     HK_OPTION_ENUM("fairing", "biharmonic", "none|harmonic|biharmonic",
                    "fairing of the new vertices"),
     HK_OPTION_ENUM("weights", "cotangent", "uniform|cotangent", "Laplacian weights for fairing"),
-    HK_OPTION_INT("dp_max", "200", 8, 1500,
+    HK_OPTION_INT("dp_max", "800", 8, 1500,
                   "loops longer than this are cut by chords before the O(n^3) triangulation"),
+    HK_OPTION_INT("fair_iterations", "3", 1, 20,
+                  "fairing solves, each with cotangent weights from the previous result"),
     HK_OPTION_DOUBLE("island_fraction", "0.01", 0, 1,
                      "open components below this x the largest area are removed before filling"),
 };
@@ -88,6 +90,7 @@ static hk_status hk_liepa_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     o.weights = strcmp(host->opt_string(ctx, "weights"), "uniform") == 0 ? HK_WEIGHTS_UNIFORM
                                                                           : HK_WEIGHTS_COTANGENT;
     o.dp_max = (uint32_t)host->opt_int(ctx, "dp_max");
+    o.fair_iterations = (uint32_t)host->opt_int(ctx, "fair_iterations");
     o.island_fraction = host->opt_double(ctx, "island_fraction");
     if (host->progress(ctx, 0.0))
         return HK_ERR_CANCELLED;

@@ -69,6 +69,60 @@ static void test_sphere_caps_biharmonic(void **state)
     assert_true(eb < eh / 4);
 }
 
+/* A large cap (height 0.4, rim radius 0.8) and a small one: fill_mask leaves the loop with an
+ * unmasked vertex open; re-weighted fairing (fair_iterations 3) beats one solve (max radial
+ * error 0.070 -> 0.053 of the radius); two runs give bit-identical output. */
+static void test_mask_iterations_determinism(void **state)
+{
+    (void)state;
+    hk_hf_mesh m;
+    assert_int_equal(hf_icosphere(&m, 5, 1.0), 0);
+    const double up[3] = {0, 0.1, 1}, side[3] = {1, 0.3, -0.2};
+    hf_cut_cap(&m, up, 0.6);
+    hf_cut_cap(&m, side, 0.95);
+    hk_liepa_opts o;
+    hk_liepa_opts_default(&o);
+    hk_hf_mesh out, out2;
+    hk_liepa_stats st, st2;
+    char err[HK_HF_ERR_MAX];
+    /* mask: everything but the upper half, so only the side cap's loop is filled */
+    uint8_t *mask = malloc(m.vertex_count);
+    assert_non_null(mask);
+    for (uint32_t v = 0; v < m.vertex_count; v++)
+        mask[v] = m.positions[3 * v + 2] < 0.3;
+    o.fill_mask = mask;
+    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, err, sizeof err), 0);
+    assert_int_equal(st.holes_filled, 1);
+    assert_int_equal(st.holes_left, 1);
+    hk_closed_report r;
+    assert_int_equal(hk_hf_closed_check(&out, &r), 0);
+    assert_int_equal(r.boundary_loops, 1);
+    hk_hf_mesh_free(&out);
+    free(mask);
+    o.fill_mask = NULL;
+    o.fair_iterations = 1;
+    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, err, sizeof err), 0);
+    double e1 = hf_max_radial_error(&out, st.first_new_vertex, 1.0);
+    hk_hf_mesh_free(&out);
+    o.fair_iterations = 3;
+    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, err, sizeof err), 0);
+    assert_int_equal(hk_liepa_fill(&m, &o, &out2, NULL, &st2, err, sizeof err), 0);
+    double e3 = hf_max_radial_error(&out, st.first_new_vertex, 1.0);
+    print_message("large cap (%u boundary edges): 1 solve %.4f, 3 solves %.4f\n",
+                  st.max_patch_edges, e1, e3);
+    assert_closed_genus0(&out);
+    assert_int_equal(st.chord_splits, 0); /* under dp_max: one exact programme */
+    assert_true(e3 < 0.9 * e1); /* measured 0.070 -> 0.053 */
+    assert_true(e3 < 0.06);
+    assert_int_equal(out.vertex_count, out2.vertex_count);
+    assert_int_equal(out.triangle_count, out2.triangle_count);
+    assert_memory_equal(out.positions, out2.positions, 3 * sizeof(double) * out.vertex_count);
+    assert_memory_equal(out.triangles, out2.triangles, 3 * sizeof(uint32_t) * out.triangle_count);
+    hk_hf_mesh_free(&out);
+    hk_hf_mesh_free(&out2);
+    hk_hf_mesh_free(&m);
+}
+
 /* Holes touching at one vertex (a pinched loop through it), holes one edge apart, and a large
  * loop that needs chord splits: all closed into one genus-0 manifold. */
 static void test_pinched_and_adjacent(void **state)
@@ -267,6 +321,7 @@ int main(void)
         cmocka_unit_test(test_sparse_solver),
         cmocka_unit_test(test_sphere_caps_biharmonic),
         cmocka_unit_test(test_pinched_and_adjacent),
+        cmocka_unit_test(test_mask_iterations_determinism),
         cmocka_unit_test(test_bad_input),
         cmocka_unit_test(test_volumetric_watertight),
         cmocka_unit_test(test_harmonic_colour_monotone),
