@@ -4,7 +4,7 @@
  * non-manifold edges and duplicate faces. Prints a Markdown table.
  *
  * usage: bench_simplify [--runs N] [--samples N] [--target N] [--color-weight W]
- *                       [--boundary-weight W] [--no-lock] [scan.ply ...]
+ *                       [--boundary-weight W] [--no-lock] [--hash] [--qem-only] [scan.ply ...]
  * Without files it uses every bodies/<name>/scan.ply of the shared data. */
 #include "hk_io.h"
 #include "hk_measure.h"
@@ -67,8 +67,30 @@ static void print_row(const char *body, const row *r)
     fflush(stdout);
 }
 
+/* FNV-1a over the whole result, to check run-to-run (and change-to-change) identity. */
+static uint64_t fnv(uint64_t h, const void *p, size_t n)
+{
+    const unsigned char *b = p;
+    for (size_t i = 0; i < n; i++) {
+        h ^= b[i];
+        h *= 1099511628211ull;
+    }
+    return h;
+}
+
+static uint64_t result_hash(const hk_simplify_result *r)
+{
+    uint64_t h = 14695981039346656037ull;
+    h = fnv(h, r->positions, 3 * (size_t)r->vertex_count * sizeof(double));
+    if (r->colors)
+        h = fnv(h, r->colors, 3 * (size_t)r->vertex_count);
+    h = fnv(h, r->triangles, 3 * (size_t)r->triangle_count * sizeof(uint32_t));
+    h = fnv(h, r->source_vertex, (size_t)r->vertex_count * sizeof(uint32_t));
+    return h;
+}
+
 static int bench_file(const char *path, int runs, uint32_t samples, uint32_t target,
-                      const hk_qem_opts *qopts)
+                      const hk_qem_opts *qopts, int print_hash, int qem_only)
 {
     hk_io_diag diag = {{0}, NULL, NULL};
     hk_io_mesh io;
@@ -130,6 +152,17 @@ static int bench_file(const char *path, int runs, uint32_t samples, uint32_t tar
         double dt = now_s() - t0;
         q.time = dt < q.time ? dt : q.time;
     }
+    if (qem_only)
+        printf("%s qem time %.3f s (best of %d)\n", body, q.time, runs);
+    if (print_hash)
+        printf("%s qem output hash %016llx (%u vertices, %u triangles, %u collapses)\n", body,
+               (unsigned long long)result_hash(&res), res.vertex_count, res.triangle_count,
+               res.collapses);
+    if (qem_only) {
+        hk_simplify_result_free(&res);
+        hk_io_mesh_free(&io);
+        return 0;
+    }
     hk_mesh qm = {sizeof(hk_mesh), res.colors ? HK_MESH_COLORS : 0, res.vertex_count,
                   res.triangle_count, res.positions, NULL, res.colors, res.triangles};
     q.faces = res.triangle_count;
@@ -178,7 +211,7 @@ static int bench_file(const char *path, int runs, uint32_t samples, uint32_t tar
 
 int main(int argc, char **argv)
 {
-    int runs = 3;
+    int runs = 3, print_hash = 0, qem_only = 0;
     hk_qem_opts qo;
     hk_qem_opts_default(&qo);
     uint32_t samples = 200000, target = 50000;
@@ -197,6 +230,18 @@ int main(int argc, char **argv)
             qo.boundary_weight = atof(argv[++i]);
         else if (!strcmp(argv[i], "--no-lock"))
             qo.lock_boundary = 0;
+        else if (!strcmp(argv[i], "--hash"))
+            print_hash = 1;
+        else if (!strcmp(argv[i], "--qem-only"))
+            qem_only = print_hash = 1;
+        else if (!strcmp(argv[i], "--help")) {
+            printf("usage: bench_simplify [--runs N] [--samples N] [--target N] [--color-weight W]\n"
+                   "                      [--boundary-weight W] [--no-lock] [--hash] [--qem-only]\n"
+                   "                      [scan.ply ...]\n"
+                   "--hash prints a hash of the qem output; --qem-only runs only simplify.qem\n"
+                   "(no measuring, no meshoptimizer) and prints its time and hash.\n");
+            return 0;
+        }
         else if (nf < 64)
             files[nf++] = argv[i];
     }
@@ -240,7 +285,7 @@ int main(int argc, char **argv)
     printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
     int rc = 0;
     for (int i = 0; i < nf; i++)
-        if (bench_file(files[i], runs, samples, target, &qo))
+        if (bench_file(files[i], runs, samples, target, &qo, print_hash, qem_only))
             rc = 1;
     for (int i = 0; i < no; i++)
         free(owned[i]);

@@ -10,9 +10,14 @@
  *    touching any quadric. Only edges at the survivor change on a collapse: those are evaluated
  *    (about eight per collapse); a neighbour's key then follows exactly, from that one new cost
  *    or, when its cheapest edge went to the merged pair, from a walk over its stored costs;
- *  - an indexed 4-ary heap over vertices holds each vertex's cheapest edge, with exact keys.
- * Determinism: ties in the heap go to the lower vertex index, ties between edges to the lower
- * neighbour index; nothing depends on addresses or hashing. */
+ *  - an indexed 4-ary heap over vertices holds each vertex's cheapest edge, with exact keys;
+ *  - the work runs on a renumbered copy: vertices along a Z-order curve, triangles by their
+ *    lowest vertex, so neighbours share cache lines and pages (2 MB pages were measured again:
+ *    faster loop but occasional allocation stalls, no net gain for one run; not used).
+ * Determinism: ties in the heap go to the lower input vertex index, ties between edges to the
+ * lower input neighbour index, quadrics are summed in input triangle order and the output is
+ * in input order, so the renumbering changes no bit of the result; nothing depends on
+ * addresses or hashing. */
 #include "hk_simplify.h"
 
 #include <float.h>
@@ -37,7 +42,6 @@ enum {
     VF_LOCKED = 1u << 2,   /* may absorb a neighbour but never moves or disappears */
     VF_DEAD = 1u << 3,
     VF_MOVED = 1u << 4, /* position/colour no longer the input's */
-    VF_STALE = 1u << 5, /* key is a lower bound: its cheapest edge changed; re-read on pop */
 };
 
 /* Minimum cosine between a triangle's normal before and after a collapse (about 84 degrees). */
@@ -71,7 +75,7 @@ typedef struct vert {
     double pos[3]; /* normalised */
     double key;    /* cost of the edge to best, INFINITY when not in the heap */
     uint32_t best; /* cheapest neighbour, or NONE */
-    uint32_t hpos; /* heap slot, or NONE */
+    uint32_t orig; /* input index: every tie-break uses it, so the renumbering changes nothing */
     uint32_t mark;
     uint32_t first; /* first corner of the triangle list */
     uint32_t flag;
@@ -101,6 +105,8 @@ typedef struct qem {
     uint32_t stamp;
     uint64_t *heap; /* heap_mem + 3, see heap_pack */
     uint64_t *heap_mem;
+    uint32_t *hpos; /* heap slot by input vertex index, or NONE */
+    uint32_t *o2n;  /* input vertex index -> working index */
     uint32_t hn;
     scratch ring; /* ring of the survivor */
     hk_qem_opts o;
@@ -109,7 +115,7 @@ typedef struct qem {
     double worst;    /* largest error done, normalised squared */
     uint32_t collapses;
 #ifdef HK_QEM_STATS /* -DHK_QEM_STATS prints work counters to stderr, for tuning */
-    uint64_t n_cost, n_reject, n_pop, n_stale;
+    uint64_t n_cost, n_reject, n_pop, n_rekey;
 #endif
 } qem;
 
@@ -130,6 +136,7 @@ static void *line_alloc(size_t bytes)
     size_t n = (bytes + 63) / 64 * 64;
     return aligned_alloc(64, n ? n : 64);
 }
+
 
 void hk_simplify_result_free(hk_simplify_result *r)
 {
@@ -156,14 +163,16 @@ void hk_qem_opts_default(hk_qem_opts *o)
 
 /* ---- heap ---------------------------------------------------------------------------------- */
 /* Heap entries pack the cost, rounded to float (whose bit pattern orders like the value for
- * non-negative numbers), above the vertex index: one integer compare orders by cost and breaks
- * ties by the lower vertex. The exact double key stays in vx[v].key. */
-static inline uint64_t heap_pack(double key, uint32_t v)
+ * non-negative numbers), above the vertex's INPUT index: one integer compare orders by cost and
+ * breaks ties by the lower input vertex, so the spatial renumbering changes no decision. The
+ * exact double key stays in vx[v].key. Slots are kept in their own array, indexed by input
+ * index, so sifting touches only the heap and that array (a few MB), never a vertex record. */
+static inline uint64_t heap_pack(double key, uint32_t orig)
 {
     float f = (float)key;
     uint32_t bits;
     memcpy(&bits, &f, sizeof(bits));
-    return (uint64_t)bits << 32 | v;
+    return (uint64_t)bits << 32 | orig;
 }
 
 /* A 4-ary heap: half the depth of a binary one, and the four children of a node share half a
@@ -171,23 +180,25 @@ static inline uint64_t heap_pack(double key, uint32_t v)
 static void heap_up(qem *s, uint32_t i)
 {
     uint64_t it = s->heap[i];
+    uint32_t *hp = s->hpos;
     while (i > 0) {
         uint32_t p = (i - 1) / 4;
         if (it >= s->heap[p])
             break;
         s->heap[i] = s->heap[p];
-        s->vx[(uint32_t)s->heap[i]].hpos = i;
+        hp[(uint32_t)s->heap[i]] = i;
         i = p;
     }
     s->heap[i] = it;
-    s->vx[(uint32_t)it].hpos = i;
+    hp[(uint32_t)it] = i;
 }
 
 static void heap_down(qem *s, uint32_t i)
 {
     uint64_t it = s->heap[i];
     uint32_t n = s->hn;
-    const uint64_t *h = s->heap;
+    uint64_t *h = s->heap;
+    uint32_t *hp = s->hpos;
     for (;;) {
         uint32_t l = 4 * i + 1;
         if (l >= n)
@@ -209,27 +220,28 @@ static void heap_down(qem *s, uint32_t i)
         }
         if (mk >= it)
             break;
-        s->heap[i] = mk;
-        s->vx[(uint32_t)mk].hpos = i;
+        h[i] = mk;
+        hp[(uint32_t)mk] = i;
         i = m;
     }
-    s->heap[i] = it;
-    s->vx[(uint32_t)it].hpos = i;
+    h[i] = it;
+    hp[(uint32_t)it] = i;
 }
 
 static void heap_remove(qem *s, uint32_t v)
 {
-    uint32_t i = s->vx[v].hpos;
+    uint32_t o = s->vx[v].orig;
+    uint32_t i = s->hpos[o];
     if (i == NONE)
         return;
-    s->vx[v].hpos = NONE;
+    s->hpos[o] = NONE;
     s->vx[v].key = INFINITY;
     s->hn--;
     if (i == s->hn)
         return;
     uint64_t last = s->heap[s->hn];
     s->heap[i] = last;
-    s->vx[(uint32_t)last].hpos = i;
+    s->hpos[(uint32_t)last] = i;
     if (i > 0 && last < s->heap[(i - 1) / 4])
         heap_up(s, i);
     else
@@ -244,12 +256,13 @@ static void heap_set(qem *s, uint32_t v, double key)
         return;
     }
     s->vx[v].key = key;
-    uint64_t k = heap_pack(key, v);
-    uint32_t i = s->vx[v].hpos;
+    uint32_t o = s->vx[v].orig;
+    uint64_t k = heap_pack(key, o);
+    uint32_t i = s->hpos[o];
     if (i == NONE) {
         i = s->hn++;
         s->heap[i] = k;
-        s->vx[v].hpos = i;
+        s->hpos[o] = i;
         heap_up(s, i);
         return;
     }
@@ -260,8 +273,6 @@ static void heap_set(qem *s, uint32_t v, double key)
     else if (k > old)
         heap_down(s, i);
 }
-
-static inline double heap_key(const qem *s, uint32_t v) { return s->vx[v].key; }
 
 /* ---- scratch --------------------------------------------------------------------------------- */
 static int scratch_push(scratch *sc, uint32_t v, double cost)
@@ -561,12 +572,14 @@ static void add_boundary_plane(qem *s, uint32_t t, uint32_t a, uint32_t b)
  * later re-evaluation give bit-identical values (the segment fallback is not symmetric). */
 static inline double edge_cost_sym(const qem *s, uint32_t a, uint32_t b, double p[3])
 {
-    return a < b ? edge_cost(s, a, b, p) : edge_cost(s, b, a, p);
+    return s->vx[a].orig < s->vx[b].orig ? edge_cost(s, a, b, p) : edge_cost(s, b, a, p);
 }
 
-static inline int better(double c, uint32_t w, double bc, uint32_t bw)
+/* Orders edges by cost, then by the input index of the far end (w, bw are working indices;
+ * bw may be NONE). The index is read only on an exact tie. */
+static inline int better(const qem *s, double c, uint32_t w, double bc, uint32_t bw)
 {
-    return c < bc || (c == bc && w < bw);
+    return c < bc || (c == bc && (bw == NONE || s->vx[w].orig < s->vx[bw].orig));
 }
 
 /* Cheapest stored edge of v (its fan holds every edge of v: v->next at the corner, prev->v two
@@ -579,11 +592,11 @@ static double vertex_min(qem *s, uint32_t v)
     {
         const tri *t = &s->tx[c / 3];
         uint32_t k = c % 3, k1 = k == 2 ? 0 : k + 1, k2 = k == 0 ? 2 : k - 1;
-        if (better(t->cost[k], t->v[k1], bc, bw)) {
+        if (better(s, t->cost[k], t->v[k1], bc, bw)) {
             bc = t->cost[k];
             bw = t->v[k1];
         }
-        if (better(t->cost[k2], t->v[k2], bc, bw)) {
+        if (better(s, t->cost[k2], t->v[k2], bc, bw)) {
             bc = t->cost[k2];
             bw = t->v[k2];
         }
@@ -718,14 +731,20 @@ static int flips_ok(qem *s, uint32_t x, uint32_t y, const double p[3])
         if (!(l1 > 0.0))
             return 0;
         double dot = n0[0] * n1[0] + n0[1] * n1[1] + n0[2] * n1[2];
-        if (l0 > 0.0 && dot < QEM_MIN_COS * sqrt(l0 * l1))
+        /* Squared tests with a 1% margin settle nearly every triangle without a square root
+         * or a division; only doubtful ones take the exact test, so no decision changes. */
+        if (l0 > 0.0 && !(dot > 0.0 && dot * dot >= 1.01 * QEM_MIN_COS * QEM_MIN_COS * (l0 * l1)) &&
+            dot < QEM_MIN_COS * sqrt(l0 * l1))
             return 0;
         /* quality 2*sqrt(3)*|n| / sum of squared edges */
         double ab2 = ab[0] * ab[0] + ab[1] * ab[1] + ab[2] * ab[2];
         double e1 = ap[0] * ap[0] + ap[1] * ap[1] + ap[2] * ap[2];
         double bp2 = (p[0] - b[0]) * (p[0] - b[0]) + (p[1] - b[1]) * (p[1] - b[1]) +
                      (p[2] - b[2]) * (p[2] - b[2]);
-        double q1 = 3.4641016151377544 * sqrt(l1) / (ab2 + e1 + bp2);
+        double sum1 = ab2 + e1 + bp2;
+        if (12.0 * l1 >= 1.01 * QEM_MIN_QUALITY * QEM_MIN_QUALITY * (sum1 * sum1))
+            continue;
+        double q1 = 3.4641016151377544 * sqrt(l1) / sum1;
         if (q1 < QEM_MIN_QUALITY) {
             double e0 = ao[0] * ao[0] + ao[1] * ao[1] + ao[2] * ao[2];
             double bo2 = (o[0] - b[0]) * (o[0] - b[0]) + (o[1] - b[1]) * (o[1] - b[1]) +
@@ -759,7 +778,6 @@ static int collapse_ok(qem *s, uint32_t x, uint32_t y, double p[3], double *cost
 /* Re-keys v from its stored edge costs. */
 static void rekey(qem *s, uint32_t v)
 {
-    s->vx[v].flag &= ~(uint32_t)VF_STALE;
     heap_set(s, v, vertex_min(s, v));
 }
 
@@ -813,12 +831,11 @@ static uint32_t collapse(qem *s, uint32_t x, uint32_t y, const double p[3], doub
     double bc = INFINITY;
     uint32_t bw = NONE;
     for (uint32_t i = 0; i < s->ring.n; i++)
-        if (better(s->ring.cost[i], s->ring.v[i], bc, bw)) {
+        if (better(s, s->ring.cost[i], s->ring.v[i], bc, bw)) {
             bc = s->ring.cost[i];
             bw = s->ring.v[i];
         }
     s->vx[u].best = bc < INFINITY ? bw : NONE;
-    s->vx[u].flag &= ~(uint32_t)VF_STALE;
     heap_set(s, u, bc);
     for (uint32_t i = 0; i < s->ring.n; i++) {
         uint32_t w = s->ring.v[i];
@@ -826,22 +843,24 @@ static uint32_t collapse(qem *s, uint32_t x, uint32_t y, const double p[3], doub
             continue;
         uint32_t bw2 = s->vx[w].best;
         double cw = s->ring.cost[i];
-        if ((s->vx[w].flag & VF_STALE) || bw2 == u || bw2 == v) {
-            /* Its cheapest edge changed (or had already). Its other edges cost at least its key,
-             * so a new edge no dearer than that is the cheapest; otherwise the key stays as a
-             * lower bound (collapse costs do not fall) and its stored costs are read once when
-             * it is popped, however many collapses happen around it meanwhile. */
+        if (bw2 == u || bw2 == v) {
+            /* Its cheapest edge changed. Its other edges cost at least its key, so a new edge no
+             * dearer than that is the cheapest; otherwise its fan is read again now, while its
+             * triangles are still in cache next to u's (cheaper than a lazy lower-bound key
+             * re-read when popped, measured: the fan walk then misses the cache). */
             if (cw <= s->vx[w].key) {
                 s->vx[w].best = u;
-                s->vx[w].flag &= ~(uint32_t)VF_STALE;
                 heap_set(s, w, cw);
             } else {
-                s->vx[w].flag |= VF_STALE;
+                rekey(s, w);
+#ifdef HK_QEM_STATS
+                s->n_rekey++;
+#endif
             }
             continue;
         }
         /* Its other edges are unchanged: the new edge to u can only lower its key. */
-        if (bw2 == NONE ? cw < INFINITY : better(cw, u, s->vx[w].key, bw2)) {
+        if (bw2 == NONE ? cw < INFINITY : better(s, cw, u, s->vx[w].key, bw2)) {
             s->vx[w].best = u;
             heap_set(s, w, cw);
         }
@@ -987,8 +1006,83 @@ static void qem_free(qem *s)
     free(s->attr);
     free(s->q);
     free(s->heap_mem);
+    free(s->hpos);
+    free(s->o2n);
     free(s->ring.v);
     free(s->ring.cost);
+}
+
+/* ---- spatial order ------------------------------------------------------------------------- */
+/* The collapses run in cost order, i.e. all over the mesh; numbering vertices along a Z-order
+ * curve and triangles by their first vertex puts a vertex's fan, its neighbours and their
+ * quadrics on nearby cache lines and pages. */
+static uint64_t spread3(uint32_t x)
+{
+    uint64_t v = x & 0x1fffffu;
+    v = (v | v << 32) & 0x1f00000000ffffull;
+    v = (v | v << 16) & 0x1f0000ff0000ffull;
+    v = (v | v << 8) & 0x100f00f00f00f00full;
+    v = (v | v << 4) & 0x10c30c30c30c30c3ull;
+    v = (v | v << 2) & 0x1249249249249249ull;
+    return v;
+}
+
+/* n2o[new] = input index, in Morton order of the quantised positions; equal codes keep input
+ * order (stable LSD radix sort), so the order is a function of the input alone. */
+static int morton_order(const double *pos, uint32_t nv, const double lo[3], const double hi[3],
+                        uint32_t *n2o)
+{
+    uint64_t *code = malloc((nv ? nv : 1) * sizeof(uint64_t));
+    uint64_t *code2 = malloc((nv ? nv : 1) * sizeof(uint64_t));
+    uint32_t *tmp = malloc((nv ? nv : 1) * sizeof(uint32_t));
+    uint32_t *cnt = malloc(65536 * sizeof(uint32_t));
+    if (!code || !code2 || !tmp || !cnt) {
+        free(code);
+        free(code2);
+        free(tmp);
+        free(cnt);
+        return -1;
+    }
+    double sc[3];
+    for (int k = 0; k < 3; k++)
+        sc[k] = hi[k] > lo[k] ? 2097151.0 / (hi[k] - lo[k]) : 0.0;
+    for (uint32_t i = 0; i < nv; i++) {
+        uint32_t qv[3];
+        for (int k = 0; k < 3; k++) {
+            double x = (pos[3 * (size_t)i + k] - lo[k]) * sc[k];
+            x = x < 0.0 ? 0.0 : (x > 2097151.0 ? 2097151.0 : x);
+            qv[k] = (uint32_t)x;
+        }
+        code[i] = spread3(qv[0]) | spread3(qv[1]) << 1 | spread3(qv[2]) << 2;
+        n2o[i] = i;
+    }
+    for (int pass = 0; pass < 4; pass++) {
+        int sh = 16 * pass;
+        memset(cnt, 0, 65536 * sizeof(uint32_t));
+        for (uint32_t i = 0; i < nv; i++)
+            cnt[(code[i] >> sh) & 0xffffu]++;
+        uint32_t sum = 0;
+        for (uint32_t d = 0; d < 65536; d++) {
+            uint32_t c = cnt[d];
+            cnt[d] = sum;
+            sum += c;
+        }
+        for (uint32_t i = 0; i < nv; i++) {
+            uint32_t d = (uint32_t)((code[i] >> sh) & 0xffffu);
+            uint32_t j = cnt[d]++;
+            code2[j] = code[i];
+            tmp[j] = n2o[i];
+        }
+        uint64_t *sw = code;
+        code = code2;
+        code2 = sw;
+        memcpy(n2o, tmp, nv * sizeof(uint32_t));
+    }
+    free(code);
+    free(code2);
+    free(tmp);
+    free(cnt);
+    return 0;
 }
 
 int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t vertex_count,
@@ -1039,7 +1133,14 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
     /* C11 aligned_alloc wants a size that is a multiple of the alignment. */
     s.heap_mem = aligned_alloc(64, (((nv ? nv : 1) + 4) * sizeof(uint64_t) + 63) / 64 * 64);
     s.heap = s.heap_mem ? s.heap_mem + 3 : NULL;
-    if (!s.vx || !s.tx || !s.attr || !s.q || !s.heap) {
+    s.hpos = malloc((nv ? nv : 1) * sizeof(uint32_t));
+    s.o2n = malloc((nv ? nv : 1) * sizeof(uint32_t));
+    /* Triangle numbering: to2n[input] = working index; tn2o the inverse. */
+    uint32_t *to2n = malloc((nt ? nt : 1) * sizeof(uint32_t));
+    uint32_t *tn2o = malloc(((nt > nv ? nt : nv) + 1) * sizeof(uint32_t));
+    if (!s.vx || !s.tx || !s.attr || !s.q || !s.heap || !s.hpos || !s.o2n || !to2n || !tn2o) {
+        free(to2n);
+        free(tn2o);
         qem_free(&s);
         set_err(err, err_size, "simplify.qem: out of memory for %u vertices", vertex_count);
         return -2;
@@ -1047,11 +1148,6 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
     memset(s.q, 0, (nv ? nv : 1) * sizeof(quadric));
     memset(s.vx, 0, (nv ? nv : 1) * sizeof(vert));
     memset(s.tx, 0, (nt ? nt : 1) * sizeof(tri));
-    for (size_t t = 0; t < nt; t++)
-        for (int k = 0; k < 3; k++) {
-            s.tx[t].v[k] = triangles[3 * t + k];
-            s.tx[t].cost[k] = INFINITY;
-        }
 
     /* Normalise: centre of the bounding box, unit = mean edge length. */
     double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
@@ -1063,13 +1159,47 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
         }
     for (int k = 0; k < 3; k++)
         s.center[k] = nv ? 0.5 * (lo[k] + hi[k]) : 0.0;
+
+    /* Working numbering: vertices in Z-order, triangles by their lowest working vertex (input
+     * order within), corners unchanged. tn2o doubles as the vertex order here. */
+    if (morton_order(positions, s.nv, lo, hi, tn2o)) {
+        free(to2n);
+        free(tn2o);
+        qem_free(&s);
+        set_err(err, err_size, "simplify.qem: out of memory");
+        return -2;
+    }
+    for (uint32_t i = 0; i < s.nv; i++) {
+        s.vx[i].orig = tn2o[i];
+        s.o2n[tn2o[i]] = i;
+    }
+    memset(tn2o, 0, (nv + 1) * sizeof(uint32_t));
+    for (size_t t = 0; t < nt; t++) {
+        const uint32_t *tv = triangles + 3 * t;
+        uint32_t a = s.o2n[tv[0]], b = s.o2n[tv[1]], c = s.o2n[tv[2]];
+        uint32_t m = a < b ? a : b;
+        m = m < c ? m : c;
+        to2n[t] = m; /* the bucket, for now */
+        tn2o[m + 1]++;
+    }
+    for (size_t i = 0; i < nv; i++)
+        tn2o[i + 1] += tn2o[i];
+    for (size_t t = 0; t < nt; t++)
+        to2n[t] = tn2o[to2n[t]]++;
+    for (size_t t = 0; t < nt; t++)
+        for (int k = 0; k < 3; k++) {
+            s.tx[to2n[t]].v[k] = s.o2n[triangles[3 * t + k]];
+            s.tx[to2n[t]].cost[k] = INFINITY;
+        }
+    free(tn2o);
+
     double esum = 0.0;
     size_t ecount = 0;
     s.alive_faces = 0;
     for (size_t t = 0; t < nt; t++) {
-        const uint32_t *v = s.tx[t].v;
+        const uint32_t *v = triangles + 3 * t;
         if (v[0] == v[1] || v[1] == v[2] || v[0] == v[2]) {
-            s.tx[t].dead = 1;
+            s.tx[to2n[t]].dead = 1;
             continue;
         }
         s.alive_faces++;
@@ -1083,14 +1213,19 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
     }
     s.scale = ecount && esum > 0.0 ? esum / (double)ecount : 1.0;
     double inv = 1.0 / s.scale;
-    for (size_t i = 0; i < nv; i++)
+    for (size_t i = 0; i < nv; i++) {
+        size_t o = s.vx[i].orig;
         for (int k = 0; k < 3; k++)
-            s.vx[i].pos[k] = (positions[3 * i + k] - s.center[k]) * inv;
+            s.vx[i].pos[k] = (positions[3 * o + k] - s.center[k]) * inv;
+    }
     /* A zero weight would lose the colours entirely; a tiny one keeps them solvable. */
     s.weight = opts->color_weight > 1e-6 ? opts->color_weight : 1e-6;
     if (colors)
-        for (size_t i = 0; i < 3 * nv; i++)
-            s.attr[i] = (float)(colors[i] / 255.0 * s.weight);
+        for (size_t i = 0; i < nv; i++) {
+            size_t o = s.vx[i].orig;
+            for (int k = 0; k < 3; k++)
+                s.attr[3 * i + k] = (float)(colors[3 * o + k] / 255.0 * s.weight);
+        }
     s.max_err2 = opts->max_error > 0.0 ? (opts->max_error * inv) * (opts->max_error * inv) : 0.0;
 
     /* Corner lists in ascending corner order. */
@@ -1109,16 +1244,20 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
     int rc = classify(&s);
     QSTAT_T(t_class);
     if (rc) {
+        free(to2n);
         qem_free(&s);
         set_err(err, err_size, "simplify.qem: out of memory");
         return rc;
     }
+    /* Quadrics are sums: add them in input triangle order so every bit matches the input
+     * numbering's. */
     for (size_t t = 0; t < nt; t++)
-        if (!s.tx[t].dead)
-            add_face_quadric(&s, (uint32_t)t);
+        if (!s.tx[to2n[t]].dead)
+            add_face_quadric(&s, to2n[t]);
     if (opts->boundary_weight > 0.0) {
         /* A directed edge a->b is on the boundary when no triangle of b runs b->a. */
-        for (size_t t = 0; t < nt; t++) {
+        for (size_t ti = 0; ti < nt; ti++) {
+            uint32_t t = to2n[ti];
             if (s.tx[t].dead)
                 continue;
             const uint32_t *v = s.tx[t].v;
@@ -1133,21 +1272,23 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
                         twin = 1;
                 }
                 if (!twin)
-                    add_boundary_plane(&s, (uint32_t)t, a, b);
+                    add_boundary_plane(&s, t, a, b);
             }
         }
     }
 
     QSTAT_T(t_quad);
-    /* Initial costs: every edge once, from its lower vertex, whose fan holds both triangles of
-     * the edge; by the time v is reached all its edges are stored, so its key follows. */
+    /* Initial costs: every edge once, from its lower working vertex, whose fan holds both
+     * triangles of the edge; by the time v is reached all its edges are stored, so its key
+     * follows. */
     for (size_t i = 0; i < nv; i++) {
         s.vx[i].best = NONE;
-        s.vx[i].hpos = NONE;
         s.vx[i].key = INFINITY;
+        s.hpos[i] = NONE;
     }
     double *key = malloc((nv ? nv : 1) * sizeof(double));
     if (!key) {
+        free(to2n);
         qem_free(&s);
         set_err(err, err_size, "simplify.qem: out of memory");
         return -2;
@@ -1169,8 +1310,9 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
                 if (s.vx[w].mark != st) {
                     s.vx[w].mark = st;
                     s.vx[w].slot = s.ring.n;
-                    if (scratch_push(&s.ring, w, edge_cost(&s, v, w, p))) {
+                    if (scratch_push(&s.ring, w, edge_cost_sym(&s, v, w, p))) {
                         free(key);
+                        free(to2n);
                         qem_free(&s);
                         set_err(err, err_size, "simplify.qem: out of memory");
                         return -2;
@@ -1185,8 +1327,8 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
     for (uint32_t v = 0; v < s.nv; v++)
         if (key[v] < INFINITY) {
             s.vx[v].key = key[v];
-            s.heap[s.hn] = heap_pack(key[v], v);
-            s.vx[v].hpos = s.hn++;
+            s.heap[s.hn] = heap_pack(key[v], s.vx[v].orig);
+            s.hpos[s.vx[v].orig] = s.hn++;
         }
     free(key);
     if (s.hn > 1)
@@ -1199,17 +1341,10 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
         target = (uint32_t)floor(opts->ratio * (double)s.alive_faces + 0.5);
 
     while (s.alive_faces > target && s.hn > 0) {
-        uint32_t x = (uint32_t)s.heap[0];
+        uint32_t x = s.o2n[(uint32_t)s.heap[0]];
 #ifdef HK_QEM_STATS
         s.n_pop++;
 #endif
-        if (s.vx[x].flag & VF_STALE) {
-#ifdef HK_QEM_STATS
-            s.n_stale++;
-#endif
-            rekey(&s, x);
-            continue;
-        }
         uint32_t y = s.vx[x].best;
         double p[3], cost;
         if (y == NONE) { /* cannot happen with exact keys; kept as a guard */
@@ -1230,6 +1365,7 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
     }
     QSTAT_T(t_loop);
     if (rc) {
+        free(to2n);
         qem_free(&s);
         set_err(err, err_size, "simplify.qem: out of memory");
         return rc;
@@ -1238,6 +1374,7 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
     /* Compact: live vertices in input order, live triangles in input order. */
     uint32_t *remap = malloc((nv ? nv : 1) * sizeof(uint32_t));
     if (!remap) {
+        free(to2n);
         qem_free(&s);
         set_err(err, err_size, "simplify.qem: out of memory");
         return -2;
@@ -1249,7 +1386,7 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
         if (!s.tx[t].dead) {
             nfo++;
             for (int k = 0; k < 3; k++)
-                remap[s.tx[t].v[k]] = 0;
+                remap[s.vx[s.tx[t].v[k]].orig] = 0;
         }
     uint32_t nvo = 0;
     for (size_t i = 0; i < nv; i++)
@@ -1262,6 +1399,7 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
     if (!out->positions || !out->triangles || !out->source_vertex || (colors && !out->colors)) {
         hk_simplify_result_free(out);
         free(remap);
+        free(to2n);
         qem_free(&s);
         set_err(err, err_size, "simplify.qem: out of memory");
         return -2;
@@ -1270,32 +1408,36 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
         uint32_t o = remap[i];
         if (o == NONE)
             continue;
+        const vert *vi = &s.vx[s.o2n[i]];
+        const float *ai = s.attr + 3 * (size_t)s.o2n[i];
         out->source_vertex[o] = (uint32_t)i;
-        int moved = (s.vx[i].flag & VF_MOVED) != 0;
+        int moved = (vi->flag & VF_MOVED) != 0;
         for (int k = 0; k < 3; k++)
             out->positions[3 * (size_t)o + k] =
-                moved ? s.vx[i].pos[k] * s.scale + s.center[k] : positions[3 * i + k];
+                moved ? vi->pos[k] * s.scale + s.center[k] : positions[3 * i + k];
         if (colors)
             for (int k = 0; k < 3; k++) {
                 if (!moved) {
                     out->colors[3 * (size_t)o + k] = colors[3 * i + k];
                     continue;
                 }
-                double c = s.attr[3 * i + k] / s.weight * 255.0;
+                double c = ai[k] / s.weight * 255.0;
                 c = c < 0.0 ? 0.0 : (c > 255.0 ? 255.0 : c);
                 out->colors[3 * (size_t)o + k] = (uint8_t)(c + 0.5);
             }
     }
     uint32_t j = 0;
-    for (size_t t = 0; t < nt; t++)
-        if (!s.tx[t].dead) {
+    for (size_t ti = 0; ti < nt; ti++) {
+        const tri *t = &s.tx[to2n[ti]];
+        if (!t->dead) {
             for (int k = 0; k < 3; k++)
-                out->triangles[3 * (size_t)j + k] = remap[s.tx[t].v[k]];
+                out->triangles[3 * (size_t)j + k] = remap[s.vx[t->v[k]].orig];
             j++;
         }
+    }
 #ifdef HK_QEM_STATS
-    fprintf(stderr, "qem: pops %llu stale %llu rejects %llu costs %llu collapses %u\n",
-            (unsigned long long)s.n_pop, (unsigned long long)s.n_stale,
+    fprintf(stderr, "qem: pops %llu rekeys %llu rejects %llu costs %llu collapses %u\n",
+            (unsigned long long)s.n_pop, (unsigned long long)s.n_rekey,
             (unsigned long long)s.n_reject, (unsigned long long)s.n_cost, s.collapses);
     fprintf(stderr, "qem: time init %.3f classify %.3f quadrics %.3f keys %.3f loop %.3f out %.3f\n",
             t_lists - t_start, t_class - t_lists, t_quad - t_class, t_keys - t_quad,
@@ -1306,6 +1448,7 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
     out->max_error = sqrt(s.worst) * s.scale;
     out->collapses = s.collapses;
     free(remap);
+    free(to2n);
     qem_free(&s);
     return 0;
 }

@@ -229,6 +229,42 @@ static void test_deterministic(void **state)
     stm_free(&m);
 }
 
+/* The core works on a spatially renumbered copy; the result must come back in input order
+ * (vertices by ascending source vertex, boundary vertices at their exact input positions) and
+ * every triangle must use live, distinct vertices. */
+static void test_output_in_input_order(void **state)
+{
+    (void)state;
+    stm_mesh m = holey_mesh();
+    hk_qem_opts o;
+    hk_qem_opts_default(&o);
+    o.target_faces = 2000;
+    hk_simplify_result r;
+    char err[256];
+    assert_int_equal(hk_qem_simplify(m.pos, m.col, m.nv, m.tri, m.nt, &o, &r, err, sizeof(err)), 0);
+    assert_true(r.triangle_count <= 2000 && r.triangle_count > 1500);
+    for (uint32_t i = 1; i < r.vertex_count; i++)
+        assert_true(r.source_vertex[i - 1] < r.source_vertex[i]);
+    stt_boundary bi;
+    assert_int_equal(stt_boundary_get(m.pos, m.nv, m.tri, m.nt, &bi), 0);
+    uint32_t same = 0;
+    for (uint32_t i = 0; i < r.vertex_count; i++) {
+        const double *p = r.positions + 3 * (size_t)i, *q = m.pos + 3 * (size_t)r.source_vertex[i];
+        if (p[0] == q[0] && p[1] == q[1] && p[2] == q[2])
+            same++;
+    }
+    /* Locked boundary vertices never move, so at least those sit at their source position. */
+    assert_true(same >= bi.count);
+    for (uint32_t t = 0; t < r.triangle_count; t++) {
+        const uint32_t *v = r.triangles + 3 * (size_t)t;
+        assert_true(v[0] < r.vertex_count && v[1] < r.vertex_count && v[2] < r.vertex_count);
+        assert_true(v[0] != v[1] && v[1] != v[2] && v[0] != v[2]);
+    }
+    stt_boundary_free(&bi);
+    hk_simplify_result_free(&r);
+    stm_free(&m);
+}
+
 static void test_max_error_stops(void **state)
 {
     (void)state;
@@ -275,7 +311,7 @@ int main(void)
         cmocka_unit_test(test_sphere_radius),      cmocka_unit_test(test_plane_stays_planar),
         cmocka_unit_test(test_color_edge_sharp),   cmocka_unit_test(test_holes_and_topology),
         cmocka_unit_test(test_deterministic),      cmocka_unit_test(test_max_error_stops),
-        cmocka_unit_test(test_bad_input),
+        cmocka_unit_test(test_bad_input),          cmocka_unit_test(test_output_in_input_order),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
