@@ -4,7 +4,8 @@
  * non-manifold edges and duplicate faces. Prints a Markdown table.
  *
  * usage: bench_simplify [--runs N] [--samples N] [--target N] [--color-weight W]
- *                       [--boundary-weight W] [--no-lock] [--hash] [--qem-only] [scan.ply ...]
+ *                       [--boundary-weight W] [--no-lock] [--hash] [--qem-only]
+ *                       [--strategy greedy|passes|both] [scan.ply ...]
  * Without files it uses every bodies/<name>/scan.ply of the shared data. */
 #include "hk_io.h"
 #include "hk_measure.h"
@@ -90,7 +91,7 @@ static uint64_t result_hash(const hk_simplify_result *r)
 }
 
 static int bench_file(const char *path, int runs, uint32_t samples, uint32_t target,
-                      const hk_qem_opts *qopts, int print_hash, int qem_only)
+                      const hk_qem_opts *qopts, int strategies, int print_hash, int qem_only)
 {
     hk_io_diag diag = {{0}, NULL, NULL};
     hk_io_mesh io;
@@ -131,46 +132,53 @@ static int bench_file(const char *path, int runs, uint32_t samples, uint32_t tar
     memset(&in_row.m, 0, sizeof(in_row.m));
     print_row(body, &in_row);
 
-    /* simplify.qem */
-    hk_qem_opts qo = *qopts;
-    qo.target_faces = target;
-    hk_simplify_result res = {0};
-    row q;
-    memset(&q, 0, sizeof(q));
-    q.method = "simplify.qem";
-    q.time = INFINITY;
-    char err[HK_SIMPLIFY_ERR_MAX];
-    for (int r = 0; r < runs; r++) {
-        hk_simplify_result_free(&res);
-        double t0 = now_s();
-        if (hk_qem_simplify(in->positions, in->colors, in->vertex_count, in->triangles,
-                            in->triangle_count, &qo, &res, err, sizeof(err))) {
-            fprintf(stderr, "bench_simplify: %s: %s\n", path, err);
-            hk_io_mesh_free(&io);
-            return -1;
+    /* simplify.qem, once per requested strategy */
+    for (int st = 0; st < 2; st++) {
+        if (!(strategies & (1 << st)))
+            continue;
+        hk_qem_opts qo = *qopts;
+        qo.target_faces = target;
+        qo.strategy = st == 0 ? HK_QEM_GREEDY : HK_QEM_PASSES;
+        const char *sname = st == 0 ? "greedy" : "passes";
+        hk_simplify_result res = {0};
+        row q;
+        memset(&q, 0, sizeof(q));
+        q.method = st == 0 ? "simplify.qem greedy" : "simplify.qem passes";
+        q.time = INFINITY;
+        char err[HK_SIMPLIFY_ERR_MAX];
+        for (int r = 0; r < runs; r++) {
+            hk_simplify_result_free(&res);
+            double t0 = now_s();
+            if (hk_qem_simplify(in->positions, in->colors, in->vertex_count, in->triangles,
+                                in->triangle_count, &qo, &res, err, sizeof(err))) {
+                fprintf(stderr, "bench_simplify: %s: %s\n", path, err);
+                hk_io_mesh_free(&io);
+                return -1;
+            }
+            double dt = now_s() - t0;
+            q.time = dt < q.time ? dt : q.time;
         }
-        double dt = now_s() - t0;
-        q.time = dt < q.time ? dt : q.time;
-    }
-    if (qem_only)
-        printf("%s qem time %.3f s (best of %d)\n", body, q.time, runs);
-    if (print_hash)
-        printf("%s qem output hash %016llx (%u vertices, %u triangles, %u collapses)\n", body,
-               (unsigned long long)result_hash(&res), res.vertex_count, res.triangle_count,
-               res.collapses);
-    if (qem_only) {
+        if (qem_only)
+            printf("%s qem %s time %.3f s (best of %d)\n", body, sname, q.time, runs);
+        if (print_hash)
+            printf("%s qem %s output hash %016llx (%u vertices, %u triangles, %u collapses)\n",
+                   body, sname, (unsigned long long)result_hash(&res), res.vertex_count,
+                   res.triangle_count, res.collapses);
+        if (!qem_only) {
+            hk_mesh qm = {sizeof(hk_mesh), res.colors ? HK_MESH_COLORS : 0, res.vertex_count,
+                          res.triangle_count, res.positions, NULL, res.colors, res.triangles};
+            q.faces = res.triangle_count;
+            hk_measure_meshes(in, &qm, &mo, &q.m);
+            hk_measure_defects(&qm, &q.nm_edges, &q.dup_faces);
+            topo_of(&qm, &q);
+            print_row(body, &q);
+        }
         hk_simplify_result_free(&res);
+    }
+    if (qem_only) {
         hk_io_mesh_free(&io);
         return 0;
     }
-    hk_mesh qm = {sizeof(hk_mesh), res.colors ? HK_MESH_COLORS : 0, res.vertex_count,
-                  res.triangle_count, res.positions, NULL, res.colors, res.triangles};
-    q.faces = res.triangle_count;
-    hk_measure_meshes(in, &qm, &mo, &q.m);
-    hk_measure_defects(&qm, &q.nm_edges, &q.dup_faces);
-    topo_of(&qm, &q);
-    print_row(body, &q);
-    hk_simplify_result_free(&res);
 
     /* meshoptimizer on the same triangles (float positions, as it requires). */
     size_t nv = in->vertex_count, ni = 3 * (size_t)in->triangle_count;
@@ -211,7 +219,7 @@ static int bench_file(const char *path, int runs, uint32_t samples, uint32_t tar
 
 int main(int argc, char **argv)
 {
-    int runs = 3, print_hash = 0, qem_only = 0;
+    int runs = 3, print_hash = 0, qem_only = 0, strategies = 1;
     hk_qem_opts qo;
     hk_qem_opts_default(&qo);
     uint32_t samples = 200000, target = 50000;
@@ -228,6 +236,19 @@ int main(int argc, char **argv)
             qo.color_weight = atof(argv[++i]);
         else if (!strcmp(argv[i], "--boundary-weight") && i + 1 < argc)
             qo.boundary_weight = atof(argv[++i]);
+        else if (!strcmp(argv[i], "--strategy") && i + 1 < argc) {
+            const char *v = argv[++i];
+            if (!strcmp(v, "greedy"))
+                strategies = 1;
+            else if (!strcmp(v, "passes"))
+                strategies = 2;
+            else if (!strcmp(v, "both"))
+                strategies = 3;
+            else {
+                fprintf(stderr, "bench_simplify: --strategy %s: expected greedy, passes or both\n", v);
+                return 2;
+            }
+        }
         else if (!strcmp(argv[i], "--no-lock"))
             qo.lock_boundary = 0;
         else if (!strcmp(argv[i], "--hash"))
@@ -237,7 +258,7 @@ int main(int argc, char **argv)
         else if (!strcmp(argv[i], "--help")) {
             printf("usage: bench_simplify [--runs N] [--samples N] [--target N] [--color-weight W]\n"
                    "                      [--boundary-weight W] [--no-lock] [--hash] [--qem-only]\n"
-                   "                      [scan.ply ...]\n"
+                   "                      [--strategy greedy|passes|both] [scan.ply ...]\n"
                    "--hash prints a hash of the qem output; --qem-only runs only simplify.qem\n"
                    "(no measuring, no meshoptimizer) and prints its time and hash.\n");
             return 0;
@@ -285,7 +306,7 @@ int main(int argc, char **argv)
     printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
     int rc = 0;
     for (int i = 0; i < nf; i++)
-        if (bench_file(files[i], runs, samples, target, &qo, print_hash, qem_only))
+        if (bench_file(files[i], runs, samples, target, &qo, strategies, print_hash, qem_only))
             rc = 1;
     for (int i = 0; i < no; i++)
         free(owned[i]);

@@ -91,7 +91,8 @@ typedef struct tri {
     uint32_t v[3];
     uint32_t next[3]; /* next corner of the same vertex */
     uint32_t dead;
-    uint32_t pad[3];
+    uint32_t src; /* input triangle index (passes compact the array) */
+    uint32_t pad[2];
 } tri;
 
 _Static_assert(sizeof(tri) == 64, "a triangle fills one cache line");
@@ -159,6 +160,7 @@ void hk_qem_opts_default(hk_qem_opts *o)
     o->lock_boundary = 1;
     o->check_flips = 1;
     o->preserve_topology = 1;
+    o->strategy = HK_QEM_GREEDY;
 }
 
 /* ---- heap ---------------------------------------------------------------------------------- */
@@ -828,6 +830,10 @@ static uint32_t collapse(qem *s, uint32_t x, uint32_t y, const double p[3], doub
     /* Only the edges at the survivor changed. */
     if (eval_ring(s, u))
         return NONE;
+    if (s->o.strategy == HK_QEM_PASSES)
+        return u; /* no heap: the stored edge costs are all the next pass needs (evaluating
+                     them here while the fan is in cache was measured faster than once per
+                     pass, although an edge between two survivors is then evaluated twice) */
     double bc = INFINITY;
     uint32_t bw = NONE;
     for (uint32_t i = 0; i < s->ring.n; i++)
@@ -1012,6 +1018,227 @@ static void qem_free(qem *s)
     free(s->ring.cost);
 }
 
+/* ---- batched passes ------------------------------------------------------------------------- */
+/* One pass: every edge with a finite stored cost is listed once, in memory order (interior
+ * edges from the triangle where they run from the lower to the higher input index, boundary
+ * edges from their only triangle); the cheap ones are sorted by cost (float, ties in list order)
+ * and applied in that order with the full collapse checks, each vertex changing at most once per
+ * pass: a listed edge whose end already changed in this pass has a stale cost and waits for the
+ * next one. Stored costs stay exact (the survivor's ring is re-evaluated by collapse), so a pass
+ * only re-reads them. Like meshoptimizer, a pass takes edges up to 1.5x the cost of the one
+ * that would reach the target; the rest wait. */
+typedef struct pass_buf {
+    uint32_t *ea, *eb, *bits; /* candidate edges and their cost as float bits */
+    uint32_t *et;             /* a triangle on the edge */
+    uint64_t *key, *key2;     /* cost bits << 32 | candidate index */
+    uint32_t *lock;           /* pass number in which the vertex was last claimed */
+    uint32_t cap;
+} pass_buf;
+
+static void pass_buf_free(pass_buf *b)
+{
+    free(b->ea);
+    free(b->et);
+    free(b->eb);
+    free(b->bits);
+    free(b->key);
+    free(b->key2);
+    free(b->lock);
+}
+
+static inline uint32_t cost_bits(double c)
+{
+    float f = (float)c;
+    uint32_t u;
+    memcpy(&u, &f, sizeof(u));
+    return u;
+}
+
+/* Whether a->b (in a live triangle of a) has no twin b->a, i.e. is a boundary edge. */
+static int is_boundary_edge(qem *s, uint32_t a, uint32_t b)
+{
+    for (uint32_t c = s->vx[a].first; c != NONE; c = s->tx[c / 3].next[c % 3]) {
+        const tri *t = &s->tx[c / 3];
+        if (t->dead)
+            continue;
+        uint32_t k = c % 3, k2 = k == 0 ? 2 : k - 1;
+        if (t->v[k2] == b)
+            return 0;
+    }
+    return 1;
+}
+
+/* Stable LSD radix sort of n keys on bits 32..63 (11-bit digits). */
+static void radix_sort_hi(uint64_t *key, uint64_t *tmp, uint32_t n)
+{
+    uint32_t cnt[2048];
+    for (int pass = 0; pass < 3; pass++) {
+        int sh = 32 + 11 * pass;
+        memset(cnt, 0, sizeof(cnt));
+        for (uint32_t i = 0; i < n; i++)
+            cnt[(key[i] >> sh) & 2047u]++;
+        uint32_t sum = 0;
+        for (uint32_t d = 0; d < 2048; d++) {
+            uint32_t c = cnt[d];
+            cnt[d] = sum;
+            sum += c;
+        }
+        for (uint32_t i = 0; i < n; i++)
+            tmp[cnt[(key[i] >> sh) & 2047u]++] = key[i];
+        memcpy(key, tmp, n * sizeof(*key));
+    }
+}
+
+/* Drops dead triangles (keeping the order) and rebuilds the corner lists, so later passes walk
+ * and cache only live triangles. */
+static void compact_tris(qem *s)
+{
+    uint32_t j = 0;
+    for (uint32_t t = 0; t < s->nt; t++)
+        if (!s->tx[t].dead)
+            s->tx[j++] = s->tx[t];
+    s->nt = j;
+    for (uint32_t v = 0; v < s->nv; v++)
+        s->vx[v].first = NONE;
+    for (uint32_t c = 3 * j; c-- > 0;) {
+        tri *t = &s->tx[c / 3];
+        uint32_t v = t->v[c % 3];
+        t->next[c % 3] = s->vx[v].first;
+        s->vx[v].first = c;
+    }
+}
+
+static int run_passes(qem *s, uint32_t target)
+{
+    pass_buf b;
+    memset(&b, 0, sizeof(b));
+    size_t cap = 3 * (size_t)(s->nt ? s->nt : 1);
+    b.ea = malloc(cap * sizeof(uint32_t));
+    b.eb = malloc(cap * sizeof(uint32_t));
+    b.et = malloc(cap * sizeof(uint32_t));
+    b.bits = malloc(cap * sizeof(uint32_t));
+    b.key = malloc(cap * sizeof(uint64_t));
+    b.key2 = malloc(cap * sizeof(uint64_t));
+    b.lock = calloc(s->nv ? s->nv : 1, sizeof(uint32_t));
+    if (!b.ea || !b.eb || !b.et || !b.bits || !b.key || !b.key2 || !b.lock) {
+        pass_buf_free(&b);
+        return -2;
+    }
+    uint32_t hist[4096];
+    int unlimited = 0;
+    for (uint32_t pass = 1; s->alive_faces > target; pass++) {
+        QSTAT_T(tp0);
+        uint32_t n = 0;
+        for (uint32_t t = 0; t < s->nt; t++) {
+            const tri *tr = &s->tx[t];
+            if (tr->dead)
+                continue;
+            for (uint32_t k = 0; k < 3; k++) {
+                if (!(tr->cost[k] < INFINITY))
+                    continue;
+                uint32_t a = tr->v[k], bb = tr->v[k == 2 ? 0 : k + 1];
+                if (s->vx[a].orig > s->vx[bb].orig &&
+                    (!(s->vx[a].flag & s->vx[bb].flag & VF_BOUNDARY) ||
+                     !is_boundary_edge(s, a, bb)))
+                    continue;
+                b.ea[n] = a;
+                b.eb[n] = bb;
+                b.et[n] = t;
+                b.bits[n] = cost_bits(tr->cost[k]);
+                n++;
+            }
+        }
+        if (n == 0)
+            break;
+        /* The cost that would reach the target if every collapse removed two triangles, from a
+         * histogram of the top 12 float bits (a bin spans 1/8 of a binade). */
+        uint32_t goal = (s->alive_faces - target + 1) / 2;
+        uint32_t limit = UINT32_MAX;
+        if (!unlimited && goal < n) {
+            memset(hist, 0, sizeof(hist));
+            for (uint32_t i = 0; i < n; i++)
+                hist[b.bits[i] >> 20]++;
+            uint32_t sum = 0, bin = 0;
+            while (bin < 4095 && sum + hist[bin] <= goal)
+                sum += hist[bin++];
+            uint32_t top = (bin + 1) << 20; /* upper edge of the bin */
+            float f;
+            memcpy(&f, &top, sizeof(f));
+            f *= 1.5f;
+            if (f < FLT_MAX)
+                memcpy(&limit, &f, sizeof(limit));
+        }
+        uint32_t m = 0;
+        for (uint32_t i = 0; i < n; i++)
+            if (b.bits[i] <= limit)
+                b.key[m++] = (uint64_t)b.bits[i] << 32 | i;
+        QSTAT_T(tp1);
+        radix_sort_hi(b.key, b.key2, m);
+        /* Claim both ends in cost order: the cheapest edge at a vertex wins it for this pass. */
+        uint32_t ns = 0;
+        for (uint32_t j = 0; j < m; j++) {
+            uint32_t i = (uint32_t)b.key[j];
+            uint32_t x = b.ea[i], y = b.eb[i];
+            if (b.lock[x] == pass || b.lock[y] == pass)
+                continue;
+            b.lock[x] = b.lock[y] = pass;
+            b.key[ns++] = b.key[j];
+        }
+        /* The chosen collapses share no vertex, so their order changes no cost: apply them in
+         * memory order (neighbouring fans and quadrics stay in cache), unless this pass may
+         * reach the target, where the cheapest must go first. */
+        int in_cost_order = 2 * (uint64_t)ns >= s->alive_faces - target;
+        if (!in_cost_order) {
+            for (uint32_t j = 0; j < ns; j++)
+                b.key[j] = b.key[j] << 32 | b.key[j] >> 32; /* index above cost */
+            radix_sort_hi(b.key, b.key2, ns);
+            for (uint32_t j = 0; j < ns; j++)
+                b.key[j] = b.key[j] << 32 | b.key[j] >> 32;
+        }
+        QSTAT_T(tp2);
+        uint32_t done = 0;
+        for (uint32_t j = 0; j < ns && s->alive_faces > target; j++) {
+            if (j + 6 < ns) {
+                /* The fan walks are pointer chases; start the next collapses' first misses. */
+                uint32_t i6 = (uint32_t)b.key[j + 6];
+                __builtin_prefetch(&s->tx[b.et[i6]]);
+                __builtin_prefetch(&s->vx[b.ea[i6]]);
+                __builtin_prefetch(&s->vx[b.eb[i6]]);
+            }
+            uint32_t i = (uint32_t)b.key[j];
+            uint32_t x = b.ea[i], y = b.eb[i];
+            double p[3], cost;
+            if (!collapse_ok(s, x, y, p, &cost)) {
+#ifdef HK_QEM_STATS
+                s->n_reject++;
+#endif
+                set_edge_cost(s, x, y, INFINITY);
+                continue;
+            }
+            if (collapse(s, x, y, p, cost) == NONE) {
+                pass_buf_free(&b);
+                return -2;
+            }
+            done++;
+        }
+#ifdef HK_QEM_STATS
+        s->n_pop++;
+        fprintf(stderr, "qem pass %u: %u edges, %u sorted, %u collapses, %u faces; list %.3f sort "
+                "%.3f apply %.3f s\n", pass, n, m, done, s->alive_faces, tp1 - tp0, tp2 - tp1,
+                (double)clock() / CLOCKS_PER_SEC - tp2);
+#endif
+        if (done == 0) {
+            if (limit == UINT32_MAX)
+                break;
+            unlimited = 1; /* everything cheap was refused: offer the rest */
+        }
+        if (s->alive_faces > target)
+            compact_tris(s);
+    }
+    pass_buf_free(&b);
+    return 0;
+}
+
 /* ---- spatial order ------------------------------------------------------------------------- */
 /* The collapses run in cost order, i.e. all over the mesh; numbering vertices along a Z-order
  * curve and triangles by their first vertex puts a vertex's fan, its neighbours and their
@@ -1091,9 +1318,10 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
 {
     memset(out, 0, sizeof(*out));
     if (!opts || !(opts->color_weight >= 0.0) || !(opts->boundary_weight >= 0.0) ||
-        !(opts->ratio >= 0.0 && opts->ratio <= 1.0) || !(opts->max_error >= 0.0)) {
+        !(opts->ratio >= 0.0 && opts->ratio <= 1.0) || !(opts->max_error >= 0.0) ||
+        (opts->strategy != HK_QEM_GREEDY && opts->strategy != HK_QEM_PASSES)) {
         set_err(err, err_size, "simplify.qem: invalid options (weights and max_error must be "
-                               ">= 0, ratio in [0,1])");
+                               ">= 0, ratio in [0,1], strategy greedy or passes)");
         return -1;
     }
     if (vertex_count > 0 && !positions) {
@@ -1189,6 +1417,7 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
     for (size_t t = 0; t < nt; t++)
         for (int k = 0; k < 3; k++) {
             s.tx[to2n[t]].v[k] = s.o2n[triangles[3 * t + k]];
+            s.tx[to2n[t]].src = (uint32_t)t;
             s.tx[to2n[t]].cost[k] = INFINITY;
         }
     free(tn2o);
@@ -1251,13 +1480,16 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
     }
     /* Quadrics are sums: add them in input triangle order so every bit matches the input
      * numbering's. */
+    int passes = opts->strategy == HK_QEM_PASSES;
+    /* passes need no bit-equality with the input numbering: sum in working (memory) order. */
+#define TRI_ORDER(i) (passes ? (uint32_t)(i) : to2n[i])
     for (size_t t = 0; t < nt; t++)
-        if (!s.tx[to2n[t]].dead)
-            add_face_quadric(&s, to2n[t]);
+        if (!s.tx[TRI_ORDER(t)].dead)
+            add_face_quadric(&s, TRI_ORDER(t));
     if (opts->boundary_weight > 0.0) {
         /* A directed edge a->b is on the boundary when no triangle of b runs b->a. */
         for (size_t ti = 0; ti < nt; ti++) {
-            uint32_t t = to2n[ti];
+            uint32_t t = TRI_ORDER(ti);
             if (s.tx[t].dead)
                 continue;
             const uint32_t *v = s.tx[t].v;
@@ -1286,6 +1518,7 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
         s.vx[i].key = INFINITY;
         s.hpos[i] = NONE;
     }
+#undef TRI_ORDER
     double *key = malloc((nv ? nv : 1) * sizeof(double));
     if (!key) {
         free(to2n);
@@ -1321,7 +1554,7 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
                 t->cost[slots[j]] = s.ring.cost[s.vx[w].slot];
             }
         }
-        key[v] = vertex_min(&s, v);
+        key[v] = passes ? INFINITY : vertex_min(&s, v);
     }
     s.hn = 0;
     for (uint32_t v = 0; v < s.nv; v++)
@@ -1340,7 +1573,9 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
     if (opts->ratio > 0.0)
         target = (uint32_t)floor(opts->ratio * (double)s.alive_faces + 0.5);
 
-    while (s.alive_faces > target && s.hn > 0) {
+    if (passes)
+        rc = run_passes(&s, target);
+    while (!passes && s.alive_faces > target && s.hn > 0) {
         uint32_t x = s.o2n[(uint32_t)s.heap[0]];
 #ifdef HK_QEM_STATS
         s.n_pop++;
@@ -1381,8 +1616,16 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
     }
     for (size_t i = 0; i < nv; i++)
         remap[i] = NONE;
+    if (passes) {
+        /* The passes compacted the triangles: find each input triangle's working slot again. */
+        for (size_t t = 0; t < nt; t++)
+            to2n[t] = NONE;
+        for (uint32_t t = 0; t < s.nt; t++)
+            if (!s.tx[t].dead)
+                to2n[s.tx[t].src] = t;
+    }
     uint32_t nfo = 0;
-    for (size_t t = 0; t < nt; t++)
+    for (size_t t = 0; t < s.nt; t++)
         if (!s.tx[t].dead) {
             nfo++;
             for (int k = 0; k < 3; k++)
@@ -1428,6 +1671,8 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
     }
     uint32_t j = 0;
     for (size_t ti = 0; ti < nt; ti++) {
+        if (to2n[ti] == NONE)
+            continue;
         const tri *t = &s.tx[to2n[ti]];
         if (!t->dead) {
             for (int k = 0; k < 3; k++)

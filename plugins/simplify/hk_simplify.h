@@ -3,7 +3,8 @@
  *
  *  - hk_qem_simplify: quadric-error edge collapse (Garland & Heckbert 1997) with optimal
  *    placement and per-vertex colour in the quadric, in Hoppe's 1999 memory-efficient form
- *    (geometric quadric plus one gradient term per colour channel). Greedy, deterministic.
+ *    (geometric quadric plus one gradient term per colour channel). Greedy or batched passes
+ *    (opts.strategy), deterministic.
  *  - hk_cluster_simplify: vertex clustering on a uniform grid with a quadric representative per
  *    cell (Lindstrom 2000). Fast, low quality, may change topology.
  *
@@ -40,7 +41,13 @@ typedef struct hk_qem_opts {
     int lock_boundary;      /* boundary vertices neither move nor disappear */
     int check_flips;        /* reject collapses that fold a triangle or make a sliver */
     int preserve_topology;  /* link condition: no genus change, no non-manifold result */
+    int strategy;           /* HK_QEM_GREEDY or HK_QEM_PASSES */
 } hk_qem_opts;
+
+/* greedy: one collapse at a time, always the globally cheapest (heap).
+ * passes: batched; each pass sorts the current edge costs once and applies the cheap ones in
+ * that order, every vertex changing at most once per pass (faster, slightly different result). */
+enum { HK_QEM_GREEDY = 0, HK_QEM_PASSES = 1 };
 
 void hk_qem_opts_default(hk_qem_opts *o);
 

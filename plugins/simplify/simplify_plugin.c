@@ -70,6 +70,8 @@ static hk_status run_qem(hk_ctx *ctx, const hk_host *host, hk_body *body)
     o.lock_boundary = host->opt_bool(ctx, "lock_boundary");
     o.check_flips = host->opt_bool(ctx, "check_flips");
     o.preserve_topology = host->opt_bool(ctx, "preserve_topology");
+    const char *strategy = host->opt_string(ctx, "strategy");
+    o.strategy = strategy && strcmp(strategy, "passes") == 0 ? HK_QEM_PASSES : HK_QEM_GREEDY;
     hk_simplify_result r;
     char err[HK_SIMPLIFY_ERR_MAX];
     int rc = hk_qem_simplify(in->positions, (in->flags & HK_MESH_COLORS) ? in->colors : NULL,
@@ -123,6 +125,8 @@ static const hk_option_spec qem_opts[] = {
     HK_OPTION_BOOL("lock_boundary", "true", "boundary vertices never move or disappear"),
     HK_OPTION_BOOL("check_flips", "true", "reject collapses that fold triangles or make slivers"),
     HK_OPTION_BOOL("preserve_topology", "true", "link condition: keep genus and manifoldness"),
+    HK_OPTION_ENUM("strategy", "greedy", "greedy|passes",
+                   "greedy: always the cheapest collapse; passes: batched, faster"),
 };
 
 static const hk_option_spec cluster_opts[] = {

@@ -9,13 +9,23 @@
 
 #include <stdio.h>
 
+/* Every property test runs for both strategies (the group state holds it). */
+static const int k_greedy = HK_QEM_GREEDY, k_passes = HK_QEM_PASSES;
+
+static int strategy_of(void **state)
+{
+    int st = *(const int *)*state;
+    print_message("[strategy %s]\n", st == HK_QEM_PASSES ? "passes" : "greedy");
+    return st;
+}
+
 static void test_sphere_radius(void **state)
 {
-    (void)state;
     stm_mesh m;
     assert_int_equal(stm_icosphere(&m, 6), 0); /* 81920 triangles */
     hk_qem_opts o;
     hk_qem_opts_default(&o);
+    o.strategy = strategy_of(state);
     o.ratio = 0.01;
     hk_simplify_result r;
     char err[256];
@@ -52,11 +62,11 @@ static void test_sphere_radius(void **state)
 
 static void test_plane_stays_planar(void **state)
 {
-    (void)state;
     stm_mesh m;
     assert_int_equal(stm_plane(&m, 200), 0); /* 80000 triangles, 800 boundary vertices */
     hk_qem_opts o;
     hk_qem_opts_default(&o);
+    o.strategy = strategy_of(state);
     o.target_faces = 2500;
     hk_simplify_result r;
     char err[256];
@@ -119,7 +129,6 @@ static void test_plane_stays_planar(void **state)
 /* Half red (z > 0), half blue sphere: the colour edge must stay sharp. */
 static void test_color_edge_sharp(void **state)
 {
-    (void)state;
     stm_mesh m;
     assert_int_equal(stm_icosphere(&m, 6), 0);
     m.col = malloc(3 * (size_t)m.nv);
@@ -132,6 +141,7 @@ static void test_color_edge_sharp(void **state)
     }
     hk_qem_opts o;
     hk_qem_opts_default(&o);
+    o.strategy = strategy_of(state);
     o.target_faces = 2000;
     hk_simplify_result r;
     char err[256];
@@ -173,10 +183,10 @@ static stm_mesh holey_mesh(void)
 
 static void test_holes_and_topology(void **state)
 {
-    (void)state;
     stm_mesh m = holey_mesh();
     hk_qem_opts o;
     hk_qem_opts_default(&o);
+    o.strategy = strategy_of(state);
     o.target_faces = 1500;
     hk_simplify_result r;
     char err[256];
@@ -210,10 +220,10 @@ static void test_holes_and_topology(void **state)
 
 static void test_deterministic(void **state)
 {
-    (void)state;
     stm_mesh m = holey_mesh();
     hk_qem_opts o;
     hk_qem_opts_default(&o);
+    o.strategy = strategy_of(state);
     o.target_faces = 3000;
     hk_simplify_result a, b;
     char err[256];
@@ -234,10 +244,10 @@ static void test_deterministic(void **state)
  * every triangle must use live, distinct vertices. */
 static void test_output_in_input_order(void **state)
 {
-    (void)state;
     stm_mesh m = holey_mesh();
     hk_qem_opts o;
     hk_qem_opts_default(&o);
+    o.strategy = strategy_of(state);
     o.target_faces = 2000;
     hk_simplify_result r;
     char err[256];
@@ -267,11 +277,11 @@ static void test_output_in_input_order(void **state)
 
 static void test_max_error_stops(void **state)
 {
-    (void)state;
     stm_mesh m;
     assert_int_equal(stm_icosphere(&m, 5), 0);
     hk_qem_opts o;
     hk_qem_opts_default(&o);
+    o.strategy = strategy_of(state);
     o.target_faces = 100;
     o.max_error = 1e-3;
     hk_simplify_result r;
@@ -287,11 +297,11 @@ static void test_max_error_stops(void **state)
 
 static void test_bad_input(void **state)
 {
-    (void)state;
     double pos[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
     uint32_t tri[6] = {0, 1, 2, 0, 2, 7};
     hk_qem_opts o;
     hk_qem_opts_default(&o);
+    o.strategy = strategy_of(state);
     hk_simplify_result r;
     char err[256] = "";
     assert_int_equal(hk_qem_simplify(pos, NULL, 3, tri, 2, &o, &r, err, sizeof(err)), -1);
@@ -303,15 +313,30 @@ static void test_bad_input(void **state)
     assert_int_equal(hk_qem_simplify(pos, NULL, 0, tri, 0, &o, &r, err, sizeof(err)), 0);
     assert_int_equal(r.triangle_count, 0);
     hk_simplify_result_free(&r);
+    o.strategy = 7;
+    assert_int_equal(hk_qem_simplify(pos, NULL, 3, tri, 1, &o, &r, err, sizeof(err)), -1);
+    assert_non_null(strstr(err, "strategy"));
 }
 
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_sphere_radius),      cmocka_unit_test(test_plane_stays_planar),
-        cmocka_unit_test(test_color_edge_sharp),   cmocka_unit_test(test_holes_and_topology),
-        cmocka_unit_test(test_deterministic),      cmocka_unit_test(test_max_error_stops),
-        cmocka_unit_test(test_bad_input),          cmocka_unit_test(test_output_in_input_order),
+        cmocka_unit_test_prestate(test_sphere_radius, (void *)&k_greedy),
+        cmocka_unit_test_prestate(test_plane_stays_planar, (void *)&k_greedy),
+        cmocka_unit_test_prestate(test_color_edge_sharp, (void *)&k_greedy),
+        cmocka_unit_test_prestate(test_holes_and_topology, (void *)&k_greedy),
+        cmocka_unit_test_prestate(test_deterministic, (void *)&k_greedy),
+        cmocka_unit_test_prestate(test_max_error_stops, (void *)&k_greedy),
+        cmocka_unit_test_prestate(test_bad_input, (void *)&k_greedy),
+        cmocka_unit_test_prestate(test_output_in_input_order, (void *)&k_greedy),
+        cmocka_unit_test_prestate(test_sphere_radius, (void *)&k_passes),
+        cmocka_unit_test_prestate(test_plane_stays_planar, (void *)&k_passes),
+        cmocka_unit_test_prestate(test_color_edge_sharp, (void *)&k_passes),
+        cmocka_unit_test_prestate(test_holes_and_topology, (void *)&k_passes),
+        cmocka_unit_test_prestate(test_deterministic, (void *)&k_passes),
+        cmocka_unit_test_prestate(test_max_error_stops, (void *)&k_passes),
+        cmocka_unit_test_prestate(test_bad_input, (void *)&k_passes),
+        cmocka_unit_test_prestate(test_output_in_input_order, (void *)&k_passes),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
