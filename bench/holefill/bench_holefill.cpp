@@ -22,7 +22,8 @@
 //
 // usage: bench_holefill DATA_DIR [body...]
 // Environment knobs for experiments: HF_FAIR (0/1/2), HF_W (0 uniform, 1 cotangent), HF_D
-// (density), HF_DP (dp_max) change our options; HF_DENSE_ONLY, HF_NO_WHOLE, HF_WHOLE_ONLY pick
+// (density), HF_DP (dp_max), HF_EXACT (exact_max), HF_HOPS (delaunay_hops), HF_FIT
+// (fair_iterations), HF_FTOL (fair_tolerance, mesh units) change our options; HF_DENSE_ONLY, HF_NO_WHOLE, HF_WHOLE_ONLY pick
 // parts.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
@@ -169,6 +170,10 @@ static int accuracy(const char *body, const char *truth_name, const Mesh &m, dou
         if (getenv("HF_W")) o.weights = (hk_weight_mode)atoi(getenv("HF_W"));
         if (getenv("HF_D")) o.density = atof(getenv("HF_D"));
         if (getenv("HF_DP")) o.dp_max = (uint32_t)atoi(getenv("HF_DP"));
+        if (getenv("HF_EXACT")) o.exact_max = (uint32_t)atoi(getenv("HF_EXACT"));
+    if (getenv("HF_HOPS")) o.delaunay_hops = (uint32_t)atoi(getenv("HF_HOPS"));
+    if (getenv("HF_FIT")) o.fair_iterations = (uint32_t)atoi(getenv("HF_FIT"));
+    if (getenv("HF_FTOL")) o.fair_tolerance = atof(getenv("HF_FTOL"));
         hk_hf_mesh out; hk_liepa_stats st; char err[256];
         double t0 = now();
         if (hk_liepa_fill(&hm, &o, &out, nullptr, &st, err, sizeof err)) { std::fprintf(stderr, "%s\n", err); return 1; }
@@ -200,10 +205,16 @@ static int whole_body(const std::string &dir, const std::string &b, const hk_tri
     hk_io_mesh_free(&im);
     hk_hf_mesh hm = {pm.vertex_count, pm.triangle_count, pm.positions, nullptr, pm.triangles};
     hk_liepa_opts o; hk_liepa_opts_default(&o); o.island_fraction = 0; // CGAL keeps islands too
+    if (getenv("HF_EXACT")) o.exact_max = (uint32_t)atoi(getenv("HF_EXACT"));
+    if (getenv("HF_HOPS")) o.delaunay_hops = (uint32_t)atoi(getenv("HF_HOPS"));
+    if (getenv("HF_FIT")) o.fair_iterations = (uint32_t)atoi(getenv("HF_FIT"));
+    if (getenv("HF_FTOL")) o.fair_tolerance = atof(getenv("HF_FTOL"));
     hk_hf_mesh out; hk_liepa_stats st;
     double t0 = now();
     if (hk_liepa_fill(&hm, &o, &out, nullptr, &st, err, sizeof err)) { std::fprintf(stderr, "%s\n", err); return 1; }
     row.th = now() - t0;
+    std::fprintf(stderr, "%s whole body: topology %.3f s, triangulation %.3f, refinement %.3f, fairing %.3f (%u solves), restricted %u, fallbacks %u\n",
+                 b.c_str(), st.seconds_topology, st.seconds_triangulation, st.seconds_refinement, st.seconds_fairing, st.fair_solves, st.restricted_loops, st.restricted_fallbacks);
     std::vector<double> hp(out.positions + 3 * (size_t)st.first_new_vertex, out.positions + 3 * (size_t)out.vertex_count);
     row.dh = deviation(truth, hp, scale);
     hk_hf_mesh_free(&out);

@@ -97,6 +97,12 @@ int hk_topo_tri_edge_index(const hk_mesh_topo *t, uint32_t tri, uint32_t a, uint
     return -1;
 }
 
+static int hk_u64_cmp(const void *a, const void *b)
+{
+    uint64_t x = *(const uint64_t *)a, y = *(const uint64_t *)b;
+    return x < y ? -1 : x > y;
+}
+
 int hk_topo_build(hk_mesh_topo *t, uint32_t vertex_count, const uint32_t *tris,
                   uint32_t triangle_count, uint32_t *bad_triangle)
 {
@@ -111,6 +117,8 @@ int hk_topo_build(hk_mesh_topo *t, uint32_t vertex_count, const uint32_t *tris,
                 *bad_triangle = (uint32_t)(i / 3);
             return -1;
         }
+    if (nc >= ((size_t)1 << 31)) /* corner ids are stored in 32 bits */
+        return -2;
 
     t->vt_offset = calloc((size_t)vertex_count + 1, sizeof(uint32_t));
     t->vt_tri = malloc((nc ? nc : 1) * sizeof(uint32_t));
@@ -118,12 +126,8 @@ int hk_topo_build(hk_mesh_topo *t, uint32_t vertex_count, const uint32_t *tris,
     t->tri_nbr = malloc((nc ? nc : 1) * sizeof(uint32_t));
     t->et_tri = malloc((nc ? nc : 1) * sizeof(uint32_t));
     t->edge_v = malloc((2 * nc + 1) * sizeof(uint32_t));
-    hk_u64map map;
-    int map_ok = hk_u64map_init(&map, nc) == 0;
     if (!t->vt_offset || !t->vt_tri || !t->tri_edge || !t->tri_nbr || !t->et_tri ||
-        !t->edge_v || !map_ok) {
-        if (map_ok)
-            hk_u64map_free(&map);
+        !t->edge_v) {
         hk_topo_free(t);
         return -2;
     }
@@ -143,7 +147,6 @@ int hk_topo_build(hk_mesh_topo *t, uint32_t vertex_count, const uint32_t *tris,
         uint32_t *fill = t->tri_nbr; /* scratch: next free slot per vertex, size >= V? */
         uint32_t *cursor = (vertex_count <= nc) ? fill : malloc((size_t)vertex_count * 4);
         if (!cursor) {
-            hk_u64map_free(&map);
             hk_topo_free(t);
             return -2;
         }
@@ -160,24 +163,78 @@ int hk_topo_build(hk_mesh_topo *t, uint32_t vertex_count, const uint32_t *tris,
             free(cursor);
     }
 
-    /* edges, numbered in order of first use */
+    /* Edges, numbered in order of first use. A counting sort of the corners by the edge's lower
+     * vertex, then each (short) bucket sorted by (upper vertex, corner), groups equal edges
+     * with their corners ascending: no hashing, and cache-friendly. */
     uint32_t ne = 0;
-    for (size_t i = 0; i < nc; i++) {
-        uint32_t a = tris[i], b = tris[i % 3 == 2 ? i - 2 : i + 1];
-        if (a > b) {
-            uint32_t s = a;
-            a = b;
-            b = s;
+    {
+        uint32_t *boff = calloc((size_t)vertex_count + 1, sizeof(uint32_t));
+        uint64_t *items = malloc((nc ? nc : 1) * sizeof(uint64_t));
+        if (!boff || !items) {
+            free(boff);
+            free(items);
+            hk_topo_free(t);
+            return -2;
         }
-        uint32_t id = hk_u64map_put(&map, ((uint64_t)a << 32) | b, ne);
-        if (id == ne) {
-            t->edge_v[2 * (size_t)ne] = a;
-            t->edge_v[2 * (size_t)ne + 1] = b;
-            ne++;
+        for (size_t i = 0; i < nc; i++) {
+            uint32_t a = tris[i], b = tris[i % 3 == 2 ? i - 2 : i + 1];
+            boff[(a < b ? a : b)]++;
         }
-        t->tri_edge[i] = id;
+        uint32_t run = 0; /* exclusive prefix sums: boff[v] = bucket start */
+        for (uint32_t v = 0; v < vertex_count; v++) {
+            uint32_t c = boff[v];
+            boff[v] = run;
+            run += c;
+        }
+        boff[vertex_count] = run;
+        for (size_t i = 0; i < nc; i++) {
+            uint32_t a = tris[i], b = tris[i % 3 == 2 ? i - 2 : i + 1];
+            uint32_t lo = a < b ? a : b, hi = a < b ? b : a;
+            items[boff[lo]++] = (uint64_t)hi << 32 | (uint32_t)i;
+        }
+        /* boff[v] is now the end of bucket v (= start of v + 1) */
+        uint32_t start = 0;
+        for (uint32_t v = 0; v < vertex_count; v++) {
+            uint32_t end = boff[v];
+            uint64_t *it = items + start;
+            uint32_t n = end - start;
+            if (n > 24) {
+                qsort(it, n, sizeof *it, hk_u64_cmp);
+            } else {
+                for (uint32_t x = 1; x < n; x++) {
+                    uint64_t key = it[x];
+                    uint32_t y = x;
+                    for (; y > 0 && it[y - 1] > key; y--)
+                        it[y] = it[y - 1];
+                    it[y] = key;
+                }
+            }
+            /* every corner gets the first corner of its group (the lowest: ascending) */
+            for (uint32_t x = 0; x < n;) {
+                uint32_t first = (uint32_t)it[x], hi = (uint32_t)(it[x] >> 32);
+                uint32_t y = x;
+                for (; y < n && (uint32_t)(it[y] >> 32) == hi; y++)
+                    t->tri_edge[(uint32_t)it[y]] = first;
+                x = y;
+            }
+            start = end;
+        }
+        free(items);
+        free(boff);
+        /* a group's first corner precedes the others, so one ascending pass numbers edges in
+         * order of first use and resolves every corner through its already numbered first */
+        for (size_t i = 0; i < nc; i++) {
+            uint32_t f = t->tri_edge[i];
+            if (f == (uint32_t)i) {
+                uint32_t a = tris[i], b = tris[i % 3 == 2 ? i - 2 : i + 1];
+                t->edge_v[2 * (size_t)ne] = a < b ? a : b;
+                t->edge_v[2 * (size_t)ne + 1] = a < b ? b : a;
+                t->tri_edge[i] = ne++;
+            } else {
+                t->tri_edge[i] = t->tri_edge[f];
+            }
+        }
     }
-    hk_u64map_free(&map);
     t->edge_count = ne;
     uint32_t *ev = realloc(t->edge_v, (2 * (size_t)ne + 1) * sizeof(uint32_t));
     if (ev)

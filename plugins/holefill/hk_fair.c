@@ -1,11 +1,13 @@
 /* Fairing of free vertices with fixed surroundings: harmonic (L x = 0 on the free vertices, one
- * fixed ring enters) or biharmonic (L M^-1 L x = 0, so the fixed ring and the ring beyond it
- * enter and the patch continues the surrounding curvature). L is the symmetric cotangent or
- * uniform graph Laplacian, M the lumped (barycentric) vertex areas, normalised to mean 1; both
- * systems are symmetric positive definite and go to hk_sparse (CHOLMOD) with x, y, z at once. */
+ * fixed ring enters), biharmonic (L M^-1 L x = 0, two fixed rings: the patch continues the
+ * surrounding curvature) or triharmonic ((L M^-1)^2 L x = 0, three rings). L is the symmetric
+ * cotangent or uniform graph Laplacian, M the lumped (barycentric) vertex areas, normalised to
+ * mean 1. The SPD systems go to CHOLMOD directly (not hk_sparse) so that refits with new
+ * weights reuse the pattern and the symbolic analysis and only refactorise; x, y, z at once. */
 #include "hk_geom.h"
 #include "hk_holefill.h"
-#include "hk_sparse.h"
+
+#include <suitesparse/cholmod.h>
 
 #include <math.h>
 #include <stdio.h>
@@ -13,21 +15,6 @@
 #include <string.h>
 
 #define HK_NONE UINT32_MAX
-
-typedef struct hk_trip {
-    uint32_t r, c;
-    double w;
-} hk_trip;
-
-static int hk_trip_cmp(const void *a, const void *b)
-{
-    const hk_trip *x = a, *y = b;
-    if (x->r != y->r)
-        return x->r < y->r ? -1 : 1;
-    if (x->c != y->c)
-        return x->c < y->c ? -1 : 1;
-    return 0;
-}
 
 static double hk_cot(const double *o, const double *a, const double *b, int clamp)
 {
@@ -47,209 +34,406 @@ static double hk_cot(const double *o, const double *a, const double *b, int clam
     return ct < -1e3 ? -1e3 : ct > 1e3 ? 1e3 : ct;
 }
 
-/* Per-corner share of a triangle's area: a third each (barycentric), or Meyer et al.'s mixed
- * Voronoi areas (Voronoi cell for non-obtuse triangles; half / quarter when obtuse). */
-static void hk_mixed_areas(double va[3], const double *p0, const double *p1, const double *p2,
-                           double area, int voronoi)
+/* One fairing system over a fixed triangle set: the Laplacian pattern (rows R = free vertices
+ * and their neighbours), the pattern of the SPD matrix (lower triangle, CSC) and its CHOLMOD
+ * symbolic analysis are built once; each refit only recomputes values and refactorises. */
+typedef struct hk_fairsys {
+    uint32_t vc, nu, nr;
+    uint32_t *col;  /* vc: unknown index or HK_NONE */
+    uint32_t *ridx; /* vc: row in R or HK_NONE */
+    uint32_t *rowv; /* nr: vertex of row */
+    uint32_t *lp, *lj; /* Laplacian CSR over R: columns are vertex ids, sorted */
+    double *lw, *mass;
+    uint32_t *ap, *ai; /* lower triangle CSC of A: column i holds rows >= i */
+    double *work;      /* nu, zero between rows */
+    double *b;         /* 3 * nu */
+    cholmod_common cc;
+    int cc_started;
+    cholmod_sparse *A;
+    cholmod_factor *L;
+} hk_fairsys;
+
+static void hk_fairsys_free(hk_fairsys *s)
 {
-    const double *p[3] = {p0, p1, p2};
-    if (!voronoi || !(area > 0)) {
-        va[0] = va[1] = va[2] = area / 3;
-        return;
+    if (s->cc_started) {
+        if (s->L)
+            cholmod_free_factor(&s->L, &s->cc);
+        if (s->A)
+            cholmod_free_sparse(&s->A, &s->cc);
+        cholmod_finish(&s->cc);
     }
-    double d[3]; /* dot at each corner */
-    for (int k = 0; k < 3; k++) {
-        double u[3], w[3];
-        hk_v3_sub(u, p[(k + 1) % 3], p[k]);
-        hk_v3_sub(w, p[(k + 2) % 3], p[k]);
-        d[k] = hk_v3_dot(u, w);
-    }
-    for (int k = 0; k < 3; k++)
-        if (d[k] < 0) {
-            for (int j = 0; j < 3; j++)
-                va[j] = j == k ? area / 2 : area / 4;
-            return;
-        }
-    for (int k = 0; k < 3; k++) {
-        /* 1/8 (|pk pj|^2 cot(angle at pl) + |pk pl|^2 cot(angle at pj)), cot = dot / (2 area) */
-        int j = (k + 1) % 3, l = (k + 2) % 3;
-        double ej = hk_v3_dist2(p[k], p[j]), el = hk_v3_dist2(p[k], p[l]);
-        va[k] = (ej * d[l] + el * d[j]) / (16 * area);
-    }
+    free(s->col);
+    free(s->ridx);
+    free(s->rowv);
+    free(s->lp);
+    free(s->lj);
+    free(s->lw);
+    free(s->mass);
+    free(s->ap);
+    free(s->ai);
+    free(s->work);
+    free(s->b);
 }
 
-static int hk_fair_once(double *P, uint32_t vc, const uint32_t *tris, uint32_t tc,
-                        const uint8_t *freev, hk_fair_mode mode, hk_weight_mode wmode, int clamp,
-                        char *err, size_t errlen)
+static int hk_u32_cmp(const void *a, const void *b)
 {
-    if (mode == HK_FAIR_NONE)
-        return 0;
-    uint32_t *col = malloc(((size_t)vc + 1) * sizeof *col);   /* unknown index */
-    uint32_t *ridx = malloc(((size_t)vc + 1) * sizeof *ridx); /* row index in R */
-    uint8_t *inR = calloc((size_t)vc + 1, 1);
-    hk_trip *tr = NULL;
-    uint32_t *rowptr = NULL, *rowv = NULL;
-    double *mass = NULL, *b = NULL;
-    hk_sparse *A = NULL;
-    hk_sparse_factor *F = NULL;
-    int rc = -2;
-    if (!col || !ridx || !inR)
-        goto done;
+    uint32_t x = *(const uint32_t *)a, y = *(const uint32_t *)b;
+    return x < y ? -1 : x > y;
+}
+
+/* Patterns; returns 0, -2 on no memory. s->nu == 0: nothing to solve. */
+static int hk_fairsys_build(hk_fairsys *s, uint32_t vc, const uint32_t *tris, uint32_t tc,
+                            const uint8_t *freev, hk_fair_mode mode)
+{
+    memset(s, 0, sizeof *s);
+    s->vc = vc;
+    s->col = malloc(((size_t)vc + 1) * sizeof *s->col);
+    s->ridx = malloc(((size_t)vc + 1) * sizeof *s->ridx);
+    if (!s->col || !s->ridx)
+        return -2;
     uint32_t nu = 0;
     for (uint32_t v = 0; v < vc; v++) {
-        col[v] = freev[v] ? nu++ : HK_NONE;
-        ridx[v] = HK_NONE;
+        s->col[v] = freev[v] ? nu++ : HK_NONE;
+        s->ridx[v] = HK_NONE;
     }
-    if (nu == 0) {
-        rc = 0;
-        goto done;
-    }
-    /* R: the free vertices and their neighbours (rows of L we need). */
-    for (uint32_t f = 0; f < tc; f++) {
-        const uint32_t *t = tris + 3 * (size_t)f;
-        if (freev[t[0]] || freev[t[1]] || freev[t[2]])
-            inR[t[0]] = inR[t[1]] = inR[t[2]] = 1;
-    }
+    s->nu = nu;
+    if (nu == 0)
+        return 0;
+    /* R: the free vertices and their neighbours; triharmonic: and theirs (ridx = level 1..) */
+    for (uint32_t v = 0; v < vc; v++)
+        if (freev[v])
+            s->ridx[v] = 1;
+    uint32_t levels = mode == HK_FAIR_TRIHARMONIC ? 2 : 1;
+    for (uint32_t lev = 1; lev <= levels; lev++)
+        for (uint32_t f = 0; f < tc; f++) {
+            const uint32_t *t = tris + 3 * (size_t)f;
+            int touch = 0;
+            for (int k = 0; k < 3; k++)
+                touch |= s->ridx[t[k]] != HK_NONE && s->ridx[t[k]] <= lev;
+            if (touch)
+                for (int k = 0; k < 3; k++)
+                    if (s->ridx[t[k]] == HK_NONE)
+                        s->ridx[t[k]] = lev + 1;
+        }
     uint32_t nr = 0;
     for (uint32_t v = 0; v < vc; v++)
-        if (inR[v])
-            ridx[v] = nr++;
-    rowv = malloc(((size_t)nr + 1) * sizeof *rowv);
-    mass = calloc((size_t)nr + 1, sizeof *mass);
-    if (!rowv || !mass)
-        goto done;
+        if (s->ridx[v] != HK_NONE)
+            s->ridx[v] = nr++;
+    s->nr = nr;
+    s->rowv = malloc(((size_t)nr + 1) * sizeof *s->rowv);
+    s->lp = calloc((size_t)nr + 2, sizeof *s->lp);
+    s->mass = malloc(((size_t)nr + 1) * sizeof *s->mass);
+    if (!s->rowv || !s->lp || !s->mass)
+        return -2;
     for (uint32_t v = 0; v < vc; v++)
-        if (inR[v])
-            rowv[ridx[v]] = v;
-    /* Laplacian triplets of the rows in R: off-diagonal +w, diagonal -sum w. */
-    size_t ntr = 0, cap = 0;
+        if (s->ridx[v] != HK_NONE)
+            s->rowv[s->ridx[v]] = v;
+    /* Laplacian rows: the vertex itself and its neighbours through the triangles touching R
+     * (2 candidates per corner, then sorted and made unique per row) */
     for (uint32_t f = 0; f < tc; f++) {
         const uint32_t *t = tris + 3 * (size_t)f;
-        if (!inR[t[0]] && !inR[t[1]] && !inR[t[2]])
-            continue;
-        if (ntr + 12 > cap) {
-            cap = cap ? 2 * cap : 4096;
-            hk_trip *n2 = realloc(tr, cap * sizeof *n2);
-            if (!n2)
-                goto done;
-            tr = n2;
+        for (int k = 0; k < 3; k++)
+            if (s->ridx[t[k]] != HK_NONE)
+                s->lp[s->ridx[t[k]] + 1] += 2;
+    }
+    for (uint32_t r = 0; r < nr; r++)
+        s->lp[r + 1] += s->lp[r] + 1; /* + the diagonal */
+    size_t cap = s->lp[nr];
+    s->lj = malloc((cap + 1) * sizeof *s->lj);
+    uint32_t *cur = malloc(((size_t)nr + 1) * sizeof *cur);
+    if (!s->lj || !cur) {
+        free(cur);
+        return -2;
+    }
+    for (uint32_t r = 0; r < nr; r++) {
+        s->lj[s->lp[r]] = s->rowv[r];
+        cur[r] = s->lp[r] + 1;
+    }
+    for (uint32_t f = 0; f < tc; f++) {
+        const uint32_t *t = tris + 3 * (size_t)f;
+        for (int k = 0; k < 3; k++) {
+            uint32_t r = s->ridx[t[k]];
+            if (r != HK_NONE) {
+                s->lj[cur[r]++] = t[(k + 1) % 3];
+                s->lj[cur[r]++] = t[(k + 2) % 3];
+            }
         }
+    }
+    free(cur);
+    size_t w = 0;
+    for (uint32_t r = 0; r < nr; r++) {
+        uint32_t a = s->lp[r], e = s->lp[r + 1];
+        qsort(s->lj + a, e - a, sizeof *s->lj, hk_u32_cmp);
+        s->lp[r] = (uint32_t)w;
+        for (uint32_t q = a; q < e; q++)
+            if (q == a || s->lj[q] != s->lj[q - 1])
+                s->lj[w++] = s->lj[q];
+    }
+    s->lp[nr] = (uint32_t)w;
+    s->lw = malloc((w + 1) * sizeof *s->lw);
+    s->work = calloc((size_t)nu + 1, sizeof *s->work);
+    s->b = malloc(3 * (size_t)nu * sizeof *s->b);
+    s->ap = calloc((size_t)nu + 1, sizeof *s->ap);
+    uint32_t *mark = malloc(((size_t)nu + 1) * sizeof *mark);
+    size_t acap = (size_t)nu * (mode == HK_FAIR_HARMONIC ? 4 : 16) + 16, an = 0;
+    s->ai = malloc(acap * sizeof *s->ai);
+    if (!s->lw || !s->work || !s->b || !s->ap || !mark || !s->ai) {
+        free(mark);
+        return -2;
+    }
+    for (uint32_t i = 0; i < nu; i++)
+        mark[i] = HK_NONE;
+    /* A's lower pattern, column by column (= row i's unknowns >= i, A symmetric) */
+    for (uint32_t v = 0; v < vc; v++) {
+        uint32_t i = s->col[v];
+        if (i == HK_NONE)
+            continue;
+        s->ap[i] = (uint32_t)an;
+        uint32_t r = s->ridx[v];
+        /* reach: j (harmonic), j's row (biharmonic), rows of j's row (triharmonic) */
+        for (uint32_t q = s->lp[r]; q < s->lp[r + 1]; q++) {
+            uint32_t j = s->lj[q];
+            uint32_t lo = q, hi = q + 1, mlo = 0, mhi = 1;
+            if (mode != HK_FAIR_HARMONIC) {
+                lo = s->lp[s->ridx[j]];
+                hi = s->lp[s->ridx[j] + 1];
+            }
+            for (uint32_t x = lo; x < hi; x++) {
+                if (mode == HK_FAIR_TRIHARMONIC) {
+                    mlo = s->lp[s->ridx[s->lj[x]]];
+                    mhi = s->lp[s->ridx[s->lj[x]] + 1];
+                }
+                for (uint32_t y = mlo; y < mhi; y++) {
+                    uint32_t c = s->col[s->lj[mode == HK_FAIR_TRIHARMONIC ? y : x]];
+                    if (c == HK_NONE || c < i || mark[c] == i)
+                        continue;
+                    mark[c] = i;
+                    if (an == acap) {
+                        acap *= 2;
+                        uint32_t *g = realloc(s->ai, acap * sizeof *g);
+                        if (!g) {
+                            free(mark);
+                            return -2;
+                        }
+                        s->ai = g;
+                    }
+                    s->ai[an++] = c;
+                }
+            }
+        }
+        qsort(s->ai + s->ap[i], an - s->ap[i], sizeof *s->ai, hk_u32_cmp);
+    }
+    s->ap[nu] = (uint32_t)an;
+    free(mark);
+    cholmod_start(&s->cc);
+    s->cc_started = 1;
+    s->cc.print = 0;
+    s->cc.supernodal = CHOLMOD_SUPERNODAL;
+    s->A = cholmod_allocate_sparse(nu, nu, an ? an : 1, 1, 1, -1, CHOLMOD_REAL, &s->cc);
+    if (!s->A)
+        return -2;
+    int *Ap = s->A->p, *Ai = s->A->i;
+    for (uint32_t i = 0; i <= nu; i++)
+        Ap[i] = (int)s->ap[i];
+    for (size_t k = 0; k < an; k++)
+        Ai[k] = (int)s->ai[k];
+    return 0;
+}
+
+/* Values from the current positions, factorisation (analysis on the first call) and solve;
+ * the free vertices move. Returns 0, -1 not positive definite, -2. */
+static int hk_fairsys_solve(hk_fairsys *s, double *P, const uint32_t *tris, uint32_t tc,
+                            hk_fair_mode mode, hk_weight_mode wmode, int clamp, char *err,
+                            size_t errlen)
+{
+    uint32_t nu = s->nu, nr = s->nr;
+    memset(s->lw, 0, (size_t)s->lp[nr] * sizeof *s->lw);
+    memset(s->mass, 0, (size_t)nr * sizeof *s->mass);
+    for (uint32_t f = 0; f < tc; f++) {
+        const uint32_t *t = tris + 3 * (size_t)f;
+        uint32_t r3[3] = {s->ridx[t[0]], s->ridx[t[1]], s->ridx[t[2]]};
+        if (r3[0] == HK_NONE && r3[1] == HK_NONE && r3[2] == HK_NONE)
+            continue;
         double area = hk_tri_area(P + 3 * (size_t)t[0], P + 3 * (size_t)t[1], P + 3 * (size_t)t[2]);
-        double va[3];
-        hk_mixed_areas(va, P + 3 * (size_t)t[0], P + 3 * (size_t)t[1], P + 3 * (size_t)t[2], area,
-                       0);
         for (int k = 0; k < 3; k++) {
             uint32_t a = t[k], c = t[(k + 1) % 3], o = t[(k + 2) % 3];
-            if (inR[a])
-                mass[ridx[a]] += va[k];
+            uint32_t ra = r3[k], rc = r3[(k + 1) % 3];
+            if (ra != HK_NONE)
+                s->mass[ra] += area / 3;
+            if ((ra == HK_NONE && rc == HK_NONE) || a == c)
+                continue; /* a zero-length edge adds +w and -w to the same entry */
             double w = wmode == HK_WEIGHTS_COTANGENT
                            ? 0.5 * hk_cot(P + 3 * (size_t)o, P + 3 * (size_t)a,
                                           P + 3 * (size_t)c, clamp)
                            : 0.5;
-            if (inR[a]) {
-                tr[ntr++] = (hk_trip){ridx[a], c, w};
-                tr[ntr++] = (hk_trip){ridx[a], a, -w};
-            }
-            if (inR[c]) {
-                tr[ntr++] = (hk_trip){ridx[c], a, w};
-                tr[ntr++] = (hk_trip){ridx[c], c, -w};
+            for (int side = 0; side < 2; side++) {
+                uint32_t r = side ? rc : ra, other = side ? a : c;
+                if (r == HK_NONE)
+                    continue;
+                /* lj[lp[r]] is the diagonal only when it sorts first: search both */
+                for (uint32_t q = s->lp[r]; q < s->lp[r + 1]; q++) {
+                    if (s->lj[q] == other)
+                        s->lw[q] += w;
+                    else if (s->lj[q] == s->rowv[r])
+                        s->lw[q] -= w;
+                }
             }
         }
     }
-    qsort(tr, ntr, sizeof *tr, hk_trip_cmp);
-    size_t m = 0;
-    for (size_t k = 0; k < ntr; k++) {
-        if (m && tr[m - 1].r == tr[k].r && tr[m - 1].c == tr[k].c)
-            tr[m - 1].w += tr[k].w;
-        else
-            tr[m++] = tr[k];
-    }
-    rowptr = calloc((size_t)nr + 2, sizeof *rowptr);
-    if (!rowptr)
-        goto done;
-    for (size_t k = 0; k < m; k++)
-        rowptr[tr[k].r + 1]++;
-    for (uint32_t r = 0; r < nr; r++)
-        rowptr[r + 1] += rowptr[r];
     double msum = 0;
     for (uint32_t r = 0; r < nr; r++)
-        msum += mass[r];
+        msum += s->mass[r];
     double mmean = nr ? msum / nr : 1;
     for (uint32_t r = 0; r < nr; r++) {
-        if (wmode == HK_WEIGHTS_UNIFORM || !(mass[r] > 0) || !(mmean > 0))
-            mass[r] = 1;
+        if (wmode == HK_WEIGHTS_UNIFORM || !(s->mass[r] > 0) || !(mmean > 0))
+            s->mass[r] = 1;
         else
-            mass[r] /= mmean;
+            s->mass[r] /= mmean;
     }
-
-    A = hk_sparse_new(nu, (size_t)nu * (mode == HK_FAIR_BIHARMONIC ? 40 : 8));
-    b = calloc(3 * (size_t)nu, sizeof *b);
-    if (!A || !b)
-        goto done;
-    for (uint32_t v = 0; v < vc; v++) {
-        if (col[v] == HK_NONE)
+    memset(s->b, 0, 3 * (size_t)nu * sizeof *s->b);
+    double *Ax = s->A->x;
+    for (uint32_t v = 0; v < s->vc; v++) {
+        uint32_t i = s->col[v];
+        if (i == HK_NONE)
             continue;
-        uint32_t i = col[v], r = ridx[v];
-        for (uint32_t k = rowptr[r]; k < rowptr[r + 1]; k++) {
-            uint32_t j = tr[k].c;
-            double lij = tr[k].w;
+        uint32_t r = s->ridx[v];
+        for (uint32_t q = s->lp[r]; q < s->lp[r + 1]; q++) {
+            uint32_t j = s->lj[q];
+            double lij = s->lw[q];
             if (mode == HK_FAIR_HARMONIC) {
                 /* -L_UU x_U = L_UK x_K */
-                if (col[j] != HK_NONE) {
-                    if (hk_sparse_add(A, i, col[j], -lij))
-                        goto done;
+                if (s->col[j] != HK_NONE) {
+                    if (s->col[j] >= i)
+                        s->work[s->col[j]] -= lij;
                 } else {
                     for (int d = 0; d < 3; d++)
-                        b[(size_t)d * nu + i] += lij * P[3 * (size_t)j + d];
+                        s->b[(size_t)d * nu + i] += lij * P[3 * (size_t)j + d];
                 }
                 continue;
             }
-            uint32_t rj = ridx[j];
-            double s = lij / mass[rj];
-            for (uint32_t q = rowptr[rj]; q < rowptr[rj + 1]; q++) {
-                uint32_t kk = tr[q].c;
-                double c = s * tr[q].w;
-                if (col[kk] != HK_NONE) {
-                    if (hk_sparse_add(A, i, col[kk], c))
-                        goto done;
+            uint32_t rj = s->ridx[j];
+            double sc = lij / s->mass[rj];
+            if (mode == HK_FAIR_TRIHARMONIC) {
+                /* -L M^-1 L M^-1 L: PSD whenever -L is (clamped weights); with signed ones
+                 * usually, and a failed factorisation falls back to clamped */
+                for (uint32_t x = s->lp[rj]; x < s->lp[rj + 1]; x++) {
+                    uint32_t l = s->lj[x], rl = s->ridx[l];
+                    double sl = -sc * s->lw[x] / s->mass[rl];
+                    for (uint32_t y = s->lp[rl]; y < s->lp[rl + 1]; y++) {
+                        uint32_t kk = s->lj[y], ck = s->col[kk];
+                        double c = sl * s->lw[y];
+                        if (ck != HK_NONE) {
+                            if (ck >= i)
+                                s->work[ck] += c;
+                        } else {
+                            for (int d = 0; d < 3; d++)
+                                s->b[(size_t)d * nu + i] -= c * P[3 * (size_t)kk + d];
+                        }
+                    }
+                }
+                continue;
+            }
+            for (uint32_t x = s->lp[rj]; x < s->lp[rj + 1]; x++) {
+                uint32_t kk = s->lj[x], ck = s->col[kk];
+                double c = sc * s->lw[x];
+                if (ck != HK_NONE) {
+                    if (ck >= i)
+                        s->work[ck] += c;
                 } else {
                     for (int d = 0; d < 3; d++)
-                        b[(size_t)d * nu + i] -= c * P[3 * (size_t)kk + d];
+                        s->b[(size_t)d * nu + i] -= c * P[3 * (size_t)kk + d];
                 }
             }
         }
-    }
-    char e2[200] = "";
-    F = hk_sparse_factorize(A, e2, sizeof e2);
-    if (!F) {
-        snprintf(err, errlen, "fairing: %s", e2);
-        rc = -1;
-        goto done;
-    }
-    if (hk_sparse_solve(F, b, b, 3))
-        goto done;
-    for (uint32_t v = 0; v < vc; v++)
-        if (col[v] != HK_NONE) {
-            double x[3];
-            for (int d = 0; d < 3; d++)
-                x[d] = b[(size_t)d * nu + col[v]];
-            if (isfinite(x[0]) && isfinite(x[1]) && isfinite(x[2]))
-                hk_v3_copy(P + 3 * (size_t)v, x);
+        for (uint32_t q = s->ap[i]; q < s->ap[i + 1]; q++) {
+            Ax[q] = s->work[s->ai[q]];
+            s->work[s->ai[q]] = 0;
         }
-    rc = 0;
-done:
+    }
+    if (!s->L) {
+        s->L = cholmod_analyze(s->A, &s->cc);
+        if (!s->L) {
+            snprintf(err, errlen, "fairing: out of memory analysing a %u x %u matrix", nu, nu);
+            return -2;
+        }
+    }
+    int ok = cholmod_factorize(s->A, s->L, &s->cc);
+    if (!ok && s->cc.status == CHOLMOD_OUT_OF_MEMORY) {
+        snprintf(err, errlen, "fairing: out of memory factorising a %u x %u matrix", nu, nu);
+        return -2;
+    }
+    if (!ok || s->cc.status == CHOLMOD_NOT_POSDEF || s->L->minor < s->L->n) {
+        snprintf(err, errlen, "fairing: matrix (%u x %u) is not positive definite (column %zu)",
+                 nu, nu, (size_t)s->L->minor);
+        return -1;
+    }
+    cholmod_dense *B = cholmod_allocate_dense(nu, 3, nu, CHOLMOD_REAL, &s->cc);
+    if (!B)
+        return -2;
+    memcpy(B->x, s->b, 3 * (size_t)nu * sizeof(double));
+    cholmod_dense *X = cholmod_solve(CHOLMOD_A, s->L, B, &s->cc);
+    cholmod_free_dense(&B, &s->cc);
+    if (!X)
+        return -2;
+    const double *x = X->x;
+    for (uint32_t v = 0; v < s->vc; v++) {
+        uint32_t i = s->col[v];
+        if (i == HK_NONE)
+            continue;
+        double p[3] = {x[i], x[(size_t)nu + i], x[2 * (size_t)nu + i]};
+        if (isfinite(p[0]) && isfinite(p[1]) && isfinite(p[2]))
+            hk_v3_copy(P + 3 * (size_t)v, p);
+    }
+    cholmod_free_dense(&X, &s->cc);
+    return 0;
+}
+
+int hk_fair_vertices_refit(double *P, uint32_t vc, const uint32_t *tris, uint32_t tc,
+                           const uint8_t *freev, hk_fair_mode mode, hk_weight_mode wmode,
+                           uint32_t iterations, double tolerance, uint32_t *solves, char *err,
+                           size_t errlen)
+{
+    if (solves)
+        *solves = 0;
+    if (mode == HK_FAIR_NONE)
+        return 0;
+    hk_fairsys s;
+    int rc = hk_fairsys_build(&s, vc, tris, tc, freev, mode);
+    double *prev = NULL;
+    if (rc == 0 && s.nu && iterations > 1 && tolerance > 0) {
+        prev = malloc(3 * (size_t)s.nu * sizeof *prev);
+        if (!prev)
+            rc = -2;
+    }
     if (rc == -2)
         snprintf(err, errlen, "fairing: out of memory");
-    hk_sparse_factor_free(F);
-    hk_sparse_free(A);
-    free(b);
-    free(rowptr);
-    free(rowv);
-    free(mass);
-    free(tr);
-    free(inR);
-    free(ridx);
-    free(col);
+    for (uint32_t it = 0; rc == 0 && s.nu && it < (iterations ? iterations : 1); it++) {
+        if (prev)
+            for (uint32_t v = 0; v < vc; v++)
+                if (s.col[v] != HK_NONE)
+                    hk_v3_copy(prev + 3 * (size_t)s.col[v], P + 3 * (size_t)v);
+        /* signed cotangents where they are allowed to be (biharmonic: always PSD; triharmonic:
+         * usually, and it fits 9 of 12 benchmark holes better than clamped), else clamped */
+        int clamp = mode == HK_FAIR_HARMONIC;
+        rc = hk_fairsys_solve(&s, P, tris, tc, mode, wmode, clamp, err, errlen);
+        if (rc == -1 && !clamp) /* singular (degenerate patch): clamped weights are definite */
+            rc = hk_fairsys_solve(&s, P, tris, tc, mode, wmode, 1, err, errlen);
+        if (rc)
+            break;
+        if (solves)
+            (*solves)++;
+        if (!prev || it == 0)
+            continue;
+        /* converged: the refit moved no vertex by more than tolerance */
+        double dmax = 0;
+        for (uint32_t v = 0; v < vc; v++)
+            if (s.col[v] != HK_NONE)
+                dmax = fmax(dmax, hk_v3_dist(prev + 3 * (size_t)s.col[v], P + 3 * (size_t)v));
+        if (dmax < tolerance)
+            break;
+    }
+    free(prev);
+    hk_fairsys_free(&s);
     return rc;
 }
 
@@ -257,9 +441,5 @@ int hk_fair_vertices(double *P, uint32_t vc, const uint32_t *tris, uint32_t tc,
                      const uint8_t *freev, hk_fair_mode mode, hk_weight_mode wmode, char *err,
                      size_t errlen)
 {
-    int clamp = mode != HK_FAIR_BIHARMONIC;
-    int rc = hk_fair_once(P, vc, tris, tc, freev, mode, wmode, clamp, err, errlen);
-    if (rc == -1 && !clamp) /* singular (degenerate patch): the clamped weights are definite */
-        rc = hk_fair_once(P, vc, tris, tc, freev, mode, wmode, 1, err, errlen);
-    return rc;
+    return hk_fair_vertices_refit(P, vc, tris, tc, freev, mode, wmode, 1, 0, NULL, err, errlen);
 }

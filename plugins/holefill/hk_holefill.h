@@ -27,7 +27,12 @@ typedef struct hk_hf_mesh {
 void hk_hf_mesh_free(hk_hf_mesh *m);
 
 /* ---- Liepa ------------------------------------------------------------------------------- */
-typedef enum { HK_FAIR_NONE = 0, HK_FAIR_HARMONIC = 1, HK_FAIR_BIHARMONIC = 2 } hk_fair_mode;
+typedef enum {
+    HK_FAIR_NONE = 0,
+    HK_FAIR_HARMONIC = 1,
+    HK_FAIR_BIHARMONIC = 2,
+    HK_FAIR_TRIHARMONIC = 3 /* (L M^-1)^2 L x = 0: three fixed rings, curvature variation too */
+} hk_fair_mode;
 typedef enum { HK_WEIGHTS_UNIFORM = 0, HK_WEIGHTS_COTANGENT = 1 } hk_weight_mode;
 
 typedef struct hk_liepa_opts {
@@ -37,7 +42,10 @@ typedef struct hk_liepa_opts {
     hk_fair_mode fairing;
     hk_weight_mode weights;
     uint32_t dp_max;          /* loops longer than this are split by chords first (>= 8) */
+    uint32_t exact_max;       /* longer loops: programme restricted to Delaunay chords first */
+    uint32_t delaunay_hops;   /* restricted chords: within this Delaunay graph distance (>= 1) */
     uint32_t fair_iterations; /* fairing solves, each with weights from the previous result */
+    double fair_tolerance;    /* stop refitting once no vertex moves more (mesh units; 0 = off) */
     double island_fraction;   /* open components below this x largest area are removed first */
     const uint8_t *fill_mask; /* NULL, or per input vertex: only loops whose vertices all have
                                  fill_mask[v] != 0 are filled (the rest stay open) */
@@ -54,6 +62,10 @@ typedef struct hk_liepa_stats {
     uint32_t islands_removed, island_triangles;
     uint32_t forced_chords;   /* chords that duplicate an existing edge (no valid alternative) */
     uint32_t first_new_vertex;/* output vertices >= this are new */
+    uint32_t restricted_loops;     /* loops solved in the Delaunay-restricted space */
+    uint32_t restricted_fallbacks; /* loops where it had no solution (full programme) */
+    uint32_t fair_solves;     /* fairing solves done (fewer than fair_iterations if converged) */
+    double seconds_topology, seconds_triangulation, seconds_refinement, seconds_fairing;
 } hk_liepa_stats;
 
 /* in: borrowed. out: malloc'd, the input's vertices (minus removed islands, compacted, in
@@ -68,6 +80,14 @@ int hk_liepa_fill(const hk_hf_mesh *in, const hk_liepa_opts *o, hk_hf_mesh *out,
 int hk_fair_vertices(double *positions, uint32_t vertex_count, const uint32_t *tris,
                      uint32_t triangle_count, const uint8_t *free_vertex, hk_fair_mode mode,
                      hk_weight_mode weights, char *err, size_t errlen);
+
+/* The same, solved `iterations` times with cotangent weights from the previous result (the
+ * symbolic factorisation is shared); stops early once a refit moves no vertex by more than
+ * tolerance (mesh units; 0 = never). *solves (may be NULL) receives the solves done. */
+int hk_fair_vertices_refit(double *positions, uint32_t vertex_count, const uint32_t *tris,
+                           uint32_t triangle_count, const uint8_t *free_vertex, hk_fair_mode mode,
+                           hk_weight_mode weights, uint32_t iterations, double tolerance,
+                           uint32_t *solves, char *err, size_t errlen);
 
 /* ---- volumetric -------------------------------------------------------------------------- */
 typedef struct hk_volfill_opts {

@@ -31,7 +31,10 @@ void hk_liepa_opts_default(hk_liepa_opts *o)
     o->fairing = HK_FAIR_BIHARMONIC;
     o->weights = HK_WEIGHTS_COTANGENT;
     o->dp_max = 800;
-    o->fair_iterations = 3;
+    o->exact_max = 100;
+    o->delaunay_hops = 3;
+    o->fair_iterations = 5;
+    o->fair_tolerance = 0;
     o->island_fraction = 0.01;
     o->fill_mask = NULL;
 }
@@ -79,6 +82,9 @@ typedef struct hk_mwt_ctx {
     hk_u64map *edges; /* every edge of the mesh so far: chords must not repeat one */
     hk_hf_tribuf *out;
     uint32_t *forced;
+    uint32_t exact_max; /* longer loops try the Delaunay-restricted programme first */
+    uint32_t hops;      /* candidate chords: Delaunay graph distance <= hops */
+    uint32_t *restricted, *restricted_fallbacks;
 } hk_mwt_ctx;
 
 static const double *hk_P(const hk_vstore *vs, uint32_t v) { return vs->pos + 3 * (size_t)v; }
@@ -96,7 +102,12 @@ static int hk_normal3(double n[3], const double *a, const double *b, const doubl
 /* Inline (fmin is a library call at -O2, and this sits in the O(n^3) loop). */
 static inline double hk_min2(double a, double b) { return b < a ? b : a; }
 
+/* allowed (n x n, symmetric) and cand (for each i its allowed partners m > i, ascending, in
+ * cand[cand_off[i] .. cand_off[i+1])) restrict the search to those chords, or are NULL for the
+ * full programme. Restricted: returns 1 when the restricted space has no admissible
+ * triangulation (nothing emitted; the caller runs the full programme). */
 static int hk_mwt_dp(hk_mwt_ctx *cx, const uint32_t *poly, const uint32_t *opp, uint32_t n,
+                     const uint8_t *allowed, const uint32_t *cand_off, const uint32_t *cand,
                      uint32_t *top)
 {
     if (n < 3) {
@@ -140,6 +151,8 @@ static int hk_mwt_dp(hk_mwt_ctx *cx, const uint32_t *poly, const uint32_t *opp, 
             for (uint32_t i = 0; i + gap < n; i++) {
                 uint32_t k = i + gap;
                 size_t ik = (size_t)i * n + k, ki = (size_t)k * n + i;
+                if (allowed && !allowed[ik])
+                    continue; /* never read */
                 double bc = -INFINITY, br = INFINITY;
                 uint32_t bm = 0;
                 double bn[3] = {0, 0, 0};
@@ -157,8 +170,19 @@ static int hk_mwt_dp(hk_mwt_ctx *cx, const uint32_t *poly, const uint32_t *opp, 
                     /* the middle vertex first: a good early best lets the bound below
                      * skip most of the others */
                     uint32_t mid = i + gap / 2;
-                    for (uint32_t q = 0; q + 1 < gap; q++) {
-                        uint32_t m = q == 0 ? mid : i + q < mid ? i + q : i + q + 1;
+                    const uint32_t *cl = allowed ? cand + cand_off[i] : NULL;
+                    uint32_t cn = allowed ? cand_off[i + 1] - cand_off[i] : gap - 1;
+                    for (uint32_t q = 0; q < cn; q++) {
+                        uint32_t m;
+                        if (cl) {
+                            m = cl[q];
+                            if (m >= k)
+                                break;
+                            if (!allowed[(size_t)m * n + k])
+                                continue;
+                        } else {
+                            m = q == 0 ? mid : i + q < mid ? i + q : i + q + 1;
+                        }
                         double c1 = rowc[m], c2 = colc[m];
                         if (c1 == -INFINITY || c2 == -INFINITY)
                             continue;
@@ -206,6 +230,10 @@ static int hk_mwt_dp(hk_mwt_ctx *cx, const uint32_t *poly, const uint32_t *opp, 
         }
         if (wc[n - 1] != -INFINITY)
             break;
+        if (allowed) {
+            rc = 1;
+            goto done;
+        }
         if (!enforce) {
             rc = -1;
             goto done;
@@ -248,13 +276,261 @@ done:
     return rc;
 }
 
+/* Bowyer-Watson Delaunay triangulation of n 2D points (xy, 2 per point) inside a super
+ * triangle; *out receives the triangles without a super-triangle corner (3 indices each). Only
+ * used as a candidate set for the programme, so near-degenerate in-circle decisions need no
+ * exact arithmetic: any edge set is valid there. */
+typedef struct hk_dtri {
+    uint32_t v[3];
+    double cx, cy, r2;
+} hk_dtri;
+
+static void hk_dtri_circle(hk_dtri *t, const double *xy)
+{
+    const double *a = xy + 2 * (size_t)t->v[0], *b = xy + 2 * (size_t)t->v[1],
+                 *c = xy + 2 * (size_t)t->v[2];
+    double bx = b[0] - a[0], by = b[1] - a[1], cx = c[0] - a[0], cy = c[1] - a[1];
+    double d = 2 * (bx * cy - by * cx);
+    if (!(fabs(d) > 1e-300)) {
+        t->cx = t->cy = 0;
+        t->r2 = INFINITY; /* degenerate: the next point removes it */
+        return;
+    }
+    double b2 = bx * bx + by * by, c2 = cx * cx + cy * cy;
+    double ux = (cy * b2 - by * c2) / d, uy = (bx * c2 - cx * b2) / d;
+    t->cx = a[0] + ux;
+    t->cy = a[1] + uy;
+    t->r2 = ux * ux + uy * uy;
+}
+
+static int hk_delaunay2d(double *xy, uint32_t n, uint32_t **out, uint32_t *out_count)
+{
+    *out = NULL;
+    *out_count = 0;
+    double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+    for (uint32_t i = 0; i < n; i++)
+        for (int a = 0; a < 2; a++) {
+            lo[a] = fmin(lo[a], xy[2 * i + a]);
+            hi[a] = fmax(hi[a], xy[2 * i + a]);
+        }
+    double cxm = 0.5 * (lo[0] + hi[0]), cym = 0.5 * (lo[1] + hi[1]);
+    double d = fmax(hi[0] - lo[0], hi[1] - lo[1]);
+    if (!(d > 0))
+        return 0;
+    /* super triangle corners n, n+1, n+2 (xy has room for them), counter-clockwise */
+    xy[2 * n] = cxm - 40 * d, xy[2 * n + 1] = cym - 20 * d;
+    xy[2 * n + 2] = cxm + 40 * d, xy[2 * n + 3] = cym - 20 * d;
+    xy[2 * n + 4] = cxm, xy[2 * n + 5] = cym + 40 * d;
+    size_t cap = 4 * (size_t)n + 16, nt = 0;
+    hk_dtri *T = malloc(cap * sizeof *T);
+    uint32_t *bad = malloc(cap * sizeof *bad), *edge = malloc(6 * cap * sizeof *edge);
+    int rc = -2;
+    if (!T || !bad || !edge)
+        goto done;
+    T[0] = (hk_dtri){{n, n + 1, n + 2}, 0, 0, 0};
+    hk_dtri_circle(&T[0], xy);
+    nt = 1;
+    for (uint32_t p = 0; p < n; p++) {
+        double px = xy[2 * p], py = xy[2 * p + 1];
+        size_t nb = 0;
+        for (size_t t = 0; t < nt; t++) {
+            double dx = px - T[t].cx, dy = py - T[t].cy;
+            if (dx * dx + dy * dy < T[t].r2)
+                bad[nb++] = (uint32_t)t;
+        }
+        if (nb == 0)
+            continue; /* a duplicate point */
+        /* cavity boundary: edges of bad triangles whose reverse is not in another bad one */
+        size_t ne = 0;
+        for (size_t q = 0; q < nb; q++)
+            for (int k = 0; k < 3; k++) {
+                uint32_t a = T[bad[q]].v[k], b = T[bad[q]].v[(k + 1) % 3];
+                int shared = 0;
+                for (size_t r = 0; r < nb && !shared; r++) {
+                    if (r == q)
+                        continue;
+                    for (int j = 0; j < 3 && !shared; j++)
+                        shared = T[bad[r]].v[j] == b && T[bad[r]].v[(j + 1) % 3] == a;
+                }
+                if (!shared) {
+                    edge[2 * ne] = a;
+                    edge[2 * ne + 1] = b;
+                    ne++;
+                }
+            }
+        /* remove the bad ones (descending, swap with the last) */
+        for (size_t q = nb; q-- > 0;)
+            T[bad[q]] = T[--nt];
+        if (nt + ne > cap) {
+            size_t nc = 2 * (nt + ne);
+            hk_dtri *T2 = realloc(T, nc * sizeof *T2);
+            uint32_t *b2 = T2 ? realloc(bad, nc * sizeof *b2) : NULL;
+            if (T2)
+                T = T2;
+            if (b2)
+                bad = b2;
+            uint32_t *e2 = b2 ? realloc(edge, 6 * nc * sizeof *e2) : NULL;
+            if (!e2)
+                goto done;
+            edge = e2;
+            cap = nc;
+        }
+        for (size_t q = 0; q < ne; q++) {
+            T[nt] = (hk_dtri){{edge[2 * q], edge[2 * q + 1], p}, 0, 0, 0};
+            hk_dtri_circle(&T[nt], xy);
+            nt++;
+        }
+    }
+    *out = malloc((3 * nt + 1) * sizeof **out);
+    if (!*out)
+        goto done;
+    for (size_t t = 0; t < nt; t++)
+        if (T[t].v[0] < n && T[t].v[1] < n && T[t].v[2] < n) {
+            memcpy(*out + 3 * (size_t)*out_count, T[t].v, 3 * sizeof(uint32_t));
+            (*out_count)++;
+        }
+    rc = 0;
+done:
+    free(T);
+    free(bad);
+    free(edge);
+    return rc;
+}
+
+/* The programme restricted to the edges of the 2D Delaunay triangulation of the loop projected
+ * on its vector-area plane (as CGAL restricts to the 3D Delaunay triangulation): O(n) chords
+ * instead of O(n^2). Returns 1 when that space has no admissible triangulation. */
+static int hk_mwt_dp_delaunay(hk_mwt_ctx *cx, const uint32_t *poly, const uint32_t *opp,
+                              uint32_t n, uint32_t *top)
+{
+    /* Delaunay edges, then partners of partners (hops - 1 times): on the scans' jagged borders
+     * the plain Delaunay graph misses 2-4 % of the boundary edges and has no solution. */
+    const uint32_t hops = cx->hops;
+    double c[3] = {0, 0, 0}, N[3] = {0, 0, 0};
+    for (uint32_t i = 0; i < n; i++)
+        hk_v3_add(c, c, hk_P(cx->vs, poly[i]));
+    hk_v3_scale(c, c, 1.0 / n);
+    for (uint32_t i = 0; i < n; i++) {
+        double a[3], b[3], x[3];
+        hk_v3_sub(a, hk_P(cx->vs, poly[i]), c);
+        hk_v3_sub(b, hk_P(cx->vs, poly[(i + 1) % n]), c);
+        hk_v3_cross(x, a, b);
+        hk_v3_add(N, N, x);
+    }
+    double len = hk_v3_len(N);
+    if (!(len > 0))
+        return 1;
+    hk_v3_scale(N, N, 1.0 / len);
+    double u[3], v[3], ax[3] = {1, 0, 0};
+    if (fabs(N[0]) > 0.6)
+        hk_v3_set(ax, 0, 1, 0);
+    hk_v3_cross(u, N, ax);
+    hk_v3_scale(u, u, 1.0 / hk_v3_len(u));
+    hk_v3_cross(v, N, u);
+    double *xy = malloc((2 * (size_t)n + 6) * sizeof *xy);
+    uint8_t *allowed = calloc((size_t)n * n, 1);
+    uint32_t *off = calloc((size_t)n + 1, sizeof *off), *tri = NULL, ntri = 0, *cand = NULL;
+    int rc = -2;
+    if (!xy || !allowed || !off)
+        goto done;
+    for (uint32_t i = 0; i < n; i++) {
+        double d[3];
+        hk_v3_sub(d, hk_P(cx->vs, poly[i]), c);
+        xy[2 * i] = hk_v3_dot(d, u);
+        xy[2 * i + 1] = hk_v3_dot(d, v);
+    }
+    if (hk_delaunay2d(xy, n, &tri, &ntri))
+        goto done;
+    for (uint32_t t = 0; t < ntri; t++)
+        for (int k = 0; k < 3; k++) {
+            uint32_t a = tri[3 * t + k], b = tri[3 * t + (k + 1) % 3];
+            allowed[(size_t)a * n + b] = allowed[(size_t)b * n + a] = 1;
+        }
+    for (uint32_t i = 0; i < n; i++) {
+        uint32_t j = (i + 1) % n;
+        allowed[(size_t)i * n + j] = allowed[(size_t)j * n + i] = 1;
+    }
+    for (uint32_t hop = 1; hop < hops; hop++) {
+        /* partners of partners: where the projection folds or misses a boundary edge, the
+         * local chords around it are then still there */
+        uint32_t *adj_off = calloc((size_t)n + 1, sizeof *adj_off), *adj = NULL;
+        size_t deg = 0;
+        if (!adj_off)
+            goto done;
+        for (uint32_t i = 0; i < n; i++) {
+            adj_off[i] = (uint32_t)deg;
+            for (uint32_t m = 0; m < n; m++)
+                deg += allowed[(size_t)i * n + m];
+        }
+        adj_off[n] = (uint32_t)deg;
+        adj = malloc((deg + 1) * sizeof *adj);
+        if (!adj) {
+            free(adj_off);
+            goto done;
+        }
+        deg = 0;
+        for (uint32_t i = 0; i < n; i++)
+            for (uint32_t m = 0; m < n; m++)
+                if (allowed[(size_t)i * n + m])
+                    adj[deg++] = m;
+        for (uint32_t i = 0; i < n; i++)
+            for (uint32_t q = adj_off[i]; q < adj_off[i + 1]; q++) {
+                uint32_t m = adj[q];
+                for (uint32_t r = adj_off[m]; r < adj_off[m + 1]; r++)
+                    if (adj[r] != i)
+                        allowed[(size_t)i * n + adj[r]] = allowed[(size_t)adj[r] * n + i] = 1;
+            }
+        free(adj);
+        free(adj_off);
+    }
+    size_t total = 0;
+    for (uint32_t i = 0; i < n; i++)
+        for (uint32_t m = i + 1; m < n; m++)
+            total += allowed[(size_t)i * n + m];
+    cand = malloc((total + 1) * sizeof *cand);
+    if (!cand)
+        goto done;
+    total = 0;
+    for (uint32_t i = 0; i < n; i++) {
+        off[i] = (uint32_t)total;
+        for (uint32_t m = i + 1; m < n; m++)
+            if (allowed[(size_t)i * n + m])
+                cand[total++] = m;
+    }
+    off[n] = (uint32_t)total;
+    rc = hk_mwt_dp(cx, poly, opp, n, allowed, off, cand, top);
+done:
+    free(xy);
+    free(allowed);
+    free(off);
+    free(tri);
+    free(cand);
+    return rc;
+}
+
+/* The Delaunay-restricted programme for loops longer than exact_max, the full one otherwise
+ * or when the restricted space has no solution. */
+static int hk_mwt_solve(hk_mwt_ctx *cx, const uint32_t *poly, const uint32_t *opp, uint32_t n,
+                        uint32_t *top)
+{
+    if (n > cx->exact_max) {
+        int rc = hk_mwt_dp_delaunay(cx, poly, opp, n, top);
+        if (rc != 1) {
+            (*cx->restricted) += rc == 0;
+            return rc;
+        }
+        (*cx->restricted_fallbacks)++;
+    }
+    return hk_mwt_dp(cx, poly, opp, n, NULL, NULL, NULL, top);
+}
+
 /* Splits polygons longer than dp_max by the shortest admissible chord, then triangulates. */
 static int hk_mwt_polygon(hk_mwt_ctx *cx, const uint32_t *poly, const uint32_t *opp, uint32_t n,
                           uint32_t dp_max, uint32_t *splits)
 {
     uint32_t top;
     if (n <= dp_max)
-        return hk_mwt_dp(cx, poly, opp, n, &top);
+        return hk_mwt_solve(cx, poly, opp, n, &top);
     uint32_t bi = HK_NONE, bj = HK_NONE, minsep = n / 3;
     double best = INFINITY;
     for (uint32_t i = 0; i < n; i++)
@@ -269,7 +545,7 @@ static int hk_mwt_polygon(hk_mwt_ctx *cx, const uint32_t *poly, const uint32_t *
             }
         }
     if (bi == HK_NONE) /* every balanced chord is an existing edge: give the DP the whole loop */
-        return hk_mwt_dp(cx, poly, opp, n, &top);
+        return hk_mwt_solve(cx, poly, opp, n, &top);
     (*splits)++;
     uint32_t na = bj - bi + 1, nb = n - (bj - bi) + 1;
     uint32_t *buf = malloc(2 * (size_t)(na > nb ? na : nb) * sizeof *buf);
@@ -822,6 +1098,7 @@ int hk_liepa_fill(const hk_hf_mesh *in0, const hk_liepa_opts *o, hk_hf_mesh *out
             snprintf(err, errlen, "vertex %u: non-finite coordinate", v / 3);
             return -1;
         }
+    double t_start = hk_hf_now();
     hk_hf_mesh in;
     uint32_t *old_of_new = NULL;
     hk_mesh_topo t;
@@ -894,12 +1171,20 @@ int hk_liepa_fill(const hk_hf_mesh *in0, const hk_liepa_opts *o, hk_hf_mesh *out
             vs.sigma[v] /= deg[v];
     free(deg);
 
+    st->seconds_topology = hk_hf_now() - t_start;
     /* Output triangles: the input's, then each patch's. */
     for (uint32_t f = 0; f < in.triangle_count; f++)
         if (hk_hf_tribuf_push(&tb, in.triangles[3 * f], in.triangles[3 * f + 1],
                               in.triangles[3 * f + 2]))
             goto done;
-    hk_mwt_ctx cx = {&vs, &edges, NULL, &st->forced_chords};
+    hk_mwt_ctx cx = {&vs,
+                     &edges,
+                     NULL,
+                     &st->forced_chords,
+                     o->exact_max,
+                     o->delaunay_hops < 1 ? 1 : o->delaunay_hops,
+                     &st->restricted_loops,
+                     &st->restricted_fallbacks};
     hk_hf_tribuf ptb = {0};
     size_t pid_cap = 0;
     for (uint32_t l = 0; l < S.count; l++) {
@@ -915,8 +1200,11 @@ int hk_liepa_fill(const hk_hf_mesh *in0, const hk_liepa_opts *o, hk_hf_mesh *out
         }
         ptb.count = 0;
         cx.out = &ptb;
+        double t_tri = hk_hf_now();
         int r = hk_mwt_polygon(&cx, S.v + a, S.opp + a, n, o->dp_max < 8 ? 8 : o->dp_max,
                                &st->chord_splits);
+        double t_ref = hk_hf_now();
+        st->seconds_triangulation += t_ref - t_tri;
         if (r == -1) {
             st->holes_left++;
             continue;
@@ -941,6 +1229,7 @@ int hk_liepa_fill(const hk_hf_mesh *in0, const hk_liepa_opts *o, hk_hf_mesh *out
         /* new vertices of earlier patches are never corners of this one: no stale vtri */
         uint32_t cap_v = vs.count + 50u * n + 100000u;
         int rr = hk_patch_refine(&P, &edges, &vs, o->density, cap_v);
+        st->seconds_refinement += hk_hf_now() - t_ref;
         if (rr) {
             free(ptb.v);
             goto done;
@@ -970,6 +1259,7 @@ int hk_liepa_fill(const hk_hf_mesh *in0, const hk_liepa_opts *o, hk_hf_mesh *out
     st->new_vertices = vs.count - in.vertex_count;
     st->new_triangles = (uint32_t)(tb.count - in.triangle_count);
 
+    double t_fair = hk_hf_now();
     freev = calloc((size_t)vs.count + 1, 1);
     if (!freev)
         goto done;
@@ -997,6 +1287,17 @@ int hk_liepa_fill(const hk_hf_mesh *in0, const hk_liepa_opts *o, hk_hf_mesh *out
         for (size_t f = in.triangle_count; f < tb.count; f++)
             for (int k = 0; k < 3; k++)
                 ring[tb.v[3 * f + k]] = 1;
+        /* triharmonic: its rows reach one ring further (Laplacian rows of the ring outside the
+         * boundary), so one more ring of triangles */
+        for (uint8_t lev = 1; o->fairing == HK_FAIR_TRIHARMONIC && lev < 2; lev++)
+            for (size_t f = 0; f < tb.count; f++) {
+                const uint32_t *tv = tb.v + 3 * f;
+                if ((ring[tv[0]] && ring[tv[0]] <= lev) || (ring[tv[1]] && ring[tv[1]] <= lev) ||
+                    (ring[tv[2]] && ring[tv[2]] <= lev))
+                    for (int k = 0; k < 3; k++)
+                        if (!ring[tv[k]])
+                            ring[tv[k]] = (uint8_t)(lev + 1);
+            }
         for (size_t f = 0; f < tb.count; f++) {
             const uint32_t *tv = tb.v + 3 * f;
             if (!(ring[tv[0]] | ring[tv[1]] | ring[tv[2]]))
@@ -1015,9 +1316,9 @@ int hk_liepa_fill(const hk_hf_mesh *in0, const hk_liepa_opts *o, hk_hf_mesh *out
             ns += 3;
         }
         free(ring);
-        for (uint32_t it = 0; it < iters && !fr; it++)
-            fr = hk_fair_vertices(vs.pos, vs.count, sub, (uint32_t)(ns / 3), freev, o->fairing,
-                                  o->weights, err, errlen);
+        fr = hk_fair_vertices_refit(vs.pos, vs.count, sub, (uint32_t)(ns / 3), freev,
+                                    o->fairing, o->weights, iters, o->fair_tolerance,
+                                    &st->fair_solves, err, errlen);
         free(sub);
         if (fr) {
             rc = fr;
@@ -1026,6 +1327,7 @@ int hk_liepa_fill(const hk_hf_mesh *in0, const hk_liepa_opts *o, hk_hf_mesh *out
             goto done;
         }
     }
+    st->seconds_fairing = hk_hf_now() - t_fair;
     out->vertex_count = vs.count;
     out->triangle_count = (uint32_t)tb.count;
     out->positions = vs.pos;

@@ -62,13 +62,19 @@ static const hk_option_spec hk_liepa_opt[] = {
                      "loops wider than this (mesh units) stay open; 0 = no limit"),
     HK_OPTION_DOUBLE("density", "1.4142135623730951", 0, 100,
                      "Liepa's refinement factor alpha; 0 = no refinement"),
-    HK_OPTION_ENUM("fairing", "biharmonic", "none|harmonic|biharmonic",
+    HK_OPTION_ENUM("fairing", "biharmonic", "none|harmonic|biharmonic|triharmonic",
                    "fairing of the new vertices"),
     HK_OPTION_ENUM("weights", "cotangent", "uniform|cotangent", "Laplacian weights for fairing"),
     HK_OPTION_INT("dp_max", "800", 8, 1500,
                   "loops longer than this are cut by chords before the O(n^3) triangulation"),
-    HK_OPTION_INT("fair_iterations", "3", 1, 20,
+    HK_OPTION_INT("exact_max", "100", 3, 1500,
+                  "longer loops: the programme restricted to Delaunay chords first"),
+    HK_OPTION_INT("delaunay_hops", "3", 1, 10,
+                  "restricted programme: chords within this Delaunay graph distance"),
+    HK_OPTION_INT("fair_iterations", "5", 1, 20,
                   "fairing solves, each with cotangent weights from the previous result"),
+    HK_OPTION_DOUBLE("fair_tolerance", "0", 0, 1e12,
+                     "stop refitting once no new vertex moves more (mesh units); 0 = off"),
     HK_OPTION_DOUBLE("island_fraction", "0.01", 0, 1,
                      "open components below this x the largest area are removed before filling"),
 };
@@ -84,13 +90,17 @@ static hk_status hk_liepa_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     o.max_hole_diameter = host->opt_double(ctx, "max_hole_diameter");
     o.density = host->opt_double(ctx, "density");
     const char *f = host->opt_string(ctx, "fairing");
-    o.fairing = strcmp(f, "none") == 0       ? HK_FAIR_NONE
-                : strcmp(f, "harmonic") == 0 ? HK_FAIR_HARMONIC
-                                             : HK_FAIR_BIHARMONIC;
+    o.fairing = strcmp(f, "none") == 0          ? HK_FAIR_NONE
+                : strcmp(f, "harmonic") == 0    ? HK_FAIR_HARMONIC
+                : strcmp(f, "triharmonic") == 0 ? HK_FAIR_TRIHARMONIC
+                                                : HK_FAIR_BIHARMONIC;
     o.weights = strcmp(host->opt_string(ctx, "weights"), "uniform") == 0 ? HK_WEIGHTS_UNIFORM
                                                                           : HK_WEIGHTS_COTANGENT;
     o.dp_max = (uint32_t)host->opt_int(ctx, "dp_max");
+    o.exact_max = (uint32_t)host->opt_int(ctx, "exact_max");
+    o.delaunay_hops = (uint32_t)host->opt_int(ctx, "delaunay_hops");
     o.fair_iterations = (uint32_t)host->opt_int(ctx, "fair_iterations");
+    o.fair_tolerance = host->opt_double(ctx, "fair_tolerance");
     o.island_fraction = host->opt_double(ctx, "island_fraction");
     if (host->progress(ctx, 0.0))
         return HK_ERR_CANCELLED;
@@ -114,6 +124,8 @@ static hk_status hk_liepa_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     host->metric(ctx, "new_triangles", st.new_triangles, "triangles");
     host->metric(ctx, "max_patch_edges", st.max_patch_edges, "edges");
     host->metric(ctx, "chord_splits", st.chord_splits, "chords");
+    host->metric(ctx, "restricted_loops", st.restricted_loops, "loops");
+    host->metric(ctx, "restricted_fallbacks", st.restricted_fallbacks, "loops");
     host->metric(ctx, "islands_removed", st.islands_removed, "components");
     host->log(ctx, HK_LOG_INFO,
               "liepa: %u loops, %u filled (largest %u edges), %u left open; +%u vertices, +%u "

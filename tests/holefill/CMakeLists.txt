@@ -10,3 +10,8 @@ if(TARGET hk_holefill_core)
                 DEPENDS hanimkit hk_all_plugins TIMEOUT 900 LABELS holefill)
   endif()
 endif()
+# hk_topo_build (sort-based) against the hash-map build it replaced, output for output.
+if(TARGET hk_io_core)
+  hk_add_test(test_holefill_topo_sort SOURCES test_topo_sort.c LIBRARIES hk_io_core hk_common
+              TIMEOUT 300 LABELS holefill)
+endif()

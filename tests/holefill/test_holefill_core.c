@@ -123,6 +123,80 @@ static void test_mask_iterations_determinism(void **state)
     hk_hf_mesh_free(&m);
 }
 
+/* A loop above exact_max goes to the Delaunay-restricted programme; it must close the hole as
+ * well as the exact one does (same surface error within 25 %). */
+static void test_restricted_triangulation(void **state)
+{
+    (void)state;
+    hk_hf_mesh m;
+    assert_int_equal(hf_icosphere(&m, 5, 1.0), 0);
+    const double up[3] = {0, 0.1, 1};
+    hf_cut_cap(&m, up, 0.6);
+    hk_liepa_opts o;
+    hk_liepa_opts_default(&o);
+    hk_hf_mesh out;
+    hk_liepa_stats st;
+    char err[HK_HF_ERR_MAX];
+    o.exact_max = 100000;
+    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, err, sizeof err), 0);
+    assert_int_equal(st.restricted_loops, 0);
+    double exact = hf_max_radial_error(&out, st.first_new_vertex, 1.0);
+    uint32_t edges = st.max_patch_edges;
+    assert_closed_genus0(&out);
+    hk_hf_mesh_free(&out);
+    o.exact_max = 64;
+    assert_true(edges > o.exact_max);
+    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, err, sizeof err), 0);
+    assert_int_equal(st.restricted_loops, 1);
+    assert_int_equal(st.restricted_fallbacks, 0);
+    double restricted = hf_max_radial_error(&out, st.first_new_vertex, 1.0);
+    print_message("cap of %u edges: exact %.4f, restricted %.4f\n", edges, exact, restricted);
+    assert_closed_genus0(&out);
+    assert_true(restricted < 1.25 * exact);
+    hk_hf_mesh_free(&out);
+    hk_hf_mesh_free(&m);
+}
+
+/* Refits share one symbolic factorisation; fair_tolerance stops them once nothing moves more. */
+static void test_fair_refit_tolerance(void **state)
+{
+    (void)state;
+    hk_hf_mesh m;
+    assert_int_equal(hf_icosphere(&m, 4, 1.0), 0);
+    const double up[3] = {0, 0.1, 1};
+    hf_cut_cap(&m, up, 0.7);
+    hk_liepa_opts o;
+    hk_liepa_opts_default(&o);
+    hk_hf_mesh out;
+    hk_liepa_stats st;
+    char err[HK_HF_ERR_MAX];
+    o.fair_iterations = 6;
+    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, err, sizeof err), 0);
+    assert_int_equal(st.fair_solves, 6);
+    double e6 = hf_max_radial_error(&out, st.first_new_vertex, 1.0);
+    hk_hf_mesh_free(&out);
+    o.fair_tolerance = 10; /* any refit moves less: stop after the second solve */
+    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, err, sizeof err), 0);
+    assert_int_equal(st.fair_solves, 2);
+    double e2 = hf_max_radial_error(&out, st.first_new_vertex, 1.0);
+    print_message("refits: 2 solves %.4f, 6 solves %.4f\n", e2, e6);
+    assert_true(e6 < 0.05 && e2 < 0.08);
+    assert_closed_genus0(&out);
+    hk_hf_mesh_free(&out);
+    /* triharmonic: three fixed rings, closes the same hole on the sphere */
+    o.fair_tolerance = 0;
+    o.fair_iterations = 3;
+    o.fairing = HK_FAIR_TRIHARMONIC;
+    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, err, sizeof err), 0);
+    double e_tri = hf_max_radial_error(&out, st.first_new_vertex, 1.0);
+    print_message("triharmonic: %.4f\n", e_tri);
+    assert_int_equal(st.fair_solves, 3);
+    assert_true(e_tri < 0.02); /* measured 0.0052 (biharmonic 0.028) */
+    assert_closed_genus0(&out);
+    hk_hf_mesh_free(&out);
+    hk_hf_mesh_free(&m);
+}
+
 /* Holes touching at one vertex (a pinched loop through it), holes one edge apart, and a large
  * loop that needs chord splits: all closed into one genus-0 manifold. */
 static void test_pinched_and_adjacent(void **state)
@@ -322,6 +396,8 @@ int main(void)
         cmocka_unit_test(test_sphere_caps_biharmonic),
         cmocka_unit_test(test_pinched_and_adjacent),
         cmocka_unit_test(test_mask_iterations_determinism),
+        cmocka_unit_test(test_restricted_triangulation),
+        cmocka_unit_test(test_fair_refit_tolerance),
         cmocka_unit_test(test_bad_input),
         cmocka_unit_test(test_volumetric_watertight),
         cmocka_unit_test(test_harmonic_colour_monotone),
