@@ -1,6 +1,7 @@
 /* Sparse SPD solver: SuiteSparse CHOLMOD supernodal Cholesky. */
 #include "hk_sparse.h"
 
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -153,5 +154,132 @@ int hk_sparse_solve(hk_sparse_factor *f, const double *b, double *x, uint32_t nr
         return -2;
     memcpy(x, X->x, (size_t)f->n * nrhs * sizeof(double));
     cholmod_free_dense(&X, &f->c);
+    return 0;
+}
+
+struct hk_sparse_pattern {
+    uint32_t n;
+    int factored;     /* the last factorisation succeeded: L may be used for solves */
+    cholmod_common c; /* must not move after cholmod_start: the pattern is heap-allocated */
+    cholmod_sparse *A; /* lower triangle (stype -1), sorted, packed; x is the caller's values */
+    cholmod_factor *L; /* NULL until the first analysis */
+};
+
+hk_sparse_pattern *hk_sparse_pattern_new(uint32_t n, const uint32_t *col_ptr,
+                                         const uint32_t *row_idx, char *err, size_t errlen)
+{
+    /* CHOLMOD's int interface: n and every offset must fit an int */
+    if (n > (uint32_t)INT_MAX) {
+        snprintf(err, errlen, "sparse pattern: %u columns, at most %d supported", n, INT_MAX);
+        return NULL;
+    }
+    if (col_ptr[0] != 0) {
+        snprintf(err, errlen, "sparse pattern: col_ptr[0] is %u, expected 0", col_ptr[0]);
+        return NULL;
+    }
+    for (uint32_t j = 0; j < n; j++) {
+        if (col_ptr[j + 1] < col_ptr[j] || col_ptr[j + 1] > (uint32_t)INT_MAX) {
+            snprintf(err, errlen,
+                     "sparse pattern: column %u: col_ptr %u -> %u, expected non-decreasing and "
+                     "at most %d",
+                     j, col_ptr[j], col_ptr[j + 1], INT_MAX);
+            return NULL;
+        }
+        for (uint32_t q = col_ptr[j]; q < col_ptr[j + 1]; q++) {
+            uint32_t r = row_idx[q];
+            if (r < j || r >= n || (q > col_ptr[j] && r <= row_idx[q - 1])) {
+                snprintf(err, errlen,
+                         "sparse pattern: column %u entry %u: row %u, expected rows in [%u, %u) "
+                         "strictly increasing (lower triangle)",
+                         j, q - col_ptr[j], r, j, n);
+                return NULL;
+            }
+        }
+    }
+    hk_sparse_pattern *p = calloc(1, sizeof *p);
+    if (!p) {
+        snprintf(err, errlen, "out of memory");
+        return NULL;
+    }
+    p->n = n;
+    cholmod_start(&p->c);
+    p->c.print = 0; /* we report failures ourselves */
+    p->c.supernodal = CHOLMOD_SUPERNODAL;
+    size_t nnz = col_ptr[n];
+    p->A = cholmod_allocate_sparse(n, n, nnz ? nnz : 1, 1, 1, -1, CHOLMOD_REAL, &p->c);
+    if (!p->A) {
+        snprintf(err, errlen, "out of memory for a %u x %u matrix with %zu entries", n, n, nnz);
+        hk_sparse_pattern_free(p);
+        return NULL;
+    }
+    int *Ap = p->A->p, *Ai = p->A->i;
+    for (uint32_t j = 0; j <= n; j++)
+        Ap[j] = (int)col_ptr[j];
+    for (size_t k = 0; k < nnz; k++)
+        Ai[k] = (int)row_idx[k];
+    memset(p->A->x, 0, (nnz ? nnz : 1) * sizeof(double));
+    return p;
+}
+
+void hk_sparse_pattern_free(hk_sparse_pattern *p)
+{
+    if (!p)
+        return;
+    if (p->L)
+        cholmod_free_factor(&p->L, &p->c);
+    if (p->A)
+        cholmod_free_sparse(&p->A, &p->c);
+    cholmod_finish(&p->c);
+    free(p);
+}
+
+uint32_t hk_sparse_pattern_size(const hk_sparse_pattern *p) { return p->n; }
+
+double *hk_sparse_pattern_values(hk_sparse_pattern *p) { return p->A->x; }
+
+int hk_sparse_pattern_factorize(hk_sparse_pattern *p, char *err, size_t errlen)
+{
+    p->factored = 0;
+    if (p->n == 0) {
+        p->factored = 1;
+        return 0;
+    }
+    if (!p->L) {
+        p->L = cholmod_analyze(p->A, &p->c);
+        if (!p->L) {
+            snprintf(err, errlen, "out of memory analysing a %u x %u matrix", p->n, p->n);
+            return -2;
+        }
+    }
+    int ok = cholmod_factorize(p->A, p->L, &p->c);
+    if (!ok && p->c.status == CHOLMOD_OUT_OF_MEMORY) {
+        snprintf(err, errlen, "out of memory factorising a %u x %u matrix", p->n, p->n);
+        return -2;
+    }
+    if (!ok || p->c.status == CHOLMOD_NOT_POSDEF || p->L->minor < p->L->n) {
+        snprintf(err, errlen, "matrix (%u x %u) is not positive definite (column %zu)", p->n,
+                 p->n, (size_t)p->L->minor);
+        return -1;
+    }
+    p->factored = 1;
+    return 0;
+}
+
+int hk_sparse_pattern_solve(hk_sparse_pattern *p, const double *b, double *x, uint32_t nrhs)
+{
+    if (!p->factored)
+        return -1;
+    if (p->n == 0 || nrhs == 0)
+        return 0;
+    cholmod_dense *B = cholmod_allocate_dense(p->n, nrhs, p->n, CHOLMOD_REAL, &p->c);
+    if (!B)
+        return -2;
+    memcpy(B->x, b, (size_t)p->n * nrhs * sizeof(double));
+    cholmod_dense *X = cholmod_solve(CHOLMOD_A, p->L, B, &p->c);
+    cholmod_free_dense(&B, &p->c);
+    if (!X)
+        return -2;
+    memcpy(x, X->x, (size_t)p->n * nrhs * sizeof(double));
+    cholmod_free_dense(&X, &p->c);
     return 0;
 }

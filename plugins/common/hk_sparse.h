@@ -1,11 +1,20 @@
-/* Sparse symmetric positive-definite systems: triplet assembly, then a Cholesky factorisation
- * (SuiteSparse CHOLMOD, supernodal, when hk_common was built with it; otherwise a Jacobi
- * preconditioned conjugate-gradient fallback with the same interface), then solves for any
- * number of right-hand sides (e.g. x, y, z or r, g, b at once).
+/* Sparse symmetric positive-definite systems, solved by a supernodal Cholesky factorisation
+ * (SuiteSparse CHOLMOD; the only place in the plugins that calls it), for any number of
+ * right-hand sides (e.g. x, y, z or r, g, b at once). Two front ends:
  *
- * Usage: b = hk_sparse_new(n, hint); hk_sparse_add(b, i, j, v)...; f = hk_sparse_factor(b, ...);
- * hk_sparse_solve(f, rhs, x, 3); hk_sparse_factor_free(f); hk_sparse_free(b).
- * No global state: every factor owns its own CHOLMOD workspace. */
+ * One-off systems, assembled from triplets:
+ *   b = hk_sparse_new(n, hint); hk_sparse_add(b, i, j, v)...; f = hk_sparse_factorize(b, ...);
+ *   hk_sparse_solve(f, rhs, x, 3); hk_sparse_factor_free(f); hk_sparse_free(b).
+ *
+ * Systems re-solved with new values on a fixed sparsity pattern (iterative refits): the pattern
+ * is given once in compressed columns and the symbolic analysis (fill-reducing ordering,
+ * supernodes) is done once; each refit only fills the values and refactorises numerically:
+ *   p = hk_sparse_pattern_new(n, col_ptr, row_idx, ...);
+ *   loop { fill hk_sparse_pattern_values(p); hk_sparse_pattern_factorize(p, ...);
+ *          hk_sparse_pattern_solve(p, rhs, x, 3); }
+ *   hk_sparse_pattern_free(p).
+ *
+ * No global state: every factor and pattern owns its own CHOLMOD workspace. */
 #ifndef HK_SPARSE_H
 #define HK_SPARSE_H
 
@@ -31,5 +40,29 @@ void hk_sparse_factor_free(hk_sparse_factor *f);
 /* Solves A x = b for nrhs right-hand sides; b and x are column-major n x nrhs (x may alias b).
  * Returns 0, or -2 on no memory. */
 int hk_sparse_solve(hk_sparse_factor *f, const double *b, double *x, uint32_t nrhs);
+
+typedef struct hk_sparse_pattern hk_sparse_pattern; /* fixed pattern, reusable factorisation */
+
+/* An n x n symmetric matrix given by its LOWER triangle (diagonal included) in compressed
+ * columns: column j holds the rows row_idx[col_ptr[j] .. col_ptr[j + 1] - 1], each >= j and
+ * < n, strictly increasing; col_ptr has n + 1 entries starting at 0. The arrays are copied.
+ * NULL with a message in err (naming the offending column) when the pattern is malformed or
+ * too large (more than INT_MAX entries), or on no memory. */
+hk_sparse_pattern *hk_sparse_pattern_new(uint32_t n, const uint32_t *col_ptr,
+                                         const uint32_t *row_idx, char *err, size_t errlen);
+void hk_sparse_pattern_free(hk_sparse_pattern *p);
+uint32_t hk_sparse_pattern_size(const hk_sparse_pattern *p);
+/* The col_ptr[n] values, parallel to row_idx, that the caller fills before each factorisation
+ * (zero at creation; they are kept between factorisations). */
+double *hk_sparse_pattern_values(hk_sparse_pattern *p);
+/* Factorises the matrix with the current values: the symbolic analysis on the first call, only
+ * the numeric factorisation afterwards. Returns 0; -1 with a message in err when the matrix is
+ * not positive definite (the pattern stays usable: fill new values and call again); -2 on no
+ * memory. */
+int hk_sparse_pattern_factorize(hk_sparse_pattern *p, char *err, size_t errlen);
+/* Solves A x = b with the last successful factorisation, as hk_sparse_solve (column-major
+ * n x nrhs, x may alias b). Returns 0, -1 when the last factorisation failed or there was
+ * none, -2 on no memory. */
+int hk_sparse_pattern_solve(hk_sparse_pattern *p, const double *b, double *x, uint32_t nrhs);
 
 #endif

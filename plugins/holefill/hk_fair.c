@@ -2,12 +2,11 @@
  * fixed ring enters), biharmonic (L M^-1 L x = 0, two fixed rings: the patch continues the
  * surrounding curvature) or triharmonic ((L M^-1)^2 L x = 0, three rings). L is the symmetric
  * cotangent or uniform graph Laplacian, M the lumped (barycentric) vertex areas, normalised to
- * mean 1. The SPD systems go to CHOLMOD directly (not hk_sparse) so that refits with new
+ * mean 1. The SPD systems go through hk_sparse's fixed-pattern API so that refits with new
  * weights reuse the pattern and the symbolic analysis and only refactorise; x, y, z at once. */
 #include "hk_geom.h"
 #include "hk_holefill.h"
-
-#include <suitesparse/cholmod.h>
+#include "hk_sparse.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -35,8 +34,8 @@ static double hk_cot(const double *o, const double *a, const double *b, int clam
 }
 
 /* One fairing system over a fixed triangle set: the Laplacian pattern (rows R = free vertices
- * and their neighbours), the pattern of the SPD matrix (lower triangle, CSC) and its CHOLMOD
- * symbolic analysis are built once; each refit only recomputes values and refactorises. */
+ * and their neighbours), the pattern of the SPD matrix (lower triangle, CSC) and its symbolic
+ * analysis are built once; each refit only recomputes values and refactorises. */
 typedef struct hk_fairsys {
     uint32_t vc, nu, nr;
     uint32_t *col;  /* vc: unknown index or HK_NONE */
@@ -46,22 +45,13 @@ typedef struct hk_fairsys {
     double *lw, *mass;
     uint32_t *ap, *ai; /* lower triangle CSC of A: column i holds rows >= i */
     double *work;      /* nu, zero between rows */
-    double *b;         /* 3 * nu */
-    cholmod_common cc;
-    int cc_started;
-    cholmod_sparse *A;
-    cholmod_factor *L;
+    double *b;         /* 3 * nu: right-hand sides, then the solution */
+    hk_sparse_pattern *pat; /* A's pattern (ap, ai), its values and factorisation */
 } hk_fairsys;
 
 static void hk_fairsys_free(hk_fairsys *s)
 {
-    if (s->cc_started) {
-        if (s->L)
-            cholmod_free_factor(&s->L, &s->cc);
-        if (s->A)
-            cholmod_free_sparse(&s->A, &s->cc);
-        cholmod_finish(&s->cc);
-    }
+    hk_sparse_pattern_free(s->pat);
     free(s->col);
     free(s->ridx);
     free(s->rowv);
@@ -81,11 +71,10 @@ static int hk_u32_cmp(const void *a, const void *b)
     return x < y ? -1 : x > y;
 }
 
-/* Patterns; returns 0, -2 on no memory. s->nu == 0: nothing to solve. */
-static int hk_fairsys_build(hk_fairsys *s, uint32_t vc, const uint32_t *tris, uint32_t tc,
-                            const uint8_t *freev, hk_fair_mode mode)
+/* The Laplacian pattern over R and A's lower pattern (ap, ai); 0, -2 on no memory. */
+static int hk_fairsys_pattern(hk_fairsys *s, uint32_t vc, const uint32_t *tris, uint32_t tc,
+                              const uint8_t *freev, hk_fair_mode mode)
 {
-    memset(s, 0, sizeof *s);
     s->vc = vc;
     s->col = malloc(((size_t)vc + 1) * sizeof *s->col);
     s->ridx = malloc(((size_t)vc + 1) * sizeof *s->ridx);
@@ -225,18 +214,26 @@ static int hk_fairsys_build(hk_fairsys *s, uint32_t vc, const uint32_t *tris, ui
     }
     s->ap[nu] = (uint32_t)an;
     free(mark);
-    cholmod_start(&s->cc);
-    s->cc_started = 1;
-    s->cc.print = 0;
-    s->cc.supernodal = CHOLMOD_SUPERNODAL;
-    s->A = cholmod_allocate_sparse(nu, nu, an ? an : 1, 1, 1, -1, CHOLMOD_REAL, &s->cc);
-    if (!s->A)
+    return 0;
+}
+
+/* Patterns; returns 0, or -2 with a message in err. s->nu == 0: nothing to solve. */
+static int hk_fairsys_build(hk_fairsys *s, uint32_t vc, const uint32_t *tris, uint32_t tc,
+                            const uint8_t *freev, hk_fair_mode mode, char *err, size_t errlen)
+{
+    memset(s, 0, sizeof *s);
+    if (hk_fairsys_pattern(s, vc, tris, tc, freev, mode)) {
+        snprintf(err, errlen, "fairing: out of memory");
         return -2;
-    int *Ap = s->A->p, *Ai = s->A->i;
-    for (uint32_t i = 0; i <= nu; i++)
-        Ap[i] = (int)s->ap[i];
-    for (size_t k = 0; k < an; k++)
-        Ai[k] = (int)s->ai[k];
+    }
+    if (s->nu == 0)
+        return 0;
+    char msg[200];
+    s->pat = hk_sparse_pattern_new(s->nu, s->ap, s->ai, msg, sizeof msg);
+    if (!s->pat) {
+        snprintf(err, errlen, "fairing: %s", msg);
+        return -2;
+    }
     return 0;
 }
 
@@ -291,7 +288,7 @@ static int hk_fairsys_solve(hk_fairsys *s, double *P, const uint32_t *tris, uint
             s->mass[r] /= mmean;
     }
     memset(s->b, 0, 3 * (size_t)nu * sizeof *s->b);
-    double *Ax = s->A->x;
+    double *Ax = hk_sparse_pattern_values(s->pat);
     for (uint32_t v = 0; v < s->vc; v++) {
         uint32_t i = s->col[v];
         if (i == HK_NONE)
@@ -350,32 +347,17 @@ static int hk_fairsys_solve(hk_fairsys *s, double *P, const uint32_t *tris, uint
             s->work[s->ai[q]] = 0;
         }
     }
-    if (!s->L) {
-        s->L = cholmod_analyze(s->A, &s->cc);
-        if (!s->L) {
-            snprintf(err, errlen, "fairing: out of memory analysing a %u x %u matrix", nu, nu);
-            return -2;
-        }
+    char msg[200];
+    int rc = hk_sparse_pattern_factorize(s->pat, msg, sizeof msg);
+    if (rc) {
+        snprintf(err, errlen, "fairing: %s", msg);
+        return rc;
     }
-    int ok = cholmod_factorize(s->A, s->L, &s->cc);
-    if (!ok && s->cc.status == CHOLMOD_OUT_OF_MEMORY) {
-        snprintf(err, errlen, "fairing: out of memory factorising a %u x %u matrix", nu, nu);
+    if (hk_sparse_pattern_solve(s->pat, s->b, s->b, 3)) {
+        snprintf(err, errlen, "fairing: out of memory solving a %u x %u system", nu, nu);
         return -2;
     }
-    if (!ok || s->cc.status == CHOLMOD_NOT_POSDEF || s->L->minor < s->L->n) {
-        snprintf(err, errlen, "fairing: matrix (%u x %u) is not positive definite (column %zu)",
-                 nu, nu, (size_t)s->L->minor);
-        return -1;
-    }
-    cholmod_dense *B = cholmod_allocate_dense(nu, 3, nu, CHOLMOD_REAL, &s->cc);
-    if (!B)
-        return -2;
-    memcpy(B->x, s->b, 3 * (size_t)nu * sizeof(double));
-    cholmod_dense *X = cholmod_solve(CHOLMOD_A, s->L, B, &s->cc);
-    cholmod_free_dense(&B, &s->cc);
-    if (!X)
-        return -2;
-    const double *x = X->x;
+    const double *x = s->b;
     for (uint32_t v = 0; v < s->vc; v++) {
         uint32_t i = s->col[v];
         if (i == HK_NONE)
@@ -384,7 +366,6 @@ static int hk_fairsys_solve(hk_fairsys *s, double *P, const uint32_t *tris, uint
         if (isfinite(p[0]) && isfinite(p[1]) && isfinite(p[2]))
             hk_v3_copy(P + 3 * (size_t)v, p);
     }
-    cholmod_free_dense(&X, &s->cc);
     return 0;
 }
 
@@ -398,15 +379,15 @@ int hk_fair_vertices_refit(double *P, uint32_t vc, const uint32_t *tris, uint32_
     if (mode == HK_FAIR_NONE)
         return 0;
     hk_fairsys s;
-    int rc = hk_fairsys_build(&s, vc, tris, tc, freev, mode);
+    int rc = hk_fairsys_build(&s, vc, tris, tc, freev, mode, err, errlen);
     double *prev = NULL;
     if (rc == 0 && s.nu && iterations > 1 && tolerance > 0) {
         prev = malloc(3 * (size_t)s.nu * sizeof *prev);
-        if (!prev)
+        if (!prev) {
             rc = -2;
+            snprintf(err, errlen, "fairing: out of memory");
+        }
     }
-    if (rc == -2)
-        snprintf(err, errlen, "fairing: out of memory");
     for (uint32_t it = 0; rc == 0 && s.nu && it < (iterations ? iterations : 1); it++) {
         if (prev)
             for (uint32_t v = 0; v < vc; v++)

@@ -389,10 +389,171 @@ static void test_sparse_solver(void **state)
     free(x);
 }
 
+/* Lower-triangle CSC of a g x g grid graph (5-point stencil): column i holds i, its right
+ * neighbour i + 1 and the one below, i + g. */
+static uint32_t grid_pattern(uint32_t g, uint32_t *cp, uint32_t *ri)
+{
+    uint32_t k = 0;
+    for (uint32_t y = 0; y < g; y++)
+        for (uint32_t x = 0; x < g; x++) {
+            uint32_t i = y * g + x;
+            cp[i] = k;
+            ri[k++] = i;
+            if (x + 1 < g)
+                ri[k++] = i + 1;
+            if (y + 1 < g)
+                ri[k++] = i + g;
+        }
+    cp[g * g] = k;
+    return k;
+}
+
+/* Values of a weighted grid Laplacian plus shift * I (SPD for shift > 0), edge weights from
+ * a small LCG seeded by seed. */
+static void grid_values(uint32_t g, const uint32_t *cp, const uint32_t *ri, double *val,
+                        uint32_t seed, double shift)
+{
+    uint32_t n = g * g, st = seed;
+    double *diag = calloc(n, sizeof *diag);
+    assert_non_null(diag);
+    for (uint32_t j = 0; j < n; j++)
+        for (uint32_t q = cp[j] + 1; q < cp[j + 1]; q++) {
+            st = st * 1664525u + 1013904223u;
+            double w = 0.5 + (double)(st >> 8) / (double)(1u << 24);
+            val[q] = -w;
+            diag[j] += w;
+            diag[ri[q]] += w;
+        }
+    for (uint32_t j = 0; j < n; j++)
+        val[cp[j]] = diag[j] + shift;
+    free(diag);
+}
+
+/* max |A x - b| over nrhs columns, A symmetric from its lower-triangle CSC */
+static double lower_residual(uint32_t n, const uint32_t *cp, const uint32_t *ri,
+                             const double *val, const double *x, const double *b, uint32_t nrhs)
+{
+    double worst = 0;
+    double *ax = calloc(n, sizeof *ax);
+    assert_non_null(ax);
+    for (uint32_t c = 0; c < nrhs; c++) {
+        const double *xc = x + (size_t)c * n;
+        memset(ax, 0, n * sizeof *ax);
+        for (uint32_t j = 0; j < n; j++)
+            for (uint32_t q = cp[j]; q < cp[j + 1]; q++) {
+                uint32_t i = ri[q];
+                ax[i] += val[q] * xc[j];
+                if (i != j)
+                    ax[j] += val[q] * xc[i];
+            }
+        for (uint32_t i = 0; i < n; i++)
+            worst = fmax(worst, fabs(ax[i] - b[(size_t)c * n + i]));
+    }
+    free(ax);
+    return worst;
+}
+
+static void test_sparse_pattern_refactorize(void **state)
+{
+    (void)state;
+    const uint32_t g = 40, n = g * g, nrhs = 3;
+    uint32_t *cp = malloc((n + 1) * sizeof *cp), *ri = malloc(3 * (size_t)n * sizeof *ri);
+    double *b = malloc((size_t)nrhs * n * sizeof *b), *x1 = malloc((size_t)nrhs * n * sizeof *x1);
+    double *x2 = malloc((size_t)nrhs * n * sizeof *x2), *x0 = malloc((size_t)nrhs * n * sizeof *x0);
+    assert_true(cp && ri && b && x1 && x2 && x0);
+    uint32_t nnz = grid_pattern(g, cp, ri);
+    assert_int_equal(nnz, n + 2 * g * (g - 1));
+    for (uint32_t k = 0; k < nrhs * n; k++)
+        b[k] = sin(0.37 * k) + (k % n == n / 2 ? 10 : 0);
+    char err[200];
+
+    hk_sparse_pattern *p = hk_sparse_pattern_new(n, cp, ri, err, sizeof err);
+    assert_non_null(p);
+    assert_int_equal(hk_sparse_pattern_size(p), n);
+    double *val = hk_sparse_pattern_values(p);
+    /* solving before any factorisation is refused */
+    assert_int_equal(hk_sparse_pattern_solve(p, b, x0, nrhs), -1);
+    grid_values(g, cp, ri, val, 1, 0.01);
+    assert_int_equal(hk_sparse_pattern_factorize(p, err, sizeof err), 0);
+    assert_int_equal(hk_sparse_pattern_solve(p, b, x0, nrhs), 0);
+    assert_true(lower_residual(n, cp, ri, val, x0, b, nrhs) < 1e-9);
+
+    /* not positive definite: a negative diagonal; reported, solves refused, pattern reusable */
+    val[cp[n / 3]] = -5;
+    err[0] = 0;
+    assert_int_equal(hk_sparse_pattern_factorize(p, err, sizeof err), -1);
+    assert_non_null(strstr(err, "not positive definite"));
+    assert_int_equal(hk_sparse_pattern_solve(p, b, x1, nrhs), -1);
+
+    /* new values on the same pattern: numeric refactorisation only */
+    grid_values(g, cp, ri, val, 99, 0.5);
+    assert_int_equal(hk_sparse_pattern_factorize(p, err, sizeof err), 0);
+    assert_int_equal(hk_sparse_pattern_solve(p, b, x1, nrhs), 0);
+    assert_true(lower_residual(n, cp, ri, val, x1, b, nrhs) < 1e-9);
+    /* the solution did change (the old factorisation was not reused) */
+    double moved = 0;
+    for (uint32_t k = 0; k < nrhs * n; k++)
+        moved = fmax(moved, fabs(x1[k] - x0[k]));
+    assert_true(moved > 1e-3);
+
+    /* a fresh pattern with the same values (own analysis) gives the same solution */
+    hk_sparse_pattern *q = hk_sparse_pattern_new(n, cp, ri, err, sizeof err);
+    assert_non_null(q);
+    memcpy(hk_sparse_pattern_values(q), val, nnz * sizeof *val);
+    assert_int_equal(hk_sparse_pattern_factorize(q, err, sizeof err), 0);
+    memcpy(x2, b, (size_t)nrhs * n * sizeof *x2);
+    assert_int_equal(hk_sparse_pattern_solve(q, x2, x2, nrhs), 0); /* in place */
+    for (uint32_t k = 0; k < nrhs * n; k++)
+        assert_true(fabs(x1[k] - x2[k]) <= 1e-12 * (1 + fabs(x2[k])));
+    hk_sparse_pattern_free(q);
+
+    /* and so does the triplet API (upper triangle) with the same matrix */
+    hk_sparse *s = hk_sparse_new(n, 2 * (size_t)nnz);
+    assert_non_null(s);
+    for (uint32_t j = 0; j < n; j++)
+        for (uint32_t k = cp[j]; k < cp[j + 1]; k++) {
+            assert_int_equal(hk_sparse_add(s, ri[k], j, val[k]), 0);
+            if (ri[k] != j)
+                assert_int_equal(hk_sparse_add(s, j, ri[k], val[k]), 0);
+        }
+    hk_sparse_factor *f = hk_sparse_factorize(s, err, sizeof err);
+    assert_non_null(f);
+    assert_int_equal(hk_sparse_solve(f, b, x2, nrhs), 0);
+    for (uint32_t k = 0; k < nrhs * n; k++)
+        assert_true(fabs(x1[k] - x2[k]) <= 1e-9 * (1 + fabs(x2[k])));
+    hk_sparse_factor_free(f);
+    hk_sparse_free(s);
+    hk_sparse_pattern_free(p);
+
+    /* malformed patterns are refused, naming the column */
+    uint32_t bad_cp[3] = {0, 2, 3}, bad_up[3] = {0, 1, 0}, bad_order[3] = {1, 0, 1};
+    assert_null(hk_sparse_pattern_new(2, bad_cp, bad_up, err, sizeof err)); /* above diagonal */
+    assert_non_null(strstr(err, "column 1"));
+    assert_null(hk_sparse_pattern_new(2, bad_cp, bad_order, err, sizeof err)); /* unsorted */
+    assert_non_null(strstr(err, "column 0"));
+    uint32_t dec_cp[3] = {0, 2, 1};
+    assert_null(hk_sparse_pattern_new(2, dec_cp, bad_up, err, sizeof err));
+    assert_non_null(strstr(err, "column 1"));
+    /* empty system: trivially factorised */
+    uint32_t zero = 0;
+    hk_sparse_pattern *e = hk_sparse_pattern_new(0, &zero, NULL, err, sizeof err);
+    assert_non_null(e);
+    assert_int_equal(hk_sparse_pattern_factorize(e, err, sizeof err), 0);
+    assert_int_equal(hk_sparse_pattern_solve(e, b, x0, nrhs), 0);
+    hk_sparse_pattern_free(e);
+    free(cp);
+    free(ri);
+    free(b);
+    free(x0);
+    free(x1);
+    free(x2);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_sparse_solver),
+        cmocka_unit_test(test_sparse_pattern_refactorize),
         cmocka_unit_test(test_sphere_caps_biharmonic),
         cmocka_unit_test(test_pinched_and_adjacent),
         cmocka_unit_test(test_mask_iterations_determinism),
