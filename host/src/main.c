@@ -198,6 +198,24 @@ enum {
     OPT_SUBMIT
 };
 
+static int write_report(const char *path, const hk_plan *plan, const hk_run_result *res)
+{
+    char *json = hk_run_report_json(plan, res);
+    int rc = hk_write_file_atomic(path, json, strlen(json));
+    if (rc != 0)
+        hk_diag(HK_LOG_ERROR, "cannot write the report '%s'", path);
+    free(json);
+    return rc;
+}
+
+/* One metric a line on stdout: "name: value unit". */
+static void print_metrics(const hk_stage_result *sr)
+{
+    for (size_t k = 0; k < sr->metric_count; k++)
+        printf("%s: %.10g%s%s\n", sr->metrics[k].name, sr->metrics[k].value,
+               *sr->metrics[k].unit ? " " : "", sr->metrics[k].unit);
+}
+
 /* run and validate share their argument handling. */
 static int cmd_run_or_validate(cli *c, int argc, char **argv, int validate_only)
 {
@@ -290,14 +308,8 @@ static int cmd_run_or_validate(cli *c, int argc, char **argv, int validate_only)
                 hk_diag(HK_LOG_INFO, "wrote %s", res.outputs[i]);
             hk_diag(HK_LOG_INFO, "done in %.2f s", res.wall_s);
         }
-        if (report) {
-            char *json = hk_run_report_json(&plan, &res);
-            if (hk_write_file_atomic(report, json, strlen(json)) != 0) {
-                hk_diag(HK_LOG_ERROR, "cannot write the report '%s'", report);
-                rc = EXIT_BAD;
-            }
-            free(json);
-        }
+        if (report && write_report(report, &plan, &res) != 0)
+            rc = EXIT_BAD;
         hk_run_result_free(&res);
     }
     hk_plan_free(&plan);
@@ -617,9 +629,7 @@ static int cmd_info(cli *c, int argc, char **argv)
             rc = EXIT_BAD;
         } else if (plan.stage_count > 1) {
             const hk_stage_result *sr = &res.stages[1];
-            for (size_t k = 0; k < sr->metric_count; k++)
-                printf("%s: %.10g%s%s\n", sr->metrics[k].name, sr->metrics[k].value,
-                       *sr->metrics[k].unit ? " " : "", sr->metrics[k].unit);
+            print_metrics(sr);
         }
         hk_run_result_free(&res);
     }
@@ -894,18 +904,10 @@ static int cmd_measure(cli *c, int argc, char **argv)
             rc = EXIT_BAD;
         } else {
             const hk_stage_result *sr = &res.stages[2];
-            for (size_t k = 0; k < sr->metric_count; k++)
-                printf("%s: %.10g%s%s\n", sr->metrics[k].name, sr->metrics[k].value,
-                       *sr->metrics[k].unit ? " " : "", sr->metrics[k].unit);
+            print_metrics(sr);
         }
-        if (report) {
-            char *json = hk_run_report_json(&plan, &res);
-            if (hk_write_file_atomic(report, json, strlen(json)) != 0) {
-                hk_diag(HK_LOG_ERROR, "cannot write the report '%s'", report);
-                rc = EXIT_BAD;
-            }
-            free(json);
-        }
+        if (report && write_report(report, &plan, &res) != 0)
+            rc = EXIT_BAD;
         hk_run_result_free(&res);
     }
     hk_plan_free(&plan);
