@@ -164,6 +164,17 @@ static double hk_sp_box_dist2(const hk_sp_node *n, const double q[3])
 
 /* ---- points ------------------------------------------------------------------------------ */
 
+/* Pushes an inner node's children, the farther first, so a nearest-point search pops the
+ * nearer one first and can prune the other against the best distance found there. */
+static inline void hk_sp_push_nearer_last(const hk_sp_tree *t, const hk_sp_node *n,
+                                          const double q[3], uint32_t *stack, int *sp)
+{
+    double dl = hk_sp_box_dist2(&t->nodes[n->left], q);
+    double dr = hk_sp_box_dist2(&t->nodes[n->right], q);
+    stack[(*sp)++] = dl <= dr ? n->right : n->left;
+    stack[(*sp)++] = dl <= dr ? n->left : n->right;
+}
+
 hk_point_index *hk_point_index_build(const double *points, uint32_t count)
 {
     hk_point_index *ix = calloc(1, sizeof *ix);
@@ -222,16 +233,7 @@ uint32_t hk_point_index_nearest(const hk_point_index *ix, const double q[3], dou
             }
             continue;
         }
-        double dl = hk_sp_box_dist2(&ix->tree.nodes[n->left], q);
-        double dr = hk_sp_box_dist2(&ix->tree.nodes[n->right], q);
-        /* push the farther child first so the nearer one is searched first */
-        if (dl <= dr) {
-            stack[sp++] = n->right;
-            stack[sp++] = n->left;
-        } else {
-            stack[sp++] = n->left;
-            stack[sp++] = n->right;
-        }
+        hk_sp_push_nearer_last(&ix->tree, n, q, stack, &sp);
     }
     if (dist)
         *dist = best == HK_SPATIAL_NONE ? INFINITY : sqrt(best_d2);
@@ -454,15 +456,7 @@ int hk_tri_index_closest(const hk_tri_index *ix, const double q[3], double max_d
             }
             continue;
         }
-        double dl = hk_sp_box_dist2(&ix->tree.nodes[n->left], q);
-        double dr = hk_sp_box_dist2(&ix->tree.nodes[n->right], q);
-        if (dl <= dr) {
-            stack[sp++] = n->right;
-            stack[sp++] = n->left;
-        } else {
-            stack[sp++] = n->left;
-            stack[sp++] = n->right;
-        }
+        hk_sp_push_nearer_last(&ix->tree, n, q, stack, &sp);
     }
     if (out->triangle == HK_SPATIAL_NONE)
         return 0;
