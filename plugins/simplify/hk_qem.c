@@ -28,7 +28,15 @@
 #include <string.h>
 #ifdef HK_QEM_STATS
 #include <time.h>
-#define QSTAT_T(var) double var = (double)clock() / CLOCKS_PER_SEC
+#define QSTAT_T(var)                                                                           \
+    struct timespec var##_ts;                                                                  \
+    clock_gettime(CLOCK_MONOTONIC, &var##_ts);                                                 \
+    double var = (double)var##_ts.tv_sec + 1e-9 * (double)var##_ts.tv_nsec
+static double qstat_now(void)
+{
+    QSTAT_T(t);
+    return t;
+}
 #else
 #define QSTAT_T(var) (void)0
 #endif
@@ -80,7 +88,8 @@ typedef struct vert {
     uint32_t first; /* first corner of the triangle list */
     uint32_t flag;
     uint32_t slot; /* index in the ring being built (valid while mark is current) */
-    uint32_t pad[2];
+    uint32_t changed; /* passes: the pass that last moved it (its edges' costs are stale) */
+    uint32_t pad;
 } vert;
 
 _Static_assert(sizeof(vert) == 64, "a vertex fills one cache line");
@@ -115,6 +124,7 @@ typedef struct qem {
     double max_err2; /* normalised, squared; 0 = unbounded */
     double worst;    /* largest error done, normalised squared */
     uint32_t collapses;
+    uint32_t pass; /* current pass of the passes strategy */
 #ifdef HK_QEM_STATS /* -DHK_QEM_STATS prints work counters to stderr, for tuning */
     uint64_t n_cost, n_reject, n_pop, n_rekey;
 #endif
@@ -824,16 +834,19 @@ static uint32_t collapse(qem *s, uint32_t x, uint32_t y, const double p[3], doub
     }
     s->vx[v].first = NONE;
     s->vx[v].flag |= VF_DEAD;
-    heap_remove(s, v);
+    if (s->o.strategy != HK_QEM_PASSES)
+        heap_remove(s, v);
     s->collapses++;
 
+    if (s->o.strategy == HK_QEM_PASSES) {
+        /* The next pass re-evaluates the edges at u once each, when it lists them: evaluating
+         * the ring here would also cost every edge between two survivors twice. */
+        s->vx[u].changed = s->pass;
+        return u;
+    }
     /* Only the edges at the survivor changed. */
     if (eval_ring(s, u))
         return NONE;
-    if (s->o.strategy == HK_QEM_PASSES)
-        return u; /* no heap: the stored edge costs are all the next pass needs (evaluating
-                     them here while the fan is in cache was measured faster than once per
-                     pass, although an edge between two survivors is then evaluated twice) */
     double bc = INFINITY;
     uint32_t bw = NONE;
     for (uint32_t i = 0; i < s->ring.n; i++)
@@ -1019,14 +1032,14 @@ static void qem_free(qem *s)
 }
 
 /* ---- batched passes ------------------------------------------------------------------------- */
-/* One pass: every edge with a finite stored cost is listed once, in memory order (interior
- * edges from the triangle where they run from the lower to the higher input index, boundary
- * edges from their only triangle); the cheap ones are sorted by cost (float, ties in list order)
- * and applied in that order with the full collapse checks, each vertex changing at most once per
- * pass: a listed edge whose end already changed in this pass has a stale cost and waits for the
- * next one. Stored costs stay exact (the survivor's ring is re-evaluated by collapse), so a pass
- * only re-reads them. Like meshoptimizer, a pass takes edges up to 1.5x the cost of the one
- * that would reach the target; the rest wait. */
+/* One pass: every edge is listed once, in memory order, from its owner triangle (interior edges
+ * from the triangle where they run from the lower to the higher input index, boundary edges
+ * from their only triangle), which alone stores its cost; an edge with an end moved by the last
+ * pass (or every edge, in the first) is evaluated there. Edges with a finite cost are sorted by
+ * cost (float, ties in list order) and applied in that order with the full collapse checks, each
+ * vertex changing at most once per pass: a listed edge whose end already changed in this pass
+ * has a stale cost and waits for the next one. Like meshoptimizer, a pass takes edges up to 1.5x
+ * the cost of the one that would reach the target; the rest wait. */
 typedef struct pass_buf {
     uint32_t *ea, *eb, *bits; /* candidate edges and their cost as float bits */
     uint32_t *et;             /* a triangle on the edge */
@@ -1128,18 +1141,34 @@ static int run_passes(qem *s, uint32_t target)
     int unlimited = 0;
     for (uint32_t pass = 1; s->alive_faces > target; pass++) {
         QSTAT_T(tp0);
+        s->pass = pass;
         uint32_t n = 0;
         for (uint32_t t = 0; t < s->nt; t++) {
-            const tri *tr = &s->tx[t];
+            tri *tr = &s->tx[t];
             if (tr->dead)
                 continue;
+            if (t + 8 < s->nt) {
+                /* The evaluations below are bound by the quadric and position misses. */
+                const tri *ta = &s->tx[t + 8];
+                for (int k = 0; k < 3; k++) {
+                    const char *qa = (const char *)&s->q[ta->v[k]];
+                    __builtin_prefetch(&s->vx[ta->v[k]]);
+                    __builtin_prefetch(qa);
+                    __builtin_prefetch(qa + 64);
+                    __builtin_prefetch(qa + 128);
+                }
+            }
             for (uint32_t k = 0; k < 3; k++) {
-                if (!(tr->cost[k] < INFINITY))
-                    continue;
                 uint32_t a = tr->v[k], bb = tr->v[k == 2 ? 0 : k + 1];
                 if (s->vx[a].orig > s->vx[bb].orig &&
                     (!(s->vx[a].flag & s->vx[bb].flag & VF_BOUNDARY) ||
                      !is_boundary_edge(s, a, bb)))
+                    continue;
+                if (s->vx[a].changed == pass - 1 || s->vx[bb].changed == pass - 1) {
+                    double p[3];
+                    tr->cost[k] = edge_cost_sym(s, a, bb, p);
+                }
+                if (!(tr->cost[k] < INFINITY))
                     continue;
                 b.ea[n] = a;
                 b.eb[n] = bb;
@@ -1204,6 +1233,12 @@ static int run_passes(qem *s, uint32_t target)
                 __builtin_prefetch(&s->tx[b.et[i6]]);
                 __builtin_prefetch(&s->vx[b.ea[i6]]);
                 __builtin_prefetch(&s->vx[b.eb[i6]]);
+                for (int h = 0; h < 2; h++) {
+                    const char *qa = (const char *)&s->q[h ? b.eb[i6] : b.ea[i6]];
+                    __builtin_prefetch(qa);
+                    __builtin_prefetch(qa + 64);
+                    __builtin_prefetch(qa + 128);
+                }
             }
             uint32_t i = (uint32_t)b.key[j];
             uint32_t x = b.ea[i], y = b.eb[i];
@@ -1225,7 +1260,7 @@ static int run_passes(qem *s, uint32_t target)
         s->n_pop++;
         fprintf(stderr, "qem pass %u: %u edges, %u sorted, %u collapses, %u faces; list %.3f sort "
                 "%.3f apply %.3f s\n", pass, n, m, done, s->alive_faces, tp1 - tp0, tp2 - tp1,
-                (double)clock() / CLOCKS_PER_SEC - tp2);
+                qstat_now() - tp2);
 #endif
         if (done == 0) {
             if (limit == UINT32_MAX)
@@ -1526,7 +1561,7 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
         set_err(err, err_size, "simplify.qem: out of memory");
         return -2;
     }
-    for (uint32_t v = 0; v < s.nv; v++) {
+    for (uint32_t v = 0; v < s.nv && !passes; v++) {
         uint32_t st = next_stamp(&s);
         s.vx[v].mark = st;
         s.ring.n = 0;
@@ -1554,10 +1589,10 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
                 t->cost[slots[j]] = s.ring.cost[s.vx[w].slot];
             }
         }
-        key[v] = passes ? INFINITY : vertex_min(&s, v);
+        key[v] = vertex_min(&s, v);
     }
     s.hn = 0;
-    for (uint32_t v = 0; v < s.nv; v++)
+    for (uint32_t v = 0; v < s.nv && !passes; v++)
         if (key[v] < INFINITY) {
             s.vx[v].key = key[v];
             s.heap[s.hn] = heap_pack(key[v], s.vx[v].orig);
@@ -1686,7 +1721,7 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
             (unsigned long long)s.n_reject, (unsigned long long)s.n_cost, s.collapses);
     fprintf(stderr, "qem: time init %.3f classify %.3f quadrics %.3f keys %.3f loop %.3f out %.3f\n",
             t_lists - t_start, t_class - t_lists, t_quad - t_class, t_keys - t_quad,
-            t_loop - t_keys, (double)clock() / CLOCKS_PER_SEC - t_loop);
+            t_loop - t_keys, qstat_now() - t_loop);
 #endif
     out->vertex_count = nvo;
     out->triangle_count = nfo;
