@@ -30,7 +30,7 @@
 #include <time.h>
 #define QSTAT_T(var)                                                                           \
     struct timespec var##_ts;                                                                  \
-    clock_gettime(CLOCK_MONOTONIC, &var##_ts);                                                 \
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &var##_ts);                                         \
     double var = (double)var##_ts.tv_sec + 1e-9 * (double)var##_ts.tv_nsec
 static double qstat_now(void)
 {
@@ -1518,9 +1518,21 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
     int passes = opts->strategy == HK_QEM_PASSES;
     /* passes need no bit-equality with the input numbering: sum in working (memory) order. */
 #define TRI_ORDER(i) (passes ? (uint32_t)(i) : to2n[i])
-    for (size_t t = 0; t < nt; t++)
+    for (size_t t = 0; t < nt; t++) {
+        if (t + 8 < nt) {
+            /* Scattering into three quadrics per face is bound by their misses. */
+            const tri *ta = &s.tx[TRI_ORDER(t + 8)];
+            for (int k = 0; k < 3; k++) {
+                const char *qa = (const char *)&s.q[ta->v[k]];
+                __builtin_prefetch(&s.vx[ta->v[k]]);
+                __builtin_prefetch(qa, 1);
+                __builtin_prefetch(qa + 64, 1);
+                __builtin_prefetch(qa + 128, 1);
+            }
+        }
         if (!s.tx[TRI_ORDER(t)].dead)
             add_face_quadric(&s, TRI_ORDER(t));
+    }
     if (opts->boundary_weight > 0.0) {
         /* A directed edge a->b is on the boundary when no triangle of b runs b->a. */
         for (size_t ti = 0; ti < nt; ti++) {
