@@ -668,8 +668,56 @@ static void set_edge_cost(qem *s, uint32_t x, uint32_t y, double cost)
     }
 }
 
-/* Link condition and boundary rules for collapsing (x,y). */
-static int link_ok(qem *s, uint32_t x, uint32_t y)
+/* Whether triangle (o, a, b), o moving to p, keeps its orientation and does not turn into a
+ * sliver (unless it already was one). */
+static inline int flip_ok(const double *o, const double *a, const double *b, const double p[3])
+{
+    double ab[3], ao[3], ap[3], n0[3], n1[3];
+    for (int i = 0; i < 3; i++) {
+        ab[i] = b[i] - a[i];
+        ao[i] = o[i] - a[i];
+        ap[i] = p[i] - a[i];
+    }
+    n0[0] = ab[1] * ao[2] - ab[2] * ao[1];
+    n0[1] = ab[2] * ao[0] - ab[0] * ao[2];
+    n0[2] = ab[0] * ao[1] - ab[1] * ao[0];
+    n1[0] = ab[1] * ap[2] - ab[2] * ap[1];
+    n1[1] = ab[2] * ap[0] - ab[0] * ap[2];
+    n1[2] = ab[0] * ap[1] - ab[1] * ap[0];
+    double l0 = n0[0] * n0[0] + n0[1] * n0[1] + n0[2] * n0[2];
+    double l1 = n1[0] * n1[0] + n1[1] * n1[1] + n1[2] * n1[2];
+    if (!(l1 > 0.0))
+        return 0;
+    double dot = n0[0] * n1[0] + n0[1] * n1[1] + n0[2] * n1[2];
+    /* Squared tests with a 1% margin settle nearly every triangle without a square root or a
+     * division; only doubtful ones take the exact test, so no decision changes. */
+    if (l0 > 0.0 && !(dot > 0.0 && dot * dot >= 1.01 * QEM_MIN_COS * QEM_MIN_COS * (l0 * l1)) &&
+        dot < QEM_MIN_COS * sqrt(l0 * l1))
+        return 0;
+    /* quality 2*sqrt(3)*|n| / sum of squared edges */
+    double ab2 = ab[0] * ab[0] + ab[1] * ab[1] + ab[2] * ab[2];
+    double e1 = ap[0] * ap[0] + ap[1] * ap[1] + ap[2] * ap[2];
+    double bp2 = (p[0] - b[0]) * (p[0] - b[0]) + (p[1] - b[1]) * (p[1] - b[1]) +
+                 (p[2] - b[2]) * (p[2] - b[2]);
+    double sum1 = ab2 + e1 + bp2;
+    if (12.0 * l1 >= 1.01 * QEM_MIN_QUALITY * QEM_MIN_QUALITY * (sum1 * sum1))
+        return 1;
+    double q1 = 3.4641016151377544 * sqrt(l1) / sum1;
+    if (q1 < QEM_MIN_QUALITY) {
+        double e0 = ao[0] * ao[0] + ao[1] * ao[1] + ao[2] * ao[2];
+        double bo2 = (o[0] - b[0]) * (o[0] - b[0]) + (o[1] - b[1]) * (o[1] - b[1]) +
+                     (o[2] - b[2]) * (o[2] - b[2]);
+        double q0 = 3.4641016151377544 * sqrt(l0) / (ab2 + e0 + bo2);
+        if (q1 < q0)
+            return 0;
+    }
+    return 1;
+}
+
+/* The link condition and boundary rules for collapsing (x,y) (when link), and that no other
+ * triangle of x or y folds or turns into a sliver when both move to p (when flips): one walk
+ * over each fan does both. */
+static int collapse_checks(qem *s, uint32_t x, uint32_t y, const double p[3], int link, int flips)
 {
     uint32_t s1 = next_stamp(s);
     uint32_t s2 = next_stamp(s);
@@ -678,8 +726,14 @@ static int link_ok(qem *s, uint32_t x, uint32_t y)
     FOR_TRIS(s, x, c)
     {
         const uint32_t *t = s->tx[c / 3].v;
-        if (t[0] == y || t[1] == y || t[2] == y)
+        if (t[0] == y || t[1] == y || t[2] == y) {
             wings++;
+        } else if (flips) {
+            uint32_t k = c % 3;
+            if (!flip_ok(s->vx[x].pos, s->vx[t[k == 2 ? 0 : k + 1]].pos,
+                         s->vx[t[k == 0 ? 2 : k - 1]].pos, p))
+                return 0;
+        }
         for (int k = 0; k < 3; k++)
             if (s->vx[t[k]].mark != s1) {
                 s->vx[t[k]].mark = s1;
@@ -689,6 +743,12 @@ static int link_ok(qem *s, uint32_t x, uint32_t y)
     FOR_TRIS(s, y, c)
     {
         const uint32_t *t = s->tx[c / 3].v;
+        if (flips && t[0] != x && t[1] != x && t[2] != x) {
+            uint32_t k = c % 3;
+            if (!flip_ok(s->vx[y].pos, s->vx[t[k == 2 ? 0 : k + 1]].pos,
+                         s->vx[t[k == 0 ? 2 : k - 1]].pos, p))
+                return 0;
+        }
         for (int k = 0; k < 3; k++) {
             uint32_t w = t[k];
             if (w == x || w == y)
@@ -702,6 +762,8 @@ static int link_ok(qem *s, uint32_t x, uint32_t y)
             }
         }
     }
+    if (!link)
+        return 1;
     if (wings == 0 || wings > 2 || common != wings)
         return 0;
     uint32_t ring = (nx - 1) + yonly; /* nx counted y */
@@ -711,62 +773,6 @@ static int link_ok(qem *s, uint32_t x, uint32_t y)
         return ring >= 3;
     }
     return ring >= 2;
-}
-
-/* No neighbouring triangle of x (other than those on edge xy) may fold or turn into a sliver
- * when x moves to p. */
-static int flips_ok(qem *s, uint32_t x, uint32_t y, const double p[3])
-{
-    FOR_TRIS(s, x, c)
-    {
-        uint32_t t = c / 3, k = c % 3;
-        const uint32_t *tv = s->tx[t].v;
-        if (tv[0] == y || tv[1] == y || tv[2] == y)
-            continue;
-        const double *a = s->vx[tv[(k + 1) % 3]].pos;
-        const double *b = s->vx[tv[(k + 2) % 3]].pos;
-        const double *o = s->vx[x].pos;
-        double ab[3], ao[3], ap[3], n0[3], n1[3];
-        for (int i = 0; i < 3; i++) {
-            ab[i] = b[i] - a[i];
-            ao[i] = o[i] - a[i];
-            ap[i] = p[i] - a[i];
-        }
-        n0[0] = ab[1] * ao[2] - ab[2] * ao[1];
-        n0[1] = ab[2] * ao[0] - ab[0] * ao[2];
-        n0[2] = ab[0] * ao[1] - ab[1] * ao[0];
-        n1[0] = ab[1] * ap[2] - ab[2] * ap[1];
-        n1[1] = ab[2] * ap[0] - ab[0] * ap[2];
-        n1[2] = ab[0] * ap[1] - ab[1] * ap[0];
-        double l0 = n0[0] * n0[0] + n0[1] * n0[1] + n0[2] * n0[2];
-        double l1 = n1[0] * n1[0] + n1[1] * n1[1] + n1[2] * n1[2];
-        if (!(l1 > 0.0))
-            return 0;
-        double dot = n0[0] * n1[0] + n0[1] * n1[1] + n0[2] * n1[2];
-        /* Squared tests with a 1% margin settle nearly every triangle without a square root
-         * or a division; only doubtful ones take the exact test, so no decision changes. */
-        if (l0 > 0.0 && !(dot > 0.0 && dot * dot >= 1.01 * QEM_MIN_COS * QEM_MIN_COS * (l0 * l1)) &&
-            dot < QEM_MIN_COS * sqrt(l0 * l1))
-            return 0;
-        /* quality 2*sqrt(3)*|n| / sum of squared edges */
-        double ab2 = ab[0] * ab[0] + ab[1] * ab[1] + ab[2] * ab[2];
-        double e1 = ap[0] * ap[0] + ap[1] * ap[1] + ap[2] * ap[2];
-        double bp2 = (p[0] - b[0]) * (p[0] - b[0]) + (p[1] - b[1]) * (p[1] - b[1]) +
-                     (p[2] - b[2]) * (p[2] - b[2]);
-        double sum1 = ab2 + e1 + bp2;
-        if (12.0 * l1 >= 1.01 * QEM_MIN_QUALITY * QEM_MIN_QUALITY * (sum1 * sum1))
-            continue;
-        double q1 = 3.4641016151377544 * sqrt(l1) / sum1;
-        if (q1 < QEM_MIN_QUALITY) {
-            double e0 = ao[0] * ao[0] + ao[1] * ao[1] + ao[2] * ao[2];
-            double bo2 = (o[0] - b[0]) * (o[0] - b[0]) + (o[1] - b[1]) * (o[1] - b[1]) +
-                         (o[2] - b[2]) * (o[2] - b[2]);
-            double q0 = 3.4641016151377544 * sqrt(l0) / (ab2 + e0 + bo2);
-            if (q1 < q0)
-                return 0;
-        }
-    }
-    return 1;
 }
 
 /* Whether (x,y) may collapse now; p receives the position. */
@@ -780,11 +786,9 @@ static int collapse_ok(qem *s, uint32_t x, uint32_t y, double p[3], double *cost
         if (a > 0.0 && *cost / a > s->max_err2)
             return 0;
     }
-    if (s->o.preserve_topology && !link_ok(s, x, y))
-        return 0;
-    if (s->o.check_flips && (!flips_ok(s, x, y, p) || !flips_ok(s, y, x, p)))
-        return 0;
-    return 1;
+    if (!s->o.preserve_topology && !s->o.check_flips)
+        return 1;
+    return collapse_checks(s, x, y, p, s->o.preserve_topology, s->o.check_flips);
 }
 
 /* Re-keys v from its stored edge costs. */
@@ -901,9 +905,8 @@ static void refuse(qem *s, uint32_t x, uint32_t y)
  * two triangles or inconsistent orientation, or the fan is pinched. */
 static int classify(qem *s)
 {
-    uint32_t *cnt_f = NULL; /* per ring vertex: edges v->w and w->v seen */
-    uint32_t *cnt_b = NULL;
-    uint32_t *ringv = NULL, *tris = NULL;
+    /* Per ring vertex w of v: edges v->w and w->v seen, and the ring vertex after w around v. */
+    uint32_t *cnt_f = NULL, *cnt_b = NULL, *succ = NULL;
     uint32_t cap = 0;
     int rc = 0;
     for (uint32_t v = 0; v < s->nv; v++) {
@@ -913,8 +916,8 @@ static int classify(qem *s)
         {
             const uint32_t *t = s->tx[c / 3].v;
             uint32_t k = c % 3;
-            uint32_t ws[2] = {t[(k + 1) % 3], t[(k + 2) % 3]};
-            if (ntri + 1 > cap || nr + 2 > cap) {
+            uint32_t ws[2] = {t[k == 2 ? 0 : k + 1], t[k == 0 ? 2 : k - 1]};
+            if (nr + 2 > cap) {
                 uint32_t ncap = cap ? 2 * cap : 64;
                 uint32_t *a = realloc(cnt_f, ncap * sizeof(*a));
                 if (a)
@@ -922,83 +925,59 @@ static int classify(qem *s)
                 uint32_t *b = realloc(cnt_b, ncap * sizeof(*b));
                 if (b)
                     cnt_b = b;
-                uint32_t *r = realloc(ringv, ncap * sizeof(*r));
-                if (r)
-                    ringv = r;
-                uint32_t *tt = realloc(tris, ncap * sizeof(*tt));
-                if (tt)
-                    tris = tt;
-                if (!a || !b || !r || !tt) {
+                uint32_t *n = realloc(succ, ncap * sizeof(*n));
+                if (n)
+                    succ = n;
+                if (!a || !b || !n) {
                     rc = -2;
                     goto done;
                 }
                 cap = ncap;
             }
-            tris[ntri++] = c;
+            ntri++;
+            uint32_t sl[2];
             for (int j = 0; j < 2; j++) {
                 uint32_t w = ws[j];
                 if (s->vx[w].mark != st) {
                     s->vx[w].mark = st;
                     s->vx[w].slot = nr;
-                    ringv[nr] = w;
                     cnt_f[nr] = cnt_b[nr] = 0;
+                    succ[nr] = NONE;
                     nr++;
                 }
-                if (j == 0)
-                    cnt_f[s->vx[w].slot]++;
-                else
-                    cnt_b[s->vx[w].slot]++;
+                sl[j] = s->vx[w].slot;
             }
+            cnt_f[sl[0]]++;
+            cnt_b[sl[1]]++;
+            succ[sl[0]] = sl[1];
         }
         if (ntri == 0)
             continue;
-        uint32_t nbound = 0;
+        uint32_t nbound = 0, start = 0;
         int frozen = 0;
         for (uint32_t i = 0; i < nr; i++) {
             uint32_t tot = cnt_f[i] + cnt_b[i];
-            if (tot == 1)
+            if (tot == 1) {
                 nbound++;
-            else if (!(cnt_f[i] == 1 && cnt_b[i] == 1))
+                if (cnt_f[i])
+                    start = i; /* the fan starts at edge v->w */
+            } else if (!(cnt_f[i] == 1 && cnt_b[i] == 1)) {
                 frozen = 1;
+            }
         }
         if (nbound > 2)
             frozen = 1;
         if (!frozen) {
-            /* Walk the fan from a triangle whose incoming edge (prev->v) is a boundary, or from
-             * the first; a single fan visits every triangle. */
-            uint32_t start = 0;
-            if (nbound) {
-                for (uint32_t i = 0; i < ntri; i++) {
-                    const uint32_t *t = s->tx[tris[i] / 3].v;
-                    uint32_t pv = t[(tris[i] % 3 + 2) % 3];
-                    int has_pair = 0;
-                    for (uint32_t j = 0; j < ntri && !has_pair; j++) {
-                        const uint32_t *u = s->tx[tris[j] / 3].v;
-                        if (u[(tris[j] % 3 + 1) % 3] == pv)
-                            has_pair = 1;
-                    }
-                    if (!has_pair) {
-                        start = i;
-                        break;
-                    }
-                }
-            }
-            uint32_t cur = start, steps = 1;
-            for (;;) {
-                const uint32_t *t = s->tx[tris[cur] / 3].v;
-                uint32_t nx = t[(tris[cur] % 3 + 1) % 3];
-                uint32_t nxt = NONE;
-                for (uint32_t j = 0; j < ntri; j++) {
-                    const uint32_t *u = s->tx[tris[j] / 3].v;
-                    if (u[(tris[j] % 3 + 2) % 3] == nx) {
-                        nxt = j;
-                        break;
-                    }
-                }
-                if (nxt == NONE || nxt == start || steps > ntri)
-                    break;
-                cur = nxt;
+            /* Every triangle is (v, w, succ[w]) for one ring vertex w: a single fan reaches all
+             * of them from the start (a cycle when v is interior). */
+            uint32_t steps = 0;
+            for (uint32_t w = start; w != NONE && steps <= ntri;) {
                 steps++;
+                w = cnt_f[w] ? succ[w] : NONE;
+                if (w == start)
+                    break;
+                if (w != NONE && !cnt_f[w])
+                    break; /* the far end of an open fan */
             }
             if (steps != ntri)
                 frozen = 1;
@@ -1013,8 +992,7 @@ static int classify(qem *s)
 done:
     free(cnt_f);
     free(cnt_b);
-    free(ringv);
-    free(tris);
+    free(succ);
     return rc;
 }
 
