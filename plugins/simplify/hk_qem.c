@@ -110,6 +110,7 @@ typedef struct qem {
     uint32_t nv, nt, alive_faces;
     vert *vx;
     tri *tx;
+    void *vx_mem, *tx_mem, *q_mem; /* the allocations behind vx, tx and q */
     float *attr; /* 3 nv, colour * weight */
     quadric *q;  /* 64-byte aligned, padded to whole cache lines */
     uint32_t stamp;
@@ -141,11 +142,15 @@ static void set_err(char *err, size_t n, const char *fmt, ...)
     va_end(ap);
 }
 
-/* Cache-line aligned; C11 aligned_alloc wants a size that is a multiple of the alignment. */
-static void *line_alloc(size_t bytes)
+/* Zeroed and cache-line aligned; *raw is what to free. calloc, unlike aligned_alloc + memset,
+ * does not write fresh pages from the system again (they are zero already), which is measurable
+ * for the ~80 MB a scan needs. */
+static void *line_calloc(size_t count, size_t size, void **raw)
 {
-    size_t n = (bytes + 63) / 64 * 64;
-    return aligned_alloc(64, n ? n : 64);
+    *raw = calloc(count * size + 64, 1);
+    if (!*raw)
+        return NULL;
+    return (void *)(((uintptr_t)*raw + 63) & ~(uintptr_t)63);
 }
 
 
@@ -998,10 +1003,10 @@ done:
 
 static void qem_free(qem *s)
 {
-    free(s->vx);
-    free(s->tx);
+    free(s->vx_mem);
+    free(s->tx_mem);
     free(s->attr);
-    free(s->q);
+    free(s->q_mem);
     free(s->heap_mem);
     free(s->hpos);
     free(s->o2n);
@@ -1267,15 +1272,16 @@ static uint64_t spread3(uint32_t x)
     return v;
 }
 
-/* n2o[new] = input index, in Morton order of the quantised positions; equal codes keep input
- * order (stable LSD radix sort), so the order is a function of the input alone. */
+/* n2o[new] = input index, in Morton order of positions quantised to 1024 cells per axis (finer
+ * than a scan's vertex spacing, and two radix passes); equal codes keep input order (stable LSD
+ * radix sort), so the order is a function of the input alone. */
 static int morton_order(const double *pos, uint32_t nv, const double lo[3], const double hi[3],
                         uint32_t *n2o)
 {
     uint64_t *code = malloc((nv ? nv : 1) * sizeof(uint64_t));
     uint64_t *code2 = malloc((nv ? nv : 1) * sizeof(uint64_t));
     uint32_t *tmp = malloc((nv ? nv : 1) * sizeof(uint32_t));
-    uint32_t *cnt = malloc(65536 * sizeof(uint32_t));
+    uint32_t *cnt = malloc(32768 * sizeof(uint32_t));
     if (!code || !code2 || !tmp || !cnt) {
         free(code);
         free(code2);
@@ -1285,30 +1291,30 @@ static int morton_order(const double *pos, uint32_t nv, const double lo[3], cons
     }
     double sc[3];
     for (int k = 0; k < 3; k++)
-        sc[k] = hi[k] > lo[k] ? 2097151.0 / (hi[k] - lo[k]) : 0.0;
+        sc[k] = hi[k] > lo[k] ? 1023.0 / (hi[k] - lo[k]) : 0.0;
     for (uint32_t i = 0; i < nv; i++) {
         uint32_t qv[3];
         for (int k = 0; k < 3; k++) {
             double x = (pos[3 * (size_t)i + k] - lo[k]) * sc[k];
-            x = x < 0.0 ? 0.0 : (x > 2097151.0 ? 2097151.0 : x);
+            x = x < 0.0 ? 0.0 : (x > 1023.0 ? 1023.0 : x);
             qv[k] = (uint32_t)x;
         }
         code[i] = spread3(qv[0]) | spread3(qv[1]) << 1 | spread3(qv[2]) << 2;
         n2o[i] = i;
     }
-    for (int pass = 0; pass < 4; pass++) {
-        int sh = 16 * pass;
-        memset(cnt, 0, 65536 * sizeof(uint32_t));
+    for (int pass = 0; pass < 2; pass++) {
+        int sh = 15 * pass;
+        memset(cnt, 0, 32768 * sizeof(uint32_t));
         for (uint32_t i = 0; i < nv; i++)
-            cnt[(code[i] >> sh) & 0xffffu]++;
+            cnt[(code[i] >> sh) & 0x7fffu]++;
         uint32_t sum = 0;
-        for (uint32_t d = 0; d < 65536; d++) {
+        for (uint32_t d = 0; d < 32768; d++) {
             uint32_t c = cnt[d];
             cnt[d] = sum;
             sum += c;
         }
         for (uint32_t i = 0; i < nv; i++) {
-            uint32_t d = (uint32_t)((code[i] >> sh) & 0xffffu);
+            uint32_t d = (uint32_t)((code[i] >> sh) & 0x7fffu);
             uint32_t j = cnt[d]++;
             code2[j] = code[i];
             tmp[j] = n2o[i];
@@ -1367,10 +1373,10 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
     s.nv = vertex_count;
     s.nt = triangle_count;
     size_t nv = vertex_count, nt = triangle_count;
-    s.vx = line_alloc((nv ? nv : 1) * sizeof(vert));
-    s.tx = line_alloc((nt ? nt : 1) * sizeof(tri));
+    s.vx = line_calloc(nv ? nv : 1, sizeof(vert), &s.vx_mem);
+    s.tx = line_calloc(nt ? nt : 1, sizeof(tri), &s.tx_mem);
     s.attr = calloc(nv ? nv * 3 : 1, sizeof(float));
-    s.q = line_alloc((nv ? nv : 1) * sizeof(quadric));
+    s.q = line_calloc(nv ? nv : 1, sizeof(quadric), &s.q_mem);
     /* C11 aligned_alloc wants a size that is a multiple of the alignment. */
     s.heap_mem = aligned_alloc(64, (((nv ? nv : 1) + 4) * sizeof(uint64_t) + 63) / 64 * 64);
     s.heap = s.heap_mem ? s.heap_mem + 3 : NULL;
@@ -1386,9 +1392,6 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
         set_err(err, err_size, "simplify.qem: out of memory for %u vertices", vertex_count);
         return -2;
     }
-    memset(s.q, 0, (nv ? nv : 1) * sizeof(quadric));
-    memset(s.vx, 0, (nv ? nv : 1) * sizeof(vert));
-    memset(s.tx, 0, (nt ? nt : 1) * sizeof(tri));
 
     /* Normalise: centre of the bounding box, unit = mean edge length. */
     double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
