@@ -1094,13 +1094,15 @@ static void compact_tris(qem *s)
         if (!s->tx[t].dead)
             s->tx[j++] = s->tx[t];
     s->nt = j;
-    for (uint32_t v = 0; v < s->nv; v++)
-        s->vx[v].first = NONE;
+    /* A vertex's list restarts when it is first met (a stamp, not a pass over every vertex:
+     * most are dead by now, and a dead one's empty list is never walked). */
+    uint32_t st = next_stamp(s);
     for (uint32_t c = 3 * j; c-- > 0;) {
         tri *t = &s->tx[c / 3];
-        uint32_t v = t->v[c % 3];
-        t->next[c % 3] = s->vx[v].first;
-        s->vx[v].first = c;
+        vert *v = &s->vx[t->v[c % 3]];
+        t->next[c % 3] = v->mark == st ? v->first : NONE;
+        v->mark = st;
+        v->first = c;
     }
 }
 
