@@ -1,13 +1,13 @@
 /* clean.mesh core: vertex merge, degenerate/duplicate faces, non-manifold edges, debris,
  * bow-tie vertices, consistent outward winding, unreferenced vertices. */
 #include "hk_prep.h"
+#include "hk_errbuf.h"
 
 #include "hk_geom.h"
 #include "hk_mesh_topo.h"
 #include "hk_spatial.h"
 
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -30,18 +30,6 @@ void hk_clean_params_default(hk_clean_params *p)
     p->keep_largest_only = 0;
     p->fix_nonmanifold = 1;
     p->orient = 1;
-}
-
-static void hk_clean_err(char *err, size_t n, const char *fmt, ...)
-    __attribute__((format(printf, 3, 4)));
-static void hk_clean_err(char *err, size_t n, const char *fmt, ...)
-{
-    if (!err || n == 0)
-        return;
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(err, n, fmt, ap);
-    va_end(ap);
 }
 
 /* The working mesh: vertex attributes plus triangles with their winding relative to the input. */
@@ -534,7 +522,7 @@ hk_status hk_clean_mesh(const hk_prep_mesh *in, const hk_clean_params *p, hk_pre
     uint32_t nv = in->vertex_count, nt = in->triangle_count;
     for (size_t i = 0; i < 3 * (size_t)nt; i++)
         if (in->triangles[i] >= nv) {
-            hk_clean_err(err, errlen,
+            hk_errf(err, errlen,
                          "triangle %zu: vertex index %u out of range (mesh has %u vertices)",
                          i / 3, in->triangles[i], nv);
             return HK_ERR_INPUT;
@@ -544,7 +532,7 @@ hk_status hk_clean_mesh(const hk_prep_mesh *in, const hk_clean_params *p, hk_pre
         for (int k = 0; k < 3; k++) {
             double x = in->positions[3 * (size_t)v + (uint32_t)k];
             if (!isfinite(x)) {
-                hk_clean_err(err, errlen, "vertex %u: coordinate %d is not a finite number", v, k);
+                hk_errf(err, errlen, "vertex %u: coordinate %d is not a finite number", v, k);
                 return HK_ERR_INPUT;
             }
             lo[k] = fmin(lo[k], x);
@@ -661,7 +649,7 @@ hk_status hk_clean_mesh(const hk_prep_mesh *in, const hk_clean_params *p, hk_pre
     rc = HK_OK;
 done:
     if (rc == HK_ERR_NOMEM)
-        hk_clean_err(err, errlen, "out of memory cleaning a mesh of %u vertices, %u triangles",
+        hk_errf(err, errlen, "out of memory cleaning a mesh of %u vertices, %u triangles",
                      nv, nt);
     free(rep);
     hk_work_free(&w);

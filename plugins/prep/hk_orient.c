@@ -1,28 +1,16 @@
 /* orient.landmarks core: mesh units from the landmarks, and the H-Anim frame from the landmarks
  * alone (never from the file's axes). */
 #include "hk_prep.h"
+#include "hk_errbuf.h"
 
 #include "hk_caesar.h"
 #include "hk_geom.h"
 #include "hk_spatial.h"
 
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-
-static void hk_orient_err(char *err, size_t n, const char *fmt, ...)
-    __attribute__((format(printf, 3, 4)));
-static void hk_orient_err(char *err, size_t n, const char *fmt, ...)
-{
-    if (!err || n == 0)
-        return;
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(err, n, fmt, ap);
-    va_end(ap);
-}
 
 typedef struct hk_lmset {
     const hk_landmark *lm;
@@ -156,7 +144,7 @@ hk_status hk_orient_compute(const hk_landmark *lm, uint32_t count, const double 
         if (lm[i].flags & HK_LANDMARK_PRESENT) {
             for (int k = 0; k < 3; k++)
                 if (!isfinite(lm[i].point[k])) {
-                    hk_orient_err(err, errlen, "landmark %u (%s): coordinate %d is not finite",
+                    hk_errf(err, errlen, "landmark %u (%s): coordinate %d is not finite",
                                   i, lm[i].name, k);
                     return HK_ERR_INPUT;
                 }
@@ -164,11 +152,11 @@ hk_status hk_orient_compute(const hk_landmark *lm, uint32_t count, const double 
         }
     for (size_t i = 0; i < 3 * (size_t)nv; i++)
         if (!isfinite(pos[i])) {
-            hk_orient_err(err, errlen, "vertex %zu: coordinate %zu is not finite", i / 3, i % 3);
+            hk_errf(err, errlen, "vertex %zu: coordinate %zu is not finite", i / 3, i % 3);
             return HK_ERR_INPUT;
         }
     if (present < 4 || nv == 0) {
-        hk_orient_err(err, errlen,
+        hk_errf(err, errlen,
                       "orient needs landmarks and a mesh: %u landmarks present, %u vertices",
                       present, nv);
         return HK_ERR_INPUT;
@@ -181,7 +169,7 @@ hk_status hk_orient_compute(const hk_landmark *lm, uint32_t count, const double 
         if (!ix || !buf) {
             hk_point_index_free(ix);
             free(buf);
-            hk_orient_err(err, errlen, "out of memory indexing %u vertices", nv);
+            hk_errf(err, errlen, "out of memory indexing %u vertices", nv);
             return HK_ERR_NOMEM;
         }
         double dm = hk_median_distance(&s, ix, 1.0, buf);
@@ -223,7 +211,7 @@ hk_status hk_orient_compute(const hk_landmark *lm, uint32_t count, const double 
     if (!nf)
         nf = hk_lm_centre(&s, NULL, 0, hk_knee_pairs, 3, foot);
     if (!nh || !nf) {
-        hk_orient_err(err, errlen,
+        hk_errf(err, errlen,
                       "cannot find the up axis: need a head or neck landmark (Sellion, Nuchale, "
                       "Tragion pair, Cervicale, ...) and a complete Lt./Rt. foot or knee pair "
                       "(malleoli, Calcaneous, Metatarsal, femoral epicondyles); found %u head "
@@ -235,7 +223,7 @@ hk_status hk_orient_compute(const hk_landmark *lm, uint32_t count, const double 
     double up[3];
     hk_v3_sub(up, head, foot);
     if (hk_v3_normalize(up) < 0.3) {
-        hk_orient_err(err, errlen, "head and feet landmarks are only %.3f m apart: not a "
+        hk_errf(err, errlen, "head and feet landmarks are only %.3f m apart: not a "
                       "standing body in %s landmark units", hk_v3_dist(head, foot),
                       s.scale == 0.001 ? "mm" : "the given");
         return HK_ERR_INPUT;
@@ -256,7 +244,7 @@ hk_status hk_orient_compute(const hk_landmark *lm, uint32_t count, const double 
     }
     double raw = hk_v3_len(left);
     if (r->left_pairs == 0 || raw < 1e-9) {
-        hk_orient_err(err, errlen, "cannot find the left axis: no complete Lt./Rt. landmark "
+        hk_errf(err, errlen, "cannot find the left axis: no complete Lt./Rt. landmark "
                       "pair is present");
         return HK_ERR_INPUT;
     }
@@ -264,7 +252,7 @@ hk_status hk_orient_compute(const hk_landmark *lm, uint32_t count, const double 
     r->tilt_deg = asin(fmin(1.0, fabs(along) / raw)) * 57.29577951308232;
     hk_v3_madd(left, left, up, -along);
     if (hk_v3_normalize(left) < 1e-6 * raw) {
-        hk_orient_err(err, errlen, "the Lt./Rt. landmark pairs run along the body's up axis");
+        hk_errf(err, errlen, "the Lt./Rt. landmark pairs run along the body's up axis");
         return HK_ERR_INPUT;
     }
     double front[3];
@@ -280,7 +268,7 @@ hk_status hk_orient_compute(const hk_landmark *lm, uint32_t count, const double 
         r->front_votes_agree += hk_v3_dot(d, front) > 0;
     }
     if (r->front_votes && 2 * r->front_votes_agree < r->front_votes) {
-        hk_orient_err(err, errlen,
+        hk_errf(err, errlen,
                       "the landmarks are mirrored: with Lt. on +X and up +Y, %u of %u front/back "
                       "pairs (Sellion/Nuchale, Suprasternale/Cervicale, ...) put the front on -Z; "
                       "check the Lt./Rt. labels or a left-handed scanner frame",

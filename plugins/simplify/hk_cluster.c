@@ -4,9 +4,9 @@
  * edges are possible). Degenerate triangles and duplicates (same three cells, either
  * orientation) are removed, keeping the first in input order. */
 #include "hk_simplify.h"
+#include "hk_errbuf.h"
 
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -39,17 +39,6 @@ static int cmp_tri_key(const void *a, const void *b)
         if (x->s[k] != y->s[k])
             return x->s[k] < y->s[k] ? -1 : 1;
     return x->t < y->t ? -1 : (x->t > y->t);
-}
-
-static void cl_err(char *err, size_t n, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
-static void cl_err(char *err, size_t n, const char *fmt, ...)
-{
-    if (!err || !n)
-        return;
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(err, n, fmt, ap);
-    va_end(ap);
 }
 
 /* One clustering pass at cell size h. */
@@ -263,13 +252,13 @@ int hk_cluster_simplify(const double *positions, const uint8_t *colors, uint32_t
 {
     memset(out, 0, sizeof(*out));
     if (!opts || !(opts->cell_size >= 0.0) || (opts->cell_size == 0.0 && opts->target_faces == 0)) {
-        cl_err(err, err_size, "simplify.cluster: expected cell_size > 0 or target_faces > 0");
+        hk_errf(err, err_size, "simplify.cluster: expected cell_size > 0 or target_faces > 0");
         return -1;
     }
     for (size_t t = 0; t < triangle_count; t++)
         for (int k = 0; k < 3; k++)
             if (triangles[3 * t + k] >= vertex_count) {
-                cl_err(err, err_size,
+                hk_errf(err, err_size,
                        "simplify.cluster: triangle %zu corner %d references vertex %u, expected "
                        "an index below the vertex count %u",
                        t, k, triangles[3 * t + k], vertex_count);
@@ -280,7 +269,7 @@ int hk_cluster_simplify(const double *positions, const uint8_t *colors, uint32_t
         for (int k = 0; k < 3; k++) {
             double x = positions[3 * i + k];
             if (!isfinite(x)) {
-                cl_err(err, err_size, "simplify.cluster: vertex %zu has a non-finite coordinate",
+                hk_errf(err, err_size, "simplify.cluster: vertex %zu has a non-finite coordinate",
                        i);
                 return -1;
             }
@@ -302,7 +291,7 @@ int hk_cluster_simplify(const double *positions, const uint8_t *colors, uint32_t
         area += 0.5 * sqrt(x * x + y * y + z * z);
     }
     if (!(area > 0.0)) {
-        cl_err(err, err_size, "simplify.cluster: the mesh has no area to derive a cell size from");
+        hk_errf(err, err_size, "simplify.cluster: the mesh has no area to derive a cell size from");
         return -1;
     }
     /* About two faces per occupied cell; then correct from the observed count a few times,

@@ -19,10 +19,10 @@
  * in input order, so the renumbering changes no bit of the result; nothing depends on
  * addresses or hashing. */
 #include "hk_simplify.h"
+#include "hk_errbuf.h"
 
 #include <float.h>
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -130,17 +130,6 @@ typedef struct qem {
     uint64_t n_cost, n_reject, n_pop, n_rekey;
 #endif
 } qem;
-
-static void set_err(char *err, size_t n, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
-static void set_err(char *err, size_t n, const char *fmt, ...)
-{
-    if (!err || !n)
-        return;
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(err, n, fmt, ap);
-    va_end(ap);
-}
 
 /* Zeroed and cache-line aligned; *raw is what to free. calloc, unlike aligned_alloc + memset,
  * does not write fresh pages from the system again (they are zero already), which is measurable
@@ -1341,22 +1330,22 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
     if (!opts || !(opts->color_weight >= 0.0) || !(opts->boundary_weight >= 0.0) ||
         !(opts->ratio >= 0.0 && opts->ratio <= 1.0) || !(opts->max_error >= 0.0) ||
         (opts->strategy != HK_QEM_GREEDY && opts->strategy != HK_QEM_PASSES)) {
-        set_err(err, err_size, "simplify.qem: invalid options (weights and max_error must be "
+        hk_errf(err, err_size, "simplify.qem: invalid options (weights and max_error must be "
                                ">= 0, ratio in [0,1], strategy greedy or passes)");
         return -1;
     }
     if (vertex_count > 0 && !positions) {
-        set_err(err, err_size, "simplify.qem: mesh has %u vertices but no positions", vertex_count);
+        hk_errf(err, err_size, "simplify.qem: mesh has %u vertices but no positions", vertex_count);
         return -1;
     }
     if ((size_t)triangle_count * 3 >= (size_t)UINT32_MAX) {
-        set_err(err, err_size, "simplify.qem: too many triangles (%u)", triangle_count);
+        hk_errf(err, err_size, "simplify.qem: too many triangles (%u)", triangle_count);
         return -1;
     }
     for (uint32_t t = 0; t < triangle_count; t++)
         for (int k = 0; k < 3; k++)
             if (triangles[3 * (size_t)t + k] >= vertex_count) {
-                set_err(err, err_size,
+                hk_errf(err, err_size,
                         "simplify.qem: triangle %u corner %d references vertex %u, expected an "
                         "index below the vertex count %u",
                         t, k, triangles[3 * (size_t)t + k], vertex_count);
@@ -1364,7 +1353,7 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
             }
     for (size_t i = 0; i < 3 * (size_t)vertex_count; i++)
         if (!isfinite(positions[i])) {
-            set_err(err, err_size, "simplify.qem: vertex %zu has a non-finite coordinate", i / 3);
+            hk_errf(err, err_size, "simplify.qem: vertex %zu has a non-finite coordinate", i / 3);
             return -1;
         }
 
@@ -1391,7 +1380,7 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
         free(to2n);
         free(tn2o);
         qem_free(&s);
-        set_err(err, err_size, "simplify.qem: out of memory for %u vertices", vertex_count);
+        hk_errf(err, err_size, "simplify.qem: out of memory for %u vertices", vertex_count);
         return -2;
     }
 
@@ -1412,7 +1401,7 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
         free(to2n);
         free(tn2o);
         qem_free(&s);
-        set_err(err, err_size, "simplify.qem: out of memory");
+        hk_errf(err, err_size, "simplify.qem: out of memory");
         return -2;
     }
     for (uint32_t i = 0; i < s.nv; i++) {
@@ -1493,7 +1482,7 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
     if (rc) {
         free(to2n);
         qem_free(&s);
-        set_err(err, err_size, "simplify.qem: out of memory");
+        hk_errf(err, err_size, "simplify.qem: out of memory");
         return rc;
     }
     /* Quadrics are sums: add them in input triangle order so every bit matches the input
@@ -1553,7 +1542,7 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
     if (!key) {
         free(to2n);
         qem_free(&s);
-        set_err(err, err_size, "simplify.qem: out of memory");
+        hk_errf(err, err_size, "simplify.qem: out of memory");
         return -2;
     }
     for (uint32_t v = 0; v < s.nv && !passes; v++) {
@@ -1577,7 +1566,7 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
                         free(key);
                         free(to2n);
                         qem_free(&s);
-                        set_err(err, err_size, "simplify.qem: out of memory");
+                        hk_errf(err, err_size, "simplify.qem: out of memory");
                         return -2;
                     }
                 }
@@ -1632,7 +1621,7 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
     if (rc) {
         free(to2n);
         qem_free(&s);
-        set_err(err, err_size, "simplify.qem: out of memory");
+        hk_errf(err, err_size, "simplify.qem: out of memory");
         return rc;
     }
 
@@ -1641,7 +1630,7 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
     if (!remap) {
         free(to2n);
         qem_free(&s);
-        set_err(err, err_size, "simplify.qem: out of memory");
+        hk_errf(err, err_size, "simplify.qem: out of memory");
         return -2;
     }
     for (size_t i = 0; i < nv; i++)
@@ -1674,7 +1663,7 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
         free(remap);
         free(to2n);
         qem_free(&s);
-        set_err(err, err_size, "simplify.qem: out of memory");
+        hk_errf(err, err_size, "simplify.qem: out of memory");
         return -2;
     }
     for (size_t i = 0; i < nv; i++) {
