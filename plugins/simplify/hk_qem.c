@@ -1404,10 +1404,44 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
         hk_errf(err, err_size, "simplify.qem: out of memory");
         return -2;
     }
-    for (uint32_t i = 0; i < s.nv; i++) {
-        s.vx[i].orig = tn2o[i];
-        s.o2n[tn2o[i]] = i;
+    /* Unit: the mean edge length (from the input alone). */
+    double esum = 0.0;
+    size_t ecount = 0;
+    s.alive_faces = 0;
+    for (size_t t = 0; t < nt; t++) {
+        const uint32_t *v = triangles + 3 * t;
+        if (v[0] == v[1] || v[1] == v[2] || v[0] == v[2])
+            continue;
+        s.alive_faces++;
+        for (int k = 0; k < 3; k++) {
+            const double *a = positions + 3 * (size_t)v[k], *b = positions + 3 * (size_t)v[(k + 1) % 3];
+            double d2 = (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                        (a[2] - b[2]) * (a[2] - b[2]);
+            esum += sqrt(d2);
+            ecount++;
+        }
     }
+    s.scale = ecount && esum > 0.0 ? esum / (double)ecount : 1.0;
+    double inv = 1.0 / s.scale;
+    /* A zero weight would lose the colours entirely; a tiny one keeps them solvable. */
+    s.weight = opts->color_weight > 1e-6 ? opts->color_weight : 1e-6;
+    s.max_err2 = opts->max_error > 0.0 ? (opts->max_error * inv) * (opts->max_error * inv) : 0.0;
+    /* Every per-vertex field in one sweep (the records are a cache line each). */
+    for (uint32_t i = 0; i < s.nv; i++) {
+        vert *w = &s.vx[i];
+        size_t o = tn2o[i];
+        w->orig = (uint32_t)o;
+        s.o2n[o] = i;
+        for (int k = 0; k < 3; k++)
+            w->pos[k] = (positions[3 * o + k] - s.center[k]) * inv;
+        if (colors)
+            for (int k = 0; k < 3; k++)
+                s.attr[3 * (size_t)i + k] = (float)(colors[3 * o + k] / 255.0 * s.weight);
+        w->first = NONE;
+        w->best = NONE;
+        w->key = INFINITY;
+    }
+    memset(s.hpos, 0xff, (nv ? nv : 1) * sizeof(uint32_t)); /* NONE */
     memset(tn2o, 0, (nv + 1) * sizeof(uint32_t));
     for (size_t t = 0; t < nt; t++) {
         const uint32_t *tv = triangles + 3 * t;
@@ -1421,52 +1455,19 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
         tn2o[i + 1] += tn2o[i];
     for (size_t t = 0; t < nt; t++)
         to2n[t] = tn2o[to2n[t]]++;
-    for (size_t t = 0; t < nt; t++)
-        for (int k = 0; k < 3; k++) {
-            s.tx[to2n[t]].v[k] = s.o2n[triangles[3 * t + k]];
-            s.tx[to2n[t]].src = (uint32_t)t;
-            s.tx[to2n[t]].cost[k] = INFINITY;
-        }
-    free(tn2o);
-
-    double esum = 0.0;
-    size_t ecount = 0;
-    s.alive_faces = 0;
     for (size_t t = 0; t < nt; t++) {
         const uint32_t *v = triangles + 3 * t;
-        if (v[0] == v[1] || v[1] == v[2] || v[0] == v[2]) {
-            s.tx[to2n[t]].dead = 1;
-            continue;
-        }
-        s.alive_faces++;
+        tri *w = &s.tx[to2n[t]];
         for (int k = 0; k < 3; k++) {
-            const double *a = positions + 3 * (size_t)v[k], *b = positions + 3 * (size_t)v[(k + 1) % 3];
-            double d2 = (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
-                        (a[2] - b[2]) * (a[2] - b[2]);
-            esum += sqrt(d2);
-            ecount++;
+            w->v[k] = s.o2n[v[k]];
+            w->cost[k] = INFINITY;
         }
+        w->src = (uint32_t)t;
+        w->dead = v[0] == v[1] || v[1] == v[2] || v[0] == v[2];
     }
-    s.scale = ecount && esum > 0.0 ? esum / (double)ecount : 1.0;
-    double inv = 1.0 / s.scale;
-    for (size_t i = 0; i < nv; i++) {
-        size_t o = s.vx[i].orig;
-        for (int k = 0; k < 3; k++)
-            s.vx[i].pos[k] = (positions[3 * o + k] - s.center[k]) * inv;
-    }
-    /* A zero weight would lose the colours entirely; a tiny one keeps them solvable. */
-    s.weight = opts->color_weight > 1e-6 ? opts->color_weight : 1e-6;
-    if (colors)
-        for (size_t i = 0; i < nv; i++) {
-            size_t o = s.vx[i].orig;
-            for (int k = 0; k < 3; k++)
-                s.attr[3 * i + k] = (float)(colors[3 * o + k] / 255.0 * s.weight);
-        }
-    s.max_err2 = opts->max_error > 0.0 ? (opts->max_error * inv) * (opts->max_error * inv) : 0.0;
+    free(tn2o);
 
     /* Corner lists in ascending corner order. */
-    for (size_t i = 0; i < nv; i++)
-        s.vx[i].first = NONE;
     for (size_t c = 3 * nt; c-- > 0;) {
         if (s.tx[c / 3].dead) {
             s.tx[(c) / 3].next[(c) % 3] = NONE;
@@ -1490,10 +1491,11 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
     int passes = opts->strategy == HK_QEM_PASSES;
     /* passes need no bit-equality with the input numbering: sum in working (memory) order. */
 #define TRI_ORDER(i) (passes ? (uint32_t)(i) : to2n[i])
-    for (size_t t = 0; t < nt; t++) {
-        if (t + 8 < nt) {
+    uint32_t *bedges = NULL, nbe = 0, cbe = 0; /* boundary edges (t, a, b) */
+    for (size_t ti = 0; ti < nt; ti++) {
+        if (ti + 8 < nt) {
             /* Scattering into three quadrics per face is bound by their misses. */
-            const tri *ta = &s.tx[TRI_ORDER(t + 8)];
+            const tri *ta = &s.tx[TRI_ORDER(ti + 8)];
             for (int k = 0; k < 3; k++) {
                 const char *qa = (const char *)&s.q[ta->v[k]];
                 __builtin_prefetch(&s.vx[ta->v[k]]);
@@ -1502,41 +1504,55 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
                 __builtin_prefetch(qa + 128, 1);
             }
         }
-        if (!s.tx[TRI_ORDER(t)].dead)
-            add_face_quadric(&s, TRI_ORDER(t));
-    }
-    if (opts->boundary_weight > 0.0) {
-        /* A directed edge a->b is on the boundary when no triangle of b runs b->a. */
-        for (size_t ti = 0; ti < nt; ti++) {
-            uint32_t t = TRI_ORDER(ti);
-            if (s.tx[t].dead)
+        uint32_t t = TRI_ORDER(ti);
+        if (s.tx[t].dead)
+            continue;
+        add_face_quadric(&s, t);
+        if (!(opts->boundary_weight > 0.0))
+            continue;
+        /* A directed edge a->b is on the boundary when no triangle of b runs b->a. Its plane
+         * is added after every face quadric (the order of the sums is part of the result). */
+        const uint32_t *v = s.tx[t].v;
+        for (uint32_t k = 0; k < 3; k++) {
+            uint32_t a = v[k], b = v[k == 2 ? 0 : k + 1];
+            if (!(s.vx[a].flag & VF_BOUNDARY) || !(s.vx[b].flag & VF_BOUNDARY))
                 continue;
-            const uint32_t *v = s.tx[t].v;
-            for (int k = 0; k < 3; k++) {
-                uint32_t a = v[k], b = v[(k + 1) % 3];
-                if (!(s.vx[a].flag & VF_BOUNDARY) || !(s.vx[b].flag & VF_BOUNDARY))
-                    continue;
-                int twin = 0;
-                for (uint32_t c = s.vx[b].first; c != NONE && !twin; c = s.tx[(c) / 3].next[(c) % 3]) {
-                    const uint32_t *u = s.tx[c / 3].v;
-                    if (u[(c % 3 + 1) % 3] == a)
-                        twin = 1;
-                }
-                if (!twin)
-                    add_boundary_plane(&s, t, a, b);
+            int twin = 0;
+            for (uint32_t c = s.vx[b].first; c != NONE && !twin; c = s.tx[c / 3].next[c % 3]) {
+                const uint32_t *u = s.tx[c / 3].v;
+                if (u[(c % 3 + 1) % 3] == a)
+                    twin = 1;
             }
+            if (twin)
+                continue;
+            if (nbe == cbe) {
+                uint32_t ncap = cbe ? 2 * cbe : 1024;
+                uint32_t *nb = realloc(bedges, 3 * (size_t)ncap * sizeof(uint32_t));
+                if (!nb) {
+                    free(bedges);
+                    free(to2n);
+                    qem_free(&s);
+                    hk_errf(err, err_size, "simplify.qem: out of memory");
+                    return -2;
+                }
+                bedges = nb;
+                cbe = ncap;
+            }
+            bedges[3 * (size_t)nbe] = t;
+            bedges[3 * (size_t)nbe + 1] = a;
+            bedges[3 * (size_t)nbe + 2] = b;
+            nbe++;
         }
     }
+    for (uint32_t i = 0; i < nbe; i++)
+        add_boundary_plane(&s, bedges[3 * (size_t)i], bedges[3 * (size_t)i + 1],
+                           bedges[3 * (size_t)i + 2]);
+    free(bedges);
 
     QSTAT_T(t_quad);
     /* Initial costs: every edge once, from its lower working vertex, whose fan holds both
      * triangles of the edge; by the time v is reached all its edges are stored, so its key
      * follows. */
-    for (size_t i = 0; i < nv; i++) {
-        s.vx[i].best = NONE;
-        s.vx[i].key = INFINITY;
-        s.hpos[i] = NONE;
-    }
 #undef TRI_ORDER
     double *key = malloc((nv ? nv : 1) * sizeof(double));
     if (!key) {
