@@ -1,0 +1,2 @@
+# Tests of plugins/common functions that no plugin's test suite covers.
+hk_add_test(test_common_subdivide SOURCES test_subdivide.c LIBRARIES hk_common TIMEOUT 60)
