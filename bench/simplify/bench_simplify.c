@@ -1,16 +1,36 @@
-/* bench_simplify: for each shared scan, simplify to 50k triangles with simplify.qem's core and
+/* bench_simplify: for each shared body, simplify to 50k triangles with simplify.qem's core and
  * with meshoptimizer's meshopt_simplify in the same run, and compare time (best of 3) and
- * quality against the original scan (two-sided distances and colour, hk_measure) plus
- * non-manifold edges and duplicate faces. Prints a Markdown table.
+ * quality against the input (two-sided distances and colour, hk_measure) plus non-manifold
+ * edges and duplicate faces. Prints a Markdown table.
  *
  * usage: bench_simplify [--runs N] [--samples N] [--target N] [--color-weight W]
  *                       [--boundary-weight W] [--no-lock] [--hash] [--qem-only]
- *                       [--strategy greedy|passes|both] [scan.ply ...]
- * Without files it uses every bodies/<name>/scan.ply of the shared data. */
+ *                       [--strategy greedy|passes|both] [--input scan|smooth|both]
+ *                       [--write-smooth DIR] [scan.ply ...]
+ * Without files it uses every bodies/<name>/scan.ply of the shared data.
+ *
+ * --input picks what is simplified (default scan):
+ *   scan    the scan itself (~415k triangles, N(0, 0.7 mm) position and sigma-3 colour noise,
+ *           so its distances mostly measure the noise);
+ *   smooth  a noise-free, closed, coloured body of ~428k triangles: the body's clean.ply (the
+ *           ground truth beside the scan) after one Loop subdivision step (hk_loop_subdivide),
+ *           coloured from the scan by a bilateral average of the scan vertex colours around the
+ *           nearest scan vertex (see smooth_colors), i.e. the issue's "300k -> 50k on a
+ *           body-shaped mesh" case;
+ *   both    scan rows, then smooth rows, per body.
+ * --write-smooth DIR also writes each smooth input to DIR/<body>_smooth.ply (binary, the
+ * body's units) for other tools.
+ * Measuring uses every vertex plus --samples area-weighted samples per side, so where vertex
+ * density is uneven (the smooth input's face, hands and feet are denser) the RMS leans towards
+ * the dense parts unless --samples is well above the vertex count (214k for smooth): docs use
+ * --samples 2000000 for the smooth rows. Hausdorff is a maximum over those points, so it can
+ * only grow with more samples. */
 #include "hk_io.h"
 #include "hk_measure.h"
 #include "hk_mesh_topo.h"
 #include "hk_simplify.h"
+#include "hk_spatial.h"
+#include "hk_subdivide.h"
 
 #include <meshoptimizer.h>
 
@@ -60,11 +80,11 @@ static void topo_of(const hk_mesh *m, row *r)
     hk_topo_free(&t);
 }
 
-static void print_row(const char *body, const row *r)
+static void print_row(const char *body, const char *input, const row *r)
 {
-    printf("| %s | %s | %u | %.3f | %.4f | %.3f | %.4f | %.2f | %u | %u | %lld / %u / %u |\n", body,
-           r->method, r->faces, r->time, r->m.rms, r->m.hausdorff, r->m.mean, r->m.color_rms,
-           r->nm_edges, r->dup_faces, r->euler, r->loops, r->comps);
+    printf("| %s | %s | %s | %u | %.3f | %.4f | %.3f | %.4f | %.2f | %u | %u | %lld / %u / %u |\n",
+           body, input, r->method, r->faces, r->time, r->m.rms, r->m.hausdorff, r->m.mean,
+           r->m.color_rms, r->nm_edges, r->dup_faces, r->euler, r->loops, r->comps);
     fflush(stdout);
 }
 
@@ -90,8 +110,216 @@ static uint64_t result_hash(const hk_simplify_result *r)
     return h;
 }
 
-static int bench_file(const char *path, int runs, uint32_t samples, uint32_t target,
-                      const hk_qem_opts *qopts, int strategies, int print_hash, int qem_only)
+typedef struct bench_opts {
+    int runs, strategies, print_hash, qem_only, inputs; /* inputs: bit 0 scan, bit 1 smooth */
+    uint32_t samples, target;
+    hk_qem_opts qo;
+    const char *write_dir;
+} bench_opts;
+
+/* Simplifies in with every requested method and prints one row each (after the input's row). */
+static int bench_mesh(const char *body, const char *input, const hk_mesh *in, double scale,
+                      const bench_opts *o)
+{
+    hk_measure_opts mo = {o->samples, 12345u, scale};
+    uint32_t target = o->target;
+    int runs = o->runs, qem_only = o->qem_only;
+    row in_row;
+    memset(&in_row, 0, sizeof(in_row));
+    in_row.method = "input";
+    in_row.faces = in->triangle_count;
+    hk_measure_defects(in, &in_row.nm_edges, &in_row.dup_faces);
+    topo_of(in, &in_row);
+    memset(&in_row.m, 0, sizeof(in_row.m));
+    print_row(body, input, &in_row);
+
+    /* simplify.qem, once per requested strategy */
+    for (int st = 0; st < 2; st++) {
+        if (!(o->strategies & (1 << st)))
+            continue;
+        hk_qem_opts qo = o->qo;
+        qo.target_faces = target;
+        qo.strategy = st == 0 ? HK_QEM_GREEDY : HK_QEM_PASSES;
+        const char *sname = st == 0 ? "greedy" : "passes";
+        hk_simplify_result res = {0};
+        row q;
+        memset(&q, 0, sizeof(q));
+        q.method = st == 0 ? "simplify.qem greedy" : "simplify.qem passes";
+        q.time = INFINITY;
+        char err[HK_SIMPLIFY_ERR_MAX];
+        for (int r = 0; r < runs; r++) {
+            hk_simplify_result_free(&res);
+            double t0 = now_s();
+            if (hk_qem_simplify(in->positions, in->colors, in->vertex_count, in->triangles,
+                                in->triangle_count, &qo, &res, err, sizeof(err))) {
+                fprintf(stderr, "bench_simplify: %s (%s): %s\n", body, input, err);
+                return -1;
+            }
+            double dt = now_s() - t0;
+            q.time = dt < q.time ? dt : q.time;
+        }
+        if (qem_only)
+            printf("%s %s qem %s time %.3f s (best of %d)\n", body, input, sname, q.time, runs);
+        if (o->print_hash)
+            printf("%s %s qem %s output hash %016llx (%u vertices, %u triangles, %u collapses)\n",
+                   body, input, sname, (unsigned long long)result_hash(&res), res.vertex_count,
+                   res.triangle_count, res.collapses);
+        if (!qem_only) {
+            hk_mesh qm = {sizeof(hk_mesh), res.colors ? HK_MESH_COLORS : 0, res.vertex_count,
+                          res.triangle_count, res.positions, NULL, res.colors, res.triangles};
+            q.faces = res.triangle_count;
+            hk_measure_meshes(in, &qm, &mo, &q.m);
+            hk_measure_defects(&qm, &q.nm_edges, &q.dup_faces);
+            topo_of(&qm, &q);
+            print_row(body, input, &q);
+        }
+        hk_simplify_result_free(&res);
+    }
+    if (qem_only)
+        return 0;
+
+    /* meshoptimizer on the same triangles (float positions, as it requires). */
+    size_t nv = in->vertex_count, ni = 3 * (size_t)in->triangle_count;
+    float *fp = malloc(nv * 3 * sizeof(float));
+    unsigned int *dst = malloc(ni * sizeof(unsigned int));
+    if (!fp || !dst) {
+        free(fp);
+        free(dst);
+        return -1;
+    }
+    for (size_t i = 0; i < 3 * nv; i++)
+        fp[i] = (float)in->positions[i];
+    row mr;
+    memset(&mr, 0, sizeof(mr));
+    mr.method = "meshopt_simplify";
+    mr.time = INFINITY;
+    size_t nout = 0;
+    for (int r = 0; r < runs; r++) {
+        double t0 = now_s();
+        nout = meshopt_simplify(dst, in->triangles, ni, fp, nv, 3 * sizeof(float),
+                                3 * (size_t)target, FLT_MAX, 0, NULL);
+        double dt = now_s() - t0;
+        mr.time = dt < mr.time ? dt : mr.time;
+    }
+    hk_mesh mm = {sizeof(hk_mesh), in->flags & HK_MESH_COLORS, in->vertex_count,
+                  (uint32_t)(nout / 3), in->positions, NULL, in->colors, dst};
+    mr.faces = mm.triangle_count;
+    hk_measure_meshes(in, &mm, &mo, &mr.m);
+    hk_measure_defects(&mm, &mr.nm_edges, &mr.dup_faces);
+    topo_of(&mm, &mr);
+    print_row(body, input, &mr);
+    free(fp);
+    free(dst);
+    return 0;
+}
+
+/* Colour of every point of pts from the scan: a bilateral average of the scan vertex colours
+ * within SMOOTH_RADIUS of the scan vertex nearest to the point (so points over a scan hole take
+ * the colour of the hole's nearest border). The spatial Gaussian (sigma 4 mm, about one scan
+ * vertex spacing) averages ~20 vertices in effect, which takes the sigma-3 per-vertex noise down
+ * to ~0.7 levels; the range Gaussian (sigma 15 levels of RGB distance; two noisy samples of one
+ * colour differ by ~7) keeps that averaging but gives a sticker, clothes or hair edge (tens to
+ * hundreds of levels) almost no weight, so those boundaries stay as sharp as the scan's vertex
+ * spacing. What remains is a smooth signal (skin tone variation, shading) plus the real sharp
+ * boundaries, which is what a simplifier has to keep (avg_male: median colour step along an edge
+ * 3 levels on the scan, 0 on the smooth input; the RMS step, which the boundaries carry, 8.7 and
+ * 8.2). mm_to_mesh converts mm to the mesh's units. */
+#define SMOOTH_SIGMA_MM 4.0
+#define SMOOTH_RADIUS_MM 10.0
+#define SMOOTH_SIGMA_RGB 15.0
+static int smooth_colors(const hk_mesh *scan, double mm_to_mesh, const double *pts, uint32_t n,
+                         uint8_t *rgb)
+{
+    hk_point_index *ix = hk_point_index_build(scan->positions, scan->vertex_count);
+    uint32_t cap = 1024;
+    uint32_t *nb = malloc(cap * sizeof(uint32_t));
+    if (!ix || !nb) {
+        hk_point_index_free(ix);
+        free(nb);
+        return -1;
+    }
+    double rad = SMOOTH_RADIUS_MM * mm_to_mesh, sig = SMOOTH_SIGMA_MM * mm_to_mesh;
+    for (uint32_t i = 0; i < n; i++) {
+        uint32_t c = hk_point_index_nearest(ix, pts + 3 * (size_t)i, INFINITY, NULL);
+        const double *pc = scan->positions + 3 * (size_t)c;
+        const uint8_t *cc = scan->colors + 3 * (size_t)c;
+        uint32_t k = hk_point_index_radius(ix, pc, rad, nb, cap);
+        if (k > cap) {
+            uint32_t *nn = realloc(nb, k * sizeof(uint32_t));
+            if (!nn) {
+                hk_point_index_free(ix);
+                free(nb);
+                return -1;
+            }
+            nb = nn;
+            cap = k;
+            k = hk_point_index_radius(ix, pc, rad, nb, cap);
+        }
+        double acc[3] = {0, 0, 0}, wsum = 0;
+        for (uint32_t j = 0; j < k; j++) {
+            const double *pj = scan->positions + 3 * (size_t)nb[j];
+            const uint8_t *cj = scan->colors + 3 * (size_t)nb[j];
+            double d2 = 0, e2 = 0;
+            for (int a = 0; a < 3; a++) {
+                d2 += (pj[a] - pc[a]) * (pj[a] - pc[a]);
+                e2 += ((double)cj[a] - cc[a]) * ((double)cj[a] - cc[a]);
+            }
+            double w = exp(-0.5 * d2 / (sig * sig) -
+                           0.5 * e2 / (SMOOTH_SIGMA_RGB * SMOOTH_SIGMA_RGB));
+            for (int a = 0; a < 3; a++)
+                acc[a] += w * cj[a];
+            wsum += w;
+        }
+        for (int a = 0; a < 3; a++) {
+            double v = wsum > 0 ? acc[a] / wsum : cc[a];
+            rgb[3 * (size_t)i + a] = (uint8_t)lround(v < 0 ? 0 : v > 255 ? 255 : v);
+        }
+    }
+    hk_point_index_free(ix);
+    free(nb);
+    return 0;
+}
+
+/* The smooth input of the body whose scan is scan_path: clean.ply beside it, once Loop
+ * subdivided, coloured from the scan. Returns 0, 1 when there is no clean.ply, -1 on error. */
+static int make_smooth(const char *scan_path, const hk_mesh *scan, double scale,
+                       hk_subdiv_mesh *sd, uint8_t **rgb)
+{
+    char path[1024];
+    const char *e = strrchr(scan_path, '/');
+    int dl = e ? (int)(e - scan_path) : 1;
+    snprintf(path, sizeof(path), "%.*s/clean.ply", dl, e ? scan_path : ".");
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return 1;
+    fclose(f);
+    hk_io_diag diag = {{0}, NULL, NULL};
+    hk_io_mesh clean;
+    hk_ply_read_opts ro = {0, 0};
+    if (hk_ply_read_file(path, &ro, &clean, &diag)) {
+        fprintf(stderr, "bench_simplify: %s\n", diag.err);
+        return -1;
+    }
+    int rc = hk_loop_subdivide(clean.m.positions, clean.m.vertex_count, clean.m.triangles,
+                               clean.m.triangle_count, sd);
+    hk_io_mesh_free(&clean);
+    if (rc) {
+        fprintf(stderr, "bench_simplify: %s: Loop subdivision failed (%d)\n", path, rc);
+        return -1;
+    }
+    *rgb = malloc(3 * (size_t)sd->vertex_count + 1);
+    if (!*rgb || !scan->colors ||
+        smooth_colors(scan, 1.0 / scale, sd->positions, sd->vertex_count, *rgb)) {
+        fprintf(stderr, "bench_simplify: %s: no colours for the smooth input\n", path);
+        free(*rgb);
+        *rgb = NULL;
+        hk_subdiv_mesh_free(sd);
+        return -1;
+    }
+    return 0;
+}
+
+static int bench_file(const char *path, const bench_opts *o)
 {
     hk_io_diag diag = {{0}, NULL, NULL};
     hk_io_mesh io;
@@ -122,145 +350,104 @@ static int bench_file(const char *path, int runs, uint32_t samples, uint32_t tar
         memcpy(body, b, n);
         body[n] = 0;
     }
-    hk_measure_opts mo = {samples, 12345u, scale};
-    row in_row;
-    memset(&in_row, 0, sizeof(in_row));
-    in_row.method = "input";
-    in_row.faces = in->triangle_count;
-    hk_measure_defects(in, &in_row.nm_edges, &in_row.dup_faces);
-    topo_of(in, &in_row);
-    memset(&in_row.m, 0, sizeof(in_row.m));
-    print_row(body, &in_row);
-
-    /* simplify.qem, once per requested strategy */
-    for (int st = 0; st < 2; st++) {
-        if (!(strategies & (1 << st)))
-            continue;
-        hk_qem_opts qo = *qopts;
-        qo.target_faces = target;
-        qo.strategy = st == 0 ? HK_QEM_GREEDY : HK_QEM_PASSES;
-        const char *sname = st == 0 ? "greedy" : "passes";
-        hk_simplify_result res = {0};
-        row q;
-        memset(&q, 0, sizeof(q));
-        q.method = st == 0 ? "simplify.qem greedy" : "simplify.qem passes";
-        q.time = INFINITY;
-        char err[HK_SIMPLIFY_ERR_MAX];
-        for (int r = 0; r < runs; r++) {
-            hk_simplify_result_free(&res);
-            double t0 = now_s();
-            if (hk_qem_simplify(in->positions, in->colors, in->vertex_count, in->triangles,
-                                in->triangle_count, &qo, &res, err, sizeof(err))) {
-                fprintf(stderr, "bench_simplify: %s: %s\n", path, err);
-                hk_io_mesh_free(&io);
-                return -1;
+    int rc = 0;
+    if (o->inputs & 1)
+        rc = bench_mesh(body, "scan", in, scale, o);
+    if (!rc && (o->inputs & 2)) {
+        hk_subdiv_mesh sd;
+        uint8_t *rgb = NULL;
+        int mk = make_smooth(path, in, scale, &sd, &rgb);
+        if (mk == 1)
+            fprintf(stderr, "bench_simplify: %s: no clean.ply beside it, no smooth input\n", path);
+        else if (mk)
+            rc = -1;
+        else {
+            hk_mesh sm = {sizeof(hk_mesh), HK_MESH_COLORS, sd.vertex_count, sd.triangle_count,
+                          sd.positions, NULL, rgb, sd.triangles};
+            if (o->write_dir) {
+                char out[1024];
+                snprintf(out, sizeof(out), "%s/%s_smooth.ply", o->write_dir, body);
+                hk_ply_write_opts wo = {0, 0, 1, 0, scale == 1.0 ? "mm" : "m"};
+                if (hk_ply_write_file(out, &sm, &wo, &diag))
+                    fprintf(stderr, "bench_simplify: %s\n", diag.err);
             }
-            double dt = now_s() - t0;
-            q.time = dt < q.time ? dt : q.time;
+            rc = bench_mesh(body, "smooth", &sm, scale, o);
+            hk_subdiv_mesh_free(&sd);
+            free(rgb);
         }
-        if (qem_only)
-            printf("%s qem %s time %.3f s (best of %d)\n", body, sname, q.time, runs);
-        if (print_hash)
-            printf("%s qem %s output hash %016llx (%u vertices, %u triangles, %u collapses)\n",
-                   body, sname, (unsigned long long)result_hash(&res), res.vertex_count,
-                   res.triangle_count, res.collapses);
-        if (!qem_only) {
-            hk_mesh qm = {sizeof(hk_mesh), res.colors ? HK_MESH_COLORS : 0, res.vertex_count,
-                          res.triangle_count, res.positions, NULL, res.colors, res.triangles};
-            q.faces = res.triangle_count;
-            hk_measure_meshes(in, &qm, &mo, &q.m);
-            hk_measure_defects(&qm, &q.nm_edges, &q.dup_faces);
-            topo_of(&qm, &q);
-            print_row(body, &q);
-        }
-        hk_simplify_result_free(&res);
     }
-    if (qem_only) {
-        hk_io_mesh_free(&io);
-        return 0;
-    }
-
-    /* meshoptimizer on the same triangles (float positions, as it requires). */
-    size_t nv = in->vertex_count, ni = 3 * (size_t)in->triangle_count;
-    float *fp = malloc(nv * 3 * sizeof(float));
-    unsigned int *dst = malloc(ni * sizeof(unsigned int));
-    if (!fp || !dst) {
-        free(fp);
-        free(dst);
-        hk_io_mesh_free(&io);
-        return -1;
-    }
-    for (size_t i = 0; i < 3 * nv; i++)
-        fp[i] = (float)in->positions[i];
-    row mr;
-    memset(&mr, 0, sizeof(mr));
-    mr.method = "meshopt_simplify";
-    mr.time = INFINITY;
-    size_t nout = 0;
-    for (int r = 0; r < runs; r++) {
-        double t0 = now_s();
-        nout = meshopt_simplify(dst, in->triangles, ni, fp, nv, 3 * sizeof(float),
-                                3 * (size_t)target, FLT_MAX, 0, NULL);
-        double dt = now_s() - t0;
-        mr.time = dt < mr.time ? dt : mr.time;
-    }
-    hk_mesh mm = {sizeof(hk_mesh), in->flags & HK_MESH_COLORS, in->vertex_count,
-                  (uint32_t)(nout / 3), in->positions, NULL, in->colors, dst};
-    mr.faces = mm.triangle_count;
-    hk_measure_meshes(in, &mm, &mo, &mr.m);
-    hk_measure_defects(&mm, &mr.nm_edges, &mr.dup_faces);
-    topo_of(&mm, &mr);
-    print_row(body, &mr);
-    free(fp);
-    free(dst);
     hk_io_mesh_free(&io);
-    return 0;
+    return rc;
 }
 
 int main(int argc, char **argv)
 {
-    int runs = 3, print_hash = 0, qem_only = 0, strategies = 1;
-    hk_qem_opts qo;
-    hk_qem_opts_default(&qo);
-    uint32_t samples = 200000, target = 50000;
+    bench_opts o;
+    memset(&o, 0, sizeof(o));
+    o.runs = 3;
+    o.strategies = 1;
+    o.inputs = 1;
+    o.samples = 200000;
+    o.target = 50000;
+    hk_qem_opts_default(&o.qo);
     char *files[64];
     int nf = 0;
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--runs") && i + 1 < argc)
-            runs = atoi(argv[++i]);
+            o.runs = atoi(argv[++i]);
         else if (!strcmp(argv[i], "--samples") && i + 1 < argc)
-            samples = (uint32_t)strtoul(argv[++i], NULL, 10);
+            o.samples = (uint32_t)strtoul(argv[++i], NULL, 10);
         else if (!strcmp(argv[i], "--target") && i + 1 < argc)
-            target = (uint32_t)strtoul(argv[++i], NULL, 10);
+            o.target = (uint32_t)strtoul(argv[++i], NULL, 10);
         else if (!strcmp(argv[i], "--color-weight") && i + 1 < argc)
-            qo.color_weight = atof(argv[++i]);
+            o.qo.color_weight = atof(argv[++i]);
         else if (!strcmp(argv[i], "--boundary-weight") && i + 1 < argc)
-            qo.boundary_weight = atof(argv[++i]);
+            o.qo.boundary_weight = atof(argv[++i]);
         else if (!strcmp(argv[i], "--strategy") && i + 1 < argc) {
             const char *v = argv[++i];
             if (!strcmp(v, "greedy"))
-                strategies = 1;
+                o.strategies = 1;
             else if (!strcmp(v, "passes"))
-                strategies = 2;
+                o.strategies = 2;
             else if (!strcmp(v, "both"))
-                strategies = 3;
+                o.strategies = 3;
             else {
                 fprintf(stderr, "bench_simplify: --strategy %s: expected greedy, passes or both\n", v);
                 return 2;
             }
         }
+        else if (!strcmp(argv[i], "--input") && i + 1 < argc) {
+            const char *v = argv[++i];
+            if (!strcmp(v, "scan"))
+                o.inputs = 1;
+            else if (!strcmp(v, "smooth"))
+                o.inputs = 2;
+            else if (!strcmp(v, "both"))
+                o.inputs = 3;
+            else {
+                fprintf(stderr, "bench_simplify: --input %s: expected scan, smooth or both\n", v);
+                return 2;
+            }
+        }
+        else if (!strcmp(argv[i], "--write-smooth") && i + 1 < argc)
+            o.write_dir = argv[++i];
         else if (!strcmp(argv[i], "--no-lock"))
-            qo.lock_boundary = 0;
+            o.qo.lock_boundary = 0;
         else if (!strcmp(argv[i], "--hash"))
-            print_hash = 1;
+            o.print_hash = 1;
         else if (!strcmp(argv[i], "--qem-only"))
-            qem_only = print_hash = 1;
+            o.qem_only = o.print_hash = 1;
         else if (!strcmp(argv[i], "--help")) {
             printf("usage: bench_simplify [--runs N] [--samples N] [--target N] [--color-weight W]\n"
                    "                      [--boundary-weight W] [--no-lock] [--hash] [--qem-only]\n"
-                   "                      [--strategy greedy|passes|both] [scan.ply ...]\n"
+                   "                      [--strategy greedy|passes|both]\n"
+                   "                      [--input scan|smooth|both]\n"
+                   "                      [--write-smooth DIR] [scan.ply ...]\n"
                    "--hash prints a hash of the qem output; --qem-only runs only simplify.qem\n"
-                   "(no measuring, no meshoptimizer) and prints its time and hash.\n");
+                   "(no measuring, no meshoptimizer) and prints its time and hash.\n"
+                   "--input smooth simplifies the body's clean.ply after one Loop subdivision\n"
+                   "step, coloured from the scan (noise-free); both: scan and smooth rows.\n"
+                   "--write-smooth DIR writes each smooth input to DIR/<body>_smooth.ply.\n");
             return 0;
         }
         else if (nf < 64)
@@ -298,15 +485,16 @@ int main(int argc, char **argv)
         for (int i = 0; i < no; i++)
             files[nf++] = owned[i];
     }
-    printf("Target %u triangles; time = best of %d; distances in mm against the original scan, "
+    printf("Target %u triangles; time = best of %d; distances in mm against the input (scan: the "
+           "original scan; smooth: clean.ply Loop-subdivided once, coloured from the scan), "
            "two-sided, all vertices + %u area-weighted samples per side; colour RMS in /255.\n\n",
-           target, runs, samples);
-    printf("| body | method | faces | time s | RMS mm | Hausdorff mm | mean mm | colour RMS | "
-           "non-manifold edges | duplicate faces | Euler / loops / components |\n");
-    printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+           o.target, o.runs, o.samples);
+    printf("| body | input | method | faces | time s | RMS mm | Hausdorff mm | mean mm "
+           "| colour RMS | non-manifold edges | duplicate faces | Euler / loops / components |\n");
+    printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     int rc = 0;
     for (int i = 0; i < nf; i++)
-        if (bench_file(files[i], runs, samples, target, &qo, strategies, print_hash, qem_only))
+        if (bench_file(files[i], &o))
             rc = 1;
     for (int i = 0; i < no; i++)
         free(owned[i]);
