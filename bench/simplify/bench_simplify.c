@@ -6,6 +6,7 @@
  * usage: bench_simplify [--runs N] [--samples N] [--target N] [--color-weight W]
  *                       [--boundary-weight W] [--no-lock] [--hash] [--qem-only]
  *                       [--strategy greedy|passes|both] [--input scan|smooth|both]
+ *                       [--face-weight sqrt_area|area|uniform]
  *                       [--write-smooth DIR] [scan.ply ...]
  * Without files it uses every bodies/<name>/scan.ply of the shared data.
  *
@@ -429,6 +430,20 @@ int main(int argc, char **argv)
                 return 2;
             }
         }
+        else if (!strcmp(argv[i], "--face-weight") && i + 1 < argc) {
+            const char *v = argv[++i];
+            if (!strcmp(v, "sqrt_area"))
+                o.qo.face_weight = HK_QEM_WEIGHT_SQRT_AREA;
+            else if (!strcmp(v, "area"))
+                o.qo.face_weight = HK_QEM_WEIGHT_AREA;
+            else if (!strcmp(v, "uniform"))
+                o.qo.face_weight = HK_QEM_WEIGHT_UNIFORM;
+            else {
+                fprintf(stderr, "bench_simplify: --face-weight %s: expected sqrt_area, area or "
+                                "uniform\n", v);
+                return 2;
+            }
+        }
         else if (!strcmp(argv[i], "--write-smooth") && i + 1 < argc)
             o.write_dir = argv[++i];
         else if (!strcmp(argv[i], "--no-lock"))
@@ -442,6 +457,7 @@ int main(int argc, char **argv)
                    "                      [--boundary-weight W] [--no-lock] [--hash] [--qem-only]\n"
                    "                      [--strategy greedy|passes|both]\n"
                    "                      [--input scan|smooth|both]\n"
+                   "                      [--face-weight sqrt_area|area|uniform]\n"
                    "                      [--write-smooth DIR] [scan.ply ...]\n"
                    "--hash prints a hash of the qem output; --qem-only runs only simplify.qem\n"
                    "(no measuring, no meshoptimizer) and prints its time and hash.\n"

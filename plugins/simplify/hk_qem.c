@@ -164,7 +164,8 @@ void hk_qem_opts_default(hk_qem_opts *o)
     o->lock_boundary = 1;
     o->check_flips = 1;
     o->preserve_topology = 1;
-    o->strategy = HK_QEM_GREEDY;
+    o->strategy = HK_QEM_PASSES;
+    o->face_weight = HK_QEM_WEIGHT_SQRT_AREA;
 }
 
 /* ---- heap ---------------------------------------------------------------------------------- */
@@ -524,9 +525,15 @@ static void add_face_quadric(qem *s, uint32_t t)
         f.cc += dj * dj;
     }
     f.area = 1.0;
+    /* Area weights make the error an integral over the surface (the RMS distance), but let
+     * collapses among small triangles (face, hands, toes) look cheap; uniform weights stress
+     * exactly those. sqrt(area), in units of the mean edge, sits between (see the README). */
+    double w = s->o.face_weight == HK_QEM_WEIGHT_AREA      ? area
+               : s->o.face_weight == HK_QEM_WEIGHT_UNIFORM ? 1.0
+                                                           : sqrt(area);
     double *fx = (double *)&f;
     for (size_t i = 0; i < sizeof(quadric) / sizeof(double); i++)
-        fx[i] *= area;
+        fx[i] *= w;
     for (int k = 0; k < 3; k++)
         quad_add(&s->q[v[k]], &f);
 }
@@ -1329,9 +1336,12 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
     memset(out, 0, sizeof(*out));
     if (!opts || !(opts->color_weight >= 0.0) || !(opts->boundary_weight >= 0.0) ||
         !(opts->ratio >= 0.0 && opts->ratio <= 1.0) || !(opts->max_error >= 0.0) ||
-        (opts->strategy != HK_QEM_GREEDY && opts->strategy != HK_QEM_PASSES)) {
+        (opts->strategy != HK_QEM_GREEDY && opts->strategy != HK_QEM_PASSES) ||
+        (opts->face_weight != HK_QEM_WEIGHT_AREA && opts->face_weight != HK_QEM_WEIGHT_SQRT_AREA &&
+         opts->face_weight != HK_QEM_WEIGHT_UNIFORM)) {
         hk_errf(err, err_size, "simplify.qem: invalid options (weights and max_error must be "
-                               ">= 0, ratio in [0,1], strategy greedy or passes)");
+                               ">= 0, ratio in [0,1], strategy greedy or passes, face weight "
+                               "area, sqrt_area or uniform)");
         return -1;
     }
     if (vertex_count > 0 && !positions) {

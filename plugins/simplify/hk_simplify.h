@@ -42,12 +42,16 @@ typedef struct hk_qem_opts {
     int check_flips;        /* reject collapses that fold a triangle or make a sliver */
     int preserve_topology;  /* link condition: no genus change, no non-manifold result */
     int strategy;           /* HK_QEM_GREEDY or HK_QEM_PASSES */
+    int face_weight;        /* HK_QEM_WEIGHT_*: how a face's plane quadric is weighted */
 } hk_qem_opts;
 
 /* greedy: one collapse at a time, always the globally cheapest (heap).
  * passes: batched; each pass sorts the current edge costs once and applies the cheap ones in
  * that order, every vertex changing at most once per pass (faster, slightly different result). */
 enum { HK_QEM_GREEDY = 0, HK_QEM_PASSES = 1 };
+/* Face quadric weight: its area, the square root of its area (in units of the mean input edge
+ * length, so the choice does not depend on the mesh units), or 1. */
+enum { HK_QEM_WEIGHT_AREA = 0, HK_QEM_WEIGHT_SQRT_AREA = 1, HK_QEM_WEIGHT_UNIFORM = 2 };
 
 void hk_qem_opts_default(hk_qem_opts *o);
 

@@ -71,7 +71,11 @@ static hk_status run_qem(hk_ctx *ctx, const hk_host *host, hk_body *body)
     o.check_flips = host->opt_bool(ctx, "check_flips");
     o.preserve_topology = host->opt_bool(ctx, "preserve_topology");
     const char *strategy = host->opt_string(ctx, "strategy");
-    o.strategy = strategy && strcmp(strategy, "passes") == 0 ? HK_QEM_PASSES : HK_QEM_GREEDY;
+    o.strategy = strategy && strcmp(strategy, "greedy") == 0 ? HK_QEM_GREEDY : HK_QEM_PASSES;
+    const char *fw = host->opt_string(ctx, "face_weight");
+    o.face_weight = fw && strcmp(fw, "area") == 0      ? HK_QEM_WEIGHT_AREA
+                    : fw && strcmp(fw, "uniform") == 0 ? HK_QEM_WEIGHT_UNIFORM
+                                                       : HK_QEM_WEIGHT_SQRT_AREA;
     hk_simplify_result r;
     char err[HK_SIMPLIFY_ERR_MAX];
     int rc = hk_qem_simplify(in->positions, (in->flags & HK_MESH_COLORS) ? in->colors : NULL,
@@ -125,8 +129,10 @@ static const hk_option_spec qem_opts[] = {
     HK_OPTION_BOOL("lock_boundary", "true", "boundary vertices never move or disappear"),
     HK_OPTION_BOOL("check_flips", "true", "reject collapses that fold triangles or make slivers"),
     HK_OPTION_BOOL("preserve_topology", "true", "link condition: keep genus and manifoldness"),
-    HK_OPTION_ENUM("strategy", "greedy", "greedy|passes",
-                   "greedy: always the cheapest collapse; passes: batched, faster"),
+    HK_OPTION_ENUM("strategy", "passes", "greedy|passes",
+                   "passes: batched, about 2x faster; greedy: always the cheapest collapse"),
+    HK_OPTION_ENUM("face_weight", "sqrt_area", "sqrt_area|area|uniform",
+                   "weight of each face's plane quadric"),
 };
 
 static const hk_option_spec cluster_opts[] = {

@@ -318,6 +318,69 @@ static void test_bad_input(void **state)
     assert_non_null(strstr(err, "strategy"));
 }
 
+/* A big sphere and a small, densely meshed one (the face or hands of a scan in miniature): area
+ * weights make the small one's collapses cheap and flatten it; sqrt(area) and uniform weights
+ * keep more of its triangles and bound its error. */
+static void small_sphere_error(int face_weight, int strategy, uint32_t *small_faces,
+                               double *err_small, double *err_big)
+{
+    stm_mesh m, s;
+    assert_int_equal(stm_icosphere(&m, 5), 0); /* 20480 triangles, radius 1 */
+    assert_int_equal(stm_icosphere(&s, 5), 0);
+    for (uint32_t i = 0; i < 3 * s.nv; i++)
+        s.pos[i] *= 0.05;
+    const double off[3] = {3.0, 0.0, 0.0};
+    assert_int_equal(stm_append(&m, &s, off), 0);
+    hk_qem_opts o;
+    hk_qem_opts_default(&o);
+    o.strategy = strategy;
+    o.face_weight = face_weight;
+    o.target_faces = 2000;
+    hk_simplify_result r;
+    char err[256];
+    assert_int_equal(hk_qem_simplify(m.pos, NULL, m.nv, m.tri, m.nt, &o, &r, err, sizeof(err)), 0);
+    *small_faces = 0;
+    *err_small = *err_big = 0;
+    for (uint32_t t = 0; t < r.triangle_count; t++)
+        *small_faces += r.positions[3 * (size_t)r.triangles[3 * (size_t)t]] > 2.0;
+    for (uint32_t i = 0; i < r.vertex_count; i++) {
+        const double *p = r.positions + 3 * (size_t)i;
+        int small = p[0] > 2.0;
+        double x = p[0] - (small ? 3.0 : 0.0);
+        double d = fabs(sqrt(x * x + p[1] * p[1] + p[2] * p[2]) - (small ? 0.05 : 1.0));
+        double *e = small ? err_small : err_big;
+        *e = d > *e ? d : *e;
+    }
+    stt_topo t;
+    assert_int_equal(stt_topology(r.positions, r.vertex_count, r.triangles, r.triangle_count, &t), 0);
+    assert_int_equal(t.components, 2);
+    assert_int_equal(t.euler, 4);
+    assert_int_equal(t.nonmanifold_edges, 0);
+    hk_simplify_result_free(&r);
+    stm_free(&s);
+    stm_free(&m);
+}
+
+static void test_face_weight_small_detail(void **state)
+{
+    int st = strategy_of(state);
+    uint32_t f[3];
+    double es[3], eb[3];
+    const int w[3] = {HK_QEM_WEIGHT_AREA, HK_QEM_WEIGHT_SQRT_AREA, HK_QEM_WEIGHT_UNIFORM};
+    for (int i = 0; i < 3; i++) {
+        small_sphere_error(w[i], st, &f[i], &es[i], &eb[i]);
+        print_message("weight %d: %u faces on the small sphere, max |r-r0| small %.5f big %.5f\n",
+                      w[i], f[i], es[i], eb[i]);
+    }
+    /* The small sphere keeps more triangles the less the weights follow the area. */
+    assert_true(f[0] < f[1] && f[1] < f[2]);
+    /* And its error (relative to its radius, which is what the eye sees) drops. */
+    assert_true(es[1] < 0.7 * es[0]);
+    /* The worst error over both spheres (a Hausdorff bound) is lower with sqrt(area). */
+    double m0 = es[0] > eb[0] ? es[0] : eb[0], m1 = es[1] > eb[1] ? es[1] : eb[1];
+    assert_true(m1 < m0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -329,6 +392,7 @@ int main(void)
         cmocka_unit_test_prestate(test_max_error_stops, (void *)&k_greedy),
         cmocka_unit_test_prestate(test_bad_input, (void *)&k_greedy),
         cmocka_unit_test_prestate(test_output_in_input_order, (void *)&k_greedy),
+        cmocka_unit_test_prestate(test_face_weight_small_detail, (void *)&k_greedy),
         cmocka_unit_test_prestate(test_sphere_radius, (void *)&k_passes),
         cmocka_unit_test_prestate(test_plane_stays_planar, (void *)&k_passes),
         cmocka_unit_test_prestate(test_color_edge_sharp, (void *)&k_passes),
@@ -337,6 +401,7 @@ int main(void)
         cmocka_unit_test_prestate(test_max_error_stops, (void *)&k_passes),
         cmocka_unit_test_prestate(test_bad_input, (void *)&k_passes),
         cmocka_unit_test_prestate(test_output_in_input_order, (void *)&k_passes),
+        cmocka_unit_test_prestate(test_face_weight_small_detail, (void *)&k_passes),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
