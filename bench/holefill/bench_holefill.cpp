@@ -16,6 +16,9 @@
 // within R + 5 cm of the centre; only the loops inside the ball are filled (ours: loops wider
 // than 2R stay open; CGAL: the border cycles whose vertices all lie in the ball).
 //
+// Each row also gives our figures with fair_curvature toggled (on, unless HF_CURV=1 made it the
+// run's setting).
+//
 // Part 2, whole body: scan.ply -> hk_clean_mesh (the clean.mesh core, default parameters) ->
 // every hole filled by hk_liepa_fill (one call) and by CGAL (one call per border cycle); time,
 // hole count, and the new vertices' deviation from clean.ply (includes the scan's ~0.7 mm noise).
@@ -23,8 +26,9 @@
 // usage: bench_holefill DATA_DIR [body...]
 // Environment knobs for experiments: HF_FAIR (0/1/2), HF_W (0 uniform, 1 cotangent), HF_D
 // (density), HF_DP (dp_max), HF_EXACT (exact_max), HF_HOPS (delaunay_hops), HF_FIT
-// (fair_iterations), HF_FTOL (fair_tolerance, mesh units) change our options; HF_DENSE_ONLY, HF_NO_WHOLE, HF_WHOLE_ONLY pick
-// parts.
+// (fair_iterations), HF_FTOL (fair_tolerance, mesh units), HF_CURV (fair_curvature 0/1) change our options; HF_DENSE_ONLY, HF_NO_WHOLE, HF_WHOLE_ONLY pick
+// parts. HF_ORACLE also prints (stderr) what fairing does to the true mesh's own hole vertices
+// started at their true positions: the error floor of the energy, whatever the triangulation.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
 #include <CGAL/Surface_mesh.h>
@@ -174,6 +178,7 @@ static int accuracy(const char *body, const char *truth_name, const Mesh &m, dou
     if (getenv("HF_HOPS")) o.delaunay_hops = (uint32_t)atoi(getenv("HF_HOPS"));
     if (getenv("HF_FIT")) o.fair_iterations = (uint32_t)atoi(getenv("HF_FIT"));
     if (getenv("HF_FTOL")) o.fair_tolerance = atof(getenv("HF_FTOL"));
+        if (getenv("HF_CURV")) o.fair_curvature = atoi(getenv("HF_CURV"));
         hk_hf_mesh out; hk_liepa_stats st; char err[256];
         double t0 = now();
         if (hk_liepa_fill(&hm, &o, &out, nullptr, &st, err, sizeof err)) { std::fprintf(stderr, "%s\n", err); return 1; }
@@ -181,11 +186,38 @@ static int accuracy(const char *body, const char *truth_name, const Mesh &m, dou
         std::vector<double> hp(out.positions + 3 * (size_t)st.first_new_vertex, out.positions + 3 * (size_t)out.vertex_count);
         Dev dh = deviation(ix, hp, scale);
         hk_hf_mesh_free(&out);
+        // the same options with fair_curvature toggled, for the option's column
+        o.fair_curvature = !o.fair_curvature;
+        hk_liepa_stats st2;
+        if (hk_liepa_fill(&hm, &o, &out, nullptr, &st2, err, sizeof err)) { std::fprintf(stderr, "%s\n", err); return 1; }
+        std::vector<double> hp2(out.positions + 3 * (size_t)st2.first_new_vertex, out.positions + 3 * (size_t)out.vertex_count);
+        Dev dh2 = deviation(ix, hp2, scale);
+        hk_hf_mesh_free(&out);
+        if (getenv("HF_ORACLE")) {
+            // The hole's true vertices, faired from their true positions on the true mesh: what
+            // the energy itself does to the truth, free of triangulation and refinement.
+            std::vector<double> Q(m.P);
+            std::vector<uint32_t> sub;
+            for (uint32_t f = 0; f < nt; f++) {
+                bool near = true;
+                for (int k = 0; k < 3; k++) near = near && geo[m.T[3*f+k]] < Ro;
+                if (near) for (int k = 0; k < 3; k++) sub.push_back(m.T[3*f+k]);
+            }
+            for (int curv = 0; curv <= 1; curv++) {
+                Q = m.P;
+                hk_fair_params fp = {o.fairing, o.weights, o.fair_iterations, 0, curv};
+                if (hk_fair_vertices_ex(Q.data(), nv, sub.data(), (uint32_t)(sub.size() / 3), mask.data(), &fp, nullptr, err, sizeof err)) { std::fprintf(stderr, "%s\n", err); return 1; }
+                std::vector<double> qp;
+                for (uint32_t v = 0; v < nv; v++) if (mask[v]) for (int k = 0; k < 3; k++) qp.push_back(Q[3*v+k]);
+                Dev dq = deviation(ix, qp, scale);
+                std::fprintf(stderr, "oracle %s %s %.1f cm (true mesh faired from the truth, fair_curvature %d): max %.2f / RMS %.2f mm\n", body, truth_name, rcm, curv, dq.max, dq.rms);
+            }
+        }
         CgalRun cr = cgal_fill(P, nv, tris, [&](uint32_t v) { return geo[v] < R; });
         Dev dc = deviation(ix, cr.newp, scale);
-        std::printf("| %s | %s | %.1f cm | %u / %u | %u | %u / %zu | %.3f | %.2f / %.2f | %.3f | %.2f / %.2f |\n",
+        std::printf("| %s | %s | %.1f cm | %u / %u | %u | %u / %zu | %.3f | %.2f / %.2f | %.2f / %.2f | %.3f | %.2f / %.2f |\n",
                     body, truth_name, rcm, st.holes_filled, cr.cycles, cr.edges, st.new_vertices,
-                    cr.newp.size() / 3, th, dh.max, dh.rms, cr.seconds, dc.max, dc.rms);
+                    cr.newp.size() / 3, th, dh.max, dh.rms, dh2.max, dh2.rms, cr.seconds, dc.max, dc.rms);
         std::fflush(stdout);
     }
     hk_tri_index_free(ix);
@@ -209,6 +241,7 @@ static int whole_body(const std::string &dir, const std::string &b, const hk_tri
     if (getenv("HF_HOPS")) o.delaunay_hops = (uint32_t)atoi(getenv("HF_HOPS"));
     if (getenv("HF_FIT")) o.fair_iterations = (uint32_t)atoi(getenv("HF_FIT"));
     if (getenv("HF_FTOL")) o.fair_tolerance = atof(getenv("HF_FTOL"));
+    if (getenv("HF_CURV")) o.fair_curvature = atoi(getenv("HF_CURV"));
     hk_hf_mesh out; hk_liepa_stats st;
     double t0 = now();
     if (hk_liepa_fill(&hm, &o, &out, nullptr, &st, err, sizeof err)) { std::fprintf(stderr, "%s\n", err); return 1; }
@@ -232,7 +265,7 @@ int main(int argc, char **argv) {
     std::vector<std::string> bodies;
     for (int i = 2; i < argc; i++) bodies.push_back(argv[i]);
     if (bodies.empty()) bodies = {"avg_female", "avg_male", "heavy_male"};
-    std::printf("| body | truth | hole radius | loops filled (ours / CGAL) | boundary edges | new vertices (ours / CGAL) | hanimkit time s | hanimkit max / RMS mm | CGAL time s | CGAL max / RMS mm |\n|---|---|---|---|---|---|---|---|---|---|\n");
+    std::printf("| body | truth | hole radius | loops filled (ours / CGAL) | boundary edges | new vertices (ours / CGAL) | hanimkit time s | hanimkit max / RMS mm | hanimkit, fair_curvature toggled, max / RMS mm | CGAL time s | CGAL max / RMS mm |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
     std::vector<WholeRow> rows;
     for (auto &b : bodies) {
         std::string path = std::string(argv[1]) + "/bodies/" + b + "/clean.ply";

@@ -47,11 +47,31 @@ typedef struct hk_fairsys {
     double *work;      /* nu, zero between rows */
     double *b;         /* 3 * nu: right-hand sides, then the solution */
     hk_sparse_pattern *pat; /* A's pattern (ap, ai), its values and factorisation */
+    /* curvature targets: the rows R, then the ring outside them (hidx >= nr, known curvature) */
+    uint32_t nh;
+    uint32_t *hidx;      /* vc: index in R + outer ring or HK_NONE (R rows keep their ridx) */
+    double *hnrm, *hlap; /* 3 * nh: area-weighted normal, cotangent Laplacian */
+    double *harea;       /* nh: lumped area (not normalised) */
+    double *hval;        /* nr: interpolated mean-curvature density, then scratch */
+    uint32_t *nbp, *nbv; /* outer ring o: nbp[o + 1] known vertices within HK_CURV_RINGS rings,
+                          * at nbv + o * HK_CURV_NB_MAX */
+    double *hout;        /* outer ring: its measured mean-curvature density (set once) */
+    int have_hout;
+    hk_sparse_factor *hfac; /* uniform Laplace over R, Dirichlet on the outer ring */
 } hk_fairsys;
 
 static void hk_fairsys_free(hk_fairsys *s)
 {
     hk_sparse_pattern_free(s->pat);
+    hk_sparse_factor_free(s->hfac);
+    free(s->nbp);
+    free(s->nbv);
+    free(s->hout);
+    free(s->hidx);
+    free(s->hnrm);
+    free(s->hlap);
+    free(s->harea);
+    free(s->hval);
     free(s->col);
     free(s->ridx);
     free(s->rowv);
@@ -237,13 +257,290 @@ static int hk_fairsys_build(hk_fairsys *s, uint32_t vc, const uint32_t *tris, ui
     return 0;
 }
 
+/* Curvature targets (Schneider & Kobbelt 2001: the mean curvature H, a scalar, is harmonic in
+ * the patch). Plain biharmonic fairing makes the Laplacian vector Hn harmonic instead, and
+ * across a strongly curved hole (the side of a torso) averaging normals of different
+ * directions shrinks |Hn|: the patch comes out too flat. Here H is measured on the ring just
+ * outside the rows R (its one-rings are all known), interpolated over R by a uniform Laplace
+ * solve, and the biharmonic energy sum_r |(Lx)_r - t_r|^2 / m_r is minimised with the target
+ * t_r = area_r H_r n_r along the current normal; refits update n. */
+/* The outer ring's curvature comes from a quadric fitted over the known vertices within this
+ * many rings, not from its one-ring Laplacian: on a scan (0.7 mm noise at 3-4 mm spacing) the
+ * one-ring value's noise is ~20 times the torso's curvature. */
+#define HK_CURV_RINGS 3
+#define HK_CURV_NB_MAX 96
+
+/* Neighbourhoods of the outer ring (breadth-first over the triangles' edges, free vertices
+ * excluded). 0 or -2. */
+static int hk_fairsys_curv_nbhd(hk_fairsys *s, const uint32_t *tris, uint32_t tc)
+{
+    uint32_t vc = s->vc, no = s->nh - s->nr;
+    uint32_t *ap = calloc((size_t)vc + 2, sizeof *ap), *aj = NULL, *stamp = NULL, *dist = NULL;
+    s->nbp = calloc((size_t)no + 1, sizeof *s->nbp);
+    s->nbv = malloc(((size_t)no * HK_CURV_NB_MAX + 1) * sizeof *s->nbv);
+    s->hout = malloc(((size_t)no + 1) * sizeof *s->hout);
+    int rc = -2;
+    if (!ap || !s->nbp || !s->nbv || !s->hout)
+        goto out;
+    for (uint32_t f = 0; f < tc; f++)
+        for (int k = 0; k < 3; k++)
+            ap[tris[3 * (size_t)f + k] + 2] += 2;
+    for (uint32_t v = 0; v <= vc; v++)
+        ap[v + 1] += ap[v];
+    aj = malloc(((size_t)ap[vc + 1] + 1) * sizeof *aj);
+    stamp = malloc(((size_t)vc + 1) * sizeof *stamp);
+    dist = malloc(((size_t)vc + 1) * sizeof *dist);
+    if (!aj || !stamp || !dist)
+        goto out;
+    for (uint32_t f = 0; f < tc; f++)
+        for (int k = 0; k < 3; k++) {
+            uint32_t a = tris[3 * (size_t)f + k];
+            aj[ap[a + 1]++] = tris[3 * (size_t)f + (k + 1) % 3];
+            aj[ap[a + 1]++] = tris[3 * (size_t)f + (k + 2) % 3];
+        }
+    for (uint32_t v = 0; v < vc; v++)
+        stamp[v] = HK_NONE;
+    uint32_t n = 0;
+    for (uint32_t v = 0; v < vc; v++) {
+        uint32_t h = s->hidx[v];
+        if (h == HK_NONE || h < s->nr)
+            continue;
+        /* the list itself is the queue */
+        uint32_t *q = s->nbv + (size_t)(h - s->nr) * HK_CURV_NB_MAX, qn = 0;
+        q[qn++] = v;
+        stamp[v] = h;
+        dist[v] = 0;
+        for (uint32_t qi = 0; qi < qn; qi++) {
+            uint32_t a = q[qi];
+            if (dist[a] >= HK_CURV_RINGS)
+                continue;
+            for (uint32_t e = ap[a]; e < ap[a + 1] && qn < HK_CURV_NB_MAX; e++) {
+                uint32_t b = aj[e];
+                if (stamp[b] == h || s->col[b] != HK_NONE)
+                    continue;
+                stamp[b] = h;
+                dist[b] = dist[a] + 1;
+                q[qn++] = b;
+            }
+        }
+        s->nbp[h - s->nr + 1] = qn;
+        n++;
+    }
+    (void)n;
+    rc = 0;
+out:
+    free(ap);
+    free(aj);
+    free(stamp);
+    free(dist);
+    return rc;
+}
+
+/* Mean-curvature density (2H, the sign of Lx . n: negative where convex) at p from a quadric
+ * height field z = c0 + c1 x + c2 y + c3 x^2 + c4 xy + c5 y^2 over the frame (p, normal n)
+ * fitted to the points q. Returns 0, or -1 when the fit is degenerate. */
+static int hk_quadric_curv(const double *P, const uint32_t *q, uint32_t nq, const double p[3],
+                           const double n[3], double *out)
+{
+    if (nq < 8)
+        return -1;
+    double e1[3], e2[3], t[3] = {1, 0, 0};
+    if (fabs(n[0]) > 0.8)
+        hk_v3_set(t, 0, 1, 0);
+    hk_v3_cross(e1, n, t);
+    if (hk_v3_normalize(e1) <= 0)
+        return -1;
+    hk_v3_cross(e2, n, e1);
+    double A[36] = {0}, b[6] = {0}, scale2 = 0;
+    for (uint32_t i = 0; i < nq; i++)
+        scale2 += hk_v3_dist2(P + 3 * (size_t)q[i], p);
+    double sc = sqrt(scale2 / nq); /* coordinates in units of the neighbourhood size */
+    if (!(sc > 0))
+        return -1;
+    for (uint32_t i = 0; i < nq; i++) {
+        double d[3];
+        hk_v3_sub(d, P + 3 * (size_t)q[i], p);
+        double x = hk_v3_dot(d, e1) / sc, y = hk_v3_dot(d, e2) / sc, z = hk_v3_dot(d, n) / sc;
+        double m[6] = {1, x, y, x * x, x * y, y * y};
+        for (int r = 0; r < 6; r++) {
+            for (int c = 0; c < 6; c++)
+                A[6 * r + c] += m[r] * m[c];
+            b[r] += m[r] * z;
+        }
+    }
+    for (int r = 0; r < 6; r++)
+        A[7 * r] += 1e-9 * (A[7 * r] + 1);
+    /* Cholesky, in place */
+    for (int j = 0; j < 6; j++) {
+        double dsum = A[7 * j];
+        for (int k = 0; k < j; k++)
+            dsum -= A[6 * j + k] * A[6 * j + k];
+        if (!(dsum > 0))
+            return -1;
+        A[7 * j] = sqrt(dsum);
+        for (int i = j + 1; i < 6; i++) {
+            double v = A[6 * i + j];
+            for (int k = 0; k < j; k++)
+                v -= A[6 * i + k] * A[6 * j + k];
+            A[6 * i + j] = v / A[7 * j];
+        }
+    }
+    for (int i = 0; i < 6; i++) {
+        for (int k = 0; k < i; k++)
+            b[i] -= A[6 * i + k] * b[k];
+        b[i] /= A[7 * i];
+    }
+    for (int i = 5; i >= 0; i--) {
+        for (int k = i + 1; k < 6; k++)
+            b[i] -= A[6 * k + i] * b[k];
+        b[i] /= A[7 * i];
+    }
+    double fx = b[1], fy = b[2], fxx = 2 * b[3], fxy = b[4], fyy = 2 * b[5];
+    double g = 1 + fx * fx + fy * fy;
+    double h2 = ((1 + fy * fy) * fxx - 2 * fx * fy * fxy + (1 + fx * fx) * fyy) / (g * sqrt(g));
+    *out = h2 / sc;
+    return isfinite(*out) ? 0 : -1;
+}
+
+static int hk_fairsys_curv_setup(hk_fairsys *s, const uint32_t *tris, uint32_t tc, char *err,
+                                 size_t errlen)
+{
+    uint32_t nr = s->nr;
+    s->hidx = malloc(((size_t)s->vc + 1) * sizeof *s->hidx);
+    s->hval = malloc(((size_t)nr + 1) * sizeof *s->hval);
+    if (!s->hidx || !s->hval)
+        goto nomem;
+    for (uint32_t v = 0; v < s->vc; v++)
+        s->hidx[v] = s->ridx[v];
+    uint32_t nh = nr;
+    for (uint32_t f = 0; f < tc; f++) {
+        const uint32_t *t = tris + 3 * (size_t)f;
+        if (s->ridx[t[0]] == HK_NONE && s->ridx[t[1]] == HK_NONE && s->ridx[t[2]] == HK_NONE)
+            continue;
+        for (int k = 0; k < 3; k++)
+            if (s->hidx[t[k]] == HK_NONE)
+                s->hidx[t[k]] = nh++;
+    }
+    s->nh = nh;
+    if (hk_fairsys_curv_nbhd(s, tris, tc))
+        goto nomem;
+    s->hnrm = malloc(3 * ((size_t)nh + 1) * sizeof *s->hnrm);
+    s->hlap = malloc(3 * ((size_t)nh + 1) * sizeof *s->hlap);
+    s->harea = malloc(((size_t)nh + 1) * sizeof *s->harea);
+    hk_sparse *A = hk_sparse_new(nr, (size_t)s->lp[nr] + nr);
+    if (!s->hnrm || !s->hlap || !s->harea || !A) {
+        hk_sparse_free(A);
+        goto nomem;
+    }
+    int bad = 0;
+    for (uint32_t r = 0; r < nr && !bad; r++) {
+        double deg = 0;
+        for (uint32_t q = s->lp[r]; q < s->lp[r + 1] && !bad; q++) {
+            uint32_t j = s->lj[q];
+            if (j == s->rowv[r])
+                continue;
+            deg += 1;
+            if (s->ridx[j] != HK_NONE)
+                bad = hk_sparse_add(A, r, s->ridx[j], -1.0) != 0;
+        }
+        /* a component with no outer ring gets H = 0 (plain biharmonic) instead of a singular
+         * system */
+        bad = bad || hk_sparse_add(A, r, r, deg * (1 + 1e-9) + 1e-12) != 0;
+    }
+    char msg[200] = "out of memory";
+    s->hfac = bad ? NULL : hk_sparse_factorize(A, msg, sizeof msg);
+    hk_sparse_free(A);
+    if (!s->hfac) {
+        snprintf(err, errlen, "fairing (curvature): %s", msg);
+        return -2;
+    }
+    return 0;
+nomem:
+    snprintf(err, errlen, "fairing: out of memory");
+    return -2;
+}
+
+/* Normals, Laplacians and areas on R and its outer ring, the interpolated H over R, and the
+ * targets t_r (left in hlap[r] for the rows). Returns 0 or -2. */
+static int hk_fairsys_curv_targets(hk_fairsys *s, const double *P, const uint32_t *tris,
+                                   uint32_t tc)
+{
+    uint32_t nh = s->nh, nr = s->nr;
+    memset(s->hnrm, 0, 3 * (size_t)nh * sizeof *s->hnrm);
+    memset(s->hlap, 0, 3 * (size_t)nh * sizeof *s->hlap);
+    memset(s->harea, 0, (size_t)nh * sizeof *s->harea);
+    for (uint32_t f = 0; f < tc; f++) {
+        const uint32_t *t = tris + 3 * (size_t)f;
+        uint32_t h3[3] = {s->hidx[t[0]], s->hidx[t[1]], s->hidx[t[2]]};
+        if (h3[0] == HK_NONE && h3[1] == HK_NONE && h3[2] == HK_NONE)
+            continue;
+        const double *p0 = P + 3 * (size_t)t[0], *p1 = P + 3 * (size_t)t[1],
+                     *p2 = P + 3 * (size_t)t[2];
+        double n[3];
+        hk_tri_cross(n, p0, p1, p2);
+        double area = 0.5 * hk_v3_len(n);
+        for (int k = 0; k < 3; k++) {
+            uint32_t hk = h3[k], hc = h3[(k + 1) % 3];
+            const double *pa = P + 3 * (size_t)t[k], *pc = P + 3 * (size_t)t[(k + 1) % 3],
+                         *po = P + 3 * (size_t)t[(k + 2) % 3];
+            if (hk != HK_NONE) {
+                hk_v3_add(s->hnrm + 3 * (size_t)hk, s->hnrm + 3 * (size_t)hk, n);
+                s->harea[hk] += area / 3;
+            }
+            double w = 0.5 * hk_cot(po, pa, pc, 0), d[3];
+            hk_v3_sub(d, pc, pa);
+            if (hk != HK_NONE)
+                hk_v3_madd(s->hlap + 3 * (size_t)hk, s->hlap + 3 * (size_t)hk, d, w);
+            if (hc != HK_NONE)
+                hk_v3_madd(s->hlap + 3 * (size_t)hc, s->hlap + 3 * (size_t)hc, d, -w);
+        }
+    }
+    for (uint32_t h = 0; h < nh; h++)
+        hk_v3_normalize(s->hnrm + 3 * (size_t)h);
+    /* Dirichlet data on the outer ring, fixed vertices only, so measured once: the quadric's
+     * value, else (too few known neighbours) the one-ring Lx . n / area */
+    for (uint32_t v = 0; !s->have_hout && v < s->vc; v++) {
+        uint32_t h = s->hidx[v];
+        if (h == HK_NONE || h < nr)
+            continue;
+        uint32_t o = h - nr;
+        const double *nv = s->hnrm + 3 * (size_t)h;
+        double val;
+        if (hk_quadric_curv(P, s->nbv + (size_t)o * HK_CURV_NB_MAX, s->nbp[o + 1], P + 3 * (size_t)v,
+                            nv, &val))
+            val = s->harea[h] > 0 ? hk_v3_dot(s->hlap + 3 * (size_t)h, nv) / s->harea[h] : 0;
+        s->hout[o] = val;
+    }
+    s->have_hout = 1;
+    for (uint32_t r = 0; r < nr; r++) {
+        double b = 0;
+        for (uint32_t q = s->lp[r]; q < s->lp[r + 1]; q++) {
+            uint32_t h = s->hidx[s->lj[q]];
+            if (h >= nr)
+                b += s->hout[h - nr];
+        }
+        s->hval[r] = b;
+    }
+    if (hk_sparse_solve(s->hfac, s->hval, s->hval, 1))
+        return -2;
+    for (uint32_t r = 0; r < nr; r++) {
+        double hv = isfinite(s->hval[r]) ? s->hval[r] : 0;
+        hk_v3_scale(s->hlap + 3 * (size_t)r, s->hnrm + 3 * (size_t)r, s->harea[r] * hv);
+    }
+    return 0;
+}
+
 /* Values from the current positions, factorisation (analysis on the first call) and solve;
  * the free vertices move. Returns 0, -1 not positive definite, -2. */
 static int hk_fairsys_solve(hk_fairsys *s, double *P, const uint32_t *tris, uint32_t tc,
-                            hk_fair_mode mode, hk_weight_mode wmode, int clamp, char *err,
-                            size_t errlen)
+                            hk_fair_mode mode, hk_weight_mode wmode, int clamp, int curv,
+                            char *err, size_t errlen)
 {
     uint32_t nu = s->nu, nr = s->nr;
+    if (curv && hk_fairsys_curv_targets(s, P, tris, tc)) {
+        snprintf(err, errlen, "fairing: out of memory");
+        return -2;
+    }
     memset(s->lw, 0, (size_t)s->lp[nr] * sizeof *s->lw);
     memset(s->mass, 0, (size_t)nr * sizeof *s->mass);
     for (uint32_t f = 0; f < tc; f++) {
@@ -346,6 +643,12 @@ static int hk_fairsys_solve(hk_fairsys *s, double *P, const uint32_t *tris, uint
             Ax[q] = s->work[s->ai[q]];
             s->work[s->ai[q]] = 0;
         }
+        /* + sum_r L_ri t_r / m_r: the targets' share of the gradient */
+        for (uint32_t q = s->lp[r]; curv && q < s->lp[r + 1]; q++) {
+            uint32_t rj = s->ridx[s->lj[q]];
+            for (int d = 0; d < 3; d++)
+                s->b[(size_t)d * nu + i] += s->lw[q] * s->hlap[3 * (size_t)rj + d] / s->mass[rj];
+        }
     }
     char msg[200];
     int rc = hk_sparse_pattern_factorize(s->pat, msg, sizeof msg);
@@ -369,17 +672,23 @@ static int hk_fairsys_solve(hk_fairsys *s, double *P, const uint32_t *tris, uint
     return 0;
 }
 
-int hk_fair_vertices_refit(double *P, uint32_t vc, const uint32_t *tris, uint32_t tc,
-                           const uint8_t *freev, hk_fair_mode mode, hk_weight_mode wmode,
-                           uint32_t iterations, double tolerance, uint32_t *solves, char *err,
-                           size_t errlen)
+int hk_fair_vertices_ex(double *P, uint32_t vc, const uint32_t *tris, uint32_t tc,
+                        const uint8_t *freev, const hk_fair_params *fp, uint32_t *solves,
+                        char *err, size_t errlen)
 {
+    hk_fair_mode mode = fp->mode;
+    hk_weight_mode wmode = fp->weights;
+    uint32_t iterations = fp->iterations;
+    double tolerance = fp->tolerance;
+    int curv = fp->curvature && mode == HK_FAIR_BIHARMONIC && wmode == HK_WEIGHTS_COTANGENT;
     if (solves)
         *solves = 0;
     if (mode == HK_FAIR_NONE)
         return 0;
     hk_fairsys s;
     int rc = hk_fairsys_build(&s, vc, tris, tc, freev, mode, err, errlen);
+    if (rc == 0 && s.nu && curv)
+        rc = hk_fairsys_curv_setup(&s, tris, tc, err, errlen);
     double *prev = NULL;
     if (rc == 0 && s.nu && iterations > 1 && tolerance > 0) {
         prev = malloc(3 * (size_t)s.nu * sizeof *prev);
@@ -396,9 +705,12 @@ int hk_fair_vertices_refit(double *P, uint32_t vc, const uint32_t *tris, uint32_
         /* signed cotangents where they are allowed to be (biharmonic: always PSD; triharmonic:
          * usually, and it fits 9 of 12 benchmark holes better than clamped), else clamped */
         int clamp = mode == HK_FAIR_HARMONIC;
-        rc = hk_fairsys_solve(&s, P, tris, tc, mode, wmode, clamp, err, errlen);
+        /* the first solve is plain biharmonic: the flat triangulation's normals would steer
+         * the targets the wrong way */
+        int cv = curv && it > 0;
+        rc = hk_fairsys_solve(&s, P, tris, tc, mode, wmode, clamp, cv, err, errlen);
         if (rc == -1 && !clamp) /* singular (degenerate patch): clamped weights are definite */
-            rc = hk_fairsys_solve(&s, P, tris, tc, mode, wmode, 1, err, errlen);
+            rc = hk_fairsys_solve(&s, P, tris, tc, mode, wmode, 1, cv, err, errlen);
         if (rc)
             break;
         if (solves)
@@ -416,6 +728,15 @@ int hk_fair_vertices_refit(double *P, uint32_t vc, const uint32_t *tris, uint32_
     free(prev);
     hk_fairsys_free(&s);
     return rc;
+}
+
+int hk_fair_vertices_refit(double *P, uint32_t vc, const uint32_t *tris, uint32_t tc,
+                           const uint8_t *freev, hk_fair_mode mode, hk_weight_mode wmode,
+                           uint32_t iterations, double tolerance, uint32_t *solves, char *err,
+                           size_t errlen)
+{
+    hk_fair_params fp = {mode, wmode, iterations, tolerance, 0};
+    return hk_fair_vertices_ex(P, vc, tris, tc, freev, &fp, solves, err, errlen);
 }
 
 int hk_fair_vertices(double *P, uint32_t vc, const uint32_t *tris, uint32_t tc,

@@ -46,6 +46,7 @@ typedef struct hk_liepa_opts {
     uint32_t delaunay_hops;   /* restricted chords: within this Delaunay graph distance (>= 1) */
     uint32_t fair_iterations; /* fairing solves, each with weights from the previous result */
     double fair_tolerance;    /* stop refitting once no vertex moves more (mesh units; 0 = off) */
+    int fair_curvature;       /* biharmonic refits keep the outside's mean curvature (0/1) */
     double island_fraction;   /* open components below this x largest area are removed first */
     const uint8_t *fill_mask; /* NULL, or per input vertex: only loops whose vertices all have
                                  fill_mask[v] != 0 are filled (the rest stay open) */
@@ -88,6 +89,25 @@ int hk_fair_vertices_refit(double *positions, uint32_t vertex_count, const uint3
                            uint32_t triangle_count, const uint8_t *free_vertex, hk_fair_mode mode,
                            hk_weight_mode weights, uint32_t iterations, double tolerance,
                            uint32_t *solves, char *err, size_t errlen);
+
+/* All fairing parameters. curvature (biharmonic, cotangent weights only): after the first
+ * solve, the refits pull the Laplacian towards the mean curvature measured on the ring outside
+ * the patch and interpolated harmonically across it, along the current normal (Schneider &
+ * Kobbelt 2001), so large curved holes do not come out flat. */
+typedef struct hk_fair_params {
+    hk_fair_mode mode;
+    hk_weight_mode weights;
+    uint32_t iterations; /* solves (>= 1) */
+    double tolerance;    /* as in hk_fair_vertices_refit */
+    int curvature;
+} hk_fair_params;
+
+/* hk_fair_vertices_refit with every parameter; curvature needs the triangles one ring beyond
+ * the free vertices' two rings (the outer ring's one-rings). */
+int hk_fair_vertices_ex(double *positions, uint32_t vertex_count, const uint32_t *tris,
+                        uint32_t triangle_count, const uint8_t *free_vertex,
+                        const hk_fair_params *params, uint32_t *solves, char *err,
+                        size_t errlen);
 
 /* ---- volumetric -------------------------------------------------------------------------- */
 typedef struct hk_volfill_opts {

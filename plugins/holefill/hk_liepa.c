@@ -35,6 +35,7 @@ void hk_liepa_opts_default(hk_liepa_opts *o)
     o->delaunay_hops = 3;
     o->fair_iterations = 5;
     o->fair_tolerance = 0;
+    o->fair_curvature = 0;
     o->island_fraction = 0.01;
     o->fill_mask = NULL;
 }
@@ -1288,8 +1289,11 @@ int hk_liepa_fill(const hk_hf_mesh *in0, const hk_liepa_opts *o, hk_hf_mesh *out
             for (int k = 0; k < 3; k++)
                 ring[tb.v[3 * f + k]] = 1;
         /* triharmonic: its rows reach one ring further (Laplacian rows of the ring outside the
-         * boundary), so one more ring of triangles */
-        for (uint8_t lev = 1; o->fairing == HK_FAIR_TRIHARMONIC && lev < 2; lev++)
+         * boundary), so one more ring of triangles; curvature targets measure that ring over
+         * three more (HK_CURV_RINGS in hk_fair.c) */
+        int curv = o->fair_curvature && o->fairing == HK_FAIR_BIHARMONIC;
+        uint8_t levels = curv ? 2 + 3 : o->fairing == HK_FAIR_TRIHARMONIC ? 2 : 1;
+        for (uint8_t lev = 1; lev < levels; lev++)
             for (size_t f = 0; f < tb.count; f++) {
                 const uint32_t *tv = tb.v + 3 * f;
                 if ((ring[tv[0]] && ring[tv[0]] <= lev) || (ring[tv[1]] && ring[tv[1]] <= lev) ||
@@ -1316,9 +1320,9 @@ int hk_liepa_fill(const hk_hf_mesh *in0, const hk_liepa_opts *o, hk_hf_mesh *out
             ns += 3;
         }
         free(ring);
-        fr = hk_fair_vertices_refit(vs.pos, vs.count, sub, (uint32_t)(ns / 3), freev,
-                                    o->fairing, o->weights, iters, o->fair_tolerance,
-                                    &st->fair_solves, err, errlen);
+        hk_fair_params fp = {o->fairing, o->weights, iters, o->fair_tolerance, curv};
+        fr = hk_fair_vertices_ex(vs.pos, vs.count, sub, (uint32_t)(ns / 3), freev, &fp,
+                                 &st->fair_solves, err, errlen);
         free(sub);
         if (fr) {
             rc = fr;

@@ -75,6 +75,8 @@ static const hk_option_spec hk_liepa_opt[] = {
                   "fairing solves, each with cotangent weights from the previous result"),
     HK_OPTION_DOUBLE("fair_tolerance", "0", 0, 1e12,
                      "stop refitting once no new vertex moves more (mesh units); 0 = off"),
+    HK_OPTION_BOOL("fair_curvature", "false",
+                   "biharmonic refits keep the mean curvature measured around the hole"),
     HK_OPTION_DOUBLE("island_fraction", "0.01", 0, 1,
                      "open components below this x the largest area are removed before filling"),
 };
@@ -101,6 +103,7 @@ static hk_status hk_liepa_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     o.delaunay_hops = (uint32_t)host->opt_int(ctx, "delaunay_hops");
     o.fair_iterations = (uint32_t)host->opt_int(ctx, "fair_iterations");
     o.fair_tolerance = host->opt_double(ctx, "fair_tolerance");
+    o.fair_curvature = host->opt_bool(ctx, "fair_curvature");
     o.island_fraction = host->opt_double(ctx, "island_fraction");
     if (host->progress(ctx, 0.0))
         return HK_ERR_CANCELLED;

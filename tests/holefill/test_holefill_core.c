@@ -197,6 +197,48 @@ static void test_fair_refit_tolerance(void **state)
     hk_hf_mesh_free(&m);
 }
 
+/* A cap larger than a hemisphere's rim removed (dot > 0.3, rim radius 0.95): plain biharmonic
+ * fairing comes back far too flat (measured 0.19 of the radius: averaging the Laplacian
+ * vectors Hn of differently oriented boundary normals shrinks them), fair_curvature keeps the
+ * outside's mean curvature and closes it within 1% (measured 0.0046 with 5 solves). */
+static void test_fair_curvature_large_cap(void **state)
+{
+    (void)state;
+    hk_hf_mesh m;
+    assert_int_equal(hf_icosphere(&m, 4, 1.0), 0);
+    const double up[3] = {0, 0.1, 1};
+    hf_cut_cap(&m, up, 0.3);
+    hk_liepa_opts o;
+    hk_liepa_opts_default(&o);
+    hk_hf_mesh out;
+    hk_liepa_stats st;
+    char err[HK_HF_ERR_MAX];
+    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, err, sizeof err), 0);
+    double eb = hf_max_radial_error(&out, st.first_new_vertex, 1.0);
+    hk_hf_mesh_free(&out);
+    o.fair_curvature = 1;
+    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, err, sizeof err), 0);
+    assert_int_equal(st.holes_filled, 1);
+    assert_int_equal(st.fair_solves, 5);
+    double ec = hf_max_radial_error(&out, st.first_new_vertex, 1.0);
+    assert_closed_genus0(&out);
+    hk_hf_mesh_free(&out);
+    /* only biharmonic with cotangent weights uses it: triharmonic output is unchanged */
+    o.fairing = HK_FAIR_TRIHARMONIC;
+    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, err, sizeof err), 0);
+    hk_hf_mesh ref;
+    o.fair_curvature = 0;
+    assert_int_equal(hk_liepa_fill(&m, &o, &ref, NULL, &st, err, sizeof err), 0);
+    assert_int_equal(out.vertex_count, ref.vertex_count);
+    assert_memory_equal(out.positions, ref.positions, 3 * (size_t)out.vertex_count * sizeof(double));
+    hk_hf_mesh_free(&out);
+    hk_hf_mesh_free(&ref);
+    print_message("large cap: biharmonic %.4f, fair_curvature %.4f (radius 1)\n", eb, ec);
+    assert_true(eb > 0.1);
+    assert_true(ec < 0.01);
+    hk_hf_mesh_free(&m);
+}
+
 /* Holes touching at one vertex (a pinched loop through it), holes one edge apart, and a large
  * loop that needs chord splits: all closed into one genus-0 manifold. */
 static void test_pinched_and_adjacent(void **state)
@@ -555,6 +597,7 @@ int main(void)
         cmocka_unit_test(test_sparse_solver),
         cmocka_unit_test(test_sparse_pattern_refactorize),
         cmocka_unit_test(test_sphere_caps_biharmonic),
+        cmocka_unit_test(test_fair_curvature_large_cap),
         cmocka_unit_test(test_pinched_and_adjacent),
         cmocka_unit_test(test_mask_iterations_determinism),
         cmocka_unit_test(test_restricted_triangulation),
