@@ -27,7 +27,7 @@
 // Environment knobs for experiments: HF_FAIR (0/1/2), HF_W (0 uniform, 1 cotangent), HF_D
 // (density), HF_DP (dp_max), HF_EXACT (exact_max), HF_HOPS (delaunay_hops), HF_FIT
 // (fair_iterations), HF_FTOL (fair_tolerance, mesh units), HF_CURV (fair_curvature 0/1) change our options; HF_DENSE_ONLY, HF_NO_WHOLE, HF_WHOLE_ONLY pick
-// parts. HF_ORACLE also prints (stderr) what fairing does to the true mesh's own hole vertices
+// parts. HF_BINS prints (stderr) where each hole's error sits. HF_ORACLE also prints (stderr) what fairing does to the true mesh's own hole vertices
 // started at their true positions: the error floor of the energy, whatever the triangulation.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
@@ -147,6 +147,35 @@ static std::vector<double> geodesic(const Mesh &m, const double centre[3]) {
     return g;
 }
 
+// Where the error sits (stderr): per tenth of R (geodesic distance of the closest truth point
+// from the centre), max and mean signed error (+ = outside the truth), and the worst vertex's
+// offset from the centre.
+static void radial_bins(const char *body, const char *truth_name, double rcm, const Mesh &m,
+                        const hk_tri_index *ix, const std::vector<double> &geo,
+                        const std::vector<double> &pts, double R, double scale, const double centre[3]) {
+    double bmax[10] = {0}, bsum[10] = {0}, worst = 0, wsd = 0; size_t bn[10] = {0}, wi = 0;
+    for (size_t i = 0; i < pts.size() / 3; i++) {
+        hk_closest c;
+        if (!hk_tri_index_closest(ix, &pts[3 * i], INFINITY, &c)) continue;
+        const uint32_t *t = &m.T[3 * (size_t)c.triangle];
+        const double *a = &m.P[3 * (size_t)t[0]], *b = &m.P[3 * (size_t)t[1]], *d = &m.P[3 * (size_t)t[2]];
+        double u[3], v[3], n[3], off = 0, g = 0;
+        for (int k = 0; k < 3; k++) { u[k] = b[k] - a[k]; v[k] = d[k] - a[k]; }
+        n[0] = u[1] * v[2] - u[2] * v[1]; n[1] = u[2] * v[0] - u[0] * v[2]; n[2] = u[0] * v[1] - u[1] * v[0];
+        for (int k = 0; k < 3; k++) { off += (pts[3 * i + k] - c.point[k]) * n[k]; g += c.bary[k] * geo[t[k]]; }
+        double e = c.distance * scale, sd = off >= 0 ? e : -e;
+        int bin = (int)(g / R * 10); bin = bin < 0 ? 0 : bin > 9 ? 9 : bin;
+        bmax[bin] = std::fmax(bmax[bin], e); bsum[bin] += sd; bn[bin]++;
+        if (e > worst) { worst = e; wsd = sd; wi = i; }
+    }
+    std::fprintf(stderr, "bins %s %s %.1f cm: worst %+.2f mm at (%+.0f, %+.0f, %+.0f) mm from the centre; r/R max/mean:", body,
+                 truth_name, rcm, wsd, (pts[3 * wi] - centre[0]) * scale, (pts[3 * wi + 1] - centre[1]) * scale,
+                 (pts[3 * wi + 2] - centre[2]) * scale);
+    for (int bin = 0; bin < 10; bin++)
+        if (bn[bin]) std::fprintf(stderr, " %.2f: %.1f/%+.1f", (bin + 0.5) / 10, bmax[bin], bsum[bin] / bn[bin]);
+    std::fprintf(stderr, "\n");
+}
+
 static int accuracy(const char *body, const char *truth_name, const Mesh &m, double scale,
                     const double centre[3]) {
     uint32_t nv = (uint32_t)(m.P.size() / 3), nt = (uint32_t)(m.T.size() / 3);
@@ -185,6 +214,7 @@ static int accuracy(const char *body, const char *truth_name, const Mesh &m, dou
         double th = now() - t0;
         std::vector<double> hp(out.positions + 3 * (size_t)st.first_new_vertex, out.positions + 3 * (size_t)out.vertex_count);
         Dev dh = deviation(ix, hp, scale);
+        if (getenv("HF_BINS")) radial_bins(body, truth_name, rcm, m, ix, geo, hp, R, scale, centre);
         hk_hf_mesh_free(&out);
         // the same options with fair_curvature toggled, for the option's column
         o.fair_curvature = !o.fair_curvature;

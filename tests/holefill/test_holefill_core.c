@@ -197,7 +197,7 @@ static void test_fair_refit_tolerance(void **state)
     hk_hf_mesh_free(&m);
 }
 
-/* A cap larger than a hemisphere's rim removed (dot > 0.3, rim radius 0.95): plain biharmonic
+/* The cap above height 0.3 removed from a unit sphere (rim radius 0.95): plain biharmonic
  * fairing comes back far too flat (measured 0.19 of the radius: averaging the Laplacian
  * vectors Hn of differently oriented boundary normals shrinks them), fair_curvature keeps the
  * outside's mean curvature and closes it within 1% (measured 0.0046 with 5 solves). */
