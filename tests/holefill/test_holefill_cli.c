@@ -52,6 +52,34 @@ static void test_fill_pipeline_synth(void **state)
     hk_tmpdir_remove(dir);
 }
 
+/* The option reaches the core through the host: same pipeline with fair_curvature on, still
+ * closed genus 0 (its accuracy is the core test's and the benchmark's business). */
+static void test_fill_pipeline_fair_curvature(void **state)
+{
+    (void)state;
+    char *dir = hk_tmpdir("holefill_curv");
+    char *rep = hk_path(dir, "r.json");
+    char pipe[1024];
+    snprintf(pipe, sizeof pipe, "%s/pipelines/fill.yaml", HK_TEST_SOURCE_DIR);
+    hk_cmd_result r = hk_run_hostv("run", pipe, "-o", dir, "--report", rep, "--set",
+                                   "holefill.liepa.fair_curvature=true", "--set",
+                                   "metrics.closed.require=true", "--set",
+                                   "metrics.closed.require_genus=0", NULL);
+    HK_ASSERT_EXIT(r, 0);
+    char *js = hk_read_file(rep, NULL);
+    assert_non_null(js);
+    assert_true(metric(js, "holefill.liepa.holes_filled") > 0);
+    assert_true(metric(js, "metrics.closed.watertight") == 1);
+    free(js);
+    hk_cmd_free(&r);
+    /* a misspelt value is refused, so the option really is parsed as a bool */
+    r = hk_run_hostv("run", pipe, "-o", dir, "--set", "holefill.liepa.fair_curvature=maybe", NULL);
+    assert_int_not_equal(r.exit_code, 0);
+    hk_cmd_free(&r);
+    free(rep);
+    hk_tmpdir_remove(dir);
+}
+
 static const char *k_body_pipeline =
     "hanimkit: 1\n"
     "name: fill_test\n"
@@ -119,6 +147,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_fill_pipeline_synth),
+        cmocka_unit_test(test_fill_pipeline_fair_curvature),
         cmocka_unit_test(test_shared_bodies_closed),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
