@@ -300,7 +300,6 @@ static int hk_fairsys_curv_nbhd(hk_fairsys *s, const uint32_t *tris, uint32_t tc
         }
     for (uint32_t v = 0; v < vc; v++)
         stamp[v] = HK_NONE;
-    uint32_t n = 0;
     for (uint32_t v = 0; v < vc; v++) {
         uint32_t h = s->hidx[v];
         if (h == HK_NONE || h < s->nr)
@@ -324,9 +323,7 @@ static int hk_fairsys_curv_nbhd(hk_fairsys *s, const uint32_t *tris, uint32_t tc
             }
         }
         s->nbp[h - s->nr + 1] = qn;
-        n++;
     }
-    (void)n;
     rc = 0;
 out:
     free(ap);
