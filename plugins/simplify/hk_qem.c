@@ -20,6 +20,7 @@
  * addresses or hashing. */
 #include "hk_simplify.h"
 #include "hk_errbuf.h"
+#include "hk_geom.h"
 
 #include <float.h>
 #include <math.h>
@@ -470,14 +471,10 @@ static void add_face_quadric(qem *s, uint32_t t)
     const double *p0 = s->vx[v[0]].pos, *p1 = s->vx[v[1]].pos,
                  *p2 = s->vx[v[2]].pos;
     double e1[3], e2[3], n[3];
-    for (int i = 0; i < 3; i++) {
-        e1[i] = p1[i] - p0[i];
-        e2[i] = p2[i] - p0[i];
-    }
-    n[0] = e1[1] * e2[2] - e1[2] * e2[1];
-    n[1] = e1[2] * e2[0] - e1[0] * e2[2];
-    n[2] = e1[0] * e2[1] - e1[1] * e2[0];
-    double len2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
+    hk_v3_sub(e1, p1, p0);
+    hk_v3_sub(e2, p2, p0);
+    hk_v3_cross(n, e1, e2);
+    double len2 = hk_v3_len2(n);
     if (!(len2 > 1e-24))
         return;
     double len = sqrt(len2), area = 0.5 * len;
@@ -546,18 +543,12 @@ static void add_boundary_plane(qem *s, uint32_t t, uint32_t a, uint32_t b)
                  *p2 = s->vx[v[2]].pos;
     const double *pa = s->vx[a].pos, *pb = s->vx[b].pos;
     double e1[3], e2[3], n[3], e[3], m[3];
-    for (int i = 0; i < 3; i++) {
-        e1[i] = p1[i] - p0[i];
-        e2[i] = p2[i] - p0[i];
-        e[i] = pb[i] - pa[i];
-    }
-    n[0] = e1[1] * e2[2] - e1[2] * e2[1];
-    n[1] = e1[2] * e2[0] - e1[0] * e2[2];
-    n[2] = e1[0] * e2[1] - e1[1] * e2[0];
-    m[0] = e[1] * n[2] - e[2] * n[1];
-    m[1] = e[2] * n[0] - e[0] * n[2];
-    m[2] = e[0] * n[1] - e[1] * n[0];
-    double ml = sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2]);
+    hk_v3_sub(e1, p1, p0);
+    hk_v3_sub(e2, p2, p0);
+    hk_v3_sub(e, pb, pa);
+    hk_v3_cross(n, e1, e2);
+    hk_v3_cross(m, e, n);
+    double ml = hk_v3_len(m);
     if (!(ml > 1e-300))
         return;
     for (int i = 0; i < 3; i++)
@@ -674,40 +665,32 @@ static void set_edge_cost(qem *s, uint32_t x, uint32_t y, double cost)
 static inline int flip_ok(const double *o, const double *a, const double *b, const double p[3])
 {
     double ab[3], ao[3], ap[3], n0[3], n1[3];
-    for (int i = 0; i < 3; i++) {
-        ab[i] = b[i] - a[i];
-        ao[i] = o[i] - a[i];
-        ap[i] = p[i] - a[i];
-    }
-    n0[0] = ab[1] * ao[2] - ab[2] * ao[1];
-    n0[1] = ab[2] * ao[0] - ab[0] * ao[2];
-    n0[2] = ab[0] * ao[1] - ab[1] * ao[0];
-    n1[0] = ab[1] * ap[2] - ab[2] * ap[1];
-    n1[1] = ab[2] * ap[0] - ab[0] * ap[2];
-    n1[2] = ab[0] * ap[1] - ab[1] * ap[0];
-    double l0 = n0[0] * n0[0] + n0[1] * n0[1] + n0[2] * n0[2];
-    double l1 = n1[0] * n1[0] + n1[1] * n1[1] + n1[2] * n1[2];
+    hk_v3_sub(ab, b, a);
+    hk_v3_sub(ao, o, a);
+    hk_v3_sub(ap, p, a);
+    hk_v3_cross(n0, ab, ao);
+    hk_v3_cross(n1, ab, ap);
+    double l0 = hk_v3_len2(n0);
+    double l1 = hk_v3_len2(n1);
     if (!(l1 > 0.0))
         return 0;
-    double dot = n0[0] * n1[0] + n0[1] * n1[1] + n0[2] * n1[2];
+    double dot = hk_v3_dot(n0, n1);
     /* Squared tests with a 1% margin settle nearly every triangle without a square root or a
      * division; only doubtful ones take the exact test, so no decision changes. */
     if (l0 > 0.0 && !(dot > 0.0 && dot * dot >= 1.01 * QEM_MIN_COS * QEM_MIN_COS * (l0 * l1)) &&
         dot < QEM_MIN_COS * sqrt(l0 * l1))
         return 0;
     /* quality 2*sqrt(3)*|n| / sum of squared edges */
-    double ab2 = ab[0] * ab[0] + ab[1] * ab[1] + ab[2] * ab[2];
-    double e1 = ap[0] * ap[0] + ap[1] * ap[1] + ap[2] * ap[2];
-    double bp2 = (p[0] - b[0]) * (p[0] - b[0]) + (p[1] - b[1]) * (p[1] - b[1]) +
-                 (p[2] - b[2]) * (p[2] - b[2]);
+    double ab2 = hk_v3_len2(ab);
+    double e1 = hk_v3_len2(ap);
+    double bp2 = hk_v3_dist2(p, b);
     double sum1 = ab2 + e1 + bp2;
     if (12.0 * l1 >= 1.01 * QEM_MIN_QUALITY * QEM_MIN_QUALITY * (sum1 * sum1))
         return 1;
     double q1 = 3.4641016151377544 * sqrt(l1) / sum1;
     if (q1 < QEM_MIN_QUALITY) {
-        double e0 = ao[0] * ao[0] + ao[1] * ao[1] + ao[2] * ao[2];
-        double bo2 = (o[0] - b[0]) * (o[0] - b[0]) + (o[1] - b[1]) * (o[1] - b[1]) +
-                     (o[2] - b[2]) * (o[2] - b[2]);
+        double e0 = hk_v3_len2(ao);
+        double bo2 = hk_v3_dist2(o, b);
         double q0 = 3.4641016151377544 * sqrt(l0) / (ab2 + e0 + bo2);
         if (q1 < q0)
             return 0;
