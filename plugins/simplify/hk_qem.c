@@ -132,9 +132,8 @@ typedef struct qem {
 #endif
 } qem;
 
-/* Zeroed and cache-line aligned; *raw is what to free. calloc, unlike aligned_alloc + memset,
- * does not write fresh pages from the system again (they are zero already), which is measurable
- * for the ~80 MB a scan needs. */
+/* Zeroed and cache-line aligned; *raw is what to free. Unlike aligned_alloc + memset, calloc
+ * leaves pages that come fresh from the system (zero already) to their first real write. */
 static void *line_calloc(size_t count, size_t size, void **raw)
 {
     *raw = calloc(count * size + 64, 1);
