@@ -26,9 +26,12 @@
 // usage: bench_holefill DATA_DIR [body...]
 // Environment knobs for experiments: HF_FAIR (0/1/2), HF_W (0 uniform, 1 cotangent), HF_D
 // (density), HF_DP (dp_max), HF_EXACT (exact_max), HF_HOPS (delaunay_hops), HF_FIT
-// (fair_iterations), HF_FTOL (fair_tolerance, mesh units), HF_CURV (fair_curvature 0/1) change our options; HF_DENSE_ONLY, HF_NO_WHOLE, HF_WHOLE_ONLY pick
+// (fair_iterations), HF_FTOL (fair_tolerance, mesh units), HF_CURV (fair_curvature 0/1), HF_AREA
+// (fair_areas: 0 barycentric, 1 mixed) change our options; HF_DENSE_ONLY, HF_CLEAN_ONLY, HF_NO_WHOLE, HF_WHOLE_ONLY pick
 // parts. HF_BINS prints (stderr) where each hole's error sits. HF_ORACLE also prints (stderr) what fairing does to the true mesh's own hole vertices
 // started at their true positions: the error floor of the energy, whatever the triangulation.
+// HF_XFAIR prints (stderr) our fairing (the run's options) applied to CGAL's filled patch, its
+// new vertices free and started where CGAL left them: our energy on CGAL's connectivity.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
 #include <CGAL/Surface_mesh.h>
@@ -85,7 +88,10 @@ static void loop_subdivide(Mesh &m, int steps) {
         for (auto v : CGAL::vertices_around_face(sm.halfedge(f), sm)) m.T.push_back((uint32_t)v.idx());
 }
 
-struct CgalRun { double seconds = 0, build_seconds = 0; uint32_t cycles = 0, edges = 0, failed = 0; std::vector<double> newp; };
+struct CgalRun {
+    double seconds = 0, build_seconds = 0; uint32_t cycles = 0, edges = 0, failed = 0; std::vector<double> newp;
+    std::vector<double> allp; std::vector<uint32_t> allt, newi; // HF_XFAIR: the filled mesh
+};
 
 // Fills the border cycles of (P, T) accepted by keep (all cycles when null) with CGAL.
 template <class Keep>
@@ -113,6 +119,11 @@ static CgalRun cgal_fill(const double *P, uint32_t nv, const std::vector<uint32_
     for (auto h : starts) { PMP::triangulate_refine_and_fair_hole(sm, h, std::back_inserter(newf), std::back_inserter(newv)); r.cycles++; }
     r.seconds = now() - t0;
     for (auto v : newv) { auto p = sm.point(v); r.newp.push_back(p.x()); r.newp.push_back(p.y()); r.newp.push_back(p.z()); }
+    if (getenv("HF_XFAIR")) {
+        for (auto v : sm.vertices()) { auto p = sm.point(v); r.allp.push_back(p.x()); r.allp.push_back(p.y()); r.allp.push_back(p.z()); }
+        for (auto f : sm.faces()) for (auto v : CGAL::vertices_around_face(sm.halfedge(f), sm)) r.allt.push_back((uint32_t)v.idx());
+        for (auto v : newv) r.newi.push_back((uint32_t)v.idx());
+    }
     return r;
 }
 
@@ -208,6 +219,7 @@ static int accuracy(const char *body, const char *truth_name, const Mesh &m, dou
     if (getenv("HF_FIT")) o.fair_iterations = (uint32_t)atoi(getenv("HF_FIT"));
     if (getenv("HF_FTOL")) o.fair_tolerance = atof(getenv("HF_FTOL"));
         if (getenv("HF_CURV")) o.fair_curvature = atoi(getenv("HF_CURV"));
+        if (getenv("HF_AREA")) o.fair_areas = (hk_area_mode)atoi(getenv("HF_AREA"));
         hk_hf_mesh out; hk_liepa_stats st; char err[256];
         double t0 = now();
         if (hk_liepa_fill(&hm, &o, &out, nullptr, &st, err, sizeof err)) { std::fprintf(stderr, "%s\n", err); return 1; }
@@ -235,7 +247,7 @@ static int accuracy(const char *body, const char *truth_name, const Mesh &m, dou
             }
             for (int curv = 0; curv <= 1; curv++) {
                 Q = m.P;
-                hk_fair_params fp = {o.fairing, o.weights, o.fair_iterations, 0, curv};
+                hk_fair_params fp = {o.fairing, o.weights, o.fair_iterations, 0, curv, o.fair_areas};
                 if (hk_fair_vertices_ex(Q.data(), nv, sub.data(), (uint32_t)(sub.size() / 3), mask.data(), &fp, nullptr, err, sizeof err)) { std::fprintf(stderr, "%s\n", err); return 1; }
                 std::vector<double> qp;
                 for (uint32_t v = 0; v < nv; v++) if (mask[v]) for (int k = 0; k < 3; k++) qp.push_back(Q[3*v+k]);
@@ -245,6 +257,19 @@ static int accuracy(const char *body, const char *truth_name, const Mesh &m, dou
         }
         CgalRun cr = cgal_fill(P, nv, tris, [&](uint32_t v) { return geo[v] < R; });
         Dev dc = deviation(ix, cr.newp, scale);
+        if (getenv("HF_XFAIR")) {
+            // CGAL's connectivity, our energy: which of the two makes a difference
+            uint32_t xv = (uint32_t)(cr.allp.size() / 3);
+            std::vector<uint8_t> fm(xv, 0);
+            for (uint32_t v : cr.newi) fm[v] = 1;
+            hk_fair_params fp = {o.fairing, o.weights, o.fair_iterations, 0, 0, o.fair_areas};
+            std::vector<double> X = cr.allp;
+            if (hk_fair_vertices_ex(X.data(), xv, cr.allt.data(), (uint32_t)(cr.allt.size() / 3), fm.data(), &fp, nullptr, err, sizeof err)) { std::fprintf(stderr, "%s\n", err); return 1; }
+            std::vector<double> xp;
+            for (uint32_t v : cr.newi) for (int k = 0; k < 3; k++) xp.push_back(X[3*v+k]);
+            Dev dx = deviation(ix, xp, scale);
+            std::fprintf(stderr, "xfair %s %s %.1f cm: our fairing on CGAL's patch %.2f / %.2f (CGAL %.2f / %.2f, ours %.2f / %.2f)\n", body, truth_name, rcm, dx.max, dx.rms, dc.max, dc.rms, dh.max, dh.rms);
+        }
         std::printf("| %s | %s | %.1f cm | %u / %u | %u | %u / %zu | %.3f | %.2f / %.2f | %.2f / %.2f | %.3f | %.2f / %.2f |\n",
                     body, truth_name, rcm, st.holes_filled, cr.cycles, cr.edges, st.new_vertices,
                     cr.newp.size() / 3, th, dh.max, dh.rms, dh2.max, dh2.rms, cr.seconds, dc.max, dc.rms);
@@ -272,6 +297,7 @@ static int whole_body(const std::string &dir, const std::string &b, const hk_tri
     if (getenv("HF_FIT")) o.fair_iterations = (uint32_t)atoi(getenv("HF_FIT"));
     if (getenv("HF_FTOL")) o.fair_tolerance = atof(getenv("HF_FTOL"));
     if (getenv("HF_CURV")) o.fair_curvature = atoi(getenv("HF_CURV"));
+    if (getenv("HF_AREA")) o.fair_areas = (hk_area_mode)atoi(getenv("HF_AREA"));
     hk_hf_mesh out; hk_liepa_stats st;
     double t0 = now();
     if (hk_liepa_fill(&hm, &o, &out, nullptr, &st, err, sizeof err)) { std::fprintf(stderr, "%s\n", err); return 1; }
@@ -315,7 +341,7 @@ int main(int argc, char **argv) {
         double centre[3] = {P[3*bv], P[3*bv+1], P[3*bv+2]};
         bool whole_only = getenv("HF_WHOLE_ONLY") != nullptr;
         if (!whole_only && !getenv("HF_DENSE_ONLY") && accuracy(b.c_str(), "clean", m, scale, centre)) return 1;
-        if (!whole_only) {
+        if (!whole_only && !getenv("HF_CLEAN_ONLY")) {
             Mesh d = m;
             loop_subdivide(d, 2);
             if (accuracy(b.c_str(), "loop2", d, scale, centre)) return 1;

@@ -1,8 +1,8 @@
 /* Fairing of free vertices with fixed surroundings: harmonic (L x = 0 on the free vertices, one
  * fixed ring enters), biharmonic (L M^-1 L x = 0, two fixed rings: the patch continues the
  * surrounding curvature) or triharmonic ((L M^-1)^2 L x = 0, three rings). L is the symmetric
- * cotangent or uniform graph Laplacian, M the lumped (barycentric) vertex areas, normalised to
- * mean 1. The SPD systems go through hk_sparse's fixed-pattern API so that refits with new
+ * cotangent or uniform graph Laplacian, M the lumped vertex areas (barycentric, or Meyer's mixed
+ * Voronoi areas as CGAL's fairing uses), normalised to mean 1. The SPD systems go through hk_sparse's fixed-pattern API so that refits with new
  * weights reuse the pattern and the symbolic analysis and only refactorise; x, y, z at once. */
 #include "hk_geom.h"
 #include "hk_holefill.h"
@@ -31,6 +31,34 @@ static double hk_cot(const double *o, const double *a, const double *b, int clam
     if (clamp)
         return ct < 1e-3 ? 1e-3 : ct > 1e3 ? 1e3 : ct;
     return ct < -1e3 ? -1e3 : ct > 1e3 ? 1e3 : ct;
+}
+
+/* Meyer et al.'s mixed Voronoi shares of a triangle's area at its corners: the Voronoi cell
+ * when no angle is obtuse, else half to the obtuse corner and a quarter to each other. */
+static void hk_mixed_shares(const double *P, const uint32_t *t, double area, double share[3])
+{
+    const double *p[3] = {P + 3 * (size_t)t[0], P + 3 * (size_t)t[1], P + 3 * (size_t)t[2]};
+    double d[3];
+    for (int k = 0; k < 3; k++) {
+        double u[3], v[3];
+        hk_v3_sub(u, p[(k + 1) % 3], p[k]);
+        hk_v3_sub(v, p[(k + 2) % 3], p[k]);
+        d[k] = hk_v3_dot(u, v);
+    }
+    for (int k = 0; k < 3; k++)
+        if (d[k] < 0) {
+            for (int j = 0; j < 3; j++)
+                share[j] = j == k ? area / 2 : area / 4;
+            return;
+        }
+    if (!(area > 0))
+        return;
+    /* corner k: (|k k+1|^2 cot(k+2) + |k k+2|^2 cot(k+1)) / 8, cot(j) = d_j / (2 area) */
+    for (int k = 0; k < 3; k++) {
+        int a = (k + 1) % 3, b = (k + 2) % 3;
+        double lka = hk_v3_dist2(p[k], p[a]), lkb = hk_v3_dist2(p[k], p[b]);
+        share[k] = (lka * d[b] + lkb * d[a]) / (16 * area);
+    }
 }
 
 /* One fairing system over a fixed triangle set: the Laplacian pattern (rows R = free vertices
@@ -530,8 +558,8 @@ static int hk_fairsys_curv_targets(hk_fairsys *s, const double *P, const uint32_
 /* Values from the current positions, factorisation (analysis on the first call) and solve;
  * the free vertices move. Returns 0, -1 not positive definite, -2. */
 static int hk_fairsys_solve(hk_fairsys *s, double *P, const uint32_t *tris, uint32_t tc,
-                            hk_fair_mode mode, hk_weight_mode wmode, int clamp, int curv,
-                            char *err, size_t errlen)
+                            hk_fair_mode mode, hk_weight_mode wmode, hk_area_mode amode,
+                            int clamp, int curv, char *err, size_t errlen)
 {
     uint32_t nu = s->nu, nr = s->nr;
     if (curv && hk_fairsys_curv_targets(s, P, tris, tc)) {
@@ -546,11 +574,14 @@ static int hk_fairsys_solve(hk_fairsys *s, double *P, const uint32_t *tris, uint
         if (r3[0] == HK_NONE && r3[1] == HK_NONE && r3[2] == HK_NONE)
             continue;
         double area = hk_tri_area(P + 3 * (size_t)t[0], P + 3 * (size_t)t[1], P + 3 * (size_t)t[2]);
+        double share[3] = {area / 3, area / 3, area / 3};
+        if (amode == HK_AREAS_MIXED)
+            hk_mixed_shares(P, t, area, share);
         for (int k = 0; k < 3; k++) {
             uint32_t a = t[k], c = t[(k + 1) % 3], o = t[(k + 2) % 3];
             uint32_t ra = r3[k], rc = r3[(k + 1) % 3];
             if (ra != HK_NONE)
-                s->mass[ra] += area / 3;
+                s->mass[ra] += share[k];
             if ((ra == HK_NONE && rc == HK_NONE) || a == c)
                 continue; /* a zero-length edge adds +w and -w to the same entry */
             double w = wmode == HK_WEIGHTS_COTANGENT
@@ -705,9 +736,9 @@ int hk_fair_vertices_ex(double *P, uint32_t vc, const uint32_t *tris, uint32_t t
         /* the first solve is plain biharmonic: the flat triangulation's normals would steer
          * the targets the wrong way */
         int cv = curv && it > 0;
-        rc = hk_fairsys_solve(&s, P, tris, tc, mode, wmode, clamp, cv, err, errlen);
+        rc = hk_fairsys_solve(&s, P, tris, tc, mode, wmode, fp->areas, clamp, cv, err, errlen);
         if (rc == -1 && !clamp) /* singular (degenerate patch): clamped weights are definite */
-            rc = hk_fairsys_solve(&s, P, tris, tc, mode, wmode, 1, cv, err, errlen);
+            rc = hk_fairsys_solve(&s, P, tris, tc, mode, wmode, fp->areas, 1, cv, err, errlen);
         if (rc)
             break;
         if (solves)
@@ -732,7 +763,7 @@ int hk_fair_vertices_refit(double *P, uint32_t vc, const uint32_t *tris, uint32_
                            uint32_t iterations, double tolerance, uint32_t *solves, char *err,
                            size_t errlen)
 {
-    hk_fair_params fp = {mode, wmode, iterations, tolerance, 0};
+    hk_fair_params fp = {mode, wmode, iterations, tolerance, 0, HK_AREAS_BARYCENTRIC};
     return hk_fair_vertices_ex(P, vc, tris, tc, freev, &fp, solves, err, errlen);
 }
 

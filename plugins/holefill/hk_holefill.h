@@ -34,6 +34,9 @@ typedef enum {
     HK_FAIR_TRIHARMONIC = 3 /* (L M^-1)^2 L x = 0: three fixed rings, curvature variation too */
 } hk_fair_mode;
 typedef enum { HK_WEIGHTS_UNIFORM = 0, HK_WEIGHTS_COTANGENT = 1 } hk_weight_mode;
+/* Lumped vertex areas M: a third of each triangle, or Meyer et al.'s mixed Voronoi areas (as
+ * CGAL's fairing) */
+typedef enum { HK_AREAS_BARYCENTRIC = 0, HK_AREAS_MIXED = 1 } hk_area_mode;
 
 typedef struct hk_liepa_opts {
     uint32_t max_hole_edges;  /* loops with more edges stay open */
@@ -47,6 +50,7 @@ typedef struct hk_liepa_opts {
     uint32_t fair_iterations; /* fairing solves, each with weights from the previous result */
     double fair_tolerance;    /* stop refitting once no vertex moves more (mesh units; 0 = off) */
     int fair_curvature;       /* biharmonic refits keep the outside's mean curvature (0/1) */
+    hk_area_mode fair_areas;
     double island_fraction;   /* open components below this x largest area are removed first */
     const uint8_t *fill_mask; /* NULL, or per input vertex: only loops whose vertices all have
                                  fill_mask[v] != 0 are filled (the rest stay open) */
@@ -100,6 +104,7 @@ typedef struct hk_fair_params {
     uint32_t iterations; /* solves (>= 1) */
     double tolerance;    /* as in hk_fair_vertices_refit */
     int curvature;
+    hk_area_mode areas;
 } hk_fair_params;
 
 /* hk_fair_vertices_refit with every parameter; curvature needs the triangles one ring beyond

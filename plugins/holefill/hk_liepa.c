@@ -36,6 +36,7 @@ void hk_liepa_opts_default(hk_liepa_opts *o)
     o->fair_iterations = 5;
     o->fair_tolerance = 0;
     o->fair_curvature = 0;
+    o->fair_areas = HK_AREAS_BARYCENTRIC;
     o->island_fraction = 0.01;
     o->fill_mask = NULL;
 }
@@ -1320,7 +1321,8 @@ int hk_liepa_fill(const hk_hf_mesh *in0, const hk_liepa_opts *o, hk_hf_mesh *out
             ns += 3;
         }
         free(ring);
-        hk_fair_params fp = {o->fairing, o->weights, iters, o->fair_tolerance, curv};
+        hk_fair_params fp = {o->fairing, o->weights, iters, o->fair_tolerance, curv,
+                             o->fair_areas};
         fr = hk_fair_vertices_ex(vs.pos, vs.count, sub, (uint32_t)(ns / 3), freev, &fp,
                                  &st->fair_solves, err, errlen);
         free(sub);

@@ -77,6 +77,8 @@ static const hk_option_spec hk_liepa_opt[] = {
                      "stop refitting once no new vertex moves more (mesh units); 0 = off"),
     HK_OPTION_BOOL("fair_curvature", "false",
                    "biharmonic refits keep the mean curvature measured around the hole"),
+    HK_OPTION_ENUM("fair_areas", "barycentric", "barycentric|mixed",
+                   "vertex areas M of the fairing operator (mixed: Meyer's Voronoi, as CGAL)"),
     HK_OPTION_DOUBLE("island_fraction", "0.01", 0, 1,
                      "open components below this x the largest area are removed before filling"),
 };
@@ -104,6 +106,9 @@ static hk_status hk_liepa_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     o.fair_iterations = (uint32_t)host->opt_int(ctx, "fair_iterations");
     o.fair_tolerance = host->opt_double(ctx, "fair_tolerance");
     o.fair_curvature = host->opt_bool(ctx, "fair_curvature");
+    o.fair_areas = strcmp(host->opt_string(ctx, "fair_areas"), "mixed") == 0
+                       ? HK_AREAS_MIXED
+                       : HK_AREAS_BARYCENTRIC;
     o.island_fraction = host->opt_double(ctx, "island_fraction");
     if (host->progress(ctx, 0.0))
         return HK_ERR_CANCELLED;

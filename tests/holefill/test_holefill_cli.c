@@ -76,6 +76,15 @@ static void test_fill_pipeline_fair_curvature(void **state)
     r = hk_run_hostv("run", pipe, "-o", dir, "--set", "holefill.liepa.fair_curvature=maybe", NULL);
     assert_int_not_equal(r.exit_code, 0);
     hk_cmd_free(&r);
+    /* fair_areas: mixed reaches the core and still closes; an unknown choice is refused */
+    r = hk_run_hostv("run", pipe, "-o", dir, "--report", rep, "--set",
+                     "holefill.liepa.fair_areas=mixed", "--set", "metrics.closed.require=true",
+                     "--set", "metrics.closed.require_genus=0", NULL);
+    HK_ASSERT_EXIT(r, 0);
+    hk_cmd_free(&r);
+    r = hk_run_hostv("run", pipe, "-o", dir, "--set", "holefill.liepa.fair_areas=voronoi", NULL);
+    assert_int_not_equal(r.exit_code, 0);
+    hk_cmd_free(&r);
     free(rep);
     hk_tmpdir_remove(dir);
 }

@@ -239,6 +239,77 @@ static void test_fair_curvature_large_cap(void **state)
     hk_hf_mesh_free(&m);
 }
 
+/* fair_areas = mixed (Meyer's Voronoi areas, CGAL's fairing): on the two sphere caps it keeps
+ * the barycentric areas' accuracy bound (both measured 0.0028 of the radius) but is a different
+ * operator (output differs), still closed genus 0. */
+static void test_fair_areas_mixed_caps(void **state)
+{
+    (void)state;
+    hk_hf_mesh m;
+    assert_int_equal(hf_icosphere(&m, 5, 1.0), 0);
+    const double up[3] = {0, 0.1, 1}, side[3] = {1, 0.3, -0.2};
+    hf_cut_cap(&m, up, 0.9);
+    hf_cut_cap(&m, side, 0.95);
+    hk_liepa_opts o;
+    hk_liepa_opts_default(&o);
+    assert_int_equal(o.fair_areas, HK_AREAS_BARYCENTRIC);
+    hk_hf_mesh ref, out;
+    hk_liepa_stats st;
+    char err[HK_HF_ERR_MAX];
+    assert_int_equal(hk_liepa_fill(&m, &o, &ref, NULL, &st, err, sizeof err), 0);
+    o.fair_areas = HK_AREAS_MIXED;
+    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, err, sizeof err), 0);
+    assert_int_equal(st.holes_filled, 2);
+    assert_closed_genus0(&out);
+    assert_int_equal(out.vertex_count, ref.vertex_count);
+    double eb = hf_max_radial_error(&ref, st.first_new_vertex, 1.0);
+    double em = hf_max_radial_error(&out, st.first_new_vertex, 1.0);
+    print_message("sphere caps: barycentric areas %.4f, mixed %.4f (radius 1)\n", eb, em);
+    assert_true(em < 0.012);
+    assert_memory_not_equal(out.positions + 3 * (size_t)st.first_new_vertex,
+                            ref.positions + 3 * (size_t)st.first_new_vertex,
+                            3 * (size_t)(out.vertex_count - st.first_new_vertex) * sizeof(double));
+    hk_hf_mesh_free(&out);
+    hk_hf_mesh_free(&ref);
+    hk_hf_mesh_free(&m);
+}
+
+/* Mixed areas on a sheared grid, where every triangle is obtuse (the half / quarter split):
+ * biharmonic fairing with the interior lifted off the plane must bring it back exactly, i.e. M
+ * stays positive and the system definite. */
+static void test_fair_areas_mixed_obtuse_plane(void **state)
+{
+    (void)state;
+    enum { N = 9 };
+    double P[3 * N * N];
+    uint32_t T[6 * (N - 1) * (N - 1)];
+    uint8_t fr[N * N];
+    uint32_t tc = 0;
+    for (int j = 0; j < N; j++)
+        for (int i = 0; i < N; i++) {
+            int v = j * N + i;
+            P[3 * v] = i + 0.9 * j; /* shear: the angle at (i+1, j) is obtuse */
+            P[3 * v + 1] = 0.35 * j;
+            int inner = i >= 2 && i < N - 2 && j >= 2 && j < N - 2;
+            fr[v] = (uint8_t)inner;
+            P[3 * v + 2] = inner ? 0.3 * sin(1.7 * v) : 0;
+        }
+    for (int j = 0; j + 1 < N; j++)
+        for (int i = 0; i + 1 < N; i++) {
+            uint32_t a = (uint32_t)(j * N + i), b = a + 1, c = a + N, d = c + 1;
+            uint32_t t2[6] = {a, b, d, a, d, c};
+            memcpy(T + 3 * tc, t2, sizeof t2);
+            tc += 2;
+        }
+    hk_fair_params fp = {HK_FAIR_BIHARMONIC, HK_WEIGHTS_COTANGENT, 3, 0, 0, HK_AREAS_MIXED};
+    char err[HK_HF_ERR_MAX];
+    uint32_t solves = 0;
+    assert_int_equal(hk_fair_vertices_ex(P, N * N, T, tc, fr, &fp, &solves, err, sizeof err), 0);
+    assert_int_equal(solves, 3);
+    for (int v = 0; v < N * N; v++)
+        assert_true(fabs(P[3 * v + 2]) < 1e-9);
+}
+
 /* Holes touching at one vertex (a pinched loop through it), holes one edge apart, and a large
  * loop that needs chord splits: all closed into one genus-0 manifold. */
 static void test_pinched_and_adjacent(void **state)
@@ -598,6 +669,8 @@ int main(void)
         cmocka_unit_test(test_sparse_pattern_refactorize),
         cmocka_unit_test(test_sphere_caps_biharmonic),
         cmocka_unit_test(test_fair_curvature_large_cap),
+        cmocka_unit_test(test_fair_areas_mixed_caps),
+        cmocka_unit_test(test_fair_areas_mixed_obtuse_plane),
         cmocka_unit_test(test_pinched_and_adjacent),
         cmocka_unit_test(test_mask_iterations_determinism),
         cmocka_unit_test(test_restricted_triangulation),
