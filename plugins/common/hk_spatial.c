@@ -84,6 +84,12 @@ static void hk_sp_select(hk_sp_build *b, uint32_t lo, uint32_t hi, uint32_t k, i
     }
 }
 
+/* Coordinates are finite (the readers and the host's body checks refuse others), so a plain
+ * comparison does what fmin/fmax would, without a libm call each (measured: the tree builds
+ * were a fifth of a paper pipeline run). */
+static inline double hk_sp_min(double a, double b) { return b < a ? b : a; }
+static inline double hk_sp_max(double a, double b) { return b > a ? b : a; }
+
 static uint32_t hk_sp_build_node(hk_sp_build *b, uint32_t begin, uint32_t end, int leaf)
 {
     uint32_t id = b->node_count++;
@@ -91,22 +97,30 @@ static uint32_t hk_sp_build_node(hk_sp_build *b, uint32_t begin, uint32_t end, i
     n->begin = begin;
     n->end = end;
     n->left = n->right = HK_SPATIAL_NONE;
-    double clo[3] = {INFINITY, INFINITY, INFINITY}, chi[3] = {-INFINITY, -INFINITY, -INFINITY};
-    for (int k = 0; k < 3; k++) {
-        n->lo[k] = INFINITY;
-        n->hi[k] = -INFINITY;
+    if (end - begin <= (uint32_t)leaf) {
+        for (int k = 0; k < 3; k++) {
+            n->lo[k] = INFINITY;
+            n->hi[k] = -INFINITY;
+        }
+        for (uint32_t i = begin; i < end; i++) {
+            size_t it = b->ids[i];
+            for (int k = 0; k < 3; k++) {
+                n->lo[k] = hk_sp_min(n->lo[k], b->lo[3 * it + (size_t)k]);
+                n->hi[k] = hk_sp_max(n->hi[k], b->hi[3 * it + (size_t)k]);
+            }
+        }
+        return id;
     }
+    /* The split needs the centroids' extent here; the node's box is its children's, merged
+     * after them (the same values as a scan of its items, at one level's cost). */
+    double clo[3] = {INFINITY, INFINITY, INFINITY}, chi[3] = {-INFINITY, -INFINITY, -INFINITY};
     for (uint32_t i = begin; i < end; i++) {
         size_t it = b->ids[i];
         for (int k = 0; k < 3; k++) {
-            n->lo[k] = fmin(n->lo[k], b->lo[3 * it + (size_t)k]);
-            n->hi[k] = fmax(n->hi[k], b->hi[3 * it + (size_t)k]);
-            clo[k] = fmin(clo[k], b->cen[3 * it + (size_t)k]);
-            chi[k] = fmax(chi[k], b->cen[3 * it + (size_t)k]);
+            clo[k] = hk_sp_min(clo[k], b->cen[3 * it + (size_t)k]);
+            chi[k] = hk_sp_max(chi[k], b->cen[3 * it + (size_t)k]);
         }
     }
-    if (end - begin <= (uint32_t)leaf)
-        return id;
     int axis = 0;
     for (int k = 1; k < 3; k++)
         if (chi[k] - clo[k] > chi[axis] - clo[axis])
@@ -115,8 +129,13 @@ static uint32_t hk_sp_build_node(hk_sp_build *b, uint32_t begin, uint32_t end, i
     hk_sp_select(b, begin, end, mid, axis);
     uint32_t l = hk_sp_build_node(b, begin, mid, leaf);
     uint32_t r = hk_sp_build_node(b, mid, end, leaf);
-    b->nodes[id].left = l;
-    b->nodes[id].right = r;
+    n = &b->nodes[id];
+    n->left = l;
+    n->right = r;
+    for (int k = 0; k < 3; k++) {
+        n->lo[k] = hk_sp_min(b->nodes[l].lo[k], b->nodes[r].lo[k]);
+        n->hi[k] = hk_sp_max(b->nodes[l].hi[k], b->nodes[r].hi[k]);
+    }
     return id;
 }
 
@@ -393,8 +412,8 @@ hk_tri_index *hk_tri_index_build(const double *P, uint32_t vertex_count, const u
             double y = P[3 * (size_t)tris[3 * f + 1] + (size_t)k];
             double z = P[3 * (size_t)tris[3 * f + 2] + (size_t)k];
             cen[3 * f + (size_t)k] = (x + y + z) / 3.0;
-            lo[3 * f + (size_t)k] = fmin(x, fmin(y, z));
-            hi[3 * f + (size_t)k] = fmax(x, fmax(y, z));
+            lo[3 * f + (size_t)k] = hk_sp_min(x, hk_sp_min(y, z));
+            hi[3 * f + (size_t)k] = hk_sp_max(x, hk_sp_max(y, z));
         }
     int rc = hk_sp_tree_build(&ix->tree, cen, lo, hi, count, 4);
     free(tmp);
