@@ -181,7 +181,11 @@ static double hk_sp_box_dist2(const hk_sp_node *n, const double q[3])
     return d2;
 }
 
-/* ---- points ------------------------------------------------------------------------------ */
+static int hk_u32_cmp(const void *a, const void *b)
+{
+    uint32_t x = *(const uint32_t *)a, y = *(const uint32_t *)b;
+    return (x > y) - (x < y);
+}
 
 /* Pushes an inner node's children, the farther first, so a nearest-point search pops the
  * nearer one first and can prune the other against the best distance found there. */
@@ -193,6 +197,73 @@ static inline void hk_sp_push_nearer_last(const hk_sp_tree *t, const hk_sp_node 
     stack[(*sp)++] = dl <= dr ? n->right : n->left;
     stack[(*sp)++] = dl <= dr ? n->left : n->right;
 }
+
+/* The searches both structures share, over a per-item squared distance (tree order index i).
+ * Called with a constant function, so the compiler specialises them per structure. */
+typedef double (*hk_sp_item_d2)(const void *data, uint32_t i, const double q[3]);
+
+/* The item nearest to q within max_d2 (ties to the lower caller index), as a tree order index,
+ * or HK_SPATIAL_NONE; its squared distance in *best_d2. */
+static inline uint32_t hk_sp_nearest(const hk_sp_tree *t, const double q[3], double max_d2,
+                                     hk_sp_item_d2 item_d2, const void *data, double *best_d2)
+{
+    uint32_t best = HK_SPATIAL_NONE, best_id = HK_SPATIAL_NONE;
+    *best_d2 = max_d2;
+    uint32_t stack[HK_SP_STACK];
+    int sp = 0;
+    stack[sp++] = 0;
+    while (sp > 0) {
+        const hk_sp_node *n = &t->nodes[stack[--sp]];
+        if (hk_sp_box_dist2(n, q) > *best_d2)
+            continue;
+        if (n->left == HK_SPATIAL_NONE) {
+            for (uint32_t i = n->begin; i < n->end; i++) {
+                double d2 = item_d2(data, i, q);
+                uint32_t id = t->ids[i];
+                if (d2 < *best_d2 || (d2 == *best_d2 && id < best_id)) {
+                    *best_d2 = d2;
+                    best = i;
+                    best_id = id;
+                }
+            }
+            continue;
+        }
+        hk_sp_push_nearer_last(t, n, q, stack, &sp);
+    }
+    return best;
+}
+
+/* Caller indices of every item within sqrt(r2) of q, ascending (the first cap of them); returns
+ * how many there are. */
+static inline uint32_t hk_sp_radius(const hk_sp_tree *t, const double q[3], double r2,
+                                    hk_sp_item_d2 item_d2, const void *data, uint32_t *out,
+                                    uint32_t cap)
+{
+    uint32_t total = 0;
+    uint32_t stack[HK_SP_STACK];
+    int sp = 0;
+    stack[sp++] = 0;
+    while (sp > 0) {
+        const hk_sp_node *n = &t->nodes[stack[--sp]];
+        if (hk_sp_box_dist2(n, q) > r2)
+            continue;
+        if (n->left == HK_SPATIAL_NONE) {
+            for (uint32_t i = n->begin; i < n->end; i++)
+                if (item_d2(data, i, q) <= r2) {
+                    if (total < cap)
+                        out[total] = t->ids[i];
+                    total++;
+                }
+            continue;
+        }
+        stack[sp++] = n->right;
+        stack[sp++] = n->left;
+    }
+    qsort(out, total < cap ? total : cap, sizeof *out, hk_u32_cmp);
+    return total;
+}
+
+/* ---- points ------------------------------------------------------------------------------ */
 
 hk_point_index *hk_point_index_build(const double *points, uint32_t count)
 {
@@ -224,45 +295,24 @@ void hk_point_index_free(hk_point_index *ix)
     free(ix);
 }
 
+static double hk_point_d2(const void *data, uint32_t i, const double q[3])
+{
+    return hk_v3_dist2((const double *)data + 3 * (size_t)i, q);
+}
+
 uint32_t hk_point_index_nearest(const hk_point_index *ix, const double q[3], double max_dist,
                                 double *dist)
 {
-    uint32_t best = HK_SPATIAL_NONE;
-    double best_d2 = max_dist * max_dist;
     if (ix->count == 0) {
         if (dist)
             *dist = INFINITY;
-        return best;
+        return HK_SPATIAL_NONE;
     }
-    uint32_t stack[HK_SP_STACK];
-    int sp = 0;
-    stack[sp++] = 0;
-    while (sp > 0) {
-        const hk_sp_node *n = &ix->tree.nodes[stack[--sp]];
-        if (hk_sp_box_dist2(n, q) > best_d2)
-            continue;
-        if (n->left == HK_SPATIAL_NONE) {
-            for (uint32_t i = n->begin; i < n->end; i++) {
-                double d2 = hk_v3_dist2(ix->pts + 3 * (size_t)i, q);
-                uint32_t id = ix->tree.ids[i];
-                if (d2 < best_d2 || (d2 == best_d2 && id < best)) {
-                    best_d2 = d2;
-                    best = id;
-                }
-            }
-            continue;
-        }
-        hk_sp_push_nearer_last(&ix->tree, n, q, stack, &sp);
-    }
+    double d2;
+    uint32_t i = hk_sp_nearest(&ix->tree, q, max_dist * max_dist, hk_point_d2, ix->pts, &d2);
     if (dist)
-        *dist = best == HK_SPATIAL_NONE ? INFINITY : sqrt(best_d2);
-    return best;
-}
-
-static int hk_u32_cmp(const void *a, const void *b)
-{
-    uint32_t x = *(const uint32_t *)a, y = *(const uint32_t *)b;
-    return (x > y) - (x < y);
+        *dist = i == HK_SPATIAL_NONE ? INFINITY : sqrt(d2);
+    return i == HK_SPATIAL_NONE ? HK_SPATIAL_NONE : ix->tree.ids[i];
 }
 
 uint32_t hk_point_index_radius(const hk_point_index *ix, const double q[3], double radius,
@@ -270,29 +320,7 @@ uint32_t hk_point_index_radius(const hk_point_index *ix, const double q[3], doub
 {
     if (ix->count == 0 || !(radius >= 0))
         return 0;
-    double r2 = radius * radius;
-    uint32_t total = 0;
-    uint32_t stack[HK_SP_STACK];
-    int sp = 0;
-    stack[sp++] = 0;
-    while (sp > 0) {
-        const hk_sp_node *n = &ix->tree.nodes[stack[--sp]];
-        if (hk_sp_box_dist2(n, q) > r2)
-            continue;
-        if (n->left == HK_SPATIAL_NONE) {
-            for (uint32_t i = n->begin; i < n->end; i++)
-                if (hk_v3_dist2(ix->pts + 3 * (size_t)i, q) <= r2) {
-                    if (total < cap)
-                        out[total] = ix->tree.ids[i];
-                    total++;
-                }
-            continue;
-        }
-        stack[sp++] = n->right;
-        stack[sp++] = n->left;
-    }
-    qsort(out, total < cap ? total : cap, sizeof *out, hk_u32_cmp);
-    return total;
+    return hk_sp_radius(&ix->tree, q, radius * radius, hk_point_d2, ix->pts, out, cap);
 }
 
 /* ---- triangles --------------------------------------------------------------------------- */
@@ -445,6 +473,13 @@ void hk_tri_index_free(hk_tri_index *ix)
     free(ix);
 }
 
+static double hk_tri_d2(const void *data, uint32_t i, const double q[3])
+{
+    const double *c = (const double *)data + 9 * (size_t)i;
+    double pt[3], bary[3];
+    return hk_closest_point_triangle(q, c, c + 3, c + 6, pt, bary);
+}
+
 int hk_tri_index_closest(const hk_tri_index *ix, const double q[3], double max_dist,
                          hk_closest *out)
 {
@@ -452,34 +487,15 @@ int hk_tri_index_closest(const hk_tri_index *ix, const double q[3], double max_d
     out->distance = INFINITY;
     if (ix->count == 0)
         return 0;
-    double best_d2 = max_dist * max_dist;
-    uint32_t stack[HK_SP_STACK];
-    int sp = 0;
-    stack[sp++] = 0;
-    while (sp > 0) {
-        const hk_sp_node *n = &ix->tree.nodes[stack[--sp]];
-        if (hk_sp_box_dist2(n, q) > best_d2)
-            continue;
-        if (n->left == HK_SPATIAL_NONE) {
-            for (uint32_t i = n->begin; i < n->end; i++) {
-                const double *c = ix->corners + 9 * (size_t)i;
-                double pt[3], bary[3];
-                double d2 = hk_closest_point_triangle(q, c, c + 3, c + 6, pt, bary);
-                uint32_t id = ix->tree.ids[i];
-                if (d2 < best_d2 || (d2 == best_d2 && id < out->triangle)) {
-                    best_d2 = d2;
-                    out->triangle = id;
-                    hk_v3_copy(out->point, pt);
-                    hk_v3_copy(out->bary, bary);
-                }
-            }
-            continue;
-        }
-        hk_sp_push_nearer_last(&ix->tree, n, q, stack, &sp);
-    }
-    if (out->triangle == HK_SPATIAL_NONE)
+    double d2;
+    uint32_t i = hk_sp_nearest(&ix->tree, q, max_dist * max_dist, hk_tri_d2, ix->corners, &d2);
+    if (i == HK_SPATIAL_NONE)
         return 0;
-    out->distance = sqrt(best_d2);
+    /* The point and barycentrics of the winner only (the same call as in the search). */
+    const double *c = ix->corners + 9 * (size_t)i;
+    hk_closest_point_triangle(q, c, c + 3, c + 6, out->point, out->bary);
+    out->triangle = ix->tree.ids[i];
+    out->distance = sqrt(d2);
     return 1;
 }
 
@@ -488,30 +504,5 @@ uint32_t hk_tri_index_radius(const hk_tri_index *ix, const double q[3], double r
 {
     if (ix->count == 0 || !(radius >= 0))
         return 0;
-    double r2 = radius * radius;
-    uint32_t total = 0;
-    uint32_t stack[HK_SP_STACK];
-    int sp = 0;
-    stack[sp++] = 0;
-    while (sp > 0) {
-        const hk_sp_node *n = &ix->tree.nodes[stack[--sp]];
-        if (hk_sp_box_dist2(n, q) > r2)
-            continue;
-        if (n->left == HK_SPATIAL_NONE) {
-            for (uint32_t i = n->begin; i < n->end; i++) {
-                const double *c = ix->corners + 9 * (size_t)i;
-                double pt[3], bary[3];
-                if (hk_closest_point_triangle(q, c, c + 3, c + 6, pt, bary) <= r2) {
-                    if (total < cap)
-                        out[total] = ix->tree.ids[i];
-                    total++;
-                }
-            }
-            continue;
-        }
-        stack[sp++] = n->right;
-        stack[sp++] = n->left;
-    }
-    qsort(out, total < cap ? total : cap, sizeof *out, hk_u32_cmp);
-    return total;
+    return hk_sp_radius(&ix->tree, q, radius * radius, hk_tri_d2, ix->corners, out, cap);
 }
