@@ -272,6 +272,22 @@ int hk_measure_angles(const hk_mesh *m, hk_angle_summary *out)
     return 0;
 }
 
+double hk_mesh_extent(const hk_mesh *m)
+{
+    double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+    for (uint32_t i = 0; m && i < m->vertex_count; i++)
+        for (int k = 0; k < 3; k++) {
+            double x = m->positions[3 * (size_t)i + k];
+            lo[k] = x < lo[k] ? x : lo[k];
+            hi[k] = x > hi[k] ? x : hi[k];
+        }
+    double extent = 0.0;
+    for (int k = 0; k < 3; k++)
+        if (hi[k] - lo[k] > extent)
+            extent = hi[k] - lo[k];
+    return extent;
+}
+
 double hk_measure_mm_scale(const char *units, const hk_mesh *m, int *guessed)
 {
     if (guessed)
@@ -285,16 +301,5 @@ double hk_measure_mm_scale(const char *units, const hk_mesh *m, int *guessed)
     }
     if (guessed)
         *guessed = 1;
-    double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
-    for (uint32_t i = 0; m && i < m->vertex_count; i++)
-        for (int k = 0; k < 3; k++) {
-            double x = m->positions[3 * (size_t)i + k];
-            lo[k] = x < lo[k] ? x : lo[k];
-            hi[k] = x > hi[k] ? x : hi[k];
-        }
-    double extent = 0.0;
-    for (int k = 0; k < 3; k++)
-        if (hi[k] - lo[k] > extent)
-            extent = hi[k] - lo[k];
-    return extent > 50.0 ? 1.0 : 1000.0;
+    return hk_mesh_extent(m) > 50.0 ? 1.0 : 1000.0;
 }

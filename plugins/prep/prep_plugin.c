@@ -1,6 +1,7 @@
 /* The prep plugin: clean.mesh (topology repair) and orient.landmarks (units and H-Anim frame). */
 #include <hanimkit/hanimkit_plugin.h>
 
+#include "hk_measure.h"
 #include "hk_mesh_topo.h"
 #include "hk_prep.h"
 #include <stdlib.h>
@@ -231,16 +232,7 @@ static hk_status hk_mesh_info_run(hk_ctx *ctx, const hk_host *host, hk_body *bod
         hk_topo_free(&t);
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory summarising the topology");
     }
-    double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
-    for (uint32_t v = 0; v < m->vertex_count; v++)
-        for (int k = 0; k < 3; k++) {
-            double x = m->positions[3 * (size_t)v + k];
-            lo[k] = x < lo[k] ? x : lo[k];
-            hi[k] = x > hi[k] ? x : hi[k];
-        }
-    double extent = 0;
-    for (int k = 0; k < 3; k++)
-        extent = hi[k] - lo[k] > extent ? hi[k] - lo[k] : extent;
+    double extent = hk_mesh_extent(m);
     /* A standing adult is 1-2.5 units tall in metres and 1000-2500 in millimetres. */
     const char *units = extent > 50 ? "mm" : extent > 0.5 ? "m" : "unknown";
     const char *known = host->meta_get(ctx, "units.mesh");
