@@ -557,6 +557,20 @@ static int hk_fairsys_curv_targets(hk_fairsys *s, const double *P, const uint32_
 
 /* Values from the current positions, factorisation (analysis on the first call) and solve;
  * the free vertices move. Returns 0, -1 not positive definite, -2. */
+/* Adds c * x_j to row i of the system: into the matrix (upper triangle, accumulated in work)
+ * when vertex j is unknown, else, with j fixed at P[j], onto the right-hand side. */
+static inline void hk_fairsys_add(hk_fairsys *s, uint32_t i, uint32_t j, double c, const double *P)
+{
+    uint32_t cj = s->col[j], nu = s->nu;
+    if (cj != HK_NONE) {
+        if (cj >= i)
+            s->work[cj] += c;
+    } else {
+        for (int d = 0; d < 3; d++)
+            s->b[(size_t)d * nu + i] -= c * P[3 * (size_t)j + d];
+    }
+}
+
 static int hk_fairsys_solve(hk_fairsys *s, double *P, const uint32_t *tris, uint32_t tc,
                             hk_fair_mode mode, hk_weight_mode wmode, hk_area_mode amode,
                             int clamp, int curv, char *err, size_t errlen)
@@ -624,13 +638,7 @@ static int hk_fairsys_solve(hk_fairsys *s, double *P, const uint32_t *tris, uint
             double lij = s->lw[q];
             if (mode == HK_FAIR_HARMONIC) {
                 /* -L_UU x_U = L_UK x_K */
-                if (s->col[j] != HK_NONE) {
-                    if (s->col[j] >= i)
-                        s->work[s->col[j]] -= lij;
-                } else {
-                    for (int d = 0; d < 3; d++)
-                        s->b[(size_t)d * nu + i] += lij * P[3 * (size_t)j + d];
-                }
+                hk_fairsys_add(s, i, j, -lij, P);
                 continue;
             }
             uint32_t rj = s->ridx[j];
@@ -641,31 +649,13 @@ static int hk_fairsys_solve(hk_fairsys *s, double *P, const uint32_t *tris, uint
                 for (uint32_t x = s->lp[rj]; x < s->lp[rj + 1]; x++) {
                     uint32_t l = s->lj[x], rl = s->ridx[l];
                     double sl = -sc * s->lw[x] / s->mass[rl];
-                    for (uint32_t y = s->lp[rl]; y < s->lp[rl + 1]; y++) {
-                        uint32_t kk = s->lj[y], ck = s->col[kk];
-                        double c = sl * s->lw[y];
-                        if (ck != HK_NONE) {
-                            if (ck >= i)
-                                s->work[ck] += c;
-                        } else {
-                            for (int d = 0; d < 3; d++)
-                                s->b[(size_t)d * nu + i] -= c * P[3 * (size_t)kk + d];
-                        }
-                    }
+                    for (uint32_t y = s->lp[rl]; y < s->lp[rl + 1]; y++)
+                        hk_fairsys_add(s, i, s->lj[y], sl * s->lw[y], P);
                 }
                 continue;
             }
-            for (uint32_t x = s->lp[rj]; x < s->lp[rj + 1]; x++) {
-                uint32_t kk = s->lj[x], ck = s->col[kk];
-                double c = sc * s->lw[x];
-                if (ck != HK_NONE) {
-                    if (ck >= i)
-                        s->work[ck] += c;
-                } else {
-                    for (int d = 0; d < 3; d++)
-                        s->b[(size_t)d * nu + i] -= c * P[3 * (size_t)kk + d];
-                }
-            }
+            for (uint32_t x = s->lp[rj]; x < s->lp[rj + 1]; x++)
+                hk_fairsys_add(s, i, s->lj[x], sc * s->lw[x], P);
         }
         for (uint32_t q = s->ap[i]; q < s->ap[i + 1]; q++) {
             Ax[q] = s->work[s->ai[q]];
