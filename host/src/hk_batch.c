@@ -107,18 +107,11 @@ static int has_input(const hk_pipeline *pl, const char *name)
 static int read_manifest(const char *path, const hk_pipeline *pl, hk_batch_job **out, size_t *count,
                          char **err)
 {
-    size_t size;
-    FILE *f = fopen(path, "rb");
-    if (!f) {
+    char *text = hk_read_text(path);
+    if (!text) {
         *err = hk_sprintf("%s: cannot open the manifest: %s", path, strerror(errno));
         return -1;
     }
-    hk_strbuf text = {0};
-    char buf[65536];
-    while ((size = fread(buf, 1, sizeof buf, f)) > 0)
-        hk_sb_addn(&text, buf, size);
-    fclose(f);
-    hk_sb_add(&text, "");
     char *dir = hk_dirname(path);
     char *save = NULL;
     char **cols = NULL;
@@ -126,7 +119,7 @@ static int read_manifest(const char *path, const hk_pipeline *pl, hk_batch_job *
     hk_batch_job *bodies = NULL;
     size_t n = 0, cap = 0;
     int line_no = 0, rc = 0;
-    for (char *line = strtok_r(text.s, "\n", &save); line; line = strtok_r(NULL, "\n", &save)) {
+    for (char *line = strtok_r(text, "\n", &save); line; line = strtok_r(NULL, "\n", &save)) {
         line_no++;
         size_t len = strlen(line);
         if (len && line[len - 1] == '\r')
@@ -218,7 +211,7 @@ done:
         free(cols[i]);
     free(cols);
     free(dir);
-    hk_sb_free(&text);
+    free(text);
     if (rc) {
         hk_batch_jobs_free(bodies, n);
         bodies = NULL;
@@ -407,25 +400,10 @@ static char *meta_path(const hk_batch_opts *o, const body *b, const char *name)
     return hk_sprintf("%s/%s/.hanimkit/%s", o->outdir, b->job.id, name);
 }
 
-static char *slurp(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return NULL;
-    hk_strbuf s = {0};
-    hk_sb_add(&s, "");
-    char buf[65536];
-    size_t k;
-    while ((k = fread(buf, 1, sizeof buf, f)) > 0)
-        hk_sb_addn(&s, buf, k);
-    fclose(f);
-    return s.s;
-}
-
 /* The last lines of a worker's stderr, and its last error line as the reason. */
 static void read_stderr(const char *path, char **tail, char **reason)
 {
-    char *text = slurp(path);
+    char *text = hk_read_text(path);
     *tail = NULL;
     *reason = NULL;
     if (!text)
@@ -448,7 +426,7 @@ static void read_stderr(const char *path, char **tail, char **reason)
 /* Stage times and metrics from the worker's run report. */
 static void add_report(hk_batch_row *r, const char *report_path)
 {
-    char *text = slurp(report_path);
+    char *text = hk_read_text(report_path);
     if (!text)
         return;
     hk_jv *j = hk_jv_parse(text, NULL);
@@ -487,7 +465,7 @@ static void fill_row_from_done(body *b, const hk_batch_opts *o, const hk_jv *don
 static int load_done(body *b, const hk_batch_opts *o)
 {
     char *dp = meta_path(o, b, "done.json");
-    char *text = slurp(dp);
+    char *text = hk_read_text(dp);
     free(dp);
     if (!text)
         return 0;

@@ -68,19 +68,12 @@ static void add_body(merged *m, const hk_jv *b)
 
 static int read_summary(merged *m, const char *path)
 {
-    FILE *f = fopen(path, "rb");
-    if (!f)
+    char *text = hk_read_text(path);
+    if (!text)
         return -1;
-    hk_strbuf s = {0};
-    hk_sb_add(&s, "");
-    char buf[65536];
-    size_t k;
-    while ((k = fread(buf, 1, sizeof buf, f)) > 0)
-        hk_sb_addn(&s, buf, k);
-    fclose(f);
     char *err = NULL;
-    hk_jv *j = hk_jv_parse(s.s, &err);
-    hk_sb_free(&s);
+    hk_jv *j = hk_jv_parse(text, &err);
+    free(text);
     if (!j) {
         hk_diag(HK_LOG_ERROR, "%s: not a summary: %s", path, err);
         free(err);

@@ -122,6 +122,21 @@ void hk_sb_free(hk_strbuf *b)
     b->len = b->cap = 0;
 }
 
+char *hk_read_text(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return NULL;
+    hk_strbuf s = {0};
+    hk_sb_add(&s, "");
+    char buf[65536];
+    size_t k;
+    while ((k = fread(buf, 1, sizeof buf, f)) > 0)
+        hk_sb_addn(&s, buf, k);
+    fclose(f);
+    return s.s;
+}
+
 static size_t edit_distance(const char *a, const char *b)
 {
     size_t la = strlen(a), lb = strlen(b);
