@@ -1,8 +1,16 @@
-# hanimkit-metrics: metrics.distance (mesh against reference: distances, colour, mesh quality).
-# The core is a static library so tests/metrics can call it directly.
+# hanimkit-metrics: metrics.distance (mesh against reference: distances, colour, mesh quality)
+# and metrics.weights_reference (skin weights against MakeHuman's artist weights). The cores are
+# static libraries so tests/metrics can call them directly.
 add_library(hk_metrics_core STATIC hk_metrics.c)
 target_include_directories(hk_metrics_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(hk_metrics_core PUBLIC hk_common hanimkit::sdk m)
 set_target_properties(hk_metrics_core PROPERTIES C_VISIBILITY_PRESET hidden)
 
-hanimkit_add_plugin(hanimkit-metrics SOURCES metrics_plugin.c LIBRARIES hk_metrics_core)
+add_library(hk_wref_core STATIC hk_wref.c hk_wref_map.c)
+target_include_directories(hk_wref_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(hk_wref_core PUBLIC hk_common m)
+set_target_properties(hk_wref_core PROPERTIES C_VISIBILITY_PRESET hidden)
+
+# metrics.weights_reference reads clean.ply and the gzip'd JSON with the io plugin's format core.
+hanimkit_add_plugin(hanimkit-metrics SOURCES metrics_plugin.c
+                    LIBRARIES hk_metrics_core hk_wref_core hk_io_core hk_common)

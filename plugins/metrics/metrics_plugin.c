@@ -1,10 +1,17 @@
-/* hanimkit-metrics: metrics.distance, a thin wrapper around hk_distance_compare. */
+/* hanimkit-metrics: metrics.distance (hk_distance_compare) and metrics.weights_reference
+ * (hk_wref.h: skin weights against MakeHuman's artist weights). */
 #include "hk_metrics.h"
+#include "hk_geom.h"
+#include "hk_io.h"
+#include "hk_wref.h"
+#include "hkp_json.h"
+#include "hkp_weights.h"
 
 #include <hanimkit/hanimkit_plugin.h>
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 static const char *const angle_names[HK_ANGLE_BINS] = {
@@ -62,11 +69,219 @@ static const hk_option_spec distance_opts[] = {
                    "mesh units; auto: meta units.mesh, else guessed from the bounding box"),
 };
 
+/* ---- metrics.weights_reference ----------------------------------------------------------- */
+
+static const hk_option_spec wref_opts[] = {
+    HK_OPTION_PATH("clean", NULL,
+                   "the body's clean.ply (once subdivided MakeHuman mesh, the scan's frame)"),
+    HK_OPTION_PATH("weights", NULL, "MakeHuman skin_weights.json(.gz) of the base mesh"),
+    HK_OPTION_STRING("rig", "",
+                     "MakeHuman rig default_mhskel_joints.json(.gz); empty: the file of that "
+                     "name beside weights"),
+};
+
+/* A parsed JSON file (gzip or plain). */
+static int wref_json(const char *path, hkp_json_doc *doc, char *err, size_t n)
+{
+    uint8_t *data = NULL;
+    size_t size = 0;
+    hk_io_diag dg;
+    memset(&dg, 0, sizeof dg);
+    memset(doc, 0, sizeof *doc);
+    if (hk_io_slurp(path, &data, &size, &dg)) {
+        snprintf(err, n, "%s", dg.err);
+        return -1;
+    }
+    char e[256];
+    int rc = hkp_json_parse((const char *)data, size, doc, e, sizeof e);
+    free(data);
+    if (rc)
+        snprintf(err, n, "%s: %s", path, e);
+    return rc;
+}
+
+static hk_status run_wref(hk_ctx *ctx, const hk_host *host, hk_body *body)
+{
+    const hk_mesh *m = body->mesh;
+    const hk_skeleton *sk = body->skeleton;
+    const hk_weights *w = body->weights;
+    if (!m || !sk || !w)
+        HK_FAIL(host, ctx, HK_ERR_INPUT,
+                "metrics.weights_reference: needs a mesh, a skeleton and weights");
+    if (w->vertex_count != m->vertex_count || w->joint_count != sk->joint_count)
+        HK_FAIL(host, ctx, HK_ERR_INPUT,
+                "metrics.weights_reference: the weights are for %u vertices and %u joints, the "
+                "body has %u and %u", w->vertex_count, w->joint_count, m->vertex_count,
+                sk->joint_count);
+    const char *clean_path = host->opt_string(ctx, "clean");
+    const char *wpath = host->opt_string(ctx, "weights");
+    const char *rig_opt = host->opt_string(ctx, "rig");
+    uint32_t nj = sk->joint_count, nv = m->vertex_count;
+    char err[600] = "", *rig_path = NULL;
+    hk_status st = HK_ERR_INPUT;
+    hk_io_mesh clean;
+    hkp_json_doc jw, jr;
+    hk_wref_bonemap map;
+    memset(&clean, 0, sizeof clean);
+    memset(&jw, 0, sizeof jw);
+    memset(&jr, 0, sizeof jr);
+    memset(&map, 0, sizeof map);
+    const char **names = calloc(nj ? nj : 1, sizeof *names);
+    int32_t *parents = calloc(nj ? nj : 1, sizeof *parents);
+    uint8_t *part = calloc(nj ? nj : 1, 1);
+    double *Wb = NULL, *Wc = NULL, *R = NULL, *W = NULL;
+    if (!names || !parents || !part)
+        goto nomem;
+    for (uint32_t j = 0; j < nj; j++) {
+        names[j] = sk->joints[j].name;
+        parents[j] = sk->joints[j].parent;
+    }
+    if (*rig_opt)
+        rig_path = strdup(rig_opt);
+    else {
+        const char *slash = strrchr(wpath, '/');
+        size_t dl = slash ? (size_t)(slash - wpath + 1) : 0;
+        rig_path = malloc(dl + 32);
+        if (rig_path) {
+            memcpy(rig_path, wpath, dl);
+            strcpy(rig_path + dl, "default_mhskel_joints.json");
+        }
+    }
+    if (!rig_path)
+        goto nomem;
+    hk_io_diag dg;
+    memset(&dg, 0, sizeof dg);
+    hk_ply_read_opts po = {0, 0};
+    if (hk_ply_read_file(clean_path, &po, &clean, &dg)) {
+        snprintf(err, sizeof err, "%s", dg.err);
+        goto fail;
+    }
+    int rc = wref_json(rig_path, &jr, err, sizeof err);
+    if (!rc)
+        rc = wref_json(wpath, &jw, err, sizeof err);
+    if (rc) {
+        if (rc == -2)
+            goto nomem;
+        goto fail;
+    }
+    char e2[400] = "";
+    rc = hk_wref_map_bones(&jr, names, nj, &map, e2, sizeof e2);
+    if (rc) {
+        snprintf(err, sizeof err, "%s: %s", rig_path, e2);
+        if (rc == -2)
+            goto nomem;
+        goto fail;
+    }
+    uint32_t cv = clean.m.vertex_count;
+    Wb = malloc((size_t)HK_WREF_BASE_VERTICES * nj * sizeof *Wb + 1);
+    Wc = malloc((size_t)cv * nj * sizeof *Wc + 1);
+    R = malloc((size_t)nv * nj * sizeof *R + 1);
+    W = malloc((size_t)nv * nj * sizeof *W + 1);
+    if (!Wb || !Wc || !R || !W)
+        goto nomem;
+    if (hk_wref_base_weights(&jw, wpath, &map, nj, Wb, err, sizeof err))
+        goto fail;
+    rc = hk_wref_subdivided(Wb, nj, cv, clean.m.triangles, clean.m.triangle_count, Wc, e2,
+                            sizeof e2);
+    if (rc) {
+        snprintf(err, sizeof err, "%s: %s", clean_path, e2);
+        if (rc == -2)
+            goto nomem;
+        goto fail;
+    }
+    /* clean.ply is in the scan's frame and units: move it where orient.landmarks put the mesh */
+    const char *tm = host->meta_get(ctx, "orient.transform");
+    if (tm) {
+        double M[16];
+        const char *c = tm;
+        char *end;
+        int got;
+        for (got = 0; got < 16; got++) {
+            M[got] = strtod(c, &end);
+            if (end == c)
+                break;
+            c = end;
+            while (*c == ' ' || *c == ',')
+                c++;
+        }
+        if (got != 16) {
+            snprintf(err, sizeof err, "metadata orient.transform: expected 16 numbers");
+            goto fail;
+        }
+        for (uint32_t i = 0; i < cv; i++) {
+            double *p = clean.m.positions + 3 * (size_t)i, q[3];
+            hk_m4_mul_point(q, M, p);
+            memcpy(p, q, sizeof q);
+        }
+    }
+    double dmax, dmean;
+    rc = hk_wref_transfer(Wc, nj, clean.m.positions, cv, clean.m.triangles,
+                          clean.m.triangle_count, m->positions, nv, R, &dmax, &dmean);
+    if (rc == -2)
+        goto nomem;
+    if (rc) {
+        snprintf(err, sizeof err, "%s: no triangles to carry the weights from", clean_path);
+        goto fail;
+    }
+    if (hkp_weights_to_dense(nj, nv, w->joint_offset, w->vertex_index, w->weight, W)) {
+        snprintf(err, sizeof err, "a weight names a vertex past the mesh");
+        goto fail;
+    }
+    hk_wref_parts(names, parents, nj, part);
+    hk_wref_scores s;
+    hk_wref_score(W, R, nv, nj, part, &s);
+    const char *u = host->meta_get(ctx, "units.mesh");
+    double mm = u && !strcmp(u, "m") ? 1000.0 : u && !strcmp(u, "mm") ? 1.0 : 0.0;
+    host->metric(ctx, "l1_mean", s.l1_mean, "");
+    host->metric(ctx, "dominant_agreement_pct", 100.0 * s.dominant_agree, "%");
+    host->metric(ctx, "leakage_mean", s.leakage_mean, "");
+    host->metric(ctx, "leakage_max", s.leakage_max, "");
+    host->metric(ctx, "leakage_vertices_pct", 100.0 * s.leakage_share, "%");
+    if (mm > 0) {
+        host->metric(ctx, "transfer_distance_mean_mm", dmean * mm, "mm");
+        host->metric(ctx, "transfer_distance_max_mm", dmax * mm, "mm");
+    } else {
+        host->metric(ctx, "transfer_distance_mean", dmean, "mesh units");
+        host->metric(ctx, "transfer_distance_max", dmax, "mesh units");
+    }
+    host->log(ctx, HK_LOG_INFO,
+              "against MakeHuman's artist weights: L1 %.4f per vertex, dominant joint agrees on "
+              "%.2f %% of %u vertices, leakage mean %.4f (max %.3f, %.2f %% over 0.1); "
+              "carried over %.3g mesh units at most",
+              s.l1_mean, 100.0 * s.dominant_agree, nv, s.leakage_mean, s.leakage_max,
+              100.0 * s.leakage_share, dmax);
+    st = HK_OK;
+    goto done;
+nomem:
+    st = HK_ERR_NOMEM;
+    snprintf(err, sizeof err, "out of memory");
+fail:
+    host->error(ctx, "metrics.weights_reference: %s", err);
+done:
+    free(names);
+    free(parents);
+    free(part);
+    free(rig_path);
+    free(Wb);
+    free(Wc);
+    free(R);
+    free(W);
+    hk_wref_bonemap_free(&map);
+    hkp_json_free(&jw);
+    hkp_json_free(&jr);
+    hk_io_mesh_free(&clean);
+    return st;
+}
+
 static const hk_stage stages[] = {
     HK_STAGE("metrics.distance", "metrics", "1.0.0",
              "two-sided distance (Hausdorff, mean, RMS in mm) and colour RMS of the mesh against "
              "the reference, plus the mesh's defects and minimum-angle histogram",
              distance_opts, HK_SLOT_MESH | HK_SLOT_REFERENCE, 0, run_distance),
+    HK_STAGE("metrics.weights_reference", "metrics", "1.0.0",
+             "skin weights against MakeHuman's artist weights carried from the body's clean.ply: "
+             "L1 difference, dominant-joint agreement, leakage across body parts",
+             wref_opts, HK_SLOT_MESH | HK_SLOT_SKELETON | HK_SLOT_WEIGHTS, 0, run_wref),
 };
 
 HK_PLUGIN_DEFINE("hanimkit-metrics", "1.0.0", stages)

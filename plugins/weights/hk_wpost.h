@@ -8,16 +8,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
-/* ---- dense <-> compressed rows (the hk_weights layout) ----------------------------------- */
-/* W (vertex_count * joint_count, zeroed first) from joint rows. Returns -1 on an entry whose
- * vertex is out of range. */
-int hk_wpost_to_dense(uint32_t joint_count, uint32_t vertex_count, const uint32_t *joint_offset,
-                      const uint32_t *vertex_index, const float *weight, double *W);
-/* Joint rows of every W > 0, as malloc'd arrays (joint_offset has joint_count + 1 entries).
- * Returns 0, -2 on no memory or more than UINT32_MAX entries. */
-int hk_wpost_from_dense(uint32_t joint_count, uint32_t vertex_count, const double *W,
-                        uint32_t **joint_offset, uint32_t **vertex_index, float **weight,
-                        uint32_t *entry_count);
+#include "hkp_weights.h"
 
 /* ---- weights.limit ----------------------------------------------------------------------- */
 typedef struct hk_limit_opts {
@@ -70,10 +61,5 @@ typedef struct hk_smooth_stats {
 int hk_weights_smooth(double *W, uint32_t vertex_count, uint32_t joint_count,
                       const double *positions, const uint32_t *tris, uint32_t tri_count,
                       const hk_smooth_opts *o, hk_smooth_stats *st);
-
-/* Influence statistics of dense rows: mean and max count of W > 0 and the share of vertices
- * with more than 4. */
-void hk_wpost_influences(const double *W, uint32_t vertex_count, uint32_t joint_count,
-                         double *mean, uint32_t *max, double *share_over_4);
 
 #endif

@@ -35,8 +35,8 @@ static hk_status hk_wp_load(hk_ctx *ctx, const hk_host *host, const hk_body *bod
     if (!*W)
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "%s: out of memory for %u x %u weights", stage,
                 w->vertex_count, w->joint_count);
-    if (hk_wpost_to_dense(w->joint_count, w->vertex_count, w->joint_offset, w->vertex_index,
-                          w->weight, *W)) {
+    if (hkp_weights_to_dense(w->joint_count, w->vertex_count, w->joint_offset, w->vertex_index,
+                             w->weight, *W)) {
         free(*W);
         *W = NULL;
         HK_FAIL(host, ctx, HK_ERR_INPUT, "%s: a weight names a vertex past the mesh", stage);
@@ -52,10 +52,10 @@ static hk_status hk_wp_store(hk_ctx *ctx, const hk_host *host, hk_body *body, co
     uint32_t nj = body->weights->joint_count, nv = body->weights->vertex_count;
     double mean, over4;
     uint32_t mx;
-    hk_wpost_influences(W, nv, nj, &mean, &mx, &over4);
+    hkp_weights_influences(W, nv, nj, &mean, &mx, &over4);
     uint32_t *off, *vi, ne;
     float *wt;
-    int rc = hk_wpost_from_dense(nj, nv, W, &off, &vi, &wt, &ne);
+    int rc = hkp_weights_from_dense(nj, nv, W, &off, &vi, &wt, &ne);
     free(W);
     if (rc)
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "%s: out of memory", stage);
@@ -76,8 +76,10 @@ static hk_status hk_wp_store(hk_ctx *ctx, const hk_host *host, hk_body *body, co
     host->metric(ctx, "entries", ne, "weights");
     host->metric(ctx, "influences_mean", mean, "joints");
     host->metric(ctx, "influences_max", mx, "joints");
-    host->metric(ctx, "influences_over_4", over4, "fraction");
-    host->metric(ctx, "solve_time_s", seconds, "s");
+    host->metric(ctx, "influences_over4_share", over4, "fraction");
+    host->metric(ctx, "unweighted_vertices", 0, "vertices");
+    host->metric(ctx, "fallback_vertices", 0, "vertices");
+    host->metric(ctx, "solve_s", seconds, "s");
     return HK_OK;
 }
 
@@ -118,7 +120,6 @@ static hk_status hk_limit_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     host->metric(ctx, "vertices_changed", ls.vertices_changed, "vertices");
     host->metric(ctx, "dropped_influences", (double)ls.dropped, "influences");
     host->metric(ctx, "max_dropped_weight", ls.max_dropped_weight, "");
-    host->metric(ctx, "fallback_vertices", 0, "vertices");
     return hk_wp_store(ctx, host, body, "weights.limit", W, t);
 }
 
@@ -171,7 +172,6 @@ static hk_status hk_smooth_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     if (o.only_rough)
         host->metric(ctx, "rough_vertices", ss.rough_vertices, "vertices");
     host->metric(ctx, "max_change", ss.max_change, "L1");
-    host->metric(ctx, "fallback_vertices", 0, "vertices");
     return hk_wp_store(ctx, host, body, "weights.smooth", W, t);
 }
 

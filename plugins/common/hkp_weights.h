@@ -1,0 +1,26 @@
+/* Skin weights as dense per-vertex rows W[v * joint_count + j] and back to the hk_weights
+ * joint rows, plus the influence statistics every weighting stage reports. Shared by the
+ * weights post-processing stages and metrics.weights_reference. */
+#ifndef HKP_WEIGHTS_H
+#define HKP_WEIGHTS_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+/* W (vertex_count * joint_count, zeroed first) from joint rows. Returns -1 on an entry whose
+ * vertex is out of range. */
+int hkp_weights_to_dense(uint32_t joint_count, uint32_t vertex_count,
+                         const uint32_t *joint_offset, const uint32_t *vertex_index,
+                         const float *weight, double *W);
+/* Joint rows of every W > 0, as malloc'd arrays (joint_offset has joint_count + 1 entries).
+ * Returns 0, -2 on no memory or more than UINT32_MAX entries. */
+int hkp_weights_from_dense(uint32_t joint_count, uint32_t vertex_count, const double *W,
+                           uint32_t **joint_offset, uint32_t **vertex_index,
+                           float **weight, uint32_t *entry_count);
+
+/* Influence statistics of dense rows: mean and max count of W > 0 and the share of vertices
+ * with more than 4. */
+void hkp_weights_influences(const double *W, uint32_t vertex_count, uint32_t joint_count,
+                            double *mean, uint32_t *max, double *share_over_4);
+
+#endif
