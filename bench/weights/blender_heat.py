@@ -1,0 +1,101 @@
+# Blender's bone heat ("Automatic Weights") on a mesh and the joints hanimkit found, headless:
+#   blender -b --factory-startup --python blender_heat.py -- MESH.ply JOINTS.tsv OUT.tsv
+# The armature has one bone per H-Anim LOA-1 joint, named after it, from the joint to its main
+# child (leaf joints: to the top of the head, 0.7 x forearm past the wrist, 0.6 x foot past the
+# ball of the foot). Mesh and bones are scaled x10 first: at 1.8 units tall Blender's bone heat
+# weights nothing (its heat and visibility thresholds are absolute). OUT.tsv: one line per
+# vertex-group entry, "vertex<TAB>joint<TAB>weight", then "# time_s<TAB>..." with the time of
+# the parenting operator alone.
+import sys
+import time
+
+import bpy
+from mathutils import Matrix, Vector
+
+argv = sys.argv[sys.argv.index("--") + 1:]
+mesh_path, joints_path, out_path = argv[0], argv[1], argv[2]
+SCALE = 10.0
+
+# H-Anim 2.0 LOA 1: parent and the child a joint's bone points to
+PARENT = {
+    "humanoid_root": None, "sacroiliac": "humanoid_root",
+    "l_hip": "sacroiliac", "l_knee": "l_hip", "l_talocrural": "l_knee",
+    "l_metatarsophalangeal_2": "l_talocrural",
+    "r_hip": "sacroiliac", "r_knee": "r_hip", "r_talocrural": "r_knee",
+    "r_metatarsophalangeal_2": "r_talocrural",
+    "vl5": "sacroiliac", "skullbase": "vl5",
+    "l_shoulder": "vl5", "l_elbow": "l_shoulder", "l_radiocarpal": "l_elbow",
+    "r_shoulder": "vl5", "r_elbow": "r_shoulder", "r_radiocarpal": "r_elbow",
+}
+MAIN_CHILD = {
+    "humanoid_root": "sacroiliac", "sacroiliac": "vl5", "vl5": "skullbase",
+    "l_hip": "l_knee", "l_knee": "l_talocrural", "l_talocrural": "l_metatarsophalangeal_2",
+    "r_hip": "r_knee", "r_knee": "r_talocrural", "r_talocrural": "r_metatarsophalangeal_2",
+    "l_shoulder": "l_elbow", "l_elbow": "l_radiocarpal",
+    "r_shoulder": "r_elbow", "r_elbow": "r_radiocarpal",
+}
+
+bpy.ops.wm.read_factory_settings(use_empty=True)
+bpy.ops.import_mesh.ply(filepath=mesh_path)
+obj = bpy.context.selected_objects[0]
+obj.data.transform(Matrix.Scale(SCALE, 4))
+
+J = {}
+for line in open(joints_path):
+    if line.startswith("#") or not line.strip():
+        continue
+    f = line.rstrip("\n").split("\t")
+    J[f[0]] = Vector((float(f[1]), float(f[2]), float(f[3]))) * SCALE
+missing = [j for j in PARENT if j not in J]
+if missing:
+    sys.exit("joints missing from %s: %s" % (joints_path, ", ".join(missing)))
+
+ymax = max(v.co.y for v in obj.data.vertices)  # hanimkit's frame: +Y up
+
+
+def tail(j):
+    if j in MAIN_CHILD:
+        return J[MAIN_CHILD[j]]
+    if j == "skullbase":
+        return Vector((J[j].x, ymax, J[j].z))
+    p = J[PARENT[j]]
+    if j.endswith("radiocarpal"):
+        return J[j] + 0.7 * (J[j] - p)
+    d = J[j] - p  # toes: forwards, level with the ball of the foot
+    d.y = 0
+    return J[j] + 0.6 * d
+
+
+arm = bpy.data.armatures.new("hanim")
+aobj = bpy.data.objects.new("hanim", arm)
+bpy.context.scene.collection.objects.link(aobj)
+bpy.context.view_layer.objects.active = aobj
+bpy.ops.object.mode_set(mode="EDIT")
+bones = {}
+for j in PARENT:
+    b = arm.edit_bones.new(j)
+    b.head = J[j]
+    b.tail = tail(j)
+    bones[j] = b
+for j, p in PARENT.items():
+    if p:
+        bones[j].parent = bones[p]
+        bones[j].use_connect = False
+bpy.ops.object.mode_set(mode="OBJECT")
+
+bpy.ops.object.select_all(action="DESELECT")
+obj.select_set(True)
+aobj.select_set(True)
+bpy.context.view_layer.objects.active = aobj
+t0 = time.perf_counter()
+bpy.ops.object.parent_set(type="ARMATURE_AUTO")
+t = time.perf_counter() - t0
+
+names = {g.index: g.name for g in obj.vertex_groups}
+with open(out_path, "w") as out:
+    out.write("# vertices\t%d\n" % len(obj.data.vertices))
+    for v in obj.data.vertices:
+        for g in v.groups:
+            if g.weight > 0:
+                out.write("%d\t%s\t%.9g\n" % (v.index, names[g.group], g.weight))
+    out.write("# time_s\t%.6f\n" % t)
