@@ -9,8 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-static int find_joint(const char *const *names, uint32_t n, const char *name)
-{
+static int find_joint(const char *const *names, uint32_t n, const char *name) {
     for (uint32_t j = 0; j < n; j++)
         if (!strcmp(names[j], name))
             return (int)j;
@@ -18,8 +17,7 @@ static int find_joint(const char *const *names, uint32_t n, const char *name)
 }
 
 /* The body joint for an H-Anim joint name: itself, or its nearest H-Anim ancestor present. */
-static int resolve_joint(const char *const *names, uint32_t n, const char *name)
-{
+static int resolve_joint(const char *const *names, uint32_t n, const char *name) {
     for (int guard = 0; name && guard < 16; guard++) {
         int j = find_joint(names, n, name);
         if (j >= 0)
@@ -33,16 +31,14 @@ static int resolve_joint(const char *const *names, uint32_t n, const char *name)
     return -1;
 }
 
-void hk_wref_bonemap_free(hk_wref_bonemap *m)
-{
+void hk_wref_bonemap_free(hk_wref_bonemap *m) {
     free(m->names);
     free(m->joint);
     memset(m, 0, sizeof *m);
 }
 
-int hk_wref_map_bones(const hkp_json_doc *rig, const char *const *joint_names,
-                      uint32_t joint_count, hk_wref_bonemap *out, char *err, size_t n)
-{
+int hk_wref_map_bones(const hkp_json_doc *rig, const char *const *joint_names, uint32_t joint_count,
+                      hk_wref_bonemap *out, char *err, size_t n) {
     memset(out, 0, sizeof *out);
     const hkp_json_node *bones = hkp_json_get(rig, hkp_json_root(rig), "bones");
     if (!bones || bones->type != HKP_JSON_OBJECT || !bones->count) {
@@ -66,8 +62,10 @@ int hk_wref_map_bones(const hkp_json_doc *rig, const char *const *joint_names,
         const hkp_json_node *p = hkp_json_get(rig, b, "parent");
         if (b->type != HKP_JSON_OBJECT || !p ||
             (p->type != HKP_JSON_STRING && p->type != HKP_JSON_NULL) || strlen(name) >= 64) {
-            snprintf(err, n, "line %u: bone \"%.60s\": expected an object with \"parent\" (a "
-                             "bone name or null)", b->line, name);
+            snprintf(err, n,
+                     "line %u: bone \"%.60s\": expected an object with \"parent\" (a "
+                     "bone name or null)",
+                     b->line, name);
             free(parent);
             hk_wref_bonemap_free(out);
             return -1;
@@ -88,8 +86,9 @@ int hk_wref_map_bones(const hkp_json_doc *rig, const char *const *joint_names,
             if (jn) {
                 int j = resolve_joint(joint_names, joint_count, jn);
                 if (j < 0) {
-                    snprintf(err, n, "bone \"%s\" belongs to joint %s, which the skeleton lacks "
-                                     "(and it has none of that joint's H-Anim ancestors)",
+                    snprintf(err, n,
+                             "bone \"%s\" belongs to joint %s, which the skeleton lacks "
+                             "(and it has none of that joint's H-Anim ancestors)",
                              out->names[i], jn);
                     rc = -1;
                 }
@@ -114,10 +113,8 @@ int hk_wref_map_bones(const hkp_json_doc *rig, const char *const *joint_names,
     return rc;
 }
 
-int hk_wref_base_weights(const hkp_json_doc *weights, const char *name,
-                         const hk_wref_bonemap *map, uint32_t joint_count, double *Wbase,
-                         char *err, size_t n)
-{
+int hk_wref_base_weights(const hkp_json_doc *weights, const char *name, const hk_wref_bonemap *map,
+                         uint32_t joint_count, double *Wbase, char *err, size_t n) {
     const uint32_t nv = HK_WREF_BASE_VERTICES;
     memset(Wbase, 0, (size_t)nv * joint_count * sizeof *Wbase);
     const hkp_json_node *obj = hkp_json_get(weights, hkp_json_root(weights), "weights");
@@ -132,8 +129,7 @@ int hk_wref_base_weights(const hkp_json_doc *weights, const char *name,
             if (!strcmp(map->names[k], bone))
                 j = map->joint[k];
         if (j < 0) {
-            snprintf(err, n, "%s: line %u: bone \"%.60s\" is not in the rig", name, b->line,
-                     bone);
+            snprintf(err, n, "%s: line %u: bone \"%.60s\" is not in the rig", name, b->line, bone);
             return -1;
         }
         if (b->type != HKP_JSON_ARRAY) {
@@ -153,8 +149,9 @@ int hk_wref_base_weights(const hkp_json_doc *weights, const char *name,
             }
             double v = iv->number, w = iw->number;
             if (!(v >= 0 && v < nv && v == floor(v)) || !(w >= 0 && w <= 1)) {
-                snprintf(err, n, "%s: line %u: bone \"%.60s\": [%.17g, %.17g]: expected a "
-                                 "vertex 0..%u and a weight in [0, 1]",
+                snprintf(err, n,
+                         "%s: line %u: bone \"%.60s\": [%.17g, %.17g]: expected a "
+                         "vertex 0..%u and a weight in [0, 1]",
                          name, e->line, bone, v, w, nv - 1);
                 return -1;
             }
@@ -175,14 +172,13 @@ int hk_wref_base_weights(const hkp_json_doc *weights, const char *name,
     return 0;
 }
 
-int hk_wref_subdivided(const double *Wbase, uint32_t joint_count, uint32_t vertex_count,
-                       const uint32_t *tris, uint32_t tri_count, double *W, char *err,
-                       size_t n)
-{
-    const uint32_t nb = HK_WREF_BASE_VERTICES;
+int hk_wref_subdivided(const double *Wbase, uint32_t base_count, uint32_t joint_count,
+                       uint32_t vertex_count, const uint32_t *tris, uint32_t tri_count, double *W,
+                       char *err, size_t n) {
+    const uint32_t nb = base_count;
     const size_t nj = joint_count;
     if (vertex_count <= nb) {
-        snprintf(err, n, "%u vertices: a once subdivided MakeHuman body has more than %u",
+        snprintf(err, n, "%u vertices: a once subdivided mesh of %u base vertices has more",
                  vertex_count, nb);
         return -1;
     }
@@ -231,9 +227,10 @@ int hk_wref_subdivided(const double *Wbase, uint32_t joint_count, uint32_t verte
         for (uint32_t k = off[v]; k < off[v + 1]; k++)
             c += nbr[k] < nb;
         if (c != 2 && c != 4) {
-            snprintf(err, n, "vertex %u touches %u of the first %u vertices, expected 2 (an "
-                             "edge point) or 4 (a face point): not a once Catmull-Clark "
-                             "subdivided MakeHuman base mesh",
+            snprintf(err, n,
+                     "vertex %u touches %u of the first %u vertices, expected 2 (an "
+                     "edge point) or 4 (a face point): not a once Catmull-Clark "
+                     "subdivided MakeHuman base mesh",
                      v, c, nb);
             goto done;
         }
@@ -242,8 +239,10 @@ int hk_wref_subdivided(const double *Wbase, uint32_t joint_count, uint32_t verte
     for (uint32_t v = 0; v < nb; v++)
         for (uint32_t k = off[v]; k < off[v + 1]; k++)
             if (nbr[k] < nb) {
-                snprintf(err, n, "vertices %u and %u are both base-mesh vertices and joined by "
-                                 "an edge: not a once subdivided base mesh", v, nbr[k]);
+                snprintf(err, n,
+                         "vertices %u and %u are both base-mesh vertices and joined by "
+                         "an edge: not a once subdivided base mesh",
+                         v, nbr[k]);
                 goto done;
             }
     /* face points: mean of the quad's corners */
@@ -265,8 +264,9 @@ int hk_wref_subdivided(const double *Wbase, uint32_t joint_count, uint32_t verte
         memset(r, 0, nj * sizeof *r);
         uint32_t faces = 0;
         for (uint32_t k = off[v]; k < off[v + 1]; k++) {
-            const double *src = nbr[k] < nb ? Wbase + (size_t)nbr[k] * nj
-                                : kind[nbr[k]] == 2 ? W + (size_t)nbr[k] * nj : NULL;
+            const double *src = nbr[k] < nb         ? Wbase + (size_t)nbr[k] * nj
+                                : kind[nbr[k]] == 2 ? W + (size_t)nbr[k] * nj
+                                                    : NULL;
             if (!src)
                 continue;
             faces += nbr[k] >= nb;
@@ -274,8 +274,10 @@ int hk_wref_subdivided(const double *Wbase, uint32_t joint_count, uint32_t verte
                 r[j] += src[j];
         }
         if (faces != 2) {
-            snprintf(err, n, "edge point %u touches %u face points, expected 2: not a closed "
-                             "once subdivided mesh", v, faces);
+            snprintf(err, n,
+                     "edge point %u touches %u face points, expected 2: not a closed "
+                     "once subdivided mesh",
+                     v, faces);
             goto done;
         }
         for (size_t j = 0; j < nj; j++)
@@ -297,8 +299,10 @@ int hk_wref_subdivided(const double *Wbase, uint32_t joint_count, uint32_t verte
             ne++;
         }
         if (!ne || ne != nf) {
-            snprintf(err, n, "base vertex %u has %u edge points and %u face points around it, "
-                             "expected as many of each", v, ne, nf);
+            snprintf(err, n,
+                     "base vertex %u has %u edge points and %u face points around it, "
+                     "expected as many of each",
+                     v, ne, nf);
             goto done;
         }
         double val = ne;
@@ -335,9 +339,8 @@ done:
 
 int hk_wref_transfer(const double *Wclean, uint32_t joint_count, const double *clean_positions,
                      uint32_t clean_vertex_count, const uint32_t *clean_tris,
-                     uint32_t clean_tri_count, const double *query, uint32_t query_count,
-                     double *R, double *dist_max, double *dist_mean)
-{
+                     uint32_t clean_tri_count, const double *query, uint32_t query_count, double *R,
+                     double *dist_max, double *dist_mean) {
     *dist_max = *dist_mean = 0;
     if (!clean_tri_count)
         return -1;
@@ -369,8 +372,7 @@ int hk_wref_transfer(const double *Wclean, uint32_t joint_count, const double *c
 }
 
 void hk_wref_parts(const char *const *joint_names, const int32_t *parents, uint32_t joint_count,
-                   uint8_t *part)
-{
+                   uint8_t *part) {
     static const char *const heads[4] = {"l_shoulder", "r_shoulder", "l_hip", "r_hip"};
     for (uint32_t j = 0; j < joint_count; j++) {
         part[j] = 0;
@@ -389,8 +391,7 @@ void hk_wref_parts(const char *const *joint_names, const int32_t *parents, uint3
     }
 }
 
-static uint32_t argmax(const double *r, uint32_t n)
-{
+static uint32_t argmax(const double *r, uint32_t n) {
     uint32_t b = 0;
     for (uint32_t j = 1; j < n; j++)
         if (r[j] > r[b])
@@ -399,8 +400,7 @@ static uint32_t argmax(const double *r, uint32_t n)
 }
 
 void hk_wref_score(const double *W, const double *R, uint32_t vertex_count, uint32_t joint_count,
-                   const uint8_t *part, hk_wref_scores *s)
-{
+                   const uint8_t *part, hk_wref_scores *s) {
     memset(s, 0, sizeof *s);
     if (!vertex_count || !joint_count)
         return;

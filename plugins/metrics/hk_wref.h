@@ -39,26 +39,26 @@ typedef struct hk_wref_bonemap {
     char (*names)[64];
     int32_t *joint;
 } hk_wref_bonemap;
-int hk_wref_map_bones(const hkp_json_doc *rig, const char *const *joint_names,
-                      uint32_t joint_count, hk_wref_bonemap *out, char *err, size_t n);
+int hk_wref_map_bones(const hkp_json_doc *rig, const char *const *joint_names, uint32_t joint_count,
+                      hk_wref_bonemap *out, char *err, size_t n);
 void hk_wref_bonemap_free(hk_wref_bonemap *m);
 
 /* Base-mesh weights, HK_WREF_BASE_VERTICES x joint_count, every row renormalised to sum 1
  * (MakeHuman rows sum to 0.95-1.06 from 3-decimal rounding). weights: the parsed
  * skin_weights.json ({"weights": {bone: [[vertex, w], ...]}}). name is for messages. */
-int hk_wref_base_weights(const hkp_json_doc *weights, const char *name,
-                         const hk_wref_bonemap *map, uint32_t joint_count, double *Wbase,
-                         char *err, size_t n);
+int hk_wref_base_weights(const hkp_json_doc *weights, const char *name, const hk_wref_bonemap *map,
+                         uint32_t joint_count, double *Wbase, char *err, size_t n);
 
 /* Weights on the once subdivided mesh (clean.ply, vertex_count x joint_count) from the base
  * rows, by the Catmull-Clark stencils applied to the weights as to positions: face point =
  * mean of its quad's corners; edge point = (a + b + F1 + F2) / 4; vertex point =
  * (Q + 2R + (n - 3) S) / n. Face and edge points are told apart by clean.ply's topology (a
- * vertex >= 13380 touching 4 base vertices is a face point, 2 an edge point). Returns 0, -1
+ * vertex >= base_count touching 4 base vertices is a face point, 2 an edge point; the base
+ * vertices come first, HK_WREF_BASE_VERTICES for clean.ply). Returns 0, -1
  * with err when the mesh is not a once subdivided base mesh, -2 on no memory. */
-int hk_wref_subdivided(const double *Wbase, uint32_t joint_count, uint32_t vertex_count,
-                       const uint32_t *tris, uint32_t tri_count, double *W, char *err,
-                       size_t n);
+int hk_wref_subdivided(const double *Wbase, uint32_t base_count, uint32_t joint_count,
+                       uint32_t vertex_count, const uint32_t *tris, uint32_t tri_count, double *W,
+                       char *err, size_t n);
 
 /* Reference rows R (query_count x joint_count) for points near clean.ply: the rows of the
  * closest point's triangle corners, blended barycentrically (triangle BVH of hk_spatial).
@@ -66,8 +66,8 @@ int hk_wref_subdivided(const double *Wbase, uint32_t joint_count, uint32_t verte
  * no memory, -1 on an empty or invalid clean mesh. */
 int hk_wref_transfer(const double *Wclean, uint32_t joint_count, const double *clean_positions,
                      uint32_t clean_vertex_count, const uint32_t *clean_tris,
-                     uint32_t clean_tri_count, const double *query, uint32_t query_count,
-                     double *R, double *dist_max, double *dist_mean);
+                     uint32_t clean_tri_count, const double *query, uint32_t query_count, double *R,
+                     double *dist_max, double *dist_mean);
 
 /* Body part of each joint: 1 left arm (l_shoulder and everything below it in the skeleton),
  * 2 right arm, 3 left leg (l_hip and below), 4 right leg, 0 trunk (everything else: spine,
@@ -76,11 +76,11 @@ void hk_wref_parts(const char *const *joint_names, const int32_t *parents, uint3
                    uint8_t *part);
 
 typedef struct hk_wref_scores {
-    double l1_mean;           /* mean over vertices of sum_j |w - w_ref| (0..2) */
-    double dominant_agree;    /* share of vertices whose largest joint is the reference's */
-    double leakage_mean;      /* mean weight on joints outside the vertex's reference parts */
+    double l1_mean;        /* mean over vertices of sum_j |w - w_ref| (0..2) */
+    double dominant_agree; /* share of vertices whose largest joint is the reference's */
+    double leakage_mean;   /* mean weight on joints outside the vertex's reference parts */
     double leakage_max;
-    double leakage_share;     /* share of vertices with leakage > 0.1 */
+    double leakage_share; /* share of vertices with leakage > 0.1 */
 } hk_wref_scores;
 
 /* Scores dense rows W against reference rows R (both vertex_count x joint_count). The largest

@@ -181,8 +181,8 @@ static hk_status run_wref(hk_ctx *ctx, const hk_host *host, hk_body *body)
         goto nomem;
     if (hk_wref_base_weights(&jw, wpath, &map, nj, Wb, err, sizeof err))
         goto fail;
-    rc = hk_wref_subdivided(Wb, nj, cv, clean.m.triangles, clean.m.triangle_count, Wc, e2,
-                            sizeof e2);
+    rc = hk_wref_subdivided(Wb, HK_WREF_BASE_VERTICES, nj, cv, clean.m.triangles,
+                            clean.m.triangle_count, Wc, e2, sizeof e2);
     if (rc) {
         snprintf(err, sizeof err, "%s: %s", clean_path, e2);
         if (rc == -2)

@@ -120,6 +120,14 @@ static hk_status hk_limit_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     host->metric(ctx, "vertices_changed", ls.vertices_changed, "vertices");
     host->metric(ctx, "dropped_influences", (double)ls.dropped, "influences");
     host->metric(ctx, "max_dropped_weight", ls.max_dropped_weight, "");
+    host->log(ctx, HK_LOG_INFO,
+              "at most %u influences, threshold %g%s: %u vertices changed, %llu influences "
+              "dropped (largest %.4f)",
+              o.max_influences, o.threshold,
+              o.quantize_bits == 8    ? ", 8-bit sums of 255"
+              : o.quantize_bits == 16 ? ", 16-bit sums of 65535"
+                                      : "",
+              ls.vertices_changed, (unsigned long long)ls.dropped, ls.max_dropped_weight);
     return hk_wp_store(ctx, host, body, "weights.limit", W, t);
 }
 
@@ -172,6 +180,9 @@ static hk_status hk_smooth_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     if (o.only_rough)
         host->metric(ctx, "rough_vertices", ss.rough_vertices, "vertices");
     host->metric(ctx, "max_change", ss.max_change, "L1");
+    host->log(ctx, HK_LOG_INFO, "%u iterations (%s) on %u vertices, largest change %.4f (L1)",
+              o.iterations, o.scheme == HK_SMOOTH_COTANGENT ? "cotangent" : "uniform",
+              ss.smoothed_vertices, ss.max_change);
     return hk_wp_store(ctx, host, body, "weights.smooth", W, t);
 }
 
