@@ -198,8 +198,8 @@ static double *reference_on(const hk_io_mesh *clean_h, const hk_io_mesh *mesh,
     double *R = malloc((size_t)nv * NJ * sizeof *R);
     double dmean;
     int ok = Wb && Wc && R && !hk_wref_base_weights(mw, "weights", &map, NJ, Wb, err, sizeof err) &&
-             !hk_wref_subdivided(Wb, NJ, cv, clean_h->m.triangles, clean_h->m.triangle_count, Wc,
-                                 err, sizeof err) &&
+             !hk_wref_subdivided(Wb, HK_WREF_BASE_VERTICES, NJ, cv, clean_h->m.triangles,
+                                 clean_h->m.triangle_count, Wc, err, sizeof err) &&
              !hk_wref_transfer(Wc, NJ, clean_h->m.positions, cv, clean_h->m.triangles,
                                clean_h->m.triangle_count, mesh->m.positions, nv, R, dmax, &dmean);
     hk_wref_bonemap_free(&map);
