@@ -21,18 +21,28 @@
 #include <sys/stat.h>
 
 #define NJ 18
-static const char *const joint_names[NJ] = {
-    "humanoid_root", "sacroiliac", "l_hip", "l_knee", "l_talocrural", "l_metatarsophalangeal_2",
-    "r_hip", "r_knee", "r_talocrural", "r_metatarsophalangeal_2", "vl5", "skullbase",
-    "l_shoulder", "l_elbow", "l_radiocarpal", "r_shoulder", "r_elbow", "r_radiocarpal"};
+static const char *const joint_names[NJ] = {"humanoid_root", "sacroiliac",
+                                            "l_hip",         "l_knee",
+                                            "l_talocrural",  "l_metatarsophalangeal_2",
+                                            "r_hip",         "r_knee",
+                                            "r_talocrural",  "r_metatarsophalangeal_2",
+                                            "vl5",           "skullbase",
+                                            "l_shoulder",    "l_elbow",
+                                            "l_radiocarpal", "r_shoulder",
+                                            "r_elbow",       "r_radiocarpal"};
 /* H-Anim LOA 1 parents, in the order above (skeleton.landmarks' order) */
-static const int32_t joint_parents[NJ] = {-1, 0, 1, 2, 3, 4, 1, 6, 7, 8, 1, 10, 10, 12, 13,
-                                          10, 15, 16};
+static const int32_t joint_parents[NJ] = {-1, 0, 1,  2,  3,  4,  1,  6,  7,
+                                          8,  1, 10, 10, 12, 13, 10, 15, 16};
 
-static const char *const bodies[] = {"avg_female", "avg_male", "heavy_male", "tall_thin_female",
+static const char *const bodies[] = {"avg_female",          "avg_male",
+                                     "heavy_male",          "tall_thin_female",
                                      "short_muscular_male", "armsdown_female_ascii"};
-static const char *const schemes[] = {"weights.rigid", "weights.linear", "weights.heat",
-                                      "weights.geodesic"};
+/* the last one is post-processing: weights.linear, then weights.smooth where rough, then
+ * weights.limit (4 influences) */
+#define NS 5
+#define POST "weights.linear+smooth+limit"
+static const char *const schemes[NS] = {"weights.rigid", "weights.linear", "weights.heat",
+                                        "weights.geodesic", POST};
 
 typedef struct row {
     char body[64], scheme[32];
@@ -100,10 +110,11 @@ static void write_pipeline(const char *path, int paper, const char *scheme)
                "  landmarks: {required: true}\n");
     if (scheme)
         fprintf(f, "  clean: {required: true}\n  mhweights: {required: true}\n");
-    fprintf(f, "outputs:\n  mesh: mesh.ply\n%sstages:\n"
-               "  - id: read.ply\n    options: {path: \"${input.mesh}\"}\n"
-               "  - id: read.lnd\n    options: {path: \"${input.landmarks}\"}\n"
-               "  - id: orient.landmarks\n",
+    fprintf(f,
+            "outputs:\n  mesh: mesh.ply\n%sstages:\n"
+            "  - id: read.ply\n    options: {path: \"${input.mesh}\"}\n"
+            "  - id: read.lnd\n    options: {path: \"${input.landmarks}\"}\n"
+            "  - id: orient.landmarks\n",
             scheme ? "  joints: joints.tsv\n" : "");
     /* the oriented clean.ply keeps its vertex order: no cleaning */
     if (scheme)
@@ -111,11 +122,19 @@ static void write_pipeline(const char *path, int paper, const char *scheme)
     if (paper)
         fprintf(f, "  - id: simplify.qem\n    options: {target_faces: 50000}\n"
                    "  - id: holefill.liepa\n");
-    if (scheme)
-        fprintf(f, "  - id: skeleton.landmarks\n  - id: segment.planes\n  - id: %s\n"
+    if (scheme && !strcmp(scheme, POST))
+        fprintf(f, "  - id: skeleton.landmarks\n  - id: segment.planes\n"
+                   "  - id: weights.linear\n  - id: weights.smooth\n    options: {where: rough}\n"
+                   "  - id: weights.limit\n"
                    "  - id: metrics.weights_reference\n"
                    "    options: {clean: \"${input.clean}\", weights: \"${input.mhweights}\"}\n"
-                   "  - id: write.joints\n    options: {path: \"${output.joints}\"}\n",
+                   "  - id: write.joints\n    options: {path: \"${output.joints}\"}\n");
+    else if (scheme)
+        fprintf(f,
+                "  - id: skeleton.landmarks\n  - id: segment.planes\n  - id: %s\n"
+                "  - id: metrics.weights_reference\n"
+                "    options: {clean: \"${input.clean}\", weights: \"${input.mhweights}\"}\n"
+                "  - id: write.joints\n    options: {path: \"${output.joints}\"}\n",
                 scheme);
     fprintf(f, "  - id: write.ply\n    options: {path: \"${output.mesh}\", format: binary}\n");
     fclose(f);
@@ -250,15 +269,17 @@ int main(int argc, char **argv)
     }
     mkdir(out, 0777);
     /* which schemes this build has */
-    int have[4] = {0};
+    int have[NS] = {0};
     snprintf(cmd, sizeof cmd, "%s --plugin-path %s plugins > %s/plugins.txt", HK_BENCH_HOST,
              HK_BENCH_PLUGIN_DIR, out);
     if (run(cmd))
         return 1;
     snprintf(path, sizeof path, "%s/plugins.txt", out);
     char *plist = slurp_text(path);
-    for (int s = 0; s < 4; s++)
+    for (int s = 0; s < NS - 1; s++)
         have[s] = plist && strstr(plist, schemes[s]) != NULL;
+    have[NS - 1] =
+        have[1] && plist && strstr(plist, "weights.smooth") && strstr(plist, "weights.limit");
     free(plist);
     hkp_json_doc rig, mw;
     if (load_json(rig_path, &rig) || load_json(mw_path, &mw))
@@ -295,21 +316,22 @@ int main(int argc, char **argv)
                  HK_BENCH_HOST, HK_BENCH_PLUGIN_DIR, path, bdir, bdir, dir);
         if (run(cmd))
             return 1;
-        for (int s = 0; s < 4; s++) {
+        for (int s = 0; s < NS; s++) {
             if (!have[s])
                 continue;
             snprintf(path, sizeof path, "%s/%s.yaml", dir, schemes[s]);
             write_pipeline(path, paper, schemes[s]);
-            snprintf(cmd, sizeof cmd, "%s -q --plugin-path %s run %s %s -o %s/%s --report %s/%s.json",
-                     HK_BENCH_HOST, HK_BENCH_PLUGIN_DIR, path, ins, dir, schemes[s], dir,
-                     schemes[s]);
+            snprintf(cmd, sizeof cmd,
+                     "%s -q --plugin-path %s run %s %s -o %s/%s --report %s/%s.json", HK_BENCH_HOST,
+                     HK_BENCH_PLUGIN_DIR, path, ins, dir, schemes[s], dir, schemes[s]);
             if (run(cmd))
                 return 1;
             snprintf(path, sizeof path, "%s/%s.json", dir, schemes[s]);
             hkp_json_doc rep;
             if (load_json(path, &rep))
                 return 1;
-            const hkp_json_node *ws = stage_by_label(&rep, schemes[s]);
+            int post = !strcmp(schemes[s], POST);
+            const hkp_json_node *ws = stage_by_label(&rep, post ? "weights.linear" : schemes[s]);
             const hkp_json_node *ms = stage_by_label(&rep, "metrics.weights_reference");
             row *r = &rows[nrows++];
             memset(r, 0, sizeof *r);
@@ -317,21 +339,27 @@ int main(int argc, char **argv)
             snprintf(r->scheme, sizeof r->scheme, "%s", schemes[s]);
             const hkp_json_node *t = hkp_json_get(&rep, ws, "wall_s");
             r->time_s = t ? t->number : NAN;
+            for (int k = 0; post && k < 2; k++) {
+                const char *lb = k ? "weights.limit" : "weights.smooth";
+                t = hkp_json_get(&rep, stage_by_label(&rep, lb), "wall_s");
+                r->time_s += t ? t->number : NAN;
+            }
             r->fallback = metric(&rep, ws, "fallback_vertices", -1);
             r->unweighted = metric(&rep, ws, "unweighted_vertices", -1);
+            r->vertices = (uint32_t)metric(&rep, ms, "vertices", 0);
             r->l1 = metric(&rep, ms, "l1_mean", NAN);
             r->agree = metric(&rep, ms, "dominant_agreement_pct", NAN);
             r->leak = metric(&rep, ms, "leakage_mean", NAN);
             r->leak_pct = metric(&rep, ms, "leakage_vertices_pct", NAN);
             hkp_json_free(&rep);
-            fprintf(stderr, "%s %s: %.3f s, L1 %.4f, agree %.2f %%\n", label, schemes[s],
-                    r->time_s, r->l1, r->agree);
+            fprintf(stderr, "%s %s: %.3f s, L1 %.4f, agree %.2f %%\n", label, schemes[s], r->time_s,
+                    r->l1, r->agree);
         }
         if (!blender)
             continue;
         /* Blender on the mesh and joints the first scheme's run wrote */
         int first = 0;
-        while (first < 4 && !have[first])
+        while (first < NS && !have[first])
             first++;
         char mesh_path[1200], joints_path[1200], tsv[1200];
         snprintf(mesh_path, sizeof mesh_path, "%s/%s/mesh.ply", dir, schemes[first]);
@@ -369,14 +397,16 @@ int main(int argc, char **argv)
         snprintf(r->body, sizeof r->body, "%s", label);
         snprintf(r->scheme, sizeof r->scheme, "Blender 3.4 bone heat");
         r->time_s = bt;
+        r->vertices = nv;
         r->fallback = -1;
         r->unweighted = (double)unw;
         r->l1 = sc.l1_mean;
         r->agree = 100 * sc.dominant_agree;
         r->leak = sc.leakage_mean;
         r->leak_pct = 100 * sc.leakage_share;
-        fprintf(stderr, "%s blender: %.3f s, %ld unweighted, L1 %.4f, agree %.2f %% (carried "
-                        "%.2g m at most)\n",
+        fprintf(stderr,
+                "%s blender: %.3f s, %ld unweighted, L1 %.4f, agree %.2f %% (carried "
+                "%.2g m at most)\n",
                 label, bt, unw, r->l1, r->agree, dmax);
         free(W);
         free(R);
@@ -392,8 +422,9 @@ int main(int argc, char **argv)
     load0[strcspn(load0, "\n")] = 0;
     load1[strcspn(load1, "\n")] = 0;
     printf("load average at start: %s; at the end: %s\n\n", load0, load1);
-    printf("| body | scheme | time s | fallback | unweighted | L1 / vertex | dominant agrees | "
-           "leakage mean | vertices leaking > 0.1 |\n|---|---|---|---|---|---|---|---|---|\n");
+    printf("| body | vertices | scheme | time s | fallback | unweighted | L1 / vertex | "
+           "dominant agrees | leakage mean | vertices leaking > 0.1 |\n"
+           "|---|---|---|---|---|---|---|---|---|---|\n");
     for (int i = 0; i < nrows; i++) {
         char fb[32], uw[32];
         if (rows[i].fallback < 0)
@@ -404,9 +435,9 @@ int main(int argc, char **argv)
             snprintf(uw, sizeof uw, "0");
         else
             snprintf(uw, sizeof uw, "%.0f", rows[i].unweighted);
-        printf("| %s | %s | %.3f | %s | %s | %.4f | %.2f %% | %.4f | %.2f %% |\n", rows[i].body,
-               rows[i].scheme, rows[i].time_s, fb, uw, rows[i].l1, rows[i].agree, rows[i].leak,
-               rows[i].leak_pct);
+        printf("| %s | %u | %s | %.3f | %s | %s | %.4f | %.2f %% | %.4f | %.2f %% |\n",
+               rows[i].body, rows[i].vertices, rows[i].scheme, rows[i].time_s, fb, uw, rows[i].l1,
+               rows[i].agree, rows[i].leak, rows[i].leak_pct);
     }
     hkp_json_free(&rig);
     hkp_json_free(&mw);

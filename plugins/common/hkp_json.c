@@ -201,7 +201,7 @@ static int parse_string(jp *p, uint32_t *off, uint32_t *n)
         }
         default:
             p->pos--;
-            return fail(p, "invalid escape (expected one of \\\" \\\\ \\/ \\b \\f \\n \\r \\t \\u)");
+            return fail(p, "invalid escape (expected \\\" \\\\ \\/ \\b \\f \\n \\r \\t \\u)");
         }
         if (pool_add(p, &e, 1))
             return -2;

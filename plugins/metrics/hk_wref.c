@@ -9,7 +9,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-static int find_joint(const char *const *names, uint32_t n, const char *name) {
+static int find_joint(const char *const *names, uint32_t n, const char *name)
+{
     for (uint32_t j = 0; j < n; j++)
         if (!strcmp(names[j], name))
             return (int)j;
@@ -17,7 +18,8 @@ static int find_joint(const char *const *names, uint32_t n, const char *name) {
 }
 
 /* The body joint for an H-Anim joint name: itself, or its nearest H-Anim ancestor present. */
-static int resolve_joint(const char *const *names, uint32_t n, const char *name) {
+static int resolve_joint(const char *const *names, uint32_t n, const char *name)
+{
     for (int guard = 0; name && guard < 16; guard++) {
         int j = find_joint(names, n, name);
         if (j >= 0)
@@ -31,14 +33,16 @@ static int resolve_joint(const char *const *names, uint32_t n, const char *name)
     return -1;
 }
 
-void hk_wref_bonemap_free(hk_wref_bonemap *m) {
+void hk_wref_bonemap_free(hk_wref_bonemap *m)
+{
     free(m->names);
     free(m->joint);
     memset(m, 0, sizeof *m);
 }
 
 int hk_wref_map_bones(const hkp_json_doc *rig, const char *const *joint_names, uint32_t joint_count,
-                      hk_wref_bonemap *out, char *err, size_t n) {
+                      hk_wref_bonemap *out, char *err, size_t n)
+{
     memset(out, 0, sizeof *out);
     const hkp_json_node *bones = hkp_json_get(rig, hkp_json_root(rig), "bones");
     if (!bones || bones->type != HKP_JSON_OBJECT || !bones->count) {
@@ -114,7 +118,8 @@ int hk_wref_map_bones(const hkp_json_doc *rig, const char *const *joint_names, u
 }
 
 int hk_wref_base_weights(const hkp_json_doc *weights, const char *name, const hk_wref_bonemap *map,
-                         uint32_t joint_count, double *Wbase, char *err, size_t n) {
+                         uint32_t joint_count, double *Wbase, char *err, size_t n)
+{
     const uint32_t nv = HK_WREF_BASE_VERTICES;
     memset(Wbase, 0, (size_t)nv * joint_count * sizeof *Wbase);
     const hkp_json_node *obj = hkp_json_get(weights, hkp_json_root(weights), "weights");
@@ -174,7 +179,8 @@ int hk_wref_base_weights(const hkp_json_doc *weights, const char *name, const hk
 
 int hk_wref_subdivided(const double *Wbase, uint32_t base_count, uint32_t joint_count,
                        uint32_t vertex_count, const uint32_t *tris, uint32_t tri_count, double *W,
-                       char *err, size_t n) {
+                       char *err, size_t n)
+{
     const uint32_t nb = base_count;
     const size_t nj = joint_count;
     if (vertex_count <= nb) {
@@ -340,7 +346,8 @@ done:
 int hk_wref_transfer(const double *Wclean, uint32_t joint_count, const double *clean_positions,
                      uint32_t clean_vertex_count, const uint32_t *clean_tris,
                      uint32_t clean_tri_count, const double *query, uint32_t query_count, double *R,
-                     double *dist_max, double *dist_mean) {
+                     double *dist_max, double *dist_mean)
+{
     *dist_max = *dist_mean = 0;
     if (!clean_tri_count)
         return -1;
@@ -372,7 +379,8 @@ int hk_wref_transfer(const double *Wclean, uint32_t joint_count, const double *c
 }
 
 void hk_wref_parts(const char *const *joint_names, const int32_t *parents, uint32_t joint_count,
-                   uint8_t *part) {
+                   uint8_t *part)
+{
     static const char *const heads[4] = {"l_shoulder", "r_shoulder", "l_hip", "r_hip"};
     for (uint32_t j = 0; j < joint_count; j++) {
         part[j] = 0;
@@ -391,7 +399,8 @@ void hk_wref_parts(const char *const *joint_names, const int32_t *parents, uint3
     }
 }
 
-static uint32_t argmax(const double *r, uint32_t n) {
+static uint32_t argmax(const double *r, uint32_t n)
+{
     uint32_t b = 0;
     for (uint32_t j = 1; j < n; j++)
         if (r[j] > r[b])
@@ -400,7 +409,8 @@ static uint32_t argmax(const double *r, uint32_t n) {
 }
 
 void hk_wref_score(const double *W, const double *R, uint32_t vertex_count, uint32_t joint_count,
-                   const uint8_t *part, hk_wref_scores *s) {
+                   const uint8_t *part, hk_wref_scores *s)
+{
     memset(s, 0, sizeof *s);
     if (!vertex_count || !joint_count)
         return;

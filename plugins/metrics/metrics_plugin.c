@@ -232,6 +232,7 @@ static hk_status run_wref(hk_ctx *ctx, const hk_host *host, hk_body *body)
     hk_wref_score(W, R, nv, nj, part, &s);
     const char *u = host->meta_get(ctx, "units.mesh");
     double mm = u && !strcmp(u, "m") ? 1000.0 : u && !strcmp(u, "mm") ? 1.0 : 0.0;
+    host->metric(ctx, "vertices", nv, "vertices");
     host->metric(ctx, "l1_mean", s.l1_mean, "");
     host->metric(ctx, "dominant_agreement_pct", 100.0 * s.dominant_agree, "%");
     host->metric(ctx, "leakage_mean", s.leakage_mean, "");

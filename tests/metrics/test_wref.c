@@ -30,7 +30,8 @@ static void cube(uint32_t *tris, uint32_t *nt)
         for (int k = 0; k < 4; k++) {
             int a = quads[f][k], b = quads[f][(k + 1) % 4], e = -1;
             for (int i = 0; i < ne; i++)
-                if ((edges[i][0] == a && edges[i][1] == b) || (edges[i][0] == b && edges[i][1] == a))
+                if ((edges[i][0] == a && edges[i][1] == b) ||
+                    (edges[i][0] == b && edges[i][1] == a))
                     e = i;
             if (e < 0) {
                 edges[ne][0] = a;
@@ -44,9 +45,11 @@ static void cube(uint32_t *tris, uint32_t *nt)
             int c = quads[f][k], nx = quads[f][(k + 1) % 4], pv = quads[f][(k + 3) % 4];
             uint32_t en = 0, ep = 0, fp = 20 + (uint32_t)f;
             for (int i = 0; i < 12; i++) {
-                if ((edges[i][0] == c && edges[i][1] == nx) || (edges[i][0] == nx && edges[i][1] == c))
+                if ((edges[i][0] == c && edges[i][1] == nx) ||
+                    (edges[i][0] == nx && edges[i][1] == c))
                     en = 8 + (uint32_t)i;
-                if ((edges[i][0] == c && edges[i][1] == pv) || (edges[i][0] == pv && edges[i][1] == c))
+                if ((edges[i][0] == c && edges[i][1] == pv) ||
+                    (edges[i][0] == pv && edges[i][1] == c))
                     ep = 8 + (uint32_t)i;
             }
             uint32_t *t = tris + 3 * *nt;
@@ -141,11 +144,17 @@ static int load_json(const char *path, hkp_json_doc *d)
     return rc;
 }
 
-static const char *loa1[18] = {
-    "humanoid_root", "sacroiliac", "l_hip", "l_knee", "l_talocrural", "l_metatarsophalangeal_2",
-    "r_hip", "r_knee", "r_talocrural", "r_metatarsophalangeal_2", "vl5", "skullbase",
-    "l_shoulder", "l_elbow", "l_radiocarpal", "r_shoulder", "r_elbow", "r_radiocarpal"};
-static const int32_t loa1_parent[18] = {-1, 0, 1, 2, 3, 4, 1, 6, 7, 8, 1, 10, 10, 12, 13, 10, 15, 16};
+static const char *loa1[18] = {"humanoid_root", "sacroiliac",
+                               "l_hip",         "l_knee",
+                               "l_talocrural",  "l_metatarsophalangeal_2",
+                               "r_hip",         "r_knee",
+                               "r_talocrural",  "r_metatarsophalangeal_2",
+                               "vl5",           "skullbase",
+                               "l_shoulder",    "l_elbow",
+                               "l_radiocarpal", "r_shoulder",
+                               "r_elbow",       "r_radiocarpal"};
+static const int32_t loa1_parent[18] = {-1, 0, 1,  2,  3,  4,  1,  6,  7,
+                                        8,  1, 10, 10, 12, 13, 10, 15, 16};
 
 static void test_reference_self(void **state)
 {
@@ -280,7 +289,8 @@ static void test_stage_cli(void **state)
     double ag = metric(js, "metrics.weights_reference.dominant_agreement_pct");
     double dm = metric(js, "metrics.weights_reference.transfer_distance_max_mm");
     print_message("weights.linear on the armsdown scan: L1 %.4f, agreement %.2f %%, carried "
-                  "up to %.2f mm\n", l1, ag, dm);
+                  "up to %.2f mm\n",
+                  l1, ag, dm);
     assert_true(l1 > 0 && l1 < 1);
     assert_true(ag > 50 && ag < 100);
     assert_true(dm < 10); /* the scan lies within a few mm of its clean surface */
@@ -298,8 +308,8 @@ static void test_stage_cli(void **state)
     char badw[1100];
     snprintf(badw, sizeof badw, "mhweights=%s", bad);
     char rig[1100];
-    snprintf(rig, sizeof rig, "metrics.weights_reference.rig=%s/makehuman/default_mhskel_joints.json",
-             sd);
+    snprintf(rig, sizeof rig,
+             "metrics.weights_reference.rig=%s/makehuman/default_mhskel_joints.json", sd);
     r = hk_run_hostv("run", py, "-i", mesh, "-i", lnd, "-i", clean, "-i", badw, "--set", rig, "-o",
                      out, NULL);
     HK_ASSERT_EXIT(r, 1);
