@@ -1,5 +1,5 @@
 /* What the host checks in a body after every stage: counts, index ranges, finite numbers,
- * weight ranges. Each message names the object and the element. */
+ * weight ranges, pose kinds. Each message names the object and the element. */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -177,6 +177,46 @@ static char *check_motion(const hk_motion *m)
     return NULL;
 }
 
+static char *check_poses(const hk_poses *p, const hk_body *b)
+{
+    if (!b->skeleton)
+        return hk_sprintf("poses: %u poses, but the body has no skeleton", p->pose_count);
+    if (p->joint_count != b->skeleton->joint_count)
+        return hk_sprintf("poses: %u joints, but the skeleton has %u", p->joint_count,
+                          b->skeleton->joint_count);
+    if (p->vertex_count && (!b->mesh || p->vertex_count != b->mesh->vertex_count))
+        return hk_sprintf("poses: %u posed vertices, but the mesh has %u; expected 0 or the "
+                          "mesh's count",
+                          p->vertex_count, b->mesh ? b->mesh->vertex_count : 0);
+    for (uint32_t i = 0; i < p->pose_count; i++) {
+        const hk_pose *q = &p->poses[i];
+        if (!name_ok(q->name))
+            return hk_sprintf("pose %u: the name is not NUL-terminated", i);
+        if (q->kind > HK_POSE_FRAME)
+            return hk_sprintf("pose %u ('%s'): unknown kind %u; expected 0..%d (rest, bend, "
+                              "twist, frame)",
+                              i, q->name, q->kind, HK_POSE_FRAME);
+        if (q->joint < -1 || q->joint >= (int32_t)p->joint_count)
+            return hk_sprintf("pose %u ('%s'): joint %d; expected -1 or a joint below %u", i,
+                              q->name, q->joint, p->joint_count);
+        if (!isfinite(q->angle) || !isfinite(q->axis[0]) || !isfinite(q->axis[1]) ||
+            !isfinite(q->axis[2]))
+            return hk_sprintf("pose %u ('%s'): the angle or axis is not finite", i, q->name);
+    }
+    size_t nt = (size_t)p->pose_count * p->joint_count * 16;
+    for (size_t i = 0; i < nt; i++)
+        if (!isfinite(p->joint_transforms[i]))
+            return hk_sprintf("poses: pose %zu joint %zu: the transform is not finite",
+                              i / ((size_t)p->joint_count * 16), i / 16 % p->joint_count);
+    size_t np = (size_t)p->pose_count * p->vertex_count * 3;
+    for (size_t i = 0; i < np; i++)
+        if (!isfinite(p->positions[i]))
+            return hk_sprintf("poses: pose %zu vertex %zu has a non-finite coordinate (%g)",
+                              i / ((size_t)p->vertex_count * 3), i / 3 % p->vertex_count,
+                              p->positions[i]);
+    return NULL;
+}
+
 char *hk_body_check(const hk_body *b)
 {
     char *bad = NULL;
@@ -194,5 +234,7 @@ char *hk_body_check(const hk_body *b)
         bad = check_weights(b->weights, b);
     if (!bad && b->motion)
         bad = check_motion(b->motion);
+    if (!bad && b->poses)
+        bad = check_poses(b->poses, b);
     return bad;
 }

@@ -306,10 +306,10 @@ const char *hk_option_type_name(uint32_t type)
 const char *hk_slot_names(uint32_t slots, char *buf, size_t n)
 {
     static const char *const names[] = {"mesh",         "reference", "landmarks", "skeleton",
-                                        "segmentation", "weights",   "motion"};
+                                        "segmentation", "weights",   "motion",    "poses"};
     buf[0] = 0;
     size_t len = 0;
-    for (int i = 0; i < 7; i++) {
+    for (int i = 0; i < (int)(sizeof names / sizeof names[0]); i++) {
         if (slots & (1u << i)) {
             int k = snprintf(buf + len, n - len, "%s%s", len ? ", " : "", names[i]);
             if (k < 0 || (size_t)k >= n - len)

@@ -27,7 +27,7 @@ int hk_cancel_requested(void)
 
 /* ---- host-owned objects ------------------------------------------------------------------ */
 
-enum { OBJ_MESH, OBJ_LANDMARKS, OBJ_SKELETON, OBJ_SEGMENTATION, OBJ_WEIGHTS, OBJ_MOTION };
+enum { OBJ_MESH, OBJ_LANDMARKS, OBJ_SKELETON, OBJ_SEGMENTATION, OBJ_WEIGHTS, OBJ_MOTION, OBJ_POSES };
 
 typedef struct hk_obj {
     struct hk_obj *next;
@@ -230,6 +230,27 @@ static hk_motion *h_motion_new(hk_ctx *ctx, uint32_t nj, uint32_t nc, uint32_t n
     return m;
 }
 
+static hk_poses *h_poses_new(hk_ctx *ctx, uint32_t np, uint32_t nj, uint32_t nv)
+{
+    hk_poses tmp = {0};
+    void **arrs[3] = {(void **)&tmp.poses, (void **)&tmp.joint_transforms,
+                      (void **)&tmp.positions};
+    size_t sizes[3] = {sizeof(hk_pose) * np, sizeof(double) * 16 * (size_t)np * nj,
+                       sizeof(double) * 3 * (size_t)np * nv};
+    size_t caps[3] = {np, 16 * (size_t)np * nj, 3 * (size_t)np * nv};
+    hk_poses *p = obj_new(ctx, OBJ_POSES, sizeof tmp, sizes, arrs, 3, caps);
+    if (!p)
+        return NULL;
+    tmp.struct_size = sizeof tmp;
+    tmp.pose_count = np;
+    tmp.joint_count = nj;
+    tmp.vertex_count = nv;
+    *p = tmp;
+    for (uint32_t i = 0; i < np; i++)
+        p->poses[i].joint = -1;
+    return p;
+}
+
 /* Is `p` a live host object of the right type whose arrays are still its own? */
 static char *check_owned(const hk_runstate *rs, const void *p, int type, const char *what)
 {
@@ -286,6 +307,15 @@ static char *check_owned(const hk_runstate *rs, const void *p, int type, const c
             return hk_sprintf("%s: counts exceed the allocation", what);
         break;
     }
+    case OBJ_POSES: {
+        const hk_poses *q = p;
+        if (q->poses != o->arr[0] || q->joint_transforms != o->arr[1] ||
+            q->positions != o->arr[2] || q->pose_count > o->cap[0] ||
+            16 * (size_t)q->pose_count * q->joint_count > o->cap[1] ||
+            3 * (size_t)q->pose_count * q->vertex_count > o->cap[2])
+            return hk_sprintf("%s: counts exceed the allocation, or an array was changed", what);
+        break;
+    }
     default:
         break;
     }
@@ -311,19 +341,21 @@ static char *check_body_ownership(const hk_runstate *rs, const hk_body *b)
         bad = check_owned(rs, b->weights, OBJ_WEIGHTS, "weights");
     if (!bad && b->motion)
         bad = check_owned(rs, b->motion, OBJ_MOTION, "motion");
+    if (!bad && b->poses)
+        bad = check_owned(rs, b->poses, OBJ_POSES, "poses");
     return bad;
 }
 
 /* Releases every object the body no longer references. */
 static void collect(hk_runstate *rs, const hk_body *b)
 {
-    const void *live[7] = {b->mesh,         b->reference, b->landmarks, b->skeleton,
-                           b->segmentation, b->weights,   b->motion};
+    const void *live[8] = {b->mesh,         b->reference, b->landmarks, b->skeleton,
+                           b->segmentation, b->weights,   b->motion,    b->poses};
     hk_obj **pp = &rs->objects;
     while (*pp) {
         hk_obj *o = *pp;
         int used = 0;
-        for (int i = 0; i < 7; i++)
+        for (int i = 0; i < 8; i++)
             used |= live[i] == (const void *)o->payload;
         if (used) {
             pp = &o->next;
@@ -512,6 +544,7 @@ static const hk_host host_services = {
     h_meta_set,
     h_metric,
     h_output_path,
+    h_poses_new,
 };
 
 /* ---- running -------------------------------------------------------------------------------- */
@@ -605,6 +638,13 @@ static void drop_stale(hk_body *b, const hk_body *before, const hk_plan_stage *p
                 ps->src->label);
         b->weights = NULL;
     }
+    /* Unposed poses (vertex_count 0) depend only on the skeleton. */
+    if ((skel_changed || (mesh_changed && b->poses && b->poses->vertex_count)) && b->poses &&
+        b->poses == before->poses) {
+        hk_diag(HK_LOG_DEBUG, "%s: the mesh or skeleton changed, dropping the old poses",
+                ps->src->label);
+        b->poses = NULL;
+    }
 }
 
 int hk_run_plan(const hk_plan *plan, const hk_run_options *opts, hk_run_result *res)
@@ -662,13 +702,13 @@ int hk_run_plan(const hk_plan *plan, const hk_run_options *opts, hk_run_result *
                 ok = 0;
             }
             uint32_t missing = 0;
-            const uint32_t slots[7] = {HK_SLOT_MESH,         HK_SLOT_REFERENCE, HK_SLOT_LANDMARKS,
+            const uint32_t slots[8] = {HK_SLOT_MESH,         HK_SLOT_REFERENCE, HK_SLOT_LANDMARKS,
                                        HK_SLOT_SKELETON,     HK_SLOT_SEGMENTATION,
-                                       HK_SLOT_WEIGHTS,      HK_SLOT_MOTION};
-            const void *now[7] = {body.mesh,         body.reference, body.landmarks,
+                                       HK_SLOT_WEIGHTS,      HK_SLOT_MOTION,    HK_SLOT_POSES};
+            const void *now[8] = {body.mesh,         body.reference, body.landmarks,
                                   body.skeleton,     body.segmentation, body.weights,
-                                  body.motion};
-            for (int k = 0; k < 7; k++)
+                                  body.motion,       body.poses};
+            for (int k = 0; k < 8; k++)
                 if ((ps->ref->stage->provides & slots[k]) && !now[k])
                     missing |= slots[k];
             if (ok && missing) {

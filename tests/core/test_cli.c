@@ -436,7 +436,7 @@ static void test_usage_exit_codes(void **state)
     r = hk_run_hostv("--version", NULL);
     HK_ASSERT_EXIT(r, 0);
     HK_ASSERT_CONTAINS(r.out, "hanimkit 0.");
-    HK_ASSERT_CONTAINS(r.out, "plugin ABI 1.0");
+    HK_ASSERT_CONTAINS(r.out, "plugin ABI 1.1");
     assert_string_equal(r.err, "");
     hk_cmd_free(&r);
     static const char *const verbs[] = {"run", "validate", "plugins", "info"};
@@ -470,6 +470,80 @@ static void test_info_uses_reader(void **state)
     free(tet);
 }
 
+/* Runs a pipeline through the fixtures and checks its report with a Python expression over
+ * m (metric name -> value). */
+static void run_and_check_metrics(fixture *f, const char *yaml, const char *assertion)
+{
+    char *pl = pipeline(f, "metrics.yaml", yaml);
+    char *report = hk_path(f->dir, "metrics-report.json");
+    hk_cmd_result r = hk_run_hostv("--plugin-path", FX_GOOD, "run", pl, "-o", f->dir,
+                                   "--report", report, NULL);
+    HK_ASSERT_EXIT(r, 0);
+    hk_cmd_free(&r);
+    char cmd[4096];
+    snprintf(cmd, sizeof cmd,
+             "python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); "
+             "m={k:v[\"value\"] for s in d[\"stages\"] for k,v in s[\"metrics\"].items()}; "
+             "assert %s, m' %s",
+             assertion, report);
+    r = hk_run_shell(cmd);
+    HK_ASSERT_EXIT(r, 0);
+    hk_cmd_free(&r);
+    free(report);
+    free(pl);
+}
+
+#define POSES_BASE "  - id: test.tet\n  - id: test.weights\n"
+
+static void test_poses_checks(void **state)
+{
+    expect_invalid(*state, POSES_BASE "  - id: test.poses\n    options: {break: kind}\n",
+                   "stage 'test.poses' wrote invalid data: pose 1 ('bend_030'): unknown kind 7; "
+                   "expected 0..3 (rest, bend, twist, frame)");
+    expect_invalid(*state, POSES_BASE "  - id: test.poses\n    options: {break: joint}\n",
+                   "pose 1 ('bend_030'): joint 2; expected -1 or a joint below 2");
+    expect_invalid(*state, POSES_BASE "  - id: test.poses\n    options: {break: joints}\n",
+                   "poses: 1 joints, but the skeleton has 2");
+    expect_invalid(*state,
+                   POSES_BASE "  - id: test.poses\n    options: {posed: true, break: vertices}\n",
+                   "poses: 3 posed vertices, but the mesh has 4; expected 0 or the mesh's count");
+    expect_invalid(*state, POSES_BASE "  - id: test.poses\n    options: {break: nan}\n",
+                   "poses: pose 1 joint 1: the transform is not finite");
+    expect_invalid(*state, POSES_BASE "  - id: test.poses\n    options: {break: name}\n",
+                   "pose 1: the name is not NUL-terminated");
+}
+
+static void test_poses_kept_and_dropped(void **state)
+{
+    fixture *f = *state;
+    /* Valid poses survive; posed ones go with a replaced mesh, unposed ones stay with the
+     * skeleton; any go with a replaced skeleton. */
+    run_and_check_metrics(f,
+                          "hanimkit: 1\nstages:\n" POSES_BASE
+                          "  - id: test.poses\n    options: {posed: true}\n"
+                          "  - {id: test.census, label: c1}\n  - {id: test.tet, label: tet2}\n"
+                          "  - {id: test.census, label: c2}\n",
+                          "m[\"c1.poses\"]==2 and m[\"c2.poses\"]==-1 and m[\"c2.weights\"]==0 "
+                          "and m[\"c2.skeleton\"]==1");
+    run_and_check_metrics(f,
+                          "hanimkit: 1\nstages:\n" POSES_BASE "  - id: test.poses\n"
+                          "  - {id: test.tet, label: tet2}\n  - {id: test.census, label: c1}\n"
+                          "  - {id: test.weights, label: w2}\n  - {id: test.census, label: c2}\n",
+                          "m[\"c1.poses\"]==2 and m[\"c2.poses\"]==-1");
+    /* The slot has its name wherever slots are listed. */
+    hk_cmd_result r = hk_run_hostv("--plugin-path", FX_GOOD, "plugins", "--json", NULL);
+    HK_ASSERT_EXIT(r, 0);
+    HK_ASSERT_CONTAINS(r.out, "\"provides\": \"poses\"");
+    hk_cmd_free(&r);
+    char *pl = pipeline(f, "noposes.yaml",
+                        "hanimkit: 1\nstages:\n  - id: test.poses\n");
+    r = run_fx(pl, NULL, NULL, NULL, NULL);
+    HK_ASSERT_EXIT(r, 1);
+    HK_ASSERT_CONTAINS(r.err, "stage 'test.poses' needs skeleton, but no earlier stage provides");
+    hk_cmd_free(&r);
+    free(pl);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -493,6 +567,8 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_cancel_on_sigint, setup, teardown),
         cmocka_unit_test_setup_teardown(test_usage_exit_codes, setup, teardown),
         cmocka_unit_test_setup_teardown(test_info_uses_reader, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_poses_checks, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_poses_kept_and_dropped, setup, teardown),
     };
     return cmocka_run_group_tests_name("core_cli", tests, NULL, NULL);
 }

@@ -163,7 +163,9 @@ static void test_body_checks(void **state)
     double pos[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
     uint32_t tri[3] = {0, 1, 2};
     hk_mesh m = {sizeof m, 0, 3, 1, pos, NULL, NULL, tri};
-    hk_body b = {sizeof b, 0, &m, NULL, NULL, NULL, NULL, NULL, NULL};
+    hk_body b = {0};
+    b.struct_size = sizeof b;
+    b.mesh = &m;
     char *bad = hk_body_check(&b);
     assert_null(bad);
     uint32_t seg_of[3] = {0, 0, 1};

@@ -12,6 +12,8 @@
  *  - Threading: the host calls a stage from one thread; hk_host services may be called only from
  *    the thread that called the stage, except hk_host.cancelled(), which is [thread-safe].
  *  - Enums are pinned to 32 bits.
+ *  - Declarations added after 1.0 say "added in 1.x". A plugin built for an older minor never
+ *    sees a field it does not know: it reads only what its own header declares.
  */
 #ifndef HANIMKIT_H
 #define HANIMKIT_H
@@ -24,7 +26,7 @@ extern "C" {
 #endif
 
 #define HK_ABI_MAJOR 1
-#define HK_ABI_MINOR 0
+#define HK_ABI_MINOR 1
 #define HK_ABI_VERSION(major, minor) (((uint32_t)(major) << 16) | (uint32_t)(minor))
 #define HK_ABI_VERSION_CURRENT HK_ABI_VERSION(HK_ABI_MAJOR, HK_ABI_MINOR)
 #define HK_ABI_VERSION_MAJOR(v) ((uint32_t)(v) >> 16)
@@ -173,6 +175,40 @@ typedef struct hk_motion {
     double *frames;         /* frame_count * channel_count, row-major */
 } hk_motion;
 
+/* Poses (added in 1.1): named test poses or motion frames of the current skeleton and, once a
+ * deformer ran, the posed mesh of each. */
+typedef enum hk_pose_kind {
+    HK_POSE_REST = 0,  /* the rest pose itself */
+    HK_POSE_BEND = 1,  /* flexion/abduction of `joint` about `axis` by `angle` */
+    HK_POSE_TWIST = 2, /* rotation of `joint` about its bone axis by `angle` */
+    HK_POSE_FRAME = 3, /* a frame of the motion slot; `frame` says which */
+    HK_POSE_KIND_FORCE32 = 0x7fffffff
+} hk_pose_kind;
+
+typedef struct hk_pose {
+    char name[HK_NAME_MAX]; /* e.g. "l_elbow_flex_090", "frame_000120" */
+    uint32_t kind;          /* hk_pose_kind */
+    int32_t joint;          /* skeleton joint the pose exercises, -1 for a whole-body pose */
+    double angle;           /* degrees (0 for REST and FRAME) */
+    double axis[3];         /* unit rotation axis in the rest (world) frame; 0 for REST/FRAME */
+    uint32_t frame;         /* motion frame index for FRAME, else 0 */
+    uint32_t reserved;
+} hk_pose;
+
+/* A set of poses of the current skeleton and, once a deformer ran, the posed mesh of each. */
+typedef struct hk_poses {
+    uint32_t struct_size;
+    uint32_t pose_count;
+    uint32_t joint_count;     /* equals the skeleton's joint_count */
+    uint32_t vertex_count;    /* 0 before a deformer ran; else equals the mesh's vertex_count */
+    hk_pose *poses;           /* pose_count */
+    double *joint_transforms; /* pose_count * joint_count * 16: for each pose and joint the
+                                 world skinning matrix (posed world transform times inverse
+                                 rest world transform), column-major 4x4 */
+    double *positions;        /* pose_count * vertex_count * 3 posed vertices; NULL when
+                                 vertex_count == 0 */
+} hk_poses;
+
 /* Everything that flows through a pipeline. A NULL slot is simply absent. */
 typedef struct hk_body {
     uint32_t struct_size;
@@ -184,6 +220,7 @@ typedef struct hk_body {
     hk_segmentation *segmentation;
     hk_weights *weights;
     hk_motion *motion;
+    hk_poses *poses; /* added in 1.1 */
 } hk_body;
 
 /* Slot bits for hk_stage.requires / hk_stage.provides. */
@@ -195,6 +232,7 @@ typedef enum hk_slot {
     HK_SLOT_SEGMENTATION = 1u << 4,
     HK_SLOT_WEIGHTS = 1u << 5,
     HK_SLOT_MOTION = 1u << 6,
+    HK_SLOT_POSES = 1u << 7, /* added in 1.1 */
     HK_SLOT_FORCE32 = 0x7fffffff
 } hk_slot;
 
@@ -283,6 +321,13 @@ typedef struct hk_host {
      * succeeds, and removes them otherwise. final_path is the option's value. Returns NULL with
      * the error set when the directory cannot be written. */
     const char *(*output_path)(hk_ctx *ctx, const char *final_path);
+
+    /* ---- added in 1.1 ---- */
+
+    /* Like the other *_new services (every pose's joint starts at -1); positions is allocated
+     * only when vertex_count > 0. */
+    hk_poses *(*poses_new)(hk_ctx *ctx, uint32_t pose_count, uint32_t joint_count,
+                           uint32_t vertex_count);
 } hk_host;
 
 /* ---------------------------------------------------------------------------------------------
@@ -325,6 +370,9 @@ typedef struct hk_plugin_entry {
     uint32_t stage_count;
     uint32_t reserved;
     const hk_stage *stages;  /* stage_count, static for the life of the library */
+    /* added in 1.1: sizes of the structs 1.1 added (hk_abi_sizes sits inside this struct and
+     * cannot grow, so later sizes follow here) */
+    uint32_t pose_size, poses_size;
 } hk_plugin_entry;
 
 #ifdef __cplusplus

@@ -71,7 +71,8 @@
     HK_EXPORT extern const hk_plugin_entry hanimkit_plugin_entry;                              \
     HK_EXPORT const hk_plugin_entry hanimkit_plugin_entry = {                                  \
         sizeof(hk_plugin_entry), HK_ABI_VERSION_CURRENT, HK_ABI_SIZES_CURRENT, (plugin_name),  \
-        (plugin_version),        HK_COUNTOF(stage_array), 0, (stage_array)};
+        (plugin_version),        HK_COUNTOF(stage_array), 0, (stage_array),                  \
+        sizeof(hk_pose),         sizeof(hk_poses)};
 
 /* Report a failure and return from a stage in one line:
  *   if (!m) HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for %u vertices", n); */
