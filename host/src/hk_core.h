@@ -102,6 +102,10 @@ void hk_registry_discover(hk_registry *r, const char *const *extra, size_t extra
                           const char *argv0);
 const hk_stage_ref *hk_registry_find(const hk_registry *r, const char *id);
 const char *hk_registry_suggest(const hk_registry *r, const char *id);
+/* The reader stage whose longest extension matches the file name and that provides all of
+ * `provides` (hk_slot bits, 0 for any), or NULL. */
+const hk_stage_ref *hk_registry_find_reader(const hk_registry *r, const char *file,
+                                            uint32_t provides);
 /* Pure check of an entry against this host's ABI; returns NULL or a static description. */
 const char *hk_check_entry(const hk_plugin_entry *e);
 
@@ -176,6 +180,7 @@ typedef struct hk_plan_stage {
 
 typedef struct hk_plan {
     const hk_pipeline *pl;
+    const hk_registry *reg; /* the registry it was built against, for services that run stages */
     char *outdir;
     hk_kv *inputs; /* resolved inputs (given or defaulted), in pipeline order; value NULL if absent */
     size_t input_count;

@@ -240,6 +240,7 @@ int hk_plan_build(hk_plan *plan, const hk_pipeline *pl, const hk_registry *reg,
     memset(plan, 0, sizeof *plan);
     *err = NULL;
     plan->pl = pl;
+    plan->reg = reg;
     plan->outdir = hk_strdup(req->outdir && *req->outdir ? req->outdir : "out");
 
     /* Inputs: the command line overrides the pipeline's defaults. */

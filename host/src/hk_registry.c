@@ -3,6 +3,7 @@
 #include <limits.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -295,6 +296,37 @@ const char *hk_registry_suggest(const hk_registry *r, const char *id)
     const char *s = hk_suggest(id, names, r->stage_count);
     free(names);
     return s;
+}
+
+static int ends_with_ci(const char *s, const char *suffix)
+{
+    size_t a = strlen(s), b = strlen(suffix);
+    return a > b && s[a - b - 1] == '.' && !strcasecmp(s + a - b, suffix);
+}
+
+const hk_stage_ref *hk_registry_find_reader(const hk_registry *r, const char *file,
+                                            uint32_t provides)
+{
+    const hk_stage_ref *best = NULL;
+    size_t best_len = 0;
+    for (size_t i = 0; i < r->stage_count; i++) {
+        const hk_stage *s = r->stages[i].stage;
+        if ((s->provides & provides) != provides)
+            continue;
+        const char *exts = s->extensions;
+        while (exts && *exts) {
+            const char *bar = strchr(exts, '|');
+            size_t len = bar ? (size_t)(bar - exts) : strlen(exts);
+            char *ext = hk_strndup(exts, len);
+            if (ends_with_ci(file, ext) && len > best_len) {
+                best = &r->stages[i];
+                best_len = len;
+            }
+            free(ext);
+            exts = bar ? bar + 1 : exts + len;
+        }
+    }
+    return best;
 }
 
 const char *hk_option_type_name(uint32_t type)

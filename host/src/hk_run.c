@@ -46,6 +46,7 @@ typedef struct hk_output {
 } hk_output;
 
 typedef struct hk_runstate {
+    const hk_plan *plan;
     hk_obj *objects;
     size_t object_bytes;
     hk_kv *meta;
@@ -521,6 +522,8 @@ static const char *h_output_path(hk_ctx *ctx, const char *final_path)
     return tmp;
 }
 
+static const void *h_get_extension(hk_ctx *ctx, const char *id);
+
 static const hk_host host_services = {
     sizeof(hk_host),
     HK_ABI_VERSION_CURRENT,
@@ -545,6 +548,7 @@ static const hk_host host_services = {
     h_metric,
     h_output_path,
     h_poses_new,
+    h_get_extension,
 };
 
 /* ---- running -------------------------------------------------------------------------------- */
@@ -647,10 +651,135 @@ static void drop_stale(hk_body *b, const hk_body *before, const hk_plan_stage *p
     }
 }
 
+/* ---- extensions ------------------------------------------------------------------------------ */
+
+/* hanimkit.mesh_reader/1: runs the reader stage for the file's extension inside the calling
+ * stage, on a scratch body and metadata, and hands the mesh over to the caller's run. */
+static hk_mesh *h_read_mesh(hk_ctx *ctx, const char *path)
+{
+    if (!path || !*path) {
+        h_error(ctx, "read_mesh: an empty path");
+        return NULL;
+    }
+    const hk_registry *reg = ctx->rs->plan ? ctx->rs->plan->reg : NULL;
+    const hk_stage_ref *reader = reg ? hk_registry_find_reader(reg, path, HK_SLOT_MESH) : NULL;
+    if (!reader) {
+        h_error(ctx, "%s: no reader stage that provides a mesh handles this file's extension "
+                     "(`hanimkit plugins` lists the readers)",
+                path);
+        return NULL;
+    }
+    struct stat sb;
+    errno = 0;
+    if (stat(path, &sb) != 0 || !S_ISREG(sb.st_mode)) {
+        h_error(ctx, "cannot read '%s': %s", path, errno ? strerror(errno) : "not a regular file");
+        return NULL;
+    }
+    const hk_stage *rd = reader->stage;
+    hk_plan_option *opts = hk_xcalloc(rd->option_count + 1, sizeof *opts);
+    char *label = hk_sprintf("%s/%s", ctx->ps->src->label, rd->id);
+    hk_mesh *mesh = NULL;
+    int ready = 1;
+    for (uint32_t i = 0; i < rd->option_count && ready; i++) {
+        const hk_option_spec *sp = &rd->options[i];
+        int is_path = !strcmp(sp->name, "path");
+        opts[i].spec = sp;
+        opts[i].is_set = is_path;
+        opts[i].value = hk_strdup(is_path ? path : sp->default_value ? sp->default_value : "");
+        char *bad = NULL;
+        if (!is_path && !sp->default_value)
+            bad = hk_sprintf("its option '%s' has no default", sp->name);
+        else
+            bad = hk_option_check(sp, opts[i].value, &opts[i].i, &opts[i].d);
+        if (bad) {
+            h_error(ctx, "cannot read '%s' with %s: %s", path, rd->id, bad);
+            free(bad);
+            ready = 0;
+        }
+    }
+    if (ready) {
+        hk_pl_stage src = {0};
+        src.id = (char *)rd->id;
+        src.label = label;
+        hk_plan_stage ps = {0};
+        ps.src = &src;
+        ps.ref = reader;
+        ps.active = 1;
+        ps.options = opts;
+        hk_runstate sub = {0};
+        sub.plan = ctx->rs->plan;
+        hk_stage_result sr = {0};
+        hk_ctx rc = {0};
+        rc.rs = &sub;
+        rc.ps = &ps;
+        rc.stage_index = ctx->stage_index;
+        rc.result = &sr;
+        hk_body scratch = {0};
+        scratch.struct_size = sizeof scratch;
+        hk_status st = rd->run(&rc, &host_services, &scratch);
+        char *bad = NULL;
+        if (rc.bug)
+            bad = hk_sprintf("the reader misused the host API: %s", rc.bug);
+        else if (st != HK_OK)
+            bad = hk_sprintf("%s (%s)", rc.error ? rc.error : "the reader gave no reason",
+                             status_name(st));
+        else if (!scratch.mesh)
+            bad = hk_sprintf("the reader returned success but no mesh");
+        else if (!(bad = check_owned(&sub, scratch.mesh, OBJ_MESH, "mesh"))) {
+            hk_body only = {0};
+            only.struct_size = sizeof only;
+            only.mesh = scratch.mesh;
+            bad = hk_body_check(&only);
+        }
+        if (bad) {
+            h_error(ctx, "cannot read '%s' with %s: %s", path, rd->id, bad);
+            free(bad);
+        } else {
+            /* Move the mesh's object into the caller's run; the rest of the scratch run goes. */
+            for (hk_obj **pp = &sub.objects; *pp; pp = &(*pp)->next)
+                if ((void *)(*pp)->payload == (void *)scratch.mesh) {
+                    hk_obj *o = *pp;
+                    *pp = o->next;
+                    sub.object_bytes -= o->bytes;
+                    o->next = ctx->rs->objects;
+                    ctx->rs->objects = o;
+                    ctx->rs->object_bytes += o->bytes;
+                    mesh = scratch.mesh;
+                    break;
+                }
+        }
+        for (size_t k = 0; k < sr.metric_count; k++) {
+            free(sr.metrics[k].name);
+            free(sr.metrics[k].unit);
+        }
+        free(sr.metrics);
+        free(rc.error);
+        free(rc.bug);
+        discard_outputs(&sub);
+        free_runstate(&sub);
+    }
+    for (uint32_t i = 0; i < rd->option_count; i++)
+        free(opts[i].value);
+    free(opts);
+    free(label);
+    return mesh;
+}
+
+static const hk_ext_mesh_reader mesh_reader_ext = {sizeof(hk_ext_mesh_reader), 0, h_read_mesh};
+
+static const void *h_get_extension(hk_ctx *ctx, const char *id)
+{
+    (void)ctx;
+    if (id && !strcmp(id, HK_EXT_MESH_READER))
+        return &mesh_reader_ext;
+    return NULL;
+}
+
 int hk_run_plan(const hk_plan *plan, const hk_run_options *opts, hk_run_result *res)
 {
     memset(res, 0, sizeof *res);
     hk_runstate rs = {0};
+    rs.plan = plan;
     hk_body body = {0};
     body.struct_size = sizeof body;
     double t0 = hk_now();

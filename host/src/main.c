@@ -471,34 +471,6 @@ static int cmd_plugins(cli *c, int argc, char **argv)
 
 /* ---- info ---------------------------------------------------------------------------------- */
 
-static int ends_with_ci(const char *s, const char *suffix)
-{
-    size_t a = strlen(s), b = strlen(suffix);
-    return a > b && s[a - b - 1] == '.' && !strcasecmp(s + a - b, suffix);
-}
-
-/* The reader whose longest extension matches the file name. */
-static const hk_stage_ref *find_reader(const hk_registry *reg, const char *file)
-{
-    const hk_stage_ref *best = NULL;
-    size_t best_len = 0;
-    for (size_t i = 0; i < reg->stage_count; i++) {
-        const char *exts = reg->stages[i].stage->extensions;
-        while (exts && *exts) {
-            const char *bar = strchr(exts, '|');
-            size_t len = bar ? (size_t)(bar - exts) : strlen(exts);
-            char *ext = hk_strndup(exts, len);
-            if (ends_with_ci(file, ext) && len > best_len) {
-                best = &reg->stages[i];
-                best_len = len;
-            }
-            free(ext);
-            exts = bar ? bar + 1 : exts + len;
-        }
-    }
-    return best;
-}
-
 static void print_bounds(const double *pts, size_t stride, size_t n, const uint32_t *flags,
                          uint32_t need)
 {
@@ -592,7 +564,7 @@ static int cmd_info(cli *c, int argc, char **argv)
     const char *file = argv[optind];
     hk_registry reg;
     discover(c, &reg);
-    const hk_stage_ref *reader = find_reader(&reg, file);
+    const hk_stage_ref *reader = hk_registry_find_reader(&reg, file, 0);
     int rc = 0;
     if (!reader) {
         hk_diag(HK_LOG_ERROR, "%s: no reader stage handles this file's extension "
@@ -865,7 +837,8 @@ static int cmd_measure(cli *c, int argc, char **argv)
     const char *a = argv[optind], *b = argv[optind + 1];
     hk_registry reg;
     discover(c, &reg);
-    const hk_stage_ref *ra = find_reader(&reg, a), *rb = find_reader(&reg, b);
+    const hk_stage_ref *ra = hk_registry_find_reader(&reg, a, 0),
+                       *rb = hk_registry_find_reader(&reg, b, 0);
     const hk_stage_ref *dist = hk_registry_find(&reg, "metrics.distance");
     if (!ra || !rb || !dist) {
         if (!ra || !rb)

@@ -544,6 +544,75 @@ static void test_poses_kept_and_dropped(void **state)
     free(pl);
 }
 
+static void test_mesh_reader_extension(void **state)
+{
+    fixture *f = *state;
+    char *ply = hk_path(f->dir, "quad.ply");
+    assert_int_equal(hk_write_file(ply, "ply\nformat ascii 1.0\nelement vertex 4\n"
+                                        "property float x\nproperty float y\nproperty float z\n"
+                                        "element face 2\nproperty list uchar int vertex_indices\n"
+                                        "end_header\n0 0 0\n2 0 0\n0 3 0\n0 0 5\n3 0 1 2\n"
+                                        "3 0 2 3\n"),
+                     0);
+    char yaml[4096];
+    snprintf(yaml, sizeof yaml,
+             "hanimkit: 1\nstages:\n  - id: test.read_mesh\n    options: {path: %s, keep: "
+             "true}\n  - id: test.census\n",
+             ply);
+    run_and_check_metrics(f, yaml,
+                          "m[\"test.read_mesh.vertices\"]==4 and "
+                          "m[\"test.read_mesh.triangles\"]==2 and "
+                          "m[\"test.read_mesh.coordinate_sum\"]==10 and "
+                          "m[\"test.census.reference\"]==1 and m[\"test.census.mesh\"]==0");
+    /* A fixture reader by its extension; without keep the mesh is not in the body. */
+    char *tet = hk_path(f->dir, "body.tet");
+    assert_int_equal(hk_write_file(tet, "any\n"), 0);
+    snprintf(yaml, sizeof yaml,
+             "hanimkit: 1\nstages:\n  - id: test.read_mesh\n    options: {path: %s}\n"
+             "  - id: test.census\n",
+             tet);
+    run_and_check_metrics(f, yaml,
+                          "m[\"test.read_mesh.vertices\"]==4 and "
+                          "m[\"test.read_mesh.coordinate_sum\"]==3 and "
+                          "m[\"test.census.reference\"]==0");
+    /* Failures name the file. */
+    const char *cases[][2] = {
+        {"/nonexistent/x.ply", "stage 'test.read_mesh' failed (bad input): cannot read "
+                               "'/nonexistent/x.ply': No such file or directory"},
+        {"points.xyz", "points.xyz: no reader stage that provides a mesh handles this file's "
+                       "extension"},
+        {"marks.lnd", "marks.lnd: no reader stage that provides a mesh handles"},
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        snprintf(yaml, sizeof yaml,
+                 "hanimkit: 1\nstages:\n  - id: test.read_mesh\n    options: {path: %s}\n",
+                 cases[i][0]);
+        char *pl = pipeline(f, "rm.yaml", yaml);
+        hk_cmd_result r = run_fx(pl, NULL, NULL, NULL, NULL);
+        HK_ASSERT_EXIT(r, 1);
+        HK_ASSERT_CONTAINS(r.err, cases[i][1]);
+        hk_cmd_free(&r);
+        free(pl);
+    }
+    char *bad = hk_path(f->dir, "bad.ply");
+    assert_int_equal(hk_write_file(bad, "ply\nformat ascii 1.0\nelement vertex 2\n"), 0);
+    snprintf(yaml, sizeof yaml,
+             "hanimkit: 1\nstages:\n  - id: test.read_mesh\n    options: {path: %s}\n", bad);
+    char *pl = pipeline(f, "rm.yaml", yaml);
+    hk_cmd_result r = run_fx(pl, NULL, NULL, NULL, NULL);
+    HK_ASSERT_EXIT(r, 1);
+    char want[2048];
+    snprintf(want, sizeof want, "stage 'test.read_mesh' failed (bad input): cannot read '%s' "
+                                "with read.ply: ",
+             bad);
+    HK_ASSERT_CONTAINS(r.err, want);
+    hk_cmd_free(&r);
+    free(pl);
+    free(bad);
+    free(tet);
+    free(ply);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -569,6 +638,7 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_info_uses_reader, setup, teardown),
         cmocka_unit_test_setup_teardown(test_poses_checks, setup, teardown),
         cmocka_unit_test_setup_teardown(test_poses_kept_and_dropped, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_mesh_reader_extension, setup, teardown),
     };
     return cmocka_run_group_tests_name("core_cli", tests, NULL, NULL);
 }

@@ -328,7 +328,28 @@ typedef struct hk_host {
      * only when vertex_count > 0. */
     hk_poses *(*poses_new)(hk_ctx *ctx, uint32_t pose_count, uint32_t joint_count,
                            uint32_t vertex_count);
+
+    /* Optional services by id "hanimkit.NAME/N" (N is the extension's own version): a pointer
+     * to a struct the host keeps for the whole run, or NULL when this host does not offer it.
+     * Check struct_size before using a member. */
+    const void *(*get_extension)(hk_ctx *ctx, const char *id);
 } hk_host;
+
+/* ---------------------------------------------------------------------------------------------
+ * Extensions (hk_host.get_extension).
+ * ------------------------------------------------------------------------------------------- */
+
+/* "hanimkit.mesh_reader/1" (added in 1.1): read a mesh file through the registered reader
+ * stages, chosen by the file's extension as `hanimkit info` chooses them. */
+#define HK_EXT_MESH_READER "hanimkit.mesh_reader/1"
+
+typedef struct hk_ext_mesh_reader {
+    uint32_t struct_size;
+    uint32_t reserved;
+    /* Returns a host-owned mesh, released when the calling stage returns unless the stage
+     * stores it in a body slot; NULL with the error set (naming the file) on failure. */
+    hk_mesh *(*read_mesh)(hk_ctx *ctx, const char *path);
+} hk_ext_mesh_reader;
 
 /* ---------------------------------------------------------------------------------------------
  * Plugin side.
