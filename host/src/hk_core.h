@@ -73,7 +73,12 @@ void hk_json_null(hk_json *j);
 typedef struct hk_plugin_lib {
     char *path;
     void *handle;
-    const hk_plugin_entry *entry;
+    const hk_plugin_entry *entry; /* &entry_copy */
+    /* The plugin's entry, stages and options in this host's layout (fields the plugin's minor
+     * lacks are zero); everything in the host reads these, never the plugin's own structs. */
+    hk_plugin_entry entry_copy;
+    hk_stage *stage_copies;
+    hk_option_spec *option_copies;
 } hk_plugin_lib;
 
 typedef struct hk_stage_ref {
@@ -106,8 +111,9 @@ const char *hk_registry_suggest(const hk_registry *r, const char *id);
  * `provides` (hk_slot bits, 0 for any), or NULL. */
 const hk_stage_ref *hk_registry_find_reader(const hk_registry *r, const char *file,
                                             uint32_t provides);
-/* Pure check of an entry against this host's ABI; returns NULL or a static description. */
-const char *hk_check_entry(const hk_plugin_entry *e);
+/* Checks an entry's version and struct sizes against this host's ABI; returns NULL (and the
+ * plugin's minor in *minor when minor is not NULL) or a malloc'd message. */
+char *hk_check_entry(const hk_plugin_entry *e, uint32_t *minor);
 
 const char *hk_option_type_name(uint32_t type);
 const char *hk_slot_names(uint32_t slots, char *buf, size_t n);

@@ -1,6 +1,7 @@
 #include <dirent.h>
 #include <dlfcn.h>
 #include <limits.h>
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
@@ -10,9 +11,33 @@
 #include "hanimkit/hanimkit_plugin.h"
 #include "hk_core.h"
 
-/* Struct sizes of ABI 1.0, as this host was built. A later minor appends fields, so a plugin of
- * minor m must match the sizes the host recorded for m; only minor 0 exists so far. */
-static const hk_abi_sizes host_sizes_1_0 = HK_ABI_SIZES_CURRENT;
+/* The size of every shared struct as a plugin of each minor was compiled, on this platform: a
+ * minor only appends, so each older minor's size is the offset of the first field added after
+ * it. A plugin of minor m must match row m exactly (another size means another layout: compiler,
+ * packing or a modified header); the host then reads only the fields row m covers. */
+typedef struct minor_sizes {
+    hk_abi_sizes sizes;
+    uint32_t entry, pose, poses; /* pose sizes: 0 before 1.1 */
+} minor_sizes;
+
+static const minor_sizes abi_minor_sizes[HK_ABI_MINOR + 1] = {
+    /* 1.0 */
+    {{sizeof(hk_abi_sizes), offsetof(hk_body, poses), sizeof(hk_mesh), sizeof(hk_landmark),
+      sizeof(hk_landmarks), sizeof(hk_joint), sizeof(hk_skeleton), sizeof(hk_segment),
+      sizeof(hk_segmentation), sizeof(hk_weights), sizeof(hk_motion_joint), sizeof(hk_motion),
+      sizeof(hk_option_spec), offsetof(hk_host, poses_new), sizeof(hk_stage)},
+     offsetof(hk_plugin_entry, pose_size),
+     0,
+     0},
+    /* 1.1 */
+    {HK_ABI_SIZES_CURRENT, sizeof(hk_plugin_entry), sizeof(hk_pose), sizeof(hk_poses)},
+};
+
+static void free_lib_copies(hk_plugin_lib *lib)
+{
+    free(lib->stage_copies);
+    free(lib->option_copies);
+}
 
 void hk_registry_init(hk_registry *r)
 {
@@ -27,6 +52,7 @@ void hk_registry_free(hk_registry *r)
         dlclose(r->libs[i]->handle);
 #endif
         free(r->libs[i]->path);
+        free_lib_copies(r->libs[i]);
         free(r->libs[i]);
     }
     free(r->libs);
@@ -58,41 +84,55 @@ static int valid_option_name(const char *n)
     return 1;
 }
 
-const char *hk_check_entry(const hk_plugin_entry *e)
+char *hk_check_entry(const hk_plugin_entry *e, uint32_t *minor_out)
 {
-    if (e->struct_size < sizeof(hk_plugin_entry))
-        return "entry struct_size is smaller than the ABI 1.0 hk_plugin_entry";
     uint32_t major = HK_ABI_VERSION_MAJOR(e->abi_version);
     uint32_t minor = HK_ABI_VERSION_MINOR(e->abi_version);
     if (major != HK_ABI_MAJOR)
-        return NULL; /* reported with numbers by the caller */
+        return hk_sprintf("it was built for ABI %u.%u, this host has ABI %d.%d (the major "
+                          "version must match)",
+                          major, minor, HK_ABI_MAJOR, HK_ABI_MINOR);
     if (minor > HK_ABI_MINOR)
-        return NULL;
-    if (memcmp(&e->sizes, &host_sizes_1_0, sizeof host_sizes_1_0) != 0)
-        return "struct sizes differ from this host's ABI (built with another compiler, packing "
-               "or a modified header?)";
+        return hk_sprintf("it needs ABI %u.%u, newer than this host's ABI %d.%d (update "
+                          "hanimkit, or build the plugin against this host's SDK)",
+                          major, minor, HK_ABI_MAJOR, HK_ABI_MINOR);
+    const minor_sizes *want = &abi_minor_sizes[minor];
+    if (e->struct_size < want->entry)
+        return hk_sprintf("its hk_plugin_entry has struct_size %u, below the %u bytes of an "
+                          "ABI %u.%u entry",
+                          e->struct_size, want->entry, major, minor);
+    static const char *const names[] = {
+        "hk_abi_sizes",    "hk_body",    "hk_mesh",         "hk_landmark",    "hk_landmarks",
+        "hk_joint",        "hk_skeleton", "hk_segment",     "hk_segmentation", "hk_weights",
+        "hk_motion_joint", "hk_motion",  "hk_option_spec",  "hk_host",        "hk_stage"};
+    const uint32_t *have = &e->sizes.struct_size, *need = &want->sizes.struct_size;
+    for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
+        if (have[i] != need[i])
+            return hk_sprintf("struct sizes differ from this host's ABI %u.%u: %s is %u bytes in "
+                              "the plugin, %u here (built with another compiler, packing or a "
+                              "modified header?)",
+                              major, minor, names[i], have[i], need[i]);
+    if (minor >= 1 && (e->pose_size != want->pose || e->poses_size != want->poses))
+        return hk_sprintf("struct sizes differ from this host's ABI %u.%u: hk_pose/hk_poses are "
+                          "%u/%u bytes in the plugin, %u/%u here",
+                          major, minor, e->pose_size, e->poses_size, want->pose, want->poses);
     if (!e->name || !e->stages || e->stage_count == 0)
-        return "entry has no name or no stages";
+        return hk_sprintf("entry has no name or no stages");
+    if (minor_out)
+        *minor_out = minor;
     return NULL;
 }
 
+/* Checks a stage as normalised into the host's layout. */
 static char *check_stage(const hk_stage *s)
 {
-    if (s->struct_size != sizeof(hk_stage))
-        return hk_sprintf("a stage's struct_size is %u, expected %zu", s->struct_size,
-                          sizeof(hk_stage));
     if (!valid_id(s->id))
         return hk_sprintf("stage id '%s' is not of the form kind.name ([a-z0-9_.])",
                           s->id ? s->id : "(null)");
     if (!s->run || !s->kind || !s->version || !s->description)
         return hk_sprintf("stage '%s' lacks run, kind, version or description", s->id);
-    if (s->option_count && !s->options)
-        return hk_sprintf("stage '%s' declares %u options but no table", s->id, s->option_count);
     for (uint32_t i = 0; i < s->option_count; i++) {
         const hk_option_spec *o = &s->options[i];
-        if (o->struct_size != sizeof(hk_option_spec))
-            return hk_sprintf("stage '%s' option %u has struct_size %u, expected %zu", s->id, i,
-                              o->struct_size, sizeof(hk_option_spec));
         if (!valid_option_name(o->name))
             return hk_sprintf("stage '%s' option %u has an invalid name", s->id, i);
         if (o->type > HK_OPT_OUTPUT)
@@ -118,6 +158,58 @@ static char *check_stage(const hk_stage *s)
     return NULL;
 }
 
+/* Copies the plugin's entry, stages and options into the host's own layout, zero-filling the
+ * fields the plugin's minor does not have. The arrays are walked with the plugin's element
+ * size as stride, and each element's struct_size must reach its minor's minimum. */
+static char *normalise(hk_plugin_lib *lib, const hk_plugin_entry *e, uint32_t minor)
+{
+    const minor_sizes *want = &abi_minor_sizes[minor];
+    memcpy(&lib->entry_copy, e,
+           e->struct_size < sizeof lib->entry_copy ? e->struct_size : sizeof lib->entry_copy);
+    lib->entry = &lib->entry_copy;
+    uint32_t n = e->stage_count, stride = e->sizes.stage;
+    size_t nopt = 0;
+    lib->stage_copies = hk_xcalloc(n, sizeof *lib->stage_copies);
+    for (uint32_t i = 0; i < n; i++) {
+        const unsigned char *raw = (const unsigned char *)e->stages + (size_t)i * stride;
+        uint32_t size;
+        memcpy(&size, raw, sizeof size);
+        if (size < want->sizes.stage || size > stride)
+            return hk_sprintf("stage %u has struct_size %u; an ABI 1.%u hk_stage has %u bytes",
+                              i, size, minor, want->sizes.stage);
+        memcpy(&lib->stage_copies[i], raw, size < sizeof(hk_stage) ? size : sizeof(hk_stage));
+        nopt += lib->stage_copies[i].option_count;
+    }
+    lib->option_copies = hk_xcalloc(nopt + 1, sizeof *lib->option_copies);
+    hk_option_spec *next = lib->option_copies;
+    uint32_t ostride = e->sizes.option_spec;
+    for (uint32_t i = 0; i < n; i++) {
+        hk_stage *s = &lib->stage_copies[i];
+        const unsigned char *raw = (const unsigned char *)s->options;
+        if (s->option_count && !raw)
+            return hk_sprintf("stage '%s' declares %u options but no table",
+                              s->id ? s->id : "(null)", s->option_count);
+        for (uint32_t k = 0; k < s->option_count; k++) {
+            uint32_t size;
+            memcpy(&size, raw + (size_t)k * ostride, sizeof size);
+            if (size < want->sizes.option_spec || size > ostride)
+                return hk_sprintf("stage '%s' option %u has struct_size %u; an ABI 1.%u "
+                                  "hk_option_spec has %u bytes",
+                                  s->id ? s->id : "(null)", k, size, minor,
+                                  want->sizes.option_spec);
+            memcpy(&next[k], raw + (size_t)k * ostride,
+                   size < sizeof(hk_option_spec) ? size : sizeof(hk_option_spec));
+        }
+        s->options = s->option_count ? next : NULL;
+        next += s->option_count;
+        char *bad = check_stage(s);
+        if (bad)
+            return bad;
+    }
+    lib->entry_copy.stages = lib->stage_copies;
+    return NULL;
+}
+
 int hk_registry_load(hk_registry *r, const char *path, char **why)
 {
     *why = NULL;
@@ -134,37 +226,28 @@ int hk_registry_load(hk_registry *r, const char *path, char **why)
         dlclose(h);
         return -1;
     }
-    const char *bad = hk_check_entry(e);
-    uint32_t major = HK_ABI_VERSION_MAJOR(e->abi_version);
-    uint32_t minor = HK_ABI_VERSION_MINOR(e->abi_version);
-    if (!bad && major != HK_ABI_MAJOR)
-        *why = hk_sprintf("refusing plugin '%s': it was built for ABI %u.%u, this host has ABI "
-                          "%d.%d (the major version must match)",
-                          path, major, minor, HK_ABI_MAJOR, HK_ABI_MINOR);
-    else if (!bad && minor > HK_ABI_MINOR)
-        *why = hk_sprintf("refusing plugin '%s': it needs ABI %u.%u, newer than this host's %d.%d",
-                          path, major, minor, HK_ABI_MAJOR, HK_ABI_MINOR);
-    else if (bad)
-        *why = hk_sprintf("refusing plugin '%s': %s", path, bad);
-    for (uint32_t i = 0; !*why && i < e->stage_count; i++) {
-        char *sbad = check_stage(&e->stages[i]);
-        if (sbad) {
-            *why = hk_sprintf("refusing plugin '%s': %s", path, sbad);
-            free(sbad);
-        }
+    uint32_t minor = 0;
+    char *bad = hk_check_entry(e, &minor);
+    hk_plugin_lib *lib = NULL;
+    if (!bad) {
+        lib = hk_xcalloc(1, sizeof *lib);
+        bad = normalise(lib, e, minor);
     }
-    if (*why) {
+    if (bad) {
+        *why = hk_sprintf("refusing plugin '%s': %s", path, bad);
+        free(bad);
+        if (lib)
+            free_lib_copies(lib);
+        free(lib);
         dlclose(h);
         return -1;
     }
-    hk_plugin_lib *lib = hk_xcalloc(1, sizeof *lib);
     lib->path = hk_strdup(path);
     lib->handle = h;
-    lib->entry = e;
     hk_grow(&r->libs, &r->lib_cap, r->lib_count, sizeof *r->libs);
     r->libs[r->lib_count++] = lib;
-    for (uint32_t i = 0; i < e->stage_count; i++) {
-        const hk_stage *s = &e->stages[i];
+    for (uint32_t i = 0; i < lib->entry_copy.stage_count; i++) {
+        const hk_stage *s = &lib->stage_copies[i];
         const hk_stage_ref *prev = hk_registry_find(r, s->id);
         if (prev) {
             hk_diag(HK_LOG_DEBUG, "stage '%s' from '%s' is shadowed by '%s'", s->id, path,

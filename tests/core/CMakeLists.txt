@@ -3,7 +3,7 @@ set(FX_DIR "${CMAKE_BINARY_DIR}/test-plugins")
 hanimkit_add_plugin(fx_stages SOURCES fixtures/fx_stages.c LIBRARIES m
                     OUTPUT_DIRECTORY "${FX_DIR}/good" NO_INSTALL)
 set(_fx_targets fx_stages)
-foreach(_case IN ITEMS 1 2 3 4)
+foreach(_case IN ITEMS 1 2 3 4 5 6)
   set(_n fx_broken${_case})
   add_library(${_n} MODULE fixtures/fx_broken.c)
   target_link_libraries(${_n} PRIVATE hanimkit::sdk)
@@ -12,6 +12,14 @@ foreach(_case IN ITEMS 1 2 3 4)
                         LIBRARY_OUTPUT_DIRECTORY "${FX_DIR}/broken")
   list(APPEND _fx_targets ${_n})
 endforeach()
+
+# A plugin built against the frozen ABI 1.0 headers (tests/core/abi_1_0), not the SDK's: the
+# current host must load and run it.
+add_library(fx_abi10 MODULE fixtures/fx_abi10.c)
+target_include_directories(fx_abi10 BEFORE PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/abi_1_0")
+set_target_properties(fx_abi10 PROPERTIES PREFIX "" C_VISIBILITY_PRESET hidden
+                      LIBRARY_OUTPUT_DIRECTORY "${FX_DIR}/abi10")
+list(APPEND _fx_targets fx_abi10)
 
 hk_add_test(test_core_cli SOURCES test_cli.c DEPENDS hanimkit ${_fx_targets}
             LIBRARIES hanimkit_core)

@@ -10,10 +10,12 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "hanimkit/hanimkit.h"
 #include "hk_testutil.h"
 
 #define FX_GOOD HK_FX_DIR "/good"
 #define FX_BROKEN HK_FX_DIR "/broken"
+#define FX_ABI10 HK_FX_DIR "/abi10"
 
 typedef struct fixture {
     char *dir;
@@ -67,7 +69,12 @@ static void test_refuses_wrong_sizes(void **state)
     hk_cmd_result r = hk_run_hostv("--plugin-path", FX_BROKEN "/fx_broken2.so", "plugins", NULL);
     HK_ASSERT_EXIT(r, 1);
     HK_ASSERT_CONTAINS(r.err, "fx_broken2.so");
-    HK_ASSERT_CONTAINS(r.err, "struct sizes differ");
+    char want[256];
+    snprintf(want, sizeof want,
+             "struct sizes differ from this host's ABI %d.%d: hk_mesh is %zu bytes in the plugin, "
+             "%zu here",
+             HK_ABI_MAJOR, HK_ABI_MINOR, sizeof(hk_mesh) + 8, sizeof(hk_mesh));
+    HK_ASSERT_CONTAINS(r.err, want);
     hk_cmd_free(&r);
 }
 
@@ -77,7 +84,34 @@ static void test_refuses_newer_minor(void **state)
     hk_cmd_result r = hk_run_hostv("--plugin-path", FX_BROKEN "/fx_broken3.so", "plugins", NULL);
     HK_ASSERT_EXIT(r, 1);
     HK_ASSERT_CONTAINS(r.err, "fx_broken3.so");
-    HK_ASSERT_CONTAINS(r.err, "newer than this host");
+    char want[256];
+    snprintf(want, sizeof want, "it needs ABI %d.%d, newer than this host's ABI %d.%d",
+             HK_ABI_MAJOR, HK_ABI_MINOR + 1, HK_ABI_MAJOR, HK_ABI_MINOR);
+    HK_ASSERT_CONTAINS(r.err, want);
+    hk_cmd_free(&r);
+}
+
+static void test_refuses_short_structs(void **state)
+{
+    (void)state;
+    hk_cmd_result r = hk_run_hostv("--plugin-path", FX_BROKEN "/fx_broken5.so", "plugins", NULL);
+    HK_ASSERT_EXIT(r, 1);
+    char want[256];
+    snprintf(want, sizeof want,
+             "refusing plugin '" FX_BROKEN "/fx_broken5.so': its hk_plugin_entry has struct_size "
+             "%zu, below the %zu bytes of an ABI %d.%d entry",
+             offsetof(hk_plugin_entry, stages), sizeof(hk_plugin_entry), HK_ABI_MAJOR,
+             HK_ABI_MINOR);
+    HK_ASSERT_CONTAINS(r.err, want);
+    hk_cmd_free(&r);
+    r = hk_run_hostv("--plugin-path", FX_BROKEN "/fx_broken6.so", "plugins", NULL);
+    HK_ASSERT_EXIT(r, 1);
+    snprintf(want, sizeof want,
+             "refusing plugin '" FX_BROKEN "/fx_broken6.so': stage 0 has struct_size %zu; an "
+             "ABI %d.%d hk_stage has %zu bytes",
+             sizeof(hk_stage) - 8, HK_ABI_MAJOR, HK_ABI_MINOR, sizeof(hk_stage));
+    HK_ASSERT_CONTAINS(r.err, want);
+    assert_null(strstr(r.out, "broken.short"));
     hk_cmd_free(&r);
 }
 
@@ -472,11 +506,12 @@ static void test_info_uses_reader(void **state)
 
 /* Runs a pipeline through the fixtures and checks its report with a Python expression over
  * m (metric name -> value). */
-static void run_and_check_metrics(fixture *f, const char *yaml, const char *assertion)
+static void run_and_check_metrics_with(fixture *f, const char *plugins, const char *yaml,
+                                       const char *assertion)
 {
     char *pl = pipeline(f, "metrics.yaml", yaml);
     char *report = hk_path(f->dir, "metrics-report.json");
-    hk_cmd_result r = hk_run_hostv("--plugin-path", FX_GOOD, "run", pl, "-o", f->dir,
+    hk_cmd_result r = hk_run_hostv("--plugin-path", plugins, "run", pl, "-o", f->dir,
                                    "--report", report, NULL);
     HK_ASSERT_EXIT(r, 0);
     hk_cmd_free(&r);
@@ -491,6 +526,11 @@ static void run_and_check_metrics(fixture *f, const char *yaml, const char *asse
     hk_cmd_free(&r);
     free(report);
     free(pl);
+}
+
+static void run_and_check_metrics(fixture *f, const char *yaml, const char *assertion)
+{
+    run_and_check_metrics_with(f, FX_GOOD, yaml, assertion);
 }
 
 #define POSES_BASE "  - id: test.tet\n  - id: test.weights\n"
@@ -613,6 +653,44 @@ static void test_mesh_reader_extension(void **state)
     free(ply);
 }
 
+/* A plugin built against the frozen 1.0 headers runs in this host, beside 1.1 stages: its
+ * options, metrics, metadata and mesh services work, and its mesh replacement drops the posed
+ * poses it cannot know about. */
+static void test_runs_abi10_plugin(void **state)
+{
+    fixture *f = *state;
+    hk_cmd_result r = hk_run_hostv("--plugin-path", FX_ABI10, "plugins", NULL);
+    HK_ASSERT_EXIT(r, 0);
+    HK_ASSERT_CONTAINS(r.out, "abi10.shift");
+    hk_cmd_free(&r);
+    char want[1024];
+    snprintf(want, sizeof want,
+             "m[\"abi10.tet.plugin_abi_minor\"]==0 and m[\"abi10.tet.host_abi_minor\"]==%d and "
+             "m[\"abi10.tet.host_covers_1_0\"]==1 and "
+             "m[\"abi10.shift.coordinate_sum\"]==8 and m[\"abi10.shift.saw_meta\"]==1 and "
+             "m[\"abi10.shift.verbose\"]==1 and m[\"c1.poses\"]==2 and m[\"c2.poses\"]==-1 "
+             "and m[\"c2.weights\"]==0 and m[\"c2.skeleton\"]==1",
+             HK_ABI_MINOR);
+    /* scale 2: coordinates sum to 6; four vertices moved 2 x 0.25 along X add 2. */
+    run_and_check_metrics_with(f, FX_GOOD ":" FX_ABI10,
+                               "hanimkit: 1\nstages:\n  - id: abi10.tet\n    options: {scale: 2}\n"
+                               "  - id: test.weights\n  - id: test.poses\n"
+                               "    options: {posed: true}\n  - {id: test.census, label: c1}\n"
+                               "  - id: abi10.shift\n"
+                               "    options: {dx: 0.25, times: 2, verbose: true}\n"
+                               "  - {id: test.census, label: c2}\n",
+                               want);
+    /* Its options are checked like any other stage's. */
+    char *pl = pipeline(f, "abi10.yaml",
+                        "hanimkit: 1\nstages:\n  - id: abi10.tet\n  - id: abi10.shift\n"
+                        "    options: {axis: y}\n");
+    r = hk_run_hostv("--plugin-path", FX_ABI10, "run", pl, NULL);
+    HK_ASSERT_EXIT(r, 1);
+    HK_ASSERT_CONTAINS(r.err, "stage 'abi10.shift' option 'axis'");
+    hk_cmd_free(&r);
+    free(pl);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -620,6 +698,8 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_refuses_wrong_sizes, setup, teardown),
         cmocka_unit_test_setup_teardown(test_refuses_newer_minor, setup, teardown),
         cmocka_unit_test_setup_teardown(test_refuses_missing_symbol, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_refuses_short_structs, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_runs_abi10_plugin, setup, teardown),
         cmocka_unit_test_setup_teardown(test_plugins_lists_fixtures, setup, teardown),
         cmocka_unit_test_setup_teardown(test_plugins_json_is_valid, setup, teardown),
         cmocka_unit_test_setup_teardown(test_stage_failure_names_stage, setup, teardown),
