@@ -73,7 +73,12 @@ void hk_json_null(hk_json *j);
 typedef struct hk_plugin_lib {
     char *path;
     void *handle;
-    const hk_plugin_entry *entry;
+    const hk_plugin_entry *entry; /* &entry_copy */
+    /* The plugin's entry, stages and options in this host's layout (fields the plugin's minor
+     * lacks are zero); everything in the host reads these, never the plugin's own structs. */
+    hk_plugin_entry entry_copy;
+    hk_stage *stage_copies;
+    hk_option_spec *option_copies;
 } hk_plugin_lib;
 
 typedef struct hk_stage_ref {
@@ -102,8 +107,13 @@ void hk_registry_discover(hk_registry *r, const char *const *extra, size_t extra
                           const char *argv0);
 const hk_stage_ref *hk_registry_find(const hk_registry *r, const char *id);
 const char *hk_registry_suggest(const hk_registry *r, const char *id);
-/* Pure check of an entry against this host's ABI; returns NULL or a static description. */
-const char *hk_check_entry(const hk_plugin_entry *e);
+/* The reader stage whose longest extension matches the file name and that provides all of
+ * `provides` (hk_slot bits, 0 for any), or NULL. */
+const hk_stage_ref *hk_registry_find_reader(const hk_registry *r, const char *file,
+                                            uint32_t provides);
+/* Checks an entry's version and struct sizes against this host's ABI; returns NULL (and the
+ * plugin's minor in *minor when minor is not NULL) or a malloc'd message. */
+char *hk_check_entry(const hk_plugin_entry *e, uint32_t *minor);
 
 const char *hk_option_type_name(uint32_t type);
 const char *hk_slot_names(uint32_t slots, char *buf, size_t n);
@@ -176,6 +186,7 @@ typedef struct hk_plan_stage {
 
 typedef struct hk_plan {
     const hk_pipeline *pl;
+    const hk_registry *reg; /* the registry it was built against, for services that run stages */
     char *outdir;
     hk_kv *inputs; /* resolved inputs (given or defaulted), in pipeline order; value NULL if absent */
     size_t input_count;
