@@ -11,6 +11,7 @@ target_include_directories(hk_wref_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(hk_wref_core PUBLIC hk_common m)
 set_target_properties(hk_wref_core PROPERTIES C_VISIBILITY_PRESET hidden)
 
-# metrics.weights_reference reads clean.ply and the gzip'd JSON with the io plugin's format core.
+# metrics.weights_reference reads clean.ply through the host (hanimkit.mesh_reader/1) and the
+# gzip'd JSON files with the io plugin's hk_io_slurp.
 hanimkit_add_plugin(hanimkit-metrics SOURCES metrics_plugin.c
                     LIBRARIES hk_metrics_core hk_wref_core hk_io_core hk_common)

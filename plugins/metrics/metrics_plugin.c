@@ -10,6 +10,7 @@
 #include <hanimkit/hanimkit_plugin.h>
 
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -119,17 +120,15 @@ static hk_status run_wref(hk_ctx *ctx, const hk_host *host, hk_body *body)
     uint32_t nj = sk->joint_count, nv = m->vertex_count;
     char err[600] = "", *rig_path = NULL;
     hk_status st = HK_ERR_INPUT;
-    hk_io_mesh clean;
     hkp_json_doc jw, jr;
     hk_wref_bonemap map;
-    memset(&clean, 0, sizeof clean);
     memset(&jw, 0, sizeof jw);
     memset(&jr, 0, sizeof jr);
     memset(&map, 0, sizeof map);
     const char **names = calloc(nj ? nj : 1, sizeof *names);
     int32_t *parents = calloc(nj ? nj : 1, sizeof *parents);
     uint8_t *part = calloc(nj ? nj : 1, 1);
-    double *Wb = NULL, *Wc = NULL, *R = NULL, *W = NULL;
+    double *Wb = NULL, *Wc = NULL, *R = NULL, *W = NULL, *cpos = NULL;
     if (!names || !parents || !part)
         goto nomem;
     for (uint32_t j = 0; j < nj; j++) {
@@ -149,12 +148,19 @@ static hk_status run_wref(hk_ctx *ctx, const hk_host *host, hk_body *body)
     }
     if (!rig_path)
         goto nomem;
-    hk_io_diag dg;
-    memset(&dg, 0, sizeof dg);
-    hk_ply_read_opts po = {0, 0};
-    if (hk_ply_read_file(clean_path, &po, &clean, &dg)) {
-        snprintf(err, sizeof err, "%s", dg.err);
+    /* clean.ply through the host's readers (any format a reader stage handles) */
+    const hk_ext_mesh_reader *mr =
+        host->struct_size >= offsetof(hk_host, get_extension) + sizeof host->get_extension
+            ? host->get_extension(ctx, HK_EXT_MESH_READER)
+            : NULL;
+    if (!mr || mr->struct_size < sizeof *mr) {
+        snprintf(err, sizeof err, "this host offers no %s", HK_EXT_MESH_READER);
         goto fail;
+    }
+    const hk_mesh *clean = mr->read_mesh(ctx, clean_path);
+    if (!clean) {
+        st = HK_ERR_INPUT;
+        goto done; /* the reader set the error, naming the file */
     }
     int rc = wref_json(rig_path, &jr, err, sizeof err);
     if (!rc)
@@ -172,17 +178,19 @@ static hk_status run_wref(hk_ctx *ctx, const hk_host *host, hk_body *body)
             goto nomem;
         goto fail;
     }
-    uint32_t cv = clean.m.vertex_count;
+    uint32_t cv = clean->vertex_count;
+    cpos = malloc(3 * (size_t)cv * sizeof *cpos + 1);
     Wb = malloc((size_t)HK_WREF_BASE_VERTICES * nj * sizeof *Wb + 1);
     Wc = malloc((size_t)cv * nj * sizeof *Wc + 1);
     R = malloc((size_t)nv * nj * sizeof *R + 1);
     W = malloc((size_t)nv * nj * sizeof *W + 1);
-    if (!Wb || !Wc || !R || !W)
+    if (!cpos || !Wb || !Wc || !R || !W)
         goto nomem;
+    memcpy(cpos, clean->positions, 3 * (size_t)cv * sizeof *cpos);
     if (hk_wref_base_weights(&jw, wpath, &map, nj, Wb, err, sizeof err))
         goto fail;
-    rc = hk_wref_subdivided(Wb, HK_WREF_BASE_VERTICES, nj, cv, clean.m.triangles,
-                            clean.m.triangle_count, Wc, e2, sizeof e2);
+    rc = hk_wref_subdivided(Wb, HK_WREF_BASE_VERTICES, nj, cv, clean->triangles,
+                            clean->triangle_count, Wc, e2, sizeof e2);
     if (rc) {
         snprintf(err, sizeof err, "%s: %s", clean_path, e2);
         if (rc == -2)
@@ -209,14 +217,14 @@ static hk_status run_wref(hk_ctx *ctx, const hk_host *host, hk_body *body)
             goto fail;
         }
         for (uint32_t i = 0; i < cv; i++) {
-            double *p = clean.m.positions + 3 * (size_t)i, q[3];
+            double *p = cpos + 3 * (size_t)i, q[3];
             hk_m4_mul_point(q, M, p);
             memcpy(p, q, sizeof q);
         }
     }
     double dmax, dmean;
-    rc = hk_wref_transfer(Wc, nj, clean.m.positions, cv, clean.m.triangles,
-                          clean.m.triangle_count, m->positions, nv, R, &dmax, &dmean);
+    rc = hk_wref_transfer(Wc, nj, cpos, cv, clean->triangles, clean->triangle_count,
+                          m->positions, nv, R, &dmax, &dmean);
     if (rc == -2)
         goto nomem;
     if (rc) {
@@ -270,7 +278,7 @@ done:
     hk_wref_bonemap_free(&map);
     hkp_json_free(&jw);
     hkp_json_free(&jr);
-    hk_io_mesh_free(&clean);
+    free(cpos);
     return st;
 }
 
