@@ -20,19 +20,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
-#define NJ 18
-static const char *const joint_names[NJ] = {"humanoid_root", "sacroiliac",
-                                            "l_hip",         "l_knee",
-                                            "l_talocrural",  "l_metatarsophalangeal_2",
-                                            "r_hip",         "r_knee",
-                                            "r_talocrural",  "r_metatarsophalangeal_2",
-                                            "vl5",           "skullbase",
-                                            "l_shoulder",    "l_elbow",
-                                            "l_radiocarpal", "r_shoulder",
-                                            "r_elbow",       "r_radiocarpal"};
-/* H-Anim LOA 1 parents, in the order above (skeleton.landmarks' order) */
-static const int32_t joint_parents[NJ] = {-1, 0, 1,  2,  3,  4,  1,  6,  7,
-                                          8,  1, 10, 10, 12, 13, 10, 15, 16};
+#define NJ HK_WREF_LOA1_JOINTS
 
 static const char *const bodies[] = {"avg_female",          "avg_male",
                                      "heavy_male",          "tall_thin_female",
@@ -166,7 +154,7 @@ static long read_blender(const char *path, uint32_t nv, double *W, double *time_
         if (sscanf(line, "%lu\t%63s\t%lf", &v, name, &w) != 3 || v >= nv)
             continue;
         for (int j = 0; j < NJ; j++)
-            if (!strcmp(name, joint_names[j]))
+            if (!strcmp(name, hk_wref_loa1_names[j]))
                 W[v * NJ + (size_t)j] += w;
     }
     fclose(f);
@@ -206,7 +194,7 @@ static double *reference_on(const hk_io_mesh *clean_h, const hk_io_mesh *mesh,
     char err[512];
     const char *nm[NJ];
     for (int j = 0; j < NJ; j++)
-        nm[j] = joint_names[j];
+        nm[j] = hk_wref_loa1_names[j];
     if (hk_wref_map_bones(rig, nm, NJ, &map, err, sizeof err)) {
         fprintf(stderr, "rig: %s\n", err);
         return NULL;
@@ -389,7 +377,7 @@ int main(int argc, char **argv)
         if (!R)
             return 1;
         uint8_t part[NJ];
-        hk_wref_parts(joint_names, joint_parents, NJ, part);
+        hk_wref_parts(hk_wref_loa1_names, hk_wref_loa1_parents, NJ, part);
         hk_wref_scores sc;
         hk_wref_score(W, R, nv, NJ, part, &sc);
         row *r = &rows[nrows++];

@@ -3,6 +3,7 @@
 #define HK_GEOM_H
 
 #include <math.h>
+#include <stdlib.h>
 
 static inline void hk_v3_set(double r[3], double x, double y, double z)
 {
@@ -132,6 +133,25 @@ static inline void hk_m4_mul_point(double r[3], const double m[16], const double
     r[0] = x;
     r[1] = y;
     r[2] = z;
+}
+
+/* 16 numbers separated by spaces or commas (the metadata orient.transform) into m; returns 1
+ * when all 16 were there. */
+static inline int hk_m4_parse(const char *text, double m[16])
+{
+    const char *c = text;
+    for (int k = 0; k < 16; k++) {
+        char *end;
+        if (!c)
+            return 0;
+        m[k] = strtod(c, &end);
+        if (end == c)
+            return 0;
+        c = end;
+        while (*c == ' ' || *c == ',')
+            c++;
+    }
+    return 1;
 }
 
 #endif

@@ -170,20 +170,7 @@ static hk_status hk_skel_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
         const char *tm = host->meta_get(ctx, "orient.transform");
         const char *sc = host->meta_get(ctx, "orient.scale");
         double M[16], scale = sc ? atof(sc) : 1.0;
-        int got = 0;
-        if (tm) {
-            const char *c = tm;
-            char *end;
-            for (got = 0; got < 16; got++) {
-                M[got] = strtod(c, &end);
-                if (end == c)
-                    break;
-                c = end;
-                while (*c == ' ' || *c == ',')
-                    c++;
-            }
-        }
-        if (got != 16 || !(scale > 0))
+        if (!hk_m4_parse(tm, M) || !(scale > 0))
             HK_FAIL(host, ctx, HK_ERR_INPUT,
                     "skeleton.landmarks: reference_frame scanner needs the metadata "
                     "orient.transform (16 numbers) and orient.scale from orient.landmarks");

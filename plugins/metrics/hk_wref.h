@@ -30,6 +30,12 @@ typedef struct hk_wref_parent {
 extern const hk_wref_parent hk_wref_parents[];
 extern const uint32_t hk_wref_parent_count;
 
+/* The H-Anim LOA-1 skeleton as skeleton.landmarks builds it (names in its order, parents as
+ * indices), for the benchmark and tests that score weights without a body. */
+#define HK_WREF_LOA1_JOINTS 18
+extern const char *const hk_wref_loa1_names[HK_WREF_LOA1_JOINTS];
+extern const int32_t hk_wref_loa1_parents[HK_WREF_LOA1_JOINTS];
+
 /* For every rig bone the index of the body joint (0..joint_count-1) it maps to.
  * rig: the parsed default_mhskel_joints.json ({"bones": {name: {"parent": ...}}}). Returns 0 or
  * -1 with err set (a bone whose chain reaches no table entry, a table joint with no ancestor in

@@ -64,3 +64,10 @@ const hk_wref_parent hk_wref_parents[] = {
     {"r_acromioclavicular", "r_sternoclavicular"},
 };
 const uint32_t hk_wref_parent_count = sizeof hk_wref_parents / sizeof hk_wref_parents[0];
+
+const char *const hk_wref_loa1_names[HK_WREF_LOA1_JOINTS] = {
+    "humanoid_root", "sacroiliac", "l_hip", "l_knee", "l_talocrural", "l_metatarsophalangeal_2",
+    "r_hip", "r_knee", "r_talocrural", "r_metatarsophalangeal_2", "vl5", "skullbase",
+    "l_shoulder", "l_elbow", "l_radiocarpal", "r_shoulder", "r_elbow", "r_radiocarpal"};
+const int32_t hk_wref_loa1_parents[HK_WREF_LOA1_JOINTS] = {-1, 0, 1,  2,  3,  4,  1,  6,  7,
+                                                            8,  1, 10, 10, 12, 13, 10, 15, 16};

@@ -201,18 +201,7 @@ static hk_status run_wref(hk_ctx *ctx, const hk_host *host, hk_body *body)
     const char *tm = host->meta_get(ctx, "orient.transform");
     if (tm) {
         double M[16];
-        const char *c = tm;
-        char *end;
-        int got;
-        for (got = 0; got < 16; got++) {
-            M[got] = strtod(c, &end);
-            if (end == c)
-                break;
-            c = end;
-            while (*c == ' ' || *c == ',')
-                c++;
-        }
-        if (got != 16) {
+        if (!hk_m4_parse(tm, M)) {
             snprintf(err, sizeof err, "metadata orient.transform: expected 16 numbers");
             goto fail;
         }

@@ -144,17 +144,6 @@ static int load_json(const char *path, hkp_json_doc *d)
     return rc;
 }
 
-static const char *loa1[18] = {"humanoid_root", "sacroiliac",
-                               "l_hip",         "l_knee",
-                               "l_talocrural",  "l_metatarsophalangeal_2",
-                               "r_hip",         "r_knee",
-                               "r_talocrural",  "r_metatarsophalangeal_2",
-                               "vl5",           "skullbase",
-                               "l_shoulder",    "l_elbow",
-                               "l_radiocarpal", "r_shoulder",
-                               "r_elbow",       "r_radiocarpal"};
-static const int32_t loa1_parent[18] = {-1, 0, 1,  2,  3,  4,  1,  6,  7,
-                                        8,  1, 10, 10, 12, 13, 10, 15, 16};
 
 static void test_reference_self(void **state)
 {
@@ -170,24 +159,24 @@ static void test_reference_self(void **state)
     assert_int_equal(load_json(p, &mw), 0);
     hk_wref_bonemap map;
     char err[512];
-    assert_int_equal(hk_wref_map_bones(&rig, loa1, 18, &map, err, sizeof err), 0);
+    assert_int_equal(hk_wref_map_bones(&rig, hk_wref_loa1_names, 18, &map, err, sizeof err), 0);
     assert_int_equal(map.count, 163);
     /* spot checks of the table's inheritance */
     for (uint32_t b = 0; b < map.count; b++) {
         const char *n = map.names[b];
         int j = map.joint[b];
         if (!strcmp(n, "upperarm02.L"))
-            assert_string_equal(loa1[j], "l_shoulder");
+            assert_string_equal(hk_wref_loa1_names[j], "l_shoulder");
         if (!strcmp(n, "finger3-2.R"))
-            assert_string_equal(loa1[j], "r_radiocarpal");
+            assert_string_equal(hk_wref_loa1_names[j], "r_radiocarpal");
         if (!strcmp(n, "breast.L") || !strcmp(n, "neck02") || !strcmp(n, "clavicle.R"))
-            assert_string_equal(loa1[j], "vl5");
+            assert_string_equal(hk_wref_loa1_names[j], "vl5");
         if (!strcmp(n, "tongue03") || !strcmp(n, "eye.L"))
-            assert_string_equal(loa1[j], "skullbase");
+            assert_string_equal(hk_wref_loa1_names[j], "skullbase");
         if (!strcmp(n, "pelvis.R"))
-            assert_string_equal(loa1[j], "humanoid_root");
+            assert_string_equal(hk_wref_loa1_names[j], "humanoid_root");
         if (!strcmp(n, "toe5-3.L"))
-            assert_string_equal(loa1[j], "l_metatarsophalangeal_2");
+            assert_string_equal(hk_wref_loa1_names[j], "l_metatarsophalangeal_2");
     }
     double *Wb = malloc((size_t)HK_WREF_BASE_VERTICES * 18 * sizeof *Wb);
     assert_int_equal(hk_wref_base_weights(&mw, "skin_weights", &map, 18, Wb, err, sizeof err), 0);
@@ -219,7 +208,7 @@ static void test_reference_self(void **state)
                      0);
     assert_true(dmax == 0);
     uint8_t part[18];
-    hk_wref_parts(loa1, loa1_parent, 18, part);
+    hk_wref_parts(hk_wref_loa1_names, hk_wref_loa1_parents, 18, part);
     hk_wref_scores s;
     hk_wref_score(Wc, Wc, nv, 18, part, &s);
     assert_true(s.l1_mean == 0);
@@ -238,17 +227,6 @@ static void test_reference_self(void **state)
     free(Wb);
     free(Wc);
     free(R);
-}
-
-static double metric(const char *json, const char *name)
-{
-    char key[256];
-    snprintf(key, sizeof key, "\"%s\"", name);
-    const char *p = strstr(json, key);
-    if (!p)
-        return NAN;
-    p = strstr(p, "\"value\"");
-    return p ? strtod(strchr(p, ':') + 1, NULL) : NAN;
 }
 
 static void test_stage_cli(void **state)
@@ -285,9 +263,9 @@ static void test_stage_cli(void **state)
     hk_cmd_free(&r);
     char *js = hk_read_file(rep, NULL);
     assert_non_null(js);
-    double l1 = metric(js, "metrics.weights_reference.l1_mean");
-    double ag = metric(js, "metrics.weights_reference.dominant_agreement_pct");
-    double dm = metric(js, "metrics.weights_reference.transfer_distance_max_mm");
+    double l1 = hk_report_metric(js, "metrics.weights_reference.l1_mean");
+    double ag = hk_report_metric(js, "metrics.weights_reference.dominant_agreement_pct");
+    double dm = hk_report_metric(js, "metrics.weights_reference.transfer_distance_max_mm");
     print_message("weights.linear on the armsdown scan: L1 %.4f, agreement %.2f %%, carried "
                   "up to %.2f mm\n",
                   l1, ag, dm);

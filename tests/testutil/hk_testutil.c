@@ -3,6 +3,7 @@
 #include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
+#include <math.h>
 #include <poll.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -226,4 +227,18 @@ const char *hk_shared_data_dir(void)
     snprintf(path, sizeof path, "%s/data", HK_TEST_SHARED_DIR);
     struct stat st;
     return stat(path, &st) == 0 && S_ISDIR(st.st_mode) ? path : NULL;
+}
+
+double hk_report_metric(const char *json, const char *name)
+{
+    char key[256];
+    snprintf(key, sizeof key, "\"%s\"", name);
+    const char *p = strstr(json, key);
+    if (!p)
+        return NAN;
+    p = strstr(p, "\"value\"");
+    if (!p)
+        return NAN;
+    p = strchr(p, ':');
+    return strtod(p + 1, NULL);
 }
