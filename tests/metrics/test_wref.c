@@ -178,6 +178,40 @@ static void test_reference_self(void **state)
         if (!strcmp(n, "toe5-3.L"))
             assert_string_equal(hk_wref_loa1_names[j], "l_metatarsophalangeal_2");
     }
+    /* with the LOA-2 joints present they get their own bones; a missing one (here vt1) falls
+     * back to its H-Anim parent (vt10) */
+    const char *loa2[22] = {"humanoid_root", "sacroiliac", "vl5", "vt10", "vc7", "skullbase",
+                            "l_sternoclavicular", "l_acromioclavicular", "l_shoulder", "l_elbow",
+                            "l_radiocarpal", "r_sternoclavicular", "r_shoulder", "r_elbow",
+                            "r_radiocarpal", "l_hip", "l_knee", "l_talocrural",
+                            "l_metatarsophalangeal_2", "r_hip", "r_knee", "r_talocrural"};
+    hk_wref_bonemap m2;
+    /* r_metatarsophalangeal_2 is missing and has no ancestor in the table: refused, named */
+    assert_int_equal(hk_wref_map_bones(&rig, loa2, 22, &m2, err, sizeof err), -1);
+    HK_ASSERT_CONTAINS(err, "r_metatarsophalangeal_2, which the skeleton lacks");
+    loa2[21] = "r_metatarsophalangeal_2"; /* now r_talocrural is missing: foot.R has no joint */
+    assert_int_equal(hk_wref_map_bones(&rig, loa2, 22, &m2, err, sizeof err), -1);
+    HK_ASSERT_CONTAINS(err, "r_talocrural");
+    loa2[21] = "r_talocrural";
+    const char *loa2b[23];
+    memcpy(loa2b, loa2, sizeof loa2);
+    loa2b[22] = "r_metatarsophalangeal_2";
+    assert_int_equal(hk_wref_map_bones(&rig, loa2b, 23, &m2, err, sizeof err), 0);
+    for (uint32_t b = 0; b < m2.count; b++) {
+        const char *n = m2.names[b];
+        const char *j = loa2b[m2.joint[b]];
+        if (!strcmp(n, "breast.L") || !strcmp(n, "spine01"))
+            assert_string_equal(j, "vt10");
+        if (!strcmp(n, "neck03"))
+            assert_string_equal(j, "vc7");
+        if (!strcmp(n, "clavicle.L"))
+            assert_string_equal(j, "l_sternoclavicular");
+        if (!strcmp(n, "shoulder01.L"))
+            assert_string_equal(j, "l_acromioclavicular");
+        if (!strcmp(n, "shoulder01.R")) /* no r_acromioclavicular: its parent */
+            assert_string_equal(j, "r_sternoclavicular");
+    }
+    hk_wref_bonemap_free(&m2);
     double *Wb = malloc((size_t)HK_WREF_BASE_VERTICES * 18 * sizeof *Wb);
     assert_int_equal(hk_wref_base_weights(&mw, "skin_weights", &map, 18, Wb, err, sizeof err), 0);
     snprintf(p, sizeof p, "%s/bodies/heavy_male/clean.ply", sd);
