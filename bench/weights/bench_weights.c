@@ -153,6 +153,7 @@ static long read_blender(const char *path, uint32_t nv, double *W, double *time_
         double w;
         if (sscanf(line, "%lu\t%63s\t%lf", &v, name, &w) != 3 || v >= nv)
             continue;
+        name[strcspn(name, "#")] = 0; /* "sacroiliac#1": another bone of sacroiliac */
         for (int j = 0; j < NJ; j++)
             if (!strcmp(name, hk_wref_loa1_names[j]))
                 W[v * NJ + (size_t)j] += w;
@@ -379,7 +380,7 @@ int main(int argc, char **argv)
         uint8_t part[NJ];
         hk_wref_parts(hk_wref_loa1_names, hk_wref_loa1_parents, NJ, part);
         hk_wref_scores sc;
-        hk_wref_score(W, R, nv, NJ, part, &sc);
+        hk_wref_score(W, R, nv, NJ, part, &sc, NULL);
         row *r = &rows[nrows++];
         memset(r, 0, sizeof *r);
         snprintf(r->body, sizeof r->body, "%s", label);

@@ -1,8 +1,9 @@
 # Blender's bone heat ("Automatic Weights") on a mesh and the joints hanimkit found, headless:
 #   blender -b --factory-startup --python blender_heat.py -- MESH.ply JOINTS.tsv OUT.tsv
-# The armature has one bone per H-Anim LOA-1 joint, named after it, from the joint to its main
-# child (leaf joints: to the top of the head, 0.7 x forearm past the wrist, 0.6 x foot past the
-# ball of the foot). Mesh and bones are scaled x10 first: at 1.8 units tall Blender's bone heat
+# The armature has a bone from every H-Anim LOA-1 joint to each of its children, named after the
+# joint ("sacroiliac", "sacroiliac#1", ... when it has several: its weight is their sum), and
+# one from each leaf joint towards the end of its body part (the top of the head, 0.7 x forearm
+# past the wrist, 0.6 x foot past the ball of the foot). Mesh and bones are scaled x10 first: at 1.8 units tall Blender's bone heat
 # weights nothing (its heat and visibility thresholds are absolute). OUT.tsv: one line per
 # vertex-group entry, "vertex<TAB>joint<TAB>weight", then "# time_s<TAB>..." with the time of
 # the parenting operator alone.
@@ -16,7 +17,7 @@ argv = sys.argv[sys.argv.index("--") + 1:]
 mesh_path, joints_path, out_path = argv[0], argv[1], argv[2]
 SCALE = 10.0
 
-# H-Anim 2.0 LOA 1: parent and the child a joint's bone points to
+# H-Anim 2.0 LOA 1: the parent of every joint
 PARENT = {
     "humanoid_root": None, "sacroiliac": "humanoid_root",
     "l_hip": "sacroiliac", "l_knee": "l_hip", "l_talocrural": "l_knee",
@@ -27,13 +28,7 @@ PARENT = {
     "l_shoulder": "vl5", "l_elbow": "l_shoulder", "l_radiocarpal": "l_elbow",
     "r_shoulder": "vl5", "r_elbow": "r_shoulder", "r_radiocarpal": "r_elbow",
 }
-MAIN_CHILD = {
-    "humanoid_root": "sacroiliac", "sacroiliac": "vl5", "vl5": "skullbase",
-    "l_hip": "l_knee", "l_knee": "l_talocrural", "l_talocrural": "l_metatarsophalangeal_2",
-    "r_hip": "r_knee", "r_knee": "r_talocrural", "r_talocrural": "r_metatarsophalangeal_2",
-    "l_shoulder": "l_elbow", "l_elbow": "l_radiocarpal",
-    "r_shoulder": "r_elbow", "r_elbow": "r_radiocarpal",
-}
+CHILDREN = {j: [c for c, p in PARENT.items() if p == j] for j in PARENT}
 
 bpy.ops.wm.read_factory_settings(use_empty=True)
 bpy.ops.import_mesh.ply(filepath=mesh_path)
@@ -53,9 +48,7 @@ if missing:
 ymax = max(v.co.y for v in obj.data.vertices)  # hanimkit's frame: +Y up
 
 
-def tail(j):
-    if j in MAIN_CHILD:
-        return J[MAIN_CHILD[j]]
+def leaf_tail(j):
     if j == "skullbase":
         return Vector((J[j].x, ymax, J[j].z))
     p = J[PARENT[j]]
@@ -71,16 +64,17 @@ aobj = bpy.data.objects.new("hanim", arm)
 bpy.context.scene.collection.objects.link(aobj)
 bpy.context.view_layer.objects.active = aobj
 bpy.ops.object.mode_set(mode="EDIT")
-bones = {}
+first = {}
 for j in PARENT:
-    b = arm.edit_bones.new(j)
-    b.head = J[j]
-    b.tail = tail(j)
-    bones[j] = b
-for j, p in PARENT.items():
-    if p:
-        bones[j].parent = bones[p]
-        bones[j].use_connect = False
+    tails = [J[c] for c in CHILDREN[j]] or [leaf_tail(j)]
+    for k, t in enumerate(tails):
+        b = arm.edit_bones.new(j if k == 0 else "%s#%d" % (j, k))
+        b.head = J[j]
+        b.tail = t
+        if PARENT[j]:
+            b.parent = first[PARENT[j]]
+            b.use_connect = False
+        first.setdefault(j, b)
 bpy.ops.object.mode_set(mode="OBJECT")
 
 bpy.ops.object.select_all(action="DESELECT")

@@ -409,9 +409,11 @@ static uint32_t argmax(const double *r, uint32_t n)
 }
 
 void hk_wref_score(const double *W, const double *R, uint32_t vertex_count, uint32_t joint_count,
-                   const uint8_t *part, hk_wref_scores *s)
+                   const uint8_t *part, hk_wref_scores *s, uint32_t *confusion)
 {
     memset(s, 0, sizeof *s);
+    if (confusion)
+        memset(confusion, 0, (size_t)joint_count * joint_count * sizeof *confusion);
     if (!vertex_count || !joint_count)
         return;
     double l1 = 0, leak = 0;
@@ -433,7 +435,10 @@ void hk_wref_score(const double *W, const double *R, uint32_t vertex_count, uint
         if (lk > s->leakage_max)
             s->leakage_max = lk;
         leaky += lk > 0.1;
-        agree += argmax(w, joint_count) == argmax(r, joint_count);
+        uint32_t dw = argmax(w, joint_count), dr = argmax(r, joint_count);
+        agree += dw == dr;
+        if (confusion)
+            confusion[(size_t)dr * joint_count + dw]++;
     }
     s->l1_mean = l1 / vertex_count;
     s->dominant_agree = (double)agree / vertex_count;

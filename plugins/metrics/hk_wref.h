@@ -91,8 +91,9 @@ typedef struct hk_wref_scores {
 
 /* Scores dense rows W against reference rows R (both vertex_count x joint_count). The largest
  * joint of a row is the lowest index among its maxima. The reference parts of a vertex are
- * the parts of every joint with R > 0 there. */
+ * the parts of every joint with R > 0 there. confusion (may be NULL; joint_count^2, zeroed
+ * here) counts the vertices by (reference's largest joint) * joint_count + (W's largest). */
 void hk_wref_score(const double *W, const double *R, uint32_t vertex_count, uint32_t joint_count,
-                   const uint8_t *part, hk_wref_scores *s);
+                   const uint8_t *part, hk_wref_scores *s, uint32_t *confusion);
 
 #endif

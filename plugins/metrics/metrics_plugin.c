@@ -129,6 +129,7 @@ static hk_status run_wref(hk_ctx *ctx, const hk_host *host, hk_body *body)
     int32_t *parents = calloc(nj ? nj : 1, sizeof *parents);
     uint8_t *part = calloc(nj ? nj : 1, 1);
     double *Wb = NULL, *Wc = NULL, *R = NULL, *W = NULL, *cpos = NULL;
+    uint32_t *conf = NULL;
     if (!names || !parents || !part)
         goto nomem;
     for (uint32_t j = 0; j < nj; j++) {
@@ -226,7 +227,10 @@ static hk_status run_wref(hk_ctx *ctx, const hk_host *host, hk_body *body)
     }
     hk_wref_parts(names, parents, nj, part);
     hk_wref_scores s;
-    hk_wref_score(W, R, nv, nj, part, &s);
+    conf = calloc((size_t)nj * nj + 1, sizeof *conf);
+    if (!conf)
+        goto nomem;
+    hk_wref_score(W, R, nv, nj, part, &s, conf);
     const char *u = host->meta_get(ctx, "units.mesh");
     double mm = u && !strcmp(u, "m") ? 1000.0 : u && !strcmp(u, "mm") ? 1.0 : 0.0;
     host->metric(ctx, "vertices", nv, "vertices");
@@ -248,6 +252,28 @@ static hk_status run_wref(hk_ctx *ctx, const hk_host *host, hk_body *body)
               "carried over %.3g mesh units at most",
               s.l1_mean, 100.0 * s.dominant_agree, nv, s.leakage_mean, s.leakage_max,
               100.0 * s.leakage_share, dmax);
+    /* per reference joint: how often its vertices are dominated by it, and the worst mix-up */
+    uint32_t worst_n = 0, worst_r = 0, worst_w = 0;
+    for (uint32_t r = 0; r < nj; r++) {
+        uint64_t tot = 0;
+        for (uint32_t c = 0; c < nj; c++) {
+            tot += conf[(size_t)r * nj + c];
+            if (c != r && conf[(size_t)r * nj + c] > worst_n) {
+                worst_n = conf[(size_t)r * nj + c];
+                worst_r = r;
+                worst_w = c;
+            }
+        }
+        if (!tot)
+            continue;
+        char name[HK_NAME_MAX + 32];
+        snprintf(name, sizeof name, "agreement_%s_pct", names[r]);
+        host->metric(ctx, name, 100.0 * conf[(size_t)r * nj + r] / (double)tot, "%");
+    }
+    if (worst_n)
+        host->log(ctx, HK_LOG_INFO,
+                  "largest mix-up: %u vertices that the reference gives mostly to %s are mostly "
+                  "%s's", worst_n, names[worst_r], names[worst_w]);
     st = HK_OK;
     goto done;
 nomem:
@@ -268,6 +294,7 @@ done:
     hkp_json_free(&jw);
     hkp_json_free(&jr);
     free(cpos);
+    free(conf);
     return st;
 }
 

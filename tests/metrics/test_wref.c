@@ -120,13 +120,18 @@ static void test_scores_hand(void **state)
      * v2: identical. */
     const double W[12] = {0.8, 0, 0, 0.2, 0.3, 0.6, 0.1, 0, 0, 0, 1, 0};
     hk_wref_scores s;
-    hk_wref_score(W, R, 3, 4, part, &s);
+    uint32_t conf[16];
+    hk_wref_score(W, R, 3, 4, part, &s, conf);
+    /* reference joint 0 -> 0 (v0), 0 -> 1 (v1), 2 -> 2 (v2) */
+    assert_int_equal(conf[0], 1);
+    assert_int_equal(conf[1], 1);
+    assert_int_equal(conf[2 * 4 + 2], 1);
     assert_true(fabs(s.l1_mean - 0.8 / 3) < 1e-15);
     assert_true(fabs(s.dominant_agree - 2.0 / 3) < 1e-15);
     assert_true(fabs(s.leakage_mean - 0.2 / 3) < 1e-15);
     assert_true(fabs(s.leakage_max - 0.2) < 1e-15);
     assert_true(fabs(s.leakage_share - 1.0 / 3) < 1e-15);
-    hk_wref_score(R, R, 3, 4, part, &s);
+    hk_wref_score(R, R, 3, 4, part, &s, NULL);
     assert_true(s.l1_mean == 0 && s.dominant_agree == 1 && s.leakage_mean == 0);
 }
 
@@ -244,7 +249,7 @@ static void test_reference_self(void **state)
     uint8_t part[18];
     hk_wref_parts(hk_wref_loa1_names, hk_wref_loa1_parents, 18, part);
     hk_wref_scores s;
-    hk_wref_score(Wc, Wc, nv, 18, part, &s);
+    hk_wref_score(Wc, Wc, nv, 18, part, &s, NULL);
     assert_true(s.l1_mean == 0);
     assert_true(s.dominant_agree == 1);
     assert_true(s.leakage_mean == 0 && s.leakage_max == 0 && s.leakage_share == 0);
