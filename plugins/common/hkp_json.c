@@ -393,7 +393,7 @@ int hkp_json_parse(const char *text, size_t len, hkp_json_doc *doc, char *err, s
     jp p = {text, len, 0, 0, 1, doc, err ? err : dummy, err ? err_size : sizeof dummy, 0};
     if (p.err_size)
         p.err[0] = 0;
-    if (memchr(text, 0, len)) {
+    if (len && memchr(text, 0, len)) {
         p.pos = (size_t)((const char *)memchr(text, 0, len) - text);
         for (size_t k = 0; k < p.pos; k++)
             if (text[k] == '\n') {
