@@ -1,9 +1,10 @@
 /* bench_weights: every skin-weighting scheme hanimkit has, and Blender's bone heat as the
  * anchor, in one run, on the six shared bodies' clean.ply and on avg_male's scan through the
- * paper pipeline (50k triangles). For each: the weighting stage's time, fallback and unweighted
- * vertices, and the metrics.weights_reference scores against MakeHuman's artist weights.
+ * paper pipeline (50k triangles), with --scan also on avg_male's whole scan (cleaned). For
+ * each: the weighting stage's time, fallback and unweighted vertices, and the
+ * metrics.weights_reference scores against MakeHuman's artist weights.
  *
- *   bench_weights [--only BODY] [--no-blender] [--out DIR]
+ *   bench_weights [--only BODY] [--no-blender] [--scan] [--out DIR]
  *
  * Our schemes run through the real host (one pipeline per scheme, times from the run report).
  * Blender (Debian `blender`, bench/weights/blender_heat.py) weights the same mesh with the same
@@ -225,7 +226,7 @@ int main(int argc, char **argv)
 {
     const char *only = NULL, *out = "bench-weights";
     /* paths are bounded: --out longer than 256 characters is refused below */
-    int blender = 1;
+    int blender = 1, full_scan = 0;
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--only") && i + 1 < argc)
             only = argv[++i];
@@ -233,8 +234,11 @@ int main(int argc, char **argv)
             out = argv[++i];
         else if (!strcmp(argv[i], "--no-blender"))
             blender = 0;
+        else if (!strcmp(argv[i], "--scan"))
+            full_scan = 1;
         else {
-            fprintf(stderr, "usage: %s [--only BODY] [--no-blender] [--out DIR]\n", argv[0]);
+            fprintf(stderr, "usage: %s [--only BODY] [--no-blender] [--scan] [--out DIR]\n",
+                    argv[0]);
             return 2;
         }
     }
@@ -282,20 +286,23 @@ int main(int argc, char **argv)
     }
     row rows[64];
     int nrows = 0;
-    for (int c = 0; c < 7; c++) {
-        int paper = c == 6;
-        const char *body = paper ? "avg_male" : bodies[c];
-        if (only && strcmp(only, body))
+    /* 0-5: the clean.ply of each body; 6: avg_male's scan through the paper pipeline's stages;
+     * 7 (--scan): avg_male's whole scan after clean.mesh (about 208k vertices) */
+    for (int c = 0; c < 8; c++) {
+        int paper = c == 6, scan = c == 7;
+        const char *body = c >= 6 ? "avg_male" : bodies[c];
+        if ((only && strcmp(only, body)) || (scan && !full_scan))
             continue;
         char dir[512], bdir[512], label[64];
-        snprintf(label, sizeof label, "%s%s", body, paper ? " (paper, scan)" : "");
+        snprintf(label, sizeof label, "%s%s", body,
+                 paper ? " (paper, scan)" : scan ? " (scan)" : "");
         snprintf(bdir, sizeof bdir, "%s/bodies/%s", shared, body);
-        snprintf(dir, sizeof dir, "%s/%s%s", out, body, paper ? "-paper" : "");
+        snprintf(dir, sizeof dir, "%s/%s%s", out, body, paper ? "-paper" : scan ? "-scan" : "");
         mkdir(dir, 0777);
         char ins[4096];
         snprintf(ins, sizeof ins,
                  "-i mesh=%s/%s -i landmarks=%s/scan.lnd -i clean=%s/clean.ply -i mhweights=%s",
-                 bdir, paper ? "scan.ply" : "clean.ply", bdir, bdir, mw_path);
+                 bdir, c >= 6 ? "scan.ply" : "clean.ply", bdir, bdir, mw_path);
         /* clean.ply in the frame orient.landmarks gives (it uses the landmarks alone) */
         snprintf(path, sizeof path, "%s/orient.yaml", dir);
         write_pipeline(path, 0, NULL);
