@@ -150,11 +150,12 @@ int hk_weights_smooth(double *W, uint32_t vertex_count, uint32_t joint_count,
     double *acf = malloc(((size_t)2 * ne + 1) * sizeof *acf);
     double *ecf = malloc(((size_t)ne + 1) * sizeof *ecf);
     uint8_t *mov = calloc((size_t)vertex_count + 1, 1);
+    uint32_t *mv = malloc(((size_t)vertex_count + 1) * sizeof *mv);
     double *nxt = malloc(((size_t)vertex_count * nj + 1) * sizeof *nxt);
     double *orig = malloc(((size_t)vertex_count * nj + 1) * sizeof *orig);
     double *mean = malloc((nj + 1) * sizeof *mean);
     rc = -2;
-    if (!aoff || !anb || !acf || !ecf || !mov || !nxt || !orig || !mean)
+    if (!aoff || !anb || !acf || !ecf || !mov || !mv || !nxt || !orig || !mean)
         goto done;
     /* Edge coefficients: 1, or (cot alpha + cot beta) / 2 over the edge's triangles. */
     for (uint32_t e = 0; e < ne; e++) {
@@ -235,18 +236,20 @@ int hk_weights_smooth(double *W, uint32_t vertex_count, uint32_t joint_count,
                         if (!mov[anb[k]])
                             mov[anb[k]] = (uint8_t)(r + 3 > 255 ? 255 : r + 3);
     }
+    /* only the vertices that move are visited: with where: rough that is a small share */
+    uint32_t nm = 0;
     for (uint32_t v = 0; v < vertex_count; v++)
-        st->smoothed_vertices += mov[v] != 0;
-    memcpy(orig, W, (size_t)vertex_count * nj * sizeof *W);
+        if (mov[v])
+            mv[nm++] = v;
+    st->smoothed_vertices = nm;
+    for (uint32_t i = 0; i < nm; i++)
+        memcpy(orig + (size_t)i * nj, W + (size_t)mv[i] * nj, nj * sizeof *W);
     const double lam = o->step;
     for (uint32_t it = 0; it < o->iterations; it++) {
-        for (uint32_t v = 0; v < vertex_count; v++) {
-            double *out = nxt + (size_t)v * nj;
+        for (uint32_t i = 0; i < nm; i++) {
+            uint32_t v = mv[i];
+            double *out = nxt + (size_t)i * nj;
             const double *in = W + (size_t)v * nj;
-            if (!mov[v]) {
-                memcpy(out, in, nj * sizeof *out);
-                continue;
-            }
             double s = 0;
             memset(mean, 0, nj * sizeof *mean);
             for (uint32_t k = aoff[v]; k < aoff[v + 1]; k++) {
@@ -258,14 +261,13 @@ int hk_weights_smooth(double *W, uint32_t vertex_count, uint32_t joint_count,
             for (size_t j = 0; j < nj; j++)
                 out[j] = (1 - lam) * in[j] + lam * mean[j] / s;
         }
-        memcpy(W, nxt, (size_t)vertex_count * nj * sizeof *W);
+        for (uint32_t i = 0; i < nm; i++)
+            memcpy(W + (size_t)mv[i] * nj, nxt + (size_t)i * nj, nj * sizeof *W);
     }
     /* Drop the long tails smoothing leaves, then put each row back on sum 1 exactly as it was. */
-    for (uint32_t v = 0; v < vertex_count; v++) {
-        if (!mov[v])
-            continue;
-        double *r = W + (size_t)v * nj;
-        const double *r0 = orig + (size_t)v * nj;
+    for (uint32_t i = 0; i < nm; i++) {
+        double *r = W + (size_t)mv[i] * nj;
+        const double *r0 = orig + (size_t)i * nj;
         double s0 = 0, s = 0, big = -1;
         size_t jb = 0;
         for (size_t j = 0; j < nj; j++) {
@@ -298,6 +300,7 @@ done:
     free(acf);
     free(ecf);
     free(mov);
+    free(mv);
     free(nxt);
     free(orig);
     free(mean);
