@@ -616,3 +616,37 @@ int hk_topo_summarize(const hk_mesh_topo *t, hk_topo_summary *s)
     s->closed = s->boundary_edges == 0;
     return 0;
 }
+
+int hk_topo_vertex_edges(const hk_mesh_topo *t, uint32_t **offset, uint32_t **edges)
+{
+    uint32_t nv = t->vertex_count, ne = t->edge_count;
+    uint32_t *off = calloc((size_t)nv + 1, sizeof *off);
+    uint32_t *ed = malloc(((size_t)2 * ne + 1) * sizeof *ed);
+    uint32_t *fill = malloc(((size_t)nv + 1) * sizeof *fill);
+    *offset = *edges = NULL;
+    if (!off || !ed || !fill) {
+        free(off);
+        free(ed);
+        free(fill);
+        return -2;
+    }
+    for (uint32_t e = 0; e < ne; e++)
+        if (t->edge_v[2 * e] != t->edge_v[2 * e + 1]) {
+            off[t->edge_v[2 * e] + 1]++;
+            off[t->edge_v[2 * e + 1] + 1]++;
+        }
+    for (uint32_t v = 0; v < nv; v++)
+        off[v + 1] += off[v];
+    memcpy(fill, off, (size_t)nv * sizeof *fill);
+    for (uint32_t e = 0; e < ne; e++) {
+        uint32_t a = t->edge_v[2 * e], b = t->edge_v[2 * e + 1];
+        if (a == b)
+            continue;
+        ed[fill[a]++] = e;
+        ed[fill[b]++] = e;
+    }
+    free(fill);
+    *offset = off;
+    *edges = ed;
+    return 0;
+}

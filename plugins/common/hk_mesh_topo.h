@@ -96,6 +96,12 @@ static inline uint32_t hk_topo_edge_valence(const hk_mesh_topo *t, uint32_t e)
     return t->et_offset[e + 1] - t->et_offset[e];
 }
 
+/* Vertex -> edge incidence in CSR: the edges at v are edges[offset[v] .. offset[v+1]), in
+ * ascending edge id (so neighbour lists are deterministic); the neighbour across edge e is
+ * edge_v[2e] + edge_v[2e+1] - v. Zero-length edges (v,v) are left out. Both arrays are
+ * malloc'd (offset: vertex_count + 1). Returns 0, or -2 on no memory (both NULL). */
+int hk_topo_vertex_edges(const hk_mesh_topo *t, uint32_t **offset, uint32_t **edges);
+
 /* Which edge k of triangle tri runs a->b or b->a; -1 if none. */
 int hk_topo_tri_edge_index(const hk_mesh_topo *t, uint32_t tri, uint32_t a, uint32_t b);
 

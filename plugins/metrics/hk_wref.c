@@ -199,34 +199,16 @@ int hk_wref_subdivided(const double *Wbase, uint32_t base_count, uint32_t joint_
         return rc;
     }
     /* vertex adjacency from the edge table */
-    uint32_t *off = calloc((size_t)vertex_count + 1, sizeof *off);
-    uint32_t *nbr = malloc(((size_t)2 * t.edge_count + 1) * sizeof *nbr);
+    uint32_t *off = NULL, *nbr = NULL;
     uint8_t *kind = calloc(vertex_count, 1); /* 0 vertex point, 1 edge point, 2 face point */
     rc = -2;
-    if (!off || !nbr || !kind) {
+    if (!kind || hk_topo_vertex_edges(&t, &off, &nbr)) {
         snprintf(err, n, "out of memory");
         goto done;
     }
-    for (uint32_t e = 0; e < t.edge_count; e++) {
-        off[t.edge_v[2 * e] + 1]++;
-        off[t.edge_v[2 * e + 1] + 1]++;
-    }
     for (uint32_t v = 0; v < vertex_count; v++)
-        off[v + 1] += off[v];
-    {
-        uint32_t *fill = malloc((size_t)vertex_count * sizeof *fill);
-        if (!fill) {
-            snprintf(err, n, "out of memory");
-            goto done;
-        }
-        memcpy(fill, off, (size_t)vertex_count * sizeof *fill);
-        for (uint32_t e = 0; e < t.edge_count; e++) {
-            uint32_t a = t.edge_v[2 * e], b = t.edge_v[2 * e + 1];
-            nbr[fill[a]++] = b;
-            nbr[fill[b]++] = a;
-        }
-        free(fill);
-    }
+        for (uint32_t k = off[v]; k < off[v + 1]; k++)
+            nbr[k] = t.edge_v[2 * nbr[k]] + t.edge_v[2 * nbr[k] + 1] - v;
     rc = -1;
     for (uint32_t v = nb; v < vertex_count; v++) {
         uint32_t c = 0;

@@ -145,8 +145,11 @@ int hk_weights_smooth(double *W, uint32_t vertex_count, uint32_t joint_count,
         return rc;
     const size_t nj = joint_count;
     uint32_t ne = t.edge_count;
-    uint32_t *aoff = calloc((size_t)vertex_count + 1, sizeof *aoff);
-    uint32_t *anb = malloc(((size_t)2 * ne + 1) * sizeof *anb);
+    uint32_t *aoff = NULL, *anb = NULL;
+    if (hk_topo_vertex_edges(&t, &aoff, &anb)) {
+        hk_topo_free(&t);
+        return -2;
+    }
     double *acf = malloc(((size_t)2 * ne + 1) * sizeof *acf);
     double *ecf = malloc(((size_t)ne + 1) * sizeof *ecf);
     uint8_t *mov = calloc((size_t)vertex_count + 1, 1);
@@ -155,7 +158,7 @@ int hk_weights_smooth(double *W, uint32_t vertex_count, uint32_t joint_count,
     double *orig = malloc(((size_t)vertex_count * nj + 1) * sizeof *orig);
     double *mean = malloc((nj + 1) * sizeof *mean);
     rc = -2;
-    if (!aoff || !anb || !acf || !ecf || !mov || !mv || !nxt || !orig || !mean)
+    if (!acf || !ecf || !mov || !mv || !nxt || !orig || !mean)
         goto done;
     /* Edge coefficients: 1, or (cot alpha + cot beta) / 2 over the edge's triangles. */
     for (uint32_t e = 0; e < ne; e++) {
@@ -175,29 +178,13 @@ int hk_weights_smooth(double *W, uint32_t vertex_count, uint32_t joint_count,
             c = 1;
         ecf[e] = a == b ? 0 : c;
     }
-    for (uint32_t e = 0; e < ne; e++)
-        if (t.edge_v[2 * e] != t.edge_v[2 * e + 1]) {
-            aoff[t.edge_v[2 * e] + 1]++;
-            aoff[t.edge_v[2 * e + 1] + 1]++;
-        }
+    /* neighbour lists: the other end of each incident edge, with its coefficient */
     for (uint32_t v = 0; v < vertex_count; v++)
-        aoff[v + 1] += aoff[v];
-    {
-        uint32_t *fill = malloc(((size_t)vertex_count + 1) * sizeof *fill);
-        if (!fill)
-            goto done;
-        memcpy(fill, aoff, (size_t)vertex_count * sizeof *fill);
-        for (uint32_t e = 0; e < ne; e++) {
-            uint32_t a = t.edge_v[2 * e], b = t.edge_v[2 * e + 1];
-            if (a == b)
-                continue;
-            anb[fill[a]] = b;
-            acf[fill[a]++] = ecf[e];
-            anb[fill[b]] = a;
-            acf[fill[b]++] = ecf[e];
+        for (uint32_t k = aoff[v]; k < aoff[v + 1]; k++) {
+            uint32_t e = anb[k];
+            anb[k] = t.edge_v[2 * e] + t.edge_v[2 * e + 1] - v;
+            acf[k] = ecf[e];
         }
-        free(fill);
-    }
     /* A vertex whose coefficients all vanish (every angle obtuse or degenerate) averages
      * uniformly instead of standing still. */
     for (uint32_t v = 0; v < vertex_count; v++) {

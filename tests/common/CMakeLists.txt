@@ -1,3 +1,4 @@
 # Tests of plugins/common functions that no plugin's test suite covers.
 hk_add_test(test_common_subdivide SOURCES test_subdivide.c LIBRARIES hk_common TIMEOUT 60)
 hk_add_test(test_common_json SOURCES test_json.c LIBRARIES hk_common TIMEOUT 60)
+hk_add_test(test_common_vertex_edges SOURCES test_vertex_edges.c LIBRARIES hk_common TIMEOUT 60)
