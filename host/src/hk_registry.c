@@ -123,6 +123,20 @@ char *hk_check_entry(const hk_plugin_entry *e, uint32_t *minor_out)
     return NULL;
 }
 
+/* Is `kind` one of the '|'-separated words of HK_STAGE_KINDS? */
+static int known_kind(const char *kind)
+{
+    size_t n = strlen(kind);
+    for (const char *p = HK_STAGE_KINDS; *p;) {
+        const char *bar = strchr(p, '|');
+        size_t len = bar ? (size_t)(bar - p) : strlen(p);
+        if (len == n && !strncmp(p, kind, n))
+            return 1;
+        p += len + (bar != NULL);
+    }
+    return 0;
+}
+
 /* Checks a stage as normalised into the host's layout. */
 static char *check_stage(const hk_stage *s)
 {
@@ -131,6 +145,9 @@ static char *check_stage(const hk_stage *s)
                           s->id ? s->id : "(null)");
     if (!s->run || !s->kind || !s->version || !s->description)
         return hk_sprintf("stage '%s' lacks run, kind, version or description", s->id);
+    if (!known_kind(s->kind))
+        return hk_sprintf("stage '%s' has kind '%s'; expected one of %s", s->id, s->kind,
+                          HK_STAGE_KINDS);
     for (uint32_t i = 0; i < s->option_count; i++) {
         const hk_option_spec *o = &s->options[i];
         if (!valid_option_name(o->name))

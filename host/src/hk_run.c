@@ -562,19 +562,6 @@ static double cpu_seconds(void)
            (double)ru.ru_stime.tv_sec + 1e-6 * (double)ru.ru_stime.tv_usec;
 }
 
-static const char *status_name(hk_status s)
-{
-    switch (s) {
-    case HK_OK: return "ok";
-    case HK_ERR_INPUT: return "bad input";
-    case HK_ERR_FAILED: return "failed";
-    case HK_ERR_CANCELLED: return "cancelled";
-    case HK_ERR_NOMEM: return "out of memory";
-    case HK_ERR_INTERNAL: return "internal error";
-    default: return "unknown status";
-    }
-}
-
 static void discard_outputs(hk_runstate *rs)
 {
     for (size_t i = 0; i < rs->output_count; i++)
@@ -722,7 +709,7 @@ static hk_mesh *h_read_mesh(hk_ctx *ctx, const char *path)
             bad = hk_sprintf("the reader misused the host API: %s", rc.bug);
         else if (st != HK_OK)
             bad = hk_sprintf("%s (%s)", rc.error ? rc.error : "the reader gave no reason",
-                             status_name(st));
+                             hk_status_string(st));
         else if (!scratch.mesh)
             bad = hk_sprintf("the reader returned success but no mesh");
         else if (!(bad = check_owned(&sub, scratch.mesh, OBJ_MESH, "mesh"))) {
@@ -817,7 +804,7 @@ int hk_run_plan(const hk_plan *plan, const hk_run_options *opts, hk_run_result *
                 res->error = hk_sprintf("stage '%s' was cancelled", ps->src->label);
             else
                 res->error = hk_sprintf("stage '%s' failed (%s): %s", ps->src->label,
-                                        status_name(st),
+                                        hk_status_string(st),
                                         ctx.error ? ctx.error : "the stage gave no reason");
             ok = 0;
         } else {
@@ -948,7 +935,7 @@ char *hk_run_report_json(const hk_plan *plan, const hk_run_result *res)
         hk_json_key(&j, "status");
         hk_json_string(&j, !ps->active ? "skipped" : !s->ran ? "not run"
                                                              : s->status == HK_OK ? "ok"
-                                                                                  : status_name(s->status));
+                                                                                  : hk_status_string(s->status));
         hk_json_key(&j, "options");
         hk_json_begin_object(&j);
         if (ps->ref)

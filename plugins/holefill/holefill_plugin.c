@@ -380,7 +380,7 @@ static const hk_stage hk_holefill_stages[] = {
     HK_STAGE("holefill.volumetric", "holefill", "1.0.0",
              "fill holes by signed-distance diffusion and marching tetrahedra (Davis et al. 2002)",
              hk_vol_opt, HK_SLOT_MESH, HK_SLOT_MESH, hk_vol_run),
-    HK_STAGE("colour.transfer", "holefill", "1.0.0",
+    HK_STAGE("colour.transfer", "colour", "1.0.0",
              "colour new or moved vertices from the reference scan (nearest or harmonic)",
              hk_col_opt, HK_SLOT_MESH | HK_SLOT_REFERENCE, HK_SLOT_MESH, hk_col_run),
     HK_STAGE("metrics.closed", "metrics", "1.0.0",

@@ -115,6 +115,23 @@ static void test_refuses_short_structs(void **state)
     hk_cmd_free(&r);
 }
 
+static void test_refuses_unknown_kind(void **state)
+{
+    (void)state;
+    hk_cmd_result r = hk_run_hostv("--plugin-path", FX_BROKEN "/fx_broken7.so", "plugins", NULL);
+    HK_ASSERT_EXIT(r, 1);
+    HK_ASSERT_CONTAINS(r.err, "refusing plugin '" FX_BROKEN "/fx_broken7.so': stage 'broken.odd' "
+                              "has kind 'frobnicate'; expected one of source|read|orient|");
+    assert_null(strstr(r.out, "broken.odd"));
+    hk_cmd_free(&r);
+    /* Every shipped stage has a listed kind; colour.transfer is a colour stage. */
+    r = hk_run_hostv("plugins", NULL);
+    HK_ASSERT_EXIT(r, 0);
+    HK_ASSERT_CONTAINS(r.out, "colour.transfer          colour ");
+    HK_ASSERT_CONTAINS(r.out, "orient.landmarks         orient ");
+    hk_cmd_free(&r);
+}
+
 static void test_refuses_missing_symbol(void **state)
 {
     (void)state;
@@ -699,6 +716,7 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_refuses_newer_minor, setup, teardown),
         cmocka_unit_test_setup_teardown(test_refuses_missing_symbol, setup, teardown),
         cmocka_unit_test_setup_teardown(test_refuses_short_structs, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_refuses_unknown_kind, setup, teardown),
         cmocka_unit_test_setup_teardown(test_runs_abi10_plugin, setup, teardown),
         cmocka_unit_test_setup_teardown(test_plugins_lists_fixtures, setup, teardown),
         cmocka_unit_test_setup_teardown(test_plugins_json_is_valid, setup, teardown),

@@ -157,6 +157,18 @@ static void test_json_writer(void **state)
     hk_sb_free(&j.out);
 }
 
+static void test_status_string(void **state)
+{
+    (void)state;
+    assert_string_equal(hk_status_string(HK_OK), "ok");
+    assert_string_equal(hk_status_string(HK_ERR_INPUT), "bad input");
+    assert_string_equal(hk_status_string(HK_ERR_FAILED), "failed");
+    assert_string_equal(hk_status_string(HK_ERR_CANCELLED), "cancelled");
+    assert_string_equal(hk_status_string(HK_ERR_NOMEM), "out of memory");
+    assert_string_equal(hk_status_string(HK_ERR_INTERNAL), "internal error");
+    assert_string_equal(hk_status_string((hk_status)77), "unknown status");
+}
+
 static void test_body_checks(void **state)
 {
     (void)state;
@@ -201,6 +213,7 @@ int main(void)
         cmocka_unit_test(test_suggest),
         cmocka_unit_test(test_json_writer),
         cmocka_unit_test(test_body_checks),
+        cmocka_unit_test(test_status_string),
     };
     return cmocka_run_group_tests_name("core_units", tests, NULL, NULL);
 }

@@ -48,6 +48,21 @@ typedef enum hk_status {
     HK_STATUS_FORCE32 = 0x7fffffff
 } hk_status;
 
+/* A short English name for a status, for messages: "ok", "bad input", "failed", ... Inline, so
+ * a plugin needs nothing to link (added in 1.1). */
+static inline const char *hk_status_string(hk_status status)
+{
+    switch (status) {
+    case HK_OK: return "ok";
+    case HK_ERR_INPUT: return "bad input";
+    case HK_ERR_FAILED: return "failed";
+    case HK_ERR_CANCELLED: return "cancelled";
+    case HK_ERR_NOMEM: return "out of memory";
+    case HK_ERR_INTERNAL: return "internal error";
+    default: return "unknown status";
+    }
+}
+
 typedef enum hk_log_level {
     HK_LOG_ERROR = 0,
     HK_LOG_WARN = 1,
@@ -355,14 +370,19 @@ typedef struct hk_ext_mesh_reader {
  * Plugin side.
  * ------------------------------------------------------------------------------------------- */
 
+/* The stage kinds, in pipeline order, '|'-separated. "orient" and "colour" were used by 1.0
+ * stages; "pose", "deform" and "render" were added in 1.1. New kinds are appended. */
+#define HK_STAGE_KINDS                                                                         \
+    "source|read|orient|clean|simplify|holefill|colour|skeleton|segment|weights|motion|pose|"  \
+    "deform|export|write|render|metrics"
+
 typedef hk_status (*hk_stage_run_fn)(hk_ctx *ctx, const hk_host *host, hk_body *body);
 
 typedef struct hk_stage {
     uint32_t struct_size;
     uint32_t reserved;
     const char *id;          /* stable id "kind.name", e.g. "simplify.qem" */
-    const char *kind;        /* "source", "read", "clean", "simplify", "holefill", "skeleton",
-                                "segment", "weights", "motion", "export", "write", "metrics" */
+    const char *kind;        /* one of HK_STAGE_KINDS; the host refuses any other */
     const char *version;     /* the stage's own version, "1.0.0" */
     const char *description; /* one line */
     const hk_option_spec *options;
