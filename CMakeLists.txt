@@ -9,7 +9,9 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
 
-option(HANIMKIT_WERROR "Treat warnings as errors" ON)
+# Warnings as errors belong to CI (scripts/test.sh turns them on); a user's build must not fail
+# on a warning a newer compiler adds.
+option(HANIMKIT_WERROR "Treat warnings as errors" OFF)
 option(HANIMKIT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(HANIMKIT_BUILD_TESTS "Build the test suite" ON)
 option(HANIMKIT_BUILD_BENCH "Build the benchmarks" ON)

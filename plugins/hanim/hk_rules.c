@@ -130,7 +130,13 @@ int hk_rules_parse(const char *text, const char *source, hk_rules *out, char *er
                      line, col[0]);
             goto fail;
         }
-        snprintf(r->joint, sizeof r->joint, "%s", col[0]);
+        /* A known joint name fits; copying by length says so to GCC's -Wformat-truncation. */
+        size_t jlen = strlen(col[0]);
+        if (jlen >= sizeof r->joint) {
+            snprintf(err, n, "%s:%d: joint name too long", source, line);
+            goto fail;
+        }
+        memcpy(r->joint, col[0], jlen + 1);
         /* terms "w Name + w Name" */
         char *s = col[1];
         double wsum = 0;

@@ -355,6 +355,7 @@ int hk_segment_planes(const hk_seg_input *in, const hk_planes *planes, hk_seg_re
 static uint32_t *hk_edges(const uint32_t *tris, uint32_t tri_count, uint32_t vertex_count,
                           uint32_t *edge_count)
 {
+    *edge_count = 0; /* also on failure, so callers' counts are never read unset */
     hk_mesh_topo t;
     if (hk_topo_build(&t, vertex_count, tris, tri_count, NULL))
         return NULL;
