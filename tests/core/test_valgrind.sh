@@ -35,6 +35,14 @@ printf 'hanimkit: 1\nstages:\n  - id: test.tet\n    options: {break: index}\n' >
 check 1 "$HOST" --plugin-path "$FX" run "$WORK/bad.yaml" -o "$WORK/bad"
 printf 'hanimkit: 1\nstages:\n  - id: test.tet\n    options: {count: 99}\n' > "$WORK/range.yaml"
 check 1 "$HOST" --plugin-path "$FX" run "$WORK/range.yaml"
+# ABI 1.1 paths: a 1.0 plugin beside poses, and a mesh read through hanimkit.mesh_reader/1.
+printf 'hanimkit: 1\nstages:\n  - id: abi10.tet\n  - id: test.weights\n  - id: test.poses\n    options: {posed: true}\n  - id: abi10.shift\n  - id: test.read_mesh\n    options: {path: "%s", keep: true}\n' \
+    "$WORK/out/prepared.ply" > "$WORK/abi.yaml"
+check 0 "$HOST" --plugin-path "$FX:$FX/../abi10" run "$WORK/abi.yaml" -o "$WORK/abi"
+printf 'garbage\n' > "$WORK/bad.ply"
+printf 'hanimkit: 1\nstages:\n  - id: test.read_mesh\n    options: {path: "%s"}\n' "$WORK/bad.ply" \
+    > "$WORK/badread.yaml"
+check 1 "$HOST" --plugin-path "$FX" run "$WORK/badread.yaml"
 check 2 "$HOST" rnu
-[ $fail -eq 0 ] && echo "valgrind: 8 commands clean"
+[ $fail -eq 0 ] && echo "valgrind: 10 commands clean"
 exit $fail
