@@ -15,6 +15,9 @@
  * minor only appends, so each older minor's size is the offset of the first field added after
  * it. A plugin of minor m must match row m exactly (another size means another layout: compiler,
  * packing or a modified header); the host then reads only the fields row m covers. */
+/* A corrupt count is refused rather than allocated. */
+#define HK_MAX_DECLARED 65536u
+
 typedef struct minor_sizes {
     hk_abi_sizes sizes;
     uint32_t entry, pose, poses; /* pose sizes: 0 before 1.1 */
@@ -118,6 +121,9 @@ char *hk_check_entry(const hk_plugin_entry *e, uint32_t *minor_out)
                           major, minor, e->pose_size, e->poses_size, want->pose, want->poses);
     if (!e->name || !e->stages || e->stage_count == 0)
         return hk_sprintf("entry has no name or no stages");
+    if (e->stage_count > HK_MAX_DECLARED)
+        return hk_sprintf("entry declares %u stages, more than %u", e->stage_count,
+                          HK_MAX_DECLARED);
     if (minor_out)
         *minor_out = minor;
     return NULL;
@@ -195,6 +201,9 @@ static char *normalise(hk_plugin_lib *lib, const hk_plugin_entry *e, uint32_t mi
             return hk_sprintf("stage %u has struct_size %u; an ABI 1.%u hk_stage has %u bytes",
                               i, size, minor, want->sizes.stage);
         memcpy(&lib->stage_copies[i], raw, size < sizeof(hk_stage) ? size : sizeof(hk_stage));
+        if (lib->stage_copies[i].option_count > HK_MAX_DECLARED)
+            return hk_sprintf("stage %u declares %u options, more than %u", i,
+                              lib->stage_copies[i].option_count, HK_MAX_DECLARED);
         nopt += lib->stage_copies[i].option_count;
     }
     lib->option_copies = hk_xcalloc(nopt + 1, sizeof *lib->option_copies);

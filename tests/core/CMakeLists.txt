@@ -3,7 +3,7 @@ set(FX_DIR "${CMAKE_BINARY_DIR}/test-plugins")
 hanimkit_add_plugin(fx_stages SOURCES fixtures/fx_stages.c LIBRARIES m
                     OUTPUT_DIRECTORY "${FX_DIR}/good" NO_INSTALL)
 set(_fx_targets fx_stages)
-foreach(_case IN ITEMS 1 2 3 4 5 6 7)
+foreach(_case IN ITEMS 1 2 3 4 5 6 7 8)
   set(_n fx_broken${_case})
   add_library(${_n} MODULE fixtures/fx_broken.c)
   target_link_libraries(${_n} PRIVATE hanimkit::sdk)

@@ -113,6 +113,10 @@ static void test_refuses_short_structs(void **state)
     HK_ASSERT_CONTAINS(r.err, want);
     assert_null(strstr(r.out, "broken.short"));
     hk_cmd_free(&r);
+    r = hk_run_hostv("--plugin-path", FX_BROKEN "/fx_broken8.so", "plugins", NULL);
+    HK_ASSERT_EXIT(r, 1);
+    HK_ASSERT_CONTAINS(r.err, "fx_broken8.so': entry declares 100000 stages, more than 65536");
+    hk_cmd_free(&r);
 }
 
 static void test_refuses_unknown_kind(void **state)
