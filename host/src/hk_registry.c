@@ -15,9 +15,6 @@
  * minor only appends, so each older minor's size is the offset of the first field added after
  * it. A plugin of minor m must match row m exactly (another size means another layout: compiler,
  * packing or a modified header); the host then reads only the fields row m covers. */
-/* A corrupt count is refused rather than allocated. */
-#define HK_MAX_DECLARED 65536u
-
 typedef struct minor_sizes {
     hk_abi_sizes sizes;
     uint32_t entry, pose, poses; /* pose sizes: 0 before 1.1 */
@@ -35,6 +32,9 @@ static const minor_sizes abi_minor_sizes[HK_ABI_MINOR + 1] = {
     /* 1.1 */
     {HK_ABI_SIZES_CURRENT, sizeof(hk_plugin_entry), sizeof(hk_pose), sizeof(hk_poses)},
 };
+
+/* A corrupt count is refused rather than allocated. */
+#define HK_MAX_DECLARED 65536u
 
 static void free_lib_copies(hk_plugin_lib *lib)
 {
@@ -198,8 +198,8 @@ static char *normalise(hk_plugin_lib *lib, const hk_plugin_entry *e, uint32_t mi
         uint32_t size;
         memcpy(&size, raw, sizeof size);
         if (size < want->sizes.stage || size > stride)
-            return hk_sprintf("stage %u has struct_size %u; an ABI 1.%u hk_stage has %u bytes",
-                              i, size, minor, want->sizes.stage);
+            return hk_sprintf("stage %u has struct_size %u; an ABI %d.%u hk_stage has %u bytes",
+                              i, size, HK_ABI_MAJOR, minor, want->sizes.stage);
         memcpy(&lib->stage_copies[i], raw, size < sizeof(hk_stage) ? size : sizeof(hk_stage));
         if (lib->stage_copies[i].option_count > HK_MAX_DECLARED)
             return hk_sprintf("stage %u declares %u options, more than %u", i,
@@ -219,9 +219,9 @@ static char *normalise(hk_plugin_lib *lib, const hk_plugin_entry *e, uint32_t mi
             uint32_t size;
             memcpy(&size, raw + (size_t)k * ostride, sizeof size);
             if (size < want->sizes.option_spec || size > ostride)
-                return hk_sprintf("stage '%s' option %u has struct_size %u; an ABI 1.%u "
+                return hk_sprintf("stage '%s' option %u has struct_size %u; an ABI %d.%u "
                                   "hk_option_spec has %u bytes",
-                                  s->id ? s->id : "(null)", k, size, minor,
+                                  s->id ? s->id : "(null)", k, size, HK_ABI_MAJOR, minor,
                                   want->sizes.option_spec);
             memcpy(&next[k], raw + (size_t)k * ostride,
                    size < sizeof(hk_option_spec) ? size : sizeof(hk_option_spec));
