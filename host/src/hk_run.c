@@ -614,11 +614,14 @@ static void free_runstate(hk_runstate *rs)
 }
 
 /* When a stage replaced the mesh or skeleton, data tied to the old one no longer fits. */
-static void drop_stale(hk_body *b, const hk_body *before, const hk_plan_stage *ps)
+/* nv/nj: the mesh's vertex and the skeleton's joint count before the stage, which may have
+ * lowered them in place. */
+static void drop_stale(hk_body *b, const hk_body *before, uint32_t nv, uint32_t nj,
+                       const hk_plan_stage *ps)
 {
-    int mesh_changed = b->mesh != before->mesh ||
-                       (b->mesh && before->mesh && b->mesh->vertex_count != before->mesh->vertex_count);
-    int skel_changed = b->skeleton != before->skeleton;
+    int mesh_changed = b->mesh != before->mesh || (b->mesh && b->mesh->vertex_count != nv);
+    int skel_changed = b->skeleton != before->skeleton ||
+                       (b->skeleton && b->skeleton->joint_count != nj);
     if (mesh_changed && b->segmentation && b->segmentation == before->segmentation) {
         hk_diag(HK_LOG_DEBUG, "%s: the mesh changed, dropping the old segmentation",
                 ps->src->label);
@@ -788,6 +791,8 @@ int hk_run_plan(const hk_plan *plan, const hk_run_options *opts, hk_run_result *
         hk_diag(HK_LOG_DEBUG, "running stage '%s' (%s)", ps->src->label, ps->src->id);
         hk_ctx ctx = {&rs, ps, i, sr, NULL, NULL, 0};
         hk_body before = body;
+        uint32_t nv_before = body.mesh ? body.mesh->vertex_count : 0;
+        uint32_t nj_before = body.skeleton ? body.skeleton->joint_count : 0;
         double w0 = hk_now(), c0 = cpu_seconds();
         hk_status st = ps->ref->stage->run(&ctx, &host_services, &body);
         sr->wall_s = hk_now() - w0;
@@ -808,7 +813,7 @@ int hk_run_plan(const hk_plan *plan, const hk_run_options *opts, hk_run_result *
                                         ctx.error ? ctx.error : "the stage gave no reason");
             ok = 0;
         } else {
-            drop_stale(&body, &before, ps);
+            drop_stale(&body, &before, nv_before, nj_before, ps);
             char *bad = check_body_ownership(&rs, &body);
             if (!bad)
                 bad = hk_body_check(&body);

@@ -591,6 +591,17 @@ static void test_poses_kept_and_dropped(void **state)
                           "  - {id: test.tet, label: tet2}\n  - {id: test.census, label: c1}\n"
                           "  - {id: test.weights, label: w2}\n  - {id: test.census, label: c2}\n",
                           "m[\"c1.poses\"]==2 and m[\"c2.poses\"]==-1");
+    /* Counts lowered in place count as a change. */
+    run_and_check_metrics(f,
+                          "hanimkit: 1\nstages:\n" POSES_BASE
+                          "  - id: test.poses\n    options: {posed: true}\n"
+                          "  - id: test.shrink\n  - {id: test.census, label: c1}\n",
+                          "m[\"c1.poses\"]==-1 and m[\"c1.weights\"]==0 and m[\"c1.mesh\"]==1");
+    run_and_check_metrics(f,
+                          "hanimkit: 1\nstages:\n" POSES_BASE "  - id: test.poses\n"
+                          "  - id: test.shrink\n    options: {what: skeleton}\n"
+                          "  - {id: test.census, label: c1}\n",
+                          "m[\"c1.poses\"]==-1 and m[\"c1.weights\"]==0 and m[\"c1.skeleton\"]==1");
     /* The slot has its name wherever slots are listed. */
     hk_cmd_result r = hk_run_hostv("--plugin-path", FX_GOOD, "plugins", "--json", NULL);
     HK_ASSERT_EXIT(r, 0);
