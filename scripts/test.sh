@@ -39,10 +39,25 @@ for c in $CONFIGS; do
     cmake -S . -B "$dir" $flags -DHANIMKIT_WERROR=ON
     cmake --build "$dir" -j"$JOBS"
     echo "=== $c tests"
+    junit="$PWD/$dir/ctest-junit.xml"
+    rm -f "$junit"
     if ! (cd "$dir" && ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 \
           UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-          ctest --output-on-failure -j"$JOBS"); then
+          ctest --output-on-failure -j"$JOBS" --output-junit "$junit"); then
         status=1
+    fi
+    # A test labelled "shared" needs ../shared/data; where that folder exists (CI), such a test
+    # that skipped (exit 77) did not check what it should have: a failure, not a skip.
+    if [ -d ../shared/data ]; then
+        need=$(cd "$dir" && ctest -N -L '^shared$' | sed -n 's/^ *Test *#[0-9]*: *//p')
+        skipped=$(sed -n 's/.*<testcase name="\([^"]*\)".*status="notrun".*/\1/p' "$junit" 2>/dev/null)
+        [ -f "$junit" ] || { echo "test: no $junit from ctest" >&2; status=1; }
+        for t in $skipped; do
+            if printf '%s\n' "$need" | grep -qx "$t"; then
+                echo "test: $t needs ../shared/data, which is present, but it skipped" >&2
+                status=1
+            fi
+        done
     fi
 done
 exit $status

@@ -16,9 +16,15 @@ target_include_directories(hk_testutil PUBLIC testutil)
 target_compile_definitions(hk_testutil PUBLIC ${HK_TEST_DEFS})
 target_link_libraries(hk_testutil PUBLIC PkgConfig::CMOCKA hanimkit::sdk m)
 
-# hk_add_test(NAME SOURCES ... [LIBRARIES ...] [LABELS ...] [DEPENDS targets...] [TIMEOUT s]): one cmocka executable, one ctest.
+# hk_add_test(NAME SOURCES ... [LIBRARIES ...] [LABELS ...] [DEPENDS targets...] [TIMEOUT s]
+#             [SHARED]): one cmocka executable, one ctest. A test that skipped (HK_SKIP) exits
+# 77, shown by ctest as Skipped. SHARED marks a test that needs ../shared/data (label
+# "shared"): scripts/test.sh fails when such a test skipped while ../shared is there.
 function(hk_add_test name)
-  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBRARIES;LABELS;DEPENDS" ${ARGN})
+  cmake_parse_arguments(T "SHARED" "TIMEOUT" "SOURCES;LIBRARIES;LABELS;DEPENDS" ${ARGN})
+  if(T_SHARED)
+    list(APPEND T_LABELS shared)
+  endif()
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE hk_testutil ${T_LIBRARIES})
   # Tests that run the host need it and the plugins built: DEPENDS hanimkit hk_all_plugins.
@@ -29,7 +35,7 @@ function(hk_add_test name)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 600)
   endif()
-  set_tests_properties(${name} PROPERTIES TIMEOUT ${T_TIMEOUT}
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${T_TIMEOUT} SKIP_RETURN_CODE 77
                        ENVIRONMENT "HANIMKIT_PLUGIN_PATH=;CMOCKA_MESSAGE_OUTPUT=stdout")
   if(T_LABELS)
     set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}")

@@ -6,6 +6,8 @@
 #include <stddef.h>
 #include <cmocka.h>
 
+#include "hk_testutil.h"
+
 #include "hk_geom.h"
 #include "hk_mesh_topo.h"
 #include "hk_subdivide.h"
@@ -271,5 +273,5 @@ int main(void)
         cmocka_unit_test(test_affine_invariance),
         cmocka_unit_test(test_bad_input),
     };
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    return hk_test_result(cmocka_run_group_tests(tests, NULL, NULL));
 }

@@ -494,5 +494,5 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_usage_exit_codes, setup, teardown),
         cmocka_unit_test_setup_teardown(test_info_uses_reader, setup, teardown),
     };
-    return cmocka_run_group_tests_name("core_cli", tests, NULL, NULL);
+    return hk_test_result(cmocka_run_group_tests_name("core_cli", tests, NULL, NULL));
 }

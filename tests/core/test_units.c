@@ -200,5 +200,5 @@ int main(void)
         cmocka_unit_test(test_json_writer),
         cmocka_unit_test(test_body_checks),
     };
-    return cmocka_run_group_tests_name("core_units", tests, NULL, NULL);
+    return hk_test_result(cmocka_run_group_tests_name("core_units", tests, NULL, NULL));
 }

@@ -4,5 +4,5 @@ target_link_libraries(hanim_testbody PUBLIC hk_hanim_core hk_common)
 hk_add_test(test_hanim_core SOURCES test_hanim_core.c LIBRARIES hanim_testbody hk_hanim_core
             LABELS hanim TIMEOUT 300)
 # End to end through the host: paper.yaml on the synthetic body and every shared body.
-hk_add_test(test_hanim_cli SOURCES test_hanim_cli.c LIBRARIES hk_common
+hk_add_test(test_hanim_cli SHARED SOURCES test_hanim_cli.c LIBRARIES hk_common
             DEPENDS hanimkit hk_all_plugins LABELS hanim TIMEOUT 1200)

@@ -273,7 +273,7 @@ static void test_shared_bodies(void **state)
     (void)state;
     const char *data = hk_shared_data_dir();
     if (!data)
-        skip();
+        HK_SKIP_NO_SHARED();
     double all_def = 0, all_org = 0;
     print_message("%-24s %8s %8s   %8s %8s\n", "body", "def.mean", "def.max", "orig.mean",
                   "orig.max");
@@ -337,5 +337,5 @@ int main(void)
         cmocka_unit_test(test_synthetic),
         cmocka_unit_test(test_shared_bodies),
     };
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    return hk_test_result(cmocka_run_group_tests(tests, NULL, NULL));
 }

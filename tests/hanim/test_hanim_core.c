@@ -511,5 +511,5 @@ int main(void)
         cmocka_unit_test(test_segment_nearest), cmocka_unit_test(test_weights_and_pose),
         cmocka_unit_test(test_sites),
     };
-    return cmocka_run_group_tests(tests, setup, teardown);
+    return hk_test_result(cmocka_run_group_tests(tests, setup, teardown));
 }

@@ -4,6 +4,8 @@
 #include <stddef.h>
 #include <cmocka.h>
 
+#include "hk_testutil.h"
+
 #include "hf_testmesh.h"
 #include "hk_holefill.h"
 #include "hk_mesh_topo.h"
@@ -679,5 +681,5 @@ int main(void)
         cmocka_unit_test(test_volumetric_watertight),
         cmocka_unit_test(test_harmonic_colour_monotone),
     };
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    return hk_test_result(cmocka_run_group_tests(tests, NULL, NULL));
 }

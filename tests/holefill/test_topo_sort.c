@@ -242,7 +242,7 @@ static void test_scans(void **state)
     (void)state;
     const char *dir = hk_shared_data_dir();
     if (!dir)
-        skip();
+        HK_SKIP_NO_SHARED();
     const char *bodies[] = {"avg_female", "avg_male", "heavy_male"};
     int done = 0;
     for (int i = 0; i < 3; i++) {
@@ -253,7 +253,7 @@ static void test_scans(void **state)
         hk_io_diag dg;
         memset(&dg, 0, sizeof dg);
         if (hk_ply_read_file(path, &po, &im, &dg))
-            continue;
+            fail_msg("%s: cannot be read (%s)", path, dg.err);
         double tr, tn;
         compare_timed(im.m.vertex_count, im.m.triangles, im.m.triangle_count, &tr, &tn);
         print_message("%s scan (%u triangles): hash-map build %.3f s, sort-based %.3f s\n",
@@ -261,8 +261,7 @@ static void test_scans(void **state)
         hk_io_mesh_free(&im);
         done++;
     }
-    if (!done)
-        skip();
+    assert_int_equal(done, 3);
 }
 
 int main(void)
@@ -271,5 +270,5 @@ int main(void)
         cmocka_unit_test(test_random),
         cmocka_unit_test(test_scans),
     };
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    return hk_test_result(cmocka_run_group_tests(tests, NULL, NULL));
 }

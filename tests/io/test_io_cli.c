@@ -150,7 +150,7 @@ static void test_shared_body(void **state)
     (void)state;
     const char *data = hk_shared_data_dir();
     if (!data)
-        skip();
+        HK_SKIP_NO_SHARED();
     char *dir = hk_tmpdir("io_cli_body");
     char *pl = hk_path(dir, "p.yaml");
     assert_int_equal(hk_write_file(pl,
@@ -195,5 +195,5 @@ int main(void)
         cmocka_unit_test(test_pipelines),
         cmocka_unit_test(test_shared_body),
     };
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    return hk_test_result(cmocka_run_group_tests(tests, NULL, NULL));
 }

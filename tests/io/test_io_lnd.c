@@ -160,7 +160,7 @@ static void test_lnd_shared(void **state)
     (void)state;
     const char *data = hk_shared_data_dir();
     if (!data)
-        skip();
+        HK_SKIP_NO_SHARED();
     static const char *const bodies[] = {"avg_female", "avg_male", "heavy_male",
                                          "tall_thin_female", "short_muscular_male",
                                          "armsdown_female_ascii"};
@@ -257,7 +257,7 @@ static void test_tsv_round_trip(void **state)
     (void)state;
     const char *data = hk_shared_data_dir();
     if (!data)
-        skip();
+        HK_SKIP_NO_SHARED();
     char path[1024];
     snprintf(path, sizeof path, "%s/bodies/avg_male/scan.lnd", data);
     hk_io_landmarks l, back;
@@ -299,5 +299,5 @@ int main(void)
         cmocka_unit_test(test_csv),
         cmocka_unit_test(test_tsv_round_trip),
     };
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    return hk_test_result(cmocka_run_group_tests(tests, NULL, NULL));
 }

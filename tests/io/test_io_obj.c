@@ -139,7 +139,7 @@ static void test_shared_obj(void **state)
     (void)state;
     const char *data = hk_shared_data_dir();
     if (!data)
-        skip();
+        HK_SKIP_NO_SHARED();
     char path[1024];
     snprintf(path, sizeof path, "%s/makehuman/body.obj", data);
     hk_io_mesh m;
@@ -163,5 +163,5 @@ int main(void)
         cmocka_unit_test(test_round_trip),
         cmocka_unit_test(test_shared_obj),
     };
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    return hk_test_result(cmocka_run_group_tests(tests, NULL, NULL));
 }

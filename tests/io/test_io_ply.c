@@ -530,7 +530,7 @@ static void test_shared_scans(void **state)
     (void)state;
     const char *data = hk_shared_data_dir();
     if (!data)
-        skip();
+        HK_SKIP_NO_SHARED();
     static const struct {
         const char *body;
         uint32_t v, f;
@@ -588,5 +588,5 @@ int main(void)
         cmocka_unit_test(test_edge_cases),
         cmocka_unit_test(test_shared_scans),
     };
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    return hk_test_result(cmocka_run_group_tests(tests, NULL, NULL));
 }

@@ -6,6 +6,8 @@
 #include <stddef.h>
 #include <cmocka.h>
 
+#include "hk_testutil.h"
+
 #include "hk_metrics.h"
 
 #include <math.h>
@@ -332,5 +334,5 @@ int main(void)
         cmocka_unit_test(test_color_shift),        cmocka_unit_test(test_units),
         cmocka_unit_test(test_angle_histogram),    cmocka_unit_test(test_defects),
     };
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    return hk_test_result(cmocka_run_group_tests(tests, NULL, NULL));
 }

@@ -3,7 +3,7 @@ if(TARGET hk_motion_core)
   hk_add_test(test_bvh SOURCES test_bvh.c LIBRARIES hk_motion_core TIMEOUT 300 LABELS motion)
 endif()
 if(TARGET hk_motion_core)
-  hk_add_test(test_retarget SOURCES test_retarget.c LIBRARIES hk_motion_core TIMEOUT 300
+  hk_add_test(test_retarget SHARED SOURCES test_retarget.c LIBRARIES hk_motion_core TIMEOUT 300
               LABELS motion)
 endif()
 if(TARGET hk_motion_core)
@@ -11,7 +11,7 @@ if(TARGET hk_motion_core)
               LABELS motion)
 endif()
 if(TARGET hk_motion_core AND TARGET hanimkit)
-  hk_add_test(test_motion_cli SOURCES test_motion_cli.c LIBRARIES hk_motion_core
+  hk_add_test(test_motion_cli SHARED SOURCES test_motion_cli.c LIBRARIES hk_motion_core
               DEPENDS hanimkit hk_all_plugins TIMEOUT 600 LABELS motion)
 endif()
 

@@ -253,5 +253,5 @@ int main(void)
         cmocka_unit_test(test_x3d_hanim_motion),
         cmocka_unit_test(test_vrml),
     };
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    return hk_test_result(cmocka_run_group_tests(tests, NULL, NULL));
 }

@@ -266,10 +266,10 @@ static void test_debian_files(void **state)
     (void)state;
     char path[512];
     if (!bvh_path("01_01.bvh", path, sizeof path))
-        skip(); /* apt-get install assimp-testmodels */
+        HK_SKIP("CMU BVH files absent (apt-get install assimp-testmodels)"); /* apt-get install assimp-testmodels */
     for (int i = 0; i < 3; i++) {
         if (!bvh_path(deb_files[i].name, path, sizeof path))
-            skip();
+            HK_SKIP("CMU BVH files absent (apt-get install assimp-testmodels)");
         warn_log w = {0, ""};
         hk_motion_diag d = {{0}, collect_warn, &w};
         hk_motion m;
@@ -319,14 +319,13 @@ static void test_threejs(void **state)
     (void)state;
     char script[1024], path[512];
     if (!threejs_ready(script, sizeof script)) {
-        print_message("node >= 18 or three.js missing (scripts/setup-node.sh): skipped\n");
-        skip();
+        HK_SKIP("node >= 18 or three.js missing (scripts/setup-node.sh)");
     }
     if (!bvh_path("01_01.bvh", path, sizeof path))
-        skip();
+        HK_SKIP("CMU BVH files absent (apt-get install assimp-testmodels)");
     for (int i = 0; i < 3; i++) {
         if (!bvh_path(deb_files[i].name, path, sizeof path))
-            skip();
+            HK_SKIP("CMU BVH files absent (apt-get install assimp-testmodels)");
         hk_motion m;
         hk_motion_diag d = {{0}, NULL, NULL};
         assert_int_equal(hk_bvh_read_file(path, &m, &d), 0);
@@ -423,5 +422,5 @@ int main(void)
         cmocka_unit_test(test_euler),          cmocka_unit_test(test_debian_files),
         cmocka_unit_test(test_threejs),
     };
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    return hk_test_result(cmocka_run_group_tests(tests, NULL, NULL));
 }

@@ -448,7 +448,7 @@ static void test_shared_scans(void **state)
 {
     (void)state;
     if (!hk_shared_data_dir())
-        skip();
+        HK_SKIP_NO_SHARED();
     for (int b = 0; b < 6; b++) {
         char path[1024];
         hk_prep_mesh in, out;
@@ -521,5 +521,5 @@ int main(void)
         cmocka_unit_test(test_bowtie),          cmocka_unit_test(test_orientation),
         cmocka_unit_test(test_bad_input),       cmocka_unit_test(test_shared_scans),
     };
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    return hk_test_result(cmocka_run_group_tests(tests, NULL, NULL));
 }

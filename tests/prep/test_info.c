@@ -44,8 +44,7 @@ static void test_info_shared_scan(void **state)
     (void)state;
     const char *data = hk_shared_data_dir();
     if (!data) {
-        print_message("../shared/data is absent: skipping\n");
-        skip();
+        HK_SKIP_NO_SHARED();
     }
     char path[4096];
     snprintf(path, sizeof path, "%s/bodies/armsdown_female_ascii/scan.ply", data);
@@ -66,5 +65,5 @@ int main(void)
         cmocka_unit_test(test_info_open_box),
         cmocka_unit_test(test_info_shared_scan),
     };
-    return cmocka_run_group_tests_name("info", tests, NULL, NULL);
+    return hk_test_result(cmocka_run_group_tests_name("info", tests, NULL, NULL));
 }

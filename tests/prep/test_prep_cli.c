@@ -86,7 +86,7 @@ static void test_metres(void **state)
 {
     (void)state;
     if (!hk_shared_data_dir())
-        skip();
+        HK_SKIP_NO_SHARED();
     run_body("avg_male", "m");
 }
 
@@ -94,7 +94,7 @@ static void test_millimetres(void **state)
 {
     (void)state;
     if (!hk_shared_data_dir())
-        skip();
+        HK_SKIP_NO_SHARED();
     run_body("armsdown_female_ascii", "mm");
 }
 
@@ -102,7 +102,7 @@ static void test_orient_needs_landmarks(void **state)
 {
     (void)state;
     if (!hk_shared_data_dir())
-        skip();
+        HK_SKIP_NO_SHARED();
     char mesh[1024], arg[1100];
     td_body_path(mesh, sizeof mesh, "avg_female", "scan.ply");
     snprintf(arg, sizeof arg, "mesh=%s", mesh);
@@ -129,5 +129,5 @@ int main(void)
         cmocka_unit_test(test_millimetres),
         cmocka_unit_test(test_orient_needs_landmarks),
     };
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    return hk_test_result(cmocka_run_group_tests(tests, NULL, NULL));
 }

@@ -5,6 +5,8 @@
 #include <stddef.h>
 #include <cmocka.h>
 
+#include "hk_testutil.h"
+
 #include "hk_geom.h"
 #include "hk_mesh_topo.h"
 #include "hk_spatial.h"
@@ -429,5 +431,5 @@ int main(void)
         cmocka_unit_test(test_tri_index),
         cmocka_unit_test(test_u64map),
     };
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    return hk_test_result(cmocka_run_group_tests(tests, NULL, NULL));
 }

@@ -5,6 +5,8 @@
 #include <stddef.h>
 #include <cmocka.h>
 
+#include "hk_testutil.h"
+
 #include "hk_simplify_testutil.h"
 
 static void test_cluster_sphere(void **state)
@@ -53,5 +55,5 @@ static void test_cluster_sphere(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {cmocka_unit_test(test_cluster_sphere)};
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    return hk_test_result(cmocka_run_group_tests(tests, NULL, NULL));
 }

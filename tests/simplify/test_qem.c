@@ -5,6 +5,8 @@
 #include <stddef.h>
 #include <cmocka.h>
 
+#include "hk_testutil.h"
+
 #include "hk_simplify_testutil.h"
 
 #include <stdio.h>
@@ -403,5 +405,5 @@ int main(void)
         cmocka_unit_test_prestate(test_output_in_input_order, (void *)&k_passes),
         cmocka_unit_test_prestate(test_face_weight_small_detail, (void *)&k_passes),
     };
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    return hk_test_result(cmocka_run_group_tests(tests, NULL, NULL));
 }

@@ -28,7 +28,7 @@ static void test_pipeline_on_scan(void **state)
     (void)state;
     const char *shared = hk_shared_data_dir();
     if (!shared)
-        skip();
+        HK_SKIP_NO_SHARED();
     char scan[1024], pipe[1024];
     snprintf(scan, sizeof(scan), "%s/bodies/avg_female/scan.ply", shared);
     snprintf(pipe, sizeof(pipe), "%s/pipelines/simplify.yaml", HK_TEST_SOURCE_DIR);
@@ -73,5 +73,5 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {cmocka_unit_test(test_plugins_listed),
                                        cmocka_unit_test(test_pipeline_on_scan)};
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    return hk_test_result(cmocka_run_group_tests(tests, NULL, NULL));
 }

@@ -6,6 +6,8 @@
 
 #include <cmocka.h>
 
+#include "hk_testutil.h"
+
 #include "hk_isosurface.h"
 #include "mesh_check.h"
 
@@ -131,5 +133,5 @@ int main(void)
         cmocka_unit_test(test_touching_border_and_torus),
         cmocka_unit_test(test_bad_input),
     };
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    return hk_test_result(cmocka_run_group_tests(tests, NULL, NULL));
 }

@@ -6,6 +6,8 @@
 
 #include <cmocka.h>
 
+#include "hk_testutil.h"
+
 #include <stdio.h>
 
 #include "hk_caesar.h"
@@ -270,5 +272,5 @@ int main(void)
         cmocka_unit_test(test_variants),
         cmocka_unit_test(test_bad_parameters),
     };
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    return hk_test_result(cmocka_run_group_tests(tests, NULL, NULL));
 }

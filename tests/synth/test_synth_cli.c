@@ -69,8 +69,7 @@ static void ply_info(const char *buf, size_t size, long *nv, long *nf, double *z
 static void test_run_and_determinism(void **state)
 {
     (void)state;
-    if (!have_writers())
-        skip();
+    assert_true(have_writers());
     char *dir = hk_tmpdir("synth_cli");
     char *pl = hk_path(dir, "p.yaml");
     assert_int_equal(hk_write_file(pl, pipeline), 0);
@@ -135,8 +134,7 @@ static void test_run_and_determinism(void **state)
 static void test_bad_option(void **state)
 {
     (void)state;
-    if (!have_writers())
-        skip();
+    assert_true(have_writers());
     char *dir = hk_tmpdir("synth_cli_bad");
     char *pl = hk_path(dir, "p.yaml");
     assert_int_equal(hk_write_file(pl, pipeline), 0);
@@ -160,5 +158,5 @@ int main(void)
         cmocka_unit_test(test_run_and_determinism),
         cmocka_unit_test(test_bad_option),
     };
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    return hk_test_result(cmocka_run_group_tests(tests, NULL, NULL));
 }

@@ -223,7 +223,38 @@ int hk_file_exists(const char *path)
 const char *hk_shared_data_dir(void)
 {
     static char path[4096];
-    snprintf(path, sizeof path, "%s/data", HK_TEST_SHARED_DIR);
+    /* HANIMKIT_TEST_SHARED points the tests elsewhere (a missing folder shows what skips) */
+    const char *env = getenv("HANIMKIT_TEST_SHARED");
+    snprintf(path, sizeof path, "%s/data", env && *env ? env : HK_TEST_SHARED_DIR);
     struct stat st;
     return stat(path, &st) == 0 && S_ISDIR(st.st_mode) ? path : NULL;
+}
+
+int hk_test_skips;
+
+int hk_test_result(int failed)
+{
+    if (failed)
+        return failed;
+    return hk_test_skips ? 77 : 0;
+}
+
+double hk_shared_body_volume_m3(const char *body)
+{
+    char path[4096], key[256];
+    const char *d = hk_shared_data_dir();
+    if (!d)
+        return -1;
+    snprintf(path, sizeof path, "%s/checks.json", d);
+    char *js = hk_read_file(path, NULL);
+    if (!js)
+        return -1;
+    snprintf(key, sizeof key, "\"folder\": \"bodies/%s\"", body);
+    double v = -1;
+    const char *p = strstr(js, key);
+    const char *q = p ? strstr(p, "\"volume_m3\": ") : NULL;
+    if (q)
+        v = strtod(q + strlen("\"volume_m3\": "), NULL);
+    free(js);
+    return v;
 }

@@ -34,6 +34,23 @@ int hk_file_exists(const char *path);
 /* The shared test data folder (../shared/data), or NULL when it is not there, in which case the
  * caller skips: outside CI a user's checkout has no ../shared. */
 const char *hk_shared_data_dir(void);
+/* The volume of a shared body's closed clean.ply as the data's own checker measured it
+ * (checks.json: "clean" "volume_m3"), or -1. */
+double hk_shared_body_volume_m3(const char *body);
+
+/* Skips the running test and remembers it: cmocka's skip() alone leaves the binary's exit code
+ * 0, so ctest would show Passed for a test that checked nothing. main() returns
+ * hk_test_result(cmocka_run_group_tests(...)), which is 77 (ctest's SKIP_RETURN_CODE, set by
+ * hk_add_test) when a test skipped and none failed. */
+extern int hk_test_skips;
+#define HK_SKIP(why)                                                                       \
+    do {                                                                                   \
+        print_message("SKIPPED: %s\n", (why));                                             \
+        hk_test_skips++;                                                                   \
+        skip();                                                                            \
+    } while (0)
+#define HK_SKIP_NO_SHARED() HK_SKIP("../shared/data is absent")
+int hk_test_result(int failed);
 
 /* Fails the test (with both streams printed) unless the result has the given exit code. */
 #define HK_ASSERT_EXIT(r, code)                                                            \
