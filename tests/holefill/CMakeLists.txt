@@ -6,12 +6,12 @@ if(TARGET hk_holefill_core)
               LIBRARIES hf_testmesh hk_holefill_core hk_common
               TIMEOUT 300 LABELS holefill)
   if(TARGET hanimkit)
-    hk_add_test(test_holefill_cli SOURCES test_holefill_cli.c
+    hk_add_test(test_holefill_cli SHARED SOURCES test_holefill_cli.c LIBRARIES hk_io_core m
                 DEPENDS hanimkit hk_all_plugins TIMEOUT 900 LABELS holefill)
   endif()
 endif()
 # hk_topo_build (sort-based) against the hash-map build it replaced, output for output.
 if(TARGET hk_io_core)
-  hk_add_test(test_holefill_topo_sort SOURCES test_topo_sort.c LIBRARIES hk_io_core hk_common
+  hk_add_test(test_holefill_topo_sort SHARED SOURCES test_topo_sort.c LIBRARIES hk_io_core hk_common
               TIMEOUT 300 LABELS holefill)
 endif()

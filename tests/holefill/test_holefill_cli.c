@@ -5,8 +5,10 @@
 #include <stddef.h>
 #include <cmocka.h>
 
+#include "hk_io.h"
 #include "hk_testutil.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -24,6 +26,32 @@ static double metric(const char *report, const char *name)
     p = strstr(p, "\"value\":");
     assert_non_null(p);
     return strtod(p + strlen("\"value\":"), NULL);
+}
+
+/* Volume in m3 of a closed mesh read back from a PLY (divergence theorem; mm when the mesh
+ * spans more than 100 units). */
+static double ply_volume_m3(const char *path)
+{
+    hk_ply_read_opts po = {0, 0};
+    hk_io_mesh im;
+    hk_io_diag dg;
+    memset(&dg, 0, sizeof dg);
+    if (hk_ply_read_file(path, &po, &im, &dg))
+        fail_msg("%s: %s", path, dg.err);
+    const double *p = im.m.positions;
+    double vol = 0, zmin = p[2], zmax = p[2];
+    for (uint32_t v = 0; v < im.m.vertex_count; v++) {
+        zmin = p[3 * v + 2] < zmin ? p[3 * v + 2] : zmin;
+        zmax = p[3 * v + 2] > zmax ? p[3 * v + 2] : zmax;
+    }
+    for (uint32_t t = 0; t < im.m.triangle_count; t++) {
+        const double *a = p + 3 * im.m.triangles[3 * t], *b = p + 3 * im.m.triangles[3 * t + 1],
+                     *c = p + 3 * im.m.triangles[3 * t + 2];
+        vol += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+                a[2] * (b[0] * c[1] - b[1] * c[0])) / 6.0;
+    }
+    hk_io_mesh_free(&im);
+    return zmax - zmin > 100 ? vol * 1e-9 : vol;
 }
 
 static void test_fill_pipeline_synth(void **state)
@@ -118,7 +146,7 @@ static void test_shared_bodies_closed(void **state)
     (void)state;
     const char *data = hk_shared_data_dir();
     if (!data)
-        skip();
+        HK_SKIP_NO_SHARED();
     const char *bodies[] = {"avg_female",       "avg_male",           "heavy_male",
                             "tall_thin_female", "short_muscular_male", "armsdown_female_ascii"};
     char *dir = hk_tmpdir("holefill_bodies");
@@ -128,8 +156,9 @@ static void test_shared_bodies_closed(void **state)
         char mesh[1024], truth[1024], mi[1100], ti[1100], odir[1024], rep[1100];
         snprintf(mesh, sizeof mesh, "%s/bodies/%s/scan.ply", data, bodies[b]);
         snprintf(truth, sizeof truth, "%s/bodies/%s/clean.ply", data, bodies[b]);
-        if (!hk_file_exists(mesh))
-            continue;
+        /* with ../shared present every body must be there: a missing one is a failure */
+        if (!hk_file_exists(mesh) || !hk_file_exists(truth))
+            fail_msg("%s or %s is missing", mesh, truth);
         snprintf(mi, sizeof mi, "mesh=%s", mesh);
         snprintf(ti, sizeof ti, "truth=%s", truth);
         snprintf(odir, sizeof odir, "%s/%s", dir, bodies[b]);
@@ -145,6 +174,14 @@ static void test_shared_bodies_closed(void **state)
                       bodies[b], metric(js, "holefill.liepa.holes_filled"), rms, mx);
         assert_true(metric(js, "metrics.closed.components") == 1);
         assert_true(rms < 5.0); /* scan noise alone is 0.7 mm */
+        /* the closed result holds the body's volume: checks.json measured the closed truth */
+        char filled[1100];
+        snprintf(filled, sizeof filled, "%s/filled.ply", odir);
+        double vol = ply_volume_m3(filled), known = hk_shared_body_volume_m3(bodies[b]);
+        print_message("%s: volume %.5f m3, clean.ply %.5f m3 (%+.2f%%)\n", bodies[b], vol, known,
+                      100.0 * (vol - known) / known);
+        assert_true(known > 0);
+        assert_true(fabs(vol - known) < 0.01 * known);
         free(js);
         hk_cmd_free(&r);
     }
@@ -159,5 +196,5 @@ int main(void)
         cmocka_unit_test(test_fill_pipeline_fair_curvature),
         cmocka_unit_test(test_shared_bodies_closed),
     };
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    return hk_test_result(cmocka_run_group_tests(tests, NULL, NULL));
 }

@@ -74,11 +74,17 @@ static double now_s(void)
     return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
+static int cmp_double(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
 static void test_bodies(void **state)
 {
     (void)state;
     if (!hk_shared_data_dir())
-        skip();
+        HK_SKIP_NO_SHARED();
     for (int b = 0; b < 6; b++) {
         char path[1024];
         hk_prep_mesh m;
@@ -133,7 +139,29 @@ static void test_bodies(void **state)
         /* centred on the ankles */
         int lma = lm_index(out_lm, "Lt. Lateral Malleolus"), rma = lm_index(out_lm, "Rt. Lateral Malleolus");
         assert_true(fabs(0.5 * (out_lm[lma].point[0] + out_lm[rma].point[0])) < 0.05);
-        /* landmarks sit on the transformed surface: nearest vertex within 5 mm (median) */
+        /* landmarks sit on the transformed surface: nearest vertex within 5 mm (median),
+         * by brute force over the output positions (the stage's own median is not used) */
+        {
+            double dists[73];
+            int nd = 0;
+            for (int i = 0; i < 73; i++) {
+                if (!(out_lm[i].flags & HK_LANDMARK_PRESENT))
+                    continue;
+                double best = INFINITY;
+                for (uint32_t v = 0; v < m.vertex_count; v++) {
+                    double dx = pos[3 * v] - out_lm[i].point[0], dy = pos[3 * v + 1] - out_lm[i].point[1],
+                           dz = pos[3 * v + 2] - out_lm[i].point[2];
+                    best = fmin(best, dx * dx + dy * dy + dz * dz);
+                }
+                dists[nd++] = sqrt(best);
+            }
+            assert_true(nd >= 71);
+            qsort(dists, (size_t)nd, sizeof dists[0], cmp_double);
+            print_message("%-22s landmark to nearest output vertex: median %.2f mm, max %.2f mm\n",
+                          td_bodies[b], dists[nd / 2] * 1e3, dists[nd - 1] * 1e3);
+            assert_true(dists[nd / 2] < 0.005);
+            assert_true(dists[nd - 1] < 0.005);
+        }
 
         /* invariance: arbitrary rotations + translations of the input, same output */
         static const double axes[3][3] = {{1, 2, 3}, {-0.3, 0.1, 1}, {0.7, -1, 0.2}};
@@ -198,7 +226,7 @@ static void test_missing_and_mirrored(void **state)
 {
     (void)state;
     if (!hk_shared_data_dir())
-        skip();
+        HK_SKIP_NO_SHARED();
     char path[1024];
     hk_prep_mesh m;
     hk_landmark lm[73], out_lm[73];
@@ -252,5 +280,5 @@ int main(void)
         cmocka_unit_test(test_bodies),
         cmocka_unit_test(test_missing_and_mirrored),
     };
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    return hk_test_result(cmocka_run_group_tests(tests, NULL, NULL));
 }
