@@ -194,8 +194,8 @@ static void test_resume_after_kill9(void **state)
     snprintf(cmd, sizeof cmd,
              "cd %s && for d in b*; do cmp -s $d/note.txt %s/$d/note.txt 2>/dev/null || "
              "{ [ ! -e $d/note.txt ] && [ ! -e %s/$d/note.txt ]; } || { echo differs $d; exit 1; }; "
-             "done; ! find . -name '*.hk-tmp-*' | grep -q .",
-             ref, out, out);
+             "done; ! find %s -name '.*.hk-tmp-*' | grep .",
+             ref, out, out, out);
     r = hk_run_shell(cmd);
     HK_ASSERT_EXIT(r, 0);
     hk_cmd_free(&r);
@@ -332,8 +332,7 @@ static void test_shared_and_synthetic_bodies(void **state)
     fx *f = *state;
     const char *data = hk_shared_data_dir();
     if (!data) {
-        print_message("../shared/data is absent: skipping\n");
-        skip();
+        HK_SKIP_NO_SHARED();
     }
     static const char *const shared[] = {"avg_female", "avg_male", "heavy_male", "tall_thin_female",
                                          "short_muscular_male", "armsdown_female_ascii"};
@@ -395,5 +394,5 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_experiment, setup, teardown),
         cmocka_unit_test_setup_teardown(test_shared_and_synthetic_bodies, setup, teardown),
     };
-    return cmocka_run_group_tests_name("batch", tests, NULL, NULL);
+    return hk_test_result(cmocka_run_group_tests_name("batch", tests, NULL, NULL));
 }
