@@ -20,7 +20,7 @@ static void test_info(void **state)
     (void)state;
     char path[512];
     if (!bvh_path("01_01.bvh", path, sizeof path))
-        skip();
+        HK_SKIP("CMU BVH files absent (apt-get install assimp-testmodels)");
     hk_cmd_result r = hk_run_hostv("info", path, NULL);
     HK_ASSERT_EXIT(r, 0);
     HK_ASSERT_CONTAINS(r.out, "reader: read.bvh");
@@ -50,7 +50,7 @@ static void test_roundtrip_cli(void **state)
     (void)state;
     char path[512];
     if (!bvh_path("Boxing_Toes.bvh", path, sizeof path))
-        skip();
+        HK_SKIP("CMU BVH files absent (apt-get install assimp-testmodels)");
     char *dir = hk_tmpdir("motion-cli-rt");
     char *yaml = hk_path(dir, "rt.yaml");
     hk_write_file(yaml, "hanimkit: 1\nname: bvh-roundtrip\ndescription: read and write a BVH\n"
@@ -145,23 +145,16 @@ static void pipeline_check(const char *label, const char *source_stages, const c
     assert_int_equal(mo.joint_count, 18);
     assert_int_equal(mo.frame_count, 600);
     assert_string_equal(mo.joints[0].name, "humanoid_root");
-    hk_map map;
-    char err[256];
-    assert_int_equal(hk_map_resolve("cmu", &src, &map, err, sizeof err), 0);
-    hk_retarget_info info;
-    memset(&info, 0, sizeof info);
-    for (uint32_t j = 0; j < mo.joint_count; j++)
-        info.map_index[j] = hk_map_find(&map, &src, mo.joints[j].name);
-    info.frame[0] = info.frame[4] = info.frame[8] = 1;
-    double fmean, fmax;
-    uint32_t bones;
-    assert_int_equal(hk_retarget_bone_angles(&src, &mo, &info, 0, &fmean, &fmax, &bones), 0);
-    print_message("%s: stage metric mean %.4f max %.4f deg; written file (6 decimals) over %u "
-                  "bones: mean %.4f max %.4f deg\n", label, mean, max, bones, fmean, fmax);
-    assert_true(bones >= 10);
+    /* the written skeleton's bones against the mocap's, through the test's own forward
+     * kinematics (not the stage's metric, which shares the retargeter's code) */
+    double fmean = NAN, fmax = NAN;
+    assert_int_equal(test_bone_angles(&src, &mo, 0, &fmean, &fmax, NULL), 0);
+    print_message("%s: stage metric mean %.4f max %.4f deg; written file (6 decimals) over %d "
+                  "bones, test FK: mean %.4f max %.4f deg\n", label, mean, max, TEST_N_BONES,
+                  fmean, fmax);
     assert_true(mean <= 5 && max <= 15);
-    assert_true(fmean <= 5 && fmax <= 15);
-    hk_map_free(&map);
+    /* the retargeter maps rest-aligned bones exactly: what is left is the file's 6 decimals */
+    assert_true(fmean <= 0.01 && fmax <= 0.1);
     hk_motion_free(&src);
     hk_motion_free(&mo);
     free(res);
@@ -183,8 +176,9 @@ static void test_pipeline_synth(void **state)
 {
     (void)state;
     char path[512];
-    if (!bvh_path("01_01.bvh", path, sizeof path) || !have_stage("skeleton.landmarks"))
-        skip();
+    if (!bvh_path("01_01.bvh", path, sizeof path))
+        HK_SKIP("CMU BVH files absent (apt-get install assimp-testmodels)");
+    assert_true(have_stage("skeleton.landmarks"));
     pipeline_check("synth.body", "  - id: synth.body\n    options: {target_triangles: 20000}\n",
                    NULL);
 }
@@ -194,8 +188,11 @@ static void test_pipeline_scan(void **state)
     (void)state;
     char path[512];
     const char *data = hk_shared_data_dir();
-    if (!data || !bvh_path("01_01.bvh", path, sizeof path) || !have_stage("skeleton.landmarks"))
-        skip();
+    if (!data)
+        HK_SKIP_NO_SHARED();
+    if (!bvh_path("01_01.bvh", path, sizeof path))
+        HK_SKIP("CMU BVH files absent (apt-get install assimp-testmodels)");
+    assert_true(have_stage("skeleton.landmarks"));
     char mesh[1024], lnd[1024];
     snprintf(mesh, sizeof mesh, "mesh=%s/bodies/avg_male/scan.ply", data);
     snprintf(lnd, sizeof lnd, "landmarks=%s/bodies/avg_male/scan.lnd", data);
@@ -212,5 +209,5 @@ int main(void)
         cmocka_unit_test(test_roundtrip_cli),  cmocka_unit_test(test_pipeline_synth),
         cmocka_unit_test(test_pipeline_scan),
     };
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    return hk_test_result(cmocka_run_group_tests(tests, NULL, NULL));
 }

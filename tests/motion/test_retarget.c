@@ -1,6 +1,7 @@
 /* motion.retarget core (plugins/motion/hk_retarget.c, hk_map.c): CMU 01_01 onto the H-Anim
  * default skeleton and onto every shared body's reference skeleton; bone directions of the
- * animated H-Anim skeleton against the mocap's, computed here by forward kinematics of both. */
+ * animated H-Anim skeleton against the mocap's, computed by the test's own forward kinematics of
+ * both (motion_testdata.h test_fk). */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -16,75 +17,30 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* The bones the test scores: limbs and spine, by H-Anim name (parent -> child). */
-static const char *const scored[][2] = {
-    {"l_hip", "l_knee"},           {"l_knee", "l_talocrural"},
-    {"l_talocrural", "l_metatarsophalangeal_2"},
-    {"r_hip", "r_knee"},           {"r_knee", "r_talocrural"},
-    {"r_talocrural", "r_metatarsophalangeal_2"},
-    {"l_shoulder", "l_elbow"},     {"l_elbow", "l_radiocarpal"},
-    {"r_shoulder", "r_elbow"},     {"r_elbow", "r_radiocarpal"},
-    {"vl5", "skullbase"},
-};
-#define N_SCORED (sizeof scored / sizeof scored[0])
-
-static int joint_index(const hk_motion *m, const char *name)
-{
-    for (uint32_t j = 0; j < m->joint_count; j++)
-        if (!strcmp(m->joints[j].name, name))
-            return (int)j;
-    return -1;
-}
-
 typedef struct angle_stats {
     double mean, max;
-    double bone_mean[N_SCORED];
+    double bone_mean[TEST_N_BONES];
 } angle_stats;
 
 /* CMU bones are in a +Y up, facing +Z frame like H-Anim's, so no frame change is applied: the
- * test checks that the retargeter found the identity too. */
-static void score(const hk_motion *src, const hk_motion *out, const char *const (*cmu)[2],
-                  angle_stats *st)
+ * test checks that the retargeter found the identity too. Both skeletons go through the test's
+ * own forward kinematics (test_fk), not the motion core's. */
+static void score(const hk_motion *src, const hk_motion *out, angle_stats *st)
 {
-    double *mq = malloc(7 * sizeof(double) * src->joint_count);
-    double *hq = malloc(7 * sizeof(double) * out->joint_count);
-    double *mp = mq + 4 * src->joint_count, *hp = hq + 4 * out->joint_count;
-    double sum = 0, bsum[N_SCORED] = {0};
-    st->max = 0;
-    for (uint32_t f = 0; f < out->frame_count; f++) {
-        hk_motion_fk(src, f, mq, mp, NULL);
-        hk_motion_fk(out, f, hq, hp, NULL);
-        for (size_t b = 0; b < N_SCORED; b++) {
-            int ha = joint_index(out, scored[b][0]), hb = joint_index(out, scored[b][1]);
-            int ma = joint_index(src, cmu[b][0]), mb = joint_index(src, cmu[b][1]);
-            assert_true(ha >= 0 && hb >= 0 && ma >= 0 && mb >= 0);
-            double dh[3], dm[3];
-            for (int k = 0; k < 3; k++) {
-                dh[k] = hp[3 * hb + k] - hp[3 * ha + k];
-                dm[k] = mp[3 * mb + k] - mp[3 * ma + k];
-            }
-            double c = (dh[0] * dm[0] + dh[1] * dm[1] + dh[2] * dm[2]) /
-                       (sqrt(dh[0] * dh[0] + dh[1] * dh[1] + dh[2] * dh[2]) *
-                        sqrt(dm[0] * dm[0] + dm[1] * dm[1] + dm[2] * dm[2]));
-            double a = acos(fmax(-1, fmin(1, c))) * 180 / M_PI;
-            sum += a;
-            bsum[b] += a;
-            st->max = fmax(st->max, a);
-        }
+    /* the test's kinematics agree with the core's on the mocap itself, so an angle error
+     * below is the retargeter's, not the oracle's */
+    double *q = malloc(7 * sizeof(double) * src->joint_count), *p = q + 4 * src->joint_count;
+    double *tp = malloc(3 * sizeof(double) * src->joint_count);
+    for (uint32_t f = 0; f < src->frame_count; f += 97) {
+        hk_motion_fk(src, f, q, p, NULL);
+        test_fk(src, f, tp);
+        for (uint32_t k = 0; k < 3 * src->joint_count; k++)
+            assert_true(fabs(p[k] - tp[k]) < 1e-9 * (1 + fabs(p[k])));
     }
-    st->mean = sum / (N_SCORED * (double)out->frame_count);
-    for (size_t b = 0; b < N_SCORED; b++)
-        st->bone_mean[b] = bsum[b] / out->frame_count;
-    free(mq);
-    free(hq);
+    free(q);
+    free(tp);
+    assert_int_equal(test_bone_angles(src, out, 0, &st->mean, &st->max, st->bone_mean), 0);
 }
-
-static const char *const cmu_bones[N_SCORED][2] = {
-    {"LeftUpLeg", "LeftLeg"},   {"LeftLeg", "LeftFoot"},       {"LeftFoot", "LeftToeBase"},
-    {"RightUpLeg", "RightLeg"}, {"RightLeg", "RightFoot"},     {"RightFoot", "RightToeBase"},
-    {"LeftArm", "LeftForeArm"}, {"LeftForeArm", "LeftHand"},   {"RightArm", "RightForeArm"},
-    {"RightForeArm", "RightHand"}, {"Spine", "Head"},
-};
 
 static int load_cmu(hk_motion *m)
 {
@@ -136,15 +92,16 @@ static void retarget_and_score(const hk_motion *src, const hk_joint *joints, uin
     assert_true(info.scale > 0.04 && info.scale < 0.08);
 
     angle_stats st;
-    score(src, &out, cmu_bones, &st);
+    score(src, &out, &st);
     double mean2, max2;
     uint32_t bones;
     assert_int_equal(hk_retarget_bone_angles(src, &out, &info, 0, &mean2, &max2, &bones), 0);
     print_message("%-22s scale %.5f, bone angles over %u frames: mean %.4f deg, max %.4f deg "
                   "(stage metric over %u bones: mean %.4f, max %.4f)\n", label, info.scale,
                   out.frame_count, st.mean, st.max, bones, mean2, max2);
-    assert_true(st.mean <= 5.0);
-    assert_true(st.max <= 15.0);
+    /* rest-aligned bones are carried exactly: only rounding is left */
+    assert_true(st.mean <= 1e-3);
+    assert_true(st.max <= 1e-2);
     /* the feet stay on the ground: the lowest foot joint over the clip is at its rest height */
     double *q = malloc(7 * sizeof(double) * nj), *pp = q + 4 * nj;
     double lowest = 1e9, rest_lowest = 1e9;
@@ -173,7 +130,7 @@ static void test_cmu_default_skeleton(void **state)
     (void)state;
     hk_motion m;
     if (load_cmu(&m))
-        skip();
+        HK_SKIP("CMU BVH files absent (apt-get install assimp-testmodels)");
     hk_joint j[18];
     loa1_skeleton(j, NULL);
     retarget_and_score(&m, j, 18, "H-Anim default", NULL, NULL);
@@ -185,10 +142,10 @@ static void test_cmu_shared_bodies(void **state)
     (void)state;
     const char *data = hk_shared_data_dir();
     if (!data)
-        skip();
+        HK_SKIP_NO_SHARED();
     hk_motion m;
     if (load_cmu(&m))
-        skip();
+        HK_SKIP("CMU BVH files absent (apt-get install assimp-testmodels)");
     static const char *const bodies[] = {"avg_female", "avg_male", "heavy_male",
                                          "tall_thin_female", "short_muscular_male",
                                          "armsdown_female_ascii"};
@@ -249,7 +206,7 @@ static void test_zup_tpose(void **state)
         fail();
     }
     /* frame 1: left arm down 70 degrees: rotate about the mocap's forward axis (-Y) */
-    int la = joint_index(&m, "LeftArm");
+    int la = test_joint(&m, "LeftArm");
     assert_true(la > 0);
     /* channels Z Y X: a Y rotation of +70 deg turns +X towards +Z... we want -Z (down), so -70
      * about Y turns +X to (cos, 0, sin(70))? Rotation about +Y by t: x -> (cos t, 0, -sin t). */
@@ -303,7 +260,7 @@ static void test_time_options(void **state)
     (void)state;
     hk_motion m;
     if (load_cmu(&m))
-        skip();
+        HK_SKIP("CMU BVH files absent (apt-get install assimp-testmodels)");
     hk_map map;
     char err[512];
     assert_int_equal(hk_map_resolve("auto", &m, &map, err, sizeof err), 0);
@@ -434,5 +391,5 @@ int main(void)
         cmocka_unit_test(test_cmu_shared_bodies),
         cmocka_unit_test(test_time_options),
     };
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    return hk_test_result(cmocka_run_group_tests(tests, NULL, NULL));
 }
