@@ -192,7 +192,9 @@ typedef struct hk_plan_request {
     int check_paths; /* PATH options must exist */
 } hk_plan_request;
 
-/* Resolves a pipeline. On error returns 1 (bad pipeline / input) or 2 (usage) and sets *err. */
+/* Resolves a pipeline. On error returns 1 and sets *err to one line naming the option or input:
+ * a bad --set value, an unknown -i name or a missing input is bad input like a bad value in the
+ * file, not a malformed command line. */
 int hk_plan_build(hk_plan *plan, const hk_pipeline *pl, const hk_registry *reg,
                   const hk_plan_request *req, char **err);
 void hk_plan_free(hk_plan *plan);

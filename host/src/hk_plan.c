@@ -272,7 +272,7 @@ int hk_plan_build(hk_plan *plan, const hk_pipeline *pl, const hk_registry *reg,
                                   pl->input_count ? list.s : "(none)");
             free(names);
             hk_sb_free(&list);
-            return 2;
+            return 1;
         }
         free(plan->inputs[i].value);
         plan->inputs[i].value = hk_strdup(req->inputs[k].value);
@@ -283,7 +283,7 @@ int hk_plan_build(hk_plan *plan, const hk_pipeline *pl, const hk_registry *reg,
                               pl->inputs[i].name, pl->inputs[i].help ? " (" : "",
                               pl->inputs[i].help ? pl->inputs[i].help : "",
                               pl->inputs[i].help ? ")" : "", pl->inputs[i].name);
-            return 2;
+            return 1;
         }
 
     /* Stages: ids, conditions, option names and values. */
@@ -360,7 +360,7 @@ int hk_plan_build(hk_plan *plan, const hk_pipeline *pl, const hk_registry *reg,
                                   req->sets[k].key, stage_part);
             free(stage_part);
             free(labels);
-            return 2;
+            return 1;
         }
         hk_plan_stage *ps = &plan->stages[si];
         const hk_stage *sd = ps->ref->stage;
@@ -377,7 +377,7 @@ int hk_plan_build(hk_plan *plan, const hk_pipeline *pl, const hk_registry *reg,
                                   req->sets[k].key, ps->src->label, opt, s)
                      : hk_sprintf("--set %s: stage '%s' has no option '%s'", req->sets[k].key,
                                   ps->src->label, opt);
-            return 2;
+            return 1;
         }
         free(ps->options[j].value);
         ps->options[j].value = hk_strdup(req->sets[k].value);
@@ -418,7 +418,7 @@ int hk_plan_build(hk_plan *plan, const hk_pipeline *pl, const hk_registry *reg,
                                   why);
                 free(why);
                 free(where);
-                return po->is_set == 2 ? 2 : 1;
+                return 1;
             }
             free(po->value);
             po->value = subst;
@@ -439,7 +439,7 @@ int hk_plan_build(hk_plan *plan, const hk_pipeline *pl, const hk_registry *reg,
                                   bad);
                 free(bad);
                 free(where);
-                return po->is_set == 2 ? 2 : 1;
+                return 1;
             }
             if (ps->active && req->check_paths && sp->type == HK_OPT_PATH) {
                 struct stat sb;

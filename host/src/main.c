@@ -289,8 +289,6 @@ static int cmd_run_or_validate(cli *c, int argc, char **argv, int validate_only)
     if (rc != 0) {
         hk_diag(HK_LOG_ERROR, "%s", err);
         free(err);
-        if (rc == EXIT_USAGE)
-            fputs(usage, stderr);
     } else if (validate_only) {
         size_t active = 0;
         for (size_t i = 0; i < plan.stage_count; i++)

@@ -298,19 +298,23 @@ static void test_set_and_inputs(void **state)
     HK_ASSERT_CONTAINS(r.err, "cannot read '/nonexistent/body.tet'");
     hk_cmd_free(&r);
     r = hk_run_hostv("--plugin-path", FX_GOOD, "run", pl, "-i", "mseh=x.tet", NULL);
-    HK_ASSERT_EXIT(r, 2);
+    HK_ASSERT_EXIT(r, 1);
+    assert_null(strstr(r.err, "usage:"));
     HK_ASSERT_CONTAINS(r.err, "no input 'mseh' (did you mean 'mesh'?)");
     hk_cmd_free(&r);
     r = hk_run_hostv("--plugin-path", FX_GOOD, "run", pl, "--set", "test.wirte.text=x", NULL);
-    HK_ASSERT_EXIT(r, 2);
+    HK_ASSERT_EXIT(r, 1);
+    assert_null(strstr(r.err, "usage:"));
     HK_ASSERT_CONTAINS(r.err, "no stage 'test.wirte' in the pipeline (did you mean 'test.write'?)");
     hk_cmd_free(&r);
     r = hk_run_hostv("--plugin-path", FX_GOOD, "run", pl, "--set", "test.tet.scale=-1", NULL);
-    HK_ASSERT_EXIT(r, 2);
+    HK_ASSERT_EXIT(r, 1);
+    assert_null(strstr(r.err, "usage:"));
     HK_ASSERT_CONTAINS(r.err, "--set test.tet.scale: stage 'test.tet' option 'scale'");
     hk_cmd_free(&r);
     r = hk_run_hostv("--plugin-path", FX_GOOD, "run", pl, "--set", "novalue", NULL);
     HK_ASSERT_EXIT(r, 2);
+    HK_ASSERT_CONTAINS(r.err, "usage:");
     hk_cmd_free(&r);
     /* With the input given, the reader runs instead of the source. */
     char *tet = hk_path(f->dir, "body.tet");

@@ -102,7 +102,10 @@ static void test_fill_pipeline_fair_curvature(void **state)
     hk_cmd_free(&r);
     /* a misspelt value is refused, so the option really is parsed as a bool */
     r = hk_run_hostv("run", pipe, "-o", dir, "--set", "holefill.liepa.fair_curvature=maybe", NULL);
-    assert_int_not_equal(r.exit_code, 0);
+    HK_ASSERT_EXIT(r, 1);
+    assert_string_equal(r.err, "hanimkit: error: --set holefill.liepa.fair_curvature: stage "
+                               "'holefill.liepa' option 'fair_curvature': 'maybe' is not a "
+                               "boolean; expected true or false\n");
     hk_cmd_free(&r);
     /* fair_areas: mixed reaches the core and still closes; an unknown choice is refused */
     r = hk_run_hostv("run", pipe, "-o", dir, "--report", rep, "--set",
@@ -111,7 +114,10 @@ static void test_fill_pipeline_fair_curvature(void **state)
     HK_ASSERT_EXIT(r, 0);
     hk_cmd_free(&r);
     r = hk_run_hostv("run", pipe, "-o", dir, "--set", "holefill.liepa.fair_areas=voronoi", NULL);
-    assert_int_not_equal(r.exit_code, 0);
+    HK_ASSERT_EXIT(r, 1);
+    assert_string_equal(r.err, "hanimkit: error: --set holefill.liepa.fair_areas: stage "
+                               "'holefill.liepa' option 'fair_areas': 'voronoi' is not one of "
+                               "barycentric|mixed\n");
     hk_cmd_free(&r);
     free(rep);
     hk_tmpdir_remove(dir);

@@ -98,7 +98,10 @@ static void test_measure_spheres(void **state)
 
     /* Bad option value: rejected before anything runs. */
     r = hk_run_hostv("measure", a, b, "--set", "measure.units=inch", NULL);
-    assert_int_not_equal(r.exit_code, 0);
+    HK_ASSERT_EXIT(r, 1);
+    HK_ASSERT_CONTAINS(r.err, "--set measure.units: stage 'measure' option 'units': 'inch' is "
+                              "not one of ");
+    assert_null(strstr(r.err, "usage:"));
     hk_cmd_free(&r);
     free(a);
     free(b);

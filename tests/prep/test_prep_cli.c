@@ -115,8 +115,11 @@ static void test_orient_needs_landmarks(void **state)
                                          "  - id: orient.landmarks\n"),
                      0);
     hk_cmd_result r = hk_run_hostv("run", yaml, "-i", arg, NULL);
-    assert_int_not_equal(r.exit_code, 0);
-    HK_ASSERT_CONTAINS(r.err, "orient.landmarks");
+    HK_ASSERT_EXIT(r, 1);
+    char want[2048];
+    snprintf(want, sizeof want, "hanimkit: error: %s:9:9: stage 'orient.landmarks' needs "
+             "landmarks, but no earlier stage provides it\n", yaml);
+    assert_string_equal(r.err, want);
     hk_cmd_free(&r);
     free(yaml);
     hk_tmpdir_remove(dir);

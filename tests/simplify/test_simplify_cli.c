@@ -64,7 +64,9 @@ static void test_pipeline_on_scan(void **state)
 
     /* Bad option value: a clear error and exit 1. */
     r = hk_run_hostv("run", pipe, "-i", in_arg, "-o", dir, "--set", "simplify.qem.ratio=2", NULL);
-    assert_int_not_equal(r.exit_code, 0);
+    HK_ASSERT_EXIT(r, 1);
+    assert_string_equal(r.err, "hanimkit: error: --set simplify.qem.ratio: stage 'simplify.qem' "
+                               "option 'ratio': 2 is out of range; expected 0 to 1\n");
     hk_cmd_free(&r);
     hk_tmpdir_remove(dir);
 }
