@@ -607,6 +607,49 @@ static void drop_stale(hk_body *b, const hk_body *before, const hk_plan_stage *p
     }
 }
 
+/* A mesh with fewer than 4 vertices or 4 triangles encloses nothing and no later stage can
+ * use it: a reader, cleaner or simplifier that ends there failed, whatever it returned. */
+#define HK_MIN_MESH_ELEMENTS 4u
+
+/* Triangles of non-zero area, counted up to limit (the scan stops there). */
+static uint32_t count_proper_triangles(const hk_mesh *m, uint32_t limit)
+{
+    uint32_t n = 0;
+    for (uint32_t t = 0; t < m->triangle_count && n < limit; t++) {
+        const double *a = m->positions + 3 * (size_t)m->triangles[3 * (size_t)t];
+        const double *b = m->positions + 3 * (size_t)m->triangles[3 * (size_t)t + 1];
+        const double *c = m->positions + 3 * (size_t)m->triangles[3 * (size_t)t + 2];
+        double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+        double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+        double x = u[1] * v[2] - u[2] * v[1], y = u[2] * v[0] - u[0] * v[2],
+               z = u[0] * v[1] - u[1] * v[0];
+        n += x != 0 || y != 0 || z != 0;
+    }
+    return n;
+}
+
+static char *check_not_empty(const hk_body *b)
+{
+    const hk_mesh *m[2] = {b->mesh, b->reference};
+    const char *what[2] = {"mesh", "reference mesh"};
+    for (int k = 0; k < 2; k++) {
+        if (!m[k])
+            continue;
+        if (m[k]->vertex_count < HK_MIN_MESH_ELEMENTS ||
+            m[k]->triangle_count < HK_MIN_MESH_ELEMENTS)
+            return hk_sprintf("left an empty %s (%u vertices, %u triangles; at least %u of each "
+                              "expected)",
+                              what[k], m[k]->vertex_count, m[k]->triangle_count,
+                              HK_MIN_MESH_ELEMENTS);
+        uint32_t proper = count_proper_triangles(m[k], HK_MIN_MESH_ELEMENTS);
+        if (proper < HK_MIN_MESH_ELEMENTS)
+            return hk_sprintf("left a %s with no surface: %u of its %u triangles have a "
+                              "non-zero area (at least %u expected)",
+                              what[k], proper, m[k]->triangle_count, HK_MIN_MESH_ELEMENTS);
+    }
+    return NULL;
+}
+
 int hk_run_plan(const hk_plan *plan, const hk_run_options *opts, hk_run_result *res)
 {
     memset(res, 0, sizeof *res);
@@ -658,6 +701,11 @@ int hk_run_plan(const hk_plan *plan, const hk_run_options *opts, hk_run_result *
                 bad = hk_body_check(&body);
             if (bad) {
                 res->error = hk_sprintf("stage '%s' wrote invalid data: %s", ps->src->label, bad);
+                free(bad);
+                ok = 0;
+            }
+            if (ok && (bad = check_not_empty(&body))) {
+                res->error = hk_sprintf("stage '%s' %s", ps->src->label, bad);
                 free(bad);
                 ok = 0;
             }

@@ -125,12 +125,78 @@ static void test_orient_needs_landmarks(void **state)
     hk_tmpdir_remove(dir);
 }
 
+/* An ASCII PLY of a small octahedron-like fan: 6 vertices, 8 triangles, spread by size. */
+static void write_octa(const char *path, double size)
+{
+    char text[2048];
+    double a = size;
+    snprintf(text, sizeof text,
+             "ply\nformat ascii 1.0\nelement vertex 6\nproperty double x\nproperty double y\n"
+             "property double z\nelement face 8\nproperty list uchar int vertex_indices\n"
+             "end_header\n%g 0 0\n%g 0 0\n0 %g 0\n0 %g 0\n0 0 %g\n0 0 %g\n"
+             "3 0 2 4\n3 2 1 4\n3 1 3 4\n3 3 0 4\n3 2 0 5\n3 1 2 5\n3 3 1 5\n3 0 3 5\n",
+             a, -a, a, -a, a, -a);
+    assert_int_equal(hk_write_file(path, text), 0);
+}
+
+/* A stage that leaves nothing fails, naming itself, and the earlier output stays. */
+static void test_empty_after_stage(void **state)
+{
+    (void)state;
+    char *dir = hk_tmpdir("prep_cli_empty");
+    char *yaml = hk_path(dir, "c.yaml"), *ply = hk_path(dir, "o.ply");
+    char *out = hk_path(dir, "out"), *res = hk_path(out, "cleaned.ply");
+    write_octa(ply, 1.0);
+    assert_int_equal(hk_write_file(yaml, "hanimkit: 1\nname: c\ndescription: clean\n"
+                                         "inputs:\n  mesh: {required: true, help: m}\n"
+                                         "outputs:\n  mesh: cleaned.ply\n"
+                                         "stages:\n  - id: read.ply\n"
+                                         "    options: {path: \"${input.mesh}\"}\n"
+                                         "  - id: clean.mesh\n  - id: write.ply\n"
+                                         "    options: {path: \"${output.mesh}\"}\n"),
+                     0);
+    char arg[1100];
+    snprintf(arg, sizeof arg, "mesh=%s", ply);
+    hk_cmd_result r = hk_run_hostv("run", yaml, "-i", arg, "-o", out, NULL);
+    HK_ASSERT_EXIT(r, 0);
+    hk_cmd_free(&r);
+    size_t n0 = 0;
+    char *good = hk_read_file(res, &n0);
+    assert_non_null(good);
+    /* a merge tolerance of the whole bounding box merges every vertex into one */
+    r = hk_run_hostv("run", yaml, "-i", arg, "-o", out, "--set", "clean.mesh.merge_tolerance=1",
+                     NULL);
+    HK_ASSERT_EXIT(r, 1);
+    HK_ASSERT_CONTAINS(r.err, "hanimkit: error: stage 'clean.mesh' left an empty mesh (0 "
+                              "vertices, 0 triangles; at least 4 of each expected)\n");
+    hk_cmd_free(&r);
+    size_t n1 = 0;
+    char *after = hk_read_file(res, &n1);
+    assert_non_null(after);
+    assert_true(n0 == n1 && memcmp(good, after, n0) == 0);
+    free(good);
+    free(after);
+    /* every triangle of zero area: the reader's mesh has no surface */
+    write_octa(ply, 0.0);
+    r = hk_run_hostv("run", yaml, "-i", arg, "-o", out, NULL);
+    HK_ASSERT_EXIT(r, 1);
+    HK_ASSERT_CONTAINS(r.err, "hanimkit: error: stage 'read.ply' left a mesh with no surface: 0 "
+                              "of its 8 triangles have a non-zero area (at least 4 expected)\n");
+    hk_cmd_free(&r);
+    free(yaml);
+    free(ply);
+    free(res);
+    free(out);
+    hk_tmpdir_remove(dir);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_metres),
         cmocka_unit_test(test_millimetres),
         cmocka_unit_test(test_orient_needs_landmarks),
+        cmocka_unit_test(test_empty_after_stage),
     };
     return hk_test_result(cmocka_run_group_tests(tests, NULL, NULL));
 }
