@@ -199,6 +199,19 @@ hk_status hk_orient_compute(const hk_landmark *lm, uint32_t count, const double 
         r->alt_median_distance = mm ? dm : dmm;
     } else {
         r->mesh_units_mm = p->units == HK_UNITS_MM;
+        /* the caller checks mesh and landmarks agree whatever the units */
+        hk_point_index *ix = hk_point_index_build(pos, nv);
+        double *buf = malloc(((size_t)count + 1) * sizeof *buf);
+        if (!ix || !buf) {
+            hk_point_index_free(ix);
+            free(buf);
+            hk_errf(err, errlen, "out of memory indexing %u vertices", nv);
+            return HK_ERR_NOMEM;
+        }
+        r->median_landmark_distance = hk_median_distance(&s, ix, r->mesh_units_mm ? 0.001 : 1.0, buf);
+        r->alt_median_distance = NAN;
+        hk_point_index_free(ix);
+        free(buf);
     }
     r->mesh_scale = r->mesh_units_mm ? 0.001 : 1.0;
 

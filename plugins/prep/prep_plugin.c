@@ -106,6 +106,9 @@ static const hk_option_spec hk_orient_opts[] = {
                    "the mesh's units; auto finds the scale that puts the landmarks on the mesh"),
     HK_OPTION_ENUM("floor", "mesh", "mesh|landmarks",
                    "y = 0 at the lowest mesh point around the feet, or the lowest foot landmark"),
+    HK_OPTION_DOUBLE("max_landmark_distance_mm", "10", 0, 1e6,
+                     "fail when the landmarks lie farther than this (median, mm) from the mesh; "
+                     "0 accepts any distance"),
 };
 
 static void hk_fmt_matrix(char *buf, size_t n, const double m[16])
@@ -153,7 +156,17 @@ static hk_status hk_orient_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
                   "orient: metadata says the mesh is in %s but the landmarks fit it in %s "
                   "(median distance %.2f mm against %.2f mm); using %s",
                   mu, found, r.median_landmark_distance * 1e3, r.alt_median_distance * 1e3, found);
-    if (p.units == HK_UNITS_AUTO && r.median_landmark_distance > 0.01)
+    /* Landmarks from another scan, or a mesh flipped against its landmarks, orient the body
+     * wrongly without any other sign: a disagreement is an error unless the user accepts it. */
+    double tol_mm = host->opt_double(ctx, "max_landmark_distance_mm");
+    if (tol_mm > 0 && !(r.median_landmark_distance * 1e3 <= tol_mm))
+        HK_FAIL(host, ctx, HK_ERR_INPUT,
+                "orient.landmarks: the landmarks lie %.1f mm (median) from the mesh, more than "
+                "max_landmark_distance_mm = %g: mesh and landmarks disagree (another scan's "
+                "landmarks, or the mesh turned or mirrored?); set max_landmark_distance_mm=0 "
+                "to accept it",
+                r.median_landmark_distance * 1e3, tol_mm);
+    if (r.median_landmark_distance > 0.01)
         host->log(ctx, HK_LOG_WARN,
                   "orient: the landmarks lie %.1f mm (median) from the mesh: are they from this "
                   "scan?", r.median_landmark_distance * 1e3);
@@ -194,8 +207,7 @@ static hk_status hk_orient_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     host->meta_set(ctx, "frame", "hanim");
 
     host->metric(ctx, "mesh_scale", r.mesh_scale, "m per unit");
-    if (p.units == HK_UNITS_AUTO)
-        host->metric(ctx, "landmark_distance_median_mm", r.median_landmark_distance * 1e3, "mm");
+    host->metric(ctx, "landmark_distance_median_mm", r.median_landmark_distance * 1e3, "mm");
     host->metric(ctx, "left_pairs", r.left_pairs, "pairs");
     host->metric(ctx, "front_votes_agree", r.front_votes_agree, "votes");
     host->metric(ctx, "left_tilt_deg", r.tilt_deg, "deg");

@@ -125,6 +125,63 @@ static void test_orient_needs_landmarks(void **state)
     hk_tmpdir_remove(dir);
 }
 
+/* The mesh turned upside down (180 degrees about x) under upright landmarks: the landmarks then
+ * lie far from the surface, which is an error unless max_landmark_distance_mm=0 accepts it. */
+static void test_mesh_landmark_mismatch(void **state)
+{
+    (void)state;
+    if (!hk_shared_data_dir())
+        HK_SKIP_NO_SHARED();
+    char mesh[1024], lnd[1024];
+    td_body_path(mesh, sizeof mesh, "avg_female", "clean.ply");
+    td_body_path(lnd, sizeof lnd, "avg_female", "scan.lnd");
+    hk_prep_mesh m;
+    assert_int_equal(td_load_ply(mesh, &m), 0);
+    char *dir = hk_tmpdir("prep_cli_flip");
+    char *yaml = hk_path(dir, "p.yaml"), *out = hk_path(dir, "out"), *flip = hk_path(dir, "f.ply");
+    FILE *f = fopen(flip, "wb");
+    assert_non_null(f);
+    fprintf(f, "ply\nformat binary_little_endian 1.0\nelement vertex %u\nproperty double x\n"
+               "property double y\nproperty double z\nelement face %u\n"
+               "property list uchar uint vertex_indices\nend_header\n",
+            m.vertex_count, m.triangle_count);
+    for (uint32_t v = 0; v < m.vertex_count; v++) {
+        double p[3] = {m.positions[3 * v], -m.positions[3 * v + 1], -m.positions[3 * v + 2]};
+        fwrite(p, sizeof p, 1, f);
+    }
+    for (uint32_t t = 0; t < m.triangle_count; t++) {
+        unsigned char n = 3;
+        fwrite(&n, 1, 1, f);
+        fwrite(m.triangles + 3 * t, sizeof(uint32_t), 3, f);
+    }
+    assert_int_equal(fclose(f), 0);
+    hk_prep_mesh_free(&m);
+    assert_int_equal(hk_write_file(yaml, pipeline), 0);
+    char im[1100], il[1100];
+    snprintf(im, sizeof im, "mesh=%s", flip);
+    snprintf(il, sizeof il, "landmarks=%s", lnd);
+    hk_cmd_result r = hk_run_hostv("run", yaml, "-i", im, "-i", il, "-o", out, NULL);
+    HK_ASSERT_EXIT(r, 1);
+    HK_ASSERT_CONTAINS(r.err, "hanimkit: error: stage 'orient.landmarks' failed (bad input): "
+                              "orient.landmarks: the landmarks lie ");
+    HK_ASSERT_CONTAINS(r.err, " mm (median) from the mesh, more than max_landmark_distance_mm = "
+                              "10: mesh and landmarks disagree");
+    char *body = hk_path(out, "body.ply");
+    assert_false(hk_file_exists(body));
+    hk_cmd_free(&r);
+    /* the same run, the check turned off: it goes through */
+    r = hk_run_hostv("run", yaml, "-i", im, "-i", il, "-o", out, "--set",
+                     "orient.landmarks.max_landmark_distance_mm=0", NULL);
+    HK_ASSERT_EXIT(r, 0);
+    assert_true(hk_file_exists(body));
+    hk_cmd_free(&r);
+    free(body);
+    free(yaml);
+    free(out);
+    free(flip);
+    hk_tmpdir_remove(dir);
+}
+
 /* An ASCII PLY of a small octahedron-like fan: 6 vertices, 8 triangles, spread by size. */
 static void write_octa(const char *path, double size)
 {
@@ -197,6 +254,7 @@ int main(void)
         cmocka_unit_test(test_millimetres),
         cmocka_unit_test(test_orient_needs_landmarks),
         cmocka_unit_test(test_empty_after_stage),
+        cmocka_unit_test(test_mesh_landmark_mismatch),
     };
     return hk_test_result(cmocka_run_group_tests(tests, NULL, NULL));
 }
