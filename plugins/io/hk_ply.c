@@ -870,6 +870,135 @@ static int skip_element(decoder *d)
     return 0;
 }
 
+/* Bytes one item of e takes when every list holds list_len entries; doubles counted as floats
+ * when f64_as_f32. UINT64_MAX when count items of it would overflow. */
+static uint64_t elem_bytes(const pelem *e, uint32_t list_len, int f64_as_f32)
+{
+    uint64_t s = 0;
+    for (uint32_t i = 0; i < e->nprops; i++) {
+        const pprop *p = &e->props[i];
+        if (p->list)
+            s += type_size[p->ctype] + (uint64_t)list_len * type_size[p->type];
+        else
+            s += type_size[f64_as_f32 && p->type == T_F64 ? T_F32 : p->type];
+    }
+    if (s && e->count > UINT64_MAX / s)
+        return UINT64_MAX;
+    return s * e->count;
+}
+
+static uint64_t body_bytes(const pheader *h, uint32_t list_len, int f64_as_f32)
+{
+    uint64_t sum = 0;
+    for (uint32_t i = 0; i < h->nelems; i++) {
+        uint64_t b = elem_bytes(&h->elems[i], list_len, f64_as_f32);
+        if (b == UINT64_MAX || sum > UINT64_MAX - b)
+            return UINT64_MAX;
+        sum += b;
+    }
+    return sum;
+}
+
+/* A coordinate that no scan has: not finite, beyond 1e10 units or a nonzero below 1e-20 (a
+ * float read in the wrong byte order comes out as one of these). */
+static int implausible(double v)
+{
+    return !isfinite(v) || fabs(v) > 1e10 || (v != 0 && fabs(v) < 1e-20);
+}
+
+/* Binary bodies: the file size against what the header declares, before any item is read, so
+ * the message says what is wrong (a wrong type or byte order in the header, or a truncation)
+ * instead of whatever garbage value the decoder meets first. */
+static int check_binary_layout(const pheader *h, const uint8_t *buf, size_t size, const char *name,
+                               hk_io_diag *diag)
+{
+    uint64_t avail = size - h->body;
+    uint64_t need_min = body_bytes(h, 0, 0), need_tri = body_bytes(h, 3, 0);
+    int has_f64 = 0;
+    for (uint32_t i = 0; i < h->nelems; i++)
+        for (uint32_t k = 0; k < h->elems[i].nprops; k++)
+            has_f64 |= !h->elems[i].props[k].list && h->elems[i].props[k].type == T_F64;
+    if (has_f64 && need_tri > avail && body_bytes(h, 3, 1) == avail) {
+        hk_io_set_err(diag, "%s: the header declares double properties, but the %llu bytes of "
+                      "data are exactly the size of the same elements with float properties: "
+                      "the header's types do not match the data",
+                      name, (unsigned long long)avail);
+        return -1;
+    }
+    if (need_min > avail) {
+        if (need_min == UINT64_MAX)
+            hk_io_set_err(diag, "%s: the element counts in the header are too large for any "
+                          "file (%llu bytes of data here)", name, (unsigned long long)avail);
+        else {
+            uint64_t before = 0;
+            uint32_t i = 0;
+            while (i + 1 < h->nelems && elem_bytes(&h->elems[i], 0, 0) <= avail - before)
+                before += elem_bytes(&h->elems[i++], 0, 0);
+            uint64_t one = h->elems[i].count ? elem_bytes(&h->elems[i], 0, 0) / h->elems[i].count
+                                             : 0;
+            if (h->elems[i].count && elem_bytes(&h->elems[i], 0, 0) == UINT64_MAX)
+                one = min_item_bytes(&h->elems[i], h->format);
+            hk_io_set_err(diag, "%s: file truncated or counts too large: the header's elements "
+                          "need at least %llu bytes of data after end_header (%llu with "
+                          "triangle faces), the file has %llu, which ends within element '%s': "
+                          "the header says %llu items, the file holds at most %llu",
+                          name, (unsigned long long)need_min, (unsigned long long)need_tri,
+                          (unsigned long long)avail, h->elems[i].name,
+                          (unsigned long long)h->elems[i].count,
+                          (unsigned long long)(one ? (avail - before) / one : 0));
+        }
+        return -1;
+    }
+    /* byte order: sample the first vertices' float coordinates both ways */
+    uint64_t off = 0;
+    const pelem *v = NULL;
+    for (uint32_t i = 0; i < h->nelems && !v; i++) {
+        const pelem *e = &h->elems[i];
+        int has_list = 0;
+        for (uint32_t k = 0; k < e->nprops; k++)
+            has_list |= e->props[k].list;
+        if (e->kind == K_VERTEX && !has_list)
+            v = e;
+        else if (has_list)
+            return 0; /* the vertices' offset is not known before decoding */
+        else
+            off += elem_bytes(e, 0, 0);
+    }
+    if (!v || !v->count)
+        return 0;
+    uint64_t stride = elem_bytes(v, 0, 0) / v->count;
+    int swap = (h->format == F_LE) != host_is_le();
+    uint32_t n = 0, bad = 0, bad_swapped = 0;
+    double first[2][3] = {{0, 0, 0}, {0, 0, 0}};
+    for (uint64_t i = 0; i < v->count && i < 256; i++) {
+        const uint8_t *p = buf + h->body + off + i * stride;
+        for (uint32_t k = 0; k < v->nprops; k++) {
+            const pprop *pr = &v->props[k];
+            if (pr->role >= R_X && pr->role <= R_Z && is_float_type(pr->type)) {
+                double a = rd_bin(p, pr->type, swap), b = rd_bin(p, pr->type, !swap);
+                if (i == 0) {
+                    first[0][pr->role - R_X] = a;
+                    first[1][pr->role - R_X] = b;
+                }
+                n++;
+                bad += implausible(a) != 0;
+                bad_swapped += implausible(b) != 0;
+            }
+            p += type_size[pr->type];
+        }
+    }
+    if (n && 2 * bad >= n && bad_swapped == 0) {
+        const char *said = h->format == F_LE ? "little" : "big";
+        hk_io_set_err(diag, "%s: the header says binary_%s_endian, but the data is %s-endian: "
+                      "%u of the first %u vertex coordinates read as impossible numbers (vertex 0: "
+                      "%g %g %g) and all read as plausible ones the other way (vertex 0: %g %g %g)",
+                      name, said, h->format == F_LE ? "big" : "little", bad, n, first[0][0],
+                      first[0][1], first[0][2], first[1][0], first[1][1], first[1][2]);
+        return -1;
+    }
+    return 0;
+}
+
 int hk_ply_read_mem(const uint8_t *buf, size_t size, const char *name,
                     const hk_ply_read_opts *opts, hk_io_mesh *out, hk_io_diag *diag)
 {
@@ -903,6 +1032,8 @@ int hk_ply_read_mem(const uint8_t *buf, size_t size, const char *name,
     t.col_float = col_float;
     decoder d = {buf + h->body, buf + size, h->format, 0, name, diag, NULL, 0};
     d.swap = (h->format == F_LE) != host_is_le() && h->format != F_ASCII;
+    if (h->format != F_ASCII && check_binary_layout(h, buf, size, name, diag))
+        goto fail;
     /* Check every element's count against the bytes there are before allocating. */
     for (uint32_t i = 0; i < h->nelems; i++) {
         d.e = &h->elems[i];

@@ -447,6 +447,47 @@ static void test_errors_body(void **state)
     bb_free(&b);
 }
 
+/* The file size is checked against the header first, so the message says what is wrong. */
+static void test_layout_against_header(void **state)
+{
+    (void)state;
+    const uint32_t nv = 60, nf = 58;
+    for (int kind = 0; kind < 3; kind++) {
+        /* little-endian float data, labelled big-endian (0), double (1), or truncated (2) */
+        bytebuf b = {0};
+        bb_printf(&b, "ply\nformat %s 1.0\nelement vertex %u\nproperty %s x\nproperty %s y\n"
+                      "property %s z\nelement face %u\nproperty list uchar int vertex_indices\n"
+                      "end_header\n",
+                  kind == 0 ? "binary_big_endian" : "binary_little_endian", nv,
+                  kind == 1 ? "double" : "float", kind == 1 ? "double" : "float",
+                  kind == 1 ? "double" : "float", nf);
+        for (uint32_t v = 0; v < nv; v++) {
+            bb_value(&b, 1, 6, 0.1 + 0.013 * v);
+            bb_value(&b, 1, 6, 1.7 - 0.021 * v);
+            bb_value(&b, 1, 6, -0.2 + 0.007 * v);
+        }
+        for (uint32_t f = 0; f < nf; f++) {
+            bb_value(&b, 1, 1, 3);
+            for (int k = 0; k < 3; k++)
+                bb_value(&b, 1, 4, f + (uint32_t)k);
+        }
+        if (kind == 0)
+            expect_err(&b, "the header says binary_big_endian, but the data is little-endian",
+                       "(vertex 0: 0.1 1.7 -0.2)", (char *)NULL);
+        else if (kind == 1)
+            expect_err(&b, "the header declares double properties, but the 1474 bytes of data "
+                           "are exactly the size of the same elements with float properties",
+                       (char *)NULL);
+        else {
+            b.n -= 13 * nf + 200; /* cut inside the vertices */
+            expect_err(&b, "file truncated or counts too large", "1474 with triangle faces",
+                       "the file has 520, which ends within element 'vertex': the header says 60 items, the file holds at most 43",
+                       (char *)NULL);
+        }
+        bb_free(&b);
+    }
+}
+
 static void test_errors_header(void **state)
 {
     (void)state;
@@ -585,6 +626,7 @@ int main(void)
         cmocka_unit_test(test_round_trips),
         cmocka_unit_test(test_errors_body),
         cmocka_unit_test(test_errors_header),
+        cmocka_unit_test(test_layout_against_header),
         cmocka_unit_test(test_edge_cases),
         cmocka_unit_test(test_shared_scans),
     };
