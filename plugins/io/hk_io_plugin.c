@@ -19,6 +19,18 @@ static void warn_to_host(void *user, const char *msg)
 static hk_status store_mesh(hk_ctx *ctx, const hk_host *host, hk_body *body, hk_io_mesh *io)
 {
     const hk_mesh *src = &io->m;
+    /* A few faces with 0-2 corners are scanner noise; many mean the file is not what it claims. */
+    double share = io->dropped_faces
+                       ? (double)io->dropped_faces / ((double)io->dropped_faces + src->triangle_count)
+                       : 0.0;
+    host->metric(ctx, "dropped_faces", (double)io->dropped_faces, "faces");
+    double max_share = host->opt_double(ctx, "max_dropped_face_share");
+    if (share > max_share)
+        HK_FAIL(host, ctx, HK_ERR_INPUT,
+                "%s: %u faces have fewer than 3 corners, %.2f%% of the %u faces read, more than "
+                "max_dropped_face_share = %g%%",
+                host->opt_string(ctx, "path"), io->dropped_faces, 100.0 * share,
+                io->dropped_faces + src->triangle_count, 100.0 * max_share);
     hk_mesh *m = host->mesh_new(ctx, src->vertex_count, src->triangle_count, src->flags);
     if (!m)
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for a mesh of %u vertices",
@@ -168,6 +180,8 @@ static hk_status run_write_landmarks(hk_ctx *ctx, const hk_host *host, hk_body *
 
 static const hk_option_spec read_ply_opts[] = {
     HK_OPTION_PATH("path", NULL, "PLY file to read (.ply or gzip-compressed .ply.gz)"),
+    HK_OPTION_DOUBLE("max_dropped_face_share", "0.01", 0, 1,
+                     "fail when more than this share of the faces have fewer than 3 corners"),
     HK_OPTION_BOOL("keep_normals", "true", "keep per-vertex normals nx/ny/nz when present"),
     HK_OPTION_BOOL("keep_colors", "true", "keep per-vertex colours when present"),
 };
@@ -180,6 +194,8 @@ static const hk_option_spec write_ply_opts[] = {
 };
 static const hk_option_spec read_obj_opts[] = {
     HK_OPTION_PATH("path", NULL, "Wavefront OBJ file to read"),
+    HK_OPTION_DOUBLE("max_dropped_face_share", "0.01", 0, 1,
+                     "fail when more than this share of the faces have fewer than 3 corners"),
 };
 static const hk_option_spec write_obj_opts[] = {
     HK_OPTION_OUTPUT("path", NULL, "Wavefront OBJ file to write"),

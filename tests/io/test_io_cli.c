@@ -187,6 +187,67 @@ static void test_shared_body(void **state)
     hk_tmpdir_remove(dir);
 }
 
+/* Faces with 0-2 corners: counted in the report; past max_dropped_face_share (1%) an error. */
+static void test_dropped_faces(void **state)
+{
+    (void)state;
+    char *dir = hk_tmpdir("io_cli_dropped");
+    char *pl = hk_path(dir, "p.yaml"), *ply = hk_path(dir, "d.ply"), *rep = hk_path(dir, "r.json");
+    char *outdir = hk_path(dir, "out");
+    write_pipeline(pl, "read.ply", "write.ply", "");
+    char arg[1024];
+    snprintf(arg, sizeof arg, "in=%s", ply);
+    /* a 11 x 11 vertex grid, 200 triangles, plus 1 or 3 faces with 2, 1 or 0 corners */
+    for (int bad = 1; bad <= 3; bad += 2) {
+        bytebuf b = {0};
+        bb_printf(&b, "ply\nformat ascii 1.0\nelement vertex 121\nproperty float x\n"
+                      "property float y\nproperty float z\nelement face %d\n"
+                      "property list uchar int vertex_indices\nend_header\n", 200 + bad);
+        for (int y = 0; y < 11; y++)
+            for (int x = 0; x < 11; x++)
+                bb_printf(&b, "%d %d 0\n", x, y);
+        for (int y = 0; y < 10; y++)
+            for (int x = 0; x < 10; x++) {
+                int v = 11 * y + x;
+                bb_printf(&b, "3 %d %d %d\n3 %d %d %d\n", v, v + 1, v + 12, v, v + 12, v + 11);
+            }
+        bb_str(&b, "2 0 1\n");
+        if (bad == 3)
+            bb_str(&b, "1 5\n0\n");
+        assert_int_equal(hk_write_file(ply, (const char *)b.p), 0);
+        bb_free(&b);
+        hk_cmd_result r = hk_run_hostv("run", pl, "-i", arg, "-o", outdir, "--report", rep, NULL);
+        if (bad == 1) {
+            HK_ASSERT_EXIT(r, 0);
+            char *js = hk_read_file(rep, NULL);
+            assert_non_null(js);
+            const char *p = strstr(js, "\"read.ply.dropped_faces\"");
+            assert_non_null(p);
+            p = strstr(p, "\"value\":");
+            assert_non_null(p);
+            assert_true(strtod(p + strlen("\"value\":"), NULL) == 1.0);
+            free(js);
+        } else {
+            HK_ASSERT_EXIT(r, 1);
+            char want[2048];
+            snprintf(want, sizeof want, "hanimkit: error: stage 'read.ply' failed (bad input): "
+                     "%s: 3 faces have fewer than 3 corners, 1.48%% of the 203 faces read, more "
+                     "than max_dropped_face_share = 1%%\n", ply);
+            HK_ASSERT_CONTAINS(r.err, want);
+            hk_cmd_free(&r);
+            r = hk_run_hostv("run", pl, "-i", arg, "-o", outdir, "--set",
+                             "read.ply.max_dropped_face_share=0.02", NULL);
+            HK_ASSERT_EXIT(r, 0);
+        }
+        hk_cmd_free(&r);
+    }
+    free(pl);
+    free(ply);
+    free(rep);
+    free(outdir);
+    hk_tmpdir_remove(dir);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -194,6 +255,7 @@ int main(void)
         cmocka_unit_test(test_info_errors),
         cmocka_unit_test(test_pipelines),
         cmocka_unit_test(test_shared_body),
+        cmocka_unit_test(test_dropped_faces),
     };
     return hk_test_result(cmocka_run_group_tests(tests, NULL, NULL));
 }
