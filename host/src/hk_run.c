@@ -607,6 +607,77 @@ static void drop_stale(hk_body *b, const hk_body *before, const hk_plan_stage *p
     }
 }
 
+/* The folder an output goes to must be one the run can write, and that is known before the
+ * first stage: a folder that is a file, or not writable, would otherwise surface only when
+ * the outputs are committed, after all the work. Missing folders are created at commit time,
+ * so for them the nearest existing ancestor is checked; a probe file shows writability
+ * (access() says yes to root on a folder a mount makes read-only to it). */
+static char *check_output_folder(const char *dir)
+{
+    char *d = hk_strdup(dir);
+    struct stat st;
+    for (;;) {
+        if (stat(d, &st) == 0)
+            break;
+        char *up = hk_dirname(d);
+        int top = !strcmp(up, d);
+        free(d);
+        d = up;
+        if (top)
+            break;
+    }
+    char *err = NULL;
+    if (stat(d, &st) != 0) {
+        err = hk_sprintf("the output folder '%s' cannot be created: no part of it exists", dir);
+    } else if (!S_ISDIR(st.st_mode)) {
+        err = !strcmp(d, dir) ? hk_sprintf("the output folder '%s' is a file, not a folder", dir)
+                              : hk_sprintf("the output folder '%s' cannot be created: '%s' is a "
+                                           "file, not a folder", dir, d);
+    } else {
+        char *probe = hk_sprintf("%s/.hanimkit-probe-%ld", d, (long)getpid());
+        int fd = open(probe, O_WRONLY | O_CREAT | O_EXCL, 0600);
+        if (fd < 0)
+            err = !strcmp(d, dir)
+                      ? hk_sprintf("the output folder '%s' is not writable: %s", dir,
+                                   strerror(errno))
+                      : hk_sprintf("the output folder '%s' cannot be created: '%s' is not "
+                                   "writable: %s", dir, d, strerror(errno));
+        else {
+            close(fd);
+            unlink(probe);
+        }
+        free(probe);
+    }
+    free(d);
+    return err;
+}
+
+static char *check_output_folders(const hk_plan *plan)
+{
+    char *checked = NULL;
+    for (size_t i = 0; i < plan->stage_count; i++) {
+        const hk_plan_stage *ps = &plan->stages[i];
+        const hk_stage *sd = ps->ref->stage;
+        if (!ps->active)
+            continue;
+        for (uint32_t k = 0; k < sd->option_count; k++) {
+            if (sd->options[k].type != HK_OPT_OUTPUT || !ps->options[k].value ||
+                !*ps->options[k].value)
+                continue;
+            char *dir = hk_dirname(ps->options[k].value);
+            char *err = checked && !strcmp(checked, dir) ? NULL : check_output_folder(dir);
+            free(checked);
+            checked = dir;
+            if (err) {
+                free(checked);
+                return err;
+            }
+        }
+    }
+    free(checked);
+    return NULL;
+}
+
 /* A mesh with fewer than 4 vertices or 4 triangles encloses nothing and no later stage can
  * use it: a reader, cleaner or simplifier that ends there failed, whatever it returned. */
 #define HK_MIN_MESH_ELEMENTS 4u
@@ -660,11 +731,16 @@ int hk_run_plan(const hk_plan *plan, const hk_run_options *opts, hk_run_result *
     res->stages = hk_xcalloc(plan->stage_count + 1, sizeof *res->stages);
     res->stage_count = plan->stage_count;
     int ok = 1;
+    for (size_t i = 0; i < plan->stage_count; i++) {
+        res->stages[i].label = hk_strdup(plan->stages[i].src->label);
+        res->stages[i].id = hk_strdup(plan->stages[i].src->id);
+    }
+    res->error = check_output_folders(plan);
+    if (res->error)
+        ok = 0;
     for (size_t i = 0; i < plan->stage_count && ok; i++) {
         const hk_plan_stage *ps = &plan->stages[i];
         hk_stage_result *sr = &res->stages[i];
-        sr->label = hk_strdup(ps->src->label);
-        sr->id = hk_strdup(ps->src->id);
         if (!ps->active)
             continue;
         if (hk_cancel_requested()) {

@@ -152,11 +152,47 @@ static void test_bad_option(void **state)
     hk_tmpdir_remove(dir);
 }
 
+/* An OUTDIR that is a file, lies under a file or cannot be written fails before the first
+ * stage (no stage logs a line), naming the folder rather than a hidden temporary. */
+static void test_outdir_checked_first(void **state)
+{
+    (void)state;
+    char *dir = hk_tmpdir("synth_cli_outdir");
+    char *pl = hk_path(dir, "p.yaml"), *file = hk_path(dir, "a-file");
+    assert_int_equal(hk_write_file(pl, pipeline), 0);
+    assert_int_equal(hk_write_file(file, "x"), 0);
+    char *under = hk_path(file, "sub");
+    char want[3][2048];
+    snprintf(want[0], sizeof want[0], "hanimkit: error: the output folder '%s' is a file, not a "
+             "folder\n", file);
+    snprintf(want[1], sizeof want[1], "hanimkit: error: the output folder '%s' cannot be "
+             "created: '%s' is a file, not a folder\n", under, file);
+    const char *outs[2] = {file, under};
+    for (int k = 0; k < 2; k++) {
+        hk_cmd_result r = hk_run_hostv("run", pl, "-o", outs[k], NULL);
+        HK_ASSERT_EXIT(r, 1);
+        assert_string_equal(r.err, want[k]);
+        hk_cmd_free(&r);
+    }
+    /* /sys refuses new files even to root */
+    hk_cmd_result r = hk_run_hostv("run", pl, "-o", "/sys/hanimkit-test-out", NULL);
+    HK_ASSERT_EXIT(r, 1);
+    HK_ASSERT_CONTAINS(r.err, "hanimkit: error: the output folder '/sys/hanimkit-test-out' cannot "
+                              "be created: '/sys' is not writable: ");
+    assert_null(strstr(r.err, "synth.body:"));
+    hk_cmd_free(&r);
+    free(pl);
+    free(file);
+    free(under);
+    hk_tmpdir_remove(dir);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_run_and_determinism),
         cmocka_unit_test(test_bad_option),
+        cmocka_unit_test(test_outdir_checked_first),
     };
     return hk_test_result(cmocka_run_group_tests(tests, NULL, NULL));
 }
