@@ -762,7 +762,9 @@ int hk_run_plan(const hk_plan *plan, const hk_run_options *opts, hk_run_result *
             res->error = hk_sprintf("stage '%s' misused the host API: %s", ps->src->label,
                                     ctx.bug);
             ok = 0;
-        } else if (st != HK_OK) {
+        } else if (st != HK_OK || hk_cancel_requested()) {
+            /* a signal during a stage that did not poll still stops the run: a stage may have
+             * finished on half of its work, and nothing may be committed after a signal */
             if (st == HK_ERR_CANCELLED || hk_cancel_requested())
                 res->error = hk_sprintf("stage '%s' was cancelled", ps->src->label);
             else
@@ -826,6 +828,10 @@ int hk_run_plan(const hk_plan *plan, const hk_run_options *opts, hk_run_result *
     }
     if (ok && opts && opts->inspect)
         opts->inspect(&body, rs.meta, rs.meta_count, opts->user);
+    if (ok && hk_cancel_requested()) {
+        res->error = hk_sprintf("cancelled before the outputs were committed");
+        ok = 0;
+    }
     if (ok)
         ok = commit_outputs(&rs, res) == 0;
     else

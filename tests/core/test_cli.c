@@ -398,6 +398,30 @@ static void test_atomic_outputs(void **state)
     free(outdir);
 }
 
+/* A signal during a stage that never polls cancelled(): the stage returns HK_OK, but the run
+ * still fails and commits nothing. */
+static void test_cancel_deaf_last_stage(void **state)
+{
+    fixture *f = *state;
+    char *outdir = hk_path(f->dir, "cancel_deaf");
+    char text[4096];
+    snprintf(text, sizeof text,
+             "hanimkit: 1\nstages:\n  - id: test.write\n    options: {path: %s/x.txt}\n"
+             "  - id: test.hang\n    options: {seconds: 2, poll: false}\n",
+             outdir);
+    char *pl = pipeline(f, "deaf.yaml", text);
+    char cmd[8192];
+    snprintf(cmd, sizeof cmd, "timeout --preserve-status -s INT 0.5 %s --plugin-path %s run %s",
+             HK_TEST_HOST, FX_GOOD, pl);
+    hk_cmd_result r = hk_run_shell(cmd);
+    HK_ASSERT_EXIT(r, 1);
+    HK_ASSERT_CONTAINS(r.err, "hanimkit: error: stage 'test.hang' was cancelled\n");
+    assert_int_equal(count_entries(outdir), 0);
+    hk_cmd_free(&r);
+    free(pl);
+    free(outdir);
+}
+
 static void test_cancel_on_sigint(void **state)
 {
     fixture *f = *state;
@@ -494,6 +518,7 @@ int main(void)
                                         teardown),
         cmocka_unit_test_setup_teardown(test_set_and_inputs, setup, teardown),
         cmocka_unit_test_setup_teardown(test_atomic_outputs, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_cancel_deaf_last_stage, setup, teardown),
         cmocka_unit_test_setup_teardown(test_cancel_on_sigint, setup, teardown),
         cmocka_unit_test_setup_teardown(test_usage_exit_codes, setup, teardown),
         cmocka_unit_test_setup_teardown(test_info_uses_reader, setup, teardown),
