@@ -237,7 +237,18 @@ typedef struct hk_run_options {
     /* Called with the final body and metadata on success. */
     void (*inspect)(const hk_body *body, const hk_kv *meta, size_t meta_count, void *user);
     void *user;
+    /* > 0: after this many seconds the run is cancelled; a stage still running
+     * HK_TIMEOUT_GRACE_S later (one that ignores cancelled()) is ended: the temporaries are
+     * removed and the process exits 1. */
+    double timeout_s;
 } hk_run_options;
+
+#define HK_TIMEOUT_GRACE_S 3.0
+
+/* The label of the stage running now ("" between stages); safe to read in a signal handler. */
+const char *hk_running_stage(void);
+/* Removes the temporaries (NAME.hk-tmp-PID[-N]) in dir whose process is gone; returns how many. */
+size_t hk_remove_dead_temporaries(const char *dir);
 
 int hk_run_plan(const hk_plan *plan, const hk_run_options *opts, hk_run_result *res);
 void hk_run_result_free(hk_run_result *res);

@@ -1,7 +1,10 @@
 /* Running a plan: the hk_host services, host-owned objects, checks after each stage, atomic
  * outputs and the run report. */
+#include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
+#include <math.h>
+#include <pthread.h>
 #include <signal.h>
 #include <stdalign.h>
 #include <stdlib.h>
@@ -14,6 +17,25 @@
 #include "hk_core.h"
 
 static volatile sig_atomic_t cancel_flag;
+static volatile sig_atomic_t timed_out_flag;
+/* Written before and after each stage, read by the crash handler and the watchdog. */
+static char running_stage[HK_NAME_MAX];
+
+const char *hk_running_stage(void)
+{
+    return running_stage;
+}
+
+static void set_running_stage(const char *label)
+{
+    running_stage[0] = '\0';
+    if (label) {
+        size_t n = strlen(label);
+        n = n < sizeof running_stage - 1 ? n : sizeof running_stage - 1;
+        memcpy(running_stage, label, n);
+        running_stage[n] = '\0';
+    }
+}
 
 void hk_request_cancel(void)
 {
@@ -53,6 +75,7 @@ typedef struct hk_runstate {
     hk_output *outputs;
     size_t output_count, output_cap;
     unsigned tmp_serial;
+    pthread_mutex_t lock; /* outputs, against the timeout watchdog */
 } hk_runstate;
 
 struct hk_ctx {
@@ -481,11 +504,14 @@ static const char *h_output_path(hk_ctx *ctx, const char *final_path)
     /* Hidden, in the same folder so rename() is atomic, and unique per process. */
     char *tmp = hk_sprintf("%s/.%s.hk-tmp-%ld-%u", dir, base, (long)getpid(), rs->tmp_serial++);
     free(dir);
+    pthread_mutex_lock(&rs->lock);
     hk_grow(&rs->outputs, &rs->output_cap, rs->output_count, sizeof *rs->outputs);
-    hk_output *o = &rs->outputs[rs->output_count++];
+    hk_output *o = &rs->outputs[rs->output_count];
     o->final_path = hk_strdup(final_path);
     o->tmp_path = tmp;
     o->stage = ctx->stage_index;
+    rs->output_count++;
+    pthread_mutex_unlock(&rs->lock);
     return tmp;
 }
 
@@ -607,6 +633,103 @@ static void drop_stale(hk_body *b, const hk_body *before, const hk_plan_stage *p
     }
 }
 
+/* ---- leftovers and the timeout ------------------------------------------------------------ */
+
+/* The process id in a temporary's name (NAME.hk-tmp-PID or NAME.hk-tmp-PID-N), or -1. */
+static long tmp_owner(const char *name)
+{
+    const char *p = strstr(name, ".hk-tmp-");
+    if (!p)
+        return -1;
+    p += strlen(".hk-tmp-");
+    char *end;
+    long pid = strtol(p, &end, 10);
+    if (end == p || pid <= 0 || *p == '-' || *p == '+')
+        return -1;
+    if (*end == '-') {
+        const char *q = end + 1;
+        if (!*q)
+            return -1;
+        while (*q >= '0' && *q <= '9')
+            q++;
+        end = (char *)q;
+    }
+    return *end ? -1 : pid;
+}
+
+size_t hk_remove_dead_temporaries(const char *dir)
+{
+    DIR *d = opendir(dir);
+    if (!d)
+        return 0;
+    size_t n = 0;
+    struct dirent *e;
+    while ((e = readdir(d))) {
+        long pid = tmp_owner(e->d_name);
+        /* kill(pid, 0) fails with ESRCH only when no such process exists (EPERM: it lives) */
+        if (pid <= 0 || pid == (long)getpid() || kill((pid_t)pid, 0) == 0 || errno != ESRCH)
+            continue;
+        char *p = hk_path_join(dir, e->d_name);
+        if (unlink(p) == 0) {
+            hk_diag(HK_LOG_INFO, "removed '%s', left by process %ld, which is gone", p, pid);
+            n++;
+        }
+        free(p);
+    }
+    closedir(d);
+    return n;
+}
+
+typedef struct watchdog {
+    pthread_mutex_t mu;
+    pthread_cond_t cv;
+    int done;
+    double timeout_s;
+    hk_runstate *rs;
+    pthread_t thread;
+} watchdog;
+
+static int wait_until(watchdog *w, double seconds)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_REALTIME, &ts);
+    double whole = floor(seconds);
+    ts.tv_sec += (time_t)whole;
+    ts.tv_nsec += (long)((seconds - whole) * 1e9);
+    if (ts.tv_nsec >= 1000000000L) {
+        ts.tv_sec++;
+        ts.tv_nsec -= 1000000000L;
+    }
+    pthread_mutex_lock(&w->mu);
+    while (!w->done && pthread_cond_timedwait(&w->cv, &w->mu, &ts) == 0)
+        ;
+    int done = w->done;
+    pthread_mutex_unlock(&w->mu);
+    return done;
+}
+
+/* A thread, not an alarm handler: ending a deaf stage means walking the outputs list and
+ * printing, which a signal handler may not do. */
+static void *watchdog_main(void *arg)
+{
+    watchdog *w = arg;
+    if (wait_until(w, w->timeout_s))
+        return NULL;
+    timed_out_flag = 1;
+    hk_request_cancel();
+    if (wait_until(w, HK_TIMEOUT_GRACE_S))
+        return NULL;
+    /* the stage ignores cancellation: end the process, leaving nothing behind */
+    pthread_mutex_lock(&w->rs->lock);
+    for (size_t i = 0; i < w->rs->output_count; i++)
+        unlink(w->rs->outputs[i].tmp_path);
+    fprintf(stderr, "hanimkit: error: stage '%s' timed out after %g s and did not stop within "
+                    "%g s of being cancelled; ended\n",
+            running_stage, w->timeout_s, HK_TIMEOUT_GRACE_S);
+    fflush(stderr);
+    _exit(1);
+}
+
 /* The folder an output goes to must be one the run can write, and that is known before the
  * first stage: a folder that is a file, or not writable, would otherwise surface only when
  * the outputs are committed, after all the work. Missing folders are created at commit time,
@@ -665,7 +788,12 @@ static char *check_output_folders(const hk_plan *plan)
                 !*ps->options[k].value)
                 continue;
             char *dir = hk_dirname(ps->options[k].value);
-            char *err = checked && !strcmp(checked, dir) ? NULL : check_output_folder(dir);
+            char *err = NULL;
+            if (!checked || strcmp(checked, dir)) {
+                err = check_output_folder(dir);
+                if (!err)
+                    hk_remove_dead_temporaries(dir);
+            }
             free(checked);
             checked = dir;
             if (err) {
@@ -731,6 +859,16 @@ int hk_run_plan(const hk_plan *plan, const hk_run_options *opts, hk_run_result *
     res->stages = hk_xcalloc(plan->stage_count + 1, sizeof *res->stages);
     res->stage_count = plan->stage_count;
     int ok = 1;
+    pthread_mutex_init(&rs.lock, NULL);
+    timed_out_flag = 0;
+    watchdog wd = {.done = 0, .rs = &rs};
+    int wd_running = 0;
+    if (opts && opts->timeout_s > 0) {
+        pthread_mutex_init(&wd.mu, NULL);
+        pthread_cond_init(&wd.cv, NULL);
+        wd.timeout_s = opts->timeout_s;
+        wd_running = pthread_create(&wd.thread, NULL, watchdog_main, &wd) == 0;
+    }
     for (size_t i = 0; i < plan->stage_count; i++) {
         res->stages[i].label = hk_strdup(plan->stages[i].src->label);
         res->stages[i].id = hk_strdup(plan->stages[i].src->id);
@@ -744,7 +882,10 @@ int hk_run_plan(const hk_plan *plan, const hk_run_options *opts, hk_run_result *
         if (!ps->active)
             continue;
         if (hk_cancel_requested()) {
-            res->error = hk_sprintf("cancelled before stage '%s'", ps->src->label);
+            res->error = timed_out_flag
+                             ? hk_sprintf("timed out after %g s, before stage '%s'",
+                                          opts->timeout_s, ps->src->label)
+                             : hk_sprintf("cancelled before stage '%s'", ps->src->label);
             ok = 0;
             break;
         }
@@ -752,7 +893,9 @@ int hk_run_plan(const hk_plan *plan, const hk_run_options *opts, hk_run_result *
         hk_ctx ctx = {&rs, ps, i, sr, NULL, NULL, 0};
         hk_body before = body;
         double w0 = hk_now(), c0 = cpu_seconds();
+        set_running_stage(ps->src->label);
         hk_status st = ps->ref->stage->run(&ctx, &host_services, &body);
+        set_running_stage(NULL);
         sr->wall_s = hk_now() - w0;
         sr->cpu_s = cpu_seconds() - c0;
         sr->peak_rss_kb = hk_peak_rss_kb();
@@ -765,7 +908,10 @@ int hk_run_plan(const hk_plan *plan, const hk_run_options *opts, hk_run_result *
         } else if (st != HK_OK || hk_cancel_requested()) {
             /* a signal during a stage that did not poll still stops the run: a stage may have
              * finished on half of its work, and nothing may be committed after a signal */
-            if (st == HK_ERR_CANCELLED || hk_cancel_requested())
+            if (timed_out_flag)
+                res->error = hk_sprintf("stage '%s' timed out after %g s", ps->src->label,
+                                        opts->timeout_s);
+            else if (st == HK_ERR_CANCELLED || hk_cancel_requested())
                 res->error = hk_sprintf("stage '%s' was cancelled", ps->src->label);
             else
                 res->error = hk_sprintf("stage '%s' failed (%s): %s", ps->src->label,
@@ -826,6 +972,17 @@ int hk_run_plan(const hk_plan *plan, const hk_run_options *opts, hk_run_result *
         if (!ok)
             hk_diag(HK_LOG_DEBUG, "stage '%s' stopped the run", ps->src->label);
     }
+    if (wd_running) {
+        pthread_mutex_lock(&wd.mu);
+        wd.done = 1;
+        pthread_cond_signal(&wd.cv);
+        pthread_mutex_unlock(&wd.mu);
+        pthread_join(wd.thread, NULL);
+    }
+    if (opts && opts->timeout_s > 0) {
+        pthread_mutex_destroy(&wd.mu);
+        pthread_cond_destroy(&wd.cv);
+    }
     if (ok && opts && opts->inspect)
         opts->inspect(&body, rs.meta, rs.meta_count, opts->user);
     if (ok && hk_cancel_requested()) {
@@ -840,6 +997,7 @@ int hk_run_plan(const hk_plan *plan, const hk_run_options *opts, hk_run_result *
     res->wall_s = hk_now() - t0;
     res->peak_rss_kb = hk_peak_rss_kb();
     free_runstate(&rs);
+    pthread_mutex_destroy(&rs.lock);
     return ok ? 0 : 1;
 }
 

@@ -47,7 +47,7 @@ static const char *const usage_main =
 
 static const char *const usage_run =
     "usage: hanimkit run PIPELINE [-i NAME=PATH]... [-o OUTDIR] [--set STAGE.OPTION=VALUE]...\n"
-    "                    [--report FILE.json] [-q|-v] [--plugin-path DIRS]\n"
+    "                    [--report FILE.json] [--timeout SECONDS] [-q|-v] [--plugin-path DIRS]\n"
     "\n"
     "Runs PIPELINE. Outputs go to OUTDIR (default ./out) and appear only when the whole\n"
     "pipeline succeeded; a failed run leaves earlier outputs untouched.\n"
@@ -55,7 +55,9 @@ static const char *const usage_run =
     "  -i, --input NAME=PATH      set a pipeline input (overrides the pipeline's default)\n"
     "  -o, --outdir OUTDIR        output folder (default ./out)\n"
     "  -s, --set STAGE.OPTION=V   override a stage option; STAGE is the label or the id\n"
-    "  -r, --report FILE.json     write the run report (times, memory, metrics)\n";
+    "  -r, --report FILE.json     write the run report (times, memory, metrics)\n"
+    "      --timeout SECONDS      cancel the run after SECONDS; a stage that does not stop\n"
+    "                             within 3 s more is ended (exit 1, no outputs, no temporaries)\n";
 
 static const char *const usage_validate =
     "usage: hanimkit validate PIPELINE [-i NAME=PATH]... [--set STAGE.OPTION=VALUE]...\n"
@@ -124,6 +126,53 @@ static void on_signal(int sig)
 {
     (void)sig;
     hk_request_cancel();
+}
+
+static void write_str(const char *t)
+{
+    size_t n = strlen(t);
+    while (n) {
+        ssize_t w = write(2, t, n);
+        if (w <= 0)
+            return;
+        t += w;
+        n -= (size_t)w;
+    }
+}
+
+/* A plugin that crashes takes the host with it; say which stage it was (write(2) only: the
+ * heap may be what broke), then die of the same signal so the exit status tells it too. */
+static void on_crash(int sig)
+{
+    const char *what = sig == SIGSEGV   ? "SIGSEGV (segmentation fault)"
+                       : sig == SIGBUS  ? "SIGBUS (bus error)"
+                       : sig == SIGFPE  ? "SIGFPE (arithmetic error)"
+                       : sig == SIGILL  ? "SIGILL (illegal instruction)"
+                                        : "SIGABRT (abort)";
+    const char *stage = hk_running_stage();
+    if (*stage) {
+        write_str("hanimkit: error: stage '");
+        write_str(stage);
+        write_str("' crashed with ");
+    } else {
+        write_str("hanimkit: error: crashed outside any stage with ");
+    }
+    write_str(what);
+    write_str("\n");
+    signal(sig, SIG_DFL);
+    raise(sig);
+}
+
+static void install_crash_handlers(void)
+{
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_crash;
+    sa.sa_flags = SA_RESETHAND | SA_NODEFER;
+    sigemptyset(&sa.sa_mask);
+    const int sigs[] = {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT};
+    for (size_t i = 0; i < sizeof sigs / sizeof sigs[0]; i++)
+        sigaction(sigs[i], &sa, NULL);
 }
 
 static void install_signals(void)
@@ -224,8 +273,10 @@ static int cmd_run_or_validate(cli *c, int argc, char **argv, int validate_only)
         {"set", required_argument, NULL, 's'},     {"report", required_argument, NULL, 'r'},
         {"quiet", no_argument, NULL, 'q'},         {"verbose", no_argument, NULL, 'v'},
         {"help", no_argument, NULL, 'h'},          {"plugin-path", required_argument, NULL, OPT_PLUGIN_PATH},
+        {"timeout", required_argument, NULL, OPT_TIMEOUT},
         {NULL, 0, NULL, 0}};
     const char *usage = validate_only ? usage_validate : usage_run;
+    double timeout = 0;
     hk_kv *inputs = hk_xcalloc((size_t)argc + 1, sizeof *inputs);
     hk_kv *sets = hk_xcalloc((size_t)argc + 1, sizeof *sets);
     size_t ni = 0, ns = 0;
@@ -252,6 +303,17 @@ static int cmd_run_or_validate(cli *c, int argc, char **argv, int validate_only)
             break;
         case 'o': outdir = optarg; break;
         case 'r': report = optarg; break;
+        case OPT_TIMEOUT: {
+            char *end;
+            timeout = strtod(optarg, &end);
+            if (validate_only || end == optarg || *end || !(timeout > 0) || timeout > 1e9) {
+                rc = usage_error(usage, validate_only ? "validate takes no --timeout"
+                                                      : "--timeout expects seconds > 0, got '%s'",
+                                 optarg);
+                goto done;
+            }
+            break;
+        }
         case 'q': hk_log_verbosity = HK_LOG_WARN; break;
         case 'v': hk_log_verbosity = HK_LOG_DEBUG; break;
         case 'h': fputs(usage, stdout); goto done;
@@ -296,8 +358,11 @@ static int cmd_run_or_validate(cli *c, int argc, char **argv, int validate_only)
         printf("%s: ok (%zu stages, %zu would run)\n", path, plan.stage_count, active);
     } else {
         install_signals();
+        install_crash_handlers();
         hk_run_result res;
-        hk_run_plan(&plan, NULL, &res);
+        hk_run_options ro = {0};
+        ro.timeout_s = timeout;
+        hk_run_plan(&plan, &ro, &res);
         if (!res.ok) {
             hk_diag(HK_LOG_ERROR, "%s", res.error ? res.error : "the pipeline failed");
             rc = EXIT_BAD;
@@ -620,7 +685,7 @@ static int cmd_info(cli *c, int argc, char **argv)
         rc = EXIT_BAD;
     } else {
         printf("file: %s\nreader: %s\n", file, reader->stage->id);
-        hk_run_options ro = {0, info_inspect, NULL};
+        hk_run_options ro = {0, info_inspect, NULL, 0};
         hk_run_result res;
         if (hk_run_plan(&plan, &ro, &res) != 0) {
             hk_diag(HK_LOG_ERROR, "%s", res.error);

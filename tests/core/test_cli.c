@@ -6,9 +6,11 @@
 #include <stdint.h>
 #include <cmocka.h>
 #include <dirent.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "hk_testutil.h"
 
@@ -422,6 +424,95 @@ static void test_cancel_deaf_last_stage(void **state)
     free(outdir);
 }
 
+/* run --timeout: a polling stage stops at the timeout; one deaf to cancellation is ended
+ * HK_TIMEOUT_GRACE_S later; either way exit 1, no output and no temporary. */
+static void test_run_timeout(void **state)
+{
+    fixture *f = *state;
+    for (int poll = 1; poll >= 0; poll--) {
+        char *outdir = hk_path(f->dir, poll ? "timeout_poll" : "timeout_deaf");
+        char text[4096];
+        snprintf(text, sizeof text,
+                 "hanimkit: 1\nstages:\n  - id: test.write\n    options: {path: x.txt}\n"
+                 "  - id: test.hang\n    options: {seconds: 60, poll: %s}\n",
+                 poll ? "true" : "false");
+        char *pl = pipeline(f, "timeout.yaml", text);
+        hk_cmd_result r = hk_run_hostv("--plugin-path", FX_GOOD, "run", pl, "-o", outdir,
+                                       "--timeout", "0.5", NULL);
+        HK_ASSERT_EXIT(r, 1);
+        if (poll)
+            assert_string_equal(r.err, "hanimkit: error: stage 'test.hang' timed out after 0.5 s\n");
+        else
+            assert_string_equal(r.err, "hanimkit: error: stage 'test.hang' timed out after 0.5 s "
+                                       "and did not stop within 3 s of being cancelled; ended\n");
+        assert_int_equal(count_entries(outdir), 0);
+        hk_cmd_free(&r);
+        free(pl);
+        free(outdir);
+    }
+    hk_cmd_result r = hk_run_hostv("run", "x.yaml", "--timeout", "soon", NULL);
+    HK_ASSERT_EXIT(r, 2);
+    HK_ASSERT_CONTAINS(r.err, "--timeout expects seconds > 0, got 'soon'");
+    hk_cmd_free(&r);
+}
+
+/* A run killed with SIGKILL leaves its temporary; the next run into the folder removes it,
+ * and leaves alone the temporaries of processes that still live. */
+static void test_dead_temporaries_removed(void **state)
+{
+    fixture *f = *state;
+    char *outdir = hk_path(f->dir, "killed");
+    char text[4096];
+    snprintf(text, sizeof text,
+             "hanimkit: 1\nstages:\n  - id: test.write\n    options: {path: x.txt}\n"
+             "  - id: test.hang\n    options: {seconds: 60}\n");
+    char *pl = pipeline(f, "killed.yaml", text);
+    char cmd[8192];
+    snprintf(cmd, sizeof cmd,
+             "%s --plugin-path %s run %s -o %s & pid=$!; sleep 0.7; kill -9 $pid; wait $pid; "
+             "ls -A %s",
+             HK_TEST_HOST, FX_GOOD, pl, outdir, outdir);
+    hk_cmd_result r = hk_run_shell(cmd);
+    HK_ASSERT_EXIT(r, 0);
+    HK_ASSERT_CONTAINS(r.out, ".x.txt.hk-tmp-");
+    hk_cmd_free(&r);
+    char live[64];
+    snprintf(live, sizeof live, ".y.txt.hk-tmp-%ld-0", (long)getpid());
+    char *live_path = hk_path(outdir, live);
+    assert_int_equal(hk_write_file(live_path, "mine"), 0);
+    snprintf(text, sizeof text,
+             "hanimkit: 1\nstages:\n  - id: test.write\n    options: {path: x.txt}\n");
+    char *pl2 = pipeline(f, "rerun.yaml", text);
+    r = hk_run_hostv("--plugin-path", FX_GOOD, "run", pl2, "-o", outdir, NULL);
+    HK_ASSERT_EXIT(r, 0);
+    HK_ASSERT_CONTAINS(r.err, ", left by process ");
+    HK_ASSERT_CONTAINS(r.err, ", which is gone");
+    hk_cmd_free(&r);
+    /* what is left: the new output and the live process's temporary */
+    assert_int_equal(count_entries(outdir), 2);
+    assert_true(hk_file_exists(live_path));
+    free(live_path);
+    free(pl2);
+    free(pl);
+    free(outdir);
+}
+
+/* A stage that segfaults: the host names it on stderr and still dies of SIGSEGV. */
+static void test_crash_names_stage(void **state)
+{
+    fixture *f = *state;
+    char *pl = pipeline(f, "crash.yaml", "hanimkit: 1\nstages:\n  - id: test.tet\n"
+                                         "  - id: test.crash\n    label: breaker\n");
+    char *outdir = hk_path(f->dir, "crash");
+    hk_cmd_result r = hk_run_hostv("--plugin-path", FX_GOOD, "run", pl, "-o", outdir, NULL);
+    HK_ASSERT_EXIT(r, 128 + SIGSEGV);
+    HK_ASSERT_CONTAINS(r.err, "hanimkit: error: stage 'breaker' crashed with SIGSEGV "
+                              "(segmentation fault)\n");
+    hk_cmd_free(&r);
+    free(outdir);
+    free(pl);
+}
+
 static void test_cancel_on_sigint(void **state)
 {
     fixture *f = *state;
@@ -519,6 +610,9 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_set_and_inputs, setup, teardown),
         cmocka_unit_test_setup_teardown(test_atomic_outputs, setup, teardown),
         cmocka_unit_test_setup_teardown(test_cancel_deaf_last_stage, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_run_timeout, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_dead_temporaries_removed, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_crash_names_stage, setup, teardown),
         cmocka_unit_test_setup_teardown(test_cancel_on_sigint, setup, teardown),
         cmocka_unit_test_setup_teardown(test_usage_exit_codes, setup, teardown),
         cmocka_unit_test_setup_teardown(test_info_uses_reader, setup, teardown),
