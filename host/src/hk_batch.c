@@ -448,6 +448,32 @@ static void add_report(hk_batch_row *r, const char *report_path)
     hk_jv_free(j);
 }
 
+/* What a worker that exited 0 really did, from its own report: NULL when the report says ok and
+ * every output it lists is there, else why not. */
+static char *check_worker_report(const char *report_path)
+{
+    char *text = hk_read_text(report_path);
+    if (!text)
+        return hk_sprintf("the worker exited 0 but wrote no report ('%s')", report_path);
+    hk_jv *j = hk_jv_parse(text, NULL);
+    free(text);
+    const char *st = hk_jv_str(hk_jv_get(j, "status"));
+    char *why = NULL;
+    if (!st)
+        why = hk_sprintf("the worker exited 0 but its report '%s' has no status", report_path);
+    else if (strcmp(st, "ok"))
+        why = hk_sprintf("the worker exited 0 but its report says '%s'", st);
+    const hk_jv *outs = hk_jv_get(j, "outputs");
+    for (size_t i = 0; !why && outs && outs->type == HK_JV_ARRAY && i < outs->count; i++) {
+        const char *p = hk_jv_str(outs->items[i]);
+        struct stat sb;
+        if (p && stat(p, &sb) != 0)
+            why = hk_sprintf("the output '%s' listed in the worker's report is missing", p);
+    }
+    hk_jv_free(j);
+    return why;
+}
+
 static void fill_row_from_done(body *b, const hk_batch_opts *o, const hk_jv *done)
 {
     hk_batch_row *r = &b->row;
@@ -473,6 +499,15 @@ static int load_done(body *b, const hk_batch_opts *o)
     free(text);
     const char *key = hk_jv_str(hk_jv_get(j, "key"));
     int ok = key && !strcmp(key, b->key);
+    /* a done record whose outputs have gone since is not complete */
+    char *rp = meta_path(o, b, "report.json");
+    char *why = ok ? check_worker_report(rp) : NULL;
+    free(rp);
+    if (why) {
+        hk_diag(HK_LOG_INFO, "resume: %s runs again: %s", b->job.id, why);
+        free(why);
+        ok = 0;
+    }
     if (ok)
         fill_row_from_done(b, o, j);
     hk_jv_free(j);
@@ -616,7 +651,11 @@ static void finish(const hk_batch_opts *o, body *b, int st, const struct rusage 
         r->reason = hk_sprintf("the worker died of %s", signal_name(WTERMSIG(st)));
         free(reason);
     } else if (WIFEXITED(st) && WEXITSTATUS(st) == 0) {
-        r->status = hk_strdup("ok");
+        char *rp = meta_path(o, b, "report.json");
+        char *why = check_worker_report(rp);
+        free(rp);
+        r->status = hk_strdup(why ? "failed" : "ok");
+        r->reason = why;
         free(reason);
     } else {
         r->status = hk_strdup("failed");
@@ -919,9 +958,20 @@ int hk_batch_run_jobs(const hk_batch_opts *o, hk_batch_job *jobs, size_t n,
         if ((int)(i % (size_t)o->shard_n) == o->shard_i)
             mine[nmine++] = i;
     size_t skipped = 0;
+    if (o->resume)
+        hk_remove_dead_temporaries(o->outdir);
     for (size_t k = 0; k < nmine; k++) {
         body *b = &bodies[mine[k]];
         b->key = body_key(&b->job);
+        if (o->resume) {
+            /* temporaries of workers killed with the batch */
+            char *dir = body_dir(o, b);
+            char *meta = hk_sprintf("%s/.hanimkit", dir);
+            hk_remove_dead_temporaries(dir);
+            hk_remove_dead_temporaries(meta);
+            free(meta);
+            free(dir);
+        }
         if (o->resume && load_done(b, o)) {
             b->skip = 1;
             b->state = 2;
@@ -1170,5 +1220,34 @@ int hk_batch_write_slurm(const hk_batch_opts *o, int shards, int submit)
     hk_sb_free(&s);
     free(logdir);
     free(out);
+    return rc;
+}
+
+int hk_batch_body_record(const char *outdir, const char *id, hk_batch_row *row)
+{
+    memset(row, 0, sizeof *row);
+    char *dp = hk_sprintf("%s/%s/.hanimkit/done.json", outdir, id);
+    char *rp = hk_sprintf("%s/%s/.hanimkit/report.json", outdir, id);
+    char *done = hk_read_text(dp);
+    int rc = -1;
+    if (done) {
+        hk_jv *j = hk_jv_parse(done, NULL);
+        const char *jid = hk_jv_str(hk_jv_get(j, "id"));
+        char *why = jid && !strcmp(jid, id) ? check_worker_report(rp) : hk_strdup("bad record");
+        if (!why) {
+            row->id = hk_strdup(id);
+            row->status = hk_strdup("ok");
+            row->attempts = (int)hk_jv_num(hk_jv_get(j, "attempts"), 1);
+            row->wall_s = hk_jv_num(hk_jv_get(j, "wall_s"), NAN);
+            row->peak_rss_kb = (long)hk_jv_num(hk_jv_get(j, "peak_rss_kb"), 0);
+            add_report(row, rp);
+            rc = 0;
+        }
+        free(why);
+        hk_jv_free(j);
+        free(done);
+    }
+    free(dp);
+    free(rp);
     return rc;
 }

@@ -71,5 +71,9 @@ int hk_batch_write_summary(const char *dir, const char *stem, const hk_batch_row
 int hk_batch_write_slurm(const hk_batch_opts *o, int shards, int submit);
 /* hanimkit report: merges the summaries in dirs; writes the merge into out_dir when given. */
 int hk_batch_report(const char *const *dirs, size_t ndirs, const char *out_dir);
+/* The record a finished body left in OUTDIR/<id>/.hanimkit (done.json, and report.json saying
+ * ok with every output present): fills row as the batch would and returns 0, or -1 when the
+ * body has no complete record. */
+int hk_batch_body_record(const char *outdir, const char *id, hk_batch_row *row);
 
 #endif

@@ -158,6 +158,34 @@ int hk_batch_report(const char *const *dirs, size_t ndirs, const char *out_dir)
         free(m.shard_seen);
         return 1;
     }
+    /* A summary is only as new as its last rewrite: a batch killed after a body finished says
+     * "running" or "not run" for it. The body's own records (done.json and a report saying ok
+     * with its outputs present) are the truth, so they settle every body not known final. */
+    size_t rebuilt = 0;
+    for (size_t i = 0; i < m.nall; i++) {
+        size_t k = 0;
+        while (k < m.n && strcmp(m.rows[k].id, m.all[i]))
+            k++;
+        if (k < m.n && status_rank(m.rows[k].status) >= 3)
+            continue;
+        for (size_t d = 0; d < ndirs; d++) {
+            hk_batch_row row;
+            if (hk_batch_body_record(dirs[d], m.all[i], &row) != 0)
+                continue;
+            if (k == m.n) {
+                hk_grow(&m.rows, &m.cap, m.n, sizeof *m.rows);
+                m.n++;
+            } else {
+                hk_batch_row_free(&m.rows[k]);
+            }
+            m.rows[k] = row;
+            rebuilt++;
+            break;
+        }
+    }
+    if (rebuilt)
+        hk_diag(HK_LOG_INFO, "%zu bodies settled from their own records (done.json and report) "
+                "where the summaries were older", rebuilt);
     /* Rows in the order of the body list, then any extra rows. */
     hk_batch_row *rows = hk_xcalloc(m.nall + m.n + 1, sizeof *rows);
     size_t nr = 0;
@@ -192,8 +220,14 @@ int hk_batch_report(const char *const *dirs, size_t ndirs, const char *out_dir)
     size_t missing_shards = 0;
     for (int s = 0; s < m.shard_n; s++)
         if (!m.shard_seen[s]) {
-            printf("shard %d/%d has no completion record\n", s, m.shard_n);
-            missing_shards++;
+            /* every body settled: the shard finished its work even if it died before saying so */
+            if (never) {
+                printf("shard %d/%d has no completion record\n", s, m.shard_n);
+                missing_shards++;
+            } else {
+                printf("shard %d/%d has no completion record, but every body has its own\n", s,
+                       m.shard_n);
+            }
         }
     printf("ok %zu, failed %zu, never completed %zu, shards complete %d/%d\n", counts[0],
            counts[1], never, m.shard_n - (int)missing_shards, m.shard_n);

@@ -203,6 +203,82 @@ static void test_resume_after_kill9(void **state)
     free(out);
 }
 
+/* A worker that exits 0 before writing its outputs is not ok (it used to get a done.json and
+ * be skipped by --resume for good); a killed batch's stale summary is settled by `report` from
+ * each body's own records. */
+static void test_exit0_and_stale_summary(void **state)
+{
+    fx *f = *state;
+    char *pl = hk_path(f->dir, "exit.yaml");
+    assert_int_equal(
+        hk_write_file(pl, "hanimkit: 1\ninputs:\n  mesh: {required: true}\noutputs:\n"
+                          "  note: note.txt\nstages:\n  - id: test.read_tet\n"
+                          "    options: {path: \"${input.mesh}\"}\n"
+                          "  - id: test.exit\n    options: {path: \"${input.mesh}\", match: b3}\n"
+                          "  - id: test.write\n    options: {path: \"${output.note}\"}\n"),
+        0);
+    char *man = hk_path(f->dir, "four.tsv");
+    assert_int_equal(hk_write_file(man, "id\tmesh\nb0\tdata/b0.tet\nb1\tdata/b1.tet\n"
+                                        "b3\tdata/b3.tet\nb4\tdata/b4.tet\n"),
+                     0);
+    char *out = hk_path(f->dir, "exit0");
+    hk_cmd_result r = hk_run_hostv("--plugin-path", HK_FX_GOOD, "batch", pl, "--manifest", man,
+                                   "-o", out, "-j", "2", NULL);
+    HK_ASSERT_EXIT(r, 1);
+    hk_cmd_free(&r);
+    char *sp = hk_path(out, "summary.csv"), *done = hk_path(out, "b3/.hanimkit/done.json");
+    char *csv = hk_read_file(sp, NULL);
+    assert_non_null(csv);
+    char st[32];
+    status_of(csv, "b3", st, sizeof st);
+    assert_string_equal(st, "failed");
+    HK_ASSERT_CONTAINS(csv, "the worker exited 0 but wrote no report");
+    status_of(csv, "b4", st, sizeof st);
+    assert_string_equal(st, "ok");
+    free(csv);
+    assert_false(hk_file_exists(done));
+    /* --resume runs it again rather than skipping it */
+    r = hk_run_hostv("--plugin-path", HK_FX_GOOD, "batch", pl, "--manifest", man, "-o", out,
+                     "--resume", NULL);
+    HK_ASSERT_EXIT(r, 1);
+    HK_ASSERT_CONTAINS(r.err, "resume: 3 of 4 bodies are already complete");
+    hk_cmd_free(&r);
+
+    /* the summary as a batch killed mid-way left it: b0 and b1 "running", not complete; their
+     * own records say ok */
+    char cmd[8192];
+    snprintf(cmd, sizeof cmd,
+             "cd %s && sed -i -e 's/^b0,ok,/b0,running,/' -e 's/^b1,ok,/b1,not run,/' summary.csv "
+             "&& python3 -c 'import json; d=json.load(open(\"summary.json\")); "
+             "d[\"complete\"]=False; [b.update(status=\"running\") for b in d[\"bodies\"] "
+             "if b[\"id\"] in (\"b0\", \"b1\")]; json.dump(d, open(\"summary.json\", \"w\"))'",
+             out);
+    r = hk_run_shell(cmd);
+    HK_ASSERT_EXIT(r, 0);
+    hk_cmd_free(&r);
+    char *merged = hk_path(f->dir, "exit0-merged");
+    r = hk_run_hostv("report", out, "-o", merged, NULL);
+    HK_ASSERT_EXIT(r, 0); /* b3 failed, but nothing is left uncompleted */
+    assert_null(strstr(r.out, "never completed:"));
+    HK_ASSERT_CONTAINS(r.out, "ok 3, failed 1, never completed 0, shards complete 1/1");
+    HK_ASSERT_CONTAINS(r.err, "2 bodies settled from their own records");
+    hk_cmd_free(&r);
+    char *mp = hk_path(merged, "summary.csv");
+    csv = hk_read_file(mp, NULL);
+    assert_non_null(csv);
+    assert_null(strstr(csv, "running"));
+    status_of(csv, "b0", st, sizeof st);
+    assert_string_equal(st, "ok");
+    free(csv);
+    free(mp);
+    free(merged);
+    free(sp);
+    free(done);
+    free(out);
+    free(man);
+    free(pl);
+}
+
 static void test_shards_and_report(void **state)
 {
     fx *f = *state;
@@ -390,6 +466,7 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_isolation_and_summary, setup, teardown),
         cmocka_unit_test_setup_teardown(test_resume_after_kill9, setup, teardown),
         cmocka_unit_test_setup_teardown(test_shards_and_report, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_exit0_and_stale_summary, setup, teardown),
         cmocka_unit_test_setup_teardown(test_bad_manifest, setup, teardown),
         cmocka_unit_test_setup_teardown(test_experiment, setup, teardown),
         cmocka_unit_test_setup_teardown(test_shared_and_synthetic_bodies, setup, teardown),
