@@ -166,6 +166,7 @@ void hk_qem_opts_default(hk_qem_opts *o)
     o->preserve_topology = 1;
     o->strategy = HK_QEM_PASSES;
     o->face_weight = HK_QEM_WEIGHT_SQRT_AREA;
+    o->cancel = NULL;
 }
 
 /* ---- heap ---------------------------------------------------------------------------------- */
@@ -1103,6 +1104,10 @@ static int run_passes(qem *s, uint32_t target)
     uint32_t hist[4096];
     int unlimited = 0;
     for (uint32_t pass = 1; s->alive_faces > target; pass++) {
+        if (hk_cancel_now(s->o.cancel)) {
+            pass_buf_free(&b);
+            return HK_CORE_CANCELLED;
+        }
         QSTAT_T(tp0);
         s->pass = pass;
         uint32_t n = 0;
@@ -1602,7 +1607,12 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
 
     if (passes)
         rc = run_passes(&s, target);
+    uint32_t polls = 0;
     while (!passes && s.alive_faces > target && s.hn > 0) {
+        if ((++polls & 4095) == 0 && hk_cancel_now(opts->cancel)) {
+            rc = HK_CORE_CANCELLED;
+            break;
+        }
         uint32_t x = s.o2n[(uint32_t)s.heap[0]];
 #ifdef HK_QEM_STATS
         s.n_pop++;
@@ -1629,7 +1639,8 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
     if (rc) {
         free(to2n);
         qem_free(&s);
-        hk_errf(err, err_size, "simplify.qem: out of memory");
+        hk_errf(err, err_size, rc == HK_CORE_CANCELLED ? "simplify.qem: cancelled"
+                                                       : "simplify.qem: out of memory");
         return rc;
     }
 

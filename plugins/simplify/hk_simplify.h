@@ -16,6 +16,8 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "hk_cancel.h"
+
 #define HK_SIMPLIFY_ERR_MAX 256
 
 typedef struct hk_simplify_result {
@@ -43,6 +45,7 @@ typedef struct hk_qem_opts {
     int preserve_topology;  /* link condition: no genus change, no non-manifold result */
     int strategy;           /* HK_QEM_GREEDY or HK_QEM_PASSES */
     int face_weight;        /* HK_QEM_WEIGHT_*: how a face's plane quadric is weighted */
+    const hk_cancel *cancel; /* polled in the collapse loops; NULL: never */
 } hk_qem_opts;
 
 /* greedy: one collapse at a time, always the globally cheapest (heap).

@@ -3,6 +3,8 @@
 
 #include <hanimkit/hanimkit_plugin.h>
 
+#include "hk_cancel_host.h"
+
 #include <math.h>
 #include <string.h>
 
@@ -76,11 +78,15 @@ static hk_status run_qem(hk_ctx *ctx, const hk_host *host, hk_body *body)
     o.face_weight = fw && strcmp(fw, "area") == 0      ? HK_QEM_WEIGHT_AREA
                     : fw && strcmp(fw, "uniform") == 0 ? HK_QEM_WEIGHT_UNIFORM
                                                        : HK_QEM_WEIGHT_SQRT_AREA;
+    hk_cancel_host ch;
+    o.cancel = hk_cancel_from_host(&ch, host, ctx);
     hk_simplify_result r;
     char err[HK_SIMPLIFY_ERR_MAX];
     int rc = hk_qem_simplify(in->positions, (in->flags & HK_MESH_COLORS) ? in->colors : NULL,
                              in->vertex_count, in->triangles, in->triangle_count, &o, &r, err,
                              sizeof(err));
+    if (rc == HK_CORE_CANCELLED)
+        return HK_ERR_CANCELLED;
     if (rc)
         HK_FAIL(host, ctx, rc == -2 ? HK_ERR_NOMEM : HK_ERR_INPUT, "%s", err);
     double max_err = r.max_error;

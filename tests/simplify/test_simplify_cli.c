@@ -71,9 +71,47 @@ static void test_pipeline_on_scan(void **state)
     hk_tmpdir_remove(dir);
 }
 
+/* SIGINT while simplify.qem runs: the stage itself stops (its status in the report is
+ * "cancelled", not "ok" followed by the host's check), the run ends 1 with nothing written. */
+static void test_cancel_polled(void **state)
+{
+    (void)state;
+    char *dir = hk_tmpdir("simplify_cancel");
+    char *pl = hk_path(dir, "p.yaml"), *rep = hk_path(dir, "r.json"), *out = hk_path(dir, "out");
+    for (int greedy = 0; greedy < 2; greedy++) {
+        char text[1024];
+        snprintf(text, sizeof text,
+                 "hanimkit: 1\noutputs:\n  mesh: s.ply\nstages:\n  - id: synth.body\n"
+                 "    options: {target_triangles: 400000}\n  - id: simplify.qem\n"
+                 "    options: {target_faces: 1000, strategy: %s}\n  - id: write.ply\n"
+                 "    options: {path: \"${output.mesh}\"}\n",
+                 greedy ? "greedy" : "passes");
+        assert_int_equal(hk_write_file(pl, text), 0);
+        const char *args[] = {"run", pl, "-v", "-o", out, "--report", rep, NULL};
+        hk_cmd_result r = hk_run_host_interrupted("running stage 'simplify.qem'", args);
+        HK_ASSERT_EXIT(r, 1);
+        HK_ASSERT_CONTAINS(r.err, "hanimkit: error: stage 'simplify.qem' was cancelled\n");
+        hk_cmd_free(&r);
+        char *js = hk_read_file(rep, NULL);
+        assert_non_null(js);
+        char st[32];
+        assert_int_equal(hk_report_stage_status(js, "simplify.qem", st, sizeof st), 0);
+        assert_string_equal(st, "cancelled");
+        free(js);
+        char *ply = hk_path(out, "s.ply");
+        assert_false(hk_file_exists(ply));
+        free(ply);
+    }
+    free(pl);
+    free(rep);
+    free(out);
+    hk_tmpdir_remove(dir);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {cmocka_unit_test(test_plugins_listed),
-                                       cmocka_unit_test(test_pipeline_on_scan)};
+                                       cmocka_unit_test(test_pipeline_on_scan),
+                                       cmocka_unit_test(test_cancel_polled)};
     return hk_test_result(cmocka_run_group_tests(tests, NULL, NULL));
 }

@@ -4,6 +4,7 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <poll.h>
+#include <signal.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -34,8 +35,9 @@ static void buf_add(buf *b, const char *s, size_t n)
     b->p[b->n] = 0;
 }
 
-static hk_cmd_result run_argv(char *const *argv)
+static hk_cmd_result run_argv(char *const *argv, const char *interrupt_on)
 {
+    int interrupted = 0;
     hk_cmd_result r = {0};
     int po[2], pe[2];
     if (pipe(po) || pipe(pe))
@@ -82,6 +84,10 @@ static hk_cmd_result run_argv(char *const *argv)
                 open_fds--;
             } else {
                 buf_add(i == 0 ? &bo : &be, tmp, (size_t)k);
+                if (interrupt_on && !interrupted && strstr(be.p, interrupt_on)) {
+                    kill(pid, SIGINT);
+                    interrupted = 1;
+                }
             }
         }
     }
@@ -102,7 +108,18 @@ hk_cmd_result hk_run_host(const char *const *args)
     for (size_t i = 0; args[i] && n < 250; i++)
         argv[n++] = args[i];
     argv[n] = NULL;
-    return run_argv((char *const *)argv);
+    return run_argv((char *const *)argv, NULL);
+}
+
+hk_cmd_result hk_run_host_interrupted(const char *when, const char *const *args)
+{
+    const char *argv[256];
+    size_t n = 0;
+    argv[n++] = HK_TEST_HOST;
+    for (size_t i = 0; args[i] && n < 250; i++)
+        argv[n++] = args[i];
+    argv[n] = NULL;
+    return run_argv((char *const *)argv, when);
 }
 
 hk_cmd_result hk_run_hostv(const char *first, ...)
@@ -121,7 +138,7 @@ hk_cmd_result hk_run_hostv(const char *first, ...)
 hk_cmd_result hk_run_shell(const char *command)
 {
     const char *argv[] = {"/bin/sh", "-c", command, NULL};
-    return run_argv((char *const *)argv);
+    return run_argv((char *const *)argv, NULL);
 }
 
 void hk_cmd_free(hk_cmd_result *r)
@@ -257,4 +274,22 @@ double hk_shared_body_volume_m3(const char *body)
         v = strtod(q + strlen("\"volume_m3\": "), NULL);
     free(js);
     return v;
+}
+
+int hk_report_stage_status(const char *report, const char *label, char *status, size_t n)
+{
+    char key[256];
+    snprintf(key, sizeof key, "\"label\": \"%s\"", label);
+    const char *p = strstr(report, key);
+    const char *q = p ? strstr(p, "\"status\": \"") : NULL;
+    if (!q)
+        return -1;
+    q += strlen("\"status\": \"");
+    size_t k = 0;
+    while (q[k] && q[k] != '"' && k + 1 < n) {
+        status[k] = q[k];
+        k++;
+    }
+    status[k] = 0;
+    return 0;
 }

@@ -15,6 +15,12 @@ typedef struct hk_cmd_result {
  * --plugin-path (unless no_plugin_path), capturing both streams. */
 hk_cmd_result hk_run_host(const char *const *args);
 hk_cmd_result hk_run_hostv(const char *first, ...); /* args..., NULL */
+/* As hk_run_host, and sends the process SIGINT once its stderr contains `when` (run it with -v
+ * and wait for "running stage 'LABEL'" to interrupt a given stage). */
+hk_cmd_result hk_run_host_interrupted(const char *when, const char *const *args);
+/* The status ("ok", "cancelled", "not run", ...) of the stage labelled `label` in a run report's
+ * JSON text; -1 when there is none. */
+int hk_report_stage_status(const char *report, const char *label, char *status, size_t n);
 /* Runs any program through /bin/sh -c. */
 hk_cmd_result hk_run_shell(const char *command);
 void hk_cmd_free(hk_cmd_result *r);
