@@ -14,6 +14,8 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "hk_cancel.h"
+
 #define HK_HF_ERR_MAX 256
 
 /* A mesh owned by the caller: arrays are malloc'd, colors may be NULL. */
@@ -54,6 +56,7 @@ typedef struct hk_liepa_opts {
     double island_fraction;   /* open components below this x largest area are removed first */
     const uint8_t *fill_mask; /* NULL, or per input vertex: only loops whose vertices all have
                                  fill_mask[v] != 0 are filled (the rest stay open) */
+    const hk_cancel *cancel;  /* polled per hole and before fairing; NULL: never */
 } hk_liepa_opts;
 
 void hk_liepa_opts_default(hk_liepa_opts *o);

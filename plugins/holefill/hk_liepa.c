@@ -39,6 +39,7 @@ void hk_liepa_opts_default(hk_liepa_opts *o)
     o->fair_areas = HK_AREAS_BARYCENTRIC;
     o->island_fraction = 0.01;
     o->fill_mask = NULL;
+    o->cancel = NULL;
 }
 
 /* Growing vertex store: positions, colours and the Liepa edge scale sigma. */
@@ -1190,6 +1191,12 @@ int hk_liepa_fill(const hk_hf_mesh *in0, const hk_liepa_opts *o, hk_hf_mesh *out
     hk_hf_tribuf ptb = {0};
     size_t pid_cap = 0;
     for (uint32_t l = 0; l < S.count; l++) {
+        if (hk_cancel_now(o->cancel)) {
+            free(ptb.v);
+            rc = HK_CORE_CANCELLED;
+            snprintf(err, errlen, "cancelled");
+            goto done;
+        }
         uint32_t a = S.offset[l], n = S.offset[l + 1] - a;
         int masked = 0;
         for (uint32_t k = 0; o->fill_mask && k < n && !masked; k++)
@@ -1261,6 +1268,11 @@ int hk_liepa_fill(const hk_hf_mesh *in0, const hk_liepa_opts *o, hk_hf_mesh *out
     st->new_vertices = vs.count - in.vertex_count;
     st->new_triangles = (uint32_t)(tb.count - in.triangle_count);
 
+    if (hk_cancel_now(o->cancel)) {
+        rc = HK_CORE_CANCELLED;
+        snprintf(err, errlen, "cancelled");
+        goto done;
+    }
     double t_fair = hk_hf_now();
     freev = calloc((size_t)vs.count + 1, 1);
     if (!freev)

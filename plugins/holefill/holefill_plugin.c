@@ -2,6 +2,8 @@
  * metrics.patch_error. Thin wrappers over hk_holefill.h. */
 #include <hanimkit/hanimkit_plugin.h>
 
+#include "hk_cancel_host.h"
+
 #include "hk_holefill.h"
 #include "hk_io.h"
 
@@ -115,7 +117,11 @@ static hk_status hk_liepa_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     hk_hf_mesh in = hk_borrow(m), out;
     hk_liepa_stats st;
     char err[HK_HF_ERR_MAX] = "";
+    hk_cancel_host ch;
+    o.cancel = hk_cancel_from_host(&ch, host, ctx);
     int rc = hk_liepa_fill(&in, &o, &out, NULL, &st, err, sizeof err);
+    if (rc == HK_CORE_CANCELLED)
+        return HK_ERR_CANCELLED;
     if (rc)
         HK_FAIL(host, ctx, rc == -2 ? HK_ERR_NOMEM : HK_ERR_FAILED, "holefill.liepa: %s", err);
     hk_mesh *om = hk_to_host(ctx, host, &out);

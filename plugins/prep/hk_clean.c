@@ -30,6 +30,7 @@ void hk_clean_params_default(hk_clean_params *p)
     p->keep_largest_only = 0;
     p->fix_nonmanifold = 1;
     p->orient = 1;
+    p->cancel = NULL;
 }
 
 /* The working mesh: vertex attributes plus triangles with their winding relative to the input. */
@@ -565,20 +566,36 @@ hk_status hk_clean_mesh(const hk_prep_mesh *in, const hk_clean_params *p, hk_pre
     if (w.col)
         memcpy(w.col, in->colors, 3 * (size_t)nv);
 
+    /* each repair is one pass over the mesh (tens of ms on a scan): poll between them */
+#define HK_CLEAN_POLL()                                                                    \
+    do {                                                                                   \
+        if (hk_cancel_now(p->cancel)) {                                                    \
+            rc = HK_ERR_CANCELLED;                                                         \
+            hk_errf(err, errlen, "cancelled");                                             \
+            goto done;                                                                     \
+        }                                                                                  \
+    } while (0)
     if ((rc = hk_merge_vertices(in, tol, rep, &st->merged_vertices)) != HK_OK)
         goto done;
+    HK_CLEAN_POLL();
     for (size_t i = 0; i < 3 * (size_t)nt; i++)
         w.tri[i] = rep[in->triangles[i]];
     if ((rc = hk_remove_bad_faces(&w, st)) != HK_OK)
         goto done;
+    HK_CLEAN_POLL();
     if (p->fix_nonmanifold && (rc = hk_fix_nonmanifold_edges(&w, st)) != HK_OK)
         goto done;
+    HK_CLEAN_POLL();
     if ((rc = hk_remove_debris(&w, p, st)) != HK_OK)
         goto done;
+    HK_CLEAN_POLL();
     if (p->fix_nonmanifold && (rc = hk_split_bowties(&w, st)) != HK_OK)
         goto done;
+    HK_CLEAN_POLL();
     if (p->orient && (rc = hk_orient_faces(&w, st)) != HK_OK)
         goto done;
+    HK_CLEAN_POLL();
+#undef HK_CLEAN_POLL
     for (uint32_t t = 0; t < w.nt; t++)
         st->flipped_faces += w.tflip[t];
 

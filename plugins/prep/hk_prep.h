@@ -8,6 +8,8 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "hk_cancel.h"
+
 /* A mesh as plain arrays. Inputs are borrowed; outputs of hk_clean_mesh are malloc'd and
  * released with hk_prep_mesh_free. normals/colors may be NULL. */
 typedef struct hk_prep_mesh {
@@ -29,6 +31,7 @@ typedef struct hk_clean_params {
     int keep_largest_only;
     int fix_nonmanifold;     /* repair non-manifold edges and bow-tie vertices */
     int orient;              /* make the winding consistent and outward */
+    const hk_cancel *cancel; /* polled between the repairs (HK_ERR_CANCELLED); NULL: never */
 } hk_clean_params;
 
 void hk_clean_params_default(hk_clean_params *p);

@@ -1,6 +1,8 @@
 /* The prep plugin: clean.mesh (topology repair) and orient.landmarks (units and H-Anim frame). */
 #include <hanimkit/hanimkit_plugin.h>
 
+#include "hk_cancel_host.h"
+
 #include "hk_measure.h"
 #include "hk_mesh_topo.h"
 #include "hk_prep.h"
@@ -38,6 +40,8 @@ static hk_status hk_clean_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     p.merge_relative = strcmp(host->opt_string(ctx, "merge_tolerance_mode"), "relative") == 0;
     p.min_component_area_fraction = host->opt_double(ctx, "min_component_area_fraction");
     p.min_component_face_fraction = host->opt_double(ctx, "min_component_face_fraction");
+    hk_cancel_host ch;
+    p.cancel = hk_cancel_from_host(&ch, host, ctx);
     p.keep_largest_only = host->opt_bool(ctx, "keep_largest_only");
     p.fix_nonmanifold = host->opt_bool(ctx, "fix_nonmanifold");
     p.orient = host->opt_bool(ctx, "orient_faces");
@@ -51,6 +55,8 @@ static hk_status hk_clean_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     if (host->progress(ctx, 0.0))
         return HK_ERR_CANCELLED;
     hk_status rc = hk_clean_mesh(&in, &p, &out, &st, err, sizeof err);
+    if (rc == HK_ERR_CANCELLED)
+        return rc;
     if (rc != HK_OK)
         HK_FAIL(host, ctx, rc, "clean.mesh: %s", err);
     uint32_t flags = (out.normals ? HK_MESH_NORMALS : 0) | (out.colors ? HK_MESH_COLORS : 0);

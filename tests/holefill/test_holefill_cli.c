@@ -195,12 +195,51 @@ static void test_shared_bodies_closed(void **state)
     hk_tmpdir_remove(dir);
 }
 
+/* SIGINT once clean.mesh or holefill.liepa has started: the stage itself stops (status
+ * "cancelled" in the report), exit 1, nothing written. */
+static void test_cancel_polled(void **state)
+{
+    (void)state;
+    char *dir = hk_tmpdir("holefill_cancel");
+    char *pl = hk_path(dir, "p.yaml"), *rep = hk_path(dir, "r.json"), *out = hk_path(dir, "out");
+    assert_int_equal(hk_write_file(pl, "hanimkit: 1\noutputs:\n  mesh: f.ply\nstages:\n"
+                                       "  - id: synth.body\n    options: {target_triangles: "
+                                       "400000}\n  - id: clean.mesh\n  - id: holefill.liepa\n"
+                                       "  - id: write.ply\n    options: {path: \"${output.mesh}\"}\n"),
+                     0);
+    const char *stages[2] = {"clean.mesh", "holefill.liepa"};
+    for (int k = 0; k < 2; k++) {
+        char when[128], want[128];
+        snprintf(when, sizeof when, "running stage '%s'", stages[k]);
+        snprintf(want, sizeof want, "hanimkit: error: stage '%s' was cancelled\n", stages[k]);
+        const char *args[] = {"run", pl, "-v", "-o", out, "--report", rep, NULL};
+        hk_cmd_result r = hk_run_host_interrupted(when, args);
+        HK_ASSERT_EXIT(r, 1);
+        HK_ASSERT_CONTAINS(r.err, want);
+        hk_cmd_free(&r);
+        char *js = hk_read_file(rep, NULL);
+        assert_non_null(js);
+        char st[32];
+        assert_int_equal(hk_report_stage_status(js, stages[k], st, sizeof st), 0);
+        assert_string_equal(st, "cancelled");
+        free(js);
+        char *ply = hk_path(out, "f.ply");
+        assert_false(hk_file_exists(ply));
+        free(ply);
+    }
+    free(pl);
+    free(rep);
+    free(out);
+    hk_tmpdir_remove(dir);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_fill_pipeline_synth),
         cmocka_unit_test(test_fill_pipeline_fair_curvature),
         cmocka_unit_test(test_shared_bodies_closed),
+        cmocka_unit_test(test_cancel_polled),
     };
     return hk_test_result(cmocka_run_group_tests(tests, NULL, NULL));
 }
