@@ -66,12 +66,16 @@ static hk_status hk_clean_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "clean.mesh: out of memory for %u vertices",
                 out.vertex_count);
     }
-    memcpy(o->positions, out.positions, 3 * (size_t)out.vertex_count * sizeof(double));
-    if (out.normals)
-        memcpy(o->normals, out.normals, 3 * (size_t)out.vertex_count * sizeof(float));
-    if (out.colors)
-        memcpy(o->colors, out.colors, 3 * (size_t)out.vertex_count);
-    memcpy(o->triangles, out.triangles, 3 * (size_t)out.triangle_count * sizeof(uint32_t));
+    /* an empty result (the host then fails the stage) has no arrays to copy */
+    if (out.vertex_count) {
+        memcpy(o->positions, out.positions, 3 * (size_t)out.vertex_count * sizeof(double));
+        if (out.normals)
+            memcpy(o->normals, out.normals, 3 * (size_t)out.vertex_count * sizeof(float));
+        if (out.colors)
+            memcpy(o->colors, out.colors, 3 * (size_t)out.vertex_count);
+    }
+    if (out.triangle_count)
+        memcpy(o->triangles, out.triangles, 3 * (size_t)out.triangle_count * sizeof(uint32_t));
     hk_prep_mesh_free(&out);
     body->mesh = o;
 
