@@ -18,3 +18,7 @@ add_executable(hanimkit src/main.c)
 target_link_libraries(hanimkit PRIVATE hanimkit_core)
 # Plugins resolve nothing from the host at link time (they get hk_host), so no -rdynamic.
 install(TARGETS hanimkit RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+
+if(HANIMKIT_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -187,6 +187,24 @@ static int parse_experiment(hk_yctx *c, const yaml_node_t *root, experiment *e)
     return 0;
 }
 
+/* One YAML document from parser into e; 0, or -1 with a message in *err naming file and line. */
+static int parse_with(yaml_parser_t *parser, const char *name, experiment *e, char **err)
+{
+    yaml_document_t doc;
+    int rc = -1;
+    if (!yaml_parser_load(parser, &doc)) {
+        *err = hk_sprintf("%s:%zu:%zu: %s", name, parser->problem_mark.line + 1,
+                          parser->problem_mark.column + 1,
+                          parser->problem ? parser->problem : "invalid YAML");
+    } else {
+        hk_yctx c = {name, &doc, NULL};
+        rc = parse_experiment(&c, yaml_document_get_root_node(&doc), e);
+        *err = c.err;
+        yaml_document_delete(&doc);
+    }
+    return rc;
+}
+
 static int load_experiment(const char *path, experiment *e, char **err)
 {
     memset(e, 0, sizeof *e);
@@ -200,20 +218,25 @@ static int load_experiment(const char *path, experiment *e, char **err)
     yaml_parser_t parser;
     yaml_parser_initialize(&parser);
     yaml_parser_set_input_file(&parser, f);
-    yaml_document_t doc;
-    int rc = -1;
-    if (!yaml_parser_load(&parser, &doc)) {
-        *err = hk_sprintf("%s:%zu:%zu: %s", path, parser.problem_mark.line + 1,
-                          parser.problem_mark.column + 1,
-                          parser.problem ? parser.problem : "invalid YAML");
-    } else {
-        hk_yctx c = {path, &doc, NULL};
-        rc = parse_experiment(&c, yaml_document_get_root_node(&doc), e);
-        *err = c.err;
-        yaml_document_delete(&doc);
-    }
+    int rc = parse_with(&parser, path, e, err);
     yaml_parser_delete(&parser);
     fclose(f);
+    return rc;
+}
+
+int hk_experiment_parse_string(const char *text, size_t len, const char *name, char **err)
+{
+    experiment e;
+    memset(&e, 0, sizeof e);
+    e.path = hk_strdup(name);
+    e.dir = hk_dirname(name);
+    *err = NULL;
+    yaml_parser_t parser;
+    yaml_parser_initialize(&parser);
+    yaml_parser_set_input_string(&parser, (const unsigned char *)text, len);
+    int rc = parse_with(&parser, name, &e, err);
+    yaml_parser_delete(&parser);
+    free_experiment(&e);
     return rc;
 }
 

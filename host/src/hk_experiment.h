@@ -9,4 +9,8 @@
  * OUTDIR/results.csv, results.md, plots/<metric>.svg, variants.tsv and the batch summary. */
 int hk_experiment_run(const hk_batch_opts *o, const char *path);
 
+/* Parses an experiment file's text (len bytes) and frees it again: 0, or -1 with a malloc'd
+ * message in *err. For the fuzz target (host/fuzz/fuzz_experiment.c). */
+int hk_experiment_parse_string(const char *text, size_t len, const char *name, char **err);
+
 #endif

@@ -1,17 +1,21 @@
 #!/bin/sh
-# tests/fuzz/run.sh TARGET SECONDS - build and run one io libFuzzer target for SECONDS.
-#   TARGET: ply | obj | lnd | bvh.  Needs clang with libFuzzer (libclang-rt-14-dev).
+# tests/fuzz/run.sh TARGET SECONDS - build and run one libFuzzer target for SECONDS.
+#   TARGET: ply | plygz | obj | lnd | bvh (file readers), pipeline | experiment (host YAML).
+#   Needs clang with libFuzzer (libclang-rt-14-dev).
 #   BUILD_DIR (default <repo>/build-fuzz) is configured with CC=clang -DHANIMKIT_FUZZ=ON.
 # New inputs go to a scratch corpus; the seed corpus in tests/fuzz/corpus/TARGET is not
 # modified. Crash reproducers are written to $BUILD_DIR/fuzz-artifacts/. Exit 1 on a crash.
 set -eu
 if [ $# -ne 2 ]; then
-    echo "usage: $0 ply|obj|lnd|bvh SECONDS" >&2
+    echo "usage: $0 ply|plygz|obj|lnd|bvh|pipeline|experiment SECONDS" >&2
     exit 2
 fi
 target=$1
 seconds=$2
-case "$target" in ply|obj|lnd|bvh) ;; *) echo "unknown target '$target' (ply, obj, lnd or bvh)" >&2; exit 2;; esac
+case "$target" in
+ply|plygz|obj|lnd|bvh|pipeline|experiment) ;;
+*) echo "unknown target '$target' (ply, plygz, obj, lnd, bvh, pipeline or experiment)" >&2; exit 2;;
+esac
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 build=${BUILD_DIR:-$root/build-fuzz}
@@ -24,5 +28,6 @@ bin=$(find "$build" -name "hk_fuzz_$target" -type f -perm -u+x | head -n 1)
 work="$build/fuzz-corpus/$target"
 art="$build/fuzz-artifacts/$target/"
 mkdir -p "$work" "$art"
-exec "$bin" "$work" "$here/corpus/$target" -max_total_time="$seconds" -max_len=65536 \
+# max_len above the largest seeds (some are > 64 kB, to reach the large-count paths)
+exec "$bin" "$work" "$here/corpus/$target" -max_total_time="$seconds" -max_len=262144 \
     -rss_limit_mb=2048 -timeout=10 -artifact_prefix="$art" -print_final_stats=1

@@ -5,7 +5,7 @@ if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
   return()
 endif()
 find_package(ZLIB REQUIRED)
-foreach(_t ply obj lnd)
+foreach(_t ply obj lnd plygz)
   add_executable(hk_fuzz_${_t} fuzz_${_t}.c ${HK_IO_CORE_SOURCES}
                  "${PROJECT_SOURCE_DIR}/plugins/common/hk_caesar.c")
   target_include_directories(hk_fuzz_${_t} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/.."

@@ -1,4 +1,5 @@
 /* libFuzzer target: the PLY reader on an in-memory file. */
+#include "fuzz_check.h"
 #include "hk_io.h"
 
 #include <stdlib.h>
@@ -18,15 +19,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         hk_ply_read_opts o = {keep, keep};
         hk_io_mesh m;
         hk_io_diag d = {{0}, NULL, NULL};
-        if (hk_ply_read_mem(buf, size, "fuzz.ply", &o, &m, &d) == 0) {
-            /* Every index must be in range and every position finite. */
-            for (size_t i = 0; i < 3 * (size_t)m.m.triangle_count; i++)
-                if (m.m.triangles[i] >= m.m.vertex_count)
-                    abort();
-            hk_io_mesh_free(&m);
-        } else if (!d.err[0]) {
-            abort(); /* a failure must say why */
-        }
+        fuzz_check_mesh(hk_ply_read_mem(buf, size, "fuzz.ply", &o, &m, &d), &m, &d);
     }
     free(buf);
     return 0;
