@@ -250,10 +250,19 @@ static hk_status hk_col_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
         free(is_new);
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "colour.transfer: out of memory");
     }
+    /* each step is one pass (a search per vertex, or a solve): poll between them */
+    if (host->cancelled(ctx)) {
+        free(is_new);
+        return HK_ERR_CANCELLED;
+    }
     int harmonic = strcmp(host->opt_string(ctx, "method"), "harmonic") == 0;
     char err[HK_HF_ERR_MAX] = "";
     /* Nearest first in both methods: vertices the harmonic solve cannot reach keep it. */
     int rc = hk_colour_nearest(&mm, &rr, is_new);
+    if (rc == 0 && host->cancelled(ctx)) {
+        free(is_new);
+        return HK_ERR_CANCELLED;
+    }
     if (rc == 0 && harmonic)
         rc = hk_colour_harmonic(&mm, is_new, err, sizeof err);
     free(is_new);
