@@ -195,7 +195,7 @@ static void test_shared_bodies_closed(void **state)
     hk_tmpdir_remove(dir);
 }
 
-/* SIGINT once clean.mesh or holefill.liepa has started: the stage itself stops (status
+/* SIGINT once clean.mesh, holefill.liepa or colour.transfer has started: the stage itself stops (status
  * "cancelled" in the report), exit 1, nothing written. */
 static void test_cancel_polled(void **state)
 {
@@ -205,10 +205,11 @@ static void test_cancel_polled(void **state)
     assert_int_equal(hk_write_file(pl, "hanimkit: 1\noutputs:\n  mesh: f.ply\nstages:\n"
                                        "  - id: synth.body\n    options: {target_triangles: "
                                        "400000}\n  - id: clean.mesh\n  - id: holefill.liepa\n"
+                                       "  - id: colour.transfer\n"
                                        "  - id: write.ply\n    options: {path: \"${output.mesh}\"}\n"),
                      0);
-    const char *stages[2] = {"clean.mesh", "holefill.liepa"};
-    for (int k = 0; k < 2; k++) {
+    const char *stages[3] = {"clean.mesh", "holefill.liepa", "colour.transfer"};
+    for (int k = 0; k < 3; k++) {
         char when[128], want[128];
         snprintf(when, sizeof when, "running stage '%s'", stages[k]);
         snprintf(want, sizeof want, "hanimkit: error: stage '%s' was cancelled\n", stages[k]);
