@@ -273,7 +273,7 @@ int hk_plan_build(hk_plan *plan, const hk_pipeline *pl, const hk_registry *reg,
                                   pl->input_count ? list.s : "(none)");
             free(names);
             hk_sb_free(&list);
-            return 2;
+            return 1;
         }
         free(plan->inputs[i].value);
         plan->inputs[i].value = hk_strdup(req->inputs[k].value);
@@ -284,7 +284,7 @@ int hk_plan_build(hk_plan *plan, const hk_pipeline *pl, const hk_registry *reg,
                               pl->inputs[i].name, pl->inputs[i].help ? " (" : "",
                               pl->inputs[i].help ? pl->inputs[i].help : "",
                               pl->inputs[i].help ? ")" : "", pl->inputs[i].name);
-            return 2;
+            return 1;
         }
 
     /* Stages: ids, conditions, option names and values. */
@@ -361,7 +361,7 @@ int hk_plan_build(hk_plan *plan, const hk_pipeline *pl, const hk_registry *reg,
                                   req->sets[k].key, stage_part);
             free(stage_part);
             free(labels);
-            return 2;
+            return 1;
         }
         hk_plan_stage *ps = &plan->stages[si];
         const hk_stage *sd = ps->ref->stage;
@@ -378,7 +378,7 @@ int hk_plan_build(hk_plan *plan, const hk_pipeline *pl, const hk_registry *reg,
                                   req->sets[k].key, ps->src->label, opt, s)
                      : hk_sprintf("--set %s: stage '%s' has no option '%s'", req->sets[k].key,
                                   ps->src->label, opt);
-            return 2;
+            return 1;
         }
         free(ps->options[j].value);
         ps->options[j].value = hk_strdup(req->sets[k].value);
@@ -419,7 +419,7 @@ int hk_plan_build(hk_plan *plan, const hk_pipeline *pl, const hk_registry *reg,
                                   why);
                 free(why);
                 free(where);
-                return po->is_set == 2 ? 2 : 1;
+                return 1;
             }
             free(po->value);
             po->value = subst;
@@ -440,7 +440,7 @@ int hk_plan_build(hk_plan *plan, const hk_pipeline *pl, const hk_registry *reg,
                                   bad);
                 free(bad);
                 free(where);
-                return po->is_set == 2 ? 2 : 1;
+                return 1;
             }
             if (ps->active && req->check_paths && sp->type == HK_OPT_PATH) {
                 struct stat sb;
