@@ -2,6 +2,8 @@
  * metrics.patch_error. Thin wrappers over hk_holefill.h. */
 #include <hanimkit/hanimkit_plugin.h>
 
+#include "hk_cancel_host.h"
+
 #include "hk_holefill.h"
 #include "hk_io.h"
 
@@ -115,7 +117,11 @@ static hk_status hk_liepa_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     hk_hf_mesh in = hk_borrow(m), out;
     hk_liepa_stats st;
     char err[HK_HF_ERR_MAX] = "";
+    hk_cancel_host ch;
+    o.cancel = hk_cancel_from_host(&ch, host, ctx);
     int rc = hk_liepa_fill(&in, &o, &out, NULL, &st, err, sizeof err);
+    if (rc == HK_CORE_CANCELLED)
+        return HK_ERR_CANCELLED;
     if (rc)
         HK_FAIL(host, ctx, rc == -2 ? HK_ERR_NOMEM : HK_ERR_FAILED, "holefill.liepa: %s", err);
     hk_mesh *om = hk_to_host(ctx, host, &out);
@@ -244,10 +250,19 @@ static hk_status hk_col_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
         free(is_new);
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "colour.transfer: out of memory");
     }
+    /* each step is one pass (a search per vertex, or a solve): poll between them */
+    if (host->cancelled(ctx)) {
+        free(is_new);
+        return HK_ERR_CANCELLED;
+    }
     int harmonic = strcmp(host->opt_string(ctx, "method"), "harmonic") == 0;
     char err[HK_HF_ERR_MAX] = "";
     /* Nearest first in both methods: vertices the harmonic solve cannot reach keep it. */
     int rc = hk_colour_nearest(&mm, &rr, is_new);
+    if (rc == 0 && host->cancelled(ctx)) {
+        free(is_new);
+        return HK_ERR_CANCELLED;
+    }
     if (rc == 0 && harmonic)
         rc = hk_colour_harmonic(&mm, is_new, err, sizeof err);
     free(is_new);
@@ -380,7 +395,7 @@ static const hk_stage hk_holefill_stages[] = {
     HK_STAGE("holefill.volumetric", "holefill", "1.0.0",
              "fill holes by signed-distance diffusion and marching tetrahedra (Davis et al. 2002)",
              hk_vol_opt, HK_SLOT_MESH, HK_SLOT_MESH, hk_vol_run),
-    HK_STAGE("colour.transfer", "holefill", "1.0.0",
+    HK_STAGE("colour.transfer", "colour", "1.0.0",
              "colour new or moved vertices from the reference scan (nearest or harmonic)",
              hk_col_opt, HK_SLOT_MESH | HK_SLOT_REFERENCE, HK_SLOT_MESH, hk_col_run),
     HK_STAGE("metrics.closed", "metrics", "1.0.0",

@@ -5,8 +5,10 @@
 #include <stddef.h>
 #include <cmocka.h>
 
+#include "hk_io.h"
 #include "hk_testutil.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -24,6 +26,32 @@ static double metric(const char *report, const char *name)
     p = strstr(p, "\"value\":");
     assert_non_null(p);
     return strtod(p + strlen("\"value\":"), NULL);
+}
+
+/* Volume in m3 of a closed mesh read back from a PLY (divergence theorem; mm when the mesh
+ * spans more than 100 units). */
+static double ply_volume_m3(const char *path)
+{
+    hk_ply_read_opts po = {0, 0};
+    hk_io_mesh im;
+    hk_io_diag dg;
+    memset(&dg, 0, sizeof dg);
+    if (hk_ply_read_file(path, &po, &im, &dg))
+        fail_msg("%s: %s", path, dg.err);
+    const double *p = im.m.positions;
+    double vol = 0, zmin = p[2], zmax = p[2];
+    for (uint32_t v = 0; v < im.m.vertex_count; v++) {
+        zmin = p[3 * v + 2] < zmin ? p[3 * v + 2] : zmin;
+        zmax = p[3 * v + 2] > zmax ? p[3 * v + 2] : zmax;
+    }
+    for (uint32_t t = 0; t < im.m.triangle_count; t++) {
+        const double *a = p + 3 * im.m.triangles[3 * t], *b = p + 3 * im.m.triangles[3 * t + 1],
+                     *c = p + 3 * im.m.triangles[3 * t + 2];
+        vol += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+                a[2] * (b[0] * c[1] - b[1] * c[0])) / 6.0;
+    }
+    hk_io_mesh_free(&im);
+    return zmax - zmin > 100 ? vol * 1e-9 : vol;
 }
 
 static void test_fill_pipeline_synth(void **state)
@@ -74,7 +102,10 @@ static void test_fill_pipeline_fair_curvature(void **state)
     hk_cmd_free(&r);
     /* a misspelt value is refused, so the option really is parsed as a bool */
     r = hk_run_hostv("run", pipe, "-o", dir, "--set", "holefill.liepa.fair_curvature=maybe", NULL);
-    assert_int_not_equal(r.exit_code, 0);
+    HK_ASSERT_EXIT(r, 1);
+    assert_string_equal(r.err, "hanimkit: error: --set holefill.liepa.fair_curvature: stage "
+                               "'holefill.liepa' option 'fair_curvature': 'maybe' is not a "
+                               "boolean; expected true or false\n");
     hk_cmd_free(&r);
     /* fair_areas: mixed reaches the core and still closes; an unknown choice is refused */
     r = hk_run_hostv("run", pipe, "-o", dir, "--report", rep, "--set",
@@ -83,7 +114,10 @@ static void test_fill_pipeline_fair_curvature(void **state)
     HK_ASSERT_EXIT(r, 0);
     hk_cmd_free(&r);
     r = hk_run_hostv("run", pipe, "-o", dir, "--set", "holefill.liepa.fair_areas=voronoi", NULL);
-    assert_int_not_equal(r.exit_code, 0);
+    HK_ASSERT_EXIT(r, 1);
+    assert_string_equal(r.err, "hanimkit: error: --set holefill.liepa.fair_areas: stage "
+                               "'holefill.liepa' option 'fair_areas': 'voronoi' is not one of "
+                               "barycentric|mixed\n");
     hk_cmd_free(&r);
     free(rep);
     hk_tmpdir_remove(dir);
@@ -118,7 +152,7 @@ static void test_shared_bodies_closed(void **state)
     (void)state;
     const char *data = hk_shared_data_dir();
     if (!data)
-        skip();
+        HK_SKIP_NO_SHARED();
     const char *bodies[] = {"avg_female",       "avg_male",           "heavy_male",
                             "tall_thin_female", "short_muscular_male", "armsdown_female_ascii"};
     char *dir = hk_tmpdir("holefill_bodies");
@@ -128,8 +162,9 @@ static void test_shared_bodies_closed(void **state)
         char mesh[1024], truth[1024], mi[1100], ti[1100], odir[1024], rep[1100];
         snprintf(mesh, sizeof mesh, "%s/bodies/%s/scan.ply", data, bodies[b]);
         snprintf(truth, sizeof truth, "%s/bodies/%s/clean.ply", data, bodies[b]);
-        if (!hk_file_exists(mesh))
-            continue;
+        /* with ../shared present every body must be there: a missing one is a failure */
+        if (!hk_file_exists(mesh) || !hk_file_exists(truth))
+            fail_msg("%s or %s is missing", mesh, truth);
         snprintf(mi, sizeof mi, "mesh=%s", mesh);
         snprintf(ti, sizeof ti, "truth=%s", truth);
         snprintf(odir, sizeof odir, "%s/%s", dir, bodies[b]);
@@ -145,10 +180,57 @@ static void test_shared_bodies_closed(void **state)
                       bodies[b], metric(js, "holefill.liepa.holes_filled"), rms, mx);
         assert_true(metric(js, "metrics.closed.components") == 1);
         assert_true(rms < 5.0); /* scan noise alone is 0.7 mm */
+        /* the closed result holds the body's volume: checks.json measured the closed truth */
+        char filled[1100];
+        snprintf(filled, sizeof filled, "%s/filled.ply", odir);
+        double vol = ply_volume_m3(filled), known = hk_shared_body_volume_m3(bodies[b]);
+        print_message("%s: volume %.5f m3, clean.ply %.5f m3 (%+.2f%%)\n", bodies[b], vol, known,
+                      100.0 * (vol - known) / known);
+        assert_true(known > 0);
+        assert_true(fabs(vol - known) < 0.01 * known);
         free(js);
         hk_cmd_free(&r);
     }
     free(pipe);
+    hk_tmpdir_remove(dir);
+}
+
+/* SIGINT once clean.mesh, holefill.liepa or colour.transfer has started: the stage itself stops (status
+ * "cancelled" in the report), exit 1, nothing written. */
+static void test_cancel_polled(void **state)
+{
+    (void)state;
+    char *dir = hk_tmpdir("holefill_cancel");
+    char *pl = hk_path(dir, "p.yaml"), *rep = hk_path(dir, "r.json"), *out = hk_path(dir, "out");
+    assert_int_equal(hk_write_file(pl, "hanimkit: 1\noutputs:\n  mesh: f.ply\nstages:\n"
+                                       "  - id: synth.body\n    options: {target_triangles: "
+                                       "400000}\n  - id: clean.mesh\n  - id: holefill.liepa\n"
+                                       "  - id: colour.transfer\n"
+                                       "  - id: write.ply\n    options: {path: \"${output.mesh}\"}\n"),
+                     0);
+    const char *stages[3] = {"clean.mesh", "holefill.liepa", "colour.transfer"};
+    for (int k = 0; k < 3; k++) {
+        char when[128], want[128];
+        snprintf(when, sizeof when, "running stage '%s'", stages[k]);
+        snprintf(want, sizeof want, "hanimkit: error: stage '%s' was cancelled\n", stages[k]);
+        const char *args[] = {"run", pl, "-v", "-o", out, "--report", rep, NULL};
+        hk_cmd_result r = hk_run_host_interrupted(when, args);
+        HK_ASSERT_EXIT(r, 1);
+        HK_ASSERT_CONTAINS(r.err, want);
+        hk_cmd_free(&r);
+        char *js = hk_read_file(rep, NULL);
+        assert_non_null(js);
+        char st[32];
+        assert_int_equal(hk_report_stage_status(js, stages[k], st, sizeof st), 0);
+        assert_string_equal(st, "cancelled");
+        free(js);
+        char *ply = hk_path(out, "f.ply");
+        assert_false(hk_file_exists(ply));
+        free(ply);
+    }
+    free(pl);
+    free(rep);
+    free(out);
     hk_tmpdir_remove(dir);
 }
 
@@ -158,6 +240,7 @@ int main(void)
         cmocka_unit_test(test_fill_pipeline_synth),
         cmocka_unit_test(test_fill_pipeline_fair_curvature),
         cmocka_unit_test(test_shared_bodies_closed),
+        cmocka_unit_test(test_cancel_polled),
     };
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    return hk_test_result(cmocka_run_group_tests(tests, NULL, NULL));
 }

@@ -155,7 +155,7 @@ static void test_reference_self(void **state)
     (void)state;
     const char *sd = hk_shared_data_dir();
     if (!sd)
-        skip();
+        HK_SKIP_NO_SHARED();
     char p[1024];
     hkp_json_doc rig, mw;
     snprintf(p, sizeof p, "%s/makehuman/default_mhskel_joints.json", sd);
@@ -273,7 +273,7 @@ static void test_stage_cli(void **state)
     (void)state;
     const char *sd = hk_shared_data_dir();
     if (!sd)
-        skip();
+        HK_SKIP_NO_SHARED();
     char *dir = hk_tmpdir("wref_cli");
     char *py = hk_path(dir, "w.yaml"), *out = hk_path(dir, "out"), *rep = hk_path(dir, "r.json");
     char *bad = hk_path(dir, "bad.json");
@@ -347,7 +347,5 @@ int main(void)
         cmocka_unit_test(test_reference_self),
         cmocka_unit_test(test_stage_cli),
     };
-    int rc = cmocka_run_group_tests(tests, NULL, NULL);
-    /* without ../shared the shared-body tests skipped: tell ctest */
-    return rc == 0 && !hk_shared_data_dir() ? 77 : rc;
+    return hk_test_result(cmocka_run_group_tests(tests, NULL, NULL));
 }
