@@ -210,7 +210,8 @@ static double *reference_on(const hk_io_mesh *clean_h, const hk_io_mesh *mesh,
              !hk_wref_subdivided(Wb, HK_WREF_BASE_VERTICES, NJ, cv, clean_h->m.triangles,
                                  clean_h->m.triangle_count, Wc, err, sizeof err) &&
              !hk_wref_transfer(Wc, NJ, clean_h->m.positions, cv, clean_h->m.triangles,
-                               clean_h->m.triangle_count, mesh->m.positions, nv, R, dmax, &dmean);
+                               clean_h->m.triangle_count, mesh->m.positions, nv, R, dmax,
+                               &dmean, NULL);
     hk_wref_bonemap_free(&map);
     free(Wb);
     free(Wc);

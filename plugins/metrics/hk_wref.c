@@ -328,7 +328,7 @@ done:
 int hk_wref_transfer(const double *Wclean, uint32_t joint_count, const double *clean_positions,
                      uint32_t clean_vertex_count, const uint32_t *clean_tris,
                      uint32_t clean_tri_count, const double *query, uint32_t query_count, double *R,
-                     double *dist_max, double *dist_mean)
+                     double *dist_max, double *dist_mean, const hk_cancel *cancel)
 {
     *dist_max = *dist_mean = 0;
     if (!clean_tri_count)
@@ -340,6 +340,10 @@ int hk_wref_transfer(const double *Wclean, uint32_t joint_count, const double *c
     const size_t nj = joint_count;
     double sum = 0;
     for (uint32_t i = 0; i < query_count; i++) {
+        if ((i & 4095) == 4095 && hk_cancel_now(cancel)) {
+            hk_tri_index_free(ix);
+            return HK_CORE_CANCELLED;
+        }
         hk_closest c;
         double *r = R + (size_t)i * nj;
         memset(r, 0, nj * sizeof *r);

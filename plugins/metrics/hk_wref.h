@@ -9,6 +9,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "hk_cancel.h"
 #include "hkp_json.h"
 
 #define HK_WREF_BASE_VERTICES 13380u /* MakeHuman base mesh, "body" group */
@@ -69,11 +70,12 @@ int hk_wref_subdivided(const double *Wbase, uint32_t base_count, uint32_t joint_
 /* Reference rows R (query_count x joint_count) for points near clean.ply: the rows of the
  * closest point's triangle corners, blended barycentrically (triangle BVH of hk_spatial).
  * dist_max / dist_mean receive the closest-point distances (clean.ply units). Returns 0, -2 on
- * no memory, -1 on an empty or invalid clean mesh. */
+ * no memory, -1 on an empty or invalid clean mesh, HK_CORE_CANCELLED when cancel (may be NULL)
+ * says so. */
 int hk_wref_transfer(const double *Wclean, uint32_t joint_count, const double *clean_positions,
                      uint32_t clean_vertex_count, const uint32_t *clean_tris,
                      uint32_t clean_tri_count, const double *query, uint32_t query_count, double *R,
-                     double *dist_max, double *dist_mean);
+                     double *dist_max, double *dist_mean, const hk_cancel *cancel);
 
 /* Body part of each joint: 1 left arm (l_shoulder and everything below it in the skeleton),
  * 2 right arm, 3 left leg (l_hip and below), 4 right leg, 0 trunk (everything else: spine,

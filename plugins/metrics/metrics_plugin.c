@@ -1,6 +1,7 @@
 /* hanimkit-metrics: metrics.distance (hk_distance_compare) and metrics.weights_reference
  * (hk_wref.h: skin weights against MakeHuman's artist weights). */
 #include "hk_metrics.h"
+#include "hk_cancel_host.h"
 #include "hk_geom.h"
 #include "hk_io.h"
 #include "hk_wref.h"
@@ -213,10 +214,16 @@ static hk_status run_wref(hk_ctx *ctx, const hk_host *host, hk_body *body)
         }
     }
     double dmax, dmean;
+    hk_cancel_host ch;
     rc = hk_wref_transfer(Wc, nj, cpos, cv, clean->triangles, clean->triangle_count,
-                          m->positions, nv, R, &dmax, &dmean);
+                          m->positions, nv, R, &dmax, &dmean, hk_cancel_from_host(&ch, host, ctx));
     if (rc == -2)
         goto nomem;
+    if (rc == HK_CORE_CANCELLED) {
+        st = HK_ERR_CANCELLED;
+        snprintf(err, sizeof err, "cancelled");
+        goto fail_st;
+    }
     if (rc) {
         snprintf(err, sizeof err, "%s: no triangles to carry the weights from", clean_path);
         goto fail;
@@ -279,7 +286,10 @@ static hk_status run_wref(hk_ctx *ctx, const hk_host *host, hk_body *body)
 nomem:
     st = HK_ERR_NOMEM;
     snprintf(err, sizeof err, "out of memory");
+    goto fail_st;
 fail:
+    st = HK_ERR_INPUT;
+fail_st:
     host->error(ctx, "metrics.weights_reference: %s", err);
 done:
     free(names);

@@ -47,6 +47,10 @@ int hk_weights_limit(double *W, uint32_t vertex_count, uint32_t joint_count,
     const double Q = o->quantize_bits ? (double)((1u << o->quantize_bits) - 1) : 0;
     uint32_t keep_max = o->max_influences ? o->max_influences : 1;
     for (uint32_t v = 0; v < vertex_count; v++) {
+        if ((v & 4095) == 4095 && hk_cancel_now(o->cancel)) {
+            free(row);
+            return HK_CORE_CANCELLED;
+        }
         double *r = W + (size_t)v * joint_count;
         uint32_t n = 0;
         double total = 0;
@@ -234,6 +238,10 @@ int hk_weights_smooth(double *W, uint32_t vertex_count, uint32_t joint_count,
     const double lam = o->step;
     for (uint32_t it = 0; it < o->iterations; it++) {
         for (uint32_t i = 0; i < nm; i++) {
+            if ((i & 4095) == 0 && hk_cancel_now(o->cancel)) {
+                rc = HK_CORE_CANCELLED;
+                goto done;
+            }
             uint32_t v = mv[i];
             double *out = nxt + (size_t)i * nj;
             const double *in = W + (size_t)v * nj;

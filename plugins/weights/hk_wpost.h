@@ -8,6 +8,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "hk_cancel.h"
 #include "hkp_weights.h"
 
 /* ---- weights.limit ----------------------------------------------------------------------- */
@@ -16,6 +17,7 @@ typedef struct hk_limit_opts {
     double threshold;        /* influences below this (of the vertex's total) are dropped,
                                 except the vertex's largest, which always stays */
     uint32_t quantize_bits;  /* 0 (floats), 8 or 16 */
+    const hk_cancel *cancel; /* may be NULL */
 } hk_limit_opts;
 
 typedef struct hk_limit_stats {
@@ -30,7 +32,8 @@ typedef struct hk_limit_stats {
  * Q - sum(q) entries with the largest remainders (ties: the larger weight, then the lower joint),
  * entries with q = 0 dropped, and the row becomes exactly q / Q, so sum(q) == Q.
  * q_out (may be NULL): vertex_count * joint_count integers, the quantised row.
- * Returns -1 on a vertex with no positive weight (*bad_vertex set). */
+ * Returns -1 on a vertex with no positive weight (*bad_vertex set), -2 on no memory,
+ * HK_CORE_CANCELLED when cancelled (W then partly processed). */
 int hk_weights_limit(double *W, uint32_t vertex_count, uint32_t joint_count,
                      const hk_limit_opts *o, uint32_t *q_out, hk_limit_stats *st,
                      uint32_t *bad_vertex);
@@ -46,6 +49,7 @@ typedef struct hk_smooth_opts {
     double rough_threshold; /* L1 distance of a row to its neighbours' mean that marks a vertex */
     uint32_t rings;       /* marked vertices grow by this many edge rings */
     double min_weight;    /* after smoothing, weights below this are dropped (row renormalised) */
+    const hk_cancel *cancel; /* may be NULL */
 } hk_smooth_opts;
 
 typedef struct hk_smooth_stats {
@@ -57,7 +61,7 @@ typedef struct hk_smooth_stats {
 /* In place on a triangle mesh. Every step is a convex combination of neighbouring rows
  * (cotangent coefficients clamped at 0, a vertex whose coefficients all vanish uses uniform
  * ones), so rows stay in [0,1] and keep their sum. Returns 0, -1 on a bad triangle index,
- * -2 on no memory. */
+ * -2 on no memory, HK_CORE_CANCELLED when cancelled. */
 int hk_weights_smooth(double *W, uint32_t vertex_count, uint32_t joint_count,
                       const double *positions, const uint32_t *tris, uint32_t tri_count,
                       const hk_smooth_opts *o, hk_smooth_stats *st);

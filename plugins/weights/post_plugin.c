@@ -1,6 +1,7 @@
 /* hanimkit-weights-post: weights.smooth and weights.limit, post-processing for the skin weights
  * of any weighting stage. Thin wrappers over hk_wpost.h. */
 #define _POSIX_C_SOURCE 200809L
+#include "hk_cancel_host.h"
 #include "hk_wpost.h"
 
 #include <hanimkit/hanimkit_plugin.h>
@@ -103,15 +104,19 @@ static hk_status hk_limit_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
         return st;
     double t0 = hk_wp_now();
     const char *q = host->opt_string(ctx, "quantize");
+    hk_cancel_host ch;
     hk_limit_opts o = {(uint32_t)host->opt_int(ctx, "max_influences"),
                        host->opt_double(ctx, "threshold"),
-                       !strcmp(q, "8") ? 8u : !strcmp(q, "16") ? 16u : 0u};
+                       !strcmp(q, "8") ? 8u : !strcmp(q, "16") ? 16u : 0u,
+                       hk_cancel_from_host(&ch, host, ctx)};
     hk_limit_stats ls;
     uint32_t bad = 0;
     int rc = hk_weights_limit(W, body->weights->vertex_count, body->weights->joint_count, &o,
                               NULL, &ls, &bad);
     if (rc) {
         free(W);
+        if (rc == HK_CORE_CANCELLED)
+            HK_FAIL(host, ctx, HK_ERR_CANCELLED, "weights.limit: cancelled");
         if (rc == -2)
             HK_FAIL(host, ctx, HK_ERR_NOMEM, "weights.limit: out of memory");
         HK_FAIL(host, ctx, HK_ERR_INPUT, "weights.limit: vertex %u has no positive weight", bad);
@@ -158,6 +163,7 @@ static hk_status hk_smooth_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
         return st;
     const hk_mesh *m = body->mesh;
     double t0 = hk_wp_now();
+    hk_cancel_host ch;
     hk_smooth_opts o = {(uint32_t)host->opt_int(ctx, "iterations"),
                         host->opt_double(ctx, "step"),
                         strcmp(host->opt_string(ctx, "scheme"), "uniform") ? HK_SMOOTH_COTANGENT
@@ -165,12 +171,15 @@ static hk_status hk_smooth_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
                         !strcmp(host->opt_string(ctx, "where"), "rough"),
                         host->opt_double(ctx, "rough_threshold"),
                         (uint32_t)host->opt_int(ctx, "rings"),
-                        host->opt_double(ctx, "min_weight")};
+                        host->opt_double(ctx, "min_weight"),
+                        hk_cancel_from_host(&ch, host, ctx)};
     hk_smooth_stats ss;
     int rc = hk_weights_smooth(W, m->vertex_count, body->weights->joint_count, m->positions,
                                m->triangles, m->triangle_count, &o, &ss);
     if (rc) {
         free(W);
+        if (rc == HK_CORE_CANCELLED)
+            HK_FAIL(host, ctx, HK_ERR_CANCELLED, "weights.smooth: cancelled");
         if (rc == -2)
             HK_FAIL(host, ctx, HK_ERR_NOMEM, "weights.smooth: out of memory");
         HK_FAIL(host, ctx, HK_ERR_INPUT, "weights.smooth: a triangle names a vertex past the mesh");

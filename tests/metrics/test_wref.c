@@ -243,7 +243,7 @@ static void test_reference_self(void **state)
     double dmax, dmean;
     assert_int_equal(hk_wref_transfer(Wc, 18, clean.m.positions, nv, clean.m.triangles,
                                       clean.m.triangle_count, clean.m.positions, nv, R, &dmax,
-                                      &dmean),
+                                      &dmean, NULL),
                      0);
     assert_true(dmax == 0);
     uint8_t part[18];

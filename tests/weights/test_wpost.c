@@ -25,7 +25,7 @@ static void test_limit_hand(void **state)
                           0.3, 0.25, 0.2, 0.25, 0,    /* v1: a tie 0.25 / 0.25 (joints 1, 3) */
                           0.27, 0.25, 0.2, 0, 0.28};  /* v2: all below 0.29 */
     double B[15];
-    hk_limit_opts o = {3, 0.0, 0};
+    hk_limit_opts o = {3, 0.0, 0, NULL};
     hk_limit_stats st;
     uint32_t bad = 0;
     memcpy(B, A, sizeof A);
@@ -65,7 +65,7 @@ static void test_limit_hand(void **state)
 static void test_quantize_hand(void **state)
 {
     (void)state;
-    hk_limit_opts o = {8, 0, 8};
+    hk_limit_opts o = {8, 0, 8, NULL};
     hk_limit_stats st;
     uint32_t q[8];
     /* 0.5, 0.3, 0.2 x 255 = 127.5, 76.5, 51: floors 127 + 76 + 51 = 254; the one unit left goes
@@ -128,7 +128,7 @@ static void test_smooth_strip(void **state)
     for (int scheme = 0; scheme < 2; scheme++) {
         double S[2 * N * 2];
         memcpy(S, W, sizeof W);
-        hk_smooth_opts o = {20, 0.5, (uint32_t)scheme, 0, 0, 0, 0};
+        hk_smooth_opts o = {20, 0.5, (uint32_t)scheme, 0, 0, 0, 0, NULL};
         hk_smooth_stats st;
         assert_int_equal(hk_weights_smooth(S, 2 * N, 2, P, T, (N - 1) * 2, &o, &st), 0);
         assert_int_equal(st.smoothed_vertices, 2 * N);
@@ -148,7 +148,7 @@ static void test_smooth_strip(void **state)
      * rough. rings 0 moves those four only; rings 2 the six columns around the jump. */
     double S[2 * N * 2];
     memcpy(S, W, sizeof W);
-    hk_smooth_opts o = {5, 0.5, HK_SMOOTH_UNIFORM, 1, 0.4, 0, 0};
+    hk_smooth_opts o = {5, 0.5, HK_SMOOTH_UNIFORM, 1, 0.4, 0, 0, NULL};
     hk_smooth_stats st;
     assert_int_equal(hk_weights_smooth(S, 2 * N, 2, P, T, (N - 1) * 2, &o, &st), 0);
     assert_int_equal(st.rough_vertices, 4);
@@ -160,6 +160,37 @@ static void test_smooth_strip(void **state)
     memcpy(S, W, sizeof W);
     assert_int_equal(hk_weights_smooth(S, 2 * N, 2, P, T, (N - 1) * 2, &o, &st), 0);
     assert_int_equal(st.smoothed_vertices, 12);
+}
+
+static int always(void *user)
+{
+    (void)user;
+    return 1;
+}
+
+/* A cancel that fires stops both cores with HK_CORE_CANCELLED. */
+static void test_cancel(void **state)
+{
+    (void)state;
+    enum { V = 10000 };
+    double *W = malloc((size_t)V * 2 * sizeof *W);
+    double *P = calloc((size_t)V * 3, sizeof *P);
+    uint32_t T[3] = {0, 1, 2};
+    for (uint32_t v = 0; v < V; v++) {
+        W[2 * v] = 0.25;
+        W[2 * v + 1] = 0.75;
+        P[3 * v] = v;
+        P[3 * v + 1] = v % 3;
+    }
+    hk_cancel c = {always, NULL};
+    hk_limit_opts lo = {1, 0, 0, &c};
+    hk_limit_stats ls;
+    assert_int_equal(hk_weights_limit(W, V, 2, &lo, NULL, &ls, NULL), HK_CORE_CANCELLED);
+    hk_smooth_opts so = {3, 0.5, HK_SMOOTH_UNIFORM, 0, 0, 0, 0, &c};
+    hk_smooth_stats ss;
+    assert_int_equal(hk_weights_smooth(W, V, 2, P, T, 1, &so, &ss), HK_CORE_CANCELLED);
+    free(W);
+    free(P);
 }
 
 /* ---- end to end -------------------------------------------------------------------------- */
@@ -337,6 +368,7 @@ int main(void)
         cmocka_unit_test(test_limit_hand),
         cmocka_unit_test(test_quantize_hand),
         cmocka_unit_test(test_smooth_strip),
+        cmocka_unit_test(test_cancel),
         cmocka_unit_test(test_limit_synthetic_body),
         cmocka_unit_test(test_smooth_then_limit_cli),
     };
