@@ -673,7 +673,7 @@ static void run_and_check_metrics(fixture *f, const char *yaml, const char *asse
     run_and_check_metrics_with(f, FX_GOOD, yaml, assertion);
 }
 
-#define POSES_BASE "  - id: test.tet\n  - id: test.weights\n"
+#define POSES_BASE "  - {id: test.tet, options: {shape: octahedron}}\n  - id: test.weights\n"
 
 static void test_poses_checks(void **state)
 {
@@ -686,7 +686,7 @@ static void test_poses_checks(void **state)
                    "poses: 1 joints, but the skeleton has 2");
     expect_invalid(*state,
                    POSES_BASE "  - id: test.poses\n    options: {posed: true, break: vertices}\n",
-                   "poses: 3 posed vertices, but the mesh has 4; expected 0 or the mesh's count");
+                   "poses: 5 posed vertices, but the mesh has 6; expected 0 or the mesh's count");
     expect_invalid(*state, POSES_BASE "  - id: test.poses\n    options: {break: nan}\n",
                    "poses: pose 1 joint 1: the transform is not finite");
     expect_invalid(*state, POSES_BASE "  - id: test.poses\n    options: {break: name}\n",
@@ -741,9 +741,9 @@ static void test_mesh_reader_extension(void **state)
     char *ply = hk_path(f->dir, "quad.ply");
     assert_int_equal(hk_write_file(ply, "ply\nformat ascii 1.0\nelement vertex 4\n"
                                         "property float x\nproperty float y\nproperty float z\n"
-                                        "element face 2\nproperty list uchar int vertex_indices\n"
-                                        "end_header\n0 0 0\n2 0 0\n0 3 0\n0 0 5\n3 0 1 2\n"
-                                        "3 0 2 3\n"),
+                                        "element face 4\nproperty list uchar int vertex_indices\n"
+                                        "end_header\n0 0 0\n2 0 0\n0 3 0\n0 0 5\n3 0 2 1\n"
+                                        "3 0 1 3\n3 0 3 2\n3 1 2 3\n"),
                      0);
     char yaml[4096];
     snprintf(yaml, sizeof yaml,
@@ -752,7 +752,7 @@ static void test_mesh_reader_extension(void **state)
              ply);
     run_and_check_metrics(f, yaml,
                           "m[\"test.read_mesh.vertices\"]==4 and "
-                          "m[\"test.read_mesh.triangles\"]==2 and "
+                          "m[\"test.read_mesh.triangles\"]==4 and "
                           "m[\"test.read_mesh.coordinate_sum\"]==10 and "
                           "m[\"test.census.reference\"]==1 and m[\"test.census.mesh\"]==0");
     /* A fixture reader by its extension; without keep the mesh is not in the body. */
