@@ -6,9 +6,11 @@
 #include <stdint.h>
 #include <cmocka.h>
 #include <dirent.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "hanimkit/hanimkit.h"
 #include "hk_testutil.h"
@@ -353,19 +355,23 @@ static void test_set_and_inputs(void **state)
     HK_ASSERT_CONTAINS(r.err, "cannot read '/nonexistent/body.tet'");
     hk_cmd_free(&r);
     r = hk_run_hostv("--plugin-path", FX_GOOD, "run", pl, "-i", "mseh=x.tet", NULL);
-    HK_ASSERT_EXIT(r, 2);
+    HK_ASSERT_EXIT(r, 1);
+    assert_null(strstr(r.err, "usage:"));
     HK_ASSERT_CONTAINS(r.err, "no input 'mseh' (did you mean 'mesh'?)");
     hk_cmd_free(&r);
     r = hk_run_hostv("--plugin-path", FX_GOOD, "run", pl, "--set", "test.wirte.text=x", NULL);
-    HK_ASSERT_EXIT(r, 2);
+    HK_ASSERT_EXIT(r, 1);
+    assert_null(strstr(r.err, "usage:"));
     HK_ASSERT_CONTAINS(r.err, "no stage 'test.wirte' in the pipeline (did you mean 'test.write'?)");
     hk_cmd_free(&r);
     r = hk_run_hostv("--plugin-path", FX_GOOD, "run", pl, "--set", "test.tet.scale=-1", NULL);
-    HK_ASSERT_EXIT(r, 2);
+    HK_ASSERT_EXIT(r, 1);
+    assert_null(strstr(r.err, "usage:"));
     HK_ASSERT_CONTAINS(r.err, "--set test.tet.scale: stage 'test.tet' option 'scale'");
     hk_cmd_free(&r);
     r = hk_run_hostv("--plugin-path", FX_GOOD, "run", pl, "--set", "novalue", NULL);
     HK_ASSERT_EXIT(r, 2);
+    HK_ASSERT_CONTAINS(r.err, "usage:");
     hk_cmd_free(&r);
     /* With the input given, the reader runs instead of the source. */
     char *tet = hk_path(f->dir, "body.tet");
@@ -447,6 +453,119 @@ static void test_atomic_outputs(void **state)
     free(pl);
     free(file);
     free(outdir);
+}
+
+/* A signal during a stage that never polls cancelled(): the stage returns HK_OK, but the run
+ * still fails and commits nothing. */
+static void test_cancel_deaf_last_stage(void **state)
+{
+    fixture *f = *state;
+    char *outdir = hk_path(f->dir, "cancel_deaf");
+    char text[4096];
+    snprintf(text, sizeof text,
+             "hanimkit: 1\nstages:\n  - id: test.write\n    options: {path: %s/x.txt}\n"
+             "  - id: test.hang\n    options: {seconds: 2, poll: false}\n",
+             outdir);
+    char *pl = pipeline(f, "deaf.yaml", text);
+    char cmd[8192];
+    snprintf(cmd, sizeof cmd, "timeout --preserve-status -s INT 0.5 %s --plugin-path %s run %s",
+             HK_TEST_HOST, FX_GOOD, pl);
+    hk_cmd_result r = hk_run_shell(cmd);
+    HK_ASSERT_EXIT(r, 1);
+    HK_ASSERT_CONTAINS(r.err, "hanimkit: error: stage 'test.hang' was cancelled\n");
+    assert_int_equal(count_entries(outdir), 0);
+    hk_cmd_free(&r);
+    free(pl);
+    free(outdir);
+}
+
+/* run --timeout: a polling stage stops at the timeout; one deaf to cancellation is ended
+ * HK_TIMEOUT_GRACE_S later; either way exit 1, no output and no temporary. */
+static void test_run_timeout(void **state)
+{
+    fixture *f = *state;
+    for (int poll = 1; poll >= 0; poll--) {
+        char *outdir = hk_path(f->dir, poll ? "timeout_poll" : "timeout_deaf");
+        char text[4096];
+        snprintf(text, sizeof text,
+                 "hanimkit: 1\nstages:\n  - id: test.write\n    options: {path: x.txt}\n"
+                 "  - id: test.hang\n    options: {seconds: 60, poll: %s}\n",
+                 poll ? "true" : "false");
+        char *pl = pipeline(f, "timeout.yaml", text);
+        hk_cmd_result r = hk_run_hostv("--plugin-path", FX_GOOD, "run", pl, "-o", outdir,
+                                       "--timeout", "0.5", NULL);
+        HK_ASSERT_EXIT(r, 1);
+        if (poll)
+            assert_string_equal(r.err, "hanimkit: error: stage 'test.hang' timed out after 0.5 s\n");
+        else
+            assert_string_equal(r.err, "hanimkit: error: stage 'test.hang' timed out after 0.5 s "
+                                       "and did not stop within 3 s of being cancelled; ended\n");
+        assert_int_equal(count_entries(outdir), 0);
+        hk_cmd_free(&r);
+        free(pl);
+        free(outdir);
+    }
+    hk_cmd_result r = hk_run_hostv("run", "x.yaml", "--timeout", "soon", NULL);
+    HK_ASSERT_EXIT(r, 2);
+    HK_ASSERT_CONTAINS(r.err, "--timeout expects seconds > 0, got 'soon'");
+    hk_cmd_free(&r);
+}
+
+/* A run killed with SIGKILL leaves its temporary; the next run into the folder removes it,
+ * and leaves alone the temporaries of processes that still live. */
+static void test_dead_temporaries_removed(void **state)
+{
+    fixture *f = *state;
+    char *outdir = hk_path(f->dir, "killed");
+    char text[4096];
+    snprintf(text, sizeof text,
+             "hanimkit: 1\nstages:\n  - id: test.write\n    options: {path: x.txt}\n"
+             "  - id: test.hang\n    options: {seconds: 60}\n");
+    char *pl = pipeline(f, "killed.yaml", text);
+    char cmd[8192];
+    snprintf(cmd, sizeof cmd,
+             "%s --plugin-path %s run %s -o %s & pid=$!; sleep 0.7; kill -9 $pid; wait $pid; "
+             "ls -A %s",
+             HK_TEST_HOST, FX_GOOD, pl, outdir, outdir);
+    hk_cmd_result r = hk_run_shell(cmd);
+    HK_ASSERT_EXIT(r, 0);
+    HK_ASSERT_CONTAINS(r.out, ".x.txt.hk-tmp-");
+    hk_cmd_free(&r);
+    char live[64];
+    snprintf(live, sizeof live, ".y.txt.hk-tmp-%ld-0", (long)getpid());
+    char *live_path = hk_path(outdir, live);
+    assert_int_equal(hk_write_file(live_path, "mine"), 0);
+    snprintf(text, sizeof text,
+             "hanimkit: 1\nstages:\n  - id: test.write\n    options: {path: x.txt}\n");
+    char *pl2 = pipeline(f, "rerun.yaml", text);
+    r = hk_run_hostv("--plugin-path", FX_GOOD, "run", pl2, "-o", outdir, NULL);
+    HK_ASSERT_EXIT(r, 0);
+    HK_ASSERT_CONTAINS(r.err, ", left by process ");
+    HK_ASSERT_CONTAINS(r.err, ", which is gone");
+    hk_cmd_free(&r);
+    /* what is left: the new output and the live process's temporary */
+    assert_int_equal(count_entries(outdir), 2);
+    assert_true(hk_file_exists(live_path));
+    free(live_path);
+    free(pl2);
+    free(pl);
+    free(outdir);
+}
+
+/* A stage that segfaults: the host names it on stderr and still dies of SIGSEGV. */
+static void test_crash_names_stage(void **state)
+{
+    fixture *f = *state;
+    char *pl = pipeline(f, "crash.yaml", "hanimkit: 1\nstages:\n  - id: test.tet\n"
+                                         "  - id: test.crash\n    label: breaker\n");
+    char *outdir = hk_path(f->dir, "crash");
+    hk_cmd_result r = hk_run_hostv("--plugin-path", FX_GOOD, "run", pl, "-o", outdir, NULL);
+    HK_ASSERT_EXIT(r, 128 + SIGSEGV);
+    HK_ASSERT_CONTAINS(r.err, "hanimkit: error: stage 'breaker' crashed with SIGSEGV "
+                              "(segmentation fault)\n");
+    hk_cmd_free(&r);
+    free(outdir);
+    free(pl);
 }
 
 static void test_cancel_on_sigint(void **state)
@@ -746,6 +865,10 @@ int main(void)
                                         teardown),
         cmocka_unit_test_setup_teardown(test_set_and_inputs, setup, teardown),
         cmocka_unit_test_setup_teardown(test_atomic_outputs, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_cancel_deaf_last_stage, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_run_timeout, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_dead_temporaries_removed, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_crash_names_stage, setup, teardown),
         cmocka_unit_test_setup_teardown(test_cancel_on_sigint, setup, teardown),
         cmocka_unit_test_setup_teardown(test_usage_exit_codes, setup, teardown),
         cmocka_unit_test_setup_teardown(test_info_uses_reader, setup, teardown),
@@ -753,5 +876,5 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_poses_kept_and_dropped, setup, teardown),
         cmocka_unit_test_setup_teardown(test_mesh_reader_extension, setup, teardown),
     };
-    return cmocka_run_group_tests_name("core_cli", tests, NULL, NULL);
+    return hk_test_result(cmocka_run_group_tests_name("core_cli", tests, NULL, NULL));
 }
