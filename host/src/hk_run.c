@@ -671,6 +671,8 @@ static void drop_stale(hk_body *b, const hk_body *before, uint32_t nv, uint32_t 
 
 /* hanimkit.mesh_reader/1: runs the reader stage for the file's extension inside the calling
  * stage, on a scratch body and metadata, and hands the mesh over to the caller's run. */
+static char *check_not_empty(const hk_body *b);
+
 static hk_mesh *h_read_mesh(hk_ctx *ctx, const char *path)
 {
     if (!path || !*path) {
@@ -746,6 +748,8 @@ static hk_mesh *h_read_mesh(hk_ctx *ctx, const char *path)
             only.struct_size = sizeof only;
             only.mesh = scratch.mesh;
             bad = hk_body_check(&only);
+            if (!bad)
+                bad = check_not_empty(&only);
         }
         if (bad) {
             h_error(ctx, "cannot read '%s' with %s: %s", path, rd->id, bad);

@@ -710,12 +710,25 @@ static void test_poses_kept_and_dropped(void **state)
                           "  - {id: test.tet, label: tet2}\n  - {id: test.census, label: c1}\n"
                           "  - {id: test.weights, label: w2}\n  - {id: test.census, label: c2}\n",
                           "m[\"c1.poses\"]==2 and m[\"c2.poses\"]==-1");
-    /* Counts lowered in place count as a change. */
-    run_and_check_metrics(f,
-                          "hanimkit: 1\nstages:\n" POSES_BASE
-                          "  - id: test.poses\n    options: {posed: true}\n"
-                          "  - id: test.shrink\n  - {id: test.census, label: c1}\n",
+    /* Counts lowered in place count as a change (an octahedron keeps 5 vertices and its 4 upper
+     * faces when its last vertex goes). */
+    char *octa = hk_path(f->dir, "octa.ply");
+    assert_int_equal(hk_write_file(octa, "ply\nformat ascii 1.0\nelement vertex 6\n"
+                                         "property float x\nproperty float y\nproperty float z\n"
+                                         "element face 8\nproperty list uchar int vertex_indices\n"
+                                         "end_header\n1 0 0\n-1 0 0\n0 1 0\n0 -1 0\n0 0 1\n"
+                                         "0 0 -1\n3 0 2 4\n3 2 1 4\n3 1 3 4\n3 3 0 4\n"
+                                         "3 2 0 5\n3 1 2 5\n3 3 1 5\n3 0 3 5\n"),
+                     0);
+    char yaml[2048];
+    snprintf(yaml, sizeof yaml,
+             "hanimkit: 1\nstages:\n  - id: read.ply\n    options: {path: %s}\n"
+             "  - id: test.weights\n  - id: test.poses\n    options: {posed: true}\n"
+             "  - id: test.shrink\n  - {id: test.census, label: c1}\n",
+             octa);
+    run_and_check_metrics(f, yaml,
                           "m[\"c1.poses\"]==-1 and m[\"c1.weights\"]==0 and m[\"c1.mesh\"]==1");
+    free(octa);
     run_and_check_metrics(f,
                           "hanimkit: 1\nstages:\n" POSES_BASE "  - id: test.poses\n"
                           "  - id: test.shrink\n    options: {what: skeleton}\n"
@@ -738,12 +751,12 @@ static void test_poses_kept_and_dropped(void **state)
 static void test_mesh_reader_extension(void **state)
 {
     fixture *f = *state;
-    char *ply = hk_path(f->dir, "quad.ply");
+    char *ply = hk_path(f->dir, "tet.ply");
     assert_int_equal(hk_write_file(ply, "ply\nformat ascii 1.0\nelement vertex 4\n"
                                         "property float x\nproperty float y\nproperty float z\n"
-                                        "element face 2\nproperty list uchar int vertex_indices\n"
-                                        "end_header\n0 0 0\n2 0 0\n0 3 0\n0 0 5\n3 0 1 2\n"
-                                        "3 0 2 3\n"),
+                                        "element face 4\nproperty list uchar int vertex_indices\n"
+                                        "end_header\n0 0 0\n2 0 0\n0 3 0\n0 0 5\n3 0 2 1\n"
+                                        "3 0 1 3\n3 0 3 2\n3 1 2 3\n"),
                      0);
     char yaml[4096];
     snprintf(yaml, sizeof yaml,
@@ -752,7 +765,7 @@ static void test_mesh_reader_extension(void **state)
              ply);
     run_and_check_metrics(f, yaml,
                           "m[\"test.read_mesh.vertices\"]==4 and "
-                          "m[\"test.read_mesh.triangles\"]==2 and "
+                          "m[\"test.read_mesh.triangles\"]==4 and "
                           "m[\"test.read_mesh.coordinate_sum\"]==10 and "
                           "m[\"test.census.reference\"]==1 and m[\"test.census.mesh\"]==0");
     /* A fixture reader by its extension; without keep the mesh is not in the body. */
@@ -785,6 +798,24 @@ static void test_mesh_reader_extension(void **state)
         hk_cmd_free(&r);
         free(pl);
     }
+    /* A reader's result is held to what the host asks of any stage's mesh. */
+    char *quad = hk_path(f->dir, "quad.ply");
+    assert_int_equal(hk_write_file(quad, "ply\nformat ascii 1.0\nelement vertex 4\n"
+                                         "property float x\nproperty float y\nproperty float z\n"
+                                         "element face 2\nproperty list uchar int vertex_indices\n"
+                                         "end_header\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n"
+                                         "3 0 2 3\n"),
+                     0);
+    snprintf(yaml, sizeof yaml,
+             "hanimkit: 1\nstages:\n  - id: test.read_mesh\n    options: {path: %s}\n", quad);
+    char *qpl = pipeline(f, "rm.yaml", yaml);
+    hk_cmd_result qr = run_fx(qpl, NULL, NULL, NULL, NULL);
+    HK_ASSERT_EXIT(qr, 1);
+    HK_ASSERT_CONTAINS(qr.err, "quad.ply' with read.ply: left an empty mesh (4 vertices, 2 "
+                               "triangles; at least 4 of each expected)");
+    hk_cmd_free(&qr);
+    free(qpl);
+    free(quad);
     char *bad = hk_path(f->dir, "bad.ply");
     assert_int_equal(hk_write_file(bad, "ply\nformat ascii 1.0\nelement vertex 2\n"), 0);
     snprintf(yaml, sizeof yaml,
