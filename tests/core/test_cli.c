@@ -710,25 +710,13 @@ static void test_poses_kept_and_dropped(void **state)
                           "  - {id: test.tet, label: tet2}\n  - {id: test.census, label: c1}\n"
                           "  - {id: test.weights, label: w2}\n  - {id: test.census, label: c2}\n",
                           "m[\"c1.poses\"]==2 and m[\"c2.poses\"]==-1");
-    /* Counts lowered in place count as a change (an octahedron keeps 5 vertices and its 4 upper
-     * faces when its last vertex goes). */
-    char *octa = hk_path(f->dir, "octa.ply");
-    assert_int_equal(hk_write_file(octa, "ply\nformat ascii 1.0\nelement vertex 6\n"
-                                         "property float x\nproperty float y\nproperty float z\n"
-                                         "element face 8\nproperty list uchar int vertex_indices\n"
-                                         "end_header\n1 0 0\n-1 0 0\n0 1 0\n0 -1 0\n0 0 1\n"
-                                         "0 0 -1\n3 0 2 4\n3 2 1 4\n3 1 3 4\n3 3 0 4\n"
-                                         "3 2 0 5\n3 1 2 5\n3 3 1 5\n3 0 3 5\n"),
-                     0);
-    char yaml[2048];
-    snprintf(yaml, sizeof yaml,
-             "hanimkit: 1\nstages:\n  - id: read.ply\n    options: {path: %s}\n"
-             "  - id: test.weights\n  - id: test.poses\n    options: {posed: true}\n"
-             "  - id: test.shrink\n  - {id: test.census, label: c1}\n",
-             octa);
-    run_and_check_metrics(f, yaml,
+    /* Counts lowered in place count as a change (the octahedron keeps 5 vertices and its 4
+     * upper faces when its last vertex goes). */
+    run_and_check_metrics(f,
+                          "hanimkit: 1\nstages:\n" POSES_BASE
+                          "  - id: test.poses\n    options: {posed: true}\n"
+                          "  - id: test.shrink\n  - {id: test.census, label: c1}\n",
                           "m[\"c1.poses\"]==-1 and m[\"c1.weights\"]==0 and m[\"c1.mesh\"]==1");
-    free(octa);
     run_and_check_metrics(f,
                           "hanimkit: 1\nstages:\n" POSES_BASE "  - id: test.poses\n"
                           "  - id: test.shrink\n    options: {what: skeleton}\n"
