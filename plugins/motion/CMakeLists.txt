@@ -15,7 +15,6 @@ add_custom_command(
 
 set(HK_MOTION_CORE_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/hk_bvh.c
-  ${CMAKE_CURRENT_SOURCE_DIR}/hk_fk.c
   ${CMAKE_CURRENT_SOURCE_DIR}/hk_map.c
   ${CMAKE_CURRENT_SOURCE_DIR}/hk_retarget.c)
 add_library(hk_motion_core STATIC ${HK_MOTION_CORE_SOURCES} "${_hk_motion_tables}")
@@ -32,7 +31,8 @@ hanimkit_add_plugin(hanimkit-motion SOURCES motion_plugin.c LIBRARIES hk_motion_
 if(HANIMKIT_FUZZ)
   if(CMAKE_C_COMPILER_ID MATCHES "Clang")
     add_executable(hk_fuzz_bvh fuzz/fuzz_bvh.c ${HK_MOTION_CORE_SOURCES} "${_hk_motion_tables}"
-                   "${PROJECT_SOURCE_DIR}/plugins/common/hk_quat.c")
+                   "${PROJECT_SOURCE_DIR}/plugins/common/hk_quat.c"
+                   "${PROJECT_SOURCE_DIR}/plugins/common/hk_fk.c")
     target_include_directories(hk_fuzz_bvh PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}"
                                "${PROJECT_SOURCE_DIR}/plugins/common")
     target_link_libraries(hk_fuzz_bvh PRIVATE hanimkit::sdk m)

@@ -40,14 +40,8 @@ int hk_bvh_read_file(const char *path, hk_motion *out, hk_motion_diag *diag);
 int hk_bvh_write(FILE *f, const hk_motion *m, int decimals);
 int hk_bvh_write_file(const char *path, const hk_motion *m, int decimals, hk_motion_diag *diag);
 
-/* ---- forward kinematics (hk_fk.c) ---- */
-/* Local rotation (quaternion w,x,y,z) and translation of joint j in frame f: translation is the
- * offset plus any position channels (as three.js and most players do). */
-void hk_motion_local(const hk_motion *m, uint32_t f, uint32_t j, double q[4], double t[3]);
-/* World rotations (4 per joint), joint positions (3 per joint) and, when endpos is not NULL,
- * end-site positions (3 per joint, 0 where there is none) for frame f. f == UINT32_MAX means
- * the rest pose (all channels zero). Needs parents before children. */
-void hk_motion_fk(const hk_motion *m, uint32_t f, double *wq, double *pos, double *endpos);
+/* ---- forward kinematics: plugins/common/hk_fk.h ---- */
+#include <hk_fk.h>
 
 /* ---- joint-name tables (hk_map.c) ---- */
 typedef struct hk_map_row {

@@ -1,8 +1,8 @@
 /* Forward kinematics of an hk_motion, in the conventions of three.js's BVHLoader: rotation
  * channels multiply in file order, translation = offset + position channels. */
-#include "hk_motion.h"
+#include "hk_fk.h"
 
-#include <hk_quat.h>
+#include "hk_quat.h"
 #include <string.h>
 
 void hk_motion_local(const hk_motion *m, uint32_t f, uint32_t j, double q[4], double t[3])
