@@ -506,3 +506,107 @@ uint32_t hk_tri_index_radius(const hk_tri_index *ix, const double q[3], double r
         return 0;
     return hk_sp_radius(&ix->tree, q, radius * radius, hk_tri_d2, ix->corners, out, cap);
 }
+
+/* ---- self-overlap ------------------------------------------------------------------------ */
+
+static inline int hk_sp_boxes_overlap(const double *alo, const double *ahi, const double *blo,
+                                      const double *bhi)
+{
+    return alo[0] <= bhi[0] && blo[0] <= ahi[0] && alo[1] <= bhi[1] && blo[1] <= ahi[1] &&
+           alo[2] <= bhi[2] && blo[2] <= ahi[2];
+}
+
+static inline void hk_sp_tri_box(const double *c, double lo[3], double hi[3])
+{
+    for (int k = 0; k < 3; k++) {
+        lo[k] = hk_sp_min(c[k], hk_sp_min(c[3 + k], c[6 + k]));
+        hi[k] = hk_sp_max(c[k], hk_sp_max(c[3 + k], c[6 + k]));
+    }
+}
+
+/* Item pairs of two leaves (the same leaf: i < j only). */
+static int hk_sp_leaf_pairs(const hk_tri_index *ix, const hk_sp_node *a, const hk_sp_node *b,
+                            hk_tri_pair_fn cb, void *user)
+{
+    for (uint32_t i = a->begin; i < a->end; i++) {
+        double ilo[3], ihi[3];
+        hk_sp_tri_box(ix->corners + 9 * (size_t)i, ilo, ihi);
+        if (!hk_sp_boxes_overlap(ilo, ihi, b->lo, b->hi))
+            continue;
+        for (uint32_t j = (a == b ? i + 1 : b->begin); j < b->end; j++) {
+            double jlo[3], jhi[3];
+            hk_sp_tri_box(ix->corners + 9 * (size_t)j, jlo, jhi);
+            if (!hk_sp_boxes_overlap(ilo, ihi, jlo, jhi))
+                continue;
+            int rc = cb(user, ix->tree.ids[i], ix->tree.ids[j]);
+            if (rc)
+                return rc;
+        }
+    }
+    return 0;
+}
+
+int hk_tri_index_self_pairs(const hk_tri_index *ix, hk_tri_pair_fn cb, void *user)
+{
+    const hk_sp_tree *t = &ix->tree;
+    if (ix->count < 2)
+        return 0;
+    size_t cap = 256, top = 0;
+    uint32_t *st = malloc(cap * 2 * sizeof *st);
+    if (!st)
+        return -2;
+    st[0] = st[1] = 0; /* the root against itself */
+    top = 1;
+    int rc = 0;
+    while (top && !rc) {
+        top--;
+        uint32_t ia = st[2 * top], ib = st[2 * top + 1];
+        const hk_sp_node *a = &t->nodes[ia], *b = &t->nodes[ib];
+        int aleaf = a->left == HK_SPATIAL_NONE, bleaf = b->left == HK_SPATIAL_NONE;
+        if (ia != ib && !hk_sp_boxes_overlap(a->lo, a->hi, b->lo, b->hi))
+            continue;
+        if (aleaf && bleaf) {
+            rc = hk_sp_leaf_pairs(ix, a, b, cb, user);
+            continue;
+        }
+        if (top + 3 > cap) {
+            uint32_t *ns = realloc(st, cap * 4 * sizeof *st);
+            if (!ns) {
+                rc = -2;
+                break;
+            }
+            st = ns;
+            cap *= 2;
+        }
+        if (ia == ib) { /* a node against itself: each child against itself and each other */
+            st[2 * top] = a->right;
+            st[2 * top + 1] = a->right;
+            st[2 * top + 2] = a->left;
+            st[2 * top + 3] = a->right;
+            st[2 * top + 4] = a->left;
+            st[2 * top + 5] = a->left;
+            top += 3;
+            continue;
+        }
+        /* split the node with the larger box (a leaf never splits) */
+        double sa = 0, sb = 0;
+        for (int k = 0; k < 3; k++) {
+            sa += a->hi[k] - a->lo[k];
+            sb += b->hi[k] - b->lo[k];
+        }
+        if (bleaf || (!aleaf && sa >= sb)) {
+            st[2 * top] = a->right;
+            st[2 * top + 1] = ib;
+            st[2 * top + 2] = a->left;
+            st[2 * top + 3] = ib;
+        } else {
+            st[2 * top] = ia;
+            st[2 * top + 1] = b->right;
+            st[2 * top + 2] = ia;
+            st[2 * top + 3] = b->left;
+        }
+        top += 2;
+    }
+    free(st);
+    return rc;
+}

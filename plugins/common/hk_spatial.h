@@ -49,6 +49,13 @@ int hk_tri_index_closest(const hk_tri_index *ix, const double q[3], double max_d
 uint32_t hk_tri_index_radius(const hk_tri_index *ix, const double q[3], double radius,
                              uint32_t *out, uint32_t cap);
 
+/* Every unordered pair of distinct triangles whose bounding boxes overlap (touching counts),
+ * by a traversal of the tree against itself: cb(user, a, b) with caller indices a != b, each
+ * pair once, in a deterministic order. A non-zero return from cb stops the walk and is returned;
+ * -2 on no memory; else 0. */
+typedef int (*hk_tri_pair_fn)(void *user, uint32_t a, uint32_t b);
+int hk_tri_index_self_pairs(const hk_tri_index *ix, hk_tri_pair_fn cb, void *user);
+
 /* Closest point to p on triangle abc, with barycentrics; returns the squared distance. Handles
  * degenerate triangles (falls back to the closest of the edges). */
 double hk_closest_point_triangle(const double p[3], const double a[3], const double b[3],

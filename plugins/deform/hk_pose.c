@@ -1,0 +1,433 @@
+/* The test-pose set and the skinning matrices of poses (see hk_deform.h and README.md). */
+#include "hk_deform.h"
+
+#include "hk_errbuf.h"
+#include "hk_fk.h"
+#include "hk_geom.h"
+#include "hk_quat.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define HKP_PI 3.14159265358979323846
+
+static int find_joint(const hk_joint *J, uint32_t n, const char *name)
+{
+    for (uint32_t i = 0; i < n; i++)
+        if (!strcmp(J[i].name, name))
+            return (int)i;
+    return -1;
+}
+
+static const struct {
+    const char *word;
+    uint32_t bits;
+} set_words[] = {
+    {"all", HKP_FAM_ALL},
+    {"bend", HKP_FAM_BEND},
+    {"twist", HKP_FAM_TWIST},
+    {"rest", HKP_FAM_REST},
+    {"elbow", HKP_FAM_ELBOW},
+    {"knee", HKP_FAM_KNEE},
+    {"shoulder", HKP_FAM_SHOULDER},
+    {"hip", HKP_FAM_HIP},
+    {"forearm", HKP_FAM_FOREARM},
+    {"neck", HKP_FAM_NECK_BEND | HKP_FAM_NECK_TURN},
+    {"neck_bend", HKP_FAM_NECK_BEND},
+    {"neck_turn", HKP_FAM_NECK_TURN},
+};
+
+int hkp_pose_parse_set(const char *text, uint32_t *families, char *err, size_t n)
+{
+    *families = 0;
+    const char *p = text;
+    while (*p) {
+        while (*p == ' ' || *p == ',')
+            p++;
+        if (!*p)
+            break;
+        size_t len = strcspn(p, " ,");
+        int found = 0;
+        for (size_t k = 0; k < sizeof set_words / sizeof set_words[0]; k++)
+            if (strlen(set_words[k].word) == len && !strncmp(p, set_words[k].word, len)) {
+                *families |= set_words[k].bits;
+                found = 1;
+            }
+        if (!found) {
+            hk_errf(err, n,
+                    "set: unknown pose family '%.*s' (expected all, bend, twist, rest, elbow, "
+                    "knee, shoulder, hip, forearm, neck, neck_bend or neck_turn, "
+                    "comma-separated)",
+                    (int)(len > 64 ? 64 : len), p);
+            return -1;
+        }
+        p += len;
+    }
+    if (!*families) {
+        hk_errf(err, n, "set: no pose family given");
+        return -1;
+    }
+    return 0;
+}
+
+int hkp_body_frame(const hk_joint *J, uint32_t n, double left[3], double up[3], double fwd[3],
+                   char *err, size_t errn)
+{
+    int lh = find_joint(J, n, "l_hip"), rh = find_joint(J, n, "r_hip");
+    if (lh < 0 || rh < 0) {
+        lh = find_joint(J, n, "l_shoulder");
+        rh = find_joint(J, n, "r_shoulder");
+    }
+    int root = find_joint(J, n, "humanoid_root"), head = find_joint(J, n, "skullbase");
+    if (lh < 0 || rh < 0 || root < 0 || head < 0) {
+        hk_errf(err, errn,
+                "skeleton: the body frame needs humanoid_root, skullbase and l_hip/r_hip (or "
+                "l_shoulder/r_shoulder)");
+        return -1;
+    }
+    hk_v3_sub(left, J[lh].center, J[rh].center);
+    hk_v3_sub(up, J[head].center, J[root].center);
+    if (hk_v3_normalize(left) == 0) {
+        hk_errf(err, errn, "skeleton: %s and %s coincide", J[lh].name, J[rh].name);
+        return -1;
+    }
+    hk_v3_madd(up, up, left, -hk_v3_dot(up, left));
+    if (hk_v3_normalize(up) < 1e-9) {
+        hk_errf(err, errn, "skeleton: humanoid_root -> skullbase is along the left-right axis");
+        return -1;
+    }
+    hk_v3_cross(fwd, left, up);
+    return 0;
+}
+
+typedef struct pose_list {
+    hk_pose *p;
+    uint32_t count, cap;
+    const char *filter;
+} pose_list;
+
+static int joint_kept(const char *filter, const char *name)
+{
+    if (!filter || !*filter)
+        return 1;
+    size_t len = strlen(name);
+    const char *p = filter;
+    while (*p) {
+        while (*p == ' ' || *p == ',')
+            p++;
+        size_t l = strcspn(p, " ,");
+        if (l == len && !strncmp(p, name, len))
+            return 1;
+        p += l;
+    }
+    return 0;
+}
+
+static int add_pose(pose_list *L, const char *name, uint32_t kind, int joint, double angle,
+                    const double axis[3])
+{
+    if (L->count == L->cap) {
+        uint32_t cap = L->cap ? 2 * L->cap : 64;
+        hk_pose *np = realloc(L->p, cap * sizeof *np);
+        if (!np)
+            return -2;
+        L->p = np;
+        L->cap = cap;
+    }
+    hk_pose *p = &L->p[L->count++];
+    memset(p, 0, sizeof *p);
+    snprintf(p->name, sizeof p->name, "%s", name);
+    p->kind = kind;
+    p->joint = joint;
+    p->angle = angle;
+    if (axis)
+        hk_v3_copy(p->axis, axis);
+    return 0;
+}
+
+/* The joint's index, or -1 with the error set. */
+static int req_joint(const hk_joint *J, uint32_t n, const char *name, char *err, size_t errn)
+{
+    int j = find_joint(J, n, name);
+    if (j < 0)
+        hk_errf(err, errn, "skeleton: pose.test needs joint %s (H-Anim LOA 1), which is missing",
+                name);
+    return j;
+}
+
+static int unit_dir(double d[3], const hk_joint *J, int from, int to, char *err, size_t errn)
+{
+    hk_v3_sub(d, J[to].center, J[from].center);
+    if (hk_v3_normalize(d) < 1e-9) {
+        hk_errf(err, errn, "skeleton: joints %s and %s coincide", J[from].name, J[to].name);
+        return -1;
+    }
+    return 0;
+}
+
+static int unit_cross(double r[3], const double a[3], const double b[3], const char *what,
+                      char *err, size_t errn)
+{
+    hk_v3_cross(r, a, b);
+    if (hk_v3_normalize(r) < 1e-6) {
+        hk_errf(err, errn, "skeleton: %s is parallel to the body's forward axis", what);
+        return -1;
+    }
+    return 0;
+}
+
+#define HKP_TRY(x)                                                                               \
+    do {                                                                                         \
+        int rc_ = (x);                                                                           \
+        if (rc_)                                                                                 \
+            return rc_;                                                                          \
+    } while (0)
+
+/* Joints `moving` and `other` of one family, with the bone direction from `from` to `to` (both
+ * one of the two); returns 1 when the filter skips the family, 0 when found, -1 on an error. */
+static int family_bone(const hk_joint *J, uint32_t n, const pose_list *L, const char *s,
+                       const char *moving, const char *from, const char *to, int *j,
+                       double dir[3], char *err, size_t errn)
+{
+    char nm[HK_NAME_MAX], fa[HK_NAME_MAX], fb[HK_NAME_MAX];
+    snprintf(nm, sizeof nm, "%s_%s", s, moving);
+    if (!joint_kept(L->filter, nm))
+        return 1;
+    snprintf(fa, sizeof fa, "%s_%s", s, from);
+    snprintf(fb, sizeof fb, "%s_%s", s, to);
+    int a, b;
+    if ((*j = req_joint(J, n, nm, err, errn)) < 0 || (a = req_joint(J, n, fa, err, errn)) < 0 ||
+        (b = req_joint(J, n, fb, err, errn)) < 0)
+        return -1;
+    return unit_dir(dir, J, a, b, err, errn);
+}
+
+/* Bend poses k * step for k = first.. while <= last. */
+static int bend_series(pose_list *L, const char *s, const char *what, int j, double step,
+                       int first, double last, double offset, const double ax[3])
+{
+    char nm[HK_NAME_MAX];
+    for (int k = first; k * step <= last + 1e-9; k++) {
+        snprintf(nm, sizeof nm, "%s_%s_%03d", s, what, (int)lround(k * step));
+        HKP_TRY(add_pose(L, nm, HK_POSE_BEND, j, k * step - offset, ax));
+    }
+    return 0;
+}
+
+/* One side's limb families. s: "l" or "r"; out: the side's outward direction. */
+static int limb_poses(const hk_joint *J, uint32_t n, const hkp_pose_opts *o, pose_list *L,
+                      const char *s, const double out[3], const double up[3],
+                      const double fwd[3], char *err, size_t errn)
+{
+    double st = o->step_deg, u[3], ax[3];
+    int j, rc;
+    if (o->families & HKP_FAM_ELBOW) {
+        rc = family_bone(J, n, L, s, "elbow", "shoulder", "elbow", &j, u, err, errn);
+        if (rc < 0)
+            return rc;
+        if (rc == 0) {
+            /* flexion brings the forearm forward: the axis is perpendicular to the upper arm
+             * and to the body's forward axis */
+            HKP_TRY(unit_cross(ax, u, fwd, "the upper arm", err, errn));
+            HKP_TRY(bend_series(L, s, "elbow_flex", j, st > 0 ? st : 15, 1, 150, 0, ax));
+        }
+    }
+    if (o->families & HKP_FAM_SHOULDER) {
+        rc = family_bone(J, n, L, s, "shoulder", "shoulder", "elbow", &j, u, err, errn);
+        if (rc < 0)
+            return rc;
+        if (rc == 0) {
+            /* anatomical abduction: the upper arm's angle in the frontal plane from straight
+             * down, positive away from the midline; the rotation axis is out x up (forward for
+             * the left arm, backward for the right) and the rotation is the target angle minus
+             * the rest angle */
+            double a0 = atan2(hk_v3_dot(u, out), -hk_v3_dot(u, up)) * 180.0 / HKP_PI;
+            hk_v3_cross(ax, out, up);
+            HKP_TRY(bend_series(L, s, "shoulder_abd", j, st > 0 ? st : 30, 0, 90, a0, ax));
+        }
+    }
+    if (o->families & HKP_FAM_FOREARM) {
+        rc = family_bone(J, n, L, s, "radiocarpal", "elbow", "radiocarpal", &j, u, err, errn);
+        if (rc < 0)
+            return rc;
+        if (rc == 0) {
+            static const int tw[4] = {90, -90, 180, -180};
+            char nm[HK_NAME_MAX];
+            for (int k = 0; k < 4; k++) {
+                snprintf(nm, sizeof nm, "%s_forearm_twist_%c%03d", s, tw[k] < 0 ? 'm' : 'p',
+                         abs(tw[k]));
+                HKP_TRY(add_pose(L, nm, HK_POSE_TWIST, j, tw[k], u));
+            }
+        }
+    }
+    if (o->families & HKP_FAM_HIP) {
+        rc = family_bone(J, n, L, s, "hip", "hip", "knee", &j, u, err, errn);
+        if (rc < 0)
+            return rc;
+        if (rc == 0) {
+            HKP_TRY(unit_cross(ax, u, fwd, "the thigh", err, errn));
+            HKP_TRY(bend_series(L, s, "hip_flex", j, st > 0 ? st : 30, 1, 120, 0, ax));
+        }
+    }
+    if (o->families & HKP_FAM_KNEE) {
+        rc = family_bone(J, n, L, s, "knee", "hip", "knee", &j, u, err, errn);
+        if (rc < 0)
+            return rc;
+        if (rc == 0) {
+            /* knee flexion takes the shank backward */
+            HKP_TRY(unit_cross(ax, fwd, u, "the thigh", err, errn));
+            HKP_TRY(bend_series(L, s, "knee_flex", j, st > 0 ? st : 30, 1, 150, 0, ax));
+        }
+    }
+    return 0;
+}
+
+int hkp_pose_test(const hk_joint *J, uint32_t n, const hkp_pose_opts *o, hk_pose **out,
+                  uint32_t *count, char *err, size_t errn)
+{
+    *out = NULL;
+    *count = 0;
+    double left[3], up[3], fwd[3];
+    if (hkp_body_frame(J, n, left, up, fwd, err, errn))
+        return -1;
+    pose_list L = {NULL, 0, 0, o->joints};
+    int rc = 0;
+    if (o->families & HKP_FAM_REST)
+        rc = add_pose(&L, "rest", HK_POSE_REST, -1, 0, NULL);
+    double right[3];
+    hk_v3_scale(right, left, -1.0);
+    if (!rc && o->left)
+        rc = limb_poses(J, n, o, &L, "l", left, up, fwd, err, errn);
+    if (!rc && o->right)
+        rc = limb_poses(J, n, o, &L, "r", right, up, fwd, err, errn);
+    if (!rc && (o->families & (HKP_FAM_NECK_BEND | HKP_FAM_NECK_TURN))) {
+        /* the neck joint: vc7 at LOA 2 and above, else skullbase */
+        const char *neck = find_joint(J, n, "vc7") >= 0 ? "vc7" : "skullbase";
+        int j = joint_kept(L.filter, neck) ? req_joint(J, n, neck, err, errn) : -2;
+        if (j == -1)
+            rc = -1;
+        if (j >= 0) {
+            double back[3];
+            hk_v3_scale(back, fwd, -1.0);
+            /* flexion: up towards forward = about +left; lateral bend to the left: up
+             * towards left = about -forward; turn left: forward towards left = about +up */
+            if (o->families & HKP_FAM_NECK_BEND) {
+                rc = add_pose(&L, "neck_flex_030", HK_POSE_BEND, j, 30, left);
+                if (!rc)
+                    rc = add_pose(&L, "neck_ext_030", HK_POSE_BEND, j, -30, left);
+                if (!rc)
+                    rc = add_pose(&L, "neck_bend_l_030", HK_POSE_BEND, j, 30, back);
+                if (!rc)
+                    rc = add_pose(&L, "neck_bend_r_030", HK_POSE_BEND, j, -30, back);
+            }
+            if (!rc && (o->families & HKP_FAM_NECK_TURN)) {
+                rc = add_pose(&L, "neck_turn_l_060", HK_POSE_TWIST, j, 60, up);
+                if (!rc)
+                    rc = add_pose(&L, "neck_turn_r_060", HK_POSE_TWIST, j, -60, up);
+            }
+        }
+    }
+    if (rc) {
+        free(L.p);
+        return rc;
+    }
+    if (L.count == 0) {
+        free(L.p);
+        hk_errf(err, errn, "pose.test: the set and joints options leave no pose");
+        return -1;
+    }
+    *out = L.p;
+    *count = L.count;
+    return 0;
+}
+
+static void m4_identity(double *M)
+{
+    memset(M, 0, 16 * sizeof *M);
+    M[0] = M[5] = M[10] = M[15] = 1;
+}
+
+/* Column-major rigid transform from a row-major rotation and translation. */
+static void m4_from_rt(double *M, const double R[9], const double t[3])
+{
+    for (int r = 0; r < 3; r++) {
+        for (int c = 0; c < 3; c++)
+            M[c * 4 + r] = R[r * 3 + c];
+        M[12 + r] = t[r];
+        M[r * 4 + 3] = 0;
+    }
+    M[15] = 1;
+}
+
+void hkp_pose_transforms(const hk_joint *J, uint32_t n, const hk_pose *p, double *M)
+{
+    for (uint32_t k = 0; k < n; k++)
+        m4_identity(M + 16 * (size_t)k);
+    if (p->kind == HK_POSE_REST || p->joint < 0 || (uint32_t)p->joint >= n)
+        return;
+    double q[4], R[9], t[3], Rc[3];
+    hk_quat_from_axis_angle(q, p->axis, p->angle * HKP_PI / 180.0);
+    hk_quat_to_m3(R, q);
+    const double *c = J[p->joint].center;
+    hk_m3_mul_v3(Rc, R, c);
+    hk_v3_sub(t, c, Rc); /* x -> R (x - c) + c */
+    /* parents come before children, so one pass marks the subtree */
+    unsigned char *in = calloc(n, 1);
+    for (uint32_t k = (uint32_t)p->joint; k < n; k++) {
+        int moved = k == (uint32_t)p->joint;
+        if (!moved && J[k].parent >= 0) {
+            if (in)
+                moved = in[J[k].parent];
+            else /* no memory for the marks: walk up instead */
+                for (int a = J[k].parent; a >= 0 && !moved; a = J[a].parent)
+                    moved = a == p->joint;
+        }
+        if (in)
+            in[k] = (unsigned char)moved;
+        if (moved)
+            m4_from_rt(M + 16 * (size_t)k, R, t);
+    }
+    free(in);
+}
+
+int hkp_frame_transforms(const hk_motion *m, const hk_joint *J, uint32_t n, uint32_t f, double *M,
+                         char *err, size_t errn)
+{
+    if (m->joint_count != n) {
+        hk_errf(err, errn,
+                "motion: %u joints, the skeleton has %u: run motion.retarget before pose.frames",
+                m->joint_count, n);
+        return -1;
+    }
+    for (uint32_t k = 0; k < n; k++)
+        if (strcmp(m->joints[k].name, J[k].name) || m->joints[k].parent != J[k].parent) {
+            hk_errf(err, errn,
+                    "motion: joint %u is '%s' (parent %d), the skeleton's is '%s' (parent %d): "
+                    "run motion.retarget before pose.frames",
+                    k, m->joints[k].name, m->joints[k].parent, J[k].name, J[k].parent);
+            return -1;
+        }
+    if (f >= m->frame_count) {
+        hk_errf(err, errn, "motion: frame %u requested, the motion has %u frames", f,
+                m->frame_count);
+        return -1;
+    }
+    double *wq = malloc((size_t)n * 7 * sizeof *wq);
+    if (!wq)
+        return -2;
+    double *pos = wq + 4 * (size_t)n;
+    hk_motion_fk(m, f, wq, pos, NULL);
+    for (uint32_t k = 0; k < n; k++) {
+        /* posed world x rest world^-1 : x -> R (x - c) + p, with the rest rotation identity
+         * (a retargeted motion's zero pose is the skeleton's rest) */
+        double R[9], Rc[3], t[3];
+        hk_quat_to_m3(R, wq + 4 * (size_t)k);
+        hk_m3_mul_v3(Rc, R, J[k].center);
+        hk_v3_sub(t, pos + 3 * (size_t)k, Rc);
+        m4_from_rt(M + 16 * (size_t)k, R, t);
+    }
+    free(wq);
+    return 0;
+}

@@ -1,0 +1,507 @@
+/* Deformation metrics (see hk_deform_metrics.h and docs/metrics.md). */
+#include "hk_deform_metrics.h"
+
+#include "hk_cotan.h"
+#include "hk_errbuf.h"
+#include "hk_geom.h"
+#include "hk_mesh_topo.h"
+#include "hk_spatial.h"
+#include "hk_tritri.h"
+#include "hk_vweights.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* Local-volume region of a joint: where parent and child weights together are >= 0.99 and each
+ * >= 0.05. Candy-wrapper slices: the parent+child region within half the parent bone. */
+#define HKM_REGION_SUM 0.99
+#define HKM_REGION_EACH 0.05
+#define HKM_CANDY_SLICES 16
+#define HKM_CANDY_MIN_VERTS 3
+
+double hkm_mesh_volume(const double *P, uint32_t nv, const uint32_t *T, uint32_t nt)
+{
+    double o[3] = {0, 0, 0};
+    for (uint32_t v = 0; v < nv; v++)
+        hk_v3_add(o, o, P + 3 * (size_t)v);
+    if (nv)
+        hk_v3_scale(o, o, 1.0 / nv);
+    double vol = 0;
+    for (uint32_t t = 0; t < nt; t++)
+        vol += hk_tet_volume(o, P + 3 * (size_t)T[3 * (size_t)t], P + 3 * (size_t)T[3 * (size_t)t + 1],
+                             P + 3 * (size_t)T[3 * (size_t)t + 2]);
+    return vol;
+}
+
+/* ---- self-intersections ------------------------------------------------------------------ */
+
+typedef struct si_ctx {
+    const double *P;
+    const uint32_t *T;
+    uint8_t *hit;
+    int64_t pairs;
+} si_ctx;
+
+static int si_pair(void *user, uint32_t a, uint32_t b)
+{
+    si_ctx *c = user;
+    if (a > b) { /* one order for each pair, whatever order the traversal met it in */
+        uint32_t s = a;
+        a = b;
+        b = s;
+    }
+    const uint32_t *ta = c->T + 3 * (size_t)a, *tb = c->T + 3 * (size_t)b;
+    for (int i = 0; i < 3; i++)
+        if (ta[i] == tb[0] || ta[i] == tb[1] || ta[i] == tb[2])
+            return 0;
+    const double *P = c->P;
+    if (hk_tri_tri_intersect(P + 3 * (size_t)ta[0], P + 3 * (size_t)ta[1], P + 3 * (size_t)ta[2],
+                             P + 3 * (size_t)tb[0], P + 3 * (size_t)tb[1], P + 3 * (size_t)tb[2])) {
+        c->pairs++;
+        c->hit[a] = c->hit[b] = 1;
+    }
+    return 0;
+}
+
+int64_t hkm_self_intersections(const double *P, uint32_t nv, const uint32_t *T, uint32_t nt,
+                               uint32_t *tris_hit, double *area)
+{
+    *tris_hit = 0;
+    *area = 0;
+    hk_tri_index *ix = hk_tri_index_build(P, nv, T, nt);
+    uint8_t *hit = calloc((size_t)nt + 1, 1);
+    if (!ix || !hit) {
+        hk_tri_index_free(ix);
+        free(hit);
+        return -2;
+    }
+    si_ctx c = {P, T, hit, 0};
+    int rc = hk_tri_index_self_pairs(ix, si_pair, &c);
+    hk_tri_index_free(ix);
+    if (rc) {
+        free(hit);
+        return -2;
+    }
+    for (uint32_t t = 0; t < nt; t++)
+        if (hit[t]) {
+            (*tris_hit)++;
+            *area += hk_tri_area(P + 3 * (size_t)T[3 * (size_t)t], P + 3 * (size_t)T[3 * (size_t)t + 1],
+                                 P + 3 * (size_t)T[3 * (size_t)t + 2]);
+        }
+    free(hit);
+    return c.pairs;
+}
+
+/* ---- local-volume regions ---------------------------------------------------------------- */
+
+typedef struct region {
+    uint32_t tri_count, edge_count, comp_count, vert_count;
+    uint32_t *tris;  /* triangle ids */
+    uint32_t *edges; /* 2 per boundary edge, oriented as in its region triangle */
+    uint32_t *comp;  /* per boundary edge: its cut loop (component) */
+    uint32_t *verts; /* region vertices */
+} region;
+
+static void region_free(region *r)
+{
+    free(r->tris);
+    free(r->edges);
+    free(r->comp);
+    free(r->verts);
+    memset(r, 0, sizeof *r);
+}
+
+static double vw_get(const hk_vweights *w, uint32_t v, int32_t j)
+{
+    for (uint32_t k = w->offset[v]; k < w->offset[v + 1]; k++)
+        if ((int32_t)w->joint[k] == j)
+            return w->weight[k];
+    return 0;
+}
+
+/* scratch: vertex_count uint32 + vertex_count bytes */
+static int region_build(region *r, const hk_mesh_topo *topo, const hk_vweights *w, int32_t p,
+                        int32_t j, uint8_t *in, uint32_t *par)
+{
+    memset(r, 0, sizeof *r);
+    uint32_t nv = topo->vertex_count, nt = topo->triangle_count;
+    for (uint32_t v = 0; v < nv; v++) {
+        double a = vw_get(w, v, p), b = vw_get(w, v, j);
+        in[v] = (uint8_t)(a + b >= HKM_REGION_SUM && a >= HKM_REGION_EACH && b >= HKM_REGION_EACH);
+        if (in[v])
+            r->vert_count++;
+    }
+    for (uint32_t t = 0; t < nt; t++) {
+        const uint32_t *v = topo->tris + 3 * (size_t)t;
+        if (in[v[0]] && in[v[1]] && in[v[2]])
+            r->tri_count++;
+    }
+    if (!r->tri_count)
+        return 0;
+    r->tris = malloc(r->tri_count * sizeof *r->tris);
+    r->verts = malloc(((size_t)r->vert_count + 1) * sizeof *r->verts);
+    r->edges = malloc(6 * (size_t)r->tri_count * sizeof *r->edges);
+    r->comp = malloc(3 * (size_t)r->tri_count * sizeof *r->comp);
+    if (!r->tris || !r->verts || !r->edges || !r->comp) {
+        region_free(r);
+        return -2;
+    }
+    uint32_t k = 0;
+    for (uint32_t v = 0; v < nv; v++)
+        if (in[v])
+            r->verts[k++] = v;
+    k = 0;
+    for (uint32_t t = 0; t < nt; t++) {
+        const uint32_t *v = topo->tris + 3 * (size_t)t;
+        if (in[v[0]] && in[v[1]] && in[v[2]])
+            r->tris[k++] = t;
+    }
+    /* an edge is on the cut when exactly one of its triangles is in the region */
+    for (uint32_t i = 0; i < r->tri_count; i++) {
+        uint32_t t = r->tris[i];
+        const uint32_t *v = topo->tris + 3 * (size_t)t;
+        for (int c = 0; c < 3; c++) {
+            uint32_t e = topo->tri_edge[3 * (size_t)t + (size_t)c], inside = 0;
+            for (uint32_t q = topo->et_offset[e]; q < topo->et_offset[e + 1]; q++) {
+                const uint32_t *u = topo->tris + 3 * (size_t)topo->et_tri[q];
+                inside += in[u[0]] && in[u[1]] && in[u[2]];
+            }
+            if (inside == 1) {
+                r->edges[2 * (size_t)r->edge_count] = v[c];
+                r->edges[2 * (size_t)r->edge_count + 1] = v[(c + 1) % 3];
+                r->edge_count++;
+            }
+        }
+    }
+    for (uint32_t e = 0; e < r->edge_count; e++)
+        par[r->edges[2 * e]] = r->edges[2 * e], par[r->edges[2 * e + 1]] = r->edges[2 * e + 1];
+    for (uint32_t e = 0; e < r->edge_count; e++)
+        hk_uf_union(par, r->edges[2 * e], r->edges[2 * e + 1]);
+    /* number the loops in edge order (the flags now mark roots already numbered) */
+    uint32_t *rid = malloc(((size_t)nv + 1) * sizeof *rid);
+    if (!rid) {
+        region_free(r);
+        return -2;
+    }
+    for (uint32_t e = 0; e < r->edge_count; e++)
+        in[hk_uf_find(par, r->edges[2 * e])] = 0;
+    for (uint32_t e = 0; e < r->edge_count; e++) {
+        uint32_t root = hk_uf_find(par, r->edges[2 * e]);
+        if (!in[root]) {
+            in[root] = 1;
+            rid[root] = r->comp_count++;
+        }
+        r->comp[e] = rid[root];
+    }
+    free(rid);
+    return 0;
+}
+
+/* Volume of the region's surface closed by a fan from each cut loop's centroid. */
+static double region_volume(const region *r, const uint32_t *T, const double *P, double *cc)
+{
+    double o[3] = {0, 0, 0};
+    for (uint32_t i = 0; i < r->vert_count; i++)
+        hk_v3_add(o, o, P + 3 * (size_t)r->verts[i]);
+    hk_v3_scale(o, o, 1.0 / (r->vert_count ? r->vert_count : 1));
+    double vol = 0;
+    for (uint32_t i = 0; i < r->tri_count; i++) {
+        const uint32_t *v = T + 3 * (size_t)r->tris[i];
+        vol += hk_tet_volume(o, P + 3 * (size_t)v[0], P + 3 * (size_t)v[1], P + 3 * (size_t)v[2]);
+    }
+    memset(cc, 0, 4 * (size_t)r->comp_count * sizeof *cc);
+    for (uint32_t e = 0; e < r->edge_count; e++) {
+        double *c = cc + 4 * (size_t)r->comp[e];
+        hk_v3_add(c, c, P + 3 * (size_t)r->edges[2 * e]);
+        c[3] += 1;
+    }
+    for (uint32_t k = 0; k < r->comp_count; k++)
+        hk_v3_scale(cc + 4 * k, cc + 4 * k, 1.0 / cc[4 * k + 3]);
+    for (uint32_t e = 0; e < r->edge_count; e++) {
+        const double *a = P + 3 * (size_t)r->edges[2 * e], *b = P + 3 * (size_t)r->edges[2 * e + 1];
+        vol += hk_tet_volume(o, b, a, cc + 4 * (size_t)r->comp[e]);
+    }
+    return vol;
+}
+
+/* ---- candy wrapper ----------------------------------------------------------------------- */
+
+static double candy_wrapper(const double *rest, const double *posed, const hk_vweights *w,
+                            const hk_joint *J, int32_t j, const double axis[3])
+{
+    int32_t p = J[j].parent;
+    if (p < 0)
+        return NAN;
+    const double *c = J[j].center;
+    double h = 0.5 * hk_v3_dist(c, J[p].center);
+    if (!(h > 0))
+        return NAN;
+    double s0[HKM_CANDY_SLICES] = {0}, s1[HKM_CANDY_SLICES] = {0};
+    uint32_t cnt[HKM_CANDY_SLICES] = {0};
+    for (uint32_t v = 0; v < w->vertex_count; v++) {
+        if (vw_get(w, v, p) + vw_get(w, v, j) < HKM_REGION_SUM)
+            continue;
+        double d0[3], d1[3];
+        hk_v3_sub(d0, rest + 3 * (size_t)v, c);
+        double t = hk_v3_dot(d0, axis);
+        if (t < -h || t > h)
+            continue;
+        int k = (int)((t + h) / (2 * h) * HKM_CANDY_SLICES);
+        if (k >= HKM_CANDY_SLICES)
+            k = HKM_CANDY_SLICES - 1;
+        hk_v3_sub(d1, posed + 3 * (size_t)v, c);
+        hk_v3_madd(d0, d0, axis, -t);
+        hk_v3_madd(d1, d1, axis, -hk_v3_dot(d1, axis));
+        s0[k] += hk_v3_len(d0);
+        s1[k] += hk_v3_len(d1);
+        cnt[k]++;
+    }
+    double best = NAN;
+    for (int k = 0; k < HKM_CANDY_SLICES; k++)
+        if (cnt[k] >= HKM_CANDY_MIN_VERTS && s0[k] > 0) {
+            double q = s1[k] / s0[k];
+            if (isnan(best) || q < best)
+                best = q;
+        }
+    return best;
+}
+
+/* ---- everything -------------------------------------------------------------------------- */
+
+void hkm_deform_result_free(hkm_deform_result *r)
+{
+    free(r->poses);
+    free(r->joint_dirichlet);
+    free(r->joint_region);
+    memset(r, 0, sizeof *r);
+}
+
+static int cmp_desc(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x < y) - (x > y);
+}
+
+static void locality(const hk_vweights *w, hkm_deform_result *out)
+{
+    double sum = 0, buf[64];
+    for (uint32_t v = 0; v < w->vertex_count; v++) {
+        uint32_t n = 0;
+        double outside = 0;
+        for (uint32_t k = w->offset[v]; k < w->offset[v + 1]; k++) {
+            if (!(w->weight[k] > 0))
+                continue;
+            if (n < 64)
+                buf[n] = w->weight[k];
+            n++;
+        }
+        uint32_t m = n < 64 ? n : 64;
+        qsort(buf, m, sizeof *buf, cmp_desc);
+        for (uint32_t k = 4; k < m; k++)
+            outside += buf[k];
+        sum += outside;
+        if (outside > out->mass_outside_top4_max)
+            out->mass_outside_top4_max = outside;
+        if (n > out->influences_max)
+            out->influences_max = n;
+        if (n >= 1)
+            out->influence_hist[n <= 4 ? n - 1 : (n <= 8 ? 4 : 5)]++;
+    }
+    out->mass_outside_top4_mean = w->vertex_count ? sum / w->vertex_count : 0;
+}
+
+static int dirichlet(const hk_mesh_topo *topo, const double *rest, const hk_weights *W,
+                     hkm_deform_result *out)
+{
+    double *c = malloc(((size_t)topo->edge_count + 1) * sizeof *c);
+    double *u = calloc((size_t)topo->vertex_count + 1, sizeof *u);
+    if (!c || !u) {
+        free(c);
+        free(u);
+        return -2;
+    }
+    hk_cotan_edge_weights(topo, rest, c);
+    out->dirichlet_energy = 0;
+    for (uint32_t j = 0; j < W->joint_count; j++) {
+        for (uint32_t k = W->joint_offset[j]; k < W->joint_offset[j + 1]; k++)
+            u[W->vertex_index[k]] = W->weight[k];
+        out->joint_dirichlet[j] = 0.5 * hk_cotan_quadratic(topo, c, u);
+        out->dirichlet_energy += out->joint_dirichlet[j];
+        for (uint32_t k = W->joint_offset[j]; k < W->joint_offset[j + 1]; k++)
+            u[W->vertex_index[k]] = 0;
+    }
+    free(c);
+    free(u);
+    return 0;
+}
+
+/* Dominant joint of each triangle: the largest sum of its corners' weights. */
+static void dominant_joints(const hk_vweights *w, const uint32_t *T, uint32_t nt, uint32_t nj,
+                            double *acc, uint32_t *dom)
+{
+    for (uint32_t t = 0; t < nt; t++) {
+        for (int c = 0; c < 3; c++) {
+            uint32_t v = T[3 * (size_t)t + (size_t)c];
+            for (uint32_t k = w->offset[v]; k < w->offset[v + 1]; k++)
+                acc[w->joint[k]] += w->weight[k];
+        }
+        uint32_t best = 0;
+        for (uint32_t j = 1; j < nj; j++)
+            if (acc[j] > acc[best])
+                best = j;
+        dom[t] = best;
+        for (int c = 0; c < 3; c++) {
+            uint32_t v = T[3 * (size_t)t + (size_t)c];
+            for (uint32_t k = w->offset[v]; k < w->offset[v + 1]; k++)
+                acc[w->joint[k]] = 0;
+        }
+    }
+}
+
+static uint32_t inverted_faces(const double *rest, const double *P, const uint32_t *T, uint32_t nt,
+                               const uint32_t *dom, const double *M)
+{
+    uint32_t n = 0;
+    for (uint32_t t = 0; t < nt; t++) {
+        const uint32_t *v = T + 3 * (size_t)t;
+        double n0[3], n1[3], rn[3];
+        hk_tri_cross(n0, rest + 3 * (size_t)v[0], rest + 3 * (size_t)v[1], rest + 3 * (size_t)v[2]);
+        if (hk_v3_len2(n0) == 0)
+            continue;
+        hk_tri_cross(n1, P + 3 * (size_t)v[0], P + 3 * (size_t)v[1], P + 3 * (size_t)v[2]);
+        const double *m = M + 16 * (size_t)dom[t];
+        for (int i = 0; i < 3; i++)
+            rn[i] = m[i] * n0[0] + m[4 + i] * n0[1] + m[8 + i] * n0[2];
+        if (hk_v3_dot(n1, rn) <= 0)
+            n++;
+    }
+    return n;
+}
+
+int hkm_deform_compute(const hkm_deform_input *in, hkm_deform_result *out, char *err, size_t n)
+{
+    memset(out, 0, sizeof *out);
+    uint32_t nv = in->vertex_count, nt = in->triangle_count, nj = in->joint_count;
+    if (in->weights->vertex_count != nv || in->weights->joint_count != nj) {
+        hk_errf(err, n, "weights: %u joints x %u vertices, expected %u x %u",
+                in->weights->joint_count, in->weights->vertex_count, nj, nv);
+        return -1;
+    }
+    hk_mesh_topo topo;
+    uint32_t bad = 0;
+    int rc = hk_topo_build(&topo, nv, in->tris, nt, &bad);
+    if (rc == -1) {
+        hk_errf(err, n, "mesh: triangle %u has a vertex index >= %u", bad, nv);
+        return -1;
+    }
+    if (rc)
+        return -2;
+    hk_vweights vw;
+    region *reg = calloc((size_t)nj + 1, sizeof *reg);
+    uint8_t *flags = malloc((size_t)nv + 1);
+    uint32_t *par = malloc(((size_t)nv + 1) * sizeof *par);
+    uint32_t *dom = malloc(((size_t)nt + 1) * sizeof *dom);
+    double *acc = calloc((size_t)nj + 1, sizeof *acc);
+    double *rvol = calloc((size_t)nj + 1, sizeof *rvol);
+    double *cc = NULL;
+    out->poses = calloc((size_t)in->pose_count + 1, sizeof *out->poses);
+    out->joint_dirichlet = calloc((size_t)nj + 1, sizeof *out->joint_dirichlet);
+    out->joint_region = calloc((size_t)nj + 1, sizeof *out->joint_region);
+    int vw_ok = hk_vweights_build(in->weights, &vw) == 0;
+    if (!vw_ok || !reg || !flags || !par || !dom || !acc || !rvol || !out->poses ||
+        !out->joint_dirichlet || !out->joint_region) {
+        rc = -2;
+        goto done;
+    }
+    locality(&vw, out);
+    if ((rc = dirichlet(&topo, in->rest, in->weights, out)))
+        goto done;
+    dominant_joints(&vw, in->tris, nt, nj, acc, dom);
+    for (uint32_t t = 0; t < nt; t++)
+        out->rest_area += hk_tri_area(in->rest + 3 * (size_t)in->tris[3 * (size_t)t],
+                                      in->rest + 3 * (size_t)in->tris[3 * (size_t)t + 1],
+                                      in->rest + 3 * (size_t)in->tris[3 * (size_t)t + 2]);
+    out->rest_volume = hkm_mesh_volume(in->rest, nv, in->tris, nt);
+    uint32_t max_comp = 0;
+    for (uint32_t j = 0; j < nj; j++) {
+        if (in->joints[j].parent < 0)
+            continue;
+        if ((rc = region_build(&reg[j], &topo, &vw, in->joints[j].parent, (int32_t)j, flags, par)))
+            goto done;
+        out->joint_region[j] = reg[j].tri_count ? reg[j].vert_count : 0;
+        if (reg[j].comp_count > max_comp)
+            max_comp = reg[j].comp_count;
+    }
+    cc = malloc(4 * ((size_t)max_comp + 1) * sizeof *cc);
+    if (!cc) {
+        rc = -2;
+        goto done;
+    }
+    for (uint32_t j = 0; j < nj; j++)
+        if (reg[j].tri_count)
+            rvol[j] = region_volume(&reg[j], in->tris, in->rest, cc);
+    for (uint32_t pi = 0; pi < in->pose_count; pi++) {
+        if (in->tick && in->tick(in->tick_user, (double)pi / in->pose_count)) {
+            rc = -3;
+            goto done;
+        }
+        const hkm_pose_info *ps = &in->poses[pi];
+        const double *P = in->posed + (size_t)pi * nv * 3;
+        const double *M = in->transforms + (size_t)pi * nj * 16;
+        hkm_pose_result *r = &out->poses[pi];
+        double v = hkm_mesh_volume(P, nv, in->tris, nt);
+        r->volume_ratio = out->rest_volume != 0 ? v / out->rest_volume : NAN;
+        r->local_volume_ratio = NAN;
+        r->local_joint = -1;
+        r->candy_wrapper = NAN;
+        if (ps->joint >= 0 && (uint32_t)ps->joint < nj) {
+            if (reg[ps->joint].tri_count && rvol[ps->joint] != 0) {
+                r->local_volume_ratio = region_volume(&reg[ps->joint], in->tris, P, cc) /
+                                        rvol[ps->joint];
+                r->local_joint = ps->joint;
+            }
+            if (ps->kind == 2)
+                r->candy_wrapper = candy_wrapper(in->rest, P, &vw, in->joints, ps->joint, ps->axis);
+        } else if (ps->kind == 3) {
+            /* a motion frame: the joint whose region changed most */
+            for (uint32_t j = 0; j < nj; j++)
+                if (reg[j].tri_count && rvol[j] != 0) {
+                    double q = region_volume(&reg[j], in->tris, P, cc) / rvol[j];
+                    if (r->local_joint < 0 ||
+                        fabs(q - 1) > fabs(r->local_volume_ratio - 1)) {
+                        r->local_volume_ratio = q;
+                        r->local_joint = (int32_t)j;
+                    }
+                }
+        }
+        r->inverted_faces = inverted_faces(in->rest, P, in->tris, nt, dom, M);
+        if (in->self_intersections) {
+            int64_t k = hkm_self_intersections(P, nv, in->tris, nt, &r->intersecting_triangles,
+                                               &r->self_intersection_area);
+            if (k < 0) {
+                rc = -2;
+                goto done;
+            }
+            r->self_intersections = k > (int64_t)UINT32_MAX ? UINT32_MAX : (uint32_t)k;
+        }
+    }
+    rc = 0;
+done:
+    if (reg)
+        for (uint32_t j = 0; j < nj; j++)
+            region_free(&reg[j]);
+    free(reg);
+    free(flags);
+    free(par);
+    free(dom);
+    free(acc);
+    free(rvol);
+    free(cc);
+    if (vw_ok)
+        hk_vweights_free(&vw);
+    hk_topo_free(&topo);
+    if (rc)
+        hkm_deform_result_free(out);
+    return rc;
+}
