@@ -13,25 +13,6 @@
 
 #include "hk_vweights.h"
 
-#if HK_ABI_MINOR < 1 /* TEMPORARY until the ABI 1.1 poses slot is merged */
-typedef enum hk_pose_kind {
-    HK_POSE_REST = 0,
-    HK_POSE_BEND = 1,
-    HK_POSE_TWIST = 2,
-    HK_POSE_FRAME = 3,
-    HK_POSE_KIND_FORCE32 = 0x7fffffff
-} hk_pose_kind;
-typedef struct hk_pose {
-    char name[HK_NAME_MAX];
-    uint32_t kind;
-    int32_t joint;
-    double angle;
-    double axis[3];
-    uint32_t frame;
-    uint32_t reserved;
-} hk_pose;
-#endif
-
 /* Pose families of pose.test (bits). */
 enum {
     HKP_FAM_REST = 1u << 0,

@@ -83,8 +83,29 @@ static hk_status run_write_ply(hk_ctx *ctx, const hk_host *host, hk_body *body)
     o.colors = host->opt_bool(ctx, "colors");
     o.doubles = strcmp(host->opt_string(ctx, "precision"), "double") == 0;
     o.units = host->meta_get(ctx, "units.mesh");
+    hk_mesh posed = *body->mesh;
+    const char *pose = host->opt_string(ctx, "pose");
+    if (*pose) {
+        /* the same triangles and colours over a deformer's posed vertices; the rest normals
+         * would be wrong there, so none are written */
+        const hk_poses *ps = body->poses;
+        if (!ps || ps->vertex_count != posed.vertex_count)
+            HK_FAIL(host, ctx, HK_ERR_INPUT,
+                    "write.ply: pose '%s' asked for, but the body has no posed meshes (run "
+                    "pose.test or pose.frames, then deform.lbs or deform.dqs)",
+                    pose);
+        uint32_t i = 0;
+        while (i < ps->pose_count && strcmp(ps->poses[i].name, pose))
+            i++;
+        if (i == ps->pose_count)
+            HK_FAIL(host, ctx, HK_ERR_INPUT, "write.ply: no pose named '%s' among the %u poses",
+                    pose, ps->pose_count);
+        posed.positions = ps->positions + (size_t)i * posed.vertex_count * 3;
+        posed.normals = NULL;
+        posed.flags &= ~(uint32_t)HK_MESH_NORMALS;
+    }
     hk_io_diag diag = {{0}, NULL, NULL};
-    if (hk_ply_write_file(tmp, body->mesh, &o, &diag))
+    if (hk_ply_write_file(tmp, &posed, &o, &diag))
         HK_FAIL(host, ctx, HK_ERR_FAILED, "%s", diag.err);
     return HK_OK;
 }
@@ -177,6 +198,8 @@ static const hk_option_spec write_ply_opts[] = {
     HK_OPTION_BOOL("normals", "true", "write normals when the mesh has them"),
     HK_OPTION_BOOL("colors", "true", "write colours when the mesh has them"),
     HK_OPTION_ENUM("precision", "float", "float|double", "type of the written positions"),
+    HK_OPTION_STRING("pose", "", "write this pose's posed mesh (from deform.lbs/dqs) instead "
+                                 "of the rest mesh; empty: the rest mesh"),
 };
 static const hk_option_spec read_obj_opts[] = {
     HK_OPTION_PATH("path", NULL, "Wavefront OBJ file to read"),

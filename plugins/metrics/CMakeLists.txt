@@ -6,4 +6,5 @@ target_include_directories(hk_metrics_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(hk_metrics_core PUBLIC hk_common hanimkit::sdk m)
 set_target_properties(hk_metrics_core PROPERTIES C_VISIBILITY_PRESET hidden)
 
-hanimkit_add_plugin(hanimkit-metrics SOURCES metrics_plugin.c LIBRARIES hk_metrics_core)
+hanimkit_add_plugin(hanimkit-metrics SOURCES metrics_plugin.c metrics_deform.c
+                    LIBRARIES hk_metrics_core)

@@ -1,5 +1,7 @@
-/* hanimkit-metrics: metrics.distance, a thin wrapper around hk_distance_compare. */
+/* hanimkit-metrics: metrics.distance, a thin wrapper around hk_distance_compare, and
+ * metrics.deform (metrics_deform.c). */
 #include "hk_metrics.h"
+#include "metrics_deform.h"
 
 #include <hanimkit/hanimkit_plugin.h>
 
@@ -67,6 +69,12 @@ static const hk_stage stages[] = {
              "two-sided distance (Hausdorff, mean, RMS in mm) and colour RMS of the mesh against "
              "the reference, plus the mesh's defects and minimum-angle histogram",
              distance_opts, HK_SLOT_MESH | HK_SLOT_REFERENCE, 0, run_distance),
+    HK_STAGE("metrics.deform", "metrics", "1.0.0",
+             "deformation quality over the posed meshes: volume, local volume, candy wrapper, "
+             "self-intersections, inverted faces; weight smoothness and locality",
+             hk_metrics_deform_opts,
+             HK_SLOT_MESH | HK_SLOT_SKELETON | HK_SLOT_WEIGHTS | HK_SLOT_POSES, 0,
+             hk_metrics_deform_run),
 };
 
 HK_PLUGIN_DEFINE("hanimkit-metrics", "1.0.0", stages)

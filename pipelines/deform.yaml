@@ -1,0 +1,45 @@
+hanimkit: 1
+name: deform
+description: >-
+  The paper pipeline's skinned body (orient, clean, simplify to 50k faces, fill the holes,
+  joints from landmark rules, plane segmentation, linear weights) put through the documented
+  test poses, deformed by linear blend skinning (swap the stage labelled deform for deform.dqs)
+  and measured by metrics.deform. Writes the rest mesh and one posed mesh (elbow flexed 90
+  degrees) as PLY.
+inputs:
+  mesh:
+    help: "scan mesh (PLY, PLY.GZ); without it, the built-in synthetic body"
+  landmarks:
+    help: "CAESAR .lnd landmark file; needed with mesh"
+outputs:
+  rest: rest.ply
+  posed: posed.ply
+stages:
+  - id: synth.body
+    unless: mesh
+  - id: read.ply
+    if: mesh
+    options: {path: "${input.mesh}"}
+  - id: read.lnd
+    if: landmarks
+    options: {path: "${input.landmarks}"}
+  - id: orient.landmarks
+  - id: clean.mesh
+  - id: simplify.qem
+    options: {target_faces: 50000}
+  - id: holefill.liepa
+  - id: colour.transfer
+    options: {method: nearest}
+  - id: skeleton.landmarks
+    options: {rules: default}
+  - id: segment.planes
+  - id: weights.linear
+  - id: pose.test
+  - id: deform.lbs
+    label: deform
+  - id: metrics.deform
+  - id: write.ply
+    options: {path: "${output.rest}"}
+  - id: write.ply
+    label: write.posed
+    options: {path: "${output.posed}", pose: l_elbow_flex_090}

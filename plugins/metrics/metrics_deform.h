@@ -1,0 +1,11 @@
+/* metrics.deform's options and run function, for the stage table in metrics_plugin.c. */
+#ifndef HK_METRICS_DEFORM_STAGE_H
+#define HK_METRICS_DEFORM_STAGE_H
+
+#include <hanimkit/hanimkit_plugin.h>
+
+#define HK_METRICS_DEFORM_OPT_COUNT 3
+extern const hk_option_spec hk_metrics_deform_opts[HK_METRICS_DEFORM_OPT_COUNT];
+hk_status hk_metrics_deform_run(hk_ctx *ctx, const hk_host *host, hk_body *body);
+
+#endif
