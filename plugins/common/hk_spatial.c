@@ -524,9 +524,43 @@ static inline void hk_sp_tri_box(const double *c, double lo[3], double hi[3])
     }
 }
 
+void hk_tri_index_refit(hk_tri_index *ix, const double *P, const uint32_t *tris)
+{
+    for (size_t i = 0; i < ix->count; i++) {
+        size_t f = ix->tree.ids[i];
+        for (int c = 0; c < 3; c++)
+            memcpy(ix->corners + 9 * i + 3 * (size_t)c, P + 3 * (size_t)tris[3 * f + (size_t)c],
+                   3 * sizeof(double));
+    }
+    /* nodes are numbered parents first, so a reverse sweep sees children before parents */
+    for (uint32_t k = ix->tree.node_count; k-- > 0;) {
+        hk_sp_node *n = &ix->tree.nodes[k];
+        if (n->left == HK_SPATIAL_NONE) {
+            for (int d = 0; d < 3; d++) {
+                n->lo[d] = INFINITY;
+                n->hi[d] = -INFINITY;
+            }
+            for (uint32_t i = n->begin; i < n->end; i++) {
+                double lo[3], hi[3];
+                hk_sp_tri_box(ix->corners + 9 * (size_t)i, lo, hi);
+                for (int d = 0; d < 3; d++) {
+                    n->lo[d] = hk_sp_min(n->lo[d], lo[d]);
+                    n->hi[d] = hk_sp_max(n->hi[d], hi[d]);
+                }
+            }
+        } else {
+            const hk_sp_node *l = &ix->tree.nodes[n->left], *r = &ix->tree.nodes[n->right];
+            for (int d = 0; d < 3; d++) {
+                n->lo[d] = hk_sp_min(l->lo[d], r->lo[d]);
+                n->hi[d] = hk_sp_max(l->hi[d], r->hi[d]);
+            }
+        }
+    }
+}
+
 /* Item pairs of two leaves (the same leaf: i < j only). */
 static int hk_sp_leaf_pairs(const hk_tri_index *ix, const hk_sp_node *a, const hk_sp_node *b,
-                            hk_tri_pair_fn cb, void *user)
+                            const uint32_t *cls, hk_tri_pair_fn cb, void *user)
 {
     for (uint32_t i = a->begin; i < a->end; i++) {
         double ilo[3], ihi[3];
@@ -538,7 +572,10 @@ static int hk_sp_leaf_pairs(const hk_tri_index *ix, const hk_sp_node *a, const h
             hk_sp_tri_box(ix->corners + 9 * (size_t)j, jlo, jhi);
             if (!hk_sp_boxes_overlap(ilo, ihi, jlo, jhi))
                 continue;
-            int rc = cb(user, ix->tree.ids[i], ix->tree.ids[j]);
+            uint32_t ti = ix->tree.ids[i], tj = ix->tree.ids[j];
+            if (cls && cls[ti] != HK_SPATIAL_NONE && cls[ti] == cls[tj])
+                continue;
+            int rc = cb(user, ti, tj);
             if (rc)
                 return rc;
         }
@@ -546,15 +583,35 @@ static int hk_sp_leaf_pairs(const hk_tri_index *ix, const hk_sp_node *a, const h
     return 0;
 }
 
-int hk_tri_index_self_pairs(const hk_tri_index *ix, hk_tri_pair_fn cb, void *user)
+int hk_tri_index_self_pairs(const hk_tri_index *ix, const uint32_t *cls, hk_tri_pair_fn cb,
+                            void *user)
 {
     const hk_sp_tree *t = &ix->tree;
     if (ix->count < 2)
         return 0;
     size_t cap = 256, top = 0;
     uint32_t *st = malloc(cap * 2 * sizeof *st);
-    if (!st)
+    /* a node's class: its triangles' common class, else HK_SPATIAL_NONE */
+    uint32_t *ncls = cls ? malloc((size_t)t->node_count * sizeof *ncls) : NULL;
+    if (!st || (cls && !ncls)) {
+        free(st);
+        free(ncls);
         return -2;
+    }
+    if (cls)
+        for (uint32_t k = t->node_count; k-- > 0;) {
+            const hk_sp_node *n = &t->nodes[k];
+            uint32_t c;
+            if (n->left == HK_SPATIAL_NONE) {
+                c = cls[t->ids[n->begin]];
+                for (uint32_t i = n->begin + 1; i < n->end && c != HK_SPATIAL_NONE; i++)
+                    if (cls[t->ids[i]] != c)
+                        c = HK_SPATIAL_NONE;
+            } else {
+                c = ncls[n->left] == ncls[n->right] ? ncls[n->left] : HK_SPATIAL_NONE;
+            }
+            ncls[k] = c;
+        }
     st[0] = st[1] = 0; /* the root against itself */
     top = 1;
     int rc = 0;
@@ -565,8 +622,10 @@ int hk_tri_index_self_pairs(const hk_tri_index *ix, hk_tri_pair_fn cb, void *use
         int aleaf = a->left == HK_SPATIAL_NONE, bleaf = b->left == HK_SPATIAL_NONE;
         if (ia != ib && !hk_sp_boxes_overlap(a->lo, a->hi, b->lo, b->hi))
             continue;
+        if (ncls && ncls[ia] != HK_SPATIAL_NONE && ncls[ia] == ncls[ib])
+            continue;
         if (aleaf && bleaf) {
-            rc = hk_sp_leaf_pairs(ix, a, b, cb, user);
+            rc = hk_sp_leaf_pairs(ix, a, b, cls, cb, user);
             continue;
         }
         if (top + 3 > cap) {
@@ -608,5 +667,6 @@ int hk_tri_index_self_pairs(const hk_tri_index *ix, hk_tri_pair_fn cb, void *use
         top += 2;
     }
     free(st);
+    free(ncls);
     return rc;
 }

@@ -49,12 +49,20 @@ int hk_tri_index_closest(const hk_tri_index *ix, const double q[3], double max_d
 uint32_t hk_tri_index_radius(const hk_tri_index *ix, const double q[3], double radius,
                              uint32_t *out, uint32_t cap);
 
+/* New corner positions for the same triangles (tris and vertex count as at the build): the
+ * boxes are recomputed bottom-up over the existing tree, which is much cheaper than a rebuild
+ * and stays tight when parts of the mesh move rigidly (posed copies of one mesh). */
+void hk_tri_index_refit(hk_tri_index *ix, const double *positions, const uint32_t *tris);
+
 /* Every unordered pair of distinct triangles whose bounding boxes overlap (touching counts),
  * by a traversal of the tree against itself: cb(user, a, b) with caller indices a != b, each
- * pair once, in a deterministic order. A non-zero return from cb stops the walk and is returned;
- * -2 on no memory; else 0. */
+ * pair once, in a deterministic order. With tri_class (may be NULL), pairs of two triangles of
+ * the same class are skipped (HK_SPATIAL_NONE is no class), whole subtrees at once: a caller
+ * that knows which triangles moved together rigidly skips the pairs whose relation cannot have
+ * changed. A non-zero return from cb stops the walk and is returned; -2 on no memory; else 0. */
 typedef int (*hk_tri_pair_fn)(void *user, uint32_t a, uint32_t b);
-int hk_tri_index_self_pairs(const hk_tri_index *ix, hk_tri_pair_fn cb, void *user);
+int hk_tri_index_self_pairs(const hk_tri_index *ix, const uint32_t *tri_class, hk_tri_pair_fn cb,
+                            void *user);
 
 /* Closest point to p on triangle abc, with barycentrics; returns the squared distance. Handles
  * degenerate triangles (falls back to the closest of the edges). */

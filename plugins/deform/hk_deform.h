@@ -61,7 +61,8 @@ void hkp_pose_transforms(const hk_joint *joints, uint32_t n, const hk_pose *p, d
 int hkp_frame_transforms(const hk_motion *m, const hk_joint *joints, uint32_t n, uint32_t f,
                          double *M, char *err, size_t errn);
 
-/* Linear blend skinning: out_i = sum_j w_ij M_j rest_i. */
+/* Linear blend skinning: out_i = sum_j w_ij M_j rest_i / sum_j w_ij (a vertex without weights
+ * keeps its rest position). */
 void hkp_skin_lbs(const double *rest, const hk_vweights *w, const double *M, double *out);
 
 /* Dual quaternion skinning (Kavan et al. 2007): each M_j (rigid; its rotation part is

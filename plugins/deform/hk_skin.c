@@ -11,13 +11,22 @@ void hkp_skin_lbs(const double *rest, const hk_vweights *w, const double *M, dou
 {
     for (uint32_t v = 0; v < w->vertex_count; v++) {
         const double *p = rest + 3 * (size_t)v;
-        double r[3] = {0, 0, 0};
+        double r[3] = {0, 0, 0}, sum = 0;
         for (uint32_t k = w->offset[v]; k < w->offset[v + 1]; k++) {
             const double *m = M + 16 * (size_t)w->joint[k];
             double a = w->weight[k];
+            sum += a;
             for (int i = 0; i < 3; i++)
                 r[i] += a * (m[i] * p[0] + m[4 + i] * p[1] + m[8 + i] * p[2] + m[12 + i]);
         }
+        /* weights sum to 1 only to float precision (the host allows 1e-3): dividing by the
+         * sum keeps a vertex of one rigid part exactly rigid instead of scaled about the
+         * origin */
+        if (sum > 0)
+            for (int i = 0; i < 3; i++)
+                r[i] /= sum;
+        else
+            memcpy(r, p, sizeof r);
         memcpy(out + 3 * (size_t)v, r, sizeof r);
     }
 }

@@ -41,6 +41,8 @@ typedef struct si_ctx {
     const uint32_t *T;
     uint8_t *hit;
     int64_t pairs;
+    uint32_t *rec; /* when not NULL: the pairs found, 2 each (grown as needed) */
+    size_t rec_cap;
 } si_ctx;
 
 static int si_pair(void *user, uint32_t a, uint32_t b)
@@ -58,10 +60,35 @@ static int si_pair(void *user, uint32_t a, uint32_t b)
     const double *P = c->P;
     if (hk_tri_tri_intersect(P + 3 * (size_t)ta[0], P + 3 * (size_t)ta[1], P + 3 * (size_t)ta[2],
                              P + 3 * (size_t)tb[0], P + 3 * (size_t)tb[1], P + 3 * (size_t)tb[2])) {
+        if (c->rec) {
+            if (2 * (size_t)c->pairs + 2 > c->rec_cap) {
+                uint32_t *nr = realloc(c->rec, 2 * c->rec_cap * sizeof *nr);
+                if (!nr)
+                    return -2;
+                c->rec = nr;
+                c->rec_cap *= 2;
+            }
+            c->rec[2 * c->pairs] = a;
+            c->rec[2 * c->pairs + 1] = b;
+        }
         c->pairs++;
         c->hit[a] = c->hit[b] = 1;
     }
     return 0;
+}
+
+static double hit_area(const double *P, const uint32_t *T, uint32_t nt, const uint8_t *hit,
+                       uint32_t *count)
+{
+    double area = 0;
+    *count = 0;
+    for (uint32_t t = 0; t < nt; t++)
+        if (hit[t]) {
+            (*count)++;
+            area += hk_tri_area(P + 3 * (size_t)T[3 * (size_t)t], P + 3 * (size_t)T[3 * (size_t)t + 1],
+                                P + 3 * (size_t)T[3 * (size_t)t + 2]);
+        }
+    return area;
 }
 
 int64_t hkm_self_intersections(const double *P, uint32_t nv, const uint32_t *T, uint32_t nt,
@@ -76,19 +103,14 @@ int64_t hkm_self_intersections(const double *P, uint32_t nv, const uint32_t *T, 
         free(hit);
         return -2;
     }
-    si_ctx c = {P, T, hit, 0};
-    int rc = hk_tri_index_self_pairs(ix, si_pair, &c);
+    si_ctx c = {P, T, hit, 0, NULL, 0};
+    int rc = hk_tri_index_self_pairs(ix, NULL, si_pair, &c);
     hk_tri_index_free(ix);
     if (rc) {
         free(hit);
         return -2;
     }
-    for (uint32_t t = 0; t < nt; t++)
-        if (hit[t]) {
-            (*tris_hit)++;
-            *area += hk_tri_area(P + 3 * (size_t)T[3 * (size_t)t], P + 3 * (size_t)T[3 * (size_t)t + 1],
-                                 P + 3 * (size_t)T[3 * (size_t)t + 2]);
-        }
+    *area = hit_area(P, T, nt, hit, tris_hit);
     free(hit);
     return c.pairs;
 }
@@ -267,6 +289,101 @@ static double candy_wrapper(const double *rest, const double *posed, const hk_vw
     return best;
 }
 
+/* ---- self-intersections over many poses of one mesh -----------------------------------------
+ * The rest pose's intersecting pairs are found once. In a pose, triangles whose corners all
+ * follow one and the same skinning matrix (exactly: every joint weighting them has that matrix)
+ * moved rigidly together; two triangles of one such class keep their rest relation, so their
+ * pairs come from the rest list, and the traversal of the refitted tree skips them. */
+
+typedef struct si_state {
+    hk_tri_index *ix;
+    uint32_t *rest_pairs; /* 2 per pair */
+    int64_t rest_count;
+    uint8_t *hit;
+    uint32_t *vcls, *tcls;
+    uint32_t *rep; /* per joint: the first joint with a bitwise equal matrix */
+} si_state;
+
+static void si_state_free(si_state *s)
+{
+    hk_tri_index_free(s->ix);
+    free(s->rest_pairs);
+    free(s->hit);
+    free(s->vcls);
+    free(s->tcls);
+    free(s->rep);
+    memset(s, 0, sizeof *s);
+}
+
+static int si_rest_init(si_state *s, const hkm_deform_input *in)
+{
+    uint32_t nt = in->triangle_count;
+    s->ix = hk_tri_index_build(in->rest, in->vertex_count, in->tris, nt);
+    s->hit = calloc((size_t)nt + 1, 1);
+    s->vcls = malloc(((size_t)in->vertex_count + 1) * sizeof *s->vcls);
+    s->tcls = malloc(((size_t)nt + 1) * sizeof *s->tcls);
+    s->rep = malloc(((size_t)in->joint_count + 1) * sizeof *s->rep);
+    si_ctx c = {in->rest, in->tris, s->hit, 0, malloc(64 * sizeof(uint32_t)), 64};
+    if (!s->ix || !s->hit || !s->vcls || !s->tcls || !s->rep || !c.rec) {
+        free(c.rec);
+        return -2;
+    }
+    if (hk_tri_index_self_pairs(s->ix, NULL, si_pair, &c)) {
+        free(c.rec);
+        return -2;
+    }
+    s->rest_pairs = c.rec;
+    s->rest_count = c.pairs;
+    return 0;
+}
+
+static int64_t pose_self_intersections(si_state *s, const hkm_deform_input *in,
+                                       const hk_vweights *w, const double *M, const double *P,
+                                       hkm_pose_result *r)
+{
+    uint32_t nj = in->joint_count, nt = in->triangle_count;
+    for (uint32_t j = 0; j < nj; j++) {
+        s->rep[j] = j;
+        for (uint32_t k = 0; k < j; k++)
+            if (!memcmp(M + 16 * (size_t)k, M + 16 * (size_t)j, 16 * sizeof *M)) {
+                s->rep[j] = k;
+                break;
+            }
+    }
+    for (uint32_t v = 0; v < in->vertex_count; v++) {
+        uint32_t c = HK_SPATIAL_NONE;
+        for (uint32_t k = w->offset[v]; k < w->offset[v + 1]; k++) {
+            uint32_t rj = s->rep[w->joint[k]];
+            if (k == w->offset[v])
+                c = rj;
+            else if (rj != c) {
+                c = HK_SPATIAL_NONE;
+                break;
+            }
+        }
+        s->vcls[v] = c;
+    }
+    for (uint32_t t = 0; t < nt; t++) {
+        const uint32_t *v = in->tris + 3 * (size_t)t;
+        uint32_t c = s->vcls[v[0]];
+        s->tcls[t] = (c == s->vcls[v[1]] && c == s->vcls[v[2]]) ? c : HK_SPATIAL_NONE;
+    }
+    memset(s->hit, 0, nt);
+    hk_tri_index_refit(s->ix, P, in->tris);
+    si_ctx c = {P, in->tris, s->hit, 0, NULL, 0};
+    if (hk_tri_index_self_pairs(s->ix, s->tcls, si_pair, &c))
+        return -2;
+    for (int64_t i = 0; i < s->rest_count; i++) {
+        uint32_t a = s->rest_pairs[2 * i], b = s->rest_pairs[2 * i + 1];
+        if (s->tcls[a] != HK_SPATIAL_NONE && s->tcls[a] == s->tcls[b]) {
+            c.pairs++;
+            s->hit[a] = s->hit[b] = 1;
+        }
+    }
+    r->self_intersection_area = hit_area(P, in->tris, nt, s->hit, &r->intersecting_triangles);
+    return c.pairs;
+}
+
 /* ---- everything -------------------------------------------------------------------------- */
 
 void hkm_deform_result_free(hkm_deform_result *r)
@@ -405,6 +522,7 @@ int hkm_deform_compute(const hkm_deform_input *in, hkm_deform_result *out, char 
     double *acc = calloc((size_t)nj + 1, sizeof *acc);
     double *rvol = calloc((size_t)nj + 1, sizeof *rvol);
     double *cc = NULL;
+    si_state si = {0};
     out->poses = calloc((size_t)in->pose_count + 1, sizeof *out->poses);
     out->joint_dirichlet = calloc((size_t)nj + 1, sizeof *out->joint_dirichlet);
     out->joint_region = calloc((size_t)nj + 1, sizeof *out->joint_region);
@@ -434,7 +552,7 @@ int hkm_deform_compute(const hkm_deform_input *in, hkm_deform_result *out, char 
             max_comp = reg[j].comp_count;
     }
     cc = malloc(4 * ((size_t)max_comp + 1) * sizeof *cc);
-    if (!cc) {
+    if (!cc || (in->self_intersections && (rc = si_rest_init(&si, in)))) {
         rc = -2;
         goto done;
     }
@@ -477,8 +595,7 @@ int hkm_deform_compute(const hkm_deform_input *in, hkm_deform_result *out, char 
         }
         r->inverted_faces = inverted_faces(in->rest, P, in->tris, nt, dom, M);
         if (in->self_intersections) {
-            int64_t k = hkm_self_intersections(P, nv, in->tris, nt, &r->intersecting_triangles,
-                                               &r->self_intersection_area);
+            int64_t k = pose_self_intersections(&si, in, &vw, M, P, r);
             if (k < 0) {
                 rc = -2;
                 goto done;
@@ -498,6 +615,7 @@ done:
     free(acc);
     free(rvol);
     free(cc);
+    si_state_free(&si);
     if (vw_ok)
         hk_vweights_free(&vw);
     hk_topo_free(&topo);
