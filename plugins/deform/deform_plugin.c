@@ -55,18 +55,14 @@ static int parse_frames(const char *text, uint32_t frame_count, uint32_t **out, 
     uint32_t *f = malloc(cap * sizeof *f);
     if (!f)
         return -2;
-    const char *p = text;
-    while (*p) {
-        while (*p == ' ' || *p == ',')
-            p++;
-        if (!*p)
-            break;
+    size_t len;
+    for (const char *p = text; (p = hkp_next_word(p, &len)); p += len) {
         char *end;
         errno = 0;
         long long v = strtoll(p, &end, 10);
-        if (end == p || errno || v < 0 || (*end && *end != ',' && *end != ' ')) {
-            snprintf(err, errn, "frames: '%.20s' is not a frame index (expected non-negative "
-                                "integers separated by commas)", p);
+        if (end != p + len || errno || v < 0) {
+            snprintf(err, errn, "frames: '%.*s' is not a frame index (expected non-negative "
+                                "integers separated by commas)", (int)(len > 20 ? 20 : len), p);
             free(f);
             return -1;
         }
@@ -77,7 +73,7 @@ static int parse_frames(const char *text, uint32_t frame_count, uint32_t **out, 
             return -1;
         }
         if (cnt == cap) {
-            uint32_t *nf = realloc(f, 2 * cap * sizeof *f);
+            uint32_t *nf = realloc(f, 2 * cap * sizeof *nf);
             if (!nf) {
                 free(f);
                 return -2;
@@ -86,7 +82,6 @@ static int parse_frames(const char *text, uint32_t frame_count, uint32_t **out, 
             cap *= 2;
         }
         f[cnt++] = (uint32_t)v;
-        p = end;
     }
     *out = f;
     *n = (uint32_t)cnt;

@@ -29,6 +29,10 @@ enum {
     (HKP_FAM_ELBOW | HKP_FAM_KNEE | HKP_FAM_SHOULDER | HKP_FAM_HIP | HKP_FAM_NECK_BEND)
 #define HKP_FAM_TWIST (HKP_FAM_FOREARM | HKP_FAM_NECK_TURN)
 
+/* The next word of a comma- or space-separated list at p (its length in *len), or NULL at the
+ * end. */
+const char *hkp_next_word(const char *p, size_t *len);
+
 /* Parses "all", "bend", "twist", "rest", "elbow", "knee", "shoulder", "hip", "forearm", "neck",
  * "neck_bend", "neck_turn", comma-separated (spaces allowed). Returns -1 with err naming the
  * unknown word. */

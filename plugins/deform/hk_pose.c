@@ -39,16 +39,18 @@ static const struct {
     {"neck_turn", HKP_FAM_NECK_TURN},
 };
 
+const char *hkp_next_word(const char *p, size_t *len)
+{
+    p += strspn(p, " ,");
+    *len = strcspn(p, " ,");
+    return *len ? p : NULL;
+}
+
 int hkp_pose_parse_set(const char *text, uint32_t *families, char *err, size_t n)
 {
     *families = 0;
-    const char *p = text;
-    while (*p) {
-        while (*p == ' ' || *p == ',')
-            p++;
-        if (!*p)
-            break;
-        size_t len = strcspn(p, " ,");
+    size_t len;
+    for (const char *p = text; (p = hkp_next_word(p, &len)); p += len) {
         int found = 0;
         for (size_t k = 0; k < sizeof set_words / sizeof set_words[0]; k++)
             if (strlen(set_words[k].word) == len && !strncmp(p, set_words[k].word, len)) {
@@ -63,7 +65,6 @@ int hkp_pose_parse_set(const char *text, uint32_t *families, char *err, size_t n
                     (int)(len > 64 ? 64 : len), p);
             return -1;
         }
-        p += len;
     }
     if (!*families) {
         hk_errf(err, n, "set: no pose family given");
@@ -112,16 +113,10 @@ static int joint_kept(const char *filter, const char *name)
 {
     if (!filter || !*filter)
         return 1;
-    size_t len = strlen(name);
-    const char *p = filter;
-    while (*p) {
-        while (*p == ' ' || *p == ',')
-            p++;
-        size_t l = strcspn(p, " ,");
+    size_t len = strlen(name), l;
+    for (const char *p = filter; (p = hkp_next_word(p, &l)); p += l)
         if (l == len && !strncmp(p, name, len))
             return 1;
-        p += l;
-    }
     return 0;
 }
 

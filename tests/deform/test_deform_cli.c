@@ -18,24 +18,9 @@
 
 #define BVH "/usr/share/assimp/models/BVH/01_01.bvh"
 
-/* The value of metric `name` (full key) in a run report, NAN when absent. */
-static double metric(const char *report, const char *name)
-{
-    char key[256];
-    snprintf(key, sizeof key, "\"%s\"", name);
-    const char *p = strstr(report, key);
-    if (!p)
-        return NAN;
-    p = strstr(p, "\"value\"");
-    if (!p)
-        return NAN;
-    p = strchr(p, ':');
-    return p ? strtod(p + 1, NULL) : NAN;
-}
-
 static double need(const char *report, const char *name)
 {
-    double v = metric(report, name);
+    double v = hk_report_metric(report, name);
     if (isnan(v)) {
         print_error("metric %s missing\n", name);
         fail();
@@ -225,6 +210,13 @@ static void test_frames(void **state)
     r = run_small(dir, tail, rep);
     HK_ASSERT_EXIT(r, 1);
     HK_ASSERT_CONTAINS(r.err, "frames: frame 100 requested, the motion has 100 frames");
+    hk_cmd_free(&r);
+    snprintf(tail, sizeof tail, "%s  - id: pose.frames\n    options: {frames: \"0, 2x\"}\n",
+             retarget);
+    r = run_small(dir, tail, rep);
+    HK_ASSERT_EXIT(r, 1);
+    HK_ASSERT_CONTAINS(r.err, "frames: '2x' is not a frame index (expected non-negative integers "
+                              "separated by commas)");
     hk_cmd_free(&r);
     /* the mocap itself is not on the skeleton */
     r = run_small(dir,

@@ -19,20 +19,6 @@
 #define PAPER HK_TEST_SOURCE_DIR "/pipelines/paper.yaml"
 #define XSD HK_TEST_SHARED_DIR "/standards/x3d-4.0/x3d-4.0.xsd"
 
-static double metric(const char *json, const char *name)
-{
-    char key[256];
-    snprintf(key, sizeof key, "\"%s\"", name);
-    const char *p = strstr(json, key);
-    if (!p)
-        return NAN;
-    p = strstr(p, "\"value\"");
-    if (!p)
-        return NAN;
-    p = strchr(p, ':');
-    return strtod(p + 1, NULL);
-}
-
 static int have_xmllint(void)
 {
     hk_cmd_result r = hk_run_shell("xmllint --version >/dev/null 2>&1");
@@ -290,10 +276,10 @@ static void test_shared_bodies(void **state)
         HK_ASSERT_EXIT(r, 0);
         hk_cmd_free(&r);
         char *json = hk_read_file(rep, NULL);
-        double mean = metric(json, "skeleton.landmarks.joint_error_mean_mm");
-        double mx = metric(json, "skeleton.landmarks.joint_error_max_mm");
-        assert_int_equal((int)metric(json, "skeleton.landmarks.joint_error_count"), 18);
-        assert_int_equal((int)metric(json, "segment.planes.segments_in_several_pieces"), 0);
+        double mean = hk_report_metric(json, "skeleton.landmarks.joint_error_mean_mm");
+        double mx = hk_report_metric(json, "skeleton.landmarks.joint_error_max_mm");
+        assert_int_equal((int)hk_report_metric(json, "skeleton.landmarks.joint_error_count"), 18);
+        assert_int_equal((int)hk_report_metric(json, "segment.planes.segments_in_several_pieces"), 0);
         free(json);
         /* the original rules, for comparison */
         r = hk_run_hostv("run", PAPER, "-i", mesh, "-i", lnd, "-o", dir, "--set", set, "--set",
@@ -301,8 +287,8 @@ static void test_shared_bodies(void **state)
         HK_ASSERT_EXIT(r, 0);
         hk_cmd_free(&r);
         json = hk_read_file(rep2, NULL);
-        double omean = metric(json, "skeleton.landmarks.joint_error_mean_mm");
-        double omx = metric(json, "skeleton.landmarks.joint_error_max_mm");
+        double omean = hk_report_metric(json, "skeleton.landmarks.joint_error_mean_mm");
+        double omx = hk_report_metric(json, "skeleton.landmarks.joint_error_max_mm");
         free(json);
         print_message("%-24s %8.1f %8.1f   %8.1f %8.1f\n", bodies[i], mean, mx, omean, omx);
         assert_true(mean <= 20.0);

@@ -2,6 +2,7 @@
 
 #include <dirent.h>
 #include <errno.h>
+#include <math.h>
 #include <fcntl.h>
 #include <poll.h>
 #include <stdarg.h>
@@ -226,4 +227,18 @@ const char *hk_shared_data_dir(void)
     snprintf(path, sizeof path, "%s/data", HK_TEST_SHARED_DIR);
     struct stat st;
     return stat(path, &st) == 0 && S_ISDIR(st.st_mode) ? path : NULL;
+}
+
+double hk_report_metric(const char *report, const char *name)
+{
+    char key[256];
+    snprintf(key, sizeof key, "\"%s\"", name);
+    const char *p = strstr(report, key);
+    if (!p)
+        return NAN;
+    p = strstr(p, "\"value\"");
+    if (!p)
+        return NAN;
+    p = strchr(p, ':');
+    return p ? strtod(p + 1, NULL) : NAN;
 }

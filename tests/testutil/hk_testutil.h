@@ -35,6 +35,10 @@ int hk_file_exists(const char *path);
  * caller skips: outside CI a user's checkout has no ../shared. */
 const char *hk_shared_data_dir(void);
 
+/* The value of metric `name` (the full key, "label.metric") in a run report's JSON text; NAN
+ * when it is not there. */
+double hk_report_metric(const char *report, const char *name);
+
 /* Fails the test (with both streams printed) unless the result has the given exit code. */
 #define HK_ASSERT_EXIT(r, code)                                                            \
     do {                                                                                   \
