@@ -4,6 +4,7 @@ x y z, optional uchar red green blue, triangle faces) to an X3D file with a view
 view3dscene (which reads no PLY) can render it headless:
 
     python3 bench/deform/ply_to_x3d.py posed.ply posed.x3d [--view front|left|right|back]
+        [--center X,Y,Z] [--distance D]       (look at a point, e.g. a wrist, from D metres)
     xvfb-run -a view3dscene posed.x3d --screenshot 0 posed.png
 """
 import struct
@@ -73,6 +74,10 @@ def main():
     hi = [max(v[k] for v in verts) for k in range(3)]
     c = [(lo[k] + hi[k]) / 2 for k in range(3)]
     d = 1.6 * max(hi[k] - lo[k] for k in range(3)) + 0.5
+    if "--center" in sys.argv:
+        c = [float(x) for x in sys.argv[sys.argv.index("--center") + 1].split(",")]
+    if "--distance" in sys.argv:
+        d = float(sys.argv[sys.argv.index("--distance") + 1])
     # the H-Anim frame faces +Z, left +X
     pos, ori = {
         "front": ((c[0], c[1], c[2] + d), "0 1 0 0"),
