@@ -339,6 +339,75 @@ static void test_self_intersections_brute(void **state)
     cyl_free(&c);
 }
 
+/* The rest pose already intersecting itself: two closed boxes pierce the cylinder wall, one
+ * low (joint 0, static) and one high (joint 1, moved). Pairs of triangles moved by the same
+ * rigid transform come from the rest list; the count must still equal an all-pairs brute
+ * force on the posed mesh. */
+static void test_self_intersections_rest_pairs(void **state)
+{
+    (void)state;
+    cyl c = cyl_make(1, 8, 16, 33);
+    uint32_t nv = c.nv + 16, nt = c.nt + 24;
+    c.pos = realloc(c.pos, 3 * (size_t)nv * sizeof *c.pos);
+    c.tri = realloc(c.tri, 3 * (size_t)nt * sizeof *c.tri);
+    static const uint32_t box[12][3] = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7},
+                                        {0, 1, 5}, {0, 5, 4}, {1, 2, 6}, {1, 6, 5},
+                                        {2, 3, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 7}};
+    for (int b = 0; b < 2; b++) {
+        /* a 0.4 cube straddling the wall at x = 1, no face in the plane of a ring (a pair that
+         * touches exactly may tip either way once rotated in floating point) */
+        double z0 = b ? 6.13 : 1.13;
+        for (int k = 0; k < 8; k++) {
+            double *p = c.pos + 3 * (size_t)(c.nv + 8 * b + k);
+            p[0] = 0.8 + 0.4 * ((k & 1) ^ ((k >> 1) & 1));
+            p[1] = -0.2 + 0.4 * ((k >> 1) & 1);
+            p[2] = z0 + 0.4 * (k >> 2);
+        }
+        for (int t = 0; t < 12; t++)
+            for (int i = 0; i < 3; i++)
+                c.tri[3 * (size_t)(c.nt + 12 * b + t) + i] = c.nv + 8 * b + box[t][i];
+    }
+    c.nv = nv;
+    c.nt = nt;
+    band rigid = {4, 0, 1};
+    wbuf wr;
+    weights_from(&wr, &c, band_w1, &rigid);
+    double *pos = malloc(3 * (size_t)c.nv * sizeof *pos);
+    const double x[3] = {1, 0, 0};
+    hkm_deform_result all;
+    hkm_pose_result r = pose_and_measure(&c, &wr.w, HK_POSE_BEND, x, 100, 0, pos, &all);
+    uint32_t brute = 0, hit = 0;
+    double area = 0;
+    assert_int_equal(hkm_self_intersections(pos, c.nv, c.tri, c.nt, &hit, &area),
+                     (int64_t)r.self_intersections);
+    for (uint32_t a = 0; a < c.nt; a++)
+        for (uint32_t b = a + 1; b < c.nt; b++) {
+            const uint32_t *ta = c.tri + 3 * a, *tb = c.tri + 3 * b;
+            int share = 0;
+            for (int i = 0; i < 3; i++)
+                for (int k = 0; k < 3; k++)
+                    share |= ta[i] == tb[k];
+            if (!share && hk_tri_tri_intersect(pos + 3 * ta[0], pos + 3 * ta[1], pos + 3 * ta[2],
+                                               pos + 3 * tb[0], pos + 3 * tb[1], pos + 3 * tb[2]))
+                brute++;
+        }
+    /* the rest pose has the boxes' own crossings; the bend adds the joint's */
+    uint32_t rest_hit = 0;
+    double rest_area = 0;
+    int64_t rest = hkm_self_intersections(c.pos, c.nv, c.tri, c.nt, &rest_hit, &rest_area);
+    print_message("rest %lld pairs, bent 100: %u (brute force %u), %u triangles\n",
+                  (long long)rest, r.self_intersections, brute, r.intersecting_triangles);
+    assert_true(rest > 0);
+    assert_true(brute > (uint32_t)rest);
+    assert_int_equal(r.self_intersections, brute);
+    assert_int_equal(r.intersecting_triangles, hit);
+    assert_true(fabs(r.self_intersection_area - area) < 1e-12);
+    hkm_deform_result_free(&all);
+    free(pos);
+    wbuf_free(&wr);
+    cyl_free(&c);
+}
+
 /* Antipodality: joint 0 turned +100 degrees, joint 1 -100 degrees about z. The short way
  * between them passes 180 degrees, so a ½/½ vertex ends half way: at 180 degrees. */
 static void test_dqs_antipodal(void **state)
@@ -612,6 +681,7 @@ int main(void)
         cmocka_unit_test(test_bend_volume),
         cmocka_unit_test(test_bend_self_intersections),
         cmocka_unit_test(test_self_intersections_brute),
+        cmocka_unit_test(test_self_intersections_rest_pairs),
         cmocka_unit_test(test_dqs_antipodal),
         cmocka_unit_test(test_dirichlet),
         cmocka_unit_test(test_pose_set),
