@@ -112,8 +112,8 @@ int hk_tri_tri_intersect(const double v0[3], const double v1[3], const double v2
     hk_tri_cross(n2, u0, u1, u2);
     double l1 = hk_v3_len(n1), l2 = hk_v3_len(n2);
     /* tolerance: a distance of 1e-12 of the triangles' size, times the normal's length */
-    double s = sqrt(fmax(hk_v3_dist2(v0, v1), fmax(hk_v3_dist2(v0, v2), fmax(hk_v3_dist2(u0, u1),
-                                                                              hk_v3_dist2(u0, u2)))));
+    double s = sqrt(fmax(fmax(hk_v3_dist2(v0, v1), hk_v3_dist2(v0, v2)),
+                         fmax(hk_v3_dist2(u0, u1), hk_v3_dist2(u0, u2))));
     if (plane_side(n1, -hk_v3_dot(n1, v0), u0, u1, u2, 1e-12 * l1 * s, du))
         return 0;
     if (plane_side(n2, -hk_v3_dot(n2, u0), v0, v1, v2, 1e-12 * l2 * s, dv))

@@ -15,12 +15,12 @@
 
 /* Local-volume region of a joint: where parent and child weights together are >= 0.99 and each
  * >= 0.05. Candy-wrapper slices: the parent+child region within half the parent bone. */
-#define HKM_REGION_SUM 0.99
-#define HKM_REGION_EACH 0.05
-#define HKM_CANDY_SLICES 16
-#define HKM_CANDY_MIN_VERTS 3
+#define HKP_REGION_SUM 0.99
+#define HKP_REGION_EACH 0.05
+#define HKP_CANDY_SLICES 16
+#define HKP_CANDY_MIN_VERTS 3
 
-double hkm_mesh_volume(const double *P, uint32_t nv, const uint32_t *T, uint32_t nt)
+double hkp_mesh_volume(const double *P, uint32_t nv, const uint32_t *T, uint32_t nt)
 {
     double o[3] = {0, 0, 0};
     for (uint32_t v = 0; v < nv; v++)
@@ -28,9 +28,10 @@ double hkm_mesh_volume(const double *P, uint32_t nv, const uint32_t *T, uint32_t
     if (nv)
         hk_v3_scale(o, o, 1.0 / nv);
     double vol = 0;
-    for (uint32_t t = 0; t < nt; t++)
-        vol += hk_tet_volume(o, P + 3 * (size_t)T[3 * (size_t)t], P + 3 * (size_t)T[3 * (size_t)t + 1],
-                             P + 3 * (size_t)T[3 * (size_t)t + 2]);
+    for (uint32_t t = 0; t < nt; t++) {
+        const uint32_t *v = T + 3 * (size_t)t;
+        vol += hk_tet_volume(o, P + 3 * (size_t)v[0], P + 3 * (size_t)v[1], P + 3 * (size_t)v[2]);
+    }
     return vol;
 }
 
@@ -84,14 +85,14 @@ static double hit_area(const double *P, const uint32_t *T, uint32_t nt, const ui
     *count = 0;
     for (uint32_t t = 0; t < nt; t++)
         if (hit[t]) {
+            const uint32_t *v = T + 3 * (size_t)t;
             (*count)++;
-            area += hk_tri_area(P + 3 * (size_t)T[3 * (size_t)t], P + 3 * (size_t)T[3 * (size_t)t + 1],
-                                P + 3 * (size_t)T[3 * (size_t)t + 2]);
+            area += hk_tri_area(P + 3 * (size_t)v[0], P + 3 * (size_t)v[1], P + 3 * (size_t)v[2]);
         }
     return area;
 }
 
-int64_t hkm_self_intersections(const double *P, uint32_t nv, const uint32_t *T, uint32_t nt,
+int64_t hkp_self_intersections(const double *P, uint32_t nv, const uint32_t *T, uint32_t nt,
                                uint32_t *tris_hit, double *area)
 {
     *tris_hit = 0;
@@ -150,7 +151,7 @@ static int region_build(region *r, const hk_mesh_topo *topo, const hk_vweights *
     uint32_t nv = topo->vertex_count, nt = topo->triangle_count;
     for (uint32_t v = 0; v < nv; v++) {
         double a = vw_get(w, v, p), b = vw_get(w, v, j);
-        in[v] = (uint8_t)(a + b >= HKM_REGION_SUM && a >= HKM_REGION_EACH && b >= HKM_REGION_EACH);
+        in[v] = (uint8_t)(a + b >= HKP_REGION_SUM && a >= HKP_REGION_EACH && b >= HKP_REGION_EACH);
         if (in[v])
             r->vert_count++;
     }
@@ -259,19 +260,19 @@ static double candy_wrapper(const double *rest, const double *posed, const hk_vw
     double h = 0.5 * hk_v3_dist(c, J[p].center);
     if (!(h > 0))
         return NAN;
-    double s0[HKM_CANDY_SLICES] = {0}, s1[HKM_CANDY_SLICES] = {0};
-    uint32_t cnt[HKM_CANDY_SLICES] = {0};
+    double s0[HKP_CANDY_SLICES] = {0}, s1[HKP_CANDY_SLICES] = {0};
+    uint32_t cnt[HKP_CANDY_SLICES] = {0};
     for (uint32_t v = 0; v < w->vertex_count; v++) {
-        if (vw_get(w, v, p) + vw_get(w, v, j) < HKM_REGION_SUM)
+        if (vw_get(w, v, p) + vw_get(w, v, j) < HKP_REGION_SUM)
             continue;
         double d0[3], d1[3];
         hk_v3_sub(d0, rest + 3 * (size_t)v, c);
         double t = hk_v3_dot(d0, axis);
         if (t < -h || t > h)
             continue;
-        int k = (int)((t + h) / (2 * h) * HKM_CANDY_SLICES);
-        if (k >= HKM_CANDY_SLICES)
-            k = HKM_CANDY_SLICES - 1;
+        int k = (int)((t + h) / (2 * h) * HKP_CANDY_SLICES);
+        if (k >= HKP_CANDY_SLICES)
+            k = HKP_CANDY_SLICES - 1;
         hk_v3_sub(d1, posed + 3 * (size_t)v, c);
         hk_v3_madd(d0, d0, axis, -t);
         hk_v3_madd(d1, d1, axis, -hk_v3_dot(d1, axis));
@@ -280,8 +281,8 @@ static double candy_wrapper(const double *rest, const double *posed, const hk_vw
         cnt[k]++;
     }
     double best = NAN;
-    for (int k = 0; k < HKM_CANDY_SLICES; k++)
-        if (cnt[k] >= HKM_CANDY_MIN_VERTS && s0[k] > 0) {
+    for (int k = 0; k < HKP_CANDY_SLICES; k++)
+        if (cnt[k] >= HKP_CANDY_MIN_VERTS && s0[k] > 0) {
             double q = s1[k] / s0[k];
             if (isnan(best) || q < best)
                 best = q;
@@ -315,7 +316,7 @@ static void si_state_free(si_state *s)
     memset(s, 0, sizeof *s);
 }
 
-static int si_rest_init(si_state *s, const hkm_deform_input *in)
+static int si_rest_init(si_state *s, const hkp_deform_input *in)
 {
     uint32_t nt = in->triangle_count;
     s->ix = hk_tri_index_build(in->rest, in->vertex_count, in->tris, nt);
@@ -337,9 +338,9 @@ static int si_rest_init(si_state *s, const hkm_deform_input *in)
     return 0;
 }
 
-static int64_t pose_self_intersections(si_state *s, const hkm_deform_input *in,
+static int64_t pose_self_intersections(si_state *s, const hkp_deform_input *in,
                                        const hk_vweights *w, const double *M, const double *P,
-                                       hkm_pose_result *r)
+                                       hkp_pose_result *r)
 {
     uint32_t nj = in->joint_count, nt = in->triangle_count;
     for (uint32_t j = 0; j < nj; j++) {
@@ -386,7 +387,7 @@ static int64_t pose_self_intersections(si_state *s, const hkm_deform_input *in,
 
 /* ---- everything -------------------------------------------------------------------------- */
 
-void hkm_deform_result_free(hkm_deform_result *r)
+void hkp_deform_result_free(hkp_deform_result *r)
 {
     free(r->poses);
     free(r->joint_dirichlet);
@@ -400,7 +401,7 @@ static int cmp_desc(const void *a, const void *b)
     return (x < y) - (x > y);
 }
 
-static void locality(const hk_vweights *w, hkm_deform_result *out)
+static void locality(const hk_vweights *w, hkp_deform_result *out)
 {
     double sum = 0, buf[64];
     for (uint32_t v = 0; v < w->vertex_count; v++) {
@@ -429,7 +430,7 @@ static void locality(const hk_vweights *w, hkm_deform_result *out)
 }
 
 static int dirichlet(const hk_mesh_topo *topo, const double *rest, const hk_weights *W,
-                     hkm_deform_result *out)
+                     hkp_deform_result *out)
 {
     double *c = malloc(((size_t)topo->edge_count + 1) * sizeof *c);
     double *u = calloc((size_t)topo->vertex_count + 1, sizeof *u);
@@ -496,7 +497,7 @@ static uint32_t inverted_faces(const double *rest, const double *P, const uint32
     return n;
 }
 
-int hkm_deform_compute(const hkm_deform_input *in, hkm_deform_result *out, char *err, size_t n)
+int hkp_deform_compute(const hkp_deform_input *in, hkp_deform_result *out, char *err, size_t n)
 {
     memset(out, 0, sizeof *out);
     uint32_t nv = in->vertex_count, nt = in->triangle_count, nj = in->joint_count;
@@ -540,7 +541,7 @@ int hkm_deform_compute(const hkm_deform_input *in, hkm_deform_result *out, char 
         out->rest_area += hk_tri_area(in->rest + 3 * (size_t)in->tris[3 * (size_t)t],
                                       in->rest + 3 * (size_t)in->tris[3 * (size_t)t + 1],
                                       in->rest + 3 * (size_t)in->tris[3 * (size_t)t + 2]);
-    out->rest_volume = hkm_mesh_volume(in->rest, nv, in->tris, nt);
+    out->rest_volume = hkp_mesh_volume(in->rest, nv, in->tris, nt);
     uint32_t max_comp = 0;
     for (uint32_t j = 0; j < nj; j++) {
         if (in->joints[j].parent < 0)
@@ -564,11 +565,11 @@ int hkm_deform_compute(const hkm_deform_input *in, hkm_deform_result *out, char 
             rc = -3;
             goto done;
         }
-        const hkm_pose_info *ps = &in->poses[pi];
+        const hkp_pose_info *ps = &in->poses[pi];
         const double *P = in->posed + (size_t)pi * nv * 3;
         const double *M = in->transforms + (size_t)pi * nj * 16;
-        hkm_pose_result *r = &out->poses[pi];
-        double v = hkm_mesh_volume(P, nv, in->tris, nt);
+        hkp_pose_result *r = &out->poses[pi];
+        double v = hkp_mesh_volume(P, nv, in->tris, nt);
         r->volume_ratio = out->rest_volume != 0 ? v / out->rest_volume : NAN;
         r->local_volume_ratio = NAN;
         r->local_joint = -1;
@@ -620,6 +621,6 @@ done:
         hk_vweights_free(&vw);
     hk_topo_free(&topo);
     if (rc)
-        hkm_deform_result_free(out);
+        hkp_deform_result_free(out);
     return rc;
 }

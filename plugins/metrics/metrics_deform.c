@@ -57,7 +57,7 @@ hk_status hk_metrics_deform_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
                 "joints) and skeleton (%u joints) do not agree",
                 ps->vertex_count, ps->joint_count, mesh->vertex_count,
                 body->weights->joint_count, sk->joint_count);
-    hkm_pose_info *info = calloc((size_t)ps->pose_count + 1, sizeof *info);
+    hkp_pose_info *info = calloc((size_t)ps->pose_count + 1, sizeof *info);
     joint_agg *ja = calloc((size_t)sk->joint_count + 1, sizeof *ja);
     if (!info || !ja) {
         free(info);
@@ -70,7 +70,7 @@ hk_status hk_metrics_deform_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
         memcpy(info[i].axis, ps->poses[i].axis, sizeof info[i].axis);
     }
     tick_ctx tc = {host, ctx};
-    hkm_deform_input in = {mesh->positions,
+    hkp_deform_input in = {mesh->positions,
                            mesh->vertex_count,
                            mesh->triangles,
                            mesh->triangle_count,
@@ -84,9 +84,9 @@ hk_status hk_metrics_deform_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
                            host->opt_bool(ctx, "self_intersections"),
                            tick,
                            &tc};
-    hkm_deform_result r;
+    hkp_deform_result r;
     char err[300];
-    int rc = hkm_deform_compute(&in, &r, err, sizeof err);
+    int rc = hkp_deform_compute(&in, &r, err, sizeof err);
     free(info);
     if (rc) {
         free(ja);
@@ -109,7 +109,7 @@ hk_status hk_metrics_deform_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
         ja[j].local_max = -INFINITY;
     }
     for (uint32_t i = 0; i < ps->pose_count; i++) {
-        const hkm_pose_result *p = &r.poses[i];
+        const hkp_pose_result *p = &r.poses[i];
         const char *nm = ps->poses[i].name;
         if (p->volume_ratio < vmin)
             vmin = p->volume_ratio;
@@ -192,11 +192,11 @@ hk_status hk_metrics_deform_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     host->metric(ctx, "inverted_faces_max", inv_max, "");
     host->metric(ctx, "inverted_faces_mean", inv_sum / np, "");
     host->metric(ctx, "dirichlet_energy", r.dirichlet_energy, "");
-    static const char *const bins[HKM_INFLUENCE_BINS] = {
+    static const char *const bins[HKP_INFLUENCE_BINS] = {
         "influences_1", "influences_2", "influences_3", "influences_4", "influences_5_8",
         "influences_gt8"};
     double nv = mesh->vertex_count ? mesh->vertex_count : 1;
-    for (int b = 0; b < HKM_INFLUENCE_BINS; b++)
+    for (int b = 0; b < HKP_INFLUENCE_BINS; b++)
         host->metric(ctx, bins[b], r.influence_hist[b] / nv, "");
     host->metric(ctx, "influences_max", r.influences_max, "");
     host->metric(ctx, "weight_mass_outside_top4_mean", r.mass_outside_top4_mean, "");
@@ -225,7 +225,7 @@ hk_status hk_metrics_deform_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
               "energy %.4g",
               np, deformer ? deformer : "?", vmin, vmax, lcount ? lmin : NAN, cmin, si_max,
               si_rest, inv_max, r.dirichlet_energy);
-    hkm_deform_result_free(&r);
+    hkp_deform_result_free(&r);
     free(ja);
     return HK_OK;
 }

@@ -180,9 +180,9 @@ static const hk_joint two_joints[2] = {
 };
 
 /* Poses joint 1 by `deg` about axis, deforms with LBS or DQS, measures. */
-static hkm_pose_result pose_and_measure(const cyl *c, const hk_weights *w, uint32_t kind,
+static hkp_pose_result pose_and_measure(const cyl *c, const hk_weights *w, uint32_t kind,
                                         const double axis[3], double deg, int dqs, double *out_pos,
-                                        hkm_deform_result *res_out)
+                                        hkp_deform_result *res_out)
 {
     hk_pose p = {.kind = kind, .joint = 1, .angle = deg};
     memcpy(p.axis, axis, sizeof p.axis);
@@ -196,17 +196,17 @@ static hkm_pose_result pose_and_measure(const cyl *c, const hk_weights *w, uint3
     else
         hkp_skin_lbs(c->pos, &vw, M, pos);
     hk_vweights_free(&vw);
-    hkm_pose_info info = {kind, 1, {axis[0], axis[1], axis[2]}};
-    hkm_deform_input in = {c->pos, c->nv, c->tri, c->nt, two_joints, 2, w, 1, &info, M, pos, 1,
+    hkp_pose_info info = {kind, 1, {axis[0], axis[1], axis[2]}};
+    hkp_deform_input in = {c->pos, c->nv, c->tri, c->nt, two_joints, 2, w, 1, &info, M, pos, 1,
                            NULL, NULL};
-    hkm_deform_result r;
+    hkp_deform_result r;
     char err[256];
-    assert_int_equal(hkm_deform_compute(&in, &r, err, sizeof err), 0);
-    hkm_pose_result pr = r.poses[0];
+    assert_int_equal(hkp_deform_compute(&in, &r, err, sizeof err), 0);
+    hkp_pose_result pr = r.poses[0];
     if (res_out)
         *res_out = r;
     else
-        hkm_deform_result_free(&r);
+        hkp_deform_result_free(&r);
     if (!out_pos)
         free(pos);
     return pr;
@@ -221,8 +221,8 @@ static void test_rest(void **state)
     weights_from(&wb, &c, band_w1, &b);
     const double z[3] = {0, 0, 1};
     for (int dqs = 0; dqs < 2; dqs++) {
-        hkm_deform_result all;
-        hkm_pose_result r = pose_and_measure(&c, &wb.w, HK_POSE_REST, z, 0, dqs, NULL, &all);
+        hkp_deform_result all;
+        hkp_pose_result r = pose_and_measure(&c, &wb.w, HK_POSE_REST, z, 0, dqs, NULL, &all);
         assert_true(fabs(r.volume_ratio - 1) < 1e-12);
         assert_true(fabs(r.local_volume_ratio - 1) < 1e-12);
         assert_int_equal(r.self_intersections, 0);
@@ -232,7 +232,7 @@ static void test_rest(void **state)
         assert_true(fabs(all.rest_volume - v) < 1e-9 * v);
         /* the ½/½ band has rings z = 3.5..4.5, capped: the prism of 1 length */
         assert_int_equal(all.joint_region[1], 64 * 21);
-        hkm_deform_result_free(&all);
+        hkp_deform_result_free(&all);
     }
     wbuf_free(&wb);
     cyl_free(&c);
@@ -246,15 +246,15 @@ static void test_twist_candy_wrapper(void **state)
     wbuf wb;
     weights_from(&wb, &c, band_w1, &b);
     const double z[3] = {0, 0, 1};
-    hkm_pose_result lbs = pose_and_measure(&c, &wb.w, HK_POSE_TWIST, z, 180, 0, NULL, NULL);
-    hkm_pose_result dqs = pose_and_measure(&c, &wb.w, HK_POSE_TWIST, z, 180, 1, NULL, NULL);
+    hkp_pose_result lbs = pose_and_measure(&c, &wb.w, HK_POSE_TWIST, z, 180, 0, NULL, NULL);
+    hkp_pose_result dqs = pose_and_measure(&c, &wb.w, HK_POSE_TWIST, z, 180, 1, NULL, NULL);
     print_message("twist 180: candy-wrapper LBS %.4f DQS %.4f\n", lbs.candy_wrapper,
                   dqs.candy_wrapper);
     assert_true(lbs.candy_wrapper <= 0.05);
     assert_true(dqs.candy_wrapper >= 0.95);
     /* calibration: LBS gives |cos(theta/2)| for the ½/½ slices */
     for (int deg = 30; deg <= 150; deg += 30) {
-        hkm_pose_result r = pose_and_measure(&c, &wb.w, HK_POSE_TWIST, z, deg, 0, NULL, NULL);
+        hkp_pose_result r = pose_and_measure(&c, &wb.w, HK_POSE_TWIST, z, deg, 0, NULL, NULL);
         assert_true(fabs(r.candy_wrapper - fabs(cos(deg * PI / 360))) < 1e-9);
         r = pose_and_measure(&c, &wb.w, HK_POSE_TWIST, z, deg, 1, NULL, NULL);
         assert_true(fabs(r.candy_wrapper - 1) < 1e-9);
@@ -271,8 +271,8 @@ static void test_bend_volume(void **state)
     wbuf wb;
     weights_from(&wb, &c, band_w1, &b);
     const double x[3] = {1, 0, 0};
-    hkm_pose_result lbs = pose_and_measure(&c, &wb.w, HK_POSE_BEND, x, 90, 0, NULL, NULL);
-    hkm_pose_result dqs = pose_and_measure(&c, &wb.w, HK_POSE_BEND, x, 90, 1, NULL, NULL);
+    hkp_pose_result lbs = pose_and_measure(&c, &wb.w, HK_POSE_BEND, x, 90, 0, NULL, NULL);
+    hkp_pose_result dqs = pose_and_measure(&c, &wb.w, HK_POSE_BEND, x, 90, 1, NULL, NULL);
     print_message("bend 90: local volume LBS %.4f DQS %.4f, global LBS %.4f DQS %.4f\n",
                   lbs.local_volume_ratio, dqs.local_volume_ratio, lbs.volume_ratio,
                   dqs.volume_ratio);
@@ -293,9 +293,9 @@ static void test_bend_self_intersections(void **state)
     wbuf wr, ws;
     weights_from(&wr, &c, band_w1, &rigid);
     weights_from(&ws, &c, band_w1, &smooth);
-    hkm_pose_result r = pose_and_measure(&c, &wr.w, HK_POSE_BEND, x, 90, 0, NULL, NULL);
-    hkm_pose_result sl = pose_and_measure(&c, &ws.w, HK_POSE_BEND, x, 90, 0, NULL, NULL);
-    hkm_pose_result sd = pose_and_measure(&c, &ws.w, HK_POSE_BEND, x, 90, 1, NULL, NULL);
+    hkp_pose_result r = pose_and_measure(&c, &wr.w, HK_POSE_BEND, x, 90, 0, NULL, NULL);
+    hkp_pose_result sl = pose_and_measure(&c, &ws.w, HK_POSE_BEND, x, 90, 0, NULL, NULL);
+    hkp_pose_result sd = pose_and_measure(&c, &ws.w, HK_POSE_BEND, x, 90, 1, NULL, NULL);
     print_message("bend 90 self-intersections: rigid %u (%u triangles, area %.3f), smooth LBS %u, "
                   "smooth DQS %u; inverted rigid %u smooth LBS %u\n",
                   r.self_intersections, r.intersecting_triangles, r.self_intersection_area,
@@ -319,7 +319,7 @@ static void test_self_intersections_brute(void **state)
     weights_from(&wr, &c, band_w1, &rigid);
     double *pos = malloc(3 * (size_t)c.nv * sizeof *pos);
     const double x[3] = {1, 0, 0};
-    hkm_pose_result r = pose_and_measure(&c, &wr.w, HK_POSE_BEND, x, 100, 0, pos, NULL);
+    hkp_pose_result r = pose_and_measure(&c, &wr.w, HK_POSE_BEND, x, 100, 0, pos, NULL);
     uint32_t brute = 0;
     for (uint32_t a = 0; a < c.nt; a++)
         for (uint32_t b = a + 1; b < c.nt; b++) {
@@ -374,11 +374,11 @@ static void test_self_intersections_rest_pairs(void **state)
     weights_from(&wr, &c, band_w1, &rigid);
     double *pos = malloc(3 * (size_t)c.nv * sizeof *pos);
     const double x[3] = {1, 0, 0};
-    hkm_deform_result all;
-    hkm_pose_result r = pose_and_measure(&c, &wr.w, HK_POSE_BEND, x, 100, 0, pos, &all);
+    hkp_deform_result all;
+    hkp_pose_result r = pose_and_measure(&c, &wr.w, HK_POSE_BEND, x, 100, 0, pos, &all);
     uint32_t brute = 0, hit = 0;
     double area = 0;
-    assert_int_equal(hkm_self_intersections(pos, c.nv, c.tri, c.nt, &hit, &area),
+    assert_int_equal(hkp_self_intersections(pos, c.nv, c.tri, c.nt, &hit, &area),
                      (int64_t)r.self_intersections);
     for (uint32_t a = 0; a < c.nt; a++)
         for (uint32_t b = a + 1; b < c.nt; b++) {
@@ -394,7 +394,7 @@ static void test_self_intersections_rest_pairs(void **state)
     /* the rest pose has the boxes' own crossings; the bend adds the joint's */
     uint32_t rest_hit = 0;
     double rest_area = 0;
-    int64_t rest = hkm_self_intersections(c.pos, c.nv, c.tri, c.nt, &rest_hit, &rest_area);
+    int64_t rest = hkp_self_intersections(c.pos, c.nv, c.tri, c.nt, &rest_hit, &rest_area);
     print_message("rest %lld pairs, bent 100: %u (brute force %u), %u triangles\n",
                   (long long)rest, r.self_intersections, brute, r.intersecting_triangles);
     assert_true(rest > 0);
@@ -402,7 +402,7 @@ static void test_self_intersections_rest_pairs(void **state)
     assert_int_equal(r.self_intersections, brute);
     assert_int_equal(r.intersecting_triangles, hit);
     assert_true(fabs(r.self_intersection_area - area) < 1e-12);
-    hkm_deform_result_free(&all);
+    hkp_deform_result_free(&all);
     free(pos);
     wbuf_free(&wr);
     cyl_free(&c);
@@ -451,7 +451,7 @@ static void test_dirichlet(void **state)
     wbuf wb;
     weights_from(&wb, &c, band_w1, &ramp);
     const double z[3] = {0, 0, 1};
-    hkm_deform_result all;
+    hkp_deform_result all;
     pose_and_measure(&c, &wb.w, HK_POSE_REST, z, 0, 0, NULL, &all);
     double per = 64 * sin(PI / 64) / 3.0;
     print_message("Dirichlet: %.6f %.6f expected %.6f each\n", all.joint_dirichlet[0],
@@ -469,7 +469,7 @@ static void test_dirichlet(void **state)
     assert_int_equal(all.influence_hist[0], c.nv - two);
     assert_int_equal(all.influences_max, 2);
     assert_true(all.mass_outside_top4_max == 0);
-    hkm_deform_result_free(&all);
+    hkp_deform_result_free(&all);
     wbuf_free(&wb);
     cyl_free(&c);
 }

@@ -279,7 +279,8 @@ static void test_shared_bodies(void **state)
         double mean = hk_report_metric(json, "skeleton.landmarks.joint_error_mean_mm");
         double mx = hk_report_metric(json, "skeleton.landmarks.joint_error_max_mm");
         assert_int_equal((int)hk_report_metric(json, "skeleton.landmarks.joint_error_count"), 18);
-        assert_int_equal((int)hk_report_metric(json, "segment.planes.segments_in_several_pieces"), 0);
+        assert_int_equal(
+            (int)hk_report_metric(json, "segment.planes.segments_in_several_pieces"), 0);
         free(json);
         /* the original rules, for comparison */
         r = hk_run_hostv("run", PAPER, "-i", mesh, "-i", lnd, "-o", dir, "--set", set, "--set",
