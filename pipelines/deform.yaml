@@ -3,7 +3,8 @@ name: deform
 description: >-
   The paper pipeline's skinned body (orient, clean, simplify to 50k faces, fill the holes,
   joints from landmark rules, plane segmentation, linear weights) put through the documented
-  test poses, deformed by linear blend skinning (swap the stage labelled deform for deform.dqs)
+  test poses, deformed by linear blend skinning (swap the stage labelled deform for deform.dqs,
+  the one labelled weights for another weighting scheme)
   and measured by metrics.deform. Writes the rest mesh and one posed mesh (elbow flexed 90
   degrees) as PLY.
 inputs:
@@ -33,7 +34,8 @@ stages:
   - id: skeleton.landmarks
     options: {rules: default}
   - id: segment.planes
-  - id: weights.linear
+  - id: weights.linear        # label weights: experiments swap it for another scheme
+    label: weights
   - id: pose.test
   - id: deform.lbs
     label: deform
