@@ -309,6 +309,24 @@ static void test_bend_self_intersections(void **state)
     cyl_free(&c);
 }
 
+/* All pairs of triangles sharing no vertex that intersect, one by one (the oracle). */
+static uint32_t brute_pairs(const cyl *c, const double *pos)
+{
+    uint32_t n = 0;
+    for (uint32_t a = 0; a < c->nt; a++)
+        for (uint32_t b = a + 1; b < c->nt; b++) {
+            const uint32_t *ta = c->tri + 3 * a, *tb = c->tri + 3 * b;
+            int share = 0;
+            for (int i = 0; i < 3; i++)
+                for (int k = 0; k < 3; k++)
+                    share |= ta[i] == tb[k];
+            if (!share && hk_tri_tri_intersect(pos + 3 * ta[0], pos + 3 * ta[1], pos + 3 * ta[2],
+                                               pos + 3 * tb[0], pos + 3 * tb[1], pos + 3 * tb[2]))
+                n++;
+        }
+    return n;
+}
+
 /* Oracle for the self-intersection count: every pair, brute force, on a coarse bent cylinder. */
 static void test_self_intersections_brute(void **state)
 {
@@ -320,18 +338,7 @@ static void test_self_intersections_brute(void **state)
     double *pos = malloc(3 * (size_t)c.nv * sizeof *pos);
     const double x[3] = {1, 0, 0};
     hkp_pose_result r = pose_and_measure(&c, &wr.w, HK_POSE_BEND, x, 100, 0, pos, NULL);
-    uint32_t brute = 0;
-    for (uint32_t a = 0; a < c.nt; a++)
-        for (uint32_t b = a + 1; b < c.nt; b++) {
-            const uint32_t *ta = c.tri + 3 * a, *tb = c.tri + 3 * b;
-            int share = 0;
-            for (int i = 0; i < 3; i++)
-                for (int k = 0; k < 3; k++)
-                    share |= ta[i] == tb[k];
-            if (!share && hk_tri_tri_intersect(pos + 3 * ta[0], pos + 3 * ta[1], pos + 3 * ta[2],
-                                               pos + 3 * tb[0], pos + 3 * tb[1], pos + 3 * tb[2]))
-                brute++;
-        }
+    uint32_t brute = brute_pairs(&c, pos);
     assert_true(brute > 0);
     assert_int_equal(r.self_intersections, brute);
     free(pos);
@@ -376,21 +383,11 @@ static void test_self_intersections_rest_pairs(void **state)
     const double x[3] = {1, 0, 0};
     hkp_deform_result all;
     hkp_pose_result r = pose_and_measure(&c, &wr.w, HK_POSE_BEND, x, 100, 0, pos, &all);
-    uint32_t brute = 0, hit = 0;
+    uint32_t hit = 0;
     double area = 0;
     assert_int_equal(hkp_self_intersections(pos, c.nv, c.tri, c.nt, &hit, &area),
                      (int64_t)r.self_intersections);
-    for (uint32_t a = 0; a < c.nt; a++)
-        for (uint32_t b = a + 1; b < c.nt; b++) {
-            const uint32_t *ta = c.tri + 3 * a, *tb = c.tri + 3 * b;
-            int share = 0;
-            for (int i = 0; i < 3; i++)
-                for (int k = 0; k < 3; k++)
-                    share |= ta[i] == tb[k];
-            if (!share && hk_tri_tri_intersect(pos + 3 * ta[0], pos + 3 * ta[1], pos + 3 * ta[2],
-                                               pos + 3 * tb[0], pos + 3 * tb[1], pos + 3 * tb[2]))
-                brute++;
-        }
+    uint32_t brute = brute_pairs(&c, pos);
     /* the rest pose has the boxes' own crossings; the bend adds the joint's */
     uint32_t rest_hit = 0;
     double rest_area = 0;

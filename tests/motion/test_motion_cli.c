@@ -86,18 +86,6 @@ static void test_roundtrip_cli(void **state)
     hk_tmpdir_remove(dir);
 }
 
-static double metric(const char *report, const char *name)
-{
-    const char *p = strstr(report, name);
-    if (!p)
-        return NAN;
-    p = strstr(p, "\"value\"");
-    if (!p)
-        return NAN;
-    p = strchr(p, ':');
-    return p ? strtod(p + 1, NULL) : NAN;
-}
-
 /* Retargets CMU 01_01 (first 600 frames) onto the body the pipeline builds and checks the
  * written BVH's joints and bone directions against the mocap. */
 static void pipeline_check(const char *label, const char *source_stages, const char *const *extra)
@@ -132,8 +120,8 @@ static void pipeline_check(const char *label, const char *source_stages, const c
     hk_cmd_free(&r);
     char *report = hk_read_file(rep, NULL);
     assert_non_null(report);
-    double mean = metric(report, "motion.retarget.bone_angle_mean_deg");
-    double max = metric(report, "motion.retarget.bone_angle_max_deg");
+    double mean = hk_report_metric(report, "motion.retarget.bone_angle_mean_deg");
+    double max = hk_report_metric(report, "motion.retarget.bone_angle_max_deg");
     free(report);
 
     /* independent check on the written file */
