@@ -395,29 +395,28 @@ void hkp_deform_result_free(hkp_deform_result *r)
     memset(r, 0, sizeof *r);
 }
 
-static int cmp_desc(const void *a, const void *b)
-{
-    double x = *(const double *)a, y = *(const double *)b;
-    return (x < y) - (x > y);
-}
-
 static void locality(const hk_vweights *w, hkp_deform_result *out)
 {
-    double sum = 0, buf[64];
+    double sum = 0;
     for (uint32_t v = 0; v < w->vertex_count; v++) {
         uint32_t n = 0;
-        double outside = 0;
+        double total = 0, top[4] = {0, 0, 0, 0}; /* the four largest, descending */
         for (uint32_t k = w->offset[v]; k < w->offset[v + 1]; k++) {
-            if (!(w->weight[k] > 0))
+            double x = w->weight[k];
+            if (!(x > 0))
                 continue;
-            if (n < 64)
-                buf[n] = w->weight[k];
             n++;
+            total += x;
+            for (int i = 0; i < 4; i++)
+                if (x > top[i]) {
+                    double t = top[i];
+                    top[i] = x;
+                    x = t;
+                }
         }
-        uint32_t m = n < 64 ? n : 64;
-        qsort(buf, m, sizeof *buf, cmp_desc);
-        for (uint32_t k = 4; k < m; k++)
-            outside += buf[k];
+        double outside = total - (top[0] + top[1] + top[2] + top[3]);
+        if (outside < 0 || n <= 4)
+            outside = 0;
         sum += outside;
         if (outside > out->mass_outside_top4_max)
             out->mass_outside_top4_max = outside;

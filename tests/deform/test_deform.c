@@ -471,6 +471,52 @@ static void test_dirichlet(void **state)
     cyl_free(&c);
 }
 
+/* Locality on a tetrahedron with six joints: vertex 0 has six influences (0.3 0.25 0.2 0.1 0.1
+ * 0.05: 0.15 outside the top four), vertex 1 five, vertices 2 and 3 one each. */
+static void test_locality(void **state)
+{
+    (void)state;
+    const double pos[12] = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1};
+    const uint32_t tri[12] = {0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3};
+    hk_joint J[6];
+    memset(J, 0, sizeof J);
+    for (int j = 0; j < 6; j++) {
+        snprintf(J[j].name, sizeof J[j].name, "j%d", j);
+        J[j].parent = j - 1;
+        J[j].center[2] = 0.1 * j;
+    }
+    /* rows per joint: vertex 0 in all six, vertex 1 in joints 0-4, vertex 2 in 0, vertex 3 in 5 */
+    const float w0[6] = {0.3f, 0.25f, 0.2f, 0.1f, 0.1f, 0.05f};
+    const float w1[5] = {0.2f, 0.2f, 0.2f, 0.2f, 0.2f};
+    uint32_t off[7], vi[13];
+    float wt[13];
+    uint32_t n = 0;
+    for (int j = 0; j < 6; j++) {
+        off[j] = n;
+        vi[n] = 0, wt[n++] = w0[j];
+        if (j < 5)
+            vi[n] = 1, wt[n++] = w1[j];
+        if (j == 0)
+            vi[n] = 2, wt[n++] = 1;
+        if (j == 5)
+            vi[n] = 3, wt[n++] = 1;
+    }
+    off[6] = n;
+    hk_weights w = {sizeof w, 6, 4, n, off, vi, wt};
+    hkp_deform_input in = {pos, 4, tri, 4, J, 6, &w, 0, NULL, NULL, NULL, 1, NULL, NULL};
+    hkp_deform_result r;
+    char err[256];
+    assert_int_equal(hkp_deform_compute(&in, &r, err, sizeof err), 0);
+    assert_int_equal(r.influence_hist[0], 2);
+    assert_int_equal(r.influence_hist[4], 2); /* 5-8 influences */
+    assert_int_equal(r.influence_hist[5], 0);
+    assert_int_equal(r.influences_max, 6);
+    /* vertex 0: 0.15 outside; vertex 1: 0.2 (the fifth of five equal weights) */
+    assert_true(fabs(r.mass_outside_top4_max - 0.2) < 1e-6);
+    assert_true(fabs(r.mass_outside_top4_mean - (0.15 + 0.2) / 4) < 1e-6);
+    hkp_deform_result_free(&r);
+}
+
 /* ---- the pose set ------------------------------------------------------------------------ */
 
 /* LOA 1 in the H-Anim frame: metres, +Y up, facing +Z, left +X; arms ~20 degrees out. */
@@ -681,6 +727,7 @@ int main(void)
         cmocka_unit_test(test_self_intersections_rest_pairs),
         cmocka_unit_test(test_dqs_antipodal),
         cmocka_unit_test(test_dirichlet),
+        cmocka_unit_test(test_locality),
         cmocka_unit_test(test_pose_set),
         cmocka_unit_test(test_frame_transforms),
     };
