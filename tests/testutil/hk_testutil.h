@@ -15,6 +15,12 @@ typedef struct hk_cmd_result {
  * --plugin-path (unless no_plugin_path), capturing both streams. */
 hk_cmd_result hk_run_host(const char *const *args);
 hk_cmd_result hk_run_hostv(const char *first, ...); /* args..., NULL */
+/* As hk_run_host, and sends the process SIGINT once its stderr contains `when` (run it with -v
+ * and wait for "running stage 'LABEL'" to interrupt a given stage). */
+hk_cmd_result hk_run_host_interrupted(const char *when, const char *const *args);
+/* The status ("ok", "cancelled", "not run", ...) of the stage labelled `label` in a run report's
+ * JSON text; -1 when there is none. */
+int hk_report_stage_status(const char *report, const char *label, char *status, size_t n);
 /* Runs any program through /bin/sh -c. */
 hk_cmd_result hk_run_shell(const char *command);
 void hk_cmd_free(hk_cmd_result *r);
@@ -34,6 +40,23 @@ int hk_file_exists(const char *path);
 /* The shared test data folder (../shared/data), or NULL when it is not there, in which case the
  * caller skips: outside CI a user's checkout has no ../shared. */
 const char *hk_shared_data_dir(void);
+/* The volume of a shared body's closed clean.ply as the data's own checker measured it
+ * (checks.json: "clean" "volume_m3"), or -1. */
+double hk_shared_body_volume_m3(const char *body);
+
+/* Skips the running test and remembers it: cmocka's skip() alone leaves the binary's exit code
+ * 0, so ctest would show Passed for a test that checked nothing. main() returns
+ * hk_test_result(cmocka_run_group_tests(...)), which is 77 (ctest's SKIP_RETURN_CODE, set by
+ * hk_add_test) when a test skipped and none failed. */
+extern int hk_test_skips;
+#define HK_SKIP(why)                                                                       \
+    do {                                                                                   \
+        print_message("SKIPPED: %s\n", (why));                                             \
+        hk_test_skips++;                                                                   \
+        skip();                                                                            \
+    } while (0)
+#define HK_SKIP_NO_SHARED() HK_SKIP("../shared/data is absent")
+int hk_test_result(int failed);
 
 /* The value of metric `name` (the full key, "label.metric") in a run report's JSON text; NAN
  * when it is not there. */
