@@ -1,6 +1,7 @@
 /* Deformation metrics (see hk_deform_metrics.h and docs/metrics.md). */
 #include "hk_deform_metrics.h"
 
+#include "hk_cancel.h"
 #include "hk_cotan.h"
 #include "hk_errbuf.h"
 #include "hk_geom.h"
@@ -561,7 +562,7 @@ int hkp_deform_compute(const hkp_deform_input *in, hkp_deform_result *out, char 
             rvol[j] = region_volume(&reg[j], in->tris, in->rest, cc);
     for (uint32_t pi = 0; pi < in->pose_count; pi++) {
         if (in->tick && in->tick(in->tick_user, (double)pi / in->pose_count)) {
-            rc = -3;
+            rc = HK_CORE_CANCELLED;
             goto done;
         }
         const hkp_pose_info *ps = &in->poses[pi];

@@ -1,7 +1,7 @@
 /* Deformation-quality metrics of a skinned body over a set of posed copies of its mesh
  * (metrics.deform; definitions with formulas in docs/metrics.md). Plain functions over arrays,
  * no hk_host. Functions returning int give 0, -1 (bad input, message in err), -2 (no memory)
- * or -3 (cancelled by the tick callback). */
+ * or HK_CORE_CANCELLED (-3, hk_cancel.h: the tick callback said stop). */
 #ifndef HK_DEFORM_METRICS_H
 #define HK_DEFORM_METRICS_H
 

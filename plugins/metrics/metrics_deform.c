@@ -1,5 +1,6 @@
 /* metrics.deform: the stage around hk_deform_compute (definitions in docs/metrics.md). Its
  * stage entry is in metrics_plugin.c. */
+#include "hk_cancel.h"
 #include "hk_deform_metrics.h"
 #include "metrics_deform.h"
 
@@ -90,7 +91,7 @@ hk_status hk_metrics_deform_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     free(info);
     if (rc) {
         free(ja);
-        if (rc == -3)
+        if (rc == HK_CORE_CANCELLED)
             return HK_ERR_CANCELLED;
         if (rc == -2)
             HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory");
