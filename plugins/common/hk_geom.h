@@ -113,6 +113,49 @@ static inline double hk_tet_volume(const double o[3], const double a[3], const d
     return hk_v3_dot(u, x) / 6.0;
 }
 
+/* Cotangent of the angle at o in the triangle (o, a, b); 0 for a degenerate corner. */
+static inline double hk_tri_cot(const double o[3], const double a[3], const double b[3])
+{
+    double u[3], v[3], c[3];
+    hk_v3_sub(u, a, o);
+    hk_v3_sub(v, b, o);
+    hk_v3_cross(c, u, v);
+    double s = hk_v3_len(c);
+    if (s <= 1e-300)
+        return 0;
+    return hk_v3_dot(u, v) / s;
+}
+
+/* Meyer et al.'s mixed Voronoi shares of a triangle's area at its corners p0, p1, p2: the
+ * Voronoi cell when no angle is obtuse, else half to the obtuse corner and a quarter to each
+ * other. share is left untouched for a degenerate non-obtuse triangle (area <= 0). */
+static inline void hk_tri_mixed_areas(const double *p0, const double *p1, const double *p2,
+                                      double area, double share[3])
+{
+    const double *p[3] = {p0, p1, p2};
+    double d[3];
+    for (int k = 0; k < 3; k++) {
+        double u[3], v[3];
+        hk_v3_sub(u, p[(k + 1) % 3], p[k]);
+        hk_v3_sub(v, p[(k + 2) % 3], p[k]);
+        d[k] = hk_v3_dot(u, v);
+    }
+    for (int k = 0; k < 3; k++)
+        if (d[k] < 0) {
+            for (int j = 0; j < 3; j++)
+                share[j] = j == k ? area / 2 : area / 4;
+            return;
+        }
+    if (!(area > 0))
+        return;
+    /* corner k: (|k k+1|^2 cot(k+2) + |k k+2|^2 cot(k+1)) / 8, cot(j) = d_j / (2 area) */
+    for (int k = 0; k < 3; k++) {
+        int a = (k + 1) % 3, b = (k + 2) % 3;
+        double lka = hk_v3_dist2(p[k], p[a]), lkb = hk_v3_dist2(p[k], p[b]);
+        share[k] = (lka * d[b] + lkb * d[a]) / (16 * area);
+    }
+}
+
 /* 3x3 row-major matrix times vector. */
 static inline void hk_m3_mul_v3(double r[3], const double m[9], const double v[3])
 {

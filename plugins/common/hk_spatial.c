@@ -506,3 +506,87 @@ uint32_t hk_tri_index_radius(const hk_tri_index *ix, const double q[3], double r
         return 0;
     return hk_sp_radius(&ix->tree, q, radius * radius, hk_tri_d2, ix->corners, out, cap);
 }
+
+/* Moller-Trumbore; returns t in [0, 1] of the crossing of a + t d, or -1. Edges count as hits
+ * (|u|, |v| tolerances 1e-12 relative) so a segment through a shared edge is not let through. */
+static double hk_seg_tri_t(const double a[3], const double d[3], const double *c)
+{
+    double e1[3], e2[3], p[3], s[3], q[3];
+    hk_v3_sub(e1, c + 3, c);
+    hk_v3_sub(e2, c + 6, c);
+    hk_v3_cross(p, d, e2);
+    double det = hk_v3_dot(e1, p);
+    double scale = hk_v3_len(e1) * hk_v3_len(e2) * hk_v3_len(d);
+    if (!(fabs(det) > 1e-14 * scale))
+        return -1; /* parallel or degenerate: a grazing segment is not blocked */
+    double inv = 1.0 / det;
+    hk_v3_sub(s, a, c);
+    double u = hk_v3_dot(s, p) * inv;
+    if (u < -1e-12 || u > 1 + 1e-12)
+        return -1;
+    hk_v3_cross(q, s, e1);
+    double v = hk_v3_dot(d, q) * inv;
+    if (v < -1e-12 || u + v > 1 + 1e-12)
+        return -1;
+    double t = hk_v3_dot(e2, q) * inv;
+    return t >= 0 && t <= 1 ? t : -1;
+}
+
+/* The parameter interval [t0, t1] of a + t d inside the box, clipped to [0, 1]; 0 if empty. */
+static int hk_seg_box(const hk_sp_node *n, const double a[3], const double inv[3])
+{
+    double t0 = 0, t1 = 1;
+    for (int k = 0; k < 3; k++) {
+        double lo = (n->lo[k] - a[k]) * inv[k], hi = (n->hi[k] - a[k]) * inv[k];
+        if (inv[k] < 0) {
+            double x = lo;
+            lo = hi;
+            hi = x;
+        }
+        if (lo != lo) /* 0 * inf: the segment runs in the slab's plane */
+            lo = -INFINITY;
+        if (hi != hi)
+            hi = INFINITY;
+        t0 = hk_sp_max(t0, lo);
+        t1 = hk_sp_min(t1, hi);
+        if (t0 > t1)
+            return 0;
+    }
+    return 1;
+}
+
+int hk_tri_index_segment_hit(const hk_tri_index *ix, const double a[3], const double b[3],
+                             double t_min, const uint32_t *skip, uint32_t skip_count)
+{
+    if (ix->count == 0)
+        return 0;
+    double d[3], inv[3];
+    hk_v3_sub(d, b, a);
+    for (int k = 0; k < 3; k++)
+        inv[k] = 1.0 / d[k]; /* +-inf for an axis-parallel segment: the slab test handles it */
+    const hk_sp_tree *t = &ix->tree;
+    uint32_t stack[HK_SP_STACK];
+    int sp = 0;
+    stack[sp++] = 0;
+    while (sp > 0) {
+        const hk_sp_node *n = &t->nodes[stack[--sp]];
+        if (!hk_seg_box(n, a, inv))
+            continue;
+        if (n->left == HK_SPATIAL_NONE) {
+            for (uint32_t i = n->begin; i < n->end; i++) {
+                double th = hk_seg_tri_t(a, d, ix->corners + 9 * (size_t)i);
+                if (!(th > t_min))
+                    continue;
+                uint32_t id = t->ids[i], k = 0;
+                while (k < skip_count && skip[k] != id)
+                    k++;
+                if (k == skip_count)
+                    return 1;
+            }
+            continue;
+        }
+        stack[sp++] = n->right;
+        stack[sp++] = n->left;
+    }
+    return 0;
+}

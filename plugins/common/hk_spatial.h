@@ -49,6 +49,12 @@ int hk_tri_index_closest(const hk_tri_index *ix, const double q[3], double max_d
 uint32_t hk_tri_index_radius(const hk_tri_index *ix, const double q[3], double radius,
                              uint32_t *out, uint32_t cap);
 
+/* Whether the segment a->b crosses a triangle at a parameter t in (t_min, 1] (t = 0 at a),
+ * edges and corners included. Triangles whose caller ids are in skip[0..skip_count) are ignored
+ * (e.g. the triangles around a vertex the segment starts from). Returns 1 on a hit, else 0. */
+int hk_tri_index_segment_hit(const hk_tri_index *ix, const double a[3], const double b[3],
+                             double t_min, const uint32_t *skip, uint32_t skip_count);
+
 /* Closest point to p on triangle abc, with barycentrics; returns the squared distance. Handles
  * degenerate triangles (falls back to the closest of the edges). */
 double hk_closest_point_triangle(const double p[3], const double a[3], const double b[3],

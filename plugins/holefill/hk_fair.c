@@ -17,14 +17,7 @@
 
 static double hk_cot(const double *o, const double *a, const double *b, int clamp)
 {
-    double u[3], v[3], c[3];
-    hk_v3_sub(u, a, o);
-    hk_v3_sub(v, b, o);
-    hk_v3_cross(c, u, v);
-    double s = hk_v3_len(c);
-    if (s <= 1e-300)
-        return 0;
-    double ct = hk_v3_dot(u, v) / s;
+    double ct = hk_tri_cot(o, a, b);
     /* Harmonic: obtuse angles would make negative weights and can break definiteness, so clamp.
      * Biharmonic: L_RU^T M^-1 L_RU is positive semi-definite whatever the signs, and the true
      * (negative) cotangents of obtuse angles fit the surface better; only slivers are capped. */
@@ -33,32 +26,11 @@ static double hk_cot(const double *o, const double *a, const double *b, int clam
     return ct < -1e3 ? -1e3 : ct > 1e3 ? 1e3 : ct;
 }
 
-/* Meyer et al.'s mixed Voronoi shares of a triangle's area at its corners: the Voronoi cell
- * when no angle is obtuse, else half to the obtuse corner and a quarter to each other. */
+/* Meyer's mixed Voronoi shares of triangle t's area (hk_geom.h). */
 static void hk_mixed_shares(const double *P, const uint32_t *t, double area, double share[3])
 {
-    const double *p[3] = {P + 3 * (size_t)t[0], P + 3 * (size_t)t[1], P + 3 * (size_t)t[2]};
-    double d[3];
-    for (int k = 0; k < 3; k++) {
-        double u[3], v[3];
-        hk_v3_sub(u, p[(k + 1) % 3], p[k]);
-        hk_v3_sub(v, p[(k + 2) % 3], p[k]);
-        d[k] = hk_v3_dot(u, v);
-    }
-    for (int k = 0; k < 3; k++)
-        if (d[k] < 0) {
-            for (int j = 0; j < 3; j++)
-                share[j] = j == k ? area / 2 : area / 4;
-            return;
-        }
-    if (!(area > 0))
-        return;
-    /* corner k: (|k k+1|^2 cot(k+2) + |k k+2|^2 cot(k+1)) / 8, cot(j) = d_j / (2 area) */
-    for (int k = 0; k < 3; k++) {
-        int a = (k + 1) % 3, b = (k + 2) % 3;
-        double lka = hk_v3_dist2(p[k], p[a]), lkb = hk_v3_dist2(p[k], p[b]);
-        share[k] = (lka * d[b] + lkb * d[a]) / (16 * area);
-    }
+    hk_tri_mixed_areas(P + 3 * (size_t)t[0], P + 3 * (size_t)t[1], P + 3 * (size_t)t[2], area,
+                       share);
 }
 
 /* One fairing system over a fixed triangle set: the Laplacian pattern (rows R = free vertices

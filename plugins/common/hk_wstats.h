@@ -1,0 +1,27 @@
+/* The metrics every weighting stage reports, computed from the weights it stored:
+ * influences per vertex (mean, max, share of vertices with more than 4), vertices weighted by a
+ * fallback, vertices left with no weight, and the time of the solve. */
+#ifndef HK_WSTATS_H
+#define HK_WSTATS_H
+
+#include <hanimkit/hanimkit.h>
+
+#include <stdint.h>
+
+typedef struct hk_wstats {
+    double influences_mean;
+    uint32_t influences_max;
+    double influences_over4_share; /* fraction of vertices with > 4 joints */
+    uint32_t unweighted;           /* vertices with no entry or a zero sum */
+} hk_wstats;
+
+/* Returns 0, or -2 on no memory. */
+int hk_wstats_compute(const hk_weights *w, hk_wstats *out);
+
+/* Reports influences_mean, influences_max, influences_over4_share, unweighted_vertices,
+ * fallback_vertices and solve_s for the weights w (as stored in the body). Returns 0, or -2 on
+ * no memory (nothing reported). */
+int hk_wstats_report(hk_ctx *ctx, const hk_host *host, const hk_weights *w,
+                     uint32_t fallback_vertices, double solve_s);
+
+#endif

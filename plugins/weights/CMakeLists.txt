@@ -1,0 +1,8 @@
+# weights plugins. hanimkit-weights: weights.heat, weights.geodesic (weights_plugin.c). The
+# algorithm cores are a static library shared by the plugin, the tests and the benchmark.
+add_library(hk_wbind_core STATIC hk_bones.c hk_heat.c hk_geodesic.c)
+target_include_directories(hk_wbind_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(hk_wbind_core PUBLIC hk_common m)
+set_target_properties(hk_wbind_core PROPERTIES C_VISIBILITY_PRESET hidden
+                      POSITION_INDEPENDENT_CODE ON)
+hanimkit_add_plugin(hanimkit-weights SOURCES weights_plugin.c LIBRARIES hk_wbind_core)

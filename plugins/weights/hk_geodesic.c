@@ -1,0 +1,492 @@
+/* Geodesic voxel binding (Dionne & de Lasa, "Geodesic voxel binding for production character
+ * meshes", SCA 2013), on the CPU:
+ *  1. the body is voxelised solid: a voxel is inside when most of the axis-parallel lines
+ *     through its centre that cross the surface an even number of times (x, y and z) put it
+ *     inside by parity, so a hole in an open scan spoils only the lines through it; the voxels
+ *     the surface passes through and those of the bones are solid too;
+ *  2. for each joint, Dijkstra runs through the solid voxels (26 neighbours, steps 1, sqrt 2,
+ *     sqrt 3 voxels) from the voxels of its bones; with only three step lengths three FIFO queues
+ *     replace the heap (each is filled in order of distance), so a run is linear in the voxels;
+ *  3. a vertex's distance is the least over the solid voxel centres around it of their distance
+ *     plus the way to the vertex, relative to the longest side of the bounding box, and its
+ *     weights are (1 / ((1 - alpha) d + alpha d^2))^2, the largest max_influences kept and
+ *     normalised. A vertex no bone reaches through the voxels (a loose island) takes the
+ *     straight-line distance to the bones instead and is counted. */
+#include "hk_wbind.h"
+
+#include "hk_errbuf.h"
+#include "hk_geom.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define HK_GEO_MAX_JOINTS 64
+
+typedef struct hk_vox {
+    uint32_t n[3];
+    double origin[3], h; /* voxel (i, j, k) has its centre at origin + (i, j, k) * h */
+    size_t count;
+} hk_vox;
+
+static inline size_t hk_vox_id(const hk_vox *g, uint32_t x, uint32_t y, uint32_t z)
+{
+    return ((size_t)z * g->n[1] + y) * g->n[0] + x;
+}
+
+/* grid coordinates of p (voxel centres at integers) */
+static inline void hk_vox_coord(const hk_vox *g, const double p[3], double c[3])
+{
+    for (int a = 0; a < 3; a++)
+        c[a] = (p[a] - g->origin[a]) / g->h;
+}
+
+/* the voxel containing grid point c, kept one voxel off the border so neighbours exist */
+static inline size_t hk_vox_of(const hk_vox *g, const double c[3])
+{
+    uint32_t i[3];
+    for (int a = 0; a < 3; a++) {
+        double r = floor(c[a] + 0.5);
+        double m = (double)g->n[a] - 2;
+        i[a] = (uint32_t)(r < 1 ? 1 : r > m ? m : r);
+    }
+    return hk_vox_id(g, i[0], i[1], i[2]);
+}
+
+/* Edge function of p against the edge (a, b) taken in a fixed order of the vertex ids, so the
+ * two triangles of an edge see exactly opposite values and a line through the edge is counted
+ * by exactly one of them (the usual top-left rule). */
+static int hk_edge_owns(const double *a, const double *b, uint32_t ia, uint32_t ib, double pu,
+                        double pw, int flip)
+{
+    int s = 1;
+    if (ia > ib) {
+        const double *x = a;
+        a = b;
+        b = x;
+        s = -1;
+    }
+    double e = (b[0] - a[0]) * (pw - a[1]) - (b[1] - a[1]) * (pu - a[0]);
+    if (e == 0) {
+        /* on the edge: one side owns it, decided by the edge's direction alone */
+        double du = b[0] - a[0], dw = b[1] - a[1];
+        int top = dw > 0 || (dw == 0 && du < 0);
+        return (s * flip > 0) == top;
+    }
+    return (e * s * flip) > 0;
+}
+
+/* One axis's parity votes: ins[v]/val[v] count the lines through voxel v that vote inside /
+ * that are usable (an even, non-zero crossing count, or no crossing at all: outside). */
+static int hk_vox_parity(const hk_vox *g, const double *P, const uint32_t *T, uint32_t TC,
+                         int axis, uint8_t *ins, uint8_t *val)
+{
+    int au = (axis + 1) % 3, aw = (axis + 2) % 3;
+    uint32_t nu = g->n[au], nw = g->n[aw];
+    size_t cols = (size_t)nu * nw;
+    uint32_t *off = calloc(cols + 1, sizeof *off);
+    if (!off)
+        return -2;
+    float *cross = NULL;
+    for (int pass = 0; pass < 2; pass++) {
+        uint32_t *fill = NULL;
+        if (pass == 1) {
+            for (size_t c = 0; c < cols; c++)
+                off[c + 1] += off[c];
+            cross = malloc(((size_t)off[cols] + 1) * sizeof *cross);
+            fill = calloc(cols + 1, sizeof *fill);
+            if (!cross || !fill) {
+                free(cross);
+                free(fill);
+                free(off);
+                return -2;
+            }
+        }
+        for (uint32_t f = 0; f < TC; f++) {
+            const uint32_t *id = T + 3 * (size_t)f;
+            double q[3][2], along[3];
+            for (int k = 0; k < 3; k++) {
+                const double *p = P + 3 * (size_t)id[k];
+                q[k][0] = (p[au] - g->origin[au]) / g->h;
+                q[k][1] = (p[aw] - g->origin[aw]) / g->h;
+                along[k] = (p[axis] - g->origin[axis]) / g->h;
+            }
+            double area = (q[1][0] - q[0][0]) * (q[2][1] - q[0][1]) -
+                          (q[2][0] - q[0][0]) * (q[1][1] - q[0][1]);
+            if (area == 0)
+                continue; /* seen edge-on: the lines cross its neighbours */
+            int flip = area > 0 ? 1 : -1;
+            double umin = fmin(q[0][0], fmin(q[1][0], q[2][0]));
+            double umax = fmax(q[0][0], fmax(q[1][0], q[2][0]));
+            double wmin = fmin(q[0][1], fmin(q[1][1], q[2][1]));
+            double wmax = fmax(q[0][1], fmax(q[1][1], q[2][1]));
+            for (double w = ceil(wmin); w <= wmax; w++)
+                for (double u = ceil(umin); u <= umax; u++) {
+                    if (!hk_edge_owns(q[0], q[1], id[0], id[1], u, w, flip) ||
+                        !hk_edge_owns(q[1], q[2], id[1], id[2], u, w, flip) ||
+                        !hk_edge_owns(q[2], q[0], id[2], id[0], u, w, flip))
+                        continue;
+                    size_t c = (size_t)w * nu + (size_t)u;
+                    if (pass == 0) {
+                        off[c + 1]++;
+                        continue;
+                    }
+                    /* barycentric position of the line in the projected triangle */
+                    double l1 = ((u - q[0][0]) * (q[2][1] - q[0][1]) -
+                                 (q[2][0] - q[0][0]) * (w - q[0][1])) / area;
+                    double l2 = ((q[1][0] - q[0][0]) * (w - q[0][1]) -
+                                 (u - q[0][0]) * (q[1][1] - q[0][1])) / area;
+                    double x = along[0] + l1 * (along[1] - along[0]) + l2 * (along[2] - along[0]);
+                    cross[off[c] + fill[c]++] = (float)x;
+                }
+        }
+        free(fill);
+    }
+    uint32_t na = g->n[axis];
+    size_t stride[3] = {1, g->n[0], (size_t)g->n[0] * g->n[1]};
+    for (uint32_t w = 0; w < nw; w++)
+        for (uint32_t u = 0; u < nu; u++) {
+            size_t c = (size_t)w * nu + u;
+            float *x = cross + off[c];
+            uint32_t m = off[c + 1] - off[c];
+            if (m % 2)
+                continue; /* the line passes a hole: no vote */
+            for (uint32_t i = 1; i < m; i++) { /* few crossings per line */
+                float y = x[i];
+                uint32_t k = i;
+                while (k > 0 && x[k - 1] > y) {
+                    x[k] = x[k - 1];
+                    k--;
+                }
+                x[k] = y;
+            }
+            size_t base = (size_t)u * stride[au] + (size_t)w * stride[aw];
+            uint32_t k = 0;
+            for (uint32_t i = 0; i < na; i++) {
+                while (k < m && x[k] < (float)i)
+                    k++;
+                size_t v = base + (size_t)i * stride[axis];
+                val[v]++;
+                ins[v] += k % 2;
+            }
+        }
+    free(cross);
+    free(off);
+    return 0;
+}
+
+/* Marks the voxels of points spaced at most step (grid units) along the triangle. */
+static void hk_vox_mark_triangle(const hk_vox *g, const double c[3][3], uint8_t *solid)
+{
+    double e = fmax(hk_v3_dist(c[0], c[1]), fmax(hk_v3_dist(c[1], c[2]), hk_v3_dist(c[2], c[0])));
+    uint32_t m = (uint32_t)ceil(e / 0.5);
+    if (m < 1)
+        m = 1;
+    for (uint32_t i = 0; i <= m; i++)
+        for (uint32_t j = 0; i + j <= m; j++) {
+            double s = (double)i / m, t = (double)j / m, p[3];
+            for (int a = 0; a < 3; a++)
+                p[a] = c[0][a] + s * (c[1][a] - c[0][a]) + t * (c[2][a] - c[0][a]);
+            solid[hk_vox_of(g, p)] = 1;
+        }
+}
+
+typedef struct hk_fifo {
+    float *d;
+    uint32_t *v;
+    size_t head, tail, cap;
+} hk_fifo;
+
+static int hk_fifo_push(hk_fifo *q, float d, uint32_t v)
+{
+    if (q->tail == q->cap) {
+        if (q->head > 0) { /* slide the live part down before growing */
+            memmove(q->d, q->d + q->head, (q->tail - q->head) * sizeof *q->d);
+            memmove(q->v, q->v + q->head, (q->tail - q->head) * sizeof *q->v);
+            q->tail -= q->head;
+            q->head = 0;
+        }
+        if (q->tail == q->cap) {
+            size_t nc = q->cap ? 2 * q->cap : 4096;
+            float *nd = realloc(q->d, nc * sizeof *nd);
+            if (!nd)
+                return -2;
+            q->d = nd;
+            uint32_t *nv = realloc(q->v, nc * sizeof *nv);
+            if (!nv)
+                return -2;
+            q->v = nv;
+            q->cap = nc;
+        }
+    }
+    q->d[q->tail] = d;
+    q->v[q->tail++] = v;
+    return 0;
+}
+
+/* Dijkstra from the seeds (distance 0) through solid voxels; dist in voxel units. */
+static int hk_vox_dijkstra(const hk_vox *g, const uint8_t *solid, const uint32_t *seeds,
+                           uint32_t seed_count, float *dist, hk_fifo q[3])
+{
+    static const float step[3] = {1.0f, 1.41421356f, 1.73205081f};
+    long off[26];
+    int cls[26], no = 0;
+    long sy = (long)g->n[0], sz = (long)g->n[0] * (long)g->n[1];
+    for (int dz = -1; dz <= 1; dz++)
+        for (int dy = -1; dy <= 1; dy++)
+            for (int dx = -1; dx <= 1; dx++) {
+                int c = abs(dx) + abs(dy) + abs(dz);
+                if (!c)
+                    continue;
+                off[no] = dx + dy * sy + dz * sz;
+                cls[no++] = c - 1;
+            }
+    for (size_t i = 0; i < g->count; i++)
+        dist[i] = INFINITY;
+    for (int k = 0; k < 3; k++)
+        q[k].head = q[k].tail = 0;
+    for (uint32_t s = 0; s < seed_count; s++)
+        if (dist[seeds[s]] != 0) {
+            dist[seeds[s]] = 0;
+            if (hk_fifo_push(&q[0], 0, seeds[s]))
+                return -2;
+        }
+    for (;;) {
+        int best = -1;
+        for (int k = 0; k < 3; k++)
+            if (q[k].head < q[k].tail && (best < 0 || q[k].d[q[k].head] < q[best].d[q[best].head]))
+                best = k;
+        if (best < 0)
+            break;
+        float d = q[best].d[q[best].head];
+        uint32_t v = q[best].v[q[best].head++];
+        if (d > dist[v])
+            continue; /* a stale entry */
+        for (int k = 0; k < 26; k++) {
+            size_t u = (size_t)((long)v + off[k]);
+            if (!solid[u])
+                continue;
+            float nd = d + step[cls[k]];
+            if (nd < dist[u]) {
+                dist[u] = nd;
+                if (hk_fifo_push(&q[cls[k]], nd, (uint32_t)u))
+                    return -2;
+            }
+        }
+    }
+    return 0;
+}
+
+int hk_geodesic_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
+                        const hk_bones *bones, const hk_geo_opts *o, float *W,
+                        hk_geo_stats *st, char *err, size_t n)
+{
+    memset(st, 0, sizeof *st);
+    double t0 = hk_wbind_now();
+    const uint32_t J = bones->joint_count, B = bones->count;
+    if (V == 0 || TC == 0) {
+        hk_errf(err, n, "the mesh has no %s", V ? "triangles" : "vertices");
+        return -1;
+    }
+    if (J > HK_GEO_MAX_JOINTS || o->resolution < 8) {
+        hk_errf(err, n, "%u joints and resolution %u: at most %d joints and at least 8 voxels",
+                J, o->resolution, HK_GEO_MAX_JOINTS);
+        return -1;
+    }
+    for (size_t i = 0; i < 3 * (size_t)TC; i++)
+        if (T[i] >= V) {
+            hk_errf(err, n, "triangle %zu has a vertex index >= %u", i / 3, V);
+            return -1;
+        }
+    double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+    for (uint32_t v = 0; v < V; v++)
+        for (int k = 0; k < 3; k++) {
+            lo[k] = fmin(lo[k], P[3 * (size_t)v + k]);
+            hi[k] = fmax(hi[k], P[3 * (size_t)v + k]);
+        }
+    double ext = fmax(hi[0] - lo[0], fmax(hi[1] - lo[1], hi[2] - lo[2]));
+    if (!(ext > 0) || !isfinite(ext)) {
+        hk_errf(err, n, "the mesh has no extent (all vertices at one point, or non-finite)");
+        return -1;
+    }
+    hk_vox g;
+    g.h = ext / o->resolution;
+    g.count = 1;
+    const int pad = 2;
+    for (int a = 0; a < 3; a++) {
+        g.n[a] = (uint32_t)floor((hi[a] - lo[a]) / g.h) + 1 + 2 * pad;
+        g.origin[a] = lo[a] - pad * g.h;
+        st->grid[a] = g.n[a];
+        g.count *= g.n[a];
+    }
+    if (g.count > 400u * 1000u * 1000u) {
+        hk_errf(err, n, "a grid of %u x %u x %u voxels is too large: lower resolution", g.n[0],
+                g.n[1], g.n[2]);
+        return -1;
+    }
+    uint8_t *solid = calloc(g.count, 1), *ins = calloc(g.count, 1), *val = calloc(g.count, 1);
+    float *dist = malloc(g.count * sizeof *dist);
+    float *D = malloc((size_t)V * J * sizeof *D);
+    uint32_t *seeds = NULL;
+    size_t seed_cap = 0;
+    hk_fifo q[3];
+    memset(q, 0, sizeof q);
+    int rc = -2;
+    if (!solid || !ins || !val || !dist || !D)
+        goto done;
+    for (int a = 0; a < 3; a++)
+        if (hk_vox_parity(&g, P, T, TC, a, ins, val))
+            goto done;
+    for (size_t i = 0; i < g.count; i++)
+        solid[i] = val[i] > 0 && 2 * ins[i] > val[i];
+    free(ins);
+    free(val);
+    ins = val = NULL;
+    for (uint32_t f = 0; f < TC; f++) {
+        double c[3][3];
+        for (int k = 0; k < 3; k++)
+            hk_vox_coord(&g, P + 3 * (size_t)T[3 * (size_t)f + k], c[k]);
+        hk_vox_mark_triangle(&g, c, solid);
+    }
+    for (uint32_t v = 0; v < V; v++) {
+        double c[3];
+        hk_vox_coord(&g, P + 3 * (size_t)v, c);
+        solid[hk_vox_of(&g, c)] = 1;
+    }
+    /* the grid's outer layer stays empty so neighbour offsets never leave it */
+    for (uint32_t z = 0; z < g.n[2]; z++)
+        for (uint32_t y = 0; y < g.n[1]; y++)
+            for (uint32_t x = 0; x < g.n[0]; x++)
+                if (!x || !y || !z || x + 1 == g.n[0] || y + 1 == g.n[1] || z + 1 == g.n[2])
+                    solid[hk_vox_id(&g, x, y, z)] = 0;
+    for (uint32_t b = 0; b < B; b++) { /* bones are inside by definition */
+        const hk_bone *bn = &bones->items[b];
+        double a[3], c[3];
+        hk_vox_coord(&g, bn->a, a);
+        hk_vox_coord(&g, bn->b, c);
+        uint32_t m = (uint32_t)ceil(hk_v3_dist(a, c) / 0.25) + 1;
+        for (uint32_t i = 0; i <= m; i++) {
+            double p[3];
+            for (int k = 0; k < 3; k++)
+                p[k] = a[k] + (c[k] - a[k]) * i / m;
+            solid[hk_vox_of(&g, p)] = 1;
+        }
+    }
+    for (size_t i = 0; i < g.count; i++)
+        st->solid_voxels += solid[i];
+    st->voxelise_s = hk_wbind_now() - t0;
+
+    double t1 = hk_wbind_now();
+    for (size_t i = 0; i < (size_t)V * J; i++)
+        D[i] = INFINITY;
+    for (uint32_t j = 0; j < J; j++) {
+        uint32_t ns = 0;
+        for (uint32_t b = 0; b < B; b++) {
+            const hk_bone *bn = &bones->items[b];
+            if (bn->joint != j)
+                continue;
+            double a[3], c[3];
+            hk_vox_coord(&g, bn->a, a);
+            hk_vox_coord(&g, bn->b, c);
+            uint32_t m = (uint32_t)ceil(hk_v3_dist(a, c) / 0.25) + 1;
+            for (uint32_t i = 0; i <= m; i++) {
+                if (ns == seed_cap) {
+                    size_t nc = seed_cap ? 2 * seed_cap : 1024;
+                    uint32_t *ns2 = realloc(seeds, nc * sizeof *ns2);
+                    if (!ns2)
+                        goto done;
+                    seeds = ns2;
+                    seed_cap = nc;
+                }
+                double p[3];
+                for (int k = 0; k < 3; k++)
+                    p[k] = a[k] + (c[k] - a[k]) * i / m;
+                seeds[ns++] = (uint32_t)hk_vox_of(&g, p);
+            }
+        }
+        if (!ns)
+            continue;
+        if (hk_vox_dijkstra(&g, solid, seeds, ns, dist, q))
+            goto done;
+        for (uint32_t v = 0; v < V; v++) {
+            double c[3];
+            hk_vox_coord(&g, P + 3 * (size_t)v, c);
+            double best = INFINITY;
+            double f0[3] = {floor(c[0]), floor(c[1]), floor(c[2])};
+            for (int k = 0; k < 8; k++) {
+                double cc[3] = {f0[0] + (k & 1), f0[1] + ((k >> 1) & 1), f0[2] + ((k >> 2) & 1)};
+                size_t id = hk_vox_of(&g, cc);
+                double cen[3] = {0, 0, 0};
+                cen[0] = (double)(id % g.n[0]);
+                cen[1] = (double)((id / g.n[0]) % g.n[1]);
+                cen[2] = (double)(id / ((size_t)g.n[0] * g.n[1]));
+                if (!solid[id] || !isfinite(dist[id]))
+                    continue;
+                double dd = dist[id] + hk_v3_dist(cen, c);
+                if (dd < best)
+                    best = dd;
+            }
+            D[(size_t)v * J + j] = (float)(best / o->resolution);
+        }
+    }
+    st->dijkstra_s = hk_wbind_now() - t1;
+
+    for (uint32_t v = 0; v < V; v++) {
+        float *d = D + (size_t)v * J;
+        int reached = 0;
+        for (uint32_t j = 0; j < J; j++)
+            reached |= isfinite(d[j]);
+        if (!reached) {
+            st->fallback++;
+            for (uint32_t b = 0; b < B; b++) {
+                double qq[3];
+                double e = hk_bone_closest(&bones->items[b], P + 3 * (size_t)v, qq) / ext;
+                uint32_t j = bones->items[b].joint;
+                if (e < d[j])
+                    d[j] = (float)e;
+            }
+        }
+        float *w = W + (size_t)v * J;
+        for (uint32_t j = 0; j < J; j++) {
+            double x = d[j] > 1e-6 ? d[j] : 1e-6;
+            double r = 1.0 / ((1 - o->alpha) * x + o->alpha * x * x);
+            w[j] = isfinite(d[j]) ? (float)(r * r) : 0.0f;
+        }
+        /* keep the max_influences largest (ties: the lower joint) */
+        if (o->max_influences < J) {
+            uint32_t ord[HK_GEO_MAX_JOINTS], m = 0;
+            for (uint32_t j = 0; j < J; j++) {
+                if (!(w[j] > 0))
+                    continue;
+                uint32_t i = m++;
+                while (i > 0 && w[ord[i - 1]] < w[j]) {
+                    ord[i] = ord[i - 1];
+                    i--;
+                }
+                ord[i] = j;
+            }
+            for (uint32_t i = o->max_influences; i < m; i++)
+                w[ord[i]] = 0;
+        }
+        double s = 0;
+        for (uint32_t j = 0; j < J; j++)
+            s += w[j];
+        for (uint32_t j = 0; j < J; j++)
+            w[j] = s > 0 ? (float)(w[j] / s) : 0.0f;
+    }
+    hk_wbind_drop(W, V, J, o->drop);
+    rc = 0;
+done:
+    free(solid);
+    free(ins);
+    free(val);
+    free(dist);
+    free(D);
+    free(seeds);
+    for (int k = 0; k < 3; k++) {
+        free(q[k].d);
+        free(q[k].v);
+    }
+    st->total_s = hk_wbind_now() - t0;
+    return rc;
+}

@@ -1,0 +1,222 @@
+/* Bone heat (Baran & Popovic, "Automatic rigging and animation of 3D characters", 2007):
+ * each joint's weights solve (-L + H) w_j = H p_j on the surface, L the cotangent Laplacian
+ * with Meyer's mixed Voronoi areas, H_v = k / d_v^2 for the k bones tied nearest among those
+ * vertex v sees, p_j(v) the share of those bones that joint j moves. Multiplied by the areas M
+ * the system is symmetric, (C + M H) w_j = M H p_j with C the cotangent stiffness matrix, one
+ * CHOLMOD factorisation serves every joint. C is dimensionless and M H too, so the weights do
+ * not depend on the units.
+ *
+ * A vertex that sees no bone (an island, the inside of a cavity) takes its heat from the
+ * nearest bone through space instead and is counted: every vertex then has H > 0, so the
+ * system is positive definite on every component, open or closed. */
+#include "hk_wbind.h"
+
+#include "hk_errbuf.h"
+#include "hk_geom.h"
+#include "hk_mesh_topo.h"
+#include "hk_sparse.h"
+#include "hk_spatial.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define HK_HEAT_MAX_BONES 64
+#define HK_HEAT_PI 3.14159265358979323846
+
+int hk_heat_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
+                    const hk_bones *bones, const hk_heat_opts *o, float *W, hk_heat_stats *st,
+                    char *err, size_t n)
+{
+    memset(st, 0, sizeof *st);
+    double t0 = hk_wbind_now();
+    const uint32_t J = bones->joint_count, B = bones->count;
+    if (V == 0 || TC == 0) {
+        hk_errf(err, n, "the mesh has no %s", V ? "triangles" : "vertices");
+        return -1;
+    }
+    if (B == 0 || B > HK_HEAT_MAX_BONES) {
+        hk_errf(err, n, "%u bones: between 1 and %d are supported", B, HK_HEAT_MAX_BONES);
+        return -1;
+    }
+    double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+    for (uint32_t v = 0; v < V; v++)
+        for (int k = 0; k < 3; k++) {
+            lo[k] = fmin(lo[k], P[3 * (size_t)v + k]);
+            hi[k] = fmax(hi[k], P[3 * (size_t)v + k]);
+        }
+    double diag = hk_v3_dist(lo, hi);
+    if (!(diag > 0) || !isfinite(diag)) {
+        hk_errf(err, n, "the mesh has no extent (all vertices at one point, or non-finite)");
+        return -1;
+    }
+    const double dmin = 1e-6 * diag; /* a vertex on a bone: heat stays finite */
+
+    hk_mesh_topo t;
+    uint32_t bad = 0;
+    int rc = hk_topo_build(&t, V, T, TC, &bad);
+    if (rc == -1) {
+        hk_errf(err, n, "triangle %u has a vertex index >= %u", bad, V);
+        return -1;
+    }
+    if (rc)
+        return -2;
+    hk_tri_index *bvh = hk_tri_index_build(P, V, T, TC);
+    double *nrm = calloc(3 * (size_t)V, sizeof *nrm);
+    double *mass = calloc(V, sizeof *mass);
+    double *ecot = calloc((size_t)t.edge_count + 1, sizeof *ecot);
+    double *mh = malloc((size_t)V * sizeof *mh);   /* M_v H_v */
+    double *rhs = calloc((size_t)V * J, sizeof *rhs); /* column j: M H p_j */
+    uint8_t *has_bone = calloc(J, 1);
+    hk_sparse *A = NULL;
+    hk_sparse_factor *F = NULL;
+    rc = -2;
+    if (!bvh || !nrm || !mass || !ecot || !mh || !rhs || !has_bone)
+        goto done;
+    for (uint32_t b = 0; b < B; b++)
+        has_bone[bones->items[b].joint] = 1;
+
+    /* normals (area weighted), mixed areas, cotangent edge weights */
+    double area_sum = 0;
+    for (uint32_t f = 0; f < TC; f++) {
+        const uint32_t *c = T + 3 * (size_t)f;
+        const double *p0 = P + 3 * (size_t)c[0], *p1 = P + 3 * (size_t)c[1],
+                     *p2 = P + 3 * (size_t)c[2];
+        double cr[3];
+        hk_tri_cross(cr, p0, p1, p2);
+        double area = 0.5 * hk_v3_len(cr);
+        area_sum += area;
+        double sh[3] = {0, 0, 0};
+        hk_tri_mixed_areas(p0, p1, p2, area, sh);
+        const double *pk[3] = {p0, p1, p2};
+        for (int k = 0; k < 3; k++) {
+            hk_v3_add(nrm + 3 * (size_t)c[k], nrm + 3 * (size_t)c[k], cr);
+            mass[c[k]] += sh[k];
+            if (c[k] == c[(k + 1) % 3])
+                continue;
+            /* edge k runs corner k -> k+1, opposite corner k+2; slivers capped as in hk_fair */
+            double ct = hk_tri_cot(pk[(k + 2) % 3], pk[k], pk[(k + 1) % 3]);
+            ct = ct < -1e3 ? -1e3 : ct > 1e3 ? 1e3 : ct;
+            ecot[t.tri_edge[3 * (size_t)f + (size_t)k]] += 0.5 * ct;
+        }
+    }
+    const double mass_floor = 1e-12 * area_sum / V;
+
+    /* heat: the nearest visible bones of every vertex */
+    const double cos_cone = cos(o->cone_deg * HK_HEAT_PI / 180.0);
+    for (uint32_t v = 0; v < V; v++) {
+        const double *p = P + 3 * (size_t)v;
+        double nv[3];
+        hk_v3_copy(nv, nrm + 3 * (size_t)v);
+        int has_normal = hk_v3_normalize(nv) > 0;
+        double d[HK_HEAT_MAX_BONES], q[HK_HEAT_MAX_BONES][3];
+        uint32_t ord[HK_HEAT_MAX_BONES];
+        for (uint32_t b = 0; b < B; b++) {
+            d[b] = hk_bone_closest(&bones->items[b], p, q[b]);
+            uint32_t i = b;
+            while (i > 0 && d[ord[i - 1]] > d[b]) { /* stable: ties keep bone order */
+                ord[i] = ord[i - 1];
+                i--;
+            }
+            ord[i] = b;
+        }
+        const uint32_t *skip = t.vt_tri + t.vt_offset[v];
+        uint32_t nskip = t.vt_offset[v + 1] - t.vt_offset[v];
+        uint32_t vis[HK_HEAT_MAX_BONES], k = 0;
+        double dbest = 0;
+        for (uint32_t i = 0; i < B; i++) {
+            uint32_t b = ord[i];
+            if (k > 0 && d[b] > dbest * (1 + o->tie))
+                break;
+            if (d[b] > dmin && has_normal) {
+                double u[3];
+                hk_v3_sub(u, q[b], p);
+                if (-hk_v3_dot(u, nv) < cos_cone * d[b])
+                    continue; /* outside the cone around the inward normal */
+                st->rays++;
+                if (hk_tri_index_segment_hit(bvh, p, q[b], 1e-9, skip, nskip))
+                    continue;
+            }
+            if (k == 0)
+                dbest = d[b];
+            vis[k++] = b;
+        }
+        if (k == 0) {
+            st->fallback++;
+            dbest = d[ord[0]];
+            for (uint32_t i = 0; i < B && d[ord[i]] <= dbest * (1 + o->tie); i++)
+                vis[k++] = ord[i];
+        }
+        double dd = dbest > dmin ? dbest : dmin;
+        double m = mass[v] > mass_floor ? mass[v] : mass_floor;
+        mh[v] = m * (double)k / (dd * dd);
+        for (uint32_t i = 0; i < k; i++)
+            rhs[(size_t)bones->items[vis[i]].joint * V + v] += mh[v] / k;
+    }
+
+    A = hk_sparse_new(V, (size_t)t.edge_count + V);
+    if (!A)
+        goto done;
+    double *cdiag = mass; /* reuse: the stiffness diagonal */
+    memset(cdiag, 0, (size_t)V * sizeof *cdiag);
+    for (uint32_t e = 0; e < t.edge_count; e++) {
+        uint32_t a = t.edge_v[2 * e], b = t.edge_v[2 * e + 1];
+        if (a == b)
+            continue;
+        if (hk_sparse_add(A, a, b, -ecot[e]))
+            goto done;
+        cdiag[a] += ecot[e];
+        cdiag[b] += ecot[e];
+    }
+    for (uint32_t v = 0; v < V; v++)
+        if (hk_sparse_add(A, v, v, cdiag[v] + mh[v]))
+            goto done;
+    double t1 = hk_wbind_now();
+    char ferr[256] = "";
+    F = hk_sparse_factorize(A, ferr, sizeof ferr);
+    st->factor_s = hk_wbind_now() - t1;
+    if (!F) {
+        hk_errf(err, n, "the heat system (%u vertices) could not be factorised: %s", V, ferr);
+        rc = -1;
+        goto done;
+    }
+    hk_sparse_free(A);
+    A = NULL;
+    /* only the joints that move a bone have a right-hand side; the others stay 0 */
+    uint32_t nj = 0;
+    for (uint32_t j = 0; j < J; j++)
+        if (has_bone[j]) {
+            if (nj != j)
+                memcpy(rhs + (size_t)nj * V, rhs + (size_t)j * V, (size_t)V * sizeof *rhs);
+            nj++;
+        }
+    t1 = hk_wbind_now();
+    if (hk_sparse_solve(F, rhs, rhs, nj))
+        goto done;
+    st->solve_s = hk_wbind_now() - t1;
+    memset(W, 0, (size_t)V * J * sizeof *W);
+    for (uint32_t j = 0, c = 0; j < J; j++) {
+        if (!has_bone[j])
+            continue;
+        const double *x = rhs + (size_t)c++ * V;
+        for (uint32_t v = 0; v < V; v++) {
+            double w = x[v];
+            W[(size_t)v * J + j] = (float)(w < 0 ? 0 : w > 1 ? 1 : w);
+        }
+    }
+    hk_wbind_drop(W, V, J, o->drop);
+    rc = 0;
+done:
+    hk_sparse_factor_free(F);
+    hk_sparse_free(A);
+    hk_tri_index_free(bvh);
+    hk_topo_free(&t);
+    free(nrm);
+    free(mass);
+    free(ecot);
+    free(mh);
+    free(rhs);
+    free(has_bone);
+    st->total_s = hk_wbind_now() - t0;
+    return rc;
+}

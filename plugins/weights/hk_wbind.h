@@ -1,0 +1,80 @@
+/* Algorithm cores of weights.heat (bone heat, Baran & Popovic 2007) and weights.geodesic
+ * (geodesic voxel binding, Dionne & de Lasa 2013) over plain arrays, so tests and the bench call
+ * them without a host. Both write dense weights W[v * joint_count + j] (a partition of unity per
+ * vertex) and work in any units: every distance is taken relative to the body's size. */
+#ifndef HK_WBIND_H
+#define HK_WBIND_H
+
+#include <hanimkit/hanimkit.h>
+
+#include <stddef.h>
+#include <stdint.h>
+
+/* ---- bones (hk_bones.c) ------------------------------------------------------------------- */
+typedef struct hk_bone {
+    double a[3], b[3]; /* segment */
+    uint32_t joint;    /* the joint whose rotation moves it: the bone from A to child B is A's */
+    int tip;           /* 1: a leaf joint's segment to the end of its body part */
+} hk_bone;
+
+typedef struct hk_bones {
+    uint32_t count, joint_count;
+    hk_bone *items;
+} hk_bones;
+
+/* A bone from each joint to each of its children; a leaf joint gets one towards the end of its
+ * body part (the fingertip and toe-tip landmarks Lt./Rt. Dactylion and Digit II when present,
+ * else the mesh's extreme in the bone's direction), stopped short of the surface by
+ * tip_fraction of the way. lm may be NULL. Returns 0, -1 with err on a bad skeleton, -2 on no
+ * memory. */
+int hk_bones_build(const hk_skeleton *sk, const hk_landmarks *lm, const double *P, uint32_t V,
+                   double tip_fraction, hk_bones *out, char *err, size_t n);
+void hk_bones_free(hk_bones *b);
+
+/* Closest point of segment ab to p; returns the distance. */
+double hk_bone_closest(const hk_bone *b, const double p[3], double q[3]);
+
+/* Per vertex: drops weights under drop, renormalises (all on the largest when none is left). */
+void hk_wbind_drop(float *W, uint32_t V, uint32_t J, double drop);
+
+/* ---- weights.heat (hk_heat.c) ------------------------------------------------------------- */
+typedef struct hk_heat_opts {
+    double drop;     /* weights under this are dropped, the rest renormalised */
+    double tie;      /* bones within (1 + tie) of the nearest visible one share its heat */
+    double cone_deg; /* the bone point must lie within this angle of the inward normal */
+} hk_heat_opts;
+
+typedef struct hk_heat_stats {
+    uint32_t fallback;  /* vertices that saw no bone: heat from the nearest bone through space */
+    uint32_t rays;      /* visibility rays cast */
+    double factor_s, solve_s, total_s;
+} hk_heat_stats;
+
+/* W: V * bones->joint_count floats. Returns 0; -1 with err when the factorisation fails or the
+ * input is unusable; -2 on no memory. */
+int hk_heat_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
+                    const hk_bones *bones, const hk_heat_opts *o, float *W, hk_heat_stats *st,
+                    char *err, size_t n);
+
+/* ---- weights.geodesic (hk_geodesic.c) ----------------------------------------------------- */
+typedef struct hk_geo_opts {
+    uint32_t resolution;     /* voxels along the longest axis of the bounding box */
+    double alpha;            /* falloff: w = (1 / ((1 - alpha) d + alpha d^2))^2 */
+    uint32_t max_influences; /* joints kept per vertex (largest) */
+    double drop;
+} hk_geo_opts;
+
+typedef struct hk_geo_stats {
+    uint32_t grid[3];
+    uint64_t solid_voxels, shell_voxels;
+    uint32_t fallback; /* vertices no bone reached through the voxels: straight-line distance */
+    double voxelise_s, dijkstra_s, total_s;
+} hk_geo_stats;
+
+int hk_geodesic_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
+                        const hk_bones *bones, const hk_geo_opts *o, float *W,
+                        hk_geo_stats *st, char *err, size_t n);
+
+double hk_wbind_now(void);
+
+#endif
