@@ -7,8 +7,8 @@
  *  2. for each joint, Dijkstra runs through the solid voxels (26 neighbours, steps 1, sqrt 2,
  *     sqrt 3 voxels) from the voxels of its bones; with only three step lengths three FIFO queues
  *     replace the heap (each is filled in order of distance), so a run is linear in the voxels;
- *  3. a vertex's distance is the least over the solid voxel centres around it of their distance
- *     plus the way to the vertex, relative to the longest side of the bounding box, and its
+ *  3. a vertex's distance is the least over the solid voxels of its 3x3x3 neighbourhood of their
+ *     distance plus the way from their centre to the vertex, relative to the longest side of the bounding box, and its
  *     weights are (1 / ((1 - alpha) d + alpha d^2))^2, the largest max_influences kept and
  *     normalised. A vertex no bone reaches through the voxels (a loose island) takes the
  *     straight-line distance to the bones instead and is counted. */
@@ -412,16 +412,15 @@ int hk_geodesic_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t
             double c[3];
             hk_vox_coord(&g, P + 3 * (size_t)v, c);
             double best = INFINITY;
-            double f0[3] = {floor(c[0]), floor(c[1]), floor(c[2])};
-            for (int k = 0; k < 8; k++) {
-                double cc[3] = {f0[0] + (k & 1), f0[1] + ((k >> 1) & 1), f0[2] + ((k >> 2) & 1)};
+            double r0[3] = {floor(c[0] + 0.5), floor(c[1] + 0.5), floor(c[2] + 0.5)};
+            for (int k = 0; k < 27; k++) { /* the voxel of v and its neighbours */
+                double cc[3] = {r0[0] + (k % 3) - 1, r0[1] + ((k / 3) % 3) - 1,
+                                r0[2] + (k / 9) - 1};
                 size_t id = hk_vox_of(&g, cc);
-                double cen[3] = {0, 0, 0};
-                cen[0] = (double)(id % g.n[0]);
-                cen[1] = (double)((id / g.n[0]) % g.n[1]);
-                cen[2] = (double)(id / ((size_t)g.n[0] * g.n[1]));
                 if (!solid[id] || !isfinite(dist[id]))
                     continue;
+                double cen[3] = {(double)(id % g.n[0]), (double)((id / g.n[0]) % g.n[1]),
+                                 (double)(id / ((size_t)g.n[0] * g.n[1]))};
                 double dd = dist[id] + hk_v3_dist(cen, c);
                 if (dd < best)
                     best = dd;

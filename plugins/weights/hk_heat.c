@@ -6,9 +6,11 @@
  * CHOLMOD factorisation serves every joint. C is dimensionless and M H too, so the weights do
  * not depend on the units.
  *
- * A vertex that sees no bone (an island, the inside of a cavity) takes its heat from the
- * nearest bone through space instead and is counted: every vertex then has H > 0, so the
- * system is positive definite on every component, open or closed. */
+ * A vertex that sees no bone (between the fingers, inside the mouth) has H = 0 and takes its
+ * weights from its neighbours along the surface, as in the paper; a whole component in which no
+ * vertex sees a bone (a loose island, a closed inner surface) would make the system singular,
+ * so its vertices take their heat from the nearest bone through space instead. Both are
+ * counted. Every component then has some H > 0, so the * system is positive definite on every component, open or closed. */
 #include "hk_wbind.h"
 
 #include "hk_errbuf.h"
@@ -68,10 +70,14 @@ int hk_heat_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
     double *mh = malloc((size_t)V * sizeof *mh);   /* M_v H_v */
     double *rhs = calloc((size_t)V * J, sizeof *rhs); /* column j: M H p_j */
     uint8_t *has_bone = calloc(J, 1);
+    uint8_t *seen = calloc(V, 1);
+    uint32_t *tcomp = malloc((size_t)TC * sizeof *tcomp);
+    uint8_t *comp_heat = malloc((size_t)TC + 1);
     hk_sparse *A = NULL;
     hk_sparse_factor *F = NULL;
     rc = -2;
-    if (!bvh || !nrm || !mass || !ecot || !mh || !rhs || !has_bone)
+    if (!bvh || !nrm || !mass || !ecot || !mh || !rhs || !has_bone || !seen || !tcomp ||
+        !comp_heat)
         goto done;
     for (uint32_t b = 0; b < B; b++)
         has_bone[bones->items[b].joint] = 1;
@@ -142,16 +148,51 @@ int hk_heat_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
             vis[k++] = b;
         }
         if (k == 0) {
+            seen[v] = 0;
             st->fallback++;
-            dbest = d[ord[0]];
-            for (uint32_t i = 0; i < B && d[ord[i]] <= dbest * (1 + o->tie); i++)
-                vis[k++] = ord[i];
+            continue;
         }
+        seen[v] = 1;
         double dd = dbest > dmin ? dbest : dmin;
         double m = mass[v] > mass_floor ? mass[v] : mass_floor;
         mh[v] = m * (double)k / (dd * dd);
         for (uint32_t i = 0; i < k; i++)
             rhs[(size_t)bones->items[vis[i]].joint * V + v] += mh[v] / k;
+    }
+
+    /* components (over edges) in which no vertex sees a bone, and vertices in no triangle:
+     * heat from the nearest bones through space */
+    uint32_t nc = hk_topo_components(&t, HK_TOPO_BY_EDGE, tcomp);
+    if (nc == HK_TOPO_NONE)
+        goto done;
+    memset(comp_heat, 0, (size_t)nc + 1);
+    for (uint32_t v = 0; v < V; v++)
+        if (seen[v] && t.vt_offset[v + 1] > t.vt_offset[v])
+            comp_heat[tcomp[t.vt_tri[t.vt_offset[v]]]] = 1;
+    for (uint32_t v = 0; v < V; v++) {
+        if (seen[v])
+            continue;
+        int lone = t.vt_offset[v + 1] == t.vt_offset[v];
+        if (!lone && comp_heat[tcomp[t.vt_tri[t.vt_offset[v]]]]) {
+            mh[v] = 0; /* weighted along the surface by its neighbours */
+            continue;
+        }
+        st->volume_fallback++;
+        const double *p = P + 3 * (size_t)v;
+        double d[HK_HEAT_MAX_BONES], q[3], dbest = INFINITY;
+        for (uint32_t b = 0; b < B; b++) {
+            d[b] = hk_bone_closest(&bones->items[b], p, q);
+            dbest = d[b] < dbest ? d[b] : dbest;
+        }
+        uint32_t k = 0;
+        for (uint32_t b = 0; b < B; b++)
+            k += d[b] <= dbest * (1 + o->tie);
+        double dd = dbest > dmin ? dbest : dmin;
+        double m = mass[v] > mass_floor ? mass[v] : mass_floor;
+        mh[v] = m * (double)k / (dd * dd);
+        for (uint32_t b = 0; b < B; b++)
+            if (d[b] <= dbest * (1 + o->tie))
+                rhs[(size_t)bones->items[b].joint * V + v] += mh[v] / k;
     }
 
     A = hk_sparse_new(V, (size_t)t.edge_count + V);
@@ -217,6 +258,9 @@ done:
     free(mh);
     free(rhs);
     free(has_bone);
+    free(seen);
+    free(tcomp);
+    free(comp_heat);
     st->total_s = hk_wbind_now() - t0;
     return rc;
 }

@@ -45,7 +45,10 @@ typedef struct hk_heat_opts {
 } hk_heat_opts;
 
 typedef struct hk_heat_stats {
-    uint32_t fallback;  /* vertices that saw no bone: heat from the nearest bone through space */
+    uint32_t fallback;        /* vertices that see no bone */
+    uint32_t volume_fallback; /* of those, the ones on a component where no vertex sees one
+                                 (or in no triangle): heat from the nearest bone through space;
+                                 the others are weighted along the surface by diffusion */
     uint32_t rays;      /* visibility rays cast */
     double factor_s, solve_s, total_s;
 } hk_heat_stats;

@@ -54,16 +54,6 @@ static hk_status hk_wbind_bones(hk_ctx *ctx, const hk_host *host, const hk_body 
     return HK_OK;
 }
 
-static void hk_wbind_warn_fallback(hk_ctx *ctx, const hk_host *host, const char *stage,
-                                   uint32_t fallback, uint32_t V, const char *how)
-{
-    if (fallback)
-        host->log(ctx, HK_LOG_WARN,
-                  "%s: %u of %u vertices %s (islands, cavities, inner surfaces): weighted by "
-                  "the nearest bone through space instead",
-                  stage, fallback, V, how);
-}
-
 /* ---- weights.heat ------------------------------------------------------------------------ */
 static const hk_option_spec hk_heat_spec[] = {
     HK_OPTION_DOUBLE("drop", "0.0001", 0, 0.5,
@@ -107,8 +97,14 @@ static hk_status hk_heat_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     free(W);
     if (st)
         return st;
-    hk_wbind_warn_fallback(ctx, host, "weights.heat", hs.fallback, m->vertex_count,
-                           "see no bone");
+    if (hs.fallback)
+        host->log(ctx, HK_LOG_WARN,
+                  "weights.heat: %u of %u vertices see no bone: %u weighted along the surface "
+                  "by their neighbours, %u (on components where no vertex sees a bone: islands, "
+                  "inner surfaces) by the nearest bone through space",
+                  hs.fallback, m->vertex_count, hs.fallback - hs.volume_fallback,
+                  hs.volume_fallback);
+    host->metric(ctx, "fallback_volume_vertices", hs.volume_fallback, "vertices");
     host->metric(ctx, "rays", hs.rays, "rays");
     host->metric(ctx, "factor_s", hs.factor_s, "s");
     if (hk_wstats_report(ctx, host, body->weights, hs.fallback, hs.total_s))
@@ -161,8 +157,11 @@ static hk_status hk_geo_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     free(W);
     if (st)
         return st;
-    hk_wbind_warn_fallback(ctx, host, "weights.geodesic", gs.fallback, m->vertex_count,
-                           "are reached by no bone through the voxels");
+    if (gs.fallback)
+        host->log(ctx, HK_LOG_WARN,
+                  "weights.geodesic: %u of %u vertices are reached by no bone through the "
+                  "voxels (islands): weighted by the nearest bone through space",
+                  gs.fallback, m->vertex_count);
     host->metric(ctx, "grid_x", gs.grid[0], "voxels");
     host->metric(ctx, "grid_y", gs.grid[1], "voxels");
     host->metric(ctx, "grid_z", gs.grid[2], "voxels");

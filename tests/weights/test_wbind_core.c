@@ -1,0 +1,464 @@
+/* weights.heat and weights.geodesic cores on meshes whose answers are known exactly: a closed
+ * cylinder with two bones mirror-symmetric about its middle (the triangulation too), the same
+ * cylinder with a loose island or a closed inner surface beside it, and the synthetic body at
+ * three scales. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <cmocka.h>
+
+#include "hanim_testbody.h"
+#include "hk_wbind.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct tmesh {
+    uint32_t V, T, capV, capT;
+    double *P;
+    uint32_t *tri;
+} tmesh;
+
+static uint32_t tm_vert(tmesh *m, double x, double y, double z)
+{
+    if (m->V == m->capV) {
+        m->capV = m->capV ? 2 * m->capV : 1024;
+        m->P = realloc(m->P, 3 * (size_t)m->capV * sizeof *m->P);
+        assert_non_null(m->P);
+    }
+    m->P[3 * (size_t)m->V] = x;
+    m->P[3 * (size_t)m->V + 1] = y;
+    m->P[3 * (size_t)m->V + 2] = z;
+    return m->V++;
+}
+
+static void tm_tri(tmesh *m, uint32_t a, uint32_t b, uint32_t c)
+{
+    if (m->T == m->capT) {
+        m->capT = m->capT ? 2 * m->capT : 1024;
+        m->tri = realloc(m->tri, 3 * (size_t)m->capT * sizeof *m->tri);
+        assert_non_null(m->tri);
+    }
+    m->tri[3 * (size_t)m->T] = a;
+    m->tri[3 * (size_t)m->T + 1] = b;
+    m->tri[3 * (size_t)m->T + 2] = c;
+    m->T++;
+}
+
+static void tm_free(tmesh *m)
+{
+    free(m->P);
+    free(m->tri);
+    memset(m, 0, sizeof *m);
+}
+
+/* Closed cylinder around the y axis, y in [0, 2], radius R; RINGS rings (RINGS - 1 quad rows,
+ * an even number) of S vertices, the diagonals alternating by row so that the mirror
+ * y -> 2 - y maps the triangulation onto itself; cap centres at both ends. Ring i is at
+ * y = 2 i / (RINGS - 1); vertex (i, k) is 1 + i S + k (0 is the bottom centre). Outward CCW. */
+#define CYL_RINGS 41
+#define CYL_S 32
+#define CYL_R 0.25
+
+static void tm_cylinder(tmesh *m)
+{
+    uint32_t bot = tm_vert(m, 0, 0, 0);
+    for (int i = 0; i < CYL_RINGS; i++)
+        for (int k = 0; k < CYL_S; k++) {
+            double a = 2 * M_PI * k / CYL_S;
+            tm_vert(m, CYL_R * cos(a), 2.0 * i / (CYL_RINGS - 1), CYL_R * sin(a));
+        }
+    uint32_t top = tm_vert(m, 0, 2, 0);
+#define RV(i, k) (1 + (uint32_t)(i) * CYL_S + (uint32_t)((k) % CYL_S))
+    for (int k = 0; k < CYL_S; k++) {
+        tm_tri(m, bot, RV(0, k), RV(0, k + 1));
+        tm_tri(m, top, RV(CYL_RINGS - 1, k + 1), RV(CYL_RINGS - 1, k));
+    }
+    for (int i = 0; i + 1 < CYL_RINGS; i++)
+        for (int k = 0; k < CYL_S; k++) {
+            uint32_t a = RV(i, k), b = RV(i, k + 1), c = RV(i + 1, k + 1), d = RV(i + 1, k);
+            if (i % 2 == 0) {
+                tm_tri(m, a, c, b);
+                tm_tri(m, a, d, c);
+            } else {
+                tm_tri(m, a, d, b);
+                tm_tri(m, b, d, c);
+            }
+        }
+}
+
+/* Icosphere (subdivided 3 times: 642 vertices), outward normals, appended to m. */
+static uint32_t tm_sphere(tmesh *m, const double ctr[3], double r)
+{
+    const double t = (1 + sqrt(5.0)) / 2;
+    double iv[12][3] = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
+                        {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+    uint32_t it[20][3] = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
+                          {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+                          {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
+                          {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
+    /* unit positions, subdivided with a midpoint table (edges looked up linearly: small) */
+    uint32_t nv = 12, nt = 20;
+    double (*U)[3] = malloc(700 * sizeof *U);
+    uint32_t (*F)[3] = malloc(1280 * sizeof *F);
+    uint32_t (*E)[3] = malloc(2000 * sizeof *E);
+    assert_true(U && F && E);
+    for (uint32_t i = 0; i < 12; i++) {
+        double l = sqrt(iv[i][0] * iv[i][0] + iv[i][1] * iv[i][1] + iv[i][2] * iv[i][2]);
+        for (int k = 0; k < 3; k++)
+            U[i][k] = iv[i][k] / l;
+    }
+    memcpy(F, it, sizeof it);
+    for (int level = 0; level < 3; level++) {
+        uint32_t ne = 0, (*NF)[3] = malloc(1280 * sizeof *NF), nn = 0;
+        assert_non_null(NF);
+        for (uint32_t f = 0; f < nt; f++) {
+            uint32_t mid[3];
+            for (int k = 0; k < 3; k++) {
+                uint32_t a = F[f][k], b = F[f][(k + 1) % 3], lo = a < b ? a : b, hi = a ^ b ^ lo;
+                uint32_t e = 0;
+                while (e < ne && !(E[e][0] == lo && E[e][1] == hi))
+                    e++;
+                if (e == ne) {
+                    double p[3], l = 0;
+                    for (int x = 0; x < 3; x++) {
+                        p[x] = U[a][x] + U[b][x];
+                        l += p[x] * p[x];
+                    }
+                    for (int x = 0; x < 3; x++)
+                        U[nv][x] = p[x] / sqrt(l);
+                    E[ne][0] = lo;
+                    E[ne][1] = hi;
+                    E[ne++][2] = nv++;
+                }
+                mid[k] = E[e][2];
+            }
+            uint32_t a = F[f][0], b = F[f][1], c = F[f][2];
+            uint32_t q[4][3] = {{a, mid[0], mid[2]}, {b, mid[1], mid[0]}, {c, mid[2], mid[1]},
+                                {mid[0], mid[1], mid[2]}};
+            memcpy(NF + nn, q, sizeof q);
+            nn += 4;
+        }
+        memcpy(F, NF, nn * sizeof *F);
+        nt = nn;
+        free(NF);
+    }
+    uint32_t base = m->V;
+    for (uint32_t i = 0; i < nv; i++)
+        tm_vert(m, ctr[0] + r * U[i][0], ctr[1] + r * U[i][1], ctr[2] + r * U[i][2]);
+    for (uint32_t f = 0; f < nt; f++)
+        tm_tri(m, base + F[f][0], base + F[f][1], base + F[f][2]);
+    free(U);
+    free(F);
+    free(E);
+    return nv;
+}
+
+/* Joints A (root, y = 0.2) and B (y = 1): bone A->B is A's, B's tip bone runs 0.8 of the way
+ * to the top (y = 1.8), so the bones mirror each other about y = 1. */
+static void cyl_bones(const tmesh *m, hk_bones *b)
+{
+    hk_joint j[2] = {{"a", -1, 0, {0, 0.2, 0}}, {"b", 0, 0, {0, 1.0, 0}}};
+    hk_skeleton sk = {sizeof sk, 2, 1, 0, j};
+    char err[256];
+    assert_int_equal(hk_bones_build(&sk, NULL, m->P, m->V, 0.8, b, err, sizeof err), 0);
+    assert_int_equal(b->count, 2);
+    assert_int_equal(b->items[1].joint, 1);
+    assert_true(fabs(b->items[1].b[1] - 1.8) < 1e-12);
+}
+
+static uint32_t cyl_mirror(uint32_t v)
+{
+    if (v == 0)
+        return 1 + CYL_RINGS * CYL_S;
+    if (v == 1 + CYL_RINGS * CYL_S)
+        return 0;
+    uint32_t i = (v - 1) / CYL_S, k = (v - 1) % CYL_S;
+    return RV(CYL_RINGS - 1 - i, k);
+}
+
+/* Monotone from ring first to ring last. Bone heat diffuses, so it falls along the whole
+ * axis; a distance falloff rises a little beyond a bone's end (the end point's distance grows
+ * faster than the far bone's), so geodesic binding is checked over the bones' span. */
+static void check_cylinder(const float *W, double sym_tol, int first, int last,
+                           const char *what)
+{
+    double worst = 0;
+    uint32_t wv = 0;
+    for (uint32_t v = 0; v < 2 + CYL_RINGS * CYL_S; v++) {
+        double s = W[2 * v] + W[2 * v + 1];
+        assert_true(fabs(s - 1) < 1e-6);
+        double e = fabs(W[2 * v] - W[2 * cyl_mirror(v) + 1]);
+        if (e > worst) {
+            worst = e;
+            wv = v;
+        }
+    }
+    print_message("%s: mirror asymmetry %.2e (vertex %u: %g vs %g)\n", what, worst, wv,
+                  W[2 * wv], W[2 * cyl_mirror(wv) + 1]);
+    assert_true(worst < sym_tol);
+    /* along every generator line, A's weight falls from the bottom to the top */
+    for (int k = 0; k < CYL_S; k++)
+        for (int i = first; i < last; i++) {
+            float lo = W[2 * RV(i, k)], hi = W[2 * RV(i + 1, k)];
+            if (!(hi <= lo + 1e-6f))
+                fail_msg("%s: A's weight rises from ring %d (%g) to %d (%g) at k %d", what, i,
+                         lo, i + 1, hi, k);
+        }
+    assert_true(W[2 * RV(0, 0)] > 0.9f);
+    assert_true(W[2 * RV(CYL_RINGS - 1, 0)] < 0.1f);
+    assert_true(fabs(W[2 * RV(CYL_RINGS / 2, 0)] - 0.5) < sym_tol);
+}
+
+static const hk_heat_opts heat_defaults = {1e-4, 1e-4, 80};
+static const hk_geo_opts geo_defaults = {256, 0.2, 4, 1e-4};
+
+static void test_heat_cylinder(void **state)
+{
+    (void)state;
+    tmesh m = {0};
+    tm_cylinder(&m);
+    hk_bones b;
+    cyl_bones(&m, &b);
+    float *W = malloc((size_t)m.V * 2 * sizeof *W);
+    hk_heat_stats st;
+    char err[256] = "";
+    assert_int_equal(hk_heat_weights(m.P, m.V, m.tri, m.T, &b, &heat_defaults, W, &st, err,
+                                     sizeof err),
+                     0);
+    assert_int_equal(st.fallback, 0);
+    assert_int_equal(st.volume_fallback, 0);
+    check_cylinder(W, 1e-5, 0, CYL_RINGS - 1, "heat");
+    free(W);
+    hk_bones_free(&b);
+    tm_free(&m);
+}
+
+static void test_geodesic_cylinder(void **state)
+{
+    (void)state;
+    tmesh m = {0};
+    tm_cylinder(&m);
+    hk_bones b;
+    cyl_bones(&m, &b);
+    float *W = malloc((size_t)m.V * 2 * sizeof *W);
+    hk_geo_stats st;
+    char err[256] = "";
+    assert_int_equal(hk_geodesic_weights(m.P, m.V, m.tri, m.T, &b, &geo_defaults, W, &st, err,
+                                         sizeof err),
+                     0);
+    assert_int_equal(st.fallback, 0);
+    /* the solid is the cylinder: pi R^2 * 2 in voxels of (2 / 256)^3, within the shell's
+     * thickness */
+    double h = 2.0 / 256, expect = M_PI * CYL_R * CYL_R * 2 / (h * h * h);
+    print_message("geodesic: %llu solid voxels, a cylinder of %.0f\n",
+                  (unsigned long long)st.solid_voxels, expect);
+    assert_true(fabs((double)st.solid_voxels - expect) < 0.08 * expect);
+    check_cylinder(W, 1e-5, 4, CYL_RINGS - 5, "geodesic"); /* y 0.2 .. 1.8 */
+    free(W);
+    hk_bones_free(&b);
+    tm_free(&m);
+}
+
+/* extra: 0 a loose island beside the cylinder, 1 a closed inner surface inside it */
+static void run_extra(int which, int geodesic)
+{
+    tmesh m = {0};
+    tm_cylinder(&m);
+    uint32_t cyl_v = m.V;
+    double c_island[3] = {0.6, 1.0, 0.0}, c_inner[3] = {0.15, 1.4, 0.0};
+    uint32_t extra = which == 0 ? tm_sphere(&m, c_island, 0.1) : tm_sphere(&m, c_inner, 0.05);
+    assert_int_equal(extra, 642);
+    hk_bones b;
+    cyl_bones(&m, &b);
+    float *W = malloc((size_t)m.V * 2 * sizeof *W);
+    char err[256] = "";
+    uint32_t fallback;
+    if (geodesic) {
+        hk_geo_stats st;
+        assert_int_equal(hk_geodesic_weights(m.P, m.V, m.tri, m.T, &b, &geo_defaults, W, &st,
+                                             err, sizeof err),
+                         0);
+        fallback = st.fallback;
+    } else {
+        hk_heat_stats st;
+        assert_int_equal(hk_heat_weights(m.P, m.V, m.tri, m.T, &b, &heat_defaults, W, &st,
+                                         err, sizeof err),
+                         0);
+        fallback = st.fallback;
+        /* no vertex of the sphere sees a bone, so none of its component: all through space */
+        assert_int_equal(st.volume_fallback, st.fallback);
+    }
+    print_message("%s, %s: %u fallback vertices of %u\n", which ? "inner surface" : "island",
+                  geodesic ? "geodesic" : "heat", fallback, m.V);
+    for (uint32_t v = 0; v < m.V; v++)
+        assert_true(fabs(W[2 * v] + W[2 * v + 1] - 1) < 1e-6);
+    if (!geodesic || which == 0) {
+        /* heat: no vertex of the sphere sees a bone (its near side faces away from the bones'
+         * inward cone, its far side is behind the sphere itself); geodesic: the island is a
+         * solid of its own that no bone's voxels reach */
+        assert_int_equal(fallback, extra);
+    } else {
+        /* an inner surface inside the solid is reached through the voxels like the rest */
+        assert_int_equal(fallback, 0);
+    }
+    /* the island is weighted by the bone nearest to it through space, the one of joint B
+     * (y 1..1.8) and A (y 0.2..1) tie at y = 1: its top half goes to B */
+    if (which == 0)
+        for (uint32_t v = cyl_v; v < m.V; v++) {
+            double y = m.P[3 * (size_t)v + 1];
+            if (y > 1.05)
+                assert_true(W[2 * v + 1] > 0.5f);
+            if (y < 0.95)
+                assert_true(W[2 * v] > 0.5f);
+        }
+    free(W);
+    hk_bones_free(&b);
+    tm_free(&m);
+}
+
+static void test_heat_island(void **state)
+{
+    (void)state;
+    run_extra(0, 0);
+}
+static void test_heat_inner_surface(void **state)
+{
+    (void)state;
+    run_extra(1, 0);
+}
+static void test_geodesic_island(void **state)
+{
+    (void)state;
+    run_extra(0, 1);
+}
+static void test_geodesic_inner_surface(void **state)
+{
+    (void)state;
+    run_extra(1, 1);
+}
+
+/* The synthetic body (open: scanner holes) and its skeleton, as an ABI skeleton. */
+typedef struct body_fix {
+    tb_body b;
+    hk_skel skel;
+    hk_joint joints[HK_HANIM_MAX_JOINTS];
+    hk_skeleton sk;
+    hk_landmarks lms;
+} body_fix;
+
+static void body_make(body_fix *f)
+{
+    assert_int_equal(tb_make(&f->b, 40000), 0);
+    hk_rules r;
+    char err[512];
+    assert_int_equal(hk_rules_parse(hk_hanim_joints_default_tsv, "default", &r, err, sizeof err),
+                     0);
+    hk_skel_params p = {0, 0.01};
+    const hk_synth_body *s = &f->b.synth;
+    assert_int_equal(hk_skeleton_from_rules(&r, f->b.lm, HK_CAESAR_LANDMARK_COUNT, s->positions,
+                                            s->vertex_count, s->triangles, s->triangle_count,
+                                            &p, &f->skel, err, sizeof err),
+                     0);
+    hk_rules_free(&r);
+    for (uint32_t j = 0; j < f->skel.count; j++) {
+        memset(&f->joints[j], 0, sizeof f->joints[j]);
+        snprintf(f->joints[j].name, HK_NAME_MAX, "%s", f->skel.joints[j].name);
+        f->joints[j].parent = f->skel.joints[j].parent;
+        memcpy(f->joints[j].center, f->skel.joints[j].center, sizeof f->joints[j].center);
+    }
+    f->sk = (hk_skeleton){sizeof f->sk, f->skel.count, 1, 0, f->joints};
+    f->lms = (hk_landmarks){sizeof f->lms, HK_CAESAR_LANDMARK_COUNT, f->b.lm};
+}
+
+/* The body scaled by s (mesh, joints and landmarks). */
+static float *body_heat(body_fix *f, double s, uint32_t *J, hk_heat_stats *st)
+{
+    const hk_synth_body *b = &f->b.synth;
+    size_t n3 = 3 * (size_t)b->vertex_count;
+    double *P = malloc(n3 * sizeof *P);
+    for (size_t i = 0; i < n3; i++)
+        P[i] = b->positions[i] * s;
+    hk_joint jj[HK_HANIM_MAX_JOINTS];
+    hk_landmark lm[HK_CAESAR_LANDMARK_COUNT];
+    memcpy(jj, f->joints, sizeof jj);
+    memcpy(lm, f->b.lm, sizeof lm);
+    for (uint32_t j = 0; j < f->sk.joint_count; j++)
+        for (int k = 0; k < 3; k++)
+            jj[j].center[k] *= s;
+    for (int i = 0; i < HK_CAESAR_LANDMARK_COUNT; i++)
+        for (int k = 0; k < 3; k++)
+            lm[i].point[k] *= s;
+    hk_skeleton sk = f->sk;
+    sk.joints = jj;
+    hk_landmarks lms = {sizeof lms, HK_CAESAR_LANDMARK_COUNT, lm};
+    hk_bones bones;
+    char err[256] = "";
+    assert_int_equal(hk_bones_build(&sk, &lms, P, b->vertex_count, 0.9, &bones, err, sizeof err),
+                     0);
+    *J = bones.joint_count;
+    float *W = malloc((size_t)b->vertex_count * *J * sizeof *W);
+    int rc = hk_heat_weights(P, b->vertex_count, b->triangles, b->triangle_count, &bones,
+                             &heat_defaults, W, st, err, sizeof err);
+    if (rc)
+        print_error("%s\n", err);
+    assert_int_equal(rc, 0);
+    hk_bones_free(&bones);
+    free(P);
+    return W;
+}
+
+static void test_heat_scale_invariant(void **state)
+{
+    (void)state;
+    body_fix *f = calloc(1, sizeof *f);
+    body_make(f);
+    uint32_t J, J2, J3;
+    hk_heat_stats s1, s2, s3;
+    float *w1 = body_heat(f, 1, &J, &s1);
+    float *w2 = body_heat(f, 1000, &J2, &s2);
+    float *w3 = body_heat(f, 10, &J3, &s3);
+    assert_int_equal(J, J2);
+    assert_int_equal(J, J3);
+    uint32_t V = f->b.synth.vertex_count;
+    double e2 = 0, e3 = 0;
+    for (size_t i = 0; i < (size_t)V * J; i++) {
+        e2 = fmax(e2, fabs(w1[i] - w2[i]));
+        e3 = fmax(e3, fabs(w1[i] - w3[i]));
+    }
+    /* the vertex's joints: each has some weight, the largest is never a far one */
+    print_message("synthetic body (%u vertices, %u joints): m vs mm %.2e, m vs x10 %.2e; "
+                  "fallback %u %u %u\n",
+                  V, J, e2, e3, s1.fallback, s2.fallback, s3.fallback);
+    assert_true(e2 <= 1e-6);
+    assert_true(e3 <= 1e-6);
+    assert_int_equal(s1.fallback, s2.fallback);
+    assert_int_equal(s1.fallback, s3.fallback);
+    for (uint32_t v = 0; v < V; v++) {
+        double s = 0;
+        for (uint32_t j = 0; j < J; j++)
+            s += w1[(size_t)v * J + j];
+        assert_true(fabs(s - 1) < 1e-5);
+    }
+    free(w1);
+    free(w2);
+    free(w3);
+    tb_free(&f->b);
+    free(f);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_heat_cylinder),
+        cmocka_unit_test(test_geodesic_cylinder),
+        cmocka_unit_test(test_heat_island),
+        cmocka_unit_test(test_heat_inner_surface),
+        cmocka_unit_test(test_geodesic_island),
+        cmocka_unit_test(test_geodesic_inner_surface),
+        cmocka_unit_test(test_heat_scale_invariant),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
