@@ -84,6 +84,12 @@ struct hk_sparse_factor {
 
 hk_sparse_factor *hk_sparse_factorize(const hk_sparse *s, char *err, size_t errlen)
 {
+    return hk_sparse_factorize_ex(s, 0, err, errlen);
+}
+
+hk_sparse_factor *hk_sparse_factorize_ex(const hk_sparse *s, unsigned flags, char *err,
+                                         size_t errlen)
+{
     hk_sparse_factor *f = calloc(1, sizeof *f);
     if (!f) {
         snprintf(err, errlen, "out of memory");
@@ -92,7 +98,7 @@ hk_sparse_factor *hk_sparse_factorize(const hk_sparse *s, char *err, size_t errl
     f->n = s->n;
     cholmod_start(&f->c);
     f->c.print = 0; /* we report failures ourselves */
-    f->c.supernodal = CHOLMOD_SUPERNODAL;
+    f->c.supernodal = (flags & HK_SPARSE_SIMPLICIAL) ? CHOLMOD_SIMPLICIAL : CHOLMOD_SUPERNODAL;
     size_t nnz = s->count ? s->count : 1;
     cholmod_triplet *T = cholmod_allocate_triplet(s->n, s->n, nnz, 1, CHOLMOD_REAL, &f->c);
     if (!T) {

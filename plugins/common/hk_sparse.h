@@ -36,6 +36,12 @@ uint32_t hk_sparse_size(const hk_sparse *s);
 /* Factorises A (symmetric positive definite). NULL with a message in err when A is not
  * positive definite or on no memory. The builder may be freed afterwards. */
 hk_sparse_factor *hk_sparse_factorize(const hk_sparse *s, char *err, size_t errlen);
+/* The same with options: HK_SPARSE_SIMPLICIAL factorises column by column (LDL') instead of by
+ * supernodes; with the reference BLAS that is faster for surface meshes (measured on the bone
+ * heat system: factorisation and solves about twice as fast at 30k vertices). */
+enum { HK_SPARSE_SIMPLICIAL = 1u << 0 };
+hk_sparse_factor *hk_sparse_factorize_ex(const hk_sparse *s, unsigned flags, char *err,
+                                         size_t errlen);
 void hk_sparse_factor_free(hk_sparse_factor *f);
 /* Solves A x = b for nrhs right-hand sides; b and x are column-major n x nrhs (x may alias b).
  * Returns 0, or -2 on no memory. */

@@ -1,6 +1,14 @@
 #include "hk_wstats.h"
 
 #include <stdlib.h>
+#include <time.h>
+
+double hk_wstats_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
 
 int hk_wstats_compute(const hk_weights *w, hk_wstats *out)
 {

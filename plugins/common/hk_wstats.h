@@ -24,4 +24,7 @@ int hk_wstats_compute(const hk_weights *w, hk_wstats *out);
 int hk_wstats_report(hk_ctx *ctx, const hk_host *host, const hk_weights *w,
                      uint32_t fallback_vertices, double solve_s);
 
+/* A monotonic clock in seconds, for solve_s. */
+double hk_wstats_now(void);
+
 #endif

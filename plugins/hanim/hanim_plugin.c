@@ -3,6 +3,7 @@
 
 #include "hk_geom.h"
 #include "hk_hanim.h"
+#include "hk_wstats.h"
 
 #include <errno.h>
 #include <math.h>
@@ -341,7 +342,10 @@ static hk_status hk_nearest_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
 }
 
 /* ---- weights ----------------------------------------------------------------------------- */
-static hk_status hk_weights_store(hk_ctx *ctx, const hk_host *host, hk_body *body, hk_wts *w)
+/* Stores the weights and reports the metrics every weighting stage reports (hk_wstats);
+ * these schemes weight every vertex from its segment, so none is a fallback. */
+static hk_status hk_weights_store(hk_ctx *ctx, const hk_host *host, hk_body *body, hk_wts *w,
+                                  double solve_s)
 {
     hk_weights *o = host->weights_new(ctx, w->joint_count, w->vertex_count, w->entry_count);
     if (!o) {
@@ -354,6 +358,8 @@ static hk_status hk_weights_store(hk_ctx *ctx, const hk_host *host, hk_body *bod
     body->weights = o;
     host->metric(ctx, "entries", w->entry_count, "weights");
     hk_wts_free(w);
+    if (hk_wstats_report(ctx, host, o, 0, solve_s))
+        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the weight metrics");
     return HK_OK;
 }
 
@@ -385,10 +391,11 @@ static hk_status hk_rigid_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     if (st || (st = hk_seg_joints(ctx, host, body, sj)))
         return st;
     hk_wts w;
+    double t0 = hk_wstats_now();
     if (hk_weights_rigid(&s, body->mesh->vertex_count, body->segmentation->vertex_segment, sj,
                          &w))
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "weights.rigid: out of memory");
-    return hk_weights_store(ctx, host, body, &w);
+    return hk_weights_store(ctx, host, body, &w, hk_wstats_now() - t0);
 }
 
 static const hk_option_spec hk_linear_opts[] = {
@@ -407,13 +414,15 @@ static hk_status hk_linear_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     const hk_mesh *m = body->mesh;
     hk_wts w;
     uint32_t blended = 0;
+    double t0 = hk_wstats_now();
     if (hk_weights_linear(&s, m->positions, m->vertex_count, m->triangles, m->triangle_count,
                           body->segmentation->vertex_segment, body->segmentation->segment_count,
                           sj, host->opt_double(ctx, "region"),
                           (uint32_t)host->opt_int(ctx, "max_influences"), &w, &blended))
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "weights.linear: out of memory");
+    double solve_s = hk_wstats_now() - t0;
     host->metric(ctx, "blended_vertices", blended, "vertex-joint pairs");
-    return hk_weights_store(ctx, host, body, &w);
+    return hk_weights_store(ctx, host, body, &w, solve_s);
 }
 
 /* ---- export ------------------------------------------------------------------------------ */

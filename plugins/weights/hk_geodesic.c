@@ -16,6 +16,7 @@
 
 #include "hk_errbuf.h"
 #include "hk_geom.h"
+#include "hk_wstats.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -282,7 +283,7 @@ int hk_geodesic_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t
                         hk_geo_stats *st, char *err, size_t n)
 {
     memset(st, 0, sizeof *st);
-    double t0 = hk_wbind_now();
+    double t0 = hk_wstats_now();
     const uint32_t J = bones->joint_count, B = bones->count;
     if (V == 0 || TC == 0) {
         hk_errf(err, n, "the mesh has no %s", V ? "triangles" : "vertices");
@@ -374,9 +375,9 @@ int hk_geodesic_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t
     }
     for (size_t i = 0; i < g.count; i++)
         st->solid_voxels += solid[i];
-    st->voxelise_s = hk_wbind_now() - t0;
+    st->voxelise_s = hk_wstats_now() - t0;
 
-    double t1 = hk_wbind_now();
+    double t1 = hk_wstats_now();
     for (size_t i = 0; i < (size_t)V * J; i++)
         D[i] = INFINITY;
     for (uint32_t j = 0; j < J; j++) {
@@ -428,7 +429,7 @@ int hk_geodesic_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t
             D[(size_t)v * J + j] = (float)(best / o->resolution);
         }
     }
-    st->dijkstra_s = hk_wbind_now() - t1;
+    st->dijkstra_s = hk_wstats_now() - t1;
 
     for (uint32_t v = 0; v < V; v++) {
         float *d = D + (size_t)v * J;
@@ -486,6 +487,6 @@ done:
         free(q[k].d);
         free(q[k].v);
     }
-    st->total_s = hk_wbind_now() - t0;
+    st->total_s = hk_wstats_now() - t0;
     return rc;
 }

@@ -15,6 +15,7 @@
 
 #include "hk_errbuf.h"
 #include "hk_geom.h"
+#include "hk_wstats.h"
 #include "hk_mesh_topo.h"
 #include "hk_sparse.h"
 #include "hk_spatial.h"
@@ -31,7 +32,7 @@ int hk_heat_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
                     char *err, size_t n)
 {
     memset(st, 0, sizeof *st);
-    double t0 = hk_wbind_now();
+    double t0 = hk_wstats_now();
     const uint32_t J = bones->joint_count, B = bones->count;
     if (V == 0 || TC == 0) {
         hk_errf(err, n, "the mesh has no %s", V ? "triangles" : "vertices");
@@ -109,6 +110,7 @@ int hk_heat_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
     const double mass_floor = 1e-12 * area_sum / V;
 
     /* heat: the nearest visible bones of every vertex */
+    double tv = hk_wstats_now();
     const double cos_cone = cos(o->cone_deg * HK_HEAT_PI / 180.0);
     for (uint32_t v = 0; v < V; v++) {
         const double *p = P + 3 * (size_t)v;
@@ -160,6 +162,7 @@ int hk_heat_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
             rhs[(size_t)bones->items[vis[i]].joint * V + v] += mh[v] / k;
     }
 
+    st->visibility_s = hk_wstats_now() - tv;
     /* components (over edges) in which no vertex sees a bone, and vertices in no triangle:
      * heat from the nearest bones through space */
     uint32_t nc = hk_topo_components(&t, HK_TOPO_BY_EDGE, tcomp);
@@ -204,6 +207,12 @@ int hk_heat_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
         uint32_t a = t.edge_v[2 * e], b = t.edge_v[2 * e + 1];
         if (a == b)
             continue;
+        /* The exact cotangent matrix is positive semi-definite, but the capped cotangents of
+         * slivers are not, and scans have slivers: an edge weight below zero (a non-Delaunay
+         * edge) is raised to a small positive one, which keeps the matrix a weighted graph
+         * Laplacian (semi-definite) and every component connected. */
+        if (ecot[e] < 1e-6)
+            ecot[e] = 1e-6;
         if (hk_sparse_add(A, a, b, -ecot[e]))
             goto done;
         cdiag[a] += ecot[e];
@@ -212,10 +221,10 @@ int hk_heat_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
     for (uint32_t v = 0; v < V; v++)
         if (hk_sparse_add(A, v, v, cdiag[v] + mh[v]))
             goto done;
-    double t1 = hk_wbind_now();
+    double t1 = hk_wstats_now();
     char ferr[256] = "";
-    F = hk_sparse_factorize(A, ferr, sizeof ferr);
-    st->factor_s = hk_wbind_now() - t1;
+    F = hk_sparse_factorize_ex(A, HK_SPARSE_SIMPLICIAL, ferr, sizeof ferr);
+    st->factor_s = hk_wstats_now() - t1;
     if (!F) {
         hk_errf(err, n, "the heat system (%u vertices) could not be factorised: %s", V, ferr);
         rc = -1;
@@ -231,10 +240,10 @@ int hk_heat_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
                 memcpy(rhs + (size_t)nj * V, rhs + (size_t)j * V, (size_t)V * sizeof *rhs);
             nj++;
         }
-    t1 = hk_wbind_now();
+    t1 = hk_wstats_now();
     if (hk_sparse_solve(F, rhs, rhs, nj))
         goto done;
-    st->solve_s = hk_wbind_now() - t1;
+    st->solve_s = hk_wstats_now() - t1;
     memset(W, 0, (size_t)V * J * sizeof *W);
     for (uint32_t j = 0, c = 0; j < J; j++) {
         if (!has_bone[j])
@@ -261,6 +270,6 @@ done:
     free(seen);
     free(tcomp);
     free(comp_heat);
-    st->total_s = hk_wbind_now() - t0;
+    st->total_s = hk_wstats_now() - t0;
     return rc;
 }

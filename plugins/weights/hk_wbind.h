@@ -50,7 +50,7 @@ typedef struct hk_heat_stats {
                                  (or in no triangle): heat from the nearest bone through space;
                                  the others are weighted along the surface by diffusion */
     uint32_t rays;      /* visibility rays cast */
-    double factor_s, solve_s, total_s;
+    double visibility_s, factor_s, solve_s, total_s; /* solve_s: the right-hand sides */
 } hk_heat_stats;
 
 /* W: V * bones->joint_count floats. Returns 0; -1 with err when the factorisation fails or the
@@ -78,6 +78,5 @@ int hk_geodesic_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t
                         const hk_bones *bones, const hk_geo_opts *o, float *W,
                         hk_geo_stats *st, char *err, size_t n);
 
-double hk_wbind_now(void);
 
 #endif

@@ -36,6 +36,7 @@ static hk_status hk_wbind_store(hk_ctx *ctx, const hk_host *host, hk_body *body,
     o->joint_offset[J] = k;
     body->weights = o;
     host->metric(ctx, "entries", k, "weights");
+    host->metric(ctx, "vertices", V, "vertices");
     return HK_OK;
 }
 
@@ -99,14 +100,16 @@ static hk_status hk_heat_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
         return st;
     if (hs.fallback)
         host->log(ctx, HK_LOG_WARN,
-                  "weights.heat: %u of %u vertices see no bone: %u weighted along the surface "
+                  "%u of %u vertices see no bone: %u weighted along the surface "
                   "by their neighbours, %u (on components where no vertex sees a bone: islands, "
                   "inner surfaces) by the nearest bone through space",
                   hs.fallback, m->vertex_count, hs.fallback - hs.volume_fallback,
                   hs.volume_fallback);
     host->metric(ctx, "fallback_volume_vertices", hs.volume_fallback, "vertices");
     host->metric(ctx, "rays", hs.rays, "rays");
+    host->metric(ctx, "visibility_s", hs.visibility_s, "s");
     host->metric(ctx, "factor_s", hs.factor_s, "s");
+    host->metric(ctx, "rhs_solve_s", hs.solve_s, "s");
     if (hk_wstats_report(ctx, host, body->weights, hs.fallback, hs.total_s))
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "weights.heat: out of memory");
     return HK_OK;
@@ -159,7 +162,7 @@ static hk_status hk_geo_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
         return st;
     if (gs.fallback)
         host->log(ctx, HK_LOG_WARN,
-                  "weights.geodesic: %u of %u vertices are reached by no bone through the "
+                  "%u of %u vertices are reached by no bone through the "
                   "voxels (islands): weighted by the nearest bone through space",
                   gs.fallback, m->vertex_count);
     host->metric(ctx, "grid_x", gs.grid[0], "voxels");
