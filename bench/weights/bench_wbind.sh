@@ -63,7 +63,7 @@ printf '| stage | input | vertices | time | fallback vertices | influences mean 
 for stage in weights.heat weights.geodesic; do
     for kind in paper clean scan; do
         set -- $(best $stage $kind)
-        printf '| %s | %s | %s | %.3f s | %s | %.2f |\n' "$stage" "$kind" "$2" "$1" "$3" "$4"
+        printf '| %s | %s | %.0f | %.3f s | %.0f | %.2f |\n' "$stage" "$kind" "$2" "$1" "$3" "$4"
     done
 done
 echo "load average after: $(cut -d' ' -f1-3 /proc/loadavg)"
