@@ -225,13 +225,28 @@ static int hk_fifo_push(hk_fifo *q, float d, uint32_t v)
     return 0;
 }
 
-/* Dijkstra from the seeds (distance 0) through solid voxels; dist in voxel units. */
-static int hk_vox_dijkstra(const hk_vox *g, const uint8_t *solid, const uint32_t *seeds,
-                           uint32_t seed_count, float *dist, hk_fifo q[3])
+/* The solid voxels numbered 0..S-1 in grid order, each with its solid neighbours
+ * nb[nb_off[i] .. nb_off[i + 1]) as (number << 2 | step class), so the searches run over
+ * compact arrays that fit the cache instead of the whole grid. */
+typedef struct hk_solid_graph {
+    uint32_t count;
+    uint32_t *sid; /* grid voxel -> number, or UINT32_MAX */
+    uint32_t *nb_off, *nb;
+} hk_solid_graph;
+
+static int hk_solid_graph_build(const hk_vox *g, const uint8_t *solid, hk_solid_graph *sg)
 {
-    static const float step[3] = {1.0f, 1.41421356f, 1.73205081f};
+    memset(sg, 0, sizeof *sg);
+    sg->sid = malloc(g->count * sizeof *sg->sid);
+    if (!sg->sid)
+        return -2;
+    uint32_t S = 0;
+    for (size_t i = 0; i < g->count; i++)
+        sg->sid[i] = solid[i] ? S++ : UINT32_MAX;
+    sg->count = S;
     long off[26];
-    int cls[26], no = 0;
+    uint32_t cls[26];
+    int no = 0;
     long sy = (long)g->n[0], sz = (long)g->n[0] * (long)g->n[1];
     for (int dz = -1; dz <= 1; dz++)
         for (int dy = -1; dy <= 1; dy++)
@@ -240,9 +255,48 @@ static int hk_vox_dijkstra(const hk_vox *g, const uint8_t *solid, const uint32_t
                 if (!c)
                     continue;
                 off[no] = dx + dy * sy + dz * sz;
-                cls[no++] = c - 1;
+                cls[no++] = (uint32_t)c - 1;
             }
-    for (size_t i = 0; i < g->count; i++)
+    sg->nb_off = malloc(((size_t)S + 1) * sizeof *sg->nb_off);
+    size_t cap = (size_t)S * 14 + 64, n = 0;
+    sg->nb = malloc(cap * sizeof *sg->nb);
+    if (!sg->nb_off || !sg->nb)
+        return -2;
+    uint32_t k = 0;
+    for (size_t i = 0; i < g->count; i++) {
+        if (sg->sid[i] == UINT32_MAX)
+            continue;
+        sg->nb_off[k++] = (uint32_t)n;
+        if (n + 26 > cap) {
+            cap *= 2;
+            uint32_t *x = realloc(sg->nb, cap * sizeof *x);
+            if (!x)
+                return -2;
+            sg->nb = x;
+        }
+        for (int d = 0; d < 26; d++) { /* the grid's outer layer is never solid */
+            uint32_t u = sg->sid[(size_t)((long)i + off[d])];
+            if (u != UINT32_MAX)
+                sg->nb[n++] = u << 2 | cls[d];
+        }
+    }
+    sg->nb_off[S] = (uint32_t)n;
+    return 0;
+}
+
+static void hk_solid_graph_free(hk_solid_graph *sg)
+{
+    free(sg->sid);
+    free(sg->nb_off);
+    free(sg->nb);
+}
+
+/* Dijkstra from the seeds (distance 0) over the solid graph; dist in voxel units. */
+static int hk_vox_dijkstra(const hk_solid_graph *sg, const uint32_t *seeds, uint32_t seed_count,
+                           float *dist, hk_fifo q[3])
+{
+    static const float step[3] = {1.0f, 1.41421356f, 1.73205081f};
+    for (uint32_t i = 0; i < sg->count; i++)
         dist[i] = INFINITY;
     for (int k = 0; k < 3; k++)
         q[k].head = q[k].tail = 0;
@@ -263,14 +317,12 @@ static int hk_vox_dijkstra(const hk_vox *g, const uint8_t *solid, const uint32_t
         uint32_t v = q[best].v[q[best].head++];
         if (d > dist[v])
             continue; /* a stale entry */
-        for (int k = 0; k < 26; k++) {
-            size_t u = (size_t)((long)v + off[k]);
-            if (!solid[u])
-                continue;
-            float nd = d + step[cls[k]];
+        for (uint32_t e = sg->nb_off[v]; e < sg->nb_off[v + 1]; e++) {
+            uint32_t u = sg->nb[e] >> 2, c = sg->nb[e] & 3;
+            float nd = d + step[c];
             if (nd < dist[u]) {
                 dist[u] = nd;
-                if (hk_fifo_push(&q[cls[k]], nd, (uint32_t)u))
+                if (hk_fifo_push(&q[c], nd, u))
                     return -2;
             }
         }
@@ -326,14 +378,17 @@ int hk_geodesic_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t
         return -1;
     }
     uint8_t *solid = calloc(g.count, 1), *ins = calloc(g.count, 1), *val = calloc(g.count, 1);
-    float *dist = malloc(g.count * sizeof *dist);
+    float *dist = NULL;
+    hk_solid_graph sgr;
+    memset(&sgr, 0, sizeof sgr);
     float *D = malloc((size_t)V * J * sizeof *D);
-    uint32_t *seeds = NULL;
+    uint32_t *seeds = NULL, *near_off = NULL, *near_id = NULL;
+    float *near_d = NULL;
     size_t seed_cap = 0;
     hk_fifo q[3];
     memset(q, 0, sizeof q);
     int rc = -2;
-    if (!solid || !ins || !val || !dist || !D)
+    if (!solid || !ins || !val || !D)
         goto done;
     for (int a = 0; a < 3; a++)
         if (hk_vox_parity(&g, P, T, TC, a, ins, val))
@@ -377,6 +432,41 @@ int hk_geodesic_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t
         st->solid_voxels += solid[i];
     st->voxelise_s = hk_wstats_now() - t0;
 
+    if (hk_solid_graph_build(&g, solid, &sgr))
+        goto done;
+    dist = malloc(((size_t)sgr.count + 1) * sizeof *dist);
+    if (!dist)
+        goto done;
+    /* every vertex's solid voxels among the 3x3x3 around it, with the way from their centres */
+    near_off = malloc(((size_t)V + 1) * sizeof *near_off);
+    near_id = malloc((size_t)V * 27 * sizeof *near_id);
+    near_d = malloc((size_t)V * 27 * sizeof *near_d);
+    if (!near_off || !near_id || !near_d)
+        goto done;
+    near_off[0] = 0;
+    for (uint32_t v = 0; v < V; v++) {
+        double c[3];
+        hk_vox_coord(&g, P + 3 * (size_t)v, c);
+        double r0[3] = {floor(c[0] + 0.5), floor(c[1] + 0.5), floor(c[2] + 0.5)};
+        uint32_t m = near_off[v];
+        for (int k = 0; k < 27; k++) {
+            double cc[3] = {r0[0] + (k % 3) - 1, r0[1] + ((k / 3) % 3) - 1, r0[2] + (k / 9) - 1};
+            size_t id = hk_vox_of(&g, cc);
+            if (!solid[id])
+                continue;
+            uint32_t dup = near_off[v];
+            while (dup < m && near_id[dup] != sgr.sid[id]) /* clamped at the border */
+                dup++;
+            if (dup < m)
+                continue;
+            double cen[3] = {(double)(id % g.n[0]), (double)((id / g.n[0]) % g.n[1]),
+                             (double)(id / ((size_t)g.n[0] * g.n[1]))};
+            near_id[m] = sgr.sid[id];
+            near_d[m++] = (float)hk_v3_dist(cen, c);
+        }
+        near_off[v + 1] = m;
+    }
+
     double t1 = hk_wstats_now();
     for (size_t i = 0; i < (size_t)V * J; i++)
         D[i] = INFINITY;
@@ -402,29 +492,19 @@ int hk_geodesic_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t
                 double p[3];
                 for (int k = 0; k < 3; k++)
                     p[k] = a[k] + (c[k] - a[k]) * i / m;
-                seeds[ns++] = (uint32_t)hk_vox_of(&g, p);
+                seeds[ns++] = sgr.sid[hk_vox_of(&g, p)]; /* bone voxels are solid */
             }
         }
         if (!ns)
             continue;
-        if (hk_vox_dijkstra(&g, solid, seeds, ns, dist, q))
+        if (hk_vox_dijkstra(&sgr, seeds, ns, dist, q))
             goto done;
         for (uint32_t v = 0; v < V; v++) {
-            double c[3];
-            hk_vox_coord(&g, P + 3 * (size_t)v, c);
             double best = INFINITY;
-            double r0[3] = {floor(c[0] + 0.5), floor(c[1] + 0.5), floor(c[2] + 0.5)};
-            for (int k = 0; k < 27; k++) { /* the voxel of v and its neighbours */
-                double cc[3] = {r0[0] + (k % 3) - 1, r0[1] + ((k / 3) % 3) - 1,
-                                r0[2] + (k / 9) - 1};
-                size_t id = hk_vox_of(&g, cc);
-                if (!solid[id] || !isfinite(dist[id]))
-                    continue;
-                double cen[3] = {(double)(id % g.n[0]), (double)((id / g.n[0]) % g.n[1]),
-                                 (double)(id / ((size_t)g.n[0] * g.n[1]))};
-                double dd = dist[id] + hk_v3_dist(cen, c);
-                if (dd < best)
-                    best = dd;
+            for (uint32_t k = near_off[v]; k < near_off[v + 1]; k++) {
+                float dv = dist[near_id[k]];
+                if (dv < INFINITY && dv + near_d[k] < best)
+                    best = dv + near_d[k];
             }
             D[(size_t)v * J + j] = (float)(best / o->resolution);
         }
@@ -483,6 +563,10 @@ done:
     free(dist);
     free(D);
     free(seeds);
+    free(near_off);
+    free(near_id);
+    free(near_d);
+    hk_solid_graph_free(&sgr);
     for (int k = 0; k < 3; k++) {
         free(q[k].d);
         free(q[k].v);
