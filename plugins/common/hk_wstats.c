@@ -10,6 +10,13 @@ double hk_wstats_now(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+double hk_wstats_cpu_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
 int hk_wstats_compute(const hk_weights *w, hk_wstats *out)
 {
     uint32_t V = w->vertex_count;

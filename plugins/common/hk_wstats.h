@@ -24,7 +24,9 @@ int hk_wstats_compute(const hk_weights *w, hk_wstats *out);
 int hk_wstats_report(hk_ctx *ctx, const hk_host *host, const hk_weights *w,
                      uint32_t fallback_vertices, double solve_s);
 
-/* A monotonic clock in seconds, for solve_s. */
+/* A monotonic clock in seconds, for solve_s; and the process's CPU time in seconds (on a shared
+ * machine the CPU time of a stage says more about its speed than the wall time). */
 double hk_wstats_now(void);
+double hk_wstats_cpu_now(void);
 
 #endif

@@ -85,9 +85,11 @@ static hk_status hk_heat_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
                       host->opt_double(ctx, "cone_deg")};
     hk_heat_stats hs;
     char err[512] = "";
+    double cpu0 = hk_wstats_cpu_now();
     int rc = hk_heat_weights(m->positions, m->vertex_count, m->triangles, m->triangle_count,
                              &bones, &o, W, &hs, err, sizeof err);
     hk_bones_free(&bones);
+    double cpu_s = hk_wstats_cpu_now() - cpu0;
     if (rc) {
         free(W);
         if (rc == -2)
@@ -107,6 +109,7 @@ static hk_status hk_heat_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
                   hs.volume_fallback);
     host->metric(ctx, "fallback_volume_vertices", hs.volume_fallback, "vertices");
     host->metric(ctx, "rays", hs.rays, "rays");
+    host->metric(ctx, "cpu_s", cpu_s, "s");
     host->metric(ctx, "visibility_s", hs.visibility_s, "s");
     host->metric(ctx, "factor_s", hs.factor_s, "s");
     host->metric(ctx, "rhs_solve_s", hs.solve_s, "s");
@@ -147,9 +150,11 @@ static hk_status hk_geo_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
                      host->opt_double(ctx, "drop")};
     hk_geo_stats gs;
     char err[512] = "";
+    double cpu0 = hk_wstats_cpu_now();
     int rc = hk_geodesic_weights(m->positions, m->vertex_count, m->triangles,
                                  m->triangle_count, &bones, &o, W, &gs, err, sizeof err);
     hk_bones_free(&bones);
+    double cpu_s = hk_wstats_cpu_now() - cpu0;
     if (rc) {
         free(W);
         if (rc == -2)
@@ -169,6 +174,7 @@ static hk_status hk_geo_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     host->metric(ctx, "grid_y", gs.grid[1], "voxels");
     host->metric(ctx, "grid_z", gs.grid[2], "voxels");
     host->metric(ctx, "solid_voxels", (double)gs.solid_voxels, "voxels");
+    host->metric(ctx, "cpu_s", cpu_s, "s");
     host->metric(ctx, "voxelise_s", gs.voxelise_s, "s");
     host->metric(ctx, "dijkstra_s", gs.dijkstra_s, "s");
     if (hk_wstats_report(ctx, host, body->weights, gs.fallback, gs.total_s))
