@@ -354,8 +354,13 @@ int hk_geodesic_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t
     double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
     for (uint32_t v = 0; v < V; v++)
         for (int k = 0; k < 3; k++) {
-            lo[k] = fmin(lo[k], P[3 * (size_t)v + k]);
-            hi[k] = fmax(hi[k], P[3 * (size_t)v + k]);
+            double x = P[3 * (size_t)v + k];
+            if (!isfinite(x)) {
+                hk_errf(err, n, "vertex %u has a non-finite coordinate", v);
+                return -1;
+            }
+            lo[k] = fmin(lo[k], x);
+            hi[k] = fmax(hi[k], x);
         }
     double ext = fmax(hi[0] - lo[0], fmax(hi[1] - lo[1], hi[2] - lo[2]));
     if (!(ext > 0) || !isfinite(ext)) {

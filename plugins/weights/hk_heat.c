@@ -45,8 +45,13 @@ int hk_heat_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
     double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
     for (uint32_t v = 0; v < V; v++)
         for (int k = 0; k < 3; k++) {
-            lo[k] = fmin(lo[k], P[3 * (size_t)v + k]);
-            hi[k] = fmax(hi[k], P[3 * (size_t)v + k]);
+            double x = P[3 * (size_t)v + k];
+            if (!isfinite(x)) {
+                hk_errf(err, n, "vertex %u has a non-finite coordinate", v);
+                return -1;
+            }
+            lo[k] = fmin(lo[k], x);
+            hi[k] = fmax(hi[k], x);
         }
     double diag = hk_v3_dist(lo, hi);
     if (!(diag > 0) || !isfinite(diag)) {

@@ -449,6 +449,45 @@ static void test_heat_scale_invariant(void **state)
     free(f);
 }
 
+/* Bad input: a clear message, no weights. */
+static void test_bad_input(void **state)
+{
+    (void)state;
+    tmesh m = {0};
+    tm_cylinder(&m);
+    hk_bones b;
+    cyl_bones(&m, &b);
+    float *W = malloc((size_t)m.V * 2 * sizeof *W);
+    char err[256] = "";
+    m.P[3 * 7 + 1] = NAN;
+    hk_heat_stats hs;
+    assert_int_equal(hk_heat_weights(m.P, m.V, m.tri, m.T, &b, &heat_defaults, W, &hs, err,
+                                     sizeof err),
+                     -1);
+    assert_string_equal(err, "vertex 7 has a non-finite coordinate");
+    hk_geo_stats gs;
+    err[0] = 0;
+    assert_int_equal(hk_geodesic_weights(m.P, m.V, m.tri, m.T, &b, &geo_defaults, W, &gs, err,
+                                         sizeof err),
+                     -1);
+    assert_string_equal(err, "vertex 7 has a non-finite coordinate");
+    m.P[3 * 7 + 1] = 0;
+    m.tri[5] = m.V;
+    err[0] = 0;
+    assert_int_equal(hk_heat_weights(m.P, m.V, m.tri, m.T, &b, &heat_defaults, W, &hs, err,
+                                     sizeof err),
+                     -1);
+    assert_string_equal(err, "triangle 1 has a vertex index >= 1314");
+    hk_joint j[2] = {{"a", 1, 0, {0, 0, 0}}, {"b", 0, 0, {0, 1, 0}}};
+    hk_skeleton sk = {sizeof sk, 2, 1, 0, j};
+    hk_bones b2;
+    assert_int_equal(hk_bones_build(&sk, NULL, m.P, m.V, 0.9, &b2, err, sizeof err), -1);
+    assert_string_equal(err, "joint 0 'a': parent 1 is not an earlier joint");
+    free(W);
+    hk_bones_free(&b);
+    tm_free(&m);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -459,6 +498,7 @@ int main(void)
         cmocka_unit_test(test_geodesic_island),
         cmocka_unit_test(test_geodesic_inner_surface),
         cmocka_unit_test(test_heat_scale_invariant),
+        cmocka_unit_test(test_bad_input),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
