@@ -240,10 +240,31 @@ static int hk_solid_graph_build(const hk_vox *g, const uint8_t *solid, hk_solid_
     sg->sid = malloc(g->count * sizeof *sg->sid);
     if (!sg->sid)
         return -2;
+    /* numbered by 8x8x8 blocks: a search front then finds the neighbour lists it reads close
+     * together in memory (in plain grid order each step of it was a cache miss) */
     uint32_t S = 0;
-    for (size_t i = 0; i < g->count; i++)
-        sg->sid[i] = solid[i] ? S++ : UINT32_MAX;
+    for (size_t i = 0; i < g->count; i++) {
+        sg->sid[i] = UINT32_MAX;
+        S += solid[i];
+    }
     sg->count = S;
+    uint32_t *order = malloc(((size_t)S + 1) * sizeof *order);
+    if (!order)
+        return -2;
+    const uint32_t bs = 8;
+    uint32_t k = 0;
+    for (uint32_t bz = 0; bz < g->n[2]; bz += bs)
+        for (uint32_t by = 0; by < g->n[1]; by += bs)
+            for (uint32_t bx = 0; bx < g->n[0]; bx += bs)
+                for (uint32_t z = bz; z < bz + bs && z < g->n[2]; z++)
+                    for (uint32_t y = by; y < by + bs && y < g->n[1]; y++)
+                        for (uint32_t x = bx; x < bx + bs && x < g->n[0]; x++) {
+                            size_t i = hk_vox_id(g, x, y, z);
+                            if (solid[i]) {
+                                order[k] = (uint32_t)i;
+                                sg->sid[i] = k++;
+                            }
+                        }
     long off[26];
     uint32_t cls[26];
     int no = 0;
@@ -260,18 +281,20 @@ static int hk_solid_graph_build(const hk_vox *g, const uint8_t *solid, hk_solid_
     sg->nb_off = malloc(((size_t)S + 1) * sizeof *sg->nb_off);
     size_t cap = (size_t)S * 14 + 64, n = 0;
     sg->nb = malloc(cap * sizeof *sg->nb);
-    if (!sg->nb_off || !sg->nb)
+    if (!sg->nb_off || !sg->nb) {
+        free(order);
         return -2;
-    uint32_t k = 0;
-    for (size_t i = 0; i < g->count; i++) {
-        if (sg->sid[i] == UINT32_MAX)
-            continue;
-        sg->nb_off[k++] = (uint32_t)n;
+    }
+    for (k = 0; k < S; k++) {
+        size_t i = order[k];
+        sg->nb_off[k] = (uint32_t)n;
         if (n + 26 > cap) {
             cap *= 2;
             uint32_t *x = realloc(sg->nb, cap * sizeof *x);
-            if (!x)
+            if (!x) {
+                free(order);
                 return -2;
+            }
             sg->nb = x;
         }
         for (int d = 0; d < 26; d++) { /* the grid's outer layer is never solid */
@@ -280,6 +303,7 @@ static int hk_solid_graph_build(const hk_vox *g, const uint8_t *solid, hk_solid_
                 sg->nb[n++] = u << 2 | cls[d];
         }
     }
+    free(order);
     sg->nb_off[S] = (uint32_t)n;
     return 0;
 }
