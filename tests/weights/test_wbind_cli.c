@@ -123,6 +123,11 @@ static void test_shared_bodies(void **state)
                       metric(js, "weights.geodesic.solve_s"));
         assert_true(metric(js, "weights.heat.unweighted_vertices") == 0);
         assert_true(metric(js, "weights.geodesic.unweighted_vertices") == 0);
+        /* one closed surface: every vertex that sees no bone has neighbours that do */
+        assert_true(metric(js, "weights.heat.fallback_volume_vertices") == 0);
+        assert_true(metric(js, "weights.heat.fallback_vertices") < 0.4 * 53514);
+        if (metric(js, "weights.heat.fallback_vertices") > 0)
+            HK_ASSERT_CONTAINS(r.err, "vertices see no bone");
         assert_true(metric(js, "weights.geodesic.influences_max") <= 4);
         /* clean.ply is one closed surface around the skeleton */
         assert_true(metric(js, "weights.geodesic.fallback_vertices") == 0);

@@ -374,7 +374,7 @@ static void body_make(body_fix *f)
 }
 
 /* The body scaled by s (mesh, joints and landmarks). */
-static float *body_heat(body_fix *f, double s, uint32_t *J, hk_heat_stats *st)
+static float *body_weights(body_fix *f, double s, uint32_t *J, hk_heat_stats *st, int geodesic)
 {
     const hk_synth_body *b = &f->b.synth;
     size_t n3 = 3 * (size_t)b->vertex_count;
@@ -400,8 +400,13 @@ static float *body_heat(body_fix *f, double s, uint32_t *J, hk_heat_stats *st)
                      0);
     *J = bones.joint_count;
     float *W = malloc((size_t)b->vertex_count * *J * sizeof *W);
-    int rc = hk_heat_weights(P, b->vertex_count, b->triangles, b->triangle_count, &bones,
-                             &heat_defaults, W, st, err, sizeof err);
+    hk_geo_stats gs;
+    int rc = geodesic ? hk_geodesic_weights(P, b->vertex_count, b->triangles, b->triangle_count,
+                                            &bones, &geo_defaults, W, &gs, err, sizeof err)
+                      : hk_heat_weights(P, b->vertex_count, b->triangles, b->triangle_count,
+                                        &bones, &heat_defaults, W, st, err, sizeof err);
+    if (geodesic)
+        st->fallback = gs.fallback;
     if (rc)
         print_error("%s\n", err);
     assert_int_equal(rc, 0);
@@ -410,16 +415,15 @@ static float *body_heat(body_fix *f, double s, uint32_t *J, hk_heat_stats *st)
     return W;
 }
 
-static void test_heat_scale_invariant(void **state)
+static void scale_invariant(int geodesic)
 {
-    (void)state;
     body_fix *f = calloc(1, sizeof *f);
     body_make(f);
     uint32_t J, J2, J3;
     hk_heat_stats s1, s2, s3;
-    float *w1 = body_heat(f, 1, &J, &s1);
-    float *w2 = body_heat(f, 1000, &J2, &s2);
-    float *w3 = body_heat(f, 10, &J3, &s3);
+    float *w1 = body_weights(f, 1, &J, &s1, geodesic);
+    float *w2 = body_weights(f, 1000, &J2, &s2, geodesic);
+    float *w3 = body_weights(f, 10, &J3, &s3, geodesic);
     assert_int_equal(J, J2);
     assert_int_equal(J, J3);
     uint32_t V = f->b.synth.vertex_count;
@@ -428,10 +432,10 @@ static void test_heat_scale_invariant(void **state)
         e2 = fmax(e2, fabs(w1[i] - w2[i]));
         e3 = fmax(e3, fabs(w1[i] - w3[i]));
     }
-    /* the vertex's joints: each has some weight, the largest is never a far one */
-    print_message("synthetic body (%u vertices, %u joints): m vs mm %.2e, m vs x10 %.2e; "
+    print_message("%s, synthetic body (%u vertices, %u joints): m vs mm %.2e, m vs x10 %.2e; "
                   "fallback %u %u %u\n",
-                  V, J, e2, e3, s1.fallback, s2.fallback, s3.fallback);
+                  geodesic ? "geodesic" : "heat", V, J, e2, e3, s1.fallback, s2.fallback,
+                  s3.fallback);
     assert_true(e2 <= 1e-6);
     assert_true(e3 <= 1e-6);
     assert_int_equal(s1.fallback, s2.fallback);
@@ -447,6 +451,18 @@ static void test_heat_scale_invariant(void **state)
     free(w3);
     tb_free(&f->b);
     free(f);
+}
+
+static void test_heat_scale_invariant(void **state)
+{
+    (void)state;
+    scale_invariant(0);
+}
+
+static void test_geodesic_scale_invariant(void **state)
+{
+    (void)state;
+    scale_invariant(1);
 }
 
 /* Bad input: a clear message, no weights. */
@@ -498,6 +514,7 @@ int main(void)
         cmocka_unit_test(test_geodesic_island),
         cmocka_unit_test(test_geodesic_inner_surface),
         cmocka_unit_test(test_heat_scale_invariant),
+        cmocka_unit_test(test_geodesic_scale_invariant),
         cmocka_unit_test(test_bad_input),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
