@@ -339,6 +339,14 @@ static int hk_vox_dijkstra(const hk_solid_graph *sg, const uint32_t *seeds, uint
             break;
         float d = q[best].d[q[best].head];
         uint32_t v = q[best].v[q[best].head++];
+#if defined(__GNUC__)
+        /* the lists of the entries popped soon: their loads were most of the time */
+        if (q[best].head + 16 < q[best].tail) {
+            __builtin_prefetch(&sg->nb_off[q[best].v[q[best].head + 16]]);
+            __builtin_prefetch(&dist[q[best].v[q[best].head + 16]]);
+            __builtin_prefetch(&sg->nb[sg->nb_off[q[best].v[q[best].head + 8]]]);
+        }
+#endif
         if (d > dist[v])
             continue; /* a stale entry */
         for (uint32_t e = sg->nb_off[v]; e < sg->nb_off[v + 1]; e++) {
