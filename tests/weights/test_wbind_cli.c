@@ -138,6 +138,40 @@ static void test_shared_bodies(void **state)
     hk_tmpdir_remove(dir);
 }
 
+/* pipelines/heat.yaml on every shared scan: simplified and hole-filled scans have the slivers
+ * that once made the capped cotangent matrix indefinite. */
+static void test_heat_yaml_shared_scans(void **state)
+{
+    (void)state;
+    const char *data = hk_shared_data_dir();
+    assert_non_null(data);
+    char *dir = hk_tmpdir("wbind_scans");
+    char pipe[1024];
+    snprintf(pipe, sizeof pipe, "%s/pipelines/heat.yaml", HK_TEST_SOURCE_DIR);
+    for (size_t b = 0; b < sizeof bodies / sizeof bodies[0]; b++) {
+        char mi[1100], li[1100], odir[1024], rep[1100];
+        snprintf(mi, sizeof mi, "mesh=%s/bodies/%s/scan.ply", data, bodies[b]);
+        snprintf(li, sizeof li, "landmarks=%s/bodies/%s/scan.lnd", data, bodies[b]);
+        snprintf(odir, sizeof odir, "%s/%s", dir, bodies[b]);
+        snprintf(rep, sizeof rep, "%s/%s.json", dir, bodies[b]);
+        hk_cmd_result r = hk_run_hostv("run", pipe, "-i", mi, "-i", li, "-o", odir, "--report",
+                                       rep, NULL);
+        HK_ASSERT_EXIT(r, 0);
+        char *js = hk_read_file(rep, NULL);
+        assert_non_null(js);
+        print_message("%-22s heat.yaml: %g vertices, %g see no bone, %g through space\n",
+                      bodies[b], metric(js, "weights.heat.vertices"),
+                      metric(js, "weights.heat.fallback_vertices"),
+                      metric(js, "weights.heat.fallback_volume_vertices"));
+        assert_true(metric(js, "weights.heat.unweighted_vertices") == 0);
+        /* holefill closes the scan into one surface */
+        assert_true(metric(js, "weights.heat.fallback_volume_vertices") == 0);
+        free(js);
+        hk_cmd_free(&r);
+    }
+    hk_tmpdir_remove(dir);
+}
+
 int main(void)
 {
     if (!hk_shared_data_dir()) {
@@ -148,6 +182,7 @@ int main(void)
         cmocka_unit_test(test_heat_pipeline_synth),
         cmocka_unit_test(test_options_checked),
         cmocka_unit_test(test_shared_bodies),
+        cmocka_unit_test(test_heat_yaml_shared_scans),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
