@@ -465,6 +465,56 @@ static void test_geodesic_scale_invariant(void **state)
     scale_invariant(1);
 }
 
+/* Two closed cylinders side by side, 5 cm apart, each with its own chain of joints: through
+ * space the other cylinder's bone is often nearer than 1 m away, but no path through the
+ * inside joins them, so geodesic binding gives each vertex only its own cylinder's joints. */
+static void test_geodesic_respects_gaps(void **state)
+{
+    (void)state;
+    tmesh m = {0}, c2 = {0};
+    tm_cylinder(&m);
+    tm_cylinder(&c2);
+    uint32_t half = m.V;
+    for (uint32_t v = 0; v < c2.V; v++)
+        tm_vert(&m, c2.P[3 * (size_t)v] + 2 * CYL_R + 0.05, c2.P[3 * (size_t)v + 1],
+                c2.P[3 * (size_t)v + 2]);
+    for (uint32_t t = 0; t < c2.T; t++)
+        tm_tri(&m, half + c2.tri[3 * (size_t)t], half + c2.tri[3 * (size_t)t + 1],
+               half + c2.tri[3 * (size_t)t + 2]);
+    tm_free(&c2);
+    double bx = 2 * CYL_R + 0.05;
+    hk_joint j[4] = {{"a0", -1, 0, {0, 0.2, 0}},
+                     {"a1", 0, 0, {0, 1.0, 0}},
+                     {"b0", -1, 0, {bx, 0.2, 0}},
+                     {"b1", 2, 0, {bx, 1.0, 0}}};
+    hk_skeleton sk = {sizeof sk, 4, 1, 0, j};
+    hk_bones b;
+    char err[256] = "";
+    assert_int_equal(hk_bones_build(&sk, NULL, m.P, m.V, 0.8, &b, err, sizeof err), 0);
+    assert_int_equal(b.count, 4);
+    float *W = malloc((size_t)m.V * 4 * sizeof *W);
+    hk_geo_stats st;
+    int rc = hk_geodesic_weights(m.P, m.V, m.tri, m.T, &b, &geo_defaults, W, &st, err,
+                                 sizeof err);
+    if (rc)
+        print_error("%s\n", err);
+    assert_int_equal(rc, 0);
+    assert_int_equal(st.fallback, 0);
+    for (uint32_t v = 0; v < m.V; v++) {
+        const float *w = W + 4 * (size_t)v;
+        if (v < half) {
+            assert_true(w[2] == 0 && w[3] == 0);
+            assert_true(fabs(w[0] + w[1] - 1) < 1e-6);
+        } else {
+            assert_true(w[0] == 0 && w[1] == 0);
+            assert_true(fabs(w[2] + w[3] - 1) < 1e-6);
+        }
+    }
+    free(W);
+    hk_bones_free(&b);
+    tm_free(&m);
+}
+
 /* Bad input: a clear message, no weights. */
 static void test_bad_input(void **state)
 {
@@ -515,6 +565,7 @@ int main(void)
         cmocka_unit_test(test_geodesic_inner_surface),
         cmocka_unit_test(test_heat_scale_invariant),
         cmocka_unit_test(test_geodesic_scale_invariant),
+        cmocka_unit_test(test_geodesic_respects_gaps),
         cmocka_unit_test(test_bad_input),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
