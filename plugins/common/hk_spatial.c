@@ -516,8 +516,9 @@ static double hk_seg_tri_t(const double a[3], const double d[3], const double *c
     hk_v3_sub(e2, c + 6, c);
     hk_v3_cross(p, d, e2);
     double det = hk_v3_dot(e1, p);
-    double scale = hk_v3_len(e1) * hk_v3_len(e2) * hk_v3_len(d);
-    if (!(fabs(det) > 1e-14 * scale))
+    /* |det| > 1e-14 |e1| |e2| |d|, squared (no square roots in the inner loop) */
+    double scale2 = hk_v3_dot(e1, e1) * hk_v3_dot(e2, e2) * hk_v3_dot(d, d);
+    if (!(det * det > 1e-28 * scale2))
         return -1; /* parallel or degenerate: a grazing segment is not blocked */
     double inv = 1.0 / det;
     hk_v3_sub(s, a, c);
