@@ -10,15 +10,16 @@
  * weights from its neighbours along the surface, as in the paper; a whole component in which no
  * vertex sees a bone (a loose island, a closed inner surface) would make the system singular,
  * so its vertices take their heat from the nearest bone through space instead. Both are
- * counted. Every component then has some H > 0, so the * system is positive definite on every component, open or closed. */
+ * counted. Every component then has some H > 0, and the edge weights are kept positive (see
+ * below), so the system is positive definite on open meshes and any number of components. */
 #include "hk_wbind.h"
 
 #include "hk_errbuf.h"
 #include "hk_geom.h"
-#include "hk_wstats.h"
 #include "hk_mesh_topo.h"
 #include "hk_sparse.h"
 #include "hk_spatial.h"
+#include "hk_wstats.h"
 
 #include <math.h>
 #include <stdlib.h>
