@@ -7,10 +7,10 @@
  *  2. for each joint, Dijkstra runs through the solid voxels (26 neighbours, steps 1, sqrt 2,
  *     sqrt 3 voxels) from the voxels of its bones; with only three step lengths three FIFO queues
  *     replace the heap (each is filled in order of distance), so a run is linear in the voxels;
- *  3. a vertex's distance is the least over the solid voxels of its 3x3x3 neighbourhood of their
- *     distance plus the way from their centre to the vertex, relative to the longest side of the bounding box, and its
- *     weights are (1 / ((1 - alpha) d + alpha d^2))^2, the largest max_influences kept and
- *     normalised. A vertex no bone reaches through the voxels (a loose island) takes the
+ *  3. a vertex's distance is the least over the solid voxels of its 3x3x3 neighbourhood of
+ *     their distance plus the way from their centre to the vertex, relative to the longest side
+ *     of the bounding box, and its weights are (1 / ((1 - alpha) d + alpha d^2))^2, the largest
+ *     max_influences kept and normalised. A vertex no bone reaches through the voxels (a loose island) takes the
  *     straight-line distance to the bones instead and is counted. */
 #include "hk_wbind.h"
 
