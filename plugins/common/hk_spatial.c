@@ -533,8 +533,8 @@ static double hk_seg_tri_t(const double a[3], const double d[3], const double *c
     return t >= 0 && t <= 1 ? t : -1;
 }
 
-/* The parameter interval [t0, t1] of a + t d inside the box, clipped to [0, 1]; 0 if empty. */
-static int hk_seg_box(const hk_sp_node *n, const double a[3], const double inv[3])
+/* Whether a + t d, t in [0, 1], meets the box; *t_in receives where it enters. */
+static int hk_seg_box(const hk_sp_node *n, const double a[3], const double inv[3], double *t_in)
 {
     double t0 = 0, t1 = 1;
     for (int k = 0; k < 3; k++) {
@@ -553,6 +553,7 @@ static int hk_seg_box(const hk_sp_node *n, const double a[3], const double inv[3
         if (t0 > t1)
             return 0;
     }
+    *t_in = t0;
     return 1;
 }
 
@@ -568,11 +569,12 @@ int hk_tri_index_segment_hit(const hk_tri_index *ix, const double a[3], const do
     const hk_sp_tree *t = &ix->tree;
     uint32_t stack[HK_SP_STACK];
     int sp = 0;
+    double t_root;
+    if (!hk_seg_box(&t->nodes[0], a, inv, &t_root))
+        return 0;
     stack[sp++] = 0;
     while (sp > 0) {
         const hk_sp_node *n = &t->nodes[stack[--sp]];
-        if (!hk_seg_box(n, a, inv))
-            continue;
         if (n->left == HK_SPATIAL_NONE) {
             for (uint32_t i = n->begin; i < n->end; i++) {
                 double th = hk_seg_tri_t(a, d, ix->corners + 9 * (size_t)i);
@@ -586,8 +588,19 @@ int hk_tri_index_segment_hit(const hk_tri_index *ix, const double a[3], const do
             }
             continue;
         }
-        stack[sp++] = n->right;
-        stack[sp++] = n->left;
+        /* children the segment meets, the one it enters first on top: a blocked segment is
+         * usually blocked near its start */
+        double tl, tr;
+        int hl = hk_seg_box(&t->nodes[n->left], a, inv, &tl);
+        int hr = hk_seg_box(&t->nodes[n->right], a, inv, &tr);
+        if (hl && hr) {
+            stack[sp++] = tl <= tr ? n->right : n->left;
+            stack[sp++] = tl <= tr ? n->left : n->right;
+        } else if (hl) {
+            stack[sp++] = n->left;
+        } else if (hr) {
+            stack[sp++] = n->right;
+        }
     }
     return 0;
 }
