@@ -1,7 +1,10 @@
 /* Running a plan: the hk_host services, host-owned objects, checks after each stage, atomic
  * outputs and the run report. */
+#include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
+#include <math.h>
+#include <pthread.h>
 #include <signal.h>
 #include <stdalign.h>
 #include <stdlib.h>
@@ -14,6 +17,25 @@
 #include "hk_core.h"
 
 static volatile sig_atomic_t cancel_flag;
+static volatile sig_atomic_t timed_out_flag;
+/* Written before and after each stage, read by the crash handler and the watchdog. */
+static char running_stage[HK_NAME_MAX];
+
+const char *hk_running_stage(void)
+{
+    return running_stage;
+}
+
+static void set_running_stage(const char *label)
+{
+    running_stage[0] = '\0';
+    if (label) {
+        size_t n = strlen(label);
+        n = n < sizeof running_stage - 1 ? n : sizeof running_stage - 1;
+        memcpy(running_stage, label, n);
+        running_stage[n] = '\0';
+    }
+}
 
 void hk_request_cancel(void)
 {
@@ -27,7 +49,7 @@ int hk_cancel_requested(void)
 
 /* ---- host-owned objects ------------------------------------------------------------------ */
 
-enum { OBJ_MESH, OBJ_LANDMARKS, OBJ_SKELETON, OBJ_SEGMENTATION, OBJ_WEIGHTS, OBJ_MOTION };
+enum { OBJ_MESH, OBJ_LANDMARKS, OBJ_SKELETON, OBJ_SEGMENTATION, OBJ_WEIGHTS, OBJ_MOTION, OBJ_POSES };
 
 typedef struct hk_obj {
     struct hk_obj *next;
@@ -46,6 +68,7 @@ typedef struct hk_output {
 } hk_output;
 
 typedef struct hk_runstate {
+    const hk_plan *plan;
     hk_obj *objects;
     size_t object_bytes;
     hk_kv *meta;
@@ -53,6 +76,7 @@ typedef struct hk_runstate {
     hk_output *outputs;
     size_t output_count, output_cap;
     unsigned tmp_serial;
+    pthread_mutex_t lock; /* outputs, against the timeout watchdog */
 } hk_runstate;
 
 struct hk_ctx {
@@ -230,6 +254,27 @@ static hk_motion *h_motion_new(hk_ctx *ctx, uint32_t nj, uint32_t nc, uint32_t n
     return m;
 }
 
+static hk_poses *h_poses_new(hk_ctx *ctx, uint32_t np, uint32_t nj, uint32_t nv)
+{
+    hk_poses tmp = {0};
+    void **arrs[3] = {(void **)&tmp.poses, (void **)&tmp.joint_transforms,
+                      (void **)&tmp.positions};
+    size_t sizes[3] = {sizeof(hk_pose) * np, sizeof(double) * 16 * (size_t)np * nj,
+                       sizeof(double) * 3 * (size_t)np * nv};
+    size_t caps[3] = {np, 16 * (size_t)np * nj, 3 * (size_t)np * nv};
+    hk_poses *p = obj_new(ctx, OBJ_POSES, sizeof tmp, sizes, arrs, 3, caps);
+    if (!p)
+        return NULL;
+    tmp.struct_size = sizeof tmp;
+    tmp.pose_count = np;
+    tmp.joint_count = nj;
+    tmp.vertex_count = nv;
+    *p = tmp;
+    for (uint32_t i = 0; i < np; i++)
+        p->poses[i].joint = -1;
+    return p;
+}
+
 /* Is `p` a live host object of the right type whose arrays are still its own? */
 static char *check_owned(const hk_runstate *rs, const void *p, int type, const char *what)
 {
@@ -286,6 +331,15 @@ static char *check_owned(const hk_runstate *rs, const void *p, int type, const c
             return hk_sprintf("%s: counts exceed the allocation", what);
         break;
     }
+    case OBJ_POSES: {
+        const hk_poses *q = p;
+        if (q->poses != o->arr[0] || q->joint_transforms != o->arr[1] ||
+            q->positions != o->arr[2] || q->pose_count > o->cap[0] ||
+            16 * (size_t)q->pose_count * q->joint_count > o->cap[1] ||
+            3 * (size_t)q->pose_count * q->vertex_count > o->cap[2])
+            return hk_sprintf("%s: counts exceed the allocation, or an array was changed", what);
+        break;
+    }
     default:
         break;
     }
@@ -311,19 +365,21 @@ static char *check_body_ownership(const hk_runstate *rs, const hk_body *b)
         bad = check_owned(rs, b->weights, OBJ_WEIGHTS, "weights");
     if (!bad && b->motion)
         bad = check_owned(rs, b->motion, OBJ_MOTION, "motion");
+    if (!bad && b->poses)
+        bad = check_owned(rs, b->poses, OBJ_POSES, "poses");
     return bad;
 }
 
 /* Releases every object the body no longer references. */
 static void collect(hk_runstate *rs, const hk_body *b)
 {
-    const void *live[7] = {b->mesh,         b->reference, b->landmarks, b->skeleton,
-                           b->segmentation, b->weights,   b->motion};
+    const void *live[8] = {b->mesh,         b->reference, b->landmarks, b->skeleton,
+                           b->segmentation, b->weights,   b->motion,    b->poses};
     hk_obj **pp = &rs->objects;
     while (*pp) {
         hk_obj *o = *pp;
         int used = 0;
-        for (int i = 0; i < 7; i++)
+        for (int i = 0; i < 8; i++)
             used |= live[i] == (const void *)o->payload;
         if (used) {
             pp = &o->next;
@@ -481,13 +537,18 @@ static const char *h_output_path(hk_ctx *ctx, const char *final_path)
     /* Hidden, in the same folder so rename() is atomic, and unique per process. */
     char *tmp = hk_sprintf("%s/.%s.hk-tmp-%ld-%u", dir, base, (long)getpid(), rs->tmp_serial++);
     free(dir);
+    pthread_mutex_lock(&rs->lock);
     hk_grow(&rs->outputs, &rs->output_cap, rs->output_count, sizeof *rs->outputs);
-    hk_output *o = &rs->outputs[rs->output_count++];
+    hk_output *o = &rs->outputs[rs->output_count];
     o->final_path = hk_strdup(final_path);
     o->tmp_path = tmp;
     o->stage = ctx->stage_index;
+    rs->output_count++;
+    pthread_mutex_unlock(&rs->lock);
     return tmp;
 }
+
+static const void *h_get_extension(hk_ctx *ctx, const char *id);
 
 static const hk_host host_services = {
     sizeof(hk_host),
@@ -512,6 +573,8 @@ static const hk_host host_services = {
     h_meta_set,
     h_metric,
     h_output_path,
+    h_poses_new,
+    h_get_extension,
 };
 
 /* ---- running -------------------------------------------------------------------------------- */
@@ -523,19 +586,6 @@ static double cpu_seconds(void)
         return 0;
     return (double)ru.ru_utime.tv_sec + 1e-6 * (double)ru.ru_utime.tv_usec +
            (double)ru.ru_stime.tv_sec + 1e-6 * (double)ru.ru_stime.tv_usec;
-}
-
-static const char *status_name(hk_status s)
-{
-    switch (s) {
-    case HK_OK: return "ok";
-    case HK_ERR_INPUT: return "bad input";
-    case HK_ERR_FAILED: return "failed";
-    case HK_ERR_CANCELLED: return "cancelled";
-    case HK_ERR_NOMEM: return "out of memory";
-    case HK_ERR_INTERNAL: return "internal error";
-    default: return "unknown status";
-    }
 }
 
 static void discard_outputs(hk_runstate *rs)
@@ -590,11 +640,14 @@ static void free_runstate(hk_runstate *rs)
 }
 
 /* When a stage replaced the mesh or skeleton, data tied to the old one no longer fits. */
-static void drop_stale(hk_body *b, const hk_body *before, const hk_plan_stage *ps)
+/* nv/nj: the mesh's vertex and the skeleton's joint count before the stage, which may have
+ * lowered them in place. */
+static void drop_stale(hk_body *b, const hk_body *before, uint32_t nv, uint32_t nj,
+                       const hk_plan_stage *ps)
 {
-    int mesh_changed = b->mesh != before->mesh ||
-                       (b->mesh && before->mesh && b->mesh->vertex_count != before->mesh->vertex_count);
-    int skel_changed = b->skeleton != before->skeleton;
+    int mesh_changed = b->mesh != before->mesh || (b->mesh && b->mesh->vertex_count != nv);
+    int skel_changed = b->skeleton != before->skeleton ||
+                       (b->skeleton && b->skeleton->joint_count != nj);
     if (mesh_changed && b->segmentation && b->segmentation == before->segmentation) {
         hk_diag(HK_LOG_DEBUG, "%s: the mesh changed, dropping the old segmentation",
                 ps->src->label);
@@ -605,35 +658,405 @@ static void drop_stale(hk_body *b, const hk_body *before, const hk_plan_stage *p
                 ps->src->label);
         b->weights = NULL;
     }
+    /* Unposed poses (vertex_count 0) depend only on the skeleton. */
+    if ((skel_changed || (mesh_changed && b->poses && b->poses->vertex_count)) && b->poses &&
+        b->poses == before->poses) {
+        hk_diag(HK_LOG_DEBUG, "%s: the mesh or skeleton changed, dropping the old poses",
+                ps->src->label);
+        b->poses = NULL;
+    }
+}
+
+/* ---- extensions ------------------------------------------------------------------------------ */
+
+/* hanimkit.mesh_reader/1: runs the reader stage for the file's extension inside the calling
+ * stage, on a scratch body and metadata, and hands the mesh over to the caller's run. */
+static hk_mesh *h_read_mesh(hk_ctx *ctx, const char *path)
+{
+    if (!path || !*path) {
+        h_error(ctx, "read_mesh: an empty path");
+        return NULL;
+    }
+    const hk_registry *reg = ctx->rs->plan ? ctx->rs->plan->reg : NULL;
+    const hk_stage_ref *reader = reg ? hk_registry_find_reader(reg, path, HK_SLOT_MESH) : NULL;
+    if (!reader) {
+        h_error(ctx, "%s: no reader stage that provides a mesh handles this file's extension "
+                     "(`hanimkit plugins` lists the readers)",
+                path);
+        return NULL;
+    }
+    struct stat sb;
+    errno = 0;
+    if (stat(path, &sb) != 0 || !S_ISREG(sb.st_mode)) {
+        h_error(ctx, "cannot read '%s': %s", path, errno ? strerror(errno) : "not a regular file");
+        return NULL;
+    }
+    const hk_stage *rd = reader->stage;
+    hk_plan_option *opts = hk_xcalloc(rd->option_count + 1, sizeof *opts);
+    char *label = hk_sprintf("%s/%s", ctx->ps->src->label, rd->id);
+    hk_mesh *mesh = NULL;
+    int ready = 1;
+    for (uint32_t i = 0; i < rd->option_count && ready; i++) {
+        const hk_option_spec *sp = &rd->options[i];
+        int is_path = !strcmp(sp->name, "path");
+        opts[i].spec = sp;
+        opts[i].is_set = is_path;
+        opts[i].value = hk_strdup(is_path ? path : sp->default_value ? sp->default_value : "");
+        char *bad = NULL;
+        if (!is_path && !sp->default_value)
+            bad = hk_sprintf("its option '%s' has no default", sp->name);
+        else
+            bad = hk_option_check(sp, opts[i].value, &opts[i].i, &opts[i].d);
+        if (bad) {
+            h_error(ctx, "cannot read '%s' with %s: %s", path, rd->id, bad);
+            free(bad);
+            ready = 0;
+        }
+    }
+    if (ready) {
+        hk_pl_stage src = {0};
+        src.id = (char *)rd->id;
+        src.label = label;
+        hk_plan_stage ps = {0};
+        ps.src = &src;
+        ps.ref = reader;
+        ps.active = 1;
+        ps.options = opts;
+        hk_runstate sub = {0};
+        sub.plan = ctx->rs->plan;
+        hk_stage_result sr = {0};
+        hk_ctx rc = {0};
+        rc.rs = &sub;
+        rc.ps = &ps;
+        rc.stage_index = ctx->stage_index;
+        rc.result = &sr;
+        hk_body scratch = {0};
+        scratch.struct_size = sizeof scratch;
+        hk_status st = rd->run(&rc, &host_services, &scratch);
+        char *bad = NULL;
+        if (rc.bug)
+            bad = hk_sprintf("the reader misused the host API: %s", rc.bug);
+        else if (st != HK_OK)
+            bad = hk_sprintf("%s (%s)", rc.error ? rc.error : "the reader gave no reason",
+                             hk_status_string(st));
+        else if (!scratch.mesh)
+            bad = hk_sprintf("the reader returned success but no mesh");
+        else if (!(bad = check_owned(&sub, scratch.mesh, OBJ_MESH, "mesh"))) {
+            hk_body only = {0};
+            only.struct_size = sizeof only;
+            only.mesh = scratch.mesh;
+            bad = hk_body_check(&only);
+        }
+        if (bad) {
+            h_error(ctx, "cannot read '%s' with %s: %s", path, rd->id, bad);
+            free(bad);
+        } else {
+            /* Move the mesh's object into the caller's run; the rest of the scratch run goes. */
+            for (hk_obj **pp = &sub.objects; *pp; pp = &(*pp)->next)
+                if ((void *)(*pp)->payload == (void *)scratch.mesh) {
+                    hk_obj *o = *pp;
+                    *pp = o->next;
+                    sub.object_bytes -= o->bytes;
+                    o->next = ctx->rs->objects;
+                    ctx->rs->objects = o;
+                    ctx->rs->object_bytes += o->bytes;
+                    mesh = scratch.mesh;
+                    break;
+                }
+        }
+        for (size_t k = 0; k < sr.metric_count; k++) {
+            free(sr.metrics[k].name);
+            free(sr.metrics[k].unit);
+        }
+        free(sr.metrics);
+        free(rc.error);
+        free(rc.bug);
+        discard_outputs(&sub);
+        free_runstate(&sub);
+    }
+    for (uint32_t i = 0; i < rd->option_count; i++)
+        free(opts[i].value);
+    free(opts);
+    free(label);
+    return mesh;
+}
+
+static const hk_ext_mesh_reader mesh_reader_ext = {sizeof(hk_ext_mesh_reader), 0, h_read_mesh};
+
+static const void *h_get_extension(hk_ctx *ctx, const char *id)
+{
+    (void)ctx;
+    if (id && !strcmp(id, HK_EXT_MESH_READER))
+        return &mesh_reader_ext;
+    return NULL;
+}
+
+/* ---- leftovers and the timeout ------------------------------------------------------------ */
+
+/* The process id in a temporary's name (NAME.hk-tmp-PID or NAME.hk-tmp-PID-N), or -1. */
+static long tmp_owner(const char *name)
+{
+    const char *p = strstr(name, ".hk-tmp-");
+    if (!p)
+        return -1;
+    p += strlen(".hk-tmp-");
+    char *end;
+    long pid = strtol(p, &end, 10);
+    if (end == p || pid <= 0 || *p == '-' || *p == '+')
+        return -1;
+    if (*end == '-') {
+        const char *q = end + 1;
+        if (!*q)
+            return -1;
+        while (*q >= '0' && *q <= '9')
+            q++;
+        end = (char *)q;
+    }
+    return *end ? -1 : pid;
+}
+
+size_t hk_remove_dead_temporaries(const char *dir)
+{
+    DIR *d = opendir(dir);
+    if (!d)
+        return 0;
+    size_t n = 0;
+    struct dirent *e;
+    while ((e = readdir(d))) {
+        long pid = tmp_owner(e->d_name);
+        /* kill(pid, 0) fails with ESRCH only when no such process exists (EPERM: it lives) */
+        if (pid <= 0 || pid == (long)getpid() || kill((pid_t)pid, 0) == 0 || errno != ESRCH)
+            continue;
+        char *p = hk_path_join(dir, e->d_name);
+        if (unlink(p) == 0) {
+            hk_diag(HK_LOG_INFO, "removed '%s', left by process %ld, which is gone", p, pid);
+            n++;
+        }
+        free(p);
+    }
+    closedir(d);
+    return n;
+}
+
+typedef struct watchdog {
+    pthread_mutex_t mu;
+    pthread_cond_t cv;
+    int done;
+    double timeout_s;
+    hk_runstate *rs;
+    pthread_t thread;
+} watchdog;
+
+static int wait_until(watchdog *w, double seconds)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_REALTIME, &ts);
+    double whole = floor(seconds);
+    ts.tv_sec += (time_t)whole;
+    ts.tv_nsec += (long)((seconds - whole) * 1e9);
+    if (ts.tv_nsec >= 1000000000L) {
+        ts.tv_sec++;
+        ts.tv_nsec -= 1000000000L;
+    }
+    pthread_mutex_lock(&w->mu);
+    while (!w->done && pthread_cond_timedwait(&w->cv, &w->mu, &ts) == 0)
+        ;
+    int done = w->done;
+    pthread_mutex_unlock(&w->mu);
+    return done;
+}
+
+/* A thread, not an alarm handler: ending a deaf stage means walking the outputs list and
+ * printing, which a signal handler may not do. */
+static void *watchdog_main(void *arg)
+{
+    watchdog *w = arg;
+    if (wait_until(w, w->timeout_s))
+        return NULL;
+    timed_out_flag = 1;
+    hk_request_cancel();
+    if (wait_until(w, HK_TIMEOUT_GRACE_S))
+        return NULL;
+    /* the stage ignores cancellation: end the process, leaving nothing behind */
+    pthread_mutex_lock(&w->rs->lock);
+    for (size_t i = 0; i < w->rs->output_count; i++)
+        unlink(w->rs->outputs[i].tmp_path);
+    fprintf(stderr, "hanimkit: error: stage '%s' timed out after %g s and did not stop within "
+                    "%g s of being cancelled; ended\n",
+            running_stage, w->timeout_s, HK_TIMEOUT_GRACE_S);
+    fflush(stderr);
+    _exit(1);
+}
+
+/* The folder an output goes to must be one the run can write, and that is known before the
+ * first stage: a folder that is a file, or not writable, would otherwise surface only when
+ * the outputs are committed, after all the work. Missing folders are created at commit time,
+ * so for them the nearest existing ancestor is checked; a probe file shows writability
+ * (access() says yes to root on a folder a mount makes read-only to it). */
+static char *check_output_folder(const char *dir)
+{
+    char *d = hk_strdup(dir);
+    struct stat st;
+    for (;;) {
+        if (stat(d, &st) == 0)
+            break;
+        char *up = hk_dirname(d);
+        int top = !strcmp(up, d);
+        free(d);
+        d = up;
+        if (top)
+            break;
+    }
+    char *err = NULL;
+    if (stat(d, &st) != 0) {
+        err = hk_sprintf("the output folder '%s' cannot be created: no part of it exists", dir);
+    } else if (!S_ISDIR(st.st_mode)) {
+        err = !strcmp(d, dir) ? hk_sprintf("the output folder '%s' is a file, not a folder", dir)
+                              : hk_sprintf("the output folder '%s' cannot be created: '%s' is a "
+                                           "file, not a folder", dir, d);
+    } else {
+        char *probe = hk_sprintf("%s/.hanimkit-probe-%ld", d, (long)getpid());
+        int fd = open(probe, O_WRONLY | O_CREAT | O_EXCL, 0600);
+        if (fd < 0)
+            err = !strcmp(d, dir)
+                      ? hk_sprintf("the output folder '%s' is not writable: %s", dir,
+                                   strerror(errno))
+                      : hk_sprintf("the output folder '%s' cannot be created: '%s' is not "
+                                   "writable: %s", dir, d, strerror(errno));
+        else {
+            close(fd);
+            unlink(probe);
+        }
+        free(probe);
+    }
+    free(d);
+    return err;
+}
+
+static char *check_output_folders(const hk_plan *plan)
+{
+    char *checked = NULL;
+    for (size_t i = 0; i < plan->stage_count; i++) {
+        const hk_plan_stage *ps = &plan->stages[i];
+        const hk_stage *sd = ps->ref->stage;
+        if (!ps->active)
+            continue;
+        for (uint32_t k = 0; k < sd->option_count; k++) {
+            if (sd->options[k].type != HK_OPT_OUTPUT || !ps->options[k].value ||
+                !*ps->options[k].value)
+                continue;
+            char *dir = hk_dirname(ps->options[k].value);
+            char *err = NULL;
+            if (!checked || strcmp(checked, dir)) {
+                err = check_output_folder(dir);
+                if (!err)
+                    hk_remove_dead_temporaries(dir);
+            }
+            free(checked);
+            checked = dir;
+            if (err) {
+                free(checked);
+                return err;
+            }
+        }
+    }
+    free(checked);
+    return NULL;
+}
+
+/* A mesh with fewer than 4 vertices or 4 triangles encloses nothing and no later stage can
+ * use it: a reader, cleaner or simplifier that ends there failed, whatever it returned. */
+#define HK_MIN_MESH_ELEMENTS 4u
+
+/* Triangles of non-zero area, counted up to limit (the scan stops there). */
+static uint32_t count_proper_triangles(const hk_mesh *m, uint32_t limit)
+{
+    uint32_t n = 0;
+    for (uint32_t t = 0; t < m->triangle_count && n < limit; t++) {
+        const double *a = m->positions + 3 * (size_t)m->triangles[3 * (size_t)t];
+        const double *b = m->positions + 3 * (size_t)m->triangles[3 * (size_t)t + 1];
+        const double *c = m->positions + 3 * (size_t)m->triangles[3 * (size_t)t + 2];
+        double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+        double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+        double x = u[1] * v[2] - u[2] * v[1], y = u[2] * v[0] - u[0] * v[2],
+               z = u[0] * v[1] - u[1] * v[0];
+        n += x != 0 || y != 0 || z != 0;
+    }
+    return n;
+}
+
+static char *check_not_empty(const hk_body *b)
+{
+    const hk_mesh *m[2] = {b->mesh, b->reference};
+    const char *what[2] = {"mesh", "reference mesh"};
+    for (int k = 0; k < 2; k++) {
+        if (!m[k])
+            continue;
+        if (m[k]->vertex_count < HK_MIN_MESH_ELEMENTS ||
+            m[k]->triangle_count < HK_MIN_MESH_ELEMENTS)
+            return hk_sprintf("left an empty %s (%u vertices, %u triangles; at least %u of each "
+                              "expected)",
+                              what[k], m[k]->vertex_count, m[k]->triangle_count,
+                              HK_MIN_MESH_ELEMENTS);
+        uint32_t proper = count_proper_triangles(m[k], HK_MIN_MESH_ELEMENTS);
+        if (proper < HK_MIN_MESH_ELEMENTS)
+            return hk_sprintf("left a %s with no surface: %u of its %u triangles have a "
+                              "non-zero area (at least %u expected)",
+                              what[k], proper, m[k]->triangle_count, HK_MIN_MESH_ELEMENTS);
+    }
+    return NULL;
 }
 
 int hk_run_plan(const hk_plan *plan, const hk_run_options *opts, hk_run_result *res)
 {
     memset(res, 0, sizeof *res);
     hk_runstate rs = {0};
+    rs.plan = plan;
     hk_body body = {0};
     body.struct_size = sizeof body;
     double t0 = hk_now();
     res->stages = hk_xcalloc(plan->stage_count + 1, sizeof *res->stages);
     res->stage_count = plan->stage_count;
     int ok = 1;
+    pthread_mutex_init(&rs.lock, NULL);
+    timed_out_flag = 0;
+    watchdog wd = {.done = 0, .rs = &rs};
+    int wd_running = 0;
+    if (opts && opts->timeout_s > 0) {
+        pthread_mutex_init(&wd.mu, NULL);
+        pthread_cond_init(&wd.cv, NULL);
+        wd.timeout_s = opts->timeout_s;
+        wd_running = pthread_create(&wd.thread, NULL, watchdog_main, &wd) == 0;
+    }
+    for (size_t i = 0; i < plan->stage_count; i++) {
+        res->stages[i].label = hk_strdup(plan->stages[i].src->label);
+        res->stages[i].id = hk_strdup(plan->stages[i].src->id);
+    }
+    res->error = check_output_folders(plan);
+    if (res->error)
+        ok = 0;
     for (size_t i = 0; i < plan->stage_count && ok; i++) {
         const hk_plan_stage *ps = &plan->stages[i];
         hk_stage_result *sr = &res->stages[i];
-        sr->label = hk_strdup(ps->src->label);
-        sr->id = hk_strdup(ps->src->id);
         if (!ps->active)
             continue;
         if (hk_cancel_requested()) {
-            res->error = hk_sprintf("cancelled before stage '%s'", ps->src->label);
+            res->error = timed_out_flag
+                             ? hk_sprintf("timed out after %g s, before stage '%s'",
+                                          opts->timeout_s, ps->src->label)
+                             : hk_sprintf("cancelled before stage '%s'", ps->src->label);
             ok = 0;
             break;
         }
         hk_diag(HK_LOG_DEBUG, "running stage '%s' (%s)", ps->src->label, ps->src->id);
         hk_ctx ctx = {&rs, ps, i, sr, NULL, NULL, 0};
         hk_body before = body;
+        uint32_t nv_before = body.mesh ? body.mesh->vertex_count : 0;
+        uint32_t nj_before = body.skeleton ? body.skeleton->joint_count : 0;
         double w0 = hk_now(), c0 = cpu_seconds();
+        set_running_stage(ps->src->label);
         hk_status st = ps->ref->stage->run(&ctx, &host_services, &body);
+        set_running_stage(NULL);
         sr->wall_s = hk_now() - w0;
         sr->cpu_s = cpu_seconds() - c0;
         sr->peak_rss_kb = hk_peak_rss_kb();
@@ -643,16 +1066,21 @@ int hk_run_plan(const hk_plan *plan, const hk_run_options *opts, hk_run_result *
             res->error = hk_sprintf("stage '%s' misused the host API: %s", ps->src->label,
                                     ctx.bug);
             ok = 0;
-        } else if (st != HK_OK) {
-            if (st == HK_ERR_CANCELLED || hk_cancel_requested())
+        } else if (st != HK_OK || hk_cancel_requested()) {
+            /* a signal during a stage that did not poll still stops the run: a stage may have
+             * finished on half of its work, and nothing may be committed after a signal */
+            if (timed_out_flag)
+                res->error = hk_sprintf("stage '%s' timed out after %g s", ps->src->label,
+                                        opts->timeout_s);
+            else if (st == HK_ERR_CANCELLED || hk_cancel_requested())
                 res->error = hk_sprintf("stage '%s' was cancelled", ps->src->label);
             else
                 res->error = hk_sprintf("stage '%s' failed (%s): %s", ps->src->label,
-                                        status_name(st),
+                                        hk_status_string(st),
                                         ctx.error ? ctx.error : "the stage gave no reason");
             ok = 0;
         } else {
-            drop_stale(&body, &before, ps);
+            drop_stale(&body, &before, nv_before, nj_before, ps);
             char *bad = check_body_ownership(&rs, &body);
             if (!bad)
                 bad = hk_body_check(&body);
@@ -661,14 +1089,19 @@ int hk_run_plan(const hk_plan *plan, const hk_run_options *opts, hk_run_result *
                 free(bad);
                 ok = 0;
             }
+            if (ok && (bad = check_not_empty(&body))) {
+                res->error = hk_sprintf("stage '%s' %s", ps->src->label, bad);
+                free(bad);
+                ok = 0;
+            }
             uint32_t missing = 0;
-            const uint32_t slots[7] = {HK_SLOT_MESH,         HK_SLOT_REFERENCE, HK_SLOT_LANDMARKS,
+            const uint32_t slots[8] = {HK_SLOT_MESH,         HK_SLOT_REFERENCE, HK_SLOT_LANDMARKS,
                                        HK_SLOT_SKELETON,     HK_SLOT_SEGMENTATION,
-                                       HK_SLOT_WEIGHTS,      HK_SLOT_MOTION};
-            const void *now[7] = {body.mesh,         body.reference, body.landmarks,
+                                       HK_SLOT_WEIGHTS,      HK_SLOT_MOTION,    HK_SLOT_POSES};
+            const void *now[8] = {body.mesh,         body.reference, body.landmarks,
                                   body.skeleton,     body.segmentation, body.weights,
-                                  body.motion};
-            for (int k = 0; k < 7; k++)
+                                  body.motion,       body.poses};
+            for (int k = 0; k < 8; k++)
                 if ((ps->ref->stage->provides & slots[k]) && !now[k])
                     missing |= slots[k];
             if (ok && missing) {
@@ -700,8 +1133,23 @@ int hk_run_plan(const hk_plan *plan, const hk_run_options *opts, hk_run_result *
         if (!ok)
             hk_diag(HK_LOG_DEBUG, "stage '%s' stopped the run", ps->src->label);
     }
+    if (wd_running) {
+        pthread_mutex_lock(&wd.mu);
+        wd.done = 1;
+        pthread_cond_signal(&wd.cv);
+        pthread_mutex_unlock(&wd.mu);
+        pthread_join(wd.thread, NULL);
+    }
+    if (opts && opts->timeout_s > 0) {
+        pthread_mutex_destroy(&wd.mu);
+        pthread_cond_destroy(&wd.cv);
+    }
     if (ok && opts && opts->inspect)
         opts->inspect(&body, rs.meta, rs.meta_count, opts->user);
+    if (ok && hk_cancel_requested()) {
+        res->error = hk_sprintf("cancelled before the outputs were committed");
+        ok = 0;
+    }
     if (ok)
         ok = commit_outputs(&rs, res) == 0;
     else
@@ -710,6 +1158,7 @@ int hk_run_plan(const hk_plan *plan, const hk_run_options *opts, hk_run_result *
     res->wall_s = hk_now() - t0;
     res->peak_rss_kb = hk_peak_rss_kb();
     free_runstate(&rs);
+    pthread_mutex_destroy(&rs.lock);
     return ok ? 0 : 1;
 }
 
@@ -779,7 +1228,7 @@ char *hk_run_report_json(const hk_plan *plan, const hk_run_result *res)
         hk_json_key(&j, "status");
         hk_json_string(&j, !ps->active ? "skipped" : !s->ran ? "not run"
                                                              : s->status == HK_OK ? "ok"
-                                                                                  : status_name(s->status));
+                                                                                  : hk_status_string(s->status));
         hk_json_key(&j, "options");
         hk_json_begin_object(&j);
         if (ps->ref)

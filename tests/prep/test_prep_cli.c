@@ -86,7 +86,7 @@ static void test_metres(void **state)
 {
     (void)state;
     if (!hk_shared_data_dir())
-        skip();
+        HK_SKIP_NO_SHARED();
     run_body("avg_male", "m");
 }
 
@@ -94,7 +94,7 @@ static void test_millimetres(void **state)
 {
     (void)state;
     if (!hk_shared_data_dir())
-        skip();
+        HK_SKIP_NO_SHARED();
     run_body("armsdown_female_ascii", "mm");
 }
 
@@ -102,7 +102,7 @@ static void test_orient_needs_landmarks(void **state)
 {
     (void)state;
     if (!hk_shared_data_dir())
-        skip();
+        HK_SKIP_NO_SHARED();
     char mesh[1024], arg[1100];
     td_body_path(mesh, sizeof mesh, "avg_female", "scan.ply");
     snprintf(arg, sizeof arg, "mesh=%s", mesh);
@@ -115,10 +115,135 @@ static void test_orient_needs_landmarks(void **state)
                                          "  - id: orient.landmarks\n"),
                      0);
     hk_cmd_result r = hk_run_hostv("run", yaml, "-i", arg, NULL);
-    assert_int_not_equal(r.exit_code, 0);
-    HK_ASSERT_CONTAINS(r.err, "orient.landmarks");
+    HK_ASSERT_EXIT(r, 1);
+    char want[2048];
+    snprintf(want, sizeof want, "hanimkit: error: %s:9:9: stage 'orient.landmarks' needs "
+             "landmarks, but no earlier stage provides it\n", yaml);
+    assert_string_equal(r.err, want);
     hk_cmd_free(&r);
     free(yaml);
+    hk_tmpdir_remove(dir);
+}
+
+/* The mesh turned upside down (180 degrees about x) under upright landmarks: the landmarks then
+ * lie far from the surface, which is an error unless max_landmark_distance_mm=0 accepts it. */
+static void test_mesh_landmark_mismatch(void **state)
+{
+    (void)state;
+    if (!hk_shared_data_dir())
+        HK_SKIP_NO_SHARED();
+    char mesh[1024], lnd[1024];
+    td_body_path(mesh, sizeof mesh, "avg_female", "clean.ply");
+    td_body_path(lnd, sizeof lnd, "avg_female", "scan.lnd");
+    hk_prep_mesh m;
+    assert_int_equal(td_load_ply(mesh, &m), 0);
+    char *dir = hk_tmpdir("prep_cli_flip");
+    char *yaml = hk_path(dir, "p.yaml"), *out = hk_path(dir, "out"), *flip = hk_path(dir, "f.ply");
+    FILE *f = fopen(flip, "wb");
+    assert_non_null(f);
+    fprintf(f, "ply\nformat binary_little_endian 1.0\nelement vertex %u\nproperty double x\n"
+               "property double y\nproperty double z\nelement face %u\n"
+               "property list uchar uint vertex_indices\nend_header\n",
+            m.vertex_count, m.triangle_count);
+    for (uint32_t v = 0; v < m.vertex_count; v++) {
+        double p[3] = {m.positions[3 * v], -m.positions[3 * v + 1], -m.positions[3 * v + 2]};
+        fwrite(p, sizeof p, 1, f);
+    }
+    for (uint32_t t = 0; t < m.triangle_count; t++) {
+        unsigned char n = 3;
+        fwrite(&n, 1, 1, f);
+        fwrite(m.triangles + 3 * t, sizeof(uint32_t), 3, f);
+    }
+    assert_int_equal(fclose(f), 0);
+    hk_prep_mesh_free(&m);
+    assert_int_equal(hk_write_file(yaml, pipeline), 0);
+    char im[1100], il[1100];
+    snprintf(im, sizeof im, "mesh=%s", flip);
+    snprintf(il, sizeof il, "landmarks=%s", lnd);
+    hk_cmd_result r = hk_run_hostv("run", yaml, "-i", im, "-i", il, "-o", out, NULL);
+    HK_ASSERT_EXIT(r, 1);
+    HK_ASSERT_CONTAINS(r.err, "hanimkit: error: stage 'orient.landmarks' failed (bad input): "
+                              "orient.landmarks: the landmarks lie ");
+    HK_ASSERT_CONTAINS(r.err, " mm (median) from the mesh, more than max_landmark_distance_mm = "
+                              "10: mesh and landmarks disagree");
+    char *body = hk_path(out, "body.ply");
+    assert_false(hk_file_exists(body));
+    hk_cmd_free(&r);
+    /* the same run, the check turned off: it goes through */
+    r = hk_run_hostv("run", yaml, "-i", im, "-i", il, "-o", out, "--set",
+                     "orient.landmarks.max_landmark_distance_mm=0", NULL);
+    HK_ASSERT_EXIT(r, 0);
+    assert_true(hk_file_exists(body));
+    hk_cmd_free(&r);
+    free(body);
+    free(yaml);
+    free(out);
+    free(flip);
+    hk_tmpdir_remove(dir);
+}
+
+/* An ASCII PLY of a small octahedron-like fan: 6 vertices, 8 triangles, spread by size. */
+static void write_octa(const char *path, double size)
+{
+    char text[2048];
+    double a = size;
+    snprintf(text, sizeof text,
+             "ply\nformat ascii 1.0\nelement vertex 6\nproperty double x\nproperty double y\n"
+             "property double z\nelement face 8\nproperty list uchar int vertex_indices\n"
+             "end_header\n%g 0 0\n%g 0 0\n0 %g 0\n0 %g 0\n0 0 %g\n0 0 %g\n"
+             "3 0 2 4\n3 2 1 4\n3 1 3 4\n3 3 0 4\n3 2 0 5\n3 1 2 5\n3 3 1 5\n3 0 3 5\n",
+             a, -a, a, -a, a, -a);
+    assert_int_equal(hk_write_file(path, text), 0);
+}
+
+/* A stage that leaves nothing fails, naming itself, and the earlier output stays. */
+static void test_empty_after_stage(void **state)
+{
+    (void)state;
+    char *dir = hk_tmpdir("prep_cli_empty");
+    char *yaml = hk_path(dir, "c.yaml"), *ply = hk_path(dir, "o.ply");
+    char *out = hk_path(dir, "out"), *res = hk_path(out, "cleaned.ply");
+    write_octa(ply, 1.0);
+    assert_int_equal(hk_write_file(yaml, "hanimkit: 1\nname: c\ndescription: clean\n"
+                                         "inputs:\n  mesh: {required: true, help: m}\n"
+                                         "outputs:\n  mesh: cleaned.ply\n"
+                                         "stages:\n  - id: read.ply\n"
+                                         "    options: {path: \"${input.mesh}\"}\n"
+                                         "  - id: clean.mesh\n  - id: write.ply\n"
+                                         "    options: {path: \"${output.mesh}\"}\n"),
+                     0);
+    char arg[1100];
+    snprintf(arg, sizeof arg, "mesh=%s", ply);
+    hk_cmd_result r = hk_run_hostv("run", yaml, "-i", arg, "-o", out, NULL);
+    HK_ASSERT_EXIT(r, 0);
+    hk_cmd_free(&r);
+    size_t n0 = 0;
+    char *good = hk_read_file(res, &n0);
+    assert_non_null(good);
+    /* a merge tolerance of the whole bounding box merges every vertex into one */
+    r = hk_run_hostv("run", yaml, "-i", arg, "-o", out, "--set", "clean.mesh.merge_tolerance=1",
+                     NULL);
+    HK_ASSERT_EXIT(r, 1);
+    HK_ASSERT_CONTAINS(r.err, "hanimkit: error: stage 'clean.mesh' left an empty mesh (0 "
+                              "vertices, 0 triangles; at least 4 of each expected)\n");
+    hk_cmd_free(&r);
+    size_t n1 = 0;
+    char *after = hk_read_file(res, &n1);
+    assert_non_null(after);
+    assert_true(n0 == n1 && memcmp(good, after, n0) == 0);
+    free(good);
+    free(after);
+    /* every triangle of zero area: the reader's mesh has no surface */
+    write_octa(ply, 0.0);
+    r = hk_run_hostv("run", yaml, "-i", arg, "-o", out, NULL);
+    HK_ASSERT_EXIT(r, 1);
+    HK_ASSERT_CONTAINS(r.err, "hanimkit: error: stage 'read.ply' left a mesh with no surface: 0 "
+                              "of its 8 triangles have a non-zero area (at least 4 expected)\n");
+    hk_cmd_free(&r);
+    free(yaml);
+    free(ply);
+    free(res);
+    free(out);
     hk_tmpdir_remove(dir);
 }
 
@@ -128,6 +253,8 @@ int main(void)
         cmocka_unit_test(test_metres),
         cmocka_unit_test(test_millimetres),
         cmocka_unit_test(test_orient_needs_landmarks),
+        cmocka_unit_test(test_empty_after_stage),
+        cmocka_unit_test(test_mesh_landmark_mismatch),
     };
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    return hk_test_result(cmocka_run_group_tests(tests, NULL, NULL));
 }
