@@ -427,9 +427,14 @@ int hk_geodesic_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t
     int rc = -2;
     if (!solid || !ins || !val || !D)
         goto done;
-    for (int a = 0; a < 3; a++)
+    for (int a = 0; a < 3; a++) {
+        if (hk_cancel_now(o->cancel)) {
+            rc = HK_CORE_CANCELLED;
+            goto done;
+        }
         if (hk_vox_parity(&g, P, T, TC, a, ins, val))
             goto done;
+    }
     for (size_t i = 0; i < g.count; i++)
         solid[i] = val[i] > 0 && 2 * ins[i] > val[i];
     free(ins);
@@ -508,6 +513,10 @@ int hk_geodesic_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t
     for (size_t i = 0; i < (size_t)V * J; i++)
         D[i] = INFINITY;
     for (uint32_t j = 0; j < J; j++) {
+        if (hk_cancel_now(o->cancel)) { /* a joint's search is a few tens of ms */
+            rc = HK_CORE_CANCELLED;
+            goto done;
+        }
         uint32_t ns = 0;
         for (uint32_t b = 0; b < B; b++) {
             const hk_bone *bn = &bones->items[b];

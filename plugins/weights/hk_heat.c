@@ -119,6 +119,10 @@ int hk_heat_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
     double tv = hk_wstats_now();
     const double cos_cone = cos(o->cone_deg * HK_HEAT_PI / 180.0);
     for (uint32_t v = 0; v < V; v++) {
+        if ((v & 4095) == 0 && hk_cancel_now(o->cancel)) {
+            rc = HK_CORE_CANCELLED;
+            goto done;
+        }
         const double *p = P + 3 * (size_t)v;
         double nv[3];
         hk_v3_copy(nv, nrm + 3 * (size_t)v);
@@ -227,6 +231,10 @@ int hk_heat_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
     for (uint32_t v = 0; v < V; v++)
         if (hk_sparse_add(A, v, v, cdiag[v] + mh[v]))
             goto done;
+    if (hk_cancel_now(o->cancel)) {
+        rc = HK_CORE_CANCELLED;
+        goto done;
+    }
     double t1 = hk_wstats_now();
     char ferr[256] = "";
     F = hk_sparse_factorize_ex(A, HK_SPARSE_SIMPLICIAL, ferr, sizeof ferr);
@@ -246,6 +254,10 @@ int hk_heat_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
                 memcpy(rhs + (size_t)nj * V, rhs + (size_t)j * V, (size_t)V * sizeof *rhs);
             nj++;
         }
+    if (hk_cancel_now(o->cancel)) {
+        rc = HK_CORE_CANCELLED;
+        goto done;
+    }
     t1 = hk_wstats_now();
     if (hk_sparse_solve(F, rhs, rhs, nj))
         goto done;

@@ -7,6 +7,8 @@
 
 #include <hanimkit/hanimkit.h>
 
+#include "hk_cancel.h"
+
 #include <stddef.h>
 #include <stdint.h>
 
@@ -42,6 +44,7 @@ typedef struct hk_heat_opts {
     double drop;     /* weights under this are dropped, the rest renormalised */
     double tie;      /* bones within (1 + tie) of the nearest visible one share its heat */
     double cone_deg; /* the bone point must lie within this angle of the inward normal */
+    const hk_cancel *cancel; /* polled in the main loops; NULL never cancels */
 } hk_heat_opts;
 
 typedef struct hk_heat_stats {
@@ -54,7 +57,7 @@ typedef struct hk_heat_stats {
 } hk_heat_stats;
 
 /* W: V * bones->joint_count floats. Returns 0; -1 with err when the factorisation fails or the
- * input is unusable; -2 on no memory. */
+ * input is unusable; -2 on no memory; HK_CORE_CANCELLED when o->cancel said so. */
 int hk_heat_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
                     const hk_bones *bones, const hk_heat_opts *o, float *W, hk_heat_stats *st,
                     char *err, size_t n);
@@ -65,6 +68,7 @@ typedef struct hk_geo_opts {
     double alpha;            /* falloff: w = (1 / ((1 - alpha) d + alpha d^2))^2 */
     uint32_t max_influences; /* joints kept per vertex (largest) */
     double drop;
+    const hk_cancel *cancel; /* polled in the main loops; NULL never cancels */
 } hk_geo_opts;
 
 typedef struct hk_geo_stats {
@@ -74,6 +78,7 @@ typedef struct hk_geo_stats {
     double voxelise_s, dijkstra_s, total_s;
 } hk_geo_stats;
 
+/* Returns as hk_heat_weights. */
 int hk_geodesic_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
                         const hk_bones *bones, const hk_geo_opts *o, float *W,
                         hk_geo_stats *st, char *err, size_t n);

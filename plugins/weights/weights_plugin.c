@@ -3,6 +3,7 @@
  * finger and toe tips). */
 #include <hanimkit/hanimkit_plugin.h>
 
+#include "hk_cancel_host.h"
 #include "hk_wbind.h"
 #include "hk_wstats.h"
 
@@ -81,8 +82,9 @@ static hk_status hk_heat_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
         hk_bones_free(&bones);
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "weights.heat: out of memory");
     }
+    hk_cancel_host ch;
     hk_heat_opts o = {host->opt_double(ctx, "drop"), host->opt_double(ctx, "tie"),
-                      host->opt_double(ctx, "cone_deg")};
+                      host->opt_double(ctx, "cone_deg"), hk_cancel_from_host(&ch, host, ctx)};
     hk_heat_stats hs;
     char err[512] = "";
     double cpu0 = hk_wstats_cpu_now();
@@ -92,6 +94,8 @@ static hk_status hk_heat_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     double cpu_s = hk_wstats_cpu_now() - cpu0;
     if (rc) {
         free(W);
+        if (rc == HK_CORE_CANCELLED)
+            return HK_ERR_CANCELLED;
         if (rc == -2)
             HK_FAIL(host, ctx, HK_ERR_NOMEM, "weights.heat: out of memory");
         HK_FAIL(host, ctx, HK_ERR_FAILED, "weights.heat: %s", err);
@@ -145,9 +149,10 @@ static hk_status hk_geo_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
         hk_bones_free(&bones);
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "weights.geodesic: out of memory");
     }
+    hk_cancel_host ch;
     hk_geo_opts o = {(uint32_t)host->opt_int(ctx, "resolution"), host->opt_double(ctx, "alpha"),
                      (uint32_t)host->opt_int(ctx, "max_influences"),
-                     host->opt_double(ctx, "drop")};
+                     host->opt_double(ctx, "drop"), hk_cancel_from_host(&ch, host, ctx)};
     hk_geo_stats gs;
     char err[512] = "";
     double cpu0 = hk_wstats_cpu_now();
@@ -157,6 +162,8 @@ static hk_status hk_geo_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     double cpu_s = hk_wstats_cpu_now() - cpu0;
     if (rc) {
         free(W);
+        if (rc == HK_CORE_CANCELLED)
+            return HK_ERR_CANCELLED;
         if (rc == -2)
             HK_FAIL(host, ctx, HK_ERR_NOMEM, "weights.geodesic: out of memory");
         HK_FAIL(host, ctx, HK_ERR_FAILED, "weights.geodesic: %s", err);

@@ -212,8 +212,8 @@ static void check_cylinder(const float *W, double sym_tol, int first, int last,
     assert_true(fabs(W[2 * RV(CYL_RINGS / 2, 0)] - 0.5) < sym_tol);
 }
 
-static const hk_heat_opts heat_defaults = {1e-4, 1e-4, 80};
-static const hk_geo_opts geo_defaults = {256, 0.2, 4, 1e-4};
+static const hk_heat_opts heat_defaults = {1e-4, 1e-4, 80, NULL};
+static const hk_geo_opts geo_defaults = {256, 0.2, 4, 1e-4, NULL};
 
 static void test_heat_cylinder(void **state)
 {
@@ -515,6 +515,43 @@ static void test_geodesic_respects_gaps(void **state)
     tm_free(&m);
 }
 
+static int cancel_after(void *user)
+{
+    int *n = user;
+    return --*n < 0;
+}
+
+/* Both cores stop when the host cancels, whether at once or part of the way through. */
+static void test_cancel(void **state)
+{
+    (void)state;
+    tmesh m = {0};
+    tm_cylinder(&m);
+    hk_bones b;
+    cyl_bones(&m, &b);
+    float *W = malloc((size_t)m.V * 2 * sizeof *W);
+    char err[256] = "";
+    for (int after = 0; after < 3; after++) {
+        int left = after;
+        hk_cancel c = {cancel_after, &left};
+        hk_heat_opts ho = heat_defaults;
+        ho.cancel = &c;
+        hk_heat_stats hs;
+        assert_int_equal(hk_heat_weights(m.P, m.V, m.tri, m.T, &b, &ho, W, &hs, err, sizeof err),
+                         HK_CORE_CANCELLED);
+        left = after;
+        hk_geo_opts go = geo_defaults;
+        go.cancel = &c;
+        hk_geo_stats gs;
+        assert_int_equal(hk_geodesic_weights(m.P, m.V, m.tri, m.T, &b, &go, W, &gs, err,
+                                             sizeof err),
+                         HK_CORE_CANCELLED);
+    }
+    free(W);
+    hk_bones_free(&b);
+    tm_free(&m);
+}
+
 /* Bad input: a clear message, no weights. */
 static void test_bad_input(void **state)
 {
@@ -567,6 +604,7 @@ int main(void)
         cmocka_unit_test(test_geodesic_scale_invariant),
         cmocka_unit_test(test_geodesic_respects_gaps),
         cmocka_unit_test(test_bad_input),
+        cmocka_unit_test(test_cancel),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
