@@ -63,7 +63,7 @@ static void test_options_checked(void **state)
     char pipe[1024];
     snprintf(pipe, sizeof pipe, "%s/pipelines/heat.yaml", HK_TEST_SOURCE_DIR);
     hk_cmd_result r = hk_run_hostv("validate", pipe, "--set", "weights.heat.cone_deg=0", NULL);
-    HK_ASSERT_EXIT(r, 2);
+    HK_ASSERT_EXIT(r, 1);
     HK_ASSERT_CONTAINS(r.err, "option 'cone_deg': 0 is out of range; expected 1 to 180");
     hk_cmd_free(&r);
     r = hk_run_hostv("plugins", NULL);
