@@ -63,22 +63,3 @@ int hkp_weights_from_dense(uint32_t joint_count, uint32_t vertex_count, const do
     *entry_count = (uint32_t)n;
     return 0;
 }
-
-void hkp_weights_influences(const double *W, uint32_t vertex_count, uint32_t joint_count,
-                            double *mean, uint32_t *max, double *share_over_4)
-{
-    uint64_t sum = 0, over = 0;
-    uint32_t mx = 0;
-    for (uint32_t v = 0; v < vertex_count; v++) {
-        uint32_t c = 0;
-        for (uint32_t j = 0; j < joint_count; j++)
-            c += W[(size_t)v * joint_count + j] > 0;
-        sum += c;
-        over += c > 4;
-        if (c > mx)
-            mx = c;
-    }
-    *mean = vertex_count ? (double)sum / vertex_count : 0;
-    *max = mx;
-    *share_over_4 = vertex_count ? (double)over / vertex_count : 0;
-}

@@ -1,6 +1,6 @@
 /* Skin weights as dense per-vertex rows W[v * joint_count + j] and back to the hk_weights
- * joint rows, plus the influence statistics every weighting stage reports. Shared by the
- * weights post-processing stages and metrics.weights_reference. */
+ * joint rows. Shared by the weights post-processing stages and metrics.weights_reference (the
+ * metrics every weighting stage reports are hk_wstats). */
 #ifndef HKP_WEIGHTS_H
 #define HKP_WEIGHTS_H
 
@@ -17,10 +17,5 @@ int hkp_weights_to_dense(uint32_t joint_count, uint32_t vertex_count,
 int hkp_weights_from_dense(uint32_t joint_count, uint32_t vertex_count, const double *W,
                            uint32_t **joint_offset, uint32_t **vertex_index,
                            float **weight, uint32_t *entry_count);
-
-/* Influence statistics of dense rows: mean and max count of W > 0 and the share of vertices
- * with more than 4. */
-void hkp_weights_influences(const double *W, uint32_t vertex_count, uint32_t joint_count,
-                            double *mean, uint32_t *max, double *share_over_4);
 
 #endif

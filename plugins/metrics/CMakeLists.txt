@@ -1,7 +1,8 @@
-# hanimkit-metrics: metrics.distance (mesh against reference: distances, colour, mesh quality)
-# and metrics.weights_reference (skin weights against MakeHuman's artist weights). The cores are
-# static libraries so tests/metrics can call them directly.
-add_library(hk_metrics_core STATIC hk_metrics.c)
+# hanimkit-metrics: metrics.distance (mesh against reference: distances, colour, mesh quality),
+# metrics.deform (deformation quality over posed meshes) and metrics.weights_reference (skin
+# weights against MakeHuman's artist weights). The cores are static libraries so tests/metrics
+# can call them directly.
+add_library(hk_metrics_core STATIC hk_metrics.c hk_deform_metrics.c)
 target_include_directories(hk_metrics_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(hk_metrics_core PUBLIC hk_common hanimkit::sdk m)
 set_target_properties(hk_metrics_core PROPERTIES C_VISIBILITY_PRESET hidden)
@@ -13,5 +14,5 @@ set_target_properties(hk_wref_core PROPERTIES C_VISIBILITY_PRESET hidden)
 
 # metrics.weights_reference reads clean.ply through the host (hanimkit.mesh_reader/1) and the
 # gzip'd JSON files with the io plugin's hk_io_slurp.
-hanimkit_add_plugin(hanimkit-metrics SOURCES metrics_plugin.c
+hanimkit_add_plugin(hanimkit-metrics SOURCES metrics_plugin.c metrics_deform.c
                     LIBRARIES hk_metrics_core hk_wref_core hk_io_core hk_common)

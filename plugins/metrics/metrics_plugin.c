@@ -1,5 +1,5 @@
-/* hanimkit-metrics: metrics.distance (hk_distance_compare) and metrics.weights_reference
- * (hk_wref.h: skin weights against MakeHuman's artist weights). */
+/* hanimkit-metrics: metrics.distance (hk_distance_compare), metrics.deform (metrics_deform.c)
+ * and metrics.weights_reference (hk_wref.h: skin weights against MakeHuman's artist weights). */
 #include "hk_metrics.h"
 #include "hk_cancel_host.h"
 #include "hk_geom.h"
@@ -7,6 +7,7 @@
 #include "hk_wref.h"
 #include "hkp_json.h"
 #include "hkp_weights.h"
+#include "metrics_deform.h"
 
 #include <hanimkit/hanimkit_plugin.h>
 
@@ -313,6 +314,12 @@ static const hk_stage stages[] = {
              "two-sided distance (Hausdorff, mean, RMS in mm) and colour RMS of the mesh against "
              "the reference, plus the mesh's defects and minimum-angle histogram",
              distance_opts, HK_SLOT_MESH | HK_SLOT_REFERENCE, 0, run_distance),
+    HK_STAGE("metrics.deform", "metrics", "1.0.0",
+             "deformation quality over the posed meshes: volume, local volume, candy wrapper, "
+             "self-intersections, inverted faces; weight smoothness and locality",
+             hk_metrics_deform_opts,
+             HK_SLOT_MESH | HK_SLOT_SKELETON | HK_SLOT_WEIGHTS | HK_SLOT_POSES, 0,
+             hk_metrics_deform_run),
     HK_STAGE("metrics.weights_reference", "metrics", "1.0.0",
              "skin weights against MakeHuman's artist weights carried from the body's clean.ply: "
              "L1 difference, dominant-joint agreement, leakage across body parts",

@@ -123,18 +123,11 @@ int hk_weights_limit(double *W, uint32_t vertex_count, uint32_t joint_count,
 
 /* ---- smooth ------------------------------------------------------------------------------ */
 
-/* cot of the angle at o in triangle (o, a, b), clamped to [0, 1e3]: obtuse angles would make
- * the coefficient negative (no longer a convex combination), slivers would dominate. */
+/* hk_tri_cot clamped to [0, 1e3]: obtuse angles would make the coefficient negative (no longer
+ * a convex combination), slivers would dominate. */
 static double cot_clamped(const double *o, const double *a, const double *b)
 {
-    double u[3], w[3], c[3];
-    hk_v3_sub(u, a, o);
-    hk_v3_sub(w, b, o);
-    hk_v3_cross(c, u, w);
-    double s = hk_v3_len(c), d = hk_v3_dot(u, w);
-    if (!(s > 0))
-        return d > 0 ? 1e3 : 0;
-    double x = d / s;
+    double x = hk_tri_cot(o, a, b);
     return x < 0 ? 0 : x > 1e3 ? 1e3 : x;
 }
 

@@ -3,6 +3,7 @@
 #define _POSIX_C_SOURCE 200809L
 #include "hk_cancel_host.h"
 #include "hk_wpost.h"
+#include "hk_wstats.h"
 
 #include <hanimkit/hanimkit_plugin.h>
 
@@ -45,15 +46,12 @@ static hk_status hk_wp_load(hk_ctx *ctx, const hk_host *host, const hk_body *bod
     return HK_OK;
 }
 
-/* Stores dense rows as the body's weights and reports the influence metrics every weighting
- * stage reports. Frees W. */
+/* Stores dense rows as the body's weights and reports the metrics every weighting stage reports
+ * (hk_wstats). Frees W. */
 static hk_status hk_wp_store(hk_ctx *ctx, const hk_host *host, hk_body *body, const char *stage,
                              double *W, double seconds)
 {
     uint32_t nj = body->weights->joint_count, nv = body->weights->vertex_count;
-    double mean, over4;
-    uint32_t mx;
-    hkp_weights_influences(W, nv, nj, &mean, &mx, &over4);
     uint32_t *off, *vi, ne;
     float *wt;
     int rc = hkp_weights_from_dense(nj, nv, W, &off, &vi, &wt, &ne);
@@ -75,12 +73,9 @@ static hk_status hk_wp_store(hk_ctx *ctx, const hk_host *host, hk_body *body, co
     free(wt);
     body->weights = o;
     host->metric(ctx, "entries", ne, "weights");
-    host->metric(ctx, "influences_mean", mean, "joints");
-    host->metric(ctx, "influences_max", mx, "joints");
-    host->metric(ctx, "influences_over4_share", over4, "fraction");
-    host->metric(ctx, "unweighted_vertices", 0, "vertices");
-    host->metric(ctx, "fallback_vertices", 0, "vertices");
-    host->metric(ctx, "solve_s", seconds, "s");
+    /* the metrics every weighting stage reports; neither stage has a fallback */
+    if (hk_wstats_report(ctx, host, o, 0, seconds))
+        HK_FAIL(host, ctx, HK_ERR_NOMEM, "%s: out of memory", stage);
     return HK_OK;
 }
 

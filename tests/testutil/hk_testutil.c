@@ -2,8 +2,8 @@
 
 #include <dirent.h>
 #include <errno.h>
-#include <fcntl.h>
 #include <math.h>
+#include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
 #include <stdarg.h>
@@ -295,16 +295,16 @@ int hk_report_stage_status(const char *report, const char *label, char *status, 
     return 0;
 }
 
-double hk_report_metric(const char *json, const char *name)
+double hk_report_metric(const char *report, const char *name)
 {
     char key[256];
     snprintf(key, sizeof key, "\"%s\"", name);
-    const char *p = strstr(json, key);
+    const char *p = strstr(report, key);
     if (!p)
         return NAN;
     p = strstr(p, "\"value\"");
     if (!p)
         return NAN;
     p = strchr(p, ':');
-    return strtod(p + 1, NULL);
+    return p ? strtod(p + 1, NULL) : NAN;
 }
