@@ -4,7 +4,8 @@ description: >-
   The paper pipeline with bone heat skin weights (weights.heat, Baran & Popovic 2007) in place
   of the paper's linear blend across the segmentation planes: orient, clean, simplify to 50k
   faces, fill the holes and colour the patches, joints from landmark rules, plane segmentation
-  (kept for the export's segments), bone heat weights, X3D and VRML export.
+  (kept for the export's segments), bone heat weights limited to the 4 largest influences per
+  vertex (weights.limit), X3D and VRML export.
 inputs:
   mesh:
     help: "scan mesh (PLY, PLY.GZ); without it, the built-in synthetic body"
@@ -45,6 +46,7 @@ stages:
     if: planes
     options: {planes: "${input.planes}"}
   - id: weights.heat
+  - id: weights.limit         # at most 4 influences per vertex, below 1 % dropped
   - id: export.x3d
     options: {path: "${output.x3d}"}
   - id: export.vrml
