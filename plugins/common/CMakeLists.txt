@@ -1,10 +1,14 @@
 # hk_common: shared algorithms for plugins (not part of the public ABI).
 file(GLOB _common_src CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.c")
+list(REMOVE_ITEM _common_src "${CMAKE_CURRENT_SOURCE_DIR}/hk_sparse.c")
 add_library(hk_common STATIC ${_common_src})
 target_include_directories(hk_common PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(hk_common PUBLIC hanimkit::sdk m)
 set_target_properties(hk_common PROPERTIES C_VISIBILITY_PRESET hidden)
-# Sparse solves (hk_sparse) use SuiteSparse CHOLMOD (Debian: libsuitesparse-dev).
+# Sparse solves (hk_sparse) use SuiteSparse CHOLMOD (Debian: libsuitesparse-dev). A library of
+# their own, so only the plugins that solve link CHOLMOD.
 find_path(HK_CHOLMOD_INCLUDE suitesparse/cholmod.h REQUIRED)
 find_library(HK_CHOLMOD_LIBRARY cholmod REQUIRED)
-target_link_libraries(hk_common PUBLIC ${HK_CHOLMOD_LIBRARY})
+add_library(hk_sparse STATIC hk_sparse.c)
+target_link_libraries(hk_sparse PUBLIC hk_common ${HK_CHOLMOD_LIBRARY})
+set_target_properties(hk_sparse PROPERTIES C_VISIBILITY_PRESET hidden)

@@ -5,7 +5,7 @@
 add_library(hk_holefill_core STATIC hk_hf_util.c hk_liepa.c hk_fair.c hk_volfill.c hk_colour.c
             hk_hf_metrics.c)
 target_include_directories(hk_holefill_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(hk_holefill_core PUBLIC hk_common m)
+target_link_libraries(hk_holefill_core PUBLIC hk_sparse hk_common m)
 set_target_properties(hk_holefill_core PROPERTIES C_VISIBILITY_PRESET hidden)
 
 # metrics.patch_error reads the truth PLY with the io plugin's format core (hk_io_core).
