@@ -220,9 +220,9 @@ static int accuracy(const char *body, const char *truth_name, const Mesh &m, dou
     if (getenv("HF_FTOL")) o.fair_tolerance = atof(getenv("HF_FTOL"));
         if (getenv("HF_CURV")) o.fair_curvature = atoi(getenv("HF_CURV"));
         if (getenv("HF_AREA")) o.fair_areas = (hk_area_mode)atoi(getenv("HF_AREA"));
-        hk_hf_mesh out; hk_liepa_stats st; char err[256];
+        hk_hf_mesh out; hk_liepa_stats st; hkp_diag err = {{0}, NULL, NULL};
         double t0 = now();
-        if (hk_liepa_fill(&hm, &o, &out, nullptr, &st, err, sizeof err)) { std::fprintf(stderr, "%s\n", err); return 1; }
+        if (hk_liepa_fill(&hm, &o, &out, nullptr, &st, &err)) { std::fprintf(stderr, "%s\n", err.err); return 1; }
         double th = now() - t0;
         std::vector<double> hp(out.positions + 3 * (size_t)st.first_new_vertex, out.positions + 3 * (size_t)out.vertex_count);
         Dev dh = deviation(ix, hp, scale);
@@ -231,7 +231,7 @@ static int accuracy(const char *body, const char *truth_name, const Mesh &m, dou
         // the same options with fair_curvature toggled, for the option's column
         o.fair_curvature = !o.fair_curvature;
         hk_liepa_stats st2;
-        if (hk_liepa_fill(&hm, &o, &out, nullptr, &st2, err, sizeof err)) { std::fprintf(stderr, "%s\n", err); return 1; }
+        if (hk_liepa_fill(&hm, &o, &out, nullptr, &st2, &err)) { std::fprintf(stderr, "%s\n", err.err); return 1; }
         std::vector<double> hp2(out.positions + 3 * (size_t)st2.first_new_vertex, out.positions + 3 * (size_t)out.vertex_count);
         Dev dh2 = deviation(ix, hp2, scale);
         hk_hf_mesh_free(&out);
@@ -248,7 +248,7 @@ static int accuracy(const char *body, const char *truth_name, const Mesh &m, dou
             for (int curv = 0; curv <= 1; curv++) {
                 Q = m.P;
                 hk_fair_params fp = {o.fairing, o.weights, o.fair_iterations, 0, curv, o.fair_areas};
-                if (hk_fair_vertices_ex(Q.data(), nv, sub.data(), (uint32_t)(sub.size() / 3), mask.data(), &fp, nullptr, err, sizeof err)) { std::fprintf(stderr, "%s\n", err); return 1; }
+                if (hk_fair_vertices_ex(Q.data(), nv, sub.data(), (uint32_t)(sub.size() / 3), mask.data(), &fp, nullptr, &err)) { std::fprintf(stderr, "%s\n", err.err); return 1; }
                 std::vector<double> qp;
                 for (uint32_t v = 0; v < nv; v++) if (mask[v]) for (int k = 0; k < 3; k++) qp.push_back(Q[3*v+k]);
                 Dev dq = deviation(ix, qp, scale);
@@ -264,7 +264,7 @@ static int accuracy(const char *body, const char *truth_name, const Mesh &m, dou
             for (uint32_t v : cr.newi) fm[v] = 1;
             hk_fair_params fp = {o.fairing, o.weights, o.fair_iterations, 0, 0, o.fair_areas};
             std::vector<double> X = cr.allp;
-            if (hk_fair_vertices_ex(X.data(), xv, cr.allt.data(), (uint32_t)(cr.allt.size() / 3), fm.data(), &fp, nullptr, err, sizeof err)) { std::fprintf(stderr, "%s\n", err); return 1; }
+            if (hk_fair_vertices_ex(X.data(), xv, cr.allt.data(), (uint32_t)(cr.allt.size() / 3), fm.data(), &fp, nullptr, &err)) { std::fprintf(stderr, "%s\n", err.err); return 1; }
             std::vector<double> xp;
             for (uint32_t v : cr.newi) for (int k = 0; k < 3; k++) xp.push_back(X[3*v+k]);
             Dev dx = deviation(ix, xp, scale);
@@ -283,12 +283,12 @@ struct WholeRow { std::string body; uint32_t faces, loops, maxloop; double th, t
 
 static int whole_body(const std::string &dir, const std::string &b, const hk_tri_index *truth, double scale, WholeRow &row) {
     std::string path = dir + "/bodies/" + b + "/scan.ply";
-    hk_ply_read_opts po = {0, 0}; hk_io_mesh im; hk_io_diag dg = {};
+    hk_ply_read_opts po = {0, 0}; hk_io_mesh im; hkp_diag dg = {};
     if (hk_ply_read_file(path.c_str(), &po, &im, &dg)) { std::fprintf(stderr, "%s\n", dg.err); return 1; }
     hk_prep_mesh pin = {im.m.vertex_count, im.m.triangle_count, im.m.positions, nullptr, nullptr, im.m.triangles};
     hk_clean_params cp; hk_clean_params_default(&cp);
-    hk_prep_mesh pm; hk_clean_stats cs; char err[256];
-    if (hk_clean_mesh(&pin, &cp, &pm, &cs, err, sizeof err) != HK_OK) { std::fprintf(stderr, "%s: %s\n", path.c_str(), err); return 1; }
+    hk_prep_mesh pm; hk_clean_stats cs; hkp_diag err = {{0}, NULL, NULL};
+    if (hk_clean_mesh(&pin, &cp, &pm, &cs, &err) != HK_OK) { std::fprintf(stderr, "%s: %s\n", path.c_str(), err.err); return 1; }
     hk_io_mesh_free(&im);
     hk_hf_mesh hm = {pm.vertex_count, pm.triangle_count, pm.positions, nullptr, pm.triangles};
     hk_liepa_opts o; hk_liepa_opts_default(&o); o.island_fraction = 0; // CGAL keeps islands too
@@ -300,7 +300,7 @@ static int whole_body(const std::string &dir, const std::string &b, const hk_tri
     if (getenv("HF_AREA")) o.fair_areas = (hk_area_mode)atoi(getenv("HF_AREA"));
     hk_hf_mesh out; hk_liepa_stats st;
     double t0 = now();
-    if (hk_liepa_fill(&hm, &o, &out, nullptr, &st, err, sizeof err)) { std::fprintf(stderr, "%s\n", err); return 1; }
+    if (hk_liepa_fill(&hm, &o, &out, nullptr, &st, &err)) { std::fprintf(stderr, "%s\n", err.err); return 1; }
     row.th = now() - t0;
     std::fprintf(stderr, "%s whole body: topology %.3f s, triangulation %.3f, refinement %.3f, fairing %.3f (%u solves), restricted %u, fallbacks %u\n",
                  b.c_str(), st.seconds_topology, st.seconds_triangulation, st.seconds_refinement, st.seconds_fairing, st.fair_solves, st.restricted_loops, st.restricted_fallbacks);
@@ -325,7 +325,7 @@ int main(int argc, char **argv) {
     std::vector<WholeRow> rows;
     for (auto &b : bodies) {
         std::string path = std::string(argv[1]) + "/bodies/" + b + "/clean.ply";
-        hk_ply_read_opts po = {0, 0}; hk_io_mesh im; hk_io_diag dg = {};
+        hk_ply_read_opts po = {0, 0}; hk_io_mesh im; hkp_diag dg = {};
         if (hk_ply_read_file(path.c_str(), &po, &im, &dg)) { std::fprintf(stderr, "%s\n", dg.err); return 1; }
         double scale = std::string(im.units) == "mm" ? 1.0 : 1000.0; // to mm
         Mesh m;

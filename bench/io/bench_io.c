@@ -29,7 +29,7 @@ static int bench_file(const char *label, const char *path, int n)
     uint32_t nv = 0, nt = 0;
     for (int i = 0; i < n; i++) {
         hk_io_mesh m;
-        hk_io_diag d = {{0}, NULL, NULL};
+        hkp_diag d = {{0}, NULL, NULL};
         double t0 = now();
         if (hk_ply_read_file(path, &opts, &m, &d)) {
             fprintf(stderr, "%s\n", d.err);
@@ -91,7 +91,7 @@ int main(int argc, char **argv)
         return 1;
     close(fd);
     hk_ply_write_opts wo = {0, 0, 1, 0, "m"};
-    hk_io_diag d = {{0}, NULL, NULL};
+    hkp_diag d = {{0}, NULL, NULL};
     double t0 = now();
     if (hk_ply_write_file(tmpl, &m, &wo, &d)) {
         fprintf(stderr, "%s\n", d.err);

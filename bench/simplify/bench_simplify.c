@@ -147,13 +147,13 @@ static int bench_mesh(const char *body, const char *input, const hk_mesh *in, do
         memset(&q, 0, sizeof(q));
         q.method = st == 0 ? "simplify.qem greedy" : "simplify.qem passes";
         q.time = INFINITY;
-        char err[HK_SIMPLIFY_ERR_MAX];
+        hkp_diag err = {{0}, NULL, NULL};
         for (int r = 0; r < runs; r++) {
             hk_simplify_result_free(&res);
             double t0 = now_s();
             if (hk_qem_simplify(in->positions, in->colors, in->vertex_count, in->triangles,
-                                in->triangle_count, &qo, &res, err, sizeof(err))) {
-                fprintf(stderr, "bench_simplify: %s (%s): %s\n", body, input, err);
+                                in->triangle_count, &qo, &res, &err)) {
+                fprintf(stderr, "bench_simplify: %s (%s): %s\n", body, input, err.err);
                 return -1;
             }
             double dt = now_s() - t0;
@@ -294,7 +294,7 @@ static int make_smooth(const char *scan_path, const hk_mesh *scan, double scale,
     if (!f)
         return 1;
     fclose(f);
-    hk_io_diag diag = {{0}, NULL, NULL};
+    hkp_diag diag = {{0}, NULL, NULL};
     hk_io_mesh clean;
     hk_ply_read_opts ro = {0, 0};
     if (hk_ply_read_file(path, &ro, &clean, &diag)) {
@@ -322,7 +322,7 @@ static int make_smooth(const char *scan_path, const hk_mesh *scan, double scale,
 
 static int bench_file(const char *path, const bench_opts *o)
 {
-    hk_io_diag diag = {{0}, NULL, NULL};
+    hkp_diag diag = {{0}, NULL, NULL};
     hk_io_mesh io;
     hk_ply_read_opts ro = {0, 1};
     if (hk_ply_read_file(path, &ro, &io, &diag)) {

@@ -128,7 +128,7 @@ typedef struct iso_state {
     int32_t *layer[2]; /* vertex id per (padded sample, lattice direction 1..7), -1 = none */
     hk_iso_mesh *out;
     size_t vcap, tcap;
-    int failed; /* hk_iso_status */
+    int failed; /* hk_status */
 } iso_state;
 
 static float sample(const iso_state *s, long i, long j, long k)
@@ -149,14 +149,14 @@ static int32_t edge_vertex(iso_state *s, long i, long j, long k, int dz0, int di
         return *cell;
     hk_iso_mesh *m = s->out;
     if (m->vertex_count >= 0x7fffffffu) {
-        s->failed = HK_ISO_TOO_BIG;
+        s->failed = HK_ERR_FAILED;
         return -1;
     }
     if (m->vertex_count == s->vcap) {
         size_t nc = s->vcap ? s->vcap * 2 : 4096;
         double *np = realloc(m->positions, nc * 3 * sizeof *np);
         if (!np) {
-            s->failed = HK_ISO_NOMEM;
+            s->failed = HK_ERR_NOMEM;
             return -1;
         }
         m->positions = np;
@@ -183,14 +183,14 @@ static void emit(iso_state *s, int32_t a, int32_t b, int32_t c)
 {
     hk_iso_mesh *m = s->out;
     if (m->triangle_count >= 0xfffffffeu) {
-        s->failed = HK_ISO_TOO_BIG;
+        s->failed = HK_ERR_FAILED;
         return;
     }
     if (m->triangle_count == s->tcap) {
         size_t nc = s->tcap ? s->tcap * 2 : 8192;
         uint32_t *nt = realloc(m->triangles, nc * 3 * sizeof *nt);
         if (!nt) {
-            s->failed = HK_ISO_NOMEM;
+            s->failed = HK_ERR_NOMEM;
             return;
         }
         m->triangles = nt;
@@ -208,30 +208,29 @@ static double dist2(const double *a, const double *b)
     return dx * dx + dy * dy + dz * dz;
 }
 
-static void set_err(char *err, size_t n, const char *msg, long i, long j, long k)
+static void set_err(hkp_diag *diag, const char *msg, long i, long j, long k)
 {
-    if (err && n)
-        snprintf(err, n, "%s (sample %ld,%ld,%ld)", msg, i, j, k);
+    hkp_errf(diag, "%s (sample %ld,%ld,%ld)", msg, i, j, k);
 }
 
-hk_iso_status hk_isosurface_extract(const hk_iso_grid *g, float iso, hk_iso_mesh *out,
-                                    char *err, size_t err_size)
+hk_status hk_isosurface_extract(const hk_iso_grid *g, float iso, hk_iso_mesh *out,
+                                hkp_diag *diag)
 {
     memset(out, 0, sizeof *out);
-    if (err && err_size)
-        err[0] = '\0';
+    if (diag)
+        diag->err[0] = '\0';
     if (!g || !g->values || g->n[0] == 0 || g->n[1] == 0 || g->n[2] == 0) {
-        set_err(err, err_size, "isosurface grid: empty grid or no values", 0, 0, 0);
-        return HK_ISO_BAD_INPUT;
+        set_err(diag, "isosurface grid: empty grid or no values", 0, 0, 0);
+        return HK_ERR_INPUT;
     }
     for (int a = 0; a < 3; a++)
         if (!(g->spacing[a] > 0.0) || !isfinite(g->spacing[a]) || !isfinite(g->origin[a])) {
-            set_err(err, err_size, "isosurface grid: spacing must be finite and > 0", 0, 0, 0);
-            return HK_ISO_BAD_INPUT;
+            set_err(diag, "isosurface grid: spacing must be finite and > 0", 0, 0, 0);
+            return HK_ERR_INPUT;
         }
     if (!isfinite(iso)) {
-        set_err(err, err_size, "isosurface: iso level must be finite", 0, 0, 0);
-        return HK_ISO_BAD_INPUT;
+        set_err(diag, "isosurface: iso level must be finite", 0, 0, 0);
+        return HK_ERR_INPUT;
     }
     size_t total = (size_t)g->n[0] * g->n[1] * g->n[2];
     float vmax = iso;
@@ -240,8 +239,8 @@ hk_iso_status hk_isosurface_extract(const hk_iso_grid *g, float iso, hk_iso_mesh
         if (!isfinite(v)) {
             long i = (long)(q % g->n[0]), j = (long)((q / g->n[0]) % g->n[1]);
             long k = (long)(q / ((size_t)g->n[0] * g->n[1]));
-            set_err(err, err_size, "isosurface grid: value is not finite", i, j, k);
-            return HK_ISO_BAD_INPUT;
+            set_err(diag, "isosurface grid: value is not finite", i, j, k);
+            return HK_ERR_INPUT;
         }
         if (v > vmax)
             vmax = v;
@@ -270,7 +269,7 @@ hk_iso_status hk_isosurface_extract(const hk_iso_grid *g, float iso, hk_iso_mesh
     if (!s.layer[0] || !s.layer[1]) {
         free(s.layer[0]);
         free(s.layer[1]);
-        return HK_ISO_NOMEM;
+        return HK_ERR_NOMEM;
     }
     memset(s.layer[0], 0xff, lsz * sizeof(int32_t));
     memset(s.layer[1], 0xff, lsz * sizeof(int32_t));
@@ -335,9 +334,11 @@ hk_iso_status hk_isosurface_extract(const hk_iso_grid *g, float iso, hk_iso_mesh
     }
     free(s.layer[0]);
     free(s.layer[1]);
+    if (s.failed == HK_ERR_FAILED)
+        return hkp_fail(diag, HK_ERR_FAILED, "isosurface: more than 2^32-1 vertices or triangles");
     if (s.failed)
-        return (hk_iso_status)s.failed;
-    return HK_ISO_OK;
+        return hkp_fail(diag, HK_ERR_NOMEM, "isosurface: out of memory");
+    return HK_OK;
 }
 
 void hk_iso_mesh_free(hk_iso_mesh *m)

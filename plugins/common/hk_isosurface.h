@@ -18,6 +18,8 @@
 #ifndef HK_ISOSURFACE_H
 #define HK_ISOSURFACE_H
 
+#include "hk_diag.h"
+
 #include <stddef.h>
 #include <stdint.h>
 
@@ -35,19 +37,13 @@ typedef struct hk_iso_mesh {
     uint32_t *triangles; /* 3 * triangle_count, malloc'd, CCW seen from outside */
 } hk_iso_mesh;
 
-typedef enum hk_iso_status {
-    HK_ISO_OK = 0,
-    HK_ISO_BAD_INPUT = 1, /* see err: zero size, non-positive spacing, non-finite value */
-    HK_ISO_NOMEM = 2,
-    HK_ISO_TOO_BIG = 3 /* more than 2^32-1 vertices or triangles */
-} hk_iso_status;
-
 /* Extracts the iso level set of grid into out (zeroed first; free with hk_iso_mesh_free also on
  * failure). Deterministic: the output order depends only on the grid values. Every triangle has
  * three distinct vertices, no two triangles share the same vertex set, and every vertex is used.
- * err (may be NULL) receives a message naming the offending sample on HK_ISO_BAD_INPUT. */
-hk_iso_status hk_isosurface_extract(const hk_iso_grid *grid, float iso, hk_iso_mesh *out,
-                                    char *err, size_t err_size);
+ * Returns HK_OK; HK_ERR_INPUT (zero size, non-positive spacing, a non-finite value: diag->err
+ * names the sample), HK_ERR_NOMEM, or HK_ERR_FAILED (more than 2^32-1 vertices or triangles). */
+hk_status hk_isosurface_extract(const hk_iso_grid *grid, float iso, hk_iso_mesh *out,
+                                hkp_diag *diag);
 
 void hk_iso_mesh_free(hk_iso_mesh *mesh);
 

@@ -82,11 +82,11 @@ struct hk_sparse_factor {
 };
 
 
-hk_sparse_factor *hk_sparse_factorize(const hk_sparse *s, char *err, size_t errlen)
+hk_sparse_factor *hk_sparse_factorize(const hk_sparse *s, hkp_diag *diag)
 {
     hk_sparse_factor *f = calloc(1, sizeof *f);
     if (!f) {
-        snprintf(err, errlen, "out of memory");
+        hkp_errf(diag, "out of memory");
         return NULL;
     }
     f->n = s->n;
@@ -96,7 +96,7 @@ hk_sparse_factor *hk_sparse_factorize(const hk_sparse *s, char *err, size_t errl
     size_t nnz = s->count ? s->count : 1;
     cholmod_triplet *T = cholmod_allocate_triplet(s->n, s->n, nnz, 1, CHOLMOD_REAL, &f->c);
     if (!T) {
-        snprintf(err, errlen, "out of memory for %zu matrix entries", s->count);
+        hkp_errf(diag, "out of memory for %zu matrix entries", s->count);
         hk_sparse_factor_free(f);
         return NULL;
     }
@@ -111,7 +111,7 @@ hk_sparse_factor *hk_sparse_factorize(const hk_sparse *s, char *err, size_t errl
     cholmod_sparse *A = cholmod_triplet_to_sparse(T, s->count, &f->c);
     cholmod_free_triplet(&T, &f->c);
     if (!A) {
-        snprintf(err, errlen, "out of memory converting %zu matrix entries", s->count);
+        hkp_errf(diag, "out of memory converting %zu matrix entries", s->count);
         hk_sparse_factor_free(f);
         return NULL;
     }
@@ -120,9 +120,9 @@ hk_sparse_factor *hk_sparse_factorize(const hk_sparse *s, char *err, size_t errl
     cholmod_free_sparse(&A, &f->c);
     if (!ok || f->c.status == CHOLMOD_NOT_POSDEF || (f->L && f->L->minor < f->L->n)) {
         if (f->c.status == CHOLMOD_OUT_OF_MEMORY || !f->L)
-            snprintf(err, errlen, "out of memory factorising a %u x %u matrix", s->n, s->n);
+            hkp_errf(diag, "out of memory factorising a %u x %u matrix", s->n, s->n);
         else
-            snprintf(err, errlen, "matrix (%u x %u) is not positive definite (column %zu)", s->n,
+            hkp_errf(diag, "matrix (%u x %u) is not positive definite (column %zu)", s->n,
                      s->n, (size_t)f->L->minor);
         hk_sparse_factor_free(f);
         return NULL;
@@ -166,21 +166,20 @@ struct hk_sparse_pattern {
 };
 
 hk_sparse_pattern *hk_sparse_pattern_new(uint32_t n, const uint32_t *col_ptr,
-                                         const uint32_t *row_idx, char *err, size_t errlen)
+                                         const uint32_t *row_idx, hkp_diag *diag)
 {
     /* CHOLMOD's int interface: n and every offset must fit an int */
     if (n > (uint32_t)INT_MAX) {
-        snprintf(err, errlen, "sparse pattern: %u columns, at most %d supported", n, INT_MAX);
+        hkp_errf(diag, "sparse pattern: %u columns, at most %d supported", n, INT_MAX);
         return NULL;
     }
     if (col_ptr[0] != 0) {
-        snprintf(err, errlen, "sparse pattern: col_ptr[0] is %u, expected 0", col_ptr[0]);
+        hkp_errf(diag, "sparse pattern: col_ptr[0] is %u, expected 0", col_ptr[0]);
         return NULL;
     }
     for (uint32_t j = 0; j < n; j++) {
         if (col_ptr[j + 1] < col_ptr[j] || col_ptr[j + 1] > (uint32_t)INT_MAX) {
-            snprintf(err, errlen,
-                     "sparse pattern: column %u: col_ptr %u -> %u, expected non-decreasing and "
+            hkp_errf(diag, "sparse pattern: column %u: col_ptr %u -> %u, expected non-decreasing and "
                      "at most %d",
                      j, col_ptr[j], col_ptr[j + 1], INT_MAX);
             return NULL;
@@ -188,8 +187,7 @@ hk_sparse_pattern *hk_sparse_pattern_new(uint32_t n, const uint32_t *col_ptr,
         for (uint32_t q = col_ptr[j]; q < col_ptr[j + 1]; q++) {
             uint32_t r = row_idx[q];
             if (r < j || r >= n || (q > col_ptr[j] && r <= row_idx[q - 1])) {
-                snprintf(err, errlen,
-                         "sparse pattern: column %u entry %u: row %u, expected rows in [%u, %u) "
+                hkp_errf(diag, "sparse pattern: column %u entry %u: row %u, expected rows in [%u, %u) "
                          "strictly increasing (lower triangle)",
                          j, q - col_ptr[j], r, j, n);
                 return NULL;
@@ -198,7 +196,7 @@ hk_sparse_pattern *hk_sparse_pattern_new(uint32_t n, const uint32_t *col_ptr,
     }
     hk_sparse_pattern *p = calloc(1, sizeof *p);
     if (!p) {
-        snprintf(err, errlen, "out of memory");
+        hkp_errf(diag, "out of memory");
         return NULL;
     }
     p->n = n;
@@ -208,7 +206,7 @@ hk_sparse_pattern *hk_sparse_pattern_new(uint32_t n, const uint32_t *col_ptr,
     size_t nnz = col_ptr[n];
     p->A = cholmod_allocate_sparse(n, n, nnz ? nnz : 1, 1, 1, -1, CHOLMOD_REAL, &p->c);
     if (!p->A) {
-        snprintf(err, errlen, "out of memory for a %u x %u matrix with %zu entries", n, n, nnz);
+        hkp_errf(diag, "out of memory for a %u x %u matrix with %zu entries", n, n, nnz);
         hk_sparse_pattern_free(p);
         return NULL;
     }
@@ -237,7 +235,7 @@ uint32_t hk_sparse_pattern_size(const hk_sparse_pattern *p) { return p->n; }
 
 double *hk_sparse_pattern_values(hk_sparse_pattern *p) { return p->A->x; }
 
-int hk_sparse_pattern_factorize(hk_sparse_pattern *p, char *err, size_t errlen)
+int hk_sparse_pattern_factorize(hk_sparse_pattern *p, hkp_diag *diag)
 {
     p->factored = 0;
     if (p->n == 0) {
@@ -247,17 +245,17 @@ int hk_sparse_pattern_factorize(hk_sparse_pattern *p, char *err, size_t errlen)
     if (!p->L) {
         p->L = cholmod_analyze(p->A, &p->c);
         if (!p->L) {
-            snprintf(err, errlen, "out of memory analysing a %u x %u matrix", p->n, p->n);
+            hkp_errf(diag, "out of memory analysing a %u x %u matrix", p->n, p->n);
             return -2;
         }
     }
     int ok = cholmod_factorize(p->A, p->L, &p->c);
     if (!ok && p->c.status == CHOLMOD_OUT_OF_MEMORY) {
-        snprintf(err, errlen, "out of memory factorising a %u x %u matrix", p->n, p->n);
+        hkp_errf(diag, "out of memory factorising a %u x %u matrix", p->n, p->n);
         return -2;
     }
     if (!ok || p->c.status == CHOLMOD_NOT_POSDEF || p->L->minor < p->L->n) {
-        snprintf(err, errlen, "matrix (%u x %u) is not positive definite (column %zu)", p->n,
+        hkp_errf(diag, "matrix (%u x %u) is not positive definite (column %zu)", p->n,
                  p->n, (size_t)p->L->minor);
         return -1;
     }

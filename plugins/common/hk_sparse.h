@@ -18,6 +18,8 @@
 #ifndef HK_SPARSE_H
 #define HK_SPARSE_H
 
+#include "hk_diag.h"
+
 #include <stddef.h>
 #include <stdint.h>
 
@@ -35,7 +37,7 @@ uint32_t hk_sparse_size(const hk_sparse *s);
 
 /* Factorises A (symmetric positive definite). NULL with a message in err when A is not
  * positive definite or on no memory. The builder may be freed afterwards. */
-hk_sparse_factor *hk_sparse_factorize(const hk_sparse *s, char *err, size_t errlen);
+hk_sparse_factor *hk_sparse_factorize(const hk_sparse *s, hkp_diag *diag);
 void hk_sparse_factor_free(hk_sparse_factor *f);
 /* Solves A x = b for nrhs right-hand sides; b and x are column-major n x nrhs (x may alias b).
  * Returns 0, or -2 on no memory. */
@@ -49,7 +51,7 @@ typedef struct hk_sparse_pattern hk_sparse_pattern; /* fixed pattern, reusable f
  * NULL with a message in err (naming the offending column) when the pattern is malformed or
  * too large (more than INT_MAX entries), or on no memory. */
 hk_sparse_pattern *hk_sparse_pattern_new(uint32_t n, const uint32_t *col_ptr,
-                                         const uint32_t *row_idx, char *err, size_t errlen);
+                                         const uint32_t *row_idx, hkp_diag *diag);
 void hk_sparse_pattern_free(hk_sparse_pattern *p);
 uint32_t hk_sparse_pattern_size(const hk_sparse_pattern *p);
 /* The col_ptr[n] values, parallel to row_idx, that the caller fills before each factorisation
@@ -59,7 +61,7 @@ double *hk_sparse_pattern_values(hk_sparse_pattern *p);
  * the numeric factorisation afterwards. Returns 0; -1 with a message in err when the matrix is
  * not positive definite (the pattern stays usable: fill new values and call again); -2 on no
  * memory. */
-int hk_sparse_pattern_factorize(hk_sparse_pattern *p, char *err, size_t errlen);
+int hk_sparse_pattern_factorize(hk_sparse_pattern *p, hkp_diag *diag);
 /* Solves A x = b with the last successful factorisation, as hk_sparse_solve (column-major
  * n x nrhs, x may alias b). Returns 0, -1 when the last factorisation failed or there was
  * none, -2 on no memory. */

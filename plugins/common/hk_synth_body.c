@@ -609,7 +609,7 @@ static void build_model(model *m, const hk_synth_params *P)
 
 #define BLOCK 8
 
-static int mesh_model(const model *m, double h, hk_iso_mesh *out, char *err, size_t err_size)
+static int mesh_model(const model *m, double h, hk_iso_mesh *out, hkp_diag *diag)
 {
     double lo[3] = {1e30, 1e30, 1e30}, hi[3] = {-1e30, -1e30, -1e30};
     for (int i = 0; i < m->np; i++)
@@ -628,7 +628,7 @@ static int mesh_model(const model *m, double h, hk_iso_mesh *out, char *err, siz
     size_t total = n[0] * n[1] * n[2];
     float *v = malloc(total * sizeof *v);
     if (!v) {
-        snprintf(err, err_size, "out of memory for a %zux%zux%zu grid", n[0], n[1],
+        hkp_errf(diag, "out of memory for a %zux%zux%zu grid", n[0], n[1],
                  n[2]);
         return -1;
     }
@@ -676,15 +676,9 @@ static int mesh_model(const model *m, double h, hk_iso_mesh *out, char *err, siz
                         }
             }
     g.values = v;
-    char ierr[160];
-    hk_iso_status st = hk_isosurface_extract(&g, 0.0f, out, ierr, sizeof ierr);
+    hk_status st = hk_isosurface_extract(&g, 0.0f, out, diag);
     free(v);
-    if (st != HK_ISO_OK) {
-        snprintf(err, err_size, "isosurface extraction failed: %s",
-                 st == HK_ISO_NOMEM ? "out of memory" : ierr);
-        return -1;
-    }
-    return 0;
+    return st == HK_OK ? 0 : -1;
 }
 
 /* ------------------------------------------------------------------------------------------
@@ -1339,45 +1333,40 @@ void hk_synth_body_free(hk_synth_body *b)
     memset(b, 0, sizeof *b);
 }
 
-static int bad(char *err, size_t n, const char *what, double v, const char *expected)
+static int bad(hkp_diag *diag, const char *what, double v, const char *expected)
 {
-    snprintf(err, n, "option %s = %g is out of range (expected %s)", what, v,
+    hkp_errf(diag, "option %s = %g is out of range (expected %s)", what, v,
              expected);
     return -1;
 }
 
-int hk_synth_body_generate(const hk_synth_params *P, hk_synth_body *out, char *err,
-                           size_t err_size)
+hk_status hk_synth_body_generate(const hk_synth_params *P, hk_synth_body *out, hkp_diag *diag)
 {
-    char dummy[8];
-    if (!err || !err_size) {
-        err = dummy;
-        err_size = sizeof dummy;
-    }
-    err[0] = '\0';
+    if (diag)
+        diag->err[0] = '\0';
     memset(out, 0, sizeof *out);
     if (!(P->stature_m >= 1.0 && P->stature_m <= 2.3))
-        return bad(err, err_size, "stature", P->stature_m, "1.0..2.3 m");
+        return bad(diag, "stature", P->stature_m, "1.0..2.3 m");
     if (!(P->build >= 0.6 && P->build <= 1.6))
-        return bad(err, err_size, "build", P->build, "0.6..1.6");
+        return bad(diag, "build", P->build, "0.6..1.6");
     const double girth[3] = {P->chest_m, P->waist_m, P->hip_m};
     const char *gname[3] = {"chest", "waist", "hip"};
     for (int i = 0; i < 3; i++)
         if (!(girth[i] == 0.0 || (girth[i] >= 0.35 * P->stature_m &&
                                   girth[i] <= 1.1 * P->stature_m)))
-            return bad(err, err_size, gname[i], girth[i], "0 (default) or 0.35..1.1 x stature");
+            return bad(diag, gname[i], girth[i], "0 (default) or 0.35..1.1 x stature");
     if (!(P->arm_abduction_deg >= 5.0 && P->arm_abduction_deg <= 60.0))
-        return bad(err, err_size, "arm_abduction", P->arm_abduction_deg, "5..60 degrees");
+        return bad(diag, "arm_abduction", P->arm_abduction_deg, "5..60 degrees");
     if (P->target_triangles < 2000 || P->target_triangles > 1000000)
-        return bad(err, err_size, "target_triangles", (double)P->target_triangles,
+        return bad(diag, "target_triangles", (double)P->target_triangles,
                    "2000..1000000");
     if (!isfinite(P->yaw_deg) || fabs(P->yaw_deg) > 360.0)
-        return bad(err, err_size, "yaw", P->yaw_deg, "-360..360 degrees");
+        return bad(diag, "yaw", P->yaw_deg, "-360..360 degrees");
 
     model *m = malloc(sizeof *m);
     if (!m) {
-        snprintf(err, err_size, "out of memory");
-        return -1;
+        hkp_errf(diag, "out of memory");
+        return HK_ERR_INPUT;
     }
     build_model(m, P);
     place_landmarks(m);
@@ -1387,28 +1376,28 @@ int hk_synth_body_generate(const hk_synth_params *P, hk_synth_body *out, char *e
     double area = 0.58 * P->stature_m * P->stature_m * sqrt(P->build);
     double hc = fmin(sqrt(3.2 * area / target) * 1.7, 0.03 * m->s);
     hk_iso_mesh mesh;
-    if (mesh_model(m, hc, &mesh, err, err_size)) {
+    if (mesh_model(m, hc, &mesh, diag)) {
         hk_iso_mesh_free(&mesh);
         free(m);
-        return -1;
+        return HK_ERR_INPUT;
     }
     double h = hc * sqrt((double)mesh.triangle_count / target);
     hk_iso_mesh_free(&mesh);
     if (h < 0.0015)
         h = 0.0015;
-    if (mesh_model(m, h, &mesh, err, err_size)) {
+    if (mesh_model(m, h, &mesh, diag)) {
         hk_iso_mesh_free(&mesh);
         free(m);
-        return -1;
+        return HK_ERR_INPUT;
     }
     out->grid_spacing_m = h;
     out->triangles_before_holes = mesh.triangle_count;
     uint64_t seed = P->seed;
     if (P->holes && make_holes(m, h, seed, &mesh, &out->holes_made)) {
-        snprintf(err, err_size, "out of memory while cutting holes");
+        hkp_errf(diag, "out of memory while cutting holes");
         hk_iso_mesh_free(&mesh);
         free(m);
-        return -1;
+        return HK_ERR_INPUT;
     }
     /* landmarks onto the final mesh (body frame) */
     double lmb[HK_CAESAR_LANDMARK_COUNT][3];
@@ -1424,8 +1413,8 @@ int hk_synth_body_generate(const hk_synth_params *P, hk_synth_body *out, char *e
         hk_iso_mesh_free(&mesh);
         free(m);
         hk_synth_body_free(out);
-        snprintf(err, err_size, "out of memory for %u vertices", nv);
-        return -1;
+        hkp_errf(diag, "out of memory for %u vertices", nv);
+        return HK_ERR_INPUT;
     }
     colour_mesh(m, &mesh, h, seed, (const double(*)[3])lmb, out->colors);
 
@@ -1470,5 +1459,5 @@ int hk_synth_body_generate(const hk_synth_params *P, hk_synth_body *out, char *e
     out->positions = mesh.positions;
     out->triangles = mesh.triangles;
     free(m);
-    return 0;
+    return HK_OK;
 }

@@ -10,6 +10,8 @@
 #ifndef HK_SYNTH_BODY_H
 #define HK_SYNTH_BODY_H
 
+#include "hk_diag.h"
+
 #include <stddef.h>
 #include <stdint.h>
 
@@ -52,8 +54,7 @@ void hk_synth_params_default(hk_synth_params *p);
 
 /* Builds the body. Returns 0, or -1 with a message in err (bad parameter, out of memory); out
  * must be released with hk_synth_body_free in both cases. Same params -> identical output. */
-int hk_synth_body_generate(const hk_synth_params *p, hk_synth_body *out, char *err,
-                           size_t err_size);
+hk_status hk_synth_body_generate(const hk_synth_params *p, hk_synth_body *out, hkp_diag *diag);
 
 void hk_synth_body_free(hk_synth_body *b);
 

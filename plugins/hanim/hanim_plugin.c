@@ -16,11 +16,11 @@ static int hk_is_hanim_frame(hk_ctx *ctx, const hk_host *host)
     return fr && !strcmp(fr, "hanim");
 }
 
-static char *hk_slurp(const char *path, char *err, size_t n)
+static char *hk_slurp(const char *path, hkp_diag *diag)
 {
     FILE *f = fopen(path, "rb");
     if (!f) {
-        snprintf(err, n, "%s: cannot open: %s", path, strerror(errno));
+        hkp_errf(diag, "%s: cannot open: %s", path, strerror(errno));
         return NULL;
     }
     size_t cap = 4096, len = 0;
@@ -40,7 +40,7 @@ static char *hk_slurp(const char *path, char *err, size_t n)
     }
     fclose(f);
     if (!buf)
-        snprintf(err, n, "%s: out of memory", path);
+        hkp_errf(diag, "%s: out of memory", path);
     else
         buf[len] = 0;
     return buf;
@@ -99,11 +99,11 @@ static hk_status hk_skel_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
     if (!hk_is_hanim_frame(ctx, host))
         HK_FAIL(host, ctx, HK_ERR_INPUT,
-                "skeleton.landmarks: the body is not in the H-Anim frame (run orient.landmarks "
+                "the body is not in the H-Anim frame (run orient.landmarks "
                 "first)");
     const hk_mesh *m = body->mesh;
     const char *rules_opt = host->opt_string(ctx, "rules");
-    char err[512] = "";
+    hkp_diag dg = {{0}, NULL, NULL};
     char *text = NULL;
     const char *src = rules_opt;
     const char *rt;
@@ -114,27 +114,27 @@ static hk_status hk_skel_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
         rt = hk_hanim_joints_original_tsv;
         src = "joints_original.tsv";
     } else {
-        text = hk_slurp(rules_opt, err, sizeof err);
+        text = hk_slurp(rules_opt, &dg);
         if (!text)
-            HK_FAIL(host, ctx, HK_ERR_INPUT, "skeleton.landmarks: rules: %s", err);
+            HK_FAIL(host, ctx, HK_ERR_INPUT, "rules: %s", dg.err);
         rt = text;
     }
     hk_rules rules;
-    int prc = hk_rules_parse(rt, src, &rules, err, sizeof err);
+    int prc = hk_rules_parse(rt, src, &rules, &dg);
     free(text);
     if (prc)
-        HK_FAIL(host, ctx, HK_ERR_INPUT, "skeleton.landmarks: %s", err);
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "%s", dg.err);
     hk_skel_params p = {host->opt_bool(ctx, "loa2"), host->opt_double(ctx, "inside_margin")};
     hk_skel s;
     int rc = hk_skeleton_from_rules(&rules, body->landmarks->items, body->landmarks->count,
                                     m->positions, m->vertex_count, m->triangles,
-                                    m->triangle_count, &p, &s, err, sizeof err);
+                                    m->triangle_count, &p, &s, &dg);
     hk_rules_free(&rules);
     if (rc)
-        HK_FAIL(host, ctx, HK_ERR_INPUT, "skeleton.landmarks: %s", err);
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "%s", dg.err);
     hk_skeleton *k = host->skeleton_new(ctx, s.count);
     if (!k)
-        HK_FAIL(host, ctx, HK_ERR_NOMEM, "skeleton.landmarks: out of memory");
+        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory");
     k->loa = s.loa;
     for (uint32_t j = 0; j < s.count; j++) {
         snprintf(k->joints[j].name, HK_NAME_MAX, "%s", s.joints[j].name);
@@ -163,9 +163,9 @@ static hk_status hk_skel_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     char names[64][HK_NAME_MAX];
     double pts[64][3];
     int loa[64];
-    int nr = hk_reference_joints_read(ref, names, pts, loa, 64, err, sizeof err);
+    int nr = hk_reference_joints_read(ref, names, pts, loa, 64, &dg);
     if (nr < 0)
-        HK_FAIL(host, ctx, HK_ERR_INPUT, "skeleton.landmarks: reference: %s", err);
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "reference: %s", dg.err);
     if (!strcmp(host->opt_string(ctx, "reference_frame"), "scanner")) {
         const char *tm = host->meta_get(ctx, "orient.transform");
         const char *sc = host->meta_get(ctx, "orient.scale");
@@ -185,7 +185,7 @@ static hk_status hk_skel_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
         }
         if (got != 16 || !(scale > 0))
             HK_FAIL(host, ctx, HK_ERR_INPUT,
-                    "skeleton.landmarks: reference_frame scanner needs the metadata "
+                    "reference_frame scanner needs the metadata "
                     "orient.transform (16 numbers) and orient.scale from orient.landmarks");
         for (int i = 0; i < nr; i++) {
             double q[3];
@@ -214,7 +214,7 @@ static hk_status hk_skel_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
             }
         }
     if (!cnt)
-        HK_FAIL(host, ctx, HK_ERR_INPUT, "skeleton.landmarks: reference %s names none of the "
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "reference %s names none of the "
                 "skeleton's LOA-1 joints", ref);
     host->metric(ctx, "joint_error_mean_mm", sum / cnt, "mm");
     host->metric(ctx, "joint_error_max_mm", mx, "mm");
@@ -282,7 +282,7 @@ static const hk_option_spec hk_planes_opts[] = {
 static hk_status hk_planes_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
     if (!hk_is_hanim_frame(ctx, host))
-        HK_FAIL(host, ctx, HK_ERR_INPUT, "segment.planes: the body is not in the H-Anim frame");
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "the body is not in the H-Anim frame");
     hk_skel s;
     hk_status st = hk_skel_from_body(ctx, host, body, &s);
     if (st)
@@ -290,15 +290,15 @@ static hk_status hk_planes_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     const hk_mesh *m = body->mesh;
     hk_seg_input in = {m->positions, m->vertex_count, m->triangles, m->triangle_count, &s,
                        body->landmarks->items, body->landmarks->count};
-    char err[512] = "";
+    hkp_diag dg = {{0}, NULL, NULL};
     hk_planes pl;
-    if (hk_planes_compute(&in, &pl, err, sizeof err))
-        HK_FAIL(host, ctx, HK_ERR_INPUT, "segment.planes: %s", err);
+    if (hk_planes_compute(&in, &pl, &dg))
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "%s", dg.err);
     const char *po = host->opt_string(ctx, "planes");
     if (*po) {
         hk_planes over;
-        if (hk_planes_read_yaml(po, &over, err, sizeof err))
-            HK_FAIL(host, ctx, HK_ERR_INPUT, "segment.planes: %s", err);
+        if (hk_planes_read_yaml(po, &over, &dg))
+            HK_FAIL(host, ctx, HK_ERR_INPUT, "%s", dg.err);
         hk_planes_merge(&pl, &over);
         host->metric(ctx, "override_planes", over.count, "planes");
     }
@@ -309,15 +309,15 @@ static hk_status hk_planes_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
             return HK_ERR_INPUT;
         FILE *f = fopen(tmp, "w");
         if (!f)
-            HK_FAIL(host, ctx, HK_ERR_INPUT, "segment.planes: %s: cannot write: %s", wp,
+            HK_FAIL(host, ctx, HK_ERR_INPUT, "%s: cannot write: %s", wp,
                     strerror(errno));
         int bad = hk_planes_write_yaml(f, &pl);
         if (fclose(f) || bad)
-            HK_FAIL(host, ctx, HK_ERR_FAILED, "segment.planes: %s: write error", wp);
+            HK_FAIL(host, ctx, HK_ERR_FAILED, "%s: write error", wp);
     }
     hk_seg_result r;
-    if (hk_segment_planes(&in, &pl, &r, err, sizeof err))
-        HK_FAIL(host, ctx, HK_ERR_INPUT, "segment.planes: %s", err);
+    if (hk_segment_planes(&in, &pl, &r, &dg))
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "%s", dg.err);
     host->metric(ctx, "planes", pl.count, "planes");
     host->metric(ctx, "override_vertices", r.override_moved, "vertices");
     return hk_seg_store(ctx, host, body, &r);
@@ -333,10 +333,10 @@ static hk_status hk_nearest_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     hk_seg_input in = {m->positions, m->vertex_count, m->triangles, m->triangle_count, &s,
                        body->landmarks ? body->landmarks->items : NULL,
                        body->landmarks ? body->landmarks->count : 0};
-    char err[512] = "";
+    hkp_diag dg = {{0}, NULL, NULL};
     hk_seg_result r;
-    if (hk_segment_nearest(&in, &r, err, sizeof err))
-        HK_FAIL(host, ctx, HK_ERR_FAILED, "segment.nearest: %s", err);
+    if (hk_segment_nearest(&in, &r, &dg))
+        HK_FAIL(host, ctx, HK_ERR_FAILED, "%s", dg.err);
     return hk_seg_store(ctx, host, body, &r);
 }
 
@@ -385,9 +385,11 @@ static hk_status hk_rigid_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     if (st || (st = hk_seg_joints(ctx, host, body, sj)))
         return st;
     hk_wts w;
-    if (hk_weights_rigid(&s, body->mesh->vertex_count, body->segmentation->vertex_segment, sj,
-                         &w))
-        HK_FAIL(host, ctx, HK_ERR_NOMEM, "weights.rigid: out of memory");
+    hkp_diag dg = {{0}, NULL, NULL};
+    st = hk_weights_rigid(&s, body->mesh->vertex_count, body->segmentation->vertex_segment, sj,
+                          &w, &dg);
+    if (st)
+        HK_FAIL(host, ctx, st, "%s", dg.err);
     return hk_weights_store(ctx, host, body, &w);
 }
 
@@ -407,11 +409,13 @@ static hk_status hk_linear_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     const hk_mesh *m = body->mesh;
     hk_wts w;
     uint32_t blended = 0;
-    if (hk_weights_linear(&s, m->positions, m->vertex_count, m->triangles, m->triangle_count,
-                          body->segmentation->vertex_segment, body->segmentation->segment_count,
-                          sj, host->opt_double(ctx, "region"),
-                          (uint32_t)host->opt_int(ctx, "max_influences"), &w, &blended))
-        HK_FAIL(host, ctx, HK_ERR_NOMEM, "weights.linear: out of memory");
+    hkp_diag dg = {{0}, NULL, NULL};
+    st = hk_weights_linear(&s, m->positions, m->vertex_count, m->triangles, m->triangle_count,
+                           body->segmentation->vertex_segment, body->segmentation->segment_count,
+                           sj, host->opt_double(ctx, "region"),
+                           (uint32_t)host->opt_int(ctx, "max_influences"), &w, &blended, &dg);
+    if (st)
+        HK_FAIL(host, ctx, st, "%s", dg.err);
     host->metric(ctx, "blended_vertices", blended, "vertex-joint pairs");
     return hk_weights_store(ctx, host, body, &w);
 }
@@ -473,10 +477,10 @@ static hk_status hk_export_run(hk_ctx *ctx, const hk_host *host, hk_body *body, 
     FILE *f = fopen(tmp, "w");
     if (!f)
         HK_FAIL(host, ctx, HK_ERR_INPUT, "%s: cannot write: %s", path, strerror(errno));
-    char err[256] = "";
-    int rc = vrml ? hk_export_vrml(f, &in, err, sizeof err) : hk_export_x3d(f, &in, err, sizeof err);
+    hkp_diag dg = {{0}, NULL, NULL};
+    int rc = vrml ? hk_export_vrml(f, &in, &dg) : hk_export_x3d(f, &in, &dg);
     if (fclose(f) || rc)
-        HK_FAIL(host, ctx, HK_ERR_FAILED, "%s: %s", path, err[0] ? err : "write error");
+        HK_FAIL(host, ctx, HK_ERR_FAILED, "%s: %s", path, dg.err[0] ? dg.err : "write error");
     host->metric(ctx, "vertices", body->mesh->vertex_count, "vertices");
     host->metric(ctx, "joints", body->skeleton->joint_count, "joints");
     if (mo)

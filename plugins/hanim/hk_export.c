@@ -30,7 +30,7 @@ static void hk_ex_free(hk_ex *x)
     free(x->site_name);
 }
 
-static int hk_ex_prepare(hk_ex *x, const hk_export_input *in, char *err, size_t n)
+static int hk_ex_prepare(hk_ex *x, const hk_export_input *in, hkp_diag *diag)
 {
     memset(x, 0, sizeof *x);
     x->in = in;
@@ -39,7 +39,7 @@ static int hk_ex_prepare(hk_ex *x, const hk_export_input *in, char *err, size_t 
     x->J = sk->joint_count;
     uint32_t V = m->vertex_count;
     if (x->J == 0 || x->J > HK_HANIM_MAX_JOINTS * 4) {
-        snprintf(err, n, "the skeleton has %u joints (expected 1..%d)", x->J,
+        hkp_errf(diag, "the skeleton has %u joints (expected 1..%d)", x->J,
                  HK_HANIM_MAX_JOINTS * 4);
         return -1;
     }
@@ -167,7 +167,7 @@ static int hk_ex_prepare(hk_ex *x, const hk_export_input *in, char *err, size_t 
     }
     return 0;
 nomem:
-    snprintf(err, n, "out of memory");
+    hkp_errf(diag, "out of memory");
     hk_ex_free(x);
     return -1;
 }
@@ -307,11 +307,11 @@ static void hk_write_mesh_arrays(FILE *f, const hk_mesh *m, const float *nrm, in
                     m->triangles[3 * (size_t)t + 2]);
 }
 
-int hk_export_x3d(FILE *f, const hk_export_input *in, char *err, size_t n)
+hk_status hk_export_x3d(FILE *f, const hk_export_input *in, hkp_diag *diag)
 {
     hk_ex x;
-    if (hk_ex_prepare(&x, in, err, n))
-        return -1;
+    if (hk_ex_prepare(&x, in, diag))
+        return HK_ERR_FAILED;
     const hk_mesh *m = in->mesh;
     const hk_skeleton *sk = in->skel;
     const char *title = in->title ? in->title : "body";
@@ -379,18 +379,18 @@ int hk_export_x3d(FILE *f, const hk_export_input *in, char *err, size_t n)
     hk_anim_export_opts ao = {"hanim_", NULL, NULL, "hanim_motion", in->loop, 6};
     if (in->motion && in->anim == HK_ANIM_HANIM_MOTION &&
         hk_anim_x3d_hanim_motion(f, in->motion, &ao) != 0) {
-        snprintf(err, n, "cannot write the HAnimMotion");
+        hkp_errf(diag, "cannot write the HAnimMotion");
         hk_ex_free(&x);
-        return -1;
+        return HK_ERR_FAILED;
     }
     fputs("    </HAnimHumanoid>\n", f);
     ao.indent = 4;
     /* ROUTEs name the joints' DEFs, so the interpolators follow the humanoid. */
     if (in->motion && in->anim == HK_ANIM_INTERPOLATORS &&
         hk_anim_x3d_interpolators(f, in->motion, &ao) != 0) {
-        snprintf(err, n, "cannot write the animation interpolators");
+        hkp_errf(diag, "cannot write the animation interpolators");
         hk_ex_free(&x);
-        return -1;
+        return HK_ERR_FAILED;
     }
     fputs("  </Scene>\n</X3D>\n", f);
     hk_ex_free(&x);
@@ -583,11 +583,11 @@ static void hk_vrml_joint(FILE *f, const hk_ex *x, uint32_t j, int d)
     fputs("}\n", f);
 }
 
-int hk_export_vrml(FILE *f, const hk_export_input *in, char *err, size_t n)
+hk_status hk_export_vrml(FILE *f, const hk_export_input *in, hkp_diag *diag)
 {
     hk_ex x;
-    if (hk_ex_prepare(&x, in, err, n))
-        return -1;
+    if (hk_ex_prepare(&x, in, diag))
+        return HK_ERR_FAILED;
     const hk_mesh *m = in->mesh;
     const hk_skeleton *sk = in->skel;
     fputs("#VRML V2.0 utf8\n# H-Anim 1.1 humanoid written by hanimkit export.vrml\n\n", f);
@@ -632,9 +632,9 @@ int hk_export_vrml(FILE *f, const hk_export_input *in, char *err, size_t n)
     hk_anim_export_opts ao = {NULL, hk_vrml_def, NULL, "hanim_motion", in->loop, 0};
     if (in->motion && in->anim != HK_ANIM_NONE &&
         hk_anim_vrml_interpolators(f, in->motion, &ao) != 0) {
-        snprintf(err, n, "cannot write the animation interpolators");
+        hkp_errf(diag, "cannot write the animation interpolators");
         hk_ex_free(&x);
-        return -1;
+        return HK_ERR_FAILED;
     }
     hk_ex_free(&x);
     return ferror(f) ? -1 : 0;

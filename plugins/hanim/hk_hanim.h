@@ -6,6 +6,8 @@
 
 #include <hanimkit/hanimkit.h>
 
+#include "hk_diag.h"
+
 #include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -59,7 +61,7 @@ typedef struct hk_rules {
 
 /* Parses a rule file's text; source names it in messages. Returns 0, or -1 with err naming the
  * line and what was expected. */
-int hk_rules_parse(const char *text, const char *source, hk_rules *out, char *err, size_t n);
+hk_status hk_rules_parse(const char *text, const char *source, hk_rules *out, hkp_diag *diag);
 void hk_rules_free(hk_rules *r);
 
 /* Compiled-in copies of data/joints_default.tsv and data/joints_original.tsv. */
@@ -93,10 +95,10 @@ typedef struct hk_skel_params {
 
 /* Evaluates the rules on the landmarks and the mesh (for the stature and the inside check).
  * Returns 0, or -1 with err naming the joint whose rules all lack a landmark. */
-int hk_skeleton_from_rules(const hk_rules *rules, const hk_landmark *lm, uint32_t lm_count,
+hk_status hk_skeleton_from_rules(const hk_rules *rules, const hk_landmark *lm, uint32_t lm_count,
                            const double *positions, uint32_t vertex_count,
                            const uint32_t *tris, uint32_t tri_count, const hk_skel_params *p,
-                           hk_skel *out, char *err, size_t n);
+                           hk_skel *out, hkp_diag *diag);
 
 /* Winding number of the closed-ish surface around q (about 1 inside, 0 outside). */
 double hk_winding_number(const double *positions, const uint32_t *tris, uint32_t tri_count,
@@ -105,7 +107,7 @@ double hk_winding_number(const double *positions, const uint32_t *tris, uint32_t
 /* Reference joints (reference_joints.tsv: name x y z [loa ...]); returns the number of rows,
  * -1 with err on a bad file. Names and points go into names/points (cap rows). */
 int hk_reference_joints_read(const char *path, char (*names)[HK_NAME_MAX], double (*points)[3],
-                             int *loa, int cap, char *err, size_t n);
+                             int *loa, int cap, hkp_diag *diag);
 
 /* ---- segmentation (hk_segment.c) ---------------------------------------------------------- */
 typedef struct hk_plane {
@@ -146,15 +148,15 @@ typedef struct hk_seg_result {
 } hk_seg_result;
 
 /* The planes segment.planes uses (joint planes and the extra armpit/crotch/head planes). */
-int hk_planes_compute(const hk_seg_input *in, hk_planes *out, char *err, size_t n);
+hk_status hk_planes_compute(const hk_seg_input *in, hk_planes *out, hkp_diag *diag);
 /* Replaces planes of the same name and appends the others. */
 void hk_planes_merge(hk_planes *base, const hk_planes *over);
-int hk_planes_read_yaml(const char *path, hk_planes *out, char *err, size_t n);
+hk_status hk_planes_read_yaml(const char *path, hk_planes *out, hkp_diag *diag);
 int hk_planes_write_yaml(FILE *f, const hk_planes *p);
 
-int hk_segment_planes(const hk_seg_input *in, const hk_planes *planes, hk_seg_result *out,
-                      char *err, size_t n);
-int hk_segment_nearest(const hk_seg_input *in, hk_seg_result *out, char *err, size_t n);
+hk_status hk_segment_planes(const hk_seg_input *in, const hk_planes *planes, hk_seg_result *out,
+                      hkp_diag *diag);
+hk_status hk_segment_nearest(const hk_seg_input *in, hk_seg_result *out, hkp_diag *diag);
 void hk_seg_result_free(hk_seg_result *r);
 
 /* Moves every piece of a segment but its largest (over mesh edges) to the neighbouring segment
@@ -175,12 +177,14 @@ typedef struct hk_wts {
 } hk_wts;
 
 /* seg_joint[s]: the skeleton joint of segment s. */
-int hk_weights_rigid(const hk_skel *skel, uint32_t vertex_count, const uint32_t *vertex_segment,
-                     const int *seg_joint, hk_wts *out);
-int hk_weights_linear(const hk_skel *skel, const double *positions, uint32_t vertex_count,
-                      const uint32_t *tris, uint32_t tri_count, const uint32_t *vertex_segment,
-                      uint32_t segment_count, const int *seg_joint, double region,
-                      uint32_t max_influences, hk_wts *out, uint32_t *blended);
+hk_status hk_weights_rigid(const hk_skel *skel, uint32_t vertex_count,
+                           const uint32_t *vertex_segment, const int *seg_joint, hk_wts *out,
+                           hkp_diag *diag);
+hk_status hk_weights_linear(const hk_skel *skel, const double *positions, uint32_t vertex_count,
+                            const uint32_t *tris, uint32_t tri_count,
+                            const uint32_t *vertex_segment, uint32_t segment_count,
+                            const int *seg_joint, double region, uint32_t max_influences,
+                            hk_wts *out, uint32_t *blended, hkp_diag *diag);
 void hk_wts_free(hk_wts *w);
 
 /* ---- export (hk_export.c) ----------------------------------------------------------------- */
@@ -200,7 +204,7 @@ typedef struct hk_export_input {
 
 enum { HK_ANIM_NONE = 0, HK_ANIM_INTERPOLATORS = 1, HK_ANIM_HANIM_MOTION = 2 };
 
-int hk_export_x3d(FILE *f, const hk_export_input *in, char *err, size_t n);
-int hk_export_vrml(FILE *f, const hk_export_input *in, char *err, size_t n);
+hk_status hk_export_x3d(FILE *f, const hk_export_input *in, hkp_diag *diag);
+hk_status hk_export_vrml(FILE *f, const hk_export_input *in, hkp_diag *diag);
 
 #endif

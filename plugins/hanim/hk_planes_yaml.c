@@ -49,29 +49,29 @@ static int hk_vec3(yaml_document_t *d, yaml_node_t *nd, double out[3])
     return 0;
 }
 
-int hk_planes_read_yaml(const char *path, hk_planes *out, char *err, size_t n)
+hk_status hk_planes_read_yaml(const char *path, hk_planes *out, hkp_diag *diag)
 {
     memset(out, 0, sizeof *out);
     FILE *f = fopen(path, "rb");
     if (!f) {
-        snprintf(err, n, "%s: cannot open: %s", path, strerror(errno));
-        return -1;
+        hkp_errf(diag, "%s: cannot open: %s", path, strerror(errno));
+        return HK_ERR_INPUT;
     }
     yaml_parser_t parser;
     yaml_document_t doc;
     int rc = -1;
     if (!yaml_parser_initialize(&parser)) {
         fclose(f);
-        snprintf(err, n, "%s: cannot start the YAML parser", path);
-        return -1;
+        hkp_errf(diag, "%s: cannot start the YAML parser", path);
+        return HK_ERR_INPUT;
     }
     yaml_parser_set_input_file(&parser, f);
     if (!yaml_parser_load(&parser, &doc)) {
-        snprintf(err, n, "%s:%zu: YAML error: %s", path, parser.problem_mark.line + 1,
+        hkp_errf(diag, "%s:%zu: YAML error: %s", path, parser.problem_mark.line + 1,
                  parser.problem ? parser.problem : "unknown");
         yaml_parser_delete(&parser);
         fclose(f);
-        return -1;
+        return HK_ERR_INPUT;
     }
     yaml_node_t *root = yaml_document_get_root_node(&doc);
     yaml_node_t *list = NULL;
@@ -84,7 +84,7 @@ int hk_planes_read_yaml(const char *path, hk_planes *out, char *err, size_t n)
         }
     }
     if (!list || list->type != YAML_SEQUENCE_NODE) {
-        snprintf(err, n, "%s:%zu: expected a mapping with 'planes:' holding a list of planes",
+        hkp_errf(diag, "%s:%zu: expected a mapping with 'planes:' holding a list of planes",
                  path, root ? root->start_mark.line + 1 : 1);
         goto done;
     }
@@ -93,11 +93,11 @@ int hk_planes_read_yaml(const char *path, hk_planes *out, char *err, size_t n)
         yaml_node_t *pn = yaml_document_get_node(&doc, *it);
         size_t line = pn ? pn->start_mark.line + 1 : 0;
         if (!pn || pn->type != YAML_MAPPING_NODE) {
-            snprintf(err, n, "%s:%zu: expected a plane (name, point, normal)", path, line);
+            hkp_errf(diag, "%s:%zu: expected a plane (name, point, normal)", path, line);
             goto done;
         }
         if (out->count >= sizeof out->items / sizeof out->items[0]) {
-            snprintf(err, n, "%s:%zu: more than %zu planes", path, line,
+            hkp_errf(diag, "%s:%zu: more than %zu planes", path, line,
                      sizeof out->items / sizeof out->items[0]);
             goto done;
         }
@@ -112,18 +112,18 @@ int hk_planes_read_yaml(const char *path, hk_planes *out, char *err, size_t n)
             size_t kl = kn ? kn->start_mark.line + 1 : line;
             const char *v = hk_scalar(&doc, vn);
             if (!k) {
-                snprintf(err, n, "%s:%zu: expected a key", path, kl);
+                hkp_errf(diag, "%s:%zu: expected a key", path, kl);
                 goto done;
             }
             if (!strcmp(k, "name") || !strcmp(k, "assign")) {
                 if (!v || !*v || strlen(v) >= HK_NAME_MAX) {
-                    snprintf(err, n, "%s:%zu: %s: expected a name", path, kl, k);
+                    hkp_errf(diag, "%s:%zu: %s: expected a name", path, kl, k);
                     goto done;
                 }
                 snprintf(k[0] == 'n' ? pl->name : pl->assign, HK_NAME_MAX, "%s", v);
             } else if (!strcmp(k, "point") || !strcmp(k, "normal")) {
                 if (hk_vec3(&doc, vn, k[0] == 'p' ? pl->point : pl->normal)) {
-                    snprintf(err, n, "%s:%zu: %s: expected [x, y, z] (three numbers)", path, kl,
+                    hkp_errf(diag, "%s:%zu: %s: expected [x, y, z] (three numbers)", path, kl,
                              k);
                     goto done;
                 }
@@ -133,13 +133,13 @@ int hk_planes_read_yaml(const char *path, hk_planes *out, char *err, size_t n)
                     have_normal = 1;
             } else if (!strcmp(k, "radius")) {
                 if (hk_num(v, &pl->radius) || pl->radius < 0) {
-                    snprintf(err, n, "%s:%zu: radius: expected a number >= 0 (metres)", path,
+                    hkp_errf(diag, "%s:%zu: radius: expected a number >= 0 (metres)", path,
                              kl);
                     goto done;
                 }
             } else if (!strcmp(k, "only")) {
                 if (!vn || vn->type != YAML_SEQUENCE_NODE) {
-                    snprintf(err, n, "%s:%zu: only: expected a list of segment names", path,
+                    hkp_errf(diag, "%s:%zu: only: expected a list of segment names", path,
                              kl);
                     goto done;
                 }
@@ -147,26 +147,25 @@ int hk_planes_read_yaml(const char *path, hk_planes *out, char *err, size_t n)
                      o < vn->data.sequence.items.top; o++) {
                     const char *sn = hk_scalar(&doc, yaml_document_get_node(&doc, *o));
                     if (!sn || pl->only_count >= 8 || strlen(sn) >= HK_NAME_MAX) {
-                        snprintf(err, n, "%s:%zu: only: expected up to 8 segment names", path,
+                        hkp_errf(diag, "%s:%zu: only: expected up to 8 segment names", path,
                                  kl);
                         goto done;
                     }
                     snprintf(pl->only[pl->only_count++], HK_NAME_MAX, "%s", sn);
                 }
             } else {
-                snprintf(err, n,
-                         "%s:%zu: unknown key '%s' (expected name, point, normal, assign, "
+                hkp_errf(diag, "%s:%zu: unknown key '%s' (expected name, point, normal, assign, "
                          "radius, only)",
                          path, kl, k);
                 goto done;
             }
         }
         if (!pl->name[0] || !have_point || !have_normal) {
-            snprintf(err, n, "%s:%zu: a plane needs name, point and normal", path, line);
+            hkp_errf(diag, "%s:%zu: a plane needs name, point and normal", path, line);
             goto done;
         }
         if (hk_v3_normalize(pl->normal) == 0) {
-            snprintf(err, n, "%s:%zu: plane '%s': the normal is zero", path, line, pl->name);
+            hkp_errf(diag, "%s:%zu: plane '%s': the normal is zero", path, line, pl->name);
             goto done;
         }
         out->count++;
@@ -176,7 +175,7 @@ done:
     yaml_document_delete(&doc);
     yaml_parser_delete(&parser);
     fclose(f);
-    return rc;
+    return hkp_status_of(rc, HK_ERR_INPUT);
 }
 
 int hk_planes_write_yaml(FILE *f, const hk_planes *p)

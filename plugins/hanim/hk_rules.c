@@ -37,13 +37,12 @@ static int hk_parse_double(const char *s, double *v)
 }
 
 /* A point name: "@joint" or a landmark (canonical, or a spelling hk_caesar_match accepts). */
-static int hk_parse_point(char *s, hk_rule_term *t, const char *src, int line, char *err,
-                          size_t n)
+static int hk_parse_point(char *s, hk_rule_term *t, const char *src, int line, hkp_diag *diag)
 {
     hk_trim(s);
     if (s[0] == '@') {
         if (hk_hanim_joint_index(s + 1) < 0) {
-            snprintf(err, n, "%s:%d: '%s' is not a joint skeleton.landmarks estimates", src,
+            hkp_errf(diag, "%s:%d: '%s' is not a joint skeleton.landmarks estimates", src,
                      line, s);
             return -1;
         }
@@ -53,7 +52,7 @@ static int hk_parse_point(char *s, hk_rule_term *t, const char *src, int line, c
     }
     int idx = hk_caesar_match(s);
     if (idx < 0) {
-        snprintf(err, n, "%s:%d: '%s' is not a CAESAR landmark name (expected e.g. 'Lt. ASIS')",
+        hkp_errf(diag, "%s:%d: '%s' is not a CAESAR landmark name (expected e.g. 'Lt. ASIS')",
                  src, line, s);
         return -1;
     }
@@ -62,15 +61,15 @@ static int hk_parse_point(char *s, hk_rule_term *t, const char *src, int line, c
     return 0;
 }
 
-int hk_rules_parse(const char *text, const char *source, hk_rules *out, char *err, size_t n)
+hk_status hk_rules_parse(const char *text, const char *source, hk_rules *out, hkp_diag *diag)
 {
     memset(out, 0, sizeof *out);
     snprintf(out->source, sizeof out->source, "%s", source);
     uint32_t cap = 16;
     out->rules = malloc(cap * sizeof *out->rules);
     if (!out->rules) {
-        snprintf(err, n, "out of memory");
-        return -1;
+        hkp_errf(diag, "out of memory");
+        return HK_ERR_INPUT;
     }
     int line = 0;
     const char *p = text;
@@ -80,7 +79,7 @@ int hk_rules_parse(const char *text, const char *source, hk_rules *out, char *er
         size_t len = eol ? (size_t)(eol - p) : strlen(p);
         char buf[1024];
         if (len >= sizeof buf) {
-            snprintf(err, n, "%s:%d: line longer than %zu characters", source, line,
+            hkp_errf(diag, "%s:%d: line longer than %zu characters", source, line,
                      sizeof buf - 1);
             goto fail;
         }
@@ -106,8 +105,7 @@ int hk_rules_parse(const char *text, const char *source, hk_rules *out, char *er
             c = tab + 1;
         }
         if (nc != 6) {
-            snprintf(err, n,
-                     "%s:%d: expected 6 tab-separated columns (joint, landmarks, scale, lat, "
+            hkp_errf(diag, "%s:%d: expected 6 tab-separated columns (joint, landmarks, scale, lat, "
                      "up, ant), found %d",
                      source, line, nc);
             goto fail;
@@ -116,7 +114,7 @@ int hk_rules_parse(const char *text, const char *source, hk_rules *out, char *er
             cap *= 2;
             hk_rule *nr = realloc(out->rules, cap * sizeof *nr);
             if (!nr) {
-                snprintf(err, n, "out of memory");
+                hkp_errf(diag, "out of memory");
                 goto fail;
             }
             out->rules = nr;
@@ -126,7 +124,7 @@ int hk_rules_parse(const char *text, const char *source, hk_rules *out, char *er
         r->line = line;
         hk_trim(col[0]);
         if (hk_hanim_joint_index(col[0]) < 0) {
-            snprintf(err, n, "%s:%d: '%s' is not a joint skeleton.landmarks estimates", source,
+            hkp_errf(diag, "%s:%d: '%s' is not a joint skeleton.landmarks estimates", source,
                      line, col[0]);
             goto fail;
         }
@@ -143,27 +141,27 @@ int hk_rules_parse(const char *text, const char *source, hk_rules *out, char *er
             while (*sp && !isspace((unsigned char)*sp))
                 sp++;
             if (!*sp) {
-                snprintf(err, n, "%s:%d: term '%s': expected 'weight name'", source, line, s);
+                hkp_errf(diag, "%s:%d: term '%s': expected 'weight name'", source, line, s);
                 goto fail;
             }
             *sp = 0;
             if (r->term_count == HK_RULE_MAX_TERMS) {
-                snprintf(err, n, "%s:%d: more than %d terms", source, line, HK_RULE_MAX_TERMS);
+                hkp_errf(diag, "%s:%d: more than %d terms", source, line, HK_RULE_MAX_TERMS);
                 goto fail;
             }
             hk_rule_term *t = &r->terms[r->term_count];
             if (hk_parse_double(s, &t->w)) {
-                snprintf(err, n, "%s:%d: term weight '%s' is not a number", source, line, s);
+                hkp_errf(diag, "%s:%d: term weight '%s' is not a number", source, line, s);
                 goto fail;
             }
-            if (hk_parse_point(sp + 1, t, source, line, err, n))
+            if (hk_parse_point(sp + 1, t, source, line, diag))
                 goto fail;
             wsum += t->w;
             r->term_count++;
             s = plus ? plus + 3 : NULL;
         }
         if (fabs(wsum - 1.0) > 1e-3) {
-            snprintf(err, n, "%s:%d: the weights of '%s' sum to %g, expected 1", source, line,
+            hkp_errf(diag, "%s:%d: the weights of '%s' sum to %g, expected 1", source, line,
                      r->joint, wsum);
             goto fail;
         }
@@ -174,14 +172,13 @@ int hk_rules_parse(const char *text, const char *source, hk_rules *out, char *er
         } else if (bar) {
             *bar = 0;
             r->scale_kind = 2;
-            if (hk_parse_point(col[2], &r->scale_a, source, line, err, n) ||
-                hk_parse_point(bar + 1, &r->scale_b, source, line, err, n))
+            if (hk_parse_point(col[2], &r->scale_a, source, line, diag) ||
+                hk_parse_point(bar + 1, &r->scale_b, source, line, diag))
                 goto fail;
         } else if (hk_parse_double(col[2], &r->scale_value) == 0 && r->scale_value > 0) {
             r->scale_kind = 0;
         } else {
-            snprintf(err, n,
-                     "%s:%d: scale '%s': expected 'stature', a positive number (metres) or "
+            hkp_errf(diag, "%s:%d: scale '%s': expected 'stature', a positive number (metres) or "
                      "'A | B'",
                      source, line, col[2]);
             goto fail;
@@ -190,7 +187,7 @@ int hk_rules_parse(const char *text, const char *source, hk_rules *out, char *er
             hk_trim(col[3 + k]);
             if (hk_parse_double(col[3 + k], &r->off[k])) {
                 static const char *const what[3] = {"lat", "up", "ant"};
-                snprintf(err, n, "%s:%d: %s offset '%s' is not a number", source, line,
+                hkp_errf(diag, "%s:%d: %s offset '%s' is not a number", source, line,
                          what[k], col[3 + k]);
                 goto fail;
             }
@@ -198,13 +195,13 @@ int hk_rules_parse(const char *text, const char *source, hk_rules *out, char *er
         out->count++;
     }
     if (!out->count) {
-        snprintf(err, n, "%s: no rules", source);
+        hkp_errf(diag, "%s: no rules", source);
         goto fail;
     }
-    return 0;
+    return HK_OK;
 fail:
     hk_rules_free(out);
-    return -1;
+    return HK_ERR_INPUT;
 }
 
 void hk_rules_free(hk_rules *r)
@@ -296,10 +293,10 @@ static int hk_ray_parity_inside(const double *pos, const uint32_t *tris, uint32_
     return odd > 7;
 }
 
-int hk_skeleton_from_rules(const hk_rules *rules, const hk_landmark *lm, uint32_t lm_count,
+hk_status hk_skeleton_from_rules(const hk_rules *rules, const hk_landmark *lm, uint32_t lm_count,
                            const double *positions, uint32_t vertex_count,
                            const uint32_t *tris, uint32_t tri_count, const hk_skel_params *p,
-                           hk_skel *out, char *err, size_t n)
+                           hk_skel *out, hkp_diag *diag)
 {
     memset(out, 0, sizeof *out);
     hk_eval e;
@@ -318,9 +315,9 @@ int hk_skeleton_from_rules(const hk_rules *rules, const hk_landmark *lm, uint32_
         if (positions[3 * (size_t)v + 1] > top)
             top = positions[3 * (size_t)v + 1];
     if (!isfinite(top) || top <= 0) {
-        snprintf(err, n, "cannot measure the stature: no mesh vertex or landmark above the "
+        hkp_errf(diag, "cannot measure the stature: no mesh vertex or landmark above the "
                          "floor (is the body in the H-Anim frame? run orient.landmarks first)");
-        return -1;
+        return HK_ERR_FAILED;
     }
     out->stature = top;
     int used_line[HK_HANIM_MAX_JOINTS] = {0};
@@ -361,14 +358,13 @@ int hk_skeleton_from_rules(const hk_rules *rules, const hk_landmark *lm, uint32_
     for (int j = 0; j < HK_HANIM_MAX_JOINTS; j++) {
         if (hk_hanim_joints[j].loa <= 1 && !e.have_joint[j]) {
             if (!first_line[j])
-                snprintf(err, n, "%s: no rule for joint '%s'", rules->source,
+                hkp_errf(diag, "%s: no rule for joint '%s'", rules->source,
                          hk_hanim_joints[j].name);
             else
-                snprintf(err, n,
-                         "%s: every rule for joint '%s' (first at line %d) needs a landmark "
+                hkp_errf(diag, "%s: every rule for joint '%s' (first at line %d) needs a landmark "
                          "this body lacks",
                          rules->source, hk_hanim_joints[j].name, first_line[j]);
-            return -1;
+            return HK_ERR_FAILED;
         }
     }
     /* The skeleton in table order (parents first); absent LOA-2 joints are skipped and their
@@ -400,8 +396,8 @@ int hk_skeleton_from_rules(const hk_rules *rules, const hk_landmark *lm, uint32_
     if (tri_count) {
         hk_tri_index *ix = hk_tri_index_build(positions, vertex_count, tris, tri_count);
         if (!ix) {
-            snprintf(err, n, "out of memory for the triangle index");
-            return -1;
+            hkp_errf(diag, "out of memory for the triangle index");
+            return HK_ERR_FAILED;
         }
         for (uint32_t j = 0; j < out->count; j++) {
             hk_skel_joint *o = &out->joints[j];
@@ -425,15 +421,15 @@ int hk_skeleton_from_rules(const hk_rules *rules, const hk_landmark *lm, uint32_
         }
         hk_tri_index_free(ix);
     }
-    return 0;
+    return HK_OK;
 }
 
 int hk_reference_joints_read(const char *path, char (*names)[HK_NAME_MAX], double (*points)[3],
-                             int *loa, int cap, char *err, size_t n)
+                             int *loa, int cap, hkp_diag *diag)
 {
     FILE *f = fopen(path, "r");
     if (!f) {
-        snprintf(err, n, "%s: cannot open: %s", path, strerror(errno));
+        hkp_errf(diag, "%s: cannot open: %s", path, strerror(errno));
         return -1;
     }
     char line[1024];
@@ -447,7 +443,7 @@ int hk_reference_joints_read(const char *path, char (*names)[HK_NAME_MAX], doubl
         int l = 1;
         int got = sscanf(line, "%63s %lf %lf %lf %d", name, &x, &y, &z, &l);
         if (got < 4) {
-            snprintf(err, n, "%s:%d: expected 'name x y z [loa ...]'", path, ln);
+            hkp_errf(diag, "%s:%d: expected 'name x y z [loa ...]'", path, ln);
             fclose(f);
             return -1;
         }

@@ -62,7 +62,7 @@ static double hk_sd(const hk_plane *pl, const double p[3])
     return hk_v3_dot(d, pl->normal);
 }
 
-int hk_planes_compute(const hk_seg_input *in, hk_planes *out, char *err, size_t n)
+hk_status hk_planes_compute(const hk_seg_input *in, hk_planes *out, hkp_diag *diag)
 {
     memset(out, 0, sizeof *out);
     const hk_skel *s = in->skel;
@@ -74,9 +74,9 @@ int hk_planes_compute(const hk_seg_input *in, hk_planes *out, char *err, size_t 
                                        "r_radiocarpal"};
     for (size_t i = 0; i < sizeof need / sizeof need[0]; i++)
         if (!hk_sk(s, need[i])) {
-            snprintf(err, n, "the skeleton has no joint '%s' (expected an H-Anim LOA-1 "
+            hkp_errf(diag, "the skeleton has no joint '%s' (expected an H-Anim LOA-1 "
                              "skeleton from skeleton.landmarks)", need[i]);
-            return -1;
+            return HK_ERR_FAILED;
         }
     const double up[3] = {0, 1, 0};
     for (int side = 0; side < 2; side++) {
@@ -186,7 +186,7 @@ int hk_planes_compute(const hk_seg_input *in, hk_planes *out, char *err, size_t 
     }
     const double lx[3] = {1, 0, 0};
     hk_plane_add(out, "crotch", cp, lx);
-    return 0;
+    return HK_OK;
 }
 
 void hk_planes_merge(hk_planes *base, const hk_planes *over)
@@ -204,7 +204,7 @@ void hk_planes_merge(hk_planes *base, const hk_planes *over)
     }
 }
 
-static int hk_seg_setup(const hk_seg_input *in, hk_seg_result *out, char *err, size_t n)
+static int hk_seg_setup(const hk_seg_input *in, hk_seg_result *out, hkp_diag *diag)
 {
     memset(out, 0, sizeof *out);
     out->segment_count = in->skel->count;
@@ -215,7 +215,7 @@ static int hk_seg_setup(const hk_seg_input *in, hk_seg_result *out, char *err, s
     }
     out->vertex_segment = calloc(in->vertex_count ? in->vertex_count : 1, sizeof(uint32_t));
     if (!out->vertex_segment) {
-        snprintf(err, n, "out of memory for %u vertices", in->vertex_count);
+        hkp_errf(diag, "out of memory for %u vertices", in->vertex_count);
         return -1;
     }
     return 0;
@@ -296,34 +296,34 @@ static int hk_classify(const hk_planes *pl, const hk_seg_result *r, const double
 #undef SEG
 }
 
-int hk_segment_planes(const hk_seg_input *in, const hk_planes *planes, hk_seg_result *out,
-                      char *err, size_t n)
+hk_status hk_segment_planes(const hk_seg_input *in, const hk_planes *planes, hk_seg_result *out,
+                      hkp_diag *diag)
 {
-    if (hk_seg_setup(in, out, err, n))
-        return -1;
+    if (hk_seg_setup(in, out, diag))
+        return HK_ERR_FAILED;
     for (uint32_t i = 0; i < planes->count; i++) {
         const hk_plane *pl = &planes->items[i];
         if (pl->assign[0] && hk_seg_of(out, pl->assign) < 0) {
-            snprintf(err, n, "plane '%s': assign: '%s' is not a segment of this skeleton",
+            hkp_errf(diag, "plane '%s': assign: '%s' is not a segment of this skeleton",
                      pl->name, pl->assign);
             hk_seg_result_free(out);
-            return -1;
+            return HK_ERR_FAILED;
         }
         for (uint32_t k = 0; k < pl->only_count; k++)
             if (hk_seg_of(out, pl->only[k]) < 0) {
-                snprintf(err, n, "plane '%s': only: '%s' is not a segment of this skeleton",
+                hkp_errf(diag, "plane '%s': only: '%s' is not a segment of this skeleton",
                          pl->name, pl->only[k]);
                 hk_seg_result_free(out);
-                return -1;
+                return HK_ERR_FAILED;
             }
     }
     for (uint32_t v = 0; v < in->vertex_count; v++) {
         const double *p = in->positions + 3 * (size_t)v;
         int s = hk_classify(planes, out, p);
         if (s < 0) {
-            snprintf(err, n, "vertex %u: no segment (internal)", v);
+            hkp_errf(diag, "vertex %u: no segment (internal)", v);
             hk_seg_result_free(out);
-            return -1;
+            return HK_ERR_FAILED;
         }
         for (uint32_t i = 0; i < planes->count; i++) {
             const hk_plane *pl = &planes->items[i];
@@ -344,11 +344,11 @@ int hk_segment_planes(const hk_seg_input *in, const hk_planes *planes, hk_seg_re
     if (hk_segment_make_connected(in->tris, in->tri_count, in->vertex_count,
                                   out->segment_count, out->vertex_segment, &out->pieces_moved,
                                   &out->strays_moved)) {
-        snprintf(err, n, "out of memory in the connectivity pass");
+        hkp_errf(diag, "out of memory in the connectivity pass");
         hk_seg_result_free(out);
-        return -1;
+        return HK_ERR_FAILED;
     }
-    return 0;
+    return HK_OK;
 }
 
 /* Unique undirected edges of the triangles (a < b), malloc'd. */
@@ -622,10 +622,10 @@ static int hk_cmp_double(const void *a, const void *b)
     return x < y ? -1 : x > y;
 }
 
-int hk_segment_nearest(const hk_seg_input *in, hk_seg_result *out, char *err, size_t n)
+hk_status hk_segment_nearest(const hk_seg_input *in, hk_seg_result *out, hkp_diag *diag)
 {
-    if (hk_seg_setup(in, out, err, n))
-        return -1;
+    if (hk_seg_setup(in, out, diag))
+        return HK_ERR_FAILED;
     const hk_skel *s = in->skel;
     uint32_t S = out->segment_count, V = in->vertex_count;
     double bone[HK_HANIM_MAX_JOINTS][2][3];
@@ -669,7 +669,7 @@ int hk_segment_nearest(const hk_seg_input *in, hk_seg_result *out, char *err, si
     hk_heap h = {0};
     int rc = -1;
     if (!radius || !tmp || !near || !done || !e || !off || !adj) {
-        snprintf(err, n, "out of memory for %u vertices", V);
+        hkp_errf(diag, "out of memory for %u vertices", V);
         goto done;
     }
     for (uint32_t v = 0; v < V; v++) {
@@ -718,7 +718,7 @@ int hk_segment_nearest(const hk_seg_input *in, hk_seg_result *out, char *err, si
     {
         uint32_t *fill = calloc((size_t)(V ? V : 1), sizeof *fill);
         if (!fill) {
-            snprintf(err, n, "out of memory");
+            hkp_errf(diag, "out of memory");
             goto done;
         }
         for (uint32_t i = 0; i < ne; i++) {
@@ -730,7 +730,7 @@ int hk_segment_nearest(const hk_seg_input *in, hk_seg_result *out, char *err, si
     }
     for (uint32_t v = 0; v < V; v++)
         if (tmp[v] < 1.0 && hk_heap_push(&h, (hk_heap_item){tmp[v], v, near[v]})) {
-            snprintf(err, n, "out of memory");
+            hkp_errf(diag, "out of memory");
             goto done;
         }
     while (h.n) {
@@ -747,7 +747,7 @@ int hk_segment_nearest(const hk_seg_input *in, hk_seg_result *out, char *err, si
                                    bone[it.s][1]) /
                        radius[it.s];
             if (hk_heap_push(&h, (hk_heap_item){d, u, it.s})) {
-                snprintf(err, n, "out of memory");
+                hkp_errf(diag, "out of memory");
                 goto done;
             }
         }
@@ -757,7 +757,7 @@ int hk_segment_nearest(const hk_seg_input *in, hk_seg_result *out, char *err, si
             out->vertex_segment[v] = near[v];
     if (hk_segment_make_connected(in->tris, in->tri_count, V, S, out->vertex_segment,
                                   &out->pieces_moved, &out->strays_moved)) {
-        snprintf(err, n, "out of memory in the connectivity pass");
+        hkp_errf(diag, "out of memory in the connectivity pass");
         goto done;
     }
     rc = 0;
@@ -772,5 +772,5 @@ done:
     free(h.a);
     if (rc)
         hk_seg_result_free(out);
-    return rc;
+    return hkp_status_of(rc, HK_ERR_FAILED);
 }

@@ -118,12 +118,13 @@ static int hk_vw_pack(const hk_vw *vw, uint32_t vertex_count, uint32_t joint_cou
     return 0;
 }
 
-int hk_weights_rigid(const hk_skel *skel, uint32_t vertex_count, const uint32_t *vs,
-                     const int *seg_joint, hk_wts *out)
+hk_status hk_weights_rigid(const hk_skel *skel, uint32_t vertex_count, const uint32_t *vs,
+                           const int *seg_joint, hk_wts *out, hkp_diag *diag)
 {
     hk_vw *vw = calloc(vertex_count ? vertex_count : 1, sizeof *vw);
     if (!vw)
-        return -1;
+        return hkp_fail(diag, HK_ERR_NOMEM, "out of memory for the weights of %u vertices",
+                        vertex_count);
     for (uint32_t v = 0; v < vertex_count; v++) {
         vw[v].n = 1;
         vw[v].joint[0] = (uint32_t)seg_joint[vs[v]];
@@ -131,13 +132,17 @@ int hk_weights_rigid(const hk_skel *skel, uint32_t vertex_count, const uint32_t 
     }
     int rc = hk_vw_pack(vw, vertex_count, skel->count, 1, out);
     free(vw);
-    return rc;
+    if (rc)
+        return hkp_fail(diag, HK_ERR_NOMEM, "out of memory packing the weights of %u vertices",
+                        vertex_count);
+    return HK_OK;
 }
 
-int hk_weights_linear(const hk_skel *skel, const double *pos, uint32_t vertex_count,
-                      const uint32_t *tris, uint32_t tri_count, const uint32_t *vs,
-                      uint32_t segment_count, const int *seg_joint, double region,
-                      uint32_t max_influences, hk_wts *out, uint32_t *blended)
+hk_status hk_weights_linear(const hk_skel *skel, const double *pos, uint32_t vertex_count,
+                            const uint32_t *tris, uint32_t tri_count, const uint32_t *vs,
+                            uint32_t segment_count, const int *seg_joint, double region,
+                            uint32_t max_influences, hk_wts *out, uint32_t *blended,
+                            hkp_diag *diag)
 {
     uint32_t J = skel->count;
     *blended = 0;
@@ -148,8 +153,15 @@ int hk_weights_linear(const hk_skel *skel, const double *pos, uint32_t vertex_co
         if (seg_joint[s] >= 0 && (uint32_t)seg_joint[s] < J)
             seg_of_joint[seg_joint[s]] = (int)s;
     hk_mesh_topo t;
-    if (hk_topo_build(&t, vertex_count, tris, tri_count, NULL))
-        return -1;
+    uint32_t bad_tri = 0;
+    int trc = hk_topo_build(&t, vertex_count, tris, tri_count, &bad_tri);
+    if (trc == -1)
+        return hkp_fail(diag, HK_ERR_INPUT, "triangle %u has a vertex index >= %u", bad_tri,
+                        vertex_count);
+    if (trc)
+        return hkp_fail(diag, HK_ERR_NOMEM,
+                        "out of memory for the edge table of %u triangles (segment borders)",
+                        tri_count);
     /* edges between each pair of segments, and their midpoints */
     uint32_t S = segment_count;
     uint32_t *pair = calloc((size_t)S * S, sizeof *pair);
@@ -160,7 +172,9 @@ int hk_weights_linear(const hk_skel *skel, const double *pos, uint32_t vertex_co
         free(mid);
         free(vw);
         hk_topo_free(&t);
-        return -1;
+        return hkp_fail(diag, HK_ERR_NOMEM,
+                        "out of memory for %u x %u segment pairs and %u vertex weights", S, S,
+                        vertex_count);
     }
     for (uint32_t e = 0; e < t.edge_count; e++) {
         uint32_t a = t.edge_v[2 * e], b = t.edge_v[2 * e + 1];
@@ -268,5 +282,8 @@ int hk_weights_linear(const hk_skel *skel, const double *pos, uint32_t vertex_co
     free(mid);
     free(vw);
     hk_topo_free(&t);
-    return rc;
+    if (rc)
+        return hkp_fail(diag, HK_ERR_NOMEM, "out of memory packing the weights of %u vertices",
+                        vertex_count);
+    return HK_OK;
 }

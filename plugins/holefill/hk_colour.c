@@ -29,13 +29,13 @@ int64_t hk_colour_mark_new(const hk_hf_mesh *m, const hk_hf_mesh *ref, double to
     return n;
 }
 
-int hk_colour_nearest(hk_hf_mesh *m, const hk_hf_mesh *ref, const uint8_t *is_new)
+hk_status hk_colour_nearest(hk_hf_mesh *m, const hk_hf_mesh *ref, const uint8_t *is_new)
 {
     if (!m->colors || !ref->colors)
-        return -1;
+        return HK_ERR_FAILED;
     hk_point_index *ix = hk_point_index_build(ref->positions, ref->vertex_count);
     if (!ix)
-        return -2;
+        return HK_ERR_NOMEM;
     for (uint32_t v = 0; v < m->vertex_count; v++) {
         if (!is_new[v])
             continue;
@@ -44,19 +44,19 @@ int hk_colour_nearest(hk_hf_mesh *m, const hk_hf_mesh *ref, const uint8_t *is_ne
             memcpy(m->colors + 3 * (size_t)v, ref->colors + 3 * (size_t)r, 3);
     }
     hk_point_index_free(ix);
-    return 0;
+    return HK_OK;
 }
 
-int hk_colour_harmonic(hk_hf_mesh *m, const uint8_t *is_new, char *err, size_t errlen)
+hk_status hk_colour_harmonic(hk_hf_mesh *m, const uint8_t *is_new, hkp_diag *diag)
 {
     if (!m->colors) {
-        snprintf(err, errlen, "the mesh has no colours");
-        return -1;
+        hkp_errf(diag, "the mesh has no colours");
+        return HK_ERR_FAILED;
     }
     hk_mesh_topo t;
     if (hk_topo_build(&t, m->vertex_count, m->triangles, m->triangle_count, NULL)) {
-        snprintf(err, errlen, "bad triangle index or out of memory");
-        return -2;
+        hkp_errf(diag, "bad triangle index or out of memory");
+        return HK_ERR_NOMEM;
     }
     uint32_t *col = malloc(((size_t)m->vertex_count + 1) * sizeof *col);
     uint32_t nu = 0;
@@ -105,10 +105,10 @@ int hk_colour_harmonic(hk_hf_mesh *m, const uint8_t *is_new, char *err, size_t e
             }
         }
     }
-    char e2[200] = "";
-    F = hk_sparse_factorize(A, e2, sizeof e2);
+    hkp_diag e2 = {{0}, NULL, NULL};
+    F = hk_sparse_factorize(A, &e2);
     if (!F) {
-        snprintf(err, errlen, "harmonic colour: %s", e2);
+        hkp_errf(diag, "harmonic colour: %s", e2.err);
         rc = -1;
         goto done;
     }
@@ -123,11 +123,11 @@ int hk_colour_harmonic(hk_hf_mesh *m, const uint8_t *is_new, char *err, size_t e
     rc = 0;
 done:
     if (rc == -2)
-        snprintf(err, errlen, "out of memory");
+        hkp_errf(diag, "out of memory");
     hk_sparse_factor_free(F);
     hk_sparse_free(A);
     free(b);
     free(col);
     hk_topo_free(&t);
-    return rc;
+    return hkp_status_of(rc, HK_ERR_FAILED);
 }

@@ -267,19 +267,19 @@ static int hk_fairsys_pattern(hk_fairsys *s, uint32_t vc, const uint32_t *tris, 
 
 /* Patterns; returns 0, or -2 with a message in err. s->nu == 0: nothing to solve. */
 static int hk_fairsys_build(hk_fairsys *s, uint32_t vc, const uint32_t *tris, uint32_t tc,
-                            const uint8_t *freev, hk_fair_mode mode, char *err, size_t errlen)
+                            const uint8_t *freev, hk_fair_mode mode, hkp_diag *diag)
 {
     memset(s, 0, sizeof *s);
     if (hk_fairsys_pattern(s, vc, tris, tc, freev, mode)) {
-        snprintf(err, errlen, "fairing: out of memory");
+        hkp_errf(diag, "fairing: out of memory");
         return -2;
     }
     if (s->nu == 0)
         return 0;
-    char msg[200];
-    s->pat = hk_sparse_pattern_new(s->nu, s->ap, s->ai, msg, sizeof msg);
+    hkp_diag sd = {{0}, NULL, NULL};
+    s->pat = hk_sparse_pattern_new(s->nu, s->ap, s->ai, &sd);
     if (!s->pat) {
-        snprintf(err, errlen, "fairing: %s", msg);
+        hkp_errf(diag, "fairing: %s", sd.err);
         return -2;
     }
     return 0;
@@ -427,8 +427,7 @@ static int hk_quadric_curv(const double *P, const uint32_t *q, uint32_t nq, cons
     return isfinite(*out) ? 0 : -1;
 }
 
-static int hk_fairsys_curv_setup(hk_fairsys *s, const uint32_t *tris, uint32_t tc, char *err,
-                                 size_t errlen)
+static int hk_fairsys_curv_setup(hk_fairsys *s, const uint32_t *tris, uint32_t tc, hkp_diag *diag)
 {
     uint32_t nr = s->nr;
     s->hidx = malloc(((size_t)s->vc + 1) * sizeof *s->hidx);
@@ -472,16 +471,16 @@ static int hk_fairsys_curv_setup(hk_fairsys *s, const uint32_t *tris, uint32_t t
          * system */
         bad = bad || hk_sparse_add(A, r, r, deg * (1 + 1e-9) + 1e-12) != 0;
     }
-    char msg[200] = "out of memory";
-    s->hfac = bad ? NULL : hk_sparse_factorize(A, msg, sizeof msg);
+    hkp_diag sd = {"out of memory", NULL, NULL};
+    s->hfac = bad ? NULL : hk_sparse_factorize(A, &sd);
     hk_sparse_free(A);
     if (!s->hfac) {
-        snprintf(err, errlen, "fairing (curvature): %s", msg);
+        hkp_errf(diag, "fairing (curvature): %s", sd.err);
         return -2;
     }
     return 0;
 nomem:
-    snprintf(err, errlen, "fairing: out of memory");
+    hkp_errf(diag, "fairing: out of memory");
     return -2;
 }
 
@@ -573,11 +572,11 @@ static inline void hk_fairsys_add(hk_fairsys *s, uint32_t i, uint32_t j, double 
 
 static int hk_fairsys_solve(hk_fairsys *s, double *P, const uint32_t *tris, uint32_t tc,
                             hk_fair_mode mode, hk_weight_mode wmode, hk_area_mode amode,
-                            int clamp, int curv, char *err, size_t errlen)
+                            int clamp, int curv, hkp_diag *diag)
 {
     uint32_t nu = s->nu, nr = s->nr;
     if (curv && hk_fairsys_curv_targets(s, P, tris, tc)) {
-        snprintf(err, errlen, "fairing: out of memory");
+        hkp_errf(diag, "fairing: out of memory");
         return -2;
     }
     memset(s->lw, 0, (size_t)s->lp[nr] * sizeof *s->lw);
@@ -668,14 +667,14 @@ static int hk_fairsys_solve(hk_fairsys *s, double *P, const uint32_t *tris, uint
                 s->b[(size_t)d * nu + i] += s->lw[q] * s->hlap[3 * (size_t)rj + d] / s->mass[rj];
         }
     }
-    char msg[200];
-    int rc = hk_sparse_pattern_factorize(s->pat, msg, sizeof msg);
+    hkp_diag sd = {{0}, NULL, NULL};
+    int rc = hk_sparse_pattern_factorize(s->pat, &sd);
     if (rc) {
-        snprintf(err, errlen, "fairing: %s", msg);
+        hkp_errf(diag, "fairing: %s", sd.err);
         return rc;
     }
     if (hk_sparse_pattern_solve(s->pat, s->b, s->b, 3)) {
-        snprintf(err, errlen, "fairing: out of memory solving a %u x %u system", nu, nu);
+        hkp_errf(diag, "fairing: out of memory solving a %u x %u system", nu, nu);
         return -2;
     }
     const double *x = s->b;
@@ -690,9 +689,9 @@ static int hk_fairsys_solve(hk_fairsys *s, double *P, const uint32_t *tris, uint
     return 0;
 }
 
-int hk_fair_vertices_ex(double *P, uint32_t vc, const uint32_t *tris, uint32_t tc,
+hk_status hk_fair_vertices_ex(double *P, uint32_t vc, const uint32_t *tris, uint32_t tc,
                         const uint8_t *freev, const hk_fair_params *fp, uint32_t *solves,
-                        char *err, size_t errlen)
+                        hkp_diag *diag)
 {
     hk_fair_mode mode = fp->mode;
     hk_weight_mode wmode = fp->weights;
@@ -702,17 +701,17 @@ int hk_fair_vertices_ex(double *P, uint32_t vc, const uint32_t *tris, uint32_t t
     if (solves)
         *solves = 0;
     if (mode == HK_FAIR_NONE)
-        return 0;
+        return HK_OK;
     hk_fairsys s;
-    int rc = hk_fairsys_build(&s, vc, tris, tc, freev, mode, err, errlen);
+    int rc = hk_fairsys_build(&s, vc, tris, tc, freev, mode, diag);
     if (rc == 0 && s.nu && curv)
-        rc = hk_fairsys_curv_setup(&s, tris, tc, err, errlen);
+        rc = hk_fairsys_curv_setup(&s, tris, tc, diag);
     double *prev = NULL;
     if (rc == 0 && s.nu && iterations > 1 && tolerance > 0) {
         prev = malloc(3 * (size_t)s.nu * sizeof *prev);
         if (!prev) {
             rc = -2;
-            snprintf(err, errlen, "fairing: out of memory");
+            hkp_errf(diag, "fairing: out of memory");
         }
     }
     for (uint32_t it = 0; rc == 0 && s.nu && it < (iterations ? iterations : 1); it++) {
@@ -726,9 +725,9 @@ int hk_fair_vertices_ex(double *P, uint32_t vc, const uint32_t *tris, uint32_t t
         /* the first solve is plain biharmonic: the flat triangulation's normals would steer
          * the targets the wrong way */
         int cv = curv && it > 0;
-        rc = hk_fairsys_solve(&s, P, tris, tc, mode, wmode, fp->areas, clamp, cv, err, errlen);
+        rc = hk_fairsys_solve(&s, P, tris, tc, mode, wmode, fp->areas, clamp, cv, diag);
         if (rc == -1 && !clamp) /* singular (degenerate patch): clamped weights are definite */
-            rc = hk_fairsys_solve(&s, P, tris, tc, mode, wmode, fp->areas, 1, cv, err, errlen);
+            rc = hk_fairsys_solve(&s, P, tris, tc, mode, wmode, fp->areas, 1, cv, diag);
         if (rc)
             break;
         if (solves)
@@ -745,21 +744,19 @@ int hk_fair_vertices_ex(double *P, uint32_t vc, const uint32_t *tris, uint32_t t
     }
     free(prev);
     hk_fairsys_free(&s);
-    return rc;
+    return hkp_status_of(rc, HK_ERR_FAILED);
 }
 
-int hk_fair_vertices_refit(double *P, uint32_t vc, const uint32_t *tris, uint32_t tc,
+hk_status hk_fair_vertices_refit(double *P, uint32_t vc, const uint32_t *tris, uint32_t tc,
                            const uint8_t *freev, hk_fair_mode mode, hk_weight_mode wmode,
-                           uint32_t iterations, double tolerance, uint32_t *solves, char *err,
-                           size_t errlen)
+                           uint32_t iterations, double tolerance, uint32_t *solves, hkp_diag *diag)
 {
     hk_fair_params fp = {mode, wmode, iterations, tolerance, 0, HK_AREAS_BARYCENTRIC};
-    return hk_fair_vertices_ex(P, vc, tris, tc, freev, &fp, solves, err, errlen);
+    return hkp_status_of(hk_fair_vertices_ex(P, vc, tris, tc, freev, &fp, solves, diag), HK_ERR_FAILED);
 }
 
-int hk_fair_vertices(double *P, uint32_t vc, const uint32_t *tris, uint32_t tc,
-                     const uint8_t *freev, hk_fair_mode mode, hk_weight_mode wmode, char *err,
-                     size_t errlen)
+hk_status hk_fair_vertices(double *P, uint32_t vc, const uint32_t *tris, uint32_t tc,
+                     const uint8_t *freev, hk_fair_mode mode, hk_weight_mode wmode, hkp_diag *diag)
 {
-    return hk_fair_vertices_refit(P, vc, tris, tc, freev, mode, wmode, 1, 0, NULL, err, errlen);
+    return hkp_status_of(hk_fair_vertices_refit(P, vc, tris, tc, freev, mode, wmode, 1, 0, NULL, diag), HK_ERR_FAILED);
 }

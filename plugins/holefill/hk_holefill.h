@@ -7,14 +7,14 @@
  *    diffusion into unobserved space, marching tetrahedra).
  *  - hk_colour_*: colour of new or changed vertices (nearest reference vertex, harmonic).
  *  - hk_hf_closed_check / hk_patch_error: metrics.
- * Functions return 0 on success, -1 with err set on bad input or failure, -2 on no memory. */
+ * Functions return an hk_status, with diag->err set on failure (hk_diag.h). */
 #ifndef HK_HOLEFILL_H
 #define HK_HOLEFILL_H
 
+#include "hk_diag.h"
+
 #include <stddef.h>
 #include <stdint.h>
-
-#define HK_HF_ERR_MAX 256
 
 /* A mesh owned by the caller: arrays are malloc'd, colors may be NULL. */
 typedef struct hk_hf_mesh {
@@ -76,23 +76,23 @@ typedef struct hk_liepa_stats {
 /* in: borrowed. out: malloc'd, the input's vertices (minus removed islands, compacted, in
  * order) followed by the new ones. patch_of_triangle (may be NULL): receives a malloc'd array,
  * one entry per output triangle: the patch (0..holes_filled-1) or UINT32_MAX for input ones. */
-int hk_liepa_fill(const hk_hf_mesh *in, const hk_liepa_opts *o, hk_hf_mesh *out,
-                  uint32_t **patch_of_triangle, hk_liepa_stats *st, char *err, size_t errlen);
+hk_status hk_liepa_fill(const hk_hf_mesh *in, const hk_liepa_opts *o, hk_hf_mesh *out,
+                  uint32_t **patch_of_triangle, hk_liepa_stats *st, hkp_diag *diag);
 
 /* Fairing alone (also used after volumetric filling): moves the vertices with free[v] != 0 so
  * that the Laplacian (harmonic) or bi-Laplacian (biharmonic) vanishes there, all other vertices
  * fixed. Returns 0, -1 (err: not positive definite), -2. */
-int hk_fair_vertices(double *positions, uint32_t vertex_count, const uint32_t *tris,
+hk_status hk_fair_vertices(double *positions, uint32_t vertex_count, const uint32_t *tris,
                      uint32_t triangle_count, const uint8_t *free_vertex, hk_fair_mode mode,
-                     hk_weight_mode weights, char *err, size_t errlen);
+                     hk_weight_mode weights, hkp_diag *diag);
 
 /* The same, solved `iterations` times with cotangent weights from the previous result (the
  * symbolic factorisation is shared); stops early once a refit moves no vertex by more than
  * tolerance (mesh units; 0 = never). *solves (may be NULL) receives the solves done. */
-int hk_fair_vertices_refit(double *positions, uint32_t vertex_count, const uint32_t *tris,
+hk_status hk_fair_vertices_refit(double *positions, uint32_t vertex_count, const uint32_t *tris,
                            uint32_t triangle_count, const uint8_t *free_vertex, hk_fair_mode mode,
                            hk_weight_mode weights, uint32_t iterations, double tolerance,
-                           uint32_t *solves, char *err, size_t errlen);
+                           uint32_t *solves, hkp_diag *diag);
 
 /* All fairing parameters. curvature (biharmonic, cotangent weights only): after the first
  * solve, the refits pull the Laplacian towards the mean curvature measured on the ring outside
@@ -109,10 +109,9 @@ typedef struct hk_fair_params {
 
 /* hk_fair_vertices_refit with every parameter; curvature needs the triangles one ring beyond
  * the free vertices' two rings (the outer ring's one-rings). */
-int hk_fair_vertices_ex(double *positions, uint32_t vertex_count, const uint32_t *tris,
+hk_status hk_fair_vertices_ex(double *positions, uint32_t vertex_count, const uint32_t *tris,
                         uint32_t triangle_count, const uint8_t *free_vertex,
-                        const hk_fair_params *params, uint32_t *solves, char *err,
-                        size_t errlen);
+                        const hk_fair_params *params, uint32_t *solves, hkp_diag *diag);
 
 /* ---- volumetric -------------------------------------------------------------------------- */
 typedef struct hk_volfill_opts {
@@ -135,8 +134,8 @@ typedef struct hk_volfill_stats {
     double seconds_sdf, seconds_diffuse, seconds_extract, seconds_stitch;
 } hk_volfill_stats;
 
-int hk_volfill(const hk_hf_mesh *in, const hk_volfill_opts *o, hk_hf_mesh *out,
-               hk_volfill_stats *st, char *err, size_t errlen);
+hk_status hk_volfill(const hk_hf_mesh *in, const hk_volfill_opts *o, hk_hf_mesh *out,
+               hk_volfill_stats *st, hkp_diag *diag);
 
 /* ---- colour ------------------------------------------------------------------------------ */
 /* Marks vertices of mesh farther than tolerance from the reference surface (is_new[v] = 1).
@@ -144,12 +143,12 @@ int hk_volfill(const hk_hf_mesh *in, const hk_volfill_opts *o, hk_hf_mesh *out,
 int64_t hk_colour_mark_new(const hk_hf_mesh *mesh, const hk_hf_mesh *reference, double tolerance,
                            uint8_t *is_new);
 /* method nearest: colour of the nearest reference vertex, for the marked vertices. */
-int hk_colour_nearest(hk_hf_mesh *mesh, const hk_hf_mesh *reference, const uint8_t *is_new);
+hk_status hk_colour_nearest(hk_hf_mesh *mesh, const hk_hf_mesh *reference, const uint8_t *is_new);
 /* method harmonic: the marked vertices get the harmonic interpolation of the colours of the
  * unmarked ones around them (Laplace solve, cotangent-free uniform weights so colours never
  * overshoot). Unmarked vertices keep their colour; those not on the reference get the nearest
  * reference colour first when refresh_known is set. */
-int hk_colour_harmonic(hk_hf_mesh *mesh, const uint8_t *is_new, char *err, size_t errlen);
+hk_status hk_colour_harmonic(hk_hf_mesh *mesh, const uint8_t *is_new, hkp_diag *diag);
 
 /* ---- metrics ----------------------------------------------------------------------------- */
 typedef struct hk_closed_report {

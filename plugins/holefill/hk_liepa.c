@@ -1079,26 +1079,26 @@ done:
     return rc;
 }
 
-int hk_liepa_fill(const hk_hf_mesh *in0, const hk_liepa_opts *o, hk_hf_mesh *out,
-                  uint32_t **patch_of_triangle, hk_liepa_stats *st, char *err, size_t errlen)
+hk_status hk_liepa_fill(const hk_hf_mesh *in0, const hk_liepa_opts *o, hk_hf_mesh *out,
+                  uint32_t **patch_of_triangle, hk_liepa_stats *st, hkp_diag *diag)
 {
     memset(out, 0, sizeof *out);
     memset(st, 0, sizeof *st);
-    if (errlen)
-        err[0] = 0;
+    if (diag)
+        diag->err[0] = 0;
     if (patch_of_triangle)
         *patch_of_triangle = NULL;
     for (uint32_t f = 0; f < in0->triangle_count; f++)
         for (int k = 0; k < 3; k++)
             if (in0->triangles[3 * f + k] >= in0->vertex_count) {
-                snprintf(err, errlen, "triangle %u: vertex index %u >= vertex count %u", f,
+                hkp_errf(diag, "triangle %u: vertex index %u >= vertex count %u", f,
                          in0->triangles[3 * f + k], in0->vertex_count);
-                return -1;
+                return HK_ERR_FAILED;
             }
     for (uint32_t v = 0; v < 3 * in0->vertex_count; v++)
         if (!isfinite(in0->positions[v])) {
-            snprintf(err, errlen, "vertex %u: non-finite coordinate", v / 3);
-            return -1;
+            hkp_errf(diag, "vertex %u: non-finite coordinate", v / 3);
+            return HK_ERR_FAILED;
         }
     double t_start = hk_hf_now();
     hk_hf_mesh in;
@@ -1108,8 +1108,8 @@ int hk_liepa_fill(const hk_hf_mesh *in0, const hk_liepa_opts *o, hk_hf_mesh *out
     int rc = hk_remove_islands(in0, o->island_fraction, &in, &st->islands_removed,
                                &st->island_triangles, &old_of_new, &t, &have_topo);
     if (rc) {
-        snprintf(err, errlen, "out of memory");
-        return rc;
+        hkp_errf(diag, "out of memory");
+        return hkp_status_of(rc, HK_ERR_FAILED);
     }
     hk_topo_loops L = {0};
     hk_simple_loops S = {0};
@@ -1324,12 +1324,10 @@ int hk_liepa_fill(const hk_hf_mesh *in0, const hk_liepa_opts *o, hk_hf_mesh *out
         hk_fair_params fp = {o->fairing, o->weights, iters, o->fair_tolerance, curv,
                              o->fair_areas};
         fr = hk_fair_vertices_ex(vs.pos, vs.count, sub, (uint32_t)(ns / 3), freev, &fp,
-                                 &st->fair_solves, err, errlen);
+                                 &st->fair_solves, diag);
         free(sub);
         if (fr) {
-            rc = fr;
-            if (fr == -2)
-                snprintf(err, errlen, "out of memory in fairing");
+            rc = fr == HK_ERR_NOMEM ? -2 : -1;
             goto done;
         }
     }
@@ -1361,8 +1359,8 @@ int hk_liepa_fill(const hk_hf_mesh *in0, const hk_liepa_opts *o, hk_hf_mesh *out
 done:
     if (rc) {
         hk_hf_mesh_free(out);
-        if (rc == -2 && (!err[0]))
-            snprintf(err, errlen, "out of memory");
+        if (rc == -2 && diag && !diag->err[0])
+            hkp_errf(diag, "out of memory");
     }
     free(freev);
     free(old_of_new);
@@ -1381,5 +1379,5 @@ done:
     if (topo_ok)
         hk_topo_free(&t);
     hk_hf_mesh_free(&in);
-    return rc;
+    return hkp_status_of(rc, HK_ERR_FAILED);
 }

@@ -186,14 +186,14 @@ static int hk_keep_largest(hk_iso_mesh *m)
     return 0;
 }
 
-int hk_volfill(const hk_hf_mesh *in, const hk_volfill_opts *o, hk_hf_mesh *out,
-               hk_volfill_stats *st, char *err, size_t errlen)
+hk_status hk_volfill(const hk_hf_mesh *in, const hk_volfill_opts *o, hk_hf_mesh *out,
+               hk_volfill_stats *st, hkp_diag *diag)
 {
     memset(out, 0, sizeof *out);
     memset(st, 0, sizeof *st);
     if (!(o->voxel > 0) || in->triangle_count == 0 || in->vertex_count == 0) {
-        snprintf(err, errlen, "volumetric fill needs a non-empty mesh and voxel > 0");
-        return -1;
+        hkp_errf(diag, "volumetric fill needs a non-empty mesh and voxel > 0");
+        return HK_ERR_FAILED;
     }
     double t0 = hk_now();
     double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
@@ -201,8 +201,8 @@ int hk_volfill(const hk_hf_mesh *in, const hk_volfill_opts *o, hk_hf_mesh *out,
         for (int a = 0; a < 3; a++) {
             double x = in->positions[3 * (size_t)v + a];
             if (!isfinite(x)) {
-                snprintf(err, errlen, "vertex %u: non-finite coordinate", v);
-                return -1;
+                hkp_errf(diag, "vertex %u: non-finite coordinate", v);
+                return HK_ERR_FAILED;
             }
             lo[a] = fmin(lo[a], x);
             hi[a] = fmax(hi[a], x);
@@ -216,19 +216,18 @@ int hk_volfill(const hk_hf_mesh *in, const hk_volfill_opts *o, hk_hf_mesh *out,
         origin[a] = lo[a] - margin * h;
         double n = ceil((hi[a] - lo[a]) / h) + 2 * margin + 1;
         if (n > 65535) {
-            snprintf(err, errlen, "grid too large along axis %d (%.0f samples): raise voxel", a, n);
-            return -1;
+            hkp_errf(diag, "grid too large along axis %d (%.0f samples): raise voxel", a, n);
+            return HK_ERR_FAILED;
         }
         g.n[a] = (uint32_t)n;
         st->grid[a] = g.n[a];
         total *= g.n[a];
     }
     if (total > o->max_voxels) {
-        snprintf(err, errlen,
-                 "grid of %u x %u x %u = %llu samples exceeds the limit %llu: raise voxel",
+        hkp_errf(diag, "grid of %u x %u x %u = %llu samples exceeds the limit %llu: raise voxel",
                  g.n[0], g.n[1], g.n[2], (unsigned long long)total,
                  (unsigned long long)o->max_voxels);
-        return -1;
+        return HK_ERR_FAILED;
     }
     g.val = malloc(total * sizeof *g.val);
     g.known = calloc(total, 1);
@@ -240,7 +239,7 @@ int hk_volfill(const hk_hf_mesh *in, const hk_volfill_opts *o, hk_hf_mesh *out,
     if (!g.val || !g.known || !adist)
         goto done;
     if (hk_topo_build(&t, in->vertex_count, in->triangles, in->triangle_count, NULL)) {
-        snprintf(err, errlen, "triangle index out of range");
+        hkp_errf(diag, "triangle index out of range");
         rc = -1;
         goto done;
     }
@@ -332,13 +331,11 @@ int hk_volfill(const hk_hf_mesh *in, const hk_volfill_opts *o, hk_hf_mesh *out,
     st->seconds_diffuse = t2 - t1;
     /* 3. extraction */
     hk_iso_grid ig = {{g.n[0], g.n[1], g.n[2]}, {origin[0], origin[1], origin[2]}, {h, h, h}, g.val};
-    char ierr[200] = "";
-    hk_iso_status is = hk_isosurface_extract(&ig, 0.0f, &iso, ierr, sizeof ierr);
+    hk_status is = hk_isosurface_extract(&ig, 0.0f, &iso, diag);
     free(g.val);
     g.val = NULL;
-    if (is != HK_ISO_OK) {
-        snprintf(err, errlen, "isosurface: %s", is == HK_ISO_NOMEM ? "out of memory" : ierr);
-        rc = is == HK_ISO_NOMEM ? -2 : -1;
+    if (is != HK_OK) {
+        rc = is == HK_ERR_NOMEM ? -2 : -1;
         goto done;
     }
     if (hk_keep_largest(&iso))
@@ -354,7 +351,7 @@ int hk_volfill(const hk_hf_mesh *in, const hk_volfill_opts *o, hk_hf_mesh *out,
         hk_liepa_opts_default(&lo2);
         lo2.fairing = HK_FAIR_BIHARMONIC; /* a smooth start, then projected */
         hk_liepa_stats ls;
-        rc = hk_liepa_fill(in, &lo2, out, NULL, &ls, err, errlen);
+        rc = hk_liepa_fill(in, &lo2, out, NULL, &ls, diag);
         if (rc)
             goto done;
         hk_tri_index *ix = hk_tri_index_build(iso.positions, iso.vertex_count, iso.triangles,
@@ -410,7 +407,7 @@ int hk_volfill(const hk_hf_mesh *in, const hk_volfill_opts *o, hk_hf_mesh *out,
     rc = 0;
 done:
     if (rc == -2)
-        snprintf(err, errlen, "out of memory");
+        hkp_errf(diag, "out of memory");
     if (rc)
         hk_hf_mesh_free(out);
     hk_iso_mesh_free(&iso);
@@ -420,5 +417,5 @@ done:
     free(vb);
     if (topo_ok)
         hk_topo_free(&t);
-    return rc;
+    return hkp_status_of(rc, HK_ERR_FAILED);
 }

@@ -87,7 +87,7 @@ static hk_status hk_liepa_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
     hk_mesh *m = body->mesh;
     if (!m)
-        HK_FAIL(host, ctx, HK_ERR_INPUT, "holefill.liepa: the body has no mesh");
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "the body has no mesh");
     hk_liepa_opts o;
     hk_liepa_opts_default(&o);
     o.max_hole_edges = (uint32_t)host->opt_int(ctx, "max_hole_edges");
@@ -114,13 +114,13 @@ static hk_status hk_liepa_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
         return HK_ERR_CANCELLED;
     hk_hf_mesh in = hk_borrow(m), out;
     hk_liepa_stats st;
-    char err[HK_HF_ERR_MAX] = "";
-    int rc = hk_liepa_fill(&in, &o, &out, NULL, &st, err, sizeof err);
+    hkp_diag dg = {{0}, NULL, NULL};
+    hk_status rc = hk_liepa_fill(&in, &o, &out, NULL, &st, &dg);
     if (rc)
-        HK_FAIL(host, ctx, rc == -2 ? HK_ERR_NOMEM : HK_ERR_FAILED, "holefill.liepa: %s", err);
+        HK_FAIL(host, ctx, rc, "%s", dg.err);
     hk_mesh *om = hk_to_host(ctx, host, &out);
     if (!om)
-        HK_FAIL(host, ctx, HK_ERR_NOMEM, "holefill.liepa: out of memory for the output mesh");
+        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the output mesh");
     body->mesh = om;
     char buf[32];
     snprintf(buf, sizeof buf, "%u", st.first_new_vertex);
@@ -165,7 +165,7 @@ static hk_status hk_vol_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
     hk_mesh *m = body->mesh;
     if (!m)
-        HK_FAIL(host, ctx, HK_ERR_INPUT, "holefill.volumetric: the body has no mesh");
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "the body has no mesh");
     double upm = hk_units_per_m(ctx, host, m);
     hk_volfill_opts o;
     hk_volfill_opts_default(&o, upm);
@@ -179,15 +179,14 @@ static hk_status hk_vol_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     o.max_voxels = (uint64_t)host->opt_int(ctx, "max_voxels");
     hk_hf_mesh in = hk_borrow(m), out;
     hk_volfill_stats st;
-    char err[HK_HF_ERR_MAX] = "";
-    int rc = hk_volfill(&in, &o, &out, &st, err, sizeof err);
+    hkp_diag dg = {{0}, NULL, NULL};
+    hk_status rc = hk_volfill(&in, &o, &out, &st, &dg);
     if (rc)
-        HK_FAIL(host, ctx, rc == -2 ? HK_ERR_NOMEM : HK_ERR_FAILED, "holefill.volumetric: %s",
-                err);
+        HK_FAIL(host, ctx, rc, "%s", dg.err);
     uint32_t first_new = o.keep_original ? m->vertex_count : 0;
     hk_mesh *om = hk_to_host(ctx, host, &out);
     if (!om)
-        HK_FAIL(host, ctx, HK_ERR_NOMEM, "holefill.volumetric: out of memory");
+        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory");
     body->mesh = om;
     char buf[32];
     snprintf(buf, sizeof buf, "%u", first_new);
@@ -221,14 +220,14 @@ static hk_status hk_col_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
     hk_mesh *m = body->mesh, *r = body->reference;
     if (!m || !r)
-        HK_FAIL(host, ctx, HK_ERR_INPUT, "colour.transfer: needs a mesh and a reference mesh");
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "needs a mesh and a reference mesh");
     if (!(r->flags & HK_MESH_COLORS) || !r->colors)
         HK_FAIL(host, ctx, HK_ERR_INPUT,
-                "colour.transfer: the reference mesh has no colours to transfer");
+                "the reference mesh has no colours to transfer");
     if (!(m->flags & HK_MESH_COLORS) || !m->colors) {
         hk_mesh *c = host->mesh_new(ctx, m->vertex_count, m->triangle_count, HK_MESH_COLORS);
         if (!c)
-            HK_FAIL(host, ctx, HK_ERR_NOMEM, "colour.transfer: out of memory");
+            HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory");
         memcpy(c->positions, m->positions, 3 * (size_t)m->vertex_count * sizeof(double));
         memcpy(c->triangles, m->triangles, 3 * (size_t)m->triangle_count * sizeof(uint32_t));
         memset(c->colors, 128, 3 * (size_t)m->vertex_count);
@@ -238,22 +237,21 @@ static hk_status hk_col_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     hk_hf_mesh mm = hk_borrow(m), rr = hk_borrow(r);
     uint8_t *is_new = calloc((size_t)m->vertex_count + 1, 1);
     if (!is_new)
-        HK_FAIL(host, ctx, HK_ERR_NOMEM, "colour.transfer: out of memory");
+        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory");
     int64_t n = hk_colour_mark_new(&mm, &rr, tol, is_new);
     if (n < 0) {
         free(is_new);
-        HK_FAIL(host, ctx, HK_ERR_NOMEM, "colour.transfer: out of memory");
+        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory");
     }
     int harmonic = strcmp(host->opt_string(ctx, "method"), "harmonic") == 0;
-    char err[HK_HF_ERR_MAX] = "";
+    hkp_diag dg = {{0}, NULL, NULL};
     /* Nearest first in both methods: vertices the harmonic solve cannot reach keep it. */
-    int rc = hk_colour_nearest(&mm, &rr, is_new);
+    hk_status rc = hk_colour_nearest(&mm, &rr, is_new);
     if (rc == 0 && harmonic)
-        rc = hk_colour_harmonic(&mm, is_new, err, sizeof err);
+        rc = hk_colour_harmonic(&mm, is_new, &dg);
     free(is_new);
     if (rc)
-        HK_FAIL(host, ctx, rc == -2 ? HK_ERR_NOMEM : HK_ERR_FAILED, "colour.transfer: %s",
-                err[0] ? err : "failed");
+        HK_FAIL(host, ctx, rc, "%s", dg.err[0] ? dg.err : "failed");
     host->metric(ctx, "recoloured_vertices", (double)n, "vertices");
     return HK_OK;
 }
@@ -270,13 +268,13 @@ static hk_status hk_closed_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
     hk_mesh *m = body->mesh;
     if (!m)
-        HK_FAIL(host, ctx, HK_ERR_INPUT, "metrics.closed: the body has no mesh");
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "the body has no mesh");
     hk_hf_mesh mm = hk_borrow(m);
     hk_closed_report r;
     int rc = hk_hf_closed_check(&mm, &r);
     if (rc)
         HK_FAIL(host, ctx, rc == -2 ? HK_ERR_NOMEM : HK_ERR_INPUT,
-                "metrics.closed: bad triangle index or out of memory");
+                "bad triangle index or out of memory");
     host->metric(ctx, "boundary_loops", r.boundary_loops, "loops");
     host->metric(ctx, "nonmanifold_edges", r.nonmanifold_edges, "edges");
     host->metric(ctx, "nonmanifold_vertices", r.nonmanifold_vertices, "vertices");
@@ -293,7 +291,7 @@ static hk_status hk_closed_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     int64_t g = host->opt_int(ctx, "require_genus");
     if (host->opt_bool(ctx, "require") && (!r.closed_manifold || (g >= 0 && r.genus != g)))
         HK_FAIL(host, ctx, HK_ERR_FAILED,
-                "metrics.closed: mesh is not a closed 2-manifold%s (boundary loops %u, "
+                "mesh is not a closed 2-manifold%s (boundary loops %u, "
                 "non-manifold edges %u, components %u, genus %lld)",
                 g >= 0 ? " of the required genus" : "", r.boundary_loops, r.nonmanifold_edges,
                 r.components, (long long)r.genus);
@@ -313,16 +311,16 @@ static hk_status hk_perr_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
     hk_mesh *m = body->mesh, *r = body->reference;
     if (!m || !r)
-        HK_FAIL(host, ctx, HK_ERR_INPUT, "metrics.patch_error: needs a mesh and a reference");
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "needs a mesh and a reference");
     const char *path = host->opt_string(ctx, "truth");
     hk_ply_read_opts po = {0, 0};
     hk_io_mesh truth;
-    hk_io_diag dg;
+    hkp_diag dg;
     memset(&dg, 0, sizeof dg);
     memset(&truth, 0, sizeof truth);
     if (hk_ply_read_file(path, &po, &truth, &dg)) {
         hk_io_mesh_free(&truth);
-        HK_FAIL(host, ctx, HK_ERR_INPUT, "metrics.patch_error: %s", dg.err);
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "%s", dg.err);
     }
     double upm = hk_units_per_m(ctx, host, m), mm = 1000.0 / upm;
     hk_hf_mesh a = hk_borrow(m), ref = hk_borrow(r);
@@ -368,7 +366,7 @@ done:
     free(label);
     hk_io_mesh_free(&truth);
     if (st != HK_OK)
-        HK_FAIL(host, ctx, st, "metrics.patch_error: out of memory");
+        HK_FAIL(host, ctx, st, "out of memory");
     return HK_OK;
 }
 

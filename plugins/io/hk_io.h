@@ -1,25 +1,16 @@
 /* hk_io: file-format core of the hanimkit-io plugin (PLY, OBJ, CAESAR .lnd, landmark CSV/TSV).
  * Plain functions over malloc'd arrays with no hk_host dependency, so tests and fuzzers can call
- * them directly. Every reader returns 0 on success, or -1 with a message in err naming the file
- * and the line/element and what was expected. */
+ * them directly. Every reader and writer returns an hk_status with a message in diag->err naming
+ * the file and the line/element and what was expected (hk_diag.h). */
 #ifndef HK_IO_H
 #define HK_IO_H
 
 #include <hanimkit/hanimkit.h>
 
+#include "hk_diag.h"
+
 #include <stddef.h>
 #include <stdint.h>
-
-#define HK_IO_ERR_MAX 512
-
-/* Warnings (skipped elements, dropped faces, ...) go through this when set. */
-typedef void (*hk_io_warn_fn)(void *user, const char *msg);
-
-typedef struct hk_io_diag {
-    char err[HK_IO_ERR_MAX];
-    hk_io_warn_fn warn;
-    void *warn_user;
-} hk_io_diag;
 
 /* A mesh whose arrays the caller owns (free with hk_io_mesh_free). m.flags tells which of
  * normals/colors are set. units is "m", "mm" or "" when the file does not say. */
@@ -35,7 +26,7 @@ void hk_io_mesh_free(hk_io_mesh *mesh);
 /* Whole file into a malloc'd buffer (NUL-appended), gunzipped when it starts with the gzip
  * magic. Decompressed data is capped at HK_IO_MAX_FILE bytes. */
 #define HK_IO_MAX_FILE ((size_t)1 << 31)
-int hk_io_slurp(const char *path, uint8_t **data, size_t *size, hk_io_diag *diag);
+hk_status hk_io_slurp(const char *path, uint8_t **data, size_t *size, hkp_diag *diag);
 
 /* ---- PLY ---- */
 typedef struct hk_ply_read_opts {
@@ -44,10 +35,10 @@ typedef struct hk_ply_read_opts {
 } hk_ply_read_opts;
 
 /* buf must have one readable byte past size (a NUL), as hk_io_slurp gives; name is for messages. */
-int hk_ply_read_mem(const uint8_t *buf, size_t size, const char *name,
-                    const hk_ply_read_opts *opts, hk_io_mesh *out, hk_io_diag *diag);
-int hk_ply_read_file(const char *path, const hk_ply_read_opts *opts, hk_io_mesh *out,
-                     hk_io_diag *diag);
+hk_status hk_ply_read_mem(const uint8_t *buf, size_t size, const char *name,
+                          const hk_ply_read_opts *opts, hk_io_mesh *out, hkp_diag *diag);
+hk_status hk_ply_read_file(const char *path, const hk_ply_read_opts *opts, hk_io_mesh *out,
+                           hkp_diag *diag);
 
 typedef struct hk_ply_write_opts {
     int ascii;        /* else binary_little_endian */
@@ -57,13 +48,13 @@ typedef struct hk_ply_write_opts {
     const char *units; /* "m"/"mm" written as a comment, or NULL */
 } hk_ply_write_opts;
 
-int hk_ply_write_file(const char *path, const hk_mesh *mesh, const hk_ply_write_opts *opts,
-                      hk_io_diag *diag);
+hk_status hk_ply_write_file(const char *path, const hk_mesh *mesh, const hk_ply_write_opts *opts,
+                            hkp_diag *diag);
 
 /* ---- OBJ ---- */
-int hk_obj_read_mem(const uint8_t *buf, size_t size, const char *name, hk_io_mesh *out,
-                    hk_io_diag *diag);
-int hk_obj_read_file(const char *path, hk_io_mesh *out, hk_io_diag *diag);
+hk_status hk_obj_read_mem(const uint8_t *buf, size_t size, const char *name, hk_io_mesh *out,
+                          hkp_diag *diag);
+hk_status hk_obj_read_file(const char *path, hk_io_mesh *out, hkp_diag *diag);
 
 typedef struct hk_obj_write_opts {
     int normals;
@@ -71,8 +62,8 @@ typedef struct hk_obj_write_opts {
     int doubles; /* %.17g instead of %.9g */
 } hk_obj_write_opts;
 
-int hk_obj_write_file(const char *path, const hk_mesh *mesh, const hk_obj_write_opts *opts,
-                      hk_io_diag *diag);
+hk_status hk_obj_write_file(const char *path, const hk_mesh *mesh, const hk_obj_write_opts *opts,
+                            hkp_diag *diag);
 
 /* ---- Landmarks ---- */
 typedef struct hk_io_landmarks {
@@ -86,25 +77,25 @@ void hk_io_landmarks_free(hk_io_landmarks *lm);
 
 /* CAESAR .lnd: the 73 canonical landmarks in canonical order (absent ones without
  * HK_LANDMARK_PRESENT), then unmatched and duplicate rows. */
-int hk_lnd_read_mem(const uint8_t *buf, size_t size, const char *name, hk_io_landmarks *out,
-                    hk_io_diag *diag);
-int hk_lnd_read_file(const char *path, hk_io_landmarks *out, hk_io_diag *diag);
+hk_status hk_lnd_read_mem(const uint8_t *buf, size_t size, const char *name, hk_io_landmarks *out,
+                          hkp_diag *diag);
+hk_status hk_lnd_read_file(const char *path, hk_io_landmarks *out, hkp_diag *diag);
 
 /* name,x,y,z or name<TAB>x<TAB>y<TAB>z; scale multiplies the coordinates, units names the
  * result ("m"/"mm"). If any name is a CAESAR landmark the result has the canonical layout as
  * above; otherwise the rows in file order. */
-int hk_lmcsv_read_mem(const uint8_t *buf, size_t size, const char *name, double scale,
-                      const char *units, hk_io_landmarks *out, hk_io_diag *diag);
-int hk_lmcsv_read_file(const char *path, double scale, const char *units, hk_io_landmarks *out,
-                       hk_io_diag *diag);
+hk_status hk_lmcsv_read_mem(const uint8_t *buf, size_t size, const char *name, double scale,
+                            const char *units, hk_io_landmarks *out, hkp_diag *diag);
+hk_status hk_lmcsv_read_file(const char *path, double scale, const char *units,
+                             hk_io_landmarks *out, hkp_diag *diag);
 
 /* TSV name<TAB>x<TAB>y<TAB>z of every present, non-duplicate landmark, coordinates times scale. */
-int hk_lm_write_tsv(const char *path, const hk_landmark *items, uint32_t count, double scale,
-                    hk_io_diag *diag);
+hk_status hk_lm_write_tsv(const char *path, const hk_landmark *items, uint32_t count, double scale,
+                          hkp_diag *diag);
 
 /* ---- shared helpers (hk_io_util.c) ---- */
-void hk_io_set_err(hk_io_diag *diag, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
-void hk_io_warnf(hk_io_diag *diag, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+void hkp_seterr(hkp_diag *diag, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+void hkp_warn(hkp_diag *diag, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 
 /* Growing triangle list with deferred polygon triangulation. */
 typedef struct hk_io_faces {

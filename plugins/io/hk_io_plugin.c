@@ -5,17 +5,6 @@
 
 #include <string.h>
 
-typedef struct warn_ctx {
-    hk_ctx *ctx;
-    const hk_host *host;
-} warn_ctx;
-
-static void warn_to_host(void *user, const char *msg)
-{
-    warn_ctx *w = user;
-    w->host->log(w->ctx, HK_LOG_WARN, "%s", msg);
-}
-
 static hk_status store_mesh(hk_ctx *ctx, const hk_host *host, hk_body *body, hk_io_mesh *io)
 {
     const hk_mesh *src = &io->m;
@@ -49,8 +38,8 @@ static hk_status store_mesh(hk_ctx *ctx, const hk_host *host, hk_body *body, hk_
 
 static hk_status run_read_ply(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
-    warn_ctx w = {ctx, host};
-    hk_io_diag diag = {{0}, warn_to_host, &w};
+    hkp_host_warn w = {ctx, host};
+    hkp_diag diag = {{0}, hkp_warn_to_host, &w};
     hk_ply_read_opts o = {host->opt_bool(ctx, "keep_normals"), host->opt_bool(ctx, "keep_colors")};
     hk_io_mesh io;
     if (hk_ply_read_file(host->opt_string(ctx, "path"), &o, &io, &diag))
@@ -62,8 +51,8 @@ static hk_status run_read_ply(hk_ctx *ctx, const hk_host *host, hk_body *body)
 
 static hk_status run_read_obj(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
-    warn_ctx w = {ctx, host};
-    hk_io_diag diag = {{0}, warn_to_host, &w};
+    hkp_host_warn w = {ctx, host};
+    hkp_diag diag = {{0}, hkp_warn_to_host, &w};
     hk_io_mesh io;
     if (hk_obj_read_file(host->opt_string(ctx, "path"), &io, &diag))
         HK_FAIL(host, ctx, HK_ERR_INPUT, "%s", diag.err);
@@ -83,7 +72,7 @@ static hk_status run_write_ply(hk_ctx *ctx, const hk_host *host, hk_body *body)
     o.colors = host->opt_bool(ctx, "colors");
     o.doubles = strcmp(host->opt_string(ctx, "precision"), "double") == 0;
     o.units = host->meta_get(ctx, "units.mesh");
-    hk_io_diag diag = {{0}, NULL, NULL};
+    hkp_diag diag = {{0}, NULL, NULL};
     if (hk_ply_write_file(tmp, body->mesh, &o, &diag))
         HK_FAIL(host, ctx, HK_ERR_FAILED, "%s", diag.err);
     return HK_OK;
@@ -96,7 +85,7 @@ static hk_status run_write_obj(hk_ctx *ctx, const hk_host *host, hk_body *body)
         return HK_ERR_INPUT;
     hk_obj_write_opts o = {host->opt_bool(ctx, "normals"), host->opt_bool(ctx, "colors"),
                            strcmp(host->opt_string(ctx, "precision"), "double") == 0};
-    hk_io_diag diag = {{0}, NULL, NULL};
+    hkp_diag diag = {{0}, NULL, NULL};
     if (hk_obj_write_file(tmp, body->mesh, &o, &diag))
         HK_FAIL(host, ctx, HK_ERR_FAILED, "%s", diag.err);
     return HK_OK;
@@ -123,8 +112,8 @@ static hk_status store_landmarks(hk_ctx *ctx, const hk_host *host, hk_body *body
 
 static hk_status run_read_lnd(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
-    warn_ctx w = {ctx, host};
-    hk_io_diag diag = {{0}, warn_to_host, &w};
+    hkp_host_warn w = {ctx, host};
+    hkp_diag diag = {{0}, hkp_warn_to_host, &w};
     hk_io_landmarks io;
     if (hk_lnd_read_file(host->opt_string(ctx, "path"), &io, &diag))
         HK_FAIL(host, ctx, HK_ERR_INPUT, "%s", diag.err);
@@ -135,8 +124,8 @@ static hk_status run_read_lnd(hk_ctx *ctx, const hk_host *host, hk_body *body)
 
 static hk_status run_read_landmarks(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
-    warn_ctx w = {ctx, host};
-    hk_io_diag diag = {{0}, warn_to_host, &w};
+    hkp_host_warn w = {ctx, host};
+    hkp_diag diag = {{0}, hkp_warn_to_host, &w};
     const char *u = host->opt_string(ctx, "units");
     double scale = strcmp(u, "cm") == 0 ? 10.0 : 1.0;
     const char *units = strcmp(u, "m") == 0 ? "m" : "mm";
@@ -160,7 +149,7 @@ static hk_status run_write_landmarks(hk_ctx *ctx, const hk_host *host, hk_body *
     else if (!u || strcmp(u, "m") != 0)
         host->log(ctx, HK_LOG_WARN, "landmark units %s%s%s; writing the values as metres",
                   u ? "'" : "not set", u ? u : "", u ? "' unknown" : "");
-    hk_io_diag diag = {{0}, NULL, NULL};
+    hkp_diag diag = {{0}, NULL, NULL};
     if (hk_lm_write_tsv(tmp, body->landmarks->items, body->landmarks->count, scale, &diag))
         HK_FAIL(host, ctx, HK_ERR_FAILED, "%s", diag.err);
     return HK_OK;

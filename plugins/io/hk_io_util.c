@@ -9,28 +9,6 @@
 #include <sys/stat.h>
 #include <zlib.h>
 
-void hk_io_set_err(hk_io_diag *diag, const char *fmt, ...)
-{
-    if (!diag)
-        return;
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(diag->err, sizeof diag->err, fmt, ap);
-    va_end(ap);
-}
-
-void hk_io_warnf(hk_io_diag *diag, const char *fmt, ...)
-{
-    if (!diag || !diag->warn)
-        return;
-    char msg[HK_IO_ERR_MAX];
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(msg, sizeof msg, fmt, ap);
-    va_end(ap);
-    diag->warn(diag->warn_user, msg);
-}
-
 void hk_io_mesh_free(hk_io_mesh *mesh)
 {
     if (!mesh)
@@ -50,11 +28,11 @@ void hk_io_landmarks_free(hk_io_landmarks *lm)
     memset(lm, 0, sizeof *lm);
 }
 
-static int slurp_gz(const char *path, uint8_t **data, size_t *size, hk_io_diag *diag)
+static int slurp_gz(const char *path, uint8_t **data, size_t *size, hkp_diag *diag)
 {
     gzFile gz = gzopen(path, "rb");
     if (!gz) {
-        hk_io_set_err(diag, "%s: cannot open: %s", path, strerror(errno));
+        hkp_errf(diag, "%s: cannot open: %s", path, strerror(errno));
         return -1;
     }
     gzbuffer(gz, 1u << 17);
@@ -62,7 +40,7 @@ static int slurp_gz(const char *path, uint8_t **data, size_t *size, hk_io_diag *
     uint8_t *p = malloc(cap + 1);
     if (!p) {
         gzclose(gz);
-        hk_io_set_err(diag, "%s: out of memory", path);
+        hkp_errf(diag, "%s: out of memory", path);
         return -1;
     }
     for (;;) {
@@ -72,8 +50,8 @@ static int slurp_gz(const char *path, uint8_t **data, size_t *size, hk_io_diag *
             if (cap >= HK_IO_MAX_FILE) {
                 free(p);
                 gzclose(gz);
-                hk_io_set_err(diag, "%s: decompressed data larger than %zu bytes", path,
-                              (size_t)HK_IO_MAX_FILE);
+                hkp_errf(diag, "%s: decompressed data larger than %zu bytes", path,
+                         (size_t)HK_IO_MAX_FILE);
                 return -1;
             }
             size_t ncap = cap * 2;
@@ -81,7 +59,7 @@ static int slurp_gz(const char *path, uint8_t **data, size_t *size, hk_io_diag *
             if (!q) {
                 free(p);
                 gzclose(gz);
-                hk_io_set_err(diag, "%s: out of memory", path);
+                hkp_errf(diag, "%s: out of memory", path);
                 return -1;
             }
             p = q;
@@ -94,7 +72,7 @@ static int slurp_gz(const char *path, uint8_t **data, size_t *size, hk_io_diag *
         if (got < 0) {
             int zerr = 0;
             const char *msg = gzerror(gz, &zerr);
-            hk_io_set_err(diag, "%s: gzip data is corrupt: %s", path, msg ? msg : "error");
+            hkp_errf(diag, "%s: gzip data is corrupt: %s", path, msg ? msg : "error");
             free(p);
             gzclose(gz);
             return -1;
@@ -107,8 +85,8 @@ static int slurp_gz(const char *path, uint8_t **data, size_t *size, hk_io_diag *
     int zerr = 0;
     const char *msg = gzerror(gz, &zerr);
     if (zerr != Z_OK && zerr != Z_STREAM_END) {
-        hk_io_set_err(diag, "%s: gzip data is corrupt or truncated: %s", path,
-                      msg ? msg : "error");
+        hkp_errf(diag, "%s: gzip data is corrupt or truncated: %s", path,
+                 msg ? msg : "error");
         free(p);
         gzclose(gz);
         return -1;
@@ -120,38 +98,38 @@ static int slurp_gz(const char *path, uint8_t **data, size_t *size, hk_io_diag *
     return 0;
 }
 
-int hk_io_slurp(const char *path, uint8_t **data, size_t *size, hk_io_diag *diag)
+hk_status hk_io_slurp(const char *path, uint8_t **data, size_t *size, hkp_diag *diag)
 {
     *data = NULL;
     *size = 0;
     FILE *f = fopen(path, "rb");
     if (!f) {
-        hk_io_set_err(diag, "%s: cannot open: %s", path, strerror(errno));
-        return -1;
+        hkp_errf(diag, "%s: cannot open: %s", path, strerror(errno));
+        return HK_ERR_INPUT;
     }
     unsigned char magic[2] = {0, 0};
     size_t nm = fread(magic, 1, 2, f);
     if (nm == 2 && magic[0] == 0x1f && magic[1] == 0x8b) {
         fclose(f);
-        return slurp_gz(path, data, size, diag);
+        return slurp_gz(path, data, size, diag) ? HK_ERR_INPUT : HK_OK;
     }
     struct stat st;
     if (fstat(fileno(f), &st) != 0 || !S_ISREG(st.st_mode)) {
         fclose(f);
-        hk_io_set_err(diag, "%s: not a regular file", path);
-        return -1;
+        hkp_errf(diag, "%s: not a regular file", path);
+        return HK_ERR_INPUT;
     }
     if ((uint64_t)st.st_size > (uint64_t)HK_IO_MAX_FILE) {
         fclose(f);
-        hk_io_set_err(diag, "%s: file larger than %zu bytes", path, (size_t)HK_IO_MAX_FILE);
-        return -1;
+        hkp_errf(diag, "%s: file larger than %zu bytes", path, (size_t)HK_IO_MAX_FILE);
+        return HK_ERR_INPUT;
     }
     size_t n = (size_t)st.st_size;
     uint8_t *p = malloc(n + 1);
     if (!p) {
         fclose(f);
-        hk_io_set_err(diag, "%s: out of memory for %zu bytes", path, n);
-        return -1;
+        hkp_errf(diag, "%s: out of memory for %zu bytes", path, n);
+        return HK_ERR_INPUT;
     }
     rewind(f);
     size_t got = n ? fread(p, 1, n, f) : 0;
@@ -159,13 +137,13 @@ int hk_io_slurp(const char *path, uint8_t **data, size_t *size, hk_io_diag *diag
     fclose(f);
     if (bad || got != n) {
         free(p);
-        hk_io_set_err(diag, "%s: read error", path);
-        return -1;
+        hkp_errf(diag, "%s: read error", path);
+        return HK_ERR_INPUT;
     }
     p[n] = 0;
     *data = p;
     *size = n;
-    return 0;
+    return HK_OK;
 }
 
 /* ---- faces ---- */

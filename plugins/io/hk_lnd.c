@@ -44,7 +44,7 @@ static int lm_init(lm_build *b)
 /* Places one row: its canonical slot, or appended as unmatched/duplicate. */
 static int lm_place(lm_build *b, hk_io_landmarks *out, const char *utf8_name, const double *xyz,
                     int present, int canonical_layout, const char *file, unsigned long line,
-                    hk_io_diag *diag)
+                    hkp_diag *diag)
 {
     hk_landmark l;
     memset(&l, 0, sizeof l);
@@ -57,8 +57,8 @@ static int lm_place(lm_build *b, hk_io_landmarks *out, const char *utf8_name, co
         if (canonical_layout) {
             l.flags |= HK_LANDMARK_UNMATCHED;
             out->unmatched++;
-            hk_io_warnf(diag, "%s:%lu: landmark '%s' matches no CAESAR landmark name; kept as "
-                        "unmatched", file, line, utf8_name);
+            hkp_warn(diag, "%s:%lu: landmark '%s' matches no CAESAR landmark name; kept as "
+                     "unmatched", file, line, utf8_name);
         }
         return lm_push(b, &l);
     }
@@ -69,8 +69,8 @@ static int lm_place(lm_build *b, hk_io_landmarks *out, const char *utf8_name, co
         return 0;
     }
     out->duplicates++;
-    hk_io_warnf(diag, "%s:%lu: landmark '%s' (%s) appears twice; the later row is flagged as "
-                "duplicate", file, line, utf8_name, l.name);
+    hkp_warn(diag, "%s:%lu: landmark '%s' (%s) appears twice; the later row is flagged as "
+             "duplicate", file, line, utf8_name, l.name);
     l.flags |= HK_LANDMARK_DUPLICATE;
     if (!(slot->flags & HK_LANDMARK_PRESENT) && present) {
         /* Keep the row that has a point in the canonical slot. */
@@ -159,16 +159,16 @@ static int ieq(const char *a, const char *b)
 static const char *const lnd_cols[7] = {"index", "column 2", "column 3", "quality",
                                         "X", "Y", "Z"};
 
-int hk_lnd_read_mem(const uint8_t *buf, size_t size, const char *name, hk_io_landmarks *out,
-                    hk_io_diag *diag)
+hk_status hk_lnd_read_mem(const uint8_t *buf, size_t size, const char *name, hk_io_landmarks *out,
+                          hkp_diag *diag)
 {
     memset(out, 0, sizeof *out);
     strcpy(out->units, "mm");
     double scale = 1.0;
     lm_build b;
     if (lm_init(&b)) {
-        hk_io_set_err(diag, "%s: out of memory", name);
-        return -1;
+        hkp_errf(diag, "%s: out of memory", name);
+        return HK_ERR_INPUT;
     }
     line_iter it = {(const char *)buf, (const char *)buf + size, 0};
     char line[LND_LINE];
@@ -178,7 +178,7 @@ int hk_lnd_read_mem(const uint8_t *buf, size_t size, const char *name, hk_io_lan
     long end_count = -1;
     while (!ended && next_line(&it, line, sizeof line, &full)) {
         if (full >= sizeof line) {
-            hk_io_set_err(diag, "%s:%lu: line too long (%zu bytes)", name, it.no, full);
+            hkp_errf(diag, "%s:%lu: line too long (%zu bytes)", name, it.no, full);
             goto fail;
         }
         char *t = trim(line);
@@ -187,8 +187,8 @@ int hk_lnd_read_mem(const uint8_t *buf, size_t size, const char *name, hk_io_lan
         if (!in_rows) {
             char *k, *v;
             if (!key_value(t, &k, &v)) {
-                hk_io_warnf(diag, "%s:%lu: ignoring header line without 'KEY = value'", name,
-                            it.no);
+                hkp_warn(diag, "%s:%lu: ignoring header line without 'KEY = value'", name,
+                         it.no);
                 continue;
             }
             if (ieq(k, "AUX")) {
@@ -202,12 +202,12 @@ int hk_lnd_read_mem(const uint8_t *buf, size_t size, const char *name, hk_io_lan
                 else if (ieq(v, "M")) {
                     strcpy(out->units, "m");
                 } else {
-                    hk_io_set_err(diag, "%s:%lu: unknown UNITS '%.32s' (expected MM, CM or M)",
-                                  name, it.no, v);
+                    hkp_errf(diag, "%s:%lu: unknown UNITS '%.32s' (expected MM, CM or M)",
+                             name, it.no, v);
                     goto fail;
                 }
             } else if (ieq(k, "END")) {
-                hk_io_set_err(diag, "%s:%lu: END line before the AUX line", name, it.no);
+                hkp_errf(diag, "%s:%lu: END line before the AUX line", name, it.no);
                 goto fail;
             }
             continue;
@@ -222,8 +222,8 @@ int hk_lnd_read_mem(const uint8_t *buf, size_t size, const char *name, hk_io_lan
                     end_count = c;
                 ended = 1;
             } else {
-                hk_io_warnf(diag, "%s:%lu: ignoring 'KEY = value' line among the landmark rows",
-                            name, it.no);
+                hkp_warn(diag, "%s:%lu: ignoring 'KEY = value' line among the landmark rows",
+                         name, it.no);
             }
             continue;
         }
@@ -240,21 +240,21 @@ int hk_lnd_read_mem(const uint8_t *buf, size_t size, const char *name, hk_io_lan
             char *e = NULL;
             num[c] = *w ? strtod(w, &e) : 0;
             if (!*w || *e) {
-                hk_io_set_err(diag, "%s:%lu: malformed landmark row: expected a number for %s "
-                              "(rows are 'index n n quality X Y Z Name'), found '%.24s'", name,
-                              it.no, lnd_cols[c], *w ? w : "end of line");
+                hkp_errf(diag, "%s:%lu: malformed landmark row: expected a number for %s "
+                         "(rows are 'index n n quality X Y Z Name'), found '%.24s'", name,
+                         it.no, lnd_cols[c], *w ? w : "end of line");
                 goto fail;
             }
             if (!isfinite(num[c])) {
-                hk_io_set_err(diag, "%s:%lu: %s is %s; expected a finite number", name, it.no,
-                              lnd_cols[c], isnan(num[c]) ? "NaN" : "infinite");
+                hkp_errf(diag, "%s:%lu: %s is %s; expected a finite number", name, it.no,
+                         lnd_cols[c], isnan(num[c]) ? "NaN" : "infinite");
                 goto fail;
             }
             *p = save;
         }
         char *lname = trim(p);
         if (!*lname) {
-            hk_io_set_err(diag, "%s:%lu: landmark row has no name after X Y Z", name, it.no);
+            hkp_errf(diag, "%s:%lu: landmark row has no name after X Y Z", name, it.no);
             goto fail;
         }
         char u8[HK_NAME_MAX];
@@ -262,40 +262,40 @@ int hk_lnd_read_mem(const uint8_t *buf, size_t size, const char *name, hk_io_lan
         double xyz[3] = {num[4] * scale, num[5] * scale, num[6] * scale};
         int present = !(num[4] == 0 && num[5] == 0 && num[6] == 0);
         if (lm_place(&b, out, u8, xyz, present, 1, name, it.no, diag)) {
-            hk_io_set_err(diag, "%s: out of memory", name);
+            hkp_errf(diag, "%s: out of memory", name);
             goto fail;
         }
         rows++;
     }
     if (!aux_line) {
-        hk_io_set_err(diag, "%s: no 'AUX = ...' line: expected the CAESAR header (KEY = value "
-                      "lines), then AUX, the landmark rows and END", name);
+        hkp_errf(diag, "%s: no 'AUX = ...' line: expected the CAESAR header (KEY = value "
+                 "lines), then AUX, the landmark rows and END", name);
         goto fail;
     }
     if (!ended) {
-        hk_io_set_err(diag, "%s:%lu: no 'END = ...' line after the landmark rows that start "
-                      "after line %lu (file truncated?)", name, it.no, aux_line);
+        hkp_errf(diag, "%s:%lu: no 'END = ...' line after the landmark rows that start "
+                 "after line %lu (file truncated?)", name, it.no, aux_line);
         goto fail;
     }
     if (end_count >= 0 && (unsigned long)end_count != rows)
-        hk_io_warnf(diag, "%s: END says %ld landmarks but %lu rows were read", name, end_count,
-                    rows);
+        hkp_warn(diag, "%s: END says %ld landmarks but %lu rows were read", name, end_count,
+                 rows);
     lm_finish(&b, out, 1);
-    return 0;
+    return HK_OK;
 fail:
     free(b.items);
     memset(out, 0, sizeof *out);
-    return -1;
+    return HK_ERR_INPUT;
 }
 
-int hk_lnd_read_file(const char *path, hk_io_landmarks *out, hk_io_diag *diag)
+hk_status hk_lnd_read_file(const char *path, hk_io_landmarks *out, hkp_diag *diag)
 {
     uint8_t *buf;
     size_t size;
     memset(out, 0, sizeof *out);
     if (hk_io_slurp(path, &buf, &size, diag))
-        return -1;
-    int r = hk_lnd_read_mem(buf, size, path, out, diag);
+        return HK_ERR_INPUT;
+    hk_status r = hk_lnd_read_mem(buf, size, path, out, diag);
     free(buf);
     return r;
 }
@@ -364,8 +364,8 @@ typedef struct csv_row {
     unsigned long line;
 } csv_row;
 
-int hk_lmcsv_read_mem(const uint8_t *buf, size_t size, const char *name, double scale,
-                      const char *units, hk_io_landmarks *out, hk_io_diag *diag)
+hk_status hk_lmcsv_read_mem(const uint8_t *buf, size_t size, const char *name, double scale,
+                            const char *units, hk_io_landmarks *out, hkp_diag *diag)
 {
     memset(out, 0, sizeof *out);
     snprintf(out->units, sizeof out->units, "%s", units ? units : "m");
@@ -378,7 +378,7 @@ int hk_lmcsv_read_mem(const uint8_t *buf, size_t size, const char *name, double 
     lm_build b = {0};
     while (next_line(&it, line, sizeof line, &full)) {
         if (full >= sizeof line) {
-            hk_io_set_err(diag, "%s:%lu: line too long (%zu bytes)", name, it.no, full);
+            hkp_errf(diag, "%s:%lu: line too long (%zu bytes)", name, it.no, full);
             goto fail;
         }
         char *t = trim(line);
@@ -407,30 +407,30 @@ int hk_lmcsv_read_mem(const uint8_t *buf, size_t size, const char *name, double 
             first = 0; /* a header row such as name,x,y,z */
             continue;
         } else {
-            hk_io_set_err(diag, "%s:%lu: expected 'name%sx%sy%sz' with numeric x y z", name,
-                          it.no, delim == '\t' ? "<TAB>" : ",", delim == '\t' ? "<TAB>" : ",",
-                          delim == '\t' ? "<TAB>" : ",");
+            hkp_errf(diag, "%s:%lu: expected 'name%sx%sy%sz' with numeric x y z", name,
+                     it.no, delim == '\t' ? "<TAB>" : ",", delim == '\t' ? "<TAB>" : ",",
+                     delim == '\t' ? "<TAB>" : ",");
             goto fail;
         }
         first = 0;
         for (int k = 0; k < 3; k++)
             if (!isfinite(xyz[k])) {
-                hk_io_set_err(diag, "%s:%lu: coordinate %c is %s; expected a finite number", name,
-                              it.no, "xyz"[k], isnan(xyz[k]) ? "NaN" : "infinite");
+                hkp_errf(diag, "%s:%lu: coordinate %c is %s; expected a finite number", name,
+                         it.no, "xyz"[k], isnan(xyz[k]) ? "NaN" : "infinite");
                 goto fail;
             }
         char nm[LND_LINE];
         snprintf(nm, sizeof nm, "%s", lname);
         char *tn = trim(nm);
         if (!*tn) {
-            hk_io_set_err(diag, "%s:%lu: empty landmark name", name, it.no);
+            hkp_errf(diag, "%s:%lu: empty landmark name", name, it.no);
             goto fail;
         }
         if (nrows == cap) {
             size_t nc = cap ? cap * 2 : 128;
             csv_row *q = realloc(rows, nc * sizeof *q);
             if (!q) {
-                hk_io_set_err(diag, "%s: out of memory", name);
+                hkp_errf(diag, "%s: out of memory", name);
                 goto fail;
             }
             rows = q;
@@ -444,7 +444,7 @@ int hk_lmcsv_read_mem(const uint8_t *buf, size_t size, const char *name, double 
         any_match |= hk_caesar_match(r->name) >= 0;
     }
     if (nrows == 0) {
-        hk_io_set_err(diag, "%s: no landmark rows (expected 'name,x,y,z' lines)", name);
+        hkp_errf(diag, "%s: no landmark rows (expected 'name,x,y,z' lines)", name);
         goto fail;
     }
     if (any_match ? lm_init(&b) : 0)
@@ -454,36 +454,36 @@ int hk_lmcsv_read_mem(const uint8_t *buf, size_t size, const char *name, double 
             goto oom;
     lm_finish(&b, out, any_match);
     free(rows);
-    return 0;
+    return HK_OK;
 oom:
-    hk_io_set_err(diag, "%s: out of memory", name);
+    hkp_errf(diag, "%s: out of memory", name);
 fail:
     free(b.items);
     free(rows);
     memset(out, 0, sizeof *out);
-    return -1;
+    return HK_ERR_INPUT;
 }
 
-int hk_lmcsv_read_file(const char *path, double scale, const char *units, hk_io_landmarks *out,
-                       hk_io_diag *diag)
+hk_status hk_lmcsv_read_file(const char *path, double scale, const char *units,
+                             hk_io_landmarks *out, hkp_diag *diag)
 {
     uint8_t *buf;
     size_t size;
     memset(out, 0, sizeof *out);
     if (hk_io_slurp(path, &buf, &size, diag))
-        return -1;
-    int r = hk_lmcsv_read_mem(buf, size, path, scale, units, out, diag);
+        return HK_ERR_INPUT;
+    hk_status r = hk_lmcsv_read_mem(buf, size, path, scale, units, out, diag);
     free(buf);
     return r;
 }
 
-int hk_lm_write_tsv(const char *path, const hk_landmark *items, uint32_t count, double scale,
-                    hk_io_diag *diag)
+hk_status hk_lm_write_tsv(const char *path, const hk_landmark *items, uint32_t count, double scale,
+                          hkp_diag *diag)
 {
     FILE *f = fopen(path, "w");
     if (!f) {
-        hk_io_set_err(diag, "%s: cannot write: %s", path, strerror(errno));
-        return -1;
+        hkp_errf(diag, "%s: cannot write: %s", path, strerror(errno));
+        return HK_ERR_FAILED;
     }
     for (uint32_t i = 0; i < count; i++) {
         const hk_landmark *l = &items[i];
@@ -503,8 +503,8 @@ int hk_lm_write_tsv(const char *path, const hk_landmark *items, uint32_t count, 
     if (fclose(f))
         ok = 0;
     if (!ok) {
-        hk_io_set_err(diag, "%s: write error: %s", path, strerror(errno));
-        return -1;
+        hkp_errf(diag, "%s: write error: %s", path, strerror(errno));
+        return HK_ERR_FAILED;
     }
-    return 0;
+    return HK_OK;
 }

@@ -85,8 +85,8 @@ static void show_word(const char *w, size_t len, char *dst, size_t n)
     dst[l] = 0;
 }
 
-int hk_obj_read_mem(const uint8_t *buf, size_t size, const char *name, hk_io_mesh *out,
-                    hk_io_diag *diag)
+hk_status hk_obj_read_mem(const uint8_t *buf, size_t size, const char *name, hk_io_mesh *out,
+                          hkp_diag *diag)
 {
     memset(out, 0, sizeof *out);
     out->m.struct_size = sizeof(hk_mesh);
@@ -99,7 +99,7 @@ int hk_obj_read_mem(const uint8_t *buf, size_t size, const char *name, hk_io_mes
     uint32_t *corner = NULL;
     size_t corner_cap = 0;
     size_t unknown = 0, nvt = 0;
-    int rc = -1;
+    hk_status rc = HK_ERR_INPUT;
     const char *s = (const char *)buf, *end = s + size;
     unsigned long line = 0;
     char shown[48];
@@ -121,24 +121,24 @@ int hk_obj_read_mem(const uint8_t *buf, size_t size, const char *name, hk_io_mes
             while ((w = next_word(&p, le, &wl)) && n < 7) {
                 if (parse_num(w, wl, &v[n])) {
                     show_word(w, wl, shown, sizeof shown);
-                    hk_io_set_err(diag, "%s:%lu: expected a number in 'v x y z', found '%s'",
-                                  name, line, shown);
+                    hkp_errf(diag, "%s:%lu: expected a number in 'v x y z', found '%s'",
+                             name, line, shown);
                     goto fail;
                 }
                 if (!isfinite(v[n])) {
-                    hk_io_set_err(diag, "%s:%lu: vertex coordinate is %s; expected a finite "
-                                  "number", name, line, isnan(v[n]) ? "NaN" : "infinite");
+                    hkp_errf(diag, "%s:%lu: vertex coordinate is %s; expected a finite "
+                             "number", name, line, isnan(v[n]) ? "NaN" : "infinite");
                     goto fail;
                 }
                 n++;
             }
             if (n < 3) {
-                hk_io_set_err(diag, "%s:%lu: expected 'v x y z', got %d numbers", name, line, n);
+                hkp_errf(diag, "%s:%lu: expected 'v x y z', got %d numbers", name, line, n);
                 goto fail;
             }
             size_t vi = pos.n / 3;
             if (vi >= UINT32_MAX) {
-                hk_io_set_err(diag, "%s:%lu: too many vertices", name, line);
+                hkp_errf(diag, "%s:%lu: too many vertices", name, line);
                 goto fail;
             }
             if (dvec_push(&pos, v, 3))
@@ -174,18 +174,18 @@ int hk_obj_read_mem(const uint8_t *buf, size_t size, const char *name, hk_io_mes
             while (n < 3 && (w = next_word(&p, le, &wl))) {
                 if (parse_num(w, wl, &v[n]) || !isfinite(v[n])) {
                     show_word(w, wl, shown, sizeof shown);
-                    hk_io_set_err(diag, "%s:%lu: expected a finite number in 'vn x y z', found "
-                                  "'%s'", name, line, shown);
+                    hkp_errf(diag, "%s:%lu: expected a finite number in 'vn x y z', found "
+                             "'%s'", name, line, shown);
                     goto fail;
                 }
                 n++;
             }
             if (n < 3) {
-                hk_io_set_err(diag, "%s:%lu: expected 'vn x y z', got %d numbers", name, line, n);
+                hkp_errf(diag, "%s:%lu: expected 'vn x y z', got %d numbers", name, line, n);
                 goto fail;
             }
             if (nrm.n / 3 >= INT32_MAX) {
-                hk_io_set_err(diag, "%s:%lu: too many normals", name, line);
+                hkp_errf(diag, "%s:%lu: too many normals", name, line);
                 goto fail;
             }
             if (dvec_push(&nrm, v, 3))
@@ -202,8 +202,8 @@ int hk_obj_read_mem(const uint8_t *buf, size_t size, const char *name, hk_io_mes
                 long long vi, ni = 0;
                 if (parse_index(w, l0, &vi)) {
                     show_word(w, wl, shown, sizeof shown);
-                    hk_io_set_err(diag, "%s:%lu: bad face corner '%s' (expected v, v/vt, v//vn or "
-                                  "v/vt/vn with integer indices)", name, line, shown);
+                    hkp_errf(diag, "%s:%lu: bad face corner '%s' (expected v, v/vt, v//vn or "
+                             "v/vt/vn with integer indices)", name, line, shown);
                     goto fail;
                 }
                 if (sl1) {
@@ -214,29 +214,29 @@ int hk_obj_read_mem(const uint8_t *buf, size_t size, const char *name, hk_io_mes
                     if (tl && (parse_index(r, tl, &ti) || ti == 0 ||
                                (ti > 0 ? ti > (long long)nvt : -ti > (long long)nvt))) {
                         show_word(w, wl, shown, sizeof shown);
-                        hk_io_set_err(diag, "%s:%lu: bad or out-of-range texture index in face "
-                                      "corner '%s' (%zu vt defined so far)", name, line, shown,
-                                      nvt);
+                        hkp_errf(diag, "%s:%lu: bad or out-of-range texture index in face "
+                                 "corner '%s' (%zu vt defined so far)", name, line, shown,
+                                 nvt);
                         goto fail;
                     }
                     if (sl2 && parse_index(sl2 + 1, (size_t)(we - sl2 - 1), &ni)) {
                         show_word(w, wl, shown, sizeof shown);
-                        hk_io_set_err(diag, "%s:%lu: bad normal index in face corner '%s'", name,
-                                      line, shown);
+                        hkp_errf(diag, "%s:%lu: bad normal index in face corner '%s'", name,
+                                 line, shown);
                         goto fail;
                     }
                 }
                 long long abs_v = vi < 0 ? (long long)nv + vi : vi - 1;
                 if (vi == 0 || abs_v < 0 || abs_v >= (long long)nv) {
-                    hk_io_set_err(diag, "%s:%lu: vertex index %lld out of range (%zu vertices "
-                                  "defined so far)", name, line, vi, nv);
+                    hkp_errf(diag, "%s:%lu: vertex index %lld out of range (%zu vertices "
+                             "defined so far)", name, line, vi, nv);
                     goto fail;
                 }
                 if (ni) {
                     long long abs_n = ni < 0 ? (long long)nn + ni : ni - 1;
                     if (abs_n < 0 || abs_n >= (long long)nn) {
-                        hk_io_set_err(diag, "%s:%lu: normal index %lld out of range (%zu normals "
-                                      "defined so far)", name, line, ni, nn);
+                        hkp_errf(diag, "%s:%lu: normal index %lld out of range (%zu normals "
+                                 "defined so far)", name, line, ni, nn);
                         goto fail;
                     }
                     vn_of[abs_v] = (int32_t)abs_n;
@@ -268,16 +268,16 @@ int hk_obj_read_mem(const uint8_t *buf, size_t size, const char *name, hk_io_mes
         } else {
             if (!unknown++) {
                 show_word(kw, kl, shown, sizeof shown);
-                hk_io_warnf(diag, "%s:%lu: ignoring unknown statement '%s'", name, line, shown);
+                hkp_warn(diag, "%s:%lu: ignoring unknown statement '%s'", name, line, shown);
             }
         }
     }
     size_t nv = pos.n / 3;
     if (unknown > 1)
-        hk_io_warnf(diag, "%s: ignored %zu unknown statements", name, unknown);
+        hkp_warn(diag, "%s: ignored %zu unknown statements", name, unknown);
     if (out->dropped_faces)
-        hk_io_warnf(diag, "%s: dropped %u faces with fewer than 3 corners", name,
-                    out->dropped_faces);
+        hkp_warn(diag, "%s: dropped %u faces with fewer than 3 corners", name,
+                 out->dropped_faces);
     out->m.vertex_count = (uint32_t)nv;
     out->m.positions = pos.p ? pos.p : malloc(1);
     pos.p = NULL;
@@ -297,8 +297,8 @@ int hk_obj_read_mem(const uint8_t *buf, size_t size, const char *name, hk_io_mes
         }
         out->m.flags |= HK_MESH_COLORS;
     } else if (ncolored) {
-        hk_io_warnf(diag, "%s: only %zu of %zu vertices have colours; colours dropped", name,
-                    ncolored, nv);
+        hkp_warn(diag, "%s: only %zu of %zu vertices have colours; colours dropped", name,
+                 ncolored, nv);
     }
     size_t with_n = 0;
     for (size_t i = 0; i < nv; i++)
@@ -317,13 +317,13 @@ int hk_obj_read_mem(const uint8_t *buf, size_t size, const char *name, hk_io_mes
         }
         out->m.flags |= HK_MESH_NORMALS;
     } else if (with_n) {
-        hk_io_warnf(diag, "%s: only %zu of %zu vertices have normals; normals dropped", name,
-                    with_n, nv);
+        hkp_warn(diag, "%s: only %zu of %zu vertices have normals; normals dropped", name,
+                 with_n, nv);
     }
-    rc = 0;
+    rc = HK_OK;
     goto done;
 oom:
-    hk_io_set_err(diag, "%s:%lu: out of memory", name, line);
+    hkp_errf(diag, "%s:%lu: out of memory", name, line);
 fail:
     hk_io_mesh_free(out);
 done:
@@ -336,27 +336,27 @@ done:
     return rc;
 }
 
-int hk_obj_read_file(const char *path, hk_io_mesh *out, hk_io_diag *diag)
+hk_status hk_obj_read_file(const char *path, hk_io_mesh *out, hkp_diag *diag)
 {
     uint8_t *buf;
     size_t size;
     memset(out, 0, sizeof *out);
     if (hk_io_slurp(path, &buf, &size, diag))
-        return -1;
-    int r = hk_obj_read_mem(buf, size, path, out, diag);
+        return HK_ERR_INPUT;
+    hk_status r = hk_obj_read_mem(buf, size, path, out, diag);
     free(buf);
     return r;
 }
 
-int hk_obj_write_file(const char *path, const hk_mesh *m, const hk_obj_write_opts *o,
-                      hk_io_diag *diag)
+hk_status hk_obj_write_file(const char *path, const hk_mesh *m, const hk_obj_write_opts *o,
+                            hkp_diag *diag)
 {
     int wn = o->normals && m->normals && (m->flags & HK_MESH_NORMALS);
     int wc = o->colors && m->colors && (m->flags & HK_MESH_COLORS);
     FILE *f = fopen(path, "w");
     if (!f) {
-        hk_io_set_err(diag, "%s: cannot write: %s", path, strerror(errno));
-        return -1;
+        hkp_errf(diag, "%s: cannot write: %s", path, strerror(errno));
+        return HK_ERR_FAILED;
     }
     char *vb = malloc(1 << 20);
     if (vb)
@@ -394,8 +394,8 @@ int hk_obj_write_file(const char *path, const hk_mesh *m, const hk_obj_write_opt
         ok = 0;
     free(vb);
     if (!ok) {
-        hk_io_set_err(diag, "%s: write error: %s", path, strerror(errno));
-        return -1;
+        hkp_errf(diag, "%s: write error: %s", path, strerror(errno));
+        return HK_ERR_FAILED;
     }
-    return 0;
+    return HK_OK;
 }

@@ -151,12 +151,12 @@ static int starts_word(const char *raw, size_t len, const char *word)
 }
 
 static int parse_header(const uint8_t *buf, size_t size, const char *name, pheader *h,
-                        hk_io_diag *diag)
+                        hkp_diag *diag)
 {
     memset(h, 0, sizeof *h);
     h->format = -1;
     if (size < 4 || memcmp(buf, "ply", 3) != 0 || (buf[3] != '\n' && buf[3] != '\r')) {
-        hk_io_set_err(diag, "%s: not a PLY file: missing 'ply' magic on the first line", name);
+        hkp_errf(diag, "%s: not a PLY file: missing 'ply' magic on the first line", name);
         return -1;
     }
     size_t pos = 0;
@@ -164,8 +164,8 @@ static int parse_header(const uint8_t *buf, size_t size, const char *name, phead
     char line[1024];
     for (;;) {
         if (pos >= size) {
-            hk_io_set_err(diag, "%s: header has no 'end_header' line (file ends at header line %u)",
-                          name, lineno);
+            hkp_errf(diag, "%s: header has no 'end_header' line (file ends at header line %u)",
+                     name, lineno);
             return -1;
         }
         const uint8_t *nl = memchr(buf + pos, '\n', size - pos);
@@ -185,13 +185,13 @@ static int parse_header(const uint8_t *buf, size_t size, const char *name, phead
             continue;
         }
         if (len >= sizeof line) {
-            hk_io_set_err(diag, "%s: header line %u is too long (%zu bytes)", name, lineno, len);
+            hkp_errf(diag, "%s: header line %u is too long (%zu bytes)", name, lineno, len);
             return -1;
         }
         memcpy(line, raw, len);
         line[len] = 0;
         if (strlen(line) != len) {
-            hk_io_set_err(diag, "%s: header line %u contains a NUL byte", name, lineno);
+            hkp_errf(diag, "%s: header line %u contains a NUL byte", name, lineno);
             return -1;
         }
         pos = next;
@@ -201,15 +201,15 @@ static int parse_header(const uint8_t *buf, size_t size, const char *name, phead
             continue;
         if (lineno == 1) {
             if (n != 1 || strcmp(w[0], "ply") != 0) {
-                hk_io_set_err(diag, "%s: header line 1: expected 'ply'", name);
+                hkp_errf(diag, "%s: header line 1: expected 'ply'", name);
                 return -1;
             }
             continue;
         }
         if (strcmp(w[0], "end_header") == 0) {
             if (!nl) {
-                hk_io_set_err(diag, "%s: header line %u: 'end_header' must end with a newline",
-                              name, lineno);
+                hkp_errf(diag, "%s: header line %u: 'end_header' must end with a newline",
+                         name, lineno);
                 return -1;
             }
             h->body = next;
@@ -217,12 +217,12 @@ static int parse_header(const uint8_t *buf, size_t size, const char *name, phead
         }
         if (strcmp(w[0], "format") == 0) {
             if (n != 3 || strcmp(w[2], "1.0") != 0) {
-                hk_io_set_err(diag, "%s: header line %u: expected 'format <ascii|binary_little_endian|"
-                              "binary_big_endian> 1.0'", name, lineno);
+                hkp_errf(diag, "%s: header line %u: expected 'format <ascii|binary_little_endian|"
+                         "binary_big_endian> 1.0'", name, lineno);
                 return -1;
             }
             if (h->format >= 0) {
-                hk_io_set_err(diag, "%s: header line %u: second 'format' line", name, lineno);
+                hkp_errf(diag, "%s: header line %u: second 'format' line", name, lineno);
                 return -1;
             }
             if (!strcmp(w[1], "ascii"))
@@ -232,33 +232,33 @@ static int parse_header(const uint8_t *buf, size_t size, const char *name, phead
             else if (!strcmp(w[1], "binary_big_endian"))
                 h->format = F_BE;
             else {
-                hk_io_set_err(diag, "%s: header line %u: unknown format '%s' (expected ascii, "
-                              "binary_little_endian or binary_big_endian)", name, lineno, w[1]);
+                hkp_errf(diag, "%s: header line %u: unknown format '%s' (expected ascii, "
+                         "binary_little_endian or binary_big_endian)", name, lineno, w[1]);
                 return -1;
             }
             continue;
         }
         if (strcmp(w[0], "element") == 0) {
             if (n != 3) {
-                hk_io_set_err(diag, "%s: header line %u: expected 'element <name> <count>'", name,
-                              lineno);
+                hkp_errf(diag, "%s: header line %u: expected 'element <name> <count>'", name,
+                         lineno);
                 return -1;
             }
             if (h->nelems == PLY_MAX_ELEMS) {
-                hk_io_set_err(diag, "%s: header line %u: more than %d elements", name, lineno,
-                              PLY_MAX_ELEMS);
+                hkp_errf(diag, "%s: header line %u: more than %d elements", name, lineno,
+                         PLY_MAX_ELEMS);
                 return -1;
             }
             char *end = NULL;
             errno = 0;
             unsigned long long c = strtoull(w[2], &end, 10);
             if (errno || *end || w[2][0] == '-' || w[2][0] == '+') {
-                hk_io_set_err(diag, "%s: header line %u: element count '%s' is not a "
-                              "non-negative integer", name, lineno, w[2]);
+                hkp_errf(diag, "%s: header line %u: element count '%s' is not a "
+                         "non-negative integer", name, lineno, w[2]);
                 return -1;
             }
             if (strlen(w[1]) >= PLY_NAME) {
-                hk_io_set_err(diag, "%s: header line %u: element name too long", name, lineno);
+                hkp_errf(diag, "%s: header line %u: element name too long", name, lineno);
                 return -1;
             }
             pelem *e = &h->elems[h->nelems++];
@@ -267,27 +267,27 @@ static int parse_header(const uint8_t *buf, size_t size, const char *name, phead
             e->kind = !strcmp(w[1], "vertex") ? K_VERTEX : !strcmp(w[1], "face") ? K_FACE : K_OTHER;
             for (uint32_t i = 0; i + 1 < h->nelems; i++)
                 if (e->kind != K_OTHER && h->elems[i].kind == e->kind) {
-                    hk_io_set_err(diag, "%s: header line %u: second '%s' element", name, lineno,
-                                  e->name);
+                    hkp_errf(diag, "%s: header line %u: second '%s' element", name, lineno,
+                             e->name);
                     return -1;
                 }
             if (e->kind != K_OTHER && c > UINT32_MAX) {
-                hk_io_set_err(diag, "%s: header line %u: %llu %s items is more than supported "
-                              "(%u)", name, lineno, c, e->name, UINT32_MAX);
+                hkp_errf(diag, "%s: header line %u: %llu %s items is more than supported "
+                         "(%u)", name, lineno, c, e->name, UINT32_MAX);
                 return -1;
             }
             continue;
         }
         if (strcmp(w[0], "property") == 0) {
             if (h->nelems == 0) {
-                hk_io_set_err(diag, "%s: header line %u: 'property' before any 'element'", name,
-                              lineno);
+                hkp_errf(diag, "%s: header line %u: 'property' before any 'element'", name,
+                         lineno);
                 return -1;
             }
             pelem *e = &h->elems[h->nelems - 1];
             if (e->nprops == PLY_MAX_PROPS) {
-                hk_io_set_err(diag, "%s: header line %u: more than %d properties in element '%s'",
-                              name, lineno, PLY_MAX_PROPS, e->name);
+                hkp_errf(diag, "%s: header line %u: more than %d properties in element '%s'",
+                         name, lineno, PLY_MAX_PROPS, e->name);
                 return -1;
             }
             pprop p = {0};
@@ -295,14 +295,14 @@ static int parse_header(const uint8_t *buf, size_t size, const char *name, phead
             if (n >= 2 && strcmp(w[1], "list") == 0) {
                 int ct = n == 5 ? parse_type(w[2]) : -1, it = n == 5 ? parse_type(w[3]) : -1;
                 if (n != 5 || ct < 0 || it < 0) {
-                    hk_io_set_err(diag, "%s: header line %u: expected 'property list <count type> "
-                                  "<value type> <name>' with types char uchar short ushort int "
-                                  "uint float double (or int8 ... float64)", name, lineno);
+                    hkp_errf(diag, "%s: header line %u: expected 'property list <count type> "
+                             "<value type> <name>' with types char uchar short ushort int "
+                             "uint float double (or int8 ... float64)", name, lineno);
                     return -1;
                 }
                 if (is_float_type(ct)) {
-                    hk_io_set_err(diag, "%s: header line %u: list count type must be an integer "
-                                  "type, not '%s'", name, lineno, w[2]);
+                    hkp_errf(diag, "%s: header line %u: list count type must be an integer "
+                             "type, not '%s'", name, lineno, w[2]);
                     return -1;
                 }
                 p.list = 1;
@@ -312,16 +312,16 @@ static int parse_header(const uint8_t *buf, size_t size, const char *name, phead
             } else {
                 int t = n == 3 ? parse_type(w[1]) : -1;
                 if (t < 0) {
-                    hk_io_set_err(diag, "%s: header line %u: expected 'property <type> <name>' with "
-                                  "type char uchar short ushort int uint float double (or int8 "
-                                  "... float64)", name, lineno);
+                    hkp_errf(diag, "%s: header line %u: expected 'property <type> <name>' with "
+                             "type char uchar short ushort int uint float double (or int8 "
+                             "... float64)", name, lineno);
                     return -1;
                 }
                 p.type = (uint8_t)t;
                 pname = w[2];
             }
             if (strlen(pname) >= PLY_NAME) {
-                hk_io_set_err(diag, "%s: header line %u: property name too long", name, lineno);
+                hkp_errf(diag, "%s: header line %u: property name too long", name, lineno);
                 return -1;
             }
             strcpy(p.name, pname);
@@ -331,30 +331,30 @@ static int parse_header(const uint8_t *buf, size_t size, const char *name, phead
                     p.role = R_NONE; /* a repeated name: the first one counts */
             if (p.role != R_NONE) {
                 if (e->kind == K_VERTEX && p.list) {
-                    hk_io_set_err(diag, "%s: header line %u: property '%s' of element vertex is a "
-                                  "list; expected a scalar", name, lineno, pname);
+                    hkp_errf(diag, "%s: header line %u: property '%s' of element vertex is a "
+                             "list; expected a scalar", name, lineno, pname);
                     return -1;
                 }
                 if (e->kind == K_FACE && !p.list) {
-                    hk_io_set_err(diag, "%s: header line %u: property '%s' of element face must be "
-                                  "a list", name, lineno, pname);
+                    hkp_errf(diag, "%s: header line %u: property '%s' of element face must be "
+                             "a list", name, lineno, pname);
                     return -1;
                 }
                 if (e->kind == K_FACE && is_float_type(p.type)) {
-                    hk_io_set_err(diag, "%s: header line %u: face indices must have an integer "
-                                  "type, not '%s'", name, lineno, w[3]);
+                    hkp_errf(diag, "%s: header line %u: face indices must have an integer "
+                             "type, not '%s'", name, lineno, w[3]);
                     return -1;
                 }
             }
             e->props[e->nprops++] = p;
             continue;
         }
-        hk_io_set_err(diag, "%s: header line %u: unknown keyword '%s' (expected format, element, "
-                      "property, comment, obj_info or end_header)", name, lineno, w[0]);
+        hkp_errf(diag, "%s: header line %u: unknown keyword '%s' (expected format, element, "
+                 "property, comment, obj_info or end_header)", name, lineno, w[0]);
         return -1;
     }
     if (h->format < 0) {
-        hk_io_set_err(diag, "%s: header has no 'format' line", name);
+        hkp_errf(diag, "%s: header has no 'format' line", name);
         return -1;
     }
     pelem *v = NULL, *f = NULL;
@@ -365,15 +365,15 @@ static int parse_header(const uint8_t *buf, size_t size, const char *name, phead
             f = &h->elems[i];
     }
     if (!v) {
-        hk_io_set_err(diag, "%s: header has no 'element vertex'", name);
+        hkp_errf(diag, "%s: header has no 'element vertex'", name);
         return -1;
     }
     int have[R_COUNT] = {0};
     for (uint32_t i = 0; i < v->nprops; i++)
         have[v->props[i].role] = 1;
     if (!have[R_X] || !have[R_Y] || !have[R_Z]) {
-        hk_io_set_err(diag, "%s: element vertex lacks property %s (expected x, y and z)", name,
-                      !have[R_X] ? "x" : !have[R_Y] ? "y" : "z");
+        hkp_errf(diag, "%s: element vertex lacks property %s (expected x, y and z)", name,
+                 !have[R_X] ? "x" : !have[R_Y] ? "y" : "z");
         return -1;
     }
     if (f) {
@@ -381,8 +381,8 @@ static int parse_header(const uint8_t *buf, size_t size, const char *name, phead
         for (uint32_t i = 0; i < f->nprops; i++)
             idx |= f->props[i].role == R_IDX;
         if (!idx) {
-            hk_io_set_err(diag, "%s: element face has no 'vertex_indices' (or 'vertex_index') "
-                          "list property", name);
+            hkp_errf(diag, "%s: element face has no 'vertex_indices' (or 'vertex_index') "
+                     "list property", name);
             return -1;
         }
     }
@@ -395,7 +395,7 @@ typedef struct decoder {
     const uint8_t *p, *end;
     int format, swap;
     const char *name;
-    hk_io_diag *diag;
+    hkp_diag *diag;
     const pelem *e;
     uint64_t item;
 } decoder;
@@ -439,15 +439,15 @@ static double rd_bin(const uint8_t *p, int t, int swap)
 
 static void err_item(decoder *d, const char *fmt, const char *detail)
 {
-    hk_io_set_err(d->diag, "%s: element '%s' index %llu: %s%s", d->name, d->e->name,
-                  (unsigned long long)d->item, fmt, detail ? detail : "");
+    hkp_errf(d->diag, "%s: element '%s' index %llu: %s%s", d->name, d->e->name,
+             (unsigned long long)d->item, fmt, detail ? detail : "");
 }
 
 static int truncated(decoder *d)
 {
-    hk_io_set_err(d->diag, "%s: element '%s' index %llu: file truncated (header says %llu %s "
-                  "items)", d->name, d->e->name, (unsigned long long)d->item,
-                  (unsigned long long)d->e->count, d->e->name);
+    hkp_errf(d->diag, "%s: element '%s' index %llu: file truncated (header says %llu %s "
+             "items)", d->name, d->e->name, (unsigned long long)d->item,
+             (unsigned long long)d->e->count, d->e->name);
     return -1;
 }
 
@@ -517,10 +517,10 @@ static int check_count(decoder *d)
     size_t min = min_item_bytes(d->e, d->format);
     size_t avail = (size_t)(d->end - d->p) + (d->format == F_ASCII ? 1 : 0);
     if (min && d->e->count > avail / min) {
-        hk_io_set_err(d->diag, "%s: element '%s': file truncated or count too large: header says "
-                      "%llu items but the file holds at most %zu (%zu bytes left, >= %zu bytes "
-                      "per item)", d->name, d->e->name,
-                      (unsigned long long)d->e->count, avail / min, avail, min);
+        hkp_errf(d->diag, "%s: element '%s': file truncated or count too large: header says "
+                 "%llu items but the file holds at most %zu (%zu bytes left, >= %zu bytes "
+                 "per item)", d->name, d->e->name,
+                 (unsigned long long)d->e->count, avail / min, avail, min);
         return -1;
     }
     return 0;
@@ -681,8 +681,8 @@ static int decode_faces(decoder *d, hk_io_faces *faces, uint32_t nv, hk_io_mesh 
 {
     const pelem *e = d->e;
     if (hk_io_faces_reserve(faces, (size_t)e->count)) {
-        hk_io_set_err(d->diag, "%s: out of memory for %llu faces", d->name,
-                      (unsigned long long)e->count);
+        hkp_errf(d->diag, "%s: out of memory for %llu faces", d->name,
+                 (unsigned long long)e->count);
         return -1;
     }
     size_t scap = 16;
@@ -781,7 +781,7 @@ static int decode_faces(decoder *d, hk_io_faces *faces, uint32_t nv, hk_io_mesh 
             if (mine && n > scap) {
                 uint32_t *q = realloc(scratch, (size_t)n * sizeof *q);
                 if (!q) {
-                    hk_io_set_err(d->diag, "%s: out of memory", d->name);
+                    hkp_errf(d->diag, "%s: out of memory", d->name);
                     goto done;
                 }
                 scratch = q;
@@ -810,7 +810,7 @@ static int decode_faces(decoder *d, hk_io_faces *faces, uint32_t nv, hk_io_mesh 
         if (c > 3)
             out->polygons++;
         if (hk_io_faces_add(faces, scratch, c)) {
-            hk_io_set_err(d->diag, "%s: out of memory", d->name);
+            hkp_errf(d->diag, "%s: out of memory", d->name);
             goto done;
         }
     }
@@ -870,18 +870,18 @@ static int skip_element(decoder *d)
     return 0;
 }
 
-int hk_ply_read_mem(const uint8_t *buf, size_t size, const char *name,
-                    const hk_ply_read_opts *opts, hk_io_mesh *out, hk_io_diag *diag)
+hk_status hk_ply_read_mem(const uint8_t *buf, size_t size, const char *name,
+                          const hk_ply_read_opts *opts, hk_io_mesh *out, hkp_diag *diag)
 {
     memset(out, 0, sizeof *out);
     out->m.struct_size = sizeof(hk_mesh);
     pheader *h = malloc(sizeof *h);
     if (!h) {
-        hk_io_set_err(diag, "%s: out of memory", name);
-        return -1;
+        hkp_errf(diag, "%s: out of memory", name);
+        return HK_ERR_INPUT;
     }
     hk_io_faces faces = {0};
-    int rc = -1;
+    hk_status rc = HK_ERR_INPUT;
     if (parse_header(buf, size, name, h, diag))
         goto fail;
     const pelem *v = NULL;
@@ -916,7 +916,7 @@ int hk_ply_read_mem(const uint8_t *buf, size_t size, const char *name,
     if (t.want_c)
         out->m.colors = malloc(nv ? 3 * nv : 1);
     if (!out->m.positions || (t.want_n && !out->m.normals) || (t.want_c && !out->m.colors)) {
-        hk_io_set_err(diag, "%s: out of memory for %zu vertices", name, nv);
+        hkp_errf(diag, "%s: out of memory for %zu vertices", name, nv);
         goto fail;
     }
     t.pos = out->m.positions;
@@ -932,27 +932,27 @@ int hk_ply_read_mem(const uint8_t *buf, size_t size, const char *name,
             r = decode_faces(&d, &faces, t.nv, out);
         else {
             if (d.e->count)
-                hk_io_warnf(diag, "%s: skipping element '%s' (%llu items)", name, d.e->name,
-                            (unsigned long long)d.e->count);
+                hkp_warn(diag, "%s: skipping element '%s' (%llu items)", name, d.e->name,
+                         (unsigned long long)d.e->count);
             r = check_count(&d) ? -1 : skip_element(&d);
         }
         if (r)
             goto fail;
     }
     if (h->format != F_ASCII && d.p != d.end)
-        hk_io_warnf(diag, "%s: %zu bytes after the last element ignored", name,
-                    (size_t)(d.end - d.p));
+        hkp_warn(diag, "%s: %zu bytes after the last element ignored", name,
+                 (size_t)(d.end - d.p));
     if (hk_io_faces_finish(&faces, out->m.positions, &out->m.triangles, &out->m.triangle_count)) {
-        hk_io_set_err(diag, "%s: too many triangles", name);
+        hkp_errf(diag, "%s: too many triangles", name);
         goto fail;
     }
     if (out->dropped_faces)
-        hk_io_warnf(diag, "%s: dropped %u faces with fewer than 3 corners", name,
-                    out->dropped_faces);
+        hkp_warn(diag, "%s: dropped %u faces with fewer than 3 corners", name,
+                 out->dropped_faces);
     out->m.vertex_count = t.nv;
     out->m.flags = (t.want_n ? HK_MESH_NORMALS : 0) | (t.want_c ? HK_MESH_COLORS : 0);
     memcpy(out->units, h->units, sizeof out->units);
-    rc = 0;
+    rc = HK_OK;
 fail:
     free(h);
     hk_io_faces_free(&faces);
@@ -961,15 +961,15 @@ fail:
     return rc;
 }
 
-int hk_ply_read_file(const char *path, const hk_ply_read_opts *opts, hk_io_mesh *out,
-                     hk_io_diag *diag)
+hk_status hk_ply_read_file(const char *path, const hk_ply_read_opts *opts, hk_io_mesh *out,
+                           hkp_diag *diag)
 {
     uint8_t *buf;
     size_t size;
     memset(out, 0, sizeof *out);
     if (hk_io_slurp(path, &buf, &size, diag))
-        return -1;
-    int r = hk_ply_read_mem(buf, size, path, opts, out, diag);
+        return HK_ERR_INPUT;
+    hk_status r = hk_ply_read_mem(buf, size, path, opts, out, diag);
     free(buf);
     return r;
 }
@@ -990,15 +990,15 @@ static void put64(uint8_t *p, uint64_t u, int swap)
     memcpy(p, &u, 8);
 }
 
-int hk_ply_write_file(const char *path, const hk_mesh *m, const hk_ply_write_opts *o,
-                      hk_io_diag *diag)
+hk_status hk_ply_write_file(const char *path, const hk_mesh *m, const hk_ply_write_opts *o,
+                            hkp_diag *diag)
 {
     int wn = o->normals && m->normals && (m->flags & HK_MESH_NORMALS);
     int wc = o->colors && m->colors && (m->flags & HK_MESH_COLORS);
     FILE *f = fopen(path, "wb");
     if (!f) {
-        hk_io_set_err(diag, "%s: cannot write: %s", path, strerror(errno));
-        return -1;
+        hkp_errf(diag, "%s: cannot write: %s", path, strerror(errno));
+        return HK_ERR_FAILED;
     }
     const char *pt = o->doubles ? "double" : "float";
     fprintf(f, "ply\nformat %s 1.0\ncomment written by hanimkit\n",
@@ -1052,8 +1052,8 @@ int hk_ply_write_file(const char *path, const hk_mesh *m, const hk_ply_write_opt
         uint8_t *b = malloc(total ? total : 1);
         if (!b) {
             fclose(f);
-            hk_io_set_err(diag, "%s: out of memory for %zu bytes", path, total);
-            return -1;
+            hkp_errf(diag, "%s: out of memory for %zu bytes", path, total);
+            return HK_ERR_FAILED;
         }
         uint8_t *q = b;
         for (uint32_t i = 0; i < m->vertex_count; i++) {
@@ -1097,8 +1097,8 @@ int hk_ply_write_file(const char *path, const hk_mesh *m, const hk_ply_write_opt
             ok = 0;
     }
     if (!ok) {
-        hk_io_set_err(diag, "%s: write error: %s", path, strerror(errno));
-        return -1;
+        hkp_errf(diag, "%s: write error: %s", path, strerror(errno));
+        return HK_ERR_FAILED;
     }
-    return 0;
+    return HK_OK;
 }

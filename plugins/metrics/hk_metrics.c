@@ -26,26 +26,26 @@ static const char *mesh_problem(const hk_mesh *m, char *buf, size_t n)
     return NULL;
 }
 
-int hk_distance_compare(const hk_mesh *a, const hk_mesh *b, const hk_distance_opts *o,
-                        hk_distance_report *out, char *err, size_t err_size)
+hk_status hk_distance_compare(const hk_mesh *a, const hk_mesh *b, const hk_distance_opts *o,
+                        hk_distance_report *out, hkp_diag *diag)
 {
     memset(out, 0, sizeof(*out));
     char buf[200];
     const char *why = mesh_problem(a, buf, sizeof(buf));
     if (why) {
-        snprintf(err, err_size, "metrics.distance: the mesh %s", why);
-        return -1;
+        hkp_errf(diag, "the mesh %s", why);
+        return HK_ERR_INPUT;
     }
     why = mesh_problem(b, buf, sizeof(buf));
     if (why) {
-        snprintf(err, err_size, "metrics.distance: the reference %s", why);
-        return -1;
+        hkp_errf(diag, "the reference %s", why);
+        return HK_ERR_INPUT;
     }
     out->mm_per_unit = hk_measure_mm_scale(o->units, a, &out->units_guessed);
     if (!(out->mm_per_unit > 0.0)) {
-        snprintf(err, err_size, "metrics.distance: units '%s' unknown, expected m or mm",
+        hkp_errf(diag, "units '%s' unknown, expected m or mm",
                  o->units);
-        return -1;
+        return HK_ERR_INPUT;
     }
     hk_measure_opts mo = {o->samples, o->seed, out->mm_per_unit};
     int rc = hk_measure_meshes(a, b, &mo, &out->d);
@@ -54,12 +54,12 @@ int hk_distance_compare(const hk_mesh *a, const hk_mesh *b, const hk_distance_op
     if (!rc)
         rc = hk_measure_angles(a, &out->angles);
     if (rc == -2) {
-        snprintf(err, err_size, "metrics.distance: out of memory");
-        return -2;
+        hkp_errf(diag, "out of memory");
+        return HK_ERR_NOMEM;
     }
     if (rc) {
-        snprintf(err, err_size, "metrics.distance: measurement failed on a bad mesh");
-        return -1;
+        hkp_errf(diag, "measurement failed on a bad mesh");
+        return HK_ERR_INPUT;
     }
-    return 0;
+    return HK_OK;
 }

@@ -8,6 +8,8 @@
 
 #include <hanimkit/hanimkit.h>
 
+#include "hk_diag.h"
+
 #include <stddef.h>
 #include <stdint.h>
 
@@ -27,7 +29,7 @@ typedef struct hk_distance_report {
 
 /* 0; -1 with a message in err for bad input (empty mesh, bad index, unknown units); -2 no
  * memory. */
-int hk_distance_compare(const hk_mesh *a, const hk_mesh *b, const hk_distance_opts *o,
-                        hk_distance_report *out, char *err, size_t err_size);
+hk_status hk_distance_compare(const hk_mesh *a, const hk_mesh *b, const hk_distance_opts *o,
+                        hk_distance_report *out, hkp_diag *diag);
 
 #endif

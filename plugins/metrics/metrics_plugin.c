@@ -14,7 +14,7 @@ static const char *const angle_names[HK_ANGLE_BINS] = {
 static hk_status run_distance(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
     if (!body->mesh || !body->reference)
-        HK_FAIL(host, ctx, HK_ERR_INPUT, "metrics.distance: needs both a mesh and a reference");
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "needs both a mesh and a reference");
     hk_distance_opts o;
     int64_t ns = host->opt_int(ctx, "samples");
     o.samples = ns > (int64_t)UINT32_MAX ? UINT32_MAX : (uint32_t)ns;
@@ -22,10 +22,10 @@ static hk_status run_distance(hk_ctx *ctx, const hk_host *host, hk_body *body)
     const char *u = host->opt_string(ctx, "units");
     o.units = (u && strcmp(u, "auto") != 0) ? u : host->meta_get(ctx, "units.mesh");
     hk_distance_report r;
-    char err[300];
-    int rc = hk_distance_compare(body->mesh, body->reference, &o, &r, err, sizeof(err));
+    hkp_diag dg = {{0}, NULL, NULL};
+    hk_status rc = hk_distance_compare(body->mesh, body->reference, &o, &r, &dg);
     if (rc)
-        HK_FAIL(host, ctx, rc == -2 ? HK_ERR_NOMEM : HK_ERR_INPUT, "%s", err);
+        HK_FAIL(host, ctx, rc, "%s", dg.err);
     if (r.units_guessed)
         host->log(ctx, HK_LOG_WARN, "units.mesh not set: guessed %s from the bounding box",
                   r.mm_per_unit == 1.0 ? "mm" : "m");

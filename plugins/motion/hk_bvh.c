@@ -53,7 +53,7 @@ typedef struct bvh_parser {
     const char *buf, *end, *p;
     unsigned line;
     const char *name;
-    hk_motion_diag *diag;
+    hkp_diag *diag;
 } bvh_parser;
 
 static int is_space(char c)
@@ -75,19 +75,6 @@ static int fail_at(bvh_parser *ps, unsigned line, const char *fmt, ...)
     vsnprintf(e + k, n - (size_t)k, fmt, ap);
     va_end(ap);
     return -1;
-}
-
-static void warn(hk_motion_diag *d, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
-static void warn(hk_motion_diag *d, const char *fmt, ...)
-{
-    if (!d->warn)
-        return;
-    char msg[HK_MOTION_ERR_MAX];
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(msg, sizeof msg, fmt, ap);
-    va_end(ap);
-    d->warn(d->warn_user, msg);
 }
 
 static bvh_tok next_tok(bvh_parser *ps)
@@ -430,14 +417,14 @@ static int parse_motion(bvh_parser *ps, hk_motion *m)
     if (rows == 0 && frames > 0)
         return fail_at(ps, ps->line, "no frame data after 'Frames: %.0f'", frames);
     if ((double)rows != frames)
-        warn(ps->diag, "%s:%u: 'Frames: %.0f' but %zu data rows follow; using the %zu rows",
-             ps->name, frames_line, frames, rows, rows);
+        hkp_warn(ps->diag, "%s:%u: 'Frames: %.0f' but %zu data rows follow; using the %zu rows",
+                 ps->name, frames_line, frames, rows, rows);
     m->frame_count = (uint32_t)rows;
     return 0;
 }
 
-int hk_bvh_read_mem(const char *buf, size_t size, const char *name, hk_motion *out,
-                    hk_motion_diag *diag)
+hk_status hk_bvh_read_mem(const char *buf, size_t size, const char *name, hk_motion *out,
+                    hkp_diag *diag)
 {
     memset(out, 0, sizeof *out);
     diag->err[0] = 0;
@@ -449,26 +436,26 @@ int hk_bvh_read_mem(const char *buf, size_t size, const char *name, hk_motion *o
     out->struct_size = sizeof *out;
     if (parse_hierarchy(&ps, out) || parse_motion(&ps, out)) {
         hk_motion_free(out);
-        return -1;
+        return HK_ERR_INPUT;
     }
     if (!out->frames) { /* Frames: 0 */
         out->frames = malloc(sizeof *out->frames);
         if (!out->frames) {
             hk_motion_free(out);
-            snprintf(diag->err, sizeof diag->err, "%s: out of memory", ps.name);
-            return -1;
+            hkp_errf(diag, "%s: out of memory", ps.name);
+            return HK_ERR_INPUT;
         }
     }
-    return 0;
+    return HK_OK;
 }
 
-int hk_bvh_read_file(const char *path, hk_motion *out, hk_motion_diag *diag)
+hk_status hk_bvh_read_file(const char *path, hk_motion *out, hkp_diag *diag)
 {
     memset(out, 0, sizeof *out);
     FILE *f = fopen(path, "rb");
     if (!f) {
-        snprintf(diag->err, sizeof diag->err, "%s: cannot open: %s", path, strerror(errno));
-        return -1;
+        hkp_errf(diag, "%s: cannot open: %s", path, strerror(errno));
+        return HK_ERR_INPUT;
     }
     char *buf = NULL;
     size_t len = 0, cap = 0;
@@ -478,16 +465,16 @@ int hk_bvh_read_file(const char *path, hk_motion *out, hk_motion_diag *diag)
             if (nc > HK_BVH_MAX_FILE) {
                 fclose(f);
                 free(buf);
-                snprintf(diag->err, sizeof diag->err, "%s: larger than %zu bytes", path,
+                hkp_errf(diag, "%s: larger than %zu bytes", path,
                          (size_t)HK_BVH_MAX_FILE);
-                return -1;
+                return HK_ERR_INPUT;
             }
             char *nb = realloc(buf, nc);
             if (!nb) {
                 fclose(f);
                 free(buf);
-                snprintf(diag->err, sizeof diag->err, "%s: out of memory", path);
-                return -1;
+                hkp_errf(diag, "%s: out of memory", path);
+                return HK_ERR_INPUT;
             }
             buf = nb;
             cap = nc;
@@ -501,12 +488,12 @@ int hk_bvh_read_file(const char *path, hk_motion *out, hk_motion_diag *diag)
     fclose(f);
     if (bad) {
         free(buf);
-        snprintf(diag->err, sizeof diag->err, "%s: read error", path);
-        return -1;
+        hkp_errf(diag, "%s: read error", path);
+        return HK_ERR_INPUT;
     }
     int rc = hk_bvh_read_mem(buf, len, path, out, diag);
     free(buf);
-    return rc;
+    return hkp_status_of(rc, HK_ERR_INPUT);
 }
 
 /* ---- writer ---- */
@@ -586,19 +573,18 @@ int hk_bvh_write(FILE *f, const hk_motion *m, int decimals)
     return ferror(f) ? -1 : 0;
 }
 
-int hk_bvh_write_file(const char *path, const hk_motion *m, int decimals, hk_motion_diag *diag)
+hk_status hk_bvh_write_file(const char *path, const hk_motion *m, int decimals, hkp_diag *diag)
 {
     FILE *f = fopen(path, "w");
     if (!f) {
-        snprintf(diag->err, sizeof diag->err, "%s: cannot write: %s", path, strerror(errno));
-        return -1;
+        hkp_errf(diag, "%s: cannot write: %s", path, strerror(errno));
+        return HK_ERR_FAILED;
     }
     int rc = hk_bvh_write(f, m, decimals);
     if (fclose(f) != 0)
         rc = -1;
     if (rc)
-        snprintf(diag->err, sizeof diag->err,
-                 "%s: writing failed (a motion needs one root with parents before children, "
+        hkp_errf(diag, "%s: writing failed (a motion needs one root with parents before children, "
                  "at most %d joints, or the disk is full)", path, HK_BVH_MAX_JOINTS);
-    return rc;
+    return hkp_status_of(rc, HK_ERR_FAILED);
 }

@@ -15,7 +15,7 @@ void hk_map_free(hk_map *m)
     memset(m, 0, sizeof *m);
 }
 
-int hk_map_parse(const char *text, const char *source, hk_map *out, char *err, size_t n)
+hk_status hk_map_parse(const char *text, const char *source, hk_map *out, hkp_diag *diag)
 {
     memset(out, 0, sizeof *out);
     snprintf(out->name, sizeof out->name, "%s", source);
@@ -28,10 +28,10 @@ int hk_map_parse(const char *text, const char *source, hk_map *out, char *err, s
         size_t len = e ? (size_t)(e - p) : strlen(p);
         char buf[512];
         if (len >= sizeof buf) {
-            snprintf(err, n, "%s:%u: line longer than %zu characters", source, line,
+            hkp_errf(diag, "%s:%u: line longer than %zu characters", source, line,
                      sizeof buf - 1);
             hk_map_free(out);
-            return -1;
+            return HK_ERR_INPUT;
         }
         memcpy(buf, p, len);
         buf[len] = 0;
@@ -58,23 +58,23 @@ int hk_map_parse(const char *text, const char *source, hk_map *out, char *err, s
         while (la && s[la - 1] == ' ')
             s[--la] = 0;
         if (!b || !lb || strchr(b, '\t')) {
-            snprintf(err, n, "%s:%u: expected 'mocap_joint<TAB>hanim_joint'", source, line);
+            hkp_errf(diag, "%s:%u: expected 'mocap_joint<TAB>hanim_joint'", source, line);
             hk_map_free(out);
-            return -1;
+            return HK_ERR_INPUT;
         }
         if (la >= HK_NAME_MAX || lb >= HK_NAME_MAX) {
-            snprintf(err, n, "%s:%u: joint name longer than %d characters", source, line,
+            hkp_errf(diag, "%s:%u: joint name longer than %d characters", source, line,
                      HK_NAME_MAX - 1);
             hk_map_free(out);
-            return -1;
+            return HK_ERR_INPUT;
         }
         if (out->count == cap) {
             uint32_t nc = cap ? 2 * cap : 32;
             hk_map_row *r = realloc(out->rows, nc * sizeof *r);
             if (!r) {
-                snprintf(err, n, "%s: out of memory", source);
+                hkp_errf(diag, "%s: out of memory", source);
                 hk_map_free(out);
-                return -1;
+                return HK_ERR_INPUT;
             }
             out->rows = r;
             cap = nc;
@@ -84,44 +84,44 @@ int hk_map_parse(const char *text, const char *source, hk_map *out, char *err, s
         out->count++;
     }
     if (out->count == 0) {
-        snprintf(err, n, "%s: no 'mocap_joint<TAB>hanim_joint' rows", source);
+        hkp_errf(diag, "%s: no 'mocap_joint<TAB>hanim_joint' rows", source);
         hk_map_free(out);
-        return -1;
+        return HK_ERR_INPUT;
     }
-    return 0;
+    return HK_OK;
 }
 
-int hk_map_read_file(const char *path, hk_map *out, char *err, size_t n)
+hk_status hk_map_read_file(const char *path, hk_map *out, hkp_diag *diag)
 {
     memset(out, 0, sizeof *out);
     FILE *f = fopen(path, "rb");
     if (!f) {
-        snprintf(err, n, "%s: cannot open: %s", path, strerror(errno));
-        return -1;
+        hkp_errf(diag, "%s: cannot open: %s", path, strerror(errno));
+        return HK_ERR_INPUT;
     }
     size_t cap = 1 << 20; /* a name table is small; refuse anything bigger */
     char *buf = malloc(cap + 1);
     if (!buf) {
         fclose(f);
-        snprintf(err, n, "%s: out of memory", path);
-        return -1;
+        hkp_errf(diag, "%s: out of memory", path);
+        return HK_ERR_INPUT;
     }
     size_t len = fread(buf, 1, cap + 1, f);
     fclose(f);
     if (len > cap) {
         free(buf);
-        snprintf(err, n, "%s: larger than 1 MiB; not a joint-name table", path);
-        return -1;
+        hkp_errf(diag, "%s: larger than 1 MiB; not a joint-name table", path);
+        return HK_ERR_INPUT;
     }
     buf[len] = 0;
     if (strlen(buf) != len) {
         free(buf);
-        snprintf(err, n, "%s: contains NUL bytes; expected a text table", path);
-        return -1;
+        hkp_errf(diag, "%s: contains NUL bytes; expected a text table", path);
+        return HK_ERR_INPUT;
     }
-    int rc = hk_map_parse(buf, path, out, err, n);
+    int rc = hk_map_parse(buf, path, out, diag);
     free(buf);
-    return rc;
+    return hkp_status_of(rc, HK_ERR_INPUT);
 }
 
 static const char *strip_ns(const char *s)
@@ -166,7 +166,7 @@ uint32_t hk_map_score(const hk_map *map, const hk_motion *m)
     return s;
 }
 
-int hk_map_resolve(const char *spec, const hk_motion *m, hk_map *out, char *err, size_t n)
+hk_status hk_map_resolve(const char *spec, const hk_motion *m, hk_map *out, hkp_diag *diag)
 {
     memset(out, 0, sizeof *out);
     if (strcmp(spec, "auto") == 0) {
@@ -175,8 +175,8 @@ int hk_map_resolve(const char *spec, const hk_motion *m, hk_map *out, char *err,
         for (int i = 0; i < 4; i++) {
             hk_map t;
             if (hk_map_parse(hk_map_builtin_text(hk_map_builtin_names[i]),
-                             hk_map_builtin_names[i], &t, err, n))
-                return -1;
+                             hk_map_builtin_names[i], &t, diag))
+                return HK_ERR_INPUT;
             uint32_t s = hk_map_score(&t, m);
             if (s > best) {
                 best = s;
@@ -188,16 +188,15 @@ int hk_map_resolve(const char *spec, const hk_motion *m, hk_map *out, char *err,
             }
         }
         if (bi < 0) {
-            snprintf(err, n,
-                     "no joint-name table (cmu, makehuman, biovision, mixamo) matches any of the "
+            hkp_errf(diag, "no joint-name table (cmu, makehuman, biovision, mixamo) matches any of the "
                      "motion's %u joints (the first is '%s'); give map: PATH to a table",
                      m->joint_count, m->joint_count ? m->joints[0].name : "");
-            return -1;
+            return HK_ERR_INPUT;
         }
-        return 0;
+        return HK_OK;
     }
     const char *text = hk_map_builtin_text(spec);
     if (text)
-        return hk_map_parse(text, spec, out, err, n);
-    return hk_map_read_file(spec, out, err, n);
+        return hkp_status_of(hk_map_parse(text, spec, out, diag), HK_ERR_INPUT);
+    return hkp_status_of(hk_map_read_file(spec, out, diag), HK_ERR_INPUT);
 }

@@ -1,29 +1,22 @@
 /* hk_motion core of the hanimkit-motion plugin: BVH reading and writing, forward kinematics,
  * joint-name mapping tables and retargeting onto an H-Anim skeleton. Plain functions over
  * malloc'd arrays, no hk_host dependency, so tests and the fuzzer call them directly. Functions
- * returning int give 0 on success or -1 with a message in err naming the file and line (or the
- * joint) and what was expected. */
+ * returning hk_status set diag->err on failure, naming the file and line (or the joint) and what
+ * was expected. */
 #ifndef HK_MOTION_CORE_H
 #define HK_MOTION_CORE_H
 
 #include <hanimkit/hanimkit.h>
 
+#include "hk_diag.h"
+
 #include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
 
-#define HK_MOTION_ERR_MAX 512
 /* Limits that keep a hostile header from asking for absurd memory. */
 #define HK_BVH_MAX_JOINTS 4096
 #define HK_BVH_MAX_FILE ((size_t)1 << 30)
-
-typedef void (*hk_motion_warn_fn)(void *user, const char *msg);
-
-typedef struct hk_motion_diag {
-    char err[HK_MOTION_ERR_MAX];
-    hk_motion_warn_fn warn; /* may be NULL */
-    void *warn_user;
-} hk_motion_diag;
 
 /* A motion whose joints/frames arrays are malloc'd (free with hk_motion_free). */
 void hk_motion_free(hk_motion *m);
@@ -33,12 +26,12 @@ int hk_motion_clone(const hk_motion *src, hk_motion *dst);
 /* ---- BVH (hk_bvh.c) ---- */
 /* buf need not be NUL-terminated; name is used in messages. Extra or missing data rows compared
  * with "Frames:" give a warning and the rows win. */
-int hk_bvh_read_mem(const char *buf, size_t size, const char *name, hk_motion *out,
-                    hk_motion_diag *diag);
-int hk_bvh_read_file(const char *path, hk_motion *out, hk_motion_diag *diag);
+hk_status hk_bvh_read_mem(const char *buf, size_t size, const char *name, hk_motion *out,
+                    hkp_diag *diag);
+hk_status hk_bvh_read_file(const char *path, hk_motion *out, hkp_diag *diag);
 /* Offsets and channel values with `decimals` digits after the point (6 is BVH-usual). */
 int hk_bvh_write(FILE *f, const hk_motion *m, int decimals);
-int hk_bvh_write_file(const char *path, const hk_motion *m, int decimals, hk_motion_diag *diag);
+hk_status hk_bvh_write_file(const char *path, const hk_motion *m, int decimals, hkp_diag *diag);
 
 /* ---- forward kinematics (hk_fk.c) ---- */
 /* Local rotation (quaternion w,x,y,z) and translation of joint j in frame f: translation is the
@@ -66,8 +59,8 @@ typedef struct hk_map {
 const char *hk_map_builtin_text(const char *name);
 extern const char *const hk_map_builtin_names[4];
 /* Parses a table: '#' comments, rows "mocap_name<TAB>hanim_name". */
-int hk_map_parse(const char *text, const char *source, hk_map *out, char *err, size_t n);
-int hk_map_read_file(const char *path, hk_map *out, char *err, size_t n);
+hk_status hk_map_parse(const char *text, const char *source, hk_map *out, hkp_diag *diag);
+hk_status hk_map_read_file(const char *path, hk_map *out, hkp_diag *diag);
 void hk_map_free(hk_map *m);
 /* Index of the mocap joint the table maps to H-Anim joint `hanim`, or -1. Names compare
  * case-insensitively and without a "namespace:" prefix (mixamorig:Hips == Hips). */
@@ -75,7 +68,7 @@ int hk_map_find(const hk_map *map, const hk_motion *m, const char *hanim);
 /* Number of the motion's joints the table names. */
 uint32_t hk_map_score(const hk_map *map, const hk_motion *m);
 /* map_spec: auto|cmu|makehuman|biovision|mixamo or a file path. */
-int hk_map_resolve(const char *map_spec, const hk_motion *m, hk_map *out, char *err, size_t n);
+hk_status hk_map_resolve(const char *map_spec, const hk_motion *m, hk_map *out, hkp_diag *diag);
 
 /* ---- retargeting (hk_retarget.c) ---- */
 typedef struct hk_retarget_params {
@@ -100,9 +93,9 @@ typedef struct hk_retarget_info {
  * its centre), root channels Xposition Yposition Zposition Zrotation Xrotation Yrotation (the
  * position channels are the root's displacement from its centre), the others Zrotation
  * Xrotation Yrotation, degrees. */
-int hk_retarget(const hk_motion *src, const hk_joint *joints, uint32_t joint_count,
+hk_status hk_retarget(const hk_motion *src, const hk_joint *joints, uint32_t joint_count,
                 const hk_map *map, const hk_retarget_params *p, hk_motion *out,
-                hk_retarget_info *info, char *err, size_t n);
+                hk_retarget_info *info, hkp_diag *diag);
 
 /* Angles between each retargeted bone on out and the same mocap bone, over all frames (out must
  * not be resampled: its frame f is the source frame first + f). The bones are the limb and spine

@@ -205,38 +205,37 @@ static void solve_frame(const hk_joint *joints, uint32_t nj, const rt_joint *rj,
     }
 }
 
-static int set_err(char *err, size_t n, const char *msg)
+static int set_err(hkp_diag *diag, const char *msg)
 {
-    snprintf(err, n, "%s", msg);
+    hkp_errf(diag, "%s", msg);
     return -1;
 }
 
-int hk_retarget(const hk_motion *src, const hk_joint *joints, uint32_t nj, const hk_map *map,
-                const hk_retarget_params *p, hk_motion *out, hk_retarget_info *info, char *err,
-                size_t n)
+hk_status hk_retarget(const hk_motion *src, const hk_joint *joints, uint32_t nj, const hk_map *map,
+                const hk_retarget_params *p, hk_motion *out, hk_retarget_info *info, hkp_diag *diag)
 {
     memset(out, 0, sizeof *out);
     memset(info, 0, sizeof *info);
     if (nj == 0 || nj > 256 || joints[0].parent != -1)
-        return set_err(err, n, "the skeleton needs 1 to 256 joints with the root first");
+        return set_err(diag, "the skeleton needs 1 to 256 joints with the root first");
     for (uint32_t j = 1; j < nj; j++)
         if (joints[j].parent < 0 || joints[j].parent >= (int32_t)j) {
-            snprintf(err, n, "skeleton joint %u ('%s'): parent %d must come before it", j,
+            hkp_errf(diag, "skeleton joint %u ('%s'): parent %d must come before it", j,
                      joints[j].name, joints[j].parent);
-            return -1;
+            return HK_ERR_INPUT;
         }
     if (src->frame_count == 0 || src->joint_count == 0)
-        return set_err(err, n, "the motion has no frames");
+        return set_err(diag, "the motion has no frames");
     int64_t first = p->first_frame, last = p->last_frame < 0 ? (int64_t)src->frame_count - 1
                                                              : p->last_frame;
     if (first < 0 || first >= (int64_t)src->frame_count || last < first ||
         last >= (int64_t)src->frame_count) {
-        snprintf(err, n, "frame range %lld..%lld: the motion has frames 0..%u",
+        hkp_errf(diag, "frame range %lld..%lld: the motion has frames 0..%u",
                  (long long)first, (long long)last, src->frame_count - 1);
-        return -1;
+        return HK_ERR_INPUT;
     }
     if (!(p->time_scale > 0) || !(p->fps >= 0))
-        return set_err(err, n, "time_scale must be > 0 and fps >= 0");
+        return set_err(diag, "time_scale must be > 0 and fps >= 0");
 
     int mi[256];
     for (uint32_t j = 0; j < nj; j++) {
@@ -245,9 +244,9 @@ int hk_retarget(const hk_motion *src, const hk_joint *joints, uint32_t nj, const
         info->mapped += mi[j] >= 0;
     }
     if (mi[0] < 0) {
-        snprintf(err, n, "joint table '%s' names no mocap joint for the root '%s'", map->name,
+        hkp_errf(diag, "joint table '%s' names no mocap joint for the root '%s'", map->name,
                  joints[0].name);
-        return -1;
+        return HK_ERR_INPUT;
     }
 
     uint32_t nm = src->joint_count;
@@ -256,7 +255,7 @@ int hk_retarget(const hk_motion *src, const hk_joint *joints, uint32_t nj, const
     if (!buf || !rj) {
         free(buf);
         free(rj);
-        return set_err(err, n, "out of memory");
+        return set_err(diag, "out of memory");
     }
     rt_frame w = {buf, buf + 4 * (size_t)nm, buf + 7 * (size_t)nm, buf + 11 * (size_t)nm};
     double *G = buf + 14 * (size_t)nm, *HP = G + 4 * (size_t)nj;
@@ -300,7 +299,7 @@ int hk_retarget(const hk_motion *src, const hk_joint *joints, uint32_t nj, const
         }
     }
     if (left_axis / 2 == up_axis / 2) {
-        snprintf(err, n, "the mocap rest pose has its left-right and up directions on the same "
+        hkp_errf(diag, "the mocap rest pose has its left-right and up directions on the same "
                  "axis; check the joint table '%s'", map->name);
         goto done;
     }
@@ -406,7 +405,7 @@ int hk_retarget(const hk_motion *src, const hk_joint *joints, uint32_t nj, const
             }
         }
         if (!(lm > 0) || !(lh > 0)) {
-            snprintf(err, n, "cannot scale the root path: joint table '%s' maps no complete leg "
+            hkp_errf(diag, "cannot scale the root path: joint table '%s' maps no complete leg "
                      "(hip, knee, ankle) present in both skeletons", map->name);
             goto done;
         }
@@ -418,7 +417,7 @@ int hk_retarget(const hk_motion *src, const hk_joint *joints, uint32_t nj, const
     lq = malloc((size_t)ns * nj * 4 * sizeof *lq);
     rootp = malloc((size_t)ns * 3 * sizeof *rootp);
     if (!lq || !rootp) {
-        set_err(err, n, "out of memory");
+        set_err(diag, "out of memory");
         goto done;
     }
     double rest_min = INFINITY, ymin = INFINITY, ymax = -INFINITY;
@@ -471,7 +470,7 @@ int hk_retarget(const hk_motion *src, const hk_joint *joints, uint32_t nj, const
     double nof = floor(dur / ft_out + 1e-6) + 1;
     uint32_t nc = 3 + 3 * nj;
     if (!(nof >= 1) || nof * nc > 5e7) {
-        snprintf(err, n, "resampling %.3f s at %g fps gives %.0f frames: too many", dur,
+        hkp_errf(diag, "resampling %.3f s at %g fps gives %.0f frames: too many", dur,
                  1.0 / ft_out, nof);
         goto done;
     }
@@ -485,7 +484,7 @@ int hk_retarget(const hk_motion *src, const hk_joint *joints, uint32_t nj, const
     out->frames = malloc((size_t)no * nc * sizeof *out->frames);
     if (!out->joints || !out->frames) {
         hk_motion_free(out);
-        set_err(err, n, "out of memory");
+        set_err(diag, "out of memory");
         goto done;
     }
     static const unsigned zxy[3] = {2, 0, 1};
@@ -543,7 +542,7 @@ done:
     free(rootp);
     free(buf);
     free(rj);
-    return rc;
+    return hkp_status_of(rc, HK_ERR_INPUT);
 }
 
 int hk_retarget_bone_angles(const hk_motion *src, const hk_motion *out,

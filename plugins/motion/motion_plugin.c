@@ -6,17 +6,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-typedef struct warn_ctx {
-    hk_ctx *ctx;
-    const hk_host *host;
-} warn_ctx;
-
-static void warn_to_host(void *user, const char *msg)
-{
-    warn_ctx *w = user;
-    w->host->log(w->ctx, HK_LOG_WARN, "%s", msg);
-}
-
 /* Copies a malloc'd motion into a host-owned one and puts it in the body. */
 static hk_status store_motion(hk_ctx *ctx, const hk_host *host, hk_body *body, const hk_motion *m)
 {
@@ -33,8 +22,8 @@ static hk_status store_motion(hk_ctx *ctx, const hk_host *host, hk_body *body, c
 
 static hk_status run_read_bvh(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
-    warn_ctx w = {ctx, host};
-    hk_motion_diag d = {{0}, warn_to_host, &w};
+    hkp_host_warn w = {ctx, host};
+    hkp_diag d = {{0}, hkp_warn_to_host, &w};
     hk_motion m;
     if (hk_bvh_read_file(host->opt_string(ctx, "path"), &m, &d))
         HK_FAIL(host, ctx, HK_ERR_INPUT, "%s", d.err);
@@ -56,7 +45,7 @@ static hk_status run_write_bvh(hk_ctx *ctx, const hk_host *host, hk_body *body)
     const char *tmp = host->output_path(ctx, host->opt_string(ctx, "path"));
     if (!tmp)
         return HK_ERR_INPUT;
-    hk_motion_diag d = {{0}, NULL, NULL};
+    hkp_diag d = {{0}, NULL, NULL};
     if (hk_bvh_write_file(tmp, body->motion, (int)host->opt_int(ctx, "decimals"), &d))
         HK_FAIL(host, ctx, HK_ERR_FAILED, "%s", d.err);
     return HK_OK;
@@ -69,10 +58,10 @@ static hk_status run_retarget(hk_ctx *ctx, const hk_host *host, hk_body *body)
     if (frame && strcmp(frame, "hanim") != 0)
         host->log(ctx, HK_LOG_WARN, "the body's frame is '%s'; motion.retarget expects the "
                   "skeleton in the H-Anim frame (+Y up, facing +Z, metres)", frame);
-    char err[HK_MOTION_ERR_MAX];
+    hkp_diag dg = {{0}, NULL, NULL};
     hk_map map;
-    if (hk_map_resolve(host->opt_string(ctx, "map"), body->motion, &map, err, sizeof err))
-        HK_FAIL(host, ctx, HK_ERR_INPUT, "map: %s", err);
+    if (hk_map_resolve(host->opt_string(ctx, "map"), body->motion, &map, &dg))
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "map: %s", dg.err);
     hk_retarget_params p = {host->opt_int(ctx, "first_frame"), host->opt_int(ctx, "last_frame"),
                             host->opt_double(ctx, "fps"), host->opt_double(ctx, "time_scale"),
                             strcmp(host->opt_string(ctx, "root_xz"), "absolute") == 0};
@@ -82,11 +71,10 @@ static hk_status run_retarget(hk_ctx *ctx, const hk_host *host, hk_body *body)
         hk_map_free(&map);
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory");
     }
-    if (hk_retarget(body->motion, sk->joints, sk->joint_count, &map, &p, &out, info, err,
-                    sizeof err)) {
+    if (hk_retarget(body->motion, sk->joints, sk->joint_count, &map, &p, &out, info, &dg)) {
         hk_map_free(&map);
         free(info);
-        HK_FAIL(host, ctx, HK_ERR_INPUT, "%s", err);
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "%s", dg.err);
     }
     host->log(ctx, HK_LOG_INFO,
               "table '%s': %u of %u skeleton joints mapped; scale %.5g; %u frames -> %u at "

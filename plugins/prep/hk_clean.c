@@ -1,7 +1,7 @@
 /* clean.mesh core: vertex merge, degenerate/duplicate faces, non-manifold edges, debris,
  * bow-tie vertices, consistent outward winding, unreferenced vertices. */
 #include "hk_prep.h"
-#include "hk_errbuf.h"
+#include "hk_diag.h"
 
 #include "hk_geom.h"
 #include "hk_mesh_topo.h"
@@ -515,15 +515,14 @@ static hk_status hk_orient_faces(hk_work *w, hk_clean_stats *st)
 
 /* ---- driver --------------------------------------------------------------------------------- */
 hk_status hk_clean_mesh(const hk_prep_mesh *in, const hk_clean_params *p, hk_prep_mesh *out,
-                        hk_clean_stats *st, char *err, size_t errlen)
+                        hk_clean_stats *st, hkp_diag *diag)
 {
     memset(st, 0, sizeof *st);
     memset(out, 0, sizeof *out);
     uint32_t nv = in->vertex_count, nt = in->triangle_count;
     for (size_t i = 0; i < 3 * (size_t)nt; i++)
         if (in->triangles[i] >= nv) {
-            hk_errf(err, errlen,
-                         "triangle %zu: vertex index %u out of range (mesh has %u vertices)",
+            hkp_errf(diag, "triangle %zu: vertex index %u out of range (mesh has %u vertices)",
                          i / 3, in->triangles[i], nv);
             return HK_ERR_INPUT;
         }
@@ -532,18 +531,18 @@ hk_status hk_clean_mesh(const hk_prep_mesh *in, const hk_clean_params *p, hk_pre
         for (int k = 0; k < 3; k++) {
             double x = in->positions[3 * (size_t)v + (uint32_t)k];
             if (!isfinite(x)) {
-                hk_errf(err, errlen, "vertex %u: coordinate %d is not a finite number", v, k);
+                hkp_errf(diag, "vertex %u: coordinate %d is not a finite number", v, k);
                 return HK_ERR_INPUT;
             }
             lo[k] = fmin(lo[k], x);
             hi[k] = fmax(hi[k], x);
         }
-    double diag = nv ? sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+    double bbox = nv ? sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
                             (hi[2] - lo[2]) * (hi[2] - lo[2]))
                      : 0;
     double tol = p->merge_tolerance > 0 ? p->merge_tolerance : 0;
     if (p->merge_relative)
-        tol *= diag;
+        tol *= bbox;
     st->merge_distance = tol;
 
     hk_status rc = HK_ERR_NOMEM;
@@ -649,7 +648,7 @@ hk_status hk_clean_mesh(const hk_prep_mesh *in, const hk_clean_params *p, hk_pre
     rc = HK_OK;
 done:
     if (rc == HK_ERR_NOMEM)
-        hk_errf(err, errlen, "out of memory cleaning a mesh of %u vertices, %u triangles",
+        hkp_errf(diag, "out of memory cleaning a mesh of %u vertices, %u triangles",
                      nv, nt);
     free(rep);
     hk_work_free(&w);

@@ -1,7 +1,7 @@
 /* orient.landmarks core: mesh units from the landmarks, and the H-Anim frame from the landmarks
  * alone (never from the file's axes). */
 #include "hk_prep.h"
-#include "hk_errbuf.h"
+#include "hk_diag.h"
 
 #include "hk_caesar.h"
 #include "hk_geom.h"
@@ -133,7 +133,7 @@ static void hk_make_transform(double m[16], const double R[9], double s, const d
 
 hk_status hk_orient_compute(const hk_landmark *lm, uint32_t count, const double *pos,
                             uint32_t nv, const hk_orient_params *p, hk_orient_result *r,
-                            char *err, size_t errlen)
+                            hkp_diag *diag)
 {
     memset(r, 0, sizeof *r);
     r->alt_median_distance = NAN;
@@ -144,7 +144,7 @@ hk_status hk_orient_compute(const hk_landmark *lm, uint32_t count, const double 
         if (lm[i].flags & HK_LANDMARK_PRESENT) {
             for (int k = 0; k < 3; k++)
                 if (!isfinite(lm[i].point[k])) {
-                    hk_errf(err, errlen, "landmark %u (%s): coordinate %d is not finite",
+                    hkp_errf(diag, "landmark %u (%s): coordinate %d is not finite",
                                   i, lm[i].name, k);
                     return HK_ERR_INPUT;
                 }
@@ -152,12 +152,11 @@ hk_status hk_orient_compute(const hk_landmark *lm, uint32_t count, const double 
         }
     for (size_t i = 0; i < 3 * (size_t)nv; i++)
         if (!isfinite(pos[i])) {
-            hk_errf(err, errlen, "vertex %zu: coordinate %zu is not finite", i / 3, i % 3);
+            hkp_errf(diag, "vertex %zu: coordinate %zu is not finite", i / 3, i % 3);
             return HK_ERR_INPUT;
         }
     if (present < 4 || nv == 0) {
-        hk_errf(err, errlen,
-                      "orient needs landmarks and a mesh: %u landmarks present, %u vertices",
+        hkp_errf(diag, "orient needs landmarks and a mesh: %u landmarks present, %u vertices",
                       present, nv);
         return HK_ERR_INPUT;
     }
@@ -169,7 +168,7 @@ hk_status hk_orient_compute(const hk_landmark *lm, uint32_t count, const double 
         if (!ix || !buf) {
             hk_point_index_free(ix);
             free(buf);
-            hk_errf(err, errlen, "out of memory indexing %u vertices", nv);
+            hkp_errf(diag, "out of memory indexing %u vertices", nv);
             return HK_ERR_NOMEM;
         }
         double dm = hk_median_distance(&s, ix, 1.0, buf);
@@ -211,8 +210,7 @@ hk_status hk_orient_compute(const hk_landmark *lm, uint32_t count, const double 
     if (!nf)
         nf = hk_lm_centre(&s, NULL, 0, hk_knee_pairs, 3, foot);
     if (!nh || !nf) {
-        hk_errf(err, errlen,
-                      "cannot find the up axis: need a head or neck landmark (Sellion, Nuchale, "
+        hkp_errf(diag, "cannot find the up axis: need a head or neck landmark (Sellion, Nuchale, "
                       "Tragion pair, Cervicale, ...) and a complete Lt./Rt. foot or knee pair "
                       "(malleoli, Calcaneous, Metatarsal, femoral epicondyles); found %u head "
                       "and %u foot points",
@@ -223,7 +221,7 @@ hk_status hk_orient_compute(const hk_landmark *lm, uint32_t count, const double 
     double up[3];
     hk_v3_sub(up, head, foot);
     if (hk_v3_normalize(up) < 0.3) {
-        hk_errf(err, errlen, "head and feet landmarks are only %.3f m apart: not a "
+        hkp_errf(diag, "head and feet landmarks are only %.3f m apart: not a "
                       "standing body in %s landmark units", hk_v3_dist(head, foot),
                       s.scale == 0.001 ? "mm" : "the given");
         return HK_ERR_INPUT;
@@ -244,7 +242,7 @@ hk_status hk_orient_compute(const hk_landmark *lm, uint32_t count, const double 
     }
     double raw = hk_v3_len(left);
     if (r->left_pairs == 0 || raw < 1e-9) {
-        hk_errf(err, errlen, "cannot find the left axis: no complete Lt./Rt. landmark "
+        hkp_errf(diag, "cannot find the left axis: no complete Lt./Rt. landmark "
                       "pair is present");
         return HK_ERR_INPUT;
     }
@@ -252,7 +250,7 @@ hk_status hk_orient_compute(const hk_landmark *lm, uint32_t count, const double 
     r->tilt_deg = asin(fmin(1.0, fabs(along) / raw)) * 57.29577951308232;
     hk_v3_madd(left, left, up, -along);
     if (hk_v3_normalize(left) < 1e-6 * raw) {
-        hk_errf(err, errlen, "the Lt./Rt. landmark pairs run along the body's up axis");
+        hkp_errf(diag, "the Lt./Rt. landmark pairs run along the body's up axis");
         return HK_ERR_INPUT;
     }
     double front[3];
@@ -268,8 +266,7 @@ hk_status hk_orient_compute(const hk_landmark *lm, uint32_t count, const double 
         r->front_votes_agree += hk_v3_dot(d, front) > 0;
     }
     if (r->front_votes && 2 * r->front_votes_agree < r->front_votes) {
-        hk_errf(err, errlen,
-                      "the landmarks are mirrored: with Lt. on +X and up +Y, %u of %u front/back "
+        hkp_errf(diag, "the landmarks are mirrored: with Lt. on +X and up +Y, %u of %u front/back "
                       "pairs (Sellion/Nuchale, Suprasternale/Cervicale, ...) put the front on -Z; "
                       "check the Lt./Rt. labels or a left-handed scanner frame",
                       r->front_votes - r->front_votes_agree, r->front_votes);

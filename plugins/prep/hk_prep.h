@@ -5,6 +5,8 @@
 
 #include <hanimkit/hanimkit.h>
 
+#include "hk_diag.h"
+
 #include <stddef.h>
 #include <stdint.h>
 
@@ -55,7 +57,7 @@ typedef struct hk_clean_stats {
  * (with err naming the element: an index out of range or a non-finite coordinate), or
  * HK_ERR_NOMEM. out is filled only on HK_OK. */
 hk_status hk_clean_mesh(const hk_prep_mesh *in, const hk_clean_params *p, hk_prep_mesh *out,
-                        hk_clean_stats *stats, char *err, size_t errlen);
+                        hk_clean_stats *stats, hkp_diag *diag);
 
 /* ---- orient ------------------------------------------------------------------------------ */
 typedef enum hk_orient_units { HK_UNITS_AUTO = 0, HK_UNITS_M = 1, HK_UNITS_MM = 2 } hk_orient_units;
@@ -87,7 +89,7 @@ typedef struct hk_orient_result {
  * Returns HK_OK or HK_ERR_INPUT with err explaining which landmarks are missing. */
 hk_status hk_orient_compute(const hk_landmark *lm, uint32_t count, const double *positions,
                             uint32_t vertex_count, const hk_orient_params *p,
-                            hk_orient_result *r, char *err, size_t errlen);
+                            hk_orient_result *r, hkp_diag *diag);
 
 /* Applies a row-major 4x4 affine transform to n points (3 doubles each), in place. */
 void hk_orient_apply_points(const double m[16], double *pts, uint32_t n);

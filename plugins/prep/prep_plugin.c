@@ -31,7 +31,7 @@ static hk_status hk_clean_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
     hk_mesh *m = body->mesh;
     if (!m)
-        HK_FAIL(host, ctx, HK_ERR_INPUT, "clean.mesh: the body has no mesh");
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "the body has no mesh");
     hk_clean_params p;
     hk_clean_params_default(&p);
     p.merge_tolerance = host->opt_double(ctx, "merge_tolerance");
@@ -47,17 +47,17 @@ static hk_status hk_clean_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
                        (m->flags & HK_MESH_COLORS) ? m->colors : NULL, m->triangles};
     hk_prep_mesh out;
     hk_clean_stats st;
-    char err[256] = "";
+    hkp_diag dg = {{0}, NULL, NULL};
     if (host->progress(ctx, 0.0))
         return HK_ERR_CANCELLED;
-    hk_status rc = hk_clean_mesh(&in, &p, &out, &st, err, sizeof err);
+    hk_status rc = hk_clean_mesh(&in, &p, &out, &st, &dg);
     if (rc != HK_OK)
-        HK_FAIL(host, ctx, rc, "clean.mesh: %s", err);
+        HK_FAIL(host, ctx, rc, "%s", dg.err);
     uint32_t flags = (out.normals ? HK_MESH_NORMALS : 0) | (out.colors ? HK_MESH_COLORS : 0);
     hk_mesh *o = host->mesh_new(ctx, out.vertex_count, out.triangle_count, flags);
     if (!o) {
         hk_prep_mesh_free(&out);
-        HK_FAIL(host, ctx, HK_ERR_NOMEM, "clean.mesh: out of memory for %u vertices",
+        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for %u vertices",
                 out.vertex_count);
     }
     memcpy(o->positions, out.positions, 3 * (size_t)out.vertex_count * sizeof(double));
@@ -120,7 +120,7 @@ static hk_status hk_orient_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     hk_mesh *m = body->mesh;
     hk_landmarks *L = body->landmarks;
     if (!m || !L)
-        HK_FAIL(host, ctx, HK_ERR_INPUT, "orient.landmarks: needs a mesh and landmarks");
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "needs a mesh and landmarks");
     hk_orient_params p;
     const char *u = host->opt_string(ctx, "units");
     p.units = strcmp(u, "m") == 0 ? HK_UNITS_M : strcmp(u, "mm") == 0 ? HK_UNITS_MM : HK_UNITS_AUTO;
@@ -138,14 +138,14 @@ static hk_status hk_orient_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
         p.landmark_to_m = 1.0;
     } else {
         HK_FAIL(host, ctx, HK_ERR_INPUT,
-                "orient.landmarks: metadata units.landmarks = \"%s\", expected m, cm or mm", lu);
+                "metadata units.landmarks = \"%s\", expected m, cm or mm", lu);
     }
     hk_orient_result r;
-    char err[512] = "";
+    hkp_diag dg = {{0}, NULL, NULL};
     hk_status rc = hk_orient_compute(L->items, L->count, m->positions, m->vertex_count, &p, &r,
-                                     err, sizeof err);
+                                     &dg);
     if (rc != HK_OK)
-        HK_FAIL(host, ctx, rc, "orient.landmarks: %s", err);
+        HK_FAIL(host, ctx, rc, "%s", dg.err);
     const char *mu = host->meta_get(ctx, "units.mesh");
     const char *found = r.mesh_units_mm ? "mm" : "m";
     if (p.units == HK_UNITS_AUTO && mu && strcmp(mu, found) != 0)

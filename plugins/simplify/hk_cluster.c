@@ -4,7 +4,7 @@
  * edges are possible). Degenerate triangles and duplicates (same three cells, either
  * orientation) are removed, keeping the first in input order. */
 #include "hk_simplify.h"
-#include "hk_errbuf.h"
+#include "hk_diag.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -245,33 +245,31 @@ done:
     return rc;
 }
 
-int hk_cluster_simplify(const double *positions, const uint8_t *colors, uint32_t vertex_count,
+hk_status hk_cluster_simplify(const double *positions, const uint8_t *colors, uint32_t vertex_count,
                         const uint32_t *triangles, uint32_t triangle_count,
-                        const hk_cluster_opts *opts, hk_simplify_result *out, char *err,
-                        size_t err_size)
+                        const hk_cluster_opts *opts, hk_simplify_result *out, hkp_diag *diag)
 {
     memset(out, 0, sizeof(*out));
     if (!opts || !(opts->cell_size >= 0.0) || (opts->cell_size == 0.0 && opts->target_faces == 0)) {
-        hk_errf(err, err_size, "simplify.cluster: expected cell_size > 0 or target_faces > 0");
-        return -1;
+        hkp_errf(diag, "expected cell_size > 0 or target_faces > 0");
+        return HK_ERR_INPUT;
     }
     for (size_t t = 0; t < triangle_count; t++)
         for (int k = 0; k < 3; k++)
             if (triangles[3 * t + k] >= vertex_count) {
-                hk_errf(err, err_size,
-                       "simplify.cluster: triangle %zu corner %d references vertex %u, expected "
+                hkp_errf(diag, "triangle %zu corner %d references vertex %u, expected "
                        "an index below the vertex count %u",
                        t, k, triangles[3 * t + k], vertex_count);
-                return -1;
+                return HK_ERR_INPUT;
             }
     double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
     for (size_t i = 0; i < vertex_count; i++)
         for (int k = 0; k < 3; k++) {
             double x = positions[3 * i + k];
             if (!isfinite(x)) {
-                hk_errf(err, err_size, "simplify.cluster: vertex %zu has a non-finite coordinate",
+                hkp_errf(diag, "vertex %zu has a non-finite coordinate",
                        i);
-                return -1;
+                return HK_ERR_INPUT;
             }
             lo[k] = x < lo[k] ? x : lo[k];
             hi[k] = x > hi[k] ? x : hi[k];
@@ -291,8 +289,8 @@ int hk_cluster_simplify(const double *positions, const uint8_t *colors, uint32_t
         area += 0.5 * sqrt(x * x + y * y + z * z);
     }
     if (!(area > 0.0)) {
-        hk_errf(err, err_size, "simplify.cluster: the mesh has no area to derive a cell size from");
-        return -1;
+        hkp_errf(diag, "the mesh has no area to derive a cell size from");
+        return HK_ERR_INPUT;
     }
     /* About two faces per occupied cell; then correct from the observed count a few times,
      * keeping the pass closest to the target from above (or the last). */
@@ -301,16 +299,16 @@ int hk_cluster_simplify(const double *positions, const uint8_t *colors, uint32_t
         hk_simplify_result r;
         int rc = cluster_pass(positions, colors, vertex_count, triangles, triangle_count, lo, h, &r);
         if (rc)
-            return rc;
+            return hkp_status_of(rc, HK_ERR_INPUT);
         double ratio = r.triangle_count ? (double)r.triangle_count / opts->target_faces : 0.0;
         int last = it == 4 || (ratio <= 1.0 && ratio > 0.97);
         if (last) {
             *out = r;
-            return 0;
+            return HK_OK;
         }
         hk_simplify_result_free(&r);
         /* faces ~ 1/h^2; aim slightly under the target so the result does not exceed it */
         h *= ratio > 0.0 ? sqrt(ratio / 0.985) : 0.5;
     }
-    return 0;
+    return HK_OK;
 }

@@ -19,7 +19,7 @@
  * in input order, so the renumbering changes no bit of the result; nothing depends on
  * addresses or hashing. */
 #include "hk_simplify.h"
-#include "hk_errbuf.h"
+#include "hk_diag.h"
 #include "hk_geom.h"
 
 #include <float.h>
@@ -1311,9 +1311,9 @@ static int morton_order(const double *pos, uint32_t nv, const double lo[3], cons
     return 0;
 }
 
-int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t vertex_count,
+hk_status hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t vertex_count,
                     const uint32_t *triangles, uint32_t triangle_count, const hk_qem_opts *opts,
-                    hk_simplify_result *out, char *err, size_t err_size)
+                    hk_simplify_result *out, hkp_diag *diag)
 {
     memset(out, 0, sizeof(*out));
     if (!opts || !(opts->color_weight >= 0.0) || !(opts->boundary_weight >= 0.0) ||
@@ -1321,32 +1321,31 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
         (opts->strategy != HK_QEM_GREEDY && opts->strategy != HK_QEM_PASSES) ||
         (opts->face_weight != HK_QEM_WEIGHT_AREA && opts->face_weight != HK_QEM_WEIGHT_SQRT_AREA &&
          opts->face_weight != HK_QEM_WEIGHT_UNIFORM)) {
-        hk_errf(err, err_size, "simplify.qem: invalid options (weights and max_error must be "
+        hkp_errf(diag, "invalid options (weights and max_error must be "
                                ">= 0, ratio in [0,1], strategy greedy or passes, face weight "
                                "area, sqrt_area or uniform)");
-        return -1;
+        return HK_ERR_INPUT;
     }
     if (vertex_count > 0 && !positions) {
-        hk_errf(err, err_size, "simplify.qem: mesh has %u vertices but no positions", vertex_count);
-        return -1;
+        hkp_errf(diag, "mesh has %u vertices but no positions", vertex_count);
+        return HK_ERR_INPUT;
     }
     if ((size_t)triangle_count * 3 >= (size_t)UINT32_MAX) {
-        hk_errf(err, err_size, "simplify.qem: too many triangles (%u)", triangle_count);
-        return -1;
+        hkp_errf(diag, "too many triangles (%u)", triangle_count);
+        return HK_ERR_INPUT;
     }
     for (uint32_t t = 0; t < triangle_count; t++)
         for (int k = 0; k < 3; k++)
             if (triangles[3 * (size_t)t + k] >= vertex_count) {
-                hk_errf(err, err_size,
-                        "simplify.qem: triangle %u corner %d references vertex %u, expected an "
-                        "index below the vertex count %u",
-                        t, k, triangles[3 * (size_t)t + k], vertex_count);
-                return -1;
+                hkp_errf(diag, "triangle %u corner %d references vertex %u, expected an "
+                         "index below the vertex count %u",
+                         t, k, triangles[3 * (size_t)t + k], vertex_count);
+                return HK_ERR_INPUT;
             }
     for (size_t i = 0; i < 3 * (size_t)vertex_count; i++)
         if (!isfinite(positions[i])) {
-            hk_errf(err, err_size, "simplify.qem: vertex %zu has a non-finite coordinate", i / 3);
-            return -1;
+            hkp_errf(diag, "vertex %zu has a non-finite coordinate", i / 3);
+            return HK_ERR_INPUT;
         }
 
     QSTAT_T(t_start);
@@ -1372,8 +1371,8 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
         free(to2n);
         free(tn2o);
         qem_free(&s);
-        hk_errf(err, err_size, "simplify.qem: out of memory for %u vertices", vertex_count);
-        return -2;
+        hkp_errf(diag, "out of memory for %u vertices", vertex_count);
+        return HK_ERR_NOMEM;
     }
 
     /* Normalise: centre of the bounding box, unit = mean edge length. */
@@ -1393,8 +1392,8 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
         free(to2n);
         free(tn2o);
         qem_free(&s);
-        hk_errf(err, err_size, "simplify.qem: out of memory");
-        return -2;
+        hkp_errf(diag, "out of memory");
+        return HK_ERR_NOMEM;
     }
     /* Unit: the mean edge length (from the input alone). */
     double esum = 0.0;
@@ -1475,8 +1474,8 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
     if (rc) {
         free(to2n);
         qem_free(&s);
-        hk_errf(err, err_size, "simplify.qem: out of memory");
-        return rc;
+        hkp_errf(diag, "out of memory");
+        return hkp_status_of(rc, HK_ERR_INPUT);
     }
     /* Quadrics are sums: add them in input triangle order so every bit matches the input
      * numbering's. */
@@ -1524,8 +1523,8 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
                     free(bedges);
                     free(to2n);
                     qem_free(&s);
-                    hk_errf(err, err_size, "simplify.qem: out of memory");
-                    return -2;
+                    hkp_errf(diag, "out of memory");
+                    return HK_ERR_NOMEM;
                 }
                 bedges = nb;
                 cbe = ncap;
@@ -1550,8 +1549,8 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
     if (!key) {
         free(to2n);
         qem_free(&s);
-        hk_errf(err, err_size, "simplify.qem: out of memory");
-        return -2;
+        hkp_errf(diag, "out of memory");
+        return HK_ERR_NOMEM;
     }
     for (uint32_t v = 0; v < s.nv && !passes; v++) {
         uint32_t st = next_stamp(&s);
@@ -1574,8 +1573,8 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
                         free(key);
                         free(to2n);
                         qem_free(&s);
-                        hk_errf(err, err_size, "simplify.qem: out of memory");
-                        return -2;
+                        hkp_errf(diag, "out of memory");
+                        return HK_ERR_NOMEM;
                     }
                 }
                 t->cost[slots[j]] = s.ring.cost[s.vx[w].slot];
@@ -1629,8 +1628,8 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
     if (rc) {
         free(to2n);
         qem_free(&s);
-        hk_errf(err, err_size, "simplify.qem: out of memory");
-        return rc;
+        hkp_errf(diag, "out of memory");
+        return hkp_status_of(rc, HK_ERR_INPUT);
     }
 
     /* Compact: live vertices in input order, live triangles in input order. */
@@ -1638,8 +1637,8 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
     if (!remap) {
         free(to2n);
         qem_free(&s);
-        hk_errf(err, err_size, "simplify.qem: out of memory");
-        return -2;
+        hkp_errf(diag, "out of memory");
+        return HK_ERR_NOMEM;
     }
     for (size_t i = 0; i < nv; i++)
         remap[i] = NONE;
@@ -1671,8 +1670,8 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
         free(remap);
         free(to2n);
         qem_free(&s);
-        hk_errf(err, err_size, "simplify.qem: out of memory");
-        return -2;
+        hkp_errf(diag, "out of memory");
+        return HK_ERR_NOMEM;
     }
     for (size_t i = 0; i < nv; i++) {
         uint32_t o = remap[i];
@@ -1722,5 +1721,5 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
     free(remap);
     free(to2n);
     qem_free(&s);
-    return 0;
+    return HK_OK;
 }

@@ -8,15 +8,15 @@
  *  - hk_cluster_simplify: vertex clustering on a uniform grid with a quadric representative per
  *    cell (Lindstrom 2000). Fast, low quality, may change topology.
  *
- * Both return 0 on success, or -1 with a message in err (bad input, naming the element), or
- * -2 on out of memory. Outputs are malloc'd; free them with hk_simplify_result_free. */
+ * Both return HK_OK, HK_ERR_INPUT with a message in diag->err (bad input, naming the element),
+ * or HK_ERR_NOMEM. Outputs are malloc'd; free them with hk_simplify_result_free. */
 #ifndef HK_SIMPLIFY_H
 #define HK_SIMPLIFY_H
 
+#include "hk_diag.h"
+
 #include <stddef.h>
 #include <stdint.h>
-
-#define HK_SIMPLIFY_ERR_MAX 256
 
 typedef struct hk_simplify_result {
     uint32_t vertex_count, triangle_count;
@@ -59,18 +59,17 @@ void hk_qem_opts_default(hk_qem_opts *o);
  * on non-manifold edges, inconsistently oriented edges or pinched (bow-tie) fans are frozen
  * (no collapse touches them). Triangles with a repeated corner are dropped; vertices no live
  * triangle uses are dropped from the output. */
-int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t vertex_count,
+hk_status hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t vertex_count,
                     const uint32_t *triangles, uint32_t triangle_count, const hk_qem_opts *opts,
-                    hk_simplify_result *out, char *err, size_t err_size);
+                    hk_simplify_result *out, hkp_diag *diag);
 
 typedef struct hk_cluster_opts {
     double cell_size;      /* > 0: grid cell edge in mesh units; 0: derived from target_faces */
     uint32_t target_faces; /* used when cell_size is 0 */
 } hk_cluster_opts;
 
-int hk_cluster_simplify(const double *positions, const uint8_t *colors, uint32_t vertex_count,
+hk_status hk_cluster_simplify(const double *positions, const uint8_t *colors, uint32_t vertex_count,
                         const uint32_t *triangles, uint32_t triangle_count,
-                        const hk_cluster_opts *opts, hk_simplify_result *out, char *err,
-                        size_t err_size);
+                        const hk_cluster_opts *opts, hk_simplify_result *out, hkp_diag *diag);
 
 #endif

@@ -32,14 +32,14 @@ static void vertex_normals(hk_mesh *m)
 }
 
 static hk_status store(hk_ctx *ctx, const hk_host *host, hk_body *body, hk_simplify_result *r,
-                       uint32_t faces_in, const char *stage)
+                       uint32_t faces_in)
 {
     const hk_mesh *in = body->mesh;
     uint32_t flags = (in->flags & HK_MESH_NORMALS) | (r->colors ? HK_MESH_COLORS : 0);
     hk_mesh *m = host->mesh_new(ctx, r->vertex_count, r->triangle_count, flags);
     if (!m) {
         hk_simplify_result_free(r);
-        HK_FAIL(host, ctx, HK_ERR_NOMEM, "%s: out of memory for the result mesh", stage);
+        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the result mesh");
     }
     memcpy(m->positions, r->positions, 3 * (size_t)r->vertex_count * sizeof(double));
     memcpy(m->triangles, r->triangles, 3 * (size_t)r->triangle_count * sizeof(uint32_t));
@@ -77,14 +77,14 @@ static hk_status run_qem(hk_ctx *ctx, const hk_host *host, hk_body *body)
                     : fw && strcmp(fw, "uniform") == 0 ? HK_QEM_WEIGHT_UNIFORM
                                                        : HK_QEM_WEIGHT_SQRT_AREA;
     hk_simplify_result r;
-    char err[HK_SIMPLIFY_ERR_MAX];
-    int rc = hk_qem_simplify(in->positions, (in->flags & HK_MESH_COLORS) ? in->colors : NULL,
-                             in->vertex_count, in->triangles, in->triangle_count, &o, &r, err,
-                             sizeof(err));
+    hkp_diag dg = {{0}, NULL, NULL};
+    const uint8_t *cols = (in->flags & HK_MESH_COLORS) ? in->colors : NULL;
+    hk_status rc = hk_qem_simplify(in->positions, cols, in->vertex_count, in->triangles,
+                                   in->triangle_count, &o, &r, &dg);
     if (rc)
-        HK_FAIL(host, ctx, rc == -2 ? HK_ERR_NOMEM : HK_ERR_INPUT, "%s", err);
+        HK_FAIL(host, ctx, rc, "%s", dg.err);
     double max_err = r.max_error;
-    hk_status s = store(ctx, host, body, &r, in->triangle_count, "simplify.qem");
+    hk_status s = store(ctx, host, body, &r, in->triangle_count);
     if (s == HK_OK) {
         const char *units = host->meta_get(ctx, "units.mesh");
         host->metric(ctx, "max_collapse_error", max_err, units ? units : "");
@@ -101,14 +101,14 @@ static hk_status run_cluster(hk_ctx *ctx, const hk_host *host, hk_body *body)
     int64_t tf = host->opt_int(ctx, "target_faces");
     o.target_faces = tf > (int64_t)UINT32_MAX ? UINT32_MAX : (uint32_t)tf;
     hk_simplify_result r;
-    char err[HK_SIMPLIFY_ERR_MAX];
-    int rc = hk_cluster_simplify(in->positions, (in->flags & HK_MESH_COLORS) ? in->colors : NULL,
-                                 in->vertex_count, in->triangles, in->triangle_count, &o, &r, err,
-                                 sizeof(err));
+    hkp_diag dg = {{0}, NULL, NULL};
+    const uint8_t *cols = (in->flags & HK_MESH_COLORS) ? in->colors : NULL;
+    hk_status rc = hk_cluster_simplify(in->positions, cols, in->vertex_count, in->triangles,
+                                       in->triangle_count, &o, &r, &dg);
     if (rc)
-        HK_FAIL(host, ctx, rc == -2 ? HK_ERR_NOMEM : HK_ERR_INPUT, "%s", err);
+        HK_FAIL(host, ctx, rc, "%s", dg.err);
     double cell = r.max_error;
-    hk_status s = store(ctx, host, body, &r, in->triangle_count, "simplify.cluster");
+    hk_status s = store(ctx, host, body, &r, in->triangle_count);
     if (s == HK_OK) {
         const char *units = host->meta_get(ctx, "units.mesh");
         host->metric(ctx, "cell_size", cell, units ? units : "");

@@ -40,10 +40,10 @@ static hk_status synth_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     p.yaw_deg = host->opt_double(ctx, "yaw");
 
     hk_synth_body b;
-    char err[256];
-    if (hk_synth_body_generate(&p, &b, err, sizeof err)) {
+    hkp_diag dg = {{0}, NULL, NULL};
+    if (hk_synth_body_generate(&p, &b, &dg)) {
         hk_synth_body_free(&b);
-        HK_FAIL(host, ctx, HK_ERR_INPUT, "%s", err);
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "%s", dg.err);
     }
     if (host->progress(ctx, 0.9)) {
         hk_synth_body_free(&b);

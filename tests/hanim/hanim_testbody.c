@@ -9,9 +9,9 @@ int tb_make(tb_body *b, uint32_t tri)
     hk_synth_params p;
     hk_synth_params_default(&p);
     p.target_triangles = tri;
-    char err[256];
-    if (hk_synth_body_generate(&p, &b->synth, err, sizeof err)) {
-        fprintf(stderr, "synth: %s\n", err);
+    hkp_diag err = {{0}, NULL, NULL};
+    if (hk_synth_body_generate(&p, &b->synth, &err)) {
+        fprintf(stderr, "synth: %s\n", err.err);
         return -1;
     }
     for (uint32_t v = 0; v < b->synth.vertex_count; v++) {

@@ -28,19 +28,19 @@ static int setup(void **state)
     if (!f || tb_make(&f->b, 40000))
         return -1;
     hk_rules r;
-    char err[512];
-    if (hk_rules_parse(hk_hanim_joints_default_tsv, "default", &r, err, sizeof err)) {
-        fprintf(stderr, "%s\n", err);
+    hkp_diag err = {{0}, NULL, NULL};
+    if (hk_rules_parse(hk_hanim_joints_default_tsv, "default", &r, &err)) {
+        fprintf(stderr, "%s\n", err.err);
         return -1;
     }
     hk_skel_params p = {0, 0.01};
     const hk_synth_body *s = &f->b.synth;
     int rc = hk_skeleton_from_rules(&r, f->b.lm, HK_CAESAR_LANDMARK_COUNT, s->positions,
                                     s->vertex_count, s->triangles, s->triangle_count, &p,
-                                    &f->skel, err, sizeof err);
+                                    &f->skel, &err);
     hk_rules_free(&r);
     if (rc) {
-        fprintf(stderr, "%s\n", err);
+        fprintf(stderr, "%s\n", err.err);
         return -1;
     }
     *state = f;
@@ -98,12 +98,12 @@ static void test_loa2(void **state)
 {
     fx *f = *state;
     hk_rules r;
-    char err[512];
-    assert_int_equal(hk_rules_parse(hk_hanim_joints_default_tsv, "d", &r, err, sizeof err), 0);
+    hkp_diag err = {{0}, NULL, NULL};
+    assert_int_equal(hk_rules_parse(hk_hanim_joints_default_tsv, "d", &r, &err), 0);
     hk_skel_params p = {1, 0.01};
     hk_skel s;
     assert_int_equal(hk_skeleton_from_rules(&r, f->b.lm, HK_CAESAR_LANDMARK_COUNT, NULL, 0, NULL,
-                                            0, &p, &s, err, sizeof err),
+                                            0, &p, &s, &err),
                      0);
     hk_rules_free(&r);
     assert_int_equal(s.count, 25);
@@ -126,17 +126,17 @@ static void test_loa2(void **state)
 static hk_skel run_rules(const char *text, tb_body *b)
 {
     hk_rules r;
-    char err[512] = "";
-    int rc = hk_rules_parse(text, "test", &r, err, sizeof err);
+    hkp_diag err = {{0}, NULL, NULL};
+    int rc = hk_rules_parse(text, "test", &r, &err);
     if (rc)
-        print_error("%s\n", err);
+        print_error("%s\n", err.err);
     assert_int_equal(rc, 0);
     hk_skel_params p = {0, 0.01};
     hk_skel s;
     rc = hk_skeleton_from_rules(&r, b->lm, HK_CAESAR_LANDMARK_COUNT, NULL, 0, NULL, 0, &p, &s,
-                                err, sizeof err);
+                                &err);
     if (rc)
-        print_error("%s\n", err);
+        print_error("%s\n", err.err);
     assert_int_equal(rc, 0);
     hk_rules_free(&r);
     return s;
@@ -194,45 +194,40 @@ static void test_fallback(void **state)
     assert_true(hk_v3_dist(joint(&s, "skullbase"), joint(&full, "skullbase")) < 0.04);
     /* the original rules have no knee fallback: a clear error naming the joint */
     hk_rules r;
-    char err[512];
-    assert_int_equal(hk_rules_parse(hk_hanim_joints_original_tsv, "joints_original.tsv", &r, err,
-                                    sizeof err),
+    hkp_diag err = {{0}, NULL, NULL};
+    assert_int_equal(hk_rules_parse(hk_hanim_joints_original_tsv, "joints_original.tsv", &r, &err),
                      0);
     hk_skel_params p = {0, 0.01};
     hk_skel x;
     assert_int_equal(hk_skeleton_from_rules(&r, b.lm, HK_CAESAR_LANDMARK_COUNT, NULL, 0, NULL, 0,
-                                            &p, &x, err, sizeof err),
-                     -1);
+                                            &p, &x, &err),
+                     HK_ERR_FAILED);
     hk_rules_free(&r);
-    HK_ASSERT_CONTAINS(err, "l_knee");
-    HK_ASSERT_CONTAINS(err, "joints_original.tsv");
+    HK_ASSERT_CONTAINS(err.err, "l_knee");
+    HK_ASSERT_CONTAINS(err.err, "joints_original.tsv");
 }
 
 static void test_rule_errors(void **state)
 {
     (void)state;
     hk_rules r;
-    char err[512];
-    assert_int_equal(hk_rules_parse("# c\nl_knee\t1 Lt. Nowhere\t1\t0\t0\t0\n", "r.tsv", &r, err,
-                                    sizeof err),
-                     -1);
-    HK_ASSERT_CONTAINS(err, "r.tsv:2");
-    HK_ASSERT_CONTAINS(err, "Lt. Nowhere");
-    assert_int_equal(hk_rules_parse("l_knee\t1 Lt. ASIS\t1\t0\t0\n", "r.tsv", &r, err, sizeof err),
-                     -1);
-    HK_ASSERT_CONTAINS(err, "r.tsv:1: expected 6");
-    assert_int_equal(hk_rules_parse("l_kne\t1 Lt. ASIS\t1\t0\t0\t0\n", "r.tsv", &r, err,
-                                    sizeof err),
-                     -1);
-    HK_ASSERT_CONTAINS(err, "l_kne");
-    assert_int_equal(hk_rules_parse("l_knee\t0.4 Lt. ASIS\t1\t0\t0\t0\n", "r.tsv", &r, err,
-                                    sizeof err),
-                     -1);
-    HK_ASSERT_CONTAINS(err, "sum to");
-    assert_int_equal(hk_rules_parse("l_knee\t1 Lt. ASIS\tbig\t0\t0\t0\n", "r.tsv", &r, err,
-                                    sizeof err),
-                     -1);
-    HK_ASSERT_CONTAINS(err, "scale");
+    hkp_diag err = {{0}, NULL, NULL};
+    assert_int_equal(hk_rules_parse("# c\nl_knee\t1 Lt. Nowhere\t1\t0\t0\t0\n", "r.tsv", &r, &err),
+                     HK_ERR_INPUT);
+    HK_ASSERT_CONTAINS(err.err, "r.tsv:2");
+    HK_ASSERT_CONTAINS(err.err, "Lt. Nowhere");
+    assert_int_equal(hk_rules_parse("l_knee\t1 Lt. ASIS\t1\t0\t0\n", "r.tsv", &r, &err),
+                     HK_ERR_INPUT);
+    HK_ASSERT_CONTAINS(err.err, "r.tsv:1: expected 6");
+    assert_int_equal(hk_rules_parse("l_kne\t1 Lt. ASIS\t1\t0\t0\t0\n", "r.tsv", &r, &err),
+                     HK_ERR_INPUT);
+    HK_ASSERT_CONTAINS(err.err, "l_kne");
+    assert_int_equal(hk_rules_parse("l_knee\t0.4 Lt. ASIS\t1\t0\t0\t0\n", "r.tsv", &r, &err),
+                     HK_ERR_INPUT);
+    HK_ASSERT_CONTAINS(err.err, "sum to");
+    assert_int_equal(hk_rules_parse("l_knee\t1 Lt. ASIS\tbig\t0\t0\t0\n", "r.tsv", &r, &err),
+                     HK_ERR_INPUT);
+    HK_ASSERT_CONTAINS(err.err, "scale");
 }
 
 static hk_seg_input seg_input(fx *f)
@@ -282,10 +277,10 @@ static void test_segment_planes(void **state)
     fx *f = *state;
     hk_seg_input in = seg_input(f);
     hk_planes pl;
-    char err[512];
-    assert_int_equal(hk_planes_compute(&in, &pl, err, sizeof err), 0);
+    hkp_diag err = {{0}, NULL, NULL};
+    assert_int_equal(hk_planes_compute(&in, &pl, &err), 0);
     hk_seg_result r;
-    assert_int_equal(hk_segment_planes(&in, &pl, &r, err, sizeof err), 0);
+    assert_int_equal(hk_segment_planes(&in, &pl, &r, &err), 0);
     check_segmentation(&in, &r);
     /* anatomy: a vertex near the left wrist's distal side is hand, near the head top skull */
     int hand = seg_index(&r, "l_carpal"), skull = seg_index(&r, "skull");
@@ -317,11 +312,11 @@ static void test_segment_planes(void **state)
              el[0], el[1] + 0.5, el[2]);
     assert_int_equal(hk_write_file(yml, text), 0);
     hk_planes over;
-    assert_int_equal(hk_planes_read_yaml(yml, &over, err, sizeof err), 0);
+    assert_int_equal(hk_planes_read_yaml(yml, &over, &err), 0);
     hk_planes merged = pl;
     hk_planes_merge(&merged, &over);
     hk_seg_result r2;
-    assert_int_equal(hk_segment_planes(&in, &merged, &r2, err, sizeof err), 0);
+    assert_int_equal(hk_segment_planes(&in, &merged, &r2, &err), 0);
     int fore = seg_index(&r, "l_forearm");
     uint32_t f1 = 0, f2 = 0, h1 = 0, h2 = 0, other = 0;
     for (uint32_t v = 0; v < in.vertex_count; v++) {
@@ -344,7 +339,7 @@ static void test_segment_planes(void **state)
         if (!strcmp(moved.items[i].name, "l_elbow"))
             hk_v3_madd(moved.items[i].point, moved.items[i].point, moved.items[i].normal, 0.03);
     hk_seg_result r3;
-    assert_int_equal(hk_segment_planes(&in, &moved, &r3, err, sizeof err), 0);
+    assert_int_equal(hk_segment_planes(&in, &moved, &r3, &err), 0);
     uint32_t f3 = 0;
     for (uint32_t v = 0; v < in.vertex_count; v++)
         f3 += r3.vertex_segment[v] == (uint32_t)fore;
@@ -356,7 +351,7 @@ static void test_segment_planes(void **state)
     assert_int_equal(hk_planes_write_yaml(fp, &merged), 0);
     fclose(fp);
     hk_planes back;
-    assert_int_equal(hk_planes_read_yaml(out, &back, err, sizeof err), 0);
+    assert_int_equal(hk_planes_read_yaml(out, &back, &err), 0);
     assert_int_equal(back.count, merged.count);
     for (uint32_t i = 0; i < back.count; i++) {
         assert_string_equal(back.items[i].name, merged.items[i].name);
@@ -367,8 +362,8 @@ static void test_segment_planes(void **state)
     assert_int_equal(hk_write_file(yml, "planes:\n  - name: x\n    point: [1, 2]\n    normal: "
                                         "[0, 1, 0]\n"),
                      0);
-    assert_int_equal(hk_planes_read_yaml(yml, &over, err, sizeof err), -1);
-    HK_ASSERT_CONTAINS(err, "planes.yaml:3");
+    assert_int_equal(hk_planes_read_yaml(yml, &over, &err), HK_ERR_INPUT);
+    HK_ASSERT_CONTAINS(err.err, "planes.yaml:3");
     hk_seg_result_free(&r);
     hk_seg_result_free(&r2);
     hk_seg_result_free(&r3);
@@ -382,8 +377,8 @@ static void test_segment_nearest(void **state)
     fx *f = *state;
     hk_seg_input in = seg_input(f);
     hk_seg_result r;
-    char err[512];
-    assert_int_equal(hk_segment_nearest(&in, &r, err, sizeof err), 0);
+    hkp_diag err = {{0}, NULL, NULL};
+    assert_int_equal(hk_segment_nearest(&in, &r, &err), 0);
     check_segmentation(&in, &r);
     hk_seg_result_free(&r);
 }
@@ -395,16 +390,16 @@ static void test_weights_and_pose(void **state)
     fx *f = *state;
     hk_seg_input in = seg_input(f);
     hk_planes pl;
-    char err[512];
-    assert_int_equal(hk_planes_compute(&in, &pl, err, sizeof err), 0);
+    hkp_diag err = {{0}, NULL, NULL};
+    assert_int_equal(hk_planes_compute(&in, &pl, &err), 0);
     hk_seg_result r;
-    assert_int_equal(hk_segment_planes(&in, &pl, &r, err, sizeof err), 0);
+    assert_int_equal(hk_segment_planes(&in, &pl, &r, &err), 0);
     hk_wts w;
     uint32_t blended;
     assert_int_equal(hk_weights_linear(&f->skel, in.positions, in.vertex_count, in.tris,
                                        in.tri_count, r.vertex_segment, r.segment_count, r.joint,
-                                       0.5, 4, &w, &blended),
-                     0);
+                                       0.5, 4, &w, &blended, &err),
+                     HK_OK);
     assert_true(blended > 1000);
     uint32_t V = in.vertex_count, J = f->skel.count;
     double *sum = calloc(V, sizeof *sum);
@@ -427,9 +422,23 @@ static void test_weights_and_pose(void **state)
     assert_true(multi > 500);
     /* rigid: exactly one joint per vertex */
     hk_wts rw;
-    assert_int_equal(hk_weights_rigid(&f->skel, V, r.vertex_segment, r.joint, &rw), 0);
+    assert_int_equal(hk_weights_rigid(&f->skel, V, r.vertex_segment, r.joint, &rw, &err), HK_OK);
     assert_int_equal(rw.entry_count, V);
     hk_wts_free(&rw);
+    /* a failure says why: a triangle index past the vertices */
+    uint32_t *bad = malloc(3 * (size_t)in.tri_count * sizeof *bad);
+    memcpy(bad, in.tris, 3 * (size_t)in.tri_count * sizeof *bad);
+    bad[3 * 7 + 1] = V;
+    hk_wts bw;
+    uint32_t bb;
+    assert_int_equal(hk_weights_linear(&f->skel, in.positions, V, bad, in.tri_count,
+                                       r.vertex_segment, r.segment_count, r.joint, 0.5, 4, &bw,
+                                       &bb, &err),
+                     HK_ERR_INPUT);
+    char want[64];
+    snprintf(want, sizeof want, "triangle 7 has a vertex index >= %u", V);
+    assert_string_equal(err.err, want);
+    free(bad);
 
     /* pose: l_elbow bent 90 degrees about the subject's left axis */
     int el = -1;

@@ -40,8 +40,8 @@ static double fill_caps(hk_fair_mode mode, hk_hf_mesh *out, hk_liepa_stats *st)
     hk_liepa_opts o;
     hk_liepa_opts_default(&o);
     o.fairing = mode;
-    char err[HK_HF_ERR_MAX];
-    assert_int_equal(hk_liepa_fill(&m, &o, out, NULL, st, err, sizeof err), 0);
+    hkp_diag err = {{0}, NULL, NULL};
+    assert_int_equal(hk_liepa_fill(&m, &o, out, NULL, st, &err), 0);
     assert_int_equal(st->holes_filled, 2);
     assert_int_equal(st->holes_left, 0);
     assert_true(st->new_vertices > 100); /* refined to the surrounding density */
@@ -84,14 +84,14 @@ static void test_mask_iterations_determinism(void **state)
     hk_liepa_opts_default(&o);
     hk_hf_mesh out, out2;
     hk_liepa_stats st, st2;
-    char err[HK_HF_ERR_MAX];
+    hkp_diag err = {{0}, NULL, NULL};
     /* mask: everything but the upper half, so only the side cap's loop is filled */
     uint8_t *mask = malloc(m.vertex_count);
     assert_non_null(mask);
     for (uint32_t v = 0; v < m.vertex_count; v++)
         mask[v] = m.positions[3 * v + 2] < 0.3;
     o.fill_mask = mask;
-    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, err, sizeof err), 0);
+    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, &err), 0);
     assert_int_equal(st.holes_filled, 1);
     assert_int_equal(st.holes_left, 1);
     hk_closed_report r;
@@ -101,12 +101,12 @@ static void test_mask_iterations_determinism(void **state)
     free(mask);
     o.fill_mask = NULL;
     o.fair_iterations = 1;
-    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, err, sizeof err), 0);
+    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, &err), 0);
     double e1 = hf_max_radial_error(&out, st.first_new_vertex, 1.0);
     hk_hf_mesh_free(&out);
     o.fair_iterations = 3;
-    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, err, sizeof err), 0);
-    assert_int_equal(hk_liepa_fill(&m, &o, &out2, NULL, &st2, err, sizeof err), 0);
+    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, &err), 0);
+    assert_int_equal(hk_liepa_fill(&m, &o, &out2, NULL, &st2, &err), 0);
     double e3 = hf_max_radial_error(&out, st.first_new_vertex, 1.0);
     print_message("large cap (%u boundary edges): 1 solve %.4f, 3 solves %.4f\n",
                   st.max_patch_edges, e1, e3);
@@ -136,9 +136,9 @@ static void test_restricted_triangulation(void **state)
     hk_liepa_opts_default(&o);
     hk_hf_mesh out;
     hk_liepa_stats st;
-    char err[HK_HF_ERR_MAX];
+    hkp_diag err = {{0}, NULL, NULL};
     o.exact_max = 100000;
-    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, err, sizeof err), 0);
+    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, &err), 0);
     assert_int_equal(st.restricted_loops, 0);
     double exact = hf_max_radial_error(&out, st.first_new_vertex, 1.0);
     uint32_t edges = st.max_patch_edges;
@@ -146,7 +146,7 @@ static void test_restricted_triangulation(void **state)
     hk_hf_mesh_free(&out);
     o.exact_max = 64;
     assert_true(edges > o.exact_max);
-    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, err, sizeof err), 0);
+    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, &err), 0);
     assert_int_equal(st.restricted_loops, 1);
     assert_int_equal(st.restricted_fallbacks, 0);
     double restricted = hf_max_radial_error(&out, st.first_new_vertex, 1.0);
@@ -169,14 +169,14 @@ static void test_fair_refit_tolerance(void **state)
     hk_liepa_opts_default(&o);
     hk_hf_mesh out;
     hk_liepa_stats st;
-    char err[HK_HF_ERR_MAX];
+    hkp_diag err = {{0}, NULL, NULL};
     o.fair_iterations = 6;
-    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, err, sizeof err), 0);
+    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, &err), 0);
     assert_int_equal(st.fair_solves, 6);
     double e6 = hf_max_radial_error(&out, st.first_new_vertex, 1.0);
     hk_hf_mesh_free(&out);
     o.fair_tolerance = 10; /* any refit moves less: stop after the second solve */
-    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, err, sizeof err), 0);
+    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, &err), 0);
     assert_int_equal(st.fair_solves, 2);
     double e2 = hf_max_radial_error(&out, st.first_new_vertex, 1.0);
     print_message("refits: 2 solves %.4f, 6 solves %.4f\n", e2, e6);
@@ -187,7 +187,7 @@ static void test_fair_refit_tolerance(void **state)
     o.fair_tolerance = 0;
     o.fair_iterations = 3;
     o.fairing = HK_FAIR_TRIHARMONIC;
-    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, err, sizeof err), 0);
+    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, &err), 0);
     double e_tri = hf_max_radial_error(&out, st.first_new_vertex, 1.0);
     print_message("triharmonic: %.4f\n", e_tri);
     assert_int_equal(st.fair_solves, 3);
@@ -212,12 +212,12 @@ static void test_fair_curvature_large_cap(void **state)
     hk_liepa_opts_default(&o);
     hk_hf_mesh out;
     hk_liepa_stats st;
-    char err[HK_HF_ERR_MAX];
-    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, err, sizeof err), 0);
+    hkp_diag err = {{0}, NULL, NULL};
+    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, &err), 0);
     double eb = hf_max_radial_error(&out, st.first_new_vertex, 1.0);
     hk_hf_mesh_free(&out);
     o.fair_curvature = 1;
-    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, err, sizeof err), 0);
+    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, &err), 0);
     assert_int_equal(st.holes_filled, 1);
     assert_int_equal(st.fair_solves, 5);
     double ec = hf_max_radial_error(&out, st.first_new_vertex, 1.0);
@@ -225,10 +225,10 @@ static void test_fair_curvature_large_cap(void **state)
     hk_hf_mesh_free(&out);
     /* only biharmonic with cotangent weights uses it: triharmonic output is unchanged */
     o.fairing = HK_FAIR_TRIHARMONIC;
-    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, err, sizeof err), 0);
+    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, &err), 0);
     hk_hf_mesh ref;
     o.fair_curvature = 0;
-    assert_int_equal(hk_liepa_fill(&m, &o, &ref, NULL, &st, err, sizeof err), 0);
+    assert_int_equal(hk_liepa_fill(&m, &o, &ref, NULL, &st, &err), 0);
     assert_int_equal(out.vertex_count, ref.vertex_count);
     assert_memory_equal(out.positions, ref.positions, 3 * (size_t)out.vertex_count * sizeof(double));
     hk_hf_mesh_free(&out);
@@ -255,10 +255,10 @@ static void test_fair_areas_mixed_caps(void **state)
     assert_int_equal(o.fair_areas, HK_AREAS_BARYCENTRIC);
     hk_hf_mesh ref, out;
     hk_liepa_stats st;
-    char err[HK_HF_ERR_MAX];
-    assert_int_equal(hk_liepa_fill(&m, &o, &ref, NULL, &st, err, sizeof err), 0);
+    hkp_diag err = {{0}, NULL, NULL};
+    assert_int_equal(hk_liepa_fill(&m, &o, &ref, NULL, &st, &err), 0);
     o.fair_areas = HK_AREAS_MIXED;
-    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, err, sizeof err), 0);
+    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, &err), 0);
     assert_int_equal(st.holes_filled, 2);
     assert_closed_genus0(&out);
     assert_int_equal(out.vertex_count, ref.vertex_count);
@@ -302,9 +302,9 @@ static void test_fair_areas_mixed_obtuse_plane(void **state)
             tc += 2;
         }
     hk_fair_params fp = {HK_FAIR_BIHARMONIC, HK_WEIGHTS_COTANGENT, 3, 0, 0, HK_AREAS_MIXED};
-    char err[HK_HF_ERR_MAX];
+    hkp_diag err = {{0}, NULL, NULL};
     uint32_t solves = 0;
-    assert_int_equal(hk_fair_vertices_ex(P, N * N, T, tc, fr, &fp, &solves, err, sizeof err), 0);
+    assert_int_equal(hk_fair_vertices_ex(P, N * N, T, tc, fr, &fp, &solves, &err), 0);
     assert_int_equal(solves, 3);
     for (int v = 0; v < N * N; v++)
         assert_true(fabs(P[3 * v + 2]) < 1e-9);
@@ -363,8 +363,8 @@ static void test_pinched_and_adjacent(void **state)
     o.dp_max = 16; /* force chord splitting of the band hole */
     hk_hf_mesh out;
     hk_liepa_stats st;
-    char err[HK_HF_ERR_MAX];
-    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, err, sizeof err), 0);
+    hkp_diag err = {{0}, NULL, NULL};
+    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, &err), 0);
     assert_true(st.chord_splits > 0);
     assert_int_equal(st.holes_left, 0);
     assert_closed_genus0(&out);
@@ -372,7 +372,7 @@ static void test_pinched_and_adjacent(void **state)
     hk_hf_mesh_free(&out);
     /* limits leave holes open */
     o.max_hole_edges = 5;
-    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, err, sizeof err), 0);
+    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, &err), 0);
     assert_true(st.holes_left > 0);
     assert_int_equal(hk_hf_closed_check(&out, &r), 0);
     assert_int_equal(r.boundary_loops, st.holes_left);
@@ -390,9 +390,9 @@ static void test_bad_input(void **state)
     hk_liepa_opts o;
     hk_liepa_opts_default(&o);
     hk_liepa_stats st;
-    char err[HK_HF_ERR_MAX] = "";
-    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, err, sizeof err), -1);
-    assert_non_null(strstr(err, "triangle 0"));
+    hkp_diag err = {{0}, NULL, NULL};
+    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, &err), HK_ERR_FAILED);
+    assert_non_null(strstr(err.err, "triangle 0"));
 }
 
 static void test_volumetric_watertight(void **state)
@@ -410,8 +410,8 @@ static void test_volumetric_watertight(void **state)
         o.keep_original = keep;
         hk_hf_mesh out;
         hk_volfill_stats st;
-        char err[HK_HF_ERR_MAX];
-        assert_int_equal(hk_volfill(&m, &o, &out, &st, err, sizeof err), 0);
+        hkp_diag err = {{0}, NULL, NULL};
+        assert_int_equal(hk_volfill(&m, &o, &out, &st, &err), 0);
         assert_true(st.unknown_voxels > 0);
         assert_closed_genus0(&out);
         /* the filled surface stays near the sphere */
@@ -440,8 +440,8 @@ static void test_harmonic_colour_monotone(void **state)
         uint8_t c = z >= 0.4 ? 200 : z <= -0.4 ? 50 : 0;
         memset(m.colors + 3 * v, c, 3);
     }
-    char err[HK_HF_ERR_MAX];
-    assert_int_equal(hk_colour_harmonic(&m, is_new, err, sizeof err), 0);
+    hkp_diag err = {{0}, NULL, NULL};
+    assert_int_equal(hk_colour_harmonic(&m, is_new, &err), 0);
     uint32_t checked = 0;
     for (uint32_t f = 0; f < m.triangle_count; f++)
         for (int k = 0; k < 3; k++) {
@@ -478,8 +478,8 @@ static void test_sparse_solver(void **state)
         }
     }
     assert_int_equal(hk_sparse_add(s, n, 0, 1.0), -1);
-    char err[200];
-    hk_sparse_factor *f = hk_sparse_factorize(s, err, sizeof err);
+    hkp_diag err = {{0}, NULL, NULL};
+    hk_sparse_factor *f = hk_sparse_factorize(s, &err);
     assert_non_null(f);
     double *b = calloc(2 * n, sizeof *b), *x = calloc(2 * n, sizeof *x);
     b[0] = 1;         /* x_i = (n - i) / (n + 1) */
@@ -495,8 +495,8 @@ static void test_sparse_solver(void **state)
     s = hk_sparse_new(2, 4);
     hk_sparse_add(s, 0, 0, 1.0);
     hk_sparse_add(s, 1, 1, -1.0);
-    assert_null(hk_sparse_factorize(s, err, sizeof err));
-    assert_non_null(strstr(err, "positive definite"));
+    assert_null(hk_sparse_factorize(s, &err));
+    assert_non_null(strstr(err.err, "positive definite"));
     hk_sparse_free(s);
     free(b);
     free(x);
@@ -578,29 +578,29 @@ static void test_sparse_pattern_refactorize(void **state)
     assert_int_equal(nnz, n + 2 * g * (g - 1));
     for (uint32_t k = 0; k < nrhs * n; k++)
         b[k] = sin(0.37 * k) + (k % n == n / 2 ? 10 : 0);
-    char err[200];
+    hkp_diag err = {{0}, NULL, NULL};
 
-    hk_sparse_pattern *p = hk_sparse_pattern_new(n, cp, ri, err, sizeof err);
+    hk_sparse_pattern *p = hk_sparse_pattern_new(n, cp, ri, &err);
     assert_non_null(p);
     assert_int_equal(hk_sparse_pattern_size(p), n);
     double *val = hk_sparse_pattern_values(p);
     /* solving before any factorisation is refused */
     assert_int_equal(hk_sparse_pattern_solve(p, b, x0, nrhs), -1);
     grid_values(g, cp, ri, val, 1, 0.01);
-    assert_int_equal(hk_sparse_pattern_factorize(p, err, sizeof err), 0);
+    assert_int_equal(hk_sparse_pattern_factorize(p, &err), 0);
     assert_int_equal(hk_sparse_pattern_solve(p, b, x0, nrhs), 0);
     assert_true(lower_residual(n, cp, ri, val, x0, b, nrhs) < 1e-9);
 
     /* not positive definite: a negative diagonal; reported, solves refused, pattern reusable */
     val[cp[n / 3]] = -5;
-    err[0] = 0;
-    assert_int_equal(hk_sparse_pattern_factorize(p, err, sizeof err), -1);
-    assert_non_null(strstr(err, "not positive definite"));
+    err.err[0] = 0;
+    assert_int_equal(hk_sparse_pattern_factorize(p, &err), -1);
+    assert_non_null(strstr(err.err, "not positive definite"));
     assert_int_equal(hk_sparse_pattern_solve(p, b, x1, nrhs), -1);
 
     /* new values on the same pattern: numeric refactorisation only */
     grid_values(g, cp, ri, val, 99, 0.5);
-    assert_int_equal(hk_sparse_pattern_factorize(p, err, sizeof err), 0);
+    assert_int_equal(hk_sparse_pattern_factorize(p, &err), 0);
     assert_int_equal(hk_sparse_pattern_solve(p, b, x1, nrhs), 0);
     assert_true(lower_residual(n, cp, ri, val, x1, b, nrhs) < 1e-9);
     /* the solution did change (the old factorisation was not reused) */
@@ -610,10 +610,10 @@ static void test_sparse_pattern_refactorize(void **state)
     assert_true(moved > 1e-3);
 
     /* a fresh pattern with the same values (own analysis) gives the same solution */
-    hk_sparse_pattern *q = hk_sparse_pattern_new(n, cp, ri, err, sizeof err);
+    hk_sparse_pattern *q = hk_sparse_pattern_new(n, cp, ri, &err);
     assert_non_null(q);
     memcpy(hk_sparse_pattern_values(q), val, nnz * sizeof *val);
-    assert_int_equal(hk_sparse_pattern_factorize(q, err, sizeof err), 0);
+    assert_int_equal(hk_sparse_pattern_factorize(q, &err), 0);
     memcpy(x2, b, (size_t)nrhs * n * sizeof *x2);
     assert_int_equal(hk_sparse_pattern_solve(q, x2, x2, nrhs), 0); /* in place */
     for (uint32_t k = 0; k < nrhs * n; k++)
@@ -629,7 +629,7 @@ static void test_sparse_pattern_refactorize(void **state)
             if (ri[k] != j)
                 assert_int_equal(hk_sparse_add(s, j, ri[k], val[k]), 0);
         }
-    hk_sparse_factor *f = hk_sparse_factorize(s, err, sizeof err);
+    hk_sparse_factor *f = hk_sparse_factorize(s, &err);
     assert_non_null(f);
     assert_int_equal(hk_sparse_solve(f, b, x2, nrhs), 0);
     for (uint32_t k = 0; k < nrhs * n; k++)
@@ -640,18 +640,18 @@ static void test_sparse_pattern_refactorize(void **state)
 
     /* malformed patterns are refused, naming the column */
     uint32_t bad_cp[3] = {0, 2, 3}, bad_up[3] = {0, 1, 0}, bad_order[3] = {1, 0, 1};
-    assert_null(hk_sparse_pattern_new(2, bad_cp, bad_up, err, sizeof err)); /* above diagonal */
-    assert_non_null(strstr(err, "column 1"));
-    assert_null(hk_sparse_pattern_new(2, bad_cp, bad_order, err, sizeof err)); /* unsorted */
-    assert_non_null(strstr(err, "column 0"));
+    assert_null(hk_sparse_pattern_new(2, bad_cp, bad_up, &err)); /* above diagonal */
+    assert_non_null(strstr(err.err, "column 1"));
+    assert_null(hk_sparse_pattern_new(2, bad_cp, bad_order, &err)); /* unsorted */
+    assert_non_null(strstr(err.err, "column 0"));
     uint32_t dec_cp[3] = {0, 2, 1};
-    assert_null(hk_sparse_pattern_new(2, dec_cp, bad_up, err, sizeof err));
-    assert_non_null(strstr(err, "column 1"));
+    assert_null(hk_sparse_pattern_new(2, dec_cp, bad_up, &err));
+    assert_non_null(strstr(err.err, "column 1"));
     /* empty system: trivially factorised */
     uint32_t zero = 0;
-    hk_sparse_pattern *e = hk_sparse_pattern_new(0, &zero, NULL, err, sizeof err);
+    hk_sparse_pattern *e = hk_sparse_pattern_new(0, &zero, NULL, &err);
     assert_non_null(e);
-    assert_int_equal(hk_sparse_pattern_factorize(e, err, sizeof err), 0);
+    assert_int_equal(hk_sparse_pattern_factorize(e, &err), 0);
     assert_int_equal(hk_sparse_pattern_solve(e, b, x0, nrhs), 0);
     hk_sparse_pattern_free(e);
     free(cp);

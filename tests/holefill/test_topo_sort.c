@@ -250,7 +250,7 @@ static void test_scans(void **state)
         snprintf(path, sizeof path, "%s/bodies/%s/scan.ply", dir, bodies[i]);
         hk_ply_read_opts po = {0, 0};
         hk_io_mesh im;
-        hk_io_diag dg;
+        hkp_diag dg;
         memset(&dg, 0, sizeof dg);
         if (hk_ply_read_file(path, &po, &im, &dg))
             continue;

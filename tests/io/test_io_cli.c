@@ -85,7 +85,7 @@ static void test_pipelines(void **state)
     hk_mesh g = make_grid(21, 15, 1);
     char *src = hk_path(dir, "grid.ply");
     hk_ply_write_opts wo = {0, 1, 1, 0, "mm"};
-    hk_io_diag d = {{0}, NULL, NULL};
+    hkp_diag d = {{0}, NULL, NULL};
     assert_int_equal(hk_ply_write_file(src, &g, &wo, &d), 0);
     static const struct {
         const char *reader, *writer, *extra, *want;

@@ -69,14 +69,14 @@ static void test_match(void **state)
         assert_int_equal(hk_caesar_match(hk_caesar_landmark_names[i]), i);
 }
 
-static int lnd(const char *text, hk_io_landmarks *out, hk_io_diag *d)
+static int lnd(const char *text, hk_io_landmarks *out, hkp_diag *d)
 {
     return hk_lnd_read_mem((const uint8_t *)text, strlen(text), "t.lnd", out, d);
 }
 
 typedef struct warns {
     int n;
-    char last[HK_IO_ERR_MAX];
+    char last[HKP_ERR_MAX];
 } warns;
 
 static void count_warn(void *user, const char *msg)
@@ -99,7 +99,7 @@ static void test_lnd_crafted(void **state)
                        "END = 5\r\n";
     hk_io_landmarks l;
     warns w = {0};
-    hk_io_diag d = {{0}, count_warn, &w};
+    hkp_diag d = {{0}, count_warn, &w};
     int r = lnd(text, &l, &d);
     if (r)
         print_error("%s\n", d.err);
@@ -145,7 +145,7 @@ static void test_lnd_errors(void **state)
     };
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
         hk_io_landmarks l;
-        hk_io_diag d = {{0}, NULL, NULL};
+        hkp_diag d = {{0}, NULL, NULL};
         if (lnd(cases[i].text, &l, &d) == 0) {
             print_error("case %zu accepted\n", i);
             hk_io_landmarks_free(&l);
@@ -168,7 +168,7 @@ static void test_lnd_shared(void **state)
         char path[1024];
         snprintf(path, sizeof path, "%s/bodies/%s/scan.lnd", data, bodies[i]);
         hk_io_landmarks l;
-        hk_io_diag d = {{0}, NULL, NULL};
+        hkp_diag d = {{0}, NULL, NULL};
         if (hk_lnd_read_file(path, &l, &d)) {
             print_error("%s\n", d.err);
             fail();
@@ -216,7 +216,7 @@ static void test_csv(void **state)
                       "Lt. Axilla, Ant, 0.2 , 0.0, 1.3\n"
                       "Belly button,0,0,1\n";
     hk_io_landmarks l;
-    hk_io_diag d = {{0}, NULL, NULL};
+    hkp_diag d = {{0}, NULL, NULL};
     int r = hk_lmcsv_read_mem((const uint8_t *)csv, strlen(csv), "t.csv", 1000.0, "mm", &l, &d);
     if (r)
         print_error("%s\n", d.err);
@@ -261,7 +261,7 @@ static void test_tsv_round_trip(void **state)
     char path[1024];
     snprintf(path, sizeof path, "%s/bodies/avg_male/scan.lnd", data);
     hk_io_landmarks l, back;
-    hk_io_diag d = {{0}, NULL, NULL};
+    hkp_diag d = {{0}, NULL, NULL};
     assert_int_equal(hk_lnd_read_file(path, &l, &d), 0);
     char *dir = hk_tmpdir("io_lm");
     char *out = hk_path(dir, "lm.tsv");

@@ -8,7 +8,7 @@
 #include "hk_io_testfiles.h"
 #include "hk_testutil.h"
 
-static int obj_read(const char *text, hk_io_mesh *m, hk_io_diag *d)
+static int obj_read(const char *text, hk_io_mesh *m, hkp_diag *d)
 {
     return hk_obj_read_mem((const uint8_t *)text, strlen(text), "t.obj", m, d);
 }
@@ -28,7 +28,7 @@ static void test_forms(void **state)
         "f 2 5 3\n"               /* v */
         "l 1 2\nf 1 2\n";         /* a line and a degenerate face */
     hk_io_mesh m;
-    hk_io_diag d = {{0}, NULL, NULL};
+    hkp_diag d = {{0}, NULL, NULL};
     int r = obj_read(text, &m, &d);
     if (r)
         print_error("%s\n", d.err);
@@ -55,7 +55,7 @@ static void test_polygon_and_255_colours(void **state)
                        "v 0 2 0 10 10 10\nvn 0 0 1\n"
                        "f 1//1 2//1 3//1 4//1 5//1\n";
     hk_io_mesh m;
-    hk_io_diag d = {{0}, NULL, NULL};
+    hkp_diag d = {{0}, NULL, NULL};
     assert_int_equal(obj_read(text, &m, &d), 0);
     assert_int_equal(m.m.triangle_count, 3);
     assert_int_equal(m.polygons, 1);
@@ -86,7 +86,7 @@ static void test_errors(void **state)
     };
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
         hk_io_mesh m;
-        hk_io_diag d = {{0}, NULL, NULL};
+        hkp_diag d = {{0}, NULL, NULL};
         if (obj_read(cases[i].text, &m, &d) == 0) {
             print_error("case %zu accepted\n", i);
             fail();
@@ -104,7 +104,7 @@ static void test_round_trip(void **state)
         int normals = variant & 1, colors = (variant >> 1) & 1, doubles = (variant >> 2) & 1;
         hk_mesh src = make_grid(13, 9, 1);
         hk_obj_write_opts o = {normals, colors, doubles};
-        hk_io_diag d = {{0}, NULL, NULL};
+        hkp_diag d = {{0}, NULL, NULL};
         assert_int_equal(hk_obj_write_file(path, &src, &o, &d), 0);
         hk_io_mesh m;
         assert_int_equal(hk_obj_read_file(path, &m, &d), 0);
@@ -143,7 +143,7 @@ static void test_shared_obj(void **state)
     char path[1024];
     snprintf(path, sizeof path, "%s/makehuman/body.obj", data);
     hk_io_mesh m;
-    hk_io_diag d = {{0}, NULL, NULL};
+    hkp_diag d = {{0}, NULL, NULL};
     int r = hk_obj_read_file(path, &m, &d);
     if (r)
         print_error("%s\n", d.err);

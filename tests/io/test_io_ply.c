@@ -18,7 +18,7 @@ static const hk_ply_read_opts keep_all = {1, 1};
 
 static int read_ok(const bytebuf *b, hk_io_mesh *m)
 {
-    hk_io_diag d = {{0}, NULL, NULL};
+    hkp_diag d = {{0}, NULL, NULL};
     int r = hk_ply_read_mem(b->p, b->n, "mem.ply", &keep_all, m, &d);
     if (r)
         print_error("unexpected error: %s\n", d.err);
@@ -28,7 +28,7 @@ static int read_ok(const bytebuf *b, hk_io_mesh *m)
 /* Expects a failure whose message contains every needle (NULL-terminated). */
 static void expect_err(const bytebuf *b, ...)
 {
-    hk_io_diag d = {{0}, NULL, NULL};
+    hkp_diag d = {{0}, NULL, NULL};
     hk_io_mesh m;
     int r = hk_ply_read_mem(b->p, b->n, "bad.ply", &keep_all, &m, &d);
     if (r == 0) {
@@ -155,7 +155,7 @@ static void test_float_colors_alpha_normals(void **state)
         hk_io_mesh_free(&m);
         /* keep_normals / keep_colors off */
         hk_ply_read_opts none = {0, 0};
-        hk_io_diag d = {{0}, NULL, NULL};
+        hkp_diag d = {{0}, NULL, NULL};
         assert_int_equal(hk_ply_read_mem(b.p, b.n, "m.ply", &none, &m, &d), 0);
         assert_int_equal(m.m.flags, 0);
         assert_null(m.m.normals);
@@ -268,7 +268,7 @@ static void test_gzip(void **state)
     hk_mesh src = make_grid(30, 20, 1);
     hk_ply_write_opts wo = {0, 1, 1, 0, "m"};
     char *plain = hk_path(dir, "grid.ply");
-    hk_io_diag d = {{0}, NULL, NULL};
+    hkp_diag d = {{0}, NULL, NULL};
     assert_int_equal(hk_ply_write_file(plain, &src, &wo, &d), 0);
     size_t n;
     char *raw = hk_read_file(plain, &n);
@@ -317,7 +317,7 @@ static void test_round_trips(void **state)
             doubles = (variant >> 3) & 1;
         hk_mesh src = make_grid(17, 11, 1);
         hk_ply_write_opts wo = {ascii, normals, colors, doubles, "mm"};
-        hk_io_diag d = {{0}, NULL, NULL};
+        hkp_diag d = {{0}, NULL, NULL};
         assert_int_equal(hk_ply_write_file(path, &src, &wo, &d), 0);
         hk_io_mesh m;
         assert_int_equal(hk_ply_read_file(path, &keep_all, &m, &d), 0);
@@ -545,7 +545,7 @@ static void test_shared_scans(void **state)
         char path[1024];
         snprintf(path, sizeof path, "%s/bodies/%s/scan.ply", data, scans[i].body);
         hk_io_mesh m;
-        hk_io_diag d = {{0}, NULL, NULL};
+        hkp_diag d = {{0}, NULL, NULL};
         if (hk_ply_read_file(path, &keep_all, &m, &d)) {
             print_error("%s\n", d.err);
             fail();

@@ -110,10 +110,10 @@ static hk_distance_report compare(const hk_mesh *a, const hk_mesh *b, uint32_t s
 {
     hk_distance_opts o = {samples, 12345u, units};
     hk_distance_report r;
-    char err[300] = "";
-    int rc = hk_distance_compare(a, b, &o, &r, err, sizeof(err));
+    hkp_diag err = {{0}, NULL, NULL};
+    int rc = hk_distance_compare(a, b, &o, &r, &err);
     if (rc)
-        print_error("%s\n", err);
+        print_error("%s\n", err.err);
     assert_int_equal(rc, 0);
     return r;
 }
@@ -227,15 +227,15 @@ static void test_units(void **state)
     assert_false(r.units_guessed);
     assert_true(fabs(r.d.rms - 2.0) < 0.01);
     hk_distance_opts o = {1000, 1, "inch"};
-    char err[300] = "";
-    assert_int_equal(hk_distance_compare(&a.m, &b.m, &o, &r, err, sizeof(err)), -1);
-    assert_non_null(strstr(err, "inch"));
+    hkp_diag err = {{0}, NULL, NULL};
+    assert_int_equal(hk_distance_compare(&a.m, &b.m, &o, &r, &err), HK_ERR_INPUT);
+    assert_non_null(strstr(err.err, "inch"));
     /* A bad index is named. */
     a.m.triangles[7] = a.m.vertex_count + 3;
     o.units = "mm";
-    assert_int_equal(hk_distance_compare(&a.m, &b.m, &o, &r, err, sizeof(err)), -1);
-    print_message("error: %s\n", err);
-    assert_non_null(strstr(err, "triangle 2 corner 1"));
+    assert_int_equal(hk_distance_compare(&a.m, &b.m, &o, &r, &err), HK_ERR_INPUT);
+    print_message("error: %s\n", err.err);
+    assert_non_null(strstr(err.err, "triangle 2 corner 1"));
     tmesh_free(&a);
     tmesh_free(&b);
 }

@@ -25,7 +25,7 @@ static void make_motion(hk_motion *out)
     loa1_skeleton(j, NULL);
     char path[512];
     hk_motion src;
-    hk_motion_diag d = {{0}, NULL, NULL};
+    hkp_diag d = {{0}, NULL, NULL};
     if (bvh_path("01_01.bvh", path, sizeof path)) {
         assert_int_equal(hk_bvh_read_file(path, &src, &d), 0);
     } else {
@@ -38,12 +38,12 @@ static void make_motion(hk_motion *out)
         assert_int_equal(hk_bvh_read_mem(t, strlen(t), "synthetic.bvh", &src, &d), 0);
     }
     hk_map map;
-    char err[512];
-    assert_int_equal(hk_map_resolve("auto", &src, &map, err, sizeof err), 0);
+    hkp_diag err = {{0}, NULL, NULL};
+    assert_int_equal(hk_map_resolve("auto", &src, &map, &err), 0);
     hk_retarget_params p = {0, src.frame_count > 40 ? 39 : -1, 0, 1, 0};
     hk_retarget_info info;
-    if (hk_retarget(&src, j, 18, &map, &p, out, &info, err, sizeof err)) {
-        print_error("%s\n", err);
+    if (hk_retarget(&src, j, 18, &map, &p, out, &info, &err)) {
+        print_error("%s\n", err.err);
         fail();
     }
     hk_map_free(&map);

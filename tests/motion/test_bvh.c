@@ -65,7 +65,7 @@ static void test_small(void **state)
 {
     (void)state;
     hk_motion m;
-    hk_motion_diag d = {{0}, NULL, NULL};
+    hkp_diag d = {{0}, NULL, NULL};
     assert_int_equal(hk_bvh_read_mem(small_bvh, strlen(small_bvh), "small.bvh", &m, &d), 0);
     assert_int_equal(m.joint_count, 3);
     assert_int_equal(m.channel_count, 12);
@@ -109,7 +109,7 @@ static void test_rows_vs_frames(void **state)
         char buf[512];
         snprintf(buf, sizeof buf, "%s", texts[t]);
         warn_log w = {0, ""};
-        hk_motion_diag d = {{0}, collect_warn, &w};
+        hkp_diag d = {{0}, collect_warn, &w};
         hk_motion m;
         assert_int_equal(hk_bvh_read_mem(buf, strlen(buf), "rows.bvh", &m, &d), 0);
         assert_int_equal(m.frame_count, 2);
@@ -121,7 +121,7 @@ static void test_rows_vs_frames(void **state)
     /* a header asking for 10^15 frames with 2 rows allocates nothing big */
     const char *buf = ROWS_BVH("1000000000000000");
     warn_log w = {0, ""};
-    hk_motion_diag d = {{0}, collect_warn, &w};
+    hkp_diag d = {{0}, collect_warn, &w};
     hk_motion m;
     assert_int_equal(hk_bvh_read_mem(buf, strlen(buf), "big.bvh", &m, &d), 0);
     assert_int_equal(m.frame_count, 2);
@@ -132,7 +132,7 @@ static void test_rows_vs_frames(void **state)
 static void expect_fail(const char *text, const char *where, const char *hint)
 {
     hk_motion m;
-    hk_motion_diag d = {{0}, NULL, NULL};
+    hkp_diag d = {{0}, NULL, NULL};
     int r = hk_bvh_read_mem(text, strlen(text), "bad.bvh", &m, &d);
     if (r == 0) {
         hk_motion_free(&m);
@@ -222,7 +222,7 @@ static void roundtrip(const hk_motion *m, const char *tag)
 {
     char *dir = hk_tmpdir(tag);
     char *path = hk_path(dir, "rt.bvh");
-    hk_motion_diag d = {{0}, NULL, NULL};
+    hkp_diag d = {{0}, NULL, NULL};
     assert_int_equal(hk_bvh_write_file(path, m, 6, &d), 0);
     hk_motion r;
     if (hk_bvh_read_file(path, &r, &d)) {
@@ -239,7 +239,7 @@ static void test_roundtrip_small(void **state)
 {
     (void)state;
     hk_motion m;
-    hk_motion_diag d = {{0}, NULL, NULL};
+    hkp_diag d = {{0}, NULL, NULL};
     assert_int_equal(hk_bvh_read_mem(small_bvh, strlen(small_bvh), "small.bvh", &m, &d), 0);
     /* values that need all six decimals */
     for (size_t i = 0; i < (size_t)m.channel_count * m.frame_count; i++)
@@ -271,7 +271,7 @@ static void test_debian_files(void **state)
         if (!bvh_path(deb_files[i].name, path, sizeof path))
             skip();
         warn_log w = {0, ""};
-        hk_motion_diag d = {{0}, collect_warn, &w};
+        hkp_diag d = {{0}, collect_warn, &w};
         hk_motion m;
         if (hk_bvh_read_file(path, &m, &d)) {
             print_error("%s\n", d.err);
@@ -328,7 +328,7 @@ static void test_threejs(void **state)
         if (!bvh_path(deb_files[i].name, path, sizeof path))
             skip();
         hk_motion m;
-        hk_motion_diag d = {{0}, NULL, NULL};
+        hkp_diag d = {{0}, NULL, NULL};
         assert_int_equal(hk_bvh_read_file(path, &m, &d), 0);
         char cmd[2048];
         snprintf(cmd, sizeof cmd, "node '%s' '%s'", script, path);

@@ -67,7 +67,7 @@ static void test_roundtrip_cli(void **state)
     hk_cmd_free(&r);
     char *res = hk_path(out, "out.bvh");
     hk_motion a, b;
-    hk_motion_diag d = {{0}, NULL, NULL};
+    hkp_diag d = {{0}, NULL, NULL};
     assert_int_equal(hk_bvh_read_file(path, &a, &d), 0);
     assert_int_equal(hk_bvh_read_file(res, &b, &d), 0);
     assert_int_equal(a.joint_count, b.joint_count);
@@ -139,15 +139,15 @@ static void pipeline_check(const char *label, const char *source_stages, const c
     /* independent check on the written file */
     char *res = hk_path(out, "motion.bvh");
     hk_motion src, mo;
-    hk_motion_diag d = {{0}, NULL, NULL};
+    hkp_diag d = {{0}, NULL, NULL};
     assert_int_equal(hk_bvh_read_file(path, &src, &d), 0);
     assert_int_equal(hk_bvh_read_file(res, &mo, &d), 0);
     assert_int_equal(mo.joint_count, 18);
     assert_int_equal(mo.frame_count, 600);
     assert_string_equal(mo.joints[0].name, "humanoid_root");
     hk_map map;
-    char err[256];
-    assert_int_equal(hk_map_resolve("cmu", &src, &map, err, sizeof err), 0);
+    hkp_diag err = {{0}, NULL, NULL};
+    assert_int_equal(hk_map_resolve("cmu", &src, &map, &err), 0);
     hk_retarget_info info;
     memset(&info, 0, sizeof info);
     for (uint32_t j = 0; j < mo.joint_count; j++)

@@ -91,7 +91,7 @@ static int load_cmu(hk_motion *m)
     char path[512];
     if (!bvh_path("01_01.bvh", path, sizeof path))
         return -1;
-    hk_motion_diag d = {{0}, NULL, NULL};
+    hkp_diag d = {{0}, NULL, NULL};
     assert_int_equal(hk_bvh_read_file(path, m, &d), 0);
     return 0;
 }
@@ -101,14 +101,14 @@ static void retarget_and_score(const hk_motion *src, const hk_joint *joints, uin
                                const char *label, double *mean_out, double *max_out)
 {
     hk_map map;
-    char err[512];
-    assert_int_equal(hk_map_resolve("auto", src, &map, err, sizeof err), 0);
+    hkp_diag err = {{0}, NULL, NULL};
+    assert_int_equal(hk_map_resolve("auto", src, &map, &err), 0);
     assert_string_equal(map.name, "cmu");
     hk_retarget_params p = {0, -1, 0, 1, 0};
     hk_motion out;
     hk_retarget_info info;
-    if (hk_retarget(src, joints, nj, &map, &p, &out, &info, err, sizeof err)) {
-        print_error("%s\n", err);
+    if (hk_retarget(src, joints, nj, &map, &p, &out, &info, &err)) {
+        print_error("%s\n", err.err);
         fail();
     }
     /* structure: same joints and order, offsets = centre differences, 6 + 3 (n-1) channels */
@@ -234,7 +234,7 @@ static void test_zup_tpose(void **state)
 {
     (void)state;
     hk_motion m;
-    hk_motion_diag d = {{0}, NULL, NULL};
+    hkp_diag d = {{0}, NULL, NULL};
     /* 48 channels: two rows, the root at height 90 then raised by 5 */
     char text[8192];
     size_t len = (size_t)snprintf(text, sizeof text, "%s", zup_bvh);
@@ -255,15 +255,15 @@ static void test_zup_tpose(void **state)
      * about Y turns +X to (cos, 0, sin(70))? Rotation about +Y by t: x -> (cos t, 0, -sin t). */
     m.frames[m.channel_count + m.joints[la].first_channel + 1] = 70;
     hk_map map;
-    char err[512];
-    assert_int_equal(hk_map_resolve("cmu", &m, &map, err, sizeof err), 0);
+    hkp_diag err = {{0}, NULL, NULL};
+    assert_int_equal(hk_map_resolve("cmu", &m, &map, &err), 0);
     hk_joint j[18];
     loa1_skeleton(j, NULL);
     hk_retarget_params p = {0, -1, 0, 1, 0};
     hk_motion out;
     hk_retarget_info info;
-    if (hk_retarget(&m, j, 18, &map, &p, &out, &info, err, sizeof err)) {
-        print_error("%s\n", err);
+    if (hk_retarget(&m, j, 18, &map, &p, &out, &info, &err)) {
+        print_error("%s\n", err.err);
         fail();
     }
     /* mocap (x, y, z) -> H-Anim: left +X stays, up +Z -> +Y, facing -Y -> +Z */
@@ -305,16 +305,16 @@ static void test_time_options(void **state)
     if (load_cmu(&m))
         skip();
     hk_map map;
-    char err[512];
-    assert_int_equal(hk_map_resolve("auto", &m, &map, err, sizeof err), 0);
+    hkp_diag err = {{0}, NULL, NULL};
+    assert_int_equal(hk_map_resolve("auto", &m, &map, &err), 0);
     hk_joint j[18];
     loa1_skeleton(j, NULL);
     hk_retarget_info info;
     /* frames 100..339 at 120 Hz resampled to 30 Hz: 60 frames; frame k = source 100 + 4k */
     hk_retarget_params full = {0, -1, 0, 1, 0}, part = {100, 339, 30, 1, 0};
     hk_motion a, b;
-    assert_int_equal(hk_retarget(&m, j, 18, &map, &full, &a, &info, err, sizeof err), 0);
-    assert_int_equal(hk_retarget(&m, j, 18, &map, &part, &b, &info, err, sizeof err), 0);
+    assert_int_equal(hk_retarget(&m, j, 18, &map, &full, &a, &info, &err), 0);
+    assert_int_equal(hk_retarget(&m, j, 18, &map, &part, &b, &info, &err), 0);
     assert_int_equal(b.frame_count, 60);
     assert_true(fabs(b.frame_time - 1.0 / 30) < 1e-12);
     double qa[72], pa[54], qb[72], pb[54];
@@ -333,12 +333,12 @@ static void test_time_options(void **state)
     hk_motion_free(&b);
     /* half speed: twice the frames at the same rate, midpoints interpolated */
     hk_retarget_params slow = {0, 99, 0, 2, 0};
-    assert_int_equal(hk_retarget(&m, j, 18, &map, &slow, &b, &info, err, sizeof err), 0);
+    assert_int_equal(hk_retarget(&m, j, 18, &map, &slow, &b, &info, &err), 0);
     assert_true(fabs(b.frame_time - 2 * m.frame_time) < 1e-12);
     assert_int_equal(b.frame_count, 100);
     hk_motion_free(&b);
     hk_retarget_params slow2 = {0, 99, 120, 2, 0};
-    assert_int_equal(hk_retarget(&m, j, 18, &map, &slow2, &b, &info, err, sizeof err), 0);
+    assert_int_equal(hk_retarget(&m, j, 18, &map, &slow2, &b, &info, &err), 0);
     /* 99 source steps of 2 x 0.0083333 s at 1/120 s: floor(197.9992) + 1 frames */
     assert_int_equal(b.frame_count, (uint32_t)floor(99 * 2 * m.frame_time * 120 + 1e-6) + 1);
     hk_motion_fk(&a, 10, qa, pa, NULL);
@@ -348,8 +348,8 @@ static void test_time_options(void **state)
     hk_motion_free(&b);
     /* bad range */
     hk_retarget_params bad = {5000, -1, 0, 1, 0};
-    assert_int_equal(hk_retarget(&m, j, 18, &map, &bad, &b, &info, err, sizeof err), -1);
-    HK_ASSERT_CONTAINS(err, "frames 0..2751");
+    assert_int_equal(hk_retarget(&m, j, 18, &map, &bad, &b, &info, &err), HK_ERR_INPUT);
+    HK_ASSERT_CONTAINS(err.err, "frames 0..2751");
     hk_motion_free(&a);
     hk_map_free(&map);
     hk_motion_free(&m);
@@ -359,11 +359,11 @@ static void test_maps(void **state)
 {
     (void)state;
     hk_map map;
-    char err[512];
+    hkp_diag err = {{0}, NULL, NULL};
     /* each shipped table parses and maps the root */
     const char *names[4] = {"cmu", "makehuman", "biovision", "mixamo"};
     for (int i = 0; i < 4; i++) {
-        assert_int_equal(hk_map_resolve(names[i], NULL, &map, err, sizeof err), 0);
+        assert_int_equal(hk_map_resolve(names[i], NULL, &map, &err), 0);
         int has_root = 0;
         for (uint32_t r = 0; r < map.count; r++)
             has_root |= !strcmp(map.rows[r].hanim, "humanoid_root");
@@ -380,13 +380,13 @@ static void test_maps(void **state)
     for (int i = 0; i < 3; i++) {
         char b[512];
         hk_motion m;
-        hk_motion_diag d = {{0}, NULL, NULL};
+        hkp_diag d = {{0}, NULL, NULL};
         snprintf(b, sizeof b, "HIERARCHY\nROOT %s\n{\nOFFSET 0 0 0\nCHANNELS 3 Xrotation "
                  "Yrotation Zrotation\nJOINT %s\n{\nOFFSET 0 1 0\nCHANNELS 3 Xrotation Yrotation "
                  "Zrotation\n}\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n0 0 0 0 0 0\n",
                  cases[i][0], cases[i][1]);
         assert_int_equal(hk_bvh_read_mem(b, strlen(b), "m.bvh", &m, &d), 0);
-        assert_int_equal(hk_map_resolve("auto", &m, &map, err, sizeof err), 0);
+        assert_int_equal(hk_map_resolve("auto", &m, &map, &err), 0);
         assert_string_equal(map.name, cases[i][2]);
         assert_int_equal(hk_map_find(&map, &m, "humanoid_root"), 0);
         hk_map_free(&map);
@@ -397,16 +397,16 @@ static void test_maps(void **state)
     char path[512];
     if (bvh_path("Boxing_Toes.bvh", path, sizeof path)) {
         hk_motion m;
-        hk_motion_diag d = {{0}, NULL, NULL};
+        hkp_diag d = {{0}, NULL, NULL};
         assert_int_equal(hk_bvh_read_file(path, &m, &d), 0);
-        assert_int_equal(hk_map_resolve("auto", &m, &map, err, sizeof err), 0);
+        assert_int_equal(hk_map_resolve("auto", &m, &map, &err), 0);
         assert_string_equal(map.name, "biovision");
         hk_joint j[18];
         loa1_skeleton(j, NULL);
         hk_retarget_params p = {0, -1, 0, 1, 0};
         hk_motion out;
         hk_retarget_info info;
-        assert_int_equal(hk_retarget(&m, j, 18, &map, &p, &out, &info, err, sizeof err), 0);
+        assert_int_equal(hk_retarget(&m, j, 18, &map, &p, &out, &info, &err), 0);
         double mean, max;
         uint32_t bones;
         assert_int_equal(hk_retarget_bone_angles(&m, &out, &info, 0, &mean, &max, &bones), 0);
@@ -418,11 +418,10 @@ static void test_maps(void **state)
         hk_motion_free(&m);
     }
     /* table errors name the line */
-    assert_int_equal(hk_map_parse("# c\nHips\thumanoid_root\nbroken line\n", "t.tsv", &map, err,
-                                  sizeof err), -1);
-    HK_ASSERT_CONTAINS(err, "t.tsv:3:");
-    assert_int_equal(hk_map_resolve("/nonexistent/table.tsv", NULL, &map, err, sizeof err), -1);
-    HK_ASSERT_CONTAINS(err, "/nonexistent/table.tsv");
+    assert_int_equal(hk_map_parse("# c\nHips\thumanoid_root\nbroken line\n", "t.tsv", &map, &err), HK_ERR_INPUT);
+    HK_ASSERT_CONTAINS(err.err, "t.tsv:3:");
+    assert_int_equal(hk_map_resolve("/nonexistent/table.tsv", NULL, &map, &err), HK_ERR_INPUT);
+    HK_ASSERT_CONTAINS(err.err, "/nonexistent/table.tsv");
 }
 
 int main(void)

@@ -113,10 +113,10 @@ static void check_colours(const hk_prep_mesh *in, const hk_prep_mesh *out)
 static void run_clean(const hk_prep_mesh *in, const hk_clean_params *p, hk_prep_mesh *out,
                       hk_clean_stats *st)
 {
-    char err[256];
-    hk_status rc = hk_clean_mesh(in, p, out, st, err, sizeof err);
+    hkp_diag err = {{0}, NULL, NULL};
+    hk_status rc = hk_clean_mesh(in, p, out, st, &err);
     if (rc != HK_OK)
-        print_error("clean failed: %s\n", err);
+        print_error("clean failed: %s\n", err.err);
     assert_int_equal(rc, HK_OK);
 }
 
@@ -376,13 +376,13 @@ static void test_bad_input(void **state)
     hk_clean_params p;
     hk_clean_params_default(&p);
     hk_clean_stats st;
-    char err[256];
-    assert_int_equal(hk_clean_mesh(&in, &p, &out, &st, err, sizeof err), HK_ERR_INPUT);
-    HK_ASSERT_CONTAINS(err, "triangle 0");
+    hkp_diag err = {{0}, NULL, NULL};
+    assert_int_equal(hk_clean_mesh(&in, &p, &out, &st, &err), HK_ERR_INPUT);
+    HK_ASSERT_CONTAINS(err.err, "triangle 0");
     tri[2] = 2;
     pos[4] = NAN;
-    assert_int_equal(hk_clean_mesh(&in, &p, &out, &st, err, sizeof err), HK_ERR_INPUT);
-    HK_ASSERT_CONTAINS(err, "vertex 1");
+    assert_int_equal(hk_clean_mesh(&in, &p, &out, &st, &err), HK_ERR_INPUT);
+    HK_ASSERT_CONTAINS(err.err, "vertex 1");
 }
 
 /* ---- the shared scans ---- */

@@ -33,10 +33,10 @@ static void orient(const hk_prep_mesh *m, const hk_landmark *lm_in, hk_orient_un
                    hk_orient_result *r, double **pos_out, hk_landmark *lm_out)
 {
     hk_orient_params p = {units, 0.001, HK_FLOOR_MESH};
-    char err[512];
-    hk_status rc = hk_orient_compute(lm_in, 73, m->positions, m->vertex_count, &p, r, err, sizeof err);
+    hkp_diag err = {{0}, NULL, NULL};
+    hk_status rc = hk_orient_compute(lm_in, 73, m->positions, m->vertex_count, &p, r, &err);
     if (rc != HK_OK)
-        print_error("orient failed: %s\n", err);
+        print_error("orient failed: %s\n", err.err);
     assert_int_equal(rc, HK_OK);
     *pos_out = malloc(3 * (size_t)m->vertex_count * sizeof(double));
     memcpy(*pos_out, m->positions, 3 * (size_t)m->vertex_count * sizeof(double));
@@ -228,19 +228,19 @@ static void test_missing_and_mirrored(void **state)
     for (int i = 0; i < 73; i++)
         lm3[i].point[0] = -lm3[i].point[0];
     hk_orient_params p = {HK_UNITS_AUTO, 0.001, HK_FLOOR_MESH};
-    char err[512];
+    hkp_diag err = {{0}, NULL, NULL};
     for (uint32_t v = 0; v < m.vertex_count; v++)
         m.positions[3 * v] = -m.positions[3 * v];
-    assert_int_equal(hk_orient_compute(lm3, 73, m.positions, m.vertex_count, &p, &r, err, sizeof err),
+    assert_int_equal(hk_orient_compute(lm3, 73, m.positions, m.vertex_count, &p, &r, &err),
                      HK_ERR_INPUT);
-    HK_ASSERT_CONTAINS(err, "mirrored");
+    HK_ASSERT_CONTAINS(err.err, "mirrored");
 
     /* too few landmarks */
     hk_landmark none[73];
     memcpy(none, lm, sizeof none);
     for (int i = 0; i < 73; i++)
         none[i].flags = 0;
-    assert_int_equal(hk_orient_compute(none, 73, m.positions, m.vertex_count, &p, &r, err, sizeof err),
+    assert_int_equal(hk_orient_compute(none, 73, m.positions, m.vertex_count, &p, &r, &err),
                      HK_ERR_INPUT);
     free(pos0);
     hk_prep_mesh_free(&m);

@@ -28,8 +28,8 @@ static void test_sphere_radius(void **state)
     o.strategy = strategy_of(state);
     o.ratio = 0.01;
     hk_simplify_result r;
-    char err[256];
-    assert_int_equal(hk_qem_simplify(m.pos, NULL, m.nv, m.tri, m.nt, &o, &r, err, sizeof(err)), 0);
+    hkp_diag err = {{0}, NULL, NULL};
+    assert_int_equal(hk_qem_simplify(m.pos, NULL, m.nv, m.tri, m.nt, &o, &r, &err), 0);
     assert_true(r.triangle_count <= 820 && r.triangle_count >= 810);
     /* Stated tolerance: every vertex within 1% of the unit radius. */
     double worst = 0;
@@ -69,8 +69,8 @@ static void test_plane_stays_planar(void **state)
     o.strategy = strategy_of(state);
     o.target_faces = 2500;
     hk_simplify_result r;
-    char err[256];
-    assert_int_equal(hk_qem_simplify(m.pos, NULL, m.nv, m.tri, m.nt, &o, &r, err, sizeof(err)), 0);
+    hkp_diag err = {{0}, NULL, NULL};
+    assert_int_equal(hk_qem_simplify(m.pos, NULL, m.nv, m.tri, m.nt, &o, &r, &err), 0);
     assert_true(r.triangle_count <= 2500);
     double zmax = 0;
     for (uint32_t i = 0; i < r.vertex_count; i++)
@@ -102,7 +102,7 @@ static void test_plane_stays_planar(void **state)
     /* Unlocked boundary: the border may be simplified but stays on the square. */
     o.lock_boundary = 0;
     o.target_faces = 400;
-    assert_int_equal(hk_qem_simplify(m.pos, NULL, m.nv, m.tri, m.nt, &o, &r, err, sizeof(err)), 0);
+    assert_int_equal(hk_qem_simplify(m.pos, NULL, m.nv, m.tri, m.nt, &o, &r, &err), 0);
     assert_true(r.triangle_count <= 400);
     assert_int_equal(stt_boundary_get(r.positions, r.vertex_count, r.triangles, r.triangle_count,
                                       &bo), 0);
@@ -144,12 +144,11 @@ static void test_color_edge_sharp(void **state)
     o.strategy = strategy_of(state);
     o.target_faces = 2000;
     hk_simplify_result r;
-    char err[256];
+    hkp_diag err = {{0}, NULL, NULL};
     double rms[2];
     for (int pass = 0; pass < 2; pass++) {
         o.color_weight = pass == 0 ? 1.0 : 0.0;
-        assert_int_equal(hk_qem_simplify(m.pos, m.col, m.nv, m.tri, m.nt, &o, &r, err,
-                                         sizeof(err)), 0);
+        assert_int_equal(hk_qem_simplify(m.pos, m.col, m.nv, m.tri, m.nt, &o, &r, &err), 0);
         assert_non_null(r.colors);
         rms[pass] = stt_color_rms(&m, &r);
         hk_simplify_result_free(&r);
@@ -189,8 +188,8 @@ static void test_holes_and_topology(void **state)
     o.strategy = strategy_of(state);
     o.target_faces = 1500;
     hk_simplify_result r;
-    char err[256];
-    assert_int_equal(hk_qem_simplify(m.pos, m.col, m.nv, m.tri, m.nt, &o, &r, err, sizeof(err)), 0);
+    hkp_diag err = {{0}, NULL, NULL};
+    assert_int_equal(hk_qem_simplify(m.pos, m.col, m.nv, m.tri, m.nt, &o, &r, &err), 0);
     stt_topo ti, to;
     assert_int_equal(stt_topology(m.pos, m.nv, m.tri, m.nt, &ti), 0);
     assert_int_equal(stt_topology(r.positions, r.vertex_count, r.triangles, r.triangle_count, &to),
@@ -226,9 +225,9 @@ static void test_deterministic(void **state)
     o.strategy = strategy_of(state);
     o.target_faces = 3000;
     hk_simplify_result a, b;
-    char err[256];
-    assert_int_equal(hk_qem_simplify(m.pos, m.col, m.nv, m.tri, m.nt, &o, &a, err, sizeof(err)), 0);
-    assert_int_equal(hk_qem_simplify(m.pos, m.col, m.nv, m.tri, m.nt, &o, &b, err, sizeof(err)), 0);
+    hkp_diag err = {{0}, NULL, NULL};
+    assert_int_equal(hk_qem_simplify(m.pos, m.col, m.nv, m.tri, m.nt, &o, &a, &err), 0);
+    assert_int_equal(hk_qem_simplify(m.pos, m.col, m.nv, m.tri, m.nt, &o, &b, &err), 0);
     assert_int_equal(a.vertex_count, b.vertex_count);
     assert_int_equal(a.triangle_count, b.triangle_count);
     assert_memory_equal(a.positions, b.positions, 3 * sizeof(double) * a.vertex_count);
@@ -250,8 +249,8 @@ static void test_output_in_input_order(void **state)
     o.strategy = strategy_of(state);
     o.target_faces = 2000;
     hk_simplify_result r;
-    char err[256];
-    assert_int_equal(hk_qem_simplify(m.pos, m.col, m.nv, m.tri, m.nt, &o, &r, err, sizeof(err)), 0);
+    hkp_diag err = {{0}, NULL, NULL};
+    assert_int_equal(hk_qem_simplify(m.pos, m.col, m.nv, m.tri, m.nt, &o, &r, &err), 0);
     assert_true(r.triangle_count <= 2000 && r.triangle_count > 1500);
     for (uint32_t i = 1; i < r.vertex_count; i++)
         assert_true(r.source_vertex[i - 1] < r.source_vertex[i]);
@@ -285,8 +284,8 @@ static void test_max_error_stops(void **state)
     o.target_faces = 100;
     o.max_error = 1e-3;
     hk_simplify_result r;
-    char err[256];
-    assert_int_equal(hk_qem_simplify(m.pos, NULL, m.nv, m.tri, m.nt, &o, &r, err, sizeof(err)), 0);
+    hkp_diag err = {{0}, NULL, NULL};
+    assert_int_equal(hk_qem_simplify(m.pos, NULL, m.nv, m.tri, m.nt, &o, &r, &err), 0);
     print_message("max_error 1e-3: %u faces, largest collapse error %g\n", r.triangle_count,
                   r.max_error);
     assert_true(r.triangle_count > 100 && r.triangle_count < m.nt);
@@ -303,19 +302,19 @@ static void test_bad_input(void **state)
     hk_qem_opts_default(&o);
     o.strategy = strategy_of(state);
     hk_simplify_result r;
-    char err[256] = "";
-    assert_int_equal(hk_qem_simplify(pos, NULL, 3, tri, 2, &o, &r, err, sizeof(err)), -1);
-    assert_non_null(strstr(err, "triangle 1"));
+    hkp_diag err = {{0}, NULL, NULL};
+    assert_int_equal(hk_qem_simplify(pos, NULL, 3, tri, 2, &o, &r, &err), HK_ERR_INPUT);
+    assert_non_null(strstr(err.err, "triangle 1"));
     pos[4] = NAN;
-    assert_int_equal(hk_qem_simplify(pos, NULL, 3, tri, 1, &o, &r, err, sizeof(err)), -1);
-    assert_non_null(strstr(err, "vertex 1"));
+    assert_int_equal(hk_qem_simplify(pos, NULL, 3, tri, 1, &o, &r, &err), HK_ERR_INPUT);
+    assert_non_null(strstr(err.err, "vertex 1"));
     /* Empty mesh is fine. */
-    assert_int_equal(hk_qem_simplify(pos, NULL, 0, tri, 0, &o, &r, err, sizeof(err)), 0);
+    assert_int_equal(hk_qem_simplify(pos, NULL, 0, tri, 0, &o, &r, &err), 0);
     assert_int_equal(r.triangle_count, 0);
     hk_simplify_result_free(&r);
     o.strategy = 7;
-    assert_int_equal(hk_qem_simplify(pos, NULL, 3, tri, 1, &o, &r, err, sizeof(err)), -1);
-    assert_non_null(strstr(err, "strategy"));
+    assert_int_equal(hk_qem_simplify(pos, NULL, 3, tri, 1, &o, &r, &err), HK_ERR_INPUT);
+    assert_non_null(strstr(err.err, "strategy"));
 }
 
 /* A big sphere and a small, densely meshed one (the face or hands of a scan in miniature): area
@@ -337,8 +336,8 @@ static void small_sphere_error(int face_weight, int strategy, uint32_t *small_fa
     o.face_weight = face_weight;
     o.target_faces = 2000;
     hk_simplify_result r;
-    char err[256];
-    assert_int_equal(hk_qem_simplify(m.pos, NULL, m.nv, m.tri, m.nt, &o, &r, err, sizeof(err)), 0);
+    hkp_diag err = {{0}, NULL, NULL};
+    assert_int_equal(hk_qem_simplify(m.pos, NULL, m.nv, m.tri, m.nt, &o, &r, &err), 0);
     *small_faces = 0;
     *err_small = *err_big = 0;
     for (uint32_t t = 0; t < r.triangle_count; t++)

@@ -50,7 +50,7 @@ static void test_pipeline_on_scan(void **state)
     free(report);
     char *out = hk_path(dir, "simplified.ply");
     hk_io_mesh m;
-    hk_io_diag diag = {{0}, NULL, NULL};
+    hkp_diag diag = {{0}, NULL, NULL};
     hk_ply_read_opts ro = {1, 1};
     if (hk_ply_read_file(out, &ro, &m, &diag)) {
         print_error("%s\n", diag.err);

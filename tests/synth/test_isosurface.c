@@ -36,7 +36,7 @@ static void test_sphere(void **state)
     hk_iso_grid g;
     float *v = sphere_grid(&g, 48, 1.0, 0.3);
     hk_iso_mesh m;
-    assert_int_equal(hk_isosurface_extract(&g, 0.0f, &m, NULL, 0), HK_ISO_OK);
+    assert_int_equal(hk_isosurface_extract(&g, 0.0f, &m, NULL), HK_OK);
     mesh_stats st = mesh_check(m.positions, m.vertex_count, m.triangles, m.triangle_count);
     assert_true(st.edge_manifold && st.oriented);
     assert_int_equal(st.degenerate, 0);
@@ -73,7 +73,7 @@ static void test_touching_border_and_torus(void **state)
                 v[((size_t)k * n + j) * n + i] = (float)(sqrt(q * q + z * z) - 0.35);
             }
     hk_iso_mesh m;
-    assert_int_equal(hk_isosurface_extract(&g, 0.0f, &m, NULL, 0), HK_ISO_OK);
+    assert_int_equal(hk_isosurface_extract(&g, 0.0f, &m, NULL), HK_OK);
     mesh_stats st = mesh_check(m.positions, m.vertex_count, m.triangles, m.triangle_count);
     assert_true(st.edge_manifold && st.oriented);
     assert_int_equal(st.boundary_edges, 0);
@@ -85,7 +85,7 @@ static void test_touching_border_and_torus(void **state)
     /* exact zeros at samples: still non-degenerate and manifold */
     for (size_t i = 0; i < (size_t)n * n * n; i++)
         v[i] = (float)((int)(v[i] * 20.0f)) / 20.0f;
-    assert_int_equal(hk_isosurface_extract(&g, 0.0f, &m, NULL, 0), HK_ISO_OK);
+    assert_int_equal(hk_isosurface_extract(&g, 0.0f, &m, NULL), HK_OK);
     st = mesh_check(m.positions, m.vertex_count, m.triangles, m.triangle_count);
     assert_true(st.edge_manifold && st.oriented);
     assert_int_equal(st.degenerate, 0);
@@ -101,20 +101,20 @@ static void test_bad_input(void **state)
     v[3] = (float)NAN;
     hk_iso_grid g = {{2, 2, 2}, {0, 0, 0}, {1, 1, 1}, v};
     hk_iso_mesh m;
-    char err[128];
-    assert_int_equal(hk_isosurface_extract(&g, 0.5f, &m, err, sizeof err), HK_ISO_BAD_INPUT);
-    assert_non_null(strstr(err, "sample 1,1,0"));
+    hkp_diag err = {{0}, NULL, NULL};
+    assert_int_equal(hk_isosurface_extract(&g, 0.5f, &m, &err), HK_ERR_INPUT);
+    assert_non_null(strstr(err.err, "sample 1,1,0"));
     hk_iso_mesh_free(&m);
     g.spacing[1] = 0;
     v[3] = 1;
-    assert_int_equal(hk_isosurface_extract(&g, 0.5f, &m, err, sizeof err), HK_ISO_BAD_INPUT);
+    assert_int_equal(hk_isosurface_extract(&g, 0.5f, &m, &err), HK_ERR_INPUT);
     hk_iso_mesh_free(&m);
     /* a single inside sample makes a closed octahedron-like cell cluster */
     g.spacing[1] = 1;
     for (int i = 0; i < 8; i++)
         v[i] = 1;
     v[0] = 0;
-    assert_int_equal(hk_isosurface_extract(&g, 0.5f, &m, err, sizeof err), HK_ISO_OK);
+    assert_int_equal(hk_isosurface_extract(&g, 0.5f, &m, &err), HK_OK);
     mesh_stats st = mesh_check(m.positions, m.vertex_count, m.triangles, m.triangle_count);
     assert_true(m.triangle_count > 0);
     assert_true(st.edge_manifold && st.oriented);

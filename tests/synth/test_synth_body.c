@@ -23,10 +23,10 @@ static int lm(const char *name)
 
 static void generate(const hk_synth_params *p, hk_synth_body *b)
 {
-    char err[256];
-    int rc = hk_synth_body_generate(p, b, err, sizeof err);
+    hkp_diag err = {{0}, NULL, NULL};
+    int rc = hk_synth_body_generate(p, b, &err);
     if (rc)
-        print_error("%s\n", err);
+        print_error("%s\n", err.err);
     assert_int_equal(rc, 0);
     assert_non_null(b->positions);
     assert_true(b->vertex_count > 1000);
@@ -243,21 +243,21 @@ static void test_bad_parameters(void **state)
     (void)state;
     hk_synth_params p;
     hk_synth_body b;
-    char err[256];
+    hkp_diag err = {{0}, NULL, NULL};
     hk_synth_params_default(&p);
     p.stature_m = 0.3;
-    assert_int_not_equal(hk_synth_body_generate(&p, &b, err, sizeof err), 0);
-    assert_non_null(strstr(err, "stature"));
+    assert_int_not_equal(hk_synth_body_generate(&p, &b, &err), 0);
+    assert_non_null(strstr(err.err, "stature"));
     hk_synth_body_free(&b);
     hk_synth_params_default(&p);
     p.target_triangles = 10;
-    assert_int_not_equal(hk_synth_body_generate(&p, &b, err, sizeof err), 0);
-    assert_non_null(strstr(err, "target_triangles"));
+    assert_int_not_equal(hk_synth_body_generate(&p, &b, &err), 0);
+    assert_non_null(strstr(err.err, "target_triangles"));
     hk_synth_body_free(&b);
     hk_synth_params_default(&p);
     p.waist_m = 5.0;
-    assert_int_not_equal(hk_synth_body_generate(&p, &b, err, sizeof err), 0);
-    assert_non_null(strstr(err, "waist"));
+    assert_int_not_equal(hk_synth_body_generate(&p, &b, &err), 0);
+    assert_non_null(strstr(err.err, "waist"));
     hk_synth_body_free(&b);
 }
 

@@ -15,7 +15,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     memcpy(buf, data, size);
     buf[size] = 0;
     hk_io_landmarks l;
-    hk_io_diag d = {{0}, NULL, NULL};
+    hkp_diag d = {{0}, NULL, NULL};
     if (hk_lnd_read_mem(buf, size, "fuzz.lnd", &l, &d) == 0) {
         if (l.count < HK_CAESAR_LANDMARK_COUNT)
             abort();

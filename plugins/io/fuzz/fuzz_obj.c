@@ -14,7 +14,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     memcpy(buf, data, size);
     buf[size] = 0;
     hk_io_mesh m;
-    hk_io_diag d = {{0}, NULL, NULL};
+    hkp_diag d = {{0}, NULL, NULL};
     if (hk_obj_read_mem(buf, size, "fuzz.obj", &m, &d) == 0) {
         for (size_t i = 0; i < 3 * (size_t)m.m.triangle_count; i++)
             if (m.m.triangles[i] >= m.m.vertex_count)

@@ -17,7 +17,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     for (int keep = 0; keep < 2; keep++) {
         hk_ply_read_opts o = {keep, keep};
         hk_io_mesh m;
-        hk_io_diag d = {{0}, NULL, NULL};
+        hkp_diag d = {{0}, NULL, NULL};
         if (hk_ply_read_mem(buf, size, "fuzz.ply", &o, &m, &d) == 0) {
             /* Every index must be in range and every position finite. */
             for (size_t i = 0; i < 3 * (size_t)m.m.triangle_count; i++)

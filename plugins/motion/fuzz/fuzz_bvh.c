@@ -10,7 +10,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     hk_motion m;
-    hk_motion_diag d = {{0}, NULL, NULL};
+    hkp_diag d = {{0}, NULL, NULL};
     if (hk_bvh_read_mem((const char *)data, size, "fuzz.bvh", &m, &d) != 0) {
         if (!d.err[0])
             abort(); /* a failure must say why */
