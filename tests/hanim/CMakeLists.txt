@@ -1,5 +1,5 @@
 add_library(hanim_testbody STATIC hanim_testbody.c)
-target_link_libraries(hanim_testbody PUBLIC hk_hanim_core hk_common)
+target_link_libraries(hanim_testbody PUBLIC hk_hanim_core hk_synth_core hk_common)
 
 hk_add_test(test_hanim_core SOURCES test_hanim_core.c LIBRARIES hanim_testbody hk_hanim_core
             LABELS hanim TIMEOUT 300)
