@@ -1,6 +1,7 @@
 /* bench_io [N] [DATA_DIR]: best-of-N wall time of reading PLY files through the io core:
  * every shared scan (bodies/ * /scan.ply) and a generated 500k-triangle binary file
  * (float xyz + uchar rgb, uchar/int faces) written with hk_ply_write_file. */
+#include "hk_clock.h"
 #include "hk_io.h"
 
 #include <dirent.h>
@@ -15,12 +16,6 @@
 #define HK_BENCH_SHARED_DIR "../shared/data"
 #endif
 
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + ts.tv_nsec * 1e-9;
-}
 
 static int bench_file(const char *label, const char *path, int n)
 {
@@ -30,12 +25,12 @@ static int bench_file(const char *label, const char *path, int n)
     for (int i = 0; i < n; i++) {
         hk_io_mesh m;
         hkp_diag d = {{0}, NULL, NULL};
-        double t0 = now();
+        double t0 = hkp_now();
         if (hk_ply_read_file(path, &opts, &m, &d)) {
             fprintf(stderr, "%s\n", d.err);
             return -1;
         }
-        double t = now() - t0;
+        double t = hkp_now() - t0;
         nv = m.m.vertex_count;
         nt = m.m.triangle_count;
         hk_io_mesh_free(&m);
@@ -92,12 +87,12 @@ int main(int argc, char **argv)
     close(fd);
     hk_ply_write_opts wo = {0, 0, 1, 0, "m"};
     hkp_diag d = {{0}, NULL, NULL};
-    double t0 = now();
+    double t0 = hkp_now();
     if (hk_ply_write_file(tmpl, &m, &wo, &d)) {
         fprintf(stderr, "%s\n", d.err);
         return 1;
     }
-    printf("%-28s write %.1f ms\n", "generated 500k (binary)", (now() - t0) * 1e3);
+    printf("%-28s write %.1f ms\n", "generated 500k (binary)", (hkp_now() - t0) * 1e3);
     int rc = bench_file("generated 500k (binary)", tmpl, n);
     wo.ascii = 1;
     if (hk_ply_write_file(tmpl, &m, &wo, &d) == 0)

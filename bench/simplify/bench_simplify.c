@@ -26,6 +26,7 @@
  * the dense parts unless --samples is well above the vertex count (214k for smooth): docs use
  * --samples 2000000 for the smooth rows. Hausdorff is a maximum over those points, so it can
  * only grow with more samples. */
+#include "hk_clock.h"
 #include "hk_io.h"
 #include "hk_measure.h"
 #include "hk_mesh_topo.h"
@@ -43,12 +44,6 @@
 #include <string.h>
 #include <time.h>
 
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 static int cmp_str(const void *a, const void *b)
 {
@@ -150,13 +145,13 @@ static int bench_mesh(const char *body, const char *input, const hk_mesh *in, do
         hkp_diag err = {{0}, NULL, NULL};
         for (int r = 0; r < runs; r++) {
             hk_simplify_result_free(&res);
-            double t0 = now_s();
+            double t0 = hkp_now();
             if (hk_qem_simplify(in->positions, in->colors, in->vertex_count, in->triangles,
                                 in->triangle_count, &qo, &res, &err)) {
                 fprintf(stderr, "bench_simplify: %s (%s): %s\n", body, input, err.err);
                 return -1;
             }
-            double dt = now_s() - t0;
+            double dt = hkp_now() - t0;
             q.time = dt < q.time ? dt : q.time;
         }
         if (qem_only)
@@ -196,10 +191,10 @@ static int bench_mesh(const char *body, const char *input, const hk_mesh *in, do
     mr.time = INFINITY;
     size_t nout = 0;
     for (int r = 0; r < runs; r++) {
-        double t0 = now_s();
+        double t0 = hkp_now();
         nout = meshopt_simplify(dst, in->triangles, ni, fp, nv, 3 * sizeof(float),
                                 3 * (size_t)target, FLT_MAX, 0, NULL);
-        double dt = now_s() - t0;
+        double dt = hkp_now() - t0;
         mr.time = dt < mr.time ? dt : mr.time;
     }
     hk_mesh mm = {sizeof(hk_mesh), in->flags & HK_MESH_COLORS, in->vertex_count,

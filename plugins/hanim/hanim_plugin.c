@@ -1,6 +1,7 @@
 /* The hanim plugin: from landmarks and a prepared mesh to an animatable H-Anim humanoid. */
 #include <hanimkit/hanimkit_plugin.h>
 
+#include "hk_file.h"
 #include "hk_geom.h"
 #include "hk_hanim.h"
 
@@ -18,32 +19,9 @@ static int hk_is_hanim_frame(hk_ctx *ctx, const hk_host *host)
 
 static char *hk_slurp(const char *path, hkp_diag *diag)
 {
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        hkp_errf(diag, "%s: cannot open: %s", path, strerror(errno));
-        return NULL;
-    }
-    size_t cap = 4096, len = 0;
-    char *buf = malloc(cap);
-    while (buf) {
-        size_t got = fread(buf + len, 1, cap - len - 1, f);
-        len += got;
-        if (len + 1 < cap)
-            break;
-        cap *= 2;
-        char *nb = realloc(buf, cap);
-        if (!nb) {
-            free(buf);
-            buf = NULL;
-        }
-        buf = nb;
-    }
-    fclose(f);
-    if (!buf)
-        hkp_errf(diag, "%s: out of memory", path);
-    else
-        buf[len] = 0;
-    return buf;
+    char *buf;
+    size_t len;
+    return hkp_read_file(path, (size_t)1 << 26, &buf, &len, diag) ? NULL : buf;
 }
 
 /* hk_skel from the body's skeleton (names must be ones skeleton.landmarks makes). */

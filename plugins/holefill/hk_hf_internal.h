@@ -25,7 +25,4 @@ static inline int hk_hf_edge_has(const hk_u64map *m, uint32_t a, uint32_t b)
     return hk_u64map_get(m, hk_hf_edge_key(a, b)) != HK_TOPO_NONE;
 }
 
-/* Monotonic clock, seconds (for the stage's timing statistics only). */
-double hk_hf_now(void);
-
 #endif

@@ -10,6 +10,7 @@
  *  4. fairing of the new vertices (hk_fair.c).
  * Chords that duplicate an existing edge are forbidden, so adjacent holes (loops sharing a
  * vertex or an edge-connected vertex pair) stay manifold. */
+#include "hk_clock.h"
 #include "hk_geom.h"
 #include "hk_hf_internal.h"
 #include "hk_holefill.h"
@@ -1100,7 +1101,7 @@ hk_status hk_liepa_fill(const hk_hf_mesh *in0, const hk_liepa_opts *o, hk_hf_mes
             hkp_errf(diag, "vertex %u: non-finite coordinate", v / 3);
             return HK_ERR_FAILED;
         }
-    double t_start = hk_hf_now();
+    double t_start = hkp_now();
     hk_hf_mesh in;
     uint32_t *old_of_new = NULL;
     hk_mesh_topo t;
@@ -1173,7 +1174,7 @@ hk_status hk_liepa_fill(const hk_hf_mesh *in0, const hk_liepa_opts *o, hk_hf_mes
             vs.sigma[v] /= deg[v];
     free(deg);
 
-    st->seconds_topology = hk_hf_now() - t_start;
+    st->seconds_topology = hkp_now() - t_start;
     /* Output triangles: the input's, then each patch's. */
     for (uint32_t f = 0; f < in.triangle_count; f++)
         if (hk_hf_tribuf_push(&tb, in.triangles[3 * f], in.triangles[3 * f + 1],
@@ -1202,10 +1203,10 @@ hk_status hk_liepa_fill(const hk_hf_mesh *in0, const hk_liepa_opts *o, hk_hf_mes
         }
         ptb.count = 0;
         cx.out = &ptb;
-        double t_tri = hk_hf_now();
+        double t_tri = hkp_now();
         int r = hk_mwt_polygon(&cx, S.v + a, S.opp + a, n, o->dp_max < 8 ? 8 : o->dp_max,
                                &st->chord_splits);
-        double t_ref = hk_hf_now();
+        double t_ref = hkp_now();
         st->seconds_triangulation += t_ref - t_tri;
         if (r == -1) {
             st->holes_left++;
@@ -1231,7 +1232,7 @@ hk_status hk_liepa_fill(const hk_hf_mesh *in0, const hk_liepa_opts *o, hk_hf_mes
         /* new vertices of earlier patches are never corners of this one: no stale vtri */
         uint32_t cap_v = vs.count + 50u * n + 100000u;
         int rr = hk_patch_refine(&P, &edges, &vs, o->density, cap_v);
-        st->seconds_refinement += hk_hf_now() - t_ref;
+        st->seconds_refinement += hkp_now() - t_ref;
         if (rr) {
             free(ptb.v);
             goto done;
@@ -1261,7 +1262,7 @@ hk_status hk_liepa_fill(const hk_hf_mesh *in0, const hk_liepa_opts *o, hk_hf_mes
     st->new_vertices = vs.count - in.vertex_count;
     st->new_triangles = (uint32_t)(tb.count - in.triangle_count);
 
-    double t_fair = hk_hf_now();
+    double t_fair = hkp_now();
     freev = calloc((size_t)vs.count + 1, 1);
     if (!freev)
         goto done;
@@ -1331,7 +1332,7 @@ hk_status hk_liepa_fill(const hk_hf_mesh *in0, const hk_liepa_opts *o, hk_hf_mes
             goto done;
         }
     }
-    st->seconds_fairing = hk_hf_now() - t_fair;
+    st->seconds_fairing = hkp_now() - t_fair;
     out->vertex_count = vs.count;
     out->triangle_count = (uint32_t)tb.count;
     out->positions = vs.pos;

@@ -10,6 +10,7 @@
  * keep_original: the scan's holes are triangulated and refined as in hk_liepa (closed manifold
  * by construction) and the new vertices are projected onto the extracted surface; otherwise the
  * largest extracted component is output, vertices snapped to the scan where it is close. */
+#include "hk_clock.h"
 #include "hk_geom.h"
 #include "hk_holefill.h"
 #include "hk_isosurface.h"
@@ -31,12 +32,6 @@ void hk_volfill_opts_default(hk_volfill_opts *o, double units_per_m)
     o->max_voxels = 80u * 1000u * 1000u;
 }
 
-static double hk_now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 typedef struct hk_vgrid {
     uint32_t n[3];
@@ -195,7 +190,7 @@ hk_status hk_volfill(const hk_hf_mesh *in, const hk_volfill_opts *o, hk_hf_mesh 
         hkp_errf(diag, "volumetric fill needs a non-empty mesh and voxel > 0");
         return HK_ERR_FAILED;
     }
-    double t0 = hk_now();
+    double t0 = hkp_now();
     double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
     for (uint32_t v = 0; v < in->vertex_count; v++)
         for (int a = 0; a < 3; a++) {
@@ -321,13 +316,13 @@ hk_status hk_volfill(const hk_hf_mesh *in, const hk_volfill_opts *o, hk_hf_mesh 
                 else
                     st->unknown_voxels++;
             }
-    double t1 = hk_now();
+    double t1 = hkp_now();
     st->seconds_sdf = t1 - t0;
     /* 2. diffusion: the finest level starts close to converged, so it gets a third */
     uint32_t fine = o->diffusion_iterations / 3 < 4 ? 4 : o->diffusion_iterations / 3;
     if (hk_diffuse(&g, o->diffusion_iterations, fine, (float)band))
         goto done;
-    double t2 = hk_now();
+    double t2 = hkp_now();
     st->seconds_diffuse = t2 - t1;
     /* 3. extraction */
     hk_iso_grid ig = {{g.n[0], g.n[1], g.n[2]}, {origin[0], origin[1], origin[2]}, {h, h, h}, g.val};
@@ -342,7 +337,7 @@ hk_status hk_volfill(const hk_hf_mesh *in, const hk_volfill_opts *o, hk_hf_mesh 
         goto done;
     st->iso_vertices = iso.vertex_count;
     st->iso_triangles = iso.triangle_count;
-    double t3 = hk_now();
+    double t3 = hkp_now();
     st->seconds_extract = t3 - t2;
 
     if (o->keep_original) {
@@ -403,7 +398,7 @@ hk_status hk_volfill(const hk_hf_mesh *in, const hk_volfill_opts *o, hk_hf_mesh 
         hk_point_index_free(px);
         st->patch_triangles = out->triangle_count;
     }
-    st->seconds_stitch = hk_now() - t3;
+    st->seconds_stitch = hkp_now() - t3;
     rc = 0;
 done:
     if (rc == -2)

@@ -1,12 +1,13 @@
 #include "hk_io.h"
 
+#include "hk_file.h"
+
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 #include <zlib.h>
 
 void hk_io_mesh_free(hk_io_mesh *mesh)
@@ -109,41 +110,13 @@ hk_status hk_io_slurp(const char *path, uint8_t **data, size_t *size, hkp_diag *
     }
     unsigned char magic[2] = {0, 0};
     size_t nm = fread(magic, 1, 2, f);
-    if (nm == 2 && magic[0] == 0x1f && magic[1] == 0x8b) {
-        fclose(f);
-        return slurp_gz(path, data, size, diag) ? HK_ERR_INPUT : HK_OK;
-    }
-    struct stat st;
-    if (fstat(fileno(f), &st) != 0 || !S_ISREG(st.st_mode)) {
-        fclose(f);
-        hkp_errf(diag, "%s: not a regular file", path);
-        return HK_ERR_INPUT;
-    }
-    if ((uint64_t)st.st_size > (uint64_t)HK_IO_MAX_FILE) {
-        fclose(f);
-        hkp_errf(diag, "%s: file larger than %zu bytes", path, (size_t)HK_IO_MAX_FILE);
-        return HK_ERR_INPUT;
-    }
-    size_t n = (size_t)st.st_size;
-    uint8_t *p = malloc(n + 1);
-    if (!p) {
-        fclose(f);
-        hkp_errf(diag, "%s: out of memory for %zu bytes", path, n);
-        return HK_ERR_INPUT;
-    }
-    rewind(f);
-    size_t got = n ? fread(p, 1, n, f) : 0;
-    int bad = ferror(f);
     fclose(f);
-    if (bad || got != n) {
-        free(p);
-        hkp_errf(diag, "%s: read error", path);
-        return HK_ERR_INPUT;
-    }
-    p[n] = 0;
-    *data = p;
-    *size = n;
-    return HK_OK;
+    if (nm == 2 && magic[0] == 0x1f && magic[1] == 0x8b)
+        return slurp_gz(path, data, size, diag) ? HK_ERR_INPUT : HK_OK;
+    char *buf;
+    hk_status st = hkp_read_file(path, HK_IO_MAX_FILE, &buf, size, diag);
+    *data = (uint8_t *)buf;
+    return st;
 }
 
 /* ---- faces ---- */

@@ -3,6 +3,8 @@
  * bounded by the file's size, never by a header count. */
 #include "hk_motion.h"
 
+#include "hk_file.h"
+
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
@@ -452,45 +454,11 @@ hk_status hk_bvh_read_mem(const char *buf, size_t size, const char *name, hk_mot
 hk_status hk_bvh_read_file(const char *path, hk_motion *out, hkp_diag *diag)
 {
     memset(out, 0, sizeof *out);
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        hkp_errf(diag, "%s: cannot open: %s", path, strerror(errno));
-        return HK_ERR_INPUT;
-    }
-    char *buf = NULL;
-    size_t len = 0, cap = 0;
-    for (;;) {
-        if (len == cap) {
-            size_t nc = cap ? 2 * cap : 1 << 16;
-            if (nc > HK_BVH_MAX_FILE) {
-                fclose(f);
-                free(buf);
-                hkp_errf(diag, "%s: larger than %zu bytes", path,
-                         (size_t)HK_BVH_MAX_FILE);
-                return HK_ERR_INPUT;
-            }
-            char *nb = realloc(buf, nc);
-            if (!nb) {
-                fclose(f);
-                free(buf);
-                hkp_errf(diag, "%s: out of memory", path);
-                return HK_ERR_INPUT;
-            }
-            buf = nb;
-            cap = nc;
-        }
-        size_t r = fread(buf + len, 1, cap - len, f);
-        len += r;
-        if (r == 0)
-            break;
-    }
-    int bad = ferror(f);
-    fclose(f);
-    if (bad) {
-        free(buf);
-        hkp_errf(diag, "%s: read error", path);
-        return HK_ERR_INPUT;
-    }
+    char *buf;
+    size_t len;
+    hk_status st = hkp_read_file(path, HK_BVH_MAX_FILE, &buf, &len, diag);
+    if (st)
+        return st;
     int rc = hk_bvh_read_mem(buf, len, path, out, diag);
     free(buf);
     return hkp_status_of(rc, HK_ERR_INPUT);

@@ -1,6 +1,8 @@
 /* Joint-name tables: mocap joint name -> H-Anim joint name. */
 #include "hk_motion.h"
 
+#include "hk_file.h"
+
 #include <ctype.h>
 #include <errno.h>
 #include <stdlib.h>
@@ -94,26 +96,11 @@ hk_status hk_map_parse(const char *text, const char *source, hk_map *out, hkp_di
 hk_status hk_map_read_file(const char *path, hk_map *out, hkp_diag *diag)
 {
     memset(out, 0, sizeof *out);
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        hkp_errf(diag, "%s: cannot open: %s", path, strerror(errno));
+    char *buf;
+    size_t len;
+    /* a name table is small; refuse anything bigger */
+    if (hkp_read_file(path, (size_t)1 << 20, &buf, &len, diag))
         return HK_ERR_INPUT;
-    }
-    size_t cap = 1 << 20; /* a name table is small; refuse anything bigger */
-    char *buf = malloc(cap + 1);
-    if (!buf) {
-        fclose(f);
-        hkp_errf(diag, "%s: out of memory", path);
-        return HK_ERR_INPUT;
-    }
-    size_t len = fread(buf, 1, cap + 1, f);
-    fclose(f);
-    if (len > cap) {
-        free(buf);
-        hkp_errf(diag, "%s: larger than 1 MiB; not a joint-name table", path);
-        return HK_ERR_INPUT;
-    }
-    buf[len] = 0;
     if (strlen(buf) != len) {
         free(buf);
         hkp_errf(diag, "%s: contains NUL bytes; expected a text table", path);

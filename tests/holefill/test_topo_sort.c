@@ -6,6 +6,7 @@
 #include <stddef.h>
 #include <cmocka.h>
 
+#include "hk_clock.h"
 #include "hk_io.h"
 #include "hk_mesh_topo.h"
 #include "hk_testutil.h"
@@ -163,24 +164,18 @@ static void expect_same(const hk_mesh_topo *a, const hk_mesh_topo *b)
     assert_memory_equal(a->tri_nbr, b->tri_nbr, nc * 4);
 }
 
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 static void compare_timed(uint32_t nv, const uint32_t *tris, uint32_t nt, double *t_ref,
                           double *t_new)
 {
     hk_mesh_topo a, b;
     uint32_t bad_a = 7, bad_b = 7;
-    double t0 = now_s();
+    double t0 = hkp_now();
     int ra = ref_topo_build(&a, nv, tris, nt, &bad_a);
-    double t1 = now_s();
+    double t1 = hkp_now();
     int rb = hk_topo_build(&b, nv, tris, nt, &bad_b);
     *t_ref = t1 - t0;
-    *t_new = now_s() - t1;
+    *t_new = hkp_now() - t1;
     assert_int_equal(ra, rb);
     assert_int_equal(bad_a, bad_b);
     if (ra == 0) {

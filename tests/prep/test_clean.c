@@ -4,6 +4,7 @@
 #include <stddef.h>
 #include <cmocka.h>
 
+#include "hk_clock.h"
 #include "hk_geom.h"
 #include "hk_mesh_topo.h"
 #include "hk_prep.h"
@@ -387,12 +388,6 @@ static void test_bad_input(void **state)
 
 /* ---- the shared scans ---- */
 
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
 
 /* Fraction of torso faces (height band of the chest, near the vertical axis)
  * whose normal points away from the body's vertical (z) axis. */
@@ -458,9 +453,9 @@ static void test_shared_scans(void **state)
         hk_clean_params p;
         hk_clean_params_default(&p);
         hk_clean_stats st;
-        double t0 = now_s();
+        double t0 = hkp_now();
         run_clean(&in, &p, &out, &st);
-        double dt = now_s() - t0;
+        double dt = hkp_now() - t0;
         summarize(&out, &s);
         double frac = torso_outward_fraction(&out);
         double vol = signed_volume(&out);

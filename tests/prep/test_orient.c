@@ -5,6 +5,7 @@
 #include <stddef.h>
 #include <cmocka.h>
 
+#include "hk_clock.h"
 #include "hk_geom.h"
 #include "hk_prep.h"
 #include "hk_testutil.h"
@@ -67,12 +68,6 @@ static void rot_from_axis_angle(double R[9], const double ax[3], double ang)
     memcpy(R, M, sizeof M);
 }
 
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
 
 static void test_bodies(void **state)
 {
@@ -89,9 +84,9 @@ static void test_bodies(void **state)
         int is_mm = strcmp(td_bodies[b], "armsdown_female_ascii") == 0;
         hk_orient_result r;
         double *pos;
-        double t0 = now_s();
+        double t0 = hkp_now();
         orient(&m, lm, HK_UNITS_AUTO, &r, &pos, out_lm);
-        double dt = now_s() - t0;
+        double dt = hkp_now() - t0;
         assert_int_equal(r.mesh_units_mm, is_mm);
         assert_true(r.median_landmark_distance < 0.005);
         assert_true(r.alt_median_distance > 0.05);
