@@ -288,6 +288,12 @@ double hk_mesh_extent(const hk_mesh *m)
     return extent;
 }
 
+const char *hk_units_guess(const hk_mesh *m)
+{
+    double extent = hk_mesh_extent(m);
+    return extent > 50.0 ? "mm" : extent > 0.5 ? "m" : "";
+}
+
 double hk_measure_mm_scale(const char *units, const hk_mesh *m, int *guessed)
 {
     if (guessed)
@@ -301,5 +307,5 @@ double hk_measure_mm_scale(const char *units, const hk_mesh *m, int *guessed)
     }
     if (guessed)
         *guessed = 1;
-    return hk_mesh_extent(m) > 50.0 ? 1.0 : 1000.0;
+    return strcmp(hk_units_guess(m), "mm") == 0 ? 1.0 : 1000.0;
 }

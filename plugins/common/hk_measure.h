@@ -52,12 +52,16 @@ int hk_measure_angles(const hk_mesh *m, hk_angle_summary *out);
 /* Smallest interior angle of triangle abc in degrees (0 when degenerate). */
 double hk_triangle_min_angle_deg(const double a[3], const double b[3], const double c[3]);
 
-/* Largest side of m's vertex bounding box (0 for no vertices or NULL): what the units guesses
- * here and in `hanimkit info` go by. */
+/* Largest side of m's vertex bounding box (0 for no vertices or NULL). */
 double hk_mesh_extent(const hk_mesh *m);
 
-/* Factor from mesh units to millimetres: units "m" -> 1000, "mm" -> 1; NULL or "" guesses from
- * the bounding-box extent of m (largest side > 50 -> mm, else m; a standing adult is 1-2.5 m).
+/* The one units guess of the plugins, for meshes whose reader did not say: a standing adult is
+ * 1-2.5 units tall in metres and 1000-2500 in millimetres, so a largest bounding-box side above
+ * 50 is "mm", above 0.5 "m", and anything smaller "" (not a body in either). */
+const char *hk_units_guess(const hk_mesh *m);
+
+/* Factor from mesh units to millimetres: units "m" -> 1000, "mm" -> 1; NULL or "" guesses with
+ * hk_units_guess (an unknown guess counts as metres).
  * Returns 0 for any other units string. *guessed (may be NULL) says whether it was guessed. */
 double hk_measure_mm_scale(const char *units, const hk_mesh *m, int *guessed);
 

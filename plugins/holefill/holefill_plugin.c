@@ -3,6 +3,7 @@
 #include <hanimkit/hanimkit_plugin.h>
 
 #include "hk_holefill.h"
+#include "hk_measure.h"
 #include "hk_io.h"
 
 #include <math.h>
@@ -10,8 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* Mesh units per metre, from meta units.mesh, else guessed from the bounding box (a body is
- * 1-2.5 m tall: a diagonal above 20 units means millimetres). */
+/* Mesh units per metre, from meta units.mesh, else hk_units_guess (unknown counts as metres). */
 static double hk_units_per_m(hk_ctx *ctx, const hk_host *host, const hk_mesh *m)
 {
     const char *u = host->meta_get(ctx, "units.mesh");
@@ -19,17 +19,7 @@ static double hk_units_per_m(hk_ctx *ctx, const hk_host *host, const hk_mesh *m)
         return 1000.0;
     if (u && strcmp(u, "m") == 0)
         return 1.0;
-    double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
-    for (uint32_t v = 0; v < m->vertex_count; v++)
-        for (int a = 0; a < 3; a++) {
-            lo[a] = fmin(lo[a], m->positions[3 * (size_t)v + a]);
-            hi[a] = fmax(hi[a], m->positions[3 * (size_t)v + a]);
-        }
-    double d = m->vertex_count ? sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) +
-                                      (hi[1] - lo[1]) * (hi[1] - lo[1]) +
-                                      (hi[2] - lo[2]) * (hi[2] - lo[2]))
-                               : 0;
-    return d > 20 ? 1000.0 : 1.0;
+    return strcmp(hk_units_guess(m), "mm") == 0 ? 1000.0 : 1.0;
 }
 
 static hk_hf_mesh hk_borrow(const hk_mesh *m)

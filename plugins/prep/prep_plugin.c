@@ -233,8 +233,7 @@ static hk_status hk_mesh_info_run(hk_ctx *ctx, const hk_host *host, hk_body *bod
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory summarising the topology");
     }
     double extent = hk_mesh_extent(m);
-    /* A standing adult is 1-2.5 units tall in metres and 1000-2500 in millimetres. */
-    const char *units = extent > 50 ? "mm" : extent > 0.5 ? "m" : "unknown";
+    const char *guess = hk_units_guess(m), *units = guess[0] ? guess : "unknown";
     const char *known = host->meta_get(ctx, "units.mesh");
     host->meta_set(ctx, "info.units_guess", known ? known : units);
     host->metric(ctx, "extent", extent, known ? known : units);
