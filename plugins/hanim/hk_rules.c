@@ -131,7 +131,7 @@ hk_status hk_rules_parse(const char *text, const char *source, hk_rules *out, hk
         /* A known joint name fits; copying by length says so to GCC's -Wformat-truncation. */
         size_t jlen = strlen(col[0]);
         if (jlen >= sizeof r->joint) {
-            snprintf(err, n, "%s:%d: joint name too long", source, line);
+            hkp_errf(diag, "%s:%d: joint name too long", source, line);
             goto fail;
         }
         memcpy(r->joint, col[0], jlen + 1);
