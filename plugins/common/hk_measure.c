@@ -288,6 +288,22 @@ double hk_mesh_extent(const hk_mesh *m)
     return extent;
 }
 
+int64_t hk_mark_far_vertices(const hk_mesh *m, const hk_mesh *ref, double tol, uint8_t *far)
+{
+    hk_tri_index *ix = hk_tri_index_build(ref->positions, ref->vertex_count, ref->triangles,
+                                          ref->triangle_count);
+    if (!ix)
+        return -2;
+    int64_t n = 0;
+    for (uint32_t v = 0; v < m->vertex_count; v++) {
+        hk_closest c;
+        far[v] = !hk_tri_index_closest(ix, m->positions + 3 * (size_t)v, tol, &c);
+        n += far[v];
+    }
+    hk_tri_index_free(ix);
+    return n;
+}
+
 const char *hk_units_guess(const hk_mesh *m)
 {
     double extent = hk_mesh_extent(m);

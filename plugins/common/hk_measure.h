@@ -52,6 +52,11 @@ int hk_measure_angles(const hk_mesh *m, hk_angle_summary *out);
 /* Smallest interior angle of triangle abc in degrees (0 when degenerate). */
 double hk_triangle_min_angle_deg(const double a[3], const double b[3], const double c[3]);
 
+/* Marks the vertices of m farther than tolerance from the surface of ref (far[v] = 1, else 0):
+ * the vertices a hole filler or simplifier made or moved. Returns the number marked, or -2 on no
+ * memory. */
+int64_t hk_mark_far_vertices(const hk_mesh *m, const hk_mesh *ref, double tolerance, uint8_t *far);
+
 /* Largest side of m's vertex bounding box (0 for no vertices or NULL). */
 double hk_mesh_extent(const hk_mesh *m);
 

@@ -12,23 +12,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-int64_t hk_colour_mark_new(const hk_hf_mesh *m, const hk_hf_mesh *ref, double tol,
-                           uint8_t *is_new)
-{
-    hk_tri_index *ix = hk_tri_index_build(ref->positions, ref->vertex_count, ref->triangles,
-                                          ref->triangle_count);
-    if (!ix)
-        return -2;
-    int64_t n = 0;
-    for (uint32_t v = 0; v < m->vertex_count; v++) {
-        hk_closest c;
-        is_new[v] = !hk_tri_index_closest(ix, m->positions + 3 * (size_t)v, tol, &c);
-        n += is_new[v];
-    }
-    hk_tri_index_free(ix);
-    return n;
-}
-
 hk_status hk_colour_nearest(hk_hf_mesh *m, const hk_hf_mesh *ref, const uint8_t *is_new)
 {
     if (!m->colors || !ref->colors)

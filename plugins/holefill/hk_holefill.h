@@ -6,7 +6,6 @@
  *  - hk_volfill: volumetric filling after Davis et al. 2002 (narrow-band signed distance,
  *    diffusion into unobserved space, marching tetrahedra).
  *  - hk_colour_*: colour of new or changed vertices (nearest reference vertex, harmonic).
- *  - hk_hf_closed_check / hk_patch_error: metrics.
  * Functions return an hk_status, with diag->err set on failure (hk_diag.h). */
 #ifndef HK_HOLEFILL_H
 #define HK_HOLEFILL_H
@@ -138,10 +137,7 @@ hk_status hk_volfill(const hk_hf_mesh *in, const hk_volfill_opts *o, hk_hf_mesh 
                hk_volfill_stats *st, hkp_diag *diag);
 
 /* ---- colour ------------------------------------------------------------------------------ */
-/* Marks vertices of mesh farther than tolerance from the reference surface (is_new[v] = 1).
- * Returns the number marked, or -1/-2. */
-int64_t hk_colour_mark_new(const hk_hf_mesh *mesh, const hk_hf_mesh *reference, double tolerance,
-                           uint8_t *is_new);
+/* Which vertices are new: hk_mark_far_vertices (hk_measure.h). */
 /* method nearest: colour of the nearest reference vertex, for the marked vertices. */
 hk_status hk_colour_nearest(hk_hf_mesh *mesh, const hk_hf_mesh *reference, const uint8_t *is_new);
 /* method harmonic: the marked vertices get the harmonic interpolation of the colours of the
@@ -149,31 +145,5 @@ hk_status hk_colour_nearest(hk_hf_mesh *mesh, const hk_hf_mesh *reference, const
  * overshoot). Unmarked vertices keep their colour; those not on the reference get the nearest
  * reference colour first when refresh_known is set. */
 hk_status hk_colour_harmonic(hk_hf_mesh *mesh, const uint8_t *is_new, hkp_diag *diag);
-
-/* ---- metrics ----------------------------------------------------------------------------- */
-typedef struct hk_closed_report {
-    uint32_t boundary_loops, boundary_edges, nonmanifold_edges, nonmanifold_vertices;
-    uint32_t inconsistent_edges, components;
-    int64_t euler, genus; /* genus over the whole mesh when it is one closed component */
-    int closed_manifold;  /* no boundary, edge-manifold, no bow-tie, consistently oriented */
-} hk_closed_report;
-
-int hk_hf_closed_check(const hk_hf_mesh *m, hk_closed_report *r);
-
-/* Per patch (connected set of new vertices' triangles, or the given patch labels) distance from
- * the patch vertices and triangle samples to the truth surface. */
-typedef struct hk_patch_error {
-    uint32_t patch_count;
-    double *max, *rms;   /* patch_count each, malloc'd, mesh units */
-    uint32_t *vertices;  /* sample count per patch */
-    double overall_max, overall_rms;
-} hk_patch_error;
-
-/* patch_of_triangle: label per triangle of m (UINT32_MAX = not a patch), labels < patch_count. */
-int hk_patch_error_compute(const hk_hf_mesh *m, const uint32_t *patch_of_triangle,
-                           uint32_t patch_count, const hk_hf_mesh *truth, hk_patch_error *out);
-void hk_patch_error_free(hk_patch_error *e);
-/* Labels the triangles touching a new vertex (is_new) by connected patch; returns the count. */
-int64_t hk_patch_labels_from_new(const hk_hf_mesh *m, const uint8_t *is_new, uint32_t *label);
 
 #endif

@@ -1,10 +1,9 @@
-/* The holefill plugin: holefill.liepa, holefill.volumetric, colour.transfer, metrics.closed and
- * metrics.patch_error. Thin wrappers over hk_holefill.h. */
+/* The holefill plugin: holefill.liepa, holefill.volumetric and colour.transfer. Thin wrappers
+ * over hk_holefill.h. */
 #include <hanimkit/hanimkit_plugin.h>
 
 #include "hk_holefill.h"
 #include "hk_measure.h"
-#include "hk_io.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -228,7 +227,7 @@ static hk_status hk_col_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     uint8_t *is_new = calloc((size_t)m->vertex_count + 1, 1);
     if (!is_new)
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory");
-    int64_t n = hk_colour_mark_new(&mm, &rr, tol, is_new);
+    int64_t n = hk_mark_far_vertices(m, r, tol, is_new);
     if (n < 0) {
         free(is_new);
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory");
@@ -246,120 +245,6 @@ static hk_status hk_col_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     return HK_OK;
 }
 
-/* ---- metrics.closed ------------------------------------------------------------------------ */
-
-static const hk_option_spec hk_closed_opt[] = {
-    HK_OPTION_BOOL("require", "false", "fail the pipeline unless the mesh is a closed 2-manifold"),
-    HK_OPTION_INT("require_genus", "-1", -1, 1e9,
-                  "with require: also fail unless the genus is this (-1: any)"),
-};
-
-static hk_status hk_closed_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
-{
-    hk_mesh *m = body->mesh;
-    if (!m)
-        HK_FAIL(host, ctx, HK_ERR_INPUT, "the body has no mesh");
-    hk_hf_mesh mm = hk_borrow(m);
-    hk_closed_report r;
-    int rc = hk_hf_closed_check(&mm, &r);
-    if (rc)
-        HK_FAIL(host, ctx, rc == -2 ? HK_ERR_NOMEM : HK_ERR_INPUT,
-                "bad triangle index or out of memory");
-    host->metric(ctx, "boundary_loops", r.boundary_loops, "loops");
-    host->metric(ctx, "nonmanifold_edges", r.nonmanifold_edges, "edges");
-    host->metric(ctx, "nonmanifold_vertices", r.nonmanifold_vertices, "vertices");
-    host->metric(ctx, "components", r.components, "components");
-    host->metric(ctx, "euler", (double)r.euler, "");
-    host->metric(ctx, "genus", (double)r.genus, "");
-    host->metric(ctx, "watertight", r.closed_manifold, "bool");
-    host->log(ctx, HK_LOG_INFO,
-              "closed: %s; %u boundary loops, %u non-manifold edges, %u bow-ties, %u components, "
-              "euler %lld, genus %lld",
-              r.closed_manifold ? "closed 2-manifold" : "NOT closed", r.boundary_loops,
-              r.nonmanifold_edges, r.nonmanifold_vertices, r.components, (long long)r.euler,
-              (long long)r.genus);
-    int64_t g = host->opt_int(ctx, "require_genus");
-    if (host->opt_bool(ctx, "require") && (!r.closed_manifold || (g >= 0 && r.genus != g)))
-        HK_FAIL(host, ctx, HK_ERR_FAILED,
-                "mesh is not a closed 2-manifold%s (boundary loops %u, "
-                "non-manifold edges %u, components %u, genus %lld)",
-                g >= 0 ? " of the required genus" : "", r.boundary_loops, r.nonmanifold_edges,
-                r.components, (long long)r.genus);
-    return HK_OK;
-}
-
-/* ---- metrics.patch_error ------------------------------------------------------------------- */
-
-static const hk_option_spec hk_perr_opt[] = {
-    HK_OPTION_PATH("truth", NULL, "ground-truth surface (PLY), same frame and units"),
-    HK_OPTION_DOUBLE("tolerance_mm", "0.5", 0, 1e6,
-                     "vertices farther than this from the reference are new (patch members)"),
-    HK_OPTION_INT("report_patches", "20", 0, 100000, "per-patch metrics for the largest N"),
-};
-
-static hk_status hk_perr_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
-{
-    hk_mesh *m = body->mesh, *r = body->reference;
-    if (!m || !r)
-        HK_FAIL(host, ctx, HK_ERR_INPUT, "needs a mesh and a reference");
-    const char *path = host->opt_string(ctx, "truth");
-    hk_ply_read_opts po = {0, 0};
-    hk_io_mesh truth;
-    hkp_diag dg;
-    memset(&dg, 0, sizeof dg);
-    memset(&truth, 0, sizeof truth);
-    if (hk_ply_read_file(path, &po, &truth, &dg)) {
-        hk_io_mesh_free(&truth);
-        HK_FAIL(host, ctx, HK_ERR_INPUT, "%s", dg.err);
-    }
-    double upm = hk_units_per_m(ctx, host, m), mm = 1000.0 / upm;
-    hk_hf_mesh a = hk_borrow(m), ref = hk_borrow(r);
-    hk_hf_mesh tm = {truth.m.vertex_count, truth.m.triangle_count, truth.m.positions, NULL,
-                     truth.m.triangles};
-    uint8_t *is_new = calloc((size_t)m->vertex_count + 1, 1);
-    uint32_t *label = malloc(((size_t)m->triangle_count + 1) * sizeof *label);
-    hk_patch_error pe = {0};
-    hk_status st = HK_ERR_NOMEM;
-    int64_t np;
-    if (!is_new || !label)
-        goto done;
-    if (hk_colour_mark_new(&a, &ref, host->opt_double(ctx, "tolerance_mm") / mm, is_new) < 0)
-        goto done;
-    np = hk_patch_labels_from_new(&a, is_new, label);
-    if (np < 0 || hk_patch_error_compute(&a, label, (uint32_t)np, &tm, &pe))
-        goto done;
-    host->metric(ctx, "patches", (double)np, "patches");
-    host->metric(ctx, "patch_max_mm", pe.overall_max * mm, "mm");
-    host->metric(ctx, "patch_rms_mm", pe.overall_rms * mm, "mm");
-    int64_t want = host->opt_int(ctx, "report_patches");
-    for (int64_t k = 0; k < want && k < np; k++) {
-        /* the k-th largest patch by sample count */
-        uint32_t best = UINT32_MAX;
-        for (uint32_t p = 0; p < (uint32_t)np; p++)
-            if (pe.vertices[p] && (best == UINT32_MAX || pe.vertices[p] > pe.vertices[best]))
-                best = p;
-        if (best == UINT32_MAX)
-            break;
-        char name[64];
-        snprintf(name, sizeof name, "patch%lld_max_mm", (long long)k);
-        host->metric(ctx, name, pe.max[best] * mm, "mm");
-        snprintf(name, sizeof name, "patch%lld_rms_mm", (long long)k);
-        host->metric(ctx, name, pe.rms[best] * mm, "mm");
-        pe.vertices[best] = 0;
-    }
-    host->log(ctx, HK_LOG_INFO, "patch error: %lld patches, max %.3f mm, rms %.3f mm",
-              (long long)np, pe.overall_max * mm, pe.overall_rms * mm);
-    st = HK_OK;
-done:
-    hk_patch_error_free(&pe);
-    free(is_new);
-    free(label);
-    hk_io_mesh_free(&truth);
-    if (st != HK_OK)
-        HK_FAIL(host, ctx, st, "out of memory");
-    return HK_OK;
-}
-
 static const hk_stage hk_holefill_stages[] = {
     HK_STAGE("holefill.liepa", "holefill", "1.0.0",
              "fill holes: minimum-weight triangulation, refinement, biharmonic fairing (Liepa "
@@ -371,13 +256,6 @@ static const hk_stage hk_holefill_stages[] = {
     HK_STAGE("colour.transfer", "colour", "1.0.0",
              "colour new or moved vertices from the reference scan (nearest or harmonic)",
              hk_col_opt, HK_SLOT_MESH | HK_SLOT_REFERENCE, HK_SLOT_MESH, hk_col_run),
-    HK_STAGE("metrics.closed", "metrics", "1.0.0",
-             "report whether the mesh is a closed 2-manifold: loops, non-manifold edges, "
-             "components, Euler characteristic, genus",
-             hk_closed_opt, HK_SLOT_MESH, 0, hk_closed_run),
-    HK_STAGE("metrics.patch_error", "metrics", "1.0.0",
-             "distance of filled patches to a ground-truth surface, per patch and overall (mm)",
-             hk_perr_opt, HK_SLOT_MESH | HK_SLOT_REFERENCE, 0, hk_perr_run),
 };
 
 HK_PLUGIN_DEFINE("hanimkit-holefill", "1.0.0", hk_holefill_stages)

@@ -1,6 +1,7 @@
-/* hk_metrics: the core of metrics.distance as a plain function (no hk_host), so tests call it
- * directly. Compares mesh a against reference b with hk_measure: two-sided surface distances in
- * millimetres, colour RMS, and the quality of a (defects and minimum angles). */
+/* hk_metrics: the cores of the metrics stages as plain functions (no hk_host), so tests call them
+ * directly. metrics.distance compares mesh a against reference b with hk_measure: two-sided
+ * surface distances in millimetres, colour RMS, and the quality of a (defects and minimum
+ * angles); metrics.closed and metrics.patch_error check closedness and patch errors. */
 #ifndef HK_METRICS_H
 #define HK_METRICS_H
 
@@ -31,5 +32,32 @@ typedef struct hk_distance_report {
  * memory. */
 hk_status hk_distance_compare(const hk_mesh *a, const hk_mesh *b, const hk_distance_opts *o,
                         hk_distance_report *out, hkp_diag *diag);
+
+/* ---- metrics.closed and metrics.patch_error (hk_patch_metrics.c) --------------------------- */
+typedef struct hk_closed_report {
+    uint32_t boundary_loops, boundary_edges, nonmanifold_edges, nonmanifold_vertices;
+    uint32_t inconsistent_edges, components;
+    int64_t euler, genus; /* genus over the whole mesh when it is one closed component */
+    int closed_manifold;  /* no boundary, edge-manifold, no bow-tie, consistently oriented */
+} hk_closed_report;
+
+/* 0, -1 (a triangle index out of range), -2 (no memory). */
+int hk_closed_check(const hk_mesh *m, hk_closed_report *r);
+
+/* Per patch (connected set of new vertices' triangles, or the given patch labels) distance from
+ * the patch vertices and triangle samples to the truth surface. */
+typedef struct hk_patch_error {
+    uint32_t patch_count;
+    double *max, *rms;   /* patch_count each, malloc'd, mesh units */
+    uint32_t *vertices;  /* sample count per patch */
+    double overall_max, overall_rms;
+} hk_patch_error;
+
+/* patch_of_triangle: label per triangle of m (UINT32_MAX = not a patch), labels < patch_count. */
+int hk_patch_error_compute(const hk_mesh *m, const uint32_t *patch_of_triangle,
+                           uint32_t patch_count, const hk_mesh *truth, hk_patch_error *out);
+void hk_patch_error_free(hk_patch_error *e);
+/* Labels the triangles touching a new vertex (is_new) by connected patch; returns the count. */
+int64_t hk_patch_labels_from_new(const hk_mesh *m, const uint8_t *is_new, uint32_t *label);
 
 #endif

@@ -1,9 +1,14 @@
-/* hanimkit-metrics: metrics.distance, a thin wrapper around hk_distance_compare. */
+/* hanimkit-metrics: every metrics.* stage (distance, closed, patch_error, mesh_info), thin
+ * wrappers around hk_metrics.h. */
 #include "hk_metrics.h"
 
 #include <hanimkit/hanimkit_plugin.h>
 
+#include "hk_mesh_topo.h"
+
 #include <math.h>
+#include <stddef.h>
+#include <stdlib.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -62,11 +67,193 @@ static const hk_option_spec distance_opts[] = {
                    "mesh units; auto: meta units.mesh, else guessed from the bounding box"),
 };
 
+/* ---- metrics.closed ------------------------------------------------------------------------ */
+
+static const hk_option_spec hk_closed_opt[] = {
+    HK_OPTION_BOOL("require", "false", "fail the pipeline unless the mesh is a closed 2-manifold"),
+    HK_OPTION_INT("require_genus", "-1", -1, 1e9,
+                  "with require: also fail unless the genus is this (-1: any)"),
+};
+
+static hk_status hk_closed_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
+{
+    hk_mesh *m = body->mesh;
+    if (!m)
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "the body has no mesh");
+    hk_closed_report r;
+    int rc = hk_closed_check(m, &r);
+    if (rc)
+        HK_FAIL(host, ctx, rc == -2 ? HK_ERR_NOMEM : HK_ERR_INPUT,
+                "bad triangle index or out of memory");
+    host->metric(ctx, "boundary_loops", r.boundary_loops, "loops");
+    host->metric(ctx, "nonmanifold_edges", r.nonmanifold_edges, "edges");
+    host->metric(ctx, "nonmanifold_vertices", r.nonmanifold_vertices, "vertices");
+    host->metric(ctx, "components", r.components, "components");
+    host->metric(ctx, "euler", (double)r.euler, "");
+    host->metric(ctx, "genus", (double)r.genus, "");
+    host->metric(ctx, "watertight", r.closed_manifold, "bool");
+    host->log(ctx, HK_LOG_INFO,
+              "closed: %s; %u boundary loops, %u non-manifold edges, %u bow-ties, %u components, "
+              "euler %lld, genus %lld",
+              r.closed_manifold ? "closed 2-manifold" : "NOT closed", r.boundary_loops,
+              r.nonmanifold_edges, r.nonmanifold_vertices, r.components, (long long)r.euler,
+              (long long)r.genus);
+    int64_t g = host->opt_int(ctx, "require_genus");
+    if (host->opt_bool(ctx, "require") && (!r.closed_manifold || (g >= 0 && r.genus != g)))
+        HK_FAIL(host, ctx, HK_ERR_FAILED,
+                "mesh is not a closed 2-manifold%s (boundary loops %u, "
+                "non-manifold edges %u, components %u, genus %lld)",
+                g >= 0 ? " of the required genus" : "", r.boundary_loops, r.nonmanifold_edges,
+                r.components, (long long)r.genus);
+    return HK_OK;
+}
+
+/* ---- metrics.patch_error ------------------------------------------------------------------- */
+
+static const hk_option_spec hk_perr_opt[] = {
+    HK_OPTION_PATH("truth", NULL, "ground-truth surface (PLY), same frame and units"),
+    HK_OPTION_DOUBLE("tolerance_mm", "0.5", 0, 1e6,
+                     "vertices farther than this from the reference are new (patch members)"),
+    HK_OPTION_INT("report_patches", "20", 0, 100000, "per-patch metrics for the largest N"),
+};
+
+static hk_status hk_perr_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
+{
+    hk_mesh *m = body->mesh, *r = body->reference;
+    if (!m || !r)
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "needs a mesh and a reference");
+    const char *path = host->opt_string(ctx, "truth");
+    /* The truth is read through the registered reader stages (no second copy of the readers). */
+    const hk_ext_mesh_reader *rd = NULL;
+    if (host->struct_size >= offsetof(hk_host, get_extension) + sizeof host->get_extension)
+        rd = host->get_extension(ctx, HK_EXT_MESH_READER);
+    if (!rd)
+        HK_FAIL(host, ctx, HK_ERR_FAILED, "the host does not offer %s to read '%s'",
+                HK_EXT_MESH_READER, path);
+    const hk_mesh *tm = rd->read_mesh(ctx, path);
+    if (!tm)
+        return HK_ERR_INPUT; /* read_mesh set the error, naming the file */
+    double mm = hk_measure_mm_scale(host->meta_get(ctx, "units.mesh"), m, NULL);
+    if (mm == 0)
+        mm = hk_measure_mm_scale(NULL, m, NULL);
+    uint8_t *is_new = calloc((size_t)m->vertex_count + 1, 1);
+    uint32_t *label = malloc(((size_t)m->triangle_count + 1) * sizeof *label);
+    hk_patch_error pe = {0};
+    hk_status st = HK_ERR_NOMEM;
+    int64_t np;
+    if (!is_new || !label)
+        goto done;
+    if (hk_mark_far_vertices(m, r, host->opt_double(ctx, "tolerance_mm") / mm, is_new) < 0)
+        goto done;
+    np = hk_patch_labels_from_new(m, is_new, label);
+    if (np < 0 || hk_patch_error_compute(m, label, (uint32_t)np, tm, &pe))
+        goto done;
+    host->metric(ctx, "patches", (double)np, "patches");
+    host->metric(ctx, "patch_max_mm", pe.overall_max * mm, "mm");
+    host->metric(ctx, "patch_rms_mm", pe.overall_rms * mm, "mm");
+    int64_t want = host->opt_int(ctx, "report_patches");
+    for (int64_t k = 0; k < want && k < np; k++) {
+        /* the k-th largest patch by sample count */
+        uint32_t best = UINT32_MAX;
+        for (uint32_t p = 0; p < (uint32_t)np; p++)
+            if (pe.vertices[p] && (best == UINT32_MAX || pe.vertices[p] > pe.vertices[best]))
+                best = p;
+        if (best == UINT32_MAX)
+            break;
+        char name[64];
+        snprintf(name, sizeof name, "patch%lld_max_mm", (long long)k);
+        host->metric(ctx, name, pe.max[best] * mm, "mm");
+        snprintf(name, sizeof name, "patch%lld_rms_mm", (long long)k);
+        host->metric(ctx, name, pe.rms[best] * mm, "mm");
+        pe.vertices[best] = 0;
+    }
+    host->log(ctx, HK_LOG_INFO, "patch error: %lld patches, max %.3f mm, rms %.3f mm",
+              (long long)np, pe.overall_max * mm, pe.overall_rms * mm);
+    st = HK_OK;
+done:
+    hk_patch_error_free(&pe);
+    free(is_new);
+    free(label);
+    if (st != HK_OK)
+        HK_FAIL(host, ctx, st, "out of memory");
+    return HK_OK;
+}
+
+/* ---- metrics.mesh_info --------------------------------------------------------------------- */
+
+static int hk_cmp_desc_u32(const void *a, const void *b)
+{
+    uint32_t x = *(const uint32_t *)a, y = *(const uint32_t *)b;
+    return x < y ? 1 : x > y ? -1 : 0;
+}
+
+/* What `hanimkit info` shows about a mesh: a units guess, components, holes, manifoldness. */
+static hk_status hk_mesh_info_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
+{
+    const hk_mesh *m = body->mesh;
+    hk_mesh_topo t;
+    uint32_t bad = 0;
+    int rc = hk_topo_build(&t, m->vertex_count, m->triangles, m->triangle_count, &bad);
+    if (rc == -1)
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "triangle %u has an out-of-range vertex", bad);
+    if (rc != 0)
+        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory building the topology");
+    hk_topo_summary sum;
+    hk_topo_loops loops = {0};
+    if (hk_topo_summarize(&t, &sum) != 0 || hk_topo_boundary_loops(&t, &loops) != 0) {
+        hk_topo_free(&t);
+        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory summarising the topology");
+    }
+    double extent = hk_mesh_extent(m);
+    const char *guess = hk_units_guess(m), *units = guess[0] ? guess : "unknown";
+    const char *known = host->meta_get(ctx, "units.mesh");
+    host->meta_set(ctx, "info.units_guess", known ? known : units);
+    host->metric(ctx, "extent", extent, known ? known : units);
+    host->metric(ctx, "components", sum.components_by_edge, "components");
+    host->metric(ctx, "boundary_loops", sum.boundary_loops, "holes");
+    host->metric(ctx, "boundary_edges", sum.boundary_edges, "edges");
+    host->metric(ctx, "nonmanifold_edges", sum.nonmanifold_edges, "edges");
+    host->metric(ctx, "nonmanifold_vertices", sum.nonmanifold_vertices, "vertices");
+    host->metric(ctx, "inconsistent_edges", sum.inconsistent_edges, "edges");
+    host->metric(ctx, "degenerate_triangles", sum.degenerate_triangles, "triangles");
+    host->metric(ctx, "unreferenced_vertices", sum.vertices - sum.referenced_vertices,
+                 "vertices");
+    host->metric(ctx, "euler", (double)sum.euler, "");
+    /* The largest holes by edge count; the rest are in boundary_edges. */
+    uint32_t *sizes = malloc(((size_t)loops.count + 1) * sizeof *sizes);
+    if (sizes) {
+        for (uint32_t i = 0; i < loops.count; i++)
+            sizes[i] = loops.offset[i + 1] - loops.offset[i];
+        qsort(sizes, loops.count, sizeof *sizes, hk_cmp_desc_u32);
+        uint32_t shown = loops.count < 10 ? loops.count : 10;
+        for (uint32_t i = 0; i < shown; i++) {
+            char name[32];
+            snprintf(name, sizeof name, "hole_%02u_edges", i + 1);
+            host->metric(ctx, name, sizes[i], "edges");
+        }
+        free(sizes);
+    }
+    hk_topo_loops_free(&loops);
+    hk_topo_free(&t);
+    return HK_OK;
+}
+
 static const hk_stage stages[] = {
     HK_STAGE("metrics.distance", "metrics", "1.0.0",
              "two-sided distance (Hausdorff, mean, RMS in mm) and colour RMS of the mesh against "
              "the reference, plus the mesh's defects and minimum-angle histogram",
              distance_opts, HK_SLOT_MESH | HK_SLOT_REFERENCE, 0, run_distance),
+    HK_STAGE("metrics.closed", "metrics", "1.0.0",
+             "report whether the mesh is a closed 2-manifold: loops, non-manifold edges, "
+             "components, Euler characteristic, genus",
+             hk_closed_opt, HK_SLOT_MESH, 0, hk_closed_run),
+    HK_STAGE("metrics.patch_error", "metrics", "1.0.0",
+             "distance of filled patches to a ground-truth surface, per patch and overall (mm)",
+             hk_perr_opt, HK_SLOT_MESH | HK_SLOT_REFERENCE, 0, hk_perr_run),
+    HK_STAGE_NOOPT("metrics.mesh_info", "metrics", "1.0.0",
+                   "units guess, components, holes (boundary loops, largest first) and "
+                   "non-manifold counts of the mesh",
+                   HK_SLOT_MESH, 0, hk_mesh_info_run),
 };
 
 HK_PLUGIN_DEFINE("hanimkit-metrics", "1.0.0", stages)

@@ -1,8 +1,6 @@
 /* The prep plugin: clean.mesh (topology repair) and orient.landmarks (units and H-Anim frame). */
 #include <hanimkit/hanimkit_plugin.h>
 
-#include "hk_measure.h"
-#include "hk_mesh_topo.h"
 #include "hk_prep.h"
 #include <stdlib.h>
 
@@ -207,70 +205,7 @@ static hk_status hk_orient_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     return HK_OK;
 }
 
-/* ---- metrics.mesh_info --------------------------------------------------------------------- */
-
-static int hk_cmp_desc_u32(const void *a, const void *b)
-{
-    uint32_t x = *(const uint32_t *)a, y = *(const uint32_t *)b;
-    return x < y ? 1 : x > y ? -1 : 0;
-}
-
-/* What `hanimkit info` shows about a mesh: a units guess, components, holes, manifoldness. */
-static hk_status hk_mesh_info_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
-{
-    const hk_mesh *m = body->mesh;
-    hk_mesh_topo t;
-    uint32_t bad = 0;
-    int rc = hk_topo_build(&t, m->vertex_count, m->triangles, m->triangle_count, &bad);
-    if (rc == -1)
-        HK_FAIL(host, ctx, HK_ERR_INPUT, "triangle %u has an out-of-range vertex", bad);
-    if (rc != 0)
-        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory building the topology");
-    hk_topo_summary sum;
-    hk_topo_loops loops = {0};
-    if (hk_topo_summarize(&t, &sum) != 0 || hk_topo_boundary_loops(&t, &loops) != 0) {
-        hk_topo_free(&t);
-        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory summarising the topology");
-    }
-    double extent = hk_mesh_extent(m);
-    const char *guess = hk_units_guess(m), *units = guess[0] ? guess : "unknown";
-    const char *known = host->meta_get(ctx, "units.mesh");
-    host->meta_set(ctx, "info.units_guess", known ? known : units);
-    host->metric(ctx, "extent", extent, known ? known : units);
-    host->metric(ctx, "components", sum.components_by_edge, "components");
-    host->metric(ctx, "boundary_loops", sum.boundary_loops, "holes");
-    host->metric(ctx, "boundary_edges", sum.boundary_edges, "edges");
-    host->metric(ctx, "nonmanifold_edges", sum.nonmanifold_edges, "edges");
-    host->metric(ctx, "nonmanifold_vertices", sum.nonmanifold_vertices, "vertices");
-    host->metric(ctx, "inconsistent_edges", sum.inconsistent_edges, "edges");
-    host->metric(ctx, "degenerate_triangles", sum.degenerate_triangles, "triangles");
-    host->metric(ctx, "unreferenced_vertices", sum.vertices - sum.referenced_vertices,
-                 "vertices");
-    host->metric(ctx, "euler", (double)sum.euler, "");
-    /* The largest holes by edge count; the rest are in boundary_edges. */
-    uint32_t *sizes = malloc(((size_t)loops.count + 1) * sizeof *sizes);
-    if (sizes) {
-        for (uint32_t i = 0; i < loops.count; i++)
-            sizes[i] = loops.offset[i + 1] - loops.offset[i];
-        qsort(sizes, loops.count, sizeof *sizes, hk_cmp_desc_u32);
-        uint32_t shown = loops.count < 10 ? loops.count : 10;
-        for (uint32_t i = 0; i < shown; i++) {
-            char name[32];
-            snprintf(name, sizeof name, "hole_%02u_edges", i + 1);
-            host->metric(ctx, name, sizes[i], "edges");
-        }
-        free(sizes);
-    }
-    hk_topo_loops_free(&loops);
-    hk_topo_free(&t);
-    return HK_OK;
-}
-
 static const hk_stage hk_prep_stages[] = {
-    HK_STAGE_NOOPT("metrics.mesh_info", "metrics", "1.0.0",
-                   "units guess, components, holes (boundary loops, largest first) and "
-                   "non-manifold counts of the mesh",
-                   HK_SLOT_MESH, 0, hk_mesh_info_run),
     HK_STAGE("clean.mesh", "clean", "1.0.0",
              "merge vertices, drop degenerate/duplicate faces and debris, fix non-manifold "
              "edges and vertices, orient faces outward",

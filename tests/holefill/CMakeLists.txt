@@ -3,7 +3,7 @@ if(TARGET hk_holefill_core)
   add_library(hf_testmesh STATIC hf_testmesh.c)
   target_link_libraries(hf_testmesh PUBLIC hk_holefill_core hk_common)
   hk_add_test(test_holefill_core SOURCES test_holefill_core.c
-              LIBRARIES hf_testmesh hk_holefill_core hk_common
+              LIBRARIES hf_testmesh hk_holefill_core hk_metrics_core hk_common
               TIMEOUT 300 LABELS holefill)
   if(TARGET hanimkit)
     hk_add_test(test_holefill_cli SOURCES test_holefill_cli.c

@@ -6,6 +6,7 @@
 
 #include "hf_testmesh.h"
 #include "hk_holefill.h"
+#include "hk_metrics.h"
 #include "hk_mesh_topo.h"
 #include "hk_sparse.h"
 
@@ -13,10 +14,24 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* The ABI view of a test mesh, for the metrics core. */
+static hk_mesh view(const hk_hf_mesh *m)
+{
+    hk_mesh v = {sizeof(hk_mesh), 0, m->vertex_count, m->triangle_count, m->positions, NULL,
+                 NULL, m->triangles};
+    return v;
+}
+
+static int closed_check(const hk_hf_mesh *m, hk_closed_report *r)
+{
+    hk_mesh v = view(m);
+    return hk_closed_check(&v, r);
+}
+
 static void assert_closed_genus0(const hk_hf_mesh *m)
 {
     hk_closed_report r;
-    assert_int_equal(hk_hf_closed_check(m, &r), 0);
+    assert_int_equal(closed_check(m, &r), 0);
     assert_int_equal(r.boundary_loops, 0);
     assert_int_equal(r.nonmanifold_edges, 0);
     assert_int_equal(r.nonmanifold_vertices, 0);
@@ -35,7 +50,7 @@ static double fill_caps(hk_fair_mode mode, hk_hf_mesh *out, hk_liepa_stats *st)
     hf_cut_cap(&m, up, 0.9);
     hf_cut_cap(&m, side, 0.95);
     hk_closed_report r;
-    assert_int_equal(hk_hf_closed_check(&m, &r), 0);
+    assert_int_equal(closed_check(&m, &r), 0);
     assert_int_equal(r.boundary_loops, 2);
     hk_liepa_opts o;
     hk_liepa_opts_default(&o);
@@ -95,7 +110,7 @@ static void test_mask_iterations_determinism(void **state)
     assert_int_equal(st.holes_filled, 1);
     assert_int_equal(st.holes_left, 1);
     hk_closed_report r;
-    assert_int_equal(hk_hf_closed_check(&out, &r), 0);
+    assert_int_equal(closed_check(&out, &r), 0);
     assert_int_equal(r.boundary_loops, 1);
     hk_hf_mesh_free(&out);
     free(mask);
@@ -356,7 +371,7 @@ static void test_pinched_and_adjacent(void **state)
     hf_remove_triangles(&m, drop);
     free(drop);
     hk_closed_report r;
-    assert_int_equal(hk_hf_closed_check(&m, &r), 0);
+    assert_int_equal(closed_check(&m, &r), 0);
     assert_true(r.boundary_loops >= 3);
     hk_liepa_opts o;
     hk_liepa_opts_default(&o);
@@ -374,7 +389,7 @@ static void test_pinched_and_adjacent(void **state)
     o.max_hole_edges = 5;
     assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, &err), 0);
     assert_true(st.holes_left > 0);
-    assert_int_equal(hk_hf_closed_check(&out, &r), 0);
+    assert_int_equal(closed_check(&out, &r), 0);
     assert_int_equal(r.boundary_loops, st.holes_left);
     hk_hf_mesh_free(&out);
     hk_hf_mesh_free(&m);

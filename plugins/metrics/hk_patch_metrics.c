@@ -1,6 +1,7 @@
-/* Metrics: closed 2-manifold check, and per-patch distance to a ground-truth surface. */
+/* metrics.closed and metrics.patch_error: closed 2-manifold check, and per-patch distance to a
+ * ground-truth surface. */
 #include "hk_geom.h"
-#include "hk_holefill.h"
+#include "hk_metrics.h"
 #include "hk_mesh_topo.h"
 #include "hk_spatial.h"
 
@@ -8,7 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-int hk_hf_closed_check(const hk_hf_mesh *m, hk_closed_report *r)
+int hk_closed_check(const hk_mesh *m, hk_closed_report *r)
 {
     memset(r, 0, sizeof *r);
     hk_mesh_topo t;
@@ -34,7 +35,7 @@ int hk_hf_closed_check(const hk_hf_mesh *m, hk_closed_report *r)
     return 0;
 }
 
-int64_t hk_patch_labels_from_new(const hk_hf_mesh *m, const uint8_t *is_new, uint32_t *label)
+int64_t hk_patch_labels_from_new(const hk_mesh *m, const uint8_t *is_new, uint32_t *label)
 {
     hk_mesh_topo t;
     if (hk_topo_build(&t, m->vertex_count, m->triangles, m->triangle_count, NULL))
@@ -80,8 +81,8 @@ void hk_patch_error_free(hk_patch_error *e)
     memset(e, 0, sizeof *e);
 }
 
-int hk_patch_error_compute(const hk_hf_mesh *m, const uint32_t *pt, uint32_t np,
-                           const hk_hf_mesh *truth, hk_patch_error *out)
+int hk_patch_error_compute(const hk_mesh *m, const uint32_t *pt, uint32_t np,
+                           const hk_mesh *truth, hk_patch_error *out)
 {
     memset(out, 0, sizeof *out);
     out->patch_count = np;
