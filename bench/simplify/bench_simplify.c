@@ -95,14 +95,44 @@ static uint64_t fnv(uint64_t h, const void *p, size_t n)
     return h;
 }
 
-static uint64_t result_hash(const hk_simplify_result *r)
+/* A simplification result in the benchmark's own buffers (room for the input's counts). */
+typedef struct bench_result {
+    hk_mesh m;
+    uint32_t *source_vertex;
+    hk_simplify_stats st;
+} bench_result;
+
+static int result_alloc(bench_result *r, const hk_mesh *in)
 {
+    memset(r, 0, sizeof(*r));
+    size_t nv = in->vertex_count ? in->vertex_count : 1;
+    size_t nt = in->triangle_count ? in->triangle_count : 1;
+    int col = (in->flags & HK_MESH_COLORS) && in->colors;
+    r->m = (hk_mesh){sizeof(hk_mesh), col ? HK_MESH_COLORS : 0, in->vertex_count,
+                     in->triangle_count, malloc(nv * 3 * sizeof(double)), NULL,
+                     col ? malloc(nv * 3) : NULL, malloc(nt * 3 * sizeof(uint32_t))};
+    r->source_vertex = malloc(nv * sizeof(uint32_t));
+    return r->m.positions && r->m.triangles && r->source_vertex && (!col || r->m.colors) ? 0 : -1;
+}
+
+static void result_free(bench_result *r)
+{
+    free(r->m.positions);
+    free(r->m.colors);
+    free(r->m.triangles);
+    free(r->source_vertex);
+    memset(r, 0, sizeof(*r));
+}
+
+static uint64_t result_hash(const bench_result *br)
+{
+    const hk_mesh *r = &br->m;
     uint64_t h = 14695981039346656037ull;
     h = fnv(h, r->positions, 3 * (size_t)r->vertex_count * sizeof(double));
     if (r->colors)
         h = fnv(h, r->colors, 3 * (size_t)r->vertex_count);
     h = fnv(h, r->triangles, 3 * (size_t)r->triangle_count * sizeof(uint32_t));
-    h = fnv(h, r->source_vertex, (size_t)r->vertex_count * sizeof(uint32_t));
+    h = fnv(h, br->source_vertex, (size_t)r->vertex_count * sizeof(uint32_t));
     return h;
 }
 
@@ -137,17 +167,20 @@ static int bench_mesh(const char *body, const char *input, const hk_mesh *in, do
         qo.target_faces = target;
         qo.strategy = st == 0 ? HK_QEM_GREEDY : HK_QEM_PASSES;
         const char *sname = st == 0 ? "greedy" : "passes";
-        hk_simplify_result res = {0};
+        bench_result res = {0};
         row q;
         memset(&q, 0, sizeof(q));
         q.method = st == 0 ? "simplify.qem greedy" : "simplify.qem passes";
         q.time = INFINITY;
         hkp_diag err = {{0}, NULL, NULL};
         for (int r = 0; r < runs; r++) {
-            hk_simplify_result_free(&res);
+            result_free(&res);
+            if (result_alloc(&res, in)) {
+                fprintf(stderr, "bench_simplify: out of memory\n");
+                return -1;
+            }
             double t0 = hkp_now();
-            if (hk_qem_simplify(in->positions, in->colors, in->vertex_count, in->triangles,
-                                in->triangle_count, &qo, &res, &err)) {
+            if (hk_qem_simplify(in, &qo, &res.m, res.source_vertex, &res.st, &err)) {
                 fprintf(stderr, "bench_simplify: %s (%s): %s\n", body, input, err.err);
                 return -1;
             }
@@ -158,18 +191,17 @@ static int bench_mesh(const char *body, const char *input, const hk_mesh *in, do
             printf("%s %s qem %s time %.3f s (best of %d)\n", body, input, sname, q.time, runs);
         if (o->print_hash)
             printf("%s %s qem %s output hash %016llx (%u vertices, %u triangles, %u collapses)\n",
-                   body, input, sname, (unsigned long long)result_hash(&res), res.vertex_count,
-                   res.triangle_count, res.collapses);
+                   body, input, sname, (unsigned long long)result_hash(&res), res.m.vertex_count,
+                   res.m.triangle_count, res.st.collapses);
         if (!qem_only) {
-            hk_mesh qm = {sizeof(hk_mesh), res.colors ? HK_MESH_COLORS : 0, res.vertex_count,
-                          res.triangle_count, res.positions, NULL, res.colors, res.triangles};
-            q.faces = res.triangle_count;
+            const hk_mesh qm = res.m;
+            q.faces = res.m.triangle_count;
             hk_measure_meshes(in, &qm, &mo, &q.m);
             hk_measure_defects(&qm, &q.nm_edges, &q.dup_faces);
             topo_of(&qm, &q);
             print_row(body, input, &q);
         }
-        hk_simplify_result_free(&res);
+        result_free(&res);
     }
     if (qem_only)
         return 0;

@@ -42,10 +42,11 @@ static int cmp_tri_key(const void *a, const void *b)
 }
 
 /* One clustering pass at cell size h. */
+/* Writes into out (room for nv vertices and nt triangles, which no pass exceeds). */
 static int cluster_pass(const double *pos, const uint8_t *col, uint32_t nv, const uint32_t *tris,
-                        uint32_t nt, const double lo[3], double h, hk_simplify_result *out)
+                        uint32_t nt, const double lo[3], double h, hk_mesh *out,
+                        uint32_t *source_vertex)
 {
-    memset(out, 0, sizeof(*out));
     size_t n = nv;
     key_idx *ki = malloc((n ? n : 1) * sizeof(*ki));
     uint32_t *cell = malloc((n ? n : 1) * sizeof(*cell));
@@ -179,16 +180,7 @@ static int cluster_pass(const double *pos, const uint8_t *col, uint32_t nv, cons
     for (uint32_t c = 0; c < ncell; c++)
         if (remap[c] == 0)
             remap[c] = nvo++;
-    out->positions = malloc((nvo ? nvo : 1) * 3 * sizeof(double));
-    out->triangles = malloc((nfo ? nfo : 1) * 3 * sizeof(uint32_t));
-    out->source_vertex = malloc((nvo ? nvo : 1) * sizeof(uint32_t));
-    out->colors = col ? malloc((nvo ? nvo : 1) * 3) : NULL;
     int rc = 0;
-    if (!out->positions || !out->triangles || !out->source_vertex || (col && !out->colors)) {
-        hk_simplify_result_free(out);
-        rc = -2;
-        goto done;
-    }
     for (uint32_t c = 0; c < ncell; c++) {
         uint32_t o = remap[c];
         if (o == NONE)
@@ -218,7 +210,8 @@ static int cluster_pass(const double *pos, const uint8_t *col, uint32_t nv, cons
                     p[k] = mean[k] + d[k];
         }
         memcpy(out->positions + 3 * (size_t)o, p, sizeof(p));
-        out->source_vertex[o] = first[c];
+        if (source_vertex)
+            source_vertex[o] = first[c];
         if (col)
             for (int k = 0; k < 3; k++)
                 out->colors[3 * (size_t)o + k] = (uint8_t)(qc[13 + k] / cnt[c] + 0.5);
@@ -232,8 +225,6 @@ static int cluster_pass(const double *pos, const uint8_t *col, uint32_t nv, cons
         }
     out->vertex_count = nvo;
     out->triangle_count = nfo;
-    out->max_error = h;
-done:
     free(keep);
     free(ki);
     free(cell);
@@ -245,11 +236,22 @@ done:
     return rc;
 }
 
-hk_status hk_cluster_simplify(const double *positions, const uint8_t *colors, uint32_t vertex_count,
-                        const uint32_t *triangles, uint32_t triangle_count,
-                        const hk_cluster_opts *opts, hk_simplify_result *out, hkp_diag *diag)
+hk_status hk_cluster_simplify(const hk_mesh *in, const hk_cluster_opts *opts, hk_mesh *out,
+                              uint32_t *source_vertex, hk_simplify_stats *stats, hkp_diag *diag)
 {
-    memset(out, 0, sizeof(*out));
+    const double *positions = in->positions;
+    const uint8_t *colors = (in->flags & HK_MESH_COLORS) ? in->colors : NULL;
+    const uint32_t *triangles = in->triangles;
+    uint32_t vertex_count = in->vertex_count, triangle_count = in->triangle_count;
+    memset(stats, 0, sizeof *stats);
+    if (out->vertex_count < vertex_count || out->triangle_count < triangle_count ||
+        (colors && !out->colors)) {
+        hkp_errf(diag, "the output mesh has room for %u vertices and %u triangles%s; the input "
+                 "has %u and %u%s", out->vertex_count, out->triangle_count,
+                 out->colors ? " with colours" : "", vertex_count, triangle_count,
+                 colors ? " with colours" : "");
+        return HK_ERR_INPUT;
+    }
     if (!opts || !(opts->cell_size >= 0.0) || (opts->cell_size == 0.0 && opts->target_faces == 0)) {
         hkp_errf(diag, "expected cell_size > 0 or target_faces > 0");
         return HK_ERR_INPUT;
@@ -275,8 +277,12 @@ hk_status hk_cluster_simplify(const double *positions, const uint8_t *colors, ui
             hi[k] = x > hi[k] ? x : hi[k];
         }
     double h = opts->cell_size;
-    if (h > 0.0)
-        return cluster_pass(positions, colors, vertex_count, triangles, triangle_count, lo, h, out);
+    if (h > 0.0) {
+        stats->max_error = h;
+        return hkp_status_of(cluster_pass(positions, colors, vertex_count, triangles,
+                                          triangle_count, lo, h, out, source_vertex),
+                             HK_ERR_INPUT);
+    }
     double area = 0.0;
     for (size_t t = 0; t < triangle_count; t++) {
         const double *a = positions + 3 * (size_t)triangles[3 * t],
@@ -296,17 +302,17 @@ hk_status hk_cluster_simplify(const double *positions, const uint8_t *colors, ui
      * keeping the pass closest to the target from above (or the last). */
     h = sqrt(2.0 * area / opts->target_faces);
     for (int it = 0; it < 5; it++) {
-        hk_simplify_result r;
-        int rc = cluster_pass(positions, colors, vertex_count, triangles, triangle_count, lo, h, &r);
+        /* each pass overwrites out; the last one stays */
+        int rc = cluster_pass(positions, colors, vertex_count, triangles, triangle_count, lo, h,
+                              out, source_vertex);
         if (rc)
             return hkp_status_of(rc, HK_ERR_INPUT);
-        double ratio = r.triangle_count ? (double)r.triangle_count / opts->target_faces : 0.0;
+        stats->max_error = h;
+        double ratio =
+            out->triangle_count ? (double)out->triangle_count / opts->target_faces : 0.0;
         int last = it == 4 || (ratio <= 1.0 && ratio > 0.97);
-        if (last) {
-            *out = r;
+        if (last)
             return HK_OK;
-        }
-        hk_simplify_result_free(&r);
         /* faces ~ 1/h^2; aim slightly under the target so the result does not exceed it */
         h *= ratio > 0.0 ? sqrt(ratio / 0.985) : 0.5;
     }

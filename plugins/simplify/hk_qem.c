@@ -143,17 +143,6 @@ static void *line_calloc(size_t count, size_t size, void **raw)
 }
 
 
-void hk_simplify_result_free(hk_simplify_result *r)
-{
-    if (!r)
-        return;
-    free(r->positions);
-    free(r->colors);
-    free(r->triangles);
-    free(r->source_vertex);
-    memset(r, 0, sizeof(*r));
-}
-
 void hk_qem_opts_default(hk_qem_opts *o)
 {
     o->target_faces = 50000;
@@ -1311,11 +1300,22 @@ static int morton_order(const double *pos, uint32_t nv, const double lo[3], cons
     return 0;
 }
 
-hk_status hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t vertex_count,
-                    const uint32_t *triangles, uint32_t triangle_count, const hk_qem_opts *opts,
-                    hk_simplify_result *out, hkp_diag *diag)
+hk_status hk_qem_simplify(const hk_mesh *in, const hk_qem_opts *opts, hk_mesh *out,
+                          uint32_t *source_vertex, hk_simplify_stats *stats, hkp_diag *diag)
 {
-    memset(out, 0, sizeof(*out));
+    const double *positions = in->positions;
+    const uint8_t *colors = (in->flags & HK_MESH_COLORS) ? in->colors : NULL;
+    const uint32_t *triangles = in->triangles;
+    uint32_t vertex_count = in->vertex_count, triangle_count = in->triangle_count;
+    memset(stats, 0, sizeof *stats);
+    if (out->vertex_count < vertex_count || out->triangle_count < triangle_count ||
+        (colors && !out->colors)) {
+        hkp_errf(diag, "the output mesh has room for %u vertices and %u triangles%s; the input "
+                 "has %u and %u%s", out->vertex_count, out->triangle_count,
+                 out->colors ? " with colours" : "", vertex_count, triangle_count,
+                 colors ? " with colours" : "");
+        return HK_ERR_INPUT;
+    }
     if (!opts || !(opts->color_weight >= 0.0) || !(opts->boundary_weight >= 0.0) ||
         !(opts->ratio >= 0.0 && opts->ratio <= 1.0) || !(opts->max_error >= 0.0) ||
         (opts->strategy != HK_QEM_GREEDY && opts->strategy != HK_QEM_PASSES) ||
@@ -1661,25 +1661,14 @@ hk_status hk_qem_simplify(const double *positions, const uint8_t *colors, uint32
     for (size_t i = 0; i < nv; i++)
         if (remap[i] == 0)
             remap[i] = nvo++;
-    out->positions = malloc((nvo ? nvo : 1) * 3 * sizeof(double));
-    out->triangles = malloc((nfo ? nfo : 1) * 3 * sizeof(uint32_t));
-    out->source_vertex = malloc((nvo ? nvo : 1) * sizeof(uint32_t));
-    out->colors = colors ? malloc((nvo ? nvo : 1) * 3) : NULL;
-    if (!out->positions || !out->triangles || !out->source_vertex || (colors && !out->colors)) {
-        hk_simplify_result_free(out);
-        free(remap);
-        free(to2n);
-        qem_free(&s);
-        hkp_errf(diag, "out of memory");
-        return HK_ERR_NOMEM;
-    }
     for (size_t i = 0; i < nv; i++) {
         uint32_t o = remap[i];
         if (o == NONE)
             continue;
         const vert *vi = &s.vx[s.o2n[i]];
         const float *ai = s.attr + 3 * (size_t)s.o2n[i];
-        out->source_vertex[o] = (uint32_t)i;
+        if (source_vertex)
+            source_vertex[o] = (uint32_t)i;
         int moved = (vi->flag & VF_MOVED) != 0;
         for (int k = 0; k < 3; k++)
             out->positions[3 * (size_t)o + k] =
@@ -1716,8 +1705,8 @@ hk_status hk_qem_simplify(const double *positions, const uint8_t *colors, uint32
 #endif
     out->vertex_count = nvo;
     out->triangle_count = nfo;
-    out->max_error = sqrt(s.worst) * s.scale;
-    out->collapses = s.collapses;
+    stats->max_error = sqrt(s.worst) * s.scale;
+    stats->collapses = s.collapses;
     free(remap);
     free(to2n);
     qem_free(&s);

@@ -9,7 +9,7 @@
  *    cell (Lindstrom 2000). Fast, low quality, may change topology.
  *
  * Both return HK_OK, HK_ERR_INPUT with a message in diag->err (bad input, naming the element),
- * or HK_ERR_NOMEM. Outputs are malloc'd; free them with hk_simplify_result_free. */
+ * or HK_ERR_NOMEM. */
 #ifndef HK_SIMPLIFY_H
 #define HK_SIMPLIFY_H
 
@@ -18,19 +18,16 @@
 #include <stddef.h>
 #include <stdint.h>
 
-typedef struct hk_simplify_result {
-    uint32_t vertex_count, triangle_count;
-    double *positions; /* 3 * vertex_count */
-    uint8_t *colors;   /* 3 * vertex_count, or NULL when the input had none */
-    uint32_t *triangles;
-    /* Index of the input vertex each output vertex came from (the survivor of its collapses, or
-     * for clustering the first input vertex of its cell). */
-    uint32_t *source_vertex;
+/* Both cores take a const view of the input and write into a mesh the caller allocated with
+ * room for the input's vertex and triangle counts (and colours when the input has them: an
+ * output never has more of either); they lower out's counts to the result's. source_vertex (may
+ * be NULL; room for the input's vertex count) receives, per output vertex, the input vertex it
+ * came from (the survivor of its collapses, or for clustering the first input vertex of its
+ * cell). */
+typedef struct hk_simplify_stats {
     double max_error; /* qem: largest collapse error done, mesh units; cluster: cell size */
     uint32_t collapses;
-} hk_simplify_result;
-
-void hk_simplify_result_free(hk_simplify_result *r);
+} hk_simplify_stats;
 
 typedef struct hk_qem_opts {
     uint32_t target_faces;  /* stop at or below this many faces */
@@ -55,21 +52,20 @@ enum { HK_QEM_WEIGHT_AREA = 0, HK_QEM_WEIGHT_SQRT_AREA = 1, HK_QEM_WEIGHT_UNIFOR
 
 void hk_qem_opts_default(hk_qem_opts *o);
 
-/* colors may be NULL. The input should be an edge-manifold, consistently oriented mesh; vertices
+/* The input should be an edge-manifold, consistently oriented mesh; vertices
  * on non-manifold edges, inconsistently oriented edges or pinched (bow-tie) fans are frozen
  * (no collapse touches them). Triangles with a repeated corner are dropped; vertices no live
  * triangle uses are dropped from the output. */
-hk_status hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t vertex_count,
-                    const uint32_t *triangles, uint32_t triangle_count, const hk_qem_opts *opts,
-                    hk_simplify_result *out, hkp_diag *diag);
+hk_status hk_qem_simplify(const hk_mesh *in, const hk_qem_opts *opts, hk_mesh *out,
+                          uint32_t *source_vertex, hk_simplify_stats *stats, hkp_diag *diag);
 
 typedef struct hk_cluster_opts {
     double cell_size;      /* > 0: grid cell edge in mesh units; 0: derived from target_faces */
     uint32_t target_faces; /* used when cell_size is 0 */
 } hk_cluster_opts;
 
-hk_status hk_cluster_simplify(const double *positions, const uint8_t *colors, uint32_t vertex_count,
-                        const uint32_t *triangles, uint32_t triangle_count,
-                        const hk_cluster_opts *opts, hk_simplify_result *out, hkp_diag *diag);
+hk_status hk_cluster_simplify(const hk_mesh *in, const hk_cluster_opts *opts, hk_mesh *out,
+                              uint32_t *source_vertex, hk_simplify_stats *stats,
+                              hkp_diag *diag);
 
 #endif

@@ -31,27 +31,24 @@ static void vertex_normals(hk_mesh *m)
     }
 }
 
-static hk_status store(hk_ctx *ctx, const hk_host *host, hk_body *body, hk_simplify_result *r,
-                       uint32_t faces_in)
+/* The output mesh, with room for the input's counts (a simplification never has more); the
+ * core lowers them. */
+static hk_mesh *new_output(hk_ctx *ctx, const hk_host *host, const hk_mesh *in)
+{
+    uint32_t flags = in->flags & (HK_MESH_NORMALS | HK_MESH_COLORS);
+    return host->mesh_new(ctx, in->vertex_count, in->triangle_count, flags);
+}
+
+static hk_status finish(hk_ctx *ctx, const hk_host *host, hk_body *body, hk_mesh *m)
 {
     const hk_mesh *in = body->mesh;
-    uint32_t flags = (in->flags & HK_MESH_NORMALS) | (r->colors ? HK_MESH_COLORS : 0);
-    hk_mesh *m = host->mesh_new(ctx, r->vertex_count, r->triangle_count, flags);
-    if (!m) {
-        hk_simplify_result_free(r);
-        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the result mesh");
-    }
-    memcpy(m->positions, r->positions, 3 * (size_t)r->vertex_count * sizeof(double));
-    memcpy(m->triangles, r->triangles, 3 * (size_t)r->triangle_count * sizeof(uint32_t));
-    if (r->colors && m->colors)
-        memcpy(m->colors, r->colors, 3 * (size_t)r->vertex_count);
-    if ((flags & HK_MESH_NORMALS) && m->normals)
+    if ((m->flags & HK_MESH_NORMALS) && m->normals)
         vertex_normals(m);
-    host->metric(ctx, "faces_in", faces_in, "");
-    host->metric(ctx, "faces_out", r->triangle_count, "");
-    host->metric(ctx, "vertices_out", r->vertex_count, "");
-    host->log(ctx, HK_LOG_INFO, "%u -> %u triangles, %u vertices", faces_in, r->triangle_count,
-              r->vertex_count);
+    host->metric(ctx, "faces_in", in->triangle_count, "");
+    host->metric(ctx, "faces_out", m->triangle_count, "");
+    host->metric(ctx, "vertices_out", m->vertex_count, "");
+    host->log(ctx, HK_LOG_INFO, "%u -> %u triangles, %u vertices", in->triangle_count,
+              m->triangle_count, m->vertex_count);
     body->mesh = m;
     return HK_OK;
 }
@@ -76,21 +73,18 @@ static hk_status run_qem(hk_ctx *ctx, const hk_host *host, hk_body *body)
     o.face_weight = fw && strcmp(fw, "area") == 0      ? HK_QEM_WEIGHT_AREA
                     : fw && strcmp(fw, "uniform") == 0 ? HK_QEM_WEIGHT_UNIFORM
                                                        : HK_QEM_WEIGHT_SQRT_AREA;
-    hk_simplify_result r;
+    hk_mesh *m = new_output(ctx, host, in);
+    if (!m)
+        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the result mesh");
+    hk_simplify_stats st;
     hkp_diag dg = {{0}, NULL, NULL};
-    const uint8_t *cols = (in->flags & HK_MESH_COLORS) ? in->colors : NULL;
-    hk_status rc = hk_qem_simplify(in->positions, cols, in->vertex_count, in->triangles,
-                                   in->triangle_count, &o, &r, &dg);
+    hk_status rc = hk_qem_simplify(in, &o, m, NULL, &st, &dg);
     if (rc)
         HK_FAIL(host, ctx, rc, "%s", dg.err);
-    double max_err = r.max_error;
-    hk_status s = store(ctx, host, body, &r, in->triangle_count);
-    if (s == HK_OK) {
-        const char *units = host->meta_get(ctx, "units.mesh");
-        host->metric(ctx, "max_collapse_error", max_err, units ? units : "");
-    }
-    hk_simplify_result_free(&r);
-    return s;
+    const char *units = host->meta_get(ctx, "units.mesh");
+    finish(ctx, host, body, m);
+    host->metric(ctx, "max_collapse_error", st.max_error, units ? units : "");
+    return HK_OK;
 }
 
 static hk_status run_cluster(hk_ctx *ctx, const hk_host *host, hk_body *body)
@@ -100,21 +94,18 @@ static hk_status run_cluster(hk_ctx *ctx, const hk_host *host, hk_body *body)
     o.cell_size = host->opt_double(ctx, "cell_size");
     int64_t tf = host->opt_int(ctx, "target_faces");
     o.target_faces = tf > (int64_t)UINT32_MAX ? UINT32_MAX : (uint32_t)tf;
-    hk_simplify_result r;
+    hk_mesh *m = new_output(ctx, host, in);
+    if (!m)
+        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the result mesh");
+    hk_simplify_stats st;
     hkp_diag dg = {{0}, NULL, NULL};
-    const uint8_t *cols = (in->flags & HK_MESH_COLORS) ? in->colors : NULL;
-    hk_status rc = hk_cluster_simplify(in->positions, cols, in->vertex_count, in->triangles,
-                                       in->triangle_count, &o, &r, &dg);
+    hk_status rc = hk_cluster_simplify(in, &o, m, NULL, &st, &dg);
     if (rc)
         HK_FAIL(host, ctx, rc, "%s", dg.err);
-    double cell = r.max_error;
-    hk_status s = store(ctx, host, body, &r, in->triangle_count);
-    if (s == HK_OK) {
-        const char *units = host->meta_get(ctx, "units.mesh");
-        host->metric(ctx, "cell_size", cell, units ? units : "");
-    }
-    hk_simplify_result_free(&r);
-    return s;
+    const char *units = host->meta_get(ctx, "units.mesh");
+    finish(ctx, host, body, m);
+    host->metric(ctx, "cell_size", st.max_error, units ? units : "");
+    return HK_OK;
 }
 
 static const hk_option_spec qem_opts[] = {

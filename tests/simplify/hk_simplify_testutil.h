@@ -11,8 +11,70 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* A result in the tests' own malloc'd arrays: the cores write into caller-allocated buffers
+ * (room for the input's counts), these helpers allocate them and keep the counts and stats. */
+typedef struct stt_result {
+    uint32_t vertex_count, triangle_count;
+    double *positions;
+    uint8_t *colors; /* NULL when the input had none */
+    uint32_t *triangles;
+    uint32_t *source_vertex;
+    double max_error;
+    uint32_t collapses;
+} stt_result;
+
+static inline void stt_result_free(stt_result *r)
+{
+    free(r->positions);
+    free(r->colors);
+    free(r->triangles);
+    free(r->source_vertex);
+    memset(r, 0, sizeof(*r));
+}
+
+static inline hk_status stt_run(int qem, const double *pos, const uint8_t *col, uint32_t nv,
+                                const uint32_t *tri, uint32_t nt, const void *opts,
+                                stt_result *r, hkp_diag *err)
+{
+    memset(r, 0, sizeof(*r));
+    r->positions = malloc((nv ? nv : 1) * 3 * sizeof(double));
+    r->triangles = malloc((nt ? nt : 1) * 3 * sizeof(uint32_t));
+    r->source_vertex = malloc((nv ? nv : 1) * sizeof(uint32_t));
+    r->colors = col ? malloc((nv ? nv : 1) * 3) : NULL;
+    if (!r->positions || !r->triangles || !r->source_vertex || (col && !r->colors)) {
+        stt_result_free(r);
+        return HK_ERR_NOMEM;
+    }
+    uint32_t flags = col ? HK_MESH_COLORS : 0;
+    hk_mesh in = {sizeof(hk_mesh), flags, nv, nt, (double *)pos, NULL, (uint8_t *)col,
+                  (uint32_t *)tri};
+    hk_mesh out = {sizeof(hk_mesh), flags, nv, nt, r->positions, NULL, r->colors, r->triangles};
+    hk_simplify_stats st;
+    hk_status s = qem ? hk_qem_simplify(&in, opts, &out, r->source_vertex, &st, err)
+                      : hk_cluster_simplify(&in, opts, &out, r->source_vertex, &st, err);
+    r->vertex_count = s == HK_OK ? out.vertex_count : 0;
+    r->triangle_count = s == HK_OK ? out.triangle_count : 0;
+    r->max_error = st.max_error;
+    r->collapses = st.collapses;
+    return s;
+}
+
+static inline hk_status stt_qem(const double *pos, const uint8_t *col, uint32_t nv,
+                                const uint32_t *tri, uint32_t nt, const hk_qem_opts *o,
+                                stt_result *r, hkp_diag *err)
+{
+    return stt_run(1, pos, col, nv, tri, nt, o, r, err);
+}
+
+static inline hk_status stt_cluster(const double *pos, const uint8_t *col, uint32_t nv,
+                                    const uint32_t *tri, uint32_t nt, const hk_cluster_opts *o,
+                                    stt_result *r, hkp_diag *err)
+{
+    return stt_run(0, pos, col, nv, tri, nt, o, r, err);
+}
+
 /* Unnormalised normal (twice the area) and centroid of output triangle t. */
-static inline void stt_tri_normal(const hk_simplify_result *r, uint32_t t, double n[3],
+static inline void stt_tri_normal(const stt_result *r, uint32_t t, double n[3],
                                   double c[3])
 {
     const double *a = r->positions + 3 * (size_t)r->triangles[3 * t];
@@ -102,7 +164,7 @@ static inline void stt_boundary_free(stt_boundary *b)
 }
 
 /* Two-sided colour RMS (/255) between the input and a result. */
-static inline double stt_color_rms(const stm_mesh *in, const hk_simplify_result *r)
+static inline double stt_color_rms(const stm_mesh *in, const stt_result *r)
 {
     hk_mesh a = {sizeof(hk_mesh), HK_MESH_COLORS, in->nv, in->nt, in->pos, NULL, in->col, in->tri};
     hk_mesh b = {sizeof(hk_mesh), HK_MESH_COLORS, r->vertex_count, r->triangle_count,

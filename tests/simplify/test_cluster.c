@@ -13,9 +13,9 @@ static void test_cluster_sphere(void **state)
     stm_mesh m;
     assert_int_equal(stm_icosphere(&m, 6), 0);
     hk_cluster_opts o = {0.0, 2000};
-    hk_simplify_result r;
+    stt_result r;
     hkp_diag err = {{0}, NULL, NULL};
-    assert_int_equal(hk_cluster_simplify(m.pos, NULL, m.nv, m.tri, m.nt, &o, &r, &err),
+    assert_int_equal(stt_cluster(m.pos, NULL, m.nv, m.tri, m.nt, &o, &r, &err),
                      0);
     print_message("cluster: %u -> %u faces, cell %g\n", m.nt, r.triangle_count, r.max_error);
     assert_true(r.triangle_count <= 2000 && r.triangle_count >= 1000);
@@ -34,17 +34,17 @@ static void test_cluster_sphere(void **state)
         double d = fabs(sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]) - 1.0);
         assert_true(d <= r.max_error);
     }
-    hk_simplify_result_free(&r);
+    stt_result_free(&r);
 
     /* An explicit cell size is used as given; a bad index is reported. */
     hk_cluster_opts o2 = {0.5, 0};
-    assert_int_equal(hk_cluster_simplify(m.pos, NULL, m.nv, m.tri, m.nt, &o2, &r, &err),
+    assert_int_equal(stt_cluster(m.pos, NULL, m.nv, m.tri, m.nt, &o2, &r, &err),
                      0);
     assert_true(r.max_error == 0.5);
     assert_true(r.triangle_count < 200);
-    hk_simplify_result_free(&r);
+    stt_result_free(&r);
     m.tri[5] = m.nv + 3;
-    assert_int_equal(hk_cluster_simplify(m.pos, NULL, m.nv, m.tri, m.nt, &o, &r, &err),
+    assert_int_equal(stt_cluster(m.pos, NULL, m.nv, m.tri, m.nt, &o, &r, &err),
                      HK_ERR_INPUT);
     assert_non_null(strstr(err.err, "triangle 1"));
     stm_free(&m);

@@ -27,9 +27,9 @@ static void test_sphere_radius(void **state)
     hk_qem_opts_default(&o);
     o.strategy = strategy_of(state);
     o.ratio = 0.01;
-    hk_simplify_result r;
+    stt_result r;
     hkp_diag err = {{0}, NULL, NULL};
-    assert_int_equal(hk_qem_simplify(m.pos, NULL, m.nv, m.tri, m.nt, &o, &r, &err), 0);
+    assert_int_equal(stt_qem(m.pos, NULL, m.nv, m.tri, m.nt, &o, &r, &err), 0);
     assert_true(r.triangle_count <= 820 && r.triangle_count >= 810);
     /* Stated tolerance: every vertex within 1% of the unit radius. */
     double worst = 0;
@@ -56,7 +56,7 @@ static void test_sphere_radius(void **state)
     assert_int_equal(t.boundary_loops, 0);
     assert_int_equal(t.nonmanifold_edges, 0);
     assert_int_equal(t.duplicate_faces, 0);
-    hk_simplify_result_free(&r);
+    stt_result_free(&r);
     stm_free(&m);
 }
 
@@ -68,9 +68,9 @@ static void test_plane_stays_planar(void **state)
     hk_qem_opts_default(&o);
     o.strategy = strategy_of(state);
     o.target_faces = 2500;
-    hk_simplify_result r;
+    stt_result r;
     hkp_diag err = {{0}, NULL, NULL};
-    assert_int_equal(hk_qem_simplify(m.pos, NULL, m.nv, m.tri, m.nt, &o, &r, &err), 0);
+    assert_int_equal(stt_qem(m.pos, NULL, m.nv, m.tri, m.nt, &o, &r, &err), 0);
     assert_true(r.triangle_count <= 2500);
     double zmax = 0;
     for (uint32_t i = 0; i < r.vertex_count; i++)
@@ -97,12 +97,12 @@ static void test_plane_stays_planar(void **state)
     assert_true(fabs(area - 4.0) < 1e-9);
     stt_boundary_free(&bi);
     stt_boundary_free(&bo);
-    hk_simplify_result_free(&r);
+    stt_result_free(&r);
 
     /* Unlocked boundary: the border may be simplified but stays on the square. */
     o.lock_boundary = 0;
     o.target_faces = 400;
-    assert_int_equal(hk_qem_simplify(m.pos, NULL, m.nv, m.tri, m.nt, &o, &r, &err), 0);
+    assert_int_equal(stt_qem(m.pos, NULL, m.nv, m.tri, m.nt, &o, &r, &err), 0);
     assert_true(r.triangle_count <= 400);
     assert_int_equal(stt_boundary_get(r.positions, r.vertex_count, r.triangles, r.triangle_count,
                                       &bo), 0);
@@ -122,7 +122,7 @@ static void test_plane_stays_planar(void **state)
     assert_true(zm <= 1e-9);
     assert_int_equal(corners, 4);
     stt_boundary_free(&bo);
-    hk_simplify_result_free(&r);
+    stt_result_free(&r);
     stm_free(&m);
 }
 
@@ -143,15 +143,15 @@ static void test_color_edge_sharp(void **state)
     hk_qem_opts_default(&o);
     o.strategy = strategy_of(state);
     o.target_faces = 2000;
-    hk_simplify_result r;
+    stt_result r;
     hkp_diag err = {{0}, NULL, NULL};
     double rms[2];
     for (int pass = 0; pass < 2; pass++) {
         o.color_weight = pass == 0 ? 1.0 : 0.0;
-        assert_int_equal(hk_qem_simplify(m.pos, m.col, m.nv, m.tri, m.nt, &o, &r, &err), 0);
+        assert_int_equal(stt_qem(m.pos, m.col, m.nv, m.tri, m.nt, &o, &r, &err), 0);
         assert_non_null(r.colors);
         rms[pass] = stt_color_rms(&m, &r);
-        hk_simplify_result_free(&r);
+        stt_result_free(&r);
     }
     print_message("colour RMS against the input: %.2f/255 with colour, %.2f/255 colour-blind\n",
                   rms[0], rms[1]);
@@ -187,9 +187,9 @@ static void test_holes_and_topology(void **state)
     hk_qem_opts_default(&o);
     o.strategy = strategy_of(state);
     o.target_faces = 1500;
-    hk_simplify_result r;
+    stt_result r;
     hkp_diag err = {{0}, NULL, NULL};
-    assert_int_equal(hk_qem_simplify(m.pos, m.col, m.nv, m.tri, m.nt, &o, &r, &err), 0);
+    assert_int_equal(stt_qem(m.pos, m.col, m.nv, m.tri, m.nt, &o, &r, &err), 0);
     stt_topo ti, to;
     assert_int_equal(stt_topology(m.pos, m.nv, m.tri, m.nt, &ti), 0);
     assert_int_equal(stt_topology(r.positions, r.vertex_count, r.triangles, r.triangle_count, &to),
@@ -213,7 +213,7 @@ static void test_holes_and_topology(void **state)
     assert_memory_equal(bi.sorted, bo.sorted, 3 * sizeof(double) * bi.count);
     stt_boundary_free(&bi);
     stt_boundary_free(&bo);
-    hk_simplify_result_free(&r);
+    stt_result_free(&r);
     stm_free(&m);
 }
 
@@ -224,17 +224,17 @@ static void test_deterministic(void **state)
     hk_qem_opts_default(&o);
     o.strategy = strategy_of(state);
     o.target_faces = 3000;
-    hk_simplify_result a, b;
+    stt_result a, b;
     hkp_diag err = {{0}, NULL, NULL};
-    assert_int_equal(hk_qem_simplify(m.pos, m.col, m.nv, m.tri, m.nt, &o, &a, &err), 0);
-    assert_int_equal(hk_qem_simplify(m.pos, m.col, m.nv, m.tri, m.nt, &o, &b, &err), 0);
+    assert_int_equal(stt_qem(m.pos, m.col, m.nv, m.tri, m.nt, &o, &a, &err), 0);
+    assert_int_equal(stt_qem(m.pos, m.col, m.nv, m.tri, m.nt, &o, &b, &err), 0);
     assert_int_equal(a.vertex_count, b.vertex_count);
     assert_int_equal(a.triangle_count, b.triangle_count);
     assert_memory_equal(a.positions, b.positions, 3 * sizeof(double) * a.vertex_count);
     assert_memory_equal(a.colors, b.colors, 3 * (size_t)a.vertex_count);
     assert_memory_equal(a.triangles, b.triangles, 3 * sizeof(uint32_t) * a.triangle_count);
-    hk_simplify_result_free(&a);
-    hk_simplify_result_free(&b);
+    stt_result_free(&a);
+    stt_result_free(&b);
     stm_free(&m);
 }
 
@@ -248,9 +248,9 @@ static void test_output_in_input_order(void **state)
     hk_qem_opts_default(&o);
     o.strategy = strategy_of(state);
     o.target_faces = 2000;
-    hk_simplify_result r;
+    stt_result r;
     hkp_diag err = {{0}, NULL, NULL};
-    assert_int_equal(hk_qem_simplify(m.pos, m.col, m.nv, m.tri, m.nt, &o, &r, &err), 0);
+    assert_int_equal(stt_qem(m.pos, m.col, m.nv, m.tri, m.nt, &o, &r, &err), 0);
     assert_true(r.triangle_count <= 2000 && r.triangle_count > 1500);
     for (uint32_t i = 1; i < r.vertex_count; i++)
         assert_true(r.source_vertex[i - 1] < r.source_vertex[i]);
@@ -270,7 +270,7 @@ static void test_output_in_input_order(void **state)
         assert_true(v[0] != v[1] && v[1] != v[2] && v[0] != v[2]);
     }
     stt_boundary_free(&bi);
-    hk_simplify_result_free(&r);
+    stt_result_free(&r);
     stm_free(&m);
 }
 
@@ -283,14 +283,14 @@ static void test_max_error_stops(void **state)
     o.strategy = strategy_of(state);
     o.target_faces = 100;
     o.max_error = 1e-3;
-    hk_simplify_result r;
+    stt_result r;
     hkp_diag err = {{0}, NULL, NULL};
-    assert_int_equal(hk_qem_simplify(m.pos, NULL, m.nv, m.tri, m.nt, &o, &r, &err), 0);
+    assert_int_equal(stt_qem(m.pos, NULL, m.nv, m.tri, m.nt, &o, &r, &err), 0);
     print_message("max_error 1e-3: %u faces, largest collapse error %g\n", r.triangle_count,
                   r.max_error);
     assert_true(r.triangle_count > 100 && r.triangle_count < m.nt);
     assert_true(r.max_error <= 1e-3);
-    hk_simplify_result_free(&r);
+    stt_result_free(&r);
     stm_free(&m);
 }
 
@@ -301,19 +301,19 @@ static void test_bad_input(void **state)
     hk_qem_opts o;
     hk_qem_opts_default(&o);
     o.strategy = strategy_of(state);
-    hk_simplify_result r;
+    stt_result r;
     hkp_diag err = {{0}, NULL, NULL};
-    assert_int_equal(hk_qem_simplify(pos, NULL, 3, tri, 2, &o, &r, &err), HK_ERR_INPUT);
+    assert_int_equal(stt_qem(pos, NULL, 3, tri, 2, &o, &r, &err), HK_ERR_INPUT);
     assert_non_null(strstr(err.err, "triangle 1"));
     pos[4] = NAN;
-    assert_int_equal(hk_qem_simplify(pos, NULL, 3, tri, 1, &o, &r, &err), HK_ERR_INPUT);
+    assert_int_equal(stt_qem(pos, NULL, 3, tri, 1, &o, &r, &err), HK_ERR_INPUT);
     assert_non_null(strstr(err.err, "vertex 1"));
     /* Empty mesh is fine. */
-    assert_int_equal(hk_qem_simplify(pos, NULL, 0, tri, 0, &o, &r, &err), 0);
+    assert_int_equal(stt_qem(pos, NULL, 0, tri, 0, &o, &r, &err), 0);
     assert_int_equal(r.triangle_count, 0);
-    hk_simplify_result_free(&r);
+    stt_result_free(&r);
     o.strategy = 7;
-    assert_int_equal(hk_qem_simplify(pos, NULL, 3, tri, 1, &o, &r, &err), HK_ERR_INPUT);
+    assert_int_equal(stt_qem(pos, NULL, 3, tri, 1, &o, &r, &err), HK_ERR_INPUT);
     assert_non_null(strstr(err.err, "strategy"));
 }
 
@@ -335,9 +335,9 @@ static void small_sphere_error(int face_weight, int strategy, uint32_t *small_fa
     o.strategy = strategy;
     o.face_weight = face_weight;
     o.target_faces = 2000;
-    hk_simplify_result r;
+    stt_result r;
     hkp_diag err = {{0}, NULL, NULL};
-    assert_int_equal(hk_qem_simplify(m.pos, NULL, m.nv, m.tri, m.nt, &o, &r, &err), 0);
+    assert_int_equal(stt_qem(m.pos, NULL, m.nv, m.tri, m.nt, &o, &r, &err), 0);
     *small_faces = 0;
     *err_small = *err_big = 0;
     for (uint32_t t = 0; t < r.triangle_count; t++)
@@ -355,7 +355,7 @@ static void small_sphere_error(int face_weight, int strategy, uint32_t *small_fa
     assert_int_equal(t.components, 2);
     assert_int_equal(t.euler, 4);
     assert_int_equal(t.nonmanifold_edges, 0);
-    hk_simplify_result_free(&r);
+    stt_result_free(&r);
     stm_free(&s);
     stm_free(&m);
 }
