@@ -319,20 +319,15 @@ static hk_status hk_nearest_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
 }
 
 /* ---- weights ----------------------------------------------------------------------------- */
-static hk_status hk_weights_store(hk_ctx *ctx, const hk_host *host, hk_body *body, hk_wts *w)
+/* Host weights with room for max_inf entries per vertex; the core lowers entry_count. */
+static hk_weights *hk_weights_room(hk_ctx *ctx, const hk_host *host, const hk_body *body,
+                                   uint32_t max_inf)
 {
-    hk_weights *o = host->weights_new(ctx, w->joint_count, w->vertex_count, w->entry_count);
-    if (!o) {
-        hk_wts_free(w);
-        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for %u weights", w->entry_count);
-    }
-    memcpy(o->joint_offset, w->joint_offset, ((size_t)w->joint_count + 1) * sizeof(uint32_t));
-    memcpy(o->vertex_index, w->vertex_index, (size_t)w->entry_count * sizeof(uint32_t));
-    memcpy(o->weight, w->weight, (size_t)w->entry_count * sizeof(float));
-    body->weights = o;
-    host->metric(ctx, "entries", w->entry_count, "weights");
-    hk_wts_free(w);
-    return HK_OK;
+    uint32_t V = body->mesh->vertex_count;
+    uint64_t cap = (uint64_t)V * max_inf;
+    if (cap > UINT32_MAX)
+        return NULL;
+    return host->weights_new(ctx, body->skeleton->joint_count, V, (uint32_t)cap);
 }
 
 static hk_status hk_seg_joints(hk_ctx *ctx, const hk_host *host, const hk_body *body,
@@ -362,13 +357,18 @@ static hk_status hk_rigid_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     hk_status st = hk_skel_from_body(ctx, host, body, &s);
     if (st || (st = hk_seg_joints(ctx, host, body, sj)))
         return st;
-    hk_wts w;
+    hk_weights *w = hk_weights_room(ctx, host, body, 1);
+    if (!w)
+        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the weights of %u vertices",
+                body->mesh->vertex_count);
     hkp_diag dg = {{0}, NULL, NULL};
     st = hk_weights_rigid(&s, body->mesh->vertex_count, body->segmentation->vertex_segment, sj,
-                          &w, &dg);
+                          w, &dg);
     if (st)
         HK_FAIL(host, ctx, st, "%s", dg.err);
-    return hk_weights_store(ctx, host, body, &w);
+    body->weights = w;
+    host->metric(ctx, "entries", w->entry_count, "weights");
+    return HK_OK;
 }
 
 static const hk_option_spec hk_linear_opts[] = {
@@ -385,17 +385,22 @@ static hk_status hk_linear_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     if (st || (st = hk_seg_joints(ctx, host, body, sj)))
         return st;
     const hk_mesh *m = body->mesh;
-    hk_wts w;
+    uint32_t max_inf = (uint32_t)host->opt_int(ctx, "max_influences");
+    hk_weights *w = hk_weights_room(ctx, host, body, max_inf);
+    if (!w)
+        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the weights of %u vertices",
+                m->vertex_count);
     uint32_t blended = 0;
     hkp_diag dg = {{0}, NULL, NULL};
     st = hk_weights_linear(&s, m->positions, m->vertex_count, m->triangles, m->triangle_count,
                            body->segmentation->vertex_segment, body->segmentation->segment_count,
-                           sj, host->opt_double(ctx, "region"),
-                           (uint32_t)host->opt_int(ctx, "max_influences"), &w, &blended, &dg);
+                           sj, host->opt_double(ctx, "region"), max_inf, w, &blended, &dg);
     if (st)
         HK_FAIL(host, ctx, st, "%s", dg.err);
     host->metric(ctx, "blended_vertices", blended, "vertex-joint pairs");
-    return hk_weights_store(ctx, host, body, &w);
+    body->weights = w;
+    host->metric(ctx, "entries", w->entry_count, "weights");
+    return HK_OK;
 }
 
 /* ---- export ------------------------------------------------------------------------------ */

@@ -169,23 +169,19 @@ int hk_segment_pieces(const uint32_t *tris, uint32_t tri_count, uint32_t vertex_
                       uint32_t segment_count, const uint32_t *vertex_segment, uint32_t *counts);
 
 /* ---- weights (hk_weights.c) --------------------------------------------------------------- */
-typedef struct hk_wts {
-    uint32_t joint_count, vertex_count, entry_count;
-    uint32_t *joint_offset; /* joint_count + 1 */
-    uint32_t *vertex_index;
-    float *weight;
-} hk_wts;
+/* Both write into weights the caller allocated for the skeleton's joints and the mesh's
+ * vertices with room for vertex_count x max_influences entries (rigid: 1 per vertex), and lower
+ * entry_count to the entries made. */
 
 /* seg_joint[s]: the skeleton joint of segment s. */
 hk_status hk_weights_rigid(const hk_skel *skel, uint32_t vertex_count,
-                           const uint32_t *vertex_segment, const int *seg_joint, hk_wts *out,
+                           const uint32_t *vertex_segment, const int *seg_joint, hk_weights *out,
                            hkp_diag *diag);
 hk_status hk_weights_linear(const hk_skel *skel, const double *positions, uint32_t vertex_count,
                             const uint32_t *tris, uint32_t tri_count,
                             const uint32_t *vertex_segment, uint32_t segment_count,
                             const int *seg_joint, double region, uint32_t max_influences,
-                            hk_wts *out, uint32_t *blended, hkp_diag *diag);
-void hk_wts_free(hk_wts *w);
+                            hk_weights *out, uint32_t *blended, hkp_diag *diag);
 
 /* ---- export (hk_export.c) ----------------------------------------------------------------- */
 typedef struct hk_export_input {

@@ -16,14 +16,6 @@ typedef struct hk_vw {
     double w[HK_W_SLOTS];
 } hk_vw;
 
-void hk_wts_free(hk_wts *w)
-{
-    free(w->joint_offset);
-    free(w->vertex_index);
-    free(w->weight);
-    memset(w, 0, sizeof *w);
-}
-
 static double *hk_vw_slot(hk_vw *x, uint32_t j)
 {
     for (uint32_t k = 0; k < x->n; k++)
@@ -51,21 +43,15 @@ static void hk_vw_move(hk_vw *x, uint32_t from, uint32_t to, double amount)
     *t += amount;
 }
 
-/* CSR rows from per-vertex lists (kept to max_influences, renormalised). */
+/* CSR rows from per-vertex lists (kept to max_influences, renormalised), written into out (room
+ * checked by the callers: vertex_count x max_inf entries). */
 static int hk_vw_pack(const hk_vw *vw, uint32_t vertex_count, uint32_t joint_count,
-                      uint32_t max_inf, hk_wts *out)
+                      uint32_t max_inf, hk_weights *out)
 {
-    memset(out, 0, sizeof *out);
-    out->joint_count = joint_count;
-    out->vertex_count = vertex_count;
-    out->joint_offset = calloc((size_t)joint_count + 1, sizeof(uint32_t));
-    if (!out->joint_offset)
-        return -1;
+    memset(out->joint_offset, 0, ((size_t)joint_count + 1) * sizeof(uint32_t));
     hk_vw *tmp = malloc((size_t)(vertex_count ? vertex_count : 1) * sizeof *tmp);
-    if (!tmp) {
-        hk_wts_free(out);
+    if (!tmp)
         return -1;
-    }
     size_t total = 0;
     for (uint32_t v = 0; v < vertex_count; v++) {
         hk_vw x = vw[v];
@@ -97,13 +83,9 @@ static int hk_vw_pack(const hk_vw *vw, uint32_t vertex_count, uint32_t joint_cou
     for (uint32_t j = 0; j < joint_count; j++)
         out->joint_offset[j + 1] += out->joint_offset[j];
     out->entry_count = (uint32_t)total;
-    out->vertex_index = malloc((total ? total : 1) * sizeof(uint32_t));
-    out->weight = malloc((total ? total : 1) * sizeof(float));
     uint32_t *fill = calloc((size_t)joint_count + 1, sizeof *fill);
-    if (!out->vertex_index || !out->weight || !fill) {
+    if (!fill) {
         free(tmp);
-        free(fill);
-        hk_wts_free(out);
         return -1;
     }
     for (uint32_t v = 0; v < vertex_count; v++)
@@ -118,9 +100,26 @@ static int hk_vw_pack(const hk_vw *vw, uint32_t vertex_count, uint32_t joint_cou
     return 0;
 }
 
-hk_status hk_weights_rigid(const hk_skel *skel, uint32_t vertex_count, const uint32_t *vs,
-                           const int *seg_joint, hk_wts *out, hkp_diag *diag)
+/* out must be sized for the skeleton and mesh with room for max_inf entries per vertex. */
+static hk_status hk_check_room(const hk_weights *out, uint32_t joints, uint32_t vertices,
+                               uint32_t max_inf, hkp_diag *diag)
 {
+    if (out->joint_count != joints || out->vertex_count != vertices ||
+        (uint64_t)out->entry_count < (uint64_t)vertices * max_inf)
+        return hkp_fail(diag, HK_ERR_INPUT,
+                        "the output weights are for %u joints and %u vertices with room for %u "
+                        "entries; expected %u joints, %u vertices and room for %llu",
+                        out->joint_count, out->vertex_count, out->entry_count, joints, vertices,
+                        (unsigned long long)vertices * max_inf);
+    return HK_OK;
+}
+
+hk_status hk_weights_rigid(const hk_skel *skel, uint32_t vertex_count, const uint32_t *vs,
+                           const int *seg_joint, hk_weights *out, hkp_diag *diag)
+{
+    hk_status room = hk_check_room(out, skel->count, vertex_count, 1, diag);
+    if (room)
+        return room;
     hk_vw *vw = calloc(vertex_count ? vertex_count : 1, sizeof *vw);
     if (!vw)
         return hkp_fail(diag, HK_ERR_NOMEM, "out of memory for the weights of %u vertices",
@@ -141,9 +140,12 @@ hk_status hk_weights_rigid(const hk_skel *skel, uint32_t vertex_count, const uin
 hk_status hk_weights_linear(const hk_skel *skel, const double *pos, uint32_t vertex_count,
                             const uint32_t *tris, uint32_t tri_count, const uint32_t *vs,
                             uint32_t segment_count, const int *seg_joint, double region,
-                            uint32_t max_influences, hk_wts *out, uint32_t *blended,
+                            uint32_t max_influences, hk_weights *out, uint32_t *blended,
                             hkp_diag *diag)
 {
+    hk_status room = hk_check_room(out, skel->count, vertex_count, max_influences, diag);
+    if (room)
+        return room;
     uint32_t J = skel->count;
     *blended = 0;
     int seg_of_joint[HK_HANIM_MAX_JOINTS];

@@ -22,6 +22,27 @@ typedef struct fx {
     hk_skel skel;
 } fx;
 
+/* Weights with room for per_vertex entries per vertex, as a stage wrapper gets from the host. */
+static hk_weights weights_room(uint32_t joints, uint32_t vertices, uint32_t per_vertex)
+{
+    uint32_t cap = vertices * per_vertex;
+    hk_weights w = {sizeof(hk_weights), joints, vertices, cap,
+                    calloc((size_t)joints + 1, sizeof(uint32_t)),
+                    malloc((cap ? cap : 1) * sizeof(uint32_t)),
+                    malloc((cap ? cap : 1) * sizeof(float))};
+    assert_non_null(w.joint_offset);
+    assert_non_null(w.vertex_index);
+    assert_non_null(w.weight);
+    return w;
+}
+
+static void weights_free(hk_weights *w)
+{
+    free(w->joint_offset);
+    free(w->vertex_index);
+    free(w->weight);
+}
+
 static int setup(void **state)
 {
     fx *f = calloc(1, sizeof *f);
@@ -394,7 +415,7 @@ static void test_weights_and_pose(void **state)
     assert_int_equal(hk_planes_compute(&in, &pl, &err), 0);
     hk_seg_result r;
     assert_int_equal(hk_segment_planes(&in, &pl, &r, &err), 0);
-    hk_wts w;
+    hk_weights w = weights_room(f->skel.count, in.vertex_count, 4);
     uint32_t blended;
     assert_int_equal(hk_weights_linear(&f->skel, in.positions, in.vertex_count, in.tris,
                                        in.tri_count, r.vertex_segment, r.segment_count, r.joint,
@@ -421,15 +442,15 @@ static void test_weights_and_pose(void **state)
     }
     assert_true(multi > 500);
     /* rigid: exactly one joint per vertex */
-    hk_wts rw;
+    hk_weights rw = weights_room(f->skel.count, V, 1);
     assert_int_equal(hk_weights_rigid(&f->skel, V, r.vertex_segment, r.joint, &rw, &err), HK_OK);
     assert_int_equal(rw.entry_count, V);
-    hk_wts_free(&rw);
+    weights_free(&rw);
     /* a failure says why: a triangle index past the vertices */
     uint32_t *bad = malloc(3 * (size_t)in.tri_count * sizeof *bad);
     memcpy(bad, in.tris, 3 * (size_t)in.tri_count * sizeof *bad);
     bad[3 * 7 + 1] = V;
-    hk_wts bw;
+    hk_weights bw = weights_room(J, V, 4);
     uint32_t bb;
     assert_int_equal(hk_weights_linear(&f->skel, in.positions, V, bad, in.tri_count,
                                        r.vertex_segment, r.segment_count, r.joint, 0.5, 4, &bw,
@@ -439,6 +460,15 @@ static void test_weights_and_pose(void **state)
     snprintf(want, sizeof want, "triangle 7 has a vertex index >= %u", V);
     assert_string_equal(err.err, want);
     free(bad);
+    weights_free(&bw);
+    /* and names the room it lacks */
+    hk_weights small = weights_room(J, V, 3);
+    assert_int_equal(hk_weights_linear(&f->skel, in.positions, V, in.tris, in.tri_count,
+                                       r.vertex_segment, r.segment_count, r.joint, 0.5, 4, &small,
+                                       &bb, &err),
+                     HK_ERR_INPUT);
+    HK_ASSERT_CONTAINS(err.err, "room for");
+    weights_free(&small);
 
     /* pose: l_elbow bent 90 degrees about the subject's left axis */
     int el = -1;
@@ -491,7 +521,7 @@ static void test_weights_and_pose(void **state)
     free(inf);
     free(disp);
     free(dv);
-    hk_wts_free(&w);
+    weights_free(&w);
     hk_seg_result_free(&r);
 }
 
