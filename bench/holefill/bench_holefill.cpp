@@ -285,12 +285,13 @@ static int whole_body(const std::string &dir, const std::string &b, const hk_tri
     std::string path = dir + "/bodies/" + b + "/scan.ply";
     hk_ply_read_opts po = {0, 0}; hk_io_mesh im; hkp_diag dg = {};
     if (hk_ply_read_file(path.c_str(), &po, &im, &dg)) { std::fprintf(stderr, "%s\n", dg.err); return 1; }
-    hk_prep_mesh pin = {im.m.vertex_count, im.m.triangle_count, im.m.positions, nullptr, nullptr, im.m.triangles};
+    hk_mesh pin = im.m; pin.flags = 0; // positions and triangles only
     hk_clean_params cp; hk_clean_params_default(&cp);
-    hk_prep_mesh pm; hk_clean_stats cs; hkp_diag err = {{0}, NULL, NULL};
-    if (hk_clean_mesh(&pin, &cp, &pm, &cs, &err) != HK_OK) { std::fprintf(stderr, "%s: %s\n", path.c_str(), err.err); return 1; }
+    hkp_mesh_alloc alloc = {hkp_mesh_new_malloc, nullptr};
+    hk_mesh *pm = nullptr; hk_clean_stats cs; hkp_diag err = {{0}, NULL, NULL};
+    if (hk_clean_mesh(&pin, &cp, &alloc, &pm, &cs, &err) != HK_OK) { std::fprintf(stderr, "%s: %s\n", path.c_str(), err.err); return 1; }
     hk_io_mesh_free(&im);
-    hk_hf_mesh hm = {pm.vertex_count, pm.triangle_count, pm.positions, nullptr, pm.triangles};
+    hk_hf_mesh hm = {pm->vertex_count, pm->triangle_count, pm->positions, nullptr, pm->triangles};
     hk_liepa_opts o; hk_liepa_opts_default(&o); o.island_fraction = 0; // CGAL keeps islands too
     if (getenv("HF_EXACT")) o.exact_max = (uint32_t)atoi(getenv("HF_EXACT"));
     if (getenv("HF_HOPS")) o.delaunay_hops = (uint32_t)atoi(getenv("HF_HOPS"));
@@ -307,12 +308,12 @@ static int whole_body(const std::string &dir, const std::string &b, const hk_tri
     std::vector<double> hp(out.positions + 3 * (size_t)st.first_new_vertex, out.positions + 3 * (size_t)out.vertex_count);
     row.dh = deviation(truth, hp, scale);
     hk_hf_mesh_free(&out);
-    std::vector<uint32_t> T(pm.triangles, pm.triangles + 3 * (size_t)pm.triangle_count);
-    CgalRun cr = cgal_fill(pm.positions, pm.vertex_count, T, [](uint32_t) { return true; });
+    std::vector<uint32_t> T(pm->triangles, pm->triangles + 3 * (size_t)pm->triangle_count);
+    CgalRun cr = cgal_fill(pm->positions, pm->vertex_count, T, [](uint32_t) { return true; });
     row.tc = cr.seconds; row.tcb = cr.build_seconds; row.dc = deviation(truth, cr.newp, scale);
-    row.body = b; row.faces = pm.triangle_count; row.loops = st.holes_filled; row.maxloop = st.max_patch_edges;
+    row.body = b; row.faces = pm->triangle_count; row.loops = st.holes_filled; row.maxloop = st.max_patch_edges;
     row.hleft = st.holes_left; row.cfailed = cr.cycles;
-    hk_prep_mesh_free(&pm);
+    free(pm);
     return 0;
 }
 

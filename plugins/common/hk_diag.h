@@ -72,15 +72,16 @@ static inline hk_status hkp_status_of(int rc, hk_status failed)
     return rc == 0 ? HK_OK : rc == -2 ? HK_ERR_NOMEM : rc > 0 ? (hk_status)rc : failed;
 }
 
-/* The stage wrappers' warning route: diag.warn = hkp_warn_to_host, diag.warn_user = &hw. */
-typedef struct hkp_host_warn {
+/* The calling stage, for callbacks into the host: the stage wrappers' warning route
+ * (diag.warn = hkp_warn_to_host, diag.warn_user = &ref) and output allocation (hk_mesh_alloc.h). */
+typedef struct hkp_host_ref {
     hk_ctx *ctx;
     const hk_host *host;
-} hkp_host_warn;
+} hkp_host_ref;
 
 static inline void hkp_warn_to_host(void *user, const char *msg)
 {
-    const hkp_host_warn *w = (const hkp_host_warn *)user;
+    const hkp_host_ref *w = (const hkp_host_ref *)user;
     w->host->log(w->ctx, HK_LOG_WARN, "%s", msg);
 }
 

@@ -38,7 +38,7 @@ static hk_status store_mesh(hk_ctx *ctx, const hk_host *host, hk_body *body, hk_
 
 static hk_status run_read_ply(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
-    hkp_host_warn w = {ctx, host};
+    hkp_host_ref w = {ctx, host};
     hkp_diag diag = {{0}, hkp_warn_to_host, &w};
     hk_ply_read_opts o = {host->opt_bool(ctx, "keep_normals"), host->opt_bool(ctx, "keep_colors")};
     hk_io_mesh io;
@@ -51,7 +51,7 @@ static hk_status run_read_ply(hk_ctx *ctx, const hk_host *host, hk_body *body)
 
 static hk_status run_read_obj(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
-    hkp_host_warn w = {ctx, host};
+    hkp_host_ref w = {ctx, host};
     hkp_diag diag = {{0}, hkp_warn_to_host, &w};
     hk_io_mesh io;
     if (hk_obj_read_file(host->opt_string(ctx, "path"), &io, &diag))
@@ -112,7 +112,7 @@ static hk_status store_landmarks(hk_ctx *ctx, const hk_host *host, hk_body *body
 
 static hk_status run_read_lnd(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
-    hkp_host_warn w = {ctx, host};
+    hkp_host_ref w = {ctx, host};
     hkp_diag diag = {{0}, hkp_warn_to_host, &w};
     hk_io_landmarks io;
     if (hk_lnd_read_file(host->opt_string(ctx, "path"), &io, &diag))
@@ -124,7 +124,7 @@ static hk_status run_read_lnd(hk_ctx *ctx, const hk_host *host, hk_body *body)
 
 static hk_status run_read_landmarks(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
-    hkp_host_warn w = {ctx, host};
+    hkp_host_ref w = {ctx, host};
     hkp_diag diag = {{0}, hkp_warn_to_host, &w};
     const char *u = host->opt_string(ctx, "units");
     double scale = strcmp(u, "cm") == 0 ? 10.0 : 1.0;

@@ -22,7 +22,7 @@ static hk_status store_motion(hk_ctx *ctx, const hk_host *host, hk_body *body, c
 
 static hk_status run_read_bvh(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
-    hkp_host_warn w = {ctx, host};
+    hkp_host_ref w = {ctx, host};
     hkp_diag d = {{0}, hkp_warn_to_host, &w};
     hk_motion m;
     if (hk_bvh_read_file(host->opt_string(ctx, "path"), &m, &d))

@@ -12,15 +12,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-void hk_prep_mesh_free(hk_prep_mesh *m)
-{
-    free(m->positions);
-    free(m->normals);
-    free(m->colors);
-    free(m->triangles);
-    memset(m, 0, sizeof *m);
-}
-
 void hk_clean_params_default(hk_clean_params *p)
 {
     p->merge_tolerance = 1e-6;
@@ -32,7 +23,9 @@ void hk_clean_params_default(hk_clean_params *p)
     p->orient = 1;
 }
 
-/* The working mesh: vertex attributes plus triangles with their winding relative to the input. */
+/* The working mesh: vertex attributes plus triangles with their winding relative to the input
+ * (its own form because merging, debris removal and bow-tie splits change the counts; the
+ * output is asked for once they are known). */
 typedef struct hk_work {
     uint32_t nv, nt;
     double *pos;
@@ -75,7 +68,7 @@ static void hk_tri_normal_w(const hk_work *w, uint32_t t, double n[3])
 }
 
 /* ---- 1. vertex merge ---------------------------------------------------------------------- */
-static hk_status hk_merge_vertices(const hk_prep_mesh *in, double tol, uint32_t *rep,
+static hk_status hk_merge_vertices(const hk_mesh *in, double tol, uint32_t *rep,
                                    uint32_t *merged)
 {
     uint32_t nv = in->vertex_count;
@@ -514,11 +507,13 @@ static hk_status hk_orient_faces(hk_work *w, hk_clean_stats *st)
 }
 
 /* ---- driver --------------------------------------------------------------------------------- */
-hk_status hk_clean_mesh(const hk_prep_mesh *in, const hk_clean_params *p, hk_prep_mesh *out,
-                        hk_clean_stats *st, hkp_diag *diag)
+hk_status hk_clean_mesh(const hk_mesh *in, const hk_clean_params *p, const hkp_mesh_alloc *alloc,
+                        hk_mesh **out, hk_clean_stats *st, hkp_diag *diag)
 {
     memset(st, 0, sizeof *st);
-    memset(out, 0, sizeof *out);
+    *out = NULL;
+    const float *in_nrm = (in->flags & HK_MESH_NORMALS) ? in->normals : NULL;
+    const uint8_t *in_col = (in->flags & HK_MESH_COLORS) ? in->colors : NULL;
     uint32_t nv = in->vertex_count, nt = in->triangle_count;
     for (size_t i = 0; i < 3 * (size_t)nt; i++)
         if (in->triangles[i] >= nv) {
@@ -551,18 +546,18 @@ hk_status hk_clean_mesh(const hk_prep_mesh *in, const hk_clean_params *p, hk_pre
     w.nv = nv;
     w.nt = nt;
     w.pos = malloc((3 * (size_t)nv + 1) * sizeof(double));
-    w.nrm = in->normals ? malloc((3 * (size_t)nv + 1) * sizeof(float)) : NULL;
-    w.col = in->colors ? malloc(3 * (size_t)nv + 1) : NULL;
+    w.nrm = in_nrm ? malloc((3 * (size_t)nv + 1) * sizeof(float)) : NULL;
+    w.col = in_col ? malloc(3 * (size_t)nv + 1) : NULL;
     w.tri = malloc((3 * (size_t)nt + 1) * sizeof(uint32_t));
     w.tflip = calloc((size_t)nt + 1, 1);
-    if (!rep || !w.pos || (in->normals && !w.nrm) || (in->colors && !w.col) || !w.tri ||
+    if (!rep || !w.pos || (in_nrm && !w.nrm) || (in_col && !w.col) || !w.tri ||
         !w.tflip)
         goto done;
     memcpy(w.pos, in->positions, 3 * (size_t)nv * sizeof(double));
     if (w.nrm)
-        memcpy(w.nrm, in->normals, 3 * (size_t)nv * sizeof(float));
+        memcpy(w.nrm, in_nrm, 3 * (size_t)nv * sizeof(float));
     if (w.col)
-        memcpy(w.col, in->colors, 3 * (size_t)nv);
+        memcpy(w.col, in_col, 3 * (size_t)nv);
 
     if ((rc = hk_merge_vertices(in, tol, rep, &st->merged_vertices)) != HK_OK)
         goto done;
@@ -620,31 +615,26 @@ hk_status hk_clean_mesh(const hk_prep_mesh *in, const hk_clean_params *p, hk_pre
         if (map[v] == 0)
             map[v] = used++;
     st->unreferenced_vertices = (w.nv - used) - st->merged_vertices;
-    out->vertex_count = used;
-    out->triangle_count = w.nt;
-    out->positions = malloc((3 * (size_t)used + 1) * sizeof(double));
-    out->normals = w.nrm ? malloc((3 * (size_t)used + 1) * sizeof(float)) : NULL;
-    out->colors = w.col ? malloc(3 * (size_t)used + 1) : NULL;
-    out->triangles = malloc((3 * (size_t)w.nt + 1) * sizeof(uint32_t));
-    if (!out->positions || (w.nrm && !out->normals) || (w.col && !out->colors) ||
-        !out->triangles) {
+    uint32_t flags = (w.nrm ? HK_MESH_NORMALS : 0) | (w.col ? HK_MESH_COLORS : 0);
+    hk_mesh *o = alloc->mesh_new(alloc->user, used, w.nt, flags);
+    if (!o) {
         free(map);
-        hk_prep_mesh_free(out);
         goto done;
     }
     for (uint32_t v = 0; v < w.nv; v++) {
         uint32_t m = map[v];
         if (m == HK_TOPO_NONE)
             continue;
-        memcpy(out->positions + 3 * (size_t)m, w.pos + 3 * (size_t)v, 3 * sizeof(double));
+        memcpy(o->positions + 3 * (size_t)m, w.pos + 3 * (size_t)v, 3 * sizeof(double));
         if (w.nrm)
-            memcpy(out->normals + 3 * (size_t)m, w.nrm + 3 * (size_t)v, 3 * sizeof(float));
+            memcpy(o->normals + 3 * (size_t)m, w.nrm + 3 * (size_t)v, 3 * sizeof(float));
         if (w.col)
-            memcpy(out->colors + 3 * (size_t)m, w.col + 3 * (size_t)v, 3);
+            memcpy(o->colors + 3 * (size_t)m, w.col + 3 * (size_t)v, 3);
     }
     for (size_t i = 0; i < 3 * (size_t)w.nt; i++)
-        out->triangles[i] = map[w.tri[i]];
+        o->triangles[i] = map[w.tri[i]];
     free(map);
+    *out = o;
     rc = HK_OK;
 done:
     if (rc == HK_ERR_NOMEM)

@@ -6,21 +6,10 @@
 #include <hanimkit/hanimkit.h>
 
 #include "hk_diag.h"
+#include "hk_mesh_alloc.h"
 
 #include <stddef.h>
 #include <stdint.h>
-
-/* A mesh as plain arrays. Inputs are borrowed; outputs of hk_clean_mesh are malloc'd and
- * released with hk_prep_mesh_free. normals/colors may be NULL. */
-typedef struct hk_prep_mesh {
-    uint32_t vertex_count, triangle_count;
-    double *positions;   /* 3 * vertex_count */
-    float *normals;      /* 3 * vertex_count or NULL */
-    uint8_t *colors;     /* 3 * vertex_count or NULL */
-    uint32_t *triangles; /* 3 * triangle_count */
-} hk_prep_mesh;
-
-void hk_prep_mesh_free(hk_prep_mesh *m);
 
 /* ---- clean ------------------------------------------------------------------------------- */
 typedef struct hk_clean_params {
@@ -53,11 +42,13 @@ typedef struct hk_clean_stats {
     uint32_t components;                 /* edge-connected components in the result */
 } hk_clean_stats;
 
-/* Runs every repair (see README.md for the order and the methods). Returns HK_OK, HK_ERR_INPUT
- * (with err naming the element: an index out of range or a non-finite coordinate), or
- * HK_ERR_NOMEM. out is filled only on HK_OK. */
-hk_status hk_clean_mesh(const hk_prep_mesh *in, const hk_clean_params *p, hk_prep_mesh *out,
-                        hk_clean_stats *stats, hkp_diag *diag);
+/* Runs every repair (see README.md for the order and the methods) on a const view of the input
+ * (normals and colours as its flags say). The result, with the input's normals and colours
+ * carried along, is one mesh asked from alloc once its counts are known, into *out. Returns
+ * HK_OK, HK_ERR_INPUT (with diag naming the element: an index out of range or a non-finite
+ * coordinate), or HK_ERR_NOMEM. *out is set only on HK_OK. */
+hk_status hk_clean_mesh(const hk_mesh *in, const hk_clean_params *p, const hkp_mesh_alloc *alloc,
+                        hk_mesh **out, hk_clean_stats *stats, hkp_diag *diag);
 
 /* ---- orient ------------------------------------------------------------------------------ */
 typedef enum hk_orient_units { HK_UNITS_AUTO = 0, HK_UNITS_M = 1, HK_UNITS_MM = 2 } hk_orient_units;

@@ -40,31 +40,16 @@ static hk_status hk_clean_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     p.fix_nonmanifold = host->opt_bool(ctx, "fix_nonmanifold");
     p.orient = host->opt_bool(ctx, "orient_faces");
 
-    hk_prep_mesh in = {m->vertex_count, m->triangle_count, m->positions,
-                       (m->flags & HK_MESH_NORMALS) ? m->normals : NULL,
-                       (m->flags & HK_MESH_COLORS) ? m->colors : NULL, m->triangles};
-    hk_prep_mesh out;
+    hkp_host_ref ref = {ctx, host};
+    hkp_mesh_alloc alloc = {hkp_mesh_new_host, &ref};
+    hk_mesh *o;
     hk_clean_stats st;
     hkp_diag dg = {{0}, NULL, NULL};
     if (host->progress(ctx, 0.0))
         return HK_ERR_CANCELLED;
-    hk_status rc = hk_clean_mesh(&in, &p, &out, &st, &dg);
+    hk_status rc = hk_clean_mesh(m, &p, &alloc, &o, &st, &dg);
     if (rc != HK_OK)
         HK_FAIL(host, ctx, rc, "%s", dg.err);
-    uint32_t flags = (out.normals ? HK_MESH_NORMALS : 0) | (out.colors ? HK_MESH_COLORS : 0);
-    hk_mesh *o = host->mesh_new(ctx, out.vertex_count, out.triangle_count, flags);
-    if (!o) {
-        hk_prep_mesh_free(&out);
-        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for %u vertices",
-                out.vertex_count);
-    }
-    memcpy(o->positions, out.positions, 3 * (size_t)out.vertex_count * sizeof(double));
-    if (out.normals)
-        memcpy(o->normals, out.normals, 3 * (size_t)out.vertex_count * sizeof(float));
-    if (out.colors)
-        memcpy(o->colors, out.colors, 3 * (size_t)out.vertex_count);
-    memcpy(o->triangles, out.triangles, 3 * (size_t)out.triangle_count * sizeof(uint32_t));
-    hk_prep_mesh_free(&out);
     body->mesh = o;
 
     host->metric(ctx, "merged_vertices", st.merged_vertices, "vertices");

@@ -26,7 +26,43 @@ const char *td_body_path(char *buf, size_t n, const char *body, const char *file
     return buf;
 }
 
-int td_load_ply(const char *path, hk_prep_mesh *out)
+void td_mesh_free(td_mesh *m)
+{
+    if (m->block) {
+        free(m->block);
+    } else {
+        free(m->positions);
+        free(m->normals);
+        free(m->colors);
+        free(m->triangles);
+    }
+    memset(m, 0, sizeof *m);
+}
+
+hk_mesh td_view(const td_mesh *m)
+{
+    uint32_t flags = (m->normals ? HK_MESH_NORMALS : 0) | (m->colors ? HK_MESH_COLORS : 0);
+    hk_mesh v = {sizeof(hk_mesh), flags,         m->vertex_count, m->triangle_count,
+                 m->positions,    m->normals,    m->colors,       m->triangles};
+    return v;
+}
+
+hk_status td_clean(const td_mesh *m, const hk_clean_params *p, td_mesh *out, hk_clean_stats *st,
+                   hkp_diag *diag)
+{
+    memset(out, 0, sizeof *out);
+    hk_mesh in = td_view(m), *o = NULL;
+    hkp_mesh_alloc alloc = {hkp_mesh_new_malloc, NULL};
+    hk_status rc = hk_clean_mesh(&in, p, &alloc, &o, st, diag);
+    if (rc != HK_OK)
+        return rc;
+    td_mesh r = {o->vertex_count, o->triangle_count, o->positions, o->normals, o->colors,
+                 o->triangles, o};
+    *out = r;
+    return HK_OK;
+}
+
+int td_load_ply(const char *path, td_mesh *out)
 {
     memset(out, 0, sizeof *out);
     size_t size = 0;
@@ -70,7 +106,7 @@ int td_load_ply(const char *path, hk_prep_mesh *out)
             if (n != 3) {
                 fprintf(stderr, "%s: face %u has %lu corners\n", path, f, n);
                 free(data);
-                hk_prep_mesh_free(out);
+                td_mesh_free(out);
                 return -1;
             }
             for (int k = 0; k < 3; k++)
@@ -81,7 +117,7 @@ int td_load_ply(const char *path, hk_prep_mesh *out)
         if ((size_t)(p - data) + vs * nv + 13 * (size_t)nf > size) {
             fprintf(stderr, "%s: truncated\n", path);
             free(data);
-            hk_prep_mesh_free(out);
+            td_mesh_free(out);
             return -1;
         }
         for (uint32_t i = 0; i < nv; i++, p += vs) {
@@ -97,7 +133,7 @@ int td_load_ply(const char *path, hk_prep_mesh *out)
             if ((uint8_t)p[0] != 3) {
                 fprintf(stderr, "%s: face %u is not a triangle\n", path, f);
                 free(data);
-                hk_prep_mesh_free(out);
+                td_mesh_free(out);
                 return -1;
             }
             memcpy(idx, p + 1, 12);

@@ -70,13 +70,13 @@ static void add_sphere(tmesh *m, const double c[3], double r, int rings, int seg
 #undef V
 }
 
-static hk_prep_mesh view(tmesh *m, int with_normals)
+static td_mesh view(tmesh *m, int with_normals)
 {
-    hk_prep_mesh v = {m->nv, m->nt, m->pos, with_normals ? m->nrm : NULL, m->col, m->tri};
+    td_mesh v = {m->nv, m->nt, m->pos, with_normals ? m->nrm : NULL, m->col, m->tri, NULL};
     return v;
 }
 
-static double signed_volume(const hk_prep_mesh *m)
+static double signed_volume(const td_mesh *m)
 {
     double c[3] = {0, 0, 0};
     for (uint32_t v = 0; v < m->vertex_count; v++)
@@ -91,7 +91,7 @@ static double signed_volume(const hk_prep_mesh *m)
     return vol;
 }
 
-static void summarize(const hk_prep_mesh *m, hk_topo_summary *s)
+static void summarize(const td_mesh *m, hk_topo_summary *s)
 {
     hk_mesh_topo t;
     assert_int_equal(hk_topo_build(&t, m->vertex_count, m->triangles, m->triangle_count, NULL), 0);
@@ -100,7 +100,7 @@ static void summarize(const hk_prep_mesh *m, hk_topo_summary *s)
 }
 
 /* Every output vertex carries the colour of an input vertex at the same position. */
-static void check_colours(const hk_prep_mesh *in, const hk_prep_mesh *out)
+static void check_colours(const td_mesh *in, const td_mesh *out)
 {
     for (uint32_t v = 0; v < out->vertex_count; v++) {
         int ok = 0;
@@ -111,11 +111,11 @@ static void check_colours(const hk_prep_mesh *in, const hk_prep_mesh *out)
     }
 }
 
-static void run_clean(const hk_prep_mesh *in, const hk_clean_params *p, hk_prep_mesh *out,
+static void run_clean(const td_mesh *in, const hk_clean_params *p, td_mesh *out,
                       hk_clean_stats *st)
 {
     hkp_diag err = {{0}, NULL, NULL};
-    hk_status rc = hk_clean_mesh(in, p, out, st, &err);
+    hk_status rc = td_clean(in, p, out, st, &err);
     if (rc != HK_OK)
         print_error("clean failed: %s\n", err.err);
     assert_int_equal(rc, HK_OK);
@@ -139,7 +139,7 @@ static void test_merge_vertices(void **state)
     add_v(&m, 5, 5, 5); /* unreferenced */
     add_t(&m, 0, 1, 2);
     add_t(&m, 3, 4, 5);
-    hk_prep_mesh in = view(&m, 0), out;
+    td_mesh in = view(&m, 0), out;
     hk_clean_params p;
     hk_clean_params_default(&p);
     hk_clean_stats st;
@@ -153,7 +153,7 @@ static void test_merge_vertices(void **state)
     assert_int_equal(s.components_by_edge, 1);
     assert_int_equal(s.boundary_edges, 4);
     check_colours(&in, &out);
-    hk_prep_mesh_free(&out);
+    td_mesh_free(&out);
 
     /* absolute tolerance below the offset: the near-coincident copy stays separate */
     p.merge_relative = 0;
@@ -165,7 +165,7 @@ static void test_merge_vertices(void **state)
     /* the two faces now meet only at vertex 0, a bow-tie that gets split */
     assert_int_equal(st.nonmanifold_vertices_fixed, 1);
     assert_int_equal(out.vertex_count, 6);
-    hk_prep_mesh_free(&out);
+    td_mesh_free(&out);
 }
 
 static void test_degenerate_and_duplicate(void **state)
@@ -181,7 +181,7 @@ static void test_degenerate_and_duplicate(void **state)
     add_t(&m, a, b, d);               /* collinear: zero area */
     add_t(&m, m.tri[3], m.tri[4], m.tri[5]); /* duplicate of face 1 */
     add_t(&m, m.tri[6], m.tri[8], m.tri[7]); /* face 2 reversed */
-    hk_prep_mesh in = view(&m, 0), out;
+    td_mesh in = view(&m, 0), out;
     hk_clean_params p;
     hk_clean_params_default(&p);
     hk_clean_stats st;
@@ -195,7 +195,7 @@ static void test_degenerate_and_duplicate(void **state)
     assert_true(s.closed && s.oriented && s.edge_manifold);
     assert_int_equal(s.euler, 2);
     assert_int_equal(st.flipped_faces, 0);
-    hk_prep_mesh_free(&out);
+    td_mesh_free(&out);
 }
 
 static void test_debris(void **state)
@@ -210,7 +210,7 @@ static void test_debris(void **state)
     uint32_t small = m.nt - big;
     add_sphere(&m, c2, 0.9, 10, 16); /* 81%: kept unless keep_largest_only */
     uint32_t second = m.nt - big - small;
-    hk_prep_mesh in = view(&m, 0), out;
+    td_mesh in = view(&m, 0), out;
     hk_clean_params p;
     hk_clean_params_default(&p);
     hk_clean_stats st;
@@ -219,7 +219,7 @@ static void test_debris(void **state)
     assert_int_equal(st.debris_faces, small);
     assert_int_equal(out.triangle_count, big + second);
     assert_int_equal(st.components, 2);
-    hk_prep_mesh_free(&out);
+    td_mesh_free(&out);
 
     p.keep_largest_only = 1;
     run_clean(&in, &p, &out, &st);
@@ -228,14 +228,14 @@ static void test_debris(void **state)
     /* the largest sphere is the one at the origin */
     for (uint32_t v = 0; v < out.vertex_count; v++)
         assert_true(hk_v3_len(out.positions + 3 * v) < 1.0 + 1e-12);
-    hk_prep_mesh_free(&out);
+    td_mesh_free(&out);
 
     p.keep_largest_only = 0;
     p.min_component_area_fraction = 0;
     p.min_component_face_fraction = 0.5; /* small sphere has far fewer faces */
     run_clean(&in, &p, &out, &st);
     assert_int_equal(st.debris_components, 1);
-    hk_prep_mesh_free(&out);
+    td_mesh_free(&out);
 }
 
 static void test_nonmanifold_edge(void **state)
@@ -253,7 +253,7 @@ static void test_nonmanifold_edge(void **state)
     hk_v3_scale(out_pt, mid, 0.5 * 1.5);
     uint32_t f = add_v(&m, out_pt[0], out_pt[1], out_pt[2]);
     add_t(&m, e0, e1, f);
-    hk_prep_mesh in = view(&m, 0), out;
+    td_mesh in = view(&m, 0), out;
     hk_topo_summary s;
     summarize(&in, &s);
     assert_int_equal(s.nonmanifold_edges, 1);
@@ -269,7 +269,7 @@ static void test_nonmanifold_edge(void **state)
     /* the fin vertex is gone */
     for (uint32_t v = 0; v < out.vertex_count; v++)
         assert_true(hk_v3_len(out.positions + 3 * v) < 1.0 + 1e-12);
-    hk_prep_mesh_free(&out);
+    td_mesh_free(&out);
 }
 
 static void test_bowtie(void **state)
@@ -293,7 +293,7 @@ static void test_bowtie(void **state)
     add_t(&m, 0, 4, 6);
     add_t(&m, 0, 6, 5);
     add_t(&m, 4, 5, 6);
-    hk_prep_mesh in = view(&m, 0), out;
+    td_mesh in = view(&m, 0), out;
     hk_topo_summary s;
     summarize(&in, &s);
     assert_int_equal(s.nonmanifold_vertices, 1);
@@ -309,7 +309,7 @@ static void test_bowtie(void **state)
     assert_int_equal(s.components_by_vertex, 2);
     assert_true(s.closed && s.oriented);
     check_colours(&in, &out);
-    hk_prep_mesh_free(&out);
+    td_mesh_free(&out);
 }
 
 static void test_orientation(void **state)
@@ -335,7 +335,7 @@ static void test_orientation(void **state)
         m.tri[3 * t + 1] = m.tri[3 * t + 2];
         m.tri[3 * t + 2] = x;
     }
-    hk_prep_mesh in = view(&m, 1), out;
+    td_mesh in = view(&m, 1), out;
     hk_clean_params p;
     hk_clean_params_default(&p);
     hk_clean_stats st;
@@ -345,7 +345,7 @@ static void test_orientation(void **state)
     assert_int_equal(st.normals_flipped, 0);
     assert_memory_equal(out.triangles, orig, 3 * m.nt * sizeof(uint32_t));
     assert_true(signed_volume(&out) > 0);
-    hk_prep_mesh_free(&out);
+    td_mesh_free(&out);
 
     /* the whole sphere inside out, normals inward too: everything flips back */
     for (uint32_t t = 0; t < m.nt; t++) {
@@ -365,7 +365,7 @@ static void test_orientation(void **state)
         assert_true(r[0] * out.normals[3 * v] + r[1] * out.normals[3 * v + 1] +
                         r[2] * out.normals[3 * v + 2] > 0);
     }
-    hk_prep_mesh_free(&out);
+    td_mesh_free(&out);
 }
 
 static void test_bad_input(void **state)
@@ -373,16 +373,16 @@ static void test_bad_input(void **state)
     (void)state;
     double pos[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
     uint32_t tri[3] = {0, 1, 3};
-    hk_prep_mesh in = {3, 1, pos, NULL, NULL, tri}, out;
+    td_mesh in = {3, 1, pos, NULL, NULL, tri, NULL}, out;
     hk_clean_params p;
     hk_clean_params_default(&p);
     hk_clean_stats st;
     hkp_diag err = {{0}, NULL, NULL};
-    assert_int_equal(hk_clean_mesh(&in, &p, &out, &st, &err), HK_ERR_INPUT);
+    assert_int_equal(td_clean(&in, &p, &out, &st, &err), HK_ERR_INPUT);
     HK_ASSERT_CONTAINS(err.err, "triangle 0");
     tri[2] = 2;
     pos[4] = NAN;
-    assert_int_equal(hk_clean_mesh(&in, &p, &out, &st, &err), HK_ERR_INPUT);
+    assert_int_equal(td_clean(&in, &p, &out, &st, &err), HK_ERR_INPUT);
     HK_ASSERT_CONTAINS(err.err, "vertex 1");
 }
 
@@ -391,7 +391,7 @@ static void test_bad_input(void **state)
 
 /* Fraction of torso faces (height band of the chest, near the vertical axis)
  * whose normal points away from the body's vertical (z) axis. */
-static double torso_outward_fraction(const hk_prep_mesh *m)
+static double torso_outward_fraction(const td_mesh *m)
 {
     double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
     for (uint32_t v = 0; v < m->vertex_count; v++)
@@ -446,7 +446,7 @@ static void test_shared_scans(void **state)
         skip();
     for (int b = 0; b < 6; b++) {
         char path[1024];
-        hk_prep_mesh in, out;
+        td_mesh in, out;
         assert_int_equal(td_load_ply(td_body_path(path, sizeof path, td_bodies[b], "scan.ply"), &in), 0);
         hk_topo_summary s0, s;
         summarize(&in, &s0);
@@ -484,7 +484,7 @@ static void test_shared_scans(void **state)
         if (b == 0) {
             /* scramble the winding of a third of the faces and invert the rest: clean must
              * restore exactly the original, outward winding */
-            hk_prep_mesh sc = out;
+            td_mesh sc = out;
             uint32_t *tri = malloc(3 * (size_t)out.triangle_count * sizeof *tri);
             for (uint32_t t = 0; t < out.triangle_count; t++) {
                 const uint32_t *f = out.triangles + 3 * t;
@@ -494,17 +494,17 @@ static void test_shared_scans(void **state)
                 tri[3 * t + 2] = keep ? f[2] : f[1];
             }
             sc.triangles = tri;
-            hk_prep_mesh fixed;
+            td_mesh fixed;
             run_clean(&sc, &p, &fixed, &st);
             assert_int_equal(fixed.triangle_count, out.triangle_count);
             assert_memory_equal(fixed.triangles, out.triangles,
                                 3 * (size_t)out.triangle_count * sizeof(uint32_t));
             assert_true(st.flipped_faces > out.triangle_count / 2);
             free(tri);
-            hk_prep_mesh_free(&fixed);
+            td_mesh_free(&fixed);
         }
-        hk_prep_mesh_free(&in);
-        hk_prep_mesh_free(&out);
+        td_mesh_free(&in);
+        td_mesh_free(&out);
     }
 }
 

@@ -30,7 +30,7 @@ static int lm_index(const hk_landmark *lm, const char *name)
 }
 
 /* Runs orient and returns transformed copies of the vertices and landmarks. */
-static void orient(const hk_prep_mesh *m, const hk_landmark *lm_in, hk_orient_units units,
+static void orient(const td_mesh *m, const hk_landmark *lm_in, hk_orient_units units,
                    hk_orient_result *r, double **pos_out, hk_landmark *lm_out)
 {
     hk_orient_params p = {units, 0.001, HK_FLOOR_MESH};
@@ -76,7 +76,7 @@ static void test_bodies(void **state)
         skip();
     for (int b = 0; b < 6; b++) {
         char path[1024];
-        hk_prep_mesh m;
+        td_mesh m;
         hk_landmark lm[73], out_lm[73];
         assert_int_equal(td_load_ply(td_body_path(path, sizeof path, td_bodies[b], "scan.ply"), &m), 0);
         int present = td_load_lnd(td_body_path(path, sizeof path, td_bodies[b], "scan.lnd"), lm);
@@ -138,7 +138,7 @@ static void test_bodies(void **state)
         for (int k = 0; k < 3; k++) {
             double R[9];
             rot_from_axis_angle(R, axes[k], angles[k]);
-            hk_prep_mesh m2 = m;
+            td_mesh m2 = m;
             m2.positions = malloc(3 * (size_t)m.vertex_count * sizeof(double));
             for (uint32_t v = 0; v < m.vertex_count; v++) {
                 double q[3];
@@ -166,7 +166,7 @@ static void test_bodies(void **state)
         }
         /* the mesh in mm (or in m for the mm body): detected, same result */
         {
-            hk_prep_mesh m3 = m;
+            td_mesh m3 = m;
             m3.positions = malloc(3 * (size_t)m.vertex_count * sizeof(double));
             double f = is_mm ? 0.001 : 1000.0;
             for (size_t i = 0; i < 3 * (size_t)m.vertex_count; i++)
@@ -185,7 +185,7 @@ static void test_bodies(void **state)
             free(m3.positions);
         }
         free(pos);
-        hk_prep_mesh_free(&m);
+        td_mesh_free(&m);
     }
 }
 
@@ -195,7 +195,7 @@ static void test_missing_and_mirrored(void **state)
     if (!hk_shared_data_dir())
         skip();
     char path[1024];
-    hk_prep_mesh m;
+    td_mesh m;
     hk_landmark lm[73], out_lm[73];
     assert_int_equal(td_load_ply(td_body_path(path, sizeof path, "avg_male", "scan.ply"), &m), 0);
     assert_int_equal(td_load_lnd(td_body_path(path, sizeof path, "avg_male", "scan.lnd"), lm), 71);
@@ -238,7 +238,7 @@ static void test_missing_and_mirrored(void **state)
     assert_int_equal(hk_orient_compute(none, 73, m.positions, m.vertex_count, &p, &r, &err),
                      HK_ERR_INPUT);
     free(pos0);
-    hk_prep_mesh_free(&m);
+    td_mesh_free(&m);
 }
 
 int main(void)

@@ -58,7 +58,7 @@ static void run_body(const char *body, const char *units)
 
     /* the written mesh: one component, metres, feet on y = 0 */
     char *ply = hk_path(out, "body.ply");
-    hk_prep_mesh m;
+    td_mesh m;
     assert_int_equal(td_load_ply(ply, &m), 0);
     hk_mesh_topo t;
     hk_topo_summary s;
@@ -74,7 +74,7 @@ static void run_body(const char *body, const char *units)
     }
     assert_true(fabs(ymin) < 0.005);
     assert_true(ymax > 1.4 && ymax < 2.1);
-    hk_prep_mesh_free(&m);
+    td_mesh_free(&m);
     free(ply);
     free(yaml);
     free(out);

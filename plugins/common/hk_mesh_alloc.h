@@ -1,0 +1,32 @@
+/* hk_mesh_alloc.h: output meshes of the cores that know their output's size only at the end.
+ * Such a core asks once, with the exact counts, and writes the result straight into the mesh it
+ * gets: in a stage that is host memory (hkp_mesh_new_host, so no copy into the body follows), in
+ * tests and benchmarks one malloc'd block (hkp_mesh_new_malloc, released with free()). */
+#ifndef HK_MESH_ALLOC_H
+#define HK_MESH_ALLOC_H
+
+#include "hk_diag.h"
+
+#include <stdint.h>
+
+typedef struct hkp_mesh_alloc {
+    /* A zero-filled mesh with the given counts and the arrays flags asks for (positions and
+     * triangles always), or NULL. */
+    hk_mesh *(*mesh_new)(void *user, uint32_t vertex_count, uint32_t triangle_count,
+                         uint32_t flags);
+    void *user;
+} hkp_mesh_alloc;
+
+/* user: a hkp_host_ref of the calling stage. */
+static inline hk_mesh *hkp_mesh_new_host(void *user, uint32_t vertex_count,
+                                         uint32_t triangle_count, uint32_t flags)
+{
+    const hkp_host_ref *h = (const hkp_host_ref *)user;
+    return h->host->mesh_new(h->ctx, vertex_count, triangle_count, flags);
+}
+
+/* user: unused. */
+hk_mesh *hkp_mesh_new_malloc(void *user, uint32_t vertex_count, uint32_t triangle_count,
+                             uint32_t flags);
+
+#endif
