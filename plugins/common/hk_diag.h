@@ -65,11 +65,16 @@ static inline void hkp_warn(hkp_diag *d, const char *fmt, ...)
     d->warn(d->warn_user, msg);
 }
 
-/* The older cores' internal int codes (0, -1 bad input or no result, -2 no memory) at their
- * public boundary; failed says which status -1 means there. An hk_status passes unchanged. */
+/* The older cores' internal int codes (0, -1 bad input or no result, -2 no memory, -3
+ * HK_CORE_CANCELLED) at their public boundary; failed says which status -1 means there. An
+ * hk_status passes unchanged. */
 static inline hk_status hkp_status_of(int rc, hk_status failed)
 {
-    return rc == 0 ? HK_OK : rc == -2 ? HK_ERR_NOMEM : rc > 0 ? (hk_status)rc : failed;
+    return rc == 0    ? HK_OK
+           : rc == -2 ? HK_ERR_NOMEM
+           : rc == -3 ? HK_ERR_CANCELLED
+           : rc > 0   ? (hk_status)rc
+                      : failed;
 }
 
 /* The calling stage, for callbacks into the host: the stage wrappers' warning route

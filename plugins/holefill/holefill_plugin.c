@@ -2,6 +2,8 @@
  * over hk_holefill.h. */
 #include <hanimkit/hanimkit_plugin.h>
 
+#include "hk_cancel_host.h"
+
 #include "hk_holefill.h"
 #include "hk_measure.h"
 
@@ -103,8 +105,12 @@ static hk_status hk_liepa_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
         return HK_ERR_CANCELLED;
     hk_hf_mesh in = hk_borrow(m), out;
     hk_liepa_stats st;
+    hk_cancel_host ch;
+    o.cancel = hk_cancel_from_host(&ch, host, ctx);
     hkp_diag dg = {{0}, NULL, NULL};
     hk_status rc = hk_liepa_fill(&in, &o, &out, NULL, &st, &dg);
+    if (rc == HK_ERR_CANCELLED)
+        return HK_ERR_CANCELLED;
     if (rc)
         HK_FAIL(host, ctx, rc, "%s", dg.err);
     hk_mesh *om = hk_to_host(ctx, host, &out);
@@ -232,10 +238,19 @@ static hk_status hk_col_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
         free(is_new);
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory");
     }
+    /* each step is one pass (a search per vertex, or a solve): poll between them */
+    if (host->cancelled(ctx)) {
+        free(is_new);
+        return HK_ERR_CANCELLED;
+    }
     int harmonic = strcmp(host->opt_string(ctx, "method"), "harmonic") == 0;
     hkp_diag dg = {{0}, NULL, NULL};
     /* Nearest first in both methods: vertices the harmonic solve cannot reach keep it. */
     hk_status rc = hk_colour_nearest(&mm, &rr, is_new);
+    if (rc == HK_OK && host->cancelled(ctx)) {
+        free(is_new);
+        return HK_ERR_CANCELLED;
+    }
     if (rc == 0 && harmonic)
         rc = hk_colour_harmonic(&mm, is_new, &dg);
     free(is_new);

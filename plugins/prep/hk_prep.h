@@ -11,6 +11,8 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "hk_cancel.h"
+
 /* ---- clean ------------------------------------------------------------------------------- */
 typedef struct hk_clean_params {
     double merge_tolerance;  /* vertices closer than this are merged (<= 0: exact duplicates) */
@@ -20,6 +22,7 @@ typedef struct hk_clean_params {
     int keep_largest_only;
     int fix_nonmanifold;     /* repair non-manifold edges and bow-tie vertices */
     int orient;              /* make the winding consistent and outward */
+    const hk_cancel *cancel; /* polled between the repairs (HK_ERR_CANCELLED); NULL: never */
 } hk_clean_params;
 
 void hk_clean_params_default(hk_clean_params *p);

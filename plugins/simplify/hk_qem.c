@@ -155,6 +155,7 @@ void hk_qem_opts_default(hk_qem_opts *o)
     o->preserve_topology = 1;
     o->strategy = HK_QEM_PASSES;
     o->face_weight = HK_QEM_WEIGHT_SQRT_AREA;
+    o->cancel = NULL;
 }
 
 /* ---- heap ---------------------------------------------------------------------------------- */
@@ -1092,6 +1093,10 @@ static int run_passes(qem *s, uint32_t target)
     uint32_t hist[4096];
     int unlimited = 0;
     for (uint32_t pass = 1; s->alive_faces > target; pass++) {
+        if (hk_cancel_now(s->o.cancel)) {
+            pass_buf_free(&b);
+            return HK_CORE_CANCELLED;
+        }
         QSTAT_T(tp0);
         s->pass = pass;
         uint32_t n = 0;
@@ -1601,7 +1606,12 @@ hk_status hk_qem_simplify(const hk_mesh *in, const hk_qem_opts *opts, hk_mesh *o
 
     if (passes)
         rc = run_passes(&s, target);
+    uint32_t polls = 0;
     while (!passes && s.alive_faces > target && s.hn > 0) {
+        if ((++polls & 4095) == 0 && hk_cancel_now(opts->cancel)) {
+            rc = HK_CORE_CANCELLED;
+            break;
+        }
         uint32_t x = s.o2n[(uint32_t)s.heap[0]];
 #ifdef HK_QEM_STATS
         s.n_pop++;
@@ -1628,7 +1638,7 @@ hk_status hk_qem_simplify(const hk_mesh *in, const hk_qem_opts *opts, hk_mesh *o
     if (rc) {
         free(to2n);
         qem_free(&s);
-        hkp_errf(diag, "out of memory");
+        hkp_errf(diag, rc == HK_CORE_CANCELLED ? "cancelled" : "out of memory");
         return hkp_status_of(rc, HK_ERR_INPUT);
     }
 

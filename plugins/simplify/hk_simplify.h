@@ -18,6 +18,8 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "hk_cancel.h"
+
 /* Both cores take a const view of the input and write into a mesh the caller allocated with
  * room for the input's vertex and triangle counts (and colours when the input has them: an
  * output never has more of either); they lower out's counts to the result's. source_vertex (may
@@ -40,6 +42,7 @@ typedef struct hk_qem_opts {
     int preserve_topology;  /* link condition: no genus change, no non-manifold result */
     int strategy;           /* HK_QEM_GREEDY or HK_QEM_PASSES */
     int face_weight;        /* HK_QEM_WEIGHT_*: how a face's plane quadric is weighted */
+    const hk_cancel *cancel; /* polled in the collapse loops; NULL: never */
 } hk_qem_opts;
 
 /* greedy: one collapse at a time, always the globally cheapest (heap).

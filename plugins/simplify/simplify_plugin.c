@@ -3,6 +3,8 @@
 
 #include <hanimkit/hanimkit_plugin.h>
 
+#include "hk_cancel_host.h"
+
 #include <math.h>
 #include <string.h>
 
@@ -73,12 +75,16 @@ static hk_status run_qem(hk_ctx *ctx, const hk_host *host, hk_body *body)
     o.face_weight = fw && strcmp(fw, "area") == 0      ? HK_QEM_WEIGHT_AREA
                     : fw && strcmp(fw, "uniform") == 0 ? HK_QEM_WEIGHT_UNIFORM
                                                        : HK_QEM_WEIGHT_SQRT_AREA;
+    hk_cancel_host ch;
+    o.cancel = hk_cancel_from_host(&ch, host, ctx);
     hk_mesh *m = new_output(ctx, host, in);
     if (!m)
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the result mesh");
     hk_simplify_stats st;
     hkp_diag dg = {{0}, NULL, NULL};
     hk_status rc = hk_qem_simplify(in, &o, m, NULL, &st, &dg);
+    if (rc == HK_ERR_CANCELLED)
+        return HK_ERR_CANCELLED;
     if (rc)
         HK_FAIL(host, ctx, rc, "%s", dg.err);
     const char *units = host->meta_get(ctx, "units.mesh");
