@@ -244,14 +244,9 @@ hk_status hk_cluster_simplify(const hk_mesh *in, const hk_cluster_opts *opts, hk
     const uint32_t *triangles = in->triangles;
     uint32_t vertex_count = in->vertex_count, triangle_count = in->triangle_count;
     memset(stats, 0, sizeof *stats);
-    if (out->vertex_count < vertex_count || out->triangle_count < triangle_count ||
-        (colors && !out->colors)) {
-        hkp_errf(diag, "the output mesh has room for %u vertices and %u triangles%s; the input "
-                 "has %u and %u%s", out->vertex_count, out->triangle_count,
-                 out->colors ? " with colours" : "", vertex_count, triangle_count,
-                 colors ? " with colours" : "");
-        return HK_ERR_INPUT;
-    }
+    hk_status room = hk_simplify_check_room(in, out, diag);
+    if (room)
+        return room;
     if (!opts || !(opts->cell_size >= 0.0) || (opts->cell_size == 0.0 && opts->target_faces == 0)) {
         hkp_errf(diag, "expected cell_size > 0 or target_faces > 0");
         return HK_ERR_INPUT;

@@ -1305,6 +1305,19 @@ static int morton_order(const double *pos, uint32_t nv, const double lo[3], cons
     return 0;
 }
 
+hk_status hk_simplify_check_room(const hk_mesh *in, const hk_mesh *out, hkp_diag *diag)
+{
+    int colors = (in->flags & HK_MESH_COLORS) && in->colors;
+    if (out->vertex_count >= in->vertex_count && out->triangle_count >= in->triangle_count &&
+        (!colors || out->colors))
+        return HK_OK;
+    return hkp_fail(diag, HK_ERR_INPUT,
+                    "the output mesh has room for %u vertices and %u triangles%s; the input has "
+                    "%u and %u%s",
+                    out->vertex_count, out->triangle_count, out->colors ? " with colours" : "",
+                    in->vertex_count, in->triangle_count, colors ? " with colours" : "");
+}
+
 hk_status hk_qem_simplify(const hk_mesh *in, const hk_qem_opts *opts, hk_mesh *out,
                           uint32_t *source_vertex, hk_simplify_stats *stats, hkp_diag *diag)
 {
@@ -1313,14 +1326,9 @@ hk_status hk_qem_simplify(const hk_mesh *in, const hk_qem_opts *opts, hk_mesh *o
     const uint32_t *triangles = in->triangles;
     uint32_t vertex_count = in->vertex_count, triangle_count = in->triangle_count;
     memset(stats, 0, sizeof *stats);
-    if (out->vertex_count < vertex_count || out->triangle_count < triangle_count ||
-        (colors && !out->colors)) {
-        hkp_errf(diag, "the output mesh has room for %u vertices and %u triangles%s; the input "
-                 "has %u and %u%s", out->vertex_count, out->triangle_count,
-                 out->colors ? " with colours" : "", vertex_count, triangle_count,
-                 colors ? " with colours" : "");
-        return HK_ERR_INPUT;
-    }
+    hk_status room = hk_simplify_check_room(in, out, diag);
+    if (room)
+        return room;
     if (!opts || !(opts->color_weight >= 0.0) || !(opts->boundary_weight >= 0.0) ||
         !(opts->ratio >= 0.0 && opts->ratio <= 1.0) || !(opts->max_error >= 0.0) ||
         (opts->strategy != HK_QEM_GREEDY && opts->strategy != HK_QEM_PASSES) ||

@@ -26,6 +26,9 @@
  * be NULL; room for the input's vertex count) receives, per output vertex, the input vertex it
  * came from (the survivor of its collapses, or for clustering the first input vertex of its
  * cell). */
+/* The cores' check of that room (HK_ERR_INPUT naming both sizes). */
+hk_status hk_simplify_check_room(const hk_mesh *in, const hk_mesh *out, hkp_diag *diag);
+
 typedef struct hk_simplify_stats {
     double max_error; /* qem: largest collapse error done, mesh units; cluster: cell size */
     uint32_t collapses;
