@@ -177,11 +177,13 @@ static int bench_mesh(const char *body, const char *input, const hk_mesh *in, do
             result_free(&res);
             if (result_alloc(&res, in)) {
                 fprintf(stderr, "bench_simplify: out of memory\n");
+                result_free(&res);
                 return -1;
             }
             double t0 = hkp_now();
             if (hk_qem_simplify(in, &qo, &res.m, res.source_vertex, &res.st, &err)) {
                 fprintf(stderr, "bench_simplify: %s (%s): %s\n", body, input, err.err);
+                result_free(&res);
                 return -1;
             }
             double dt = hkp_now() - t0;

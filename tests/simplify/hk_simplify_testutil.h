@@ -52,8 +52,12 @@ static inline hk_status stt_run(int qem, const double *pos, const uint8_t *col, 
     hk_simplify_stats st;
     hk_status s = qem ? hk_qem_simplify(&in, opts, &out, r->source_vertex, &st, err)
                       : hk_cluster_simplify(&in, opts, &out, r->source_vertex, &st, err);
-    r->vertex_count = s == HK_OK ? out.vertex_count : 0;
-    r->triangle_count = s == HK_OK ? out.triangle_count : 0;
+    if (s != HK_OK) {
+        stt_result_free(r); /* a failed run leaves nothing to free, as the tests expect */
+        return s;
+    }
+    r->vertex_count = out.vertex_count;
+    r->triangle_count = out.triangle_count;
     r->max_error = st.max_error;
     r->collapses = st.collapses;
     return s;
