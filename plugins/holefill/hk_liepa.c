@@ -10,6 +10,7 @@
  *  4. fairing of the new vertices (hk_fair.c).
  * Chords that duplicate an existing edge are forbidden, so adjacent holes (loops sharing a
  * vertex or an edge-connected vertex pair) stay manifold. */
+#include "hk_clock.h"
 #include "hk_geom.h"
 #include "hk_hf_internal.h"
 #include "hk_holefill.h"
@@ -1080,28 +1081,28 @@ done:
     return rc;
 }
 
-int hk_liepa_fill(const hk_hf_mesh *in0, const hk_liepa_opts *o, hk_hf_mesh *out,
-                  uint32_t **patch_of_triangle, hk_liepa_stats *st, char *err, size_t errlen)
+hk_status hk_liepa_fill(const hk_hf_mesh *in0, const hk_liepa_opts *o, hk_hf_mesh *out,
+                  uint32_t **patch_of_triangle, hk_liepa_stats *st, hkp_diag *diag)
 {
     memset(out, 0, sizeof *out);
     memset(st, 0, sizeof *st);
-    if (errlen)
-        err[0] = 0;
+    if (diag)
+        diag->err[0] = 0;
     if (patch_of_triangle)
         *patch_of_triangle = NULL;
     for (uint32_t f = 0; f < in0->triangle_count; f++)
         for (int k = 0; k < 3; k++)
             if (in0->triangles[3 * f + k] >= in0->vertex_count) {
-                snprintf(err, errlen, "triangle %u: vertex index %u >= vertex count %u", f,
+                hkp_errf(diag, "triangle %u: vertex index %u >= vertex count %u", f,
                          in0->triangles[3 * f + k], in0->vertex_count);
-                return -1;
+                return HK_ERR_FAILED;
             }
     for (uint32_t v = 0; v < 3 * in0->vertex_count; v++)
         if (!isfinite(in0->positions[v])) {
-            snprintf(err, errlen, "vertex %u: non-finite coordinate", v / 3);
-            return -1;
+            hkp_errf(diag, "vertex %u: non-finite coordinate", v / 3);
+            return HK_ERR_FAILED;
         }
-    double t_start = hk_hf_now();
+    double t_start = hkp_now();
     hk_hf_mesh in;
     uint32_t *old_of_new = NULL;
     hk_mesh_topo t;
@@ -1109,8 +1110,8 @@ int hk_liepa_fill(const hk_hf_mesh *in0, const hk_liepa_opts *o, hk_hf_mesh *out
     int rc = hk_remove_islands(in0, o->island_fraction, &in, &st->islands_removed,
                                &st->island_triangles, &old_of_new, &t, &have_topo);
     if (rc) {
-        snprintf(err, errlen, "out of memory");
-        return rc;
+        hkp_errf(diag, "out of memory");
+        return hkp_status_of(rc, HK_ERR_FAILED);
     }
     hk_topo_loops L = {0};
     hk_simple_loops S = {0};
@@ -1174,7 +1175,7 @@ int hk_liepa_fill(const hk_hf_mesh *in0, const hk_liepa_opts *o, hk_hf_mesh *out
             vs.sigma[v] /= deg[v];
     free(deg);
 
-    st->seconds_topology = hk_hf_now() - t_start;
+    st->seconds_topology = hkp_now() - t_start;
     /* Output triangles: the input's, then each patch's. */
     for (uint32_t f = 0; f < in.triangle_count; f++)
         if (hk_hf_tribuf_push(&tb, in.triangles[3 * f], in.triangles[3 * f + 1],
@@ -1194,7 +1195,7 @@ int hk_liepa_fill(const hk_hf_mesh *in0, const hk_liepa_opts *o, hk_hf_mesh *out
         if (hk_cancel_now(o->cancel)) {
             free(ptb.v);
             rc = HK_CORE_CANCELLED;
-            snprintf(err, errlen, "cancelled");
+            hkp_errf(diag, "cancelled");
             goto done;
         }
         uint32_t a = S.offset[l], n = S.offset[l + 1] - a;
@@ -1209,10 +1210,10 @@ int hk_liepa_fill(const hk_hf_mesh *in0, const hk_liepa_opts *o, hk_hf_mesh *out
         }
         ptb.count = 0;
         cx.out = &ptb;
-        double t_tri = hk_hf_now();
+        double t_tri = hkp_now();
         int r = hk_mwt_polygon(&cx, S.v + a, S.opp + a, n, o->dp_max < 8 ? 8 : o->dp_max,
                                &st->chord_splits);
-        double t_ref = hk_hf_now();
+        double t_ref = hkp_now();
         st->seconds_triangulation += t_ref - t_tri;
         if (r == -1) {
             st->holes_left++;
@@ -1238,7 +1239,7 @@ int hk_liepa_fill(const hk_hf_mesh *in0, const hk_liepa_opts *o, hk_hf_mesh *out
         /* new vertices of earlier patches are never corners of this one: no stale vtri */
         uint32_t cap_v = vs.count + 50u * n + 100000u;
         int rr = hk_patch_refine(&P, &edges, &vs, o->density, cap_v);
-        st->seconds_refinement += hk_hf_now() - t_ref;
+        st->seconds_refinement += hkp_now() - t_ref;
         if (rr) {
             free(ptb.v);
             goto done;
@@ -1270,10 +1271,10 @@ int hk_liepa_fill(const hk_hf_mesh *in0, const hk_liepa_opts *o, hk_hf_mesh *out
 
     if (hk_cancel_now(o->cancel)) {
         rc = HK_CORE_CANCELLED;
-        snprintf(err, errlen, "cancelled");
+        hkp_errf(diag, "cancelled");
         goto done;
     }
-    double t_fair = hk_hf_now();
+    double t_fair = hkp_now();
     freev = calloc((size_t)vs.count + 1, 1);
     if (!freev)
         goto done;
@@ -1336,16 +1337,14 @@ int hk_liepa_fill(const hk_hf_mesh *in0, const hk_liepa_opts *o, hk_hf_mesh *out
         hk_fair_params fp = {o->fairing, o->weights, iters, o->fair_tolerance, curv,
                              o->fair_areas};
         fr = hk_fair_vertices_ex(vs.pos, vs.count, sub, (uint32_t)(ns / 3), freev, &fp,
-                                 &st->fair_solves, err, errlen);
+                                 &st->fair_solves, diag);
         free(sub);
         if (fr) {
-            rc = fr;
-            if (fr == -2)
-                snprintf(err, errlen, "out of memory in fairing");
+            rc = fr == HK_ERR_NOMEM ? -2 : -1;
             goto done;
         }
     }
-    st->seconds_fairing = hk_hf_now() - t_fair;
+    st->seconds_fairing = hkp_now() - t_fair;
     out->vertex_count = vs.count;
     out->triangle_count = (uint32_t)tb.count;
     out->positions = vs.pos;
@@ -1373,8 +1372,8 @@ int hk_liepa_fill(const hk_hf_mesh *in0, const hk_liepa_opts *o, hk_hf_mesh *out
 done:
     if (rc) {
         hk_hf_mesh_free(out);
-        if (rc == -2 && (!err[0]))
-            snprintf(err, errlen, "out of memory");
+        if (rc == -2 && diag && !diag->err[0])
+            hkp_errf(diag, "out of memory");
     }
     free(freev);
     free(old_of_new);
@@ -1393,5 +1392,5 @@ done:
     if (topo_ok)
         hk_topo_free(&t);
     hk_hf_mesh_free(&in);
-    return rc;
+    return hkp_status_of(rc, HK_ERR_FAILED);
 }

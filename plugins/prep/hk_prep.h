@@ -5,22 +5,13 @@
 
 #include <hanimkit/hanimkit.h>
 
+#include "hk_diag.h"
+#include "hk_mesh_alloc.h"
+
 #include <stddef.h>
 #include <stdint.h>
 
 #include "hk_cancel.h"
-
-/* A mesh as plain arrays. Inputs are borrowed; outputs of hk_clean_mesh are malloc'd and
- * released with hk_prep_mesh_free. normals/colors may be NULL. */
-typedef struct hk_prep_mesh {
-    uint32_t vertex_count, triangle_count;
-    double *positions;   /* 3 * vertex_count */
-    float *normals;      /* 3 * vertex_count or NULL */
-    uint8_t *colors;     /* 3 * vertex_count or NULL */
-    uint32_t *triangles; /* 3 * triangle_count */
-} hk_prep_mesh;
-
-void hk_prep_mesh_free(hk_prep_mesh *m);
 
 /* ---- clean ------------------------------------------------------------------------------- */
 typedef struct hk_clean_params {
@@ -54,11 +45,13 @@ typedef struct hk_clean_stats {
     uint32_t components;                 /* edge-connected components in the result */
 } hk_clean_stats;
 
-/* Runs every repair (see README.md for the order and the methods). Returns HK_OK, HK_ERR_INPUT
- * (with err naming the element: an index out of range or a non-finite coordinate), or
- * HK_ERR_NOMEM. out is filled only on HK_OK. */
-hk_status hk_clean_mesh(const hk_prep_mesh *in, const hk_clean_params *p, hk_prep_mesh *out,
-                        hk_clean_stats *stats, char *err, size_t errlen);
+/* Runs every repair (see README.md for the order and the methods) on a const view of the input
+ * (normals and colours as its flags say). The result, with the input's normals and colours
+ * carried along, is one mesh asked from alloc once its counts are known, into *out. Returns
+ * HK_OK, HK_ERR_INPUT (with diag naming the element: an index out of range or a non-finite
+ * coordinate), or HK_ERR_NOMEM. *out is set only on HK_OK. */
+hk_status hk_clean_mesh(const hk_mesh *in, const hk_clean_params *p, const hkp_mesh_alloc *alloc,
+                        hk_mesh **out, hk_clean_stats *stats, hkp_diag *diag);
 
 /* ---- orient ------------------------------------------------------------------------------ */
 typedef enum hk_orient_units { HK_UNITS_AUTO = 0, HK_UNITS_M = 1, HK_UNITS_MM = 2 } hk_orient_units;
@@ -90,7 +83,7 @@ typedef struct hk_orient_result {
  * Returns HK_OK or HK_ERR_INPUT with err explaining which landmarks are missing. */
 hk_status hk_orient_compute(const hk_landmark *lm, uint32_t count, const double *positions,
                             uint32_t vertex_count, const hk_orient_params *p,
-                            hk_orient_result *r, char *err, size_t errlen);
+                            hk_orient_result *r, hkp_diag *diag);
 
 /* Applies a row-major 4x4 affine transform to n points (3 doubles each), in place. */
 void hk_orient_apply_points(const double m[16], double *pts, uint32_t n);

@@ -14,7 +14,7 @@
  * below), so the system is positive definite on open meshes and any number of components. */
 #include "hk_wbind.h"
 
-#include "hk_errbuf.h"
+#include "hk_diag.h"
 #include "hk_geom.h"
 #include "hk_mesh_topo.h"
 #include "hk_sparse.h"
@@ -30,17 +30,17 @@
 
 int hk_heat_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
                     const hk_bones *bones, const hk_heat_opts *o, float *W, hk_heat_stats *st,
-                    char *err, size_t n)
+                    hkp_diag *diag)
 {
     memset(st, 0, sizeof *st);
     double t0 = hk_wstats_now();
     const uint32_t J = bones->joint_count, B = bones->count;
     if (V == 0 || TC == 0) {
-        hk_errf(err, n, "the mesh has no %s", V ? "triangles" : "vertices");
+        hkp_errf(diag, "the mesh has no %s", V ? "triangles" : "vertices");
         return -1;
     }
     if (B == 0 || B > HK_HEAT_MAX_BONES) {
-        hk_errf(err, n, "%u bones: between 1 and %d are supported", B, HK_HEAT_MAX_BONES);
+        hkp_errf(diag, "%u bones: between 1 and %d are supported", B, HK_HEAT_MAX_BONES);
         return -1;
     }
     double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
@@ -48,24 +48,24 @@ int hk_heat_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
         for (int k = 0; k < 3; k++) {
             double x = P[3 * (size_t)v + k];
             if (!isfinite(x)) {
-                hk_errf(err, n, "vertex %u has a non-finite coordinate", v);
+                hkp_errf(diag, "vertex %u has a non-finite coordinate", v);
                 return -1;
             }
             lo[k] = fmin(lo[k], x);
             hi[k] = fmax(hi[k], x);
         }
-    double diag = hk_v3_dist(lo, hi);
-    if (!(diag > 0) || !isfinite(diag)) {
-        hk_errf(err, n, "the mesh has no extent (all vertices at one point, or non-finite)");
+    double extent = hk_v3_dist(lo, hi);
+    if (!(extent > 0) || !isfinite(extent)) {
+        hkp_errf(diag, "the mesh has no extent (all vertices at one point, or non-finite)");
         return -1;
     }
-    const double dmin = 1e-6 * diag; /* a vertex on a bone: heat stays finite */
+    const double dmin = 1e-6 * extent; /* a vertex on a bone: heat stays finite */
 
     hk_mesh_topo t;
     uint32_t bad = 0;
     int rc = hk_topo_build(&t, V, T, TC, &bad);
     if (rc == -1) {
-        hk_errf(err, n, "triangle %u has a vertex index >= %u", bad, V);
+        hkp_errf(diag, "triangle %u has a vertex index >= %u", bad, V);
         return -1;
     }
     if (rc)
@@ -236,11 +236,11 @@ int hk_heat_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
         goto done;
     }
     double t1 = hk_wstats_now();
-    char ferr[256] = "";
-    F = hk_sparse_factorize_ex(A, HK_SPARSE_SIMPLICIAL, ferr, sizeof ferr);
+    hkp_diag fd = {{0}, NULL, NULL};
+    F = hk_sparse_factorize_ex(A, HK_SPARSE_SIMPLICIAL, &fd);
     st->factor_s = hk_wstats_now() - t1;
     if (!F) {
-        hk_errf(err, n, "the heat system (%u vertices) could not be factorised: %s", V, ferr);
+        hkp_errf(diag, "the heat system (%u vertices) could not be factorised: %s", V, fd.err);
         rc = -1;
         goto done;
     }

@@ -58,7 +58,7 @@ static void run_body(const char *body, const char *units)
 
     /* the written mesh: one component, metres, feet on y = 0 */
     char *ply = hk_path(out, "body.ply");
-    hk_prep_mesh m;
+    td_mesh m;
     assert_int_equal(td_load_ply(ply, &m), 0);
     hk_mesh_topo t;
     hk_topo_summary s;
@@ -74,7 +74,7 @@ static void run_body(const char *body, const char *units)
     }
     assert_true(fabs(ymin) < 0.005);
     assert_true(ymax > 1.4 && ymax < 2.1);
-    hk_prep_mesh_free(&m);
+    td_mesh_free(&m);
     free(ply);
     free(yaml);
     free(out);
@@ -135,7 +135,7 @@ static void test_mesh_landmark_mismatch(void **state)
     char mesh[1024], lnd[1024];
     td_body_path(mesh, sizeof mesh, "avg_female", "clean.ply");
     td_body_path(lnd, sizeof lnd, "avg_female", "scan.lnd");
-    hk_prep_mesh m;
+    td_mesh m;
     assert_int_equal(td_load_ply(mesh, &m), 0);
     char *dir = hk_tmpdir("prep_cli_flip");
     char *yaml = hk_path(dir, "p.yaml"), *out = hk_path(dir, "out"), *flip = hk_path(dir, "f.ply");
@@ -155,7 +155,7 @@ static void test_mesh_landmark_mismatch(void **state)
         fwrite(m.triangles + 3 * t, sizeof(uint32_t), 3, f);
     }
     assert_int_equal(fclose(f), 0);
-    hk_prep_mesh_free(&m);
+    td_mesh_free(&m);
     assert_int_equal(hk_write_file(yaml, pipeline), 0);
     char im[1100], il[1100];
     snprintf(im, sizeof im, "mesh=%s", flip);

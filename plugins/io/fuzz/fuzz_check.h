@@ -7,7 +7,7 @@
 
 #include <stdlib.h>
 
-static inline void fuzz_check_mesh(int rc, hk_io_mesh *m, const hk_io_diag *d)
+static inline void fuzz_check_mesh(int rc, hk_io_mesh *m, const hkp_diag *d)
 {
     if (rc == 0) {
         for (size_t i = 0; i < 3 * (size_t)m->m.triangle_count; i++)
