@@ -1394,12 +1394,23 @@ int hk_synth_body_generate(const hk_synth_params *P, hk_synth_body *out, char *e
     }
     double h = hc * sqrt((double)mesh.triangle_count / target);
     hk_iso_mesh_free(&mesh);
+    if (hk_cancel_now(P->cancel)) {
+        free(m);
+        snprintf(err, err_size, "cancelled");
+        return HK_CORE_CANCELLED;
+    }
     if (h < 0.0015)
         h = 0.0015;
     if (mesh_model(m, h, &mesh, err, err_size)) {
         hk_iso_mesh_free(&mesh);
         free(m);
         return -1;
+    }
+    if (hk_cancel_now(P->cancel)) {
+        hk_iso_mesh_free(&mesh);
+        free(m);
+        snprintf(err, err_size, "cancelled");
+        return HK_CORE_CANCELLED;
     }
     out->grid_spacing_m = h;
     out->triangles_before_holes = mesh.triangle_count;

@@ -13,6 +13,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "hk_cancel.h"
 #include "hk_caesar.h"
 
 #define HK_SYNTH_FLOOR_Z_M (-0.700)
@@ -30,6 +31,7 @@ typedef struct hk_synth_params {
     int holes;                  /* scanner-like holes */
     int units_mm;               /* mesh in mm instead of m */
     double yaw_deg;             /* rotation about +Z (the subject faces yawed -Y) */
+    const hk_cancel *cancel;    /* polled between the steps; NULL: never */
 } hk_synth_params;
 
 typedef struct hk_synth_body {
@@ -50,8 +52,9 @@ typedef struct hk_synth_body {
  * 100000 triangles, holes on, metres, yaw 0. */
 void hk_synth_params_default(hk_synth_params *p);
 
-/* Builds the body. Returns 0, or -1 with a message in err (bad parameter, out of memory); out
- * must be released with hk_synth_body_free in both cases. Same params -> identical output. */
+/* Builds the body. Returns 0, -1 with a message in err (bad parameter, out of memory), or
+ * HK_CORE_CANCELLED when p->cancel said stop; out must be released with hk_synth_body_free in
+ * every case. Same params -> identical output. */
 int hk_synth_body_generate(const hk_synth_params *p, hk_synth_body *out, char *err,
                            size_t err_size);
 

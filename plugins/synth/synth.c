@@ -4,6 +4,8 @@
 
 #include <hanimkit/hanimkit_plugin.h>
 
+#include "hk_cancel_host.h"
+
 #include "hk_caesar.h"
 #include "hk_synth_body.h"
 
@@ -41,7 +43,14 @@ static hk_status synth_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
 
     hk_synth_body b;
     char err[256];
-    if (hk_synth_body_generate(&p, &b, err, sizeof err)) {
+    hk_cancel_host ch;
+    p.cancel = hk_cancel_from_host(&ch, host, ctx);
+    int rc = hk_synth_body_generate(&p, &b, err, sizeof err);
+    if (rc == HK_CORE_CANCELLED) {
+        hk_synth_body_free(&b);
+        return HK_ERR_CANCELLED;
+    }
+    if (rc) {
         hk_synth_body_free(&b);
         HK_FAIL(host, ctx, HK_ERR_INPUT, "%s", err);
     }

@@ -187,12 +187,41 @@ static void test_outdir_checked_first(void **state)
     hk_tmpdir_remove(dir);
 }
 
+/* SIGINT while synth.body builds a large body: the stage stops (cancelled in the report). */
+static void test_cancel_polled(void **state)
+{
+    (void)state;
+    char *dir = hk_tmpdir("synth_cli_cancel");
+    char *pl = hk_path(dir, "p.yaml"), *rep = hk_path(dir, "r.json"), *out = hk_path(dir, "out");
+    assert_int_equal(hk_write_file(pl, "hanimkit: 1\noutputs:\n  mesh: b.ply\nstages:\n"
+                                       "  - id: synth.body\n    options: {target_triangles: "
+                                       "1000000}\n  - id: write.ply\n"
+                                       "    options: {path: \"${output.mesh}\"}\n"),
+                     0);
+    const char *args[] = {"run", pl, "-v", "-o", out, "--report", rep, NULL};
+    hk_cmd_result r = hk_run_host_interrupted("running stage 'synth.body'", args);
+    HK_ASSERT_EXIT(r, 1);
+    HK_ASSERT_CONTAINS(r.err, "hanimkit: error: stage 'synth.body' was cancelled\n");
+    hk_cmd_free(&r);
+    char *js = hk_read_file(rep, NULL);
+    assert_non_null(js);
+    char st[32];
+    assert_int_equal(hk_report_stage_status(js, "synth.body", st, sizeof st), 0);
+    assert_string_equal(st, "cancelled");
+    free(js);
+    free(pl);
+    free(rep);
+    free(out);
+    hk_tmpdir_remove(dir);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_run_and_determinism),
         cmocka_unit_test(test_bad_option),
         cmocka_unit_test(test_outdir_checked_first),
+        cmocka_unit_test(test_cancel_polled),
     };
     return hk_test_result(cmocka_run_group_tests(tests, NULL, NULL));
 }
