@@ -964,10 +964,9 @@ static char *check_output_folders(const hk_plan *plan)
     return NULL;
 }
 
-/* A mesh with fewer than 4 vertices or 4 triangles encloses nothing and no later stage can
- * use it: a reader, cleaner or simplifier that ends there failed, whatever it returned. */
-#define HK_MIN_MESH_ELEMENTS 4u
-
+/* A mesh without a single triangle of non-zero area is no surface, and no later stage can use
+ * it: a reader, cleaner or simplifier that ends there failed, whatever it returned. (Tiny but
+ * real meshes, a lone triangle or a quad, are left alone.) */
 /* Triangles of non-zero area, counted up to limit (the scan stops there). */
 static uint32_t count_proper_triangles(const hk_mesh *m, uint32_t limit)
 {
@@ -992,17 +991,13 @@ static char *check_not_empty(const hk_body *b)
     for (int k = 0; k < 2; k++) {
         if (!m[k])
             continue;
-        if (m[k]->vertex_count < HK_MIN_MESH_ELEMENTS ||
-            m[k]->triangle_count < HK_MIN_MESH_ELEMENTS)
-            return hk_sprintf("left an empty %s (%u vertices, %u triangles; at least %u of each "
-                              "expected)",
-                              what[k], m[k]->vertex_count, m[k]->triangle_count,
-                              HK_MIN_MESH_ELEMENTS);
-        uint32_t proper = count_proper_triangles(m[k], HK_MIN_MESH_ELEMENTS);
-        if (proper < HK_MIN_MESH_ELEMENTS)
-            return hk_sprintf("left a %s with no surface: %u of its %u triangles have a "
-                              "non-zero area (at least %u expected)",
-                              what[k], proper, m[k]->triangle_count, HK_MIN_MESH_ELEMENTS);
+        if (m[k]->triangle_count == 0)
+            return hk_sprintf("left an empty %s (%u vertices, 0 triangles)", what[k],
+                              m[k]->vertex_count);
+        if (count_proper_triangles(m[k], 1) == 0)
+            return hk_sprintf("left a %s with no surface: none of its %u triangles has a "
+                              "non-zero area",
+                              what[k], m[k]->triangle_count);
     }
     return NULL;
 }

@@ -225,7 +225,7 @@ static void test_empty_after_stage(void **state)
                      NULL);
     HK_ASSERT_EXIT(r, 1);
     HK_ASSERT_CONTAINS(r.err, "hanimkit: error: stage 'clean.mesh' left an empty mesh (0 "
-                              "vertices, 0 triangles; at least 4 of each expected)\n");
+                              "vertices, 0 triangles)\n");
     hk_cmd_free(&r);
     size_t n1 = 0;
     char *after = hk_read_file(res, &n1);
@@ -237,8 +237,8 @@ static void test_empty_after_stage(void **state)
     write_octa(ply, 0.0);
     r = hk_run_hostv("run", yaml, "-i", arg, "-o", out, NULL);
     HK_ASSERT_EXIT(r, 1);
-    HK_ASSERT_CONTAINS(r.err, "hanimkit: error: stage 'read.ply' left a mesh with no surface: 0 "
-                              "of its 8 triangles have a non-zero area (at least 4 expected)\n");
+    HK_ASSERT_CONTAINS(r.err, "hanimkit: error: stage 'read.ply' left a mesh with no surface: "
+                              "none of its 8 triangles has a non-zero area\n");
     hk_cmd_free(&r);
     free(yaml);
     free(ply);
