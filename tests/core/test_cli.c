@@ -798,12 +798,13 @@ static void test_mesh_reader_extension(void **state)
         hk_cmd_free(&r);
         free(pl);
     }
-    /* A reader's result is held to what the host asks of any stage's mesh. */
+    /* A reader's result is held to what the host asks of any stage's mesh: a quad whose
+     * corners lie on one line has no surface. */
     char *quad = hk_path(f->dir, "quad.ply");
     assert_int_equal(hk_write_file(quad, "ply\nformat ascii 1.0\nelement vertex 4\n"
                                          "property float x\nproperty float y\nproperty float z\n"
                                          "element face 2\nproperty list uchar int vertex_indices\n"
-                                         "end_header\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n"
+                                         "end_header\n0 0 0\n1 0 0\n2 0 0\n3 0 0\n3 0 1 2\n"
                                          "3 0 2 3\n"),
                      0);
     snprintf(yaml, sizeof yaml,
@@ -811,8 +812,8 @@ static void test_mesh_reader_extension(void **state)
     char *qpl = pipeline(f, "rm.yaml", yaml);
     hk_cmd_result qr = run_fx(qpl, NULL, NULL, NULL, NULL);
     HK_ASSERT_EXIT(qr, 1);
-    HK_ASSERT_CONTAINS(qr.err, "quad.ply' with read.ply: left an empty mesh (4 vertices, 2 "
-                               "triangles; at least 4 of each expected)");
+    HK_ASSERT_CONTAINS(qr.err, "quad.ply' with read.ply: left a mesh with no surface: none of "
+                               "its 2 triangles has a non-zero area");
     hk_cmd_free(&qr);
     free(qpl);
     free(quad);
