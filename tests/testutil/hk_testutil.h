@@ -58,6 +58,10 @@ extern int hk_test_skips;
 #define HK_SKIP_NO_SHARED() HK_SKIP("../shared/data is absent")
 int hk_test_result(int failed);
 
+/* The value of metric `name` (the full key, "label.metric") in a run report's JSON text; NAN
+ * when it is not there. */
+double hk_report_metric(const char *report, const char *name);
+
 /* Fails the test (with both streams printed) unless the result has the given exit code. */
 #define HK_ASSERT_EXIT(r, code)                                                            \
     do {                                                                                   \
