@@ -14,4 +14,6 @@ if(TARGET hanimkit AND TARGET hk_deform_core)
                          LABELS deform
                          ENVIRONMENT "HANIMKIT_PLUGIN_PATH=;CMOCKA_MESSAGE_OUTPUT=stdout")
   endforeach()
+  # needs ../shared/data: scripts/test.sh fails if it skipped while that folder is there
+  set_tests_properties(test_deform_cli_shared PROPERTIES LABELS "deform;shared")
 endif()
