@@ -3,7 +3,7 @@
 hk_add_test(test_wbind_core SOURCES test_wbind_core.c
             LIBRARIES hk_wbind_core hanim_testbody hk_hanim_core hk_common LABELS weights
             TIMEOUT 600)
-hk_add_test(test_wbind_cli SOURCES test_wbind_cli.c LIBRARIES hk_common
+hk_add_test(test_wbind_cli SHARED SOURCES test_wbind_cli.c LIBRARIES hk_common
             DEPENDS hanimkit hk_all_plugins LABELS weights TIMEOUT 1200)
 set_tests_properties(test_wbind_cli PROPERTIES SKIP_RETURN_CODE 77)
 target_include_directories(test_wbind_core PRIVATE "${CMAKE_SOURCE_DIR}/tests/hanim")
