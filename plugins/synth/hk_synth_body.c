@@ -1383,12 +1383,21 @@ hk_status hk_synth_body_generate(const hk_synth_params *P, hk_synth_body *out, h
     }
     double h = hc * sqrt((double)mesh.triangle_count / target);
     hk_iso_mesh_free(&mesh);
+    if (hk_cancel_now(P->cancel)) {
+        free(m);
+        return hkp_fail(diag, HK_ERR_CANCELLED, "cancelled");
+    }
     if (h < 0.0015)
         h = 0.0015;
     if (mesh_model(m, h, &mesh, diag)) {
         hk_iso_mesh_free(&mesh);
         free(m);
         return HK_ERR_INPUT;
+    }
+    if (hk_cancel_now(P->cancel)) {
+        hk_iso_mesh_free(&mesh);
+        free(m);
+        return hkp_fail(diag, HK_ERR_CANCELLED, "cancelled");
     }
     out->grid_spacing_m = h;
     out->triangles_before_holes = mesh.triangle_count;
