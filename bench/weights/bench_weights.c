@@ -44,7 +44,7 @@ static char *slurp_text(const char *path)
 {
     uint8_t *d = NULL;
     size_t n = 0;
-    hk_io_diag dg;
+    hkp_diag dg;
     memset(&dg, 0, sizeof dg);
     if (hk_io_slurp(path, &d, &n, &dg))
         return NULL;
@@ -369,7 +369,7 @@ int main(int argc, char **argv)
         if (run(cmd))
             return 1;
         hk_io_mesh mesh, clean_h;
-        hk_io_diag dg;
+        hkp_diag dg;
         memset(&dg, 0, sizeof dg);
         hk_ply_read_opts po = {0, 0};
         char ch_path[1200];

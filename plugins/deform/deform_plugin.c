@@ -19,18 +19,18 @@ static hk_status fail_rc(const hk_host *host, hk_ctx *ctx, int rc, const char *e
 static hk_status run_pose_test(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
     const hk_skeleton *sk = body->skeleton;
-    char err[300];
+    hkp_diag dg = {{0}, NULL, NULL};
     hkp_pose_opts o = {0, 1, 1, host->opt_double(ctx, "step"), host->opt_string(ctx, "joints")};
-    if (hkp_pose_parse_set(host->opt_string(ctx, "set"), &o.families, err, sizeof err))
-        HK_FAIL(host, ctx, HK_ERR_INPUT, "pose.test: %s", err);
+    if (hkp_pose_parse_set(host->opt_string(ctx, "set"), &o.families, &dg))
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "%s", dg.err);
     const char *sides = host->opt_string(ctx, "sides");
     o.left = strcmp(sides, "right") != 0;
     o.right = strcmp(sides, "left") != 0;
     hk_pose *P;
     uint32_t n;
-    int rc = hkp_pose_test(sk->joints, sk->joint_count, &o, &P, &n, err, sizeof err);
+    int rc = hkp_pose_test(sk->joints, sk->joint_count, &o, &P, &n, &dg);
     if (rc)
-        return fail_rc(host, ctx, rc, err);
+        return fail_rc(host, ctx, rc, dg.err);
     hk_poses *ps = host->poses_new(ctx, n, sk->joint_count, 0);
     if (!ps) {
         free(P);
@@ -49,7 +49,7 @@ static hk_status run_pose_test(hk_ctx *ctx, const hk_host *host, hk_body *body)
 
 /* Frame list: "1, 20, 300" (frames option) or every Nth frame. */
 static int parse_frames(const char *text, uint32_t frame_count, uint32_t **out, uint32_t *n,
-                        char *err, size_t errn)
+                        hkp_diag *diag)
 {
     size_t cap = 16, cnt = 0;
     uint32_t *f = malloc(cap * sizeof *f);
@@ -61,13 +61,13 @@ static int parse_frames(const char *text, uint32_t frame_count, uint32_t **out, 
         errno = 0;
         long long v = strtoll(p, &end, 10);
         if (end != p + len || errno || v < 0) {
-            snprintf(err, errn, "frames: '%.*s' is not a frame index (expected non-negative "
+            hkp_errf(diag, "frames: '%.*s' is not a frame index (expected non-negative "
                                 "integers separated by commas)", (int)(len > 20 ? 20 : len), p);
             free(f);
             return -1;
         }
         if ((unsigned long long)v >= frame_count) {
-            snprintf(err, errn, "frames: frame %lld requested, the motion has %u frames", v,
+            hkp_errf(diag, "frames: frame %lld requested, the motion has %u frames", v,
                      frame_count);
             free(f);
             return -1;
@@ -92,12 +92,11 @@ static hk_status run_pose_frames(hk_ctx *ctx, const hk_host *host, hk_body *body
 {
     const hk_skeleton *sk = body->skeleton;
     const hk_motion *m = body->motion;
-    char err[300];
+    hkp_diag dg = {{0}, NULL, NULL};
     uint32_t *fr = NULL, nf = 0;
-    int rc = parse_frames(host->opt_string(ctx, "frames"), m->frame_count, &fr, &nf, err,
-                          sizeof err);
+    int rc = parse_frames(host->opt_string(ctx, "frames"), m->frame_count, &fr, &nf, &dg);
     if (rc)
-        return fail_rc(host, ctx, rc, err);
+        return fail_rc(host, ctx, rc, dg.err);
     if (nf == 0) { /* every Nth frame */
         free(fr);
         uint32_t every = (uint32_t)host->opt_int(ctx, "every");
@@ -136,11 +135,10 @@ static hk_status run_pose_frames(hk_ctx *ctx, const hk_host *host, hk_body *body
         p->joint = -1;
         p->frame = fr[k];
         rc = hkp_frame_transforms(m, sk->joints, sk->joint_count, fr[k],
-                                  ps->joint_transforms + (size_t)i * sk->joint_count * 16, err,
-                                  sizeof err);
+                                  ps->joint_transforms + (size_t)i * sk->joint_count * 16, &dg);
         if (rc) {
             free(fr);
-            return fail_rc(host, ctx, rc, err);
+            return fail_rc(host, ctx, rc, dg.err);
         }
     }
     free(fr);

@@ -19,7 +19,7 @@
  * in input order, so the renumbering changes no bit of the result; nothing depends on
  * addresses or hashing. */
 #include "hk_simplify.h"
-#include "hk_errbuf.h"
+#include "hk_diag.h"
 #include "hk_geom.h"
 
 #include <float.h>
@@ -142,17 +142,6 @@ static void *line_calloc(size_t count, size_t size, void **raw)
     return (void *)(((uintptr_t)*raw + 63) & ~(uintptr_t)63);
 }
 
-
-void hk_simplify_result_free(hk_simplify_result *r)
-{
-    if (!r)
-        return;
-    free(r->positions);
-    free(r->colors);
-    free(r->triangles);
-    free(r->source_vertex);
-    memset(r, 0, sizeof(*r));
-}
 
 void hk_qem_opts_default(hk_qem_opts *o)
 {
@@ -1316,42 +1305,60 @@ static int morton_order(const double *pos, uint32_t nv, const double lo[3], cons
     return 0;
 }
 
-int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t vertex_count,
-                    const uint32_t *triangles, uint32_t triangle_count, const hk_qem_opts *opts,
-                    hk_simplify_result *out, char *err, size_t err_size)
+hk_status hk_simplify_check_room(const hk_mesh *in, const hk_mesh *out, hkp_diag *diag)
 {
-    memset(out, 0, sizeof(*out));
+    int colors = (in->flags & HK_MESH_COLORS) && in->colors;
+    if (out->vertex_count >= in->vertex_count && out->triangle_count >= in->triangle_count &&
+        (!colors || out->colors))
+        return HK_OK;
+    return hkp_fail(diag, HK_ERR_INPUT,
+                    "the output mesh has room for %u vertices and %u triangles%s; the input has "
+                    "%u and %u%s",
+                    out->vertex_count, out->triangle_count, out->colors ? " with colours" : "",
+                    in->vertex_count, in->triangle_count, colors ? " with colours" : "");
+}
+
+hk_status hk_qem_simplify(const hk_mesh *in, const hk_qem_opts *opts, hk_mesh *out,
+                          uint32_t *source_vertex, hk_simplify_stats *stats, hkp_diag *diag)
+{
+    const double *positions = in->positions;
+    const uint8_t *colors = (in->flags & HK_MESH_COLORS) ? in->colors : NULL;
+    const uint32_t *triangles = in->triangles;
+    uint32_t vertex_count = in->vertex_count, triangle_count = in->triangle_count;
+    memset(stats, 0, sizeof *stats);
+    hk_status room = hk_simplify_check_room(in, out, diag);
+    if (room)
+        return room;
     if (!opts || !(opts->color_weight >= 0.0) || !(opts->boundary_weight >= 0.0) ||
         !(opts->ratio >= 0.0 && opts->ratio <= 1.0) || !(opts->max_error >= 0.0) ||
         (opts->strategy != HK_QEM_GREEDY && opts->strategy != HK_QEM_PASSES) ||
         (opts->face_weight != HK_QEM_WEIGHT_AREA && opts->face_weight != HK_QEM_WEIGHT_SQRT_AREA &&
          opts->face_weight != HK_QEM_WEIGHT_UNIFORM)) {
-        hk_errf(err, err_size, "simplify.qem: invalid options (weights and max_error must be "
+        hkp_errf(diag, "invalid options (weights and max_error must be "
                                ">= 0, ratio in [0,1], strategy greedy or passes, face weight "
                                "area, sqrt_area or uniform)");
-        return -1;
+        return HK_ERR_INPUT;
     }
     if (vertex_count > 0 && !positions) {
-        hk_errf(err, err_size, "simplify.qem: mesh has %u vertices but no positions", vertex_count);
-        return -1;
+        hkp_errf(diag, "mesh has %u vertices but no positions", vertex_count);
+        return HK_ERR_INPUT;
     }
     if ((size_t)triangle_count * 3 >= (size_t)UINT32_MAX) {
-        hk_errf(err, err_size, "simplify.qem: too many triangles (%u)", triangle_count);
-        return -1;
+        hkp_errf(diag, "too many triangles (%u)", triangle_count);
+        return HK_ERR_INPUT;
     }
     for (uint32_t t = 0; t < triangle_count; t++)
         for (int k = 0; k < 3; k++)
             if (triangles[3 * (size_t)t + k] >= vertex_count) {
-                hk_errf(err, err_size,
-                        "simplify.qem: triangle %u corner %d references vertex %u, expected an "
-                        "index below the vertex count %u",
-                        t, k, triangles[3 * (size_t)t + k], vertex_count);
-                return -1;
+                hkp_errf(diag, "triangle %u corner %d references vertex %u, expected an "
+                         "index below the vertex count %u",
+                         t, k, triangles[3 * (size_t)t + k], vertex_count);
+                return HK_ERR_INPUT;
             }
     for (size_t i = 0; i < 3 * (size_t)vertex_count; i++)
         if (!isfinite(positions[i])) {
-            hk_errf(err, err_size, "simplify.qem: vertex %zu has a non-finite coordinate", i / 3);
-            return -1;
+            hkp_errf(diag, "vertex %zu has a non-finite coordinate", i / 3);
+            return HK_ERR_INPUT;
         }
 
     QSTAT_T(t_start);
@@ -1377,8 +1384,8 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
         free(to2n);
         free(tn2o);
         qem_free(&s);
-        hk_errf(err, err_size, "simplify.qem: out of memory for %u vertices", vertex_count);
-        return -2;
+        hkp_errf(diag, "out of memory for %u vertices", vertex_count);
+        return HK_ERR_NOMEM;
     }
 
     /* Normalise: centre of the bounding box, unit = mean edge length. */
@@ -1398,8 +1405,8 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
         free(to2n);
         free(tn2o);
         qem_free(&s);
-        hk_errf(err, err_size, "simplify.qem: out of memory");
-        return -2;
+        hkp_errf(diag, "out of memory");
+        return HK_ERR_NOMEM;
     }
     /* Unit: the mean edge length (from the input alone). */
     double esum = 0.0;
@@ -1480,8 +1487,8 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
     if (rc) {
         free(to2n);
         qem_free(&s);
-        hk_errf(err, err_size, "simplify.qem: out of memory");
-        return rc;
+        hkp_errf(diag, "out of memory");
+        return hkp_status_of(rc, HK_ERR_INPUT);
     }
     /* Quadrics are sums: add them in input triangle order so every bit matches the input
      * numbering's. */
@@ -1529,8 +1536,8 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
                     free(bedges);
                     free(to2n);
                     qem_free(&s);
-                    hk_errf(err, err_size, "simplify.qem: out of memory");
-                    return -2;
+                    hkp_errf(diag, "out of memory");
+                    return HK_ERR_NOMEM;
                 }
                 bedges = nb;
                 cbe = ncap;
@@ -1555,8 +1562,8 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
     if (!key) {
         free(to2n);
         qem_free(&s);
-        hk_errf(err, err_size, "simplify.qem: out of memory");
-        return -2;
+        hkp_errf(diag, "out of memory");
+        return HK_ERR_NOMEM;
     }
     for (uint32_t v = 0; v < s.nv && !passes; v++) {
         uint32_t st = next_stamp(&s);
@@ -1579,8 +1586,8 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
                         free(key);
                         free(to2n);
                         qem_free(&s);
-                        hk_errf(err, err_size, "simplify.qem: out of memory");
-                        return -2;
+                        hkp_errf(diag, "out of memory");
+                        return HK_ERR_NOMEM;
                     }
                 }
                 t->cost[slots[j]] = s.ring.cost[s.vx[w].slot];
@@ -1639,9 +1646,8 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
     if (rc) {
         free(to2n);
         qem_free(&s);
-        hk_errf(err, err_size, rc == HK_CORE_CANCELLED ? "simplify.qem: cancelled"
-                                                       : "simplify.qem: out of memory");
-        return rc;
+        hkp_errf(diag, rc == HK_CORE_CANCELLED ? "cancelled" : "out of memory");
+        return hkp_status_of(rc, HK_ERR_INPUT);
     }
 
     /* Compact: live vertices in input order, live triangles in input order. */
@@ -1649,8 +1655,8 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
     if (!remap) {
         free(to2n);
         qem_free(&s);
-        hk_errf(err, err_size, "simplify.qem: out of memory");
-        return -2;
+        hkp_errf(diag, "out of memory");
+        return HK_ERR_NOMEM;
     }
     for (size_t i = 0; i < nv; i++)
         remap[i] = NONE;
@@ -1673,25 +1679,14 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
     for (size_t i = 0; i < nv; i++)
         if (remap[i] == 0)
             remap[i] = nvo++;
-    out->positions = malloc((nvo ? nvo : 1) * 3 * sizeof(double));
-    out->triangles = malloc((nfo ? nfo : 1) * 3 * sizeof(uint32_t));
-    out->source_vertex = malloc((nvo ? nvo : 1) * sizeof(uint32_t));
-    out->colors = colors ? malloc((nvo ? nvo : 1) * 3) : NULL;
-    if (!out->positions || !out->triangles || !out->source_vertex || (colors && !out->colors)) {
-        hk_simplify_result_free(out);
-        free(remap);
-        free(to2n);
-        qem_free(&s);
-        hk_errf(err, err_size, "simplify.qem: out of memory");
-        return -2;
-    }
     for (size_t i = 0; i < nv; i++) {
         uint32_t o = remap[i];
         if (o == NONE)
             continue;
         const vert *vi = &s.vx[s.o2n[i]];
         const float *ai = s.attr + 3 * (size_t)s.o2n[i];
-        out->source_vertex[o] = (uint32_t)i;
+        if (source_vertex)
+            source_vertex[o] = (uint32_t)i;
         int moved = (vi->flag & VF_MOVED) != 0;
         for (int k = 0; k < 3; k++)
             out->positions[3 * (size_t)o + k] =
@@ -1728,10 +1723,10 @@ int hk_qem_simplify(const double *positions, const uint8_t *colors, uint32_t ver
 #endif
     out->vertex_count = nvo;
     out->triangle_count = nfo;
-    out->max_error = sqrt(s.worst) * s.scale;
-    out->collapses = s.collapses;
+    stats->max_error = sqrt(s.worst) * s.scale;
+    stats->collapses = s.collapses;
     free(remap);
     free(to2n);
     qem_free(&s);
-    return 0;
+    return HK_OK;
 }

@@ -1,7 +1,7 @@
 /* hanimkit-weights-post: weights.smooth and weights.limit, post-processing for the skin weights
  * of any weighting stage. Thin wrappers over hk_wpost.h. */
-#define _POSIX_C_SOURCE 200809L
 #include "hk_cancel_host.h"
+#include "hk_clock.h"
 #include "hk_wpost.h"
 #include "hk_wstats.h"
 
@@ -9,14 +9,6 @@
 
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
-
-static double hk_wp_now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 /* The body's weights as dense rows (malloc'd), after checking they belong to this mesh. */
 static hk_status hk_wp_load(hk_ctx *ctx, const hk_host *host, const hk_body *body,
@@ -97,7 +89,7 @@ static hk_status hk_limit_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     hk_status st = hk_wp_load(ctx, host, body, "weights.limit", &W);
     if (st)
         return st;
-    double t0 = hk_wp_now();
+    double t0 = hkp_now();
     const char *q = host->opt_string(ctx, "quantize");
     hk_cancel_host ch;
     hk_limit_opts o = {(uint32_t)host->opt_int(ctx, "max_influences"),
@@ -116,7 +108,7 @@ static hk_status hk_limit_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
             HK_FAIL(host, ctx, HK_ERR_NOMEM, "weights.limit: out of memory");
         HK_FAIL(host, ctx, HK_ERR_INPUT, "weights.limit: vertex %u has no positive weight", bad);
     }
-    double t = hk_wp_now() - t0;
+    double t = hkp_now() - t0;
     host->metric(ctx, "vertices_changed", ls.vertices_changed, "vertices");
     host->metric(ctx, "dropped_influences", (double)ls.dropped, "influences");
     host->metric(ctx, "max_dropped_weight", ls.max_dropped_weight, "");
@@ -157,7 +149,7 @@ static hk_status hk_smooth_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     if (st)
         return st;
     const hk_mesh *m = body->mesh;
-    double t0 = hk_wp_now();
+    double t0 = hkp_now();
     hk_cancel_host ch;
     hk_smooth_opts o = {(uint32_t)host->opt_int(ctx, "iterations"),
                         host->opt_double(ctx, "step"),
@@ -179,7 +171,7 @@ static hk_status hk_smooth_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
             HK_FAIL(host, ctx, HK_ERR_NOMEM, "weights.smooth: out of memory");
         HK_FAIL(host, ctx, HK_ERR_INPUT, "weights.smooth: a triangle names a vertex past the mesh");
     }
-    double t = hk_wp_now() - t0;
+    double t = hkp_now() - t0;
     host->metric(ctx, "smoothed_vertices", ss.smoothed_vertices, "vertices");
     if (o.only_rough)
         host->metric(ctx, "rough_vertices", ss.rough_vertices, "vertices");

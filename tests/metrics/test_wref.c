@@ -139,7 +139,7 @@ static int load_json(const char *path, hkp_json_doc *d)
 {
     uint8_t *data;
     size_t n;
-    hk_io_diag dg;
+    hkp_diag dg;
     memset(&dg, 0, sizeof dg);
     if (hk_io_slurp(path, &data, &n, &dg))
         return -1;
@@ -221,7 +221,7 @@ static void test_reference_self(void **state)
     assert_int_equal(hk_wref_base_weights(&mw, "skin_weights", &map, 18, Wb, err, sizeof err), 0);
     snprintf(p, sizeof p, "%s/bodies/heavy_male/clean.ply", sd);
     hk_io_mesh clean;
-    hk_io_diag dg;
+    hkp_diag dg;
     memset(&dg, 0, sizeof dg);
     hk_ply_read_opts po = {0, 0};
     assert_int_equal(hk_ply_read_file(p, &po, &clean, &dg), 0);

@@ -63,7 +63,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     snprintf(path, sizeof path, "/proc/self/fd/%d", fd);
     hk_ply_read_opts o = {1, 1};
     hk_io_mesh m;
-    hk_io_diag d = {{0}, NULL, NULL};
+    hkp_diag d = {{0}, NULL, NULL};
     fuzz_check_mesh(hk_ply_read_file(path, &o, &m, &d), &m, &d);
     close(fd);
     free(bytes);
