@@ -1,9 +1,11 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
 
-# The host's logic is a static library so the unit tests can link it; main.c is only the CLI.
+# The host's logic is a static library so the unit tests can link it; main.c, hk_cli.c and one
+# hk_cmd_NAME.c per verb are only the CLI.
 file(GLOB _core_src CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.c")
-list(REMOVE_ITEM _core_src "${CMAKE_CURRENT_SOURCE_DIR}/src/main.c")
+list(FILTER _core_src EXCLUDE REGEX "/(main|hk_cli|hk_cmd_[A-Za-z0-9_]+)\\.c$")
+file(GLOB _cli_src CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/hk_cmd_*.c")
 add_library(hanimkit_core STATIC ${_core_src})
 target_include_directories(hanimkit_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src")
 target_link_libraries(hanimkit_core PUBLIC hanimkit::sdk PkgConfig::YAML ${CMAKE_DL_LIBS} m)
@@ -14,7 +16,7 @@ target_compile_definitions(hanimkit_core PRIVATE
   HANIMKIT_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_PREFIX}/${HANIMKIT_PLUGIN_INSTALL_DIR}"
   HANIMKIT_REL_PLUGIN_DIR="../${HANIMKIT_PLUGIN_INSTALL_DIR}")
 
-add_executable(hanimkit src/main.c)
+add_executable(hanimkit src/main.c src/hk_cli.c ${_cli_src})
 target_link_libraries(hanimkit PRIVATE hanimkit_core)
 # Plugins resolve nothing from the host at link time (they get hk_host), so no -rdynamic.
 install(TARGETS hanimkit RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
