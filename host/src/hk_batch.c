@@ -519,16 +519,11 @@ static void write_done(body *b, const hk_batch_opts *o)
     hk_json j = {0};
     j.pretty = 1;
     hk_json_begin_object(&j);
-    hk_json_key(&j, "id");
-    hk_json_string(&j, b->job.id);
-    hk_json_key(&j, "key");
-    hk_json_string(&j, b->key);
-    hk_json_key(&j, "attempts");
-    hk_json_int(&j, b->row.attempts);
-    hk_json_key(&j, "wall_s");
-    hk_json_number(&j, b->row.wall_s);
-    hk_json_key(&j, "peak_rss_kb");
-    hk_json_int(&j, b->row.peak_rss_kb);
+    hk_json_kv_string(&j, "id", b->job.id);
+    hk_json_kv_string(&j, "key", b->key);
+    hk_json_kv_int(&j, "attempts", b->row.attempts);
+    hk_json_kv_number(&j, "wall_s", b->row.wall_s);
+    hk_json_kv_int(&j, "peak_rss_kb", b->row.peak_rss_kb);
     hk_json_end_object(&j);
     hk_sb_add(&j.out, "\n");
     char *dp = meta_path(o, b, "done.json");
@@ -724,16 +719,11 @@ int hk_batch_write_summary(const char *dir, const char *stem, const hk_batch_row
     hk_json j = {0};
     j.pretty = 1;
     hk_json_begin_object(&j);
-    hk_json_key(&j, "hanimkit");
-    hk_json_string(&j, HANIMKIT_VERSION);
-    hk_json_key(&j, "pipeline");
-    hk_json_string(&j, pipeline);
-    hk_json_key(&j, "shard_index");
-    hk_json_int(&j, shard_i);
-    hk_json_key(&j, "shard_count");
-    hk_json_int(&j, shard_n);
-    hk_json_key(&j, "complete");
-    hk_json_bool(&j, complete);
+    hk_json_kv_string(&j, "hanimkit", HANIMKIT_VERSION);
+    hk_json_kv_string(&j, "pipeline", pipeline);
+    hk_json_kv_int(&j, "shard_index", shard_i);
+    hk_json_kv_int(&j, "shard_count", shard_n);
+    hk_json_kv_bool(&j, "complete", complete);
     const char *names[] = {"ok", "failed", "crashed", "timeout", "not run"};
     hk_json_key(&j, "counts");
     hk_json_begin_object(&j);
@@ -741,8 +731,7 @@ int hk_batch_write_summary(const char *dir, const char *stem, const hk_batch_row
         long cnt = 0;
         for (size_t i = 0; i < n; i++)
             cnt += rows[i].status && !strcmp(rows[i].status, names[s]);
-        hk_json_key(&j, names[s]);
-        hk_json_int(&j, cnt);
+        hk_json_kv_int(&j, names[s], cnt);
     }
     hk_json_end_object(&j);
     hk_json_key(&j, "all_ids");
@@ -771,25 +760,17 @@ int hk_batch_write_summary(const char *dir, const char *stem, const hk_batch_row
         }
         hk_sb_add(&csv, "\n");
         hk_json_begin_object(&j);
-        hk_json_key(&j, "id");
-        hk_json_string(&j, r->id);
-        hk_json_key(&j, "status");
-        hk_json_string(&j, r->status);
-        hk_json_key(&j, "reason");
-        hk_json_string(&j, r->reason);
-        hk_json_key(&j, "attempts");
-        hk_json_int(&j, r->attempts);
-        hk_json_key(&j, "wall_s");
-        hk_json_number(&j, r->wall_s);
-        hk_json_key(&j, "peak_rss_kb");
-        hk_json_int(&j, r->peak_rss_kb);
-        hk_json_key(&j, "stderr_tail");
-        hk_json_string(&j, r->stderr_tail);
+        hk_json_kv_string(&j, "id", r->id);
+        hk_json_kv_string(&j, "status", r->status);
+        hk_json_kv_string(&j, "reason", r->reason);
+        hk_json_kv_int(&j, "attempts", r->attempts);
+        hk_json_kv_number(&j, "wall_s", r->wall_s);
+        hk_json_kv_int(&j, "peak_rss_kb", r->peak_rss_kb);
+        hk_json_kv_string(&j, "stderr_tail", r->stderr_tail);
         hk_json_key(&j, "values");
         hk_json_begin_object(&j);
         for (size_t k = 0; k < r->value_count; k++) {
-            hk_json_key(&j, r->names[k]);
-            hk_json_number(&j, r->values[k]);
+            hk_json_kv_number(&j, r->names[k], r->values[k]);
         }
         hk_json_end_object(&j);
         hk_json_end_object(&j);

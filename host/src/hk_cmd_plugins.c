@@ -57,8 +57,7 @@ int hk_cmd_plugins(hk_cli *c, int argc, char **argv)
         hk_json j = {0};
         j.pretty = 1;
         hk_json_begin_object(&j);
-        hk_json_key(&j, "hanimkit");
-        hk_json_string(&j, HANIMKIT_VERSION);
+        hk_json_kv_string(&j, "hanimkit", HANIMKIT_VERSION);
         hk_json_key(&j, "abi");
         char abi[32];
         snprintf(abi, sizeof abi, "%d.%d", HK_ABI_MAJOR, HK_ABI_MINOR);
@@ -67,12 +66,9 @@ int hk_cmd_plugins(hk_cli *c, int argc, char **argv)
         hk_json_begin_array(&j);
         for (size_t i = 0; i < reg.lib_count; i++) {
             hk_json_begin_object(&j);
-            hk_json_key(&j, "name");
-            hk_json_string(&j, reg.libs[i]->entry->name);
-            hk_json_key(&j, "version");
-            hk_json_string(&j, reg.libs[i]->entry->version);
-            hk_json_key(&j, "file");
-            hk_json_string(&j, reg.libs[i]->path);
+            hk_json_kv_string(&j, "name", reg.libs[i]->entry->name);
+            hk_json_kv_string(&j, "version", reg.libs[i]->entry->version);
+            hk_json_kv_string(&j, "file", reg.libs[i]->path);
             hk_json_end_object(&j);
         }
         hk_json_end_array(&j);
@@ -82,40 +78,26 @@ int hk_cmd_plugins(hk_cli *c, int argc, char **argv)
             const hk_stage *s = reg.stages[i].stage;
             char b1[128];
             hk_json_begin_object(&j);
-            hk_json_key(&j, "id");
-            hk_json_string(&j, s->id);
-            hk_json_key(&j, "kind");
-            hk_json_string(&j, s->kind);
-            hk_json_key(&j, "version");
-            hk_json_string(&j, s->version);
-            hk_json_key(&j, "description");
-            hk_json_string(&j, s->description);
-            hk_json_key(&j, "plugin");
-            hk_json_string(&j, reg.stages[i].lib->entry->name);
-            hk_json_key(&j, "requires");
-            hk_json_string(&j, hk_slot_names(s->requires, b1, sizeof b1));
-            hk_json_key(&j, "provides");
-            hk_json_string(&j, hk_slot_names(s->provides, b1, sizeof b1));
-            hk_json_key(&j, "extensions");
-            hk_json_string(&j, s->extensions);
+            hk_json_kv_string(&j, "id", s->id);
+            hk_json_kv_string(&j, "kind", s->kind);
+            hk_json_kv_string(&j, "version", s->version);
+            hk_json_kv_string(&j, "description", s->description);
+            hk_json_kv_string(&j, "plugin", reg.stages[i].lib->entry->name);
+            hk_json_kv_string(&j, "requires", hk_slot_names(s->requires, b1, sizeof b1));
+            hk_json_kv_string(&j, "provides", hk_slot_names(s->provides, b1, sizeof b1));
+            hk_json_kv_string(&j, "extensions", s->extensions);
             hk_json_key(&j, "options");
             hk_json_begin_array(&j);
             for (uint32_t k = 0; k < s->option_count; k++) {
                 const hk_option_spec *o = &s->options[k];
                 hk_json_begin_object(&j);
-                hk_json_key(&j, "name");
-                hk_json_string(&j, o->name);
-                hk_json_key(&j, "type");
-                hk_json_string(&j, hk_option_type_name(o->type));
-                hk_json_key(&j, "default");
-                hk_json_string(&j, o->default_value);
-                hk_json_key(&j, "required");
-                hk_json_bool(&j, o->default_value == NULL);
+                hk_json_kv_string(&j, "name", o->name);
+                hk_json_kv_string(&j, "type", hk_option_type_name(o->type));
+                hk_json_kv_string(&j, "default", o->default_value);
+                hk_json_kv_bool(&j, "required", o->default_value == NULL);
                 if ((o->type == HK_OPT_INT || o->type == HK_OPT_DOUBLE) && o->min <= o->max) {
-                    hk_json_key(&j, "min");
-                    hk_json_number(&j, o->min);
-                    hk_json_key(&j, "max");
-                    hk_json_number(&j, o->max);
+                    hk_json_kv_number(&j, "min", o->min);
+                    hk_json_kv_number(&j, "max", o->max);
                 }
                 if (o->type == HK_OPT_ENUM) {
                     hk_json_key(&j, "choices");
@@ -131,8 +113,7 @@ int hk_cmd_plugins(hk_cli *c, int argc, char **argv)
                     }
                     hk_json_end_array(&j);
                 }
-                hk_json_key(&j, "help");
-                hk_json_string(&j, o->help);
+                hk_json_kv_string(&j, "help", o->help);
                 hk_json_end_object(&j);
             }
             hk_json_end_array(&j);

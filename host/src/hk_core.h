@@ -67,6 +67,12 @@ void hk_json_number(hk_json *j, double v);      /* non-finite writes null */
 void hk_json_int(hk_json *j, long long v);
 void hk_json_bool(hk_json *j, int v);
 void hk_json_null(hk_json *j);
+/* A key and its value in one call: how run reports, batch summaries and `plugins --json`
+ * write their records. */
+void hk_json_kv_string(hk_json *j, const char *key, const char *s);
+void hk_json_kv_number(hk_json *j, const char *key, double v);
+void hk_json_kv_int(hk_json *j, const char *key, long long v);
+void hk_json_kv_bool(hk_json *j, const char *key, int v);
 
 /* ---- plugin registry (hk_registry.c) ------------------------------------------------------- */
 

@@ -131,3 +131,27 @@ void hk_json_null(hk_json *j)
     before_value(j);
     hk_sb_add(&j->out, "null");
 }
+
+void hk_json_kv_string(hk_json *j, const char *key, const char *s)
+{
+    hk_json_key(j, key);
+    hk_json_string(j, s);
+}
+
+void hk_json_kv_number(hk_json *j, const char *key, double v)
+{
+    hk_json_key(j, key);
+    hk_json_number(j, v);
+}
+
+void hk_json_kv_int(hk_json *j, const char *key, long long v)
+{
+    hk_json_key(j, key);
+    hk_json_int(j, v);
+}
+
+void hk_json_kv_bool(hk_json *j, const char *key, int v)
+{
+    hk_json_key(j, key);
+    hk_json_bool(j, v);
+}

@@ -1191,26 +1191,17 @@ char *hk_run_report_json(const hk_plan *plan, const hk_run_result *res)
     hk_json j = {0};
     j.pretty = 1;
     hk_json_begin_object(&j);
-    hk_json_key(&j, "hanimkit");
-    hk_json_string(&j, HANIMKIT_VERSION);
-    hk_json_key(&j, "pipeline");
-    hk_json_string(&j, plan->pl->path);
-    hk_json_key(&j, "name");
-    hk_json_string(&j, plan->pl->name);
-    hk_json_key(&j, "status");
-    hk_json_string(&j, res->ok ? "ok" : "failed");
-    hk_json_key(&j, "error");
-    hk_json_string(&j, res->ok ? NULL : res->error);
-    hk_json_key(&j, "wall_s");
-    hk_json_number(&j, res->wall_s);
-    hk_json_key(&j, "peak_rss_kb");
-    hk_json_int(&j, res->peak_rss_kb);
+    hk_json_kv_string(&j, "hanimkit", HANIMKIT_VERSION);
+    hk_json_kv_string(&j, "pipeline", plan->pl->path);
+    hk_json_kv_string(&j, "name", plan->pl->name);
+    hk_json_kv_string(&j, "status", res->ok ? "ok" : "failed");
+    hk_json_kv_string(&j, "error", res->ok ? NULL : res->error);
+    hk_json_kv_number(&j, "wall_s", res->wall_s);
+    hk_json_kv_int(&j, "peak_rss_kb", res->peak_rss_kb);
     hk_json_key(&j, "inputs");
     hk_json_begin_object(&j);
-    for (size_t i = 0; i < plan->input_count; i++) {
-        hk_json_key(&j, plan->inputs[i].key);
-        hk_json_string(&j, plan->inputs[i].value);
-    }
+    for (size_t i = 0; i < plan->input_count; i++)
+        hk_json_kv_string(&j, plan->inputs[i].key, plan->inputs[i].value);
     hk_json_end_object(&j);
     hk_json_key(&j, "outputs");
     hk_json_begin_array(&j);
@@ -1223,31 +1214,23 @@ char *hk_run_report_json(const hk_plan *plan, const hk_run_result *res)
         const hk_stage_result *s = &res->stages[i];
         const hk_plan_stage *ps = &plan->stages[i];
         hk_json_begin_object(&j);
-        hk_json_key(&j, "label");
-        hk_json_string(&j, s->label);
-        hk_json_key(&j, "id");
-        hk_json_string(&j, s->id);
-        hk_json_key(&j, "version");
-        hk_json_string(&j, ps->ref ? ps->ref->stage->version : NULL);
-        hk_json_key(&j, "status");
-        hk_json_string(&j, !ps->active ? "skipped" : !s->ran ? "not run"
-                                                             : s->status == HK_OK ? "ok"
-                                                                                  : hk_status_string(s->status));
+        hk_json_kv_string(&j, "label", s->label);
+        hk_json_kv_string(&j, "id", s->id);
+        hk_json_kv_string(&j, "version", ps->ref ? ps->ref->stage->version : NULL);
+        hk_json_kv_string(&j, "status", !ps->active            ? "skipped"
+                                        : !s->ran              ? "not run"
+                                        : s->status == HK_OK ? "ok"
+                                                             : hk_status_string(s->status));
         hk_json_key(&j, "options");
         hk_json_begin_object(&j);
         if (ps->ref)
-            for (uint32_t k = 0; k < ps->ref->stage->option_count; k++) {
-                hk_json_key(&j, ps->ref->stage->options[k].name);
-                hk_json_string(&j, ps->options[k].value);
-            }
+            for (uint32_t k = 0; k < ps->ref->stage->option_count; k++)
+                hk_json_kv_string(&j, ps->ref->stage->options[k].name, ps->options[k].value);
         hk_json_end_object(&j);
         if (s->ran) {
-            hk_json_key(&j, "wall_s");
-            hk_json_number(&j, s->wall_s);
-            hk_json_key(&j, "cpu_s");
-            hk_json_number(&j, s->cpu_s);
-            hk_json_key(&j, "peak_rss_kb");
-            hk_json_int(&j, s->peak_rss_kb);
+            hk_json_kv_number(&j, "wall_s", s->wall_s);
+            hk_json_kv_number(&j, "cpu_s", s->cpu_s);
+            hk_json_kv_int(&j, "peak_rss_kb", s->peak_rss_kb);
         }
         hk_json_key(&j, "metrics");
         hk_json_begin_object(&j);
@@ -1256,10 +1239,8 @@ char *hk_run_report_json(const hk_plan *plan, const hk_run_result *res)
             hk_json_key(&j, name);
             free(name);
             hk_json_begin_object(&j);
-            hk_json_key(&j, "value");
-            hk_json_number(&j, s->metrics[k].value);
-            hk_json_key(&j, "unit");
-            hk_json_string(&j, s->metrics[k].unit);
+            hk_json_kv_number(&j, "value", s->metrics[k].value);
+            hk_json_kv_string(&j, "unit", s->metrics[k].unit);
             hk_json_end_object(&j);
         }
         hk_json_end_object(&j);
