@@ -121,7 +121,6 @@ const hk_stage_ref *hk_registry_find_reader(const hk_registry *r, const char *fi
  * plugin's minor in *minor when minor is not NULL) or a malloc'd message. */
 char *hk_check_entry(const hk_plugin_entry *e, uint32_t *minor);
 
-const char *hk_option_type_name(uint32_t type);
 const char *hk_slot_names(uint32_t slots, char *buf, size_t n);
 
 /* ---- pipelines (hk_pipeline.c) ------------------------------------------------------------- */
@@ -215,8 +214,15 @@ typedef struct hk_plan_request {
 int hk_plan_build(hk_plan *plan, const hk_pipeline *pl, const hk_registry *reg,
                   const hk_plan_request *req, char **err);
 void hk_plan_free(hk_plan *plan);
+
+/* ---- options (hk_option.c): the registry checks defaults, the planner values ------------- */
+
 /* Parses and checks one option value against its spec; returns NULL or a malloc'd message. */
 char *hk_option_check(const hk_option_spec *spec, const char *value, int64_t *i, double *d);
+/* A stage's option specs (names, types, choices, no repeats, defaults that pass
+ * hk_option_check); NULL or a malloc'd message naming the stage and option. */
+char *hk_stage_options_check(const hk_stage *s);
+const char *hk_option_type_name(uint32_t type);
 
 /* ---- runs (hk_run.c) ------------------------------------------------------------------------ */
 

@@ -77,16 +77,6 @@ static int valid_id(const char *id)
     return dot && id[0] != '.' && id[strlen(id) - 1] != '.';
 }
 
-static int valid_option_name(const char *n)
-{
-    if (!n || !*n)
-        return 0;
-    for (const char *p = n; *p; p++)
-        if (!((*p >= 'a' && *p <= 'z') || (*p >= '0' && *p <= '9') || *p == '_'))
-            return 0;
-    return 1;
-}
-
 char *hk_check_entry(const hk_plugin_entry *e, uint32_t *minor_out)
 {
     uint32_t major = HK_ABI_VERSION_MAJOR(e->abi_version);
@@ -154,31 +144,7 @@ static char *check_stage(const hk_stage *s)
     if (!known_kind(s->kind))
         return hk_sprintf("stage '%s' has kind '%s'; expected one of %s", s->id, s->kind,
                           HK_STAGE_KINDS);
-    for (uint32_t i = 0; i < s->option_count; i++) {
-        const hk_option_spec *o = &s->options[i];
-        if (!valid_option_name(o->name))
-            return hk_sprintf("stage '%s' option %u has an invalid name", s->id, i);
-        if (o->type > HK_OPT_OUTPUT)
-            return hk_sprintf("stage '%s' option '%s' has unknown type %u", s->id, o->name,
-                              o->type);
-        if (o->type == HK_OPT_ENUM && (!o->choices || !*o->choices))
-            return hk_sprintf("stage '%s' enum option '%s' has no choices", s->id, o->name);
-        for (uint32_t k = 0; k < i; k++)
-            if (!strcmp(s->options[k].name, o->name))
-                return hk_sprintf("stage '%s' declares option '%s' twice", s->id, o->name);
-        if (o->default_value) {
-            int64_t iv;
-            double dv;
-            char *bad = hk_option_check(o, o->default_value, &iv, &dv);
-            if (bad) {
-                char *m = hk_sprintf("stage '%s' option '%s' has a bad default: %s", s->id,
-                                     o->name, bad);
-                free(bad);
-                return m;
-            }
-        }
-    }
-    return NULL;
+    return hk_stage_options_check(s);
 }
 
 /* Copies the plugin's entry, stages and options into the host's own layout, zero-filling the
@@ -436,12 +402,6 @@ const hk_stage_ref *hk_registry_find_reader(const hk_registry *r, const char *fi
         }
     }
     return best;
-}
-
-const char *hk_option_type_name(uint32_t type)
-{
-    static const char *const names[] = {"bool", "int", "double", "string", "enum", "path", "output"};
-    return type <= HK_OPT_OUTPUT ? names[type] : "unknown";
 }
 
 const char *hk_slot_names(uint32_t slots, char *buf, size_t n)
