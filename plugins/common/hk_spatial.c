@@ -670,3 +670,101 @@ int hk_tri_index_self_pairs(const hk_tri_index *ix, const uint32_t *cls, hk_tri_
     free(ncls);
     return rc;
 }
+
+/* Moller-Trumbore; returns t in [0, 1] of the crossing of a + t d, or -1. Edges count as hits
+ * (|u|, |v| tolerances 1e-12 relative) so a segment through a shared edge is not let through. */
+static double hk_seg_tri_t(const double a[3], const double d[3], const double *c)
+{
+    double e1[3], e2[3], p[3], s[3], q[3];
+    hk_v3_sub(e1, c + 3, c);
+    hk_v3_sub(e2, c + 6, c);
+    hk_v3_cross(p, d, e2);
+    double det = hk_v3_dot(e1, p);
+    /* |det| > 1e-14 |e1| |e2| |d|, squared (no square roots in the inner loop) */
+    double scale2 = hk_v3_dot(e1, e1) * hk_v3_dot(e2, e2) * hk_v3_dot(d, d);
+    if (!(det * det > 1e-28 * scale2))
+        return -1; /* parallel or degenerate: a grazing segment is not blocked */
+    double inv = 1.0 / det;
+    hk_v3_sub(s, a, c);
+    double u = hk_v3_dot(s, p) * inv;
+    if (u < -1e-12 || u > 1 + 1e-12)
+        return -1;
+    hk_v3_cross(q, s, e1);
+    double v = hk_v3_dot(d, q) * inv;
+    if (v < -1e-12 || u + v > 1 + 1e-12)
+        return -1;
+    double t = hk_v3_dot(e2, q) * inv;
+    return t >= 0 && t <= 1 ? t : -1;
+}
+
+/* Whether a + t d, t in [0, 1], meets the box; *t_in receives where it enters. */
+static int hk_seg_box(const hk_sp_node *n, const double a[3], const double inv[3], double *t_in)
+{
+    double t0 = 0, t1 = 1;
+    for (int k = 0; k < 3; k++) {
+        double lo = (n->lo[k] - a[k]) * inv[k], hi = (n->hi[k] - a[k]) * inv[k];
+        if (inv[k] < 0) {
+            double x = lo;
+            lo = hi;
+            hi = x;
+        }
+        if (lo != lo) /* 0 * inf: the segment runs in the slab's plane */
+            lo = -INFINITY;
+        if (hi != hi)
+            hi = INFINITY;
+        t0 = hk_sp_max(t0, lo);
+        t1 = hk_sp_min(t1, hi);
+        if (t0 > t1)
+            return 0;
+    }
+    *t_in = t0;
+    return 1;
+}
+
+int hk_tri_index_segment_hit(const hk_tri_index *ix, const double a[3], const double b[3],
+                             double t_min, const uint32_t *skip, uint32_t skip_count)
+{
+    if (ix->count == 0)
+        return 0;
+    double d[3], inv[3];
+    hk_v3_sub(d, b, a);
+    for (int k = 0; k < 3; k++)
+        inv[k] = 1.0 / d[k]; /* +-inf for an axis-parallel segment: the slab test handles it */
+    const hk_sp_tree *t = &ix->tree;
+    uint32_t stack[HK_SP_STACK];
+    int sp = 0;
+    double t_root;
+    if (!hk_seg_box(&t->nodes[0], a, inv, &t_root))
+        return 0;
+    stack[sp++] = 0;
+    while (sp > 0) {
+        const hk_sp_node *n = &t->nodes[stack[--sp]];
+        if (n->left == HK_SPATIAL_NONE) {
+            for (uint32_t i = n->begin; i < n->end; i++) {
+                double th = hk_seg_tri_t(a, d, ix->corners + 9 * (size_t)i);
+                if (!(th > t_min))
+                    continue;
+                uint32_t id = t->ids[i], k = 0;
+                while (k < skip_count && skip[k] != id)
+                    k++;
+                if (k == skip_count)
+                    return 1;
+            }
+            continue;
+        }
+        /* children the segment meets, the one it enters first on top: a blocked segment is
+         * usually blocked near its start */
+        double tl, tr;
+        int hl = hk_seg_box(&t->nodes[n->left], a, inv, &tl);
+        int hr = hk_seg_box(&t->nodes[n->right], a, inv, &tr);
+        if (hl && hr) {
+            stack[sp++] = tl <= tr ? n->right : n->left;
+            stack[sp++] = tl <= tr ? n->left : n->right;
+        } else if (hl) {
+            stack[sp++] = n->left;
+        } else if (hr) {
+            stack[sp++] = n->right;
+        }
+    }
+    return 0;
+}

@@ -64,6 +64,12 @@ typedef int (*hk_tri_pair_fn)(void *user, uint32_t a, uint32_t b);
 int hk_tri_index_self_pairs(const hk_tri_index *ix, const uint32_t *tri_class, hk_tri_pair_fn cb,
                             void *user);
 
+/* Whether the segment a->b crosses a triangle at a parameter t in (t_min, 1] (t = 0 at a),
+ * edges and corners included. Triangles whose caller ids are in skip[0..skip_count) are ignored
+ * (e.g. the triangles around a vertex the segment starts from). Returns 1 on a hit, else 0. */
+int hk_tri_index_segment_hit(const hk_tri_index *ix, const double a[3], const double b[3],
+                             double t_min, const uint32_t *skip, uint32_t skip_count);
+
 /* Closest point to p on triangle abc, with barycentrics; returns the squared distance. Handles
  * degenerate triangles (falls back to the closest of the edges). */
 double hk_closest_point_triangle(const double p[3], const double a[3], const double b[3],
