@@ -26,6 +26,7 @@
  * the dense parts unless --samples is well above the vertex count (214k for smooth): docs use
  * --samples 2000000 for the smooth rows. Hausdorff is a maximum over those points, so it can
  * only grow with more samples. */
+#include "hk_clock.h"
 #include "hk_io.h"
 #include "hk_measure.h"
 #include "hk_mesh_topo.h"
@@ -43,12 +44,6 @@
 #include <string.h>
 #include <time.h>
 
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 static int cmp_str(const void *a, const void *b)
 {
@@ -100,14 +95,44 @@ static uint64_t fnv(uint64_t h, const void *p, size_t n)
     return h;
 }
 
-static uint64_t result_hash(const hk_simplify_result *r)
+/* A simplification result in the benchmark's own buffers (room for the input's counts). */
+typedef struct bench_result {
+    hk_mesh m;
+    uint32_t *source_vertex;
+    hk_simplify_stats st;
+} bench_result;
+
+static int result_alloc(bench_result *r, const hk_mesh *in)
 {
+    memset(r, 0, sizeof(*r));
+    size_t nv = in->vertex_count ? in->vertex_count : 1;
+    size_t nt = in->triangle_count ? in->triangle_count : 1;
+    int col = (in->flags & HK_MESH_COLORS) && in->colors;
+    r->m = (hk_mesh){sizeof(hk_mesh), col ? HK_MESH_COLORS : 0, in->vertex_count,
+                     in->triangle_count, malloc(nv * 3 * sizeof(double)), NULL,
+                     col ? malloc(nv * 3) : NULL, malloc(nt * 3 * sizeof(uint32_t))};
+    r->source_vertex = malloc(nv * sizeof(uint32_t));
+    return r->m.positions && r->m.triangles && r->source_vertex && (!col || r->m.colors) ? 0 : -1;
+}
+
+static void result_free(bench_result *r)
+{
+    free(r->m.positions);
+    free(r->m.colors);
+    free(r->m.triangles);
+    free(r->source_vertex);
+    memset(r, 0, sizeof(*r));
+}
+
+static uint64_t result_hash(const bench_result *br)
+{
+    const hk_mesh *r = &br->m;
     uint64_t h = 14695981039346656037ull;
     h = fnv(h, r->positions, 3 * (size_t)r->vertex_count * sizeof(double));
     if (r->colors)
         h = fnv(h, r->colors, 3 * (size_t)r->vertex_count);
     h = fnv(h, r->triangles, 3 * (size_t)r->triangle_count * sizeof(uint32_t));
-    h = fnv(h, r->source_vertex, (size_t)r->vertex_count * sizeof(uint32_t));
+    h = fnv(h, br->source_vertex, (size_t)r->vertex_count * sizeof(uint32_t));
     return h;
 }
 
@@ -142,39 +167,43 @@ static int bench_mesh(const char *body, const char *input, const hk_mesh *in, do
         qo.target_faces = target;
         qo.strategy = st == 0 ? HK_QEM_GREEDY : HK_QEM_PASSES;
         const char *sname = st == 0 ? "greedy" : "passes";
-        hk_simplify_result res = {0};
+        bench_result res = {0};
         row q;
         memset(&q, 0, sizeof(q));
         q.method = st == 0 ? "simplify.qem greedy" : "simplify.qem passes";
         q.time = INFINITY;
-        char err[HK_SIMPLIFY_ERR_MAX];
+        hkp_diag err = {{0}, NULL, NULL};
         for (int r = 0; r < runs; r++) {
-            hk_simplify_result_free(&res);
-            double t0 = now_s();
-            if (hk_qem_simplify(in->positions, in->colors, in->vertex_count, in->triangles,
-                                in->triangle_count, &qo, &res, err, sizeof(err))) {
-                fprintf(stderr, "bench_simplify: %s (%s): %s\n", body, input, err);
+            result_free(&res);
+            if (result_alloc(&res, in)) {
+                fprintf(stderr, "bench_simplify: out of memory\n");
+                result_free(&res);
                 return -1;
             }
-            double dt = now_s() - t0;
+            double t0 = hkp_now();
+            if (hk_qem_simplify(in, &qo, &res.m, res.source_vertex, &res.st, &err)) {
+                fprintf(stderr, "bench_simplify: %s (%s): %s\n", body, input, err.err);
+                result_free(&res);
+                return -1;
+            }
+            double dt = hkp_now() - t0;
             q.time = dt < q.time ? dt : q.time;
         }
         if (qem_only)
             printf("%s %s qem %s time %.3f s (best of %d)\n", body, input, sname, q.time, runs);
         if (o->print_hash)
             printf("%s %s qem %s output hash %016llx (%u vertices, %u triangles, %u collapses)\n",
-                   body, input, sname, (unsigned long long)result_hash(&res), res.vertex_count,
-                   res.triangle_count, res.collapses);
+                   body, input, sname, (unsigned long long)result_hash(&res), res.m.vertex_count,
+                   res.m.triangle_count, res.st.collapses);
         if (!qem_only) {
-            hk_mesh qm = {sizeof(hk_mesh), res.colors ? HK_MESH_COLORS : 0, res.vertex_count,
-                          res.triangle_count, res.positions, NULL, res.colors, res.triangles};
-            q.faces = res.triangle_count;
+            const hk_mesh qm = res.m;
+            q.faces = res.m.triangle_count;
             hk_measure_meshes(in, &qm, &mo, &q.m);
             hk_measure_defects(&qm, &q.nm_edges, &q.dup_faces);
             topo_of(&qm, &q);
             print_row(body, input, &q);
         }
-        hk_simplify_result_free(&res);
+        result_free(&res);
     }
     if (qem_only)
         return 0;
@@ -196,10 +225,10 @@ static int bench_mesh(const char *body, const char *input, const hk_mesh *in, do
     mr.time = INFINITY;
     size_t nout = 0;
     for (int r = 0; r < runs; r++) {
-        double t0 = now_s();
+        double t0 = hkp_now();
         nout = meshopt_simplify(dst, in->triangles, ni, fp, nv, 3 * sizeof(float),
                                 3 * (size_t)target, FLT_MAX, 0, NULL);
-        double dt = now_s() - t0;
+        double dt = hkp_now() - t0;
         mr.time = dt < mr.time ? dt : mr.time;
     }
     hk_mesh mm = {sizeof(hk_mesh), in->flags & HK_MESH_COLORS, in->vertex_count,
@@ -294,7 +323,7 @@ static int make_smooth(const char *scan_path, const hk_mesh *scan, double scale,
     if (!f)
         return 1;
     fclose(f);
-    hk_io_diag diag = {{0}, NULL, NULL};
+    hkp_diag diag = {{0}, NULL, NULL};
     hk_io_mesh clean;
     hk_ply_read_opts ro = {0, 0};
     if (hk_ply_read_file(path, &ro, &clean, &diag)) {
@@ -322,7 +351,7 @@ static int make_smooth(const char *scan_path, const hk_mesh *scan, double scale,
 
 static int bench_file(const char *path, const bench_opts *o)
 {
-    hk_io_diag diag = {{0}, NULL, NULL};
+    hkp_diag diag = {{0}, NULL, NULL};
     hk_io_mesh io;
     hk_ply_read_opts ro = {0, 1};
     if (hk_ply_read_file(path, &ro, &io, &diag)) {

@@ -3,7 +3,7 @@
 
 #include "hk_cancel.h"
 #include "hk_cotan.h"
-#include "hk_errbuf.h"
+#include "hk_diag.h"
 #include "hk_geom.h"
 #include "hk_mesh_topo.h"
 #include "hk_spatial.h"
@@ -497,12 +497,12 @@ static uint32_t inverted_faces(const double *rest, const double *P, const uint32
     return n;
 }
 
-int hkp_deform_compute(const hkp_deform_input *in, hkp_deform_result *out, char *err, size_t n)
+int hkp_deform_compute(const hkp_deform_input *in, hkp_deform_result *out, hkp_diag *diag)
 {
     memset(out, 0, sizeof *out);
     uint32_t nv = in->vertex_count, nt = in->triangle_count, nj = in->joint_count;
     if (in->weights->vertex_count != nv || in->weights->joint_count != nj) {
-        hk_errf(err, n, "weights: %u joints x %u vertices, expected %u x %u",
+        hkp_errf(diag, "weights: %u joints x %u vertices, expected %u x %u",
                 in->weights->joint_count, in->weights->vertex_count, nj, nv);
         return -1;
     }
@@ -510,7 +510,7 @@ int hkp_deform_compute(const hkp_deform_input *in, hkp_deform_result *out, char 
     uint32_t bad = 0;
     int rc = hk_topo_build(&topo, nv, in->tris, nt, &bad);
     if (rc == -1) {
-        hk_errf(err, n, "mesh: triangle %u has a vertex index >= %u", bad, nv);
+        hkp_errf(diag, "mesh: triangle %u has a vertex index >= %u", bad, nv);
         return -1;
     }
     if (rc)

@@ -2,9 +2,6 @@
 #include <hanimkit/hanimkit_plugin.h>
 
 #include "hk_cancel_host.h"
-
-#include "hk_measure.h"
-#include "hk_mesh_topo.h"
 #include "hk_prep.h"
 #include <stdlib.h>
 
@@ -33,7 +30,7 @@ static hk_status hk_clean_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
     hk_mesh *m = body->mesh;
     if (!m)
-        HK_FAIL(host, ctx, HK_ERR_INPUT, "clean.mesh: the body has no mesh");
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "the body has no mesh");
     hk_clean_params p;
     hk_clean_params_default(&p);
     p.merge_tolerance = host->opt_double(ctx, "merge_tolerance");
@@ -46,37 +43,18 @@ static hk_status hk_clean_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     p.fix_nonmanifold = host->opt_bool(ctx, "fix_nonmanifold");
     p.orient = host->opt_bool(ctx, "orient_faces");
 
-    hk_prep_mesh in = {m->vertex_count, m->triangle_count, m->positions,
-                       (m->flags & HK_MESH_NORMALS) ? m->normals : NULL,
-                       (m->flags & HK_MESH_COLORS) ? m->colors : NULL, m->triangles};
-    hk_prep_mesh out;
+    hkp_host_ref ref = {ctx, host};
+    hkp_mesh_alloc alloc = {hkp_mesh_new_host, &ref};
+    hk_mesh *o;
     hk_clean_stats st;
-    char err[256] = "";
+    hkp_diag dg = {{0}, NULL, NULL};
     if (host->progress(ctx, 0.0))
         return HK_ERR_CANCELLED;
-    hk_status rc = hk_clean_mesh(&in, &p, &out, &st, err, sizeof err);
+    hk_status rc = hk_clean_mesh(m, &p, &alloc, &o, &st, &dg);
     if (rc == HK_ERR_CANCELLED)
         return rc;
     if (rc != HK_OK)
-        HK_FAIL(host, ctx, rc, "clean.mesh: %s", err);
-    uint32_t flags = (out.normals ? HK_MESH_NORMALS : 0) | (out.colors ? HK_MESH_COLORS : 0);
-    hk_mesh *o = host->mesh_new(ctx, out.vertex_count, out.triangle_count, flags);
-    if (!o) {
-        hk_prep_mesh_free(&out);
-        HK_FAIL(host, ctx, HK_ERR_NOMEM, "clean.mesh: out of memory for %u vertices",
-                out.vertex_count);
-    }
-    /* an empty result (the host then fails the stage) has no arrays to copy */
-    if (out.vertex_count) {
-        memcpy(o->positions, out.positions, 3 * (size_t)out.vertex_count * sizeof(double));
-        if (out.normals)
-            memcpy(o->normals, out.normals, 3 * (size_t)out.vertex_count * sizeof(float));
-        if (out.colors)
-            memcpy(o->colors, out.colors, 3 * (size_t)out.vertex_count);
-    }
-    if (out.triangle_count)
-        memcpy(o->triangles, out.triangles, 3 * (size_t)out.triangle_count * sizeof(uint32_t));
-    hk_prep_mesh_free(&out);
+        HK_FAIL(host, ctx, rc, "%s", dg.err);
     body->mesh = o;
 
     host->metric(ctx, "merged_vertices", st.merged_vertices, "vertices");
@@ -133,7 +111,7 @@ static hk_status hk_orient_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     hk_mesh *m = body->mesh;
     hk_landmarks *L = body->landmarks;
     if (!m || !L)
-        HK_FAIL(host, ctx, HK_ERR_INPUT, "orient.landmarks: needs a mesh and landmarks");
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "needs a mesh and landmarks");
     hk_orient_params p;
     const char *u = host->opt_string(ctx, "units");
     p.units = strcmp(u, "m") == 0 ? HK_UNITS_M : strcmp(u, "mm") == 0 ? HK_UNITS_MM : HK_UNITS_AUTO;
@@ -151,14 +129,14 @@ static hk_status hk_orient_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
         p.landmark_to_m = 1.0;
     } else {
         HK_FAIL(host, ctx, HK_ERR_INPUT,
-                "orient.landmarks: metadata units.landmarks = \"%s\", expected m, cm or mm", lu);
+                "metadata units.landmarks = \"%s\", expected m, cm or mm", lu);
     }
     hk_orient_result r;
-    char err[512] = "";
+    hkp_diag dg = {{0}, NULL, NULL};
     hk_status rc = hk_orient_compute(L->items, L->count, m->positions, m->vertex_count, &p, &r,
-                                     err, sizeof err);
+                                     &dg);
     if (rc != HK_OK)
-        HK_FAIL(host, ctx, rc, "orient.landmarks: %s", err);
+        HK_FAIL(host, ctx, rc, "%s", dg.err);
     const char *mu = host->meta_get(ctx, "units.mesh");
     const char *found = r.mesh_units_mm ? "mm" : "m";
     if (p.units == HK_UNITS_AUTO && mu && strcmp(mu, found) != 0)
@@ -229,71 +207,7 @@ static hk_status hk_orient_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     return HK_OK;
 }
 
-/* ---- metrics.mesh_info --------------------------------------------------------------------- */
-
-static int hk_cmp_desc_u32(const void *a, const void *b)
-{
-    uint32_t x = *(const uint32_t *)a, y = *(const uint32_t *)b;
-    return x < y ? 1 : x > y ? -1 : 0;
-}
-
-/* What `hanimkit info` shows about a mesh: a units guess, components, holes, manifoldness. */
-static hk_status hk_mesh_info_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
-{
-    const hk_mesh *m = body->mesh;
-    hk_mesh_topo t;
-    uint32_t bad = 0;
-    int rc = hk_topo_build(&t, m->vertex_count, m->triangles, m->triangle_count, &bad);
-    if (rc == -1)
-        HK_FAIL(host, ctx, HK_ERR_INPUT, "triangle %u has an out-of-range vertex", bad);
-    if (rc != 0)
-        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory building the topology");
-    hk_topo_summary sum;
-    hk_topo_loops loops = {0};
-    if (hk_topo_summarize(&t, &sum) != 0 || hk_topo_boundary_loops(&t, &loops) != 0) {
-        hk_topo_free(&t);
-        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory summarising the topology");
-    }
-    double extent = hk_mesh_extent(m);
-    /* A standing adult is 1-2.5 units tall in metres and 1000-2500 in millimetres. */
-    const char *units = extent > 50 ? "mm" : extent > 0.5 ? "m" : "unknown";
-    const char *known = host->meta_get(ctx, "units.mesh");
-    host->meta_set(ctx, "info.units_guess", known ? known : units);
-    host->metric(ctx, "extent", extent, known ? known : units);
-    host->metric(ctx, "components", sum.components_by_edge, "components");
-    host->metric(ctx, "boundary_loops", sum.boundary_loops, "holes");
-    host->metric(ctx, "boundary_edges", sum.boundary_edges, "edges");
-    host->metric(ctx, "nonmanifold_edges", sum.nonmanifold_edges, "edges");
-    host->metric(ctx, "nonmanifold_vertices", sum.nonmanifold_vertices, "vertices");
-    host->metric(ctx, "inconsistent_edges", sum.inconsistent_edges, "edges");
-    host->metric(ctx, "degenerate_triangles", sum.degenerate_triangles, "triangles");
-    host->metric(ctx, "unreferenced_vertices", sum.vertices - sum.referenced_vertices,
-                 "vertices");
-    host->metric(ctx, "euler", (double)sum.euler, "");
-    /* The largest holes by edge count; the rest are in boundary_edges. */
-    uint32_t *sizes = malloc(((size_t)loops.count + 1) * sizeof *sizes);
-    if (sizes) {
-        for (uint32_t i = 0; i < loops.count; i++)
-            sizes[i] = loops.offset[i + 1] - loops.offset[i];
-        qsort(sizes, loops.count, sizeof *sizes, hk_cmp_desc_u32);
-        uint32_t shown = loops.count < 10 ? loops.count : 10;
-        for (uint32_t i = 0; i < shown; i++) {
-            char name[32];
-            snprintf(name, sizeof name, "hole_%02u_edges", i + 1);
-            host->metric(ctx, name, sizes[i], "edges");
-        }
-        free(sizes);
-    }
-    hk_topo_loops_free(&loops);
-    hk_topo_free(&t);
-    return HK_OK;
-}
-
 static const hk_stage hk_prep_stages[] = {
-    HK_STAGE_NOOPT("metrics.mesh_info", "metrics", "1.0.0",
-                   "units guess, components, holes (boundary loops, largest first) and "
-                   "non-manifold counts of the mesh",
-                   HK_SLOT_MESH, 0, hk_mesh_info_run),
     HK_STAGE("clean.mesh", "clean", "1.0.0",
              "merge vertices, drop degenerate/duplicate faces and debris, fix non-manifold "
              "edges and vertices, orient faces outward",

@@ -14,7 +14,7 @@
  *     straight-line distance to the bones instead and is counted. */
 #include "hk_wbind.h"
 
-#include "hk_errbuf.h"
+#include "hk_diag.h"
 #include "hk_geom.h"
 #include "hk_wstats.h"
 
@@ -364,23 +364,23 @@ static int hk_vox_dijkstra(const hk_solid_graph *sg, const uint32_t *seeds, uint
 
 int hk_geodesic_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
                         const hk_bones *bones, const hk_geo_opts *o, float *W,
-                        hk_geo_stats *st, char *err, size_t n)
+                        hk_geo_stats *st, hkp_diag *diag)
 {
     memset(st, 0, sizeof *st);
     double t0 = hk_wstats_now();
     const uint32_t J = bones->joint_count, B = bones->count;
     if (V == 0 || TC == 0) {
-        hk_errf(err, n, "the mesh has no %s", V ? "triangles" : "vertices");
+        hkp_errf(diag, "the mesh has no %s", V ? "triangles" : "vertices");
         return -1;
     }
     if (J > HK_GEO_MAX_JOINTS || o->resolution < 8) {
-        hk_errf(err, n, "%u joints and resolution %u: at most %d joints and at least 8 voxels",
+        hkp_errf(diag, "%u joints and resolution %u: at most %d joints and at least 8 voxels",
                 J, o->resolution, HK_GEO_MAX_JOINTS);
         return -1;
     }
     for (size_t i = 0; i < 3 * (size_t)TC; i++)
         if (T[i] >= V) {
-            hk_errf(err, n, "triangle %zu has a vertex index >= %u", i / 3, V);
+            hkp_errf(diag, "triangle %zu has a vertex index >= %u", i / 3, V);
             return -1;
         }
     double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
@@ -388,7 +388,7 @@ int hk_geodesic_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t
         for (int k = 0; k < 3; k++) {
             double x = P[3 * (size_t)v + k];
             if (!isfinite(x)) {
-                hk_errf(err, n, "vertex %u has a non-finite coordinate", v);
+                hkp_errf(diag, "vertex %u has a non-finite coordinate", v);
                 return -1;
             }
             lo[k] = fmin(lo[k], x);
@@ -396,7 +396,7 @@ int hk_geodesic_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t
         }
     double ext = fmax(hi[0] - lo[0], fmax(hi[1] - lo[1], hi[2] - lo[2]));
     if (!(ext > 0) || !isfinite(ext)) {
-        hk_errf(err, n, "the mesh has no extent (all vertices at one point, or non-finite)");
+        hkp_errf(diag, "the mesh has no extent (all vertices at one point, or non-finite)");
         return -1;
     }
     hk_vox g;
@@ -410,7 +410,7 @@ int hk_geodesic_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t
         g.count *= g.n[a];
     }
     if (g.count > 400u * 1000u * 1000u) {
-        hk_errf(err, n, "a grid of %u x %u x %u voxels is too large: lower resolution", g.n[0],
+        hkp_errf(diag, "a grid of %u x %u x %u voxels is too large: lower resolution", g.n[0],
                 g.n[1], g.n[2]);
         return -1;
     }

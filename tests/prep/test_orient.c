@@ -5,6 +5,7 @@
 #include <stddef.h>
 #include <cmocka.h>
 
+#include "hk_clock.h"
 #include "hk_geom.h"
 #include "hk_prep.h"
 #include "hk_testutil.h"
@@ -29,14 +30,14 @@ static int lm_index(const hk_landmark *lm, const char *name)
 }
 
 /* Runs orient and returns transformed copies of the vertices and landmarks. */
-static void orient(const hk_prep_mesh *m, const hk_landmark *lm_in, hk_orient_units units,
+static void orient(const td_mesh *m, const hk_landmark *lm_in, hk_orient_units units,
                    hk_orient_result *r, double **pos_out, hk_landmark *lm_out)
 {
     hk_orient_params p = {units, 0.001, HK_FLOOR_MESH};
-    char err[512];
-    hk_status rc = hk_orient_compute(lm_in, 73, m->positions, m->vertex_count, &p, r, err, sizeof err);
+    hkp_diag err = {{0}, NULL, NULL};
+    hk_status rc = hk_orient_compute(lm_in, 73, m->positions, m->vertex_count, &p, r, &err);
     if (rc != HK_OK)
-        print_error("orient failed: %s\n", err);
+        print_error("orient failed: %s\n", err.err);
     assert_int_equal(rc, HK_OK);
     *pos_out = malloc(3 * (size_t)m->vertex_count * sizeof(double));
     memcpy(*pos_out, m->positions, 3 * (size_t)m->vertex_count * sizeof(double));
@@ -67,12 +68,6 @@ static void rot_from_axis_angle(double R[9], const double ax[3], double ang)
     memcpy(R, M, sizeof M);
 }
 
-static double now_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
 
 static int cmp_double(const void *a, const void *b)
 {
@@ -87,7 +82,7 @@ static void test_bodies(void **state)
         HK_SKIP_NO_SHARED();
     for (int b = 0; b < 6; b++) {
         char path[1024];
-        hk_prep_mesh m;
+        td_mesh m;
         hk_landmark lm[73], out_lm[73];
         assert_int_equal(td_load_ply(td_body_path(path, sizeof path, td_bodies[b], "scan.ply"), &m), 0);
         int present = td_load_lnd(td_body_path(path, sizeof path, td_bodies[b], "scan.lnd"), lm);
@@ -95,9 +90,9 @@ static void test_bodies(void **state)
         int is_mm = strcmp(td_bodies[b], "armsdown_female_ascii") == 0;
         hk_orient_result r;
         double *pos;
-        double t0 = now_s();
+        double t0 = hkp_now();
         orient(&m, lm, HK_UNITS_AUTO, &r, &pos, out_lm);
-        double dt = now_s() - t0;
+        double dt = hkp_now() - t0;
         assert_int_equal(r.mesh_units_mm, is_mm);
         assert_true(r.median_landmark_distance < 0.005);
         assert_true(r.alt_median_distance > 0.05);
@@ -171,7 +166,7 @@ static void test_bodies(void **state)
         for (int k = 0; k < 3; k++) {
             double R[9];
             rot_from_axis_angle(R, axes[k], angles[k]);
-            hk_prep_mesh m2 = m;
+            td_mesh m2 = m;
             m2.positions = malloc(3 * (size_t)m.vertex_count * sizeof(double));
             for (uint32_t v = 0; v < m.vertex_count; v++) {
                 double q[3];
@@ -199,7 +194,7 @@ static void test_bodies(void **state)
         }
         /* the mesh in mm (or in m for the mm body): detected, same result */
         {
-            hk_prep_mesh m3 = m;
+            td_mesh m3 = m;
             m3.positions = malloc(3 * (size_t)m.vertex_count * sizeof(double));
             double f = is_mm ? 0.001 : 1000.0;
             for (size_t i = 0; i < 3 * (size_t)m.vertex_count; i++)
@@ -218,7 +213,7 @@ static void test_bodies(void **state)
             free(m3.positions);
         }
         free(pos);
-        hk_prep_mesh_free(&m);
+        td_mesh_free(&m);
     }
 }
 
@@ -228,7 +223,7 @@ static void test_missing_and_mirrored(void **state)
     if (!hk_shared_data_dir())
         HK_SKIP_NO_SHARED();
     char path[1024];
-    hk_prep_mesh m;
+    td_mesh m;
     hk_landmark lm[73], out_lm[73];
     assert_int_equal(td_load_ply(td_body_path(path, sizeof path, "avg_male", "scan.ply"), &m), 0);
     assert_int_equal(td_load_lnd(td_body_path(path, sizeof path, "avg_male", "scan.lnd"), lm), 71);
@@ -256,22 +251,22 @@ static void test_missing_and_mirrored(void **state)
     for (int i = 0; i < 73; i++)
         lm3[i].point[0] = -lm3[i].point[0];
     hk_orient_params p = {HK_UNITS_AUTO, 0.001, HK_FLOOR_MESH};
-    char err[512];
+    hkp_diag err = {{0}, NULL, NULL};
     for (uint32_t v = 0; v < m.vertex_count; v++)
         m.positions[3 * v] = -m.positions[3 * v];
-    assert_int_equal(hk_orient_compute(lm3, 73, m.positions, m.vertex_count, &p, &r, err, sizeof err),
+    assert_int_equal(hk_orient_compute(lm3, 73, m.positions, m.vertex_count, &p, &r, &err),
                      HK_ERR_INPUT);
-    HK_ASSERT_CONTAINS(err, "mirrored");
+    HK_ASSERT_CONTAINS(err.err, "mirrored");
 
     /* too few landmarks */
     hk_landmark none[73];
     memcpy(none, lm, sizeof none);
     for (int i = 0; i < 73; i++)
         none[i].flags = 0;
-    assert_int_equal(hk_orient_compute(none, 73, m.positions, m.vertex_count, &p, &r, err, sizeof err),
+    assert_int_equal(hk_orient_compute(none, 73, m.positions, m.vertex_count, &p, &r, &err),
                      HK_ERR_INPUT);
     free(pos0);
-    hk_prep_mesh_free(&m);
+    td_mesh_free(&m);
 }
 
 int main(void)
