@@ -111,7 +111,7 @@ static hk_status run_pose_frames(hk_ctx *ctx, const hk_host *host, hk_body *body
     uint32_t n = nf + (rest ? 1 : 0);
     if (n == 0) {
         free(fr);
-        HK_FAIL(host, ctx, HK_ERR_INPUT, "pose.frames: the motion has no frames");
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "the motion has no frames");
     }
     hk_poses *ps = host->poses_new(ctx, n, sk->joint_count, 0);
     if (!ps) {

@@ -328,7 +328,7 @@ int hkp_pose_test(const hk_joint *J, uint32_t n, const hkp_pose_opts *o, hk_pose
     }
     if (L.count == 0) {
         free(L.p);
-        hkp_errf(diag, "pose.test: the set and joints options leave no pose");
+        hkp_errf(diag, "the set and joints options leave no pose");
         return -1;
     }
     *out = L.p;

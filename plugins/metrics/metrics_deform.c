@@ -49,12 +49,12 @@ hk_status hk_metrics_deform_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     const hk_skeleton *sk = body->skeleton;
     if (ps->vertex_count == 0)
         HK_FAIL(host, ctx, HK_ERR_INPUT,
-                "metrics.deform: the poses have no posed meshes: run deform.lbs or deform.dqs "
+                "the poses have no posed meshes: run deform.lbs or deform.dqs "
                 "after pose.test or pose.frames");
     if (ps->vertex_count != mesh->vertex_count || ps->joint_count != sk->joint_count ||
         body->weights->joint_count != sk->joint_count)
         HK_FAIL(host, ctx, HK_ERR_INPUT,
-                "metrics.deform: poses (%u vertices, %u joints), mesh (%u vertices), weights (%u "
+                "poses (%u vertices, %u joints), mesh (%u vertices), weights (%u "
                 "joints) and skeleton (%u joints) do not agree",
                 ps->vertex_count, ps->joint_count, mesh->vertex_count,
                 body->weights->joint_count, sk->joint_count);

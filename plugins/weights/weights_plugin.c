@@ -80,7 +80,7 @@ static hk_status hk_heat_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     float *W = malloc(((size_t)m->vertex_count * J + 1) * sizeof *W);
     if (!W) {
         hk_bones_free(&bones);
-        HK_FAIL(host, ctx, HK_ERR_NOMEM, "weights.heat: out of memory");
+        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the bone heat system");
     }
     hk_cancel_host ch;
     hk_heat_opts o = {host->opt_double(ctx, "drop"), host->opt_double(ctx, "tie"),
@@ -97,7 +97,7 @@ static hk_status hk_heat_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
         if (rc == HK_CORE_CANCELLED)
             return HK_ERR_CANCELLED;
         if (rc == -2)
-            HK_FAIL(host, ctx, HK_ERR_NOMEM, "weights.heat: out of memory");
+            HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the bone heat system");
         HK_FAIL(host, ctx, HK_ERR_FAILED, "%s", dg.err);
     }
     st = hk_wbind_store(ctx, host, body, W, J);
@@ -118,7 +118,7 @@ static hk_status hk_heat_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     host->metric(ctx, "factor_s", hs.factor_s, "s");
     host->metric(ctx, "rhs_solve_s", hs.solve_s, "s");
     if (hk_wstats_report(ctx, host, body->weights, hs.fallback, hs.total_s))
-        HK_FAIL(host, ctx, HK_ERR_NOMEM, "weights.heat: out of memory");
+        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the bone heat system");
     return HK_OK;
 }
 
@@ -147,7 +147,7 @@ static hk_status hk_geo_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     float *W = malloc(((size_t)m->vertex_count * J + 1) * sizeof *W);
     if (!W) {
         hk_bones_free(&bones);
-        HK_FAIL(host, ctx, HK_ERR_NOMEM, "weights.geodesic: out of memory");
+        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the voxel binding");
     }
     hk_cancel_host ch;
     hk_geo_opts o = {(uint32_t)host->opt_int(ctx, "resolution"), host->opt_double(ctx, "alpha"),
@@ -165,7 +165,7 @@ static hk_status hk_geo_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
         if (rc == HK_CORE_CANCELLED)
             return HK_ERR_CANCELLED;
         if (rc == -2)
-            HK_FAIL(host, ctx, HK_ERR_NOMEM, "weights.geodesic: out of memory");
+            HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the voxel binding");
         HK_FAIL(host, ctx, HK_ERR_FAILED, "%s", dg.err);
     }
     st = hk_wbind_store(ctx, host, body, W, J);
@@ -185,7 +185,7 @@ static hk_status hk_geo_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     host->metric(ctx, "voxelise_s", gs.voxelise_s, "s");
     host->metric(ctx, "dijkstra_s", gs.dijkstra_s, "s");
     if (hk_wstats_report(ctx, host, body->weights, gs.fallback, gs.total_s))
-        HK_FAIL(host, ctx, HK_ERR_NOMEM, "weights.geodesic: out of memory");
+        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the voxel binding");
     return HK_OK;
 }
 

@@ -161,17 +161,17 @@ static void test_errors(void **state)
 {
     (void)state;
     expect_error("  - id: pose.test\n  - id: metrics.deform\n",
-                 "error: stage 'metrics.deform' failed (bad input): metrics.deform: the poses "
+                 "error: stage 'metrics.deform' failed (bad input): the poses "
                  "have no posed meshes: run deform.lbs or deform.dqs after pose.test or "
                  "pose.frames");
     expect_error("  - id: pose.test\n    options: {set: \"bend,wiggle\"}\n",
-                 "error: stage 'pose.test' failed (bad input): pose.test: set: unknown pose "
+                 "error: stage 'pose.test' failed (bad input): set: unknown pose "
                  "family 'wiggle'");
     expect_error("  - id: pose.test\n  - id: deform.lbs\n  - id: write.ply\n"
                  "    options: {path: \"${output.ply}\", pose: l_elbow_flex_091}\n",
-                 "write.ply: no pose named 'l_elbow_flex_091' among the 61 poses");
+                 "error: stage 'write.ply' failed (bad input): no pose named 'l_elbow_flex_091' among the 61 poses");
     expect_error("  - id: write.ply\n    options: {path: \"${output.ply}\", pose: rest}\n",
-                 "write.ply: pose 'rest' asked for, but the body has no posed meshes");
+                 "error: stage 'write.ply' failed (bad input): pose 'rest' asked for, but the body has no posed meshes");
 }
 
 static void test_frames(void **state)
