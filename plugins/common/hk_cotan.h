@@ -7,7 +7,7 @@
 
 #include "hk_mesh_topo.h"
 
-/* w: t->edge_count values. Degenerate triangles (zero area) add nothing. */
+/* w: t->edge_count values. Degenerate corners (hk_tri_cot: |cross| <= 1e-300) add nothing. */
 void hk_cotan_edge_weights(const hk_mesh_topo *t, const double *positions, double *w);
 
 /* u^T L u = sum_e c_e (u[a] - u[b])^2 over the edges of t, for one value per vertex. */
