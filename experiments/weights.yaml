@@ -5,13 +5,13 @@ description: >-
   pipeline body: oriented, cleaned, simplified to 50k faces, holes filled, joints from the
   landmark rules, plane segmentation), put through the 61 documented test poses of pose.test
   under linear blend and under dual quaternion skinning, measured by metrics.deform
-  (docs/metrics.md). The weighting schemes of the weights plugin (weights.heat,
-  weights.geodesic) join the weights axis when they are built.
+  (docs/metrics.md). Four schemes: the plane segmentation's rigid and linear weights
+  (plugins/hanim) and the weights plugin's bone heat and geodesic voxel binding.
 pipeline: ../pipelines/deform.yaml
 bodies:
   glob: ../../shared/data/bodies/*/scan.ply
 variants:
-  weights: [weights.rigid, weights.linear]
+  weights: [weights.rigid, weights.linear, weights.heat, weights.geodesic]
   deform: [deform.lbs, deform.dqs]
 metrics:
   - metrics.deform.volume_error_max
