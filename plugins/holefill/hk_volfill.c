@@ -10,6 +10,7 @@
  * keep_original: the scan's holes are triangulated and refined as in hk_liepa (closed manifold
  * by construction) and the new vertices are projected onto the extracted surface; otherwise the
  * largest extracted component is output, vertices snapped to the scan where it is close. */
+#include "hk_clock.h"
 #include "hk_geom.h"
 #include "hk_holefill.h"
 #include "hk_isosurface.h"
@@ -31,12 +32,6 @@ void hk_volfill_opts_default(hk_volfill_opts *o, double units_per_m)
     o->max_voxels = 80u * 1000u * 1000u;
 }
 
-static double hk_now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 typedef struct hk_vgrid {
     uint32_t n[3];
@@ -186,23 +181,23 @@ static int hk_keep_largest(hk_iso_mesh *m)
     return 0;
 }
 
-int hk_volfill(const hk_hf_mesh *in, const hk_volfill_opts *o, hk_hf_mesh *out,
-               hk_volfill_stats *st, char *err, size_t errlen)
+hk_status hk_volfill(const hk_hf_mesh *in, const hk_volfill_opts *o, hk_hf_mesh *out,
+               hk_volfill_stats *st, hkp_diag *diag)
 {
     memset(out, 0, sizeof *out);
     memset(st, 0, sizeof *st);
     if (!(o->voxel > 0) || in->triangle_count == 0 || in->vertex_count == 0) {
-        snprintf(err, errlen, "volumetric fill needs a non-empty mesh and voxel > 0");
-        return -1;
+        hkp_errf(diag, "volumetric fill needs a non-empty mesh and voxel > 0");
+        return HK_ERR_FAILED;
     }
-    double t0 = hk_now();
+    double t0 = hkp_now();
     double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
     for (uint32_t v = 0; v < in->vertex_count; v++)
         for (int a = 0; a < 3; a++) {
             double x = in->positions[3 * (size_t)v + a];
             if (!isfinite(x)) {
-                snprintf(err, errlen, "vertex %u: non-finite coordinate", v);
-                return -1;
+                hkp_errf(diag, "vertex %u: non-finite coordinate", v);
+                return HK_ERR_FAILED;
             }
             lo[a] = fmin(lo[a], x);
             hi[a] = fmax(hi[a], x);
@@ -216,19 +211,18 @@ int hk_volfill(const hk_hf_mesh *in, const hk_volfill_opts *o, hk_hf_mesh *out,
         origin[a] = lo[a] - margin * h;
         double n = ceil((hi[a] - lo[a]) / h) + 2 * margin + 1;
         if (n > 65535) {
-            snprintf(err, errlen, "grid too large along axis %d (%.0f samples): raise voxel", a, n);
-            return -1;
+            hkp_errf(diag, "grid too large along axis %d (%.0f samples): raise voxel", a, n);
+            return HK_ERR_FAILED;
         }
         g.n[a] = (uint32_t)n;
         st->grid[a] = g.n[a];
         total *= g.n[a];
     }
     if (total > o->max_voxels) {
-        snprintf(err, errlen,
-                 "grid of %u x %u x %u = %llu samples exceeds the limit %llu: raise voxel",
+        hkp_errf(diag, "grid of %u x %u x %u = %llu samples exceeds the limit %llu: raise voxel",
                  g.n[0], g.n[1], g.n[2], (unsigned long long)total,
                  (unsigned long long)o->max_voxels);
-        return -1;
+        return HK_ERR_FAILED;
     }
     g.val = malloc(total * sizeof *g.val);
     g.known = calloc(total, 1);
@@ -240,7 +234,7 @@ int hk_volfill(const hk_hf_mesh *in, const hk_volfill_opts *o, hk_hf_mesh *out,
     if (!g.val || !g.known || !adist)
         goto done;
     if (hk_topo_build(&t, in->vertex_count, in->triangles, in->triangle_count, NULL)) {
-        snprintf(err, errlen, "triangle index out of range");
+        hkp_errf(diag, "triangle index out of range");
         rc = -1;
         goto done;
     }
@@ -322,30 +316,28 @@ int hk_volfill(const hk_hf_mesh *in, const hk_volfill_opts *o, hk_hf_mesh *out,
                 else
                     st->unknown_voxels++;
             }
-    double t1 = hk_now();
+    double t1 = hkp_now();
     st->seconds_sdf = t1 - t0;
     /* 2. diffusion: the finest level starts close to converged, so it gets a third */
     uint32_t fine = o->diffusion_iterations / 3 < 4 ? 4 : o->diffusion_iterations / 3;
     if (hk_diffuse(&g, o->diffusion_iterations, fine, (float)band))
         goto done;
-    double t2 = hk_now();
+    double t2 = hkp_now();
     st->seconds_diffuse = t2 - t1;
     /* 3. extraction */
     hk_iso_grid ig = {{g.n[0], g.n[1], g.n[2]}, {origin[0], origin[1], origin[2]}, {h, h, h}, g.val};
-    char ierr[200] = "";
-    hk_iso_status is = hk_isosurface_extract(&ig, 0.0f, &iso, ierr, sizeof ierr);
+    hk_status is = hk_isosurface_extract(&ig, 0.0f, &iso, diag);
     free(g.val);
     g.val = NULL;
-    if (is != HK_ISO_OK) {
-        snprintf(err, errlen, "isosurface: %s", is == HK_ISO_NOMEM ? "out of memory" : ierr);
-        rc = is == HK_ISO_NOMEM ? -2 : -1;
+    if (is != HK_OK) {
+        rc = is == HK_ERR_NOMEM ? -2 : -1;
         goto done;
     }
     if (hk_keep_largest(&iso))
         goto done;
     st->iso_vertices = iso.vertex_count;
     st->iso_triangles = iso.triangle_count;
-    double t3 = hk_now();
+    double t3 = hkp_now();
     st->seconds_extract = t3 - t2;
 
     if (o->keep_original) {
@@ -354,7 +346,7 @@ int hk_volfill(const hk_hf_mesh *in, const hk_volfill_opts *o, hk_hf_mesh *out,
         hk_liepa_opts_default(&lo2);
         lo2.fairing = HK_FAIR_BIHARMONIC; /* a smooth start, then projected */
         hk_liepa_stats ls;
-        rc = hk_liepa_fill(in, &lo2, out, NULL, &ls, err, errlen);
+        rc = hk_liepa_fill(in, &lo2, out, NULL, &ls, diag);
         if (rc)
             goto done;
         hk_tri_index *ix = hk_tri_index_build(iso.positions, iso.vertex_count, iso.triangles,
@@ -406,11 +398,11 @@ int hk_volfill(const hk_hf_mesh *in, const hk_volfill_opts *o, hk_hf_mesh *out,
         hk_point_index_free(px);
         st->patch_triangles = out->triangle_count;
     }
-    st->seconds_stitch = hk_now() - t3;
+    st->seconds_stitch = hkp_now() - t3;
     rc = 0;
 done:
     if (rc == -2)
-        snprintf(err, errlen, "out of memory");
+        hkp_errf(diag, "out of memory");
     if (rc)
         hk_hf_mesh_free(out);
     hk_iso_mesh_free(&iso);
@@ -420,5 +412,5 @@ done:
     free(vb);
     if (topo_ok)
         hk_topo_free(&t);
-    return rc;
+    return hkp_status_of(rc, HK_ERR_FAILED);
 }

@@ -44,14 +44,14 @@ static hk_status hk_wbind_store(hk_ctx *ctx, const hk_host *host, hk_body *body,
 static hk_status hk_wbind_bones(hk_ctx *ctx, const hk_host *host, const hk_body *body,
                                 const char *stage, hk_bones *bones)
 {
-    char err[256] = "";
+    hkp_diag dg = {{0}, NULL, NULL};
     const hk_mesh *m = body->mesh;
     int rc = hk_bones_build(body->skeleton, body->landmarks, m->positions, m->vertex_count,
-                            host->opt_double(ctx, "tip_fraction"), bones, err, sizeof err);
+                            host->opt_double(ctx, "tip_fraction"), bones, &dg);
     if (rc == -2)
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "%s: out of memory", stage);
     if (rc)
-        HK_FAIL(host, ctx, HK_ERR_INPUT, "%s: %s", stage, err);
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "%s", dg.err);
     host->metric(ctx, "bones", bones->count, "bones");
     return HK_OK;
 }
@@ -86,10 +86,10 @@ static hk_status hk_heat_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     hk_heat_opts o = {host->opt_double(ctx, "drop"), host->opt_double(ctx, "tie"),
                       host->opt_double(ctx, "cone_deg"), hk_cancel_from_host(&ch, host, ctx)};
     hk_heat_stats hs;
-    char err[512] = "";
+    hkp_diag dg = {{0}, NULL, NULL};
     double cpu0 = hk_wstats_cpu_now();
     int rc = hk_heat_weights(m->positions, m->vertex_count, m->triangles, m->triangle_count,
-                             &bones, &o, W, &hs, err, sizeof err);
+                             &bones, &o, W, &hs, &dg);
     hk_bones_free(&bones);
     double cpu_s = hk_wstats_cpu_now() - cpu0;
     if (rc) {
@@ -98,7 +98,7 @@ static hk_status hk_heat_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
             return HK_ERR_CANCELLED;
         if (rc == -2)
             HK_FAIL(host, ctx, HK_ERR_NOMEM, "weights.heat: out of memory");
-        HK_FAIL(host, ctx, HK_ERR_FAILED, "weights.heat: %s", err);
+        HK_FAIL(host, ctx, HK_ERR_FAILED, "%s", dg.err);
     }
     st = hk_wbind_store(ctx, host, body, W, J);
     free(W);
@@ -154,10 +154,10 @@ static hk_status hk_geo_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
                      (uint32_t)host->opt_int(ctx, "max_influences"),
                      host->opt_double(ctx, "drop"), hk_cancel_from_host(&ch, host, ctx)};
     hk_geo_stats gs;
-    char err[512] = "";
+    hkp_diag dg = {{0}, NULL, NULL};
     double cpu0 = hk_wstats_cpu_now();
     int rc = hk_geodesic_weights(m->positions, m->vertex_count, m->triangles,
-                                 m->triangle_count, &bones, &o, W, &gs, err, sizeof err);
+                                 m->triangle_count, &bones, &o, W, &gs, &dg);
     hk_bones_free(&bones);
     double cpu_s = hk_wstats_cpu_now() - cpu0;
     if (rc) {
@@ -166,7 +166,7 @@ static hk_status hk_geo_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
             return HK_ERR_CANCELLED;
         if (rc == -2)
             HK_FAIL(host, ctx, HK_ERR_NOMEM, "weights.geodesic: out of memory");
-        HK_FAIL(host, ctx, HK_ERR_FAILED, "weights.geodesic: %s", err);
+        HK_FAIL(host, ctx, HK_ERR_FAILED, "%s", dg.err);
     }
     st = hk_wbind_store(ctx, host, body, W, J);
     free(W);

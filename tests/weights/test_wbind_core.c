@@ -162,8 +162,8 @@ static void cyl_bones(const tmesh *m, hk_bones *b)
 {
     hk_joint j[2] = {{"a", -1, 0, {0, 0.2, 0}}, {"b", 0, 0, {0, 1.0, 0}}};
     hk_skeleton sk = {sizeof sk, 2, 1, 0, j};
-    char err[256];
-    assert_int_equal(hk_bones_build(&sk, NULL, m->P, m->V, 0.8, b, err, sizeof err), 0);
+    hkp_diag err = {{0}, NULL, NULL};
+    assert_int_equal(hk_bones_build(&sk, NULL, m->P, m->V, 0.8, b, &err), 0);
     assert_int_equal(b->count, 2);
     assert_int_equal(b->items[1].joint, 1);
     assert_true(fabs(b->items[1].b[1] - 1.8) < 1e-12);
@@ -224,9 +224,8 @@ static void test_heat_cylinder(void **state)
     cyl_bones(&m, &b);
     float *W = malloc((size_t)m.V * 2 * sizeof *W);
     hk_heat_stats st;
-    char err[256] = "";
-    assert_int_equal(hk_heat_weights(m.P, m.V, m.tri, m.T, &b, &heat_defaults, W, &st, err,
-                                     sizeof err),
+    hkp_diag err = {{0}, NULL, NULL};
+    assert_int_equal(hk_heat_weights(m.P, m.V, m.tri, m.T, &b, &heat_defaults, W, &st, &err),
                      0);
     assert_int_equal(st.fallback, 0);
     assert_int_equal(st.volume_fallback, 0);
@@ -245,9 +244,8 @@ static void test_geodesic_cylinder(void **state)
     cyl_bones(&m, &b);
     float *W = malloc((size_t)m.V * 2 * sizeof *W);
     hk_geo_stats st;
-    char err[256] = "";
-    assert_int_equal(hk_geodesic_weights(m.P, m.V, m.tri, m.T, &b, &geo_defaults, W, &st, err,
-                                         sizeof err),
+    hkp_diag err = {{0}, NULL, NULL};
+    assert_int_equal(hk_geodesic_weights(m.P, m.V, m.tri, m.T, &b, &geo_defaults, W, &st, &err),
                      0);
     assert_int_equal(st.fallback, 0);
     /* the solid is the cylinder: pi R^2 * 2 in voxels of (2 / 256)^3, within the shell's
@@ -274,18 +272,18 @@ static void run_extra(int which, int geodesic)
     hk_bones b;
     cyl_bones(&m, &b);
     float *W = malloc((size_t)m.V * 2 * sizeof *W);
-    char err[256] = "";
+    hkp_diag err = {{0}, NULL, NULL};
     uint32_t fallback;
     if (geodesic) {
         hk_geo_stats st;
         assert_int_equal(hk_geodesic_weights(m.P, m.V, m.tri, m.T, &b, &geo_defaults, W, &st,
-                                             err, sizeof err),
+                                             &err),
                          0);
         fallback = st.fallback;
     } else {
         hk_heat_stats st;
         assert_int_equal(hk_heat_weights(m.P, m.V, m.tri, m.T, &b, &heat_defaults, W, &st,
-                                         err, sizeof err),
+                                         &err),
                          0);
         fallback = st.fallback;
         /* no vertex of the sphere sees a bone, so none of its component: all through space */
@@ -353,14 +351,14 @@ static void body_make(body_fix *f)
 {
     assert_int_equal(tb_make(&f->b, 40000), 0);
     hk_rules r;
-    char err[512];
-    assert_int_equal(hk_rules_parse(hk_hanim_joints_default_tsv, "default", &r, err, sizeof err),
+    hkp_diag err = {{0}, NULL, NULL};
+    assert_int_equal(hk_rules_parse(hk_hanim_joints_default_tsv, "default", &r, &err),
                      0);
     hk_skel_params p = {0, 0.01};
     const hk_synth_body *s = &f->b.synth;
     assert_int_equal(hk_skeleton_from_rules(&r, f->b.lm, HK_CAESAR_LANDMARK_COUNT, s->positions,
                                             s->vertex_count, s->triangles, s->triangle_count,
-                                            &p, &f->skel, err, sizeof err),
+                                            &p, &f->skel, &err),
                      0);
     hk_rules_free(&r);
     for (uint32_t j = 0; j < f->skel.count; j++) {
@@ -395,20 +393,20 @@ static float *body_weights(body_fix *f, double s, uint32_t *J, hk_heat_stats *st
     sk.joints = jj;
     hk_landmarks lms = {sizeof lms, HK_CAESAR_LANDMARK_COUNT, lm};
     hk_bones bones;
-    char err[256] = "";
-    assert_int_equal(hk_bones_build(&sk, &lms, P, b->vertex_count, 0.9, &bones, err, sizeof err),
+    hkp_diag err = {{0}, NULL, NULL};
+    assert_int_equal(hk_bones_build(&sk, &lms, P, b->vertex_count, 0.9, &bones, &err),
                      0);
     *J = bones.joint_count;
     float *W = malloc((size_t)b->vertex_count * *J * sizeof *W);
     hk_geo_stats gs;
     int rc = geodesic ? hk_geodesic_weights(P, b->vertex_count, b->triangles, b->triangle_count,
-                                            &bones, &geo_defaults, W, &gs, err, sizeof err)
+                                            &bones, &geo_defaults, W, &gs, &err)
                       : hk_heat_weights(P, b->vertex_count, b->triangles, b->triangle_count,
-                                        &bones, &heat_defaults, W, st, err, sizeof err);
+                                        &bones, &heat_defaults, W, st, &err);
     if (geodesic)
         st->fallback = gs.fallback;
     if (rc)
-        print_error("%s\n", err);
+        print_error("%s\n", err.err);
     assert_int_equal(rc, 0);
     hk_bones_free(&bones);
     free(P);
@@ -489,15 +487,14 @@ static void test_geodesic_respects_gaps(void **state)
                      {"b1", 2, 0, {bx, 1.0, 0}}};
     hk_skeleton sk = {sizeof sk, 4, 1, 0, j};
     hk_bones b;
-    char err[256] = "";
-    assert_int_equal(hk_bones_build(&sk, NULL, m.P, m.V, 0.8, &b, err, sizeof err), 0);
+    hkp_diag err = {{0}, NULL, NULL};
+    assert_int_equal(hk_bones_build(&sk, NULL, m.P, m.V, 0.8, &b, &err), 0);
     assert_int_equal(b.count, 4);
     float *W = malloc((size_t)m.V * 4 * sizeof *W);
     hk_geo_stats st;
-    int rc = hk_geodesic_weights(m.P, m.V, m.tri, m.T, &b, &geo_defaults, W, &st, err,
-                                 sizeof err);
+    int rc = hk_geodesic_weights(m.P, m.V, m.tri, m.T, &b, &geo_defaults, W, &st, &err);
     if (rc)
-        print_error("%s\n", err);
+        print_error("%s\n", err.err);
     assert_int_equal(rc, 0);
     assert_int_equal(st.fallback, 0);
     for (uint32_t v = 0; v < m.V; v++) {
@@ -530,21 +527,20 @@ static void test_cancel(void **state)
     hk_bones b;
     cyl_bones(&m, &b);
     float *W = malloc((size_t)m.V * 2 * sizeof *W);
-    char err[256] = "";
+    hkp_diag err = {{0}, NULL, NULL};
     for (int after = 0; after < 3; after++) {
         int left = after;
         hk_cancel c = {cancel_after, &left};
         hk_heat_opts ho = heat_defaults;
         ho.cancel = &c;
         hk_heat_stats hs;
-        assert_int_equal(hk_heat_weights(m.P, m.V, m.tri, m.T, &b, &ho, W, &hs, err, sizeof err),
+        assert_int_equal(hk_heat_weights(m.P, m.V, m.tri, m.T, &b, &ho, W, &hs, &err),
                          HK_CORE_CANCELLED);
         left = after;
         hk_geo_opts go = geo_defaults;
         go.cancel = &c;
         hk_geo_stats gs;
-        assert_int_equal(hk_geodesic_weights(m.P, m.V, m.tri, m.T, &b, &go, W, &gs, err,
-                                             sizeof err),
+        assert_int_equal(hk_geodesic_weights(m.P, m.V, m.tri, m.T, &b, &go, W, &gs, &err),
                          HK_CORE_CANCELLED);
     }
     free(W);
@@ -561,31 +557,28 @@ static void test_bad_input(void **state)
     hk_bones b;
     cyl_bones(&m, &b);
     float *W = malloc((size_t)m.V * 2 * sizeof *W);
-    char err[256] = "";
+    hkp_diag err = {{0}, NULL, NULL};
     m.P[3 * 7 + 1] = NAN;
     hk_heat_stats hs;
-    assert_int_equal(hk_heat_weights(m.P, m.V, m.tri, m.T, &b, &heat_defaults, W, &hs, err,
-                                     sizeof err),
+    assert_int_equal(hk_heat_weights(m.P, m.V, m.tri, m.T, &b, &heat_defaults, W, &hs, &err),
                      -1);
-    assert_string_equal(err, "vertex 7 has a non-finite coordinate");
+    assert_string_equal(err.err, "vertex 7 has a non-finite coordinate");
     hk_geo_stats gs;
-    err[0] = 0;
-    assert_int_equal(hk_geodesic_weights(m.P, m.V, m.tri, m.T, &b, &geo_defaults, W, &gs, err,
-                                         sizeof err),
+    err.err[0] = 0;
+    assert_int_equal(hk_geodesic_weights(m.P, m.V, m.tri, m.T, &b, &geo_defaults, W, &gs, &err),
                      -1);
-    assert_string_equal(err, "vertex 7 has a non-finite coordinate");
+    assert_string_equal(err.err, "vertex 7 has a non-finite coordinate");
     m.P[3 * 7 + 1] = 0;
     m.tri[5] = m.V;
-    err[0] = 0;
-    assert_int_equal(hk_heat_weights(m.P, m.V, m.tri, m.T, &b, &heat_defaults, W, &hs, err,
-                                     sizeof err),
+    err.err[0] = 0;
+    assert_int_equal(hk_heat_weights(m.P, m.V, m.tri, m.T, &b, &heat_defaults, W, &hs, &err),
                      -1);
-    assert_string_equal(err, "triangle 1 has a vertex index >= 1314");
+    assert_string_equal(err.err, "triangle 1 has a vertex index >= 1314");
     hk_joint j[2] = {{"a", 1, 0, {0, 0, 0}}, {"b", 0, 0, {0, 1, 0}}};
     hk_skeleton sk = {sizeof sk, 2, 1, 0, j};
     hk_bones b2;
-    assert_int_equal(hk_bones_build(&sk, NULL, m.P, m.V, 0.9, &b2, err, sizeof err), -1);
-    assert_string_equal(err, "joint 0 'a': parent 1 is not an earlier joint");
+    assert_int_equal(hk_bones_build(&sk, NULL, m.P, m.V, 0.9, &b2, &err), -1);
+    assert_string_equal(err.err, "joint 0 'a': parent 1 is not an earlier joint");
     free(W);
     hk_bones_free(&b);
     tm_free(&m);
