@@ -1,6 +1,7 @@
-/* hanimkit-metrics: metrics.distance, a thin wrapper around hk_distance_compare, and
- * metrics.deform (metrics_deform.c). */
+/* hanimkit-metrics: metrics.distance, a thin wrapper around hk_distance_compare, metrics.deform
+ * (metrics_deform.c) and metrics.anthropometry (metrics_anthro.c). */
 #include "hk_metrics.h"
+#include "metrics_anthro.h"
 #include "metrics_deform.h"
 
 #include <hanimkit/hanimkit_plugin.h>
@@ -75,6 +76,10 @@ static const hk_stage stages[] = {
              hk_metrics_deform_opts,
              HK_SLOT_MESH | HK_SLOT_SKELETON | HK_SLOT_WEIGHTS | HK_SLOT_POSES, 0,
              hk_metrics_deform_run),
+    HK_STAGE("metrics.anthropometry", "metrics", "1.0.0",
+             "body measurements from the mesh and its CAESAR landmarks: stature, chest, waist and "
+             "hip girths (tape and exact section), arm length, crotch height, volume, area",
+             hk_metrics_anthro_opts, HK_SLOT_MESH | HK_SLOT_LANDMARKS, 0, hk_metrics_anthro_run),
 };
 
 HK_PLUGIN_DEFINE("hanimkit-metrics", "1.0.0", stages)

@@ -1,0 +1,277 @@
+/* metrics.anthropometry core (see hk_anthro.h). */
+#include "hk_anthro.h"
+
+#include "hk_geom.h"
+#include "hk_mesh_topo.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static double cross2(const double *o, const double *a, const double *b)
+{
+    return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+}
+
+static int cmp_xz(const void *pa, const void *pb)
+{
+    const double *a = pa, *b = pb;
+    if (a[0] != b[0])
+        return a[0] < b[0] ? -1 : 1;
+    return (a[1] > b[1]) - (a[1] < b[1]);
+}
+
+/* Perimeter of the convex hull of n points (x, z pairs; sorted in place): Andrew's monotone
+ * chain. hull has room for 2n + 1 points. */
+static double hull_perimeter(double *pts, uint32_t n, double *hull)
+{
+    if (n < 2)
+        return 0;
+    qsort(pts, n, 2 * sizeof(double), cmp_xz);
+    uint32_t k = 0;
+    for (uint32_t i = 0; i < n; i++) {
+        while (k >= 2 && cross2(hull + 2 * (k - 2), hull + 2 * (k - 1), pts + 2 * i) <= 0)
+            k--;
+        memcpy(hull + 2 * k++, pts + 2 * i, 2 * sizeof(double));
+    }
+    for (uint32_t i = n - 1, t = k + 1; i-- > 0;) {
+        while (k >= t && cross2(hull + 2 * (k - 2), hull + 2 * (k - 1), pts + 2 * i) <= 0)
+            k--;
+        memcpy(hull + 2 * k++, pts + 2 * i, 2 * sizeof(double));
+    }
+    double p = 0; /* the last hull point repeats the first */
+    for (uint32_t i = 0; i + 1 < k; i++)
+        p += hypot(hull[2 * i + 2] - hull[2 * i], hull[2 * i + 3] - hull[2 * i + 1]);
+    return p;
+}
+
+int hkp_section_girth(const double *pos, const uint32_t *tris, uint32_t nt, double h, double cx,
+                      hkp_girth *out)
+{
+    memset(out, 0, sizeof *out);
+    out->height = h;
+    /* A vertex on the plane counts as above, so every crossed edge has one end strictly below:
+     * each crossed triangle has exactly two crossed edges and the points are edge-keyed. */
+    uint32_t nseg = 0;
+    for (uint32_t t = 0; t < nt; t++) {
+        int above = 0;
+        for (int c = 0; c < 3; c++)
+            above += pos[3 * tris[3 * t + c] + 1] >= h;
+        nseg += above == 1 || above == 2;
+    }
+    if (!nseg)
+        return 0;
+    hk_u64map map;
+    if (hk_u64map_init(&map, 2 * (size_t)nseg))
+        return -2;
+    double *pt = malloc(sizeof(double) * 2 * 2 * nseg);
+    uint32_t *nb = malloc(sizeof(uint32_t) * 2 * 2 * nseg); /* two neighbours per point */
+    uint32_t *deg = calloc(2 * (size_t)nseg, sizeof(uint32_t));
+    uint32_t *loop = malloc(sizeof(uint32_t) * 2 * nseg);
+    double *hp = malloc(sizeof(double) * 2 * 2 * nseg);
+    double *hull = malloc(sizeof(double) * 2 * (4 * (size_t)nseg + 1));
+    uint8_t *seen = calloc(2 * (size_t)nseg, 1);
+    int rc = -2;
+    if (!pt || !nb || !deg || !loop || !hp || !hull || !seen)
+        goto done;
+    uint32_t np = 0;
+    double zmin = INFINITY, zmax = -INFINITY;
+    for (uint32_t t = 0; t < nt; t++) {
+        uint32_t ends[2], ne = 0;
+        for (int c = 0; c < 3; c++) {
+            uint32_t a = tris[3 * t + c], b = tris[3 * t + (c + 1) % 3];
+            const double *pa = pos + 3 * a, *pb = pos + 3 * b;
+            if ((pa[1] >= h) == (pb[1] >= h))
+                continue;
+            uint64_t key = a < b ? ((uint64_t)a << 32 | b) : ((uint64_t)b << 32 | a);
+            uint32_t id = hk_u64map_put(&map, key, np);
+            if (id == HK_TOPO_NONE)
+                goto done;
+            if (id == np) {
+                double s = (h - pa[1]) / (pb[1] - pa[1]);
+                pt[2 * np] = pa[0] + s * (pb[0] - pa[0]);
+                pt[2 * np + 1] = pa[2] + s * (pb[2] - pa[2]);
+                np++;
+            }
+            ends[ne++] = id;
+        }
+        if (ne != 2)
+            continue;
+        for (int e = 0; e < 2; e++) {
+            uint32_t p = ends[e], q = ends[1 - e];
+            if (deg[p] < 2)
+                nb[2 * p + deg[p]] = q;
+            deg[p]++; /* > 2: a non-manifold edge; its chains are left open */
+        }
+        const double *a = pt + 2 * ends[0], *b = pt + 2 * ends[1];
+        if ((a[0] - cx) * (b[0] - cx) <= 0 && a[0] != b[0]) {
+            double z = a[1] + (cx - a[0]) / (b[0] - a[0]) * (b[1] - a[1]);
+            zmin = fmin(zmin, z);
+            zmax = fmax(zmax, z);
+        }
+    }
+    rc = 0;
+    if (!(zmin <= zmax))
+        goto done;
+    double cz = 0.5 * (zmin + zmax), best = -1;
+    for (uint32_t s = 0; s < np; s++) {
+        if (seen[s])
+            continue;
+        uint32_t n = 0, prev = HK_TOPO_NONE, cur = s;
+        int closed = 0, bad = 0;
+        for (;;) {
+            seen[cur] = 1;
+            loop[n++] = cur;
+            if (deg[cur] != 2)
+                bad = 1;
+            uint32_t next = HK_TOPO_NONE;
+            for (uint32_t k = 0; k < deg[cur] && k < 2; k++)
+                if (nb[2 * cur + k] != prev) {
+                    next = nb[2 * cur + k];
+                    break;
+                }
+            if (next == HK_TOPO_NONE && deg[cur] == 2)
+                next = prev; /* a two-point loop */
+            if (next == s) {
+                closed = 1;
+                break;
+            }
+            if (next == HK_TOPO_NONE || seen[next])
+                break;
+            prev = cur;
+            cur = next;
+        }
+        if (!closed || bad) {
+            out->open++;
+            continue;
+        }
+        out->loops++;
+        double per = 0, area2 = 0;
+        int inside = 0;
+        for (uint32_t i = 0; i < n; i++) {
+            const double *a = pt + 2 * loop[i], *b = pt + 2 * loop[(i + 1) % n];
+            per += hypot(b[0] - a[0], b[1] - a[1]);
+            area2 += a[0] * b[1] - b[0] * a[1];
+            if ((a[1] > cz) != (b[1] > cz) &&
+                cx < a[0] + (cz - a[1]) / (b[1] - a[1]) * (b[0] - a[0]))
+                inside = !inside;
+        }
+        double area = 0.5 * fabs(area2);
+        if (!inside || area <= best)
+            continue;
+        best = area;
+        for (uint32_t i = 0; i < n; i++)
+            memcpy(hp + 2 * i, pt + 2 * loop[i], 2 * sizeof(double));
+        out->ok = 1;
+        out->loop = per;
+        out->area = area;
+        out->hull = hull_perimeter(hp, n, hull);
+    }
+done:
+    hk_u64map_free(&map);
+    free(pt);
+    free(nb);
+    free(deg);
+    free(loop);
+    free(hp);
+    free(hull);
+    free(seen);
+    return rc;
+}
+
+static const double *find(const hk_landmarks *lm, const char *name)
+{
+    for (uint32_t i = 0; lm && i < lm->count; i++)
+        if ((lm->items[i].flags & HK_LANDMARK_PRESENT) && !strcmp(lm->items[i].name, name))
+            return lm->items[i].point;
+    return NULL;
+}
+
+/* Mean height and x of a right / left pair (either one alone when the other is absent). */
+static int pair(const hk_landmarks *lm, const char *rt, const char *lt, double *y, double *x)
+{
+    const double *a = find(lm, rt), *b = find(lm, lt);
+    if (!a && !b)
+        return 0;
+    if (!a || !b) {
+        const double *p = a ? a : b;
+        *y = p[1];
+        *x = p[0];
+        return 1;
+    }
+    *y = 0.5 * (a[1] + b[1]);
+    *x = 0.5 * (a[0] + b[0]);
+    return 2;
+}
+
+static int girth(const hk_mesh *m, double h, double cx, hkp_girth *g)
+{
+    return hkp_section_girth(m->positions, m->triangles, m->triangle_count, h, cx, g);
+}
+
+int hkp_anthro_compute(const hk_mesh *m, const hk_landmarks *lm, hkp_anthro_result *r, char *err,
+                       size_t errlen)
+{
+    memset(r, 0, sizeof *r);
+    r->arm_length[0] = r->arm_length[1] = r->crotch_height = NAN;
+    if (!m || !m->triangle_count) {
+        snprintf(err, errlen, "the mesh has no triangles");
+        return -1;
+    }
+    r->floor_y = INFINITY;
+    r->top_y = -INFINITY;
+    for (uint32_t t = 0; t < m->triangle_count; t++) {
+        const double *p[3];
+        for (int c = 0; c < 3; c++) {
+            uint32_t v = m->triangles[3 * t + c];
+            if (v >= m->vertex_count) {
+                snprintf(err, errlen,
+                         "triangle %u corner %d references vertex %u, past the end (%u vertices)",
+                         t, c, v, m->vertex_count);
+                return -1;
+            }
+            p[c] = m->positions + 3 * (size_t)v;
+            if (!isfinite(p[c][0]) || !isfinite(p[c][1]) || !isfinite(p[c][2])) {
+                snprintf(err, errlen, "vertex %u has a non-finite coordinate", v);
+                return -1;
+            }
+            r->floor_y = fmin(r->floor_y, p[c][1]);
+            r->top_y = fmax(r->top_y, p[c][1]);
+        }
+        static const double o[3] = {0, 0, 0};
+        r->volume += hk_tet_volume(o, p[0], p[1], p[2]);
+        r->area += hk_tri_area(p[0], p[1], p[2]);
+    }
+    r->stature = r->top_y - r->floor_y;
+    double h, x;
+    if (pair(lm, "Rt. Thelion/Bustpoint", "Lt. Thelion/Bustpoint", &h, &x) &&
+        girth(m, h, x, &r->chest))
+        return -2;
+    const double *w = find(lm, "Waist, Preferred, Post.");
+    if (w) {
+        r->waist_from_preferred = 1;
+        if (girth(m, w[1], w[0], &r->waist))
+            return -2;
+    } else {
+        double hr, xr, hi, xi;
+        if (pair(lm, "Rt. 10th Rib", "Lt. 10th Rib", &hr, &xr) &&
+            pair(lm, "Rt. Iliocristale", "Lt. Iliocristale", &hi, &xi) &&
+            girth(m, 0.5 * (hr + hi), 0.5 * (xr + xi), &r->waist))
+            return -2;
+    }
+    if (pair(lm, "Rt. Trochanterion", "Lt. Trochanterion", &h, &x) && girth(m, h, x, &r->hip))
+        return -2;
+    static const char *const arm[2][3] = {
+        {"Rt. Acromion", "Rt. Radiale", "Rt. Radial Styloid"},
+        {"Lt. Acromion", "Lt. Radiale", "Lt. Radial Styloid"}};
+    for (int s = 0; s < 2; s++) {
+        const double *a = find(lm, arm[s][0]), *b = find(lm, arm[s][1]), *c = find(lm, arm[s][2]);
+        if (a && b && c)
+            r->arm_length[s] = hk_v3_dist(a, b) + hk_v3_dist(b, c);
+    }
+    const double *cr = find(lm, "Crotch");
+    if (cr)
+        r->crotch_height = cr[1] - r->floor_y;
+    return 0;
+}

@@ -1,0 +1,43 @@
+/* metrics.anthropometry core: body measurements from a closed mesh and its CAESAR landmarks
+ * (definitions in docs/metrics.md#body-measurements-metricsanthropometry). Lengths are in mesh
+ * units; the stage converts. */
+#ifndef HK_ANTHRO_H
+#define HK_ANTHRO_H
+
+#include <hanimkit/hanimkit.h>
+
+#include <stddef.h>
+#include <stdint.h>
+
+/* One horizontal cross-section (plane y = height) of a mesh. */
+typedef struct hkp_girth {
+    int ok;         /* 1 when a closed loop around the centre was found */
+    double height;  /* y of the plane */
+    double loop;    /* perimeter of the chosen closed loop */
+    double hull;    /* perimeter of the convex hull of that loop (a tape's girth) */
+    double area;    /* area enclosed by the loop */
+    uint32_t loops; /* closed loops in the whole section */
+    uint32_t open;  /* chains that did not close (open mesh or non-manifold edge) */
+} hkp_girth;
+
+/* Section of the triangles (tris, nt) with the plane y = h; picks the closed loop of largest
+ * area that contains the centre (cx, zc), where zc is halfway between the front-most and the
+ * back-most point of the section on the line x = cx. Returns 0 (out->ok says whether a loop
+ * was found), or -2 on no memory. Indices must be valid. */
+int hkp_section_girth(const double *pos, const uint32_t *tris, uint32_t nt, double h, double cx,
+                      hkp_girth *out);
+
+typedef struct hkp_anthro_result {
+    double floor_y, top_y, stature; /* min / max y of the used vertices, and their difference */
+    hkp_girth chest, waist, hip;
+    int waist_from_preferred;  /* 1: Waist, Preferred, Post.; 0: rib / iliac crest midpoint */
+    double arm_length[2];      /* right, left: acromion-radiale-radial styloid path; NaN absent */
+    double crotch_height;      /* Crotch landmark y - floor; NaN when absent */
+    double volume, area;       /* signed volume (positive for outward normals), surface area */
+} hkp_anthro_result;
+
+/* 0, -1 on bad input (err says which triangle / vertex), -2 on no memory. */
+int hkp_anthro_compute(const hk_mesh *m, const hk_landmarks *lm, hkp_anthro_result *r, char *err,
+                       size_t errlen);
+
+#endif

@@ -1,0 +1,79 @@
+/* metrics.anthropometry: the stage around hkp_anthro_compute (definitions in docs/metrics.md).
+ * Its stage entry is in metrics_plugin.c. */
+#include "hk_anthro.h"
+#include "hk_measure.h"
+#include "metrics_anthro.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+const hk_option_spec hk_metrics_anthro_opts[HK_METRICS_ANTHRO_OPT_COUNT] = {
+    HK_OPTION_ENUM("units", "auto", "auto|m|mm",
+                   "mesh units; auto: meta units.mesh, else guessed from the bounding box"),
+};
+
+static void girth_metrics(const hk_host *host, hk_ctx *ctx, const char *name, const hkp_girth *g,
+                          double s, double floor_y)
+{
+    char key[64];
+    if (!g->ok) {
+        host->log(ctx, HK_LOG_WARN,
+                  "%s girth: no closed section loop around the torso centre (landmarks absent, "
+                  "or the mesh is open there)",
+                  name);
+        return;
+    }
+    snprintf(key, sizeof key, "%s_girth_mm", name);
+    host->metric(ctx, key, g->hull * s, "mm");
+    snprintf(key, sizeof key, "%s_girth_loop_mm", name);
+    host->metric(ctx, key, g->loop * s, "mm");
+    snprintf(key, sizeof key, "%s_height_mm", name);
+    host->metric(ctx, key, (g->height - floor_y) * s, "mm");
+    if (g->open)
+        host->log(ctx, HK_LOG_WARN, "%s section: %u chain(s) do not close (open mesh?)", name,
+                  g->open);
+}
+
+hk_status hk_metrics_anthro_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
+{
+    const hk_mesh *m = body->mesh;
+    if (!m || !m->triangle_count)
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "metrics.anthropometry: the mesh has no triangles");
+    const char *u = host->opt_string(ctx, "units");
+    int guessed = 0;
+    double s = hk_measure_mm_scale((u && strcmp(u, "auto") != 0) ? u : host->meta_get(ctx, "units.mesh"),
+                                   m, &guessed);
+    if (s == 0)
+        HK_FAIL(host, ctx, HK_ERR_INPUT,
+                "metrics.anthropometry: unknown units.mesh (expected m or mm)");
+    if (guessed)
+        host->log(ctx, HK_LOG_WARN, "units.mesh not set: guessed %s from the bounding box",
+                  s == 1.0 ? "mm" : "m");
+    hkp_anthro_result r;
+    char err[300];
+    int rc = hkp_anthro_compute(m, body->landmarks, &r, err, sizeof err);
+    if (rc == -2)
+        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory");
+    if (rc)
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "metrics.anthropometry: %s", err);
+    host->metric(ctx, "stature_mm", r.stature * s, "mm");
+    girth_metrics(host, ctx, "chest", &r.chest, s, r.floor_y);
+    girth_metrics(host, ctx, "waist", &r.waist, s, r.floor_y);
+    girth_metrics(host, ctx, "hip", &r.hip, s, r.floor_y);
+    static const char *const arm[2] = {"arm_length_right_mm", "arm_length_left_mm"};
+    for (int k = 0; k < 2; k++)
+        if (!isnan(r.arm_length[k]))
+            host->metric(ctx, arm[k], r.arm_length[k] * s, "mm");
+    if (!isnan(r.crotch_height))
+        host->metric(ctx, "crotch_height_mm", r.crotch_height * s, "mm");
+    host->metric(ctx, "volume_l", r.volume * s * s * s * 1e-6, "L");
+    host->metric(ctx, "surface_area_m2", r.area * s * s * 1e-6, "m2");
+    host->log(ctx, HK_LOG_INFO,
+              "stature %.1f mm, chest %.1f / waist %.1f / hip %.1f mm (tape), volume %.2f L, "
+              "area %.3f m2",
+              r.stature * s, r.chest.ok ? r.chest.hull * s : NAN,
+              r.waist.ok ? r.waist.hull * s : NAN, r.hip.ok ? r.hip.hull * s : NAN,
+              r.volume * s * s * s * 1e-6, r.area * s * s * 1e-6);
+    return HK_OK;
+}
