@@ -112,9 +112,8 @@ int hkp_section_girth(const double *pos, const uint32_t *tris, uint32_t nt, doub
         }
     }
     rc = 0;
-    if (!(zmin <= zmax))
-        goto done;
-    double cz = 0.5 * (zmin + zmax), best = -1;
+    int centred = zmin <= zmax; /* else no loop can hold the centre; loops are still counted */
+    double cz = centred ? 0.5 * (zmin + zmax) : 0, best = -1;
     for (uint32_t s = 0; s < np; s++) {
         if (seen[s])
             continue;
@@ -158,7 +157,7 @@ int hkp_section_girth(const double *pos, const uint32_t *tris, uint32_t nt, doub
                 inside = !inside;
         }
         double area = 0.5 * fabs(area2);
-        if (!inside || area <= best)
+        if (!centred || !inside || area <= best)
             continue;
         best = area;
         for (uint32_t i = 0; i < n; i++)

@@ -1,0 +1,199 @@
+/* metrics.anthropometry core on analytic bodies: a star-prism "torso" (non-convex section with a
+ * closed-form exact perimeter and convex hull) beside a box "arm", cut at heights between and
+ * on vertex rows; stature, volume, area, arm length and crotch height against closed forms. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <cmocka.h>
+
+#include "hk_testutil.h"
+
+#include "hk_anthro.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define PI 3.14159265358979323846
+
+typedef struct body {
+    hk_mesh m;
+    double pos[3 * 4096];
+    uint32_t tri[3 * 8192];
+} body;
+
+static uint32_t add_v(body *b, double x, double y, double z)
+{
+    uint32_t i = b->m.vertex_count++;
+    b->pos[3 * i] = x;
+    b->pos[3 * i + 1] = y;
+    b->pos[3 * i + 2] = z;
+    return i;
+}
+
+static void add_t(body *b, uint32_t a, uint32_t c, uint32_t d)
+{
+    uint32_t t = b->m.triangle_count++;
+    b->tri[3 * t] = a;
+    b->tri[3 * t + 1] = c;
+    b->tri[3 * t + 2] = d;
+}
+
+/* Closed prism over polygon (px, pz) (star-shaped from (cx, cz), in the order the test builds), from y0 to
+ * y1 in `rows` bands; caps are fans from the centre. Outward normals (positive volume). */
+static void prism(body *b, const double *px, const double *pz, int n, double cx, double cz,
+                  double y0, double y1, int rows)
+{
+    uint32_t base = b->m.vertex_count;
+    for (int r = 0; r <= rows; r++)
+        for (int i = 0; i < n; i++)
+            add_v(b, px[i], y0 + (y1 - y0) * r / rows, pz[i]);
+    for (int r = 0; r < rows; r++)
+        for (int i = 0; i < n; i++) {
+            uint32_t a = base + (uint32_t)(r * n + i), c = base + (uint32_t)(r * n + (i + 1) % n);
+            add_t(b, a, c, a + (uint32_t)n);
+            add_t(b, c, c + (uint32_t)n, a + (uint32_t)n);
+        }
+    uint32_t bot = add_v(b, cx, y0, cz), top = add_v(b, cx, y1, cz);
+    for (int i = 0; i < n; i++) {
+        uint32_t a = base + (uint32_t)i, c = base + (uint32_t)((i + 1) % n);
+        add_t(b, bot, c, a);
+        add_t(b, top, a + (uint32_t)(rows * n), c + (uint32_t)(rows * n));
+    }
+}
+
+static void set_lm(hk_landmark *l, const char *name, double x, double y, double z)
+{
+    memset(l, 0, sizeof *l);
+    snprintf(l->name, sizeof l->name, "%s", name);
+    l->point[0] = x;
+    l->point[1] = y;
+    l->point[2] = z;
+    l->flags = HK_LANDMARK_PRESENT;
+}
+
+enum { NSTAR = 12 };
+static const double R1 = 0.16, R2 = 0.13, H = 1.7, ARM_X = 0.40, ARM_W = 0.06, ARM_H = 1.2;
+
+static void build(body *b)
+{
+    memset(b, 0, sizeof *b);
+    b->m.positions = b->pos;
+    b->m.triangles = b->tri;
+    double px[2 * NSTAR], pz[2 * NSTAR];
+    for (int k = 0; k < 2 * NSTAR; k++) {
+        double a = PI * k / NSTAR, r = k % 2 ? R2 : R1;
+        px[k] = r * cos(a);
+        pz[k] = -r * sin(a);
+    }
+    prism(b, px, pz, 2 * NSTAR, 0, 0, 0, H, 17); /* rows every 0.1 m */
+    double ax[4] = {ARM_X - ARM_W, ARM_X + ARM_W, ARM_X + ARM_W, ARM_X - ARM_W};
+    double az[4] = {ARM_W, ARM_W, -ARM_W, -ARM_W};
+    prism(b, ax, az, 4, ARM_X, 0, 0.3, 0.3 + ARM_H, 3);
+}
+
+static void test_prism_body(void **state)
+{
+    (void)state;
+    static body b;
+    build(&b);
+    hk_landmark items[9];
+    set_lm(&items[0], "Rt. Thelion/Bustpoint", -0.05, 1.25, 0.15);
+    set_lm(&items[1], "Lt. Thelion/Bustpoint", 0.05, 1.25, 0.15);
+    set_lm(&items[2], "Waist, Preferred, Post.", 0, 1.0, -0.15); /* on a vertex row */
+    set_lm(&items[3], "Rt. Trochanterion", -0.1, 0.83, 0);
+    set_lm(&items[4], "Lt. Trochanterion", 0.1, 0.87, 0);
+    set_lm(&items[5], "Lt. Acromion", 0.3, 1.45, 0);
+    set_lm(&items[6], "Lt. Radiale", 0.3, 1.15, 0.4); /* 0.5 from the acromion */
+    set_lm(&items[7], "Lt. Radial Styloid", 0.3, 0.9, 0.4);
+    set_lm(&items[8], "Crotch", 0, 0.75, 0);
+    hk_landmarks lm = {sizeof lm, 9, items};
+    hkp_anthro_result r;
+    char err[200];
+    assert_int_equal(hkp_anthro_compute(&b.m, &lm, &r, err, sizeof err), 0);
+
+    double side = sqrt(R1 * R1 + R2 * R2 - 2 * R1 * R2 * cos(PI / NSTAR));
+    double exact = 2 * NSTAR * side, hull = 2 * NSTAR * R1 * sin(PI / NSTAR);
+    double star_area = 2 * NSTAR * 0.5 * R1 * R2 * sin(PI / NSTAR);
+    const hkp_girth *g[3] = {&r.chest, &r.waist, &r.hip};
+    const double hts[3] = {1.25, 1.0, 0.85};
+    for (int i = 0; i < 3; i++) {
+        assert_true(g[i]->ok);
+        assert_true(fabs(g[i]->height - hts[i]) < 1e-12);
+        assert_true(fabs(g[i]->loop - exact) < 1e-9);
+        assert_true(fabs(g[i]->hull - hull) < 1e-9);
+        assert_true(fabs(g[i]->area - star_area) < 1e-9);
+        assert_int_equal(g[i]->open, 0);
+        assert_int_equal(g[i]->loops, 2); /* torso and arm: the arm's loop is not chosen */
+    }
+    assert_true(fabs(r.stature - H) < 1e-12);
+    assert_true(fabs(r.floor_y) < 1e-12);
+    double arm_vol = 4 * ARM_W * ARM_W * ARM_H;
+    assert_true(fabs(r.volume - (star_area * H + arm_vol)) < 1e-9);
+    double area = 2 * star_area + exact * H + 2 * 4 * ARM_W * ARM_W + 8 * ARM_W * ARM_H;
+    assert_true(fabs(r.area - area) < 1e-9);
+    assert_true(isnan(r.arm_length[0]));
+    assert_true(fabs(r.arm_length[1] - 0.75) < 1e-12);
+    assert_true(fabs(r.crotch_height - 0.75) < 1e-12);
+    assert_int_equal(r.waist_from_preferred, 1);
+
+    /* Without the preferred waist: halfway between the 10th ribs and the iliac crests. */
+    set_lm(&items[2], "Rt. 10th Rib", -0.1, 1.1, 0);
+    set_lm(&items[3], "Lt. 10th Rib", 0.1, 1.1, 0);
+    set_lm(&items[4], "Rt. Iliocristale", -0.1, 0.92, 0);
+    set_lm(&items[5], "Lt. Iliocristale", 0.1, 0.92, 0);
+    assert_int_equal(hkp_anthro_compute(&b.m, &lm, &r, err, sizeof err), 0);
+    assert_int_equal(r.waist_from_preferred, 0);
+    assert_true(r.waist.ok && fabs(r.waist.height - 1.01) < 1e-12);
+    assert_true(fabs(r.waist.loop - exact) < 1e-9);
+    assert_false(r.hip.ok); /* trochanters gone */
+    assert_true(isnan(r.arm_length[1]));
+
+    /* A section through the arm alone (x = ARM_X as the centre) picks the arm's square. */
+    hkp_girth ga;
+    assert_int_equal(hkp_section_girth(b.pos, b.tri, b.m.triangle_count, 0.5, ARM_X, &ga), 0);
+    assert_true(ga.ok && fabs(ga.loop - 8 * ARM_W) < 1e-12 && fabs(ga.hull - 8 * ARM_W) < 1e-12);
+    /* Above the head: nothing. */
+    assert_int_equal(hkp_section_girth(b.pos, b.tri, b.m.triangle_count, 2.0, 0, &ga), 0);
+    assert_false(ga.ok);
+}
+
+static void test_open_and_bad(void **state)
+{
+    (void)state;
+    static body b;
+    build(&b);
+    /* Drop the torso's side triangles of one band: its sections have open chains, no loop. */
+    hk_landmark items[2];
+    set_lm(&items[0], "Rt. Trochanterion", -0.1, 0.85, 0);
+    set_lm(&items[1], "Lt. Trochanterion", 0.1, 0.85, 0);
+    hk_landmarks lm = {sizeof lm, 2, items};
+    uint32_t keep = 0, n = 2 * NSTAR;
+    for (uint32_t t = 0; t < b.m.triangle_count; t++) {
+        int band8 = t >= 8 * 2 * n && t < 9 * 2 * n && (t - 8 * 2 * n) % 2 == 0;
+        if (band8)
+            continue;
+        memmove(b.tri + 3 * keep++, b.tri + 3 * t, 3 * sizeof(uint32_t));
+    }
+    b.m.triangle_count = keep;
+    hkp_anthro_result r;
+    char err[200];
+    assert_int_equal(hkp_anthro_compute(&b.m, &lm, &r, err, sizeof err), 0);
+    assert_false(r.hip.ok);
+    assert_true(r.hip.open > 0);
+    b.tri[3 * 5 + 2] = b.m.vertex_count;
+    assert_int_equal(hkp_anthro_compute(&b.m, &lm, &r, err, sizeof err), -1);
+    char want[200];
+    snprintf(want, sizeof want,
+             "triangle 5 corner 2 references vertex %u, past the end (%u vertices)",
+             b.m.vertex_count, b.m.vertex_count);
+    assert_string_equal(err, want);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {cmocka_unit_test(test_prism_body),
+                                       cmocka_unit_test(test_open_and_bad)};
+    return hk_test_result(cmocka_run_group_tests(tests, NULL, NULL));
+}
