@@ -30,6 +30,8 @@ static void girth_metrics(const hk_host *host, hk_ctx *ctx, const char *name, co
     host->metric(ctx, key, g->loop * s, "mm");
     snprintf(key, sizeof key, "%s_height_mm", name);
     host->metric(ctx, key, (g->height - floor_y) * s, "mm");
+    snprintf(key, sizeof key, "%s_section_loops", name);
+    host->metric(ctx, key, g->loops, "");
     if (g->open)
         host->log(ctx, HK_LOG_WARN, "%s section: %u chain(s) do not close (open mesh?)", name,
                   g->open);

@@ -40,8 +40,8 @@ static void add_t(body *b, uint32_t a, uint32_t c, uint32_t d)
     b->tri[3 * t + 2] = d;
 }
 
-/* Closed prism over polygon (px, pz) (star-shaped from (cx, cz), in the order the test builds), from y0 to
- * y1 in `rows` bands; caps are fans from the centre. Outward normals (positive volume). */
+/* Closed prism over polygon (px, pz) (star-shaped from (cx, cz)) from y0 to y1 in `rows` bands;
+ * caps are fans from the centre. Outward normals (positive volume). */
 static void prism(body *b, const double *px, const double *pz, int n, double cx, double cz,
                   double y0, double y1, int rows)
 {
