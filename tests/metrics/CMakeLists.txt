@@ -7,5 +7,7 @@ if(TARGET hk_metrics_core)
   if(TARGET hanimkit AND TARGET hk_io_core)
     hk_add_test(test_metrics_cli SOURCES test_metrics_cli.c LIBRARIES hk_io_core
                 DEPENDS hanimkit hk_all_plugins TIMEOUT 600 LABELS metrics)
+    hk_add_test(test_metrics_anthro_cli SOURCES test_anthro_cli.c DEPENDS hanimkit hk_all_plugins
+                TIMEOUT 600 LABELS metrics SHARED)
   endif()
 endif()
