@@ -165,6 +165,12 @@ int hkp_section_girth(const double *pos, const uint32_t *tris, uint32_t nt, doub
         out->ok = 1;
         out->loop = per;
         out->area = area;
+        out->xmin = INFINITY;
+        out->xmax = -INFINITY;
+        for (uint32_t i = 0; i < n; i++) {
+            out->xmin = fmin(out->xmin, pt[2 * loop[i]]);
+            out->xmax = fmax(out->xmax, pt[2 * loop[i]]);
+        }
         out->hull = hull_perimeter(hp, n, hull);
     }
 done:
@@ -247,6 +253,11 @@ int hkp_anthro_compute(const hk_mesh *m, const hk_landmarks *lm, hkp_anthro_resu
     if (pair(lm, "Rt. Thelion/Bustpoint", "Lt. Thelion/Bustpoint", &h, &x) &&
         girth(m, h, x, &r->chest))
         return -2;
+    /* At the bust points the torso is narrower than the shoulders; a loop wider than the
+     * acromions has an arm in it. */
+    const double *ar = find(lm, "Rt. Acromion"), *al = find(lm, "Lt. Acromion");
+    if (r->chest.ok && ar && al)
+        r->chest_wide = r->chest.xmin < fmin(ar[0], al[0]) || r->chest.xmax > fmax(ar[0], al[0]);
     const double *w = find(lm, "Waist, Preferred, Post.");
     if (w) {
         r->waist_from_preferred = 1;

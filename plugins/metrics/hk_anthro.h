@@ -16,6 +16,7 @@ typedef struct hkp_girth {
     double loop;    /* perimeter of the chosen closed loop */
     double hull;    /* perimeter of the convex hull of that loop (a tape's girth) */
     double area;    /* area enclosed by the loop */
+    double xmin, xmax; /* x extent of the loop */
     uint32_t loops; /* closed loops in the whole section */
     uint32_t open;  /* chains that did not close (open mesh or non-manifold edge) */
 } hkp_girth;
@@ -30,6 +31,7 @@ int hkp_section_girth(const double *pos, const uint32_t *tris, uint32_t nt, doub
 typedef struct hkp_anthro_result {
     double floor_y, top_y, stature; /* min / max y of the used vertices, and their difference */
     hkp_girth chest, waist, hip;
+    int chest_wide; /* the chest loop reaches past an acromion's x: an arm touches the torso */
     int waist_from_preferred;  /* 1: Waist, Preferred, Post.; 0: rib / iliac crest midpoint */
     double arm_length[2];      /* right, left: acromion-radiale-radial styloid path; NaN absent */
     double crotch_height;      /* Crotch landmark y - floor; NaN when absent */

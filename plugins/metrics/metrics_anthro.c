@@ -37,6 +37,16 @@ static void girth_metrics(const hk_host *host, hk_ctx *ctx, const char *name, co
                   g->open);
 }
 
+static int find_acromions(const hk_landmarks *lm)
+{
+    int n = 0;
+    for (uint32_t i = 0; lm && i < lm->count; i++)
+        n += (lm->items[i].flags & HK_LANDMARK_PRESENT) &&
+             (!strcmp(lm->items[i].name, "Rt. Acromion") ||
+              !strcmp(lm->items[i].name, "Lt. Acromion"));
+    return n == 2;
+}
+
 hk_status hk_metrics_anthro_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
     const hk_mesh *m = body->mesh;
@@ -44,8 +54,9 @@ hk_status hk_metrics_anthro_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
         HK_FAIL(host, ctx, HK_ERR_INPUT, "metrics.anthropometry: the mesh has no triangles");
     const char *u = host->opt_string(ctx, "units");
     int guessed = 0;
-    double s = hk_measure_mm_scale((u && strcmp(u, "auto") != 0) ? u : host->meta_get(ctx, "units.mesh"),
-                                   m, &guessed);
+    if (!u || strcmp(u, "auto") == 0)
+        u = host->meta_get(ctx, "units.mesh");
+    double s = hk_measure_mm_scale(u, m, &guessed);
     if (s == 0)
         HK_FAIL(host, ctx, HK_ERR_INPUT,
                 "metrics.anthropometry: unknown units.mesh (expected m or mm)");
@@ -61,6 +72,12 @@ hk_status hk_metrics_anthro_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
         HK_FAIL(host, ctx, HK_ERR_INPUT, "metrics.anthropometry: %s", err);
     host->metric(ctx, "stature_mm", r.stature * s, "mm");
     girth_metrics(host, ctx, "chest", &r.chest, s, r.floor_y);
+    if (r.chest.ok && find_acromions(body->landmarks))
+        host->metric(ctx, "chest_arm_touching", r.chest_wide, "");
+    if (r.chest_wide)
+        host->log(ctx, HK_LOG_WARN,
+                  "chest section: the torso loop reaches past the acromions, so an arm touches "
+                  "the torso at the bust points and the chest girths include it");
     girth_metrics(host, ctx, "waist", &r.waist, s, r.floor_y);
     girth_metrics(host, ctx, "hip", &r.hip, s, r.floor_y);
     static const char *const arm[2] = {"arm_length_right_mm", "arm_length_left_mm"};

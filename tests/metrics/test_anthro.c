@@ -137,6 +137,15 @@ static void test_prism_body(void **state)
     assert_true(fabs(r.arm_length[1] - 0.75) < 1e-12);
     assert_true(fabs(r.crotch_height - 0.75) < 1e-12);
     assert_int_equal(r.waist_from_preferred, 1);
+    assert_true(fabs(r.chest.xmax - R1) < 1e-12 && fabs(r.chest.xmin + R1) < 1e-12);
+    assert_false(r.chest_wide); /* no right acromion */
+    set_lm(&items[0], "Rt. Acromion", -0.17, 1.45, 0);
+    assert_int_equal(hkp_anthro_compute(&b.m, &lm, &r, err, sizeof err), 0);
+    assert_false(r.chest_wide); /* one bust point is enough; the loop is within +-0.17 */
+    set_lm(&items[0], "Rt. Acromion", -0.15, 1.45, 0);
+    assert_int_equal(hkp_anthro_compute(&b.m, &lm, &r, err, sizeof err), 0);
+    assert_true(r.chest_wide);
+    set_lm(&items[0], "Rt. Thelion/Bustpoint", -0.05, 1.25, 0.15);
 
     /* Without the preferred waist: halfway between the 10th ribs and the iliac crests. */
     set_lm(&items[2], "Rt. 10th Rib", -0.1, 1.1, 0);

@@ -1,7 +1,8 @@
 /* metrics.anthropometry through `hanimkit run` on the six shared clean.ply surfaces with their
  * scan's landmarks: volume against the data's own checker (checks.json), stature against the
- * generator's (params.json, within 2 mm), tape girth <= exact loop, plausible girths, the section heights in
- * body order; and the error when no stage provides landmarks. Exit 77 without ../shared. */
+ * generator's (params.json, within 2 mm), tape girth <= exact loop, plausible girths, the
+ * section heights in body order, no arm in the chest loop; and the error when no stage
+ * provides landmarks. Exit 77 without ../shared. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -86,6 +87,7 @@ static void test_clean_bodies(void **state)
         assert_true(need(report, "crotch_height_mm") < prev_h);
         /* torso and both arms are separate at the bust points on clean.ply */
         assert_true(need(report, "chest_section_loops") >= 3);
+        assert_true(need(report, "chest_arm_touching") == 0);
         double arm = need(report, "arm_length_left_mm");
         assert_true(arm > 350 && arm < 700);
         double area = need(report, "surface_area_m2");
