@@ -46,8 +46,8 @@ static double hull_perimeter(double *pts, uint32_t n, double *hull)
     return p;
 }
 
-int hkp_section_girth(const double *pos, const uint32_t *tris, uint32_t nt, double h, double cx,
-                      hkp_girth *out)
+hk_status hkp_section_girth(const double *pos, const uint32_t *tris, uint32_t nt, double h,
+                            double cx, hkp_girth *out)
 {
     memset(out, 0, sizeof *out);
     out->height = h;
@@ -61,10 +61,10 @@ int hkp_section_girth(const double *pos, const uint32_t *tris, uint32_t nt, doub
         nseg += above == 1 || above == 2;
     }
     if (!nseg)
-        return 0;
+        return HK_OK;
     hk_u64map map;
     if (hk_u64map_init(&map, 2 * (size_t)nseg))
-        return -2;
+        return HK_ERR_NOMEM;
     double *pt = malloc(sizeof(double) * 2 * 2 * nseg);
     uint32_t *nb = malloc(sizeof(uint32_t) * 2 * 2 * nseg); /* two neighbours per point */
     uint32_t *deg = calloc(2 * (size_t)nseg, sizeof(uint32_t));
@@ -72,7 +72,7 @@ int hkp_section_girth(const double *pos, const uint32_t *tris, uint32_t nt, doub
     double *hp = malloc(sizeof(double) * 2 * 2 * nseg);
     double *hull = malloc(sizeof(double) * 2 * (4 * (size_t)nseg + 1));
     uint8_t *seen = calloc(2 * (size_t)nseg, 1);
-    int rc = -2;
+    hk_status rc = HK_ERR_NOMEM;
     if (!pt || !nb || !deg || !loop || !hp || !hull || !seen)
         goto done;
     uint32_t np = 0;
@@ -111,7 +111,7 @@ int hkp_section_girth(const double *pos, const uint32_t *tris, uint32_t nt, doub
             zmax = fmax(zmax, z);
         }
     }
-    rc = 0;
+    rc = HK_OK;
     int centred = zmin <= zmax; /* else no loop can hold the centre; loops are still counted */
     double cz = centred ? 0.5 * (zmin + zmax) : 0, best = -1;
     for (uint32_t s = 0; s < np; s++) {
@@ -210,37 +210,32 @@ static int pair(const hk_landmarks *lm, const char *rt, const char *lt, double *
     return 2;
 }
 
-static int girth(const hk_mesh *m, double h, double cx, hkp_girth *g)
+static hk_status girth(const hk_mesh *m, double h, double cx, hkp_girth *g)
 {
     return hkp_section_girth(m->positions, m->triangles, m->triangle_count, h, cx, g);
 }
 
-int hkp_anthro_compute(const hk_mesh *m, const hk_landmarks *lm, hkp_anthro_result *r, char *err,
-                       size_t errlen)
+hk_status hkp_anthro_compute(const hk_mesh *m, const hk_landmarks *lm, hkp_anthro_result *r,
+                             hkp_diag *diag)
 {
     memset(r, 0, sizeof *r);
     r->arm_length[0] = r->arm_length[1] = r->crotch_height = NAN;
-    if (!m || !m->triangle_count) {
-        snprintf(err, errlen, "the mesh has no triangles");
-        return -1;
-    }
+    if (!m || !m->triangle_count)
+        return hkp_fail(diag, HK_ERR_INPUT, "the mesh has no triangles");
     r->floor_y = INFINITY;
     r->top_y = -INFINITY;
     for (uint32_t t = 0; t < m->triangle_count; t++) {
         const double *p[3];
         for (int c = 0; c < 3; c++) {
             uint32_t v = m->triangles[3 * t + c];
-            if (v >= m->vertex_count) {
-                snprintf(err, errlen,
-                         "triangle %u corner %d references vertex %u, past the end (%u vertices)",
-                         t, c, v, m->vertex_count);
-                return -1;
-            }
+            if (v >= m->vertex_count)
+                return hkp_fail(diag, HK_ERR_INPUT,
+                                "triangle %u corner %d references vertex %u, past the end (%u "
+                                "vertices)",
+                                t, c, v, m->vertex_count);
             p[c] = m->positions + 3 * (size_t)v;
-            if (!isfinite(p[c][0]) || !isfinite(p[c][1]) || !isfinite(p[c][2])) {
-                snprintf(err, errlen, "vertex %u has a non-finite coordinate", v);
-                return -1;
-            }
+            if (!isfinite(p[c][0]) || !isfinite(p[c][1]) || !isfinite(p[c][2]))
+                return hkp_fail(diag, HK_ERR_INPUT, "vertex %u has a non-finite coordinate", v);
             r->floor_y = fmin(r->floor_y, p[c][1]);
             r->top_y = fmax(r->top_y, p[c][1]);
         }
@@ -252,7 +247,7 @@ int hkp_anthro_compute(const hk_mesh *m, const hk_landmarks *lm, hkp_anthro_resu
     double h, x;
     if (pair(lm, "Rt. Thelion/Bustpoint", "Lt. Thelion/Bustpoint", &h, &x) &&
         girth(m, h, x, &r->chest))
-        return -2;
+        return HK_ERR_NOMEM;
     /* At the bust points the torso is narrower than the shoulders; a loop wider than the
      * acromions has an arm in it. */
     const double *ar = find(lm, "Rt. Acromion"), *al = find(lm, "Lt. Acromion");
@@ -262,16 +257,16 @@ int hkp_anthro_compute(const hk_mesh *m, const hk_landmarks *lm, hkp_anthro_resu
     if (w) {
         r->waist_from_preferred = 1;
         if (girth(m, w[1], w[0], &r->waist))
-            return -2;
+            return HK_ERR_NOMEM;
     } else {
         double hr, xr, hi, xi;
         if (pair(lm, "Rt. 10th Rib", "Lt. 10th Rib", &hr, &xr) &&
             pair(lm, "Rt. Iliocristale", "Lt. Iliocristale", &hi, &xi) &&
             girth(m, 0.5 * (hr + hi), 0.5 * (xr + xi), &r->waist))
-            return -2;
+            return HK_ERR_NOMEM;
     }
     if (pair(lm, "Rt. Trochanterion", "Lt. Trochanterion", &h, &x) && girth(m, h, x, &r->hip))
-        return -2;
+        return HK_ERR_NOMEM;
     static const char *const arm[2][3] = {
         {"Rt. Acromion", "Rt. Radiale", "Rt. Radial Styloid"},
         {"Lt. Acromion", "Lt. Radiale", "Lt. Radial Styloid"}};
@@ -283,5 +278,5 @@ int hkp_anthro_compute(const hk_mesh *m, const hk_landmarks *lm, hkp_anthro_resu
     const double *cr = find(lm, "Crotch");
     if (cr)
         r->crotch_height = cr[1] - r->floor_y;
-    return 0;
+    return HK_OK;
 }

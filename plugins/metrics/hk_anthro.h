@@ -4,6 +4,8 @@
 #ifndef HK_ANTHRO_H
 #define HK_ANTHRO_H
 
+#include "hk_diag.h"
+
 #include <hanimkit/hanimkit.h>
 
 #include <stddef.h>
@@ -23,10 +25,10 @@ typedef struct hkp_girth {
 
 /* Section of the triangles (tris, nt) with the plane y = h; picks the closed loop of largest
  * area that contains the centre (cx, zc), where zc is halfway between the front-most and the
- * back-most point of the section on the line x = cx. Returns 0 (out->ok says whether a loop
- * was found), or -2 on no memory. Indices must be valid. */
-int hkp_section_girth(const double *pos, const uint32_t *tris, uint32_t nt, double h, double cx,
-                      hkp_girth *out);
+ * back-most point of the section on the line x = cx. Returns HK_OK (out->ok says whether a
+ * loop was found) or HK_ERR_NOMEM. Indices must be valid. */
+hk_status hkp_section_girth(const double *pos, const uint32_t *tris, uint32_t nt, double h,
+                            double cx, hkp_girth *out);
 
 typedef struct hkp_anthro_result {
     double floor_y, top_y, stature; /* min / max y of the used vertices, and their difference */
@@ -38,8 +40,8 @@ typedef struct hkp_anthro_result {
     double volume, area;       /* signed volume (positive for outward normals), surface area */
 } hkp_anthro_result;
 
-/* 0, -1 on bad input (err says which triangle / vertex), -2 on no memory. */
-int hkp_anthro_compute(const hk_mesh *m, const hk_landmarks *lm, hkp_anthro_result *r, char *err,
-                       size_t errlen);
+/* HK_OK; HK_ERR_INPUT on bad input (diag names the triangle / vertex), HK_ERR_NOMEM. */
+hk_status hkp_anthro_compute(const hk_mesh *m, const hk_landmarks *lm, hkp_anthro_result *r,
+                             hkp_diag *diag);
 
 #endif

@@ -51,25 +51,24 @@ hk_status hk_metrics_anthro_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
     const hk_mesh *m = body->mesh;
     if (!m || !m->triangle_count)
-        HK_FAIL(host, ctx, HK_ERR_INPUT, "metrics.anthropometry: the mesh has no triangles");
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "the mesh has no triangles");
     const char *u = host->opt_string(ctx, "units");
     int guessed = 0;
     if (!u || strcmp(u, "auto") == 0)
         u = host->meta_get(ctx, "units.mesh");
     double s = hk_measure_mm_scale(u, m, &guessed);
     if (s == 0)
-        HK_FAIL(host, ctx, HK_ERR_INPUT,
-                "metrics.anthropometry: unknown units.mesh (expected m or mm)");
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "unknown units '%s' (expected m or mm)", u ? u : "");
     if (guessed)
         host->log(ctx, HK_LOG_WARN, "units.mesh not set: guessed %s from the bounding box",
                   s == 1.0 ? "mm" : "m");
     hkp_anthro_result r;
-    char err[300];
-    int rc = hkp_anthro_compute(m, body->landmarks, &r, err, sizeof err);
-    if (rc == -2)
+    hkp_diag dg = {{0}, NULL, NULL};
+    hk_status rc = hkp_anthro_compute(m, body->landmarks, &r, &dg);
+    if (rc == HK_ERR_NOMEM)
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory");
-    if (rc)
-        HK_FAIL(host, ctx, HK_ERR_INPUT, "metrics.anthropometry: %s", err);
+    if (rc != HK_OK)
+        HK_FAIL(host, ctx, rc, "%s", dg.err);
     host->metric(ctx, "stature_mm", r.stature * s, "mm");
     girth_metrics(host, ctx, "chest", &r.chest, s, r.floor_y);
     if (r.chest.ok && find_acromions(body->landmarks))

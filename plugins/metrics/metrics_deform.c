@@ -86,8 +86,8 @@ hk_status hk_metrics_deform_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
                            tick,
                            &tc};
     hkp_deform_result r;
-    char err[300];
-    int rc = hkp_deform_compute(&in, &r, err, sizeof err);
+    hkp_diag dg = {{0}, NULL, NULL};
+    int rc = hkp_deform_compute(&in, &r, &dg);
     free(info);
     if (rc) {
         free(ja);
@@ -95,7 +95,7 @@ hk_status hk_metrics_deform_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
             return HK_ERR_CANCELLED;
         if (rc == -2)
             HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory");
-        HK_FAIL(host, ctx, HK_ERR_INPUT, "metrics.deform: %s", err);
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "%s", dg.err);
     }
     const char *units = host->meta_get(ctx, "units.mesh");
     char area_unit[16];

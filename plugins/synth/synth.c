@@ -4,6 +4,8 @@
 
 #include <hanimkit/hanimkit_plugin.h>
 
+#include "hk_cancel_host.h"
+
 #include "hk_caesar.h"
 #include "hk_synth_body.h"
 
@@ -40,10 +42,17 @@ static hk_status synth_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     p.yaw_deg = host->opt_double(ctx, "yaw");
 
     hk_synth_body b;
-    char err[256];
-    if (hk_synth_body_generate(&p, &b, err, sizeof err)) {
+    hkp_diag dg = {{0}, NULL, NULL};
+    hk_cancel_host ch;
+    p.cancel = hk_cancel_from_host(&ch, host, ctx);
+    hk_status rc = hk_synth_body_generate(&p, &b, &dg);
+    if (rc == HK_ERR_CANCELLED) {
         hk_synth_body_free(&b);
-        HK_FAIL(host, ctx, HK_ERR_INPUT, "%s", err);
+        return HK_ERR_CANCELLED;
+    }
+    if (rc) {
+        hk_synth_body_free(&b);
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "%s", dg.err);
     }
     if (host->progress(ctx, 0.9)) {
         hk_synth_body_free(&b);

@@ -1,7 +1,7 @@
 /* Bones from a skeleton, and the small helpers both weighting schemes share. */
 #include "hk_wbind.h"
 
-#include "hk_errbuf.h"
+#include "hk_diag.h"
 #include "hk_geom.h"
 
 #include <math.h>
@@ -42,17 +42,17 @@ static const char *hk_tip_landmark(const char *joint)
 }
 
 int hk_bones_build(const hk_skeleton *sk, const hk_landmarks *lm, const double *P, uint32_t V,
-                   double tip_fraction, hk_bones *out, char *err, size_t n)
+                   double tip_fraction, hk_bones *out, hkp_diag *diag)
 {
     memset(out, 0, sizeof *out);
     uint32_t J = sk->joint_count;
     if (J == 0) {
-        hk_errf(err, n, "the skeleton has no joints");
+        hkp_errf(diag, "the skeleton has no joints");
         return -1;
     }
     for (uint32_t j = 0; j < J; j++)
         if (sk->joints[j].parent >= (int32_t)j || sk->joints[j].parent < -1) {
-            hk_errf(err, n, "joint %u '%s': parent %d is not an earlier joint", j,
+            hkp_errf(diag, "joint %u '%s': parent %d is not an earlier joint", j,
                     sk->joints[j].name, sk->joints[j].parent);
             return -1;
         }
@@ -122,7 +122,7 @@ int hk_bones_build(const hk_skeleton *sk, const hk_landmarks *lm, const double *
     }
     free(children);
     if (out->count == 0) {
-        hk_errf(err, n, "the skeleton gives no bone (one joint and no mesh beyond it)");
+        hkp_errf(diag, "the skeleton gives no bone (one joint and no mesh beyond it)");
         hk_bones_free(out);
         return -1;
     }

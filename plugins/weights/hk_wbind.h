@@ -7,6 +7,8 @@
 
 #include <hanimkit/hanimkit.h>
 
+#include "hk_diag.h"
+
 #include "hk_cancel.h"
 
 #include <stddef.h>
@@ -27,10 +29,10 @@ typedef struct hk_bones {
 /* A bone from each joint to each of its children; a leaf joint gets one towards the end of its
  * body part (the fingertip and toe-tip landmarks Lt./Rt. Dactylion and Digit II when present,
  * else the mesh's extreme in the bone's direction), stopped short of the surface by
- * tip_fraction of the way. lm may be NULL. Returns 0, -1 with err on a bad skeleton, -2 on no
+ * tip_fraction of the way. lm may be NULL. Returns 0, -1 with diag on a bad skeleton, -2 on no
  * memory. */
 int hk_bones_build(const hk_skeleton *sk, const hk_landmarks *lm, const double *P, uint32_t V,
-                   double tip_fraction, hk_bones *out, char *err, size_t n);
+                   double tip_fraction, hk_bones *out, hkp_diag *diag);
 void hk_bones_free(hk_bones *b);
 
 /* Closest point of segment ab to p; returns the distance. */
@@ -56,11 +58,11 @@ typedef struct hk_heat_stats {
     double visibility_s, factor_s, solve_s, total_s; /* solve_s: the right-hand sides */
 } hk_heat_stats;
 
-/* W: V * bones->joint_count floats. Returns 0; -1 with err when the factorisation fails or the
+/* W: V * bones->joint_count floats. Returns 0; -1 with diag when the factorisation fails or the
  * input is unusable; -2 on no memory; HK_CORE_CANCELLED when o->cancel said so. */
 int hk_heat_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
                     const hk_bones *bones, const hk_heat_opts *o, float *W, hk_heat_stats *st,
-                    char *err, size_t n);
+                    hkp_diag *diag);
 
 /* ---- weights.geodesic (hk_geodesic.c) ----------------------------------------------------- */
 typedef struct hk_geo_opts {
@@ -81,7 +83,7 @@ typedef struct hk_geo_stats {
 /* Returns as hk_heat_weights. */
 int hk_geodesic_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
                         const hk_bones *bones, const hk_geo_opts *o, float *W,
-                        hk_geo_stats *st, char *err, size_t n);
+                        hk_geo_stats *st, hkp_diag *diag);
 
 
 #endif

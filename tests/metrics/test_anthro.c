@@ -110,8 +110,8 @@ static void test_prism_body(void **state)
     set_lm(&items[8], "Crotch", 0, 0.75, 0);
     hk_landmarks lm = {sizeof lm, 9, items};
     hkp_anthro_result r;
-    char err[200];
-    assert_int_equal(hkp_anthro_compute(&b.m, &lm, &r, err, sizeof err), 0);
+    hkp_diag dg = {{0}, NULL, NULL};
+    assert_int_equal(hkp_anthro_compute(&b.m, &lm, &r, &dg), HK_OK);
 
     double side = sqrt(R1 * R1 + R2 * R2 - 2 * R1 * R2 * cos(PI / NSTAR));
     double exact = 2 * NSTAR * side, hull = 2 * NSTAR * R1 * sin(PI / NSTAR);
@@ -140,10 +140,10 @@ static void test_prism_body(void **state)
     assert_true(fabs(r.chest.xmax - R1) < 1e-12 && fabs(r.chest.xmin + R1) < 1e-12);
     assert_false(r.chest_wide); /* no right acromion */
     set_lm(&items[0], "Rt. Acromion", -0.17, 1.45, 0);
-    assert_int_equal(hkp_anthro_compute(&b.m, &lm, &r, err, sizeof err), 0);
+    assert_int_equal(hkp_anthro_compute(&b.m, &lm, &r, &dg), HK_OK);
     assert_false(r.chest_wide); /* one bust point is enough; the loop is within +-0.17 */
     set_lm(&items[0], "Rt. Acromion", -0.15, 1.45, 0);
-    assert_int_equal(hkp_anthro_compute(&b.m, &lm, &r, err, sizeof err), 0);
+    assert_int_equal(hkp_anthro_compute(&b.m, &lm, &r, &dg), HK_OK);
     assert_true(r.chest_wide);
     set_lm(&items[0], "Rt. Thelion/Bustpoint", -0.05, 1.25, 0.15);
 
@@ -152,7 +152,7 @@ static void test_prism_body(void **state)
     set_lm(&items[3], "Lt. 10th Rib", 0.1, 1.1, 0);
     set_lm(&items[4], "Rt. Iliocristale", -0.1, 0.92, 0);
     set_lm(&items[5], "Lt. Iliocristale", 0.1, 0.92, 0);
-    assert_int_equal(hkp_anthro_compute(&b.m, &lm, &r, err, sizeof err), 0);
+    assert_int_equal(hkp_anthro_compute(&b.m, &lm, &r, &dg), HK_OK);
     assert_int_equal(r.waist_from_preferred, 0);
     assert_true(r.waist.ok && fabs(r.waist.height - 1.01) < 1e-12);
     assert_true(fabs(r.waist.loop - exact) < 1e-9);
@@ -161,10 +161,10 @@ static void test_prism_body(void **state)
 
     /* A section through the arm alone (x = ARM_X as the centre) picks the arm's square. */
     hkp_girth ga;
-    assert_int_equal(hkp_section_girth(b.pos, b.tri, b.m.triangle_count, 0.5, ARM_X, &ga), 0);
+    assert_int_equal(hkp_section_girth(b.pos, b.tri, b.m.triangle_count, 0.5, ARM_X, &ga), HK_OK);
     assert_true(ga.ok && fabs(ga.loop - 8 * ARM_W) < 1e-12 && fabs(ga.hull - 8 * ARM_W) < 1e-12);
     /* Above the head: nothing. */
-    assert_int_equal(hkp_section_girth(b.pos, b.tri, b.m.triangle_count, 2.0, 0, &ga), 0);
+    assert_int_equal(hkp_section_girth(b.pos, b.tri, b.m.triangle_count, 2.0, 0, &ga), HK_OK);
     assert_false(ga.ok);
 }
 
@@ -187,17 +187,17 @@ static void test_open_and_bad(void **state)
     }
     b.m.triangle_count = keep;
     hkp_anthro_result r;
-    char err[200];
-    assert_int_equal(hkp_anthro_compute(&b.m, &lm, &r, err, sizeof err), 0);
+    hkp_diag dg = {{0}, NULL, NULL};
+    assert_int_equal(hkp_anthro_compute(&b.m, &lm, &r, &dg), HK_OK);
     assert_false(r.hip.ok);
     assert_true(r.hip.open > 0);
     b.tri[3 * 5 + 2] = b.m.vertex_count;
-    assert_int_equal(hkp_anthro_compute(&b.m, &lm, &r, err, sizeof err), -1);
+    assert_int_equal(hkp_anthro_compute(&b.m, &lm, &r, &dg), HK_ERR_INPUT);
     char want[200];
     snprintf(want, sizeof want,
              "triangle 5 corner 2 references vertex %u, past the end (%u vertices)",
              b.m.vertex_count, b.m.vertex_count);
-    assert_string_equal(err, want);
+    assert_string_equal(dg.err, want);
 }
 
 int main(void)

@@ -58,7 +58,7 @@ static void run_body(const char *body, const char *units)
 
     /* the written mesh: one component, metres, feet on y = 0 */
     char *ply = hk_path(out, "body.ply");
-    hk_prep_mesh m;
+    td_mesh m;
     assert_int_equal(td_load_ply(ply, &m), 0);
     hk_mesh_topo t;
     hk_topo_summary s;
@@ -74,7 +74,7 @@ static void run_body(const char *body, const char *units)
     }
     assert_true(fabs(ymin) < 0.005);
     assert_true(ymax > 1.4 && ymax < 2.1);
-    hk_prep_mesh_free(&m);
+    td_mesh_free(&m);
     free(ply);
     free(yaml);
     free(out);
@@ -135,7 +135,7 @@ static void test_mesh_landmark_mismatch(void **state)
     char mesh[1024], lnd[1024];
     td_body_path(mesh, sizeof mesh, "avg_female", "clean.ply");
     td_body_path(lnd, sizeof lnd, "avg_female", "scan.lnd");
-    hk_prep_mesh m;
+    td_mesh m;
     assert_int_equal(td_load_ply(mesh, &m), 0);
     char *dir = hk_tmpdir("prep_cli_flip");
     char *yaml = hk_path(dir, "p.yaml"), *out = hk_path(dir, "out"), *flip = hk_path(dir, "f.ply");
@@ -155,7 +155,7 @@ static void test_mesh_landmark_mismatch(void **state)
         fwrite(m.triangles + 3 * t, sizeof(uint32_t), 3, f);
     }
     assert_int_equal(fclose(f), 0);
-    hk_prep_mesh_free(&m);
+    td_mesh_free(&m);
     assert_int_equal(hk_write_file(yaml, pipeline), 0);
     char im[1100], il[1100];
     snprintf(im, sizeof im, "mesh=%s", flip);
@@ -225,7 +225,7 @@ static void test_empty_after_stage(void **state)
                      NULL);
     HK_ASSERT_EXIT(r, 1);
     HK_ASSERT_CONTAINS(r.err, "hanimkit: error: stage 'clean.mesh' left an empty mesh (0 "
-                              "vertices, 0 triangles; at least 4 of each expected)\n");
+                              "vertices, 0 triangles)\n");
     hk_cmd_free(&r);
     size_t n1 = 0;
     char *after = hk_read_file(res, &n1);
@@ -237,8 +237,8 @@ static void test_empty_after_stage(void **state)
     write_octa(ply, 0.0);
     r = hk_run_hostv("run", yaml, "-i", arg, "-o", out, NULL);
     HK_ASSERT_EXIT(r, 1);
-    HK_ASSERT_CONTAINS(r.err, "hanimkit: error: stage 'read.ply' left a mesh with no surface: 0 "
-                              "of its 8 triangles have a non-zero area (at least 4 expected)\n");
+    HK_ASSERT_CONTAINS(r.err, "hanimkit: error: stage 'read.ply' left a mesh with no surface: "
+                              "none of its 8 triangles has a non-zero area\n");
     hk_cmd_free(&r);
     free(yaml);
     free(ply);
