@@ -1,6 +1,8 @@
 /* hanimkit-metrics: every metrics.* stage (distance, closed, patch_error, mesh_info), thin
- * wrappers around hk_metrics.h, and metrics.deform (metrics_deform.c). */
+ * wrappers around hk_metrics.h, metrics.deform (metrics_deform.c) and metrics.anthropometry
+ * (metrics_anthro.c). */
 #include "hk_metrics.h"
+#include "metrics_anthro.h"
 #include "metrics_deform.h"
 
 #include <hanimkit/hanimkit_plugin.h>
@@ -261,6 +263,10 @@ static const hk_stage stages[] = {
                    "units guess, components, holes (boundary loops, largest first) and "
                    "non-manifold counts of the mesh",
                    HK_SLOT_MESH, 0, hk_mesh_info_run),
+    HK_STAGE("metrics.anthropometry", "metrics", "1.0.0",
+             "body measurements from the mesh and its CAESAR landmarks: stature, chest, waist and "
+             "hip girths (tape and exact section), arm length, crotch height, volume, area",
+             hk_metrics_anthro_opts, HK_SLOT_MESH | HK_SLOT_LANDMARKS, 0, hk_metrics_anthro_run),
 };
 
 HK_PLUGIN_DEFINE("hanimkit-metrics", "1.0.0", stages)
