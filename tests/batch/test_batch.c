@@ -402,7 +402,8 @@ static void test_experiment(void **state)
 }
 
 /* The issue's own check: the six shared scans plus 20 synthetic bodies, -j 2; one body's worker
- * segfaults inside a plugin, another hangs; exactly those two are crashed and timeout. */
+ * segfaults inside a plugin, another hangs; exactly those two are crashed and timeout. The
+ * 45 s limit leaves room for a sanitizer build on a busy machine (20 s timed out good bodies). */
 static void test_shared_and_synthetic_bodies(void **state)
 {
     fx *f = *state;
@@ -432,7 +433,7 @@ static void test_shared_and_synthetic_bodies(void **state)
     assert_int_equal(hk_write_file(pl, text), 0);
     char *out = hk_path(f->dir, "run26");
     hk_cmd_result r = hk_run_hostv("--plugin-path", HK_FX_GOOD, "batch", pl, "--manifest", m,
-                                   "-o", out, "-j", "2", "--timeout", "20", NULL);
+                                   "-o", out, "-j", "2", "--timeout", "45", NULL);
     HK_ASSERT_EXIT(r, 1);
     hk_cmd_free(&r);
     char cmd[4096];
