@@ -67,6 +67,12 @@ void hk_json_number(hk_json *j, double v);      /* non-finite writes null */
 void hk_json_int(hk_json *j, long long v);
 void hk_json_bool(hk_json *j, int v);
 void hk_json_null(hk_json *j);
+/* A key and its value in one call: how run reports, batch summaries and `plugins --json`
+ * write their records. */
+void hk_json_kv_string(hk_json *j, const char *key, const char *s);
+void hk_json_kv_number(hk_json *j, const char *key, double v);
+void hk_json_kv_int(hk_json *j, const char *key, long long v);
+void hk_json_kv_bool(hk_json *j, const char *key, int v);
 
 /* ---- plugin registry (hk_registry.c) ------------------------------------------------------- */
 
@@ -115,7 +121,6 @@ const hk_stage_ref *hk_registry_find_reader(const hk_registry *r, const char *fi
  * plugin's minor in *minor when minor is not NULL) or a malloc'd message. */
 char *hk_check_entry(const hk_plugin_entry *e, uint32_t *minor);
 
-const char *hk_option_type_name(uint32_t type);
 const char *hk_slot_names(uint32_t slots, char *buf, size_t n);
 
 /* ---- pipelines (hk_pipeline.c) ------------------------------------------------------------- */
@@ -209,8 +214,15 @@ typedef struct hk_plan_request {
 int hk_plan_build(hk_plan *plan, const hk_pipeline *pl, const hk_registry *reg,
                   const hk_plan_request *req, char **err);
 void hk_plan_free(hk_plan *plan);
+
+/* ---- options (hk_option.c): the registry checks defaults, the planner values ------------- */
+
 /* Parses and checks one option value against its spec; returns NULL or a malloc'd message. */
 char *hk_option_check(const hk_option_spec *spec, const char *value, int64_t *i, double *d);
+/* A stage's option specs (names, types, choices, no repeats, defaults that pass
+ * hk_option_check); NULL or a malloc'd message naming the stage and option. */
+char *hk_stage_options_check(const hk_stage *s);
+const char *hk_option_type_name(uint32_t type);
 
 /* ---- runs (hk_run.c) ------------------------------------------------------------------------ */
 

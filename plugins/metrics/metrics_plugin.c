@@ -1,7 +1,9 @@
 /* hanimkit-metrics: every metrics.* stage (distance, closed, patch_error, mesh_info), thin
- * wrappers around hk_metrics.h, metrics.deform (metrics_deform.c) and metrics.weights_reference
- * (hk_wref.h: skin weights against MakeHuman's artist weights). */
+ * wrappers around hk_metrics.h, metrics.deform (metrics_deform.c), metrics.anthropometry
+ * (metrics_anthro.c) and metrics.weights_reference (hk_wref.h: skin weights against MakeHuman's
+ * artist weights). */
 #include "hk_metrics.h"
+#include "metrics_anthro.h"
 #include "hk_cancel_host.h"
 #include "hk_geom.h"
 #include "hk_io.h"
@@ -505,6 +507,10 @@ static const hk_stage stages[] = {
                    "units guess, components, holes (boundary loops, largest first) and "
                    "non-manifold counts of the mesh",
                    HK_SLOT_MESH, 0, hk_mesh_info_run),
+    HK_STAGE("metrics.anthropometry", "metrics", "1.0.0",
+             "body measurements from the mesh and its CAESAR landmarks: stature, chest, waist and "
+             "hip girths (tape and exact section), arm length, crotch height, volume, area",
+             hk_metrics_anthro_opts, HK_SLOT_MESH | HK_SLOT_LANDMARKS, 0, hk_metrics_anthro_run),
     HK_STAGE("metrics.weights_reference", "metrics", "1.0.0",
              "skin weights against MakeHuman's artist weights carried from the body's clean.ply: "
              "L1 difference, dominant-joint agreement, leakage across body parts",
