@@ -22,7 +22,7 @@ add_custom_command(
   VERBATIM)
 
 add_library(hk_hanim_core STATIC hk_hanim_tables.c hk_rules.c hk_segment.c hk_planes_yaml.c
-            hk_weights.c hk_export.c "${_hk_hanim_gen}")
+            hk_weights.c hk_model.c hk_anim_export.c hk_export.c "${_hk_hanim_gen}")
 target_include_directories(hk_hanim_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(hk_hanim_core PUBLIC hk_common PkgConfig::HK_YAML m)
 set_target_properties(hk_hanim_core PROPERTIES C_VISIBILITY_PRESET hidden

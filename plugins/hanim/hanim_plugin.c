@@ -3,6 +3,7 @@
 
 #include "hk_geom.h"
 #include "hk_hanim.h"
+#include "hk_model.h"
 
 #include <errno.h>
 #include <math.h>
@@ -467,14 +468,22 @@ static hk_status hk_export_run(hk_ctx *ctx, const hk_host *host, hk_body *body, 
                           : !strcmp(anim, "hanim_motion")     ? HK_ANIM_HANIM_MOTION
                                                               : HK_ANIM_INTERPOLATORS,
                           host->opt_bool(ctx, "loop")};
-    const char *tmp = host->output_path(ctx, path);
-    if (!tmp)
-        return HK_ERR_INPUT;
-    FILE *f = fopen(tmp, "w");
-    if (!f)
-        HK_FAIL(host, ctx, HK_ERR_INPUT, "%s: cannot write: %s", path, strerror(errno));
     char err[256] = "";
-    int rc = vrml ? hk_export_vrml(f, &in, err, sizeof err) : hk_export_x3d(f, &in, err, sizeof err);
+    hk_model md;
+    if (hk_model_build(&md, &in, err, sizeof err))
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "%s: %s", path, err);
+    const char *tmp = host->output_path(ctx, path);
+    if (!tmp) {
+        hk_model_free(&md);
+        return HK_ERR_INPUT;
+    }
+    FILE *f = fopen(tmp, "w");
+    if (!f) {
+        hk_model_free(&md);
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "%s: cannot write: %s", path, strerror(errno));
+    }
+    int rc = vrml ? hk_export_vrml(f, &md, err, sizeof err) : hk_export_x3d(f, &md, err, sizeof err);
+    hk_model_free(&md);
     if (fclose(f) || rc)
         HK_FAIL(host, ctx, HK_ERR_FAILED, "%s: %s", path, err[0] ? err : "write error");
     host->metric(ctx, "vertices", body->mesh->vertex_count, "vertices");

@@ -183,7 +183,7 @@ int hk_weights_linear(const hk_skel *skel, const double *positions, uint32_t ver
                       uint32_t max_influences, hk_wts *out, uint32_t *blended);
 void hk_wts_free(hk_wts *w);
 
-/* ---- export (hk_export.c) ----------------------------------------------------------------- */
+/* ---- export (hk_model.c, hk_export.c) ----------------------------------------------------------------- */
 typedef struct hk_export_input {
     const hk_mesh *mesh;
     const hk_skeleton *skel;
@@ -200,7 +200,6 @@ typedef struct hk_export_input {
 
 enum { HK_ANIM_NONE = 0, HK_ANIM_INTERPOLATORS = 1, HK_ANIM_HANIM_MOTION = 2 };
 
-int hk_export_x3d(FILE *f, const hk_export_input *in, char *err, size_t n);
-int hk_export_vrml(FILE *f, const hk_export_input *in, char *err, size_t n);
+/* The exporters build an hk_model from this and write it (hk_model.h). */
 
 #endif

@@ -1,4 +1,4 @@
-# Tests of the hanimkit-motion plugin and plugins/common/hk_anim_export.
+# Tests of the hanimkit-motion plugin and plugins/hanim/hk_anim_export.
 if(TARGET hk_motion_core)
   hk_add_test(test_bvh SOURCES test_bvh.c LIBRARIES hk_motion_core TIMEOUT 300 LABELS motion)
 endif()
@@ -6,8 +6,9 @@ if(TARGET hk_motion_core)
   hk_add_test(test_retarget SOURCES test_retarget.c LIBRARIES hk_motion_core TIMEOUT 300
               LABELS motion)
 endif()
-if(TARGET hk_motion_core)
-  hk_add_test(test_anim_export SOURCES test_anim_export.c LIBRARIES hk_motion_core TIMEOUT 300
+if(TARGET hk_motion_core AND TARGET hk_hanim_core)
+  hk_add_test(test_anim_export SOURCES test_anim_export.c LIBRARIES hk_motion_core hk_hanim_core
+              TIMEOUT 300
               LABELS motion)
 endif()
 if(TARGET hk_motion_core AND TARGET hanimkit)

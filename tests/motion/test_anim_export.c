@@ -1,4 +1,4 @@
-/* plugins/common/hk_anim_export: X3D interpolators + ROUTEs (schema-valid), HAnimMotion
+/* plugins/hanim/hk_anim_export: X3D interpolators + ROUTEs (schema-valid), HAnimMotion
  * (well-formed) and VRML97 interpolators, on a retargeted CMU clip (or, without the Debian
  * files, a synthetic motion on the same skeleton). */
 #include <setjmp.h>
@@ -95,7 +95,10 @@ static char *write_x3d(const char *dir, const char *name, const hk_motion *m, in
     write_humanoid(f, m, variant == 1);
     if (variant == 0) {
         hk_anim_export_opts o = {"hanim_", NULL, NULL, "Walk", 1, 0};
-        assert_int_equal(hk_anim_x3d_interpolators(f, m, &o), 0);
+        hk_anim a;
+        assert_int_equal(hk_anim_build(&a, m), 0);
+        assert_int_equal(hk_anim_x3d_interpolators(f, &a, &o), 0);
+        hk_anim_free(&a);
     }
     fputs("</Scene>\n</X3D>\n", f);
     assert_int_equal(fclose(f), 0);
@@ -214,7 +217,10 @@ static void test_vrml(void **state)
     char *path = hk_path(dir, "anim.wrl");
     FILE *f = fopen(path, "w");
     hk_anim_export_opts o = {"hanim_", NULL, NULL, "Walk", 1, 0};
-    assert_int_equal(hk_anim_vrml_interpolators(f, &m, &o), 0);
+    hk_anim a;
+    assert_int_equal(hk_anim_build(&a, &m), 0);
+    assert_int_equal(hk_anim_vrml_interpolators(f, &a, &o), 0);
+    hk_anim_free(&a);
     fclose(f);
     size_t n;
     char *text = hk_read_file(path, &n);
@@ -237,9 +243,11 @@ static void test_vrml(void **state)
     /* an unusable motion is refused */
     hk_motion bad = m;
     bad.frame_count = 0;
+    assert_int_equal(hk_anim_build(&a, &bad), -1);
+    assert_null(a.tracks);
     f = fopen(path, "w");
-    assert_int_equal(hk_anim_vrml_interpolators(f, &bad, &o), -1);
-    assert_int_equal(hk_anim_x3d_interpolators(f, &bad, &o), -1);
+    assert_int_equal(hk_anim_vrml_interpolators(f, &a, &o), -1);
+    assert_int_equal(hk_anim_x3d_interpolators(f, &a, &o), -1);
     fclose(f);
     free(path);
     hk_tmpdir_remove(dir);

@@ -1,9 +1,10 @@
-/* X3D / VRML animation writers (see hk_anim_export.h). */
+/* Animation tracks and their X3D / VRML writers (see hk_anim_export.h). */
 #include "hk_anim_export.h"
 
 #include "hk_quat.h"
 
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 static const char *const chan_names[6] = {"Xposition", "Yposition", "Zposition",
@@ -25,13 +26,12 @@ static int motion_ok(const hk_motion *m)
     return 1;
 }
 
-static void joint_def(const hk_motion *m, uint32_t j, const hk_anim_export_opts *o, char *buf,
-                      size_t n)
+static void joint_def(const char *name, const hk_anim_export_opts *o, char *buf, size_t n)
 {
     if (o->def_fn)
-        o->def_fn(o->def_user, m, j, buf, n);
+        o->def_fn(o->def_user, name, buf, n);
     else
-        snprintf(buf, n, "%s%s", o->joint_prefix ? o->joint_prefix : "", m->joints[j].name);
+        snprintf(buf, n, "%s%s", o->joint_prefix ? o->joint_prefix : "", name);
 }
 
 static int has_rot(const hk_motion_joint *J)
@@ -50,12 +50,11 @@ static int has_pos(const hk_motion_joint *J)
     return 0;
 }
 
-/* Local rotation of joint j in frame f as axis-angle, from the channels in their order. */
-static void local_rotation(const hk_motion *m, uint32_t f, uint32_t j, double aa[4])
+/* Local rotation of joint j in frame f, from the channels in their order. */
+static void local_rotation(const hk_motion *m, uint32_t f, uint32_t j, double q[4])
 {
     const hk_motion_joint *J = &m->joints[j];
     const double *row = m->frames + (size_t)f * m->channel_count + J->first_channel;
-    double q[4];
     hk_quat_identity(q);
     for (uint32_t c = 0; c < J->channel_count; c++) {
         if (J->channels[c] < HK_CHANNEL_XROTATION)
@@ -66,7 +65,6 @@ static void local_rotation(const hk_motion *m, uint32_t f, uint32_t j, double aa
         hk_quat_mul(q, q, r);
     }
     hk_quat_normalize(q);
-    hk_quat_to_axis_angle(q, aa, &aa[3]);
 }
 
 /* Displacement of joint j in frame f from its position channels. */
@@ -80,40 +78,82 @@ static void translation(const hk_motion *m, uint32_t f, uint32_t j, double t[3])
             t[J->channels[c]] += row[c];
 }
 
-static double clip_length(const hk_motion *m)
+void hk_anim_free(hk_anim *a)
 {
-    return m->frame_count > 1 ? (m->frame_count - 1) * m->frame_time : m->frame_time;
+    for (uint32_t t = 0; a->tracks && t < a->track_count; t++) {
+        free(a->tracks[t].rotation);
+        free(a->tracks[t].translation);
+    }
+    free(a->tracks);
+    memset(a, 0, sizeof *a);
 }
 
-static double key_of(const hk_motion *m, uint32_t f)
+int hk_anim_build(hk_anim *a, const hk_motion *m)
 {
-    return m->frame_count > 1 ? (double)f / (m->frame_count - 1) : 0.0;
+    memset(a, 0, sizeof *a);
+    if (!motion_ok(m))
+        return -1;
+    a->frame_count = m->frame_count;
+    a->frame_time = m->frame_time;
+    a->duration = m->frame_count > 1 ? (m->frame_count - 1) * m->frame_time : m->frame_time;
+    a->motion = m;
+    a->tracks = calloc(m->joint_count, sizeof *a->tracks);
+    if (!a->tracks)
+        return -1;
+    a->track_count = m->joint_count;
+    size_t F = m->frame_count;
+    for (uint32_t j = 0; j < m->joint_count; j++) {
+        hk_anim_track *t = &a->tracks[j];
+        t->name = m->joints[j].name;
+        t->joint = -1;
+        if (has_rot(&m->joints[j])) {
+            if (!(t->rotation = malloc(4 * F * sizeof *t->rotation)))
+                goto nomem;
+            for (uint32_t f = 0; f < F; f++)
+                local_rotation(m, f, j, t->rotation + 4 * (size_t)f);
+        }
+        if (has_pos(&m->joints[j])) {
+            if (!(t->translation = malloc(3 * F * sizeof *t->translation)))
+                goto nomem;
+            for (uint32_t f = 0; f < F; f++)
+                translation(m, f, j, t->translation + 3 * (size_t)f);
+        }
+    }
+    return 0;
+nomem:
+    hk_anim_free(a);
+    return -1;
+}
+
+static double key_of(const hk_anim *a, uint32_t f)
+{
+    return a->frame_count > 1 ? (double)f / (a->frame_count - 1) : 0.0;
 }
 
 /* keys: "0 k1 .. 1"; a single frame is held from 0 to 1 */
-static void write_keys(FILE *f, const hk_motion *m)
+static void write_keys(FILE *f, const hk_anim *a)
 {
-    for (uint32_t k = 0; k < m->frame_count; k++)
-        fprintf(f, k ? " %.7g" : "%.7g", key_of(m, k));
-    if (m->frame_count == 1)
+    for (uint32_t k = 0; k < a->frame_count; k++)
+        fprintf(f, k ? " %.7g" : "%.7g", key_of(a, k));
+    if (a->frame_count == 1)
         fputs(" 1", f);
 }
 
-static void write_values(FILE *f, const hk_motion *m, uint32_t j, int rot, const char *sep)
+static void write_values(FILE *f, const hk_anim *a, const hk_anim_track *t, int rot,
+                         const char *sep)
 {
-    uint32_t n = m->frame_count == 1 ? 2 : m->frame_count;
+    uint32_t n = a->frame_count == 1 ? 2 : a->frame_count;
     for (uint32_t k = 0; k < n; k++) {
-        uint32_t fr = k < m->frame_count ? k : 0;
+        uint32_t fr = k < a->frame_count ? k : 0;
         if (k)
             fputs(sep, f);
         if (rot) {
             double aa[4];
-            local_rotation(m, fr, j, aa);
+            hk_quat_to_axis_angle(t->rotation + 4 * (size_t)fr, aa, &aa[3]);
             fprintf(f, "%.6f %.6f %.6f %.6f", aa[0], aa[1], aa[2], aa[3]);
         } else {
-            double t[3];
-            translation(m, fr, j, t);
-            fprintf(f, "%.6f %.6f %.6f", t[0], t[1], t[2]);
+            const double *v = t->translation + 3 * (size_t)fr;
+            fprintf(f, "%.6f %.6f %.6f", v[0], v[1], v[2]);
         }
     }
 }
@@ -124,44 +164,49 @@ static void pad(FILE *f, int n)
         fputc(' ', f);
 }
 
-int hk_anim_x3d_interpolators(FILE *f, const hk_motion *m, const hk_anim_export_opts *o)
+static int anim_ok(const hk_anim *a)
 {
-    if (!motion_ok(m))
+    return a && a->frame_count && a->track_count && a->tracks;
+}
+
+int hk_anim_x3d_interpolators(FILE *f, const hk_anim *a, const hk_anim_export_opts *o)
+{
+    if (!anim_ok(a))
         return -1;
     const char *nm = o->name ? o->name : "Motion";
     int in = o->indent;
     char def[2 * HK_NAME_MAX + 64];
     pad(f, in);
     fprintf(f, "<TimeSensor DEF='%s_Clock' cycleInterval='%.9g' loop='%s'/>\n", nm,
-            clip_length(m), o->loop ? "true" : "false");
-    for (uint32_t j = 0; j < m->joint_count; j++) {
-        const hk_motion_joint *J = &m->joints[j];
+            a->duration, o->loop ? "true" : "false");
+    for (uint32_t j = 0; j < a->track_count; j++) {
+        const hk_anim_track *T = &a->tracks[j];
         for (int rot = 1; rot >= 0; rot--) {
-            if (rot ? !has_rot(J) : !has_pos(J))
+            if (rot ? !T->rotation : !T->translation)
                 continue;
             pad(f, in);
             fprintf(f, "<%s DEF='%s_%s_%s' key='", rot ? "OrientationInterpolator"
                                                        : "PositionInterpolator",
-                    nm, J->name, rot ? "rotation" : "translation");
-            write_keys(f, m);
+                    nm, T->name, rot ? "rotation" : "translation");
+            write_keys(f, a);
             fputs("' keyValue='", f);
-            write_values(f, m, j, rot, rot ? ", " : ", ");
+            write_values(f, a, T, rot, ", ");
             fputs("'/>\n", f);
         }
     }
-    for (uint32_t j = 0; j < m->joint_count; j++) {
-        const hk_motion_joint *J = &m->joints[j];
-        joint_def(m, j, o, def, sizeof def);
+    for (uint32_t j = 0; j < a->track_count; j++) {
+        const hk_anim_track *T = &a->tracks[j];
+        joint_def(T->name, o, def, sizeof def);
         for (int rot = 1; rot >= 0; rot--) {
-            if (rot ? !has_rot(J) : !has_pos(J))
+            if (rot ? !T->rotation : !T->translation)
                 continue;
             const char *field = rot ? "rotation" : "translation";
             pad(f, in);
             fprintf(f, "<ROUTE fromNode='%s_Clock' fromField='fraction_changed' "
-                    "toNode='%s_%s_%s' toField='set_fraction'/>\n", nm, nm, J->name, field);
+                    "toNode='%s_%s_%s' toField='set_fraction'/>\n", nm, nm, T->name, field);
             pad(f, in);
             fprintf(f, "<ROUTE fromNode='%s_%s_%s' fromField='value_changed' toNode='%s' "
-                    "toField='set_%s'/>\n", nm, J->name, field, def, field);
+                    "toField='set_%s'/>\n", nm, T->name, field, def, field);
         }
     }
     return ferror(f) ? -1 : 0;
@@ -211,48 +256,48 @@ int hk_anim_x3d_hanim_motion(FILE *f, const hk_motion *m, const hk_anim_export_o
     return ferror(f) ? -1 : 0;
 }
 
-int hk_anim_vrml_interpolators(FILE *f, const hk_motion *m, const hk_anim_export_opts *o)
+int hk_anim_vrml_interpolators(FILE *f, const hk_anim *a, const hk_anim_export_opts *o)
 {
-    if (!motion_ok(m))
+    if (!anim_ok(a))
         return -1;
     const char *nm = o->name ? o->name : "Motion";
     int in = o->indent;
     char def[2 * HK_NAME_MAX + 64];
     pad(f, in);
-    fprintf(f, "DEF %s_Clock TimeSensor { cycleInterval %.9g loop %s }\n", nm, clip_length(m),
+    fprintf(f, "DEF %s_Clock TimeSensor { cycleInterval %.9g loop %s }\n", nm, a->duration,
             o->loop ? "TRUE" : "FALSE");
-    for (uint32_t j = 0; j < m->joint_count; j++) {
-        const hk_motion_joint *J = &m->joints[j];
+    for (uint32_t j = 0; j < a->track_count; j++) {
+        const hk_anim_track *T = &a->tracks[j];
         for (int rot = 1; rot >= 0; rot--) {
-            if (rot ? !has_rot(J) : !has_pos(J))
+            if (rot ? !T->rotation : !T->translation)
                 continue;
             pad(f, in);
-            fprintf(f, "DEF %s_%s_%s %s {\n", nm, J->name, rot ? "rotation" : "translation",
+            fprintf(f, "DEF %s_%s_%s %s {\n", nm, T->name, rot ? "rotation" : "translation",
                     rot ? "OrientationInterpolator" : "PositionInterpolator");
             pad(f, in + 2);
             fputs("key [ ", f);
-            write_keys(f, m);
+            write_keys(f, a);
             fputs(" ]\n", f);
             pad(f, in + 2);
             fputs("keyValue [ ", f);
-            write_values(f, m, j, rot, ", ");
+            write_values(f, a, T, rot, ", ");
             fputs(" ]\n", f);
             pad(f, in);
             fputs("}\n", f);
         }
     }
-    for (uint32_t j = 0; j < m->joint_count; j++) {
-        const hk_motion_joint *J = &m->joints[j];
-        joint_def(m, j, o, def, sizeof def);
+    for (uint32_t j = 0; j < a->track_count; j++) {
+        const hk_anim_track *T = &a->tracks[j];
+        joint_def(T->name, o, def, sizeof def);
         for (int rot = 1; rot >= 0; rot--) {
-            if (rot ? !has_rot(J) : !has_pos(J))
+            if (rot ? !T->rotation : !T->translation)
                 continue;
             const char *field = rot ? "rotation" : "translation";
             pad(f, in);
             fprintf(f, "ROUTE %s_Clock.fraction_changed TO %s_%s_%s.set_fraction\n", nm, nm,
-                    J->name, field);
+                    T->name, field);
             pad(f, in);
-            fprintf(f, "ROUTE %s_%s_%s.value_changed TO %s.set_%s\n", nm, J->name, field, def,
+            fprintf(f, "ROUTE %s_%s_%s.value_changed TO %s.set_%s\n", nm, T->name, field, def,
                     field);
         }
     }

@@ -1,0 +1,215 @@
+/* The humanoid model of the exporters (see hk_model.h). */
+#include "hk_model.h"
+
+#include "hk_geom.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+void hk_model_free(hk_model *x)
+{
+    free(x->skin_offset);
+    free(x->skin_vertex);
+    free(x->skin_weight);
+    free(x->normals);
+    free(x->sites);
+    if (x->has_anim)
+        hk_anim_free(&x->anim);
+    memset(x, 0, sizeof *x);
+}
+
+/* Skin from the weights, else rigid from the segmentation, else everything on the root. */
+static int model_skin(hk_model *x, const hk_export_input *in)
+{
+    uint32_t J = x->joint_count, V = x->vertex_count;
+    x->skin_offset = calloc((size_t)J + 1, sizeof *x->skin_offset);
+    if (!x->skin_offset)
+        return -1;
+    if (in->weights) {
+        const hk_weights *w = in->weights;
+        uint32_t E = w->entry_count;
+        x->skin_vertex = malloc((E ? E : 1) * sizeof *x->skin_vertex);
+        x->skin_weight = malloc((E ? E : 1) * sizeof *x->skin_weight);
+        if (!x->skin_vertex || !x->skin_weight)
+            return -1;
+        memcpy(x->skin_offset, w->joint_offset, ((size_t)J + 1) * sizeof *x->skin_offset);
+        memcpy(x->skin_vertex, w->vertex_index, E * sizeof *x->skin_vertex);
+        memcpy(x->skin_weight, w->weight, E * sizeof *x->skin_weight);
+        return 0;
+    }
+    x->skin_vertex = malloc((V ? V : 1) * sizeof *x->skin_vertex);
+    x->skin_weight = malloc((V ? V : 1) * sizeof *x->skin_weight);
+    uint32_t *jv = malloc((V ? V : 1) * sizeof *jv);
+    uint32_t *fill = calloc((size_t)J, sizeof *fill);
+    if (!x->skin_vertex || !x->skin_weight || !jv || !fill) {
+        free(jv);
+        free(fill);
+        return -1;
+    }
+    for (uint32_t v = 0; v < V; v++) {
+        int j = in->seg ? in->seg->segments[in->seg->vertex_segment[v]].joint : 0;
+        jv[v] = j >= 0 && (uint32_t)j < J ? (uint32_t)j : 0;
+        x->skin_offset[jv[v] + 1]++;
+    }
+    for (uint32_t j = 0; j < J; j++)
+        x->skin_offset[j + 1] += x->skin_offset[j];
+    for (uint32_t v = 0; v < V; v++) {
+        uint32_t at = x->skin_offset[jv[v]] + fill[jv[v]]++;
+        x->skin_vertex[at] = v;
+        x->skin_weight[at] = 1.0f;
+    }
+    free(fill);
+    free(jv);
+    return 0;
+}
+
+static int model_normals(hk_model *x, const hk_mesh *m)
+{
+    uint32_t V = x->vertex_count;
+    x->normals = calloc(3 * (size_t)(V ? V : 1), sizeof *x->normals);
+    if (!x->normals)
+        return -1;
+    if (m->normals && (m->flags & HK_MESH_NORMALS)) {
+        memcpy(x->normals, m->normals, 3 * (size_t)V * sizeof(float));
+        return 0;
+    }
+    double *acc = calloc(3 * (size_t)(V ? V : 1), sizeof *acc);
+    if (!acc)
+        return -1;
+    for (uint32_t t = 0; t < m->triangle_count; t++) {
+        const uint32_t *c = m->triangles + 3 * (size_t)t;
+        double nn[3];
+        hk_tri_cross(nn, m->positions + 3 * (size_t)c[0], m->positions + 3 * (size_t)c[1],
+                     m->positions + 3 * (size_t)c[2]);
+        for (int k = 0; k < 3; k++)
+            hk_v3_add(acc + 3 * (size_t)c[k], acc + 3 * (size_t)c[k], nn);
+    }
+    for (uint32_t v = 0; v < V; v++) {
+        double *a = acc + 3 * (size_t)v;
+        if (hk_v3_normalize(a) == 0)
+            hk_v3_set(a, 0, 1, 0);
+        for (int k = 0; k < 3; k++)
+            x->normals[3 * (size_t)v + k] = (float)a[k];
+    }
+    free(acc);
+    return 0;
+}
+
+/* Sites: the standard segment when the skeleton has it, else the segment of the nearest
+ * vertex, else the nearest joint's. */
+static int model_sites(hk_model *x, const hk_export_input *in)
+{
+    const hk_landmarks *L = in->landmarks;
+    const hk_mesh *m = in->mesh;
+    const hk_skeleton *sk = in->skel;
+    uint32_t J = x->joint_count, V = x->vertex_count;
+    if (!L || !L->count)
+        return 0;
+    x->sites = malloc(L->count * sizeof *x->sites);
+    if (!x->sites)
+        return -1;
+    for (uint32_t i = 0; i < L->count; i++) {
+        const hk_landmark *l = &L->items[i];
+        if (!(l->flags & HK_LANDMARK_PRESENT) || (l->flags & HK_LANDMARK_DUPLICATE) || !l->name[0])
+            continue;
+        hk_model_site *s = &x->sites[x->site_count];
+        int sj = -1;
+        const char *seg = NULL;
+        hk_hanim_site_for(l->name, s->name, HK_NAME_MAX, &seg);
+        for (uint32_t j = 0; j < J && seg; j++) {
+            int t = hk_hanim_joint_index(sk->joints[j].name);
+            if (t >= 0 && !strcmp(hk_hanim_joints[t].segment, seg))
+                sj = (int)j;
+        }
+        if (sj < 0 && in->seg && V) {
+            uint32_t bv = 0;
+            double bd = INFINITY;
+            for (uint32_t v = 0; v < V; v++) {
+                double d = hk_v3_dist2(m->positions + 3 * (size_t)v, l->point);
+                if (d < bd) {
+                    bd = d;
+                    bv = v;
+                }
+            }
+            sj = in->seg->segments[in->seg->vertex_segment[bv]].joint;
+        } else if (sj < 0) {
+            double bd = INFINITY;
+            for (uint32_t j = 0; j < J; j++) {
+                double d = hk_v3_dist2(sk->joints[j].center, l->point);
+                if (d < bd) {
+                    bd = d;
+                    sj = (int)j;
+                }
+            }
+        }
+        if (sj < 0)
+            continue;
+        s->landmark = i;
+        s->joint = (uint32_t)sj;
+        s->caesar = l->name;
+        hk_v3_copy(s->point, l->point);
+        x->site_count++;
+    }
+    return 0;
+}
+
+int hk_model_build(hk_model *x, const hk_export_input *in, char *err, size_t n)
+{
+    memset(x, 0, sizeof *x);
+    x->in = in;
+    x->mesh = in->mesh;
+    const hk_mesh *m = in->mesh;
+    const hk_skeleton *sk = in->skel;
+    x->joint_count = sk->joint_count;
+    x->vertex_count = m->vertex_count;
+    x->triangle_count = m->triangle_count;
+    x->loa = sk->loa;
+    uint32_t J = x->joint_count;
+    if (J == 0 || J > HK_HANIM_MAX_JOINTS * 4) {
+        snprintf(err, n, "the skeleton has %u joints (expected 1..%d)", J,
+                 HK_HANIM_MAX_JOINTS * 4);
+        return -1;
+    }
+    for (uint32_t j = 0; j < J; j++) {
+        hk_model_joint *o = &x->joints[j];
+        const hk_joint *k = &sk->joints[j];
+        int t = hk_hanim_joint_index(k->name);
+        o->name = k->name;
+        o->name11 = t >= 0 ? hk_hanim_joints[t].name11 : k->name;
+        o->segment = t >= 0 ? hk_hanim_joints[t].segment : k->name;
+        o->segment11 = t >= 0 ? hk_hanim_joints[t].segment11 : k->name;
+        o->parent = k->parent;
+        hk_v3_copy(o->center, k->center);
+    }
+    for (int k = 0; k < 3; k++) {
+        x->bbox_min[k] = m->vertex_count ? INFINITY : 0;
+        x->bbox_max[k] = m->vertex_count ? -INFINITY : 0;
+    }
+    for (uint32_t v = 0; v < m->vertex_count; v++)
+        for (int k = 0; k < 3; k++) {
+            double p = m->positions[3 * (size_t)v + k];
+            x->bbox_min[k] = p < x->bbox_min[k] ? p : x->bbox_min[k];
+            x->bbox_max[k] = p > x->bbox_max[k] ? p : x->bbox_max[k];
+        }
+    if (model_skin(x, in) || model_normals(x, m) || model_sites(x, in))
+        goto nomem;
+    if (in->motion && in->anim != HK_ANIM_NONE) {
+        if (hk_anim_build(&x->anim, in->motion)) {
+            snprintf(err, n, "the motion cannot be written (no frames, joints or time step, "
+                     "bad channels, or out of memory)");
+            hk_model_free(x);
+            return -1;
+        }
+        x->has_anim = 1;
+        for (uint32_t t = 0; t < x->anim.track_count; t++)
+            for (uint32_t j = 0; j < J; j++)
+                if (!strcmp(x->anim.tracks[t].name, x->joints[j].name))
+                    x->anim.tracks[t].joint = (int)j;
+    }
+    return 0;
+nomem:
+    snprintf(err, n, "out of memory");
+    hk_model_free(x);
+    return -1;
+}

@@ -1,0 +1,66 @@
+/* The format-neutral humanoid model every exporter writes (export.x3d, export.vrml,
+ * export.gltf): built once from the body, in the H-Anim frame (metres, +Y up, facing +Z).
+ * Joints carry their rest centres (no rest rotations: the H-Anim default pose is the scan's),
+ * so a joint's rest transform relative to its parent is the translation between the centres. */
+#ifndef HK_MODEL_H
+#define HK_MODEL_H
+
+#include "hk_anim_export.h"
+#include "hk_hanim.h"
+
+typedef struct hk_model_joint {
+    const char *name;      /* H-Anim 2.0 (the skeleton's) */
+    const char *name11;    /* H-Anim 1.1 alias (the 2.0 name when the table has none) */
+    const char *segment;   /* its segment's 2.0 and 1.1 names */
+    const char *segment11;
+    int parent;            /* -1 for the root; parents come before children */
+    double center[3];
+} hk_model_joint;
+
+typedef struct hk_model_site {
+    uint32_t landmark;     /* index into the body's landmarks */
+    uint32_t joint;        /* the joint whose segment holds it */
+    const char *caesar;    /* the landmark's own name */
+    char name[HK_NAME_MAX]; /* H-Anim site name (l_acromion_pt) */
+    double point[3];
+} hk_model_site;
+
+typedef struct hk_model_view {
+    char name[32];
+    double position[3];
+    double orientation[4]; /* axis (unit) and angle, from the default view along -Z */
+    double center[3];      /* centre of rotation */
+    double fov;            /* vertical field of view (radians) */
+    int follow;            /* 1: rides on humanoid_root's translation */
+} hk_model_view;
+
+#define HK_MODEL_MAX_VIEWS 8
+
+typedef struct hk_model {
+    const hk_export_input *in;
+    const hk_mesh *mesh;
+    uint32_t joint_count, vertex_count, triangle_count, loa;
+    hk_model_joint joints[HK_HANIM_MAX_JOINTS * 4];
+    /* skin: per joint, its vertices and weights (CSR) */
+    uint32_t *skin_offset; /* joint_count + 1 */
+    uint32_t *skin_vertex;
+    float *skin_weight;
+    float *normals;        /* 3 * vertex_count: the mesh's, or area-weighted from the faces */
+    uint32_t site_count;
+    hk_model_site *sites;  /* in landmark order */
+    int has_anim;
+    hk_anim anim;          /* tracks' joint resolved to model joints */
+    double bbox_min[3], bbox_max[3];
+    uint32_t view_count;
+    hk_model_view views[HK_MODEL_MAX_VIEWS];
+} hk_model;
+
+/* Returns 0, or -1 with err saying what is wrong (a skeleton too large, an unusable motion,
+ * out of memory). */
+int hk_model_build(hk_model *md, const hk_export_input *in, char *err, size_t n);
+void hk_model_free(hk_model *md);
+
+int hk_export_x3d(FILE *f, const hk_model *md, char *err, size_t n);
+int hk_export_vrml(FILE *f, const hk_model *md, char *err, size_t n);
+
+#endif
