@@ -4,7 +4,7 @@ description: >-
   The original pipeline: a scan and its CAESAR landmarks (or the built-in synthetic body) to an
   animatable H-Anim 2.0 humanoid: orient, clean, simplify to 50k faces, fill the holes (Liepa)
   and colour the patches from the scan, joints from landmark rules, plane segmentation, linear
-  skin weights, X3D and VRML export.
+  skin weights, X3D, VRML and glTF export.
 inputs:
   mesh:
     help: "scan mesh (PLY, PLY.GZ); without it, the built-in synthetic body"
@@ -15,6 +15,7 @@ inputs:
 outputs:
   x3d: body.x3d
   wrl: body.wrl
+  glb: body.glb
   landmarks: landmarks.tsv
   joints: joints.tsv
 stages:
@@ -49,6 +50,8 @@ stages:
     options: {path: "${output.x3d}"}
   - id: export.vrml
     options: {path: "${output.wrl}"}
+  - id: export.gltf
+    options: {path: "${output.glb}", pipeline: paper}
   - id: write.landmarks
     options: {path: "${output.landmarks}"}
   - id: write.joints

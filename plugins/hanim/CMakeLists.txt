@@ -1,5 +1,5 @@
 # hanim plugin: skeleton.landmarks, segment.planes, segment.nearest, weights.rigid,
-# weights.linear, export.x3d, export.vrml, write.joints. The algorithm cores are a static
+# weights.linear, export.x3d, export.vrml, export.gltf, write.joints. The algorithm cores are a static
 # library so the tests in tests/hanim call them directly.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HK_YAML REQUIRED IMPORTED_TARGET yaml-0.1)
@@ -22,7 +22,7 @@ add_custom_command(
   VERBATIM)
 
 add_library(hk_hanim_core STATIC hk_hanim_tables.c hk_rules.c hk_segment.c hk_planes_yaml.c
-            hk_weights.c hk_model.c hk_anim_export.c hk_export.c "${_hk_hanim_gen}")
+            hk_weights.c hk_model.c hk_anim_export.c hk_export.c hk_gltf.c "${_hk_hanim_gen}")
 target_include_directories(hk_hanim_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(hk_hanim_core PUBLIC hk_common PkgConfig::HK_YAML m)
 set_target_properties(hk_hanim_core PROPERTIES C_VISIBILITY_PRESET hidden

@@ -3,6 +3,7 @@
 
 #include "hk_geom.h"
 #include "hk_hanim.h"
+#include "hk_gltf.h"
 #include "hk_model.h"
 
 #include <errno.h>
@@ -430,9 +431,11 @@ static const hk_option_spec hk_x3d_opts[] = {
     HK_OPTION_BOOL("loop", "true", "loop the animation"),
 };
 
-static hk_status hk_export_run(hk_ctx *ctx, const hk_host *host, hk_body *body, int vrml)
+/* The export input from the body: a segmentation or weights that no longer match the mesh
+ * are left out; a motion must drive this body's joints. */
+static hk_status hk_export_input_from(hk_ctx *ctx, const hk_host *host, const hk_body *body,
+                                      const char *stage, hk_export_input *in)
 {
-    const char *path = host->opt_string(ctx, "path");
     const hk_segmentation *sg = body->segmentation;
     if (sg && sg->vertex_count != body->mesh->vertex_count)
         sg = NULL;
@@ -453,21 +456,42 @@ static hk_status hk_export_run(hk_ctx *ctx, const hk_host *host, hk_body *body, 
                 HK_FAIL(host, ctx, HK_ERR_INPUT,
                         "the motion's joint '%s' is not in the body's skeleton: put "
                         "motion.retarget before %s, or set animation: none",
-                        mo->joints[j].name, vrml ? "export.vrml" : "export.x3d");
+                        mo->joints[j].name, stage);
         }
     }
-    hk_export_input in = {body->mesh,
-                          body->skeleton,
-                          sg,
-                          w,
-                          body->landmarks,
-                          host->opt_bool(ctx, "aids"),
-                          host->opt_string(ctx, "title"),
-                          mo,
-                          !mo                                 ? HK_ANIM_NONE
-                          : !strcmp(anim, "hanim_motion")     ? HK_ANIM_HANIM_MOTION
-                                                              : HK_ANIM_INTERPOLATORS,
-                          host->opt_bool(ctx, "loop")};
+    hk_export_input e = {body->mesh,
+                         body->skeleton,
+                         sg,
+                         w,
+                         body->landmarks,
+                         strcmp(stage, "export.gltf") && host->opt_bool(ctx, "aids"),
+                         host->opt_string(ctx, "title"),
+                         mo,
+                         !mo                                 ? HK_ANIM_NONE
+                         : !strcmp(anim, "hanim_motion")     ? HK_ANIM_HANIM_MOTION
+                                                             : HK_ANIM_INTERPOLATORS,
+                         strcmp(stage, "export.gltf") && host->opt_bool(ctx, "loop")};
+    *in = e;
+    return HK_OK;
+}
+
+static void hk_export_metrics(hk_ctx *ctx, const hk_host *host, const hk_body *body,
+                              const hk_export_input *in)
+{
+    host->metric(ctx, "vertices", body->mesh->vertex_count, "vertices");
+    host->metric(ctx, "joints", body->skeleton->joint_count, "joints");
+    if (in->motion)
+        host->metric(ctx, "animation_frames", in->motion->frame_count, "frames");
+}
+
+static hk_status hk_export_run(hk_ctx *ctx, const hk_host *host, hk_body *body, int vrml)
+{
+    const char *path = host->opt_string(ctx, "path");
+    hk_export_input in;
+    hk_status st =
+        hk_export_input_from(ctx, host, body, vrml ? "export.vrml" : "export.x3d", &in);
+    if (st)
+        return st;
     char err[256] = "";
     hk_model md;
     if (hk_model_build(&md, &in, err, sizeof err))
@@ -486,10 +510,108 @@ static hk_status hk_export_run(hk_ctx *ctx, const hk_host *host, hk_body *body, 
     hk_model_free(&md);
     if (fclose(f) || rc)
         HK_FAIL(host, ctx, HK_ERR_FAILED, "%s: %s", path, err[0] ? err : "write error");
-    host->metric(ctx, "vertices", body->mesh->vertex_count, "vertices");
-    host->metric(ctx, "joints", body->skeleton->joint_count, "joints");
-    if (mo)
-        host->metric(ctx, "animation_frames", mo->frame_count, "frames");
+    hk_export_metrics(ctx, host, body, &in);
+    return HK_OK;
+}
+
+static const hk_option_spec hk_gltf_option_specs[] = {
+    HK_OPTION_OUTPUT("path", NULL, "glTF file to write (.glb, or .gltf with a .bin beside it)"),
+    HK_OPTION_ENUM("format", "auto", "auto|glb|gltf",
+                   "glb: one binary file; gltf: JSON plus an external .bin of the same base "
+                   "name; auto: gltf when the path ends in .gltf, else glb"),
+    HK_OPTION_ENUM("weights", "u16", "u16|u8",
+                   "skin weights as normalized UNSIGNED_SHORT (u16) or UNSIGNED_BYTE (u8); "
+                   "each vertex's sum is exact"),
+    HK_OPTION_STRING("title", "hanimkit body", "title in the asset's extras"),
+    HK_OPTION_STRING("source", "",
+                     "source scan named in the asset's extras (empty: the body's 'source' "
+                     "metadata, if any)"),
+    HK_OPTION_STRING("pipeline", "", "pipeline named in the asset's extras"),
+    HK_OPTION_ENUM("animation", "auto", "auto|none",
+                   "with a motion: one glTF animation (auto), or none"),
+};
+
+static hk_status hk_gltf_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
+{
+    const char *path = host->opt_string(ctx, "path");
+    const char *fmt = host->opt_string(ctx, "format");
+    size_t pl = strlen(path);
+    int gltf = !strcmp(fmt, "gltf") ||
+               (!strcmp(fmt, "auto") && pl >= 5 && !strcmp(path + pl - 5, ".gltf"));
+    hk_export_input in;
+    hk_status st = hk_export_input_from(ctx, host, body, "export.gltf", &in);
+    if (st)
+        return st;
+    char err[256] = "";
+    hk_model md;
+    if (hk_model_build(&md, &in, err, sizeof err))
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "%s: %s", path, err);
+    /* the external buffer: the path's base name with .bin */
+    char bin_path[4096] = "", bin_uri[512] = "";
+    if (gltf) {
+        const char *slash = strrchr(path, '/');
+        const char *base = slash ? slash + 1 : path;
+        const char *dot = strrchr(base, '.');
+        size_t stem = dot && dot > base ? (size_t)(dot - path) : pl;
+        if (stem + 5 >= sizeof bin_path || strlen(base) + 5 >= sizeof bin_uri) {
+            hk_model_free(&md);
+            HK_FAIL(host, ctx, HK_ERR_INPUT, "%s: path too long", path);
+        }
+        snprintf(bin_path, sizeof bin_path, "%.*s.bin", (int)stem, path);
+        snprintf(bin_uri, sizeof bin_uri, "%s", bin_path + (base - path));
+    }
+    const char *src = host->opt_string(ctx, "source");
+    if (!*src) {
+        const char *ms = host->meta_get(ctx, "source");
+        src = ms ? ms : "";
+    }
+    hk_gltf_opts go = {!strcmp(host->opt_string(ctx, "weights"), "u8") ? 8 : 16,
+                       gltf ? bin_uri : NULL, src, host->opt_string(ctx, "pipeline")};
+    hk_gltf_out out;
+    int rc = hk_gltf_build(&md, &go, &out, err, sizeof err);
+    hk_model_free(&md);
+    if (rc)
+        HK_FAIL(host, ctx, HK_ERR_NOMEM, "%s: %s", path, err);
+    if (out.vertices_over_4)
+        host->log(ctx, HK_LOG_INFO,
+                  "%u vertices have more than 4 joint influences (up to %u): glTF keeps the 4 "
+                  "largest of each, renormalised (weights.limit does this before export)",
+                  out.vertices_over_4, out.max_influences);
+    const char *tmp = host->output_path(ctx, path);
+    const char *tmpb = tmp && gltf ? host->output_path(ctx, bin_path) : NULL;
+    if (!tmp || (gltf && !tmpb)) {
+        hk_gltf_out_free(&out);
+        return HK_ERR_INPUT;
+    }
+    FILE *f = fopen(tmp, "wb");
+    if (!f) {
+        hk_gltf_out_free(&out);
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "%s: cannot write: %s", path, strerror(errno));
+    }
+    int bad;
+    if (gltf) {
+        bad = fwrite(out.json.buf, 1, out.json.len, f) != out.json.len;
+        bad |= fclose(f) != 0;
+        FILE *b = bad ? NULL : fopen(tmpb, "wb");
+        if (!bad && !b) {
+            hk_gltf_out_free(&out);
+            HK_FAIL(host, ctx, HK_ERR_INPUT, "%s: cannot write: %s", bin_path, strerror(errno));
+        }
+        if (b) {
+            bad |= fwrite(out.bin, 1, out.bin_len, b) != out.bin_len;
+            bad |= fclose(b) != 0;
+        }
+    } else {
+        bad = hk_gltf_write_glb(f, &out) != 0;
+        bad |= fclose(f) != 0;
+    }
+    size_t bytes = out.json.len + out.bin_len;
+    hk_gltf_out_free(&out);
+    if (bad)
+        HK_FAIL(host, ctx, HK_ERR_FAILED, "%s: write error", path);
+    hk_export_metrics(ctx, host, body, &in);
+    host->metric(ctx, "bytes", (double)bytes, "bytes");
+    host->metric(ctx, "vertices_over_4_influences", out.vertices_over_4, "vertices");
     return HK_OK;
 }
 
@@ -559,6 +681,9 @@ static const hk_stage hk_hanim_stages[] = {
              HK_SLOT_MESH | HK_SLOT_SKELETON, 0, hk_x3d_run),
     HK_STAGE("export.vrml", "export", "1.0.0", "VRML97 humanoid with the H-Anim 1.1 PROTOs",
              hk_vrml_opts, HK_SLOT_MESH | HK_SLOT_SKELETON, 0, hk_vrml_run),
+    HK_STAGE("export.gltf", "export", "1.0.0",
+             "glTF 2.0 skinned humanoid (.glb or .gltf + .bin) with the motion as an animation",
+             hk_gltf_option_specs, HK_SLOT_MESH | HK_SLOT_SKELETON, 0, hk_gltf_run),
     HK_STAGE("write.joints", "write", "1.0.0", "joint centres as TSV (name x y z, metres)",
              hk_joints_opts, HK_SLOT_SKELETON, 0, hk_joints_run),
 };

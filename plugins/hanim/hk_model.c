@@ -154,6 +154,49 @@ static int model_sites(hk_model *x, const hk_export_input *in)
     return 0;
 }
 
+static void view_set(hk_model_view *v, const char *name, const double pos[3],
+                     const double center[3], double yaw, double fov, int follow)
+{
+    snprintf(v->name, sizeof v->name, "%s", name);
+    hk_v3_copy(v->position, pos);
+    hk_v3_copy(v->center, center);
+    /* about +Y: the default view looks along -Z */
+    hk_v3_set(v->orientation, 0, 1, 0);
+    v->orientation[3] = yaw;
+    v->fov = fov;
+    v->follow = follow;
+}
+
+/* Front, side (the subject's left) and back, each far enough that the bounding box's height
+ * fills 80 % of a vertical field of view of 45 degrees; with a motion, a front view that rides
+ * on humanoid_root's translation, placed relative to the root's rest centre. */
+static void model_views(hk_model *x)
+{
+    const double fov = 0.785398163397448, fill = 0.8;
+    double c[3], ext[3];
+    for (int k = 0; k < 3; k++) {
+        c[k] = 0.5 * (x->bbox_min[k] + x->bbox_max[k]);
+        ext[k] = x->bbox_max[k] - x->bbox_min[k];
+    }
+    double h = ext[1] > 0 ? ext[1] : 1.0;
+    double d = h / (2.0 * fill * tan(0.5 * fov));
+    double p[3];
+    hk_v3_set(p, c[0], c[1], c[2] + 0.5 * ext[2] + d);
+    view_set(&x->views[x->view_count++], "Front", p, c, 0, fov, 0);
+    hk_v3_set(p, c[0] + 0.5 * ext[0] + d, c[1], c[2]);
+    view_set(&x->views[x->view_count++], "Side", p, c, 0.5 * 3.14159265358979323846, fov, 0);
+    hk_v3_set(p, c[0], c[1], c[2] - 0.5 * ext[2] - d);
+    view_set(&x->views[x->view_count++], "Back", p, c, 3.14159265358979323846, fov, 0);
+    if (x->has_anim) {
+        const double *r = x->joints[0].center;
+        double rc[3], rp[3];
+        /* relative to the root's rest centre; the root's translation track moves it */
+        hk_v3_sub(rc, c, r);
+        hk_v3_set(rp, rc[0], rc[1], rc[2] + 0.5 * ext[2] + d);
+        view_set(&x->views[x->view_count++], "Follow", rp, rc, 0, fov, 1);
+    }
+}
+
 int hk_model_build(hk_model *x, const hk_export_input *in, char *err, size_t n)
 {
     memset(x, 0, sizeof *x);
@@ -207,6 +250,7 @@ int hk_model_build(hk_model *x, const hk_export_input *in, char *err, size_t n)
                 if (!strcmp(x->anim.tracks[t].name, x->joints[j].name))
                     x->anim.tracks[t].joint = (int)j;
     }
+    model_views(x);
     return 0;
 nomem:
     snprintf(err, n, "out of memory");

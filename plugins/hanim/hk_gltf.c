@@ -1,0 +1,783 @@
+/* export.gltf writer (see hk_gltf.h). */
+#include "hk_gltf.h"
+
+#include "hk_geom.h"
+
+#include <float.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+enum {
+    GL_UNSIGNED_BYTE = 5121,
+    GL_UNSIGNED_SHORT = 5123,
+    GL_UNSIGNED_INT = 5125,
+    GL_FLOAT = 5126,
+    GL_ARRAY_BUFFER = 34962,
+    GL_ELEMENT_ARRAY_BUFFER = 34963
+};
+
+typedef struct gl_view {
+    size_t offset, length;
+    uint32_t stride; /* 0: tightly packed */
+    int target;      /* 0: none */
+} gl_view;
+
+typedef struct gl_accessor {
+    uint32_t view, count;
+    int ctype, normalized, ncomp;
+    const char *type;
+    int minmax;
+    double min[4], max[4];
+} gl_accessor;
+
+typedef struct gl_state {
+    hk_gltf_out *out;
+    gl_view *views;
+    uint32_t view_count, view_cap;
+    gl_accessor *acc;
+    uint32_t acc_count, acc_cap;
+    int failed;
+} gl_state;
+
+/* Appends n bytes to the binary buffer at a 4-byte boundary; returns the offset. */
+static size_t bin_add(gl_state *g, const void *data, size_t n)
+{
+    hk_gltf_out *o = g->out;
+    size_t at = (o->bin_len + 3) & ~(size_t)3;
+    if (at + n > o->bin_cap) {
+        size_t cap = o->bin_cap ? o->bin_cap : 1 << 16;
+        while (at + n > cap)
+            cap *= 2;
+        unsigned char *nb = realloc(o->bin, cap);
+        if (!nb) {
+            g->failed = 1;
+            return 0;
+        }
+        o->bin = nb;
+        o->bin_cap = cap;
+    }
+    memset(o->bin + o->bin_len, 0, at - o->bin_len);
+    if (n)
+        memcpy(o->bin + at, data, n);
+    o->bin_len = at + n;
+    return at;
+}
+
+static uint32_t view_add(gl_state *g, const void *data, size_t n, uint32_t stride, int target)
+{
+    if (g->view_count == g->view_cap) {
+        uint32_t cap = g->view_cap ? 2 * g->view_cap : 32;
+        gl_view *nv = realloc(g->views, cap * sizeof *nv);
+        if (!nv) {
+            g->failed = 1;
+            return 0;
+        }
+        g->views = nv;
+        g->view_cap = cap;
+    }
+    gl_view *v = &g->views[g->view_count];
+    v->offset = bin_add(g, data, n);
+    v->length = n;
+    v->stride = stride;
+    v->target = target;
+    return g->view_count++;
+}
+
+static uint32_t acc_add(gl_state *g, uint32_t view, uint32_t count, int ctype, int normalized,
+                        const char *type, int ncomp)
+{
+    if (g->acc_count == g->acc_cap) {
+        uint32_t cap = g->acc_cap ? 2 * g->acc_cap : 32;
+        gl_accessor *na = realloc(g->acc, cap * sizeof *na);
+        if (!na) {
+            g->failed = 1;
+            return 0;
+        }
+        g->acc = na;
+        g->acc_cap = cap;
+    }
+    gl_accessor *a = &g->acc[g->acc_count];
+    memset(a, 0, sizeof *a);
+    a->view = view;
+    a->count = count;
+    a->ctype = ctype;
+    a->normalized = normalized;
+    a->type = type;
+    a->ncomp = ncomp;
+    return g->acc_count++;
+}
+
+/* A float accessor over its own view, with min/max of the stored (float) values. */
+static uint32_t acc_float(gl_state *g, const float *data, uint32_t count, int ncomp,
+                          const char *type, int target, int minmax)
+{
+    uint32_t v = view_add(g, data, (size_t)count * ncomp * sizeof(float), 0, target);
+    uint32_t a = acc_add(g, v, count, GL_FLOAT, 0, type, ncomp);
+    if (g->failed || !minmax)
+        return a;
+    gl_accessor *A = &g->acc[a];
+    A->minmax = 1;
+    for (int k = 0; k < ncomp; k++) {
+        A->min[k] = count ? INFINITY : 0;
+        A->max[k] = count ? -INFINITY : 0;
+    }
+    for (uint32_t i = 0; i < count; i++)
+        for (int k = 0; k < ncomp; k++) {
+            double x = data[(size_t)i * ncomp + k];
+            A->min[k] = x < A->min[k] ? x : A->min[k];
+            A->max[k] = x > A->max[k] ? x : A->max[k];
+        }
+    return a;
+}
+
+/* Per vertex, at most 4 (joint, weight) pairs, the weights integers summing exactly to the
+ * normalized maximum: the 4 largest are kept and rescaled, then largest-remainder rounding. */
+static int skin_attributes(const hk_model *md, int bits, void *joints, void *weights,
+                           hk_gltf_out *out)
+{
+    uint32_t V = md->vertex_count, J = md->joint_count;
+    const uint32_t *off = md->skin_offset;
+    uint32_t *cnt = calloc((size_t)V + 1, sizeof *cnt);
+    if (!cnt)
+        return -1;
+    for (uint32_t j = 0; j < J; j++)
+        for (uint32_t k = off[j]; k < off[j + 1]; k++)
+            if (md->skin_vertex[k] < V && md->skin_weight[k] > 0)
+                cnt[md->skin_vertex[k] + 1]++;
+    for (uint32_t v = 0; v < V; v++) {
+        if (cnt[v + 1] > out->max_influences)
+            out->max_influences = cnt[v + 1];
+        out->vertices_over_4 += cnt[v + 1] > 4;
+        cnt[v + 1] += cnt[v];
+    }
+    size_t E = cnt[V];
+    uint32_t *vj = malloc((E ? E : 1) * sizeof *vj);
+    float *vw = malloc((E ? E : 1) * sizeof *vw);
+    uint32_t *fill = calloc((size_t)V + 1, sizeof *fill);
+    if (!vj || !vw || !fill) {
+        free(cnt);
+        free(vj);
+        free(vw);
+        free(fill);
+        return -1;
+    }
+    for (uint32_t j = 0; j < J; j++)
+        for (uint32_t k = off[j]; k < off[j + 1]; k++) {
+            uint32_t v = md->skin_vertex[k];
+            if (v < V && md->skin_weight[k] > 0) {
+                size_t at = cnt[v] + fill[v]++;
+                vj[at] = j;
+                vw[at] = md->skin_weight[k];
+            }
+        }
+    const double full = bits == 8 ? 255.0 : 65535.0;
+    for (uint32_t v = 0; v < V; v++) {
+        uint32_t b = cnt[v], e = cnt[v + 1];
+        /* largest first (insertion sort: a handful of entries) */
+        for (uint32_t i = b + 1; i < e; i++)
+            for (uint32_t k = i; k > b && vw[k] > vw[k - 1]; k--) {
+                float tw = vw[k];
+                vw[k] = vw[k - 1];
+                vw[k - 1] = tw;
+                uint32_t tj = vj[k];
+                vj[k] = vj[k - 1];
+                vj[k - 1] = tj;
+            }
+        uint32_t m = e - b < 4 ? e - b : 4;
+        double sum = 0, q[4], fr[4];
+        uint32_t qi[4] = {0, 0, 0, 0}, jj[4] = {0, 0, 0, 0};
+        for (uint32_t i = 0; i < m; i++)
+            sum += vw[b + i];
+        if (!(sum > 0)) {
+            m = 1;
+            qi[0] = (uint32_t)full; /* no weight: on the root */
+        } else {
+            uint32_t total = 0;
+            for (uint32_t i = 0; i < m; i++) {
+                q[i] = vw[b + i] / sum * full;
+                qi[i] = (uint32_t)floor(q[i]);
+                fr[i] = q[i] - qi[i];
+                total += qi[i];
+                jj[i] = vj[b + i];
+            }
+            while (total < (uint32_t)full) {
+                uint32_t best = 0;
+                for (uint32_t i = 1; i < m; i++)
+                    if (fr[i] > fr[best])
+                        best = i;
+                qi[best]++;
+                fr[best] = -1;
+                total++;
+            }
+        }
+        for (uint32_t i = 0; i < 4; i++) {
+            uint32_t w = i < m ? qi[i] : 0, jn = w ? jj[i] : 0;
+            if (bits == 8) {
+                ((unsigned char *)weights)[4 * (size_t)v + i] = (unsigned char)w;
+            } else {
+                ((uint16_t *)weights)[4 * (size_t)v + i] = (uint16_t)w;
+            }
+            if (J <= 256)
+                ((unsigned char *)joints)[4 * (size_t)v + i] = (unsigned char)jn;
+            else
+                ((uint16_t *)joints)[4 * (size_t)v + i] = (uint16_t)jn;
+        }
+    }
+    free(cnt);
+    free(vj);
+    free(vw);
+    free(fill);
+    return 0;
+}
+
+static void json_vec(hkp_json *j, const char *key, const double *v, int n)
+{
+    hkp_json_key(j, key);
+    hkp_json_begin_array(j);
+    for (int k = 0; k < n; k++)
+        hkp_json_number(j, v[k]);
+    hkp_json_end_array(j);
+}
+
+/* glTF quaternions are {x, y, z, w}. */
+static void quat_xyzw_from_axis_angle(double r[4], const double aa[4])
+{
+    double s = sin(0.5 * aa[3]);
+    r[0] = aa[0] * s;
+    r[1] = aa[1] * s;
+    r[2] = aa[2] * s;
+    r[3] = cos(0.5 * aa[3]);
+}
+
+int hk_gltf_build(const hk_model *md, const hk_gltf_opts *o, hk_gltf_out *out, char *err,
+                  size_t n)
+{
+    memset(out, 0, sizeof *out);
+    hkp_json_init(&out->json);
+    gl_state g = {out, NULL, 0, 0, NULL, 0, 0, 0};
+    const hk_mesh *m = md->mesh;
+    uint32_t V = md->vertex_count, T = md->triangle_count, J = md->joint_count;
+    int bits = o->weight_bits == 8 ? 8 : 16;
+    float *fbuf = NULL;
+    void *jbuf = NULL, *wbuf = NULL;
+    size_t big = (size_t)(V ? V : 1) * 4;
+    if (md->has_anim && (size_t)md->anim.frame_count * 4 > big)
+        big = (size_t)md->anim.frame_count * 4;
+    if (16 * (size_t)J > big)
+        big = 16 * (size_t)J;
+    fbuf = malloc(big * sizeof *fbuf);
+    jbuf = malloc((size_t)(V ? V : 1) * 4 * (J <= 256 ? 1 : 2));
+    wbuf = malloc((size_t)(V ? V : 1) * 4 * (bits == 8 ? 1 : 2));
+    if (!fbuf || !jbuf || !wbuf)
+        goto nomem;
+
+    /* ---- the mesh's attributes ---- */
+    for (size_t i = 0; i < 3 * (size_t)V; i++)
+        fbuf[i] = (float)m->positions[i];
+    uint32_t a_pos = acc_float(&g, fbuf, V, 3, "VEC3", GL_ARRAY_BUFFER, 1);
+    for (uint32_t v = 0; v < V; v++) {
+        /* unit length as float, as the validator checks */
+        double nn[3] = {md->normals[3 * (size_t)v], md->normals[3 * (size_t)v + 1],
+                        md->normals[3 * (size_t)v + 2]};
+        if (!(hk_v3_normalize(nn) > 0))
+            hk_v3_set(nn, 0, 1, 0);
+        for (int k = 0; k < 3; k++)
+            fbuf[3 * (size_t)v + k] = (float)nn[k];
+    }
+    uint32_t a_nrm = acc_float(&g, fbuf, V, 3, "VEC3", GL_ARRAY_BUFFER, 0);
+    int has_color = m->colors && (m->flags & HK_MESH_COLORS);
+    uint32_t a_col = 0;
+    if (has_color) {
+        /* RGB bytes, each vertex on a 4-byte stride as vertex attributes must be aligned */
+        unsigned char *c = (unsigned char *)fbuf;
+        for (uint32_t v = 0; v < V; v++) {
+            c[4 * (size_t)v] = m->colors[3 * (size_t)v];
+            c[4 * (size_t)v + 1] = m->colors[3 * (size_t)v + 1];
+            c[4 * (size_t)v + 2] = m->colors[3 * (size_t)v + 2];
+            c[4 * (size_t)v + 3] = 0;
+        }
+        uint32_t vw = view_add(&g, c, 4 * (size_t)V, 4, GL_ARRAY_BUFFER);
+        a_col = acc_add(&g, vw, V, GL_UNSIGNED_BYTE, 1, "VEC3", 3);
+    }
+    if (skin_attributes(md, bits, jbuf, wbuf, out))
+        goto nomem;
+    uint32_t vj = view_add(&g, jbuf, (size_t)V * 4 * (J <= 256 ? 1 : 2), 0, GL_ARRAY_BUFFER);
+    uint32_t a_jnt = acc_add(&g, vj, V, J <= 256 ? GL_UNSIGNED_BYTE : GL_UNSIGNED_SHORT, 0,
+                             "VEC4", 4);
+    uint32_t vwt = view_add(&g, wbuf, (size_t)V * 4 * (bits == 8 ? 1 : 2), 0, GL_ARRAY_BUFFER);
+    uint32_t a_wgt =
+        acc_add(&g, vwt, V, bits == 8 ? GL_UNSIGNED_BYTE : GL_UNSIGNED_SHORT, 1, "VEC4", 4);
+    uint32_t a_idx;
+    if (V <= 65535) {
+        uint16_t *ib = malloc((3 * (size_t)T + 1) * sizeof *ib);
+        if (!ib)
+            goto nomem;
+        for (size_t i = 0; i < 3 * (size_t)T; i++)
+            ib[i] = (uint16_t)m->triangles[i];
+        uint32_t vi = view_add(&g, ib, 3 * (size_t)T * sizeof *ib, 0, GL_ELEMENT_ARRAY_BUFFER);
+        free(ib);
+        a_idx = acc_add(&g, vi, 3 * T, GL_UNSIGNED_SHORT, 0, "SCALAR", 1);
+    } else {
+        uint32_t vi = view_add(&g, m->triangles, 3 * (size_t)T * sizeof(uint32_t), 0,
+                               GL_ELEMENT_ARRAY_BUFFER);
+        a_idx = acc_add(&g, vi, 3 * T, GL_UNSIGNED_INT, 0, "SCALAR", 1);
+    }
+    /* inverse bind matrices: joints have no rest rotation, so each is a translation by -centre
+     * (column-major) */
+    for (uint32_t j = 0; j < J; j++) {
+        float *M = fbuf + 16 * (size_t)j;
+        memset(M, 0, 16 * sizeof *M);
+        M[0] = M[5] = M[10] = M[15] = 1;
+        for (int k = 0; k < 3; k++)
+            M[12 + k] = (float)-md->joints[j].center[k];
+    }
+    uint32_t a_ibm = acc_float(&g, fbuf, J, 16, "MAT4", 0, 0);
+
+    /* ---- animation data ---- */
+    const hk_anim *an = md->has_anim ? &md->anim : NULL;
+    uint32_t a_time = 0, *a_rot = NULL, *a_tra = NULL;
+    int root = -1;
+    for (uint32_t j = 0; j < J && root < 0; j++)
+        if (md->joints[j].parent < 0)
+            root = (int)j;
+    int root_track = -1;
+    if (an) {
+        a_rot = calloc(an->track_count + 1, sizeof *a_rot);
+        a_tra = calloc(an->track_count + 1, sizeof *a_tra);
+        if (!a_rot || !a_tra) {
+            free(a_rot);
+            free(a_tra);
+            goto nomem;
+        }
+        uint32_t F = an->frame_count;
+        for (uint32_t f = 0; f < F; f++)
+            fbuf[f] = (float)(f * an->frame_time);
+        a_time = acc_float(&g, fbuf, F, 1, "SCALAR", 0, 1);
+        for (uint32_t t = 0; t < an->track_count; t++) {
+            const hk_anim_track *tr = &an->tracks[t];
+            if (tr->joint < 0)
+                continue;
+            if (tr->joint == root)
+                root_track = (int)t;
+            if (tr->rotation) {
+                double prev[4] = {0, 0, 0, 1};
+                for (uint32_t f = 0; f < F; f++) {
+                    const double *q = tr->rotation + 4 * (size_t)f; /* w x y z */
+                    double r[4] = {q[1], q[2], q[3], q[0]};
+                    double len = sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2] + r[3] * r[3]);
+                    double d = 0;
+                    for (int k = 0; k < 4; k++) {
+                        r[k] /= len > 0 ? len : 1;
+                        d += r[k] * prev[k];
+                    }
+                    /* the same hemisphere as the previous key, so LINEAR takes the short way */
+                    if (d < 0)
+                        for (int k = 0; k < 4; k++)
+                            r[k] = -r[k];
+                    for (int k = 0; k < 4; k++) {
+                        prev[k] = r[k];
+                        fbuf[4 * (size_t)f + k] = (float)r[k];
+                    }
+                }
+                a_rot[t] = acc_float(&g, fbuf, F, 4, "VEC4", 0, 0) + 1;
+            }
+            if (tr->translation) {
+                const hk_model_joint *mj = &md->joints[tr->joint];
+                double rest[3];
+                if (mj->parent >= 0)
+                    hk_v3_sub(rest, mj->center, md->joints[mj->parent].center);
+                else
+                    hk_v3_copy(rest, mj->center);
+                for (uint32_t f = 0; f < F; f++)
+                    for (int k = 0; k < 3; k++)
+                        fbuf[3 * (size_t)f + k] =
+                            (float)(rest[k] + tr->translation[3 * (size_t)f + k]);
+                a_tra[t] = acc_float(&g, fbuf, F, 3, "VEC3", 0, 0) + 1;
+            }
+        }
+    }
+    if (g.failed) {
+        free(a_rot);
+        free(a_tra);
+        goto nomem;
+    }
+
+    /* ---- the JSON ---- */
+    hkp_json *js = &out->json;
+    hkp_json_begin_object(js);
+    hkp_json_key(js, "asset");
+    hkp_json_begin_object(js);
+    hkp_json_kv_string(js, "version", "2.0");
+    hkp_json_kv_string(js, "generator", "hanimkit export.gltf");
+    hkp_json_key(js, "extras");
+    hkp_json_begin_object(js);
+    hkp_json_kv_string(js, "title", md->in->title ? md->in->title : "");
+    hkp_json_kv_string(js, "hanim_version", "2.0");
+    hkp_json_kv_uint(js, "loa", md->loa);
+    hkp_json_kv_string(js, "source", o->source ? o->source : "");
+    hkp_json_kv_string(js, "pipeline", o->pipeline ? o->pipeline : "");
+    hkp_json_kv_string(js, "units", "metres, +Y up, facing +Z");
+    hkp_json_end_object(js);
+    hkp_json_end_object(js);
+
+    /* nodes: joints 0..J-1, sites, the skinned mesh, then the views (and their rig) */
+    uint32_t n_site0 = J, n_mesh = J + md->site_count, n_view0 = n_mesh + 1;
+    int has_follow = 0;
+    for (uint32_t i = 0; i < md->view_count; i++)
+        has_follow |= md->views[i].follow && root_track >= 0 && a_tra[root_track];
+    uint32_t n_rig = n_view0 + md->view_count; /* follows the root's translation */
+    hkp_json_kv_uint(js, "scene", 0);
+    hkp_json_key(js, "scenes");
+    hkp_json_begin_array(js);
+    hkp_json_begin_object(js);
+    hkp_json_kv_string(js, "name", "humanoid");
+    hkp_json_key(js, "nodes");
+    hkp_json_begin_array(js);
+    for (uint32_t j = 0; j < J; j++)
+        if (md->joints[j].parent < 0)
+            hkp_json_uint(js, j);
+    hkp_json_uint(js, n_mesh);
+    for (uint32_t i = 0; i < md->view_count; i++)
+        if (!(md->views[i].follow && has_follow))
+            hkp_json_uint(js, n_view0 + i);
+    if (has_follow)
+        hkp_json_uint(js, n_rig);
+    hkp_json_end_array(js);
+    hkp_json_end_object(js);
+    hkp_json_end_array(js);
+
+    hkp_json_key(js, "nodes");
+    hkp_json_begin_array(js);
+    for (uint32_t j = 0; j < J; j++) {
+        const hk_model_joint *mj = &md->joints[j];
+        hkp_json_begin_object(js);
+        hkp_json_kv_string(js, "name", mj->name);
+        double t[3];
+        if (mj->parent >= 0)
+            hk_v3_sub(t, mj->center, md->joints[mj->parent].center);
+        else
+            hk_v3_copy(t, mj->center);
+        json_vec(js, "translation", t, 3);
+        int any = 0;
+        for (uint32_t k = j + 1; k < J; k++)
+            if (md->joints[k].parent == (int)j) {
+                if (!any++) {
+                    hkp_json_key(js, "children");
+                    hkp_json_begin_array(js);
+                }
+                hkp_json_uint(js, k);
+            }
+        for (uint32_t i = 0; i < md->site_count; i++)
+            if (md->sites[i].joint == j) {
+                if (!any++) {
+                    hkp_json_key(js, "children");
+                    hkp_json_begin_array(js);
+                }
+                hkp_json_uint(js, n_site0 + i);
+            }
+        if (any)
+            hkp_json_end_array(js);
+        hkp_json_key(js, "extras");
+        hkp_json_begin_object(js);
+        hkp_json_kv_string(js, "hanim", "joint");
+        hkp_json_kv_string(js, "segment", mj->segment);
+        json_vec(js, "center", mj->center, 3);
+        hkp_json_end_object(js);
+        hkp_json_end_object(js);
+    }
+    for (uint32_t i = 0; i < md->site_count; i++) {
+        const hk_model_site *s = &md->sites[i];
+        double t[3];
+        hk_v3_sub(t, s->point, md->joints[s->joint].center);
+        hkp_json_begin_object(js);
+        hkp_json_kv_string(js, "name", s->name);
+        json_vec(js, "translation", t, 3);
+        hkp_json_key(js, "extras");
+        hkp_json_begin_object(js);
+        hkp_json_kv_string(js, "hanim", "site");
+        hkp_json_kv_string(js, "landmark", s->caesar);
+        json_vec(js, "point", s->point, 3);
+        hkp_json_end_object(js);
+        hkp_json_end_object(js);
+    }
+    hkp_json_begin_object(js);
+    hkp_json_kv_string(js, "name", "skin");
+    hkp_json_kv_uint(js, "mesh", 0);
+    hkp_json_kv_uint(js, "skin", 0);
+    hkp_json_end_object(js);
+    for (uint32_t i = 0; i < md->view_count; i++) {
+        const hk_model_view *vw = &md->views[i];
+        double q[4], p[3];
+        quat_xyzw_from_axis_angle(q, vw->orientation);
+        hk_v3_copy(p, vw->position);
+        if (vw->follow && !has_follow) /* no root track: a fixed view where the root rests */
+            hk_v3_add(p, p, md->joints[root >= 0 ? root : 0].center);
+        hkp_json_begin_object(js);
+        hkp_json_kv_string(js, "name", vw->name);
+        hkp_json_kv_uint(js, "camera", i);
+        json_vec(js, "translation", p, 3);
+        if (vw->orientation[3] != 0)
+            json_vec(js, "rotation", q, 4);
+        hkp_json_end_object(js);
+    }
+    if (has_follow) {
+        hkp_json_begin_object(js);
+        hkp_json_kv_string(js, "name", "follow_humanoid_root");
+        json_vec(js, "translation", md->joints[root].center, 3);
+        hkp_json_key(js, "children");
+        hkp_json_begin_array(js);
+        for (uint32_t i = 0; i < md->view_count; i++)
+            if (md->views[i].follow)
+                hkp_json_uint(js, n_view0 + i);
+        hkp_json_end_array(js);
+        hkp_json_end_object(js);
+    }
+    hkp_json_end_array(js);
+
+    hkp_json_key(js, "cameras");
+    hkp_json_begin_array(js);
+    for (uint32_t i = 0; i < md->view_count; i++) {
+        hkp_json_begin_object(js);
+        hkp_json_kv_string(js, "name", md->views[i].name);
+        hkp_json_kv_string(js, "type", "perspective");
+        hkp_json_key(js, "perspective");
+        hkp_json_begin_object(js);
+        hkp_json_kv_number(js, "yfov", md->views[i].fov);
+        hkp_json_kv_number(js, "znear", 0.01);
+        hkp_json_kv_number(js, "zfar", 100);
+        hkp_json_end_object(js);
+        hkp_json_end_object(js);
+    }
+    hkp_json_end_array(js);
+
+    hkp_json_key(js, "materials");
+    hkp_json_begin_array(js);
+    hkp_json_begin_object(js);
+    hkp_json_kv_string(js, "name", "skin");
+    hkp_json_key(js, "pbrMetallicRoughness");
+    hkp_json_begin_object(js);
+    double base[4] = {0.8, 0.65, 0.55, 1};
+    if (has_color)
+        base[0] = base[1] = base[2] = 1; /* COLOR_0 multiplies it */
+    json_vec(js, "baseColorFactor", base, 4);
+    hkp_json_kv_number(js, "metallicFactor", 0);
+    hkp_json_kv_number(js, "roughnessFactor", 0.8);
+    hkp_json_end_object(js);
+    hkp_json_key(js, "doubleSided");
+    hkp_json_bool(js, 1);
+    hkp_json_end_object(js);
+    hkp_json_end_array(js);
+
+    hkp_json_key(js, "meshes");
+    hkp_json_begin_array(js);
+    hkp_json_begin_object(js);
+    hkp_json_kv_string(js, "name", "skin");
+    hkp_json_key(js, "primitives");
+    hkp_json_begin_array(js);
+    hkp_json_begin_object(js);
+    hkp_json_key(js, "attributes");
+    hkp_json_begin_object(js);
+    hkp_json_kv_uint(js, "POSITION", a_pos);
+    hkp_json_kv_uint(js, "NORMAL", a_nrm);
+    if (has_color)
+        hkp_json_kv_uint(js, "COLOR_0", a_col);
+    hkp_json_kv_uint(js, "JOINTS_0", a_jnt);
+    hkp_json_kv_uint(js, "WEIGHTS_0", a_wgt);
+    hkp_json_end_object(js);
+    hkp_json_kv_uint(js, "indices", a_idx);
+    hkp_json_kv_uint(js, "material", 0);
+    hkp_json_kv_uint(js, "mode", 4);
+    hkp_json_end_object(js);
+    hkp_json_end_array(js);
+    hkp_json_end_object(js);
+    hkp_json_end_array(js);
+
+    hkp_json_key(js, "skins");
+    hkp_json_begin_array(js);
+    hkp_json_begin_object(js);
+    hkp_json_kv_string(js, "name", "humanoid");
+    hkp_json_kv_uint(js, "inverseBindMatrices", a_ibm);
+    if (root >= 0)
+        hkp_json_kv_uint(js, "skeleton", (uint32_t)root);
+    hkp_json_key(js, "joints");
+    hkp_json_begin_array(js);
+    for (uint32_t j = 0; j < J; j++)
+        hkp_json_uint(js, j);
+    hkp_json_end_array(js);
+    hkp_json_end_object(js);
+    hkp_json_end_array(js);
+
+    if (an) {
+        hkp_json_key(js, "animations");
+        hkp_json_begin_array(js);
+        hkp_json_begin_object(js);
+        hkp_json_kv_string(js, "name", "motion");
+        uint32_t ns = 0;
+        hkp_json_key(js, "samplers");
+        hkp_json_begin_array(js);
+        for (uint32_t t = 0; t < an->track_count; t++)
+            for (int r = 0; r < 2; r++) {
+                uint32_t a = r ? a_tra[t] : a_rot[t];
+                if (!a)
+                    continue;
+                hkp_json_begin_object(js);
+                hkp_json_kv_uint(js, "input", a_time);
+                hkp_json_kv_string(js, "interpolation", "LINEAR");
+                hkp_json_kv_uint(js, "output", a - 1);
+                hkp_json_end_object(js);
+            }
+        if (has_follow) {
+            hkp_json_begin_object(js);
+            hkp_json_kv_uint(js, "input", a_time);
+            hkp_json_kv_string(js, "interpolation", "LINEAR");
+            hkp_json_kv_uint(js, "output", a_tra[root_track] - 1);
+            hkp_json_end_object(js);
+        }
+        hkp_json_end_array(js);
+        hkp_json_key(js, "channels");
+        hkp_json_begin_array(js);
+        for (uint32_t t = 0; t < an->track_count; t++)
+            for (int r = 0; r < 2; r++) {
+                uint32_t a = r ? a_tra[t] : a_rot[t];
+                if (!a)
+                    continue;
+                hkp_json_begin_object(js);
+                hkp_json_kv_uint(js, "sampler", ns++);
+                hkp_json_key(js, "target");
+                hkp_json_begin_object(js);
+                hkp_json_kv_uint(js, "node", (uint32_t)an->tracks[t].joint);
+                hkp_json_kv_string(js, "path", r ? "translation" : "rotation");
+                hkp_json_end_object(js);
+                hkp_json_end_object(js);
+            }
+        if (has_follow) {
+            /* the rig takes the root's translation (no rotation: the view stays level) */
+            hkp_json_begin_object(js);
+            hkp_json_kv_uint(js, "sampler", ns);
+            hkp_json_key(js, "target");
+            hkp_json_begin_object(js);
+            hkp_json_kv_uint(js, "node", n_rig);
+            hkp_json_kv_string(js, "path", "translation");
+            hkp_json_end_object(js);
+            hkp_json_end_object(js);
+        }
+        hkp_json_end_array(js);
+        hkp_json_end_object(js);
+        hkp_json_end_array(js);
+    }
+    hkp_json_key(js, "buffers");
+    hkp_json_begin_array(js);
+    hkp_json_begin_object(js);
+    size_t bin_len = (out->bin_len + 3) & ~(size_t)3;
+    hkp_json_kv_uint(js, "byteLength", bin_len);
+    if (o->bin_uri)
+        hkp_json_kv_string(js, "uri", o->bin_uri);
+    hkp_json_end_object(js);
+    hkp_json_end_array(js);
+
+    hkp_json_key(js, "bufferViews");
+    hkp_json_begin_array(js);
+    for (uint32_t i = 0; i < g.view_count; i++) {
+        const gl_view *v = &g.views[i];
+        hkp_json_begin_object(js);
+        hkp_json_kv_uint(js, "buffer", 0);
+        hkp_json_kv_uint(js, "byteOffset", v->offset);
+        hkp_json_kv_uint(js, "byteLength", v->length);
+        if (v->stride)
+            hkp_json_kv_uint(js, "byteStride", v->stride);
+        if (v->target)
+            hkp_json_kv_uint(js, "target", (unsigned)v->target);
+        hkp_json_end_object(js);
+    }
+    hkp_json_end_array(js);
+
+    hkp_json_key(js, "accessors");
+    hkp_json_begin_array(js);
+    for (uint32_t i = 0; i < g.acc_count; i++) {
+        const gl_accessor *a = &g.acc[i];
+        hkp_json_begin_object(js);
+        hkp_json_kv_uint(js, "bufferView", a->view);
+        hkp_json_kv_uint(js, "componentType", (unsigned)a->ctype);
+        if (a->normalized) {
+            hkp_json_key(js, "normalized");
+            hkp_json_bool(js, 1);
+        }
+        hkp_json_kv_uint(js, "count", a->count);
+        hkp_json_kv_string(js, "type", a->type);
+        if (a->minmax) {
+            json_vec(js, "min", a->min, a->ncomp);
+            json_vec(js, "max", a->max, a->ncomp);
+        }
+        hkp_json_end_object(js);
+    }
+    hkp_json_end_array(js);
+    hkp_json_end_object(js);
+
+    free(a_rot);
+    free(a_tra);
+    free(g.views);
+    free(g.acc);
+    free(fbuf);
+    free(jbuf);
+    free(wbuf);
+    if (js->failed) {
+        snprintf(err, n, "out of memory for the glTF JSON");
+        hk_gltf_out_free(out);
+        return -1;
+    }
+    /* the buffer ends on a 4-byte boundary */
+    bin_add(&g, NULL, 0);
+    if (out->bin_len < bin_len)
+        out->bin_len = bin_len;
+    return 0;
+nomem:
+    free(g.views);
+    free(g.acc);
+    free(fbuf);
+    free(jbuf);
+    free(wbuf);
+    snprintf(err, n, "out of memory");
+    hk_gltf_out_free(out);
+    return -1;
+}
+
+static void put_u32(FILE *f, uint32_t v)
+{
+    unsigned char b[4] = {(unsigned char)v, (unsigned char)(v >> 8), (unsigned char)(v >> 16),
+                          (unsigned char)(v >> 24)};
+    fwrite(b, 1, 4, f);
+}
+
+int hk_gltf_write_glb(FILE *f, const hk_gltf_out *out)
+{
+    size_t jl = out->json.len, jp = (jl + 3) & ~(size_t)3;
+    size_t bl = out->bin_len, bp = (bl + 3) & ~(size_t)3;
+    size_t total = 12 + 8 + jp + (bl ? 8 + bp : 0);
+    if (total > 0xffffffffu)
+        return -1;
+    put_u32(f, 0x46546C67u); /* "glTF" */
+    put_u32(f, 2);
+    put_u32(f, (uint32_t)total);
+    put_u32(f, (uint32_t)jp);
+    put_u32(f, 0x4E4F534Au); /* "JSON" */
+    fwrite(out->json.buf, 1, jl, f);
+    for (size_t i = jl; i < jp; i++)
+        fputc(' ', f);
+    if (bl) {
+        put_u32(f, (uint32_t)bp);
+        put_u32(f, 0x004E4942u); /* "BIN\0" */
+        fwrite(out->bin, 1, bl, f);
+        for (size_t i = bl; i < bp; i++)
+            fputc(0, f);
+    }
+    return ferror(f) ? -1 : 0;
+}
+
+void hk_gltf_out_free(hk_gltf_out *out)
+{
+    hkp_json_free(&out->json);
+    free(out->bin);
+    out->bin = NULL;
+    out->bin_len = out->bin_cap = 0;
+}

@@ -1,0 +1,33 @@
+/* export.gltf: the humanoid model (hk_model.h) as glTF 2.0. One skinned mesh (POSITION,
+ * NORMAL, COLOR_0, JOINTS_0, WEIGHTS_0 with at most 4 influences, quantised so each vertex's
+ * weights sum exactly to the integer maximum), a joint node tree with the H-Anim names and
+ * inverseBindMatrices, the sites as named nodes under their joints, the motion as one
+ * animation (LINEAR translation/rotation samplers), the viewpoints as camera nodes. */
+#ifndef HK_GLTF_H
+#define HK_GLTF_H
+
+#include "hk_json.h"
+#include "hk_model.h"
+
+typedef struct hk_gltf_opts {
+    int weight_bits;      /* 8 (UNSIGNED_BYTE) or 16 (UNSIGNED_SHORT), normalized */
+    const char *bin_uri;  /* NULL: one .glb buffer; else the external buffer's file name */
+    const char *source;   /* extras: the scan the body came from ("" when unknown) */
+    const char *pipeline; /* extras: the pipeline that made it */
+} hk_gltf_opts;
+
+typedef struct hk_gltf_out {
+    hkp_json json;
+    unsigned char *bin;
+    size_t bin_len, bin_cap;
+    uint32_t vertices_over_4; /* vertices that had more than 4 influences (4 largest kept) */
+    uint32_t max_influences;  /* before the limit */
+} hk_gltf_out;
+
+int hk_gltf_build(const hk_model *md, const hk_gltf_opts *o, hk_gltf_out *out, char *err,
+                  size_t n);
+/* The .glb container: header, JSON chunk (space-padded), BIN chunk (zero-padded). */
+int hk_gltf_write_glb(FILE *f, const hk_gltf_out *out);
+void hk_gltf_out_free(hk_gltf_out *out);
+
+#endif
