@@ -4,7 +4,8 @@
 #    polyfill), exactly as pinned in tests/x_ite/package-lock.json; skia-canvas is replaced by the
 #    local stub tests/x_ite/stubs/skia-canvas (the real package downloads a native binary at
 #    install time), so install scripts are not run (--ignore-scripts);
-#  - tests/motion/threejs: three.js, whose BVHLoader cross-checks our BVH parser.
+#  - tests/motion/threejs: three.js, whose BVHLoader cross-checks our BVH parser;
+#  - tests/gltf: the Khronos glTF validator and three.js (GLTFLoader) on export.gltf's output.
 # Safe to run again: each part does nothing when its node_modules matches its package files.
 # Without node >= 20 and npm it says so and exits 0; those tests then skip.
 set -eu
@@ -42,3 +43,4 @@ install() {
 
 install "$here/tests/x_ite" x_ite/dist/x_ite.js x_ite-node/src/index.js
 install "$here/tests/motion/threejs" three/examples/jsm/loaders/BVHLoader.js
+install "$here/tests/gltf" gltf-validator/index.js three/examples/jsm/loaders/GLTFLoader.js

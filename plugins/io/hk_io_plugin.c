@@ -57,6 +57,9 @@ static hk_status run_read_ply(hk_ctx *ctx, const hk_host *host, hk_body *body)
         HK_FAIL(host, ctx, HK_ERR_INPUT, "%s", diag.err);
     hk_status s = store_mesh(ctx, host, body, &io);
     hk_io_mesh_free(&io);
+    /* the scan the body came from, for exporters (a later reference read keeps the first) */
+    if (s == HK_OK && !host->meta_get(ctx, "source"))
+        host->meta_set(ctx, "source", host->opt_string(ctx, "path"));
     return s;
 }
 
