@@ -11,3 +11,12 @@ if(TARGET hanimkit AND HK_PYTHON3)
                        SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS gltf
                        ENVIRONMENT "HANIMKIT_PLUGIN_PATH=")
 endif()
+if(TARGET hanimkit AND HK_PYTHON3)
+  add_test(NAME test_gltf_blender
+           COMMAND ${HK_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_blender.py
+                   $<TARGET_FILE:hanimkit> ${CMAKE_SOURCE_DIR}/pipelines
+                   ${CMAKE_CURRENT_BINARY_DIR}/blender)
+  set_tests_properties(test_gltf_blender PROPERTIES
+                       SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS gltf
+                       ENVIRONMENT "HANIMKIT_PLUGIN_PATH=")
+endif()
