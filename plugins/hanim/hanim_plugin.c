@@ -519,9 +519,12 @@ static const hk_option_spec hk_gltf_option_specs[] = {
     HK_OPTION_ENUM("format", "auto", "auto|glb|gltf",
                    "glb: one binary file; gltf: JSON plus an external .bin of the same base "
                    "name; auto: gltf when the path ends in .gltf, else glb"),
-    HK_OPTION_ENUM("weights", "u16", "u16|u8",
-                   "skin weights as normalized UNSIGNED_SHORT (u16) or UNSIGNED_BYTE (u8); "
+    HK_OPTION_ENUM("weights", "u8", "u8|u16",
+                   "skin weights as normalized UNSIGNED_BYTE (u8) or UNSIGNED_SHORT (u16); "
                    "each vertex's sum is exact"),
+    HK_OPTION_ENUM("normals", "byte", "byte|float",
+                   "normals as normalized bytes (KHR_mesh_quantization, required by the file) "
+                   "or floats (core glTF only)"),
     HK_OPTION_STRING("title", "hanimkit body", "title in the asset's extras"),
     HK_OPTION_STRING("source", "",
                      "source scan named in the asset's extras (empty: the body's 'source' "
@@ -566,6 +569,7 @@ static hk_status hk_gltf_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
         src = ms ? ms : "";
     }
     hk_gltf_opts go = {!strcmp(host->opt_string(ctx, "weights"), "u8") ? 8 : 16,
+                       !strcmp(host->opt_string(ctx, "normals"), "byte"),
                        gltf ? bin_uri : NULL, src, host->opt_string(ctx, "pipeline")};
     hk_gltf_out out;
     int rc = hk_gltf_build(&md, &go, &out, err, sizeof err);

@@ -9,6 +9,7 @@
 #include <string.h>
 
 enum {
+    GL_BYTE = 5120,
     GL_UNSIGNED_BYTE = 5121,
     GL_UNSIGNED_SHORT = 5123,
     GL_UNSIGNED_INT = 5125,
@@ -282,10 +283,22 @@ int hk_gltf_build(const hk_model *md, const hk_gltf_opts *o, hk_gltf_out *out, c
                         md->normals[3 * (size_t)v + 2]};
         if (!(hk_v3_normalize(nn) > 0))
             hk_v3_set(nn, 0, 1, 0);
-        for (int k = 0; k < 3; k++)
-            fbuf[3 * (size_t)v + k] = (float)nn[k];
+        for (int k = 0; k < 3; k++) {
+            if (o->byte_normals) /* 4-byte stride: vertex attributes are 4-byte aligned */
+                ((signed char *)fbuf)[4 * (size_t)v + k] = (signed char)lrint(127.0 * nn[k]);
+            else
+                fbuf[3 * (size_t)v + k] = (float)nn[k];
+        }
+        if (o->byte_normals)
+            ((signed char *)fbuf)[4 * (size_t)v + 3] = 0;
     }
-    uint32_t a_nrm = acc_float(&g, fbuf, V, 3, "VEC3", GL_ARRAY_BUFFER, 0);
+    uint32_t a_nrm;
+    if (o->byte_normals) {
+        uint32_t vn = view_add(&g, fbuf, 4 * (size_t)V, 4, GL_ARRAY_BUFFER);
+        a_nrm = acc_add(&g, vn, V, GL_BYTE, 1, "VEC3", 3);
+    } else {
+        a_nrm = acc_float(&g, fbuf, V, 3, "VEC3", GL_ARRAY_BUFFER, 0);
+    }
     int has_color = m->colors && (m->flags & HK_MESH_COLORS);
     uint32_t a_col = 0;
     if (has_color) {
@@ -420,6 +433,15 @@ int hk_gltf_build(const hk_model *md, const hk_gltf_opts *o, hk_gltf_out *out, c
     hkp_json_kv_string(js, "units", "metres, +Y up, facing +Z");
     hkp_json_end_object(js);
     hkp_json_end_object(js);
+    if (o->byte_normals) {
+        /* byte normals are only legal with it, and a loader without it cannot read them */
+        for (int k = 0; k < 2; k++) {
+            hkp_json_key(js, k ? "extensionsRequired" : "extensionsUsed");
+            hkp_json_begin_array(js);
+            hkp_json_string(js, "KHR_mesh_quantization");
+            hkp_json_end_array(js);
+        }
+    }
 
     /* nodes: joints 0..J-1, sites, the skinned mesh, then the views (and their rig) */
     uint32_t n_site0 = J, n_mesh = J + md->site_count, n_view0 = n_mesh + 1;

@@ -11,6 +11,7 @@
 
 typedef struct hk_gltf_opts {
     int weight_bits;      /* 8 (UNSIGNED_BYTE) or 16 (UNSIGNED_SHORT), normalized */
+    int byte_normals;     /* normals as normalized BYTE (KHR_mesh_quantization), else FLOAT */
     const char *bin_uri;  /* NULL: one .glb buffer; else the external buffer's file name */
     const char *source;   /* extras: the scan the body came from ("" when unknown) */
     const char *pipeline; /* extras: the pipeline that made it */

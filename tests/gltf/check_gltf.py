@@ -10,11 +10,12 @@ shared avg_female scan, and for every body.glb:
     the motion one clip of the motion's duration whose bone positions match three.js's
     BVHLoader on motion.bvh within 1 mm);
   - the skin weights against the X3D written by the same run (an independent writer of the
-    same weights): per vertex at most 4 joints, the integers sum exactly to 65535 (255 with
-    weights: u8), and each is the X3D weight renormalised over the kept joints within 1 unit;
+    same weights): per vertex at most 4 joints, the integers sum exactly to 255 (65535 with
+    weights: u16), and each is the X3D weight renormalised over the kept joints within 1 unit;
   - extras carry the H-Anim version, LOA, source and pipeline; the cameras Front, Side, Back
     (and Follow with the motion) exist.
-Also the .gltf + .bin form (format: gltf) and UNSIGNED_BYTE weights pass the validator.
+Also the .gltf + .bin form (format: gltf), and UNSIGNED_SHORT weights with float normals (core
+glTF without KHR_mesh_quantization) pass the same checks.
 Exit 0 pass, 1 fail, 77 skip (node or tests/gltf/node_modules missing: scripts/setup-node.sh;
 no CMU BVH; no shared data)."""
 import json
@@ -165,7 +166,9 @@ def main():
         print(r.stdout, end="")
         c.check(r.returncode == 0, f"{body} {pipe}: validator and three.js checks pass" +
                 ("" if r.returncode == 0 else ": " + r.stderr.strip()[-2000:]))
-        doc = check_weights(c, glb, os.path.join(out, "body.x3d"), 65535, f"{body} {pipe}")
+        doc = check_weights(c, glb, os.path.join(out, "body.x3d"), 255, f"{body} {pipe}")
+        c.check(doc.get("extensionsRequired") == ["KHR_mesh_quantization"],
+                f"{body} {pipe}: byte normals declare KHR_mesh_quantization as required")
         ex = doc["asset"].get("extras", {})
         c.check(ex.get("hanim_version") == "2.0" and ex.get("loa") == 1 and
                 ex.get("pipeline") == pipe and
@@ -178,8 +181,9 @@ def main():
     # the other forms on the synthetic body
     out = os.path.join(work, "forms")
     for label, sets in (("gltf+bin", ["export.gltf.path=" + os.path.join(out, "body.gltf")]),
-                        ("u8 weights", ["export.gltf.path=" + os.path.join(out, "u8.glb"),
-                                        "export.gltf.weights=u8"])):
+                        ("u16 weights, float normals",
+                         ["export.gltf.path=" + os.path.join(out, "u16.glb"),
+                          "export.gltf.weights=u16", "export.gltf.normals=float"])):
         cmd = [hanimkit, "-q", "run", os.path.join(pipelines, "paper.yaml"), "-o", out]
         for s in sets:
             cmd += ["--set", s]
@@ -198,14 +202,15 @@ def main():
         print(r.stdout, end="")
         c.check(r.returncode == 0, "gltf+bin: the validator reads it with 0 errors and warnings" +
                 ("" if r.returncode == 0 else ": " + r.stderr.strip()[-2000:]))
-    if os.path.isfile(os.path.join(out, "u8.glb")):
-        r = run(["node", os.path.join(HERE, "check_gltf.mjs"), os.path.join(out, "u8.glb"),
+    if os.path.isfile(os.path.join(out, "u16.glb")):
+        r = run(["node", os.path.join(HERE, "check_gltf.mjs"), os.path.join(out, "u16.glb"),
                  os.path.join(out, "joints.tsv")], timeout=600)
         print(r.stdout, end="")
-        c.check(r.returncode == 0, "u8 weights: validator and three.js checks pass" +
+        c.check(r.returncode == 0, "u16 weights, float normals: validator and three.js checks pass" +
                 ("" if r.returncode == 0 else ": " + r.stderr.strip()[-2000:]))
-        check_weights(c, os.path.join(out, "u8.glb"), os.path.join(out, "body.x3d"), 255,
-                      "u8 weights")
+        doc = check_weights(c, os.path.join(out, "u16.glb"), os.path.join(out, "body.x3d"),
+                            65535, "u16 weights")
+        c.check("extensionsRequired" not in doc, "float normals: core glTF, no extension required")
     print(f"gltf: {c.passed} passed, {c.failed} failed")
     return 1 if c.failed else 0
 
