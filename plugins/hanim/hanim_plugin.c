@@ -470,7 +470,8 @@ static hk_status hk_export_input_from(hk_ctx *ctx, const hk_host *host, const hk
                          !mo                                 ? HK_ANIM_NONE
                          : !strcmp(anim, "hanim_motion")     ? HK_ANIM_HANIM_MOTION
                                                              : HK_ANIM_INTERPOLATORS,
-                         strcmp(stage, "export.gltf") && host->opt_bool(ctx, "loop")};
+                         strcmp(stage, "export.gltf") && host->opt_bool(ctx, "loop"),
+                         0};
     *in = e;
     return HK_OK;
 }
@@ -492,6 +493,7 @@ static hk_status hk_export_run(hk_ctx *ctx, const hk_host *host, hk_body *body, 
         hk_export_input_from(ctx, host, body, vrml ? "export.vrml" : "export.x3d", &in);
     if (st)
         return st;
+    in.skin_segments = vrml && !strcmp(host->opt_string(ctx, "skin"), "segments");
     char err[256] = "";
     hk_model md;
     if (hk_model_build(&md, &in, err, sizeof err))
@@ -636,6 +638,10 @@ static const hk_option_spec hk_vrml_opts[] = {
     HK_OPTION_ENUM("animation", "auto", "auto|none|interpolators",
                    "with a motion: TimeSensor + interpolators ROUTEd to the joints"),
     HK_OPTION_BOOL("loop", "true", "loop the animation"),
+    HK_OPTION_ENUM("skin", "segments", "segments|seamless",
+                   "segments: each Segment carries its own triangles and moves rigidly with its "
+                   "joint (animates in every VRML97 browser); seamless: one skin deformed by "
+                   "skinCoordWeight (only browsers with H-Anim skinning deform it)"),
 };
 
 static const hk_option_spec hk_joints_opts[] = {

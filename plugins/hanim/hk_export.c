@@ -130,6 +130,66 @@ static void hk_write_mesh_arrays(FILE *f, const hk_mesh *m, const float *nrm, in
                     m->triangles[3 * (size_t)t + 2]);
 }
 
+/* The model's viewpoints: fixed ones at the top level; the following one inside a Transform
+ * that the root's translation interpolator drives (hk_write_follow_route), so it keeps the
+ * walking body in frame. Without interpolators there is nothing to follow: it is left out. */
+static int hk_follows(const hk_model *x)
+{
+    if (!x->has_anim || x->in->anim != HK_ANIM_INTERPOLATORS)
+        return -1;
+    for (uint32_t t = 0; t < x->anim.track_count; t++)
+        if (x->anim.tracks[t].joint >= 0 && x->joints[x->anim.tracks[t].joint].parent < 0 &&
+            x->anim.tracks[t].translation)
+            return x->anim.tracks[t].joint;
+    return -1;
+}
+
+static void hk_write_views(FILE *f, const hk_model *x, int vrml)
+{
+    int follow = hk_follows(x);
+    for (uint32_t i = 0; i < x->view_count; i++) {
+        const hk_model_view *v = &x->views[i];
+        if (v->follow && follow < 0)
+            continue;
+        double p[3], c[3];
+        hk_v3_copy(p, v->position);
+        hk_v3_copy(c, v->center);
+        if (v->follow) {
+            /* the Transform adds the root's displacement to its rest centre */
+            hk_v3_add(p, p, x->joints[follow].center);
+            hk_v3_add(c, c, x->joints[follow].center);
+        }
+        if (vrml)
+            fprintf(f, "%sViewpoint { description \"%s\" position %.4f %.4f %.4f orientation "
+                    "%.4f %.4f %.4f %.6f fieldOfView %.6f }%s\n",
+                    v->follow ? "DEF hanim_follow Transform { children " : "", v->name, p[0],
+                    p[1], p[2], v->orientation[0], v->orientation[1], v->orientation[2],
+                    v->orientation[3], v->fov, v->follow ? " }" : "");
+        else
+            fprintf(f, "    %s<Viewpoint description='%s' position='%.4f %.4f %.4f' "
+                    "orientation='%.4f %.4f %.4f %.6f' centerOfRotation='%.4f %.4f %.4f' "
+                    "fieldOfView='%.6f'/>%s\n",
+                    v->follow ? "<Transform DEF='hanim_follow'>" : "", v->name, p[0], p[1],
+                    p[2], v->orientation[0], v->orientation[1], v->orientation[2],
+                    v->orientation[3], c[0], c[1], c[2], v->fov,
+                    v->follow ? "</Transform>" : "");
+    }
+}
+
+static void hk_write_follow_route(FILE *f, const hk_model *x, const char *anim, int vrml)
+{
+    int r = hk_follows(x);
+    if (r < 0)
+        return;
+    const char *root = x->joints[r].name;
+    if (vrml)
+        fprintf(f, "ROUTE %s_%s_translation.value_changed TO hanim_follow.set_translation\n",
+                anim, root);
+    else
+        fprintf(f, "    <ROUTE fromNode='%s_%s_translation' fromField='value_changed' "
+                "toNode='hanim_follow' toField='set_translation'/>\n", anim, root);
+}
+
 int hk_export_x3d(FILE *f, const hk_model *x, char *err, size_t n)
 {
     const hk_export_input *in = x->in;
@@ -151,14 +211,7 @@ int hk_export_x3d(FILE *f, const hk_model *x, char *err, size_t n)
     fputs("    <WorldInfo title='", f);
     hk_xml(f, title);
     fputs("'/>\n    <NavigationInfo type='\"EXAMINE\" \"ANY\"'/>\n", f);
-    double top = 0;
-    for (uint32_t v = 0; v < m->vertex_count; v++)
-        if (m->positions[3 * (size_t)v + 1] > top)
-            top = m->positions[3 * (size_t)v + 1];
-    fprintf(f,
-            "    <Viewpoint description='Front' position='0 %.3f %.3f' "
-            "centerOfRotation='0 %.3f 0'/>\n",
-            0.55 * top, 2.4 * top, 0.5 * top);
+    hk_write_views(f, x, 0);
     fprintf(f,
             "    <HAnimHumanoid DEF='hanim_humanoid' name='humanoid' version='2.0' loa='%u' "
             "info='\"humanoidVersion=2.0\" \"generator=hanimkit\"'>\n",
@@ -208,6 +261,7 @@ int hk_export_x3d(FILE *f, const hk_model *x, char *err, size_t n)
         snprintf(err, n, "cannot write the animation interpolators");
         return -1;
     }
+    hk_write_follow_route(f, x, "hanim_motion", 0);
     fputs("  </Scene>\n</X3D>\n", f);
     return ferror(f) ? -1 : 0;
 }
@@ -323,7 +377,76 @@ static void hk_vrml_str(FILE *f, const char *s)
     fputc('"', f);
 }
 
-static void hk_vrml_joint(FILE *f, const hk_model *x, uint32_t j, int d)
+/* A Segment's own piece of the skin: the triangles its joint owns, with every vertex they use
+ * copied in (vertices on a segment border appear in both pieces, so at rest the surface is
+ * closed), in the joint's frame (H-Anim 1.1 Joints have no rest rotation, so the joint's frame
+ * at rest is the body's). local is a vertex_count scratch array of UINT32_MAX. */
+static void hk_vrml_segment_skin(FILE *f, const hk_model *x, uint32_t j, int d, uint32_t *local,
+                                 uint32_t *verts)
+{
+    const hk_mesh *m = x->mesh;
+    uint32_t b = x->joint_tri_offset[j], e = x->joint_tri_offset[j + 1], nv = 0;
+    if (b == e)
+        return;
+    for (uint32_t k = b; k < e; k++)
+        for (int c = 0; c < 3; c++) {
+            uint32_t v = m->triangles[3 * (size_t)x->joint_tris[k] + c];
+            if (local[v] == UINT32_MAX) {
+                local[v] = nv;
+                verts[nv++] = v;
+            }
+        }
+    hk_ind(f, d);
+    fputs("Shape {\n", f);
+    hk_ind(f, d + 1);
+    fputs("appearance Appearance { material Material { diffuseColor 0.8 0.65 0.55 } }\n", f);
+    hk_ind(f, d + 1);
+    fputs("geometry IndexedFaceSet {\n", f);
+    hk_ind(f, d + 2);
+    fputs("solid FALSE\n", f);
+    hk_ind(f, d + 2);
+    fputs("coord Coordinate { point [\n", f);
+    for (uint32_t i = 0; i < nv; i++) {
+        const double *p = m->positions + 3 * (size_t)verts[i];
+        fprintf(f, "%s%.5f %.5f %.5f", i ? (i % 4 ? ", " : ",\n") : "", p[0], p[1], p[2]);
+    }
+    fputs(" ] }\n", f);
+    hk_ind(f, d + 2);
+    fputs("normal Normal { vector [\n", f);
+    for (uint32_t i = 0; i < nv; i++) {
+        const float *q = x->normals + 3 * (size_t)verts[i];
+        fprintf(f, "%s%.4f %.4f %.4f", i ? (i % 4 ? ", " : ",\n") : "", (double)q[0],
+                (double)q[1], (double)q[2]);
+    }
+    fputs(" ] }\n", f);
+    if (m->colors && (m->flags & HK_MESH_COLORS)) {
+        hk_ind(f, d + 2);
+        fputs("color Color { color [\n", f);
+        for (uint32_t i = 0; i < nv; i++) {
+            const uint8_t *c = m->colors + 3 * (size_t)verts[i];
+            fprintf(f, "%s%.3f %.3f %.3f", i ? (i % 4 ? ", " : ",\n") : "", c[0] / 255.0,
+                    c[1] / 255.0, c[2] / 255.0);
+        }
+        fputs(" ] }\n", f);
+    }
+    hk_ind(f, d + 2);
+    fputs("coordIndex [\n", f);
+    for (uint32_t k = b; k < e; k++) {
+        const uint32_t *c = m->triangles + 3 * (size_t)x->joint_tris[k];
+        fprintf(f, "%s%u %u %u -1", k > b ? ((k - b) % 6 ? ", " : ",\n") : "", local[c[0]],
+                local[c[1]], local[c[2]]);
+    }
+    fputs(" ]\n", f);
+    hk_ind(f, d + 1);
+    fputs("}\n", f);
+    hk_ind(f, d);
+    fputs("}\n", f);
+    for (uint32_t i = 0; i < nv; i++)
+        local[verts[i]] = UINT32_MAX;
+}
+
+static void hk_vrml_joint(FILE *f, const hk_model *x, uint32_t j, int d, uint32_t *local,
+                          uint32_t *verts)
 {
     const hk_model_joint *J = &x->joints[j];
     const char *jn = J->name11;
@@ -333,7 +456,7 @@ static void hk_vrml_joint(FILE *f, const hk_model *x, uint32_t j, int d)
     fprintf(f, "name \"%s\"\n", jn);
     hk_ind(f, d + 1);
     fprintf(f, "center %.5f %.5f %.5f\n", J->center[0], J->center[1], J->center[2]);
-    if (x->skin_offset[j + 1] > x->skin_offset[j])
+    if (!local && x->skin_offset[j + 1] > x->skin_offset[j])
         hk_write_skin(f, x, j, d + 1, 1);
     hk_ind(f, d + 1);
     fputs("children [\n", f);
@@ -352,6 +475,8 @@ static void hk_vrml_joint(FILE *f, const hk_model *x, uint32_t j, int d)
                 "0.018 0.018 0.018 } } }\n",
                 J->center[0], J->center[1], J->center[2]);
     }
+    if (local)
+        hk_vrml_segment_skin(f, x, j, d + 4, local, verts);
     for (uint32_t i = 0; i < x->site_count; i++) {
         const hk_model_site *l = &x->sites[i];
         if (l->joint != j)
@@ -377,28 +502,18 @@ static void hk_vrml_joint(FILE *f, const hk_model *x, uint32_t j, int d)
     fputs("}\n", f);
     for (uint32_t k = j + 1; k < x->joint_count; k++)
         if (x->joints[k].parent == (int)j)
-            hk_vrml_joint(f, x, k, d + 2);
+            hk_vrml_joint(f, x, k, d + 2, local, verts);
     hk_ind(f, d + 1);
     fputs("]\n", f);
     hk_ind(f, d);
     fputs("}\n", f);
 }
 
-int hk_export_vrml(FILE *f, const hk_model *x, char *err, size_t n)
+/* One skin over all joints, deformed by the joints' skinCoordIndex/skinCoordWeight (only
+ * browsers that implement H-Anim skinning deform it). */
+static void hk_vrml_seamless_skin(FILE *f, const hk_model *x)
 {
-    const hk_export_input *in = x->in;
     const hk_mesh *m = x->mesh;
-    fputs("#VRML V2.0 utf8\n# H-Anim 1.1 humanoid written by hanimkit export.vrml\n\n", f);
-    fputs(hk_vrml_protos, f);
-    fputs("WorldInfo { title ", f);
-    hk_vrml_str(f, in->title ? in->title : "body");
-    fputs(" }\nNavigationInfo { type [\"EXAMINE\" \"ANY\"] }\n", f);
-    fputs("DEF hanim_humanoid Humanoid {\n  name \"humanoid\"\n  version \"1.1\"\n"
-          "  info [\"humanoidVersion=1.1\" \"generator=hanimkit\"]\n  skeleton [\n",
-          f);
-    for (uint32_t j = 0; j < x->joint_count; j++)
-        if (x->joints[j].parent < 0)
-            hk_vrml_joint(f, x, j, 2);
     fputs("  ]\n  skinCoord DEF hanim_skin_coord Coordinate { point [\n", f);
     hk_write_mesh_arrays(f, m, x->normals, 1, 0);
     fputs("\n  ] }\n  skinNormal DEF hanim_skin_normal Normal { vector [\n", f);
@@ -415,7 +530,44 @@ int hk_export_vrml(FILE *f, const hk_model *x, char *err, size_t n)
     }
     fputs("        coordIndex [\n", f);
     hk_write_mesh_arrays(f, m, x->normals, 1, 3);
-    fputs("\n        ]\n      }\n    }\n  ]\n  joints [\n", f);
+    fputs("\n        ]\n      }\n    }\n  ]\n", f);
+}
+
+int hk_export_vrml(FILE *f, const hk_model *x, char *err, size_t n)
+{
+    const hk_export_input *in = x->in;
+    fputs("#VRML V2.0 utf8\n# H-Anim 1.1 humanoid written by hanimkit export.vrml\n\n", f);
+    fputs(hk_vrml_protos, f);
+    fputs("WorldInfo { title ", f);
+    hk_vrml_str(f, in->title ? in->title : "body");
+    fputs(" }\nNavigationInfo { type [\"EXAMINE\" \"ANY\"] }\n", f);
+    hk_write_views(f, x, 1);
+    fputs("DEF hanim_humanoid Humanoid {\n  name \"humanoid\"\n  version \"1.1\"\n"
+          "  info [\"humanoidVersion=1.1\" \"generator=hanimkit\"]\n  skeleton [\n",
+          f);
+    uint32_t *local = NULL, *verts = NULL;
+    if (in->skin_segments) {
+        size_t V = x->vertex_count ? x->vertex_count : 1;
+        local = malloc(V * sizeof *local);
+        verts = malloc(V * sizeof *verts);
+        if (!local || !verts) {
+            free(local);
+            free(verts);
+            snprintf(err, n, "out of memory");
+            return -1;
+        }
+        memset(local, 0xff, V * sizeof *local);
+    }
+    for (uint32_t j = 0; j < x->joint_count; j++)
+        if (x->joints[j].parent < 0)
+            hk_vrml_joint(f, x, j, 2, local, verts);
+    free(local);
+    free(verts);
+    if (in->skin_segments)
+        fputs("  ]\n", f);
+    else
+        hk_vrml_seamless_skin(f, x);
+    fputs("  joints [\n", f);
     for (uint32_t j = 0; j < x->joint_count; j++)
         fprintf(f, "    USE hanim_%s\n", x->joints[j].name11);
     fputs("  ]\n  segments [\n", f);
@@ -430,5 +582,6 @@ int hk_export_vrml(FILE *f, const hk_model *x, char *err, size_t n)
         snprintf(err, n, "cannot write the animation interpolators");
         return -1;
     }
+    hk_write_follow_route(f, x, "hanim_motion", 1);
     return ferror(f) ? -1 : 0;
 }

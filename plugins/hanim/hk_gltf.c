@@ -132,10 +132,8 @@ static uint32_t acc_float(gl_state *g, const float *data, uint32_t count, int nc
     return a;
 }
 
-/* Per vertex, at most 4 (joint, weight) pairs, the weights integers summing exactly to the
- * normalized maximum: the 4 largest are kept and rescaled, then largest-remainder rounding. */
-static int skin_attributes(const hk_model *md, int bits, void *joints, void *weights,
-                           hk_gltf_out *out)
+/* The 4 largest are kept and rescaled, then largest-remainder rounding (see hk_gltf.h). */
+int hk_gltf_skin(const hk_model *md, int bits, void *joints, void *weights, hk_gltf_out *out)
 {
     uint32_t V = md->vertex_count, J = md->joint_count;
     const uint32_t *off = md->skin_offset;
@@ -313,7 +311,7 @@ int hk_gltf_build(const hk_model *md, const hk_gltf_opts *o, hk_gltf_out *out, c
         uint32_t vw = view_add(&g, c, 4 * (size_t)V, 4, GL_ARRAY_BUFFER);
         a_col = acc_add(&g, vw, V, GL_UNSIGNED_BYTE, 1, "VEC3", 3);
     }
-    if (skin_attributes(md, bits, jbuf, wbuf, out))
+    if (hk_gltf_skin(md, bits, jbuf, wbuf, out))
         goto nomem;
     uint32_t vj = view_add(&g, jbuf, (size_t)V * 4 * (J <= 256 ? 1 : 2), 0, GL_ARRAY_BUFFER);
     uint32_t a_jnt = acc_add(&g, vj, V, J <= 256 ? GL_UNSIGNED_BYTE : GL_UNSIGNED_SHORT, 0,

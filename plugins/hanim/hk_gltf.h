@@ -27,6 +27,12 @@ typedef struct hk_gltf_out {
 
 int hk_gltf_build(const hk_model *md, const hk_gltf_opts *o, hk_gltf_out *out, char *err,
                   size_t n);
+/* JOINTS_0 / WEIGHTS_0 of every vertex: at most 4 (joint, weight) pairs, largest first, the
+ * weights integers (bits 8 or 16) summing exactly to 255 / 65535; unused slots are (0, 0).
+ * joints holds 4 bytes per vertex (4 uint16 when the skeleton has more than 256 joints),
+ * weights 4 uint8 or uint16. Counts vertices over 4 influences in out. Returns 0, -1 on no
+ * memory. */
+int hk_gltf_skin(const hk_model *md, int bits, void *joints, void *weights, hk_gltf_out *out);
 /* The .glb container: header, JSON chunk (space-padded), BIN chunk (zero-padded). */
 int hk_gltf_write_glb(FILE *f, const hk_gltf_out *out);
 void hk_gltf_out_free(hk_gltf_out *out);

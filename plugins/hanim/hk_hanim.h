@@ -196,6 +196,9 @@ typedef struct hk_export_input {
     const hk_motion *motion;
     int anim; /* HK_ANIM_* */
     int loop;
+    /* VRML: each Segment carries its own triangles (rigid per segment, animates in every
+     * VRML97 browser), instead of one skin deformed by skinCoordWeight */
+    int skin_segments;
 } hk_export_input;
 
 enum { HK_ANIM_NONE = 0, HK_ANIM_INTERPOLATORS = 1, HK_ANIM_HANIM_MOTION = 2 };

@@ -14,6 +14,9 @@ void hk_model_free(hk_model *x)
     free(x->skin_weight);
     free(x->normals);
     free(x->sites);
+    free(x->tri_joint);
+    free(x->joint_tri_offset);
+    free(x->joint_tris);
     if (x->has_anim)
         hk_anim_free(&x->anim);
     memset(x, 0, sizeof *x);
@@ -96,6 +99,57 @@ static int model_normals(hk_model *x, const hk_mesh *m)
     return 0;
 }
 
+static int model_segments(hk_model *x, const hk_export_input *in)
+{
+    uint32_t V = x->vertex_count, T = x->triangle_count, J = x->joint_count;
+    uint32_t *vj = malloc((V ? V : 1) * sizeof *vj);
+    float *best = NULL;
+    x->tri_joint = malloc((T ? T : 1) * sizeof *x->tri_joint);
+    x->joint_tri_offset = calloc((size_t)J + 1, sizeof *x->joint_tri_offset);
+    x->joint_tris = malloc((T ? T : 1) * sizeof *x->joint_tris);
+    if (!vj || !x->tri_joint || !x->joint_tri_offset || !x->joint_tris)
+        goto fail;
+    if (in->seg) {
+        for (uint32_t v = 0; v < V; v++) {
+            int j = in->seg->segments[in->seg->vertex_segment[v]].joint;
+            vj[v] = j >= 0 && (uint32_t)j < J ? (uint32_t)j : 0;
+        }
+    } else {
+        if (!(best = calloc(V ? V : 1, sizeof *best)))
+            goto fail;
+        memset(vj, 0, (V ? V : 1) * sizeof *vj);
+        for (uint32_t j = 0; j < J; j++)
+            for (uint32_t k = x->skin_offset[j]; k < x->skin_offset[j + 1]; k++)
+                if (x->skin_weight[k] > best[x->skin_vertex[k]]) {
+                    best[x->skin_vertex[k]] = x->skin_weight[k];
+                    vj[x->skin_vertex[k]] = j;
+                }
+    }
+    for (uint32_t t = 0; t < T; t++) {
+        const uint32_t *c = x->mesh->triangles + 3 * (size_t)t;
+        uint32_t a = vj[c[0]], b = vj[c[1]], d = vj[c[2]];
+        x->tri_joint[t] = (b == d) ? b : a;
+        x->joint_tri_offset[x->tri_joint[t] + 1]++;
+    }
+    for (uint32_t j = 0; j < J; j++)
+        x->joint_tri_offset[j + 1] += x->joint_tri_offset[j];
+    free(vj);
+    vj = calloc((size_t)J + 1, sizeof *vj); /* fill count per joint */
+    if (!vj)
+        goto fail;
+    for (uint32_t t = 0; t < T; t++) {
+        uint32_t j = x->tri_joint[t];
+        x->joint_tris[x->joint_tri_offset[j] + vj[j]++] = t;
+    }
+    free(vj);
+    free(best);
+    return 0;
+fail:
+    free(vj);
+    free(best);
+    return -1;
+}
+
 /* Sites: the standard segment when the skeleton has it, else the segment of the nearest
  * vertex, else the nearest joint's. */
 static int model_sites(hk_model *x, const hk_export_input *in)
@@ -167,9 +221,11 @@ static void view_set(hk_model_view *v, const char *name, const double pos[3],
     v->follow = follow;
 }
 
-/* Front, side (the subject's left) and back, each far enough that the bounding box's height
- * fills 80 % of a vertical field of view of 45 degrees; with a motion, a front view that rides
- * on humanoid_root's translation, placed relative to the root's rest centre. */
+/* Front, side (the subject's left) and back, looking at the bounding box's centre from far
+ * enough that its height fills 80 % of a vertical field of view of 45 degrees at the centre
+ * (the silhouette is near the centre plane, not at the box's face: a side view from the box's
+ * face would shrink the body by the arm span); with a motion, a front view that rides on
+ * humanoid_root's translation, placed relative to the root's rest centre. */
 static void model_views(hk_model *x)
 {
     const double fov = 0.785398163397448, fill = 0.8;
@@ -181,18 +237,18 @@ static void model_views(hk_model *x)
     double h = ext[1] > 0 ? ext[1] : 1.0;
     double d = h / (2.0 * fill * tan(0.5 * fov));
     double p[3];
-    hk_v3_set(p, c[0], c[1], c[2] + 0.5 * ext[2] + d);
+    hk_v3_set(p, c[0], c[1], c[2] + d);
     view_set(&x->views[x->view_count++], "Front", p, c, 0, fov, 0);
-    hk_v3_set(p, c[0] + 0.5 * ext[0] + d, c[1], c[2]);
+    hk_v3_set(p, c[0] + d, c[1], c[2]);
     view_set(&x->views[x->view_count++], "Side", p, c, 0.5 * 3.14159265358979323846, fov, 0);
-    hk_v3_set(p, c[0], c[1], c[2] - 0.5 * ext[2] - d);
+    hk_v3_set(p, c[0], c[1], c[2] - d);
     view_set(&x->views[x->view_count++], "Back", p, c, 3.14159265358979323846, fov, 0);
     if (x->has_anim) {
         const double *r = x->joints[0].center;
         double rc[3], rp[3];
         /* relative to the root's rest centre; the root's translation track moves it */
         hk_v3_sub(rc, c, r);
-        hk_v3_set(rp, rc[0], rc[1], rc[2] + 0.5 * ext[2] + d);
+        hk_v3_set(rp, rc[0], rc[1], rc[2] + d);
         view_set(&x->views[x->view_count++], "Follow", rp, rc, 0, fov, 1);
     }
 }
@@ -235,7 +291,8 @@ int hk_model_build(hk_model *x, const hk_export_input *in, char *err, size_t n)
             x->bbox_min[k] = p < x->bbox_min[k] ? p : x->bbox_min[k];
             x->bbox_max[k] = p > x->bbox_max[k] ? p : x->bbox_max[k];
         }
-    if (model_skin(x, in) || model_normals(x, m) || model_sites(x, in))
+    if (model_skin(x, in) || model_normals(x, m) || model_sites(x, in) ||
+        model_segments(x, in))
         goto nomem;
     if (in->motion && in->anim != HK_ANIM_NONE) {
         if (hk_anim_build(&x->anim, in->motion)) {

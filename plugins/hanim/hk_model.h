@@ -46,6 +46,12 @@ typedef struct hk_model {
     uint32_t *skin_vertex;
     float *skin_weight;
     float *normals;        /* 3 * vertex_count: the mesh's, or area-weighted from the faces */
+    /* segments: the joint whose segment owns each triangle (the segment most of its corners are
+     * in, from the segmentation, else each vertex's largest skin weight), and the triangles
+     * grouped by joint (CSR) */
+    uint32_t *tri_joint;
+    uint32_t *joint_tri_offset; /* joint_count + 1 */
+    uint32_t *joint_tris;
     uint32_t site_count;
     hk_model_site *sites;  /* in landmark order */
     int has_anim;

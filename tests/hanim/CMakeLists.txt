@@ -6,3 +6,6 @@ hk_add_test(test_hanim_core SOURCES test_hanim_core.c LIBRARIES hanim_testbody h
 # End to end through the host: paper.yaml on the synthetic body and every shared body.
 hk_add_test(test_hanim_cli SOURCES test_hanim_cli.c LIBRARIES hk_common
             DEPENDS hanimkit hk_all_plugins LABELS hanim TIMEOUT 1200)
+# export.gltf's weight limit and exact quantisation.
+hk_add_test(test_gltf_core SOURCES test_gltf_core.c LIBRARIES hk_hanim_core LABELS hanim gltf
+            TIMEOUT 60)

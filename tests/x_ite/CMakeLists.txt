@@ -37,3 +37,14 @@ if(TARGET hanimkit AND HK_PYTHON3)
   set_tests_properties(test_x_ite_playback PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900
                        LABELS x_ite ENVIRONMENT "HANIMKIT_PLUGIN_PATH=")
 endif()
+
+# view3dscene (no H-Anim skinning) animates the VRML97 body whose Segments carry their own
+# triangles (export.vrml skin: segments).
+if(TARGET hanimkit AND HK_PYTHON3)
+  add_test(NAME test_view3dscene_vrml_segments
+           COMMAND ${HK_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_vrml_segments.py
+                   $<TARGET_FILE:hanimkit> ${CMAKE_SOURCE_DIR}/pipelines
+                   ${CMAKE_CURRENT_BINARY_DIR}/vrml_segments)
+  set_tests_properties(test_view3dscene_vrml_segments PROPERTIES SKIP_RETURN_CODE 77
+                       TIMEOUT 900 LABELS x_ite ENVIRONMENT "HANIMKIT_PLUGIN_PATH=")
+endif()
