@@ -211,6 +211,17 @@ def main():
         doc = check_weights(c, os.path.join(out, "u16.glb"), os.path.join(out, "body.x3d"),
                             65535, "u16 weights")
         c.check("extensionsRequired" not in doc, "float normals: core glTF, no extension required")
+    # a motion that was not retargeted onto the body is refused, naming the joint and the fix
+    bad = os.path.join(work, "raw-motion.yaml")
+    with open(bad, "w") as f:
+        f.write("hanimkit: 1\nname: raw\noutputs:\n  glb: body.glb\nstages:\n"
+                "  - id: synth.body\n  - id: orient.landmarks\n  - id: skeleton.landmarks\n"
+                f"  - id: read.bvh\n    options: {{path: \"{BVH}\"}}\n"
+                "  - id: export.gltf\n    options: {path: \"${output.glb}\"}\n")
+    r = run([hanimkit, "-q", "run", bad, "-o", os.path.join(work, "raw")], env=env, timeout=600)
+    c.check(r.returncode == 1 and "is not in the body's skeleton: put motion.retarget before "
+            "export.gltf" in r.stderr and not os.path.exists(os.path.join(work, "raw", "body.glb")),
+            f"a raw BVH is refused (exit {r.returncode}: {r.stderr.strip()[-300:]})")
     print(f"gltf: {c.passed} passed, {c.failed} failed")
     return 1 if c.failed else 0
 
