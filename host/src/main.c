@@ -47,7 +47,7 @@ static const char *const usage_main =
 
 static const char *const usage_run =
     "usage: hanimkit run PIPELINE [-i NAME=PATH]... [-o OUTDIR] [--set STAGE.OPTION=VALUE]...\n"
-    "                    [--report FILE.json] [-q|-v] [--plugin-path DIRS]\n"
+    "                    [--report FILE.json] [--timeout SECONDS] [-q|-v] [--plugin-path DIRS]\n"
     "\n"
     "Runs PIPELINE. Outputs go to OUTDIR (default ./out) and appear only when the whole\n"
     "pipeline succeeded; a failed run leaves earlier outputs untouched.\n"
@@ -55,7 +55,9 @@ static const char *const usage_run =
     "  -i, --input NAME=PATH      set a pipeline input (overrides the pipeline's default)\n"
     "  -o, --outdir OUTDIR        output folder (default ./out)\n"
     "  -s, --set STAGE.OPTION=V   override a stage option; STAGE is the label or the id\n"
-    "  -r, --report FILE.json     write the run report (times, memory, metrics)\n";
+    "  -r, --report FILE.json     write the run report (times, memory, metrics)\n"
+    "      --timeout SECONDS      cancel the run after SECONDS; a stage that does not stop\n"
+    "                             within 3 s more is ended (exit 1, no outputs, no temporaries)\n";
 
 static const char *const usage_validate =
     "usage: hanimkit validate PIPELINE [-i NAME=PATH]... [--set STAGE.OPTION=VALUE]...\n"
@@ -124,6 +126,53 @@ static void on_signal(int sig)
 {
     (void)sig;
     hk_request_cancel();
+}
+
+static void write_str(const char *t)
+{
+    size_t n = strlen(t);
+    while (n) {
+        ssize_t w = write(2, t, n);
+        if (w <= 0)
+            return;
+        t += w;
+        n -= (size_t)w;
+    }
+}
+
+/* A plugin that crashes takes the host with it; say which stage it was (write(2) only: the
+ * heap may be what broke), then die of the same signal so the exit status tells it too. */
+static void on_crash(int sig)
+{
+    const char *what = sig == SIGSEGV   ? "SIGSEGV (segmentation fault)"
+                       : sig == SIGBUS  ? "SIGBUS (bus error)"
+                       : sig == SIGFPE  ? "SIGFPE (arithmetic error)"
+                       : sig == SIGILL  ? "SIGILL (illegal instruction)"
+                                        : "SIGABRT (abort)";
+    const char *stage = hk_running_stage();
+    if (*stage) {
+        write_str("hanimkit: error: stage '");
+        write_str(stage);
+        write_str("' crashed with ");
+    } else {
+        write_str("hanimkit: error: crashed outside any stage with ");
+    }
+    write_str(what);
+    write_str("\n");
+    signal(sig, SIG_DFL);
+    raise(sig);
+}
+
+static void install_crash_handlers(void)
+{
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_crash;
+    sa.sa_flags = SA_RESETHAND | SA_NODEFER;
+    sigemptyset(&sa.sa_mask);
+    const int sigs[] = {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT};
+    for (size_t i = 0; i < sizeof sigs / sizeof sigs[0]; i++)
+        sigaction(sigs[i], &sa, NULL);
 }
 
 static void install_signals(void)
@@ -224,8 +273,10 @@ static int cmd_run_or_validate(cli *c, int argc, char **argv, int validate_only)
         {"set", required_argument, NULL, 's'},     {"report", required_argument, NULL, 'r'},
         {"quiet", no_argument, NULL, 'q'},         {"verbose", no_argument, NULL, 'v'},
         {"help", no_argument, NULL, 'h'},          {"plugin-path", required_argument, NULL, OPT_PLUGIN_PATH},
+        {"timeout", required_argument, NULL, OPT_TIMEOUT},
         {NULL, 0, NULL, 0}};
     const char *usage = validate_only ? usage_validate : usage_run;
+    double timeout = 0;
     hk_kv *inputs = hk_xcalloc((size_t)argc + 1, sizeof *inputs);
     hk_kv *sets = hk_xcalloc((size_t)argc + 1, sizeof *sets);
     size_t ni = 0, ns = 0;
@@ -252,6 +303,17 @@ static int cmd_run_or_validate(cli *c, int argc, char **argv, int validate_only)
             break;
         case 'o': outdir = optarg; break;
         case 'r': report = optarg; break;
+        case OPT_TIMEOUT: {
+            char *end;
+            timeout = strtod(optarg, &end);
+            if (validate_only || end == optarg || *end || !(timeout > 0) || timeout > 1e9) {
+                rc = usage_error(usage, validate_only ? "validate takes no --timeout"
+                                                      : "--timeout expects seconds > 0, got '%s'",
+                                 optarg);
+                goto done;
+            }
+            break;
+        }
         case 'q': hk_log_verbosity = HK_LOG_WARN; break;
         case 'v': hk_log_verbosity = HK_LOG_DEBUG; break;
         case 'h': fputs(usage, stdout); goto done;
@@ -289,8 +351,6 @@ static int cmd_run_or_validate(cli *c, int argc, char **argv, int validate_only)
     if (rc != 0) {
         hk_diag(HK_LOG_ERROR, "%s", err);
         free(err);
-        if (rc == EXIT_USAGE)
-            fputs(usage, stderr);
     } else if (validate_only) {
         size_t active = 0;
         for (size_t i = 0; i < plan.stage_count; i++)
@@ -298,8 +358,11 @@ static int cmd_run_or_validate(cli *c, int argc, char **argv, int validate_only)
         printf("%s: ok (%zu stages, %zu would run)\n", path, plan.stage_count, active);
     } else {
         install_signals();
+        install_crash_handlers();
         hk_run_result res;
-        hk_run_plan(&plan, NULL, &res);
+        hk_run_options ro = {0};
+        ro.timeout_s = timeout;
+        hk_run_plan(&plan, &ro, &res);
         if (!res.ok) {
             hk_diag(HK_LOG_ERROR, "%s", res.error ? res.error : "the pipeline failed");
             rc = EXIT_BAD;
@@ -471,34 +534,6 @@ static int cmd_plugins(cli *c, int argc, char **argv)
 
 /* ---- info ---------------------------------------------------------------------------------- */
 
-static int ends_with_ci(const char *s, const char *suffix)
-{
-    size_t a = strlen(s), b = strlen(suffix);
-    return a > b && s[a - b - 1] == '.' && !strcasecmp(s + a - b, suffix);
-}
-
-/* The reader whose longest extension matches the file name. */
-static const hk_stage_ref *find_reader(const hk_registry *reg, const char *file)
-{
-    const hk_stage_ref *best = NULL;
-    size_t best_len = 0;
-    for (size_t i = 0; i < reg->stage_count; i++) {
-        const char *exts = reg->stages[i].stage->extensions;
-        while (exts && *exts) {
-            const char *bar = strchr(exts, '|');
-            size_t len = bar ? (size_t)(bar - exts) : strlen(exts);
-            char *ext = hk_strndup(exts, len);
-            if (ends_with_ci(file, ext) && len > best_len) {
-                best = &reg->stages[i];
-                best_len = len;
-            }
-            free(ext);
-            exts = bar ? bar + 1 : exts + len;
-        }
-    }
-    return best;
-}
-
 static void print_bounds(const double *pts, size_t stride, size_t n, const uint32_t *flags,
                          uint32_t need)
 {
@@ -592,7 +627,7 @@ static int cmd_info(cli *c, int argc, char **argv)
     const char *file = argv[optind];
     hk_registry reg;
     discover(c, &reg);
-    const hk_stage_ref *reader = find_reader(&reg, file);
+    const hk_stage_ref *reader = hk_registry_find_reader(&reg, file, 0);
     int rc = 0;
     if (!reader) {
         hk_diag(HK_LOG_ERROR, "%s: no reader stage handles this file's extension "
@@ -622,7 +657,7 @@ static int cmd_info(cli *c, int argc, char **argv)
         rc = EXIT_BAD;
     } else {
         printf("file: %s\nreader: %s\n", file, reader->stage->id);
-        hk_run_options ro = {0, info_inspect, NULL};
+        hk_run_options ro = {0, info_inspect, NULL, 0};
         hk_run_result res;
         if (hk_run_plan(&plan, &ro, &res) != 0) {
             hk_diag(HK_LOG_ERROR, "%s", res.error);
@@ -865,7 +900,8 @@ static int cmd_measure(cli *c, int argc, char **argv)
     const char *a = argv[optind], *b = argv[optind + 1];
     hk_registry reg;
     discover(c, &reg);
-    const hk_stage_ref *ra = find_reader(&reg, a), *rb = find_reader(&reg, b);
+    const hk_stage_ref *ra = hk_registry_find_reader(&reg, a, 0),
+                       *rb = hk_registry_find_reader(&reg, b, 0);
     const hk_stage_ref *dist = hk_registry_find(&reg, "metrics.distance");
     if (!ra || !rb || !dist) {
         if (!ra || !rb)
