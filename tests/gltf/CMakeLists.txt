@@ -7,8 +7,9 @@ if(TARGET hanimkit AND HK_PYTHON3)
            COMMAND ${HK_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_gltf.py
                    $<TARGET_FILE:hanimkit> ${CMAKE_SOURCE_DIR}/pipelines
                    ${HANIMKIT_SHARED_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/clients)
+  # label shared: it runs the avg_female scan, so with ../shared present a skip is a failure
   set_tests_properties(test_gltf_clients PROPERTIES
-                       SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS gltf
+                       SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS "gltf;shared"
                        ENVIRONMENT "HANIMKIT_PLUGIN_PATH=")
 endif()
 if(TARGET hanimkit AND HK_PYTHON3)
