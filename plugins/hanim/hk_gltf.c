@@ -65,18 +65,26 @@ static size_t bin_add(gl_state *g, const void *data, size_t n)
     return at;
 }
 
+/* Room for one more item in a growing array; 0, or -1 (and g->failed) on no memory. */
+static int grow(gl_state *g, void **items, uint32_t *cap, uint32_t count, size_t size)
+{
+    if (count < *cap)
+        return 0;
+    uint32_t nc = *cap ? 2 * *cap : 32;
+    void *n = realloc(*items, nc * size);
+    if (!n) {
+        g->failed = 1;
+        return -1;
+    }
+    *items = n;
+    *cap = nc;
+    return 0;
+}
+
 static uint32_t view_add(gl_state *g, const void *data, size_t n, uint32_t stride, int target)
 {
-    if (g->view_count == g->view_cap) {
-        uint32_t cap = g->view_cap ? 2 * g->view_cap : 32;
-        gl_view *nv = realloc(g->views, cap * sizeof *nv);
-        if (!nv) {
-            g->failed = 1;
-            return 0;
-        }
-        g->views = nv;
-        g->view_cap = cap;
-    }
+    if (grow(g, (void **)&g->views, &g->view_cap, g->view_count, sizeof *g->views))
+        return 0;
     gl_view *v = &g->views[g->view_count];
     v->offset = bin_add(g, data, n);
     v->length = n;
@@ -88,16 +96,8 @@ static uint32_t view_add(gl_state *g, const void *data, size_t n, uint32_t strid
 static uint32_t acc_add(gl_state *g, uint32_t view, uint32_t count, int ctype, int normalized,
                         const char *type, int ncomp)
 {
-    if (g->acc_count == g->acc_cap) {
-        uint32_t cap = g->acc_cap ? 2 * g->acc_cap : 32;
-        gl_accessor *na = realloc(g->acc, cap * sizeof *na);
-        if (!na) {
-            g->failed = 1;
-            return 0;
-        }
-        g->acc = na;
-        g->acc_cap = cap;
-    }
+    if (grow(g, (void **)&g->acc, &g->acc_cap, g->acc_count, sizeof *g->acc))
+        return 0;
     gl_accessor *a = &g->acc[g->acc_count];
     memset(a, 0, sizeof *a);
     a->view = view;

@@ -13,14 +13,11 @@ import shutil
 import subprocess
 import sys
 
-SKIP = 77
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "x_ite"))
+from check_humanoid import skip  # noqa: E402
+
 BVH = "/usr/share/assimp/models/BVH/01_01.bvh"
-
-
-def skip(msg):
-    print(f"SKIP: {msg}")
-    sys.exit(SKIP)
 
 
 def main():

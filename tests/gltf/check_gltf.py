@@ -22,36 +22,14 @@ import json
 import os
 import shutil
 import struct
-import subprocess
 import sys
 import xml.etree.ElementTree as ET
 
-SKIP = 77
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "x_ite"))
+from check_humanoid import Checks, run, skip  # noqa: E402  (the test drivers' helpers)
+
 BVH = "/usr/share/assimp/models/BVH/01_01.bvh"
-
-
-def skip(msg):
-    print(f"SKIP: {msg}")
-    sys.exit(SKIP)
-
-
-def run(cmd, **kw):
-    return subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, **kw)
-
-
-class Checks:
-    def __init__(self):
-        self.passed = self.failed = 0
-
-    def check(self, cond, what):
-        if cond:
-            self.passed += 1
-            print(f"ok   {what}")
-        else:
-            self.failed += 1
-            print(f"FAIL {what}")
-        return cond
 
 
 def read_glb(path):

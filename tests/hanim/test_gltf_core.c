@@ -24,6 +24,17 @@ static const float weight[13] = {0.30f, 1.0f / 3, 0.25f, 0.50f, 0.20f, 0.30f, 1.
 static const char *const names[6] = {"humanoid_root", "sacroiliac", "vl5",
                                      "skullbase", "l_hip", "l_knee"};
 
+typedef struct fixture {
+    hk_model md;
+    hk_export_input in;
+    hk_mesh m;
+    hk_skeleton sk;
+    hk_joint joints[6];
+    hk_weights w;
+    double pos[12];
+    uint32_t tris[6];
+} fixture;
+
 static void make_model(hk_model *md, hk_export_input *in, hk_mesh *m, hk_skeleton *sk,
                        hk_joint *joints, hk_weights *w, double *pos, uint32_t *tris)
 {
@@ -65,22 +76,20 @@ static void make_model(hk_model *md, hk_export_input *in, hk_mesh *m, hk_skeleto
     assert_int_equal(hk_model_build(md, in, err, sizeof err), 0);
 }
 
+static void fixture_make(fixture *f)
+{
+    make_model(&f->md, &f->in, &f->m, &f->sk, f->joints, &f->w, f->pos, f->tris);
+}
+
 static void test_skin_u8(void **state)
 {
     (void)state;
-    hk_model md;
-    hk_export_input in;
-    hk_mesh m;
-    hk_skeleton sk;
-    hk_joint joints[6];
-    hk_weights w;
-    double pos[12];
-    uint32_t tris[6];
-    make_model(&md, &in, &m, &sk, joints, &w, pos, tris);
+    fixture fx;
+    fixture_make(&fx);
     unsigned char jt[16], wt[16];
     hk_gltf_out out;
     memset(&out, 0, sizeof out);
-    assert_int_equal(hk_gltf_skin(&md, 8, jt, wt, &out), 0);
+    assert_int_equal(hk_gltf_skin(&fx.md, 8, jt, wt, &out), 0);
     assert_int_equal(out.vertices_over_4, 1);
     assert_int_equal(out.max_influences, 6);
     /* v0 keeps j0..j3 (sum 0.9): 255 * (0.30, 0.25, 0.20, 0.15) / 0.9 = 85, 70.83, 56.67, 42.5;
@@ -102,33 +111,26 @@ static void test_skin_u8(void **state)
         assert_int_equal(wt[4 * v] + wt[4 * v + 1] + wt[4 * v + 2] + wt[4 * v + 3], 255);
     assert_int_equal(jt[4], 1);
     assert_true(abs(wt[4] - 127) <= 1 && abs(wt[5] - 76) <= 1 && abs(wt[6] - 51) <= 1);
-    hk_model_free(&md);
+    hk_model_free(&fx.md);
 }
 
 static void test_skin_u16(void **state)
 {
     (void)state;
-    hk_model md;
-    hk_export_input in;
-    hk_mesh m;
-    hk_skeleton sk;
-    hk_joint joints[6];
-    hk_weights w;
-    double pos[12];
-    uint32_t tris[6];
-    make_model(&md, &in, &m, &sk, joints, &w, pos, tris);
+    fixture fx;
+    fixture_make(&fx);
     unsigned char jt[16];
     uint16_t wt[16];
     hk_gltf_out out;
     memset(&out, 0, sizeof out);
-    assert_int_equal(hk_gltf_skin(&md, 16, jt, wt, &out), 0);
+    assert_int_equal(hk_gltf_skin(&fx.md, 16, jt, wt, &out), 0);
     /* v0: 65535 * (0.30, 0.25, 0.20, 0.15) / 0.9 = 21845, 18204.17, 14563.33, 10922.5; the
      * floors sum to 65534 and the one left goes to the largest remainder, 10922.5 */
     const uint16_t w0[4] = {21845, 18204, 14563, 10923};
     assert_memory_equal(wt, w0, sizeof w0);
     for (int v = 0; v < 4; v++)
         assert_int_equal(wt[4 * v] + wt[4 * v + 1] + wt[4 * v + 2] + wt[4 * v + 3], 65535);
-    hk_model_free(&md);
+    hk_model_free(&fx.md);
 }
 
 int main(void)

@@ -62,6 +62,7 @@ class Checks:
         else:
             self.failed += 1
             print(f"FAIL {what}")
+        return cond
 
 
 def export_body(hanimkit, pipelines, work):

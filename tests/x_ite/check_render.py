@@ -87,8 +87,10 @@ def foreground(path):
             "bbox_height": (y1 - y0 + 1) if n else 0}
 
 
-def render(x3d, time, png):
-    cmd = ["xvfb-run", "-a", "-s", "-screen 0 1024x768x24", "view3dscene", x3d,
+def render(x3d, time, png, viewpoint=None):
+    # --viewpoint only counts before the file name
+    vp = ["--viewpoint", str(viewpoint)] if viewpoint is not None else []
+    cmd = ["xvfb-run", "-a", "-s", "-screen 0 1024x768x24", "view3dscene"] + vp + [x3d,
            "--geometry", f"{WIDTH}x{HEIGHT}", "--screenshot", str(time), png]
     r = check_humanoid.run(cmd, timeout=300)
     if r.returncode != 0 or not os.path.isfile(png) or os.path.getsize(png) == 0:

@@ -24,7 +24,7 @@ import check_humanoid  # noqa: E402
 import check_render  # noqa: E402
 
 BVH = "/usr/share/assimp/models/BVH/01_01.bvh"
-WIDTH, HEIGHT = 480, 640
+WIDTH, HEIGHT = check_render.WIDTH, check_render.HEIGHT
 
 
 def export(hanimkit, pipelines, out, skin):
@@ -40,12 +40,7 @@ def export(hanimkit, pipelines, out, skin):
 
 def render(wrl, t, png):
     # the first viewpoint (Front, fixed) so the root's walk shows in the picture
-    cmd = ["xvfb-run", "-a", "-s", "-screen 0 1024x768x24", "view3dscene", "--viewpoint", "0",
-           wrl, "--geometry", f"{WIDTH}x{HEIGHT}", "--screenshot", str(t), png]
-    r = check_humanoid.run(cmd, timeout=300)
-    if r.returncode != 0 or not os.path.isfile(png):
-        print(r.stdout[-2000:], r.stderr[-2000:])
-        raise SystemExit(f"FAIL: view3dscene exited {r.returncode} without {png}")
+    check_render.render(wrl, t, png, viewpoint=0)
     return check_render.read_png(png)
 
 
