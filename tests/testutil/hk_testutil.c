@@ -2,6 +2,7 @@
 
 #include <dirent.h>
 #include <errno.h>
+#include <math.h>
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
@@ -292,4 +293,18 @@ int hk_report_stage_status(const char *report, const char *label, char *status, 
     }
     status[k] = 0;
     return 0;
+}
+
+double hk_report_metric(const char *report, const char *name)
+{
+    char key[256];
+    snprintf(key, sizeof key, "\"%s\"", name);
+    const char *p = strstr(report, key);
+    if (!p)
+        return NAN;
+    p = strstr(p, "\"value\"");
+    if (!p)
+        return NAN;
+    p = strchr(p, ':');
+    return p ? strtod(p + 1, NULL) : NAN;
 }
