@@ -2,6 +2,7 @@
 #include "hk_gltf.h"
 
 #include "hk_geom.h"
+#include "hk_vweights.h"
 
 #include <float.h>
 #include <math.h>
@@ -136,47 +137,29 @@ static uint32_t acc_float(gl_state *g, const float *data, uint32_t count, int nc
 int hk_gltf_skin(const hk_model *md, int bits, void *joints, void *weights, hk_gltf_out *out)
 {
     uint32_t V = md->vertex_count, J = md->joint_count;
-    const uint32_t *off = md->skin_offset;
-    uint32_t *cnt = calloc((size_t)V + 1, sizeof *cnt);
-    if (!cnt)
+    /* the model's joint rows as an hk_weights view, turned per vertex */
+    hk_weights rows = {sizeof rows, J, V, md->skin_offset[J], md->skin_offset,
+                       md->skin_vertex, md->skin_weight};
+    hk_vweights pv;
+    if (hk_vweights_build(&rows, &pv))
         return -1;
-    for (uint32_t j = 0; j < J; j++)
-        for (uint32_t k = off[j]; k < off[j + 1]; k++)
-            if (md->skin_vertex[k] < V && md->skin_weight[k] > 0)
-                cnt[md->skin_vertex[k] + 1]++;
+    uint32_t *cnt = pv.offset, *vj = pv.joint;
+    double *vw = pv.weight;
     for (uint32_t v = 0; v < V; v++) {
-        if (cnt[v + 1] > out->max_influences)
-            out->max_influences = cnt[v + 1];
-        out->vertices_over_4 += cnt[v + 1] > 4;
-        cnt[v + 1] += cnt[v];
+        uint32_t n = 0;
+        for (uint32_t k = cnt[v]; k < cnt[v + 1]; k++)
+            n += vw[k] > 0;
+        if (n > out->max_influences)
+            out->max_influences = n;
+        out->vertices_over_4 += n > 4;
     }
-    size_t E = cnt[V];
-    uint32_t *vj = malloc((E ? E : 1) * sizeof *vj);
-    float *vw = malloc((E ? E : 1) * sizeof *vw);
-    uint32_t *fill = calloc((size_t)V + 1, sizeof *fill);
-    if (!vj || !vw || !fill) {
-        free(cnt);
-        free(vj);
-        free(vw);
-        free(fill);
-        return -1;
-    }
-    for (uint32_t j = 0; j < J; j++)
-        for (uint32_t k = off[j]; k < off[j + 1]; k++) {
-            uint32_t v = md->skin_vertex[k];
-            if (v < V && md->skin_weight[k] > 0) {
-                size_t at = cnt[v] + fill[v]++;
-                vj[at] = j;
-                vw[at] = md->skin_weight[k];
-            }
-        }
     const double full = bits == 8 ? 255.0 : 65535.0;
     for (uint32_t v = 0; v < V; v++) {
         uint32_t b = cnt[v], e = cnt[v + 1];
         /* largest first (insertion sort: a handful of entries) */
         for (uint32_t i = b + 1; i < e; i++)
             for (uint32_t k = i; k > b && vw[k] > vw[k - 1]; k--) {
-                float tw = vw[k];
+                double tw = vw[k];
                 vw[k] = vw[k - 1];
                 vw[k - 1] = tw;
                 uint32_t tj = vj[k];
@@ -223,10 +206,7 @@ int hk_gltf_skin(const hk_model *md, int bits, void *joints, void *weights, hk_g
                 ((uint16_t *)joints)[4 * (size_t)v + i] = (uint16_t)jn;
         }
     }
-    free(cnt);
-    free(vj);
-    free(vw);
-    free(fill);
+    hk_vweights_free(&pv);
     return 0;
 }
 
