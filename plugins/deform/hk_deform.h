@@ -2,11 +2,13 @@
  * skeleton, skinning matrices of test poses and of motion frames, and the two skinning
  * deformers (linear blend, dual quaternion). Plain functions over arrays, no hk_host, so tests
  * and the bench call them directly. Functions returning int give 0, -1 (bad input, message in
- * err) or -2 (out of memory). */
+ * diag) or -2 (out of memory). */
 #ifndef HK_DEFORM_H
 #define HK_DEFORM_H
 
 #include <hanimkit/hanimkit.h>
+
+#include "hk_diag.h"
 
 #include <stddef.h>
 #include <stdint.h>
@@ -34,9 +36,9 @@ enum {
 const char *hkp_next_word(const char *p, size_t *len);
 
 /* Parses "all", "bend", "twist", "rest", "elbow", "knee", "shoulder", "hip", "forearm", "neck",
- * "neck_bend", "neck_turn", comma-separated (spaces allowed). Returns -1 with err naming the
+ * "neck_bend", "neck_turn", comma-separated (spaces allowed). Returns -1 with diag naming the
  * unknown word. */
-int hkp_pose_parse_set(const char *text, uint32_t *families, char *err, size_t n);
+int hkp_pose_parse_set(const char *text, uint32_t *families, hkp_diag *diag);
 
 typedef struct hkp_pose_opts {
     uint32_t families; /* HKP_FAM_* bits */
@@ -48,12 +50,12 @@ typedef struct hkp_pose_opts {
 /* The body's anatomical frame from the skeleton (H-Anim names): left = r_hip -> l_hip (or the
  * shoulders), up = humanoid_root -> skullbase made orthogonal to left, forward = left x up. */
 int hkp_body_frame(const hk_joint *joints, uint32_t n, double left[3], double up[3],
-                   double fwd[3], char *err, size_t errn);
+                   double fwd[3], hkp_diag *diag);
 
 /* The test-pose set for the skeleton. *out is malloc'd (free()). Joints the set needs but the
  * skeleton lacks are an error naming them, unless the joints filter leaves them out. */
 int hkp_pose_test(const hk_joint *joints, uint32_t n, const hkp_pose_opts *o, hk_pose **out,
-                  uint32_t *count, char *err, size_t errn);
+                  uint32_t *count, hkp_diag *diag);
 
 /* Skinning matrices (column-major 4x4, posed world times inverse rest world) of every joint for
  * a REST, BEND or TWIST pose: the subtree of p->joint rotates by p->angle about p->axis through
@@ -63,7 +65,7 @@ void hkp_pose_transforms(const hk_joint *joints, uint32_t n, const hk_pose *p, d
 /* Skinning matrices of motion frame f on the skeleton: motion joint k must be skeleton joint k
  * (same names and parents, as motion.retarget makes it), else -1. */
 int hkp_frame_transforms(const hk_motion *m, const hk_joint *joints, uint32_t n, uint32_t f,
-                         double *M, char *err, size_t errn);
+                         double *M, hkp_diag *diag);
 
 /* Linear blend skinning: out_i = sum_j w_ij M_j rest_i / sum_j w_ij (a vertex without weights
  * keeps its rest position). */

@@ -1,7 +1,7 @@
 /* The test-pose set and the skinning matrices of poses (see hk_deform.h and README.md). */
 #include "hk_deform.h"
 
-#include "hk_errbuf.h"
+#include "hk_diag.h"
 #include "hk_fk.h"
 #include "hk_geom.h"
 #include "hk_quat.h"
@@ -46,7 +46,7 @@ const char *hkp_next_word(const char *p, size_t *len)
     return *len ? p : NULL;
 }
 
-int hkp_pose_parse_set(const char *text, uint32_t *families, char *err, size_t n)
+int hkp_pose_parse_set(const char *text, uint32_t *families, hkp_diag *diag)
 {
     *families = 0;
     size_t len;
@@ -58,8 +58,7 @@ int hkp_pose_parse_set(const char *text, uint32_t *families, char *err, size_t n
                 found = 1;
             }
         if (!found) {
-            hk_errf(err, n,
-                    "set: unknown pose family '%.*s' (expected all, bend, twist, rest, elbow, "
+            hkp_errf(diag, "set: unknown pose family '%.*s' (expected all, bend, twist, rest, elbow, "
                     "knee, shoulder, hip, forearm, neck, neck_bend or neck_turn, "
                     "comma-separated)",
                     (int)(len > 64 ? 64 : len), p);
@@ -67,14 +66,14 @@ int hkp_pose_parse_set(const char *text, uint32_t *families, char *err, size_t n
         }
     }
     if (!*families) {
-        hk_errf(err, n, "set: no pose family given");
+        hkp_errf(diag, "set: no pose family given");
         return -1;
     }
     return 0;
 }
 
 int hkp_body_frame(const hk_joint *J, uint32_t n, double left[3], double up[3], double fwd[3],
-                   char *err, size_t errn)
+                   hkp_diag *diag)
 {
     int lh = find_joint(J, n, "l_hip"), rh = find_joint(J, n, "r_hip");
     if (lh < 0 || rh < 0) {
@@ -83,20 +82,19 @@ int hkp_body_frame(const hk_joint *J, uint32_t n, double left[3], double up[3], 
     }
     int root = find_joint(J, n, "humanoid_root"), head = find_joint(J, n, "skullbase");
     if (lh < 0 || rh < 0 || root < 0 || head < 0) {
-        hk_errf(err, errn,
-                "skeleton: the body frame needs humanoid_root, skullbase and l_hip/r_hip (or "
+        hkp_errf(diag, "skeleton: the body frame needs humanoid_root, skullbase and l_hip/r_hip (or "
                 "l_shoulder/r_shoulder)");
         return -1;
     }
     hk_v3_sub(left, J[lh].center, J[rh].center);
     hk_v3_sub(up, J[head].center, J[root].center);
     if (hk_v3_normalize(left) == 0) {
-        hk_errf(err, errn, "skeleton: %s and %s coincide", J[lh].name, J[rh].name);
+        hkp_errf(diag, "skeleton: %s and %s coincide", J[lh].name, J[rh].name);
         return -1;
     }
     hk_v3_madd(up, up, left, -hk_v3_dot(up, left));
     if (hk_v3_normalize(up) < 1e-9) {
-        hk_errf(err, errn, "skeleton: humanoid_root -> skullbase is along the left-right axis");
+        hkp_errf(diag, "skeleton: humanoid_root -> skullbase is along the left-right axis");
         return -1;
     }
     hk_v3_cross(fwd, left, up);
@@ -143,31 +141,31 @@ static int add_pose(pose_list *L, const char *name, uint32_t kind, int joint, do
 }
 
 /* The joint's index, or -1 with the error set. */
-static int req_joint(const hk_joint *J, uint32_t n, const char *name, char *err, size_t errn)
+static int req_joint(const hk_joint *J, uint32_t n, const char *name, hkp_diag *diag)
 {
     int j = find_joint(J, n, name);
     if (j < 0)
-        hk_errf(err, errn, "skeleton: pose.test needs joint %s (H-Anim LOA 1), which is missing",
+        hkp_errf(diag, "skeleton: pose.test needs joint %s (H-Anim LOA 1), which is missing",
                 name);
     return j;
 }
 
-static int unit_dir(double d[3], const hk_joint *J, int from, int to, char *err, size_t errn)
+static int unit_dir(double d[3], const hk_joint *J, int from, int to, hkp_diag *diag)
 {
     hk_v3_sub(d, J[to].center, J[from].center);
     if (hk_v3_normalize(d) < 1e-9) {
-        hk_errf(err, errn, "skeleton: joints %s and %s coincide", J[from].name, J[to].name);
+        hkp_errf(diag, "skeleton: joints %s and %s coincide", J[from].name, J[to].name);
         return -1;
     }
     return 0;
 }
 
 static int unit_cross(double r[3], const double a[3], const double b[3], const char *what,
-                      char *err, size_t errn)
+                      hkp_diag *diag)
 {
     hk_v3_cross(r, a, b);
     if (hk_v3_normalize(r) < 1e-6) {
-        hk_errf(err, errn, "skeleton: %s is parallel to the body's forward axis", what);
+        hkp_errf(diag, "skeleton: %s is parallel to the body's forward axis", what);
         return -1;
     }
     return 0;
@@ -184,7 +182,7 @@ static int unit_cross(double r[3], const double a[3], const double b[3], const c
  * one of the two); returns 1 when the filter skips the family, 0 when found, -1 on an error. */
 static int family_bone(const hk_joint *J, uint32_t n, const pose_list *L, const char *s,
                        const char *moving, const char *from, const char *to, int *j,
-                       double dir[3], char *err, size_t errn)
+                       double dir[3], hkp_diag *diag)
 {
     char nm[HK_NAME_MAX], fa[HK_NAME_MAX], fb[HK_NAME_MAX];
     snprintf(nm, sizeof nm, "%s_%s", s, moving);
@@ -193,10 +191,10 @@ static int family_bone(const hk_joint *J, uint32_t n, const pose_list *L, const 
     snprintf(fa, sizeof fa, "%s_%s", s, from);
     snprintf(fb, sizeof fb, "%s_%s", s, to);
     int a, b;
-    if ((*j = req_joint(J, n, nm, err, errn)) < 0 || (a = req_joint(J, n, fa, err, errn)) < 0 ||
-        (b = req_joint(J, n, fb, err, errn)) < 0)
+    if ((*j = req_joint(J, n, nm, diag)) < 0 || (a = req_joint(J, n, fa, diag)) < 0 ||
+        (b = req_joint(J, n, fb, diag)) < 0)
         return -1;
-    return unit_dir(dir, J, a, b, err, errn);
+    return unit_dir(dir, J, a, b, diag);
 }
 
 /* Bend poses k * step for k = first.. while <= last. */
@@ -214,23 +212,23 @@ static int bend_series(pose_list *L, const char *s, const char *what, int j, dou
 /* One side's limb families. s: "l" or "r"; out: the side's outward direction. */
 static int limb_poses(const hk_joint *J, uint32_t n, const hkp_pose_opts *o, pose_list *L,
                       const char *s, const double out[3], const double up[3],
-                      const double fwd[3], char *err, size_t errn)
+                      const double fwd[3], hkp_diag *diag)
 {
     double st = o->step_deg, u[3], ax[3];
     int j, rc;
     if (o->families & HKP_FAM_ELBOW) {
-        rc = family_bone(J, n, L, s, "elbow", "shoulder", "elbow", &j, u, err, errn);
+        rc = family_bone(J, n, L, s, "elbow", "shoulder", "elbow", &j, u, diag);
         if (rc < 0)
             return rc;
         if (rc == 0) {
             /* flexion brings the forearm forward: the axis is perpendicular to the upper arm
              * and to the body's forward axis */
-            HKP_TRY(unit_cross(ax, u, fwd, "the upper arm", err, errn));
+            HKP_TRY(unit_cross(ax, u, fwd, "the upper arm", diag));
             HKP_TRY(bend_series(L, s, "elbow_flex", j, st > 0 ? st : 15, 1, 150, 0, ax));
         }
     }
     if (o->families & HKP_FAM_SHOULDER) {
-        rc = family_bone(J, n, L, s, "shoulder", "shoulder", "elbow", &j, u, err, errn);
+        rc = family_bone(J, n, L, s, "shoulder", "shoulder", "elbow", &j, u, diag);
         if (rc < 0)
             return rc;
         if (rc == 0) {
@@ -244,7 +242,7 @@ static int limb_poses(const hk_joint *J, uint32_t n, const hkp_pose_opts *o, pos
         }
     }
     if (o->families & HKP_FAM_FOREARM) {
-        rc = family_bone(J, n, L, s, "radiocarpal", "elbow", "radiocarpal", &j, u, err, errn);
+        rc = family_bone(J, n, L, s, "radiocarpal", "elbow", "radiocarpal", &j, u, diag);
         if (rc < 0)
             return rc;
         if (rc == 0) {
@@ -258,21 +256,21 @@ static int limb_poses(const hk_joint *J, uint32_t n, const hkp_pose_opts *o, pos
         }
     }
     if (o->families & HKP_FAM_HIP) {
-        rc = family_bone(J, n, L, s, "hip", "hip", "knee", &j, u, err, errn);
+        rc = family_bone(J, n, L, s, "hip", "hip", "knee", &j, u, diag);
         if (rc < 0)
             return rc;
         if (rc == 0) {
-            HKP_TRY(unit_cross(ax, u, fwd, "the thigh", err, errn));
+            HKP_TRY(unit_cross(ax, u, fwd, "the thigh", diag));
             HKP_TRY(bend_series(L, s, "hip_flex", j, st > 0 ? st : 30, 1, 120, 0, ax));
         }
     }
     if (o->families & HKP_FAM_KNEE) {
-        rc = family_bone(J, n, L, s, "knee", "hip", "knee", &j, u, err, errn);
+        rc = family_bone(J, n, L, s, "knee", "hip", "knee", &j, u, diag);
         if (rc < 0)
             return rc;
         if (rc == 0) {
             /* knee flexion takes the shank backward */
-            HKP_TRY(unit_cross(ax, fwd, u, "the thigh", err, errn));
+            HKP_TRY(unit_cross(ax, fwd, u, "the thigh", diag));
             HKP_TRY(bend_series(L, s, "knee_flex", j, st > 0 ? st : 30, 1, 150, 0, ax));
         }
     }
@@ -280,12 +278,12 @@ static int limb_poses(const hk_joint *J, uint32_t n, const hkp_pose_opts *o, pos
 }
 
 int hkp_pose_test(const hk_joint *J, uint32_t n, const hkp_pose_opts *o, hk_pose **out,
-                  uint32_t *count, char *err, size_t errn)
+                  uint32_t *count, hkp_diag *diag)
 {
     *out = NULL;
     *count = 0;
     double left[3], up[3], fwd[3];
-    if (hkp_body_frame(J, n, left, up, fwd, err, errn))
+    if (hkp_body_frame(J, n, left, up, fwd, diag))
         return -1;
     pose_list L = {NULL, 0, 0, o->joints};
     int rc = 0;
@@ -294,13 +292,13 @@ int hkp_pose_test(const hk_joint *J, uint32_t n, const hkp_pose_opts *o, hk_pose
     double right[3];
     hk_v3_scale(right, left, -1.0);
     if (!rc && o->left)
-        rc = limb_poses(J, n, o, &L, "l", left, up, fwd, err, errn);
+        rc = limb_poses(J, n, o, &L, "l", left, up, fwd, diag);
     if (!rc && o->right)
-        rc = limb_poses(J, n, o, &L, "r", right, up, fwd, err, errn);
+        rc = limb_poses(J, n, o, &L, "r", right, up, fwd, diag);
     if (!rc && (o->families & (HKP_FAM_NECK_BEND | HKP_FAM_NECK_TURN))) {
         /* the neck joint: vc7 at LOA 2 and above, else skullbase */
         const char *neck = find_joint(J, n, "vc7") >= 0 ? "vc7" : "skullbase";
-        int j = joint_kept(L.filter, neck) ? req_joint(J, n, neck, err, errn) : -2;
+        int j = joint_kept(L.filter, neck) ? req_joint(J, n, neck, diag) : -2;
         if (j == -1)
             rc = -1;
         if (j >= 0) {
@@ -330,7 +328,7 @@ int hkp_pose_test(const hk_joint *J, uint32_t n, const hkp_pose_opts *o, hk_pose
     }
     if (L.count == 0) {
         free(L.p);
-        hk_errf(err, errn, "pose.test: the set and joints options leave no pose");
+        hkp_errf(diag, "pose.test: the set and joints options leave no pose");
         return -1;
     }
     *out = L.p;
@@ -388,24 +386,22 @@ void hkp_pose_transforms(const hk_joint *J, uint32_t n, const hk_pose *p, double
 }
 
 int hkp_frame_transforms(const hk_motion *m, const hk_joint *J, uint32_t n, uint32_t f, double *M,
-                         char *err, size_t errn)
+                         hkp_diag *diag)
 {
     if (m->joint_count != n) {
-        hk_errf(err, errn,
-                "motion: %u joints, the skeleton has %u: run motion.retarget before pose.frames",
+        hkp_errf(diag, "motion: %u joints, the skeleton has %u: run motion.retarget before pose.frames",
                 m->joint_count, n);
         return -1;
     }
     for (uint32_t k = 0; k < n; k++)
         if (strcmp(m->joints[k].name, J[k].name) || m->joints[k].parent != J[k].parent) {
-            hk_errf(err, errn,
-                    "motion: joint %u is '%s' (parent %d), the skeleton's is '%s' (parent %d): "
+            hkp_errf(diag, "motion: joint %u is '%s' (parent %d), the skeleton's is '%s' (parent %d): "
                     "run motion.retarget before pose.frames",
                     k, m->joints[k].name, m->joints[k].parent, J[k].name, J[k].parent);
             return -1;
         }
     if (f >= m->frame_count) {
-        hk_errf(err, errn, "motion: frame %u requested, the motion has %u frames", f,
+        hkp_errf(diag, "motion: frame %u requested, the motion has %u frames", f,
                 m->frame_count);
         return -1;
     }

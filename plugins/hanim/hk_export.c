@@ -190,7 +190,7 @@ static void hk_write_follow_route(FILE *f, const hk_model *x, const char *anim, 
                 "toNode='hanim_follow' toField='set_translation'/>\n", anim, root);
 }
 
-int hk_export_x3d(FILE *f, const hk_model *x, char *err, size_t n)
+hk_status hk_export_x3d(FILE *f, const hk_model *x, hkp_diag *diag)
 {
     const hk_export_input *in = x->in;
     const hk_mesh *m = x->mesh;
@@ -250,20 +250,18 @@ int hk_export_x3d(FILE *f, const hk_model *x, char *err, size_t n)
     hk_anim_export_opts ao = {"hanim_", NULL, NULL, "hanim_motion", in->loop, 6};
     if (x->has_anim && in->anim == HK_ANIM_HANIM_MOTION &&
         hk_anim_x3d_hanim_motion(f, x->anim.motion, &ao) != 0) {
-        snprintf(err, n, "cannot write the HAnimMotion");
-        return -1;
+        return hkp_fail(diag, HK_ERR_FAILED, "cannot write the HAnimMotion");
     }
     fputs("    </HAnimHumanoid>\n", f);
     ao.indent = 4;
     /* ROUTEs name the joints' DEFs, so the interpolators follow the humanoid. */
     if (x->has_anim && in->anim == HK_ANIM_INTERPOLATORS &&
         hk_anim_x3d_interpolators(f, &x->anim, &ao) != 0) {
-        snprintf(err, n, "cannot write the animation interpolators");
-        return -1;
+        return hkp_fail(diag, HK_ERR_FAILED, "cannot write the animation interpolators");
     }
     hk_write_follow_route(f, x, "hanim_motion", 0);
     fputs("  </Scene>\n</X3D>\n", f);
-    return ferror(f) ? -1 : 0;
+    return ferror(f) ? hkp_fail(diag, HK_ERR_FAILED, "write error") : HK_OK;
 }
 
 /* ---- VRML97 / H-Anim 1.1 ----------------------------------------------------------------- */
@@ -533,7 +531,7 @@ static void hk_vrml_seamless_skin(FILE *f, const hk_model *x)
     fputs("\n        ]\n      }\n    }\n  ]\n", f);
 }
 
-int hk_export_vrml(FILE *f, const hk_model *x, char *err, size_t n)
+hk_status hk_export_vrml(FILE *f, const hk_model *x, hkp_diag *diag)
 {
     const hk_export_input *in = x->in;
     fputs("#VRML V2.0 utf8\n# H-Anim 1.1 humanoid written by hanimkit export.vrml\n\n", f);
@@ -553,8 +551,7 @@ int hk_export_vrml(FILE *f, const hk_model *x, char *err, size_t n)
         if (!local || !verts) {
             free(local);
             free(verts);
-            snprintf(err, n, "out of memory");
-            return -1;
+            return hkp_fail(diag, HK_ERR_NOMEM, "out of memory for the segment pieces");
         }
         memset(local, 0xff, V * sizeof *local);
     }
@@ -579,9 +576,8 @@ int hk_export_vrml(FILE *f, const hk_model *x, char *err, size_t n)
     fputs("  ]\n}\n", f);
     hk_anim_export_opts ao = {NULL, hk_vrml_def, NULL, "hanim_motion", in->loop, 0};
     if (x->has_anim && hk_anim_vrml_interpolators(f, &x->anim, &ao) != 0) {
-        snprintf(err, n, "cannot write the animation interpolators");
-        return -1;
+        return hkp_fail(diag, HK_ERR_FAILED, "cannot write the animation interpolators");
     }
     hk_write_follow_route(f, x, "hanim_motion", 1);
-    return ferror(f) ? -1 : 0;
+    return ferror(f) ? hkp_fail(diag, HK_ERR_FAILED, "write error") : HK_OK;
 }

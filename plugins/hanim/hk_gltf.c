@@ -229,8 +229,8 @@ static void quat_xyzw_from_axis_angle(double r[4], const double aa[4])
     r[3] = cos(0.5 * aa[3]);
 }
 
-int hk_gltf_build(const hk_model *md, const hk_gltf_opts *o, hk_gltf_out *out, char *err,
-                  size_t n)
+hk_status hk_gltf_build(const hk_model *md, const hk_gltf_opts *o, hk_gltf_out *out,
+                        hkp_diag *diag)
 {
     memset(out, 0, sizeof *out);
     hkp_json_init(&out->json);
@@ -722,24 +722,22 @@ int hk_gltf_build(const hk_model *md, const hk_gltf_opts *o, hk_gltf_out *out, c
     free(jbuf);
     free(wbuf);
     if (js->failed) {
-        snprintf(err, n, "out of memory for the glTF JSON");
         hk_gltf_out_free(out);
-        return -1;
+        return hkp_fail(diag, HK_ERR_NOMEM, "out of memory for the glTF JSON");
     }
     /* the buffer ends on a 4-byte boundary */
     bin_add(&g, NULL, 0);
     if (out->bin_len < bin_len)
         out->bin_len = bin_len;
-    return 0;
+    return HK_OK;
 nomem:
     free(g.views);
     free(g.acc);
     free(fbuf);
     free(jbuf);
     free(wbuf);
-    snprintf(err, n, "out of memory");
     hk_gltf_out_free(out);
-    return -1;
+    return hkp_fail(diag, HK_ERR_NOMEM, "out of memory for the glTF buffers");
 }
 
 static void put_u32(FILE *f, uint32_t v)

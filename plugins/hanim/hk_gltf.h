@@ -25,8 +25,9 @@ typedef struct hk_gltf_out {
     uint32_t max_influences;  /* before the limit */
 } hk_gltf_out;
 
-int hk_gltf_build(const hk_model *md, const hk_gltf_opts *o, hk_gltf_out *out, char *err,
-                  size_t n);
+/* HK_OK, or HK_ERR_NOMEM with the message in diag. */
+hk_status hk_gltf_build(const hk_model *md, const hk_gltf_opts *o, hk_gltf_out *out,
+                        hkp_diag *diag);
 /* JOINTS_0 / WEIGHTS_0 of every vertex: at most 4 (joint, weight) pairs, largest first, the
  * weights integers (bits 8 or 16) summing exactly to 255 / 65535; unused slots are (0, 0).
  * joints holds 4 bytes per vertex (4 uint16 when the skeleton has more than 256 joints),

@@ -253,7 +253,7 @@ static void model_views(hk_model *x)
     }
 }
 
-int hk_model_build(hk_model *x, const hk_export_input *in, char *err, size_t n)
+hk_status hk_model_build(hk_model *x, const hk_export_input *in, hkp_diag *diag)
 {
     memset(x, 0, sizeof *x);
     x->in = in;
@@ -266,9 +266,8 @@ int hk_model_build(hk_model *x, const hk_export_input *in, char *err, size_t n)
     x->loa = sk->loa;
     uint32_t J = x->joint_count;
     if (J == 0 || J > HK_HANIM_MAX_JOINTS * 4) {
-        snprintf(err, n, "the skeleton has %u joints (expected 1..%d)", J,
-                 HK_HANIM_MAX_JOINTS * 4);
-        return -1;
+        return hkp_fail(diag, HK_ERR_INPUT, "the skeleton has %u joints (expected 1..%d)", J,
+                        HK_HANIM_MAX_JOINTS * 4);
     }
     for (uint32_t j = 0; j < J; j++) {
         hk_model_joint *o = &x->joints[j];
@@ -296,10 +295,10 @@ int hk_model_build(hk_model *x, const hk_export_input *in, char *err, size_t n)
         goto nomem;
     if (in->motion && in->anim != HK_ANIM_NONE) {
         if (hk_anim_build(&x->anim, in->motion)) {
-            snprintf(err, n, "the motion cannot be written (no frames, joints or time step, "
+            hkp_errf(diag, "the motion cannot be written (no frames, joints or time step, "
                      "bad channels, or out of memory)");
             hk_model_free(x);
-            return -1;
+            return HK_ERR_INPUT;
         }
         x->has_anim = 1;
         for (uint32_t t = 0; t < x->anim.track_count; t++)
@@ -308,9 +307,8 @@ int hk_model_build(hk_model *x, const hk_export_input *in, char *err, size_t n)
                     x->anim.tracks[t].joint = (int)j;
     }
     model_views(x);
-    return 0;
+    return HK_OK;
 nomem:
-    snprintf(err, n, "out of memory");
     hk_model_free(x);
-    return -1;
+    return hkp_fail(diag, HK_ERR_NOMEM, "out of memory for the export model");
 }

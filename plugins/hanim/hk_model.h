@@ -6,6 +6,7 @@
 #define HK_MODEL_H
 
 #include "hk_anim_export.h"
+#include "hk_diag.h"
 #include "hk_hanim.h"
 
 typedef struct hk_model_joint {
@@ -61,12 +62,12 @@ typedef struct hk_model {
     hk_model_view views[HK_MODEL_MAX_VIEWS];
 } hk_model;
 
-/* Returns 0, or -1 with err saying what is wrong (a skeleton too large, an unusable motion,
- * out of memory). */
-int hk_model_build(hk_model *md, const hk_export_input *in, char *err, size_t n);
+/* HK_OK, or HK_ERR_INPUT (a skeleton too large, an unusable motion) / HK_ERR_NOMEM with the
+ * message in diag. */
+hk_status hk_model_build(hk_model *md, const hk_export_input *in, hkp_diag *diag);
 void hk_model_free(hk_model *md);
 
-int hk_export_x3d(FILE *f, const hk_model *md, char *err, size_t n);
-int hk_export_vrml(FILE *f, const hk_model *md, char *err, size_t n);
+hk_status hk_export_x3d(FILE *f, const hk_model *md, hkp_diag *diag);
+hk_status hk_export_vrml(FILE *f, const hk_model *md, hkp_diag *diag);
 
 #endif

@@ -72,8 +72,8 @@ static void make_model(hk_model *md, hk_export_input *in, hk_mesh *m, hk_skeleto
     in->skel = sk;
     in->weights = w;
     in->title = "test";
-    char err[256];
-    assert_int_equal(hk_model_build(md, in, err, sizeof err), 0);
+    hkp_diag dg = {{0}, NULL, NULL};
+    assert_int_equal(hk_model_build(md, in, &dg), HK_OK);
 }
 
 static void fixture_make(fixture *f)

@@ -34,7 +34,7 @@ static double ply_volume_m3(const char *path)
 {
     hk_ply_read_opts po = {0, 0};
     hk_io_mesh im;
-    hk_io_diag dg;
+    hkp_diag dg;
     memset(&dg, 0, sizeof dg);
     if (hk_ply_read_file(path, &po, &im, &dg))
         fail_msg("%s: %s", path, dg.err);

@@ -18,7 +18,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     for (int keep = 0; keep < 2; keep++) {
         hk_ply_read_opts o = {keep, keep};
         hk_io_mesh m;
-        hk_io_diag d = {{0}, NULL, NULL};
+        hkp_diag d = {{0}, NULL, NULL};
         fuzz_check_mesh(hk_ply_read_mem(buf, size, "fuzz.ply", &o, &m, &d), &m, &d);
     }
     free(buf);
