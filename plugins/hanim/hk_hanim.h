@@ -183,7 +183,7 @@ hk_status hk_weights_linear(const hk_skel *skel, const double *positions, uint32
                             const int *seg_joint, double region, uint32_t max_influences,
                             hk_weights *out, uint32_t *blended, hkp_diag *diag);
 
-/* ---- export (hk_export.c) ----------------------------------------------------------------- */
+/* ---- export (hk_model.c, hk_export.c, hk_gltf.c) ------------------------------------------ */
 typedef struct hk_export_input {
     const hk_mesh *mesh;
     const hk_skeleton *skel;
@@ -196,11 +196,13 @@ typedef struct hk_export_input {
     const hk_motion *motion;
     int anim; /* HK_ANIM_* */
     int loop;
+    /* VRML: each Segment carries its own triangles (rigid per segment, animates in every
+     * VRML97 browser), instead of one skin deformed by skinCoordWeight */
+    int skin_segments;
 } hk_export_input;
 
 enum { HK_ANIM_NONE = 0, HK_ANIM_INTERPOLATORS = 1, HK_ANIM_HANIM_MOTION = 2 };
 
-hk_status hk_export_x3d(FILE *f, const hk_export_input *in, hkp_diag *diag);
-hk_status hk_export_vrml(FILE *f, const hk_export_input *in, hkp_diag *diag);
+/* The exporters build an hk_model from this and write it (hk_model.h). */
 
 #endif
