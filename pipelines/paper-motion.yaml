@@ -23,6 +23,7 @@ outputs:
   wrl: body.wrl
   landmarks: landmarks.tsv
   joints: joints.tsv
+  preview: preview.png
   motion: motion.bvh
 stages:
   - id: synth.body
@@ -64,5 +65,7 @@ stages:
     options: {path: "${output.landmarks}"}
   - id: write.joints
     options: {path: "${output.joints}"}
+  - id: render.preview
+    options: {path: "${output.preview}"}
   - id: write.bvh
     options: {path: "${output.motion}"}

@@ -17,6 +17,7 @@ outputs:
   wrl: body.wrl
   landmarks: landmarks.tsv
   joints: joints.tsv
+  preview: preview.png
 stages:
   - id: synth.body
     unless: mesh
@@ -53,3 +54,5 @@ stages:
     options: {path: "${output.landmarks}"}
   - id: write.joints
     options: {path: "${output.joints}"}
+  - id: render.preview
+    options: {path: "${output.preview}"}

@@ -1,0 +1,242 @@
+/* hanimkit-render: render.preview, a three-view PNG of the body (see README.md). */
+#include "hk_render.h"
+
+#include "hk_normals.h"
+
+#include <hanimkit/hanimkit_plugin.h>
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* Segment colours: distinct hues in an order that keeps neighbouring segment ids apart. */
+static const uint8_t segment_palette[][3] = {
+    {230, 159, 0},   {86, 180, 233},  {0, 158, 115},   {240, 228, 66},  {0, 114, 178},
+    {213, 94, 0},    {204, 121, 167}, {120, 94, 240},  {160, 200, 70},  {250, 130, 130},
+    {100, 100, 100}, {60, 200, 200},  {190, 150, 100}, {255, 190, 220}, {150, 40, 90},
+    {40, 120, 60},   {250, 200, 130}, {120, 160, 255}, {200, 60, 40},   {180, 180, 40},
+    {90, 50, 160},   {130, 220, 170}, {230, 90, 200},  {70, 70, 150},   {200, 200, 200},
+};
+
+/* Weight heat map, Blender's weight-paint ramp: 0 blue, cyan, green, yellow, 1 red. */
+static void heat(float w, uint8_t rgb[3])
+{
+    static const float stops[5][3] = {
+        {0, 0, 255}, {0, 255, 255}, {0, 255, 0}, {255, 255, 0}, {255, 0, 0}};
+    float t = w < 0 ? 0 : w > 1 ? 4 : 4 * w;
+    int i = (int)t;
+    if (i > 3)
+        i = 3;
+    float f = t - (float)i;
+    for (int k = 0; k < 3; k++)
+        rgb[k] = (uint8_t)(stops[i][k] + f * (stops[i + 1][k] - stops[i][k]) + 0.5f);
+}
+
+static int joint_index(const hk_skeleton *s, const char *name)
+{
+    for (uint32_t j = 0; j < s->joint_count; j++)
+        if (strcmp(s->joints[j].name, name) == 0)
+            return (int)j;
+    return -1;
+}
+
+/* The colour option into per-vertex colours; returns HK_OK or fails with the reason. */
+static hk_status vertex_colours(hk_ctx *ctx, const hk_host *host, const hk_body *body,
+                                const char *mode, uint8_t *out)
+{
+    const hk_mesh *m = body->mesh;
+    size_t nv = m->vertex_count;
+    if (strcmp(mode, "scan") == 0) {
+        if (m->colors && (m->flags & HK_MESH_COLORS)) {
+            memcpy(out, m->colors, 3 * nv);
+        } else {
+            host->log(ctx, HK_LOG_INFO, "the mesh has no colours: drawn in grey");
+            memset(out, 200, 3 * nv);
+        }
+        return HK_OK;
+    }
+    if (strcmp(mode, "segments") == 0) {
+        const hk_segmentation *sg = body->segmentation;
+        if (!sg)
+            HK_FAIL(host, ctx, HK_ERR_INPUT,
+                    "render.preview: colour 'segments' needs a segmentation; run "
+                    "segment.planes or segment.nearest before this stage");
+        uint32_t np = HK_COUNTOF(segment_palette);
+        for (size_t v = 0; v < nv; v++)
+            memcpy(out + 3 * v, segment_palette[sg->vertex_segment[v] % np], 3);
+        return HK_OK;
+    }
+    if (strncmp(mode, "weights:", 8) == 0) {
+        const char *jn = mode + 8;
+        const hk_weights *w = body->weights;
+        if (!w || !body->skeleton)
+            HK_FAIL(host, ctx, HK_ERR_INPUT,
+                    "render.preview: colour '%s' needs skin weights; run weights.linear or "
+                    "weights.rigid before this stage",
+                    mode);
+        int j = joint_index(body->skeleton, jn);
+        if (j < 0) {
+            char names[1024] = "";
+            size_t len = 0;
+            for (uint32_t k = 0; k < body->skeleton->joint_count && len + 70 < sizeof names;
+                 k++)
+                len += (size_t)snprintf(names + len, sizeof names - len, "%s%s", k ? ", " : "",
+                                        body->skeleton->joints[k].name);
+            HK_FAIL(host, ctx, HK_ERR_INPUT,
+                    "render.preview: option colour: the skeleton has no joint '%s'; expected "
+                    "weights:JOINT with one of: %s",
+                    jn, names);
+        }
+        for (size_t v = 0; v < nv; v++)
+            heat(0.0f, out + 3 * v);
+        for (uint32_t k = w->joint_offset[j]; k < w->joint_offset[j + 1]; k++)
+            heat(w->weight[k], out + 3 * (size_t)w->vertex_index[k]);
+        return HK_OK;
+    }
+    HK_FAIL(host, ctx, HK_ERR_INPUT,
+            "render.preview: option colour: '%s' is not one of scan, segments, weights:JOINT",
+            mode);
+}
+
+static void landmark_colour(const char *name, uint8_t rgb[3])
+{
+    /* CAESAR names: "Lt. ..." the subject's left, "Rt. ..." the right, the rest midline */
+    static const uint8_t left[3] = {225, 30, 30}, right[3] = {35, 85, 235},
+                         mid[3] = {20, 175, 70};
+    memcpy(rgb, strncmp(name, "Lt.", 3) == 0 ? left : strncmp(name, "Rt.", 3) == 0 ? right : mid,
+           3);
+}
+
+static hk_status run_preview(hk_ctx *ctx, const hk_host *host, hk_body *body)
+{
+    const hk_mesh *m = body->mesh;
+    const char *mode = host->opt_string(ctx, "colour");
+    uint32_t width = (uint32_t)host->opt_int(ctx, "width");
+    uint32_t height = (uint32_t)host->opt_int(ctx, "height");
+    const char *frame = host->meta_get(ctx, "frame");
+    if (frame && strcmp(frame, "hanim") != 0)
+        host->log(ctx, HK_LOG_WARN,
+                  "the body is in the '%s' frame, not the H-Anim one (+Y up, facing +Z): the "
+                  "views will not be front, left and back; run orient.landmarks first",
+                  frame);
+
+    hk_status st = HK_OK;
+    size_t nv = m->vertex_count;
+    uint8_t *colours = malloc(3 * (nv ? nv : 1));
+    float *normals = NULL;
+    double *mk_pts = NULL, *jt_pts = NULL;
+    uint8_t *mk_rgb = NULL, *rgb = NULL;
+    int32_t *jt_par = NULL;
+    if (!colours)
+        goto nomem;
+    st = vertex_colours(ctx, host, body, mode, colours);
+    if (st != HK_OK)
+        goto done;
+    const float *nrm = m->normals;
+    if (!(m->normals && (m->flags & HK_MESH_NORMALS))) {
+        static const double up[3] = {0, 1, 0};
+        normals = malloc(3 * (nv ? nv : 1) * sizeof *normals);
+        if (!normals || hk_vertex_normals(m->positions, m->vertex_count, m->triangles,
+                                          m->triangle_count, up, normals))
+            goto nomem;
+        nrm = normals;
+    }
+    hk_render_scene sc = {m->vertex_count, m->triangle_count, m->positions, nrm, colours,
+                          m->triangles, 0, NULL, NULL, 0, NULL, NULL};
+    const hk_landmarks *L = body->landmarks;
+    if (L && host->opt_bool(ctx, "landmarks")) {
+        mk_pts = malloc(3 * (L->count + 1) * sizeof *mk_pts);
+        mk_rgb = malloc(3 * (L->count + 1));
+        if (!mk_pts || !mk_rgb)
+            goto nomem;
+        for (uint32_t i = 0; i < L->count; i++) {
+            const hk_landmark *l = L->items + i;
+            if (!(l->flags & HK_LANDMARK_PRESENT))
+                continue;
+            memcpy(mk_pts + 3 * (size_t)sc.marker_count, l->point, sizeof l->point);
+            landmark_colour(l->name, mk_rgb + 3 * (size_t)sc.marker_count);
+            sc.marker_count++;
+        }
+        sc.marker_points = mk_pts;
+        sc.marker_colors = mk_rgb;
+    }
+    const hk_skeleton *S = body->skeleton;
+    if (S && host->opt_bool(ctx, "skeleton")) {
+        jt_pts = malloc(3 * (S->joint_count + 1) * sizeof *jt_pts);
+        jt_par = malloc((S->joint_count + 1) * sizeof *jt_par);
+        if (!jt_pts || !jt_par)
+            goto nomem;
+        for (uint32_t j = 0; j < S->joint_count; j++) {
+            memcpy(jt_pts + 3 * (size_t)j, S->joints[j].center, sizeof S->joints[j].center);
+            jt_par[j] = S->joints[j].parent;
+        }
+        sc.joint_count = S->joint_count;
+        sc.joint_points = jt_pts;
+        sc.joint_parents = jt_par;
+    }
+
+    rgb = malloc((size_t)width * height * 3);
+    if (!rgb)
+        goto nomem;
+    hk_render_layout lay;
+    char err[256];
+    int rc = hk_render_three_views(&sc, width, height, rgb, &lay, err, sizeof err);
+    if (rc == -2)
+        goto nomem;
+    if (rc) {
+        host->error(ctx, "render.preview: %s", err);
+        st = HK_ERR_FAILED;
+        goto done;
+    }
+    const char *final = host->opt_string(ctx, "path");
+    const char *tmp = host->output_path(ctx, final);
+    if (!tmp) {
+        st = HK_ERR_INPUT;
+        goto done;
+    }
+    if (hk_png_write_rgb(tmp, rgb, width, height, err, sizeof err)) {
+        host->error(ctx, "render.preview: %s", err);
+        st = HK_ERR_INPUT;
+        goto done;
+    }
+    host->metric(ctx, "pixels_per_metre", lay.scale, "px/m");
+    host->metric(ctx, "landmarks_drawn", sc.marker_count, "");
+    host->metric(ctx, "joints_drawn", sc.joint_count, "");
+    host->log(ctx, HK_LOG_INFO, "%s: %ux%u, front | left | back at %.0f px/m, colour %s (%s)",
+              final, width, height, lay.scale, mode, lay.renderer);
+    goto done;
+nomem:
+    host->error(ctx, "render.preview: out of memory for a %ux%u image of %u vertices", width,
+                height, m->vertex_count);
+    st = HK_ERR_NOMEM;
+done:
+    free(colours);
+    free(normals);
+    free(mk_pts);
+    free(mk_rgb);
+    free(jt_pts);
+    free(jt_par);
+    free(rgb);
+    return st;
+}
+
+static const hk_option_spec preview_opts[] = {
+    HK_OPTION_OUTPUT("path", "preview.png", "the PNG to write"),
+    HK_OPTION_STRING("colour", "scan",
+                     "scan (the mesh's colours), segments (one colour per segment) or "
+                     "weights:JOINT (that joint's skin weights as a heat map, blue 0 to red 1)"),
+    HK_OPTION_INT("width", "1536", 16, 8192, "image width in pixels (all three views)"),
+    HK_OPTION_INT("height", "1024", 16, 8192, "image height in pixels"),
+    HK_OPTION_BOOL("landmarks", "true",
+                   "draw the landmarks: left red, right blue, midline green"),
+    HK_OPTION_BOOL("skeleton", "true", "draw the joints as dots and the bones as lines"),
+};
+
+static const hk_stage stages[] = {
+    HK_STAGE("render.preview", "render", "1.0.0",
+             "a PNG of the body from the front, the subject's left and the back (orthographic, "
+             "OSMesa), with landmarks and skeleton",
+             preview_opts, HK_SLOT_MESH, 0, run_preview),
+};
+
+HK_PLUGIN_DEFINE("hanimkit-render", "1.0.0", stages)
