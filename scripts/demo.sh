@@ -1,7 +1,7 @@
 #!/bin/sh
 # Fresh machine to a result: install dependencies, build, and run the default pipeline on the
 # built-in synthetic body: pipelines/paper.yaml, the original CAESAR-to-H-Anim chain. Outputs
-# (body.x3d, body.wrl, landmarks.tsv, joints.tsv, report.json) land in ./out (or $1).
+# (body.x3d, body.wrl, landmarks.tsv, joints.tsv, preview.png, report.json) land in ./out (or $1).
 set -eu
 cd "$(dirname "$0")/.."
 OUT=${1:-out}

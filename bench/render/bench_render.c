@@ -2,7 +2,8 @@
  * synthetic body (turned into the H-Anim frame, its 73 landmarks as markers) at 1024x1024 and
  * at the stage's default 1536x1024. Each run is what render.preview does per body: vertex
  * normals, a fresh OSMesa context, the draw, the read-back and the PNG file. Prints the best
- * and mean wall time of each part. */
+ * and mean wall time of each part, and of the whole also the first run's, which pays what a
+ * fresh process pays (Mesa's LLVM set-up and shader compiles): a batch starts one per body. */
 #include "hk_normals.h"
 #include "hk_render.h"
 #include "hk_synth_body.h"
@@ -30,11 +31,14 @@ static double now(void)
 }
 
 typedef struct stat3 {
-    double best, sum;
+    double first, best, sum;
+    int n;
 } stat3;
 
 static void add(stat3 *s, double v)
 {
+    if (!s->n++)
+        s->first = v;
     if (v < s->best)
         s->best = v;
     s->sum += v;
@@ -94,8 +98,7 @@ int main(int argc, char **argv)
            b.triangle_count, HK_CAESAR_LANDMARK_COUNT, runs);
     for (int si = 0; si < 2; si++) {
         uint32_t w = sizes[si][0], h = sizes[si][1];
-        stat3 sn = {INFINITY, 0}, sr = {INFINITY, 0}, sp = {INFINITY, 0}, st = {INFINITY, 0},
-              sc_ = {INFINITY, 0};
+        stat3 sn = {0, INFINITY, 0, 0}, sr = sn, sp = sn, st = sn, sc_ = sn;
         hk_render_layout lay;
         for (int r = 0; r < runs; r++) {
             double t0 = now(), c0 = cpu();
@@ -124,10 +127,12 @@ int main(int argc, char **argv)
             add(&sc_, cpu() - c0);
         }
         printf("%ux%u (%s): normals best %.1f ms mean %.1f | context+draw+read best %.1f ms "
-               "mean %.1f | png best %.1f ms mean %.1f | total best %.1f ms mean %.1f | cpu (all threads) best %.1f ms mean %.1f\n",
+               "mean %.1f | png best %.1f ms mean %.1f | total first %.1f ms best %.1f mean %.1f "
+               "| cpu (all threads) first %.1f ms best %.1f mean %.1f\n",
                w, h, lay.renderer, 1e3 * sn.best, 1e3 * sn.sum / runs, 1e3 * sr.best,
-               1e3 * sr.sum / runs, 1e3 * sp.best, 1e3 * sp.sum / runs, 1e3 * st.best,
-               1e3 * st.sum / runs, 1e3 * sc_.best, 1e3 * sc_.sum / runs);
+               1e3 * sr.sum / runs, 1e3 * sp.best, 1e3 * sp.sum / runs, 1e3 * st.first,
+               1e3 * st.best, 1e3 * st.sum / runs, 1e3 * sc_.first, 1e3 * sc_.best,
+               1e3 * sc_.sum / runs);
     }
     free(nrm);
     free(rgb);
