@@ -972,3 +972,12 @@ int main(int argc, char **argv)
         return usage_error(usage_main, "unknown command '%s' (did you mean '%s'?)", cmd, s);
     return usage_error(usage_main, "unknown command '%s'", cmd);
 }
+
+#if defined(__SANITIZE_ADDRESS__)
+/* LeakSanitizer reads these at start-up. OSMesa (render.preview) keeps one allocation, made on
+ * its first context, for the life of the process; it is the library's, not a plugin's. */
+const char *__lsan_default_suppressions(void);
+const char *__lsan_default_suppressions(void) { return "leak:libOSMesa.so\n"; }
+const char *__lsan_default_options(void);
+const char *__lsan_default_options(void) { return "print_suppressions=0"; }
+#endif

@@ -8,3 +8,14 @@ if(TARGET hanimkit-render)
                        LABELS render
                        ENVIRONMENT "HANIMKIT_PLUGIN_PATH=;CMOCKA_MESSAGE_OUTPUT=stdout")
 endif()
+
+# valgrind cannot run sanitizer builds; the release configuration runs it.
+if(TARGET hanimkit-render AND NOT HANIMKIT_SANITIZE)
+  find_library(HK_OSMESA_LIBRARY NAMES OSMesa REQUIRED)
+  add_test(NAME test_render_valgrind
+           COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/test_render_valgrind.sh"
+                   "$<TARGET_FILE:hanimkit>" "${CMAKE_SOURCE_DIR}" "${HK_OSMESA_LIBRARY}"
+                   "${CMAKE_BINARY_DIR}/test-tmp/render-valgrind")
+  set_tests_properties(test_render_valgrind PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77
+                       LABELS render ENVIRONMENT "HANIMKIT_PLUGIN_PATH=")
+endif()
