@@ -2,9 +2,11 @@
 #include "hk_render.h"
 
 #include "hk_normals.h"
+#include "hk_spatial.h"
 
 #include <hanimkit/hanimkit_plugin.h>
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -107,6 +109,45 @@ static void landmark_colour(const char *name, uint8_t rgb[3])
            3);
 }
 
+/* The index of the pose option's pose, or -1 after failing with the reason. */
+static int find_pose(hk_ctx *ctx, const hk_host *host, const hk_body *body, const char *name)
+{
+    const hk_poses *P = body->poses;
+    if (!P || !P->pose_count) {
+        host->error(ctx,
+                    "render.preview: option pose: '%s': the body has no poses; run pose.test or "
+                    "pose.frames and then deform.lbs or deform.dqs before this stage",
+                    name);
+        return -1;
+    }
+    for (uint32_t q = 0; q < P->pose_count; q++)
+        if (strcmp(P->poses[q].name, name) == 0) {
+            if (!P->vertex_count || !P->positions) {
+                host->error(ctx,
+                            "render.preview: option pose: '%s' has no posed mesh yet; run "
+                            "deform.lbs or deform.dqs before this stage",
+                            name);
+                return -1;
+            }
+            return (int)q;
+        }
+    char names[1024] = "";
+    size_t len = 0;
+    for (uint32_t q = 0; q < P->pose_count && len + 70 < sizeof names; q++)
+        len += (size_t)snprintf(names + len, sizeof names - len, "%s%s", q ? ", " : "",
+                                P->poses[q].name);
+    host->error(ctx, "render.preview: option pose: the body has no pose '%s'; expected one of: %s",
+                name, names);
+    return -1;
+}
+
+/* M (column-major 4x4) times p. */
+static void transform_point(const double *M, const double p[3], double out[3])
+{
+    for (int r = 0; r < 3; r++)
+        out[r] = M[r] * p[0] + M[4 + r] * p[1] + M[8 + r] * p[2] + M[12 + r];
+}
+
 static hk_status run_preview(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
     const hk_mesh *m = body->mesh;
@@ -120,28 +161,39 @@ static hk_status run_preview(hk_ctx *ctx, const hk_host *host, hk_body *body)
                   "views will not be front, left and back; run orient.landmarks first",
                   frame);
 
-    hk_status st = HK_OK;
+    /* a pose: the deformer's posed vertices, joints moved by their skinning matrices, each
+     * landmark by its nearest rest vertex's displacement */
+    const char *pose_name = host->opt_string(ctx, "pose");
+    int pose = -1;
+    if (pose_name[0] && (pose = find_pose(ctx, host, body, pose_name)) < 0)
+        return HK_ERR_INPUT;
+    const hk_poses *P = body->poses;
     size_t nv = m->vertex_count;
+    const double *pos =
+        pose >= 0 ? P->positions + (size_t)pose * nv * 3 : m->positions;
+
+    hk_status st = HK_OK;
     uint8_t *colours = malloc(3 * (nv ? nv : 1));
     float *normals = NULL;
     double *mk_pts = NULL, *jt_pts = NULL;
     uint8_t *mk_rgb = NULL, *rgb = NULL;
     int32_t *jt_par = NULL;
+    hk_point_index *rest_ix = NULL;
     if (!colours)
         goto nomem;
     st = vertex_colours(ctx, host, body, mode, colours);
     if (st != HK_OK)
         goto done;
     const float *nrm = m->normals;
-    if (!(m->normals && (m->flags & HK_MESH_NORMALS))) {
+    if (pose >= 0 || !(m->normals && (m->flags & HK_MESH_NORMALS))) {
         static const double up[3] = {0, 1, 0};
         normals = malloc(3 * (nv ? nv : 1) * sizeof *normals);
-        if (!normals || hk_vertex_normals(m->positions, m->vertex_count, m->triangles,
-                                          m->triangle_count, up, normals))
+        if (!normals ||
+            hk_vertex_normals(pos, m->vertex_count, m->triangles, m->triangle_count, up, normals))
             goto nomem;
         nrm = normals;
     }
-    hk_render_scene sc = {m->vertex_count, m->triangle_count, m->positions, nrm, colours,
+    hk_render_scene sc = {m->vertex_count, m->triangle_count, pos, nrm, colours,
                           m->triangles, 0, NULL, NULL, 0, NULL, NULL};
     const hk_landmarks *L = body->landmarks;
     if (L && host->opt_bool(ctx, "landmarks")) {
@@ -153,7 +205,16 @@ static hk_status run_preview(hk_ctx *ctx, const hk_host *host, hk_body *body)
             const hk_landmark *l = L->items + i;
             if (!(l->flags & HK_LANDMARK_PRESENT))
                 continue;
-            memcpy(mk_pts + 3 * (size_t)sc.marker_count, l->point, sizeof l->point);
+            double *q = mk_pts + 3 * (size_t)sc.marker_count;
+            memcpy(q, l->point, sizeof l->point);
+            if (pose >= 0) {
+                if (!rest_ix && !(rest_ix = hk_point_index_build(m->positions, m->vertex_count)))
+                    goto nomem;
+                uint32_t v = hk_point_index_nearest(rest_ix, l->point, INFINITY, NULL);
+                if (v != HK_SPATIAL_NONE)
+                    for (int k = 0; k < 3; k++)
+                        q[k] += pos[3 * (size_t)v + k] - m->positions[3 * (size_t)v + k];
+            }
             landmark_colour(l->name, mk_rgb + 3 * (size_t)sc.marker_count);
             sc.marker_count++;
         }
@@ -167,7 +228,11 @@ static hk_status run_preview(hk_ctx *ctx, const hk_host *host, hk_body *body)
         if (!jt_pts || !jt_par)
             goto nomem;
         for (uint32_t j = 0; j < S->joint_count; j++) {
-            memcpy(jt_pts + 3 * (size_t)j, S->joints[j].center, sizeof S->joints[j].center);
+            if (pose >= 0)
+                transform_point(P->joint_transforms + ((size_t)pose * P->joint_count + j) * 16,
+                                S->joints[j].center, jt_pts + 3 * (size_t)j);
+            else
+                memcpy(jt_pts + 3 * (size_t)j, S->joints[j].center, sizeof S->joints[j].center);
             jt_par[j] = S->joints[j].parent;
         }
         sc.joint_count = S->joint_count;
@@ -202,8 +267,9 @@ static hk_status run_preview(hk_ctx *ctx, const hk_host *host, hk_body *body)
     host->metric(ctx, "pixels_per_metre", lay.scale, "px/m");
     host->metric(ctx, "landmarks_drawn", sc.marker_count, "");
     host->metric(ctx, "joints_drawn", sc.joint_count, "");
-    host->log(ctx, HK_LOG_INFO, "%s: %ux%u, front | left | back at %.0f px/m, colour %s (%s)",
-              final, width, height, lay.scale, mode, lay.renderer);
+    host->log(ctx, HK_LOG_INFO,
+              "%s: %ux%u, front | left | back at %.0f px/m, colour %s, pose %s (%s)", final,
+              width, height, lay.scale, mode, pose >= 0 ? pose_name : "rest", lay.renderer);
     goto done;
 nomem:
     host->error(ctx, "render.preview: out of memory for a %ux%u image of %u vertices", width,
@@ -217,6 +283,7 @@ done:
     free(jt_pts);
     free(jt_par);
     free(rgb);
+    hk_point_index_free(rest_ix);
     return st;
 }
 
@@ -230,6 +297,9 @@ static const hk_option_spec preview_opts[] = {
     HK_OPTION_BOOL("landmarks", "true",
                    "draw the landmarks: left red, right blue, midline green"),
     HK_OPTION_BOOL("skeleton", "true", "draw the joints as dots and the bones as lines"),
+    HK_OPTION_STRING("pose", "",
+                     "draw this pose of the body's poses (a test pose or motion frame, after a "
+                     "deformer); empty: the rest pose"),
 };
 
 static const hk_stage stages[] = {

@@ -1,7 +1,10 @@
 # render.preview through the host; the PNGs are read back by png_stats.py (python3 zlib+struct).
 if(TARGET hanimkit-render)
-  hk_add_test(test_render_cli SOURCES test_render_cli.c DEPENDS hanimkit hk_all_plugins
+  # test.poses, the core tests' fixture stage, stands in for a deformer's poses.
+  hk_add_test(test_render_cli SOURCES test_render_cli.c DEPENDS hanimkit hk_all_plugins fx_stages
               LABELS render TIMEOUT 600)
+  target_compile_definitions(test_render_cli PRIVATE
+                             HK_FX_GOOD="${CMAKE_BINARY_DIR}/test-plugins/good")
   set_tests_properties(test_render_cli PROPERTIES SKIP_RETURN_CODE 77)
   add_test(NAME test_render_shared COMMAND test_render_cli shared)
   set_tests_properties(test_render_shared PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77

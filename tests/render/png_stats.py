@@ -13,6 +13,8 @@ Prints `key value...` lines:
                                  cold), mean position (-1 -1 when none)
   hues I N                       distinct 30-degree hue bins among band I's saturated pixels
                                  (each bin with at least 200 pixels)
+  profile I TOPX BOTTOMX         mean x of band I's non-background pixels in the top and in the
+                                 bottom eighth of its box (a leaning body has them apart)
 """
 import struct
 import sys
@@ -163,6 +165,18 @@ def main():
             else:
                 print("class", i, n, 0, -1, -1)
         print("hues", i, sum(1 for v in hues.values() if v >= 200))
+        eighth = max(1, (y1 - y0 + 1) // 8)
+        ends = []
+        for ya, yb in ((y0, y0 + eighth), (y1 + 1 - eighth, y1 + 1)):
+            n = sx = 0
+            for y in range(ya, yb):
+                row = rows[y]
+                for x in range(x0, x1 + 1):
+                    if row[3 * x:3 * x + 3] != bg:
+                        n += 1
+                        sx += x
+            ends.append(sx / n if n else -1)
+        print("profile", i, "%.1f" % ends[0], "%.1f" % ends[1])
 
 
 if __name__ == "__main__":

@@ -2,7 +2,8 @@
  * not libpng) and checked for what a person should see: three views side by side, the body
  * filling the height, front and back the same width, the left landmarks (red) on the image's
  * right in the front view, on its left in the back view and facing the camera in the left view,
- * segment colours, a weight heat map on the right leg and the right side, and exact errors.
+ * segment colours, a weight heat map on the right leg and the right side, a pose (the body
+ * leaning in the left view), and exact errors.
  *
  * test_render_cli           the synthetic body (always runs; 77 without python3)
  * test_render_cli shared    paper.yaml on a shared body (77 without ../shared or python3) */
@@ -34,6 +35,7 @@ typedef struct png_stats {
     int w, h, views;
     int bg[3];
     int x0[MAXV], x1[MAXV], y0[MAXV], y1[MAXV], hues[MAXV];
+    double top_x[MAXV], bottom_x[MAXV];
     cls c[MAXV][C_N];
 } png_stats;
 
@@ -58,6 +60,9 @@ static png_stats stats_of(const char *png)
             assert_int_equal(
                 sscanf(line, "view %d %d %d %d %d", &i, &s.x0[i], &s.x1[i], &s.y0[i], &s.y1[i]),
                 5);
+        } else if (sscanf(line, "profile %d", &i) == 1 && i >= 0 && i < MAXV) {
+            assert_int_equal(sscanf(line, "profile %d %lf %lf", &i, &s.top_x[i], &s.bottom_x[i]),
+                             3);
         } else if (sscanf(line, "hues %d", &i) == 1 && i >= 0 && i < MAXV) {
             assert_int_equal(sscanf(line, "hues %d %d", &i, &s.hues[i]), 2);
         } else if (sscanf(line, "class %d %31s %ld %lf %lf", &i, name, &n, &mx, &my) == 5 &&
@@ -218,14 +223,17 @@ static void test_synthetic(void **state)
 
 /* Runs SYNTH_HEAD (or a mesh-only head) plus one render stage; expects exit 1 with `msg` and no
  * PNG left behind. */
-static void expect_failure(const char *head, const char *options, const char *msg)
+static void expect_failure_in(const char *plugin_dir, const char *head, const char *options,
+                              const char *msg)
 {
     char *dir = hk_tmpdir("render-bad");
     char *yaml = file_in(dir, "p.yaml"), *png = file_in(dir, "x.png"), text[4096];
     snprintf(text, sizeof text, "%s  - id: render.preview\n    options: {path: x.png, %s}\n",
              head, options);
     assert_int_equal(hk_write_file(yaml, text), 0);
-    hk_cmd_result r = hk_run_hostv("run", yaml, "-o", dir, NULL);
+    hk_cmd_result r = plugin_dir
+                          ? hk_run_hostv("--plugin-path", plugin_dir, "run", yaml, "-o", dir, NULL)
+                          : hk_run_hostv("run", yaml, "-o", dir, NULL);
     HK_ASSERT_EXIT(r, 1);
     HK_ASSERT_CONTAINS(r.err, msg);
     assert_false(hk_file_exists(png));
@@ -233,6 +241,17 @@ static void expect_failure(const char *head, const char *options, const char *ms
     free(yaml);
     free(png);
     hk_tmpdir_remove(dir);
+}
+
+static void expect_failure(const char *head, const char *options, const char *msg)
+{
+    expect_failure_in(NULL, head, options, msg);
+}
+
+/* The same with the core tests' fixture stages (test.poses) on the plugin path. */
+static void expect_failure_fx(const char *head, const char *options, const char *msg)
+{
+    expect_failure_in(HK_FX_GOOD, head, options, msg);
 }
 
 static const char *const MESH_ONLY =
@@ -257,6 +276,67 @@ static void test_errors(void **state)
                    "render.preview: option colour: the skeleton has no joint 'l_knees'; "
                    "expected weights:JOINT with one of: humanoid_root, ");
     expect_failure(MESH_ONLY, "width: 8", "8 is out of range; expected 16 to 8192");
+}
+
+/* The fixture stage test.poses (tests/core/fixtures) turns the whole mesh 30 degrees about +X
+ * through joint 1 (sacroiliac) in its pose bend_030: the head goes forward (+Z), which the left
+ * view shows on the image's left, the feet back. Skeleton and landmarks are left out: the
+ * fixture moves no joint but joint 1. */
+static void test_pose(void **state)
+{
+    (void)state;
+    char *dir = hk_tmpdir("render-pose");
+    char *yaml = file_in(dir, "p.yaml"), text[4096];
+    snprintf(text, sizeof text,
+             "%s"
+             "  - id: test.poses\n"
+             "    options: {posed: true}\n"
+             "  - id: render.preview\n"
+             "    options: {path: rest.png, width: 900, height: 600, landmarks: false, "
+             "skeleton: false}\n"
+             "  - id: render.preview\n"
+             "    label: bend\n"
+             "    options: {path: bend.png, width: 900, height: 600, landmarks: false, "
+             "skeleton: false, pose: bend_030}\n",
+             SYNTH_HEAD);
+    assert_int_equal(hk_write_file(yaml, text), 0);
+    hk_cmd_result r = hk_run_hostv("--plugin-path", HK_FX_GOOD, "run", yaml, "-o", dir, NULL);
+    HK_ASSERT_EXIT(r, 0);
+    HK_ASSERT_CONTAINS(r.err, "pose bend_030");
+    hk_cmd_free(&r);
+    char *rest = file_in(dir, "rest.png"), *bend = file_in(dir, "bend.png");
+    png_stats a = stats_of(rest), b = stats_of(bend);
+    assert_int_equal(b.views, 3);
+    double ha = a.y1[1] - a.y0[1], hb = b.y1[1] - b.y0[1];
+    print_message("left view lean (bottom - top x): rest %.0f of %.0f px, bend_030 %.0f of %.0f\n",
+                  a.bottom_x[1] - a.top_x[1], ha, b.bottom_x[1] - b.top_x[1], hb);
+    assert_true(fabs(a.bottom_x[1] - a.top_x[1]) < 0.1 * ha);
+    assert_true(b.bottom_x[1] - b.top_x[1] > 0.3 * hb);
+    /* the lean is about +X: front and back views stay upright and mirror each other */
+    assert_true(fabs(b.bottom_x[0] - b.top_x[0]) < 0.05 * hb);
+    assert_true(abs((b.x1[0] - b.x0[0]) - (b.x1[2] - b.x0[2])) <= 3);
+    free(rest);
+    free(bend);
+    free(yaml);
+    hk_tmpdir_remove(dir);
+}
+
+static void test_pose_errors(void **state)
+{
+    (void)state;
+    char head[2048];
+    expect_failure(SYNTH_HEAD, "pose: bend_030",
+                   "render.preview: option pose: 'bend_030': the body has no poses; run "
+                   "pose.test or pose.frames and then deform.lbs or deform.dqs before this stage");
+    snprintf(head, sizeof head, "%s  - id: test.poses\n", SYNTH_HEAD);
+    expect_failure_fx(head, "pose: bend_030",
+                      "render.preview: option pose: 'bend_030' has no posed mesh yet; run "
+                      "deform.lbs or deform.dqs before this stage");
+    snprintf(head, sizeof head, "%s  - id: test.poses\n    options: {posed: true}\n",
+             SYNTH_HEAD);
+    expect_failure_fx(head, "pose: bend_31",
+                      "render.preview: option pose: the body has no pose 'bend_31'; expected "
+                      "one of: rest, bend_030");
 }
 
 static void test_shared(void **state)
@@ -301,6 +381,8 @@ int main(int argc, char **argv)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_synthetic),
         cmocka_unit_test(test_errors),
+        cmocka_unit_test(test_pose),
+        cmocka_unit_test(test_pose_errors),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
