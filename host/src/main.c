@@ -30,7 +30,7 @@ static const char *const usage_main =
     "  run PIPELINE       run a pipeline\n"
     "  validate PIPELINE  check a pipeline without running it\n"
     "  plugins            list the stages of every plugin found\n"
-    "  info FILE          counts and bounds of a mesh, landmark or motion file\n"
+    "  info FILE          counts and bounds of a mesh, landmark, motion or X3D humanoid file\n"
     "  batch PIPELINE     run a pipeline over many bodies, one worker process each\n"
     "  report OUTDIR...   merge batch summaries (e.g. of Slurm shards)\n"
     "  experiment FILE    run pipeline variants over bodies and tabulate their metrics\n"
@@ -528,6 +528,17 @@ static void info_inspect(const hk_body *b, const hk_kv *meta, size_t nmeta, void
     }
     if (b->skeleton)
         printf("skeleton: %u joints, loa %u\n", b->skeleton->joint_count, b->skeleton->loa);
+    if (b->weights) {
+        const hk_weights *w = b->weights;
+        uint32_t *per = calloc(w->vertex_count ? w->vertex_count : 1, sizeof *per), most = 0;
+        for (uint32_t k = 0; per && k < w->entry_count; k++)
+            if (++per[w->vertex_index[k]] > most)
+                most = per[w->vertex_index[k]];
+        free(per);
+        printf("weights: %u joints, %u entries (%.2f per vertex, at most %u)\n", w->joint_count,
+               w->entry_count, w->vertex_count ? (double)w->entry_count / w->vertex_count : 0.0,
+               most);
+    }
     if (b->motion) {
         const hk_motion *m = b->motion;
         printf("motion: %u joints, %u channels, %u frames, frame time %.6g s (%.6g Hz), %.3f s\n",
