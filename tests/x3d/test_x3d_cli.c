@@ -80,9 +80,11 @@ static void test_paper(void **state)
                                    "synth.body.target_triangles=30000", NULL);
     HK_ASSERT_EXIT(r, 0);
     hk_cmd_free(&r);
-    char *x3d = hk_path(dir, "body.x3d");
+    char *x3d = hk_path(dir, "body.x3d"), *png = hk_path(dir, "preview.png");
     check_info(x3d, 0);
+    assert_true(hk_file_exists(png)); /* the paper pipelines end with render.preview */
     free(x3d);
+    free(png);
     hk_tmpdir_remove(dir);
 }
 
@@ -94,9 +96,11 @@ static void test_paper_motion(void **state)
                                    "--set", "synth.body.target_triangles=30000", NULL);
     HK_ASSERT_EXIT(r, 0);
     hk_cmd_free(&r);
-    char *x3d = hk_path(dir, "body.x3d");
+    char *x3d = hk_path(dir, "body.x3d"), *png = hk_path(dir, "preview.png");
     check_info(x3d, 1);
+    assert_true(hk_file_exists(png));
     free(x3d);
+    free(png);
     hk_tmpdir_remove(dir);
 }
 
