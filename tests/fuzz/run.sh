@@ -1,17 +1,17 @@
 #!/bin/sh
 # tests/fuzz/run.sh TARGET SECONDS - build and run one io libFuzzer target for SECONDS.
-#   TARGET: ply | obj | lnd | bvh.  Needs clang with libFuzzer (libclang-rt-14-dev).
+#   TARGET: ply | obj | lnd | bvh | x3d.  Needs clang with libFuzzer (libclang-rt-14-dev).
 #   BUILD_DIR (default <repo>/build-fuzz) is configured with CC=clang -DHANIMKIT_FUZZ=ON.
 # New inputs go to a scratch corpus; the seed corpus in tests/fuzz/corpus/TARGET is not
 # modified. Crash reproducers are written to $BUILD_DIR/fuzz-artifacts/. Exit 1 on a crash.
 set -eu
 if [ $# -ne 2 ]; then
-    echo "usage: $0 ply|obj|lnd|bvh SECONDS" >&2
+    echo "usage: $0 ply|obj|lnd|bvh|x3d SECONDS" >&2
     exit 2
 fi
 target=$1
 seconds=$2
-case "$target" in ply|obj|lnd|bvh) ;; *) echo "unknown target '$target' (ply, obj, lnd or bvh)" >&2; exit 2;; esac
+case "$target" in ply|obj|lnd|bvh|x3d) ;; *) echo "unknown target '$target' (ply, obj, lnd, bvh or x3d)" >&2; exit 2;; esac
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 build=${BUILD_DIR:-$root/build-fuzz}
