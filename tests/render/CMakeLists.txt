@@ -12,8 +12,9 @@ if(TARGET hanimkit-render)
                        ENVIRONMENT "HANIMKIT_PLUGIN_PATH=;CMOCKA_MESSAGE_OUTPUT=stdout")
 endif()
 
-# valgrind cannot run sanitizer builds; the release configuration runs it.
-if(TARGET hanimkit-render AND NOT HANIMKIT_SANITIZE)
+# render.preview and read.x3d under valgrind; it cannot run sanitizer builds, the release
+# configuration runs it.
+if(TARGET hanimkit-render AND TARGET hanimkit-x3d AND NOT HANIMKIT_SANITIZE)
   find_library(HK_OSMESA_LIBRARY NAMES OSMesa REQUIRED)
   add_test(NAME test_render_valgrind
            COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/test_render_valgrind.sh"

@@ -138,36 +138,45 @@ static const char *const SYNTH_HEAD =
     "  - id: segment.planes\n"
     "  - id: weights.linear\n";
 
+/* SYNTH_HEAD then `stages` in a fresh folder (with the core tests' fixture stages on the
+ * plugin path when fx), expected to succeed and to log `needle`; returns the folder. */
+static char *run_synth(const char *tag, const char *stages, int fx, const char *needle)
+{
+    char *dir = hk_tmpdir(tag);
+    char *yaml = file_in(dir, "p.yaml"), text[4096];
+    snprintf(text, sizeof text, "%s%s", SYNTH_HEAD, stages);
+    assert_int_equal(hk_write_file(yaml, text), 0);
+    hk_cmd_result r = fx ? hk_run_hostv("--plugin-path", HK_FX_GOOD, "run", yaml, "-o", dir, NULL)
+                         : hk_run_hostv("run", yaml, "-o", dir, NULL);
+    HK_ASSERT_EXIT(r, 0);
+    HK_ASSERT_CONTAINS(r.err, needle);
+    hk_cmd_free(&r);
+    free(yaml);
+    return dir;
+}
+
 static void test_synthetic(void **state)
 {
     (void)state;
-    char *dir = hk_tmpdir("render-synth");
-    char *yaml = file_in(dir, "p.yaml"), text[4096];
-    snprintf(text, sizeof text,
-             "%s"
-             "  - id: render.preview\n"
-             "    options: {path: scan.png, width: 900, height: 600}\n"
-             "  - id: render.preview\n"
-             "    label: again\n"
-             "    options: {path: scan2.png, width: 900, height: 600}\n"
-             "  - id: render.preview\n"
-             "    label: plain\n"
-             "    options: {path: plain.png, width: 900, height: 600, landmarks: false, "
-             "skeleton: false}\n"
-             "  - id: render.preview\n"
-             "    label: seg\n"
-             "    options: {path: seg.png, width: 900, height: 600, colour: segments, "
-             "landmarks: false, skeleton: false}\n"
-             "  - id: render.preview\n"
-             "    label: heat\n"
-             "    options: {path: heat.png, width: 900, height: 600, colour: \"weights:r_knee\", "
-             "landmarks: false, skeleton: false}\n",
-             SYNTH_HEAD);
-    assert_int_equal(hk_write_file(yaml, text), 0);
-    hk_cmd_result r = hk_run_hostv("run", yaml, "-o", dir, NULL);
-    HK_ASSERT_EXIT(r, 0);
-    HK_ASSERT_CONTAINS(r.err, "front | left | back");
-    hk_cmd_free(&r);
+    static const char *const stages =
+        "  - id: render.preview\n"
+        "    options: {path: scan.png, width: 900, height: 600}\n"
+        "  - id: render.preview\n"
+        "    label: again\n"
+        "    options: {path: scan2.png, width: 900, height: 600}\n"
+        "  - id: render.preview\n"
+        "    label: plain\n"
+        "    options: {path: plain.png, width: 900, height: 600, landmarks: false, "
+        "skeleton: false}\n"
+        "  - id: render.preview\n"
+        "    label: seg\n"
+        "    options: {path: seg.png, width: 900, height: 600, colour: segments, "
+        "landmarks: false, skeleton: false}\n"
+        "  - id: render.preview\n"
+        "    label: heat\n"
+        "    options: {path: heat.png, width: 900, height: 600, "
+        "colour: \"weights:r_knee\", landmarks: false, skeleton: false}\n";
+    char *dir = run_synth("render-synth", stages, 0, "front | left | back");
 
     char *scan = file_in(dir, "scan.png"), *scan2 = file_in(dir, "scan2.png");
     png_stats s = stats_of(scan);
@@ -217,7 +226,6 @@ static void test_synthetic(void **state)
     free(plain);
     free(seg);
     free(heat);
-    free(yaml);
     hk_tmpdir_remove(dir);
 }
 
@@ -285,25 +293,17 @@ static void test_errors(void **state)
 static void test_pose(void **state)
 {
     (void)state;
-    char *dir = hk_tmpdir("render-pose");
-    char *yaml = file_in(dir, "p.yaml"), text[4096];
-    snprintf(text, sizeof text,
-             "%s"
-             "  - id: test.poses\n"
-             "    options: {posed: true}\n"
-             "  - id: render.preview\n"
-             "    options: {path: rest.png, width: 900, height: 600, landmarks: false, "
-             "skeleton: false}\n"
-             "  - id: render.preview\n"
-             "    label: bend\n"
-             "    options: {path: bend.png, width: 900, height: 600, landmarks: false, "
-             "skeleton: false, pose: bend_030}\n",
-             SYNTH_HEAD);
-    assert_int_equal(hk_write_file(yaml, text), 0);
-    hk_cmd_result r = hk_run_hostv("--plugin-path", HK_FX_GOOD, "run", yaml, "-o", dir, NULL);
-    HK_ASSERT_EXIT(r, 0);
-    HK_ASSERT_CONTAINS(r.err, "pose bend_030");
-    hk_cmd_free(&r);
+    static const char *const stages =
+        "  - id: test.poses\n"
+        "    options: {posed: true}\n"
+        "  - id: render.preview\n"
+        "    options: {path: rest.png, width: 900, height: 600, landmarks: false, "
+        "skeleton: false}\n"
+        "  - id: render.preview\n"
+        "    label: bend\n"
+        "    options: {path: bend.png, width: 900, height: 600, landmarks: false, "
+        "skeleton: false, pose: bend_030}\n";
+    char *dir = run_synth("render-pose", stages, 1, "pose bend_030");
     char *rest = file_in(dir, "rest.png"), *bend = file_in(dir, "bend.png");
     png_stats a = stats_of(rest), b = stats_of(bend);
     assert_int_equal(b.views, 3);
@@ -317,7 +317,6 @@ static void test_pose(void **state)
     assert_true(abs((b.x1[0] - b.x0[0]) - (b.x1[2] - b.x0[2])) <= 3);
     free(rest);
     free(bend);
-    free(yaml);
     hk_tmpdir_remove(dir);
 }
 
