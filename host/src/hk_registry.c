@@ -33,6 +33,9 @@ static const minor_sizes abi_minor_sizes[HK_ABI_MINOR + 1] = {
     {HK_ABI_SIZES_CURRENT, sizeof(hk_plugin_entry), sizeof(hk_pose), sizeof(hk_poses)},
 };
 
+/* A corrupt count is refused rather than allocated. */
+#define HK_MAX_DECLARED 65536u
+
 static void free_lib_copies(hk_plugin_lib *lib)
 {
     free(lib->stage_copies);
@@ -118,9 +121,26 @@ char *hk_check_entry(const hk_plugin_entry *e, uint32_t *minor_out)
                           major, minor, e->pose_size, e->poses_size, want->pose, want->poses);
     if (!e->name || !e->stages || e->stage_count == 0)
         return hk_sprintf("entry has no name or no stages");
+    if (e->stage_count > HK_MAX_DECLARED)
+        return hk_sprintf("entry declares %u stages, more than %u", e->stage_count,
+                          HK_MAX_DECLARED);
     if (minor_out)
         *minor_out = minor;
     return NULL;
+}
+
+/* Is `kind` one of the '|'-separated words of HK_STAGE_KINDS? */
+static int known_kind(const char *kind)
+{
+    size_t n = strlen(kind);
+    for (const char *p = HK_STAGE_KINDS; *p;) {
+        const char *bar = strchr(p, '|');
+        size_t len = bar ? (size_t)(bar - p) : strlen(p);
+        if (len == n && !strncmp(p, kind, n))
+            return 1;
+        p += len + (bar != NULL);
+    }
+    return 0;
 }
 
 /* Checks a stage as normalised into the host's layout. */
@@ -131,6 +151,9 @@ static char *check_stage(const hk_stage *s)
                           s->id ? s->id : "(null)");
     if (!s->run || !s->kind || !s->version || !s->description)
         return hk_sprintf("stage '%s' lacks run, kind, version or description", s->id);
+    if (!known_kind(s->kind))
+        return hk_sprintf("stage '%s' has kind '%s'; expected one of %s", s->id, s->kind,
+                          HK_STAGE_KINDS);
     for (uint32_t i = 0; i < s->option_count; i++) {
         const hk_option_spec *o = &s->options[i];
         if (!valid_option_name(o->name))
@@ -175,9 +198,12 @@ static char *normalise(hk_plugin_lib *lib, const hk_plugin_entry *e, uint32_t mi
         uint32_t size;
         memcpy(&size, raw, sizeof size);
         if (size < want->sizes.stage || size > stride)
-            return hk_sprintf("stage %u has struct_size %u; an ABI 1.%u hk_stage has %u bytes",
-                              i, size, minor, want->sizes.stage);
+            return hk_sprintf("stage %u has struct_size %u; an ABI %d.%u hk_stage has %u bytes",
+                              i, size, HK_ABI_MAJOR, minor, want->sizes.stage);
         memcpy(&lib->stage_copies[i], raw, size < sizeof(hk_stage) ? size : sizeof(hk_stage));
+        if (lib->stage_copies[i].option_count > HK_MAX_DECLARED)
+            return hk_sprintf("stage %u declares %u options, more than %u", i,
+                              lib->stage_copies[i].option_count, HK_MAX_DECLARED);
         nopt += lib->stage_copies[i].option_count;
     }
     lib->option_copies = hk_xcalloc(nopt + 1, sizeof *lib->option_copies);
@@ -193,9 +219,9 @@ static char *normalise(hk_plugin_lib *lib, const hk_plugin_entry *e, uint32_t mi
             uint32_t size;
             memcpy(&size, raw + (size_t)k * ostride, sizeof size);
             if (size < want->sizes.option_spec || size > ostride)
-                return hk_sprintf("stage '%s' option %u has struct_size %u; an ABI 1.%u "
+                return hk_sprintf("stage '%s' option %u has struct_size %u; an ABI %d.%u "
                                   "hk_option_spec has %u bytes",
-                                  s->id ? s->id : "(null)", k, size, minor,
+                                  s->id ? s->id : "(null)", k, size, HK_ABI_MAJOR, minor,
                                   want->sizes.option_spec);
             memcpy(&next[k], raw + (size_t)k * ostride,
                    size < sizeof(hk_option_spec) ? size : sizeof(hk_option_spec));

@@ -1,6 +1,8 @@
 /* The prep plugin: clean.mesh (topology repair) and orient.landmarks (units and H-Anim frame). */
 #include <hanimkit/hanimkit_plugin.h>
 
+#include "hk_cancel_host.h"
+
 #include "hk_measure.h"
 #include "hk_mesh_topo.h"
 #include "hk_prep.h"
@@ -38,6 +40,8 @@ static hk_status hk_clean_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     p.merge_relative = strcmp(host->opt_string(ctx, "merge_tolerance_mode"), "relative") == 0;
     p.min_component_area_fraction = host->opt_double(ctx, "min_component_area_fraction");
     p.min_component_face_fraction = host->opt_double(ctx, "min_component_face_fraction");
+    hk_cancel_host ch;
+    p.cancel = hk_cancel_from_host(&ch, host, ctx);
     p.keep_largest_only = host->opt_bool(ctx, "keep_largest_only");
     p.fix_nonmanifold = host->opt_bool(ctx, "fix_nonmanifold");
     p.orient = host->opt_bool(ctx, "orient_faces");
@@ -51,6 +55,8 @@ static hk_status hk_clean_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     if (host->progress(ctx, 0.0))
         return HK_ERR_CANCELLED;
     hk_status rc = hk_clean_mesh(&in, &p, &out, &st, err, sizeof err);
+    if (rc == HK_ERR_CANCELLED)
+        return rc;
     if (rc != HK_OK)
         HK_FAIL(host, ctx, rc, "clean.mesh: %s", err);
     uint32_t flags = (out.normals ? HK_MESH_NORMALS : 0) | (out.colors ? HK_MESH_COLORS : 0);
@@ -60,12 +66,16 @@ static hk_status hk_clean_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "clean.mesh: out of memory for %u vertices",
                 out.vertex_count);
     }
-    memcpy(o->positions, out.positions, 3 * (size_t)out.vertex_count * sizeof(double));
-    if (out.normals)
-        memcpy(o->normals, out.normals, 3 * (size_t)out.vertex_count * sizeof(float));
-    if (out.colors)
-        memcpy(o->colors, out.colors, 3 * (size_t)out.vertex_count);
-    memcpy(o->triangles, out.triangles, 3 * (size_t)out.triangle_count * sizeof(uint32_t));
+    /* an empty result (the host then fails the stage) has no arrays to copy */
+    if (out.vertex_count) {
+        memcpy(o->positions, out.positions, 3 * (size_t)out.vertex_count * sizeof(double));
+        if (out.normals)
+            memcpy(o->normals, out.normals, 3 * (size_t)out.vertex_count * sizeof(float));
+        if (out.colors)
+            memcpy(o->colors, out.colors, 3 * (size_t)out.vertex_count);
+    }
+    if (out.triangle_count)
+        memcpy(o->triangles, out.triangles, 3 * (size_t)out.triangle_count * sizeof(uint32_t));
     hk_prep_mesh_free(&out);
     body->mesh = o;
 
@@ -106,6 +116,9 @@ static const hk_option_spec hk_orient_opts[] = {
                    "the mesh's units; auto finds the scale that puts the landmarks on the mesh"),
     HK_OPTION_ENUM("floor", "mesh", "mesh|landmarks",
                    "y = 0 at the lowest mesh point around the feet, or the lowest foot landmark"),
+    HK_OPTION_DOUBLE("max_landmark_distance_mm", "10", 0, 1e6,
+                     "fail when the landmarks lie farther than this (median, mm) from the mesh; "
+                     "0 accepts any distance"),
 };
 
 static void hk_fmt_matrix(char *buf, size_t n, const double m[16])
@@ -153,7 +166,17 @@ static hk_status hk_orient_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
                   "orient: metadata says the mesh is in %s but the landmarks fit it in %s "
                   "(median distance %.2f mm against %.2f mm); using %s",
                   mu, found, r.median_landmark_distance * 1e3, r.alt_median_distance * 1e3, found);
-    if (p.units == HK_UNITS_AUTO && r.median_landmark_distance > 0.01)
+    /* Landmarks from another scan, or a mesh flipped against its landmarks, orient the body
+     * wrongly without any other sign: a disagreement is an error unless the user accepts it. */
+    double tol_mm = host->opt_double(ctx, "max_landmark_distance_mm");
+    if (tol_mm > 0 && !(r.median_landmark_distance * 1e3 <= tol_mm))
+        HK_FAIL(host, ctx, HK_ERR_INPUT,
+                "orient.landmarks: the landmarks lie %.1f mm (median) from the mesh, more than "
+                "max_landmark_distance_mm = %g: mesh and landmarks disagree (another scan's "
+                "landmarks, or the mesh turned or mirrored?); set max_landmark_distance_mm=0 "
+                "to accept it",
+                r.median_landmark_distance * 1e3, tol_mm);
+    if (r.median_landmark_distance > 0.01)
         host->log(ctx, HK_LOG_WARN,
                   "orient: the landmarks lie %.1f mm (median) from the mesh: are they from this "
                   "scan?", r.median_landmark_distance * 1e3);
@@ -194,8 +217,7 @@ static hk_status hk_orient_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     host->meta_set(ctx, "frame", "hanim");
 
     host->metric(ctx, "mesh_scale", r.mesh_scale, "m per unit");
-    if (p.units == HK_UNITS_AUTO)
-        host->metric(ctx, "landmark_distance_median_mm", r.median_landmark_distance * 1e3, "mm");
+    host->metric(ctx, "landmark_distance_median_mm", r.median_landmark_distance * 1e3, "mm");
     host->metric(ctx, "left_pairs", r.left_pairs, "pairs");
     host->metric(ctx, "front_votes_agree", r.front_votes_agree, "votes");
     host->metric(ctx, "left_tilt_deg", r.tilt_deg, "deg");
