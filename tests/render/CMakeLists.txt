@@ -8,7 +8,7 @@ if(TARGET hanimkit-render)
   set_tests_properties(test_render_cli PROPERTIES SKIP_RETURN_CODE 77)
   add_test(NAME test_render_shared COMMAND test_render_cli shared)
   set_tests_properties(test_render_shared PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77
-                       LABELS render
+                       LABELS "render;shared"
                        ENVIRONMENT "HANIMKIT_PLUGIN_PATH=;CMOCKA_MESSAGE_OUTPUT=stdout")
 endif()
 

@@ -129,27 +129,29 @@ static void test_bad_files(void **state)
     expect_bad("<Scene/>\n", ":1: <Scene>: expected an X3D document (root element <X3D>)");
     const char *head = "<X3D><Scene>\n<HAnimHumanoid loa='1'>\n"
                        "<HAnimJoint containerField='skeleton' name='humanoid_root' "
-                       "center='0 1 0' skinCoordIndex='0 1 2' skinCoordWeight='1 1 1'/>\n"
-                       "<Coordinate containerField='skinCoord' point='0 0 0 1 0 0 0 1 0'/>\n"
+                       "center='0 1 0' skinCoordIndex='0 1 2 3' skinCoordWeight='1 1 1 1'/>\n"
+                       "<Coordinate containerField='skinCoord' "
+                       "point='0 0 0 1 0 0 0 1 0 0 0 1'/>\n"
                        "<Shape containerField='skin'>\n";
     char text[2048];
     snprintf(text, sizeof text, "%s<IndexedFaceSet coordIndex='0 1 7 -1'/>\n</Shape>\n"
                                 "</HAnimHumanoid></Scene></X3D>\n", head);
-    expect_bad(text, ":6: <IndexedFaceSet>: coordIndex 7 (entry 2) is not a vertex (0..2)");
+    expect_bad(text, ":6: <IndexedFaceSet>: coordIndex 7 (entry 2) is not a vertex (0..3)");
     snprintf(text, sizeof text, "%s<IndexedFaceSet coordIndex='0 1 x -1'/>\n</Shape>\n"
                                 "</HAnimHumanoid></Scene></X3D>\n", head);
     expect_bad(text, ":6: <IndexedFaceSet>: attribute coordIndex: expected numbers, found 'x -1'");
-    /* a well-formed minimal humanoid reads */
+    /* a well-formed minimal humanoid (a tetrahedron: the host wants 4 vertices and faces) */
     char *dir = hk_tmpdir("x3d-ok");
     char *f = hk_path(dir, "ok.x3d");
-    snprintf(text, sizeof text, "%s<IndexedFaceSet coordIndex='0 1 2 -1'/>\n</Shape>\n"
+    snprintf(text, sizeof text, "%s<IndexedFaceSet "
+                                "coordIndex='0 2 1 -1 0 1 3 -1 0 3 2 -1 1 2 3 -1'/>\n</Shape>\n"
                                 "</HAnimHumanoid></Scene></X3D>\n", head);
     assert_int_equal(hk_write_file(f, text), 0);
     hk_cmd_result r = hk_run_hostv("info", f, NULL);
     HK_ASSERT_EXIT(r, 0);
-    HK_ASSERT_CONTAINS(r.out, "mesh: 3 vertices, 1 triangles\n");
+    HK_ASSERT_CONTAINS(r.out, "mesh: 4 vertices, 4 triangles\n");
     HK_ASSERT_CONTAINS(r.out, "skeleton: 1 joints, loa 1\n");
-    HK_ASSERT_CONTAINS(r.out, "weights: 1 joints, 3 entries (1.00 per vertex, at most 1)\n");
+    HK_ASSERT_CONTAINS(r.out, "weights: 1 joints, 4 entries (1.00 per vertex, at most 1)\n");
     hk_cmd_free(&r);
     free(f);
     hk_tmpdir_remove(dir);
