@@ -18,7 +18,8 @@ hanimkit: 1
 stages:
   - id: synth.body
     options: {target_triangles: 5000}
-  - id: orient.landmarks
+  - id: orient.landmarks            # a body this coarse sits ~11 mm off its landmarks
+    options: {max_landmark_distance_mm: 0}
   - id: skeleton.landmarks
   - id: segment.planes
   - id: weights.linear
