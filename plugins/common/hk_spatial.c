@@ -506,3 +506,167 @@ uint32_t hk_tri_index_radius(const hk_tri_index *ix, const double q[3], double r
         return 0;
     return hk_sp_radius(&ix->tree, q, radius * radius, hk_tri_d2, ix->corners, out, cap);
 }
+
+/* ---- self-overlap ------------------------------------------------------------------------ */
+
+static inline int hk_sp_boxes_overlap(const double *alo, const double *ahi, const double *blo,
+                                      const double *bhi)
+{
+    return alo[0] <= bhi[0] && blo[0] <= ahi[0] && alo[1] <= bhi[1] && blo[1] <= ahi[1] &&
+           alo[2] <= bhi[2] && blo[2] <= ahi[2];
+}
+
+static inline void hk_sp_tri_box(const double *c, double lo[3], double hi[3])
+{
+    for (int k = 0; k < 3; k++) {
+        lo[k] = hk_sp_min(c[k], hk_sp_min(c[3 + k], c[6 + k]));
+        hi[k] = hk_sp_max(c[k], hk_sp_max(c[3 + k], c[6 + k]));
+    }
+}
+
+void hk_tri_index_refit(hk_tri_index *ix, const double *P, const uint32_t *tris)
+{
+    for (size_t i = 0; i < ix->count; i++) {
+        size_t f = ix->tree.ids[i];
+        for (int c = 0; c < 3; c++)
+            memcpy(ix->corners + 9 * i + 3 * (size_t)c, P + 3 * (size_t)tris[3 * f + (size_t)c],
+                   3 * sizeof(double));
+    }
+    /* nodes are numbered parents first, so a reverse sweep sees children before parents */
+    for (uint32_t k = ix->tree.node_count; k-- > 0;) {
+        hk_sp_node *n = &ix->tree.nodes[k];
+        if (n->left == HK_SPATIAL_NONE) {
+            for (int d = 0; d < 3; d++) {
+                n->lo[d] = INFINITY;
+                n->hi[d] = -INFINITY;
+            }
+            for (uint32_t i = n->begin; i < n->end; i++) {
+                double lo[3], hi[3];
+                hk_sp_tri_box(ix->corners + 9 * (size_t)i, lo, hi);
+                for (int d = 0; d < 3; d++) {
+                    n->lo[d] = hk_sp_min(n->lo[d], lo[d]);
+                    n->hi[d] = hk_sp_max(n->hi[d], hi[d]);
+                }
+            }
+        } else {
+            const hk_sp_node *l = &ix->tree.nodes[n->left], *r = &ix->tree.nodes[n->right];
+            for (int d = 0; d < 3; d++) {
+                n->lo[d] = hk_sp_min(l->lo[d], r->lo[d]);
+                n->hi[d] = hk_sp_max(l->hi[d], r->hi[d]);
+            }
+        }
+    }
+}
+
+/* Item pairs of two leaves (the same leaf: i < j only). */
+static int hk_sp_leaf_pairs(const hk_tri_index *ix, const hk_sp_node *a, const hk_sp_node *b,
+                            const uint32_t *cls, hk_tri_pair_fn cb, void *user)
+{
+    for (uint32_t i = a->begin; i < a->end; i++) {
+        double ilo[3], ihi[3];
+        hk_sp_tri_box(ix->corners + 9 * (size_t)i, ilo, ihi);
+        if (!hk_sp_boxes_overlap(ilo, ihi, b->lo, b->hi))
+            continue;
+        for (uint32_t j = (a == b ? i + 1 : b->begin); j < b->end; j++) {
+            double jlo[3], jhi[3];
+            hk_sp_tri_box(ix->corners + 9 * (size_t)j, jlo, jhi);
+            if (!hk_sp_boxes_overlap(ilo, ihi, jlo, jhi))
+                continue;
+            uint32_t ti = ix->tree.ids[i], tj = ix->tree.ids[j];
+            if (cls && cls[ti] != HK_SPATIAL_NONE && cls[ti] == cls[tj])
+                continue;
+            int rc = cb(user, ti, tj);
+            if (rc)
+                return rc;
+        }
+    }
+    return 0;
+}
+
+int hk_tri_index_self_pairs(const hk_tri_index *ix, const uint32_t *cls, hk_tri_pair_fn cb,
+                            void *user)
+{
+    const hk_sp_tree *t = &ix->tree;
+    if (ix->count < 2)
+        return 0;
+    size_t cap = 256, top = 0;
+    uint32_t *st = malloc(cap * 2 * sizeof *st);
+    /* a node's class: its triangles' common class, else HK_SPATIAL_NONE */
+    uint32_t *ncls = cls ? malloc((size_t)t->node_count * sizeof *ncls) : NULL;
+    if (!st || (cls && !ncls)) {
+        free(st);
+        free(ncls);
+        return -2;
+    }
+    if (cls)
+        for (uint32_t k = t->node_count; k-- > 0;) {
+            const hk_sp_node *n = &t->nodes[k];
+            uint32_t c;
+            if (n->left == HK_SPATIAL_NONE) {
+                c = cls[t->ids[n->begin]];
+                for (uint32_t i = n->begin + 1; i < n->end && c != HK_SPATIAL_NONE; i++)
+                    if (cls[t->ids[i]] != c)
+                        c = HK_SPATIAL_NONE;
+            } else {
+                c = ncls[n->left] == ncls[n->right] ? ncls[n->left] : HK_SPATIAL_NONE;
+            }
+            ncls[k] = c;
+        }
+    st[0] = st[1] = 0; /* the root against itself */
+    top = 1;
+    int rc = 0;
+    while (top && !rc) {
+        top--;
+        uint32_t ia = st[2 * top], ib = st[2 * top + 1];
+        const hk_sp_node *a = &t->nodes[ia], *b = &t->nodes[ib];
+        int aleaf = a->left == HK_SPATIAL_NONE, bleaf = b->left == HK_SPATIAL_NONE;
+        if (ia != ib && !hk_sp_boxes_overlap(a->lo, a->hi, b->lo, b->hi))
+            continue;
+        if (ncls && ncls[ia] != HK_SPATIAL_NONE && ncls[ia] == ncls[ib])
+            continue;
+        if (aleaf && bleaf) {
+            rc = hk_sp_leaf_pairs(ix, a, b, cls, cb, user);
+            continue;
+        }
+        if (top + 3 > cap) {
+            uint32_t *ns = realloc(st, cap * 4 * sizeof *st);
+            if (!ns) {
+                rc = -2;
+                break;
+            }
+            st = ns;
+            cap *= 2;
+        }
+        if (ia == ib) { /* a node against itself: each child against itself and each other */
+            st[2 * top] = a->right;
+            st[2 * top + 1] = a->right;
+            st[2 * top + 2] = a->left;
+            st[2 * top + 3] = a->right;
+            st[2 * top + 4] = a->left;
+            st[2 * top + 5] = a->left;
+            top += 3;
+            continue;
+        }
+        /* split the node with the larger box (a leaf never splits) */
+        double sa = 0, sb = 0;
+        for (int k = 0; k < 3; k++) {
+            sa += a->hi[k] - a->lo[k];
+            sb += b->hi[k] - b->lo[k];
+        }
+        if (bleaf || (!aleaf && sa >= sb)) {
+            st[2 * top] = a->right;
+            st[2 * top + 1] = ib;
+            st[2 * top + 2] = a->left;
+            st[2 * top + 3] = ib;
+        } else {
+            st[2 * top] = ia;
+            st[2 * top + 1] = b->right;
+            st[2 * top + 2] = ia;
+            st[2 * top + 3] = b->left;
+        }
+        top += 2;
+    }
+    free(st);
+    free(ncls);
+    return rc;
+}
