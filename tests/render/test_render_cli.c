@@ -320,6 +320,35 @@ static void test_pose(void **state)
     hk_tmpdir_remove(dir);
 }
 
+/* The real thing: pose.test and deform.lbs flex the left elbow 90 degrees, so the forearm
+ * points forward (+Z) and widens the left view by about its length. */
+static void test_pose_deformed(void **state)
+{
+    (void)state;
+    static const char *const stages =
+        "  - id: pose.test\n"
+        "  - id: deform.lbs\n"
+        "  - id: render.preview\n"
+        "    options: {path: rest.png, width: 900, height: 600, landmarks: false, "
+        "skeleton: false}\n"
+        "  - id: render.preview\n"
+        "    label: flex\n"
+        "    options: {path: flex.png, width: 900, height: 600, landmarks: false, "
+        "skeleton: false, pose: l_elbow_flex_090}\n";
+    char *dir = run_synth("render-deform", stages, 0, "pose l_elbow_flex_090");
+    char *rest = file_in(dir, "rest.png"), *flex = file_in(dir, "flex.png");
+    png_stats a = stats_of(rest), b = stats_of(flex);
+    check_layout(&a, 900, 600, 0.88);
+    assert_int_equal(b.views, 3);
+    double wa = a.x1[1] - a.x0[1], wb = b.x1[1] - b.x0[1], h = a.y1[1] - a.y0[1];
+    print_message("left view width: rest %.0f px, l_elbow_flex_090 %.0f px (height %.0f)\n", wa,
+                  wb, h);
+    assert_true(wb > wa + 0.08 * h);
+    free(rest);
+    free(flex);
+    hk_tmpdir_remove(dir);
+}
+
 static void test_pose_errors(void **state)
 {
     (void)state;
@@ -381,6 +410,7 @@ int main(int argc, char **argv)
         cmocka_unit_test(test_synthetic),
         cmocka_unit_test(test_errors),
         cmocka_unit_test(test_pose),
+        cmocka_unit_test(test_pose_deformed),
         cmocka_unit_test(test_pose_errors),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
