@@ -1,11 +1,13 @@
 /* Deformation-quality metrics of a skinned body over a set of posed copies of its mesh
  * (metrics.deform; definitions with formulas in docs/metrics.md). Plain functions over arrays,
- * no hk_host. Functions returning int give 0, -1 (bad input, message in err), -2 (no memory)
+ * no hk_host. Functions returning int give 0, -1 (bad input, message in diag), -2 (no memory)
  * or HK_CORE_CANCELLED (-3, hk_cancel.h: the tick callback said stop). */
 #ifndef HK_DEFORM_METRICS_H
 #define HK_DEFORM_METRICS_H
 
 #include <hanimkit/hanimkit.h>
+
+#include "hk_diag.h"
 
 #include <stddef.h>
 #include <stdint.h>
@@ -60,7 +62,7 @@ typedef struct hkp_deform_result {
     double mass_outside_top4_mean, mass_outside_top4_max;
 } hkp_deform_result;
 
-int hkp_deform_compute(const hkp_deform_input *in, hkp_deform_result *out, char *err, size_t n);
+int hkp_deform_compute(const hkp_deform_input *in, hkp_deform_result *out, hkp_diag *diag);
 void hkp_deform_result_free(hkp_deform_result *r);
 
 /* Self-intersections of one mesh: pairs of triangles sharing no vertex that intersect

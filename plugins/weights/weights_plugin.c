@@ -44,14 +44,14 @@ static hk_status hk_wbind_store(hk_ctx *ctx, const hk_host *host, hk_body *body,
 static hk_status hk_wbind_bones(hk_ctx *ctx, const hk_host *host, const hk_body *body,
                                 const char *stage, hk_bones *bones)
 {
-    char err[256] = "";
+    hkp_diag dg = {{0}, NULL, NULL};
     const hk_mesh *m = body->mesh;
     int rc = hk_bones_build(body->skeleton, body->landmarks, m->positions, m->vertex_count,
-                            host->opt_double(ctx, "tip_fraction"), bones, err, sizeof err);
+                            host->opt_double(ctx, "tip_fraction"), bones, &dg);
     if (rc == -2)
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "%s: out of memory", stage);
     if (rc)
-        HK_FAIL(host, ctx, HK_ERR_INPUT, "%s: %s", stage, err);
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "%s", dg.err);
     host->metric(ctx, "bones", bones->count, "bones");
     return HK_OK;
 }
@@ -80,16 +80,16 @@ static hk_status hk_heat_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     float *W = malloc(((size_t)m->vertex_count * J + 1) * sizeof *W);
     if (!W) {
         hk_bones_free(&bones);
-        HK_FAIL(host, ctx, HK_ERR_NOMEM, "weights.heat: out of memory");
+        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the bone heat system");
     }
     hk_cancel_host ch;
     hk_heat_opts o = {host->opt_double(ctx, "drop"), host->opt_double(ctx, "tie"),
                       host->opt_double(ctx, "cone_deg"), hk_cancel_from_host(&ch, host, ctx)};
     hk_heat_stats hs;
-    char err[512] = "";
+    hkp_diag dg = {{0}, NULL, NULL};
     double cpu0 = hk_wstats_cpu_now();
     int rc = hk_heat_weights(m->positions, m->vertex_count, m->triangles, m->triangle_count,
-                             &bones, &o, W, &hs, err, sizeof err);
+                             &bones, &o, W, &hs, &dg);
     hk_bones_free(&bones);
     double cpu_s = hk_wstats_cpu_now() - cpu0;
     if (rc) {
@@ -97,8 +97,8 @@ static hk_status hk_heat_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
         if (rc == HK_CORE_CANCELLED)
             return HK_ERR_CANCELLED;
         if (rc == -2)
-            HK_FAIL(host, ctx, HK_ERR_NOMEM, "weights.heat: out of memory");
-        HK_FAIL(host, ctx, HK_ERR_FAILED, "weights.heat: %s", err);
+            HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the bone heat system");
+        HK_FAIL(host, ctx, HK_ERR_FAILED, "%s", dg.err);
     }
     st = hk_wbind_store(ctx, host, body, W, J);
     free(W);
@@ -118,7 +118,7 @@ static hk_status hk_heat_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     host->metric(ctx, "factor_s", hs.factor_s, "s");
     host->metric(ctx, "rhs_solve_s", hs.solve_s, "s");
     if (hk_wstats_report(ctx, host, body->weights, hs.fallback, hs.total_s))
-        HK_FAIL(host, ctx, HK_ERR_NOMEM, "weights.heat: out of memory");
+        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the bone heat system");
     return HK_OK;
 }
 
@@ -147,17 +147,17 @@ static hk_status hk_geo_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     float *W = malloc(((size_t)m->vertex_count * J + 1) * sizeof *W);
     if (!W) {
         hk_bones_free(&bones);
-        HK_FAIL(host, ctx, HK_ERR_NOMEM, "weights.geodesic: out of memory");
+        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the voxel binding");
     }
     hk_cancel_host ch;
     hk_geo_opts o = {(uint32_t)host->opt_int(ctx, "resolution"), host->opt_double(ctx, "alpha"),
                      (uint32_t)host->opt_int(ctx, "max_influences"),
                      host->opt_double(ctx, "drop"), hk_cancel_from_host(&ch, host, ctx)};
     hk_geo_stats gs;
-    char err[512] = "";
+    hkp_diag dg = {{0}, NULL, NULL};
     double cpu0 = hk_wstats_cpu_now();
     int rc = hk_geodesic_weights(m->positions, m->vertex_count, m->triangles,
-                                 m->triangle_count, &bones, &o, W, &gs, err, sizeof err);
+                                 m->triangle_count, &bones, &o, W, &gs, &dg);
     hk_bones_free(&bones);
     double cpu_s = hk_wstats_cpu_now() - cpu0;
     if (rc) {
@@ -165,8 +165,8 @@ static hk_status hk_geo_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
         if (rc == HK_CORE_CANCELLED)
             return HK_ERR_CANCELLED;
         if (rc == -2)
-            HK_FAIL(host, ctx, HK_ERR_NOMEM, "weights.geodesic: out of memory");
-        HK_FAIL(host, ctx, HK_ERR_FAILED, "weights.geodesic: %s", err);
+            HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the voxel binding");
+        HK_FAIL(host, ctx, HK_ERR_FAILED, "%s", dg.err);
     }
     st = hk_wbind_store(ctx, host, body, W, J);
     free(W);
@@ -185,7 +185,7 @@ static hk_status hk_geo_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     host->metric(ctx, "voxelise_s", gs.voxelise_s, "s");
     host->metric(ctx, "dijkstra_s", gs.dijkstra_s, "s");
     if (hk_wstats_report(ctx, host, body->weights, gs.fallback, gs.total_s))
-        HK_FAIL(host, ctx, HK_ERR_NOMEM, "weights.geodesic: out of memory");
+        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the voxel binding");
     return HK_OK;
 }
 

@@ -200,8 +200,8 @@ static hkp_pose_result pose_and_measure(const cyl *c, const hk_weights *w, uint3
     hkp_deform_input in = {c->pos, c->nv, c->tri, c->nt, two_joints, 2, w, 1, &info, M, pos, 1,
                            NULL, NULL};
     hkp_deform_result r;
-    char err[256];
-    assert_int_equal(hkp_deform_compute(&in, &r, err, sizeof err), 0);
+    hkp_diag err = {{0}, NULL, NULL};
+    assert_int_equal(hkp_deform_compute(&in, &r, &err), 0);
     hkp_pose_result pr = r.poses[0];
     if (res_out)
         *res_out = r;
@@ -505,8 +505,8 @@ static void test_locality(void **state)
     hk_weights w = {sizeof w, 6, 4, n, off, vi, wt};
     hkp_deform_input in = {pos, 4, tri, 4, J, 6, &w, 0, NULL, NULL, NULL, 1, NULL, NULL};
     hkp_deform_result r;
-    char err[256];
-    assert_int_equal(hkp_deform_compute(&in, &r, err, sizeof err), 0);
+    hkp_diag err = {{0}, NULL, NULL};
+    assert_int_equal(hkp_deform_compute(&in, &r, &err), 0);
     assert_int_equal(r.influence_hist[0], 2);
     assert_int_equal(r.influence_hist[4], 2); /* 5-8 influences */
     assert_int_equal(r.influence_hist[5], 0);
@@ -580,8 +580,8 @@ static void test_pose_set(void **state)
     hkp_pose_opts o = {HKP_FAM_ALL, 1, 1, 0, NULL};
     hk_pose *P;
     uint32_t n;
-    char err[256];
-    assert_int_equal(hkp_pose_test(loa1, NJ, &o, &P, &n, err, sizeof err), 0);
+    hkp_diag err = {{0}, NULL, NULL};
+    assert_int_equal(hkp_pose_test(loa1, NJ, &o, &P, &n, &err), 0);
     /* the documented set: rest + per side (10 elbow, 4 shoulder, 4 forearm, 4 hip, 5 knee) +
      * 6 neck */
     assert_int_equal(n, 61);
@@ -623,34 +623,34 @@ static void test_pose_set(void **state)
     free(P);
     /* subsets */
     uint32_t fam;
-    assert_int_equal(hkp_pose_parse_set("bend", &fam, err, sizeof err), 0);
+    assert_int_equal(hkp_pose_parse_set("bend", &fam, &err), 0);
     o.families = fam;
-    assert_int_equal(hkp_pose_test(loa1, NJ, &o, &P, &n, err, sizeof err), 0);
+    assert_int_equal(hkp_pose_test(loa1, NJ, &o, &P, &n, &err), 0);
     assert_int_equal(n, 2 * (10 + 4 + 4 + 5) + 4);
     free(P);
-    assert_int_equal(hkp_pose_parse_set("twist, rest", &fam, err, sizeof err), 0);
+    assert_int_equal(hkp_pose_parse_set("twist, rest", &fam, &err), 0);
     o.families = fam;
     o.left = 0;
-    assert_int_equal(hkp_pose_test(loa1, NJ, &o, &P, &n, err, sizeof err), 0);
+    assert_int_equal(hkp_pose_test(loa1, NJ, &o, &P, &n, &err), 0);
     assert_int_equal(n, 1 + 4 + 2);
     free(P);
     o.families = HKP_FAM_ALL;
     o.left = 1;
     o.joints = "l_elbow, r_knee";
     o.step_deg = 50;
-    assert_int_equal(hkp_pose_test(loa1, NJ, &o, &P, &n, err, sizeof err), 0);
+    assert_int_equal(hkp_pose_test(loa1, NJ, &o, &P, &n, &err), 0);
     assert_int_equal(n, 1 + 3 + 3); /* rest, elbow 50/100/150, knee 50/100/150 */
     free(P);
-    assert_int_equal(hkp_pose_parse_set("bend,wiggle", &fam, err, sizeof err), -1);
-    assert_non_null(strstr(err, "unknown pose family 'wiggle'"));
+    assert_int_equal(hkp_pose_parse_set("bend,wiggle", &fam, &err), -1);
+    assert_non_null(strstr(err.err, "unknown pose family 'wiggle'"));
     /* a skeleton without elbows */
     hk_joint bad[NJ];
     memcpy(bad, loa1, sizeof bad);
     strcpy(bad[13].name, "l_ellbow");
     o.joints = NULL;
     o.step_deg = 0;
-    assert_int_equal(hkp_pose_test(bad, NJ, &o, &P, &n, err, sizeof err), -1);
-    assert_string_equal(err, "skeleton: pose.test needs joint l_elbow (H-Anim LOA 1), which is "
+    assert_int_equal(hkp_pose_test(bad, NJ, &o, &P, &n, &err), -1);
+    assert_string_equal(err.err, "skeleton: pose.test needs joint l_elbow (H-Anim LOA 1), which is "
                              "missing");
 }
 
@@ -691,12 +691,12 @@ static void test_frame_transforms(void **state)
     frames[ch + mj[13].first_channel] = 90;
     hk_motion m = {sizeof m, NJ, ch, 2, 1.0 / 30, mj, frames};
     double M[NJ * 16];
-    char err[256];
-    assert_int_equal(hkp_frame_transforms(&m, loa1, NJ, 0, M, err, sizeof err), 0);
+    hkp_diag err = {{0}, NULL, NULL};
+    assert_int_equal(hkp_frame_transforms(&m, loa1, NJ, 0, M, &err), 0);
     for (uint32_t k = 0; k < NJ; k++)
         for (int i = 0; i < 16; i++)
             assert_true(fabs(M[16 * k + i] - (i % 5 == 0 ? 1 : 0)) < 1e-12);
-    assert_int_equal(hkp_frame_transforms(&m, loa1, NJ, 1, M, err, sizeof err), 0);
+    assert_int_equal(hkp_frame_transforms(&m, loa1, NJ, 1, M, &err), 0);
     /* the wrist: elbow + Rz(90) (wrist - elbow) + root shift */
     const double *e = loa1[13].center, *w = loa1[14].center, *mm = M + 16 * 14;
     double d[3] = {w[0] - e[0], w[1] - e[1], w[2] - e[2]};
@@ -707,11 +707,11 @@ static void test_frame_transforms(void **state)
     }
     /* a skeleton joint the motion does not have */
     strcpy(mj[5].name, "LeftToe");
-    assert_int_equal(hkp_frame_transforms(&m, loa1, NJ, 1, M, err, sizeof err), -1);
-    assert_non_null(strstr(err, "run motion.retarget before pose.frames"));
+    assert_int_equal(hkp_frame_transforms(&m, loa1, NJ, 1, M, &err), -1);
+    assert_non_null(strstr(err.err, "run motion.retarget before pose.frames"));
     strcpy(mj[5].name, loa1[5].name);
-    assert_int_equal(hkp_frame_transforms(&m, loa1, NJ, 2, M, err, sizeof err), -1);
-    assert_string_equal(err, "motion: frame 2 requested, the motion has 2 frames");
+    assert_int_equal(hkp_frame_transforms(&m, loa1, NJ, 2, M, &err), -1);
+    assert_string_equal(err.err, "motion: frame 2 requested, the motion has 2 frames");
     free(frames);
 }
 
