@@ -67,9 +67,9 @@ int main(int argc, char **argv)
     hk_synth_params_default(&p);
     p.target_triangles = tris;
     hk_synth_body b;
-    char err[256];
-    if (hk_synth_body_generate(&p, &b, err, sizeof err)) {
-        fprintf(stderr, "bench_render: %s\n", err);
+    hkp_diag dg = {"", NULL, NULL};
+    if (hk_synth_body_generate(&p, &b, &dg) != HK_OK) {
+        fprintf(stderr, "bench_render: %s\n", dg.err);
         hk_synth_body_free(&b);
         return 1;
     }
@@ -110,13 +110,13 @@ int main(int argc, char **argv)
             hk_render_scene sc = {b.vertex_count, b.triangle_count, b.positions, nrm, b.colors,
                                   b.triangles, HK_CAESAR_LANDMARK_COUNT, lm, lrgb, 0, NULL,
                                   NULL};
-            if (hk_render_three_views(&sc, w, h, rgb, &lay, err, sizeof err)) {
-                fprintf(stderr, "bench_render: %s\n", err);
+            if (hk_render_three_views(&sc, w, h, rgb, &lay, &dg)) {
+                fprintf(stderr, "bench_render: %s\n", dg.err);
                 return 1;
             }
             double t2 = now();
-            if (hk_png_write_rgb(out, rgb, w, h, err, sizeof err)) {
-                fprintf(stderr, "bench_render: %s\n", err);
+            if (hk_png_write_rgb(out, rgb, w, h, &dg)) {
+                fprintf(stderr, "bench_render: %s\n", dg.err);
                 return 1;
             }
             double t3 = now();

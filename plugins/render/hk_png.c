@@ -3,8 +3,6 @@
  * a fraction of its time. */
 #include "hk_render.h"
 
-#include "hk_errbuf.h"
-
 #include <png.h>
 
 #include <errno.h>
@@ -30,11 +28,11 @@ static void on_warning(png_structp png, png_const_charp msg)
 }
 
 int hk_png_write_rgb(const char *path, const uint8_t *rgb, uint32_t width, uint32_t height,
-                     char *err, size_t err_size)
+                     hkp_diag *d)
 {
     FILE *f = fopen(path, "wb");
     if (!f) {
-        hk_errf(err, err_size, "%s: cannot create the PNG: %s", path, strerror(errno));
+        hkp_errf(d, "%s: cannot create the PNG: %s", path, strerror(errno));
         return -1;
     }
     png_err pe = {""};
@@ -43,7 +41,7 @@ int hk_png_write_rgb(const char *path, const uint8_t *rgb, uint32_t width, uint3
     if (!png || !info) {
         png_destroy_write_struct(&png, NULL);
         fclose(f);
-        hk_errf(err, err_size, "%s: out of memory for the PNG writer", path);
+        hkp_errf(d, "%s: out of memory for the PNG writer", path);
         return -1;
     }
     /* volatile: read after a longjmp back here */
@@ -64,7 +62,7 @@ int hk_png_write_rgb(const char *path, const uint8_t *rgb, uint32_t width, uint3
     png_destroy_write_struct(&png, &info);
     int close_failed = fclose(f) != 0;
     if (failed || close_failed) {
-        hk_errf(err, err_size, "%s: cannot write the PNG: %s", path,
+        hkp_errf(d, "%s: cannot write the PNG: %s", path,
                 failed ? pe.msg : strerror(errno));
         return -1;
     }

@@ -4,8 +4,6 @@
  * which is most of the time of a fresh context. Rasterisation, clipping and depth are GL's. */
 #include "hk_render.h"
 
-#include "hk_errbuf.h"
-
 #include <GL/osmesa.h>
 #include <GL/gl.h>
 
@@ -162,15 +160,15 @@ static int fill_mesh(draw_buf *b, const hk_render_scene *s, double marker_r)
 }
 
 int hk_render_three_views(const hk_render_scene *s, uint32_t width, uint32_t height,
-                          uint8_t *rgb, hk_render_layout *layout, char *err, size_t err_size)
+                          uint8_t *rgb, hk_render_layout *layout, hkp_diag *d)
 {
     memset(layout, 0, sizeof *layout);
     if (!s->vertex_count || !s->triangle_count) {
-        hk_errf(err, err_size, "the mesh has no triangles to draw");
+        hkp_errf(d, "the mesh has no triangles to draw");
         return -1;
     }
     if (width < 16 || height < 16) {
-        hk_errf(err, err_size, "image %ux%u is too small (16x16 at least)", width, height);
+        hkp_errf(d, "image %ux%u is too small (16x16 at least)", width, height);
         return -1;
     }
     /* extents over the mesh, the landmarks and the joints, per view */
@@ -200,7 +198,7 @@ int hk_render_three_views(const hk_render_scene *s, uint32_t width, uint32_t hei
         }
     double yspan = y1 - y0;
     if (!(yspan > 0.0) || !isfinite(yspan)) {
-        hk_errf(err, err_size, "the body has no height to draw (y extent %g)", yspan);
+        hkp_errf(d, "the body has no height to draw (y extent %g)", yspan);
         return -1;
     }
     /* one scale for all views: fill the height between margins, unless the widths (with gaps
@@ -213,7 +211,7 @@ int hk_render_three_views(const hk_render_scene *s, uint32_t width, uint32_t hei
         xsum += fmax(vf[v].x1 - vf[v].x0, 1e-3 * yspan);
     double scale = fmin((H - 2.0 * margin) / yspan, (W - (HK_RENDER_VIEWS + 1) * gap) / xsum);
     if (!(scale > 0.0)) {
-        hk_errf(err, err_size, "image %ux%u leaves no room for the views", width, height);
+        hkp_errf(d, "image %ux%u leaves no room for the views", width, height);
         return -1;
     }
     double extra = (W - xsum * scale) / (HK_RENDER_VIEWS + 1); /* gap after widening */
@@ -287,12 +285,12 @@ int hk_render_three_views(const hk_render_scene *s, uint32_t width, uint32_t hei
     int rc = 0;
     OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
     if (!ctx) {
-        hk_errf(err, err_size, "OSMesa could not create an off-screen OpenGL context");
+        hkp_errf(d, "OSMesa could not create an off-screen OpenGL context");
         rc = -1;
         goto out;
     }
     if (!OSMesaMakeCurrent(ctx, img, GL_UNSIGNED_BYTE, (GLsizei)width, (GLsizei)height)) {
-        hk_errf(err, err_size, "OSMesa could not bind a %ux%u image (too large?)", width,
+        hkp_errf(d, "OSMesa could not bind a %ux%u image (too large?)", width,
                 height);
         rc = -1;
         goto out;
@@ -342,7 +340,7 @@ int hk_render_three_views(const hk_render_scene *s, uint32_t width, uint32_t hei
     glFinish();
     GLenum e = glGetError();
     if (e != GL_NO_ERROR) {
-        hk_errf(err, err_size, "OpenGL error 0x%04x while drawing", (unsigned)e);
+        hkp_errf(d, "OpenGL error 0x%04x while drawing", (unsigned)e);
         rc = -1;
         goto out;
     }

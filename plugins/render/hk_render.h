@@ -4,6 +4,8 @@
 #ifndef HK_RENDER_H
 #define HK_RENDER_H
 
+#include "hk_diag.h"
+
 #include <stddef.h>
 #include <stdint.h>
 
@@ -40,12 +42,12 @@ typedef struct hk_render_layout {
 
 /* Renders the three views side by side into rgb (width * height * 3, top row first). The views
  * share one scale: the body fills the height unless the three widths need a smaller one.
- * Returns 0, -1 with a message in err (nothing to draw, OpenGL failure), -2 out of memory. */
+ * Returns 0, -1 with a message in d (nothing to draw, OpenGL failure), -2 out of memory. */
 int hk_render_three_views(const hk_render_scene *s, uint32_t width, uint32_t height,
-                          uint8_t *rgb, hk_render_layout *layout, char *err, size_t err_size);
+                          uint8_t *rgb, hk_render_layout *layout, hkp_diag *d);
 
-/* Writes an 8-bit RGB PNG (rgb top row first). Returns 0, or -1 with a message in err. */
+/* Writes an 8-bit RGB PNG (rgb top row first). Returns 0, or -1 with a message in d. */
 int hk_png_write_rgb(const char *path, const uint8_t *rgb, uint32_t width, uint32_t height,
-                     char *err, size_t err_size);
+                     hkp_diag *d);
 
 #endif

@@ -61,7 +61,7 @@ static hk_status vertex_colours(hk_ctx *ctx, const hk_host *host, const hk_body 
         const hk_segmentation *sg = body->segmentation;
         if (!sg)
             HK_FAIL(host, ctx, HK_ERR_INPUT,
-                    "render.preview: colour 'segments' needs a segmentation; run "
+                    "colour 'segments' needs a segmentation; run "
                     "segment.planes or segment.nearest before this stage");
         uint32_t np = HK_COUNTOF(segment_palette);
         for (size_t v = 0; v < nv; v++)
@@ -73,7 +73,7 @@ static hk_status vertex_colours(hk_ctx *ctx, const hk_host *host, const hk_body 
         const hk_weights *w = body->weights;
         if (!w || !body->skeleton)
             HK_FAIL(host, ctx, HK_ERR_INPUT,
-                    "render.preview: colour '%s' needs skin weights; run weights.linear or "
+                    "colour '%s' needs skin weights; run weights.linear or "
                     "weights.rigid before this stage",
                     mode);
         int j = joint_index(body->skeleton, jn);
@@ -85,7 +85,7 @@ static hk_status vertex_colours(hk_ctx *ctx, const hk_host *host, const hk_body 
                 len += (size_t)snprintf(names + len, sizeof names - len, "%s%s", k ? ", " : "",
                                         body->skeleton->joints[k].name);
             HK_FAIL(host, ctx, HK_ERR_INPUT,
-                    "render.preview: option colour: the skeleton has no joint '%s'; expected "
+                    "option colour: the skeleton has no joint '%s'; expected "
                     "weights:JOINT with one of: %s",
                     jn, names);
         }
@@ -96,7 +96,7 @@ static hk_status vertex_colours(hk_ctx *ctx, const hk_host *host, const hk_body 
         return HK_OK;
     }
     HK_FAIL(host, ctx, HK_ERR_INPUT,
-            "render.preview: option colour: '%s' is not one of scan, segments, weights:JOINT",
+            "option colour: '%s' is not one of scan, segments, weights:JOINT",
             mode);
 }
 
@@ -115,7 +115,7 @@ static int find_pose(hk_ctx *ctx, const hk_host *host, const hk_body *body, cons
     const hk_poses *P = body->poses;
     if (!P || !P->pose_count) {
         host->error(ctx,
-                    "render.preview: option pose: '%s': the body has no poses; run pose.test or "
+                    "option pose: '%s': the body has no poses; run pose.test or "
                     "pose.frames and then deform.lbs or deform.dqs before this stage",
                     name);
         return -1;
@@ -124,7 +124,7 @@ static int find_pose(hk_ctx *ctx, const hk_host *host, const hk_body *body, cons
         if (strcmp(P->poses[q].name, name) == 0) {
             if (!P->vertex_count || !P->positions) {
                 host->error(ctx,
-                            "render.preview: option pose: '%s' has no posed mesh yet; run "
+                            "option pose: '%s' has no posed mesh yet; run "
                             "deform.lbs or deform.dqs before this stage",
                             name);
                 return -1;
@@ -136,7 +136,7 @@ static int find_pose(hk_ctx *ctx, const hk_host *host, const hk_body *body, cons
     for (uint32_t q = 0; q < P->pose_count && len + 70 < sizeof names; q++)
         len += (size_t)snprintf(names + len, sizeof names - len, "%s%s", q ? ", " : "",
                                 P->poses[q].name);
-    host->error(ctx, "render.preview: option pose: the body has no pose '%s'; expected one of: %s",
+    host->error(ctx, "option pose: the body has no pose '%s'; expected one of: %s",
                 name, names);
     return -1;
 }
@@ -244,12 +244,12 @@ static hk_status run_preview(hk_ctx *ctx, const hk_host *host, hk_body *body)
     if (!rgb)
         goto nomem;
     hk_render_layout lay;
-    char err[256];
-    int rc = hk_render_three_views(&sc, width, height, rgb, &lay, err, sizeof err);
+    hkp_diag dg = {"", NULL, NULL};
+    int rc = hk_render_three_views(&sc, width, height, rgb, &lay, &dg);
     if (rc == -2)
         goto nomem;
     if (rc) {
-        host->error(ctx, "render.preview: %s", err);
+        host->error(ctx, "%s", dg.err);
         st = HK_ERR_FAILED;
         goto done;
     }
@@ -259,8 +259,8 @@ static hk_status run_preview(hk_ctx *ctx, const hk_host *host, hk_body *body)
         st = HK_ERR_INPUT;
         goto done;
     }
-    if (hk_png_write_rgb(tmp, rgb, width, height, err, sizeof err)) {
-        host->error(ctx, "render.preview: %s", err);
+    if (hk_png_write_rgb(tmp, rgb, width, height, &dg)) {
+        host->error(ctx, "%s", dg.err);
         st = HK_ERR_INPUT;
         goto done;
     }
@@ -272,7 +272,7 @@ static hk_status run_preview(hk_ctx *ctx, const hk_host *host, hk_body *body)
               width, height, lay.scale, mode, pose >= 0 ? pose_name : "rest", lay.renderer);
     goto done;
 nomem:
-    host->error(ctx, "render.preview: out of memory for a %ux%u image of %u vertices", width,
+    host->error(ctx, "out of memory for a %ux%u image of %u vertices", width,
                 height, m->vertex_count);
     st = HK_ERR_NOMEM;
 done:

@@ -1,7 +1,6 @@
 /* The X3D humanoid reader core (see hk_x3d.h and README.md). */
 #include "hk_x3d.h"
 
-#include "hk_errbuf.h"
 
 #include <libxml/parser.h>
 #include <libxml/tree.h>
@@ -33,15 +32,14 @@ static int dvec_push(dvec *d, double x)
 
 typedef struct rd {
     const char *path;
-    char *err;
-    size_t err_size;
+    hkp_diag *d;
     int failed; /* -1 an error was set, -2 out of memory */
 } rd;
 
 static int fail_at(rd *r, const xmlNode *n, const char *what)
 {
     if (!r->failed) {
-        hk_errf(r->err, r->err_size, "%s:%ld: <%s>: %s", r->path, n ? xmlGetLineNo(n) : 0L,
+        hkp_errf(r->d, "%s:%ld: <%s>: %s", r->path, n ? xmlGetLineNo(n) : 0L,
                 n ? (const char *)n->name : "?", what);
         r->failed = strcmp(what, "out of memory") ? -1 : -2;
     }
@@ -270,17 +268,16 @@ void hk_x3d_free(hk_x3d_humanoid *h)
         goto out;                                                                              \
     } while (0)
 
-int hk_x3d_read(const char *path, const char *buf, size_t len, hk_x3d_humanoid *h, char *err,
-                size_t err_size)
+int hk_x3d_read(const char *path, const char *buf, size_t len, hk_x3d_humanoid *h, hkp_diag *d)
 {
     memset(h, 0, sizeof *h);
-    rd r = {path, err, err_size, 0};
+    rd r = {path, d, 0};
     /* the first error is the one to show (later ones follow from it); this context's own
      * handler keeps libxml2's global handlers untouched */
     xml_first first = {0, ""};
     xmlParserCtxt *pc = xmlNewParserCtxt();
     if (!pc) {
-        hk_errf(err, err_size, "%s: out of memory for the XML parser", path);
+        hkp_errf(d, "%s: out of memory for the XML parser", path);
         return -2;
     }
     pc->_private = &first;
@@ -292,7 +289,7 @@ int hk_x3d_read(const char *path, const char *buf, size_t len, hk_x3d_humanoid *
     xmlFreeParserCtxt(pc);
     if (!doc || first.line) {
         xmlFreeDoc(doc);
-        hk_errf(err, err_size, "%s:%d: not well-formed XML: %s", path, first.line,
+        hkp_errf(d, "%s:%d: not well-formed XML: %s", path, first.line,
                 first.line ? first.msg : "unreadable");
         return -1;
     }
@@ -467,10 +464,10 @@ int hk_x3d_read(const char *path, const char *buf, size_t len, hk_x3d_humanoid *
         OOM(hum);
     for (size_t i = 0; i < w.ns; i++) {
         const xmlNode *sn = w.sites[i];
-        char *d = attr(sn, "description"), *nm = attr(sn, "name");
-        snprintf(h->site_names[i], HK_X3D_NAME_MAX, "%s", d && *d ? d : nm ? nm : "");
+        char *desc = attr(sn, "description"), *nm = attr(sn, "name");
+        snprintf(h->site_names[i], HK_X3D_NAME_MAX, "%s", desc && *desc ? desc : nm ? nm : "");
         snprintf(h->site_sources[i], HK_X3D_NAME_MAX, "%s", nm ? nm : "");
-        xmlFree(d);
+        xmlFree(desc);
         xmlFree(nm);
         if (vec3(&r, sn, "translation", h->site_points + 3 * i))
             goto out;

@@ -3,6 +3,8 @@
 #ifndef HK_X3D_H
 #define HK_X3D_H
 
+#include "hk_diag.h"
+
 #include <stddef.h>
 #include <stdint.h>
 
@@ -37,10 +39,10 @@ typedef struct hk_x3d_humanoid {
 } hk_x3d_humanoid;
 
 /* Parses the file `path`, or, when buf is not NULL, the len bytes at buf (path then only names
- * it in messages). Returns 0, -1 with "path:line: <element>: what was expected" in err, or -2
+ * it in messages). Returns 0, -1 with "path:line: <element>: what was expected" in d, or -2
  * when out of memory. out must be released with hk_x3d_free in every case. */
-int hk_x3d_read(const char *path, const char *buf, size_t len, hk_x3d_humanoid *out, char *err,
-                size_t err_size);
+int hk_x3d_read(const char *path, const char *buf, size_t len, hk_x3d_humanoid *out,
+                hkp_diag *d);
 void hk_x3d_free(hk_x3d_humanoid *h);
 
 #endif

@@ -11,11 +11,11 @@ static hk_status read_x3d(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
     const char *path = host->opt_string(ctx, "path");
     hk_x3d_humanoid h;
-    char err[400];
-    int rc = hk_x3d_read(path, NULL, 0, &h, err, sizeof err);
+    hkp_diag dg = {"", NULL, NULL};
+    int rc = hk_x3d_read(path, NULL, 0, &h, &dg);
     if (rc) {
         hk_x3d_free(&h);
-        HK_FAIL(host, ctx, rc == -2 ? HK_ERR_NOMEM : HK_ERR_INPUT, "%s", err);
+        HK_FAIL(host, ctx, rc == -2 ? HK_ERR_NOMEM : HK_ERR_INPUT, "%s", dg.err);
     }
     hk_mesh *m = host->mesh_new(ctx, h.vertex_count, h.triangle_count,
                                 h.colors ? HK_MESH_COLORS : 0);

@@ -273,15 +273,15 @@ static void test_errors(void **state)
 {
     (void)state;
     expect_failure(MESH_ONLY, "colour: bogus",
-                   "render.preview: option colour: 'bogus' is not one of scan, segments, "
+                   "option colour: 'bogus' is not one of scan, segments, "
                    "weights:JOINT");
     expect_failure(MESH_ONLY, "colour: segments",
-                   "render.preview: colour 'segments' needs a segmentation; run segment.planes "
+                   "colour 'segments' needs a segmentation; run segment.planes "
                    "or segment.nearest before this stage");
     expect_failure(MESH_ONLY, "colour: \"weights:l_knee\"",
-                   "render.preview: colour 'weights:l_knee' needs skin weights");
+                   "colour 'weights:l_knee' needs skin weights");
     expect_failure(SYNTH_HEAD, "colour: \"weights:l_knees\"",
-                   "render.preview: option colour: the skeleton has no joint 'l_knees'; "
+                   "option colour: the skeleton has no joint 'l_knees'; "
                    "expected weights:JOINT with one of: humanoid_root, ");
     expect_failure(MESH_ONLY, "width: 8", "8 is out of range; expected 16 to 8192");
 }
@@ -354,16 +354,16 @@ static void test_pose_errors(void **state)
     (void)state;
     char head[2048];
     expect_failure(SYNTH_HEAD, "pose: bend_030",
-                   "render.preview: option pose: 'bend_030': the body has no poses; run "
+                   "option pose: 'bend_030': the body has no poses; run "
                    "pose.test or pose.frames and then deform.lbs or deform.dqs before this stage");
     snprintf(head, sizeof head, "%s  - id: test.poses\n", SYNTH_HEAD);
     expect_failure_fx(head, "pose: bend_030",
-                      "render.preview: option pose: 'bend_030' has no posed mesh yet; run "
+                      "option pose: 'bend_030' has no posed mesh yet; run "
                       "deform.lbs or deform.dqs before this stage");
     snprintf(head, sizeof head, "%s  - id: test.poses\n    options: {posed: true}\n",
              SYNTH_HEAD);
     expect_failure_fx(head, "pose: bend_31",
-                      "render.preview: option pose: the body has no pose 'bend_31'; expected "
+                      "option pose: the body has no pose 'bend_31'; expected "
                       "one of: rest, bend_030");
 }
 

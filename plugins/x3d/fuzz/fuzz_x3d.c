@@ -10,10 +10,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     hk_x3d_humanoid h;
-    char err[400] = "";
-    int rc = hk_x3d_read("fuzz.x3d", (const char *)data, size, &h, err, sizeof err);
+    hkp_diag dg = {"", NULL, NULL};
+    int rc = hk_x3d_read("fuzz.x3d", (const char *)data, size, &h, &dg);
     if (rc) {
-        if (!err[0])
+        if (!dg.err[0])
             abort(); /* a failure must say why */
         hk_x3d_free(&h);
         return 0;
