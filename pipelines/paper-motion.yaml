@@ -24,6 +24,7 @@ outputs:
   glb: body.glb
   landmarks: landmarks.tsv
   joints: joints.tsv
+  preview: preview.png
   motion: motion.bvh
 stages:
   - id: synth.body
@@ -67,5 +68,7 @@ stages:
     options: {path: "${output.landmarks}"}
   - id: write.joints
     options: {path: "${output.joints}"}
+  - id: render.preview
+    options: {path: "${output.preview}"}
   - id: write.bvh
     options: {path: "${output.motion}"}

@@ -18,6 +18,7 @@ outputs:
   glb: body.glb
   landmarks: landmarks.tsv
   joints: joints.tsv
+  preview: preview.png
 stages:
   - id: synth.body
     unless: mesh
@@ -56,3 +57,5 @@ stages:
     options: {path: "${output.landmarks}"}
   - id: write.joints
     options: {path: "${output.joints}"}
+  - id: render.preview
+    options: {path: "${output.preview}"}

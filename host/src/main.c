@@ -14,7 +14,7 @@ static const char *const usage_main =
     "  run PIPELINE       run a pipeline\n"
     "  validate PIPELINE  check a pipeline without running it\n"
     "  plugins            list the stages of every plugin found\n"
-    "  info FILE          counts and bounds of a mesh, landmark or motion file\n"
+    "  info FILE          counts and bounds of a mesh, landmark, motion or X3D humanoid file\n"
     "  batch PIPELINE     run a pipeline over many bodies, one worker process each\n"
     "  report OUTDIR...   merge batch summaries (e.g. of Slurm shards)\n"
     "  experiment FILE    run pipeline variants over bodies and tabulate their metrics\n"
@@ -79,3 +79,12 @@ int main(int argc, char **argv)
         return hk_cli_usage_error(usage_main, "unknown command '%s' (did you mean '%s'?)", cmd, s);
     return hk_cli_usage_error(usage_main, "unknown command '%s'", cmd);
 }
+
+#if defined(__SANITIZE_ADDRESS__)
+/* LeakSanitizer reads these at start-up. OSMesa (render.preview) keeps one allocation, made on
+ * its first context, for the life of the process; it is the library's, not a plugin's. */
+const char *__lsan_default_suppressions(void);
+const char *__lsan_default_suppressions(void) { return "leak:libOSMesa.so\n"; }
+const char *__lsan_default_options(void);
+const char *__lsan_default_options(void) { return "print_suppressions=0"; }
+#endif
