@@ -6,19 +6,19 @@
 #include <stdlib.h>
 #include <string.h>
 
-void hkp_json_init(hkp_json *j)
+void hkp_jsonw_init(hkp_jsonw *j)
 {
     memset(j, 0, sizeof *j);
     j->first[0] = 1;
 }
 
-void hkp_json_free(hkp_json *j)
+void hkp_jsonw_free(hkp_jsonw *j)
 {
     free(j->buf);
     memset(j, 0, sizeof *j);
 }
 
-static void put(hkp_json *j, const char *s, size_t n)
+static void put(hkp_jsonw *j, const char *s, size_t n)
 {
     if (j->failed)
         return;
@@ -39,9 +39,9 @@ static void put(hkp_json *j, const char *s, size_t n)
     j->buf[j->len] = 0;
 }
 
-static void puts_(hkp_json *j, const char *s) { put(j, s, strlen(s)); }
+static void puts_(hkp_jsonw *j, const char *s) { put(j, s, strlen(s)); }
 
-static void before_value(hkp_json *j)
+static void before_value(hkp_jsonw *j)
 {
     if (j->after_key) {
         j->after_key = 0;
@@ -52,7 +52,7 @@ static void before_value(hkp_json *j)
     j->first[j->depth] = 0;
 }
 
-static void open_(hkp_json *j, const char *c)
+static void open_(hkp_jsonw *j, const char *c)
 {
     before_value(j);
     put(j, c, 1);
@@ -63,19 +63,19 @@ static void open_(hkp_json *j, const char *c)
     j->first[++j->depth] = 1;
 }
 
-static void close_(hkp_json *j, const char *c)
+static void close_(hkp_jsonw *j, const char *c)
 {
     if (j->depth > 0)
         j->depth--;
     put(j, c, 1);
 }
 
-void hkp_json_begin_object(hkp_json *j) { open_(j, "{"); }
-void hkp_json_end_object(hkp_json *j) { close_(j, "}"); }
-void hkp_json_begin_array(hkp_json *j) { open_(j, "["); }
-void hkp_json_end_array(hkp_json *j) { close_(j, "]"); }
+void hkp_jsonw_begin_object(hkp_jsonw *j) { open_(j, "{"); }
+void hkp_jsonw_end_object(hkp_jsonw *j) { close_(j, "}"); }
+void hkp_jsonw_begin_array(hkp_jsonw *j) { open_(j, "["); }
+void hkp_jsonw_end_array(hkp_jsonw *j) { close_(j, "]"); }
 
-static void put_string(hkp_json *j, const char *s)
+static void put_string(hkp_jsonw *j, const char *s)
 {
     put(j, "\"", 1);
     for (const unsigned char *p = (const unsigned char *)s; *p; p++) {
@@ -98,7 +98,7 @@ static void put_string(hkp_json *j, const char *s)
     put(j, "\"", 1);
 }
 
-void hkp_json_key(hkp_json *j, const char *key)
+void hkp_jsonw_key(hkp_jsonw *j, const char *key)
 {
     before_value(j);
     put_string(j, key);
@@ -106,7 +106,7 @@ void hkp_json_key(hkp_json *j, const char *key)
     j->after_key = 1;
 }
 
-void hkp_json_string(hkp_json *j, const char *s)
+void hkp_jsonw_string(hkp_jsonw *j, const char *s)
 {
     before_value(j);
     if (s)
@@ -115,7 +115,7 @@ void hkp_json_string(hkp_json *j, const char *s)
         puts_(j, "null");
 }
 
-static void put_number(hkp_json *j, double v, int digits)
+static void put_number(hkp_jsonw *j, double v, int digits)
 {
     before_value(j);
     if (!isfinite(v)) {
@@ -136,10 +136,10 @@ static void put_number(hkp_json *j, double v, int digits)
     puts_(j, tmp);
 }
 
-void hkp_json_number(hkp_json *j, double v) { put_number(j, v, 9); }
-void hkp_json_double(hkp_json *j, double v) { put_number(j, v, 17); }
+void hkp_jsonw_number(hkp_jsonw *j, double v) { put_number(j, v, 9); }
+void hkp_jsonw_double(hkp_jsonw *j, double v) { put_number(j, v, 17); }
 
-void hkp_json_uint(hkp_json *j, unsigned long long v)
+void hkp_jsonw_uint(hkp_jsonw *j, unsigned long long v)
 {
     before_value(j);
     char tmp[24];
@@ -147,26 +147,26 @@ void hkp_json_uint(hkp_json *j, unsigned long long v)
     puts_(j, tmp);
 }
 
-void hkp_json_bool(hkp_json *j, int v)
+void hkp_jsonw_bool(hkp_jsonw *j, int v)
 {
     before_value(j);
     puts_(j, v ? "true" : "false");
 }
 
-void hkp_json_kv_string(hkp_json *j, const char *key, const char *s)
+void hkp_jsonw_kv_string(hkp_jsonw *j, const char *key, const char *s)
 {
-    hkp_json_key(j, key);
-    hkp_json_string(j, s);
+    hkp_jsonw_key(j, key);
+    hkp_jsonw_string(j, s);
 }
 
-void hkp_json_kv_uint(hkp_json *j, const char *key, unsigned long long v)
+void hkp_jsonw_kv_uint(hkp_jsonw *j, const char *key, unsigned long long v)
 {
-    hkp_json_key(j, key);
-    hkp_json_uint(j, v);
+    hkp_jsonw_key(j, key);
+    hkp_jsonw_uint(j, v);
 }
 
-void hkp_json_kv_number(hkp_json *j, const char *key, double v)
+void hkp_jsonw_kv_number(hkp_jsonw *j, const char *key, double v)
 {
-    hkp_json_key(j, key);
-    hkp_json_number(j, v);
+    hkp_jsonw_key(j, key);
+    hkp_jsonw_number(j, v);
 }

@@ -210,13 +210,13 @@ int hk_gltf_skin(const hk_model *md, int bits, void *joints, void *weights, hk_g
     return 0;
 }
 
-static void json_vec(hkp_json *j, const char *key, const double *v, int n)
+static void json_vec(hkp_jsonw *j, const char *key, const double *v, int n)
 {
-    hkp_json_key(j, key);
-    hkp_json_begin_array(j);
+    hkp_jsonw_key(j, key);
+    hkp_jsonw_begin_array(j);
     for (int k = 0; k < n; k++)
-        hkp_json_number(j, v[k]);
-    hkp_json_end_array(j);
+        hkp_jsonw_number(j, v[k]);
+    hkp_jsonw_end_array(j);
 }
 
 /* glTF quaternions are {x, y, z, w}. */
@@ -233,7 +233,7 @@ hk_status hk_gltf_build(const hk_model *md, const hk_gltf_opts *o, hk_gltf_out *
                         hkp_diag *diag)
 {
     memset(out, 0, sizeof *out);
-    hkp_json_init(&out->json);
+    hkp_jsonw_init(&out->json);
     gl_state g = {out, NULL, 0, 0, NULL, 0, 0, 0};
     const hk_mesh *m = md->mesh;
     uint32_t V = md->vertex_count, T = md->triangle_count, J = md->joint_count;
@@ -395,29 +395,29 @@ hk_status hk_gltf_build(const hk_model *md, const hk_gltf_opts *o, hk_gltf_out *
     }
 
     /* ---- the JSON ---- */
-    hkp_json *js = &out->json;
-    hkp_json_begin_object(js);
-    hkp_json_key(js, "asset");
-    hkp_json_begin_object(js);
-    hkp_json_kv_string(js, "version", "2.0");
-    hkp_json_kv_string(js, "generator", "hanimkit export.gltf");
-    hkp_json_key(js, "extras");
-    hkp_json_begin_object(js);
-    hkp_json_kv_string(js, "title", md->in->title ? md->in->title : "");
-    hkp_json_kv_string(js, "hanim_version", "2.0");
-    hkp_json_kv_uint(js, "loa", md->loa);
-    hkp_json_kv_string(js, "source", o->source ? o->source : "");
-    hkp_json_kv_string(js, "pipeline", o->pipeline ? o->pipeline : "");
-    hkp_json_kv_string(js, "units", "metres, +Y up, facing +Z");
-    hkp_json_end_object(js);
-    hkp_json_end_object(js);
+    hkp_jsonw *js = &out->json;
+    hkp_jsonw_begin_object(js);
+    hkp_jsonw_key(js, "asset");
+    hkp_jsonw_begin_object(js);
+    hkp_jsonw_kv_string(js, "version", "2.0");
+    hkp_jsonw_kv_string(js, "generator", "hanimkit export.gltf");
+    hkp_jsonw_key(js, "extras");
+    hkp_jsonw_begin_object(js);
+    hkp_jsonw_kv_string(js, "title", md->in->title ? md->in->title : "");
+    hkp_jsonw_kv_string(js, "hanim_version", "2.0");
+    hkp_jsonw_kv_uint(js, "loa", md->loa);
+    hkp_jsonw_kv_string(js, "source", o->source ? o->source : "");
+    hkp_jsonw_kv_string(js, "pipeline", o->pipeline ? o->pipeline : "");
+    hkp_jsonw_kv_string(js, "units", "metres, +Y up, facing +Z");
+    hkp_jsonw_end_object(js);
+    hkp_jsonw_end_object(js);
     if (o->byte_normals) {
         /* byte normals are only legal with it, and a loader without it cannot read them */
         for (int k = 0; k < 2; k++) {
-            hkp_json_key(js, k ? "extensionsRequired" : "extensionsUsed");
-            hkp_json_begin_array(js);
-            hkp_json_string(js, "KHR_mesh_quantization");
-            hkp_json_end_array(js);
+            hkp_jsonw_key(js, k ? "extensionsRequired" : "extensionsUsed");
+            hkp_jsonw_begin_array(js);
+            hkp_jsonw_string(js, "KHR_mesh_quantization");
+            hkp_jsonw_end_array(js);
         }
     }
 
@@ -427,32 +427,32 @@ hk_status hk_gltf_build(const hk_model *md, const hk_gltf_opts *o, hk_gltf_out *
     for (uint32_t i = 0; i < md->view_count; i++)
         has_follow |= md->views[i].follow && root_track >= 0 && a_tra[root_track];
     uint32_t n_rig = n_view0 + md->view_count; /* follows the root's translation */
-    hkp_json_kv_uint(js, "scene", 0);
-    hkp_json_key(js, "scenes");
-    hkp_json_begin_array(js);
-    hkp_json_begin_object(js);
-    hkp_json_kv_string(js, "name", "humanoid");
-    hkp_json_key(js, "nodes");
-    hkp_json_begin_array(js);
+    hkp_jsonw_kv_uint(js, "scene", 0);
+    hkp_jsonw_key(js, "scenes");
+    hkp_jsonw_begin_array(js);
+    hkp_jsonw_begin_object(js);
+    hkp_jsonw_kv_string(js, "name", "humanoid");
+    hkp_jsonw_key(js, "nodes");
+    hkp_jsonw_begin_array(js);
     for (uint32_t j = 0; j < J; j++)
         if (md->joints[j].parent < 0)
-            hkp_json_uint(js, j);
-    hkp_json_uint(js, n_mesh);
+            hkp_jsonw_uint(js, j);
+    hkp_jsonw_uint(js, n_mesh);
     for (uint32_t i = 0; i < md->view_count; i++)
         if (!(md->views[i].follow && has_follow))
-            hkp_json_uint(js, n_view0 + i);
+            hkp_jsonw_uint(js, n_view0 + i);
     if (has_follow)
-        hkp_json_uint(js, n_rig);
-    hkp_json_end_array(js);
-    hkp_json_end_object(js);
-    hkp_json_end_array(js);
+        hkp_jsonw_uint(js, n_rig);
+    hkp_jsonw_end_array(js);
+    hkp_jsonw_end_object(js);
+    hkp_jsonw_end_array(js);
 
-    hkp_json_key(js, "nodes");
-    hkp_json_begin_array(js);
+    hkp_jsonw_key(js, "nodes");
+    hkp_jsonw_begin_array(js);
     for (uint32_t j = 0; j < J; j++) {
         const hk_model_joint *mj = &md->joints[j];
-        hkp_json_begin_object(js);
-        hkp_json_kv_string(js, "name", mj->name);
+        hkp_jsonw_begin_object(js);
+        hkp_jsonw_kv_string(js, "name", mj->name);
         double t[3];
         if (mj->parent >= 0)
             hk_v3_sub(t, mj->center, md->joints[mj->parent].center);
@@ -463,49 +463,49 @@ hk_status hk_gltf_build(const hk_model *md, const hk_gltf_opts *o, hk_gltf_out *
         for (uint32_t k = j + 1; k < J; k++)
             if (md->joints[k].parent == (int)j) {
                 if (!any++) {
-                    hkp_json_key(js, "children");
-                    hkp_json_begin_array(js);
+                    hkp_jsonw_key(js, "children");
+                    hkp_jsonw_begin_array(js);
                 }
-                hkp_json_uint(js, k);
+                hkp_jsonw_uint(js, k);
             }
         for (uint32_t i = 0; i < md->site_count; i++)
             if (md->sites[i].joint == j) {
                 if (!any++) {
-                    hkp_json_key(js, "children");
-                    hkp_json_begin_array(js);
+                    hkp_jsonw_key(js, "children");
+                    hkp_jsonw_begin_array(js);
                 }
-                hkp_json_uint(js, n_site0 + i);
+                hkp_jsonw_uint(js, n_site0 + i);
             }
         if (any)
-            hkp_json_end_array(js);
-        hkp_json_key(js, "extras");
-        hkp_json_begin_object(js);
-        hkp_json_kv_string(js, "hanim", "joint");
-        hkp_json_kv_string(js, "segment", mj->segment);
+            hkp_jsonw_end_array(js);
+        hkp_jsonw_key(js, "extras");
+        hkp_jsonw_begin_object(js);
+        hkp_jsonw_kv_string(js, "hanim", "joint");
+        hkp_jsonw_kv_string(js, "segment", mj->segment);
         json_vec(js, "center", mj->center, 3);
-        hkp_json_end_object(js);
-        hkp_json_end_object(js);
+        hkp_jsonw_end_object(js);
+        hkp_jsonw_end_object(js);
     }
     for (uint32_t i = 0; i < md->site_count; i++) {
         const hk_model_site *s = &md->sites[i];
         double t[3];
         hk_v3_sub(t, s->point, md->joints[s->joint].center);
-        hkp_json_begin_object(js);
-        hkp_json_kv_string(js, "name", s->name);
+        hkp_jsonw_begin_object(js);
+        hkp_jsonw_kv_string(js, "name", s->name);
         json_vec(js, "translation", t, 3);
-        hkp_json_key(js, "extras");
-        hkp_json_begin_object(js);
-        hkp_json_kv_string(js, "hanim", "site");
-        hkp_json_kv_string(js, "landmark", s->caesar);
+        hkp_jsonw_key(js, "extras");
+        hkp_jsonw_begin_object(js);
+        hkp_jsonw_kv_string(js, "hanim", "site");
+        hkp_jsonw_kv_string(js, "landmark", s->caesar);
         json_vec(js, "point", s->point, 3);
-        hkp_json_end_object(js);
-        hkp_json_end_object(js);
+        hkp_jsonw_end_object(js);
+        hkp_jsonw_end_object(js);
     }
-    hkp_json_begin_object(js);
-    hkp_json_kv_string(js, "name", "skin");
-    hkp_json_kv_uint(js, "mesh", 0);
-    hkp_json_kv_uint(js, "skin", 0);
-    hkp_json_end_object(js);
+    hkp_jsonw_begin_object(js);
+    hkp_jsonw_kv_string(js, "name", "skin");
+    hkp_jsonw_kv_uint(js, "mesh", 0);
+    hkp_jsonw_kv_uint(js, "skin", 0);
+    hkp_jsonw_end_object(js);
     for (uint32_t i = 0; i < md->view_count; i++) {
         const hk_model_view *vw = &md->views[i];
         double q[4], p[3];
@@ -513,206 +513,206 @@ hk_status hk_gltf_build(const hk_model *md, const hk_gltf_opts *o, hk_gltf_out *
         hk_v3_copy(p, vw->position);
         if (vw->follow && !has_follow) /* no root track: a fixed view where the root rests */
             hk_v3_add(p, p, md->joints[root >= 0 ? root : 0].center);
-        hkp_json_begin_object(js);
-        hkp_json_kv_string(js, "name", vw->name);
-        hkp_json_kv_uint(js, "camera", i);
+        hkp_jsonw_begin_object(js);
+        hkp_jsonw_kv_string(js, "name", vw->name);
+        hkp_jsonw_kv_uint(js, "camera", i);
         json_vec(js, "translation", p, 3);
         if (vw->orientation[3] != 0)
             json_vec(js, "rotation", q, 4);
-        hkp_json_end_object(js);
+        hkp_jsonw_end_object(js);
     }
     if (has_follow) {
-        hkp_json_begin_object(js);
-        hkp_json_kv_string(js, "name", "follow_humanoid_root");
+        hkp_jsonw_begin_object(js);
+        hkp_jsonw_kv_string(js, "name", "follow_humanoid_root");
         json_vec(js, "translation", md->joints[root].center, 3);
-        hkp_json_key(js, "children");
-        hkp_json_begin_array(js);
+        hkp_jsonw_key(js, "children");
+        hkp_jsonw_begin_array(js);
         for (uint32_t i = 0; i < md->view_count; i++)
             if (md->views[i].follow)
-                hkp_json_uint(js, n_view0 + i);
-        hkp_json_end_array(js);
-        hkp_json_end_object(js);
+                hkp_jsonw_uint(js, n_view0 + i);
+        hkp_jsonw_end_array(js);
+        hkp_jsonw_end_object(js);
     }
-    hkp_json_end_array(js);
+    hkp_jsonw_end_array(js);
 
-    hkp_json_key(js, "cameras");
-    hkp_json_begin_array(js);
+    hkp_jsonw_key(js, "cameras");
+    hkp_jsonw_begin_array(js);
     for (uint32_t i = 0; i < md->view_count; i++) {
-        hkp_json_begin_object(js);
-        hkp_json_kv_string(js, "name", md->views[i].name);
-        hkp_json_kv_string(js, "type", "perspective");
-        hkp_json_key(js, "perspective");
-        hkp_json_begin_object(js);
-        hkp_json_kv_number(js, "yfov", md->views[i].fov);
-        hkp_json_kv_number(js, "znear", 0.01);
-        hkp_json_kv_number(js, "zfar", 100);
-        hkp_json_end_object(js);
-        hkp_json_end_object(js);
+        hkp_jsonw_begin_object(js);
+        hkp_jsonw_kv_string(js, "name", md->views[i].name);
+        hkp_jsonw_kv_string(js, "type", "perspective");
+        hkp_jsonw_key(js, "perspective");
+        hkp_jsonw_begin_object(js);
+        hkp_jsonw_kv_number(js, "yfov", md->views[i].fov);
+        hkp_jsonw_kv_number(js, "znear", 0.01);
+        hkp_jsonw_kv_number(js, "zfar", 100);
+        hkp_jsonw_end_object(js);
+        hkp_jsonw_end_object(js);
     }
-    hkp_json_end_array(js);
+    hkp_jsonw_end_array(js);
 
-    hkp_json_key(js, "materials");
-    hkp_json_begin_array(js);
-    hkp_json_begin_object(js);
-    hkp_json_kv_string(js, "name", "skin");
-    hkp_json_key(js, "pbrMetallicRoughness");
-    hkp_json_begin_object(js);
+    hkp_jsonw_key(js, "materials");
+    hkp_jsonw_begin_array(js);
+    hkp_jsonw_begin_object(js);
+    hkp_jsonw_kv_string(js, "name", "skin");
+    hkp_jsonw_key(js, "pbrMetallicRoughness");
+    hkp_jsonw_begin_object(js);
     double base[4] = {0.8, 0.65, 0.55, 1};
     if (has_color)
         base[0] = base[1] = base[2] = 1; /* COLOR_0 multiplies it */
     json_vec(js, "baseColorFactor", base, 4);
-    hkp_json_kv_number(js, "metallicFactor", 0);
-    hkp_json_kv_number(js, "roughnessFactor", 0.8);
-    hkp_json_end_object(js);
-    hkp_json_key(js, "doubleSided");
-    hkp_json_bool(js, 1);
-    hkp_json_end_object(js);
-    hkp_json_end_array(js);
+    hkp_jsonw_kv_number(js, "metallicFactor", 0);
+    hkp_jsonw_kv_number(js, "roughnessFactor", 0.8);
+    hkp_jsonw_end_object(js);
+    hkp_jsonw_key(js, "doubleSided");
+    hkp_jsonw_bool(js, 1);
+    hkp_jsonw_end_object(js);
+    hkp_jsonw_end_array(js);
 
-    hkp_json_key(js, "meshes");
-    hkp_json_begin_array(js);
-    hkp_json_begin_object(js);
-    hkp_json_kv_string(js, "name", "skin");
-    hkp_json_key(js, "primitives");
-    hkp_json_begin_array(js);
-    hkp_json_begin_object(js);
-    hkp_json_key(js, "attributes");
-    hkp_json_begin_object(js);
-    hkp_json_kv_uint(js, "POSITION", a_pos);
-    hkp_json_kv_uint(js, "NORMAL", a_nrm);
+    hkp_jsonw_key(js, "meshes");
+    hkp_jsonw_begin_array(js);
+    hkp_jsonw_begin_object(js);
+    hkp_jsonw_kv_string(js, "name", "skin");
+    hkp_jsonw_key(js, "primitives");
+    hkp_jsonw_begin_array(js);
+    hkp_jsonw_begin_object(js);
+    hkp_jsonw_key(js, "attributes");
+    hkp_jsonw_begin_object(js);
+    hkp_jsonw_kv_uint(js, "POSITION", a_pos);
+    hkp_jsonw_kv_uint(js, "NORMAL", a_nrm);
     if (has_color)
-        hkp_json_kv_uint(js, "COLOR_0", a_col);
-    hkp_json_kv_uint(js, "JOINTS_0", a_jnt);
-    hkp_json_kv_uint(js, "WEIGHTS_0", a_wgt);
-    hkp_json_end_object(js);
-    hkp_json_kv_uint(js, "indices", a_idx);
-    hkp_json_kv_uint(js, "material", 0);
-    hkp_json_kv_uint(js, "mode", 4);
-    hkp_json_end_object(js);
-    hkp_json_end_array(js);
-    hkp_json_end_object(js);
-    hkp_json_end_array(js);
+        hkp_jsonw_kv_uint(js, "COLOR_0", a_col);
+    hkp_jsonw_kv_uint(js, "JOINTS_0", a_jnt);
+    hkp_jsonw_kv_uint(js, "WEIGHTS_0", a_wgt);
+    hkp_jsonw_end_object(js);
+    hkp_jsonw_kv_uint(js, "indices", a_idx);
+    hkp_jsonw_kv_uint(js, "material", 0);
+    hkp_jsonw_kv_uint(js, "mode", 4);
+    hkp_jsonw_end_object(js);
+    hkp_jsonw_end_array(js);
+    hkp_jsonw_end_object(js);
+    hkp_jsonw_end_array(js);
 
-    hkp_json_key(js, "skins");
-    hkp_json_begin_array(js);
-    hkp_json_begin_object(js);
-    hkp_json_kv_string(js, "name", "humanoid");
-    hkp_json_kv_uint(js, "inverseBindMatrices", a_ibm);
+    hkp_jsonw_key(js, "skins");
+    hkp_jsonw_begin_array(js);
+    hkp_jsonw_begin_object(js);
+    hkp_jsonw_kv_string(js, "name", "humanoid");
+    hkp_jsonw_kv_uint(js, "inverseBindMatrices", a_ibm);
     if (root >= 0)
-        hkp_json_kv_uint(js, "skeleton", (uint32_t)root);
-    hkp_json_key(js, "joints");
-    hkp_json_begin_array(js);
+        hkp_jsonw_kv_uint(js, "skeleton", (uint32_t)root);
+    hkp_jsonw_key(js, "joints");
+    hkp_jsonw_begin_array(js);
     for (uint32_t j = 0; j < J; j++)
-        hkp_json_uint(js, j);
-    hkp_json_end_array(js);
-    hkp_json_end_object(js);
-    hkp_json_end_array(js);
+        hkp_jsonw_uint(js, j);
+    hkp_jsonw_end_array(js);
+    hkp_jsonw_end_object(js);
+    hkp_jsonw_end_array(js);
 
     if (an) {
-        hkp_json_key(js, "animations");
-        hkp_json_begin_array(js);
-        hkp_json_begin_object(js);
-        hkp_json_kv_string(js, "name", "motion");
+        hkp_jsonw_key(js, "animations");
+        hkp_jsonw_begin_array(js);
+        hkp_jsonw_begin_object(js);
+        hkp_jsonw_kv_string(js, "name", "motion");
         uint32_t ns = 0;
-        hkp_json_key(js, "samplers");
-        hkp_json_begin_array(js);
+        hkp_jsonw_key(js, "samplers");
+        hkp_jsonw_begin_array(js);
         for (uint32_t t = 0; t < an->track_count; t++)
             for (int r = 0; r < 2; r++) {
                 uint32_t a = r ? a_tra[t] : a_rot[t];
                 if (!a)
                     continue;
-                hkp_json_begin_object(js);
-                hkp_json_kv_uint(js, "input", a_time);
-                hkp_json_kv_string(js, "interpolation", "LINEAR");
-                hkp_json_kv_uint(js, "output", a - 1);
-                hkp_json_end_object(js);
+                hkp_jsonw_begin_object(js);
+                hkp_jsonw_kv_uint(js, "input", a_time);
+                hkp_jsonw_kv_string(js, "interpolation", "LINEAR");
+                hkp_jsonw_kv_uint(js, "output", a - 1);
+                hkp_jsonw_end_object(js);
             }
         if (has_follow) {
-            hkp_json_begin_object(js);
-            hkp_json_kv_uint(js, "input", a_time);
-            hkp_json_kv_string(js, "interpolation", "LINEAR");
-            hkp_json_kv_uint(js, "output", a_tra[root_track] - 1);
-            hkp_json_end_object(js);
+            hkp_jsonw_begin_object(js);
+            hkp_jsonw_kv_uint(js, "input", a_time);
+            hkp_jsonw_kv_string(js, "interpolation", "LINEAR");
+            hkp_jsonw_kv_uint(js, "output", a_tra[root_track] - 1);
+            hkp_jsonw_end_object(js);
         }
-        hkp_json_end_array(js);
-        hkp_json_key(js, "channels");
-        hkp_json_begin_array(js);
+        hkp_jsonw_end_array(js);
+        hkp_jsonw_key(js, "channels");
+        hkp_jsonw_begin_array(js);
         for (uint32_t t = 0; t < an->track_count; t++)
             for (int r = 0; r < 2; r++) {
                 uint32_t a = r ? a_tra[t] : a_rot[t];
                 if (!a)
                     continue;
-                hkp_json_begin_object(js);
-                hkp_json_kv_uint(js, "sampler", ns++);
-                hkp_json_key(js, "target");
-                hkp_json_begin_object(js);
-                hkp_json_kv_uint(js, "node", (uint32_t)an->tracks[t].joint);
-                hkp_json_kv_string(js, "path", r ? "translation" : "rotation");
-                hkp_json_end_object(js);
-                hkp_json_end_object(js);
+                hkp_jsonw_begin_object(js);
+                hkp_jsonw_kv_uint(js, "sampler", ns++);
+                hkp_jsonw_key(js, "target");
+                hkp_jsonw_begin_object(js);
+                hkp_jsonw_kv_uint(js, "node", (uint32_t)an->tracks[t].joint);
+                hkp_jsonw_kv_string(js, "path", r ? "translation" : "rotation");
+                hkp_jsonw_end_object(js);
+                hkp_jsonw_end_object(js);
             }
         if (has_follow) {
             /* the rig takes the root's translation (no rotation: the view stays level) */
-            hkp_json_begin_object(js);
-            hkp_json_kv_uint(js, "sampler", ns);
-            hkp_json_key(js, "target");
-            hkp_json_begin_object(js);
-            hkp_json_kv_uint(js, "node", n_rig);
-            hkp_json_kv_string(js, "path", "translation");
-            hkp_json_end_object(js);
-            hkp_json_end_object(js);
+            hkp_jsonw_begin_object(js);
+            hkp_jsonw_kv_uint(js, "sampler", ns);
+            hkp_jsonw_key(js, "target");
+            hkp_jsonw_begin_object(js);
+            hkp_jsonw_kv_uint(js, "node", n_rig);
+            hkp_jsonw_kv_string(js, "path", "translation");
+            hkp_jsonw_end_object(js);
+            hkp_jsonw_end_object(js);
         }
-        hkp_json_end_array(js);
-        hkp_json_end_object(js);
-        hkp_json_end_array(js);
+        hkp_jsonw_end_array(js);
+        hkp_jsonw_end_object(js);
+        hkp_jsonw_end_array(js);
     }
-    hkp_json_key(js, "buffers");
-    hkp_json_begin_array(js);
-    hkp_json_begin_object(js);
+    hkp_jsonw_key(js, "buffers");
+    hkp_jsonw_begin_array(js);
+    hkp_jsonw_begin_object(js);
     size_t bin_len = (out->bin_len + 3) & ~(size_t)3;
-    hkp_json_kv_uint(js, "byteLength", bin_len);
+    hkp_jsonw_kv_uint(js, "byteLength", bin_len);
     if (o->bin_uri)
-        hkp_json_kv_string(js, "uri", o->bin_uri);
-    hkp_json_end_object(js);
-    hkp_json_end_array(js);
+        hkp_jsonw_kv_string(js, "uri", o->bin_uri);
+    hkp_jsonw_end_object(js);
+    hkp_jsonw_end_array(js);
 
-    hkp_json_key(js, "bufferViews");
-    hkp_json_begin_array(js);
+    hkp_jsonw_key(js, "bufferViews");
+    hkp_jsonw_begin_array(js);
     for (uint32_t i = 0; i < g.view_count; i++) {
         const gl_view *v = &g.views[i];
-        hkp_json_begin_object(js);
-        hkp_json_kv_uint(js, "buffer", 0);
-        hkp_json_kv_uint(js, "byteOffset", v->offset);
-        hkp_json_kv_uint(js, "byteLength", v->length);
+        hkp_jsonw_begin_object(js);
+        hkp_jsonw_kv_uint(js, "buffer", 0);
+        hkp_jsonw_kv_uint(js, "byteOffset", v->offset);
+        hkp_jsonw_kv_uint(js, "byteLength", v->length);
         if (v->stride)
-            hkp_json_kv_uint(js, "byteStride", v->stride);
+            hkp_jsonw_kv_uint(js, "byteStride", v->stride);
         if (v->target)
-            hkp_json_kv_uint(js, "target", (unsigned)v->target);
-        hkp_json_end_object(js);
+            hkp_jsonw_kv_uint(js, "target", (unsigned)v->target);
+        hkp_jsonw_end_object(js);
     }
-    hkp_json_end_array(js);
+    hkp_jsonw_end_array(js);
 
-    hkp_json_key(js, "accessors");
-    hkp_json_begin_array(js);
+    hkp_jsonw_key(js, "accessors");
+    hkp_jsonw_begin_array(js);
     for (uint32_t i = 0; i < g.acc_count; i++) {
         const gl_accessor *a = &g.acc[i];
-        hkp_json_begin_object(js);
-        hkp_json_kv_uint(js, "bufferView", a->view);
-        hkp_json_kv_uint(js, "componentType", (unsigned)a->ctype);
+        hkp_jsonw_begin_object(js);
+        hkp_jsonw_kv_uint(js, "bufferView", a->view);
+        hkp_jsonw_kv_uint(js, "componentType", (unsigned)a->ctype);
         if (a->normalized) {
-            hkp_json_key(js, "normalized");
-            hkp_json_bool(js, 1);
+            hkp_jsonw_key(js, "normalized");
+            hkp_jsonw_bool(js, 1);
         }
-        hkp_json_kv_uint(js, "count", a->count);
-        hkp_json_kv_string(js, "type", a->type);
+        hkp_jsonw_kv_uint(js, "count", a->count);
+        hkp_jsonw_kv_string(js, "type", a->type);
         if (a->minmax) {
             json_vec(js, "min", a->min, a->ncomp);
             json_vec(js, "max", a->max, a->ncomp);
         }
-        hkp_json_end_object(js);
+        hkp_jsonw_end_object(js);
     }
-    hkp_json_end_array(js);
-    hkp_json_end_object(js);
+    hkp_jsonw_end_array(js);
+    hkp_jsonw_end_object(js);
 
     free(a_rot);
     free(a_tra);
@@ -774,7 +774,7 @@ int hk_gltf_write_glb(FILE *f, const hk_gltf_out *out)
 
 void hk_gltf_out_free(hk_gltf_out *out)
 {
-    hkp_json_free(&out->json);
+    hkp_jsonw_free(&out->json);
     free(out->bin);
     out->bin = NULL;
     out->bin_len = out->bin_cap = 0;

@@ -18,7 +18,7 @@ typedef struct hk_gltf_opts {
 } hk_gltf_opts;
 
 typedef struct hk_gltf_out {
-    hkp_json json;
+    hkp_jsonw json;
     unsigned char *bin;
     size_t bin_len, bin_cap;
     uint32_t vertices_over_4; /* vertices that had more than 4 influences (4 largest kept) */
