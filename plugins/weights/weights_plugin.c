@@ -42,14 +42,14 @@ static hk_status hk_wbind_store(hk_ctx *ctx, const hk_host *host, hk_body *body,
 }
 
 static hk_status hk_wbind_bones(hk_ctx *ctx, const hk_host *host, const hk_body *body,
-                                const char *stage, hk_bones *bones)
+                                hk_bones *bones)
 {
     hkp_diag dg = {{0}, NULL, NULL};
     const hk_mesh *m = body->mesh;
     int rc = hk_bones_build(body->skeleton, body->landmarks, m->positions, m->vertex_count,
                             host->opt_double(ctx, "tip_fraction"), bones, &dg);
     if (rc == -2)
-        HK_FAIL(host, ctx, HK_ERR_NOMEM, "%s: out of memory", stage);
+        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the bones");
     if (rc)
         HK_FAIL(host, ctx, HK_ERR_INPUT, "%s", dg.err);
     host->metric(ctx, "bones", bones->count, "bones");
@@ -72,7 +72,7 @@ static const hk_option_spec hk_heat_spec[] = {
 static hk_status hk_heat_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
     hk_bones bones;
-    hk_status st = hk_wbind_bones(ctx, host, body, "weights.heat", &bones);
+    hk_status st = hk_wbind_bones(ctx, host, body, &bones);
     if (st)
         return st;
     const hk_mesh *m = body->mesh;
@@ -139,7 +139,7 @@ static const hk_option_spec hk_geo_spec[] = {
 static hk_status hk_geo_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
     hk_bones bones;
-    hk_status st = hk_wbind_bones(ctx, host, body, "weights.geodesic", &bones);
+    hk_status st = hk_wbind_bones(ctx, host, body, &bones);
     if (st)
         return st;
     const hk_mesh *m = body->mesh;
