@@ -16,6 +16,17 @@ static hk_status fail_rc(const hk_host *host, hk_ctx *ctx, int rc, const char *e
     HK_FAIL(host, ctx, HK_ERR_INPUT, "%s", err);
 }
 
+/* A poses slot for n poses without meshes; on failure frees scratch (the caller's buffer). */
+static hk_status new_pose_slot(hk_ctx *ctx, const hk_host *host, uint32_t n, uint32_t nj,
+                               void *scratch, hk_poses **out)
+{
+    *out = host->poses_new(ctx, n, nj, 0);
+    if (*out)
+        return HK_OK;
+    free(scratch);
+    HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for %u poses", n);
+}
+
 static hk_status run_pose_test(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
     const hk_skeleton *sk = body->skeleton;
@@ -31,11 +42,10 @@ static hk_status run_pose_test(hk_ctx *ctx, const hk_host *host, hk_body *body)
     int rc = hkp_pose_test(sk->joints, sk->joint_count, &o, &P, &n, &dg);
     if (rc)
         return fail_rc(host, ctx, rc, dg.err);
-    hk_poses *ps = host->poses_new(ctx, n, sk->joint_count, 0);
-    if (!ps) {
-        free(P);
-        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for %u poses", n);
-    }
+    hk_poses *ps;
+    hk_status st = new_pose_slot(ctx, host, n, sk->joint_count, P, &ps);
+    if (st != HK_OK)
+        return st;
     memcpy(ps->poses, P, (size_t)n * sizeof *P);
     free(P);
     for (uint32_t i = 0; i < n; i++)
@@ -113,11 +123,10 @@ static hk_status run_pose_frames(hk_ctx *ctx, const hk_host *host, hk_body *body
         free(fr);
         HK_FAIL(host, ctx, HK_ERR_INPUT, "the motion has no frames");
     }
-    hk_poses *ps = host->poses_new(ctx, n, sk->joint_count, 0);
-    if (!ps) {
-        free(fr);
-        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for %u poses", n);
-    }
+    hk_poses *ps;
+    hk_status st = new_pose_slot(ctx, host, n, sk->joint_count, fr, &ps);
+    if (st != HK_OK)
+        return st;
     uint32_t i = 0;
     if (rest) {
         memset(&ps->poses[0], 0, sizeof ps->poses[0]);

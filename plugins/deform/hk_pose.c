@@ -178,32 +178,83 @@ static int unit_cross(double r[3], const double a[3], const double b[3], const c
             return rc_;                                                                          \
     } while (0)
 
-/* Joints `moving` and `other` of one family, with the bone direction from `from` to `to` (both
- * one of the two); returns 1 when the filter skips the family, 0 when found, -1 on an error. */
+/* The pose.test limb families, in the order they are listed. The bone u runs from joint `from`
+ * to joint `to` of the side; the rotation axis is made from it (see limb_axis). */
+enum { HKP_AX_U_X_F, HKP_AX_F_X_U, HKP_AX_ABDUCT, HKP_AX_BONE };
+static const struct limb_family {
+    uint32_t family;
+    const char *moving, *from, *to, *what;
+    int axis;
+    const char *bone; /* for the message when u is parallel to forward */
+    int step, first, last; /* default step, first multiple and last angle (degrees) */
+} limb_families[] = {
+    /* flexion brings the forearm forward: the axis is perpendicular to the upper arm and to
+     * the body's forward axis */
+    {HKP_FAM_ELBOW, "elbow", "shoulder", "elbow", "elbow_flex", HKP_AX_U_X_F, "the upper arm",
+     15, 1, 150},
+    {HKP_FAM_SHOULDER, "shoulder", "shoulder", "elbow", "shoulder_abd", HKP_AX_ABDUCT, NULL, 30,
+     0, 90},
+    {HKP_FAM_FOREARM, "radiocarpal", "elbow", "radiocarpal", "forearm_twist", HKP_AX_BONE, NULL,
+     0, 0, 0},
+    {HKP_FAM_HIP, "hip", "hip", "knee", "hip_flex", HKP_AX_U_X_F, "the thigh", 30, 1, 120},
+    /* knee flexion takes the shank backward */
+    {HKP_FAM_KNEE, "knee", "hip", "knee", "knee_flex", HKP_AX_F_X_U, "the thigh", 30, 1, 150},
+};
+
+/* The family's moving joint *j and bone direction u of side s; 1 when the joints filter skips
+ * the family, 0 when found, -1 on an error. */
 static int family_bone(const hk_joint *J, uint32_t n, const pose_list *L, const char *s,
-                       const char *moving, const char *from, const char *to, int *j,
-                       double dir[3], hkp_diag *diag)
+                       const struct limb_family *f, int *j, double u[3], hkp_diag *diag)
 {
     char nm[HK_NAME_MAX], fa[HK_NAME_MAX], fb[HK_NAME_MAX];
-    snprintf(nm, sizeof nm, "%s_%s", s, moving);
+    snprintf(nm, sizeof nm, "%s_%s", s, f->moving);
     if (!joint_kept(L->filter, nm))
         return 1;
-    snprintf(fa, sizeof fa, "%s_%s", s, from);
-    snprintf(fb, sizeof fb, "%s_%s", s, to);
+    snprintf(fa, sizeof fa, "%s_%s", s, f->from);
+    snprintf(fb, sizeof fb, "%s_%s", s, f->to);
     int a, b;
     if ((*j = req_joint(J, n, nm, diag)) < 0 || (a = req_joint(J, n, fa, diag)) < 0 ||
         (b = req_joint(J, n, fb, diag)) < 0)
         return -1;
-    return unit_dir(dir, J, a, b, diag);
+    return unit_dir(u, J, a, b, diag);
 }
 
-/* Bend poses k * step for k = first.. while <= last. */
-static int bend_series(pose_list *L, const char *s, const char *what, int j, double step,
-                       int first, double last, double offset, const double ax[3])
+/* One family's poses on side s (out: the side's outward direction). */
+static int limb_family_poses(pose_list *L, const struct limb_family *f, const char *s, int j,
+                             const double u[3], double step, const double out[3],
+                             const double up[3], const double fwd[3], hkp_diag *diag)
 {
     char nm[HK_NAME_MAX];
-    for (int k = first; k * step <= last + 1e-9; k++) {
-        snprintf(nm, sizeof nm, "%s_%s_%03d", s, what, (int)lround(k * step));
+    double ax[3], offset = 0;
+    switch (f->axis) {
+    case HKP_AX_U_X_F:
+        HKP_TRY(unit_cross(ax, u, fwd, f->bone, diag));
+        break;
+    case HKP_AX_F_X_U:
+        HKP_TRY(unit_cross(ax, fwd, u, f->bone, diag));
+        break;
+    case HKP_AX_ABDUCT:
+        /* anatomical abduction: the upper arm's angle in the frontal plane from straight
+         * down, positive away from the midline; the rotation axis is out x up (forward for
+         * the left arm, backward for the right) and the rotation is the target angle minus
+         * the rest angle */
+        offset = atan2(hk_v3_dot(u, out), -hk_v3_dot(u, up)) * 180.0 / HKP_PI;
+        hk_v3_cross(ax, out, up);
+        break;
+    default: { /* the twists about the bone itself */
+        static const int tw[4] = {90, -90, 180, -180};
+        for (int k = 0; k < 4; k++) {
+            snprintf(nm, sizeof nm, "%s_%s_%c%03d", s, f->what, tw[k] < 0 ? 'm' : 'p',
+                     abs(tw[k]));
+            HKP_TRY(add_pose(L, nm, HK_POSE_TWIST, j, tw[k], u));
+        }
+        return 0;
+    }
+    }
+    if (!(step > 0))
+        step = f->step;
+    for (int k = f->first; k * step <= f->last + 1e-9; k++) {
+        snprintf(nm, sizeof nm, "%s_%s_%03d", s, f->what, (int)lround(k * step));
         HKP_TRY(add_pose(L, nm, HK_POSE_BEND, j, k * step - offset, ax));
     }
     return 0;
@@ -214,65 +265,16 @@ static int limb_poses(const hk_joint *J, uint32_t n, const hkp_pose_opts *o, pos
                       const char *s, const double out[3], const double up[3],
                       const double fwd[3], hkp_diag *diag)
 {
-    double st = o->step_deg, u[3], ax[3];
-    int j, rc;
-    if (o->families & HKP_FAM_ELBOW) {
-        rc = family_bone(J, n, L, s, "elbow", "shoulder", "elbow", &j, u, diag);
+    for (size_t i = 0; i < sizeof limb_families / sizeof limb_families[0]; i++) {
+        const struct limb_family *f = &limb_families[i];
+        if (!(o->families & f->family))
+            continue;
+        double u[3];
+        int j, rc = family_bone(J, n, L, s, f, &j, u, diag);
         if (rc < 0)
             return rc;
-        if (rc == 0) {
-            /* flexion brings the forearm forward: the axis is perpendicular to the upper arm
-             * and to the body's forward axis */
-            HKP_TRY(unit_cross(ax, u, fwd, "the upper arm", diag));
-            HKP_TRY(bend_series(L, s, "elbow_flex", j, st > 0 ? st : 15, 1, 150, 0, ax));
-        }
-    }
-    if (o->families & HKP_FAM_SHOULDER) {
-        rc = family_bone(J, n, L, s, "shoulder", "shoulder", "elbow", &j, u, diag);
-        if (rc < 0)
-            return rc;
-        if (rc == 0) {
-            /* anatomical abduction: the upper arm's angle in the frontal plane from straight
-             * down, positive away from the midline; the rotation axis is out x up (forward for
-             * the left arm, backward for the right) and the rotation is the target angle minus
-             * the rest angle */
-            double a0 = atan2(hk_v3_dot(u, out), -hk_v3_dot(u, up)) * 180.0 / HKP_PI;
-            hk_v3_cross(ax, out, up);
-            HKP_TRY(bend_series(L, s, "shoulder_abd", j, st > 0 ? st : 30, 0, 90, a0, ax));
-        }
-    }
-    if (o->families & HKP_FAM_FOREARM) {
-        rc = family_bone(J, n, L, s, "radiocarpal", "elbow", "radiocarpal", &j, u, diag);
-        if (rc < 0)
-            return rc;
-        if (rc == 0) {
-            static const int tw[4] = {90, -90, 180, -180};
-            char nm[HK_NAME_MAX];
-            for (int k = 0; k < 4; k++) {
-                snprintf(nm, sizeof nm, "%s_forearm_twist_%c%03d", s, tw[k] < 0 ? 'm' : 'p',
-                         abs(tw[k]));
-                HKP_TRY(add_pose(L, nm, HK_POSE_TWIST, j, tw[k], u));
-            }
-        }
-    }
-    if (o->families & HKP_FAM_HIP) {
-        rc = family_bone(J, n, L, s, "hip", "hip", "knee", &j, u, diag);
-        if (rc < 0)
-            return rc;
-        if (rc == 0) {
-            HKP_TRY(unit_cross(ax, u, fwd, "the thigh", diag));
-            HKP_TRY(bend_series(L, s, "hip_flex", j, st > 0 ? st : 30, 1, 120, 0, ax));
-        }
-    }
-    if (o->families & HKP_FAM_KNEE) {
-        rc = family_bone(J, n, L, s, "knee", "hip", "knee", &j, u, diag);
-        if (rc < 0)
-            return rc;
-        if (rc == 0) {
-            /* knee flexion takes the shank backward */
-            HKP_TRY(unit_cross(ax, fwd, u, "the thigh", diag));
-            HKP_TRY(bend_series(L, s, "knee_flex", j, st > 0 ? st : 30, 1, 150, 0, ax));
-        }
+        if (rc == 0)
+            HKP_TRY(limb_family_poses(L, f, s, j, u, o->step_deg, out, up, fwd, diag));
     }
     return 0;
 }
@@ -301,26 +303,27 @@ int hkp_pose_test(const hk_joint *J, uint32_t n, const hkp_pose_opts *o, hk_pose
         int j = joint_kept(L.filter, neck) ? req_joint(J, n, neck, diag) : -2;
         if (j == -1)
             rc = -1;
-        if (j >= 0) {
-            double back[3];
-            hk_v3_scale(back, fwd, -1.0);
-            /* flexion: up towards forward = about +left; lateral bend to the left: up
-             * towards left = about -forward; turn left: forward towards left = about +up */
-            if (o->families & HKP_FAM_NECK_BEND) {
-                rc = add_pose(&L, "neck_flex_030", HK_POSE_BEND, j, 30, left);
-                if (!rc)
-                    rc = add_pose(&L, "neck_ext_030", HK_POSE_BEND, j, -30, left);
-                if (!rc)
-                    rc = add_pose(&L, "neck_bend_l_030", HK_POSE_BEND, j, 30, back);
-                if (!rc)
-                    rc = add_pose(&L, "neck_bend_r_030", HK_POSE_BEND, j, -30, back);
-            }
-            if (!rc && (o->families & HKP_FAM_NECK_TURN)) {
-                rc = add_pose(&L, "neck_turn_l_060", HK_POSE_TWIST, j, 60, up);
-                if (!rc)
-                    rc = add_pose(&L, "neck_turn_r_060", HK_POSE_TWIST, j, -60, up);
-            }
-        }
+        /* flexion: up towards forward = about +left; lateral bend to the left: up towards
+         * left = about -forward; turn left: forward towards left = about +up */
+        double back[3];
+        hk_v3_scale(back, fwd, -1.0);
+        const double *axes[3] = {left, back, up};
+        static const struct {
+            const char *name;
+            uint32_t family, kind;
+            int angle, axis; /* axis: index into axes */
+        } neck_poses[] = {
+            {"neck_flex_030", HKP_FAM_NECK_BEND, HK_POSE_BEND, 30, 0},
+            {"neck_ext_030", HKP_FAM_NECK_BEND, HK_POSE_BEND, -30, 0},
+            {"neck_bend_l_030", HKP_FAM_NECK_BEND, HK_POSE_BEND, 30, 1},
+            {"neck_bend_r_030", HKP_FAM_NECK_BEND, HK_POSE_BEND, -30, 1},
+            {"neck_turn_l_060", HKP_FAM_NECK_TURN, HK_POSE_TWIST, 60, 2},
+            {"neck_turn_r_060", HKP_FAM_NECK_TURN, HK_POSE_TWIST, -60, 2},
+        };
+        for (size_t k = 0; j >= 0 && !rc && k < sizeof neck_poses / sizeof neck_poses[0]; k++)
+            if (o->families & neck_poses[k].family)
+                rc = add_pose(&L, neck_poses[k].name, neck_poses[k].kind, j, neck_poses[k].angle,
+                              axes[neck_poses[k].axis]);
     }
     if (rc) {
         free(L.p);
