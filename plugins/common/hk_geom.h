@@ -114,6 +114,18 @@ static inline double hk_tet_volume(const double o[3], const double a[3], const d
     return hk_v3_dot(u, x) / 6.0;
 }
 
+/* Squared distance from p to the segment ab (a point when a == b). */
+static inline double hk_seg_dist2(const double p[3], const double a[3], const double b[3])
+{
+    double ab[3], ap[3], q[3];
+    hk_v3_sub(ab, b, a);
+    hk_v3_sub(ap, p, a);
+    double l2 = hk_v3_len2(ab), t = l2 > 0 ? hk_v3_dot(ap, ab) / l2 : 0;
+    t = t < 0 ? 0 : t > 1 ? 1 : t;
+    hk_v3_madd(q, a, ab, t);
+    return hk_v3_dist2(p, q);
+}
+
 /* Cotangent of the angle at o in the triangle (o, a, b); 0 for a degenerate corner. */
 static inline double hk_tri_cot(const double o[3], const double a[3], const double b[3])
 {

@@ -14,10 +14,14 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* Local-volume region of a joint: where parent and child weights together are >= 0.99 and each
- * >= 0.05. Candy-wrapper slices: the parent+child region within half the parent bone. */
+/* Candy-wrapper slices: vertices where parent and child weights together are >= 0.99, within
+ * half the parent bone. */
 #define HKP_REGION_SUM 0.99
-#define HKP_REGION_EACH 0.05
+/* A local-volume region whose capped rest volume is below this fraction of area^(3/2) encloses
+ * next to nothing (a patch capped by its own rim): its ratio would be noise, so none is given.
+ * A tube segment of radius r and length l has V / A^(3/2) = sqrt(r / l) / (2 sqrt(2 pi)),
+ * 0.05-0.1 on a limb. */
+#define HKP_REGION_MIN_FILL 0.005
 #define HKP_CANDY_SLICES 16
 #define HKP_CANDY_MIN_VERTS 3
 
@@ -144,15 +148,43 @@ static double vw_get(const hk_vweights *w, uint32_t v, int32_t j)
     return 0;
 }
 
-/* scratch: vertex_count uint32 + vertex_count bytes */
-static int region_build(region *r, const hk_mesh_topo *topo, const hk_vweights *w, int32_t p,
-                        int32_t j, uint8_t *in, uint32_t *par)
+/* The bone nearest to each vertex, named by its child joint (bone k runs from k's parent to
+ * k), -1 when the skeleton has no bone. */
+static void nearest_bones(const double *P, uint32_t nv, const hk_joint *J, uint32_t nj,
+                          int32_t *bone)
+{
+    for (uint32_t v = 0; v < nv; v++) {
+        double best = INFINITY;
+        bone[v] = -1;
+        for (uint32_t k = 0; k < nj; k++)
+            if (J[k].parent >= 0) {
+                double d = hk_seg_dist2(P + 3 * (size_t)v, J[J[k].parent].center, J[k].center);
+                if (d < best) {
+                    best = d;
+                    bone[v] = (int32_t)k;
+                }
+            }
+    }
+}
+
+/* The local-volume region of joint j, from the skeleton and the rest mesh alone (the same
+ * vertices whatever the weights): within half the longest bone at j of its centre, nearest to
+ * one of the bones at j (its parent bone or a child's). scratch: vertex_count uint32 + bytes. */
+static int region_build(region *r, const hk_mesh_topo *topo, const double *P, const hk_joint *J,
+                        uint32_t nj, int32_t j, const int32_t *bone, uint8_t *in, uint32_t *par)
 {
     memset(r, 0, sizeof *r);
     uint32_t nv = topo->vertex_count, nt = topo->triangle_count;
+    const double *cj = J[j].center;
+    double rho = hk_v3_dist(cj, J[J[j].parent].center);
+    for (uint32_t k = 0; k < nj; k++)
+        if (J[k].parent == j && hk_v3_dist(cj, J[k].center) > rho)
+            rho = hk_v3_dist(cj, J[k].center);
+    rho *= 0.5;
     for (uint32_t v = 0; v < nv; v++) {
-        double a = vw_get(w, v, p), b = vw_get(w, v, j);
-        in[v] = (uint8_t)(a + b >= HKP_REGION_SUM && a >= HKP_REGION_EACH && b >= HKP_REGION_EACH);
+        int32_t b = bone[v];
+        in[v] = (uint8_t)(b >= 0 && (b == j || J[b].parent == j) &&
+                          hk_v3_dist2(P + 3 * (size_t)v, cj) <= rho * rho);
         if (in[v])
             r->vert_count++;
     }
@@ -393,6 +425,7 @@ void hkp_deform_result_free(hkp_deform_result *r)
     free(r->poses);
     free(r->joint_dirichlet);
     free(r->joint_region);
+    free(r->joint_region_volume);
     memset(r, 0, sizeof *r);
 }
 
@@ -519,6 +552,7 @@ int hkp_deform_compute(const hkp_deform_input *in, hkp_deform_result *out, hkp_d
     region *reg = calloc((size_t)nj + 1, sizeof *reg);
     uint8_t *flags = malloc((size_t)nv + 1);
     uint32_t *par = malloc(((size_t)nv + 1) * sizeof *par);
+    int32_t *bone = malloc(((size_t)nv + 1) * sizeof *bone);
     uint32_t *dom = malloc(((size_t)nt + 1) * sizeof *dom);
     double *acc = calloc((size_t)nj + 1, sizeof *acc);
     double *rvol = calloc((size_t)nj + 1, sizeof *rvol);
@@ -527,9 +561,10 @@ int hkp_deform_compute(const hkp_deform_input *in, hkp_deform_result *out, hkp_d
     out->poses = calloc((size_t)in->pose_count + 1, sizeof *out->poses);
     out->joint_dirichlet = calloc((size_t)nj + 1, sizeof *out->joint_dirichlet);
     out->joint_region = calloc((size_t)nj + 1, sizeof *out->joint_region);
+    out->joint_region_volume = calloc((size_t)nj + 1, sizeof *out->joint_region_volume);
     int vw_ok = hk_vweights_build(in->weights, &vw) == 0;
-    if (!vw_ok || !reg || !flags || !par || !dom || !acc || !rvol || !out->poses ||
-        !out->joint_dirichlet || !out->joint_region) {
+    if (!vw_ok || !reg || !flags || !par || !bone || !dom || !acc || !rvol || !out->poses ||
+        !out->joint_dirichlet || !out->joint_region || !out->joint_region_volume) {
         rc = -2;
         goto done;
     }
@@ -543,10 +578,12 @@ int hkp_deform_compute(const hkp_deform_input *in, hkp_deform_result *out, hkp_d
                                       in->rest + 3 * (size_t)in->tris[3 * (size_t)t + 2]);
     out->rest_volume = hkp_mesh_volume(in->rest, nv, in->tris, nt);
     uint32_t max_comp = 0;
+    nearest_bones(in->rest, nv, in->joints, nj, bone);
     for (uint32_t j = 0; j < nj; j++) {
         if (in->joints[j].parent < 0)
             continue;
-        if ((rc = region_build(&reg[j], &topo, &vw, in->joints[j].parent, (int32_t)j, flags, par)))
+        if ((rc = region_build(&reg[j], &topo, in->rest, in->joints, nj, (int32_t)j, bone, flags,
+                               par)))
             goto done;
         out->joint_region[j] = reg[j].tri_count ? reg[j].vert_count : 0;
         if (reg[j].comp_count > max_comp)
@@ -558,8 +595,16 @@ int hkp_deform_compute(const hkp_deform_input *in, hkp_deform_result *out, hkp_d
         goto done;
     }
     for (uint32_t j = 0; j < nj; j++)
-        if (reg[j].tri_count)
-            rvol[j] = region_volume(&reg[j], in->tris, in->rest, cc);
+        if (reg[j].tri_count) {
+            double v0 = region_volume(&reg[j], in->tris, in->rest, cc), area = 0;
+            for (uint32_t i = 0; i < reg[j].tri_count; i++) {
+                const uint32_t *t = in->tris + 3 * (size_t)reg[j].tris[i];
+                area += hk_tri_area(in->rest + 3 * (size_t)t[0], in->rest + 3 * (size_t)t[1],
+                                    in->rest + 3 * (size_t)t[2]);
+            }
+            out->joint_region_volume[j] = v0;
+            rvol[j] = v0 > HKP_REGION_MIN_FILL * area * sqrt(area) ? v0 : 0;
+        }
     for (uint32_t pi = 0; pi < in->pose_count; pi++) {
         if (in->tick && in->tick(in->tick_user, (double)pi / in->pose_count)) {
             rc = HK_CORE_CANCELLED;
@@ -612,6 +657,7 @@ done:
     free(reg);
     free(flags);
     free(par);
+    free(bone);
     free(dom);
     free(acc);
     free(rvol);

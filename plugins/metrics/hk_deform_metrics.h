@@ -54,6 +54,7 @@ typedef struct hkp_deform_result {
     hkp_pose_result *poses;  /* pose_count, malloc'd */
     double *joint_dirichlet; /* joint_count, malloc'd: 1/2 w_j^T L w_j */
     uint32_t *joint_region;  /* joint_count, malloc'd: vertices of the local-volume region */
+    double *joint_region_volume; /* joint_count, malloc'd: its capped rest volume (0: none) */
     double dirichlet_energy; /* sum over joints */
     double rest_area;
     double rest_volume;

@@ -100,6 +100,8 @@ hk_status hk_metrics_deform_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     const char *units = host->meta_get(ctx, "units.mesh");
     char area_unit[16];
     snprintf(area_unit, sizeof area_unit, "%s2", units && *units ? units : "unit");
+    char volume_unit[16];
+    snprintf(volume_unit, sizeof volume_unit, "%s3", units && *units ? units : "unit");
     int per_pose = host->opt_bool(ctx, "per_pose"), per_joint = host->opt_bool(ctx, "per_joint");
     int si = in.self_intersections;
     double vmin = INFINITY, vmax = -INFINITY, verr = 0, lmin = INFINITY, lerr = 0, cmin = INFINITY;
@@ -207,8 +209,12 @@ hk_status hk_metrics_deform_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
             char key[HK_NAME_MAX + 8];
             snprintf(key, sizeof key, "joint.%s", sk->joints[j].name);
             metric2(host, ctx, key, "dirichlet_energy", r.joint_dirichlet[j], "");
-            if (sk->joints[j].parent >= 0)
+            if (sk->joints[j].parent >= 0) {
                 metric2(host, ctx, key, "region_vertices", r.joint_region[j], "");
+                if (r.joint_region[j])
+                    metric2(host, ctx, key, "region_volume", r.joint_region_volume[j],
+                            volume_unit);
+            }
             const joint_agg *a = &ja[j];
             if (a->local) {
                 metric2(host, ctx, key, "local_volume_ratio_min", a->local_min, "");

@@ -230,8 +230,22 @@ static void test_rest(void **state)
         /* closed polygonal cylinder: volume = nu/2 sin(2 pi/nu) r^2 len */
         double v = 64 / 2.0 * sin(2 * PI / 64) * 8;
         assert_true(fabs(all.rest_volume - v) < 1e-9 * v);
-        /* the ½/½ band has rings z = 3.5..4.5, capped: the prism of 1 length */
-        assert_int_equal(all.joint_region[1], 64 * 21);
+        /* joint 1's region: the rings within half the bone (2) of (0, 0, 4), i.e. with
+         * r^2 + (z - 4)^2 <= 4; capped, the polygonal prism between the first and last */
+        uint32_t rings = 0;
+        double z0 = INFINITY, z1 = -INFINITY;
+        for (uint32_t k = 0; k < c.rings; k++) {
+            double zk = c.len * k / (c.rings - 1);
+            if (1 + (zk - 4) * (zk - 4) <= 4) {
+                rings++;
+                z0 = fmin(z0, zk);
+                z1 = fmax(z1, zk);
+            }
+        }
+        assert_int_equal(rings, 69);
+        assert_int_equal(all.joint_region[1], 64 * rings);
+        double vr = 64 / 2.0 * sin(2 * PI / 64) * (z1 - z0);
+        assert_true(fabs(all.joint_region_volume[1] - vr) < 1e-9 * vr);
         hkp_deform_result_free(&all);
     }
     wbuf_free(&wb);
@@ -276,11 +290,76 @@ static void test_bend_volume(void **state)
     print_message("bend 90: local volume LBS %.4f DQS %.4f, global LBS %.4f DQS %.4f\n",
                   lbs.local_volume_ratio, dqs.local_volume_ratio, lbs.volume_ratio,
                   dqs.volume_ratio);
-    /* LBS: det((I + R)/2) = cos^2(45 deg) = 0.5; DQS: a rigid 45 degree turn */
-    assert_true(fabs(lbs.local_volume_ratio - 0.5) < 1e-9);
-    assert_true(fabs(dqs.local_volume_ratio - 1) < 1e-9);
+    /* the band is narrower than the region (|z - 4| <= 1.73): LBS loses, DQS less */
+    assert_true(lbs.local_volume_ratio < 0.95 && dqs.local_volume_ratio > lbs.local_volume_ratio);
     assert_true(lbs.volume_ratio < 1 && dqs.volume_ratio > lbs.volume_ratio);
     wbuf_free(&wb);
+    /* a band wider than the region: all of it under one map. LBS: det((I + R)/2) =
+     * cos^2(45 deg) = 0.5; DQS: a rigid 45 degree turn */
+    band wide = {4, 2, 0};
+    weights_from(&wb, &c, band_w1, &wide);
+    for (int deg = 30; deg <= 150; deg += 60) {
+        lbs = pose_and_measure(&c, &wb.w, HK_POSE_BEND, x, deg, 0, NULL, NULL);
+        dqs = pose_and_measure(&c, &wb.w, HK_POSE_BEND, x, deg, 1, NULL, NULL);
+        double cs = cos(deg * PI / 360);
+        assert_true(fabs(lbs.local_volume_ratio - cs * cs) < 1e-9);
+        assert_true(fabs(dqs.local_volume_ratio - 1) < 1e-9);
+    }
+    wbuf_free(&wb);
+    cyl_free(&c);
+}
+
+/* Weights spread over three joints, as geodesic binding gives them: 0.4 root, 0.4 joint 1,
+ * 0.2 a third joint that stays put. No vertex has parent + child >= 0.99, the band of the first
+ * definition (empty here); the skeleton's region still is, and under LBS every vertex maps by
+ * A = 0.6 I + 0.4 R about joint 1, det A = 0.52 + 0.48 cos(theta) for a rotation about x. */
+static void test_spread_weights_volume(void **state)
+{
+    (void)state;
+    cyl c = cyl_make(1, 8, 64, 161);
+    static const hk_joint three[3] = {
+        {"root", -1, 0, {0, 0, 0}}, {"joint1", 0, 0, {0, 0, 4}}, {"other", 0, 0, {0, 0, -4}}};
+    uint32_t *vi = malloc(3 * (size_t)c.nv * sizeof *vi), off[4];
+    float *wt = malloc(3 * (size_t)c.nv * sizeof *wt);
+    static const float share[3] = {0.4f, 0.4f, 0.2f};
+    for (uint32_t j = 0, n = 0; j < 3; j++) {
+        off[j] = n;
+        for (uint32_t v = 0; v < c.nv; v++, n++) {
+            vi[n] = v;
+            wt[n] = share[j];
+        }
+        off[j + 1] = n;
+    }
+    hk_weights w = {sizeof(hk_weights), 3, c.nv, 3 * c.nv, off, vi, wt};
+    hk_vweights vw;
+    assert_int_equal(hk_vweights_build(&w, &vw), 0);
+    double *pos = malloc(3 * (size_t)c.nv * sizeof *pos);
+    for (int deg = 30; deg <= 150; deg += 30)
+        for (int dqs = 0; dqs < 2; dqs++) {
+            hk_pose p = {.kind = HK_POSE_BEND, .joint = 1, .angle = deg, .axis = {1, 0, 0}};
+            double M[48];
+            hkp_pose_transforms(three, 3, &p, M);
+            if (dqs)
+                assert_int_equal(hkp_skin_dqs(c.pos, &vw, M, 3, pos), 0);
+            else
+                hkp_skin_lbs(c.pos, &vw, M, pos);
+            hkp_pose_info info = {HK_POSE_BEND, 1, {1, 0, 0}};
+            hkp_deform_input in = {c.pos, c.nv, c.tri, c.nt, three, 3, &w, 1, &info, M, pos, 0,
+                                   NULL, NULL};
+            hkp_deform_result r;
+            hkp_diag err = {{0}, NULL, NULL};
+            assert_int_equal(hkp_deform_compute(&in, &r, &err), 0);
+            /* LBS: det A; DQS: one rigid blend for every vertex */
+            double want = dqs ? 1 : 0.52 + 0.48 * cos(deg * PI / 180);
+            assert_int_equal(r.joint_region[1], 64 * 69);
+            assert_true(fabs(r.poses[0].local_volume_ratio - want) < 1e-9);
+            assert_true(fabs(r.poses[0].volume_ratio - want) < 1e-9);
+            hkp_deform_result_free(&r);
+        }
+    free(pos);
+    hk_vweights_free(&vw);
+    free(vi);
+    free(wt);
     cyl_free(&c);
 }
 
@@ -722,6 +801,7 @@ int main(void)
         cmocka_unit_test(test_rest),
         cmocka_unit_test(test_twist_candy_wrapper),
         cmocka_unit_test(test_bend_volume),
+        cmocka_unit_test(test_spread_weights_volume),
         cmocka_unit_test(test_bend_self_intersections),
         cmocka_unit_test(test_self_intersections_brute),
         cmocka_unit_test(test_self_intersections_rest_pairs),
