@@ -12,6 +12,13 @@ inputs:
     help: "scan mesh (PLY, PLY.GZ); without it, the built-in synthetic body"
   landmarks:
     help: "CAESAR .lnd landmark file; needed with mesh"
+  clean:
+    help: >-
+      the shared body's clean.ply: with it, metrics.deform_reference also poses the body with
+      MakeHuman's artist weights and reports the vertex distance (mm)
+  makehuman_weights:
+    default: ../../shared/data/makehuman/skin_weights.json.gz
+    help: "MakeHuman skin_weights.json.gz (default rig beside it), for metrics.deform_reference"
 outputs:
   rest: rest.ply
   posed: posed.ply
@@ -40,6 +47,9 @@ stages:
   - id: deform.lbs
     label: deform
   - id: metrics.deform
+  - id: metrics.deform_reference      # the same poses skinned with the artist weights
+    if: clean
+    options: {clean: "${input.clean}", weights: "${input.makehuman_weights}"}
   - id: write.ply
     options: {path: "${output.rest}"}
   - id: write.ply

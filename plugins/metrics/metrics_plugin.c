@@ -11,6 +11,7 @@
 #include "hkp_json.h"
 #include "hkp_weights.h"
 #include "metrics_deform.h"
+#include "metrics_deform_ref.h"
 
 #include <hanimkit/hanimkit_plugin.h>
 
@@ -515,6 +516,12 @@ static const hk_stage stages[] = {
              "skin weights against MakeHuman's artist weights carried from the body's clean.ply: "
              "L1 difference, dominant-joint agreement, leakage across body parts",
              wref_opts, HK_SLOT_MESH | HK_SLOT_SKELETON | HK_SLOT_WEIGHTS, 0, run_wref),
+    HK_STAGE("metrics.deform_reference", "metrics", "1.0.0",
+             "the posed meshes against the same poses skinned with MakeHuman's artist weights: "
+             "vertex distance mean, 95th percentile, max (mm)",
+             hkp_deform_ref_opts,
+             HK_SLOT_MESH | HK_SLOT_SKELETON | HK_SLOT_WEIGHTS | HK_SLOT_POSES, 0,
+             hkp_deform_ref_run),
 };
 
 HK_PLUGIN_DEFINE("hanimkit-metrics", "1.0.0", stages)
