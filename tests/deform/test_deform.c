@@ -13,6 +13,7 @@
 #include "hk_cotan.h"
 #include "hk_deform.h"
 #include "hk_deform_metrics.h"
+#include "hk_deform_ref.h"
 #include "hk_fk.h"
 #include "hk_quat.h"
 #include "hk_tritri.h"
@@ -360,6 +361,69 @@ static void test_spread_weights_volume(void **state)
     hk_vweights_free(&vw);
     free(vi);
     free(wt);
+    cyl_free(&c);
+}
+
+static int cmp_float(const void *a, const void *b)
+{
+    float x = *(const float *)a, y = *(const float *)b;
+    return (x > y) - (x < y);
+}
+
+/* The reference comparison's distances: a ramp (the scheme) against a step (the reference)
+ * under LBS bent theta about x through joint 1 differ at a vertex by |s - s_ref| |T x - x| =
+ * |s - s_ref| 2 sin(theta / 2) rho, rho its distance from the axis; the 95th percentile against
+ * a full sort. */
+static void test_reference_distances(void **state)
+{
+    (void)state;
+    cyl c = cyl_make(1, 8, 64, 161);
+    band ramp = {4, 1, 1}, step = {4, 0, 1};
+    wbuf wa, wb;
+    weights_from(&wa, &c, band_w1, &ramp);
+    weights_from(&wb, &c, band_w1, &step);
+    const double x[3] = {1, 0, 0};
+    double *pa = malloc(3 * (size_t)c.nv * sizeof *pa), *pb = malloc(3 * (size_t)c.nv * sizeof *pb);
+    float *d = malloc((size_t)c.nv * sizeof *d), *e = malloc((size_t)c.nv * sizeof *e);
+    pose_and_measure(&c, &wa.w, HK_POSE_BEND, x, 90, 0, pa, NULL);
+    pose_and_measure(&c, &wb.w, HK_POSE_BEND, x, 90, 0, pb, NULL);
+    size_t m = hkp_moved_distances(c.pos, pa, pb, c.nv, 1e-9, 1000, d);
+    double sum = 0, mx = 0;
+    size_t moved = 0;
+    for (uint32_t v = 0; v < c.nv; v++) {
+        const double *p = c.pos + 3 * (size_t)v;
+        double sa = band_w1(p[2], &ramp), sb = band_w1(p[2], &step);
+        double rho = hypot(p[1], p[2] - 4); /* from the x axis through (0, 0, 4) */
+        if ((sa == 0 && sb == 0) || rho < 1e-9) /* points on the axis do not move */
+            continue;
+        double want = 1000 * fabs(sa - sb) * 2 * sin(PI / 4) * rho;
+        e[moved++] = (float)want;
+        sum += want;
+        mx = fmax(mx, want);
+    }
+    assert_int_equal(m, moved);
+    hkp_dist_stats st;
+    hkp_dist_stats_compute(d, m, &st);
+    print_message("ramp vs step, LBS bend 90: %zu moved, mean %.4f p95 %.4f max %.4f (x1000)\n", m,
+                  st.mean, st.p95, st.max);
+    assert_true(fabs(st.mean - sum / moved) < 1e-5 * mx);
+    assert_true(fabs(st.max - mx) < 1e-5 * mx);
+    qsort(e, moved, sizeof *e, cmp_float);
+    assert_true(fabs(st.p95 - e[(size_t)ceil(0.95 * moved) - 1]) < 1e-5 * mx);
+    /* nearest rank on small sets with ties */
+    for (size_t n = 1; n <= 41; n += 4) {
+        for (size_t i = 0; i < n; i++)
+            d[i] = e[i] = (float)((i * 7919) % 13);
+        qsort(e, n, sizeof *e, cmp_float);
+        hkp_dist_stats_compute(d, n, &st);
+        assert_true(st.p95 == e[(size_t)ceil(0.95 * n) - 1] && st.max == e[n - 1]);
+    }
+    free(pa);
+    free(pb);
+    free(d);
+    free(e);
+    wbuf_free(&wa);
+    wbuf_free(&wb);
     cyl_free(&c);
 }
 
@@ -802,6 +866,7 @@ int main(void)
         cmocka_unit_test(test_twist_candy_wrapper),
         cmocka_unit_test(test_bend_volume),
         cmocka_unit_test(test_spread_weights_volume),
+        cmocka_unit_test(test_reference_distances),
         cmocka_unit_test(test_bend_self_intersections),
         cmocka_unit_test(test_self_intersections_brute),
         cmocka_unit_test(test_self_intersections_rest_pairs),

@@ -272,6 +272,89 @@ static void test_shared_rest(void **state)
     hk_tmpdir_remove(dir);
 }
 
+/* metrics.deform_reference on avg_female's clean.ply. Under LBS a one-joint pose moves vertex x
+ * to x + s (T x - x), s its weight on the joint's subtree, so the two posings differ by
+ * |s - s_ref| |T x - x| = |s - s_ref| 2 sin(theta / 2) rho(x): every distance scales with
+ * sin(theta / 2), and so do the maximum and (over the same moved vertices) the mean. */
+static void test_shared_reference(void **state)
+{
+    (void)state;
+    const char *data = hk_shared_data_dir();
+    char mesh[1024], lnd[1024], clean[1024], yaml_text[4096];
+    snprintf(mesh, sizeof mesh, "mesh=%s/bodies/avg_female/clean.ply", data);
+    snprintf(lnd, sizeof lnd, "landmarks=%s/bodies/avg_female/scan.lnd", data);
+    snprintf(clean, sizeof clean, "clean=%s/bodies/avg_female/clean.ply", data);
+    char *dir = hk_tmpdir("deform-cli-ref");
+    char *yaml = hk_path(dir, "p.yaml");
+    for (int dqs = 0; dqs < 2; dqs++) {
+        snprintf(yaml_text, sizeof yaml_text,
+                 "hanimkit: 1\nname: ref\ndescription: against the artist weights\n"
+                 "inputs:\n  mesh: {required: true, help: m}\n"
+                 "  landmarks: {required: true, help: l}\n  clean: {required: true, help: c}\n"
+                 "stages:\n  - id: read.ply\n    options: {path: \"${input.mesh}\"}\n"
+                 "  - id: read.lnd\n    options: {path: \"${input.landmarks}\"}\n"
+                 "  - id: orient.landmarks\n  - id: skeleton.landmarks\n"
+                 "  - id: segment.planes\n  - id: weights.linear\n  - id: pose.test\n"
+                 "    options: {set: \"rest, elbow, knee\"}\n  - id: %s\n"
+                 "  - id: metrics.deform_reference\n    options: {clean: \"${input.clean}\", "
+                 "weights: \"%s/makehuman/skin_weights.json.gz\"}\n",
+                 dqs ? "deform.dqs" : "deform.lbs", data);
+        hk_write_file(yaml, yaml_text);
+        char *out = hk_path(dir, "out"), *rep = hk_path(dir, "report.json");
+        hk_cmd_result r = hk_run_hostv("run", yaml, "-i", mesh, "-i", lnd, "-i", clean, "-o", out,
+                                       "--report", rep, NULL);
+        HK_ASSERT_EXIT(r, 0);
+        HK_ASSERT_CONTAINS(r.err, dqs ? "against MakeHuman's artist weights under dqs"
+                                      : "against MakeHuman's artist weights under lbs");
+        hk_cmd_free(&r);
+        char *report = hk_read_file(rep, NULL);
+        const char *pre = "metrics.deform_reference.";
+        char k[256];
+#define REF(pose, stat) (snprintf(k, sizeof k, "%spose.%s.ref_distance_%s_mm", pre, pose, stat), need(report, k))
+        assert_true(REF("rest", "max") == 0);
+        static const char *const poses[] = {"l_elbow_flex_030", "l_elbow_flex_090",
+                                            "l_elbow_flex_150", "r_knee_flex_090"};
+        for (int i = 0; i < 4; i++) {
+            double mean = REF(poses[i], "mean"), p95 = REF(poses[i], "p95"),
+                   mx = REF(poses[i], "max");
+            print_message("%s %s: mean %.2f p95 %.2f max %.2f mm\n", dqs ? "DQS" : "LBS",
+                          poses[i], mean, p95, mx);
+            assert_true(mean > 0.5 && mean <= p95 && p95 <= mx && mx < 500);
+        }
+        double m30 = REF("l_elbow_flex_030", "max"), m90 = REF("l_elbow_flex_090", "max"),
+               m150 = REF("l_elbow_flex_150", "max");
+        double a30 = REF("l_elbow_flex_030", "mean"), a150 = REF("l_elbow_flex_150", "mean");
+        if (!dqs) {
+            double s = sin(45 * M_PI / 180);
+            assert_true(fabs(m30 / m90 - sin(15 * M_PI / 180) / s) < 1e-5);
+            assert_true(fabs(m150 / m90 - sin(75 * M_PI / 180) / s) < 1e-5);
+            assert_true(fabs(a150 / a30 - sin(75 * M_PI / 180) / sin(15 * M_PI / 180)) < 1e-3);
+        } else {
+            assert_true(m30 < m90 && m90 < m150);
+        }
+        double bm = need(report, "metrics.deform_reference.ref_distance_mean_mm");
+        double bp = need(report, "metrics.deform_reference.ref_distance_p95_mm");
+        double bx = need(report, "metrics.deform_reference.ref_distance_max_mm");
+        assert_true(bm > 0 && bm <= bp && bp <= bx);
+        need(report, "metrics.deform_reference.joint.l_elbow.ref_distance_p95_max_mm");
+#undef REF
+        free(report);
+        free(out);
+        free(rep);
+    }
+    /* a clean.ply that is not there: the option check names it, exit 1 */
+    snprintf(clean, sizeof clean, "clean=%s/no-such-clean.ply", dir);
+    char *out = hk_path(dir, "out2");
+    hk_cmd_result r = hk_run_hostv("run", yaml, "-i", mesh, "-i", lnd, "-i", clean, "-o", out, NULL);
+    HK_ASSERT_EXIT(r, 1);
+    HK_ASSERT_CONTAINS(r.err, "stage 'metrics.deform_reference' option 'clean': cannot read");
+    HK_ASSERT_CONTAINS(r.err, "no-such-clean.ply': No such file or directory");
+    hk_cmd_free(&r);
+    free(out);
+    free(yaml);
+    hk_tmpdir_remove(dir);
+}
+
 int main(int argc, char **argv)
 {
     const char *group = argc > 1 ? argv[1] : "synth";
@@ -288,7 +371,8 @@ int main(int argc, char **argv)
             printf("no ../shared/data: skipped\n");
             return 77;
         }
-        const struct CMUnitTest tests[] = {cmocka_unit_test(test_shared_rest)};
+        const struct CMUnitTest tests[] = {cmocka_unit_test(test_shared_rest),
+                                           cmocka_unit_test(test_shared_reference)};
         return cmocka_run_group_tests(tests, NULL, NULL);
     }
     const struct CMUnitTest tests[] = {
