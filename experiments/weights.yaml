@@ -6,10 +6,12 @@ description: >-
   landmark rules, plane segmentation), put through the 61 documented test poses of pose.test
   under linear blend and under dual quaternion skinning, measured by metrics.deform
   (docs/metrics.md). Four schemes: the plane segmentation's rigid and linear weights
-  (plugins/hanim) and the weights plugin's bone heat and geodesic voxel binding.
+  (plugins/hanim) and the weights plugin's bone heat and geodesic voxel binding. With each
+  body's clean.ply, metrics.deform_reference also compares the posed body with the same poses
+  skinned with MakeHuman's artist weights.
 pipeline: ../pipelines/deform.yaml
 bodies:
-  glob: ../../shared/data/bodies/*/scan.ply
+  manifest: shared-bodies.tsv   # the six shared scans, with clean.ply for the reference rig
 variants:
   weights: [weights.rigid, weights.linear, weights.heat, weights.geodesic]
   deform: [deform.lbs, deform.dqs]
@@ -25,4 +27,7 @@ metrics:
   - metrics.deform.dirichlet_energy
   - metrics.deform.weight_mass_outside_top4_max
   - metrics.deform.self_intersections_rest
+  - metrics.deform_reference.ref_distance_mean_mm
+  - metrics.deform_reference.ref_distance_p95_mm
+  - metrics.deform_reference.ref_distance_max_mm
   - metrics.deform.wall_s

@@ -17,5 +17,5 @@ set_target_properties(hk_wref_core PROPERTIES C_VISIBILITY_PRESET hidden)
 # gzip'd JSON files with the io plugin's hk_io_slurp.
 # metrics.deform_reference skins the reference weights with plugins/deform's core.
 hanimkit_add_plugin(hanimkit-metrics SOURCES metrics_plugin.c metrics_deform.c metrics_anthro.c
-                    metrics_deform_ref.c
+                    metrics_deform_ref.c metrics_json.c
                     LIBRARIES hk_metrics_core hk_wref_core hk_io_core hk_deform_core hk_common)

@@ -42,22 +42,32 @@ typedef struct joint_agg {
     uint32_t si_max;
 } joint_agg;
 
-hk_status hk_metrics_deform_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
+hk_status hkp_posed_body_check(hk_ctx *ctx, const hk_host *host, const hk_body *body)
 {
     const hk_poses *ps = body->poses;
-    const hk_mesh *mesh = body->mesh;
     const hk_skeleton *sk = body->skeleton;
     if (ps->vertex_count == 0)
         HK_FAIL(host, ctx, HK_ERR_INPUT,
                 "the poses have no posed meshes: run deform.lbs or deform.dqs "
                 "after pose.test or pose.frames");
-    if (ps->vertex_count != mesh->vertex_count || ps->joint_count != sk->joint_count ||
+    if (ps->vertex_count != body->mesh->vertex_count || ps->joint_count != sk->joint_count ||
         body->weights->joint_count != sk->joint_count)
         HK_FAIL(host, ctx, HK_ERR_INPUT,
                 "poses (%u vertices, %u joints), mesh (%u vertices), weights (%u "
                 "joints) and skeleton (%u joints) do not agree",
-                ps->vertex_count, ps->joint_count, mesh->vertex_count,
+                ps->vertex_count, ps->joint_count, body->mesh->vertex_count,
                 body->weights->joint_count, sk->joint_count);
+    return HK_OK;
+}
+
+hk_status hk_metrics_deform_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
+{
+    const hk_poses *ps = body->poses;
+    const hk_mesh *mesh = body->mesh;
+    const hk_skeleton *sk = body->skeleton;
+    hk_status chk = hkp_posed_body_check(ctx, host, body);
+    if (chk != HK_OK)
+        return chk;
     hkp_pose_info *info = calloc((size_t)ps->pose_count + 1, sizeof *info);
     joint_agg *ja = calloc((size_t)sk->joint_count + 1, sizeof *ja);
     if (!info || !ja) {

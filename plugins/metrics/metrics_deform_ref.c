@@ -3,12 +3,13 @@
  * clean.ply), by the same deformer; per-vertex distance mean, 95th percentile and maximum per
  * pose, per joint and per body (docs/metrics.md). Its stage entry is in metrics_plugin.c. */
 #include "metrics_deform_ref.h"
+#include "metrics_deform.h"
+#include "metrics_json.h"
 
 #include "hk_cancel_host.h"
 #include "hk_deform.h"
 #include "hk_deform_ref.h"
 #include "hk_geom.h"
-#include "hk_io.h"
 #include "hk_wref.h"
 #include "hkp_json.h"
 #include "hkp_weights.h"
@@ -20,38 +21,13 @@
 #include <string.h>
 
 const hk_option_spec hkp_deform_ref_opts[HKP_DEFORM_REF_OPT_COUNT] = {
-    HK_OPTION_PATH("clean", NULL,
-                   "the body's clean.ply (once subdivided MakeHuman mesh, the scan's frame)"),
-    HK_OPTION_PATH("weights", NULL, "MakeHuman skin_weights.json(.gz) of the base mesh"),
-    HK_OPTION_STRING("rig", "",
-                     "MakeHuman rig default_mhskel_joints.json(.gz); empty: the file of that "
-                     "name beside weights"),
+    HKP_MAKEHUMAN_FILE_OPTIONS
     HK_OPTION_ENUM("deformer", "auto", "auto|lbs|dqs",
                    "skinning of the reference weights; auto: the one that posed the meshes "
                    "(metadata poses.deformer)"),
     HK_OPTION_BOOL("per_pose", "true", "report every pose (pose.<name>.ref_distance_*)"),
     HK_OPTION_BOOL("per_joint", "true", "report every posed joint (joint.<name>.ref_distance_*)"),
 };
-
-/* A parsed JSON file (gzip'd or not); err names the file. */
-static int json_file(const char *path, hkp_json_doc *doc, char *err, size_t n)
-{
-    uint8_t *data = NULL;
-    size_t size = 0;
-    hkp_diag dg;
-    memset(&dg, 0, sizeof dg);
-    memset(doc, 0, sizeof *doc);
-    if (hk_io_slurp(path, &data, &size, &dg)) {
-        snprintf(err, n, "%s", dg.err);
-        return -1;
-    }
-    char e[256];
-    int rc = hkp_json_parse((const char *)data, size, doc, e, sizeof e);
-    free(data);
-    if (rc)
-        snprintf(err, n, "%s: %s", path, e);
-    return rc;
-}
 
 /* The reference rows R (vertex_count x joint_count) of the body's mesh: MakeHuman's weights
  * on the base mesh, through clean.ply's subdivision stencils, moved by orient.transform and
@@ -101,7 +77,7 @@ static int reference_rows(hk_ctx *ctx, const hk_host *host, const hk_body *body,
     for (uint32_t j = 0; j < nj; j++)
         names[j] = sk->joints[j].name;
     char e2[512] = "";
-    if ((rc = json_file(rig_path, &jr, err, n)) || (rc = json_file(wpath, &jw, err, n)))
+    if ((rc = hkp_metrics_json_file(rig_path, &jr, err, n)) || (rc = hkp_metrics_json_file(wpath, &jw, err, n)))
         goto done;
     if ((rc = hk_wref_map_bones(&jr, names, nj, &map, e2, sizeof e2))) {
         snprintf(err, n, "%.400s: %.500s", rig_path, e2);
@@ -173,16 +149,10 @@ hk_status hkp_deform_ref_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     const hk_poses *ps = body->poses;
     const hk_mesh *mesh = body->mesh;
     const hk_skeleton *sk = body->skeleton;
-    if (ps->vertex_count == 0)
-        HK_FAIL(host, ctx, HK_ERR_INPUT,
-                "the poses have no posed meshes: run deform.lbs or deform.dqs "
-                "after pose.test or pose.frames");
+    hk_status chk = hkp_posed_body_check(ctx, host, body);
+    if (chk != HK_OK)
+        return chk;
     uint32_t nv = mesh->vertex_count, nj = sk->joint_count, np = ps->pose_count;
-    if (ps->vertex_count != nv || ps->joint_count != nj || body->weights->joint_count != nj)
-        HK_FAIL(host, ctx, HK_ERR_INPUT,
-                "poses (%u vertices, %u joints), mesh (%u vertices), weights (%u joints) and "
-                "skeleton (%u joints) do not agree",
-                ps->vertex_count, ps->joint_count, nv, body->weights->joint_count, nj);
     const char *dopt = host->opt_string(ctx, "deformer");
     const char *dm = host->meta_get(ctx, "poses.deformer");
     const char *deformer = strcmp(dopt, "auto") ? dopt : dm;

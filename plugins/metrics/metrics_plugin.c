@@ -12,6 +12,7 @@
 #include "hkp_weights.h"
 #include "metrics_deform.h"
 #include "metrics_deform_ref.h"
+#include "metrics_json.h"
 
 #include <hanimkit/hanimkit_plugin.h>
 
@@ -252,33 +253,8 @@ static hk_status hk_mesh_info_run(hk_ctx *ctx, const hk_host *host, hk_body *bod
 /* ---- metrics.weights_reference ----------------------------------------------------------- */
 
 static const hk_option_spec wref_opts[] = {
-    HK_OPTION_PATH("clean", NULL,
-                   "the body's clean.ply (once subdivided MakeHuman mesh, the scan's frame)"),
-    HK_OPTION_PATH("weights", NULL, "MakeHuman skin_weights.json(.gz) of the base mesh"),
-    HK_OPTION_STRING("rig", "",
-                     "MakeHuman rig default_mhskel_joints.json(.gz); empty: the file of that "
-                     "name beside weights"),
+    HKP_MAKEHUMAN_FILE_OPTIONS
 };
-
-/* A parsed JSON file (gzip or plain). */
-static int wref_json(const char *path, hkp_json_doc *doc, char *err, size_t n)
-{
-    uint8_t *data = NULL;
-    size_t size = 0;
-    hkp_diag dg;
-    memset(&dg, 0, sizeof dg);
-    memset(doc, 0, sizeof *doc);
-    if (hk_io_slurp(path, &data, &size, &dg)) {
-        snprintf(err, n, "%s", dg.err);
-        return -1;
-    }
-    char e[256];
-    int rc = hkp_json_parse((const char *)data, size, doc, e, sizeof e);
-    free(data);
-    if (rc)
-        snprintf(err, n, "%s: %s", path, e);
-    return rc;
-}
 
 static hk_status run_wref(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
@@ -342,9 +318,9 @@ static hk_status run_wref(hk_ctx *ctx, const hk_host *host, hk_body *body)
         st = HK_ERR_INPUT;
         goto done; /* the reader set the error, naming the file */
     }
-    int rc = wref_json(rig_path, &jr, err, sizeof err);
+    int rc = hkp_metrics_json_file(rig_path, &jr, err, sizeof err);
     if (!rc)
-        rc = wref_json(wpath, &jw, err, sizeof err);
+        rc = hkp_metrics_json_file(wpath, &jw, err, sizeof err);
     if (rc) {
         if (rc == -2)
             goto nomem;
