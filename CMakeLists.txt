@@ -34,6 +34,16 @@ if(HANIMKIT_SANITIZE)
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# A fuzz build instruments every library, so a fuzz target links the same core libraries as the
+# plugins (and sees their coverage) instead of recompiling a hand-kept list of their sources.
+if(HANIMKIT_FUZZ)
+  if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "HANIMKIT_FUZZ needs clang: configure with CC=clang")
+  endif()
+  add_compile_options(-g -O1 -fsanitize=fuzzer-no-link,address,undefined
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/sdk/cmake")
 add_subdirectory(sdk)

@@ -15,13 +15,7 @@ set_target_properties(hk_sparse PROPERTIES C_VISIBILITY_PRESET hidden)
 
 # libFuzzer target for the JSON reader (tests/fuzz/run.sh json SECONDS).
 if(HANIMKIT_FUZZ)
-  if(CMAKE_C_COMPILER_ID MATCHES "Clang")
-    add_executable(hk_fuzz_json fuzz/fuzz_json.c hkp_json.c)
-    target_include_directories(hk_fuzz_json PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-    target_compile_options(hk_fuzz_json PRIVATE -g -O1 -fsanitize=fuzzer,address,undefined
-                           -fno-sanitize-recover=undefined)
-    target_link_options(hk_fuzz_json PRIVATE -fsanitize=fuzzer,address,undefined)
-  else()
-    message(WARNING "HANIMKIT_FUZZ needs clang (CC=clang); the JSON fuzz target is skipped")
-  endif()
+  add_executable(hk_fuzz_json fuzz/fuzz_json.c)
+  target_link_libraries(hk_fuzz_json PRIVATE hk_common)
+  target_link_options(hk_fuzz_json PRIVATE -fsanitize=fuzzer)
 endif()

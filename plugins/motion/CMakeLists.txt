@@ -26,20 +26,9 @@ set_target_properties(hk_motion_core PROPERTIES C_VISIBILITY_PRESET hidden
 hanimkit_add_plugin(hanimkit-motion SOURCES motion_plugin.c LIBRARIES hk_motion_core)
 
 # libFuzzer target for the BVH reader (configure with CC=clang -DHANIMKIT_FUZZ=ON; run with
-# tests/fuzz/run.sh bvh SECONDS). Defined here, not in fuzz/, because it compiles the generated
-# table source, whose rule belongs to this directory.
+# tests/fuzz/run.sh bvh SECONDS).
 if(HANIMKIT_FUZZ)
-  if(CMAKE_C_COMPILER_ID MATCHES "Clang")
-    add_executable(hk_fuzz_bvh fuzz/fuzz_bvh.c ${HK_MOTION_CORE_SOURCES} "${_hk_motion_tables}"
-                   "${PROJECT_SOURCE_DIR}/plugins/common/hk_quat.c"
-                   "${PROJECT_SOURCE_DIR}/plugins/common/hk_fk.c")
-    target_include_directories(hk_fuzz_bvh PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}"
-                               "${PROJECT_SOURCE_DIR}/plugins/common")
-    target_link_libraries(hk_fuzz_bvh PRIVATE hanimkit::sdk m)
-    target_compile_options(hk_fuzz_bvh PRIVATE -g -O1 -fsanitize=fuzzer,address,undefined
-                           -fno-sanitize-recover=undefined)
-    target_link_options(hk_fuzz_bvh PRIVATE -fsanitize=fuzzer,address,undefined)
-  else()
-    message(WARNING "HANIMKIT_FUZZ needs clang (CC=clang); the BVH fuzz target is skipped")
-  endif()
+  add_executable(hk_fuzz_bvh fuzz/fuzz_bvh.c)
+  target_link_libraries(hk_fuzz_bvh PRIVATE hk_motion_core)
+  target_link_options(hk_fuzz_bvh PRIVATE -fsanitize=fuzzer)
 endif()
