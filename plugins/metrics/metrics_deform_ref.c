@@ -29,9 +29,12 @@ const hk_option_spec hkp_deform_ref_opts[HKP_DEFORM_REF_OPT_COUNT] = {
     HK_OPTION_BOOL("per_joint", "true", "report every posed joint (joint.<name>.ref_distance_*)"),
 };
 
+#define HKP_REPORTED (-4) /* the reader has reported the error already */
+
 /* The reference rows R (vertex_count x joint_count) of the body's mesh: MakeHuman's weights
  * on the base mesh, through clean.ply's subdivision stencils, moved by orient.transform and
- * carried to the mesh by closest point. 0, -1 (err set), -2 no memory, HK_CORE_CANCELLED. */
+ * carried to the mesh by closest point. 0, -1 (err set), -2 no memory, HK_CORE_CANCELLED,
+ * HKP_REPORTED. */
 static int reference_rows(hk_ctx *ctx, const hk_host *host, const hk_body *body, double *R,
                           char *err, size_t n)
 {
@@ -56,10 +59,8 @@ static int reference_rows(hk_ctx *ctx, const hk_host *host, const hk_body *body,
         return -1;
     }
     const hk_mesh *clean = mr->read_mesh(ctx, clean_path);
-    if (!clean) {
-        snprintf(err, n, "%s: not read (see the reader's message above)", clean_path);
-        return -1;
-    }
+    if (!clean)
+        return HKP_REPORTED;
     hkp_json_doc jr, jw;
     hk_wref_bonemap map;
     memset(&jw, 0, sizeof jw);
@@ -183,8 +184,13 @@ hk_status hkp_deform_ref_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     int rc = -2;
     if (!R || !Q || !all || !d || !ja)
         goto fail;
-    if ((rc = reference_rows(ctx, host, body, R, err, sizeof err)))
+    if ((rc = reference_rows(ctx, host, body, R, err, sizeof err))) {
+        if (rc == HKP_REPORTED) {
+            st = HK_ERR_INPUT;
+            goto done;
+        }
         goto fail;
+    }
     rc = -2;
     if (hkp_weights_from_dense(nj, nv, R, &off, &vi, &wt, &entries))
         goto fail;
