@@ -2,7 +2,8 @@
 # metrics.deform speed: a ~50k-vertex skinned body through pipelines/deform.yaml (simplified to
 # 100k faces: the synthetic body keeps all its 98k) over the full test-pose set (61 poses),
 # then the stage's wall and CPU time from the run report, best of RUNS; with and without the
-# self-intersection search. With ../shared present, also avg_male's scan at 100k faces.
+# self-intersection search. With ../shared present, also avg_male's scan at 100k faces, and
+# metrics.deform_reference on it.
 # Usage: bench_deform.sh BUILD [RUNS]
 set -eu
 BUILD=${1:-build}
@@ -58,4 +59,25 @@ bench synthetic true
 bench synthetic false
 if [ -f "$SHARED/scan.ply" ]; then
     bench avg_male true -i mesh="$SHARED/scan.ply" -i landmarks="$SHARED/scan.lnd"
+fi
+
+# metrics.deform_reference (the same poses with MakeHuman's artist weights) on avg_male's scan
+# at 100k faces: JSON parse, stencils, transfer, and one skinning and distance pass per pose.
+if [ -f "$SHARED/clean.ply" ]; then
+    best_w=1e9
+    best_c=1e9
+    i=0
+    while [ $i -lt "$RUNS" ]; do
+        "$HK" run "$ROOT/pipelines/deform.yaml" -o "$WORK/o" -q --report "$WORK/r.json" \
+            --set simplify.qem.target_faces=100000 --set metrics.deform.self_intersections=false \
+            --set metrics.deform_reference.per_pose=false -i mesh="$SHARED/scan.ply" \
+            -i landmarks="$SHARED/scan.lnd" -i clean="$SHARED/clean.ply"
+        w=$(stage "$WORK/r.json" metrics.deform_reference wall_s)
+        c=$(stage "$WORK/r.json" metrics.deform_reference cpu_s)
+        best_w=$(python3 -c "print(min($best_w, $w))")
+        best_c=$(python3 -c "print(min($best_c, $c))")
+        i=$((i + 1))
+    done
+    printf '\n| stage | body | wall (best of %s) | CPU (best) |\n|---|---|---|---|\n' "$RUNS"
+    printf '| metrics.deform_reference | avg_male scan | %.2f s | %.2f s |\n' "$best_w" "$best_c"
 fi
