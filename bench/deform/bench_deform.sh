@@ -25,23 +25,29 @@ for s in r['stages']:
 " "$@"
 }
 
-bench() { # name si extra-args...
-    name=$1
-    si=$2
-    shift 2
+best_of() { # stage-label run-args...: best wall and CPU time of that stage over RUNS runs
+    label=$1
+    shift
     best_w=1e9
     best_c=1e9
     i=0
     while [ $i -lt "$RUNS" ]; do
         "$HK" run "$ROOT/pipelines/deform.yaml" -o "$WORK/o" -q --report "$WORK/r.json" \
-            --set simplify.qem.target_faces=100000 --set metrics.deform.self_intersections="$si" \
-            --set metrics.deform.per_pose=false "$@"
-        w=$(stage "$WORK/r.json" metrics.deform wall_s)
-        c=$(stage "$WORK/r.json" metrics.deform cpu_s)
+            --set simplify.qem.target_faces=100000 "$@"
+        w=$(stage "$WORK/r.json" "$label" wall_s)
+        c=$(stage "$WORK/r.json" "$label" cpu_s)
         best_w=$(python3 -c "print(min($best_w, $w))")
         best_c=$(python3 -c "print(min($best_c, $c))")
         i=$((i + 1))
     done
+}
+
+bench() { # name si extra-args...
+    name=$1
+    si=$2
+    shift 2
+    best_of metrics.deform --set metrics.deform.self_intersections="$si" \
+        --set metrics.deform.per_pose=false "$@"
     nv=$(python3 -c "
 import struct, sys
 f = open('$WORK/o/rest.ply', 'rb')
@@ -64,20 +70,9 @@ fi
 # metrics.deform_reference (the same poses with MakeHuman's artist weights) on avg_male's scan
 # at 100k faces: JSON parse, stencils, transfer, and one skinning and distance pass per pose.
 if [ -f "$SHARED/clean.ply" ]; then
-    best_w=1e9
-    best_c=1e9
-    i=0
-    while [ $i -lt "$RUNS" ]; do
-        "$HK" run "$ROOT/pipelines/deform.yaml" -o "$WORK/o" -q --report "$WORK/r.json" \
-            --set simplify.qem.target_faces=100000 --set metrics.deform.self_intersections=false \
-            --set metrics.deform_reference.per_pose=false -i mesh="$SHARED/scan.ply" \
-            -i landmarks="$SHARED/scan.lnd" -i clean="$SHARED/clean.ply"
-        w=$(stage "$WORK/r.json" metrics.deform_reference wall_s)
-        c=$(stage "$WORK/r.json" metrics.deform_reference cpu_s)
-        best_w=$(python3 -c "print(min($best_w, $w))")
-        best_c=$(python3 -c "print(min($best_c, $c))")
-        i=$((i + 1))
-    done
+    best_of metrics.deform_reference --set metrics.deform.self_intersections=false \
+        --set metrics.deform_reference.per_pose=false -i mesh="$SHARED/scan.ply" \
+        -i landmarks="$SHARED/scan.lnd" -i clean="$SHARED/clean.ply"
     printf '\n| stage | body | wall (best of %s) | CPU (best) |\n|---|---|---|---|\n' "$RUNS"
     printf '| metrics.deform_reference | avg_male scan | %.2f s | %.2f s |\n' "$best_w" "$best_c"
 fi
