@@ -364,6 +364,88 @@ static void test_spread_weights_volume(void **state)
     cyl_free(&c);
 }
 
+/* A closed thin slab (4 x 4 x 0.02, a 41 x 41 grid top and bottom, walls between) with joint 1
+ * in its middle: the region within 2 of the joint is two flat discs, each closed by a fan over
+ * its own rim, enclosing nothing. Such a region gets no ratio (its "ratio" would be noise). */
+static void test_flat_region_no_ratio(void **state)
+{
+    (void)state;
+    enum { N = 41 };
+    uint32_t nv = 2 * N * N, nt = 2 * 2 * (N - 1) * (N - 1) + 2 * 4 * (N - 1);
+    double *pos = malloc(3 * (size_t)nv * sizeof *pos);
+    uint32_t *tri = malloc(3 * (size_t)nt * sizeof *tri), *t = tri;
+    for (uint32_t s = 0; s < 2; s++)
+        for (uint32_t i = 0; i < N; i++)
+            for (uint32_t j = 0; j < N; j++) {
+                double *p = pos + 3 * (size_t)(s * N * N + i * N + j);
+                p[0] = -2 + 4.0 * i / (N - 1);
+                p[1] = -2 + 4.0 * j / (N - 1);
+                p[2] = s ? 0.02 : 0;
+            }
+#define VID(s, i, j) ((s) * N * N + (i) * N + (j))
+    for (uint32_t i = 0; i + 1 < N; i++)
+        for (uint32_t j = 0; j + 1 < N; j++) {
+            uint32_t a = VID(1, i, j), b = VID(1, i + 1, j), c = VID(1, i + 1, j + 1),
+                     d = VID(1, i, j + 1);
+            *t++ = a, *t++ = b, *t++ = c, *t++ = a, *t++ = c, *t++ = d; /* top: +z */
+            a -= N * N, b -= N * N, c -= N * N, d -= N * N;
+            *t++ = a, *t++ = c, *t++ = b, *t++ = a, *t++ = d, *t++ = c; /* bottom: -z */
+        }
+    /* the rim, counter-clockwise seen from +z, and a wall quad on each rim edge */
+    uint32_t rim[4 * (N - 1)][2], k = 0;
+    for (uint32_t i = 0; i + 1 < N; i++)
+        rim[k][0] = i, rim[k++][1] = 0;
+    for (uint32_t j = 0; j + 1 < N; j++)
+        rim[k][0] = N - 1, rim[k++][1] = j;
+    for (uint32_t i = N - 1; i > 0; i--)
+        rim[k][0] = i, rim[k++][1] = N - 1;
+    for (uint32_t j = N - 1; j > 0; j--)
+        rim[k][0] = 0, rim[k++][1] = j;
+    for (k = 0; k < 4 * (N - 1); k++) {
+        const uint32_t *u = rim[k], *w = rim[(k + 1) % (4 * (N - 1))];
+        uint32_t a = VID(0, u[0], u[1]), b = VID(0, w[0], w[1]), c = VID(1, w[0], w[1]),
+                 d = VID(1, u[0], u[1]);
+        *t++ = a, *t++ = b, *t++ = c, *t++ = a, *t++ = c, *t++ = d;
+    }
+#undef VID
+    assert_int_equal(t - tri, 3 * (ptrdiff_t)nt);
+    static const hk_joint slab_joints[2] = {{"root", -1, 0, {-4, 0, 0.01}},
+                                            {"joint1", 0, 0, {0, 0, 0.01}}};
+    uint32_t *vi = malloc(2 * (size_t)nv * sizeof *vi), off[3] = {0, nv, 2 * nv};
+    float *wt = malloc(2 * (size_t)nv * sizeof *wt);
+    for (uint32_t n = 0; n < 2 * nv; n++) {
+        vi[n] = n % nv;
+        wt[n] = 0.5f;
+    }
+    hk_weights w = {sizeof(hk_weights), 2, nv, 2 * nv, off, vi, wt};
+    hk_vweights vw;
+    assert_int_equal(hk_vweights_build(&w, &vw), 0);
+    hk_pose p = {.kind = HK_POSE_BEND, .joint = 1, .angle = 90, .axis = {1, 0, 0}};
+    double M[32], *posed = malloc(3 * (size_t)nv * sizeof *posed);
+    hkp_pose_transforms(slab_joints, 2, &p, M);
+    hkp_skin_lbs(pos, &vw, M, posed);
+    hkp_pose_info info = {HK_POSE_BEND, 1, {1, 0, 0}};
+    hkp_deform_input in = {pos, nv, tri, nt, slab_joints, 2, &w, 1, &info, M, posed, 0, NULL,
+                           NULL};
+    hkp_deform_result r;
+    hkp_diag err = {{0}, NULL, NULL};
+    assert_int_equal(hkp_deform_compute(&in, &r, &err), 0);
+    print_message("slab: region of %u vertices, capped rest volume %.3g\n", r.joint_region[1],
+                  r.joint_region_volume[1]);
+    assert_true(fabs(r.rest_volume - 4 * 4 * 0.02) < 1e-12); /* the slab is a closed solid */
+    assert_true(r.joint_region[1] > 2 * 1000);
+    assert_true(fabs(r.joint_region_volume[1]) < 1e-9);
+    assert_true(isnan(r.poses[0].local_volume_ratio));
+    assert_int_equal(r.poses[0].local_joint, -1);
+    hkp_deform_result_free(&r);
+    hk_vweights_free(&vw);
+    free(posed);
+    free(vi);
+    free(wt);
+    free(pos);
+    free(tri);
+}
+
 static int cmp_float(const void *a, const void *b)
 {
     float x = *(const float *)a, y = *(const float *)b;
@@ -867,6 +949,7 @@ int main(void)
         cmocka_unit_test(test_bend_volume),
         cmocka_unit_test(test_spread_weights_volume),
         cmocka_unit_test(test_reference_distances),
+        cmocka_unit_test(test_flat_region_no_ratio),
         cmocka_unit_test(test_bend_self_intersections),
         cmocka_unit_test(test_self_intersections_brute),
         cmocka_unit_test(test_self_intersections_rest_pairs),
