@@ -16,7 +16,14 @@ target_compile_definitions(hanimkit_core PRIVATE
   HANIMKIT_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_PREFIX}/${HANIMKIT_PLUGIN_INSTALL_DIR}"
   HANIMKIT_REL_PLUGIN_DIR="../${HANIMKIT_PLUGIN_INSTALL_DIR}")
 
-add_executable(hanimkit src/main.c src/hk_cli.c ${_cli_src})
+# `hanimkit library` writes library.js and library.css from host/library into every site.
+set(_lib_assets "${CMAKE_CURRENT_BINARY_DIR}/hk_library_assets.c")
+add_custom_command(OUTPUT "${_lib_assets}"
+  COMMAND ${CMAKE_COMMAND} -DOUT=${_lib_assets} -DDIR=${CMAKE_CURRENT_SOURCE_DIR}/library
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/library/embed_assets.cmake
+  DEPENDS library/library.js library/library.css library/embed_assets.cmake
+  COMMENT "Embedding the library site's script and style")
+add_executable(hanimkit src/main.c src/hk_cli.c ${_cli_src} "${_lib_assets}")
 target_link_libraries(hanimkit PRIVATE hanimkit_core)
 # Plugins resolve nothing from the host at link time (they get hk_host), so no -rdynamic.
 install(TARGETS hanimkit RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -4,7 +4,7 @@ description: >-
   The original pipeline: a scan and its CAESAR landmarks (or the built-in synthetic body) to an
   animatable H-Anim 2.0 humanoid: orient, clean, simplify to 50k faces, fill the holes (Liepa)
   and colour the patches from the scan, joints from landmark rules, plane segmentation, linear
-  skin weights, X3D, VRML and glTF export.
+  skin weights, body measurements, X3D, VRML and glTF export.
 inputs:
   mesh:
     help: "scan mesh (PLY, PLY.GZ); without it, the built-in synthetic body"
@@ -38,6 +38,8 @@ stages:
   - id: colour.transfer
     options: {method: nearest}
   - id: metrics.closed
+  # stature, girths, arm length, crotch height, volume and area (docs/metrics.md)
+  - id: metrics.anthropometry
   - id: skeleton.landmarks
     options: {rules: default}
   - id: segment.planes

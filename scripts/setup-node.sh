@@ -5,7 +5,8 @@
 #    local stub tests/x_ite/stubs/skia-canvas (the real package downloads a native binary at
 #    install time), so install scripts are not run (--ignore-scripts);
 #  - tests/motion/threejs: three.js, whose BVHLoader cross-checks our BVH parser;
-#  - tests/gltf: the Khronos glTF validator and three.js (GLTFLoader) on export.gltf's output.
+#  - tests/gltf: the Khronos glTF validator and three.js (GLTFLoader) on export.gltf's output;
+#  - tests/library: playwright-core, which drives Debian's /usr/bin/chromium on `hanimkit library`.
 # Safe to run again: each part does nothing when its node_modules matches its package files.
 # Without node >= 20 and npm it says so and exits 0; those tests then skip.
 set -eu
@@ -44,3 +45,4 @@ install() {
 install "$here/tests/x_ite" x_ite/dist/x_ite.js x_ite-node/src/index.js
 install "$here/tests/motion/threejs" three/examples/jsm/loaders/BVHLoader.js
 install "$here/tests/gltf" gltf-validator/index.js three/examples/jsm/loaders/GLTFLoader.js
+install "$here/tests/library" playwright-core/index.mjs
