@@ -69,11 +69,17 @@ typedef struct body {
     size_t nfiles;
 } body;
 
+struct named {
+    const char *name;
+    size_t col;
+};
+
 typedef struct lib {
     const char *rundir, *sitedir, *targets_path, *title;
     char *rel;    /* SITEDIR to RUNDIR, relative, no trailing slash */
     char **cols;  /* metric names */
     size_t ncols;
+    struct named *byname; /* the columns sorted by name (col_index) */
     body *b;
     size_t nb;
     size_t written, unchanged, removed;
@@ -81,24 +87,36 @@ typedef struct lib {
 
 static void add_col(lib *L, const char *name)
 {
-    for (size_t i = 0; i < L->ncols; i++)
-        if (!strcmp(L->cols[i], name))
-            return;
     L->cols = hk_xrealloc(L->cols, (L->ncols + 1) * sizeof *L->cols);
     L->cols[L->ncols++] = hk_strdup(name);
 }
 
+/* Column of a metric name, by binary search (5,000 bodies with a hundred metrics each look up
+ * half a million names). */
 static long col_index(const lib *L, const char *name)
 {
-    for (size_t i = 0; i < L->ncols; i++)
-        if (!strcmp(L->cols[i], name))
-            return (long)i;
+    size_t lo = 0, hi = L->ncols;
+    while (lo < hi) {
+        size_t mid = (lo + hi) / 2;
+        int c = strcmp(L->byname[mid].name, name);
+        if (!c)
+            return (long)L->byname[mid].col;
+        if (c < 0)
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
     return -1;
 }
 
 static int cmp_cstr(const void *a, const void *b)
 {
     return strcmp(*(char *const *)a, *(char *const *)b);
+}
+
+static int cmp_named(const void *a, const void *b)
+{
+    return strcmp(((const struct named *)a)->name, ((const struct named *)b)->name);
 }
 
 /* The measures first in table order, the other anthropometry metrics, then the rest. */
@@ -311,7 +329,21 @@ static int load_summary(lib *L)
     }
     add_col(L, "wall_s");
     add_col(L, "peak_rss_kb");
+    /* every body's names, then each once */
+    qsort(L->cols, L->ncols, sizeof *L->cols, cmp_cstr);
+    size_t nc = 0;
+    for (size_t i = 0; i < L->ncols; i++) {
+        if (nc && !strcmp(L->cols[nc - 1], L->cols[i]))
+            free(L->cols[i]);
+        else
+            L->cols[nc++] = L->cols[i];
+    }
+    L->ncols = nc;
     qsort(L->cols, L->ncols, sizeof *L->cols, cmp_col);
+    L->byname = hk_xcalloc(L->ncols + 1, sizeof *L->byname);
+    for (size_t i = 0; i < L->ncols; i++)
+        L->byname[i] = (struct named){L->cols[i], i};
+    qsort(L->byname, L->ncols, sizeof *L->byname, cmp_named);
     for (size_t i = 0; i < bodies->count; i++) {
         const hk_jv *r = bodies->items[i];
         body *b = &L->b[L->nb];
@@ -749,6 +781,7 @@ static void lib_free(lib *L)
     for (size_t c = 0; c < L->ncols; c++)
         free(L->cols[c]);
     free(L->cols);
+    free(L->byname);
     free(L->rel);
 }
 
