@@ -31,7 +31,9 @@ bodies = ["avg_female", "avg_male", "heavy_male", "tall_thin_female", "short_mus
 cols = [("stature_mm", "stature", 3), ("chest_girth_mm", "chest", 5),
         ("chest_girth_loop_mm", "chest loop", 5), ("waist_girth_mm", "waist", 5),
         ("waist_girth_loop_mm", "waist loop", 5), ("hip_girth_mm", "hip", 5),
-        ("hip_girth_loop_mm", "hip loop", 5), ("crotch_height_mm", "crotch h.", None),
+        ("hip_girth_loop_mm", "hip loop", 5), ("chest_girth_exact_mm", "chest exact", None),
+        ("waist_girth_exact_mm", "waist exact", None), ("hip_girth_exact_mm", "hip exact", None),
+        ("crotch_height_mm", "crotch h.", None),
         ("arm_length_right_mm", "arm R", None), ("volume_l", "volume L", None),
         ("surface_area_m2", "area m2", None)]
 def metrics(path):

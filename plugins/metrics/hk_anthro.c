@@ -46,8 +46,85 @@ static double hull_perimeter(double *pts, uint32_t n, double *hull)
     return p;
 }
 
+/* One Gaussian pass over the closed, evenly sampled polyline in (m points), into out. */
+static void gauss_pass(const double *in, double *out, size_t m, const double *ker, size_t w,
+                       double norm)
+{
+    for (size_t k = 0; k < m; k++) {
+        double q0 = ker[0] * in[2 * k], q1 = ker[0] * in[2 * k + 1];
+        for (size_t j = 1; j <= w; j++) {
+            size_t a = (k + j) % m, b = (k + m - j) % m;
+            q0 += ker[j] * (in[2 * a] + in[2 * b]);
+            q1 += ker[j] * (in[2 * a + 1] + in[2 * b + 1]);
+        }
+        out[2 * k] = q0 / norm;
+        out[2 * k + 1] = q1 / norm;
+    }
+}
+
+double hkp_smoothed_perimeter(const double *pts, uint32_t n, double sigma)
+{
+    double total = 0;
+    for (uint32_t i = 0; i < n; i++) {
+        const double *a = pts + 2 * i, *b = pts + 2 * ((i + 1) % n);
+        total += hypot(b[0] - a[0], b[1] - a[1]);
+    }
+    if (n < 3 || !(total > 0) || !(sigma > 0))
+        return total;
+    /* samples every ~sigma/4, which resolves the kernel; capped for a tiny sigma */
+    double want = ceil(4 * total / sigma);
+    size_t m = want < 16 ? 16 : want > (double)(1u << 20) ? (size_t)1 << 20 : (size_t)want;
+    double step = total / (double)m;
+    size_t w = (size_t)ceil(3 * sigma / step);
+    if (2 * w + 1 > m)
+        w = (m - 1) / 2;
+    double *rs = malloc(sizeof(double) * 6 * m), *ker = malloc(sizeof(double) * (w + 1));
+    if (!rs || !ker) {
+        free(rs);
+        free(ker);
+        return NAN;
+    }
+    double *g1 = rs + 2 * m, *g2 = rs + 4 * m;
+    /* even resampling along the arc: sample k at arc length k * step */
+    uint32_t seg = 0;
+    double seg_start = 0, seg_len = hypot(pts[2] - pts[0], pts[3] - pts[1]);
+    for (size_t k = 0; k < m; k++) {
+        double s = (double)k * step;
+        while (seg + 1 < n && seg_start + seg_len < s) {
+            seg_start += seg_len;
+            seg++;
+            const double *a = pts + 2 * seg, *b = pts + 2 * ((seg + 1) % n);
+            seg_len = hypot(b[0] - a[0], b[1] - a[1]);
+        }
+        const double *a = pts + 2 * seg, *b = pts + 2 * ((seg + 1) % n);
+        double f = seg_len > 0 ? (s - seg_start) / seg_len : 0;
+        f = f < 0 ? 0 : f > 1 ? 1 : f;
+        rs[2 * k] = a[0] + f * (b[0] - a[0]);
+        rs[2 * k + 1] = a[1] + f * (b[1] - a[1]);
+    }
+    double norm = 0;
+    for (size_t j = 0; j <= w; j++) {
+        double t = (double)j * step / sigma;
+        ker[j] = exp(-0.5 * t * t);
+        norm += j ? 2 * ker[j] : ker[j];
+    }
+    /* Tukey's twicing, 2G - G*G: the noise goes as with G, but the response is flat to fourth
+     * order at low frequencies, so convex outlines do not shrink as under G alone */
+    gauss_pass(rs, g1, m, ker, w, norm);
+    gauss_pass(g1, g2, m, ker, w, norm);
+    double per = 0;
+    for (size_t k = 0; k < m; k++) {
+        size_t l = (k + 1) % m;
+        per += hypot((2 * g1[2 * l] - g2[2 * l]) - (2 * g1[2 * k] - g2[2 * k]),
+                     (2 * g1[2 * l + 1] - g2[2 * l + 1]) - (2 * g1[2 * k + 1] - g2[2 * k + 1]));
+    }
+    free(rs);
+    free(ker);
+    return per;
+}
+
 hk_status hkp_section_girth(const double *pos, const uint32_t *tris, uint32_t nt, double h,
-                            double cx, hkp_girth *out)
+                            double cx, double sigma, hkp_girth *out)
 {
     memset(out, 0, sizeof *out);
     out->height = h;
@@ -163,7 +240,14 @@ hk_status hkp_section_girth(const double *pos, const uint32_t *tris, uint32_t nt
         for (uint32_t i = 0; i < n; i++)
             memcpy(hp + 2 * i, pt + 2 * loop[i], 2 * sizeof(double));
         out->ok = 1;
-        out->loop = per;
+        out->loop_exact = out->loop = per;
+        if (sigma > 0) {
+            out->loop = hkp_smoothed_perimeter(hp, n, sigma);
+            if (isnan(out->loop)) {
+                rc = HK_ERR_NOMEM;
+                goto done;
+            }
+        }
         out->area = area;
         out->xmin = INFINITY;
         out->xmax = -INFINITY;
@@ -210,13 +294,13 @@ static int pair(const hk_landmarks *lm, const char *rt, const char *lt, double *
     return 2;
 }
 
-static hk_status girth(const hk_mesh *m, double h, double cx, hkp_girth *g)
+static hk_status girth(const hk_mesh *m, double h, double cx, double sigma, hkp_girth *g)
 {
-    return hkp_section_girth(m->positions, m->triangles, m->triangle_count, h, cx, g);
+    return hkp_section_girth(m->positions, m->triangles, m->triangle_count, h, cx, sigma, g);
 }
 
-hk_status hkp_anthro_compute(const hk_mesh *m, const hk_landmarks *lm, hkp_anthro_result *r,
-                             hkp_diag *diag)
+hk_status hkp_anthro_compute(const hk_mesh *m, const hk_landmarks *lm, double loop_sigma,
+                             hkp_anthro_result *r, hkp_diag *diag)
 {
     memset(r, 0, sizeof *r);
     r->arm_length[0] = r->arm_length[1] = r->crotch_height = NAN;
@@ -246,7 +330,7 @@ hk_status hkp_anthro_compute(const hk_mesh *m, const hk_landmarks *lm, hkp_anthr
     r->stature = r->top_y - r->floor_y;
     double h, x;
     if (pair(lm, "Rt. Thelion/Bustpoint", "Lt. Thelion/Bustpoint", &h, &x) &&
-        girth(m, h, x, &r->chest))
+        girth(m, h, x, loop_sigma, &r->chest))
         return HK_ERR_NOMEM;
     /* At the bust points the torso is narrower than the shoulders; a loop wider than the
      * acromions has an arm in it. */
@@ -256,16 +340,16 @@ hk_status hkp_anthro_compute(const hk_mesh *m, const hk_landmarks *lm, hkp_anthr
     const double *w = find(lm, "Waist, Preferred, Post.");
     if (w) {
         r->waist_from_preferred = 1;
-        if (girth(m, w[1], w[0], &r->waist))
+        if (girth(m, w[1], w[0], loop_sigma, &r->waist))
             return HK_ERR_NOMEM;
     } else {
         double hr, xr, hi, xi;
         if (pair(lm, "Rt. 10th Rib", "Lt. 10th Rib", &hr, &xr) &&
             pair(lm, "Rt. Iliocristale", "Lt. Iliocristale", &hi, &xi) &&
-            girth(m, 0.5 * (hr + hi), 0.5 * (xr + xi), &r->waist))
+            girth(m, 0.5 * (hr + hi), 0.5 * (xr + xi), loop_sigma, &r->waist))
             return HK_ERR_NOMEM;
     }
-    if (pair(lm, "Rt. Trochanterion", "Lt. Trochanterion", &h, &x) && girth(m, h, x, &r->hip))
+    if (pair(lm, "Rt. Trochanterion", "Lt. Trochanterion", &h, &x) && girth(m, h, x, loop_sigma, &r->hip))
         return HK_ERR_NOMEM;
     static const char *const arm[2][3] = {
         {"Rt. Acromion", "Rt. Radiale", "Rt. Radial Styloid"},

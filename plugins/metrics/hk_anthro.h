@@ -15,7 +15,8 @@
 typedef struct hkp_girth {
     int ok;         /* 1 when a closed loop around the centre was found */
     double height;  /* y of the plane */
-    double loop;    /* perimeter of the chosen closed loop */
+    double loop;    /* perimeter of the chosen closed loop after the noise filter (sigma) */
+    double loop_exact; /* its perimeter without the filter */
     double hull;    /* perimeter of the convex hull of that loop (a tape's girth) */
     double area;    /* area enclosed by the loop */
     double xmin, xmax; /* x extent of the loop */
@@ -25,10 +26,21 @@ typedef struct hkp_girth {
 
 /* Section of the triangles (tris, nt) with the plane y = h; picks the closed loop of largest
  * area that contains the centre (cx, zc), where zc is halfway between the front-most and the
- * back-most point of the section on the line x = cx. Returns HK_OK (out->ok says whether a
- * loop was found) or HK_ERR_NOMEM. Indices must be valid. */
+ * back-most point of the section on the line x = cx. out->loop is that loop's perimeter after
+ * the filter of width sigma along its arc length (hkp_smoothed_perimeter; sigma 0: the exact
+ * perimeter). Returns HK_OK (out->ok says whether a loop was found) or HK_ERR_NOMEM.
+ * Indices must be valid. */
 hk_status hkp_section_girth(const double *pos, const uint32_t *tris, uint32_t nt, double h,
-                            double cx, hkp_girth *out);
+                            double cx, double sigma, hkp_girth *out);
+
+/* Perimeter of the closed polyline pts (n points, x z pairs) after a low-pass filter of width
+ * sigma (> 0) along its arc length: resampled evenly at about sigma / 4, then Tukey's twicing of
+ * a Gaussian G of that width (2 G - G*G, each G the weighted mean of the neighbours within
+ * 3 sigma, circularly). A wavelength L keeps 1 - (1 - g)^2 of its amplitude, g = exp(-2 pi^2
+ * sigma^2 / L^2): with sigma 5 mm, ripples under 1 cm (a scan's noise) vanish, 2 cm keep half,
+ * 4 cm and more all but keep; a circle of radius R keeps 2 pi R (1 - (1 - exp(-sigma^2 /
+ * 2R^2))^2). NaN on no memory. */
+double hkp_smoothed_perimeter(const double *pts, uint32_t n, double sigma);
 
 typedef struct hkp_anthro_result {
     double floor_y, top_y, stature; /* min / max y of the used vertices, and their difference */
@@ -40,8 +52,9 @@ typedef struct hkp_anthro_result {
     double volume, area;       /* signed volume (positive for outward normals), surface area */
 } hkp_anthro_result;
 
-/* HK_OK; HK_ERR_INPUT on bad input (diag names the triangle / vertex), HK_ERR_NOMEM. */
-hk_status hkp_anthro_compute(const hk_mesh *m, const hk_landmarks *lm, hkp_anthro_result *r,
-                             hkp_diag *diag);
+/* loop_sigma: the loop girths' noise filter, in mesh units (0: exact loops).
+ * HK_OK; HK_ERR_INPUT on bad input (diag names the triangle / vertex), HK_ERR_NOMEM. */
+hk_status hkp_anthro_compute(const hk_mesh *m, const hk_landmarks *lm, double loop_sigma,
+                             hkp_anthro_result *r, hkp_diag *diag);
 
 #endif

@@ -11,6 +11,9 @@
 const hk_option_spec hk_metrics_anthro_opts[HK_METRICS_ANTHRO_OPT_COUNT] = {
     HK_OPTION_ENUM("units", "auto", "auto|m|mm",
                    "mesh units; auto: meta units.mesh, else guessed from the bounding box"),
+    HK_OPTION_DOUBLE("loop_sigma_mm", "5", 0, 50,
+                     "the loop girths' noise filter: its width along the section loop, in mm "
+                     "(0: *_girth_loop_mm is the exact perimeter too)"),
 };
 
 static void girth_metrics(const hk_host *host, hk_ctx *ctx, const char *name, const hkp_girth *g,
@@ -28,6 +31,8 @@ static void girth_metrics(const hk_host *host, hk_ctx *ctx, const char *name, co
     host->metric(ctx, key, g->hull * s, "mm");
     snprintf(key, sizeof key, "%s_girth_loop_mm", name);
     host->metric(ctx, key, g->loop * s, "mm");
+    snprintf(key, sizeof key, "%s_girth_exact_mm", name);
+    host->metric(ctx, key, g->loop_exact * s, "mm");
     snprintf(key, sizeof key, "%s_height_mm", name);
     host->metric(ctx, key, (g->height - floor_y) * s, "mm");
     snprintf(key, sizeof key, "%s_section_loops", name);
@@ -64,7 +69,10 @@ hk_status hk_metrics_anthro_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
                   s == 1.0 ? "mm" : "m");
     hkp_anthro_result r;
     hkp_diag dg = {{0}, NULL, NULL};
-    hk_status rc = hkp_anthro_compute(m, body->landmarks, &r, &dg);
+    /* a scan's millimetre noise lengthens an exact section loop by about 1 %; a filter about a
+     * tape's width removes that and keeps the body's shape at the scale of centimetres */
+    double sigma = host->opt_double(ctx, "loop_sigma_mm") / s;
+    hk_status rc = hkp_anthro_compute(m, body->landmarks, sigma, &r, &dg);
     if (rc == HK_ERR_NOMEM)
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory");
     if (rc != HK_OK)

@@ -507,9 +507,9 @@ static const hk_stage stages[] = {
                    "units guess, components, holes (boundary loops, largest first) and "
                    "non-manifold counts of the mesh",
                    HK_SLOT_MESH, 0, hk_mesh_info_run),
-    HK_STAGE("metrics.anthropometry", "metrics", "1.0.0",
+    HK_STAGE("metrics.anthropometry", "metrics", "1.1.0",
              "body measurements from the mesh and its CAESAR landmarks: stature, chest, waist and "
-             "hip girths (tape and exact section), arm length, crotch height, volume, area",
+             "hip girths (tape and section loop), arm length, crotch height, volume, area",
              hk_metrics_anthro_opts, HK_SLOT_MESH | HK_SLOT_LANDMARKS, 0, hk_metrics_anthro_run),
     HK_STAGE("metrics.weights_reference", "metrics", "1.0.0",
              "skin weights against MakeHuman's artist weights carried from the body's clean.ply: "

@@ -111,7 +111,7 @@ static void test_prism_body(void **state)
     hk_landmarks lm = {sizeof lm, 9, items};
     hkp_anthro_result r;
     hkp_diag dg = {{0}, NULL, NULL};
-    assert_int_equal(hkp_anthro_compute(&b.m, &lm, &r, &dg), HK_OK);
+    assert_int_equal(hkp_anthro_compute(&b.m, &lm, 0, &r, &dg), HK_OK);
 
     double side = sqrt(R1 * R1 + R2 * R2 - 2 * R1 * R2 * cos(PI / NSTAR));
     double exact = 2 * NSTAR * side, hull = 2 * NSTAR * R1 * sin(PI / NSTAR);
@@ -140,10 +140,10 @@ static void test_prism_body(void **state)
     assert_true(fabs(r.chest.xmax - R1) < 1e-12 && fabs(r.chest.xmin + R1) < 1e-12);
     assert_false(r.chest_wide); /* no right acromion */
     set_lm(&items[0], "Rt. Acromion", -0.17, 1.45, 0);
-    assert_int_equal(hkp_anthro_compute(&b.m, &lm, &r, &dg), HK_OK);
+    assert_int_equal(hkp_anthro_compute(&b.m, &lm, 0, &r, &dg), HK_OK);
     assert_false(r.chest_wide); /* one bust point is enough; the loop is within +-0.17 */
     set_lm(&items[0], "Rt. Acromion", -0.15, 1.45, 0);
-    assert_int_equal(hkp_anthro_compute(&b.m, &lm, &r, &dg), HK_OK);
+    assert_int_equal(hkp_anthro_compute(&b.m, &lm, 0, &r, &dg), HK_OK);
     assert_true(r.chest_wide);
     set_lm(&items[0], "Rt. Thelion/Bustpoint", -0.05, 1.25, 0.15);
 
@@ -152,7 +152,7 @@ static void test_prism_body(void **state)
     set_lm(&items[3], "Lt. 10th Rib", 0.1, 1.1, 0);
     set_lm(&items[4], "Rt. Iliocristale", -0.1, 0.92, 0);
     set_lm(&items[5], "Lt. Iliocristale", 0.1, 0.92, 0);
-    assert_int_equal(hkp_anthro_compute(&b.m, &lm, &r, &dg), HK_OK);
+    assert_int_equal(hkp_anthro_compute(&b.m, &lm, 0, &r, &dg), HK_OK);
     assert_int_equal(r.waist_from_preferred, 0);
     assert_true(r.waist.ok && fabs(r.waist.height - 1.01) < 1e-12);
     assert_true(fabs(r.waist.loop - exact) < 1e-9);
@@ -161,10 +161,17 @@ static void test_prism_body(void **state)
 
     /* A section through the arm alone (x = ARM_X as the centre) picks the arm's square. */
     hkp_girth ga;
-    assert_int_equal(hkp_section_girth(b.pos, b.tri, b.m.triangle_count, 0.5, ARM_X, &ga), HK_OK);
+    assert_int_equal(hkp_section_girth(b.pos, b.tri, b.m.triangle_count, 0.5, ARM_X, 0, &ga), HK_OK);
     assert_true(ga.ok && fabs(ga.loop - 8 * ARM_W) < 1e-12 && fabs(ga.hull - 8 * ARM_W) < 1e-12);
+    /* With the noise filter the loop rounds the square's corners (shorter), the exact
+     * perimeter and the tape girth stay. */
+    assert_int_equal(hkp_section_girth(b.pos, b.tri, b.m.triangle_count, 0.5, ARM_X, 0.005, &ga),
+                     HK_OK);
+    print_message("square %.4f m, filtered %.4f m\n", 8 * ARM_W, ga.loop);
+    assert_true(ga.ok && fabs(ga.loop_exact - 8 * ARM_W) < 1e-12 && ga.loop < 8 * ARM_W &&
+                ga.loop > 8 * ARM_W - 0.01 && fabs(ga.hull - 8 * ARM_W) < 1e-12);
     /* Above the head: nothing. */
-    assert_int_equal(hkp_section_girth(b.pos, b.tri, b.m.triangle_count, 2.0, 0, &ga), HK_OK);
+    assert_int_equal(hkp_section_girth(b.pos, b.tri, b.m.triangle_count, 2.0, 0, 0, &ga), HK_OK);
     assert_false(ga.ok);
 }
 
@@ -188,11 +195,11 @@ static void test_open_and_bad(void **state)
     b.m.triangle_count = keep;
     hkp_anthro_result r;
     hkp_diag dg = {{0}, NULL, NULL};
-    assert_int_equal(hkp_anthro_compute(&b.m, &lm, &r, &dg), HK_OK);
+    assert_int_equal(hkp_anthro_compute(&b.m, &lm, 0, &r, &dg), HK_OK);
     assert_false(r.hip.ok);
     assert_true(r.hip.open > 0);
     b.tri[3 * 5 + 2] = b.m.vertex_count;
-    assert_int_equal(hkp_anthro_compute(&b.m, &lm, &r, &dg), HK_ERR_INPUT);
+    assert_int_equal(hkp_anthro_compute(&b.m, &lm, 0, &r, &dg), HK_ERR_INPUT);
     char want[200];
     snprintf(want, sizeof want,
              "triangle 5 corner 2 references vertex %u, past the end (%u vertices)",
@@ -200,9 +207,48 @@ static void test_open_and_bad(void **state)
     assert_string_equal(dg.err, want);
 }
 
+/* The loop girths' noise filter against closed forms: twicing a Gaussian of width s along the
+ * arc of a circle of radius R maps it to the circle of radius R (1 - (1 - exp(-s^2 / 2R^2))^2);
+ * a 4 mm ripple of 0.7 mm on it (a scan's noise; the ripple makes the exact perimeter ~30 %
+ * longer) keeps 1 - (1 - g)^2 of its amplitude, g = exp(-2 pi^2 s^2 / 4 mm^2) = 4e-14 at
+ * s = 5 mm, so the result is the smooth circle's. */
+static void test_smoothed_perimeter(void **state)
+{
+    (void)state;
+    enum { N = 4720 };
+    static double c[2 * N], w[2 * N];
+    const double R = 0.15, s = 0.005, a = 0.0007;
+    const int k = 236; /* 2 pi R / k = 3.99 mm */
+    for (int i = 0; i < N; i++) {
+        double t = 2 * PI * i / N, r = R + a * sin(k * t);
+        c[2 * i] = R * cos(t);
+        c[2 * i + 1] = R * sin(t);
+        w[2 * i] = r * cos(t);
+        w[2 * i + 1] = r * sin(t);
+    }
+    double g = 1 - exp(-s * s / (2 * R * R)), want = 2 * PI * R * (1 - g * g);
+    assert_true(fabs(hkp_smoothed_perimeter(c, N, 0) - 2 * PI * R) < 1e-6);
+    double got = hkp_smoothed_perimeter(c, N, s);
+    print_message("circle %.6f m, filtered %.6f m, closed form %.6f m\n", 2 * PI * R, got, want);
+    assert_true(fabs(got - want) < 2e-5);
+    double exact = hkp_smoothed_perimeter(w, N, 0);
+    assert_true(exact > 1.25 * 2 * PI * R);
+    double rip = hkp_smoothed_perimeter(w, N, s);
+    print_message("rippled %.6f m, filtered %.6f m\n", exact, rip);
+    assert_true(fabs(rip - want) < 2e-4);
+    /* a coarse polygon (every 60th point, 11.9 mm chords) filters to nearly the same circle */
+    static double q[2 * (N / 60)];
+    for (int i = 0; i < N / 60; i++)
+        memcpy(q + 2 * i, c + 2 * 60 * i, 2 * sizeof(double));
+    double coarse = hkp_smoothed_perimeter(q, N / 60, s);
+    print_message("coarse polygon filtered %.6f m\n", coarse);
+    assert_true(fabs(coarse - want) < 0.001);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {cmocka_unit_test(test_prism_body),
-                                       cmocka_unit_test(test_open_and_bad)};
+                                       cmocka_unit_test(test_open_and_bad),
+                                       cmocka_unit_test(test_smoothed_perimeter)};
     return hk_test_result(cmocka_run_group_tests(tests, NULL, NULL));
 }

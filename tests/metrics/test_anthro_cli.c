@@ -1,6 +1,7 @@
 /* metrics.anthropometry through `hanimkit run` on the six shared clean.ply surfaces with their
  * scan's landmarks: volume against the data's own checker (checks.json), stature against the
- * generator's (params.json, within 2 mm), tape girth <= exact loop, plausible girths, the
+ * generator's (params.json, within 2 mm), tape girth <= exact loop, the filtered loop within
+ * 1 % of the exact one, plausible girths, the
  * section heights in body order, no arm in the chest loop; and the error when no stage
  * provides landmarks. Exit 77 without ../shared. */
 #include <setjmp.h>
@@ -72,14 +73,18 @@ static void test_clean_bodies(void **state)
         static const char *const g[3] = {"chest", "waist", "hip"};
         double prev_h = INFINITY;
         for (int k = 0; k < 3; k++) {
-            char a[64], b[64], h[64], l[64];
+            char a[64], b[64], e[64], h[64], l[64];
             snprintf(a, sizeof a, "%s_girth_mm", g[k]);
             snprintf(b, sizeof b, "%s_girth_loop_mm", g[k]);
+            snprintf(e, sizeof e, "%s_girth_exact_mm", g[k]);
             snprintf(h, sizeof h, "%s_height_mm", g[k]);
             snprintf(l, sizeof l, "%s_section_loops", g[k]);
             double tape = need(report, a), loop = need(report, b), ht = need(report, h);
+            double exact = need(report, e);
             assert_true(tape > 600 && tape < 1400);
-            assert_true(tape <= loop + 1e-6);
+            assert_true(tape <= exact + 1e-6);
+            /* clean.ply has no noise: the filter only rounds sub-centimetre detail */
+            assert_true(fabs(loop - exact) < 0.01 * exact);
             assert_true(ht < prev_h);
             assert_true(need(report, l) >= 1);
             prev_h = ht;
