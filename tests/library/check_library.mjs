@@ -110,6 +110,7 @@ check(!fs.existsSync(path.join(site, "index.html")), "a failed library run write
 r = run(["library", rundir, "-o", site, "--targets", path.join(work, "targets.tsv")], 0, "library");
 check(/library: 7 bodies \(6 ok, 1 not\), 11 files written, 0 unchanged/.test(r.stderr), "first run writes 11 files (7 pages)");
 const mtimes = () => fs.readdirSync(site, { recursive: true }).sort()
+  .filter((f) => fs.statSync(path.join(site, f)).isFile())
   .map((f) => [f, fs.statSync(path.join(site, f)).mtimeMs]);
 const before = JSON.stringify(mtimes());
 r = run(["library", rundir, "-o", site, "--targets", path.join(work, "targets.tsv")], 0, "library again");
@@ -117,6 +118,19 @@ check(/0 files written, 11 unchanged/.test(r.stderr), "a second run rewrites not
 check(JSON.stringify(mtimes()) === before, "a second run leaves every file's mtime");
 check(fs.readdirSync(site, { recursive: true }).every((f) => !f.includes(".hk-tmp-")),
       "no temporary left in the site");
+// One body's target changes: only its page is rewritten. A page of a body no longer in the run
+// is removed.
+const pageFile = (id) => path.join(site, "bodies", `${id}.html`);
+fs.writeFileSync(path.join(work, "targets2.tsv"), targets.replace(/^avg_male\t.*$/m, "avg_male\t1780"));
+fs.writeFileSync(pageFile("gone_body"), "<p>old</p>\n");
+const t0s = Object.fromEntries(mtimes());
+r = run(["library", rundir, "-o", site, "--targets", path.join(work, "targets2.tsv")], 0, "library with one target changed");
+check(/1 files written, 10 unchanged, 1 stale pages removed/.test(r.stderr), "only that body's page is rewritten, the stale page removed");
+check(!fs.existsSync(pageFile("gone_body")), "the stale page is gone");
+const changed = mtimes().filter(([f, t]) => t0s[f] !== t).map(([f]) => f);
+check(JSON.stringify(changed) === JSON.stringify(["bodies/avg_male.html"]), `changed: ${changed.join(" ")}`);
+check(fs.readFileSync(pageFile("avg_male"), "utf8").includes("<td class=\"num\">1780.0</td>"), "avg_male's page shows the new target");
+run(["library", rundir, "-o", site, "--targets", path.join(work, "targets.tsv")], 0, "library with the targets back");
 
 const browser = await chromium.launch({
   executablePath: CHROMIUM,
