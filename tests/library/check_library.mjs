@@ -99,6 +99,15 @@ r = run(["library", path.join(work, "nope"), "-o", site], 1, "library of a missi
 check(r.stderr.includes(`${path.join(work, "nope")}: not a folder`), "names the missing folder");
 r = run(["library", work, "-o", site], 1, "library of a folder without summary.json");
 check(r.stderr.includes(`${work}/summary.json: cannot read it`), "names summary.json");
+for (const [name, text, msg] of [
+  ["badjson", '{"bodies": [', "summary.json: not valid JSON: offset 13: expected a value"],
+  ["noid", '{"bodies": [{"status": "ok"}]}', "summary.json: body 1: expected an 'id' naming a folder inside RUNDIR"]]) {
+  fs.mkdirSync(path.join(work, name));
+  fs.writeFileSync(path.join(work, name, "summary.json"), text + "\n");
+  r = run(["library", path.join(work, name), "-o", path.join(work, name, "site")], 1, `library of a ${name} summary`);
+  check(r.stderr.includes(`${path.join(work, name)}/${msg}`), `names the file and the problem (${name})`);
+  check(!fs.existsSync(path.join(work, name, "site")), `writes nothing (${name})`);
+}
 fs.writeFileSync(path.join(work, "bad.tsv"), "id\tstature_mm\navg_male\t17x0\n");
 r = run(["library", rundir, "-o", site, "--targets", path.join(work, "bad.tsv")], 1, "bad targets");
 check(r.stderr.includes("bad.tsv:2: column 2: expected a number, got '17x0'"), "names line and column");
