@@ -8,6 +8,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#ifndef HKP_JAW_FRACTION
+#define HKP_JAW_FRACTION 0.7
+#endif
+
 void hk_bones_free(hk_bones *b)
 {
     free(b->items);
@@ -28,17 +32,79 @@ double hk_bone_closest(const hk_bone *b, const double p[3], double q[3])
     return hk_v3_dist(q, p);
 }
 
-/* The CAESAR landmark at the end of a leaf joint's body part, for the joints that have one. */
+/* The CAESAR landmark at the end of a leaf joint's body part, for the joints that have one.
+ * (CAESAR's "Digit II" is the index fingertip, not a toe: the toes have no tip landmark.) */
 static const char *hk_tip_landmark(const char *joint)
 {
     static const char *const map[][2] = {
-        {"l_radiocarpal", "Lt. Dactylion"},           {"r_radiocarpal", "Rt. Dactylion"},
-        {"l_metatarsophalangeal_2", "Lt. Digit II"}, {"r_metatarsophalangeal_2", "Rt. Digit II"},
+        {"l_radiocarpal", "Lt. Dactylion"},
+        {"r_radiocarpal", "Rt. Dactylion"},
     };
     for (size_t i = 0; i < sizeof map / sizeof map[0]; i++)
         if (!strcmp(map[i][0], joint))
             return map[i][1];
     return NULL;
+}
+
+/* The balls of the big (side 0) and the little toe (side 1), for the toe joints. */
+static const char *hk_toe_ball_landmark(const char *joint, int side)
+{
+    if (!strcmp(joint, "l_metatarsophalangeal_2"))
+        return side ? "Lt. Metatarsal Phal. V" : "Lt. Metatarsal Phal. I";
+    if (!strcmp(joint, "r_metatarsophalangeal_2"))
+        return side ? "Rt. Metatarsal Phal. V" : "Rt. Metatarsal Phal. I";
+    return NULL;
+}
+
+static int hk_lm_find(const hk_landmarks *lm, const char *name, double out[3])
+{
+    for (uint32_t i = 0; lm && i < lm->count; i++)
+        if ((lm->items[i].flags & HK_LANDMARK_PRESENT) && !strcmp(lm->items[i].name, name)) {
+            hk_v3_copy(out, lm->items[i].point);
+            return 1;
+        }
+    return 0;
+}
+
+static int32_t hk_joint_find(const hk_skeleton *sk, const char *name)
+{
+    for (uint32_t j = 0; j < sk->joint_count; j++)
+        if (!strcmp(sk->joints[j].name, name))
+            return (int32_t)j;
+    return -1;
+}
+
+/* The joint whose skin a bone from parent to child is: the parent's, except the bones from
+ * sacroiliac down to the hips, which run through the lower pelvis and the buttocks: H-Anim's
+ * sacrum segment below the sacroiliac joint, humanoid_root's skin (as segment.planes and the
+ * artist's rig have it; the sacroiliac bone up to vl5 is sacroiliac's). */
+static uint32_t hk_bone_owner(const hk_skeleton *sk, uint32_t parent, uint32_t child)
+{
+    const char *pn = sk->joints[parent].name, *cn = sk->joints[child].name;
+    if (!strcmp(pn, "sacroiliac") && (!strcmp(cn, "l_hip") || !strcmp(cn, "r_hip"))) {
+        int32_t root = hk_joint_find(sk, "humanoid_root");
+        if (root >= 0)
+            return (uint32_t)root;
+    }
+    return parent;
+}
+
+/* How far the mesh reaches from c along dir: the farthest vertex along dir within 45 degrees of
+ * the line (0 when none lies ahead). */
+static double hk_far_along(const double *P, uint32_t V, const double c[3], const double dir[3])
+{
+    double best = 0;
+    for (uint32_t v = 0; v < V; v++) {
+        double d[3];
+        hk_v3_sub(d, P + 3 * (size_t)v, c);
+        double along = hk_v3_dot(d, dir);
+        if (along <= best)
+            continue;
+        double perp2 = hk_v3_dot(d, d) - along * along;
+        if (perp2 <= along * along)
+            best = along;
+    }
+    return best;
 }
 
 int hk_bones_build(const hk_skeleton *sk, const hk_landmarks *lm, const double *P, uint32_t V,
@@ -56,7 +122,7 @@ int hk_bones_build(const hk_skeleton *sk, const hk_landmarks *lm, const double *
                     sk->joints[j].name, sk->joints[j].parent);
             return -1;
         }
-    out->items = calloc((size_t)J * 2 + 1, sizeof *out->items);
+    out->items = calloc((size_t)J * 2 + 8, sizeof *out->items);
     if (!out->items)
         return -2;
     out->joint_count = J;
@@ -73,7 +139,7 @@ int hk_bones_build(const hk_skeleton *sk, const hk_landmarks *lm, const double *
         hk_bone *b = &out->items[out->count++];
         hk_v3_copy(b->a, sk->joints[p].center);
         hk_v3_copy(b->b, sk->joints[j].center);
-        b->joint = (uint32_t)p;
+        b->joint = hk_bone_owner(sk, (uint32_t)p, j);
     }
     for (uint32_t j = 0; j < J; j++) {
         if (children[j])
@@ -82,11 +148,8 @@ int hk_bones_build(const hk_skeleton *sk, const hk_landmarks *lm, const double *
         double end[3];
         int have = 0;
         const char *ln = hk_tip_landmark(sk->joints[j].name);
-        for (uint32_t i = 0; ln && lm && i < lm->count && !have; i++)
-            if ((lm->items[i].flags & HK_LANDMARK_PRESENT) && !strcmp(lm->items[i].name, ln)) {
-                hk_v3_copy(end, lm->items[i].point);
-                have = 1;
-            }
+        if (ln)
+            have = hk_lm_find(lm, ln, end);
         int p = sk->joints[j].parent;
         double dir[3] = {0, 1, 0};
         if (p >= 0) {
@@ -95,18 +158,7 @@ int hk_bones_build(const hk_skeleton *sk, const hk_landmarks *lm, const double *
                 hk_v3_set(dir, 0, 1, 0);
         }
         if (!have) {
-            /* the farthest vertex along the bone's direction within 45 degrees of its line */
-            double best = 0;
-            for (uint32_t v = 0; v < V; v++) {
-                double d[3];
-                hk_v3_sub(d, P + 3 * (size_t)v, c);
-                double along = hk_v3_dot(d, dir);
-                if (along <= best)
-                    continue;
-                double perp2 = hk_v3_dot(d, d) - along * along;
-                if (perp2 <= along * along)
-                    best = along;
-            }
+            double best = hk_far_along(P, V, c, dir);
             hk_v3_madd(end, c, dir, best);
             have = best > 0;
         }
@@ -118,6 +170,47 @@ int hk_bones_build(const hk_skeleton *sk, const hk_landmarks *lm, const double *
         hk_v3_sub(d, end, c);
         hk_v3_madd(b->b, c, d, tip_fraction);
         b->joint = j;
+        b->tip = 1;
+        /* The toes: one bone down the middle of the foot is hidden from the outer toes by the
+         * middle ones, which left them the ankle's (the nearest bone they see). The balls of
+         * the big and the little toe (CAESAR's Metatarsal Phal. I and V, on the skin) give two
+         * more, parallel to the middle one, from 60 % of the way out to those landmarks (moved
+         * forward to the toe joint's level). */
+        for (int side = 0; side < 2; side++) {
+            const char *ball = hk_toe_ball_landmark(sk->joints[j].name, side);
+            double lb[3], s0[3];
+            if (!ball || !hk_lm_find(lm, ball, lb))
+                continue;
+            hk_v3_sub(d, lb, c);
+            hk_v3_madd(s0, c, d, 0.6);
+            /* no further back than the toe joint: the ball of the foot is the ankle's */
+            hk_v3_sub(d, c, s0);
+            double back = hk_v3_dot(d, dir);
+            if (back > 0)
+                hk_v3_madd(s0, s0, dir, back);
+            double len = hk_far_along(P, V, s0, dir);
+            if (!(len > 0))
+                continue;
+            hk_bone *t = &out->items[out->count++];
+            hk_v3_copy(t->a, s0);
+            hk_v3_madd(t->b, s0, dir, tip_fraction * len);
+            t->joint = j;
+            t->tip = 1;
+        }
+    }
+    /* The jaw: the chin lies below skullbase, where the neck bone (vl5's) is nearer than the
+     * head's; H-Anim's temporomandibular joints (LOA 2) hang from skullbase, so at LOA 1 the
+     * jaw is skullbase's skin: a bone from skullbase towards the chin (Supramenton). */
+    int32_t sb = hk_joint_find(sk, "skullbase");
+    double chin[3];
+    if (sb >= 0 && !children[sb] && hk_lm_find(lm, "Supramenton", chin)) {
+        hk_bone *b = &out->items[out->count++];
+        const double *c = sk->joints[sb].center;
+        double d[3];
+        hk_v3_copy(b->a, c);
+        hk_v3_sub(d, chin, c);
+        hk_v3_madd(b->b, c, d, HKP_JAW_FRACTION);
+        b->joint = (uint32_t)sb;
         b->tip = 1;
     }
     free(children);

@@ -6,12 +6,10 @@
  * CHOLMOD factorisation serves every joint. C is dimensionless and M H too, so the weights do
  * not depend on the units.
  *
- * A vertex that sees no bone (between the fingers, inside the mouth) has H = 0 and takes its
- * weights from its neighbours along the surface, as in the paper; a whole component in which no
- * vertex sees a bone (a loose island, a closed inner surface) would make the system singular,
- * so its vertices take their heat from the nearest bone through space instead. Both are
- * counted. Every component then has some H > 0, and the edge weights are kept positive (see
- * below), so the system is positive definite on open meshes and any number of components. */
+ * A vertex that sees no bone (between the toes, inside the mouth, a loose island, a closed inner
+ * surface) takes its heat from the nearest bone through space instead, and is counted. Every
+ * vertex then has H > 0, and the edge weights are kept positive (see below), so the system is
+ * positive definite on open meshes and any number of components. */
 #include "hk_wbind.h"
 
 #include "hk_diag.h"
@@ -78,13 +76,10 @@ int hk_heat_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
     double *rhs = calloc((size_t)V * J, sizeof *rhs); /* column j: M H p_j */
     uint8_t *has_bone = calloc(J, 1);
     uint8_t *seen = calloc(V, 1);
-    uint32_t *tcomp = malloc((size_t)TC * sizeof *tcomp);
-    uint8_t *comp_heat = malloc((size_t)TC + 1);
     hk_sparse *A = NULL;
     hk_sparse_factor *F = NULL;
     rc = -2;
-    if (!bvh || !nrm || !mass || !ecot || !mh || !rhs || !has_bone || !seen || !tcomp ||
-        !comp_heat)
+    if (!bvh || !nrm || !mass || !ecot || !mh || !rhs || !has_bone || !seen)
         goto done;
     for (uint32_t b = 0; b < B; b++)
         has_bone[bones->items[b].joint] = 1;
@@ -167,30 +162,21 @@ int hk_heat_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
         seen[v] = 1;
         double dd = dbest > dmin ? dbest : dmin;
         double m = mass[v] > mass_floor ? mass[v] : mass_floor;
-        mh[v] = m * (double)k / (dd * dd);
+        mh[v] = o->heat_weight * m * (double)k / (dd * dd);
         for (uint32_t i = 0; i < k; i++)
             rhs[(size_t)bones->items[vis[i]].joint * V + v] += mh[v] / k;
     }
 
     st->visibility_s = hk_wstats_now() - tv;
-    /* components (over edges) in which no vertex sees a bone, and vertices in no triangle:
-     * heat from the nearest bones through space */
-    uint32_t nc = hk_topo_components(&t, HK_TOPO_BY_EDGE, tcomp);
-    if (nc == HK_TOPO_NONE)
-        goto done;
-    memset(comp_heat, 0, (size_t)nc + 1);
-    for (uint32_t v = 0; v < V; v++)
-        if (seen[v] && t.vt_offset[v + 1] > t.vt_offset[v])
-            comp_heat[tcomp[t.vt_tri[t.vt_offset[v]]]] = 1;
+    /* Vertices that see no bone (inside the mouth, between the toes and fingers, behind the
+     * eyelids, loose islands, closed inner surfaces) take their heat from the nearest bones
+     * through space, as Pinocchio does when no bone is visible. Diffusing their weights from
+     * their neighbours instead (the paper's H = 0) lets a cavity's rim decide for the whole
+     * cavity: the mouth of the MakeHuman mesh, whose lips see mostly the neck bone, came out
+     * the neck's, and an island with no visible bone would make the system singular. */
     for (uint32_t v = 0; v < V; v++) {
         if (seen[v])
             continue;
-        int lone = t.vt_offset[v + 1] == t.vt_offset[v];
-        if (!lone && comp_heat[tcomp[t.vt_tri[t.vt_offset[v]]]]) {
-            mh[v] = 0; /* weighted along the surface by its neighbours */
-            continue;
-        }
-        st->volume_fallback++;
         const double *p = P + 3 * (size_t)v;
         double d[HK_HEAT_MAX_BONES], q[3], dbest = INFINITY;
         for (uint32_t b = 0; b < B; b++) {
@@ -202,7 +188,7 @@ int hk_heat_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
             k += d[b] <= dbest * (1 + o->tie);
         double dd = dbest > dmin ? dbest : dmin;
         double m = mass[v] > mass_floor ? mass[v] : mass_floor;
-        mh[v] = m * (double)k / (dd * dd);
+        mh[v] = o->heat_weight * m * (double)k / (dd * dd);
         for (uint32_t b = 0; b < B; b++)
             if (d[b] <= dbest * (1 + o->tie))
                 rhs[(size_t)bones->items[b].joint * V + v] += mh[v] / k;
@@ -286,8 +272,6 @@ done:
     free(rhs);
     free(has_bone);
     free(seen);
-    free(tcomp);
-    free(comp_heat);
     st->total_s = hk_wstats_now() - t0;
     return rc;
 }

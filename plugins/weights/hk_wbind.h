@@ -47,13 +47,11 @@ typedef struct hk_heat_opts {
     double tie;      /* bones within (1 + tie) of the nearest visible one share its heat */
     double cone_deg; /* the bone point must lie within this angle of the inward normal */
     const hk_cancel *cancel; /* polled in the main loops; NULL never cancels */
+    double heat_weight; /* c in H = c k / d^2 (the paper's 1; Pinocchio's code amounts to 3) */
 } hk_heat_opts;
 
 typedef struct hk_heat_stats {
-    uint32_t fallback;        /* vertices that see no bone */
-    uint32_t volume_fallback; /* of those, the ones on a component where no vertex sees one
-                                 (or in no triangle): heat from the nearest bone through space;
-                                 the others are weighted along the surface by diffusion */
+    uint32_t fallback;  /* vertices that see no bone: heat from the nearest bone through space */
     uint32_t rays;      /* visibility rays cast */
     double visibility_s, factor_s, solve_s, total_s; /* solve_s: the right-hand sides */
 } hk_heat_stats;

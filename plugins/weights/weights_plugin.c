@@ -67,6 +67,9 @@ static const hk_option_spec hk_heat_spec[] = {
                      "a bone is visible only within this angle of the vertex's inward normal"),
     HK_OPTION_DOUBLE("tip_fraction", "0.9", 0.1, 1,
                      "a leaf joint's bone runs this fraction of the way to its body part's end"),
+    HK_OPTION_DOUBLE("heat_weight", "3", 0.01, 1000,
+                     "c in the heat H = c k / d^2: larger is closer to the nearest bone (the "
+                     "paper's c = 1; Pinocchio's code amounts to 3)"),
 };
 
 static hk_status hk_heat_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
@@ -84,7 +87,8 @@ static hk_status hk_heat_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     }
     hk_cancel_host ch;
     hk_heat_opts o = {host->opt_double(ctx, "drop"), host->opt_double(ctx, "tie"),
-                      host->opt_double(ctx, "cone_deg"), hk_cancel_from_host(&ch, host, ctx)};
+                      host->opt_double(ctx, "cone_deg"), hk_cancel_from_host(&ch, host, ctx),
+                      host->opt_double(ctx, "heat_weight")};
     hk_heat_stats hs;
     hkp_diag dg = {{0}, NULL, NULL};
     double cpu0 = hk_wstats_cpu_now();
@@ -106,12 +110,9 @@ static hk_status hk_heat_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
         return st;
     if (hs.fallback)
         host->log(ctx, HK_LOG_WARN,
-                  "%u of %u vertices see no bone: %u weighted along the surface "
-                  "by their neighbours, %u (on components where no vertex sees a bone: islands, "
-                  "inner surfaces) by the nearest bone through space",
-                  hs.fallback, m->vertex_count, hs.fallback - hs.volume_fallback,
-                  hs.volume_fallback);
-    host->metric(ctx, "fallback_volume_vertices", hs.volume_fallback, "vertices");
+                  "%u of %u vertices see no bone (cavities, between the toes and fingers, "
+                  "islands): weighted by the nearest bone through space",
+                  hs.fallback, m->vertex_count);
     host->metric(ctx, "rays", hs.rays, "rays");
     host->metric(ctx, "cpu_s", cpu_s, "s");
     host->metric(ctx, "visibility_s", hs.visibility_s, "s");

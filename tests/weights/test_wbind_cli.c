@@ -123,8 +123,6 @@ static void test_shared_bodies(void **state)
                       metric(js, "weights.geodesic.solve_s"));
         assert_true(metric(js, "weights.heat.unweighted_vertices") == 0);
         assert_true(metric(js, "weights.geodesic.unweighted_vertices") == 0);
-        /* one closed surface: every vertex that sees no bone has neighbours that do */
-        assert_true(metric(js, "weights.heat.fallback_volume_vertices") == 0);
         assert_true(metric(js, "weights.heat.fallback_vertices") < 0.4 * 53514);
         if (metric(js, "weights.heat.fallback_vertices") > 0)
             HK_ASSERT_CONTAINS(r.err, "vertices see no bone");
@@ -159,13 +157,10 @@ static void test_heat_yaml_shared_scans(void **state)
         HK_ASSERT_EXIT(r, 0);
         char *js = hk_read_file(rep, NULL);
         assert_non_null(js);
-        print_message("%-22s heat.yaml: %g vertices, %g see no bone, %g through space\n",
-                      bodies[b], metric(js, "weights.heat.vertices"),
-                      metric(js, "weights.heat.fallback_vertices"),
-                      metric(js, "weights.heat.fallback_volume_vertices"));
+        print_message("%-22s heat.yaml: %g vertices, %g see no bone\n", bodies[b],
+                      metric(js, "weights.heat.vertices"),
+                      metric(js, "weights.heat.fallback_vertices"));
         assert_true(metric(js, "weights.heat.unweighted_vertices") == 0);
-        /* holefill closes the scan into one surface */
-        assert_true(metric(js, "weights.heat.fallback_volume_vertices") == 0);
         free(js);
         hk_cmd_free(&r);
     }

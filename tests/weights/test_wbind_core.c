@@ -212,7 +212,7 @@ static void check_cylinder(const float *W, double sym_tol, int first, int last,
     assert_true(fabs(W[2 * RV(CYL_RINGS / 2, 0)] - 0.5) < sym_tol);
 }
 
-static const hk_heat_opts heat_defaults = {1e-4, 1e-4, 80, NULL};
+static const hk_heat_opts heat_defaults = {1e-4, 1e-4, 80, NULL, 3};
 static const hk_geo_opts geo_defaults = {256, 0.2, 4, 1e-4, NULL};
 
 static void test_heat_cylinder(void **state)
@@ -228,7 +228,6 @@ static void test_heat_cylinder(void **state)
     assert_int_equal(hk_heat_weights(m.P, m.V, m.tri, m.T, &b, &heat_defaults, W, &st, &err),
                      0);
     assert_int_equal(st.fallback, 0);
-    assert_int_equal(st.volume_fallback, 0);
     check_cylinder(W, 1e-5, 0, CYL_RINGS - 1, "heat");
     free(W);
     hk_bones_free(&b);
@@ -286,8 +285,6 @@ static void run_extra(int which, int geodesic)
                                          &err),
                          0);
         fallback = st.fallback;
-        /* no vertex of the sphere sees a bone, so none of its component: all through space */
-        assert_int_equal(st.volume_fallback, st.fallback);
     }
     print_message("%s, %s: %u fallback vertices of %u\n", which ? "inner surface" : "island",
                   geodesic ? "geodesic" : "heat", fallback, m.V);
