@@ -1,6 +1,8 @@
 /* Dense <-> joint-row skin weights (see hkp_weights.h). */
 #include "hkp_weights.h"
 
+#include <hanimkit/hanimkit_plugin.h>
+
 #include <stdlib.h>
 #include <string.h>
 
@@ -18,48 +20,32 @@ int hkp_weights_to_dense(uint32_t joint_count, uint32_t vertex_count,
     return 0;
 }
 
-int hkp_weights_from_dense(uint32_t joint_count, uint32_t vertex_count, const double *W,
-                           uint32_t **joint_offset, uint32_t **vertex_index,
-                           float **weight, uint32_t *entry_count)
+hk_status hkp_weights_store(hk_ctx *ctx, const hk_host *host, hk_body *body, const double *W,
+                            uint32_t joint_count)
 {
-    *joint_offset = NULL;
-    *vertex_index = NULL;
-    *weight = NULL;
-    *entry_count = 0;
-    uint32_t *off = calloc((size_t)joint_count + 1, sizeof *off);
-    if (!off)
-        return -2;
+    uint32_t V = body->mesh->vertex_count;
     uint64_t n = 0;
+    for (size_t i = 0; i < (size_t)V * joint_count; i++)
+        n += W[i] > 0;
+    if (n > UINT32_MAX)
+        HK_FAIL(host, ctx, HK_ERR_FAILED, "%llu weights: more than the format holds",
+                (unsigned long long)n);
+    hk_weights *o = host->weights_new(ctx, joint_count, V, (uint32_t)n);
+    if (!o)
+        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for %llu weights", (unsigned long long)n);
+    uint32_t k = 0;
     for (uint32_t j = 0; j < joint_count; j++) {
-        off[j] = (uint32_t)n;
-        for (uint32_t v = 0; v < vertex_count; v++)
-            n += W[(size_t)v * joint_count + j] > 0;
-        if (n > UINT32_MAX) {
-            free(off);
-            return -2;
-        }
-    }
-    off[joint_count] = (uint32_t)n;
-    uint32_t *vi = malloc((size_t)(n ? n : 1) * sizeof *vi);
-    float *w = malloc((size_t)(n ? n : 1) * sizeof *w);
-    if (!vi || !w) {
-        free(off);
-        free(vi);
-        free(w);
-        return -2;
-    }
-    size_t k = 0;
-    for (uint32_t j = 0; j < joint_count; j++)
-        for (uint32_t v = 0; v < vertex_count; v++) {
+        o->joint_offset[j] = k;
+        for (uint32_t v = 0; v < V; v++) {
             double x = W[(size_t)v * joint_count + j];
             if (x > 0) {
-                vi[k] = v;
-                w[k++] = (float)x;
+                o->vertex_index[k] = v;
+                o->weight[k++] = (float)x;
             }
         }
-    *joint_offset = off;
-    *vertex_index = vi;
-    *weight = w;
-    *entry_count = (uint32_t)n;
-    return 0;
+    }
+    o->joint_offset[joint_count] = k;
+    body->weights = o;
+    host->metric(ctx, "entries", k, "weights");
+    return HK_OK;
 }

@@ -222,10 +222,10 @@ int hk_bones_build(const hk_skeleton *sk, const hk_landmarks *lm, const double *
     return 0;
 }
 
-void hk_wbind_drop(float *W, uint32_t V, uint32_t J, double drop)
+void hk_wbind_drop(double *W, uint32_t V, uint32_t J, double drop)
 {
     for (uint32_t v = 0; v < V; v++) {
-        float *w = W + (size_t)v * J;
+        double *w = W + (size_t)v * J;
         double s = 0;
         uint32_t best = 0;
         for (uint32_t j = 1; j < J; j++)
@@ -242,6 +242,38 @@ void hk_wbind_drop(float *W, uint32_t V, uint32_t J, double drop)
             continue;
         }
         for (uint32_t j = 0; j < J; j++)
-            w[j] = (float)(w[j] / s);
+            w[j] /= s;
     }
+}
+
+int hk_wbind_check_mesh(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
+                        double lo[3], double hi[3], hkp_diag *diag)
+{
+    if (V == 0 || TC == 0) {
+        hkp_errf(diag, "the mesh has no %s", V ? "triangles" : "vertices");
+        return -1;
+    }
+    for (size_t i = 0; i < 3 * (size_t)TC; i++)
+        if (T[i] >= V) {
+            hkp_errf(diag, "triangle %zu has a vertex index >= %u", i / 3, V);
+            return -1;
+        }
+    hk_v3_set(lo, INFINITY, INFINITY, INFINITY);
+    hk_v3_set(hi, -INFINITY, -INFINITY, -INFINITY);
+    for (uint32_t v = 0; v < V; v++)
+        for (int k = 0; k < 3; k++) {
+            double x = P[3 * (size_t)v + k];
+            if (!isfinite(x)) {
+                hkp_errf(diag, "vertex %u has a non-finite coordinate", v);
+                return -1;
+            }
+            lo[k] = fmin(lo[k], x);
+            hi[k] = fmax(hi[k], x);
+        }
+    double ext = fmax(hi[0] - lo[0], fmax(hi[1] - lo[1], hi[2] - lo[2]));
+    if (!(ext > 0) || !isfinite(ext)) {
+        hkp_errf(diag, "the mesh has no extent (all vertices at one point, or non-finite)");
+        return -1;
+    }
+    return 0;
 }

@@ -363,42 +363,21 @@ static int hk_vox_dijkstra(const hk_solid_graph *sg, const uint32_t *seeds, uint
 }
 
 int hk_geodesic_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
-                        const hk_bones *bones, const hk_geo_opts *o, float *W,
+                        const hk_bones *bones, const hk_geo_opts *o, double *W,
                         hk_geo_stats *st, hkp_diag *diag)
 {
     memset(st, 0, sizeof *st);
     double t0 = hk_wstats_now();
     const uint32_t J = bones->joint_count, B = bones->count;
-    if (V == 0 || TC == 0) {
-        hkp_errf(diag, "the mesh has no %s", V ? "triangles" : "vertices");
+    double lo[3], hi[3];
+    if (hk_wbind_check_mesh(P, V, T, TC, lo, hi, diag))
         return -1;
-    }
     if (J > HK_GEO_MAX_JOINTS || o->resolution < 8) {
         hkp_errf(diag, "%u joints and resolution %u: at most %d joints and at least 8 voxels",
                 J, o->resolution, HK_GEO_MAX_JOINTS);
         return -1;
     }
-    for (size_t i = 0; i < 3 * (size_t)TC; i++)
-        if (T[i] >= V) {
-            hkp_errf(diag, "triangle %zu has a vertex index >= %u", i / 3, V);
-            return -1;
-        }
-    double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
-    for (uint32_t v = 0; v < V; v++)
-        for (int k = 0; k < 3; k++) {
-            double x = P[3 * (size_t)v + k];
-            if (!isfinite(x)) {
-                hkp_errf(diag, "vertex %u has a non-finite coordinate", v);
-                return -1;
-            }
-            lo[k] = fmin(lo[k], x);
-            hi[k] = fmax(hi[k], x);
-        }
     double ext = fmax(hi[0] - lo[0], fmax(hi[1] - lo[1], hi[2] - lo[2]));
-    if (!(ext > 0) || !isfinite(ext)) {
-        hkp_errf(diag, "the mesh has no extent (all vertices at one point, or non-finite)");
-        return -1;
-    }
     hk_vox g;
     g.h = ext / o->resolution;
     g.count = 1;
@@ -572,11 +551,11 @@ int hk_geodesic_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t
                     d[j] = (float)e;
             }
         }
-        float *w = W + (size_t)v * J;
+        double *w = W + (size_t)v * J;
         for (uint32_t j = 0; j < J; j++) {
             double x = d[j] > 1e-6 ? d[j] : 1e-6;
             double r = 1.0 / ((1 - o->alpha) * x + o->alpha * x * x);
-            w[j] = isfinite(d[j]) ? (float)(r * r) : 0.0f;
+            w[j] = isfinite(d[j]) ? r * r : 0.0;
         }
         /* keep the max_influences largest (ties: the lower joint) */
         if (o->max_influences < J) {
@@ -598,7 +577,7 @@ int hk_geodesic_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t
         for (uint32_t j = 0; j < J; j++)
             s += w[j];
         for (uint32_t j = 0; j < J; j++)
-            w[j] = s > 0 ? (float)(w[j] / s) : 0.0f;
+            w[j] = s > 0 ? w[j] / s : 0.0;
     }
     hk_wbind_drop(W, V, J, o->drop);
     rc = 0;

@@ -27,36 +27,20 @@
 #define HK_HEAT_PI 3.14159265358979323846
 
 int hk_heat_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
-                    const hk_bones *bones, const hk_heat_opts *o, float *W, hk_heat_stats *st,
+                    const hk_bones *bones, const hk_heat_opts *o, double *W, hk_heat_stats *st,
                     hkp_diag *diag)
 {
     memset(st, 0, sizeof *st);
     double t0 = hk_wstats_now();
     const uint32_t J = bones->joint_count, B = bones->count;
-    if (V == 0 || TC == 0) {
-        hkp_errf(diag, "the mesh has no %s", V ? "triangles" : "vertices");
+    double lo[3], hi[3];
+    if (hk_wbind_check_mesh(P, V, T, TC, lo, hi, diag))
         return -1;
-    }
     if (B == 0 || B > HK_HEAT_MAX_BONES) {
         hkp_errf(diag, "%u bones: between 1 and %d are supported", B, HK_HEAT_MAX_BONES);
         return -1;
     }
-    double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
-    for (uint32_t v = 0; v < V; v++)
-        for (int k = 0; k < 3; k++) {
-            double x = P[3 * (size_t)v + k];
-            if (!isfinite(x)) {
-                hkp_errf(diag, "vertex %u has a non-finite coordinate", v);
-                return -1;
-            }
-            lo[k] = fmin(lo[k], x);
-            hi[k] = fmax(hi[k], x);
-        }
     double extent = hk_v3_dist(lo, hi);
-    if (!(extent > 0) || !isfinite(extent)) {
-        hkp_errf(diag, "the mesh has no extent (all vertices at one point, or non-finite)");
-        return -1;
-    }
     const double dmin = 1e-6 * extent; /* a vertex on a bone: heat stays finite */
 
     hk_mesh_topo t;
@@ -255,7 +239,7 @@ int hk_heat_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
         const double *x = rhs + (size_t)c++ * V;
         for (uint32_t v = 0; v < V; v++) {
             double w = x[v];
-            W[(size_t)v * J + j] = (float)(w < 0 ? 0 : w > 1 ? 1 : w);
+            W[(size_t)v * J + j] = w < 0 ? 0 : w > 1 ? 1 : w;
         }
     }
     hk_wbind_drop(W, V, J, o->drop);

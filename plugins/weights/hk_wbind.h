@@ -39,7 +39,12 @@ void hk_bones_free(hk_bones *b);
 double hk_bone_closest(const hk_bone *b, const double p[3], double q[3]);
 
 /* Per vertex: drops weights under drop, renormalises (all on the largest when none is left). */
-void hk_wbind_drop(float *W, uint32_t V, uint32_t J, double drop);
+void hk_wbind_drop(double *W, uint32_t V, uint32_t J, double drop);
+
+/* The checks both schemes make of their mesh: vertices and triangles present, every corner
+ * < V, finite coordinates, a bounding box (lo, hi) of some extent. Returns 0 or -1 with diag. */
+int hk_wbind_check_mesh(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
+                        double lo[3], double hi[3], hkp_diag *diag);
 
 /* ---- weights.heat (hk_heat.c) ------------------------------------------------------------- */
 typedef struct hk_heat_opts {
@@ -56,10 +61,10 @@ typedef struct hk_heat_stats {
     double visibility_s, factor_s, solve_s, total_s; /* solve_s: the right-hand sides */
 } hk_heat_stats;
 
-/* W: V * bones->joint_count floats. Returns 0; -1 with diag when the factorisation fails or the
+/* W: V * bones->joint_count doubles. Returns 0; -1 with diag when the factorisation fails or the
  * input is unusable; -2 on no memory; HK_CORE_CANCELLED when o->cancel said so. */
 int hk_heat_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
-                    const hk_bones *bones, const hk_heat_opts *o, float *W, hk_heat_stats *st,
+                    const hk_bones *bones, const hk_heat_opts *o, double *W, hk_heat_stats *st,
                     hkp_diag *diag);
 
 /* ---- weights.geodesic (hk_geodesic.c) ----------------------------------------------------- */
@@ -80,7 +85,7 @@ typedef struct hk_geo_stats {
 
 /* Returns as hk_heat_weights. */
 int hk_geodesic_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
-                        const hk_bones *bones, const hk_geo_opts *o, float *W,
+                        const hk_bones *bones, const hk_geo_opts *o, double *W,
                         hk_geo_stats *st, hkp_diag *diag);
 
 

@@ -43,28 +43,12 @@ static hk_status hk_wp_load(hk_ctx *ctx, const hk_host *host, const hk_body *bod
 static hk_status hk_wp_store(hk_ctx *ctx, const hk_host *host, hk_body *body, const char *stage,
                              double *W, double seconds)
 {
-    uint32_t nj = body->weights->joint_count, nv = body->weights->vertex_count;
-    uint32_t *off, *vi, ne;
-    float *wt;
-    int rc = hkp_weights_from_dense(nj, nv, W, &off, &vi, &wt, &ne);
+    uint32_t nj = body->weights->joint_count;
+    hk_status st = hkp_weights_store(ctx, host, body, W, nj);
     free(W);
-    if (rc)
-        HK_FAIL(host, ctx, HK_ERR_NOMEM, "%s: out of memory", stage);
-    hk_weights *o = host->weights_new(ctx, nj, nv, ne);
-    if (!o) {
-        free(off);
-        free(vi);
-        free(wt);
-        HK_FAIL(host, ctx, HK_ERR_NOMEM, "%s: out of memory for %u weights", stage, ne);
-    }
-    memcpy(o->joint_offset, off, ((size_t)nj + 1) * sizeof *off);
-    memcpy(o->vertex_index, vi, (size_t)ne * sizeof *vi);
-    memcpy(o->weight, wt, (size_t)ne * sizeof *wt);
-    free(off);
-    free(vi);
-    free(wt);
-    body->weights = o;
-    host->metric(ctx, "entries", ne, "weights");
+    if (st)
+        return st;
+    const hk_weights *o = body->weights;
     /* the metrics every weighting stage reports; neither stage has a fallback */
     if (hk_wstats_report(ctx, host, o, 0, seconds))
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "%s: out of memory", stage);

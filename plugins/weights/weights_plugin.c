@@ -6,53 +6,70 @@
 #include "hk_cancel_host.h"
 #include "hk_wbind.h"
 #include "hk_wstats.h"
+#include "hkp_weights.h"
 
 #include <stdlib.h>
 #include <string.h>
 
-/* Dense weights into the body's joint-major rows. */
-static hk_status hk_wbind_store(hk_ctx *ctx, const hk_host *host, hk_body *body,
-                                const float *W, uint32_t J)
-{
-    uint32_t V = body->mesh->vertex_count;
-    size_t total = 0;
-    for (size_t i = 0; i < (size_t)V * J; i++)
-        total += W[i] > 0;
-    if (total > UINT32_MAX)
-        HK_FAIL(host, ctx, HK_ERR_FAILED, "%zu weights: more than the format holds", total);
-    hk_weights *o = host->weights_new(ctx, J, V, (uint32_t)total);
-    if (!o)
-        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for %zu weights", total);
-    uint32_t k = 0;
-    for (uint32_t j = 0; j < J; j++) {
-        o->joint_offset[j] = k;
-        for (uint32_t v = 0; v < V; v++) {
-            float w = W[(size_t)v * J + j];
-            if (w > 0) {
-                o->vertex_index[k] = v;
-                o->weight[k++] = w;
-            }
-        }
-    }
-    o->joint_offset[J] = k;
-    body->weights = o;
-    host->metric(ctx, "entries", k, "weights");
-    host->metric(ctx, "vertices", V, "vertices");
-    return HK_OK;
-}
+/* What both stages do around their core: the bones (reported) and the dense rows before it,
+ * the core's failure, the stored weights and the common metrics after it. */
+typedef struct hk_wbind_run {
+    hk_bones bones;
+    double *W; /* V * joint_count */
+    hk_cancel_host cancel;
+    double cpu0;
+} hk_wbind_run;
 
-static hk_status hk_wbind_bones(hk_ctx *ctx, const hk_host *host, const hk_body *body,
-                                hk_bones *bones)
+static hk_status hk_wbind_begin(hk_ctx *ctx, const hk_host *host, const hk_body *body,
+                                hk_wbind_run *r)
 {
     hkp_diag dg = {{0}, NULL, NULL};
     const hk_mesh *m = body->mesh;
+    memset(r, 0, sizeof *r);
     int rc = hk_bones_build(body->skeleton, body->landmarks, m->positions, m->vertex_count,
-                            host->opt_double(ctx, "tip_fraction"), bones, &dg);
+                            host->opt_double(ctx, "tip_fraction"), &r->bones, &dg);
     if (rc == -2)
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the bones");
     if (rc)
         HK_FAIL(host, ctx, HK_ERR_INPUT, "%s", dg.err);
-    host->metric(ctx, "bones", bones->count, "bones");
+    host->metric(ctx, "bones", r->bones.count, "bones");
+    r->W = malloc(((size_t)m->vertex_count * r->bones.joint_count + 1) * sizeof *r->W);
+    if (!r->W) {
+        hk_bones_free(&r->bones);
+        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for %u x %u weights", m->vertex_count,
+                r->bones.joint_count);
+    }
+    r->cpu0 = hk_wstats_cpu_now();
+    return HK_OK;
+}
+
+/* rc: the core's return (what: the scheme, for the out-of-memory message). On success the
+ * weights are the body's, the stage's fallback and time reported. Frees everything. */
+static hk_status hk_wbind_end(hk_ctx *ctx, const hk_host *host, hk_body *body, hk_wbind_run *r,
+                              int rc, const hkp_diag *dg, const char *what, uint32_t fallback,
+                              double solve_s)
+{
+    uint32_t J = r->bones.joint_count;
+    hk_bones_free(&r->bones);
+    host->metric(ctx, "cpu_s", hk_wstats_cpu_now() - r->cpu0, "s");
+    hk_status st = HK_OK;
+    if (rc == HK_CORE_CANCELLED)
+        st = HK_ERR_CANCELLED;
+    else if (rc == -2) {
+        host->error(ctx, "out of memory for the %s", what);
+        st = HK_ERR_NOMEM;
+    } else if (rc) {
+        host->error(ctx, "%s", dg->err);
+        st = HK_ERR_FAILED;
+    } else
+        st = hkp_weights_store(ctx, host, body, r->W, J);
+    free(r->W);
+    r->W = NULL;
+    if (st)
+        return st;
+    host->metric(ctx, "vertices", body->mesh->vertex_count, "vertices");
+    if (hk_wstats_report(ctx, host, body->weights, fallback, solve_s))
+        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the %s", what);
     return HK_OK;
 }
 
@@ -74,53 +91,31 @@ static const hk_option_spec hk_heat_spec[] = {
 
 static hk_status hk_heat_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
-    hk_bones bones;
-    hk_status st = hk_wbind_bones(ctx, host, body, &bones);
+    hk_wbind_run r;
+    hk_status st = hk_wbind_begin(ctx, host, body, &r);
     if (st)
         return st;
     const hk_mesh *m = body->mesh;
-    uint32_t J = bones.joint_count;
-    float *W = malloc(((size_t)m->vertex_count * J + 1) * sizeof *W);
-    if (!W) {
-        hk_bones_free(&bones);
-        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the bone heat system");
-    }
-    hk_cancel_host ch;
     hk_heat_opts o = {host->opt_double(ctx, "drop"), host->opt_double(ctx, "tie"),
-                      host->opt_double(ctx, "cone_deg"), hk_cancel_from_host(&ch, host, ctx),
+                      host->opt_double(ctx, "cone_deg"), hk_cancel_from_host(&r.cancel, host, ctx),
                       host->opt_double(ctx, "heat_weight")};
     hk_heat_stats hs;
     hkp_diag dg = {{0}, NULL, NULL};
-    double cpu0 = hk_wstats_cpu_now();
     int rc = hk_heat_weights(m->positions, m->vertex_count, m->triangles, m->triangle_count,
-                             &bones, &o, W, &hs, &dg);
-    hk_bones_free(&bones);
-    double cpu_s = hk_wstats_cpu_now() - cpu0;
-    if (rc) {
-        free(W);
-        if (rc == HK_CORE_CANCELLED)
-            return HK_ERR_CANCELLED;
-        if (rc == -2)
-            HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the bone heat system");
-        HK_FAIL(host, ctx, HK_ERR_FAILED, "%s", dg.err);
-    }
-    st = hk_wbind_store(ctx, host, body, W, J);
-    free(W);
-    if (st)
-        return st;
-    if (hs.fallback)
+                             &r.bones, &o, r.W, &hs, &dg);
+    if (rc == 0 && hs.fallback)
         host->log(ctx, HK_LOG_WARN,
                   "%u of %u vertices see no bone (cavities, between the toes and fingers, "
                   "islands): weighted by the nearest bone through space",
                   hs.fallback, m->vertex_count);
-    host->metric(ctx, "rays", hs.rays, "rays");
-    host->metric(ctx, "cpu_s", cpu_s, "s");
-    host->metric(ctx, "visibility_s", hs.visibility_s, "s");
-    host->metric(ctx, "factor_s", hs.factor_s, "s");
-    host->metric(ctx, "rhs_solve_s", hs.solve_s, "s");
-    if (hk_wstats_report(ctx, host, body->weights, hs.fallback, hs.total_s))
-        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the bone heat system");
-    return HK_OK;
+    if (rc == 0) {
+        host->metric(ctx, "rays", hs.rays, "rays");
+        host->metric(ctx, "visibility_s", hs.visibility_s, "s");
+        host->metric(ctx, "factor_s", hs.factor_s, "s");
+        host->metric(ctx, "rhs_solve_s", hs.solve_s, "s");
+    }
+    return hk_wbind_end(ctx, host, body, &r, rc, &dg, "bone heat system", hs.fallback,
+                        hs.total_s);
 }
 
 /* ---- weights.geodesic -------------------------------------------------------------------- */
@@ -139,55 +134,33 @@ static const hk_option_spec hk_geo_spec[] = {
 
 static hk_status hk_geo_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
-    hk_bones bones;
-    hk_status st = hk_wbind_bones(ctx, host, body, &bones);
+    hk_wbind_run r;
+    hk_status st = hk_wbind_begin(ctx, host, body, &r);
     if (st)
         return st;
     const hk_mesh *m = body->mesh;
-    uint32_t J = bones.joint_count;
-    float *W = malloc(((size_t)m->vertex_count * J + 1) * sizeof *W);
-    if (!W) {
-        hk_bones_free(&bones);
-        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the voxel binding");
-    }
-    hk_cancel_host ch;
     hk_geo_opts o = {(uint32_t)host->opt_int(ctx, "resolution"), host->opt_double(ctx, "alpha"),
                      (uint32_t)host->opt_int(ctx, "max_influences"),
-                     host->opt_double(ctx, "drop"), hk_cancel_from_host(&ch, host, ctx)};
+                     host->opt_double(ctx, "drop"), hk_cancel_from_host(&r.cancel, host, ctx)};
     hk_geo_stats gs;
     hkp_diag dg = {{0}, NULL, NULL};
-    double cpu0 = hk_wstats_cpu_now();
     int rc = hk_geodesic_weights(m->positions, m->vertex_count, m->triangles,
-                                 m->triangle_count, &bones, &o, W, &gs, &dg);
-    hk_bones_free(&bones);
-    double cpu_s = hk_wstats_cpu_now() - cpu0;
-    if (rc) {
-        free(W);
-        if (rc == HK_CORE_CANCELLED)
-            return HK_ERR_CANCELLED;
-        if (rc == -2)
-            HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the voxel binding");
-        HK_FAIL(host, ctx, HK_ERR_FAILED, "%s", dg.err);
-    }
-    st = hk_wbind_store(ctx, host, body, W, J);
-    free(W);
-    if (st)
-        return st;
-    if (gs.fallback)
+                                 m->triangle_count, &r.bones, &o, r.W, &gs, &dg);
+    if (rc == 0 && gs.fallback)
         host->log(ctx, HK_LOG_WARN,
                   "%u of %u vertices are reached by no bone through the "
                   "voxels (islands): weighted by the nearest bone through space",
                   gs.fallback, m->vertex_count);
-    host->metric(ctx, "grid_x", gs.grid[0], "voxels");
-    host->metric(ctx, "grid_y", gs.grid[1], "voxels");
-    host->metric(ctx, "grid_z", gs.grid[2], "voxels");
-    host->metric(ctx, "solid_voxels", (double)gs.solid_voxels, "voxels");
-    host->metric(ctx, "cpu_s", cpu_s, "s");
-    host->metric(ctx, "voxelise_s", gs.voxelise_s, "s");
-    host->metric(ctx, "dijkstra_s", gs.dijkstra_s, "s");
-    if (hk_wstats_report(ctx, host, body->weights, gs.fallback, gs.total_s))
-        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the voxel binding");
-    return HK_OK;
+    if (rc == 0) {
+        host->metric(ctx, "grid_x", gs.grid[0], "voxels");
+        host->metric(ctx, "grid_y", gs.grid[1], "voxels");
+        host->metric(ctx, "grid_z", gs.grid[2], "voxels");
+        host->metric(ctx, "solid_voxels", (double)gs.solid_voxels, "voxels");
+        host->metric(ctx, "voxelise_s", gs.voxelise_s, "s");
+        host->metric(ctx, "dijkstra_s", gs.dijkstra_s, "s");
+    }
+    return hk_wbind_end(ctx, host, body, &r, rc, &dg, "voxel binding", gs.fallback,
+                        gs.total_s);
 }
 
 static const hk_stage hk_wbind_stages[] = {

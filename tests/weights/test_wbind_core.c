@@ -182,7 +182,7 @@ static uint32_t cyl_mirror(uint32_t v)
 /* Monotone from ring first to ring last. Bone heat diffuses, so it falls along the whole
  * axis; a distance falloff rises a little beyond a bone's end (the end point's distance grows
  * faster than the far bone's), so geodesic binding is checked over the bones' span. */
-static void check_cylinder(const float *W, double sym_tol, int first, int last,
+static void check_cylinder(const double *W, double sym_tol, int first, int last,
                            const char *what)
 {
     double worst = 0;
@@ -202,7 +202,7 @@ static void check_cylinder(const float *W, double sym_tol, int first, int last,
     /* along every generator line, A's weight falls from the bottom to the top */
     for (int k = 0; k < CYL_S; k++)
         for (int i = first; i < last; i++) {
-            float lo = W[2 * RV(i, k)], hi = W[2 * RV(i + 1, k)];
+            double lo = W[2 * RV(i, k)], hi = W[2 * RV(i + 1, k)];
             if (!(hi <= lo + 1e-6f))
                 fail_msg("%s: A's weight rises from ring %d (%g) to %d (%g) at k %d", what, i,
                          lo, i + 1, hi, k);
@@ -222,7 +222,7 @@ static void test_heat_cylinder(void **state)
     tm_cylinder(&m);
     hk_bones b;
     cyl_bones(&m, &b);
-    float *W = malloc((size_t)m.V * 2 * sizeof *W);
+    double *W = malloc((size_t)m.V * 2 * sizeof *W);
     hk_heat_stats st;
     hkp_diag err = {{0}, NULL, NULL};
     assert_int_equal(hk_heat_weights(m.P, m.V, m.tri, m.T, &b, &heat_defaults, W, &st, &err),
@@ -241,7 +241,7 @@ static void test_geodesic_cylinder(void **state)
     tm_cylinder(&m);
     hk_bones b;
     cyl_bones(&m, &b);
-    float *W = malloc((size_t)m.V * 2 * sizeof *W);
+    double *W = malloc((size_t)m.V * 2 * sizeof *W);
     hk_geo_stats st;
     hkp_diag err = {{0}, NULL, NULL};
     assert_int_equal(hk_geodesic_weights(m.P, m.V, m.tri, m.T, &b, &geo_defaults, W, &st, &err),
@@ -270,7 +270,7 @@ static void run_extra(int which, int geodesic)
     assert_int_equal(extra, 642);
     hk_bones b;
     cyl_bones(&m, &b);
-    float *W = malloc((size_t)m.V * 2 * sizeof *W);
+    double *W = malloc((size_t)m.V * 2 * sizeof *W);
     hkp_diag err = {{0}, NULL, NULL};
     uint32_t fallback;
     if (geodesic) {
@@ -369,7 +369,7 @@ static void body_make(body_fix *f)
 }
 
 /* The body scaled by s (mesh, joints and landmarks). */
-static float *body_weights(body_fix *f, double s, uint32_t *J, hk_heat_stats *st, int geodesic)
+static double *body_weights(body_fix *f, double s, uint32_t *J, hk_heat_stats *st, int geodesic)
 {
     const hk_synth_body *b = &f->b.synth;
     size_t n3 = 3 * (size_t)b->vertex_count;
@@ -394,7 +394,7 @@ static float *body_weights(body_fix *f, double s, uint32_t *J, hk_heat_stats *st
     assert_int_equal(hk_bones_build(&sk, &lms, P, b->vertex_count, 0.9, &bones, &err),
                      0);
     *J = bones.joint_count;
-    float *W = malloc((size_t)b->vertex_count * *J * sizeof *W);
+    double *W = malloc((size_t)b->vertex_count * *J * sizeof *W);
     hk_geo_stats gs;
     int rc = geodesic ? hk_geodesic_weights(P, b->vertex_count, b->triangles, b->triangle_count,
                                             &bones, &geo_defaults, W, &gs, &err)
@@ -416,9 +416,9 @@ static void scale_invariant(int geodesic)
     body_make(f);
     uint32_t J, J2, J3;
     hk_heat_stats s1, s2, s3;
-    float *w1 = body_weights(f, 1, &J, &s1, geodesic);
-    float *w2 = body_weights(f, 1000, &J2, &s2, geodesic);
-    float *w3 = body_weights(f, 10, &J3, &s3, geodesic);
+    double *w1 = body_weights(f, 1, &J, &s1, geodesic);
+    double *w2 = body_weights(f, 1000, &J2, &s2, geodesic);
+    double *w3 = body_weights(f, 10, &J3, &s3, geodesic);
     assert_int_equal(J, J2);
     assert_int_equal(J, J3);
     uint32_t V = f->b.synth.vertex_count;
@@ -487,7 +487,7 @@ static void test_geodesic_respects_gaps(void **state)
     hkp_diag err = {{0}, NULL, NULL};
     assert_int_equal(hk_bones_build(&sk, NULL, m.P, m.V, 0.8, &b, &err), 0);
     assert_int_equal(b.count, 4);
-    float *W = malloc((size_t)m.V * 4 * sizeof *W);
+    double *W = malloc((size_t)m.V * 4 * sizeof *W);
     hk_geo_stats st;
     int rc = hk_geodesic_weights(m.P, m.V, m.tri, m.T, &b, &geo_defaults, W, &st, &err);
     if (rc)
@@ -495,7 +495,7 @@ static void test_geodesic_respects_gaps(void **state)
     assert_int_equal(rc, 0);
     assert_int_equal(st.fallback, 0);
     for (uint32_t v = 0; v < m.V; v++) {
-        const float *w = W + 4 * (size_t)v;
+        const double *w = W + 4 * (size_t)v;
         if (v < half) {
             assert_true(w[2] == 0 && w[3] == 0);
             assert_true(fabs(w[0] + w[1] - 1) < 1e-6);
@@ -523,7 +523,7 @@ static void test_cancel(void **state)
     tm_cylinder(&m);
     hk_bones b;
     cyl_bones(&m, &b);
-    float *W = malloc((size_t)m.V * 2 * sizeof *W);
+    double *W = malloc((size_t)m.V * 2 * sizeof *W);
     hkp_diag err = {{0}, NULL, NULL};
     for (int after = 0; after < 3; after++) {
         int left = after;
@@ -553,7 +553,7 @@ static void test_bad_input(void **state)
     tm_cylinder(&m);
     hk_bones b;
     cyl_bones(&m, &b);
-    float *W = malloc((size_t)m.V * 2 * sizeof *W);
+    double *W = malloc((size_t)m.V * 2 * sizeof *W);
     hkp_diag err = {{0}, NULL, NULL};
     m.P[3 * 7 + 1] = NAN;
     hk_heat_stats hs;
