@@ -80,6 +80,7 @@ static const char *k_pipeline =
     "inputs:\n"
     "  mesh: {required: true, help: clean.ply}\n"
     "  landmarks: {required: true, help: scan.lnd}\n"
+    "  mhweights: {required: true, help: MakeHuman skin_weights.json.gz}\n"
     "stages:\n"
     "  - id: read.ply\n"
     "    options: {path: \"${input.mesh}\"}\n"
@@ -88,6 +89,14 @@ static const char *k_pipeline =
     "  - id: orient.landmarks\n"
     "  - id: skeleton.landmarks\n"
     "  - id: weights.heat\n"
+    "  - id: metrics.weights_reference\n"
+    "    label: ref.heat\n"
+    "    options: {clean: \"${input.mesh}\", weights: \"${input.mhweights}\"}\n"
+    "  - id: segment.planes\n"
+    "  - id: weights.linear\n"
+    "  - id: metrics.weights_reference\n"
+    "    label: ref.linear\n"
+    "    options: {clean: \"${input.mesh}\", weights: \"${input.mhweights}\"}\n"
     "  - id: weights.geodesic\n";
 
 static const char *const bodies[] = {"avg_female",          "avg_male",
@@ -103,16 +112,35 @@ static void test_shared_bodies(void **state)
     char *pipe = hk_path(dir, "wbind.yaml");
     assert_int_equal(hk_write_file(pipe, k_pipeline), 0);
     for (size_t b = 0; b < sizeof bodies / sizeof bodies[0]; b++) {
-        char mi[1100], li[1100], odir[1024], rep[1100];
+        char mi[1100], li[1100], wi[1100], odir[1024], rep[1100];
         snprintf(mi, sizeof mi, "mesh=%s/bodies/%s/clean.ply", data, bodies[b]);
         snprintf(li, sizeof li, "landmarks=%s/bodies/%s/scan.lnd", data, bodies[b]);
+        snprintf(wi, sizeof wi, "mhweights=%s/makehuman/skin_weights.json.gz", data);
         snprintf(odir, sizeof odir, "%s/%s", dir, bodies[b]);
         snprintf(rep, sizeof rep, "%s/%s.json", dir, bodies[b]);
-        hk_cmd_result r = hk_run_hostv("run", pipe, "-i", mi, "-i", li, "-o", odir, "--report",
-                                       rep, NULL);
+        hk_cmd_result r = hk_run_hostv("run", pipe, "-i", mi, "-i", li, "-i", wi, "-o", odir,
+                                       "--report", rep, NULL);
         HK_ASSERT_EXIT(r, 0);
         char *js = hk_read_file(rep, NULL);
         assert_non_null(js);
+        /* against MakeHuman's artist weights (the issue's targets): the dominant joint on at
+         * least 90 % of the vertices, closer (L1) than weights.linear, and the regions bone heat
+         * once gave away (the pelvis to sacroiliac, the jaw to vl5, the toes to the ankle) mostly
+         * the artist's joint */
+        print_message("%-22s heat against the artist: agrees %.2f %%, L1 %.4f (linear %.4f); "
+                      "humanoid_root %.1f %%, skullbase %.1f %%, toes %.1f / %.1f %%\n",
+                      bodies[b], metric(js, "ref.heat.dominant_agreement_pct"),
+                      metric(js, "ref.heat.l1_mean"), metric(js, "ref.linear.l1_mean"),
+                      metric(js, "ref.heat.agreement_humanoid_root_pct"),
+                      metric(js, "ref.heat.agreement_skullbase_pct"),
+                      metric(js, "ref.heat.agreement_l_metatarsophalangeal_2_pct"),
+                      metric(js, "ref.heat.agreement_r_metatarsophalangeal_2_pct"));
+        assert_true(metric(js, "ref.heat.dominant_agreement_pct") >= 90);
+        assert_true(metric(js, "ref.heat.l1_mean") < metric(js, "ref.linear.l1_mean"));
+        assert_true(metric(js, "ref.heat.agreement_humanoid_root_pct") >= 50);
+        assert_true(metric(js, "ref.heat.agreement_skullbase_pct") >= 90);
+        assert_true(metric(js, "ref.heat.agreement_l_metatarsophalangeal_2_pct") >= 90);
+        assert_true(metric(js, "ref.heat.agreement_r_metatarsophalangeal_2_pct") >= 90);
         print_message("%-22s heat: fallback %g, influences mean %.2f max %g, %.2f s; "
                       "geodesic: fallback %g, %.2f s\n",
                       bodies[b], metric(js, "weights.heat.fallback_vertices"),

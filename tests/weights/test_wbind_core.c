@@ -546,6 +546,69 @@ static void test_cancel(void **state)
 }
 
 /* Bad input: a clear message, no weights. */
+/* The bones of the synthetic body's skeleton: every toe bone stays on the foot (CAESAR's
+ * Digit II is a fingertip), the balls of the big and little toe add two, skullbase gets a jaw
+ * bone ending in front of and below the skull base, and the bones from sacroiliac to the hips
+ * are humanoid_root's. */
+static int32_t joint_index(const hk_skeleton *sk, const char *name)
+{
+    for (uint32_t j = 0; j < sk->joint_count; j++)
+        if (!strcmp(sk->joints[j].name, name))
+            return (int32_t)j;
+    fail_msg("no joint %s", name);
+    return -1;
+}
+
+static void test_bones_body(void **state)
+{
+    (void)state;
+    body_fix *f = calloc(1, sizeof *f);
+    body_make(f);
+    const hk_synth_body *b = &f->b.synth;
+    hk_bones bones;
+    hkp_diag err = {{0}, NULL, NULL};
+    assert_int_equal(hk_bones_build(&f->sk, &f->lms, b->positions, b->vertex_count, 0.9, &bones,
+                                    &err),
+                     0);
+    const hk_skeleton *sk = &f->sk;
+    int32_t root = joint_index(sk, "humanoid_root"), sacro = joint_index(sk, "sacroiliac");
+    int32_t skull = joint_index(sk, "skullbase");
+    const char *toes[2] = {"l_metatarsophalangeal_2", "r_metatarsophalangeal_2"};
+    for (int side = 0; side < 2; side++) {
+        int32_t t = joint_index(sk, toes[side]);
+        const double *ankle = sk->joints[sk->joints[t].parent].center;
+        uint32_t n = 0;
+        for (uint32_t i = 0; i < bones.count; i++) {
+            const hk_bone *bn = &bones.items[i];
+            if (bn->joint != (uint32_t)t)
+                continue;
+            n++;
+            /* on the foot: below the ankle, ahead of it */
+            assert_true(bn->b[1] < ankle[1]);
+            assert_true(bn->b[2] > sk->joints[t].center[2]);
+        }
+        assert_int_equal(n, 3);
+    }
+    uint32_t jaw = 0, hips = 0;
+    for (uint32_t i = 0; i < bones.count; i++) {
+        const hk_bone *bn = &bones.items[i];
+        const double *sb = sk->joints[skull].center;
+        if (bn->joint == (uint32_t)skull && bn->b[1] < sb[1] && bn->b[2] > sb[2])
+            jaw++;
+        /* a bone starting at sacroiliac and going down is a hip bone */
+        if (!memcmp(bn->a, sk->joints[sacro].center, sizeof bn->a) &&
+            bn->b[1] < sk->joints[sacro].center[1]) {
+            assert_int_equal(bn->joint, root);
+            hips++;
+        }
+    }
+    assert_int_equal(jaw, 1);
+    assert_int_equal(hips, 2);
+    hk_bones_free(&bones);
+    tb_free(&f->b);
+    free(f);
+}
+
 static void test_bad_input(void **state)
 {
     (void)state;
@@ -593,6 +656,7 @@ int main(void)
         cmocka_unit_test(test_heat_scale_invariant),
         cmocka_unit_test(test_geodesic_scale_invariant),
         cmocka_unit_test(test_geodesic_respects_gaps),
+        cmocka_unit_test(test_bones_body),
         cmocka_unit_test(test_bad_input),
         cmocka_unit_test(test_cancel),
     };
