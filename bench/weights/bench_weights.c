@@ -36,7 +36,7 @@ static const char *const schemes[NS] = {"weights.rigid", "weights.linear", "weig
 typedef struct row {
     char body[64], scheme[32];
     uint32_t vertices;
-    double time_s, l1, agree, leak, leak_pct;
+    double time_s, cpu_s, l1, agree, leak, leak_pct; /* cpu_s < 0: not reported */
     double fallback, unweighted; /* < 0: not reported */
 } row;
 
@@ -130,7 +130,8 @@ static void write_pipeline(const char *path, int paper, const char *scheme)
 }
 
 /* Blender's weights (blender.tsv) as dense rows; returns the unweighted count or -1. */
-static long read_blender(const char *path, uint32_t nv, double *W, double *time_s)
+static long read_blender(const char *path, uint32_t nv, double *W, double *time_s,
+                         double *cpu_s)
 {
     FILE *f = fopen(path, "r");
     if (!f)
@@ -138,10 +139,13 @@ static long read_blender(const char *path, uint32_t nv, double *W, double *time_
     memset(W, 0, (size_t)nv * NJ * sizeof *W);
     char line[256];
     *time_s = NAN;
+    *cpu_s = -1;
     while (fgets(line, sizeof line, f)) {
         if (line[0] == '#') {
             if (!strncmp(line, "# time_s\t", 9))
                 *time_s = atof(line + 9);
+            else if (!strncmp(line, "# cpu_s\t", 8))
+                *cpu_s = atof(line + 8);
             else if (!strncmp(line, "# vertices\t", 11) && (uint32_t)atol(line + 11) != nv) {
                 fprintf(stderr, "%s: %s vertices, the mesh has %u\n", path, line + 11, nv);
                 fclose(f);
@@ -336,6 +340,7 @@ int main(int argc, char **argv)
             snprintf(r->scheme, sizeof r->scheme, "%s", schemes[s]);
             const hkp_json_node *t = hkp_json_get(&rep, ws, "wall_s");
             r->time_s = t ? t->number : NAN;
+            r->cpu_s = post ? -1 : metric(&rep, ws, "cpu_s", -1);
             for (int k = 0; post && k < 2; k++) {
                 const char *lb = k ? "weights.limit" : "weights.smooth";
                 t = hkp_json_get(&rep, stage_by_label(&rep, lb), "wall_s");
@@ -380,8 +385,8 @@ int main(int argc, char **argv)
             return 1;
         }
         uint32_t nv = mesh.m.vertex_count;
-        double *W = malloc((size_t)nv * NJ * sizeof *W), bt, dmax;
-        long unw = W ? read_blender(tsv, nv, W, &bt) : -1;
+        double *W = malloc((size_t)nv * NJ * sizeof *W), bt, bcpu, dmax;
+        long unw = W ? read_blender(tsv, nv, W, &bt, &bcpu) : -1;
         double *R = unw >= 0 ? reference_on(&clean_h, &mesh, &rig, &mw, &dmax) : NULL;
         if (!R)
             return 1;
@@ -394,6 +399,7 @@ int main(int argc, char **argv)
         snprintf(r->body, sizeof r->body, "%s", label);
         snprintf(r->scheme, sizeof r->scheme, "Blender 3.4 bone heat");
         r->time_s = bt;
+        r->cpu_s = bcpu;
         r->vertices = nv;
         r->fallback = -1;
         r->unweighted = (double)unw;
@@ -419,11 +425,15 @@ int main(int argc, char **argv)
     load0[strcspn(load0, "\n")] = 0;
     load1[strcspn(load1, "\n")] = 0;
     printf("load average at start: %s; at the end: %s\n\n", load0, load1);
-    printf("| body | vertices | scheme | time s | fallback | unweighted | L1 / vertex | "
+    printf("| body | vertices | scheme | time s | CPU s | fallback | unweighted | L1 / vertex | "
            "dominant agrees | leakage mean | vertices leaking > 0.1 |\n"
-           "|---|---|---|---|---|---|---|---|---|---|\n");
+           "|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (int i = 0; i < nrows; i++) {
-        char fb[32], uw[32];
+        char fb[32], uw[32], cpu[32];
+        if (rows[i].cpu_s < 0)
+            snprintf(cpu, sizeof cpu, "-");
+        else
+            snprintf(cpu, sizeof cpu, "%.3f", rows[i].cpu_s);
         if (rows[i].fallback < 0)
             snprintf(fb, sizeof fb, "-");
         else
@@ -432,9 +442,9 @@ int main(int argc, char **argv)
             snprintf(uw, sizeof uw, "0");
         else
             snprintf(uw, sizeof uw, "%.0f", rows[i].unweighted);
-        printf("| %s | %u | %s | %.3f | %s | %s | %.4f | %.2f %% | %.4f | %.2f %% |\n",
-               rows[i].body, rows[i].vertices, rows[i].scheme, rows[i].time_s, fb, uw, rows[i].l1,
-               rows[i].agree, rows[i].leak, rows[i].leak_pct);
+        printf("| %s | %u | %s | %.3f | %s | %s | %s | %.4f | %.2f %% | %.4f | %.2f %% |\n",
+               rows[i].body, rows[i].vertices, rows[i].scheme, rows[i].time_s, cpu, fb, uw,
+               rows[i].l1, rows[i].agree, rows[i].leak, rows[i].leak_pct);
     }
     hkp_json_free(&rig);
     hkp_json_free(&mw);

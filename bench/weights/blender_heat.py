@@ -5,8 +5,9 @@
 # one from each leaf joint towards the end of its body part (the top of the head, 0.7 x forearm
 # past the wrist, 0.6 x foot past the ball of the foot). Mesh and bones are scaled x10 first: at 1.8 units tall Blender's bone heat
 # weights nothing (its heat and visibility thresholds are absolute). OUT.tsv: one line per
-# vertex-group entry, "vertex<TAB>joint<TAB>weight", then "# time_s<TAB>..." with the time of
-# the parenting operator alone.
+# vertex-group entry, "vertex<TAB>joint<TAB>weight", then "# time_s<TAB>..." and
+# "# cpu_s<TAB>..." with the wall and CPU time (all of Blender's threads) of the parenting
+# operator alone.
 import sys
 import time
 
@@ -81,9 +82,9 @@ bpy.ops.object.select_all(action="DESELECT")
 obj.select_set(True)
 aobj.select_set(True)
 bpy.context.view_layer.objects.active = aobj
-t0 = time.perf_counter()
+t0, c0 = time.perf_counter(), time.process_time()
 bpy.ops.object.parent_set(type="ARMATURE_AUTO")
-t = time.perf_counter() - t0
+t, cpu = time.perf_counter() - t0, time.process_time() - c0
 
 names = {g.index: g.name for g in obj.vertex_groups}
 with open(out_path, "w") as out:
@@ -93,3 +94,4 @@ with open(out_path, "w") as out:
             if g.weight > 0:
                 out.write("%d\t%s\t%.9g\n" % (v.index, names[g.group], g.weight))
     out.write("# time_s\t%.6f\n" % t)
+    out.write("# cpu_s\t%.6f\n" % cpu)
