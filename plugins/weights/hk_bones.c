@@ -8,9 +8,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#ifndef HKP_JAW_FRACTION
-#define HKP_JAW_FRACTION 0.7
-#endif
+/* How far the jaw bone runs from skullbase to the chin landmark (on the skin); 0.5 to 0.9 gave
+ * the same agreement with the artist weights on the shared bodies. */
+#define HK_JAW_FRACTION 0.7
 
 void hk_bones_free(hk_bones *b)
 {
@@ -209,7 +209,7 @@ int hk_bones_build(const hk_skeleton *sk, const hk_landmarks *lm, const double *
         double d[3];
         hk_v3_copy(b->a, c);
         hk_v3_sub(d, chin, c);
-        hk_v3_madd(b->b, c, d, HKP_JAW_FRACTION);
+        hk_v3_madd(b->b, c, d, HK_JAW_FRACTION);
         b->joint = (uint32_t)sb;
         b->tip = 1;
     }

@@ -1,7 +1,7 @@
 /* Bone heat (Baran & Popovic, "Automatic rigging and animation of 3D characters", 2007):
  * each joint's weights solve (-L + H) w_j = H p_j on the surface, L the cotangent Laplacian
- * with Meyer's mixed Voronoi areas, H_v = k / d_v^2 for the k bones tied nearest among those
- * vertex v sees, p_j(v) the share of those bones that joint j moves. Multiplied by the areas M
+ * with Meyer's mixed Voronoi areas, H_v = c k / d_v^2 for the k bones tied nearest among those
+ * vertex v sees (c = heat_weight), p_j(v) the share of those bones that joint j moves. Multiplied by the areas M
  * the system is symmetric, (C + M H) w_j = M H p_j with C the cotangent stiffness matrix, one
  * CHOLMOD factorisation serves every joint. C is dimensionless and M H too, so the weights do
  * not depend on the units.
@@ -26,6 +26,15 @@
 #define HK_HEAT_MAX_BONES 64
 #define HK_HEAT_PI 3.14159265358979323846
 
+/* M_v H_v for k bones at distance d (floored, so a vertex on a bone stays finite) */
+static double hk_heat_mh(const hk_heat_opts *o, double mass, double mass_floor, double d,
+                         double dmin, uint32_t k)
+{
+    double dd = d > dmin ? d : dmin;
+    double m = mass > mass_floor ? mass : mass_floor;
+    return o->heat_weight * m * (double)k / (dd * dd);
+}
+
 int hk_heat_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
                     const hk_bones *bones, const hk_heat_opts *o, double *W, hk_heat_stats *st,
                     hkp_diag *diag)
@@ -38,6 +47,10 @@ int hk_heat_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
         return -1;
     if (B == 0 || B > HK_HEAT_MAX_BONES) {
         hkp_errf(diag, "%u bones: between 1 and %d are supported", B, HK_HEAT_MAX_BONES);
+        return -1;
+    }
+    if (!(o->heat_weight > 0) || !isfinite(o->heat_weight)) {
+        hkp_errf(diag, "heat_weight %g: expected a positive number", o->heat_weight);
         return -1;
     }
     double extent = hk_v3_dist(lo, hi);
@@ -144,9 +157,7 @@ int hk_heat_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
             continue;
         }
         seen[v] = 1;
-        double dd = dbest > dmin ? dbest : dmin;
-        double m = mass[v] > mass_floor ? mass[v] : mass_floor;
-        mh[v] = o->heat_weight * m * (double)k / (dd * dd);
+        mh[v] = hk_heat_mh(o, mass[v], mass_floor, dbest, dmin, k);
         for (uint32_t i = 0; i < k; i++)
             rhs[(size_t)bones->items[vis[i]].joint * V + v] += mh[v] / k;
     }
@@ -170,9 +181,7 @@ int hk_heat_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
         uint32_t k = 0;
         for (uint32_t b = 0; b < B; b++)
             k += d[b] <= dbest * (1 + o->tie);
-        double dd = dbest > dmin ? dbest : dmin;
-        double m = mass[v] > mass_floor ? mass[v] : mass_floor;
-        mh[v] = o->heat_weight * m * (double)k / (dd * dd);
+        mh[v] = hk_heat_mh(o, mass[v], mass_floor, dbest, dmin, k);
         for (uint32_t b = 0; b < B; b++)
             if (d[b] <= dbest * (1 + o->tie))
                 rhs[(size_t)bones->items[b].joint * V + v] += mh[v] / k;

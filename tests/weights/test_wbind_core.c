@@ -634,6 +634,16 @@ static void test_bad_input(void **state)
     assert_int_equal(hk_heat_weights(m.P, m.V, m.tri, m.T, &b, &heat_defaults, W, &hs, &err),
                      -1);
     assert_string_equal(err.err, "triangle 1 has a vertex index >= 1314");
+    err.err[0] = 0;
+    assert_int_equal(hk_geodesic_weights(m.P, m.V, m.tri, m.T, &b, &geo_defaults, W, &gs, &err),
+                     -1);
+    assert_string_equal(err.err, "triangle 1 has a vertex index >= 1314");
+    m.tri[5] = 0;
+    hk_heat_opts cold = heat_defaults;
+    cold.heat_weight = 0;
+    err.err[0] = 0;
+    assert_int_equal(hk_heat_weights(m.P, m.V, m.tri, m.T, &b, &cold, W, &hs, &err), -1);
+    assert_string_equal(err.err, "heat_weight 0: expected a positive number");
     hk_joint j[2] = {{"a", 1, 0, {0, 0, 0}}, {"b", 0, 0, {0, 1, 0}}};
     hk_skeleton sk = {sizeof sk, 2, 1, 0, j};
     hk_bones b2;
