@@ -1,13 +1,14 @@
 /* Bone heat (Baran & Popovic, "Automatic rigging and animation of 3D characters", 2007):
  * each joint's weights solve (-L + H) w_j = H p_j on the surface, L the cotangent Laplacian
  * with Meyer's mixed Voronoi areas, H_v = c k / d_v^2 for the k bones tied nearest among those
- * vertex v sees (c = heat_weight), p_j(v) the share of those bones that joint j moves. Multiplied by the areas M
- * the system is symmetric, (C + M H) w_j = M H p_j with C the cotangent stiffness matrix, one
- * CHOLMOD factorisation serves every joint. C is dimensionless and M H too, so the weights do
- * not depend on the units.
+ * vertex v sees (c = heat_weight), p_j(v) the share of those bones that joint j moves.
+ * Multiplied by the areas M the system is symmetric, (C + M H) w_j = M H p_j with C the
+ * cotangent stiffness matrix, so one CHOLMOD factorisation serves every joint. C is
+ * dimensionless and M H too, so the weights do not depend on the units.
  *
- * A vertex that sees no bone (between the toes, inside the mouth, a loose island, a closed inner
- * surface) takes its heat from the nearest bone through space instead, and is counted. Every
+ * A vertex that sees no bone within search_ratio of its nearest one (between the toes, inside
+ * the mouth, a loose island, a closed inner surface) takes its heat from the nearest bone
+ * through space instead, and is counted. Every
  * vertex then has H > 0, and the edge weights are kept positive (see below), so the system is
  * positive definite on open meshes and any number of components. */
 #include "hk_wbind.h"
@@ -51,6 +52,10 @@ int hk_heat_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
     }
     if (!(o->heat_weight > 0) || !isfinite(o->heat_weight)) {
         hkp_errf(diag, "heat_weight %g: expected a positive number", o->heat_weight);
+        return -1;
+    }
+    if (!(o->search_ratio >= 1)) {
+        hkp_errf(diag, "search_ratio %g: expected at least 1", o->search_ratio);
         return -1;
     }
     double extent = hk_v3_dist(lo, hi);
@@ -138,6 +143,8 @@ int hk_heat_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
             uint32_t b = ord[i];
             if (k > 0 && d[b] > dbest * (1 + o->tie))
                 break;
+            if (d[b] > o->search_ratio * d[ord[0]])
+                break; /* sees none of the bones near it: the nearest through space, below */
             if (d[b] > dmin && has_normal) {
                 double u[3];
                 hk_v3_sub(u, q[b], p);

@@ -53,6 +53,7 @@ typedef struct hk_heat_opts {
     double cone_deg; /* the bone point must lie within this angle of the inward normal */
     const hk_cancel *cancel; /* polled in the main loops; NULL never cancels */
     double heat_weight; /* c in H = c k / d^2 (the paper's 1; Pinocchio's code amounts to 3) */
+    double search_ratio; /* bones farther than this times the nearest one are not looked for */
 } hk_heat_opts;
 
 typedef struct hk_heat_stats {

@@ -87,6 +87,9 @@ static const hk_option_spec hk_heat_spec[] = {
     HK_OPTION_DOUBLE("heat_weight", "3", 0.01, 1000,
                      "c in the heat H = c k / d^2: larger is closer to the nearest bone (the "
                      "paper's c = 1; Pinocchio's code amounts to 3)"),
+    HK_OPTION_DOUBLE("search_ratio", "3", 1, 1000,
+                     "a vertex looks for a visible bone only up to this multiple of its nearest "
+                     "bone's distance; seeing none, it takes the nearest"),
 };
 
 static hk_status hk_heat_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
@@ -96,9 +99,12 @@ static hk_status hk_heat_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     if (st)
         return st;
     const hk_mesh *m = body->mesh;
-    hk_heat_opts o = {host->opt_double(ctx, "drop"), host->opt_double(ctx, "tie"),
-                      host->opt_double(ctx, "cone_deg"), hk_cancel_from_host(&r.cancel, host, ctx),
-                      host->opt_double(ctx, "heat_weight")};
+    hk_heat_opts o = {host->opt_double(ctx, "drop"),
+                      host->opt_double(ctx, "tie"),
+                      host->opt_double(ctx, "cone_deg"),
+                      hk_cancel_from_host(&r.cancel, host, ctx),
+                      host->opt_double(ctx, "heat_weight"),
+                      host->opt_double(ctx, "search_ratio")};
     hk_heat_stats hs;
     hkp_diag dg = {{0}, NULL, NULL};
     int rc = hk_heat_weights(m->positions, m->vertex_count, m->triangles, m->triangle_count,

@@ -212,7 +212,7 @@ static void check_cylinder(const double *W, double sym_tol, int first, int last,
     assert_true(fabs(W[2 * RV(CYL_RINGS / 2, 0)] - 0.5) < sym_tol);
 }
 
-static const hk_heat_opts heat_defaults = {1e-4, 1e-4, 80, NULL, 3};
+static const hk_heat_opts heat_defaults = {1e-4, 1e-4, 80, NULL, 3, 3};
 static const hk_geo_opts geo_defaults = {256, 0.2, 4, 1e-4, NULL};
 
 static void test_heat_cylinder(void **state)
@@ -644,6 +644,10 @@ static void test_bad_input(void **state)
     err.err[0] = 0;
     assert_int_equal(hk_heat_weights(m.P, m.V, m.tri, m.T, &b, &cold, W, &hs, &err), -1);
     assert_string_equal(err.err, "heat_weight 0: expected a positive number");
+    cold = heat_defaults;
+    cold.search_ratio = 0.5;
+    assert_int_equal(hk_heat_weights(m.P, m.V, m.tri, m.T, &b, &cold, W, &hs, &err), -1);
+    assert_string_equal(err.err, "search_ratio 0.5: expected at least 1");
     hk_joint j[2] = {{"a", 1, 0, {0, 0, 0}}, {"b", 0, 0, {0, 1, 0}}};
     hk_skeleton sk = {sizeof sk, 2, 1, 0, j};
     hk_bones b2;
