@@ -172,10 +172,10 @@ int hk_heat_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
     st->visibility_s = hk_wstats_now() - tv;
     /* Vertices that see no bone (inside the mouth, between the toes and fingers, behind the
      * eyelids, loose islands, closed inner surfaces) take their heat from the nearest bones
-     * through space, as Pinocchio does when no bone is visible. Diffusing their weights from
-     * their neighbours instead (the paper's H = 0) lets a cavity's rim decide for the whole
-     * cavity: the mouth of the MakeHuman mesh, whose lips see mostly the neck bone, came out
-     * the neck's, and an island with no visible bone would make the system singular. */
+     * through space. Diffusing their weights from their neighbours instead (H = 0, as the
+     * paper, Pinocchio and Blender do) lets a cavity's rim decide for the whole cavity: the
+     * mouth of the MakeHuman mesh, whose lips see mostly the neck bone, came out the neck's;
+     * and an island with no visible bone would make the system singular. */
     for (uint32_t v = 0; v < V; v++) {
         if (seen[v])
             continue;
