@@ -88,7 +88,16 @@ int hk_cli_parse(hk_cli *c, const hk_cli_verb *v, int argc, char **argv)
             rc = handle_common(c, v, opt, optarg);
     }
     free(longopts);
-    return rc;
+    if (rc != HK_CLI_GO)
+        return rc;
+    unsigned operands = optind < argc ? (unsigned)(argc - optind) : 0;
+    if (operands < v->min_operands)
+        return hk_cli_usage_error(v->usage, "%s", v->missing);
+    if (operands > v->max_operands)
+        return v->extra_names_it ? hk_cli_usage_error(v->usage, "%s '%s'", v->extra,
+                                                      argv[optind + v->max_operands])
+                                 : hk_cli_usage_error(v->usage, "%s", v->extra);
+    return HK_CLI_GO;
 }
 
 void hk_cli_discover(hk_cli *c, hk_registry *reg)

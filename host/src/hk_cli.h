@@ -35,10 +35,19 @@ typedef struct hk_cli_verb {
     unsigned common;               /* HK_CLI_* */
     hk_cli_option_fn option;       /* sees every option first; may be NULL */
     void *user;
+    /* The operands after the options: at least min_operands, at most max_operands
+     * (HK_CLI_ANY: no limit). Too few is the usage error `missing`, too many `extra`, followed
+     * by the first operand too many in quotes when extra_names_it. */
+    unsigned min_operands, max_operands;
+    const char *missing, *extra;
+    int extra_names_it;
 } hk_cli_verb;
 
-/* Parses argv from argv[1] (optind is reset); leaves optind at the first operand. Returns
- * HK_CLI_GO, or an exit code: 0 after --help, HK_EXIT_USAGE after a usage error. */
+#define HK_CLI_ANY 0xffffffffu
+
+/* Parses argv from argv[1] (optind is reset) and checks the operand count; leaves optind at
+ * the first operand. Returns HK_CLI_GO, or an exit code: 0 after --help, HK_EXIT_USAGE after a
+ * usage error. */
 int hk_cli_parse(hk_cli *c, const hk_cli_verb *v, int argc, char **argv);
 
 int hk_cli_usage_error(const char *usage, const char *fmt, ...) __attribute__((format(printf, 2, 3)));

@@ -133,16 +133,12 @@ int hk_cmd_batch(hk_cli *c, int argc, char **argv, int experiment)
     o->shard_n = 1;
     a.sets = hk_xcalloc((size_t)argc + 1, sizeof *a.sets);
     const char *usage = a.usage;
-    hk_cli_verb verb = {usage, "o:j:s:", longopts, HK_CLI_ALL, batch_option, &a};
+    hk_cli_verb verb = {usage, "o:j:s:", longopts, HK_CLI_ALL, batch_option, &a,
+                        1, 1, "missing the file argument", "expected one file argument", 0};
     int rc = hk_cli_parse(c, &verb, argc, argv);
     if (rc != HK_CLI_GO)
         goto done;
     rc = 0;
-    if (optind != argc - 1) {
-        rc = hk_cli_usage_error(usage, optind >= argc ? "missing the file argument"
-                                                      : "expected one file argument");
-        goto done;
-    }
     if (!experiment && !o->manifest == !o->glob) {
         rc = hk_cli_usage_error(usage, "give exactly one of --manifest and --glob");
         goto done;

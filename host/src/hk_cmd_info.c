@@ -92,12 +92,11 @@ static void info_inspect(const hk_body *b, const hk_kv *meta, size_t nmeta, void
 
 int hk_cmd_info(hk_cli *c, int argc, char **argv)
 {
-    hk_cli_verb verb = {usage_info, "", NULL, HK_CLI_ALL, NULL, NULL};
+    hk_cli_verb verb = {usage_info, "", NULL, HK_CLI_ALL, NULL, NULL,
+                        1, 1, "expected one FILE", "expected one FILE", 0};
     int rc = hk_cli_parse(c, &verb, argc, argv);
     if (rc != HK_CLI_GO)
         return rc;
-    if (optind != argc - 1)
-        return hk_cli_usage_error(usage_info, "expected one FILE");
     const char *file = argv[optind];
     hk_registry reg;
     hk_cli_discover(c, &reg);

@@ -38,15 +38,13 @@ int hk_cmd_measure(hk_cli *c, int argc, char **argv)
                                              {NULL, 0, NULL, 0}};
     measure_args m = {0};
     m.sets = hk_xcalloc((size_t)argc + 1, sizeof *m.sets);
-    hk_cli_verb verb = {usage_measure, "r:s:", longopts, HK_CLI_ALL, measure_option, &m};
+    hk_cli_verb verb = {usage_measure, "r:s:", longopts, HK_CLI_ALL, measure_option, &m,
+                        2, 2, "expected two mesh files, A and B",
+                        "expected two mesh files, A and B", 0};
     int rc = hk_cli_parse(c, &verb, argc, argv);
     if (rc != HK_CLI_GO)
         goto done;
     rc = 0;
-    if (optind != argc - 2) {
-        rc = hk_cli_usage_error(usage_measure, "expected two mesh files, A and B");
-        goto done;
-    }
     const char *a = argv[optind], *b = argv[optind + 1];
     hk_registry reg;
     hk_cli_discover(c, &reg);

@@ -45,12 +45,11 @@ int hk_cmd_plugins(hk_cli *c, int argc, char **argv)
     static const struct option longopts[] = {{"json", no_argument, NULL, OPT_JSON},
                                              {NULL, 0, NULL, 0}};
     int json = 0;
-    hk_cli_verb verb = {usage_plugins, "", longopts, HK_CLI_ALL, plugins_option, &json};
+    hk_cli_verb verb = {usage_plugins, "", longopts, HK_CLI_ALL, plugins_option, &json,
+                        0, 0, NULL, "unexpected argument", 1};
     int rc = hk_cli_parse(c, &verb, argc, argv);
     if (rc != HK_CLI_GO)
         return rc;
-    if (optind != argc)
-        return hk_cli_usage_error(usage_plugins, "unexpected argument '%s'", argv[optind]);
     hk_registry reg;
     hk_cli_discover(c, &reg);
     if (json) {

@@ -25,11 +25,10 @@ int hk_cmd_report(hk_cli *c, int argc, char **argv)
     static const struct option longopts[] = {{"outdir", required_argument, NULL, 'o'},
                                              {NULL, 0, NULL, 0}};
     const char *out = NULL;
-    hk_cli_verb verb = {usage_report, "o:", longopts, HK_CLI_HELP, report_option, &out};
+    hk_cli_verb verb = {usage_report, "o:", longopts, HK_CLI_HELP, report_option, &out,
+                        1, HK_CLI_ANY, "expected at least one OUTDIR", NULL, 0};
     int rc = hk_cli_parse(c, &verb, argc, argv);
     if (rc != HK_CLI_GO)
         return rc;
-    if (optind >= argc)
-        return hk_cli_usage_error(usage_report, "expected at least one OUTDIR");
     return hk_batch_report((const char *const *)argv + optind, (size_t)(argc - optind), out);
 }

@@ -146,19 +146,13 @@ int hk_cmd_run(hk_cli *c, int argc, char **argv, int validate_only)
     a.sets = hk_xcalloc((size_t)argc + 1, sizeof *a.sets);
     a.outdir = "out";
     const char *usage = a.usage;
-    hk_cli_verb verb = {usage, "i:o:s:r:", longopts, HK_CLI_ALL, run_option, &a};
+    hk_cli_verb verb = {usage, "i:o:s:r:", longopts, HK_CLI_ALL, run_option, &a,
+                        1, 1, "missing the PIPELINE file",
+                        "expected one PIPELINE file, got also", 1};
     int rc = hk_cli_parse(c, &verb, argc, argv);
     if (rc != HK_CLI_GO)
         goto done;
     rc = 0;
-    if (optind != argc - 1) {
-        if (optind >= argc)
-            rc = hk_cli_usage_error(usage, "missing the PIPELINE file");
-        else
-            rc = hk_cli_usage_error(usage, "expected one PIPELINE file, got also '%s'",
-                                    argv[optind + 1]);
-        goto done;
-    }
     const char *path = argv[optind];
     hk_pipeline pl;
     char *err = NULL;

@@ -47,12 +47,11 @@ int main(int argc, char **argv)
     static const struct option longopts[] = {{"version", no_argument, NULL, OPT_VERSION},
                                              {NULL, 0, NULL, 0}};
     hk_cli c = {{0}, 0, argv[0]};
-    hk_cli_verb verb = {usage_main, "+", longopts, HK_CLI_ALL, main_option, NULL};
+    hk_cli_verb verb = {usage_main, "+", longopts, HK_CLI_ALL, main_option, NULL,
+                        1, HK_CLI_ANY, "missing a COMMAND", NULL, 0};
     int rc = hk_cli_parse(&c, &verb, argc, argv);
     if (rc != HK_CLI_GO)
         return rc;
-    if (optind >= argc)
-        return hk_cli_usage_error(usage_main, "missing a COMMAND");
     const char *cmd = argv[optind];
     int sub_argc = argc - optind;
     char **sub_argv = argv + optind;
