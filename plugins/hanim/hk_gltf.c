@@ -134,6 +134,48 @@ static uint32_t acc_float(gl_state *g, const float *data, uint32_t count, int nc
 }
 
 /* The 4 largest are kept and rescaled, then largest-remainder rounding (see hk_gltf.h). */
+/* One sampler (channels = 0) or channel of the animation; sampler i drives channel i. */
+static void gl_anim_entry(hkp_jsonw *js, int channels, uint32_t input, uint32_t output,
+                          uint32_t sampler, uint32_t node, const char *path)
+{
+    hkp_jsonw_begin_object(js);
+    if (!channels) {
+        hkp_jsonw_kv_uint(js, "input", input);
+        hkp_jsonw_kv_string(js, "interpolation", "LINEAR");
+        hkp_jsonw_kv_uint(js, "output", output);
+    } else {
+        hkp_jsonw_kv_uint(js, "sampler", sampler);
+        hkp_jsonw_key(js, "target");
+        hkp_jsonw_begin_object(js);
+        hkp_jsonw_kv_uint(js, "node", node);
+        hkp_jsonw_kv_string(js, "path", path);
+        hkp_jsonw_end_object(js);
+    }
+    hkp_jsonw_end_object(js);
+}
+
+/* The animation's "samplers" (channels = 0) or "channels", both in one order: per track its
+ * rotation, then its translation, where sampled (accessor + 1, 0: none); last, when follow is
+ * an accessor + 1, the view rig's translation (no rotation: the view stays level). */
+static void gl_anim_list(hkp_jsonw *js, int channels, const hk_anim *an, uint32_t a_time,
+                         const uint32_t *a_rot, const uint32_t *a_tra, uint32_t follow,
+                         uint32_t n_rig)
+{
+    uint32_t ns = 0;
+    hkp_jsonw_key(js, channels ? "channels" : "samplers");
+    hkp_jsonw_begin_array(js);
+    for (uint32_t t = 0; t < an->track_count; t++)
+        for (int r = 0; r < 2; r++) {
+            uint32_t a = r ? a_tra[t] : a_rot[t];
+            if (a)
+                gl_anim_entry(js, channels, a_time, a - 1, ns++, (uint32_t)an->tracks[t].joint,
+                              r ? "translation" : "rotation");
+        }
+    if (follow)
+        gl_anim_entry(js, channels, a_time, follow - 1, ns, n_rig, "translation");
+    hkp_jsonw_end_array(js);
+}
+
 int hk_gltf_skin(const hk_model *md, int bits, void *joints, void *weights, hk_gltf_out *out)
 {
     uint32_t V = md->vertex_count, J = md->joint_count;
@@ -613,56 +655,9 @@ hk_status hk_gltf_build(const hk_model *md, const hk_gltf_opts *o, hk_gltf_out *
         hkp_jsonw_begin_array(js);
         hkp_jsonw_begin_object(js);
         hkp_jsonw_kv_string(js, "name", "motion");
-        uint32_t ns = 0;
-        hkp_jsonw_key(js, "samplers");
-        hkp_jsonw_begin_array(js);
-        for (uint32_t t = 0; t < an->track_count; t++)
-            for (int r = 0; r < 2; r++) {
-                uint32_t a = r ? a_tra[t] : a_rot[t];
-                if (!a)
-                    continue;
-                hkp_jsonw_begin_object(js);
-                hkp_jsonw_kv_uint(js, "input", a_time);
-                hkp_jsonw_kv_string(js, "interpolation", "LINEAR");
-                hkp_jsonw_kv_uint(js, "output", a - 1);
-                hkp_jsonw_end_object(js);
-            }
-        if (has_follow) {
-            hkp_jsonw_begin_object(js);
-            hkp_jsonw_kv_uint(js, "input", a_time);
-            hkp_jsonw_kv_string(js, "interpolation", "LINEAR");
-            hkp_jsonw_kv_uint(js, "output", a_tra[root_track] - 1);
-            hkp_jsonw_end_object(js);
-        }
-        hkp_jsonw_end_array(js);
-        hkp_jsonw_key(js, "channels");
-        hkp_jsonw_begin_array(js);
-        for (uint32_t t = 0; t < an->track_count; t++)
-            for (int r = 0; r < 2; r++) {
-                uint32_t a = r ? a_tra[t] : a_rot[t];
-                if (!a)
-                    continue;
-                hkp_jsonw_begin_object(js);
-                hkp_jsonw_kv_uint(js, "sampler", ns++);
-                hkp_jsonw_key(js, "target");
-                hkp_jsonw_begin_object(js);
-                hkp_jsonw_kv_uint(js, "node", (uint32_t)an->tracks[t].joint);
-                hkp_jsonw_kv_string(js, "path", r ? "translation" : "rotation");
-                hkp_jsonw_end_object(js);
-                hkp_jsonw_end_object(js);
-            }
-        if (has_follow) {
-            /* the rig takes the root's translation (no rotation: the view stays level) */
-            hkp_jsonw_begin_object(js);
-            hkp_jsonw_kv_uint(js, "sampler", ns);
-            hkp_jsonw_key(js, "target");
-            hkp_jsonw_begin_object(js);
-            hkp_jsonw_kv_uint(js, "node", n_rig);
-            hkp_jsonw_kv_string(js, "path", "translation");
-            hkp_jsonw_end_object(js);
-            hkp_jsonw_end_object(js);
-        }
-        hkp_jsonw_end_array(js);
+        for (int channels = 0; channels < 2; channels++)
+            gl_anim_list(js, channels, an, a_time, a_rot, a_tra,
+                         has_follow ? a_tra[root_track] : 0, n_rig);
         hkp_jsonw_end_object(js);
         hkp_jsonw_end_array(js);
     }

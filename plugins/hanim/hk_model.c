@@ -2,6 +2,7 @@
 #include "hk_model.h"
 
 #include "hk_geom.h"
+#include "hk_normals.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -77,26 +78,10 @@ static int model_normals(hk_model *x, const hk_mesh *m)
         memcpy(x->normals, m->normals, 3 * (size_t)V * sizeof(float));
         return 0;
     }
-    double *acc = calloc(3 * (size_t)(V ? V : 1), sizeof *acc);
-    if (!acc)
-        return -1;
-    for (uint32_t t = 0; t < m->triangle_count; t++) {
-        const uint32_t *c = m->triangles + 3 * (size_t)t;
-        double nn[3];
-        hk_tri_cross(nn, m->positions + 3 * (size_t)c[0], m->positions + 3 * (size_t)c[1],
-                     m->positions + 3 * (size_t)c[2]);
-        for (int k = 0; k < 3; k++)
-            hk_v3_add(acc + 3 * (size_t)c[k], acc + 3 * (size_t)c[k], nn);
-    }
-    for (uint32_t v = 0; v < V; v++) {
-        double *a = acc + 3 * (size_t)v;
-        if (hk_v3_normalize(a) == 0)
-            hk_v3_set(a, 0, 1, 0);
-        for (int k = 0; k < 3; k++)
-            x->normals[3 * (size_t)v + k] = (float)a[k];
-    }
-    free(acc);
-    return 0;
+    static const double up[3] = {0, 1, 0};
+    return hk_vertex_normals(m->positions, V, m->triangles, m->triangle_count, up, x->normals)
+               ? -1
+               : 0;
 }
 
 static int model_segments(hk_model *x, const hk_export_input *in)

@@ -7,6 +7,7 @@
 
 #include "hk_isosurface.h"
 #include "hk_mesh_topo.h"
+#include "hk_normals.h"
 
 #define PI 3.14159265358979323846
 #define MAX_PRIMS 96
@@ -1416,9 +1417,7 @@ hk_status hk_synth_body_generate(const hk_synth_params *P, hk_synth_body *out, h
     uint32_t nv = mesh.vertex_count, nt = mesh.triangle_count;
     out->colors = malloc((size_t)nv * 3 + 1);
     out->normals = calloc((size_t)nv * 3 + 1, sizeof(float));
-    double *acc = calloc((size_t)nv * 3 + 1, sizeof(double));
-    if (!out->colors || !out->normals || !acc) {
-        free(acc);
+    if (!out->colors || !out->normals) {
         hk_iso_mesh_free(&mesh);
         free(m);
         hk_synth_body_free(out);
@@ -1444,25 +1443,15 @@ hk_status hk_synth_body_generate(const hk_synth_params *P, hk_synth_body *out, h
         double x = cy * p[0] - sy * p[1] + offx, y = sy * p[0] + cy * p[1] + offy;
         set3(out->landmarks_mm[l], x * 1000.0, y * 1000.0, (p[2] + HK_SYNTH_FLOOR_Z_M) * 1000.0);
     }
-    for (uint32_t t = 0; t < nt; t++) {
-        const uint32_t *tv = mesh.triangles + 3 * (size_t)t;
-        const double *a = mesh.positions + 3 * (size_t)tv[0];
-        const double *b = mesh.positions + 3 * (size_t)tv[1];
-        const double *c = mesh.positions + 3 * (size_t)tv[2];
-        double e1[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-        double e2[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]}, n[3];
-        cross3(e1, e2, n); /* length = twice the area: area weighting */
-        for (int k = 0; k < 3; k++)
-            for (int i = 0; i < 3; i++)
-                acc[3 * (size_t)tv[k] + i] += n[i];
+    /* area-weighted; a vertex on degenerate faces only faces +Z */
+    static const double up_z[3] = {0, 0, 1};
+    if (hk_vertex_normals(mesh.positions, nv, mesh.triangles, nt, up_z, out->normals)) {
+        hk_iso_mesh_free(&mesh);
+        free(m);
+        hk_synth_body_free(out);
+        hkp_errf(diag, "out of memory for %u vertices", nv);
+        return HK_ERR_NOMEM;
     }
-    for (uint32_t v = 0; v < nv; v++) {
-        double *n = acc + 3 * (size_t)v;
-        double l = len3(n);
-        for (int i = 0; i < 3; i++)
-            out->normals[3 * (size_t)v + i] = (float)(l > 0 ? n[i] / l : (i == 2 ? 1.0 : 0.0));
-    }
-    free(acc);
     out->vertex_count = nv;
     out->triangle_count = nt;
     out->positions = mesh.positions;
