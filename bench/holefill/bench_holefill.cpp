@@ -57,6 +57,9 @@ typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef CGAL::Surface_mesh<K::Point_3> SM;
 namespace PMP = CGAL::Polygon_mesh_processing;
 
+// hk_liepa_fill's outputs: one malloc'd block each, released with free()
+static const hkp_mesh_alloc liepa_out = {hkp_mesh_new_malloc, nullptr};
+
 static double now() {
     return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
@@ -205,7 +208,7 @@ static int accuracy(const char *body, const char *truth_name, const Mesh &m, dou
             }
             if (near && !in) for (int k = 0; k < 3; k++) tris.push_back(m.T[3*f+k]);
         }
-        hk_hf_mesh hm = {nv, (uint32_t)(tris.size() / 3), const_cast<double *>(P), nullptr, tris.data()};
+        hk_mesh hm = {sizeof(hk_mesh), 0, nv, (uint32_t)(tris.size() / 3), const_cast<double *>(P), nullptr, nullptr, tris.data()};
         hk_liepa_opts o; hk_liepa_opts_default(&o); o.island_fraction = 0;
         std::vector<uint8_t> mask(nv);
         for (uint32_t v = 0; v < nv; v++) mask[v] = geo[v] < R;
@@ -220,21 +223,21 @@ static int accuracy(const char *body, const char *truth_name, const Mesh &m, dou
     if (getenv("HF_FTOL")) o.fair_tolerance = atof(getenv("HF_FTOL"));
         if (getenv("HF_CURV")) o.fair_curvature = atoi(getenv("HF_CURV"));
         if (getenv("HF_AREA")) o.fair_areas = (hk_area_mode)atoi(getenv("HF_AREA"));
-        hk_hf_mesh out; hk_liepa_stats st; hkp_diag err = {{0}, NULL, NULL};
+        hk_mesh *out = nullptr; hk_liepa_stats st; hkp_diag err = {{0}, NULL, NULL};
         double t0 = now();
-        if (hk_liepa_fill(&hm, &o, &out, nullptr, &st, &err)) { std::fprintf(stderr, "%s\n", err.err); return 1; }
+        if (hk_liepa_fill(&hm, &o, &liepa_out, &out, nullptr, &st, &err)) { std::fprintf(stderr, "%s\n", err.err); return 1; }
         double th = now() - t0;
-        std::vector<double> hp(out.positions + 3 * (size_t)st.first_new_vertex, out.positions + 3 * (size_t)out.vertex_count);
+        std::vector<double> hp(out->positions + 3 * (size_t)st.first_new_vertex, out->positions + 3 * (size_t)out->vertex_count);
         Dev dh = deviation(ix, hp, scale);
         if (getenv("HF_BINS")) radial_bins(body, truth_name, rcm, m, ix, geo, hp, R, scale, centre);
-        hk_hf_mesh_free(&out);
+        free(out);
         // the same options with fair_curvature toggled, for the option's column
         o.fair_curvature = !o.fair_curvature;
         hk_liepa_stats st2;
-        if (hk_liepa_fill(&hm, &o, &out, nullptr, &st2, &err)) { std::fprintf(stderr, "%s\n", err.err); return 1; }
-        std::vector<double> hp2(out.positions + 3 * (size_t)st2.first_new_vertex, out.positions + 3 * (size_t)out.vertex_count);
+        if (hk_liepa_fill(&hm, &o, &liepa_out, &out, nullptr, &st2, &err)) { std::fprintf(stderr, "%s\n", err.err); return 1; }
+        std::vector<double> hp2(out->positions + 3 * (size_t)st2.first_new_vertex, out->positions + 3 * (size_t)out->vertex_count);
         Dev dh2 = deviation(ix, hp2, scale);
-        hk_hf_mesh_free(&out);
+        free(out);
         if (getenv("HF_ORACLE")) {
             // The hole's true vertices, faired from their true positions on the true mesh: what
             // the energy itself does to the truth, free of triangulation and refinement.
@@ -291,7 +294,7 @@ static int whole_body(const std::string &dir, const std::string &b, const hk_tri
     hk_mesh *pm = nullptr; hk_clean_stats cs; hkp_diag err = {{0}, NULL, NULL};
     if (hk_clean_mesh(&pin, &cp, &alloc, &pm, &cs, &err) != HK_OK) { std::fprintf(stderr, "%s: %s\n", path.c_str(), err.err); return 1; }
     hk_io_mesh_free(&im);
-    hk_hf_mesh hm = {pm->vertex_count, pm->triangle_count, pm->positions, nullptr, pm->triangles};
+    hk_mesh hm = *pm;
     hk_liepa_opts o; hk_liepa_opts_default(&o); o.island_fraction = 0; // CGAL keeps islands too
     if (getenv("HF_EXACT")) o.exact_max = (uint32_t)atoi(getenv("HF_EXACT"));
     if (getenv("HF_HOPS")) o.delaunay_hops = (uint32_t)atoi(getenv("HF_HOPS"));
@@ -299,15 +302,15 @@ static int whole_body(const std::string &dir, const std::string &b, const hk_tri
     if (getenv("HF_FTOL")) o.fair_tolerance = atof(getenv("HF_FTOL"));
     if (getenv("HF_CURV")) o.fair_curvature = atoi(getenv("HF_CURV"));
     if (getenv("HF_AREA")) o.fair_areas = (hk_area_mode)atoi(getenv("HF_AREA"));
-    hk_hf_mesh out; hk_liepa_stats st;
+    hk_mesh *out = nullptr; hk_liepa_stats st;
     double t0 = now();
-    if (hk_liepa_fill(&hm, &o, &out, nullptr, &st, &err)) { std::fprintf(stderr, "%s\n", err.err); return 1; }
+    if (hk_liepa_fill(&hm, &o, &liepa_out, &out, nullptr, &st, &err)) { std::fprintf(stderr, "%s\n", err.err); return 1; }
     row.th = now() - t0;
     std::fprintf(stderr, "%s whole body: topology %.3f s, triangulation %.3f, refinement %.3f, fairing %.3f (%u solves), restricted %u, fallbacks %u\n",
                  b.c_str(), st.seconds_topology, st.seconds_triangulation, st.seconds_refinement, st.seconds_fairing, st.fair_solves, st.restricted_loops, st.restricted_fallbacks);
-    std::vector<double> hp(out.positions + 3 * (size_t)st.first_new_vertex, out.positions + 3 * (size_t)out.vertex_count);
+    std::vector<double> hp(out->positions + 3 * (size_t)st.first_new_vertex, out->positions + 3 * (size_t)out->vertex_count);
     row.dh = deviation(truth, hp, scale);
-    hk_hf_mesh_free(&out);
+    free(out);
     std::vector<uint32_t> T(pm->triangles, pm->triangles + 3 * (size_t)pm->triangle_count);
     CgalRun cr = cgal_fill(pm->positions, pm->vertex_count, T, [](uint32_t) { return true; });
     row.tc = cr.seconds; row.tcb = cr.build_seconds; row.dc = deviation(truth, cr.newp, scale);

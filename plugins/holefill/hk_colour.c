@@ -12,9 +12,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-hk_status hk_colour_nearest(hk_hf_mesh *m, const hk_hf_mesh *ref, const uint8_t *is_new)
+hk_status hk_colour_nearest(hk_mesh *m, const hk_mesh *ref, const uint8_t *is_new)
 {
-    if (!m->colors || !ref->colors)
+    if (!(m->flags & HK_MESH_COLORS) || !m->colors || !(ref->flags & HK_MESH_COLORS) ||
+        !ref->colors)
         return HK_ERR_FAILED;
     hk_point_index *ix = hk_point_index_build(ref->positions, ref->vertex_count);
     if (!ix)
@@ -30,9 +31,9 @@ hk_status hk_colour_nearest(hk_hf_mesh *m, const hk_hf_mesh *ref, const uint8_t 
     return HK_OK;
 }
 
-hk_status hk_colour_harmonic(hk_hf_mesh *m, const uint8_t *is_new, hkp_diag *diag)
+hk_status hk_colour_harmonic(hk_mesh *m, const uint8_t *is_new, hkp_diag *diag)
 {
-    if (!m->colors) {
+    if (!(m->flags & HK_MESH_COLORS) || !m->colors) {
         hkp_errf(diag, "the mesh has no colours");
         return HK_ERR_FAILED;
     }

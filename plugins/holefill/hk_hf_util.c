@@ -5,16 +5,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-void hk_hf_mesh_free(hk_hf_mesh *m)
-{
-    if (!m)
-        return;
-    free(m->positions);
-    free(m->colors);
-    free(m->triangles);
-    memset(m, 0, sizeof *m);
-}
-
 int hk_hf_tribuf_push(hk_hf_tribuf *b, uint32_t a, uint32_t c, uint32_t d)
 {
     if (b->count == b->cap) {

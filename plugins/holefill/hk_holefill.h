@@ -1,5 +1,6 @@
-/* hk_holefill: algorithm cores of the hanimkit-holefill plugin, plain functions over malloc'd
- * arrays (no hk_host), so the tests and the benchmark call them directly.
+/* hk_holefill: algorithm cores of the hanimkit-holefill plugin, plain functions over const
+ * hk_mesh views that write their result into a mesh the caller allocates (hk_mesh_alloc.h: the
+ * host's in a stage, malloc'd in the tests and the benchmark), no hk_host otherwise.
  *
  *  - hk_liepa_fill: Liepa 2003 hole filling (minimum-weight triangulation, density-controlled
  *    refinement with edge relaxation, harmonic / biharmonic fairing).
@@ -11,21 +12,12 @@
 #define HK_HOLEFILL_H
 
 #include "hk_diag.h"
+#include "hk_mesh_alloc.h"
 
 #include <stddef.h>
 #include <stdint.h>
 
 #include "hk_cancel.h"
-
-/* A mesh owned by the caller: arrays are malloc'd, colors may be NULL. */
-typedef struct hk_hf_mesh {
-    uint32_t vertex_count, triangle_count;
-    double *positions;   /* 3 * vertex_count */
-    uint8_t *colors;     /* 3 * vertex_count or NULL */
-    uint32_t *triangles; /* 3 * triangle_count, CCW seen from outside */
-} hk_hf_mesh;
-
-void hk_hf_mesh_free(hk_hf_mesh *m);
 
 /* ---- Liepa ------------------------------------------------------------------------------- */
 typedef enum {
@@ -75,11 +67,14 @@ typedef struct hk_liepa_stats {
     double seconds_topology, seconds_triangulation, seconds_refinement, seconds_fairing;
 } hk_liepa_stats;
 
-/* in: borrowed. out: malloc'd, the input's vertices (minus removed islands, compacted, in
- * order) followed by the new ones. patch_of_triangle (may be NULL): receives a malloc'd array,
- * one entry per output triangle: the patch (0..holes_filled-1) or UINT32_MAX for input ones. */
-hk_status hk_liepa_fill(const hk_hf_mesh *in, const hk_liepa_opts *o, hk_hf_mesh *out,
-                  uint32_t **patch_of_triangle, hk_liepa_stats *st, hkp_diag *diag);
+/* in: a const view (its colours when its flags say so). *out: one mesh asked from alloc once
+ * the counts are known (set only on HK_OK): the input's vertices (minus removed islands,
+ * compacted, in order) followed by the new ones, colours when the input has them, no normals
+ * (they would be stale). patch_of_triangle (may be NULL): receives a malloc'd array, one entry
+ * per output triangle: the patch (0..holes_filled-1) or UINT32_MAX for input ones. */
+hk_status hk_liepa_fill(const hk_mesh *in, const hk_liepa_opts *o, const hkp_mesh_alloc *alloc,
+                        hk_mesh **out, uint32_t **patch_of_triangle, hk_liepa_stats *st,
+                        hkp_diag *diag);
 
 /* Fairing alone (also used after volumetric filling): moves the vertices with free[v] != 0 so
  * that the Laplacian (harmonic) or bi-Laplacian (biharmonic) vanishes there, all other vertices
@@ -136,17 +131,20 @@ typedef struct hk_volfill_stats {
     double seconds_sdf, seconds_diffuse, seconds_extract, seconds_stitch;
 } hk_volfill_stats;
 
-hk_status hk_volfill(const hk_hf_mesh *in, const hk_volfill_opts *o, hk_hf_mesh *out,
-               hk_volfill_stats *st, hkp_diag *diag);
+/* in and *out as hk_liepa_fill's (keep_original 0: the extracted surface, coloured from the
+ * nearest input vertex when the input has colours). */
+hk_status hk_volfill(const hk_mesh *in, const hk_volfill_opts *o, const hkp_mesh_alloc *alloc,
+                     hk_mesh **out, hk_volfill_stats *st, hkp_diag *diag);
 
 /* ---- colour ------------------------------------------------------------------------------ */
 /* Which vertices are new: hk_mark_far_vertices (hk_measure.h). */
-/* method nearest: colour of the nearest reference vertex, for the marked vertices. */
-hk_status hk_colour_nearest(hk_hf_mesh *mesh, const hk_hf_mesh *reference, const uint8_t *is_new);
+/* Both recolour mesh's colours in place (it and the reference need HK_MESH_COLORS).
+ * method nearest: colour of the nearest reference vertex, for the marked vertices. */
+hk_status hk_colour_nearest(hk_mesh *mesh, const hk_mesh *reference, const uint8_t *is_new);
 /* method harmonic: the marked vertices get the harmonic interpolation of the colours of the
  * unmarked ones around them (Laplace solve, cotangent-free uniform weights so colours never
  * overshoot). Unmarked vertices keep their colour; those not on the reference get the nearest
  * reference colour first when refresh_known is set. */
-hk_status hk_colour_harmonic(hk_hf_mesh *mesh, const uint8_t *is_new, hkp_diag *diag);
+hk_status hk_colour_harmonic(hk_mesh *mesh, const uint8_t *is_new, hkp_diag *diag);
 
 #endif

@@ -833,10 +833,27 @@ static int hk_patch_link(hk_patch *p)
 
 /* ---- islands ----------------------------------------------------------------------------- */
 
+/* The input minus the removed islands: arrays of its own, since the removal compacts and
+ * renumbers the vertices (colors may be NULL). */
+typedef struct hk_hf_mesh {
+    uint32_t vertex_count, triangle_count;
+    double *positions;
+    uint8_t *colors;
+    uint32_t *triangles;
+} hk_hf_mesh;
+
+static void hk_hf_mesh_free(hk_hf_mesh *m)
+{
+    free(m->positions);
+    free(m->colors);
+    free(m->triangles);
+    memset(m, 0, sizeof *m);
+}
+
 /* Removes open components smaller than fraction x the largest area; compacts the vertices. */
 /* When nothing is removed the output has the input's indices and *topo_out receives the topology
  * already built (*topo_valid = 1), so the caller need not build it again. */
-static int hk_remove_islands(const hk_hf_mesh *in, double fraction, hk_hf_mesh *out,
+static int hk_remove_islands(const hk_mesh *in, double fraction, hk_hf_mesh *out,
                              uint32_t *removed, uint32_t *removed_tris, uint32_t **old_of_new,
                              hk_mesh_topo *topo_out, int *topo_valid)
 {
@@ -845,6 +862,7 @@ static int hk_remove_islands(const hk_hf_mesh *in, double fraction, hk_hf_mesh *
     *removed_tris = 0;
     *topo_valid = 0;
     memset(out, 0, sizeof *out);
+    const uint8_t *in_col = (in->flags & HK_MESH_COLORS) ? in_col : NULL;
     hk_mesh_topo t;
     int t_given = 0;
     if (hk_topo_build(&t, in->vertex_count, in->triangles, in->triangle_count, NULL))
@@ -896,9 +914,9 @@ static int hk_remove_islands(const hk_hf_mesh *in, double fraction, hk_hf_mesh *
             remap[v] = nv++;
     free(used);
     out->positions = malloc(3 * ((size_t)nv + 1) * sizeof(double));
-    if (in->colors)
+    if (in_col)
         out->colors = malloc(3 * ((size_t)nv + 1));
-    if (!out->positions || (in->colors && !out->colors)) {
+    if (!out->positions || (in_col && !out->colors)) {
         free(drop);
         goto done;
     }
@@ -906,8 +924,8 @@ static int hk_remove_islands(const hk_hf_mesh *in, double fraction, hk_hf_mesh *
         if (remap[v] != HK_NONE) {
             memcpy(out->positions + 3 * (size_t)remap[v], in->positions + 3 * (size_t)v,
                    3 * sizeof(double));
-            if (in->colors)
-                memcpy(out->colors + 3 * (size_t)remap[v], in->colors + 3 * (size_t)v, 3);
+            if (in_col)
+                memcpy(out->colors + 3 * (size_t)remap[v], in_col + 3 * (size_t)v, 3);
         }
     out->vertex_count = nv;
     *old_of_new = malloc(((size_t)nv + 1) * sizeof **old_of_new);
@@ -1081,10 +1099,11 @@ done:
     return rc;
 }
 
-hk_status hk_liepa_fill(const hk_hf_mesh *in0, const hk_liepa_opts *o, hk_hf_mesh *out,
-                  uint32_t **patch_of_triangle, hk_liepa_stats *st, hkp_diag *diag)
+hk_status hk_liepa_fill(const hk_mesh *in0, const hk_liepa_opts *o, const hkp_mesh_alloc *alloc,
+                        hk_mesh **out, uint32_t **patch_of_triangle, hk_liepa_stats *st,
+                        hkp_diag *diag)
 {
-    memset(out, 0, sizeof *out);
+    *out = NULL;
     memset(st, 0, sizeof *st);
     if (diag)
         diag->err[0] = 0;
@@ -1345,36 +1364,34 @@ hk_status hk_liepa_fill(const hk_hf_mesh *in0, const hk_liepa_opts *o, hk_hf_mes
         }
     }
     st->seconds_fairing = hkp_now() - t_fair;
-    out->vertex_count = vs.count;
-    out->triangle_count = (uint32_t)tb.count;
-    out->positions = vs.pos;
-    vs.pos = NULL;
-    out->triangles = tb.v;
-    tb.v = NULL;
-    if (vs.col) {
-        out->colors = malloc(3 * (size_t)vs.count + 1);
-        if (!out->colors)
-            goto done;
-        for (size_t i = 0; i < 3 * (size_t)vs.count; i++) {
-            double c = floor(vs.col[i] + 0.5);
-            out->colors[i] = (uint8_t)(c < 0 ? 0 : c > 255 ? 255 : c);
-        }
-    }
+    uint32_t *pt = NULL;
     if (patch_of_triangle) {
-        uint32_t *pt = malloc(((size_t)out->triangle_count + 1) * sizeof *pt);
+        pt = malloc((tb.count + 1) * sizeof *pt);
         if (!pt)
             goto done;
-        for (uint32_t f = 0; f < out->triangle_count; f++)
+        for (size_t f = 0; f < tb.count; f++)
             pt[f] = f < in.triangle_count ? HK_NONE : patch_id[f];
-        *patch_of_triangle = pt;
     }
+    /* last, so that nothing fails after it (a host mesh cannot be given back) */
+    hk_mesh *om = alloc->mesh_new(alloc->user, vs.count, (uint32_t)tb.count,
+                                  vs.col ? HK_MESH_COLORS : 0);
+    if (!om) {
+        free(pt);
+        goto done;
+    }
+    memcpy(om->positions, vs.pos, 3 * (size_t)vs.count * sizeof(double));
+    memcpy(om->triangles, tb.v, 3 * tb.count * sizeof(uint32_t));
+    for (size_t i = 0; vs.col && i < 3 * (size_t)vs.count; i++) {
+        double c = floor(vs.col[i] + 0.5);
+        om->colors[i] = (uint8_t)(c < 0 ? 0 : c > 255 ? 255 : c);
+    }
+    if (patch_of_triangle)
+        *patch_of_triangle = pt;
+    *out = om;
     rc = 0;
 done:
-    if (rc) {
-        hk_hf_mesh_free(out);
-        if (rc == -2 && diag && !diag->err[0])
-            hkp_errf(diag, "out of memory");
-    }
+    if (rc == -2 && diag && !diag->err[0])
+        hkp_errf(diag, "out of memory");
     free(freev);
     free(old_of_new);
     free(patch_id);

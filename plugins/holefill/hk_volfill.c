@@ -181,10 +181,11 @@ static int hk_keep_largest(hk_iso_mesh *m)
     return 0;
 }
 
-hk_status hk_volfill(const hk_hf_mesh *in, const hk_volfill_opts *o, hk_hf_mesh *out,
-               hk_volfill_stats *st, hkp_diag *diag)
+hk_status hk_volfill(const hk_mesh *in, const hk_volfill_opts *o, const hkp_mesh_alloc *alloc,
+                     hk_mesh **out, hk_volfill_stats *st, hkp_diag *diag)
 {
-    memset(out, 0, sizeof *out);
+    *out = NULL;
+    const uint8_t *in_col = (in->flags & HK_MESH_COLORS) ? in->colors : NULL;
     memset(st, 0, sizeof *st);
     if (!(o->voxel > 0) || in->triangle_count == 0 || in->vertex_count == 0) {
         hkp_errf(diag, "volumetric fill needs a non-empty mesh and voxel > 0");
@@ -346,44 +347,49 @@ hk_status hk_volfill(const hk_hf_mesh *in, const hk_volfill_opts *o, hk_hf_mesh 
         hk_liepa_opts_default(&lo2);
         lo2.fairing = HK_FAIR_BIHARMONIC; /* a smooth start, then projected */
         hk_liepa_stats ls;
-        rc = hk_liepa_fill(in, &lo2, out, NULL, &ls, diag);
-        if (rc)
-            goto done;
+        /* the index first: nothing may fail once the output is asked for */
         hk_tri_index *ix = hk_tri_index_build(iso.positions, iso.vertex_count, iso.triangles,
                                               iso.triangle_count);
         if (!ix) {
             rc = -2;
             goto done;
         }
-        for (uint32_t v = ls.first_new_vertex; v < out->vertex_count; v++) {
+        rc = hk_liepa_fill(in, &lo2, alloc, out, NULL, &ls, diag);
+        if (rc) {
+            hk_tri_index_free(ix);
+            goto done;
+        }
+        hk_mesh *om = *out;
+        for (uint32_t v = ls.first_new_vertex; v < om->vertex_count; v++) {
             hk_closest c;
-            if (hk_tri_index_closest(ix, out->positions + 3 * (size_t)v, 4 * h, &c))
-                hk_v3_copy(out->positions + 3 * (size_t)v, c.point);
+            if (hk_tri_index_closest(ix, om->positions + 3 * (size_t)v, 4 * h, &c))
+                hk_v3_copy(om->positions + 3 * (size_t)v, c.point);
         }
         hk_tri_index_free(ix);
-        st->kept_triangles = out->triangle_count - ls.new_triangles;
+        st->kept_triangles = om->triangle_count - ls.new_triangles;
         st->patch_triangles = ls.new_triangles;
     } else {
         hk_tri_index *ix = hk_tri_index_build(in->positions, in->vertex_count, in->triangles,
                                               in->triangle_count);
-        hk_point_index *px = in->colors ? hk_point_index_build(in->positions, in->vertex_count)
-                                        : NULL;
-        out->vertex_count = iso.vertex_count;
-        out->triangle_count = iso.triangle_count;
-        out->positions = iso.positions;
-        out->triangles = iso.triangles;
-        iso.positions = NULL;
-        iso.triangles = NULL;
-        if (in->colors)
-            out->colors = malloc(3 * (size_t)out->vertex_count + 1);
-        if (!ix || (in->colors && (!px || !out->colors))) {
+        hk_point_index *px = in_col ? hk_point_index_build(in->positions, in->vertex_count)
+                                    : NULL;
+        hk_mesh *om = NULL;
+        /* the extracted surface (grown cell by cell, then cut to its largest component) is
+         * copied out once its counts are final */
+        if (ix && (!in_col || px))
+            om = alloc->mesh_new(alloc->user, iso.vertex_count, iso.triangle_count,
+                                 in_col ? HK_MESH_COLORS : 0);
+        if (!om) {
             hk_tri_index_free(ix);
             hk_point_index_free(px);
             rc = -2;
             goto done;
         }
-        for (uint32_t v = 0; v < out->vertex_count; v++) {
-            double *p = out->positions + 3 * (size_t)v;
+        memcpy(om->positions, iso.positions, 3 * (size_t)iso.vertex_count * sizeof(double));
+        memcpy(om->triangles, iso.triangles, 3 * (size_t)iso.triangle_count * sizeof(uint32_t));
+        *out = om;
+        for (uint32_t v = 0; v < om->vertex_count; v++) {
+            double *p = om->positions + 3 * (size_t)v;
             hk_closest c;
             if (o->reproject > 0 && hk_tri_index_closest(ix, p, o->reproject, &c)) {
                 hk_v3_copy(p, c.point);
@@ -391,20 +397,18 @@ hk_status hk_volfill(const hk_hf_mesh *in, const hk_volfill_opts *o, hk_hf_mesh 
             }
             if (px) {
                 uint32_t r = hk_point_index_nearest(px, p, INFINITY, NULL);
-                memcpy(out->colors + 3 * (size_t)v, in->colors + 3 * (size_t)r, 3);
+                memcpy(om->colors + 3 * (size_t)v, in_col + 3 * (size_t)r, 3);
             }
         }
         hk_tri_index_free(ix);
         hk_point_index_free(px);
-        st->patch_triangles = out->triangle_count;
+        st->patch_triangles = om->triangle_count;
     }
     st->seconds_stitch = hkp_now() - t3;
     rc = 0;
 done:
     if (rc == -2)
         hkp_errf(diag, "out of memory");
-    if (rc)
-        hk_hf_mesh_free(out);
     hk_iso_mesh_free(&iso);
     free(adist);
     free(g.val);

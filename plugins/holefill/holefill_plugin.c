@@ -23,28 +23,6 @@ static double hk_units_per_m(hk_ctx *ctx, const hk_host *host, const hk_mesh *m)
     return strcmp(hk_units_guess(m), "mm") == 0 ? 1000.0 : 1.0;
 }
 
-static hk_hf_mesh hk_borrow(const hk_mesh *m)
-{
-    hk_hf_mesh h = {m->vertex_count, m->triangle_count, m->positions,
-                    (m->flags & HK_MESH_COLORS) ? m->colors : NULL, m->triangles};
-    return h;
-}
-
-/* Copies r into a new host mesh (no normals: they would be stale) and frees r. */
-static hk_mesh *hk_to_host(hk_ctx *ctx, const hk_host *host, hk_hf_mesh *r)
-{
-    hk_mesh *o = host->mesh_new(ctx, r->vertex_count, r->triangle_count,
-                                r->colors ? HK_MESH_COLORS : 0);
-    if (o) {
-        memcpy(o->positions, r->positions, 3 * (size_t)r->vertex_count * sizeof(double));
-        memcpy(o->triangles, r->triangles, 3 * (size_t)r->triangle_count * sizeof(uint32_t));
-        if (r->colors)
-            memcpy(o->colors, r->colors, 3 * (size_t)r->vertex_count);
-    }
-    hk_hf_mesh_free(r);
-    return o;
-}
-
 /* ---- holefill.liepa ------------------------------------------------------------------------ */
 
 static const hk_option_spec hk_liepa_opt[] = {
@@ -103,19 +81,18 @@ static hk_status hk_liepa_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     o.island_fraction = host->opt_double(ctx, "island_fraction");
     if (host->progress(ctx, 0.0))
         return HK_ERR_CANCELLED;
-    hk_hf_mesh in = hk_borrow(m), out;
     hk_liepa_stats st;
     hk_cancel_host ch;
     o.cancel = hk_cancel_from_host(&ch, host, ctx);
     hkp_diag dg = {{0}, NULL, NULL};
-    hk_status rc = hk_liepa_fill(&in, &o, &out, NULL, &st, &dg);
+    hkp_host_ref ref = {ctx, host};
+    hkp_mesh_alloc alloc = {hkp_mesh_new_host, &ref};
+    hk_mesh *om;
+    hk_status rc = hk_liepa_fill(m, &o, &alloc, &om, NULL, &st, &dg);
     if (rc == HK_ERR_CANCELLED)
         return HK_ERR_CANCELLED;
     if (rc)
         HK_FAIL(host, ctx, rc, "%s", dg.err);
-    hk_mesh *om = hk_to_host(ctx, host, &out);
-    if (!om)
-        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the output mesh");
     body->mesh = om;
     char buf[32];
     snprintf(buf, sizeof buf, "%u", st.first_new_vertex);
@@ -172,16 +149,15 @@ static hk_status hk_vol_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     o.reproject = rp < 0 ? o.voxel : rp;
     o.diffusion_iterations = (uint32_t)host->opt_int(ctx, "iterations");
     o.max_voxels = (uint64_t)host->opt_int(ctx, "max_voxels");
-    hk_hf_mesh in = hk_borrow(m), out;
     hk_volfill_stats st;
     hkp_diag dg = {{0}, NULL, NULL};
-    hk_status rc = hk_volfill(&in, &o, &out, &st, &dg);
+    hkp_host_ref ref = {ctx, host};
+    hkp_mesh_alloc alloc = {hkp_mesh_new_host, &ref};
+    hk_mesh *om;
+    hk_status rc = hk_volfill(m, &o, &alloc, &om, &st, &dg);
     if (rc)
         HK_FAIL(host, ctx, rc, "%s", dg.err);
     uint32_t first_new = o.keep_original ? m->vertex_count : 0;
-    hk_mesh *om = hk_to_host(ctx, host, &out);
-    if (!om)
-        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory");
     body->mesh = om;
     char buf[32];
     snprintf(buf, sizeof buf, "%u", first_new);
@@ -229,7 +205,6 @@ static hk_status hk_col_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
         body->mesh = m = c;
     }
     double tol = host->opt_double(ctx, "tolerance_mm") * hk_units_per_m(ctx, host, m) / 1000.0;
-    hk_hf_mesh mm = hk_borrow(m), rr = hk_borrow(r);
     uint8_t *is_new = calloc((size_t)m->vertex_count + 1, 1);
     if (!is_new)
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory");
@@ -246,13 +221,13 @@ static hk_status hk_col_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     int harmonic = strcmp(host->opt_string(ctx, "method"), "harmonic") == 0;
     hkp_diag dg = {{0}, NULL, NULL};
     /* Nearest first in both methods: vertices the harmonic solve cannot reach keep it. */
-    hk_status rc = hk_colour_nearest(&mm, &rr, is_new);
+    hk_status rc = hk_colour_nearest(m, r, is_new);
     if (rc == HK_OK && host->cancelled(ctx)) {
         free(is_new);
         return HK_ERR_CANCELLED;
     }
     if (rc == 0 && harmonic)
-        rc = hk_colour_harmonic(&mm, is_new, &dg);
+        rc = hk_colour_harmonic(m, is_new, &dg);
     free(is_new);
     if (rc)
         HK_FAIL(host, ctx, rc, "%s", dg.err[0] ? dg.err : "failed");

@@ -6,7 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-int hf_icosphere(hk_hf_mesh *m, int levels, double r)
+int hf_icosphere(hk_mesh **out, int levels, double r)
 {
     const double t = (1.0 + sqrt(5.0)) / 2.0;
     double v0[12][3] = {{-1, t, 0}, {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
@@ -58,16 +58,19 @@ int hf_icosphere(hk_hf_mesh *m, int levels, double r)
         for (int d = 0; d < 3; d++)
             p[d] *= r / l;
     }
-    m->vertex_count = nv;
-    m->triangle_count = nt;
-    m->positions = P;
-    m->triangles = T;
-    m->colors = malloc(3 * (size_t)nv);
-    memset(m->colors, 128, 3 * (size_t)nv);
-    return 0;
+    hk_mesh *m = hkp_mesh_new_malloc(NULL, nv, nt, HK_MESH_COLORS);
+    if (m) {
+        memcpy(m->positions, P, 3 * (size_t)nv * sizeof *P);
+        memcpy(m->triangles, T, 3 * (size_t)nt * sizeof *T);
+        memset(m->colors, 128, 3 * (size_t)nv);
+    }
+    free(P);
+    free(T);
+    *out = m;
+    return m ? 0 : -2;
 }
 
-int hf_remove_triangles(hk_hf_mesh *m, const unsigned char *drop)
+int hf_remove_triangles(hk_mesh *m, const unsigned char *drop)
 {
     uint32_t *remap = malloc(m->vertex_count * sizeof *remap);
     unsigned char *used = calloc(m->vertex_count, 1);
@@ -85,7 +88,7 @@ int hf_remove_triangles(hk_hf_mesh *m, const unsigned char *drop)
         remap[v] = used[v] ? nv : UINT32_MAX;
         if (used[v]) {
             memmove(m->positions + 3 * nv, m->positions + 3 * v, 3 * sizeof(double));
-            if (m->colors)
+            if (m->flags & HK_MESH_COLORS)
                 memmove(m->colors + 3 * nv, m->colors + 3 * v, 3);
             nv++;
         }
@@ -99,7 +102,7 @@ int hf_remove_triangles(hk_hf_mesh *m, const unsigned char *drop)
     return 0;
 }
 
-int hf_cut_cap(hk_hf_mesh *m, const double dir[3], double h)
+int hf_cut_cap(hk_mesh *m, const double dir[3], double h)
 {
     double l = sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
     unsigned char *drop = calloc(m->triangle_count, 1);
@@ -115,7 +118,7 @@ int hf_cut_cap(hk_hf_mesh *m, const double dir[3], double h)
     return rc;
 }
 
-double hf_max_radial_error(const hk_hf_mesh *m, uint32_t first, double r)
+double hf_max_radial_error(const hk_mesh *m, uint32_t first, double r)
 {
     double e = 0;
     for (uint32_t v = first; v < m->vertex_count; v++) {

@@ -16,21 +16,12 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* The ABI view of a test mesh, for the metrics core. */
-static hk_mesh view(const hk_hf_mesh *m)
+static int closed_check(const hk_mesh *m, hk_closed_report *r)
 {
-    hk_mesh v = {sizeof(hk_mesh), 0, m->vertex_count, m->triangle_count, m->positions, NULL,
-                 NULL, m->triangles};
-    return v;
+    return hk_closed_check(m, r);
 }
 
-static int closed_check(const hk_hf_mesh *m, hk_closed_report *r)
-{
-    hk_mesh v = view(m);
-    return hk_closed_check(&v, r);
-}
-
-static void assert_closed_genus0(const hk_hf_mesh *m)
+static void assert_closed_genus0(const hk_mesh *m)
 {
     hk_closed_report r;
     assert_int_equal(closed_check(m, &r), 0);
@@ -44,26 +35,26 @@ static void assert_closed_genus0(const hk_hf_mesh *m)
     assert_true(r.closed_manifold);
 }
 
-static double fill_caps(hk_fair_mode mode, hk_hf_mesh *out, hk_liepa_stats *st)
+static double fill_caps(hk_fair_mode mode, hk_mesh **out, hk_liepa_stats *st)
 {
-    hk_hf_mesh m;
+    hk_mesh *m;
     assert_int_equal(hf_icosphere(&m, 5, 1.0), 0);
     const double up[3] = {0, 0.1, 1}, side[3] = {1, 0.3, -0.2};
-    hf_cut_cap(&m, up, 0.9);
-    hf_cut_cap(&m, side, 0.95);
+    hf_cut_cap(m, up, 0.9);
+    hf_cut_cap(m, side, 0.95);
     hk_closed_report r;
-    assert_int_equal(closed_check(&m, &r), 0);
+    assert_int_equal(closed_check(m, &r), 0);
     assert_int_equal(r.boundary_loops, 2);
     hk_liepa_opts o;
     hk_liepa_opts_default(&o);
     o.fairing = mode;
     hkp_diag err = {{0}, NULL, NULL};
-    assert_int_equal(hk_liepa_fill(&m, &o, out, NULL, st, &err), 0);
+    assert_int_equal(hk_liepa_fill(m, &o, &hf_alloc, out, NULL, st, &err), 0);
     assert_int_equal(st->holes_filled, 2);
     assert_int_equal(st->holes_left, 0);
     assert_true(st->new_vertices > 100); /* refined to the surrounding density */
-    double e = hf_max_radial_error(out, st->first_new_vertex, 1.0);
-    hk_hf_mesh_free(&m);
+    double e = hf_max_radial_error(*out, st->first_new_vertex, 1.0);
+    free(m);
     return e;
 }
 
@@ -72,14 +63,14 @@ static double fill_caps(hk_fair_mode mode, hk_hf_mesh *out, hk_liepa_stats *st)
 static void test_sphere_caps_biharmonic(void **state)
 {
     (void)state;
-    hk_hf_mesh out;
+    hk_mesh *out;
     hk_liepa_stats st;
     double eb = fill_caps(HK_FAIR_BIHARMONIC, &out, &st);
-    assert_closed_genus0(&out);
-    hk_hf_mesh_free(&out);
+    assert_closed_genus0(out);
+    free(out);
     double eh = fill_caps(HK_FAIR_HARMONIC, &out, &st);
-    assert_closed_genus0(&out);
-    hk_hf_mesh_free(&out);
+    assert_closed_genus0(out);
+    free(out);
     print_message("sphere caps: biharmonic %.4f, harmonic %.4f (radius 1)\n", eb, eh);
     assert_true(eb < 0.012);
     assert_true(eh > 0.05);
@@ -92,52 +83,52 @@ static void test_sphere_caps_biharmonic(void **state)
 static void test_mask_iterations_determinism(void **state)
 {
     (void)state;
-    hk_hf_mesh m;
+    hk_mesh *m;
     assert_int_equal(hf_icosphere(&m, 5, 1.0), 0);
     const double up[3] = {0, 0.1, 1}, side[3] = {1, 0.3, -0.2};
-    hf_cut_cap(&m, up, 0.6);
-    hf_cut_cap(&m, side, 0.95);
+    hf_cut_cap(m, up, 0.6);
+    hf_cut_cap(m, side, 0.95);
     hk_liepa_opts o;
     hk_liepa_opts_default(&o);
-    hk_hf_mesh out, out2;
+    hk_mesh *out, *out2;
     hk_liepa_stats st, st2;
     hkp_diag err = {{0}, NULL, NULL};
     /* mask: everything but the upper half, so only the side cap's loop is filled */
-    uint8_t *mask = malloc(m.vertex_count);
+    uint8_t *mask = malloc(m->vertex_count);
     assert_non_null(mask);
-    for (uint32_t v = 0; v < m.vertex_count; v++)
-        mask[v] = m.positions[3 * v + 2] < 0.3;
+    for (uint32_t v = 0; v < m->vertex_count; v++)
+        mask[v] = m->positions[3 * v + 2] < 0.3;
     o.fill_mask = mask;
-    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, &err), 0);
+    assert_int_equal(hk_liepa_fill(m, &o, &hf_alloc, &out, NULL, &st, &err), 0);
     assert_int_equal(st.holes_filled, 1);
     assert_int_equal(st.holes_left, 1);
     hk_closed_report r;
-    assert_int_equal(closed_check(&out, &r), 0);
+    assert_int_equal(closed_check(out, &r), 0);
     assert_int_equal(r.boundary_loops, 1);
-    hk_hf_mesh_free(&out);
+    free(out);
     free(mask);
     o.fill_mask = NULL;
     o.fair_iterations = 1;
-    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, &err), 0);
-    double e1 = hf_max_radial_error(&out, st.first_new_vertex, 1.0);
-    hk_hf_mesh_free(&out);
+    assert_int_equal(hk_liepa_fill(m, &o, &hf_alloc, &out, NULL, &st, &err), 0);
+    double e1 = hf_max_radial_error(out, st.first_new_vertex, 1.0);
+    free(out);
     o.fair_iterations = 3;
-    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, &err), 0);
-    assert_int_equal(hk_liepa_fill(&m, &o, &out2, NULL, &st2, &err), 0);
-    double e3 = hf_max_radial_error(&out, st.first_new_vertex, 1.0);
+    assert_int_equal(hk_liepa_fill(m, &o, &hf_alloc, &out, NULL, &st, &err), 0);
+    assert_int_equal(hk_liepa_fill(m, &o, &hf_alloc, &out2, NULL, &st2, &err), 0);
+    double e3 = hf_max_radial_error(out, st.first_new_vertex, 1.0);
     print_message("large cap (%u boundary edges): 1 solve %.4f, 3 solves %.4f\n",
                   st.max_patch_edges, e1, e3);
-    assert_closed_genus0(&out);
+    assert_closed_genus0(out);
     assert_int_equal(st.chord_splits, 0); /* under dp_max: one exact programme */
     assert_true(e3 < 0.9 * e1); /* measured 0.070 -> 0.053 */
     assert_true(e3 < 0.06);
-    assert_int_equal(out.vertex_count, out2.vertex_count);
-    assert_int_equal(out.triangle_count, out2.triangle_count);
-    assert_memory_equal(out.positions, out2.positions, 3 * sizeof(double) * out.vertex_count);
-    assert_memory_equal(out.triangles, out2.triangles, 3 * sizeof(uint32_t) * out.triangle_count);
-    hk_hf_mesh_free(&out);
-    hk_hf_mesh_free(&out2);
-    hk_hf_mesh_free(&m);
+    assert_int_equal(out->vertex_count, out2->vertex_count);
+    assert_int_equal(out->triangle_count, out2->triangle_count);
+    assert_memory_equal(out->positions, out2->positions, 3 * sizeof(double) * out->vertex_count);
+    assert_memory_equal(out->triangles, out2->triangles, 3 * sizeof(uint32_t) * out->triangle_count);
+    free(out);
+    free(out2);
+    free(m);
 }
 
 /* A loop above exact_max goes to the Delaunay-restricted programme; it must close the hole as
@@ -145,73 +136,73 @@ static void test_mask_iterations_determinism(void **state)
 static void test_restricted_triangulation(void **state)
 {
     (void)state;
-    hk_hf_mesh m;
+    hk_mesh *m;
     assert_int_equal(hf_icosphere(&m, 5, 1.0), 0);
     const double up[3] = {0, 0.1, 1};
-    hf_cut_cap(&m, up, 0.6);
+    hf_cut_cap(m, up, 0.6);
     hk_liepa_opts o;
     hk_liepa_opts_default(&o);
-    hk_hf_mesh out;
+    hk_mesh *out;
     hk_liepa_stats st;
     hkp_diag err = {{0}, NULL, NULL};
     o.exact_max = 100000;
-    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, &err), 0);
+    assert_int_equal(hk_liepa_fill(m, &o, &hf_alloc, &out, NULL, &st, &err), 0);
     assert_int_equal(st.restricted_loops, 0);
-    double exact = hf_max_radial_error(&out, st.first_new_vertex, 1.0);
+    double exact = hf_max_radial_error(out, st.first_new_vertex, 1.0);
     uint32_t edges = st.max_patch_edges;
-    assert_closed_genus0(&out);
-    hk_hf_mesh_free(&out);
+    assert_closed_genus0(out);
+    free(out);
     o.exact_max = 64;
     assert_true(edges > o.exact_max);
-    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, &err), 0);
+    assert_int_equal(hk_liepa_fill(m, &o, &hf_alloc, &out, NULL, &st, &err), 0);
     assert_int_equal(st.restricted_loops, 1);
     assert_int_equal(st.restricted_fallbacks, 0);
-    double restricted = hf_max_radial_error(&out, st.first_new_vertex, 1.0);
+    double restricted = hf_max_radial_error(out, st.first_new_vertex, 1.0);
     print_message("cap of %u edges: exact %.4f, restricted %.4f\n", edges, exact, restricted);
-    assert_closed_genus0(&out);
+    assert_closed_genus0(out);
     assert_true(restricted < 1.25 * exact);
-    hk_hf_mesh_free(&out);
-    hk_hf_mesh_free(&m);
+    free(out);
+    free(m);
 }
 
 /* Refits share one symbolic factorisation; fair_tolerance stops them once nothing moves more. */
 static void test_fair_refit_tolerance(void **state)
 {
     (void)state;
-    hk_hf_mesh m;
+    hk_mesh *m;
     assert_int_equal(hf_icosphere(&m, 4, 1.0), 0);
     const double up[3] = {0, 0.1, 1};
-    hf_cut_cap(&m, up, 0.7);
+    hf_cut_cap(m, up, 0.7);
     hk_liepa_opts o;
     hk_liepa_opts_default(&o);
-    hk_hf_mesh out;
+    hk_mesh *out;
     hk_liepa_stats st;
     hkp_diag err = {{0}, NULL, NULL};
     o.fair_iterations = 6;
-    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, &err), 0);
+    assert_int_equal(hk_liepa_fill(m, &o, &hf_alloc, &out, NULL, &st, &err), 0);
     assert_int_equal(st.fair_solves, 6);
-    double e6 = hf_max_radial_error(&out, st.first_new_vertex, 1.0);
-    hk_hf_mesh_free(&out);
+    double e6 = hf_max_radial_error(out, st.first_new_vertex, 1.0);
+    free(out);
     o.fair_tolerance = 10; /* any refit moves less: stop after the second solve */
-    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, &err), 0);
+    assert_int_equal(hk_liepa_fill(m, &o, &hf_alloc, &out, NULL, &st, &err), 0);
     assert_int_equal(st.fair_solves, 2);
-    double e2 = hf_max_radial_error(&out, st.first_new_vertex, 1.0);
+    double e2 = hf_max_radial_error(out, st.first_new_vertex, 1.0);
     print_message("refits: 2 solves %.4f, 6 solves %.4f\n", e2, e6);
     assert_true(e6 < 0.05 && e2 < 0.08);
-    assert_closed_genus0(&out);
-    hk_hf_mesh_free(&out);
+    assert_closed_genus0(out);
+    free(out);
     /* triharmonic: three fixed rings, closes the same hole on the sphere */
     o.fair_tolerance = 0;
     o.fair_iterations = 3;
     o.fairing = HK_FAIR_TRIHARMONIC;
-    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, &err), 0);
-    double e_tri = hf_max_radial_error(&out, st.first_new_vertex, 1.0);
+    assert_int_equal(hk_liepa_fill(m, &o, &hf_alloc, &out, NULL, &st, &err), 0);
+    double e_tri = hf_max_radial_error(out, st.first_new_vertex, 1.0);
     print_message("triharmonic: %.4f\n", e_tri);
     assert_int_equal(st.fair_solves, 3);
     assert_true(e_tri < 0.02); /* measured 0.0052 (biharmonic 0.028) */
-    assert_closed_genus0(&out);
-    hk_hf_mesh_free(&out);
-    hk_hf_mesh_free(&m);
+    assert_closed_genus0(out);
+    free(out);
+    free(m);
 }
 
 /* The cap above height 0.3 removed from a unit sphere (rim radius 0.95): plain biharmonic
@@ -221,39 +212,39 @@ static void test_fair_refit_tolerance(void **state)
 static void test_fair_curvature_large_cap(void **state)
 {
     (void)state;
-    hk_hf_mesh m;
+    hk_mesh *m;
     assert_int_equal(hf_icosphere(&m, 4, 1.0), 0);
     const double up[3] = {0, 0.1, 1};
-    hf_cut_cap(&m, up, 0.3);
+    hf_cut_cap(m, up, 0.3);
     hk_liepa_opts o;
     hk_liepa_opts_default(&o);
-    hk_hf_mesh out;
+    hk_mesh *out;
     hk_liepa_stats st;
     hkp_diag err = {{0}, NULL, NULL};
-    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, &err), 0);
-    double eb = hf_max_radial_error(&out, st.first_new_vertex, 1.0);
-    hk_hf_mesh_free(&out);
+    assert_int_equal(hk_liepa_fill(m, &o, &hf_alloc, &out, NULL, &st, &err), 0);
+    double eb = hf_max_radial_error(out, st.first_new_vertex, 1.0);
+    free(out);
     o.fair_curvature = 1;
-    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, &err), 0);
+    assert_int_equal(hk_liepa_fill(m, &o, &hf_alloc, &out, NULL, &st, &err), 0);
     assert_int_equal(st.holes_filled, 1);
     assert_int_equal(st.fair_solves, 5);
-    double ec = hf_max_radial_error(&out, st.first_new_vertex, 1.0);
-    assert_closed_genus0(&out);
-    hk_hf_mesh_free(&out);
+    double ec = hf_max_radial_error(out, st.first_new_vertex, 1.0);
+    assert_closed_genus0(out);
+    free(out);
     /* only biharmonic with cotangent weights uses it: triharmonic output is unchanged */
     o.fairing = HK_FAIR_TRIHARMONIC;
-    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, &err), 0);
-    hk_hf_mesh ref;
+    assert_int_equal(hk_liepa_fill(m, &o, &hf_alloc, &out, NULL, &st, &err), 0);
+    hk_mesh *ref;
     o.fair_curvature = 0;
-    assert_int_equal(hk_liepa_fill(&m, &o, &ref, NULL, &st, &err), 0);
-    assert_int_equal(out.vertex_count, ref.vertex_count);
-    assert_memory_equal(out.positions, ref.positions, 3 * (size_t)out.vertex_count * sizeof(double));
-    hk_hf_mesh_free(&out);
-    hk_hf_mesh_free(&ref);
+    assert_int_equal(hk_liepa_fill(m, &o, &hf_alloc, &ref, NULL, &st, &err), 0);
+    assert_int_equal(out->vertex_count, ref->vertex_count);
+    assert_memory_equal(out->positions, ref->positions, 3 * (size_t)out->vertex_count * sizeof(double));
+    free(out);
+    free(ref);
     print_message("large cap: biharmonic %.4f, fair_curvature %.4f (radius 1)\n", eb, ec);
     assert_true(eb > 0.1);
     assert_true(ec < 0.01);
-    hk_hf_mesh_free(&m);
+    free(m);
 }
 
 /* fair_areas = mixed (Meyer's Voronoi areas, CGAL's fairing): on the two sphere caps it keeps
@@ -262,33 +253,33 @@ static void test_fair_curvature_large_cap(void **state)
 static void test_fair_areas_mixed_caps(void **state)
 {
     (void)state;
-    hk_hf_mesh m;
+    hk_mesh *m;
     assert_int_equal(hf_icosphere(&m, 5, 1.0), 0);
     const double up[3] = {0, 0.1, 1}, side[3] = {1, 0.3, -0.2};
-    hf_cut_cap(&m, up, 0.9);
-    hf_cut_cap(&m, side, 0.95);
+    hf_cut_cap(m, up, 0.9);
+    hf_cut_cap(m, side, 0.95);
     hk_liepa_opts o;
     hk_liepa_opts_default(&o);
     assert_int_equal(o.fair_areas, HK_AREAS_BARYCENTRIC);
-    hk_hf_mesh ref, out;
+    hk_mesh *ref, *out;
     hk_liepa_stats st;
     hkp_diag err = {{0}, NULL, NULL};
-    assert_int_equal(hk_liepa_fill(&m, &o, &ref, NULL, &st, &err), 0);
+    assert_int_equal(hk_liepa_fill(m, &o, &hf_alloc, &ref, NULL, &st, &err), 0);
     o.fair_areas = HK_AREAS_MIXED;
-    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, &err), 0);
+    assert_int_equal(hk_liepa_fill(m, &o, &hf_alloc, &out, NULL, &st, &err), 0);
     assert_int_equal(st.holes_filled, 2);
-    assert_closed_genus0(&out);
-    assert_int_equal(out.vertex_count, ref.vertex_count);
-    double eb = hf_max_radial_error(&ref, st.first_new_vertex, 1.0);
-    double em = hf_max_radial_error(&out, st.first_new_vertex, 1.0);
+    assert_closed_genus0(out);
+    assert_int_equal(out->vertex_count, ref->vertex_count);
+    double eb = hf_max_radial_error(ref, st.first_new_vertex, 1.0);
+    double em = hf_max_radial_error(out, st.first_new_vertex, 1.0);
     print_message("sphere caps: barycentric areas %.4f, mixed %.4f (radius 1)\n", eb, em);
     assert_true(em < 0.012);
-    assert_memory_not_equal(out.positions + 3 * (size_t)st.first_new_vertex,
-                            ref.positions + 3 * (size_t)st.first_new_vertex,
-                            3 * (size_t)(out.vertex_count - st.first_new_vertex) * sizeof(double));
-    hk_hf_mesh_free(&out);
-    hk_hf_mesh_free(&ref);
-    hk_hf_mesh_free(&m);
+    assert_memory_not_equal(out->positions + 3 * (size_t)st.first_new_vertex,
+                            ref->positions + 3 * (size_t)st.first_new_vertex,
+                            3 * (size_t)(out->vertex_count - st.first_new_vertex) * sizeof(double));
+    free(out);
+    free(ref);
+    free(m);
 }
 
 /* Mixed areas on a sheared grid, where every triangle is obtuse (the half / quarter split):
@@ -332,11 +323,11 @@ static void test_fair_areas_mixed_obtuse_plane(void **state)
 static void test_pinched_and_adjacent(void **state)
 {
     (void)state;
-    hk_hf_mesh m;
+    hk_mesh *m;
     assert_int_equal(hf_icosphere(&m, 4, 1.0), 0);
     hk_mesh_topo t;
-    assert_int_equal(hk_topo_build(&t, m.vertex_count, m.triangles, m.triangle_count, NULL), 0);
-    unsigned char *drop = calloc(m.triangle_count, 1);
+    assert_int_equal(hk_topo_build(&t, m->vertex_count, m->triangles, m->triangle_count, NULL), 0);
+    unsigned char *drop = calloc(m->triangle_count, 1);
     /* vertex 0: remove triangles 0 and 3 of its fan (non-adjacent): two holes meeting at 0 */
     uint32_t v = 0, nf = t.vt_offset[v + 1] - t.vt_offset[v];
     assert_true(nf >= 5);
@@ -360,41 +351,41 @@ static void test_pinched_and_adjacent(void **state)
         for (uint32_t k = t.vt_offset[w]; k < t.vt_offset[w + 1]; k++)
             drop[t.vt_tri[k]] = 1;
     /* a large ring-shaped band hole: triangles with 0.2 < z < 0.3 on the far side */
-    for (uint32_t f = 0; f < m.triangle_count; f++) {
+    for (uint32_t f = 0; f < m->triangle_count; f++) {
         double z = 0, x = 0;
         for (int k = 0; k < 3; k++) {
-            z += m.positions[3 * m.triangles[3 * f + k] + 2] / 3;
-            x += m.positions[3 * m.triangles[3 * f + k]] / 3;
+            z += m->positions[3 * m->triangles[3 * f + k] + 2] / 3;
+            x += m->positions[3 * m->triangles[3 * f + k]] / 3;
         }
         if (z > -0.35 && z < -0.2 && x < 0.3)
             drop[f] = 1;
     }
     hk_topo_free(&t);
-    hf_remove_triangles(&m, drop);
+    hf_remove_triangles(m, drop);
     free(drop);
     hk_closed_report r;
-    assert_int_equal(closed_check(&m, &r), 0);
+    assert_int_equal(closed_check(m, &r), 0);
     assert_true(r.boundary_loops >= 3);
     hk_liepa_opts o;
     hk_liepa_opts_default(&o);
     o.dp_max = 16; /* force chord splitting of the band hole */
-    hk_hf_mesh out;
+    hk_mesh *out;
     hk_liepa_stats st;
     hkp_diag err = {{0}, NULL, NULL};
-    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, &err), 0);
+    assert_int_equal(hk_liepa_fill(m, &o, &hf_alloc, &out, NULL, &st, &err), 0);
     assert_true(st.chord_splits > 0);
     assert_int_equal(st.holes_left, 0);
-    assert_closed_genus0(&out);
-    assert_true(hf_max_radial_error(&out, st.first_new_vertex, 1.0) < 0.05);
-    hk_hf_mesh_free(&out);
+    assert_closed_genus0(out);
+    assert_true(hf_max_radial_error(out, st.first_new_vertex, 1.0) < 0.05);
+    free(out);
     /* limits leave holes open */
     o.max_hole_edges = 5;
-    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, &err), 0);
+    assert_int_equal(hk_liepa_fill(m, &o, &hf_alloc, &out, NULL, &st, &err), 0);
     assert_true(st.holes_left > 0);
-    assert_int_equal(closed_check(&out, &r), 0);
+    assert_int_equal(closed_check(out, &r), 0);
     assert_int_equal(r.boundary_loops, st.holes_left);
-    hk_hf_mesh_free(&out);
-    hk_hf_mesh_free(&m);
+    free(out);
+    free(m);
 }
 
 /* Bad indices are rejected with a message naming the triangle. */
@@ -403,12 +394,12 @@ static void test_bad_input(void **state)
     (void)state;
     double P[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
     uint32_t T[3] = {0, 1, 7};
-    hk_hf_mesh m = {3, 1, P, NULL, T}, out;
+    hk_mesh m = {sizeof(hk_mesh), 0, 3, 1, P, NULL, NULL, T}, *out;
     hk_liepa_opts o;
     hk_liepa_opts_default(&o);
     hk_liepa_stats st;
     hkp_diag err = {{0}, NULL, NULL};
-    assert_int_equal(hk_liepa_fill(&m, &o, &out, NULL, &st, &err), HK_ERR_FAILED);
+    assert_int_equal(hk_liepa_fill(&m, &o, &hf_alloc, &out, NULL, &st, &err), HK_ERR_FAILED);
     assert_non_null(strstr(err.err, "triangle 0"));
 }
 
@@ -416,30 +407,30 @@ static void test_volumetric_watertight(void **state)
 {
     (void)state;
     for (int keep = 0; keep < 2; keep++) {
-        hk_hf_mesh m;
+        hk_mesh *m;
         assert_int_equal(hf_icosphere(&m, 4, 0.1), 0);
         const double up[3] = {0, 0.2, 1}, down[3] = {0.1, 0, -1};
-        hf_cut_cap(&m, up, 0.08);
-        hf_cut_cap(&m, down, 0.085);
+        hf_cut_cap(m, up, 0.08);
+        hf_cut_cap(m, down, 0.085);
         hk_volfill_opts o;
         hk_volfill_opts_default(&o, 1.0);
         o.voxel = 0.006;
         o.keep_original = keep;
-        hk_hf_mesh out;
+        hk_mesh *out;
         hk_volfill_stats st;
         hkp_diag err = {{0}, NULL, NULL};
-        assert_int_equal(hk_volfill(&m, &o, &out, &st, &err), 0);
+        assert_int_equal(hk_volfill(m, &o, &hf_alloc, &out, &st, &err), 0);
         assert_true(st.unknown_voxels > 0);
-        assert_closed_genus0(&out);
+        assert_closed_genus0(out);
         /* the filled surface stays near the sphere */
-        double e = hf_max_radial_error(&out, keep ? m.vertex_count : 0, 0.1);
+        double e = hf_max_radial_error(out, keep ? m->vertex_count : 0, 0.1);
         print_message("volumetric keep_original=%d: %u triangles, max radial error %.4f\n", keep,
-                      out.triangle_count, e);
+                      out->triangle_count, e);
         /* caps of height 0.02 at voxel 0.006: the diffused surface may sag a little below the
          * flat fill (measured 0.025 extracted, less when the scan is kept) */
         assert_true(e < 0.03);
-        hk_hf_mesh_free(&out);
-        hk_hf_mesh_free(&m);
+        free(out);
+        free(m);
     }
 }
 
@@ -448,37 +439,37 @@ static void test_volumetric_watertight(void **state)
 static void test_harmonic_colour_monotone(void **state)
 {
     (void)state;
-    hk_hf_mesh m;
+    hk_mesh *m;
     assert_int_equal(hf_icosphere(&m, 4, 1.0), 0);
-    uint8_t *is_new = calloc(m.vertex_count, 1);
-    for (uint32_t v = 0; v < m.vertex_count; v++) {
-        double z = m.positions[3 * v + 2];
+    uint8_t *is_new = calloc(m->vertex_count, 1);
+    for (uint32_t v = 0; v < m->vertex_count; v++) {
+        double z = m->positions[3 * v + 2];
         is_new[v] = fabs(z) < 0.4;
         uint8_t c = z >= 0.4 ? 200 : z <= -0.4 ? 50 : 0;
-        memset(m.colors + 3 * v, c, 3);
+        memset(m->colors + 3 * v, c, 3);
     }
     hkp_diag err = {{0}, NULL, NULL};
-    assert_int_equal(hk_colour_harmonic(&m, is_new, &err), 0);
+    assert_int_equal(hk_colour_harmonic(m, is_new, &err), 0);
     uint32_t checked = 0;
-    for (uint32_t f = 0; f < m.triangle_count; f++)
+    for (uint32_t f = 0; f < m->triangle_count; f++)
         for (int k = 0; k < 3; k++) {
-            uint32_t a = m.triangles[3 * f + k], b = m.triangles[3 * f + (k + 1) % 3];
+            uint32_t a = m->triangles[3 * f + k], b = m->triangles[3 * f + (k + 1) % 3];
             if (!is_new[a])
                 continue;
-            assert_true(m.colors[3 * a] >= 50 && m.colors[3 * a] <= 200);
-            double za = m.positions[3 * a + 2], zb = m.positions[3 * b + 2];
+            assert_true(m->colors[3 * a] >= 50 && m->colors[3 * a] <= 200);
+            double za = m->positions[3 * a + 2], zb = m->positions[3 * b + 2];
             if (is_new[b] && za > zb + 0.03) {
-                assert_true(m.colors[3 * a] + 2 >= m.colors[3 * b]);
+                assert_true(m->colors[3 * a] + 2 >= m->colors[3 * b]);
                 checked++;
             }
         }
     assert_true(checked > 100);
     /* the middle is mid-grey */
-    for (uint32_t v = 0; v < m.vertex_count; v++)
-        if (fabs(m.positions[3 * v + 2]) < 0.02)
-            assert_true(abs((int)m.colors[3 * v] - 125) <= 12);
+    for (uint32_t v = 0; v < m->vertex_count; v++)
+        if (fabs(m->positions[3 * v + 2]) < 0.02)
+            assert_true(abs((int)m->colors[3 * v] - 125) <= 12);
     free(is_new);
-    hk_hf_mesh_free(&m);
+    free(m);
 }
 
 static void test_sparse_solver(void **state)
