@@ -312,8 +312,11 @@ static int smooth_colors(const hk_mesh *scan, double mm_to_mesh, const double *p
 
 /* The smooth input of the body whose scan is scan_path: clean.ply beside it, once Loop
  * subdivided, coloured from the scan. Returns 0, 1 when there is no clean.ply, -1 on error. */
+/* outputs of the cores: one malloc'd block each, released with free() */
+static const hkp_mesh_alloc sd_alloc = {hkp_mesh_new_malloc, NULL};
+
 static int make_smooth(const char *scan_path, const hk_mesh *scan, double scale,
-                       hk_subdiv_mesh *sd, uint8_t **rgb)
+                       hk_mesh **sd_out, uint8_t **rgb)
 {
     char path[1024];
     const char *e = strrchr(scan_path, '/');
@@ -331,19 +334,21 @@ static int make_smooth(const char *scan_path, const hk_mesh *scan, double scale,
         return -1;
     }
     int rc = hk_loop_subdivide(clean.m.positions, clean.m.vertex_count, clean.m.triangles,
-                               clean.m.triangle_count, sd);
+                               clean.m.triangle_count, &sd_alloc, sd_out);
     hk_io_mesh_free(&clean);
     if (rc) {
         fprintf(stderr, "bench_simplify: %s: Loop subdivision failed (%d)\n", path, rc);
         return -1;
     }
+    hk_mesh *sd = *sd_out;
     *rgb = malloc(3 * (size_t)sd->vertex_count + 1);
     if (!*rgb || !scan->colors ||
         smooth_colors(scan, 1.0 / scale, sd->positions, sd->vertex_count, *rgb)) {
         fprintf(stderr, "bench_simplify: %s: no colours for the smooth input\n", path);
         free(*rgb);
         *rgb = NULL;
-        hk_subdiv_mesh_free(sd);
+        free(sd);
+        *sd_out = NULL;
         return -1;
     }
     return 0;
@@ -384,7 +389,7 @@ static int bench_file(const char *path, const bench_opts *o)
     if (o->inputs & 1)
         rc = bench_mesh(body, "scan", in, scale, o);
     if (!rc && (o->inputs & 2)) {
-        hk_subdiv_mesh sd;
+        hk_mesh *sd = NULL;
         uint8_t *rgb = NULL;
         int mk = make_smooth(path, in, scale, &sd, &rgb);
         if (mk == 1)
@@ -392,8 +397,8 @@ static int bench_file(const char *path, const bench_opts *o)
         else if (mk)
             rc = -1;
         else {
-            hk_mesh sm = {sizeof(hk_mesh), HK_MESH_COLORS, sd.vertex_count, sd.triangle_count,
-                          sd.positions, NULL, rgb, sd.triangles};
+            hk_mesh sm = {sizeof(hk_mesh), HK_MESH_COLORS, sd->vertex_count, sd->triangle_count,
+                          sd->positions, NULL, rgb, sd->triangles};
             if (o->write_dir) {
                 char out[1024];
                 snprintf(out, sizeof(out), "%s/%s_smooth.ply", o->write_dir, body);
@@ -402,7 +407,7 @@ static int bench_file(const char *path, const bench_opts *o)
                     fprintf(stderr, "bench_simplify: %s\n", diag.err);
             }
             rc = bench_mesh(body, "smooth", &sm, scale, o);
-            hk_subdiv_mesh_free(&sd);
+            free(sd);
             free(rgb);
         }
     }

@@ -10,15 +10,6 @@
 #define M_PI 3.14159265358979323846
 #endif
 
-void hk_subdiv_mesh_free(hk_subdiv_mesh *m)
-{
-    if (!m)
-        return;
-    free(m->positions);
-    free(m->triangles);
-    memset(m, 0, sizeof(*m));
-}
-
 static double loop_beta(uint32_t n)
 {
     double c = 0.375 + 0.25 * cos(2.0 * M_PI / (double)n);
@@ -26,9 +17,9 @@ static double loop_beta(uint32_t n)
 }
 
 int hk_loop_subdivide(const double *positions, uint32_t vertex_count, const uint32_t *triangles,
-                      uint32_t triangle_count, hk_subdiv_mesh *out)
+                      uint32_t triangle_count, const hkp_mesh_alloc *alloc, hk_mesh **out)
 {
-    memset(out, 0, sizeof(*out));
+    *out = NULL;
     for (uint32_t t = 0; t < triangle_count; t++) {
         const uint32_t *c = triangles + 3 * (size_t)t;
         if (c[0] >= vertex_count || c[1] >= vertex_count || c[2] >= vertex_count)
@@ -54,10 +45,10 @@ int hk_loop_subdivide(const double *positions, uint32_t vertex_count, const uint
     uint32_t *n_all = calloc((size_t)vertex_count + 1, sizeof(uint32_t));
     uint32_t *n_bnd = calloc((size_t)vertex_count + 1, sizeof(uint32_t));
     uint8_t *fixed = calloc((size_t)vertex_count + 1, 1);
-    out->positions = malloc(3 * (size_t)nv * sizeof(double) + 1);
-    out->triangles = malloc(3 * (size_t)nt * sizeof(uint32_t) + 1);
-    if (!sum_all || !sum_bnd || !n_all || !n_bnd || !fixed || !out->positions ||
-        !out->triangles || hk_topo_nonmanifold_vertices(&topo, fixed) == HK_TOPO_NONE) {
+    hk_mesh *o = NULL;
+    if (!sum_all || !sum_bnd || !n_all || !n_bnd || !fixed ||
+        hk_topo_nonmanifold_vertices(&topo, fixed) == HK_TOPO_NONE ||
+        !(o = alloc->mesh_new(alloc->user, nv, nt, 0))) {
         rc = -2;
         goto done;
     }
@@ -65,7 +56,7 @@ int hk_loop_subdivide(const double *positions, uint32_t vertex_count, const uint
         uint32_t a = topo.edge_v[2 * e], b = topo.edge_v[2 * e + 1];
         uint32_t val = hk_topo_edge_valence(&topo, e);
         const double *pa = positions + 3 * (size_t)a, *pb = positions + 3 * (size_t)b;
-        double *q = out->positions + 3 * ((size_t)vertex_count + e);
+        double *q = o->positions + 3 * ((size_t)vertex_count + e);
         if (val == 2) {
             const uint32_t *tt = topo.et_tri + topo.et_offset[e];
             double opp[3] = {0, 0, 0};
@@ -101,7 +92,7 @@ int hk_loop_subdivide(const double *positions, uint32_t vertex_count, const uint
     }
     for (uint32_t v = 0; v < vertex_count; v++) {
         const double *p = positions + 3 * (size_t)v;
-        double *q = out->positions + 3 * (size_t)v;
+        double *q = o->positions + 3 * (size_t)v;
         if (fixed[v] || n_all[v] == 0 || (n_bnd[v] != 0 && n_bnd[v] != 2)) {
             memcpy(q, p, 3 * sizeof(double));
         } else if (n_bnd[v] == 2) {
@@ -121,10 +112,9 @@ int hk_loop_subdivide(const double *positions, uint32_t vertex_count, const uint
         uint32_t bc = vertex_count + topo.tri_edge[3 * (size_t)t + 1];
         uint32_t ca = vertex_count + topo.tri_edge[3 * (size_t)t + 2];
         uint32_t kids[12] = {c[0], ab, ca, ab, c[1], bc, ca, bc, c[2], ab, bc, ca};
-        memcpy(out->triangles + 12 * (size_t)t, kids, sizeof(kids));
+        memcpy(o->triangles + 12 * (size_t)t, kids, sizeof(kids));
     }
-    out->vertex_count = nv;
-    out->triangle_count = nt;
+    *out = o;
     rc = 0;
 done:
     free(sum_all);
@@ -133,7 +123,5 @@ done:
     free(n_bnd);
     free(fixed);
     hk_topo_free(&topo);
-    if (rc)
-        hk_subdiv_mesh_free(out);
     return rc;
 }

@@ -18,21 +18,16 @@
 #ifndef HK_SUBDIVIDE_H
 #define HK_SUBDIVIDE_H
 
+#include "hk_mesh_alloc.h"
+
 #include <stddef.h>
 #include <stdint.h>
 
-typedef struct hk_subdiv_mesh {
-    uint32_t vertex_count, triangle_count;
-    double *positions;   /* 3 * vertex_count, malloc'd */
-    uint32_t *triangles; /* 3 * triangle_count, malloc'd */
-} hk_subdiv_mesh;
-
-/* Returns 0, -1 on bad input (an index >= vertex_count, a triangle with a repeated corner, or a
- * result too large for 32-bit indices), -2 on no memory. out is zeroed first; free it with
- * hk_subdiv_mesh_free (also safe after a failure). */
+/* The input is a const view (positions and triangles). The result (positions and triangles
+ * only) is written into one mesh asked from alloc with its exact counts, into *out (NULL on
+ * failure). Returns 0, -1 on bad input (an index >= vertex_count, a triangle with a repeated
+ * corner, or a result too large for 32-bit indices), -2 on no memory. */
 int hk_loop_subdivide(const double *positions, uint32_t vertex_count, const uint32_t *triangles,
-                      uint32_t triangle_count, hk_subdiv_mesh *out);
-
-void hk_subdiv_mesh_free(hk_subdiv_mesh *m);
+                      uint32_t triangle_count, const hkp_mesh_alloc *alloc, hk_mesh **out);
 
 #endif

@@ -16,6 +16,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* results: one malloc'd block each, released with free() */
+static const hkp_mesh_alloc sd_alloc = {hkp_mesh_new_malloc, NULL};
+
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
 #endif
@@ -57,7 +60,7 @@ static void icosahedron(double pos[36], uint32_t tri[60])
     assert_int_equal(n, 20);
 }
 
-static void check_closed(const hk_subdiv_mesh *m, int64_t euler)
+static void check_closed(const hk_mesh *m, int64_t euler)
 {
     hk_mesh_topo t;
     hk_topo_summary s;
@@ -72,7 +75,7 @@ static void check_closed(const hk_subdiv_mesh *m, int64_t euler)
     hk_topo_free(&t);
 }
 
-static double volume(const hk_subdiv_mesh *m)
+static double volume(const hk_mesh *m)
 {
     double o[3] = {0, 0, 0}, v = 0;
     for (uint32_t t = 0; t < m->triangle_count; t++) {
@@ -89,12 +92,12 @@ static void test_icosahedron(void **state)
     double pos[36];
     uint32_t tri[60];
     icosahedron(pos, tri);
-    hk_subdiv_mesh a, b, c;
-    assert_int_equal(hk_loop_subdivide(pos, 12, tri, 20, &a), 0);
-    assert_int_equal(a.vertex_count, 42);
-    assert_int_equal(a.triangle_count, 80);
-    check_closed(&a, 2);
-    assert_true(volume(&a) > 0);
+    hk_mesh *a, *b, *c;
+    assert_int_equal(hk_loop_subdivide(pos, 12, tri, 20, &sd_alloc, &a), 0);
+    assert_int_equal(a->vertex_count, 42);
+    assert_int_equal(a->triangle_count, 80);
+    check_closed(a, 2);
+    assert_true(volume(a) > 0);
 
     /* Closed forms on the unit icosahedron (adjacent vertices at cos = 1/sqrt5): an old vertex
      * of valence 5 moves to 1 - 5 beta (1 - 1/sqrt5); an edge vertex lies on its edge's
@@ -104,7 +107,7 @@ static void test_icosahedron(void **state)
     double r_old = 1.0 - 5.0 * beta * (1.0 - s5);
     double sab = sqrt(2.0 + 2.0 * s5), r_edge = 0.375 * sab + 0.25 * 2.0 * s5 / sab;
     for (uint32_t v = 0; v < 42; v++) {
-        const double *p = a.positions + 3 * v;
+        const double *p = a->positions + 3 * v;
         assert_true(fabs(hk_v3_len(p) - (v < 12 ? r_old : r_edge)) < 1e-12);
         if (v < 12) { /* old vertices keep their direction */
             double d[3];
@@ -116,17 +119,17 @@ static void test_icosahedron(void **state)
     /* Further steps: counts 42 -> 162 -> 642, closed. Every new vertex is a convex combination
      * of old ones (all weights >= 0), so the largest radius never grows; the mesh shrinks
      * towards the limit surface, which stays close to a sphere. */
-    assert_int_equal(hk_loop_subdivide(a.positions, a.vertex_count, a.triangles,
-                                       a.triangle_count, &b), 0);
-    assert_int_equal(b.vertex_count, 162);
-    assert_int_equal(b.triangle_count, 320);
-    check_closed(&b, 2);
-    assert_int_equal(hk_loop_subdivide(b.positions, b.vertex_count, b.triangles,
-                                       b.triangle_count, &c), 0);
-    assert_int_equal(c.vertex_count, 642);
-    assert_int_equal(c.triangle_count, 1280);
-    check_closed(&c, 2);
-    const hk_subdiv_mesh *ms[3] = {&a, &b, &c};
+    assert_int_equal(hk_loop_subdivide(a->positions, a->vertex_count, a->triangles,
+                                       a->triangle_count, &sd_alloc, &b), 0);
+    assert_int_equal(b->vertex_count, 162);
+    assert_int_equal(b->triangle_count, 320);
+    check_closed(b, 2);
+    assert_int_equal(hk_loop_subdivide(b->positions, b->vertex_count, b->triangles,
+                                       b->triangle_count, &sd_alloc, &c), 0);
+    assert_int_equal(c->vertex_count, 642);
+    assert_int_equal(c->triangle_count, 1280);
+    check_closed(c, 2);
+    const hk_mesh *ms[3] = {a, b, c};
     double prev_hi = 1.0, prev_mean = 1.0, spread = 0;
     for (int i = 0; i < 3; i++) {
         double lo = INFINITY, hi = 0, mean = 0;
@@ -143,9 +146,9 @@ static void test_icosahedron(void **state)
         spread = (hi - lo) / mean;
     }
     assert_true(spread < 0.02); /* measured 0.94% after three steps */
-    hk_subdiv_mesh_free(&a);
-    hk_subdiv_mesh_free(&b);
-    hk_subdiv_mesh_free(&c);
+    free(a);
+    free(b);
+    free(c);
 }
 
 /* n x n unit quads in z = 0, two triangles each, counter-clockwise from +z. */
@@ -171,33 +174,33 @@ static void test_grid(void **state)
     double pos[3 * NV];
     uint32_t tri[3 * NT];
     grid(N, pos, tri);
-    hk_subdiv_mesh m;
-    assert_int_equal(hk_loop_subdivide(pos, NV, tri, NT, &m), 0);
-    assert_int_equal(m.triangle_count, 4 * NT);
+    hk_mesh *m;
+    assert_int_equal(hk_loop_subdivide(pos, NV, tri, NT, &sd_alloc, &m), 0);
+    assert_int_equal(m->triangle_count, 4 * NT);
     /* V + E of the grid: E = 3 N^2 + 2 N */
-    assert_int_equal(m.vertex_count, NV + 3 * N * N + 2 * N);
+    assert_int_equal(m->vertex_count, NV + 3 * N * N + 2 * N);
     hk_mesh_topo t;
     hk_topo_summary s;
-    assert_int_equal(hk_topo_build(&t, m.vertex_count, m.triangles, m.triangle_count, NULL), 0);
+    assert_int_equal(hk_topo_build(&t, m->vertex_count, m->triangles, m->triangle_count, NULL), 0);
     assert_int_equal(hk_topo_summarize(&t, &s), 0);
     assert_int_equal(s.boundary_loops, 1);
     assert_int_equal(s.boundary_edges, 2 * 4 * N);
     assert_int_equal(s.euler, 1);
     assert_true(s.oriented && s.edge_manifold);
     hk_topo_free(&t);
-    for (uint32_t v = 0; v < m.vertex_count; v++)
-        assert_true(m.positions[3 * v + 2] == 0.0);
+    for (uint32_t v = 0; v < m->vertex_count; v++)
+        assert_true(m->positions[3 * v + 2] == 0.0);
     /* A regular planar lattice is refined at exact midpoints and its old vertices stay, except
      * the two corners of valence 2 and 3 on the border ... */
     for (uint32_t v = 0; v < NV; v++) {
         int i = (int)v % (N + 1), j = (int)v / (N + 1);
         int corner = (i == 0 || i == N) && (j == 0 || j == N);
         if (!corner) {
-            assert_true(hk_v3_dist(m.positions + 3 * v, pos + 3 * v) < 1e-14);
+            assert_true(hk_v3_dist(m->positions + 3 * v, pos + 3 * v) < 1e-14);
         }
     }
     /* ... which follow the border rule 3/4 v + 1/8 (both border neighbours). */
-    assert_true(fabs(m.positions[0] - 0.125) < 1e-14 && fabs(m.positions[1] - 0.125) < 1e-14);
+    assert_true(fabs(m->positions[0] - 0.125) < 1e-14 && fabs(m->positions[1] - 0.125) < 1e-14);
     hk_mesh_topo t0;
     assert_int_equal(hk_topo_build(&t0, NV, tri, NT, NULL), 0);
     for (uint32_t e = 0; e < t0.edge_count; e++) {
@@ -205,10 +208,10 @@ static void test_grid(void **state)
         double mid[3];
         hk_v3_add(mid, pa, pb);
         hk_v3_scale(mid, mid, 0.5);
-        assert_true(hk_v3_dist(m.positions + 3 * (NV + e), mid) < 1e-14);
+        assert_true(hk_v3_dist(m->positions + 3 * (NV + e), mid) < 1e-14);
     }
     hk_topo_free(&t0);
-    hk_subdiv_mesh_free(&m);
+    free(m);
 }
 
 static void test_affine_invariance(void **state)
@@ -229,24 +232,24 @@ static void test_affine_invariance(void **state)
                           0,   0,    0,   1};
     for (uint32_t v = 0; v < NV; v++)
         hk_m4_mul_point(moved + 3 * v, A, pos + 3 * v);
-    hk_subdiv_mesh m1, m2;
-    assert_int_equal(hk_loop_subdivide(pos, NV, kept, nk, &m1), 0);
-    assert_int_equal(hk_loop_subdivide(moved, NV, kept, nk, &m2), 0);
-    assert_int_equal(m1.vertex_count, m2.vertex_count);
-    assert_memory_equal(m1.triangles, m2.triangles, 3 * (size_t)m1.triangle_count * 4);
-    for (uint32_t v = 0; v < m1.vertex_count; v++) {
+    hk_mesh *m1, *m2;
+    assert_int_equal(hk_loop_subdivide(pos, NV, kept, nk, &sd_alloc, &m1), 0);
+    assert_int_equal(hk_loop_subdivide(moved, NV, kept, nk, &sd_alloc, &m2), 0);
+    assert_int_equal(m1->vertex_count, m2->vertex_count);
+    assert_memory_equal(m1->triangles, m2->triangles, 3 * (size_t)m1->triangle_count * 4);
+    for (uint32_t v = 0; v < m1->vertex_count; v++) {
         double p[3];
-        hk_m4_mul_point(p, A, m1.positions + 3 * v);
-        assert_true(hk_v3_dist(p, m2.positions + 3 * v) < 1e-12);
+        hk_m4_mul_point(p, A, m1->positions + 3 * v);
+        assert_true(hk_v3_dist(p, m2->positions + 3 * v) < 1e-12);
     }
     hk_mesh_topo t;
     hk_topo_summary s;
-    assert_int_equal(hk_topo_build(&t, m1.vertex_count, m1.triangles, m1.triangle_count, NULL), 0);
+    assert_int_equal(hk_topo_build(&t, m1->vertex_count, m1->triangles, m1->triangle_count, NULL), 0);
     assert_int_equal(hk_topo_summarize(&t, &s), 0);
     assert_int_equal(s.boundary_loops, 2);
     hk_topo_free(&t);
-    hk_subdiv_mesh_free(&m1);
-    hk_subdiv_mesh_free(&m2);
+    free(m1);
+    free(m2);
 }
 
 static void test_bad_input(void **state)
@@ -254,15 +257,15 @@ static void test_bad_input(void **state)
     (void)state;
     double pos[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
     uint32_t rep[3] = {0, 1, 1}, far[3] = {0, 1, 3};
-    hk_subdiv_mesh m;
-    assert_int_equal(hk_loop_subdivide(pos, 3, rep, 1, &m), -1);
-    assert_null(m.positions);
-    assert_int_equal(hk_loop_subdivide(pos, 3, far, 1, &m), -1);
-    hk_subdiv_mesh_free(&m);
-    assert_int_equal(hk_loop_subdivide(pos, 3, rep, 0, &m), 0);
-    assert_int_equal(m.vertex_count, 3);
-    assert_int_equal(m.triangle_count, 0);
-    hk_subdiv_mesh_free(&m);
+    hk_mesh *m;
+    assert_int_equal(hk_loop_subdivide(pos, 3, rep, 1, &sd_alloc, &m), -1);
+    assert_null(m);
+    assert_int_equal(hk_loop_subdivide(pos, 3, far, 1, &sd_alloc, &m), -1);
+    free(m);
+    assert_int_equal(hk_loop_subdivide(pos, 3, rep, 0, &sd_alloc, &m), 0);
+    assert_int_equal(m->vertex_count, 3);
+    assert_int_equal(m->triangle_count, 0);
+    free(m);
 }
 
 int main(void)
