@@ -27,3 +27,25 @@ hk_mesh *hkp_mesh_new_malloc(void *user, uint32_t vertex_count, uint32_t triangl
     m->colors = (flags & HK_MESH_COLORS) ? (uint8_t *)(b + off_col) : NULL;
     return m;
 }
+
+hk_motion *hkp_motion_new_malloc(void *user, uint32_t joint_count, uint32_t channel_count,
+                                 uint32_t frame_count)
+{
+    (void)user;
+    size_t off_j = (sizeof(hk_motion) + 7) & ~(size_t)7;
+    size_t off_f = off_j + (size_t)joint_count * sizeof(hk_motion_joint);
+    char *b = calloc(1, off_f + (size_t)channel_count * frame_count * sizeof(double));
+    if (!b)
+        return NULL;
+    hk_motion *m = (hk_motion *)b;
+    m->struct_size = sizeof(hk_motion);
+    m->joint_count = joint_count;
+    m->channel_count = channel_count;
+    m->frame_count = frame_count;
+    m->frame_time = 1.0 / 30.0;
+    m->joints = (hk_motion_joint *)(b + off_j);
+    m->frames = (double *)(b + off_f);
+    for (uint32_t i = 0; i < joint_count; i++)
+        m->joints[i].parent = i == 0 ? -1 : 0;
+    return m;
+}

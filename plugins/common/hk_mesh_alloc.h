@@ -1,7 +1,8 @@
-/* hk_mesh_alloc.h: output meshes of the cores that know their output's size only at the end.
- * Such a core asks once, with the exact counts, and writes the result straight into the mesh it
- * gets: in a stage that is host memory (hkp_mesh_new_host, so no copy into the body follows), in
- * tests and benchmarks one malloc'd block (hkp_mesh_new_malloc, released with free()). */
+/* hk_mesh_alloc.h: output meshes (and motions) of the cores. A core asks once, with counts that
+ * are exact or an upper bound it lowers afterwards, and writes the result straight into the
+ * object it gets: in a stage that is host memory (hkp_mesh_new_host, hkp_motion_new_host, so no
+ * copy into the body follows), in tests and benchmarks one malloc'd block (hkp_mesh_new_malloc,
+ * hkp_motion_new_malloc, released with free()). */
 #ifndef HK_MESH_ALLOC_H
 #define HK_MESH_ALLOC_H
 
@@ -28,5 +29,25 @@ static inline hk_mesh *hkp_mesh_new_host(void *user, uint32_t vertex_count,
 /* user: unused. */
 hk_mesh *hkp_mesh_new_malloc(void *user, uint32_t vertex_count, uint32_t triangle_count,
                              uint32_t flags);
+
+typedef struct hkp_motion_alloc {
+    /* As host->motion_new: zero-filled joints (parent -1 for joint 0, else 0) and frames,
+     * frame_time 1/30 s; or NULL. */
+    hk_motion *(*motion_new)(void *user, uint32_t joint_count, uint32_t channel_count,
+                             uint32_t frame_count);
+    void *user;
+} hkp_motion_alloc;
+
+/* user: a hkp_host_ref of the calling stage. */
+static inline hk_motion *hkp_motion_new_host(void *user, uint32_t joint_count,
+                                             uint32_t channel_count, uint32_t frame_count)
+{
+    const hkp_host_ref *h = (const hkp_host_ref *)user;
+    return h->host->motion_new(h->ctx, joint_count, channel_count, frame_count);
+}
+
+/* user: unused. */
+hk_motion *hkp_motion_new_malloc(void *user, uint32_t joint_count, uint32_t channel_count,
+                                 uint32_t frame_count);
 
 #endif

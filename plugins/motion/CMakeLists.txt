@@ -32,7 +32,8 @@ if(HANIMKIT_FUZZ)
   if(CMAKE_C_COMPILER_ID MATCHES "Clang")
     add_executable(hk_fuzz_bvh fuzz/fuzz_bvh.c ${HK_MOTION_CORE_SOURCES} "${_hk_motion_tables}"
                    "${PROJECT_SOURCE_DIR}/plugins/common/hk_quat.c"
-                   "${PROJECT_SOURCE_DIR}/plugins/common/hk_fk.c")
+                   "${PROJECT_SOURCE_DIR}/plugins/common/hk_fk.c"
+                   "${PROJECT_SOURCE_DIR}/plugins/common/hk_mesh_alloc.c")
     target_include_directories(hk_fuzz_bvh PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}"
                                "${PROJECT_SOURCE_DIR}/plugins/common")
     target_link_libraries(hk_fuzz_bvh PRIVATE hanimkit::sdk m)

@@ -425,41 +425,49 @@ static int parse_motion(bvh_parser *ps, hk_motion *m)
     return 0;
 }
 
-hk_status hk_bvh_read_mem(const char *buf, size_t size, const char *name, hk_motion *out,
-                    hkp_diag *diag)
+hk_status hk_bvh_read_mem(const char *buf, size_t size, const char *name,
+                          const hkp_motion_alloc *alloc, hk_motion **out, hkp_diag *diag)
 {
-    memset(out, 0, sizeof *out);
+    *out = NULL;
     diag->err[0] = 0;
+    /* parsed into arrays of its own first: the joint and row counts are known only at the end
+     * (the rows win over the "Frames:" line) */
+    hk_motion w = {0};
     bvh_parser ps = {buf, buf + size, buf, 1, name ? name : "(memory)", diag};
     /* a UTF-8 byte order mark is harmless */
     if (size >= 3 && (unsigned char)buf[0] == 0xef && (unsigned char)buf[1] == 0xbb &&
         (unsigned char)buf[2] == 0xbf)
         ps.p += 3;
-    out->struct_size = sizeof *out;
-    if (parse_hierarchy(&ps, out) || parse_motion(&ps, out)) {
-        hk_motion_free(out);
+    w.struct_size = sizeof w;
+    if (parse_hierarchy(&ps, &w) || parse_motion(&ps, &w)) {
+        hk_motion_free(&w);
         return HK_ERR_INPUT;
     }
-    if (!out->frames) { /* Frames: 0 */
-        out->frames = malloc(sizeof *out->frames);
-        if (!out->frames) {
-            hk_motion_free(out);
-            hkp_errf(diag, "%s: out of memory", ps.name);
-            return HK_ERR_INPUT;
-        }
+    hk_motion *m = alloc->motion_new(alloc->user, w.joint_count, w.channel_count, w.frame_count);
+    if (!m) {
+        hk_motion_free(&w);
+        hkp_errf(diag, "%s: out of memory", ps.name);
+        return HK_ERR_INPUT;
     }
+    m->frame_time = w.frame_time;
+    memcpy(m->joints, w.joints, w.joint_count * sizeof *m->joints);
+    if (w.frame_count)
+        memcpy(m->frames, w.frames, (size_t)w.channel_count * w.frame_count * sizeof *m->frames);
+    hk_motion_free(&w);
+    *out = m;
     return HK_OK;
 }
 
-hk_status hk_bvh_read_file(const char *path, hk_motion *out, hkp_diag *diag)
+hk_status hk_bvh_read_file(const char *path, const hkp_motion_alloc *alloc, hk_motion **out,
+                           hkp_diag *diag)
 {
-    memset(out, 0, sizeof *out);
+    *out = NULL;
     char *buf;
     size_t len;
     hk_status st = hkp_read_file(path, HK_BVH_MAX_FILE, &buf, &len, diag);
     if (st)
         return st;
-    int rc = hk_bvh_read_mem(buf, len, path, out, diag);
+    int rc = hk_bvh_read_mem(buf, len, path, alloc, out, diag);
     free(buf);
     return hkp_status_of(rc, HK_ERR_INPUT);
 }

@@ -1,6 +1,7 @@
 /* hk_motion core of the hanimkit-motion plugin: BVH reading and writing, forward kinematics,
- * joint-name mapping tables and retargeting onto an H-Anim skeleton. Plain functions over
- * malloc'd arrays, no hk_host dependency, so tests and the fuzzer call them directly. Functions
+ * joint-name mapping tables and retargeting onto an H-Anim skeleton. Plain functions over const
+ * hk_motion views that write their results into motions the caller allocates (hk_mesh_alloc.h:
+ * the host's in a stage, malloc'd in tests and the fuzzer), no hk_host dependency. Functions
  * returning hk_status set diag->err on failure, naming the file and line (or the joint) and what
  * was expected. */
 #ifndef HK_MOTION_CORE_H
@@ -9,6 +10,7 @@
 #include <hanimkit/hanimkit.h>
 
 #include "hk_diag.h"
+#include "hk_mesh_alloc.h"
 
 #include <stddef.h>
 #include <stdint.h>
@@ -25,10 +27,12 @@ int hk_motion_clone(const hk_motion *src, hk_motion *dst);
 
 /* ---- BVH (hk_bvh.c) ---- */
 /* buf need not be NUL-terminated; name is used in messages. Extra or missing data rows compared
- * with "Frames:" give a warning and the rows win. */
-hk_status hk_bvh_read_mem(const char *buf, size_t size, const char *name, hk_motion *out,
-                    hkp_diag *diag);
-hk_status hk_bvh_read_file(const char *path, hk_motion *out, hkp_diag *diag);
+ * with "Frames:" give a warning and the rows win. The motion is asked from alloc once the file
+ * is read, into *out (set only on HK_OK). */
+hk_status hk_bvh_read_mem(const char *buf, size_t size, const char *name,
+                          const hkp_motion_alloc *alloc, hk_motion **out, hkp_diag *diag);
+hk_status hk_bvh_read_file(const char *path, const hkp_motion_alloc *alloc, hk_motion **out,
+                           hkp_diag *diag);
 /* Offsets and channel values with `decimals` digits after the point (6 is BVH-usual). */
 int hk_bvh_write(FILE *f, const hk_motion *m, int decimals);
 hk_status hk_bvh_write_file(const char *path, const hk_motion *m, int decimals, hkp_diag *diag);
@@ -83,13 +87,15 @@ typedef struct hk_retarget_info {
 } hk_retarget_info;
 
 /* joints: the H-Anim skeleton in the H-Anim frame (metres, +Y up, facing +Z, parents first).
- * out gets the motion on that skeleton: same joints, offsets = centre - parent centre (root:
+ * *out (asked from alloc with its exact counts, set only on HK_OK) gets the motion on that
+ * skeleton: same joints, offsets = centre - parent centre (root:
  * its centre), root channels Xposition Yposition Zposition Zrotation Xrotation Yrotation (the
  * position channels are the root's displacement from its centre), the others Zrotation
  * Xrotation Yrotation, degrees. */
 hk_status hk_retarget(const hk_motion *src, const hk_joint *joints, uint32_t joint_count,
-                const hk_map *map, const hk_retarget_params *p, hk_motion *out,
-                hk_retarget_info *info, hkp_diag *diag);
+                      const hk_map *map, const hk_retarget_params *p,
+                      const hkp_motion_alloc *alloc, hk_motion **out, hk_retarget_info *info,
+                      hkp_diag *diag);
 
 /* Angles between each retargeted bone on out and the same mocap bone, over all frames (out must
  * not be resampled: its frame f is the source frame first + f). The bones are the limb and spine

@@ -212,9 +212,10 @@ static int set_err(hkp_diag *diag, const char *msg)
 }
 
 hk_status hk_retarget(const hk_motion *src, const hk_joint *joints, uint32_t nj, const hk_map *map,
-                const hk_retarget_params *p, hk_motion *out, hk_retarget_info *info, hkp_diag *diag)
+                      const hk_retarget_params *p, const hkp_motion_alloc *alloc,
+                      hk_motion **out_motion, hk_retarget_info *info, hkp_diag *diag)
 {
-    memset(out, 0, sizeof *out);
+    *out_motion = NULL;
     memset(info, 0, sizeof *info);
     if (nj == 0 || nj > 256 || joints[0].parent != -1)
         return set_err(diag, "the skeleton needs 1 to 256 joints with the root first");
@@ -475,18 +476,13 @@ hk_status hk_retarget(const hk_motion *src, const hk_joint *joints, uint32_t nj,
         goto done;
     }
     uint32_t no = (uint32_t)nof;
-    out->struct_size = sizeof *out;
-    out->joint_count = nj;
-    out->channel_count = nc;
-    out->frame_count = no;
-    out->frame_time = ft_out;
-    out->joints = calloc(nj, sizeof *out->joints);
-    out->frames = malloc((size_t)no * nc * sizeof *out->frames);
-    if (!out->joints || !out->frames) {
-        hk_motion_free(out);
+    /* nothing fails after this: a host motion cannot be given back */
+    hk_motion *out = alloc->motion_new(alloc->user, nj, nc, no);
+    if (!out) {
         set_err(diag, "out of memory");
         goto done;
     }
+    out->frame_time = ft_out;
     static const unsigned zxy[3] = {2, 0, 1};
     for (uint32_t j = 0, col = 0; j < nj; j++) {
         hk_motion_joint *J = &out->joints[j];
@@ -536,6 +532,7 @@ hk_status hk_retarget(const hk_motion *src, const hk_joint *joints, uint32_t nj,
     }
     info->frames_in = ns;
     info->frames_out = no;
+    *out_motion = out;
     rc = 0;
 done:
     free(lq);

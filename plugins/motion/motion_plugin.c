@@ -6,38 +6,22 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* Copies a malloc'd motion into a host-owned one and puts it in the body. */
-static hk_status store_motion(hk_ctx *ctx, const hk_host *host, hk_body *body, const hk_motion *m)
-{
-    hk_motion *h = host->motion_new(ctx, m->joint_count, m->channel_count, m->frame_count);
-    if (!h)
-        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for a motion of %u joints and %u frames",
-                m->joint_count, m->frame_count);
-    h->frame_time = m->frame_time;
-    memcpy(h->joints, m->joints, m->joint_count * sizeof *h->joints);
-    memcpy(h->frames, m->frames, (size_t)m->channel_count * m->frame_count * sizeof *h->frames);
-    body->motion = h;
-    return HK_OK;
-}
-
 static hk_status run_read_bvh(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
     hkp_host_ref w = {ctx, host};
     hkp_diag d = {{0}, hkp_warn_to_host, &w};
-    hk_motion m;
-    if (hk_bvh_read_file(host->opt_string(ctx, "path"), &m, &d))
+    hkp_motion_alloc alloc = {hkp_motion_new_host, &w};
+    hk_motion *m;
+    if (hk_bvh_read_file(host->opt_string(ctx, "path"), &alloc, &m, &d))
         HK_FAIL(host, ctx, HK_ERR_INPUT, "%s", d.err);
-    hk_status s = store_motion(ctx, host, body, &m);
-    if (s == HK_OK) {
-        host->metric(ctx, "joints", m.joint_count, "");
-        host->metric(ctx, "frames", m.frame_count, "");
-        host->metric(ctx, "fps", 1.0 / m.frame_time, "Hz");
-        host->log(ctx, HK_LOG_INFO, "%u joints, %u channels, %u frames at %.6g Hz (%.2f s)",
-                  m.joint_count, m.channel_count, m.frame_count, 1.0 / m.frame_time,
-                  m.frame_count * m.frame_time);
-    }
-    hk_motion_free(&m);
-    return s;
+    body->motion = m;
+    host->metric(ctx, "joints", m->joint_count, "");
+    host->metric(ctx, "frames", m->frame_count, "");
+    host->metric(ctx, "fps", 1.0 / m->frame_time, "Hz");
+    host->log(ctx, HK_LOG_INFO, "%u joints, %u channels, %u frames at %.6g Hz (%.2f s)",
+              m->joint_count, m->channel_count, m->frame_count, 1.0 / m->frame_time,
+              m->frame_count * m->frame_time);
+    return HK_OK;
 }
 
 static hk_status run_write_bvh(hk_ctx *ctx, const hk_host *host, hk_body *body)
@@ -65,13 +49,16 @@ static hk_status run_retarget(hk_ctx *ctx, const hk_host *host, hk_body *body)
     hk_retarget_params p = {host->opt_int(ctx, "first_frame"), host->opt_int(ctx, "last_frame"),
                             host->opt_double(ctx, "fps"), host->opt_double(ctx, "time_scale"),
                             strcmp(host->opt_string(ctx, "root_xz"), "absolute") == 0};
-    hk_motion out;
+    hkp_host_ref ref = {ctx, host};
+    hkp_motion_alloc alloc = {hkp_motion_new_host, &ref};
+    hk_motion *out;
     hk_retarget_info *info = malloc(sizeof *info);
     if (!info) {
         hk_map_free(&map);
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory");
     }
-    if (hk_retarget(body->motion, sk->joints, sk->joint_count, &map, &p, &out, info, &dg)) {
+    if (hk_retarget(body->motion, sk->joints, sk->joint_count, &map, &p, &alloc, &out, info,
+                    &dg)) {
         hk_map_free(&map);
         free(info);
         HK_FAIL(host, ctx, HK_ERR_INPUT, "%s", dg.err);
@@ -79,25 +66,23 @@ static hk_status run_retarget(hk_ctx *ctx, const hk_host *host, hk_body *body)
     host->log(ctx, HK_LOG_INFO,
               "table '%s': %u of %u skeleton joints mapped; scale %.5g; %u frames -> %u at "
               "%.6g Hz", map.name, info->mapped, sk->joint_count, info->scale, info->frames_in,
-              info->frames_out, 1.0 / out.frame_time);
+              info->frames_out, 1.0 / out->frame_time);
     host->metric(ctx, "mapped_joints", info->mapped, "");
     host->metric(ctx, "scale", info->scale, "");
     host->metric(ctx, "frames", info->frames_out, "");
     double mean, max;
     uint32_t bones;
     if (info->frames_out == info->frames_in &&
-        hk_retarget_bone_angles(body->motion, &out, info, p.first_frame, &mean, &max, &bones) == 0 &&
+        hk_retarget_bone_angles(body->motion, out, info, p.first_frame, &mean, &max, &bones) == 0 &&
         bones) {
         host->metric(ctx, "bone_angle_mean_deg", mean, "deg");
         host->metric(ctx, "bone_angle_max_deg", max, "deg");
     }
-    hk_status s = store_motion(ctx, host, body, &out);
-    if (s == HK_OK)
-        host->meta_set(ctx, "units.motion", "m");
-    hk_motion_free(&out);
+    body->motion = out;
+    host->meta_set(ctx, "units.motion", "m");
     hk_map_free(&map);
     free(info);
-    return s;
+    return HK_OK;
 }
 
 static const hk_option_spec read_bvh_opts[] = {

@@ -6,11 +6,16 @@
 
 #include <hanimkit/hanimkit.h>
 
+#include "hk_mesh_alloc.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
+
+/* The cores' motions in the tests: one malloc'd block each, released with free(). */
+static const hkp_motion_alloc mo_alloc = {hkp_motion_new_malloc, NULL};
 
 #define HK_BVH_DIR "/usr/share/assimp/models/BVH"
 

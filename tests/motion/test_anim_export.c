@@ -19,15 +19,15 @@
 #include <unistd.h>
 
 /* 40 frames on the H-Anim default skeleton: the CMU walk, or a synthetic swing. */
-static void make_motion(hk_motion *out)
+static void make_motion(hk_motion **out)
 {
     hk_joint j[18];
     loa1_skeleton(j, NULL);
     char path[512];
-    hk_motion src;
+    hk_motion *src;
     hkp_diag d = {{0}, NULL, NULL};
     if (bvh_path("01_01.bvh", path, sizeof path)) {
-        assert_int_equal(hk_bvh_read_file(path, &src, &d), 0);
+        assert_int_equal(hk_bvh_read_file(path, &mo_alloc, &src, &d), 0);
     } else {
         static const char t[] = "HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 6 Xposition "
             "Yposition Zposition Zrotation Yrotation Xrotation\nJOINT LeftUpLeg\n{\nOFFSET 1 0 0\n"
@@ -35,19 +35,19 @@ static void make_motion(hk_motion *out)
             "Zrotation Yrotation Xrotation\nJOINT LeftFoot\n{\nOFFSET 0 -4 0\nCHANNELS 3 Zrotation "
             "Yrotation Xrotation\n}\n}\n}\n}\nMOTION\nFrames: 2\nFrame Time: 0.1\n"
             "0 9 0 0 0 0 0 0 0 0 0 0 0 0 0\n0 9 1 10 0 0 30 0 0 0 0 -40 0 0 0\n";
-        assert_int_equal(hk_bvh_read_mem(t, strlen(t), "synthetic.bvh", &src, &d), 0);
+        assert_int_equal(hk_bvh_read_mem(t, strlen(t), "synthetic.bvh", &mo_alloc, &src, &d), 0);
     }
     hk_map map;
     hkp_diag err = {{0}, NULL, NULL};
-    assert_int_equal(hk_map_resolve("auto", &src, &map, &err), 0);
-    hk_retarget_params p = {0, src.frame_count > 40 ? 39 : -1, 0, 1, 0};
+    assert_int_equal(hk_map_resolve("auto", src, &map, &err), 0);
+    hk_retarget_params p = {0, src->frame_count > 40 ? 39 : -1, 0, 1, 0};
     hk_retarget_info info;
-    if (hk_retarget(&src, j, 18, &map, &p, out, &info, &err)) {
+    if (hk_retarget(src, j, 18, &map, &p, &mo_alloc, out, &info, &err)) {
         print_error("%s\n", err.err);
         fail();
     }
     hk_map_free(&map);
-    hk_motion_free(&src);
+    free(src);
 }
 
 /* The humanoid around the animation: nested HAnimJoints with DEF hanim_<name>. */
@@ -116,10 +116,10 @@ static int have_xmllint(void)
 static void test_x3d_interpolators(void **state)
 {
     (void)state;
-    hk_motion m;
+    hk_motion *m;
     make_motion(&m);
     char *dir = hk_tmpdir("motion-anim-x3d");
-    char *path = write_x3d(dir, "interp.x3d", &m, 0);
+    char *path = write_x3d(dir, "interp.x3d", m, 0);
     size_t n;
     char *text = hk_read_file(path, &n);
     assert_non_null(text);
@@ -129,15 +129,15 @@ static void test_x3d_interpolators(void **state)
         interps++;
     for (char *p = text; (p = strstr(p, "<ROUTE ")); p++)
         routes++;
-    assert_int_equal(interps, (int)m.joint_count);
+    assert_int_equal(interps, (int)m->joint_count);
     assert_non_null(strstr(text, "<PositionInterpolator DEF='Walk_humanoid_root_translation'"));
-    assert_int_equal(routes, 2 * ((int)m.joint_count + 1));
+    assert_int_equal(routes, 2 * ((int)m->joint_count + 1));
     HK_ASSERT_CONTAINS(text, "toNode='hanim_l_elbow' toField='set_rotation'");
     HK_ASSERT_CONTAINS(text, "toNode='hanim_humanoid_root' toField='set_translation'");
     /* the l_elbow keyValues are its local rotations */
     char *kv = strstr(strstr(text, "DEF='Walk_l_elbow_rotation'"), "keyValue='") + 10;
     int je = 13;
-    for (uint32_t f = 0; f < m.frame_count; f++) {
+    for (uint32_t f = 0; f < m->frame_count; f++) {
         double aa[4], q[4], q2[4], t[3];
         char *e;
         for (int k = 0; k < 4; k++) {
@@ -148,7 +148,7 @@ static void test_x3d_interpolators(void **state)
         if (*kv == ',')
             kv++;
         hk_quat_from_axis_angle(q, aa, aa[3]);
-        hk_motion_local(&m, f, (uint32_t)je, q2, t);
+        hk_motion_local(m, f, (uint32_t)je, q2, t);
         assert_true(hk_quat_angle(q, q2) < 1e-5);
     }
     free(text);
@@ -169,16 +169,16 @@ static void test_x3d_interpolators(void **state)
     }
     free(path);
     hk_tmpdir_remove(dir);
-    hk_motion_free(&m);
+    free(m);
 }
 
 static void test_x3d_hanim_motion(void **state)
 {
     (void)state;
-    hk_motion m;
+    hk_motion *m;
     make_motion(&m);
     char *dir = hk_tmpdir("motion-anim-hm");
-    char *path = write_x3d(dir, "motion.x3d", &m, 1);
+    char *path = write_x3d(dir, "motion.x3d", m, 1);
     size_t n;
     char *text = hk_read_file(path, &n);
     HK_ASSERT_CONTAINS(text, "containerField='motions'");
@@ -187,11 +187,11 @@ static void test_x3d_hanim_motion(void **state)
                              "Yrotation 3 Zrotation Xrotation Yrotation");
     /* values: frame_count x channel_count numbers equal to the motion's */
     char *v = strstr(text, "values='") + 8;
-    for (size_t i = 0; i < (size_t)m.frame_count * m.channel_count; i++) {
+    for (size_t i = 0; i < (size_t)m->frame_count * m->channel_count; i++) {
         char *e;
         double x = strtod(v, &e);
         assert_true(e != v);
-        assert_true(fabs(x - m.frames[i]) < 1e-6 + 1e-9 * fabs(x));
+        assert_true(fabs(x - m->frames[i]) < 1e-6 + 1e-9 * fabs(x));
         v = e;
     }
     assert_true(v[0] == '\'');
@@ -205,20 +205,20 @@ static void test_x3d_hanim_motion(void **state)
     }
     free(path);
     hk_tmpdir_remove(dir);
-    hk_motion_free(&m);
+    free(m);
 }
 
 static void test_vrml(void **state)
 {
     (void)state;
-    hk_motion m;
+    hk_motion *m;
     make_motion(&m);
     char *dir = hk_tmpdir("motion-anim-vrml");
     char *path = hk_path(dir, "anim.wrl");
     FILE *f = fopen(path, "w");
     hk_anim_export_opts o = {"hanim_", NULL, NULL, "Walk", 1, 0};
     hk_anim a;
-    assert_int_equal(hk_anim_build(&a, &m), 0);
+    assert_int_equal(hk_anim_build(&a, m), 0);
     assert_int_equal(hk_anim_vrml_interpolators(f, &a, &o), 0);
     hk_anim_free(&a);
     fclose(f);
@@ -235,13 +235,13 @@ static void test_vrml(void **state)
         routes++;
     assert_int_equal(open, close);
     assert_int_equal(sq_o, sq_c);
-    assert_int_equal(open, 1 + (int)m.joint_count + 1);
-    assert_int_equal(routes, 2 * ((int)m.joint_count + 1));
+    assert_int_equal(open, 1 + (int)m->joint_count + 1);
+    assert_int_equal(routes, 2 * ((int)m->joint_count + 1));
     HK_ASSERT_CONTAINS(text, "DEF Walk_Clock TimeSensor { cycleInterval");
     HK_ASSERT_CONTAINS(text, "ROUTE Walk_l_elbow_rotation.value_changed TO hanim_l_elbow.set_rotation");
     free(text);
     /* an unusable motion is refused */
-    hk_motion bad = m;
+    hk_motion bad = *m;
     bad.frame_count = 0;
     assert_int_equal(hk_anim_build(&a, &bad), -1);
     assert_null(a.tracks);
@@ -251,7 +251,7 @@ static void test_vrml(void **state)
     fclose(f);
     free(path);
     hk_tmpdir_remove(dir);
-    hk_motion_free(&m);
+    free(m);
 }
 
 int main(void)

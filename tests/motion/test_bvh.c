@@ -64,37 +64,37 @@ static const char small_bvh[] =
 static void test_small(void **state)
 {
     (void)state;
-    hk_motion m;
+    hk_motion *m;
     hkp_diag d = {{0}, NULL, NULL};
-    assert_int_equal(hk_bvh_read_mem(small_bvh, strlen(small_bvh), "small.bvh", &m, &d), 0);
-    assert_int_equal(m.joint_count, 3);
-    assert_int_equal(m.channel_count, 12);
-    assert_int_equal(m.frame_count, 2);
-    assert_true(fabs(m.frame_time - 0.033333) < 1e-12);
-    assert_string_equal(m.joints[0].name, "Hips");
-    assert_string_equal(m.joints[2].name, "Left Leg");
-    assert_int_equal(m.joints[0].parent, -1);
-    assert_int_equal(m.joints[1].parent, 0);
-    assert_int_equal(m.joints[2].parent, 0);
-    assert_int_equal(m.joints[0].channels[3], HK_CHANNEL_ZROTATION);
-    assert_int_equal(m.joints[0].channels[4], HK_CHANNEL_XROTATION);
-    assert_int_equal(m.joints[1].first_channel, 6);
-    assert_int_equal(m.joints[1].channels[1], HK_CHANNEL_YROTATION);
-    assert_int_equal(m.joints[2].first_channel, 9);
-    assert_true(m.joints[1].has_end && m.joints[2].has_end);
-    assert_true(m.joints[2].end_offset[1] == -8);
-    assert_true(m.frames[12 + 4] == 45);
+    assert_int_equal(hk_bvh_read_mem(small_bvh, strlen(small_bvh), "small.bvh", &mo_alloc, &m, &d), 0);
+    assert_int_equal(m->joint_count, 3);
+    assert_int_equal(m->channel_count, 12);
+    assert_int_equal(m->frame_count, 2);
+    assert_true(fabs(m->frame_time - 0.033333) < 1e-12);
+    assert_string_equal(m->joints[0].name, "Hips");
+    assert_string_equal(m->joints[2].name, "Left Leg");
+    assert_int_equal(m->joints[0].parent, -1);
+    assert_int_equal(m->joints[1].parent, 0);
+    assert_int_equal(m->joints[2].parent, 0);
+    assert_int_equal(m->joints[0].channels[3], HK_CHANNEL_ZROTATION);
+    assert_int_equal(m->joints[0].channels[4], HK_CHANNEL_XROTATION);
+    assert_int_equal(m->joints[1].first_channel, 6);
+    assert_int_equal(m->joints[1].channels[1], HK_CHANNEL_YROTATION);
+    assert_int_equal(m->joints[2].first_channel, 9);
+    assert_true(m->joints[1].has_end && m->joints[2].has_end);
+    assert_true(m->joints[2].end_offset[1] == -8);
+    assert_true(m->frames[12 + 4] == 45);
 
     /* frame 0: root at offset + (1,2,3), rotated 90 deg about Z: the spine (0,5,0) points -X */
     double q[12], p[9], e[9];
-    hk_motion_fk(&m, 0, q, p, e);
+    hk_motion_fk(m, 0, q, p, e);
     assert_true(fabs(p[0] - 1) < 1e-12 && fabs(p[1] - 12) < 1e-12 && fabs(p[2] - 3) < 1e-12);
     assert_true(fabs(p[3] - (1 - 5)) < 1e-12 && fabs(p[4] - 12) < 1e-12);
     assert_true(fabs(e[3] - (1 - 8)) < 1e-12); /* spine end site 3 further along -X */
     /* rest pose: offsets only */
-    hk_motion_fk(&m, UINT32_MAX, q, p, e);
+    hk_motion_fk(m, UINT32_MAX, q, p, e);
     assert_true(p[1] == 10 && p[4] == 15 && e[7] == 1);
-    hk_motion_free(&m);
+    free(m);
 }
 
 static void test_rows_vs_frames(void **state)
@@ -110,32 +110,32 @@ static void test_rows_vs_frames(void **state)
         snprintf(buf, sizeof buf, "%s", texts[t]);
         warn_log w = {0, ""};
         hkp_diag d = {{0}, collect_warn, &w};
-        hk_motion m;
-        assert_int_equal(hk_bvh_read_mem(buf, strlen(buf), "rows.bvh", &m, &d), 0);
-        assert_int_equal(m.frame_count, 2);
+        hk_motion *m;
+        assert_int_equal(hk_bvh_read_mem(buf, strlen(buf), "rows.bvh", &mo_alloc, &m, &d), 0);
+        assert_int_equal(m->frame_count, 2);
         assert_int_equal(w.count, 1);
         HK_ASSERT_CONTAINS(w.last, "rows.bvh:8:");
         HK_ASSERT_CONTAINS(w.last, "2 data rows");
-        hk_motion_free(&m);
+        free(m);
     }
     /* a header asking for 10^15 frames with 2 rows allocates nothing big */
     const char *buf = ROWS_BVH("1000000000000000");
     warn_log w = {0, ""};
     hkp_diag d = {{0}, collect_warn, &w};
-    hk_motion m;
-    assert_int_equal(hk_bvh_read_mem(buf, strlen(buf), "big.bvh", &m, &d), 0);
-    assert_int_equal(m.frame_count, 2);
-    hk_motion_free(&m);
+    hk_motion *m;
+    assert_int_equal(hk_bvh_read_mem(buf, strlen(buf), "big.bvh", &mo_alloc, &m, &d), 0);
+    assert_int_equal(m->frame_count, 2);
+    free(m);
 }
 
 /* Each malformed file must fail with "name:line:" and a hint. */
 static void expect_fail(const char *text, const char *where, const char *hint)
 {
-    hk_motion m;
+    hk_motion *m;
     hkp_diag d = {{0}, NULL, NULL};
-    int r = hk_bvh_read_mem(text, strlen(text), "bad.bvh", &m, &d);
+    int r = hk_bvh_read_mem(text, strlen(text), "bad.bvh", &mo_alloc, &m, &d);
     if (r == 0) {
-        hk_motion_free(&m);
+        free(m);
         print_error("expected an error for:\n%s\n", text);
         fail();
     }
@@ -224,13 +224,13 @@ static void roundtrip(const hk_motion *m, const char *tag)
     char *path = hk_path(dir, "rt.bvh");
     hkp_diag d = {{0}, NULL, NULL};
     assert_int_equal(hk_bvh_write_file(path, m, 6, &d), 0);
-    hk_motion r;
-    if (hk_bvh_read_file(path, &r, &d)) {
+    hk_motion *r;
+    if (hk_bvh_read_file(path, &mo_alloc, &r, &d)) {
         print_error("%s\n", d.err);
         fail();
     }
-    assert_same_motion(m, &r, 5.01e-7);
-    hk_motion_free(&r);
+    assert_same_motion(m, r, 5.01e-7);
+    free(r);
     free(path);
     hk_tmpdir_remove(dir);
 }
@@ -238,14 +238,14 @@ static void roundtrip(const hk_motion *m, const char *tag)
 static void test_roundtrip_small(void **state)
 {
     (void)state;
-    hk_motion m;
+    hk_motion *m;
     hkp_diag d = {{0}, NULL, NULL};
-    assert_int_equal(hk_bvh_read_mem(small_bvh, strlen(small_bvh), "small.bvh", &m, &d), 0);
+    assert_int_equal(hk_bvh_read_mem(small_bvh, strlen(small_bvh), "small.bvh", &mo_alloc, &m, &d), 0);
     /* values that need all six decimals */
-    for (size_t i = 0; i < (size_t)m.channel_count * m.frame_count; i++)
-        m.frames[i] += 0.1234567 * (double)(i % 7) - 0.3;
-    roundtrip(&m, "motion-rt-small");
-    hk_motion_free(&m);
+    for (size_t i = 0; i < (size_t)m->channel_count * m->frame_count; i++)
+        m->frames[i] += 0.1234567 * (double)(i % 7) - 0.3;
+    roundtrip(m, "motion-rt-small");
+    free(m);
 }
 
 typedef struct deb_file {
@@ -272,28 +272,28 @@ static void test_debian_files(void **state)
             HK_SKIP("CMU BVH files absent (apt-get install assimp-testmodels)");
         warn_log w = {0, ""};
         hkp_diag d = {{0}, collect_warn, &w};
-        hk_motion m;
-        if (hk_bvh_read_file(path, &m, &d)) {
+        hk_motion *m;
+        if (hk_bvh_read_file(path, &mo_alloc, &m, &d)) {
             print_error("%s\n", d.err);
             fail();
         }
-        assert_int_equal(m.joint_count, deb_files[i].joints);
+        assert_int_equal(m->joint_count, deb_files[i].joints);
         if (deb_files[i].rows)
-            assert_int_equal(m.frame_count, deb_files[i].rows);
-        assert_true(fabs(1.0 / m.frame_time - deb_files[i].fps) < 0.01);
-        assert_int_equal(m.joints[1].channels[0], deb_files[i].rot0);
-        assert_int_equal(m.joints[0].channel_count, 6);
+            assert_int_equal(m->frame_count, deb_files[i].rows);
+        assert_true(fabs(1.0 / m->frame_time - deb_files[i].fps) < 0.01);
+        assert_int_equal(m->joints[1].channels[0], deb_files[i].rot0);
+        assert_int_equal(m->joints[0].channel_count, 6);
         if (i == 2) { /* ZXY, and the extra row */
-            assert_int_equal(m.joints[1].channels[1], HK_CHANNEL_XROTATION);
+            assert_int_equal(m->joints[1].channels[1], HK_CHANNEL_XROTATION);
             assert_int_equal(w.count, 1);
             HK_ASSERT_CONTAINS(w.last, "3070 data rows");
         } else {
-            assert_int_equal(m.joints[1].channels[1], HK_CHANNEL_YROTATION);
+            assert_int_equal(m->joints[1].channels[1], HK_CHANNEL_YROTATION);
             assert_int_equal(w.count, 0);
         }
         if (i == 0)
-            roundtrip(&m, "motion-rt-cmu");
-        hk_motion_free(&m);
+            roundtrip(m, "motion-rt-cmu");
+        free(m);
     }
 }
 
@@ -326,9 +326,9 @@ static void test_threejs(void **state)
     for (int i = 0; i < 3; i++) {
         if (!bvh_path(deb_files[i].name, path, sizeof path))
             HK_SKIP("CMU BVH files absent (apt-get install assimp-testmodels)");
-        hk_motion m;
+        hk_motion *m;
         hkp_diag d = {{0}, NULL, NULL};
-        assert_int_equal(hk_bvh_read_file(path, &m, &d), 0);
+        assert_int_equal(hk_bvh_read_file(path, &mo_alloc, &m, &d), 0);
         char cmd[2048];
         snprintf(cmd, sizeof cmd, "node '%s' '%s'", script, path);
         hk_cmd_result r = hk_run_shell(cmd);
@@ -337,20 +337,20 @@ static void test_threejs(void **state)
         assert_int_equal(sscanf(r.out, "bones %u frames %u", &nb, &nf), 2);
         /* bones: the joints, each followed by its end site when it has one */
         uint32_t ne = 0;
-        for (uint32_t j = 0; j < m.joint_count; j++)
-            ne += m.joints[j].has_end;
-        assert_int_equal(nb, m.joint_count + ne);
+        for (uint32_t j = 0; j < m->joint_count; j++)
+            ne += m->joints[j].has_end;
+        assert_int_equal(nb, m->joint_count + ne);
         /* three.js reads the header's frame count; we read every row */
-        assert_true(nf <= m.frame_count && nf + 1 >= m.frame_count);
+        assert_true(nf <= m->frame_count && nf + 1 >= m->frame_count);
         char *p = strchr(r.out, '\n');
         p = strchr(p + 1, '\n') + 1;
-        double *q = malloc(4 * sizeof(double) * m.joint_count);
-        double *pos = malloc(3 * sizeof(double) * m.joint_count);
-        double *end = malloc(3 * sizeof(double) * m.joint_count);
+        double *q = malloc(4 * sizeof(double) * m->joint_count);
+        double *pos = malloc(3 * sizeof(double) * m->joint_count);
+        double *end = malloc(3 * sizeof(double) * m->joint_count);
         /* the skeleton's size: the rest pose's bounding box diagonal */
-        hk_motion_fk(&m, UINT32_MAX, q, pos, end);
+        hk_motion_fk(m, UINT32_MAX, q, pos, end);
         double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
-        for (uint32_t j = 0; j < m.joint_count; j++)
+        for (uint32_t j = 0; j < m->joint_count; j++)
             for (int k = 0; k < 3; k++) {
                 lo[k] = fmin(lo[k], pos[3 * j + k]);
                 hi[k] = fmax(hi[k], pos[3 * j + k]);
@@ -359,9 +359,9 @@ static void test_threejs(void **state)
                            (hi[2] - lo[2]) * (hi[2] - lo[2]));
         double maxerr = 0;
         for (unsigned f = 0; f < nf; f++) {
-            hk_motion_fk(&m, f, q, pos, end);
-            for (uint32_t j = 0; j < m.joint_count; j++) {
-                for (int pass = 0; pass < 1 + (int)m.joints[j].has_end; pass++) {
+            hk_motion_fk(m, f, q, pos, end);
+            for (uint32_t j = 0; j < m->joint_count; j++) {
+                for (int pass = 0; pass < 1 + (int)m->joints[j].has_end; pass++) {
                     const double *mine = pass ? end + 3 * j : pos + 3 * j;
                     for (int k = 0; k < 3; k++) {
                         char *e;
@@ -381,7 +381,7 @@ static void test_threejs(void **state)
         free(pos);
         free(end);
         hk_cmd_free(&r);
-        hk_motion_free(&m);
+        free(m);
     }
 }
 

@@ -66,20 +66,20 @@ static void test_roundtrip_cli(void **state)
     HK_ASSERT_CONTAINS(r.err, "3070 data rows");
     hk_cmd_free(&r);
     char *res = hk_path(out, "out.bvh");
-    hk_motion a, b;
+    hk_motion *a, *b;
     hkp_diag d = {{0}, NULL, NULL};
-    assert_int_equal(hk_bvh_read_file(path, &a, &d), 0);
-    assert_int_equal(hk_bvh_read_file(res, &b, &d), 0);
-    assert_int_equal(a.joint_count, b.joint_count);
-    assert_int_equal(b.frame_count, 3070); /* the written header agrees with the rows now */
-    for (uint32_t j = 0; j < a.joint_count; j++) {
-        assert_string_equal(a.joints[j].name, b.joints[j].name);
-        assert_memory_equal(a.joints[j].channels, b.joints[j].channels, sizeof a.joints[j].channels);
+    assert_int_equal(hk_bvh_read_file(path, &mo_alloc, &a, &d), 0);
+    assert_int_equal(hk_bvh_read_file(res, &mo_alloc, &b, &d), 0);
+    assert_int_equal(a->joint_count, b->joint_count);
+    assert_int_equal(b->frame_count, 3070); /* the written header agrees with the rows now */
+    for (uint32_t j = 0; j < a->joint_count; j++) {
+        assert_string_equal(a->joints[j].name, b->joints[j].name);
+        assert_memory_equal(a->joints[j].channels, b->joints[j].channels, sizeof a->joints[j].channels);
     }
-    for (size_t i = 0; i < (size_t)a.frame_count * a.channel_count; i++)
-        assert_true(fabs(a.frames[i] - b.frames[i]) <= 5e-7);
-    hk_motion_free(&a);
-    hk_motion_free(&b);
+    for (size_t i = 0; i < (size_t)a->frame_count * a->channel_count; i++)
+        assert_true(fabs(a->frames[i] - b->frames[i]) <= 5e-7);
+    free(a);
+    free(b);
     free(res);
     free(out);
     free(yaml);
@@ -126,25 +126,25 @@ static void pipeline_check(const char *label, const char *source_stages, const c
 
     /* independent check on the written file */
     char *res = hk_path(out, "motion.bvh");
-    hk_motion src, mo;
+    hk_motion *src, *mo;
     hkp_diag d = {{0}, NULL, NULL};
-    assert_int_equal(hk_bvh_read_file(path, &src, &d), 0);
-    assert_int_equal(hk_bvh_read_file(res, &mo, &d), 0);
-    assert_int_equal(mo.joint_count, 18);
-    assert_int_equal(mo.frame_count, 600);
-    assert_string_equal(mo.joints[0].name, "humanoid_root");
+    assert_int_equal(hk_bvh_read_file(path, &mo_alloc, &src, &d), 0);
+    assert_int_equal(hk_bvh_read_file(res, &mo_alloc, &mo, &d), 0);
+    assert_int_equal(mo->joint_count, 18);
+    assert_int_equal(mo->frame_count, 600);
+    assert_string_equal(mo->joints[0].name, "humanoid_root");
     /* the written skeleton's bones against the mocap's, through the test's own forward
      * kinematics (not the stage's metric, which shares the retargeter's code) */
     double fmean = NAN, fmax = NAN;
-    assert_int_equal(test_bone_angles(&src, &mo, 0, &fmean, &fmax, NULL), 0);
+    assert_int_equal(test_bone_angles(src, mo, 0, &fmean, &fmax, NULL), 0);
     print_message("%s: stage metric mean %.4f max %.4f deg; written file (6 decimals) over %d "
                   "bones, test FK: mean %.4f max %.4f deg\n", label, mean, max, TEST_N_BONES,
                   fmean, fmax);
     assert_true(mean <= 5 && max <= 15);
     /* the retargeter maps rest-aligned bones exactly: what is left is the file's 6 decimals */
     assert_true(fmean <= 0.01 && fmax <= 0.1);
-    hk_motion_free(&src);
-    hk_motion_free(&mo);
+    free(src);
+    free(mo);
     free(res);
     free(rep);
     free(out);

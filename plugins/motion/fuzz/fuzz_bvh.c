@@ -7,34 +7,36 @@
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
+static const hkp_motion_alloc mo_alloc = {hkp_motion_new_malloc, NULL};
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
-    hk_motion m;
+    hk_motion *m;
     hkp_diag d = {{0}, NULL, NULL};
-    if (hk_bvh_read_mem((const char *)data, size, "fuzz.bvh", &m, &d) != 0) {
+    if (hk_bvh_read_mem((const char *)data, size, "fuzz.bvh", &mo_alloc, &m, &d) != 0) {
         if (!d.err[0])
             abort(); /* a failure must say why */
         return 0;
     }
     uint32_t col = 0;
-    for (uint32_t j = 0; j < m.joint_count; j++) {
-        if (m.joints[j].parent >= (int32_t)j || m.joints[j].first_channel != col)
+    for (uint32_t j = 0; j < m->joint_count; j++) {
+        if (m->joints[j].parent >= (int32_t)j || m->joints[j].first_channel != col)
             abort();
-        col += m.joints[j].channel_count;
+        col += m->joints[j].channel_count;
     }
-    if (col != m.channel_count || m.frame_time <= 0)
+    if (col != m->channel_count || m->frame_time <= 0)
         abort();
-    double *q = malloc(7 * sizeof(double) * m.joint_count);
+    double *q = malloc(7 * sizeof(double) * m->joint_count);
     if (q) {
-        uint32_t f = m.frame_count ? m.frame_count - 1 : UINT32_MAX;
-        hk_motion_fk(&m, f, q, q + 4 * (size_t)m.joint_count, NULL);
+        uint32_t f = m->frame_count ? m->frame_count - 1 : UINT32_MAX;
+        hk_motion_fk(m, f, q, q + 4 * (size_t)m->joint_count, NULL);
         free(q);
     }
     FILE *null = fopen("/dev/null", "w");
     if (null) {
-        hk_bvh_write(null, &m, 6);
+        hk_bvh_write(null, m, 6);
         fclose(null);
     }
-    hk_motion_free(&m);
+    free(m);
     return 0;
 }
