@@ -8,20 +8,37 @@
 #include <hanimkit/hanimkit.h>
 
 #include "hk_diag.h"
+#include "hk_mesh_alloc.h"
 
 #include <stddef.h>
 #include <stdint.h>
 
-/* A mesh whose arrays the caller owns (free with hk_io_mesh_free). m.flags tells which of
- * normals/colors are set. units is "m", "mm" or "" when the file does not say. */
-typedef struct hk_io_mesh {
-    hk_mesh m;
+/* What a mesh reader learnt beside the mesh. units is "m", "mm" or "" when the file does not
+ * say. */
+typedef struct hk_io_read_info {
     char units[8];
     uint32_t dropped_faces; /* faces with fewer than 3 corners */
     uint32_t polygons;      /* faces with more than 3 corners (triangulated) */
+} hk_io_read_info;
+
+/* A reader's working form, arrays malloc'd one by one (free with hk_io_mesh_free): the counts
+ * are known only once the whole file is read (polygons are triangulated, short faces dropped,
+ * OBJ grows as it reads). m.flags tells which of normals/colors are set. The *_mem and *_file
+ * readers give this form (tests, benchmarks, fuzzers); the *_into readers copy it once into a
+ * mesh asked from an hkp_mesh_alloc (a stage: host memory) and free it. */
+typedef struct hk_io_mesh {
+    hk_mesh m;
+    char units[8];
+    uint32_t dropped_faces;
+    uint32_t polygons;
 } hk_io_mesh;
 
 void hk_io_mesh_free(hk_io_mesh *mesh);
+
+/* Moves a working form into one mesh from alloc (*out; info may be NULL) and frees it, also
+ * on failure (HK_ERR_NOMEM, with diag naming `name`). */
+hk_status hk_io_mesh_deliver(hk_io_mesh *work, const hkp_mesh_alloc *alloc, hk_mesh **out,
+                             hk_io_read_info *info, const char *name, hkp_diag *diag);
 
 /* Whole file into a malloc'd buffer (NUL-appended), gunzipped when it starts with the gzip
  * magic. Decompressed data is capped at HK_IO_MAX_FILE bytes. */
@@ -39,6 +56,9 @@ hk_status hk_ply_read_mem(const uint8_t *buf, size_t size, const char *name,
                           const hk_ply_read_opts *opts, hk_io_mesh *out, hkp_diag *diag);
 hk_status hk_ply_read_file(const char *path, const hk_ply_read_opts *opts, hk_io_mesh *out,
                            hkp_diag *diag);
+hk_status hk_ply_read_file_into(const char *path, const hk_ply_read_opts *opts,
+                                const hkp_mesh_alloc *alloc, hk_mesh **out, hk_io_read_info *info,
+                                hkp_diag *diag);
 
 typedef struct hk_ply_write_opts {
     int ascii;        /* else binary_little_endian */
@@ -55,6 +75,8 @@ hk_status hk_ply_write_file(const char *path, const hk_mesh *mesh, const hk_ply_
 hk_status hk_obj_read_mem(const uint8_t *buf, size_t size, const char *name, hk_io_mesh *out,
                           hkp_diag *diag);
 hk_status hk_obj_read_file(const char *path, hk_io_mesh *out, hkp_diag *diag);
+hk_status hk_obj_read_file_into(const char *path, const hkp_mesh_alloc *alloc, hk_mesh **out,
+                                hk_io_read_info *info, hkp_diag *diag);
 
 typedef struct hk_obj_write_opts {
     int normals;

@@ -5,12 +5,13 @@
 
 #include <string.h>
 
-static hk_status store_mesh(hk_ctx *ctx, const hk_host *host, hk_body *body, hk_io_mesh *io)
+/* The mesh a reader wrote into host memory goes into the body, with its reference copy. */
+static hk_status store_mesh(hk_ctx *ctx, const hk_host *host, hk_body *body, hk_mesh *m,
+                            const hk_io_read_info *io)
 {
-    const hk_mesh *src = &io->m;
     /* A few faces with 0-2 corners are scanner noise; many mean the file is not what it claims. */
     double share = io->dropped_faces
-                       ? (double)io->dropped_faces / ((double)io->dropped_faces + src->triangle_count)
+                       ? (double)io->dropped_faces / ((double)io->dropped_faces + m->triangle_count)
                        : 0.0;
     host->metric(ctx, "dropped_faces", (double)io->dropped_faces, "faces");
     double max_share = host->opt_double(ctx, "max_dropped_face_share");
@@ -19,18 +20,7 @@ static hk_status store_mesh(hk_ctx *ctx, const hk_host *host, hk_body *body, hk_
                 "%s: %u faces have fewer than 3 corners, %.2f%% of the %u faces read, more than "
                 "max_dropped_face_share = %g%%",
                 host->opt_string(ctx, "path"), io->dropped_faces, 100.0 * share,
-                io->dropped_faces + src->triangle_count, 100.0 * max_share);
-    hk_mesh *m = host->mesh_new(ctx, src->vertex_count, src->triangle_count, src->flags);
-    if (!m)
-        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for a mesh of %u vertices",
-                src->vertex_count);
-    size_t nv = src->vertex_count;
-    memcpy(m->positions, src->positions, 3 * nv * sizeof(double));
-    if ((src->flags & HK_MESH_NORMALS) && m->normals)
-        memcpy(m->normals, src->normals, 3 * nv * sizeof(float));
-    if ((src->flags & HK_MESH_COLORS) && m->colors)
-        memcpy(m->colors, src->colors, 3 * nv);
-    memcpy(m->triangles, src->triangles, 3 * (size_t)src->triangle_count * sizeof(uint32_t));
+                io->dropped_faces + m->triangle_count, 100.0 * max_share);
     body->mesh = m;
     if (!body->reference) {
         body->reference = host->mesh_copy(ctx, m);
@@ -39,11 +29,11 @@ static hk_status store_mesh(hk_ctx *ctx, const hk_host *host, hk_body *body, hk_
     }
     if (io->units[0])
         host->meta_set(ctx, "units.mesh", io->units);
-    host->metric(ctx, "vertices", (double)src->vertex_count, "");
-    host->metric(ctx, "triangles", (double)src->triangle_count, "");
-    host->log(ctx, HK_LOG_INFO, "%u vertices, %u triangles%s%s%s%s", src->vertex_count,
-              src->triangle_count, (src->flags & HK_MESH_NORMALS) ? ", normals" : "",
-              (src->flags & HK_MESH_COLORS) ? ", colours" : "", io->units[0] ? ", units " : "",
+    host->metric(ctx, "vertices", (double)m->vertex_count, "");
+    host->metric(ctx, "triangles", (double)m->triangle_count, "");
+    host->log(ctx, HK_LOG_INFO, "%u vertices, %u triangles%s%s%s%s", m->vertex_count,
+              m->triangle_count, (m->flags & HK_MESH_NORMALS) ? ", normals" : "",
+              (m->flags & HK_MESH_COLORS) ? ", colours" : "", io->units[0] ? ", units " : "",
               io->units);
     return HK_OK;
 }
@@ -53,11 +43,13 @@ static hk_status run_read_ply(hk_ctx *ctx, const hk_host *host, hk_body *body)
     hkp_host_ref w = {ctx, host};
     hkp_diag diag = {{0}, hkp_warn_to_host, &w};
     hk_ply_read_opts o = {host->opt_bool(ctx, "keep_normals"), host->opt_bool(ctx, "keep_colors")};
-    hk_io_mesh io;
-    if (hk_ply_read_file(host->opt_string(ctx, "path"), &o, &io, &diag))
-        HK_FAIL(host, ctx, HK_ERR_INPUT, "%s", diag.err);
-    hk_status s = store_mesh(ctx, host, body, &io);
-    hk_io_mesh_free(&io);
+    hkp_mesh_alloc alloc = {hkp_mesh_new_host, &w};
+    hk_mesh *m;
+    hk_io_read_info io;
+    hk_status rc = hk_ply_read_file_into(host->opt_string(ctx, "path"), &o, &alloc, &m, &io, &diag);
+    if (rc)
+        HK_FAIL(host, ctx, rc == HK_ERR_NOMEM ? HK_ERR_NOMEM : HK_ERR_INPUT, "%s", diag.err);
+    hk_status s = store_mesh(ctx, host, body, m, &io);
     /* the scan the body came from, for exporters (a later reference read keeps the first) */
     if (s == HK_OK && !host->meta_get(ctx, "source"))
         host->meta_set(ctx, "source", host->opt_string(ctx, "path"));
@@ -68,12 +60,13 @@ static hk_status run_read_obj(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
     hkp_host_ref w = {ctx, host};
     hkp_diag diag = {{0}, hkp_warn_to_host, &w};
-    hk_io_mesh io;
-    if (hk_obj_read_file(host->opt_string(ctx, "path"), &io, &diag))
-        HK_FAIL(host, ctx, HK_ERR_INPUT, "%s", diag.err);
-    hk_status s = store_mesh(ctx, host, body, &io);
-    hk_io_mesh_free(&io);
-    return s;
+    hkp_mesh_alloc alloc = {hkp_mesh_new_host, &w};
+    hk_mesh *m;
+    hk_io_read_info io;
+    hk_status rc = hk_obj_read_file_into(host->opt_string(ctx, "path"), &alloc, &m, &io, &diag);
+    if (rc)
+        HK_FAIL(host, ctx, rc == HK_ERR_NOMEM ? HK_ERR_NOMEM : HK_ERR_INPUT, "%s", diag.err);
+    return store_mesh(ctx, host, body, m, &io);
 }
 
 static hk_status run_write_ply(hk_ctx *ctx, const hk_host *host, hk_body *body)

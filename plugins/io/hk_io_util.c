@@ -21,6 +21,34 @@ void hk_io_mesh_free(hk_io_mesh *mesh)
     memset(mesh, 0, sizeof *mesh);
 }
 
+hk_status hk_io_mesh_deliver(hk_io_mesh *work, const hkp_mesh_alloc *alloc, hk_mesh **out,
+                             hk_io_read_info *info, const char *name, hkp_diag *diag)
+{
+    const hk_mesh *w = &work->m;
+    *out = NULL;
+    hk_mesh *m = alloc->mesh_new(alloc->user, w->vertex_count, w->triangle_count, w->flags);
+    if (!m) {
+        hkp_errf(diag, "%s: out of memory for a mesh of %u vertices", name, w->vertex_count);
+        hk_io_mesh_free(work);
+        return HK_ERR_NOMEM;
+    }
+    size_t nv = w->vertex_count;
+    memcpy(m->positions, w->positions, 3 * nv * sizeof(double));
+    if (w->flags & HK_MESH_NORMALS)
+        memcpy(m->normals, w->normals, 3 * nv * sizeof(float));
+    if (w->flags & HK_MESH_COLORS)
+        memcpy(m->colors, w->colors, 3 * nv);
+    memcpy(m->triangles, w->triangles, 3 * (size_t)w->triangle_count * sizeof(uint32_t));
+    if (info) {
+        memcpy(info->units, work->units, sizeof info->units);
+        info->dropped_faces = work->dropped_faces;
+        info->polygons = work->polygons;
+    }
+    hk_io_mesh_free(work);
+    *out = m;
+    return HK_OK;
+}
+
 void hk_io_landmarks_free(hk_io_landmarks *lm)
 {
     if (!lm)

@@ -348,6 +348,15 @@ hk_status hk_obj_read_file(const char *path, hk_io_mesh *out, hkp_diag *diag)
     return r;
 }
 
+hk_status hk_obj_read_file_into(const char *path, const hkp_mesh_alloc *alloc, hk_mesh **out,
+                                hk_io_read_info *info, hkp_diag *diag)
+{
+    hk_io_mesh w;
+    *out = NULL;
+    hk_status r = hk_obj_read_file(path, &w, diag);
+    return r ? r : hk_io_mesh_deliver(&w, alloc, out, info, path, diag);
+}
+
 hk_status hk_obj_write_file(const char *path, const hk_mesh *m, const hk_obj_write_opts *o,
                             hkp_diag *diag)
 {

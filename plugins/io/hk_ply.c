@@ -1105,6 +1105,16 @@ hk_status hk_ply_read_file(const char *path, const hk_ply_read_opts *opts, hk_io
     return r;
 }
 
+hk_status hk_ply_read_file_into(const char *path, const hk_ply_read_opts *opts,
+                                const hkp_mesh_alloc *alloc, hk_mesh **out, hk_io_read_info *info,
+                                hkp_diag *diag)
+{
+    hk_io_mesh w;
+    *out = NULL;
+    hk_status r = hk_ply_read_file(path, opts, &w, diag);
+    return r ? r : hk_io_mesh_deliver(&w, alloc, out, info, path, diag);
+}
+
 /* ---- writer ---- */
 
 static void put32(uint8_t *p, uint32_t u, int swap)
