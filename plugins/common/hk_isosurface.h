@@ -30,6 +30,9 @@ typedef struct hk_iso_grid {
     const float *values; /* n[0]*n[1]*n[2] finite values, x fastest, then y, then z */
 } hk_iso_grid;
 
+/* Its own form, not a mesh from an hkp_mesh_alloc: it grows cell by cell, and both callers go
+ * on editing it (holefill.volumetric cuts it to its largest component, synth.body cuts holes
+ * and colours it) before they ask for their output. */
 typedef struct hk_iso_mesh {
     uint32_t vertex_count;
     uint32_t triangle_count;

@@ -862,7 +862,7 @@ static int hk_remove_islands(const hk_mesh *in, double fraction, hk_hf_mesh *out
     *removed_tris = 0;
     *topo_valid = 0;
     memset(out, 0, sizeof *out);
-    const uint8_t *in_col = (in->flags & HK_MESH_COLORS) ? in_col : NULL;
+    const uint8_t *in_col = (in->flags & HK_MESH_COLORS) ? in->colors : NULL;
     hk_mesh_topo t;
     int t_given = 0;
     if (hk_topo_build(&t, in->vertex_count, in->triangles, in->triangle_count, NULL))

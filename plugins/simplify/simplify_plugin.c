@@ -4,34 +4,10 @@
 #include <hanimkit/hanimkit_plugin.h>
 
 #include "hk_cancel_host.h"
+#include "hk_normals.h"
 
 #include <math.h>
 #include <string.h>
-
-/* Area-weighted vertex normals of the result (the input's normals do not survive collapses). */
-static void vertex_normals(hk_mesh *m)
-{
-    memset(m->normals, 0, 3 * (size_t)m->vertex_count * sizeof(float));
-    for (uint32_t t = 0; t < m->triangle_count; t++) {
-        const uint32_t *v = m->triangles + 3 * (size_t)t;
-        const double *a = m->positions + 3 * (size_t)v[0], *b = m->positions + 3 * (size_t)v[1],
-                     *c = m->positions + 3 * (size_t)v[2];
-        double e1[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-        double e2[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-        double n[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
-                       e1[0] * e2[1] - e1[1] * e2[0]};
-        for (int k = 0; k < 3; k++)
-            for (int j = 0; j < 3; j++)
-                m->normals[3 * (size_t)v[k] + j] += (float)n[j];
-    }
-    for (uint32_t i = 0; i < m->vertex_count; i++) {
-        float *n = m->normals + 3 * (size_t)i;
-        double l = sqrt((double)n[0] * n[0] + (double)n[1] * n[1] + (double)n[2] * n[2]);
-        if (l > 0.0)
-            for (int j = 0; j < 3; j++)
-                n[j] = (float)(n[j] / l);
-    }
-}
 
 /* The output mesh, with room for the input's counts (a simplification never has more); the
  * core lowers them. */
@@ -44,8 +20,12 @@ static hk_mesh *new_output(hk_ctx *ctx, const hk_host *host, const hk_mesh *in)
 static hk_status finish(hk_ctx *ctx, const hk_host *host, hk_body *body, hk_mesh *m)
 {
     const hk_mesh *in = body->mesh;
-    if ((m->flags & HK_MESH_NORMALS) && m->normals)
-        vertex_normals(m);
+    /* area-weighted normals of the result (the input's do not survive collapses) */
+    static const double none[3] = {0, 0, 0};
+    if ((m->flags & HK_MESH_NORMALS) && m->normals &&
+        hk_vertex_normals(m->positions, m->vertex_count, m->triangles, m->triangle_count, none,
+                          m->normals))
+        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the normals");
     host->metric(ctx, "faces_in", in->triangle_count, "");
     host->metric(ctx, "faces_out", m->triangle_count, "");
     host->metric(ctx, "vertices_out", m->vertex_count, "");

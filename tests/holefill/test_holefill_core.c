@@ -54,6 +54,12 @@ static double fill_caps(hk_fair_mode mode, hk_mesh **out, hk_liepa_stats *st)
     assert_int_equal(st->holes_left, 0);
     assert_true(st->new_vertices > 100); /* refined to the surrounding density */
     double e = hf_max_radial_error(*out, st->first_new_vertex, 1.0);
+    /* the input's colours come through (grey 128 on every kept vertex), new vertices get the
+     * interpolated ones, here the same grey */
+    assert_true((*out)->flags & HK_MESH_COLORS);
+    assert_non_null((*out)->colors);
+    for (size_t i = 0; i < 3 * (size_t)(*out)->vertex_count; i++)
+        assert_int_equal((*out)->colors[i], 128);
     free(m);
     return e;
 }
