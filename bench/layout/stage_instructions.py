@@ -7,7 +7,6 @@ machine's load does not enter).
 Runs, under valgrind --tool=callgrind, each build's host and plugins on
   - pipelines/fill.yaml on the shared armsdown_female_ascii scan (read.ply, clean.mesh,
     holefill.liepa, colour.transfer, metrics.closed, write.ply),
-  - the same with holefill.volumetric,
   - pipelines/paper-motion.yaml on the same scan and landmarks with the CMU 01_01.bvh, without
     render.preview (OSMesa under valgrind takes too long): every stage from read.ply to
     write.bvh,
@@ -91,9 +90,6 @@ def main():
         if not os.path.exists(p):
             sys.exit(f"stage_instructions: missing {p}")
     fill = os.path.join(ROOT, "pipelines", "fill.yaml")
-    vol = os.path.join(work, "fill-volumetric.yaml")
-    with open(vol, "w") as f:
-        f.write(open(fill).read().replace("- id: holefill.liepa", "- id: holefill.volumetric"))
     pm = os.path.join(work, "paper-motion-nopreview.yaml")
     text = open(os.path.join(ROOT, "pipelines", "paper-motion.yaml")).read()
     text = re.sub(r"  - id: render.preview\n    options: \{[^}]*\}\n", "", text)
@@ -101,7 +97,6 @@ def main():
     with open(pm, "w") as f:
         f.write(text)
     pipes = [("fill", fill, ["-i", "mesh=" + scan]),
-             ("fill-volumetric", vol, ["-i", "mesh=" + scan]),
              ("paper-motion", pm, ["-i", "mesh=" + scan, "-i", "landmarks=" + lnd,
                                    "-i", "motion=" + BVH])]
     fn = stage_functions()

@@ -11,7 +11,7 @@
 # core is shared with holefill.liepa), read.ply on a gzip'd scan, `hanimkit info` on a scan and
 # `hanimkit measure` of a scan against its clean surface. MANIFEST gets one line per output
 # file, "sha256  pipeline/body/file", sorted; run reports (timings) are not outputs and are
-# left out, and so are the stdout of info and measure lines that carry timings (none today).
+# left out; in the stdout of info and measure the work folder's path reads WORK.
 # A run that fails is recorded as "FAILED rc pipeline/body" so the diff shows it too.
 # WORK_DIR (default: a temporary folder, removed afterwards) keeps the outputs.
 set -eu
@@ -65,6 +65,9 @@ verb() { # NAME BODY VERB ARGS...: the verb's stdout is the output
         echo "FAILED $rc  $name/$body" >> "$LIST"
         return 0
     fi
+    # the work folder's own path (a file made there, e.g. the gzip'd scan) is not a result
+    sed "s|$WORK|WORK|g" "$WORK/out/$name/$body.txt" > "$WORK/out/$name/$body.txt.tmp"
+    mv "$WORK/out/$name/$body.txt.tmp" "$WORK/out/$name/$body.txt"
     (cd "$WORK/out" && sha256sum "$name/$body.txt") >> "$LIST"
 }
 
