@@ -82,8 +82,11 @@ def main():
     ap.add_argument("old")
     ap.add_argument("new")
     ap.add_argument("--work")
+    ap.add_argument("--reuse", action="store_true",
+                    help="keep the callgrind files an earlier run left in --work")
     a = ap.parse_args()
     work = a.work or tempfile.mkdtemp(prefix="hk_stage_instr.")
+    os.makedirs(work, exist_ok=True)
     scan = os.path.join(SHARED, BODY, "scan.ply")
     lnd = os.path.join(SHARED, BODY, "scan.lnd")
     for p in (scan, lnd, BVH):
@@ -92,7 +95,7 @@ def main():
     fill = os.path.join(ROOT, "pipelines", "fill.yaml")
     pm = os.path.join(work, "paper-motion-nopreview.yaml")
     text = open(os.path.join(ROOT, "pipelines", "paper-motion.yaml")).read()
-    text = re.sub(r"  - id: render.preview\n    options: \{[^}]*\}\n", "", text)
+    text = re.sub(r"  - id: render.preview\n    options: [^\n]*\n", "", text)
     text = re.sub(r"  preview: preview.png\n", "", text)
     with open(pm, "w") as f:
         f.write(text)
@@ -112,7 +115,8 @@ def main():
         for tag, build in (("old", a.old), ("new", a.new)):
             out = os.path.join(work, name + "." + tag)
             cg = out + ".callgrind"
-            run(os.path.abspath(build), pipe, args, out, cg)
+            if not (a.reuse and os.path.exists(cg)):
+                run(os.path.abspath(build), pipe, args, out, cg)
             counts[tag] = inclusive(cg, {fn[s] for s in seen})
         cmp = filecmp.dircmp(os.path.join(work, name + ".old"), os.path.join(work, name + ".new"))
         if cmp.diff_files or cmp.left_only or cmp.right_only:
