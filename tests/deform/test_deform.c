@@ -13,6 +13,7 @@
 #include "hk_cotan.h"
 #include "hk_deform.h"
 #include "hk_deform_metrics.h"
+#include "hk_deform_ref.h"
 #include "hk_fk.h"
 #include "hk_quat.h"
 #include "hk_tritri.h"
@@ -230,8 +231,22 @@ static void test_rest(void **state)
         /* closed polygonal cylinder: volume = nu/2 sin(2 pi/nu) r^2 len */
         double v = 64 / 2.0 * sin(2 * PI / 64) * 8;
         assert_true(fabs(all.rest_volume - v) < 1e-9 * v);
-        /* the ½/½ band has rings z = 3.5..4.5, capped: the prism of 1 length */
-        assert_int_equal(all.joint_region[1], 64 * 21);
+        /* joint 1's region: the rings within half the bone (2) of (0, 0, 4), i.e. with
+         * r^2 + (z - 4)^2 <= 4; capped, the polygonal prism between the first and last */
+        uint32_t rings = 0;
+        double z0 = INFINITY, z1 = -INFINITY;
+        for (uint32_t k = 0; k < c.rings; k++) {
+            double zk = c.len * k / (c.rings - 1);
+            if (1 + (zk - 4) * (zk - 4) <= 4) {
+                rings++;
+                z0 = fmin(z0, zk);
+                z1 = fmax(z1, zk);
+            }
+        }
+        assert_int_equal(rings, 69);
+        assert_int_equal(all.joint_region[1], 64 * rings);
+        double vr = 64 / 2.0 * sin(2 * PI / 64) * (z1 - z0);
+        assert_true(fabs(all.joint_region_volume[1] - vr) < 1e-9 * vr);
         hkp_deform_result_free(&all);
     }
     wbuf_free(&wb);
@@ -276,10 +291,220 @@ static void test_bend_volume(void **state)
     print_message("bend 90: local volume LBS %.4f DQS %.4f, global LBS %.4f DQS %.4f\n",
                   lbs.local_volume_ratio, dqs.local_volume_ratio, lbs.volume_ratio,
                   dqs.volume_ratio);
-    /* LBS: det((I + R)/2) = cos^2(45 deg) = 0.5; DQS: a rigid 45 degree turn */
-    assert_true(fabs(lbs.local_volume_ratio - 0.5) < 1e-9);
-    assert_true(fabs(dqs.local_volume_ratio - 1) < 1e-9);
+    /* the band is narrower than the region (|z - 4| <= 1.73): LBS loses, DQS less */
+    assert_true(lbs.local_volume_ratio < 0.95 && dqs.local_volume_ratio > lbs.local_volume_ratio);
     assert_true(lbs.volume_ratio < 1 && dqs.volume_ratio > lbs.volume_ratio);
+    wbuf_free(&wb);
+    /* a band wider than the region: all of it under one map. LBS: det((I + R)/2) =
+     * cos^2(45 deg) = 0.5; DQS: a rigid 45 degree turn */
+    band wide = {4, 2, 0};
+    weights_from(&wb, &c, band_w1, &wide);
+    for (int deg = 30; deg <= 150; deg += 60) {
+        lbs = pose_and_measure(&c, &wb.w, HK_POSE_BEND, x, deg, 0, NULL, NULL);
+        dqs = pose_and_measure(&c, &wb.w, HK_POSE_BEND, x, deg, 1, NULL, NULL);
+        double cs = cos(deg * PI / 360);
+        assert_true(fabs(lbs.local_volume_ratio - cs * cs) < 1e-9);
+        assert_true(fabs(dqs.local_volume_ratio - 1) < 1e-9);
+    }
+    wbuf_free(&wb);
+    cyl_free(&c);
+}
+
+/* Weights spread over three joints, as geodesic binding gives them: 0.4 root, 0.4 joint 1,
+ * 0.2 a third joint that stays put. No vertex has parent + child >= 0.99, the band of the first
+ * definition (empty here); the skeleton's region still is, and under LBS every vertex maps by
+ * A = 0.6 I + 0.4 R about joint 1, det A = 0.52 + 0.48 cos(theta) for a rotation about x. */
+static void test_spread_weights_volume(void **state)
+{
+    (void)state;
+    cyl c = cyl_make(1, 8, 64, 161);
+    static const hk_joint three[3] = {
+        {"root", -1, 0, {0, 0, 0}}, {"joint1", 0, 0, {0, 0, 4}}, {"other", 0, 0, {0, 0, -4}}};
+    uint32_t *vi = malloc(3 * (size_t)c.nv * sizeof *vi), off[4];
+    float *wt = malloc(3 * (size_t)c.nv * sizeof *wt);
+    static const float share[3] = {0.4f, 0.4f, 0.2f};
+    for (uint32_t j = 0, n = 0; j < 3; j++) {
+        off[j] = n;
+        for (uint32_t v = 0; v < c.nv; v++, n++) {
+            vi[n] = v;
+            wt[n] = share[j];
+        }
+        off[j + 1] = n;
+    }
+    hk_weights w = {sizeof(hk_weights), 3, c.nv, 3 * c.nv, off, vi, wt};
+    hk_vweights vw;
+    assert_int_equal(hk_vweights_build(&w, &vw), 0);
+    double *pos = malloc(3 * (size_t)c.nv * sizeof *pos);
+    for (int deg = 30; deg <= 150; deg += 30)
+        for (int dqs = 0; dqs < 2; dqs++) {
+            hk_pose p = {.kind = HK_POSE_BEND, .joint = 1, .angle = deg, .axis = {1, 0, 0}};
+            double M[48];
+            hkp_pose_transforms(three, 3, &p, M);
+            if (dqs)
+                assert_int_equal(hkp_skin_dqs(c.pos, &vw, M, 3, pos), 0);
+            else
+                hkp_skin_lbs(c.pos, &vw, M, pos);
+            hkp_pose_info info = {HK_POSE_BEND, 1, {1, 0, 0}};
+            hkp_deform_input in = {c.pos, c.nv, c.tri, c.nt, three, 3, &w, 1, &info, M, pos, 0,
+                                   NULL, NULL};
+            hkp_deform_result r;
+            hkp_diag err = {{0}, NULL, NULL};
+            assert_int_equal(hkp_deform_compute(&in, &r, &err), 0);
+            /* LBS: det A; DQS: one rigid blend for every vertex */
+            double want = dqs ? 1 : 0.52 + 0.48 * cos(deg * PI / 180);
+            assert_int_equal(r.joint_region[1], 64 * 69);
+            assert_true(fabs(r.poses[0].local_volume_ratio - want) < 1e-9);
+            assert_true(fabs(r.poses[0].volume_ratio - want) < 1e-9);
+            hkp_deform_result_free(&r);
+        }
+    free(pos);
+    hk_vweights_free(&vw);
+    free(vi);
+    free(wt);
+    cyl_free(&c);
+}
+
+/* A closed thin slab (4 x 4 x 0.02, a 41 x 41 grid top and bottom, walls between) with joint 1
+ * in its middle: the region within 2 of the joint is two flat discs, each closed by a fan over
+ * its own rim, enclosing nothing. Such a region gets no ratio (its "ratio" would be noise). */
+static void test_flat_region_no_ratio(void **state)
+{
+    (void)state;
+    enum { N = 41 };
+    uint32_t nv = 2 * N * N, nt = 2 * 2 * (N - 1) * (N - 1) + 2 * 4 * (N - 1);
+    double *pos = malloc(3 * (size_t)nv * sizeof *pos);
+    uint32_t *tri = malloc(3 * (size_t)nt * sizeof *tri), *t = tri;
+    for (uint32_t s = 0; s < 2; s++)
+        for (uint32_t i = 0; i < N; i++)
+            for (uint32_t j = 0; j < N; j++) {
+                double *p = pos + 3 * (size_t)(s * N * N + i * N + j);
+                p[0] = -2 + 4.0 * i / (N - 1);
+                p[1] = -2 + 4.0 * j / (N - 1);
+                p[2] = s ? 0.02 : 0;
+            }
+#define VID(s, i, j) ((s) * N * N + (i) * N + (j))
+    for (uint32_t i = 0; i + 1 < N; i++)
+        for (uint32_t j = 0; j + 1 < N; j++) {
+            uint32_t a = VID(1, i, j), b = VID(1, i + 1, j), c = VID(1, i + 1, j + 1),
+                     d = VID(1, i, j + 1);
+            *t++ = a, *t++ = b, *t++ = c, *t++ = a, *t++ = c, *t++ = d; /* top: +z */
+            a -= N * N, b -= N * N, c -= N * N, d -= N * N;
+            *t++ = a, *t++ = c, *t++ = b, *t++ = a, *t++ = d, *t++ = c; /* bottom: -z */
+        }
+    /* the rim, counter-clockwise seen from +z, and a wall quad on each rim edge */
+    uint32_t rim[4 * (N - 1)][2], k = 0;
+    for (uint32_t i = 0; i + 1 < N; i++)
+        rim[k][0] = i, rim[k++][1] = 0;
+    for (uint32_t j = 0; j + 1 < N; j++)
+        rim[k][0] = N - 1, rim[k++][1] = j;
+    for (uint32_t i = N - 1; i > 0; i--)
+        rim[k][0] = i, rim[k++][1] = N - 1;
+    for (uint32_t j = N - 1; j > 0; j--)
+        rim[k][0] = 0, rim[k++][1] = j;
+    for (k = 0; k < 4 * (N - 1); k++) {
+        const uint32_t *u = rim[k], *w = rim[(k + 1) % (4 * (N - 1))];
+        uint32_t a = VID(0, u[0], u[1]), b = VID(0, w[0], w[1]), c = VID(1, w[0], w[1]),
+                 d = VID(1, u[0], u[1]);
+        *t++ = a, *t++ = b, *t++ = c, *t++ = a, *t++ = c, *t++ = d;
+    }
+#undef VID
+    assert_int_equal(t - tri, 3 * (ptrdiff_t)nt);
+    static const hk_joint slab_joints[2] = {{"root", -1, 0, {-4, 0, 0.01}},
+                                            {"joint1", 0, 0, {0, 0, 0.01}}};
+    uint32_t *vi = malloc(2 * (size_t)nv * sizeof *vi), off[3] = {0, nv, 2 * nv};
+    float *wt = malloc(2 * (size_t)nv * sizeof *wt);
+    for (uint32_t n = 0; n < 2 * nv; n++) {
+        vi[n] = n % nv;
+        wt[n] = 0.5f;
+    }
+    hk_weights w = {sizeof(hk_weights), 2, nv, 2 * nv, off, vi, wt};
+    hk_vweights vw;
+    assert_int_equal(hk_vweights_build(&w, &vw), 0);
+    hk_pose p = {.kind = HK_POSE_BEND, .joint = 1, .angle = 90, .axis = {1, 0, 0}};
+    double M[32], *posed = malloc(3 * (size_t)nv * sizeof *posed);
+    hkp_pose_transforms(slab_joints, 2, &p, M);
+    hkp_skin_lbs(pos, &vw, M, posed);
+    hkp_pose_info info = {HK_POSE_BEND, 1, {1, 0, 0}};
+    hkp_deform_input in = {pos, nv, tri, nt, slab_joints, 2, &w, 1, &info, M, posed, 0, NULL,
+                           NULL};
+    hkp_deform_result r;
+    hkp_diag err = {{0}, NULL, NULL};
+    assert_int_equal(hkp_deform_compute(&in, &r, &err), 0);
+    print_message("slab: region of %u vertices, capped rest volume %.3g\n", r.joint_region[1],
+                  r.joint_region_volume[1]);
+    assert_true(fabs(r.rest_volume - 4 * 4 * 0.02) < 1e-12); /* the slab is a closed solid */
+    assert_true(r.joint_region[1] > 2 * 1000);
+    assert_true(fabs(r.joint_region_volume[1]) < 1e-9);
+    assert_true(isnan(r.poses[0].local_volume_ratio));
+    assert_int_equal(r.poses[0].local_joint, -1);
+    hkp_deform_result_free(&r);
+    hk_vweights_free(&vw);
+    free(posed);
+    free(vi);
+    free(wt);
+    free(pos);
+    free(tri);
+}
+
+static int cmp_float(const void *a, const void *b)
+{
+    float x = *(const float *)a, y = *(const float *)b;
+    return (x > y) - (x < y);
+}
+
+/* The reference comparison's distances: a ramp (the scheme) against a step (the reference)
+ * under LBS bent theta about x through joint 1 differ at a vertex by |s - s_ref| |T x - x| =
+ * |s - s_ref| 2 sin(theta / 2) rho, rho its distance from the axis; the 95th percentile against
+ * a full sort. */
+static void test_reference_distances(void **state)
+{
+    (void)state;
+    cyl c = cyl_make(1, 8, 64, 161);
+    band ramp = {4, 1, 1}, step = {4, 0, 1};
+    wbuf wa, wb;
+    weights_from(&wa, &c, band_w1, &ramp);
+    weights_from(&wb, &c, band_w1, &step);
+    const double x[3] = {1, 0, 0};
+    double *pa = malloc(3 * (size_t)c.nv * sizeof *pa), *pb = malloc(3 * (size_t)c.nv * sizeof *pb);
+    float *d = malloc((size_t)c.nv * sizeof *d), *e = malloc((size_t)c.nv * sizeof *e);
+    pose_and_measure(&c, &wa.w, HK_POSE_BEND, x, 90, 0, pa, NULL);
+    pose_and_measure(&c, &wb.w, HK_POSE_BEND, x, 90, 0, pb, NULL);
+    size_t m = hkp_moved_distances(c.pos, pa, pb, c.nv, 1e-9, 1000, d);
+    double sum = 0, mx = 0;
+    size_t moved = 0;
+    for (uint32_t v = 0; v < c.nv; v++) {
+        const double *p = c.pos + 3 * (size_t)v;
+        double sa = band_w1(p[2], &ramp), sb = band_w1(p[2], &step);
+        double rho = hypot(p[1], p[2] - 4); /* from the x axis through (0, 0, 4) */
+        if ((sa == 0 && sb == 0) || rho < 1e-9) /* points on the axis do not move */
+            continue;
+        double want = 1000 * fabs(sa - sb) * 2 * sin(PI / 4) * rho;
+        e[moved++] = (float)want;
+        sum += want;
+        mx = fmax(mx, want);
+    }
+    assert_int_equal(m, moved);
+    hkp_dist_stats st;
+    hkp_dist_stats_compute(d, m, &st);
+    print_message("ramp vs step, LBS bend 90: %zu moved, mean %.4f p95 %.4f max %.4f (x1000)\n", m,
+                  st.mean, st.p95, st.max);
+    assert_true(fabs(st.mean - sum / moved) < 1e-5 * mx);
+    assert_true(fabs(st.max - mx) < 1e-5 * mx);
+    qsort(e, moved, sizeof *e, cmp_float);
+    assert_true(fabs(st.p95 - e[(size_t)ceil(0.95 * moved) - 1]) < 1e-5 * mx);
+    /* nearest rank on small sets with ties */
+    for (size_t n = 1; n <= 41; n += 4) {
+        for (size_t i = 0; i < n; i++)
+            d[i] = e[i] = (float)((i * 7919) % 13);
+        qsort(e, n, sizeof *e, cmp_float);
+        hkp_dist_stats_compute(d, n, &st);
+        assert_true(st.p95 == e[(size_t)ceil(0.95 * n) - 1] && st.max == e[n - 1]);
+    }
+    free(pa);
+    free(pb);
+    free(d);
+    free(e);
+    wbuf_free(&wa);
     wbuf_free(&wb);
     cyl_free(&c);
 }
@@ -722,6 +947,9 @@ int main(void)
         cmocka_unit_test(test_rest),
         cmocka_unit_test(test_twist_candy_wrapper),
         cmocka_unit_test(test_bend_volume),
+        cmocka_unit_test(test_spread_weights_volume),
+        cmocka_unit_test(test_reference_distances),
+        cmocka_unit_test(test_flat_region_no_ratio),
         cmocka_unit_test(test_bend_self_intersections),
         cmocka_unit_test(test_self_intersections_brute),
         cmocka_unit_test(test_self_intersections_rest_pairs),
