@@ -9,6 +9,11 @@
 #include <stddef.h>
 #include <stdint.h>
 
+/* Joint rows of every W > 0, as malloc'd arrays (joint_offset has joint_count + 1 entries).
+ * Returns 0, -2 on no memory or more than UINT32_MAX entries. */
+int hkp_weights_from_dense(uint32_t joint_count, uint32_t vertex_count, const double *W,
+                           uint32_t **joint_offset, uint32_t **vertex_index,
+                           float **weight, uint32_t *entry_count);
 /* W (vertex_count * joint_count, zeroed first) from joint rows. Returns -1 on an entry whose
  * vertex is out of range. */
 int hkp_weights_to_dense(uint32_t joint_count, uint32_t vertex_count,
