@@ -1,5 +1,7 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
+# Experiment plots as PNG: the host renders its own SVG through librsvg and cairo.
+pkg_check_modules(RSVG REQUIRED IMPORTED_TARGET librsvg-2.0 cairo)
 
 # The host's logic is a static library so the unit tests can link it; main.c, hk_cli.c and one
 # hk_cmd_NAME.c per verb are only the CLI.
@@ -8,7 +10,8 @@ list(FILTER _core_src EXCLUDE REGEX "/(main|hk_cli|hk_cmd_[A-Za-z0-9_]+)\\.c$")
 file(GLOB _cli_src CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/hk_cmd_*.c")
 add_library(hanimkit_core STATIC ${_core_src})
 target_include_directories(hanimkit_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src")
-target_link_libraries(hanimkit_core PUBLIC hanimkit::sdk PkgConfig::YAML ${CMAKE_DL_LIBS} m)
+target_link_libraries(hanimkit_core PUBLIC hanimkit::sdk PkgConfig::YAML PkgConfig::RSVG
+                      ${CMAKE_DL_LIBS} m)
 target_compile_definitions(hanimkit_core PUBLIC HANIMKIT_VERSION="${PROJECT_VERSION}")
 target_compile_definitions(hanimkit_core PRIVATE
   HANIMKIT_BUILD_PLUGIN_DIR="${HANIMKIT_BUILD_PLUGIN_DIR}"

@@ -21,6 +21,7 @@ typedef struct hk_batch_opts {
     const char *self_exe; /* the hanimkit binary the workers run */
     int tty;              /* draw a progress bar */
     int quiet;
+    const char *data; /* experiments: --data DIR, the folder ${data} stands for */
 } hk_batch_opts;
 
 /* One body's line in a summary. */

@@ -62,6 +62,12 @@ static void add_report(hk_batch_row *r, const char *report_path)
             hk_batch_row_add(r, n, hk_jv_num(wall, NAN));
             free(n);
         }
+        const hk_jv *cpu = hk_jv_get(s, "cpu_s");
+        if (label && cpu) {
+            char *n = hk_sprintf("%s.cpu_s", label);
+            hk_batch_row_add(r, n, hk_jv_num(cpu, NAN));
+            free(n);
+        }
         const hk_jv *m = hk_jv_get(s, "metrics");
         for (size_t k = 0; m && m->type == HK_JV_OBJECT && k < m->count; k++)
             hk_batch_row_add(r, m->keys[k], hk_jv_num(hk_jv_get(m->items[k], "value"), NAN));

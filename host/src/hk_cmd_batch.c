@@ -30,12 +30,20 @@ static const char *const usage_batch =
     "  --submit          with --slurm: also submit it with sbatch\n";
 
 static const char *const usage_experiment =
-    "usage: hanimkit experiment EXPERIMENT.yaml -o OUTDIR [-j N] [--timeout SECONDS]\n"
-    "                           [--retries K] [--resume] [--shard I/N] [-q]\n"
+    "usage: hanimkit experiment EXPERIMENT.yaml -o OUTDIR [--data DIR] [-j N]\n"
+    "                           [--timeout SECONDS] [--retries K] [--resume] [--shard I/N]\n"
+    "                           [--set STAGE.OPTION=VALUE]... [-q]\n"
     "\n"
-    "Runs the cross product of the experiment's variant axes over its bodies as one batch,\n"
-    "then writes OUTDIR/results.csv and results.md (mean, median and worst of every chosen\n"
-    "metric per variant, with the worst body named) and OUTDIR/plots/<metric>.svg.\n";
+    "Runs the experiment's variants (the cross product of its axes, or its list) over its\n"
+    "bodies as one batch, each repeat a seeded random order of every variant x body\n"
+    "(OUTDIR/order.tsv). Then writes OUTDIR/results.md, results.csv and results.json (per\n"
+    "variant and metric: median, quartiles, range, worst body; per pair of variants: the\n"
+    "paired difference over bodies with a bootstrap interval, a Wilcoxon signed-rank\n"
+    "p-value and who is better on how many bodies), OUTDIR/plots/*.svg and *.png, and\n"
+    "OUTDIR/report.html, all of it on one page.\n"
+    "\n"
+    "  --data DIR    the folder ${data} stands for in the experiment's bodies (overrides\n"
+    "                the file's 'data')\n";
 
 
 enum {
@@ -46,7 +54,8 @@ enum {
     OPT_RESUME,
     OPT_SHARD,
     OPT_SLURM,
-    OPT_SUBMIT
+    OPT_SUBMIT,
+    OPT_DATA
 };
 
 typedef struct batch_args {
@@ -69,6 +78,11 @@ static int batch_option(void *user, int opt, const char *arg)
         a->slurm = (int)v;
         return HK_CLI_GO;
     case OPT_SUBMIT: a->submit = 1; return HK_CLI_GO;
+    case OPT_DATA:
+        if (!a->experiment)
+            return hk_cli_usage_error(usage, "--data goes with hanimkit experiment");
+        a->o.data = arg;
+        return HK_CLI_GO;
     case OPT_MANIFEST: a->o.manifest = arg; return HK_CLI_GO;
     case OPT_GLOB: a->o.glob = arg; return HK_CLI_GO;
     case 'o': a->o.outdir = arg; return HK_CLI_GO;
@@ -122,6 +136,7 @@ int hk_cmd_batch(hk_cli *c, int argc, char **argv, int experiment)
         {"shard", required_argument, NULL, OPT_SHARD},
         {"slurm", required_argument, NULL, OPT_SLURM},
         {"submit", no_argument, NULL, OPT_SUBMIT},
+        {"data", required_argument, NULL, OPT_DATA},
         {"set", required_argument, NULL, 's'},
         {NULL, 0, NULL, 0}};
     batch_args a = {0};

@@ -6,10 +6,12 @@
 #include <unistd.h>
 
 #include "hk_cli.h"
+#include "hk_role.h"
 
 static const char *const usage_run =
     "usage: hanimkit run PIPELINE [-i NAME=PATH]... [-o OUTDIR] [--set STAGE.OPTION=VALUE]...\n"
-    "                    [--report FILE.json] [--timeout SECONDS] [-q|-v] [--plugin-path DIRS]\n"
+    "                    [--stage ROLE=STAGE_ID]... [--report FILE.json] [--timeout SECONDS]\n"
+    "                    [-q|-v] [--plugin-path DIRS]\n"
     "\n"
     "Runs PIPELINE. Outputs go to OUTDIR (default ./out) and appear only when the whole\n"
     "pipeline succeeded; a failed run leaves earlier outputs untouched.\n"
@@ -17,13 +19,17 @@ static const char *const usage_run =
     "  -i, --input NAME=PATH      set a pipeline input (overrides the pipeline's default)\n"
     "  -o, --outdir OUTDIR        output folder (default ./out)\n"
     "  -s, --set STAGE.OPTION=V   override a stage option; STAGE is the label or the id\n"
+    "      --stage ROLE=STAGE_ID  run STAGE_ID in the slot of the stage with that role (its\n"
+    "                             label, else its kind, e.g. weights=weights.heat); options\n"
+    "                             the new stage does not declare are dropped, and its\n"
+    "                             metrics are named ROLE.metric\n"
     "  -r, --report FILE.json     write the run report (times, memory, metrics)\n"
     "      --timeout SECONDS      cancel the run after SECONDS; a stage that does not stop\n"
     "                             within 3 s more is ended (exit 1, no outputs, no temporaries)\n";
 
 static const char *const usage_validate =
     "usage: hanimkit validate PIPELINE [-i NAME=PATH]... [--set STAGE.OPTION=VALUE]...\n"
-    "                         [--plugin-path DIRS]\n"
+    "                         [--stage ROLE=STAGE_ID]... [--plugin-path DIRS]\n"
     "\n"
     "Checks PIPELINE against the plugins' option specs without running anything.\n";
 
@@ -94,14 +100,14 @@ static void install_signals(void)
     sigaction(SIGTERM, &sa, NULL);
 }
 
-enum { OPT_TIMEOUT = HK_OPT_VERB };
+enum { OPT_TIMEOUT = HK_OPT_VERB, OPT_STAGE };
 
 typedef struct run_args {
     const char *usage;
     int validate_only;
     double timeout;
-    hk_kv *inputs, *sets;
-    size_t ni, ns;
+    hk_kv *inputs, *sets, *swaps;
+    size_t ni, ns, nswap;
     const char *outdir, *report;
 } run_args;
 
@@ -115,6 +121,12 @@ static int run_option(void *user, int opt, const char *arg)
         a->ni++;
         return HK_CLI_GO;
     case 's': return hk_cli_add_set(a->usage, "STAGE.OPTION", arg, a->sets, &a->ns);
+    case OPT_STAGE:
+        if (hk_cli_split_kv(arg, &a->swaps[a->nswap]) != 0)
+            return hk_cli_usage_error(a->usage, "--stage expects ROLE=STAGE_ID, got '%s'", arg);
+        if (!*a->swaps[a->nswap++].value) /* counted, so that its copies are freed */
+            return hk_cli_usage_error(a->usage, "--stage expects ROLE=STAGE_ID, got '%s'", arg);
+        return HK_CLI_GO;
     case 'o': a->outdir = arg; return HK_CLI_GO;
     case 'r': a->report = arg; return HK_CLI_GO;
     case OPT_TIMEOUT: {
@@ -138,12 +150,14 @@ int hk_cmd_run(hk_cli *c, int argc, char **argv, int validate_only)
         {"input", required_argument, NULL, 'i'},   {"outdir", required_argument, NULL, 'o'},
         {"set", required_argument, NULL, 's'},     {"report", required_argument, NULL, 'r'},
         {"timeout", required_argument, NULL, OPT_TIMEOUT},
+        {"stage", required_argument, NULL, OPT_STAGE},
         {NULL, 0, NULL, 0}};
     run_args a = {0};
     a.usage = validate_only ? usage_validate : usage_run;
     a.validate_only = validate_only;
     a.inputs = hk_xcalloc((size_t)argc + 1, sizeof *a.inputs);
     a.sets = hk_xcalloc((size_t)argc + 1, sizeof *a.sets);
+    a.swaps = hk_xcalloc((size_t)argc + 1, sizeof *a.swaps);
     a.outdir = "out";
     const char *usage = a.usage;
     hk_cli_verb verb = {usage, "i:o:s:r:", longopts, HK_CLI_ALL, run_option, &a};
@@ -172,9 +186,25 @@ int hk_cmd_run(hk_cli *c, int argc, char **argv, int validate_only)
     hk_registry reg;
     hk_cli_discover(c, &reg);
     hk_plan plan;
+    memset(&plan, 0, sizeof plan);
+    rc = 0;
+    for (size_t k = 0; k < a.nswap && !rc; k++) {
+        char *dropped = NULL;
+        if (hk_pipeline_swap_stage(&pl, &reg, a.swaps[k].key, a.swaps[k].value, &dropped,
+                                   &err) != 0) {
+            hk_diag(HK_LOG_ERROR, "--stage %s=%s: %s", a.swaps[k].key, a.swaps[k].value, err);
+            free(err);
+            rc = HK_EXIT_BAD;
+        } else if (*dropped) {
+            hk_diag(HK_LOG_INFO, "--stage %s=%s: dropped the options %s that %s does not declare",
+                    a.swaps[k].key, a.swaps[k].value, dropped, a.swaps[k].value);
+        }
+        free(dropped);
+    }
     hk_plan_request req = {a.inputs, a.ni, a.sets, a.ns, a.outdir, 1};
-    rc = hk_plan_build(&plan, &pl, &reg, &req, &err);
-    if (rc != 0) {
+    if (rc) {
+        /* reported above */
+    } else if ((rc = hk_plan_build(&plan, &pl, &reg, &req, &err)) != 0) {
         hk_diag(HK_LOG_ERROR, "%s", err);
         free(err);
     } else if (validate_only) {
@@ -207,5 +237,6 @@ int hk_cmd_run(hk_cli *c, int argc, char **argv, int validate_only)
 done:
     hk_cli_free_kvs(a.inputs, a.ni);
     hk_cli_free_kvs(a.sets, a.ns);
+    hk_cli_free_kvs(a.swaps, a.nswap);
     return rc;
 }
