@@ -5,8 +5,9 @@ description: >-
   component-area thresholds? The islands near the platform and inside holes are 40-510 faces;
   flakes are 1-6 faces.
 pipeline: ../pipelines/prepare.yaml
+data: ../../shared/data             # relative to this file; --data DIR overrides it
 bodies:
-  glob: ../../shared/data/bodies/*/scan.ply
+  glob: ${data}/bodies/*/scan.ply
 variants:
   clean.mesh.min_component_area_fraction: [0.0001, 0.001, 0.01]
 metrics:

@@ -8,21 +8,23 @@ description: >-
   (docs/metrics.md). Four schemes: the plane segmentation's rigid and linear weights
   (plugins/hanim) and the weights plugin's bone heat and geodesic voxel binding.
 pipeline: ../pipelines/deform.yaml
+data: ../../shared/data             # relative to this file; --data DIR overrides it
 bodies:
-  glob: ../../shared/data/bodies/*/scan.ply
+  glob: ${data}/bodies/*/scan.ply
 variants:
   weights: [weights.rigid, weights.linear, weights.heat, weights.geodesic]
   deform: [deform.lbs, deform.dqs]
+# metrics.deform declares no directions yet (docs/metrics.md says which way each improves)
 metrics:
-  - metrics.deform.volume_error_max
+  - {name: metrics.deform.volume_error_max, better: lower}
   - {name: metrics.deform.local_volume_ratio_min, better: higher}
-  - metrics.deform.local_volume_error_mean
+  - {name: metrics.deform.local_volume_error_mean, better: lower}
   - {name: metrics.deform.candy_wrapper_min, better: higher}
-  - metrics.deform.self_intersections_mean
-  - metrics.deform.self_intersections_max
-  - metrics.deform.self_intersection_area_fraction_max
-  - metrics.deform.inverted_faces_mean
-  - metrics.deform.dirichlet_energy
-  - metrics.deform.weight_mass_outside_top4_max
-  - metrics.deform.self_intersections_rest
+  - {name: metrics.deform.self_intersections_mean, better: lower}
+  - {name: metrics.deform.self_intersections_max, better: lower}
+  - {name: metrics.deform.self_intersection_area_fraction_max, better: lower}
+  - {name: metrics.deform.inverted_faces_mean, better: lower}
+  - {name: metrics.deform.dirichlet_energy, better: lower}
+  - {name: metrics.deform.weight_mass_outside_top4_max, better: lower}
+  - {name: metrics.deform.self_intersections_rest, better: lower}
   - metrics.deform.wall_s

@@ -85,6 +85,7 @@ typedef struct hk_plugin_lib {
     hk_plugin_entry entry_copy;
     hk_stage *stage_copies;
     hk_option_spec *option_copies;
+    hk_metric_spec *metric_copies; /* 1.2 */
 } hk_plugin_lib;
 
 typedef struct hk_stage_ref {

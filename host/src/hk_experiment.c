@@ -1,6 +1,7 @@
 /* hanimkit experiment: a base pipeline, variants and bodies, run as one batch in an interleaved
  * order, then per-metric tables, paired statistics and plots (hk_exp_results.c). */
 #include <errno.h>
+#include <fnmatch.h>
 #include <limits.h>
 #include <math.h>
 #include <stdlib.h>
@@ -791,6 +792,75 @@ static char *resolve_metric(const experiment *e, const metric_spec *ms, const hk
     return NULL;
 }
 
+/* What the stages that fill a metric's role across the variants declare (ABI 1.2): 0 when
+ * every stage that declares metrics declares it, or some stage declares none (it cannot be
+ * checked; older plugins), with its direction and unit; -1 with a message when none does. */
+static int check_declared(const experiment *e, const metric_spec *ms, const char *table_name,
+                          const hk_pipeline *pl, const hk_registry *reg, char *const *roles,
+                          const variant *vs, size_t nv, int *better, char **unit, char **err)
+{
+    const char *dot = strrchr(table_name, '.');
+    size_t rl = (size_t)(dot - table_name);
+    if (!strncmp(table_name, "run.", 4) || is_time_name(dot + 1))
+        return 0;
+    long s = -1;
+    for (size_t i = 0; i < pl->stage_count && s < 0; i++)
+        if (strlen(roles[i]) == rl && !strncmp(roles[i], table_name, rl))
+            s = (long)i;
+    if (s < 0)
+        return 0;
+    const char *metric = table_name + rl + 1;
+    int undeclared = 0, found = 0;
+    hk_strbuf ids = {0}, names = {0};
+    hk_sb_add(&ids, "");
+    hk_sb_add(&names, "");
+    char **cands = NULL;
+    size_t nc = 0, cap = 0;
+    for (size_t v = 0; v < nv; v++) {
+        const char *id = vs[v].ids[s] ? vs[v].ids[s] : pl->stages[s].id;
+        if (strstr(ids.s, id))
+            continue; /* the same stage in another variant */
+        hk_sb_printf(&ids, "%s%s", ids.len ? ", " : "", id);
+        const hk_stage_ref *ref = hk_registry_find(reg, id);
+        if (!ref || !ref->stage->metric_count) {
+            undeclared = 1;
+            continue;
+        }
+        for (uint32_t k = 0; k < ref->stage->metric_count; k++) {
+            const hk_metric_spec *m = &ref->stage->metrics[k];
+            if (!found && !fnmatch(m->name, metric, 0)) {
+                found = 1;
+                *better = m->better == HK_BETTER_LOWER ? -1 : m->better == HK_BETTER_HIGHER;
+                *unit = hk_strdup(m->unit ? m->unit : "");
+            }
+            if (!strstr(names.s, m->name)) {
+                hk_sb_printf(&names, "%s%s", names.len ? ", " : "", m->name);
+                hk_grow(&cands, &cap, nc + 1, sizeof *cands);
+                cands[nc++] = hk_sprintf("%s.%s", roles[s], m->name);
+            }
+        }
+    }
+    int rc = 0;
+    if (!found && !undeclared) {
+        char *sug = suggest_msg(ms->name, cands, nc);
+        char *sug2 = !*sug ? suggest_msg(table_name, cands, nc) : hk_strdup(sug);
+        *err = hk_sprintf("%s:%d:%d: unknown metric '%s': no variant's stage in the role '%s' "
+                          "(%s) reports '%s'; they declare %s, and every stage has wall_s and "
+                          "cpu_s%s",
+                          e->path, ms->line, ms->col, ms->name, roles[s], ids.s, metric,
+                          names.s, sug2);
+        free(sug);
+        free(sug2);
+        rc = -1;
+    }
+    for (size_t i = 0; i < nc; i++)
+        free(cands[i]);
+    free(cands);
+    hk_sb_free(&ids);
+    hk_sb_free(&names);
+    return rc;
+}
+
 /* ---- rows to data ---------------------------------------------------------------------------- */
 
 static double row_value(const hk_batch_row *r, const char *name)
@@ -926,9 +996,22 @@ int hk_experiment_run(const hk_batch_opts *base, const char *path)
             break;
         }
         const char *dot = strrchr(name, '.');
+        int declared_better = 0;
+        char *unit = NULL;
+        if (check_declared(&e, &e.metrics[m], name, &pl, &reg, roles, vs, nv, &declared_better,
+                           &unit, &err) != 0) {
+            hk_diag(HK_LOG_ERROR, "%s", err);
+            free(err);
+            free(name);
+            rc = 1;
+            break;
+        }
         mets[nm].name = name;
+        mets[nm].unit = unit;
         mets[nm].is_time = is_time_name(dot + 1);
-        mets[nm].better = e.metrics[m].better ? e.metrics[m].better : mets[nm].is_time ? -1 : 0;
+        mets[nm].better = e.metrics[m].better ? e.metrics[m].better
+                          : mets[nm].is_time  ? -1
+                                              : declared_better;
         nm++;
     }
     /* Bodies. */
@@ -1159,6 +1242,14 @@ int hk_experiment_run(const hk_batch_opts *base, const char *path)
                         mets[nm].name = hk_strdup(rows[i].names[k]);
                         mets[nm].is_time = dot && is_time_name(dot + 1);
                         mets[nm].better = mets[nm].is_time ? -1 : 0;
+                        metric_spec probe = {mets[nm].name, 0, 0, 0};
+                        int db = 0;
+                        char *derr = NULL;
+                        if (dot && !mets[nm].is_time &&
+                            check_declared(&e, &probe, mets[nm].name, &pl, &reg, roles, vs, nv,
+                                           &db, &mets[nm].unit, &derr) == 0)
+                            mets[nm].better = db;
+                        free(derr);
                         nm++;
                     }
                 }

@@ -18,6 +18,7 @@
 typedef struct minor_sizes {
     hk_abi_sizes sizes;
     uint32_t entry, pose, poses; /* pose sizes: 0 before 1.1 */
+    uint32_t metric_spec;        /* 0 before 1.2 */
 } minor_sizes;
 
 static const minor_sizes abi_minor_sizes[HK_ABI_MINOR + 1] = {
@@ -25,12 +26,23 @@ static const minor_sizes abi_minor_sizes[HK_ABI_MINOR + 1] = {
     {{sizeof(hk_abi_sizes), offsetof(hk_body, poses), sizeof(hk_mesh), sizeof(hk_landmark),
       sizeof(hk_landmarks), sizeof(hk_joint), sizeof(hk_skeleton), sizeof(hk_segment),
       sizeof(hk_segmentation), sizeof(hk_weights), sizeof(hk_motion_joint), sizeof(hk_motion),
-      sizeof(hk_option_spec), offsetof(hk_host, poses_new), sizeof(hk_stage)},
+      sizeof(hk_option_spec), offsetof(hk_host, poses_new), offsetof(hk_stage, metrics)},
      offsetof(hk_plugin_entry, pose_size),
+     0,
      0,
      0},
     /* 1.1 */
-    {HK_ABI_SIZES_CURRENT, sizeof(hk_plugin_entry), sizeof(hk_pose), sizeof(hk_poses)},
+    {{sizeof(hk_abi_sizes), sizeof(hk_body), sizeof(hk_mesh), sizeof(hk_landmark),
+      sizeof(hk_landmarks), sizeof(hk_joint), sizeof(hk_skeleton), sizeof(hk_segment),
+      sizeof(hk_segmentation), sizeof(hk_weights), sizeof(hk_motion_joint), sizeof(hk_motion),
+      sizeof(hk_option_spec), sizeof(hk_host), offsetof(hk_stage, metrics)},
+     offsetof(hk_plugin_entry, metric_spec_size),
+     sizeof(hk_pose),
+     sizeof(hk_poses),
+     0},
+    /* 1.2 */
+    {HK_ABI_SIZES_CURRENT, sizeof(hk_plugin_entry), sizeof(hk_pose), sizeof(hk_poses),
+     sizeof(hk_metric_spec)},
 };
 
 /* A corrupt count is refused rather than allocated. */
@@ -40,6 +52,7 @@ static void free_lib_copies(hk_plugin_lib *lib)
 {
     free(lib->stage_copies);
     free(lib->option_copies);
+    free(lib->metric_copies);
 }
 
 void hk_registry_init(hk_registry *r)
@@ -109,6 +122,10 @@ char *hk_check_entry(const hk_plugin_entry *e, uint32_t *minor_out)
         return hk_sprintf("struct sizes differ from this host's ABI %u.%u: hk_pose/hk_poses are "
                           "%u/%u bytes in the plugin, %u/%u here",
                           major, minor, e->pose_size, e->poses_size, want->pose, want->poses);
+    if (minor >= 2 && e->metric_spec_size != want->metric_spec)
+        return hk_sprintf("struct sizes differ from this host's ABI %u.%u: hk_metric_spec is %u "
+                          "bytes in the plugin, %u here",
+                          major, minor, e->metric_spec_size, want->metric_spec);
     if (!e->name || !e->stages || e->stage_count == 0)
         return hk_sprintf("entry has no name or no stages");
     if (e->stage_count > HK_MAX_DECLARED)
@@ -145,6 +162,74 @@ static char *check_stage(const hk_stage *s)
         return hk_sprintf("stage '%s' has kind '%s'; expected one of %s", s->id, s->kind,
                           HK_STAGE_KINDS);
     return hk_stage_options_check(s);
+}
+
+static int valid_metric_pattern(const char *s)
+{
+    if (!s || !*s || strlen(s) >= HK_NAME_MAX)
+        return 0;
+    int stars = 0;
+    for (; *s; s++) {
+        if (*s == '*')
+            stars++;
+        else if (!((*s >= 'a' && *s <= 'z') || (*s >= '0' && *s <= '9') || *s == '_'))
+            return 0;
+    }
+    return stars <= 1;
+}
+
+/* The metric declarations (1.2): copied with the plugin's element size as stride, like the
+ * options; a plugin of an older minor declares none. */
+static char *normalise_metrics(hk_plugin_lib *lib, const hk_plugin_entry *e, uint32_t minor)
+{
+    if (minor < 2) {
+        for (uint32_t i = 0; i < e->stage_count; i++) {
+            lib->stage_copies[i].metrics = NULL;
+            lib->stage_copies[i].metric_count = 0;
+        }
+        return NULL;
+    }
+    size_t total = 0;
+    for (uint32_t i = 0; i < e->stage_count; i++) {
+        const hk_stage *s = &lib->stage_copies[i];
+        if (s->metric_count > HK_MAX_DECLARED || (s->metric_count && !s->metrics))
+            return hk_sprintf("stage '%s' declares %u metrics but no table (or too many)", s->id,
+                              s->metric_count);
+        total += s->metric_count;
+    }
+    lib->metric_copies = hk_xcalloc(total + 1, sizeof *lib->metric_copies);
+    hk_metric_spec *next = lib->metric_copies;
+    uint32_t stride = e->metric_spec_size;
+    for (uint32_t i = 0; i < e->stage_count; i++) {
+        hk_stage *s = &lib->stage_copies[i];
+        const unsigned char *raw = (const unsigned char *)s->metrics;
+        for (uint32_t k = 0; k < s->metric_count; k++) {
+            uint32_t size;
+            memcpy(&size, raw + (size_t)k * stride, sizeof size);
+            if (size < sizeof(hk_metric_spec) || size > stride)
+                return hk_sprintf("stage '%s' metric %u has struct_size %u; an ABI %d.%u "
+                                  "hk_metric_spec has %u bytes",
+                                  s->id, k, size, HK_ABI_MAJOR, minor,
+                                  (unsigned)sizeof(hk_metric_spec));
+            memcpy(&next[k], raw + (size_t)k * stride, sizeof(hk_metric_spec));
+            const hk_metric_spec *m = &next[k];
+            if (!valid_metric_pattern(m->name))
+                return hk_sprintf("stage '%s' metric %u: name '%s' is not [a-z0-9_] with at "
+                                  "most one '*'",
+                                  s->id, k, m->name ? m->name : "(null)");
+            if (m->better > HK_BETTER_HIGHER)
+                return hk_sprintf("stage '%s' metric '%s': better is %u; expected "
+                                  "HK_BETTER_UNSAID, _LOWER or _HIGHER",
+                                  s->id, m->name, m->better);
+            for (uint32_t q = 0; q < k; q++)
+                if (!strcmp(next[q].name, m->name))
+                    return hk_sprintf("stage '%s' declares the metric '%s' twice", s->id,
+                                      m->name);
+        }
+        s->metrics = s->metric_count ? next : NULL;
+        next += s->metric_count;
+    }
+    return NULL;
 }
 
 /* Copies the plugin's entry, stages and options into the host's own layout, zero-filling the
@@ -199,7 +284,7 @@ static char *normalise(hk_plugin_lib *lib, const hk_plugin_entry *e, uint32_t mi
             return bad;
     }
     lib->entry_copy.stages = lib->stage_copies;
-    return NULL;
+    return normalise_metrics(lib, e, minor);
 }
 
 int hk_registry_load(hk_registry *r, const char *path, char **why)

@@ -260,17 +260,43 @@ static hk_status hk_col_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     return HK_OK;
 }
 
+/* What each stage reports (ABI 1.2): experiments check names against these and sort by them. */
+static const hk_metric_spec hk_liepa_metrics[] = {
+    HK_METRIC("holes_filled", UNSAID, "holes", "boundary loops closed"),
+    HK_METRIC("holes_left", LOWER, "holes", "boundary loops still open"),
+    HK_METRIC("patches", UNSAID, "patches", "patches made (one per filled loop)"),
+    HK_METRIC("new_vertices", UNSAID, "vertices", "vertices added by refinement"),
+    HK_METRIC("new_triangles", UNSAID, "triangles", "triangles added"),
+    HK_METRIC("max_patch_edges", UNSAID, "edges", "boundary edges of the largest hole"),
+    HK_METRIC("chord_splits", UNSAID, "chords", "loops longer than dp_max cut by a chord"),
+    HK_METRIC("restricted_loops", UNSAID, "loops", "loops solved over Delaunay candidates"),
+    HK_METRIC("restricted_fallbacks", UNSAID, "loops", "of those, solved in full after all"),
+    HK_METRIC("islands_removed", UNSAID, "components", "small open islands deleted first"),
+};
+static const hk_metric_spec hk_vol_metrics[] = {
+    HK_METRIC("grid_samples", UNSAID, "samples", "voxels of the distance grid"),
+    HK_METRIC("unknown_fraction", UNSAID, "", "share of voxels whose sign diffusion decided"),
+    HK_METRIC("iso_triangles", UNSAID, "triangles", "triangles extracted from the grid"),
+    HK_METRIC("new_triangles", UNSAID, "triangles", "triangles added to the mesh as patches"),
+    HK_METRIC("seconds", LOWER, "s", "distance field, diffusion, extraction and stitching"),
+};
+static const hk_metric_spec hk_col_metrics[] = {
+    HK_METRIC("recoloured_vertices", UNSAID, "vertices", "vertices given a colour"),
+};
+
 static const hk_stage hk_holefill_stages[] = {
-    HK_STAGE("holefill.liepa", "holefill", "1.0.0",
-             "fill holes: minimum-weight triangulation, refinement, biharmonic fairing (Liepa "
-             "2003)",
-             hk_liepa_opt, HK_SLOT_MESH, HK_SLOT_MESH, hk_liepa_run),
-    HK_STAGE("holefill.volumetric", "holefill", "1.0.0",
-             "fill holes by signed-distance diffusion and marching tetrahedra (Davis et al. 2002)",
-             hk_vol_opt, HK_SLOT_MESH, HK_SLOT_MESH, hk_vol_run),
-    HK_STAGE("colour.transfer", "colour", "1.0.0",
-             "colour new or moved vertices from the reference scan (nearest or harmonic)",
-             hk_col_opt, HK_SLOT_MESH | HK_SLOT_REFERENCE, HK_SLOT_MESH, hk_col_run),
+    HK_STAGE_M("holefill.liepa", "holefill", "1.0.0",
+               "fill holes: minimum-weight triangulation, refinement, biharmonic fairing (Liepa "
+               "2003)",
+               hk_liepa_opt, HK_SLOT_MESH, HK_SLOT_MESH, hk_liepa_run, hk_liepa_metrics),
+    HK_STAGE_M("holefill.volumetric", "holefill", "1.0.0",
+               "fill holes by signed-distance diffusion and marching tetrahedra (Davis et al. "
+               "2002)",
+               hk_vol_opt, HK_SLOT_MESH, HK_SLOT_MESH, hk_vol_run, hk_vol_metrics),
+    HK_STAGE_M("colour.transfer", "colour", "1.0.0",
+               "colour new or moved vertices from the reference scan (nearest or harmonic)",
+               hk_col_opt, HK_SLOT_MESH | HK_SLOT_REFERENCE, HK_SLOT_MESH, hk_col_run,
+               hk_col_metrics),
 };
 
 HK_PLUGIN_DEFINE("hanimkit-holefill", "1.0.0", hk_holefill_stages)

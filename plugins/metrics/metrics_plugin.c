@@ -485,6 +485,24 @@ done:
     return st;
 }
 
+/* What metrics.closed and metrics.patch_error report (ABI 1.2). */
+static const hk_metric_spec closed_metrics[] = {
+    HK_METRIC("boundary_loops", LOWER, "loops", "holes left"),
+    HK_METRIC("nonmanifold_edges", LOWER, "edges", "edges with more than two faces"),
+    HK_METRIC("nonmanifold_vertices", LOWER, "vertices", "vertices whose fan is not a disc"),
+    HK_METRIC("components", UNSAID, "components", "connected components"),
+    HK_METRIC("euler", UNSAID, "", "V - E + F"),
+    HK_METRIC("genus", UNSAID, "", "handles, when closed"),
+    HK_METRIC("watertight", HIGHER, "bool", "1 when the mesh is a closed 2-manifold"),
+};
+static const hk_metric_spec perr_metrics[] = {
+    HK_METRIC("patches", UNSAID, "patches", "patches found (triangles touching new vertices)"),
+    HK_METRIC("patch_max_mm", LOWER, "mm", "largest distance of a patch sample to the truth"),
+    HK_METRIC("patch_rms_mm", LOWER, "mm", "RMS distance of the patch samples to the truth"),
+    HK_METRIC("patch*_max_mm", LOWER, "mm", "the same for the K-th largest patch"),
+    HK_METRIC("patch*_rms_mm", LOWER, "mm", "the same for the K-th largest patch"),
+};
+
 static const hk_stage stages[] = {
     HK_STAGE("metrics.distance", "metrics", "1.0.0",
              "two-sided distance (Hausdorff, mean, RMS in mm) and colour RMS of the mesh against "
@@ -496,13 +514,13 @@ static const hk_stage stages[] = {
              hk_metrics_deform_opts,
              HK_SLOT_MESH | HK_SLOT_SKELETON | HK_SLOT_WEIGHTS | HK_SLOT_POSES, 0,
              hk_metrics_deform_run),
-    HK_STAGE("metrics.closed", "metrics", "1.0.0",
-             "report whether the mesh is a closed 2-manifold: loops, non-manifold edges, "
-             "components, Euler characteristic, genus",
-             hk_closed_opt, HK_SLOT_MESH, 0, hk_closed_run),
-    HK_STAGE("metrics.patch_error", "metrics", "1.0.0",
-             "distance of filled patches to a ground-truth surface, per patch and overall (mm)",
-             hk_perr_opt, HK_SLOT_MESH | HK_SLOT_REFERENCE, 0, hk_perr_run),
+    HK_STAGE_M("metrics.closed", "metrics", "1.0.0",
+               "report whether the mesh is a closed 2-manifold: loops, non-manifold edges, "
+               "components, Euler characteristic, genus",
+               hk_closed_opt, HK_SLOT_MESH, 0, hk_closed_run, closed_metrics),
+    HK_STAGE_M("metrics.patch_error", "metrics", "1.0.0",
+               "distance of filled patches to a ground-truth surface, per patch and overall (mm)",
+               hk_perr_opt, HK_SLOT_MESH | HK_SLOT_REFERENCE, 0, hk_perr_run, perr_metrics),
     HK_STAGE_NOOPT("metrics.mesh_info", "metrics", "1.0.0",
                    "units guess, components, holes (boundary loops, largest first) and "
                    "non-manifold counts of the mesh",

@@ -207,16 +207,44 @@ static hk_status hk_orient_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     return HK_OK;
 }
 
+/* What the stages report (ABI 1.2): counts of what cleaning fixed say nothing good or bad by
+ * themselves. */
+static const hk_metric_spec hk_clean_metrics[] = {
+    HK_METRIC("merged_vertices", UNSAID, "vertices", "vertices merged into others"),
+    HK_METRIC("merge_distance", UNSAID, "mesh units", "the merge distance used"),
+    HK_METRIC("degenerate_faces", UNSAID, "faces", "zero-area faces dropped"),
+    HK_METRIC("duplicate_faces", UNSAID, "faces", "repeated faces dropped"),
+    HK_METRIC("nonmanifold_edges_fixed", UNSAID, "edges", "edges made manifold"),
+    HK_METRIC("nonmanifold_faces_removed", UNSAID, "faces", "faces dropped for that"),
+    HK_METRIC("debris_components", UNSAID, "components", "small components dropped"),
+    HK_METRIC("debris_faces", UNSAID, "faces", "their faces"),
+    HK_METRIC("nonmanifold_vertices_fixed", UNSAID, "vertices", "vertices split"),
+    HK_METRIC("flipped_faces", UNSAID, "faces", "faces turned outward"),
+    HK_METRIC("orientation_conflicts", LOWER, "edges", "edges left inconsistently oriented"),
+    HK_METRIC("unreferenced_vertices", UNSAID, "vertices", "vertices of no face dropped"),
+    HK_METRIC("components", UNSAID, "components", "components left"),
+    HK_METRIC("vertices", UNSAID, "vertices", "vertices left"),
+    HK_METRIC("faces", UNSAID, "faces", "faces left"),
+};
+static const hk_metric_spec hk_orient_metrics[] = {
+    HK_METRIC("mesh_scale", UNSAID, "m per unit", "the detected unit"),
+    HK_METRIC("landmark_distance_median_mm", LOWER, "mm", "median landmark-to-surface distance"),
+    HK_METRIC("left_pairs", UNSAID, "pairs", "left/right landmark pairs found"),
+    HK_METRIC("front_votes_agree", UNSAID, "votes", "landmarks agreeing on the front"),
+    HK_METRIC("left_tilt_deg", LOWER, "deg", "tilt of the left-right axis after orienting"),
+    HK_METRIC("height_m", UNSAID, "m", "height of the oriented mesh"),
+};
+
 static const hk_stage hk_prep_stages[] = {
-    HK_STAGE("clean.mesh", "clean", "1.0.0",
-             "merge vertices, drop degenerate/duplicate faces and debris, fix non-manifold "
-             "edges and vertices, orient faces outward",
-             hk_clean_opts, HK_SLOT_MESH, HK_SLOT_MESH, hk_clean_run),
-    HK_STAGE("orient.landmarks", "orient", "1.0.0",
-             "detect mesh units and move mesh and landmarks into the H-Anim frame (metres, +Y "
-             "up, facing +Z) using the landmarks",
-             hk_orient_opts, HK_SLOT_MESH | HK_SLOT_LANDMARKS, HK_SLOT_MESH | HK_SLOT_LANDMARKS,
-             hk_orient_run),
+    HK_STAGE_M("clean.mesh", "clean", "1.0.0",
+               "merge vertices, drop degenerate/duplicate faces and debris, fix non-manifold "
+               "edges and vertices, orient faces outward",
+               hk_clean_opts, HK_SLOT_MESH, HK_SLOT_MESH, hk_clean_run, hk_clean_metrics),
+    HK_STAGE_M("orient.landmarks", "orient", "1.0.0",
+               "detect mesh units and move mesh and landmarks into the H-Anim frame (metres, +Y "
+               "up, facing +Z) using the landmarks",
+               hk_orient_opts, HK_SLOT_MESH | HK_SLOT_LANDMARKS,
+               HK_SLOT_MESH | HK_SLOT_LANDMARKS, hk_orient_run, hk_orient_metrics),
 };
 
 HK_PLUGIN_DEFINE("hanimkit-prep", "1.0.0", hk_prep_stages)

@@ -610,7 +610,7 @@ static void test_usage_exit_codes(void **state)
     r = hk_run_hostv("--version", NULL);
     HK_ASSERT_EXIT(r, 0);
     HK_ASSERT_CONTAINS(r.out, "hanimkit 0.");
-    HK_ASSERT_CONTAINS(r.out, "plugin ABI 1.1");
+    HK_ASSERT_CONTAINS(r.out, "plugin ABI 1.2");
     assert_string_equal(r.err, "");
     hk_cmd_free(&r);
     static const char *const verbs[] = {"run", "validate", "plugins", "info"};

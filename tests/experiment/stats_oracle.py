@@ -36,3 +36,9 @@ print("d2 exact", wilcoxon(d2, method="exact"))
 print("d3 approx", wilcoxon(d3, method="approx", zero_method="wilcox", correction=False))
 print("d1 bootstrap 2000 seed 42 0.95: %.17g %.17g" % tuple(bootstrap(d1, 2000, 42, 0.95)))
 print("d2 bootstrap 5000 seed 7 0.90: %.17g %.17g" % tuple(bootstrap(d2, 5000, 7, 0.90)))
+
+# test_exp_cli.c: the fixture's differences b - a over the seeds 1..6, experiment seed 3
+d6 = [0.25, -0.125, 0.5, 0.75, 0.0625, 0.375]
+print("d6 exact", wilcoxon(d6, method="exact"))
+print("d6 mean %.17g" % np.mean(d6))
+print("d6 bootstrap 10000 seed 3 0.95: %.17g %.17g" % tuple(bootstrap(d6, 10000, 3, 0.95)))

@@ -26,7 +26,7 @@ extern "C" {
 #endif
 
 #define HK_ABI_MAJOR 1
-#define HK_ABI_MINOR 1
+#define HK_ABI_MINOR 2
 #define HK_ABI_VERSION(major, minor) (((uint32_t)(major) << 16) | (uint32_t)(minor))
 #define HK_ABI_VERSION_CURRENT HK_ABI_VERSION(HK_ABI_MAJOR, HK_ABI_MINOR)
 #define HK_ABI_VERSION_MAJOR(v) ((uint32_t)(v) >> 16)
@@ -378,6 +378,25 @@ typedef struct hk_ext_mesh_reader {
 
 typedef hk_status (*hk_stage_run_fn)(hk_ctx *ctx, const hk_host *host, hk_body *body);
 
+/* Which way a metric improves (added in 1.2). */
+typedef enum hk_better {
+    HK_BETTER_UNSAID = 0, /* neither: a count or a size that is not a quality */
+    HK_BETTER_LOWER = 1,  /* an error, a time, a count of defects */
+    HK_BETTER_HIGHER = 2, /* a ratio of what is right, a boolean that is 1 when right */
+    HK_BETTER_FORCE32 = 0x7fffffff
+} hk_better;
+
+/* A metric a stage reports through hk_host.metric (added in 1.2), so experiments can check a
+ * metric's name before anything runs and sort its values the right way. */
+typedef struct hk_metric_spec {
+    uint32_t struct_size;
+    uint32_t better;   /* hk_better */
+    const char *name;  /* as passed to hk_host.metric, [a-z0-9_]; one '*' matches any run of
+                          [a-z0-9_] ("patch*_rms_mm" covers patch1_rms_mm, patch2_rms_mm ...) */
+    const char *unit;  /* as passed to hk_host.metric, "" for none */
+    const char *help;  /* one line */
+} hk_metric_spec;
+
 typedef struct hk_stage {
     uint32_t struct_size;
     uint32_t reserved;
@@ -392,6 +411,10 @@ typedef struct hk_stage {
     uint32_t reserved2;
     const char *extensions;  /* for readers: "ply|ply.gz", used by `hanimkit info`; else NULL */
     hk_stage_run_fn run;
+    /* added in 1.2: the metrics the stage reports (NULL, 0: not declared) */
+    const hk_metric_spec *metrics;
+    uint32_t metric_count;
+    uint32_t reserved3;
 } hk_stage;
 
 /* The sizes, as the plugin was compiled, of every struct the ABI shares. The host refuses a
@@ -414,6 +437,8 @@ typedef struct hk_plugin_entry {
     /* added in 1.1: sizes of the structs 1.1 added (hk_abi_sizes sits inside this struct and
      * cannot grow, so later sizes follow here) */
     uint32_t pose_size, poses_size;
+    /* added in 1.2: sizeof(hk_metric_spec) */
+    uint32_t metric_spec_size, reserved4;
 } hk_plugin_entry;
 
 #ifdef __cplusplus

@@ -43,19 +43,37 @@
 #define HK_STAGE(id, kind, version, description, options, requires, provides, run)             \
     {                                                                                          \
         sizeof(hk_stage), 0, (id), (kind), (version), (description), (options),                \
-            HK_COUNTOF(options), (requires), (provides), 0, NULL, (run)                        \
+            HK_COUNTOF(options), (requires), (provides), 0, NULL, (run), NULL, 0, 0            \
     }
 #define HK_STAGE_NOOPT(id, kind, version, description, requires, provides, run)                \
     {                                                                                          \
         sizeof(hk_stage), 0, (id), (kind), (version), (description), NULL, 0, (requires),      \
-            (provides), 0, NULL, (run)                                                         \
+            (provides), 0, NULL, (run), NULL, 0, 0                                             \
     }
 /* A reader stage that `hanimkit info` may use for files ending in one of exts ("ply|ply.gz").
  * It must have an option "path". */
 #define HK_STAGE_READER(id, version, description, options, provides, exts, run)                \
     {                                                                                          \
         sizeof(hk_stage), 0, (id), "read", (version), (description), (options),                \
-            HK_COUNTOF(options), 0, (provides), 0, (exts), (run)                               \
+            HK_COUNTOF(options), 0, (provides), 0, (exts), (run), NULL, 0, 0                   \
+    }
+/* The same stages with the metrics they report (1.2), from a static array of HK_METRIC. */
+#define HK_STAGE_M(id, kind, version, description, options, requires, provides, run, metrics)  \
+    {                                                                                          \
+        sizeof(hk_stage), 0, (id), (kind), (version), (description), (options),                \
+            HK_COUNTOF(options), (requires), (provides), 0, NULL, (run), (metrics),            \
+            HK_COUNTOF(metrics), 0                                                             \
+    }
+#define HK_STAGE_NOOPT_M(id, kind, version, description, requires, provides, run, metrics)     \
+    {                                                                                          \
+        sizeof(hk_stage), 0, (id), (kind), (version), (description), NULL, 0, (requires),      \
+            (provides), 0, NULL, (run), (metrics), HK_COUNTOF(metrics), 0                      \
+    }
+/* One metric declaration: HK_METRIC("rms_mm", LOWER, "mm", "RMS distance to the scan").
+ * better is LOWER, HIGHER or UNSAID. */
+#define HK_METRIC(name, better, unit, help)                                                    \
+    {                                                                                          \
+        sizeof(hk_metric_spec), HK_BETTER_##better, (name), (unit), (help)                     \
     }
 
 #define HK_ABI_SIZES_CURRENT                                                                   \
@@ -72,7 +90,7 @@
     HK_EXPORT const hk_plugin_entry hanimkit_plugin_entry = {                                  \
         sizeof(hk_plugin_entry), HK_ABI_VERSION_CURRENT, HK_ABI_SIZES_CURRENT, (plugin_name),  \
         (plugin_version),        HK_COUNTOF(stage_array), 0, (stage_array),                  \
-        sizeof(hk_pose),         sizeof(hk_poses)};
+        sizeof(hk_pose),         sizeof(hk_poses), sizeof(hk_metric_spec), 0};
 
 /* Report a failure and return from a stage in one line:
  *   if (!m) HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for %u vertices", n); */
