@@ -72,6 +72,11 @@ int hk_batch_write_summary(const char *dir, const char *stem, const hk_batch_row
 int hk_batch_write_slurm(const hk_batch_opts *o, int shards, int submit);
 /* hanimkit report: merges the summaries in dirs; writes the merge into out_dir when given. */
 int hk_batch_report(const char *const *dirs, size_t ndirs, const char *out_dir);
+/* Its per-metric summary over the ok rows (median, min, max, bodies without a value), from each
+ * body's own record in dirs; printed, and written to out_dir/metrics.csv when out_dir is set
+ * (hk_report_metrics.c). 0, or 1 when the file cannot be written. */
+int hk_report_metrics(const char *const *dirs, size_t ndirs, const hk_batch_row *rows, size_t n,
+                      const char *out_dir);
 /* The record a finished body left in OUTDIR/<id>/.hanimkit (done.json, and report.json saying
  * ok with every output present): fills row as the batch would and returns 0, or -1 when the
  * body has no complete record. */

@@ -27,6 +27,15 @@ static void print_options_text(const hk_stage *s)
             printf(", one of %s", o->choices);
         printf("\n      %s\n", o->help ? o->help : "");
     }
+    for (uint32_t k = 0; k < s->metric_count; k++) {
+        const hk_metric_spec *m = &s->metrics[k];
+        printf("%s%s (%s%s%s)", k ? ", " : "    metrics: ", m->name,
+               m->better == HK_BETTER_LOWER ? "lower is better" :
+               m->better == HK_BETTER_HIGHER ? "higher is better" : "no direction",
+               m->unit && *m->unit ? ", " : "", m->unit ? m->unit : "");
+    }
+    if (s->metric_count)
+        printf("\n");
 }
 
 enum { OPT_JSON = HK_OPT_VERB };
@@ -114,6 +123,21 @@ int hk_cmd_plugins(hk_cli *c, int argc, char **argv)
                     hk_json_end_array(&j);
                 }
                 hk_json_kv_string(&j, "help", o->help);
+                hk_json_end_object(&j);
+            }
+            hk_json_end_array(&j);
+            /* ABI 1.2: the metrics the stage declares ([] when it declares none) */
+            hk_json_key(&j, "metrics");
+            hk_json_begin_array(&j);
+            for (uint32_t k = 0; k < s->metric_count; k++) {
+                const hk_metric_spec *m = &s->metrics[k];
+                hk_json_begin_object(&j);
+                hk_json_kv_string(&j, "name", m->name);
+                hk_json_kv_string(&j, "better", m->better == HK_BETTER_LOWER    ? "lower"
+                                                : m->better == HK_BETTER_HIGHER ? "higher"
+                                                                                : "unsaid");
+                hk_json_kv_string(&j, "unit", m->unit);
+                hk_json_kv_string(&j, "help", m->help);
                 hk_json_end_object(&j);
             }
             hk_json_end_array(&j);

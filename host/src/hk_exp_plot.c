@@ -294,6 +294,10 @@ char *hk_exp_svg_diff(const hk_exp_data *d, size_t m, const hk_exp_pair *pairs, 
             hk_exp_escape(&b, d->bodies[bd]);
             hk_sb_printf(&b, ": %.6g</title></circle>\n", x);
         }
+        if (!p->n)
+            hk_sb_printf(&b, "<text x=\"%.1f\" y=\"%.1f\" fill=\"#b03a2e\">no body with "
+                             "values from both</text>\n",
+                         left + 8, cy + 4);
         if (isfinite(p->lo))
             hk_sb_printf(&b,
                          "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#c0392b\" "

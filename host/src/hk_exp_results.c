@@ -75,7 +75,7 @@ hk_exp_pair *hk_exp_pairs(const hk_exp_data *d, size_t m, size_t *count)
                 continue;
             /* every pair once: a before b in the variant order, or each against the baseline */
             hk_exp_pair *p = &out[n++];
-            p->a = d->baseline >= 0 ? a : a;
+            p->a = a;
             p->b = b;
             size_t k = 0;
             for (size_t bd = 0; bd < d->nb; bd++) {

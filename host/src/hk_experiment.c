@@ -6,6 +6,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "hk_batch.h"
 #include "hk_exp.h"
@@ -940,6 +941,15 @@ int hk_experiment_run(const hk_batch_opts *base, const char *path)
     if (base->data) {
         free(e.data);
         e.data = hk_strdup(base->data);
+    }
+    if (e.data && !hk_path_is_absolute(e.data)) {
+        /* ${data} then stands in paths relative to the experiment file: make it absolute */
+        char cwd[PATH_MAX];
+        if (getcwd(cwd, sizeof cwd)) {
+            char *abs = hk_path_join(cwd, e.data);
+            free(e.data);
+            e.data = abs;
+        }
     }
     hk_pipeline pl;
     if (hk_pipeline_load(e.pipeline, &pl, &err) != 0) {

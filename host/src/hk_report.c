@@ -240,6 +240,8 @@ int hk_batch_report(const char *const *dirs, size_t ndirs, const char *out_dir)
             rc = 1;
         }
     }
+    if (hk_report_metrics(dirs, ndirs, rows, nr, out_dir) != 0)
+        rc = 1;
     free(rows);
     for (size_t k = 0; k < m.n; k++)
         hk_batch_row_free(&m.rows[k]);

@@ -369,12 +369,15 @@ static void test_experiment(void **state)
     char *csvp = hk_path(out, "results.csv");
     char *csv = hk_read_file(csvp, NULL);
     assert_non_null(csv);
-    HK_ASSERT_CONTAINS(csv, "check-hang__text-one,test.read_tet.scale,lower,3,3,2,2,3,big\n");
-    HK_ASSERT_CONTAINS(csv, "check-fail__text-two,test.read_tet.scale,lower,0,3,,,,\n");
-    HK_ASSERT_CONTAINS(csv, "check-hang__text-two,test.read_tet.vertices,higher,3,3,4,4,4,");
+    /* Variants are named after what differs from the base pipeline (test.hang, text hello);
+     * metrics by the stage's role (the only reader: "read"). test.read_tet declares no
+     * metrics, so scale has no direction; the worst body is then the largest. */
+    HK_ASSERT_CONTAINS(csv, "text=one,read.scale,,undeclared,3,3,2,1.5,2.5,1,3,2,3,big,\n");
+    HK_ASSERT_CONTAINS(csv, "fail+text=two,read.scale,,undeclared,0,3,,,,,,,,,\n");
+    HK_ASSERT_CONTAINS(csv, "text=two,read.vertices,,higher,3,3,4,4,4,4,4,4,4,");
     free(csv);
-    /* Each variant's runs used its option value; swapped variants got a derived pipeline. */
-    char *note = hk_path(out, "runs/check-hang__text-two/mid/note.txt");
+    /* Each variant's runs used its option value; every variant got a derived pipeline. */
+    char *note = hk_path(out, "runs/text=two/mid/note.txt");
     char *text = hk_read_file(note, NULL);
     assert_non_null(text);
     assert_string_equal(text, "two\nvertices 4\n");
@@ -383,13 +386,13 @@ static void test_experiment(void **state)
     char *md = hk_path(out, "results.md");
     text = hk_read_file(md, NULL);
     assert_non_null(text);
-    HK_ASSERT_CONTAINS(text, "| check-fail__text-one | 0 / 3 |");
-    HK_ASSERT_CONTAINS(text, "![test.read_tet.scale](plots/test.read_tet.scale.svg)");
+    HK_ASSERT_CONTAINS(text, "| fail+text=one | check=test.fail, write.text=one | 0 / 3 |");
+    HK_ASSERT_CONTAINS(text, "![read.scale](plots/read.scale.png)");
     free(text);
     free(md);
     char cmd[4096];
-    snprintf(cmd, sizeof cmd, "xmllint --noout %s/plots/test.read_tet.scale.svg && "
-             "grep -c '<circle' %s/plots/test.read_tet.scale.svg", out, out);
+    snprintf(cmd, sizeof cmd, "xmllint --noout %s/plots/read.scale.svg && "
+             "grep -c '<circle' %s/plots/read.scale.svg", out, out);
     r = hk_run_shell(cmd);
     HK_ASSERT_EXIT(r, 0);
     assert_int_equal(atoi(r.out), 6); /* 3 bodies x the 2 variants that ran */

@@ -232,6 +232,25 @@ static void test_roles_order_statistics(void **state)
     free(text);
     free(mdp);
 
+    /* hanimkit report on the experiment's batch: the per-metric summary from each run's own
+     * record, over the 24 runs (a: 1..6, b: 1.25 1.875 3.5 4.75 5.0625 6.375, twice each). */
+    char *merged = hk_path(f->dir, "merged");
+    r = hk_run_hostv("report", out, "-o", merged, NULL);
+    HK_ASSERT_EXIT(r, 0);
+    HK_ASSERT_CONTAINS(r.out, "metrics over the 24 ok bodies (24 from their own report.json");
+    char want[256];
+    snprintf(want, sizeof want, "%-48s %7d %12s %12s %12s %8d\n", "holefill.error_mm", 24,
+             "3.75", "1", "6.375", 0);
+    HK_ASSERT_CONTAINS(r.out, want);
+    hk_cmd_free(&r);
+    char *mcsv = hk_path(merged, "metrics.csv");
+    text = hk_read_file(mcsv, NULL);
+    assert_non_null(text);
+    HK_ASSERT_CONTAINS(text, "\nholefill.error_mm,24,3.75,1,6.375,0\n");
+    free(text);
+    free(mcsv);
+    free(merged);
+
     /* Same seed, same order. */
     char *out2 = hk_path(f->dir, "out2");
     r = hk_run_hostv("--plugin-path", PLUGINS, "experiment", ex, "-o", out2, "-j", "2", "-q",
@@ -295,10 +314,17 @@ static void test_unknown_metric(void **state)
     /* A stage that declares nothing (expt.quiet, or a 1.1 plugin) cannot be checked: its
      * metrics are accepted, and wall_s / cpu_s always are. */
     ex = write_in(f, "ok.yaml",
-                  "hanimkit: 1\npipeline: pipeline.yaml\nbodies: {manifest: bodies.tsv}\n"
+                  "hanimkit: 1\npipeline: pipeline.yaml\ndata: .\n"
+                  "bodies: {manifest: \"${data}/bodies.tsv\"}\n"
                   "variants:\n  holefill: [expt.fill_a, abi11.fill]\n"
                   "metrics:\n  - metrics.anything\n  - holefill.error_mm\n  - holefill.cpu_s\n");
-    r = hk_run_hostv("--plugin-path", PLUGINS, "experiment", ex, "-o", out, "-q", NULL);
+    /* from the experiment's folder, by relative paths: ${data} is relative to the file */
+    char cmd[4096];
+    snprintf(cmd, sizeof cmd,
+             "cd '%s' && HANIMKIT_PLUGIN_PATH= '%s' --plugin-path '%s' experiment ok.yaml -o out "
+             "-q",
+             f->dir, HK_TEST_HOST, PLUGINS);
+    r = hk_run_shell(cmd);
     HK_ASSERT_EXIT(r, 0);
     hk_cmd_free(&r);
     hk_jv *j = results(out);
