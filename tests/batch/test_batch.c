@@ -372,9 +372,9 @@ static void test_experiment(void **state)
     /* Variants are named after what differs from the base pipeline (test.hang, text hello);
      * metrics by the stage's role (the only reader: "read"). test.read_tet declares no
      * metrics, so scale has no direction; the worst body is then the largest. */
-    HK_ASSERT_CONTAINS(csv, "text=one,read.scale,,undeclared,3,3,2,1.5,2.5,1,3,2,3,big,\n");
-    HK_ASSERT_CONTAINS(csv, "fail+text=two,read.scale,,undeclared,0,3,,,,,,,,,\n");
-    HK_ASSERT_CONTAINS(csv, "text=two,read.vertices,,higher,3,3,4,4,4,4,4,4,4,");
+    HK_ASSERT_CONTAINS(csv, "text=one,read.scale,m,undeclared,3,3,2,1.5,2.5,1,3,2,3,big,\n");
+    HK_ASSERT_CONTAINS(csv, "fail+text=two,read.scale,m,undeclared,0,3,,,,,,,,,\n");
+    HK_ASSERT_CONTAINS(csv, "text=two,read.vertices,count,higher,3,3,4,4,4,4,4,4,4,small,\n");
     free(csv);
     /* Each variant's runs used its option value; every variant got a derived pipeline. */
     char *note = hk_path(out, "runs/text=two/mid/note.txt");

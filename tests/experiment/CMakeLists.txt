@@ -10,6 +10,11 @@ target_include_directories(fx_abi11 BEFORE PRIVATE "${CMAKE_SOURCE_DIR}/tests/co
 set_target_properties(fx_abi11 PROPERTIES PREFIX "" C_VISIBILITY_PRESET hidden
                       LIBRARY_OUTPUT_DIRECTORY "${EXP_FX_DIR}/abi11")
 hk_add_test(test_exp_cli SOURCES test_exp_cli.c LIBRARIES hanimkit_core
-            DEPENDS hanimkit fx_exp fx_abi11 hk_all_plugins TIMEOUT 900)
+            DEPENDS hanimkit fx_exp fx_abi11 hk_all_plugins TIMEOUT 600)
 target_compile_definitions(test_exp_cli PRIVATE HK_EXP_FX="${EXP_FX_DIR}/exp"
                            HK_EXP_ABI11="${EXP_FX_DIR}/abi11")
+# The shipped experiments on a fresh clone beside ../shared: weights.yaml alone is 16 runs of
+# the deform pipeline, so it has its own test and a long limit.
+add_test(NAME test_exp_shipped COMMAND test_exp_cli shipped)
+set_tests_properties(test_exp_shipped PROPERTIES TIMEOUT 3000 SKIP_RETURN_CODE 77
+                     LABELS "shared" ENVIRONMENT "HANIMKIT_PLUGIN_PATH=;CMOCKA_MESSAGE_OUTPUT=stdout")

@@ -473,13 +473,19 @@ static void test_shipped_experiments(void **state)
     free(out);
 }
 
-int main(void)
+/* `test_exp_cli` runs the fixture tests; `test_exp_cli shipped` (ctest test_exp_shipped,
+ * label shared) the shipped experiments on the shared bodies. */
+int main(int argc, char **argv)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test_setup_teardown(test_roles_order_statistics, setup, teardown),
         cmocka_unit_test_setup_teardown(test_unknown_metric, setup, teardown),
         cmocka_unit_test_setup_teardown(test_run_stage, setup, teardown),
+    };
+    const struct CMUnitTest shipped[] = {
         cmocka_unit_test_setup_teardown(test_shipped_experiments, setup, teardown),
     };
+    if (argc > 1 && !strcmp(argv[1], "shipped"))
+        return hk_test_result(cmocka_run_group_tests(shipped, NULL, NULL));
     return hk_test_result(cmocka_run_group_tests(tests, NULL, NULL));
 }
