@@ -72,7 +72,11 @@ static void fmt_tick(char *buf, size_t n, double v, double step)
 {
     if (fabs(v) < step * 1e-9)
         v = 0;
-    snprintf(buf, n, "%.4g", v);
+    /* whole numbers in full (16000, not 1.6e+04) up to a million */
+    if (step >= 1 && fabs(v) < 1e6)
+        snprintf(buf, n, "%.0f", v);
+    else
+        snprintf(buf, n, "%.4g", v);
 }
 
 static void draw_x_axis(hk_strbuf *b, const axis_x *a, double y_top, double y_axis,
@@ -181,12 +185,15 @@ char *hk_exp_svg_strip(const hk_exp_data *d, size_t m)
             double q1 = hk_quantile_sorted(vals, n, 0.25), med = hk_quantile_sorted(vals, n, 0.5);
             double q3 = hk_quantile_sorted(vals, n, 0.75);
             double xmin = ax_px(&ax, vals[0]), xmax = ax_px(&ax, vals[n - 1]);
-            hk_sb_printf(&b,
-                         "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#777\"/>\n"
-                         "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#777\"/>\n"
-                         "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#777\"/>\n",
-                         xmin, cy, xmax, cy, xmin, cy - 7, xmin, cy + 7, xmax, cy - 7, xmax,
-                         cy + 7);
+            /* whiskers: the range, with end ticks */
+            const double seg[3][4] = {{xmin, cy, xmax, cy},
+                                      {xmin, cy - 7, xmin, cy + 7},
+                                      {xmax, cy - 7, xmax, cy + 7}};
+            for (int k = 0; k < 3; k++)
+                hk_sb_printf(&b,
+                             "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" "
+                             "stroke=\"#777\"/>\n",
+                             seg[k][0], seg[k][1], seg[k][2], seg[k][3]);
             hk_sb_printf(&b,
                          "<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"24\" "
                          "fill=\"#cfe0f5\" stroke=\"#4a78b0\"/>\n"

@@ -1117,6 +1117,15 @@ int hk_experiment_run(const hk_batch_opts *base, const char *path)
                 bodies[b].sets[k].key = key;
             }
         }
+    /* --set on the command line, likewise keyed by role */
+    hk_kv *cli_sets = hk_xcalloc(base->set_count + 1, sizeof *cli_sets);
+    for (size_t k = 0; k < base->set_count; k++) {
+        const char *opt;
+        long s = stage_of_key(&pl, roles, base->sets[k].key, &opt);
+        cli_sets[k].key =
+            s >= 0 ? hk_sprintf("%s.%s", roles[s], opt) : hk_strdup(base->sets[k].key);
+        cli_sets[k].value = hk_strdup(base->sets[k].value);
+    }
     size_t reps = (size_t)e.repeats;
     if (!rc && (double)nv * (double)nb * (double)reps > 1000000) {
         hk_diag(HK_LOG_ERROR, "%s: %zu variants x %zu bodies x %zu repeats is too many runs",
@@ -1151,7 +1160,7 @@ int hk_experiment_run(const hk_batch_opts *base, const char *path)
             versions[v] = hk_batch_stage_versions(&vp, &reg);
             size_t nall = vs[v].set_count + bodies[0].set_count + base->set_count;
             hk_kv *all = hk_xcalloc(nall + 1, sizeof *all);
-            memcpy(all, base->sets, base->set_count * sizeof *all);
+            memcpy(all, cli_sets, base->set_count * sizeof *all);
             memcpy(all + base->set_count, vs[v].sets, vs[v].set_count * sizeof *all);
             memcpy(all + base->set_count + vs[v].set_count, bodies[0].sets,
                    bodies[0].set_count * sizeof *all);
@@ -1203,7 +1212,7 @@ int hk_experiment_run(const hk_batch_opts *base, const char *path)
             j->input_count = bodies[b].input_count;
             size_t nset = base->set_count + vs[v].set_count + bodies[b].set_count;
             j->sets = hk_xcalloc(nset + 1, sizeof *j->sets);
-            const hk_kv *lists[3] = {base->sets, vs[v].sets, bodies[b].sets};
+            const hk_kv *lists[3] = {cli_sets, vs[v].sets, bodies[b].sets};
             size_t counts[3] = {base->set_count, vs[v].set_count, bodies[b].set_count};
             for (int l = 0; l < 3; l++)
                 for (size_t q = 0; q < counts[l]; q++) {
@@ -1338,9 +1347,18 @@ int hk_experiment_run(const hk_batch_opts *base, const char *path)
                             }
                     }
                 }
-            for (size_t s = 0; s < nv * nb * reps && !mets[m].unit; s++)
-                if (by_slot[s] && isfinite(row_value(by_slot[s], mets[m].name)))
-                    mets[m].unit = metric_unit(base->outdir, job_of_slot[s], mets[m].name);
+            /* The unit the runs reported (it may follow an option), else the declared one. */
+            for (size_t s = 0; s < nv * nb * reps; s++)
+                if (by_slot[s] && isfinite(row_value(by_slot[s], mets[m].name))) {
+                    char *u = metric_unit(base->outdir, job_of_slot[s], mets[m].name);
+                    if (*u || !mets[m].unit) {
+                        free(mets[m].unit);
+                        mets[m].unit = u;
+                    } else {
+                        free(u);
+                    }
+                    break;
+                }
             if (!mets[m].unit)
                 mets[m].unit = hk_strdup("");
             int reported = 0;
@@ -1377,6 +1395,7 @@ int hk_experiment_run(const hk_batch_opts *base, const char *path)
     free(versions);
     free(vdir);
     free(job_slot);
+    free_kvs(cli_sets, base->set_count);
     hk_batch_jobs_free(jobs, nj);
     hk_batch_jobs_free(bodies, nb);
     free_variants(vs, nv);

@@ -67,10 +67,19 @@ static const hk_option_spec stats_options[] = {
     HK_OPTION_STRING("unit", "m", "unit name recorded beside the length metrics"),
 };
 
+/* The metrics the stage reports (ABI 1.2): experiments check names against this list and
+ * sort values by the direction (UNSAID: a size, neither good nor bad). The units follow the
+ * "unit" option, so the run reports them. */
+static const hk_metric_spec stats_metrics[] = {
+    HK_METRIC("area", UNSAID, "", "surface area"),
+    HK_METRIC("volume", UNSAID, "", "enclosed volume"),
+    HK_METRIC("size_*", UNSAID, "", "bounding box side along x, y, z"),
+};
+
 static const hk_stage template_stages[] = {
-    HK_STAGE("template.mesh_stats", "metrics", "1.0.0",
-             "surface area, volume and bounding box of the mesh (template plugin)", stats_options,
-             HK_SLOT_MESH, 0, mesh_stats),
+    HK_STAGE_M("template.mesh_stats", "metrics", "1.0.0",
+               "surface area, volume and bounding box of the mesh (template plugin)",
+               stats_options, HK_SLOT_MESH, 0, mesh_stats, stats_metrics),
 };
 
 HK_PLUGIN_DEFINE("hanimkit-template", "1.0.0", template_stages)

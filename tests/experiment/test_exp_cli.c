@@ -114,7 +114,8 @@ static void test_roles_order_statistics(void **state)
     /* Values: a's error is the seed, b's the seed plus the fixture's offsets. */
     const hk_jv *vars = hk_jv_get(err, "variants");
     assert_int_equal(vars->count, 2);
-    const hk_jv *va = hk_jv_get(vars->items[0], "values"), *vb = hk_jv_get(vars->items[1], "values");
+    const hk_jv *va = hk_jv_get(vars->items[0], "values");
+    const hk_jv *vb = hk_jv_get(vars->items[1], "values");
     static const double d[6] = {0.25, -0.125, 0.5, 0.75, 0.0625, 0.375};
     for (int b = 0; b < 6; b++) {
         assert_true(hk_jv_num(va->items[b], NAN) == b + 1);
@@ -202,8 +203,8 @@ static void test_roles_order_statistics(void **state)
         assert_non_null(png);
         assert_true(n > 2000 && !memcmp(png, "\x89PNG\r\n\x1a\n", 8));
         /* IHDR width, big-endian: the SVG is drawn at 2x */
-        unsigned w = (unsigned)(unsigned char)png[16] << 24 | (unsigned)(unsigned char)png[17] << 16 |
-                     (unsigned)(unsigned char)png[18] << 8 | (unsigned char)png[19];
+        const unsigned char *u = (const unsigned char *)png;
+        unsigned w = (unsigned)u[16] << 24 | (unsigned)u[17] << 16 | (unsigned)u[18] << 8 | u[19];
         assert_true(w >= 1000 && w <= 2000);
         free(png);
         free(pp);
@@ -226,7 +227,8 @@ static void test_roles_order_statistics(void **state)
     char *mdp = hk_path(out, "results.md");
     text = hk_read_file(mdp, NULL);
     assert_non_null(text);
-    HK_ASSERT_CONTAINS(text, "| b - a | 6 | 0.3021 | [0.07292, 0.5312] | 0.094 (exact) | 1 | 5 | 0 |");
+    HK_ASSERT_CONTAINS(text,
+                       "| b - a | 6 | 0.3021 | [0.07292, 0.5312] | 0.094 (exact) | 1 | 5 | 0 |");
     HK_ASSERT_CONTAINS(text, "| a (baseline) | the base pipeline | 6 / 6 |");
     HK_ASSERT_CONTAINS(text, "| b | holefill=expt.fill_b | 6 / 6 |");
     free(text);
@@ -251,10 +253,11 @@ static void test_roles_order_statistics(void **state)
     free(mcsv);
     free(merged);
 
-    /* Same seed, same order. */
+    /* Same seed, same order; --set by a stage's id reaches the role-labelled variants (the
+     * manifest's per-body seeds still win). */
     char *out2 = hk_path(f->dir, "out2");
     r = hk_run_hostv("--plugin-path", PLUGINS, "experiment", ex, "-o", out2, "-j", "2", "-q",
-                     NULL);
+                     "--set", "expt.body.seed=9", NULL);
     HK_ASSERT_EXIT(r, 0);
     hk_cmd_free(&r);
     char *op2 = hk_path(out2, "order.tsv");
