@@ -3,6 +3,8 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "hk_exp.h"
 #include "hk_stats.h"
@@ -487,6 +489,43 @@ static void write_json(hk_json *j, const hk_exp_data *d)
     hk_json_end_object(j);
 }
 
+/* Renders the PNGs in a child process: fontconfig, under librsvg and pango, keeps caches it
+ * never frees, which would read as leaks of this process under LeakSanitizer or valgrind; the
+ * child ends with _exit. 0, or -1 (the child reported why). */
+static int render_pngs(char *const *svgs, char *const *paths, size_t n)
+{
+    if (!n)
+        return 0;
+    fflush(NULL);
+    pid_t pid = fork();
+    if (pid < 0) {
+        hk_diag(HK_LOG_ERROR, "cannot start the process that draws the PNG plots");
+        return -1;
+    }
+    if (pid == 0) {
+        int bad = 0;
+        for (size_t i = 0; i < n; i++) {
+            char *err = NULL;
+            if (hk_exp_svg_to_png(svgs[i], paths[i], &err) != 0) {
+                hk_diag(HK_LOG_ERROR, "%s: %s", paths[i], err);
+                free(err);
+                bad = 1;
+            }
+        }
+        fflush(NULL);
+        _exit(bad);
+    }
+    int st = 0;
+    while (waitpid(pid, &st, 0) < 0)
+        ;
+    if (WIFEXITED(st) && WEXITSTATUS(st) == 0)
+        return 0;
+    if (!WIFEXITED(st))
+        hk_diag(HK_LOG_ERROR, "the process drawing the PNG plots died (signal %d)",
+                WIFSIGNALED(st) ? WTERMSIG(st) : 0);
+    return -1;
+}
+
 static const char html_style[] =
     "<style>\n"
     "body{font-family:'DejaVu Sans',sans-serif;margin:24px auto;max-width:1100px;color:#222;"
@@ -510,6 +549,9 @@ int hk_exp_write_results(const hk_exp_data *d, int quiet)
     }
     char **svgs = hk_xcalloc(d->nm + 1, sizeof *svgs);
     char **diffs = hk_xcalloc(d->nm + 1, sizeof *diffs);
+    char **png_svg = hk_xcalloc(2 * d->nm + 1, sizeof *png_svg); /* borrowed */
+    char **png_path = hk_xcalloc(2 * d->nm + 1, sizeof *png_path);
+    size_t npng = 0;
     for (size_t m = 0; m < d->nm && !rc; m++) {
         size_t np = 0;
         hk_exp_pair *pairs = hk_exp_pairs(d, m, &np);
@@ -522,21 +564,22 @@ int hk_exp_write_results(const hk_exp_data *d, int quiet)
             if (!svg)
                 continue;
             char *sp = hk_sprintf("%s/%s%s.svg", plotdir, stem, k ? ".diff" : "");
-            char *pp = hk_sprintf("%s/%s%s.png", plotdir, stem, k ? ".diff" : "");
-            char *err = NULL;
             if (hk_write_file_atomic(sp, svg, strlen(svg)) != 0) {
                 hk_diag(HK_LOG_ERROR, "cannot write '%s'", sp);
                 rc = -1;
-            } else if (hk_exp_svg_to_png(svg, pp, &err) != 0) {
-                hk_diag(HK_LOG_ERROR, "%s: %s", pp, err);
-                free(err);
-                rc = -1;
             }
+            png_svg[npng] = k ? diffs[m] : svgs[m];
+            png_path[npng++] = hk_sprintf("%s/%s%s.png", plotdir, stem, k ? ".diff" : "");
             free(sp);
-            free(pp);
         }
         free(stem);
     }
+    if (!rc && render_pngs(png_svg, png_path, npng) != 0)
+        rc = -1;
+    for (size_t i = 0; i < npng; i++)
+        free(png_path[i]);
+    free(png_path);
+    free(png_svg);
     /* results.csv: one row per variant and metric */
     hk_strbuf csv = {0};
     hk_sb_add(&csv, "variant,metric,unit,better,bodies_ok,bodies,median,q1,q3,min,max,mean,"
