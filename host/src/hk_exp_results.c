@@ -523,6 +523,9 @@ static int render_pngs(char *const *svgs, char *const *paths, size_t n)
     if (!WIFEXITED(st))
         hk_diag(HK_LOG_ERROR, "the process drawing the PNG plots died (signal %d)",
                 WIFSIGNALED(st) ? WTERMSIG(st) : 0);
+    else if (WEXITSTATUS(st) != 1) /* 1: it said why */
+        hk_diag(HK_LOG_ERROR, "the process drawing the PNG plots exited with status %d",
+                WEXITSTATUS(st));
     return -1;
 }
 
