@@ -843,7 +843,13 @@ static int check_declared(const experiment *e, const metric_spec *ms, const char
     }
     int rc = 0;
     if (!found && !undeclared) {
-        char *sug = suggest_msg(ms->name, cands, nc);
+        /* a declared name that starts with what was written is the likeliest meaning */
+        char *sug = NULL;
+        for (size_t i = 0; i < nc && !sug; i++)
+            if (!strncmp(cands[i], table_name, strlen(table_name)) && !strchr(cands[i], '*'))
+                sug = hk_sprintf("; did you mean '%s'?", cands[i]);
+        if (!sug)
+            sug = suggest_msg(ms->name, cands, nc);
         char *sug2 = !*sug ? suggest_msg(table_name, cands, nc) : hk_strdup(sug);
         *err = hk_sprintf("%s:%d:%d: unknown metric '%s': no variant's stage in the role '%s' "
                           "(%s) reports '%s'; they declare %s, and every stage has wall_s and "
