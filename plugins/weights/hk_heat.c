@@ -1,17 +1,16 @@
 /* Bone heat (Baran & Popovic, "Automatic rigging and animation of 3D characters", 2007):
  * each joint's weights solve (-L + H) w_j = H p_j on the surface, L the cotangent Laplacian
- * with Meyer's mixed Voronoi areas, H_v = k / d_v^2 for the k bones tied nearest among those
- * vertex v sees, p_j(v) the share of those bones that joint j moves. Multiplied by the areas M
- * the system is symmetric, (C + M H) w_j = M H p_j with C the cotangent stiffness matrix, one
- * CHOLMOD factorisation serves every joint. C is dimensionless and M H too, so the weights do
- * not depend on the units.
+ * with Meyer's mixed Voronoi areas, H_v = c k / d_v^2 for the k bones tied nearest among those
+ * vertex v sees (c = heat_weight), p_j(v) the share of those bones that joint j moves.
+ * Multiplied by the areas M the system is symmetric, (C + M H) w_j = M H p_j with C the
+ * cotangent stiffness matrix, so one CHOLMOD factorisation serves every joint. C is
+ * dimensionless and M H too, so the weights do not depend on the units.
  *
- * A vertex that sees no bone (between the fingers, inside the mouth) has H = 0 and takes its
- * weights from its neighbours along the surface, as in the paper; a whole component in which no
- * vertex sees a bone (a loose island, a closed inner surface) would make the system singular,
- * so its vertices take their heat from the nearest bone through space instead. Both are
- * counted. Every component then has some H > 0, and the edge weights are kept positive (see
- * below), so the system is positive definite on open meshes and any number of components. */
+ * A vertex that sees no bone within search_ratio of its nearest one (between the toes, inside
+ * the mouth, a loose island, a closed inner surface) takes its heat from the nearest bone
+ * through space instead, and is counted. Every
+ * vertex then has H > 0, and the edge weights are kept positive (see below), so the system is
+ * positive definite on open meshes and any number of components. */
 #include "hk_wbind.h"
 
 #include "hk_diag.h"
@@ -28,37 +27,38 @@
 #define HK_HEAT_MAX_BONES 64
 #define HK_HEAT_PI 3.14159265358979323846
 
+/* M_v H_v for k bones at distance d (floored, so a vertex on a bone stays finite) */
+static double hk_heat_mh(const hk_heat_opts *o, double mass, double mass_floor, double d,
+                         double dmin, uint32_t k)
+{
+    double dd = d > dmin ? d : dmin;
+    double m = mass > mass_floor ? mass : mass_floor;
+    return o->heat_weight * m * (double)k / (dd * dd);
+}
+
 int hk_heat_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
-                    const hk_bones *bones, const hk_heat_opts *o, float *W, hk_heat_stats *st,
+                    const hk_bones *bones, const hk_heat_opts *o, double *W, hk_heat_stats *st,
                     hkp_diag *diag)
 {
     memset(st, 0, sizeof *st);
     double t0 = hk_wstats_now();
     const uint32_t J = bones->joint_count, B = bones->count;
-    if (V == 0 || TC == 0) {
-        hkp_errf(diag, "the mesh has no %s", V ? "triangles" : "vertices");
+    double lo[3], hi[3];
+    if (hk_wbind_check_mesh(P, V, T, TC, lo, hi, diag))
         return -1;
-    }
     if (B == 0 || B > HK_HEAT_MAX_BONES) {
         hkp_errf(diag, "%u bones: between 1 and %d are supported", B, HK_HEAT_MAX_BONES);
         return -1;
     }
-    double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
-    for (uint32_t v = 0; v < V; v++)
-        for (int k = 0; k < 3; k++) {
-            double x = P[3 * (size_t)v + k];
-            if (!isfinite(x)) {
-                hkp_errf(diag, "vertex %u has a non-finite coordinate", v);
-                return -1;
-            }
-            lo[k] = fmin(lo[k], x);
-            hi[k] = fmax(hi[k], x);
-        }
-    double extent = hk_v3_dist(lo, hi);
-    if (!(extent > 0) || !isfinite(extent)) {
-        hkp_errf(diag, "the mesh has no extent (all vertices at one point, or non-finite)");
+    if (!(o->heat_weight > 0) || !isfinite(o->heat_weight)) {
+        hkp_errf(diag, "heat_weight %g: expected a positive number", o->heat_weight);
         return -1;
     }
+    if (!(o->search_ratio >= 1)) {
+        hkp_errf(diag, "search_ratio %g: expected at least 1", o->search_ratio);
+        return -1;
+    }
+    double extent = hk_v3_dist(lo, hi);
     const double dmin = 1e-6 * extent; /* a vertex on a bone: heat stays finite */
 
     hk_mesh_topo t;
@@ -78,13 +78,10 @@ int hk_heat_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
     double *rhs = calloc((size_t)V * J, sizeof *rhs); /* column j: M H p_j */
     uint8_t *has_bone = calloc(J, 1);
     uint8_t *seen = calloc(V, 1);
-    uint32_t *tcomp = malloc((size_t)TC * sizeof *tcomp);
-    uint8_t *comp_heat = malloc((size_t)TC + 1);
     hk_sparse *A = NULL;
     hk_sparse_factor *F = NULL;
     rc = -2;
-    if (!bvh || !nrm || !mass || !ecot || !mh || !rhs || !has_bone || !seen || !tcomp ||
-        !comp_heat)
+    if (!bvh || !nrm || !mass || !ecot || !mh || !rhs || !has_bone || !seen)
         goto done;
     for (uint32_t b = 0; b < B; b++)
         has_bone[bones->items[b].joint] = 1;
@@ -146,6 +143,8 @@ int hk_heat_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
             uint32_t b = ord[i];
             if (k > 0 && d[b] > dbest * (1 + o->tie))
                 break;
+            if (d[b] > o->search_ratio * d[ord[0]])
+                break; /* sees none of the bones near it: the nearest through space, below */
             if (d[b] > dmin && has_normal) {
                 double u[3];
                 hk_v3_sub(u, q[b], p);
@@ -165,32 +164,21 @@ int hk_heat_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
             continue;
         }
         seen[v] = 1;
-        double dd = dbest > dmin ? dbest : dmin;
-        double m = mass[v] > mass_floor ? mass[v] : mass_floor;
-        mh[v] = m * (double)k / (dd * dd);
+        mh[v] = hk_heat_mh(o, mass[v], mass_floor, dbest, dmin, k);
         for (uint32_t i = 0; i < k; i++)
             rhs[(size_t)bones->items[vis[i]].joint * V + v] += mh[v] / k;
     }
 
     st->visibility_s = hk_wstats_now() - tv;
-    /* components (over edges) in which no vertex sees a bone, and vertices in no triangle:
-     * heat from the nearest bones through space */
-    uint32_t nc = hk_topo_components(&t, HK_TOPO_BY_EDGE, tcomp);
-    if (nc == HK_TOPO_NONE)
-        goto done;
-    memset(comp_heat, 0, (size_t)nc + 1);
-    for (uint32_t v = 0; v < V; v++)
-        if (seen[v] && t.vt_offset[v + 1] > t.vt_offset[v])
-            comp_heat[tcomp[t.vt_tri[t.vt_offset[v]]]] = 1;
+    /* Vertices that see no bone (inside the mouth, between the toes and fingers, behind the
+     * eyelids, loose islands, closed inner surfaces) take their heat from the nearest bones
+     * through space. Diffusing their weights from their neighbours instead (H = 0, as the
+     * paper, Pinocchio and Blender do) lets a cavity's rim decide for the whole cavity: the
+     * mouth of the MakeHuman mesh, whose lips see mostly the neck bone, came out the neck's;
+     * and an island with no visible bone would make the system singular. */
     for (uint32_t v = 0; v < V; v++) {
         if (seen[v])
             continue;
-        int lone = t.vt_offset[v + 1] == t.vt_offset[v];
-        if (!lone && comp_heat[tcomp[t.vt_tri[t.vt_offset[v]]]]) {
-            mh[v] = 0; /* weighted along the surface by its neighbours */
-            continue;
-        }
-        st->volume_fallback++;
         const double *p = P + 3 * (size_t)v;
         double d[HK_HEAT_MAX_BONES], q[3], dbest = INFINITY;
         for (uint32_t b = 0; b < B; b++) {
@@ -200,9 +188,7 @@ int hk_heat_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
         uint32_t k = 0;
         for (uint32_t b = 0; b < B; b++)
             k += d[b] <= dbest * (1 + o->tie);
-        double dd = dbest > dmin ? dbest : dmin;
-        double m = mass[v] > mass_floor ? mass[v] : mass_floor;
-        mh[v] = m * (double)k / (dd * dd);
+        mh[v] = hk_heat_mh(o, mass[v], mass_floor, dbest, dmin, k);
         for (uint32_t b = 0; b < B; b++)
             if (d[b] <= dbest * (1 + o->tie))
                 rhs[(size_t)bones->items[b].joint * V + v] += mh[v] / k;
@@ -269,7 +255,7 @@ int hk_heat_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
         const double *x = rhs + (size_t)c++ * V;
         for (uint32_t v = 0; v < V; v++) {
             double w = x[v];
-            W[(size_t)v * J + j] = (float)(w < 0 ? 0 : w > 1 ? 1 : w);
+            W[(size_t)v * J + j] = w < 0 ? 0 : w > 1 ? 1 : w;
         }
     }
     hk_wbind_drop(W, V, J, o->drop);
@@ -286,8 +272,6 @@ done:
     free(rhs);
     free(has_bone);
     free(seen);
-    free(tcomp);
-    free(comp_heat);
     st->total_s = hk_wstats_now() - t0;
     return rc;
 }

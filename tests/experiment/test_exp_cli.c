@@ -413,7 +413,7 @@ static void test_shipped_experiments(void **state)
              "cp -r '%s/experiments' '%s/pipelines' clone/hanimkit/; "
              "mkdir clone/shared; ln -s '%s' clone/shared/data; "
              "ln -s '%s/bodies/avg_female' '%s/bodies/avg_male' two/bodies/; "
-             "ls clone/hanimkit/experiments",
+             "cd clone/hanimkit/experiments && ls *.yaml",
              f->dir, HK_TEST_SOURCE_DIR, HK_TEST_SOURCE_DIR, data, data, data);
     hk_cmd_result r = hk_run_shell(cmd);
     HK_ASSERT_EXIT(r, 0);

@@ -182,7 +182,7 @@ static uint32_t cyl_mirror(uint32_t v)
 /* Monotone from ring first to ring last. Bone heat diffuses, so it falls along the whole
  * axis; a distance falloff rises a little beyond a bone's end (the end point's distance grows
  * faster than the far bone's), so geodesic binding is checked over the bones' span. */
-static void check_cylinder(const float *W, double sym_tol, int first, int last,
+static void check_cylinder(const double *W, double sym_tol, int first, int last,
                            const char *what)
 {
     double worst = 0;
@@ -202,7 +202,7 @@ static void check_cylinder(const float *W, double sym_tol, int first, int last,
     /* along every generator line, A's weight falls from the bottom to the top */
     for (int k = 0; k < CYL_S; k++)
         for (int i = first; i < last; i++) {
-            float lo = W[2 * RV(i, k)], hi = W[2 * RV(i + 1, k)];
+            double lo = W[2 * RV(i, k)], hi = W[2 * RV(i + 1, k)];
             if (!(hi <= lo + 1e-6f))
                 fail_msg("%s: A's weight rises from ring %d (%g) to %d (%g) at k %d", what, i,
                          lo, i + 1, hi, k);
@@ -212,7 +212,7 @@ static void check_cylinder(const float *W, double sym_tol, int first, int last,
     assert_true(fabs(W[2 * RV(CYL_RINGS / 2, 0)] - 0.5) < sym_tol);
 }
 
-static const hk_heat_opts heat_defaults = {1e-4, 1e-4, 80, NULL};
+static const hk_heat_opts heat_defaults = {1e-4, 1e-4, 80, NULL, 3, 3};
 static const hk_geo_opts geo_defaults = {256, 0.2, 4, 1e-4, NULL};
 
 static void test_heat_cylinder(void **state)
@@ -222,13 +222,12 @@ static void test_heat_cylinder(void **state)
     tm_cylinder(&m);
     hk_bones b;
     cyl_bones(&m, &b);
-    float *W = malloc((size_t)m.V * 2 * sizeof *W);
+    double *W = malloc((size_t)m.V * 2 * sizeof *W);
     hk_heat_stats st;
     hkp_diag err = {{0}, NULL, NULL};
     assert_int_equal(hk_heat_weights(m.P, m.V, m.tri, m.T, &b, &heat_defaults, W, &st, &err),
                      0);
     assert_int_equal(st.fallback, 0);
-    assert_int_equal(st.volume_fallback, 0);
     check_cylinder(W, 1e-5, 0, CYL_RINGS - 1, "heat");
     free(W);
     hk_bones_free(&b);
@@ -242,7 +241,7 @@ static void test_geodesic_cylinder(void **state)
     tm_cylinder(&m);
     hk_bones b;
     cyl_bones(&m, &b);
-    float *W = malloc((size_t)m.V * 2 * sizeof *W);
+    double *W = malloc((size_t)m.V * 2 * sizeof *W);
     hk_geo_stats st;
     hkp_diag err = {{0}, NULL, NULL};
     assert_int_equal(hk_geodesic_weights(m.P, m.V, m.tri, m.T, &b, &geo_defaults, W, &st, &err),
@@ -271,7 +270,7 @@ static void run_extra(int which, int geodesic)
     assert_int_equal(extra, 642);
     hk_bones b;
     cyl_bones(&m, &b);
-    float *W = malloc((size_t)m.V * 2 * sizeof *W);
+    double *W = malloc((size_t)m.V * 2 * sizeof *W);
     hkp_diag err = {{0}, NULL, NULL};
     uint32_t fallback;
     if (geodesic) {
@@ -286,8 +285,6 @@ static void run_extra(int which, int geodesic)
                                          &err),
                          0);
         fallback = st.fallback;
-        /* no vertex of the sphere sees a bone, so none of its component: all through space */
-        assert_int_equal(st.volume_fallback, st.fallback);
     }
     print_message("%s, %s: %u fallback vertices of %u\n", which ? "inner surface" : "island",
                   geodesic ? "geodesic" : "heat", fallback, m.V);
@@ -372,7 +369,7 @@ static void body_make(body_fix *f)
 }
 
 /* The body scaled by s (mesh, joints and landmarks). */
-static float *body_weights(body_fix *f, double s, uint32_t *J, hk_heat_stats *st, int geodesic)
+static double *body_weights(body_fix *f, double s, uint32_t *J, hk_heat_stats *st, int geodesic)
 {
     const hk_synth_body *b = &f->b.synth;
     size_t n3 = 3 * (size_t)b->vertex_count;
@@ -397,7 +394,7 @@ static float *body_weights(body_fix *f, double s, uint32_t *J, hk_heat_stats *st
     assert_int_equal(hk_bones_build(&sk, &lms, P, b->vertex_count, 0.9, &bones, &err),
                      0);
     *J = bones.joint_count;
-    float *W = malloc((size_t)b->vertex_count * *J * sizeof *W);
+    double *W = malloc((size_t)b->vertex_count * *J * sizeof *W);
     hk_geo_stats gs;
     int rc = geodesic ? hk_geodesic_weights(P, b->vertex_count, b->triangles, b->triangle_count,
                                             &bones, &geo_defaults, W, &gs, &err)
@@ -419,9 +416,9 @@ static void scale_invariant(int geodesic)
     body_make(f);
     uint32_t J, J2, J3;
     hk_heat_stats s1, s2, s3;
-    float *w1 = body_weights(f, 1, &J, &s1, geodesic);
-    float *w2 = body_weights(f, 1000, &J2, &s2, geodesic);
-    float *w3 = body_weights(f, 10, &J3, &s3, geodesic);
+    double *w1 = body_weights(f, 1, &J, &s1, geodesic);
+    double *w2 = body_weights(f, 1000, &J2, &s2, geodesic);
+    double *w3 = body_weights(f, 10, &J3, &s3, geodesic);
     assert_int_equal(J, J2);
     assert_int_equal(J, J3);
     uint32_t V = f->b.synth.vertex_count;
@@ -490,7 +487,7 @@ static void test_geodesic_respects_gaps(void **state)
     hkp_diag err = {{0}, NULL, NULL};
     assert_int_equal(hk_bones_build(&sk, NULL, m.P, m.V, 0.8, &b, &err), 0);
     assert_int_equal(b.count, 4);
-    float *W = malloc((size_t)m.V * 4 * sizeof *W);
+    double *W = malloc((size_t)m.V * 4 * sizeof *W);
     hk_geo_stats st;
     int rc = hk_geodesic_weights(m.P, m.V, m.tri, m.T, &b, &geo_defaults, W, &st, &err);
     if (rc)
@@ -498,7 +495,7 @@ static void test_geodesic_respects_gaps(void **state)
     assert_int_equal(rc, 0);
     assert_int_equal(st.fallback, 0);
     for (uint32_t v = 0; v < m.V; v++) {
-        const float *w = W + 4 * (size_t)v;
+        const double *w = W + 4 * (size_t)v;
         if (v < half) {
             assert_true(w[2] == 0 && w[3] == 0);
             assert_true(fabs(w[0] + w[1] - 1) < 1e-6);
@@ -526,7 +523,7 @@ static void test_cancel(void **state)
     tm_cylinder(&m);
     hk_bones b;
     cyl_bones(&m, &b);
-    float *W = malloc((size_t)m.V * 2 * sizeof *W);
+    double *W = malloc((size_t)m.V * 2 * sizeof *W);
     hkp_diag err = {{0}, NULL, NULL};
     for (int after = 0; after < 3; after++) {
         int left = after;
@@ -549,6 +546,69 @@ static void test_cancel(void **state)
 }
 
 /* Bad input: a clear message, no weights. */
+/* The bones of the synthetic body's skeleton: every toe bone stays on the foot (CAESAR's
+ * Digit II is a fingertip), the balls of the big and little toe add two, skullbase gets a jaw
+ * bone ending in front of and below the skull base, and the bones from sacroiliac to the hips
+ * are humanoid_root's. */
+static int32_t joint_index(const hk_skeleton *sk, const char *name)
+{
+    for (uint32_t j = 0; j < sk->joint_count; j++)
+        if (!strcmp(sk->joints[j].name, name))
+            return (int32_t)j;
+    fail_msg("no joint %s", name);
+    return -1;
+}
+
+static void test_bones_body(void **state)
+{
+    (void)state;
+    body_fix *f = calloc(1, sizeof *f);
+    body_make(f);
+    const hk_synth_body *b = &f->b.synth;
+    hk_bones bones;
+    hkp_diag err = {{0}, NULL, NULL};
+    assert_int_equal(hk_bones_build(&f->sk, &f->lms, b->positions, b->vertex_count, 0.9, &bones,
+                                    &err),
+                     0);
+    const hk_skeleton *sk = &f->sk;
+    int32_t root = joint_index(sk, "humanoid_root"), sacro = joint_index(sk, "sacroiliac");
+    int32_t skull = joint_index(sk, "skullbase");
+    const char *toes[2] = {"l_metatarsophalangeal_2", "r_metatarsophalangeal_2"};
+    for (int side = 0; side < 2; side++) {
+        int32_t t = joint_index(sk, toes[side]);
+        const double *ankle = sk->joints[sk->joints[t].parent].center;
+        uint32_t n = 0;
+        for (uint32_t i = 0; i < bones.count; i++) {
+            const hk_bone *bn = &bones.items[i];
+            if (bn->joint != (uint32_t)t)
+                continue;
+            n++;
+            /* on the foot: below the ankle, ahead of it */
+            assert_true(bn->b[1] < ankle[1]);
+            assert_true(bn->b[2] > sk->joints[t].center[2]);
+        }
+        assert_int_equal(n, 3);
+    }
+    uint32_t jaw = 0, hips = 0;
+    for (uint32_t i = 0; i < bones.count; i++) {
+        const hk_bone *bn = &bones.items[i];
+        const double *sb = sk->joints[skull].center;
+        if (bn->joint == (uint32_t)skull && bn->b[1] < sb[1] && bn->b[2] > sb[2])
+            jaw++;
+        /* a bone starting at sacroiliac and going down is a hip bone */
+        if (!memcmp(bn->a, sk->joints[sacro].center, sizeof bn->a) &&
+            bn->b[1] < sk->joints[sacro].center[1]) {
+            assert_int_equal(bn->joint, root);
+            hips++;
+        }
+    }
+    assert_int_equal(jaw, 1);
+    assert_int_equal(hips, 2);
+    hk_bones_free(&bones);
+    tb_free(&f->b);
+    free(f);
+}
+
 static void test_bad_input(void **state)
 {
     (void)state;
@@ -556,7 +616,7 @@ static void test_bad_input(void **state)
     tm_cylinder(&m);
     hk_bones b;
     cyl_bones(&m, &b);
-    float *W = malloc((size_t)m.V * 2 * sizeof *W);
+    double *W = malloc((size_t)m.V * 2 * sizeof *W);
     hkp_diag err = {{0}, NULL, NULL};
     m.P[3 * 7 + 1] = NAN;
     hk_heat_stats hs;
@@ -574,6 +634,20 @@ static void test_bad_input(void **state)
     assert_int_equal(hk_heat_weights(m.P, m.V, m.tri, m.T, &b, &heat_defaults, W, &hs, &err),
                      -1);
     assert_string_equal(err.err, "triangle 1 has a vertex index >= 1314");
+    err.err[0] = 0;
+    assert_int_equal(hk_geodesic_weights(m.P, m.V, m.tri, m.T, &b, &geo_defaults, W, &gs, &err),
+                     -1);
+    assert_string_equal(err.err, "triangle 1 has a vertex index >= 1314");
+    m.tri[5] = 0;
+    hk_heat_opts cold = heat_defaults;
+    cold.heat_weight = 0;
+    err.err[0] = 0;
+    assert_int_equal(hk_heat_weights(m.P, m.V, m.tri, m.T, &b, &cold, W, &hs, &err), -1);
+    assert_string_equal(err.err, "heat_weight 0: expected a positive number");
+    cold = heat_defaults;
+    cold.search_ratio = 0.5;
+    assert_int_equal(hk_heat_weights(m.P, m.V, m.tri, m.T, &b, &cold, W, &hs, &err), -1);
+    assert_string_equal(err.err, "search_ratio 0.5: expected at least 1");
     hk_joint j[2] = {{"a", 1, 0, {0, 0, 0}}, {"b", 0, 0, {0, 1, 0}}};
     hk_skeleton sk = {sizeof sk, 2, 1, 0, j};
     hk_bones b2;
@@ -596,6 +670,7 @@ int main(void)
         cmocka_unit_test(test_heat_scale_invariant),
         cmocka_unit_test(test_geodesic_scale_invariant),
         cmocka_unit_test(test_geodesic_respects_gaps),
+        cmocka_unit_test(test_bones_body),
         cmocka_unit_test(test_bad_input),
         cmocka_unit_test(test_cancel),
     };
