@@ -10,24 +10,28 @@ description: >-
   body's clean.ply, metrics.deform_reference also compares the posed body with the same poses
   skinned with MakeHuman's artist weights.
 pipeline: ../pipelines/deform.yaml
+data: ../../shared/data             # relative to this file; --data DIR overrides it
 bodies:
-  manifest: shared-bodies.tsv   # the six shared scans, with clean.ply for the reference rig
+  glob: ${data}/bodies/*/scan.ply   # the six shared scans (landmarks pair by stem) ...
+  inputs: {clean: "${body_dir}/clean.ply"}   # ... with clean.ply for the reference rig
 variants:
   weights: [weights.rigid, weights.linear, weights.heat, weights.geodesic]
   deform: [deform.lbs, deform.dqs]
+# metrics.deform and metrics.deform_reference declare no directions yet (docs/metrics.md
+# says which way each improves)
 metrics:
-  - metrics.deform.volume_error_max
+  - {name: metrics.deform.volume_error_max, better: lower}
   - {name: metrics.deform.local_volume_ratio_min, better: higher}
-  - metrics.deform.local_volume_error_mean
+  - {name: metrics.deform.local_volume_error_mean, better: lower}
   - {name: metrics.deform.candy_wrapper_min, better: higher}
-  - metrics.deform.self_intersections_mean
-  - metrics.deform.self_intersections_max
-  - metrics.deform.self_intersection_area_fraction_max
-  - metrics.deform.inverted_faces_mean
-  - metrics.deform.dirichlet_energy
-  - metrics.deform.weight_mass_outside_top4_max
-  - metrics.deform.self_intersections_rest
-  - metrics.deform_reference.ref_distance_mean_mm
-  - metrics.deform_reference.ref_distance_p95_mm
-  - metrics.deform_reference.ref_distance_max_mm
+  - {name: metrics.deform.self_intersections_mean, better: lower}
+  - {name: metrics.deform.self_intersections_max, better: lower}
+  - {name: metrics.deform.self_intersection_area_fraction_max, better: lower}
+  - {name: metrics.deform.inverted_faces_mean, better: lower}
+  - {name: metrics.deform.dirichlet_energy, better: lower}
+  - {name: metrics.deform.weight_mass_outside_top4_max, better: lower}
+  - {name: metrics.deform.self_intersections_rest, better: lower}
+  - {name: metrics.deform_reference.ref_distance_mean_mm, better: lower}
+  - {name: metrics.deform_reference.ref_distance_p95_mm, better: lower}
+  - {name: metrics.deform_reference.ref_distance_max_mm, better: lower}
   - metrics.deform.wall_s
