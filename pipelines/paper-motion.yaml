@@ -22,6 +22,7 @@ outputs:
   x3d: body.x3d
   wrl: body.wrl
   glb: body.glb
+  segmentation: segmentation.json
   landmarks: landmarks.tsv
   joints: joints.tsv
   preview: preview.png
@@ -47,12 +48,14 @@ stages:
   - id: metrics.closed
   - id: skeleton.landmarks
     options: {rules: default}
+  # segmentation.json: the planes and plane rules, for the plane editor of `hanimkit view`
   - id: segment.planes
     unless: planes
+    options: {write_rules: "${output.segmentation}"}
   - id: segment.planes
     label: segment.planes.override
     if: planes
-    options: {planes: "${input.planes}"}
+    options: {planes: "${input.planes}", write_rules: "${output.segmentation}"}
   - id: weights.linear
   - id: read.bvh
     options: {path: "${input.motion}"}

@@ -21,7 +21,7 @@ add_custom_command(
   COMMENT "Embedding the hanim joint rule files"
   VERBATIM)
 
-add_library(hk_hanim_core STATIC hk_hanim_tables.c hk_rules.c hk_segment.c hk_planes_yaml.c
+add_library(hk_hanim_core STATIC hk_hanim_tables.c hk_rules.c hk_segment.c hk_seg_json.c hk_planes_yaml.c
             hk_weights.c hk_model.c hk_anim_export.c hk_export.c hk_gltf.c "${_hk_hanim_gen}")
 target_include_directories(hk_hanim_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(hk_hanim_core PUBLIC hk_common PkgConfig::HK_YAML m)

@@ -245,7 +245,43 @@ static const hk_option_spec hk_planes_opts[] = {
     HK_OPTION_STRING("write_planes", "",
                      "write the planes used to this YAML file, as a starting file to edit "
                      "(empty: none)"),
+    HK_OPTION_STRING("write_rules", "",
+                     "write the planes, the plane rules (a decision tree) and the segmentation "
+                     "to this JSON file, for hanimkit view's plane editor (empty: none)"),
 };
+
+/* The rules the run used, rebuilt from the same skeleton, with the result, as JSON. */
+static hk_status hk_planes_write_rules(hk_ctx *ctx, const hk_host *host, const char *path,
+                                       const hk_skel *s, const hk_planes *pl,
+                                       const hk_seg_result *r, uint32_t vertex_count)
+{
+    hkp_diag dg = {{0}, NULL, NULL};
+    hk_seg_tree tree;
+    hk_seg_result names;
+    hk_seg_names(s, &names);
+    if (hk_seg_tree_build(&names, &tree, &dg))
+        HK_FAIL(host, ctx, HK_ERR_FAILED, "%s", dg.err);
+    size_t len = 0;
+    char *js = hk_seg_rules_json(pl, &tree, r, vertex_count, &len);
+    if (!js)
+        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for %s", path);
+    const char *tmp = host->output_path(ctx, path);
+    if (!tmp) {
+        free(js);
+        return HK_ERR_INPUT;
+    }
+    FILE *f = fopen(tmp, "wb");
+    if (!f) {
+        free(js);
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "%s: cannot write: %s", path, strerror(errno));
+    }
+    int bad = fwrite(js, 1, len, f) != len;
+    bad |= fclose(f) != 0;
+    free(js);
+    if (bad)
+        HK_FAIL(host, ctx, HK_ERR_FAILED, "%s: write error", path);
+    return HK_OK;
+}
 
 static hk_status hk_planes_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
@@ -288,6 +324,14 @@ static hk_status hk_planes_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
         HK_FAIL(host, ctx, HK_ERR_INPUT, "%s", dg.err);
     host->metric(ctx, "planes", pl.count, "planes");
     host->metric(ctx, "override_vertices", r.override_moved, "vertices");
+    const char *wr = host->opt_string(ctx, "write_rules");
+    if (*wr) {
+        st = hk_planes_write_rules(ctx, host, wr, &s, &pl, &r, m->vertex_count);
+        if (st) {
+            hk_seg_result_free(&r);
+            return st;
+        }
+    }
     return hk_seg_store(ctx, host, body, &r);
 }
 

@@ -120,6 +120,7 @@ typedef struct hk_plane {
     double radius;
     uint32_t only_count;
     char only[8][HK_NAME_MAX];
+    int from_file; /* came from the planes option's file (hk_planes_merge) */
 } hk_plane;
 
 typedef struct hk_planes {
@@ -154,8 +155,39 @@ void hk_planes_merge(hk_planes *base, const hk_planes *over);
 hk_status hk_planes_read_yaml(const char *path, hk_planes *out, hkp_diag *diag);
 int hk_planes_write_yaml(FILE *f, const hk_planes *p);
 
+/* The plane rules as data: a binary decision tree over the sides of named planes, built for
+ * one skeleton (branches for LOA-2 segments only when it has them). segment.planes evaluates it
+ * per vertex, and write_rules hands the same tree to hanimkit view's plane editor, so the page
+ * applies these rules instead of a copy of them. A test node goes to `yes` when the vertex is
+ * on the plane's positive side (distance > 0, or >= 0 with `ge`), to `no` otherwise and when
+ * no plane of that name exists; a node with an empty plane name tests x >= 0 (the subject's
+ * left). A leaf names its segment. */
+typedef struct hk_seg_node {
+    char plane[HK_NAME_MAX];
+    int ge;
+    int yes, no;
+    int segment; /* leaf: index into the result's names; -1 for a test node */
+} hk_seg_node;
+
+typedef struct hk_seg_tree {
+    uint32_t count;
+    hk_seg_node nodes[96];
+} hk_seg_tree;
+
+/* Builds the tree for the segments of r (hk_segment_planes fills r's names first). */
+hk_status hk_seg_tree_build(const hk_seg_result *r, hk_seg_tree *t, hkp_diag *diag);
+/* The segment of point p (the root is node 0). */
+int hk_seg_tree_classify(const hk_seg_tree *t, const hk_planes *pl, const double p[3]);
+
+/* Segments every vertex by the tree, the added (assign) planes and the connectivity pass. */
 hk_status hk_segment_planes(const hk_seg_input *in, const hk_planes *planes, hk_seg_result *out,
                       hkp_diag *diag);
+/* The write_rules JSON (hk_seg_json.c): segments, planes, the tree and r's vertex_segment;
+ * malloc'd, NULL when out of memory. */
+char *hk_seg_rules_json(const hk_planes *pl, const hk_seg_tree *t, const hk_seg_result *r,
+                        uint32_t vertex_count, size_t *len);
+/* The names of the segments of the skeleton, as hk_segment_planes gives them (no vertices). */
+void hk_seg_names(const hk_skel *s, hk_seg_result *out);
 hk_status hk_segment_nearest(const hk_seg_input *in, hk_seg_result *out, hkp_diag *diag);
 void hk_seg_result_free(hk_seg_result *r);
 

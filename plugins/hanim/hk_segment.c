@@ -192,7 +192,9 @@ hk_status hk_planes_compute(const hk_seg_input *in, hk_planes *out, hkp_diag *di
 void hk_planes_merge(hk_planes *base, const hk_planes *over)
 {
     for (uint32_t i = 0; i < over->count; i++) {
-        const hk_plane *o = &over->items[i];
+        hk_plane o1 = over->items[i];
+        o1.from_file = 1;
+        const hk_plane *o = &o1;
         uint32_t k;
         for (k = 0; k < base->count; k++)
             if (!strcmp(base->items[k].name, o->name))
@@ -204,15 +206,19 @@ void hk_planes_merge(hk_planes *base, const hk_planes *over)
     }
 }
 
-static int hk_seg_setup(const hk_seg_input *in, hk_seg_result *out, hkp_diag *diag)
+void hk_seg_names(const hk_skel *s, hk_seg_result *out)
 {
     memset(out, 0, sizeof *out);
-    out->segment_count = in->skel->count;
-    for (uint32_t j = 0; j < in->skel->count; j++) {
-        snprintf(out->names[j], HK_NAME_MAX, "%s",
-                 hk_hanim_joints[in->skel->joints[j].table].segment);
+    out->segment_count = s->count;
+    for (uint32_t j = 0; j < s->count; j++) {
+        snprintf(out->names[j], HK_NAME_MAX, "%s", hk_hanim_joints[s->joints[j].table].segment);
         out->joint[j] = (int)j;
     }
+}
+
+static int hk_seg_setup(const hk_seg_input *in, hk_seg_result *out, hkp_diag *diag)
+{
+    hk_seg_names(in->skel, out);
     out->vertex_segment = calloc(in->vertex_count ? in->vertex_count : 1, sizeof(uint32_t));
     if (!out->vertex_segment) {
         hkp_errf(diag, "out of memory for %u vertices", in->vertex_count);
@@ -235,65 +241,139 @@ void hk_seg_result_free(hk_seg_result *r)
     r->vertex_segment = NULL;
 }
 
-/* Segment of one vertex by the plane tests; names are looked up in the result's list. */
-static int hk_classify(const hk_planes *pl, const hk_seg_result *r, const double p[3])
+/* ---- the plane rules as a decision tree ----------------------------------------------- */
+typedef struct hk_tb {
+    hk_seg_tree *t;
+    const hk_seg_result *r;
+    int failed;
+} hk_tb;
+
+static int hk_tb_node(hk_tb *b, const char *plane, int ge, int yes, int no, const char *seg)
 {
-#define SD(nm) (hk_plane_find(pl, nm) ? hk_sd(hk_plane_find(pl, nm), p) : -1.0)
-#define SEG(nm) hk_seg_of(r, nm)
-    int armL = SD("l_armpit") > 0 && SD("l_shoulder") > 0;
-    int armR = SD("r_armpit") > 0 && SD("r_shoulder") > 0;
-    if (armL && armR) {
-        armL = p[0] >= 0;
-        armR = !armL;
+    if (b->t->count >= sizeof b->t->nodes / sizeof b->t->nodes[0]) {
+        b->failed = 1;
+        return 0;
     }
-    if (armL || armR) {
-        const char *P = armL ? "l_" : "r_";
-        char a[HK_NAME_MAX], b[HK_NAME_MAX];
-        snprintf(a, sizeof a, "%sradiocarpal", P);
-        snprintf(b, sizeof b, "%selbow", P);
-        const char *seg = SD(a) > 0 ? "carpal" : SD(b) > 0 ? "forearm" : "upperarm";
-        snprintf(a, sizeof a, "%s%s", P, seg);
-        return SEG(a);
+    int i = (int)b->t->count++;
+    hk_seg_node *n = &b->t->nodes[i];
+    memset(n, 0, sizeof *n);
+    snprintf(n->plane, sizeof n->plane, "%s", plane ? plane : "");
+    n->ge = ge;
+    n->yes = yes;
+    n->no = no;
+    n->segment = -1;
+    if (seg) {
+        n->segment = hk_seg_of(b->r, seg);
+        b->failed |= n->segment < 0;
     }
-    int left = SD("crotch") >= 0;
-    const char *P = left ? "l_" : "r_";
-    char a[HK_NAME_MAX], b[HK_NAME_MAX], c[HK_NAME_MAX], d[HK_NAME_MAX];
-    snprintf(a, sizeof a, "%ship", P);
-    if (SD(a) > 0) {
-        snprintf(b, sizeof b, "%sknee", P);
-        snprintf(c, sizeof c, "%stalocrural", P);
-        snprintf(d, sizeof d, "%smetatarsophalangeal_2", P);
-        const char *seg = SD(c) > 0 ? (SD(d) > 0 ? "tarsal_proximal_phalanx_2" : "talus")
-                          : SD(b) > 0 ? "calf"
-                                      : "thigh";
-        snprintf(a, sizeof a, "%s%s", P, seg);
-        return SEG(a);
+    return i;
+}
+
+static int hk_tb_leaf(hk_tb *b, const char *side, const char *seg)
+{
+    char nm[HK_NAME_MAX];
+    snprintf(nm, sizeof nm, "%s%s", side, seg);
+    return hk_tb_node(b, NULL, 0, -1, -1, nm);
+}
+
+/* plane > 0 (>= 0 with ge) ? yes : no, the plane named side + name */
+static int hk_tb_test(hk_tb *b, const char *side, const char *name, int ge, int yes, int no)
+{
+    char nm[HK_NAME_MAX];
+    snprintf(nm, sizeof nm, "%s%s", side, name);
+    return hk_tb_node(b, nm, ge, yes, no, NULL);
+}
+
+static int hk_tb_arm(hk_tb *b, const char *P)
+{
+    int up = hk_tb_leaf(b, P, "upperarm"), fore = hk_tb_leaf(b, P, "forearm");
+    int hand = hk_tb_leaf(b, P, "carpal");
+    return hk_tb_test(b, P, "radiocarpal", 0, hand, hk_tb_test(b, P, "elbow", 0, fore, up));
+}
+
+static int hk_tb_leg(hk_tb *b, const char *P, int torso)
+{
+    int toes = hk_tb_leaf(b, P, "tarsal_proximal_phalanx_2"), talus = hk_tb_leaf(b, P, "talus");
+    int foot = hk_tb_test(b, P, "metatarsophalangeal_2", 0, toes, talus);
+    int calf = hk_tb_leaf(b, P, "calf"), thigh = hk_tb_leaf(b, P, "thigh");
+    int shank = hk_tb_test(b, P, "knee", 0, calf, thigh);
+    return hk_tb_test(b, P, "hip", 0, hk_tb_test(b, P, "talocrural", 0, foot, shank), torso);
+}
+
+static int hk_tb_girdle(hk_tb *b, const char *S, int t1)
+{
+    char nm[HK_NAME_MAX];
+    int below = t1;
+    snprintf(nm, sizeof nm, "%sclavicle", S);
+    if (hk_seg_of(b->r, nm) >= 0)
+        below = hk_tb_test(b, S, "sternoclavicular", 0, hk_tb_leaf(b, S, "clavicle"), below);
+    snprintf(nm, sizeof nm, "%sscapula", S);
+    if (hk_seg_of(b->r, nm) >= 0)
+        below = hk_tb_test(b, S, "acromioclavicular", 0, hk_tb_leaf(b, S, "scapula"), below);
+    return below;
+}
+
+hk_status hk_seg_tree_build(const hk_seg_result *r, hk_seg_tree *t, hkp_diag *diag)
+{
+    memset(t, 0, sizeof *t);
+    hk_tb b = {t, r, 0};
+    hk_tb_node(&b, NULL, 0, -1, -1, NULL); /* node 0, the root, filled in last */
+    /* torso, from the top down: skull, then the spine bands that exist */
+    int torso = hk_tb_leaf(&b, "", "sacrum");
+    torso = hk_tb_test(&b, "", "sacroiliac", 0, hk_tb_leaf(&b, "", "pelvis"), torso);
+    torso = hk_tb_test(&b, "", "vl5", 0, hk_tb_leaf(&b, "", "l5"), torso);
+    if (hk_seg_of(r, "t10") >= 0)
+        torso = hk_tb_test(&b, "", "vt10", 0, hk_tb_leaf(&b, "", "t10"), torso);
+    if (hk_seg_of(r, "t1") >= 0) {
+        int t1 = hk_tb_leaf(&b, "", "t1");
+        int gl = hk_tb_girdle(&b, "l_", t1), gr = hk_tb_girdle(&b, "r_", t1);
+        torso = hk_tb_test(&b, "", "vt1", 0, hk_tb_node(&b, NULL, 1, gl, gr, NULL), torso);
     }
-    if (SD("skullbase") > 0)
-        return SEG("skull");
-    if (SEG("c7") >= 0 && SD("vc7") > 0)
-        return SEG("c7");
-    if (SEG("t1") >= 0 && SD("vt1") > 0) {
-        const char *S = p[0] >= 0 ? "l_" : "r_";
-        snprintf(a, sizeof a, "%sacromioclavicular", S);
-        snprintf(b, sizeof b, "%ssternoclavicular", S);
-        snprintf(c, sizeof c, "%sscapula", S);
-        snprintf(d, sizeof d, "%sclavicle", S);
-        if (SEG(c) >= 0 && SD(a) > 0)
-            return SEG(c);
-        if (SEG(d) >= 0 && SD(b) > 0)
-            return SEG(d);
-        return SEG("t1");
+    if (hk_seg_of(r, "c7") >= 0)
+        torso = hk_tb_test(&b, "", "vc7", 0, hk_tb_leaf(&b, "", "c7"), torso);
+    torso = hk_tb_test(&b, "", "skullbase", 0, hk_tb_leaf(&b, "", "skull"), torso);
+    /* legs: the crotch plane picks the side, that side's hip plane leg or torso */
+    int legs = hk_tb_test(&b, "", "crotch", 1, hk_tb_leg(&b, "l_", torso),
+                          hk_tb_leg(&b, "r_", torso));
+    /* arms first: beyond the armpit and the shoulder plane; beyond both sides' (arms touching
+     * each other), the subject's side of the midline decides */
+    int armL = hk_tb_arm(&b, "l_"), armR = hk_tb_arm(&b, "r_");
+    int onlyR = hk_tb_test(&b, "r_", "armpit", 0, hk_tb_test(&b, "r_", "shoulder", 0, armR, legs),
+                           legs);
+    int both = hk_tb_node(&b, NULL, 1, armL, armR, NULL);
+    int inL = hk_tb_test(&b, "r_", "armpit", 0, hk_tb_test(&b, "r_", "shoulder", 0, both, armL),
+                         armL);
+    int root = hk_tb_test(&b, "l_", "armpit", 0, hk_tb_test(&b, "l_", "shoulder", 0, inL, onlyR),
+                          onlyR);
+    if (b.failed) {
+        hkp_errf(diag, "the plane rules need a segment this skeleton lacks, or too many nodes");
+        return HK_ERR_FAILED;
     }
-    if (SEG("t10") >= 0 && SD("vt10") > 0)
-        return SEG("t10");
-    if (SD("vl5") > 0)
-        return SEG("l5");
-    if (SD("sacroiliac") > 0)
-        return SEG("pelvis");
-    return SEG("sacrum");
-#undef SD
-#undef SEG
+    t->nodes[0] = t->nodes[root];
+    return HK_OK;
+}
+
+int hk_seg_tree_classify(const hk_seg_tree *t, const hk_planes *pl, const double p[3])
+{
+    uint32_t i = 0;
+    for (uint32_t steps = 0; steps <= t->count; steps++) {
+        const hk_seg_node *n = &t->nodes[i];
+        if (n->segment >= 0)
+            return n->segment;
+        int yes;
+        if (!n->plane[0]) {
+            yes = p[0] >= 0;
+        } else {
+            const hk_plane *q = hk_plane_find(pl, n->plane);
+            double d = q ? hk_sd(q, p) : -1.0;
+            yes = n->ge ? d >= 0 : d > 0;
+        }
+        int next = yes ? n->yes : n->no;
+        if (next < 0 || (uint32_t)next >= t->count)
+            return -1;
+        i = (uint32_t)next;
+    }
+    return -1; /* a cycle: not a tree */
 }
 
 hk_status hk_segment_planes(const hk_seg_input *in, const hk_planes *planes, hk_seg_result *out,
@@ -301,6 +381,11 @@ hk_status hk_segment_planes(const hk_seg_input *in, const hk_planes *planes, hk_
 {
     if (hk_seg_setup(in, out, diag))
         return HK_ERR_FAILED;
+    hk_seg_tree tree;
+    if (hk_seg_tree_build(out, &tree, diag)) {
+        hk_seg_result_free(out);
+        return HK_ERR_FAILED;
+    }
     for (uint32_t i = 0; i < planes->count; i++) {
         const hk_plane *pl = &planes->items[i];
         if (pl->assign[0] && hk_seg_of(out, pl->assign) < 0) {
@@ -319,7 +404,7 @@ hk_status hk_segment_planes(const hk_seg_input *in, const hk_planes *planes, hk_
     }
     for (uint32_t v = 0; v < in->vertex_count; v++) {
         const double *p = in->positions + 3 * (size_t)v;
-        int s = hk_classify(planes, out, p);
+        int s = hk_seg_tree_classify(&tree, planes, p);
         if (s < 0) {
             hkp_errf(diag, "vertex %u: no segment (internal)", v);
             hk_seg_result_free(out);
