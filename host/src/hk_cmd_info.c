@@ -3,13 +3,16 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 
 #include "hk_cli.h"
+#include "hk_glb.h"
 
 static const char *const usage_info =
     "usage: hanimkit info FILE [--plugin-path DIRS]\n"
     "\n"
-    "Reads FILE with the reader stage for its extension and prints counts and bounds.\n";
+    "Reads FILE with the reader stage for its extension and prints counts and bounds; a .glb\n"
+    "(export.gltf's output) is read by the host: mesh, joints, sites, weights, motion.\n";
 
 
 static void print_bounds(const double *pts, size_t stride, size_t n, const uint32_t *flags,
@@ -90,6 +93,24 @@ static void info_inspect(const hk_body *b, const hk_kv *meta, size_t nmeta, void
         printf("meta: %s = %s\n", meta[i].key, meta[i].value);
 }
 
+/* .glb: read back by the host (hk_glb.c), no plugin stage reads glTF */
+static int info_glb(const char *file)
+{
+    hk_glb g;
+    char *err = NULL;
+    if (hk_glb_read(file, &g, &err) == 0) {
+        printf("file: %s\nreader: (host) glb\n", file);
+        if (hk_glb_print_info(&g, file, stdout, &err) == 0) {
+            hk_glb_free(&g);
+            return 0;
+        }
+        hk_glb_free(&g);
+    }
+    hk_diag(HK_LOG_ERROR, "%s", err);
+    free(err);
+    return HK_EXIT_BAD;
+}
+
 int hk_cmd_info(hk_cli *c, int argc, char **argv)
 {
     hk_cli_verb verb = {usage_info, "", NULL, HK_CLI_ALL, NULL, NULL};
@@ -103,6 +124,11 @@ int hk_cmd_info(hk_cli *c, int argc, char **argv)
     hk_cli_discover(c, &reg);
     const hk_stage_ref *reader = hk_registry_find_reader(&reg, file, 0);
     rc = 0;
+    size_t fl = strlen(file);
+    if (!reader && fl > 4 && !strcasecmp(file + fl - 4, ".glb")) {
+        hk_registry_free(&reg);
+        return info_glb(file);
+    }
     if (!reader) {
         hk_diag(HK_LOG_ERROR, "%s: no reader stage handles this file's extension "
                               "(`hanimkit plugins` lists the readers)",
