@@ -6,7 +6,22 @@ pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
 file(GLOB _core_src CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.c")
 list(FILTER _core_src EXCLUDE REGEX "/(main|hk_cli|hk_cmd_[A-Za-z0-9_]+)\\.c$")
 file(GLOB _cli_src CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/hk_cmd_*.c")
-add_library(hanimkit_core STATIC ${_core_src})
+# hanimkit view's page template and app, compiled in (the page inlines them with three.js)
+set(_view_src "${CMAKE_CURRENT_SOURCE_DIR}/viewer")
+set(_view_gen "${CMAKE_CURRENT_BINARY_DIR}/hk_view_assets.c")
+set(_embed "${PROJECT_SOURCE_DIR}/plugins/hanim/embed.cmake")
+add_custom_command(
+  OUTPUT "${_view_gen}"
+  COMMAND ${CMAKE_COMMAND} -DIN=${_view_src}/view.html -DOUT=${CMAKE_CURRENT_BINARY_DIR}/hk_view_html.c
+          -DNAME=hk_view_html -P ${_embed}
+  COMMAND ${CMAKE_COMMAND} -DIN=${_view_src}/view.js -DOUT=${CMAKE_CURRENT_BINARY_DIR}/hk_view_js.c
+          -DNAME=hk_view_js -P ${_embed}
+  COMMAND ${CMAKE_COMMAND} -E cat ${CMAKE_CURRENT_BINARY_DIR}/hk_view_html.c
+          ${CMAKE_CURRENT_BINARY_DIR}/hk_view_js.c > ${_view_gen}
+  DEPENDS "${_view_src}/view.html" "${_view_src}/view.js" "${_embed}"
+  COMMENT "Embedding the viewer page"
+  VERBATIM)
+add_library(hanimkit_core STATIC ${_core_src} "${_view_gen}")
 target_include_directories(hanimkit_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src")
 target_link_libraries(hanimkit_core PUBLIC hanimkit::sdk PkgConfig::YAML ${CMAKE_DL_LIBS} m)
 target_compile_definitions(hanimkit_core PUBLIC HANIMKIT_VERSION="${PROJECT_VERSION}")
@@ -14,12 +29,29 @@ target_compile_definitions(hanimkit_core PRIVATE
   HANIMKIT_BUILD_PLUGIN_DIR="${HANIMKIT_BUILD_PLUGIN_DIR}"
   HANIMKIT_BUILD_BIN_DIR="${CMAKE_CURRENT_BINARY_DIR}"
   HANIMKIT_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_PREFIX}/${HANIMKIT_PLUGIN_INSTALL_DIR}"
-  HANIMKIT_REL_PLUGIN_DIR="../${HANIMKIT_PLUGIN_INSTALL_DIR}")
+  HANIMKIT_REL_PLUGIN_DIR="../${HANIMKIT_PLUGIN_INSTALL_DIR}"
+  HANIMKIT_THREE_INSTALL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/hanimkit/three"
+  HANIMKIT_THREE_SOURCE_DIR="${_view_src}/node_modules/three")
 
 add_executable(hanimkit src/main.c src/hk_cli.c ${_cli_src})
 target_link_libraries(hanimkit PRIVATE hanimkit_core)
 # Plugins resolve nothing from the host at link time (they get hk_host), so no -rdynamic.
 install(TARGETS hanimkit RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+# the three.js files hanimkit view inlines, when scripts/setup-node.sh has installed them
+set(_three "${_view_src}/node_modules/three")
+if(EXISTS "${_three}/package.json")
+  install(FILES "${_three}/package.json" "${_three}/LICENSE"
+          DESTINATION "${CMAKE_INSTALL_DATADIR}/hanimkit/three")
+  install(FILES "${_three}/build/three.core.min.js" "${_three}/build/three.module.min.js"
+          DESTINATION "${CMAKE_INSTALL_DATADIR}/hanimkit/three/build")
+  install(FILES "${_three}/examples/jsm/utils/BufferGeometryUtils.js"
+          DESTINATION "${CMAKE_INSTALL_DATADIR}/hanimkit/three/examples/jsm/utils")
+  install(FILES "${_three}/examples/jsm/loaders/GLTFLoader.js"
+          DESTINATION "${CMAKE_INSTALL_DATADIR}/hanimkit/three/examples/jsm/loaders")
+  install(FILES "${_three}/examples/jsm/controls/OrbitControls.js"
+                "${_three}/examples/jsm/controls/TransformControls.js"
+          DESTINATION "${CMAKE_INSTALL_DATADIR}/hanimkit/three/examples/jsm/controls")
+endif()
 
 if(HANIMKIT_FUZZ)
   add_subdirectory(fuzz)

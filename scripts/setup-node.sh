@@ -5,7 +5,9 @@
 #    local stub tests/x_ite/stubs/skia-canvas (the real package downloads a native binary at
 #    install time), so install scripts are not run (--ignore-scripts);
 #  - tests/motion/threejs: three.js, whose BVHLoader cross-checks our BVH parser;
-#  - tests/gltf: the Khronos glTF validator and three.js (GLTFLoader) on export.gltf's output.
+#  - tests/gltf: the Khronos glTF validator and three.js (GLTFLoader) on export.gltf's output;
+#  - host/viewer: three.js, which `hanimkit view` inlines into its page (view.html);
+#  - tests/view: playwright-core, which drives Debian's chromium over that page.
 # Safe to run again: each part does nothing when its node_modules matches its package files.
 # Without node >= 20 and npm it says so and exits 0; those tests then skip.
 set -eu
@@ -44,3 +46,5 @@ install() {
 install "$here/tests/x_ite" x_ite/dist/x_ite.js x_ite-node/src/index.js
 install "$here/tests/motion/threejs" three/examples/jsm/loaders/BVHLoader.js
 install "$here/tests/gltf" gltf-validator/index.js three/examples/jsm/loaders/GLTFLoader.js
+install "$here/host/viewer" three/build/three.module.min.js three/examples/jsm/loaders/GLTFLoader.js
+install "$here/tests/view" playwright-core/index.js

@@ -8,11 +8,12 @@ set -eu
 # files in assimp-testmodels; node for the three.js and X_ITE cross-checks; view3dscene under
 # Xvfb renders our X3D. render.preview: OSMesa (off-screen software OpenGL) and libpng;
 # read.x3d: libxml2. Blender: the glTF import check and the bone-heat anchor of bench/weights.
+# chromium: the browser test of hanimkit view's page (headless, SwiftShader WebGL2).
 PACKAGES="cmake make gcc g++ pkg-config libyaml-dev zlib1g-dev libcmocka-dev python3 binutils
 libxml2-utils clang libclang-rt-14-dev slurmctld slurmd slurm-client munge
 libmeshoptimizer-dev valgrind libsuitesparse-dev libcgal-dev libeigen3-dev
 assimp-testmodels nodejs view3dscene xvfb xauth libosmesa6-dev libpng-dev
-libxml2-dev blender"
+libxml2-dev blender chromium"
 missing=""
 for p in $PACKAGES; do
     dpkg -s "$p" >/dev/null 2>&1 || missing="$missing $p"

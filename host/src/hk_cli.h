@@ -61,5 +61,6 @@ int hk_cmd_info(hk_cli *c, int argc, char **argv);
 int hk_cmd_batch(hk_cli *c, int argc, char **argv, int experiment);
 int hk_cmd_report(hk_cli *c, int argc, char **argv);
 int hk_cmd_measure(hk_cli *c, int argc, char **argv);
+int hk_cmd_view(hk_cli *c, int argc, char **argv);
 
 #endif

@@ -20,6 +20,8 @@ static const char *const usage_main =
     "  experiment FILE    run pipeline variants over bodies and tabulate their metrics\n"
     "  measure A B        surface distance (Hausdorff, mean, RMS in mm), colour RMS and mesh\n"
     "                     quality of mesh A against mesh B\n"
+    "  view OUTDIR        one self-contained HTML page (three.js) of a run's body: landmarks,\n"
+    "                     weights, motion and the segmentation-plane editor\n"
     "\n"
     "options:\n"
     "  --plugin-path DIRS  extra plugin folders or .so files, colon-separated (repeatable);\n"
@@ -72,9 +74,12 @@ int main(int argc, char **argv)
         return hk_cmd_measure(&c, sub_argc, sub_argv);
     if (!strcmp(cmd, "report"))
         return hk_cmd_report(&c, sub_argc, sub_argv);
+    if (!strcmp(cmd, "view"))
+        return hk_cmd_view(&c, sub_argc, sub_argv);
     static const char *const cmds[] = {"run",    "validate",   "plugins", "info",
-                                       "batch",  "report",     "experiment", "measure"};
-    const char *s = hk_suggest(cmd, cmds, 8);
+                                       "batch",  "report",     "experiment", "measure",
+                                       "view"};
+    const char *s = hk_suggest(cmd, cmds, sizeof cmds / sizeof cmds[0]);
     if (s)
         return hk_cli_usage_error(usage_main, "unknown command '%s' (did you mean '%s'?)", cmd, s);
     return hk_cli_usage_error(usage_main, "unknown command '%s'", cmd);
