@@ -369,7 +369,8 @@ static hk_weights *hk_weights_room(hk_ctx *ctx, const hk_host *host, const hk_bo
 static hk_status hk_weights_report(hk_ctx *ctx, const hk_host *host, const hk_weights *w,
                                    double solve_s)
 {
-    if (hk_wstats_report(ctx, host, w, 0, solve_s))
+    if (hk_wstats_report(ctx, host, w, 0, solve_s) ||
+        hkp_wfallback_store(ctx, host, NULL, w->vertex_count))
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the weight metrics");
     return HK_OK;
 }

@@ -3,6 +3,7 @@
 
 #include "hk_normals.h"
 #include "hk_spatial.h"
+#include "hk_wstats.h"
 
 #include <hanimkit/hanimkit_plugin.h>
 
@@ -95,8 +96,36 @@ static hk_status vertex_colours(hk_ctx *ctx, const hk_host *host, const hk_body 
             heat(w->weight[k], out + 3 * (size_t)w->vertex_index[k]);
         return HK_OK;
     }
+    if (strcmp(mode, "fallback") == 0) {
+        /* the weighting stage's record of the vertices it gave fallback weights */
+        const char *fb = host->meta_get(ctx, HKP_WFALLBACK_KEY);
+        if (!body->weights || !fb)
+            HK_FAIL(host, ctx, HK_ERR_INPUT,
+                    "colour 'fallback' needs skin weights from a stage that records its "
+                    "fallback vertices (weights.heat, weights.geodesic, weights.linear, "
+                    "weights.rigid) before this stage");
+        uint8_t *mask = malloc(nv ? nv : 1);
+        if (!mask)
+            HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for %zu vertices", nv);
+        long n = hkp_wfallback_decode(fb, m->vertex_count, mask);
+        if (n < 0) {
+            free(mask);
+            HK_FAIL(host, ctx, HK_ERR_INPUT,
+                    "colour 'fallback': the metadata %s was written for another mesh (the "
+                    "mesh changed after the weights)",
+                    HKP_WFALLBACK_KEY);
+        }
+        static const uint8_t hit[3] = {255, 120, 0}, rest[3] = {150, 160, 175};
+        for (size_t v = 0; v < nv; v++)
+            memcpy(out + 3 * v, mask[v] ? hit : rest, 3);
+        free(mask);
+        host->log(ctx, HK_LOG_INFO, "colour fallback: %ld of %zu vertices got fallback weights",
+                  n, nv);
+        host->metric(ctx, "fallback_vertices", (double)n, "vertices");
+        return HK_OK;
+    }
     HK_FAIL(host, ctx, HK_ERR_INPUT,
-            "option colour: '%s' is not one of scan, segments, weights:JOINT",
+            "option colour: '%s' is not one of scan, segments, weights:JOINT, fallback",
             mode);
 }
 
@@ -290,8 +319,10 @@ done:
 static const hk_option_spec preview_opts[] = {
     HK_OPTION_OUTPUT("path", "preview.png", "the PNG to write"),
     HK_OPTION_STRING("colour", "scan",
-                     "scan (the mesh's colours), segments (one colour per segment) or "
-                     "weights:JOINT (that joint's skin weights as a heat map, blue 0 to red 1)"),
+                     "scan (the mesh's colours), segments (one colour per segment), "
+                     "weights:JOINT (that joint's skin weights as a heat map, blue 0 to red 1) "
+                     "or fallback (orange: the vertices the weighting stage gave fallback "
+                     "weights)"),
     HK_OPTION_INT("width", "1536", 16, 8192, "image width in pixels (all three views)"),
     HK_OPTION_INT("height", "1024", 16, 8192, "image height in pixels"),
     HK_OPTION_BOOL("landmarks", "true",

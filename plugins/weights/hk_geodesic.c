@@ -564,6 +564,8 @@ int hk_geodesic_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t
             reached |= isfinite(d[j]);
         if (!reached) {
             st->fallback++;
+            if (o->fallback)
+                o->fallback[v] = 1;
             for (uint32_t b = 0; b < B; b++) {
                 double qq[3];
                 double e = hk_bone_closest(&bones->items[b], P + 3 * (size_t)v, qq) / ext;

@@ -162,6 +162,8 @@ int hk_heat_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
         if (k == 0) {
             seen[v] = 0;
             st->fallback++;
+            if (o->fallback)
+                o->fallback[v] = 1;
             continue;
         }
         seen[v] = 1;

@@ -47,6 +47,7 @@ typedef struct hk_heat_opts {
     double tie;      /* bones within (1 + tie) of the nearest visible one share its heat */
     double cone_deg; /* the bone point must lie within this angle of the inward normal */
     const hk_cancel *cancel; /* polled in the main loops; NULL never cancels */
+    uint8_t *fallback; /* NULL, or V zeroed bytes: set to 1 for each fallback vertex */
 } hk_heat_opts;
 
 typedef struct hk_heat_stats {
@@ -71,6 +72,7 @@ typedef struct hk_geo_opts {
     uint32_t max_influences; /* joints kept per vertex (largest) */
     double drop;
     const hk_cancel *cancel; /* polled in the main loops; NULL never cancels */
+    uint8_t *fallback; /* NULL, or V zeroed bytes: set to 1 for each fallback vertex */
 } hk_geo_opts;
 
 typedef struct hk_geo_stats {

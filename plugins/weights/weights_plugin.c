@@ -82,9 +82,15 @@ static hk_status hk_heat_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
         hk_bones_free(&bones);
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the bone heat system");
     }
+    uint8_t *fb = calloc((size_t)m->vertex_count + 1, 1);
+    if (!fb) {
+        free(W);
+        hk_bones_free(&bones);
+        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the bone heat system");
+    }
     hk_cancel_host ch;
     hk_heat_opts o = {host->opt_double(ctx, "drop"), host->opt_double(ctx, "tie"),
-                      host->opt_double(ctx, "cone_deg"), hk_cancel_from_host(&ch, host, ctx)};
+                      host->opt_double(ctx, "cone_deg"), hk_cancel_from_host(&ch, host, ctx), fb};
     hk_heat_stats hs;
     hkp_diag dg = {{0}, NULL, NULL};
     double cpu0 = hk_wstats_cpu_now();
@@ -94,6 +100,7 @@ static hk_status hk_heat_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     double cpu_s = hk_wstats_cpu_now() - cpu0;
     if (rc) {
         free(W);
+        free(fb);
         if (rc == HK_CORE_CANCELLED)
             return HK_ERR_CANCELLED;
         if (rc == -2)
@@ -102,8 +109,12 @@ static hk_status hk_heat_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     }
     st = hk_wbind_store(ctx, host, body, W, J);
     free(W);
+    int fst = st ? 0 : hkp_wfallback_store(ctx, host, fb, m->vertex_count);
+    free(fb);
     if (st)
         return st;
+    if (fst)
+        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the fallback vertices");
     if (hs.fallback)
         host->log(ctx, HK_LOG_WARN,
                   "%u of %u vertices see no bone: %u weighted along the surface "
@@ -149,10 +160,16 @@ static hk_status hk_geo_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
         hk_bones_free(&bones);
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the voxel binding");
     }
+    uint8_t *fb = calloc((size_t)m->vertex_count + 1, 1);
+    if (!fb) {
+        free(W);
+        hk_bones_free(&bones);
+        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the voxel binding");
+    }
     hk_cancel_host ch;
     hk_geo_opts o = {(uint32_t)host->opt_int(ctx, "resolution"), host->opt_double(ctx, "alpha"),
                      (uint32_t)host->opt_int(ctx, "max_influences"),
-                     host->opt_double(ctx, "drop"), hk_cancel_from_host(&ch, host, ctx)};
+                     host->opt_double(ctx, "drop"), hk_cancel_from_host(&ch, host, ctx), fb};
     hk_geo_stats gs;
     hkp_diag dg = {{0}, NULL, NULL};
     double cpu0 = hk_wstats_cpu_now();
@@ -162,6 +179,7 @@ static hk_status hk_geo_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     double cpu_s = hk_wstats_cpu_now() - cpu0;
     if (rc) {
         free(W);
+        free(fb);
         if (rc == HK_CORE_CANCELLED)
             return HK_ERR_CANCELLED;
         if (rc == -2)
@@ -170,8 +188,12 @@ static hk_status hk_geo_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     }
     st = hk_wbind_store(ctx, host, body, W, J);
     free(W);
+    int fst = st ? 0 : hkp_wfallback_store(ctx, host, fb, m->vertex_count);
+    free(fb);
     if (st)
         return st;
+    if (fst)
+        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the fallback vertices");
     if (gs.fallback)
         host->log(ctx, HK_LOG_WARN,
                   "%u of %u vertices are reached by no bone through the "

@@ -274,7 +274,7 @@ static void test_errors(void **state)
     (void)state;
     expect_failure(MESH_ONLY, "colour: bogus",
                    "option colour: 'bogus' is not one of scan, segments, "
-                   "weights:JOINT");
+                   "weights:JOINT, fallback");
     expect_failure(MESH_ONLY, "colour: segments",
                    "colour 'segments' needs a segmentation; run segment.planes "
                    "or segment.nearest before this stage");
@@ -284,6 +284,65 @@ static void test_errors(void **state)
                    "option colour: the skeleton has no joint 'l_knees'; "
                    "expected weights:JOINT with one of: humanoid_root, ");
     expect_failure(MESH_ONLY, "width: 8", "8 is out of range; expected 16 to 8192");
+    expect_failure(MESH_ONLY, "colour: fallback",
+                   "colour 'fallback' needs skin weights from a stage that records its "
+                   "fallback vertices");
+}
+
+/* colour: fallback. Bone heat with a narrow visibility cone leaves many vertices seeing no
+ * bone; the solver's own count (its warning) must be what the picture paints orange ("hot"),
+ * and linear weights (no fallback) paint none. */
+static void test_fallback(void **state)
+{
+    (void)state;
+    char *dir = hk_tmpdir("render-fallback");
+    char *yaml = file_in(dir, "p.yaml");
+    assert_int_equal(hk_write_file(yaml,
+                                   "hanimkit: 1\n"
+                                   "stages:\n"
+                                   "  - id: synth.body\n"
+                                   "    options: {target_triangles: 30000}\n"
+                                   "  - id: orient.landmarks\n"
+                                   "  - id: skeleton.landmarks\n"
+                                   "  - id: segment.planes\n"
+                                   "  - id: weights.heat\n"
+                                   "    options: {cone_deg: 40}\n"
+                                   "  - id: render.preview\n"
+                                   "    options: {path: fb.png, width: 900, height: 600, "
+                                   "colour: fallback, landmarks: false, skeleton: false}\n"
+                                   "  - id: weights.linear\n"
+                                   "  - id: render.preview\n"
+                                   "    label: linear\n"
+                                   "    options: {path: lin.png, width: 900, height: 600, "
+                                   "colour: fallback, landmarks: false, skeleton: false}\n"),
+                     0);
+    hk_cmd_result r = hk_run_hostv("run", yaml, "-o", dir, NULL);
+    HK_ASSERT_EXIT(r, 0);
+    unsigned k = 0, n = 0;
+    const char *w = strstr(r.err, "weights.heat: ");
+    assert_non_null(w);
+    assert_int_equal(sscanf(w, "weights.heat: %u of %u vertices see no bone", &k, &n), 2);
+    assert_true(k > 100 && k < n / 2);
+    char want[160];
+    snprintf(want, sizeof want, "render.preview: colour fallback: %u of %u vertices got "
+                                "fallback weights", k, n);
+    HK_ASSERT_CONTAINS(r.err, want);
+    snprintf(want, sizeof want, "linear: colour fallback: 0 of %u vertices", n);
+    HK_ASSERT_CONTAINS(r.err, want);
+    hk_cmd_free(&r);
+    char *fb = file_in(dir, "fb.png"), *lin = file_in(dir, "lin.png");
+    png_stats a = stats_of(fb), b = stats_of(lin);
+    check_layout(&a, 900, 600, 0.88);
+    for (int v = 0; v < 3; v++) {
+        print_message("fallback view %d: hot %ld (linear %ld)\n", v, a.c[v][C_HOT].count,
+                      b.c[v][C_HOT].count);
+        assert_true(a.c[v][C_HOT].count > 200);
+        assert_int_equal(b.c[v][C_HOT].count, 0);
+    }
+    free(fb);
+    free(lin);
+    free(yaml);
+    hk_tmpdir_remove(dir);
 }
 
 /* The fixture stage test.poses (tests/core/fixtures) turns the whole mesh 30 degrees about +X
@@ -409,6 +468,7 @@ int main(int argc, char **argv)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_synthetic),
         cmocka_unit_test(test_errors),
+        cmocka_unit_test(test_fallback),
         cmocka_unit_test(test_pose),
         cmocka_unit_test(test_pose_deformed),
         cmocka_unit_test(test_pose_errors),

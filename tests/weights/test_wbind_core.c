@@ -9,6 +9,7 @@
 
 #include "hanim_testbody.h"
 #include "hk_wbind.h"
+#include "hk_wstats.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -212,8 +213,8 @@ static void check_cylinder(const float *W, double sym_tol, int first, int last,
     assert_true(fabs(W[2 * RV(CYL_RINGS / 2, 0)] - 0.5) < sym_tol);
 }
 
-static const hk_heat_opts heat_defaults = {1e-4, 1e-4, 80, NULL};
-static const hk_geo_opts geo_defaults = {256, 0.2, 4, 1e-4, NULL};
+static const hk_heat_opts heat_defaults = {1e-4, 1e-4, 80, NULL, NULL};
+static const hk_geo_opts geo_defaults = {256, 0.2, 4, 1e-4, NULL, NULL};
 
 static void test_heat_cylinder(void **state)
 {
@@ -274,17 +275,18 @@ static void run_extra(int which, int geodesic)
     float *W = malloc((size_t)m.V * 2 * sizeof *W);
     hkp_diag err = {{0}, NULL, NULL};
     uint32_t fallback;
+    uint8_t *mask = calloc(m.V, 1);
     if (geodesic) {
         hk_geo_stats st;
-        assert_int_equal(hk_geodesic_weights(m.P, m.V, m.tri, m.T, &b, &geo_defaults, W, &st,
-                                             &err),
-                         0);
+        hk_geo_opts go = geo_defaults;
+        go.fallback = mask;
+        assert_int_equal(hk_geodesic_weights(m.P, m.V, m.tri, m.T, &b, &go, W, &st, &err), 0);
         fallback = st.fallback;
     } else {
         hk_heat_stats st;
-        assert_int_equal(hk_heat_weights(m.P, m.V, m.tri, m.T, &b, &heat_defaults, W, &st,
-                                         &err),
-                         0);
+        hk_heat_opts ho = heat_defaults;
+        ho.fallback = mask;
+        assert_int_equal(hk_heat_weights(m.P, m.V, m.tri, m.T, &b, &ho, W, &st, &err), 0);
         fallback = st.fallback;
         /* no vertex of the sphere sees a bone, so none of its component: all through space */
         assert_int_equal(st.volume_fallback, st.fallback);
@@ -302,6 +304,27 @@ static void run_extra(int which, int geodesic)
         /* an inner surface inside the solid is reached through the voxels like the rest */
         assert_int_equal(fallback, 0);
     }
+    /* the mask (render.preview colour: fallback) marks exactly those vertices: the sphere's,
+     * the vertices after the cylinder's; and survives the metadata text */
+    for (uint32_t v = 0; v < m.V; v++)
+        assert_int_equal(mask[v], fallback && v >= cyl_v);
+    char *text = hkp_wfallback_encode(mask, m.V);
+    assert_non_null(text);
+    if (fallback) {
+        char want[64];
+        snprintf(want, sizeof want, "%u;%u-%u", m.V, cyl_v, m.V - 1);
+        assert_string_equal(text, want);
+    }
+    uint8_t *back = malloc(m.V);
+    assert_int_equal(hkp_wfallback_decode(text, m.V, back), (long)fallback);
+    assert_memory_equal(back, mask, m.V);
+    assert_int_equal(hkp_wfallback_decode(text, m.V + 1, back), -1); /* another mesh */
+    assert_int_equal(hkp_wfallback_decode("10;3-2", 10, back), -1);
+    assert_int_equal(hkp_wfallback_decode("10;1,4-5,9", 10, back), 4);
+    assert_int_equal(hkp_wfallback_decode("10;1,10", 10, back), -1);
+    free(back);
+    free(text);
+    free(mask);
     /* the island is weighted by the bone nearest to it through space, the one of joint B
      * (y 1..1.8) and A (y 0.2..1) tie at y = 1: its top half goes to B */
     if (which == 0)
