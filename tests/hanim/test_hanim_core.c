@@ -9,6 +9,7 @@
 #include "hk_geom.h"
 #include "hk_mesh_topo.h"
 #include "hk_testutil.h"
+#include "hkp_json.h"
 
 #define ASSERT_NEAR(a, b, eps) assert_true(fabs((double)(a) - (double)(b)) <= (eps))
 
@@ -293,6 +294,100 @@ static void check_segmentation(const hk_seg_input *in, const hk_seg_result *r)
     }
 }
 
+/* The plane rules as data (hk_seg_tree), for LOA 1 and 2: every leaf is a segment of the
+ * skeleton and every segment a leaf, every test names a plane hk_planes_compute makes, no
+ * path revisits a node; and write_rules' JSON carries the same tree and segmentation. */
+static int tree_depth(const hk_seg_tree *t, int i, int depth)
+{
+    assert_true(i >= 0 && (uint32_t)i < t->count && depth < 64);
+    const hk_seg_node *n = &t->nodes[i];
+    if (n->segment >= 0)
+        return depth;
+    int a = tree_depth(t, n->yes, depth + 1), b = tree_depth(t, n->no, depth + 1);
+    return a > b ? a : b;
+}
+
+static void check_tree(hk_seg_input *in)
+{
+    hk_seg_result names;
+    hk_seg_names(in->skel, &names);
+    hk_seg_tree t;
+    hkp_diag err = {{0}, NULL, NULL};
+    assert_int_equal(hk_seg_tree_build(&names, &t, &err), 0);
+    hk_planes pl;
+    assert_int_equal(hk_planes_compute(in, &pl, &err), 0);
+    int leaf_of[HK_HANIM_MAX_JOINTS] = {0};
+    for (uint32_t i = 0; i < t.count; i++) {
+        const hk_seg_node *n = &t.nodes[i];
+        if (n->segment >= 0) {
+            assert_true((uint32_t)n->segment < names.segment_count);
+            leaf_of[n->segment]++;
+            continue;
+        }
+        if (!n->plane[0])
+            continue; /* the midline test */
+        int found = 0;
+        for (uint32_t k = 0; k < pl.count; k++)
+            found |= !strcmp(pl.items[k].name, n->plane);
+        if (!found)
+            print_error("tree node %u tests plane '%s', which hk_planes_compute lacks\n", i,
+                        n->plane);
+        assert_true(found);
+    }
+    for (uint32_t s = 0; s < names.segment_count; s++) {
+        if (!leaf_of[s])
+            print_error("segment %s is no leaf of the tree\n", names.names[s]);
+        assert_true(leaf_of[s] > 0);
+    }
+    int depth = tree_depth(&t, 0, 0);
+    print_message("LOA %u: %u nodes, depth %d, %u planes\n", in->skel->loa, t.count, depth,
+                  pl.count);
+    hk_seg_result r;
+    assert_int_equal(hk_segment_planes(in, &pl, &r, &err), 0);
+    size_t len = 0;
+    char *js = hk_seg_rules_json(&pl, &t, &r, in->vertex_count, &len);
+    assert_non_null(js);
+    hkp_json_doc d;
+    char jerr[128];
+    assert_int_equal(hkp_json_parse(js, len, &d, jerr, sizeof jerr), 0);
+    const hkp_json_node *root = hkp_json_root(&d);
+    assert_string_equal(hkp_json_string(&d, hkp_json_get(&d, root, "format")),
+                        "hanimkit segment.planes rules 1");
+    assert_int_equal(hkp_json_get(&d, root, "tree")->count, t.count);
+    assert_int_equal(hkp_json_get(&d, root, "planes")->count, pl.count);
+    assert_int_equal(hkp_json_get(&d, root, "segments")->count, r.segment_count);
+    const hkp_json_node *vs = hkp_json_get(&d, root, "vertex_segment");
+    assert_int_equal(vs->count, in->vertex_count);
+    uint32_t v = 0;
+    for (const hkp_json_node *e = hkp_json_first(&d, vs); e; e = hkp_json_next(&d, e), v++)
+        assert_int_equal((uint32_t)e->number, r.vertex_segment[v]);
+    const hkp_json_node *n0 = hkp_json_index(&d, hkp_json_get(&d, root, "tree"), 0);
+    assert_string_equal(hkp_json_string(&d, hkp_json_get(&d, n0, "plane")), t.nodes[0].plane);
+    hkp_json_free(&d);
+    free(js);
+    hk_seg_result_free(&r);
+}
+
+static void test_seg_tree(void **state)
+{
+    fx *f = *state;
+    hk_seg_input in = seg_input(f);
+    check_tree(&in);
+    hk_rules rules;
+    hkp_diag err = {{0}, NULL, NULL};
+    assert_int_equal(hk_rules_parse(hk_hanim_joints_default_tsv, "d", &rules, &err), 0);
+    hk_skel_params p = {1, 0.01};
+    hk_skel s2;
+    assert_int_equal(hk_skeleton_from_rules(&rules, f->b.lm, HK_CAESAR_LANDMARK_COUNT, NULL, 0,
+                                            NULL, 0, &p, &s2, &err),
+                     0);
+    hk_rules_free(&rules);
+    assert_int_equal(s2.loa, 2);
+    hk_seg_input in2 = in;
+    in2.skel = &s2;
+    check_tree(&in2);
+}
+
 static void test_segment_planes(void **state)
 {
     fx *f = *state;
@@ -547,6 +642,7 @@ int main(void)
         cmocka_unit_test(test_skeleton_loa1),   cmocka_unit_test(test_loa2),
         cmocka_unit_test(test_rule_independence), cmocka_unit_test(test_fallback),
         cmocka_unit_test(test_rule_errors),     cmocka_unit_test(test_segment_planes),
+        cmocka_unit_test(test_seg_tree),
         cmocka_unit_test(test_segment_nearest), cmocka_unit_test(test_weights_and_pose),
         cmocka_unit_test(test_sites),
     };
