@@ -21,7 +21,8 @@ add_custom_command(
   DEPENDS "${_view_src}/view.html" "${_view_src}/view.js" "${_embed}"
   COMMENT "Embedding the viewer page"
   VERBATIM)
-add_library(hanimkit_core STATIC ${_core_src} "${_view_gen}")
+add_library(hk_view_assets OBJECT "${_view_gen}")
+add_library(hanimkit_core STATIC ${_core_src} $<TARGET_OBJECTS:hk_view_assets>)
 target_include_directories(hanimkit_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/src")
 target_link_libraries(hanimkit_core PUBLIC hanimkit::sdk PkgConfig::YAML ${CMAKE_DL_LIBS} m)
 target_compile_definitions(hanimkit_core PUBLIC HANIMKIT_VERSION="${PROJECT_VERSION}")

@@ -14,7 +14,7 @@ for c in $CONFIGS; do
     if [ "$c" = fuzz ]; then
         passed=0
         failed=0
-        for t in ply plygz obj lnd bvh x3d pipeline experiment json; do
+        for t in ply plygz obj lnd bvh x3d pipeline experiment json glb; do
             echo "=== fuzz $t (${FUZZ_SECONDS} s)"
             if BUILD_DIR="$PWD/build-fuzz" sh tests/fuzz/run.sh "$t" "$FUZZ_SECONDS" \
                    > "build-fuzz-$t.log" 2>&1; then

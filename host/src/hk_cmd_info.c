@@ -120,15 +120,13 @@ int hk_cmd_info(hk_cli *c, int argc, char **argv)
     if (optind != argc - 1)
         return hk_cli_usage_error(usage_info, "expected one FILE");
     const char *file = argv[optind];
+    size_t fl = strlen(file);
+    if (fl > 4 && !strcasecmp(file + fl - 4, ".glb"))
+        return info_glb(file);
     hk_registry reg;
     hk_cli_discover(c, &reg);
     const hk_stage_ref *reader = hk_registry_find_reader(&reg, file, 0);
     rc = 0;
-    size_t fl = strlen(file);
-    if (!reader && fl > 4 && !strcasecmp(file + fl - 4, ".glb")) {
-        hk_registry_free(&reg);
-        return info_glb(file);
-    }
     if (!reader) {
         hk_diag(HK_LOG_ERROR, "%s: no reader stage handles this file's extension "
                               "(`hanimkit plugins` lists the readers)",

@@ -30,18 +30,26 @@ int hk_glb_read(const char *path, hk_glb *g, char **err)
         return -1;
     }
     hk_strbuf b = {0};
+    hk_sb_add(&b, "");
     unsigned char buf[65536];
     size_t k;
     while ((k = fread(buf, 1, sizeof buf, f)) > 0)
         hk_sb_addn(&b, (const char *)buf, k);
     int rerr = ferror(f);
     fclose(f);
-    g->data = (unsigned char *)b.s;
-    g->size = b.len;
     if (rerr) {
+        hk_sb_free(&b);
         *err = hk_sprintf("%s: read error", path);
-        goto bad;
+        return -1;
     }
+    return hk_glb_parse((unsigned char *)b.s, b.len, path, g, err);
+}
+
+int hk_glb_parse(unsigned char *data, size_t size, const char *path, hk_glb *g, char **err)
+{
+    memset(g, 0, sizeof *g);
+    g->data = data;
+    g->size = size;
     if (g->size < 20 || memcmp(g->data, "glTF", 4)) {
         *err = hk_sprintf("%s: byte 0: not a binary glTF file (expected the magic 'glTF' of a "
                           ".glb, as export.gltf writes)", path);
@@ -102,6 +110,18 @@ bad:
     return -1;
 }
 
+/* A JSON number as an index or count: SIZE_MAX unless it is an integer in [0, 2^40]. */
+static size_t idx(const hk_jv *v)
+{
+    double d = hk_jv_num(v, -1);
+    return d >= 0 && d <= 1099511627776.0 && d == (double)(size_t)d ? (size_t)d : SIZE_MAX;
+}
+
+static size_t idx_or(const hk_jv *v, size_t fallback)
+{
+    return v ? idx(v) : fallback;
+}
+
 static const hk_jv *item(const hk_jv *arr, size_t i)
 {
     return arr && arr->type == HK_JV_ARRAY && i < arr->count ? arr->items[i] : NULL;
@@ -134,27 +154,30 @@ int hk_glb_accessor_get(const hk_glb *g, size_t index, hk_glb_accessor *a, char 
         *err = hk_sprintf("accessors[%zu]: missing", index);
         return -1;
     }
-    a->count = (size_t)hk_jv_num(hk_jv_get(acc, "count"), 0);
-    a->component_type = (int)hk_jv_num(hk_jv_get(acc, "componentType"), 0);
+    a->count = idx(hk_jv_get(acc, "count"));
+    size_t ct = idx(hk_jv_get(acc, "componentType"));
+    a->component_type = ct < 65536 ? (int)ct : 0;
     a->components = ncomp(hk_jv_str(hk_jv_get(acc, "type")));
     a->normalized = hk_jv_num(hk_jv_get(acc, "normalized"), 0) != 0;
     int cs = csize(a->component_type);
     const hk_jv *bvi = hk_jv_get(acc, "bufferView");
-    const hk_jv *bv = bvi ? item(hk_jv_get(g->json, "bufferViews"), (size_t)hk_jv_num(bvi, 0)) : NULL;
-    if (!cs || !a->components || !bv || !g->bin) {
+    const hk_jv *bv = bvi ? item(hk_jv_get(g->json, "bufferViews"), idx(bvi)) : NULL;
+    if (!cs || !a->components || !bv || !g->bin || a->count == SIZE_MAX) {
         *err = hk_sprintf("accessors[%zu]: expected a componentType, a type and a bufferView "
                           "into the BIN chunk", index);
         return -1;
     }
-    size_t voff = (size_t)hk_jv_num(hk_jv_get(bv, "byteOffset"), 0);
-    size_t vlen = (size_t)hk_jv_num(hk_jv_get(bv, "byteLength"), 0);
-    size_t aoff = (size_t)hk_jv_num(hk_jv_get(acc, "byteOffset"), 0);
+    size_t voff = idx_or(hk_jv_get(bv, "byteOffset"), 0);
+    size_t vlen = idx_or(hk_jv_get(bv, "byteLength"), 0);
+    size_t aoff = idx_or(hk_jv_get(acc, "byteOffset"), 0);
     size_t elem = (size_t)cs * (size_t)a->components;
-    a->stride = (size_t)hk_jv_num(hk_jv_get(bv, "byteStride"), 0);
+    a->stride = idx_or(hk_jv_get(bv, "byteStride"), 0);
     if (!a->stride)
         a->stride = elem;
-    if (voff > g->bin_size || vlen > g->bin_size - voff ||
-        (a->count && (aoff > vlen || (a->count - 1) * a->stride + elem > vlen - aoff))) {
+    /* all at most 2^40 (idx), so the products below cannot wrap once count <= vlen */
+    if (voff > g->bin_size || vlen > g->bin_size - voff || aoff > vlen || a->count > vlen ||
+        a->stride > vlen ||
+        (a->count && (a->count - 1) * a->stride + elem > vlen - aoff)) {
         *err = hk_sprintf("accessors[%zu]: %zu elements do not fit in its bufferView", index,
                           a->count);
         return -1;
@@ -203,7 +226,7 @@ long hk_glb_vertex_count(const hk_glb *g, char **err)
         return -1;
     }
     hk_glb_accessor a;
-    if (hk_glb_accessor_get(g, (size_t)hk_jv_num(pos, 0), &a, err))
+    if (hk_glb_accessor_get(g, idx(pos), &a, err))
         return -1;
     return (long)a.count;
 }
@@ -232,16 +255,16 @@ int hk_glb_print_info(const hk_glb *g, const char *path, FILE *out, char **err)
         *err = hk_sprintf("%s: meshes[0].primitives[0]: expected a mesh with POSITION", path);
         return -1;
     }
-    hk_glb_accessor pos, idx;
+    hk_glb_accessor pos, ia;
     char *e = NULL;
-    if (hk_glb_accessor_get(g, (size_t)hk_jv_num(hk_jv_get(attr, "POSITION"), 0), &pos, &e))
+    if (hk_glb_accessor_get(g, idx(hk_jv_get(attr, "POSITION")), &pos, &e))
         goto bad;
     size_t tris = 0;
     const hk_jv *ind = hk_jv_get(prim, "indices");
     if (ind) {
-        if (hk_glb_accessor_get(g, (size_t)hk_jv_num(ind, 0), &idx, &e))
+        if (hk_glb_accessor_get(g, idx(ind), &ia, &e))
             goto bad;
-        tris = idx.count / 3;
+        tris = ia.count / 3;
     } else {
         tris = pos.count / 3;
     }
@@ -264,12 +287,12 @@ int hk_glb_print_info(const hk_glb *g, const char *path, FILE *out, char **err)
     if (skin) {
         const hk_jv *ex = hk_jv_get(asset, "extras");
         fprintf(out, "skeleton: %zu joints", count_of(joints));
-        if (hk_jv_get(ex, "loa"))
-            fprintf(out, ", loa %.0f", hk_jv_num(hk_jv_get(ex, "loa"), 0));
+        if (idx(hk_jv_get(ex, "loa")) < 100)
+            fprintf(out, ", loa %zu", idx(hk_jv_get(ex, "loa")));
         fputc('\n', out);
         fprintf(out, "  joints:");
         for (size_t i = 0; i < count_of(joints); i++) {
-            const char *nm = hk_jv_str(hk_jv_get(item(nodes, (size_t)hk_jv_num(item(joints, i), 0)), "name"));
+            const char *nm = hk_jv_str(hk_jv_get(item(nodes, idx(item(joints, i))), "name"));
             fprintf(out, " %s", nm ? nm : "?");
         }
         fputc('\n', out);
@@ -281,7 +304,7 @@ int hk_glb_print_info(const hk_glb *g, const char *path, FILE *out, char **err)
     const hk_jv *wi = hk_jv_get(attr, "WEIGHTS_0");
     if (wi) {
         hk_glb_accessor w;
-        if (hk_glb_accessor_get(g, (size_t)hk_jv_num(wi, 0), &w, &e))
+        if (hk_glb_accessor_get(g, idx(wi), &w, &e))
             goto bad;
         size_t entries = 0, most = 0, unweighted = 0;
         for (size_t i = 0; i < w.count; i++) {
@@ -303,7 +326,7 @@ int hk_glb_print_info(const hk_glb *g, const char *path, FILE *out, char **err)
         double len = 0;
         size_t keys = 0;
         for (size_t s = 0; s < count_of(samplers); s++) {
-            size_t in = (size_t)hk_jv_num(hk_jv_get(item(samplers, s), "input"), 0);
+            size_t in = idx(hk_jv_get(item(samplers, s), "input"));
             hk_glb_accessor t;
             if (hk_glb_accessor_get(g, in, &t, &e))
                 goto bad;

@@ -27,6 +27,9 @@ typedef struct hk_glb_accessor {
 /* Reads and checks the container (header, chunk lengths, JSON). Returns 0, or -1 with *err a
  * malloc'd message naming the file, the byte offset and what was expected. */
 int hk_glb_read(const char *path, hk_glb *g, char **err);
+/* The same on data[0..size), which g takes over (malloc'd; freed by hk_glb_free, also on
+ * failure); path names it in messages. */
+int hk_glb_parse(unsigned char *data, size_t size, const char *path, hk_glb *g, char **err);
 void hk_glb_free(hk_glb *g);
 /* Accessor `index`; 0, or -1 with *err (malloc'd) when it is missing or out of bounds. */
 int hk_glb_accessor_get(const hk_glb *g, size_t index, hk_glb_accessor *a, char **err);

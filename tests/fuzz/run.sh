@@ -1,21 +1,21 @@
 #!/bin/sh
 # tests/fuzz/run.sh TARGET SECONDS - build and run one libFuzzer target for SECONDS.
 #   TARGET: ply | plygz | obj | lnd | bvh | x3d (file readers), pipeline | experiment (host
-#   YAML), json (the JSON reader of plugin data files).
+#   YAML), json (the JSON reader of plugin data files), glb (the host's .glb reader).
 #   Needs clang with libFuzzer (libclang-rt-14-dev).
 #   BUILD_DIR (default <repo>/build-fuzz) is configured with CC=clang -DHANIMKIT_FUZZ=ON.
 # New inputs go to a scratch corpus; the seed corpus in tests/fuzz/corpus/TARGET is not
 # modified. Crash reproducers are written to $BUILD_DIR/fuzz-artifacts/. Exit 1 on a crash.
 set -eu
 if [ $# -ne 2 ]; then
-    echo "usage: $0 ply|plygz|obj|lnd|bvh|x3d|pipeline|experiment|json SECONDS" >&2
+    echo "usage: $0 ply|plygz|obj|lnd|bvh|x3d|pipeline|experiment|json|glb SECONDS" >&2
     exit 2
 fi
 target=$1
 seconds=$2
 case "$target" in
-ply|plygz|obj|lnd|bvh|x3d|pipeline|experiment|json) ;;
-*) echo "unknown target '$target' (ply, plygz, obj, lnd, bvh, x3d, pipeline, experiment or json)" >&2
+ply|plygz|obj|lnd|bvh|x3d|pipeline|experiment|json|glb) ;;
+*) echo "unknown target '$target' (ply, plygz, obj, lnd, bvh, x3d, pipeline, experiment, json or glb)" >&2
    exit 2;;
 esac
 here=$(cd "$(dirname "$0")" && pwd)
