@@ -20,7 +20,9 @@ WebGL2, through playwright-core (view_check.mjs). Asserts:
     the upper arm only (live); the page's live segmentation equals segment.planes' result but
     for the vertices segment.planes' connectivity pass moved; "Save" downloads planes.yaml,
     segment.planes accepts it (-i planes=...) and its segmentation is the page's again, with
-    the same bound.
+    the same bound;
+  - a body without motion and without segmentation.json: the page loads without playback and
+    editor, with no error.
 Screenshots: WORK_DIR/shots/*.png. Exit 0 pass, 1 fail, 77 skip (no node, no chromium, no
 node_modules: scripts/setup-node.sh; no CMU BVH)."""
 import json
@@ -286,6 +288,31 @@ def main():
     el = [p for p in rules2["planes"] if p["name"] == "l_elbow"][0]
     c.check(el["from_file"] and all(abs(a - b) < 1e-6 for a, b in zip(el["point"], d["moved"]["point"])),
             "the rerun's l_elbow plane is the page's, marked as from the file")
+    # ---- a body without motion or rules: the page without playback and editor ----
+    bare = os.path.join(work, "bare")
+    os.makedirs(bare)
+    env = dict(os.environ, HANIMKIT_PLUGIN_PATH="")
+    r = run([hk, "run", os.path.join(pipelines, "paper.yaml"), "-o", bare], env=env, timeout=900)
+    c.check(r.returncode == 0, f"paper.yaml on the synthetic body ({r.returncode})")
+    os.remove(os.path.join(bare, "segmentation.json"))
+    r = run([hk, "view", bare])
+    c.check(r.returncode == 0 and "no plane editor" in r.stderr,
+            f"view without segmentation.json says the page has no plane editor ({r.stderr[:160]!r})")
+    r = run(["node", os.path.join(HERE, "view_check.mjs"), os.path.join(bare, "view.html"),
+             os.path.join(work, "shots-bare")], timeout=900, cwd=HERE)
+    try:
+        d2 = json.loads(r.stdout)
+    except json.JSONDecodeError:
+        print(r.stdout[-3000:], r.stderr[-3000:])
+        raise SystemExit(f"FAIL: view_check.mjs printed no JSON (exit {r.returncode})")
+    i2 = d2.get("info", {})
+    c.check(not d2.get("exception") and d2["console_errors"] == [] and d2["page_errors"] == []
+            and i2.get("animations") == 0 and i2.get("rules") is False
+            and i2.get("skinnedMeshes") == 1 and i2.get("bones") == 18,
+            f"the page of a body without motion or rules loads cleanly ({d2.get('exception')}, "
+            f"{d2['console_errors'][:2]}, {i2.get('animations')}, {i2.get('rules')})")
+    c.check(d2.get("hover", {}).get("Sellion", {}).get("tip", "").startswith("Sellion ("),
+            "and shows landmark names on hover")
     print(f"screenshots: {shots}")
     if c.failed:
         raise SystemExit(f"FAIL: {c.failed} checks failed")
