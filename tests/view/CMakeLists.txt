@@ -11,3 +11,14 @@ if(TARGET hanimkit AND HK_PYTHON3)
                        SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS "view;browser"
                        ENVIRONMENT "HANIMKIT_PLUGIN_PATH=")
 endif()
+# the .glb reader and the page writer under valgrind; it cannot run sanitizer builds, the
+# release configuration runs it.
+if(TARGET hanimkit AND NOT HANIMKIT_SANITIZE)
+  add_test(NAME test_view_valgrind
+           COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/view_valgrind.sh $<TARGET_FILE:hanimkit>
+                   ${CMAKE_SOURCE_DIR}/tests/fuzz/corpus/glb/small.glb
+                   ${CMAKE_CURRENT_BINARY_DIR}/valgrind)
+  set_tests_properties(test_view_valgrind PROPERTIES
+                       SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS "view;valgrind"
+                       ENVIRONMENT "HANIMKIT_PLUGIN_PATH=")
+endif()
