@@ -860,12 +860,10 @@ int hk_cmd_library(hk_cli *c, int argc, char **argv)
                                              {NULL, 0, NULL, 0}};
     lib L = {0};
     hk_cli_verb verb = {usage_library, "o:", longopts, HK_CLI_HELP | HK_CLI_LOG, library_option,
-                        &L};
+                        &L, 1, 1, "expected one RUNDIR", "expected one RUNDIR", 0};
     int rc = hk_cli_parse(c, &verb, argc, argv);
     if (rc != HK_CLI_GO)
         return rc;
-    if (optind != argc - 1)
-        return hk_cli_usage_error(usage_library, "expected one RUNDIR");
     if (!L.sitedir)
         return hk_cli_usage_error(usage_library, "missing -o SITEDIR");
     L.rundir = argv[optind];

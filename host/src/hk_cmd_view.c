@@ -53,12 +53,11 @@ int hk_cmd_view(hk_cli *c, int argc, char **argv)
                                              {"title", required_argument, NULL, OPT_TITLE},
                                              {NULL, 0, NULL, 0}};
     view_args a = {0};
-    hk_cli_verb verb = {usage_view, "o:", longopts, HK_CLI_HELP | HK_CLI_LOG, view_option, &a};
+    hk_cli_verb verb = {usage_view, "o:", longopts, HK_CLI_HELP | HK_CLI_LOG, view_option, &a,
+                        1, 1, "expected one OUTDIR", "expected one OUTDIR", 0};
     int rc = hk_cli_parse(c, &verb, argc, argv);
     if (rc != HK_CLI_GO)
         return rc;
-    if (optind != argc - 1)
-        return hk_cli_usage_error(usage_view, "expected one OUTDIR");
     const char *dir = argv[optind];
     struct stat st;
     if (stat(dir, &st) != 0 || !S_ISDIR(st.st_mode)) {
