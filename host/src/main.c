@@ -14,12 +14,14 @@ static const char *const usage_main =
     "  run PIPELINE       run a pipeline\n"
     "  validate PIPELINE  check a pipeline without running it\n"
     "  plugins            list the stages of every plugin found\n"
-    "  info FILE          counts and bounds of a mesh, landmark, motion or X3D humanoid file\n"
+    "  info FILE          counts and bounds of a mesh, landmark, motion, X3D or glb humanoid file\n"
     "  batch PIPELINE     run a pipeline over many bodies, one worker process each\n"
     "  report OUTDIR...   merge batch summaries (e.g. of Slurm shards)\n"
     "  experiment FILE    run pipeline variants over bodies and tabulate their metrics\n"
     "  measure A B        surface distance (Hausdorff, mean, RMS in mm), colour RMS and mesh\n"
     "                     quality of mesh A against mesh B\n"
+    "  view OUTDIR        one self-contained HTML page (three.js) of a run's body: landmarks,\n"
+    "                     weights, motion and the segmentation-plane editor\n"
     "  library RUNDIR     a static web site of a batch: every body, its preview and its\n"
     "                     measurements\n"
     "\n"
@@ -73,11 +75,14 @@ int main(int argc, char **argv)
         return hk_cmd_measure(&c, sub_argc, sub_argv);
     if (!strcmp(cmd, "report"))
         return hk_cmd_report(&c, sub_argc, sub_argv);
+    if (!strcmp(cmd, "view"))
+        return hk_cmd_view(&c, sub_argc, sub_argv);
     if (!strcmp(cmd, "library"))
         return hk_cmd_library(&c, sub_argc, sub_argv);
     static const char *const cmds[] = {"run",    "validate",   "plugins", "info",
-                                       "batch",  "report",     "experiment", "measure", "library"};
-    const char *s = hk_suggest(cmd, cmds, 9);
+                                       "batch",  "report",     "experiment", "measure",
+                                       "view",   "library"};
+    const char *s = hk_suggest(cmd, cmds, sizeof cmds / sizeof cmds[0]);
     if (s)
         return hk_cli_usage_error(usage_main, "unknown command '%s' (did you mean '%s'?)", cmd, s);
     return hk_cli_usage_error(usage_main, "unknown command '%s'", cmd);

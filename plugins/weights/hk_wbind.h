@@ -54,6 +54,7 @@ typedef struct hk_heat_opts {
     const hk_cancel *cancel; /* polled in the main loops; NULL never cancels */
     double heat_weight; /* c in H = c k / d^2 (the paper's 1; Pinocchio's code amounts to 3) */
     double search_ratio; /* bones farther than this times the nearest one are not looked for */
+    uint8_t *fallback; /* NULL, or V zeroed bytes: set to 1 for each fallback vertex */
 } hk_heat_opts;
 
 typedef struct hk_heat_stats {
@@ -75,6 +76,7 @@ typedef struct hk_geo_opts {
     uint32_t max_influences; /* joints kept per vertex (largest) */
     double drop;
     const hk_cancel *cancel; /* polled in the main loops; NULL never cancels */
+    uint8_t *fallback; /* NULL, or V zeroed bytes: set to 1 for each fallback vertex */
 } hk_geo_opts;
 
 typedef struct hk_geo_stats {

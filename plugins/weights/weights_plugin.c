@@ -18,6 +18,7 @@ typedef struct hk_wbind_run {
     double *W; /* V * joint_count */
     hk_cancel_host cancel;
     double cpu0;
+    uint8_t *fallback; /* V bytes: the core marks its fallback vertices (weights.fallback) */
 } hk_wbind_run;
 
 static hk_status hk_wbind_begin(hk_ctx *ctx, const hk_host *host, const hk_body *body,
@@ -34,7 +35,10 @@ static hk_status hk_wbind_begin(hk_ctx *ctx, const hk_host *host, const hk_body 
         HK_FAIL(host, ctx, HK_ERR_INPUT, "%s", dg.err);
     host->metric(ctx, "bones", r->bones.count, "bones");
     r->W = malloc(((size_t)m->vertex_count * r->bones.joint_count + 1) * sizeof *r->W);
-    if (!r->W) {
+    r->fallback = calloc((size_t)m->vertex_count + 1, 1);
+    if (!r->W || !r->fallback) {
+        free(r->W);
+        free(r->fallback);
         hk_bones_free(&r->bones);
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for %u x %u weights", m->vertex_count,
                 r->bones.joint_count);
@@ -65,8 +69,13 @@ static hk_status hk_wbind_end(hk_ctx *ctx, const hk_host *host, hk_body *body, h
         st = hkp_weights_store(ctx, host, body, r->W, J);
     free(r->W);
     r->W = NULL;
+    int fb_nomem = !st && hkp_wfallback_store(ctx, host, r->fallback, body->mesh->vertex_count);
+    free(r->fallback);
+    r->fallback = NULL;
     if (st)
         return st;
+    if (fb_nomem)
+        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the %s", what);
     host->metric(ctx, "vertices", body->mesh->vertex_count, "vertices");
     if (hk_wstats_report(ctx, host, body->weights, fallback, solve_s))
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the %s", what);
@@ -104,7 +113,8 @@ static hk_status hk_heat_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
                       host->opt_double(ctx, "cone_deg"),
                       hk_cancel_from_host(&r.cancel, host, ctx),
                       host->opt_double(ctx, "heat_weight"),
-                      host->opt_double(ctx, "search_ratio")};
+                      host->opt_double(ctx, "search_ratio"),
+                      r.fallback};
     hk_heat_stats hs;
     hkp_diag dg = {{0}, NULL, NULL};
     int rc = hk_heat_weights(m->positions, m->vertex_count, m->triangles, m->triangle_count,
@@ -147,7 +157,8 @@ static hk_status hk_geo_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     const hk_mesh *m = body->mesh;
     hk_geo_opts o = {(uint32_t)host->opt_int(ctx, "resolution"), host->opt_double(ctx, "alpha"),
                      (uint32_t)host->opt_int(ctx, "max_influences"),
-                     host->opt_double(ctx, "drop"), hk_cancel_from_host(&r.cancel, host, ctx)};
+                     host->opt_double(ctx, "drop"), hk_cancel_from_host(&r.cancel, host, ctx),
+                     r.fallback};
     hk_geo_stats gs;
     hkp_diag dg = {{0}, NULL, NULL};
     int rc = hk_geodesic_weights(m->positions, m->vertex_count, m->triangles,
