@@ -147,7 +147,7 @@ typedef struct bench_opts {
 static int bench_mesh(const char *body, const char *input, const hk_mesh *in, double scale,
                       const bench_opts *o)
 {
-    hk_measure_opts mo = {o->samples, 12345u, scale};
+    hk_measure_opts mo = {o->samples, 12345u, scale, NULL};
     uint32_t target = o->target;
     int runs = o->runs, qem_only = o->qem_only;
     row in_row;

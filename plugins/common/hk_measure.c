@@ -87,7 +87,12 @@ static int hk_ms_side(const hk_mesh *a, const hk_mesh *b, const hk_tri_index *ix
                                 a->positions + 3 * (size_t)v[2]);
         cdf[t] = total;
     }
+    int rc = 0;
     for (uint32_t i = 0; i < a->vertex_count; i++) {
+        if ((i & 4095) == 4095 && hk_cancel_now(o->cancel)) {
+            rc = HK_CORE_CANCELLED;
+            break;
+        }
         if (!used[i])
             continue;
         double col[3];
@@ -97,7 +102,11 @@ static int hk_ms_side(const hk_mesh *a, const hk_mesh *b, const hk_tri_index *ix
         hk_ms_point(ixb, b, a->positions + 3 * (size_t)i, colors ? col : NULL, o->scale, acc);
     }
     uint64_t rng = seed;
-    for (uint32_t s = 0; s < o->samples && total > 0.0; s++) {
+    for (uint32_t s = 0; s < o->samples && total > 0.0 && !rc; s++) {
+        if ((s & 4095) == 4095 && hk_cancel_now(o->cancel)) {
+            rc = HK_CORE_CANCELLED;
+            break;
+        }
         double r = hk_ms_unit(&rng) * total;
         uint32_t lo = 0, hi = a->triangle_count - 1;
         while (lo < hi) {
@@ -123,7 +132,7 @@ static int hk_ms_side(const hk_mesh *a, const hk_mesh *b, const hk_tri_index *ix
     }
     free(used);
     free(cdf);
-    return 0;
+    return rc;
 }
 
 static void hk_ms_finish(const hk_ms_acc *a, int colors, hk_measure_side *s)

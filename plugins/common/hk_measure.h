@@ -8,12 +8,15 @@
 
 #include <hanimkit/hanimkit.h>
 
+#include "hk_cancel.h"
+
 #include <stdint.h>
 
 typedef struct hk_measure_opts {
     uint32_t samples; /* random samples per side, in addition to all vertices */
     uint64_t seed;
     double scale;     /* distances are multiplied by this (e.g. 1000 for m -> mm) */
+    const hk_cancel *cancel; /* polled every few thousand points; NULL: never */
 } hk_measure_opts;
 
 typedef struct hk_measure_side {
@@ -27,7 +30,8 @@ typedef struct hk_measure_result {
     double rms, mean, hausdorff, color_rms; /* over both sides together */
 } hk_measure_result;
 
-/* 0 on success, -1 when a mesh is empty or has a bad index, -2 on no memory. */
+/* 0 on success, -1 when a mesh is empty or has a bad index, -2 on no memory, HK_CORE_CANCELLED
+ * when opts->cancel said stop. */
 int hk_measure_meshes(const hk_mesh *a, const hk_mesh *b, const hk_measure_opts *opts,
                       hk_measure_result *out);
 

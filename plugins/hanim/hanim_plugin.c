@@ -1,6 +1,7 @@
 /* The hanim plugin: from landmarks and a prepared mesh to an animatable H-Anim humanoid. */
 #include <hanimkit/hanimkit_plugin.h>
 
+#include "hk_cancel_host.h"
 #include "hk_file.h"
 #include "hk_geom.h"
 #include "hk_hanim.h"
@@ -256,8 +257,10 @@ static hk_status hk_planes_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     if (st)
         return st;
     const hk_mesh *m = body->mesh;
+    hk_cancel_host ch;
     hk_seg_input in = {m->positions, m->vertex_count, m->triangles, m->triangle_count, &s,
-                       body->landmarks->items, body->landmarks->count};
+                       body->landmarks->items, body->landmarks->count,
+                       hk_cancel_from_host(&ch, host, ctx)};
     hkp_diag dg = {{0}, NULL, NULL};
     hk_planes pl;
     if (hk_planes_compute(&in, &pl, &dg))
@@ -284,11 +287,16 @@ static hk_status hk_planes_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
             HK_FAIL(host, ctx, HK_ERR_FAILED, "%s: write error", wp);
     }
     hk_seg_result r;
-    if (hk_segment_planes(&in, &pl, &r, &dg))
+    st = hk_segment_planes(&in, &pl, &r, &dg);
+    if (st == HK_ERR_CANCELLED)
+        return st;
+    if (st)
         HK_FAIL(host, ctx, HK_ERR_INPUT, "%s", dg.err);
     host->metric(ctx, "planes", pl.count, "planes");
     host->metric(ctx, "override_vertices", r.override_moved, "vertices");
-    return hk_seg_store(ctx, host, body, &r);
+    st = hk_seg_store(ctx, host, body, &r);
+    /* the piece count in hk_seg_store walks the edges once more */
+    return st == HK_OK && host->cancelled(ctx) ? HK_ERR_CANCELLED : st;
 }
 
 static hk_status hk_nearest_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
@@ -300,7 +308,7 @@ static hk_status hk_nearest_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     const hk_mesh *m = body->mesh;
     hk_seg_input in = {m->positions, m->vertex_count, m->triangles, m->triangle_count, &s,
                        body->landmarks ? body->landmarks->items : NULL,
-                       body->landmarks ? body->landmarks->count : 0};
+                       body->landmarks ? body->landmarks->count : 0, NULL};
     hkp_diag dg = {{0}, NULL, NULL};
     hk_seg_result r;
     if (hk_segment_nearest(&in, &r, &dg))
@@ -394,9 +402,13 @@ static hk_status hk_linear_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     uint32_t blended = 0;
     hkp_diag dg = {{0}, NULL, NULL};
     double t0 = hk_wstats_now();
+    hk_cancel_host ch;
     st = hk_weights_linear(&s, m->positions, m->vertex_count, m->triangles, m->triangle_count,
                            body->segmentation->vertex_segment, body->segmentation->segment_count,
-                           sj, host->opt_double(ctx, "region"), max_inf, w, &blended, &dg);
+                           sj, host->opt_double(ctx, "region"), max_inf, w, &blended,
+                           hk_cancel_from_host(&ch, host, ctx), &dg);
+    if (st == HK_ERR_CANCELLED)
+        return st;
     if (st)
         HK_FAIL(host, ctx, st, "%s", dg.err);
     host->metric(ctx, "blended_vertices", blended, "vertex-joint pairs");

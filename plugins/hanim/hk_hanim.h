@@ -6,6 +6,7 @@
 
 #include <hanimkit/hanimkit.h>
 
+#include "hk_cancel.h"
 #include "hk_diag.h"
 
 #include <stddef.h>
@@ -135,6 +136,7 @@ typedef struct hk_seg_input {
     const hk_skel *skel;
     const hk_landmark *lm;
     uint32_t lm_count;
+    const hk_cancel *cancel; /* segment.planes polls it over the vertices; NULL: never */
 } hk_seg_input;
 
 typedef struct hk_seg_result {
@@ -154,6 +156,7 @@ void hk_planes_merge(hk_planes *base, const hk_planes *over);
 hk_status hk_planes_read_yaml(const char *path, hk_planes *out, hkp_diag *diag);
 int hk_planes_write_yaml(FILE *f, const hk_planes *p);
 
+/* HK_OK, HK_ERR_CANCELLED (in->cancel said stop; out is freed) or HK_ERR_FAILED with diag. */
 hk_status hk_segment_planes(const hk_seg_input *in, const hk_planes *planes, hk_seg_result *out,
                       hkp_diag *diag);
 hk_status hk_segment_nearest(const hk_seg_input *in, hk_seg_result *out, hkp_diag *diag);
@@ -177,11 +180,13 @@ int hk_segment_pieces(const uint32_t *tris, uint32_t tri_count, uint32_t vertex_
 hk_status hk_weights_rigid(const hk_skel *skel, uint32_t vertex_count,
                            const uint32_t *vertex_segment, const int *seg_joint, hk_weights *out,
                            hkp_diag *diag);
+/* cancel (may be NULL) is polled per joint: HK_ERR_CANCELLED. */
 hk_status hk_weights_linear(const hk_skel *skel, const double *positions, uint32_t vertex_count,
                             const uint32_t *tris, uint32_t tri_count,
                             const uint32_t *vertex_segment, uint32_t segment_count,
                             const int *seg_joint, double region, uint32_t max_influences,
-                            hk_weights *out, uint32_t *blended, hkp_diag *diag);
+                            hk_weights *out, uint32_t *blended, const hk_cancel *cancel,
+                            hkp_diag *diag);
 
 /* ---- export (hk_model.c, hk_export.c, hk_gltf.c) ------------------------------------------ */
 typedef struct hk_export_input {

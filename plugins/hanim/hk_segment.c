@@ -318,6 +318,10 @@ hk_status hk_segment_planes(const hk_seg_input *in, const hk_planes *planes, hk_
             }
     }
     for (uint32_t v = 0; v < in->vertex_count; v++) {
+        if ((v & 16383) == 16383 && hk_cancel_now(in->cancel)) {
+            hk_seg_result_free(out);
+            return HK_ERR_CANCELLED;
+        }
         const double *p = in->positions + 3 * (size_t)v;
         int s = hk_classify(planes, out, p);
         if (s < 0) {
@@ -347,6 +351,11 @@ hk_status hk_segment_planes(const hk_seg_input *in, const hk_planes *planes, hk_
         hkp_errf(diag, "out of memory in the connectivity pass");
         hk_seg_result_free(out);
         return HK_ERR_FAILED;
+    }
+    /* the connectivity pass is about half of the work */
+    if (hk_cancel_now(in->cancel)) {
+        hk_seg_result_free(out);
+        return HK_ERR_CANCELLED;
     }
     return HK_OK;
 }

@@ -141,7 +141,7 @@ hk_status hk_weights_linear(const hk_skel *skel, const double *pos, uint32_t ver
                             const uint32_t *tris, uint32_t tri_count, const uint32_t *vs,
                             uint32_t segment_count, const int *seg_joint, double region,
                             uint32_t max_influences, hk_weights *out, uint32_t *blended,
-                            hkp_diag *diag)
+                            const hk_cancel *cancel, hkp_diag *diag)
 {
     hk_status room = hk_check_room(out, skel->count, vertex_count, max_influences, diag);
     if (room)
@@ -195,7 +195,13 @@ hk_status hk_weights_linear(const hk_skel *skel, const double *pos, uint32_t ver
         vw[v].joint[0] = (uint32_t)seg_joint[vs[v]];
         vw[v].w[0] = 1;
     }
+    int cancelled = 0;
     for (uint32_t c = 0; c < J; c++) {
+        /* each joint is up to three passes over every vertex */
+        if (hk_cancel_now(cancel)) {
+            cancelled = 1;
+            break;
+        }
         int s1 = seg_of_joint[c];
         if (skel->joints[c].parent < 0 || s1 < 0)
             continue;
@@ -279,11 +285,13 @@ hk_status hk_weights_linear(const hk_skel *skel, const double *pos, uint32_t ver
             (*blended)++;
         }
     }
-    int rc = hk_vw_pack(vw, vertex_count, J, max_influences, out);
+    int rc = cancelled ? 0 : hk_vw_pack(vw, vertex_count, J, max_influences, out);
     free(pair);
     free(mid);
     free(vw);
     hk_topo_free(&t);
+    if (cancelled || (!rc && hk_cancel_now(cancel)))
+        return HK_ERR_CANCELLED;
     if (rc)
         return hkp_fail(diag, HK_ERR_NOMEM, "out of memory packing the weights of %u vertices",
                         vertex_count);

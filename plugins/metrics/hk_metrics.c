@@ -47,8 +47,10 @@ hk_status hk_distance_compare(const hk_mesh *a, const hk_mesh *b, const hk_dista
                  o->units);
         return HK_ERR_INPUT;
     }
-    hk_measure_opts mo = {o->samples, o->seed, out->mm_per_unit};
+    hk_measure_opts mo = {o->samples, o->seed, out->mm_per_unit, o->cancel};
     int rc = hk_measure_meshes(a, b, &mo, &out->d);
+    if (rc == HK_CORE_CANCELLED)
+        return HK_ERR_CANCELLED;
     if (!rc)
         rc = hk_measure_defects(a, &out->nonmanifold_edges, &out->duplicate_faces);
     if (!rc)

@@ -18,6 +18,7 @@ typedef struct hk_distance_opts {
     uint32_t samples;  /* area-weighted samples per side, besides every used vertex */
     uint64_t seed;
     const char *units; /* "m", "mm", or NULL/"" to guess from a's bounding box */
+    const hk_cancel *cancel; /* polled in the distance loops (HK_ERR_CANCELLED); NULL: never */
 } hk_distance_opts;
 
 typedef struct hk_distance_report {
@@ -28,8 +29,8 @@ typedef struct hk_distance_report {
     hk_angle_summary angles;        /* of a */
 } hk_distance_report;
 
-/* 0; -1 with a message in err for bad input (empty mesh, bad index, unknown units); -2 no
- * memory. */
+/* HK_OK; HK_ERR_INPUT with a message in diag for bad input (empty mesh, bad index, unknown
+ * units); HK_ERR_NOMEM; HK_ERR_CANCELLED when o->cancel said stop. */
 hk_status hk_distance_compare(const hk_mesh *a, const hk_mesh *b, const hk_distance_opts *o,
                         hk_distance_report *out, hkp_diag *diag);
 

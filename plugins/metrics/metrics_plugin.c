@@ -36,9 +36,13 @@ static hk_status run_distance(hk_ctx *ctx, const hk_host *host, hk_body *body)
     o.seed = (uint64_t)host->opt_int(ctx, "seed");
     const char *u = host->opt_string(ctx, "units");
     o.units = (u && strcmp(u, "auto") != 0) ? u : host->meta_get(ctx, "units.mesh");
+    hk_cancel_host ch;
+    o.cancel = hk_cancel_from_host(&ch, host, ctx);
     hk_distance_report r;
     hkp_diag dg = {{0}, NULL, NULL};
     hk_status rc = hk_distance_compare(body->mesh, body->reference, &o, &r, &dg);
+    if (rc == HK_ERR_CANCELLED)
+        return rc;
     if (rc)
         HK_FAIL(host, ctx, rc, "%s", dg.err);
     if (r.units_guessed)

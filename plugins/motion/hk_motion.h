@@ -8,6 +8,7 @@
 
 #include <hanimkit/hanimkit.h>
 
+#include "hk_cancel.h"
 #include "hk_diag.h"
 
 #include <stddef.h>
@@ -71,6 +72,7 @@ typedef struct hk_retarget_params {
     double fps;          /* output rate; 0 keeps the source frame times */
     double time_scale;   /* > 1 plays slower */
     int root_xz_absolute; /* 0: the first frame stands where the skeleton stands */
+    const hk_cancel *cancel; /* polled over the frames (HK_ERR_CANCELLED); NULL: never */
 } hk_retarget_params;
 
 typedef struct hk_retarget_info {

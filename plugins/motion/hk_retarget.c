@@ -429,6 +429,10 @@ hk_status hk_retarget(const hk_motion *src, const hk_joint *joints, uint32_t nj,
     rest_min = ymin;
     double anim_min = INFINITY;
     for (uint32_t s = 0; s < ns; s++) {
+        if ((s & 255) == 255 && hk_cancel_now(p->cancel)) {
+            rc = HK_CORE_CANCELLED;
+            goto done;
+        }
         frame_to_hanim(src, (uint32_t)(first + s), qF, Fm, &w);
         solve_frame(joints, nj, rj, &w, G);
         for (uint32_t j = 0; j < nj; j++) {
@@ -509,6 +513,11 @@ hk_status hk_retarget(const hk_motion *src, const hk_joint *joints, uint32_t nj,
         col += J->channel_count;
     }
     for (uint32_t k = 0; k < no; k++) {
+        if ((k & 1023) == 1023 && hk_cancel_now(p->cancel)) {
+            hk_motion_free(out);
+            rc = HK_CORE_CANCELLED;
+            goto done;
+        }
         double u = k * ft_out / ft_src;
         uint32_t i = (uint32_t)floor(u);
         double fr = u - i;

@@ -1,4 +1,5 @@
 /* hanimkit-motion: read.bvh, write.bvh and motion.retarget, thin wrappers around hk_motion.h. */
+#include "hk_cancel_host.h"
 #include "hk_motion.h"
 
 #include <hanimkit/hanimkit_plugin.h>
@@ -62,18 +63,24 @@ static hk_status run_retarget(hk_ctx *ctx, const hk_host *host, hk_body *body)
     hk_map map;
     if (hk_map_resolve(host->opt_string(ctx, "map"), body->motion, &map, &dg))
         HK_FAIL(host, ctx, HK_ERR_INPUT, "map: %s", dg.err);
+    hk_cancel_host ch;
     hk_retarget_params p = {host->opt_int(ctx, "first_frame"), host->opt_int(ctx, "last_frame"),
                             host->opt_double(ctx, "fps"), host->opt_double(ctx, "time_scale"),
-                            strcmp(host->opt_string(ctx, "root_xz"), "absolute") == 0};
+                            strcmp(host->opt_string(ctx, "root_xz"), "absolute") == 0,
+                            hk_cancel_from_host(&ch, host, ctx)};
     hk_motion out;
     hk_retarget_info *info = malloc(sizeof *info);
     if (!info) {
         hk_map_free(&map);
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory");
     }
-    if (hk_retarget(body->motion, sk->joints, sk->joint_count, &map, &p, &out, info, &dg)) {
+    hk_status rs = hk_retarget(body->motion, sk->joints, sk->joint_count, &map, &p, &out, info,
+                               &dg);
+    if (rs) {
         hk_map_free(&map);
         free(info);
+        if (rs == HK_ERR_CANCELLED)
+            return rs;
         HK_FAIL(host, ctx, HK_ERR_INPUT, "%s", dg.err);
     }
     host->log(ctx, HK_LOG_INFO,
@@ -91,7 +98,8 @@ static hk_status run_retarget(hk_ctx *ctx, const hk_host *host, hk_body *body)
         host->metric(ctx, "bone_angle_mean_deg", mean, "deg");
         host->metric(ctx, "bone_angle_max_deg", max, "deg");
     }
-    hk_status s = store_motion(ctx, host, body, &out);
+    /* the bone angles above walk every frame once more */
+    hk_status s = host->cancelled(ctx) ? HK_ERR_CANCELLED : store_motion(ctx, host, body, &out);
     if (s == HK_OK)
         host->meta_set(ctx, "units.motion", "m");
     hk_motion_free(&out);

@@ -160,6 +160,8 @@ hk_status hk_orient_compute(const hk_landmark *lm, uint32_t count, const double 
                       present, nv);
         return HK_ERR_INPUT;
     }
+    if (hk_cancel_now(p->cancel))
+        return HK_ERR_CANCELLED;
 
     /* ---- units: the scale that puts the landmarks onto the mesh ---- */
     if (p->units == HK_UNITS_AUTO) {
@@ -212,6 +214,9 @@ hk_status hk_orient_compute(const hk_landmark *lm, uint32_t count, const double 
         hk_point_index_free(ix);
         free(buf);
     }
+    /* the vertex index above is most of the work on a dense scan */
+    if (hk_cancel_now(p->cancel))
+        return HK_ERR_CANCELLED;
     r->mesh_scale = r->mesh_units_mm ? 0.001 : 1.0;
 
     /* ---- up: feet to head ---- */
@@ -311,6 +316,8 @@ hk_status hk_orient_compute(const hk_landmark *lm, uint32_t count, const double 
          * count */
         double best = INFINITY;
         for (uint32_t i = 0; i < nv; i++) {
+            if ((i & 65535) == 65535 && hk_cancel_now(p->cancel))
+                return HK_ERR_CANCELLED;
             double q[3], y;
             hk_v3_scale(q, pos + 3 * (size_t)i, r->mesh_scale);
             hk_m3_mul_v3(q, R, q);

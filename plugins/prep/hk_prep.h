@@ -61,6 +61,7 @@ typedef struct hk_orient_params {
     hk_orient_units units;    /* the mesh's units */
     double landmark_to_m;     /* scale of the landmark coordinates to metres (0.001 for .lnd) */
     hk_orient_floor floor;
+    const hk_cancel *cancel;  /* polled between the passes over the vertices; NULL: never */
 } hk_orient_params;
 
 typedef struct hk_orient_result {
@@ -80,7 +81,8 @@ typedef struct hk_orient_result {
 
 /* Computes the frame from the landmarks alone (mesh vertices only for the unit check and the
  * floor). lm: count landmarks with canonical names; absent ones lack HK_LANDMARK_PRESENT.
- * Returns HK_OK or HK_ERR_INPUT with err explaining which landmarks are missing. */
+ * Returns HK_OK, HK_ERR_INPUT with err explaining which landmarks are missing, or
+ * HK_ERR_CANCELLED when p->cancel said stop. */
 hk_status hk_orient_compute(const hk_landmark *lm, uint32_t count, const double *positions,
                             uint32_t vertex_count, const hk_orient_params *p,
                             hk_orient_result *r, hkp_diag *diag);

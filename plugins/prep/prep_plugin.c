@@ -131,10 +131,14 @@ static hk_status hk_orient_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
         HK_FAIL(host, ctx, HK_ERR_INPUT,
                 "metadata units.landmarks = \"%s\", expected m, cm or mm", lu);
     }
+    hk_cancel_host ch;
+    p.cancel = hk_cancel_from_host(&ch, host, ctx);
     hk_orient_result r;
     hkp_diag dg = {{0}, NULL, NULL};
     hk_status rc = hk_orient_compute(L->items, L->count, m->positions, m->vertex_count, &p, &r,
                                      &dg);
+    if (rc == HK_ERR_CANCELLED)
+        return rc;
     if (rc != HK_OK)
         HK_FAIL(host, ctx, rc, "%s", dg.err);
     const char *mu = host->meta_get(ctx, "units.mesh");
@@ -181,6 +185,9 @@ static hk_status hk_orient_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     for (uint32_t i = 0; i < m->vertex_count; i++)
         if (m->positions[3 * (size_t)i + 1] > ymax)
             ymax = m->positions[3 * (size_t)i + 1];
+    /* a signal during the passes above still ends this stage as cancelled */
+    if (host->cancelled(ctx))
+        return HK_ERR_CANCELLED;
 
     char buf[512];
     hk_fmt_matrix(buf, sizeof buf, r.mesh_transform);

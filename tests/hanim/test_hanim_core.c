@@ -255,7 +255,7 @@ static hk_seg_input seg_input(fx *f)
 {
     const hk_synth_body *b = &f->b.synth;
     hk_seg_input in = {b->positions, b->vertex_count, b->triangles, b->triangle_count, &f->skel,
-                       f->b.lm, HK_CAESAR_LANDMARK_COUNT};
+                       f->b.lm, HK_CAESAR_LANDMARK_COUNT, NULL};
     return in;
 }
 
@@ -419,7 +419,7 @@ static void test_weights_and_pose(void **state)
     uint32_t blended;
     assert_int_equal(hk_weights_linear(&f->skel, in.positions, in.vertex_count, in.tris,
                                        in.tri_count, r.vertex_segment, r.segment_count, r.joint,
-                                       0.5, 4, &w, &blended, &err),
+                                       0.5, 4, &w, &blended, NULL, &err),
                      HK_OK);
     assert_true(blended > 1000);
     uint32_t V = in.vertex_count, J = f->skel.count;
@@ -454,7 +454,7 @@ static void test_weights_and_pose(void **state)
     uint32_t bb;
     assert_int_equal(hk_weights_linear(&f->skel, in.positions, V, bad, in.tri_count,
                                        r.vertex_segment, r.segment_count, r.joint, 0.5, 4, &bw,
-                                       &bb, &err),
+                                       &bb, NULL, &err),
                      HK_ERR_INPUT);
     char want[64];
     snprintf(want, sizeof want, "triangle 7 has a vertex index >= %u", V);
@@ -465,7 +465,7 @@ static void test_weights_and_pose(void **state)
     hk_weights small = weights_room(J, V, 3);
     assert_int_equal(hk_weights_linear(&f->skel, in.positions, V, in.tris, in.tri_count,
                                        r.vertex_segment, r.segment_count, r.joint, 0.5, 4, &small,
-                                       &bb, &err),
+                                       &bb, NULL, &err),
                      HK_ERR_INPUT);
     HK_ASSERT_CONTAINS(err.err, "room for");
     weights_free(&small);

@@ -110,7 +110,7 @@ static tmesh make_sphere(double r, int n, double angle)
 static hk_distance_report compare(const hk_mesh *a, const hk_mesh *b, uint32_t samples,
                                   const char *units)
 {
-    hk_distance_opts o = {samples, 12345u, units};
+    hk_distance_opts o = {samples, 12345u, units, NULL};
     hk_distance_report r;
     hkp_diag err = {{0}, NULL, NULL};
     int rc = hk_distance_compare(a, b, &o, &r, &err);
@@ -228,7 +228,7 @@ static void test_units(void **state)
     r = compare(&a.m, &b.m, 20000, "mm");
     assert_false(r.units_guessed);
     assert_true(fabs(r.d.rms - 2.0) < 0.01);
-    hk_distance_opts o = {1000, 1, "inch"};
+    hk_distance_opts o = {1000, 1, "inch", NULL};
     hkp_diag err = {{0}, NULL, NULL};
     assert_int_equal(hk_distance_compare(&a.m, &b.m, &o, &r, &err), HK_ERR_INPUT);
     assert_non_null(strstr(err.err, "inch"));

@@ -108,8 +108,21 @@ static void test_measure_spheres(void **state)
     hk_tmpdir_remove(dir);
 }
 
+/* SIGINT while metrics.distance measures a body against its reference: the stage itself stops
+ * (#13), exit 1, the earlier output kept and nothing new. */
+static void test_distance_cancel_polled(void **state)
+{
+    (void)state;
+    hk_assert_cancel_polled("distance_cancel",
+                            "hanimkit: 1\noutputs:\n  mesh: d.ply\nstages:\n"
+                            "  - id: synth.body\n  - id: metrics.distance\n"
+                            "  - id: write.ply\n    options: {path: \"${output.mesh}\"}\n",
+                            "metrics.distance", "d.ply", NULL);
+}
+
 int main(void)
 {
-    const struct CMUnitTest tests[] = {cmocka_unit_test(test_measure_spheres)};
+    const struct CMUnitTest tests[] = {cmocka_unit_test(test_measure_spheres),
+                                       cmocka_unit_test(test_distance_cancel_polled)};
     return hk_test_result(cmocka_run_group_tests(tests, NULL, NULL));
 }

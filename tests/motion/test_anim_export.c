@@ -40,7 +40,7 @@ static void make_motion(hk_motion *out)
     hk_map map;
     hkp_diag err = {{0}, NULL, NULL};
     assert_int_equal(hk_map_resolve("auto", &src, &map, &err), 0);
-    hk_retarget_params p = {0, src.frame_count > 40 ? 39 : -1, 0, 1, 0};
+    hk_retarget_params p = {0, src.frame_count > 40 ? 39 : -1, 0, 1, 0, NULL};
     hk_retarget_info info;
     if (hk_retarget(&src, j, 18, &map, &p, out, &info, &err)) {
         print_error("%s\n", err.err);

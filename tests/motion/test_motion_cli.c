@@ -190,12 +190,31 @@ static void test_pipeline_scan(void **state)
                    "  - id: read.lnd\n    options: {path: \"${input.landmarks}\"}\n", extra);
 }
 
+/* SIGINT while motion.retarget solves CMU 01_03 (4,511 frames): the stage itself stops (#13),
+ * exit 1, the earlier output kept and nothing new. */
+static void test_retarget_cancel_polled(void **state)
+{
+    (void)state;
+    char bvh[512];
+    if (!bvh_path("01_03.bvh", bvh, sizeof bvh))
+        HK_SKIP(HK_BVH_DIR "/01_03.bvh is absent (Debian package assimp-testmodels)");
+    char pl[1024];
+    snprintf(pl, sizeof pl,
+             "hanimkit: 1\noutputs:\n  motion: m.bvh\nstages:\n"
+             "  - id: synth.body\n    options: {target_triangles: 20000}\n"
+             "  - id: orient.landmarks\n  - id: skeleton.landmarks\n"
+             "  - id: read.bvh\n    options: {path: \"%s\"}\n  - id: motion.retarget\n"
+             "  - id: write.bvh\n    options: {path: \"${output.motion}\"}\n",
+             bvh);
+    hk_assert_cancel_polled("retarget_cancel", pl, "motion.retarget", "m.bvh", NULL);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_info),           cmocka_unit_test(test_bad_file),
         cmocka_unit_test(test_roundtrip_cli),  cmocka_unit_test(test_pipeline_synth),
-        cmocka_unit_test(test_pipeline_scan),
+        cmocka_unit_test(test_pipeline_scan), cmocka_unit_test(test_retarget_cancel_polled),
     };
     return hk_test_result(cmocka_run_group_tests(tests, NULL, NULL));
 }

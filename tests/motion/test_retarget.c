@@ -60,7 +60,7 @@ static void retarget_and_score(const hk_motion *src, const hk_joint *joints, uin
     hkp_diag err = {{0}, NULL, NULL};
     assert_int_equal(hk_map_resolve("auto", src, &map, &err), 0);
     assert_string_equal(map.name, "cmu");
-    hk_retarget_params p = {0, -1, 0, 1, 0};
+    hk_retarget_params p = {0, -1, 0, 1, 0, NULL};
     hk_motion out;
     hk_retarget_info info;
     if (hk_retarget(src, joints, nj, &map, &p, &out, &info, &err)) {
@@ -216,7 +216,7 @@ static void test_zup_tpose(void **state)
     assert_int_equal(hk_map_resolve("cmu", &m, &map, &err), 0);
     hk_joint j[18];
     loa1_skeleton(j, NULL);
-    hk_retarget_params p = {0, -1, 0, 1, 0};
+    hk_retarget_params p = {0, -1, 0, 1, 0, NULL};
     hk_motion out;
     hk_retarget_info info;
     if (hk_retarget(&m, j, 18, &map, &p, &out, &info, &err)) {
@@ -268,7 +268,7 @@ static void test_time_options(void **state)
     loa1_skeleton(j, NULL);
     hk_retarget_info info;
     /* frames 100..339 at 120 Hz resampled to 30 Hz: 60 frames; frame k = source 100 + 4k */
-    hk_retarget_params full = {0, -1, 0, 1, 0}, part = {100, 339, 30, 1, 0};
+    hk_retarget_params full = {0, -1, 0, 1, 0, NULL}, part = {100, 339, 30, 1, 0, NULL};
     hk_motion a, b;
     assert_int_equal(hk_retarget(&m, j, 18, &map, &full, &a, &info, &err), 0);
     assert_int_equal(hk_retarget(&m, j, 18, &map, &part, &b, &info, &err), 0);
@@ -289,12 +289,12 @@ static void test_time_options(void **state)
     }
     hk_motion_free(&b);
     /* half speed: twice the frames at the same rate, midpoints interpolated */
-    hk_retarget_params slow = {0, 99, 0, 2, 0};
+    hk_retarget_params slow = {0, 99, 0, 2, 0, NULL};
     assert_int_equal(hk_retarget(&m, j, 18, &map, &slow, &b, &info, &err), 0);
     assert_true(fabs(b.frame_time - 2 * m.frame_time) < 1e-12);
     assert_int_equal(b.frame_count, 100);
     hk_motion_free(&b);
-    hk_retarget_params slow2 = {0, 99, 120, 2, 0};
+    hk_retarget_params slow2 = {0, 99, 120, 2, 0, NULL};
     assert_int_equal(hk_retarget(&m, j, 18, &map, &slow2, &b, &info, &err), 0);
     /* 99 source steps of 2 x 0.0083333 s at 1/120 s: floor(197.9992) + 1 frames */
     assert_int_equal(b.frame_count, (uint32_t)floor(99 * 2 * m.frame_time * 120 + 1e-6) + 1);
@@ -304,7 +304,7 @@ static void test_time_options(void **state)
         assert_true(hk_quat_angle(qa + 4 * jj, qb + 4 * jj) < 1e-3);
     hk_motion_free(&b);
     /* bad range */
-    hk_retarget_params bad = {5000, -1, 0, 1, 0};
+    hk_retarget_params bad = {5000, -1, 0, 1, 0, NULL};
     assert_int_equal(hk_retarget(&m, j, 18, &map, &bad, &b, &info, &err), HK_ERR_INPUT);
     HK_ASSERT_CONTAINS(err.err, "frames 0..2751");
     hk_motion_free(&a);
@@ -360,7 +360,7 @@ static void test_maps(void **state)
         assert_string_equal(map.name, "biovision");
         hk_joint j[18];
         loa1_skeleton(j, NULL);
-        hk_retarget_params p = {0, -1, 0, 1, 0};
+        hk_retarget_params p = {0, -1, 0, 1, 0, NULL};
         hk_motion out;
         hk_retarget_info info;
         assert_int_equal(hk_retarget(&m, j, 18, &map, &p, &out, &info, &err), 0);

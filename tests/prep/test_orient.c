@@ -33,7 +33,7 @@ static int lm_index(const hk_landmark *lm, const char *name)
 static void orient(const td_mesh *m, const hk_landmark *lm_in, hk_orient_units units,
                    hk_orient_result *r, double **pos_out, hk_landmark *lm_out)
 {
-    hk_orient_params p = {units, 0.001, HK_FLOOR_MESH};
+    hk_orient_params p = {units, 0.001, HK_FLOOR_MESH, NULL};
     hkp_diag err = {{0}, NULL, NULL};
     hk_status rc = hk_orient_compute(lm_in, 73, m->positions, m->vertex_count, &p, r, &err);
     if (rc != HK_OK)
@@ -250,7 +250,7 @@ static void test_missing_and_mirrored(void **state)
     memcpy(lm3, lm, sizeof lm3);
     for (int i = 0; i < 73; i++)
         lm3[i].point[0] = -lm3[i].point[0];
-    hk_orient_params p = {HK_UNITS_AUTO, 0.001, HK_FLOOR_MESH};
+    hk_orient_params p = {HK_UNITS_AUTO, 0.001, HK_FLOOR_MESH, NULL};
     hkp_diag err = {{0}, NULL, NULL};
     for (uint32_t v = 0; v < m.vertex_count; v++)
         m.positions[3 * v] = -m.positions[3 * v];

@@ -247,6 +247,19 @@ static void test_empty_after_stage(void **state)
     hk_tmpdir_remove(dir);
 }
 
+/* SIGINT while orient.landmarks indexes a dense body (a million triangles): the stage itself
+ * stops (#13), exit 1, the earlier output kept and nothing new. */
+static void test_orient_cancel_polled(void **state)
+{
+    (void)state;
+    hk_assert_cancel_polled("orient_cancel",
+                            "hanimkit: 1\noutputs:\n  mesh: o.ply\nstages:\n"
+                            "  - id: synth.body\n    options: {target_triangles: 1000000}\n"
+                            "  - id: orient.landmarks\n"
+                            "  - id: write.ply\n    options: {path: \"${output.mesh}\"}\n",
+                            "orient.landmarks", "o.ply", NULL);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -255,6 +268,7 @@ int main(void)
         cmocka_unit_test(test_orient_needs_landmarks),
         cmocka_unit_test(test_empty_after_stage),
         cmocka_unit_test(test_mesh_landmark_mismatch),
+        cmocka_unit_test(test_orient_cancel_polled),
     };
     return hk_test_result(cmocka_run_group_tests(tests, NULL, NULL));
 }

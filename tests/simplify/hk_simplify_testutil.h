@@ -173,7 +173,7 @@ static inline double stt_color_rms(const stm_mesh *in, const stt_result *r)
     hk_mesh a = {sizeof(hk_mesh), HK_MESH_COLORS, in->nv, in->nt, in->pos, NULL, in->col, in->tri};
     hk_mesh b = {sizeof(hk_mesh), HK_MESH_COLORS, r->vertex_count, r->triangle_count,
                  r->positions, NULL, r->colors, r->triangles};
-    hk_measure_opts o = {50000, 7, 1.0};
+    hk_measure_opts o = {50000, 7, 1.0, NULL};
     hk_measure_result res;
     if (hk_measure_meshes(&a, &b, &o, &res))
         return INFINITY;

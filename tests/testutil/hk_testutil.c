@@ -308,3 +308,75 @@ double hk_report_metric(const char *report, const char *name)
     p = strchr(p, ':');
     return p ? strtod(p + 1, NULL) : NAN;
 }
+
+/* cmocka's assertions, for hk_assert_cancel_polled only (the rest of this file reports to its
+ * caller) */
+#include <setjmp.h>
+#include <stddef.h>
+#include <cmocka.h>
+
+static int dir_entries(const char *path, char *first, size_t n)
+{
+    DIR *d = opendir(path);
+    if (!d)
+        return 0;
+    int count = 0;
+    struct dirent *e;
+    while ((e = readdir(d)))
+        if (strcmp(e->d_name, ".") && strcmp(e->d_name, "..")) {
+            if (!count)
+                snprintf(first, n, "%s", e->d_name);
+            count++;
+        }
+    closedir(d);
+    return count;
+}
+
+void hk_assert_cancel_polled(const char *tag, const char *pipeline, const char *label,
+                             const char *output, const char *const *extra)
+{
+    char *dir = hk_tmpdir(tag);
+    char *pl = hk_path(dir, "p.yaml"), *rep = hk_path(dir, "report.json");
+    char *out = hk_path(dir, "out");
+    assert_int_equal(hk_write_file(pl, pipeline), 0);
+    /* an earlier run's output, which a cancelled run must leave as it was */
+    assert_int_equal(mkdir(out, 0755), 0);
+    char *old = hk_path(out, output);
+    assert_int_equal(hk_write_file(old, "earlier output\n"), 0);
+    const char *args[64] = {"run", pl, "-v", "-o", out, "--report", rep};
+    size_t n = 7;
+    for (size_t i = 0; extra && extra[i] && n < 62; i++)
+        args[n++] = extra[i];
+    args[n] = NULL;
+    char when[256], want[256];
+    snprintf(when, sizeof when, "running stage '%s'", label);
+    snprintf(want, sizeof want, "hanimkit: error: stage '%s' was cancelled\n", label);
+    hk_cmd_result r = hk_run_host_interrupted(when, args);
+    HK_ASSERT_EXIT(r, 1);
+    HK_ASSERT_CONTAINS(r.err, want);
+    hk_cmd_free(&r);
+    char *js = hk_read_file(rep, NULL);
+    assert_non_null(js);
+    char st[32];
+    assert_int_equal(hk_report_stage_status(js, label, st, sizeof st), 0);
+    if (strcmp(st, "cancelled"))
+        print_error("stage '%s' ended '%s': it did not poll cancelled() (or finished before the "
+                    "signal)\n", label, st);
+    assert_string_equal(st, "cancelled");
+    free(js);
+    char *text = hk_read_file(old, NULL);
+    assert_non_null(text);
+    assert_string_equal(text, "earlier output\n");
+    free(text);
+    char first[256] = "";
+    int entries = dir_entries(out, first, sizeof first);
+    if (entries != 1)
+        print_error("%d entries in OUTDIR after the cancelled run (one is '%s')\n", entries,
+                    first);
+    assert_int_equal(entries, 1);
+    free(old);
+    free(pl);
+    free(rep);
+    free(out);
+    hk_tmpdir_remove(dir);
+}

@@ -18,6 +18,15 @@ hk_cmd_result hk_run_hostv(const char *first, ...); /* args..., NULL */
 /* As hk_run_host, and sends the process SIGINT once its stderr contains `when` (run it with -v
  * and wait for "running stage 'LABEL'" to interrupt a given stage). */
 hk_cmd_result hk_run_host_interrupted(const char *when, const char *const *args);
+/* Writes PIPELINE (YAML text) into a scratch folder and runs it with -v, a report, `extra`
+ * arguments (NULL-terminated, may be NULL) and an OUTDIR already holding an earlier `output`;
+ * sends SIGINT once stage `label` has started, and checks what a stage that polls cancelled()
+ * must give: exit 1, "hanimkit: error: stage 'LABEL' was cancelled", the stage's own status
+ * "cancelled" in the report (not "ok" followed by the host's check between stages), the
+ * earlier output as it was and nothing else in OUTDIR. The stage must run long enough (some
+ * 100 ms) for the signal to arrive while it works. */
+void hk_assert_cancel_polled(const char *tag, const char *pipeline, const char *label,
+                             const char *output, const char *const *extra);
 /* The status ("ok", "cancelled", "not run", ...) of the stage labelled `label` in a run report's
  * JSON text; -1 when there is none. */
 int hk_report_stage_status(const char *report, const char *label, char *status, size_t n);
