@@ -174,8 +174,10 @@ static int parse_experiment(hk_yctx *c, const yaml_node_t *root, experiment *e)
             if (hk_y_get_string(c, x, "name", &ms->name) ||
                 hk_y_get_string(c, x, "better", &better))
                 return -1;
-            if (!ms->name)
+            if (!ms->name) {
+                free(better);
                 return hk_y_fail(c, x, "a metric needs a 'name'");
+            }
             if (better && strcmp(better, "lower") && strcmp(better, "higher")) {
                 free(better);
                 return hk_y_fail(c, hk_y_get(c, x, "better"), "expected 'lower' or 'higher'");

@@ -401,6 +401,28 @@ static void test_experiment(void **state)
     free(m);
 }
 
+/* A metric without a name is refused with the line of the entry, and nothing leaks (the fuzzer
+ * found its 'better' string lost on that path: the sanitizer build fails this on a leak). */
+static void test_experiment_metric_without_name(void **state)
+{
+    fx *f = *state;
+    char *ex = hk_path(f->dir, "noname.yaml");
+    assert_int_equal(hk_write_file(ex, "hanimkit: 1\nexperiment: noname\npipeline: p.yaml\n"
+                                       "bodies: {manifest: b.tsv}\nmetrics:\n"
+                                       "  - test.read_tet.scale\n  - better: lower\n"),
+                     0);
+    char *out = hk_path(f->dir, "noname-out");
+    hk_cmd_result r = hk_run_hostv("--plugin-path", HK_FX_GOOD, "experiment", ex, "-o", out,
+                                   NULL);
+    HK_ASSERT_EXIT(r, 1);
+    char want[4096];
+    snprintf(want, sizeof want, "hanimkit: error: %s:7:5: a metric needs a 'name'\n", ex);
+    assert_string_equal(r.err, want);
+    hk_cmd_free(&r);
+    free(out);
+    free(ex);
+}
+
 /* The issue's own check: the six shared scans plus 20 synthetic bodies, -j 2; one body's worker
  * segfaults inside a plugin, another hangs; exactly those two are crashed and timeout. The
  * 45 s limit leaves room for a sanitizer build on a busy machine (20 s timed out good bodies). */
@@ -470,6 +492,7 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_exit0_and_stale_summary, setup, teardown),
         cmocka_unit_test_setup_teardown(test_bad_manifest, setup, teardown),
         cmocka_unit_test_setup_teardown(test_experiment, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_experiment_metric_without_name, setup, teardown),
         cmocka_unit_test_setup_teardown(test_shared_and_synthetic_bodies, setup, teardown),
     };
     return hk_test_result(cmocka_run_group_tests_name("batch", tests, NULL, NULL));
