@@ -451,8 +451,14 @@ static int truncated(decoder *d)
     return -1;
 }
 
-/* Reads one value of type t. */
-static int rd_value(decoder *d, int t, const pprop *p, double *out)
+/* Range of the integer types, for ASCII text, where nothing else bounds a value. */
+static const double int_range[T_F32][2] = {
+    {-128, 127},  {0, 255},           {-32768, 32767},
+    {0, 65535},   {-2147483648.0, 2147483647.0}, {0, 4294967295.0},
+};
+
+/* Reads one value of type t (count: a list's count, for the message). */
+static int rd_value_k(decoder *d, int t, const pprop *p, double *out, int count)
 {
     if (d->format != F_ASCII) {
         size_t s = type_size[t];
@@ -491,12 +497,27 @@ static int rd_value(decoder *d, int t, const pprop *p, double *out)
         err_item(d, msg, NULL);
         return -1;
     }
+    /* A binary file cannot hold 300 in a uchar; the same header over text must not either
+     * (a 300-corner face under a uchar count is a broken writer, not a polygon). */
+    if (!is_float_type(t) && !(v >= int_range[t][0] && v <= int_range[t][1])) {
+        char msg[200];
+        snprintf(msg, sizeof msg, "property '%s': %s%g does not fit its declared type %s (%.0f to "
+                 "%.0f)", p->name, count ? "list count " : "", v, type_names[t][0],
+                 int_range[t][0], int_range[t][1]);
+        err_item(d, msg, NULL);
+        return -1;
+    }
     d->p = q;
     /* A float property holds a float: round like a binary file would. */
     if (t == T_F32)
         v = fabs(v) > FLT_MAX ? (v > 0 ? INFINITY : -INFINITY) : (double)(float)v;
     *out = v;
     return 0;
+}
+
+static int rd_value(decoder *d, int t, const pprop *p, double *out)
+{
+    return rd_value_k(d, t, p, out, 0);
 }
 
 /* Smallest number of bytes one item of e can take. */
@@ -644,7 +665,7 @@ static int decode_vertices(decoder *d, vtarget *t)
             const pprop *pp = &e->props[k];
             double v;
             if (pp->list) {
-                if (rd_value(d, pp->ctype, pp, &v))
+                if (rd_value_k(d, pp->ctype, pp, &v, 1))
                     return -1;
                 if (v < 0) {
                     err_item(d, "negative list length for property ", pp->name);
@@ -763,7 +784,7 @@ static int decode_faces(decoder *d, hk_io_faces *faces, uint32_t nv, hk_io_mesh 
                     goto done;
                 continue;
             }
-            if (rd_value(d, pp->ctype, pp, &v))
+            if (rd_value_k(d, pp->ctype, pp, &v, 1))
                 goto done;
             if (v < 0 || v > UINT32_MAX) {
                 err_item(d, "bad list length for property ", pp->name);
@@ -845,7 +866,7 @@ static int skip_element(decoder *d)
             const pprop *pp = &e->props[k];
             double v;
             if (pp->list) {
-                if (rd_value(d, pp->ctype, pp, &v))
+                if (rd_value_k(d, pp->ctype, pp, &v, 1))
                     return -1;
                 if (v < 0) {
                     err_item(d, "negative list length for property ", pp->name);

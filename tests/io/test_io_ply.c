@@ -447,6 +447,59 @@ static void test_errors_body(void **state)
     bb_free(&b);
 }
 
+/* #13: a 300-corner face under a uchar count reads as a polygon from ASCII text, which a binary
+ * file could not hold; a value outside its declared integer type is an error naming both. */
+static void test_ascii_values_fit_declared_types(void **state)
+{
+    (void)state;
+    const double step = 2 * 3.14159265358979 / 300; /* a convex 300-gon */
+    bytebuf b = {0};
+    bb_str(&b, "ply\nformat ascii 1.0\nelement vertex 300\nproperty float x\nproperty float y\n"
+               "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+               "end_header\n");
+    for (int i = 0; i < 300; i++)
+        bb_printf(&b, "%g %g 0\n", cos(i * step), sin(i * step));
+    bb_str(&b, "300");
+    for (int i = 0; i < 300; i++)
+        bb_printf(&b, " %d", i);
+    bb_str(&b, "\n");
+    hkp_diag d = {{0}, NULL, NULL};
+    hk_io_mesh m;
+    assert_int_equal(hk_ply_read_mem(b.p, b.n, "bad.ply", &keep_all, &m, &d), HK_ERR_INPUT);
+    assert_string_equal(d.err, "bad.ply: element 'face' index 0: property 'vertex_indices': "
+                               "list count 300 does not fit its declared type uchar (0 to 255)");
+    bb_free(&b);
+    /* the same polygon under a ushort count is a polygon (fanned: 298 triangles) */
+    bb_str(&b, "ply\nformat ascii 1.0\nelement vertex 300\nproperty float x\nproperty float y\n"
+               "property float z\nelement face 1\nproperty list ushort int vertex_indices\n"
+               "end_header\n");
+    for (int i = 0; i < 300; i++)
+        bb_printf(&b, "%g %g 0\n", cos(i * step), sin(i * step));
+    bb_str(&b, "300");
+    for (int i = 0; i < 300; i++)
+        bb_printf(&b, " %d", i);
+    bb_str(&b, "\n");
+    assert_int_equal(read_ok(&b, &m), 0);
+    assert_int_equal(m.m.triangle_count, 298);
+    hk_io_mesh_free(&m);
+    bb_free(&b);
+    /* a colour past uchar, and a negative uchar count */
+    bb_str(&b, "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+               "property float z\nproperty uchar red\nelement face 1\n"
+               "property list uchar int vertex_indices\nend_header\n"
+               "0 0 0 255\n1 0 0 256\n0 1 0 0\n3 0 1 2\n");
+    memset(&d, 0, sizeof d);
+    assert_int_equal(hk_ply_read_mem(b.p, b.n, "bad.ply", &keep_all, &m, &d), HK_ERR_INPUT);
+    assert_string_equal(d.err, "bad.ply: element 'vertex' index 1: property 'red': 256 does not "
+                               "fit its declared type uchar (0 to 255)");
+    bb_free(&b);
+    b = tri_header("ascii", "3", "1");
+    bb_str(&b, "0 0 0\n1 0 0\n0 1 0\n-3 0 1 2\n");
+    expect_err(&b, "'face' index 0", "list count -3 does not fit its declared type uchar",
+               (char *)NULL);
+    bb_free(&b);
+}
+
 /* The file size is checked against the header first, so the message says what is wrong. */
 static void test_layout_against_header(void **state)
 {
@@ -622,6 +675,7 @@ int main(void)
         cmocka_unit_test(test_float_colors_alpha_normals),
         cmocka_unit_test(test_unknown_and_order),
         cmocka_unit_test(test_concave_polygon),
+        cmocka_unit_test(test_ascii_values_fit_declared_types),
         cmocka_unit_test(test_gzip),
         cmocka_unit_test(test_round_trips),
         cmocka_unit_test(test_errors_body),
