@@ -18,6 +18,10 @@ target_compile_definitions(hanimkit_core PRIVATE
 
 add_executable(hanimkit src/main.c src/hk_cli.c ${_cli_src})
 target_link_libraries(hanimkit PRIVATE hanimkit_core)
+if(HANIMKIT_SANITIZE)
+  # main.c sets the sanitizer runtime's default options (see there why)
+  target_compile_definitions(hanimkit PRIVATE HANIMKIT_SANITIZER_BUILD=1)
+endif()
 # Plugins resolve nothing from the host at link time (they get hk_host), so no -rdynamic.
 install(TARGETS hanimkit RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 

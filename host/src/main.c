@@ -30,6 +30,24 @@ static const char *const usage_main =
     "  -h, --help          this help; 'hanimkit COMMAND --help' for a command\n";
 
 
+#ifdef HANIMKIT_SANITIZER_BUILD
+/* Sanitizer builds only. Before GCC 14 and LLVM 17, the runtime's __tls_get_addr hook takes a
+ * dynamic-TLS block that malloc placed at page offset 16 for one with glibc 2.19's long-gone
+ * header, and reads the ASan chunk header in front of it as the block's address and size;
+ * LeakSanitizer scans that garbage range at exit and dies ("Tracer caught signal 11 ...
+ * LeakSanitizer has encountered a fatal error", google/sanitizers#1322). render.preview's Mesa
+ * and LLVM give the main thread such a block, so whether a run died depended on where that one
+ * 17-32 byte allocation landed: 1 in 256 places, moved by anything (a longer path) allocated
+ * before it; llvmpipe's threads have already exited by then and play no part. Without the hook
+ * LeakSanitizer still sees what dynamic TLS points to (the blocks are heap chunks reachable
+ * from the thread's static TLS). ASAN_OPTIONS still applies on top of this. */
+const char *__asan_default_options(void);
+const char *__asan_default_options(void)
+{
+    return "intercept_tls_get_addr=0";
+}
+#endif
+
 enum { OPT_VERSION = HK_OPT_VERB };
 
 static int main_option(void *user, int opt, const char *arg)
