@@ -6,6 +6,9 @@ hk_add_test(test_hanim_core SOURCES test_hanim_core.c LIBRARIES hanim_testbody h
 # End to end through the host: paper.yaml on the synthetic body and every shared body.
 hk_add_test(test_hanim_cli SHARED SOURCES test_hanim_cli.c LIBRARIES hk_common
             DEPENDS hanimkit hk_all_plugins LABELS hanim TIMEOUT 1200)
+# segment.planes and weights.linear cancelled while they work.
+hk_add_test(test_hanim_cancel SOURCES test_hanim_cancel.c DEPENDS hanimkit hk_all_plugins
+            LABELS hanim TIMEOUT 600)
 # export.gltf's weight limit and exact quantisation.
 hk_add_test(test_gltf_core SOURCES test_gltf_core.c LIBRARIES hk_hanim_core LABELS hanim gltf
             TIMEOUT 60)

@@ -318,26 +318,11 @@ static void test_shared_bodies(void **state)
                   all_org / 6);
 }
 
-/* SIGINT while segment.planes or weights.linear works on a dense body (a million triangles):
- * the stage itself stops (#13), exit 1, the earlier output kept and nothing new. */
-static void test_cancel_polled(void **state)
-{
-    (void)state;
-    const char *pl = "hanimkit: 1\noutputs:\n  mesh: w.ply\nstages:\n"
-                     "  - id: synth.body\n    options: {target_triangles: 1000000}\n"
-                     "  - id: orient.landmarks\n  - id: skeleton.landmarks\n"
-                     "  - id: segment.planes\n  - id: weights.linear\n"
-                     "  - id: write.ply\n    options: {path: \"${output.mesh}\"}\n";
-    hk_assert_cancel_polled("segment_cancel", pl, "segment.planes", "w.ply", NULL);
-    hk_assert_cancel_polled("wlinear_cancel", pl, "weights.linear", "w.ply", NULL);
-}
-
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_synthetic),
         cmocka_unit_test(test_shared_bodies),
-        cmocka_unit_test(test_cancel_polled),
     };
     return hk_test_result(cmocka_run_group_tests(tests, NULL, NULL));
 }
