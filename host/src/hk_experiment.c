@@ -220,8 +220,10 @@ static int parse_metrics(hk_yctx *c, const yaml_node_t *mets, experiment *e)
         char *better = NULL;
         if (hk_y_get_string(c, x, "name", &ms->name) || hk_y_get_string(c, x, "better", &better))
             return -1;
-        if (!ms->name)
+        if (!ms->name) {
+            free(better);
             return hk_y_fail(c, x, "a metric needs a 'name'");
+        }
         mark(hk_y_get(c, x, "name"), &ms->line, &ms->col);
         if (better && strcmp(better, "lower") && strcmp(better, "higher")) {
             free(better);

@@ -6,6 +6,7 @@
 
 #include <hanimkit/hanimkit.h>
 
+#include "hk_cancel.h"
 #include "hk_diag.h"
 
 #include <stddef.h>
@@ -136,6 +137,7 @@ typedef struct hk_seg_input {
     const hk_skel *skel;
     const hk_landmark *lm;
     uint32_t lm_count;
+    const hk_cancel *cancel; /* segment.planes polls it over the vertices; NULL: never */
 } hk_seg_input;
 
 typedef struct hk_seg_result {
@@ -179,7 +181,8 @@ hk_status hk_seg_tree_build(const hk_seg_result *r, hk_seg_tree *t, hkp_diag *di
 /* The segment of point p (the root is node 0). */
 int hk_seg_tree_classify(const hk_seg_tree *t, const hk_planes *pl, const double p[3]);
 
-/* Segments every vertex by the tree, the added (assign) planes and the connectivity pass. */
+/* Segments every vertex by the tree, the added (assign) planes and the connectivity pass.
+ * HK_OK, HK_ERR_CANCELLED (in->cancel said stop; out is freed) or HK_ERR_FAILED with diag. */
 hk_status hk_segment_planes(const hk_seg_input *in, const hk_planes *planes, hk_seg_result *out,
                       hkp_diag *diag);
 /* The write_rules JSON (hk_seg_json.c): segments, planes, the tree and r's vertex_segment;
@@ -209,11 +212,13 @@ int hk_segment_pieces(const uint32_t *tris, uint32_t tri_count, uint32_t vertex_
 hk_status hk_weights_rigid(const hk_skel *skel, uint32_t vertex_count,
                            const uint32_t *vertex_segment, const int *seg_joint, hk_weights *out,
                            hkp_diag *diag);
+/* cancel (may be NULL) is polled per joint: HK_ERR_CANCELLED. */
 hk_status hk_weights_linear(const hk_skel *skel, const double *positions, uint32_t vertex_count,
                             const uint32_t *tris, uint32_t tri_count,
                             const uint32_t *vertex_segment, uint32_t segment_count,
                             const int *seg_joint, double region, uint32_t max_influences,
-                            hk_weights *out, uint32_t *blended, hkp_diag *diag);
+                            hk_weights *out, uint32_t *blended, const hk_cancel *cancel,
+                            hkp_diag *diag);
 
 /* ---- export (hk_model.c, hk_export.c, hk_gltf.c) ------------------------------------------ */
 typedef struct hk_export_input {

@@ -430,6 +430,10 @@ hk_status hk_retarget(const hk_motion *src, const hk_joint *joints, uint32_t nj,
     rest_min = ymin;
     double anim_min = INFINITY;
     for (uint32_t s = 0; s < ns; s++) {
+        if ((s & 255) == 255 && hk_cancel_now(p->cancel)) {
+            rc = HK_CORE_CANCELLED;
+            goto done;
+        }
         frame_to_hanim(src, (uint32_t)(first + s), qF, Fm, &w);
         solve_frame(joints, nj, rj, &w, G);
         for (uint32_t j = 0; j < nj; j++) {
