@@ -14,7 +14,11 @@ hk_add_test(test_exp_cli SOURCES test_exp_cli.c LIBRARIES hanimkit_core
 target_compile_definitions(test_exp_cli PRIVATE HK_EXP_FX="${EXP_FX_DIR}/exp"
                            HK_EXP_ABI11="${EXP_FX_DIR}/abi11")
 # The shipped experiments on a fresh clone beside ../shared: weights.yaml alone is 16 runs of
-# the deform pipeline, so it has its own test and a long limit.
-add_test(NAME test_exp_shipped COMMAND test_exp_cli shipped)
-set_tests_properties(test_exp_shipped PROPERTIES TIMEOUT 3000 SKIP_RETURN_CODE 77
-                     LABELS "shared" ENVIRONMENT "HANIMKIT_PLUGIN_PATH=;CMOCKA_MESSAGE_OUTPUT=stdout")
+# the deform pipeline, so it has its own test and a long limit. Not in sanitizer builds: there
+# it would take most of CI's time to repeat whole-pipeline runs whose code test_exp_cli and the
+# stage tests already run under ASan+UBSan; the release configuration always runs it.
+if(NOT HANIMKIT_SANITIZE)
+  add_test(NAME test_exp_shipped COMMAND test_exp_cli shipped)
+  set_tests_properties(test_exp_shipped PROPERTIES TIMEOUT 3000 SKIP_RETURN_CODE 77
+                       LABELS "shared" ENVIRONMENT "HANIMKIT_PLUGIN_PATH=;CMOCKA_MESSAGE_OUTPUT=stdout")
+endif()
