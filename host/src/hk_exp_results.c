@@ -237,6 +237,63 @@ static char *fmtd(double v)
     return b.s;
 }
 
+/* Each body's preview.png per variant (a pipeline with render.preview writes one), linked by
+ * path rather than inlined: a few hundred kB each would make the page as big as the runs. */
+static void write_previews(doc *o, const hk_exp_data *d)
+{
+    char **rel = hk_xcalloc(d->nv * d->nb + 1, sizeof *rel);
+    size_t found = 0;
+    for (size_t b = 0; b < d->nb; b++)
+        for (size_t v = 0; v < d->nv; v++) {
+            /* with repeats the first repeat's folder, as for the quality metrics */
+            const char *rep = d->repeats > 1 ? "/r1" : "";
+            char *r = hk_sprintf("runs/%s/%s%s/preview.png", d->variants[v], d->bodies[b], rep);
+            char *full = hk_sprintf("%s/%s", d->outdir, r);
+            if (access(full, R_OK) == 0) {
+                rel[b * d->nv + v] = r;
+                found++;
+            } else {
+                free(r);
+            }
+            free(full);
+        }
+    if (found) {
+        heading(o, 2, "Previews");
+        para(o, "Each body's preview.png per variant, from its run folder.");
+        const char **cols = hk_xcalloc(d->nv + 2, sizeof *cols);
+        cols[0] = "body";
+        for (size_t v = 0; v < d->nv; v++)
+            cols[v + 1] = d->variants[v];
+        header(o, cols, d->nv + 1);
+        free(cols);
+        for (size_t b = 0; b < d->nb; b++) {
+            row_begin(o);
+            cell(o, d->bodies[b]);
+            for (size_t v = 0; v < d->nv; v++) {
+                const char *r = rel[b * d->nv + v];
+                if (!r)
+                    cell(o, "-");
+                else if (o->html) {
+                    hk_sb_add(&o->b, "<td><a href=\"");
+                    hk_exp_escape(&o->b, r);
+                    hk_sb_add(&o->b, "\"><img class=\"preview\" loading=\"lazy\" src=\"");
+                    hk_exp_escape(&o->b, r);
+                    hk_sb_add(&o->b, "\" alt=\"");
+                    hk_exp_escape(&o->b, d->bodies[b]);
+                    hk_sb_add(&o->b, "\"></a></td>");
+                } else {
+                    hk_sb_printf(&o->b, " ![%s](%s) |", d->bodies[b], r);
+                }
+            }
+            row_end(o);
+        }
+        table_end(o);
+    }
+    for (size_t i = 0; i < d->nv * d->nb; i++)
+        free(rel[i]);
+    free(rel);
+}
+
 /* The document body shared by results.md and report.html. svgs[m] / diffs[m]: the plots. */
 static void write_doc(doc *o, const hk_exp_data *d, char *const *svgs, char *const *diffs)
 {
@@ -393,6 +450,7 @@ static void write_doc(doc *o, const hk_exp_data *d, char *const *svgs, char *con
         free(stem);
     }
     free(scratch);
+    write_previews(o, d);
 }
 
 static void write_json(hk_json *j, const hk_exp_data *d)
@@ -539,6 +597,7 @@ static const char html_style[] =
     "th,td{border:1px solid #ccc;padding:3px 8px;text-align:left}th{background:#eef2f7}\n"
     "tr:nth-child(even) td{background:#fafbfd}\n"
     ".plots svg{display:block;margin:8px 0;max-width:100%;height:auto}\n"
+    "img.preview{height:160px;width:auto;display:block}\n"
     "</style>\n";
 
 int hk_exp_write_results(const hk_exp_data *d, int quiet)

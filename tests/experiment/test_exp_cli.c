@@ -275,6 +275,64 @@ static void test_roles_order_statistics(void **state)
 }
 
 /* Misspelt metrics and roles are refused before any body runs, naming file:line:column. */
+/* report.html shows each body's preview.png per variant (render.preview, the real plugin). */
+static void test_report_previews(void **state)
+{
+    fx *f = *state;
+    free(write_in(f, "pipeline.yaml",
+                  "hanimkit: 1\nname: fixture\nstages:\n"
+                  "  - id: expt.body\n"
+                  "  - id: expt.fill_a\n"
+                  "  - id: render.preview\n"
+                  "    options: {width: 96, height: 64, landmarks: false, skeleton: false}\n"));
+    free(write_in(f, "bodies.tsv", "id\texpt.body.seed\ns1\t1\ns2\t2\n"));
+    char *ex = write_in(f, "exp.yaml",
+                        "hanimkit: 1\nexperiment: previews\npipeline: pipeline.yaml\n"
+                        "bodies: {manifest: bodies.tsv}\n"
+                        "variants:\n  - name: a\n  - name: b\n"
+                        "    stages: {holefill: expt.fill_b}\n"
+                        "metrics:\n  - holefill.error_mm\n");
+    char *out = hk_path(f->dir, "out");
+    hk_cmd_result r =
+        hk_run_hostv("--plugin-path", PLUGINS, "experiment", ex, "-o", out, "-j", "2", NULL);
+    HK_ASSERT_EXIT(r, 0);
+    hk_cmd_free(&r);
+    char *hp = hk_path(out, "report.html");
+    char *text = hk_read_file(hp, NULL);
+    assert_non_null(text);
+    HK_ASSERT_CONTAINS(text, "<h2>Previews</h2>");
+    static const char *const runs[] = {"runs/a/s1", "runs/b/s1", "runs/a/s2", "runs/b/s2"};
+    const char *at = text;
+    for (size_t i = 0; i < 4; i++) {
+        char want[160];
+        snprintf(want, sizeof want, "<img class=\"preview\" loading=\"lazy\" src=\"%s/preview.png\"",
+                 runs[i]);
+        const char *p = strstr(at, want);
+        if (!p) {
+            print_error("report.html lacks %s (or has it out of body/variant order)\n", want);
+            fail();
+        }
+        at = p + 1;
+        /* the link points at a real PNG of the requested size */
+        char *rd = hk_path(out, runs[i]);
+        char *pp = hk_path(rd, "preview.png");
+        free(rd);
+        size_t n = 0;
+        char *png = hk_read_file(pp, &n);
+        assert_non_null(png);
+        assert_true(n > 24 && !memcmp(png, "\x89PNG\r\n\x1a\n", 8));
+        const unsigned char *u = (const unsigned char *)png;
+        assert_int_equal((unsigned)u[16] << 24 | (unsigned)u[17] << 16 | (unsigned)u[18] << 8 | u[19],
+                         96);
+        free(png);
+        free(pp);
+    }
+    free(text);
+    free(hp);
+    free(out);
+    free(ex);
+}
+
 static void test_unknown_metric(void **state)
 {
     fx *f = *state;
@@ -482,6 +540,7 @@ int main(int argc, char **argv)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test_setup_teardown(test_roles_order_statistics, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_report_previews, setup, teardown),
         cmocka_unit_test_setup_teardown(test_unknown_metric, setup, teardown),
         cmocka_unit_test_setup_teardown(test_run_stage, setup, teardown),
     };
