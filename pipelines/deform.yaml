@@ -22,6 +22,7 @@ inputs:
 outputs:
   rest: rest.ply
   posed: posed.ply
+  preview: preview.png
 stages:
   - id: synth.body
     unless: mesh
@@ -55,3 +56,5 @@ stages:
   - id: write.ply
     label: write.posed
     options: {path: "${output.posed}", pose: l_elbow_flex_090}
+  - id: render.preview                # the posed body: an experiment report shows each scheme
+    options: {path: "${output.preview}", pose: l_elbow_flex_090, landmarks: false, skeleton: false}
