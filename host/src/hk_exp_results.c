@@ -239,7 +239,7 @@ static char *fmtd(double v)
 
 /* Each body's preview.png per variant (a pipeline with render.preview writes one), linked by
  * path rather than inlined: a few hundred kB each would make the page as big as the runs. */
-static void write_previews(doc *o, const hk_exp_data *d)
+static char **find_previews(const hk_exp_data *d)
 {
     char **rel = hk_xcalloc(d->nv * d->nb + 1, sizeof *rel);
     size_t found = 0;
@@ -257,45 +257,61 @@ static void write_previews(doc *o, const hk_exp_data *d)
             }
             free(full);
         }
-    if (found) {
-        heading(o, 2, "Previews");
-        para(o, "Each body's preview.png per variant, from its run folder.");
-        const char **cols = hk_xcalloc(d->nv + 2, sizeof *cols);
-        cols[0] = "body";
-        for (size_t v = 0; v < d->nv; v++)
-            cols[v + 1] = d->variants[v];
-        header(o, cols, d->nv + 1);
-        free(cols);
-        for (size_t b = 0; b < d->nb; b++) {
-            row_begin(o);
-            cell(o, d->bodies[b]);
-            for (size_t v = 0; v < d->nv; v++) {
-                const char *r = rel[b * d->nv + v];
-                if (!r)
-                    cell(o, "-");
-                else if (o->html) {
-                    hk_sb_add(&o->b, "<td><a href=\"");
-                    hk_exp_escape(&o->b, r);
-                    hk_sb_add(&o->b, "\"><img class=\"preview\" loading=\"lazy\" src=\"");
-                    hk_exp_escape(&o->b, r);
-                    hk_sb_add(&o->b, "\" alt=\"");
-                    hk_exp_escape(&o->b, d->bodies[b]);
-                    hk_sb_add(&o->b, "\"></a></td>");
-                } else {
-                    hk_sb_printf(&o->b, " ![%s](%s) |", d->bodies[b], r);
-                }
-            }
-            row_end(o);
-        }
-        table_end(o);
+    if (!found) {
+        free(rel);
+        return NULL;
     }
-    for (size_t i = 0; i < d->nv * d->nb; i++)
+    return rel;
+}
+
+static void free_previews(const hk_exp_data *d, char **rel)
+{
+    for (size_t i = 0; rel && i < d->nv * d->nb; i++)
         free(rel[i]);
     free(rel);
 }
 
-/* The document body shared by results.md and report.html. svgs[m] / diffs[m]: the plots. */
-static void write_doc(doc *o, const hk_exp_data *d, char *const *svgs, char *const *diffs)
+/* rel: find_previews' paths, [b * nv + v]; NULL when no run wrote one. */
+static void write_previews(doc *o, const hk_exp_data *d, char *const *rel)
+{
+    if (!rel)
+        return;
+    heading(o, 2, "Previews");
+    para(o, "Each body's preview.png per variant, from its run folder.");
+    const char **cols = hk_xcalloc(d->nv + 2, sizeof *cols);
+    cols[0] = "body";
+    for (size_t v = 0; v < d->nv; v++)
+        cols[v + 1] = d->variants[v];
+    header(o, cols, d->nv + 1);
+    free(cols);
+    for (size_t b = 0; b < d->nb; b++) {
+        row_begin(o);
+        cell(o, d->bodies[b]);
+        for (size_t v = 0; v < d->nv; v++) {
+            const char *r = rel[b * d->nv + v];
+            if (!r)
+                cell(o, "-");
+            else if (o->html) {
+                hk_sb_add(&o->b, "<td><a href=\"");
+                hk_exp_escape(&o->b, r);
+                hk_sb_add(&o->b, "\"><img class=\"preview\" loading=\"lazy\" src=\"");
+                hk_exp_escape(&o->b, r);
+                hk_sb_add(&o->b, "\" alt=\"");
+                hk_exp_escape(&o->b, d->bodies[b]);
+                hk_sb_add(&o->b, "\"></a></td>");
+            } else {
+                hk_sb_printf(&o->b, " ![%s](%s) |", d->bodies[b], r);
+            }
+        }
+        row_end(o);
+    }
+    table_end(o);
+}
+
+/* The document body shared by results.md and report.html. svgs[m] / diffs[m]: the plots;
+ * previews: find_previews' paths or NULL. */
+static void write_doc(doc *o, const hk_exp_data *d, char *const *svgs, char *const *diffs,
+                      char *const *previews)
 {
     heading(o, 1, d->name);
     if (d->description)
@@ -450,7 +466,7 @@ static void write_doc(doc *o, const hk_exp_data *d, char *const *svgs, char *con
         free(stem);
     }
     free(scratch);
-    write_previews(o, d);
+    write_previews(o, d, previews);
 }
 
 static void write_json(hk_json *j, const hk_exp_data *d)
@@ -663,14 +679,16 @@ int hk_exp_write_results(const hk_exp_data *d, int quiet)
         }
     free(scratch);
     doc md = {{0}, 0}, html = {{0}, 1};
-    write_doc(&md, d, svgs, diffs);
+    char **previews = find_previews(d);
+    write_doc(&md, d, svgs, diffs, previews);
     hk_sb_add(&html.b, "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
                        "<title>");
     hk_exp_escape(&html.b, d->name);
     hk_sb_add(&html.b, "</title>\n");
     hk_sb_add(&html.b, html_style);
     hk_sb_add(&html.b, "</head>\n<body>\n");
-    write_doc(&html, d, svgs, diffs);
+    write_doc(&html, d, svgs, diffs, previews);
+    free_previews(d, previews);
     hk_sb_add(&html.b, "</body>\n</html>\n");
     hk_json j = {0};
     j.pretty = 1;
