@@ -18,9 +18,11 @@ void hk_sb_add(hk_strbuf *b, const char *s);
 void hk_sb_addn(hk_strbuf *b, const char *s, size_t n);
 void hk_sb_printf(hk_strbuf *b, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 void hk_sb_free(hk_strbuf *b);
-/* The whole file as a NUL-terminated string (malloc'd), or NULL when it cannot be opened (errno
- * says why). */
+/* The whole file as a NUL-terminated string (malloc'd), or NULL when it cannot be opened or
+ * read (errno says why; EIO for a read error). */
 char *hk_read_text(const char *path);
+/* The same, with its length in *len: for files that may hold NUL bytes. */
+char *hk_read_bytes(const char *path, size_t *len);
 
 char *hk_strdup(const char *s);
 char *hk_strndup(const char *s, size_t n);

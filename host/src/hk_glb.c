@@ -24,25 +24,14 @@ void hk_glb_free(hk_glb *g)
 int hk_glb_read(const char *path, hk_glb *g, char **err)
 {
     memset(g, 0, sizeof *g);
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        *err = hk_sprintf("%s: cannot open: %s", path, strerror(errno));
+    size_t len = 0;
+    char *data = hk_read_bytes(path, &len);
+    if (!data) {
+        *err = errno == EIO ? hk_sprintf("%s: read error", path)
+                            : hk_sprintf("%s: cannot open: %s", path, strerror(errno));
         return -1;
     }
-    hk_strbuf b = {0};
-    hk_sb_add(&b, "");
-    unsigned char buf[65536];
-    size_t k;
-    while ((k = fread(buf, 1, sizeof buf, f)) > 0)
-        hk_sb_addn(&b, (const char *)buf, k);
-    int rerr = ferror(f);
-    fclose(f);
-    if (rerr) {
-        hk_sb_free(&b);
-        *err = hk_sprintf("%s: read error", path);
-        return -1;
-    }
-    return hk_glb_parse((unsigned char *)b.s, b.len, path, g, err);
+    return hk_glb_parse((unsigned char *)data, len, path, g, err);
 }
 
 int hk_glb_parse(unsigned char *data, size_t size, const char *path, hk_glb *g, char **err)

@@ -122,7 +122,7 @@ void hk_sb_free(hk_strbuf *b)
     b->len = b->cap = 0;
 }
 
-char *hk_read_text(const char *path)
+char *hk_read_bytes(const char *path, size_t *len)
 {
     FILE *f = fopen(path, "rb");
     if (!f)
@@ -133,8 +133,21 @@ char *hk_read_text(const char *path)
     size_t k;
     while ((k = fread(buf, 1, sizeof buf, f)) > 0)
         hk_sb_addn(&s, buf, k);
+    int bad = ferror(f);
     fclose(f);
+    if (bad) {
+        hk_sb_free(&s);
+        errno = EIO;
+        return NULL;
+    }
+    *len = s.len;
     return s.s;
+}
+
+char *hk_read_text(const char *path)
+{
+    size_t len;
+    return hk_read_bytes(path, &len);
 }
 
 static size_t edit_distance(const char *a, const char *b)

@@ -131,29 +131,6 @@ static void html_escape(hk_strbuf *b, const char *s)
     }
 }
 
-/* A file's bytes (malloc'd, *n its length), or NULL with errno set. */
-static unsigned char *slurp(const char *path, size_t *n)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return NULL;
-    hk_strbuf b = {0};
-    hk_sb_add(&b, "");
-    char buf[65536];
-    size_t k;
-    while ((k = fread(buf, 1, sizeof buf, f)) > 0)
-        hk_sb_addn(&b, buf, k);
-    int bad = ferror(f);
-    fclose(f);
-    if (bad) {
-        hk_sb_free(&b);
-        errno = EIO;
-        return NULL;
-    }
-    *n = b.len;
-    return (unsigned char *)b.s;
-}
-
 /* Checks the rules file is segment.planes' and fits the body; NULL or a message. */
 static char *check_rules(const char *path, const char *text, long vertices)
 {
@@ -214,7 +191,7 @@ int hk_view_write(const hk_view_page *p, char **err)
     char *rules = NULL;
     size_t rules_len = 0;
     if (p->rules_path) {
-        rules = (char *)slurp(p->rules_path, &rules_len);
+        rules = hk_read_bytes(p->rules_path, &rules_len);
         if (!rules) {
             *err = hk_sprintf("%s: cannot read: %s", p->rules_path, strerror(errno));
             hk_glb_free(&g);
@@ -253,7 +230,7 @@ int hk_view_write(const hk_view_page *p, char **err)
         unsigned char *src;
         if (m->file) {
             char *fp = hk_path_join(three, m->file);
-            src = slurp(fp, &n);
+            src = (unsigned char *)hk_read_bytes(fp, &n);
             if (!src) {
                 *err = hk_sprintf("%s: cannot read: %s", fp, strerror(errno));
                 free(fp);
