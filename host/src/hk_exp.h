@@ -62,7 +62,4 @@ char *hk_exp_svg_diff(const hk_exp_data *d, size_t m, const hk_exp_pair *pairs, 
  * malloc'd message. */
 int hk_exp_svg_to_png(const char *svg, const char *png_path, char **err);
 
-/* Appends s to b with &, <, > and " escaped (XML and HTML). */
-void hk_exp_escape(hk_strbuf *b, const char *s);
-
 #endif

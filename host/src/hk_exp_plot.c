@@ -10,19 +10,6 @@
 #include "hk_exp.h"
 #include "hk_stats.h"
 
-void hk_exp_escape(hk_strbuf *b, const char *s)
-{
-    for (; s && *s; s++) {
-        switch (*s) {
-        case '&': hk_sb_add(b, "&amp;"); break;
-        case '<': hk_sb_add(b, "&lt;"); break;
-        case '>': hk_sb_add(b, "&gt;"); break;
-        case '"': hk_sb_add(b, "&quot;"); break;
-        default: hk_sb_addn(b, s, 1);
-        }
-    }
-}
-
 /* Text widths for layout: DejaVu Sans (what fontconfig gives "sans-serif" on Debian) averages
  * about 0.6 em per character; overestimating keeps labels inside the canvas. */
 #define FONT_PX 13
@@ -96,7 +83,7 @@ static void draw_x_axis(hk_strbuf *b, const axis_x *a, double y_top, double y_ax
                  "<line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#333\"/>\n"
                  "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\" font-weight=\"bold\">",
                  a->x0, y_axis, a->x1, y_axis, 0.5 * (a->x0 + a->x1), y_axis + 40);
-    hk_exp_escape(b, title);
+    hk_sb_add_html(b, title);
     hk_sb_add(b, "</text>\n");
 }
 
@@ -126,9 +113,9 @@ static void svg_head(hk_strbuf *b, double w, double h, const char *title, const 
                  "font-size=\"%d\">\n<rect width=\"100%%\" height=\"100%%\" fill=\"white\"/>\n"
                  "<text x=\"12\" y=\"22\" font-size=\"15\" font-weight=\"bold\">",
                  w, h, w, h, FONT_PX);
-    hk_exp_escape(b, title);
+    hk_sb_add_html(b, title);
     hk_sb_add(b, "</text>\n<text x=\"12\" y=\"40\" fill=\"#555\">");
-    hk_exp_escape(b, sub);
+    hk_sb_add_html(b, sub);
     hk_sb_add(b, "</text>\n");
 }
 
@@ -173,7 +160,7 @@ char *hk_exp_svg_strip(const hk_exp_data *d, size_t m)
                 missing++;
         }
         hk_sb_printf(&b, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"end\">", left - 10, cy + 4);
-        hk_exp_escape(&b, d->variants[v]);
+        hk_sb_add_html(&b, d->variants[v]);
         hk_sb_add(&b, "</text>\n");
         if (v % 2 == 0)
             hk_sb_printf(&b,
@@ -212,7 +199,7 @@ char *hk_exp_svg_strip(const hk_exp_data *d, size_t m)
                          "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"4\" fill=\"#1f4e8c\" "
                          "fill-opacity=\"0.8\"><title>",
                          ax_px(&ax, x), cy + dy);
-            hk_exp_escape(&b, d->bodies[bd]);
+            hk_sb_add_html(&b, d->bodies[bd]);
             hk_sb_printf(&b, ": %.6g</title></circle>\n", x);
         }
         if (missing)
@@ -287,7 +274,7 @@ char *hk_exp_svg_diff(const hk_exp_data *d, size_t m, const hk_exp_pair *pairs, 
                          "fill=\"#f6f8fb\"/>\n",
                          left, cy - row_h / 2, plot_w, row_h);
         hk_sb_printf(&b, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"end\">", left - 10, cy + 4);
-        hk_exp_escape(&b, d->variants[p->a]);
+        hk_sb_add_html(&b, d->variants[p->a]);
         hk_sb_add(&b, "</text>\n");
         for (size_t bd = 0, k = 0; bd < d->nb; bd++) {
             double x = hk_exp_value(d, m, p->a, bd) - hk_exp_value(d, m, base, bd);
@@ -298,7 +285,7 @@ char *hk_exp_svg_diff(const hk_exp_data *d, size_t m, const hk_exp_pair *pairs, 
                          "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"3.5\" fill=\"#1f4e8c\" "
                          "fill-opacity=\"0.6\"><title>",
                          ax_px(&ax, x), cy + dy);
-            hk_exp_escape(&b, d->bodies[bd]);
+            hk_sb_add_html(&b, d->bodies[bd]);
             hk_sb_printf(&b, ": %.6g</title></circle>\n", x);
         }
         if (!p->n)

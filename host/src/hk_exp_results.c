@@ -162,7 +162,7 @@ typedef struct doc {
 static void cell_text(doc *o, const char *s)
 {
     if (o->html)
-        hk_exp_escape(&o->b, s);
+        hk_sb_add_html(&o->b, s);
     else
         for (; *s; s++)
             hk_sb_add(&o->b, *s == '|' ? "\\|" : (char[2]){*s, 0});
@@ -209,7 +209,7 @@ static void heading(doc *o, int level, const char *text)
 {
     if (o->html) {
         hk_sb_printf(&o->b, "<h%d>", level);
-        hk_exp_escape(&o->b, text);
+        hk_sb_add_html(&o->b, text);
         hk_sb_printf(&o->b, "</h%d>\n", level);
     } else {
         for (int i = 0; i < level; i++)
@@ -222,7 +222,7 @@ static void para(doc *o, const char *text)
 {
     if (o->html) {
         hk_sb_add(&o->b, "<p>");
-        hk_exp_escape(&o->b, text);
+        hk_sb_add_html(&o->b, text);
         hk_sb_add(&o->b, "</p>\n");
     } else {
         hk_sb_printf(&o->b, "%s\n\n", text);
@@ -293,11 +293,11 @@ static void write_previews(doc *o, const hk_exp_data *d, char *const *rel)
                 cell(o, "-");
             else if (o->html) {
                 hk_sb_add(&o->b, "<td><a href=\"");
-                hk_exp_escape(&o->b, r);
+                hk_sb_add_html(&o->b, r);
                 hk_sb_add(&o->b, "\"><img class=\"preview\" loading=\"lazy\" src=\"");
-                hk_exp_escape(&o->b, r);
+                hk_sb_add_html(&o->b, r);
                 hk_sb_add(&o->b, "\" alt=\"");
-                hk_exp_escape(&o->b, d->bodies[b]);
+                hk_sb_add_html(&o->b, d->bodies[b]);
                 hk_sb_add(&o->b, "\"></a></td>");
             } else {
                 hk_sb_printf(&o->b, " ![%s](%s) |", d->bodies[b], r);
@@ -683,7 +683,7 @@ int hk_exp_write_results(const hk_exp_data *d, int quiet)
     write_doc(&md, d, svgs, diffs, previews);
     hk_sb_add(&html.b, "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
                        "<title>");
-    hk_exp_escape(&html.b, d->name);
+    hk_sb_add_html(&html.b, d->name);
     hk_sb_add(&html.b, "</title>\n");
     hk_sb_add(&html.b, html_style);
     hk_sb_add(&html.b, "</head>\n<body>\n");

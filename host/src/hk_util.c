@@ -122,6 +122,19 @@ void hk_sb_free(hk_strbuf *b)
     b->len = b->cap = 0;
 }
 
+void hk_sb_add_html(hk_strbuf *b, const char *s)
+{
+    for (; s && *s; s++) {
+        switch (*s) {
+        case '&': hk_sb_add(b, "&amp;"); break;
+        case '<': hk_sb_add(b, "&lt;"); break;
+        case '>': hk_sb_add(b, "&gt;"); break;
+        case '"': hk_sb_add(b, "&quot;"); break;
+        default: hk_sb_addn(b, s, 1);
+        }
+    }
+}
+
 char *hk_read_bytes(const char *path, size_t *len)
 {
     FILE *f = fopen(path, "rb");

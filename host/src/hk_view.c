@@ -118,19 +118,6 @@ static void base64(hk_strbuf *b, const unsigned char *d, size_t n)
     hk_sb_addn(b, line, k);
 }
 
-static void html_escape(hk_strbuf *b, const char *s)
-{
-    for (; *s; s++) {
-        switch (*s) {
-        case '<': hk_sb_add(b, "&lt;"); break;
-        case '>': hk_sb_add(b, "&gt;"); break;
-        case '&': hk_sb_add(b, "&amp;"); break;
-        case '"': hk_sb_add(b, "&quot;"); break;
-        default: hk_sb_addn(b, s, 1);
-        }
-    }
-}
-
 /* Checks the rules file is segment.planes' and fits the body; NULL or a message. */
 static char *check_rules(const char *path, const char *text, long vertices)
 {
@@ -268,7 +255,7 @@ int hk_view_write(const hk_view_page *p, char **err)
         size_t kl = end ? (size_t)(end - at - 2) : 0;
         const char *key = at + 2;
         if (end && kl == 5 && !strncmp(key, "TITLE", 5))
-            html_escape(&out, title);
+            hk_sb_add_html(&out, title);
         else if (end && kl == 3 && !strncmp(key, "GLB", 3))
             base64(&out, g.data, g.size);
         else if (end && kl == 5 && !strncmp(key, "RULES", 5))
@@ -278,7 +265,7 @@ int hk_view_write(const hk_view_page *p, char **err)
         else if (end && kl == 13 && !strncmp(key, "THREE_LICENSE", 13))
             hk_sb_add(&out, licc.s);
         else if (end && kl == 13 && !strncmp(key, "THREE_VERSION", 13))
-            html_escape(&out, json_version(pkg));
+            hk_sb_add_html(&out, json_version(pkg));
         else {
             hk_sb_addn(&out, at, 2); /* not a placeholder */
             t = at + 2;
