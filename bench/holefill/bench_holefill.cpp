@@ -1,4 +1,4 @@
-// holefill.liepa's core (hk_liepa_fill) against CGAL::Polygon_mesh_processing::
+// holefill.liepa's core (hkp_liepa_fill) against CGAL::Polygon_mesh_processing::
 // triangulate_refine_and_fair_hole, side by side in one run.
 //
 // Part 1, accuracy: holes of radius 2.5/5/10/20 cm around a back point (largest y at 70 % of
@@ -19,8 +19,8 @@
 // Each row also gives our figures with fair_curvature toggled (on, unless HF_CURV=1 made it the
 // run's setting).
 //
-// Part 2, whole body: scan.ply -> hk_clean_mesh (the clean.mesh core, default parameters) ->
-// every hole filled by hk_liepa_fill (one call) and by CGAL (one call per border cycle); time,
+// Part 2, whole body: scan.ply -> hkp_clean_mesh (the clean.mesh core, default parameters) ->
+// every hole filled by hkp_liepa_fill (one call) and by CGAL (one call per border cycle); time,
 // hole count, and the new vertices' deviation from clean.ply (includes the scan's ~0.7 mm noise).
 //
 // usage: bench_holefill DATA_DIR [body...]
@@ -57,7 +57,7 @@ typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef CGAL::Surface_mesh<K::Point_3> SM;
 namespace PMP = CGAL::Polygon_mesh_processing;
 
-// hk_liepa_fill's outputs: one malloc'd block each, released with free()
+// hkp_liepa_fill's outputs: one malloc'd block each, released with free()
 static const hkp_mesh_alloc liepa_out = {hkp_mesh_new_malloc, nullptr};
 
 static double now() {
@@ -66,11 +66,11 @@ static double now() {
 
 struct Dev { double max = 0, rms = 0; size_t n = 0; };
 
-static Dev deviation(const hk_tri_index *ix, const std::vector<double> &pts, double scale) {
+static Dev deviation(const hkp_tri_index *ix, const std::vector<double> &pts, double scale) {
     Dev d; double s2 = 0;
     for (size_t i = 0; i < pts.size() / 3; i++) {
-        hk_closest c;
-        if (!hk_tri_index_closest(ix, &pts[3 * i], INFINITY, &c)) continue;
+        hkp_closest c;
+        if (!hkp_tri_index_closest(ix, &pts[3 * i], INFINITY, &c)) continue;
         d.max = std::fmax(d.max, c.distance * scale); s2 += c.distance * c.distance * scale * scale;
         d.n++;
     }
@@ -165,12 +165,12 @@ static std::vector<double> geodesic(const Mesh &m, const double centre[3]) {
 // from the centre), max and mean signed error (+ = outside the truth), and the worst vertex's
 // offset from the centre.
 static void radial_bins(const char *body, const char *truth_name, double rcm, const Mesh &m,
-                        const hk_tri_index *ix, const std::vector<double> &geo,
+                        const hkp_tri_index *ix, const std::vector<double> &geo,
                         const std::vector<double> &pts, double R, double scale, const double centre[3]) {
     double bmax[10] = {0}, bsum[10] = {0}, worst = 0, wsd = 0; size_t bn[10] = {0}, wi = 0;
     for (size_t i = 0; i < pts.size() / 3; i++) {
-        hk_closest c;
-        if (!hk_tri_index_closest(ix, &pts[3 * i], INFINITY, &c)) continue;
+        hkp_closest c;
+        if (!hkp_tri_index_closest(ix, &pts[3 * i], INFINITY, &c)) continue;
         const uint32_t *t = &m.T[3 * (size_t)c.triangle];
         const double *a = &m.P[3 * (size_t)t[0]], *b = &m.P[3 * (size_t)t[1]], *d = &m.P[3 * (size_t)t[2]];
         double u[3], v[3], n[3], off = 0, g = 0;
@@ -194,7 +194,7 @@ static int accuracy(const char *body, const char *truth_name, const Mesh &m, dou
                     const double centre[3]) {
     uint32_t nv = (uint32_t)(m.P.size() / 3), nt = (uint32_t)(m.T.size() / 3);
     const double *P = m.P.data();
-    hk_tri_index *ix = hk_tri_index_build(P, nv, m.T.data(), nt);
+    hkp_tri_index *ix = hkp_tri_index_build(P, nv, m.T.data(), nt);
     if (!ix) return 1;
     std::vector<double> geo = geodesic(m, centre);
     for (double rcm : {2.5, 5.0, 10.0, 20.0}) {
@@ -209,12 +209,12 @@ static int accuracy(const char *body, const char *truth_name, const Mesh &m, dou
             if (near && !in) for (int k = 0; k < 3; k++) tris.push_back(m.T[3*f+k]);
         }
         hk_mesh hm = {sizeof(hk_mesh), 0, nv, (uint32_t)(tris.size() / 3), const_cast<double *>(P), nullptr, nullptr, tris.data()};
-        hk_liepa_opts o; hk_liepa_opts_default(&o); o.island_fraction = 0;
+        hkp_liepa_opts o; hkp_liepa_opts_default(&o); o.island_fraction = 0;
         std::vector<uint8_t> mask(nv);
         for (uint32_t v = 0; v < nv; v++) mask[v] = geo[v] < R;
         o.fill_mask = mask.data();
-        if (getenv("HF_FAIR")) o.fairing = (hk_fair_mode)atoi(getenv("HF_FAIR"));
-        if (getenv("HF_W")) o.weights = (hk_weight_mode)atoi(getenv("HF_W"));
+        if (getenv("HF_FAIR")) o.fairing = (hkp_fair_mode)atoi(getenv("HF_FAIR"));
+        if (getenv("HF_W")) o.weights = (hkp_weight_mode)atoi(getenv("HF_W"));
         if (getenv("HF_D")) o.density = atof(getenv("HF_D"));
         if (getenv("HF_DP")) o.dp_max = (uint32_t)atoi(getenv("HF_DP"));
         if (getenv("HF_EXACT")) o.exact_max = (uint32_t)atoi(getenv("HF_EXACT"));
@@ -222,10 +222,10 @@ static int accuracy(const char *body, const char *truth_name, const Mesh &m, dou
     if (getenv("HF_FIT")) o.fair_iterations = (uint32_t)atoi(getenv("HF_FIT"));
     if (getenv("HF_FTOL")) o.fair_tolerance = atof(getenv("HF_FTOL"));
         if (getenv("HF_CURV")) o.fair_curvature = atoi(getenv("HF_CURV"));
-        if (getenv("HF_AREA")) o.fair_areas = (hk_area_mode)atoi(getenv("HF_AREA"));
-        hk_mesh *out = nullptr; hk_liepa_stats st; hkp_diag err = {{0}, NULL, NULL};
+        if (getenv("HF_AREA")) o.fair_areas = (hkp_area_mode)atoi(getenv("HF_AREA"));
+        hk_mesh *out = nullptr; hkp_liepa_stats st; hkp_diag err = {{0}, NULL, NULL};
         double t0 = now();
-        if (hk_liepa_fill(&hm, &o, &liepa_out, &out, nullptr, &st, &err)) { std::fprintf(stderr, "%s\n", err.err); return 1; }
+        if (hkp_liepa_fill(&hm, &o, &liepa_out, &out, nullptr, &st, &err)) { std::fprintf(stderr, "%s\n", err.err); return 1; }
         double th = now() - t0;
         std::vector<double> hp(out->positions + 3 * (size_t)st.first_new_vertex, out->positions + 3 * (size_t)out->vertex_count);
         Dev dh = deviation(ix, hp, scale);
@@ -233,8 +233,8 @@ static int accuracy(const char *body, const char *truth_name, const Mesh &m, dou
         free(out);
         // the same options with fair_curvature toggled, for the option's column
         o.fair_curvature = !o.fair_curvature;
-        hk_liepa_stats st2;
-        if (hk_liepa_fill(&hm, &o, &liepa_out, &out, nullptr, &st2, &err)) { std::fprintf(stderr, "%s\n", err.err); return 1; }
+        hkp_liepa_stats st2;
+        if (hkp_liepa_fill(&hm, &o, &liepa_out, &out, nullptr, &st2, &err)) { std::fprintf(stderr, "%s\n", err.err); return 1; }
         std::vector<double> hp2(out->positions + 3 * (size_t)st2.first_new_vertex, out->positions + 3 * (size_t)out->vertex_count);
         Dev dh2 = deviation(ix, hp2, scale);
         free(out);
@@ -250,8 +250,8 @@ static int accuracy(const char *body, const char *truth_name, const Mesh &m, dou
             }
             for (int curv = 0; curv <= 1; curv++) {
                 Q = m.P;
-                hk_fair_params fp = {o.fairing, o.weights, o.fair_iterations, 0, curv, o.fair_areas};
-                if (hk_fair_vertices_ex(Q.data(), nv, sub.data(), (uint32_t)(sub.size() / 3), mask.data(), &fp, nullptr, &err)) { std::fprintf(stderr, "%s\n", err.err); return 1; }
+                hkp_fair_params fp = {o.fairing, o.weights, o.fair_iterations, 0, curv, o.fair_areas};
+                if (hkp_fair_vertices_ex(Q.data(), nv, sub.data(), (uint32_t)(sub.size() / 3), mask.data(), &fp, nullptr, &err)) { std::fprintf(stderr, "%s\n", err.err); return 1; }
                 std::vector<double> qp;
                 for (uint32_t v = 0; v < nv; v++) if (mask[v]) for (int k = 0; k < 3; k++) qp.push_back(Q[3*v+k]);
                 Dev dq = deviation(ix, qp, scale);
@@ -265,9 +265,9 @@ static int accuracy(const char *body, const char *truth_name, const Mesh &m, dou
             uint32_t xv = (uint32_t)(cr.allp.size() / 3);
             std::vector<uint8_t> fm(xv, 0);
             for (uint32_t v : cr.newi) fm[v] = 1;
-            hk_fair_params fp = {o.fairing, o.weights, o.fair_iterations, 0, 0, o.fair_areas};
+            hkp_fair_params fp = {o.fairing, o.weights, o.fair_iterations, 0, 0, o.fair_areas};
             std::vector<double> X = cr.allp;
-            if (hk_fair_vertices_ex(X.data(), xv, cr.allt.data(), (uint32_t)(cr.allt.size() / 3), fm.data(), &fp, nullptr, &err)) { std::fprintf(stderr, "%s\n", err.err); return 1; }
+            if (hkp_fair_vertices_ex(X.data(), xv, cr.allt.data(), (uint32_t)(cr.allt.size() / 3), fm.data(), &fp, nullptr, &err)) { std::fprintf(stderr, "%s\n", err.err); return 1; }
             std::vector<double> xp;
             for (uint32_t v : cr.newi) for (int k = 0; k < 3; k++) xp.push_back(X[3*v+k]);
             Dev dx = deviation(ix, xp, scale);
@@ -278,33 +278,33 @@ static int accuracy(const char *body, const char *truth_name, const Mesh &m, dou
                     cr.newp.size() / 3, th, dh.max, dh.rms, dh2.max, dh2.rms, cr.seconds, dc.max, dc.rms);
         std::fflush(stdout);
     }
-    hk_tri_index_free(ix);
+    hkp_tri_index_free(ix);
     return 0;
 }
 
 struct WholeRow { std::string body; uint32_t faces, loops, maxloop; double th, tc, tcb; Dev dh, dc; uint32_t hleft, cfailed; };
 
-static int whole_body(const std::string &dir, const std::string &b, const hk_tri_index *truth, double scale, WholeRow &row) {
+static int whole_body(const std::string &dir, const std::string &b, const hkp_tri_index *truth, double scale, WholeRow &row) {
     std::string path = dir + "/bodies/" + b + "/scan.ply";
-    hk_ply_read_opts po = {0, 0}; hk_io_mesh im; hkp_diag dg = {};
-    if (hk_ply_read_file(path.c_str(), &po, &im, &dg)) { std::fprintf(stderr, "%s\n", dg.err); return 1; }
+    hkp_ply_read_opts po = {0, 0}; hkp_io_mesh im; hkp_diag dg = {};
+    if (hkp_ply_read_file(path.c_str(), &po, &im, &dg)) { std::fprintf(stderr, "%s\n", dg.err); return 1; }
     hk_mesh pin = im.m; pin.flags = 0; // positions and triangles only
-    hk_clean_params cp; hk_clean_params_default(&cp);
+    hkp_clean_params cp; hkp_clean_params_default(&cp);
     hkp_mesh_alloc alloc = {hkp_mesh_new_malloc, nullptr};
-    hk_mesh *pm = nullptr; hk_clean_stats cs; hkp_diag err = {{0}, NULL, NULL};
-    if (hk_clean_mesh(&pin, &cp, &alloc, &pm, &cs, &err) != HK_OK) { std::fprintf(stderr, "%s: %s\n", path.c_str(), err.err); return 1; }
-    hk_io_mesh_free(&im);
+    hk_mesh *pm = nullptr; hkp_clean_stats cs; hkp_diag err = {{0}, NULL, NULL};
+    if (hkp_clean_mesh(&pin, &cp, &alloc, &pm, &cs, &err) != HK_OK) { std::fprintf(stderr, "%s: %s\n", path.c_str(), err.err); return 1; }
+    hkp_io_mesh_free(&im);
     hk_mesh hm = *pm;
-    hk_liepa_opts o; hk_liepa_opts_default(&o); o.island_fraction = 0; // CGAL keeps islands too
+    hkp_liepa_opts o; hkp_liepa_opts_default(&o); o.island_fraction = 0; // CGAL keeps islands too
     if (getenv("HF_EXACT")) o.exact_max = (uint32_t)atoi(getenv("HF_EXACT"));
     if (getenv("HF_HOPS")) o.delaunay_hops = (uint32_t)atoi(getenv("HF_HOPS"));
     if (getenv("HF_FIT")) o.fair_iterations = (uint32_t)atoi(getenv("HF_FIT"));
     if (getenv("HF_FTOL")) o.fair_tolerance = atof(getenv("HF_FTOL"));
     if (getenv("HF_CURV")) o.fair_curvature = atoi(getenv("HF_CURV"));
-    if (getenv("HF_AREA")) o.fair_areas = (hk_area_mode)atoi(getenv("HF_AREA"));
-    hk_mesh *out = nullptr; hk_liepa_stats st;
+    if (getenv("HF_AREA")) o.fair_areas = (hkp_area_mode)atoi(getenv("HF_AREA"));
+    hk_mesh *out = nullptr; hkp_liepa_stats st;
     double t0 = now();
-    if (hk_liepa_fill(&hm, &o, &liepa_out, &out, nullptr, &st, &err)) { std::fprintf(stderr, "%s\n", err.err); return 1; }
+    if (hkp_liepa_fill(&hm, &o, &liepa_out, &out, nullptr, &st, &err)) { std::fprintf(stderr, "%s\n", err.err); return 1; }
     row.th = now() - t0;
     std::fprintf(stderr, "%s whole body: topology %.3f s, triangulation %.3f, refinement %.3f, fairing %.3f (%u solves), restricted %u, fallbacks %u\n",
                  b.c_str(), st.seconds_topology, st.seconds_triangulation, st.seconds_refinement, st.seconds_fairing, st.fair_solves, st.restricted_loops, st.restricted_fallbacks);
@@ -329,8 +329,8 @@ int main(int argc, char **argv) {
     std::vector<WholeRow> rows;
     for (auto &b : bodies) {
         std::string path = std::string(argv[1]) + "/bodies/" + b + "/clean.ply";
-        hk_ply_read_opts po = {0, 0}; hk_io_mesh im; hkp_diag dg = {};
-        if (hk_ply_read_file(path.c_str(), &po, &im, &dg)) { std::fprintf(stderr, "%s\n", dg.err); return 1; }
+        hkp_ply_read_opts po = {0, 0}; hkp_io_mesh im; hkp_diag dg = {};
+        if (hkp_ply_read_file(path.c_str(), &po, &im, &dg)) { std::fprintf(stderr, "%s\n", dg.err); return 1; }
         double scale = std::string(im.units) == "mm" ? 1.0 : 1000.0; // to mm
         Mesh m;
         m.P.assign(im.m.positions, im.m.positions + 3 * (size_t)im.m.vertex_count);
@@ -350,13 +350,13 @@ int main(int argc, char **argv) {
             loop_subdivide(d, 2);
             if (accuracy(b.c_str(), "loop2", d, scale, centre)) return 1;
         }
-        hk_tri_index *ix = hk_tri_index_build(m.P.data(), nv, m.T.data(), (uint32_t)(m.T.size() / 3));
+        hkp_tri_index *ix = hkp_tri_index_build(m.P.data(), nv, m.T.data(), (uint32_t)(m.T.size() / 3));
         WholeRow row;
-        if (getenv("HF_NO_WHOLE")) { hk_tri_index_free(ix); hk_io_mesh_free(&im); continue; }
+        if (getenv("HF_NO_WHOLE")) { hkp_tri_index_free(ix); hkp_io_mesh_free(&im); continue; }
         if (!ix || whole_body(argv[1], b, ix, scale, row)) return 1;
         rows.push_back(row);
-        hk_tri_index_free(ix);
-        hk_io_mesh_free(&im);
+        hkp_tri_index_free(ix);
+        hkp_io_mesh_free(&im);
     }
     std::printf("\nWhole body: scan.ply after hk_clean_mesh, every hole filled (ours: one hk_liepa_fill call; CGAL: one call per border cycle); deviation of the new vertices from clean.ply (includes scan noise).\n\n");
     std::printf("| body | faces after clean | holes ours / CGAL | largest loop (edges) | hanimkit time s (whole call) | hanimkit max / RMS mm | CGAL time s: fills / + Surface_mesh build | CGAL max / RMS mm |\n|---|---|---|---|---|---|---|---|\n");

@@ -1,6 +1,6 @@
 /* bench_io [N] [DATA_DIR]: best-of-N wall time of reading PLY files through the io core:
  * every shared scan (bodies/ * /scan.ply) and a generated 500k-triangle binary file
- * (float xyz + uchar rgb, uchar/int faces) written with hk_ply_write_file. */
+ * (float xyz + uchar rgb, uchar/int faces) written with hkp_ply_write_file. */
 #include "hk_clock.h"
 #include "hk_io.h"
 
@@ -19,21 +19,21 @@
 
 static int bench_file(const char *label, const char *path, int n)
 {
-    static const hk_ply_read_opts opts = {1, 1};
+    static const hkp_ply_read_opts opts = {1, 1};
     double best = 1e30, sum = 0;
     uint32_t nv = 0, nt = 0;
     for (int i = 0; i < n; i++) {
-        hk_io_mesh m;
+        hkp_io_mesh m;
         hkp_diag d = {{0}, NULL, NULL};
         double t0 = hkp_now();
-        if (hk_ply_read_file(path, &opts, &m, &d)) {
+        if (hkp_ply_read_file(path, &opts, &m, &d)) {
             fprintf(stderr, "%s\n", d.err);
             return -1;
         }
         double t = hkp_now() - t0;
         nv = m.m.vertex_count;
         nt = m.m.triangle_count;
-        hk_io_mesh_free(&m);
+        hkp_io_mesh_free(&m);
         best = t < best ? t : best;
         sum += t;
     }
@@ -85,17 +85,17 @@ int main(int argc, char **argv)
     if (fd < 0)
         return 1;
     close(fd);
-    hk_ply_write_opts wo = {0, 0, 1, 0, "m"};
+    hkp_ply_write_opts wo = {0, 0, 1, 0, "m"};
     hkp_diag d = {{0}, NULL, NULL};
     double t0 = hkp_now();
-    if (hk_ply_write_file(tmpl, &m, &wo, &d)) {
+    if (hkp_ply_write_file(tmpl, &m, &wo, &d)) {
         fprintf(stderr, "%s\n", d.err);
         return 1;
     }
     printf("%-28s write %.1f ms\n", "generated 500k (binary)", (hkp_now() - t0) * 1e3);
     int rc = bench_file("generated 500k (binary)", tmpl, n);
     wo.ascii = 1;
-    if (hk_ply_write_file(tmpl, &m, &wo, &d) == 0)
+    if (hkp_ply_write_file(tmpl, &m, &wo, &d) == 0)
         rc |= bench_file("generated 500k (ascii)", tmpl, n > 3 ? 3 : n);
     unlink(tmpl);
     free(m.positions);

@@ -63,14 +63,14 @@ int main(int argc, char **argv)
     }
     if (runs < 1)
         runs = 1;
-    hk_synth_params p;
-    hk_synth_params_default(&p);
+    hkp_synth_params p;
+    hkp_synth_params_default(&p);
     p.target_triangles = tris;
-    hk_synth_body b;
+    hkp_synth_body b;
     hkp_diag dg = {"", NULL, NULL};
-    if (hk_synth_body_generate(&p, &b, &dg) != HK_OK) {
+    if (hkp_synth_body_generate(&p, &b, &dg) != HK_OK) {
         fprintf(stderr, "bench_render: %s\n", dg.err);
-        hk_synth_body_free(&b);
+        hkp_synth_body_free(&b);
         return 1;
     }
     /* scanner frame (Z up, facing -Y) to H-Anim (Y up, facing +Z), feet at y = 0 */
@@ -99,23 +99,23 @@ int main(int argc, char **argv)
     for (int si = 0; si < 2; si++) {
         uint32_t w = sizes[si][0], h = sizes[si][1];
         stat3 sn = {0, INFINITY, 0, 0}, sr = sn, sp = sn, st = sn, sc_ = sn;
-        hk_render_layout lay;
+        hkp_render_layout lay;
         for (int r = 0; r < runs; r++) {
             double t0 = now(), c0 = cpu();
             static const double up[3] = {0, 1, 0};
-            if (hk_vertex_normals(b.positions, b.vertex_count, b.triangles, b.triangle_count, up,
+            if (hkp_vertex_normals(b.positions, b.vertex_count, b.triangles, b.triangle_count, up,
                                   nrm))
                 return 1;
             double t1 = now();
-            hk_render_scene sc = {b.vertex_count, b.triangle_count, b.positions, nrm, b.colors,
+            hkp_render_scene sc = {b.vertex_count, b.triangle_count, b.positions, nrm, b.colors,
                                   b.triangles, HK_CAESAR_LANDMARK_COUNT, lm, lrgb, 0, NULL,
                                   NULL};
-            if (hk_render_three_views(&sc, w, h, rgb, &lay, &dg)) {
+            if (hkp_render_three_views(&sc, w, h, rgb, &lay, &dg)) {
                 fprintf(stderr, "bench_render: %s\n", dg.err);
                 return 1;
             }
             double t2 = now();
-            if (hk_png_write_rgb(out, rgb, w, h, &dg)) {
+            if (hkp_png_write_rgb(out, rgb, w, h, &dg)) {
                 fprintf(stderr, "bench_render: %s\n", dg.err);
                 return 1;
             }
@@ -136,6 +136,6 @@ int main(int argc, char **argv)
     }
     free(nrm);
     free(rgb);
-    hk_synth_body_free(&b);
+    hkp_synth_body_free(&b);
     return 0;
 }

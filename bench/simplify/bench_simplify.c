@@ -14,7 +14,7 @@
  *   scan    the scan itself (~415k triangles, N(0, 0.7 mm) position and sigma-3 colour noise,
  *           so its distances mostly measure the noise);
  *   smooth  a noise-free, closed, coloured body of ~428k triangles: the body's clean.ply (the
- *           ground truth beside the scan) after one Loop subdivision step (hk_loop_subdivide),
+ *           ground truth beside the scan) after one Loop subdivision step (hkp_loop_subdivide),
  *           coloured from the scan by a bilateral average of the scan vertex colours around the
  *           nearest scan vertex (see smooth_colors), i.e. the issue's "300k -> 50k on a
  *           body-shaped mesh" case;
@@ -54,7 +54,7 @@ typedef struct row {
     const char *method;
     uint32_t faces;
     double time;
-    hk_measure_result m;
+    hkp_measure_result m;
     uint32_t nm_edges, dup_faces;
     long long euler;
     uint32_t loops, comps;
@@ -62,18 +62,18 @@ typedef struct row {
 
 static void topo_of(const hk_mesh *m, row *r)
 {
-    hk_mesh_topo t;
-    hk_topo_summary s;
+    hkp_mesh_topo t;
+    hkp_topo_summary s;
     r->euler = 0;
     r->loops = r->comps = 0;
-    if (hk_topo_build(&t, m->vertex_count, m->triangles, m->triangle_count, NULL))
+    if (hkp_topo_build(&t, m->vertex_count, m->triangles, m->triangle_count, NULL))
         return;
-    if (!hk_topo_summarize(&t, &s)) {
+    if (!hkp_topo_summarize(&t, &s)) {
         r->euler = (long long)s.euler;
         r->loops = s.boundary_loops;
         r->comps = s.components_by_edge;
     }
-    hk_topo_free(&t);
+    hkp_topo_free(&t);
 }
 
 static void print_row(const char *body, const char *input, const row *r)
@@ -99,7 +99,7 @@ static uint64_t fnv(uint64_t h, const void *p, size_t n)
 typedef struct bench_result {
     hk_mesh m;
     uint32_t *source_vertex;
-    hk_simplify_stats st;
+    hkp_simplify_stats st;
 } bench_result;
 
 static int result_alloc(bench_result *r, const hk_mesh *in)
@@ -139,7 +139,7 @@ static uint64_t result_hash(const bench_result *br)
 typedef struct bench_opts {
     int runs, strategies, print_hash, qem_only, inputs; /* inputs: bit 0 scan, bit 1 smooth */
     uint32_t samples, target;
-    hk_qem_opts qo;
+    hkp_qem_opts qo;
     const char *write_dir;
 } bench_opts;
 
@@ -147,14 +147,14 @@ typedef struct bench_opts {
 static int bench_mesh(const char *body, const char *input, const hk_mesh *in, double scale,
                       const bench_opts *o)
 {
-    hk_measure_opts mo = {o->samples, 12345u, scale, NULL};
+    hkp_measure_opts mo = {o->samples, 12345u, scale, NULL};
     uint32_t target = o->target;
     int runs = o->runs, qem_only = o->qem_only;
     row in_row;
     memset(&in_row, 0, sizeof(in_row));
     in_row.method = "input";
     in_row.faces = in->triangle_count;
-    hk_measure_defects(in, &in_row.nm_edges, &in_row.dup_faces);
+    hkp_measure_defects(in, &in_row.nm_edges, &in_row.dup_faces);
     topo_of(in, &in_row);
     memset(&in_row.m, 0, sizeof(in_row.m));
     print_row(body, input, &in_row);
@@ -163,7 +163,7 @@ static int bench_mesh(const char *body, const char *input, const hk_mesh *in, do
     for (int st = 0; st < 2; st++) {
         if (!(o->strategies & (1 << st)))
             continue;
-        hk_qem_opts qo = o->qo;
+        hkp_qem_opts qo = o->qo;
         qo.target_faces = target;
         qo.strategy = st == 0 ? HK_QEM_GREEDY : HK_QEM_PASSES;
         const char *sname = st == 0 ? "greedy" : "passes";
@@ -181,7 +181,7 @@ static int bench_mesh(const char *body, const char *input, const hk_mesh *in, do
                 return -1;
             }
             double t0 = hkp_now();
-            if (hk_qem_simplify(in, &qo, &res.m, res.source_vertex, &res.st, &err)) {
+            if (hkp_qem_simplify(in, &qo, &res.m, res.source_vertex, &res.st, &err)) {
                 fprintf(stderr, "bench_simplify: %s (%s): %s\n", body, input, err.err);
                 result_free(&res);
                 return -1;
@@ -198,8 +198,8 @@ static int bench_mesh(const char *body, const char *input, const hk_mesh *in, do
         if (!qem_only) {
             const hk_mesh qm = res.m;
             q.faces = res.m.triangle_count;
-            hk_measure_meshes(in, &qm, &mo, &q.m);
-            hk_measure_defects(&qm, &q.nm_edges, &q.dup_faces);
+            hkp_measure_meshes(in, &qm, &mo, &q.m);
+            hkp_measure_defects(&qm, &q.nm_edges, &q.dup_faces);
             topo_of(&qm, &q);
             print_row(body, input, &q);
         }
@@ -234,8 +234,8 @@ static int bench_mesh(const char *body, const char *input, const hk_mesh *in, do
     hk_mesh mm = {sizeof(hk_mesh), in->flags & HK_MESH_COLORS, in->vertex_count,
                   (uint32_t)(nout / 3), in->positions, NULL, in->colors, dst};
     mr.faces = mm.triangle_count;
-    hk_measure_meshes(in, &mm, &mo, &mr.m);
-    hk_measure_defects(&mm, &mr.nm_edges, &mr.dup_faces);
+    hkp_measure_meshes(in, &mm, &mo, &mr.m);
+    hkp_measure_defects(&mm, &mr.nm_edges, &mr.dup_faces);
     topo_of(&mm, &mr);
     print_row(body, input, &mr);
     free(fp);
@@ -260,30 +260,30 @@ static int bench_mesh(const char *body, const char *input, const hk_mesh *in, do
 static int smooth_colors(const hk_mesh *scan, double mm_to_mesh, const double *pts, uint32_t n,
                          uint8_t *rgb)
 {
-    hk_point_index *ix = hk_point_index_build(scan->positions, scan->vertex_count);
+    hkp_point_index *ix = hkp_point_index_build(scan->positions, scan->vertex_count);
     uint32_t cap = 1024;
     uint32_t *nb = malloc(cap * sizeof(uint32_t));
     if (!ix || !nb) {
-        hk_point_index_free(ix);
+        hkp_point_index_free(ix);
         free(nb);
         return -1;
     }
     double rad = SMOOTH_RADIUS_MM * mm_to_mesh, sig = SMOOTH_SIGMA_MM * mm_to_mesh;
     for (uint32_t i = 0; i < n; i++) {
-        uint32_t c = hk_point_index_nearest(ix, pts + 3 * (size_t)i, INFINITY, NULL);
+        uint32_t c = hkp_point_index_nearest(ix, pts + 3 * (size_t)i, INFINITY, NULL);
         const double *pc = scan->positions + 3 * (size_t)c;
         const uint8_t *cc = scan->colors + 3 * (size_t)c;
-        uint32_t k = hk_point_index_radius(ix, pc, rad, nb, cap);
+        uint32_t k = hkp_point_index_radius(ix, pc, rad, nb, cap);
         if (k > cap) {
             uint32_t *nn = realloc(nb, k * sizeof(uint32_t));
             if (!nn) {
-                hk_point_index_free(ix);
+                hkp_point_index_free(ix);
                 free(nb);
                 return -1;
             }
             nb = nn;
             cap = k;
-            k = hk_point_index_radius(ix, pc, rad, nb, cap);
+            k = hkp_point_index_radius(ix, pc, rad, nb, cap);
         }
         double acc[3] = {0, 0, 0}, wsum = 0;
         for (uint32_t j = 0; j < k; j++) {
@@ -305,7 +305,7 @@ static int smooth_colors(const hk_mesh *scan, double mm_to_mesh, const double *p
             rgb[3 * (size_t)i + a] = (uint8_t)lround(v < 0 ? 0 : v > 255 ? 255 : v);
         }
     }
-    hk_point_index_free(ix);
+    hkp_point_index_free(ix);
     free(nb);
     return 0;
 }
@@ -327,15 +327,15 @@ static int make_smooth(const char *scan_path, const hk_mesh *scan, double scale,
         return 1;
     fclose(f);
     hkp_diag diag = {{0}, NULL, NULL};
-    hk_io_mesh clean;
-    hk_ply_read_opts ro = {0, 0};
-    if (hk_ply_read_file(path, &ro, &clean, &diag)) {
+    hkp_io_mesh clean;
+    hkp_ply_read_opts ro = {0, 0};
+    if (hkp_ply_read_file(path, &ro, &clean, &diag)) {
         fprintf(stderr, "bench_simplify: %s\n", diag.err);
         return -1;
     }
-    int rc = hk_loop_subdivide(clean.m.positions, clean.m.vertex_count, clean.m.triangles,
+    int rc = hkp_loop_subdivide(clean.m.positions, clean.m.vertex_count, clean.m.triangles,
                                clean.m.triangle_count, &sd_alloc, sd_out);
-    hk_io_mesh_free(&clean);
+    hkp_io_mesh_free(&clean);
     if (rc) {
         fprintf(stderr, "bench_simplify: %s: Loop subdivision failed (%d)\n", path, rc);
         return -1;
@@ -357,9 +357,9 @@ static int make_smooth(const char *scan_path, const hk_mesh *scan, double scale,
 static int bench_file(const char *path, const bench_opts *o)
 {
     hkp_diag diag = {{0}, NULL, NULL};
-    hk_io_mesh io;
-    hk_ply_read_opts ro = {0, 1};
-    if (hk_ply_read_file(path, &ro, &io, &diag)) {
+    hkp_io_mesh io;
+    hkp_ply_read_opts ro = {0, 1};
+    if (hkp_ply_read_file(path, &ro, &io, &diag)) {
         fprintf(stderr, "bench_simplify: %s\n", diag.err);
         return -1;
     }
@@ -402,8 +402,8 @@ static int bench_file(const char *path, const bench_opts *o)
             if (o->write_dir) {
                 char out[1024];
                 snprintf(out, sizeof(out), "%s/%s_smooth.ply", o->write_dir, body);
-                hk_ply_write_opts wo = {0, 0, 1, 0, scale == 1.0 ? "mm" : "m"};
-                if (hk_ply_write_file(out, &sm, &wo, &diag))
+                hkp_ply_write_opts wo = {0, 0, 1, 0, scale == 1.0 ? "mm" : "m"};
+                if (hkp_ply_write_file(out, &sm, &wo, &diag))
                     fprintf(stderr, "bench_simplify: %s\n", diag.err);
             }
             rc = bench_mesh(body, "smooth", &sm, scale, o);
@@ -411,7 +411,7 @@ static int bench_file(const char *path, const bench_opts *o)
             free(rgb);
         }
     }
-    hk_io_mesh_free(&io);
+    hkp_io_mesh_free(&io);
     return rc;
 }
 
@@ -424,7 +424,7 @@ int main(int argc, char **argv)
     o.inputs = 1;
     o.samples = 200000;
     o.target = 50000;
-    hk_qem_opts_default(&o.qo);
+    hkp_qem_opts_default(&o.qo);
     char *files[64];
     int nf = 0;
     for (int i = 1; i < argc; i++) {

@@ -46,7 +46,7 @@ static char *slurp_text(const char *path)
     size_t n = 0;
     hkp_diag dg;
     memset(&dg, 0, sizeof dg);
-    if (hk_io_slurp(path, &d, &n, &dg))
+    if (hkp_io_slurp(path, &d, &n, &dg))
         return NULL;
     return (char *)d;
 }
@@ -160,7 +160,7 @@ static long read_blender(const char *path, uint32_t nv, double *W, double *time_
             continue;
         name[strcspn(name, "#")] = 0; /* "sacroiliac#1": another bone of sacroiliac */
         for (int j = 0; j < NJ; j++)
-            if (!strcmp(name, hk_wref_loa1_names[j]))
+            if (!strcmp(name, hkp_wref_loa1_names[j]))
                 W[v * NJ + (size_t)j] += w;
     }
     fclose(f);
@@ -193,15 +193,15 @@ static int load_json(const char *path, hkp_json_doc *d)
 }
 
 /* The reference rows on mesh (H-Anim frame) from clean_h (clean.ply in the same frame). */
-static double *reference_on(const hk_io_mesh *clean_h, const hk_io_mesh *mesh,
+static double *reference_on(const hkp_io_mesh *clean_h, const hkp_io_mesh *mesh,
                             const hkp_json_doc *rig, const hkp_json_doc *mw, double *dmax)
 {
-    hk_wref_bonemap map;
+    hkp_wref_bonemap map;
     char err[512];
     const char *nm[NJ];
     for (int j = 0; j < NJ; j++)
-        nm[j] = hk_wref_loa1_names[j];
-    if (hk_wref_map_bones(rig, nm, NJ, &map, err, sizeof err)) {
+        nm[j] = hkp_wref_loa1_names[j];
+    if (hkp_wref_map_bones(rig, nm, NJ, &map, err, sizeof err)) {
         fprintf(stderr, "rig: %s\n", err);
         return NULL;
     }
@@ -210,13 +210,13 @@ static double *reference_on(const hk_io_mesh *clean_h, const hk_io_mesh *mesh,
     double *Wc = malloc((size_t)cv * NJ * sizeof *Wc);
     double *R = malloc((size_t)nv * NJ * sizeof *R);
     double dmean;
-    int ok = Wb && Wc && R && !hk_wref_base_weights(mw, "weights", &map, NJ, Wb, err, sizeof err) &&
-             !hk_wref_subdivided(Wb, HK_WREF_BASE_VERTICES, NJ, cv, clean_h->m.triangles,
+    int ok = Wb && Wc && R && !hkp_wref_base_weights(mw, "weights", &map, NJ, Wb, err, sizeof err) &&
+             !hkp_wref_subdivided(Wb, HK_WREF_BASE_VERTICES, NJ, cv, clean_h->m.triangles,
                                  clean_h->m.triangle_count, Wc, err, sizeof err) &&
-             !hk_wref_transfer(Wc, NJ, clean_h->m.positions, cv, clean_h->m.triangles,
+             !hkp_wref_transfer(Wc, NJ, clean_h->m.positions, cv, clean_h->m.triangles,
                                clean_h->m.triangle_count, mesh->m.positions, nv, R, dmax,
                                &dmean, NULL);
-    hk_wref_bonemap_free(&map);
+    hkp_wref_bonemap_free(&map);
     free(Wb);
     free(Wc);
     if (!ok) {
@@ -373,14 +373,14 @@ int main(int argc, char **argv)
                  HK_BENCH_SOURCE_DIR, mesh_path, joints_path, tsv, dir);
         if (run(cmd))
             return 1;
-        hk_io_mesh mesh, clean_h;
+        hkp_io_mesh mesh, clean_h;
         hkp_diag dg;
         memset(&dg, 0, sizeof dg);
-        hk_ply_read_opts po = {0, 0};
+        hkp_ply_read_opts po = {0, 0};
         char ch_path[1200];
         snprintf(ch_path, sizeof ch_path, "%s/clean_h/mesh.ply", dir);
-        if (hk_ply_read_file(mesh_path, &po, &mesh, &dg) ||
-            hk_ply_read_file(ch_path, &po, &clean_h, &dg)) {
+        if (hkp_ply_read_file(mesh_path, &po, &mesh, &dg) ||
+            hkp_ply_read_file(ch_path, &po, &clean_h, &dg)) {
             fprintf(stderr, "%s\n", dg.err);
             return 1;
         }
@@ -391,9 +391,9 @@ int main(int argc, char **argv)
         if (!R)
             return 1;
         uint8_t part[NJ];
-        hk_wref_parts(hk_wref_loa1_names, hk_wref_loa1_parents, NJ, part);
-        hk_wref_scores sc;
-        hk_wref_score(W, R, nv, NJ, part, &sc, NULL);
+        hkp_wref_parts(hkp_wref_loa1_names, hkp_wref_loa1_parents, NJ, part);
+        hkp_wref_scores sc;
+        hkp_wref_score(W, R, nv, NJ, part, &sc, NULL);
         row *r = &rows[nrows++];
         memset(r, 0, sizeof *r);
         snprintf(r->body, sizeof r->body, "%s", label);
@@ -413,8 +413,8 @@ int main(int argc, char **argv)
                 label, bt, unw, r->l1, r->agree, dmax);
         free(W);
         free(R);
-        hk_io_mesh_free(&mesh);
-        hk_io_mesh_free(&clean_h);
+        hkp_io_mesh_free(&mesh);
+        hkp_io_mesh_free(&clean_h);
     }
     lf = fopen("/proc/loadavg", "r");
     if (lf) {

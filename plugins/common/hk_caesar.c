@@ -2,7 +2,7 @@
 
 #include <string.h>
 
-const char *const hk_caesar_landmark_names[HK_CAESAR_LANDMARK_COUNT] = {
+const char *const hkp_caesar_landmark_names[HK_CAESAR_LANDMARK_COUNT] = {
     "Sellion",
     "Rt. Infraorbitale",
     "Lt. Infraorbitale",
@@ -78,10 +78,10 @@ const char *const hk_caesar_landmark_names[HK_CAESAR_LANDMARK_COUNT] = {
     "Crotch",
 };
 
-int hk_caesar_landmark_index(const char *canonical_name)
+int hkp_caesar_landmark_index(const char *canonical_name)
 {
     for (int i = 0; i < HK_CAESAR_LANDMARK_COUNT; i++)
-        if (strcmp(hk_caesar_landmark_names[i], canonical_name) == 0)
+        if (strcmp(hkp_caesar_landmark_names[i], canonical_name) == 0)
             return i;
     return -1;
 }
@@ -91,31 +91,31 @@ int hk_caesar_landmark_index(const char *canonical_name)
 #define HK_CM_TOKENS 12
 #define HK_CM_TOKLEN 32
 
-typedef struct hk_cm_tokens {
+typedef struct hkp_cm_tokens {
     int n;
     char t[HK_CM_TOKENS][HK_CM_TOKLEN];
-} hk_cm_tokens;
+} hkp_cm_tokens;
 
-static int hk_cm_alnum(unsigned char c)
+static int hkp_cm_alnum(unsigned char c)
 {
     return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z');
 }
 
 /* Lower-case alphanumeric words; side words become "lt"/"rt" and move to the front.
  * Returns -1 when the name has too many or too long words. */
-static int hk_cm_tokenize(const char *s, hk_cm_tokens *out)
+static int hkp_cm_tokenize(const char *s, hkp_cm_tokens *out)
 {
     out->n = 0;
     int side = -1;
     char side_tok[3] = "";
     while (*s) {
-        while (*s && !hk_cm_alnum((unsigned char)*s))
+        while (*s && !hkp_cm_alnum((unsigned char)*s))
             s++;
         if (!*s)
             break;
         char w[HK_CM_TOKLEN];
         int l = 0;
-        while (hk_cm_alnum((unsigned char)*s)) {
+        while (hkp_cm_alnum((unsigned char)*s)) {
             if (l == HK_CM_TOKLEN - 1)
                 return -1;
             char c = *s++;
@@ -145,7 +145,7 @@ static int hk_cm_tokenize(const char *s, hk_cm_tokens *out)
 }
 
 /* a is a subsequence of b with the same first letter: "epicn" in "epicondyle". */
-static int hk_cm_abbrev(const char *a, const char *b)
+static int hkp_cm_abbrev(const char *a, const char *b)
 {
     if (a[0] != b[0])
         return 0;
@@ -157,7 +157,7 @@ static int hk_cm_abbrev(const char *a, const char *b)
     return *a == 0;
 }
 
-static int hk_cm_edit1(const char *a, const char *b)
+static int hkp_cm_edit1(const char *a, const char *b)
 {
     size_t la = strlen(a), lb = strlen(b);
     if (la < lb) {
@@ -178,7 +178,7 @@ static int hk_cm_edit1(const char *a, const char *b)
     return strcmp(a + i + 1, b + i) == 0;         /* one insertion */
 }
 
-static int hk_cm_token_score(const char *q, const char *c)
+static int hkp_cm_token_score(const char *q, const char *c)
 {
     if (!strcmp(q, c))
         return 4;
@@ -188,30 +188,30 @@ static int hk_cm_token_score(const char *q, const char *c)
         return 0; /* short words (II, V, lt) must be exact */
     if ((lq < lc && !strncmp(q, c, lq)) || (lc < lq && !strncmp(q, c, lc)))
         return 3;
-    if (lq < lc ? hk_cm_abbrev(q, c) : hk_cm_abbrev(c, q))
+    if (lq < lc ? hkp_cm_abbrev(q, c) : hkp_cm_abbrev(c, q))
         return 2;
-    if (mn >= 5 && hk_cm_edit1(q, c))
+    if (mn >= 5 && hkp_cm_edit1(q, c))
         return 1;
     return 0;
 }
 
-int hk_caesar_match(const char *name)
+int hkp_caesar_match(const char *name)
 {
     if (!name)
         return -1;
-    int exact = hk_caesar_landmark_index(name);
+    int exact = hkp_caesar_landmark_index(name);
     if (exact >= 0)
         return exact;
-    hk_cm_tokens q, c;
-    if (hk_cm_tokenize(name, &q) || q.n == 0)
+    hkp_cm_tokens q, c;
+    if (hkp_cm_tokenize(name, &q) || q.n == 0)
         return -1;
     int best = -1, best_score = 0, tie = 0;
     for (int i = 0; i < HK_CAESAR_LANDMARK_COUNT; i++) {
-        if (hk_cm_tokenize(hk_caesar_landmark_names[i], &c) || c.n != q.n)
+        if (hkp_cm_tokenize(hkp_caesar_landmark_names[i], &c) || c.n != q.n)
             continue;
         int score = 0;
         for (int k = 0; k < q.n; k++) {
-            int s = hk_cm_token_score(q.t[k], c.t[k]);
+            int s = hkp_cm_token_score(q.t[k], c.t[k]);
             if (!s) {
                 score = 0;
                 break;

@@ -1,4 +1,4 @@
-/* The stage wrapper's side of hk_cancel.h: an hk_cancel that asks host->cancelled(). */
+/* The stage wrapper's side of hk_cancel.h: an hkp_cancel that asks host->cancelled(). */
 #ifndef HK_CANCEL_HOST_H
 #define HK_CANCEL_HOST_H
 
@@ -6,22 +6,22 @@
 
 #include "hk_cancel.h"
 
-typedef struct hk_cancel_host {
-    hk_cancel cancel;
+typedef struct hkp_cancel_host {
+    hkp_cancel cancel;
     const hk_host *host;
     hk_ctx *ctx;
-} hk_cancel_host;
+} hkp_cancel_host;
 
-static inline int hk_cancel_host_fn(void *user)
+static inline int hkp_cancel_host_fn(void *user)
 {
-    const hk_cancel_host *h = (const hk_cancel_host *)user;
+    const hkp_cancel_host *h = (const hkp_cancel_host *)user;
     return h->host->cancelled(h->ctx) != 0;
 }
 
-static inline const hk_cancel *hk_cancel_from_host(hk_cancel_host *h, const hk_host *host,
+static inline const hkp_cancel *hkp_cancel_from_host(hkp_cancel_host *h, const hk_host *host,
                                                    hk_ctx *ctx)
 {
-    h->cancel.fn = hk_cancel_host_fn;
+    h->cancel.fn = hkp_cancel_host_fn;
     h->cancel.user = h;
     h->host = host;
     h->ctx = ctx;

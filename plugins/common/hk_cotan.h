@@ -7,10 +7,10 @@
 
 #include "hk_mesh_topo.h"
 
-/* w: t->edge_count values. Degenerate corners (hk_tri_cot: |cross| <= 1e-300) add nothing. */
-void hk_cotan_edge_weights(const hk_mesh_topo *t, const double *positions, double *w);
+/* w: t->edge_count values. Degenerate corners (hkp_tri_cot: |cross| <= 1e-300) add nothing. */
+void hkp_cotan_edge_weights(const hkp_mesh_topo *t, const double *positions, double *w);
 
 /* u^T L u = sum_e c_e (u[a] - u[b])^2 over the edges of t, for one value per vertex. */
-double hk_cotan_quadratic(const hk_mesh_topo *t, const double *c, const double *u);
+double hkp_cotan_quadratic(const hkp_mesh_topo *t, const double *c, const double *u);
 
 #endif

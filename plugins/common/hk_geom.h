@@ -5,48 +5,48 @@
 #include <math.h>
 #include <stdlib.h>
 
-static inline void hk_v3_set(double r[3], double x, double y, double z)
+static inline void hkp_v3_set(double r[3], double x, double y, double z)
 {
     r[0] = x;
     r[1] = y;
     r[2] = z;
 }
-static inline void hk_v3_copy(double r[3], const double a[3])
+static inline void hkp_v3_copy(double r[3], const double a[3])
 {
     r[0] = a[0];
     r[1] = a[1];
     r[2] = a[2];
 }
-static inline void hk_v3_add(double r[3], const double a[3], const double b[3])
+static inline void hkp_v3_add(double r[3], const double a[3], const double b[3])
 {
     r[0] = a[0] + b[0];
     r[1] = a[1] + b[1];
     r[2] = a[2] + b[2];
 }
-static inline void hk_v3_sub(double r[3], const double a[3], const double b[3])
+static inline void hkp_v3_sub(double r[3], const double a[3], const double b[3])
 {
     r[0] = a[0] - b[0];
     r[1] = a[1] - b[1];
     r[2] = a[2] - b[2];
 }
-static inline void hk_v3_scale(double r[3], const double a[3], double s)
+static inline void hkp_v3_scale(double r[3], const double a[3], double s)
 {
     r[0] = a[0] * s;
     r[1] = a[1] * s;
     r[2] = a[2] * s;
 }
 /* r = a + s * b */
-static inline void hk_v3_madd(double r[3], const double a[3], const double b[3], double s)
+static inline void hkp_v3_madd(double r[3], const double a[3], const double b[3], double s)
 {
     r[0] = a[0] + s * b[0];
     r[1] = a[1] + s * b[1];
     r[2] = a[2] + s * b[2];
 }
-static inline double hk_v3_dot(const double a[3], const double b[3])
+static inline double hkp_v3_dot(const double a[3], const double b[3])
 {
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
-static inline void hk_v3_cross(double r[3], const double a[3], const double b[3])
+static inline void hkp_v3_cross(double r[3], const double a[3], const double b[3])
 {
     double x = a[1] * b[2] - a[2] * b[1];
     double y = a[2] * b[0] - a[0] * b[2];
@@ -55,103 +55,103 @@ static inline void hk_v3_cross(double r[3], const double a[3], const double b[3]
     r[1] = y;
     r[2] = z;
 }
-static inline double hk_v3_len2(const double a[3]) { return hk_v3_dot(a, a); }
-static inline double hk_v3_len(const double a[3]) { return sqrt(hk_v3_dot(a, a)); }
-static inline double hk_v3_dist2(const double a[3], const double b[3])
+static inline double hkp_v3_len2(const double a[3]) { return hkp_v3_dot(a, a); }
+static inline double hkp_v3_len(const double a[3]) { return sqrt(hkp_v3_dot(a, a)); }
+static inline double hkp_v3_dist2(const double a[3], const double b[3])
 {
     double d[3];
-    hk_v3_sub(d, a, b);
-    return hk_v3_dot(d, d);
+    hkp_v3_sub(d, a, b);
+    return hkp_v3_dot(d, d);
 }
-static inline double hk_v3_dist(const double a[3], const double b[3])
+static inline double hkp_v3_dist(const double a[3], const double b[3])
 {
-    return sqrt(hk_v3_dist2(a, b));
+    return sqrt(hkp_v3_dist2(a, b));
 }
 /* Normalises in place; returns the old length (0 leaves the vector untouched). */
-static inline double hk_v3_normalize(double a[3])
+static inline double hkp_v3_normalize(double a[3])
 {
-    double l = hk_v3_len(a);
+    double l = hkp_v3_len(a);
     if (l > 0.0)
-        hk_v3_scale(a, a, 1.0 / l);
+        hkp_v3_scale(a, a, 1.0 / l);
     return l;
 }
 
 /* (b - a) x (c - a): twice the area, along the counter-clockwise normal. */
-static inline void hk_tri_cross(double r[3], const double a[3], const double b[3],
+static inline void hkp_tri_cross(double r[3], const double a[3], const double b[3],
                                 const double c[3])
 {
     double e1[3], e2[3];
-    hk_v3_sub(e1, b, a);
-    hk_v3_sub(e2, c, a);
-    hk_v3_cross(r, e1, e2);
+    hkp_v3_sub(e1, b, a);
+    hkp_v3_sub(e2, c, a);
+    hkp_v3_cross(r, e1, e2);
 }
-static inline double hk_tri_area(const double a[3], const double b[3], const double c[3])
+static inline double hkp_tri_area(const double a[3], const double b[3], const double c[3])
 {
     double n[3];
-    hk_tri_cross(n, a, b, c);
-    return 0.5 * hk_v3_len(n);
+    hkp_tri_cross(n, a, b, c);
+    return 0.5 * hkp_v3_len(n);
 }
 /* Unit normal; returns twice the area (0: degenerate, n set to 0). */
-static inline double hk_tri_normal(double n[3], const double a[3], const double b[3],
+static inline double hkp_tri_normal(double n[3], const double a[3], const double b[3],
                                    const double c[3])
 {
-    hk_tri_cross(n, a, b, c);
-    double l = hk_v3_normalize(n);
+    hkp_tri_cross(n, a, b, c);
+    double l = hkp_v3_normalize(n);
     if (l == 0.0)
-        hk_v3_set(n, 0, 0, 0);
+        hkp_v3_set(n, 0, 0, 0);
     return l;
 }
 /* Signed volume of the tetrahedron (o, a, b, c): positive when abc is counter-clockwise seen
  * from outside a closed surface around o. */
-static inline double hk_tet_volume(const double o[3], const double a[3], const double b[3],
+static inline double hkp_tet_volume(const double o[3], const double a[3], const double b[3],
                                    const double c[3])
 {
     double u[3], v[3], w[3], x[3];
-    hk_v3_sub(u, a, o);
-    hk_v3_sub(v, b, o);
-    hk_v3_sub(w, c, o);
-    hk_v3_cross(x, v, w);
-    return hk_v3_dot(u, x) / 6.0;
+    hkp_v3_sub(u, a, o);
+    hkp_v3_sub(v, b, o);
+    hkp_v3_sub(w, c, o);
+    hkp_v3_cross(x, v, w);
+    return hkp_v3_dot(u, x) / 6.0;
 }
 
 /* Squared distance from p to the segment ab (a point when a == b). */
-static inline double hk_seg_dist2(const double p[3], const double a[3], const double b[3])
+static inline double hkp_seg_dist2(const double p[3], const double a[3], const double b[3])
 {
     double ab[3], ap[3], q[3];
-    hk_v3_sub(ab, b, a);
-    hk_v3_sub(ap, p, a);
-    double l2 = hk_v3_len2(ab), t = l2 > 0 ? hk_v3_dot(ap, ab) / l2 : 0;
+    hkp_v3_sub(ab, b, a);
+    hkp_v3_sub(ap, p, a);
+    double l2 = hkp_v3_len2(ab), t = l2 > 0 ? hkp_v3_dot(ap, ab) / l2 : 0;
     t = t < 0 ? 0 : t > 1 ? 1 : t;
-    hk_v3_madd(q, a, ab, t);
-    return hk_v3_dist2(p, q);
+    hkp_v3_madd(q, a, ab, t);
+    return hkp_v3_dist2(p, q);
 }
 
 /* Cotangent of the angle at o in the triangle (o, a, b); 0 for a degenerate corner. */
-static inline double hk_tri_cot(const double o[3], const double a[3], const double b[3])
+static inline double hkp_tri_cot(const double o[3], const double a[3], const double b[3])
 {
     double u[3], v[3], c[3];
-    hk_v3_sub(u, a, o);
-    hk_v3_sub(v, b, o);
-    hk_v3_cross(c, u, v);
-    double s = hk_v3_len(c);
+    hkp_v3_sub(u, a, o);
+    hkp_v3_sub(v, b, o);
+    hkp_v3_cross(c, u, v);
+    double s = hkp_v3_len(c);
     if (s <= 1e-300)
         return 0;
-    return hk_v3_dot(u, v) / s;
+    return hkp_v3_dot(u, v) / s;
 }
 
 /* Meyer et al.'s mixed Voronoi shares of a triangle's area at its corners p0, p1, p2: the
  * Voronoi cell when no angle is obtuse, else half to the obtuse corner and a quarter to each
  * other. share is left untouched for a degenerate non-obtuse triangle (area <= 0). */
-static inline void hk_tri_mixed_areas(const double *p0, const double *p1, const double *p2,
+static inline void hkp_tri_mixed_areas(const double *p0, const double *p1, const double *p2,
                                       double area, double share[3])
 {
     const double *p[3] = {p0, p1, p2};
     double d[3];
     for (int k = 0; k < 3; k++) {
         double u[3], v[3];
-        hk_v3_sub(u, p[(k + 1) % 3], p[k]);
-        hk_v3_sub(v, p[(k + 2) % 3], p[k]);
-        d[k] = hk_v3_dot(u, v);
+        hkp_v3_sub(u, p[(k + 1) % 3], p[k]);
+        hkp_v3_sub(v, p[(k + 2) % 3], p[k]);
+        d[k] = hkp_v3_dot(u, v);
     }
     for (int k = 0; k < 3; k++)
         if (d[k] < 0) {
@@ -164,13 +164,13 @@ static inline void hk_tri_mixed_areas(const double *p0, const double *p1, const 
     /* corner k: (|k k+1|^2 cot(k+2) + |k k+2|^2 cot(k+1)) / 8, cot(j) = d_j / (2 area) */
     for (int k = 0; k < 3; k++) {
         int a = (k + 1) % 3, b = (k + 2) % 3;
-        double lka = hk_v3_dist2(p[k], p[a]), lkb = hk_v3_dist2(p[k], p[b]);
+        double lka = hkp_v3_dist2(p[k], p[a]), lkb = hkp_v3_dist2(p[k], p[b]);
         share[k] = (lka * d[b] + lkb * d[a]) / (16 * area);
     }
 }
 
 /* 3x3 row-major matrix times vector. */
-static inline void hk_m3_mul_v3(double r[3], const double m[9], const double v[3])
+static inline void hkp_m3_mul_v3(double r[3], const double m[9], const double v[3])
 {
     double x = m[0] * v[0] + m[1] * v[1] + m[2] * v[2];
     double y = m[3] * v[0] + m[4] * v[1] + m[5] * v[2];
@@ -180,7 +180,7 @@ static inline void hk_m3_mul_v3(double r[3], const double m[9], const double v[3
     r[2] = z;
 }
 /* 4x4 row-major affine transform of a point (the last row is assumed 0 0 0 1). */
-static inline void hk_m4_mul_point(double r[3], const double m[16], const double p[3])
+static inline void hkp_m4_mul_point(double r[3], const double m[16], const double p[3])
 {
     double x = m[0] * p[0] + m[1] * p[1] + m[2] * p[2] + m[3];
     double y = m[4] * p[0] + m[5] * p[1] + m[6] * p[2] + m[7];
@@ -192,7 +192,7 @@ static inline void hk_m4_mul_point(double r[3], const double m[16], const double
 
 /* 16 numbers separated by spaces or commas (the metadata orient.transform) into m; returns 1
  * when all 16 were there. */
-static inline int hk_m4_parse(const char *text, double m[16])
+static inline int hkp_m4_parse(const char *text, double m[16])
 {
     const char *c = text;
     for (int k = 0; k < 16; k++) {

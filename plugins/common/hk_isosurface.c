@@ -121,19 +121,19 @@ static void build_tables(iso_tables *t)
 }
 
 typedef struct iso_state {
-    const hk_iso_grid *g;
+    const hkp_iso_grid *g;
     float iso;
     float pad; /* value of the virtual outside layer */
     uint32_t px, py;  /* padded layer size: n[0]+2, n[1]+2 */
     int32_t *layer[2]; /* vertex id per (padded sample, lattice direction 1..7), -1 = none */
-    hk_iso_mesh *out;
+    hkp_iso_mesh *out;
     size_t vcap, tcap;
     int failed; /* hk_status */
 } iso_state;
 
 static float sample(const iso_state *s, long i, long j, long k)
 {
-    const hk_iso_grid *g = s->g;
+    const hkp_iso_grid *g = s->g;
     if (i < 0 || j < 0 || k < 0 || i >= (long)g->n[0] || j >= (long)g->n[1] || k >= (long)g->n[2])
         return s->pad;
     return g->values[((size_t)k * g->n[1] + (size_t)j) * g->n[0] + (size_t)i];
@@ -147,7 +147,7 @@ static int32_t edge_vertex(iso_state *s, long i, long j, long k, int dz0, int di
     int32_t *cell = &s->layer[dz0][slot];
     if (*cell >= 0)
         return *cell;
-    hk_iso_mesh *m = s->out;
+    hkp_iso_mesh *m = s->out;
     if (m->vertex_count >= 0x7fffffffu) {
         s->failed = HK_ERR_FAILED;
         return -1;
@@ -170,7 +170,7 @@ static int32_t edge_vertex(iso_state *s, long i, long j, long k, int dz0, int di
         t = 1e-3;
     if (t > 1.0 - 1e-3)
         t = 1.0 - 1e-3;
-    const hk_iso_grid *g = s->g;
+    const hkp_iso_grid *g = s->g;
     double *p = m->positions + 3 * (size_t)m->vertex_count;
     p[0] = g->origin[0] + g->spacing[0] * ((double)i + t * (double)di);
     p[1] = g->origin[1] + g->spacing[1] * ((double)j + t * (double)dj);
@@ -181,7 +181,7 @@ static int32_t edge_vertex(iso_state *s, long i, long j, long k, int dz0, int di
 
 static void emit(iso_state *s, int32_t a, int32_t b, int32_t c)
 {
-    hk_iso_mesh *m = s->out;
+    hkp_iso_mesh *m = s->out;
     if (m->triangle_count >= 0xfffffffeu) {
         s->failed = HK_ERR_FAILED;
         return;
@@ -213,7 +213,7 @@ static void set_err(hkp_diag *diag, const char *msg, long i, long j, long k)
     hkp_errf(diag, "%s (sample %ld,%ld,%ld)", msg, i, j, k);
 }
 
-hk_status hk_isosurface_extract(const hk_iso_grid *g, float iso, hk_iso_mesh *out,
+hk_status hkp_isosurface_extract(const hkp_iso_grid *g, float iso, hkp_iso_mesh *out,
                                 hkp_diag *diag)
 {
     memset(out, 0, sizeof *out);
@@ -341,7 +341,7 @@ hk_status hk_isosurface_extract(const hk_iso_grid *g, float iso, hk_iso_mesh *ou
     return HK_OK;
 }
 
-void hk_iso_mesh_free(hk_iso_mesh *m)
+void hkp_iso_mesh_free(hkp_iso_mesh *m)
 {
     if (!m)
         return;

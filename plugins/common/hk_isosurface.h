@@ -23,31 +23,31 @@
 #include <stddef.h>
 #include <stdint.h>
 
-typedef struct hk_iso_grid {
+typedef struct hkp_iso_grid {
     uint32_t n[3];       /* samples per axis, each >= 1 */
     double origin[3];    /* position of sample (0,0,0) */
     double spacing[3];   /* distance between neighbouring samples per axis, > 0 */
     const float *values; /* n[0]*n[1]*n[2] finite values, x fastest, then y, then z */
-} hk_iso_grid;
+} hkp_iso_grid;
 
 /* Its own form, not a mesh from an hkp_mesh_alloc: it grows cell by cell, and both callers go
  * on editing it (holefill.volumetric cuts it to its largest component, synth.body cuts holes
  * and colours it) before they ask for their output. */
-typedef struct hk_iso_mesh {
+typedef struct hkp_iso_mesh {
     uint32_t vertex_count;
     uint32_t triangle_count;
     double *positions;   /* 3 * vertex_count, malloc'd */
     uint32_t *triangles; /* 3 * triangle_count, malloc'd, CCW seen from outside */
-} hk_iso_mesh;
+} hkp_iso_mesh;
 
-/* Extracts the iso level set of grid into out (zeroed first; free with hk_iso_mesh_free also on
+/* Extracts the iso level set of grid into out (zeroed first; free with hkp_iso_mesh_free also on
  * failure). Deterministic: the output order depends only on the grid values. Every triangle has
  * three distinct vertices, no two triangles share the same vertex set, and every vertex is used.
  * Returns HK_OK; HK_ERR_INPUT (zero size, non-positive spacing, a non-finite value: diag->err
  * names the sample), HK_ERR_NOMEM, or HK_ERR_FAILED (more than 2^32-1 vertices or triangles). */
-hk_status hk_isosurface_extract(const hk_iso_grid *grid, float iso, hk_iso_mesh *out,
+hk_status hkp_isosurface_extract(const hkp_iso_grid *grid, float iso, hkp_iso_mesh *out,
                                 hkp_diag *diag);
 
-void hk_iso_mesh_free(hk_iso_mesh *mesh);
+void hkp_iso_mesh_free(hkp_iso_mesh *mesh);
 
 #endif

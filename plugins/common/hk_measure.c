@@ -9,7 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-static uint64_t hk_ms_next(uint64_t *s)
+static uint64_t hkp_ms_next(uint64_t *s)
 {
     /* splitmix64 */
     uint64_t z = (*s += 0x9E3779B97F4A7C15ull);
@@ -18,9 +18,9 @@ static uint64_t hk_ms_next(uint64_t *s)
     return z ^ (z >> 31);
 }
 
-static double hk_ms_unit(uint64_t *s) { return (double)(hk_ms_next(s) >> 11) * 0x1.0p-53; }
+static double hkp_ms_unit(uint64_t *s) { return (double)(hkp_ms_next(s) >> 11) * 0x1.0p-53; }
 
-static int hk_ms_valid(const hk_mesh *m)
+static int hkp_ms_valid(const hk_mesh *m)
 {
     if (!m || m->vertex_count == 0 || m->triangle_count == 0 || !m->positions || !m->triangles)
         return 0;
@@ -30,7 +30,7 @@ static int hk_ms_valid(const hk_mesh *m)
     return 1;
 }
 
-static void hk_ms_color(const hk_mesh *m, uint32_t t, const double bary[3], double out[3])
+static void hkp_ms_color(const hk_mesh *m, uint32_t t, const double bary[3], double out[3])
 {
     const uint32_t *v = m->triangles + 3 * (size_t)t;
     for (int k = 0; k < 3; k++)
@@ -39,16 +39,16 @@ static void hk_ms_color(const hk_mesh *m, uint32_t t, const double bary[3], doub
                  bary[2] * m->colors[3 * (size_t)v[2] + k];
 }
 
-typedef struct hk_ms_acc {
+typedef struct hkp_ms_acc {
     double sum2, sum, max, csum2;
     uint64_t n;
-} hk_ms_acc;
+} hkp_ms_acc;
 
-static void hk_ms_point(const hk_tri_index *ix, const hk_mesh *other, const double q[3],
-                        const double *qcol, double scale, hk_ms_acc *acc)
+static void hkp_ms_point(const hkp_tri_index *ix, const hk_mesh *other, const double q[3],
+                        const double *qcol, double scale, hkp_ms_acc *acc)
 {
-    hk_closest c;
-    if (!hk_tri_index_closest(ix, q, INFINITY, &c))
+    hkp_closest c;
+    if (!hkp_tri_index_closest(ix, q, INFINITY, &c))
         return;
     double d = c.distance * scale;
     acc->sum2 += d * d;
@@ -58,15 +58,15 @@ static void hk_ms_point(const hk_tri_index *ix, const hk_mesh *other, const doub
     acc->n++;
     if (qcol) {
         double oc[3];
-        hk_ms_color(other, c.triangle, c.bary, oc);
+        hkp_ms_color(other, c.triangle, c.bary, oc);
         for (int k = 0; k < 3; k++)
             acc->csum2 += (oc[k] - qcol[k]) * (oc[k] - qcol[k]);
     }
 }
 
 /* Points of a (vertices + samples) against mesh b. */
-static int hk_ms_side(const hk_mesh *a, const hk_mesh *b, const hk_tri_index *ixb,
-                      const hk_measure_opts *o, uint64_t seed, hk_ms_acc *acc)
+static int hkp_ms_side(const hk_mesh *a, const hk_mesh *b, const hkp_tri_index *ixb,
+                      const hkp_measure_opts *o, uint64_t seed, hkp_ms_acc *acc)
 {
     int colors = a->colors && b->colors && (a->flags & HK_MESH_COLORS) &&
                  (b->flags & HK_MESH_COLORS);
@@ -83,13 +83,13 @@ static int hk_ms_side(const hk_mesh *a, const hk_mesh *b, const hk_tri_index *ix
     for (uint32_t t = 0; t < a->triangle_count; t++) {
         const uint32_t *v = a->triangles + 3 * (size_t)t;
         used[v[0]] = used[v[1]] = used[v[2]] = 1;
-        total += hk_tri_area(a->positions + 3 * (size_t)v[0], a->positions + 3 * (size_t)v[1],
+        total += hkp_tri_area(a->positions + 3 * (size_t)v[0], a->positions + 3 * (size_t)v[1],
                                 a->positions + 3 * (size_t)v[2]);
         cdf[t] = total;
     }
     int rc = 0;
     for (uint32_t i = 0; i < a->vertex_count; i++) {
-        if ((i & 4095) == 4095 && hk_cancel_now(o->cancel)) {
+        if ((i & 4095) == 4095 && hkp_cancel_now(o->cancel)) {
             rc = HK_CORE_CANCELLED;
             break;
         }
@@ -99,15 +99,15 @@ static int hk_ms_side(const hk_mesh *a, const hk_mesh *b, const hk_tri_index *ix
         if (colors)
             for (int k = 0; k < 3; k++)
                 col[k] = a->colors[3 * (size_t)i + k];
-        hk_ms_point(ixb, b, a->positions + 3 * (size_t)i, colors ? col : NULL, o->scale, acc);
+        hkp_ms_point(ixb, b, a->positions + 3 * (size_t)i, colors ? col : NULL, o->scale, acc);
     }
     uint64_t rng = seed;
     for (uint32_t s = 0; s < o->samples && total > 0.0 && !rc; s++) {
-        if ((s & 4095) == 4095 && hk_cancel_now(o->cancel)) {
+        if ((s & 4095) == 4095 && hkp_cancel_now(o->cancel)) {
             rc = HK_CORE_CANCELLED;
             break;
         }
-        double r = hk_ms_unit(&rng) * total;
+        double r = hkp_ms_unit(&rng) * total;
         uint32_t lo = 0, hi = a->triangle_count - 1;
         while (lo < hi) {
             uint32_t mid = lo + (hi - lo) / 2;
@@ -116,7 +116,7 @@ static int hk_ms_side(const hk_mesh *a, const hk_mesh *b, const hk_tri_index *ix
             else
                 hi = mid;
         }
-        double u = hk_ms_unit(&rng), w = hk_ms_unit(&rng);
+        double u = hkp_ms_unit(&rng), w = hkp_ms_unit(&rng);
         double su = sqrt(u);
         double bary[3] = {1.0 - su, su * (1.0 - w), su * w};
         const uint32_t *v = a->triangles + 3 * (size_t)lo;
@@ -127,15 +127,15 @@ static int hk_ms_side(const hk_mesh *a, const hk_mesh *b, const hk_tri_index *ix
                    bary[2] * a->positions[3 * (size_t)v[2] + k];
         double col[3];
         if (colors)
-            hk_ms_color(a, lo, bary, col);
-        hk_ms_point(ixb, b, q, colors ? col : NULL, o->scale, acc);
+            hkp_ms_color(a, lo, bary, col);
+        hkp_ms_point(ixb, b, q, colors ? col : NULL, o->scale, acc);
     }
     free(used);
     free(cdf);
     return rc;
 }
 
-static void hk_ms_finish(const hk_ms_acc *a, int colors, hk_measure_side *s)
+static void hkp_ms_finish(const hkp_ms_acc *a, int colors, hkp_measure_side *s)
 {
     s->count = a->n;
     s->rms = a->n ? sqrt(a->sum2 / (double)a->n) : 0.0;
@@ -144,36 +144,36 @@ static void hk_ms_finish(const hk_ms_acc *a, int colors, hk_measure_side *s)
     s->color_rms = colors && a->n ? sqrt(a->csum2 / (3.0 * (double)a->n)) : NAN;
 }
 
-int hk_measure_meshes(const hk_mesh *a, const hk_mesh *b, const hk_measure_opts *opts,
-                      hk_measure_result *out)
+int hkp_measure_meshes(const hk_mesh *a, const hk_mesh *b, const hkp_measure_opts *opts,
+                      hkp_measure_result *out)
 {
     memset(out, 0, sizeof(*out));
-    if (!hk_ms_valid(a) || !hk_ms_valid(b))
+    if (!hkp_ms_valid(a) || !hkp_ms_valid(b))
         return -1;
-    hk_measure_opts o = *opts;
+    hkp_measure_opts o = *opts;
     if (!(o.scale > 0.0))
         o.scale = 1.0;
-    hk_tri_index *ia = hk_tri_index_build(a->positions, a->vertex_count, a->triangles,
+    hkp_tri_index *ia = hkp_tri_index_build(a->positions, a->vertex_count, a->triangles,
                                           a->triangle_count);
-    hk_tri_index *ib = hk_tri_index_build(b->positions, b->vertex_count, b->triangles,
+    hkp_tri_index *ib = hkp_tri_index_build(b->positions, b->vertex_count, b->triangles,
                                           b->triangle_count);
     if (!ia || !ib) {
-        hk_tri_index_free(ia);
-        hk_tri_index_free(ib);
+        hkp_tri_index_free(ia);
+        hkp_tri_index_free(ib);
         return -2;
     }
-    hk_ms_acc sab, sba;
-    int rc = hk_ms_side(a, b, ib, &o, o.seed, &sab);
+    hkp_ms_acc sab, sba;
+    int rc = hkp_ms_side(a, b, ib, &o, o.seed, &sab);
     if (!rc)
-        rc = hk_ms_side(b, a, ia, &o, o.seed ^ 0x5851F42D4C957F2Dull, &sba);
-    hk_tri_index_free(ia);
-    hk_tri_index_free(ib);
+        rc = hkp_ms_side(b, a, ia, &o, o.seed ^ 0x5851F42D4C957F2Dull, &sba);
+    hkp_tri_index_free(ia);
+    hkp_tri_index_free(ib);
     if (rc)
         return rc;
     int colors = a->colors && b->colors && (a->flags & HK_MESH_COLORS) &&
                  (b->flags & HK_MESH_COLORS);
-    hk_ms_finish(&sab, colors, &out->ab);
-    hk_ms_finish(&sba, colors, &out->ba);
+    hkp_ms_finish(&sab, colors, &out->ab);
+    hkp_ms_finish(&sba, colors, &out->ba);
     double n = (double)(sab.n + sba.n);
     out->rms = n > 0 ? sqrt((sab.sum2 + sba.sum2) / n) : 0.0;
     out->mean = n > 0 ? (sab.sum + sba.sum) / n : 0.0;
@@ -182,34 +182,34 @@ int hk_measure_meshes(const hk_mesh *a, const hk_mesh *b, const hk_measure_opts 
     return 0;
 }
 
-typedef struct hk_ms_tri {
+typedef struct hkp_ms_tri {
     uint32_t s[3];
-} hk_ms_tri;
+} hkp_ms_tri;
 
-static int hk_ms_cmp_tri(const void *x, const void *y)
+static int hkp_ms_cmp_tri(const void *x, const void *y)
 {
-    const hk_ms_tri *a = x, *b = y;
+    const hkp_ms_tri *a = x, *b = y;
     for (int k = 0; k < 3; k++)
         if (a->s[k] != b->s[k])
             return a->s[k] < b->s[k] ? -1 : 1;
     return 0;
 }
 
-int hk_measure_defects(const hk_mesh *m, uint32_t *nonmanifold_edges, uint32_t *duplicate_faces)
+int hkp_measure_defects(const hk_mesh *m, uint32_t *nonmanifold_edges, uint32_t *duplicate_faces)
 {
     *nonmanifold_edges = 0;
     *duplicate_faces = 0;
     if (!m || m->triangle_count == 0)
         return 0;
-    hk_mesh_topo t;
-    int rc = hk_topo_build(&t, m->vertex_count, m->triangles, m->triangle_count, NULL);
+    hkp_mesh_topo t;
+    int rc = hkp_topo_build(&t, m->vertex_count, m->triangles, m->triangle_count, NULL);
     if (rc)
         return rc == -1 ? -1 : -2;
     for (uint32_t e = 0; e < t.edge_count; e++)
         if (t.edge_flags[e] & HK_EDGE_NONMANIFOLD)
             (*nonmanifold_edges)++;
-    hk_topo_free(&t);
-    hk_ms_tri *k = malloc((size_t)m->triangle_count * sizeof(*k));
+    hkp_topo_free(&t);
+    hkp_ms_tri *k = malloc((size_t)m->triangle_count * sizeof(*k));
     if (!k)
         return -2;
     for (uint32_t i = 0; i < m->triangle_count; i++) {
@@ -223,15 +223,15 @@ int hk_measure_defects(const hk_mesh *m, uint32_t *nonmanifold_edges, uint32_t *
         k[i].s[1] = b;
         k[i].s[2] = c;
     }
-    qsort(k, m->triangle_count, sizeof(*k), hk_ms_cmp_tri);
+    qsort(k, m->triangle_count, sizeof(*k), hkp_ms_cmp_tri);
     for (uint32_t i = 1; i < m->triangle_count; i++)
-        if (!hk_ms_cmp_tri(&k[i], &k[i - 1]))
+        if (!hkp_ms_cmp_tri(&k[i], &k[i - 1]))
             (*duplicate_faces)++;
     free(k);
     return 0;
 }
 
-double hk_triangle_min_angle_deg(const double a[3], const double b[3], const double c[3])
+double hkp_triangle_min_angle_deg(const double a[3], const double b[3], const double c[3])
 {
     const double *p[3] = {a, b, c};
     double best = INFINITY;
@@ -253,18 +253,18 @@ double hk_triangle_min_angle_deg(const double a[3], const double b[3], const dou
     return best;
 }
 
-int hk_measure_angles(const hk_mesh *m, hk_angle_summary *out)
+int hkp_measure_angles(const hk_mesh *m, hkp_angle_summary *out)
 {
     memset(out, 0, sizeof(*out));
     if (!m || m->triangle_count == 0)
         return 0;
-    if (!hk_ms_valid(m))
+    if (!hkp_ms_valid(m))
         return -1;
     uint64_t count[HK_ANGLE_BINS] = {0};
     double lo = INFINITY;
     for (uint32_t t = 0; t < m->triangle_count; t++) {
         const uint32_t *v = m->triangles + 3 * (size_t)t;
-        double ang = hk_triangle_min_angle_deg(m->positions + 3 * (size_t)v[0],
+        double ang = hkp_triangle_min_angle_deg(m->positions + 3 * (size_t)v[0],
                                                m->positions + 3 * (size_t)v[1],
                                                m->positions + 3 * (size_t)v[2]);
         if (ang < lo)
@@ -281,7 +281,7 @@ int hk_measure_angles(const hk_mesh *m, hk_angle_summary *out)
     return 0;
 }
 
-double hk_mesh_extent(const hk_mesh *m)
+double hkp_mesh_extent(const hk_mesh *m)
 {
     double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
     for (uint32_t i = 0; m && i < m->vertex_count; i++)
@@ -297,29 +297,29 @@ double hk_mesh_extent(const hk_mesh *m)
     return extent;
 }
 
-int64_t hk_mark_far_vertices(const hk_mesh *m, const hk_mesh *ref, double tol, uint8_t *far)
+int64_t hkp_mark_far_vertices(const hk_mesh *m, const hk_mesh *ref, double tol, uint8_t *far)
 {
-    hk_tri_index *ix = hk_tri_index_build(ref->positions, ref->vertex_count, ref->triangles,
+    hkp_tri_index *ix = hkp_tri_index_build(ref->positions, ref->vertex_count, ref->triangles,
                                           ref->triangle_count);
     if (!ix)
         return -2;
     int64_t n = 0;
     for (uint32_t v = 0; v < m->vertex_count; v++) {
-        hk_closest c;
-        far[v] = !hk_tri_index_closest(ix, m->positions + 3 * (size_t)v, tol, &c);
+        hkp_closest c;
+        far[v] = !hkp_tri_index_closest(ix, m->positions + 3 * (size_t)v, tol, &c);
         n += far[v];
     }
-    hk_tri_index_free(ix);
+    hkp_tri_index_free(ix);
     return n;
 }
 
-const char *hk_units_guess(const hk_mesh *m)
+const char *hkp_units_guess(const hk_mesh *m)
 {
-    double extent = hk_mesh_extent(m);
+    double extent = hkp_mesh_extent(m);
     return extent > 50.0 ? "mm" : extent > 0.5 ? "m" : "";
 }
 
-double hk_measure_mm_scale(const char *units, const hk_mesh *m, int *guessed)
+double hkp_measure_mm_scale(const char *units, const hk_mesh *m, int *guessed)
 {
     if (guessed)
         *guessed = 0;
@@ -332,5 +332,5 @@ double hk_measure_mm_scale(const char *units, const hk_mesh *m, int *guessed)
     }
     if (guessed)
         *guessed = 1;
-    return strcmp(hk_units_guess(m), "mm") == 0 ? 1.0 : 1000.0;
+    return strcmp(hkp_units_guess(m), "mm") == 0 ? 1.0 : 1000.0;
 }

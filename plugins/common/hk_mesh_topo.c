@@ -6,7 +6,7 @@
 
 /* ---- hash map ---------------------------------------------------------------------------- */
 
-static uint64_t hk_mix64(uint64_t x)
+static uint64_t hkp_mix64(uint64_t x)
 {
     /* splitmix64 finaliser: spreads consecutive vertex ids over the whole table. */
     x ^= x >> 30;
@@ -17,7 +17,7 @@ static uint64_t hk_mix64(uint64_t x)
     return x;
 }
 
-int hk_u64map_init(hk_u64map *m, size_t expected_count)
+int hkp_u64map_init(hkp_u64map *m, size_t expected_count)
 {
     memset(m, 0, sizeof *m);
     size_t cap = 16;
@@ -28,7 +28,7 @@ int hk_u64map_init(hk_u64map *m, size_t expected_count)
     m->keys = malloc(cap * sizeof *m->keys);
     m->values = malloc(cap * sizeof *m->values);
     if (!m->keys || !m->values) {
-        hk_u64map_free(m);
+        hkp_u64map_free(m);
         return -1;
     }
     memset(m->keys, 0xff, cap * sizeof *m->keys);
@@ -36,17 +36,17 @@ int hk_u64map_init(hk_u64map *m, size_t expected_count)
     return 0;
 }
 
-void hk_u64map_free(hk_u64map *m)
+void hkp_u64map_free(hkp_u64map *m)
 {
     free(m->keys);
     free(m->values);
     memset(m, 0, sizeof *m);
 }
 
-uint32_t hk_u64map_get(const hk_u64map *m, uint64_t key)
+uint32_t hkp_u64map_get(const hkp_u64map *m, uint64_t key)
 {
     uint32_t mask = m->capacity - 1;
-    for (uint32_t i = (uint32_t)hk_mix64(key) & mask;; i = (i + 1) & mask) {
+    for (uint32_t i = (uint32_t)hkp_mix64(key) & mask;; i = (i + 1) & mask) {
         if (m->keys[i] == key)
             return m->values[i];
         if (m->keys[i] == UINT64_MAX)
@@ -54,10 +54,10 @@ uint32_t hk_u64map_get(const hk_u64map *m, uint64_t key)
     }
 }
 
-uint32_t hk_u64map_put(hk_u64map *m, uint64_t key, uint32_t value)
+uint32_t hkp_u64map_put(hkp_u64map *m, uint64_t key, uint32_t value)
 {
     uint32_t mask = m->capacity - 1;
-    for (uint32_t i = (uint32_t)hk_mix64(key) & mask;; i = (i + 1) & mask) {
+    for (uint32_t i = (uint32_t)hkp_mix64(key) & mask;; i = (i + 1) & mask) {
         if (m->keys[i] == key)
             return m->values[i];
         if (m->keys[i] == UINT64_MAX) {
@@ -73,7 +73,7 @@ uint32_t hk_u64map_put(hk_u64map *m, uint64_t key, uint32_t value)
 
 /* ---- build ------------------------------------------------------------------------------- */
 
-void hk_topo_free(hk_mesh_topo *t)
+void hkp_topo_free(hkp_mesh_topo *t)
 {
     free(t->vt_offset);
     free(t->vt_tri);
@@ -86,7 +86,7 @@ void hk_topo_free(hk_mesh_topo *t)
     memset(t, 0, sizeof *t);
 }
 
-int hk_topo_tri_edge_index(const hk_mesh_topo *t, uint32_t tri, uint32_t a, uint32_t b)
+int hkp_topo_tri_edge_index(const hkp_mesh_topo *t, uint32_t tri, uint32_t a, uint32_t b)
 {
     const uint32_t *v = t->tris + 3 * (size_t)tri;
     for (int k = 0; k < 3; k++) {
@@ -97,13 +97,13 @@ int hk_topo_tri_edge_index(const hk_mesh_topo *t, uint32_t tri, uint32_t a, uint
     return -1;
 }
 
-static int hk_u64_cmp(const void *a, const void *b)
+static int hkp_u64_cmp(const void *a, const void *b)
 {
     uint64_t x = *(const uint64_t *)a, y = *(const uint64_t *)b;
     return x < y ? -1 : x > y;
 }
 
-int hk_topo_build(hk_mesh_topo *t, uint32_t vertex_count, const uint32_t *tris,
+int hkp_topo_build(hkp_mesh_topo *t, uint32_t vertex_count, const uint32_t *tris,
                   uint32_t triangle_count, uint32_t *bad_triangle)
 {
     memset(t, 0, sizeof *t);
@@ -128,7 +128,7 @@ int hk_topo_build(hk_mesh_topo *t, uint32_t vertex_count, const uint32_t *tris,
     t->edge_v = malloc((2 * nc + 1) * sizeof(uint32_t));
     if (!t->vt_offset || !t->vt_tri || !t->tri_edge || !t->tri_nbr || !t->et_tri ||
         !t->edge_v) {
-        hk_topo_free(t);
+        hkp_topo_free(t);
         return -2;
     }
 
@@ -147,7 +147,7 @@ int hk_topo_build(hk_mesh_topo *t, uint32_t vertex_count, const uint32_t *tris,
         uint32_t *fill = t->tri_nbr; /* scratch: next free slot per vertex, size >= V? */
         uint32_t *cursor = (vertex_count <= nc) ? fill : malloc((size_t)vertex_count * 4);
         if (!cursor) {
-            hk_topo_free(t);
+            hkp_topo_free(t);
             return -2;
         }
         memcpy(cursor, t->vt_offset, (size_t)vertex_count * sizeof(uint32_t));
@@ -173,7 +173,7 @@ int hk_topo_build(hk_mesh_topo *t, uint32_t vertex_count, const uint32_t *tris,
         if (!boff || !items) {
             free(boff);
             free(items);
-            hk_topo_free(t);
+            hkp_topo_free(t);
             return -2;
         }
         for (size_t i = 0; i < nc; i++) {
@@ -199,7 +199,7 @@ int hk_topo_build(hk_mesh_topo *t, uint32_t vertex_count, const uint32_t *tris,
             uint64_t *it = items + start;
             uint32_t n = end - start;
             if (n > 24) {
-                qsort(it, n, sizeof *it, hk_u64_cmp);
+                qsort(it, n, sizeof *it, hkp_u64_cmp);
             } else {
                 for (uint32_t x = 1; x < n; x++) {
                     uint64_t key = it[x];
@@ -244,7 +244,7 @@ int hk_topo_build(hk_mesh_topo *t, uint32_t vertex_count, const uint32_t *tris,
     uint32_t *cursor = malloc(((size_t)ne + 1) * sizeof(uint32_t));
     if (!t->et_offset || !t->edge_flags || !cursor) {
         free(cursor);
-        hk_topo_free(t);
+        hkp_topo_free(t);
         return -2;
     }
     for (size_t i = 0; i < nc; i++)
@@ -268,8 +268,8 @@ int hk_topo_build(hk_mesh_topo *t, uint32_t vertex_count, const uint32_t *tris,
         } else if (n == 2) {
             uint32_t f0 = t->et_tri[t->et_offset[e]], f1 = t->et_tri[t->et_offset[e] + 1];
             uint32_t a = t->edge_v[2 * (size_t)e], b = t->edge_v[2 * (size_t)e + 1];
-            int k0 = hk_topo_tri_edge_index(t, f0, a, b);
-            int k1 = hk_topo_tri_edge_index(t, f1, a, b);
+            int k0 = hkp_topo_tri_edge_index(t, f0, a, b);
+            int k1 = hkp_topo_tri_edge_index(t, f1, a, b);
             if (f0 == f1 || k0 < 0 || k1 < 0) {
                 t->edge_flags[e] |= HK_EDGE_NONMANIFOLD; /* one triangle twice: degenerate */
                 continue;
@@ -287,7 +287,7 @@ int hk_topo_build(hk_mesh_topo *t, uint32_t vertex_count, const uint32_t *tris,
 
 /* ---- boundary loops ---------------------------------------------------------------------- */
 
-void hk_topo_loops_free(hk_topo_loops *l)
+void hkp_topo_loops_free(hkp_topo_loops *l)
 {
     free(l->offset);
     free(l->vertices);
@@ -298,7 +298,7 @@ void hk_topo_loops_free(hk_topo_loops *l)
 
 /* From half-edge (tri,k) that ends at vertex b, turn around b through manifold, consistently
  * oriented neighbours until a boundary edge leaving b; returns its half-edge or 0. */
-static int hk_topo_turn(const hk_mesh_topo *t, uint32_t tri, int k, uint32_t *out_tri,
+static int hkp_topo_turn(const hkp_mesh_topo *t, uint32_t tri, int k, uint32_t *out_tri,
                         int *out_k)
 {
     const uint32_t *T = t->tris;
@@ -329,7 +329,7 @@ static int hk_topo_turn(const hk_mesh_topo *t, uint32_t tri, int k, uint32_t *ou
     return 0;
 }
 
-int hk_topo_boundary_loops(const hk_mesh_topo *t, hk_topo_loops *L)
+int hkp_topo_boundary_loops(const hkp_mesh_topo *t, hkp_topo_loops *L)
 {
     memset(L, 0, sizeof *L);
     const uint32_t *T = t->tris;
@@ -344,7 +344,7 @@ int hk_topo_boundary_loops(const hk_mesh_topo *t, hk_topo_loops *L)
     L->closed = malloc((size_t)nb + 1);
     if (!used || !L->vertices || !L->edges || !L->offset || !L->closed) {
         free(used);
-        hk_topo_loops_free(L);
+        hkp_topo_loops_free(L);
         return -2;
     }
     uint32_t pos = 0;
@@ -353,7 +353,7 @@ int hk_topo_boundary_loops(const hk_mesh_topo *t, hk_topo_loops *L)
         if (!(t->edge_flags[e0] & HK_EDGE_BOUNDARY) || used[e0])
             continue;
         uint32_t tri = t->et_tri[t->et_offset[e0]];
-        int k = hk_topo_tri_edge_index(t, tri, t->edge_v[2 * (size_t)e0], t->edge_v[2 * (size_t)e0 + 1]);
+        int k = hkp_topo_tri_edge_index(t, tri, t->edge_v[2 * (size_t)e0], t->edge_v[2 * (size_t)e0 + 1]);
         uint32_t a = T[3 * (size_t)tri + (uint32_t)k];
         uint32_t cur = T[3 * (size_t)tri + (uint32_t)(k + 1) % 3];
         L->vertices[pos] = a;
@@ -365,7 +365,7 @@ int hk_topo_boundary_loops(const hk_mesh_topo *t, hk_topo_loops *L)
         for (;;) {
             uint32_t e2 = HK_TOPO_NONE, t2 = 0;
             int k2 = 0;
-            if (valid && hk_topo_turn(t, tri, k, &t2, &k2)) {
+            if (valid && hkp_topo_turn(t, tri, k, &t2, &k2)) {
                 e2 = t->tri_edge[3 * (size_t)t2 + (uint32_t)k2];
             } else {
                 if (cur == a) {
@@ -427,7 +427,7 @@ int hk_topo_boundary_loops(const hk_mesh_topo *t, hk_topo_loops *L)
 
 /* ---- components -------------------------------------------------------------------------- */
 
-uint32_t hk_topo_components(const hk_mesh_topo *t, hk_topo_connectivity mode,
+uint32_t hkp_topo_components(const hkp_mesh_topo *t, hkp_topo_connectivity mode,
                             uint32_t *tri_component)
 {
     uint32_t nt = t->triangle_count;
@@ -439,29 +439,29 @@ uint32_t hk_topo_components(const hk_mesh_topo *t, hk_topo_connectivity mode,
     if (mode == HK_TOPO_BY_EDGE) {
         for (uint32_t e = 0; e < t->edge_count; e++)
             for (uint32_t s = t->et_offset[e] + 1; s < t->et_offset[e + 1]; s++)
-                hk_uf_union(p, t->et_tri[t->et_offset[e]], t->et_tri[s]);
+                hkp_uf_union(p, t->et_tri[t->et_offset[e]], t->et_tri[s]);
     } else {
         for (uint32_t v = 0; v < t->vertex_count; v++)
             for (uint32_t s = t->vt_offset[v] + 1; s < t->vt_offset[v + 1]; s++)
-                hk_uf_union(p, t->vt_tri[t->vt_offset[v]], t->vt_tri[s]);
+                hkp_uf_union(p, t->vt_tri[t->vt_offset[v]], t->vt_tri[s]);
     }
     uint32_t n = 0;
     for (uint32_t i = 0; i < nt; i++) {
-        uint32_t r = hk_uf_find(p, i);
+        uint32_t r = hkp_uf_find(p, i);
         tri_component[i] = (r == i) ? n++ : tri_component[r];
     }
     free(p);
     return n;
 }
 
-int hk_topo_component_stats(const hk_mesh_topo *t, const uint32_t *tc, uint32_t nc,
-                            const hk_topo_loops *loops, const double *P, hk_topo_component *out)
+int hkp_topo_component_stats(const hkp_mesh_topo *t, const uint32_t *tc, uint32_t nc,
+                            const hkp_topo_loops *loops, const double *P, hkp_topo_component *out)
 {
     memset(out, 0, (size_t)nc * sizeof *out);
     for (uint32_t c = 0; c < nc; c++)
         out[c].first_triangle = HK_TOPO_NONE;
     for (uint32_t f = 0; f < t->triangle_count; f++) {
-        hk_topo_component *c = &out[tc[f]];
+        hkp_topo_component *c = &out[tc[f]];
         c->triangles++;
         if (c->first_triangle == HK_TOPO_NONE)
             c->first_triangle = f;
@@ -477,7 +477,7 @@ int hk_topo_component_stats(const hk_mesh_topo *t, const uint32_t *tc, uint32_t 
         }
     }
     for (uint32_t e = 0; e < t->edge_count; e++) {
-        hk_topo_component *c = &out[tc[t->et_tri[t->et_offset[e]]]];
+        hkp_topo_component *c = &out[tc[t->et_tri[t->et_offset[e]]]];
         c->edges++;
         if (t->edge_flags[e] & HK_EDGE_BOUNDARY)
             c->boundary_edges++;
@@ -512,7 +512,7 @@ int hk_topo_component_stats(const hk_mesh_topo *t, const uint32_t *tc, uint32_t 
 
 /* ---- fans -------------------------------------------------------------------------------- */
 
-static uint32_t hk_local_index(const uint32_t *list, uint32_t n, uint32_t tri)
+static uint32_t hkp_local_index(const uint32_t *list, uint32_t n, uint32_t tri)
 {
     uint32_t lo = 0, hi = n;
     while (lo < hi) {
@@ -525,7 +525,7 @@ static uint32_t hk_local_index(const uint32_t *list, uint32_t n, uint32_t tri)
     return (lo < n && list[lo] == tri) ? lo : HK_TOPO_NONE;
 }
 
-uint32_t hk_topo_vertex_fans(const hk_mesh_topo *t, uint32_t v, uint32_t *fan_of, uint32_t *p)
+uint32_t hkp_topo_vertex_fans(const hkp_mesh_topo *t, uint32_t v, uint32_t *fan_of, uint32_t *p)
 {
     const uint32_t *list = t->vt_tri + t->vt_offset[v];
     uint32_t n = t->vt_offset[v + 1] - t->vt_offset[v];
@@ -540,21 +540,21 @@ uint32_t hk_topo_vertex_fans(const hk_mesh_topo *t, uint32_t v, uint32_t *fan_of
                 continue;
             uint32_t e = t->tri_edge[3 * (size_t)f + (uint32_t)k];
             for (uint32_t s = t->et_offset[e]; s < t->et_offset[e + 1]; s++) {
-                uint32_t j = hk_local_index(list, n, t->et_tri[s]);
+                uint32_t j = hkp_local_index(list, n, t->et_tri[s]);
                 if (j != HK_TOPO_NONE)
-                    hk_uf_union(p, i, j);
+                    hkp_uf_union(p, i, j);
             }
         }
     }
     uint32_t fans = 0;
     for (uint32_t i = 0; i < n; i++) {
-        uint32_t r = hk_uf_find(p, i);
+        uint32_t r = hkp_uf_find(p, i);
         fan_of[i] = (r == i) ? fans++ : fan_of[r];
     }
     return fans;
 }
 
-uint32_t hk_topo_nonmanifold_vertices(const hk_mesh_topo *t, uint8_t *flags)
+uint32_t hkp_topo_nonmanifold_vertices(const hkp_mesh_topo *t, uint8_t *flags)
 {
     uint32_t maxv = 1;
     for (uint32_t v = 0; v < t->vertex_count; v++) {
@@ -567,7 +567,7 @@ uint32_t hk_topo_nonmanifold_vertices(const hk_mesh_topo *t, uint8_t *flags)
         return HK_TOPO_NONE;
     uint32_t count = 0;
     for (uint32_t v = 0; v < t->vertex_count; v++) {
-        uint32_t fans = hk_topo_vertex_fans(t, v, buf, buf + maxv);
+        uint32_t fans = hkp_topo_vertex_fans(t, v, buf, buf + maxv);
         if (flags)
             flags[v] = fans > 1;
         count += fans > 1;
@@ -578,7 +578,7 @@ uint32_t hk_topo_nonmanifold_vertices(const hk_mesh_topo *t, uint8_t *flags)
 
 /* ---- summary ----------------------------------------------------------------------------- */
 
-int hk_topo_summarize(const hk_mesh_topo *t, hk_topo_summary *s)
+int hkp_topo_summarize(const hkp_mesh_topo *t, hkp_topo_summary *s)
 {
     memset(s, 0, sizeof *s);
     s->vertices = t->vertex_count;
@@ -595,18 +595,18 @@ int hk_topo_summarize(const hk_mesh_topo *t, hk_topo_summary *s)
         s->nonmanifold_edges += (t->edge_flags[e] & HK_EDGE_NONMANIFOLD) != 0;
         s->inconsistent_edges += (t->edge_flags[e] & HK_EDGE_INCONSISTENT) != 0;
     }
-    hk_topo_loops loops;
-    if (hk_topo_boundary_loops(t, &loops) != 0)
+    hkp_topo_loops loops;
+    if (hkp_topo_boundary_loops(t, &loops) != 0)
         return -2;
     s->boundary_loops = loops.count;
-    hk_topo_loops_free(&loops);
+    hkp_topo_loops_free(&loops);
     uint32_t *tc = malloc(((size_t)t->triangle_count + 1) * sizeof(uint32_t));
     if (!tc)
         return -2;
-    s->components_by_edge = hk_topo_components(t, HK_TOPO_BY_EDGE, tc);
-    s->components_by_vertex = hk_topo_components(t, HK_TOPO_BY_VERTEX, tc);
+    s->components_by_edge = hkp_topo_components(t, HK_TOPO_BY_EDGE, tc);
+    s->components_by_vertex = hkp_topo_components(t, HK_TOPO_BY_VERTEX, tc);
     free(tc);
-    s->nonmanifold_vertices = hk_topo_nonmanifold_vertices(t, NULL);
+    s->nonmanifold_vertices = hkp_topo_nonmanifold_vertices(t, NULL);
     if (s->components_by_edge == HK_TOPO_NONE || s->components_by_vertex == HK_TOPO_NONE ||
         s->nonmanifold_vertices == HK_TOPO_NONE)
         return -2;
@@ -617,7 +617,7 @@ int hk_topo_summarize(const hk_mesh_topo *t, hk_topo_summary *s)
     return 0;
 }
 
-int hk_topo_vertex_edges(const hk_mesh_topo *t, uint32_t **offset, uint32_t **edges)
+int hkp_topo_vertex_edges(const hkp_mesh_topo *t, uint32_t **offset, uint32_t **edges)
 {
     uint32_t nv = t->vertex_count, ne = t->edge_count;
     uint32_t *off = calloc((size_t)nv + 1, sizeof *off);

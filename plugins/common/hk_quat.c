@@ -5,13 +5,13 @@
 
 #define HK_PI 3.14159265358979323846
 
-void hk_quat_identity(double q[4])
+void hkp_quat_identity(double q[4])
 {
     q[0] = 1;
     q[1] = q[2] = q[3] = 0;
 }
 
-void hk_quat_mul(double r[4], const double a[4], const double b[4])
+void hkp_quat_mul(double r[4], const double a[4], const double b[4])
 {
     double w = a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3];
     double x = a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2];
@@ -23,7 +23,7 @@ void hk_quat_mul(double r[4], const double a[4], const double b[4])
     r[3] = z;
 }
 
-void hk_quat_conj(double r[4], const double a[4])
+void hkp_quat_conj(double r[4], const double a[4])
 {
     r[0] = a[0];
     r[1] = -a[1];
@@ -31,18 +31,18 @@ void hk_quat_conj(double r[4], const double a[4])
     r[3] = -a[3];
 }
 
-void hk_quat_normalize(double q[4])
+void hkp_quat_normalize(double q[4])
 {
     double l = sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
     if (l > 0) {
         for (int i = 0; i < 4; i++)
             q[i] /= l;
     } else {
-        hk_quat_identity(q);
+        hkp_quat_identity(q);
     }
 }
 
-void hk_quat_rotate(double r[3], const double q[4], const double v[3])
+void hkp_quat_rotate(double r[3], const double q[4], const double v[3])
 {
     /* v + 2 u x (u x v + w v), u = vector part */
     const double *u = q + 1;
@@ -54,11 +54,11 @@ void hk_quat_rotate(double r[3], const double q[4], const double v[3])
     r[2] = v[2] + 2 * c[2];
 }
 
-void hk_quat_from_axis_angle(double q[4], const double axis[3], double radians)
+void hkp_quat_from_axis_angle(double q[4], const double axis[3], double radians)
 {
     double l = sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
     if (l == 0) {
-        hk_quat_identity(q);
+        hkp_quat_identity(q);
         return;
     }
     double s = sin(0.5 * radians) / l;
@@ -68,7 +68,7 @@ void hk_quat_from_axis_angle(double q[4], const double axis[3], double radians)
     q[3] = axis[2] * s;
 }
 
-void hk_quat_to_axis_angle(const double q[4], double axis[3], double *radians)
+void hkp_quat_to_axis_angle(const double q[4], double axis[3], double *radians)
 {
     double w = q[0], x = q[1], y = q[2], z = q[3];
     if (w < 0) { /* the same rotation, angle <= pi */
@@ -90,12 +90,12 @@ void hk_quat_to_axis_angle(const double q[4], double axis[3], double *radians)
     *radians = 2 * atan2(s, w);
 }
 
-void hk_quat_from_to(double q[4], const double a[3], const double b[3])
+void hkp_quat_from_to(double q[4], const double a[3], const double b[3])
 {
     double la = sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
     double lb = sqrt(b[0] * b[0] + b[1] * b[1] + b[2] * b[2]);
     if (la == 0 || lb == 0) {
-        hk_quat_identity(q);
+        hkp_quat_identity(q);
         return;
     }
     double u[3] = {a[0] / la, a[1] / la, a[2] / la}, v[3] = {b[0] / lb, b[1] / lb, b[2] / lb};
@@ -107,7 +107,7 @@ void hk_quat_from_to(double q[4], const double a[3], const double b[3])
             p[1] = 0;
             p[2] = -u[0];
         }
-        hk_quat_from_axis_angle(q, p, HK_PI);
+        hkp_quat_from_axis_angle(q, p, HK_PI);
         return;
     }
     /* half-way quaternion: (1 + d, u x v), normalised */
@@ -115,10 +115,10 @@ void hk_quat_from_to(double q[4], const double a[3], const double b[3])
     q[1] = u[1] * v[2] - u[2] * v[1];
     q[2] = u[2] * v[0] - u[0] * v[2];
     q[3] = u[0] * v[1] - u[1] * v[0];
-    hk_quat_normalize(q);
+    hkp_quat_normalize(q);
 }
 
-void hk_quat_slerp(double r[4], const double a[4], const double b[4], double t)
+void hkp_quat_slerp(double r[4], const double a[4], const double b[4], double t)
 {
     double d = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
     double bb[4] = {b[0], b[1], b[2], b[3]};
@@ -138,10 +138,10 @@ void hk_quat_slerp(double r[4], const double a[4], const double b[4], double t)
     }
     for (int i = 0; i < 4; i++)
         r[i] = wa * a[i] + wb * bb[i];
-    hk_quat_normalize(r);
+    hkp_quat_normalize(r);
 }
 
-double hk_quat_angle(const double a[4], const double b[4])
+double hkp_quat_angle(const double a[4], const double b[4])
 {
     double d = fabs(a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]);
     if (d > 1)
@@ -149,7 +149,7 @@ double hk_quat_angle(const double a[4], const double b[4])
     return 2 * acos(d);
 }
 
-void hk_quat_to_m3(double m[9], const double q[4])
+void hkp_quat_to_m3(double m[9], const double q[4])
 {
     double w = q[0], x = q[1], y = q[2], z = q[3];
     m[0] = 1 - 2 * (y * y + z * z);
@@ -163,7 +163,7 @@ void hk_quat_to_m3(double m[9], const double q[4])
     m[8] = 1 - 2 * (x * x + y * y);
 }
 
-void hk_quat_from_m3(double q[4], const double m[9])
+void hkp_quat_from_m3(double q[4], const double m[9])
 {
     double tr = m[0] + m[4] + m[8];
     if (tr > 0) {
@@ -191,21 +191,21 @@ void hk_quat_from_m3(double q[4], const double m[9])
         q[2] = (m[5] + m[7]) / s;
         q[3] = 0.25 * s;
     }
-    hk_quat_normalize(q);
+    hkp_quat_normalize(q);
 }
 
-void hk_quat_from_euler_deg(double q[4], const unsigned axes[3], const double deg[3])
+void hkp_quat_from_euler_deg(double q[4], const unsigned axes[3], const double deg[3])
 {
-    hk_quat_identity(q);
+    hkp_quat_identity(q);
     for (int i = 0; i < 3; i++) {
         double axis[3] = {0, 0, 0}, r[4];
         axis[axes[i] % 3] = 1;
-        hk_quat_from_axis_angle(r, axis, deg[i] * (HK_PI / 180.0));
-        hk_quat_mul(q, q, r);
+        hkp_quat_from_axis_angle(r, axis, deg[i] * (HK_PI / 180.0));
+        hkp_quat_mul(q, q, r);
     }
 }
 
-int hk_quat_to_euler_deg(double deg[3], const unsigned axes[3], const double q[4])
+int hkp_quat_to_euler_deg(double deg[3], const unsigned axes[3], const double q[4])
 {
     unsigned i = axes[0], j = axes[1], k = axes[2];
     if (i > 2 || j > 2 || k > 2 || i == j || j == k || i == k)
@@ -213,7 +213,7 @@ int hk_quat_to_euler_deg(double deg[3], const unsigned axes[3], const double q[4
     /* R = R_i(a) R_j(b) R_k(c); s = +1 for the cyclic orders XYZ, YZX, ZXY */
     double s = ((j + 3 - i) % 3 == 1) ? 1.0 : -1.0;
     double m[9];
-    hk_quat_to_m3(m, q);
+    hkp_quat_to_m3(m, q);
 #define M(r, c) m[3 * (r) + (c)]
     double sb = s * M(i, k);
     if (sb > 1)

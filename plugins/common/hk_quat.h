@@ -4,29 +4,29 @@
 #ifndef HK_QUAT_H
 #define HK_QUAT_H
 
-void hk_quat_identity(double q[4]);
-void hk_quat_mul(double r[4], const double a[4], const double b[4]);
-void hk_quat_conj(double r[4], const double a[4]);
-void hk_quat_normalize(double q[4]);
+void hkp_quat_identity(double q[4]);
+void hkp_quat_mul(double r[4], const double a[4], const double b[4]);
+void hkp_quat_conj(double r[4], const double a[4]);
+void hkp_quat_normalize(double q[4]);
 /* r = q v q* */
-void hk_quat_rotate(double r[3], const double q[4], const double v[3]);
-void hk_quat_from_axis_angle(double q[4], const double axis[3], double radians);
+void hkp_quat_rotate(double r[3], const double q[4], const double v[3]);
+void hkp_quat_from_axis_angle(double q[4], const double axis[3], double radians);
 /* Axis is unit; angle in [0, pi]; the identity gives axis (0, 0, 1) and angle 0. */
-void hk_quat_to_axis_angle(const double q[4], double axis[3], double *radians);
+void hkp_quat_to_axis_angle(const double q[4], double axis[3], double *radians);
 /* Smallest rotation taking direction a to direction b (neither needs to be unit; a zero vector
  * gives the identity). */
-void hk_quat_from_to(double q[4], const double a[3], const double b[3]);
+void hkp_quat_from_to(double q[4], const double a[3], const double b[3]);
 /* Shortest-path spherical interpolation, t in [0, 1]. */
-void hk_quat_slerp(double r[4], const double a[4], const double b[4], double t);
+void hkp_quat_slerp(double r[4], const double a[4], const double b[4], double t);
 /* Angle of the rotation a^-1 b, in [0, pi]. */
-double hk_quat_angle(const double a[4], const double b[4]);
+double hkp_quat_angle(const double a[4], const double b[4]);
 /* Row-major 3x3 matrices. */
-void hk_quat_to_m3(double m[9], const double q[4]);
-void hk_quat_from_m3(double q[4], const double m[9]);
+void hkp_quat_to_m3(double m[9], const double q[4]);
+void hkp_quat_from_m3(double q[4], const double m[9]);
 
 /* Euler angles in degrees, axes as described above. to_euler needs the three axes distinct;
  * at gimbal lock the last angle is 0. Returns -1 when the axes are not a permutation. */
-void hk_quat_from_euler_deg(double q[4], const unsigned axes[3], const double deg[3]);
-int hk_quat_to_euler_deg(double deg[3], const unsigned axes[3], const double q[4]);
+void hkp_quat_from_euler_deg(double q[4], const unsigned axes[3], const double deg[3]);
+int hkp_quat_to_euler_deg(double deg[3], const unsigned axes[3], const double q[4]);
 
 #endif

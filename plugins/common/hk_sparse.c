@@ -9,16 +9,16 @@
 
 #include <suitesparse/cholmod.h>
 
-struct hk_sparse {
+struct hkp_sparse {
     uint32_t n;
     size_t count, cap;
     uint32_t *row, *col; /* row <= col: the upper triangle */
     double *val;
 };
 
-hk_sparse *hk_sparse_new(uint32_t n, size_t nnz_hint)
+hkp_sparse *hkp_sparse_new(uint32_t n, size_t nnz_hint)
 {
-    hk_sparse *s = calloc(1, sizeof *s);
+    hkp_sparse *s = calloc(1, sizeof *s);
     if (!s)
         return NULL;
     s->n = n;
@@ -27,13 +27,13 @@ hk_sparse *hk_sparse_new(uint32_t n, size_t nnz_hint)
     s->col = malloc(s->cap * sizeof *s->col);
     s->val = malloc(s->cap * sizeof *s->val);
     if (!s->row || !s->col || !s->val) {
-        hk_sparse_free(s);
+        hkp_sparse_free(s);
         return NULL;
     }
     return s;
 }
 
-void hk_sparse_free(hk_sparse *s)
+void hkp_sparse_free(hkp_sparse *s)
 {
     if (!s)
         return;
@@ -43,9 +43,9 @@ void hk_sparse_free(hk_sparse *s)
     free(s);
 }
 
-uint32_t hk_sparse_size(const hk_sparse *s) { return s->n; }
+uint32_t hkp_sparse_size(const hkp_sparse *s) { return s->n; }
 
-int hk_sparse_add(hk_sparse *s, uint32_t i, uint32_t j, double v)
+int hkp_sparse_add(hkp_sparse *s, uint32_t i, uint32_t j, double v)
 {
     if (i >= s->n || j >= s->n)
         return -1;
@@ -75,21 +75,21 @@ int hk_sparse_add(hk_sparse *s, uint32_t i, uint32_t j, double v)
 }
 
 
-struct hk_sparse_factor {
+struct hkp_sparse_factor {
     uint32_t n;
     cholmod_common c; /* must not move after cholmod_start: the factor is heap-allocated */
     cholmod_factor *L;
 };
 
 
-hk_sparse_factor *hk_sparse_factorize(const hk_sparse *s, hkp_diag *diag)
+hkp_sparse_factor *hkp_sparse_factorize(const hkp_sparse *s, hkp_diag *diag)
 {
-    return hk_sparse_factorize_ex(s, 0, diag);
+    return hkp_sparse_factorize_ex(s, 0, diag);
 }
 
-hk_sparse_factor *hk_sparse_factorize_ex(const hk_sparse *s, unsigned flags, hkp_diag *diag)
+hkp_sparse_factor *hkp_sparse_factorize_ex(const hkp_sparse *s, unsigned flags, hkp_diag *diag)
 {
-    hk_sparse_factor *f = calloc(1, sizeof *f);
+    hkp_sparse_factor *f = calloc(1, sizeof *f);
     if (!f) {
         hkp_errf(diag, "out of memory");
         return NULL;
@@ -102,7 +102,7 @@ hk_sparse_factor *hk_sparse_factorize_ex(const hk_sparse *s, unsigned flags, hkp
     cholmod_triplet *T = cholmod_allocate_triplet(s->n, s->n, nnz, 1, CHOLMOD_REAL, &f->c);
     if (!T) {
         hkp_errf(diag, "out of memory for %zu matrix entries", s->count);
-        hk_sparse_factor_free(f);
+        hkp_sparse_factor_free(f);
         return NULL;
     }
     int *ti = T->i, *tj = T->j;
@@ -117,7 +117,7 @@ hk_sparse_factor *hk_sparse_factorize_ex(const hk_sparse *s, unsigned flags, hkp
     cholmod_free_triplet(&T, &f->c);
     if (!A) {
         hkp_errf(diag, "out of memory converting %zu matrix entries", s->count);
-        hk_sparse_factor_free(f);
+        hkp_sparse_factor_free(f);
         return NULL;
     }
     f->L = cholmod_analyze(A, &f->c);
@@ -129,13 +129,13 @@ hk_sparse_factor *hk_sparse_factorize_ex(const hk_sparse *s, unsigned flags, hkp
         else
             hkp_errf(diag, "matrix (%u x %u) is not positive definite (column %zu)", s->n,
                      s->n, (size_t)f->L->minor);
-        hk_sparse_factor_free(f);
+        hkp_sparse_factor_free(f);
         return NULL;
     }
     return f;
 }
 
-void hk_sparse_factor_free(hk_sparse_factor *f)
+void hkp_sparse_factor_free(hkp_sparse_factor *f)
 {
     if (!f)
         return;
@@ -145,7 +145,7 @@ void hk_sparse_factor_free(hk_sparse_factor *f)
     free(f);
 }
 
-int hk_sparse_solve(hk_sparse_factor *f, const double *b, double *x, uint32_t nrhs)
+int hkp_sparse_solve(hkp_sparse_factor *f, const double *b, double *x, uint32_t nrhs)
 {
     if (f->n == 0 || nrhs == 0)
         return 0;
@@ -162,7 +162,7 @@ int hk_sparse_solve(hk_sparse_factor *f, const double *b, double *x, uint32_t nr
     return 0;
 }
 
-struct hk_sparse_pattern {
+struct hkp_sparse_pattern {
     uint32_t n;
     int factored;     /* the last factorisation succeeded: L may be used for solves */
     cholmod_common c; /* must not move after cholmod_start: the pattern is heap-allocated */
@@ -170,7 +170,7 @@ struct hk_sparse_pattern {
     cholmod_factor *L; /* NULL until the first analysis */
 };
 
-hk_sparse_pattern *hk_sparse_pattern_new(uint32_t n, const uint32_t *col_ptr,
+hkp_sparse_pattern *hkp_sparse_pattern_new(uint32_t n, const uint32_t *col_ptr,
                                          const uint32_t *row_idx, hkp_diag *diag)
 {
     /* CHOLMOD's int interface: n and every offset must fit an int */
@@ -199,7 +199,7 @@ hk_sparse_pattern *hk_sparse_pattern_new(uint32_t n, const uint32_t *col_ptr,
             }
         }
     }
-    hk_sparse_pattern *p = calloc(1, sizeof *p);
+    hkp_sparse_pattern *p = calloc(1, sizeof *p);
     if (!p) {
         hkp_errf(diag, "out of memory");
         return NULL;
@@ -212,7 +212,7 @@ hk_sparse_pattern *hk_sparse_pattern_new(uint32_t n, const uint32_t *col_ptr,
     p->A = cholmod_allocate_sparse(n, n, nnz ? nnz : 1, 1, 1, -1, CHOLMOD_REAL, &p->c);
     if (!p->A) {
         hkp_errf(diag, "out of memory for a %u x %u matrix with %zu entries", n, n, nnz);
-        hk_sparse_pattern_free(p);
+        hkp_sparse_pattern_free(p);
         return NULL;
     }
     int *Ap = p->A->p, *Ai = p->A->i;
@@ -224,7 +224,7 @@ hk_sparse_pattern *hk_sparse_pattern_new(uint32_t n, const uint32_t *col_ptr,
     return p;
 }
 
-void hk_sparse_pattern_free(hk_sparse_pattern *p)
+void hkp_sparse_pattern_free(hkp_sparse_pattern *p)
 {
     if (!p)
         return;
@@ -236,11 +236,11 @@ void hk_sparse_pattern_free(hk_sparse_pattern *p)
     free(p);
 }
 
-uint32_t hk_sparse_pattern_size(const hk_sparse_pattern *p) { return p->n; }
+uint32_t hkp_sparse_pattern_size(const hkp_sparse_pattern *p) { return p->n; }
 
-double *hk_sparse_pattern_values(hk_sparse_pattern *p) { return p->A->x; }
+double *hkp_sparse_pattern_values(hkp_sparse_pattern *p) { return p->A->x; }
 
-int hk_sparse_pattern_factorize(hk_sparse_pattern *p, hkp_diag *diag)
+int hkp_sparse_pattern_factorize(hkp_sparse_pattern *p, hkp_diag *diag)
 {
     p->factored = 0;
     if (p->n == 0) {
@@ -268,7 +268,7 @@ int hk_sparse_pattern_factorize(hk_sparse_pattern *p, hkp_diag *diag)
     return 0;
 }
 
-int hk_sparse_pattern_solve(hk_sparse_pattern *p, const double *b, double *x, uint32_t nrhs)
+int hkp_sparse_pattern_solve(hkp_sparse_pattern *p, const double *b, double *x, uint32_t nrhs)
 {
     if (!p->factored)
         return -1;

@@ -8,26 +8,26 @@
 
 /* Both structures share one median-split tree over item centroids; a node's box bounds its
  * items completely (points: the points, triangles: all three corners). */
-typedef struct hk_sp_node {
+typedef struct hkp_sp_node {
     double lo[3], hi[3];
     uint32_t begin, end;  /* items [begin, end) in tree order */
     uint32_t left, right; /* children, HK_SPATIAL_NONE for a leaf */
-} hk_sp_node;
+} hkp_sp_node;
 
-typedef struct hk_sp_tree {
-    hk_sp_node *nodes;
+typedef struct hkp_sp_tree {
+    hkp_sp_node *nodes;
     uint32_t node_count;
     uint32_t *ids; /* tree order -> caller's index */
-} hk_sp_tree;
+} hkp_sp_tree;
 
-struct hk_point_index {
-    hk_sp_tree tree;
+struct hkp_point_index {
+    hkp_sp_tree tree;
     uint32_t count;
     double *pts; /* 3 per point, tree order */
 };
 
-struct hk_tri_index {
-    hk_sp_tree tree;
+struct hkp_tri_index {
+    hkp_sp_tree tree;
     uint32_t count;
     double *corners; /* 9 per triangle, tree order */
 };
@@ -35,39 +35,39 @@ struct hk_tri_index {
 #define HK_SP_LEAF 8
 #define HK_SP_STACK 128
 
-typedef struct hk_sp_build {
+typedef struct hkp_sp_build {
     const double *cen; /* 3 per item, caller order */
     const double *lo;  /* item boxes, caller order (== cen for points) */
     const double *hi;
     uint32_t *ids;
-    hk_sp_node *nodes;
+    hkp_sp_node *nodes;
     uint32_t node_count;
-} hk_sp_build;
+} hkp_sp_build;
 
-static int hk_sp_less(const hk_sp_build *b, uint32_t i, uint32_t j, int axis)
+static int hkp_sp_less(const hkp_sp_build *b, uint32_t i, uint32_t j, int axis)
 {
     double x = b->cen[3 * (size_t)i + (uint32_t)axis], y = b->cen[3 * (size_t)j + (uint32_t)axis];
     return x < y || (x == y && i < j);
 }
 
 /* Quickselect: afterwards ids[k] is the k-th item along axis, smaller ones before it. */
-static void hk_sp_select(hk_sp_build *b, uint32_t lo, uint32_t hi, uint32_t k, int axis)
+static void hkp_sp_select(hkp_sp_build *b, uint32_t lo, uint32_t hi, uint32_t k, int axis)
 {
     uint32_t *a = b->ids;
     while (hi - lo > 1) {
         uint32_t mid = lo + (hi - lo) / 2;
         /* median of three as pivot, moved to hi-1 */
         uint32_t x = a[lo], y = a[mid], z = a[hi - 1], piv;
-        if (hk_sp_less(b, x, y, axis))
-            piv = hk_sp_less(b, y, z, axis) ? y : (hk_sp_less(b, x, z, axis) ? z : x);
+        if (hkp_sp_less(b, x, y, axis))
+            piv = hkp_sp_less(b, y, z, axis) ? y : (hkp_sp_less(b, x, z, axis) ? z : x);
         else
-            piv = hk_sp_less(b, x, z, axis) ? x : (hk_sp_less(b, y, z, axis) ? z : y);
+            piv = hkp_sp_less(b, x, z, axis) ? x : (hkp_sp_less(b, y, z, axis) ? z : y);
         uint32_t pi = (piv == x) ? lo : (piv == y) ? mid : hi - 1;
         a[pi] = a[hi - 1];
         a[hi - 1] = piv;
         uint32_t store = lo;
         for (uint32_t i = lo; i < hi - 1; i++)
-            if (hk_sp_less(b, a[i], piv, axis)) {
+            if (hkp_sp_less(b, a[i], piv, axis)) {
                 uint32_t s = a[i];
                 a[i] = a[store];
                 a[store] = s;
@@ -87,13 +87,13 @@ static void hk_sp_select(hk_sp_build *b, uint32_t lo, uint32_t hi, uint32_t k, i
 /* Coordinates are finite (the readers and the host's body checks refuse others), so a plain
  * comparison does what fmin/fmax would, without a libm call each (measured: the tree builds
  * were a fifth of a paper pipeline run). */
-static inline double hk_sp_min(double a, double b) { return b < a ? b : a; }
-static inline double hk_sp_max(double a, double b) { return b > a ? b : a; }
+static inline double hkp_sp_min(double a, double b) { return b < a ? b : a; }
+static inline double hkp_sp_max(double a, double b) { return b > a ? b : a; }
 
-static uint32_t hk_sp_build_node(hk_sp_build *b, uint32_t begin, uint32_t end, int leaf)
+static uint32_t hkp_sp_build_node(hkp_sp_build *b, uint32_t begin, uint32_t end, int leaf)
 {
     uint32_t id = b->node_count++;
-    hk_sp_node *n = &b->nodes[id];
+    hkp_sp_node *n = &b->nodes[id];
     n->begin = begin;
     n->end = end;
     n->left = n->right = HK_SPATIAL_NONE;
@@ -105,8 +105,8 @@ static uint32_t hk_sp_build_node(hk_sp_build *b, uint32_t begin, uint32_t end, i
         for (uint32_t i = begin; i < end; i++) {
             size_t it = b->ids[i];
             for (int k = 0; k < 3; k++) {
-                n->lo[k] = hk_sp_min(n->lo[k], b->lo[3 * it + (size_t)k]);
-                n->hi[k] = hk_sp_max(n->hi[k], b->hi[3 * it + (size_t)k]);
+                n->lo[k] = hkp_sp_min(n->lo[k], b->lo[3 * it + (size_t)k]);
+                n->hi[k] = hkp_sp_max(n->hi[k], b->hi[3 * it + (size_t)k]);
             }
         }
         return id;
@@ -117,8 +117,8 @@ static uint32_t hk_sp_build_node(hk_sp_build *b, uint32_t begin, uint32_t end, i
     for (uint32_t i = begin; i < end; i++) {
         size_t it = b->ids[i];
         for (int k = 0; k < 3; k++) {
-            clo[k] = hk_sp_min(clo[k], b->cen[3 * it + (size_t)k]);
-            chi[k] = hk_sp_max(chi[k], b->cen[3 * it + (size_t)k]);
+            clo[k] = hkp_sp_min(clo[k], b->cen[3 * it + (size_t)k]);
+            chi[k] = hkp_sp_max(chi[k], b->cen[3 * it + (size_t)k]);
         }
     }
     int axis = 0;
@@ -126,20 +126,20 @@ static uint32_t hk_sp_build_node(hk_sp_build *b, uint32_t begin, uint32_t end, i
         if (chi[k] - clo[k] > chi[axis] - clo[axis])
             axis = k;
     uint32_t mid = begin + (end - begin) / 2;
-    hk_sp_select(b, begin, end, mid, axis);
-    uint32_t l = hk_sp_build_node(b, begin, mid, leaf);
-    uint32_t r = hk_sp_build_node(b, mid, end, leaf);
+    hkp_sp_select(b, begin, end, mid, axis);
+    uint32_t l = hkp_sp_build_node(b, begin, mid, leaf);
+    uint32_t r = hkp_sp_build_node(b, mid, end, leaf);
     n = &b->nodes[id];
     n->left = l;
     n->right = r;
     for (int k = 0; k < 3; k++) {
-        n->lo[k] = hk_sp_min(b->nodes[l].lo[k], b->nodes[r].lo[k]);
-        n->hi[k] = hk_sp_max(b->nodes[l].hi[k], b->nodes[r].hi[k]);
+        n->lo[k] = hkp_sp_min(b->nodes[l].lo[k], b->nodes[r].lo[k]);
+        n->hi[k] = hkp_sp_max(b->nodes[l].hi[k], b->nodes[r].hi[k]);
     }
     return id;
 }
 
-static int hk_sp_tree_build(hk_sp_tree *t, const double *cen, const double *lo, const double *hi,
+static int hkp_sp_tree_build(hkp_sp_tree *t, const double *cen, const double *lo, const double *hi,
                             uint32_t count, int leaf)
 {
     memset(t, 0, sizeof *t);
@@ -158,16 +158,16 @@ static int hk_sp_tree_build(hk_sp_tree *t, const double *cen, const double *lo, 
         t->node_count = 0;
         return 0;
     }
-    hk_sp_build b = {cen, lo, hi, t->ids, t->nodes, 0};
-    hk_sp_build_node(&b, 0, count, leaf);
+    hkp_sp_build b = {cen, lo, hi, t->ids, t->nodes, 0};
+    hkp_sp_build_node(&b, 0, count, leaf);
     t->node_count = b.node_count;
-    hk_sp_node *shrunk = realloc(t->nodes, (size_t)t->node_count * sizeof *t->nodes);
+    hkp_sp_node *shrunk = realloc(t->nodes, (size_t)t->node_count * sizeof *t->nodes);
     if (shrunk)
         t->nodes = shrunk;
     return 0;
 }
 
-static double hk_sp_box_dist2(const hk_sp_node *n, const double q[3])
+static double hkp_sp_box_dist2(const hkp_sp_node *n, const double q[3])
 {
     double d2 = 0;
     for (int k = 0; k < 3; k++) {
@@ -181,7 +181,7 @@ static double hk_sp_box_dist2(const hk_sp_node *n, const double q[3])
     return d2;
 }
 
-static int hk_u32_cmp(const void *a, const void *b)
+static int hkp_u32_cmp(const void *a, const void *b)
 {
     uint32_t x = *(const uint32_t *)a, y = *(const uint32_t *)b;
     return (x > y) - (x < y);
@@ -189,23 +189,23 @@ static int hk_u32_cmp(const void *a, const void *b)
 
 /* Pushes an inner node's children, the farther first, so a nearest-point search pops the
  * nearer one first and can prune the other against the best distance found there. */
-static inline void hk_sp_push_nearer_last(const hk_sp_tree *t, const hk_sp_node *n,
+static inline void hkp_sp_push_nearer_last(const hkp_sp_tree *t, const hkp_sp_node *n,
                                           const double q[3], uint32_t *stack, int *sp)
 {
-    double dl = hk_sp_box_dist2(&t->nodes[n->left], q);
-    double dr = hk_sp_box_dist2(&t->nodes[n->right], q);
+    double dl = hkp_sp_box_dist2(&t->nodes[n->left], q);
+    double dr = hkp_sp_box_dist2(&t->nodes[n->right], q);
     stack[(*sp)++] = dl <= dr ? n->right : n->left;
     stack[(*sp)++] = dl <= dr ? n->left : n->right;
 }
 
 /* The searches both structures share, over a per-item squared distance (tree order index i).
  * Called with a constant function, so the compiler specialises them per structure. */
-typedef double (*hk_sp_item_d2)(const void *data, uint32_t i, const double q[3]);
+typedef double (*hkp_sp_item_d2)(const void *data, uint32_t i, const double q[3]);
 
 /* The item nearest to q within max_d2 (ties to the lower caller index), as a tree order index,
  * or HK_SPATIAL_NONE; its squared distance in *best_d2. */
-static inline uint32_t hk_sp_nearest(const hk_sp_tree *t, const double q[3], double max_d2,
-                                     hk_sp_item_d2 item_d2, const void *data, double *best_d2)
+static inline uint32_t hkp_sp_nearest(const hkp_sp_tree *t, const double q[3], double max_d2,
+                                     hkp_sp_item_d2 item_d2, const void *data, double *best_d2)
 {
     uint32_t best = HK_SPATIAL_NONE, best_id = HK_SPATIAL_NONE;
     *best_d2 = max_d2;
@@ -213,8 +213,8 @@ static inline uint32_t hk_sp_nearest(const hk_sp_tree *t, const double q[3], dou
     int sp = 0;
     stack[sp++] = 0;
     while (sp > 0) {
-        const hk_sp_node *n = &t->nodes[stack[--sp]];
-        if (hk_sp_box_dist2(n, q) > *best_d2)
+        const hkp_sp_node *n = &t->nodes[stack[--sp]];
+        if (hkp_sp_box_dist2(n, q) > *best_d2)
             continue;
         if (n->left == HK_SPATIAL_NONE) {
             for (uint32_t i = n->begin; i < n->end; i++) {
@@ -228,15 +228,15 @@ static inline uint32_t hk_sp_nearest(const hk_sp_tree *t, const double q[3], dou
             }
             continue;
         }
-        hk_sp_push_nearer_last(t, n, q, stack, &sp);
+        hkp_sp_push_nearer_last(t, n, q, stack, &sp);
     }
     return best;
 }
 
 /* Caller indices of every item within sqrt(r2) of q, ascending (the first cap of them); returns
  * how many there are. */
-static inline uint32_t hk_sp_radius(const hk_sp_tree *t, const double q[3], double r2,
-                                    hk_sp_item_d2 item_d2, const void *data, uint32_t *out,
+static inline uint32_t hkp_sp_radius(const hkp_sp_tree *t, const double q[3], double r2,
+                                    hkp_sp_item_d2 item_d2, const void *data, uint32_t *out,
                                     uint32_t cap)
 {
     uint32_t total = 0;
@@ -244,8 +244,8 @@ static inline uint32_t hk_sp_radius(const hk_sp_tree *t, const double q[3], doub
     int sp = 0;
     stack[sp++] = 0;
     while (sp > 0) {
-        const hk_sp_node *n = &t->nodes[stack[--sp]];
-        if (hk_sp_box_dist2(n, q) > r2)
+        const hkp_sp_node *n = &t->nodes[stack[--sp]];
+        if (hkp_sp_box_dist2(n, q) > r2)
             continue;
         if (n->left == HK_SPATIAL_NONE) {
             for (uint32_t i = n->begin; i < n->end; i++)
@@ -259,25 +259,25 @@ static inline uint32_t hk_sp_radius(const hk_sp_tree *t, const double q[3], doub
         stack[sp++] = n->right;
         stack[sp++] = n->left;
     }
-    qsort(out, total < cap ? total : cap, sizeof *out, hk_u32_cmp);
+    qsort(out, total < cap ? total : cap, sizeof *out, hkp_u32_cmp);
     return total;
 }
 
 /* ---- points ------------------------------------------------------------------------------ */
 
-hk_point_index *hk_point_index_build(const double *points, uint32_t count)
+hkp_point_index *hkp_point_index_build(const double *points, uint32_t count)
 {
-    hk_point_index *ix = calloc(1, sizeof *ix);
+    hkp_point_index *ix = calloc(1, sizeof *ix);
     if (!ix)
         return NULL;
     ix->count = count;
-    if (hk_sp_tree_build(&ix->tree, points, points, points, count, HK_SP_LEAF) != 0) {
+    if (hkp_sp_tree_build(&ix->tree, points, points, points, count, HK_SP_LEAF) != 0) {
         free(ix);
         return NULL;
     }
     ix->pts = malloc(((size_t)count * 3 + 1) * sizeof(double));
     if (!ix->pts) {
-        hk_point_index_free(ix);
+        hkp_point_index_free(ix);
         return NULL;
     }
     for (uint32_t i = 0; i < count; i++)
@@ -285,7 +285,7 @@ hk_point_index *hk_point_index_build(const double *points, uint32_t count)
     return ix;
 }
 
-void hk_point_index_free(hk_point_index *ix)
+void hkp_point_index_free(hkp_point_index *ix)
 {
     if (!ix)
         return;
@@ -295,12 +295,12 @@ void hk_point_index_free(hk_point_index *ix)
     free(ix);
 }
 
-static double hk_point_d2(const void *data, uint32_t i, const double q[3])
+static double hkp_point_d2(const void *data, uint32_t i, const double q[3])
 {
-    return hk_v3_dist2((const double *)data + 3 * (size_t)i, q);
+    return hkp_v3_dist2((const double *)data + 3 * (size_t)i, q);
 }
 
-uint32_t hk_point_index_nearest(const hk_point_index *ix, const double q[3], double max_dist,
+uint32_t hkp_point_index_nearest(const hkp_point_index *ix, const double q[3], double max_dist,
                                 double *dist)
 {
     if (ix->count == 0) {
@@ -309,59 +309,59 @@ uint32_t hk_point_index_nearest(const hk_point_index *ix, const double q[3], dou
         return HK_SPATIAL_NONE;
     }
     double d2;
-    uint32_t i = hk_sp_nearest(&ix->tree, q, max_dist * max_dist, hk_point_d2, ix->pts, &d2);
+    uint32_t i = hkp_sp_nearest(&ix->tree, q, max_dist * max_dist, hkp_point_d2, ix->pts, &d2);
     if (dist)
         *dist = i == HK_SPATIAL_NONE ? INFINITY : sqrt(d2);
     return i == HK_SPATIAL_NONE ? HK_SPATIAL_NONE : ix->tree.ids[i];
 }
 
-uint32_t hk_point_index_radius(const hk_point_index *ix, const double q[3], double radius,
+uint32_t hkp_point_index_radius(const hkp_point_index *ix, const double q[3], double radius,
                                uint32_t *out, uint32_t cap)
 {
     if (ix->count == 0 || !(radius >= 0))
         return 0;
-    return hk_sp_radius(&ix->tree, q, radius * radius, hk_point_d2, ix->pts, out, cap);
+    return hkp_sp_radius(&ix->tree, q, radius * radius, hkp_point_d2, ix->pts, out, cap);
 }
 
 /* ---- triangles --------------------------------------------------------------------------- */
 
-static double hk_closest_point_segment(const double p[3], const double a[3], const double b[3],
+static double hkp_closest_point_segment(const double p[3], const double a[3], const double b[3],
                                        double out[3], double *t_out)
 {
     double ab[3], ap[3];
-    hk_v3_sub(ab, b, a);
-    hk_v3_sub(ap, p, a);
-    double l2 = hk_v3_dot(ab, ab), t = 0;
+    hkp_v3_sub(ab, b, a);
+    hkp_v3_sub(ap, p, a);
+    double l2 = hkp_v3_dot(ab, ab), t = 0;
     if (l2 > 0) {
-        t = hk_v3_dot(ap, ab) / l2;
+        t = hkp_v3_dot(ap, ab) / l2;
         t = t < 0 ? 0 : t > 1 ? 1 : t;
     }
-    hk_v3_madd(out, a, ab, t);
+    hkp_v3_madd(out, a, ab, t);
     *t_out = t;
-    return hk_v3_dist2(out, p);
+    return hkp_v3_dist2(out, p);
 }
 
-double hk_closest_point_triangle(const double p[3], const double a[3], const double b[3],
+double hkp_closest_point_triangle(const double p[3], const double a[3], const double b[3],
                                  const double c[3], double out[3], double bary[3])
 {
     /* Voronoi-region walk (as in Ericson, Real-Time Collision Detection, 5.1.5). */
     double ab[3], ac[3], ap[3], bp[3], cp[3];
-    hk_v3_sub(ab, b, a);
-    hk_v3_sub(ac, c, a);
-    hk_v3_sub(ap, p, a);
-    double d1 = hk_v3_dot(ab, ap), d2 = hk_v3_dot(ac, ap);
+    hkp_v3_sub(ab, b, a);
+    hkp_v3_sub(ac, c, a);
+    hkp_v3_sub(ap, p, a);
+    double d1 = hkp_v3_dot(ab, ap), d2 = hkp_v3_dot(ac, ap);
     double n[3];
-    hk_v3_cross(n, ab, ac);
-    double scale = hk_v3_dot(ab, ab) + hk_v3_dot(ac, ac);
-    if (hk_v3_dot(n, n) <= 1e-24 * scale * scale) {
+    hkp_v3_cross(n, ab, ac);
+    double scale = hkp_v3_dot(ab, ab) + hkp_v3_dot(ac, ac);
+    if (hkp_v3_dot(n, n) <= 1e-24 * scale * scale) {
         /* degenerate: best of the three edges */
         double best = INFINITY, q[3], t;
         const double *P[3] = {a, b, c};
         for (int k = 0; k < 3; k++) {
-            double d = hk_closest_point_segment(p, P[k], P[(k + 1) % 3], q, &t);
+            double d = hkp_closest_point_segment(p, P[k], P[(k + 1) % 3], q, &t);
             if (d < best) {
                 best = d;
-                hk_v3_copy(out, q);
+                hkp_v3_copy(out, q);
                 bary[k] = 1 - t;
                 bary[(k + 1) % 3] = t;
                 bary[(k + 2) % 3] = 0;
@@ -370,62 +370,62 @@ double hk_closest_point_triangle(const double p[3], const double a[3], const dou
         return best;
     }
     if (d1 <= 0 && d2 <= 0) {
-        hk_v3_copy(out, a);
-        hk_v3_set(bary, 1, 0, 0);
-        return hk_v3_dist2(out, p);
+        hkp_v3_copy(out, a);
+        hkp_v3_set(bary, 1, 0, 0);
+        return hkp_v3_dist2(out, p);
     }
-    hk_v3_sub(bp, p, b);
-    double d3 = hk_v3_dot(ab, bp), d4 = hk_v3_dot(ac, bp);
+    hkp_v3_sub(bp, p, b);
+    double d3 = hkp_v3_dot(ab, bp), d4 = hkp_v3_dot(ac, bp);
     if (d3 >= 0 && d4 <= d3) {
-        hk_v3_copy(out, b);
-        hk_v3_set(bary, 0, 1, 0);
-        return hk_v3_dist2(out, p);
+        hkp_v3_copy(out, b);
+        hkp_v3_set(bary, 0, 1, 0);
+        return hkp_v3_dist2(out, p);
     }
     double vc = d1 * d4 - d3 * d2;
     if (vc <= 0 && d1 >= 0 && d3 <= 0) {
         double v = d1 / (d1 - d3);
-        hk_v3_madd(out, a, ab, v);
-        hk_v3_set(bary, 1 - v, v, 0);
-        return hk_v3_dist2(out, p);
+        hkp_v3_madd(out, a, ab, v);
+        hkp_v3_set(bary, 1 - v, v, 0);
+        return hkp_v3_dist2(out, p);
     }
-    hk_v3_sub(cp, p, c);
-    double d5 = hk_v3_dot(ab, cp), d6 = hk_v3_dot(ac, cp);
+    hkp_v3_sub(cp, p, c);
+    double d5 = hkp_v3_dot(ab, cp), d6 = hkp_v3_dot(ac, cp);
     if (d6 >= 0 && d5 <= d6) {
-        hk_v3_copy(out, c);
-        hk_v3_set(bary, 0, 0, 1);
-        return hk_v3_dist2(out, p);
+        hkp_v3_copy(out, c);
+        hkp_v3_set(bary, 0, 0, 1);
+        return hkp_v3_dist2(out, p);
     }
     double vb = d5 * d2 - d1 * d6;
     if (vb <= 0 && d2 >= 0 && d6 <= 0) {
         double w = d2 / (d2 - d6);
-        hk_v3_madd(out, a, ac, w);
-        hk_v3_set(bary, 1 - w, 0, w);
-        return hk_v3_dist2(out, p);
+        hkp_v3_madd(out, a, ac, w);
+        hkp_v3_set(bary, 1 - w, 0, w);
+        return hkp_v3_dist2(out, p);
     }
     double va = d3 * d6 - d5 * d4;
     if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
         double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
         double bc[3];
-        hk_v3_sub(bc, c, b);
-        hk_v3_madd(out, b, bc, w);
-        hk_v3_set(bary, 0, 1 - w, w);
-        return hk_v3_dist2(out, p);
+        hkp_v3_sub(bc, c, b);
+        hkp_v3_madd(out, b, bc, w);
+        hkp_v3_set(bary, 0, 1 - w, w);
+        return hkp_v3_dist2(out, p);
     }
     double denom = 1.0 / (va + vb + vc);
     double v = vb * denom, w = vc * denom;
     for (int k = 0; k < 3; k++)
         out[k] = a[k] + ab[k] * v + ac[k] * w;
-    hk_v3_set(bary, 1 - v - w, v, w);
-    return hk_v3_dist2(out, p);
+    hkp_v3_set(bary, 1 - v - w, v, w);
+    return hkp_v3_dist2(out, p);
 }
 
-hk_tri_index *hk_tri_index_build(const double *P, uint32_t vertex_count, const uint32_t *tris,
+hkp_tri_index *hkp_tri_index_build(const double *P, uint32_t vertex_count, const uint32_t *tris,
                                  uint32_t count)
 {
     for (size_t i = 0; i < 3 * (size_t)count; i++)
         if (tris[i] >= vertex_count)
             return NULL;
-    hk_tri_index *ix = calloc(1, sizeof *ix);
+    hkp_tri_index *ix = calloc(1, sizeof *ix);
     double *tmp = malloc(((size_t)count * 9 + 1) * sizeof(double));
     if (!ix || !tmp) {
         free(ix);
@@ -440,10 +440,10 @@ hk_tri_index *hk_tri_index_build(const double *P, uint32_t vertex_count, const u
             double y = P[3 * (size_t)tris[3 * f + 1] + (size_t)k];
             double z = P[3 * (size_t)tris[3 * f + 2] + (size_t)k];
             cen[3 * f + (size_t)k] = (x + y + z) / 3.0;
-            lo[3 * f + (size_t)k] = hk_sp_min(x, hk_sp_min(y, z));
-            hi[3 * f + (size_t)k] = hk_sp_max(x, hk_sp_max(y, z));
+            lo[3 * f + (size_t)k] = hkp_sp_min(x, hkp_sp_min(y, z));
+            hi[3 * f + (size_t)k] = hkp_sp_max(x, hkp_sp_max(y, z));
         }
-    int rc = hk_sp_tree_build(&ix->tree, cen, lo, hi, count, 4);
+    int rc = hkp_sp_tree_build(&ix->tree, cen, lo, hi, count, 4);
     free(tmp);
     if (rc != 0) {
         free(ix);
@@ -451,7 +451,7 @@ hk_tri_index *hk_tri_index_build(const double *P, uint32_t vertex_count, const u
     }
     ix->corners = malloc(((size_t)count * 9 + 1) * sizeof(double));
     if (!ix->corners) {
-        hk_tri_index_free(ix);
+        hkp_tri_index_free(ix);
         return NULL;
     }
     for (size_t i = 0; i < count; i++) {
@@ -463,7 +463,7 @@ hk_tri_index *hk_tri_index_build(const double *P, uint32_t vertex_count, const u
     return ix;
 }
 
-void hk_tri_index_free(hk_tri_index *ix)
+void hkp_tri_index_free(hkp_tri_index *ix)
 {
     if (!ix)
         return;
@@ -473,58 +473,58 @@ void hk_tri_index_free(hk_tri_index *ix)
     free(ix);
 }
 
-static double hk_tri_d2(const void *data, uint32_t i, const double q[3])
+static double hkp_tri_d2(const void *data, uint32_t i, const double q[3])
 {
     const double *c = (const double *)data + 9 * (size_t)i;
     double pt[3], bary[3];
-    return hk_closest_point_triangle(q, c, c + 3, c + 6, pt, bary);
+    return hkp_closest_point_triangle(q, c, c + 3, c + 6, pt, bary);
 }
 
-int hk_tri_index_closest(const hk_tri_index *ix, const double q[3], double max_dist,
-                         hk_closest *out)
+int hkp_tri_index_closest(const hkp_tri_index *ix, const double q[3], double max_dist,
+                         hkp_closest *out)
 {
     out->triangle = HK_SPATIAL_NONE;
     out->distance = INFINITY;
     if (ix->count == 0)
         return 0;
     double d2;
-    uint32_t i = hk_sp_nearest(&ix->tree, q, max_dist * max_dist, hk_tri_d2, ix->corners, &d2);
+    uint32_t i = hkp_sp_nearest(&ix->tree, q, max_dist * max_dist, hkp_tri_d2, ix->corners, &d2);
     if (i == HK_SPATIAL_NONE)
         return 0;
     /* The point and barycentrics of the winner only (the same call as in the search). */
     const double *c = ix->corners + 9 * (size_t)i;
-    hk_closest_point_triangle(q, c, c + 3, c + 6, out->point, out->bary);
+    hkp_closest_point_triangle(q, c, c + 3, c + 6, out->point, out->bary);
     out->triangle = ix->tree.ids[i];
     out->distance = sqrt(d2);
     return 1;
 }
 
-uint32_t hk_tri_index_radius(const hk_tri_index *ix, const double q[3], double radius,
+uint32_t hkp_tri_index_radius(const hkp_tri_index *ix, const double q[3], double radius,
                              uint32_t *out, uint32_t cap)
 {
     if (ix->count == 0 || !(radius >= 0))
         return 0;
-    return hk_sp_radius(&ix->tree, q, radius * radius, hk_tri_d2, ix->corners, out, cap);
+    return hkp_sp_radius(&ix->tree, q, radius * radius, hkp_tri_d2, ix->corners, out, cap);
 }
 
 /* ---- self-overlap ------------------------------------------------------------------------ */
 
-static inline int hk_sp_boxes_overlap(const double *alo, const double *ahi, const double *blo,
+static inline int hkp_sp_boxes_overlap(const double *alo, const double *ahi, const double *blo,
                                       const double *bhi)
 {
     return alo[0] <= bhi[0] && blo[0] <= ahi[0] && alo[1] <= bhi[1] && blo[1] <= ahi[1] &&
            alo[2] <= bhi[2] && blo[2] <= ahi[2];
 }
 
-static inline void hk_sp_tri_box(const double *c, double lo[3], double hi[3])
+static inline void hkp_sp_tri_box(const double *c, double lo[3], double hi[3])
 {
     for (int k = 0; k < 3; k++) {
-        lo[k] = hk_sp_min(c[k], hk_sp_min(c[3 + k], c[6 + k]));
-        hi[k] = hk_sp_max(c[k], hk_sp_max(c[3 + k], c[6 + k]));
+        lo[k] = hkp_sp_min(c[k], hkp_sp_min(c[3 + k], c[6 + k]));
+        hi[k] = hkp_sp_max(c[k], hkp_sp_max(c[3 + k], c[6 + k]));
     }
 }
 
-void hk_tri_index_refit(hk_tri_index *ix, const double *P, const uint32_t *tris)
+void hkp_tri_index_refit(hkp_tri_index *ix, const double *P, const uint32_t *tris)
 {
     for (size_t i = 0; i < ix->count; i++) {
         size_t f = ix->tree.ids[i];
@@ -534,7 +534,7 @@ void hk_tri_index_refit(hk_tri_index *ix, const double *P, const uint32_t *tris)
     }
     /* nodes are numbered parents first, so a reverse sweep sees children before parents */
     for (uint32_t k = ix->tree.node_count; k-- > 0;) {
-        hk_sp_node *n = &ix->tree.nodes[k];
+        hkp_sp_node *n = &ix->tree.nodes[k];
         if (n->left == HK_SPATIAL_NONE) {
             for (int d = 0; d < 3; d++) {
                 n->lo[d] = INFINITY;
@@ -542,35 +542,35 @@ void hk_tri_index_refit(hk_tri_index *ix, const double *P, const uint32_t *tris)
             }
             for (uint32_t i = n->begin; i < n->end; i++) {
                 double lo[3], hi[3];
-                hk_sp_tri_box(ix->corners + 9 * (size_t)i, lo, hi);
+                hkp_sp_tri_box(ix->corners + 9 * (size_t)i, lo, hi);
                 for (int d = 0; d < 3; d++) {
-                    n->lo[d] = hk_sp_min(n->lo[d], lo[d]);
-                    n->hi[d] = hk_sp_max(n->hi[d], hi[d]);
+                    n->lo[d] = hkp_sp_min(n->lo[d], lo[d]);
+                    n->hi[d] = hkp_sp_max(n->hi[d], hi[d]);
                 }
             }
         } else {
-            const hk_sp_node *l = &ix->tree.nodes[n->left], *r = &ix->tree.nodes[n->right];
+            const hkp_sp_node *l = &ix->tree.nodes[n->left], *r = &ix->tree.nodes[n->right];
             for (int d = 0; d < 3; d++) {
-                n->lo[d] = hk_sp_min(l->lo[d], r->lo[d]);
-                n->hi[d] = hk_sp_max(l->hi[d], r->hi[d]);
+                n->lo[d] = hkp_sp_min(l->lo[d], r->lo[d]);
+                n->hi[d] = hkp_sp_max(l->hi[d], r->hi[d]);
             }
         }
     }
 }
 
 /* Item pairs of two leaves (the same leaf: i < j only). */
-static int hk_sp_leaf_pairs(const hk_tri_index *ix, const hk_sp_node *a, const hk_sp_node *b,
-                            const uint32_t *cls, hk_tri_pair_fn cb, void *user)
+static int hkp_sp_leaf_pairs(const hkp_tri_index *ix, const hkp_sp_node *a, const hkp_sp_node *b,
+                            const uint32_t *cls, hkp_tri_pair_fn cb, void *user)
 {
     for (uint32_t i = a->begin; i < a->end; i++) {
         double ilo[3], ihi[3];
-        hk_sp_tri_box(ix->corners + 9 * (size_t)i, ilo, ihi);
-        if (!hk_sp_boxes_overlap(ilo, ihi, b->lo, b->hi))
+        hkp_sp_tri_box(ix->corners + 9 * (size_t)i, ilo, ihi);
+        if (!hkp_sp_boxes_overlap(ilo, ihi, b->lo, b->hi))
             continue;
         for (uint32_t j = (a == b ? i + 1 : b->begin); j < b->end; j++) {
             double jlo[3], jhi[3];
-            hk_sp_tri_box(ix->corners + 9 * (size_t)j, jlo, jhi);
-            if (!hk_sp_boxes_overlap(ilo, ihi, jlo, jhi))
+            hkp_sp_tri_box(ix->corners + 9 * (size_t)j, jlo, jhi);
+            if (!hkp_sp_boxes_overlap(ilo, ihi, jlo, jhi))
                 continue;
             uint32_t ti = ix->tree.ids[i], tj = ix->tree.ids[j];
             if (cls && cls[ti] != HK_SPATIAL_NONE && cls[ti] == cls[tj])
@@ -583,10 +583,10 @@ static int hk_sp_leaf_pairs(const hk_tri_index *ix, const hk_sp_node *a, const h
     return 0;
 }
 
-int hk_tri_index_self_pairs(const hk_tri_index *ix, const uint32_t *cls, hk_tri_pair_fn cb,
+int hkp_tri_index_self_pairs(const hkp_tri_index *ix, const uint32_t *cls, hkp_tri_pair_fn cb,
                             void *user)
 {
-    const hk_sp_tree *t = &ix->tree;
+    const hkp_sp_tree *t = &ix->tree;
     if (ix->count < 2)
         return 0;
     size_t cap = 256, top = 0;
@@ -600,7 +600,7 @@ int hk_tri_index_self_pairs(const hk_tri_index *ix, const uint32_t *cls, hk_tri_
     }
     if (cls)
         for (uint32_t k = t->node_count; k-- > 0;) {
-            const hk_sp_node *n = &t->nodes[k];
+            const hkp_sp_node *n = &t->nodes[k];
             uint32_t c;
             if (n->left == HK_SPATIAL_NONE) {
                 c = cls[t->ids[n->begin]];
@@ -618,14 +618,14 @@ int hk_tri_index_self_pairs(const hk_tri_index *ix, const uint32_t *cls, hk_tri_
     while (top && !rc) {
         top--;
         uint32_t ia = st[2 * top], ib = st[2 * top + 1];
-        const hk_sp_node *a = &t->nodes[ia], *b = &t->nodes[ib];
+        const hkp_sp_node *a = &t->nodes[ia], *b = &t->nodes[ib];
         int aleaf = a->left == HK_SPATIAL_NONE, bleaf = b->left == HK_SPATIAL_NONE;
-        if (ia != ib && !hk_sp_boxes_overlap(a->lo, a->hi, b->lo, b->hi))
+        if (ia != ib && !hkp_sp_boxes_overlap(a->lo, a->hi, b->lo, b->hi))
             continue;
         if (ncls && ncls[ia] != HK_SPATIAL_NONE && ncls[ia] == ncls[ib])
             continue;
         if (aleaf && bleaf) {
-            rc = hk_sp_leaf_pairs(ix, a, b, cls, cb, user);
+            rc = hkp_sp_leaf_pairs(ix, a, b, cls, cb, user);
             continue;
         }
         if (top + 3 > cap) {
@@ -673,32 +673,32 @@ int hk_tri_index_self_pairs(const hk_tri_index *ix, const uint32_t *cls, hk_tri_
 
 /* Moller-Trumbore; returns t in [0, 1] of the crossing of a + t d, or -1. Edges count as hits
  * (|u|, |v| tolerances 1e-12 relative) so a segment through a shared edge is not let through. */
-static double hk_seg_tri_t(const double a[3], const double d[3], const double *c)
+static double hkp_seg_tri_t(const double a[3], const double d[3], const double *c)
 {
     double e1[3], e2[3], p[3], s[3], q[3];
-    hk_v3_sub(e1, c + 3, c);
-    hk_v3_sub(e2, c + 6, c);
-    hk_v3_cross(p, d, e2);
-    double det = hk_v3_dot(e1, p);
+    hkp_v3_sub(e1, c + 3, c);
+    hkp_v3_sub(e2, c + 6, c);
+    hkp_v3_cross(p, d, e2);
+    double det = hkp_v3_dot(e1, p);
     /* |det| > 1e-14 |e1| |e2| |d|, squared (no square roots in the inner loop) */
-    double scale2 = hk_v3_dot(e1, e1) * hk_v3_dot(e2, e2) * hk_v3_dot(d, d);
+    double scale2 = hkp_v3_dot(e1, e1) * hkp_v3_dot(e2, e2) * hkp_v3_dot(d, d);
     if (!(det * det > 1e-28 * scale2))
         return -1; /* parallel or degenerate: a grazing segment is not blocked */
     double inv = 1.0 / det;
-    hk_v3_sub(s, a, c);
-    double u = hk_v3_dot(s, p) * inv;
+    hkp_v3_sub(s, a, c);
+    double u = hkp_v3_dot(s, p) * inv;
     if (u < -1e-12 || u > 1 + 1e-12)
         return -1;
-    hk_v3_cross(q, s, e1);
-    double v = hk_v3_dot(d, q) * inv;
+    hkp_v3_cross(q, s, e1);
+    double v = hkp_v3_dot(d, q) * inv;
     if (v < -1e-12 || u + v > 1 + 1e-12)
         return -1;
-    double t = hk_v3_dot(e2, q) * inv;
+    double t = hkp_v3_dot(e2, q) * inv;
     return t >= 0 && t <= 1 ? t : -1;
 }
 
 /* Whether a + t d, t in [0, 1], meets the box; *t_in receives where it enters. */
-static int hk_seg_box(const hk_sp_node *n, const double a[3], const double inv[3], double *t_in)
+static int hkp_seg_box(const hkp_sp_node *n, const double a[3], const double inv[3], double *t_in)
 {
     double t0 = 0, t1 = 1;
     for (int k = 0; k < 3; k++) {
@@ -712,8 +712,8 @@ static int hk_seg_box(const hk_sp_node *n, const double a[3], const double inv[3
             lo = -INFINITY;
         if (hi != hi)
             hi = INFINITY;
-        t0 = hk_sp_max(t0, lo);
-        t1 = hk_sp_min(t1, hi);
+        t0 = hkp_sp_max(t0, lo);
+        t1 = hkp_sp_min(t1, hi);
         if (t0 > t1)
             return 0;
     }
@@ -721,27 +721,27 @@ static int hk_seg_box(const hk_sp_node *n, const double a[3], const double inv[3
     return 1;
 }
 
-int hk_tri_index_segment_hit(const hk_tri_index *ix, const double a[3], const double b[3],
+int hkp_tri_index_segment_hit(const hkp_tri_index *ix, const double a[3], const double b[3],
                              double t_min, const uint32_t *skip, uint32_t skip_count)
 {
     if (ix->count == 0)
         return 0;
     double d[3], inv[3];
-    hk_v3_sub(d, b, a);
+    hkp_v3_sub(d, b, a);
     for (int k = 0; k < 3; k++)
         inv[k] = 1.0 / d[k]; /* +-inf for an axis-parallel segment: the slab test handles it */
-    const hk_sp_tree *t = &ix->tree;
+    const hkp_sp_tree *t = &ix->tree;
     uint32_t stack[HK_SP_STACK];
     int sp = 0;
     double t_root;
-    if (!hk_seg_box(&t->nodes[0], a, inv, &t_root))
+    if (!hkp_seg_box(&t->nodes[0], a, inv, &t_root))
         return 0;
     stack[sp++] = 0;
     while (sp > 0) {
-        const hk_sp_node *n = &t->nodes[stack[--sp]];
+        const hkp_sp_node *n = &t->nodes[stack[--sp]];
         if (n->left == HK_SPATIAL_NONE) {
             for (uint32_t i = n->begin; i < n->end; i++) {
-                double th = hk_seg_tri_t(a, d, ix->corners + 9 * (size_t)i);
+                double th = hkp_seg_tri_t(a, d, ix->corners + 9 * (size_t)i);
                 if (!(th > t_min))
                     continue;
                 uint32_t id = t->ids[i], k = 0;
@@ -755,8 +755,8 @@ int hk_tri_index_segment_hit(const hk_tri_index *ix, const double a[3], const do
         /* children the segment meets, the one it enters first on top: a blocked segment is
          * usually blocked near its start */
         double tl, tr;
-        int hl = hk_seg_box(&t->nodes[n->left], a, inv, &tl);
-        int hr = hk_seg_box(&t->nodes[n->right], a, inv, &tr);
+        int hl = hkp_seg_box(&t->nodes[n->left], a, inv, &tl);
+        int hr = hkp_seg_box(&t->nodes[n->right], a, inv, &tr);
         if (hl && hr) {
             stack[sp++] = tl <= tr ? n->right : n->left;
             stack[sp++] = tl <= tr ? n->left : n->right;

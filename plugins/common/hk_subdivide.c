@@ -16,7 +16,7 @@ static double loop_beta(uint32_t n)
     return (0.625 - c * c) / (double)n;
 }
 
-int hk_loop_subdivide(const double *positions, uint32_t vertex_count, const uint32_t *triangles,
+int hkp_loop_subdivide(const double *positions, uint32_t vertex_count, const uint32_t *triangles,
                       uint32_t triangle_count, const hkp_mesh_alloc *alloc, hk_mesh **out)
 {
     *out = NULL;
@@ -29,12 +29,12 @@ int hk_loop_subdivide(const double *positions, uint32_t vertex_count, const uint
     }
     if (triangle_count > UINT32_MAX / 4)
         return -1;
-    hk_mesh_topo topo;
-    int rc = hk_topo_build(&topo, vertex_count, triangles, triangle_count, NULL);
+    hkp_mesh_topo topo;
+    int rc = hkp_topo_build(&topo, vertex_count, triangles, triangle_count, NULL);
     if (rc)
         return rc == -1 ? -1 : -2;
     if ((uint64_t)vertex_count + topo.edge_count >= UINT32_MAX) {
-        hk_topo_free(&topo);
+        hkp_topo_free(&topo);
         return -1;
     }
     uint32_t nv = vertex_count + topo.edge_count, nt = 4 * triangle_count;
@@ -47,14 +47,14 @@ int hk_loop_subdivide(const double *positions, uint32_t vertex_count, const uint
     uint8_t *fixed = calloc((size_t)vertex_count + 1, 1);
     hk_mesh *o = NULL;
     if (!sum_all || !sum_bnd || !n_all || !n_bnd || !fixed ||
-        hk_topo_nonmanifold_vertices(&topo, fixed) == HK_TOPO_NONE ||
+        hkp_topo_nonmanifold_vertices(&topo, fixed) == HK_TOPO_NONE ||
         !(o = alloc->mesh_new(alloc->user, nv, nt, 0))) {
         rc = -2;
         goto done;
     }
     for (uint32_t e = 0; e < topo.edge_count; e++) {
         uint32_t a = topo.edge_v[2 * e], b = topo.edge_v[2 * e + 1];
-        uint32_t val = hk_topo_edge_valence(&topo, e);
+        uint32_t val = hkp_topo_edge_valence(&topo, e);
         const double *pa = positions + 3 * (size_t)a, *pb = positions + 3 * (size_t)b;
         double *q = o->positions + 3 * ((size_t)vertex_count + e);
         if (val == 2) {
@@ -122,6 +122,6 @@ done:
     free(n_all);
     free(n_bnd);
     free(fixed);
-    hk_topo_free(&topo);
+    hkp_topo_free(&topo);
     return rc;
 }

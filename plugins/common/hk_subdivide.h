@@ -9,7 +9,7 @@
  *    boundary neighbours); any other vertex (corner of several borders, non-manifold, bow-tie)
  *    stays where it is.
  *
- * Numbering: old vertex i stays vertex i, the vertex of edge e (hk_mesh_topo's edge ids, in
+ * Numbering: old vertex i stays vertex i, the vertex of edge e (hkp_mesh_topo's edge ids, in
  * order of first use by a triangle) is vertex_count + e. Triangle t (a, b, c) becomes triangles
  * 4t..4t+3: (a, ab, ca), (ab, b, bc), (ca, bc, c), (ab, bc, ca), wound like t, so a closed,
  * consistently oriented input stays closed and oriented, with the same Euler characteristic,
@@ -27,7 +27,7 @@
  * only) is written into one mesh asked from alloc with its exact counts, into *out (NULL on
  * failure). Returns 0, -1 on bad input (an index >= vertex_count, a triangle with a repeated
  * corner, or a result too large for 32-bit indices), -2 on no memory. */
-int hk_loop_subdivide(const double *positions, uint32_t vertex_count, const uint32_t *triangles,
+int hkp_loop_subdivide(const double *positions, uint32_t vertex_count, const uint32_t *triangles,
                       uint32_t triangle_count, const hkp_mesh_alloc *alloc, hk_mesh **out);
 
 #endif

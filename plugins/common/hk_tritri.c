@@ -10,9 +10,9 @@
 static int plane_side(const double n[3], double d, const double *a, const double *b,
                       const double *c, double eps, double out[3])
 {
-    out[0] = hk_v3_dot(n, a) + d;
-    out[1] = hk_v3_dot(n, b) + d;
-    out[2] = hk_v3_dot(n, c) + d;
+    out[0] = hkp_v3_dot(n, a) + d;
+    out[1] = hkp_v3_dot(n, b) + d;
+    out[2] = hkp_v3_dot(n, c) + d;
     for (int i = 0; i < 3; i++)
         if (fabs(out[i]) < eps)
             out[i] = 0;
@@ -104,23 +104,23 @@ static int coplanar(const double n[3], const double *V[3], const double *U[3])
     return point_in_tri_2d(v[0], u[0], u[1], u[2]) || point_in_tri_2d(u[0], v[0], v[1], v[2]);
 }
 
-int hk_tri_tri_intersect(const double v0[3], const double v1[3], const double v2[3],
+int hkp_tri_tri_intersect(const double v0[3], const double v1[3], const double v2[3],
                          const double u0[3], const double u1[3], const double u2[3])
 {
     double n1[3], n2[3], dv[3], du[3];
-    hk_tri_cross(n1, v0, v1, v2);
-    hk_tri_cross(n2, u0, u1, u2);
-    double l1 = hk_v3_len(n1), l2 = hk_v3_len(n2);
+    hkp_tri_cross(n1, v0, v1, v2);
+    hkp_tri_cross(n2, u0, u1, u2);
+    double l1 = hkp_v3_len(n1), l2 = hkp_v3_len(n2);
     /* tolerance: a distance of 1e-12 of the triangles' size, times the normal's length */
-    double s = sqrt(fmax(fmax(hk_v3_dist2(v0, v1), hk_v3_dist2(v0, v2)),
-                         fmax(hk_v3_dist2(u0, u1), hk_v3_dist2(u0, u2))));
-    if (plane_side(n1, -hk_v3_dot(n1, v0), u0, u1, u2, 1e-12 * l1 * s, du))
+    double s = sqrt(fmax(fmax(hkp_v3_dist2(v0, v1), hkp_v3_dist2(v0, v2)),
+                         fmax(hkp_v3_dist2(u0, u1), hkp_v3_dist2(u0, u2))));
+    if (plane_side(n1, -hkp_v3_dot(n1, v0), u0, u1, u2, 1e-12 * l1 * s, du))
         return 0;
-    if (plane_side(n2, -hk_v3_dot(n2, u0), v0, v1, v2, 1e-12 * l2 * s, dv))
+    if (plane_side(n2, -hkp_v3_dot(n2, u0), v0, v1, v2, 1e-12 * l2 * s, dv))
         return 0;
     const double *V[3] = {v0, v1, v2}, *U[3] = {u0, u1, u2};
     double dir[3];
-    hk_v3_cross(dir, n1, n2);
+    hkp_v3_cross(dir, n1, n2);
     int ax = 0;
     for (int k = 1; k < 3; k++)
         if (fabs(dir[k]) > fabs(dir[ax]))

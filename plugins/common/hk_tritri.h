@@ -6,7 +6,7 @@
 #define HK_TRITRI_H
 
 /* 1 when triangles (v0, v1, v2) and (u0, u1, u2) share a point, else 0. */
-int hk_tri_tri_intersect(const double v0[3], const double v1[3], const double v2[3],
+int hkp_tri_tri_intersect(const double v0[3], const double v1[3], const double v2[3],
                          const double u0[3], const double u1[3], const double u2[3]);
 
 #endif

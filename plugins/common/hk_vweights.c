@@ -3,7 +3,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-int hk_vweights_build(const hk_weights *w, hk_vweights *out)
+int hkp_vweights_build(const hk_weights *w, hkp_vweights *out)
 {
     memset(out, 0, sizeof *out);
     uint32_t nv = w->vertex_count, ne = w->entry_count;
@@ -14,7 +14,7 @@ int hk_vweights_build(const hk_weights *w, hk_vweights *out)
     uint32_t *fill = calloc((size_t)nv + 1, sizeof *fill);
     if (!out->offset || !out->joint || !out->weight || !fill) {
         free(fill);
-        hk_vweights_free(out);
+        hkp_vweights_free(out);
         return -2;
     }
     for (uint32_t k = 0; k < ne; k++)
@@ -32,7 +32,7 @@ int hk_vweights_build(const hk_weights *w, hk_vweights *out)
     return 0;
 }
 
-void hk_vweights_free(hk_vweights *v)
+void hkp_vweights_free(hkp_vweights *v)
 {
     free(v->offset);
     free(v->joint);

@@ -7,15 +7,15 @@
 
 #include <stdint.h>
 
-typedef struct hk_vweights {
+typedef struct hkp_vweights {
     uint32_t vertex_count;
     uint32_t *offset; /* vertex_count + 1 */
     uint32_t *joint;  /* entries of vertex v: [offset[v], offset[v+1]), ascending joint */
     double *weight;
-} hk_vweights;
+} hkp_vweights;
 
 /* 0, or -2 on no memory (out is then empty). */
-int hk_vweights_build(const hk_weights *w, hk_vweights *out);
-void hk_vweights_free(hk_vweights *v);
+int hkp_vweights_build(const hk_weights *w, hkp_vweights *out);
+void hkp_vweights_free(hkp_vweights *v);
 
 #endif

@@ -6,21 +6,21 @@
 #include <string.h>
 #include <time.h>
 
-double hk_wstats_now(void)
+double hkp_wstats_now(void)
 {
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-double hk_wstats_cpu_now(void)
+double hkp_wstats_cpu_now(void)
 {
     struct timespec ts;
     clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-int hk_wstats_compute(const hk_weights *w, hk_wstats *out)
+int hkp_wstats_compute(const hk_weights *w, hkp_wstats *out)
 {
     uint32_t V = w->vertex_count;
     uint32_t *n = calloc((size_t)V + 1, sizeof *n);
@@ -52,11 +52,11 @@ int hk_wstats_compute(const hk_weights *w, hk_wstats *out)
     return 0;
 }
 
-int hk_wstats_report(hk_ctx *ctx, const hk_host *host, const hk_weights *w,
+int hkp_wstats_report(hk_ctx *ctx, const hk_host *host, const hk_weights *w,
                      uint32_t fallback_vertices, double solve_s)
 {
-    hk_wstats s;
-    if (hk_wstats_compute(w, &s))
+    hkp_wstats s;
+    if (hkp_wstats_compute(w, &s))
         return -2;
     host->metric(ctx, "influences_mean", s.influences_mean, "joints");
     host->metric(ctx, "influences_max", s.influences_max, "joints");

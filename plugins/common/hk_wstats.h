@@ -8,20 +8,20 @@
 
 #include <stdint.h>
 
-typedef struct hk_wstats {
+typedef struct hkp_wstats {
     double influences_mean;
     uint32_t influences_max;
     double influences_over4_share; /* fraction of vertices with > 4 joints */
     uint32_t unweighted;           /* vertices with no entry or a zero sum */
-} hk_wstats;
+} hkp_wstats;
 
 /* Returns 0, or -2 on no memory. */
-int hk_wstats_compute(const hk_weights *w, hk_wstats *out);
+int hkp_wstats_compute(const hk_weights *w, hkp_wstats *out);
 
 /* Reports influences_mean, influences_max, influences_over4_share, unweighted_vertices,
  * fallback_vertices and solve_s for the weights w (as stored in the body). Returns 0, or -2 on
  * no memory (nothing reported). */
-int hk_wstats_report(hk_ctx *ctx, const hk_host *host, const hk_weights *w,
+int hkp_wstats_report(hk_ctx *ctx, const hk_host *host, const hk_weights *w,
                      uint32_t fallback_vertices, double solve_s);
 
 /* Which vertices a weighting stage weighted by a fallback, carried to later stages
@@ -38,7 +38,7 @@ int hkp_wfallback_store(hk_ctx *ctx, const hk_host *host, const uint8_t *mask, u
 
 /* A monotonic clock in seconds, for solve_s; and the process's CPU time in seconds (on a shared
  * machine the CPU time of a stage says more about its speed than the wall time). */
-double hk_wstats_now(void);
-double hk_wstats_cpu_now(void);
+double hkp_wstats_now(void);
+double hkp_wstats_cpu_now(void);
 
 #endif

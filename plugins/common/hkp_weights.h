@@ -1,6 +1,6 @@
 /* Skin weights as dense per-vertex rows W[v * joint_count + j] and back to the hk_weights
  * joint rows. Shared by the weighting stages, the weights post-processing stages and
- * metrics.weights_reference (the metrics every weighting stage reports are hk_wstats). */
+ * metrics.weights_reference (the metrics every weighting stage reports are hkp_wstats). */
 #ifndef HKP_WEIGHTS_H
 #define HKP_WEIGHTS_H
 

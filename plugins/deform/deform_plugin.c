@@ -167,12 +167,12 @@ static hk_status run_deform(hk_ctx *ctx, const hk_host *host, hk_body *body, int
                 "poses: %u joints, weights %u, skeleton %u: they must agree (run the weights "
                 "stage and pose.test on the same skeleton)",
                 in->joint_count, w->joint_count, body->skeleton->joint_count);
-    hk_vweights vw;
-    if (hk_vweights_build(w, &vw))
+    hkp_vweights vw;
+    if (hkp_vweights_build(w, &vw))
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory");
     hk_poses *out = host->poses_new(ctx, in->pose_count, in->joint_count, mesh->vertex_count);
     if (!out) {
-        hk_vweights_free(&vw);
+        hkp_vweights_free(&vw);
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for %u posed meshes of %u vertices",
                 in->pose_count, mesh->vertex_count);
     }
@@ -181,21 +181,21 @@ static hk_status run_deform(hk_ctx *ctx, const hk_host *host, hk_body *body, int
     memcpy(out->joint_transforms, in->joint_transforms, nm * sizeof(double));
     for (uint32_t i = 0; i < in->pose_count; i++) {
         if (host->progress(ctx, (double)i / in->pose_count)) {
-            hk_vweights_free(&vw);
+            hkp_vweights_free(&vw);
             return HK_ERR_CANCELLED;
         }
         const double *M = out->joint_transforms + (size_t)i * in->joint_count * 16;
         double *P = out->positions + (size_t)i * mesh->vertex_count * 3;
         if (dqs) {
             if (hkp_skin_dqs(mesh->positions, &vw, M, in->joint_count, P)) {
-                hk_vweights_free(&vw);
+                hkp_vweights_free(&vw);
                 HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory");
             }
         } else {
             hkp_skin_lbs(mesh->positions, &vw, M, P);
         }
     }
-    hk_vweights_free(&vw);
+    hkp_vweights_free(&vw);
     body->poses = out;
     host->meta_set(ctx, "poses.deformer", dqs ? "dqs" : "lbs");
     host->metric(ctx, "poses", in->pose_count, "");

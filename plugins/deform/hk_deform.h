@@ -69,13 +69,13 @@ int hkp_frame_transforms(const hk_motion *m, const hk_joint *joints, uint32_t n,
 
 /* Linear blend skinning: out_i = sum_j w_ij M_j rest_i / sum_j w_ij (a vertex without weights
  * keeps its rest position). */
-void hkp_skin_lbs(const double *rest, const hk_vweights *w, const double *M, double *out);
+void hkp_skin_lbs(const double *rest, const hkp_vweights *w, const double *M, double *out);
 
 /* Dual quaternion skinning (Kavan et al. 2007): each M_j (rigid; its rotation part is
  * re-orthogonalised through a quaternion) becomes a unit dual quaternion; per vertex they are
  * blended with their signs flipped into the hemisphere of the vertex's largest-weight joint
  * (antipodality), normalised, and applied. joint_count matrices in M. Returns -2 on no memory. */
-int hkp_skin_dqs(const double *rest, const hk_vweights *w, const double *M,
+int hkp_skin_dqs(const double *rest, const hkp_vweights *w, const double *M,
                  uint32_t joint_count, double *out);
 
 #endif

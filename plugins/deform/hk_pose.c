@@ -86,18 +86,18 @@ int hkp_body_frame(const hk_joint *J, uint32_t n, double left[3], double up[3], 
                 "l_shoulder/r_shoulder)");
         return -1;
     }
-    hk_v3_sub(left, J[lh].center, J[rh].center);
-    hk_v3_sub(up, J[head].center, J[root].center);
-    if (hk_v3_normalize(left) == 0) {
+    hkp_v3_sub(left, J[lh].center, J[rh].center);
+    hkp_v3_sub(up, J[head].center, J[root].center);
+    if (hkp_v3_normalize(left) == 0) {
         hkp_errf(diag, "skeleton: %s and %s coincide", J[lh].name, J[rh].name);
         return -1;
     }
-    hk_v3_madd(up, up, left, -hk_v3_dot(up, left));
-    if (hk_v3_normalize(up) < 1e-9) {
+    hkp_v3_madd(up, up, left, -hkp_v3_dot(up, left));
+    if (hkp_v3_normalize(up) < 1e-9) {
         hkp_errf(diag, "skeleton: humanoid_root -> skullbase is along the left-right axis");
         return -1;
     }
-    hk_v3_cross(fwd, left, up);
+    hkp_v3_cross(fwd, left, up);
     return 0;
 }
 
@@ -136,7 +136,7 @@ static int add_pose(pose_list *L, const char *name, uint32_t kind, int joint, do
     p->joint = joint;
     p->angle = angle;
     if (axis)
-        hk_v3_copy(p->axis, axis);
+        hkp_v3_copy(p->axis, axis);
     return 0;
 }
 
@@ -152,8 +152,8 @@ static int req_joint(const hk_joint *J, uint32_t n, const char *name, hkp_diag *
 
 static int unit_dir(double d[3], const hk_joint *J, int from, int to, hkp_diag *diag)
 {
-    hk_v3_sub(d, J[to].center, J[from].center);
-    if (hk_v3_normalize(d) < 1e-9) {
+    hkp_v3_sub(d, J[to].center, J[from].center);
+    if (hkp_v3_normalize(d) < 1e-9) {
         hkp_errf(diag, "skeleton: joints %s and %s coincide", J[from].name, J[to].name);
         return -1;
     }
@@ -163,8 +163,8 @@ static int unit_dir(double d[3], const hk_joint *J, int from, int to, hkp_diag *
 static int unit_cross(double r[3], const double a[3], const double b[3], const char *what,
                       hkp_diag *diag)
 {
-    hk_v3_cross(r, a, b);
-    if (hk_v3_normalize(r) < 1e-6) {
+    hkp_v3_cross(r, a, b);
+    if (hkp_v3_normalize(r) < 1e-6) {
         hkp_errf(diag, "skeleton: %s is parallel to the body's forward axis", what);
         return -1;
     }
@@ -238,8 +238,8 @@ static int limb_family_poses(pose_list *L, const struct limb_family *f, const ch
          * down, positive away from the midline; the rotation axis is out x up (forward for
          * the left arm, backward for the right) and the rotation is the target angle minus
          * the rest angle */
-        offset = atan2(hk_v3_dot(u, out), -hk_v3_dot(u, up)) * 180.0 / HKP_PI;
-        hk_v3_cross(ax, out, up);
+        offset = atan2(hkp_v3_dot(u, out), -hkp_v3_dot(u, up)) * 180.0 / HKP_PI;
+        hkp_v3_cross(ax, out, up);
         break;
     default: { /* the twists about the bone itself */
         static const int tw[4] = {90, -90, 180, -180};
@@ -292,7 +292,7 @@ int hkp_pose_test(const hk_joint *J, uint32_t n, const hkp_pose_opts *o, hk_pose
     if (o->families & HKP_FAM_REST)
         rc = add_pose(&L, "rest", HK_POSE_REST, -1, 0, NULL);
     double right[3];
-    hk_v3_scale(right, left, -1.0);
+    hkp_v3_scale(right, left, -1.0);
     if (!rc && o->left)
         rc = limb_poses(J, n, o, &L, "l", left, up, fwd, diag);
     if (!rc && o->right)
@@ -306,7 +306,7 @@ int hkp_pose_test(const hk_joint *J, uint32_t n, const hkp_pose_opts *o, hk_pose
         /* flexion: up towards forward = about +left; lateral bend to the left: up towards
          * left = about -forward; turn left: forward towards left = about +up */
         double back[3];
-        hk_v3_scale(back, fwd, -1.0);
+        hkp_v3_scale(back, fwd, -1.0);
         const double *axes[3] = {left, back, up};
         static const struct {
             const char *name;
@@ -364,11 +364,11 @@ void hkp_pose_transforms(const hk_joint *J, uint32_t n, const hk_pose *p, double
     if (p->kind == HK_POSE_REST || p->joint < 0 || (uint32_t)p->joint >= n)
         return;
     double q[4], R[9], t[3], Rc[3];
-    hk_quat_from_axis_angle(q, p->axis, p->angle * HKP_PI / 180.0);
-    hk_quat_to_m3(R, q);
+    hkp_quat_from_axis_angle(q, p->axis, p->angle * HKP_PI / 180.0);
+    hkp_quat_to_m3(R, q);
     const double *c = J[p->joint].center;
-    hk_m3_mul_v3(Rc, R, c);
-    hk_v3_sub(t, c, Rc); /* x -> R (x - c) + c */
+    hkp_m3_mul_v3(Rc, R, c);
+    hkp_v3_sub(t, c, Rc); /* x -> R (x - c) + c */
     /* parents come before children, so one pass marks the subtree */
     unsigned char *in = calloc(n, 1);
     for (uint32_t k = (uint32_t)p->joint; k < n; k++) {
@@ -412,14 +412,14 @@ int hkp_frame_transforms(const hk_motion *m, const hk_joint *J, uint32_t n, uint
     if (!wq)
         return -2;
     double *pos = wq + 4 * (size_t)n;
-    hk_motion_fk(m, f, wq, pos, NULL);
+    hkp_motion_fk(m, f, wq, pos, NULL);
     for (uint32_t k = 0; k < n; k++) {
         /* posed world x rest world^-1 : x -> R (x - c) + p, with the rest rotation identity
          * (a retargeted motion's zero pose is the skeleton's rest) */
         double R[9], Rc[3], t[3];
-        hk_quat_to_m3(R, wq + 4 * (size_t)k);
-        hk_m3_mul_v3(Rc, R, J[k].center);
-        hk_v3_sub(t, pos + 3 * (size_t)k, Rc);
+        hkp_quat_to_m3(R, wq + 4 * (size_t)k);
+        hkp_m3_mul_v3(Rc, R, J[k].center);
+        hkp_v3_sub(t, pos + 3 * (size_t)k, Rc);
         m4_from_rt(M + 16 * (size_t)k, R, t);
     }
     free(wq);

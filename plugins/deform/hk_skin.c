@@ -7,7 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-void hkp_skin_lbs(const double *rest, const hk_vweights *w, const double *M, double *out)
+void hkp_skin_lbs(const double *rest, const hkp_vweights *w, const double *M, double *out)
 {
     for (uint32_t v = 0; v < w->vertex_count; v++) {
         const double *p = rest + 3 * (size_t)v;
@@ -38,15 +38,15 @@ static void dq_from_m4(double q0[4], double qe[4], const double *m)
     for (int r = 0; r < 3; r++)
         for (int c = 0; c < 3; c++)
             R[r * 3 + c] = m[c * 4 + r];
-    hk_quat_from_m3(q0, R);
-    hk_quat_normalize(q0);
+    hkp_quat_from_m3(q0, R);
+    hkp_quat_normalize(q0);
     double t[4] = {0, m[12], m[13], m[14]};
-    hk_quat_mul(qe, t, q0);
+    hkp_quat_mul(qe, t, q0);
     for (int i = 0; i < 4; i++)
         qe[i] *= 0.5;
 }
 
-int hkp_skin_dqs(const double *rest, const hk_vweights *w, const double *M, uint32_t joint_count,
+int hkp_skin_dqs(const double *rest, const hkp_vweights *w, const double *M, uint32_t joint_count,
                  double *out)
 {
     double *dq = malloc(((size_t)joint_count * 8 + 1) * sizeof *dq);
@@ -92,7 +92,7 @@ int hkp_skin_dqs(const double *rest, const hk_vweights *w, const double *M, uint
         /* Kavan et al. 2007, Algorithm 1: rotation by c0, translation
          * 2 (c0.w ce.vec - ce.w c0.vec + c0.vec x ce.vec) */
         double r[3];
-        hk_quat_rotate(r, c0, p);
+        hkp_quat_rotate(r, c0, p);
         const double *u = c0 + 1, *d = ce + 1;
         double t[3] = {c0[0] * d[0] - ce[0] * u[0] + (u[1] * d[2] - u[2] * d[1]),
                        c0[0] * d[1] - ce[0] * u[1] + (u[2] * d[0] - u[0] * d[2]),

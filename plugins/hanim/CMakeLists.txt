@@ -10,10 +10,10 @@ set(_hk_hanim_data "${CMAKE_CURRENT_SOURCE_DIR}/data/joints_default.tsv"
 add_custom_command(
   OUTPUT "${_hk_hanim_gen}"
   COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/data/joints_default.tsv
-          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/hk_joints_default.c -DNAME=hk_hanim_joints_default_tsv
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/hk_joints_default.c -DNAME=hkp_hanim_joints_default_tsv
           -P ${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake
   COMMAND ${CMAKE_COMMAND} -DIN=${CMAKE_CURRENT_SOURCE_DIR}/data/joints_original.tsv
-          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/hk_joints_original.c -DNAME=hk_hanim_joints_original_tsv
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/hk_joints_original.c -DNAME=hkp_hanim_joints_original_tsv
           -P ${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake
   COMMAND ${CMAKE_COMMAND} -E cat ${CMAKE_CURRENT_BINARY_DIR}/hk_joints_default.c
           ${CMAKE_CURRENT_BINARY_DIR}/hk_joints_original.c > ${_hk_hanim_gen}

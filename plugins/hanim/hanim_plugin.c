@@ -15,22 +15,22 @@
 #include <stdlib.h>
 #include <string.h>
 
-static int hk_is_hanim_frame(hk_ctx *ctx, const hk_host *host)
+static int hkp_is_hanim_frame(hk_ctx *ctx, const hk_host *host)
 {
     const char *fr = host->meta_get(ctx, "frame");
     return fr && !strcmp(fr, "hanim");
 }
 
-static char *hk_slurp(const char *path, hkp_diag *diag)
+static char *hkp_slurp(const char *path, hkp_diag *diag)
 {
     char *buf;
     size_t len;
     return hkp_read_file(path, (size_t)1 << 26, &buf, &len, diag) ? NULL : buf;
 }
 
-/* hk_skel from the body's skeleton (names must be ones skeleton.landmarks makes). */
-static hk_status hk_skel_from_body(hk_ctx *ctx, const hk_host *host, const hk_body *body,
-                                   hk_skel *s)
+/* hkp_skel from the body's skeleton (names must be ones skeleton.landmarks makes). */
+static hk_status hkp_skel_from_body(hk_ctx *ctx, const hk_host *host, const hk_body *body,
+                                   hkp_skel *s)
 {
     const hk_skeleton *k = body->skeleton;
     memset(s, 0, sizeof *s);
@@ -38,17 +38,17 @@ static hk_status hk_skel_from_body(hk_ctx *ctx, const hk_host *host, const hk_bo
         HK_FAIL(host, ctx, HK_ERR_INPUT, "the skeleton has %u joints, more than the %d this "
                 "stage knows (use skeleton.landmarks)", k->joint_count, HK_HANIM_MAX_JOINTS);
     for (uint32_t j = 0; j < k->joint_count; j++) {
-        int t = hk_hanim_joint_index(k->joints[j].name);
+        int t = hkp_hanim_joint_index(k->joints[j].name);
         if (t < 0)
             HK_FAIL(host, ctx, HK_ERR_INPUT,
                     "skeleton joint %u '%s' is not one of the H-Anim joints this stage "
                     "segments (LOA 1 and the LOA-2 spine/clavicle joints)",
                     j, k->joints[j].name);
-        hk_skel_joint *o = &s->joints[j];
+        hkp_skel_joint *o = &s->joints[j];
         snprintf(o->name, sizeof o->name, "%s", k->joints[j].name);
         o->parent = k->joints[j].parent;
         o->table = t;
-        hk_v3_copy(o->center, k->joints[j].center);
+        hkp_v3_copy(o->center, k->joints[j].center);
     }
     s->count = k->joint_count;
     s->loa = k->loa;
@@ -62,7 +62,7 @@ static hk_status hk_skel_from_body(hk_ctx *ctx, const hk_host *host, const hk_bo
 }
 
 /* ---- skeleton.landmarks ------------------------------------------------------------------ */
-static const hk_option_spec hk_skel_opts[] = {
+static const hk_option_spec hkp_skel_opts[] = {
     HK_OPTION_STRING("rules", "default",
                      "joint rule file (TSV): 'default' (shipped joints_default.tsv), 'original' "
                      "(joints_original.tsv) or a path"),
@@ -77,9 +77,9 @@ static const hk_option_spec hk_skel_opts[] = {
                    "frame of the reference: the scan's (uses orient.transform) or H-Anim"),
 };
 
-static hk_status hk_skel_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
+static hk_status hkp_skel_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
-    if (!hk_is_hanim_frame(ctx, host))
+    if (!hkp_is_hanim_frame(ctx, host))
         HK_FAIL(host, ctx, HK_ERR_INPUT,
                 "the body is not in the H-Anim frame (run orient.landmarks "
                 "first)");
@@ -90,28 +90,28 @@ static hk_status hk_skel_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     const char *src = rules_opt;
     const char *rt;
     if (!strcmp(rules_opt, "default")) {
-        rt = hk_hanim_joints_default_tsv;
+        rt = hkp_hanim_joints_default_tsv;
         src = "joints_default.tsv";
     } else if (!strcmp(rules_opt, "original")) {
-        rt = hk_hanim_joints_original_tsv;
+        rt = hkp_hanim_joints_original_tsv;
         src = "joints_original.tsv";
     } else {
-        text = hk_slurp(rules_opt, &dg);
+        text = hkp_slurp(rules_opt, &dg);
         if (!text)
             HK_FAIL(host, ctx, HK_ERR_INPUT, "rules: %s", dg.err);
         rt = text;
     }
-    hk_rules rules;
-    int prc = hk_rules_parse(rt, src, &rules, &dg);
+    hkp_rules rules;
+    int prc = hkp_rules_parse(rt, src, &rules, &dg);
     free(text);
     if (prc)
         HK_FAIL(host, ctx, HK_ERR_INPUT, "%s", dg.err);
-    hk_skel_params p = {host->opt_bool(ctx, "loa2"), host->opt_double(ctx, "inside_margin")};
-    hk_skel s;
-    int rc = hk_skeleton_from_rules(&rules, body->landmarks->items, body->landmarks->count,
+    hkp_skel_params p = {host->opt_bool(ctx, "loa2"), host->opt_double(ctx, "inside_margin")};
+    hkp_skel s;
+    int rc = hkp_skeleton_from_rules(&rules, body->landmarks->items, body->landmarks->count,
                                     m->positions, m->vertex_count, m->triangles,
                                     m->triangle_count, &p, &s, &dg);
-    hk_rules_free(&rules);
+    hkp_rules_free(&rules);
     if (rc)
         HK_FAIL(host, ctx, HK_ERR_INPUT, "%s", dg.err);
     hk_skeleton *k = host->skeleton_new(ctx, s.count);
@@ -121,7 +121,7 @@ static hk_status hk_skel_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     for (uint32_t j = 0; j < s.count; j++) {
         snprintf(k->joints[j].name, HK_NAME_MAX, "%s", s.joints[j].name);
         k->joints[j].parent = s.joints[j].parent;
-        hk_v3_copy(k->joints[j].center, s.joints[j].center);
+        hkp_v3_copy(k->joints[j].center, s.joints[j].center);
         if (s.joints[j].fallback)
             host->log(ctx, HK_LOG_INFO, "%s: fallback rule at %s:%d", s.joints[j].name, src,
                       s.joints[j].rule_line);
@@ -145,21 +145,21 @@ static hk_status hk_skel_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     char names[64][HK_NAME_MAX];
     double pts[64][3];
     int loa[64];
-    int nr = hk_reference_joints_read(ref, names, pts, loa, 64, &dg);
+    int nr = hkp_reference_joints_read(ref, names, pts, loa, 64, &dg);
     if (nr < 0)
         HK_FAIL(host, ctx, HK_ERR_INPUT, "reference: %s", dg.err);
     if (!strcmp(host->opt_string(ctx, "reference_frame"), "scanner")) {
         const char *tm = host->meta_get(ctx, "orient.transform");
         const char *sc = host->meta_get(ctx, "orient.scale");
         double M[16], scale = sc ? atof(sc) : 1.0;
-        if (!hk_m4_parse(tm, M) || !(scale > 0))
+        if (!hkp_m4_parse(tm, M) || !(scale > 0))
             HK_FAIL(host, ctx, HK_ERR_INPUT,
                     "reference_frame scanner needs the metadata "
                     "orient.transform (16 numbers) and orient.scale from orient.landmarks");
         for (int i = 0; i < nr; i++) {
             double q[3];
-            hk_v3_scale(q, pts[i], 1.0 / scale); /* reference metres -> mesh units */
-            hk_m4_mul_point(pts[i], M, q);
+            hkp_v3_scale(q, pts[i], 1.0 / scale); /* reference metres -> mesh units */
+            hkp_m4_mul_point(pts[i], M, q);
         }
     }
     double sum = 0, mx = 0, sum2 = 0;
@@ -168,7 +168,7 @@ static hk_status hk_skel_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
         for (int i = 0; i < nr; i++) {
             if (strcmp(names[i], k->joints[j].name))
                 continue;
-            double e = hk_v3_dist(pts[i], k->joints[j].center) * 1e3;
+            double e = hkp_v3_dist(pts[i], k->joints[j].center) * 1e3;
             char mn[HK_NAME_MAX + 32];
             snprintf(mn, sizeof mn, "joint_error_%s_mm", k->joints[j].name);
             host->metric(ctx, mn, e, "mm");
@@ -196,13 +196,13 @@ static hk_status hk_skel_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
 }
 
 /* ---- segmentation ------------------------------------------------------------------------ */
-static hk_status hk_seg_store(hk_ctx *ctx, const hk_host *host, hk_body *body,
-                              hk_seg_result *r)
+static hk_status hkp_seg_store(hk_ctx *ctx, const hk_host *host, hk_body *body,
+                              hkp_seg_result *r)
 {
     uint32_t V = body->mesh->vertex_count;
     hk_segmentation *sg = host->segmentation_new(ctx, V, r->segment_count);
     if (!sg) {
-        hk_seg_result_free(r);
+        hkp_seg_result_free(r);
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the segmentation");
     }
     for (uint32_t s = 0; s < r->segment_count; s++) {
@@ -223,7 +223,7 @@ static hk_status hk_seg_store(hk_ctx *ctx, const hk_host *host, hk_body *body,
             snprintf(mn, sizeof mn, "vertices_%s", r->names[s]);
             host->metric(ctx, mn, cnt[s], "vertices");
         }
-        if (!hk_segment_pieces(body->mesh->triangles, body->mesh->triangle_count, V,
+        if (!hkp_segment_pieces(body->mesh->triangles, body->mesh->triangle_count, V,
                                r->segment_count, r->vertex_segment, pieces))
             for (uint32_t s = 0; s < r->segment_count; s++)
                 multi += pieces[s] > 1;
@@ -235,11 +235,11 @@ static hk_status hk_seg_store(hk_ctx *ctx, const hk_host *host, hk_body *body,
     host->metric(ctx, "segments", r->segment_count, "segments");
     host->metric(ctx, "stray_pieces_moved", r->pieces_moved, "pieces");
     host->metric(ctx, "stray_vertices_moved", r->strays_moved, "vertices");
-    hk_seg_result_free(r);
+    hkp_seg_result_free(r);
     return HK_OK;
 }
 
-static const hk_option_spec hk_planes_opts[] = {
+static const hk_option_spec hkp_planes_opts[] = {
     HK_OPTION_STRING("planes", "",
                      "per-body YAML plane file: replaces planes of the same name, adds others "
                      "(empty: none)"),
@@ -252,18 +252,18 @@ static const hk_option_spec hk_planes_opts[] = {
 };
 
 /* The rules the run used, rebuilt from the same skeleton, with the result, as JSON. */
-static hk_status hk_planes_write_rules(hk_ctx *ctx, const hk_host *host, const char *path,
-                                       const hk_skel *s, const hk_planes *pl,
-                                       const hk_seg_result *r, uint32_t vertex_count)
+static hk_status hkp_planes_write_rules(hk_ctx *ctx, const hk_host *host, const char *path,
+                                       const hkp_skel *s, const hkp_planes *pl,
+                                       const hkp_seg_result *r, uint32_t vertex_count)
 {
     hkp_diag dg = {{0}, NULL, NULL};
-    hk_seg_tree tree;
-    hk_seg_result names;
-    hk_seg_names(s, &names);
-    if (hk_seg_tree_build(&names, &tree, &dg))
+    hkp_seg_tree tree;
+    hkp_seg_result names;
+    hkp_seg_names(s, &names);
+    if (hkp_seg_tree_build(&names, &tree, &dg))
         HK_FAIL(host, ctx, HK_ERR_FAILED, "%s", dg.err);
     size_t len = 0;
-    char *js = hk_seg_rules_json(pl, &tree, r, vertex_count, &len);
+    char *js = hkp_seg_rules_json(pl, &tree, r, vertex_count, &len);
     if (!js)
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for %s", path);
     const char *tmp = host->output_path(ctx, path);
@@ -284,29 +284,29 @@ static hk_status hk_planes_write_rules(hk_ctx *ctx, const hk_host *host, const c
     return HK_OK;
 }
 
-static hk_status hk_planes_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
+static hk_status hkp_planes_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
-    if (!hk_is_hanim_frame(ctx, host))
+    if (!hkp_is_hanim_frame(ctx, host))
         HK_FAIL(host, ctx, HK_ERR_INPUT, "the body is not in the H-Anim frame");
-    hk_skel s;
-    hk_status st = hk_skel_from_body(ctx, host, body, &s);
+    hkp_skel s;
+    hk_status st = hkp_skel_from_body(ctx, host, body, &s);
     if (st)
         return st;
     const hk_mesh *m = body->mesh;
-    hk_cancel_host ch;
-    hk_seg_input in = {m->positions, m->vertex_count, m->triangles, m->triangle_count, &s,
+    hkp_cancel_host ch;
+    hkp_seg_input in = {m->positions, m->vertex_count, m->triangles, m->triangle_count, &s,
                        body->landmarks->items, body->landmarks->count,
-                       hk_cancel_from_host(&ch, host, ctx)};
+                       hkp_cancel_from_host(&ch, host, ctx)};
     hkp_diag dg = {{0}, NULL, NULL};
-    hk_planes pl;
-    if (hk_planes_compute(&in, &pl, &dg))
+    hkp_planes pl;
+    if (hkp_planes_compute(&in, &pl, &dg))
         HK_FAIL(host, ctx, HK_ERR_INPUT, "%s", dg.err);
     const char *po = host->opt_string(ctx, "planes");
     if (*po) {
-        hk_planes over;
-        if (hk_planes_read_yaml(po, &over, &dg))
+        hkp_planes over;
+        if (hkp_planes_read_yaml(po, &over, &dg))
             HK_FAIL(host, ctx, HK_ERR_INPUT, "%s", dg.err);
-        hk_planes_merge(&pl, &over);
+        hkp_planes_merge(&pl, &over);
         host->metric(ctx, "override_planes", over.count, "planes");
     }
     const char *wp = host->opt_string(ctx, "write_planes");
@@ -318,12 +318,12 @@ static hk_status hk_planes_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
         if (!f)
             HK_FAIL(host, ctx, HK_ERR_INPUT, "%s: cannot write: %s", wp,
                     strerror(errno));
-        int bad = hk_planes_write_yaml(f, &pl);
+        int bad = hkp_planes_write_yaml(f, &pl);
         if (fclose(f) || bad)
             HK_FAIL(host, ctx, HK_ERR_FAILED, "%s: write error", wp);
     }
-    hk_seg_result r;
-    st = hk_segment_planes(&in, &pl, &r, &dg);
+    hkp_seg_result r;
+    st = hkp_segment_planes(&in, &pl, &r, &dg);
     if (st == HK_ERR_CANCELLED)
         return st;
     if (st)
@@ -332,37 +332,37 @@ static hk_status hk_planes_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     host->metric(ctx, "override_vertices", r.override_moved, "vertices");
     const char *wr = host->opt_string(ctx, "write_rules");
     if (*wr) {
-        st = hk_planes_write_rules(ctx, host, wr, &s, &pl, &r, m->vertex_count);
+        st = hkp_planes_write_rules(ctx, host, wr, &s, &pl, &r, m->vertex_count);
         if (st) {
-            hk_seg_result_free(&r);
+            hkp_seg_result_free(&r);
             return st;
         }
     }
-    st = hk_seg_store(ctx, host, body, &r);
-    /* the piece count in hk_seg_store walks the edges once more */
+    st = hkp_seg_store(ctx, host, body, &r);
+    /* the piece count in hkp_seg_store walks the edges once more */
     return st == HK_OK && host->cancelled(ctx) ? HK_ERR_CANCELLED : st;
 }
 
-static hk_status hk_nearest_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
+static hk_status hkp_nearest_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
-    hk_skel s;
-    hk_status st = hk_skel_from_body(ctx, host, body, &s);
+    hkp_skel s;
+    hk_status st = hkp_skel_from_body(ctx, host, body, &s);
     if (st)
         return st;
     const hk_mesh *m = body->mesh;
-    hk_seg_input in = {m->positions, m->vertex_count, m->triangles, m->triangle_count, &s,
+    hkp_seg_input in = {m->positions, m->vertex_count, m->triangles, m->triangle_count, &s,
                        body->landmarks ? body->landmarks->items : NULL,
                        body->landmarks ? body->landmarks->count : 0, NULL};
     hkp_diag dg = {{0}, NULL, NULL};
-    hk_seg_result r;
-    if (hk_segment_nearest(&in, &r, &dg))
+    hkp_seg_result r;
+    if (hkp_segment_nearest(&in, &r, &dg))
         HK_FAIL(host, ctx, HK_ERR_FAILED, "%s", dg.err);
-    return hk_seg_store(ctx, host, body, &r);
+    return hkp_seg_store(ctx, host, body, &r);
 }
 
 /* ---- weights ----------------------------------------------------------------------------- */
 /* Host weights with room for max_inf entries per vertex; the core lowers entry_count. */
-static hk_weights *hk_weights_room(hk_ctx *ctx, const hk_host *host, const hk_body *body,
+static hk_weights *hkp_weights_room(hk_ctx *ctx, const hk_host *host, const hk_body *body,
                                    uint32_t max_inf)
 {
     uint32_t V = body->mesh->vertex_count;
@@ -372,18 +372,18 @@ static hk_weights *hk_weights_room(hk_ctx *ctx, const hk_host *host, const hk_bo
     return host->weights_new(ctx, body->skeleton->joint_count, V, (uint32_t)cap);
 }
 
-/* The metrics every weighting stage reports (hk_wstats); these schemes weight every vertex
+/* The metrics every weighting stage reports (hkp_wstats); these schemes weight every vertex
  * from its segment, so none is a fallback. */
-static hk_status hk_weights_report(hk_ctx *ctx, const hk_host *host, const hk_weights *w,
+static hk_status hkp_weights_report(hk_ctx *ctx, const hk_host *host, const hk_weights *w,
                                    double solve_s)
 {
-    if (hk_wstats_report(ctx, host, w, 0, solve_s) ||
+    if (hkp_wstats_report(ctx, host, w, 0, solve_s) ||
         hkp_wfallback_store(ctx, host, NULL, w->vertex_count))
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the weight metrics");
     return HK_OK;
 }
 
-static hk_status hk_seg_joints(hk_ctx *ctx, const hk_host *host, const hk_body *body,
+static hk_status hkp_seg_joints(hk_ctx *ctx, const hk_host *host, const hk_body *body,
                                int *seg_joint)
 {
     const hk_segmentation *sg = body->segmentation;
@@ -403,55 +403,55 @@ static hk_status hk_seg_joints(hk_ctx *ctx, const hk_host *host, const hk_body *
     return HK_OK;
 }
 
-static hk_status hk_rigid_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
+static hk_status hkp_rigid_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
-    hk_skel s;
+    hkp_skel s;
     int sj[HK_HANIM_MAX_JOINTS];
-    hk_status st = hk_skel_from_body(ctx, host, body, &s);
-    if (st || (st = hk_seg_joints(ctx, host, body, sj)))
+    hk_status st = hkp_skel_from_body(ctx, host, body, &s);
+    if (st || (st = hkp_seg_joints(ctx, host, body, sj)))
         return st;
-    hk_weights *w = hk_weights_room(ctx, host, body, 1);
+    hk_weights *w = hkp_weights_room(ctx, host, body, 1);
     if (!w)
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the weights of %u vertices",
                 body->mesh->vertex_count);
     hkp_diag dg = {{0}, NULL, NULL};
-    double t0 = hk_wstats_now();
-    st = hk_weights_rigid(&s, body->mesh->vertex_count, body->segmentation->vertex_segment, sj,
+    double t0 = hkp_wstats_now();
+    st = hkp_weights_rigid(&s, body->mesh->vertex_count, body->segmentation->vertex_segment, sj,
                           w, &dg);
     if (st)
         HK_FAIL(host, ctx, st, "%s", dg.err);
     body->weights = w;
     host->metric(ctx, "entries", w->entry_count, "weights");
-    return hk_weights_report(ctx, host, w, hk_wstats_now() - t0);
+    return hkp_weights_report(ctx, host, w, hkp_wstats_now() - t0);
 }
 
-static const hk_option_spec hk_linear_opts[] = {
+static const hk_option_spec hkp_linear_opts[] = {
     HK_OPTION_DOUBLE("region", "0.5", 0, 2,
                      "deformable region around a joint, as a fraction of its segment's length"),
     HK_OPTION_INT("max_influences", "4", 1, 8, "joints per vertex kept (largest, renormalised)"),
 };
 
-static hk_status hk_linear_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
+static hk_status hkp_linear_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
-    hk_skel s;
+    hkp_skel s;
     int sj[HK_HANIM_MAX_JOINTS];
-    hk_status st = hk_skel_from_body(ctx, host, body, &s);
-    if (st || (st = hk_seg_joints(ctx, host, body, sj)))
+    hk_status st = hkp_skel_from_body(ctx, host, body, &s);
+    if (st || (st = hkp_seg_joints(ctx, host, body, sj)))
         return st;
     const hk_mesh *m = body->mesh;
     uint32_t max_inf = (uint32_t)host->opt_int(ctx, "max_influences");
-    hk_weights *w = hk_weights_room(ctx, host, body, max_inf);
+    hk_weights *w = hkp_weights_room(ctx, host, body, max_inf);
     if (!w)
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the weights of %u vertices",
                 m->vertex_count);
     uint32_t blended = 0;
     hkp_diag dg = {{0}, NULL, NULL};
-    double t0 = hk_wstats_now();
-    hk_cancel_host ch;
-    st = hk_weights_linear(&s, m->positions, m->vertex_count, m->triangles, m->triangle_count,
+    double t0 = hkp_wstats_now();
+    hkp_cancel_host ch;
+    st = hkp_weights_linear(&s, m->positions, m->vertex_count, m->triangles, m->triangle_count,
                            body->segmentation->vertex_segment, body->segmentation->segment_count,
                            sj, host->opt_double(ctx, "region"), max_inf, w, &blended,
-                           hk_cancel_from_host(&ch, host, ctx), &dg);
+                           hkp_cancel_from_host(&ch, host, ctx), &dg);
     if (st == HK_ERR_CANCELLED)
         return st;
     if (st)
@@ -459,11 +459,11 @@ static hk_status hk_linear_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     host->metric(ctx, "blended_vertices", blended, "vertex-joint pairs");
     body->weights = w;
     host->metric(ctx, "entries", w->entry_count, "weights");
-    return hk_weights_report(ctx, host, w, hk_wstats_now() - t0);
+    return hkp_weights_report(ctx, host, w, hkp_wstats_now() - t0);
 }
 
 /* ---- export ------------------------------------------------------------------------------ */
-static const hk_option_spec hk_x3d_opts[] = {
+static const hk_option_spec hkp_x3d_opts[] = {
     HK_OPTION_OUTPUT("path", NULL, "X3D file to write"),
     HK_OPTION_BOOL("aids", "true",
                    "viewing aids: landmarks as green spheres (name and coordinates on "
@@ -477,8 +477,8 @@ static const hk_option_spec hk_x3d_opts[] = {
 
 /* The export input from the body: a segmentation or weights that no longer match the mesh
  * are left out; a motion must drive this body's joints. */
-static hk_status hk_export_input_from(hk_ctx *ctx, const hk_host *host, const hk_body *body,
-                                      const char *stage, hk_export_input *in)
+static hk_status hkp_export_input_from(hk_ctx *ctx, const hk_host *host, const hk_body *body,
+                                      const char *stage, hkp_export_input *in)
 {
     const hk_segmentation *sg = body->segmentation;
     if (sg && sg->vertex_count != body->mesh->vertex_count)
@@ -503,7 +503,7 @@ static hk_status hk_export_input_from(hk_ctx *ctx, const hk_host *host, const hk
                         mo->joints[j].name, stage);
         }
     }
-    hk_export_input e = {body->mesh,
+    hkp_export_input e = {body->mesh,
                          body->skeleton,
                          sg,
                          w,
@@ -520,8 +520,8 @@ static hk_status hk_export_input_from(hk_ctx *ctx, const hk_host *host, const hk
     return HK_OK;
 }
 
-static void hk_export_metrics(hk_ctx *ctx, const hk_host *host, const hk_body *body,
-                              const hk_export_input *in)
+static void hkp_export_metrics(hk_ctx *ctx, const hk_host *host, const hk_body *body,
+                              const hkp_export_input *in)
 {
     host->metric(ctx, "vertices", body->mesh->vertex_count, "vertices");
     host->metric(ctx, "joints", body->skeleton->joint_count, "joints");
@@ -529,39 +529,39 @@ static void hk_export_metrics(hk_ctx *ctx, const hk_host *host, const hk_body *b
         host->metric(ctx, "animation_frames", in->motion->frame_count, "frames");
 }
 
-static hk_status hk_export_run(hk_ctx *ctx, const hk_host *host, hk_body *body, int vrml)
+static hk_status hkp_export_run(hk_ctx *ctx, const hk_host *host, hk_body *body, int vrml)
 {
     const char *path = host->opt_string(ctx, "path");
-    hk_export_input in;
+    hkp_export_input in;
     hk_status st =
-        hk_export_input_from(ctx, host, body, vrml ? "export.vrml" : "export.x3d", &in);
+        hkp_export_input_from(ctx, host, body, vrml ? "export.vrml" : "export.x3d", &in);
     if (st)
         return st;
     in.skin_segments = vrml && !strcmp(host->opt_string(ctx, "skin"), "segments");
     hkp_diag dg = {{0}, NULL, NULL};
-    hk_model md;
-    if ((st = hk_model_build(&md, &in, &dg)))
+    hkp_model md;
+    if ((st = hkp_model_build(&md, &in, &dg)))
         HK_FAIL(host, ctx, st, "%s: %s", path, dg.err);
     const char *tmp = host->output_path(ctx, path);
     if (!tmp) {
-        hk_model_free(&md);
+        hkp_model_free(&md);
         return HK_ERR_INPUT;
     }
     FILE *f = fopen(tmp, "w");
     if (!f) {
-        hk_model_free(&md);
+        hkp_model_free(&md);
         HK_FAIL(host, ctx, HK_ERR_INPUT, "%s: cannot write: %s", path, strerror(errno));
     }
-    hk_status rc = vrml ? hk_export_vrml(f, &md, &dg) : hk_export_x3d(f, &md, &dg);
-    hk_model_free(&md);
+    hk_status rc = vrml ? hkp_export_vrml(f, &md, &dg) : hkp_export_x3d(f, &md, &dg);
+    hkp_model_free(&md);
     if (fclose(f) || rc)
         HK_FAIL(host, ctx, rc ? rc : HK_ERR_FAILED, "%s: %s", path,
                 dg.err[0] ? dg.err : "write error");
-    hk_export_metrics(ctx, host, body, &in);
+    hkp_export_metrics(ctx, host, body, &in);
     return HK_OK;
 }
 
-static const hk_option_spec hk_gltf_option_specs[] = {
+static const hk_option_spec hkp_gltf_option_specs[] = {
     HK_OPTION_OUTPUT("path", NULL, "glTF file to write (.glb, or .gltf with a .bin beside it)"),
     HK_OPTION_ENUM("format", "auto", "auto|glb|gltf",
                    "glb: one binary file; gltf: JSON plus an external .bin of the same base "
@@ -581,20 +581,20 @@ static const hk_option_spec hk_gltf_option_specs[] = {
                    "with a motion: one glTF animation (auto), or none"),
 };
 
-static hk_status hk_gltf_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
+static hk_status hkp_gltf_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
     const char *path = host->opt_string(ctx, "path");
     const char *fmt = host->opt_string(ctx, "format");
     size_t pl = strlen(path);
     int gltf = !strcmp(fmt, "gltf") ||
                (!strcmp(fmt, "auto") && pl >= 5 && !strcmp(path + pl - 5, ".gltf"));
-    hk_export_input in;
-    hk_status st = hk_export_input_from(ctx, host, body, "export.gltf", &in);
+    hkp_export_input in;
+    hk_status st = hkp_export_input_from(ctx, host, body, "export.gltf", &in);
     if (st)
         return st;
     hkp_diag dg = {{0}, NULL, NULL};
-    hk_model md;
-    if ((st = hk_model_build(&md, &in, &dg)))
+    hkp_model md;
+    if ((st = hkp_model_build(&md, &in, &dg)))
         HK_FAIL(host, ctx, st, "%s: %s", path, dg.err);
     /* the external buffer: the path's base name with .bin */
     char bin_path[4096] = "", bin_uri[512] = "";
@@ -604,7 +604,7 @@ static hk_status hk_gltf_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
         const char *dot = strrchr(base, '.');
         size_t stem = dot && dot > base ? (size_t)(dot - path) : pl;
         if (stem + 5 >= sizeof bin_path || strlen(base) + 5 >= sizeof bin_uri) {
-            hk_model_free(&md);
+            hkp_model_free(&md);
             HK_FAIL(host, ctx, HK_ERR_INPUT, "%s: path too long", path);
         }
         snprintf(bin_path, sizeof bin_path, "%.*s.bin", (int)stem, path);
@@ -615,12 +615,12 @@ static hk_status hk_gltf_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
         const char *ms = host->meta_get(ctx, "source");
         src = ms ? ms : "";
     }
-    hk_gltf_opts go = {!strcmp(host->opt_string(ctx, "weights"), "u8") ? 8 : 16,
+    hkp_gltf_opts go = {!strcmp(host->opt_string(ctx, "weights"), "u8") ? 8 : 16,
                        !strcmp(host->opt_string(ctx, "normals"), "byte"),
                        gltf ? bin_uri : NULL, src, host->opt_string(ctx, "pipeline")};
-    hk_gltf_out out;
-    hk_status rc = hk_gltf_build(&md, &go, &out, &dg);
-    hk_model_free(&md);
+    hkp_gltf_out out;
+    hk_status rc = hkp_gltf_build(&md, &go, &out, &dg);
+    hkp_model_free(&md);
     if (rc)
         HK_FAIL(host, ctx, rc, "%s: %s", path, dg.err);
     if (out.vertices_over_4)
@@ -631,12 +631,12 @@ static hk_status hk_gltf_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     const char *tmp = host->output_path(ctx, path);
     const char *tmpb = tmp && gltf ? host->output_path(ctx, bin_path) : NULL;
     if (!tmp || (gltf && !tmpb)) {
-        hk_gltf_out_free(&out);
+        hkp_gltf_out_free(&out);
         return HK_ERR_INPUT;
     }
     FILE *f = fopen(tmp, "wb");
     if (!f) {
-        hk_gltf_out_free(&out);
+        hkp_gltf_out_free(&out);
         HK_FAIL(host, ctx, HK_ERR_INPUT, "%s: cannot write: %s", path, strerror(errno));
     }
     int bad;
@@ -645,7 +645,7 @@ static hk_status hk_gltf_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
         bad |= fclose(f) != 0;
         FILE *b = bad ? NULL : fopen(tmpb, "wb");
         if (!bad && !b) {
-            hk_gltf_out_free(&out);
+            hkp_gltf_out_free(&out);
             HK_FAIL(host, ctx, HK_ERR_INPUT, "%s: cannot write: %s", bin_path, strerror(errno));
         }
         if (b) {
@@ -653,30 +653,30 @@ static hk_status hk_gltf_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
             bad |= fclose(b) != 0;
         }
     } else {
-        bad = hk_gltf_write_glb(f, &out) != 0;
+        bad = hkp_gltf_write_glb(f, &out) != 0;
         bad |= fclose(f) != 0;
     }
     size_t bytes = out.json.len + out.bin_len;
-    hk_gltf_out_free(&out);
+    hkp_gltf_out_free(&out);
     if (bad)
         HK_FAIL(host, ctx, HK_ERR_FAILED, "%s: write error", path);
-    hk_export_metrics(ctx, host, body, &in);
+    hkp_export_metrics(ctx, host, body, &in);
     host->metric(ctx, "bytes", (double)bytes, "bytes");
     host->metric(ctx, "vertices_over_4_influences", out.vertices_over_4, "vertices");
     return HK_OK;
 }
 
-static hk_status hk_x3d_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
+static hk_status hkp_x3d_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
-    return hk_export_run(ctx, host, body, 0);
+    return hkp_export_run(ctx, host, body, 0);
 }
 
-static hk_status hk_vrml_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
+static hk_status hkp_vrml_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
-    return hk_export_run(ctx, host, body, 1);
+    return hkp_export_run(ctx, host, body, 1);
 }
 
-static const hk_option_spec hk_vrml_opts[] = {
+static const hk_option_spec hkp_vrml_opts[] = {
     HK_OPTION_OUTPUT("path", NULL, "VRML97 file to write"),
     HK_OPTION_BOOL("aids", "true", "viewing aids: landmark spheres and joint boxes"),
     HK_OPTION_STRING("title", "hanimkit body", "world title"),
@@ -689,11 +689,11 @@ static const hk_option_spec hk_vrml_opts[] = {
                    "skinCoordWeight (only browsers with H-Anim skinning deform it)"),
 };
 
-static const hk_option_spec hk_joints_opts[] = {
+static const hk_option_spec hkp_joints_opts[] = {
     HK_OPTION_OUTPUT("path", NULL, "TSV file to write: name, x, y, z (metres)"),
 };
 
-static hk_status hk_joints_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
+static hk_status hkp_joints_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
     const char *path = host->opt_string(ctx, "path");
     const char *tmp = host->output_path(ctx, path);
@@ -713,34 +713,34 @@ static hk_status hk_joints_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     return HK_OK;
 }
 
-static const hk_stage hk_hanim_stages[] = {
+static const hk_stage hkp_hanim_stages[] = {
     HK_STAGE("skeleton.landmarks", "skeleton", "1.0.0",
              "H-Anim 2.0 LOA-1 (optionally LOA-2 spine) joint centres from landmark rules",
-             hk_skel_opts, HK_SLOT_MESH | HK_SLOT_LANDMARKS, HK_SLOT_SKELETON, hk_skel_run),
+             hkp_skel_opts, HK_SLOT_MESH | HK_SLOT_LANDMARKS, HK_SLOT_SKELETON, hkp_skel_run),
     HK_STAGE("segment.planes", "segment", "1.0.0",
              "H-Anim segments from joint separation planes plus armpit/crotch/head planes",
-             hk_planes_opts, HK_SLOT_MESH | HK_SLOT_SKELETON | HK_SLOT_LANDMARKS,
-             HK_SLOT_SEGMENTATION, hk_planes_run),
+             hkp_planes_opts, HK_SLOT_MESH | HK_SLOT_SKELETON | HK_SLOT_LANDMARKS,
+             HK_SLOT_SEGMENTATION, hkp_planes_run),
     HK_STAGE_NOOPT("segment.nearest", "segment", "1.0.0",
                    "H-Anim segments by nearest bone, grown over the mesh so gaps are respected",
-                   HK_SLOT_MESH | HK_SLOT_SKELETON, HK_SLOT_SEGMENTATION, hk_nearest_run),
+                   HK_SLOT_MESH | HK_SLOT_SKELETON, HK_SLOT_SEGMENTATION, hkp_nearest_run),
     HK_STAGE_NOOPT("weights.rigid", "weights", "1.0.0",
                    "skin weights: 1 for the joint of each vertex's segment",
                    HK_SLOT_MESH | HK_SLOT_SKELETON | HK_SLOT_SEGMENTATION, HK_SLOT_WEIGHTS,
-                   hk_rigid_run),
+                   hkp_rigid_run),
     HK_STAGE("weights.linear", "weights", "1.0.0",
              "skin weights blended linearly across each joint's separation",
-             hk_linear_opts, HK_SLOT_MESH | HK_SLOT_SKELETON | HK_SLOT_SEGMENTATION,
-             HK_SLOT_WEIGHTS, hk_linear_run),
-    HK_STAGE("export.x3d", "export", "1.0.0", "X3D 4.0 HAnimHumanoid (H-Anim 2.0)", hk_x3d_opts,
-             HK_SLOT_MESH | HK_SLOT_SKELETON, 0, hk_x3d_run),
+             hkp_linear_opts, HK_SLOT_MESH | HK_SLOT_SKELETON | HK_SLOT_SEGMENTATION,
+             HK_SLOT_WEIGHTS, hkp_linear_run),
+    HK_STAGE("export.x3d", "export", "1.0.0", "X3D 4.0 HAnimHumanoid (H-Anim 2.0)", hkp_x3d_opts,
+             HK_SLOT_MESH | HK_SLOT_SKELETON, 0, hkp_x3d_run),
     HK_STAGE("export.vrml", "export", "1.0.0", "VRML97 humanoid with the H-Anim 1.1 PROTOs",
-             hk_vrml_opts, HK_SLOT_MESH | HK_SLOT_SKELETON, 0, hk_vrml_run),
+             hkp_vrml_opts, HK_SLOT_MESH | HK_SLOT_SKELETON, 0, hkp_vrml_run),
     HK_STAGE("export.gltf", "export", "1.0.0",
              "glTF 2.0 skinned humanoid (.glb or .gltf + .bin) with the motion as an animation",
-             hk_gltf_option_specs, HK_SLOT_MESH | HK_SLOT_SKELETON, 0, hk_gltf_run),
+             hkp_gltf_option_specs, HK_SLOT_MESH | HK_SLOT_SKELETON, 0, hkp_gltf_run),
     HK_STAGE("write.joints", "write", "1.0.0", "joint centres as TSV (name x y z, metres)",
-             hk_joints_opts, HK_SLOT_SKELETON, 0, hk_joints_run),
+             hkp_joints_opts, HK_SLOT_SKELETON, 0, hkp_joints_run),
 };
 
-HK_PLUGIN_DEFINE("hanimkit-hanim", "1.0.0", hk_hanim_stages)
+HK_PLUGIN_DEFINE("hanimkit-hanim", "1.0.0", hkp_hanim_stages)

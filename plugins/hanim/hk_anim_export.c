@@ -26,7 +26,7 @@ static int motion_ok(const hk_motion *m)
     return 1;
 }
 
-static void joint_def(const char *name, const hk_anim_export_opts *o, char *buf, size_t n)
+static void joint_def(const char *name, const hkp_anim_export_opts *o, char *buf, size_t n)
 {
     if (o->def_fn)
         o->def_fn(o->def_user, name, buf, n);
@@ -55,16 +55,16 @@ static void local_rotation(const hk_motion *m, uint32_t f, uint32_t j, double q[
 {
     const hk_motion_joint *J = &m->joints[j];
     const double *row = m->frames + (size_t)f * m->channel_count + J->first_channel;
-    hk_quat_identity(q);
+    hkp_quat_identity(q);
     for (uint32_t c = 0; c < J->channel_count; c++) {
         if (J->channels[c] < HK_CHANNEL_XROTATION)
             continue;
         double axis[3] = {0, 0, 0}, r[4];
         axis[J->channels[c] - HK_CHANNEL_XROTATION] = 1;
-        hk_quat_from_axis_angle(r, axis, row[c] * (3.14159265358979323846 / 180.0));
-        hk_quat_mul(q, q, r);
+        hkp_quat_from_axis_angle(r, axis, row[c] * (3.14159265358979323846 / 180.0));
+        hkp_quat_mul(q, q, r);
     }
-    hk_quat_normalize(q);
+    hkp_quat_normalize(q);
 }
 
 /* Displacement of joint j in frame f from its position channels. */
@@ -78,7 +78,7 @@ static void translation(const hk_motion *m, uint32_t f, uint32_t j, double t[3])
             t[J->channels[c]] += row[c];
 }
 
-void hk_anim_free(hk_anim *a)
+void hkp_anim_free(hkp_anim *a)
 {
     for (uint32_t t = 0; a->tracks && t < a->track_count; t++) {
         free(a->tracks[t].rotation);
@@ -88,7 +88,7 @@ void hk_anim_free(hk_anim *a)
     memset(a, 0, sizeof *a);
 }
 
-int hk_anim_build(hk_anim *a, const hk_motion *m)
+int hkp_anim_build(hkp_anim *a, const hk_motion *m)
 {
     memset(a, 0, sizeof *a);
     if (!motion_ok(m))
@@ -103,7 +103,7 @@ int hk_anim_build(hk_anim *a, const hk_motion *m)
     a->track_count = m->joint_count;
     size_t F = m->frame_count;
     for (uint32_t j = 0; j < m->joint_count; j++) {
-        hk_anim_track *t = &a->tracks[j];
+        hkp_anim_track *t = &a->tracks[j];
         t->name = m->joints[j].name;
         t->joint = -1;
         if (has_rot(&m->joints[j])) {
@@ -121,17 +121,17 @@ int hk_anim_build(hk_anim *a, const hk_motion *m)
     }
     return 0;
 nomem:
-    hk_anim_free(a);
+    hkp_anim_free(a);
     return -1;
 }
 
-static double key_of(const hk_anim *a, uint32_t f)
+static double key_of(const hkp_anim *a, uint32_t f)
 {
     return a->frame_count > 1 ? (double)f / (a->frame_count - 1) : 0.0;
 }
 
 /* keys: "0 k1 .. 1"; a single frame is held from 0 to 1 */
-static void write_keys(FILE *f, const hk_anim *a)
+static void write_keys(FILE *f, const hkp_anim *a)
 {
     for (uint32_t k = 0; k < a->frame_count; k++)
         fprintf(f, k ? " %.7g" : "%.7g", key_of(a, k));
@@ -139,7 +139,7 @@ static void write_keys(FILE *f, const hk_anim *a)
         fputs(" 1", f);
 }
 
-static void write_values(FILE *f, const hk_anim *a, const hk_anim_track *t, int rot,
+static void write_values(FILE *f, const hkp_anim *a, const hkp_anim_track *t, int rot,
                          const char *sep)
 {
     uint32_t n = a->frame_count == 1 ? 2 : a->frame_count;
@@ -149,7 +149,7 @@ static void write_values(FILE *f, const hk_anim *a, const hk_anim_track *t, int 
             fputs(sep, f);
         if (rot) {
             double aa[4];
-            hk_quat_to_axis_angle(t->rotation + 4 * (size_t)fr, aa, &aa[3]);
+            hkp_quat_to_axis_angle(t->rotation + 4 * (size_t)fr, aa, &aa[3]);
             fprintf(f, "%.6f %.6f %.6f %.6f", aa[0], aa[1], aa[2], aa[3]);
         } else {
             const double *v = t->translation + 3 * (size_t)fr;
@@ -164,12 +164,12 @@ static void pad(FILE *f, int n)
         fputc(' ', f);
 }
 
-static int anim_ok(const hk_anim *a)
+static int anim_ok(const hkp_anim *a)
 {
     return a && a->frame_count && a->track_count && a->tracks;
 }
 
-int hk_anim_x3d_interpolators(FILE *f, const hk_anim *a, const hk_anim_export_opts *o)
+int hkp_anim_x3d_interpolators(FILE *f, const hkp_anim *a, const hkp_anim_export_opts *o)
 {
     if (!anim_ok(a))
         return -1;
@@ -180,7 +180,7 @@ int hk_anim_x3d_interpolators(FILE *f, const hk_anim *a, const hk_anim_export_op
     fprintf(f, "<TimeSensor DEF='%s_Clock' cycleInterval='%.9g' loop='%s'/>\n", nm,
             a->duration, o->loop ? "true" : "false");
     for (uint32_t j = 0; j < a->track_count; j++) {
-        const hk_anim_track *T = &a->tracks[j];
+        const hkp_anim_track *T = &a->tracks[j];
         for (int rot = 1; rot >= 0; rot--) {
             if (rot ? !T->rotation : !T->translation)
                 continue;
@@ -195,7 +195,7 @@ int hk_anim_x3d_interpolators(FILE *f, const hk_anim *a, const hk_anim_export_op
         }
     }
     for (uint32_t j = 0; j < a->track_count; j++) {
-        const hk_anim_track *T = &a->tracks[j];
+        const hkp_anim_track *T = &a->tracks[j];
         joint_def(T->name, o, def, sizeof def);
         for (int rot = 1; rot >= 0; rot--) {
             if (rot ? !T->rotation : !T->translation)
@@ -212,7 +212,7 @@ int hk_anim_x3d_interpolators(FILE *f, const hk_anim *a, const hk_anim_export_op
     return ferror(f) ? -1 : 0;
 }
 
-int hk_anim_x3d_hanim_motion(FILE *f, const hk_motion *m, const hk_anim_export_opts *o)
+int hkp_anim_x3d_hanim_motion(FILE *f, const hk_motion *m, const hkp_anim_export_opts *o)
 {
     if (!motion_ok(m))
         return -1;
@@ -256,7 +256,7 @@ int hk_anim_x3d_hanim_motion(FILE *f, const hk_motion *m, const hk_anim_export_o
     return ferror(f) ? -1 : 0;
 }
 
-int hk_anim_vrml_interpolators(FILE *f, const hk_anim *a, const hk_anim_export_opts *o)
+int hkp_anim_vrml_interpolators(FILE *f, const hkp_anim *a, const hkp_anim_export_opts *o)
 {
     if (!anim_ok(a))
         return -1;
@@ -267,7 +267,7 @@ int hk_anim_vrml_interpolators(FILE *f, const hk_anim *a, const hk_anim_export_o
     fprintf(f, "DEF %s_Clock TimeSensor { cycleInterval %.9g loop %s }\n", nm, a->duration,
             o->loop ? "TRUE" : "FALSE");
     for (uint32_t j = 0; j < a->track_count; j++) {
-        const hk_anim_track *T = &a->tracks[j];
+        const hkp_anim_track *T = &a->tracks[j];
         for (int rot = 1; rot >= 0; rot--) {
             if (rot ? !T->rotation : !T->translation)
                 continue;
@@ -287,7 +287,7 @@ int hk_anim_vrml_interpolators(FILE *f, const hk_anim *a, const hk_anim_export_o
         }
     }
     for (uint32_t j = 0; j < a->track_count; j++) {
-        const hk_anim_track *T = &a->tracks[j];
+        const hkp_anim_track *T = &a->tracks[j];
         joint_def(T->name, o, def, sizeof def);
         for (int rot = 1; rot >= 0; rot--) {
             if (rot ? !T->rotation : !T->translation)

@@ -9,7 +9,7 @@
 #include <string.h>
 
 /* XML attribute text: escape the five specials. */
-static void hk_xml(FILE *f, const char *s)
+static void hkp_xml(FILE *f, const char *s)
 {
     for (; *s; s++) {
         switch (*s) {
@@ -23,23 +23,23 @@ static void hk_xml(FILE *f, const char *s)
     }
 }
 
-static void hk_ind(FILE *f, int d)
+static void hkp_ind(FILE *f, int d)
 {
     for (int i = 0; i < d; i++)
         fputs("  ", f);
 }
 
 /* ---- X3D --------------------------------------------------------------------------------- */
-static void hk_write_skin(FILE *f, const hk_model *x, uint32_t j, int d, int vrml)
+static void hkp_write_skin(FILE *f, const hkp_model *x, uint32_t j, int d, int vrml)
 {
     const uint32_t *off = x->skin_offset;
-    hk_ind(f, d);
+    hkp_ind(f, d);
     fputs(vrml ? "skinCoordIndex [" : "skinCoordIndex='", f);
     for (uint32_t k = off[j]; k < off[j + 1]; k++)
         fprintf(f, "%s%u", k > off[j] ? ((k - off[j]) % 16 ? " " : "\n") : "",
                 x->skin_vertex[k]);
     fputs(vrml ? "]\n" : "'\n", f);
-    hk_ind(f, d);
+    hkp_ind(f, d);
     fputs(vrml ? "skinCoordWeight [" : "skinCoordWeight='", f);
     for (uint32_t k = off[j]; k < off[j + 1]; k++)
         fprintf(f, "%s%.5g", k > off[j] ? ((k - off[j]) % 16 ? " " : "\n") : "",
@@ -47,24 +47,24 @@ static void hk_write_skin(FILE *f, const hk_model *x, uint32_t j, int d, int vrm
     fputs(vrml ? "]\n" : "'", f);
 }
 
-static void hk_x3d_joint(FILE *f, const hk_model *x, uint32_t j, int d)
+static void hkp_x3d_joint(FILE *f, const hkp_model *x, uint32_t j, int d)
 {
-    const hk_model_joint *J = &x->joints[j];
-    hk_ind(f, d);
+    const hkp_model_joint *J = &x->joints[j];
+    hkp_ind(f, d);
     fprintf(f, "<HAnimJoint %sDEF='hanim_%s' name='%s' center='%.5f %.5f %.5f'",
             J->parent < 0 ? "containerField='skeleton' " : "", J->name, J->name, J->center[0],
             J->center[1], J->center[2]);
     if (x->skin_offset[j + 1] > x->skin_offset[j]) {
         fputs("\n", f);
-        hk_write_skin(f, x, j, d + 2, 0);
+        hkp_write_skin(f, x, j, d + 2, 0);
     }
     fputs(">\n", f);
     /* the joint's segment, with its sites and the viewing aids */
-    hk_ind(f, d + 1);
+    hkp_ind(f, d + 1);
     fprintf(f, "<HAnimSegment DEF='hanim_%s' name='%s'>\n", J->segment,
             J->segment);
     if (x->in->aids) {
-        hk_ind(f, d + 2);
+        hkp_ind(f, d + 2);
         fprintf(f,
                 "<Transform translation='%.5f %.5f %.5f'><Shape><Appearance><Material "
                 "diffuseColor='1 1 0'/></Appearance><Box size='0.018 0.018 0.018'/></Shape>"
@@ -72,39 +72,39 @@ static void hk_x3d_joint(FILE *f, const hk_model *x, uint32_t j, int d)
                 J->center[0], J->center[1], J->center[2]);
     }
     for (uint32_t i = 0; i < x->site_count; i++) {
-        const hk_model_site *l = &x->sites[i];
+        const hkp_model_site *l = &x->sites[i];
         if (l->joint != j)
             continue;
-        hk_ind(f, d + 2);
+        hkp_ind(f, d + 2);
         fprintf(f, "<HAnimSite DEF='hanim_%s' name='%s' description='", l->name, l->name);
-        hk_xml(f, l->caesar);
+        hkp_xml(f, l->caesar);
         fprintf(f, "' translation='%.5f %.5f %.5f'", l->point[0], l->point[1], l->point[2]);
         if (x->in->aids) {
             fputs(">\n", f);
-            hk_ind(f, d + 3);
+            hkp_ind(f, d + 3);
             fputs("<Group><TouchSensor description='", f);
-            hk_xml(f, l->caesar);
+            hkp_xml(f, l->caesar);
             fprintf(f, " (%s): %.4f %.4f %.4f m'/>", l->name, l->point[0],
                     l->point[1], l->point[2]);
             fputs("<Shape><Appearance><Material diffuseColor='0 0.8 0'/></Appearance>"
                   "<Sphere radius='0.006'/></Shape></Group>\n",
                   f);
-            hk_ind(f, d + 2);
+            hkp_ind(f, d + 2);
             fputs("</HAnimSite>\n", f);
         } else {
             fputs("/>\n", f);
         }
     }
-    hk_ind(f, d + 1);
+    hkp_ind(f, d + 1);
     fputs("</HAnimSegment>\n", f);
     for (uint32_t k = j + 1; k < x->joint_count; k++)
         if (x->joints[k].parent == (int)j)
-            hk_x3d_joint(f, x, k, d + 1);
-    hk_ind(f, d);
+            hkp_x3d_joint(f, x, k, d + 1);
+    hkp_ind(f, d);
     fputs("</HAnimJoint>\n", f);
 }
 
-static void hk_write_mesh_arrays(FILE *f, const hk_mesh *m, const float *nrm, int vrml,
+static void hkp_write_mesh_arrays(FILE *f, const hk_mesh *m, const float *nrm, int vrml,
                                  int what)
 {
     uint32_t V = m->vertex_count;
@@ -131,9 +131,9 @@ static void hk_write_mesh_arrays(FILE *f, const hk_mesh *m, const float *nrm, in
 }
 
 /* The model's viewpoints: fixed ones at the top level; the following one inside a Transform
- * that the root's translation interpolator drives (hk_write_follow_route), so it keeps the
+ * that the root's translation interpolator drives (hkp_write_follow_route), so it keeps the
  * walking body in frame. Without interpolators there is nothing to follow: it is left out. */
-static int hk_follows(const hk_model *x)
+static int hkp_follows(const hkp_model *x)
 {
     if (!x->has_anim || x->in->anim != HK_ANIM_INTERPOLATORS)
         return -1;
@@ -144,20 +144,20 @@ static int hk_follows(const hk_model *x)
     return -1;
 }
 
-static void hk_write_views(FILE *f, const hk_model *x, int vrml)
+static void hkp_write_views(FILE *f, const hkp_model *x, int vrml)
 {
-    int follow = hk_follows(x);
+    int follow = hkp_follows(x);
     for (uint32_t i = 0; i < x->view_count; i++) {
-        const hk_model_view *v = &x->views[i];
+        const hkp_model_view *v = &x->views[i];
         if (v->follow && follow < 0)
             continue;
         double p[3], c[3];
-        hk_v3_copy(p, v->position);
-        hk_v3_copy(c, v->center);
+        hkp_v3_copy(p, v->position);
+        hkp_v3_copy(c, v->center);
         if (v->follow) {
             /* the Transform adds the root's displacement to its rest centre */
-            hk_v3_add(p, p, x->joints[follow].center);
-            hk_v3_add(c, c, x->joints[follow].center);
+            hkp_v3_add(p, p, x->joints[follow].center);
+            hkp_v3_add(c, c, x->joints[follow].center);
         }
         if (vrml)
             fprintf(f, "%sViewpoint { description \"%s\" position %.4f %.4f %.4f orientation "
@@ -176,9 +176,9 @@ static void hk_write_views(FILE *f, const hk_model *x, int vrml)
     }
 }
 
-static void hk_write_follow_route(FILE *f, const hk_model *x, const char *anim, int vrml)
+static void hkp_write_follow_route(FILE *f, const hkp_model *x, const char *anim, int vrml)
 {
-    int r = hk_follows(x);
+    int r = hkp_follows(x);
     if (r < 0)
         return;
     const char *root = x->joints[r].name;
@@ -190,9 +190,9 @@ static void hk_write_follow_route(FILE *f, const hk_model *x, const char *anim, 
                 "toNode='hanim_follow' toField='set_translation'/>\n", anim, root);
 }
 
-hk_status hk_export_x3d(FILE *f, const hk_model *x, hkp_diag *diag)
+hk_status hkp_export_x3d(FILE *f, const hkp_model *x, hkp_diag *diag)
 {
-    const hk_export_input *in = x->in;
+    const hkp_export_input *in = x->in;
     const hk_mesh *m = x->mesh;
     const char *title = in->title ? in->title : "body";
     fputs("<?xml version='1.0' encoding='UTF-8'?>\n"
@@ -203,38 +203,38 @@ hk_status hk_export_x3d(FILE *f, const hk_model *x, hkp_diag *diag)
           "xsd:noNamespaceSchemaLocation='https://www.web3d.org/specifications/x3d-4.0.xsd'>\n"
           "  <head>\n    <component name='HAnim' level='1'/>\n    <meta name='title' content='",
           f);
-    hk_xml(f, title);
+    hkp_xml(f, title);
     fprintf(f, "'/>\n    <meta name='generator' content='hanimkit export.x3d'/>\n"
                "    <meta name='description' content='H-Anim 2.0 LOA %u humanoid made from a "
                "3D body scan and its landmarks'/>\n  </head>\n  <Scene>\n",
             x->loa);
     fputs("    <WorldInfo title='", f);
-    hk_xml(f, title);
+    hkp_xml(f, title);
     fputs("'/>\n    <NavigationInfo type='\"EXAMINE\" \"ANY\"'/>\n", f);
-    hk_write_views(f, x, 0);
+    hkp_write_views(f, x, 0);
     fprintf(f,
             "    <HAnimHumanoid DEF='hanim_humanoid' name='humanoid' version='2.0' loa='%u' "
             "info='\"humanoidVersion=2.0\" \"generator=hanimkit\"'>\n",
             x->loa);
     for (uint32_t j = 0; j < x->joint_count; j++)
         if (x->joints[j].parent < 0)
-            hk_x3d_joint(f, x, j, 3);
+            hkp_x3d_joint(f, x, j, 3);
     fputs("      <Coordinate DEF='hanim_skin_coord' containerField='skinCoord' point='", f);
-    hk_write_mesh_arrays(f, m, x->normals, 0, 0);
+    hkp_write_mesh_arrays(f, m, x->normals, 0, 0);
     fputs("'/>\n      <Normal DEF='hanim_skin_normal' containerField='skinNormal' vector='", f);
-    hk_write_mesh_arrays(f, m, x->normals, 0, 1);
+    hkp_write_mesh_arrays(f, m, x->normals, 0, 1);
     fputs("'/>\n      <Shape containerField='skin'>\n        <Appearance><Material "
           "diffuseColor='0.8 0.65 0.55'/></Appearance>\n"
           "        <IndexedFaceSet solid='false' colorPerVertex='true' normalPerVertex='true' "
           "coordIndex='",
           f);
-    hk_write_mesh_arrays(f, m, x->normals, 0, 3);
+    hkp_write_mesh_arrays(f, m, x->normals, 0, 3);
     fputs("'>\n          <Coordinate USE='hanim_skin_coord'/>\n"
           "          <Normal USE='hanim_skin_normal'/>\n",
           f);
     if (m->colors && (m->flags & HK_MESH_COLORS)) {
         fputs("          <Color color='", f);
-        hk_write_mesh_arrays(f, m, x->normals, 0, 2);
+        hkp_write_mesh_arrays(f, m, x->normals, 0, 2);
         fputs("'/>\n", f);
     }
     fputs("        </IndexedFaceSet>\n      </Shape>\n", f);
@@ -247,25 +247,25 @@ hk_status hk_export_x3d(FILE *f, const hk_model *x, hkp_diag *diag)
     for (uint32_t i = 0; i < x->site_count; i++)
         fprintf(f, "      <HAnimSite USE='hanim_%s' containerField='sites'/>\n",
                 x->sites[i].name);
-    hk_anim_export_opts ao = {"hanim_", NULL, NULL, "hanim_motion", in->loop, 6};
+    hkp_anim_export_opts ao = {"hanim_", NULL, NULL, "hanim_motion", in->loop, 6};
     if (x->has_anim && in->anim == HK_ANIM_HANIM_MOTION &&
-        hk_anim_x3d_hanim_motion(f, x->anim.motion, &ao) != 0) {
+        hkp_anim_x3d_hanim_motion(f, x->anim.motion, &ao) != 0) {
         return hkp_fail(diag, HK_ERR_FAILED, "cannot write the HAnimMotion");
     }
     fputs("    </HAnimHumanoid>\n", f);
     ao.indent = 4;
     /* ROUTEs name the joints' DEFs, so the interpolators follow the humanoid. */
     if (x->has_anim && in->anim == HK_ANIM_INTERPOLATORS &&
-        hk_anim_x3d_interpolators(f, &x->anim, &ao) != 0) {
+        hkp_anim_x3d_interpolators(f, &x->anim, &ao) != 0) {
         return hkp_fail(diag, HK_ERR_FAILED, "cannot write the animation interpolators");
     }
-    hk_write_follow_route(f, x, "hanim_motion", 0);
+    hkp_write_follow_route(f, x, "hanim_motion", 0);
     fputs("  </Scene>\n</X3D>\n", f);
     return ferror(f) ? hkp_fail(diag, HK_ERR_FAILED, "write error") : HK_OK;
 }
 
 /* ---- VRML97 / H-Anim 1.1 ----------------------------------------------------------------- */
-static const char hk_vrml_protos[] =
+static const char hkp_vrml_protos[] =
     "PROTO Joint [\n"
     "  exposedField SFVec3f center 0 0 0\n"
     "  exposedField MFNode children []\n"
@@ -357,14 +357,14 @@ static const char hk_vrml_protos[] =
     "}\n\n";
 
 /* VRML joints carry their H-Anim 1.1 names (l_ankle), the motion the 2.0 ones. */
-static void hk_vrml_def(void *user, const char *joint, char *buf, size_t n)
+static void hkp_vrml_def(void *user, const char *joint, char *buf, size_t n)
 {
     (void)user;
-    int t = hk_hanim_joint_index(joint);
-    snprintf(buf, n, "hanim_%s", t >= 0 ? hk_hanim_joints[t].name11 : joint);
+    int t = hkp_hanim_joint_index(joint);
+    snprintf(buf, n, "hanim_%s", t >= 0 ? hkp_hanim_joints[t].name11 : joint);
 }
 
-static void hk_vrml_str(FILE *f, const char *s)
+static void hkp_vrml_str(FILE *f, const char *s)
 {
     fputc('"', f);
     for (; *s; s++) {
@@ -379,7 +379,7 @@ static void hk_vrml_str(FILE *f, const char *s)
  * copied in (vertices on a segment border appear in both pieces, so at rest the surface is
  * closed), in the joint's frame (H-Anim 1.1 Joints have no rest rotation, so the joint's frame
  * at rest is the body's). local is a vertex_count scratch array of UINT32_MAX. */
-static void hk_vrml_segment_skin(FILE *f, const hk_model *x, uint32_t j, int d, uint32_t *local,
+static void hkp_vrml_segment_skin(FILE *f, const hkp_model *x, uint32_t j, int d, uint32_t *local,
                                  uint32_t *verts)
 {
     const hk_mesh *m = x->mesh;
@@ -394,22 +394,22 @@ static void hk_vrml_segment_skin(FILE *f, const hk_model *x, uint32_t j, int d, 
                 verts[nv++] = v;
             }
         }
-    hk_ind(f, d);
+    hkp_ind(f, d);
     fputs("Shape {\n", f);
-    hk_ind(f, d + 1);
+    hkp_ind(f, d + 1);
     fputs("appearance Appearance { material Material { diffuseColor 0.8 0.65 0.55 } }\n", f);
-    hk_ind(f, d + 1);
+    hkp_ind(f, d + 1);
     fputs("geometry IndexedFaceSet {\n", f);
-    hk_ind(f, d + 2);
+    hkp_ind(f, d + 2);
     fputs("solid FALSE\n", f);
-    hk_ind(f, d + 2);
+    hkp_ind(f, d + 2);
     fputs("coord Coordinate { point [\n", f);
     for (uint32_t i = 0; i < nv; i++) {
         const double *p = m->positions + 3 * (size_t)verts[i];
         fprintf(f, "%s%.5f %.5f %.5f", i ? (i % 4 ? ", " : ",\n") : "", p[0], p[1], p[2]);
     }
     fputs(" ] }\n", f);
-    hk_ind(f, d + 2);
+    hkp_ind(f, d + 2);
     fputs("normal Normal { vector [\n", f);
     for (uint32_t i = 0; i < nv; i++) {
         const float *q = x->normals + 3 * (size_t)verts[i];
@@ -418,7 +418,7 @@ static void hk_vrml_segment_skin(FILE *f, const hk_model *x, uint32_t j, int d, 
     }
     fputs(" ] }\n", f);
     if (m->colors && (m->flags & HK_MESH_COLORS)) {
-        hk_ind(f, d + 2);
+        hkp_ind(f, d + 2);
         fputs("color Color { color [\n", f);
         for (uint32_t i = 0; i < nv; i++) {
             const uint8_t *c = m->colors + 3 * (size_t)verts[i];
@@ -427,7 +427,7 @@ static void hk_vrml_segment_skin(FILE *f, const hk_model *x, uint32_t j, int d, 
         }
         fputs(" ] }\n", f);
     }
-    hk_ind(f, d + 2);
+    hkp_ind(f, d + 2);
     fputs("coordIndex [\n", f);
     for (uint32_t k = b; k < e; k++) {
         const uint32_t *c = m->triangles + 3 * (size_t)x->joint_tris[k];
@@ -435,38 +435,38 @@ static void hk_vrml_segment_skin(FILE *f, const hk_model *x, uint32_t j, int d, 
                 local[c[1]], local[c[2]]);
     }
     fputs(" ]\n", f);
-    hk_ind(f, d + 1);
+    hkp_ind(f, d + 1);
     fputs("}\n", f);
-    hk_ind(f, d);
+    hkp_ind(f, d);
     fputs("}\n", f);
     for (uint32_t i = 0; i < nv; i++)
         local[verts[i]] = UINT32_MAX;
 }
 
-static void hk_vrml_joint(FILE *f, const hk_model *x, uint32_t j, int d, uint32_t *local,
+static void hkp_vrml_joint(FILE *f, const hkp_model *x, uint32_t j, int d, uint32_t *local,
                           uint32_t *verts)
 {
-    const hk_model_joint *J = &x->joints[j];
+    const hkp_model_joint *J = &x->joints[j];
     const char *jn = J->name11;
-    hk_ind(f, d);
+    hkp_ind(f, d);
     fprintf(f, "DEF hanim_%s Joint {\n", jn);
-    hk_ind(f, d + 1);
+    hkp_ind(f, d + 1);
     fprintf(f, "name \"%s\"\n", jn);
-    hk_ind(f, d + 1);
+    hkp_ind(f, d + 1);
     fprintf(f, "center %.5f %.5f %.5f\n", J->center[0], J->center[1], J->center[2]);
     if (!local && x->skin_offset[j + 1] > x->skin_offset[j])
-        hk_write_skin(f, x, j, d + 1, 1);
-    hk_ind(f, d + 1);
+        hkp_write_skin(f, x, j, d + 1, 1);
+    hkp_ind(f, d + 1);
     fputs("children [\n", f);
     const char *sn = J->segment11;
-    hk_ind(f, d + 2);
+    hkp_ind(f, d + 2);
     fprintf(f, "DEF hanim_%s Segment {\n", sn);
-    hk_ind(f, d + 3);
+    hkp_ind(f, d + 3);
     fprintf(f, "name \"%s\"\n", sn);
-    hk_ind(f, d + 3);
+    hkp_ind(f, d + 3);
     fputs("children [\n", f);
     if (x->in->aids) {
-        hk_ind(f, d + 4);
+        hkp_ind(f, d + 4);
         fprintf(f,
                 "Transform { translation %.5f %.5f %.5f children Shape { appearance "
                 "Appearance { material Material { diffuseColor 1 1 0 } } geometry Box { size "
@@ -474,12 +474,12 @@ static void hk_vrml_joint(FILE *f, const hk_model *x, uint32_t j, int d, uint32_
                 J->center[0], J->center[1], J->center[2]);
     }
     if (local)
-        hk_vrml_segment_skin(f, x, j, d + 4, local, verts);
+        hkp_vrml_segment_skin(f, x, j, d + 4, local, verts);
     for (uint32_t i = 0; i < x->site_count; i++) {
-        const hk_model_site *l = &x->sites[i];
+        const hkp_model_site *l = &x->sites[i];
         if (l->joint != j)
             continue;
-        hk_ind(f, d + 4);
+        hkp_ind(f, d + 4);
         fprintf(f, "DEF hanim_%s Site { name \"%s\" translation %.5f %.5f %.5f", l->name,
                 l->name, l->point[0], l->point[1], l->point[2]);
         if (x->in->aids) {
@@ -487,35 +487,35 @@ static void hk_vrml_joint(FILE *f, const hk_model *x, uint32_t j, int d, uint32_
             snprintf(desc, sizeof desc, "%s (%s): %.4f %.4f %.4f m", l->caesar, l->name,
                      l->point[0], l->point[1], l->point[2]);
             fputs(" children [ Anchor { description ", f);
-            hk_vrml_str(f, desc);
+            hkp_vrml_str(f, desc);
             fputs(" children Shape { appearance Appearance { material Material { diffuseColor "
                   "0 0.8 0 } } geometry Sphere { radius 0.006 } } } ]",
                   f);
         }
         fputs(" }\n", f);
     }
-    hk_ind(f, d + 3);
+    hkp_ind(f, d + 3);
     fputs("]\n", f);
-    hk_ind(f, d + 2);
+    hkp_ind(f, d + 2);
     fputs("}\n", f);
     for (uint32_t k = j + 1; k < x->joint_count; k++)
         if (x->joints[k].parent == (int)j)
-            hk_vrml_joint(f, x, k, d + 2, local, verts);
-    hk_ind(f, d + 1);
+            hkp_vrml_joint(f, x, k, d + 2, local, verts);
+    hkp_ind(f, d + 1);
     fputs("]\n", f);
-    hk_ind(f, d);
+    hkp_ind(f, d);
     fputs("}\n", f);
 }
 
 /* One skin over all joints, deformed by the joints' skinCoordIndex/skinCoordWeight (only
  * browsers that implement H-Anim skinning deform it). */
-static void hk_vrml_seamless_skin(FILE *f, const hk_model *x)
+static void hkp_vrml_seamless_skin(FILE *f, const hkp_model *x)
 {
     const hk_mesh *m = x->mesh;
     fputs("  ]\n  skinCoord DEF hanim_skin_coord Coordinate { point [\n", f);
-    hk_write_mesh_arrays(f, m, x->normals, 1, 0);
+    hkp_write_mesh_arrays(f, m, x->normals, 1, 0);
     fputs("\n  ] }\n  skinNormal DEF hanim_skin_normal Normal { vector [\n", f);
-    hk_write_mesh_arrays(f, m, x->normals, 1, 1);
+    hkp_write_mesh_arrays(f, m, x->normals, 1, 1);
     fputs("\n  ] }\n  skin [\n    Shape {\n      appearance Appearance { material Material { "
           "diffuseColor 0.8 0.65 0.55 } }\n      geometry IndexedFaceSet {\n"
           "        solid FALSE\n        coord USE hanim_skin_coord\n"
@@ -523,23 +523,23 @@ static void hk_vrml_seamless_skin(FILE *f, const hk_model *x)
           f);
     if (m->colors && (m->flags & HK_MESH_COLORS)) {
         fputs("        color Color { color [\n", f);
-        hk_write_mesh_arrays(f, m, x->normals, 1, 2);
+        hkp_write_mesh_arrays(f, m, x->normals, 1, 2);
         fputs("\n        ] }\n", f);
     }
     fputs("        coordIndex [\n", f);
-    hk_write_mesh_arrays(f, m, x->normals, 1, 3);
+    hkp_write_mesh_arrays(f, m, x->normals, 1, 3);
     fputs("\n        ]\n      }\n    }\n  ]\n", f);
 }
 
-hk_status hk_export_vrml(FILE *f, const hk_model *x, hkp_diag *diag)
+hk_status hkp_export_vrml(FILE *f, const hkp_model *x, hkp_diag *diag)
 {
-    const hk_export_input *in = x->in;
+    const hkp_export_input *in = x->in;
     fputs("#VRML V2.0 utf8\n# H-Anim 1.1 humanoid written by hanimkit export.vrml\n\n", f);
-    fputs(hk_vrml_protos, f);
+    fputs(hkp_vrml_protos, f);
     fputs("WorldInfo { title ", f);
-    hk_vrml_str(f, in->title ? in->title : "body");
+    hkp_vrml_str(f, in->title ? in->title : "body");
     fputs(" }\nNavigationInfo { type [\"EXAMINE\" \"ANY\"] }\n", f);
-    hk_write_views(f, x, 1);
+    hkp_write_views(f, x, 1);
     fputs("DEF hanim_humanoid Humanoid {\n  name \"humanoid\"\n  version \"1.1\"\n"
           "  info [\"humanoidVersion=1.1\" \"generator=hanimkit\"]\n  skeleton [\n",
           f);
@@ -557,13 +557,13 @@ hk_status hk_export_vrml(FILE *f, const hk_model *x, hkp_diag *diag)
     }
     for (uint32_t j = 0; j < x->joint_count; j++)
         if (x->joints[j].parent < 0)
-            hk_vrml_joint(f, x, j, 2, local, verts);
+            hkp_vrml_joint(f, x, j, 2, local, verts);
     free(local);
     free(verts);
     if (in->skin_segments)
         fputs("  ]\n", f);
     else
-        hk_vrml_seamless_skin(f, x);
+        hkp_vrml_seamless_skin(f, x);
     fputs("  joints [\n", f);
     for (uint32_t j = 0; j < x->joint_count; j++)
         fprintf(f, "    USE hanim_%s\n", x->joints[j].name11);
@@ -574,10 +574,10 @@ hk_status hk_export_vrml(FILE *f, const hk_model *x, hkp_diag *diag)
     for (uint32_t i = 0; i < x->site_count; i++)
         fprintf(f, "    USE hanim_%s\n", x->sites[i].name);
     fputs("  ]\n}\n", f);
-    hk_anim_export_opts ao = {NULL, hk_vrml_def, NULL, "hanim_motion", in->loop, 0};
-    if (x->has_anim && hk_anim_vrml_interpolators(f, &x->anim, &ao) != 0) {
+    hkp_anim_export_opts ao = {NULL, hkp_vrml_def, NULL, "hanim_motion", in->loop, 0};
+    if (x->has_anim && hkp_anim_vrml_interpolators(f, &x->anim, &ao) != 0) {
         return hkp_fail(diag, HK_ERR_FAILED, "cannot write the animation interpolators");
     }
-    hk_write_follow_route(f, x, "hanim_motion", 1);
+    hkp_write_follow_route(f, x, "hanim_motion", 1);
     return ferror(f) ? hkp_fail(diag, HK_ERR_FAILED, "write error") : HK_OK;
 }

@@ -34,7 +34,7 @@ typedef struct gl_accessor {
 } gl_accessor;
 
 typedef struct gl_state {
-    hk_gltf_out *out;
+    hkp_gltf_out *out;
     gl_view *views;
     uint32_t view_count, view_cap;
     gl_accessor *acc;
@@ -45,7 +45,7 @@ typedef struct gl_state {
 /* Appends n bytes to the binary buffer at a 4-byte boundary; returns the offset. */
 static size_t bin_add(gl_state *g, const void *data, size_t n)
 {
-    hk_gltf_out *o = g->out;
+    hkp_gltf_out *o = g->out;
     size_t at = (o->bin_len + 3) & ~(size_t)3;
     if (at + n > o->bin_cap) {
         size_t cap = o->bin_cap ? o->bin_cap : 1 << 16;
@@ -157,7 +157,7 @@ static void gl_anim_entry(hkp_jsonw *js, int channels, uint32_t input, uint32_t 
 /* The animation's "samplers" (channels = 0) or "channels", both in one order: per track its
  * rotation, then its translation, where sampled (accessor + 1, 0: none); last, when follow is
  * an accessor + 1, the view rig's translation (no rotation: the view stays level). */
-static void gl_anim_list(hkp_jsonw *js, int channels, const hk_anim *an, uint32_t a_time,
+static void gl_anim_list(hkp_jsonw *js, int channels, const hkp_anim *an, uint32_t a_time,
                          const uint32_t *a_rot, const uint32_t *a_tra, uint32_t follow,
                          uint32_t n_rig)
 {
@@ -176,14 +176,14 @@ static void gl_anim_list(hkp_jsonw *js, int channels, const hk_anim *an, uint32_
     hkp_jsonw_end_array(js);
 }
 
-int hk_gltf_skin(const hk_model *md, int bits, void *joints, void *weights, hk_gltf_out *out)
+int hkp_gltf_skin(const hkp_model *md, int bits, void *joints, void *weights, hkp_gltf_out *out)
 {
     uint32_t V = md->vertex_count, J = md->joint_count;
     /* the model's joint rows as an hk_weights view, turned per vertex */
     hk_weights rows = {sizeof rows, J, V, md->skin_offset[J], md->skin_offset,
                        md->skin_vertex, md->skin_weight};
-    hk_vweights pv;
-    if (hk_vweights_build(&rows, &pv))
+    hkp_vweights pv;
+    if (hkp_vweights_build(&rows, &pv))
         return -1;
     uint32_t *cnt = pv.offset, *vj = pv.joint;
     double *vw = pv.weight;
@@ -248,7 +248,7 @@ int hk_gltf_skin(const hk_model *md, int bits, void *joints, void *weights, hk_g
                 ((uint16_t *)joints)[4 * (size_t)v + i] = (uint16_t)jn;
         }
     }
-    hk_vweights_free(&pv);
+    hkp_vweights_free(&pv);
     return 0;
 }
 
@@ -271,7 +271,7 @@ static void quat_xyzw_from_axis_angle(double r[4], const double aa[4])
     r[3] = cos(0.5 * aa[3]);
 }
 
-hk_status hk_gltf_build(const hk_model *md, const hk_gltf_opts *o, hk_gltf_out *out,
+hk_status hkp_gltf_build(const hkp_model *md, const hkp_gltf_opts *o, hkp_gltf_out *out,
                         hkp_diag *diag)
 {
     memset(out, 0, sizeof *out);
@@ -301,8 +301,8 @@ hk_status hk_gltf_build(const hk_model *md, const hk_gltf_opts *o, hk_gltf_out *
         /* unit length as float, as the validator checks */
         double nn[3] = {md->normals[3 * (size_t)v], md->normals[3 * (size_t)v + 1],
                         md->normals[3 * (size_t)v + 2]};
-        if (!(hk_v3_normalize(nn) > 0))
-            hk_v3_set(nn, 0, 1, 0);
+        if (!(hkp_v3_normalize(nn) > 0))
+            hkp_v3_set(nn, 0, 1, 0);
         for (int k = 0; k < 3; k++) {
             if (o->byte_normals) /* 4-byte stride: vertex attributes are 4-byte aligned */
                 ((signed char *)fbuf)[4 * (size_t)v + k] = (signed char)lrint(127.0 * nn[k]);
@@ -333,7 +333,7 @@ hk_status hk_gltf_build(const hk_model *md, const hk_gltf_opts *o, hk_gltf_out *
         uint32_t vw = view_add(&g, c, 4 * (size_t)V, 4, GL_ARRAY_BUFFER);
         a_col = acc_add(&g, vw, V, GL_UNSIGNED_BYTE, 1, "VEC3", 3);
     }
-    if (hk_gltf_skin(md, bits, jbuf, wbuf, out))
+    if (hkp_gltf_skin(md, bits, jbuf, wbuf, out))
         goto nomem;
     uint32_t vj = view_add(&g, jbuf, (size_t)V * 4 * (J <= 256 ? 1 : 2), 0, GL_ARRAY_BUFFER);
     uint32_t a_jnt = acc_add(&g, vj, V, J <= 256 ? GL_UNSIGNED_BYTE : GL_UNSIGNED_SHORT, 0,
@@ -368,7 +368,7 @@ hk_status hk_gltf_build(const hk_model *md, const hk_gltf_opts *o, hk_gltf_out *
     uint32_t a_ibm = acc_float(&g, fbuf, J, 16, "MAT4", 0, 0);
 
     /* ---- animation data ---- */
-    const hk_anim *an = md->has_anim ? &md->anim : NULL;
+    const hkp_anim *an = md->has_anim ? &md->anim : NULL;
     uint32_t a_time = 0, *a_rot = NULL, *a_tra = NULL;
     int root = -1;
     for (uint32_t j = 0; j < J && root < 0; j++)
@@ -388,7 +388,7 @@ hk_status hk_gltf_build(const hk_model *md, const hk_gltf_opts *o, hk_gltf_out *
             fbuf[f] = (float)(f * an->frame_time);
         a_time = acc_float(&g, fbuf, F, 1, "SCALAR", 0, 1);
         for (uint32_t t = 0; t < an->track_count; t++) {
-            const hk_anim_track *tr = &an->tracks[t];
+            const hkp_anim_track *tr = &an->tracks[t];
             if (tr->joint < 0)
                 continue;
             if (tr->joint == root)
@@ -416,12 +416,12 @@ hk_status hk_gltf_build(const hk_model *md, const hk_gltf_opts *o, hk_gltf_out *
                 a_rot[t] = acc_float(&g, fbuf, F, 4, "VEC4", 0, 0) + 1;
             }
             if (tr->translation) {
-                const hk_model_joint *mj = &md->joints[tr->joint];
+                const hkp_model_joint *mj = &md->joints[tr->joint];
                 double rest[3];
                 if (mj->parent >= 0)
-                    hk_v3_sub(rest, mj->center, md->joints[mj->parent].center);
+                    hkp_v3_sub(rest, mj->center, md->joints[mj->parent].center);
                 else
-                    hk_v3_copy(rest, mj->center);
+                    hkp_v3_copy(rest, mj->center);
                 for (uint32_t f = 0; f < F; f++)
                     for (int k = 0; k < 3; k++)
                         fbuf[3 * (size_t)f + k] =
@@ -492,14 +492,14 @@ hk_status hk_gltf_build(const hk_model *md, const hk_gltf_opts *o, hk_gltf_out *
     hkp_jsonw_key(js, "nodes");
     hkp_jsonw_begin_array(js);
     for (uint32_t j = 0; j < J; j++) {
-        const hk_model_joint *mj = &md->joints[j];
+        const hkp_model_joint *mj = &md->joints[j];
         hkp_jsonw_begin_object(js);
         hkp_jsonw_kv_string(js, "name", mj->name);
         double t[3];
         if (mj->parent >= 0)
-            hk_v3_sub(t, mj->center, md->joints[mj->parent].center);
+            hkp_v3_sub(t, mj->center, md->joints[mj->parent].center);
         else
-            hk_v3_copy(t, mj->center);
+            hkp_v3_copy(t, mj->center);
         json_vec(js, "translation", t, 3);
         int any = 0;
         for (uint32_t k = j + 1; k < J; k++)
@@ -529,9 +529,9 @@ hk_status hk_gltf_build(const hk_model *md, const hk_gltf_opts *o, hk_gltf_out *
         hkp_jsonw_end_object(js);
     }
     for (uint32_t i = 0; i < md->site_count; i++) {
-        const hk_model_site *s = &md->sites[i];
+        const hkp_model_site *s = &md->sites[i];
         double t[3];
-        hk_v3_sub(t, s->point, md->joints[s->joint].center);
+        hkp_v3_sub(t, s->point, md->joints[s->joint].center);
         hkp_jsonw_begin_object(js);
         hkp_jsonw_kv_string(js, "name", s->name);
         json_vec(js, "translation", t, 3);
@@ -549,12 +549,12 @@ hk_status hk_gltf_build(const hk_model *md, const hk_gltf_opts *o, hk_gltf_out *
     hkp_jsonw_kv_uint(js, "skin", 0);
     hkp_jsonw_end_object(js);
     for (uint32_t i = 0; i < md->view_count; i++) {
-        const hk_model_view *vw = &md->views[i];
+        const hkp_model_view *vw = &md->views[i];
         double q[4], p[3];
         quat_xyzw_from_axis_angle(q, vw->orientation);
-        hk_v3_copy(p, vw->position);
+        hkp_v3_copy(p, vw->position);
         if (vw->follow && !has_follow) /* no root track: a fixed view where the root rests */
-            hk_v3_add(p, p, md->joints[root >= 0 ? root : 0].center);
+            hkp_v3_add(p, p, md->joints[root >= 0 ? root : 0].center);
         hkp_jsonw_begin_object(js);
         hkp_jsonw_kv_string(js, "name", vw->name);
         hkp_jsonw_kv_uint(js, "camera", i);
@@ -717,7 +717,7 @@ hk_status hk_gltf_build(const hk_model *md, const hk_gltf_opts *o, hk_gltf_out *
     free(jbuf);
     free(wbuf);
     if (js->failed) {
-        hk_gltf_out_free(out);
+        hkp_gltf_out_free(out);
         return hkp_fail(diag, HK_ERR_NOMEM, "out of memory for the glTF JSON");
     }
     /* the buffer ends on a 4-byte boundary */
@@ -731,7 +731,7 @@ nomem:
     free(fbuf);
     free(jbuf);
     free(wbuf);
-    hk_gltf_out_free(out);
+    hkp_gltf_out_free(out);
     return hkp_fail(diag, HK_ERR_NOMEM, "out of memory for the glTF buffers");
 }
 
@@ -742,7 +742,7 @@ static void put_u32(FILE *f, uint32_t v)
     fwrite(b, 1, 4, f);
 }
 
-int hk_gltf_write_glb(FILE *f, const hk_gltf_out *out)
+int hkp_gltf_write_glb(FILE *f, const hkp_gltf_out *out)
 {
     size_t jl = out->json.len, jp = (jl + 3) & ~(size_t)3;
     size_t bl = out->bin_len, bp = (bl + 3) & ~(size_t)3;
@@ -767,7 +767,7 @@ int hk_gltf_write_glb(FILE *f, const hk_gltf_out *out)
     return ferror(f) ? -1 : 0;
 }
 
-void hk_gltf_out_free(hk_gltf_out *out)
+void hkp_gltf_out_free(hkp_gltf_out *out)
 {
     hkp_jsonw_free(&out->json);
     free(out->bin);

@@ -16,7 +16,7 @@
 /* ---- the H-Anim tables (hk_hanim_tables.c) ------------------------------------------------ */
 #define HK_HANIM_MAX_JOINTS 25
 
-typedef struct hk_hanim_joint_info {
+typedef struct hkp_hanim_joint_info {
     const char *name;     /* H-Anim 2.0 joint name */
     const char *name11;   /* H-Anim 1.1 name (alias), e.g. "l_ankle" */
     const char *segment;  /* H-Anim 2.0 name of the segment it moves */
@@ -24,94 +24,94 @@ typedef struct hk_hanim_joint_info {
     int loa;              /* 0/1: in every skeleton; 2: only with loa2 */
     int parent;           /* index into the table, -1 for humanoid_root */
     double default_center[3]; /* H-Anim 2.0 default position (metres) */
-} hk_hanim_joint_info;
+} hkp_hanim_joint_info;
 
-extern const hk_hanim_joint_info hk_hanim_joints[HK_HANIM_MAX_JOINTS];
-int hk_hanim_joint_index(const char *name); /* table index or -1 */
+extern const hkp_hanim_joint_info hkp_hanim_joints[HK_HANIM_MAX_JOINTS];
+int hkp_hanim_joint_index(const char *name); /* table index or -1 */
 
 /* H-Anim site name (with the 2.0 "_pt" suffix) and standard segment for a CAESAR landmark
  * name; the name is made from the CAESAR name when H-Anim has none. Returns 1 when it is a
  * standard site. */
-int hk_hanim_site_for(const char *caesar, char *site, size_t site_size, const char **segment);
+int hkp_hanim_site_for(const char *caesar, char *site, size_t site_size, const char **segment);
 
 /* ---- skeleton.landmarks (hk_rules.c) ------------------------------------------------------ */
-typedef struct hk_rule_term {
+typedef struct hkp_rule_term {
     double w;
     char name[HK_NAME_MAX]; /* landmark name, or a joint name when is_joint */
     int is_joint;
-} hk_rule_term;
+} hkp_rule_term;
 
 #define HK_RULE_MAX_TERMS 8
 
-typedef struct hk_rule {
+typedef struct hkp_rule {
     char joint[HK_NAME_MAX];
     int line;
     uint32_t term_count;
-    hk_rule_term terms[HK_RULE_MAX_TERMS];
+    hkp_rule_term terms[HK_RULE_MAX_TERMS];
     int scale_kind; /* 0 number, 1 stature, 2 distance */
     double scale_value;
-    hk_rule_term scale_a, scale_b;
+    hkp_rule_term scale_a, scale_b;
     double off[3]; /* lat, up, ant */
-} hk_rule;
+} hkp_rule;
 
-typedef struct hk_rules {
+typedef struct hkp_rules {
     uint32_t count;
-    hk_rule *rules;
+    hkp_rule *rules;
     char source[256];
-} hk_rules;
+} hkp_rules;
 
 /* Parses a rule file's text; source names it in messages. Returns 0, or -1 with err naming the
  * line and what was expected. */
-hk_status hk_rules_parse(const char *text, const char *source, hk_rules *out, hkp_diag *diag);
-void hk_rules_free(hk_rules *r);
+hk_status hkp_rules_parse(const char *text, const char *source, hkp_rules *out, hkp_diag *diag);
+void hkp_rules_free(hkp_rules *r);
 
 /* Compiled-in copies of data/joints_default.tsv and data/joints_original.tsv. */
-extern const char hk_hanim_joints_default_tsv[];
-extern const char hk_hanim_joints_original_tsv[];
+extern const char hkp_hanim_joints_default_tsv[];
+extern const char hkp_hanim_joints_original_tsv[];
 
-typedef struct hk_skel_joint {
+typedef struct hkp_skel_joint {
     char name[HK_NAME_MAX];
     int parent; /* index into the output, -1 for the root */
-    int table;  /* index into hk_hanim_joints */
+    int table;  /* index into hkp_hanim_joints */
     double center[3];
     int rule_line; /* line of the rule used */
     int fallback;  /* 1 when it was not the joint's first rule */
     double pushed; /* distance moved to get inside the body (m) */
-} hk_skel_joint;
+} hkp_skel_joint;
 
-typedef struct hk_skel {
+typedef struct hkp_skel {
     uint32_t count;
     uint32_t loa;
-    hk_skel_joint joints[HK_HANIM_MAX_JOINTS];
+    hkp_skel_joint joints[HK_HANIM_MAX_JOINTS];
     uint32_t fallbacks;
     uint32_t pushed_count;
     double pushed_max;
     double stature;
-} hk_skel;
+} hkp_skel;
 
-typedef struct hk_skel_params {
+typedef struct hkp_skel_params {
     int loa2;
     double inside_margin; /* minimal depth inside the surface after the push (m) */
-} hk_skel_params;
+} hkp_skel_params;
 
 /* Evaluates the rules on the landmarks and the mesh (for the stature and the inside check).
  * Returns 0, or -1 with err naming the joint whose rules all lack a landmark. */
-hk_status hk_skeleton_from_rules(const hk_rules *rules, const hk_landmark *lm, uint32_t lm_count,
+hk_status hkp_skeleton_from_rules(const hkp_rules *rules, const hk_landmark *lm, uint32_t lm_count,
                            const double *positions, uint32_t vertex_count,
-                           const uint32_t *tris, uint32_t tri_count, const hk_skel_params *p,
-                           hk_skel *out, hkp_diag *diag);
+                           const uint32_t *tris, uint32_t tri_count, const hkp_skel_params *p,
+                           hkp_skel *out, hkp_diag *diag);
 
 /* Winding number of the closed-ish surface around q (about 1 inside, 0 outside). */
-double hk_winding_number(const double *positions, const uint32_t *tris, uint32_t tri_count,
+double hkp_winding_number(const double *positions, const uint32_t *tris, uint32_t tri_count,
                          const double q[3]);
 
 /* Reference joints (reference_joints.tsv: name x y z [loa ...]); returns the number of rows,
  * -1 with err on a bad file. Names and points go into names/points (cap rows). */
-int hk_reference_joints_read(const char *path, char (*names)[HK_NAME_MAX], double (*points)[3],
+int hkp_reference_joints_read(const char *path, char (*names)[HK_NAME_MAX], double (*points)[3],
                              int *loa, int cap, hkp_diag *diag);
 
 /* ---- segmentation (hk_segment.c) ---------------------------------------------------------- */
-typedef struct hk_plane {
+typedef struct hkp_plane {
     char name[HK_NAME_MAX];
     double point[3];
     double normal[3]; /* unit */
@@ -121,26 +121,26 @@ typedef struct hk_plane {
     double radius;
     uint32_t only_count;
     char only[8][HK_NAME_MAX];
-    int from_file; /* came from the planes option's file (hk_planes_merge) */
-} hk_plane;
+    int from_file; /* came from the planes option's file (hkp_planes_merge) */
+} hkp_plane;
 
-typedef struct hk_planes {
+typedef struct hkp_planes {
     uint32_t count;
-    hk_plane items[64];
-} hk_planes;
+    hkp_plane items[64];
+} hkp_planes;
 
-typedef struct hk_seg_input {
+typedef struct hkp_seg_input {
     const double *positions;
     uint32_t vertex_count;
     const uint32_t *tris;
     uint32_t tri_count;
-    const hk_skel *skel;
+    const hkp_skel *skel;
     const hk_landmark *lm;
     uint32_t lm_count;
-    const hk_cancel *cancel; /* segment.planes polls it over the vertices; NULL: never */
-} hk_seg_input;
+    const hkp_cancel *cancel; /* segment.planes polls it over the vertices; NULL: never */
+} hkp_seg_input;
 
-typedef struct hk_seg_result {
+typedef struct hkp_seg_result {
     uint32_t segment_count;
     char names[HK_HANIM_MAX_JOINTS][HK_NAME_MAX];
     int joint[HK_HANIM_MAX_JOINTS];   /* skeleton joint of each segment */
@@ -148,14 +148,14 @@ typedef struct hk_seg_result {
     uint32_t strays_moved;            /* vertices moved by the connectivity pass */
     uint32_t pieces_moved;
     uint32_t override_moved;          /* vertices moved by added planes */
-} hk_seg_result;
+} hkp_seg_result;
 
 /* The planes segment.planes uses (joint planes and the extra armpit/crotch/head planes). */
-hk_status hk_planes_compute(const hk_seg_input *in, hk_planes *out, hkp_diag *diag);
+hk_status hkp_planes_compute(const hkp_seg_input *in, hkp_planes *out, hkp_diag *diag);
 /* Replaces planes of the same name and appends the others. */
-void hk_planes_merge(hk_planes *base, const hk_planes *over);
-hk_status hk_planes_read_yaml(const char *path, hk_planes *out, hkp_diag *diag);
-int hk_planes_write_yaml(FILE *f, const hk_planes *p);
+void hkp_planes_merge(hkp_planes *base, const hkp_planes *over);
+hk_status hkp_planes_read_yaml(const char *path, hkp_planes *out, hkp_diag *diag);
+int hkp_planes_write_yaml(FILE *f, const hkp_planes *p);
 
 /* The plane rules as data: a binary decision tree over the sides of named planes, built for
  * one skeleton (branches for LOA-2 segments only when it has them). segment.planes evaluates it
@@ -164,43 +164,43 @@ int hk_planes_write_yaml(FILE *f, const hk_planes *p);
  * on the plane's positive side (distance > 0, or >= 0 with `ge`), to `no` otherwise and when
  * no plane of that name exists; a node with an empty plane name tests x >= 0 (the subject's
  * left). A leaf names its segment. */
-typedef struct hk_seg_node {
+typedef struct hkp_seg_node {
     char plane[HK_NAME_MAX];
     int ge;
     int yes, no;
     int segment; /* leaf: index into the result's names; -1 for a test node */
-} hk_seg_node;
+} hkp_seg_node;
 
-typedef struct hk_seg_tree {
+typedef struct hkp_seg_tree {
     uint32_t count;
-    hk_seg_node nodes[96];
-} hk_seg_tree;
+    hkp_seg_node nodes[96];
+} hkp_seg_tree;
 
-/* Builds the tree for the segments of r (hk_segment_planes fills r's names first). */
-hk_status hk_seg_tree_build(const hk_seg_result *r, hk_seg_tree *t, hkp_diag *diag);
+/* Builds the tree for the segments of r (hkp_segment_planes fills r's names first). */
+hk_status hkp_seg_tree_build(const hkp_seg_result *r, hkp_seg_tree *t, hkp_diag *diag);
 /* The segment of point p (the root is node 0). */
-int hk_seg_tree_classify(const hk_seg_tree *t, const hk_planes *pl, const double p[3]);
+int hkp_seg_tree_classify(const hkp_seg_tree *t, const hkp_planes *pl, const double p[3]);
 
 /* Segments every vertex by the tree, the added (assign) planes and the connectivity pass.
  * HK_OK, HK_ERR_CANCELLED (in->cancel said stop; out is freed) or HK_ERR_FAILED with diag. */
-hk_status hk_segment_planes(const hk_seg_input *in, const hk_planes *planes, hk_seg_result *out,
+hk_status hkp_segment_planes(const hkp_seg_input *in, const hkp_planes *planes, hkp_seg_result *out,
                       hkp_diag *diag);
 /* The write_rules JSON (hk_seg_json.c): segments, planes, the tree and r's vertex_segment;
  * malloc'd, NULL when out of memory. */
-char *hk_seg_rules_json(const hk_planes *pl, const hk_seg_tree *t, const hk_seg_result *r,
+char *hkp_seg_rules_json(const hkp_planes *pl, const hkp_seg_tree *t, const hkp_seg_result *r,
                         uint32_t vertex_count, size_t *len);
-/* The names of the segments of the skeleton, as hk_segment_planes gives them (no vertices). */
-void hk_seg_names(const hk_skel *s, hk_seg_result *out);
-hk_status hk_segment_nearest(const hk_seg_input *in, hk_seg_result *out, hkp_diag *diag);
-void hk_seg_result_free(hk_seg_result *r);
+/* The names of the segments of the skeleton, as hkp_segment_planes gives them (no vertices). */
+void hkp_seg_names(const hkp_skel *s, hkp_seg_result *out);
+hk_status hkp_segment_nearest(const hkp_seg_input *in, hkp_seg_result *out, hkp_diag *diag);
+void hkp_seg_result_free(hkp_seg_result *r);
 
 /* Moves every piece of a segment but its largest (over mesh edges) to the neighbouring segment
  * it shares most edges with, until each segment is one piece per mesh component. */
-int hk_segment_make_connected(const uint32_t *tris, uint32_t tri_count, uint32_t vertex_count,
+int hkp_segment_make_connected(const uint32_t *tris, uint32_t tri_count, uint32_t vertex_count,
                               uint32_t segment_count, uint32_t *vertex_segment,
                               uint32_t *pieces_moved, uint32_t *vertices_moved);
 /* Number of pieces (edge-connected vertex sets) of each segment; counts has segment_count. */
-int hk_segment_pieces(const uint32_t *tris, uint32_t tri_count, uint32_t vertex_count,
+int hkp_segment_pieces(const uint32_t *tris, uint32_t tri_count, uint32_t vertex_count,
                       uint32_t segment_count, const uint32_t *vertex_segment, uint32_t *counts);
 
 /* ---- weights (hk_weights.c) --------------------------------------------------------------- */
@@ -209,19 +209,19 @@ int hk_segment_pieces(const uint32_t *tris, uint32_t tri_count, uint32_t vertex_
  * entry_count to the entries made. */
 
 /* seg_joint[s]: the skeleton joint of segment s. */
-hk_status hk_weights_rigid(const hk_skel *skel, uint32_t vertex_count,
+hk_status hkp_weights_rigid(const hkp_skel *skel, uint32_t vertex_count,
                            const uint32_t *vertex_segment, const int *seg_joint, hk_weights *out,
                            hkp_diag *diag);
 /* cancel (may be NULL) is polled per joint: HK_ERR_CANCELLED. */
-hk_status hk_weights_linear(const hk_skel *skel, const double *positions, uint32_t vertex_count,
+hk_status hkp_weights_linear(const hkp_skel *skel, const double *positions, uint32_t vertex_count,
                             const uint32_t *tris, uint32_t tri_count,
                             const uint32_t *vertex_segment, uint32_t segment_count,
                             const int *seg_joint, double region, uint32_t max_influences,
-                            hk_weights *out, uint32_t *blended, const hk_cancel *cancel,
+                            hk_weights *out, uint32_t *blended, const hkp_cancel *cancel,
                             hkp_diag *diag);
 
 /* ---- export (hk_model.c, hk_export.c, hk_gltf.c) ------------------------------------------ */
-typedef struct hk_export_input {
+typedef struct hkp_export_input {
     const hk_mesh *mesh;
     const hk_skeleton *skel;
     const hk_segmentation *seg;    /* may be NULL */
@@ -236,10 +236,10 @@ typedef struct hk_export_input {
     /* VRML: each Segment carries its own triangles (rigid per segment, animates in every
      * VRML97 browser), instead of one skin deformed by skinCoordWeight */
     int skin_segments;
-} hk_export_input;
+} hkp_export_input;
 
 enum { HK_ANIM_NONE = 0, HK_ANIM_INTERPOLATORS = 1, HK_ANIM_HANIM_MOTION = 2 };
 
-/* The exporters build an hk_model from this and write it (hk_model.h). */
+/* The exporters build an hkp_model from this and write it (hk_model.h). */
 
 #endif

@@ -9,7 +9,7 @@
 
 /* Parents resolve to the nearest ancestor in this table; the LOA-2 joints (vt10, vt1, vc7 and
  * the clavicle joints) are skipped in an LOA-1 skeleton, so e.g. skullbase then hangs off vl5. */
-const hk_hanim_joint_info hk_hanim_joints[HK_HANIM_MAX_JOINTS] = {
+const hkp_hanim_joint_info hkp_hanim_joints[HK_HANIM_MAX_JOINTS] = {
     {"humanoid_root", "HumanoidRoot", "sacrum", "sacrum", 0, -1, {0, 0.8240, 0.0277}},
     {"sacroiliac", "sacroiliac", "pelvis", "pelvis", 1, 0, {0, 0.9149, 0.0016}},
     {"l_hip", "l_hip", "l_thigh", "l_thigh", 1, 1, {0.0961, 0.9124, -0.0001}},
@@ -43,24 +43,24 @@ const hk_hanim_joint_info hk_hanim_joints[HK_HANIM_MAX_JOINTS] = {
     {"r_radiocarpal", "r_wrist", "r_carpal", "r_hand", 1, 23, {-0.1959, 0.8694, -0.0521}},
 };
 
-int hk_hanim_joint_index(const char *name)
+int hkp_hanim_joint_index(const char *name)
 {
     for (int i = 0; i < HK_HANIM_MAX_JOINTS; i++)
-        if (!strcmp(hk_hanim_joints[i].name, name))
+        if (!strcmp(hkp_hanim_joints[i].name, name))
             return i;
     return -1;
 }
 
 /* CAESAR name (without side) -> H-Anim 2.0 site stem and segment (with "l_" for sided ones).
  * From hanim_sites.tsv; names H-Anim lacks are NULL. */
-typedef struct hk_site_map {
+typedef struct hkp_site_map {
     const char *caesar; /* without "Lt. " / "Rt. " */
     const char *site;   /* without side prefix and "_pt" */
     const char *segment; /* l_ for sided: replaced by the side */
     int sided;
-} hk_site_map;
+} hkp_site_map;
 
-static const hk_site_map hk_site_table[] = {
+static const hkp_site_map hkp_site_table[] = {
     {"Sellion", "sellion", "skull", 0},
     {"Infraorbitale", "infraorbitale", "skull", 1},
     {"Supramenton", "supramenton", "skull", 0},
@@ -105,7 +105,7 @@ static const hk_site_map hk_site_table[] = {
     {"Crotch", "crotch", "pelvis", 0},
 };
 
-int hk_hanim_site_for(const char *caesar, char *site, size_t site_size, const char **segment)
+int hkp_hanim_site_for(const char *caesar, char *site, size_t site_size, const char **segment)
 {
     char side = 0;
     const char *stem = caesar;
@@ -121,8 +121,8 @@ int hk_hanim_site_for(const char *caesar, char *site, size_t site_size, const ch
          "l_tarsal_proximal_phalanx_2", "l_calf", "l_talus", NULL},
         {"r_clavicle", "r_forearm", "r_upperarm", "r_carpal", "r_thigh",
          "r_tarsal_proximal_phalanx_2", "r_calf", "r_talus", NULL}};
-    for (size_t i = 0; i < sizeof hk_site_table / sizeof hk_site_table[0]; i++) {
-        const hk_site_map *m = &hk_site_table[i];
+    for (size_t i = 0; i < sizeof hkp_site_table / sizeof hkp_site_table[0]; i++) {
+        const hkp_site_map *m = &hkp_site_table[i];
         if (strcmp(m->caesar, stem) || (m->sided && !side) || (!m->sided && side))
             continue;
         const char *seg = m->segment;

@@ -8,7 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-void hk_model_free(hk_model *x)
+void hkp_model_free(hkp_model *x)
 {
     free(x->skin_offset);
     free(x->skin_vertex);
@@ -19,12 +19,12 @@ void hk_model_free(hk_model *x)
     free(x->joint_tri_offset);
     free(x->joint_tris);
     if (x->has_anim)
-        hk_anim_free(&x->anim);
+        hkp_anim_free(&x->anim);
     memset(x, 0, sizeof *x);
 }
 
 /* Skin from the weights, else rigid from the segmentation, else everything on the root. */
-static int model_skin(hk_model *x, const hk_export_input *in)
+static int model_skin(hkp_model *x, const hkp_export_input *in)
 {
     uint32_t J = x->joint_count, V = x->vertex_count;
     x->skin_offset = calloc((size_t)J + 1, sizeof *x->skin_offset);
@@ -68,7 +68,7 @@ static int model_skin(hk_model *x, const hk_export_input *in)
     return 0;
 }
 
-static int model_normals(hk_model *x, const hk_mesh *m)
+static int model_normals(hkp_model *x, const hk_mesh *m)
 {
     uint32_t V = x->vertex_count;
     x->normals = calloc(3 * (size_t)(V ? V : 1), sizeof *x->normals);
@@ -79,12 +79,12 @@ static int model_normals(hk_model *x, const hk_mesh *m)
         return 0;
     }
     static const double up[3] = {0, 1, 0};
-    return hk_vertex_normals(m->positions, V, m->triangles, m->triangle_count, up, x->normals)
+    return hkp_vertex_normals(m->positions, V, m->triangles, m->triangle_count, up, x->normals)
                ? -1
                : 0;
 }
 
-static int model_segments(hk_model *x, const hk_export_input *in)
+static int model_segments(hkp_model *x, const hkp_export_input *in)
 {
     uint32_t V = x->vertex_count, T = x->triangle_count, J = x->joint_count;
     uint32_t *vj = malloc((V ? V : 1) * sizeof *vj);
@@ -137,7 +137,7 @@ fail:
 
 /* Sites: the standard segment when the skeleton has it, else the segment of the nearest
  * vertex, else the nearest joint's. */
-static int model_sites(hk_model *x, const hk_export_input *in)
+static int model_sites(hkp_model *x, const hkp_export_input *in)
 {
     const hk_landmarks *L = in->landmarks;
     const hk_mesh *m = in->mesh;
@@ -152,20 +152,20 @@ static int model_sites(hk_model *x, const hk_export_input *in)
         const hk_landmark *l = &L->items[i];
         if (!(l->flags & HK_LANDMARK_PRESENT) || (l->flags & HK_LANDMARK_DUPLICATE) || !l->name[0])
             continue;
-        hk_model_site *s = &x->sites[x->site_count];
+        hkp_model_site *s = &x->sites[x->site_count];
         int sj = -1;
         const char *seg = NULL;
-        hk_hanim_site_for(l->name, s->name, HK_NAME_MAX, &seg);
+        hkp_hanim_site_for(l->name, s->name, HK_NAME_MAX, &seg);
         for (uint32_t j = 0; j < J && seg; j++) {
-            int t = hk_hanim_joint_index(sk->joints[j].name);
-            if (t >= 0 && !strcmp(hk_hanim_joints[t].segment, seg))
+            int t = hkp_hanim_joint_index(sk->joints[j].name);
+            if (t >= 0 && !strcmp(hkp_hanim_joints[t].segment, seg))
                 sj = (int)j;
         }
         if (sj < 0 && in->seg && V) {
             uint32_t bv = 0;
             double bd = INFINITY;
             for (uint32_t v = 0; v < V; v++) {
-                double d = hk_v3_dist2(m->positions + 3 * (size_t)v, l->point);
+                double d = hkp_v3_dist2(m->positions + 3 * (size_t)v, l->point);
                 if (d < bd) {
                     bd = d;
                     bv = v;
@@ -175,7 +175,7 @@ static int model_sites(hk_model *x, const hk_export_input *in)
         } else if (sj < 0) {
             double bd = INFINITY;
             for (uint32_t j = 0; j < J; j++) {
-                double d = hk_v3_dist2(sk->joints[j].center, l->point);
+                double d = hkp_v3_dist2(sk->joints[j].center, l->point);
                 if (d < bd) {
                     bd = d;
                     sj = (int)j;
@@ -187,20 +187,20 @@ static int model_sites(hk_model *x, const hk_export_input *in)
         s->landmark = i;
         s->joint = (uint32_t)sj;
         s->caesar = l->name;
-        hk_v3_copy(s->point, l->point);
+        hkp_v3_copy(s->point, l->point);
         x->site_count++;
     }
     return 0;
 }
 
-static void view_set(hk_model_view *v, const char *name, const double pos[3],
+static void view_set(hkp_model_view *v, const char *name, const double pos[3],
                      const double center[3], double yaw, double fov, int follow)
 {
     snprintf(v->name, sizeof v->name, "%s", name);
-    hk_v3_copy(v->position, pos);
-    hk_v3_copy(v->center, center);
+    hkp_v3_copy(v->position, pos);
+    hkp_v3_copy(v->center, center);
     /* about +Y: the default view looks along -Z */
-    hk_v3_set(v->orientation, 0, 1, 0);
+    hkp_v3_set(v->orientation, 0, 1, 0);
     v->orientation[3] = yaw;
     v->fov = fov;
     v->follow = follow;
@@ -211,7 +211,7 @@ static void view_set(hk_model_view *v, const char *name, const double pos[3],
  * (the silhouette is near the centre plane, not at the box's face: a side view from the box's
  * face would shrink the body by the arm span); with a motion, a front view that rides on
  * humanoid_root's translation, placed relative to the root's rest centre. */
-static void model_views(hk_model *x)
+static void model_views(hkp_model *x)
 {
     const double fov = 0.785398163397448, fill = 0.8;
     double c[3], ext[3];
@@ -222,23 +222,23 @@ static void model_views(hk_model *x)
     double h = ext[1] > 0 ? ext[1] : 1.0;
     double d = h / (2.0 * fill * tan(0.5 * fov));
     double p[3];
-    hk_v3_set(p, c[0], c[1], c[2] + d);
+    hkp_v3_set(p, c[0], c[1], c[2] + d);
     view_set(&x->views[x->view_count++], "Front", p, c, 0, fov, 0);
-    hk_v3_set(p, c[0] + d, c[1], c[2]);
+    hkp_v3_set(p, c[0] + d, c[1], c[2]);
     view_set(&x->views[x->view_count++], "Side", p, c, 0.5 * 3.14159265358979323846, fov, 0);
-    hk_v3_set(p, c[0], c[1], c[2] - d);
+    hkp_v3_set(p, c[0], c[1], c[2] - d);
     view_set(&x->views[x->view_count++], "Back", p, c, 3.14159265358979323846, fov, 0);
     if (x->has_anim) {
         const double *r = x->joints[0].center;
         double rc[3], rp[3];
         /* relative to the root's rest centre; the root's translation track moves it */
-        hk_v3_sub(rc, c, r);
-        hk_v3_set(rp, rc[0], rc[1], rc[2] + d);
+        hkp_v3_sub(rc, c, r);
+        hkp_v3_set(rp, rc[0], rc[1], rc[2] + d);
         view_set(&x->views[x->view_count++], "Follow", rp, rc, 0, fov, 1);
     }
 }
 
-hk_status hk_model_build(hk_model *x, const hk_export_input *in, hkp_diag *diag)
+hk_status hkp_model_build(hkp_model *x, const hkp_export_input *in, hkp_diag *diag)
 {
     memset(x, 0, sizeof *x);
     x->in = in;
@@ -255,15 +255,15 @@ hk_status hk_model_build(hk_model *x, const hk_export_input *in, hkp_diag *diag)
                         HK_HANIM_MAX_JOINTS * 4);
     }
     for (uint32_t j = 0; j < J; j++) {
-        hk_model_joint *o = &x->joints[j];
+        hkp_model_joint *o = &x->joints[j];
         const hk_joint *k = &sk->joints[j];
-        int t = hk_hanim_joint_index(k->name);
+        int t = hkp_hanim_joint_index(k->name);
         o->name = k->name;
-        o->name11 = t >= 0 ? hk_hanim_joints[t].name11 : k->name;
-        o->segment = t >= 0 ? hk_hanim_joints[t].segment : k->name;
-        o->segment11 = t >= 0 ? hk_hanim_joints[t].segment11 : k->name;
+        o->name11 = t >= 0 ? hkp_hanim_joints[t].name11 : k->name;
+        o->segment = t >= 0 ? hkp_hanim_joints[t].segment : k->name;
+        o->segment11 = t >= 0 ? hkp_hanim_joints[t].segment11 : k->name;
         o->parent = k->parent;
-        hk_v3_copy(o->center, k->center);
+        hkp_v3_copy(o->center, k->center);
     }
     for (int k = 0; k < 3; k++) {
         x->bbox_min[k] = m->vertex_count ? INFINITY : 0;
@@ -279,10 +279,10 @@ hk_status hk_model_build(hk_model *x, const hk_export_input *in, hkp_diag *diag)
         model_segments(x, in))
         goto nomem;
     if (in->motion && in->anim != HK_ANIM_NONE) {
-        if (hk_anim_build(&x->anim, in->motion)) {
+        if (hkp_anim_build(&x->anim, in->motion)) {
             hkp_errf(diag, "the motion cannot be written (no frames, joints or time step, "
                      "bad channels, or out of memory)");
-            hk_model_free(x);
+            hkp_model_free(x);
             return HK_ERR_INPUT;
         }
         x->has_anim = 1;
@@ -294,6 +294,6 @@ hk_status hk_model_build(hk_model *x, const hk_export_input *in, hkp_diag *diag)
     model_views(x);
     return HK_OK;
 nomem:
-    hk_model_free(x);
+    hkp_model_free(x);
     return hkp_fail(diag, HK_ERR_NOMEM, "out of memory for the export model");
 }

@@ -9,39 +9,39 @@
 #include "hk_diag.h"
 #include "hk_hanim.h"
 
-typedef struct hk_model_joint {
+typedef struct hkp_model_joint {
     const char *name;      /* H-Anim 2.0 (the skeleton's) */
     const char *name11;    /* H-Anim 1.1 alias (the 2.0 name when the table has none) */
     const char *segment;   /* its segment's 2.0 and 1.1 names */
     const char *segment11;
     int parent;            /* -1 for the root; parents come before children */
     double center[3];
-} hk_model_joint;
+} hkp_model_joint;
 
-typedef struct hk_model_site {
+typedef struct hkp_model_site {
     uint32_t landmark;     /* index into the body's landmarks */
     uint32_t joint;        /* the joint whose segment holds it */
     const char *caesar;    /* the landmark's own name */
     char name[HK_NAME_MAX]; /* H-Anim site name (l_acromion_pt) */
     double point[3];
-} hk_model_site;
+} hkp_model_site;
 
-typedef struct hk_model_view {
+typedef struct hkp_model_view {
     char name[32];
     double position[3];
     double orientation[4]; /* axis (unit) and angle, from the default view along -Z */
     double center[3];      /* centre of rotation */
     double fov;            /* vertical field of view (radians) */
     int follow;            /* 1: rides on humanoid_root's translation */
-} hk_model_view;
+} hkp_model_view;
 
 #define HK_MODEL_MAX_VIEWS 8
 
-typedef struct hk_model {
-    const hk_export_input *in;
+typedef struct hkp_model {
+    const hkp_export_input *in;
     const hk_mesh *mesh;
     uint32_t joint_count, vertex_count, triangle_count, loa;
-    hk_model_joint joints[HK_HANIM_MAX_JOINTS * 4];
+    hkp_model_joint joints[HK_HANIM_MAX_JOINTS * 4];
     /* skin: per joint, its vertices and weights (CSR) */
     uint32_t *skin_offset; /* joint_count + 1 */
     uint32_t *skin_vertex;
@@ -54,20 +54,20 @@ typedef struct hk_model {
     uint32_t *joint_tri_offset; /* joint_count + 1 */
     uint32_t *joint_tris;
     uint32_t site_count;
-    hk_model_site *sites;  /* in landmark order */
+    hkp_model_site *sites;  /* in landmark order */
     int has_anim;
-    hk_anim anim;          /* tracks' joint resolved to model joints */
+    hkp_anim anim;          /* tracks' joint resolved to model joints */
     double bbox_min[3], bbox_max[3];
     uint32_t view_count;
-    hk_model_view views[HK_MODEL_MAX_VIEWS];
-} hk_model;
+    hkp_model_view views[HK_MODEL_MAX_VIEWS];
+} hkp_model;
 
 /* HK_OK, or HK_ERR_INPUT (a skeleton too large, an unusable motion) / HK_ERR_NOMEM with the
  * message in diag. */
-hk_status hk_model_build(hk_model *md, const hk_export_input *in, hkp_diag *diag);
-void hk_model_free(hk_model *md);
+hk_status hkp_model_build(hkp_model *md, const hkp_export_input *in, hkp_diag *diag);
+void hkp_model_free(hkp_model *md);
 
-hk_status hk_export_x3d(FILE *f, const hk_model *md, hkp_diag *diag);
-hk_status hk_export_vrml(FILE *f, const hk_model *md, hkp_diag *diag);
+hk_status hkp_export_x3d(FILE *f, const hkp_model *md, hkp_diag *diag);
+hk_status hkp_export_vrml(FILE *f, const hkp_model *md, hkp_diag *diag);
 
 #endif

@@ -21,13 +21,13 @@
 #include <string.h>
 #include <yaml.h>
 
-static const char *hk_scalar(yaml_document_t *d, yaml_node_t *nd)
+static const char *hkp_scalar(yaml_document_t *d, yaml_node_t *nd)
 {
     (void)d;
     return nd && nd->type == YAML_SCALAR_NODE ? (const char *)nd->data.scalar.value : NULL;
 }
 
-static int hk_num(const char *s, double *v)
+static int hkp_num(const char *s, double *v)
 {
     if (!s)
         return -1;
@@ -37,19 +37,19 @@ static int hk_num(const char *s, double *v)
     return end == s || *end || errno || !isfinite(*v) ? -1 : 0;
 }
 
-static int hk_vec3(yaml_document_t *d, yaml_node_t *nd, double out[3])
+static int hkp_vec3(yaml_document_t *d, yaml_node_t *nd, double out[3])
 {
     if (!nd || nd->type != YAML_SEQUENCE_NODE ||
         nd->data.sequence.items.top - nd->data.sequence.items.start != 3)
         return -1;
     for (int k = 0; k < 3; k++)
-        if (hk_num(hk_scalar(d, yaml_document_get_node(d, nd->data.sequence.items.start[k])),
+        if (hkp_num(hkp_scalar(d, yaml_document_get_node(d, nd->data.sequence.items.start[k])),
                    &out[k]))
             return -1;
     return 0;
 }
 
-hk_status hk_planes_read_yaml(const char *path, hk_planes *out, hkp_diag *diag)
+hk_status hkp_planes_read_yaml(const char *path, hkp_planes *out, hkp_diag *diag)
 {
     memset(out, 0, sizeof *out);
     FILE *f = fopen(path, "rb");
@@ -78,7 +78,7 @@ hk_status hk_planes_read_yaml(const char *path, hk_planes *out, hkp_diag *diag)
     if (root && root->type == YAML_MAPPING_NODE) {
         for (yaml_node_pair_t *p = root->data.mapping.pairs.start;
              p < root->data.mapping.pairs.top; p++) {
-            const char *k = hk_scalar(&doc, yaml_document_get_node(&doc, p->key));
+            const char *k = hkp_scalar(&doc, yaml_document_get_node(&doc, p->key));
             if (k && !strcmp(k, "planes"))
                 list = yaml_document_get_node(&doc, p->value);
         }
@@ -101,16 +101,16 @@ hk_status hk_planes_read_yaml(const char *path, hk_planes *out, hkp_diag *diag)
                      sizeof out->items / sizeof out->items[0]);
             goto done;
         }
-        hk_plane *pl = &out->items[out->count];
+        hkp_plane *pl = &out->items[out->count];
         memset(pl, 0, sizeof *pl);
         int have_point = 0, have_normal = 0;
         for (yaml_node_pair_t *p = pn->data.mapping.pairs.start; p < pn->data.mapping.pairs.top;
              p++) {
             yaml_node_t *kn = yaml_document_get_node(&doc, p->key);
             yaml_node_t *vn = yaml_document_get_node(&doc, p->value);
-            const char *k = hk_scalar(&doc, kn);
+            const char *k = hkp_scalar(&doc, kn);
             size_t kl = kn ? kn->start_mark.line + 1 : line;
-            const char *v = hk_scalar(&doc, vn);
+            const char *v = hkp_scalar(&doc, vn);
             if (!k) {
                 hkp_errf(diag, "%s:%zu: expected a key", path, kl);
                 goto done;
@@ -122,7 +122,7 @@ hk_status hk_planes_read_yaml(const char *path, hk_planes *out, hkp_diag *diag)
                 }
                 snprintf(k[0] == 'n' ? pl->name : pl->assign, HK_NAME_MAX, "%s", v);
             } else if (!strcmp(k, "point") || !strcmp(k, "normal")) {
-                if (hk_vec3(&doc, vn, k[0] == 'p' ? pl->point : pl->normal)) {
+                if (hkp_vec3(&doc, vn, k[0] == 'p' ? pl->point : pl->normal)) {
                     hkp_errf(diag, "%s:%zu: %s: expected [x, y, z] (three numbers)", path, kl,
                              k);
                     goto done;
@@ -132,7 +132,7 @@ hk_status hk_planes_read_yaml(const char *path, hk_planes *out, hkp_diag *diag)
                 else
                     have_normal = 1;
             } else if (!strcmp(k, "radius")) {
-                if (hk_num(v, &pl->radius) || pl->radius < 0) {
+                if (hkp_num(v, &pl->radius) || pl->radius < 0) {
                     hkp_errf(diag, "%s:%zu: radius: expected a number >= 0 (metres)", path,
                              kl);
                     goto done;
@@ -145,7 +145,7 @@ hk_status hk_planes_read_yaml(const char *path, hk_planes *out, hkp_diag *diag)
                 }
                 for (yaml_node_item_t *o = vn->data.sequence.items.start;
                      o < vn->data.sequence.items.top; o++) {
-                    const char *sn = hk_scalar(&doc, yaml_document_get_node(&doc, *o));
+                    const char *sn = hkp_scalar(&doc, yaml_document_get_node(&doc, *o));
                     if (!sn || pl->only_count >= 8 || strlen(sn) >= HK_NAME_MAX) {
                         hkp_errf(diag, "%s:%zu: only: expected up to 8 segment names", path,
                                  kl);
@@ -164,7 +164,7 @@ hk_status hk_planes_read_yaml(const char *path, hk_planes *out, hkp_diag *diag)
             hkp_errf(diag, "%s:%zu: a plane needs name, point and normal", path, line);
             goto done;
         }
-        if (hk_v3_normalize(pl->normal) == 0) {
+        if (hkp_v3_normalize(pl->normal) == 0) {
             hkp_errf(diag, "%s:%zu: plane '%s': the normal is zero", path, line, pl->name);
             goto done;
         }
@@ -178,7 +178,7 @@ done:
     return hkp_status_of(rc, HK_ERR_INPUT);
 }
 
-int hk_planes_write_yaml(FILE *f, const hk_planes *p)
+int hkp_planes_write_yaml(FILE *f, const hkp_planes *p)
 {
     fprintf(f, "# hanimkit segment.planes: separation planes in the H-Anim frame (metres).\n"
                "# A vertex is on a plane's child side when (vertex - point) . normal > 0.\n"
@@ -186,7 +186,7 @@ int hk_planes_write_yaml(FILE *f, const hk_planes *p)
                "# planes with assign/radius/only to move vertices by hand.\n"
                "planes:\n");
     for (uint32_t i = 0; i < p->count; i++) {
-        const hk_plane *pl = &p->items[i];
+        const hkp_plane *pl = &p->items[i];
         fprintf(f, "  - name: %s\n    point: [%.6f, %.6f, %.6f]\n    normal: [%.6f, %.6f, %.6f]\n",
                 pl->name, pl->point[0], pl->point[1], pl->point[2], pl->normal[0],
                 pl->normal[1], pl->normal[2]);

@@ -12,7 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-static void hk_trim(char *s)
+static void hkp_trim(char *s)
 {
     size_t n = strlen(s);
     while (n && isspace((unsigned char)s[n - 1]))
@@ -24,7 +24,7 @@ static void hk_trim(char *s)
         memmove(s, s + k, n - k + 1);
 }
 
-static int hk_parse_double(const char *s, double *v)
+static int hkp_parse_double(const char *s, double *v)
 {
     char *end;
     errno = 0;
@@ -36,12 +36,12 @@ static int hk_parse_double(const char *s, double *v)
     return *end ? -1 : 0;
 }
 
-/* A point name: "@joint" or a landmark (canonical, or a spelling hk_caesar_match accepts). */
-static int hk_parse_point(char *s, hk_rule_term *t, const char *src, int line, hkp_diag *diag)
+/* A point name: "@joint" or a landmark (canonical, or a spelling hkp_caesar_match accepts). */
+static int hkp_parse_point(char *s, hkp_rule_term *t, const char *src, int line, hkp_diag *diag)
 {
-    hk_trim(s);
+    hkp_trim(s);
     if (s[0] == '@') {
-        if (hk_hanim_joint_index(s + 1) < 0) {
+        if (hkp_hanim_joint_index(s + 1) < 0) {
             hkp_errf(diag, "%s:%d: '%s' is not a joint skeleton.landmarks estimates", src,
                      line, s);
             return -1;
@@ -50,18 +50,18 @@ static int hk_parse_point(char *s, hk_rule_term *t, const char *src, int line, h
         snprintf(t->name, sizeof t->name, "%s", s + 1);
         return 0;
     }
-    int idx = hk_caesar_match(s);
+    int idx = hkp_caesar_match(s);
     if (idx < 0) {
         hkp_errf(diag, "%s:%d: '%s' is not a CAESAR landmark name (expected e.g. 'Lt. ASIS')",
                  src, line, s);
         return -1;
     }
     t->is_joint = 0;
-    snprintf(t->name, sizeof t->name, "%s", hk_caesar_landmark_names[idx]);
+    snprintf(t->name, sizeof t->name, "%s", hkp_caesar_landmark_names[idx]);
     return 0;
 }
 
-hk_status hk_rules_parse(const char *text, const char *source, hk_rules *out, hkp_diag *diag)
+hk_status hkp_rules_parse(const char *text, const char *source, hkp_rules *out, hkp_diag *diag)
 {
     memset(out, 0, sizeof *out);
     snprintf(out->source, sizeof out->source, "%s", source);
@@ -90,7 +90,7 @@ hk_status hk_rules_parse(const char *text, const char *source, hk_rules *out, hk
             buf[--len] = 0;
         char probe[1024];
         snprintf(probe, sizeof probe, "%s", buf);
-        hk_trim(probe);
+        hkp_trim(probe);
         if (!probe[0] || probe[0] == '#' || !strncmp(buf, "joint\t", 6))
             continue;
         char *col[7];
@@ -112,18 +112,18 @@ hk_status hk_rules_parse(const char *text, const char *source, hk_rules *out, hk
         }
         if (out->count == cap) {
             cap *= 2;
-            hk_rule *nr = realloc(out->rules, cap * sizeof *nr);
+            hkp_rule *nr = realloc(out->rules, cap * sizeof *nr);
             if (!nr) {
                 hkp_errf(diag, "out of memory");
                 goto fail;
             }
             out->rules = nr;
         }
-        hk_rule *r = &out->rules[out->count];
+        hkp_rule *r = &out->rules[out->count];
         memset(r, 0, sizeof *r);
         r->line = line;
-        hk_trim(col[0]);
-        if (hk_hanim_joint_index(col[0]) < 0) {
+        hkp_trim(col[0]);
+        if (hkp_hanim_joint_index(col[0]) < 0) {
             hkp_errf(diag, "%s:%d: '%s' is not a joint skeleton.landmarks estimates", source,
                      line, col[0]);
             goto fail;
@@ -142,7 +142,7 @@ hk_status hk_rules_parse(const char *text, const char *source, hk_rules *out, hk
             char *plus = strstr(s, " + ");
             if (plus)
                 *plus = 0;
-            hk_trim(s);
+            hkp_trim(s);
             char *sp = s;
             while (*sp && !isspace((unsigned char)*sp))
                 sp++;
@@ -155,12 +155,12 @@ hk_status hk_rules_parse(const char *text, const char *source, hk_rules *out, hk
                 hkp_errf(diag, "%s:%d: more than %d terms", source, line, HK_RULE_MAX_TERMS);
                 goto fail;
             }
-            hk_rule_term *t = &r->terms[r->term_count];
-            if (hk_parse_double(s, &t->w)) {
+            hkp_rule_term *t = &r->terms[r->term_count];
+            if (hkp_parse_double(s, &t->w)) {
                 hkp_errf(diag, "%s:%d: term weight '%s' is not a number", source, line, s);
                 goto fail;
             }
-            if (hk_parse_point(sp + 1, t, source, line, diag))
+            if (hkp_parse_point(sp + 1, t, source, line, diag))
                 goto fail;
             wsum += t->w;
             r->term_count++;
@@ -171,17 +171,17 @@ hk_status hk_rules_parse(const char *text, const char *source, hk_rules *out, hk
                      r->joint, wsum);
             goto fail;
         }
-        hk_trim(col[2]);
+        hkp_trim(col[2]);
         char *bar = strchr(col[2], '|');
         if (!strcmp(col[2], "stature")) {
             r->scale_kind = 1;
         } else if (bar) {
             *bar = 0;
             r->scale_kind = 2;
-            if (hk_parse_point(col[2], &r->scale_a, source, line, diag) ||
-                hk_parse_point(bar + 1, &r->scale_b, source, line, diag))
+            if (hkp_parse_point(col[2], &r->scale_a, source, line, diag) ||
+                hkp_parse_point(bar + 1, &r->scale_b, source, line, diag))
                 goto fail;
-        } else if (hk_parse_double(col[2], &r->scale_value) == 0 && r->scale_value > 0) {
+        } else if (hkp_parse_double(col[2], &r->scale_value) == 0 && r->scale_value > 0) {
             r->scale_kind = 0;
         } else {
             hkp_errf(diag, "%s:%d: scale '%s': expected 'stature', a positive number (metres) or "
@@ -190,8 +190,8 @@ hk_status hk_rules_parse(const char *text, const char *source, hk_rules *out, hk
             goto fail;
         }
         for (int k = 0; k < 3; k++) {
-            hk_trim(col[3 + k]);
-            if (hk_parse_double(col[3 + k], &r->off[k])) {
+            hkp_trim(col[3 + k]);
+            if (hkp_parse_double(col[3 + k], &r->off[k])) {
                 static const char *const what[3] = {"lat", "up", "ant"};
                 hkp_errf(diag, "%s:%d: %s offset '%s' is not a number", source, line,
                          what[k], col[3 + k]);
@@ -206,80 +206,80 @@ hk_status hk_rules_parse(const char *text, const char *source, hk_rules *out, hk
     }
     return HK_OK;
 fail:
-    hk_rules_free(out);
+    hkp_rules_free(out);
     return HK_ERR_INPUT;
 }
 
-void hk_rules_free(hk_rules *r)
+void hkp_rules_free(hkp_rules *r)
 {
     free(r->rules);
     r->rules = NULL;
     r->count = 0;
 }
 
-typedef struct hk_eval {
+typedef struct hkp_eval {
     const double *lm[HK_CAESAR_LANDMARK_COUNT];
     int have_joint[HK_HANIM_MAX_JOINTS];
     double joint[HK_HANIM_MAX_JOINTS][3];
-} hk_eval;
+} hkp_eval;
 
-static const double *hk_eval_point(const hk_eval *e, const hk_rule_term *t)
+static const double *hkp_eval_point(const hkp_eval *e, const hkp_rule_term *t)
 {
     if (t->is_joint) {
-        int j = hk_hanim_joint_index(t->name);
+        int j = hkp_hanim_joint_index(t->name);
         return j >= 0 && e->have_joint[j] ? e->joint[j] : NULL;
     }
-    int i = hk_caesar_landmark_index(t->name);
+    int i = hkp_caesar_landmark_index(t->name);
     return i >= 0 ? e->lm[i] : NULL;
 }
 
-double hk_winding_number(const double *positions, const uint32_t *tris, uint32_t tri_count,
+double hkp_winding_number(const double *positions, const uint32_t *tris, uint32_t tri_count,
                          const double q[3])
 {
     /* Van Oosterom-Strackee solid angle per triangle. */
     double total = 0;
     for (uint32_t t = 0; t < tri_count; t++) {
         double a[3], b[3], c[3];
-        hk_v3_sub(a, positions + 3 * (size_t)tris[3 * t], q);
-        hk_v3_sub(b, positions + 3 * (size_t)tris[3 * t + 1], q);
-        hk_v3_sub(c, positions + 3 * (size_t)tris[3 * t + 2], q);
-        double la = hk_v3_len(a), lb = hk_v3_len(b), lc = hk_v3_len(c);
+        hkp_v3_sub(a, positions + 3 * (size_t)tris[3 * t], q);
+        hkp_v3_sub(b, positions + 3 * (size_t)tris[3 * t + 1], q);
+        hkp_v3_sub(c, positions + 3 * (size_t)tris[3 * t + 2], q);
+        double la = hkp_v3_len(a), lb = hkp_v3_len(b), lc = hkp_v3_len(c);
         double bc[3];
-        hk_v3_cross(bc, b, c);
-        double num = hk_v3_dot(a, bc);
-        double den = la * lb * lc + hk_v3_dot(a, b) * lc + hk_v3_dot(a, c) * lb +
-                     hk_v3_dot(b, c) * la;
+        hkp_v3_cross(bc, b, c);
+        double num = hkp_v3_dot(a, bc);
+        double den = la * lb * lc + hkp_v3_dot(a, b) * lc + hkp_v3_dot(a, c) * lb +
+                     hkp_v3_dot(b, c) * la;
         total += 2.0 * atan2(num, den);
     }
     return total / (4.0 * M_PI);
 }
 
 /* Moeller-Trumbore: does the ray q + t d (t > 0) cross triangle abc? */
-static int hk_ray_hits(const double q[3], const double d[3], const double *a, const double *b,
+static int hkp_ray_hits(const double q[3], const double d[3], const double *a, const double *b,
                        const double *c)
 {
     double e1[3], e2[3], pv[3], tv[3], qv[3];
-    hk_v3_sub(e1, b, a);
-    hk_v3_sub(e2, c, a);
-    hk_v3_cross(pv, d, e2);
-    double det = hk_v3_dot(e1, pv);
+    hkp_v3_sub(e1, b, a);
+    hkp_v3_sub(e2, c, a);
+    hkp_v3_cross(pv, d, e2);
+    double det = hkp_v3_dot(e1, pv);
     if (fabs(det) < 1e-15)
         return 0;
     double inv = 1.0 / det;
-    hk_v3_sub(tv, q, a);
-    double u = hk_v3_dot(tv, pv) * inv;
+    hkp_v3_sub(tv, q, a);
+    double u = hkp_v3_dot(tv, pv) * inv;
     if (u < 0 || u > 1)
         return 0;
-    hk_v3_cross(qv, tv, e1);
-    double v = hk_v3_dot(d, qv) * inv;
+    hkp_v3_cross(qv, tv, e1);
+    double v = hkp_v3_dot(d, qv) * inv;
     if (v < 0 || u + v > 1)
         return 0;
-    return hk_v3_dot(e2, qv) * inv > 0;
+    return hkp_v3_dot(e2, qv) * inv > 0;
 }
 
 /* Ray parity in 14 directions, majority vote: a hole (sole, crotch) spoils only the rays that
  * leave through it, where the winding number drops for every direction at once. */
-static int hk_ray_parity_inside(const double *pos, const uint32_t *tris, uint32_t tri_count,
+static int hkp_ray_parity_inside(const double *pos, const uint32_t *tris, uint32_t tri_count,
                                 const double q[3])
 {
     static const double dirs[14][3] = {
@@ -291,7 +291,7 @@ static int hk_ray_parity_inside(const double *pos, const uint32_t *tris, uint32_
     for (int k = 0; k < 14; k++) {
         uint32_t hits = 0;
         for (uint32_t t = 0; t < tri_count; t++)
-            hits += (uint32_t)hk_ray_hits(q, dirs[k], pos + 3 * (size_t)tris[3 * t],
+            hits += (uint32_t)hkp_ray_hits(q, dirs[k], pos + 3 * (size_t)tris[3 * t],
                                           pos + 3 * (size_t)tris[3 * t + 1],
                                           pos + 3 * (size_t)tris[3 * t + 2]);
         odd += (int)(hits & 1u);
@@ -299,19 +299,19 @@ static int hk_ray_parity_inside(const double *pos, const uint32_t *tris, uint32_
     return odd > 7;
 }
 
-hk_status hk_skeleton_from_rules(const hk_rules *rules, const hk_landmark *lm, uint32_t lm_count,
+hk_status hkp_skeleton_from_rules(const hkp_rules *rules, const hk_landmark *lm, uint32_t lm_count,
                            const double *positions, uint32_t vertex_count,
-                           const uint32_t *tris, uint32_t tri_count, const hk_skel_params *p,
-                           hk_skel *out, hkp_diag *diag)
+                           const uint32_t *tris, uint32_t tri_count, const hkp_skel_params *p,
+                           hkp_skel *out, hkp_diag *diag)
 {
     memset(out, 0, sizeof *out);
-    hk_eval e;
+    hkp_eval e;
     memset(&e, 0, sizeof e);
     double top = -INFINITY;
     for (uint32_t i = 0; i < lm_count; i++) {
         if (!(lm[i].flags & HK_LANDMARK_PRESENT))
             continue;
-        int k = hk_caesar_landmark_index(lm[i].name);
+        int k = hkp_caesar_landmark_index(lm[i].name);
         if (k >= 0 && !e.lm[k])
             e.lm[k] = lm[i].point;
         if (lm[i].point[1] > top)
@@ -329,47 +329,47 @@ hk_status hk_skeleton_from_rules(const hk_rules *rules, const hk_landmark *lm, u
     int used_line[HK_HANIM_MAX_JOINTS] = {0};
     int first_line[HK_HANIM_MAX_JOINTS] = {0};
     for (uint32_t r = 0; r < rules->count; r++) {
-        const hk_rule *ru = &rules->rules[r];
-        int j = hk_hanim_joint_index(ru->joint);
+        const hkp_rule *ru = &rules->rules[r];
+        int j = hkp_hanim_joint_index(ru->joint);
         if (!first_line[j])
             first_line[j] = ru->line;
-        if (e.have_joint[j] || (hk_hanim_joints[j].loa >= 2 && !p->loa2))
+        if (e.have_joint[j] || (hkp_hanim_joints[j].loa >= 2 && !p->loa2))
             continue;
         const double *pts[HK_RULE_MAX_TERMS];
         int ok = 1;
         for (uint32_t k = 0; k < ru->term_count && ok; k++)
-            ok = (pts[k] = hk_eval_point(&e, &ru->terms[k])) != NULL;
+            ok = (pts[k] = hkp_eval_point(&e, &ru->terms[k])) != NULL;
         if (!ok)
             continue;
         double s = ru->scale_value;
         if (ru->scale_kind == 1) {
             s = out->stature;
         } else if (ru->scale_kind == 2) {
-            const double *a = hk_eval_point(&e, &ru->scale_a), *b = hk_eval_point(&e, &ru->scale_b);
+            const double *a = hkp_eval_point(&e, &ru->scale_a), *b = hkp_eval_point(&e, &ru->scale_b);
             if (!a || !b)
                 continue;
-            s = hk_v3_dist(a, b);
+            s = hkp_v3_dist(a, b);
         }
         double c[3] = {0, 0, 0};
         for (uint32_t k = 0; k < ru->term_count; k++)
-            hk_v3_madd(c, c, pts[k], ru->terms[k].w);
+            hkp_v3_madd(c, c, pts[k], ru->terms[k].w);
         double lat = ru->joint[0] == 'r' && ru->joint[1] == '_' ? -1.0 : 1.0;
         c[0] += lat * ru->off[0] * s;
         c[1] += ru->off[1] * s;
         c[2] += ru->off[2] * s;
-        hk_v3_copy(e.joint[j], c);
+        hkp_v3_copy(e.joint[j], c);
         e.have_joint[j] = 1;
         used_line[j] = ru->line;
     }
     for (int j = 0; j < HK_HANIM_MAX_JOINTS; j++) {
-        if (hk_hanim_joints[j].loa <= 1 && !e.have_joint[j]) {
+        if (hkp_hanim_joints[j].loa <= 1 && !e.have_joint[j]) {
             if (!first_line[j])
                 hkp_errf(diag, "%s: no rule for joint '%s'", rules->source,
-                         hk_hanim_joints[j].name);
+                         hkp_hanim_joints[j].name);
             else
                 hkp_errf(diag, "%s: every rule for joint '%s' (first at line %d) needs a landmark "
                          "this body lacks",
-                         rules->source, hk_hanim_joints[j].name, first_line[j]);
+                         rules->source, hkp_hanim_joints[j].name, first_line[j]);
             return HK_ERR_FAILED;
         }
     }
@@ -381,18 +381,18 @@ hk_status hk_skeleton_from_rules(const hk_rules *rules, const hk_landmark *lm, u
         out_index[j] = -1;
         if (!e.have_joint[j])
             continue;
-        hk_skel_joint *o = &out->joints[out->count];
-        snprintf(o->name, sizeof o->name, "%s", hk_hanim_joints[j].name);
-        int par = hk_hanim_joints[j].parent;
+        hkp_skel_joint *o = &out->joints[out->count];
+        snprintf(o->name, sizeof o->name, "%s", hkp_hanim_joints[j].name);
+        int par = hkp_hanim_joints[j].parent;
         while (par >= 0 && out_index[par] < 0)
-            par = hk_hanim_joints[par].parent;
+            par = hkp_hanim_joints[par].parent;
         o->parent = par >= 0 ? out_index[par] : -1;
         o->table = j;
-        hk_v3_copy(o->center, e.joint[j]);
+        hkp_v3_copy(o->center, e.joint[j]);
         o->rule_line = used_line[j];
         o->fallback = used_line[j] != first_line[j];
         out->fallbacks += (uint32_t)o->fallback;
-        if (hk_hanim_joints[j].loa >= 2)
+        if (hkp_hanim_joints[j].loa >= 2)
             any2 = 1;
         out_index[j] = (int)out->count++;
     }
@@ -400,37 +400,37 @@ hk_status hk_skeleton_from_rules(const hk_rules *rules, const hk_landmark *lm, u
     /* Inside check: the scan is open, so the winding number is only roughly 1 inside; 0.5 is
      * the parity threshold. A joint outside moves to just beneath its closest surface point. */
     if (tri_count) {
-        hk_tri_index *ix = hk_tri_index_build(positions, vertex_count, tris, tri_count);
+        hkp_tri_index *ix = hkp_tri_index_build(positions, vertex_count, tris, tri_count);
         if (!ix) {
             hkp_errf(diag, "out of memory for the triangle index");
             return HK_ERR_FAILED;
         }
         for (uint32_t j = 0; j < out->count; j++) {
-            hk_skel_joint *o = &out->joints[j];
-            if (hk_winding_number(positions, tris, tri_count, o->center) >= 0.5 ||
-                hk_ray_parity_inside(positions, tris, tri_count, o->center))
+            hkp_skel_joint *o = &out->joints[j];
+            if (hkp_winding_number(positions, tris, tri_count, o->center) >= 0.5 ||
+                hkp_ray_parity_inside(positions, tris, tri_count, o->center))
                 continue;
-            hk_closest cl;
-            if (!hk_tri_index_closest(ix, o->center, INFINITY, &cl))
+            hkp_closest cl;
+            if (!hkp_tri_index_closest(ix, o->center, INFINITY, &cl))
                 continue;
             const uint32_t *t = tris + 3 * (size_t)cl.triangle;
             double nrm[3];
-            hk_tri_normal(nrm, positions + 3 * (size_t)t[0], positions + 3 * (size_t)t[1],
+            hkp_tri_normal(nrm, positions + 3 * (size_t)t[0], positions + 3 * (size_t)t[1],
                           positions + 3 * (size_t)t[2]);
             double target[3];
-            hk_v3_madd(target, cl.point, nrm, -p->inside_margin);
-            o->pushed = hk_v3_dist(target, o->center);
-            hk_v3_copy(o->center, target);
+            hkp_v3_madd(target, cl.point, nrm, -p->inside_margin);
+            o->pushed = hkp_v3_dist(target, o->center);
+            hkp_v3_copy(o->center, target);
             out->pushed_count++;
             if (o->pushed > out->pushed_max)
                 out->pushed_max = o->pushed;
         }
-        hk_tri_index_free(ix);
+        hkp_tri_index_free(ix);
     }
     return HK_OK;
 }
 
-int hk_reference_joints_read(const char *path, char (*names)[HK_NAME_MAX], double (*points)[3],
+int hkp_reference_joints_read(const char *path, char (*names)[HK_NAME_MAX], double (*points)[3],
                              int *loa, int cap, hkp_diag *diag)
 {
     FILE *f = fopen(path, "r");
@@ -455,7 +455,7 @@ int hk_reference_joints_read(const char *path, char (*names)[HK_NAME_MAX], doubl
         }
         if (count < cap) {
             snprintf(names[count], HK_NAME_MAX, "%s", name);
-            hk_v3_set(points[count], x, y, z);
+            hkp_v3_set(points[count], x, y, z);
             loa[count] = got >= 5 ? l : 1;
             count++;
         }

@@ -7,7 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-static void hk_vec(hkp_jsonw *j, const char *key, const double v[3])
+static void hkp_vec(hkp_jsonw *j, const char *key, const double v[3])
 {
     hkp_jsonw_key(j, key);
     hkp_jsonw_begin_array(j);
@@ -16,7 +16,7 @@ static void hk_vec(hkp_jsonw *j, const char *key, const double v[3])
     hkp_jsonw_end_array(j);
 }
 
-char *hk_seg_rules_json(const hk_planes *pl, const hk_seg_tree *t, const hk_seg_result *r,
+char *hkp_seg_rules_json(const hkp_planes *pl, const hkp_seg_tree *t, const hkp_seg_result *r,
                         uint32_t vertex_count, size_t *len)
 {
     hkp_jsonw j;
@@ -31,11 +31,11 @@ char *hk_seg_rules_json(const hk_planes *pl, const hk_seg_tree *t, const hk_seg_
     hkp_jsonw_key(&j, "planes");
     hkp_jsonw_begin_array(&j);
     for (uint32_t i = 0; i < pl->count; i++) {
-        const hk_plane *p = &pl->items[i];
+        const hkp_plane *p = &pl->items[i];
         hkp_jsonw_begin_object(&j);
         hkp_jsonw_kv_string(&j, "name", p->name);
-        hk_vec(&j, "point", p->point);
-        hk_vec(&j, "normal", p->normal);
+        hkp_vec(&j, "point", p->point);
+        hkp_vec(&j, "normal", p->normal);
         if (p->assign[0]) {
             hkp_jsonw_kv_string(&j, "assign", p->assign);
             hkp_jsonw_key(&j, "radius");
@@ -54,7 +54,7 @@ char *hk_seg_rules_json(const hk_planes *pl, const hk_seg_tree *t, const hk_seg_
     hkp_jsonw_key(&j, "tree");
     hkp_jsonw_begin_array(&j);
     for (uint32_t i = 0; i < t->count; i++) {
-        const hk_seg_node *n = &t->nodes[i];
+        const hkp_seg_node *n = &t->nodes[i];
         hkp_jsonw_begin_object(&j);
         if (n->segment >= 0) {
             hkp_jsonw_kv_string(&j, "segment", r->names[n->segment]);

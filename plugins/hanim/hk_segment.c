@@ -10,7 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-static const double *hk_sk(const hk_skel *s, const char *name)
+static const double *hkp_sk(const hkp_skel *s, const char *name)
 {
     for (uint32_t j = 0; j < s->count; j++)
         if (!strcmp(s->joints[j].name, name))
@@ -18,7 +18,7 @@ static const double *hk_sk(const hk_skel *s, const char *name)
     return NULL;
 }
 
-static const double *hk_lm(const hk_seg_input *in, const char *name)
+static const double *hkp_lm(const hkp_seg_input *in, const char *name)
 {
     for (uint32_t i = 0; i < in->lm_count; i++)
         if ((in->lm[i].flags & HK_LANDMARK_PRESENT) && !strcmp(in->lm[i].name, name))
@@ -26,28 +26,28 @@ static const double *hk_lm(const hk_seg_input *in, const char *name)
     return NULL;
 }
 
-static void hk_dir(double r[3], const double from[3], const double to[3])
+static void hkp_dir(double r[3], const double from[3], const double to[3])
 {
-    hk_v3_sub(r, to, from);
-    if (hk_v3_normalize(r) == 0)
-        hk_v3_set(r, 0, 1, 0);
+    hkp_v3_sub(r, to, from);
+    if (hkp_v3_normalize(r) == 0)
+        hkp_v3_set(r, 0, 1, 0);
 }
 
-static hk_plane *hk_plane_add(hk_planes *p, const char *name, const double pt[3],
+static hkp_plane *hkp_plane_add(hkp_planes *p, const char *name, const double pt[3],
                               const double nrm[3])
 {
     if (p->count >= sizeof p->items / sizeof p->items[0])
         return NULL;
-    hk_plane *o = &p->items[p->count++];
+    hkp_plane *o = &p->items[p->count++];
     memset(o, 0, sizeof *o);
     snprintf(o->name, sizeof o->name, "%s", name);
-    hk_v3_copy(o->point, pt);
-    hk_v3_copy(o->normal, nrm);
-    hk_v3_normalize(o->normal);
+    hkp_v3_copy(o->point, pt);
+    hkp_v3_copy(o->normal, nrm);
+    hkp_v3_normalize(o->normal);
     return o;
 }
 
-static const hk_plane *hk_plane_find(const hk_planes *p, const char *name)
+static const hkp_plane *hkp_plane_find(const hkp_planes *p, const char *name)
 {
     for (uint32_t i = 0; i < p->count; i++)
         if (!strcmp(p->items[i].name, name) && !p->items[i].assign[0])
@@ -55,17 +55,17 @@ static const hk_plane *hk_plane_find(const hk_planes *p, const char *name)
     return NULL;
 }
 
-static double hk_sd(const hk_plane *pl, const double p[3])
+static double hkp_sd(const hkp_plane *pl, const double p[3])
 {
     double d[3];
-    hk_v3_sub(d, p, pl->point);
-    return hk_v3_dot(d, pl->normal);
+    hkp_v3_sub(d, p, pl->point);
+    return hkp_v3_dot(d, pl->normal);
 }
 
-hk_status hk_planes_compute(const hk_seg_input *in, hk_planes *out, hkp_diag *diag)
+hk_status hkp_planes_compute(const hkp_seg_input *in, hkp_planes *out, hkp_diag *diag)
 {
     memset(out, 0, sizeof *out);
-    const hk_skel *s = in->skel;
+    const hkp_skel *s = in->skel;
     static const char *const need[] = {"humanoid_root", "sacroiliac", "l_hip", "l_knee",
                                        "l_talocrural", "l_metatarsophalangeal_2", "r_hip",
                                        "r_knee", "r_talocrural", "r_metatarsophalangeal_2",
@@ -73,7 +73,7 @@ hk_status hk_planes_compute(const hk_seg_input *in, hk_planes *out, hkp_diag *di
                                        "l_radiocarpal", "r_shoulder", "r_elbow",
                                        "r_radiocarpal"};
     for (size_t i = 0; i < sizeof need / sizeof need[0]; i++)
-        if (!hk_sk(s, need[i])) {
+        if (!hkp_sk(s, need[i])) {
             hkp_errf(diag, "the skeleton has no joint '%s' (expected an H-Anim LOA-1 "
                              "skeleton from skeleton.landmarks)", need[i]);
             return HK_ERR_FAILED;
@@ -86,7 +86,7 @@ hk_status hk_planes_compute(const hk_seg_input *in, hk_planes *out, hkp_diag *di
         char nm[HK_NAME_MAX], nm2[HK_NAME_MAX];
 #define HK_J(var, jn)                                                                          \
     snprintf(nm, sizeof nm, "%s%s", P, jn);                                                    \
-    const double *var = hk_sk(s, nm)
+    const double *var = hkp_sk(s, nm)
         HK_J(hip, "hip");
         HK_J(knee, "knee");
         HK_J(ankle, "talocrural");
@@ -97,104 +97,104 @@ hk_status hk_planes_compute(const hk_seg_input *in, hk_planes *out, hkp_diag *di
 #undef HK_J
         double a[3], b[3], nrm[3];
         snprintf(nm, sizeof nm, "%ship", P);
-        hk_dir(a, hip, knee);
-        hk_plane_add(out, nm, hip, a);
-        hk_dir(b, knee, ankle);
-        hk_v3_add(nrm, a, b);
+        hkp_dir(a, hip, knee);
+        hkp_plane_add(out, nm, hip, a);
+        hkp_dir(b, knee, ankle);
+        hkp_v3_add(nrm, a, b);
         snprintf(nm, sizeof nm, "%sknee", P);
-        hk_plane_add(out, nm, knee, nrm);
+        hkp_plane_add(out, nm, knee, nrm);
         snprintf(nm, sizeof nm, "%stalocrural", P);
-        hk_plane_add(out, nm, ankle, b);
+        hkp_plane_add(out, nm, ankle, b);
         /* toes: a vertical plane across the ball of the foot */
-        hk_dir(a, ankle, mtp);
+        hkp_dir(a, ankle, mtp);
         a[1] = 0;
-        if (hk_v3_normalize(a) == 0)
-            hk_v3_set(a, 0, 0, 1);
+        if (hkp_v3_normalize(a) == 0)
+            hkp_v3_set(a, 0, 0, 1);
         snprintf(nm, sizeof nm, "%smetatarsophalangeal_2", P);
-        hk_plane_add(out, nm, mtp, a);
+        hkp_plane_add(out, nm, mtp, a);
         double ua[3], fa[3];
-        hk_dir(ua, sho, elb);
-        hk_dir(fa, elb, wri);
+        hkp_dir(ua, sho, elb);
+        hkp_dir(fa, elb, wri);
         snprintf(nm, sizeof nm, "%sshoulder", P);
-        hk_plane_add(out, nm, sho, ua);
-        hk_v3_add(nrm, ua, fa);
+        hkp_plane_add(out, nm, sho, ua);
+        hkp_v3_add(nrm, ua, fa);
         snprintf(nm, sizeof nm, "%selbow", P);
-        hk_plane_add(out, nm, elb, nrm);
+        hkp_plane_add(out, nm, elb, nrm);
         snprintf(nm, sizeof nm, "%sradiocarpal", P);
-        hk_plane_add(out, nm, wri, fa);
+        hkp_plane_add(out, nm, wri, fa);
         /* armpit: through the axillary folds, parallel to the upper arm, facing the arm */
         snprintf(nm, sizeof nm, "%sAxilla, Ant.", L);
         snprintf(nm2, sizeof nm2, "%sAxilla, Post.", L);
-        const double *aa = hk_lm(in, nm), *ap = hk_lm(in, nm2);
+        const double *aa = hkp_lm(in, nm), *ap = hkp_lm(in, nm2);
         double pt[3];
         if (aa && ap) {
-            hk_v3_add(pt, aa, ap);
-            hk_v3_scale(pt, pt, 0.5);
+            hkp_v3_add(pt, aa, ap);
+            hkp_v3_scale(pt, pt, 0.5);
             double fb[3];
-            hk_v3_sub(fb, ap, aa);
-            hk_v3_cross(nrm, fb, ua);
+            hkp_v3_sub(fb, ap, aa);
+            hkp_v3_cross(nrm, fb, ua);
         } else {
             const double z[3] = {0, 0, 1};
-            hk_v3_cross(nrm, z, ua);
-            hk_v3_copy(pt, sho);
+            hkp_v3_cross(nrm, z, ua);
+            hkp_v3_copy(pt, sho);
             pt[0] -= lat * 0.03 * s->stature;
         }
-        if (hk_v3_normalize(nrm) == 0)
-            hk_v3_set(nrm, lat, 0, 0);
+        if (hkp_v3_normalize(nrm) == 0)
+            hkp_v3_set(nrm, lat, 0, 0);
         if (nrm[0] * lat < 0)
-            hk_v3_scale(nrm, nrm, -1);
+            hkp_v3_scale(nrm, nrm, -1);
         snprintf(nm, sizeof nm, "%sarmpit", P);
-        hk_plane_add(out, nm, pt, nrm);
+        hkp_plane_add(out, nm, pt, nrm);
         /* LOA 2 shoulder girdle: sagittal planes through the clavicle joints */
         const double lx[3] = {lat, 0, 0};
         snprintf(nm, sizeof nm, "%ssternoclavicular", P);
-        const double *sc = hk_sk(s, nm);
+        const double *sc = hkp_sk(s, nm);
         if (sc)
-            hk_plane_add(out, nm, sc, lx);
+            hkp_plane_add(out, nm, sc, lx);
         snprintf(nm, sizeof nm, "%sacromioclavicular", P);
-        const double *ac = hk_sk(s, nm);
+        const double *ac = hkp_sk(s, nm);
         if (ac)
-            hk_plane_add(out, nm, ac, lx);
+            hkp_plane_add(out, nm, ac, lx);
     }
     const char *spine[] = {"sacroiliac", "vl5", "vt10", "vt1", "vc7"};
     for (size_t i = 0; i < sizeof spine / sizeof spine[0]; i++) {
-        const double *c = hk_sk(s, spine[i]);
+        const double *c = hkp_sk(s, spine[i]);
         if (c)
-            hk_plane_add(out, spine[i], c, up);
+            hkp_plane_add(out, spine[i], c, up);
     }
     /* head: through skullbase and a point under the chin, so the jaw stays with the skull */
-    const double *sb = hk_sk(s, "skullbase");
-    const double *sm = hk_lm(in, "Supramenton");
+    const double *sb = hkp_sk(s, "skullbase");
+    const double *sm = hkp_lm(in, "Supramenton");
     double hn[3] = {0, 1, 0};
     if (sm) {
         double d[3];
-        hk_v3_sub(d, sm, sb);
+        hkp_v3_sub(d, sm, sb);
         d[1] -= 0.012 * s->stature;
         d[0] = 0;
-        hk_v3_set(hn, 0, d[2], -d[1]);
-        if (hk_v3_normalize(hn) == 0 || hn[1] <= 0.2)
-            hk_v3_set(hn, 0, 1, 0);
+        hkp_v3_set(hn, 0, d[2], -d[1]);
+        if (hkp_v3_normalize(hn) == 0 || hn[1] <= 0.2)
+            hkp_v3_set(hn, 0, 1, 0);
     }
-    hk_plane_add(out, "skullbase", sb, hn);
-    const double *cr = hk_lm(in, "Crotch");
+    hkp_plane_add(out, "skullbase", sb, hn);
+    const double *cr = hkp_lm(in, "Crotch");
     double cp[3];
     if (cr) {
-        hk_v3_copy(cp, cr);
+        hkp_v3_copy(cp, cr);
     } else {
-        hk_v3_add(cp, hk_sk(s, "l_hip"), hk_sk(s, "r_hip"));
-        hk_v3_scale(cp, cp, 0.5);
+        hkp_v3_add(cp, hkp_sk(s, "l_hip"), hkp_sk(s, "r_hip"));
+        hkp_v3_scale(cp, cp, 0.5);
     }
     const double lx[3] = {1, 0, 0};
-    hk_plane_add(out, "crotch", cp, lx);
+    hkp_plane_add(out, "crotch", cp, lx);
     return HK_OK;
 }
 
-void hk_planes_merge(hk_planes *base, const hk_planes *over)
+void hkp_planes_merge(hkp_planes *base, const hkp_planes *over)
 {
     for (uint32_t i = 0; i < over->count; i++) {
-        hk_plane o1 = over->items[i];
+        hkp_plane o1 = over->items[i];
         o1.from_file = 1;
-        const hk_plane *o = &o1;
+        const hkp_plane *o = &o1;
         uint32_t k;
         for (k = 0; k < base->count; k++)
             if (!strcmp(base->items[k].name, o->name))
@@ -206,19 +206,19 @@ void hk_planes_merge(hk_planes *base, const hk_planes *over)
     }
 }
 
-void hk_seg_names(const hk_skel *s, hk_seg_result *out)
+void hkp_seg_names(const hkp_skel *s, hkp_seg_result *out)
 {
     memset(out, 0, sizeof *out);
     out->segment_count = s->count;
     for (uint32_t j = 0; j < s->count; j++) {
-        snprintf(out->names[j], HK_NAME_MAX, "%s", hk_hanim_joints[s->joints[j].table].segment);
+        snprintf(out->names[j], HK_NAME_MAX, "%s", hkp_hanim_joints[s->joints[j].table].segment);
         out->joint[j] = (int)j;
     }
 }
 
-static int hk_seg_setup(const hk_seg_input *in, hk_seg_result *out, hkp_diag *diag)
+static int hkp_seg_setup(const hkp_seg_input *in, hkp_seg_result *out, hkp_diag *diag)
 {
-    hk_seg_names(in->skel, out);
+    hkp_seg_names(in->skel, out);
     out->vertex_segment = calloc(in->vertex_count ? in->vertex_count : 1, sizeof(uint32_t));
     if (!out->vertex_segment) {
         hkp_errf(diag, "out of memory for %u vertices", in->vertex_count);
@@ -227,7 +227,7 @@ static int hk_seg_setup(const hk_seg_input *in, hk_seg_result *out, hkp_diag *di
     return 0;
 }
 
-static int hk_seg_of(const hk_seg_result *r, const char *name)
+static int hkp_seg_of(const hkp_seg_result *r, const char *name)
 {
     for (uint32_t i = 0; i < r->segment_count; i++)
         if (!strcmp(r->names[i], name))
@@ -235,27 +235,27 @@ static int hk_seg_of(const hk_seg_result *r, const char *name)
     return -1;
 }
 
-void hk_seg_result_free(hk_seg_result *r)
+void hkp_seg_result_free(hkp_seg_result *r)
 {
     free(r->vertex_segment);
     r->vertex_segment = NULL;
 }
 
 /* ---- the plane rules as a decision tree ----------------------------------------------- */
-typedef struct hk_tb {
-    hk_seg_tree *t;
-    const hk_seg_result *r;
+typedef struct hkp_tb {
+    hkp_seg_tree *t;
+    const hkp_seg_result *r;
     int failed;
-} hk_tb;
+} hkp_tb;
 
-static int hk_tb_node(hk_tb *b, const char *plane, int ge, int yes, int no, const char *seg)
+static int hkp_tb_node(hkp_tb *b, const char *plane, int ge, int yes, int no, const char *seg)
 {
     if (b->t->count >= sizeof b->t->nodes / sizeof b->t->nodes[0]) {
         b->failed = 1;
         return 0;
     }
     int i = (int)b->t->count++;
-    hk_seg_node *n = &b->t->nodes[i];
+    hkp_seg_node *n = &b->t->nodes[i];
     memset(n, 0, sizeof *n);
     snprintf(n->plane, sizeof n->plane, "%s", plane ? plane : "");
     n->ge = ge;
@@ -263,87 +263,87 @@ static int hk_tb_node(hk_tb *b, const char *plane, int ge, int yes, int no, cons
     n->no = no;
     n->segment = -1;
     if (seg) {
-        n->segment = hk_seg_of(b->r, seg);
+        n->segment = hkp_seg_of(b->r, seg);
         b->failed |= n->segment < 0;
     }
     return i;
 }
 
-static int hk_tb_leaf(hk_tb *b, const char *side, const char *seg)
+static int hkp_tb_leaf(hkp_tb *b, const char *side, const char *seg)
 {
     char nm[HK_NAME_MAX];
     snprintf(nm, sizeof nm, "%s%s", side, seg);
-    return hk_tb_node(b, NULL, 0, -1, -1, nm);
+    return hkp_tb_node(b, NULL, 0, -1, -1, nm);
 }
 
 /* plane > 0 (>= 0 with ge) ? yes : no, the plane named side + name */
-static int hk_tb_test(hk_tb *b, const char *side, const char *name, int ge, int yes, int no)
+static int hkp_tb_test(hkp_tb *b, const char *side, const char *name, int ge, int yes, int no)
 {
     char nm[HK_NAME_MAX];
     snprintf(nm, sizeof nm, "%s%s", side, name);
-    return hk_tb_node(b, nm, ge, yes, no, NULL);
+    return hkp_tb_node(b, nm, ge, yes, no, NULL);
 }
 
-static int hk_tb_arm(hk_tb *b, const char *P)
+static int hkp_tb_arm(hkp_tb *b, const char *P)
 {
-    int up = hk_tb_leaf(b, P, "upperarm"), fore = hk_tb_leaf(b, P, "forearm");
-    int hand = hk_tb_leaf(b, P, "carpal");
-    return hk_tb_test(b, P, "radiocarpal", 0, hand, hk_tb_test(b, P, "elbow", 0, fore, up));
+    int up = hkp_tb_leaf(b, P, "upperarm"), fore = hkp_tb_leaf(b, P, "forearm");
+    int hand = hkp_tb_leaf(b, P, "carpal");
+    return hkp_tb_test(b, P, "radiocarpal", 0, hand, hkp_tb_test(b, P, "elbow", 0, fore, up));
 }
 
-static int hk_tb_leg(hk_tb *b, const char *P, int torso)
+static int hkp_tb_leg(hkp_tb *b, const char *P, int torso)
 {
-    int toes = hk_tb_leaf(b, P, "tarsal_proximal_phalanx_2"), talus = hk_tb_leaf(b, P, "talus");
-    int foot = hk_tb_test(b, P, "metatarsophalangeal_2", 0, toes, talus);
-    int calf = hk_tb_leaf(b, P, "calf"), thigh = hk_tb_leaf(b, P, "thigh");
-    int shank = hk_tb_test(b, P, "knee", 0, calf, thigh);
-    return hk_tb_test(b, P, "hip", 0, hk_tb_test(b, P, "talocrural", 0, foot, shank), torso);
+    int toes = hkp_tb_leaf(b, P, "tarsal_proximal_phalanx_2"), talus = hkp_tb_leaf(b, P, "talus");
+    int foot = hkp_tb_test(b, P, "metatarsophalangeal_2", 0, toes, talus);
+    int calf = hkp_tb_leaf(b, P, "calf"), thigh = hkp_tb_leaf(b, P, "thigh");
+    int shank = hkp_tb_test(b, P, "knee", 0, calf, thigh);
+    return hkp_tb_test(b, P, "hip", 0, hkp_tb_test(b, P, "talocrural", 0, foot, shank), torso);
 }
 
-static int hk_tb_girdle(hk_tb *b, const char *S, int t1)
+static int hkp_tb_girdle(hkp_tb *b, const char *S, int t1)
 {
     char nm[HK_NAME_MAX];
     int below = t1;
     snprintf(nm, sizeof nm, "%sclavicle", S);
-    if (hk_seg_of(b->r, nm) >= 0)
-        below = hk_tb_test(b, S, "sternoclavicular", 0, hk_tb_leaf(b, S, "clavicle"), below);
+    if (hkp_seg_of(b->r, nm) >= 0)
+        below = hkp_tb_test(b, S, "sternoclavicular", 0, hkp_tb_leaf(b, S, "clavicle"), below);
     snprintf(nm, sizeof nm, "%sscapula", S);
-    if (hk_seg_of(b->r, nm) >= 0)
-        below = hk_tb_test(b, S, "acromioclavicular", 0, hk_tb_leaf(b, S, "scapula"), below);
+    if (hkp_seg_of(b->r, nm) >= 0)
+        below = hkp_tb_test(b, S, "acromioclavicular", 0, hkp_tb_leaf(b, S, "scapula"), below);
     return below;
 }
 
-hk_status hk_seg_tree_build(const hk_seg_result *r, hk_seg_tree *t, hkp_diag *diag)
+hk_status hkp_seg_tree_build(const hkp_seg_result *r, hkp_seg_tree *t, hkp_diag *diag)
 {
     memset(t, 0, sizeof *t);
-    hk_tb b = {t, r, 0};
-    hk_tb_node(&b, NULL, 0, -1, -1, NULL); /* node 0, the root, filled in last */
+    hkp_tb b = {t, r, 0};
+    hkp_tb_node(&b, NULL, 0, -1, -1, NULL); /* node 0, the root, filled in last */
     /* torso, from the top down: skull, then the spine bands that exist */
-    int torso = hk_tb_leaf(&b, "", "sacrum");
-    torso = hk_tb_test(&b, "", "sacroiliac", 0, hk_tb_leaf(&b, "", "pelvis"), torso);
-    torso = hk_tb_test(&b, "", "vl5", 0, hk_tb_leaf(&b, "", "l5"), torso);
-    if (hk_seg_of(r, "t10") >= 0)
-        torso = hk_tb_test(&b, "", "vt10", 0, hk_tb_leaf(&b, "", "t10"), torso);
-    if (hk_seg_of(r, "t1") >= 0) {
-        int t1 = hk_tb_leaf(&b, "", "t1");
-        int gl = hk_tb_girdle(&b, "l_", t1), gr = hk_tb_girdle(&b, "r_", t1);
-        torso = hk_tb_test(&b, "", "vt1", 0, hk_tb_node(&b, NULL, 1, gl, gr, NULL), torso);
+    int torso = hkp_tb_leaf(&b, "", "sacrum");
+    torso = hkp_tb_test(&b, "", "sacroiliac", 0, hkp_tb_leaf(&b, "", "pelvis"), torso);
+    torso = hkp_tb_test(&b, "", "vl5", 0, hkp_tb_leaf(&b, "", "l5"), torso);
+    if (hkp_seg_of(r, "t10") >= 0)
+        torso = hkp_tb_test(&b, "", "vt10", 0, hkp_tb_leaf(&b, "", "t10"), torso);
+    if (hkp_seg_of(r, "t1") >= 0) {
+        int t1 = hkp_tb_leaf(&b, "", "t1");
+        int gl = hkp_tb_girdle(&b, "l_", t1), gr = hkp_tb_girdle(&b, "r_", t1);
+        torso = hkp_tb_test(&b, "", "vt1", 0, hkp_tb_node(&b, NULL, 1, gl, gr, NULL), torso);
     }
-    if (hk_seg_of(r, "c7") >= 0)
-        torso = hk_tb_test(&b, "", "vc7", 0, hk_tb_leaf(&b, "", "c7"), torso);
-    torso = hk_tb_test(&b, "", "skullbase", 0, hk_tb_leaf(&b, "", "skull"), torso);
+    if (hkp_seg_of(r, "c7") >= 0)
+        torso = hkp_tb_test(&b, "", "vc7", 0, hkp_tb_leaf(&b, "", "c7"), torso);
+    torso = hkp_tb_test(&b, "", "skullbase", 0, hkp_tb_leaf(&b, "", "skull"), torso);
     /* legs: the crotch plane picks the side, that side's hip plane leg or torso */
-    int legs = hk_tb_test(&b, "", "crotch", 1, hk_tb_leg(&b, "l_", torso),
-                          hk_tb_leg(&b, "r_", torso));
+    int legs = hkp_tb_test(&b, "", "crotch", 1, hkp_tb_leg(&b, "l_", torso),
+                          hkp_tb_leg(&b, "r_", torso));
     /* arms first: beyond the armpit and the shoulder plane; beyond both sides' (arms touching
      * each other), the subject's side of the midline decides */
-    int armL = hk_tb_arm(&b, "l_"), armR = hk_tb_arm(&b, "r_");
-    int onlyR = hk_tb_test(&b, "r_", "armpit", 0, hk_tb_test(&b, "r_", "shoulder", 0, armR, legs),
+    int armL = hkp_tb_arm(&b, "l_"), armR = hkp_tb_arm(&b, "r_");
+    int onlyR = hkp_tb_test(&b, "r_", "armpit", 0, hkp_tb_test(&b, "r_", "shoulder", 0, armR, legs),
                            legs);
-    int both = hk_tb_node(&b, NULL, 1, armL, armR, NULL);
-    int inL = hk_tb_test(&b, "r_", "armpit", 0, hk_tb_test(&b, "r_", "shoulder", 0, both, armL),
+    int both = hkp_tb_node(&b, NULL, 1, armL, armR, NULL);
+    int inL = hkp_tb_test(&b, "r_", "armpit", 0, hkp_tb_test(&b, "r_", "shoulder", 0, both, armL),
                          armL);
-    int root = hk_tb_test(&b, "l_", "armpit", 0, hk_tb_test(&b, "l_", "shoulder", 0, inL, onlyR),
+    int root = hkp_tb_test(&b, "l_", "armpit", 0, hkp_tb_test(&b, "l_", "shoulder", 0, inL, onlyR),
                           onlyR);
     if (b.failed) {
         hkp_errf(diag, "the plane rules need a segment this skeleton lacks, or too many nodes");
@@ -353,19 +353,19 @@ hk_status hk_seg_tree_build(const hk_seg_result *r, hk_seg_tree *t, hkp_diag *di
     return HK_OK;
 }
 
-int hk_seg_tree_classify(const hk_seg_tree *t, const hk_planes *pl, const double p[3])
+int hkp_seg_tree_classify(const hkp_seg_tree *t, const hkp_planes *pl, const double p[3])
 {
     uint32_t i = 0;
     for (uint32_t steps = 0; steps <= t->count; steps++) {
-        const hk_seg_node *n = &t->nodes[i];
+        const hkp_seg_node *n = &t->nodes[i];
         if (n->segment >= 0)
             return n->segment;
         int yes;
         if (!n->plane[0]) {
             yes = p[0] >= 0;
         } else {
-            const hk_plane *q = hk_plane_find(pl, n->plane);
-            double d = q ? hk_sd(q, p) : -1.0;
+            const hkp_plane *q = hkp_plane_find(pl, n->plane);
+            double d = q ? hkp_sd(q, p) : -1.0;
             yes = n->ge ? d >= 0 : d > 0;
         }
         int next = yes ? n->yes : n->no;
@@ -376,96 +376,96 @@ int hk_seg_tree_classify(const hk_seg_tree *t, const hk_planes *pl, const double
     return -1; /* a cycle: not a tree */
 }
 
-hk_status hk_segment_planes(const hk_seg_input *in, const hk_planes *planes, hk_seg_result *out,
+hk_status hkp_segment_planes(const hkp_seg_input *in, const hkp_planes *planes, hkp_seg_result *out,
                       hkp_diag *diag)
 {
-    if (hk_seg_setup(in, out, diag))
+    if (hkp_seg_setup(in, out, diag))
         return HK_ERR_FAILED;
-    hk_seg_tree tree;
-    if (hk_seg_tree_build(out, &tree, diag)) {
-        hk_seg_result_free(out);
+    hkp_seg_tree tree;
+    if (hkp_seg_tree_build(out, &tree, diag)) {
+        hkp_seg_result_free(out);
         return HK_ERR_FAILED;
     }
     for (uint32_t i = 0; i < planes->count; i++) {
-        const hk_plane *pl = &planes->items[i];
-        if (pl->assign[0] && hk_seg_of(out, pl->assign) < 0) {
+        const hkp_plane *pl = &planes->items[i];
+        if (pl->assign[0] && hkp_seg_of(out, pl->assign) < 0) {
             hkp_errf(diag, "plane '%s': assign: '%s' is not a segment of this skeleton",
                      pl->name, pl->assign);
-            hk_seg_result_free(out);
+            hkp_seg_result_free(out);
             return HK_ERR_FAILED;
         }
         for (uint32_t k = 0; k < pl->only_count; k++)
-            if (hk_seg_of(out, pl->only[k]) < 0) {
+            if (hkp_seg_of(out, pl->only[k]) < 0) {
                 hkp_errf(diag, "plane '%s': only: '%s' is not a segment of this skeleton",
                          pl->name, pl->only[k]);
-                hk_seg_result_free(out);
+                hkp_seg_result_free(out);
                 return HK_ERR_FAILED;
             }
     }
     for (uint32_t v = 0; v < in->vertex_count; v++) {
-        if ((v & 16383) == 16383 && hk_cancel_now(in->cancel)) {
-            hk_seg_result_free(out);
+        if ((v & 16383) == 16383 && hkp_cancel_now(in->cancel)) {
+            hkp_seg_result_free(out);
             return HK_ERR_CANCELLED;
         }
         const double *p = in->positions + 3 * (size_t)v;
-        int s = hk_seg_tree_classify(&tree, planes, p);
+        int s = hkp_seg_tree_classify(&tree, planes, p);
         if (s < 0) {
             hkp_errf(diag, "vertex %u: no segment (internal)", v);
-            hk_seg_result_free(out);
+            hkp_seg_result_free(out);
             return HK_ERR_FAILED;
         }
         for (uint32_t i = 0; i < planes->count; i++) {
-            const hk_plane *pl = &planes->items[i];
-            if (!pl->assign[0] || hk_sd(pl, p) <= 0)
+            const hkp_plane *pl = &planes->items[i];
+            if (!pl->assign[0] || hkp_sd(pl, p) <= 0)
                 continue;
-            if (pl->radius > 0 && hk_v3_dist(p, pl->point) > pl->radius)
+            if (pl->radius > 0 && hkp_v3_dist(p, pl->point) > pl->radius)
                 continue;
             int ok = pl->only_count == 0;
             for (uint32_t k = 0; k < pl->only_count && !ok; k++)
-                ok = hk_seg_of(out, pl->only[k]) == s;
+                ok = hkp_seg_of(out, pl->only[k]) == s;
             if (ok) {
-                s = hk_seg_of(out, pl->assign);
+                s = hkp_seg_of(out, pl->assign);
                 out->override_moved++;
             }
         }
         out->vertex_segment[v] = (uint32_t)s;
     }
-    if (hk_segment_make_connected(in->tris, in->tri_count, in->vertex_count,
+    if (hkp_segment_make_connected(in->tris, in->tri_count, in->vertex_count,
                                   out->segment_count, out->vertex_segment, &out->pieces_moved,
                                   &out->strays_moved)) {
         hkp_errf(diag, "out of memory in the connectivity pass");
-        hk_seg_result_free(out);
+        hkp_seg_result_free(out);
         return HK_ERR_FAILED;
     }
     /* the connectivity pass is about half of the work */
-    if (hk_cancel_now(in->cancel)) {
-        hk_seg_result_free(out);
+    if (hkp_cancel_now(in->cancel)) {
+        hkp_seg_result_free(out);
         return HK_ERR_CANCELLED;
     }
     return HK_OK;
 }
 
 /* Unique undirected edges of the triangles (a < b), malloc'd. */
-static uint32_t *hk_edges(const uint32_t *tris, uint32_t tri_count, uint32_t vertex_count,
+static uint32_t *hkp_edges(const uint32_t *tris, uint32_t tri_count, uint32_t vertex_count,
                           uint32_t *edge_count)
 {
     *edge_count = 0; /* also on failure, so callers' counts are never read unset */
-    hk_mesh_topo t;
-    if (hk_topo_build(&t, vertex_count, tris, tri_count, NULL))
+    hkp_mesh_topo t;
+    if (hkp_topo_build(&t, vertex_count, tris, tri_count, NULL))
         return NULL;
     uint32_t *e = malloc(2 * (size_t)(t.edge_count ? t.edge_count : 1) * sizeof *e);
     if (e)
         memcpy(e, t.edge_v, 2 * (size_t)t.edge_count * sizeof *e);
     *edge_count = t.edge_count;
-    hk_topo_free(&t);
+    hkp_topo_free(&t);
     return e;
 }
 
-int hk_segment_pieces(const uint32_t *tris, uint32_t tri_count, uint32_t vertex_count,
+int hkp_segment_pieces(const uint32_t *tris, uint32_t tri_count, uint32_t vertex_count,
                       uint32_t segment_count, const uint32_t *vs, uint32_t *counts)
 {
     uint32_t ne;
-    uint32_t *e = hk_edges(tris, tri_count, vertex_count, &ne);
+    uint32_t *e = hkp_edges(tris, tri_count, vertex_count, &ne);
     uint32_t *par = malloc((size_t)(vertex_count ? vertex_count : 1) * sizeof *par);
     if (!e || !par) {
         free(e);
@@ -476,17 +476,17 @@ int hk_segment_pieces(const uint32_t *tris, uint32_t tri_count, uint32_t vertex_
         par[v] = v;
     for (uint32_t i = 0; i < ne; i++)
         if (vs[e[2 * i]] == vs[e[2 * i + 1]])
-            hk_uf_union(par, e[2 * i], e[2 * i + 1]);
+            hkp_uf_union(par, e[2 * i], e[2 * i + 1]);
     memset(counts, 0, segment_count * sizeof *counts);
     for (uint32_t v = 0; v < vertex_count; v++)
-        if (hk_uf_find(par, v) == v)
+        if (hkp_uf_find(par, v) == v)
             counts[vs[v]]++;
     free(e);
     free(par);
     return 0;
 }
 
-int hk_segment_make_connected(const uint32_t *tris, uint32_t tri_count, uint32_t vertex_count,
+int hkp_segment_make_connected(const uint32_t *tris, uint32_t tri_count, uint32_t vertex_count,
                               uint32_t segment_count, uint32_t *vs, uint32_t *pieces_moved,
                               uint32_t *vertices_moved)
 {
@@ -494,7 +494,7 @@ int hk_segment_make_connected(const uint32_t *tris, uint32_t tri_count, uint32_t
     if (!vertex_count)
         return 0;
     uint32_t ne;
-    uint32_t *e = hk_edges(tris, tri_count, vertex_count, &ne);
+    uint32_t *e = hkp_edges(tris, tri_count, vertex_count, &ne);
     uint32_t *par = malloc((size_t)vertex_count * sizeof *par);
     uint32_t *comp = malloc((size_t)vertex_count * sizeof *comp);
     uint32_t *size = malloc((size_t)vertex_count * sizeof *size);
@@ -507,9 +507,9 @@ int hk_segment_make_connected(const uint32_t *tris, uint32_t tri_count, uint32_t
     for (uint32_t v = 0; v < vertex_count; v++)
         comp[v] = v;
     for (uint32_t i = 0; i < ne; i++)
-        hk_uf_union(comp, e[2 * i], e[2 * i + 1]);
+        hkp_uf_union(comp, e[2 * i], e[2 * i + 1]);
     for (uint32_t v = 0; v < vertex_count; v++)
-        comp[v] = hk_uf_find(comp, v);
+        comp[v] = hkp_uf_find(comp, v);
     for (int iter = 0; iter < 64; iter++) {
         for (uint32_t v = 0; v < vertex_count; v++) {
             par[v] = v;
@@ -517,31 +517,31 @@ int hk_segment_make_connected(const uint32_t *tris, uint32_t tri_count, uint32_t
         }
         for (uint32_t i = 0; i < ne; i++)
             if (vs[e[2 * i]] == vs[e[2 * i + 1]])
-                hk_uf_union(par, e[2 * i], e[2 * i + 1]);
+                hkp_uf_union(par, e[2 * i], e[2 * i + 1]);
         for (uint32_t v = 0; v < vertex_count; v++)
-            size[hk_uf_find(par, v)]++;
+            size[hkp_uf_find(par, v)]++;
         /* best[piece root] = 1 when it is the largest piece of its (mesh component, segment) */
         typedef struct {
             uint32_t comp, seg, piece, size;
-        } hk_pc;
+        } hkp_pc;
         uint32_t np = 0;
         for (uint32_t v = 0; v < vertex_count; v++)
             if (par[v] == v)
                 np++;
-        hk_pc *pcs = malloc((size_t)np * sizeof *pcs);
+        hkp_pc *pcs = malloc((size_t)np * sizeof *pcs);
         if (!pcs)
             goto done;
         np = 0;
         for (uint32_t v = 0; v < vertex_count; v++)
             if (par[v] == v)
-                pcs[np++] = (hk_pc){comp[v], vs[v], v, size[v]};
+                pcs[np++] = (hkp_pc){comp[v], vs[v], v, size[v]};
         /* sort by (comp, seg, size desc, piece) */
         for (uint32_t gap = np / 2; gap > 0; gap /= 2)
             for (uint32_t i = gap; i < np; i++) {
-                hk_pc x = pcs[i];
+                hkp_pc x = pcs[i];
                 uint32_t j = i;
                 while (j >= gap) {
-                    hk_pc *y = &pcs[j - gap];
+                    hkp_pc *y = &pcs[j - gap];
                     int less = x.comp != y->comp   ? x.comp < y->comp
                                : x.seg != y->seg   ? x.seg < y->seg
                                : x.size != y->size ? x.size > y->size
@@ -581,7 +581,7 @@ int hk_segment_make_connected(const uint32_t *tris, uint32_t tri_count, uint32_t
             uint32_t a = e[2 * i], b = e[2 * i + 1];
             if (vs[a] == vs[b])
                 continue;
-            uint32_t ra = hk_uf_find(par, a), rb = hk_uf_find(par, b);
+            uint32_t ra = hkp_uf_find(par, a), rb = hkp_uf_find(par, b);
             if (!best[ra])
                 off[ra + 1]++;
             if (!best[rb])
@@ -594,7 +594,7 @@ int hk_segment_make_connected(const uint32_t *tris, uint32_t tri_count, uint32_t
             uint32_t a = e[2 * i], b = e[2 * i + 1];
             if (vs[a] == vs[b])
                 continue;
-            uint32_t ra = hk_uf_find(par, a), rb = hk_uf_find(par, b);
+            uint32_t ra = hkp_uf_find(par, a), rb = hkp_uf_find(par, b);
             if (!best[ra])
                 lst[off[ra] + votes[ra]++] = vs[b];
             if (!best[rb])
@@ -621,7 +621,7 @@ int hk_segment_make_connected(const uint32_t *tris, uint32_t tri_count, uint32_t
             changed++;
         }
         for (uint32_t v = 0; v < vertex_count; v++) {
-            uint32_t r = hk_uf_find(par, v);
+            uint32_t r = hkp_uf_find(par, v);
             if (vote_seg[r] != UINT32_MAX) {
                 vs[v] = vote_seg[r];
                 (*vertices_moved)++;
@@ -646,34 +646,34 @@ done:
 }
 
 /* ---- segment.nearest --------------------------------------------------------------------- */
-static double hk_seg_dist(const double p[3], const double a[3], const double b[3])
+static double hkp_seg_dist(const double p[3], const double a[3], const double b[3])
 {
     double ab[3], ap[3];
-    hk_v3_sub(ab, b, a);
-    hk_v3_sub(ap, p, a);
-    double l2 = hk_v3_len2(ab);
-    double t = l2 > 0 ? hk_v3_dot(ap, ab) / l2 : 0;
+    hkp_v3_sub(ab, b, a);
+    hkp_v3_sub(ap, p, a);
+    double l2 = hkp_v3_len2(ab);
+    double t = l2 > 0 ? hkp_v3_dot(ap, ab) / l2 : 0;
     t = t < 0 ? 0 : t > 1 ? 1 : t;
     double q[3];
-    hk_v3_madd(q, a, ab, t);
-    return hk_v3_dist(p, q);
+    hkp_v3_madd(q, a, ab, t);
+    return hkp_v3_dist(p, q);
 }
 
-typedef struct hk_heap_item {
+typedef struct hkp_heap_item {
     double key;
     uint32_t v, s;
-} hk_heap_item;
+} hkp_heap_item;
 
-typedef struct hk_heap {
-    hk_heap_item *a;
+typedef struct hkp_heap {
+    hkp_heap_item *a;
     size_t n, cap;
-} hk_heap;
+} hkp_heap;
 
-static int hk_heap_push(hk_heap *h, hk_heap_item it)
+static int hkp_heap_push(hkp_heap *h, hkp_heap_item it)
 {
     if (h->n == h->cap) {
         size_t nc = h->cap ? 2 * h->cap : 1024;
-        hk_heap_item *na = realloc(h->a, nc * sizeof *na);
+        hkp_heap_item *na = realloc(h->a, nc * sizeof *na);
         if (!na)
             return -1;
         h->a = na;
@@ -691,9 +691,9 @@ static int hk_heap_push(hk_heap *h, hk_heap_item it)
     return 0;
 }
 
-static hk_heap_item hk_heap_pop(hk_heap *h)
+static hkp_heap_item hkp_heap_pop(hkp_heap *h)
 {
-    hk_heap_item top = h->a[0], last = h->a[--h->n];
+    hkp_heap_item top = h->a[0], last = h->a[--h->n];
     size_t i = 0;
     for (;;) {
         size_t c = 2 * i + 1;
@@ -711,22 +711,22 @@ static hk_heap_item hk_heap_pop(hk_heap *h)
     return top;
 }
 
-static int hk_cmp_double(const void *a, const void *b)
+static int hkp_cmp_double(const void *a, const void *b)
 {
     double x = *(const double *)a, y = *(const double *)b;
     return x < y ? -1 : x > y;
 }
 
-hk_status hk_segment_nearest(const hk_seg_input *in, hk_seg_result *out, hkp_diag *diag)
+hk_status hkp_segment_nearest(const hkp_seg_input *in, hkp_seg_result *out, hkp_diag *diag)
 {
-    if (hk_seg_setup(in, out, diag))
+    if (hkp_seg_setup(in, out, diag))
         return HK_ERR_FAILED;
-    const hk_skel *s = in->skel;
+    const hkp_skel *s = in->skel;
     uint32_t S = out->segment_count, V = in->vertex_count;
     double bone[HK_HANIM_MAX_JOINTS][2][3];
     for (uint32_t j = 0; j < S; j++) {
-        const hk_skel_joint *J = &s->joints[j];
-        hk_v3_copy(bone[j][0], J->center);
+        const hkp_skel_joint *J = &s->joints[j];
+        hkp_v3_copy(bone[j][0], J->center);
         int child = -1;
         int midline = !(J->name[1] == '_' && (J->name[0] == 'l' || J->name[0] == 'r'));
         for (uint32_t k = j + 1; k < S && child < 0; k++)
@@ -737,20 +737,20 @@ hk_status hk_segment_nearest(const hk_seg_input *in, hk_seg_result *out, hkp_dia
                     child = (int)k;
             }
         if (child >= 0) {
-            hk_v3_copy(bone[j][1], s->joints[child].center);
+            hkp_v3_copy(bone[j][1], s->joints[child].center);
         } else if (!strcmp(J->name, "skullbase")) {
-            hk_v3_set(bone[j][1], J->center[0], s->stature - 0.06 * s->stature / 1.7,
+            hkp_v3_set(bone[j][1], J->center[0], s->stature - 0.06 * s->stature / 1.7,
                       J->center[2]);
         } else if (J->parent >= 0) {
             /* hands and toes: extend the parent bone */
             double d[3];
-            hk_v3_sub(d, J->center, s->joints[J->parent].center);
+            hkp_v3_sub(d, J->center, s->joints[J->parent].center);
             double f = strstr(J->name, "metatarso") ? 0.3 : 0.6;
             if (strstr(J->name, "metatarso"))
                 d[1] = 0;
-            hk_v3_madd(bone[j][1], J->center, d, f);
+            hkp_v3_madd(bone[j][1], J->center, d, f);
         } else {
-            hk_v3_copy(bone[j][1], J->center);
+            hkp_v3_copy(bone[j][1], J->center);
         }
     }
     double *radius = malloc(S * sizeof *radius);
@@ -758,10 +758,10 @@ hk_status hk_segment_nearest(const hk_seg_input *in, hk_seg_result *out, hkp_dia
     uint32_t *near = malloc((size_t)(V ? V : 1) * sizeof *near);
     uint8_t *done = calloc(V ? V : 1, 1);
     uint32_t ne = 0;
-    uint32_t *e = hk_edges(in->tris, in->tri_count, V, &ne);
+    uint32_t *e = hkp_edges(in->tris, in->tri_count, V, &ne);
     uint32_t *off = calloc((size_t)V + 1, sizeof *off);
     uint32_t *adj = malloc(2 * (size_t)(ne ? ne : 1) * sizeof *adj);
-    hk_heap h = {0};
+    hkp_heap h = {0};
     int rc = -1;
     if (!radius || !tmp || !near || !done || !e || !off || !adj) {
         hkp_errf(diag, "out of memory for %u vertices", V);
@@ -771,7 +771,7 @@ hk_status hk_segment_nearest(const hk_seg_input *in, hk_seg_result *out, hkp_dia
         const double *p = in->positions + 3 * (size_t)v;
         double bd = INFINITY;
         for (uint32_t j = 0; j < S; j++) {
-            double d = hk_seg_dist(p, bone[j][0], bone[j][1]);
+            double d = hkp_seg_dist(p, bone[j][0], bone[j][1]);
             if (d < bd) {
                 bd = d;
                 near[v] = j;
@@ -783,9 +783,9 @@ hk_status hk_segment_nearest(const hk_seg_input *in, hk_seg_result *out, hkp_dia
         uint32_t c = 0;
         for (uint32_t v = 0; v < V; v++)
             if (near[v] == j)
-                tmp[c++] = hk_seg_dist(in->positions + 3 * (size_t)v, bone[j][0], bone[j][1]);
+                tmp[c++] = hkp_seg_dist(in->positions + 3 * (size_t)v, bone[j][0], bone[j][1]);
         if (c) {
-            qsort(tmp, c, sizeof *tmp, hk_cmp_double);
+            qsort(tmp, c, sizeof *tmp, hkp_cmp_double);
             radius[j] = tmp[c / 2] > 1e-3 ? tmp[c / 2] : 1e-3;
         } else {
             radius[j] = 0.05;
@@ -796,7 +796,7 @@ hk_status hk_segment_nearest(const hk_seg_input *in, hk_seg_result *out, hkp_dia
         const double *p = in->positions + 3 * (size_t)v;
         double bd = INFINITY;
         for (uint32_t j = 0; j < S; j++) {
-            double d = hk_seg_dist(p, bone[j][0], bone[j][1]) / radius[j];
+            double d = hkp_seg_dist(p, bone[j][0], bone[j][1]) / radius[j];
             if (d < bd) {
                 bd = d;
                 near[v] = j;
@@ -824,12 +824,12 @@ hk_status hk_segment_nearest(const hk_seg_input *in, hk_seg_result *out, hkp_dia
         free(fill);
     }
     for (uint32_t v = 0; v < V; v++)
-        if (tmp[v] < 1.0 && hk_heap_push(&h, (hk_heap_item){tmp[v], v, near[v]})) {
+        if (tmp[v] < 1.0 && hkp_heap_push(&h, (hkp_heap_item){tmp[v], v, near[v]})) {
             hkp_errf(diag, "out of memory");
             goto done;
         }
     while (h.n) {
-        hk_heap_item it = hk_heap_pop(&h);
+        hkp_heap_item it = hkp_heap_pop(&h);
         if (done[it.v])
             continue;
         done[it.v] = 1;
@@ -838,10 +838,10 @@ hk_status hk_segment_nearest(const hk_seg_input *in, hk_seg_result *out, hkp_dia
             uint32_t u = adj[k];
             if (done[u])
                 continue;
-            double d = hk_seg_dist(in->positions + 3 * (size_t)u, bone[it.s][0],
+            double d = hkp_seg_dist(in->positions + 3 * (size_t)u, bone[it.s][0],
                                    bone[it.s][1]) /
                        radius[it.s];
-            if (hk_heap_push(&h, (hk_heap_item){d, u, it.s})) {
+            if (hkp_heap_push(&h, (hkp_heap_item){d, u, it.s})) {
                 hkp_errf(diag, "out of memory");
                 goto done;
             }
@@ -850,7 +850,7 @@ hk_status hk_segment_nearest(const hk_seg_input *in, hk_seg_result *out, hkp_dia
     for (uint32_t v = 0; v < V; v++)
         if (!done[v])
             out->vertex_segment[v] = near[v];
-    if (hk_segment_make_connected(in->tris, in->tri_count, V, S, out->vertex_segment,
+    if (hkp_segment_make_connected(in->tris, in->tri_count, V, S, out->vertex_segment,
                                   &out->pieces_moved, &out->strays_moved)) {
         hkp_errf(diag, "out of memory in the connectivity pass");
         goto done;
@@ -866,6 +866,6 @@ done:
     free(adj);
     free(h.a);
     if (rc)
-        hk_seg_result_free(out);
+        hkp_seg_result_free(out);
     return hkp_status_of(rc, HK_ERR_FAILED);
 }

@@ -10,13 +10,13 @@
 
 #define HK_W_SLOTS 8
 
-typedef struct hk_vw {
+typedef struct hkp_vw {
     uint32_t n;
     uint32_t joint[HK_W_SLOTS];
     double w[HK_W_SLOTS];
-} hk_vw;
+} hkp_vw;
 
-static double *hk_vw_slot(hk_vw *x, uint32_t j)
+static double *hkp_vw_slot(hkp_vw *x, uint32_t j)
 {
     for (uint32_t k = 0; k < x->n; k++)
         if (x->joint[k] == j)
@@ -28,33 +28,33 @@ static double *hk_vw_slot(hk_vw *x, uint32_t j)
     return &x->w[x->n++];
 }
 
-static void hk_vw_move(hk_vw *x, uint32_t from, uint32_t to, double amount)
+static void hkp_vw_move(hkp_vw *x, uint32_t from, uint32_t to, double amount)
 {
-    double *f = hk_vw_slot(x, from);
+    double *f = hkp_vw_slot(x, from);
     if (!f || amount <= 0)
         return;
     if (amount > *f)
         amount = *f;
-    double *t = hk_vw_slot(x, to);
+    double *t = hkp_vw_slot(x, to);
     if (!t)
         return;
-    f = hk_vw_slot(x, from); /* the array did not move, but keep the lookup honest */
+    f = hkp_vw_slot(x, from); /* the array did not move, but keep the lookup honest */
     *f -= amount;
     *t += amount;
 }
 
 /* CSR rows from per-vertex lists (kept to max_influences, renormalised), written into out (room
  * checked by the callers: vertex_count x max_inf entries). */
-static int hk_vw_pack(const hk_vw *vw, uint32_t vertex_count, uint32_t joint_count,
+static int hkp_vw_pack(const hkp_vw *vw, uint32_t vertex_count, uint32_t joint_count,
                       uint32_t max_inf, hk_weights *out)
 {
     memset(out->joint_offset, 0, ((size_t)joint_count + 1) * sizeof(uint32_t));
-    hk_vw *tmp = malloc((size_t)(vertex_count ? vertex_count : 1) * sizeof *tmp);
+    hkp_vw *tmp = malloc((size_t)(vertex_count ? vertex_count : 1) * sizeof *tmp);
     if (!tmp)
         return -1;
     size_t total = 0;
     for (uint32_t v = 0; v < vertex_count; v++) {
-        hk_vw x = vw[v];
+        hkp_vw x = vw[v];
         /* selection sort by weight, descending (at most 8 entries) */
         for (uint32_t a = 0; a < x.n; a++)
             for (uint32_t b = a + 1; b < x.n; b++)
@@ -101,7 +101,7 @@ static int hk_vw_pack(const hk_vw *vw, uint32_t vertex_count, uint32_t joint_cou
 }
 
 /* out must be sized for the skeleton and mesh with room for max_inf entries per vertex. */
-static hk_status hk_check_room(const hk_weights *out, uint32_t joints, uint32_t vertices,
+static hk_status hkp_check_room(const hk_weights *out, uint32_t joints, uint32_t vertices,
                                uint32_t max_inf, hkp_diag *diag)
 {
     if (out->joint_count != joints || out->vertex_count != vertices ||
@@ -114,13 +114,13 @@ static hk_status hk_check_room(const hk_weights *out, uint32_t joints, uint32_t 
     return HK_OK;
 }
 
-hk_status hk_weights_rigid(const hk_skel *skel, uint32_t vertex_count, const uint32_t *vs,
+hk_status hkp_weights_rigid(const hkp_skel *skel, uint32_t vertex_count, const uint32_t *vs,
                            const int *seg_joint, hk_weights *out, hkp_diag *diag)
 {
-    hk_status room = hk_check_room(out, skel->count, vertex_count, 1, diag);
+    hk_status room = hkp_check_room(out, skel->count, vertex_count, 1, diag);
     if (room)
         return room;
-    hk_vw *vw = calloc(vertex_count ? vertex_count : 1, sizeof *vw);
+    hkp_vw *vw = calloc(vertex_count ? vertex_count : 1, sizeof *vw);
     if (!vw)
         return hkp_fail(diag, HK_ERR_NOMEM, "out of memory for the weights of %u vertices",
                         vertex_count);
@@ -129,7 +129,7 @@ hk_status hk_weights_rigid(const hk_skel *skel, uint32_t vertex_count, const uin
         vw[v].joint[0] = (uint32_t)seg_joint[vs[v]];
         vw[v].w[0] = 1;
     }
-    int rc = hk_vw_pack(vw, vertex_count, skel->count, 1, out);
+    int rc = hkp_vw_pack(vw, vertex_count, skel->count, 1, out);
     free(vw);
     if (rc)
         return hkp_fail(diag, HK_ERR_NOMEM, "out of memory packing the weights of %u vertices",
@@ -137,13 +137,13 @@ hk_status hk_weights_rigid(const hk_skel *skel, uint32_t vertex_count, const uin
     return HK_OK;
 }
 
-hk_status hk_weights_linear(const hk_skel *skel, const double *pos, uint32_t vertex_count,
+hk_status hkp_weights_linear(const hkp_skel *skel, const double *pos, uint32_t vertex_count,
                             const uint32_t *tris, uint32_t tri_count, const uint32_t *vs,
                             uint32_t segment_count, const int *seg_joint, double region,
                             uint32_t max_influences, hk_weights *out, uint32_t *blended,
-                            const hk_cancel *cancel, hkp_diag *diag)
+                            const hkp_cancel *cancel, hkp_diag *diag)
 {
-    hk_status room = hk_check_room(out, skel->count, vertex_count, max_influences, diag);
+    hk_status room = hkp_check_room(out, skel->count, vertex_count, max_influences, diag);
     if (room)
         return room;
     uint32_t J = skel->count;
@@ -154,9 +154,9 @@ hk_status hk_weights_linear(const hk_skel *skel, const double *pos, uint32_t ver
     for (uint32_t s = 0; s < segment_count; s++)
         if (seg_joint[s] >= 0 && (uint32_t)seg_joint[s] < J)
             seg_of_joint[seg_joint[s]] = (int)s;
-    hk_mesh_topo t;
+    hkp_mesh_topo t;
     uint32_t bad_tri = 0;
-    int trc = hk_topo_build(&t, vertex_count, tris, tri_count, &bad_tri);
+    int trc = hkp_topo_build(&t, vertex_count, tris, tri_count, &bad_tri);
     if (trc == -1)
         return hkp_fail(diag, HK_ERR_INPUT, "triangle %u has a vertex index >= %u", bad_tri,
                         vertex_count);
@@ -168,12 +168,12 @@ hk_status hk_weights_linear(const hk_skel *skel, const double *pos, uint32_t ver
     uint32_t S = segment_count;
     uint32_t *pair = calloc((size_t)S * S, sizeof *pair);
     double *mid = calloc((size_t)S * S * 3, sizeof *mid);
-    hk_vw *vw = calloc(vertex_count ? vertex_count : 1, sizeof *vw);
+    hkp_vw *vw = calloc(vertex_count ? vertex_count : 1, sizeof *vw);
     if (!pair || !mid || !vw) {
         free(pair);
         free(mid);
         free(vw);
-        hk_topo_free(&t);
+        hkp_topo_free(&t);
         return hkp_fail(diag, HK_ERR_NOMEM,
                         "out of memory for %u x %u segment pairs and %u vertex weights", S, S,
                         vertex_count);
@@ -198,7 +198,7 @@ hk_status hk_weights_linear(const hk_skel *skel, const double *pos, uint32_t ver
     int cancelled = 0;
     for (uint32_t c = 0; c < J; c++) {
         /* each joint is up to three passes over every vertex */
-        if (hk_cancel_now(cancel)) {
+        if (hkp_cancel_now(cancel)) {
             cancelled = 1;
             break;
         }
@@ -226,11 +226,11 @@ hk_status hk_weights_linear(const hk_skel *skel, const double *pos, uint32_t ver
         double len = 0;
         for (uint32_t k = c + 1; k < J && len == 0; k++)
             if (skel->joints[k].parent == (int)c)
-                len = hk_v3_dist(cc, skel->joints[k].center);
+                len = hkp_v3_dist(cc, skel->joints[k].center);
         if (len == 0)
             for (uint32_t v = 0; v < vertex_count; v++)
                 if ((int)vs[v] == s1) {
-                    double d = hk_v3_dist(cc, pos + 3 * (size_t)v);
+                    double d = hkp_v3_dist(cc, pos + 3 * (size_t)v);
                     if (d > len)
                         len = d;
                 }
@@ -240,57 +240,57 @@ hk_status hk_weights_linear(const hk_skel *skel, const double *pos, uint32_t ver
         /* the cut: through the mean of the boundary edges, normal from the S2 side to S1 */
         size_t ix = (size_t)s1 * S + (uint32_t)a;
         double bp[3];
-        hk_v3_scale(bp, mid + 3 * ix, 1.0 / pair[ix]);
+        hkp_v3_scale(bp, mid + 3 * ix, 1.0 / pair[ix]);
         double c1[3] = {0, 0, 0}, c2[3] = {0, 0, 0};
         uint32_t n1 = 0, n2 = 0;
         for (uint32_t v = 0; v < vertex_count; v++) {
             const double *p = pos + 3 * (size_t)v;
-            if (hk_v3_dist(p, cc) >= R)
+            if (hkp_v3_dist(p, cc) >= R)
                 continue;
             if ((int)vs[v] == s1) {
-                hk_v3_add(c1, c1, p);
+                hkp_v3_add(c1, c1, p);
                 n1++;
             } else if ((int)vs[v] == a) {
-                hk_v3_add(c2, c2, p);
+                hkp_v3_add(c2, c2, p);
                 n2++;
             }
         }
         double nrm[3];
         if (n1 && n2) {
-            hk_v3_scale(c1, c1, 1.0 / n1);
-            hk_v3_scale(c2, c2, 1.0 / n2);
-            hk_v3_sub(nrm, c1, c2);
+            hkp_v3_scale(c1, c1, 1.0 / n1);
+            hkp_v3_scale(c2, c2, 1.0 / n2);
+            hkp_v3_sub(nrm, c1, c2);
         } else {
-            hk_v3_sub(nrm, cc, skel->joints[skel->joints[c].parent].center);
+            hkp_v3_sub(nrm, cc, skel->joints[skel->joints[c].parent].center);
         }
-        if (hk_v3_normalize(nrm) == 0)
+        if (hkp_v3_normalize(nrm) == 0)
             continue;
         for (uint32_t v = 0; v < vertex_count; v++) {
             const double *p = pos + 3 * (size_t)v;
-            if (((int)vs[v] != s1 && (int)vs[v] != a) || hk_v3_dist(p, cc) >= R)
+            if (((int)vs[v] != s1 && (int)vs[v] != a) || hkp_v3_dist(p, cc) >= R)
                 continue;
             double d[3];
-            hk_v3_sub(d, p, bp);
-            double w = 0.5 + 0.5 * hk_v3_dot(d, nrm) / R;
+            hkp_v3_sub(d, p, bp);
+            double w = 0.5 + 0.5 * hkp_v3_dot(d, nrm) / R;
             w = w < 0 ? 0 : w > 1 ? 1 : w;
             if ((int)vs[v] == s1) {
                 if (w < 0.5)
                     w = 0.5;
-                hk_vw_move(&vw[v], c, ja, 1.0 - w);
+                hkp_vw_move(&vw[v], c, ja, 1.0 - w);
             } else {
                 if (w > 0.5)
                     w = 0.5;
-                hk_vw_move(&vw[v], ja, c, w);
+                hkp_vw_move(&vw[v], ja, c, w);
             }
             (*blended)++;
         }
     }
-    int rc = cancelled ? 0 : hk_vw_pack(vw, vertex_count, J, max_influences, out);
+    int rc = cancelled ? 0 : hkp_vw_pack(vw, vertex_count, J, max_influences, out);
     free(pair);
     free(mid);
     free(vw);
-    hk_topo_free(&t);
-    if (cancelled || (!rc && hk_cancel_now(cancel)))
+    hkp_topo_free(&t);
+    if (cancelled || (!rc && hkp_cancel_now(cancel)))
         return HK_ERR_CANCELLED;
     if (rc)
         return hkp_fail(diag, HK_ERR_NOMEM, "out of memory packing the weights of %u vertices",

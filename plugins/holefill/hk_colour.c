@@ -12,41 +12,41 @@
 #include <stdlib.h>
 #include <string.h>
 
-hk_status hk_colour_nearest(hk_mesh *m, const hk_mesh *ref, const uint8_t *is_new)
+hk_status hkp_colour_nearest(hk_mesh *m, const hk_mesh *ref, const uint8_t *is_new)
 {
     if (!(m->flags & HK_MESH_COLORS) || !m->colors || !(ref->flags & HK_MESH_COLORS) ||
         !ref->colors)
         return HK_ERR_FAILED;
-    hk_point_index *ix = hk_point_index_build(ref->positions, ref->vertex_count);
+    hkp_point_index *ix = hkp_point_index_build(ref->positions, ref->vertex_count);
     if (!ix)
         return HK_ERR_NOMEM;
     for (uint32_t v = 0; v < m->vertex_count; v++) {
         if (!is_new[v])
             continue;
-        uint32_t r = hk_point_index_nearest(ix, m->positions + 3 * (size_t)v, INFINITY, NULL);
+        uint32_t r = hkp_point_index_nearest(ix, m->positions + 3 * (size_t)v, INFINITY, NULL);
         if (r != HK_SPATIAL_NONE)
             memcpy(m->colors + 3 * (size_t)v, ref->colors + 3 * (size_t)r, 3);
     }
-    hk_point_index_free(ix);
+    hkp_point_index_free(ix);
     return HK_OK;
 }
 
-hk_status hk_colour_harmonic(hk_mesh *m, const uint8_t *is_new, hkp_diag *diag)
+hk_status hkp_colour_harmonic(hk_mesh *m, const uint8_t *is_new, hkp_diag *diag)
 {
     if (!(m->flags & HK_MESH_COLORS) || !m->colors) {
         hkp_errf(diag, "the mesh has no colours");
         return HK_ERR_FAILED;
     }
-    hk_mesh_topo t;
-    if (hk_topo_build(&t, m->vertex_count, m->triangles, m->triangle_count, NULL)) {
+    hkp_mesh_topo t;
+    if (hkp_topo_build(&t, m->vertex_count, m->triangles, m->triangle_count, NULL)) {
         hkp_errf(diag, "bad triangle index or out of memory");
         return HK_ERR_NOMEM;
     }
     uint32_t *col = malloc(((size_t)m->vertex_count + 1) * sizeof *col);
     uint32_t nu = 0;
     int rc = -2;
-    hk_sparse *A = NULL;
-    hk_sparse_factor *F = NULL;
+    hkp_sparse *A = NULL;
+    hkp_sparse_factor *F = NULL;
     double *b = NULL;
     if (!col)
         goto done;
@@ -56,7 +56,7 @@ hk_status hk_colour_harmonic(hk_mesh *m, const uint8_t *is_new, hkp_diag *diag)
         rc = 0;
         goto done;
     }
-    A = hk_sparse_new(nu, 8 * (size_t)nu);
+    A = hkp_sparse_new(nu, 8 * (size_t)nu);
     b = calloc(3 * (size_t)nu, sizeof *b);
     if (!A || !b)
         goto done;
@@ -65,7 +65,7 @@ hk_status hk_colour_harmonic(hk_mesh *m, const uint8_t *is_new, hkp_diag *diag)
     const double eps = 1e-6;
     for (uint32_t v = 0; v < m->vertex_count; v++)
         if (col[v] != UINT32_MAX) {
-            if (hk_sparse_add(A, col[v], col[v], eps))
+            if (hkp_sparse_add(A, col[v], col[v], eps))
                 goto done;
             for (int d = 0; d < 3; d++)
                 b[(size_t)d * nu + col[v]] += eps * m->colors[3 * (size_t)v + d];
@@ -78,10 +78,10 @@ hk_status hk_colour_harmonic(hk_mesh *m, const uint8_t *is_new, hkp_diag *diag)
             uint32_t i = s ? c : a, j = s ? a : c;
             if (col[i] == UINT32_MAX)
                 continue;
-            if (hk_sparse_add(A, col[i], col[i], 1.0))
+            if (hkp_sparse_add(A, col[i], col[i], 1.0))
                 goto done;
             if (col[j] != UINT32_MAX) {
-                if (hk_sparse_add(A, col[i], col[j], -1.0))
+                if (hkp_sparse_add(A, col[i], col[j], -1.0))
                     goto done;
             } else {
                 for (int d = 0; d < 3; d++)
@@ -90,13 +90,13 @@ hk_status hk_colour_harmonic(hk_mesh *m, const uint8_t *is_new, hkp_diag *diag)
         }
     }
     hkp_diag e2 = {{0}, NULL, NULL};
-    F = hk_sparse_factorize(A, &e2);
+    F = hkp_sparse_factorize(A, &e2);
     if (!F) {
         hkp_errf(diag, "harmonic colour: %s", e2.err);
         rc = -1;
         goto done;
     }
-    if (hk_sparse_solve(F, b, b, 3))
+    if (hkp_sparse_solve(F, b, b, 3))
         goto done;
     for (uint32_t v = 0; v < m->vertex_count; v++)
         if (col[v] != UINT32_MAX)
@@ -108,10 +108,10 @@ hk_status hk_colour_harmonic(hk_mesh *m, const uint8_t *is_new, hkp_diag *diag)
 done:
     if (rc == -2)
         hkp_errf(diag, "out of memory");
-    hk_sparse_factor_free(F);
-    hk_sparse_free(A);
+    hkp_sparse_factor_free(F);
+    hkp_sparse_free(A);
     free(b);
     free(col);
-    hk_topo_free(&t);
+    hkp_topo_free(&t);
     return hkp_status_of(rc, HK_ERR_FAILED);
 }

@@ -2,7 +2,7 @@
  * fixed ring enters), biharmonic (L M^-1 L x = 0, two fixed rings: the patch continues the
  * surrounding curvature) or triharmonic ((L M^-1)^2 L x = 0, three rings). L is the symmetric
  * cotangent or uniform graph Laplacian, M the lumped vertex areas (barycentric, or Meyer's mixed
- * Voronoi areas as CGAL's fairing uses), normalised to mean 1. The SPD systems go through hk_sparse's fixed-pattern API so that refits with new
+ * Voronoi areas as CGAL's fairing uses), normalised to mean 1. The SPD systems go through hkp_sparse's fixed-pattern API so that refits with new
  * weights reuse the pattern and the symbolic analysis and only refactorise; x, y, z at once. */
 #include "hk_geom.h"
 #include "hk_holefill.h"
@@ -15,9 +15,9 @@
 
 #define HK_NONE UINT32_MAX
 
-static double hk_cot(const double *o, const double *a, const double *b, int clamp)
+static double hkp_cot(const double *o, const double *a, const double *b, int clamp)
 {
-    double ct = hk_tri_cot(o, a, b);
+    double ct = hkp_tri_cot(o, a, b);
     /* Harmonic: obtuse angles would make negative weights and can break definiteness, so clamp.
      * Biharmonic: L_RU^T M^-1 L_RU is positive semi-definite whatever the signs, and the true
      * (negative) cotangents of obtuse angles fit the surface better; only slivers are capped. */
@@ -27,16 +27,16 @@ static double hk_cot(const double *o, const double *a, const double *b, int clam
 }
 
 /* Meyer's mixed Voronoi shares of triangle t's area (hk_geom.h). */
-static void hk_mixed_shares(const double *P, const uint32_t *t, double area, double share[3])
+static void hkp_mixed_shares(const double *P, const uint32_t *t, double area, double share[3])
 {
-    hk_tri_mixed_areas(P + 3 * (size_t)t[0], P + 3 * (size_t)t[1], P + 3 * (size_t)t[2], area,
+    hkp_tri_mixed_areas(P + 3 * (size_t)t[0], P + 3 * (size_t)t[1], P + 3 * (size_t)t[2], area,
                        share);
 }
 
 /* One fairing system over a fixed triangle set: the Laplacian pattern (rows R = free vertices
  * and their neighbours), the pattern of the SPD matrix (lower triangle, CSC) and its symbolic
  * analysis are built once; each refit only recomputes values and refactorises. */
-typedef struct hk_fairsys {
+typedef struct hkp_fairsys {
     uint32_t vc, nu, nr;
     uint32_t *col;  /* vc: unknown index or HK_NONE */
     uint32_t *ridx; /* vc: row in R or HK_NONE */
@@ -46,7 +46,7 @@ typedef struct hk_fairsys {
     uint32_t *ap, *ai; /* lower triangle CSC of A: column i holds rows >= i */
     double *work;      /* nu, zero between rows */
     double *b;         /* 3 * nu: right-hand sides, then the solution */
-    hk_sparse_pattern *pat; /* A's pattern (ap, ai), its values and factorisation */
+    hkp_sparse_pattern *pat; /* A's pattern (ap, ai), its values and factorisation */
     /* curvature targets: the rows R, then the ring outside them (hidx >= nr, known curvature) */
     uint32_t nh;
     uint32_t *hidx;      /* vc: index in R + outer ring or HK_NONE (R rows keep their ridx) */
@@ -57,13 +57,13 @@ typedef struct hk_fairsys {
                           * at nbv + o * HK_CURV_NB_MAX */
     double *hout;        /* outer ring: its measured mean-curvature density (set once) */
     int have_hout;
-    hk_sparse_factor *hfac; /* uniform Laplace over R, Dirichlet on the outer ring */
-} hk_fairsys;
+    hkp_sparse_factor *hfac; /* uniform Laplace over R, Dirichlet on the outer ring */
+} hkp_fairsys;
 
-static void hk_fairsys_free(hk_fairsys *s)
+static void hkp_fairsys_free(hkp_fairsys *s)
 {
-    hk_sparse_pattern_free(s->pat);
-    hk_sparse_factor_free(s->hfac);
+    hkp_sparse_pattern_free(s->pat);
+    hkp_sparse_factor_free(s->hfac);
     free(s->nbp);
     free(s->nbv);
     free(s->hout);
@@ -85,15 +85,15 @@ static void hk_fairsys_free(hk_fairsys *s)
     free(s->b);
 }
 
-static int hk_u32_cmp(const void *a, const void *b)
+static int hkp_u32_cmp(const void *a, const void *b)
 {
     uint32_t x = *(const uint32_t *)a, y = *(const uint32_t *)b;
     return x < y ? -1 : x > y;
 }
 
 /* The Laplacian pattern over R and A's lower pattern (ap, ai); 0, -2 on no memory. */
-static int hk_fairsys_pattern(hk_fairsys *s, uint32_t vc, const uint32_t *tris, uint32_t tc,
-                              const uint8_t *freev, hk_fair_mode mode)
+static int hkp_fairsys_pattern(hkp_fairsys *s, uint32_t vc, const uint32_t *tris, uint32_t tc,
+                              const uint8_t *freev, hkp_fair_mode mode)
 {
     s->vc = vc;
     s->col = malloc(((size_t)vc + 1) * sizeof *s->col);
@@ -172,7 +172,7 @@ static int hk_fairsys_pattern(hk_fairsys *s, uint32_t vc, const uint32_t *tris, 
     size_t w = 0;
     for (uint32_t r = 0; r < nr; r++) {
         uint32_t a = s->lp[r], e = s->lp[r + 1];
-        qsort(s->lj + a, e - a, sizeof *s->lj, hk_u32_cmp);
+        qsort(s->lj + a, e - a, sizeof *s->lj, hkp_u32_cmp);
         s->lp[r] = (uint32_t)w;
         for (uint32_t q = a; q < e; q++)
             if (q == a || s->lj[q] != s->lj[q - 1])
@@ -230,7 +230,7 @@ static int hk_fairsys_pattern(hk_fairsys *s, uint32_t vc, const uint32_t *tris, 
                 }
             }
         }
-        qsort(s->ai + s->ap[i], an - s->ap[i], sizeof *s->ai, hk_u32_cmp);
+        qsort(s->ai + s->ap[i], an - s->ap[i], sizeof *s->ai, hkp_u32_cmp);
     }
     s->ap[nu] = (uint32_t)an;
     free(mark);
@@ -238,18 +238,18 @@ static int hk_fairsys_pattern(hk_fairsys *s, uint32_t vc, const uint32_t *tris, 
 }
 
 /* Patterns; returns 0, or -2 with a message in err. s->nu == 0: nothing to solve. */
-static int hk_fairsys_build(hk_fairsys *s, uint32_t vc, const uint32_t *tris, uint32_t tc,
-                            const uint8_t *freev, hk_fair_mode mode, hkp_diag *diag)
+static int hkp_fairsys_build(hkp_fairsys *s, uint32_t vc, const uint32_t *tris, uint32_t tc,
+                            const uint8_t *freev, hkp_fair_mode mode, hkp_diag *diag)
 {
     memset(s, 0, sizeof *s);
-    if (hk_fairsys_pattern(s, vc, tris, tc, freev, mode)) {
+    if (hkp_fairsys_pattern(s, vc, tris, tc, freev, mode)) {
         hkp_errf(diag, "fairing: out of memory");
         return -2;
     }
     if (s->nu == 0)
         return 0;
     hkp_diag sd = {{0}, NULL, NULL};
-    s->pat = hk_sparse_pattern_new(s->nu, s->ap, s->ai, &sd);
+    s->pat = hkp_sparse_pattern_new(s->nu, s->ap, s->ai, &sd);
     if (!s->pat) {
         hkp_errf(diag, "fairing: %s", sd.err);
         return -2;
@@ -272,7 +272,7 @@ static int hk_fairsys_build(hk_fairsys *s, uint32_t vc, const uint32_t *tris, ui
 
 /* Neighbourhoods of the outer ring (breadth-first over the triangles' edges, free vertices
  * excluded). 0 or -2. */
-static int hk_fairsys_curv_nbhd(hk_fairsys *s, const uint32_t *tris, uint32_t tc)
+static int hkp_fairsys_curv_nbhd(hkp_fairsys *s, const uint32_t *tris, uint32_t tc)
 {
     uint32_t vc = s->vc, no = s->nh - s->nr;
     uint32_t *ap = calloc((size_t)vc + 2, sizeof *ap), *aj = NULL, *stamp = NULL, *dist = NULL;
@@ -336,28 +336,28 @@ out:
 /* Mean-curvature density (2H, the sign of Lx . n: negative where convex) at p from a quadric
  * height field z = c0 + c1 x + c2 y + c3 x^2 + c4 xy + c5 y^2 over the frame (p, normal n)
  * fitted to the points q. Returns 0, or -1 when the fit is degenerate. */
-static int hk_quadric_curv(const double *P, const uint32_t *q, uint32_t nq, const double p[3],
+static int hkp_quadric_curv(const double *P, const uint32_t *q, uint32_t nq, const double p[3],
                            const double n[3], double *out)
 {
     if (nq < 8)
         return -1;
     double e1[3], e2[3], t[3] = {1, 0, 0};
     if (fabs(n[0]) > 0.8)
-        hk_v3_set(t, 0, 1, 0);
-    hk_v3_cross(e1, n, t);
-    if (hk_v3_normalize(e1) <= 0)
+        hkp_v3_set(t, 0, 1, 0);
+    hkp_v3_cross(e1, n, t);
+    if (hkp_v3_normalize(e1) <= 0)
         return -1;
-    hk_v3_cross(e2, n, e1);
+    hkp_v3_cross(e2, n, e1);
     double A[36] = {0}, b[6] = {0}, scale2 = 0;
     for (uint32_t i = 0; i < nq; i++)
-        scale2 += hk_v3_dist2(P + 3 * (size_t)q[i], p);
+        scale2 += hkp_v3_dist2(P + 3 * (size_t)q[i], p);
     double sc = sqrt(scale2 / nq); /* coordinates in units of the neighbourhood size */
     if (!(sc > 0))
         return -1;
     for (uint32_t i = 0; i < nq; i++) {
         double d[3];
-        hk_v3_sub(d, P + 3 * (size_t)q[i], p);
-        double x = hk_v3_dot(d, e1) / sc, y = hk_v3_dot(d, e2) / sc, z = hk_v3_dot(d, n) / sc;
+        hkp_v3_sub(d, P + 3 * (size_t)q[i], p);
+        double x = hkp_v3_dot(d, e1) / sc, y = hkp_v3_dot(d, e2) / sc, z = hkp_v3_dot(d, n) / sc;
         double m[6] = {1, x, y, x * x, x * y, y * y};
         for (int r = 0; r < 6; r++) {
             for (int c = 0; c < 6; c++)
@@ -399,7 +399,7 @@ static int hk_quadric_curv(const double *P, const uint32_t *q, uint32_t nq, cons
     return isfinite(*out) ? 0 : -1;
 }
 
-static int hk_fairsys_curv_setup(hk_fairsys *s, const uint32_t *tris, uint32_t tc, hkp_diag *diag)
+static int hkp_fairsys_curv_setup(hkp_fairsys *s, const uint32_t *tris, uint32_t tc, hkp_diag *diag)
 {
     uint32_t nr = s->nr;
     s->hidx = malloc(((size_t)s->vc + 1) * sizeof *s->hidx);
@@ -418,14 +418,14 @@ static int hk_fairsys_curv_setup(hk_fairsys *s, const uint32_t *tris, uint32_t t
                 s->hidx[t[k]] = nh++;
     }
     s->nh = nh;
-    if (hk_fairsys_curv_nbhd(s, tris, tc))
+    if (hkp_fairsys_curv_nbhd(s, tris, tc))
         goto nomem;
     s->hnrm = malloc(3 * ((size_t)nh + 1) * sizeof *s->hnrm);
     s->hlap = malloc(3 * ((size_t)nh + 1) * sizeof *s->hlap);
     s->harea = malloc(((size_t)nh + 1) * sizeof *s->harea);
-    hk_sparse *A = hk_sparse_new(nr, (size_t)s->lp[nr] + nr);
+    hkp_sparse *A = hkp_sparse_new(nr, (size_t)s->lp[nr] + nr);
     if (!s->hnrm || !s->hlap || !s->harea || !A) {
-        hk_sparse_free(A);
+        hkp_sparse_free(A);
         goto nomem;
     }
     int bad = 0;
@@ -437,15 +437,15 @@ static int hk_fairsys_curv_setup(hk_fairsys *s, const uint32_t *tris, uint32_t t
                 continue;
             deg += 1;
             if (s->ridx[j] != HK_NONE)
-                bad = hk_sparse_add(A, r, s->ridx[j], -1.0) != 0;
+                bad = hkp_sparse_add(A, r, s->ridx[j], -1.0) != 0;
         }
         /* a component with no outer ring gets H = 0 (plain biharmonic) instead of a singular
          * system */
-        bad = bad || hk_sparse_add(A, r, r, deg * (1 + 1e-9) + 1e-12) != 0;
+        bad = bad || hkp_sparse_add(A, r, r, deg * (1 + 1e-9) + 1e-12) != 0;
     }
     hkp_diag sd = {"out of memory", NULL, NULL};
-    s->hfac = bad ? NULL : hk_sparse_factorize(A, &sd);
-    hk_sparse_free(A);
+    s->hfac = bad ? NULL : hkp_sparse_factorize(A, &sd);
+    hkp_sparse_free(A);
     if (!s->hfac) {
         hkp_errf(diag, "fairing (curvature): %s", sd.err);
         return -2;
@@ -458,7 +458,7 @@ nomem:
 
 /* Normals, Laplacians and areas on R and its outer ring, the interpolated H over R, and the
  * targets t_r (left in hlap[r] for the rows). Returns 0 or -2. */
-static int hk_fairsys_curv_targets(hk_fairsys *s, const double *P, const uint32_t *tris,
+static int hkp_fairsys_curv_targets(hkp_fairsys *s, const double *P, const uint32_t *tris,
                                    uint32_t tc)
 {
     uint32_t nh = s->nh, nr = s->nr;
@@ -473,26 +473,26 @@ static int hk_fairsys_curv_targets(hk_fairsys *s, const double *P, const uint32_
         const double *p0 = P + 3 * (size_t)t[0], *p1 = P + 3 * (size_t)t[1],
                      *p2 = P + 3 * (size_t)t[2];
         double n[3];
-        hk_tri_cross(n, p0, p1, p2);
-        double area = 0.5 * hk_v3_len(n);
+        hkp_tri_cross(n, p0, p1, p2);
+        double area = 0.5 * hkp_v3_len(n);
         for (int k = 0; k < 3; k++) {
             uint32_t hk = h3[k], hc = h3[(k + 1) % 3];
             const double *pa = P + 3 * (size_t)t[k], *pc = P + 3 * (size_t)t[(k + 1) % 3],
                          *po = P + 3 * (size_t)t[(k + 2) % 3];
             if (hk != HK_NONE) {
-                hk_v3_add(s->hnrm + 3 * (size_t)hk, s->hnrm + 3 * (size_t)hk, n);
+                hkp_v3_add(s->hnrm + 3 * (size_t)hk, s->hnrm + 3 * (size_t)hk, n);
                 s->harea[hk] += area / 3;
             }
-            double w = 0.5 * hk_cot(po, pa, pc, 0), d[3];
-            hk_v3_sub(d, pc, pa);
+            double w = 0.5 * hkp_cot(po, pa, pc, 0), d[3];
+            hkp_v3_sub(d, pc, pa);
             if (hk != HK_NONE)
-                hk_v3_madd(s->hlap + 3 * (size_t)hk, s->hlap + 3 * (size_t)hk, d, w);
+                hkp_v3_madd(s->hlap + 3 * (size_t)hk, s->hlap + 3 * (size_t)hk, d, w);
             if (hc != HK_NONE)
-                hk_v3_madd(s->hlap + 3 * (size_t)hc, s->hlap + 3 * (size_t)hc, d, -w);
+                hkp_v3_madd(s->hlap + 3 * (size_t)hc, s->hlap + 3 * (size_t)hc, d, -w);
         }
     }
     for (uint32_t h = 0; h < nh; h++)
-        hk_v3_normalize(s->hnrm + 3 * (size_t)h);
+        hkp_v3_normalize(s->hnrm + 3 * (size_t)h);
     /* Dirichlet data on the outer ring, fixed vertices only, so measured once: the quadric's
      * value, else (too few known neighbours) the one-ring Lx . n / area */
     for (uint32_t v = 0; !s->have_hout && v < s->vc; v++) {
@@ -502,9 +502,9 @@ static int hk_fairsys_curv_targets(hk_fairsys *s, const double *P, const uint32_
         uint32_t o = h - nr;
         const double *nv = s->hnrm + 3 * (size_t)h;
         double val;
-        if (hk_quadric_curv(P, s->nbv + (size_t)o * HK_CURV_NB_MAX, s->nbp[o + 1], P + 3 * (size_t)v,
+        if (hkp_quadric_curv(P, s->nbv + (size_t)o * HK_CURV_NB_MAX, s->nbp[o + 1], P + 3 * (size_t)v,
                             nv, &val))
-            val = s->harea[h] > 0 ? hk_v3_dot(s->hlap + 3 * (size_t)h, nv) / s->harea[h] : 0;
+            val = s->harea[h] > 0 ? hkp_v3_dot(s->hlap + 3 * (size_t)h, nv) / s->harea[h] : 0;
         s->hout[o] = val;
     }
     s->have_hout = 1;
@@ -517,11 +517,11 @@ static int hk_fairsys_curv_targets(hk_fairsys *s, const double *P, const uint32_
         }
         s->hval[r] = b;
     }
-    if (hk_sparse_solve(s->hfac, s->hval, s->hval, 1))
+    if (hkp_sparse_solve(s->hfac, s->hval, s->hval, 1))
         return -2;
     for (uint32_t r = 0; r < nr; r++) {
         double hv = isfinite(s->hval[r]) ? s->hval[r] : 0;
-        hk_v3_scale(s->hlap + 3 * (size_t)r, s->hnrm + 3 * (size_t)r, s->harea[r] * hv);
+        hkp_v3_scale(s->hlap + 3 * (size_t)r, s->hnrm + 3 * (size_t)r, s->harea[r] * hv);
     }
     return 0;
 }
@@ -530,7 +530,7 @@ static int hk_fairsys_curv_targets(hk_fairsys *s, const double *P, const uint32_
  * the free vertices move. Returns 0, -1 not positive definite, -2. */
 /* Adds c * x_j to row i of the system: into the matrix (upper triangle, accumulated in work)
  * when vertex j is unknown, else, with j fixed at P[j], onto the right-hand side. */
-static inline void hk_fairsys_add(hk_fairsys *s, uint32_t i, uint32_t j, double c, const double *P)
+static inline void hkp_fairsys_add(hkp_fairsys *s, uint32_t i, uint32_t j, double c, const double *P)
 {
     uint32_t cj = s->col[j], nu = s->nu;
     if (cj != HK_NONE) {
@@ -542,12 +542,12 @@ static inline void hk_fairsys_add(hk_fairsys *s, uint32_t i, uint32_t j, double 
     }
 }
 
-static int hk_fairsys_solve(hk_fairsys *s, double *P, const uint32_t *tris, uint32_t tc,
-                            hk_fair_mode mode, hk_weight_mode wmode, hk_area_mode amode,
+static int hkp_fairsys_solve(hkp_fairsys *s, double *P, const uint32_t *tris, uint32_t tc,
+                            hkp_fair_mode mode, hkp_weight_mode wmode, hkp_area_mode amode,
                             int clamp, int curv, hkp_diag *diag)
 {
     uint32_t nu = s->nu, nr = s->nr;
-    if (curv && hk_fairsys_curv_targets(s, P, tris, tc)) {
+    if (curv && hkp_fairsys_curv_targets(s, P, tris, tc)) {
         hkp_errf(diag, "fairing: out of memory");
         return -2;
     }
@@ -558,10 +558,10 @@ static int hk_fairsys_solve(hk_fairsys *s, double *P, const uint32_t *tris, uint
         uint32_t r3[3] = {s->ridx[t[0]], s->ridx[t[1]], s->ridx[t[2]]};
         if (r3[0] == HK_NONE && r3[1] == HK_NONE && r3[2] == HK_NONE)
             continue;
-        double area = hk_tri_area(P + 3 * (size_t)t[0], P + 3 * (size_t)t[1], P + 3 * (size_t)t[2]);
+        double area = hkp_tri_area(P + 3 * (size_t)t[0], P + 3 * (size_t)t[1], P + 3 * (size_t)t[2]);
         double share[3] = {area / 3, area / 3, area / 3};
         if (amode == HK_AREAS_MIXED)
-            hk_mixed_shares(P, t, area, share);
+            hkp_mixed_shares(P, t, area, share);
         for (int k = 0; k < 3; k++) {
             uint32_t a = t[k], c = t[(k + 1) % 3], o = t[(k + 2) % 3];
             uint32_t ra = r3[k], rc = r3[(k + 1) % 3];
@@ -570,7 +570,7 @@ static int hk_fairsys_solve(hk_fairsys *s, double *P, const uint32_t *tris, uint
             if ((ra == HK_NONE && rc == HK_NONE) || a == c)
                 continue; /* a zero-length edge adds +w and -w to the same entry */
             double w = wmode == HK_WEIGHTS_COTANGENT
-                           ? 0.5 * hk_cot(P + 3 * (size_t)o, P + 3 * (size_t)a,
+                           ? 0.5 * hkp_cot(P + 3 * (size_t)o, P + 3 * (size_t)a,
                                           P + 3 * (size_t)c, clamp)
                            : 0.5;
             for (int side = 0; side < 2; side++) {
@@ -598,7 +598,7 @@ static int hk_fairsys_solve(hk_fairsys *s, double *P, const uint32_t *tris, uint
             s->mass[r] /= mmean;
     }
     memset(s->b, 0, 3 * (size_t)nu * sizeof *s->b);
-    double *Ax = hk_sparse_pattern_values(s->pat);
+    double *Ax = hkp_sparse_pattern_values(s->pat);
     for (uint32_t v = 0; v < s->vc; v++) {
         uint32_t i = s->col[v];
         if (i == HK_NONE)
@@ -609,7 +609,7 @@ static int hk_fairsys_solve(hk_fairsys *s, double *P, const uint32_t *tris, uint
             double lij = s->lw[q];
             if (mode == HK_FAIR_HARMONIC) {
                 /* -L_UU x_U = L_UK x_K */
-                hk_fairsys_add(s, i, j, -lij, P);
+                hkp_fairsys_add(s, i, j, -lij, P);
                 continue;
             }
             uint32_t rj = s->ridx[j];
@@ -621,12 +621,12 @@ static int hk_fairsys_solve(hk_fairsys *s, double *P, const uint32_t *tris, uint
                     uint32_t l = s->lj[x], rl = s->ridx[l];
                     double sl = -sc * s->lw[x] / s->mass[rl];
                     for (uint32_t y = s->lp[rl]; y < s->lp[rl + 1]; y++)
-                        hk_fairsys_add(s, i, s->lj[y], sl * s->lw[y], P);
+                        hkp_fairsys_add(s, i, s->lj[y], sl * s->lw[y], P);
                 }
                 continue;
             }
             for (uint32_t x = s->lp[rj]; x < s->lp[rj + 1]; x++)
-                hk_fairsys_add(s, i, s->lj[x], sc * s->lw[x], P);
+                hkp_fairsys_add(s, i, s->lj[x], sc * s->lw[x], P);
         }
         for (uint32_t q = s->ap[i]; q < s->ap[i + 1]; q++) {
             Ax[q] = s->work[s->ai[q]];
@@ -640,12 +640,12 @@ static int hk_fairsys_solve(hk_fairsys *s, double *P, const uint32_t *tris, uint
         }
     }
     hkp_diag sd = {{0}, NULL, NULL};
-    int rc = hk_sparse_pattern_factorize(s->pat, &sd);
+    int rc = hkp_sparse_pattern_factorize(s->pat, &sd);
     if (rc) {
         hkp_errf(diag, "fairing: %s", sd.err);
         return rc;
     }
-    if (hk_sparse_pattern_solve(s->pat, s->b, s->b, 3)) {
+    if (hkp_sparse_pattern_solve(s->pat, s->b, s->b, 3)) {
         hkp_errf(diag, "fairing: out of memory solving a %u x %u system", nu, nu);
         return -2;
     }
@@ -656,17 +656,17 @@ static int hk_fairsys_solve(hk_fairsys *s, double *P, const uint32_t *tris, uint
             continue;
         double p[3] = {x[i], x[(size_t)nu + i], x[2 * (size_t)nu + i]};
         if (isfinite(p[0]) && isfinite(p[1]) && isfinite(p[2]))
-            hk_v3_copy(P + 3 * (size_t)v, p);
+            hkp_v3_copy(P + 3 * (size_t)v, p);
     }
     return 0;
 }
 
-hk_status hk_fair_vertices_ex(double *P, uint32_t vc, const uint32_t *tris, uint32_t tc,
-                        const uint8_t *freev, const hk_fair_params *fp, uint32_t *solves,
+hk_status hkp_fair_vertices_ex(double *P, uint32_t vc, const uint32_t *tris, uint32_t tc,
+                        const uint8_t *freev, const hkp_fair_params *fp, uint32_t *solves,
                         hkp_diag *diag)
 {
-    hk_fair_mode mode = fp->mode;
-    hk_weight_mode wmode = fp->weights;
+    hkp_fair_mode mode = fp->mode;
+    hkp_weight_mode wmode = fp->weights;
     uint32_t iterations = fp->iterations;
     double tolerance = fp->tolerance;
     int curv = fp->curvature && mode == HK_FAIR_BIHARMONIC && wmode == HK_WEIGHTS_COTANGENT;
@@ -674,10 +674,10 @@ hk_status hk_fair_vertices_ex(double *P, uint32_t vc, const uint32_t *tris, uint
         *solves = 0;
     if (mode == HK_FAIR_NONE)
         return HK_OK;
-    hk_fairsys s;
-    int rc = hk_fairsys_build(&s, vc, tris, tc, freev, mode, diag);
+    hkp_fairsys s;
+    int rc = hkp_fairsys_build(&s, vc, tris, tc, freev, mode, diag);
     if (rc == 0 && s.nu && curv)
-        rc = hk_fairsys_curv_setup(&s, tris, tc, diag);
+        rc = hkp_fairsys_curv_setup(&s, tris, tc, diag);
     double *prev = NULL;
     if (rc == 0 && s.nu && iterations > 1 && tolerance > 0) {
         prev = malloc(3 * (size_t)s.nu * sizeof *prev);
@@ -690,16 +690,16 @@ hk_status hk_fair_vertices_ex(double *P, uint32_t vc, const uint32_t *tris, uint
         if (prev)
             for (uint32_t v = 0; v < vc; v++)
                 if (s.col[v] != HK_NONE)
-                    hk_v3_copy(prev + 3 * (size_t)s.col[v], P + 3 * (size_t)v);
+                    hkp_v3_copy(prev + 3 * (size_t)s.col[v], P + 3 * (size_t)v);
         /* signed cotangents where they are allowed to be (biharmonic: always PSD; triharmonic:
          * usually, and it fits 9 of 12 benchmark holes better than clamped), else clamped */
         int clamp = mode == HK_FAIR_HARMONIC;
         /* the first solve is plain biharmonic: the flat triangulation's normals would steer
          * the targets the wrong way */
         int cv = curv && it > 0;
-        rc = hk_fairsys_solve(&s, P, tris, tc, mode, wmode, fp->areas, clamp, cv, diag);
+        rc = hkp_fairsys_solve(&s, P, tris, tc, mode, wmode, fp->areas, clamp, cv, diag);
         if (rc == -1 && !clamp) /* singular (degenerate patch): clamped weights are definite */
-            rc = hk_fairsys_solve(&s, P, tris, tc, mode, wmode, fp->areas, 1, cv, diag);
+            rc = hkp_fairsys_solve(&s, P, tris, tc, mode, wmode, fp->areas, 1, cv, diag);
         if (rc)
             break;
         if (solves)
@@ -710,25 +710,25 @@ hk_status hk_fair_vertices_ex(double *P, uint32_t vc, const uint32_t *tris, uint
         double dmax = 0;
         for (uint32_t v = 0; v < vc; v++)
             if (s.col[v] != HK_NONE)
-                dmax = fmax(dmax, hk_v3_dist(prev + 3 * (size_t)s.col[v], P + 3 * (size_t)v));
+                dmax = fmax(dmax, hkp_v3_dist(prev + 3 * (size_t)s.col[v], P + 3 * (size_t)v));
         if (dmax < tolerance)
             break;
     }
     free(prev);
-    hk_fairsys_free(&s);
+    hkp_fairsys_free(&s);
     return hkp_status_of(rc, HK_ERR_FAILED);
 }
 
-hk_status hk_fair_vertices_refit(double *P, uint32_t vc, const uint32_t *tris, uint32_t tc,
-                           const uint8_t *freev, hk_fair_mode mode, hk_weight_mode wmode,
+hk_status hkp_fair_vertices_refit(double *P, uint32_t vc, const uint32_t *tris, uint32_t tc,
+                           const uint8_t *freev, hkp_fair_mode mode, hkp_weight_mode wmode,
                            uint32_t iterations, double tolerance, uint32_t *solves, hkp_diag *diag)
 {
-    hk_fair_params fp = {mode, wmode, iterations, tolerance, 0, HK_AREAS_BARYCENTRIC};
-    return hkp_status_of(hk_fair_vertices_ex(P, vc, tris, tc, freev, &fp, solves, diag), HK_ERR_FAILED);
+    hkp_fair_params fp = {mode, wmode, iterations, tolerance, 0, HK_AREAS_BARYCENTRIC};
+    return hkp_status_of(hkp_fair_vertices_ex(P, vc, tris, tc, freev, &fp, solves, diag), HK_ERR_FAILED);
 }
 
-hk_status hk_fair_vertices(double *P, uint32_t vc, const uint32_t *tris, uint32_t tc,
-                     const uint8_t *freev, hk_fair_mode mode, hk_weight_mode wmode, hkp_diag *diag)
+hk_status hkp_fair_vertices(double *P, uint32_t vc, const uint32_t *tris, uint32_t tc,
+                     const uint8_t *freev, hkp_fair_mode mode, hkp_weight_mode wmode, hkp_diag *diag)
 {
-    return hkp_status_of(hk_fair_vertices_refit(P, vc, tris, tc, freev, mode, wmode, 1, 0, NULL, diag), HK_ERR_FAILED);
+    return hkp_status_of(hkp_fair_vertices_refit(P, vc, tris, tc, freev, mode, wmode, 1, 0, NULL, diag), HK_ERR_FAILED);
 }

@@ -5,7 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-int hk_hf_tribuf_push(hk_hf_tribuf *b, uint32_t a, uint32_t c, uint32_t d)
+int hkp_hf_tribuf_push(hkp_hf_tribuf *b, uint32_t a, uint32_t c, uint32_t d)
 {
     if (b->count == b->cap) {
         size_t nc = b->cap ? 2 * b->cap : 256;
@@ -23,18 +23,18 @@ int hk_hf_tribuf_push(hk_hf_tribuf *b, uint32_t a, uint32_t c, uint32_t d)
 }
 
 /* Puts key, growing (rehashing) the map when full so callers never see a full map. */
-int hk_hf_edge_put(hk_u64map *m, uint32_t a, uint32_t b)
+int hkp_hf_edge_put(hkp_u64map *m, uint32_t a, uint32_t b)
 {
-    uint64_t key = hk_hf_edge_key(a, b);
+    uint64_t key = hkp_hf_edge_key(a, b);
     if (m->count * 2 + 2 > m->capacity) {
-        hk_u64map big;
-        if (hk_u64map_init(&big, (size_t)m->capacity * 2) != 0)
+        hkp_u64map big;
+        if (hkp_u64map_init(&big, (size_t)m->capacity * 2) != 0)
             return -2;
         for (uint32_t i = 0; i < m->capacity; i++)
             if (m->keys[i] != UINT64_MAX)
-                hk_u64map_put(&big, m->keys[i], m->values[i]);
-        hk_u64map_free(m);
+                hkp_u64map_put(&big, m->keys[i], m->values[i]);
+        hkp_u64map_free(m);
         *m = big;
     }
-    return hk_u64map_put(m, key, 1) == HK_TOPO_NONE ? -2 : 0;
+    return hkp_u64map_put(m, key, 1) == HK_TOPO_NONE ? -2 : 0;
 }

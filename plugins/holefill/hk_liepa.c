@@ -1,5 +1,5 @@
 /* Hole filling after P. Liepa, "Filling holes in meshes", SGP 2003:
- *  1. boundary loops (hk_mesh_topo), pinched loops split at their repeated vertex;
+ *  1. boundary loops (hkp_mesh_topo), pinched loops split at their repeated vertex;
  *  2. each loop triangulated by the O(n^3) minimum-weight dynamic programme of Barequet & Sharir
  *     with Liepa's lexicographic weight (largest dihedral angle, then total area); loops longer
  *     than dp_max are first cut recursively by the shortest chord that splits them into parts of
@@ -24,7 +24,7 @@
 
 #define HK_NONE UINT32_MAX
 
-void hk_liepa_opts_default(hk_liepa_opts *o)
+void hkp_liepa_opts_default(hkp_liepa_opts *o)
 {
     o->max_hole_edges = 1000000;
     o->max_hole_diameter = 0;
@@ -44,14 +44,14 @@ void hk_liepa_opts_default(hk_liepa_opts *o)
 }
 
 /* Growing vertex store: positions, colours and the Liepa edge scale sigma. */
-typedef struct hk_vstore {
+typedef struct hkp_vstore {
     double *pos;
     double *col; /* 3 per vertex, 0..255, or NULL */
     double *sigma;
     uint32_t count, cap;
-} hk_vstore;
+} hkp_vstore;
 
-static int hk_vstore_add(hk_vstore *s, const double p[3], const double c[3], double sigma)
+static int hkp_vstore_add(hkp_vstore *s, const double p[3], const double c[3], double sigma)
 {
     if (s->count == s->cap) {
         uint32_t nc = s->cap ? s->cap * 2 : 1024;
@@ -71,9 +71,9 @@ static int hk_vstore_add(hk_vstore *s, const double p[3], const double c[3], dou
         }
         s->cap = nc;
     }
-    hk_v3_copy(s->pos + 3 * (size_t)s->count, p);
+    hkp_v3_copy(s->pos + 3 * (size_t)s->count, p);
     if (s->col)
-        hk_v3_copy(s->col + 3 * (size_t)s->count, c);
+        hkp_v3_copy(s->col + 3 * (size_t)s->count, c);
     s->sigma[s->count] = sigma;
     s->count++;
     return 0;
@@ -81,22 +81,22 @@ static int hk_vstore_add(hk_vstore *s, const double p[3], const double c[3], dou
 
 /* ---- minimum-weight triangulation -------------------------------------------------------- */
 
-typedef struct hk_mwt_ctx {
-    const hk_vstore *vs;
-    hk_u64map *edges; /* every edge of the mesh so far: chords must not repeat one */
-    hk_hf_tribuf *out;
+typedef struct hkp_mwt_ctx {
+    const hkp_vstore *vs;
+    hkp_u64map *edges; /* every edge of the mesh so far: chords must not repeat one */
+    hkp_hf_tribuf *out;
     uint32_t *forced;
     uint32_t exact_max; /* longer loops try the Delaunay-restricted programme first */
     uint32_t hops;      /* candidate chords: Delaunay graph distance <= hops */
     uint32_t *restricted, *restricted_fallbacks;
-} hk_mwt_ctx;
+} hkp_mwt_ctx;
 
-static const double *hk_P(const hk_vstore *vs, uint32_t v) { return vs->pos + 3 * (size_t)v; }
+static const double *hkp_P(const hkp_vstore *vs, uint32_t v) { return vs->pos + 3 * (size_t)v; }
 
 /* Unit normal of (a, b, c); 0 when degenerate. */
-static int hk_normal3(double n[3], const double *a, const double *b, const double *c)
+static int hkp_normal3(double n[3], const double *a, const double *b, const double *c)
 {
-    return hk_tri_normal(n, a, b, c) > 1e-300;
+    return hkp_tri_normal(n, a, b, c) > 1e-300;
 }
 
 /* Triangulates the simple polygon poly[0..n) (each poly[e] -> poly[e+1] a boundary edge whose
@@ -104,13 +104,13 @@ static int hk_normal3(double n[3], const double *a, const double *b, const doubl
  * (against the polygon order) and returns through *top the third vertex of the triangle on the
  * closing edge poly[n-1] -> poly[0]. */
 /* Inline (fmin is a library call at -O2, and this sits in the O(n^3) loop). */
-static inline double hk_min2(double a, double b) { return b < a ? b : a; }
+static inline double hkp_min2(double a, double b) { return b < a ? b : a; }
 
 /* allowed (n x n, symmetric) and cand (for each i its allowed partners m > i, ascending, in
  * cand[cand_off[i] .. cand_off[i+1])) restrict the search to those chords, or are NULL for the
  * full programme. Restricted: returns 1 when the restricted space has no admissible
  * triangulation (nothing emitted; the caller runs the full programme). */
-static int hk_mwt_dp(hk_mwt_ctx *cx, const uint32_t *poly, const uint32_t *opp, uint32_t n,
+static int hkp_mwt_dp(hkp_mwt_ctx *cx, const uint32_t *poly, const uint32_t *opp, uint32_t n,
                      const uint8_t *allowed, const uint32_t *cand_off, const uint32_t *cand,
                      uint32_t *top)
 {
@@ -139,10 +139,10 @@ static int hk_mwt_dp(hk_mwt_ctx *cx, const uint32_t *poly, const uint32_t *opp, 
         goto done;
     for (uint32_t e = 0; e < n; e++) {
         uint32_t b = poly[(e + 1) % n];
-        hk_v3_copy(pts + 3 * (size_t)e, hk_P(cx->vs, poly[e]));
+        hkp_v3_copy(pts + 3 * (size_t)e, hkp_P(cx->vs, poly[e]));
         has_side[e] = opp[e] != HK_NONE &&
-                      hk_normal3(side + 3 * e, hk_P(cx->vs, poly[e]), hk_P(cx->vs, b),
-                                 hk_P(cx->vs, opp[e]));
+                      hkp_normal3(side + 3 * e, hkp_P(cx->vs, poly[e]), hkp_P(cx->vs, b),
+                                 hkp_P(cx->vs, opp[e]));
     }
     for (int pass = 0; pass < 2; pass++) {
         int enforce = pass == 0; /* second pass only if no chord-respecting solution exists */
@@ -161,10 +161,10 @@ static int hk_mwt_dp(hk_mwt_ctx *cx, const uint32_t *poly, const uint32_t *opp, 
                 uint32_t bm = 0;
                 double bn[3] = {0, 0, 0};
                 int closing = i == 0 && k == n - 1;
-                if (!(enforce && !closing && hk_hf_edge_has(cx->edges, poly[i], poly[k]))) {
+                if (!(enforce && !closing && hkp_hf_edge_has(cx->edges, poly[i], poly[k]))) {
                     const double *pi = pts + 3 * (size_t)i, *pk = pts + 3 * (size_t)k;
                     double e1[3];
-                    hk_v3_sub(e1, pk, pi);
+                    hkp_v3_sub(e1, pk, pi);
                     const double *rowc = wc + (size_t)i * n, *rowr = wr + (size_t)i * n;
                     const double *colc = wcT + (size_t)k * n, *colr = wrT + (size_t)k * n;
                     const double *rown = nrm + 3 * (size_t)i * n, *coln = nrmT + 3 * (size_t)k * n;
@@ -194,23 +194,23 @@ static int hk_mwt_dp(hk_mwt_ctx *cx, const uint32_t *poly, const uint32_t *opp, 
                         if (cv < bc)
                             continue; /* cannot beat the best even before its own angles */
                         double e2[3], nt[3];
-                        hk_v3_sub(e2, pts + 3 * (size_t)m, pi);
-                        hk_v3_cross(nt, e1, e2);
-                        double len = hk_v3_len(nt);
+                        hkp_v3_sub(e2, pts + 3 * (size_t)m, pi);
+                        hkp_v3_cross(nt, e1, e2);
+                        double len = hkp_v3_len(nt);
                         if (!(len > 1e-300)) {
                             cv = -1;
                         } else {
-                            hk_v3_scale(nt, nt, 1.0 / len);
+                            hkp_v3_scale(nt, nt, 1.0 / len);
                             const double *n1 = m == i + 1 ? s_i : rown + 3 * (size_t)m;
                             const double *n2 = k == m + 1 ? (has_side[m] ? side + 3 * (size_t)m
                                                                          : NULL)
                                                           : coln + 3 * (size_t)m;
                             if (n1)
-                                cv = hk_min2(cv, hk_v3_dot(nt, n1));
+                                cv = hkp_min2(cv, hkp_v3_dot(nt, n1));
                             if (n2)
-                                cv = hk_min2(cv, hk_v3_dot(nt, n2));
+                                cv = hkp_min2(cv, hkp_v3_dot(nt, n2));
                             if (s_close)
-                                cv = hk_min2(cv, hk_v3_dot(nt, s_close));
+                                cv = hkp_min2(cv, hkp_v3_dot(nt, s_close));
                             cv = cv < -1 ? -1 : cv;
                         }
                         double area = rowr[m] + colr[m] + 0.5 * len;
@@ -219,17 +219,17 @@ static int hk_mwt_dp(hk_mwt_ctx *cx, const uint32_t *poly, const uint32_t *opp, 
                             br = area;
                             bm = m - i;
                             if (len > 1e-300)
-                                hk_v3_copy(bn, nt);
+                                hkp_v3_copy(bn, nt);
                             else
-                                hk_v3_set(bn, 0, 0, 0);
+                                hkp_v3_set(bn, 0, 0, 0);
                         }
                     }
                 }
                 wc[ik] = wcT[ki] = bc;
                 wr[ik] = wrT[ki] = br;
                 om[ik] = (uint16_t)bm;
-                hk_v3_copy(nrm + 3 * ik, bn);
-                hk_v3_copy(nrmT + 3 * ki, bn);
+                hkp_v3_copy(nrm + 3 * ik, bn);
+                hkp_v3_copy(nrmT + 3 * ki, bn);
             }
         }
         if (wc[n - 1] != -INFINITY)
@@ -254,10 +254,10 @@ static int hk_mwt_dp(hk_mwt_ctx *cx, const uint32_t *poly, const uint32_t *opp, 
         if (k < i + 2)
             continue;
         uint32_t m = i + om[(size_t)i * n + k];
-        if (hk_hf_tribuf_push(cx->out, poly[i], poly[k], poly[m]) ||
-            hk_hf_edge_put(cx->edges, poly[i], poly[k]) ||
-            hk_hf_edge_put(cx->edges, poly[m], poly[k]) ||
-            hk_hf_edge_put(cx->edges, poly[i], poly[m]))
+        if (hkp_hf_tribuf_push(cx->out, poly[i], poly[k], poly[m]) ||
+            hkp_hf_edge_put(cx->edges, poly[i], poly[k]) ||
+            hkp_hf_edge_put(cx->edges, poly[m], poly[k]) ||
+            hkp_hf_edge_put(cx->edges, poly[i], poly[m]))
             goto done;
         stack[sp++] = i;
         stack[sp++] = m;
@@ -284,12 +284,12 @@ done:
  * triangle; *out receives the triangles without a super-triangle corner (3 indices each). Only
  * used as a candidate set for the programme, so near-degenerate in-circle decisions need no
  * exact arithmetic: any edge set is valid there. */
-typedef struct hk_dtri {
+typedef struct hkp_dtri {
     uint32_t v[3];
     double cx, cy, r2;
-} hk_dtri;
+} hkp_dtri;
 
-static void hk_dtri_circle(hk_dtri *t, const double *xy)
+static void hkp_dtri_circle(hkp_dtri *t, const double *xy)
 {
     const double *a = xy + 2 * (size_t)t->v[0], *b = xy + 2 * (size_t)t->v[1],
                  *c = xy + 2 * (size_t)t->v[2];
@@ -307,7 +307,7 @@ static void hk_dtri_circle(hk_dtri *t, const double *xy)
     t->r2 = ux * ux + uy * uy;
 }
 
-static int hk_delaunay2d(double *xy, uint32_t n, uint32_t **out, uint32_t *out_count)
+static int hkp_delaunay2d(double *xy, uint32_t n, uint32_t **out, uint32_t *out_count)
 {
     *out = NULL;
     *out_count = 0;
@@ -326,13 +326,13 @@ static int hk_delaunay2d(double *xy, uint32_t n, uint32_t **out, uint32_t *out_c
     xy[2 * n + 2] = cxm + 40 * d, xy[2 * n + 3] = cym - 20 * d;
     xy[2 * n + 4] = cxm, xy[2 * n + 5] = cym + 40 * d;
     size_t cap = 4 * (size_t)n + 16, nt = 0;
-    hk_dtri *T = malloc(cap * sizeof *T);
+    hkp_dtri *T = malloc(cap * sizeof *T);
     uint32_t *bad = malloc(cap * sizeof *bad), *edge = malloc(6 * cap * sizeof *edge);
     int rc = -2;
     if (!T || !bad || !edge)
         goto done;
-    T[0] = (hk_dtri){{n, n + 1, n + 2}, 0, 0, 0};
-    hk_dtri_circle(&T[0], xy);
+    T[0] = (hkp_dtri){{n, n + 1, n + 2}, 0, 0, 0};
+    hkp_dtri_circle(&T[0], xy);
     nt = 1;
     for (uint32_t p = 0; p < n; p++) {
         double px = xy[2 * p], py = xy[2 * p + 1];
@@ -367,7 +367,7 @@ static int hk_delaunay2d(double *xy, uint32_t n, uint32_t **out, uint32_t *out_c
             T[bad[q]] = T[--nt];
         if (nt + ne > cap) {
             size_t nc = 2 * (nt + ne);
-            hk_dtri *T2 = realloc(T, nc * sizeof *T2);
+            hkp_dtri *T2 = realloc(T, nc * sizeof *T2);
             uint32_t *b2 = T2 ? realloc(bad, nc * sizeof *b2) : NULL;
             if (T2)
                 T = T2;
@@ -380,8 +380,8 @@ static int hk_delaunay2d(double *xy, uint32_t n, uint32_t **out, uint32_t *out_c
             cap = nc;
         }
         for (size_t q = 0; q < ne; q++) {
-            T[nt] = (hk_dtri){{edge[2 * q], edge[2 * q + 1], p}, 0, 0, 0};
-            hk_dtri_circle(&T[nt], xy);
+            T[nt] = (hkp_dtri){{edge[2 * q], edge[2 * q + 1], p}, 0, 0, 0};
+            hkp_dtri_circle(&T[nt], xy);
             nt++;
         }
     }
@@ -404,7 +404,7 @@ done:
 /* The programme restricted to the edges of the 2D Delaunay triangulation of the loop projected
  * on its vector-area plane (as CGAL restricts to the 3D Delaunay triangulation): O(n) chords
  * instead of O(n^2). Returns 1 when that space has no admissible triangulation. */
-static int hk_mwt_dp_delaunay(hk_mwt_ctx *cx, const uint32_t *poly, const uint32_t *opp,
+static int hkp_mwt_dp_delaunay(hkp_mwt_ctx *cx, const uint32_t *poly, const uint32_t *opp,
                               uint32_t n, uint32_t *top)
 {
     /* Delaunay edges, then partners of partners (hops - 1 times): on the scans' jagged borders
@@ -412,25 +412,25 @@ static int hk_mwt_dp_delaunay(hk_mwt_ctx *cx, const uint32_t *poly, const uint32
     const uint32_t hops = cx->hops;
     double c[3] = {0, 0, 0}, N[3] = {0, 0, 0};
     for (uint32_t i = 0; i < n; i++)
-        hk_v3_add(c, c, hk_P(cx->vs, poly[i]));
-    hk_v3_scale(c, c, 1.0 / n);
+        hkp_v3_add(c, c, hkp_P(cx->vs, poly[i]));
+    hkp_v3_scale(c, c, 1.0 / n);
     for (uint32_t i = 0; i < n; i++) {
         double a[3], b[3], x[3];
-        hk_v3_sub(a, hk_P(cx->vs, poly[i]), c);
-        hk_v3_sub(b, hk_P(cx->vs, poly[(i + 1) % n]), c);
-        hk_v3_cross(x, a, b);
-        hk_v3_add(N, N, x);
+        hkp_v3_sub(a, hkp_P(cx->vs, poly[i]), c);
+        hkp_v3_sub(b, hkp_P(cx->vs, poly[(i + 1) % n]), c);
+        hkp_v3_cross(x, a, b);
+        hkp_v3_add(N, N, x);
     }
-    double len = hk_v3_len(N);
+    double len = hkp_v3_len(N);
     if (!(len > 0))
         return 1;
-    hk_v3_scale(N, N, 1.0 / len);
+    hkp_v3_scale(N, N, 1.0 / len);
     double u[3], v[3], ax[3] = {1, 0, 0};
     if (fabs(N[0]) > 0.6)
-        hk_v3_set(ax, 0, 1, 0);
-    hk_v3_cross(u, N, ax);
-    hk_v3_scale(u, u, 1.0 / hk_v3_len(u));
-    hk_v3_cross(v, N, u);
+        hkp_v3_set(ax, 0, 1, 0);
+    hkp_v3_cross(u, N, ax);
+    hkp_v3_scale(u, u, 1.0 / hkp_v3_len(u));
+    hkp_v3_cross(v, N, u);
     double *xy = malloc((2 * (size_t)n + 6) * sizeof *xy);
     uint8_t *allowed = calloc((size_t)n * n, 1);
     uint32_t *off = calloc((size_t)n + 1, sizeof *off), *tri = NULL, ntri = 0, *cand = NULL;
@@ -439,11 +439,11 @@ static int hk_mwt_dp_delaunay(hk_mwt_ctx *cx, const uint32_t *poly, const uint32
         goto done;
     for (uint32_t i = 0; i < n; i++) {
         double d[3];
-        hk_v3_sub(d, hk_P(cx->vs, poly[i]), c);
-        xy[2 * i] = hk_v3_dot(d, u);
-        xy[2 * i + 1] = hk_v3_dot(d, v);
+        hkp_v3_sub(d, hkp_P(cx->vs, poly[i]), c);
+        xy[2 * i] = hkp_v3_dot(d, u);
+        xy[2 * i + 1] = hkp_v3_dot(d, v);
     }
-    if (hk_delaunay2d(xy, n, &tri, &ntri))
+    if (hkp_delaunay2d(xy, n, &tri, &ntri))
         goto done;
     for (uint32_t t = 0; t < ntri; t++)
         for (int k = 0; k < 3; k++) {
@@ -502,7 +502,7 @@ static int hk_mwt_dp_delaunay(hk_mwt_ctx *cx, const uint32_t *poly, const uint32
                 cand[total++] = m;
     }
     off[n] = (uint32_t)total;
-    rc = hk_mwt_dp(cx, poly, opp, n, allowed, off, cand, top);
+    rc = hkp_mwt_dp(cx, poly, opp, n, allowed, off, cand, top);
 done:
     free(xy);
     free(allowed);
@@ -514,42 +514,42 @@ done:
 
 /* The Delaunay-restricted programme for loops longer than exact_max, the full one otherwise
  * or when the restricted space has no solution. */
-static int hk_mwt_solve(hk_mwt_ctx *cx, const uint32_t *poly, const uint32_t *opp, uint32_t n,
+static int hkp_mwt_solve(hkp_mwt_ctx *cx, const uint32_t *poly, const uint32_t *opp, uint32_t n,
                         uint32_t *top)
 {
     if (n > cx->exact_max) {
-        int rc = hk_mwt_dp_delaunay(cx, poly, opp, n, top);
+        int rc = hkp_mwt_dp_delaunay(cx, poly, opp, n, top);
         if (rc != 1) {
             (*cx->restricted) += rc == 0;
             return rc;
         }
         (*cx->restricted_fallbacks)++;
     }
-    return hk_mwt_dp(cx, poly, opp, n, NULL, NULL, NULL, top);
+    return hkp_mwt_dp(cx, poly, opp, n, NULL, NULL, NULL, top);
 }
 
 /* Splits polygons longer than dp_max by the shortest admissible chord, then triangulates. */
-static int hk_mwt_polygon(hk_mwt_ctx *cx, const uint32_t *poly, const uint32_t *opp, uint32_t n,
+static int hkp_mwt_polygon(hkp_mwt_ctx *cx, const uint32_t *poly, const uint32_t *opp, uint32_t n,
                           uint32_t dp_max, uint32_t *splits)
 {
     uint32_t top;
     if (n <= dp_max)
-        return hk_mwt_solve(cx, poly, opp, n, &top);
+        return hkp_mwt_solve(cx, poly, opp, n, &top);
     uint32_t bi = HK_NONE, bj = HK_NONE, minsep = n / 3;
     double best = INFINITY;
     for (uint32_t i = 0; i < n; i++)
         for (uint32_t j = i + minsep; j < n; j++) {
             if (n - (j - i) < minsep)
                 break;
-            double d = hk_v3_dist2(hk_P(cx->vs, poly[i]), hk_P(cx->vs, poly[j]));
-            if (d < best && !hk_hf_edge_has(cx->edges, poly[i], poly[j])) {
+            double d = hkp_v3_dist2(hkp_P(cx->vs, poly[i]), hkp_P(cx->vs, poly[j]));
+            if (d < best && !hkp_hf_edge_has(cx->edges, poly[i], poly[j])) {
                 best = d;
                 bi = i;
                 bj = j;
             }
         }
     if (bi == HK_NONE) /* every balanced chord is an existing edge: give the DP the whole loop */
-        return hk_mwt_solve(cx, poly, opp, n, &top);
+        return hkp_mwt_solve(cx, poly, opp, n, &top);
     (*splits)++;
     uint32_t na = bj - bi + 1, nb = n - (bj - bi) + 1;
     uint32_t *buf = malloc(2 * (size_t)(na > nb ? na : nb) * sizeof *buf);
@@ -564,7 +564,7 @@ static int hk_mwt_polygon(hk_mwt_ctx *cx, const uint32_t *poly, const uint32_t *
     /* The first part's triangle on the chord becomes the second part's outside neighbour, so
      * the dihedral weight sees across the cut. */
     size_t before = cx->out->count;
-    int rc = hk_mwt_polygon(cx, p2, o2, na, dp_max, splits);
+    int rc = hkp_mwt_polygon(cx, p2, o2, na, dp_max, splits);
     uint32_t across = HK_NONE;
     for (size_t t = before; rc == 0 && t < cx->out->count && across == HK_NONE; t++) {
         const uint32_t *tv = cx->out->v + 3 * t;
@@ -579,7 +579,7 @@ static int hk_mwt_polygon(hk_mwt_ctx *cx, const uint32_t *poly, const uint32_t *
             o2[k] = opp[src];
         }
         o2[nb - 1] = across;
-        rc = hk_mwt_polygon(cx, p2, o2, nb, dp_max, splits);
+        rc = hkp_mwt_polygon(cx, p2, o2, nb, dp_max, splits);
     }
     free(buf);
     return rc;
@@ -587,27 +587,27 @@ static int hk_mwt_polygon(hk_mwt_ctx *cx, const uint32_t *poly, const uint32_t *
 
 /* ---- refinement -------------------------------------------------------------------------- */
 
-typedef struct hk_ptri {
+typedef struct hkp_ptri {
     uint32_t v[3];
     int32_t n[3]; /* neighbour across edge v[k] -> v[k+1] inside the patch, or -1 */
-} hk_ptri;
+} hkp_ptri;
 
-typedef struct hk_patch {
-    hk_ptri *t;
+typedef struct hkp_patch {
+    hkp_ptri *t;
     uint32_t count, cap;
     uint32_t first_new; /* vertices >= this are new (interior) */
     int32_t *vtri;      /* per new vertex (index - first_new): one incident triangle */
     uint32_t vtri_cap;
-} hk_patch;
+} hkp_patch;
 
-static int hk_patch_reserve(hk_patch *p, uint32_t extra)
+static int hkp_patch_reserve(hkp_patch *p, uint32_t extra)
 {
     if (p->count + extra <= p->cap)
         return 0;
     uint32_t nc = p->cap ? p->cap : 64;
     while (nc < p->count + extra)
         nc *= 2;
-    hk_ptri *t = realloc(p->t, (size_t)nc * sizeof *t);
+    hkp_ptri *t = realloc(p->t, (size_t)nc * sizeof *t);
     if (!t)
         return -2;
     p->t = t;
@@ -615,7 +615,7 @@ static int hk_patch_reserve(hk_patch *p, uint32_t extra)
     return 0;
 }
 
-static int hk_patch_set_vtri(hk_patch *p, uint32_t v, int32_t t)
+static int hkp_patch_set_vtri(hkp_patch *p, uint32_t v, int32_t t)
 {
     if (v < p->first_new)
         return 0;
@@ -634,7 +634,7 @@ static int hk_patch_set_vtri(hk_patch *p, uint32_t v, int32_t t)
     return 0;
 }
 
-static int hk_corner(const hk_ptri *t, uint32_t v)
+static int hkp_corner(const hkp_ptri *t, uint32_t v)
 {
     for (int k = 0; k < 3; k++)
         if (t->v[k] == v)
@@ -642,7 +642,7 @@ static int hk_corner(const hk_ptri *t, uint32_t v)
     return -1;
 }
 
-static void hk_patch_repoint(hk_patch *p, int32_t t, int32_t from, int32_t to)
+static void hkp_patch_repoint(hkp_patch *p, int32_t t, int32_t from, int32_t to)
 {
     if (t < 0)
         return;
@@ -653,14 +653,14 @@ static void hk_patch_repoint(hk_patch *p, int32_t t, int32_t from, int32_t to)
 
 /* Whether edge (c, d) exists in the patch or the mesh. A new vertex has its full umbrella
  * inside the patch; between two old vertices the edge set answers (a superset: safe). */
-static int hk_patch_edge_exists(const hk_patch *p, const hk_u64map *edges, uint32_t c, uint32_t d)
+static int hkp_patch_edge_exists(const hkp_patch *p, const hkp_u64map *edges, uint32_t c, uint32_t d)
 {
     uint32_t v = c >= p->first_new ? c : d, w = v == c ? d : c;
     if (v < p->first_new)
-        return hk_hf_edge_has(edges, c, d);
+        return hkp_hf_edge_has(edges, c, d);
     int32_t t = p->vtri[v - p->first_new], start = t;
     for (uint32_t guard = 0; t >= 0 && guard < 10000; guard++) {
-        int k = hk_corner(&p->t[t], v);
+        int k = hkp_corner(&p->t[t], v);
         if (k < 0)
             return 1; /* inconsistent bookkeeping: refuse the swap */
         if (p->t[t].v[(k + 1) % 3] == w || p->t[t].v[(k + 2) % 3] == w)
@@ -672,46 +672,46 @@ static int hk_patch_edge_exists(const hk_patch *p, const hk_u64map *edges, uint3
     return 1;
 }
 
-static double hk_angle_at(const double *o, const double *a, const double *b)
+static double hkp_angle_at(const double *o, const double *a, const double *b)
 {
     double u[3], w[3];
-    hk_v3_sub(u, a, o);
-    hk_v3_sub(w, b, o);
-    double lu = hk_v3_len(u), lw = hk_v3_len(w);
+    hkp_v3_sub(u, a, o);
+    hkp_v3_sub(w, b, o);
+    double lu = hkp_v3_len(u), lw = hkp_v3_len(w);
     if (lu == 0 || lw == 0)
         return M_PI;
-    double c = hk_v3_dot(u, w) / (lu * lw);
+    double c = hkp_v3_dot(u, w) / (lu * lw);
     return acos(c > 1 ? 1 : c < -1 ? -1 : c);
 }
 
 /* Swaps the edge k of triangle t when the two opposite angles sum to more than pi (the
  * circumcircle test). Returns 1 when swapped, 0 if not, -2 on no memory. */
-static int hk_try_swap(hk_patch *p, hk_u64map *edges, const hk_vstore *vs, int32_t ti, int k)
+static int hkp_try_swap(hkp_patch *p, hkp_u64map *edges, const hkp_vstore *vs, int32_t ti, int k)
 {
-    hk_ptri *t = &p->t[ti];
+    hkp_ptri *t = &p->t[ti];
     int32_t ui = t->n[k];
     if (ui < 0)
         return 0;
-    hk_ptri *u = &p->t[ui];
+    hkp_ptri *u = &p->t[ui];
     uint32_t a = t->v[k], b = t->v[(k + 1) % 3], c = t->v[(k + 2) % 3];
-    int j = hk_corner(u, b);
+    int j = hkp_corner(u, b);
     if (j < 0 || u->v[(j + 1) % 3] != a)
         return 0;
     uint32_t d = u->v[(j + 2) % 3];
     if (c == d)
         return 0;
-    const double *pa = hk_P(vs, a), *pb = hk_P(vs, b), *pc = hk_P(vs, c), *pd = hk_P(vs, d);
-    if (hk_angle_at(pc, pa, pb) + hk_angle_at(pd, pa, pb) <= M_PI + 1e-9)
+    const double *pa = hkp_P(vs, a), *pb = hkp_P(vs, b), *pc = hkp_P(vs, c), *pd = hkp_P(vs, d);
+    if (hkp_angle_at(pc, pa, pb) + hkp_angle_at(pd, pa, pb) <= M_PI + 1e-9)
         return 0;
     /* Do not fold: both new triangles must face the way the old pair did. */
     double n0[3], n1[3], na[3], nb[3];
-    hk_tri_normal(n0, pa, pb, pc);
-    hk_tri_normal(n1, pb, pa, pd);
-    hk_v3_add(n0, n0, n1);
-    if (!(hk_tri_normal(na, pa, pd, pc) > 0) || !(hk_tri_normal(nb, pd, pb, pc) > 0) ||
-        hk_v3_dot(na, n0) <= 0 || hk_v3_dot(nb, n0) <= 0)
+    hkp_tri_normal(n0, pa, pb, pc);
+    hkp_tri_normal(n1, pb, pa, pd);
+    hkp_v3_add(n0, n0, n1);
+    if (!(hkp_tri_normal(na, pa, pd, pc) > 0) || !(hkp_tri_normal(nb, pd, pb, pc) > 0) ||
+        hkp_v3_dot(na, n0) <= 0 || hkp_v3_dot(nb, n0) <= 0)
         return 0;
-    if (hk_patch_edge_exists(p, edges, c, d))
+    if (hkp_patch_edge_exists(p, edges, c, d))
         return 0;
     int32_t tbc = t->n[(k + 1) % 3], tca = t->n[(k + 2) % 3];
     int32_t uad = u->n[(j + 1) % 3], udb = u->n[(j + 2) % 3];
@@ -719,24 +719,24 @@ static int hk_try_swap(hk_patch *p, hk_u64map *edges, const hk_vstore *vs, int32
     t->n[0] = uad, t->n[1] = ui, t->n[2] = tca;
     u->v[0] = d, u->v[1] = b, u->v[2] = c;
     u->n[0] = udb, u->n[1] = tbc, u->n[2] = ti;
-    hk_patch_repoint(p, uad, ui, ti);
-    hk_patch_repoint(p, tbc, ti, ui);
-    if (hk_patch_set_vtri(p, a, ti) || hk_patch_set_vtri(p, b, ui) ||
-        hk_patch_set_vtri(p, c, ti) || hk_patch_set_vtri(p, d, ti))
+    hkp_patch_repoint(p, uad, ui, ti);
+    hkp_patch_repoint(p, tbc, ti, ui);
+    if (hkp_patch_set_vtri(p, a, ti) || hkp_patch_set_vtri(p, b, ui) ||
+        hkp_patch_set_vtri(p, c, ti) || hkp_patch_set_vtri(p, d, ti))
         return -2;
-    if (c < p->first_new && d < p->first_new && hk_hf_edge_put(edges, c, d))
+    if (c < p->first_new && d < p->first_new && hkp_hf_edge_put(edges, c, d))
         return -2;
     return 1;
 }
 
-static int hk_patch_relax_all(hk_patch *p, hk_u64map *edges, const hk_vstore *vs)
+static int hkp_patch_relax_all(hkp_patch *p, hkp_u64map *edges, const hkp_vstore *vs)
 {
     for (int pass = 0; pass < 50; pass++) {
         uint32_t swapped = 0;
         for (uint32_t t = 0; t < p->count; t++)
             for (int k = 0; k < 3; k++)
                 if (p->t[t].n[k] > (int32_t)t) {
-                    int r = hk_try_swap(p, edges, vs, (int32_t)t, k);
+                    int r = hkp_try_swap(p, edges, vs, (int32_t)t, k);
                     if (r < 0)
                         return r;
                     swapped += (uint32_t)r;
@@ -748,12 +748,12 @@ static int hk_patch_relax_all(hk_patch *p, hk_u64map *edges, const hk_vstore *vs
 }
 
 /* Liepa's density control: split at centroids until the patch matches the boundary's scale. */
-static int hk_patch_refine(hk_patch *p, hk_u64map *edges, hk_vstore *vs, double alpha,
+static int hkp_patch_refine(hkp_patch *p, hkp_u64map *edges, hkp_vstore *vs, double alpha,
                            uint32_t max_vertices)
 {
     if (alpha <= 0)
         return 0;
-    int rc = hk_patch_relax_all(p, edges, vs);
+    int rc = hkp_patch_relax_all(p, edges, vs);
     if (rc)
         return rc;
     for (int pass = 0; pass < 200; pass++) {
@@ -765,69 +765,69 @@ static int hk_patch_refine(hk_patch *p, hk_u64map *edges, hk_vstore *vs, double 
             uint32_t v[3] = {p->t[ti].v[0], p->t[ti].v[1], p->t[ti].v[2]};
             double c[3] = {0, 0, 0}, col[3] = {0, 0, 0}, sc = 0;
             for (int k = 0; k < 3; k++) {
-                hk_v3_add(c, c, hk_P(vs, v[k]));
+                hkp_v3_add(c, c, hkp_P(vs, v[k]));
                 if (vs->col)
-                    hk_v3_add(col, col, vs->col + 3 * (size_t)v[k]);
+                    hkp_v3_add(col, col, vs->col + 3 * (size_t)v[k]);
                 sc += vs->sigma[v[k]];
             }
-            hk_v3_scale(c, c, 1.0 / 3);
-            hk_v3_scale(col, col, 1.0 / 3);
+            hkp_v3_scale(c, c, 1.0 / 3);
+            hkp_v3_scale(col, col, 1.0 / 3);
             sc /= 3;
             int split = 1;
             for (int k = 0; k < 3 && split; k++) {
-                double d = alpha * hk_v3_dist(c, hk_P(vs, v[k]));
+                double d = alpha * hkp_v3_dist(c, hkp_P(vs, v[k]));
                 split = d > sc && d > vs->sigma[v[k]];
             }
             if (!split)
                 continue;
-            if (hk_patch_reserve(p, 2) || hk_vstore_add(vs, c, col, sc))
+            if (hkp_patch_reserve(p, 2) || hkp_vstore_add(vs, c, col, sc))
                 return -2;
             uint32_t pv = vs->count - 1;
             int32_t t0 = (int32_t)ti, t1 = (int32_t)p->count, t2 = (int32_t)p->count + 1;
             p->count += 2;
-            hk_ptri old = p->t[ti];
-            p->t[t0] = (hk_ptri){{v[0], v[1], pv}, {old.n[0], t1, t2}};
-            p->t[t1] = (hk_ptri){{v[1], v[2], pv}, {old.n[1], t2, t0}};
-            p->t[t2] = (hk_ptri){{v[2], v[0], pv}, {old.n[2], t0, t1}};
-            hk_patch_repoint(p, old.n[1], t0, t1);
-            hk_patch_repoint(p, old.n[2], t0, t2);
-            if (hk_patch_set_vtri(p, pv, t0) || hk_patch_set_vtri(p, v[0], t0) ||
-                hk_patch_set_vtri(p, v[1], t1) || hk_patch_set_vtri(p, v[2], t2))
+            hkp_ptri old = p->t[ti];
+            p->t[t0] = (hkp_ptri){{v[0], v[1], pv}, {old.n[0], t1, t2}};
+            p->t[t1] = (hkp_ptri){{v[1], v[2], pv}, {old.n[1], t2, t0}};
+            p->t[t2] = (hkp_ptri){{v[2], v[0], pv}, {old.n[2], t0, t1}};
+            hkp_patch_repoint(p, old.n[1], t0, t1);
+            hkp_patch_repoint(p, old.n[2], t0, t2);
+            if (hkp_patch_set_vtri(p, pv, t0) || hkp_patch_set_vtri(p, v[0], t0) ||
+                hkp_patch_set_vtri(p, v[1], t1) || hkp_patch_set_vtri(p, v[2], t2))
                 return -2;
             int32_t tt[3] = {t0, t1, t2};
             for (int k = 0; k < 3; k++)
-                if ((rc = hk_try_swap(p, edges, vs, tt[k], 0)) < 0)
+                if ((rc = hkp_try_swap(p, edges, vs, tt[k], 0)) < 0)
                     return rc;
             any = 1;
         }
         if (!any)
             break;
-        if ((rc = hk_patch_relax_all(p, edges, vs)))
+        if ((rc = hkp_patch_relax_all(p, edges, vs)))
             return rc;
     }
     return 0;
 }
 
 /* Builds the in-patch neighbours of freshly triangulated patch triangles. */
-static int hk_patch_link(hk_patch *p)
+static int hkp_patch_link(hkp_patch *p)
 {
-    hk_u64map m;
-    if (hk_u64map_init(&m, 3 * (size_t)p->count + 8))
+    hkp_u64map m;
+    if (hkp_u64map_init(&m, 3 * (size_t)p->count + 8))
         return -2;
     for (uint32_t t = 0; t < p->count; t++)
         for (int k = 0; k < 3; k++) {
             p->t[t].n[k] = -1;
             uint64_t key = (uint64_t)p->t[t].v[k] << 32 | p->t[t].v[(k + 1) % 3];
-            hk_u64map_put(&m, key, 3 * t + (uint32_t)k);
+            hkp_u64map_put(&m, key, 3 * t + (uint32_t)k);
         }
     for (uint32_t t = 0; t < p->count; t++)
         for (int k = 0; k < 3; k++) {
             uint64_t key = (uint64_t)p->t[t].v[(k + 1) % 3] << 32 | p->t[t].v[k];
-            uint32_t o = hk_u64map_get(&m, key);
+            uint32_t o = hkp_u64map_get(&m, key);
             if (o != HK_TOPO_NONE)
                 p->t[t].n[k] = (int32_t)(o / 3);
         }
-    hk_u64map_free(&m);
+    hkp_u64map_free(&m);
     return 0;
 }
 
@@ -835,14 +835,14 @@ static int hk_patch_link(hk_patch *p)
 
 /* The input minus the removed islands: arrays of its own, since the removal compacts and
  * renumbers the vertices (colors may be NULL). */
-typedef struct hk_hf_mesh {
+typedef struct hkp_hf_mesh {
     uint32_t vertex_count, triangle_count;
     double *positions;
     uint8_t *colors;
     uint32_t *triangles;
-} hk_hf_mesh;
+} hkp_hf_mesh;
 
-static void hk_hf_mesh_free(hk_hf_mesh *m)
+static void hkp_hf_mesh_free(hkp_hf_mesh *m)
 {
     free(m->positions);
     free(m->colors);
@@ -853,9 +853,9 @@ static void hk_hf_mesh_free(hk_hf_mesh *m)
 /* Removes open components smaller than fraction x the largest area; compacts the vertices. */
 /* When nothing is removed the output has the input's indices and *topo_out receives the topology
  * already built (*topo_valid = 1), so the caller need not build it again. */
-static int hk_remove_islands(const hk_mesh *in, double fraction, hk_hf_mesh *out,
+static int hkp_remove_islands(const hk_mesh *in, double fraction, hkp_hf_mesh *out,
                              uint32_t *removed, uint32_t *removed_tris, uint32_t **old_of_new,
-                             hk_mesh_topo *topo_out, int *topo_valid)
+                             hkp_mesh_topo *topo_out, int *topo_valid)
 {
     *old_of_new = NULL;
     *removed = 0;
@@ -863,20 +863,20 @@ static int hk_remove_islands(const hk_mesh *in, double fraction, hk_hf_mesh *out
     *topo_valid = 0;
     memset(out, 0, sizeof *out);
     const uint8_t *in_col = (in->flags & HK_MESH_COLORS) ? in->colors : NULL;
-    hk_mesh_topo t;
+    hkp_mesh_topo t;
     int t_given = 0;
-    if (hk_topo_build(&t, in->vertex_count, in->triangles, in->triangle_count, NULL))
+    if (hkp_topo_build(&t, in->vertex_count, in->triangles, in->triangle_count, NULL))
         return -2;
     uint32_t *tc = malloc(((size_t)in->triangle_count + 1) * sizeof *tc);
-    hk_topo_loops loops = {0};
-    hk_topo_component *cs = NULL;
+    hkp_topo_loops loops = {0};
+    hkp_topo_component *cs = NULL;
     uint32_t *remap = NULL;
     int rc = -2;
-    uint32_t nc = tc ? hk_topo_components(&t, HK_TOPO_BY_EDGE, tc) : HK_TOPO_NONE;
-    if (nc == HK_TOPO_NONE || hk_topo_boundary_loops(&t, &loops))
+    uint32_t nc = tc ? hkp_topo_components(&t, HK_TOPO_BY_EDGE, tc) : HK_TOPO_NONE;
+    if (nc == HK_TOPO_NONE || hkp_topo_boundary_loops(&t, &loops))
         goto done;
     cs = calloc(nc ? nc : 1, sizeof *cs);
-    if (!cs || hk_topo_component_stats(&t, tc, nc, &loops, in->positions, cs))
+    if (!cs || hkp_topo_component_stats(&t, tc, nc, &loops, in->positions, cs))
         goto done;
     double amax = 0;
     for (uint32_t c = 0; c < nc; c++)
@@ -953,28 +953,28 @@ static int hk_remove_islands(const hk_mesh *in, double fraction, hk_hf_mesh *out
     rc = 0;
 done:
     if (rc) {
-        hk_hf_mesh_free(out);
+        hkp_hf_mesh_free(out);
         free(*old_of_new);
         *old_of_new = NULL;
     }
     free(remap);
     free(cs);
     free(tc);
-    hk_topo_loops_free(&loops);
+    hkp_topo_loops_free(&loops);
     if (!t_given)
-        hk_topo_free(&t);
+        hkp_topo_free(&t);
     return rc;
 }
 
 /* ---- the whole fill ---------------------------------------------------------------------- */
 
-static double hk_loop_diameter(const double *P, const uint32_t *v, uint32_t n)
+static double hkp_loop_diameter(const double *P, const uint32_t *v, uint32_t n)
 {
     double d2 = 0;
     if (n <= 4096) {
         for (uint32_t i = 0; i < n; i++)
             for (uint32_t j = i + 1; j < n; j++)
-                d2 = fmax(d2, hk_v3_dist2(P + 3 * (size_t)v[i], P + 3 * (size_t)v[j]));
+                d2 = fmax(d2, hkp_v3_dist2(P + 3 * (size_t)v[i], P + 3 * (size_t)v[j]));
         return sqrt(d2);
     }
     double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
@@ -984,17 +984,17 @@ static double hk_loop_diameter(const double *P, const uint32_t *v, uint32_t n)
             hi[a] = fmax(hi[a], P[3 * (size_t)v[i] + a]);
         }
     double d[3];
-    hk_v3_sub(d, hi, lo);
-    return hk_v3_len(d);
+    hkp_v3_sub(d, hi, lo);
+    return hkp_v3_len(d);
 }
 
-typedef struct hk_simple_loops {
+typedef struct hkp_simple_loops {
     uint32_t *v, *opp;  /* concatenated */
     uint32_t *offset;   /* count + 1 */
     uint32_t count, cap, len, lcap;
-} hk_simple_loops;
+} hkp_simple_loops;
 
-static int hk_sl_push_vertex(hk_simple_loops *s, uint32_t v, uint32_t o)
+static int hkp_sl_push_vertex(hkp_simple_loops *s, uint32_t v, uint32_t o)
 {
     if (s->len == s->lcap) {
         uint32_t nc = s->lcap ? 2 * s->lcap : 1024;
@@ -1014,7 +1014,7 @@ static int hk_sl_push_vertex(hk_simple_loops *s, uint32_t v, uint32_t o)
     return 0;
 }
 
-static int hk_sl_close(hk_simple_loops *s)
+static int hkp_sl_close(hkp_simple_loops *s)
 {
     if (s->count + 2 > s->cap) {
         uint32_t nc = s->cap ? 2 * s->cap : 64;
@@ -1031,8 +1031,8 @@ static int hk_sl_close(hk_simple_loops *s)
 }
 
 /* Splits every closed loop at repeated vertices into simple loops. */
-static int hk_simple_loops_build(const hk_mesh_topo *t, const hk_topo_loops *L,
-                                 hk_simple_loops *s, uint32_t *open_loops)
+static int hkp_simple_loops_build(const hkp_mesh_topo *t, const hkp_topo_loops *L,
+                                 hkp_simple_loops *s, uint32_t *open_loops)
 {
     memset(s, 0, sizeof *s);
     *open_loops = 0;
@@ -1067,9 +1067,9 @@ static int hk_simple_loops_build(const hk_mesh_topo *t, const hk_topo_loops *L,
                 uint32_t p = where[v];
                 if (top - p >= 3) {
                     for (uint32_t q = p; q < top; q++)
-                        if (hk_sl_push_vertex(s, sv[q], so[q]))
+                        if (hkp_sl_push_vertex(s, sv[q], so[q]))
                             goto done;
-                    if (hk_sl_close(s))
+                    if (hkp_sl_close(s))
                         goto done;
                 }
                 for (uint32_t q = p + 1; q < top; q++)
@@ -1083,9 +1083,9 @@ static int hk_simple_loops_build(const hk_mesh_topo *t, const hk_topo_loops *L,
         }
         if (top >= 3) {
             for (uint32_t q = 0; q < top; q++)
-                if (hk_sl_push_vertex(s, sv[q], so[q]))
+                if (hkp_sl_push_vertex(s, sv[q], so[q]))
                     goto done;
-            if (hk_sl_close(s))
+            if (hkp_sl_close(s))
                 goto done;
         }
         for (uint32_t q = 0; q < top; q++)
@@ -1099,8 +1099,8 @@ done:
     return rc;
 }
 
-hk_status hk_liepa_fill(const hk_mesh *in0, const hk_liepa_opts *o, const hkp_mesh_alloc *alloc,
-                        hk_mesh **out, uint32_t **patch_of_triangle, hk_liepa_stats *st,
+hk_status hkp_liepa_fill(const hk_mesh *in0, const hkp_liepa_opts *o, const hkp_mesh_alloc *alloc,
+                        hk_mesh **out, uint32_t **patch_of_triangle, hkp_liepa_stats *st,
                         hkp_diag *diag)
 {
     *out = NULL;
@@ -1122,31 +1122,31 @@ hk_status hk_liepa_fill(const hk_mesh *in0, const hk_liepa_opts *o, const hkp_me
             return HK_ERR_FAILED;
         }
     double t_start = hkp_now();
-    hk_hf_mesh in;
+    hkp_hf_mesh in;
     uint32_t *old_of_new = NULL;
-    hk_mesh_topo t;
+    hkp_mesh_topo t;
     int have_topo = 0;
-    int rc = hk_remove_islands(in0, o->island_fraction, &in, &st->islands_removed,
+    int rc = hkp_remove_islands(in0, o->island_fraction, &in, &st->islands_removed,
                                &st->island_triangles, &old_of_new, &t, &have_topo);
     if (rc) {
         hkp_errf(diag, "out of memory");
         return hkp_status_of(rc, HK_ERR_FAILED);
     }
-    hk_topo_loops L = {0};
-    hk_simple_loops S = {0};
-    hk_vstore vs = {0};
-    hk_u64map edges = {0};
-    hk_hf_tribuf tb = {0};
-    hk_patch P = {0};
+    hkp_topo_loops L = {0};
+    hkp_simple_loops S = {0};
+    hkp_vstore vs = {0};
+    hkp_u64map edges = {0};
+    hkp_hf_tribuf tb = {0};
+    hkp_patch P = {0};
     uint32_t *patch_id = NULL;
     uint8_t *freev = NULL;
     int topo_ok = have_topo;
     rc = -2;
-    if (!topo_ok && hk_topo_build(&t, in.vertex_count, in.triangles, in.triangle_count, NULL))
+    if (!topo_ok && hkp_topo_build(&t, in.vertex_count, in.triangles, in.triangle_count, NULL))
         goto done;
     topo_ok = 1;
     uint32_t open_loops = 0;
-    if (hk_topo_boundary_loops(&t, &L) || hk_simple_loops_build(&t, &L, &S, &open_loops))
+    if (hkp_topo_boundary_loops(&t, &L) || hkp_simple_loops_build(&t, &L, &S, &open_loops))
         goto done;
     st->loops = S.count;
     st->holes_left = open_loops;
@@ -1168,7 +1168,7 @@ hk_status hk_liepa_fill(const hk_mesh *in0, const hk_liepa_opts *o, const hkp_me
     /* Chords and swaps only ever join two loop vertices, so the "existing edge" set needs
      * just the edges between loop vertices (a few thousand, not the whole mesh's). */
     uint8_t *on_loop = calloc((size_t)in.vertex_count + 1, 1);
-    if (!on_loop || hk_u64map_init(&edges, 2 * (size_t)S.len + 4096)) {
+    if (!on_loop || hkp_u64map_init(&edges, 2 * (size_t)S.len + 4096)) {
         free(on_loop);
         free(deg);
         goto done;
@@ -1177,12 +1177,12 @@ hk_status hk_liepa_fill(const hk_mesh *in0, const hk_liepa_opts *o, const hkp_me
         on_loop[S.v[k]] = 1;
     for (uint32_t e = 0; e < t.edge_count; e++) {
         uint32_t a = t.edge_v[2 * e], b = t.edge_v[2 * e + 1];
-        double len = hk_v3_dist(vs.pos + 3 * (size_t)a, vs.pos + 3 * (size_t)b);
+        double len = hkp_v3_dist(vs.pos + 3 * (size_t)a, vs.pos + 3 * (size_t)b);
         vs.sigma[a] += len;
         vs.sigma[b] += len;
         deg[a]++;
         deg[b]++;
-        if (on_loop[a] && on_loop[b] && hk_hf_edge_put(&edges, a, b)) {
+        if (on_loop[a] && on_loop[b] && hkp_hf_edge_put(&edges, a, b)) {
             free(on_loop);
             free(deg);
             goto done;
@@ -1197,10 +1197,10 @@ hk_status hk_liepa_fill(const hk_mesh *in0, const hk_liepa_opts *o, const hkp_me
     st->seconds_topology = hkp_now() - t_start;
     /* Output triangles: the input's, then each patch's. */
     for (uint32_t f = 0; f < in.triangle_count; f++)
-        if (hk_hf_tribuf_push(&tb, in.triangles[3 * f], in.triangles[3 * f + 1],
+        if (hkp_hf_tribuf_push(&tb, in.triangles[3 * f], in.triangles[3 * f + 1],
                               in.triangles[3 * f + 2]))
             goto done;
-    hk_mwt_ctx cx = {&vs,
+    hkp_mwt_ctx cx = {&vs,
                      &edges,
                      NULL,
                      &st->forced_chords,
@@ -1208,10 +1208,10 @@ hk_status hk_liepa_fill(const hk_mesh *in0, const hk_liepa_opts *o, const hkp_me
                      o->delaunay_hops < 1 ? 1 : o->delaunay_hops,
                      &st->restricted_loops,
                      &st->restricted_fallbacks};
-    hk_hf_tribuf ptb = {0};
+    hkp_hf_tribuf ptb = {0};
     size_t pid_cap = 0;
     for (uint32_t l = 0; l < S.count; l++) {
-        if (hk_cancel_now(o->cancel)) {
+        if (hkp_cancel_now(o->cancel)) {
             free(ptb.v);
             rc = HK_CORE_CANCELLED;
             hkp_errf(diag, "cancelled");
@@ -1223,14 +1223,14 @@ hk_status hk_liepa_fill(const hk_mesh *in0, const hk_liepa_opts *o, const hkp_me
             masked = !o->fill_mask[old_of_new[S.v[a + k]]];
         if (masked || n > o->max_hole_edges ||
             (o->max_hole_diameter > 0 &&
-             hk_loop_diameter(vs.pos, S.v + a, n) > o->max_hole_diameter)) {
+             hkp_loop_diameter(vs.pos, S.v + a, n) > o->max_hole_diameter)) {
             st->holes_left++;
             continue;
         }
         ptb.count = 0;
         cx.out = &ptb;
         double t_tri = hkp_now();
-        int r = hk_mwt_polygon(&cx, S.v + a, S.opp + a, n, o->dp_max < 8 ? 8 : o->dp_max,
+        int r = hkp_mwt_polygon(&cx, S.v + a, S.opp + a, n, o->dp_max < 8 ? 8 : o->dp_max,
                                &st->chord_splits);
         double t_ref = hkp_now();
         st->seconds_triangulation += t_ref - t_tri;
@@ -1244,20 +1244,20 @@ hk_status hk_liepa_fill(const hk_mesh *in0, const hk_liepa_opts *o, const hkp_me
         }
         P.count = 0;
         P.first_new = in.vertex_count;
-        if (hk_patch_reserve(&P, (uint32_t)ptb.count)) {
+        if (hkp_patch_reserve(&P, (uint32_t)ptb.count)) {
             free(ptb.v);
             goto done;
         }
         for (size_t k = 0; k < ptb.count; k++)
             memcpy(P.t[k].v, ptb.v + 3 * k, 3 * sizeof(uint32_t));
         P.count = (uint32_t)ptb.count;
-        if (hk_patch_link(&P)) {
+        if (hkp_patch_link(&P)) {
             free(ptb.v);
             goto done;
         }
         /* new vertices of earlier patches are never corners of this one: no stale vtri */
         uint32_t cap_v = vs.count + 50u * n + 100000u;
-        int rr = hk_patch_refine(&P, &edges, &vs, o->density, cap_v);
+        int rr = hkp_patch_refine(&P, &edges, &vs, o->density, cap_v);
         st->seconds_refinement += hkp_now() - t_ref;
         if (rr) {
             free(ptb.v);
@@ -1274,7 +1274,7 @@ hk_status hk_liepa_fill(const hk_mesh *in0, const hk_liepa_opts *o, const hkp_me
         }
         for (uint32_t k = 0; k < P.count; k++) {
             patch_id[tb.count] = st->holes_filled;
-            if (hk_hf_tribuf_push(&tb, P.t[k].v[0], P.t[k].v[1], P.t[k].v[2])) {
+            if (hkp_hf_tribuf_push(&tb, P.t[k].v[0], P.t[k].v[1], P.t[k].v[2])) {
                 free(ptb.v);
                 goto done;
             }
@@ -1288,7 +1288,7 @@ hk_status hk_liepa_fill(const hk_mesh *in0, const hk_liepa_opts *o, const hkp_me
     st->new_vertices = vs.count - in.vertex_count;
     st->new_triangles = (uint32_t)(tb.count - in.triangle_count);
 
-    if (hk_cancel_now(o->cancel)) {
+    if (hkp_cancel_now(o->cancel)) {
         rc = HK_CORE_CANCELLED;
         hkp_errf(diag, "cancelled");
         goto done;
@@ -1353,9 +1353,9 @@ hk_status hk_liepa_fill(const hk_mesh *in0, const hk_liepa_opts *o, const hkp_me
             ns += 3;
         }
         free(ring);
-        hk_fair_params fp = {o->fairing, o->weights, iters, o->fair_tolerance, curv,
+        hkp_fair_params fp = {o->fairing, o->weights, iters, o->fair_tolerance, curv,
                              o->fair_areas};
-        fr = hk_fair_vertices_ex(vs.pos, vs.count, sub, (uint32_t)(ns / 3), freev, &fp,
+        fr = hkp_fair_vertices_ex(vs.pos, vs.count, sub, (uint32_t)(ns / 3), freev, &fp,
                                  &st->fair_solves, diag);
         free(sub);
         if (fr) {
@@ -1401,13 +1401,13 @@ done:
     free(vs.pos);
     free(vs.col);
     free(vs.sigma);
-    hk_u64map_free(&edges);
+    hkp_u64map_free(&edges);
     free(S.v);
     free(S.opp);
     free(S.offset);
-    hk_topo_loops_free(&L);
+    hkp_topo_loops_free(&L);
     if (topo_ok)
-        hk_topo_free(&t);
-    hk_hf_mesh_free(&in);
+        hkp_topo_free(&t);
+    hkp_hf_mesh_free(&in);
     return hkp_status_of(rc, HK_ERR_FAILED);
 }

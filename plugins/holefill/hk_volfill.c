@@ -23,7 +23,7 @@
 #include <string.h>
 #include <time.h>
 
-void hk_volfill_opts_default(hk_volfill_opts *o, double units_per_m)
+void hkp_volfill_opts_default(hkp_volfill_opts *o, double units_per_m)
 {
     o->voxel = 0.004 * units_per_m;
     o->keep_original = 1;
@@ -33,25 +33,25 @@ void hk_volfill_opts_default(hk_volfill_opts *o, double units_per_m)
 }
 
 
-typedef struct hk_vgrid {
+typedef struct hkp_vgrid {
     uint32_t n[3];
     float *val;
     uint8_t *known;
-} hk_vgrid;
+} hkp_vgrid;
 
-static size_t hk_vid(const hk_vgrid *g, uint32_t x, uint32_t y, uint32_t z)
+static size_t hkp_vid(const hkp_vgrid *g, uint32_t x, uint32_t y, uint32_t z)
 {
     return ((size_t)z * g->n[1] + y) * g->n[0] + x;
 }
 
-static void hk_gs_sweeps(hk_vgrid *g, uint32_t sweeps)
+static void hkp_gs_sweeps(hkp_vgrid *g, uint32_t sweeps)
 {
     uint32_t nx = g->n[0], ny = g->n[1], nz = g->n[2];
     size_t sy = nx, sz = (size_t)nx * ny;
     for (uint32_t it = 0; it < sweeps; it++)
         for (uint32_t z = 1; z + 1 < nz; z++)
             for (uint32_t y = 1; y + 1 < ny; y++) {
-                size_t i = hk_vid(g, 1, y, z);
+                size_t i = hkp_vid(g, 1, y, z);
                 for (uint32_t x = 1; x + 1 < nx; x++, i++)
                     if (!g->known[i])
                         g->val[i] = (g->val[i - 1] + g->val[i + 1] + g->val[i - sy] +
@@ -61,13 +61,13 @@ static void hk_gs_sweeps(hk_vgrid *g, uint32_t sweeps)
 }
 
 /* Coarse-to-fine diffusion. Returns 0 or -2. */
-static int hk_diffuse(hk_vgrid *g, uint32_t sweeps, uint32_t level_sweeps, float outside)
+static int hkp_diffuse(hkp_vgrid *g, uint32_t sweeps, uint32_t level_sweeps, float outside)
 {
     if (g->n[0] < 12 || g->n[1] < 12 || g->n[2] < 12) {
-        hk_gs_sweeps(g, sweeps * 20);
+        hkp_gs_sweeps(g, sweeps * 20);
         return 0;
     }
-    hk_vgrid c;
+    hkp_vgrid c;
     for (int a = 0; a < 3; a++)
         c.n[a] = (g->n[a] + 1) / 2 + 1;
     size_t cn = (size_t)c.n[0] * c.n[1] * c.n[2];
@@ -85,17 +85,17 @@ static int hk_diffuse(hk_vgrid *g, uint32_t sweeps, uint32_t level_sweeps, float
     for (uint32_t z = 0; z < g->n[2]; z++)
         for (uint32_t y = 0; y < g->n[1]; y++)
             for (uint32_t x = 0; x < g->n[0]; x++) {
-                size_t i = hk_vid(g, x, y, z);
+                size_t i = hkp_vid(g, x, y, z);
                 if (!g->known[i])
                     continue;
-                size_t j = hk_vid(&c, x / 2, y / 2, z / 2);
+                size_t j = hkp_vid(&c, x / 2, y / 2, z / 2);
                 acc[j] += g->val[i];
                 cnt[j]++;
             }
     for (uint32_t z = 0; z < c.n[2]; z++)
         for (uint32_t y = 0; y < c.n[1]; y++)
             for (uint32_t x = 0; x < c.n[0]; x++) {
-                size_t j = hk_vid(&c, x, y, z);
+                size_t j = hkp_vid(&c, x, y, z);
                 int border = x == 0 || y == 0 || z == 0 || x + 1 == c.n[0] || y + 1 == c.n[1] ||
                              z + 1 == c.n[2];
                 if (cnt[j]) {
@@ -110,16 +110,16 @@ static int hk_diffuse(hk_vgrid *g, uint32_t sweeps, uint32_t level_sweeps, float
             }
     free(acc);
     free(cnt);
-    int rc = hk_diffuse(&c, sweeps, sweeps, outside);
+    int rc = hkp_diffuse(&c, sweeps, sweeps, outside);
     if (rc == 0) {
         for (uint32_t z = 0; z < g->n[2]; z++)
             for (uint32_t y = 0; y < g->n[1]; y++)
                 for (uint32_t x = 0; x < g->n[0]; x++) {
-                    size_t i = hk_vid(g, x, y, z);
+                    size_t i = hkp_vid(g, x, y, z);
                     if (!g->known[i])
-                        g->val[i] = c.val[hk_vid(&c, x / 2, y / 2, z / 2)];
+                        g->val[i] = c.val[hkp_vid(&c, x / 2, y / 2, z / 2)];
                 }
-        hk_gs_sweeps(g, level_sweeps);
+        hkp_gs_sweeps(g, level_sweeps);
     }
     free(c.val);
     free(c.known);
@@ -127,14 +127,14 @@ static int hk_diffuse(hk_vgrid *g, uint32_t sweeps, uint32_t level_sweeps, float
 }
 
 /* Keeps the largest edge-connected component of an iso mesh (in place). */
-static int hk_keep_largest(hk_iso_mesh *m)
+static int hkp_keep_largest(hkp_iso_mesh *m)
 {
-    hk_mesh_topo t;
-    if (hk_topo_build(&t, m->vertex_count, m->triangles, m->triangle_count, NULL))
+    hkp_mesh_topo t;
+    if (hkp_topo_build(&t, m->vertex_count, m->triangles, m->triangle_count, NULL))
         return -2;
     uint32_t *tc = malloc(((size_t)m->triangle_count + 1) * sizeof *tc);
-    uint32_t nc = tc ? hk_topo_components(&t, HK_TOPO_BY_EDGE, tc) : HK_TOPO_NONE;
-    hk_topo_free(&t);
+    uint32_t nc = tc ? hkp_topo_components(&t, HK_TOPO_BY_EDGE, tc) : HK_TOPO_NONE;
+    hkp_topo_free(&t);
     if (nc == HK_TOPO_NONE) {
         free(tc);
         return -2;
@@ -181,8 +181,8 @@ static int hk_keep_largest(hk_iso_mesh *m)
     return 0;
 }
 
-hk_status hk_volfill(const hk_mesh *in, const hk_volfill_opts *o, const hkp_mesh_alloc *alloc,
-                     hk_mesh **out, hk_volfill_stats *st, hkp_diag *diag)
+hk_status hkp_volfill(const hk_mesh *in, const hkp_volfill_opts *o, const hkp_mesh_alloc *alloc,
+                     hk_mesh **out, hkp_volfill_stats *st, hkp_diag *diag)
 {
     *out = NULL;
     const uint8_t *in_col = (in->flags & HK_MESH_COLORS) ? in->colors : NULL;
@@ -205,7 +205,7 @@ hk_status hk_volfill(const hk_mesh *in, const hk_volfill_opts *o, const hkp_mesh
         }
     const double h = o->voxel, band = 1.5 * h;
     const int margin = 4;
-    hk_vgrid g;
+    hkp_vgrid g;
     double origin[3];
     uint64_t total = 1;
     for (int a = 0; a < 3; a++) {
@@ -228,13 +228,13 @@ hk_status hk_volfill(const hk_mesh *in, const hk_volfill_opts *o, const hkp_mesh
     g.val = malloc(total * sizeof *g.val);
     g.known = calloc(total, 1);
     float *adist = malloc(total * sizeof *adist);
-    hk_mesh_topo t;
+    hkp_mesh_topo t;
     int topo_ok = 0, rc = -2;
     uint8_t *vb = NULL;
-    hk_iso_mesh iso = {0};
+    hkp_iso_mesh iso = {0};
     if (!g.val || !g.known || !adist)
         goto done;
-    if (hk_topo_build(&t, in->vertex_count, in->triangles, in->triangle_count, NULL)) {
+    if (hkp_topo_build(&t, in->vertex_count, in->triangles, in->triangle_count, NULL)) {
         hkp_errf(diag, "triangle index out of range");
         rc = -1;
         goto done;
@@ -259,7 +259,7 @@ hk_status hk_volfill(const hk_mesh *in, const hk_volfill_opts *o, const hkp_mesh
         const double *A = in->positions + 3 * (size_t)tv[0], *B = in->positions + 3 * (size_t)tv[1],
                      *C = in->positions + 3 * (size_t)tv[2];
         double nrm[3];
-        if (!(hk_tri_normal(nrm, A, B, C) > 0))
+        if (!(hkp_tri_normal(nrm, A, B, C) > 0))
             continue;
         uint32_t i0[3], i1[3];
         for (int a = 0; a < 3; a++) {
@@ -276,14 +276,14 @@ hk_status hk_volfill(const hk_mesh *in, const hk_volfill_opts *o, const hkp_mesh
                 for (uint32_t x = i0[0]; x <= i1[0]; x++) {
                     double p[3] = {origin[0] + x * h, origin[1] + y * h, origin[2] + z * h};
                     double cp[3], bary[3];
-                    double d2 = hk_closest_point_triangle(p, A, B, C, cp, bary);
+                    double d2 = hkp_closest_point_triangle(p, A, B, C, cp, bary);
                     double d = sqrt(d2);
-                    size_t i = hk_vid(&g, x, y, z);
+                    size_t i = hkp_vid(&g, x, y, z);
                     if (d >= band || d > adist[i] + 1e-12 * h)
                         continue;
                     double w[3];
-                    hk_v3_sub(w, p, cp);
-                    double s = hk_v3_dot(w, nrm);
+                    hkp_v3_sub(w, p, cp);
+                    double s = hkp_v3_dot(w, nrm);
                     if (d >= adist[i] - 1e-12 * h && fabs(s) <= fabs(g.val[i]) * 0.999)
                         continue; /* a tie: keep the more decisive normal */
                     /* on the scan's border the sign is unknown */
@@ -306,7 +306,7 @@ hk_status hk_volfill(const hk_mesh *in, const hk_volfill_opts *o, const hkp_mesh
     for (uint32_t z = 0; z < g.n[2]; z++)
         for (uint32_t y = 0; y < g.n[1]; y++)
             for (uint32_t x = 0; x < g.n[0]; x++) {
-                size_t i = hk_vid(&g, x, y, z);
+                size_t i = hkp_vid(&g, x, y, z);
                 if (x == 0 || y == 0 || z == 0 || x + 1 == g.n[0] || y + 1 == g.n[1] ||
                     z + 1 == g.n[2]) {
                     g.val[i] = (float)band;
@@ -321,20 +321,20 @@ hk_status hk_volfill(const hk_mesh *in, const hk_volfill_opts *o, const hkp_mesh
     st->seconds_sdf = t1 - t0;
     /* 2. diffusion: the finest level starts close to converged, so it gets a third */
     uint32_t fine = o->diffusion_iterations / 3 < 4 ? 4 : o->diffusion_iterations / 3;
-    if (hk_diffuse(&g, o->diffusion_iterations, fine, (float)band))
+    if (hkp_diffuse(&g, o->diffusion_iterations, fine, (float)band))
         goto done;
     double t2 = hkp_now();
     st->seconds_diffuse = t2 - t1;
     /* 3. extraction */
-    hk_iso_grid ig = {{g.n[0], g.n[1], g.n[2]}, {origin[0], origin[1], origin[2]}, {h, h, h}, g.val};
-    hk_status is = hk_isosurface_extract(&ig, 0.0f, &iso, diag);
+    hkp_iso_grid ig = {{g.n[0], g.n[1], g.n[2]}, {origin[0], origin[1], origin[2]}, {h, h, h}, g.val};
+    hk_status is = hkp_isosurface_extract(&ig, 0.0f, &iso, diag);
     free(g.val);
     g.val = NULL;
     if (is != HK_OK) {
         rc = is == HK_ERR_NOMEM ? -2 : -1;
         goto done;
     }
-    if (hk_keep_largest(&iso))
+    if (hkp_keep_largest(&iso))
         goto done;
     st->iso_vertices = iso.vertex_count;
     st->iso_triangles = iso.triangle_count;
@@ -343,35 +343,35 @@ hk_status hk_volfill(const hk_mesh *in, const hk_volfill_opts *o, const hkp_mesh
 
     if (o->keep_original) {
         /* Topology from the scan's own holes, geometry from the diffused field. */
-        hk_liepa_opts lo2;
-        hk_liepa_opts_default(&lo2);
+        hkp_liepa_opts lo2;
+        hkp_liepa_opts_default(&lo2);
         lo2.fairing = HK_FAIR_BIHARMONIC; /* a smooth start, then projected */
-        hk_liepa_stats ls;
+        hkp_liepa_stats ls;
         /* the index first: nothing may fail once the output is asked for */
-        hk_tri_index *ix = hk_tri_index_build(iso.positions, iso.vertex_count, iso.triangles,
+        hkp_tri_index *ix = hkp_tri_index_build(iso.positions, iso.vertex_count, iso.triangles,
                                               iso.triangle_count);
         if (!ix) {
             rc = -2;
             goto done;
         }
-        rc = hk_liepa_fill(in, &lo2, alloc, out, NULL, &ls, diag);
+        rc = hkp_liepa_fill(in, &lo2, alloc, out, NULL, &ls, diag);
         if (rc) {
-            hk_tri_index_free(ix);
+            hkp_tri_index_free(ix);
             goto done;
         }
         hk_mesh *om = *out;
         for (uint32_t v = ls.first_new_vertex; v < om->vertex_count; v++) {
-            hk_closest c;
-            if (hk_tri_index_closest(ix, om->positions + 3 * (size_t)v, 4 * h, &c))
-                hk_v3_copy(om->positions + 3 * (size_t)v, c.point);
+            hkp_closest c;
+            if (hkp_tri_index_closest(ix, om->positions + 3 * (size_t)v, 4 * h, &c))
+                hkp_v3_copy(om->positions + 3 * (size_t)v, c.point);
         }
-        hk_tri_index_free(ix);
+        hkp_tri_index_free(ix);
         st->kept_triangles = om->triangle_count - ls.new_triangles;
         st->patch_triangles = ls.new_triangles;
     } else {
-        hk_tri_index *ix = hk_tri_index_build(in->positions, in->vertex_count, in->triangles,
+        hkp_tri_index *ix = hkp_tri_index_build(in->positions, in->vertex_count, in->triangles,
                                               in->triangle_count);
-        hk_point_index *px = in_col ? hk_point_index_build(in->positions, in->vertex_count)
+        hkp_point_index *px = in_col ? hkp_point_index_build(in->positions, in->vertex_count)
                                     : NULL;
         hk_mesh *om = NULL;
         /* the extracted surface (grown cell by cell, then cut to its largest component) is
@@ -380,8 +380,8 @@ hk_status hk_volfill(const hk_mesh *in, const hk_volfill_opts *o, const hkp_mesh
             om = alloc->mesh_new(alloc->user, iso.vertex_count, iso.triangle_count,
                                  in_col ? HK_MESH_COLORS : 0);
         if (!om) {
-            hk_tri_index_free(ix);
-            hk_point_index_free(px);
+            hkp_tri_index_free(ix);
+            hkp_point_index_free(px);
             rc = -2;
             goto done;
         }
@@ -390,18 +390,18 @@ hk_status hk_volfill(const hk_mesh *in, const hk_volfill_opts *o, const hkp_mesh
         *out = om;
         for (uint32_t v = 0; v < om->vertex_count; v++) {
             double *p = om->positions + 3 * (size_t)v;
-            hk_closest c;
-            if (o->reproject > 0 && hk_tri_index_closest(ix, p, o->reproject, &c)) {
-                hk_v3_copy(p, c.point);
+            hkp_closest c;
+            if (o->reproject > 0 && hkp_tri_index_closest(ix, p, o->reproject, &c)) {
+                hkp_v3_copy(p, c.point);
                 st->reprojected++;
             }
             if (px) {
-                uint32_t r = hk_point_index_nearest(px, p, INFINITY, NULL);
+                uint32_t r = hkp_point_index_nearest(px, p, INFINITY, NULL);
                 memcpy(om->colors + 3 * (size_t)v, in_col + 3 * (size_t)r, 3);
             }
         }
-        hk_tri_index_free(ix);
-        hk_point_index_free(px);
+        hkp_tri_index_free(ix);
+        hkp_point_index_free(px);
         st->patch_triangles = om->triangle_count;
     }
     st->seconds_stitch = hkp_now() - t3;
@@ -409,12 +409,12 @@ hk_status hk_volfill(const hk_mesh *in, const hk_volfill_opts *o, const hkp_mesh
 done:
     if (rc == -2)
         hkp_errf(diag, "out of memory");
-    hk_iso_mesh_free(&iso);
+    hkp_iso_mesh_free(&iso);
     free(adist);
     free(g.val);
     free(g.known);
     free(vb);
     if (topo_ok)
-        hk_topo_free(&t);
+        hkp_topo_free(&t);
     return hkp_status_of(rc, HK_ERR_FAILED);
 }

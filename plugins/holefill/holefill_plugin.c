@@ -12,20 +12,20 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* Mesh units per metre, from meta units.mesh, else hk_units_guess (unknown counts as metres). */
-static double hk_units_per_m(hk_ctx *ctx, const hk_host *host, const hk_mesh *m)
+/* Mesh units per metre, from meta units.mesh, else hkp_units_guess (unknown counts as metres). */
+static double hkp_units_per_m(hk_ctx *ctx, const hk_host *host, const hk_mesh *m)
 {
     const char *u = host->meta_get(ctx, "units.mesh");
     if (u && strcmp(u, "mm") == 0)
         return 1000.0;
     if (u && strcmp(u, "m") == 0)
         return 1.0;
-    return strcmp(hk_units_guess(m), "mm") == 0 ? 1000.0 : 1.0;
+    return strcmp(hkp_units_guess(m), "mm") == 0 ? 1000.0 : 1.0;
 }
 
 /* ---- holefill.liepa ------------------------------------------------------------------------ */
 
-static const hk_option_spec hk_liepa_opt[] = {
+static const hk_option_spec hkp_liepa_opt[] = {
     HK_OPTION_INT("max_hole_edges", "1000000", 3, 1e9, "loops with more boundary edges stay open"),
     HK_OPTION_DOUBLE("max_hole_diameter", "0", 0, 1e12,
                      "loops wider than this (mesh units) stay open; 0 = no limit"),
@@ -52,13 +52,13 @@ static const hk_option_spec hk_liepa_opt[] = {
                      "open components below this x the largest area are removed before filling"),
 };
 
-static hk_status hk_liepa_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
+static hk_status hkp_liepa_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
     hk_mesh *m = body->mesh;
     if (!m)
         HK_FAIL(host, ctx, HK_ERR_INPUT, "the body has no mesh");
-    hk_liepa_opts o;
-    hk_liepa_opts_default(&o);
+    hkp_liepa_opts o;
+    hkp_liepa_opts_default(&o);
     o.max_hole_edges = (uint32_t)host->opt_int(ctx, "max_hole_edges");
     o.max_hole_diameter = host->opt_double(ctx, "max_hole_diameter");
     o.density = host->opt_double(ctx, "density");
@@ -81,14 +81,14 @@ static hk_status hk_liepa_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     o.island_fraction = host->opt_double(ctx, "island_fraction");
     if (host->progress(ctx, 0.0))
         return HK_ERR_CANCELLED;
-    hk_liepa_stats st;
-    hk_cancel_host ch;
-    o.cancel = hk_cancel_from_host(&ch, host, ctx);
+    hkp_liepa_stats st;
+    hkp_cancel_host ch;
+    o.cancel = hkp_cancel_from_host(&ch, host, ctx);
     hkp_diag dg = {{0}, NULL, NULL};
     hkp_host_ref ref = {ctx, host};
     hkp_mesh_alloc alloc = {hkp_mesh_new_host, &ref};
     hk_mesh *om;
-    hk_status rc = hk_liepa_fill(m, &o, &alloc, &om, NULL, &st, &dg);
+    hk_status rc = hkp_liepa_fill(m, &o, &alloc, &om, NULL, &st, &dg);
     if (rc == HK_ERR_CANCELLED)
         return HK_ERR_CANCELLED;
     if (rc)
@@ -121,7 +121,7 @@ static hk_status hk_liepa_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
 
 /* ---- holefill.volumetric ------------------------------------------------------------------- */
 
-static const hk_option_spec hk_vol_opt[] = {
+static const hk_option_spec hkp_vol_opt[] = {
     HK_OPTION_DOUBLE("voxel", "0", 0, 1e9, "grid spacing in mesh units; 0 = 4 mm"),
     HK_OPTION_BOOL("keep_original", "true",
                    "keep the scan's triangles and patch only the holes (else output the "
@@ -133,14 +133,14 @@ static const hk_option_spec hk_vol_opt[] = {
     HK_OPTION_INT("max_voxels", "80000000", 1000, 2e9, "refuse larger grids"),
 };
 
-static hk_status hk_vol_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
+static hk_status hkp_vol_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
     hk_mesh *m = body->mesh;
     if (!m)
         HK_FAIL(host, ctx, HK_ERR_INPUT, "the body has no mesh");
-    double upm = hk_units_per_m(ctx, host, m);
-    hk_volfill_opts o;
-    hk_volfill_opts_default(&o, upm);
+    double upm = hkp_units_per_m(ctx, host, m);
+    hkp_volfill_opts o;
+    hkp_volfill_opts_default(&o, upm);
     double vx = host->opt_double(ctx, "voxel");
     if (vx > 0)
         o.voxel = vx;
@@ -149,12 +149,12 @@ static hk_status hk_vol_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     o.reproject = rp < 0 ? o.voxel : rp;
     o.diffusion_iterations = (uint32_t)host->opt_int(ctx, "iterations");
     o.max_voxels = (uint64_t)host->opt_int(ctx, "max_voxels");
-    hk_volfill_stats st;
+    hkp_volfill_stats st;
     hkp_diag dg = {{0}, NULL, NULL};
     hkp_host_ref ref = {ctx, host};
     hkp_mesh_alloc alloc = {hkp_mesh_new_host, &ref};
     hk_mesh *om;
-    hk_status rc = hk_volfill(m, &o, &alloc, &om, &st, &dg);
+    hk_status rc = hkp_volfill(m, &o, &alloc, &om, &st, &dg);
     if (rc)
         HK_FAIL(host, ctx, rc, "%s", dg.err);
     uint32_t first_new = o.keep_original ? m->vertex_count : 0;
@@ -179,7 +179,7 @@ static hk_status hk_vol_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
 
 /* ---- colour.transfer ----------------------------------------------------------------------- */
 
-static const hk_option_spec hk_col_opt[] = {
+static const hk_option_spec hkp_col_opt[] = {
     HK_OPTION_ENUM("method", "harmonic", "nearest|harmonic",
                    "nearest: colour of the nearest scan vertex; harmonic: Laplace interpolation "
                    "of each patch's boundary colours"),
@@ -187,7 +187,7 @@ static const hk_option_spec hk_col_opt[] = {
                      "vertices farther than this from the reference surface are new"),
 };
 
-static hk_status hk_col_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
+static hk_status hkp_col_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
     hk_mesh *m = body->mesh, *r = body->reference;
     if (!m || !r)
@@ -204,11 +204,11 @@ static hk_status hk_col_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
         memset(c->colors, 128, 3 * (size_t)m->vertex_count);
         body->mesh = m = c;
     }
-    double tol = host->opt_double(ctx, "tolerance_mm") * hk_units_per_m(ctx, host, m) / 1000.0;
+    double tol = host->opt_double(ctx, "tolerance_mm") * hkp_units_per_m(ctx, host, m) / 1000.0;
     uint8_t *is_new = calloc((size_t)m->vertex_count + 1, 1);
     if (!is_new)
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory");
-    int64_t n = hk_mark_far_vertices(m, r, tol, is_new);
+    int64_t n = hkp_mark_far_vertices(m, r, tol, is_new);
     if (n < 0) {
         free(is_new);
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory");
@@ -221,13 +221,13 @@ static hk_status hk_col_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     int harmonic = strcmp(host->opt_string(ctx, "method"), "harmonic") == 0;
     hkp_diag dg = {{0}, NULL, NULL};
     /* Nearest first in both methods: vertices the harmonic solve cannot reach keep it. */
-    hk_status rc = hk_colour_nearest(m, r, is_new);
+    hk_status rc = hkp_colour_nearest(m, r, is_new);
     if (rc == HK_OK && host->cancelled(ctx)) {
         free(is_new);
         return HK_ERR_CANCELLED;
     }
     if (rc == 0 && harmonic)
-        rc = hk_colour_harmonic(m, is_new, &dg);
+        rc = hkp_colour_harmonic(m, is_new, &dg);
     free(is_new);
     if (rc)
         HK_FAIL(host, ctx, rc, "%s", dg.err[0] ? dg.err : "failed");
@@ -236,7 +236,7 @@ static hk_status hk_col_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
 }
 
 /* What each stage reports (ABI 1.2): experiments check names against these and sort by them. */
-static const hk_metric_spec hk_liepa_metrics[] = {
+static const hk_metric_spec hkp_liepa_metrics[] = {
     HK_METRIC("holes_filled", UNSAID, "holes", "boundary loops closed"),
     HK_METRIC("holes_left", LOWER, "holes", "boundary loops still open"),
     HK_METRIC("patches", UNSAID, "patches", "patches made (one per filled loop)"),
@@ -248,30 +248,30 @@ static const hk_metric_spec hk_liepa_metrics[] = {
     HK_METRIC("restricted_fallbacks", UNSAID, "loops", "of those, solved in full after all"),
     HK_METRIC("islands_removed", UNSAID, "components", "small open islands deleted first"),
 };
-static const hk_metric_spec hk_vol_metrics[] = {
+static const hk_metric_spec hkp_vol_metrics[] = {
     HK_METRIC("grid_samples", UNSAID, "samples", "voxels of the distance grid"),
     HK_METRIC("unknown_fraction", UNSAID, "", "share of voxels whose sign diffusion decided"),
     HK_METRIC("iso_triangles", UNSAID, "triangles", "triangles extracted from the grid"),
     HK_METRIC("new_triangles", UNSAID, "triangles", "triangles added to the mesh as patches"),
     HK_METRIC("seconds", LOWER, "s", "distance field, diffusion, extraction and stitching"),
 };
-static const hk_metric_spec hk_col_metrics[] = {
+static const hk_metric_spec hkp_col_metrics[] = {
     HK_METRIC("recoloured_vertices", UNSAID, "vertices", "vertices given a colour"),
 };
 
-static const hk_stage hk_holefill_stages[] = {
+static const hk_stage hkp_holefill_stages[] = {
     HK_STAGE_M("holefill.liepa", "holefill", "1.0.0",
                "fill holes: minimum-weight triangulation, refinement, biharmonic fairing (Liepa "
                "2003)",
-               hk_liepa_opt, HK_SLOT_MESH, HK_SLOT_MESH, hk_liepa_run, hk_liepa_metrics),
+               hkp_liepa_opt, HK_SLOT_MESH, HK_SLOT_MESH, hkp_liepa_run, hkp_liepa_metrics),
     HK_STAGE_M("holefill.volumetric", "holefill", "1.0.0",
                "fill holes by signed-distance diffusion and marching tetrahedra (Davis et al. "
                "2002)",
-               hk_vol_opt, HK_SLOT_MESH, HK_SLOT_MESH, hk_vol_run, hk_vol_metrics),
+               hkp_vol_opt, HK_SLOT_MESH, HK_SLOT_MESH, hkp_vol_run, hkp_vol_metrics),
     HK_STAGE_M("colour.transfer", "colour", "1.0.0",
                "colour new or moved vertices from the reference scan (nearest or harmonic)",
-               hk_col_opt, HK_SLOT_MESH | HK_SLOT_REFERENCE, HK_SLOT_MESH, hk_col_run,
-               hk_col_metrics),
+               hkp_col_opt, HK_SLOT_MESH | HK_SLOT_REFERENCE, HK_SLOT_MESH, hkp_col_run,
+               hkp_col_metrics),
 };
 
-HK_PLUGIN_DEFINE("hanimkit-holefill", "1.0.0", hk_holefill_stages)
+HK_PLUGIN_DEFINE("hanimkit-holefill", "1.0.0", hkp_holefill_stages)

@@ -7,7 +7,7 @@
 
 /* The mesh a reader wrote into host memory goes into the body, with its reference copy. */
 static hk_status store_mesh(hk_ctx *ctx, const hk_host *host, hk_body *body, hk_mesh *m,
-                            const hk_io_read_info *io)
+                            const hkp_io_read_info *io)
 {
     /* A few faces with 0-2 corners are scanner noise; many mean the file is not what it claims. */
     double share = io->dropped_faces
@@ -42,11 +42,11 @@ static hk_status run_read_ply(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
     hkp_host_ref w = {ctx, host};
     hkp_diag diag = {{0}, hkp_warn_to_host, &w};
-    hk_ply_read_opts o = {host->opt_bool(ctx, "keep_normals"), host->opt_bool(ctx, "keep_colors")};
+    hkp_ply_read_opts o = {host->opt_bool(ctx, "keep_normals"), host->opt_bool(ctx, "keep_colors")};
     hkp_mesh_alloc alloc = {hkp_mesh_new_host, &w};
     hk_mesh *m;
-    hk_io_read_info io;
-    hk_status rc = hk_ply_read_file_into(host->opt_string(ctx, "path"), &o, &alloc, &m, &io, &diag);
+    hkp_io_read_info io;
+    hk_status rc = hkp_ply_read_file_into(host->opt_string(ctx, "path"), &o, &alloc, &m, &io, &diag);
     if (rc)
         HK_FAIL(host, ctx, rc == HK_ERR_NOMEM ? HK_ERR_NOMEM : HK_ERR_INPUT, "%s", diag.err);
     hk_status s = store_mesh(ctx, host, body, m, &io);
@@ -62,8 +62,8 @@ static hk_status run_read_obj(hk_ctx *ctx, const hk_host *host, hk_body *body)
     hkp_diag diag = {{0}, hkp_warn_to_host, &w};
     hkp_mesh_alloc alloc = {hkp_mesh_new_host, &w};
     hk_mesh *m;
-    hk_io_read_info io;
-    hk_status rc = hk_obj_read_file_into(host->opt_string(ctx, "path"), &alloc, &m, &io, &diag);
+    hkp_io_read_info io;
+    hk_status rc = hkp_obj_read_file_into(host->opt_string(ctx, "path"), &alloc, &m, &io, &diag);
     if (rc)
         HK_FAIL(host, ctx, rc == HK_ERR_NOMEM ? HK_ERR_NOMEM : HK_ERR_INPUT, "%s", diag.err);
     return store_mesh(ctx, host, body, m, &io);
@@ -74,7 +74,7 @@ static hk_status run_write_ply(hk_ctx *ctx, const hk_host *host, hk_body *body)
     const char *tmp = host->output_path(ctx, host->opt_string(ctx, "path"));
     if (!tmp)
         return HK_ERR_INPUT;
-    hk_ply_write_opts o = {0};
+    hkp_ply_write_opts o = {0};
     o.ascii = strcmp(host->opt_string(ctx, "format"), "ascii") == 0;
     o.normals = host->opt_bool(ctx, "normals");
     o.colors = host->opt_bool(ctx, "colors");
@@ -102,7 +102,7 @@ static hk_status run_write_ply(hk_ctx *ctx, const hk_host *host, hk_body *body)
         posed.flags &= ~(uint32_t)HK_MESH_NORMALS;
     }
     hkp_diag diag = {{0}, NULL, NULL};
-    if (hk_ply_write_file(tmp, &posed, &o, &diag))
+    if (hkp_ply_write_file(tmp, &posed, &o, &diag))
         HK_FAIL(host, ctx, HK_ERR_FAILED, "%s", diag.err);
     return HK_OK;
 }
@@ -112,16 +112,16 @@ static hk_status run_write_obj(hk_ctx *ctx, const hk_host *host, hk_body *body)
     const char *tmp = host->output_path(ctx, host->opt_string(ctx, "path"));
     if (!tmp)
         return HK_ERR_INPUT;
-    hk_obj_write_opts o = {host->opt_bool(ctx, "normals"), host->opt_bool(ctx, "colors"),
+    hkp_obj_write_opts o = {host->opt_bool(ctx, "normals"), host->opt_bool(ctx, "colors"),
                            strcmp(host->opt_string(ctx, "precision"), "double") == 0};
     hkp_diag diag = {{0}, NULL, NULL};
-    if (hk_obj_write_file(tmp, body->mesh, &o, &diag))
+    if (hkp_obj_write_file(tmp, body->mesh, &o, &diag))
         HK_FAIL(host, ctx, HK_ERR_FAILED, "%s", diag.err);
     return HK_OK;
 }
 
 static hk_status store_landmarks(hk_ctx *ctx, const hk_host *host, hk_body *body,
-                                 hk_io_landmarks *io)
+                                 hkp_io_landmarks *io)
 {
     hk_landmarks *l = host->landmarks_new(ctx, io->count);
     if (!l)
@@ -143,11 +143,11 @@ static hk_status run_read_lnd(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
     hkp_host_ref w = {ctx, host};
     hkp_diag diag = {{0}, hkp_warn_to_host, &w};
-    hk_io_landmarks io;
-    if (hk_lnd_read_file(host->opt_string(ctx, "path"), &io, &diag))
+    hkp_io_landmarks io;
+    if (hkp_lnd_read_file(host->opt_string(ctx, "path"), &io, &diag))
         HK_FAIL(host, ctx, HK_ERR_INPUT, "%s", diag.err);
     hk_status s = store_landmarks(ctx, host, body, &io);
-    hk_io_landmarks_free(&io);
+    hkp_io_landmarks_free(&io);
     return s;
 }
 
@@ -158,11 +158,11 @@ static hk_status run_read_landmarks(hk_ctx *ctx, const hk_host *host, hk_body *b
     const char *u = host->opt_string(ctx, "units");
     double scale = strcmp(u, "cm") == 0 ? 10.0 : 1.0;
     const char *units = strcmp(u, "m") == 0 ? "m" : "mm";
-    hk_io_landmarks io;
-    if (hk_lmcsv_read_file(host->opt_string(ctx, "path"), scale, units, &io, &diag))
+    hkp_io_landmarks io;
+    if (hkp_lmcsv_read_file(host->opt_string(ctx, "path"), scale, units, &io, &diag))
         HK_FAIL(host, ctx, HK_ERR_INPUT, "%s", diag.err);
     hk_status s = store_landmarks(ctx, host, body, &io);
-    hk_io_landmarks_free(&io);
+    hkp_io_landmarks_free(&io);
     return s;
 }
 
@@ -179,7 +179,7 @@ static hk_status run_write_landmarks(hk_ctx *ctx, const hk_host *host, hk_body *
         host->log(ctx, HK_LOG_WARN, "landmark units %s%s%s; writing the values as metres",
                   u ? "'" : "not set", u ? u : "", u ? "' unknown" : "");
     hkp_diag diag = {{0}, NULL, NULL};
-    if (hk_lm_write_tsv(tmp, body->landmarks->items, body->landmarks->count, scale, &diag))
+    if (hkp_lm_write_tsv(tmp, body->landmarks->items, body->landmarks->count, scale, &diag))
         HK_FAIL(host, ctx, HK_ERR_FAILED, "%s", diag.err);
     return HK_OK;
 }

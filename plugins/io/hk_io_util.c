@@ -10,7 +10,7 @@
 #include <string.h>
 #include <zlib.h>
 
-void hk_io_mesh_free(hk_io_mesh *mesh)
+void hkp_io_mesh_free(hkp_io_mesh *mesh)
 {
     if (!mesh)
         return;
@@ -21,15 +21,15 @@ void hk_io_mesh_free(hk_io_mesh *mesh)
     memset(mesh, 0, sizeof *mesh);
 }
 
-hk_status hk_io_mesh_deliver(hk_io_mesh *work, const hkp_mesh_alloc *alloc, hk_mesh **out,
-                             hk_io_read_info *info, const char *name, hkp_diag *diag)
+hk_status hkp_io_mesh_deliver(hkp_io_mesh *work, const hkp_mesh_alloc *alloc, hk_mesh **out,
+                             hkp_io_read_info *info, const char *name, hkp_diag *diag)
 {
     const hk_mesh *w = &work->m;
     *out = NULL;
     hk_mesh *m = alloc->mesh_new(alloc->user, w->vertex_count, w->triangle_count, w->flags);
     if (!m) {
         hkp_errf(diag, "%s: out of memory for a mesh of %u vertices", name, w->vertex_count);
-        hk_io_mesh_free(work);
+        hkp_io_mesh_free(work);
         return HK_ERR_NOMEM;
     }
     size_t nv = w->vertex_count;
@@ -44,12 +44,12 @@ hk_status hk_io_mesh_deliver(hk_io_mesh *work, const hkp_mesh_alloc *alloc, hk_m
         info->dropped_faces = work->dropped_faces;
         info->polygons = work->polygons;
     }
-    hk_io_mesh_free(work);
+    hkp_io_mesh_free(work);
     *out = m;
     return HK_OK;
 }
 
-void hk_io_landmarks_free(hk_io_landmarks *lm)
+void hkp_io_landmarks_free(hkp_io_landmarks *lm)
 {
     if (!lm)
         return;
@@ -127,7 +127,7 @@ static int slurp_gz(const char *path, uint8_t **data, size_t *size, hkp_diag *di
     return 0;
 }
 
-hk_status hk_io_slurp(const char *path, uint8_t **data, size_t *size, hkp_diag *diag)
+hk_status hkp_io_slurp(const char *path, uint8_t **data, size_t *size, hkp_diag *diag)
 {
     *data = NULL;
     *size = 0;
@@ -167,7 +167,7 @@ static int grow(void **p, size_t *cap, size_t need, size_t elem)
     return 0;
 }
 
-int hk_io_faces_reserve(hk_io_faces *f, size_t triangles)
+int hkp_io_faces_reserve(hkp_io_faces *f, size_t triangles)
 {
     void *p = f->tri;
     int r = grow(&p, &f->tri_cap, triangles, 3 * sizeof(uint32_t));
@@ -175,10 +175,10 @@ int hk_io_faces_reserve(hk_io_faces *f, size_t triangles)
     return r;
 }
 
-int hk_io_faces_add(hk_io_faces *f, const uint32_t *idx, uint32_t n)
+int hkp_io_faces_add(hkp_io_faces *f, const uint32_t *idx, uint32_t n)
 {
     if (n == 3) {
-        if (f->tri_n == f->tri_cap && hk_io_faces_reserve(f, f->tri_n + 1))
+        if (f->tri_n == f->tri_cap && hkp_io_faces_reserve(f, f->tri_n + 1))
             return -1;
         memcpy(f->tri + 3 * f->tri_n, idx, 3 * sizeof(uint32_t));
         f->tri_n++;
@@ -198,7 +198,7 @@ int hk_io_faces_add(hk_io_faces *f, const uint32_t *idx, uint32_t n)
     return 0;
 }
 
-int hk_io_faces_finish(hk_io_faces *f, const double *positions, uint32_t **tri, uint32_t *count)
+int hkp_io_faces_finish(hkp_io_faces *f, const double *positions, uint32_t **tri, uint32_t *count)
 {
     size_t extra = 0;
     for (size_t i = 0; i < f->npoly; i++)
@@ -206,11 +206,11 @@ int hk_io_faces_finish(hk_io_faces *f, const double *positions, uint32_t **tri, 
     size_t total = f->tri_n + extra;
     if (total > UINT32_MAX)
         return -1;
-    if (total > f->tri_cap && hk_io_faces_reserve(f, total))
+    if (total > f->tri_cap && hkp_io_faces_reserve(f, total))
         return -1;
     size_t at = 0;
     for (size_t i = 0; i < f->npoly; i++) {
-        hk_io_triangulate(positions, f->poly + at, f->poly_len[i], f->tri + 3 * f->tri_n);
+        hkp_io_triangulate(positions, f->poly + at, f->poly_len[i], f->tri + 3 * f->tri_n);
         f->tri_n += f->poly_len[i] - 2;
         at += f->poly_len[i];
     }
@@ -221,7 +221,7 @@ int hk_io_faces_finish(hk_io_faces *f, const double *positions, uint32_t **tri, 
     return 0;
 }
 
-void hk_io_faces_free(hk_io_faces *f)
+void hkp_io_faces_free(hkp_io_faces *f)
 {
     free(f->tri);
     free(f->poly);
@@ -249,7 +249,7 @@ static void fan(const uint32_t *idx, uint32_t n, uint32_t *out)
 /* Ear clipping is O(n^2)..O(n^3); bigger polygons (rare in scans) are fanned. */
 #define HK_IO_EAR_MAX 64
 
-void hk_io_triangulate(const double *pos, const uint32_t *idx, uint32_t n, uint32_t *out)
+void hkp_io_triangulate(const double *pos, const uint32_t *idx, uint32_t n, uint32_t *out)
 {
     if (n < 3)
         return;
@@ -326,7 +326,7 @@ void hk_io_triangulate(const double *pos, const uint32_t *idx, uint32_t n, uint3
     }
 }
 
-void hk_io_latin1_to_utf8(const char *src, size_t n, char *dst, size_t dst_size)
+void hkp_io_latin1_to_utf8(const char *src, size_t n, char *dst, size_t dst_size)
 {
     size_t o = 0;
     for (size_t i = 0; i < n && src[i]; i++) {

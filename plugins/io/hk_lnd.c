@@ -34,7 +34,7 @@ static int lm_init(lm_build *b)
     for (int i = 0; i < HK_CAESAR_LANDMARK_COUNT; i++) {
         hk_landmark l;
         memset(&l, 0, sizeof l);
-        snprintf(l.name, sizeof l.name, "%s", hk_caesar_landmark_names[i]);
+        snprintf(l.name, sizeof l.name, "%s", hkp_caesar_landmark_names[i]);
         if (lm_push(b, &l))
             return -1;
     }
@@ -42,7 +42,7 @@ static int lm_init(lm_build *b)
 }
 
 /* Places one row: its canonical slot, or appended as unmatched/duplicate. */
-static int lm_place(lm_build *b, hk_io_landmarks *out, const char *utf8_name, const double *xyz,
+static int lm_place(lm_build *b, hkp_io_landmarks *out, const char *utf8_name, const double *xyz,
                     int present, int canonical_layout, const char *file, unsigned long line,
                     hkp_diag *diag)
 {
@@ -51,7 +51,7 @@ static int lm_place(lm_build *b, hk_io_landmarks *out, const char *utf8_name, co
     snprintf(l.source_name, sizeof l.source_name, "%s", utf8_name);
     memcpy(l.point, xyz, sizeof l.point);
     l.flags = present ? HK_LANDMARK_PRESENT : 0;
-    int idx = hk_caesar_match(utf8_name);
+    int idx = hkp_caesar_match(utf8_name);
     if (!canonical_layout || idx < 0) {
         snprintf(l.name, sizeof l.name, "%s", utf8_name);
         if (canonical_layout) {
@@ -62,7 +62,7 @@ static int lm_place(lm_build *b, hk_io_landmarks *out, const char *utf8_name, co
         }
         return lm_push(b, &l);
     }
-    snprintf(l.name, sizeof l.name, "%s", hk_caesar_landmark_names[idx]);
+    snprintf(l.name, sizeof l.name, "%s", hkp_caesar_landmark_names[idx]);
     hk_landmark *slot = &b->items[idx];
     if (!slot->source_name[0]) {
         *slot = l;
@@ -83,7 +83,7 @@ static int lm_place(lm_build *b, hk_io_landmarks *out, const char *utf8_name, co
     return lm_push(b, &l);
 }
 
-static void lm_finish(lm_build *b, hk_io_landmarks *out, int canonical_layout)
+static void lm_finish(lm_build *b, hkp_io_landmarks *out, int canonical_layout)
 {
     out->items = b->items;
     out->count = b->n;
@@ -159,7 +159,7 @@ static int ieq(const char *a, const char *b)
 static const char *const lnd_cols[7] = {"index", "column 2", "column 3", "quality",
                                         "X", "Y", "Z"};
 
-hk_status hk_lnd_read_mem(const uint8_t *buf, size_t size, const char *name, hk_io_landmarks *out,
+hk_status hkp_lnd_read_mem(const uint8_t *buf, size_t size, const char *name, hkp_io_landmarks *out,
                           hkp_diag *diag)
 {
     memset(out, 0, sizeof *out);
@@ -258,7 +258,7 @@ hk_status hk_lnd_read_mem(const uint8_t *buf, size_t size, const char *name, hk_
             goto fail;
         }
         char u8[HK_NAME_MAX];
-        hk_io_latin1_to_utf8(lname, strlen(lname), u8, sizeof u8);
+        hkp_io_latin1_to_utf8(lname, strlen(lname), u8, sizeof u8);
         double xyz[3] = {num[4] * scale, num[5] * scale, num[6] * scale};
         int present = !(num[4] == 0 && num[5] == 0 && num[6] == 0);
         if (lm_place(&b, out, u8, xyz, present, 1, name, it.no, diag)) {
@@ -288,14 +288,14 @@ fail:
     return HK_ERR_INPUT;
 }
 
-hk_status hk_lnd_read_file(const char *path, hk_io_landmarks *out, hkp_diag *diag)
+hk_status hkp_lnd_read_file(const char *path, hkp_io_landmarks *out, hkp_diag *diag)
 {
     uint8_t *buf;
     size_t size;
     memset(out, 0, sizeof *out);
-    if (hk_io_slurp(path, &buf, &size, diag))
+    if (hkp_io_slurp(path, &buf, &size, diag))
         return HK_ERR_INPUT;
-    hk_status r = hk_lnd_read_mem(buf, size, path, out, diag);
+    hk_status r = hkp_lnd_read_mem(buf, size, path, out, diag);
     free(buf);
     return r;
 }
@@ -364,8 +364,8 @@ typedef struct csv_row {
     unsigned long line;
 } csv_row;
 
-hk_status hk_lmcsv_read_mem(const uint8_t *buf, size_t size, const char *name, double scale,
-                            const char *units, hk_io_landmarks *out, hkp_diag *diag)
+hk_status hkp_lmcsv_read_mem(const uint8_t *buf, size_t size, const char *name, double scale,
+                            const char *units, hkp_io_landmarks *out, hkp_diag *diag)
 {
     memset(out, 0, sizeof *out);
     snprintf(out->units, sizeof out->units, "%s", units ? units : "m");
@@ -441,7 +441,7 @@ hk_status hk_lmcsv_read_mem(const uint8_t *buf, size_t size, const char *name, d
         for (int k = 0; k < 3; k++)
             r->xyz[k] = xyz[k] * scale;
         r->line = it.no;
-        any_match |= hk_caesar_match(r->name) >= 0;
+        any_match |= hkp_caesar_match(r->name) >= 0;
     }
     if (nrows == 0) {
         hkp_errf(diag, "%s: no landmark rows (expected 'name,x,y,z' lines)", name);
@@ -464,20 +464,20 @@ fail:
     return HK_ERR_INPUT;
 }
 
-hk_status hk_lmcsv_read_file(const char *path, double scale, const char *units,
-                             hk_io_landmarks *out, hkp_diag *diag)
+hk_status hkp_lmcsv_read_file(const char *path, double scale, const char *units,
+                             hkp_io_landmarks *out, hkp_diag *diag)
 {
     uint8_t *buf;
     size_t size;
     memset(out, 0, sizeof *out);
-    if (hk_io_slurp(path, &buf, &size, diag))
+    if (hkp_io_slurp(path, &buf, &size, diag))
         return HK_ERR_INPUT;
-    hk_status r = hk_lmcsv_read_mem(buf, size, path, scale, units, out, diag);
+    hk_status r = hkp_lmcsv_read_mem(buf, size, path, scale, units, out, diag);
     free(buf);
     return r;
 }
 
-hk_status hk_lm_write_tsv(const char *path, const hk_landmark *items, uint32_t count, double scale,
+hk_status hkp_lm_write_tsv(const char *path, const hk_landmark *items, uint32_t count, double scale,
                           hkp_diag *diag)
 {
     FILE *f = fopen(path, "w");

@@ -85,7 +85,7 @@ static void show_word(const char *w, size_t len, char *dst, size_t n)
     dst[l] = 0;
 }
 
-hk_status hk_obj_read_mem(const uint8_t *buf, size_t size, const char *name, hk_io_mesh *out,
+hk_status hkp_obj_read_mem(const uint8_t *buf, size_t size, const char *name, hkp_io_mesh *out,
                           hkp_diag *diag)
 {
     memset(out, 0, sizeof *out);
@@ -95,7 +95,7 @@ hk_status hk_obj_read_mem(const uint8_t *buf, size_t size, const char *name, hk_
     size_t vn_cap = 0;
     size_t ncolored = 0;
     double cmax = 0;
-    hk_io_faces faces = {0};
+    hkp_io_faces faces = {0};
     uint32_t *corner = NULL;
     size_t corner_cap = 0;
     size_t unknown = 0, nvt = 0;
@@ -257,7 +257,7 @@ hk_status hk_obj_read_mem(const uint8_t *buf, size_t size, const char *name, hk_
             }
             if (n > 3)
                 out->polygons++;
-            if (hk_io_faces_add(&faces, corner, n))
+            if (hkp_io_faces_add(&faces, corner, n))
                 goto oom;
         } else if (kl == 2 && !memcmp(kw, "vt", 2)) {
             nvt++;
@@ -283,7 +283,7 @@ hk_status hk_obj_read_mem(const uint8_t *buf, size_t size, const char *name, hk_
     pos.p = NULL;
     if (!out->m.positions)
         goto oom;
-    if (hk_io_faces_finish(&faces, out->m.positions, &out->m.triangles, &out->m.triangle_count))
+    if (hkp_io_faces_finish(&faces, out->m.positions, &out->m.triangles, &out->m.triangle_count))
         goto oom;
     if (nv && ncolored == nv) {
         /* Colours in 0..1 are the common convention; some tools write 0..255. */
@@ -325,39 +325,39 @@ hk_status hk_obj_read_mem(const uint8_t *buf, size_t size, const char *name, hk_
 oom:
     hkp_errf(diag, "%s:%lu: out of memory", name, line);
 fail:
-    hk_io_mesh_free(out);
+    hkp_io_mesh_free(out);
 done:
     free(pos.p);
     free(col.p);
     free(nrm.p);
     free(vn_of);
     free(corner);
-    hk_io_faces_free(&faces);
+    hkp_io_faces_free(&faces);
     return rc;
 }
 
-hk_status hk_obj_read_file(const char *path, hk_io_mesh *out, hkp_diag *diag)
+hk_status hkp_obj_read_file(const char *path, hkp_io_mesh *out, hkp_diag *diag)
 {
     uint8_t *buf;
     size_t size;
     memset(out, 0, sizeof *out);
-    if (hk_io_slurp(path, &buf, &size, diag))
+    if (hkp_io_slurp(path, &buf, &size, diag))
         return HK_ERR_INPUT;
-    hk_status r = hk_obj_read_mem(buf, size, path, out, diag);
+    hk_status r = hkp_obj_read_mem(buf, size, path, out, diag);
     free(buf);
     return r;
 }
 
-hk_status hk_obj_read_file_into(const char *path, const hkp_mesh_alloc *alloc, hk_mesh **out,
-                                hk_io_read_info *info, hkp_diag *diag)
+hk_status hkp_obj_read_file_into(const char *path, const hkp_mesh_alloc *alloc, hk_mesh **out,
+                                hkp_io_read_info *info, hkp_diag *diag)
 {
-    hk_io_mesh w;
+    hkp_io_mesh w;
     *out = NULL;
-    hk_status r = hk_obj_read_file(path, &w, diag);
-    return r ? r : hk_io_mesh_deliver(&w, alloc, out, info, path, diag);
+    hk_status r = hkp_obj_read_file(path, &w, diag);
+    return r ? r : hkp_io_mesh_deliver(&w, alloc, out, info, path, diag);
 }
 
-hk_status hk_obj_write_file(const char *path, const hk_mesh *m, const hk_obj_write_opts *o,
+hk_status hkp_obj_write_file(const char *path, const hk_mesh *m, const hkp_obj_write_opts *o,
                             hkp_diag *diag)
 {
     int wn = o->normals && m->normals && (m->flags & HK_MESH_NORMALS);

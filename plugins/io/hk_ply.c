@@ -698,10 +698,10 @@ static int bad_index(decoder *d, double v, uint32_t nv)
     return -1;
 }
 
-static int decode_faces(decoder *d, hk_io_faces *faces, uint32_t nv, hk_io_mesh *out)
+static int decode_faces(decoder *d, hkp_io_faces *faces, uint32_t nv, hkp_io_mesh *out)
 {
     const pelem *e = d->e;
-    if (hk_io_faces_reserve(faces, (size_t)e->count)) {
+    if (hkp_io_faces_reserve(faces, (size_t)e->count)) {
         hkp_errf(d->diag, "%s: out of memory for %llu faces", d->name,
                  (unsigned long long)e->count);
         return -1;
@@ -765,7 +765,7 @@ static int decode_faces(decoder *d, hk_io_faces *faces, uint32_t nv, hk_io_mesh 
             }
             if (c > 3)
                 out->polygons++;
-            if (hk_io_faces_add(faces, scratch, c))
+            if (hkp_io_faces_add(faces, scratch, c))
                 goto done;
         }
         d->p = p;
@@ -830,7 +830,7 @@ static int decode_faces(decoder *d, hk_io_faces *faces, uint32_t nv, hk_io_mesh 
         }
         if (c > 3)
             out->polygons++;
-        if (hk_io_faces_add(faces, scratch, c)) {
+        if (hkp_io_faces_add(faces, scratch, c)) {
             hkp_errf(d->diag, "%s: out of memory", d->name);
             goto done;
         }
@@ -1020,8 +1020,8 @@ static int check_binary_layout(const pheader *h, const uint8_t *buf, size_t size
     return 0;
 }
 
-hk_status hk_ply_read_mem(const uint8_t *buf, size_t size, const char *name,
-                          const hk_ply_read_opts *opts, hk_io_mesh *out, hkp_diag *diag)
+hk_status hkp_ply_read_mem(const uint8_t *buf, size_t size, const char *name,
+                          const hkp_ply_read_opts *opts, hkp_io_mesh *out, hkp_diag *diag)
 {
     memset(out, 0, sizeof *out);
     out->m.struct_size = sizeof(hk_mesh);
@@ -1030,7 +1030,7 @@ hk_status hk_ply_read_mem(const uint8_t *buf, size_t size, const char *name,
         hkp_errf(diag, "%s: out of memory", name);
         return HK_ERR_INPUT;
     }
-    hk_io_faces faces = {0};
+    hkp_io_faces faces = {0};
     hk_status rc = HK_ERR_INPUT;
     if (parse_header(buf, size, name, h, diag))
         goto fail;
@@ -1094,7 +1094,7 @@ hk_status hk_ply_read_mem(const uint8_t *buf, size_t size, const char *name,
     if (h->format != F_ASCII && d.p != d.end)
         hkp_warn(diag, "%s: %zu bytes after the last element ignored", name,
                  (size_t)(d.end - d.p));
-    if (hk_io_faces_finish(&faces, out->m.positions, &out->m.triangles, &out->m.triangle_count)) {
+    if (hkp_io_faces_finish(&faces, out->m.positions, &out->m.triangles, &out->m.triangle_count)) {
         hkp_errf(diag, "%s: too many triangles", name);
         goto fail;
     }
@@ -1107,33 +1107,33 @@ hk_status hk_ply_read_mem(const uint8_t *buf, size_t size, const char *name,
     rc = HK_OK;
 fail:
     free(h);
-    hk_io_faces_free(&faces);
+    hkp_io_faces_free(&faces);
     if (rc)
-        hk_io_mesh_free(out);
+        hkp_io_mesh_free(out);
     return rc;
 }
 
-hk_status hk_ply_read_file(const char *path, const hk_ply_read_opts *opts, hk_io_mesh *out,
+hk_status hkp_ply_read_file(const char *path, const hkp_ply_read_opts *opts, hkp_io_mesh *out,
                            hkp_diag *diag)
 {
     uint8_t *buf;
     size_t size;
     memset(out, 0, sizeof *out);
-    if (hk_io_slurp(path, &buf, &size, diag))
+    if (hkp_io_slurp(path, &buf, &size, diag))
         return HK_ERR_INPUT;
-    hk_status r = hk_ply_read_mem(buf, size, path, opts, out, diag);
+    hk_status r = hkp_ply_read_mem(buf, size, path, opts, out, diag);
     free(buf);
     return r;
 }
 
-hk_status hk_ply_read_file_into(const char *path, const hk_ply_read_opts *opts,
-                                const hkp_mesh_alloc *alloc, hk_mesh **out, hk_io_read_info *info,
+hk_status hkp_ply_read_file_into(const char *path, const hkp_ply_read_opts *opts,
+                                const hkp_mesh_alloc *alloc, hk_mesh **out, hkp_io_read_info *info,
                                 hkp_diag *diag)
 {
-    hk_io_mesh w;
+    hkp_io_mesh w;
     *out = NULL;
-    hk_status r = hk_ply_read_file(path, opts, &w, diag);
-    return r ? r : hk_io_mesh_deliver(&w, alloc, out, info, path, diag);
+    hk_status r = hkp_ply_read_file(path, opts, &w, diag);
+    return r ? r : hkp_io_mesh_deliver(&w, alloc, out, info, path, diag);
 }
 
 /* ---- writer ---- */
@@ -1152,7 +1152,7 @@ static void put64(uint8_t *p, uint64_t u, int swap)
     memcpy(p, &u, 8);
 }
 
-hk_status hk_ply_write_file(const char *path, const hk_mesh *m, const hk_ply_write_opts *o,
+hk_status hkp_ply_write_file(const char *path, const hk_mesh *m, const hkp_ply_write_opts *o,
                             hkp_diag *diag)
 {
     int wn = o->normals && m->normals && (m->flags & HK_MESH_NORMALS);

@@ -139,8 +139,8 @@ hk_status hkp_section_girth(const double *pos, const uint32_t *tris, uint32_t nt
     }
     if (!nseg)
         return HK_OK;
-    hk_u64map map;
-    if (hk_u64map_init(&map, 2 * (size_t)nseg))
+    hkp_u64map map;
+    if (hkp_u64map_init(&map, 2 * (size_t)nseg))
         return HK_ERR_NOMEM;
     double *pt = malloc(sizeof(double) * 2 * 2 * nseg);
     uint32_t *nb = malloc(sizeof(uint32_t) * 2 * 2 * nseg); /* two neighbours per point */
@@ -162,7 +162,7 @@ hk_status hkp_section_girth(const double *pos, const uint32_t *tris, uint32_t nt
             if ((pa[1] >= h) == (pb[1] >= h))
                 continue;
             uint64_t key = a < b ? ((uint64_t)a << 32 | b) : ((uint64_t)b << 32 | a);
-            uint32_t id = hk_u64map_put(&map, key, np);
+            uint32_t id = hkp_u64map_put(&map, key, np);
             if (id == HK_TOPO_NONE)
                 goto done;
             if (id == np) {
@@ -258,7 +258,7 @@ hk_status hkp_section_girth(const double *pos, const uint32_t *tris, uint32_t nt
         out->hull = hull_perimeter(hp, n, hull);
     }
 done:
-    hk_u64map_free(&map);
+    hkp_u64map_free(&map);
     free(pt);
     free(nb);
     free(deg);
@@ -324,8 +324,8 @@ hk_status hkp_anthro_compute(const hk_mesh *m, const hk_landmarks *lm, double lo
             r->top_y = fmax(r->top_y, p[c][1]);
         }
         static const double o[3] = {0, 0, 0};
-        r->volume += hk_tet_volume(o, p[0], p[1], p[2]);
-        r->area += hk_tri_area(p[0], p[1], p[2]);
+        r->volume += hkp_tet_volume(o, p[0], p[1], p[2]);
+        r->area += hkp_tri_area(p[0], p[1], p[2]);
     }
     r->stature = r->top_y - r->floor_y;
     double h, x;
@@ -357,7 +357,7 @@ hk_status hkp_anthro_compute(const hk_mesh *m, const hk_landmarks *lm, double lo
     for (int s = 0; s < 2; s++) {
         const double *a = find(lm, arm[s][0]), *b = find(lm, arm[s][1]), *c = find(lm, arm[s][2]);
         if (a && b && c)
-            r->arm_length[s] = hk_v3_dist(a, b) + hk_v3_dist(b, c);
+            r->arm_length[s] = hkp_v3_dist(a, b) + hkp_v3_dist(b, c);
     }
     const double *cr = find(lm, "Crotch");
     if (cr)

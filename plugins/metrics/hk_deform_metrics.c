@@ -29,13 +29,13 @@ double hkp_mesh_volume(const double *P, uint32_t nv, const uint32_t *T, uint32_t
 {
     double o[3] = {0, 0, 0};
     for (uint32_t v = 0; v < nv; v++)
-        hk_v3_add(o, o, P + 3 * (size_t)v);
+        hkp_v3_add(o, o, P + 3 * (size_t)v);
     if (nv)
-        hk_v3_scale(o, o, 1.0 / nv);
+        hkp_v3_scale(o, o, 1.0 / nv);
     double vol = 0;
     for (uint32_t t = 0; t < nt; t++) {
         const uint32_t *v = T + 3 * (size_t)t;
-        vol += hk_tet_volume(o, P + 3 * (size_t)v[0], P + 3 * (size_t)v[1], P + 3 * (size_t)v[2]);
+        vol += hkp_tet_volume(o, P + 3 * (size_t)v[0], P + 3 * (size_t)v[1], P + 3 * (size_t)v[2]);
     }
     return vol;
 }
@@ -64,7 +64,7 @@ static int si_pair(void *user, uint32_t a, uint32_t b)
         if (ta[i] == tb[0] || ta[i] == tb[1] || ta[i] == tb[2])
             return 0;
     const double *P = c->P;
-    if (hk_tri_tri_intersect(P + 3 * (size_t)ta[0], P + 3 * (size_t)ta[1], P + 3 * (size_t)ta[2],
+    if (hkp_tri_tri_intersect(P + 3 * (size_t)ta[0], P + 3 * (size_t)ta[1], P + 3 * (size_t)ta[2],
                              P + 3 * (size_t)tb[0], P + 3 * (size_t)tb[1], P + 3 * (size_t)tb[2])) {
         if (c->rec) {
             if (2 * (size_t)c->pairs + 2 > c->rec_cap) {
@@ -92,7 +92,7 @@ static double hit_area(const double *P, const uint32_t *T, uint32_t nt, const ui
         if (hit[t]) {
             const uint32_t *v = T + 3 * (size_t)t;
             (*count)++;
-            area += hk_tri_area(P + 3 * (size_t)v[0], P + 3 * (size_t)v[1], P + 3 * (size_t)v[2]);
+            area += hkp_tri_area(P + 3 * (size_t)v[0], P + 3 * (size_t)v[1], P + 3 * (size_t)v[2]);
         }
     return area;
 }
@@ -102,16 +102,16 @@ int64_t hkp_self_intersections(const double *P, uint32_t nv, const uint32_t *T, 
 {
     *tris_hit = 0;
     *area = 0;
-    hk_tri_index *ix = hk_tri_index_build(P, nv, T, nt);
+    hkp_tri_index *ix = hkp_tri_index_build(P, nv, T, nt);
     uint8_t *hit = calloc((size_t)nt + 1, 1);
     if (!ix || !hit) {
-        hk_tri_index_free(ix);
+        hkp_tri_index_free(ix);
         free(hit);
         return -2;
     }
     si_ctx c = {P, T, hit, 0, NULL, 0};
-    int rc = hk_tri_index_self_pairs(ix, NULL, si_pair, &c);
-    hk_tri_index_free(ix);
+    int rc = hkp_tri_index_self_pairs(ix, NULL, si_pair, &c);
+    hkp_tri_index_free(ix);
     if (rc) {
         free(hit);
         return -2;
@@ -140,7 +140,7 @@ static void region_free(region *r)
     memset(r, 0, sizeof *r);
 }
 
-static double vw_get(const hk_vweights *w, uint32_t v, int32_t j)
+static double vw_get(const hkp_vweights *w, uint32_t v, int32_t j)
 {
     for (uint32_t k = w->offset[v]; k < w->offset[v + 1]; k++)
         if ((int32_t)w->joint[k] == j)
@@ -158,7 +158,7 @@ static void nearest_bones(const double *P, uint32_t nv, const hk_joint *J, uint3
         bone[v] = -1;
         for (uint32_t k = 0; k < nj; k++)
             if (J[k].parent >= 0) {
-                double d = hk_seg_dist2(P + 3 * (size_t)v, J[J[k].parent].center, J[k].center);
+                double d = hkp_seg_dist2(P + 3 * (size_t)v, J[J[k].parent].center, J[k].center);
                 if (d < best) {
                     best = d;
                     bone[v] = (int32_t)k;
@@ -170,21 +170,21 @@ static void nearest_bones(const double *P, uint32_t nv, const hk_joint *J, uint3
 /* The local-volume region of joint j, from the skeleton and the rest mesh alone (the same
  * vertices whatever the weights): within half the longest bone at j of its centre, nearest to
  * one of the bones at j (its parent bone or a child's). scratch: vertex_count uint32 + bytes. */
-static int region_build(region *r, const hk_mesh_topo *topo, const double *P, const hk_joint *J,
+static int region_build(region *r, const hkp_mesh_topo *topo, const double *P, const hk_joint *J,
                         uint32_t nj, int32_t j, const int32_t *bone, uint8_t *in, uint32_t *par)
 {
     memset(r, 0, sizeof *r);
     uint32_t nv = topo->vertex_count, nt = topo->triangle_count;
     const double *cj = J[j].center;
-    double rho = hk_v3_dist(cj, J[J[j].parent].center);
+    double rho = hkp_v3_dist(cj, J[J[j].parent].center);
     for (uint32_t k = 0; k < nj; k++)
-        if (J[k].parent == j && hk_v3_dist(cj, J[k].center) > rho)
-            rho = hk_v3_dist(cj, J[k].center);
+        if (J[k].parent == j && hkp_v3_dist(cj, J[k].center) > rho)
+            rho = hkp_v3_dist(cj, J[k].center);
     rho *= 0.5;
     for (uint32_t v = 0; v < nv; v++) {
         int32_t b = bone[v];
         in[v] = (uint8_t)(b >= 0 && (b == j || J[b].parent == j) &&
-                          hk_v3_dist2(P + 3 * (size_t)v, cj) <= rho * rho);
+                          hkp_v3_dist2(P + 3 * (size_t)v, cj) <= rho * rho);
         if (in[v])
             r->vert_count++;
     }
@@ -233,7 +233,7 @@ static int region_build(region *r, const hk_mesh_topo *topo, const double *P, co
     for (uint32_t e = 0; e < r->edge_count; e++)
         par[r->edges[2 * e]] = r->edges[2 * e], par[r->edges[2 * e + 1]] = r->edges[2 * e + 1];
     for (uint32_t e = 0; e < r->edge_count; e++)
-        hk_uf_union(par, r->edges[2 * e], r->edges[2 * e + 1]);
+        hkp_uf_union(par, r->edges[2 * e], r->edges[2 * e + 1]);
     /* number the loops in edge order (the flags now mark roots already numbered) */
     uint32_t *rid = malloc(((size_t)nv + 1) * sizeof *rid);
     if (!rid) {
@@ -241,9 +241,9 @@ static int region_build(region *r, const hk_mesh_topo *topo, const double *P, co
         return -2;
     }
     for (uint32_t e = 0; e < r->edge_count; e++)
-        in[hk_uf_find(par, r->edges[2 * e])] = 0;
+        in[hkp_uf_find(par, r->edges[2 * e])] = 0;
     for (uint32_t e = 0; e < r->edge_count; e++) {
-        uint32_t root = hk_uf_find(par, r->edges[2 * e]);
+        uint32_t root = hkp_uf_find(par, r->edges[2 * e]);
         if (!in[root]) {
             in[root] = 1;
             rid[root] = r->comp_count++;
@@ -259,38 +259,38 @@ static double region_volume(const region *r, const uint32_t *T, const double *P,
 {
     double o[3] = {0, 0, 0};
     for (uint32_t i = 0; i < r->vert_count; i++)
-        hk_v3_add(o, o, P + 3 * (size_t)r->verts[i]);
-    hk_v3_scale(o, o, 1.0 / (r->vert_count ? r->vert_count : 1));
+        hkp_v3_add(o, o, P + 3 * (size_t)r->verts[i]);
+    hkp_v3_scale(o, o, 1.0 / (r->vert_count ? r->vert_count : 1));
     double vol = 0;
     for (uint32_t i = 0; i < r->tri_count; i++) {
         const uint32_t *v = T + 3 * (size_t)r->tris[i];
-        vol += hk_tet_volume(o, P + 3 * (size_t)v[0], P + 3 * (size_t)v[1], P + 3 * (size_t)v[2]);
+        vol += hkp_tet_volume(o, P + 3 * (size_t)v[0], P + 3 * (size_t)v[1], P + 3 * (size_t)v[2]);
     }
     memset(cc, 0, 4 * (size_t)r->comp_count * sizeof *cc);
     for (uint32_t e = 0; e < r->edge_count; e++) {
         double *c = cc + 4 * (size_t)r->comp[e];
-        hk_v3_add(c, c, P + 3 * (size_t)r->edges[2 * e]);
+        hkp_v3_add(c, c, P + 3 * (size_t)r->edges[2 * e]);
         c[3] += 1;
     }
     for (uint32_t k = 0; k < r->comp_count; k++)
-        hk_v3_scale(cc + 4 * k, cc + 4 * k, 1.0 / cc[4 * k + 3]);
+        hkp_v3_scale(cc + 4 * k, cc + 4 * k, 1.0 / cc[4 * k + 3]);
     for (uint32_t e = 0; e < r->edge_count; e++) {
         const double *a = P + 3 * (size_t)r->edges[2 * e], *b = P + 3 * (size_t)r->edges[2 * e + 1];
-        vol += hk_tet_volume(o, b, a, cc + 4 * (size_t)r->comp[e]);
+        vol += hkp_tet_volume(o, b, a, cc + 4 * (size_t)r->comp[e]);
     }
     return vol;
 }
 
 /* ---- candy wrapper ----------------------------------------------------------------------- */
 
-static double candy_wrapper(const double *rest, const double *posed, const hk_vweights *w,
+static double candy_wrapper(const double *rest, const double *posed, const hkp_vweights *w,
                             const hk_joint *J, int32_t j, const double axis[3])
 {
     int32_t p = J[j].parent;
     if (p < 0)
         return NAN;
     const double *c = J[j].center;
-    double h = 0.5 * hk_v3_dist(c, J[p].center);
+    double h = 0.5 * hkp_v3_dist(c, J[p].center);
     if (!(h > 0))
         return NAN;
     double s0[HKP_CANDY_SLICES] = {0}, s1[HKP_CANDY_SLICES] = {0};
@@ -299,18 +299,18 @@ static double candy_wrapper(const double *rest, const double *posed, const hk_vw
         if (vw_get(w, v, p) + vw_get(w, v, j) < HKP_REGION_SUM)
             continue;
         double d0[3], d1[3];
-        hk_v3_sub(d0, rest + 3 * (size_t)v, c);
-        double t = hk_v3_dot(d0, axis);
+        hkp_v3_sub(d0, rest + 3 * (size_t)v, c);
+        double t = hkp_v3_dot(d0, axis);
         if (t < -h || t > h)
             continue;
         int k = (int)((t + h) / (2 * h) * HKP_CANDY_SLICES);
         if (k >= HKP_CANDY_SLICES)
             k = HKP_CANDY_SLICES - 1;
-        hk_v3_sub(d1, posed + 3 * (size_t)v, c);
-        hk_v3_madd(d0, d0, axis, -t);
-        hk_v3_madd(d1, d1, axis, -hk_v3_dot(d1, axis));
-        s0[k] += hk_v3_len(d0);
-        s1[k] += hk_v3_len(d1);
+        hkp_v3_sub(d1, posed + 3 * (size_t)v, c);
+        hkp_v3_madd(d0, d0, axis, -t);
+        hkp_v3_madd(d1, d1, axis, -hkp_v3_dot(d1, axis));
+        s0[k] += hkp_v3_len(d0);
+        s1[k] += hkp_v3_len(d1);
         cnt[k]++;
     }
     double best = NAN;
@@ -330,7 +330,7 @@ static double candy_wrapper(const double *rest, const double *posed, const hk_vw
  * pairs come from the rest list, and the traversal of the refitted tree skips them. */
 
 typedef struct si_state {
-    hk_tri_index *ix;
+    hkp_tri_index *ix;
     uint32_t *rest_pairs; /* 2 per pair */
     int64_t rest_count;
     uint8_t *hit;
@@ -340,7 +340,7 @@ typedef struct si_state {
 
 static void si_state_free(si_state *s)
 {
-    hk_tri_index_free(s->ix);
+    hkp_tri_index_free(s->ix);
     free(s->rest_pairs);
     free(s->hit);
     free(s->vcls);
@@ -352,7 +352,7 @@ static void si_state_free(si_state *s)
 static int si_rest_init(si_state *s, const hkp_deform_input *in)
 {
     uint32_t nt = in->triangle_count;
-    s->ix = hk_tri_index_build(in->rest, in->vertex_count, in->tris, nt);
+    s->ix = hkp_tri_index_build(in->rest, in->vertex_count, in->tris, nt);
     s->hit = calloc((size_t)nt + 1, 1);
     s->vcls = malloc(((size_t)in->vertex_count + 1) * sizeof *s->vcls);
     s->tcls = malloc(((size_t)nt + 1) * sizeof *s->tcls);
@@ -362,7 +362,7 @@ static int si_rest_init(si_state *s, const hkp_deform_input *in)
         free(c.rec);
         return -2;
     }
-    if (hk_tri_index_self_pairs(s->ix, NULL, si_pair, &c)) {
+    if (hkp_tri_index_self_pairs(s->ix, NULL, si_pair, &c)) {
         free(c.rec);
         return -2;
     }
@@ -372,7 +372,7 @@ static int si_rest_init(si_state *s, const hkp_deform_input *in)
 }
 
 static int64_t pose_self_intersections(si_state *s, const hkp_deform_input *in,
-                                       const hk_vweights *w, const double *M, const double *P,
+                                       const hkp_vweights *w, const double *M, const double *P,
                                        hkp_pose_result *r)
 {
     uint32_t nj = in->joint_count, nt = in->triangle_count;
@@ -403,9 +403,9 @@ static int64_t pose_self_intersections(si_state *s, const hkp_deform_input *in,
         s->tcls[t] = (c == s->vcls[v[1]] && c == s->vcls[v[2]]) ? c : HK_SPATIAL_NONE;
     }
     memset(s->hit, 0, nt);
-    hk_tri_index_refit(s->ix, P, in->tris);
+    hkp_tri_index_refit(s->ix, P, in->tris);
     si_ctx c = {P, in->tris, s->hit, 0, NULL, 0};
-    if (hk_tri_index_self_pairs(s->ix, s->tcls, si_pair, &c))
+    if (hkp_tri_index_self_pairs(s->ix, s->tcls, si_pair, &c))
         return -2;
     for (int64_t i = 0; i < s->rest_count; i++) {
         uint32_t a = s->rest_pairs[2 * i], b = s->rest_pairs[2 * i + 1];
@@ -429,7 +429,7 @@ void hkp_deform_result_free(hkp_deform_result *r)
     memset(r, 0, sizeof *r);
 }
 
-static void locality(const hk_vweights *w, hkp_deform_result *out)
+static void locality(const hkp_vweights *w, hkp_deform_result *out)
 {
     double sum = 0;
     for (uint32_t v = 0; v < w->vertex_count; v++) {
@@ -462,7 +462,7 @@ static void locality(const hk_vweights *w, hkp_deform_result *out)
     out->mass_outside_top4_mean = w->vertex_count ? sum / w->vertex_count : 0;
 }
 
-static int dirichlet(const hk_mesh_topo *topo, const double *rest, const hk_weights *W,
+static int dirichlet(const hkp_mesh_topo *topo, const double *rest, const hk_weights *W,
                      hkp_deform_result *out)
 {
     double *c = malloc(((size_t)topo->edge_count + 1) * sizeof *c);
@@ -472,12 +472,12 @@ static int dirichlet(const hk_mesh_topo *topo, const double *rest, const hk_weig
         free(u);
         return -2;
     }
-    hk_cotan_edge_weights(topo, rest, c);
+    hkp_cotan_edge_weights(topo, rest, c);
     out->dirichlet_energy = 0;
     for (uint32_t j = 0; j < W->joint_count; j++) {
         for (uint32_t k = W->joint_offset[j]; k < W->joint_offset[j + 1]; k++)
             u[W->vertex_index[k]] = W->weight[k];
-        out->joint_dirichlet[j] = 0.5 * hk_cotan_quadratic(topo, c, u);
+        out->joint_dirichlet[j] = 0.5 * hkp_cotan_quadratic(topo, c, u);
         out->dirichlet_energy += out->joint_dirichlet[j];
         for (uint32_t k = W->joint_offset[j]; k < W->joint_offset[j + 1]; k++)
             u[W->vertex_index[k]] = 0;
@@ -488,7 +488,7 @@ static int dirichlet(const hk_mesh_topo *topo, const double *rest, const hk_weig
 }
 
 /* Dominant joint of each triangle: the largest sum of its corners' weights. */
-static void dominant_joints(const hk_vweights *w, const uint32_t *T, uint32_t nt, uint32_t nj,
+static void dominant_joints(const hkp_vweights *w, const uint32_t *T, uint32_t nt, uint32_t nj,
                             double *acc, uint32_t *dom)
 {
     for (uint32_t t = 0; t < nt; t++) {
@@ -517,14 +517,14 @@ static uint32_t inverted_faces(const double *rest, const double *P, const uint32
     for (uint32_t t = 0; t < nt; t++) {
         const uint32_t *v = T + 3 * (size_t)t;
         double n0[3], n1[3], rn[3];
-        hk_tri_cross(n0, rest + 3 * (size_t)v[0], rest + 3 * (size_t)v[1], rest + 3 * (size_t)v[2]);
-        if (hk_v3_len2(n0) == 0)
+        hkp_tri_cross(n0, rest + 3 * (size_t)v[0], rest + 3 * (size_t)v[1], rest + 3 * (size_t)v[2]);
+        if (hkp_v3_len2(n0) == 0)
             continue;
-        hk_tri_cross(n1, P + 3 * (size_t)v[0], P + 3 * (size_t)v[1], P + 3 * (size_t)v[2]);
+        hkp_tri_cross(n1, P + 3 * (size_t)v[0], P + 3 * (size_t)v[1], P + 3 * (size_t)v[2]);
         const double *m = M + 16 * (size_t)dom[t];
         for (int i = 0; i < 3; i++)
             rn[i] = m[i] * n0[0] + m[4 + i] * n0[1] + m[8 + i] * n0[2];
-        if (hk_v3_dot(n1, rn) <= 0)
+        if (hkp_v3_dot(n1, rn) <= 0)
             n++;
     }
     return n;
@@ -539,16 +539,16 @@ int hkp_deform_compute(const hkp_deform_input *in, hkp_deform_result *out, hkp_d
                 in->weights->joint_count, in->weights->vertex_count, nj, nv);
         return -1;
     }
-    hk_mesh_topo topo;
+    hkp_mesh_topo topo;
     uint32_t bad = 0;
-    int rc = hk_topo_build(&topo, nv, in->tris, nt, &bad);
+    int rc = hkp_topo_build(&topo, nv, in->tris, nt, &bad);
     if (rc == -1) {
         hkp_errf(diag, "mesh: triangle %u has a vertex index >= %u", bad, nv);
         return -1;
     }
     if (rc)
         return -2;
-    hk_vweights vw;
+    hkp_vweights vw;
     region *reg = calloc((size_t)nj + 1, sizeof *reg);
     uint8_t *flags = malloc((size_t)nv + 1);
     uint32_t *par = malloc(((size_t)nv + 1) * sizeof *par);
@@ -562,7 +562,7 @@ int hkp_deform_compute(const hkp_deform_input *in, hkp_deform_result *out, hkp_d
     out->joint_dirichlet = calloc((size_t)nj + 1, sizeof *out->joint_dirichlet);
     out->joint_region = calloc((size_t)nj + 1, sizeof *out->joint_region);
     out->joint_region_volume = calloc((size_t)nj + 1, sizeof *out->joint_region_volume);
-    int vw_ok = hk_vweights_build(in->weights, &vw) == 0;
+    int vw_ok = hkp_vweights_build(in->weights, &vw) == 0;
     if (!vw_ok || !reg || !flags || !par || !bone || !dom || !acc || !rvol || !out->poses ||
         !out->joint_dirichlet || !out->joint_region || !out->joint_region_volume) {
         rc = -2;
@@ -573,7 +573,7 @@ int hkp_deform_compute(const hkp_deform_input *in, hkp_deform_result *out, hkp_d
         goto done;
     dominant_joints(&vw, in->tris, nt, nj, acc, dom);
     for (uint32_t t = 0; t < nt; t++)
-        out->rest_area += hk_tri_area(in->rest + 3 * (size_t)in->tris[3 * (size_t)t],
+        out->rest_area += hkp_tri_area(in->rest + 3 * (size_t)in->tris[3 * (size_t)t],
                                       in->rest + 3 * (size_t)in->tris[3 * (size_t)t + 1],
                                       in->rest + 3 * (size_t)in->tris[3 * (size_t)t + 2]);
     out->rest_volume = hkp_mesh_volume(in->rest, nv, in->tris, nt);
@@ -599,7 +599,7 @@ int hkp_deform_compute(const hkp_deform_input *in, hkp_deform_result *out, hkp_d
             double v0 = region_volume(&reg[j], in->tris, in->rest, cc), area = 0;
             for (uint32_t i = 0; i < reg[j].tri_count; i++) {
                 const uint32_t *t = in->tris + 3 * (size_t)reg[j].tris[i];
-                area += hk_tri_area(in->rest + 3 * (size_t)t[0], in->rest + 3 * (size_t)t[1],
+                area += hkp_tri_area(in->rest + 3 * (size_t)t[0], in->rest + 3 * (size_t)t[1],
                                     in->rest + 3 * (size_t)t[2]);
             }
             out->joint_region_volume[j] = v0;
@@ -664,8 +664,8 @@ done:
     free(cc);
     si_state_free(&si);
     if (vw_ok)
-        hk_vweights_free(&vw);
-    hk_topo_free(&topo);
+        hkp_vweights_free(&vw);
+    hkp_topo_free(&topo);
     if (rc)
         hkp_deform_result_free(out);
     return rc;

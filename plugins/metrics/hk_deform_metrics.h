@@ -67,7 +67,7 @@ int hkp_deform_compute(const hkp_deform_input *in, hkp_deform_result *out, hkp_d
 void hkp_deform_result_free(hkp_deform_result *r);
 
 /* Self-intersections of one mesh: pairs of triangles sharing no vertex that intersect
- * (hk_tri_tri_intersect), found through the triangle BVH; *tris_hit triangles take part, with
+ * (hkp_tri_tri_intersect), found through the triangle BVH; *tris_hit triangles take part, with
  * total area *area. Returns the pair count, or -2 on no memory. */
 int64_t hkp_self_intersections(const double *pos, uint32_t vertex_count, const uint32_t *tris,
                                uint32_t triangle_count, uint32_t *tris_hit, double *area);

@@ -8,7 +8,7 @@
 void hkp_point_distances(const double *a, const double *b, size_t n, double scale, float *d)
 {
     for (size_t i = 0; i < n; i++)
-        d[i] = (float)(scale * hk_v3_dist(a + 3 * i, b + 3 * i));
+        d[i] = (float)(scale * hkp_v3_dist(a + 3 * i, b + 3 * i));
 }
 
 size_t hkp_moved_distances(const double *rest, const double *a, const double *b, size_t n,
@@ -18,8 +18,8 @@ size_t hkp_moved_distances(const double *rest, const double *a, const double *b,
     double e2 = eps * eps;
     for (size_t i = 0; i < n; i++) {
         const double *r = rest + 3 * i, *p = a + 3 * i, *q = b + 3 * i;
-        if (hk_v3_dist2(p, r) > e2 || hk_v3_dist2(q, r) > e2)
-            d[m++] = (float)(scale * hk_v3_dist(p, q));
+        if (hkp_v3_dist2(p, r) > e2 || hkp_v3_dist2(q, r) > e2)
+            d[m++] = (float)(scale * hkp_v3_dist(p, q));
     }
     return m;
 }

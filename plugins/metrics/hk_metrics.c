@@ -26,8 +26,8 @@ static const char *mesh_problem(const hk_mesh *m, char *buf, size_t n)
     return NULL;
 }
 
-hk_status hk_distance_compare(const hk_mesh *a, const hk_mesh *b, const hk_distance_opts *o,
-                        hk_distance_report *out, hkp_diag *diag)
+hk_status hkp_distance_compare(const hk_mesh *a, const hk_mesh *b, const hkp_distance_opts *o,
+                        hkp_distance_report *out, hkp_diag *diag)
 {
     memset(out, 0, sizeof(*out));
     char buf[200];
@@ -41,20 +41,20 @@ hk_status hk_distance_compare(const hk_mesh *a, const hk_mesh *b, const hk_dista
         hkp_errf(diag, "the reference %s", why);
         return HK_ERR_INPUT;
     }
-    out->mm_per_unit = hk_measure_mm_scale(o->units, a, &out->units_guessed);
+    out->mm_per_unit = hkp_measure_mm_scale(o->units, a, &out->units_guessed);
     if (!(out->mm_per_unit > 0.0)) {
         hkp_errf(diag, "units '%s' unknown, expected m or mm",
                  o->units);
         return HK_ERR_INPUT;
     }
-    hk_measure_opts mo = {o->samples, o->seed, out->mm_per_unit, o->cancel};
-    int rc = hk_measure_meshes(a, b, &mo, &out->d);
+    hkp_measure_opts mo = {o->samples, o->seed, out->mm_per_unit, o->cancel};
+    int rc = hkp_measure_meshes(a, b, &mo, &out->d);
     if (rc == HK_CORE_CANCELLED)
         return HK_ERR_CANCELLED;
     if (!rc)
-        rc = hk_measure_defects(a, &out->nonmanifold_edges, &out->duplicate_faces);
+        rc = hkp_measure_defects(a, &out->nonmanifold_edges, &out->duplicate_faces);
     if (!rc)
-        rc = hk_measure_angles(a, &out->angles);
+        rc = hkp_measure_angles(a, &out->angles);
     if (rc == -2) {
         hkp_errf(diag, "out of memory");
         return HK_ERR_NOMEM;

@@ -9,15 +9,15 @@
 #include <stdlib.h>
 #include <string.h>
 
-int hk_closed_check(const hk_mesh *m, hk_closed_report *r)
+int hkp_closed_check(const hk_mesh *m, hkp_closed_report *r)
 {
     memset(r, 0, sizeof *r);
-    hk_mesh_topo t;
-    if (hk_topo_build(&t, m->vertex_count, m->triangles, m->triangle_count, NULL))
+    hkp_mesh_topo t;
+    if (hkp_topo_build(&t, m->vertex_count, m->triangles, m->triangle_count, NULL))
         return -1;
-    hk_topo_summary s;
-    if (hk_topo_summarize(&t, &s)) {
-        hk_topo_free(&t);
+    hkp_topo_summary s;
+    if (hkp_topo_summarize(&t, &s)) {
+        hkp_topo_free(&t);
         return -2;
     }
     r->boundary_loops = s.boundary_loops;
@@ -31,18 +31,18 @@ int hk_closed_check(const hk_mesh *m, hk_closed_report *r)
     r->genus = (2 * (int64_t)s.components_by_edge - s.euler - (int64_t)s.boundary_loops) / 2;
     r->closed_manifold = s.closed && s.edge_manifold && s.oriented && s.nonmanifold_vertices == 0 &&
                          s.triangles > 0;
-    hk_topo_free(&t);
+    hkp_topo_free(&t);
     return 0;
 }
 
-int64_t hk_patch_labels_from_new(const hk_mesh *m, const uint8_t *is_new, uint32_t *label)
+int64_t hkp_patch_labels_from_new(const hk_mesh *m, const uint8_t *is_new, uint32_t *label)
 {
-    hk_mesh_topo t;
-    if (hk_topo_build(&t, m->vertex_count, m->triangles, m->triangle_count, NULL))
+    hkp_mesh_topo t;
+    if (hkp_topo_build(&t, m->vertex_count, m->triangles, m->triangle_count, NULL))
         return -1;
     uint32_t *stack = malloc(((size_t)m->triangle_count + 1) * sizeof *stack);
     if (!stack) {
-        hk_topo_free(&t);
+        hkp_topo_free(&t);
         return -2;
     }
     for (uint32_t f = 0; f < m->triangle_count; f++) {
@@ -69,11 +69,11 @@ int64_t hk_patch_labels_from_new(const hk_mesh *m, const uint8_t *is_new, uint32
         n++;
     }
     free(stack);
-    hk_topo_free(&t);
+    hkp_topo_free(&t);
     return n;
 }
 
-void hk_patch_error_free(hk_patch_error *e)
+void hkp_patch_error_free(hkp_patch_error *e)
 {
     free(e->max);
     free(e->rms);
@@ -81,19 +81,19 @@ void hk_patch_error_free(hk_patch_error *e)
     memset(e, 0, sizeof *e);
 }
 
-int hk_patch_error_compute(const hk_mesh *m, const uint32_t *pt, uint32_t np,
-                           const hk_mesh *truth, hk_patch_error *out)
+int hkp_patch_error_compute(const hk_mesh *m, const uint32_t *pt, uint32_t np,
+                           const hk_mesh *truth, hkp_patch_error *out)
 {
     memset(out, 0, sizeof *out);
     out->patch_count = np;
     out->max = calloc(np + 1, sizeof *out->max);
     out->rms = calloc(np + 1, sizeof *out->rms);
     out->vertices = calloc(np + 1, sizeof *out->vertices);
-    hk_tri_index *ix = hk_tri_index_build(truth->positions, truth->vertex_count,
+    hkp_tri_index *ix = hkp_tri_index_build(truth->positions, truth->vertex_count,
                                           truth->triangles, truth->triangle_count);
     if (!out->max || !out->rms || !out->vertices || !ix) {
-        hk_tri_index_free(ix);
-        hk_patch_error_free(out);
+        hkp_tri_index_free(ix);
+        hkp_patch_error_free(out);
         return -2;
     }
     double all2 = 0;
@@ -105,13 +105,13 @@ int hk_patch_error_compute(const hk_mesh *m, const uint32_t *pt, uint32_t np,
         const uint32_t *v = m->triangles + 3 * (size_t)f;
         double s[4][3] = {{0, 0, 0}};
         for (int k = 0; k < 3; k++) {
-            hk_v3_copy(s[k + 1], m->positions + 3 * (size_t)v[k]);
-            hk_v3_madd(s[0], s[0], s[k + 1], 1.0 / 3);
+            hkp_v3_copy(s[k + 1], m->positions + 3 * (size_t)v[k]);
+            hkp_v3_madd(s[0], s[0], s[k + 1], 1.0 / 3);
         }
         /* centroid plus the corners: each corner is seen once per incident patch triangle */
         for (int k = 0; k < 4; k++) {
-            hk_closest c;
-            if (!hk_tri_index_closest(ix, s[k], INFINITY, &c))
+            hkp_closest c;
+            if (!hkp_tri_index_closest(ix, s[k], INFINITY, &c))
                 continue;
             out->max[p] = fmax(out->max[p], c.distance);
             out->rms[p] += c.distance * c.distance;
@@ -124,6 +124,6 @@ int hk_patch_error_compute(const hk_mesh *m, const uint32_t *pt, uint32_t np,
     for (uint32_t p = 0; p < np; p++)
         out->rms[p] = out->vertices[p] ? sqrt(out->rms[p] / out->vertices[p]) : 0;
     out->overall_rms = alln ? sqrt(all2 / (double)alln) : 0;
-    hk_tri_index_free(ix);
+    hkp_tri_index_free(ix);
     return 0;
 }

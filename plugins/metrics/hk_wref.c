@@ -25,23 +25,23 @@ static int resolve_joint(const char *const *names, uint32_t n, const char *name)
         if (j >= 0)
             return j;
         const char *up = NULL;
-        for (uint32_t k = 0; k < hk_wref_parent_count; k++)
-            if (!strcmp(hk_wref_parents[k].joint, name))
-                up = hk_wref_parents[k].parent;
+        for (uint32_t k = 0; k < hkp_wref_parent_count; k++)
+            if (!strcmp(hkp_wref_parents[k].joint, name))
+                up = hkp_wref_parents[k].parent;
         name = up;
     }
     return -1;
 }
 
-void hk_wref_bonemap_free(hk_wref_bonemap *m)
+void hkp_wref_bonemap_free(hkp_wref_bonemap *m)
 {
     free(m->names);
     free(m->joint);
     memset(m, 0, sizeof *m);
 }
 
-int hk_wref_map_bones(const hkp_json_doc *rig, const char *const *joint_names, uint32_t joint_count,
-                      hk_wref_bonemap *out, char *err, size_t n)
+int hkp_wref_map_bones(const hkp_json_doc *rig, const char *const *joint_names, uint32_t joint_count,
+                      hkp_wref_bonemap *out, char *err, size_t n)
 {
     memset(out, 0, sizeof *out);
     const hkp_json_node *bones = hkp_json_get(rig, hkp_json_root(rig), "bones");
@@ -56,7 +56,7 @@ int hk_wref_map_bones(const hkp_json_doc *rig, const char *const *joint_names, u
     const char **parent = calloc(nb, sizeof *parent);
     if (!out->names || !out->joint || !parent) {
         free(parent);
-        hk_wref_bonemap_free(out);
+        hkp_wref_bonemap_free(out);
         snprintf(err, n, "out of memory");
         return -2;
     }
@@ -71,7 +71,7 @@ int hk_wref_map_bones(const hkp_json_doc *rig, const char *const *joint_names, u
                      "bone name or null)",
                      b->line, name);
             free(parent);
-            hk_wref_bonemap_free(out);
+            hkp_wref_bonemap_free(out);
             return -1;
         }
         snprintf(out->names[i], sizeof out->names[i], "%s", name);
@@ -84,9 +84,9 @@ int hk_wref_map_bones(const hkp_json_doc *rig, const char *const *joint_names, u
         /* walk up the rig to the first bone of the table; a cycle ends after nb steps */
         for (uint32_t step = 0; b && step <= nb; step++) {
             const char *jn = NULL;
-            for (uint32_t k = 0; k < hk_wref_anchor_count; k++)
-                if (!strcmp(hk_wref_anchors[k].bone, b))
-                    jn = hk_wref_anchors[k].joint;
+            for (uint32_t k = 0; k < hkp_wref_anchor_count; k++)
+                if (!strcmp(hkp_wref_anchors[k].bone, b))
+                    jn = hkp_wref_anchors[k].joint;
             if (jn) {
                 int j = resolve_joint(joint_names, joint_count, jn);
                 if (j < 0) {
@@ -113,11 +113,11 @@ int hk_wref_map_bones(const hkp_json_doc *rig, const char *const *joint_names, u
     }
     free(parent);
     if (rc)
-        hk_wref_bonemap_free(out);
+        hkp_wref_bonemap_free(out);
     return rc;
 }
 
-int hk_wref_base_weights(const hkp_json_doc *weights, const char *name, const hk_wref_bonemap *map,
+int hkp_wref_base_weights(const hkp_json_doc *weights, const char *name, const hkp_wref_bonemap *map,
                          uint32_t joint_count, double *Wbase, char *err, size_t n)
 {
     const uint32_t nv = HK_WREF_BASE_VERTICES;
@@ -177,7 +177,7 @@ int hk_wref_base_weights(const hkp_json_doc *weights, const char *name, const hk
     return 0;
 }
 
-int hk_wref_subdivided(const double *Wbase, uint32_t base_count, uint32_t joint_count,
+int hkp_wref_subdivided(const double *Wbase, uint32_t base_count, uint32_t joint_count,
                        uint32_t vertex_count, const uint32_t *tris, uint32_t tri_count, double *W,
                        char *err, size_t n)
 {
@@ -188,9 +188,9 @@ int hk_wref_subdivided(const double *Wbase, uint32_t base_count, uint32_t joint_
                  vertex_count, nb);
         return -1;
     }
-    hk_mesh_topo t;
+    hkp_mesh_topo t;
     uint32_t bad = 0;
-    int rc = hk_topo_build(&t, vertex_count, tris, tri_count, &bad);
+    int rc = hkp_topo_build(&t, vertex_count, tris, tri_count, &bad);
     if (rc) {
         if (rc == -1)
             snprintf(err, n, "triangle %u names a vertex past %u", bad, vertex_count);
@@ -202,7 +202,7 @@ int hk_wref_subdivided(const double *Wbase, uint32_t base_count, uint32_t joint_
     uint32_t *off = NULL, *nbr = NULL;
     uint8_t *kind = calloc(vertex_count, 1); /* 0 vertex point, 1 edge point, 2 face point */
     rc = -2;
-    if (!kind || hk_topo_vertex_edges(&t, &off, &nbr)) {
+    if (!kind || hkp_topo_vertex_edges(&t, &off, &nbr)) {
         snprintf(err, n, "out of memory");
         goto done;
     }
@@ -318,37 +318,37 @@ int hk_wref_subdivided(const double *Wbase, uint32_t base_count, uint32_t joint_
             W[k] = 0;
     rc = 0;
 done:
-    hk_topo_free(&t);
+    hkp_topo_free(&t);
     free(off);
     free(nbr);
     free(kind);
     return rc;
 }
 
-int hk_wref_transfer(const double *Wclean, uint32_t joint_count, const double *clean_positions,
+int hkp_wref_transfer(const double *Wclean, uint32_t joint_count, const double *clean_positions,
                      uint32_t clean_vertex_count, const uint32_t *clean_tris,
                      uint32_t clean_tri_count, const double *query, uint32_t query_count, double *R,
-                     double *dist_max, double *dist_mean, const hk_cancel *cancel)
+                     double *dist_max, double *dist_mean, const hkp_cancel *cancel)
 {
     *dist_max = *dist_mean = 0;
     if (!clean_tri_count)
         return -1;
-    hk_tri_index *ix =
-        hk_tri_index_build(clean_positions, clean_vertex_count, clean_tris, clean_tri_count);
+    hkp_tri_index *ix =
+        hkp_tri_index_build(clean_positions, clean_vertex_count, clean_tris, clean_tri_count);
     if (!ix)
         return -2;
     const size_t nj = joint_count;
     double sum = 0;
     for (uint32_t i = 0; i < query_count; i++) {
-        if ((i & 4095) == 4095 && hk_cancel_now(cancel)) {
-            hk_tri_index_free(ix);
+        if ((i & 4095) == 4095 && hkp_cancel_now(cancel)) {
+            hkp_tri_index_free(ix);
             return HK_CORE_CANCELLED;
         }
-        hk_closest c;
+        hkp_closest c;
         double *r = R + (size_t)i * nj;
         memset(r, 0, nj * sizeof *r);
-        if (!hk_tri_index_closest(ix, query + 3 * (size_t)i, INFINITY, &c)) {
-            hk_tri_index_free(ix);
+        if (!hkp_tri_index_closest(ix, query + 3 * (size_t)i, INFINITY, &c)) {
+            hkp_tri_index_free(ix);
             return -1;
         }
         const uint32_t *tr = clean_tris + 3 * (size_t)c.triangle;
@@ -360,11 +360,11 @@ int hk_wref_transfer(const double *Wclean, uint32_t joint_count, const double *c
         sum += c.distance;
     }
     *dist_mean = query_count ? sum / query_count : 0;
-    hk_tri_index_free(ix);
+    hkp_tri_index_free(ix);
     return 0;
 }
 
-void hk_wref_parts(const char *const *joint_names, const int32_t *parents, uint32_t joint_count,
+void hkp_wref_parts(const char *const *joint_names, const int32_t *parents, uint32_t joint_count,
                    uint8_t *part)
 {
     static const char *const heads[4] = {"l_shoulder", "r_shoulder", "l_hip", "r_hip"};
@@ -394,8 +394,8 @@ static uint32_t argmax(const double *r, uint32_t n)
     return b;
 }
 
-void hk_wref_score(const double *W, const double *R, uint32_t vertex_count, uint32_t joint_count,
-                   const uint8_t *part, hk_wref_scores *s, uint32_t *confusion)
+void hkp_wref_score(const double *W, const double *R, uint32_t vertex_count, uint32_t joint_count,
+                   const uint8_t *part, hkp_wref_scores *s, uint32_t *confusion)
 {
     memset(s, 0, sizeof *s);
     if (confusion)

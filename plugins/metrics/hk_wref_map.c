@@ -15,7 +15,7 @@
  * chest, neck and shoulder girdle on vl5, as segment.planes gives it. */
 #include "hk_wref.h"
 
-const hk_wref_anchor hk_wref_anchors[] = {
+const hkp_wref_anchor hkp_wref_anchors[] = {
     {"root", "humanoid_root"}, /* with pelvis.L/R and spine05 (they start at the pelvis centre) */
     {"spine04", "sacroiliac"},
     {"spine03", "vl5"},
@@ -51,10 +51,10 @@ const hk_wref_anchor hk_wref_anchors[] = {
     {"toe4-1.R", "r_metatarsophalangeal_2"},
     {"toe5-1.R", "r_metatarsophalangeal_2"},
 };
-const uint32_t hk_wref_anchor_count = sizeof hk_wref_anchors / sizeof hk_wref_anchors[0];
+const uint32_t hkp_wref_anchor_count = sizeof hkp_wref_anchors / sizeof hkp_wref_anchors[0];
 
 /* H-Anim 2.0 parents (ISO/IEC 19774-1) of the LOA-2 joints above. */
-const hk_wref_parent hk_wref_parents[] = {
+const hkp_wref_parent hkp_wref_parents[] = {
     {"vt10", "vl5"},
     {"vt1", "vt10"},
     {"vc7", "vt1"},
@@ -63,11 +63,11 @@ const hk_wref_parent hk_wref_parents[] = {
     {"r_sternoclavicular", "vc7"},
     {"r_acromioclavicular", "r_sternoclavicular"},
 };
-const uint32_t hk_wref_parent_count = sizeof hk_wref_parents / sizeof hk_wref_parents[0];
+const uint32_t hkp_wref_parent_count = sizeof hkp_wref_parents / sizeof hkp_wref_parents[0];
 
-const char *const hk_wref_loa1_names[HK_WREF_LOA1_JOINTS] = {
+const char *const hkp_wref_loa1_names[HK_WREF_LOA1_JOINTS] = {
     "humanoid_root", "sacroiliac", "l_hip", "l_knee", "l_talocrural", "l_metatarsophalangeal_2",
     "r_hip", "r_knee", "r_talocrural", "r_metatarsophalangeal_2", "vl5", "skullbase",
     "l_shoulder", "l_elbow", "l_radiocarpal", "r_shoulder", "r_elbow", "r_radiocarpal"};
-const int32_t hk_wref_loa1_parents[HK_WREF_LOA1_JOINTS] = {-1, 0, 1,  2,  3,  4,  1,  6,  7,
+const int32_t hkp_wref_loa1_parents[HK_WREF_LOA1_JOINTS] = {-1, 0, 1,  2,  3,  4,  1,  6,  7,
                                                             8,  1, 10, 10, 12, 13, 10, 15, 16};

@@ -8,7 +8,7 @@
 #include <stdio.h>
 #include <string.h>
 
-const hk_option_spec hk_metrics_anthro_opts[HK_METRICS_ANTHRO_OPT_COUNT] = {
+const hk_option_spec hkp_metrics_anthro_opts[HK_METRICS_ANTHRO_OPT_COUNT] = {
     HK_OPTION_ENUM("units", "auto", "auto|m|mm",
                    "mesh units; auto: meta units.mesh, else guessed from the bounding box"),
     HK_OPTION_DOUBLE("loop_sigma_mm", "5", 0, 50,
@@ -52,7 +52,7 @@ static int find_acromions(const hk_landmarks *lm)
     return n == 2;
 }
 
-hk_status hk_metrics_anthro_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
+hk_status hkp_metrics_anthro_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
     const hk_mesh *m = body->mesh;
     if (!m || !m->triangle_count)
@@ -61,7 +61,7 @@ hk_status hk_metrics_anthro_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     int guessed = 0;
     if (!u || strcmp(u, "auto") == 0)
         u = host->meta_get(ctx, "units.mesh");
-    double s = hk_measure_mm_scale(u, m, &guessed);
+    double s = hkp_measure_mm_scale(u, m, &guessed);
     if (s == 0)
         HK_FAIL(host, ctx, HK_ERR_INPUT, "unknown units '%s' (expected m or mm)", u ? u : "");
     if (guessed)

@@ -9,7 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-const hk_option_spec hk_metrics_deform_opts[HK_METRICS_DEFORM_OPT_COUNT] = {
+const hk_option_spec hkp_metrics_deform_opts[HK_METRICS_DEFORM_OPT_COUNT] = {
     HK_OPTION_BOOL("self_intersections", "true",
                    "count intersecting triangle pairs per pose (the slowest metric)"),
     HK_OPTION_BOOL("per_pose", "true", "report every pose's metrics (pose.<name>.<metric>)"),
@@ -60,7 +60,7 @@ hk_status hkp_posed_body_check(hk_ctx *ctx, const hk_host *host, const hk_body *
     return HK_OK;
 }
 
-hk_status hk_metrics_deform_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
+hk_status hkp_metrics_deform_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
     const hk_poses *ps = body->poses;
     const hk_mesh *mesh = body->mesh;

@@ -5,8 +5,8 @@
 #include <hanimkit/hanimkit_plugin.h>
 
 #define HK_METRICS_DEFORM_OPT_COUNT 3
-extern const hk_option_spec hk_metrics_deform_opts[HK_METRICS_DEFORM_OPT_COUNT];
-hk_status hk_metrics_deform_run(hk_ctx *ctx, const hk_host *host, hk_body *body);
+extern const hk_option_spec hkp_metrics_deform_opts[HK_METRICS_DEFORM_OPT_COUNT];
+hk_status hkp_metrics_deform_run(hk_ctx *ctx, const hk_host *host, hk_body *body);
 
 /* The checks both deformation metrics make: posed meshes present, and poses, mesh, weights and
  * skeleton of one size. HK_OK or the failure (reported). */

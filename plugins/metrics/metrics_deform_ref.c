@@ -62,7 +62,7 @@ static int reference_rows(hk_ctx *ctx, const hk_host *host, const hk_body *body,
     if (!clean)
         return HKP_REPORTED;
     hkp_json_doc jr, jw;
-    hk_wref_bonemap map;
+    hkp_wref_bonemap map;
     memset(&jw, 0, sizeof jw);
     memset(&map, 0, sizeof map);
     const char **names = calloc((size_t)nj + 1, sizeof *names);
@@ -80,13 +80,13 @@ static int reference_rows(hk_ctx *ctx, const hk_host *host, const hk_body *body,
     char e2[512] = "";
     if ((rc = hkp_metrics_json_file(rig_path, &jr, err, n)) || (rc = hkp_metrics_json_file(wpath, &jw, err, n)))
         goto done;
-    if ((rc = hk_wref_map_bones(&jr, names, nj, &map, e2, sizeof e2))) {
+    if ((rc = hkp_wref_map_bones(&jr, names, nj, &map, e2, sizeof e2))) {
         snprintf(err, n, "%.400s: %.500s", rig_path, e2);
         goto done;
     }
-    if ((rc = hk_wref_base_weights(&jw, wpath, &map, nj, Wb, err, n)))
+    if ((rc = hkp_wref_base_weights(&jw, wpath, &map, nj, Wb, err, n)))
         goto done;
-    if ((rc = hk_wref_subdivided(Wb, HK_WREF_BASE_VERTICES, nj, cv, clean->triangles,
+    if ((rc = hkp_wref_subdivided(Wb, HK_WREF_BASE_VERTICES, nj, cv, clean->triangles,
                                  clean->triangle_count, Wc, e2, sizeof e2))) {
         snprintf(err, n, "%.400s: %.500s", clean_path, e2);
         goto done;
@@ -95,21 +95,21 @@ static int reference_rows(hk_ctx *ctx, const hk_host *host, const hk_body *body,
     memcpy(cpos, clean->positions, 3 * (size_t)cv * sizeof *cpos);
     const char *tm = host->meta_get(ctx, "orient.transform");
     double M[16];
-    if (tm && !hk_m4_parse(tm, M)) {
+    if (tm && !hkp_m4_parse(tm, M)) {
         snprintf(err, n, "metadata orient.transform: expected 16 numbers");
         rc = -1;
         goto done;
     }
     for (uint32_t i = 0; tm && i < cv; i++) {
         double q[3];
-        hk_m4_mul_point(q, M, cpos + 3 * (size_t)i);
+        hkp_m4_mul_point(q, M, cpos + 3 * (size_t)i);
         memcpy(cpos + 3 * (size_t)i, q, sizeof q);
     }
     double dmax, dmean;
-    hk_cancel_host ch;
-    rc = hk_wref_transfer(Wc, nj, cpos, cv, clean->triangles, clean->triangle_count,
+    hkp_cancel_host ch;
+    rc = hkp_wref_transfer(Wc, nj, cpos, cv, clean->triangles, clean->triangle_count,
                           body->mesh->positions, body->mesh->vertex_count, R, &dmax, &dmean,
-                          hk_cancel_from_host(&ch, host, ctx));
+                          hkp_cancel_from_host(&ch, host, ctx));
     if (rc == -1)
         snprintf(err, n, "%s: no triangles to carry the weights from", clean_path);
     if (!rc)
@@ -118,7 +118,7 @@ static int reference_rows(hk_ctx *ctx, const hk_host *host, const hk_body *body,
 done:
     if (rc == -2)
         snprintf(err, n, "out of memory");
-    hk_wref_bonemap_free(&map);
+    hkp_wref_bonemap_free(&map);
     hkp_json_free(&jw);
     hkp_json_free(&jr);
     free(names);
@@ -179,7 +179,7 @@ hk_status hkp_deform_ref_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     ref_agg *ja = calloc((size_t)nj + 1, sizeof *ja);
     uint32_t *off = NULL, *vi = NULL, entries = 0;
     float *wt = NULL;
-    hk_vweights vw = {0};
+    hkp_vweights vw = {0};
     hk_status st = HK_ERR_NOMEM;
     int rc = -2;
     if (!R || !Q || !all || !d || !ja)
@@ -195,7 +195,7 @@ hk_status hkp_deform_ref_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     if (hkp_weights_from_dense(nj, nv, R, &off, &vi, &wt, &entries))
         goto fail;
     hk_weights rw = {sizeof(hk_weights), nj, nv, entries, off, vi, wt};
-    if (hk_vweights_build(&rw, &vw))
+    if (hkp_vweights_build(&rw, &vw))
         goto fail;
     int per_pose = host->opt_bool(ctx, "per_pose"), per_joint = host->opt_bool(ctx, "per_joint");
     static const char *const stat_names[3] = {"mean", "p95", "max"};
@@ -207,7 +207,7 @@ hk_status hkp_deform_ref_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
             lo[c] = fmin(lo[c], mesh->positions[3 * (size_t)v + (size_t)c]);
             hi[c] = fmax(hi[c], mesh->positions[3 * (size_t)v + (size_t)c]);
         }
-    double eps = nv ? 1e-6 * hk_v3_dist(lo, hi) : 0;
+    double eps = nv ? 1e-6 * hkp_v3_dist(lo, hi) : 0;
     for (uint32_t i = 0; i < np; i++) {
         if (host->progress(ctx, (double)i / np)) {
             st = HK_ERR_CANCELLED;
@@ -278,7 +278,7 @@ fail:
         snprintf(err, sizeof err, "cancelled");
     host->error(ctx, "%s", err);
 done:
-    hk_vweights_free(&vw);
+    hkp_vweights_free(&vw);
     free(off);
     free(vi);
     free(wt);

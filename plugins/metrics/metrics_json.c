@@ -14,7 +14,7 @@ int hkp_metrics_json_file(const char *path, hkp_json_doc *doc, char *err, size_t
     hkp_diag dg;
     memset(&dg, 0, sizeof dg);
     memset(doc, 0, sizeof *doc);
-    if (hk_io_slurp(path, &data, &size, &dg)) {
+    if (hkp_io_slurp(path, &data, &size, &dg)) {
         snprintf(err, n, "%s", dg.err);
         return -1;
     }

@@ -1,4 +1,4 @@
-/* A JSON file, gzip'd or not, read with the io core's hk_io_slurp and parsed with
+/* A JSON file, gzip'd or not, read with the io core's hkp_io_slurp and parsed with
  * plugins/common/hkp_json (metrics.weights_reference and metrics.deform_reference read
  * MakeHuman's rig and weights this way). */
 #ifndef HKP_METRICS_JSON_H

@@ -32,17 +32,17 @@ static hk_status run_distance(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
     if (!body->mesh || !body->reference)
         HK_FAIL(host, ctx, HK_ERR_INPUT, "needs both a mesh and a reference");
-    hk_distance_opts o;
+    hkp_distance_opts o;
     int64_t ns = host->opt_int(ctx, "samples");
     o.samples = ns > (int64_t)UINT32_MAX ? UINT32_MAX : (uint32_t)ns;
     o.seed = (uint64_t)host->opt_int(ctx, "seed");
     const char *u = host->opt_string(ctx, "units");
     o.units = (u && strcmp(u, "auto") != 0) ? u : host->meta_get(ctx, "units.mesh");
-    hk_cancel_host ch;
-    o.cancel = hk_cancel_from_host(&ch, host, ctx);
-    hk_distance_report r;
+    hkp_cancel_host ch;
+    o.cancel = hkp_cancel_from_host(&ch, host, ctx);
+    hkp_distance_report r;
     hkp_diag dg = {{0}, NULL, NULL};
-    hk_status rc = hk_distance_compare(body->mesh, body->reference, &o, &r, &dg);
+    hk_status rc = hkp_distance_compare(body->mesh, body->reference, &o, &r, &dg);
     if (rc == HK_ERR_CANCELLED)
         return rc;
     if (rc)
@@ -85,19 +85,19 @@ static const hk_option_spec distance_opts[] = {
 
 /* ---- metrics.closed ------------------------------------------------------------------------ */
 
-static const hk_option_spec hk_closed_opt[] = {
+static const hk_option_spec hkp_closed_opt[] = {
     HK_OPTION_BOOL("require", "false", "fail the pipeline unless the mesh is a closed 2-manifold"),
     HK_OPTION_INT("require_genus", "-1", -1, 1e9,
                   "with require: also fail unless the genus is this (-1: any)"),
 };
 
-static hk_status hk_closed_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
+static hk_status hkp_closed_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
     hk_mesh *m = body->mesh;
     if (!m)
         HK_FAIL(host, ctx, HK_ERR_INPUT, "the body has no mesh");
-    hk_closed_report r;
-    int rc = hk_closed_check(m, &r);
+    hkp_closed_report r;
+    int rc = hkp_closed_check(m, &r);
     if (rc)
         HK_FAIL(host, ctx, rc == -2 ? HK_ERR_NOMEM : HK_ERR_INPUT,
                 "bad triangle index or out of memory");
@@ -126,14 +126,14 @@ static hk_status hk_closed_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
 
 /* ---- metrics.patch_error ------------------------------------------------------------------- */
 
-static const hk_option_spec hk_perr_opt[] = {
+static const hk_option_spec hkp_perr_opt[] = {
     HK_OPTION_PATH("truth", NULL, "ground-truth surface (PLY), same frame and units"),
     HK_OPTION_DOUBLE("tolerance_mm", "0.5", 0, 1e6,
                      "vertices farther than this from the reference are new (patch members)"),
     HK_OPTION_INT("report_patches", "20", 0, 100000, "per-patch metrics for the largest N"),
 };
 
-static hk_status hk_perr_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
+static hk_status hkp_perr_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
     hk_mesh *m = body->mesh, *r = body->reference;
     if (!m || !r)
@@ -149,20 +149,20 @@ static hk_status hk_perr_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     const hk_mesh *tm = rd->read_mesh(ctx, path);
     if (!tm)
         return HK_ERR_INPUT; /* read_mesh set the error, naming the file */
-    double mm = hk_measure_mm_scale(host->meta_get(ctx, "units.mesh"), m, NULL);
+    double mm = hkp_measure_mm_scale(host->meta_get(ctx, "units.mesh"), m, NULL);
     if (mm == 0)
-        mm = hk_measure_mm_scale(NULL, m, NULL);
+        mm = hkp_measure_mm_scale(NULL, m, NULL);
     uint8_t *is_new = calloc((size_t)m->vertex_count + 1, 1);
     uint32_t *label = malloc(((size_t)m->triangle_count + 1) * sizeof *label);
-    hk_patch_error pe = {0};
+    hkp_patch_error pe = {0};
     hk_status st = HK_ERR_NOMEM;
     int64_t np;
     if (!is_new || !label)
         goto done;
-    if (hk_mark_far_vertices(m, r, host->opt_double(ctx, "tolerance_mm") / mm, is_new) < 0)
+    if (hkp_mark_far_vertices(m, r, host->opt_double(ctx, "tolerance_mm") / mm, is_new) < 0)
         goto done;
-    np = hk_patch_labels_from_new(m, is_new, label);
-    if (np < 0 || hk_patch_error_compute(m, label, (uint32_t)np, tm, &pe))
+    np = hkp_patch_labels_from_new(m, is_new, label);
+    if (np < 0 || hkp_patch_error_compute(m, label, (uint32_t)np, tm, &pe))
         goto done;
     host->metric(ctx, "patches", (double)np, "patches");
     host->metric(ctx, "patch_max_mm", pe.overall_max * mm, "mm");
@@ -187,7 +187,7 @@ static hk_status hk_perr_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
               (long long)np, pe.overall_max * mm, pe.overall_rms * mm);
     st = HK_OK;
 done:
-    hk_patch_error_free(&pe);
+    hkp_patch_error_free(&pe);
     free(is_new);
     free(label);
     if (st != HK_OK)
@@ -197,31 +197,31 @@ done:
 
 /* ---- metrics.mesh_info --------------------------------------------------------------------- */
 
-static int hk_cmp_desc_u32(const void *a, const void *b)
+static int hkp_cmp_desc_u32(const void *a, const void *b)
 {
     uint32_t x = *(const uint32_t *)a, y = *(const uint32_t *)b;
     return x < y ? 1 : x > y ? -1 : 0;
 }
 
 /* What `hanimkit info` shows about a mesh: a units guess, components, holes, manifoldness. */
-static hk_status hk_mesh_info_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
+static hk_status hkp_mesh_info_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
     const hk_mesh *m = body->mesh;
-    hk_mesh_topo t;
+    hkp_mesh_topo t;
     uint32_t bad = 0;
-    int rc = hk_topo_build(&t, m->vertex_count, m->triangles, m->triangle_count, &bad);
+    int rc = hkp_topo_build(&t, m->vertex_count, m->triangles, m->triangle_count, &bad);
     if (rc == -1)
         HK_FAIL(host, ctx, HK_ERR_INPUT, "triangle %u has an out-of-range vertex", bad);
     if (rc != 0)
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory building the topology");
-    hk_topo_summary sum;
-    hk_topo_loops loops = {0};
-    if (hk_topo_summarize(&t, &sum) != 0 || hk_topo_boundary_loops(&t, &loops) != 0) {
-        hk_topo_free(&t);
+    hkp_topo_summary sum;
+    hkp_topo_loops loops = {0};
+    if (hkp_topo_summarize(&t, &sum) != 0 || hkp_topo_boundary_loops(&t, &loops) != 0) {
+        hkp_topo_free(&t);
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory summarising the topology");
     }
-    double extent = hk_mesh_extent(m);
-    const char *guess = hk_units_guess(m), *units = guess[0] ? guess : "unknown";
+    double extent = hkp_mesh_extent(m);
+    const char *guess = hkp_units_guess(m), *units = guess[0] ? guess : "unknown";
     const char *known = host->meta_get(ctx, "units.mesh");
     host->meta_set(ctx, "info.units_guess", known ? known : units);
     host->metric(ctx, "extent", extent, known ? known : units);
@@ -240,7 +240,7 @@ static hk_status hk_mesh_info_run(hk_ctx *ctx, const hk_host *host, hk_body *bod
     if (sizes) {
         for (uint32_t i = 0; i < loops.count; i++)
             sizes[i] = loops.offset[i + 1] - loops.offset[i];
-        qsort(sizes, loops.count, sizeof *sizes, hk_cmp_desc_u32);
+        qsort(sizes, loops.count, sizeof *sizes, hkp_cmp_desc_u32);
         uint32_t shown = loops.count < 10 ? loops.count : 10;
         for (uint32_t i = 0; i < shown; i++) {
             char name[32];
@@ -249,8 +249,8 @@ static hk_status hk_mesh_info_run(hk_ctx *ctx, const hk_host *host, hk_body *bod
         }
         free(sizes);
     }
-    hk_topo_loops_free(&loops);
-    hk_topo_free(&t);
+    hkp_topo_loops_free(&loops);
+    hkp_topo_free(&t);
     return HK_OK;
 }
 
@@ -280,7 +280,7 @@ static hk_status run_wref(hk_ctx *ctx, const hk_host *host, hk_body *body)
     char err[600] = "", *rig_path = NULL;
     hk_status st = HK_ERR_INPUT;
     hkp_json_doc jw, jr;
-    hk_wref_bonemap map;
+    hkp_wref_bonemap map;
     memset(&jw, 0, sizeof jw);
     memset(&jr, 0, sizeof jr);
     memset(&map, 0, sizeof map);
@@ -331,7 +331,7 @@ static hk_status run_wref(hk_ctx *ctx, const hk_host *host, hk_body *body)
         goto fail;
     }
     char e2[400] = "";
-    rc = hk_wref_map_bones(&jr, names, nj, &map, e2, sizeof e2);
+    rc = hkp_wref_map_bones(&jr, names, nj, &map, e2, sizeof e2);
     if (rc) {
         snprintf(err, sizeof err, "%s: %s", rig_path, e2);
         if (rc == -2)
@@ -347,9 +347,9 @@ static hk_status run_wref(hk_ctx *ctx, const hk_host *host, hk_body *body)
     if (!cpos || !Wb || !Wc || !R || !W)
         goto nomem;
     memcpy(cpos, clean->positions, 3 * (size_t)cv * sizeof *cpos);
-    if (hk_wref_base_weights(&jw, wpath, &map, nj, Wb, err, sizeof err))
+    if (hkp_wref_base_weights(&jw, wpath, &map, nj, Wb, err, sizeof err))
         goto fail;
-    rc = hk_wref_subdivided(Wb, HK_WREF_BASE_VERTICES, nj, cv, clean->triangles,
+    rc = hkp_wref_subdivided(Wb, HK_WREF_BASE_VERTICES, nj, cv, clean->triangles,
                             clean->triangle_count, Wc, e2, sizeof e2);
     if (rc) {
         snprintf(err, sizeof err, "%s: %s", clean_path, e2);
@@ -361,20 +361,20 @@ static hk_status run_wref(hk_ctx *ctx, const hk_host *host, hk_body *body)
     const char *tm = host->meta_get(ctx, "orient.transform");
     if (tm) {
         double M[16];
-        if (!hk_m4_parse(tm, M)) {
+        if (!hkp_m4_parse(tm, M)) {
             snprintf(err, sizeof err, "metadata orient.transform: expected 16 numbers");
             goto fail;
         }
         for (uint32_t i = 0; i < cv; i++) {
             double *p = cpos + 3 * (size_t)i, q[3];
-            hk_m4_mul_point(q, M, p);
+            hkp_m4_mul_point(q, M, p);
             memcpy(p, q, sizeof q);
         }
     }
     double dmax, dmean;
-    hk_cancel_host ch;
-    rc = hk_wref_transfer(Wc, nj, cpos, cv, clean->triangles, clean->triangle_count,
-                          m->positions, nv, R, &dmax, &dmean, hk_cancel_from_host(&ch, host, ctx));
+    hkp_cancel_host ch;
+    rc = hkp_wref_transfer(Wc, nj, cpos, cv, clean->triangles, clean->triangle_count,
+                          m->positions, nv, R, &dmax, &dmean, hkp_cancel_from_host(&ch, host, ctx));
     if (rc == -2)
         goto nomem;
     if (rc == HK_CORE_CANCELLED) {
@@ -390,12 +390,12 @@ static hk_status run_wref(hk_ctx *ctx, const hk_host *host, hk_body *body)
         snprintf(err, sizeof err, "a weight names a vertex past the mesh");
         goto fail;
     }
-    hk_wref_parts(names, parents, nj, part);
-    hk_wref_scores s;
+    hkp_wref_parts(names, parents, nj, part);
+    hkp_wref_scores s;
     conf = calloc((size_t)nj * nj + 1, sizeof *conf);
     if (!conf)
         goto nomem;
-    hk_wref_score(W, R, nv, nj, part, &s, conf);
+    hkp_wref_score(W, R, nv, nj, part, &s, conf);
     const char *u = host->meta_get(ctx, "units.mesh");
     double mm = u && !strcmp(u, "m") ? 1000.0 : u && !strcmp(u, "mm") ? 1.0 : 0.0;
     host->metric(ctx, "vertices", nv, "vertices");
@@ -458,7 +458,7 @@ done:
     free(Wc);
     free(R);
     free(W);
-    hk_wref_bonemap_free(&map);
+    hkp_wref_bonemap_free(&map);
     hkp_json_free(&jw);
     hkp_json_free(&jr);
     free(cpos);
@@ -492,24 +492,24 @@ static const hk_stage stages[] = {
     HK_STAGE("metrics.deform", "metrics", "1.0.0",
              "deformation quality over the posed meshes: volume, local volume, candy wrapper, "
              "self-intersections, inverted faces; weight smoothness and locality",
-             hk_metrics_deform_opts,
+             hkp_metrics_deform_opts,
              HK_SLOT_MESH | HK_SLOT_SKELETON | HK_SLOT_WEIGHTS | HK_SLOT_POSES, 0,
-             hk_metrics_deform_run),
+             hkp_metrics_deform_run),
     HK_STAGE_M("metrics.closed", "metrics", "1.0.0",
                "report whether the mesh is a closed 2-manifold: loops, non-manifold edges, "
                "components, Euler characteristic, genus",
-               hk_closed_opt, HK_SLOT_MESH, 0, hk_closed_run, closed_metrics),
+               hkp_closed_opt, HK_SLOT_MESH, 0, hkp_closed_run, closed_metrics),
     HK_STAGE_M("metrics.patch_error", "metrics", "1.0.0",
                "distance of filled patches to a ground-truth surface, per patch and overall (mm)",
-               hk_perr_opt, HK_SLOT_MESH | HK_SLOT_REFERENCE, 0, hk_perr_run, perr_metrics),
+               hkp_perr_opt, HK_SLOT_MESH | HK_SLOT_REFERENCE, 0, hkp_perr_run, perr_metrics),
     HK_STAGE_NOOPT("metrics.mesh_info", "metrics", "1.0.0",
                    "units guess, components, holes (boundary loops, largest first) and "
                    "non-manifold counts of the mesh",
-                   HK_SLOT_MESH, 0, hk_mesh_info_run),
+                   HK_SLOT_MESH, 0, hkp_mesh_info_run),
     HK_STAGE("metrics.anthropometry", "metrics", "1.1.0",
              "body measurements from the mesh and its CAESAR landmarks: stature, chest, waist and "
              "hip girths (tape and section loop), arm length, crotch height, volume, area",
-             hk_metrics_anthro_opts, HK_SLOT_MESH | HK_SLOT_LANDMARKS, 0, hk_metrics_anthro_run),
+             hkp_metrics_anthro_opts, HK_SLOT_MESH | HK_SLOT_LANDMARKS, 0, hkp_metrics_anthro_run),
     HK_STAGE("metrics.weights_reference", "metrics", "1.0.0",
              "skin weights against MakeHuman's artist weights carried from the body's clean.ply: "
              "L1 difference, dominant-joint agreement, leakage across body parts",

@@ -12,7 +12,7 @@
 #include <string.h>
 #include <strings.h>
 
-void hk_motion_free(hk_motion *m)
+void hkp_motion_free(hk_motion *m)
 {
     if (!m)
         return;
@@ -21,14 +21,14 @@ void hk_motion_free(hk_motion *m)
     memset(m, 0, sizeof *m);
 }
 
-int hk_motion_clone(const hk_motion *src, hk_motion *dst)
+int hkp_motion_clone(const hk_motion *src, hk_motion *dst)
 {
     memset(dst, 0, sizeof *dst);
     size_t nj = src->joint_count, nv = (size_t)src->channel_count * src->frame_count;
     dst->joints = malloc((nj ? nj : 1) * sizeof *dst->joints);
     dst->frames = malloc((nv ? nv : 1) * sizeof *dst->frames);
     if (!dst->joints || !dst->frames) {
-        hk_motion_free(dst);
+        hkp_motion_free(dst);
         return -1;
     }
     dst->struct_size = sizeof *dst;
@@ -425,7 +425,7 @@ static int parse_motion(bvh_parser *ps, hk_motion *m)
     return 0;
 }
 
-hk_status hk_bvh_read_mem(const char *buf, size_t size, const char *name,
+hk_status hkp_bvh_read_mem(const char *buf, size_t size, const char *name,
                           const hkp_motion_alloc *alloc, hk_motion **out, hkp_diag *diag)
 {
     *out = NULL;
@@ -440,12 +440,12 @@ hk_status hk_bvh_read_mem(const char *buf, size_t size, const char *name,
         ps.p += 3;
     w.struct_size = sizeof w;
     if (parse_hierarchy(&ps, &w) || parse_motion(&ps, &w)) {
-        hk_motion_free(&w);
+        hkp_motion_free(&w);
         return HK_ERR_INPUT;
     }
     hk_motion *m = alloc->motion_new(alloc->user, w.joint_count, w.channel_count, w.frame_count);
     if (!m) {
-        hk_motion_free(&w);
+        hkp_motion_free(&w);
         hkp_errf(diag, "%s: out of memory", ps.name);
         return HK_ERR_INPUT;
     }
@@ -453,12 +453,12 @@ hk_status hk_bvh_read_mem(const char *buf, size_t size, const char *name,
     memcpy(m->joints, w.joints, w.joint_count * sizeof *m->joints);
     if (w.frame_count)
         memcpy(m->frames, w.frames, (size_t)w.channel_count * w.frame_count * sizeof *m->frames);
-    hk_motion_free(&w);
+    hkp_motion_free(&w);
     *out = m;
     return HK_OK;
 }
 
-hk_status hk_bvh_read_file(const char *path, const hkp_motion_alloc *alloc, hk_motion **out,
+hk_status hkp_bvh_read_file(const char *path, const hkp_motion_alloc *alloc, hk_motion **out,
                            hkp_diag *diag)
 {
     *out = NULL;
@@ -467,7 +467,7 @@ hk_status hk_bvh_read_file(const char *path, const hkp_motion_alloc *alloc, hk_m
     hk_status st = hkp_read_file(path, HK_BVH_MAX_FILE, &buf, &len, diag);
     if (st)
         return st;
-    int rc = hk_bvh_read_mem(buf, len, path, alloc, out, diag);
+    int rc = hkp_bvh_read_mem(buf, len, path, alloc, out, diag);
     free(buf);
     return hkp_status_of(rc, HK_ERR_INPUT);
 }
@@ -519,7 +519,7 @@ static void write_joint(FILE *f, const hk_motion *m, uint32_t j, int depth, int 
     fputs("}\n", f);
 }
 
-int hk_bvh_write(FILE *f, const hk_motion *m, int decimals)
+int hkp_bvh_write(FILE *f, const hk_motion *m, int decimals)
 {
     if (!m->joint_count || m->joint_count > HK_BVH_MAX_JOINTS || m->joints[0].parent != -1)
         return -1;
@@ -549,14 +549,14 @@ int hk_bvh_write(FILE *f, const hk_motion *m, int decimals)
     return ferror(f) ? -1 : 0;
 }
 
-hk_status hk_bvh_write_file(const char *path, const hk_motion *m, int decimals, hkp_diag *diag)
+hk_status hkp_bvh_write_file(const char *path, const hk_motion *m, int decimals, hkp_diag *diag)
 {
     FILE *f = fopen(path, "w");
     if (!f) {
         hkp_errf(diag, "%s: cannot write: %s", path, strerror(errno));
         return HK_ERR_FAILED;
     }
-    int rc = hk_bvh_write(f, m, decimals);
+    int rc = hkp_bvh_write(f, m, decimals);
     if (fclose(f) != 0)
         rc = -1;
     if (rc)

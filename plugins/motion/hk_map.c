@@ -9,7 +9,7 @@
 #include <string.h>
 #include <strings.h>
 
-void hk_map_free(hk_map *m)
+void hkp_map_free(hkp_map *m)
 {
     if (!m)
         return;
@@ -17,7 +17,7 @@ void hk_map_free(hk_map *m)
     memset(m, 0, sizeof *m);
 }
 
-hk_status hk_map_parse(const char *text, const char *source, hk_map *out, hkp_diag *diag)
+hk_status hkp_map_parse(const char *text, const char *source, hkp_map *out, hkp_diag *diag)
 {
     memset(out, 0, sizeof *out);
     snprintf(out->name, sizeof out->name, "%s", source);
@@ -32,7 +32,7 @@ hk_status hk_map_parse(const char *text, const char *source, hk_map *out, hkp_di
         if (len >= sizeof buf) {
             hkp_errf(diag, "%s:%u: line longer than %zu characters", source, line,
                      sizeof buf - 1);
-            hk_map_free(out);
+            hkp_map_free(out);
             return HK_ERR_INPUT;
         }
         memcpy(buf, p, len);
@@ -61,21 +61,21 @@ hk_status hk_map_parse(const char *text, const char *source, hk_map *out, hkp_di
             s[--la] = 0;
         if (!b || !lb || strchr(b, '\t')) {
             hkp_errf(diag, "%s:%u: expected 'mocap_joint<TAB>hanim_joint'", source, line);
-            hk_map_free(out);
+            hkp_map_free(out);
             return HK_ERR_INPUT;
         }
         if (la >= HK_NAME_MAX || lb >= HK_NAME_MAX) {
             hkp_errf(diag, "%s:%u: joint name longer than %d characters", source, line,
                      HK_NAME_MAX - 1);
-            hk_map_free(out);
+            hkp_map_free(out);
             return HK_ERR_INPUT;
         }
         if (out->count == cap) {
             uint32_t nc = cap ? 2 * cap : 32;
-            hk_map_row *r = realloc(out->rows, nc * sizeof *r);
+            hkp_map_row *r = realloc(out->rows, nc * sizeof *r);
             if (!r) {
                 hkp_errf(diag, "%s: out of memory", source);
-                hk_map_free(out);
+                hkp_map_free(out);
                 return HK_ERR_INPUT;
             }
             out->rows = r;
@@ -87,13 +87,13 @@ hk_status hk_map_parse(const char *text, const char *source, hk_map *out, hkp_di
     }
     if (out->count == 0) {
         hkp_errf(diag, "%s: no 'mocap_joint<TAB>hanim_joint' rows", source);
-        hk_map_free(out);
+        hkp_map_free(out);
         return HK_ERR_INPUT;
     }
     return HK_OK;
 }
 
-hk_status hk_map_read_file(const char *path, hk_map *out, hkp_diag *diag)
+hk_status hkp_map_read_file(const char *path, hkp_map *out, hkp_diag *diag)
 {
     memset(out, 0, sizeof *out);
     char *buf;
@@ -106,7 +106,7 @@ hk_status hk_map_read_file(const char *path, hk_map *out, hkp_diag *diag)
         hkp_errf(diag, "%s: contains NUL bytes; expected a text table", path);
         return HK_ERR_INPUT;
     }
-    int rc = hk_map_parse(buf, path, out, diag);
+    int rc = hkp_map_parse(buf, path, out, diag);
     free(buf);
     return hkp_status_of(rc, HK_ERR_INPUT);
 }
@@ -125,7 +125,7 @@ static int name_match(const char *table, const char *joint)
     return strcasecmp(strip_ns(table), strip_ns(joint)) == 0;
 }
 
-int hk_map_find(const hk_map *map, const hk_motion *m, const char *hanim)
+int hkp_map_find(const hkp_map *map, const hk_motion *m, const char *hanim)
 {
     for (int pass = 2; pass >= 1; pass--)
         for (uint32_t r = 0; r < map->count; r++) {
@@ -138,7 +138,7 @@ int hk_map_find(const hk_map *map, const hk_motion *m, const char *hanim)
     return -1;
 }
 
-uint32_t hk_map_score(const hk_map *map, const hk_motion *m)
+uint32_t hkp_map_score(const hkp_map *map, const hk_motion *m)
 {
     uint32_t s = 0;
     for (uint32_t j = 0; j < m->joint_count; j++) {
@@ -153,25 +153,25 @@ uint32_t hk_map_score(const hk_map *map, const hk_motion *m)
     return s;
 }
 
-hk_status hk_map_resolve(const char *spec, const hk_motion *m, hk_map *out, hkp_diag *diag)
+hk_status hkp_map_resolve(const char *spec, const hk_motion *m, hkp_map *out, hkp_diag *diag)
 {
     memset(out, 0, sizeof *out);
     if (strcmp(spec, "auto") == 0) {
         uint32_t best = 0;
         int bi = -1;
         for (int i = 0; i < 4; i++) {
-            hk_map t;
-            if (hk_map_parse(hk_map_builtin_text(hk_map_builtin_names[i]),
-                             hk_map_builtin_names[i], &t, diag))
+            hkp_map t;
+            if (hkp_map_parse(hkp_map_builtin_text(hkp_map_builtin_names[i]),
+                             hkp_map_builtin_names[i], &t, diag))
                 return HK_ERR_INPUT;
-            uint32_t s = hk_map_score(&t, m);
+            uint32_t s = hkp_map_score(&t, m);
             if (s > best) {
                 best = s;
                 bi = i;
-                hk_map_free(out);
+                hkp_map_free(out);
                 *out = t;
             } else {
-                hk_map_free(&t);
+                hkp_map_free(&t);
             }
         }
         if (bi < 0) {
@@ -182,8 +182,8 @@ hk_status hk_map_resolve(const char *spec, const hk_motion *m, hk_map *out, hkp_
         }
         return HK_OK;
     }
-    const char *text = hk_map_builtin_text(spec);
+    const char *text = hkp_map_builtin_text(spec);
     if (text)
-        return hkp_status_of(hk_map_parse(text, spec, out, diag), HK_ERR_INPUT);
-    return hkp_status_of(hk_map_read_file(spec, out, diag), HK_ERR_INPUT);
+        return hkp_status_of(hkp_map_parse(text, spec, out, diag), HK_ERR_INPUT);
+    return hkp_status_of(hkp_map_read_file(spec, out, diag), HK_ERR_INPUT);
 }

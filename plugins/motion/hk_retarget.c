@@ -81,7 +81,7 @@ static void basis_rot(double q[4], const double Bm[9], const double Bh[9])
         for (int c = 0; c < 3; c++)
             m[3 * r + c] = Bm[3 * r + 0] * Bh[3 * c + 0] + Bm[3 * r + 1] * Bh[3 * c + 1] +
                            Bm[3 * r + 2] * Bh[3 * c + 2];
-    hk_quat_from_m3(q, m);
+    hkp_quat_from_m3(q, m);
 }
 
 /* The nearest signed axis of v: 0..5 = +X -X +Y -Y +Z -Z. */
@@ -143,13 +143,13 @@ typedef struct rt_frame {
 static void frame_to_hanim(const hk_motion *src, uint32_t f, const double qF[4],
                            const double Fm[9], rt_frame *w)
 {
-    hk_motion_fk(src, f, w->wq, w->pos, NULL);
+    hkp_motion_fk(src, f, w->wq, w->pos, NULL);
     double qFi[4];
-    hk_quat_conj(qFi, qF);
+    hkp_quat_conj(qFi, qF);
     for (uint32_t j = 0; j < src->joint_count; j++) {
         double t[4];
-        hk_quat_mul(t, qF, w->wq + 4 * j);
-        hk_quat_mul(w->D + 4 * j, t, qFi);
+        hkp_quat_mul(t, qF, w->wq + 4 * j);
+        hkp_quat_mul(w->D + 4 * j, t, qFi);
         const double *p = w->pos + 3 * j;
         for (int r = 0; r < 3; r++)
             w->P[3 * j + r] = Fm[3 * r] * p[0] + Fm[3 * r + 1] * p[1] + Fm[3 * r + 2] * p[2];
@@ -167,21 +167,21 @@ static void solve_frame(const hk_joint *joints, uint32_t nj, const rt_joint *rj,
         switch (R->mode) {
         case MODE_UNMAPPED:
             if (par < 0)
-                hk_quat_identity(g);
+                hkp_quat_identity(g);
             else
                 memcpy(g, G + 4 * par, 4 * sizeof *g);
             break;
         case MODE_LEAF:
-            hk_quat_mul(g, w->D + 4 * R->mocap, R->S);
+            hkp_quat_mul(g, w->D + 4 * R->mocap, R->S);
             break;
         case MODE_SWING: {
             double T[4], d[3], b[3], s[4];
-            hk_quat_mul(T, w->D + 4 * R->twist, R->S);
-            hk_quat_rotate(d, T, R->h0);
+            hkp_quat_mul(T, w->D + 4 * R->twist, R->S);
+            hkp_quat_rotate(d, T, R->h0);
             v3sub(b, w->P + 3 * rj[R->target].mocap, w->P + 3 * R->mocap);
-            hk_quat_from_to(s, d, b);
-            hk_quat_mul(g, s, T);
-            hk_quat_normalize(g);
+            hkp_quat_from_to(s, d, b);
+            hkp_quat_mul(g, s, T);
+            hkp_quat_normalize(g);
             break;
         }
         case MODE_TRIAD: {
@@ -211,9 +211,9 @@ static int set_err(hkp_diag *diag, const char *msg)
     return -1;
 }
 
-hk_status hk_retarget(const hk_motion *src, const hk_joint *joints, uint32_t nj, const hk_map *map,
-                      const hk_retarget_params *p, const hkp_motion_alloc *alloc,
-                      hk_motion **out_motion, hk_retarget_info *info, hkp_diag *diag)
+hk_status hkp_retarget(const hk_motion *src, const hk_joint *joints, uint32_t nj, const hkp_map *map,
+                      const hkp_retarget_params *p, const hkp_motion_alloc *alloc,
+                      hk_motion **out_motion, hkp_retarget_info *info, hkp_diag *diag)
 {
     *out_motion = NULL;
     memset(info, 0, sizeof *info);
@@ -240,7 +240,7 @@ hk_status hk_retarget(const hk_motion *src, const hk_joint *joints, uint32_t nj,
 
     int mi[256];
     for (uint32_t j = 0; j < nj; j++) {
-        mi[j] = hk_map_find(map, src, joints[j].name);
+        mi[j] = hkp_map_find(map, src, joints[j].name);
         info->map_index[j] = mi[j];
         info->mapped += mi[j] >= 0;
     }
@@ -264,7 +264,7 @@ hk_status hk_retarget(const hk_motion *src, const hk_joint *joints, uint32_t nj,
     double *lq = NULL, *rootp = NULL;
 
     /* ---- the mocap frame -> H-Anim frame, from the rest pose ---- */
-    hk_motion_fk(src, UINT32_MAX, w.wq, w.pos, NULL);
+    hkp_motion_fk(src, UINT32_MAX, w.wq, w.pos, NULL);
     const char *lr_pairs[2][2] = {{"l_hip", "r_hip"}, {"l_shoulder", "r_shoulder"}};
     const char *ups[] = {"skullbase", "vc7", "vt1", "vt10", "vl5", "sacroiliac"};
     int left_axis = 0, up_axis = 2; /* +X, +Y (BVH's usual) */
@@ -317,7 +317,7 @@ hk_status hk_retarget(const hk_motion *src, const hk_joint *joints, uint32_t nj,
             Fm[3 + k] = u[k];
             Fm[6 + k] = f[k];
         }
-        hk_quat_from_m3(qF, Fm);
+        hkp_quat_from_m3(qF, Fm);
         memcpy(info->frame, Fm, sizeof Fm);
     }
     frame_to_hanim(src, UINT32_MAX, qF, Fm, &w);
@@ -334,7 +334,7 @@ hk_status hk_retarget(const hk_motion *src, const hk_joint *joints, uint32_t nj,
         rt_joint *R = &rj[j];
         R->mocap = mi[j];
         R->target = R->left = R->right = -1;
-        hk_quat_identity(R->S);
+        hkp_quat_identity(R->S);
         if (mi[j] < 0) {
             R->mode = MODE_UNMAPPED;
             continue;
@@ -369,7 +369,7 @@ hk_status hk_retarget(const hk_motion *src, const hk_joint *joints, uint32_t nj,
                 if (is_ancestor(src, mi[j], mi[t]) && src->joints[mi[t]].parent >= 0)
                     R->twist = src->joints[mi[t]].parent;
                 /* D at rest is the identity, so S is the rest swing itself */
-                hk_quat_from_to(R->S, R->h0, b0);
+                hkp_quat_from_to(R->S, R->h0, b0);
                 continue;
             }
         }
@@ -430,7 +430,7 @@ hk_status hk_retarget(const hk_motion *src, const hk_joint *joints, uint32_t nj,
     rest_min = ymin;
     double anim_min = INFINITY;
     for (uint32_t s = 0; s < ns; s++) {
-        if ((s & 255) == 255 && hk_cancel_now(p->cancel)) {
+        if ((s & 255) == 255 && hkp_cancel_now(p->cancel)) {
             rc = HK_CORE_CANCELLED;
             goto done;
         }
@@ -446,11 +446,11 @@ hk_status hk_retarget(const hk_motion *src, const hk_joint *joints, uint32_t nj,
                 memcpy(rootp + 3 * (size_t)s, HP, 3 * sizeof *HP);
             } else {
                 double ci[4], d[3], r[3];
-                hk_quat_conj(ci, G + 4 * par);
-                hk_quat_mul(l, ci, G + 4 * j);
-                hk_quat_normalize(l);
+                hkp_quat_conj(ci, G + 4 * par);
+                hkp_quat_mul(l, ci, G + 4 * j);
+                hkp_quat_normalize(l);
                 v3sub(d, joints[j].center, joints[par].center);
-                hk_quat_rotate(r, G + 4 * par, d);
+                hkp_quat_rotate(r, G + 4 * par, d);
                 for (int k = 0; k < 3; k++)
                     HP[3 * j + k] = HP[3 * par + k] + r[k];
                 if (joints[j].center[1] <= foot_level)
@@ -524,8 +524,8 @@ hk_status hk_retarget(const hk_motion *src, const hk_joint *joints, uint32_t nj,
                      joints[0].center[c];
         for (uint32_t j = 0; j < nj; j++) {
             double q[4], e[3];
-            hk_quat_slerp(q, lq + ((size_t)i * nj + j) * 4, lq + ((size_t)i1 * nj + j) * 4, fr);
-            hk_quat_to_euler_deg(e, zxy, q);
+            hkp_quat_slerp(q, lq + ((size_t)i * nj + j) * 4, lq + ((size_t)i1 * nj + j) * 4, fr);
+            hkp_quat_to_euler_deg(e, zxy, q);
             uint32_t c0 = out->joints[j].first_channel + (j == 0 ? 3 : 0);
             for (int c = 0; c < 3; c++) {
                 if (prev) /* keep each angle continuous across frames */
@@ -546,8 +546,8 @@ done:
     return hkp_status_of(rc, HK_ERR_INPUT);
 }
 
-int hk_retarget_bone_angles(const hk_motion *src, const hk_motion *out,
-                            const hk_retarget_info *info, int64_t first, double *mean_deg,
+int hkp_retarget_bone_angles(const hk_motion *src, const hk_motion *out,
+                            const hkp_retarget_info *info, int64_t first, double *mean_deg,
                             double *max_deg, uint32_t *bone_count)
 {
     *mean_deg = *max_deg = 0;
@@ -564,8 +564,8 @@ int hk_retarget_bone_angles(const hk_motion *src, const hk_motion *out,
     double sum = 0;
     size_t count = 0;
     for (uint32_t f = 0; f < out->frame_count; f++) {
-        hk_motion_fk(src, (uint32_t)(first + f), mq, mp, NULL);
-        hk_motion_fk(out, f, hq, hp, NULL);
+        hkp_motion_fk(src, (uint32_t)(first + f), mq, mp, NULL);
+        hkp_motion_fk(out, f, hq, hp, NULL);
         uint32_t bones = 0;
         for (uint32_t c = 1; c < nj; c++) {
             int j = out->joints[c].parent;

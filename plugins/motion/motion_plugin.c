@@ -13,7 +13,7 @@ static hk_status run_read_bvh(hk_ctx *ctx, const hk_host *host, hk_body *body)
     hkp_diag d = {{0}, hkp_warn_to_host, &w};
     hkp_motion_alloc alloc = {hkp_motion_new_host, &w};
     hk_motion *m;
-    if (hk_bvh_read_file(host->opt_string(ctx, "path"), &alloc, &m, &d))
+    if (hkp_bvh_read_file(host->opt_string(ctx, "path"), &alloc, &m, &d))
         HK_FAIL(host, ctx, HK_ERR_INPUT, "%s", d.err);
     body->motion = m;
     host->metric(ctx, "joints", m->joint_count, "");
@@ -31,7 +31,7 @@ static hk_status run_write_bvh(hk_ctx *ctx, const hk_host *host, hk_body *body)
     if (!tmp)
         return HK_ERR_INPUT;
     hkp_diag d = {{0}, NULL, NULL};
-    if (hk_bvh_write_file(tmp, body->motion, (int)host->opt_int(ctx, "decimals"), &d))
+    if (hkp_bvh_write_file(tmp, body->motion, (int)host->opt_int(ctx, "decimals"), &d))
         HK_FAIL(host, ctx, HK_ERR_FAILED, "%s", d.err);
     return HK_OK;
 }
@@ -44,26 +44,26 @@ static hk_status run_retarget(hk_ctx *ctx, const hk_host *host, hk_body *body)
         host->log(ctx, HK_LOG_WARN, "the body's frame is '%s'; motion.retarget expects the "
                   "skeleton in the H-Anim frame (+Y up, facing +Z, metres)", frame);
     hkp_diag dg = {{0}, NULL, NULL};
-    hk_map map;
-    if (hk_map_resolve(host->opt_string(ctx, "map"), body->motion, &map, &dg))
+    hkp_map map;
+    if (hkp_map_resolve(host->opt_string(ctx, "map"), body->motion, &map, &dg))
         HK_FAIL(host, ctx, HK_ERR_INPUT, "map: %s", dg.err);
-    hk_cancel_host ch;
-    hk_retarget_params p = {host->opt_int(ctx, "first_frame"), host->opt_int(ctx, "last_frame"),
+    hkp_cancel_host ch;
+    hkp_retarget_params p = {host->opt_int(ctx, "first_frame"), host->opt_int(ctx, "last_frame"),
                             host->opt_double(ctx, "fps"), host->opt_double(ctx, "time_scale"),
                             strcmp(host->opt_string(ctx, "root_xz"), "absolute") == 0,
-                            hk_cancel_from_host(&ch, host, ctx)};
+                            hkp_cancel_from_host(&ch, host, ctx)};
     hkp_host_ref ref = {ctx, host};
     hkp_motion_alloc alloc = {hkp_motion_new_host, &ref};
     hk_motion *out;
-    hk_retarget_info *info = malloc(sizeof *info);
+    hkp_retarget_info *info = malloc(sizeof *info);
     if (!info) {
-        hk_map_free(&map);
+        hkp_map_free(&map);
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory");
     }
-    hk_status rs = hk_retarget(body->motion, sk->joints, sk->joint_count, &map, &p, &alloc, &out,
+    hk_status rs = hkp_retarget(body->motion, sk->joints, sk->joint_count, &map, &p, &alloc, &out,
                                info, &dg);
     if (rs) {
-        hk_map_free(&map);
+        hkp_map_free(&map);
         free(info);
         if (rs == HK_ERR_CANCELLED)
             return rs;
@@ -79,12 +79,12 @@ static hk_status run_retarget(hk_ctx *ctx, const hk_host *host, hk_body *body)
     double mean, max;
     uint32_t bones;
     if (info->frames_out == info->frames_in &&
-        hk_retarget_bone_angles(body->motion, out, info, p.first_frame, &mean, &max, &bones) == 0 &&
+        hkp_retarget_bone_angles(body->motion, out, info, p.first_frame, &mean, &max, &bones) == 0 &&
         bones) {
         host->metric(ctx, "bone_angle_mean_deg", mean, "deg");
         host->metric(ctx, "bone_angle_max_deg", max, "deg");
     }
-    hk_map_free(&map);
+    hkp_map_free(&map);
     free(info);
     /* the bone angles above walk every frame once more; the host frees the unused motion */
     if (host->cancelled(ctx))

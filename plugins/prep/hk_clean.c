@@ -12,7 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-void hk_clean_params_default(hk_clean_params *p)
+void hkp_clean_params_default(hkp_clean_params *p)
 {
     p->merge_tolerance = 1e-6;
     p->merge_relative = 1;
@@ -27,16 +27,16 @@ void hk_clean_params_default(hk_clean_params *p)
 /* The working mesh: vertex attributes plus triangles with their winding relative to the input
  * (its own form because merging, debris removal and bow-tie splits change the counts; the
  * output is asked for once they are known). */
-typedef struct hk_work {
+typedef struct hkp_work {
     uint32_t nv, nt;
     double *pos;
     float *nrm;
     uint8_t *col;
     uint32_t *tri;
     uint8_t *tflip;
-} hk_work;
+} hkp_work;
 
-static void hk_work_free(hk_work *w)
+static void hkp_work_free(hkp_work *w)
 {
     free(w->pos);
     free(w->nrm);
@@ -47,7 +47,7 @@ static void hk_work_free(hk_work *w)
 }
 
 /* Keeps the triangles with keep[t] != 0, in order. */
-static void hk_work_compact(hk_work *w, const uint8_t *keep)
+static void hkp_work_compact(hkp_work *w, const uint8_t *keep)
 {
     uint32_t n = 0;
     for (uint32_t t = 0; t < w->nt; t++) {
@@ -60,27 +60,27 @@ static void hk_work_compact(hk_work *w, const uint8_t *keep)
     w->nt = n;
 }
 
-static const double *hk_wp(const hk_work *w, uint32_t v) { return w->pos + 3 * (size_t)v; }
+static const double *hkp_wp(const hkp_work *w, uint32_t v) { return w->pos + 3 * (size_t)v; }
 
-static void hk_tri_normal_w(const hk_work *w, uint32_t t, double n[3])
+static void hkp_tri_normal_w(const hkp_work *w, uint32_t t, double n[3])
 {
     const uint32_t *c = w->tri + 3 * (size_t)t;
-    hk_tri_normal(n, hk_wp(w, c[0]), hk_wp(w, c[1]), hk_wp(w, c[2]));
+    hkp_tri_normal(n, hkp_wp(w, c[0]), hkp_wp(w, c[1]), hkp_wp(w, c[2]));
 }
 
 /* ---- 1. vertex merge ---------------------------------------------------------------------- */
-static hk_status hk_merge_vertices(const hk_mesh *in, double tol, uint32_t *rep,
+static hk_status hkp_merge_vertices(const hk_mesh *in, double tol, uint32_t *rep,
                                    uint32_t *merged)
 {
     uint32_t nv = in->vertex_count;
     *merged = 0;
     for (uint32_t v = 0; v < nv; v++)
         rep[v] = HK_TOPO_NONE;
-    hk_point_index *ix = hk_point_index_build(in->positions, nv);
+    hkp_point_index *ix = hkp_point_index_build(in->positions, nv);
     uint32_t cap = 64;
     uint32_t *buf = malloc(cap * sizeof *buf);
     if (!ix || !buf) {
-        hk_point_index_free(ix);
+        hkp_point_index_free(ix);
         free(buf);
         return HK_ERR_NOMEM;
     }
@@ -91,18 +91,18 @@ static hk_status hk_merge_vertices(const hk_mesh *in, double tol, uint32_t *rep,
             continue;
         rep[v] = v;
         const double *q = in->positions + 3 * (size_t)v;
-        uint32_t n = hk_point_index_radius(ix, q, tol, buf, cap);
+        uint32_t n = hkp_point_index_radius(ix, q, tol, buf, cap);
         if (n > cap) {
             while (cap < n)
                 cap *= 2;
             uint32_t *nb = realloc(buf, cap * sizeof *buf);
             if (!nb) {
-                hk_point_index_free(ix);
+                hkp_point_index_free(ix);
                 free(buf);
                 return HK_ERR_NOMEM;
             }
             buf = nb;
-            n = hk_point_index_radius(ix, q, tol, buf, cap);
+            n = hkp_point_index_radius(ix, q, tol, buf, cap);
         }
         for (uint32_t i = 0; i < n; i++)
             if (rep[buf[i]] == HK_TOPO_NONE) {
@@ -110,13 +110,13 @@ static hk_status hk_merge_vertices(const hk_mesh *in, double tol, uint32_t *rep,
                 (*merged)++;
             }
     }
-    hk_point_index_free(ix);
+    hkp_point_index_free(ix);
     free(buf);
     return HK_OK;
 }
 
 /* ---- 2. degenerate and duplicate faces ---------------------------------------------------- */
-static void hk_sort3(const uint32_t *c, uint32_t s[3])
+static void hkp_sort3(const uint32_t *c, uint32_t s[3])
 {
     uint32_t a = c[0], b = c[1], d = c[2], x;
     if (a > b) { x = a; a = b; b = x; }
@@ -127,7 +127,7 @@ static void hk_sort3(const uint32_t *c, uint32_t s[3])
     s[2] = d;
 }
 
-static uint64_t hk_hash3(const uint32_t s[3])
+static uint64_t hkp_hash3(const uint32_t s[3])
 {
     uint64_t h = s[0] * 0x9e3779b97f4a7c15ull;
     h ^= (s[1] + 0x632be59bd9b4e019ull) * 0xc2b2ae3d27d4eb4full;
@@ -136,7 +136,7 @@ static uint64_t hk_hash3(const uint32_t s[3])
     return h;
 }
 
-static hk_status hk_remove_bad_faces(hk_work *w, hk_clean_stats *st)
+static hk_status hkp_remove_bad_faces(hkp_work *w, hkp_clean_stats *st)
 {
     size_t cap = 16;
     while (cap < 2 * (size_t)w->nt + 1)
@@ -158,19 +158,19 @@ static hk_status hk_remove_bad_faces(hk_work *w, hk_clean_stats *st)
         }
         /* zero area up to rounding: |cross| tiny against the longest edge squared */
         double n[3];
-        const double *a = hk_wp(w, c[0]), *b = hk_wp(w, c[1]), *d = hk_wp(w, c[2]);
-        hk_tri_cross(n, a, b, d);
-        double l2 = fmax(hk_v3_dist2(a, b), fmax(hk_v3_dist2(b, d), hk_v3_dist2(a, d)));
-        if (hk_v3_len(n) <= 1e-12 * l2) {
+        const double *a = hkp_wp(w, c[0]), *b = hkp_wp(w, c[1]), *d = hkp_wp(w, c[2]);
+        hkp_tri_cross(n, a, b, d);
+        double l2 = fmax(hkp_v3_dist2(a, b), fmax(hkp_v3_dist2(b, d), hkp_v3_dist2(a, d)));
+        if (hkp_v3_len(n) <= 1e-12 * l2) {
             st->degenerate_faces++;
             continue;
         }
         uint32_t s[3], s2[3];
-        hk_sort3(c, s);
-        size_t i = (size_t)hk_hash3(s) & (cap - 1);
+        hkp_sort3(c, s);
+        size_t i = (size_t)hkp_hash3(s) & (cap - 1);
         int dup = 0;
         while (table[i] != UINT32_MAX) {
-            hk_sort3(w->tri + 3 * (size_t)table[i], s2);
+            hkp_sort3(w->tri + 3 * (size_t)table[i], s2);
             if (s2[0] == s[0] && s2[1] == s[1] && s2[2] == s[2]) {
                 dup = 1;
                 break;
@@ -184,36 +184,36 @@ static hk_status hk_remove_bad_faces(hk_work *w, hk_clean_stats *st)
         table[i] = t;
         keep[t] = 1;
     }
-    hk_work_compact(w, keep);
+    hkp_work_compact(w, keep);
     free(table);
     free(keep);
     return HK_OK;
 }
 
 /* ---- 3. non-manifold edges ---------------------------------------------------------------- */
-static hk_status hk_fix_nonmanifold_edges(hk_work *w, hk_clean_stats *st)
+static hk_status hkp_fix_nonmanifold_edges(hkp_work *w, hkp_clean_stats *st)
 {
-    hk_mesh_topo topo;
-    if (hk_topo_build(&topo, w->nv, w->tri, w->nt, NULL) != 0)
+    hkp_mesh_topo topo;
+    if (hkp_topo_build(&topo, w->nv, w->tri, w->nt, NULL) != 0)
         return HK_ERR_NOMEM;
     uint8_t *keep = malloc((size_t)w->nt + 1);
     uint32_t *alive = NULL;
     uint32_t alive_cap = 0;
     if (!keep) {
-        hk_topo_free(&topo);
+        hkp_topo_free(&topo);
         return HK_ERR_NOMEM;
     }
     memset(keep, 1, (size_t)w->nt + 1);
     for (uint32_t e = 0; e < topo.edge_count; e++) {
         if (!(topo.edge_flags[e] & HK_EDGE_NONMANIFOLD))
             continue;
-        uint32_t n = 0, val = hk_topo_edge_valence(&topo, e);
+        uint32_t n = 0, val = hkp_topo_edge_valence(&topo, e);
         if (val > alive_cap) {
             uint32_t *na = realloc(alive, (size_t)val * sizeof *na);
             if (!na) {
                 free(alive);
                 free(keep);
-                hk_topo_free(&topo);
+                hkp_topo_free(&topo);
                 return HK_ERR_NOMEM;
             }
             alive = na;
@@ -232,14 +232,14 @@ static hk_status hk_fix_nonmanifold_edges(hk_work *w, hk_clean_stats *st)
         uint32_t bi = 0, bj = 1;
         for (uint32_t i = 0; i < n; i++)
             for (uint32_t j = i + 1; j < n; j++) {
-                int ki = hk_topo_tri_edge_index(&topo, alive[i], a, b);
-                int kj = hk_topo_tri_edge_index(&topo, alive[j], a, b);
+                int ki = hkp_topo_tri_edge_index(&topo, alive[i], a, b);
+                int kj = hkp_topo_tri_edge_index(&topo, alive[j], a, b);
                 int di = w->tri[3 * (size_t)alive[i] + (uint32_t)ki] == a;
                 int dj = w->tri[3 * (size_t)alive[j] + (uint32_t)kj] == a;
                 double ni[3], nj[3];
-                hk_tri_normal_w(w, alive[i], ni);
-                hk_tri_normal_w(w, alive[j], nj);
-                double score = (di != dj ? 4.0 : 0.0) + hk_v3_dot(ni, nj);
+                hkp_tri_normal_w(w, alive[i], ni);
+                hkp_tri_normal_w(w, alive[j], nj);
+                double score = (di != dj ? 4.0 : 0.0) + hkp_v3_dot(ni, nj);
                 if (score > best) {
                     best = score;
                     bi = i;
@@ -253,33 +253,33 @@ static hk_status hk_fix_nonmanifold_edges(hk_work *w, hk_clean_stats *st)
             }
         st->nonmanifold_edges_fixed++;
     }
-    hk_topo_free(&topo);
-    hk_work_compact(w, keep);
+    hkp_topo_free(&topo);
+    hkp_work_compact(w, keep);
     free(keep);
     free(alive);
     return HK_OK;
 }
 
 /* ---- 4. debris ------------------------------------------------------------------------------ */
-static hk_status hk_remove_debris(hk_work *w, const hk_clean_params *p, hk_clean_stats *st)
+static hk_status hkp_remove_debris(hkp_work *w, const hkp_clean_params *p, hkp_clean_stats *st)
 {
     if (w->nt == 0)
         return HK_OK;
-    hk_mesh_topo topo;
-    if (hk_topo_build(&topo, w->nv, w->tri, w->nt, NULL) != 0)
+    hkp_mesh_topo topo;
+    if (hkp_topo_build(&topo, w->nv, w->tri, w->nt, NULL) != 0)
         return HK_ERR_NOMEM;
     uint32_t *tc = malloc((size_t)w->nt * sizeof *tc);
     uint8_t *keep = malloc((size_t)w->nt);
-    hk_topo_component *cs = NULL;
-    uint32_t nc = tc ? hk_topo_components(&topo, HK_TOPO_BY_EDGE, tc) : HK_TOPO_NONE;
+    hkp_topo_component *cs = NULL;
+    uint32_t nc = tc ? hkp_topo_components(&topo, HK_TOPO_BY_EDGE, tc) : HK_TOPO_NONE;
     if (nc != HK_TOPO_NONE)
         cs = malloc((size_t)nc * sizeof *cs);
     if (!tc || !keep || !cs ||
-        hk_topo_component_stats(&topo, tc, nc, NULL, w->pos, cs) != 0) {
+        hkp_topo_component_stats(&topo, tc, nc, NULL, w->pos, cs) != 0) {
         free(tc);
         free(keep);
         free(cs);
-        hk_topo_free(&topo);
+        hkp_topo_free(&topo);
         return HK_ERR_NOMEM;
     }
     uint32_t largest = 0;
@@ -296,7 +296,7 @@ static hk_status hk_remove_debris(hk_work *w, const hk_clean_params *p, hk_clean
         free(tc);
         free(keep);
         free(cs);
-        hk_topo_free(&topo);
+        hkp_topo_free(&topo);
         return HK_ERR_NOMEM;
     }
     for (uint32_t c = 0; c < nc; c++) {
@@ -318,8 +318,8 @@ static hk_status hk_remove_debris(hk_work *w, const hk_clean_params *p, hk_clean
     for (uint32_t t = 0; t < w->nt; t++)
         keep[t] = !drop[tc[t]];
     st->components = nc - st->debris_components;
-    hk_topo_free(&topo);
-    hk_work_compact(w, keep);
+    hkp_topo_free(&topo);
+    hkp_work_compact(w, keep);
     free(drop);
     free(tc);
     free(keep);
@@ -328,10 +328,10 @@ static hk_status hk_remove_debris(hk_work *w, const hk_clean_params *p, hk_clean
 }
 
 /* ---- 5. bow-tie vertices -------------------------------------------------------------------- */
-static hk_status hk_split_bowties(hk_work *w, hk_clean_stats *st)
+static hk_status hkp_split_bowties(hkp_work *w, hkp_clean_stats *st)
 {
-    hk_mesh_topo topo;
-    if (hk_topo_build(&topo, w->nv, w->tri, w->nt, NULL) != 0)
+    hkp_mesh_topo topo;
+    if (hkp_topo_build(&topo, w->nv, w->tri, w->nt, NULL) != 0)
         return HK_ERR_NOMEM;
     uint32_t maxv = 1;
     for (uint32_t v = 0; v < w->nv; v++)
@@ -342,12 +342,12 @@ static hk_status hk_split_bowties(hk_work *w, hk_clean_stats *st)
     if (!buf || !tri2) {
         free(buf);
         free(tri2);
-        hk_topo_free(&topo);
+        hkp_topo_free(&topo);
         return HK_ERR_NOMEM;
     }
     uint32_t extra = 0;
     for (uint32_t v = 0; v < w->nv; v++) {
-        uint32_t f = hk_topo_vertex_fans(&topo, v, buf, buf + maxv);
+        uint32_t f = hkp_topo_vertex_fans(&topo, v, buf, buf + maxv);
         if (f > 1) {
             extra += f - 1;
             st->nonmanifold_vertices_fixed++;
@@ -356,7 +356,7 @@ static hk_status hk_split_bowties(hk_work *w, hk_clean_stats *st)
     if (extra == 0) {
         free(buf);
         free(tri2);
-        hk_topo_free(&topo);
+        hkp_topo_free(&topo);
         return HK_OK;
     }
     size_t nv2 = (size_t)w->nv + extra;
@@ -372,13 +372,13 @@ static hk_status hk_split_bowties(hk_work *w, hk_clean_stats *st)
     if (!pos || (w->nrm && !nrm) || (w->col && !col)) {
         free(buf);
         free(tri2);
-        hk_topo_free(&topo);
+        hkp_topo_free(&topo);
         return HK_ERR_NOMEM;
     }
     memcpy(tri2, w->tri, 3 * (size_t)w->nt * sizeof *tri2);
     uint32_t next = w->nv;
     for (uint32_t v = 0; v < w->nv; v++) {
-        uint32_t f = hk_topo_vertex_fans(&topo, v, buf, buf + maxv);
+        uint32_t f = hkp_topo_vertex_fans(&topo, v, buf, buf + maxv);
         if (f <= 1)
             continue;
         /* fan 0 keeps v; each further fan gets a copy of v with v's attributes */
@@ -401,7 +401,7 @@ static hk_status hk_split_bowties(hk_work *w, hk_clean_stats *st)
         }
     }
     st->vertices_added = extra;
-    hk_topo_free(&topo);
+    hkp_topo_free(&topo);
     free(w->tri);
     w->tri = tri2;
     w->nv = next;
@@ -410,12 +410,12 @@ static hk_status hk_split_bowties(hk_work *w, hk_clean_stats *st)
 }
 
 /* ---- 6. orientation ------------------------------------------------------------------------- */
-static hk_status hk_orient_faces(hk_work *w, hk_clean_stats *st)
+static hk_status hkp_orient_faces(hkp_work *w, hkp_clean_stats *st)
 {
     if (w->nt == 0)
         return HK_OK;
-    hk_mesh_topo topo;
-    if (hk_topo_build(&topo, w->nv, w->tri, w->nt, NULL) != 0)
+    hkp_mesh_topo topo;
+    if (hkp_topo_build(&topo, w->nv, w->tri, w->nt, NULL) != 0)
         return HK_ERR_NOMEM;
     uint32_t nt = w->nt;
     uint32_t *comp = malloc((size_t)nt * sizeof *comp);
@@ -425,7 +425,7 @@ static hk_status hk_orient_faces(hk_work *w, hk_clean_stats *st)
         free(comp);
         free(queue);
         free(flip);
-        hk_topo_free(&topo);
+        hkp_topo_free(&topo);
         return HK_ERR_NOMEM;
     }
     for (uint32_t t = 0; t < nt; t++)
@@ -458,7 +458,7 @@ static hk_status hk_orient_faces(hk_work *w, hk_clean_stats *st)
         }
         nc++;
     }
-    hk_topo_free(&topo);
+    hkp_topo_free(&topo);
     free(queue);
     /* Outward: signed volume about the component's area-weighted centroid. For a closed surface
      * this is the enclosed volume; for a body scan with holes (soles, crown, armpits) the missing
@@ -471,8 +471,8 @@ static hk_status hk_orient_faces(hk_work *w, hk_clean_stats *st)
     }
     for (uint32_t t = 0; t < nt; t++) {
         const uint32_t *c = w->tri + 3 * (size_t)t;
-        const double *a = hk_wp(w, c[0]), *b = hk_wp(w, c[1]), *d = hk_wp(w, c[2]);
-        double ar = hk_tri_area(a, b, d);
+        const double *a = hkp_wp(w, c[0]), *b = hkp_wp(w, c[1]), *d = hkp_wp(w, c[2]);
+        double ar = hkp_tri_area(a, b, d);
         double *q = acc + 5 * (size_t)comp[t];
         q[0] += ar;
         for (int k = 0; k < 3; k++)
@@ -487,7 +487,7 @@ static hk_status hk_orient_faces(hk_work *w, hk_clean_stats *st)
     for (uint32_t t = 0; t < nt; t++) {
         const uint32_t *c = w->tri + 3 * (size_t)t;
         double *q = acc + 5 * (size_t)comp[t];
-        double v = hk_tet_volume(q + 1, hk_wp(w, c[0]), hk_wp(w, c[1]), hk_wp(w, c[2]));
+        double v = hkp_tet_volume(q + 1, hkp_wp(w, c[0]), hkp_wp(w, c[1]), hkp_wp(w, c[2]));
         q[4] += flip[t] ? -v : v;
     }
     for (uint32_t t = 0; t < nt; t++) {
@@ -508,8 +508,8 @@ static hk_status hk_orient_faces(hk_work *w, hk_clean_stats *st)
 }
 
 /* ---- driver --------------------------------------------------------------------------------- */
-hk_status hk_clean_mesh(const hk_mesh *in, const hk_clean_params *p, const hkp_mesh_alloc *alloc,
-                        hk_mesh **out, hk_clean_stats *st, hkp_diag *diag)
+hk_status hkp_clean_mesh(const hk_mesh *in, const hkp_clean_params *p, const hkp_mesh_alloc *alloc,
+                        hk_mesh **out, hkp_clean_stats *st, hkp_diag *diag)
 {
     memset(st, 0, sizeof *st);
     *out = NULL;
@@ -542,7 +542,7 @@ hk_status hk_clean_mesh(const hk_mesh *in, const hk_clean_params *p, const hkp_m
     st->merge_distance = tol;
 
     hk_status rc = HK_ERR_NOMEM;
-    hk_work w = {0};
+    hkp_work w = {0};
     uint32_t *rep = malloc(((size_t)nv + 1) * sizeof *rep);
     w.nv = nv;
     w.nt = nt;
@@ -563,30 +563,30 @@ hk_status hk_clean_mesh(const hk_mesh *in, const hk_clean_params *p, const hkp_m
     /* each repair is one pass over the mesh (tens of ms on a scan): poll between them */
 #define HK_CLEAN_POLL()                                                                    \
     do {                                                                                   \
-        if (hk_cancel_now(p->cancel)) {                                                    \
+        if (hkp_cancel_now(p->cancel)) {                                                    \
             rc = HK_ERR_CANCELLED;                                                         \
             hkp_errf(diag, "cancelled");                                                   \
             goto done;                                                                     \
         }                                                                                  \
     } while (0)
-    if ((rc = hk_merge_vertices(in, tol, rep, &st->merged_vertices)) != HK_OK)
+    if ((rc = hkp_merge_vertices(in, tol, rep, &st->merged_vertices)) != HK_OK)
         goto done;
     HK_CLEAN_POLL();
     for (size_t i = 0; i < 3 * (size_t)nt; i++)
         w.tri[i] = rep[in->triangles[i]];
-    if ((rc = hk_remove_bad_faces(&w, st)) != HK_OK)
+    if ((rc = hkp_remove_bad_faces(&w, st)) != HK_OK)
         goto done;
     HK_CLEAN_POLL();
-    if (p->fix_nonmanifold && (rc = hk_fix_nonmanifold_edges(&w, st)) != HK_OK)
+    if (p->fix_nonmanifold && (rc = hkp_fix_nonmanifold_edges(&w, st)) != HK_OK)
         goto done;
     HK_CLEAN_POLL();
-    if ((rc = hk_remove_debris(&w, p, st)) != HK_OK)
+    if ((rc = hkp_remove_debris(&w, p, st)) != HK_OK)
         goto done;
     HK_CLEAN_POLL();
-    if (p->fix_nonmanifold && (rc = hk_split_bowties(&w, st)) != HK_OK)
+    if (p->fix_nonmanifold && (rc = hkp_split_bowties(&w, st)) != HK_OK)
         goto done;
     HK_CLEAN_POLL();
-    if (p->orient && (rc = hk_orient_faces(&w, st)) != HK_OK)
+    if (p->orient && (rc = hkp_orient_faces(&w, st)) != HK_OK)
         goto done;
     HK_CLEAN_POLL();
 #undef HK_CLEAN_POLL
@@ -603,9 +603,9 @@ hk_status hk_clean_mesh(const hk_mesh *in, const hk_clean_params *p, const hkp_m
         for (uint32_t t = 0; t < w.nt; t++) {
             const uint32_t *c = w.tri + 3 * (size_t)t;
             double n[3];
-            hk_tri_cross(n, hk_wp(&w, c[0]), hk_wp(&w, c[1]), hk_wp(&w, c[2]));
+            hkp_tri_cross(n, hkp_wp(&w, c[0]), hkp_wp(&w, c[1]), hkp_wp(&w, c[2]));
             for (int k = 0; k < 3; k++)
-                hk_v3_add(an + 3 * (size_t)c[k], an + 3 * (size_t)c[k], n);
+                hkp_v3_add(an + 3 * (size_t)c[k], an + 3 * (size_t)c[k], n);
         }
         for (uint32_t v = 0; v < w.nv; v++) {
             float *m = w.nrm + 3 * (size_t)v;
@@ -658,6 +658,6 @@ done:
         hkp_errf(diag, "out of memory cleaning a mesh of %u vertices, %u triangles",
                      nv, nt);
     free(rep);
-    hk_work_free(&w);
+    hkp_work_free(&w);
     return rc;
 }

@@ -12,67 +12,67 @@
 #include <stdlib.h>
 #include <string.h>
 
-typedef struct hk_lmset {
+typedef struct hkp_lmset {
     const hk_landmark *lm;
     uint32_t count;
     double scale; /* landmark units -> metres */
-} hk_lmset;
+} hkp_lmset;
 
 /* Landmark by canonical name, in metres; 0 when absent. */
-static int hk_lm(const hk_lmset *s, const char *name, double out[3])
+static int hkp_lm(const hkp_lmset *s, const char *name, double out[3])
 {
     for (uint32_t i = 0; i < s->count; i++)
         if ((s->lm[i].flags & HK_LANDMARK_PRESENT) && strcmp(s->lm[i].name, name) == 0) {
-            hk_v3_scale(out, s->lm[i].point, s->scale);
+            hkp_v3_scale(out, s->lm[i].point, s->scale);
             return 1;
         }
     return 0;
 }
 
-static int hk_lm_pair(const hk_lmset *s, const char *base, double lt[3], double rt[3])
+static int hkp_lm_pair(const hkp_lmset *s, const char *base, double lt[3], double rt[3])
 {
     char a[HK_NAME_MAX], b[HK_NAME_MAX];
     snprintf(a, sizeof a, "Lt. %s", base);
     snprintf(b, sizeof b, "Rt. %s", base);
-    return hk_lm(s, a, lt) && hk_lm(s, b, rt);
+    return hkp_lm(s, a, lt) && hkp_lm(s, b, rt);
 }
 
 /* Mean of the midline points and of the midpoints of complete Lt./Rt. pairs: a one-sided pair
  * would pull the centre sideways, so it is left out. Returns the number of points used. */
-static uint32_t hk_lm_centre(const hk_lmset *s, const char *const *mid, size_t nmid,
+static uint32_t hkp_lm_centre(const hkp_lmset *s, const char *const *mid, size_t nmid,
                              const char *const *pairs, size_t npairs, double c[3])
 {
     uint32_t n = 0;
     double p[3], q[3];
-    hk_v3_set(c, 0, 0, 0);
+    hkp_v3_set(c, 0, 0, 0);
     for (size_t i = 0; i < nmid; i++)
-        if (hk_lm(s, mid[i], p)) {
-            hk_v3_add(c, c, p);
+        if (hkp_lm(s, mid[i], p)) {
+            hkp_v3_add(c, c, p);
             n++;
         }
     for (size_t i = 0; i < npairs; i++)
-        if (hk_lm_pair(s, pairs[i], p, q)) {
-            hk_v3_madd(c, c, p, 0.5);
-            hk_v3_madd(c, c, q, 0.5);
+        if (hkp_lm_pair(s, pairs[i], p, q)) {
+            hkp_v3_madd(c, c, p, 0.5);
+            hkp_v3_madd(c, c, q, 0.5);
             n++;
         }
     if (n)
-        hk_v3_scale(c, c, 1.0 / n);
+        hkp_v3_scale(c, c, 1.0 / n);
     return n;
 }
 
-static const char *const hk_head_mid[] = {"Sellion", "Supramenton", "Nuchale"};
-static const char *const hk_head_pairs[] = {"Infraorbitale", "Tragion", "Gonion"};
-static const char *const hk_neck_mid[] = {"Cervicale", "Suprasternale"};
-static const char *const hk_neck_pairs[] = {"Acromion", "Clavicale"};
-static const char *const hk_foot_pairs[] = {"Lateral Malleolus", "Medial Malleolus", "Sphyrion",
+static const char *const hkp_head_mid[] = {"Sellion", "Supramenton", "Nuchale"};
+static const char *const hkp_head_pairs[] = {"Infraorbitale", "Tragion", "Gonion"};
+static const char *const hkp_neck_mid[] = {"Cervicale", "Suprasternale"};
+static const char *const hkp_neck_pairs[] = {"Acromion", "Clavicale"};
+static const char *const hkp_foot_pairs[] = {"Lateral Malleolus", "Medial Malleolus", "Sphyrion",
                                             "Metatarsal Phal. I", "Metatarsal Phal. V",
                                             "Calcaneous, Post."};
-static const char *const hk_knee_pairs[] = {"Femoral Lateral Epicn", "Femoral Medial Epicn",
+static const char *const hkp_knee_pairs[] = {"Femoral Lateral Epicn", "Femoral Medial Epicn",
                                             "Knee Crease"};
-static const char *const hk_ankle_pairs[] = {"Lateral Malleolus", "Medial Malleolus"};
+static const char *const hkp_ankle_pairs[] = {"Lateral Malleolus", "Medial Malleolus"};
 /* front, back: on the same body level, the first lies in front of the second */
-static const char *const hk_front_votes[][2] = {
+static const char *const hkp_front_votes[][2] = {
     {"Sellion", "Nuchale"},           {"Supramenton", "Nuchale"},
     {"Suprasternale", "Cervicale"},   {"Substernale", "10th Rib Midspine"},
     {"Lt. ASIS", "Lt. PSIS"},         {"Rt. ASIS", "Rt. PSIS"},
@@ -81,7 +81,7 @@ static const char *const hk_front_votes[][2] = {
     {"Rt. Metatarsal Phal. I", "Rt. Calcaneous, Post."},
 };
 
-static int hk_cmp_double(const void *a, const void *b)
+static int hkp_cmp_double(const void *a, const void *b)
 {
     double x = *(const double *)a, y = *(const double *)b;
     return (x > y) - (x < y);
@@ -89,7 +89,7 @@ static int hk_cmp_double(const void *a, const void *b)
 
 /* Median distance (metres) of the present landmarks to the nearest mesh vertex if the mesh is
  * in units of mesh_scale metres. */
-static double hk_median_distance(const hk_lmset *s, const hk_point_index *ix, double mesh_scale,
+static double hkp_median_distance(const hkp_lmset *s, const hkp_point_index *ix, double mesh_scale,
                                  double *buf)
 {
     uint32_t n = 0;
@@ -97,17 +97,17 @@ static double hk_median_distance(const hk_lmset *s, const hk_point_index *ix, do
         if (!(s->lm[i].flags & HK_LANDMARK_PRESENT))
             continue;
         double q[3], d;
-        hk_v3_scale(q, s->lm[i].point, s->scale / mesh_scale);
-        hk_point_index_nearest(ix, q, INFINITY, &d);
+        hkp_v3_scale(q, s->lm[i].point, s->scale / mesh_scale);
+        hkp_point_index_nearest(ix, q, INFINITY, &d);
         buf[n++] = d * mesh_scale;
     }
     if (n == 0)
         return INFINITY;
-    qsort(buf, n, sizeof *buf, hk_cmp_double);
+    qsort(buf, n, sizeof *buf, hkp_cmp_double);
     return (n % 2) ? buf[n / 2] : 0.5 * (buf[n / 2 - 1] + buf[n / 2]);
 }
 
-static void hk_bbox_diag(const double *p, uint32_t n, double scale, double *diag)
+static void hkp_bbox_diag(const double *p, uint32_t n, double scale, double *diag)
 {
     double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
     for (uint32_t i = 0; i < n; i++)
@@ -116,11 +116,11 @@ static void hk_bbox_diag(const double *p, uint32_t n, double scale, double *diag
             hi[k] = fmax(hi[k], p[3 * (size_t)i + (uint32_t)k]);
         }
     double d[3];
-    hk_v3_sub(d, hi, lo);
-    *diag = n ? hk_v3_len(d) * scale : 0;
+    hkp_v3_sub(d, hi, lo);
+    *diag = n ? hkp_v3_len(d) * scale : 0;
 }
 
-static void hk_make_transform(double m[16], const double R[9], double s, const double t[3])
+static void hkp_make_transform(double m[16], const double R[9], double s, const double t[3])
 {
     for (int r = 0; r < 3; r++) {
         for (int c = 0; c < 3; c++)
@@ -131,13 +131,13 @@ static void hk_make_transform(double m[16], const double R[9], double s, const d
     m[15] = 1;
 }
 
-hk_status hk_orient_compute(const hk_landmark *lm, uint32_t count, const double *pos,
-                            uint32_t nv, const hk_orient_params *p, hk_orient_result *r,
+hk_status hkp_orient_compute(const hk_landmark *lm, uint32_t count, const double *pos,
+                            uint32_t nv, const hkp_orient_params *p, hkp_orient_result *r,
                             hkp_diag *diag)
 {
     memset(r, 0, sizeof *r);
     r->alt_median_distance = NAN;
-    hk_lmset s = {lm, count, p->landmark_to_m > 0 ? p->landmark_to_m : 0.001};
+    hkp_lmset s = {lm, count, p->landmark_to_m > 0 ? p->landmark_to_m : 0.001};
     r->landmark_scale = s.scale;
     uint32_t present = 0;
     for (uint32_t i = 0; i < count; i++)
@@ -160,22 +160,22 @@ hk_status hk_orient_compute(const hk_landmark *lm, uint32_t count, const double 
                       present, nv);
         return HK_ERR_INPUT;
     }
-    if (hk_cancel_now(p->cancel))
+    if (hkp_cancel_now(p->cancel))
         return HK_ERR_CANCELLED;
 
     /* ---- units: the scale that puts the landmarks onto the mesh ---- */
     if (p->units == HK_UNITS_AUTO) {
-        hk_point_index *ix = hk_point_index_build(pos, nv);
+        hkp_point_index *ix = hkp_point_index_build(pos, nv);
         double *buf = malloc(((size_t)count + 1) * sizeof *buf);
         if (!ix || !buf) {
-            hk_point_index_free(ix);
+            hkp_point_index_free(ix);
             free(buf);
             hkp_errf(diag, "out of memory indexing %u vertices", nv);
             return HK_ERR_NOMEM;
         }
-        double dm = hk_median_distance(&s, ix, 1.0, buf);
-        double dmm = hk_median_distance(&s, ix, 0.001, buf);
-        hk_point_index_free(ix);
+        double dm = hkp_median_distance(&s, ix, 1.0, buf);
+        double dmm = hkp_median_distance(&s, ix, 0.001, buf);
+        hkp_point_index_free(ix);
         free(buf);
         int mm;
         if (fmin(dm, dmm) < 0.05) {
@@ -190,8 +190,8 @@ hk_status hk_orient_compute(const hk_landmark *lm, uint32_t count, const double 
             for (uint32_t i = 0; i < count; i++)
                 if (lm[i].flags & HK_LANDMARK_PRESENT)
                     memcpy(lp + 3 * (size_t)n++, lm[i].point, 3 * sizeof(double));
-            hk_bbox_diag(lp, n, s.scale, &dl);
-            hk_bbox_diag(pos, nv, 1.0, &dmesh);
+            hkp_bbox_diag(lp, n, s.scale, &dl);
+            hkp_bbox_diag(pos, nv, 1.0, &dmesh);
             free(lp);
             mm = fabs(log(dmesh * 0.001 / dl)) < fabs(log(dmesh / dl));
         }
@@ -201,32 +201,32 @@ hk_status hk_orient_compute(const hk_landmark *lm, uint32_t count, const double 
     } else {
         r->mesh_units_mm = p->units == HK_UNITS_MM;
         /* the caller checks mesh and landmarks agree whatever the units */
-        hk_point_index *ix = hk_point_index_build(pos, nv);
+        hkp_point_index *ix = hkp_point_index_build(pos, nv);
         double *buf = malloc(((size_t)count + 1) * sizeof *buf);
         if (!ix || !buf) {
-            hk_point_index_free(ix);
+            hkp_point_index_free(ix);
             free(buf);
             hkp_errf(diag, "out of memory indexing %u vertices", nv);
             return HK_ERR_NOMEM;
         }
-        r->median_landmark_distance = hk_median_distance(&s, ix, r->mesh_units_mm ? 0.001 : 1.0, buf);
+        r->median_landmark_distance = hkp_median_distance(&s, ix, r->mesh_units_mm ? 0.001 : 1.0, buf);
         r->alt_median_distance = NAN;
-        hk_point_index_free(ix);
+        hkp_point_index_free(ix);
         free(buf);
     }
     /* the vertex index above is most of the work on a dense scan */
-    if (hk_cancel_now(p->cancel))
+    if (hkp_cancel_now(p->cancel))
         return HK_ERR_CANCELLED;
     r->mesh_scale = r->mesh_units_mm ? 0.001 : 1.0;
 
     /* ---- up: feet to head ---- */
     double head[3], foot[3];
-    uint32_t nh = hk_lm_centre(&s, hk_head_mid, 3, hk_head_pairs, 3, head);
+    uint32_t nh = hkp_lm_centre(&s, hkp_head_mid, 3, hkp_head_pairs, 3, head);
     if (!nh)
-        nh = hk_lm_centre(&s, hk_neck_mid, 2, hk_neck_pairs, 2, head);
-    uint32_t nf = hk_lm_centre(&s, NULL, 0, hk_foot_pairs, 6, foot);
+        nh = hkp_lm_centre(&s, hkp_neck_mid, 2, hkp_neck_pairs, 2, head);
+    uint32_t nf = hkp_lm_centre(&s, NULL, 0, hkp_foot_pairs, 6, foot);
     if (!nf)
-        nf = hk_lm_centre(&s, NULL, 0, hk_knee_pairs, 3, foot);
+        nf = hkp_lm_centre(&s, NULL, 0, hkp_knee_pairs, 3, foot);
     if (!nh || !nf) {
         hkp_errf(diag, "cannot find the up axis: need a head or neck landmark (Sellion, Nuchale, "
                       "Tragion pair, Cervicale, ...) and a complete Lt./Rt. foot or knee pair "
@@ -237,10 +237,10 @@ hk_status hk_orient_compute(const hk_landmark *lm, uint32_t count, const double 
     }
     r->up_points = nh + nf;
     double up[3];
-    hk_v3_sub(up, head, foot);
-    if (hk_v3_normalize(up) < 0.3) {
+    hkp_v3_sub(up, head, foot);
+    if (hkp_v3_normalize(up) < 0.3) {
         hkp_errf(diag, "head and feet landmarks are only %.3f m apart: not a "
-                      "standing body in %s landmark units", hk_v3_dist(head, foot),
+                      "standing body in %s landmark units", hkp_v3_dist(head, foot),
                       s.scale == 0.001 ? "mm" : "the given");
         return HK_ERR_INPUT;
     }
@@ -248,40 +248,40 @@ hk_status hk_orient_compute(const hk_landmark *lm, uint32_t count, const double 
     /* ---- left: every complete Lt./Rt. pair, each with equal weight ---- */
     double left[3] = {0, 0, 0};
     for (int i = 0; i < HK_CAESAR_LANDMARK_COUNT; i++) {
-        const char *nm = hk_caesar_landmark_names[i];
+        const char *nm = hkp_caesar_landmark_names[i];
         double a[3], b[3], d[3];
-        if (strncmp(nm, "Lt. ", 4) != 0 || !hk_lm_pair(&s, nm + 4, a, b))
+        if (strncmp(nm, "Lt. ", 4) != 0 || !hkp_lm_pair(&s, nm + 4, a, b))
             continue;
-        hk_v3_sub(d, a, b);
-        if (hk_v3_normalize(d) == 0)
+        hkp_v3_sub(d, a, b);
+        if (hkp_v3_normalize(d) == 0)
             continue;
-        hk_v3_add(left, left, d);
+        hkp_v3_add(left, left, d);
         r->left_pairs++;
     }
-    double raw = hk_v3_len(left);
+    double raw = hkp_v3_len(left);
     if (r->left_pairs == 0 || raw < 1e-9) {
         hkp_errf(diag, "cannot find the left axis: no complete Lt./Rt. landmark "
                       "pair is present");
         return HK_ERR_INPUT;
     }
-    double along = hk_v3_dot(left, up);
+    double along = hkp_v3_dot(left, up);
     r->tilt_deg = asin(fmin(1.0, fabs(along) / raw)) * 57.29577951308232;
-    hk_v3_madd(left, left, up, -along);
-    if (hk_v3_normalize(left) < 1e-6 * raw) {
+    hkp_v3_madd(left, left, up, -along);
+    if (hkp_v3_normalize(left) < 1e-6 * raw) {
         hkp_errf(diag, "the Lt./Rt. landmark pairs run along the body's up axis");
         return HK_ERR_INPUT;
     }
     double front[3];
-    hk_v3_cross(front, left, up);
+    hkp_v3_cross(front, left, up);
 
     /* ---- front: only a consistency check, the axis itself is left x up ---- */
-    for (size_t i = 0; i < sizeof hk_front_votes / sizeof hk_front_votes[0]; i++) {
+    for (size_t i = 0; i < sizeof hkp_front_votes / sizeof hkp_front_votes[0]; i++) {
         double a[3], b[3], d[3];
-        if (!hk_lm(&s, hk_front_votes[i][0], a) || !hk_lm(&s, hk_front_votes[i][1], b))
+        if (!hkp_lm(&s, hkp_front_votes[i][0], a) || !hkp_lm(&s, hkp_front_votes[i][1], b))
             continue;
-        hk_v3_sub(d, a, b);
+        hkp_v3_sub(d, a, b);
         r->front_votes++;
-        r->front_votes_agree += hk_v3_dot(d, front) > 0;
+        r->front_votes_agree += hkp_v3_dot(d, front) > 0;
     }
     if (r->front_votes && 2 * r->front_votes_agree < r->front_votes) {
         hkp_errf(diag, "the landmarks are mirrored: with Lt. on +X and up +Y, %u of %u front/back "
@@ -299,28 +299,28 @@ hk_status hk_orient_compute(const hk_landmark *lm, uint32_t count, const double 
 
     /* ---- origin: ankles' midpoint horizontally, floor vertically ---- */
     double ank[3], c[3];
-    if (!hk_lm_centre(&s, NULL, 0, hk_ankle_pairs, 2, ank))
-        hk_v3_copy(ank, foot);
-    hk_m3_mul_v3(c, R, ank);
+    if (!hkp_lm_centre(&s, NULL, 0, hkp_ankle_pairs, 2, ank))
+        hkp_v3_copy(ank, foot);
+    hkp_m3_mul_v3(c, R, ank);
     double foot_min = INFINITY;
-    for (size_t i = 0; i < sizeof hk_foot_pairs / sizeof hk_foot_pairs[0]; i++) {
+    for (size_t i = 0; i < sizeof hkp_foot_pairs / sizeof hkp_foot_pairs[0]; i++) {
         double a[3], b[3];
-        if (hk_lm_pair(&s, hk_foot_pairs[i], a, b))
-            foot_min = fmin(foot_min, fmin(hk_v3_dot(up, a), hk_v3_dot(up, b)));
+        if (hkp_lm_pair(&s, hkp_foot_pairs[i], a, b))
+            foot_min = fmin(foot_min, fmin(hkp_v3_dot(up, a), hkp_v3_dot(up, b)));
     }
     if (!isfinite(foot_min))
-        foot_min = hk_v3_dot(up, foot);
+        foot_min = hkp_v3_dot(up, foot);
     double floor_y = foot_min;
     if (p->floor == HK_FLOOR_MESH) {
         /* lowest vertex around the feet; far-away or far-below junk (platform, debris) does not
          * count */
         double best = INFINITY;
         for (uint32_t i = 0; i < nv; i++) {
-            if ((i & 65535) == 65535 && hk_cancel_now(p->cancel))
+            if ((i & 65535) == 65535 && hkp_cancel_now(p->cancel))
                 return HK_ERR_CANCELLED;
             double q[3], y;
-            hk_v3_scale(q, pos + 3 * (size_t)i, r->mesh_scale);
-            hk_m3_mul_v3(q, R, q);
+            hkp_v3_scale(q, pos + 3 * (size_t)i, r->mesh_scale);
+            hkp_m3_mul_v3(q, R, q);
             y = q[1];
             double dx = q[0] - c[0], dz = q[2] - c[2];
             if (y >= foot_min - 0.10 && y < best && dx * dx + dz * dz <= 0.6 * 0.6)
@@ -330,22 +330,22 @@ hk_status hk_orient_compute(const hk_landmark *lm, uint32_t count, const double 
             floor_y = best;
     }
     double t[3] = {-c[0], -floor_y, -c[2]};
-    hk_make_transform(r->mesh_transform, R, r->mesh_scale, t);
-    hk_make_transform(r->landmark_transform, R, r->landmark_scale, t);
+    hkp_make_transform(r->mesh_transform, R, r->mesh_scale, t);
+    hkp_make_transform(r->landmark_transform, R, r->landmark_scale, t);
     return HK_OK;
 }
 
-void hk_orient_apply_points(const double m[16], double *pts, uint32_t n)
+void hkp_orient_apply_points(const double m[16], double *pts, uint32_t n)
 {
     for (uint32_t i = 0; i < n; i++)
-        hk_m4_mul_point(pts + 3 * (size_t)i, m, pts + 3 * (size_t)i);
+        hkp_m4_mul_point(pts + 3 * (size_t)i, m, pts + 3 * (size_t)i);
 }
 
-void hk_orient_apply_normals(const double rot[9], float *nrm, uint32_t n)
+void hkp_orient_apply_normals(const double rot[9], float *nrm, uint32_t n)
 {
     for (uint32_t i = 0; i < n; i++) {
         double v[3] = {nrm[3 * (size_t)i], nrm[3 * (size_t)i + 1], nrm[3 * (size_t)i + 2]};
-        hk_m3_mul_v3(v, rot, v);
+        hkp_m3_mul_v3(v, rot, v);
         for (int k = 0; k < 3; k++)
             nrm[3 * (size_t)i + (uint32_t)k] = (float)v[k];
     }

@@ -11,7 +11,7 @@
 
 /* ---- clean.mesh ---------------------------------------------------------------------------- */
 
-static const hk_option_spec hk_clean_opts[] = {
+static const hk_option_spec hkp_clean_opts[] = {
     HK_OPTION_DOUBLE("merge_tolerance", "1e-6", 0, 1e12,
                      "merge vertices closer than this (0: exact duplicates only)"),
     HK_OPTION_ENUM("merge_tolerance_mode", "relative", "relative|absolute",
@@ -26,19 +26,19 @@ static const hk_option_spec hk_clean_opts[] = {
     HK_OPTION_BOOL("orient_faces", "true", "make the winding consistent and outward"),
 };
 
-static hk_status hk_clean_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
+static hk_status hkp_clean_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
     hk_mesh *m = body->mesh;
     if (!m)
         HK_FAIL(host, ctx, HK_ERR_INPUT, "the body has no mesh");
-    hk_clean_params p;
-    hk_clean_params_default(&p);
+    hkp_clean_params p;
+    hkp_clean_params_default(&p);
     p.merge_tolerance = host->opt_double(ctx, "merge_tolerance");
     p.merge_relative = strcmp(host->opt_string(ctx, "merge_tolerance_mode"), "relative") == 0;
     p.min_component_area_fraction = host->opt_double(ctx, "min_component_area_fraction");
     p.min_component_face_fraction = host->opt_double(ctx, "min_component_face_fraction");
-    hk_cancel_host ch;
-    p.cancel = hk_cancel_from_host(&ch, host, ctx);
+    hkp_cancel_host ch;
+    p.cancel = hkp_cancel_from_host(&ch, host, ctx);
     p.keep_largest_only = host->opt_bool(ctx, "keep_largest_only");
     p.fix_nonmanifold = host->opt_bool(ctx, "fix_nonmanifold");
     p.orient = host->opt_bool(ctx, "orient_faces");
@@ -46,11 +46,11 @@ static hk_status hk_clean_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     hkp_host_ref ref = {ctx, host};
     hkp_mesh_alloc alloc = {hkp_mesh_new_host, &ref};
     hk_mesh *o;
-    hk_clean_stats st;
+    hkp_clean_stats st;
     hkp_diag dg = {{0}, NULL, NULL};
     if (host->progress(ctx, 0.0))
         return HK_ERR_CANCELLED;
-    hk_status rc = hk_clean_mesh(m, &p, &alloc, &o, &st, &dg);
+    hk_status rc = hkp_clean_mesh(m, &p, &alloc, &o, &st, &dg);
     if (rc == HK_ERR_CANCELLED)
         return rc;
     if (rc != HK_OK)
@@ -89,7 +89,7 @@ static hk_status hk_clean_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
 
 /* ---- orient.landmarks ---------------------------------------------------------------------- */
 
-static const hk_option_spec hk_orient_opts[] = {
+static const hk_option_spec hkp_orient_opts[] = {
     HK_OPTION_ENUM("units", "auto", "auto|m|mm",
                    "the mesh's units; auto finds the scale that puts the landmarks on the mesh"),
     HK_OPTION_ENUM("floor", "mesh", "mesh|landmarks",
@@ -99,20 +99,20 @@ static const hk_option_spec hk_orient_opts[] = {
                      "0 accepts any distance"),
 };
 
-static void hk_fmt_matrix(char *buf, size_t n, const double m[16])
+static void hkp_fmt_matrix(char *buf, size_t n, const double m[16])
 {
     size_t used = 0;
     for (int i = 0; i < 16 && used < n; i++)
         used += (size_t)snprintf(buf + used, n - used, i ? " %.10g" : "%.10g", m[i]);
 }
 
-static hk_status hk_orient_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
+static hk_status hkp_orient_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
     hk_mesh *m = body->mesh;
     hk_landmarks *L = body->landmarks;
     if (!m || !L)
         HK_FAIL(host, ctx, HK_ERR_INPUT, "needs a mesh and landmarks");
-    hk_orient_params p;
+    hkp_orient_params p;
     const char *u = host->opt_string(ctx, "units");
     p.units = strcmp(u, "m") == 0 ? HK_UNITS_M : strcmp(u, "mm") == 0 ? HK_UNITS_MM : HK_UNITS_AUTO;
     p.floor = strcmp(host->opt_string(ctx, "floor"), "landmarks") == 0 ? HK_FLOOR_LANDMARKS
@@ -131,11 +131,11 @@ static hk_status hk_orient_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
         HK_FAIL(host, ctx, HK_ERR_INPUT,
                 "metadata units.landmarks = \"%s\", expected m, cm or mm", lu);
     }
-    hk_cancel_host ch;
-    p.cancel = hk_cancel_from_host(&ch, host, ctx);
-    hk_orient_result r;
+    hkp_cancel_host ch;
+    p.cancel = hkp_cancel_from_host(&ch, host, ctx);
+    hkp_orient_result r;
     hkp_diag dg = {{0}, NULL, NULL};
-    hk_status rc = hk_orient_compute(L->items, L->count, m->positions, m->vertex_count, &p, &r,
+    hk_status rc = hkp_orient_compute(L->items, L->count, m->positions, m->vertex_count, &p, &r,
                                      &dg);
     if (rc == HK_ERR_CANCELLED)
         return rc;
@@ -163,21 +163,21 @@ static hk_status hk_orient_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
                   "orient: the landmarks lie %.1f mm (median) from the mesh: are they from this "
                   "scan?", r.median_landmark_distance * 1e3);
 
-    hk_orient_apply_points(r.mesh_transform, m->positions, m->vertex_count);
+    hkp_orient_apply_points(r.mesh_transform, m->positions, m->vertex_count);
     if ((m->flags & HK_MESH_NORMALS) && m->normals)
-        hk_orient_apply_normals(r.rotation, m->normals, m->vertex_count);
+        hkp_orient_apply_normals(r.rotation, m->normals, m->vertex_count);
     /* The reference is the same scan in the same frame: keep it aligned with the mesh so colour
      * transfer and metrics compare like with like. */
     hk_mesh *ref = body->reference;
     if (ref && ref != m) {
-        hk_orient_apply_points(r.mesh_transform, ref->positions, ref->vertex_count);
+        hkp_orient_apply_points(r.mesh_transform, ref->positions, ref->vertex_count);
         if ((ref->flags & HK_MESH_NORMALS) && ref->normals)
-            hk_orient_apply_normals(r.rotation, ref->normals, ref->vertex_count);
+            hkp_orient_apply_normals(r.rotation, ref->normals, ref->vertex_count);
     }
     double top = -INFINITY;
     for (uint32_t i = 0; i < L->count; i++)
         if (L->items[i].flags & HK_LANDMARK_PRESENT) {
-            hk_orient_apply_points(r.landmark_transform, L->items[i].point, 1);
+            hkp_orient_apply_points(r.landmark_transform, L->items[i].point, 1);
             if (L->items[i].point[1] > top)
                 top = L->items[i].point[1];
         }
@@ -190,9 +190,9 @@ static hk_status hk_orient_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
         return HK_ERR_CANCELLED;
 
     char buf[512];
-    hk_fmt_matrix(buf, sizeof buf, r.mesh_transform);
+    hkp_fmt_matrix(buf, sizeof buf, r.mesh_transform);
     host->meta_set(ctx, "orient.transform", buf);
-    hk_fmt_matrix(buf, sizeof buf, r.landmark_transform);
+    hkp_fmt_matrix(buf, sizeof buf, r.landmark_transform);
     host->meta_set(ctx, "orient.landmark_transform", buf);
     snprintf(buf, sizeof buf, "%.10g", r.mesh_scale);
     host->meta_set(ctx, "orient.scale", buf);
@@ -216,7 +216,7 @@ static hk_status hk_orient_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
 
 /* What the stages report (ABI 1.2): counts of what cleaning fixed say nothing good or bad by
  * themselves. */
-static const hk_metric_spec hk_clean_metrics[] = {
+static const hk_metric_spec hkp_clean_metrics[] = {
     HK_METRIC("merged_vertices", UNSAID, "vertices", "vertices merged into others"),
     HK_METRIC("merge_distance", UNSAID, "mesh units", "the merge distance used"),
     HK_METRIC("degenerate_faces", UNSAID, "faces", "zero-area faces dropped"),
@@ -233,7 +233,7 @@ static const hk_metric_spec hk_clean_metrics[] = {
     HK_METRIC("vertices", UNSAID, "vertices", "vertices left"),
     HK_METRIC("faces", UNSAID, "faces", "faces left"),
 };
-static const hk_metric_spec hk_orient_metrics[] = {
+static const hk_metric_spec hkp_orient_metrics[] = {
     HK_METRIC("mesh_scale", UNSAID, "m per unit", "the detected unit"),
     HK_METRIC("landmark_distance_median_mm", LOWER, "mm", "median landmark-to-surface distance"),
     HK_METRIC("left_pairs", UNSAID, "pairs", "left/right landmark pairs found"),
@@ -242,16 +242,16 @@ static const hk_metric_spec hk_orient_metrics[] = {
     HK_METRIC("height_m", UNSAID, "m", "height of the oriented mesh"),
 };
 
-static const hk_stage hk_prep_stages[] = {
+static const hk_stage hkp_prep_stages[] = {
     HK_STAGE_M("clean.mesh", "clean", "1.0.0",
                "merge vertices, drop degenerate/duplicate faces and debris, fix non-manifold "
                "edges and vertices, orient faces outward",
-               hk_clean_opts, HK_SLOT_MESH, HK_SLOT_MESH, hk_clean_run, hk_clean_metrics),
+               hkp_clean_opts, HK_SLOT_MESH, HK_SLOT_MESH, hkp_clean_run, hkp_clean_metrics),
     HK_STAGE_M("orient.landmarks", "orient", "1.0.0",
                "detect mesh units and move mesh and landmarks into the H-Anim frame (metres, +Y "
                "up, facing +Z) using the landmarks",
-               hk_orient_opts, HK_SLOT_MESH | HK_SLOT_LANDMARKS,
-               HK_SLOT_MESH | HK_SLOT_LANDMARKS, hk_orient_run, hk_orient_metrics),
+               hkp_orient_opts, HK_SLOT_MESH | HK_SLOT_LANDMARKS,
+               HK_SLOT_MESH | HK_SLOT_LANDMARKS, hkp_orient_run, hkp_orient_metrics),
 };
 
-HK_PLUGIN_DEFINE("hanimkit-prep", "1.0.0", hk_prep_stages)
+HK_PLUGIN_DEFINE("hanimkit-prep", "1.0.0", hkp_prep_stages)

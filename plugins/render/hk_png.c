@@ -27,7 +27,7 @@ static void on_warning(png_structp png, png_const_charp msg)
     (void)msg;
 }
 
-int hk_png_write_rgb(const char *path, const uint8_t *rgb, uint32_t width, uint32_t height,
+int hkp_png_write_rgb(const char *path, const uint8_t *rgb, uint32_t width, uint32_t height,
                      hkp_diag *d)
 {
     FILE *f = fopen(path, "wb");

@@ -113,7 +113,7 @@ static void shade(draw_buf *b, const view_frame *v)
     }
 }
 
-static int fill_mesh(draw_buf *b, const hk_render_scene *s, double marker_r)
+static int fill_mesh(draw_buf *b, const hkp_render_scene *s, double marker_r)
 {
     for (uint32_t i = 0; i < s->vertex_count; i++)
         for (int k = 0; k < 3; k++) {
@@ -159,8 +159,8 @@ static int fill_mesh(draw_buf *b, const hk_render_scene *s, double marker_r)
     return 0;
 }
 
-int hk_render_three_views(const hk_render_scene *s, uint32_t width, uint32_t height,
-                          uint8_t *rgb, hk_render_layout *layout, hkp_diag *d)
+int hkp_render_three_views(const hkp_render_scene *s, uint32_t width, uint32_t height,
+                          uint8_t *rgb, hkp_render_layout *layout, hkp_diag *d)
 {
     memset(layout, 0, sizeof *layout);
     if (!s->vertex_count || !s->triangle_count) {

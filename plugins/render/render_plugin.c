@@ -207,7 +207,7 @@ static hk_status run_preview(hk_ctx *ctx, const hk_host *host, hk_body *body)
     double *mk_pts = NULL, *jt_pts = NULL;
     uint8_t *mk_rgb = NULL, *rgb = NULL;
     int32_t *jt_par = NULL;
-    hk_point_index *rest_ix = NULL;
+    hkp_point_index *rest_ix = NULL;
     if (!colours)
         goto nomem;
     st = vertex_colours(ctx, host, body, mode, colours);
@@ -218,11 +218,11 @@ static hk_status run_preview(hk_ctx *ctx, const hk_host *host, hk_body *body)
         static const double up[3] = {0, 1, 0};
         normals = malloc(3 * (nv ? nv : 1) * sizeof *normals);
         if (!normals ||
-            hk_vertex_normals(pos, m->vertex_count, m->triangles, m->triangle_count, up, normals))
+            hkp_vertex_normals(pos, m->vertex_count, m->triangles, m->triangle_count, up, normals))
             goto nomem;
         nrm = normals;
     }
-    hk_render_scene sc = {m->vertex_count, m->triangle_count, pos, nrm, colours,
+    hkp_render_scene sc = {m->vertex_count, m->triangle_count, pos, nrm, colours,
                           m->triangles, 0, NULL, NULL, 0, NULL, NULL};
     const hk_landmarks *L = body->landmarks;
     if (L && host->opt_bool(ctx, "landmarks")) {
@@ -237,9 +237,9 @@ static hk_status run_preview(hk_ctx *ctx, const hk_host *host, hk_body *body)
             double *q = mk_pts + 3 * (size_t)sc.marker_count;
             memcpy(q, l->point, sizeof l->point);
             if (pose >= 0) {
-                if (!rest_ix && !(rest_ix = hk_point_index_build(m->positions, m->vertex_count)))
+                if (!rest_ix && !(rest_ix = hkp_point_index_build(m->positions, m->vertex_count)))
                     goto nomem;
-                uint32_t v = hk_point_index_nearest(rest_ix, l->point, INFINITY, NULL);
+                uint32_t v = hkp_point_index_nearest(rest_ix, l->point, INFINITY, NULL);
                 if (v != HK_SPATIAL_NONE)
                     for (int k = 0; k < 3; k++)
                         q[k] += pos[3 * (size_t)v + k] - m->positions[3 * (size_t)v + k];
@@ -272,9 +272,9 @@ static hk_status run_preview(hk_ctx *ctx, const hk_host *host, hk_body *body)
     rgb = malloc((size_t)width * height * 3);
     if (!rgb)
         goto nomem;
-    hk_render_layout lay;
+    hkp_render_layout lay;
     hkp_diag dg = {"", NULL, NULL};
-    int rc = hk_render_three_views(&sc, width, height, rgb, &lay, &dg);
+    int rc = hkp_render_three_views(&sc, width, height, rgb, &lay, &dg);
     if (rc == -2)
         goto nomem;
     if (rc) {
@@ -288,7 +288,7 @@ static hk_status run_preview(hk_ctx *ctx, const hk_host *host, hk_body *body)
         st = HK_ERR_INPUT;
         goto done;
     }
-    if (hk_png_write_rgb(tmp, rgb, width, height, &dg)) {
+    if (hkp_png_write_rgb(tmp, rgb, width, height, &dg)) {
         host->error(ctx, "%s", dg.err);
         st = HK_ERR_INPUT;
         goto done;
@@ -312,7 +312,7 @@ done:
     free(jt_pts);
     free(jt_par);
     free(rgb);
-    hk_point_index_free(rest_ix);
+    hkp_point_index_free(rest_ix);
     return st;
 }
 

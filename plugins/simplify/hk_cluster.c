@@ -236,15 +236,15 @@ static int cluster_pass(const double *pos, const uint8_t *col, uint32_t nv, cons
     return rc;
 }
 
-hk_status hk_cluster_simplify(const hk_mesh *in, const hk_cluster_opts *opts, hk_mesh *out,
-                              uint32_t *source_vertex, hk_simplify_stats *stats, hkp_diag *diag)
+hk_status hkp_cluster_simplify(const hk_mesh *in, const hkp_cluster_opts *opts, hk_mesh *out,
+                              uint32_t *source_vertex, hkp_simplify_stats *stats, hkp_diag *diag)
 {
     const double *positions = in->positions;
     const uint8_t *colors = (in->flags & HK_MESH_COLORS) ? in->colors : NULL;
     const uint32_t *triangles = in->triangles;
     uint32_t vertex_count = in->vertex_count, triangle_count = in->triangle_count;
     memset(stats, 0, sizeof *stats);
-    hk_status room = hk_simplify_check_room(in, out, diag);
+    hk_status room = hkp_simplify_check_room(in, out, diag);
     if (room)
         return room;
     if (!opts || !(opts->cell_size >= 0.0) || (opts->cell_size == 0.0 && opts->target_faces == 0)) {

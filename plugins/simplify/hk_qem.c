@@ -121,7 +121,7 @@ typedef struct qem {
     uint32_t *o2n;  /* input vertex index -> working index */
     uint32_t hn;
     scratch ring; /* ring of the survivor */
-    hk_qem_opts o;
+    hkp_qem_opts o;
     double scale, center[3], weight;
     double max_err2; /* normalised, squared; 0 = unbounded */
     double worst;    /* largest error done, normalised squared */
@@ -143,7 +143,7 @@ static void *line_calloc(size_t count, size_t size, void **raw)
 }
 
 
-void hk_qem_opts_default(hk_qem_opts *o)
+void hkp_qem_opts_default(hkp_qem_opts *o)
 {
     o->target_faces = 50000;
     o->ratio = 0.0;
@@ -173,7 +173,7 @@ static inline uint64_t heap_pack(double key, uint32_t orig)
 }
 
 /* A 4-ary heap: half the depth of a binary one, and the four children of a node share half a
- * cache line (the array starts 3 items before a 64-byte boundary, see hk_qem_simplify). */
+ * cache line (the array starts 3 items before a 64-byte boundary, see hkp_qem_simplify). */
 static void heap_up(qem *s, uint32_t i)
 {
     uint64_t it = s->heap[i];
@@ -460,10 +460,10 @@ static void add_face_quadric(qem *s, uint32_t t)
     const double *p0 = s->vx[v[0]].pos, *p1 = s->vx[v[1]].pos,
                  *p2 = s->vx[v[2]].pos;
     double e1[3], e2[3], n[3];
-    hk_v3_sub(e1, p1, p0);
-    hk_v3_sub(e2, p2, p0);
-    hk_v3_cross(n, e1, e2);
-    double len2 = hk_v3_len2(n);
+    hkp_v3_sub(e1, p1, p0);
+    hkp_v3_sub(e2, p2, p0);
+    hkp_v3_cross(n, e1, e2);
+    double len2 = hkp_v3_len2(n);
     if (!(len2 > 1e-24))
         return;
     double len = sqrt(len2), area = 0.5 * len;
@@ -532,12 +532,12 @@ static void add_boundary_plane(qem *s, uint32_t t, uint32_t a, uint32_t b)
                  *p2 = s->vx[v[2]].pos;
     const double *pa = s->vx[a].pos, *pb = s->vx[b].pos;
     double e1[3], e2[3], n[3], e[3], m[3];
-    hk_v3_sub(e1, p1, p0);
-    hk_v3_sub(e2, p2, p0);
-    hk_v3_sub(e, pb, pa);
-    hk_v3_cross(n, e1, e2);
-    hk_v3_cross(m, e, n);
-    double ml = hk_v3_len(m);
+    hkp_v3_sub(e1, p1, p0);
+    hkp_v3_sub(e2, p2, p0);
+    hkp_v3_sub(e, pb, pa);
+    hkp_v3_cross(n, e1, e2);
+    hkp_v3_cross(m, e, n);
+    double ml = hkp_v3_len(m);
     if (!(ml > 1e-300))
         return;
     for (int i = 0; i < 3; i++)
@@ -654,32 +654,32 @@ static void set_edge_cost(qem *s, uint32_t x, uint32_t y, double cost)
 static inline int flip_ok(const double *o, const double *a, const double *b, const double p[3])
 {
     double ab[3], ao[3], ap[3], n0[3], n1[3];
-    hk_v3_sub(ab, b, a);
-    hk_v3_sub(ao, o, a);
-    hk_v3_sub(ap, p, a);
-    hk_v3_cross(n0, ab, ao);
-    hk_v3_cross(n1, ab, ap);
-    double l0 = hk_v3_len2(n0);
-    double l1 = hk_v3_len2(n1);
+    hkp_v3_sub(ab, b, a);
+    hkp_v3_sub(ao, o, a);
+    hkp_v3_sub(ap, p, a);
+    hkp_v3_cross(n0, ab, ao);
+    hkp_v3_cross(n1, ab, ap);
+    double l0 = hkp_v3_len2(n0);
+    double l1 = hkp_v3_len2(n1);
     if (!(l1 > 0.0))
         return 0;
-    double dot = hk_v3_dot(n0, n1);
+    double dot = hkp_v3_dot(n0, n1);
     /* Squared tests with a 1% margin settle nearly every triangle without a square root or a
      * division; only doubtful ones take the exact test, so no decision changes. */
     if (l0 > 0.0 && !(dot > 0.0 && dot * dot >= 1.01 * QEM_MIN_COS * QEM_MIN_COS * (l0 * l1)) &&
         dot < QEM_MIN_COS * sqrt(l0 * l1))
         return 0;
     /* quality 2*sqrt(3)*|n| / sum of squared edges */
-    double ab2 = hk_v3_len2(ab);
-    double e1 = hk_v3_len2(ap);
-    double bp2 = hk_v3_dist2(p, b);
+    double ab2 = hkp_v3_len2(ab);
+    double e1 = hkp_v3_len2(ap);
+    double bp2 = hkp_v3_dist2(p, b);
     double sum1 = ab2 + e1 + bp2;
     if (12.0 * l1 >= 1.01 * QEM_MIN_QUALITY * QEM_MIN_QUALITY * (sum1 * sum1))
         return 1;
     double q1 = 3.4641016151377544 * sqrt(l1) / sum1;
     if (q1 < QEM_MIN_QUALITY) {
-        double e0 = hk_v3_len2(ao);
-        double bo2 = hk_v3_dist2(o, b);
+        double e0 = hkp_v3_len2(ao);
+        double bo2 = hkp_v3_dist2(o, b);
         double q0 = 3.4641016151377544 * sqrt(l0) / (ab2 + e0 + bo2);
         if (q1 < q0)
             return 0;
@@ -1093,7 +1093,7 @@ static int run_passes(qem *s, uint32_t target)
     uint32_t hist[4096];
     int unlimited = 0;
     for (uint32_t pass = 1; s->alive_faces > target; pass++) {
-        if (hk_cancel_now(s->o.cancel)) {
+        if (hkp_cancel_now(s->o.cancel)) {
             pass_buf_free(&b);
             return HK_CORE_CANCELLED;
         }
@@ -1305,7 +1305,7 @@ static int morton_order(const double *pos, uint32_t nv, const double lo[3], cons
     return 0;
 }
 
-hk_status hk_simplify_check_room(const hk_mesh *in, const hk_mesh *out, hkp_diag *diag)
+hk_status hkp_simplify_check_room(const hk_mesh *in, const hk_mesh *out, hkp_diag *diag)
 {
     int colors = (in->flags & HK_MESH_COLORS) && in->colors;
     if (out->vertex_count >= in->vertex_count && out->triangle_count >= in->triangle_count &&
@@ -1318,15 +1318,15 @@ hk_status hk_simplify_check_room(const hk_mesh *in, const hk_mesh *out, hkp_diag
                     in->vertex_count, in->triangle_count, colors ? " with colours" : "");
 }
 
-hk_status hk_qem_simplify(const hk_mesh *in, const hk_qem_opts *opts, hk_mesh *out,
-                          uint32_t *source_vertex, hk_simplify_stats *stats, hkp_diag *diag)
+hk_status hkp_qem_simplify(const hk_mesh *in, const hkp_qem_opts *opts, hk_mesh *out,
+                          uint32_t *source_vertex, hkp_simplify_stats *stats, hkp_diag *diag)
 {
     const double *positions = in->positions;
     const uint8_t *colors = (in->flags & HK_MESH_COLORS) ? in->colors : NULL;
     const uint32_t *triangles = in->triangles;
     uint32_t vertex_count = in->vertex_count, triangle_count = in->triangle_count;
     memset(stats, 0, sizeof *stats);
-    hk_status room = hk_simplify_check_room(in, out, diag);
+    hk_status room = hkp_simplify_check_room(in, out, diag);
     if (room)
         return room;
     if (!opts || !(opts->color_weight >= 0.0) || !(opts->boundary_weight >= 0.0) ||
@@ -1616,7 +1616,7 @@ hk_status hk_qem_simplify(const hk_mesh *in, const hk_qem_opts *opts, hk_mesh *o
         rc = run_passes(&s, target);
     uint32_t polls = 0;
     while (!passes && s.alive_faces > target && s.hn > 0) {
-        if ((++polls & 4095) == 0 && hk_cancel_now(opts->cancel)) {
+        if ((++polls & 4095) == 0 && hkp_cancel_now(opts->cancel)) {
             rc = HK_CORE_CANCELLED;
             break;
         }

@@ -1,11 +1,11 @@
 /* hk_simplify: mesh simplification cores of the hanimkit-simplify plugin, as plain functions
  * over arrays (no hk_host dependency) so tests and the benchmark can call them directly.
  *
- *  - hk_qem_simplify: quadric-error edge collapse (Garland & Heckbert 1997) with optimal
+ *  - hkp_qem_simplify: quadric-error edge collapse (Garland & Heckbert 1997) with optimal
  *    placement and per-vertex colour in the quadric, in Hoppe's 1999 memory-efficient form
  *    (geometric quadric plus one gradient term per colour channel). Greedy or batched passes
  *    (opts.strategy), deterministic.
- *  - hk_cluster_simplify: vertex clustering on a uniform grid with a quadric representative per
+ *  - hkp_cluster_simplify: vertex clustering on a uniform grid with a quadric representative per
  *    cell (Lindstrom 2000). Fast, low quality, may change topology.
  *
  * Both return HK_OK, HK_ERR_INPUT with a message in diag->err (bad input, naming the element),
@@ -27,14 +27,14 @@
  * came from (the survivor of its collapses, or for clustering the first input vertex of its
  * cell). */
 /* The cores' check of that room (HK_ERR_INPUT naming both sizes). */
-hk_status hk_simplify_check_room(const hk_mesh *in, const hk_mesh *out, hkp_diag *diag);
+hk_status hkp_simplify_check_room(const hk_mesh *in, const hk_mesh *out, hkp_diag *diag);
 
-typedef struct hk_simplify_stats {
+typedef struct hkp_simplify_stats {
     double max_error; /* qem: largest collapse error done, mesh units; cluster: cell size */
     uint32_t collapses;
-} hk_simplify_stats;
+} hkp_simplify_stats;
 
-typedef struct hk_qem_opts {
+typedef struct hkp_qem_opts {
     uint32_t target_faces;  /* stop at or below this many faces */
     double ratio;           /* > 0: target = ratio * input faces (overrides target_faces) */
     double max_error;       /* > 0: never do a collapse whose error (mesh units) exceeds it */
@@ -45,8 +45,8 @@ typedef struct hk_qem_opts {
     int preserve_topology;  /* link condition: no genus change, no non-manifold result */
     int strategy;           /* HK_QEM_GREEDY or HK_QEM_PASSES */
     int face_weight;        /* HK_QEM_WEIGHT_*: how a face's plane quadric is weighted */
-    const hk_cancel *cancel; /* polled in the collapse loops; NULL: never */
-} hk_qem_opts;
+    const hkp_cancel *cancel; /* polled in the collapse loops; NULL: never */
+} hkp_qem_opts;
 
 /* greedy: one collapse at a time, always the globally cheapest (heap).
  * passes: batched; each pass sorts the current edge costs once and applies the cheap ones in
@@ -56,22 +56,22 @@ enum { HK_QEM_GREEDY = 0, HK_QEM_PASSES = 1 };
  * length, so the choice does not depend on the mesh units), or 1. */
 enum { HK_QEM_WEIGHT_AREA = 0, HK_QEM_WEIGHT_SQRT_AREA = 1, HK_QEM_WEIGHT_UNIFORM = 2 };
 
-void hk_qem_opts_default(hk_qem_opts *o);
+void hkp_qem_opts_default(hkp_qem_opts *o);
 
 /* The input should be an edge-manifold, consistently oriented mesh; vertices
  * on non-manifold edges, inconsistently oriented edges or pinched (bow-tie) fans are frozen
  * (no collapse touches them). Triangles with a repeated corner are dropped; vertices no live
  * triangle uses are dropped from the output. */
-hk_status hk_qem_simplify(const hk_mesh *in, const hk_qem_opts *opts, hk_mesh *out,
-                          uint32_t *source_vertex, hk_simplify_stats *stats, hkp_diag *diag);
+hk_status hkp_qem_simplify(const hk_mesh *in, const hkp_qem_opts *opts, hk_mesh *out,
+                          uint32_t *source_vertex, hkp_simplify_stats *stats, hkp_diag *diag);
 
-typedef struct hk_cluster_opts {
+typedef struct hkp_cluster_opts {
     double cell_size;      /* > 0: grid cell edge in mesh units; 0: derived from target_faces */
     uint32_t target_faces; /* used when cell_size is 0 */
-} hk_cluster_opts;
+} hkp_cluster_opts;
 
-hk_status hk_cluster_simplify(const hk_mesh *in, const hk_cluster_opts *opts, hk_mesh *out,
-                              uint32_t *source_vertex, hk_simplify_stats *stats,
+hk_status hkp_cluster_simplify(const hk_mesh *in, const hkp_cluster_opts *opts, hk_mesh *out,
+                              uint32_t *source_vertex, hkp_simplify_stats *stats,
                               hkp_diag *diag);
 
 #endif

@@ -23,7 +23,7 @@ static hk_status finish(hk_ctx *ctx, const hk_host *host, hk_body *body, hk_mesh
     /* area-weighted normals of the result (the input's do not survive collapses) */
     static const double none[3] = {0, 0, 0};
     if ((m->flags & HK_MESH_NORMALS) && m->normals &&
-        hk_vertex_normals(m->positions, m->vertex_count, m->triangles, m->triangle_count, none,
+        hkp_vertex_normals(m->positions, m->vertex_count, m->triangles, m->triangle_count, none,
                           m->normals))
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the normals");
     host->metric(ctx, "faces_in", in->triangle_count, "");
@@ -38,8 +38,8 @@ static hk_status finish(hk_ctx *ctx, const hk_host *host, hk_body *body, hk_mesh
 static hk_status run_qem(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
     const hk_mesh *in = body->mesh;
-    hk_qem_opts o;
-    hk_qem_opts_default(&o);
+    hkp_qem_opts o;
+    hkp_qem_opts_default(&o);
     int64_t tf = host->opt_int(ctx, "target_faces");
     o.target_faces = tf > (int64_t)UINT32_MAX ? UINT32_MAX : (uint32_t)tf;
     o.ratio = host->opt_double(ctx, "ratio");
@@ -55,14 +55,14 @@ static hk_status run_qem(hk_ctx *ctx, const hk_host *host, hk_body *body)
     o.face_weight = fw && strcmp(fw, "area") == 0      ? HK_QEM_WEIGHT_AREA
                     : fw && strcmp(fw, "uniform") == 0 ? HK_QEM_WEIGHT_UNIFORM
                                                        : HK_QEM_WEIGHT_SQRT_AREA;
-    hk_cancel_host ch;
-    o.cancel = hk_cancel_from_host(&ch, host, ctx);
+    hkp_cancel_host ch;
+    o.cancel = hkp_cancel_from_host(&ch, host, ctx);
     hk_mesh *m = new_output(ctx, host, in);
     if (!m)
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the result mesh");
-    hk_simplify_stats st;
+    hkp_simplify_stats st;
     hkp_diag dg = {{0}, NULL, NULL};
-    hk_status rc = hk_qem_simplify(in, &o, m, NULL, &st, &dg);
+    hk_status rc = hkp_qem_simplify(in, &o, m, NULL, &st, &dg);
     if (rc == HK_ERR_CANCELLED)
         return HK_ERR_CANCELLED;
     if (rc)
@@ -76,16 +76,16 @@ static hk_status run_qem(hk_ctx *ctx, const hk_host *host, hk_body *body)
 static hk_status run_cluster(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
     const hk_mesh *in = body->mesh;
-    hk_cluster_opts o;
+    hkp_cluster_opts o;
     o.cell_size = host->opt_double(ctx, "cell_size");
     int64_t tf = host->opt_int(ctx, "target_faces");
     o.target_faces = tf > (int64_t)UINT32_MAX ? UINT32_MAX : (uint32_t)tf;
     hk_mesh *m = new_output(ctx, host, in);
     if (!m)
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the result mesh");
-    hk_simplify_stats st;
+    hkp_simplify_stats st;
     hkp_diag dg = {{0}, NULL, NULL};
-    hk_status rc = hk_cluster_simplify(in, &o, m, NULL, &st, &dg);
+    hk_status rc = hkp_cluster_simplify(in, &o, m, NULL, &st, &dg);
     if (rc)
         HK_FAIL(host, ctx, rc, "%s", dg.err);
     const char *units = host->meta_get(ctx, "units.mesh");

@@ -384,7 +384,7 @@ static void mirror_prims(model *m, int from, int to)
     }
 }
 
-static void build_model(model *m, const hk_synth_params *P)
+static void build_model(model *m, const hkp_synth_params *P)
 {
     memset(m, 0, sizeof *m);
     rng r = {P->seed * 0x2545f4914f6cdd1dull + 0x1234567ull};
@@ -610,7 +610,7 @@ static void build_model(model *m, const hk_synth_params *P)
 
 #define BLOCK 8
 
-static int mesh_model(const model *m, double h, hk_iso_mesh *out, hkp_diag *diag)
+static int mesh_model(const model *m, double h, hkp_iso_mesh *out, hkp_diag *diag)
 {
     double lo[3] = {1e30, 1e30, 1e30}, hi[3] = {-1e30, -1e30, -1e30};
     for (int i = 0; i < m->np; i++)
@@ -618,7 +618,7 @@ static int mesh_model(const model *m, double h, hk_iso_mesh *out, hkp_diag *diag
             lo[a] = fmin(lo[a], m->p[i].lo[a]);
             hi[a] = fmax(hi[a], m->p[i].hi[a]);
         }
-    hk_iso_grid g;
+    hkp_iso_grid g;
     size_t n[3];
     for (int a = 0; a < 3; a++) {
         g.origin[a] = lo[a] - 2 * h;
@@ -677,7 +677,7 @@ static int mesh_model(const model *m, double h, hk_iso_mesh *out, hkp_diag *diag
                         }
             }
     g.values = v;
-    hk_status st = hk_isosurface_extract(&g, 0.0f, out, diag);
+    hk_status st = hkp_isosurface_extract(&g, 0.0f, out, diag);
     free(v);
     return st == HK_OK ? 0 : -1;
 }
@@ -720,7 +720,7 @@ static void ray_hit(const model *m, const double *o, const double *dir, double *
 
 static void lm_one(model *m, const char *name, const double *o, const double *d)
 {
-    int i = hk_caesar_landmark_index(name);
+    int i = hkp_caesar_landmark_index(name);
     if (i >= 0)
         ray_hit(m, o, d, m->lm[i]);
 }
@@ -838,7 +838,7 @@ static void place_landmarks(model *m)
  * Mesh utilities
  * ---------------------------------------------------------------------------------------- */
 
-static void tri_centroid_normal(const hk_iso_mesh *mesh, uint32_t t, double *c, double *nrm)
+static void tri_centroid_normal(const hkp_iso_mesh *mesh, uint32_t t, double *c, double *nrm)
 {
     const uint32_t *v = mesh->triangles + 3 * (size_t)t;
     const double *a = mesh->positions + 3 * (size_t)v[0], *b = mesh->positions + 3 * (size_t)v[1],
@@ -852,7 +852,7 @@ static void tri_centroid_normal(const hk_iso_mesh *mesh, uint32_t t, double *c, 
 }
 
 /* Vertex -> kept-triangle lists (CSR). */
-static int build_vt(const hk_iso_mesh *mesh, const uint8_t *removed, uint32_t **off_out,
+static int build_vt(const hkp_iso_mesh *mesh, const uint8_t *removed, uint32_t **off_out,
                     uint32_t **list_out)
 {
     uint32_t nv = mesh->vertex_count, nt = mesh->triangle_count;
@@ -900,7 +900,7 @@ static int share_edge_at(const uint32_t *a, const uint32_t *b, uint32_t v)
 
 /* Removes bow-tie fans (keeps the largest fan at each vertex) and every component but the
  * largest, so the remaining mesh is one edge-manifold, vertex-manifold component. */
-static int cleanup_after_removal(const hk_iso_mesh *mesh, uint8_t *removed)
+static int cleanup_after_removal(const hkp_iso_mesh *mesh, uint8_t *removed)
 {
     uint32_t nv = mesh->vertex_count, nt = mesh->triangle_count;
     for (;;) {
@@ -925,10 +925,10 @@ static int cleanup_after_removal(const hk_iso_mesh *mesh, uint8_t *removed)
                 for (uint32_t j = i + 1; j < deg; j++)
                     if (share_edge_at(mesh->triangles + 3 * (size_t)L[i],
                                       mesh->triangles + 3 * (size_t)L[j], v))
-                        hk_uf_union(par, i, j);
+                        hkp_uf_union(par, i, j);
             uint32_t groups = 0, best = 0;
             for (uint32_t i = 0; i < deg; i++)
-                if (cnt[hk_uf_find(par, i)]++ == 0)
+                if (cnt[hkp_uf_find(par, i)]++ == 0)
                     groups++;
             if (groups < 2)
                 continue;
@@ -936,7 +936,7 @@ static int cleanup_after_removal(const hk_iso_mesh *mesh, uint8_t *removed)
                 if (cnt[i] > cnt[best])
                     best = i;
             for (uint32_t i = 0; i < deg; i++)
-                if (hk_uf_find(par, i) != best)
+                if (hkp_uf_find(par, i) != best)
                     removed[L[i]] = 1;
             changed = 1;
         }
@@ -959,17 +959,17 @@ static int cleanup_after_removal(const hk_iso_mesh *mesh, uint8_t *removed)
             tp[t] = t;
         for (uint32_t v = 0; v < nv; v++)
             for (uint32_t i = off[v] + 1; i < off[v + 1]; i++)
-                hk_uf_union(tp, list[off[v]], list[i]);
+                hkp_uf_union(tp, list[off[v]], list[i]);
         uint32_t best = UINT32_MAX;
         for (uint32_t t = 0; t < nt; t++)
             if (!removed[t]) {
-                uint32_t rt = hk_uf_find(tp, t);
+                uint32_t rt = hkp_uf_find(tp, t);
                 sz[rt]++;
                 if (best == UINT32_MAX || sz[rt] > sz[best])
                     best = rt;
             }
         for (uint32_t t = 0; t < nt; t++)
-            if (!removed[t] && hk_uf_find(tp, t) != best)
+            if (!removed[t] && hkp_uf_find(tp, t) != best)
                 removed[t] = 1;
         free(tp);
         free(sz);
@@ -1014,7 +1014,7 @@ static int armpit_apex(const model *m, double *apex)
     return 0;
 }
 
-static int make_holes(const model *m, double h, uint64_t seed, hk_iso_mesh *mesh,
+static int make_holes(const model *m, double h, uint64_t seed, hkp_iso_mesh *mesh,
                       uint32_t *holes_made)
 {
     const uint32_t nt = mesh->triangle_count, nv = mesh->vertex_count;
@@ -1205,7 +1205,7 @@ static void closest_on_triangle(const double *p, const double *a, const double *
         out[i] = a[i] + ab[i] * v + ac[i] * w;
 }
 
-static void project_to_mesh(const hk_iso_mesh *mesh, const double *p, double *out)
+static void project_to_mesh(const hkp_iso_mesh *mesh, const double *p, double *out)
 {
     double best = 1e30;
     memcpy(out, p, 3 * sizeof *out);
@@ -1238,7 +1238,7 @@ static uint8_t to_u8(double v)
     return (uint8_t)(v + 0.5);
 }
 
-static int colour_mesh(const model *m, const hk_iso_mesh *mesh, double h, uint64_t seed,
+static int colour_mesh(const model *m, const hkp_iso_mesh *mesh, double h, uint64_t seed,
                        const double (*lm)[3], uint8_t *rgb)
 {
     rng r = {seed ^ 0x6a09e667f3bcc909ull};
@@ -1309,7 +1309,7 @@ static int colour_mesh(const model *m, const hk_iso_mesh *mesh, double h, uint64
  * Public entry
  * ---------------------------------------------------------------------------------------- */
 
-void hk_synth_params_default(hk_synth_params *p)
+void hkp_synth_params_default(hkp_synth_params *p)
 {
     memset(p, 0, sizeof *p);
     p->seed = 1;
@@ -1323,7 +1323,7 @@ void hk_synth_params_default(hk_synth_params *p)
     p->yaw_deg = 0.0;
 }
 
-void hk_synth_body_free(hk_synth_body *b)
+void hkp_synth_body_free(hkp_synth_body *b)
 {
     if (!b)
         return;
@@ -1341,7 +1341,7 @@ static int bad(hkp_diag *diag, const char *what, double v, const char *expected)
     return -1;
 }
 
-hk_status hk_synth_body_generate(const hk_synth_params *P, hk_synth_body *out, hkp_diag *diag)
+hk_status hkp_synth_body_generate(const hkp_synth_params *P, hkp_synth_body *out, hkp_diag *diag)
 {
     if (diag)
         diag->err[0] = '\0';
@@ -1376,27 +1376,27 @@ hk_status hk_synth_body_generate(const hk_synth_params *P, hk_synth_body *out, h
     double target = (double)P->target_triangles * (P->holes ? 1.03 : 1.0);
     double area = 0.58 * P->stature_m * P->stature_m * sqrt(P->build);
     double hc = fmin(sqrt(3.2 * area / target) * 1.7, 0.03 * m->s);
-    hk_iso_mesh mesh;
+    hkp_iso_mesh mesh;
     if (mesh_model(m, hc, &mesh, diag)) {
-        hk_iso_mesh_free(&mesh);
+        hkp_iso_mesh_free(&mesh);
         free(m);
         return HK_ERR_INPUT;
     }
     double h = hc * sqrt((double)mesh.triangle_count / target);
-    hk_iso_mesh_free(&mesh);
-    if (hk_cancel_now(P->cancel)) {
+    hkp_iso_mesh_free(&mesh);
+    if (hkp_cancel_now(P->cancel)) {
         free(m);
         return hkp_fail(diag, HK_ERR_CANCELLED, "cancelled");
     }
     if (h < 0.0015)
         h = 0.0015;
     if (mesh_model(m, h, &mesh, diag)) {
-        hk_iso_mesh_free(&mesh);
+        hkp_iso_mesh_free(&mesh);
         free(m);
         return HK_ERR_INPUT;
     }
-    if (hk_cancel_now(P->cancel)) {
-        hk_iso_mesh_free(&mesh);
+    if (hkp_cancel_now(P->cancel)) {
+        hkp_iso_mesh_free(&mesh);
         free(m);
         return hkp_fail(diag, HK_ERR_CANCELLED, "cancelled");
     }
@@ -1405,7 +1405,7 @@ hk_status hk_synth_body_generate(const hk_synth_params *P, hk_synth_body *out, h
     uint64_t seed = P->seed;
     if (P->holes && make_holes(m, h, seed, &mesh, &out->holes_made)) {
         hkp_errf(diag, "out of memory while cutting holes");
-        hk_iso_mesh_free(&mesh);
+        hkp_iso_mesh_free(&mesh);
         free(m);
         return HK_ERR_INPUT;
     }
@@ -1418,9 +1418,9 @@ hk_status hk_synth_body_generate(const hk_synth_params *P, hk_synth_body *out, h
     out->colors = malloc((size_t)nv * 3 + 1);
     out->normals = calloc((size_t)nv * 3 + 1, sizeof(float));
     if (!out->colors || !out->normals) {
-        hk_iso_mesh_free(&mesh);
+        hkp_iso_mesh_free(&mesh);
         free(m);
-        hk_synth_body_free(out);
+        hkp_synth_body_free(out);
         hkp_errf(diag, "out of memory for %u vertices", nv);
         return HK_ERR_INPUT;
     }
@@ -1445,10 +1445,10 @@ hk_status hk_synth_body_generate(const hk_synth_params *P, hk_synth_body *out, h
     }
     /* area-weighted; a vertex on degenerate faces only faces +Z */
     static const double up_z[3] = {0, 0, 1};
-    if (hk_vertex_normals(mesh.positions, nv, mesh.triangles, nt, up_z, out->normals)) {
-        hk_iso_mesh_free(&mesh);
+    if (hkp_vertex_normals(mesh.positions, nv, mesh.triangles, nt, up_z, out->normals)) {
+        hkp_iso_mesh_free(&mesh);
         free(m);
-        hk_synth_body_free(out);
+        hkp_synth_body_free(out);
         hkp_errf(diag, "out of memory for %u vertices", nv);
         return HK_ERR_NOMEM;
     }

@@ -20,7 +20,7 @@
 
 #define HK_SYNTH_FLOOR_Z_M (-0.700)
 
-typedef struct hk_synth_params {
+typedef struct hkp_synth_params {
     uint64_t seed;
     double stature_m;           /* floor to top of head, 1.0..2.3 */
     double chest_m;             /* chest (bust) girth; 0 = default for sex and stature */
@@ -33,32 +33,32 @@ typedef struct hk_synth_params {
     int holes;                  /* scanner-like holes */
     int units_mm;               /* mesh in mm instead of m */
     double yaw_deg;             /* rotation about +Z (the subject faces yawed -Y) */
-    const hk_cancel *cancel;    /* polled between the steps; NULL: never */
-} hk_synth_params;
+    const hkp_cancel *cancel;    /* polled between the steps; NULL: never */
+} hkp_synth_params;
 
-typedef struct hk_synth_body {
+typedef struct hkp_synth_body {
     uint32_t vertex_count;
     uint32_t triangle_count;
     double *positions;   /* 3 * vertex_count, metres or mm (params.units_mm) */
     float *normals;      /* 3 * vertex_count, unit, area-weighted */
     uint8_t *colors;     /* 3 * vertex_count, sRGB */
     uint32_t *triangles; /* 3 * triangle_count, CCW seen from outside */
-    double landmarks_mm[HK_CAESAR_LANDMARK_COUNT][3]; /* hk_caesar_landmark_names order */
+    double landmarks_mm[HK_CAESAR_LANDMARK_COUNT][3]; /* hkp_caesar_landmark_names order */
     /* statistics */
     double grid_spacing_m;
     uint32_t triangles_before_holes;
     uint32_t holes_made; /* hole regions cut (armpits, crotch, crown, soles, dropouts) */
-} hk_synth_body;
+} hkp_synth_body;
 
 /* Fills p with the defaults: seed 1, 1.75 m, female, default girths, build 1, arms 20 degrees,
  * 100000 triangles, holes on, metres, yaw 0. */
-void hk_synth_params_default(hk_synth_params *p);
+void hkp_synth_params_default(hkp_synth_params *p);
 
 /* Builds the body. Returns HK_OK, an error with a message in diag (bad parameter, out of
  * memory), or HK_ERR_CANCELLED when p->cancel said stop; out must be released with
- * hk_synth_body_free in every case. Same params -> identical output. */
-hk_status hk_synth_body_generate(const hk_synth_params *p, hk_synth_body *out, hkp_diag *diag);
+ * hkp_synth_body_free in every case. Same params -> identical output. */
+hk_status hkp_synth_body_generate(const hkp_synth_params *p, hkp_synth_body *out, hkp_diag *diag);
 
-void hk_synth_body_free(hk_synth_body *b);
+void hkp_synth_body_free(hkp_synth_body *b);
 
 #endif

@@ -26,8 +26,8 @@ static const hk_option_spec synth_opts[] = {
 
 static hk_status synth_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
-    hk_synth_params p;
-    hk_synth_params_default(&p);
+    hkp_synth_params p;
+    hkp_synth_params_default(&p);
     p.seed = (uint64_t)host->opt_int(ctx, "seed");
     p.stature_m = host->opt_double(ctx, "stature");
     p.chest_m = host->opt_double(ctx, "chest");
@@ -41,28 +41,28 @@ static hk_status synth_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     p.units_mm = strcmp(host->opt_string(ctx, "units"), "mm") == 0;
     p.yaw_deg = host->opt_double(ctx, "yaw");
 
-    hk_synth_body b;
+    hkp_synth_body b;
     hkp_diag dg = {{0}, NULL, NULL};
-    hk_cancel_host ch;
-    p.cancel = hk_cancel_from_host(&ch, host, ctx);
-    hk_status rc = hk_synth_body_generate(&p, &b, &dg);
+    hkp_cancel_host ch;
+    p.cancel = hkp_cancel_from_host(&ch, host, ctx);
+    hk_status rc = hkp_synth_body_generate(&p, &b, &dg);
     if (rc == HK_ERR_CANCELLED) {
-        hk_synth_body_free(&b);
+        hkp_synth_body_free(&b);
         return HK_ERR_CANCELLED;
     }
     if (rc) {
-        hk_synth_body_free(&b);
+        hkp_synth_body_free(&b);
         HK_FAIL(host, ctx, HK_ERR_INPUT, "%s", dg.err);
     }
     if (host->progress(ctx, 0.9)) {
-        hk_synth_body_free(&b);
+        hkp_synth_body_free(&b);
         return HK_ERR_CANCELLED;
     }
     hk_mesh *m = host->mesh_new(ctx, b.vertex_count, b.triangle_count,
                                 HK_MESH_NORMALS | HK_MESH_COLORS);
     hk_landmarks *lm = host->landmarks_new(ctx, HK_CAESAR_LANDMARK_COUNT);
     if (!m || !lm) {
-        hk_synth_body_free(&b);
+        hkp_synth_body_free(&b);
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for %u vertices",
                 b.vertex_count);
     }
@@ -72,7 +72,7 @@ static hk_status synth_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     memcpy(m->triangles, b.triangles, sizeof(uint32_t) * 3 * b.triangle_count);
     for (uint32_t i = 0; i < HK_CAESAR_LANDMARK_COUNT; i++) {
         hk_landmark *l = &lm->items[i];
-        snprintf(l->name, sizeof l->name, "%s", hk_caesar_landmark_names[i]);
+        snprintf(l->name, sizeof l->name, "%s", hkp_caesar_landmark_names[i]);
         l->source_name[0] = '\0';
         memcpy(l->point, b.landmarks_mm[i], sizeof l->point);
         l->flags = HK_LANDMARK_PRESENT;
@@ -82,7 +82,7 @@ static hk_status synth_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     if (!body->reference) {
         body->reference = host->mesh_copy(ctx, m);
         if (!body->reference) {
-            hk_synth_body_free(&b);
+            hkp_synth_body_free(&b);
             HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory copying the mesh");
         }
     }
@@ -98,7 +98,7 @@ static hk_status synth_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     host->metric(ctx, "holes", b.holes_made, "");
     host->log(ctx, HK_LOG_INFO, "%u vertices, %u triangles, grid %.2f mm, %u holes",
               b.vertex_count, b.triangle_count, b.grid_spacing_m * 1000.0, b.holes_made);
-    hk_synth_body_free(&b);
+    hkp_synth_body_free(&b);
     return HK_OK;
 }
 

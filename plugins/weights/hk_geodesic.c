@@ -24,26 +24,26 @@
 
 #define HK_GEO_MAX_JOINTS 64
 
-typedef struct hk_vox {
+typedef struct hkp_vox {
     uint32_t n[3];
     double origin[3], h; /* voxel (i, j, k) has its centre at origin + (i, j, k) * h */
     size_t count;
-} hk_vox;
+} hkp_vox;
 
-static inline size_t hk_vox_id(const hk_vox *g, uint32_t x, uint32_t y, uint32_t z)
+static inline size_t hkp_vox_id(const hkp_vox *g, uint32_t x, uint32_t y, uint32_t z)
 {
     return ((size_t)z * g->n[1] + y) * g->n[0] + x;
 }
 
 /* grid coordinates of p (voxel centres at integers) */
-static inline void hk_vox_coord(const hk_vox *g, const double p[3], double c[3])
+static inline void hkp_vox_coord(const hkp_vox *g, const double p[3], double c[3])
 {
     for (int a = 0; a < 3; a++)
         c[a] = (p[a] - g->origin[a]) / g->h;
 }
 
 /* the voxel containing grid point c, kept one voxel off the border so neighbours exist */
-static inline size_t hk_vox_of(const hk_vox *g, const double c[3])
+static inline size_t hkp_vox_of(const hkp_vox *g, const double c[3])
 {
     uint32_t i[3];
     for (int a = 0; a < 3; a++) {
@@ -51,13 +51,13 @@ static inline size_t hk_vox_of(const hk_vox *g, const double c[3])
         double m = (double)g->n[a] - 2;
         i[a] = (uint32_t)(r < 1 ? 1 : r > m ? m : r);
     }
-    return hk_vox_id(g, i[0], i[1], i[2]);
+    return hkp_vox_id(g, i[0], i[1], i[2]);
 }
 
 /* Edge function of p against the edge (a, b) taken in a fixed order of the vertex ids, so the
  * two triangles of an edge see exactly opposite values and a line through the edge is counted
  * by exactly one of them (the usual top-left rule). */
-static int hk_edge_owns(const double *a, const double *b, uint32_t ia, uint32_t ib, double pu,
+static int hkp_edge_owns(const double *a, const double *b, uint32_t ia, uint32_t ib, double pu,
                         double pw, int flip)
 {
     int s = 1;
@@ -79,7 +79,7 @@ static int hk_edge_owns(const double *a, const double *b, uint32_t ia, uint32_t 
 
 /* One axis's parity votes: ins[v]/val[v] count the lines through voxel v that vote inside /
  * that are usable (an even, non-zero crossing count, or no crossing at all: outside). */
-static int hk_vox_parity(const hk_vox *g, const double *P, const uint32_t *T, uint32_t TC,
+static int hkp_vox_parity(const hkp_vox *g, const double *P, const uint32_t *T, uint32_t TC,
                          int axis, uint8_t *ins, uint8_t *val)
 {
     int au = (axis + 1) % 3, aw = (axis + 2) % 3;
@@ -123,9 +123,9 @@ static int hk_vox_parity(const hk_vox *g, const double *P, const uint32_t *T, ui
             double wmax = fmax(q[0][1], fmax(q[1][1], q[2][1]));
             for (double w = ceil(wmin); w <= wmax; w++)
                 for (double u = ceil(umin); u <= umax; u++) {
-                    if (!hk_edge_owns(q[0], q[1], id[0], id[1], u, w, flip) ||
-                        !hk_edge_owns(q[1], q[2], id[1], id[2], u, w, flip) ||
-                        !hk_edge_owns(q[2], q[0], id[2], id[0], u, w, flip))
+                    if (!hkp_edge_owns(q[0], q[1], id[0], id[1], u, w, flip) ||
+                        !hkp_edge_owns(q[1], q[2], id[1], id[2], u, w, flip) ||
+                        !hkp_edge_owns(q[2], q[0], id[2], id[0], u, w, flip))
                         continue;
                     size_t c = (size_t)w * nu + (size_t)u;
                     if (pass == 0) {
@@ -177,9 +177,9 @@ static int hk_vox_parity(const hk_vox *g, const double *P, const uint32_t *T, ui
 }
 
 /* Marks the voxels of points spaced at most step (grid units) along the triangle. */
-static void hk_vox_mark_triangle(const hk_vox *g, const double c[3][3], uint8_t *solid)
+static void hkp_vox_mark_triangle(const hkp_vox *g, const double c[3][3], uint8_t *solid)
 {
-    double e = fmax(hk_v3_dist(c[0], c[1]), fmax(hk_v3_dist(c[1], c[2]), hk_v3_dist(c[2], c[0])));
+    double e = fmax(hkp_v3_dist(c[0], c[1]), fmax(hkp_v3_dist(c[1], c[2]), hkp_v3_dist(c[2], c[0])));
     uint32_t m = (uint32_t)ceil(e / 0.5);
     if (m < 1)
         m = 1;
@@ -188,17 +188,17 @@ static void hk_vox_mark_triangle(const hk_vox *g, const double c[3][3], uint8_t 
             double s = (double)i / m, t = (double)j / m, p[3];
             for (int a = 0; a < 3; a++)
                 p[a] = c[0][a] + s * (c[1][a] - c[0][a]) + t * (c[2][a] - c[0][a]);
-            solid[hk_vox_of(g, p)] = 1;
+            solid[hkp_vox_of(g, p)] = 1;
         }
 }
 
-typedef struct hk_fifo {
+typedef struct hkp_fifo {
     float *d;
     uint32_t *v;
     size_t head, tail, cap;
-} hk_fifo;
+} hkp_fifo;
 
-static int hk_fifo_push(hk_fifo *q, float d, uint32_t v)
+static int hkp_fifo_push(hkp_fifo *q, float d, uint32_t v)
 {
     if (q->tail == q->cap) {
         if (q->head > 0) { /* slide the live part down before growing */
@@ -228,13 +228,13 @@ static int hk_fifo_push(hk_fifo *q, float d, uint32_t v)
 /* The solid voxels numbered 0..S-1 in grid order, each with its solid neighbours
  * nb[nb_off[i] .. nb_off[i + 1]) as (number << 2 | step class), so the searches run over
  * compact arrays that fit the cache instead of the whole grid. */
-typedef struct hk_solid_graph {
+typedef struct hkp_solid_graph {
     uint32_t count;
     uint32_t *sid; /* grid voxel -> number, or UINT32_MAX */
     uint32_t *nb_off, *nb;
-} hk_solid_graph;
+} hkp_solid_graph;
 
-static int hk_solid_graph_build(const hk_vox *g, const uint8_t *solid, hk_solid_graph *sg)
+static int hkp_solid_graph_build(const hkp_vox *g, const uint8_t *solid, hkp_solid_graph *sg)
 {
     memset(sg, 0, sizeof *sg);
     sg->sid = malloc(g->count * sizeof *sg->sid);
@@ -259,7 +259,7 @@ static int hk_solid_graph_build(const hk_vox *g, const uint8_t *solid, hk_solid_
                 for (uint32_t z = bz; z < bz + bs && z < g->n[2]; z++)
                     for (uint32_t y = by; y < by + bs && y < g->n[1]; y++)
                         for (uint32_t x = bx; x < bx + bs && x < g->n[0]; x++) {
-                            size_t i = hk_vox_id(g, x, y, z);
+                            size_t i = hkp_vox_id(g, x, y, z);
                             if (solid[i]) {
                                 order[k] = (uint32_t)i;
                                 sg->sid[i] = k++;
@@ -308,7 +308,7 @@ static int hk_solid_graph_build(const hk_vox *g, const uint8_t *solid, hk_solid_
     return 0;
 }
 
-static void hk_solid_graph_free(hk_solid_graph *sg)
+static void hkp_solid_graph_free(hkp_solid_graph *sg)
 {
     free(sg->sid);
     free(sg->nb_off);
@@ -316,8 +316,8 @@ static void hk_solid_graph_free(hk_solid_graph *sg)
 }
 
 /* Dijkstra from the seeds (distance 0) over the solid graph; dist in voxel units. */
-static int hk_vox_dijkstra(const hk_solid_graph *sg, const uint32_t *seeds, uint32_t seed_count,
-                           float *dist, hk_fifo q[3])
+static int hkp_vox_dijkstra(const hkp_solid_graph *sg, const uint32_t *seeds, uint32_t seed_count,
+                           float *dist, hkp_fifo q[3])
 {
     static const float step[3] = {1.0f, 1.41421356f, 1.73205081f};
     for (uint32_t i = 0; i < sg->count; i++)
@@ -327,7 +327,7 @@ static int hk_vox_dijkstra(const hk_solid_graph *sg, const uint32_t *seeds, uint
     for (uint32_t s = 0; s < seed_count; s++)
         if (dist[seeds[s]] != 0) {
             dist[seeds[s]] = 0;
-            if (hk_fifo_push(&q[0], 0, seeds[s]))
+            if (hkp_fifo_push(&q[0], 0, seeds[s]))
                 return -2;
         }
     for (;;) {
@@ -354,7 +354,7 @@ static int hk_vox_dijkstra(const hk_solid_graph *sg, const uint32_t *seeds, uint
             float nd = d + step[c];
             if (nd < dist[u]) {
                 dist[u] = nd;
-                if (hk_fifo_push(&q[c], nd, u))
+                if (hkp_fifo_push(&q[c], nd, u))
                     return -2;
             }
         }
@@ -362,15 +362,15 @@ static int hk_vox_dijkstra(const hk_solid_graph *sg, const uint32_t *seeds, uint
     return 0;
 }
 
-int hk_geodesic_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
-                        const hk_bones *bones, const hk_geo_opts *o, double *W,
-                        hk_geo_stats *st, hkp_diag *diag)
+int hkp_geodesic_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
+                        const hkp_bones *bones, const hkp_geo_opts *o, double *W,
+                        hkp_geo_stats *st, hkp_diag *diag)
 {
     memset(st, 0, sizeof *st);
-    double t0 = hk_wstats_now();
+    double t0 = hkp_wstats_now();
     const uint32_t J = bones->joint_count, B = bones->count;
     double lo[3], hi[3];
-    if (hk_wbind_check_mesh(P, V, T, TC, lo, hi, diag))
+    if (hkp_wbind_check_mesh(P, V, T, TC, lo, hi, diag))
         return -1;
     if (J > HK_GEO_MAX_JOINTS || o->resolution < 8) {
         hkp_errf(diag, "%u joints and resolution %u: at most %d joints and at least 8 voxels",
@@ -378,7 +378,7 @@ int hk_geodesic_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t
         return -1;
     }
     double ext = fmax(hi[0] - lo[0], fmax(hi[1] - lo[1], hi[2] - lo[2]));
-    hk_vox g;
+    hkp_vox g;
     g.h = ext / o->resolution;
     g.count = 1;
     const int pad = 2;
@@ -395,23 +395,23 @@ int hk_geodesic_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t
     }
     uint8_t *solid = calloc(g.count, 1), *ins = calloc(g.count, 1), *val = calloc(g.count, 1);
     float *dist = NULL;
-    hk_solid_graph sgr;
+    hkp_solid_graph sgr;
     memset(&sgr, 0, sizeof sgr);
     float *D = malloc((size_t)V * J * sizeof *D);
     uint32_t *seeds = NULL, *near_off = NULL, *near_id = NULL;
     float *near_d = NULL;
     size_t seed_cap = 0;
-    hk_fifo q[3];
+    hkp_fifo q[3];
     memset(q, 0, sizeof q);
     int rc = -2;
     if (!solid || !ins || !val || !D)
         goto done;
     for (int a = 0; a < 3; a++) {
-        if (hk_cancel_now(o->cancel)) {
+        if (hkp_cancel_now(o->cancel)) {
             rc = HK_CORE_CANCELLED;
             goto done;
         }
-        if (hk_vox_parity(&g, P, T, TC, a, ins, val))
+        if (hkp_vox_parity(&g, P, T, TC, a, ins, val))
             goto done;
     }
     for (size_t i = 0; i < g.count; i++)
@@ -422,38 +422,38 @@ int hk_geodesic_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t
     for (uint32_t f = 0; f < TC; f++) {
         double c[3][3];
         for (int k = 0; k < 3; k++)
-            hk_vox_coord(&g, P + 3 * (size_t)T[3 * (size_t)f + k], c[k]);
-        hk_vox_mark_triangle(&g, c, solid);
+            hkp_vox_coord(&g, P + 3 * (size_t)T[3 * (size_t)f + k], c[k]);
+        hkp_vox_mark_triangle(&g, c, solid);
     }
     for (uint32_t v = 0; v < V; v++) {
         double c[3];
-        hk_vox_coord(&g, P + 3 * (size_t)v, c);
-        solid[hk_vox_of(&g, c)] = 1;
+        hkp_vox_coord(&g, P + 3 * (size_t)v, c);
+        solid[hkp_vox_of(&g, c)] = 1;
     }
     /* the grid's outer layer stays empty so neighbour offsets never leave it */
     for (uint32_t z = 0; z < g.n[2]; z++)
         for (uint32_t y = 0; y < g.n[1]; y++)
             for (uint32_t x = 0; x < g.n[0]; x++)
                 if (!x || !y || !z || x + 1 == g.n[0] || y + 1 == g.n[1] || z + 1 == g.n[2])
-                    solid[hk_vox_id(&g, x, y, z)] = 0;
+                    solid[hkp_vox_id(&g, x, y, z)] = 0;
     for (uint32_t b = 0; b < B; b++) { /* bones are inside by definition */
-        const hk_bone *bn = &bones->items[b];
+        const hkp_bone *bn = &bones->items[b];
         double a[3], c[3];
-        hk_vox_coord(&g, bn->a, a);
-        hk_vox_coord(&g, bn->b, c);
-        uint32_t m = (uint32_t)ceil(hk_v3_dist(a, c) / 0.25) + 1;
+        hkp_vox_coord(&g, bn->a, a);
+        hkp_vox_coord(&g, bn->b, c);
+        uint32_t m = (uint32_t)ceil(hkp_v3_dist(a, c) / 0.25) + 1;
         for (uint32_t i = 0; i <= m; i++) {
             double p[3];
             for (int k = 0; k < 3; k++)
                 p[k] = a[k] + (c[k] - a[k]) * i / m;
-            solid[hk_vox_of(&g, p)] = 1;
+            solid[hkp_vox_of(&g, p)] = 1;
         }
     }
     for (size_t i = 0; i < g.count; i++)
         st->solid_voxels += solid[i];
-    st->voxelise_s = hk_wstats_now() - t0;
+    st->voxelise_s = hkp_wstats_now() - t0;
 
-    if (hk_solid_graph_build(&g, solid, &sgr))
+    if (hkp_solid_graph_build(&g, solid, &sgr))
         goto done;
     dist = malloc(((size_t)sgr.count + 1) * sizeof *dist);
     if (!dist)
@@ -467,12 +467,12 @@ int hk_geodesic_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t
     near_off[0] = 0;
     for (uint32_t v = 0; v < V; v++) {
         double c[3];
-        hk_vox_coord(&g, P + 3 * (size_t)v, c);
+        hkp_vox_coord(&g, P + 3 * (size_t)v, c);
         double r0[3] = {floor(c[0] + 0.5), floor(c[1] + 0.5), floor(c[2] + 0.5)};
         uint32_t m = near_off[v];
         for (int k = 0; k < 27; k++) {
             double cc[3] = {r0[0] + (k % 3) - 1, r0[1] + ((k / 3) % 3) - 1, r0[2] + (k / 9) - 1};
-            size_t id = hk_vox_of(&g, cc);
+            size_t id = hkp_vox_of(&g, cc);
             if (!solid[id])
                 continue;
             uint32_t dup = near_off[v];
@@ -483,28 +483,28 @@ int hk_geodesic_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t
             double cen[3] = {(double)(id % g.n[0]), (double)((id / g.n[0]) % g.n[1]),
                              (double)(id / ((size_t)g.n[0] * g.n[1]))};
             near_id[m] = sgr.sid[id];
-            near_d[m++] = (float)hk_v3_dist(cen, c);
+            near_d[m++] = (float)hkp_v3_dist(cen, c);
         }
         near_off[v + 1] = m;
     }
 
-    double t1 = hk_wstats_now();
+    double t1 = hkp_wstats_now();
     for (size_t i = 0; i < (size_t)V * J; i++)
         D[i] = INFINITY;
     for (uint32_t j = 0; j < J; j++) {
-        if (hk_cancel_now(o->cancel)) { /* a joint's search is a few tens of ms */
+        if (hkp_cancel_now(o->cancel)) { /* a joint's search is a few tens of ms */
             rc = HK_CORE_CANCELLED;
             goto done;
         }
         uint32_t ns = 0;
         for (uint32_t b = 0; b < B; b++) {
-            const hk_bone *bn = &bones->items[b];
+            const hkp_bone *bn = &bones->items[b];
             if (bn->joint != j)
                 continue;
             double a[3], c[3];
-            hk_vox_coord(&g, bn->a, a);
-            hk_vox_coord(&g, bn->b, c);
-            uint32_t m = (uint32_t)ceil(hk_v3_dist(a, c) / 0.25) + 1;
+            hkp_vox_coord(&g, bn->a, a);
+            hkp_vox_coord(&g, bn->b, c);
+            uint32_t m = (uint32_t)ceil(hkp_v3_dist(a, c) / 0.25) + 1;
             for (uint32_t i = 0; i <= m; i++) {
                 if (ns == seed_cap) {
                     size_t nc = seed_cap ? 2 * seed_cap : 1024;
@@ -517,12 +517,12 @@ int hk_geodesic_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t
                 double p[3];
                 for (int k = 0; k < 3; k++)
                     p[k] = a[k] + (c[k] - a[k]) * i / m;
-                seeds[ns++] = sgr.sid[hk_vox_of(&g, p)]; /* bone voxels are solid */
+                seeds[ns++] = sgr.sid[hkp_vox_of(&g, p)]; /* bone voxels are solid */
             }
         }
         if (!ns)
             continue;
-        if (hk_vox_dijkstra(&sgr, seeds, ns, dist, q))
+        if (hkp_vox_dijkstra(&sgr, seeds, ns, dist, q))
             goto done;
         for (uint32_t v = 0; v < V; v++) {
             double best = INFINITY;
@@ -534,7 +534,7 @@ int hk_geodesic_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t
             D[(size_t)v * J + j] = (float)(best / o->resolution);
         }
     }
-    st->dijkstra_s = hk_wstats_now() - t1;
+    st->dijkstra_s = hkp_wstats_now() - t1;
 
     for (uint32_t v = 0; v < V; v++) {
         float *d = D + (size_t)v * J;
@@ -547,7 +547,7 @@ int hk_geodesic_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t
                 o->fallback[v] = 1;
             for (uint32_t b = 0; b < B; b++) {
                 double qq[3];
-                double e = hk_bone_closest(&bones->items[b], P + 3 * (size_t)v, qq) / ext;
+                double e = hkp_bone_closest(&bones->items[b], P + 3 * (size_t)v, qq) / ext;
                 uint32_t j = bones->items[b].joint;
                 if (e < d[j])
                     d[j] = (float)e;
@@ -581,7 +581,7 @@ int hk_geodesic_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t
         for (uint32_t j = 0; j < J; j++)
             w[j] = s > 0 ? w[j] / s : 0.0;
     }
-    hk_wbind_drop(W, V, J, o->drop);
+    hkp_wbind_drop(W, V, J, o->drop);
     rc = 0;
 done:
     free(solid);
@@ -593,11 +593,11 @@ done:
     free(near_off);
     free(near_id);
     free(near_d);
-    hk_solid_graph_free(&sgr);
+    hkp_solid_graph_free(&sgr);
     for (int k = 0; k < 3; k++) {
         free(q[k].d);
         free(q[k].v);
     }
-    st->total_s = hk_wstats_now() - t0;
+    st->total_s = hkp_wstats_now() - t0;
     return rc;
 }

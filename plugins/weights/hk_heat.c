@@ -28,7 +28,7 @@
 #define HK_HEAT_PI 3.14159265358979323846
 
 /* M_v H_v for k bones at distance d (floored, so a vertex on a bone stays finite) */
-static double hk_heat_mh(const hk_heat_opts *o, double mass, double mass_floor, double d,
+static double hkp_heat_mh(const hkp_heat_opts *o, double mass, double mass_floor, double d,
                          double dmin, uint32_t k)
 {
     double dd = d > dmin ? d : dmin;
@@ -36,15 +36,15 @@ static double hk_heat_mh(const hk_heat_opts *o, double mass, double mass_floor, 
     return o->heat_weight * m * (double)k / (dd * dd);
 }
 
-int hk_heat_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
-                    const hk_bones *bones, const hk_heat_opts *o, double *W, hk_heat_stats *st,
+int hkp_heat_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
+                    const hkp_bones *bones, const hkp_heat_opts *o, double *W, hkp_heat_stats *st,
                     hkp_diag *diag)
 {
     memset(st, 0, sizeof *st);
-    double t0 = hk_wstats_now();
+    double t0 = hkp_wstats_now();
     const uint32_t J = bones->joint_count, B = bones->count;
     double lo[3], hi[3];
-    if (hk_wbind_check_mesh(P, V, T, TC, lo, hi, diag))
+    if (hkp_wbind_check_mesh(P, V, T, TC, lo, hi, diag))
         return -1;
     if (B == 0 || B > HK_HEAT_MAX_BONES) {
         hkp_errf(diag, "%u bones: between 1 and %d are supported", B, HK_HEAT_MAX_BONES);
@@ -58,19 +58,19 @@ int hk_heat_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
         hkp_errf(diag, "search_ratio %g: expected at least 1", o->search_ratio);
         return -1;
     }
-    double extent = hk_v3_dist(lo, hi);
+    double extent = hkp_v3_dist(lo, hi);
     const double dmin = 1e-6 * extent; /* a vertex on a bone: heat stays finite */
 
-    hk_mesh_topo t;
+    hkp_mesh_topo t;
     uint32_t bad = 0;
-    int rc = hk_topo_build(&t, V, T, TC, &bad);
+    int rc = hkp_topo_build(&t, V, T, TC, &bad);
     if (rc == -1) {
         hkp_errf(diag, "triangle %u has a vertex index >= %u", bad, V);
         return -1;
     }
     if (rc)
         return -2;
-    hk_tri_index *bvh = hk_tri_index_build(P, V, T, TC);
+    hkp_tri_index *bvh = hkp_tri_index_build(P, V, T, TC);
     double *nrm = calloc(3 * (size_t)V, sizeof *nrm);
     double *mass = calloc(V, sizeof *mass);
     double *ecot = calloc((size_t)t.edge_count + 1, sizeof *ecot);
@@ -78,8 +78,8 @@ int hk_heat_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
     double *rhs = calloc((size_t)V * J, sizeof *rhs); /* column j: M H p_j */
     uint8_t *has_bone = calloc(J, 1);
     uint8_t *seen = calloc(V, 1);
-    hk_sparse *A = NULL;
-    hk_sparse_factor *F = NULL;
+    hkp_sparse *A = NULL;
+    hkp_sparse_factor *F = NULL;
     rc = -2;
     if (!bvh || !nrm || !mass || !ecot || !mh || !rhs || !has_bone || !seen)
         goto done;
@@ -93,19 +93,19 @@ int hk_heat_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
         const double *p0 = P + 3 * (size_t)c[0], *p1 = P + 3 * (size_t)c[1],
                      *p2 = P + 3 * (size_t)c[2];
         double cr[3];
-        hk_tri_cross(cr, p0, p1, p2);
-        double area = 0.5 * hk_v3_len(cr);
+        hkp_tri_cross(cr, p0, p1, p2);
+        double area = 0.5 * hkp_v3_len(cr);
         area_sum += area;
         double sh[3] = {0, 0, 0};
-        hk_tri_mixed_areas(p0, p1, p2, area, sh);
+        hkp_tri_mixed_areas(p0, p1, p2, area, sh);
         const double *pk[3] = {p0, p1, p2};
         for (int k = 0; k < 3; k++) {
-            hk_v3_add(nrm + 3 * (size_t)c[k], nrm + 3 * (size_t)c[k], cr);
+            hkp_v3_add(nrm + 3 * (size_t)c[k], nrm + 3 * (size_t)c[k], cr);
             mass[c[k]] += sh[k];
             if (c[k] == c[(k + 1) % 3])
                 continue;
             /* edge k runs corner k -> k+1, opposite corner k+2; slivers capped as in hk_fair */
-            double ct = hk_tri_cot(pk[(k + 2) % 3], pk[k], pk[(k + 1) % 3]);
+            double ct = hkp_tri_cot(pk[(k + 2) % 3], pk[k], pk[(k + 1) % 3]);
             ct = ct < -1e3 ? -1e3 : ct > 1e3 ? 1e3 : ct;
             ecot[t.tri_edge[3 * (size_t)f + (size_t)k]] += 0.5 * ct;
         }
@@ -113,21 +113,21 @@ int hk_heat_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
     const double mass_floor = 1e-12 * area_sum / V;
 
     /* heat: the nearest visible bones of every vertex */
-    double tv = hk_wstats_now();
+    double tv = hkp_wstats_now();
     const double cos_cone = cos(o->cone_deg * HK_HEAT_PI / 180.0);
     for (uint32_t v = 0; v < V; v++) {
-        if ((v & 4095) == 0 && hk_cancel_now(o->cancel)) {
+        if ((v & 4095) == 0 && hkp_cancel_now(o->cancel)) {
             rc = HK_CORE_CANCELLED;
             goto done;
         }
         const double *p = P + 3 * (size_t)v;
         double nv[3];
-        hk_v3_copy(nv, nrm + 3 * (size_t)v);
-        int has_normal = hk_v3_normalize(nv) > 0;
+        hkp_v3_copy(nv, nrm + 3 * (size_t)v);
+        int has_normal = hkp_v3_normalize(nv) > 0;
         double d[HK_HEAT_MAX_BONES], q[HK_HEAT_MAX_BONES][3];
         uint32_t ord[HK_HEAT_MAX_BONES];
         for (uint32_t b = 0; b < B; b++) {
-            d[b] = hk_bone_closest(&bones->items[b], p, q[b]);
+            d[b] = hkp_bone_closest(&bones->items[b], p, q[b]);
             uint32_t i = b;
             while (i > 0 && d[ord[i - 1]] > d[b]) { /* stable: ties keep bone order */
                 ord[i] = ord[i - 1];
@@ -147,11 +147,11 @@ int hk_heat_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
                 break; /* sees none of the bones near it: the nearest through space, below */
             if (d[b] > dmin && has_normal) {
                 double u[3];
-                hk_v3_sub(u, q[b], p);
-                if (-hk_v3_dot(u, nv) < cos_cone * d[b])
+                hkp_v3_sub(u, q[b], p);
+                if (-hkp_v3_dot(u, nv) < cos_cone * d[b])
                     continue; /* outside the cone around the inward normal */
                 st->rays++;
-                if (hk_tri_index_segment_hit(bvh, p, q[b], 1e-9, skip, nskip))
+                if (hkp_tri_index_segment_hit(bvh, p, q[b], 1e-9, skip, nskip))
                     continue;
             }
             if (k == 0)
@@ -166,12 +166,12 @@ int hk_heat_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
             continue;
         }
         seen[v] = 1;
-        mh[v] = hk_heat_mh(o, mass[v], mass_floor, dbest, dmin, k);
+        mh[v] = hkp_heat_mh(o, mass[v], mass_floor, dbest, dmin, k);
         for (uint32_t i = 0; i < k; i++)
             rhs[(size_t)bones->items[vis[i]].joint * V + v] += mh[v] / k;
     }
 
-    st->visibility_s = hk_wstats_now() - tv;
+    st->visibility_s = hkp_wstats_now() - tv;
     /* Vertices that see no bone (inside the mouth, between the toes and fingers, behind the
      * eyelids, loose islands, closed inner surfaces) take their heat from the nearest bones
      * through space. Diffusing their weights from their neighbours instead (H = 0, as the
@@ -184,19 +184,19 @@ int hk_heat_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
         const double *p = P + 3 * (size_t)v;
         double d[HK_HEAT_MAX_BONES], q[3], dbest = INFINITY;
         for (uint32_t b = 0; b < B; b++) {
-            d[b] = hk_bone_closest(&bones->items[b], p, q);
+            d[b] = hkp_bone_closest(&bones->items[b], p, q);
             dbest = d[b] < dbest ? d[b] : dbest;
         }
         uint32_t k = 0;
         for (uint32_t b = 0; b < B; b++)
             k += d[b] <= dbest * (1 + o->tie);
-        mh[v] = hk_heat_mh(o, mass[v], mass_floor, dbest, dmin, k);
+        mh[v] = hkp_heat_mh(o, mass[v], mass_floor, dbest, dmin, k);
         for (uint32_t b = 0; b < B; b++)
             if (d[b] <= dbest * (1 + o->tie))
                 rhs[(size_t)bones->items[b].joint * V + v] += mh[v] / k;
     }
 
-    A = hk_sparse_new(V, (size_t)t.edge_count + V);
+    A = hkp_sparse_new(V, (size_t)t.edge_count + V);
     if (!A)
         goto done;
     double *cdiag = mass; /* reuse: the stiffness diagonal */
@@ -211,28 +211,28 @@ int hk_heat_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
          * Laplacian (semi-definite) and every component connected. */
         if (ecot[e] < 1e-6)
             ecot[e] = 1e-6;
-        if (hk_sparse_add(A, a, b, -ecot[e]))
+        if (hkp_sparse_add(A, a, b, -ecot[e]))
             goto done;
         cdiag[a] += ecot[e];
         cdiag[b] += ecot[e];
     }
     for (uint32_t v = 0; v < V; v++)
-        if (hk_sparse_add(A, v, v, cdiag[v] + mh[v]))
+        if (hkp_sparse_add(A, v, v, cdiag[v] + mh[v]))
             goto done;
-    if (hk_cancel_now(o->cancel)) {
+    if (hkp_cancel_now(o->cancel)) {
         rc = HK_CORE_CANCELLED;
         goto done;
     }
-    double t1 = hk_wstats_now();
+    double t1 = hkp_wstats_now();
     hkp_diag fd = {{0}, NULL, NULL};
-    F = hk_sparse_factorize_ex(A, HK_SPARSE_SIMPLICIAL, &fd);
-    st->factor_s = hk_wstats_now() - t1;
+    F = hkp_sparse_factorize_ex(A, HK_SPARSE_SIMPLICIAL, &fd);
+    st->factor_s = hkp_wstats_now() - t1;
     if (!F) {
         hkp_errf(diag, "the heat system (%u vertices) could not be factorised: %s", V, fd.err);
         rc = -1;
         goto done;
     }
-    hk_sparse_free(A);
+    hkp_sparse_free(A);
     A = NULL;
     /* only the joints that move a bone have a right-hand side; the others stay 0 */
     uint32_t nj = 0;
@@ -242,14 +242,14 @@ int hk_heat_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
                 memcpy(rhs + (size_t)nj * V, rhs + (size_t)j * V, (size_t)V * sizeof *rhs);
             nj++;
         }
-    if (hk_cancel_now(o->cancel)) {
+    if (hkp_cancel_now(o->cancel)) {
         rc = HK_CORE_CANCELLED;
         goto done;
     }
-    t1 = hk_wstats_now();
-    if (hk_sparse_solve(F, rhs, rhs, nj))
+    t1 = hkp_wstats_now();
+    if (hkp_sparse_solve(F, rhs, rhs, nj))
         goto done;
-    st->solve_s = hk_wstats_now() - t1;
+    st->solve_s = hkp_wstats_now() - t1;
     memset(W, 0, (size_t)V * J * sizeof *W);
     for (uint32_t j = 0, c = 0; j < J; j++) {
         if (!has_bone[j])
@@ -260,13 +260,13 @@ int hk_heat_weights(const double *P, uint32_t V, const uint32_t *T, uint32_t TC,
             W[(size_t)v * J + j] = w < 0 ? 0 : w > 1 ? 1 : w;
         }
     }
-    hk_wbind_drop(W, V, J, o->drop);
+    hkp_wbind_drop(W, V, J, o->drop);
     rc = 0;
 done:
-    hk_sparse_factor_free(F);
-    hk_sparse_free(A);
-    hk_tri_index_free(bvh);
-    hk_topo_free(&t);
+    hkp_sparse_factor_free(F);
+    hkp_sparse_free(A);
+    hkp_tri_index_free(bvh);
+    hkp_topo_free(&t);
     free(nrm);
     free(mass);
     free(ecot);
@@ -274,6 +274,6 @@ done:
     free(rhs);
     free(has_bone);
     free(seen);
-    st->total_s = hk_wstats_now() - t0;
+    st->total_s = hkp_wstats_now() - t0;
     return rc;
 }

@@ -34,8 +34,8 @@ static int by_remainder(const void *a, const void *b)
     return by_weight(a, b);
 }
 
-int hk_weights_limit(double *W, uint32_t vertex_count, uint32_t joint_count,
-                     const hk_limit_opts *o, uint32_t *q_out, hk_limit_stats *st,
+int hkp_weights_limit(double *W, uint32_t vertex_count, uint32_t joint_count,
+                     const hkp_limit_opts *o, uint32_t *q_out, hkp_limit_stats *st,
                      uint32_t *bad_vertex)
 {
     memset(st, 0, sizeof *st);
@@ -47,7 +47,7 @@ int hk_weights_limit(double *W, uint32_t vertex_count, uint32_t joint_count,
     const double Q = o->quantize_bits ? (double)((1u << o->quantize_bits) - 1) : 0;
     uint32_t keep_max = o->max_influences ? o->max_influences : 1;
     for (uint32_t v = 0; v < vertex_count; v++) {
-        if ((v & 4095) == 4095 && hk_cancel_now(o->cancel)) {
+        if ((v & 4095) == 4095 && hkp_cancel_now(o->cancel)) {
             free(row);
             return HK_CORE_CANCELLED;
         }
@@ -123,28 +123,28 @@ int hk_weights_limit(double *W, uint32_t vertex_count, uint32_t joint_count,
 
 /* ---- smooth ------------------------------------------------------------------------------ */
 
-/* hk_tri_cot clamped to [0, 1e3]: obtuse angles would make the coefficient negative (no longer
+/* hkp_tri_cot clamped to [0, 1e3]: obtuse angles would make the coefficient negative (no longer
  * a convex combination), slivers would dominate. */
 static double cot_clamped(const double *o, const double *a, const double *b)
 {
-    double x = hk_tri_cot(o, a, b);
+    double x = hkp_tri_cot(o, a, b);
     return x < 0 ? 0 : x > 1e3 ? 1e3 : x;
 }
 
-int hk_weights_smooth(double *W, uint32_t vertex_count, uint32_t joint_count,
+int hkp_weights_smooth(double *W, uint32_t vertex_count, uint32_t joint_count,
                       const double *positions, const uint32_t *tris, uint32_t tri_count,
-                      const hk_smooth_opts *o, hk_smooth_stats *st)
+                      const hkp_smooth_opts *o, hkp_smooth_stats *st)
 {
     memset(st, 0, sizeof *st);
-    hk_mesh_topo t;
-    int rc = hk_topo_build(&t, vertex_count, tris, tri_count, NULL);
+    hkp_mesh_topo t;
+    int rc = hkp_topo_build(&t, vertex_count, tris, tri_count, NULL);
     if (rc)
         return rc;
     const size_t nj = joint_count;
     uint32_t ne = t.edge_count;
     uint32_t *aoff = NULL, *anb = NULL;
-    if (hk_topo_vertex_edges(&t, &aoff, &anb)) {
-        hk_topo_free(&t);
+    if (hkp_topo_vertex_edges(&t, &aoff, &anb)) {
+        hkp_topo_free(&t);
         return -2;
     }
     double *acf = malloc(((size_t)2 * ne + 1) * sizeof *acf);
@@ -231,7 +231,7 @@ int hk_weights_smooth(double *W, uint32_t vertex_count, uint32_t joint_count,
     const double lam = o->step;
     for (uint32_t it = 0; it < o->iterations; it++) {
         for (uint32_t i = 0; i < nm; i++) {
-            if ((i & 4095) == 0 && hk_cancel_now(o->cancel)) {
+            if ((i & 4095) == 0 && hkp_cancel_now(o->cancel)) {
                 rc = HK_CORE_CANCELLED;
                 goto done;
             }
@@ -282,7 +282,7 @@ int hk_weights_smooth(double *W, uint32_t vertex_count, uint32_t joint_count,
     }
     rc = 0;
 done:
-    hk_topo_free(&t);
+    hkp_topo_free(&t);
     free(aoff);
     free(anb);
     free(acf);

@@ -12,19 +12,19 @@
 #include "hkp_weights.h"
 
 /* ---- weights.limit ----------------------------------------------------------------------- */
-typedef struct hk_limit_opts {
+typedef struct hkp_limit_opts {
     uint32_t max_influences; /* >= 1 */
     double threshold;        /* influences below this (of the vertex's total) are dropped,
                                 except the vertex's largest, which always stays */
     uint32_t quantize_bits;  /* 0 (floats), 8 or 16 */
-    const hk_cancel *cancel; /* may be NULL */
-} hk_limit_opts;
+    const hkp_cancel *cancel; /* may be NULL */
+} hkp_limit_opts;
 
-typedef struct hk_limit_stats {
+typedef struct hkp_limit_stats {
     uint32_t vertices_changed;  /* rows that lost at least one influence */
     uint64_t dropped;           /* influences removed (count, threshold or quantised to 0) */
     double max_dropped_weight;  /* largest single weight removed, before renormalising */
-} hk_limit_stats;
+} hkp_limit_stats;
 
 /* In place, per vertex: sort the influences (weight descending, then joint ascending), keep
  * the first max_influences, drop those below threshold * (row sum) but never the first,
@@ -34,36 +34,36 @@ typedef struct hk_limit_stats {
  * q_out (may be NULL): vertex_count * joint_count integers, the quantised row.
  * Returns -1 on a vertex with no positive weight (*bad_vertex set), -2 on no memory,
  * HK_CORE_CANCELLED when cancelled (W then partly processed). */
-int hk_weights_limit(double *W, uint32_t vertex_count, uint32_t joint_count,
-                     const hk_limit_opts *o, uint32_t *q_out, hk_limit_stats *st,
+int hkp_weights_limit(double *W, uint32_t vertex_count, uint32_t joint_count,
+                     const hkp_limit_opts *o, uint32_t *q_out, hkp_limit_stats *st,
                      uint32_t *bad_vertex);
 
 /* ---- weights.smooth ---------------------------------------------------------------------- */
-typedef enum hk_smooth_scheme { HK_SMOOTH_UNIFORM = 0, HK_SMOOTH_COTANGENT = 1 } hk_smooth_scheme;
+typedef enum hkp_smooth_scheme { HK_SMOOTH_UNIFORM = 0, HK_SMOOTH_COTANGENT = 1 } hkp_smooth_scheme;
 
-typedef struct hk_smooth_opts {
+typedef struct hkp_smooth_opts {
     uint32_t iterations;
     double step;          /* lambda in (0, 1]: w <- (1 - lambda) w + lambda * neighbour mean */
-    uint32_t scheme;      /* hk_smooth_scheme */
+    uint32_t scheme;      /* hkp_smooth_scheme */
     int only_rough;       /* smooth only where needed (see rough_threshold, rings) */
     double rough_threshold; /* L1 distance of a row to its neighbours' mean that marks a vertex */
     uint32_t rings;       /* marked vertices grow by this many edge rings */
     double min_weight;    /* after smoothing, weights below this are dropped (row renormalised) */
-    const hk_cancel *cancel; /* may be NULL */
-} hk_smooth_opts;
+    const hkp_cancel *cancel; /* may be NULL */
+} hkp_smooth_opts;
 
-typedef struct hk_smooth_stats {
+typedef struct hkp_smooth_stats {
     uint32_t smoothed_vertices; /* vertices that were allowed to move */
     uint32_t rough_vertices;    /* vertices marked rough (only_rough), before growing */
     double max_change;          /* largest L1 change of a row */
-} hk_smooth_stats;
+} hkp_smooth_stats;
 
 /* In place on a triangle mesh. Every step is a convex combination of neighbouring rows
  * (cotangent coefficients clamped at 0, a vertex whose coefficients all vanish uses uniform
  * ones), so rows stay in [0,1] and keep their sum. Returns 0, -1 on a bad triangle index,
  * -2 on no memory, HK_CORE_CANCELLED when cancelled. */
-int hk_weights_smooth(double *W, uint32_t vertex_count, uint32_t joint_count,
+int hkp_weights_smooth(double *W, uint32_t vertex_count, uint32_t joint_count,
                       const double *positions, const uint32_t *tris, uint32_t tri_count,
-                      const hk_smooth_opts *o, hk_smooth_stats *st);
+                      const hkp_smooth_opts *o, hkp_smooth_stats *st);
 
 #endif

@@ -11,7 +11,7 @@
 #include <string.h>
 
 /* The body's weights as dense rows (malloc'd), after checking they belong to this mesh. */
-static hk_status hk_wp_load(hk_ctx *ctx, const hk_host *host, const hk_body *body,
+static hk_status hkp_wp_load(hk_ctx *ctx, const hk_host *host, const hk_body *body,
                             const char *stage, double **W)
 {
     const hk_weights *w = body->weights;
@@ -39,8 +39,8 @@ static hk_status hk_wp_load(hk_ctx *ctx, const hk_host *host, const hk_body *bod
 }
 
 /* Stores dense rows as the body's weights and reports the metrics every weighting stage reports
- * (hk_wstats). Frees W. */
-static hk_status hk_wp_store(hk_ctx *ctx, const hk_host *host, hk_body *body, const char *stage,
+ * (hkp_wstats). Frees W. */
+static hk_status hkp_wp_store(hk_ctx *ctx, const hk_host *host, hk_body *body, const char *stage,
                              double *W, double seconds)
 {
     uint32_t nj = body->weights->joint_count;
@@ -50,14 +50,14 @@ static hk_status hk_wp_store(hk_ctx *ctx, const hk_host *host, hk_body *body, co
         return st;
     const hk_weights *o = body->weights;
     /* the metrics every weighting stage reports; neither stage has a fallback */
-    if (hk_wstats_report(ctx, host, o, 0, seconds))
+    if (hkp_wstats_report(ctx, host, o, 0, seconds))
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "%s: out of memory", stage);
     return HK_OK;
 }
 
 /* ---- weights.limit ----------------------------------------------------------------------- */
 
-static const hk_option_spec hk_limit_opt[] = {
+static const hk_option_spec hkp_limit_opt[] = {
     HK_OPTION_INT("max_influences", "4", 1, 64, "influences kept per vertex (the largest)"),
     HK_OPTION_DOUBLE("threshold", "0.01", 0, 1,
                      "influences below this share of the vertex's weight are dropped (the "
@@ -67,22 +67,22 @@ static const hk_option_spec hk_limit_opt[] = {
                    "largest remainder; the weights become those integers / 255 or / 65535"),
 };
 
-static hk_status hk_limit_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
+static hk_status hkp_limit_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
     double *W;
-    hk_status st = hk_wp_load(ctx, host, body, "weights.limit", &W);
+    hk_status st = hkp_wp_load(ctx, host, body, "weights.limit", &W);
     if (st)
         return st;
     double t0 = hkp_now();
     const char *q = host->opt_string(ctx, "quantize");
-    hk_cancel_host ch;
-    hk_limit_opts o = {(uint32_t)host->opt_int(ctx, "max_influences"),
+    hkp_cancel_host ch;
+    hkp_limit_opts o = {(uint32_t)host->opt_int(ctx, "max_influences"),
                        host->opt_double(ctx, "threshold"),
                        !strcmp(q, "8") ? 8u : !strcmp(q, "16") ? 16u : 0u,
-                       hk_cancel_from_host(&ch, host, ctx)};
-    hk_limit_stats ls;
+                       hkp_cancel_from_host(&ch, host, ctx)};
+    hkp_limit_stats ls;
     uint32_t bad = 0;
-    int rc = hk_weights_limit(W, body->weights->vertex_count, body->weights->joint_count, &o,
+    int rc = hkp_weights_limit(W, body->weights->vertex_count, body->weights->joint_count, &o,
                               NULL, &ls, &bad);
     if (rc) {
         free(W);
@@ -104,12 +104,12 @@ static hk_status hk_limit_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
               : o.quantize_bits == 16 ? ", 16-bit sums of 65535"
                                       : "",
               ls.vertices_changed, (unsigned long long)ls.dropped, ls.max_dropped_weight);
-    return hk_wp_store(ctx, host, body, "weights.limit", W, t);
+    return hkp_wp_store(ctx, host, body, "weights.limit", W, t);
 }
 
 /* ---- weights.smooth ---------------------------------------------------------------------- */
 
-static const hk_option_spec hk_smooth_opt[] = {
+static const hk_option_spec hkp_smooth_opt[] = {
     HK_OPTION_INT("iterations", "10", 0, 10000, "Laplacian smoothing steps"),
     HK_OPTION_DOUBLE("step", "0.5", 1e-6, 1,
                      "lambda: each step moves a vertex's weights this far towards the mean of "
@@ -126,16 +126,16 @@ static const hk_option_spec hk_smooth_opt[] = {
                      "weights below this after smoothing are dropped (the row renormalised)"),
 };
 
-static hk_status hk_smooth_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
+static hk_status hkp_smooth_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
     double *W;
-    hk_status st = hk_wp_load(ctx, host, body, "weights.smooth", &W);
+    hk_status st = hkp_wp_load(ctx, host, body, "weights.smooth", &W);
     if (st)
         return st;
     const hk_mesh *m = body->mesh;
     double t0 = hkp_now();
-    hk_cancel_host ch;
-    hk_smooth_opts o = {(uint32_t)host->opt_int(ctx, "iterations"),
+    hkp_cancel_host ch;
+    hkp_smooth_opts o = {(uint32_t)host->opt_int(ctx, "iterations"),
                         host->opt_double(ctx, "step"),
                         strcmp(host->opt_string(ctx, "scheme"), "uniform") ? HK_SMOOTH_COTANGENT
                                                                           : HK_SMOOTH_UNIFORM,
@@ -143,9 +143,9 @@ static hk_status hk_smooth_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
                         host->opt_double(ctx, "rough_threshold"),
                         (uint32_t)host->opt_int(ctx, "rings"),
                         host->opt_double(ctx, "min_weight"),
-                        hk_cancel_from_host(&ch, host, ctx)};
-    hk_smooth_stats ss;
-    int rc = hk_weights_smooth(W, m->vertex_count, body->weights->joint_count, m->positions,
+                        hkp_cancel_from_host(&ch, host, ctx)};
+    hkp_smooth_stats ss;
+    int rc = hkp_weights_smooth(W, m->vertex_count, body->weights->joint_count, m->positions,
                                m->triangles, m->triangle_count, &o, &ss);
     if (rc) {
         free(W);
@@ -163,19 +163,19 @@ static hk_status hk_smooth_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     host->log(ctx, HK_LOG_INFO, "%u iterations (%s) on %u vertices, largest change %.4f (L1)",
               o.iterations, o.scheme == HK_SMOOTH_COTANGENT ? "cotangent" : "uniform",
               ss.smoothed_vertices, ss.max_change);
-    return hk_wp_store(ctx, host, body, "weights.smooth", W, t);
+    return hkp_wp_store(ctx, host, body, "weights.smooth", W, t);
 }
 
-static const hk_stage hk_wpost_stages[] = {
+static const hk_stage hkp_wpost_stages[] = {
     HK_STAGE("weights.smooth", "weights", "1.0.0",
              "Laplacian smoothing of any scheme's skin weights, partition of unity kept",
-             hk_smooth_opt, HK_SLOT_MESH | HK_SLOT_SKELETON | HK_SLOT_WEIGHTS, HK_SLOT_WEIGHTS,
-             hk_smooth_run),
+             hkp_smooth_opt, HK_SLOT_MESH | HK_SLOT_SKELETON | HK_SLOT_WEIGHTS, HK_SLOT_WEIGHTS,
+             hkp_smooth_run),
     HK_STAGE("weights.limit", "weights", "1.0.0",
              "keep the N largest influences, drop small ones, renormalise; optional exact "
              "8/16-bit quantisation",
-             hk_limit_opt, HK_SLOT_MESH | HK_SLOT_SKELETON | HK_SLOT_WEIGHTS, HK_SLOT_WEIGHTS,
-             hk_limit_run),
+             hkp_limit_opt, HK_SLOT_MESH | HK_SLOT_SKELETON | HK_SLOT_WEIGHTS, HK_SLOT_WEIGHTS,
+             hkp_limit_run),
 };
 
-HK_PLUGIN_DEFINE("hanimkit-weights-post", "1.0.0", hk_wpost_stages)
+HK_PLUGIN_DEFINE("hanimkit-weights-post", "1.0.0", hkp_wpost_stages)

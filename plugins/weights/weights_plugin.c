@@ -13,21 +13,21 @@
 
 /* What both stages do around their core: the bones (reported) and the dense rows before it,
  * the core's failure, the stored weights and the common metrics after it. */
-typedef struct hk_wbind_run {
-    hk_bones bones;
+typedef struct hkp_wbind_run {
+    hkp_bones bones;
     double *W; /* V * joint_count */
-    hk_cancel_host cancel;
+    hkp_cancel_host cancel;
     double cpu0;
     uint8_t *fallback; /* V bytes: the core marks its fallback vertices (weights.fallback) */
-} hk_wbind_run;
+} hkp_wbind_run;
 
-static hk_status hk_wbind_begin(hk_ctx *ctx, const hk_host *host, const hk_body *body,
-                                hk_wbind_run *r)
+static hk_status hkp_wbind_begin(hk_ctx *ctx, const hk_host *host, const hk_body *body,
+                                hkp_wbind_run *r)
 {
     hkp_diag dg = {{0}, NULL, NULL};
     const hk_mesh *m = body->mesh;
     memset(r, 0, sizeof *r);
-    int rc = hk_bones_build(body->skeleton, body->landmarks, m->positions, m->vertex_count,
+    int rc = hkp_bones_build(body->skeleton, body->landmarks, m->positions, m->vertex_count,
                             host->opt_double(ctx, "tip_fraction"), &r->bones, &dg);
     if (rc == -2)
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the bones");
@@ -39,23 +39,23 @@ static hk_status hk_wbind_begin(hk_ctx *ctx, const hk_host *host, const hk_body 
     if (!r->W || !r->fallback) {
         free(r->W);
         free(r->fallback);
-        hk_bones_free(&r->bones);
+        hkp_bones_free(&r->bones);
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for %u x %u weights", m->vertex_count,
                 r->bones.joint_count);
     }
-    r->cpu0 = hk_wstats_cpu_now();
+    r->cpu0 = hkp_wstats_cpu_now();
     return HK_OK;
 }
 
 /* rc: the core's return (what: the scheme, for the out-of-memory message). On success the
  * weights are the body's, the stage's fallback and time reported. Frees everything. */
-static hk_status hk_wbind_end(hk_ctx *ctx, const hk_host *host, hk_body *body, hk_wbind_run *r,
+static hk_status hkp_wbind_end(hk_ctx *ctx, const hk_host *host, hk_body *body, hkp_wbind_run *r,
                               int rc, const hkp_diag *dg, const char *what, uint32_t fallback,
                               double solve_s)
 {
     uint32_t J = r->bones.joint_count;
-    hk_bones_free(&r->bones);
-    host->metric(ctx, "cpu_s", hk_wstats_cpu_now() - r->cpu0, "s");
+    hkp_bones_free(&r->bones);
+    host->metric(ctx, "cpu_s", hkp_wstats_cpu_now() - r->cpu0, "s");
     hk_status st = HK_OK;
     if (rc == HK_CORE_CANCELLED)
         st = HK_ERR_CANCELLED;
@@ -77,13 +77,13 @@ static hk_status hk_wbind_end(hk_ctx *ctx, const hk_host *host, hk_body *body, h
     if (fb_nomem)
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the %s", what);
     host->metric(ctx, "vertices", body->mesh->vertex_count, "vertices");
-    if (hk_wstats_report(ctx, host, body->weights, fallback, solve_s))
+    if (hkp_wstats_report(ctx, host, body->weights, fallback, solve_s))
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the %s", what);
     return HK_OK;
 }
 
 /* ---- weights.heat ------------------------------------------------------------------------ */
-static const hk_option_spec hk_heat_spec[] = {
+static const hk_option_spec hkp_heat_spec[] = {
     HK_OPTION_DOUBLE("drop", "0.0001", 0, 0.5,
                      "weights under this are dropped and the rest renormalised"),
     HK_OPTION_DOUBLE("tie", "0.0001", 0, 1,
@@ -101,23 +101,23 @@ static const hk_option_spec hk_heat_spec[] = {
                      "bone's distance; seeing none, it takes the nearest"),
 };
 
-static hk_status hk_heat_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
+static hk_status hkp_heat_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
-    hk_wbind_run r;
-    hk_status st = hk_wbind_begin(ctx, host, body, &r);
+    hkp_wbind_run r;
+    hk_status st = hkp_wbind_begin(ctx, host, body, &r);
     if (st)
         return st;
     const hk_mesh *m = body->mesh;
-    hk_heat_opts o = {host->opt_double(ctx, "drop"),
+    hkp_heat_opts o = {host->opt_double(ctx, "drop"),
                       host->opt_double(ctx, "tie"),
                       host->opt_double(ctx, "cone_deg"),
-                      hk_cancel_from_host(&r.cancel, host, ctx),
+                      hkp_cancel_from_host(&r.cancel, host, ctx),
                       host->opt_double(ctx, "heat_weight"),
                       host->opt_double(ctx, "search_ratio"),
                       r.fallback};
-    hk_heat_stats hs;
+    hkp_heat_stats hs;
     hkp_diag dg = {{0}, NULL, NULL};
-    int rc = hk_heat_weights(m->positions, m->vertex_count, m->triangles, m->triangle_count,
+    int rc = hkp_heat_weights(m->positions, m->vertex_count, m->triangles, m->triangle_count,
                              &r.bones, &o, r.W, &hs, &dg);
     if (rc == 0 && hs.fallback)
         host->log(ctx, HK_LOG_WARN,
@@ -130,12 +130,12 @@ static hk_status hk_heat_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
         host->metric(ctx, "factor_s", hs.factor_s, "s");
         host->metric(ctx, "rhs_solve_s", hs.solve_s, "s");
     }
-    return hk_wbind_end(ctx, host, body, &r, rc, &dg, "bone heat system", hs.fallback,
+    return hkp_wbind_end(ctx, host, body, &r, rc, &dg, "bone heat system", hs.fallback,
                         hs.total_s);
 }
 
 /* ---- weights.geodesic -------------------------------------------------------------------- */
-static const hk_option_spec hk_geo_spec[] = {
+static const hk_option_spec hkp_geo_spec[] = {
     HK_OPTION_INT("resolution", "256", 16, 1024,
                   "voxels along the longest side of the bounding box"),
     HK_OPTION_DOUBLE("alpha", "0.2", 0, 1,
@@ -148,20 +148,20 @@ static const hk_option_spec hk_geo_spec[] = {
                      "a leaf joint's bone runs this fraction of the way to its body part's end"),
 };
 
-static hk_status hk_geo_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
+static hk_status hkp_geo_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
-    hk_wbind_run r;
-    hk_status st = hk_wbind_begin(ctx, host, body, &r);
+    hkp_wbind_run r;
+    hk_status st = hkp_wbind_begin(ctx, host, body, &r);
     if (st)
         return st;
     const hk_mesh *m = body->mesh;
-    hk_geo_opts o = {(uint32_t)host->opt_int(ctx, "resolution"), host->opt_double(ctx, "alpha"),
+    hkp_geo_opts o = {(uint32_t)host->opt_int(ctx, "resolution"), host->opt_double(ctx, "alpha"),
                      (uint32_t)host->opt_int(ctx, "max_influences"),
-                     host->opt_double(ctx, "drop"), hk_cancel_from_host(&r.cancel, host, ctx),
+                     host->opt_double(ctx, "drop"), hkp_cancel_from_host(&r.cancel, host, ctx),
                      r.fallback};
-    hk_geo_stats gs;
+    hkp_geo_stats gs;
     hkp_diag dg = {{0}, NULL, NULL};
-    int rc = hk_geodesic_weights(m->positions, m->vertex_count, m->triangles,
+    int rc = hkp_geodesic_weights(m->positions, m->vertex_count, m->triangles,
                                  m->triangle_count, &r.bones, &o, r.W, &gs, &dg);
     if (rc == 0 && gs.fallback)
         host->log(ctx, HK_LOG_WARN,
@@ -176,17 +176,17 @@ static hk_status hk_geo_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
         host->metric(ctx, "voxelise_s", gs.voxelise_s, "s");
         host->metric(ctx, "dijkstra_s", gs.dijkstra_s, "s");
     }
-    return hk_wbind_end(ctx, host, body, &r, rc, &dg, "voxel binding", gs.fallback,
+    return hkp_wbind_end(ctx, host, body, &r, rc, &dg, "voxel binding", gs.fallback,
                         gs.total_s);
 }
 
-static const hk_stage hk_wbind_stages[] = {
+static const hk_stage hkp_wbind_stages[] = {
     HK_STAGE("weights.heat", "weights", "1.0.0",
              "skin weights by bone heat (Baran & Popovic 2007): one cotangent-Laplacian solve",
-             hk_heat_spec, HK_SLOT_MESH | HK_SLOT_SKELETON, HK_SLOT_WEIGHTS, hk_heat_run),
+             hkp_heat_spec, HK_SLOT_MESH | HK_SLOT_SKELETON, HK_SLOT_WEIGHTS, hkp_heat_run),
     HK_STAGE("weights.geodesic", "weights", "1.0.0",
              "skin weights by geodesic voxel binding (Dionne & de Lasa 2013), on the CPU",
-             hk_geo_spec, HK_SLOT_MESH | HK_SLOT_SKELETON, HK_SLOT_WEIGHTS, hk_geo_run),
+             hkp_geo_spec, HK_SLOT_MESH | HK_SLOT_SKELETON, HK_SLOT_WEIGHTS, hkp_geo_run),
 };
 
-HK_PLUGIN_DEFINE("hanimkit-weights", "1.0.0", hk_wbind_stages)
+HK_PLUGIN_DEFINE("hanimkit-weights", "1.0.0", hkp_wbind_stages)

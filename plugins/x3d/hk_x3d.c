@@ -201,7 +201,7 @@ static int cmp_wentry(const void *a, const void *b)
 
 /* The animation's length: interpolators (TimeSensor cycleInterval, keys of the first
  * interpolator) or an HAnimMotion (frameCount x frameDuration). */
-static void animation_length(rd *r, const xmlNode *root, hk_x3d_humanoid *h)
+static void animation_length(rd *r, const xmlNode *root, hkp_x3d_humanoid *h)
 {
     const xmlNode *ts = find_elem(root, "TimeSensor");
     const xmlNode *oi = find_elem(root, "OrientationInterpolator");
@@ -245,7 +245,7 @@ static void on_xml_error(void *user, xmlError *e)
         f->msg[--n] = 0;
 }
 
-void hk_x3d_free(hk_x3d_humanoid *h)
+void hkp_x3d_free(hkp_x3d_humanoid *h)
 {
     free(h->positions);
     free(h->triangles);
@@ -268,7 +268,7 @@ void hk_x3d_free(hk_x3d_humanoid *h)
         goto out;                                                                              \
     } while (0)
 
-int hk_x3d_read(const char *path, const char *buf, size_t len, hk_x3d_humanoid *h, hkp_diag *d)
+int hkp_x3d_read(const char *path, const char *buf, size_t len, hkp_x3d_humanoid *h, hkp_diag *d)
 {
     memset(h, 0, sizeof *h);
     rd r = {path, d, 0};

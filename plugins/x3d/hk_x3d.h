@@ -10,13 +10,13 @@
 
 #define HK_X3D_NAME_MAX 64
 
-typedef enum hk_x3d_animation {
+typedef enum hkp_x3d_animation {
     HK_X3D_ANIM_NONE = 0,
     HK_X3D_ANIM_INTERPOLATORS = 1, /* TimeSensor + interpolators */
     HK_X3D_ANIM_HANIM_MOTION = 2   /* an HAnimMotion node */
-} hk_x3d_animation;
+} hkp_x3d_animation;
 
-typedef struct hk_x3d_humanoid {
+typedef struct hkp_x3d_humanoid {
     uint32_t vertex_count, triangle_count;
     double *positions;        /* 3 * vertex_count */
     uint32_t *triangles;      /* 3 * triangle_count */
@@ -33,16 +33,16 @@ typedef struct hk_x3d_humanoid {
     uint32_t *joint_entries;  /* joint_count: how many entries each joint has */
     uint32_t *entry_vertex;
     float *entry_weight;
-    hk_x3d_animation animation;
+    hkp_x3d_animation animation;
     double animation_s;       /* cycleInterval, or frameCount x frameDuration */
     double animation_keys;    /* keys of the first OrientationInterpolator, or frameCount */
-} hk_x3d_humanoid;
+} hkp_x3d_humanoid;
 
 /* Parses the file `path`, or, when buf is not NULL, the len bytes at buf (path then only names
  * it in messages). Returns 0, -1 with "path:line: <element>: what was expected" in d, or -2
- * when out of memory. out must be released with hk_x3d_free in every case. */
-int hk_x3d_read(const char *path, const char *buf, size_t len, hk_x3d_humanoid *out,
+ * when out of memory. out must be released with hkp_x3d_free in every case. */
+int hkp_x3d_read(const char *path, const char *buf, size_t len, hkp_x3d_humanoid *out,
                 hkp_diag *d);
-void hk_x3d_free(hk_x3d_humanoid *h);
+void hkp_x3d_free(hkp_x3d_humanoid *h);
 
 #endif

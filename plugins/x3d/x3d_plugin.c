@@ -10,11 +10,11 @@
 static hk_status read_x3d(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
     const char *path = host->opt_string(ctx, "path");
-    hk_x3d_humanoid h;
+    hkp_x3d_humanoid h;
     hkp_diag dg = {"", NULL, NULL};
-    int rc = hk_x3d_read(path, NULL, 0, &h, &dg);
+    int rc = hkp_x3d_read(path, NULL, 0, &h, &dg);
     if (rc) {
-        hk_x3d_free(&h);
+        hkp_x3d_free(&h);
         HK_FAIL(host, ctx, rc == -2 ? HK_ERR_NOMEM : HK_ERR_INPUT, "%s", dg.err);
     }
     hk_mesh *m = host->mesh_new(ctx, h.vertex_count, h.triangle_count,
@@ -25,7 +25,7 @@ static hk_status read_x3d(hk_ctx *ctx, const hk_host *host, hk_body *body)
         h.entry_count ? host->weights_new(ctx, h.joint_count, h.vertex_count, h.entry_count)
                       : NULL;
     if (!m || !s || !L || (h.entry_count && !W)) {
-        hk_x3d_free(&h);
+        hkp_x3d_free(&h);
         HK_FAIL(host, ctx, HK_ERR_NOMEM, "%s: out of memory for the humanoid", path);
     }
     memcpy(m->positions, h.positions, 3 * (size_t)h.vertex_count * sizeof(double));
@@ -75,7 +75,7 @@ static hk_status read_x3d(hk_ctx *ctx, const hk_host *host, hk_body *body)
     host->log(ctx, HK_LOG_INFO,
               "%s: %u vertices, %u triangles, %u joints, %u sites, %u weights", path,
               h.vertex_count, h.triangle_count, h.joint_count, h.site_count, h.entry_count);
-    hk_x3d_free(&h);
+    hkp_x3d_free(&h);
     return HK_OK;
 }
 

@@ -1,4 +1,4 @@
-/* hk_tri_index_segment_hit against a brute-force oracle written differently (the segment's
+/* hkp_tri_index_segment_hit against a brute-force oracle written differently (the segment's
  * crossing of each triangle's plane, then the crossing point's barycentric signs from signed
  * areas), on random triangle soups and segments, plus the exact cases: a segment ending short
  * of a triangle, one starting on a skipped triangle, one through a shared edge. */
@@ -86,7 +86,7 @@ static void test_random_soup(void **state)
             T[3 * i + k] = (uint32_t)(3 * i + k);
         }
     }
-    hk_tri_index *ix = hk_tri_index_build(P, NT * 3, T, NT);
+    hkp_tri_index *ix = hkp_tri_index_build(P, NT * 3, T, NT);
     assert_non_null(ix);
     int hits = 0, checked = 0;
     for (int qn = 0; qn < NQ; qn++) {
@@ -103,12 +103,12 @@ static void test_random_soup(void **state)
             continue;
         checked++;
         hits += expect;
-        assert_int_equal(hk_tri_index_segment_hit(ix, p, q, 1e-12, NULL, 0), expect);
+        assert_int_equal(hkp_tri_index_segment_hit(ix, p, q, 1e-12, NULL, 0), expect);
     }
     print_message("%d segments checked, %d hit\n", checked, hits);
     assert_true(checked > NQ * 9 / 10);
     assert_true(hits > NQ / 10 && hits < checked);
-    hk_tri_index_free(ix);
+    hkp_tri_index_free(ix);
     free(P);
     free(T);
 }
@@ -119,24 +119,24 @@ static void test_exact_cases(void **state)
     /* two triangles of the square [0,1]^2 at z = 0, sharing the diagonal (0,0)-(1,1) */
     double P[] = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0};
     uint32_t T[] = {0, 1, 2, 0, 2, 3};
-    hk_tri_index *ix = hk_tri_index_build(P, 4, T, 2);
+    hkp_tri_index *ix = hkp_tri_index_build(P, 4, T, 2);
     assert_non_null(ix);
     double above[3] = {0.3, 0.6, 1}, below[3] = {0.3, 0.6, -1}, near[3] = {0.3, 0.6, 0.01};
-    assert_int_equal(hk_tri_index_segment_hit(ix, above, below, 1e-9, NULL, 0), 1);
-    assert_int_equal(hk_tri_index_segment_hit(ix, above, near, 1e-9, NULL, 0), 0);
+    assert_int_equal(hkp_tri_index_segment_hit(ix, above, below, 1e-9, NULL, 0), 1);
+    assert_int_equal(hkp_tri_index_segment_hit(ix, above, near, 1e-9, NULL, 0), 0);
     /* straight through the shared diagonal: blocked, not slipped between the two */
     double d0[3] = {0.5, 0.5, 1}, d1[3] = {0.5, 0.5, -1};
-    assert_int_equal(hk_tri_index_segment_hit(ix, d0, d1, 1e-9, NULL, 0), 1);
+    assert_int_equal(hkp_tri_index_segment_hit(ix, d0, d1, 1e-9, NULL, 0), 1);
     /* from a point on triangle 1: its own triangle skipped, nothing else in the way */
     double on[3] = {0.2, 0.6, 0};
     uint32_t skip[] = {1};
-    assert_int_equal(hk_tri_index_segment_hit(ix, on, below, 1e-9, skip, 1), 0);
+    assert_int_equal(hkp_tri_index_segment_hit(ix, on, below, 1e-9, skip, 1), 0);
     /* the same without the skip list: the hit at t = 0 is not past t_min */
-    assert_int_equal(hk_tri_index_segment_hit(ix, on, below, 1e-9, NULL, 0), 0);
+    assert_int_equal(hkp_tri_index_segment_hit(ix, on, below, 1e-9, NULL, 0), 0);
     /* axis-parallel segments beside the square (zero direction components) */
     double s0[3] = {2, 0.5, 1}, s1[3] = {2, 0.5, -1};
-    assert_int_equal(hk_tri_index_segment_hit(ix, s0, s1, 1e-9, NULL, 0), 0);
-    hk_tri_index_free(ix);
+    assert_int_equal(hkp_tri_index_segment_hit(ix, s0, s1, 1e-9, NULL, 0), 0);
+    hkp_tri_index_free(ix);
 }
 
 int main(void)

@@ -1,4 +1,4 @@
-/* hk_loop_subdivide: counts, topology, orientation and Loop's weights on an icosahedron (radii
+/* hkp_loop_subdivide: counts, topology, orientation and Loop's weights on an icosahedron (radii
  * known in closed form), exact midpoint refinement and straight borders on a planar grid, affine
  * invariance, bad input. */
 #include <setjmp.h>
@@ -32,13 +32,13 @@ static void icosahedron(double pos[36], uint32_t tri[60])
         for (int s2 = -1; s2 <= 1; s2 += 2) {
             double q[3][3] = {{0, s1, s2 * g}, {s1, s2 * g, 0}, {s2 * g, 0, s1}};
             for (int i = 0; i < 3; i++, k++) {
-                hk_v3_copy(pos + 3 * k, q[i]);
-                hk_v3_normalize(pos + 3 * k);
+                hkp_v3_copy(pos + 3 * k, q[i]);
+                hkp_v3_normalize(pos + 3 * k);
             }
         }
     double edge2 = INFINITY;
     for (int j = 1; j < 12; j++) {
-        double d = hk_v3_dist2(pos, pos + 3 * j);
+        double d = hkp_v3_dist2(pos, pos + 3 * j);
         edge2 = d < edge2 ? d : edge2;
     }
     uint32_t n = 0;
@@ -46,13 +46,13 @@ static void icosahedron(double pos[36], uint32_t tri[60])
         for (uint32_t b = a + 1; b < 12; b++)
             for (uint32_t c = b + 1; c < 12; c++) {
                 const double *pa = pos + 3 * a, *pb = pos + 3 * b, *pc = pos + 3 * c;
-                if (fabs(hk_v3_dist2(pa, pb) - edge2) > 1e-9 ||
-                    fabs(hk_v3_dist2(pb, pc) - edge2) > 1e-9 ||
-                    fabs(hk_v3_dist2(pc, pa) - edge2) > 1e-9)
+                if (fabs(hkp_v3_dist2(pa, pb) - edge2) > 1e-9 ||
+                    fabs(hkp_v3_dist2(pb, pc) - edge2) > 1e-9 ||
+                    fabs(hkp_v3_dist2(pc, pa) - edge2) > 1e-9)
                     continue;
                 double nrm[3];
-                hk_tri_cross(nrm, pa, pb, pc);
-                int out = hk_v3_dot(nrm, pa) > 0;
+                hkp_tri_cross(nrm, pa, pb, pc);
+                int out = hkp_v3_dot(nrm, pa) > 0;
                 uint32_t t[3] = {a, out ? b : c, out ? c : b};
                 assert_true(n < 20);
                 memcpy(tri + 3 * n++, t, sizeof t);
@@ -62,17 +62,17 @@ static void icosahedron(double pos[36], uint32_t tri[60])
 
 static void check_closed(const hk_mesh *m, int64_t euler)
 {
-    hk_mesh_topo t;
-    hk_topo_summary s;
-    assert_int_equal(hk_topo_build(&t, m->vertex_count, m->triangles, m->triangle_count, NULL), 0);
-    assert_int_equal(hk_topo_summarize(&t, &s), 0);
+    hkp_mesh_topo t;
+    hkp_topo_summary s;
+    assert_int_equal(hkp_topo_build(&t, m->vertex_count, m->triangles, m->triangle_count, NULL), 0);
+    assert_int_equal(hkp_topo_summarize(&t, &s), 0);
     assert_true(s.closed && s.oriented && s.edge_manifold);
     assert_int_equal(s.nonmanifold_vertices, 0);
     assert_int_equal(s.degenerate_triangles, 0);
     assert_int_equal(s.components_by_edge, 1);
     assert_int_equal(s.euler, euler);
     assert_int_equal(s.referenced_vertices, m->vertex_count);
-    hk_topo_free(&t);
+    hkp_topo_free(&t);
 }
 
 static double volume(const hk_mesh *m)
@@ -80,7 +80,7 @@ static double volume(const hk_mesh *m)
     double o[3] = {0, 0, 0}, v = 0;
     for (uint32_t t = 0; t < m->triangle_count; t++) {
         const uint32_t *c = m->triangles + 3 * t;
-        v += hk_tet_volume(o, m->positions + 3 * c[0], m->positions + 3 * c[1],
+        v += hkp_tet_volume(o, m->positions + 3 * c[0], m->positions + 3 * c[1],
                            m->positions + 3 * c[2]);
     }
     return v;
@@ -93,7 +93,7 @@ static void test_icosahedron(void **state)
     uint32_t tri[60];
     icosahedron(pos, tri);
     hk_mesh *a, *b, *c;
-    assert_int_equal(hk_loop_subdivide(pos, 12, tri, 20, &sd_alloc, &a), 0);
+    assert_int_equal(hkp_loop_subdivide(pos, 12, tri, 20, &sd_alloc, &a), 0);
     assert_int_equal(a->vertex_count, 42);
     assert_int_equal(a->triangle_count, 80);
     check_closed(a, 2);
@@ -108,23 +108,23 @@ static void test_icosahedron(void **state)
     double sab = sqrt(2.0 + 2.0 * s5), r_edge = 0.375 * sab + 0.25 * 2.0 * s5 / sab;
     for (uint32_t v = 0; v < 42; v++) {
         const double *p = a->positions + 3 * v;
-        assert_true(fabs(hk_v3_len(p) - (v < 12 ? r_old : r_edge)) < 1e-12);
+        assert_true(fabs(hkp_v3_len(p) - (v < 12 ? r_old : r_edge)) < 1e-12);
         if (v < 12) { /* old vertices keep their direction */
             double d[3];
-            hk_v3_scale(d, p, 1.0 / hk_v3_len(p));
-            assert_true(hk_v3_dist(d, pos + 3 * v) < 1e-12);
+            hkp_v3_scale(d, p, 1.0 / hkp_v3_len(p));
+            assert_true(hkp_v3_dist(d, pos + 3 * v) < 1e-12);
         }
     }
 
     /* Further steps: counts 42 -> 162 -> 642, closed. Every new vertex is a convex combination
      * of old ones (all weights >= 0), so the largest radius never grows; the mesh shrinks
      * towards the limit surface, which stays close to a sphere. */
-    assert_int_equal(hk_loop_subdivide(a->positions, a->vertex_count, a->triangles,
+    assert_int_equal(hkp_loop_subdivide(a->positions, a->vertex_count, a->triangles,
                                        a->triangle_count, &sd_alloc, &b), 0);
     assert_int_equal(b->vertex_count, 162);
     assert_int_equal(b->triangle_count, 320);
     check_closed(b, 2);
-    assert_int_equal(hk_loop_subdivide(b->positions, b->vertex_count, b->triangles,
+    assert_int_equal(hkp_loop_subdivide(b->positions, b->vertex_count, b->triangles,
                                        b->triangle_count, &sd_alloc, &c), 0);
     assert_int_equal(c->vertex_count, 642);
     assert_int_equal(c->triangle_count, 1280);
@@ -134,7 +134,7 @@ static void test_icosahedron(void **state)
     for (int i = 0; i < 3; i++) {
         double lo = INFINITY, hi = 0, mean = 0;
         for (uint32_t v = 0; v < ms[i]->vertex_count; v++) {
-            double r = hk_v3_len(ms[i]->positions + 3 * v);
+            double r = hkp_v3_len(ms[i]->positions + 3 * v);
             lo = r < lo ? r : lo;
             hi = r > hi ? r : hi;
             mean += r / ms[i]->vertex_count;
@@ -156,7 +156,7 @@ static void grid(int n, double *pos, uint32_t *tri)
 {
     for (int j = 0; j <= n; j++)
         for (int i = 0; i <= n; i++)
-            hk_v3_set(pos + 3 * (j * (n + 1) + i), i, j, 0);
+            hkp_v3_set(pos + 3 * (j * (n + 1) + i), i, j, 0);
     uint32_t k = 0;
     for (int j = 0; j < n; j++)
         for (int i = 0; i < n; i++) {
@@ -175,19 +175,19 @@ static void test_grid(void **state)
     uint32_t tri[3 * NT];
     grid(N, pos, tri);
     hk_mesh *m;
-    assert_int_equal(hk_loop_subdivide(pos, NV, tri, NT, &sd_alloc, &m), 0);
+    assert_int_equal(hkp_loop_subdivide(pos, NV, tri, NT, &sd_alloc, &m), 0);
     assert_int_equal(m->triangle_count, 4 * NT);
     /* V + E of the grid: E = 3 N^2 + 2 N */
     assert_int_equal(m->vertex_count, NV + 3 * N * N + 2 * N);
-    hk_mesh_topo t;
-    hk_topo_summary s;
-    assert_int_equal(hk_topo_build(&t, m->vertex_count, m->triangles, m->triangle_count, NULL), 0);
-    assert_int_equal(hk_topo_summarize(&t, &s), 0);
+    hkp_mesh_topo t;
+    hkp_topo_summary s;
+    assert_int_equal(hkp_topo_build(&t, m->vertex_count, m->triangles, m->triangle_count, NULL), 0);
+    assert_int_equal(hkp_topo_summarize(&t, &s), 0);
     assert_int_equal(s.boundary_loops, 1);
     assert_int_equal(s.boundary_edges, 2 * 4 * N);
     assert_int_equal(s.euler, 1);
     assert_true(s.oriented && s.edge_manifold);
-    hk_topo_free(&t);
+    hkp_topo_free(&t);
     for (uint32_t v = 0; v < m->vertex_count; v++)
         assert_true(m->positions[3 * v + 2] == 0.0);
     /* A regular planar lattice is refined at exact midpoints and its old vertices stay, except
@@ -196,21 +196,21 @@ static void test_grid(void **state)
         int i = (int)v % (N + 1), j = (int)v / (N + 1);
         int corner = (i == 0 || i == N) && (j == 0 || j == N);
         if (!corner) {
-            assert_true(hk_v3_dist(m->positions + 3 * v, pos + 3 * v) < 1e-14);
+            assert_true(hkp_v3_dist(m->positions + 3 * v, pos + 3 * v) < 1e-14);
         }
     }
     /* ... which follow the border rule 3/4 v + 1/8 (both border neighbours). */
     assert_true(fabs(m->positions[0] - 0.125) < 1e-14 && fabs(m->positions[1] - 0.125) < 1e-14);
-    hk_mesh_topo t0;
-    assert_int_equal(hk_topo_build(&t0, NV, tri, NT, NULL), 0);
+    hkp_mesh_topo t0;
+    assert_int_equal(hkp_topo_build(&t0, NV, tri, NT, NULL), 0);
     for (uint32_t e = 0; e < t0.edge_count; e++) {
         const double *pa = pos + 3 * t0.edge_v[2 * e], *pb = pos + 3 * t0.edge_v[2 * e + 1];
         double mid[3];
-        hk_v3_add(mid, pa, pb);
-        hk_v3_scale(mid, mid, 0.5);
-        assert_true(hk_v3_dist(m->positions + 3 * (NV + e), mid) < 1e-14);
+        hkp_v3_add(mid, pa, pb);
+        hkp_v3_scale(mid, mid, 0.5);
+        assert_true(hkp_v3_dist(m->positions + 3 * (NV + e), mid) < 1e-14);
     }
-    hk_topo_free(&t0);
+    hkp_topo_free(&t0);
     free(m);
 }
 
@@ -231,23 +231,23 @@ static void test_affine_invariance(void **state)
     const double A[16] = {0.8, -0.3, 0.2, 1.5, 0.4, 1.1, -0.6, -2.0, 0.1, 0.5, 0.9, 0.25,
                           0,   0,    0,   1};
     for (uint32_t v = 0; v < NV; v++)
-        hk_m4_mul_point(moved + 3 * v, A, pos + 3 * v);
+        hkp_m4_mul_point(moved + 3 * v, A, pos + 3 * v);
     hk_mesh *m1, *m2;
-    assert_int_equal(hk_loop_subdivide(pos, NV, kept, nk, &sd_alloc, &m1), 0);
-    assert_int_equal(hk_loop_subdivide(moved, NV, kept, nk, &sd_alloc, &m2), 0);
+    assert_int_equal(hkp_loop_subdivide(pos, NV, kept, nk, &sd_alloc, &m1), 0);
+    assert_int_equal(hkp_loop_subdivide(moved, NV, kept, nk, &sd_alloc, &m2), 0);
     assert_int_equal(m1->vertex_count, m2->vertex_count);
     assert_memory_equal(m1->triangles, m2->triangles, 3 * (size_t)m1->triangle_count * 4);
     for (uint32_t v = 0; v < m1->vertex_count; v++) {
         double p[3];
-        hk_m4_mul_point(p, A, m1->positions + 3 * v);
-        assert_true(hk_v3_dist(p, m2->positions + 3 * v) < 1e-12);
+        hkp_m4_mul_point(p, A, m1->positions + 3 * v);
+        assert_true(hkp_v3_dist(p, m2->positions + 3 * v) < 1e-12);
     }
-    hk_mesh_topo t;
-    hk_topo_summary s;
-    assert_int_equal(hk_topo_build(&t, m1->vertex_count, m1->triangles, m1->triangle_count, NULL), 0);
-    assert_int_equal(hk_topo_summarize(&t, &s), 0);
+    hkp_mesh_topo t;
+    hkp_topo_summary s;
+    assert_int_equal(hkp_topo_build(&t, m1->vertex_count, m1->triangles, m1->triangle_count, NULL), 0);
+    assert_int_equal(hkp_topo_summarize(&t, &s), 0);
     assert_int_equal(s.boundary_loops, 2);
-    hk_topo_free(&t);
+    hkp_topo_free(&t);
     free(m1);
     free(m2);
 }
@@ -258,11 +258,11 @@ static void test_bad_input(void **state)
     double pos[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
     uint32_t rep[3] = {0, 1, 1}, far[3] = {0, 1, 3};
     hk_mesh *m;
-    assert_int_equal(hk_loop_subdivide(pos, 3, rep, 1, &sd_alloc, &m), -1);
+    assert_int_equal(hkp_loop_subdivide(pos, 3, rep, 1, &sd_alloc, &m), -1);
     assert_null(m);
-    assert_int_equal(hk_loop_subdivide(pos, 3, far, 1, &sd_alloc, &m), -1);
+    assert_int_equal(hkp_loop_subdivide(pos, 3, far, 1, &sd_alloc, &m), -1);
     free(m);
-    assert_int_equal(hk_loop_subdivide(pos, 3, rep, 0, &sd_alloc, &m), 0);
+    assert_int_equal(hkp_loop_subdivide(pos, 3, rep, 0, &sd_alloc, &m), 0);
     assert_int_equal(m->vertex_count, 3);
     assert_int_equal(m->triangle_count, 0);
     free(m);

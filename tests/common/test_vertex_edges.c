@@ -1,4 +1,4 @@
-/* hk_topo_vertex_edges: the edges at each vertex, ascending, zero-length edges left out. */
+/* hkp_topo_vertex_edges: the edges at each vertex, ascending, zero-length edges left out. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -13,10 +13,10 @@ static void test_quad_and_degenerate(void **state)
     (void)state;
     /* a quad 0-1-2-3 split along 0-2, plus a degenerate triangle (3, 3, 4) */
     const uint32_t tris[] = {0, 1, 2, 0, 2, 3, 3, 3, 4};
-    hk_mesh_topo t;
-    assert_int_equal(hk_topo_build(&t, 5, tris, 3, NULL), 0);
+    hkp_mesh_topo t;
+    assert_int_equal(hkp_topo_build(&t, 5, tris, 3, NULL), 0);
     uint32_t *off, *ed;
-    assert_int_equal(hk_topo_vertex_edges(&t, &off, &ed), 0);
+    assert_int_equal(hkp_topo_vertex_edges(&t, &off, &ed), 0);
     /* neighbours by hand: 0: 1 2 3; 1: 0 2; 2: 0 1 3; 3: 0 2 4; 4: 3 */
     const uint32_t deg[5] = {3, 2, 3, 3, 1};
     const uint32_t want[5][3] = {{1, 2, 3}, {0, 2, 0}, {0, 1, 3}, {0, 2, 4}, {3, 0, 0}};
@@ -36,7 +36,7 @@ static void test_quad_and_degenerate(void **state)
     }
     free(off);
     free(ed);
-    hk_topo_free(&t);
+    hkp_topo_free(&t);
 }
 
 int main(void)

@@ -29,8 +29,8 @@
 
 static int tt(const double t[18])
 {
-    int a = hk_tri_tri_intersect(t, t + 3, t + 6, t + 9, t + 12, t + 15);
-    int b = hk_tri_tri_intersect(t + 9, t + 12, t + 15, t, t + 3, t + 6);
+    int a = hkp_tri_tri_intersect(t, t + 3, t + 6, t + 9, t + 12, t + 15);
+    int b = hkp_tri_tri_intersect(t + 9, t + 12, t + 15, t, t + 3, t + 6);
     assert_int_equal(a, b); /* symmetric */
     return a;
 }
@@ -189,14 +189,14 @@ static hkp_pose_result pose_and_measure(const cyl *c, const hk_weights *w, uint3
     memcpy(p.axis, axis, sizeof p.axis);
     double M[32];
     hkp_pose_transforms(two_joints, 2, &p, M);
-    hk_vweights vw;
-    assert_int_equal(hk_vweights_build(w, &vw), 0);
+    hkp_vweights vw;
+    assert_int_equal(hkp_vweights_build(w, &vw), 0);
     double *pos = out_pos ? out_pos : malloc(3 * (size_t)c->nv * sizeof *pos);
     if (dqs)
         assert_int_equal(hkp_skin_dqs(c->pos, &vw, M, 2, pos), 0);
     else
         hkp_skin_lbs(c->pos, &vw, M, pos);
-    hk_vweights_free(&vw);
+    hkp_vweights_free(&vw);
     hkp_pose_info info = {kind, 1, {axis[0], axis[1], axis[2]}};
     hkp_deform_input in = {c->pos, c->nv, c->tri, c->nt, two_joints, 2, w, 1, &info, M, pos, 1,
                            NULL, NULL};
@@ -332,8 +332,8 @@ static void test_spread_weights_volume(void **state)
         off[j + 1] = n;
     }
     hk_weights w = {sizeof(hk_weights), 3, c.nv, 3 * c.nv, off, vi, wt};
-    hk_vweights vw;
-    assert_int_equal(hk_vweights_build(&w, &vw), 0);
+    hkp_vweights vw;
+    assert_int_equal(hkp_vweights_build(&w, &vw), 0);
     double *pos = malloc(3 * (size_t)c.nv * sizeof *pos);
     for (int deg = 30; deg <= 150; deg += 30)
         for (int dqs = 0; dqs < 2; dqs++) {
@@ -358,7 +358,7 @@ static void test_spread_weights_volume(void **state)
             hkp_deform_result_free(&r);
         }
     free(pos);
-    hk_vweights_free(&vw);
+    hkp_vweights_free(&vw);
     free(vi);
     free(wt);
     cyl_free(&c);
@@ -418,8 +418,8 @@ static void test_flat_region_no_ratio(void **state)
         wt[n] = 0.5f;
     }
     hk_weights w = {sizeof(hk_weights), 2, nv, 2 * nv, off, vi, wt};
-    hk_vweights vw;
-    assert_int_equal(hk_vweights_build(&w, &vw), 0);
+    hkp_vweights vw;
+    assert_int_equal(hkp_vweights_build(&w, &vw), 0);
     hk_pose p = {.kind = HK_POSE_BEND, .joint = 1, .angle = 90, .axis = {1, 0, 0}};
     double M[32], *posed = malloc(3 * (size_t)nv * sizeof *posed);
     hkp_pose_transforms(slab_joints, 2, &p, M);
@@ -438,7 +438,7 @@ static void test_flat_region_no_ratio(void **state)
     assert_true(isnan(r.poses[0].local_volume_ratio));
     assert_int_equal(r.poses[0].local_joint, -1);
     hkp_deform_result_free(&r);
-    hk_vweights_free(&vw);
+    hkp_vweights_free(&vw);
     free(posed);
     free(vi);
     free(wt);
@@ -545,7 +545,7 @@ static uint32_t brute_pairs(const cyl *c, const double *pos)
             for (int i = 0; i < 3; i++)
                 for (int k = 0; k < 3; k++)
                     share |= ta[i] == tb[k];
-            if (!share && hk_tri_tri_intersect(pos + 3 * ta[0], pos + 3 * ta[1], pos + 3 * ta[2],
+            if (!share && hkp_tri_tri_intersect(pos + 3 * ta[0], pos + 3 * ta[1], pos + 3 * ta[2],
                                                pos + 3 * tb[0], pos + 3 * tb[1], pos + 3 * tb[2]))
                 n++;
         }
@@ -638,7 +638,7 @@ static void test_dqs_antipodal(void **state)
     const double rest[3] = {1, 0, 4};
     uint32_t off[2] = {0, 2}, jn[2] = {0, 1};
     double wt[2] = {0.5, 0.5};
-    hk_vweights vw = {1, off, jn, wt};
+    hkp_vweights vw = {1, off, jn, wt};
     double M[32] = {0};
     for (int j = 0; j < 2; j++) {
         double a = (j ? -100 : 100) * PI / 180, *m = M + 16 * j;
@@ -650,7 +650,7 @@ static void test_dqs_antipodal(void **state)
     /* a rigid vertex (one joint) follows its matrix exactly under both deformers */
     uint32_t off1[2] = {0, 1}, j1[1] = {1};
     double w1[1] = {1};
-    hk_vweights one = {1, off1, j1, w1};
+    hkp_vweights one = {1, off1, j1, w1};
     M[16 + 12] = 0.3, M[16 + 13] = -0.2, M[16 + 14] = 0.7;
     double a = -100 * PI / 180;
     double expect[3] = {cos(a) * 1 + 0.3, sin(a) * 1 - 0.2, 4 + 0.7};

@@ -6,11 +6,11 @@
 int tb_make(tb_body *b, uint32_t tri)
 {
     memset(b, 0, sizeof *b);
-    hk_synth_params p;
-    hk_synth_params_default(&p);
+    hkp_synth_params p;
+    hkp_synth_params_default(&p);
     p.target_triangles = tri;
     hkp_diag err = {{0}, NULL, NULL};
-    if (hk_synth_body_generate(&p, &b->synth, &err)) {
+    if (hkp_synth_body_generate(&p, &b->synth, &err)) {
         fprintf(stderr, "synth: %s\n", err.err);
         return -1;
     }
@@ -23,7 +23,7 @@ int tb_make(tb_body *b, uint32_t tri)
     }
     for (int i = 0; i < HK_CAESAR_LANDMARK_COUNT; i++) {
         const double *m = b->synth.landmarks_mm[i];
-        snprintf(b->lm[i].name, sizeof b->lm[i].name, "%s", hk_caesar_landmark_names[i]);
+        snprintf(b->lm[i].name, sizeof b->lm[i].name, "%s", hkp_caesar_landmark_names[i]);
         b->lm[i].point[0] = m[0] * 1e-3;
         b->lm[i].point[1] = m[2] * 1e-3 - HK_SYNTH_FLOOR_Z_M;
         b->lm[i].point[2] = -m[1] * 1e-3;
@@ -34,5 +34,5 @@ int tb_make(tb_body *b, uint32_t tri)
 
 void tb_free(tb_body *b)
 {
-    hk_synth_body_free(&b->synth);
+    hkp_synth_body_free(&b->synth);
 }

@@ -6,7 +6,7 @@
 #include "hk_synth_body.h"
 
 typedef struct tb_body {
-    hk_synth_body synth;
+    hkp_synth_body synth;
     hk_landmark lm[HK_CAESAR_LANDMARK_COUNT];
 } tb_body;
 

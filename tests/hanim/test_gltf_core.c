@@ -1,4 +1,4 @@
-/* export.gltf's skin attributes (hk_gltf_skin): at most 4 influences per vertex, the 4 largest
+/* export.gltf's skin attributes (hkp_gltf_skin): at most 4 influences per vertex, the 4 largest
  * kept, and quantised weights that sum exactly to 255 / 65535 (largest remainder). The expected
  * integers are worked out by hand in the comments. */
 #include <setjmp.h>
@@ -25,8 +25,8 @@ static const char *const names[6] = {"humanoid_root", "sacroiliac", "vl5",
                                      "skullbase", "l_hip", "l_knee"};
 
 typedef struct fixture {
-    hk_model md;
-    hk_export_input in;
+    hkp_model md;
+    hkp_export_input in;
     hk_mesh m;
     hk_skeleton sk;
     hk_joint joints[6];
@@ -35,7 +35,7 @@ typedef struct fixture {
     uint32_t tris[6];
 } fixture;
 
-static void make_model(hk_model *md, hk_export_input *in, hk_mesh *m, hk_skeleton *sk,
+static void make_model(hkp_model *md, hkp_export_input *in, hk_mesh *m, hk_skeleton *sk,
                        hk_joint *joints, hk_weights *w, double *pos, uint32_t *tris)
 {
     for (int i = 0; i < 12; i++)
@@ -73,7 +73,7 @@ static void make_model(hk_model *md, hk_export_input *in, hk_mesh *m, hk_skeleto
     in->weights = w;
     in->title = "test";
     hkp_diag dg = {{0}, NULL, NULL};
-    assert_int_equal(hk_model_build(md, in, &dg), HK_OK);
+    assert_int_equal(hkp_model_build(md, in, &dg), HK_OK);
 }
 
 static void fixture_make(fixture *f)
@@ -87,9 +87,9 @@ static void test_skin_u8(void **state)
     fixture fx;
     fixture_make(&fx);
     unsigned char jt[16], wt[16];
-    hk_gltf_out out;
+    hkp_gltf_out out;
     memset(&out, 0, sizeof out);
-    assert_int_equal(hk_gltf_skin(&fx.md, 8, jt, wt, &out), 0);
+    assert_int_equal(hkp_gltf_skin(&fx.md, 8, jt, wt, &out), 0);
     assert_int_equal(out.vertices_over_4, 1);
     assert_int_equal(out.max_influences, 6);
     /* v0 keeps j0..j3 (sum 0.9): 255 * (0.30, 0.25, 0.20, 0.15) / 0.9 = 85, 70.83, 56.67, 42.5;
@@ -111,7 +111,7 @@ static void test_skin_u8(void **state)
         assert_int_equal(wt[4 * v] + wt[4 * v + 1] + wt[4 * v + 2] + wt[4 * v + 3], 255);
     assert_int_equal(jt[4], 1);
     assert_true(abs(wt[4] - 127) <= 1 && abs(wt[5] - 76) <= 1 && abs(wt[6] - 51) <= 1);
-    hk_model_free(&fx.md);
+    hkp_model_free(&fx.md);
 }
 
 static void test_skin_u16(void **state)
@@ -121,16 +121,16 @@ static void test_skin_u16(void **state)
     fixture_make(&fx);
     unsigned char jt[16];
     uint16_t wt[16];
-    hk_gltf_out out;
+    hkp_gltf_out out;
     memset(&out, 0, sizeof out);
-    assert_int_equal(hk_gltf_skin(&fx.md, 16, jt, wt, &out), 0);
+    assert_int_equal(hkp_gltf_skin(&fx.md, 16, jt, wt, &out), 0);
     /* v0: 65535 * (0.30, 0.25, 0.20, 0.15) / 0.9 = 21845, 18204.17, 14563.33, 10922.5; the
      * floors sum to 65534 and the one left goes to the largest remainder, 10922.5 */
     const uint16_t w0[4] = {21845, 18204, 14563, 10923};
     assert_memory_equal(wt, w0, sizeof w0);
     for (int v = 0; v < 4; v++)
         assert_int_equal(wt[4 * v] + wt[4 * v + 1] + wt[4 * v + 2] + wt[4 * v + 3], 65535);
-    hk_model_free(&fx.md);
+    hkp_model_free(&fx.md);
 }
 
 int main(void)

@@ -20,7 +20,7 @@
 
 typedef struct fx {
     tb_body b;
-    hk_skel skel;
+    hkp_skel skel;
 } fx;
 
 /* Weights with room for per_vertex entries per vertex, as a stage wrapper gets from the host. */
@@ -49,18 +49,18 @@ static int setup(void **state)
     fx *f = calloc(1, sizeof *f);
     if (!f || tb_make(&f->b, 40000))
         return -1;
-    hk_rules r;
+    hkp_rules r;
     hkp_diag err = {{0}, NULL, NULL};
-    if (hk_rules_parse(hk_hanim_joints_default_tsv, "default", &r, &err)) {
+    if (hkp_rules_parse(hkp_hanim_joints_default_tsv, "default", &r, &err)) {
         fprintf(stderr, "%s\n", err.err);
         return -1;
     }
-    hk_skel_params p = {0, 0.01};
-    const hk_synth_body *s = &f->b.synth;
-    int rc = hk_skeleton_from_rules(&r, f->b.lm, HK_CAESAR_LANDMARK_COUNT, s->positions,
+    hkp_skel_params p = {0, 0.01};
+    const hkp_synth_body *s = &f->b.synth;
+    int rc = hkp_skeleton_from_rules(&r, f->b.lm, HK_CAESAR_LANDMARK_COUNT, s->positions,
                                     s->vertex_count, s->triangles, s->triangle_count, &p,
                                     &f->skel, &err);
-    hk_rules_free(&r);
+    hkp_rules_free(&r);
     if (rc) {
         fprintf(stderr, "%s\n", err.err);
         return -1;
@@ -77,7 +77,7 @@ static int teardown(void **state)
     return 0;
 }
 
-static const double *joint(const hk_skel *s, const char *name)
+static const double *joint(const hkp_skel *s, const char *name)
 {
     for (uint32_t j = 0; j < s->count; j++)
         if (!strcmp(s->joints[j].name, name))
@@ -88,7 +88,7 @@ static const double *joint(const hk_skel *s, const char *name)
 static void test_skeleton_loa1(void **state)
 {
     fx *f = *state;
-    const hk_skel *s = &f->skel;
+    const hkp_skel *s = &f->skel;
     assert_int_equal(s->count, 18);
     assert_int_equal(s->loa, 1);
     assert_int_equal(s->joints[0].parent, -1);
@@ -100,9 +100,9 @@ static void test_skeleton_loa1(void **state)
     for (uint32_t j = 0; j < s->count; j++)
         if (!strcmp(s->joints[j].name, "skullbase") || !strcmp(s->joints[j].name, "l_shoulder"))
             assert_string_equal(s->joints[s->joints[j].parent].name, "vl5");
-    const hk_synth_body *b = &f->b.synth;
+    const hkp_synth_body *b = &f->b.synth;
     for (uint32_t j = 0; j < s->count; j++) {
-        double w = hk_winding_number(b->positions, b->triangles, b->triangle_count,
+        double w = hkp_winding_number(b->positions, b->triangles, b->triangle_count,
                                      s->joints[j].center);
         if (w < 0.5)
             print_message("%s winding %.2f (pushed %.1f mm)\n", s->joints[j].name, w,
@@ -119,15 +119,15 @@ static void test_skeleton_loa1(void **state)
 static void test_loa2(void **state)
 {
     fx *f = *state;
-    hk_rules r;
+    hkp_rules r;
     hkp_diag err = {{0}, NULL, NULL};
-    assert_int_equal(hk_rules_parse(hk_hanim_joints_default_tsv, "d", &r, &err), 0);
-    hk_skel_params p = {1, 0.01};
-    hk_skel s;
-    assert_int_equal(hk_skeleton_from_rules(&r, f->b.lm, HK_CAESAR_LANDMARK_COUNT, NULL, 0, NULL,
+    assert_int_equal(hkp_rules_parse(hkp_hanim_joints_default_tsv, "d", &r, &err), 0);
+    hkp_skel_params p = {1, 0.01};
+    hkp_skel s;
+    assert_int_equal(hkp_skeleton_from_rules(&r, f->b.lm, HK_CAESAR_LANDMARK_COUNT, NULL, 0, NULL,
                                             0, &p, &s, &err),
                      0);
-    hk_rules_free(&r);
+    hkp_rules_free(&r);
     assert_int_equal(s.count, 25);
     assert_int_equal(s.loa, 2);
     int sb = -1, vc7 = -1, ls = -1, lac = -1;
@@ -145,30 +145,30 @@ static void test_loa2(void **state)
     assert_int_equal(s.joints[ls].parent, lac);
 }
 
-static hk_skel run_rules(const char *text, tb_body *b)
+static hkp_skel run_rules(const char *text, tb_body *b)
 {
-    hk_rules r;
+    hkp_rules r;
     hkp_diag err = {{0}, NULL, NULL};
-    int rc = hk_rules_parse(text, "test", &r, &err);
+    int rc = hkp_rules_parse(text, "test", &r, &err);
     if (rc)
         print_error("%s\n", err.err);
     assert_int_equal(rc, 0);
-    hk_skel_params p = {0, 0.01};
-    hk_skel s;
-    rc = hk_skeleton_from_rules(&r, b->lm, HK_CAESAR_LANDMARK_COUNT, NULL, 0, NULL, 0, &p, &s,
+    hkp_skel_params p = {0, 0.01};
+    hkp_skel s;
+    rc = hkp_skeleton_from_rules(&r, b->lm, HK_CAESAR_LANDMARK_COUNT, NULL, 0, NULL, 0, &p, &s,
                                 &err);
     if (rc)
         print_error("%s\n", err.err);
     assert_int_equal(rc, 0);
-    hk_rules_free(&r);
+    hkp_rules_free(&r);
     return s;
 }
 
 static char *with_prefix(const char *row)
 {
-    size_t n = strlen(row) + strlen(hk_hanim_joints_default_tsv) + 2;
+    size_t n = strlen(row) + strlen(hkp_hanim_joints_default_tsv) + 2;
     char *t = malloc(n);
-    snprintf(t, n, "%s\n%s", row, hk_hanim_joints_default_tsv);
+    snprintf(t, n, "%s\n%s", row, hkp_hanim_joints_default_tsv);
     return t;
 }
 
@@ -176,26 +176,26 @@ static char *with_prefix(const char *row)
 static void test_rule_independence(void **state)
 {
     fx *f = *state;
-    hk_skel a = run_rules(hk_hanim_joints_default_tsv, &f->b);
+    hkp_skel a = run_rules(hkp_hanim_joints_default_tsv, &f->b);
     char *tb = with_prefix("l_knee\t0.5 Lt. Femoral Lateral Epicn + 0.5 Lt. Femoral Medial "
                            "Epicn\t1\t0\t0\t0");
     char *tc = with_prefix("l_knee\t0.5 Lt. Femoral Lateral Epicn + 0.5 Lt. Femoral Medial "
                            "Epicn\t1\t0\t0.05\t0");
-    hk_skel b = run_rules(tb, &f->b), c = run_rules(tc, &f->b);
+    hkp_skel b = run_rules(tb, &f->b), c = run_rules(tc, &f->b);
     free(tb);
     free(tc);
     const double *ka = joint(&a, "l_knee"), *kb = joint(&b, "l_knee"), *kc = joint(&c, "l_knee");
-    assert_true(hk_v3_dist(ka, kb) > 1e-3); /* the calibrated offsets are gone */
+    assert_true(hkp_v3_dist(ka, kb) > 1e-3); /* the calibrated offsets are gone */
     ASSERT_NEAR(kc[1] - kb[1], 0.05, 1e-12);
     ASSERT_NEAR(kc[0], kb[0], 1e-12);
     ASSERT_NEAR(kc[2], kb[2], 1e-12);
-    ASSERT_NEAR(hk_v3_dist(kb, kc), 0.05, 1e-12);
+    ASSERT_NEAR(hkp_v3_dist(kb, kc), 0.05, 1e-12);
     for (uint32_t j = 0; j < b.count; j++)
         if (strcmp(b.joints[j].name, "l_knee"))
-            assert_true(hk_v3_dist(b.joints[j].center, c.joints[j].center) < 1e-12);
+            assert_true(hkp_v3_dist(b.joints[j].center, c.joints[j].center) < 1e-12);
     /* the original rules: hip = mean of trochanterion and crotch, exactly */
-    hk_skel o = run_rules(hk_hanim_joints_original_tsv, &f->b);
-    int tr = hk_caesar_landmark_index("Lt. Trochanterion"), cr = hk_caesar_landmark_index("Crotch");
+    hkp_skel o = run_rules(hkp_hanim_joints_original_tsv, &f->b);
+    int tr = hkp_caesar_landmark_index("Lt. Trochanterion"), cr = hkp_caesar_landmark_index("Crotch");
     for (int k = 0; k < 3; k++)
         ASSERT_NEAR(joint(&o, "l_hip")[k],
                             0.5 * (f->b.lm[tr].point[k] + f->b.lm[cr].point[k]), 1e-12);
@@ -205,26 +205,26 @@ static void test_fallback(void **state)
 {
     fx *f = *state;
     tb_body b = f->b; /* shallow copy: only the landmark flags change */
-    int i = hk_caesar_landmark_index("Lt. Femoral Lateral Epicn");
-    int t = hk_caesar_landmark_index("Rt. Tragion");
+    int i = hkp_caesar_landmark_index("Lt. Femoral Lateral Epicn");
+    int t = hkp_caesar_landmark_index("Rt. Tragion");
     b.lm[i].flags = 0;
     b.lm[t].flags = 0;
-    hk_skel full = run_rules(hk_hanim_joints_default_tsv, &f->b);
-    hk_skel s = run_rules(hk_hanim_joints_default_tsv, &b);
+    hkp_skel full = run_rules(hkp_hanim_joints_default_tsv, &f->b);
+    hkp_skel s = run_rules(hkp_hanim_joints_default_tsv, &b);
     assert_int_equal(s.fallbacks, 2);
-    assert_true(hk_v3_dist(joint(&s, "l_knee"), joint(&full, "l_knee")) < 0.04);
-    assert_true(hk_v3_dist(joint(&s, "skullbase"), joint(&full, "skullbase")) < 0.04);
+    assert_true(hkp_v3_dist(joint(&s, "l_knee"), joint(&full, "l_knee")) < 0.04);
+    assert_true(hkp_v3_dist(joint(&s, "skullbase"), joint(&full, "skullbase")) < 0.04);
     /* the original rules have no knee fallback: a clear error naming the joint */
-    hk_rules r;
+    hkp_rules r;
     hkp_diag err = {{0}, NULL, NULL};
-    assert_int_equal(hk_rules_parse(hk_hanim_joints_original_tsv, "joints_original.tsv", &r, &err),
+    assert_int_equal(hkp_rules_parse(hkp_hanim_joints_original_tsv, "joints_original.tsv", &r, &err),
                      0);
-    hk_skel_params p = {0, 0.01};
-    hk_skel x;
-    assert_int_equal(hk_skeleton_from_rules(&r, b.lm, HK_CAESAR_LANDMARK_COUNT, NULL, 0, NULL, 0,
+    hkp_skel_params p = {0, 0.01};
+    hkp_skel x;
+    assert_int_equal(hkp_skeleton_from_rules(&r, b.lm, HK_CAESAR_LANDMARK_COUNT, NULL, 0, NULL, 0,
                                             &p, &x, &err),
                      HK_ERR_FAILED);
-    hk_rules_free(&r);
+    hkp_rules_free(&r);
     HK_ASSERT_CONTAINS(err.err, "l_knee");
     HK_ASSERT_CONTAINS(err.err, "joints_original.tsv");
 }
@@ -232,35 +232,35 @@ static void test_fallback(void **state)
 static void test_rule_errors(void **state)
 {
     (void)state;
-    hk_rules r;
+    hkp_rules r;
     hkp_diag err = {{0}, NULL, NULL};
-    assert_int_equal(hk_rules_parse("# c\nl_knee\t1 Lt. Nowhere\t1\t0\t0\t0\n", "r.tsv", &r, &err),
+    assert_int_equal(hkp_rules_parse("# c\nl_knee\t1 Lt. Nowhere\t1\t0\t0\t0\n", "r.tsv", &r, &err),
                      HK_ERR_INPUT);
     HK_ASSERT_CONTAINS(err.err, "r.tsv:2");
     HK_ASSERT_CONTAINS(err.err, "Lt. Nowhere");
-    assert_int_equal(hk_rules_parse("l_knee\t1 Lt. ASIS\t1\t0\t0\n", "r.tsv", &r, &err),
+    assert_int_equal(hkp_rules_parse("l_knee\t1 Lt. ASIS\t1\t0\t0\n", "r.tsv", &r, &err),
                      HK_ERR_INPUT);
     HK_ASSERT_CONTAINS(err.err, "r.tsv:1: expected 6");
-    assert_int_equal(hk_rules_parse("l_kne\t1 Lt. ASIS\t1\t0\t0\t0\n", "r.tsv", &r, &err),
+    assert_int_equal(hkp_rules_parse("l_kne\t1 Lt. ASIS\t1\t0\t0\t0\n", "r.tsv", &r, &err),
                      HK_ERR_INPUT);
     HK_ASSERT_CONTAINS(err.err, "l_kne");
-    assert_int_equal(hk_rules_parse("l_knee\t0.4 Lt. ASIS\t1\t0\t0\t0\n", "r.tsv", &r, &err),
+    assert_int_equal(hkp_rules_parse("l_knee\t0.4 Lt. ASIS\t1\t0\t0\t0\n", "r.tsv", &r, &err),
                      HK_ERR_INPUT);
     HK_ASSERT_CONTAINS(err.err, "sum to");
-    assert_int_equal(hk_rules_parse("l_knee\t1 Lt. ASIS\tbig\t0\t0\t0\n", "r.tsv", &r, &err),
+    assert_int_equal(hkp_rules_parse("l_knee\t1 Lt. ASIS\tbig\t0\t0\t0\n", "r.tsv", &r, &err),
                      HK_ERR_INPUT);
     HK_ASSERT_CONTAINS(err.err, "scale");
 }
 
-static hk_seg_input seg_input(fx *f)
+static hkp_seg_input seg_input(fx *f)
 {
-    const hk_synth_body *b = &f->b.synth;
-    hk_seg_input in = {b->positions, b->vertex_count, b->triangles, b->triangle_count, &f->skel,
+    const hkp_synth_body *b = &f->b.synth;
+    hkp_seg_input in = {b->positions, b->vertex_count, b->triangles, b->triangle_count, &f->skel,
                        f->b.lm, HK_CAESAR_LANDMARK_COUNT, NULL};
     return in;
 }
 
-static int seg_index(const hk_seg_result *r, const char *name)
+static int seg_index(const hkp_seg_result *r, const char *name)
 {
     for (uint32_t s = 0; s < r->segment_count; s++)
         if (!strcmp(r->names[s], name))
@@ -268,7 +268,7 @@ static int seg_index(const hk_seg_result *r, const char *name)
     return -1;
 }
 
-static void check_segmentation(const hk_seg_input *in, const hk_seg_result *r)
+static void check_segmentation(const hkp_seg_input *in, const hkp_seg_result *r)
 {
     assert_int_equal(r->segment_count, 18);
     uint32_t cnt[HK_HANIM_MAX_JOINTS] = {0};
@@ -277,14 +277,14 @@ static void check_segmentation(const hk_seg_input *in, const hk_seg_result *r)
         cnt[r->vertex_segment[v]]++;
     }
     /* the mesh is one piece, so every segment must be one piece */
-    hk_mesh_topo t;
-    assert_int_equal(hk_topo_build(&t, in->vertex_count, in->tris, in->tri_count, NULL), 0);
+    hkp_mesh_topo t;
+    assert_int_equal(hkp_topo_build(&t, in->vertex_count, in->tris, in->tri_count, NULL), 0);
     uint32_t *tc = malloc(in->tri_count * sizeof *tc);
-    uint32_t nc = hk_topo_components(&t, HK_TOPO_BY_EDGE, tc);
+    uint32_t nc = hkp_topo_components(&t, HK_TOPO_BY_EDGE, tc);
     free(tc);
-    hk_topo_free(&t);
+    hkp_topo_free(&t);
     uint32_t pieces[HK_HANIM_MAX_JOINTS];
-    assert_int_equal(hk_segment_pieces(in->tris, in->tri_count, in->vertex_count,
+    assert_int_equal(hkp_segment_pieces(in->tris, in->tri_count, in->vertex_count,
                                        r->segment_count, r->vertex_segment, pieces),
                      0);
     for (uint32_t s = 0; s < r->segment_count; s++) {
@@ -294,31 +294,31 @@ static void check_segmentation(const hk_seg_input *in, const hk_seg_result *r)
     }
 }
 
-/* The plane rules as data (hk_seg_tree), for LOA 1 and 2: every leaf is a segment of the
- * skeleton and every segment a leaf, every test names a plane hk_planes_compute makes, no
+/* The plane rules as data (hkp_seg_tree), for LOA 1 and 2: every leaf is a segment of the
+ * skeleton and every segment a leaf, every test names a plane hkp_planes_compute makes, no
  * path revisits a node; and write_rules' JSON carries the same tree and segmentation. */
-static int tree_depth(const hk_seg_tree *t, int i, int depth)
+static int tree_depth(const hkp_seg_tree *t, int i, int depth)
 {
     assert_true(i >= 0 && (uint32_t)i < t->count && depth < 64);
-    const hk_seg_node *n = &t->nodes[i];
+    const hkp_seg_node *n = &t->nodes[i];
     if (n->segment >= 0)
         return depth;
     int a = tree_depth(t, n->yes, depth + 1), b = tree_depth(t, n->no, depth + 1);
     return a > b ? a : b;
 }
 
-static void check_tree(hk_seg_input *in)
+static void check_tree(hkp_seg_input *in)
 {
-    hk_seg_result names;
-    hk_seg_names(in->skel, &names);
-    hk_seg_tree t;
+    hkp_seg_result names;
+    hkp_seg_names(in->skel, &names);
+    hkp_seg_tree t;
     hkp_diag err = {{0}, NULL, NULL};
-    assert_int_equal(hk_seg_tree_build(&names, &t, &err), 0);
-    hk_planes pl;
-    assert_int_equal(hk_planes_compute(in, &pl, &err), 0);
+    assert_int_equal(hkp_seg_tree_build(&names, &t, &err), 0);
+    hkp_planes pl;
+    assert_int_equal(hkp_planes_compute(in, &pl, &err), 0);
     int leaf_of[HK_HANIM_MAX_JOINTS] = {0};
     for (uint32_t i = 0; i < t.count; i++) {
-        const hk_seg_node *n = &t.nodes[i];
+        const hkp_seg_node *n = &t.nodes[i];
         if (n->segment >= 0) {
             assert_true((uint32_t)n->segment < names.segment_count);
             leaf_of[n->segment]++;
@@ -342,10 +342,10 @@ static void check_tree(hk_seg_input *in)
     int depth = tree_depth(&t, 0, 0);
     print_message("LOA %u: %u nodes, depth %d, %u planes\n", in->skel->loa, t.count, depth,
                   pl.count);
-    hk_seg_result r;
-    assert_int_equal(hk_segment_planes(in, &pl, &r, &err), 0);
+    hkp_seg_result r;
+    assert_int_equal(hkp_segment_planes(in, &pl, &r, &err), 0);
     size_t len = 0;
-    char *js = hk_seg_rules_json(&pl, &t, &r, in->vertex_count, &len);
+    char *js = hkp_seg_rules_json(&pl, &t, &r, in->vertex_count, &len);
     assert_non_null(js);
     hkp_json_doc d;
     char jerr[128];
@@ -365,25 +365,25 @@ static void check_tree(hk_seg_input *in)
     assert_string_equal(hkp_json_string(&d, hkp_json_get(&d, n0, "plane")), t.nodes[0].plane);
     hkp_json_free(&d);
     free(js);
-    hk_seg_result_free(&r);
+    hkp_seg_result_free(&r);
 }
 
 static void test_seg_tree(void **state)
 {
     fx *f = *state;
-    hk_seg_input in = seg_input(f);
+    hkp_seg_input in = seg_input(f);
     check_tree(&in);
-    hk_rules rules;
+    hkp_rules rules;
     hkp_diag err = {{0}, NULL, NULL};
-    assert_int_equal(hk_rules_parse(hk_hanim_joints_default_tsv, "d", &rules, &err), 0);
-    hk_skel_params p = {1, 0.01};
-    hk_skel s2;
-    assert_int_equal(hk_skeleton_from_rules(&rules, f->b.lm, HK_CAESAR_LANDMARK_COUNT, NULL, 0,
+    assert_int_equal(hkp_rules_parse(hkp_hanim_joints_default_tsv, "d", &rules, &err), 0);
+    hkp_skel_params p = {1, 0.01};
+    hkp_skel s2;
+    assert_int_equal(hkp_skeleton_from_rules(&rules, f->b.lm, HK_CAESAR_LANDMARK_COUNT, NULL, 0,
                                             NULL, 0, &p, &s2, &err),
                      0);
-    hk_rules_free(&rules);
+    hkp_rules_free(&rules);
     assert_int_equal(s2.loa, 2);
-    hk_seg_input in2 = in;
+    hkp_seg_input in2 = in;
     in2.skel = &s2;
     check_tree(&in2);
 }
@@ -391,20 +391,20 @@ static void test_seg_tree(void **state)
 static void test_segment_planes(void **state)
 {
     fx *f = *state;
-    hk_seg_input in = seg_input(f);
-    hk_planes pl;
+    hkp_seg_input in = seg_input(f);
+    hkp_planes pl;
     hkp_diag err = {{0}, NULL, NULL};
-    assert_int_equal(hk_planes_compute(&in, &pl, &err), 0);
-    hk_seg_result r;
-    assert_int_equal(hk_segment_planes(&in, &pl, &r, &err), 0);
+    assert_int_equal(hkp_planes_compute(&in, &pl, &err), 0);
+    hkp_seg_result r;
+    assert_int_equal(hkp_segment_planes(&in, &pl, &r, &err), 0);
     check_segmentation(&in, &r);
     /* anatomy: a vertex near the left wrist's distal side is hand, near the head top skull */
     int hand = seg_index(&r, "l_carpal"), skull = seg_index(&r, "skull");
-    int dac = hk_caesar_landmark_index("Lt. Dactylion");
+    int dac = hkp_caesar_landmark_index("Lt. Dactylion");
     double best = INFINITY;
     uint32_t bv = 0;
     for (uint32_t v = 0; v < in.vertex_count; v++) {
-        double d = hk_v3_dist(in.positions + 3 * (size_t)v, f->b.lm[dac].point);
+        double d = hkp_v3_dist(in.positions + 3 * (size_t)v, f->b.lm[dac].point);
         if (d < best) {
             best = d;
             bv = v;
@@ -427,12 +427,12 @@ static void test_segment_planes(void **state)
              "    normal: [0, -1, 0]\n    only: [l_forearm]\n    assign: l_carpal\n",
              el[0], el[1] + 0.5, el[2]);
     assert_int_equal(hk_write_file(yml, text), 0);
-    hk_planes over;
-    assert_int_equal(hk_planes_read_yaml(yml, &over, &err), 0);
-    hk_planes merged = pl;
-    hk_planes_merge(&merged, &over);
-    hk_seg_result r2;
-    assert_int_equal(hk_segment_planes(&in, &merged, &r2, &err), 0);
+    hkp_planes over;
+    assert_int_equal(hkp_planes_read_yaml(yml, &over, &err), 0);
+    hkp_planes merged = pl;
+    hkp_planes_merge(&merged, &over);
+    hkp_seg_result r2;
+    assert_int_equal(hkp_segment_planes(&in, &merged, &r2, &err), 0);
     int fore = seg_index(&r, "l_forearm");
     uint32_t f1 = 0, f2 = 0, h1 = 0, h2 = 0, other = 0;
     for (uint32_t v = 0; v < in.vertex_count; v++) {
@@ -450,12 +450,12 @@ static void test_segment_planes(void **state)
     assert_true(other < f1 / 10);
     assert_true(r2.override_moved > f1 * 8 / 10);
     /* and overriding a computed plane by name moves the cut: the elbow plane 3 cm lower */
-    hk_planes moved = pl;
+    hkp_planes moved = pl;
     for (uint32_t i = 0; i < moved.count; i++)
         if (!strcmp(moved.items[i].name, "l_elbow"))
-            hk_v3_madd(moved.items[i].point, moved.items[i].point, moved.items[i].normal, 0.03);
-    hk_seg_result r3;
-    assert_int_equal(hk_segment_planes(&in, &moved, &r3, &err), 0);
+            hkp_v3_madd(moved.items[i].point, moved.items[i].point, moved.items[i].normal, 0.03);
+    hkp_seg_result r3;
+    assert_int_equal(hkp_segment_planes(&in, &moved, &r3, &err), 0);
     uint32_t f3 = 0;
     for (uint32_t v = 0; v < in.vertex_count; v++)
         f3 += r3.vertex_segment[v] == (uint32_t)fore;
@@ -464,25 +464,25 @@ static void test_segment_planes(void **state)
     char *out = hk_path(dir, "written.yaml");
     FILE *fp = fopen(out, "w");
     assert_non_null(fp);
-    assert_int_equal(hk_planes_write_yaml(fp, &merged), 0);
+    assert_int_equal(hkp_planes_write_yaml(fp, &merged), 0);
     fclose(fp);
-    hk_planes back;
-    assert_int_equal(hk_planes_read_yaml(out, &back, &err), 0);
+    hkp_planes back;
+    assert_int_equal(hkp_planes_read_yaml(out, &back, &err), 0);
     assert_int_equal(back.count, merged.count);
     for (uint32_t i = 0; i < back.count; i++) {
         assert_string_equal(back.items[i].name, merged.items[i].name);
         assert_string_equal(back.items[i].assign, merged.items[i].assign);
-        assert_true(hk_v3_dist(back.items[i].point, merged.items[i].point) < 1e-5);
+        assert_true(hkp_v3_dist(back.items[i].point, merged.items[i].point) < 1e-5);
     }
     /* a bad plane file names the line */
     assert_int_equal(hk_write_file(yml, "planes:\n  - name: x\n    point: [1, 2]\n    normal: "
                                         "[0, 1, 0]\n"),
                      0);
-    assert_int_equal(hk_planes_read_yaml(yml, &over, &err), HK_ERR_INPUT);
+    assert_int_equal(hkp_planes_read_yaml(yml, &over, &err), HK_ERR_INPUT);
     HK_ASSERT_CONTAINS(err.err, "planes.yaml:3");
-    hk_seg_result_free(&r);
-    hk_seg_result_free(&r2);
-    hk_seg_result_free(&r3);
+    hkp_seg_result_free(&r);
+    hkp_seg_result_free(&r2);
+    hkp_seg_result_free(&r3);
     free(yml);
     free(out);
     hk_tmpdir_remove(dir);
@@ -491,12 +491,12 @@ static void test_segment_planes(void **state)
 static void test_segment_nearest(void **state)
 {
     fx *f = *state;
-    hk_seg_input in = seg_input(f);
-    hk_seg_result r;
+    hkp_seg_input in = seg_input(f);
+    hkp_seg_result r;
     hkp_diag err = {{0}, NULL, NULL};
-    assert_int_equal(hk_segment_nearest(&in, &r, &err), 0);
+    assert_int_equal(hkp_segment_nearest(&in, &r, &err), 0);
     check_segmentation(&in, &r);
-    hk_seg_result_free(&r);
+    hkp_seg_result_free(&r);
 }
 
 /* Linear blend skinning on the CPU: v' = v + sum_j w_j (T_j v - v), so an identity T_j adds
@@ -504,15 +504,15 @@ static void test_segment_nearest(void **state)
 static void test_weights_and_pose(void **state)
 {
     fx *f = *state;
-    hk_seg_input in = seg_input(f);
-    hk_planes pl;
+    hkp_seg_input in = seg_input(f);
+    hkp_planes pl;
     hkp_diag err = {{0}, NULL, NULL};
-    assert_int_equal(hk_planes_compute(&in, &pl, &err), 0);
-    hk_seg_result r;
-    assert_int_equal(hk_segment_planes(&in, &pl, &r, &err), 0);
+    assert_int_equal(hkp_planes_compute(&in, &pl, &err), 0);
+    hkp_seg_result r;
+    assert_int_equal(hkp_segment_planes(&in, &pl, &r, &err), 0);
     hk_weights w = weights_room(f->skel.count, in.vertex_count, 4);
     uint32_t blended;
-    assert_int_equal(hk_weights_linear(&f->skel, in.positions, in.vertex_count, in.tris,
+    assert_int_equal(hkp_weights_linear(&f->skel, in.positions, in.vertex_count, in.tris,
                                        in.tri_count, r.vertex_segment, r.segment_count, r.joint,
                                        0.5, 4, &w, &blended, NULL, &err),
                      HK_OK);
@@ -538,7 +538,7 @@ static void test_weights_and_pose(void **state)
     assert_true(multi > 500);
     /* rigid: exactly one joint per vertex */
     hk_weights rw = weights_room(f->skel.count, V, 1);
-    assert_int_equal(hk_weights_rigid(&f->skel, V, r.vertex_segment, r.joint, &rw, &err), HK_OK);
+    assert_int_equal(hkp_weights_rigid(&f->skel, V, r.vertex_segment, r.joint, &rw, &err), HK_OK);
     assert_int_equal(rw.entry_count, V);
     weights_free(&rw);
     /* a failure says why: a triangle index past the vertices */
@@ -547,7 +547,7 @@ static void test_weights_and_pose(void **state)
     bad[3 * 7 + 1] = V;
     hk_weights bw = weights_room(J, V, 4);
     uint32_t bb;
-    assert_int_equal(hk_weights_linear(&f->skel, in.positions, V, bad, in.tri_count,
+    assert_int_equal(hkp_weights_linear(&f->skel, in.positions, V, bad, in.tri_count,
                                        r.vertex_segment, r.segment_count, r.joint, 0.5, 4, &bw,
                                        &bb, NULL, &err),
                      HK_ERR_INPUT);
@@ -558,7 +558,7 @@ static void test_weights_and_pose(void **state)
     weights_free(&bw);
     /* and names the room it lacks */
     hk_weights small = weights_room(J, V, 3);
-    assert_int_equal(hk_weights_linear(&f->skel, in.positions, V, in.tris, in.tri_count,
+    assert_int_equal(hkp_weights_linear(&f->skel, in.positions, V, in.tris, in.tri_count,
                                        r.vertex_segment, r.segment_count, r.joint, 0.5, 4, &small,
                                        &bb, NULL, &err),
                      HK_ERR_INPUT);
@@ -592,7 +592,7 @@ static void test_weights_and_pose(void **state)
         }
     }
     for (uint32_t v = 0; v < V; v++)
-        disp[v] = hk_v3_len(dv + 3 * (size_t)v);
+        disp[v] = hkp_v3_len(dv + 3 * (size_t)v);
     static const char *const still[] = {"r_upperarm", "r_forearm", "r_carpal", "l_thigh",
                                         "l_calf", "l_talus", "l_tarsal_proximal_phalanx_2",
                                         "r_thigh", "r_calf", "r_talus",
@@ -617,7 +617,7 @@ static void test_weights_and_pose(void **state)
     free(disp);
     free(dv);
     weights_free(&w);
-    hk_seg_result_free(&r);
+    hkp_seg_result_free(&r);
 }
 
 static void test_sites(void **state)
@@ -625,14 +625,14 @@ static void test_sites(void **state)
     (void)state;
     char site[HK_NAME_MAX];
     const char *seg = NULL;
-    assert_int_equal(hk_hanim_site_for("Lt. Acromion", site, sizeof site, &seg), 1);
+    assert_int_equal(hkp_hanim_site_for("Lt. Acromion", site, sizeof site, &seg), 1);
     assert_string_equal(site, "l_acromion_pt");
-    assert_int_equal(hk_hanim_site_for("Rt. Femoral Lateral Epicn", site, sizeof site, &seg), 1);
+    assert_int_equal(hkp_hanim_site_for("Rt. Femoral Lateral Epicn", site, sizeof site, &seg), 1);
     assert_string_equal(site, "r_femoral_lateral_epicondyle_pt");
     assert_string_equal(seg, "r_thigh");
-    assert_int_equal(hk_hanim_site_for("Crotch", site, sizeof site, &seg), 1);
+    assert_int_equal(hkp_hanim_site_for("Crotch", site, sizeof site, &seg), 1);
     assert_string_equal(site, "crotch_pt");
-    assert_int_equal(hk_hanim_site_for("10th Rib Midspine", site, sizeof site, &seg), 0);
+    assert_int_equal(hkp_hanim_site_for("10th Rib Midspine", site, sizeof site, &seg), 0);
     assert_string_equal(site, "10th_rib_midspine_pt");
 }
 

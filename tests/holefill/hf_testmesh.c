@@ -28,15 +28,15 @@ int hf_icosphere(hk_mesh **out, int levels, double r)
     memcpy(P, v0, sizeof v0);
     memcpy(T, f0, sizeof f0);
     for (int l = 0; l < levels; l++) {
-        hk_u64map mid;
-        hk_u64map_init(&mid, 3 * (size_t)nt);
+        hkp_u64map mid;
+        hkp_u64map_init(&mid, 3 * (size_t)nt);
         uint32_t *T2 = malloc(12 * (size_t)nt * sizeof *T2);
         for (uint32_t f = 0; f < nt; f++) {
             uint32_t c[3];
             for (int k = 0; k < 3; k++) {
                 uint32_t a = T[3 * f + k], b = T[3 * f + (k + 1) % 3];
                 uint64_t key = a < b ? ((uint64_t)a << 32 | b) : ((uint64_t)b << 32 | a);
-                uint32_t got = hk_u64map_put(&mid, key, nv);
+                uint32_t got = hkp_u64map_put(&mid, key, nv);
                 if (got == nv) {
                     for (int d = 0; d < 3; d++)
                         P[3 * nv + d] = 0.5 * (P[3 * a + d] + P[3 * b + d]);
@@ -48,7 +48,7 @@ int hf_icosphere(hk_mesh **out, int levels, double r)
             uint32_t q[12] = {a, c[0], c[2], b, c[1], c[0], d, c[2], c[1], c[0], c[1], c[2]};
             memcpy(T2 + 12 * (size_t)f, q, sizeof q);
         }
-        hk_u64map_free(&mid);
+        hkp_u64map_free(&mid);
         memcpy(T, T2, 12 * (size_t)nt * sizeof *T);
         free(T2);
         nt *= 4;

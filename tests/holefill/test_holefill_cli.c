@@ -32,11 +32,11 @@ static double metric(const char *report, const char *name)
  * spans more than 100 units). */
 static double ply_volume_m3(const char *path)
 {
-    hk_ply_read_opts po = {0, 0};
-    hk_io_mesh im;
+    hkp_ply_read_opts po = {0, 0};
+    hkp_io_mesh im;
     hkp_diag dg;
     memset(&dg, 0, sizeof dg);
-    if (hk_ply_read_file(path, &po, &im, &dg))
+    if (hkp_ply_read_file(path, &po, &im, &dg))
         fail_msg("%s: %s", path, dg.err);
     const double *p = im.m.positions;
     double vol = 0, zmin = p[2], zmax = p[2];
@@ -50,7 +50,7 @@ static double ply_volume_m3(const char *path)
         vol += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
                 a[2] * (b[0] * c[1] - b[1] * c[0])) / 6.0;
     }
-    hk_io_mesh_free(&im);
+    hkp_io_mesh_free(&im);
     return zmax - zmin > 100 ? vol * 1e-9 : vol;
 }
 

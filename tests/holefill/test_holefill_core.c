@@ -16,14 +16,14 @@
 #include <stdlib.h>
 #include <string.h>
 
-static int closed_check(const hk_mesh *m, hk_closed_report *r)
+static int closed_check(const hk_mesh *m, hkp_closed_report *r)
 {
-    return hk_closed_check(m, r);
+    return hkp_closed_check(m, r);
 }
 
 static void assert_closed_genus0(const hk_mesh *m)
 {
-    hk_closed_report r;
+    hkp_closed_report r;
     assert_int_equal(closed_check(m, &r), 0);
     assert_int_equal(r.boundary_loops, 0);
     assert_int_equal(r.nonmanifold_edges, 0);
@@ -35,21 +35,21 @@ static void assert_closed_genus0(const hk_mesh *m)
     assert_true(r.closed_manifold);
 }
 
-static double fill_caps(hk_fair_mode mode, hk_mesh **out, hk_liepa_stats *st)
+static double fill_caps(hkp_fair_mode mode, hk_mesh **out, hkp_liepa_stats *st)
 {
     hk_mesh *m;
     assert_int_equal(hf_icosphere(&m, 5, 1.0), 0);
     const double up[3] = {0, 0.1, 1}, side[3] = {1, 0.3, -0.2};
     hf_cut_cap(m, up, 0.9);
     hf_cut_cap(m, side, 0.95);
-    hk_closed_report r;
+    hkp_closed_report r;
     assert_int_equal(closed_check(m, &r), 0);
     assert_int_equal(r.boundary_loops, 2);
-    hk_liepa_opts o;
-    hk_liepa_opts_default(&o);
+    hkp_liepa_opts o;
+    hkp_liepa_opts_default(&o);
     o.fairing = mode;
     hkp_diag err = {{0}, NULL, NULL};
-    assert_int_equal(hk_liepa_fill(m, &o, &hf_alloc, out, NULL, st, &err), 0);
+    assert_int_equal(hkp_liepa_fill(m, &o, &hf_alloc, out, NULL, st, &err), 0);
     assert_int_equal(st->holes_filled, 2);
     assert_int_equal(st->holes_left, 0);
     assert_true(st->new_vertices > 100); /* refined to the surrounding density */
@@ -70,7 +70,7 @@ static void test_sphere_caps_biharmonic(void **state)
 {
     (void)state;
     hk_mesh *out;
-    hk_liepa_stats st;
+    hkp_liepa_stats st;
     double eb = fill_caps(HK_FAIR_BIHARMONIC, &out, &st);
     assert_closed_genus0(out);
     free(out);
@@ -94,10 +94,10 @@ static void test_mask_iterations_determinism(void **state)
     const double up[3] = {0, 0.1, 1}, side[3] = {1, 0.3, -0.2};
     hf_cut_cap(m, up, 0.6);
     hf_cut_cap(m, side, 0.95);
-    hk_liepa_opts o;
-    hk_liepa_opts_default(&o);
+    hkp_liepa_opts o;
+    hkp_liepa_opts_default(&o);
     hk_mesh *out, *out2;
-    hk_liepa_stats st, st2;
+    hkp_liepa_stats st, st2;
     hkp_diag err = {{0}, NULL, NULL};
     /* mask: everything but the upper half, so only the side cap's loop is filled */
     uint8_t *mask = malloc(m->vertex_count);
@@ -105,22 +105,22 @@ static void test_mask_iterations_determinism(void **state)
     for (uint32_t v = 0; v < m->vertex_count; v++)
         mask[v] = m->positions[3 * v + 2] < 0.3;
     o.fill_mask = mask;
-    assert_int_equal(hk_liepa_fill(m, &o, &hf_alloc, &out, NULL, &st, &err), 0);
+    assert_int_equal(hkp_liepa_fill(m, &o, &hf_alloc, &out, NULL, &st, &err), 0);
     assert_int_equal(st.holes_filled, 1);
     assert_int_equal(st.holes_left, 1);
-    hk_closed_report r;
+    hkp_closed_report r;
     assert_int_equal(closed_check(out, &r), 0);
     assert_int_equal(r.boundary_loops, 1);
     free(out);
     free(mask);
     o.fill_mask = NULL;
     o.fair_iterations = 1;
-    assert_int_equal(hk_liepa_fill(m, &o, &hf_alloc, &out, NULL, &st, &err), 0);
+    assert_int_equal(hkp_liepa_fill(m, &o, &hf_alloc, &out, NULL, &st, &err), 0);
     double e1 = hf_max_radial_error(out, st.first_new_vertex, 1.0);
     free(out);
     o.fair_iterations = 3;
-    assert_int_equal(hk_liepa_fill(m, &o, &hf_alloc, &out, NULL, &st, &err), 0);
-    assert_int_equal(hk_liepa_fill(m, &o, &hf_alloc, &out2, NULL, &st2, &err), 0);
+    assert_int_equal(hkp_liepa_fill(m, &o, &hf_alloc, &out, NULL, &st, &err), 0);
+    assert_int_equal(hkp_liepa_fill(m, &o, &hf_alloc, &out2, NULL, &st2, &err), 0);
     double e3 = hf_max_radial_error(out, st.first_new_vertex, 1.0);
     print_message("large cap (%u boundary edges): 1 solve %.4f, 3 solves %.4f\n",
                   st.max_patch_edges, e1, e3);
@@ -146,13 +146,13 @@ static void test_restricted_triangulation(void **state)
     assert_int_equal(hf_icosphere(&m, 5, 1.0), 0);
     const double up[3] = {0, 0.1, 1};
     hf_cut_cap(m, up, 0.6);
-    hk_liepa_opts o;
-    hk_liepa_opts_default(&o);
+    hkp_liepa_opts o;
+    hkp_liepa_opts_default(&o);
     hk_mesh *out;
-    hk_liepa_stats st;
+    hkp_liepa_stats st;
     hkp_diag err = {{0}, NULL, NULL};
     o.exact_max = 100000;
-    assert_int_equal(hk_liepa_fill(m, &o, &hf_alloc, &out, NULL, &st, &err), 0);
+    assert_int_equal(hkp_liepa_fill(m, &o, &hf_alloc, &out, NULL, &st, &err), 0);
     assert_int_equal(st.restricted_loops, 0);
     double exact = hf_max_radial_error(out, st.first_new_vertex, 1.0);
     uint32_t edges = st.max_patch_edges;
@@ -160,7 +160,7 @@ static void test_restricted_triangulation(void **state)
     free(out);
     o.exact_max = 64;
     assert_true(edges > o.exact_max);
-    assert_int_equal(hk_liepa_fill(m, &o, &hf_alloc, &out, NULL, &st, &err), 0);
+    assert_int_equal(hkp_liepa_fill(m, &o, &hf_alloc, &out, NULL, &st, &err), 0);
     assert_int_equal(st.restricted_loops, 1);
     assert_int_equal(st.restricted_fallbacks, 0);
     double restricted = hf_max_radial_error(out, st.first_new_vertex, 1.0);
@@ -179,18 +179,18 @@ static void test_fair_refit_tolerance(void **state)
     assert_int_equal(hf_icosphere(&m, 4, 1.0), 0);
     const double up[3] = {0, 0.1, 1};
     hf_cut_cap(m, up, 0.7);
-    hk_liepa_opts o;
-    hk_liepa_opts_default(&o);
+    hkp_liepa_opts o;
+    hkp_liepa_opts_default(&o);
     hk_mesh *out;
-    hk_liepa_stats st;
+    hkp_liepa_stats st;
     hkp_diag err = {{0}, NULL, NULL};
     o.fair_iterations = 6;
-    assert_int_equal(hk_liepa_fill(m, &o, &hf_alloc, &out, NULL, &st, &err), 0);
+    assert_int_equal(hkp_liepa_fill(m, &o, &hf_alloc, &out, NULL, &st, &err), 0);
     assert_int_equal(st.fair_solves, 6);
     double e6 = hf_max_radial_error(out, st.first_new_vertex, 1.0);
     free(out);
     o.fair_tolerance = 10; /* any refit moves less: stop after the second solve */
-    assert_int_equal(hk_liepa_fill(m, &o, &hf_alloc, &out, NULL, &st, &err), 0);
+    assert_int_equal(hkp_liepa_fill(m, &o, &hf_alloc, &out, NULL, &st, &err), 0);
     assert_int_equal(st.fair_solves, 2);
     double e2 = hf_max_radial_error(out, st.first_new_vertex, 1.0);
     print_message("refits: 2 solves %.4f, 6 solves %.4f\n", e2, e6);
@@ -201,7 +201,7 @@ static void test_fair_refit_tolerance(void **state)
     o.fair_tolerance = 0;
     o.fair_iterations = 3;
     o.fairing = HK_FAIR_TRIHARMONIC;
-    assert_int_equal(hk_liepa_fill(m, &o, &hf_alloc, &out, NULL, &st, &err), 0);
+    assert_int_equal(hkp_liepa_fill(m, &o, &hf_alloc, &out, NULL, &st, &err), 0);
     double e_tri = hf_max_radial_error(out, st.first_new_vertex, 1.0);
     print_message("triharmonic: %.4f\n", e_tri);
     assert_int_equal(st.fair_solves, 3);
@@ -222,16 +222,16 @@ static void test_fair_curvature_large_cap(void **state)
     assert_int_equal(hf_icosphere(&m, 4, 1.0), 0);
     const double up[3] = {0, 0.1, 1};
     hf_cut_cap(m, up, 0.3);
-    hk_liepa_opts o;
-    hk_liepa_opts_default(&o);
+    hkp_liepa_opts o;
+    hkp_liepa_opts_default(&o);
     hk_mesh *out;
-    hk_liepa_stats st;
+    hkp_liepa_stats st;
     hkp_diag err = {{0}, NULL, NULL};
-    assert_int_equal(hk_liepa_fill(m, &o, &hf_alloc, &out, NULL, &st, &err), 0);
+    assert_int_equal(hkp_liepa_fill(m, &o, &hf_alloc, &out, NULL, &st, &err), 0);
     double eb = hf_max_radial_error(out, st.first_new_vertex, 1.0);
     free(out);
     o.fair_curvature = 1;
-    assert_int_equal(hk_liepa_fill(m, &o, &hf_alloc, &out, NULL, &st, &err), 0);
+    assert_int_equal(hkp_liepa_fill(m, &o, &hf_alloc, &out, NULL, &st, &err), 0);
     assert_int_equal(st.holes_filled, 1);
     assert_int_equal(st.fair_solves, 5);
     double ec = hf_max_radial_error(out, st.first_new_vertex, 1.0);
@@ -239,10 +239,10 @@ static void test_fair_curvature_large_cap(void **state)
     free(out);
     /* only biharmonic with cotangent weights uses it: triharmonic output is unchanged */
     o.fairing = HK_FAIR_TRIHARMONIC;
-    assert_int_equal(hk_liepa_fill(m, &o, &hf_alloc, &out, NULL, &st, &err), 0);
+    assert_int_equal(hkp_liepa_fill(m, &o, &hf_alloc, &out, NULL, &st, &err), 0);
     hk_mesh *ref;
     o.fair_curvature = 0;
-    assert_int_equal(hk_liepa_fill(m, &o, &hf_alloc, &ref, NULL, &st, &err), 0);
+    assert_int_equal(hkp_liepa_fill(m, &o, &hf_alloc, &ref, NULL, &st, &err), 0);
     assert_int_equal(out->vertex_count, ref->vertex_count);
     assert_memory_equal(out->positions, ref->positions, 3 * (size_t)out->vertex_count * sizeof(double));
     free(out);
@@ -264,15 +264,15 @@ static void test_fair_areas_mixed_caps(void **state)
     const double up[3] = {0, 0.1, 1}, side[3] = {1, 0.3, -0.2};
     hf_cut_cap(m, up, 0.9);
     hf_cut_cap(m, side, 0.95);
-    hk_liepa_opts o;
-    hk_liepa_opts_default(&o);
+    hkp_liepa_opts o;
+    hkp_liepa_opts_default(&o);
     assert_int_equal(o.fair_areas, HK_AREAS_BARYCENTRIC);
     hk_mesh *ref, *out;
-    hk_liepa_stats st;
+    hkp_liepa_stats st;
     hkp_diag err = {{0}, NULL, NULL};
-    assert_int_equal(hk_liepa_fill(m, &o, &hf_alloc, &ref, NULL, &st, &err), 0);
+    assert_int_equal(hkp_liepa_fill(m, &o, &hf_alloc, &ref, NULL, &st, &err), 0);
     o.fair_areas = HK_AREAS_MIXED;
-    assert_int_equal(hk_liepa_fill(m, &o, &hf_alloc, &out, NULL, &st, &err), 0);
+    assert_int_equal(hkp_liepa_fill(m, &o, &hf_alloc, &out, NULL, &st, &err), 0);
     assert_int_equal(st.holes_filled, 2);
     assert_closed_genus0(out);
     assert_int_equal(out->vertex_count, ref->vertex_count);
@@ -315,10 +315,10 @@ static void test_fair_areas_mixed_obtuse_plane(void **state)
             memcpy(T + 3 * tc, t2, sizeof t2);
             tc += 2;
         }
-    hk_fair_params fp = {HK_FAIR_BIHARMONIC, HK_WEIGHTS_COTANGENT, 3, 0, 0, HK_AREAS_MIXED};
+    hkp_fair_params fp = {HK_FAIR_BIHARMONIC, HK_WEIGHTS_COTANGENT, 3, 0, 0, HK_AREAS_MIXED};
     hkp_diag err = {{0}, NULL, NULL};
     uint32_t solves = 0;
-    assert_int_equal(hk_fair_vertices_ex(P, N * N, T, tc, fr, &fp, &solves, &err), 0);
+    assert_int_equal(hkp_fair_vertices_ex(P, N * N, T, tc, fr, &fp, &solves, &err), 0);
     assert_int_equal(solves, 3);
     for (int v = 0; v < N * N; v++)
         assert_true(fabs(P[3 * v + 2]) < 1e-9);
@@ -331,8 +331,8 @@ static void test_pinched_and_adjacent(void **state)
     (void)state;
     hk_mesh *m;
     assert_int_equal(hf_icosphere(&m, 4, 1.0), 0);
-    hk_mesh_topo t;
-    assert_int_equal(hk_topo_build(&t, m->vertex_count, m->triangles, m->triangle_count, NULL), 0);
+    hkp_mesh_topo t;
+    assert_int_equal(hkp_topo_build(&t, m->vertex_count, m->triangles, m->triangle_count, NULL), 0);
     unsigned char *drop = calloc(m->triangle_count, 1);
     /* vertex 0: remove triangles 0 and 3 of its fan (non-adjacent): two holes meeting at 0 */
     uint32_t v = 0, nf = t.vt_offset[v + 1] - t.vt_offset[v];
@@ -366,19 +366,19 @@ static void test_pinched_and_adjacent(void **state)
         if (z > -0.35 && z < -0.2 && x < 0.3)
             drop[f] = 1;
     }
-    hk_topo_free(&t);
+    hkp_topo_free(&t);
     hf_remove_triangles(m, drop);
     free(drop);
-    hk_closed_report r;
+    hkp_closed_report r;
     assert_int_equal(closed_check(m, &r), 0);
     assert_true(r.boundary_loops >= 3);
-    hk_liepa_opts o;
-    hk_liepa_opts_default(&o);
+    hkp_liepa_opts o;
+    hkp_liepa_opts_default(&o);
     o.dp_max = 16; /* force chord splitting of the band hole */
     hk_mesh *out;
-    hk_liepa_stats st;
+    hkp_liepa_stats st;
     hkp_diag err = {{0}, NULL, NULL};
-    assert_int_equal(hk_liepa_fill(m, &o, &hf_alloc, &out, NULL, &st, &err), 0);
+    assert_int_equal(hkp_liepa_fill(m, &o, &hf_alloc, &out, NULL, &st, &err), 0);
     assert_true(st.chord_splits > 0);
     assert_int_equal(st.holes_left, 0);
     assert_closed_genus0(out);
@@ -386,7 +386,7 @@ static void test_pinched_and_adjacent(void **state)
     free(out);
     /* limits leave holes open */
     o.max_hole_edges = 5;
-    assert_int_equal(hk_liepa_fill(m, &o, &hf_alloc, &out, NULL, &st, &err), 0);
+    assert_int_equal(hkp_liepa_fill(m, &o, &hf_alloc, &out, NULL, &st, &err), 0);
     assert_true(st.holes_left > 0);
     assert_int_equal(closed_check(out, &r), 0);
     assert_int_equal(r.boundary_loops, st.holes_left);
@@ -401,11 +401,11 @@ static void test_bad_input(void **state)
     double P[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
     uint32_t T[3] = {0, 1, 7};
     hk_mesh m = {sizeof(hk_mesh), 0, 3, 1, P, NULL, NULL, T}, *out;
-    hk_liepa_opts o;
-    hk_liepa_opts_default(&o);
-    hk_liepa_stats st;
+    hkp_liepa_opts o;
+    hkp_liepa_opts_default(&o);
+    hkp_liepa_stats st;
     hkp_diag err = {{0}, NULL, NULL};
-    assert_int_equal(hk_liepa_fill(&m, &o, &hf_alloc, &out, NULL, &st, &err), HK_ERR_FAILED);
+    assert_int_equal(hkp_liepa_fill(&m, &o, &hf_alloc, &out, NULL, &st, &err), HK_ERR_FAILED);
     assert_non_null(strstr(err.err, "triangle 0"));
 }
 
@@ -418,14 +418,14 @@ static void test_volumetric_watertight(void **state)
         const double up[3] = {0, 0.2, 1}, down[3] = {0.1, 0, -1};
         hf_cut_cap(m, up, 0.08);
         hf_cut_cap(m, down, 0.085);
-        hk_volfill_opts o;
-        hk_volfill_opts_default(&o, 1.0);
+        hkp_volfill_opts o;
+        hkp_volfill_opts_default(&o, 1.0);
         o.voxel = 0.006;
         o.keep_original = keep;
         hk_mesh *out;
-        hk_volfill_stats st;
+        hkp_volfill_stats st;
         hkp_diag err = {{0}, NULL, NULL};
-        assert_int_equal(hk_volfill(m, &o, &hf_alloc, &out, &st, &err), 0);
+        assert_int_equal(hkp_volfill(m, &o, &hf_alloc, &out, &st, &err), 0);
         assert_true(st.unknown_voxels > 0);
         assert_closed_genus0(out);
         /* the filled surface stays near the sphere */
@@ -455,7 +455,7 @@ static void test_harmonic_colour_monotone(void **state)
         memset(m->colors + 3 * v, c, 3);
     }
     hkp_diag err = {{0}, NULL, NULL};
-    assert_int_equal(hk_colour_harmonic(m, is_new, &err), 0);
+    assert_int_equal(hkp_colour_harmonic(m, is_new, &err), 0);
     uint32_t checked = 0;
     for (uint32_t f = 0; f < m->triangle_count; f++)
         for (int k = 0; k < 3; k++) {
@@ -483,35 +483,35 @@ static void test_sparse_solver(void **state)
     (void)state;
     /* 1-D Poisson: tridiagonal 2,-1 */
     uint32_t n = 1000;
-    hk_sparse *s = hk_sparse_new(n, 3 * n);
+    hkp_sparse *s = hkp_sparse_new(n, 3 * n);
     for (uint32_t i = 0; i < n; i++) {
-        hk_sparse_add(s, i, i, 2.0);
+        hkp_sparse_add(s, i, i, 2.0);
         if (i + 1 < n) {
-            hk_sparse_add(s, i, i + 1, -1.0);
-            hk_sparse_add(s, i + 1, i, -1.0);
+            hkp_sparse_add(s, i, i + 1, -1.0);
+            hkp_sparse_add(s, i + 1, i, -1.0);
         }
     }
-    assert_int_equal(hk_sparse_add(s, n, 0, 1.0), -1);
+    assert_int_equal(hkp_sparse_add(s, n, 0, 1.0), -1);
     hkp_diag err = {{0}, NULL, NULL};
-    hk_sparse_factor *f = hk_sparse_factorize(s, &err);
+    hkp_sparse_factor *f = hkp_sparse_factorize(s, &err);
     assert_non_null(f);
     double *b = calloc(2 * n, sizeof *b), *x = calloc(2 * n, sizeof *x);
     b[0] = 1;         /* x_i = (n - i) / (n + 1) */
     b[n + n - 1] = 1; /* x_i = (i + 1) / (n + 1) */
-    assert_int_equal(hk_sparse_solve(f, b, x, 2), 0);
+    assert_int_equal(hkp_sparse_solve(f, b, x, 2), 0);
     for (uint32_t i = 0; i < n; i++) {
         assert_true(fabs(x[i] - (double)(n - i) / (n + 1)) < 1e-9);
         assert_true(fabs(x[n + i] - (double)(i + 1) / (n + 1)) < 1e-9);
     }
-    hk_sparse_factor_free(f);
-    hk_sparse_free(s);
+    hkp_sparse_factor_free(f);
+    hkp_sparse_free(s);
     /* not positive definite */
-    s = hk_sparse_new(2, 4);
-    hk_sparse_add(s, 0, 0, 1.0);
-    hk_sparse_add(s, 1, 1, -1.0);
-    assert_null(hk_sparse_factorize(s, &err));
+    s = hkp_sparse_new(2, 4);
+    hkp_sparse_add(s, 0, 0, 1.0);
+    hkp_sparse_add(s, 1, 1, -1.0);
+    assert_null(hkp_sparse_factorize(s, &err));
     assert_non_null(strstr(err.err, "positive definite"));
-    hk_sparse_free(s);
+    hkp_sparse_free(s);
     free(b);
     free(x);
 }
@@ -594,28 +594,28 @@ static void test_sparse_pattern_refactorize(void **state)
         b[k] = sin(0.37 * k) + (k % n == n / 2 ? 10 : 0);
     hkp_diag err = {{0}, NULL, NULL};
 
-    hk_sparse_pattern *p = hk_sparse_pattern_new(n, cp, ri, &err);
+    hkp_sparse_pattern *p = hkp_sparse_pattern_new(n, cp, ri, &err);
     assert_non_null(p);
-    assert_int_equal(hk_sparse_pattern_size(p), n);
-    double *val = hk_sparse_pattern_values(p);
+    assert_int_equal(hkp_sparse_pattern_size(p), n);
+    double *val = hkp_sparse_pattern_values(p);
     /* solving before any factorisation is refused */
-    assert_int_equal(hk_sparse_pattern_solve(p, b, x0, nrhs), -1);
+    assert_int_equal(hkp_sparse_pattern_solve(p, b, x0, nrhs), -1);
     grid_values(g, cp, ri, val, 1, 0.01);
-    assert_int_equal(hk_sparse_pattern_factorize(p, &err), 0);
-    assert_int_equal(hk_sparse_pattern_solve(p, b, x0, nrhs), 0);
+    assert_int_equal(hkp_sparse_pattern_factorize(p, &err), 0);
+    assert_int_equal(hkp_sparse_pattern_solve(p, b, x0, nrhs), 0);
     assert_true(lower_residual(n, cp, ri, val, x0, b, nrhs) < 1e-9);
 
     /* not positive definite: a negative diagonal; reported, solves refused, pattern reusable */
     val[cp[n / 3]] = -5;
     err.err[0] = 0;
-    assert_int_equal(hk_sparse_pattern_factorize(p, &err), -1);
+    assert_int_equal(hkp_sparse_pattern_factorize(p, &err), -1);
     assert_non_null(strstr(err.err, "not positive definite"));
-    assert_int_equal(hk_sparse_pattern_solve(p, b, x1, nrhs), -1);
+    assert_int_equal(hkp_sparse_pattern_solve(p, b, x1, nrhs), -1);
 
     /* new values on the same pattern: numeric refactorisation only */
     grid_values(g, cp, ri, val, 99, 0.5);
-    assert_int_equal(hk_sparse_pattern_factorize(p, &err), 0);
-    assert_int_equal(hk_sparse_pattern_solve(p, b, x1, nrhs), 0);
+    assert_int_equal(hkp_sparse_pattern_factorize(p, &err), 0);
+    assert_int_equal(hkp_sparse_pattern_solve(p, b, x1, nrhs), 0);
     assert_true(lower_residual(n, cp, ri, val, x1, b, nrhs) < 1e-9);
     /* the solution did change (the old factorisation was not reused) */
     double moved = 0;
@@ -624,50 +624,50 @@ static void test_sparse_pattern_refactorize(void **state)
     assert_true(moved > 1e-3);
 
     /* a fresh pattern with the same values (own analysis) gives the same solution */
-    hk_sparse_pattern *q = hk_sparse_pattern_new(n, cp, ri, &err);
+    hkp_sparse_pattern *q = hkp_sparse_pattern_new(n, cp, ri, &err);
     assert_non_null(q);
-    memcpy(hk_sparse_pattern_values(q), val, nnz * sizeof *val);
-    assert_int_equal(hk_sparse_pattern_factorize(q, &err), 0);
+    memcpy(hkp_sparse_pattern_values(q), val, nnz * sizeof *val);
+    assert_int_equal(hkp_sparse_pattern_factorize(q, &err), 0);
     memcpy(x2, b, (size_t)nrhs * n * sizeof *x2);
-    assert_int_equal(hk_sparse_pattern_solve(q, x2, x2, nrhs), 0); /* in place */
+    assert_int_equal(hkp_sparse_pattern_solve(q, x2, x2, nrhs), 0); /* in place */
     for (uint32_t k = 0; k < nrhs * n; k++)
         assert_true(fabs(x1[k] - x2[k]) <= 1e-12 * (1 + fabs(x2[k])));
-    hk_sparse_pattern_free(q);
+    hkp_sparse_pattern_free(q);
 
     /* and so does the triplet API (upper triangle) with the same matrix */
-    hk_sparse *s = hk_sparse_new(n, 2 * (size_t)nnz);
+    hkp_sparse *s = hkp_sparse_new(n, 2 * (size_t)nnz);
     assert_non_null(s);
     for (uint32_t j = 0; j < n; j++)
         for (uint32_t k = cp[j]; k < cp[j + 1]; k++) {
-            assert_int_equal(hk_sparse_add(s, ri[k], j, val[k]), 0);
+            assert_int_equal(hkp_sparse_add(s, ri[k], j, val[k]), 0);
             if (ri[k] != j)
-                assert_int_equal(hk_sparse_add(s, j, ri[k], val[k]), 0);
+                assert_int_equal(hkp_sparse_add(s, j, ri[k], val[k]), 0);
         }
-    hk_sparse_factor *f = hk_sparse_factorize(s, &err);
+    hkp_sparse_factor *f = hkp_sparse_factorize(s, &err);
     assert_non_null(f);
-    assert_int_equal(hk_sparse_solve(f, b, x2, nrhs), 0);
+    assert_int_equal(hkp_sparse_solve(f, b, x2, nrhs), 0);
     for (uint32_t k = 0; k < nrhs * n; k++)
         assert_true(fabs(x1[k] - x2[k]) <= 1e-9 * (1 + fabs(x2[k])));
-    hk_sparse_factor_free(f);
-    hk_sparse_free(s);
-    hk_sparse_pattern_free(p);
+    hkp_sparse_factor_free(f);
+    hkp_sparse_free(s);
+    hkp_sparse_pattern_free(p);
 
     /* malformed patterns are refused, naming the column */
     uint32_t bad_cp[3] = {0, 2, 3}, bad_up[3] = {0, 1, 0}, bad_order[3] = {1, 0, 1};
-    assert_null(hk_sparse_pattern_new(2, bad_cp, bad_up, &err)); /* above diagonal */
+    assert_null(hkp_sparse_pattern_new(2, bad_cp, bad_up, &err)); /* above diagonal */
     assert_non_null(strstr(err.err, "column 1"));
-    assert_null(hk_sparse_pattern_new(2, bad_cp, bad_order, &err)); /* unsorted */
+    assert_null(hkp_sparse_pattern_new(2, bad_cp, bad_order, &err)); /* unsorted */
     assert_non_null(strstr(err.err, "column 0"));
     uint32_t dec_cp[3] = {0, 2, 1};
-    assert_null(hk_sparse_pattern_new(2, dec_cp, bad_up, &err));
+    assert_null(hkp_sparse_pattern_new(2, dec_cp, bad_up, &err));
     assert_non_null(strstr(err.err, "column 1"));
     /* empty system: trivially factorised */
     uint32_t zero = 0;
-    hk_sparse_pattern *e = hk_sparse_pattern_new(0, &zero, NULL, &err);
+    hkp_sparse_pattern *e = hkp_sparse_pattern_new(0, &zero, NULL, &err);
     assert_non_null(e);
-    assert_int_equal(hk_sparse_pattern_factorize(e, &err), 0);
-    assert_int_equal(hk_sparse_pattern_solve(e, b, x0, nrhs), 0);
-    hk_sparse_pattern_free(e);
+    assert_int_equal(hkp_sparse_pattern_factorize(e, &err), 0);
+    assert_int_equal(hkp_sparse_pattern_solve(e, b, x0, nrhs), 0);
+    hkp_sparse_pattern_free(e);
     free(cp);
     free(ri);
     free(b);

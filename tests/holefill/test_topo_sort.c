@@ -1,4 +1,4 @@
-/* hk_topo_build (sort-based edge table) against the previous hash-map build, kept here as the
+/* hkp_topo_build (sort-based edge table) against the previous hash-map build, kept here as the
  * reference: every output array must be identical, on random meshes with degenerate, repeated
  * and non-manifold triangles and on the shared scans. */
 #include <setjmp.h>
@@ -17,7 +17,7 @@
 #include <time.h>
 
 /* The hash-map build this replaced (hanimkit 9e7b04c), verbatim. */
-static int ref_topo_build(hk_mesh_topo *t, uint32_t vertex_count, const uint32_t *tris,
+static int ref_topo_build(hkp_mesh_topo *t, uint32_t vertex_count, const uint32_t *tris,
                   uint32_t triangle_count, uint32_t *bad_triangle)
 {
     memset(t, 0, sizeof *t);
@@ -38,13 +38,13 @@ static int ref_topo_build(hk_mesh_topo *t, uint32_t vertex_count, const uint32_t
     t->tri_nbr = malloc((nc ? nc : 1) * sizeof(uint32_t));
     t->et_tri = malloc((nc ? nc : 1) * sizeof(uint32_t));
     t->edge_v = malloc((2 * nc + 1) * sizeof(uint32_t));
-    hk_u64map map;
-    int map_ok = hk_u64map_init(&map, nc) == 0;
+    hkp_u64map map;
+    int map_ok = hkp_u64map_init(&map, nc) == 0;
     if (!t->vt_offset || !t->vt_tri || !t->tri_edge || !t->tri_nbr || !t->et_tri ||
         !t->edge_v || !map_ok) {
         if (map_ok)
-            hk_u64map_free(&map);
-        hk_topo_free(t);
+            hkp_u64map_free(&map);
+        hkp_topo_free(t);
         return -2;
     }
 
@@ -63,8 +63,8 @@ static int ref_topo_build(hk_mesh_topo *t, uint32_t vertex_count, const uint32_t
         uint32_t *fill = t->tri_nbr; /* scratch: next free slot per vertex, size >= V? */
         uint32_t *cursor = (vertex_count <= nc) ? fill : malloc((size_t)vertex_count * 4);
         if (!cursor) {
-            hk_u64map_free(&map);
-            hk_topo_free(t);
+            hkp_u64map_free(&map);
+            hkp_topo_free(t);
             return -2;
         }
         memcpy(cursor, t->vt_offset, (size_t)vertex_count * sizeof(uint32_t));
@@ -89,7 +89,7 @@ static int ref_topo_build(hk_mesh_topo *t, uint32_t vertex_count, const uint32_t
             a = b;
             b = s;
         }
-        uint32_t id = hk_u64map_put(&map, ((uint64_t)a << 32) | b, ne);
+        uint32_t id = hkp_u64map_put(&map, ((uint64_t)a << 32) | b, ne);
         if (id == ne) {
             t->edge_v[2 * (size_t)ne] = a;
             t->edge_v[2 * (size_t)ne + 1] = b;
@@ -97,7 +97,7 @@ static int ref_topo_build(hk_mesh_topo *t, uint32_t vertex_count, const uint32_t
         }
         t->tri_edge[i] = id;
     }
-    hk_u64map_free(&map);
+    hkp_u64map_free(&map);
     t->edge_count = ne;
     uint32_t *ev = realloc(t->edge_v, (2 * (size_t)ne + 1) * sizeof(uint32_t));
     if (ev)
@@ -107,7 +107,7 @@ static int ref_topo_build(hk_mesh_topo *t, uint32_t vertex_count, const uint32_t
     uint32_t *cursor = malloc(((size_t)ne + 1) * sizeof(uint32_t));
     if (!t->et_offset || !t->edge_flags || !cursor) {
         free(cursor);
-        hk_topo_free(t);
+        hkp_topo_free(t);
         return -2;
     }
     for (size_t i = 0; i < nc; i++)
@@ -131,8 +131,8 @@ static int ref_topo_build(hk_mesh_topo *t, uint32_t vertex_count, const uint32_t
         } else if (n == 2) {
             uint32_t f0 = t->et_tri[t->et_offset[e]], f1 = t->et_tri[t->et_offset[e] + 1];
             uint32_t a = t->edge_v[2 * (size_t)e], b = t->edge_v[2 * (size_t)e + 1];
-            int k0 = hk_topo_tri_edge_index(t, f0, a, b);
-            int k1 = hk_topo_tri_edge_index(t, f1, a, b);
+            int k0 = hkp_topo_tri_edge_index(t, f0, a, b);
+            int k1 = hkp_topo_tri_edge_index(t, f1, a, b);
             if (f0 == f1 || k0 < 0 || k1 < 0) {
                 t->edge_flags[e] |= HK_EDGE_NONMANIFOLD; /* one triangle twice: degenerate */
                 continue;
@@ -148,7 +148,7 @@ static int ref_topo_build(hk_mesh_topo *t, uint32_t vertex_count, const uint32_t
     return 0;
 }
 
-static void expect_same(const hk_mesh_topo *a, const hk_mesh_topo *b)
+static void expect_same(const hkp_mesh_topo *a, const hkp_mesh_topo *b)
 {
     assert_int_equal(a->vertex_count, b->vertex_count);
     assert_int_equal(a->triangle_count, b->triangle_count);
@@ -168,20 +168,20 @@ static void expect_same(const hk_mesh_topo *a, const hk_mesh_topo *b)
 static void compare_timed(uint32_t nv, const uint32_t *tris, uint32_t nt, double *t_ref,
                           double *t_new)
 {
-    hk_mesh_topo a, b;
+    hkp_mesh_topo a, b;
     uint32_t bad_a = 7, bad_b = 7;
     double t0 = hkp_now();
     int ra = ref_topo_build(&a, nv, tris, nt, &bad_a);
     double t1 = hkp_now();
-    int rb = hk_topo_build(&b, nv, tris, nt, &bad_b);
+    int rb = hkp_topo_build(&b, nv, tris, nt, &bad_b);
     *t_ref = t1 - t0;
     *t_new = hkp_now() - t1;
     assert_int_equal(ra, rb);
     assert_int_equal(bad_a, bad_b);
     if (ra == 0) {
         expect_same(&a, &b);
-        hk_topo_free(&a);
-        hk_topo_free(&b);
+        hkp_topo_free(&a);
+        hkp_topo_free(&b);
     }
 }
 
@@ -243,17 +243,17 @@ static void test_scans(void **state)
     for (int i = 0; i < 3; i++) {
         char path[4096];
         snprintf(path, sizeof path, "%s/bodies/%s/scan.ply", dir, bodies[i]);
-        hk_ply_read_opts po = {0, 0};
-        hk_io_mesh im;
+        hkp_ply_read_opts po = {0, 0};
+        hkp_io_mesh im;
         hkp_diag dg;
         memset(&dg, 0, sizeof dg);
-        if (hk_ply_read_file(path, &po, &im, &dg))
+        if (hkp_ply_read_file(path, &po, &im, &dg))
             fail_msg("%s: cannot be read (%s)", path, dg.err);
         double tr, tn;
         compare_timed(im.m.vertex_count, im.m.triangles, im.m.triangle_count, &tr, &tn);
         print_message("%s scan (%u triangles): hash-map build %.3f s, sort-based %.3f s\n",
                       bodies[i], im.m.triangle_count, tr, tn);
-        hk_io_mesh_free(&im);
+        hkp_io_mesh_free(&im);
         done++;
     }
     assert_int_equal(done, 3);

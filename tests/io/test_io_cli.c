@@ -84,9 +84,9 @@ static void test_pipelines(void **state)
     char *dir = hk_tmpdir("io_cli_rt");
     hk_mesh g = make_grid(21, 15, 1);
     char *src = hk_path(dir, "grid.ply");
-    hk_ply_write_opts wo = {0, 1, 1, 0, "mm"};
+    hkp_ply_write_opts wo = {0, 1, 1, 0, "mm"};
     hkp_diag d = {{0}, NULL, NULL};
-    assert_int_equal(hk_ply_write_file(src, &g, &wo, &d), 0);
+    assert_int_equal(hkp_ply_write_file(src, &g, &wo, &d), 0);
     static const struct {
         const char *reader, *writer, *extra, *want;
     } runs[] = {
@@ -110,18 +110,18 @@ static void test_pipelines(void **state)
         HK_ASSERT_CONTAINS(text, runs[i].want);
         free(text);
         /* read it back with the core */
-        hk_io_mesh m;
+        hkp_io_mesh m;
         if (strcmp(runs[i].writer, "write.obj") == 0)
-            assert_int_equal(hk_obj_read_file(res, &m, &d), 0);
+            assert_int_equal(hkp_obj_read_file(res, &m, &d), 0);
         else {
-            hk_ply_read_opts ro = {1, 1};
-            assert_int_equal(hk_ply_read_file(res, &ro, &m, &d), 0);
+            hkp_ply_read_opts ro = {1, 1};
+            assert_int_equal(hkp_ply_read_file(res, &ro, &m, &d), 0);
             assert_string_equal(m.units, "mm"); /* units.mesh travelled through meta */
         }
         assert_int_equal(m.m.vertex_count, g.vertex_count);
         assert_int_equal(m.m.triangle_count, g.triangle_count);
         assert_memory_equal(m.m.triangles, g.triangles, 12 * (size_t)g.triangle_count);
-        hk_io_mesh_free(&m);
+        hkp_io_mesh_free(&m);
         free(res);
         free(pl);
         free(outdir);

@@ -1,4 +1,4 @@
-/* Unit tests of the landmark readers/writer (plugins/io/hk_lnd.c) and hk_caesar_match. */
+/* Unit tests of the landmark readers/writer (plugins/io/hk_lnd.c) and hkp_caesar_match. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -45,10 +45,10 @@ static void test_match(void **state)
         {"rt. femoral medial epicn.", "Rt. Femoral Medial Epicn"},
     };
     for (size_t i = 0; i < sizeof ok / sizeof ok[0]; i++) {
-        int idx = hk_caesar_match(ok[i].in);
-        if (idx < 0 || strcmp(hk_caesar_landmark_names[idx], ok[i].want) != 0) {
+        int idx = hkp_caesar_match(ok[i].in);
+        if (idx < 0 || strcmp(hkp_caesar_landmark_names[idx], ok[i].want) != 0) {
             print_error("'%s' -> %s, expected %s\n", ok[i].in,
-                        idx < 0 ? "(none)" : hk_caesar_landmark_names[idx], ok[i].want);
+                        idx < 0 ? "(none)" : hkp_caesar_landmark_names[idx], ok[i].want);
             fail();
         }
     }
@@ -58,20 +58,20 @@ static void test_match(void **state)
         "Lt. Sellion Extra Word", "Lt. Metacarpal Phal.", "Mid. ASIS",
     };
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
-        int idx = hk_caesar_match(bad[i]);
+        int idx = hkp_caesar_match(bad[i]);
         if (idx >= 0) {
-            print_error("'%s' matched %s\n", bad[i], hk_caesar_landmark_names[idx]);
+            print_error("'%s' matched %s\n", bad[i], hkp_caesar_landmark_names[idx]);
             fail();
         }
     }
     /* every canonical name matches itself */
     for (int i = 0; i < HK_CAESAR_LANDMARK_COUNT; i++)
-        assert_int_equal(hk_caesar_match(hk_caesar_landmark_names[i]), i);
+        assert_int_equal(hkp_caesar_match(hkp_caesar_landmark_names[i]), i);
 }
 
-static int lnd(const char *text, hk_io_landmarks *out, hkp_diag *d)
+static int lnd(const char *text, hkp_io_landmarks *out, hkp_diag *d)
 {
-    return hk_lnd_read_mem((const uint8_t *)text, strlen(text), "t.lnd", out, d);
+    return hkp_lnd_read_mem((const uint8_t *)text, strlen(text), "t.lnd", out, d);
 }
 
 typedef struct warns {
@@ -97,7 +97,7 @@ static void test_lnd_crafted(void **state)
                        "  5   0   1  1.0       -1e1       2E2        3 Caf\xe9 Point\r\n"
                        "\r\n"
                        "END = 5\r\n";
-    hk_io_landmarks l;
+    hkp_io_landmarks l;
     warns w = {0};
     hkp_diag d = {{0}, count_warn, &w};
     int r = lnd(text, &l, &d);
@@ -124,7 +124,7 @@ static void test_lnd_crafted(void **state)
     assert_int_equal(l.duplicates, 1);
     assert_int_equal(l.absent, 72);
     assert_true(w.n >= 3);
-    hk_io_landmarks_free(&l);
+    hkp_io_landmarks_free(&l);
 }
 
 static void test_lnd_errors(void **state)
@@ -144,11 +144,11 @@ static void test_lnd_errors(void **state)
         {"UNITS = FURLONG\nAUX = 0\nEND = 0\n", "t.lnd:1: unknown UNITS"},
     };
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
-        hk_io_landmarks l;
+        hkp_io_landmarks l;
         hkp_diag d = {{0}, NULL, NULL};
         if (lnd(cases[i].text, &l, &d) == 0) {
             print_error("case %zu accepted\n", i);
-            hk_io_landmarks_free(&l);
+            hkp_io_landmarks_free(&l);
             fail();
         }
         HK_ASSERT_CONTAINS(d.err, cases[i].needle);
@@ -167,9 +167,9 @@ static void test_lnd_shared(void **state)
     for (size_t i = 0; i < 6; i++) {
         char path[1024];
         snprintf(path, sizeof path, "%s/bodies/%s/scan.lnd", data, bodies[i]);
-        hk_io_landmarks l;
+        hkp_io_landmarks l;
         hkp_diag d = {{0}, NULL, NULL};
-        if (hk_lnd_read_file(path, &l, &d)) {
+        if (hkp_lnd_read_file(path, &l, &d)) {
             print_error("%s\n", d.err);
             fail();
         }
@@ -181,29 +181,29 @@ static void test_lnd_shared(void **state)
         int male = strcmp(bodies[i], "avg_male") == 0;
         assert_int_equal(l.absent, male ? 2 : 0);
         for (int k = 0; k < 73; k++) {
-            assert_string_equal(l.items[k].name, hk_caesar_landmark_names[k]);
-            int missing = male && (k == hk_caesar_landmark_index("Rt. Tragion") ||
-                                   k == hk_caesar_landmark_index("Lt. Knee Crease"));
+            assert_string_equal(l.items[k].name, hkp_caesar_landmark_names[k]);
+            int missing = male && (k == hkp_caesar_landmark_index("Rt. Tragion") ||
+                                   k == hkp_caesar_landmark_index("Lt. Knee Crease"));
             assert_int_equal(!(l.items[k].flags & HK_LANDMARK_PRESENT), missing);
         }
         /* subject's left is +x */
-        const hk_landmark *la = &l.items[hk_caesar_landmark_index("Lt. Acromion")];
-        const hk_landmark *ra = &l.items[hk_caesar_landmark_index("Rt. Acromion")];
+        const hk_landmark *la = &l.items[hkp_caesar_landmark_index("Lt. Acromion")];
+        const hk_landmark *ra = &l.items[hkp_caesar_landmark_index("Rt. Acromion")];
         assert_true(la->point[0] > ra->point[0]);
         if (male) {
             assert_string_equal(
-                l.items[hk_caesar_landmark_index("Lt. Axilla, Ant.")].source_name,
+                l.items[hkp_caesar_landmark_index("Lt. Axilla, Ant.")].source_name,
                 "Lt. Axilla, Ant");
             assert_string_equal(
-                l.items[hk_caesar_landmark_index("Rt. Humeral Lateral Epicn")].source_name,
+                l.items[hkp_caesar_landmark_index("Rt. Humeral Lateral Epicn")].source_name,
                 "Rt. Humeral Lateral Epic");
             assert_string_equal(
-                l.items[hk_caesar_landmark_index("Waist, Preferred, Post.")].source_name,
+                l.items[hkp_caesar_landmark_index("Waist, Preferred, Post.")].source_name,
                 "Waist, Preferred, Post");
-            assert_string_equal(l.items[hk_caesar_landmark_index("Rt. Tragion")].source_name,
+            assert_string_equal(l.items[hkp_caesar_landmark_index("Rt. Tragion")].source_name,
                                 "Rt. Tragion");
         }
-        hk_io_landmarks_free(&l);
+        hkp_io_landmarks_free(&l);
     }
 }
 
@@ -215,9 +215,9 @@ static void test_csv(void **state)
                       "\"Waist, Preferred, Post.\",0.0,0.1,1.0\n"
                       "Lt. Axilla, Ant, 0.2 , 0.0, 1.3\n"
                       "Belly button,0,0,1\n";
-    hk_io_landmarks l;
+    hkp_io_landmarks l;
     hkp_diag d = {{0}, NULL, NULL};
-    int r = hk_lmcsv_read_mem((const uint8_t *)csv, strlen(csv), "t.csv", 1000.0, "mm", &l, &d);
+    int r = hkp_lmcsv_read_mem((const uint8_t *)csv, strlen(csv), "t.csv", 1000.0, "mm", &l, &d);
     if (r)
         print_error("%s\n", d.err);
     assert_int_equal(r, 0);
@@ -225,28 +225,28 @@ static void test_csv(void **state)
     assert_string_equal(l.units, "mm");
     assert_true(l.items[0].flags & HK_LANDMARK_PRESENT);
     assert_true(fabs(l.items[0].point[2] - 1500) < 1e-9);
-    int w = hk_caesar_landmark_index("Waist, Preferred, Post.");
+    int w = hkp_caesar_landmark_index("Waist, Preferred, Post.");
     assert_true(l.items[w].flags & HK_LANDMARK_PRESENT);
-    int a = hk_caesar_landmark_index("Lt. Axilla, Ant.");
+    int a = hkp_caesar_landmark_index("Lt. Axilla, Ant.");
     assert_true(fabs(l.items[a].point[0] - 200) < 1e-9);
     assert_string_equal(l.items[73].name, "Belly button");
-    hk_io_landmarks_free(&l);
+    hkp_io_landmarks_free(&l);
 
     /* TSV with no CAESAR names: kept in file order, not an error */
     const char *tsv = "l_hip\t0.1\t0\t0.9\nr_hip\t-0.1\t0\t0.9\textra\n";
-    r = hk_lmcsv_read_mem((const uint8_t *)tsv, strlen(tsv), "t.tsv", 1.0, "m", &l, &d);
+    r = hkp_lmcsv_read_mem((const uint8_t *)tsv, strlen(tsv), "t.tsv", 1.0, "m", &l, &d);
     assert_int_equal(r, 0);
     assert_int_equal(l.count, 2);
     assert_string_equal(l.items[1].name, "r_hip");
     assert_int_equal(l.items[1].flags, HK_LANDMARK_PRESENT);
-    hk_io_landmarks_free(&l);
+    hkp_io_landmarks_free(&l);
 
     const char *bad = "name,x,y,z\nSellion,1,2,3\nCrotch,1,two,3\n";
-    r = hk_lmcsv_read_mem((const uint8_t *)bad, strlen(bad), "t.csv", 1.0, "m", &l, &d);
+    r = hkp_lmcsv_read_mem((const uint8_t *)bad, strlen(bad), "t.csv", 1.0, "m", &l, &d);
     assert_int_not_equal(r, 0);
     HK_ASSERT_CONTAINS(d.err, "t.csv:3:");
     const char *nan = "Sellion,1,nan,3\n";
-    r = hk_lmcsv_read_mem((const uint8_t *)nan, strlen(nan), "t.csv", 1.0, "m", &l, &d);
+    r = hkp_lmcsv_read_mem((const uint8_t *)nan, strlen(nan), "t.csv", 1.0, "m", &l, &d);
     assert_int_not_equal(r, 0);
     HK_ASSERT_CONTAINS(d.err, "t.csv:1: coordinate y is NaN");
 }
@@ -260,12 +260,12 @@ static void test_tsv_round_trip(void **state)
         HK_SKIP_NO_SHARED();
     char path[1024];
     snprintf(path, sizeof path, "%s/bodies/avg_male/scan.lnd", data);
-    hk_io_landmarks l, back;
+    hkp_io_landmarks l, back;
     hkp_diag d = {{0}, NULL, NULL};
-    assert_int_equal(hk_lnd_read_file(path, &l, &d), 0);
+    assert_int_equal(hkp_lnd_read_file(path, &l, &d), 0);
     char *dir = hk_tmpdir("io_lm");
     char *out = hk_path(dir, "lm.tsv");
-    assert_int_equal(hk_lm_write_tsv(out, l.items, l.count, 0.001, &d), 0);
+    assert_int_equal(hkp_lm_write_tsv(out, l.items, l.count, 0.001, &d), 0);
     size_t n;
     char *text = hk_read_file(out, &n);
     int lines = 0;
@@ -274,7 +274,7 @@ static void test_tsv_round_trip(void **state)
     assert_int_equal(lines, 71); /* 73 minus the 2 absent */
     HK_ASSERT_CONTAINS(text, "Lt. Axilla, Ant.\t"); /* canonical spelling */
     free(text);
-    assert_int_equal(hk_lmcsv_read_file(out, 1.0, "m", &back, &d), 0);
+    assert_int_equal(hkp_lmcsv_read_file(out, 1.0, "m", &back, &d), 0);
     assert_int_equal(back.count, 73);
     assert_int_equal(back.absent, 2);
     for (int k = 0; k < 73; k++) {
@@ -283,8 +283,8 @@ static void test_tsv_round_trip(void **state)
         for (int c = 0; c < 3; c++)
             assert_true(fabs(back.items[k].point[c] - l.items[k].point[c] * 0.001) < 1e-9);
     }
-    hk_io_landmarks_free(&l);
-    hk_io_landmarks_free(&back);
+    hkp_io_landmarks_free(&l);
+    hkp_io_landmarks_free(&back);
     free(out);
     hk_tmpdir_remove(dir);
 }

@@ -8,9 +8,9 @@
 #include "hk_io_testfiles.h"
 #include "hk_testutil.h"
 
-static int obj_read(const char *text, hk_io_mesh *m, hkp_diag *d)
+static int obj_read(const char *text, hkp_io_mesh *m, hkp_diag *d)
 {
-    return hk_obj_read_mem((const uint8_t *)text, strlen(text), "t.obj", m, d);
+    return hkp_obj_read_mem((const uint8_t *)text, strlen(text), "t.obj", m, d);
 }
 
 static void test_forms(void **state)
@@ -27,7 +27,7 @@ static void test_forms(void **state)
         "f -4/-3 -3/-2 -1/-1\n"   /* negative v/vt */
         "f 2 5 3\n"               /* v */
         "l 1 2\nf 1 2\n";         /* a line and a degenerate face */
-    hk_io_mesh m;
+    hkp_io_mesh m;
     hkp_diag d = {{0}, NULL, NULL};
     int r = obj_read(text, &m, &d);
     if (r)
@@ -45,7 +45,7 @@ static void test_forms(void **state)
     assert_int_equal(m.m.colors[9], 128);
     /* vertex 5 has no normal, so normals are dropped */
     assert_false(m.m.flags & HK_MESH_NORMALS);
-    hk_io_mesh_free(&m);
+    hkp_io_mesh_free(&m);
 }
 
 static void test_polygon_and_255_colours(void **state)
@@ -54,7 +54,7 @@ static void test_polygon_and_255_colours(void **state)
     const char *text = "v 0 0 0 255 0 0\nv 2 0 0 0 128 0\nv 2 2 0 0 0 255\nv 1 1 0 3 3 3\n"
                        "v 0 2 0 10 10 10\nvn 0 0 1\n"
                        "f 1//1 2//1 3//1 4//1 5//1\n";
-    hk_io_mesh m;
+    hkp_io_mesh m;
     hkp_diag d = {{0}, NULL, NULL};
     assert_int_equal(obj_read(text, &m, &d), 0);
     assert_int_equal(m.m.triangle_count, 3);
@@ -64,7 +64,7 @@ static void test_polygon_and_255_colours(void **state)
     assert_int_equal(m.m.colors[4], 128);            /* 0..255 range detected */
     assert_true(m.m.flags & HK_MESH_NORMALS);
     assert_true(m.m.normals[2] == 1.0f);
-    hk_io_mesh_free(&m);
+    hkp_io_mesh_free(&m);
 }
 
 static void test_errors(void **state)
@@ -85,7 +85,7 @@ static void test_errors(void **state)
         {"vn 0 0\n", "t.obj:1: expected 'vn x y z'"},
     };
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
-        hk_io_mesh m;
+        hkp_io_mesh m;
         hkp_diag d = {{0}, NULL, NULL};
         if (obj_read(cases[i].text, &m, &d) == 0) {
             print_error("case %zu accepted\n", i);
@@ -103,11 +103,11 @@ static void test_round_trip(void **state)
     for (int variant = 0; variant < 8; variant++) {
         int normals = variant & 1, colors = (variant >> 1) & 1, doubles = (variant >> 2) & 1;
         hk_mesh src = make_grid(13, 9, 1);
-        hk_obj_write_opts o = {normals, colors, doubles};
+        hkp_obj_write_opts o = {normals, colors, doubles};
         hkp_diag d = {{0}, NULL, NULL};
-        assert_int_equal(hk_obj_write_file(path, &src, &o, &d), 0);
-        hk_io_mesh m;
-        assert_int_equal(hk_obj_read_file(path, &m, &d), 0);
+        assert_int_equal(hkp_obj_write_file(path, &src, &o, &d), 0);
+        hkp_io_mesh m;
+        assert_int_equal(hkp_obj_read_file(path, &m, &d), 0);
         assert_int_equal(m.m.vertex_count, src.vertex_count);
         assert_int_equal(m.m.triangle_count, src.triangle_count);
         assert_memory_equal(m.m.triangles, src.triangles, 12 * (size_t)src.triangle_count);
@@ -126,7 +126,7 @@ static void test_round_trip(void **state)
         if (normals)
             for (size_t i = 0; i < 3 * (size_t)src.vertex_count; i++)
                 assert_true(fabsf(m.m.normals[i] - src.normals[i]) < 1e-6f);
-        hk_io_mesh_free(&m);
+        hkp_io_mesh_free(&m);
         free_grid(&src);
     }
     free(path);
@@ -142,16 +142,16 @@ static void test_shared_obj(void **state)
         HK_SKIP_NO_SHARED();
     char path[1024];
     snprintf(path, sizeof path, "%s/makehuman/body.obj", data);
-    hk_io_mesh m;
+    hkp_io_mesh m;
     hkp_diag d = {{0}, NULL, NULL};
-    int r = hk_obj_read_file(path, &m, &d);
+    int r = hkp_obj_read_file(path, &m, &d);
     if (r)
         print_error("%s\n", d.err);
     assert_int_equal(r, 0);
     assert_int_equal(m.m.vertex_count, 13380);
     assert_int_equal(m.m.triangle_count, 2 * 13378); /* all quads */
     assert_int_equal(m.polygons, 13378);
-    hk_io_mesh_free(&m);
+    hkp_io_mesh_free(&m);
 }
 
 int main(void)

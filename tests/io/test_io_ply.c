@@ -14,12 +14,12 @@
 #include <string.h>
 #include <zlib.h>
 
-static const hk_ply_read_opts keep_all = {1, 1};
+static const hkp_ply_read_opts keep_all = {1, 1};
 
-static int read_ok(const bytebuf *b, hk_io_mesh *m)
+static int read_ok(const bytebuf *b, hkp_io_mesh *m)
 {
     hkp_diag d = {{0}, NULL, NULL};
-    int r = hk_ply_read_mem(b->p, b->n, "mem.ply", &keep_all, m, &d);
+    int r = hkp_ply_read_mem(b->p, b->n, "mem.ply", &keep_all, m, &d);
     if (r)
         print_error("unexpected error: %s\n", d.err);
     return r;
@@ -29,11 +29,11 @@ static int read_ok(const bytebuf *b, hk_io_mesh *m)
 static void expect_err(const bytebuf *b, ...)
 {
     hkp_diag d = {{0}, NULL, NULL};
-    hk_io_mesh m;
-    int r = hk_ply_read_mem(b->p, b->n, "bad.ply", &keep_all, &m, &d);
+    hkp_io_mesh m;
+    int r = hkp_ply_read_mem(b->p, b->n, "bad.ply", &keep_all, &m, &d);
     if (r == 0) {
         print_error("expected an error, got %u vertices\n", m.m.vertex_count);
-        hk_io_mesh_free(&m);
+        hkp_io_mesh_free(&m);
         fail();
     }
     HK_ASSERT_CONTAINS(d.err, "bad.ply");
@@ -55,7 +55,7 @@ static void test_ascii_quad_colors(void **state)
                "element face 1\r\nproperty list uchar int vertex_indices\r\nend_header\r\n"
                "0 0 0 255 0 0\r\n1 0 0 0 255 0\r\n1 1 0 0 0 255\r\n0 1 0 10 20 30\r\n"
                "4 0 1 2 3\r\n");
-    hk_io_mesh m;
+    hkp_io_mesh m;
     assert_int_equal(read_ok(&b, &m), 0);
     assert_int_equal(m.m.vertex_count, 4);
     assert_int_equal(m.m.triangle_count, 2);
@@ -68,7 +68,7 @@ static void test_ascii_quad_colors(void **state)
     assert_true(m.m.positions[6] == 1.0 && m.m.positions[7] == 1.0);
     assert_true(mesh_area(&m.m) > 0.999 && mesh_area(&m.m) < 1.001);
     assert_true(all_ccw_z(&m.m));
-    hk_io_mesh_free(&m);
+    hkp_io_mesh_free(&m);
     bb_free(&b);
 }
 
@@ -98,7 +98,7 @@ static void test_all_scalar_types(void **state)
                     bb_value(&b, order, t < 6 ? t : 4, i);
                 if (order == 0)
                     bb_str(&b, "\n");
-                hk_io_mesh m;
+                hkp_io_mesh m;
                 if (read_ok(&b, &m)) {
                     print_error("format %s type %s\n", fmt, tn);
                     fail();
@@ -108,7 +108,7 @@ static void test_all_scalar_types(void **state)
                 for (int i = 0; i < 9; i++)
                     assert_true(m.m.positions[i] == vals[i]);
                 assert_int_equal(m.m.triangles[2], 2);
-                hk_io_mesh_free(&m);
+                hkp_io_mesh_free(&m);
                 bb_free(&b);
             }
         }
@@ -143,7 +143,7 @@ static void test_float_colors_alpha_normals(void **state)
         bb_value(&b, 2, 1, 3);
         for (int i = 0; i < 3; i++)
             bb_value(&b, 2, 5, i);
-        hk_io_mesh m;
+        hkp_io_mesh m;
         assert_int_equal(read_ok(&b, &m), 0);
         assert_true(m.m.flags & HK_MESH_NORMALS);
         assert_true(m.m.flags & HK_MESH_COLORS);
@@ -152,15 +152,15 @@ static void test_float_colors_alpha_normals(void **state)
         assert_int_equal(m.m.colors[2], 0);
         assert_true(fabsf(m.m.normals[2] - 1.0f) < 1e-6f);
         assert_true(m.m.positions[5] == 0.5);
-        hk_io_mesh_free(&m);
+        hkp_io_mesh_free(&m);
         /* keep_normals / keep_colors off */
-        hk_ply_read_opts none = {0, 0};
+        hkp_ply_read_opts none = {0, 0};
         hkp_diag d = {{0}, NULL, NULL};
-        assert_int_equal(hk_ply_read_mem(b.p, b.n, "m.ply", &none, &m, &d), 0);
+        assert_int_equal(hkp_ply_read_mem(b.p, b.n, "m.ply", &none, &m, &d), 0);
         assert_int_equal(m.m.flags, 0);
         assert_null(m.m.normals);
         assert_null(m.m.colors);
-        hk_io_mesh_free(&m);
+        hkp_io_mesh_free(&m);
         bb_free(&b);
     }
 }
@@ -221,13 +221,13 @@ static void test_unknown_and_order(void **state)
         }
         bb_value(&b, order, 4, 0);
         bb_value(&b, order, 4, 1);
-        hk_io_mesh m;
+        hkp_io_mesh m;
         assert_int_equal(read_ok(&b, &m), 0);
         assert_int_equal(m.m.vertex_count, 4);
         assert_int_equal(m.m.triangle_count, 3);
         assert_true(m.m.positions[3] == 2 && m.m.positions[4] == 0 && m.m.positions[5] == 3);
         assert_true(fabs(mesh_area(&m.m) - 6.0) < 1e-9);
-        hk_io_mesh_free(&m);
+        hkp_io_mesh_free(&m);
         bb_free(&b);
     }
 }
@@ -242,14 +242,14 @@ static void test_concave_polygon(void **state)
                "end_header\n"
                "1 1 0\n0 2 0\n0 0 0\n2 0 0\n2 1 0\n1 2 0\n"
                "6 0 5 1 2 3 4\n");
-    hk_io_mesh m;
+    hkp_io_mesh m;
     assert_int_equal(read_ok(&b, &m), 0);
     assert_int_equal(m.m.triangle_count, 4);
     /* L shape area 3; an overlapping fan from vertex 0 would still sum to 3 signed, so check
      * every triangle is counter-clockwise and the unsigned sum is 3 too. */
     assert_true(all_ccw_z(&m.m));
     assert_true(fabs(mesh_area(&m.m) - 3.0) < 1e-9);
-    hk_io_mesh_free(&m);
+    hkp_io_mesh_free(&m);
     bb_free(&b);
 }
 
@@ -266,10 +266,10 @@ static void test_gzip(void **state)
     (void)state;
     char *dir = hk_tmpdir("io_gz");
     hk_mesh src = make_grid(30, 20, 1);
-    hk_ply_write_opts wo = {0, 1, 1, 0, "m"};
+    hkp_ply_write_opts wo = {0, 1, 1, 0, "m"};
     char *plain = hk_path(dir, "grid.ply");
     hkp_diag d = {{0}, NULL, NULL};
-    assert_int_equal(hk_ply_write_file(plain, &src, &wo, &d), 0);
+    assert_int_equal(hkp_ply_write_file(plain, &src, &wo, &d), 0);
     size_t n;
     char *raw = hk_read_file(plain, &n);
     bytebuf b = {(uint8_t *)raw, n, n};
@@ -279,13 +279,13 @@ static void test_gzip(void **state)
     write_gz(gz_noext, &b, n);
     const char *paths[2] = {gz, gz_noext};
     for (int k = 0; k < 2; k++) {
-        hk_io_mesh m;
-        assert_int_equal(hk_ply_read_file(paths[k], &keep_all, &m, &d), 0);
+        hkp_io_mesh m;
+        assert_int_equal(hkp_ply_read_file(paths[k], &keep_all, &m, &d), 0);
         assert_int_equal(m.m.vertex_count, src.vertex_count);
         assert_int_equal(m.m.triangle_count, src.triangle_count);
         assert_memory_equal(m.m.triangles, src.triangles, 12 * (size_t)src.triangle_count);
         assert_string_equal(m.units, "m");
-        hk_io_mesh_free(&m);
+        hkp_io_mesh_free(&m);
     }
     /* truncated gzip stream */
     char *gzcut = hk_path(dir, "cut.ply.gz");
@@ -294,8 +294,8 @@ static void test_gzip(void **state)
     FILE *f = fopen(gzcut, "wb");
     fwrite(gzraw, 1, gzn / 2, f);
     fclose(f);
-    hk_io_mesh m;
-    assert_int_not_equal(hk_ply_read_file(gzcut, &keep_all, &m, &d), 0);
+    hkp_io_mesh m;
+    assert_int_not_equal(hkp_ply_read_file(gzcut, &keep_all, &m, &d), 0);
     HK_ASSERT_CONTAINS(d.err, "cut.ply.gz");
     free(gzraw);
     free(gzcut);
@@ -316,11 +316,11 @@ static void test_round_trips(void **state)
         int ascii = variant & 1, normals = (variant >> 1) & 1, colors = (variant >> 2) & 1,
             doubles = (variant >> 3) & 1;
         hk_mesh src = make_grid(17, 11, 1);
-        hk_ply_write_opts wo = {ascii, normals, colors, doubles, "mm"};
+        hkp_ply_write_opts wo = {ascii, normals, colors, doubles, "mm"};
         hkp_diag d = {{0}, NULL, NULL};
-        assert_int_equal(hk_ply_write_file(path, &src, &wo, &d), 0);
-        hk_io_mesh m;
-        assert_int_equal(hk_ply_read_file(path, &keep_all, &m, &d), 0);
+        assert_int_equal(hkp_ply_write_file(path, &src, &wo, &d), 0);
+        hkp_io_mesh m;
+        assert_int_equal(hkp_ply_read_file(path, &keep_all, &m, &d), 0);
         assert_int_equal(m.m.vertex_count, src.vertex_count);
         assert_int_equal(m.m.triangle_count, src.triangle_count);
         assert_memory_equal(m.m.triangles, src.triangles, 12 * (size_t)src.triangle_count);
@@ -340,7 +340,7 @@ static void test_round_trips(void **state)
         if (colors)
             assert_memory_equal(m.m.colors, src.colors, 3 * (size_t)src.vertex_count);
         assert_string_equal(m.units, "mm");
-        hk_io_mesh_free(&m);
+        hkp_io_mesh_free(&m);
         free_grid(&src);
     }
     free(path);
@@ -464,8 +464,8 @@ static void test_ascii_values_fit_declared_types(void **state)
         bb_printf(&b, " %d", i);
     bb_str(&b, "\n");
     hkp_diag d = {{0}, NULL, NULL};
-    hk_io_mesh m;
-    assert_int_equal(hk_ply_read_mem(b.p, b.n, "bad.ply", &keep_all, &m, &d), HK_ERR_INPUT);
+    hkp_io_mesh m;
+    assert_int_equal(hkp_ply_read_mem(b.p, b.n, "bad.ply", &keep_all, &m, &d), HK_ERR_INPUT);
     assert_string_equal(d.err, "bad.ply: element 'face' index 0: property 'vertex_indices': "
                                "list count 300 does not fit its declared type uchar (0 to 255)");
     bb_free(&b);
@@ -481,7 +481,7 @@ static void test_ascii_values_fit_declared_types(void **state)
     bb_str(&b, "\n");
     assert_int_equal(read_ok(&b, &m), 0);
     assert_int_equal(m.m.triangle_count, 298);
-    hk_io_mesh_free(&m);
+    hkp_io_mesh_free(&m);
     bb_free(&b);
     /* a colour past uchar, and a negative uchar count */
     bb_str(&b, "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
@@ -489,7 +489,7 @@ static void test_ascii_values_fit_declared_types(void **state)
                "property list uchar int vertex_indices\nend_header\n"
                "0 0 0 255\n1 0 0 256\n0 1 0 0\n3 0 1 2\n");
     memset(&d, 0, sizeof d);
-    assert_int_equal(hk_ply_read_mem(b.p, b.n, "bad.ply", &keep_all, &m, &d), HK_ERR_INPUT);
+    assert_int_equal(hkp_ply_read_mem(b.p, b.n, "bad.ply", &keep_all, &m, &d), HK_ERR_INPUT);
     assert_string_equal(d.err, "bad.ply: element 'vertex' index 1: property 'red': 256 does not "
                                "fit its declared type uchar (0 to 255)");
     bb_free(&b);
@@ -603,18 +603,18 @@ static void test_edge_cases(void **state)
     bytebuf b = {0};
     bb_str(&b, "ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\nproperty float y\n"
                "property float z\nend_header\n");
-    hk_io_mesh m;
+    hkp_io_mesh m;
     assert_int_equal(read_ok(&b, &m), 0);
     assert_int_equal(m.m.vertex_count, 0);
     assert_int_equal(m.m.triangle_count, 0);
-    hk_io_mesh_free(&m);
+    hkp_io_mesh_free(&m);
     bb_free(&b);
     b = tri_header("ascii", "3", "3");
     bb_str(&b, "0 0 0\n1 0 0\n0 1 0\n2 0 1\n0\n3 0 1 2\n");
     assert_int_equal(read_ok(&b, &m), 0);
     assert_int_equal(m.m.triangle_count, 1);
     assert_int_equal(m.dropped_faces, 2);
-    hk_io_mesh_free(&m);
+    hkp_io_mesh_free(&m);
     bb_free(&b);
 }
 
@@ -638,9 +638,9 @@ static void test_shared_scans(void **state)
     for (size_t i = 0; i < sizeof scans / sizeof scans[0]; i++) {
         char path[1024];
         snprintf(path, sizeof path, "%s/bodies/%s/scan.ply", data, scans[i].body);
-        hk_io_mesh m;
+        hkp_io_mesh m;
         hkp_diag d = {{0}, NULL, NULL};
-        if (hk_ply_read_file(path, &keep_all, &m, &d)) {
+        if (hkp_ply_read_file(path, &keep_all, &m, &d)) {
             print_error("%s\n", d.err);
             fail();
         }
@@ -657,13 +657,13 @@ static void test_shared_scans(void **state)
         }
         double h = (zmax - zmin) * (strcmp(scans[i].units, "mm") == 0 ? 0.001 : 1.0);
         assert_true(h > 1.4 && h < 1.95);
-        hk_io_mesh_free(&m);
+        hkp_io_mesh_free(&m);
         snprintf(path, sizeof path, "%s/bodies/%s/clean.ply", data, scans[i].body);
-        assert_int_equal(hk_ply_read_file(path, &keep_all, &m, &d), 0);
+        assert_int_equal(hkp_ply_read_file(path, &keep_all, &m, &d), 0);
         assert_int_equal(m.m.vertex_count, 53514);
         assert_int_equal(m.m.triangle_count, 107024);
         assert_false(m.m.flags & HK_MESH_COLORS);
-        hk_io_mesh_free(&m);
+        hkp_io_mesh_free(&m);
     }
 }
 

@@ -107,13 +107,13 @@ static tmesh make_sphere(double r, int n, double angle)
     return t;
 }
 
-static hk_distance_report compare(const hk_mesh *a, const hk_mesh *b, uint32_t samples,
+static hkp_distance_report compare(const hk_mesh *a, const hk_mesh *b, uint32_t samples,
                                   const char *units)
 {
-    hk_distance_opts o = {samples, 12345u, units, NULL};
-    hk_distance_report r;
+    hkp_distance_opts o = {samples, 12345u, units, NULL};
+    hkp_distance_report r;
     hkp_diag err = {{0}, NULL, NULL};
-    int rc = hk_distance_compare(a, b, &o, &r, &err);
+    int rc = hkp_distance_compare(a, b, &o, &r, &err);
     if (rc)
         print_error("%s\n", err.err);
     assert_int_equal(rc, 0);
@@ -151,7 +151,7 @@ static void test_concentric_spheres(void **state)
     /* Same tessellation, scaled: every face plane of B lies 2 mm (times the face's distance
      * from the centre, 1 - 1e-4) outside A's. */
     tmesh a = make_sphere(1.000, 48, 0.0), b = make_sphere(1.002, 48, 0.0);
-    hk_distance_report r = compare(&a.m, &b.m, 50000, "m");
+    hkp_distance_report r = compare(&a.m, &b.m, 50000, "m");
     print_message("scaled copy: Hausdorff %.5f mean %.5f RMS %.5f (A->B %.5f, B->A %.5f) mm\n",
                   r.d.hausdorff, r.d.mean, r.d.rms, r.d.ab.max, r.d.ba.max);
     assert_true(fabs(r.d.hausdorff - 2.0) < 0.01);
@@ -184,7 +184,7 @@ static void test_identical_is_zero(void **state)
 {
     (void)state;
     tmesh a = make_sphere(1.0, 24, 0.3), b = make_sphere(1.0, 24, 0.3);
-    hk_distance_report r = compare(&a.m, &b.m, 20000, "m");
+    hkp_distance_report r = compare(&a.m, &b.m, 20000, "m");
     print_message("identical: Hausdorff %.3g mm, colour RMS %.3g\n", r.d.hausdorff,
                   r.d.color_rms);
     assert_true(r.d.hausdorff < 1e-9);
@@ -202,7 +202,7 @@ static void test_color_shift(void **state)
         assert_true(b.m.colors[i] <= 245);
         b.m.colors[i] = (uint8_t)(b.m.colors[i] + 10);
     }
-    hk_distance_report r = compare(&a.m, &b.m, 20000, NULL);
+    hkp_distance_report r = compare(&a.m, &b.m, 20000, NULL);
     print_message("colours +10: colour RMS %.6f (A->B %.6f, B->A %.6f)\n", r.d.color_rms,
                   r.d.ab.color_rms, r.d.ba.color_rms);
     assert_true(fabs(r.d.color_rms - 10.0) < 1e-6);
@@ -221,21 +221,21 @@ static void test_units(void **state)
     (void)state;
     /* The same spheres in millimetres: guessed as mm from the extent, still 2 mm apart. */
     tmesh a = make_sphere(1000.0, 24, 0.0), b = make_sphere(1002.0, 24, 0.0);
-    hk_distance_report r = compare(&a.m, &b.m, 20000, NULL);
+    hkp_distance_report r = compare(&a.m, &b.m, 20000, NULL);
     assert_true(r.units_guessed);
     assert_true(fabs(r.mm_per_unit - 1.0) < 1e-12);
     assert_true(fabs(r.d.rms - 2.0) < 0.01);
     r = compare(&a.m, &b.m, 20000, "mm");
     assert_false(r.units_guessed);
     assert_true(fabs(r.d.rms - 2.0) < 0.01);
-    hk_distance_opts o = {1000, 1, "inch", NULL};
+    hkp_distance_opts o = {1000, 1, "inch", NULL};
     hkp_diag err = {{0}, NULL, NULL};
-    assert_int_equal(hk_distance_compare(&a.m, &b.m, &o, &r, &err), HK_ERR_INPUT);
+    assert_int_equal(hkp_distance_compare(&a.m, &b.m, &o, &r, &err), HK_ERR_INPUT);
     assert_non_null(strstr(err.err, "inch"));
     /* A bad index is named. */
     a.m.triangles[7] = a.m.vertex_count + 3;
     o.units = "mm";
-    assert_int_equal(hk_distance_compare(&a.m, &b.m, &o, &r, &err), HK_ERR_INPUT);
+    assert_int_equal(hkp_distance_compare(&a.m, &b.m, &o, &r, &err), HK_ERR_INPUT);
     print_message("error: %s\n", err.err);
     assert_non_null(strstr(err.err, "triangle 2 corner 1"));
     tmesh_free(&a);
@@ -278,7 +278,7 @@ static void test_angle_histogram(void **state)
 {
     (void)state;
     tmesh g = make_equilateral_grid(40);
-    hk_distance_report r = compare(&g.m, &g.m, 1000, "m");
+    hkp_distance_report r = compare(&g.m, &g.m, 1000, "m");
     print_message("equilateral grid: min angle %.9f, fractions %.3f %.3f %.3f %.3f %.3f %.3f\n",
                   r.angles.min_deg, r.angles.fraction[0], r.angles.fraction[1],
                   r.angles.fraction[2], r.angles.fraction[3], r.angles.fraction[4],
@@ -294,7 +294,7 @@ static void test_angle_histogram(void **state)
      * atan(sqrt(3)/2 / 1.5) ~ 30 deg for the upward ones... checked against the formula. */
     for (uint32_t i = 0; i < g.m.vertex_count; i++)
         g.m.positions[3 * (size_t)i + 1] *= 0.5;
-    double want = hk_triangle_min_angle_deg(g.m.positions, g.m.positions + 3,
+    double want = hkp_triangle_min_angle_deg(g.m.positions, g.m.positions + 3,
                                             g.m.positions + 3 * 41);
     r = compare(&g.m, &g.m, 1000, "m");
     assert_true(fabs(r.angles.min_deg - want) < 1e-9);
@@ -319,7 +319,7 @@ static void test_defects(void **state)
     d[0] = tr[0], d[1] = tr[2], d[2] = tr[1];
     d[3] = tr[0], d[4] = tr[1], d[5] = 24; /* far corner */
     g.m.triangle_count = nt;
-    hk_distance_report r = compare(&g.m, &g.m, 1000, "m");
+    hkp_distance_report r = compare(&g.m, &g.m, 1000, "m");
     print_message("defects: %u non-manifold edges, %u duplicate faces\n", r.nonmanifold_edges,
                   r.duplicate_faces);
     assert_int_equal(r.duplicate_faces, 1);

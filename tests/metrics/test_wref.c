@@ -72,7 +72,7 @@ static void test_stencils_cube(void **state)
         base[3 * v + 2] = v & 4 ? 3 : 1;
     }
     char err[256];
-    assert_int_equal(hk_wref_subdivided(base, 8, 3, 26, tris, nt, W, err, sizeof err), 0);
+    assert_int_equal(hkp_wref_subdivided(base, 8, 3, 26, tris, nt, W, err, sizeof err), 0);
     /* Catmull-Clark of the cube [-1,1]^3: corners move to +-5/9, edge points sit at +-3/4 on
      * the two axes of their edge's corners and 0 on the third, face points at the face
      * centres. */
@@ -96,7 +96,7 @@ static void test_stencils_cube(void **state)
     }
     /* a mesh that is not subdivided is refused with the vertex that gives it away */
     uint32_t bad[3] = {8, 0, 1};
-    assert_int_equal(hk_wref_subdivided(base, 8, 3, 26, bad, 1, W, err, sizeof err), -1);
+    assert_int_equal(hkp_wref_subdivided(base, 8, 3, 26, bad, 1, W, err, sizeof err), -1);
     HK_ASSERT_CONTAINS(err, "vertex 9 touches 0 of the first 8 vertices, expected 2 (an edge "
                             "point) or 4 (a face point)");
 }
@@ -108,7 +108,7 @@ static void test_scores_hand(void **state)
     const char *names[4] = {"humanoid_root", "l_shoulder", "l_elbow", "l_hip"};
     const int32_t parents[4] = {-1, 0, 1, 0};
     uint8_t part[4];
-    hk_wref_parts(names, parents, 4, part);
+    hkp_wref_parts(names, parents, 4, part);
     assert_int_equal(part[0], 0);
     assert_int_equal(part[1], 1);
     assert_int_equal(part[2], 1);
@@ -119,9 +119,9 @@ static void test_scores_hand(void **state)
      * humanoid_root: disagrees; l_elbow is in the arm, which the reference has here: no leak;
      * v2: identical. */
     const double W[12] = {0.8, 0, 0, 0.2, 0.3, 0.6, 0.1, 0, 0, 0, 1, 0};
-    hk_wref_scores s;
+    hkp_wref_scores s;
     uint32_t conf[16];
-    hk_wref_score(W, R, 3, 4, part, &s, conf);
+    hkp_wref_score(W, R, 3, 4, part, &s, conf);
     /* reference joint 0 -> 0 (v0), 0 -> 1 (v1), 2 -> 2 (v2) */
     assert_int_equal(conf[0], 1);
     assert_int_equal(conf[1], 1);
@@ -131,7 +131,7 @@ static void test_scores_hand(void **state)
     assert_true(fabs(s.leakage_mean - 0.2 / 3) < 1e-15);
     assert_true(fabs(s.leakage_max - 0.2) < 1e-15);
     assert_true(fabs(s.leakage_share - 1.0 / 3) < 1e-15);
-    hk_wref_score(R, R, 3, 4, part, &s, NULL);
+    hkp_wref_score(R, R, 3, 4, part, &s, NULL);
     assert_true(s.l1_mean == 0 && s.dominant_agree == 1 && s.leakage_mean == 0);
 }
 
@@ -141,7 +141,7 @@ static int load_json(const char *path, hkp_json_doc *d)
     size_t n;
     hkp_diag dg;
     memset(&dg, 0, sizeof dg);
-    if (hk_io_slurp(path, &data, &n, &dg))
+    if (hkp_io_slurp(path, &data, &n, &dg))
         return -1;
     char err[256];
     int rc = hkp_json_parse((const char *)data, n, d, err, sizeof err);
@@ -162,26 +162,26 @@ static void test_reference_self(void **state)
     assert_int_equal(load_json(p, &rig), 0);
     snprintf(p, sizeof p, "%s/makehuman/skin_weights.json.gz", sd);
     assert_int_equal(load_json(p, &mw), 0);
-    hk_wref_bonemap map;
+    hkp_wref_bonemap map;
     char err[512];
-    assert_int_equal(hk_wref_map_bones(&rig, hk_wref_loa1_names, 18, &map, err, sizeof err), 0);
+    assert_int_equal(hkp_wref_map_bones(&rig, hkp_wref_loa1_names, 18, &map, err, sizeof err), 0);
     assert_int_equal(map.count, 163);
     /* spot checks of the table's inheritance */
     for (uint32_t b = 0; b < map.count; b++) {
         const char *n = map.names[b];
         int j = map.joint[b];
         if (!strcmp(n, "upperarm02.L"))
-            assert_string_equal(hk_wref_loa1_names[j], "l_shoulder");
+            assert_string_equal(hkp_wref_loa1_names[j], "l_shoulder");
         if (!strcmp(n, "finger3-2.R"))
-            assert_string_equal(hk_wref_loa1_names[j], "r_radiocarpal");
+            assert_string_equal(hkp_wref_loa1_names[j], "r_radiocarpal");
         if (!strcmp(n, "breast.L") || !strcmp(n, "neck02") || !strcmp(n, "clavicle.R"))
-            assert_string_equal(hk_wref_loa1_names[j], "vl5");
+            assert_string_equal(hkp_wref_loa1_names[j], "vl5");
         if (!strcmp(n, "tongue03") || !strcmp(n, "eye.L"))
-            assert_string_equal(hk_wref_loa1_names[j], "skullbase");
+            assert_string_equal(hkp_wref_loa1_names[j], "skullbase");
         if (!strcmp(n, "pelvis.R"))
-            assert_string_equal(hk_wref_loa1_names[j], "humanoid_root");
+            assert_string_equal(hkp_wref_loa1_names[j], "humanoid_root");
         if (!strcmp(n, "toe5-3.L"))
-            assert_string_equal(hk_wref_loa1_names[j], "l_metatarsophalangeal_2");
+            assert_string_equal(hkp_wref_loa1_names[j], "l_metatarsophalangeal_2");
     }
     /* with the LOA-2 joints present they get their own bones; a missing one (here vt1) falls
      * back to its H-Anim parent (vt10) */
@@ -190,18 +190,18 @@ static void test_reference_self(void **state)
                             "l_radiocarpal", "r_sternoclavicular", "r_shoulder", "r_elbow",
                             "r_radiocarpal", "l_hip", "l_knee", "l_talocrural",
                             "l_metatarsophalangeal_2", "r_hip", "r_knee", "r_talocrural"};
-    hk_wref_bonemap m2;
+    hkp_wref_bonemap m2;
     /* r_metatarsophalangeal_2 is missing and has no ancestor in the table: refused, named */
-    assert_int_equal(hk_wref_map_bones(&rig, loa2, 22, &m2, err, sizeof err), -1);
+    assert_int_equal(hkp_wref_map_bones(&rig, loa2, 22, &m2, err, sizeof err), -1);
     HK_ASSERT_CONTAINS(err, "r_metatarsophalangeal_2, which the skeleton lacks");
     loa2[21] = "r_metatarsophalangeal_2"; /* now r_talocrural is missing: foot.R has no joint */
-    assert_int_equal(hk_wref_map_bones(&rig, loa2, 22, &m2, err, sizeof err), -1);
+    assert_int_equal(hkp_wref_map_bones(&rig, loa2, 22, &m2, err, sizeof err), -1);
     HK_ASSERT_CONTAINS(err, "r_talocrural");
     loa2[21] = "r_talocrural";
     const char *loa2b[23];
     memcpy(loa2b, loa2, sizeof loa2);
     loa2b[22] = "r_metatarsophalangeal_2";
-    assert_int_equal(hk_wref_map_bones(&rig, loa2b, 23, &m2, err, sizeof err), 0);
+    assert_int_equal(hkp_wref_map_bones(&rig, loa2b, 23, &m2, err, sizeof err), 0);
     for (uint32_t b = 0; b < m2.count; b++) {
         const char *n = m2.names[b];
         const char *j = loa2b[m2.joint[b]];
@@ -216,18 +216,18 @@ static void test_reference_self(void **state)
         if (!strcmp(n, "shoulder01.R")) /* no r_acromioclavicular: its parent */
             assert_string_equal(j, "r_sternoclavicular");
     }
-    hk_wref_bonemap_free(&m2);
+    hkp_wref_bonemap_free(&m2);
     double *Wb = malloc((size_t)HK_WREF_BASE_VERTICES * 18 * sizeof *Wb);
-    assert_int_equal(hk_wref_base_weights(&mw, "skin_weights", &map, 18, Wb, err, sizeof err), 0);
+    assert_int_equal(hkp_wref_base_weights(&mw, "skin_weights", &map, 18, Wb, err, sizeof err), 0);
     snprintf(p, sizeof p, "%s/bodies/heavy_male/clean.ply", sd);
-    hk_io_mesh clean;
+    hkp_io_mesh clean;
     hkp_diag dg;
     memset(&dg, 0, sizeof dg);
-    hk_ply_read_opts po = {0, 0};
-    assert_int_equal(hk_ply_read_file(p, &po, &clean, &dg), 0);
+    hkp_ply_read_opts po = {0, 0};
+    assert_int_equal(hkp_ply_read_file(p, &po, &clean, &dg), 0);
     uint32_t nv = clean.m.vertex_count;
     double *Wc = malloc((size_t)nv * 18 * sizeof *Wc), *R = malloc((size_t)nv * 18 * sizeof *R);
-    assert_int_equal(hk_wref_subdivided(Wb, HK_WREF_BASE_VERTICES, 18, nv, clean.m.triangles,
+    assert_int_equal(hkp_wref_subdivided(Wb, HK_WREF_BASE_VERTICES, 18, nv, clean.m.triangles,
                                         clean.m.triangle_count, Wc, err, sizeof err),
                      0);
     for (uint32_t v = 0; v < nv; v++) {
@@ -241,15 +241,15 @@ static void test_reference_self(void **state)
     /* the hand's skin is the hand's: Dactylion (middle finger tip, base vertex 8787) */
     assert_true(Wc[(size_t)8787 * 18 + 14] > 0.99);
     double dmax, dmean;
-    assert_int_equal(hk_wref_transfer(Wc, 18, clean.m.positions, nv, clean.m.triangles,
+    assert_int_equal(hkp_wref_transfer(Wc, 18, clean.m.positions, nv, clean.m.triangles,
                                       clean.m.triangle_count, clean.m.positions, nv, R, &dmax,
                                       &dmean, NULL),
                      0);
     assert_true(dmax == 0);
     uint8_t part[18];
-    hk_wref_parts(hk_wref_loa1_names, hk_wref_loa1_parents, 18, part);
-    hk_wref_scores s;
-    hk_wref_score(Wc, Wc, nv, 18, part, &s, NULL);
+    hkp_wref_parts(hkp_wref_loa1_names, hkp_wref_loa1_parents, 18, part);
+    hkp_wref_scores s;
+    hkp_wref_score(Wc, Wc, nv, 18, part, &s, NULL);
     assert_true(s.l1_mean == 0);
     assert_true(s.dominant_agree == 1);
     assert_true(s.leakage_mean == 0 && s.leakage_max == 0 && s.leakage_share == 0);
@@ -259,10 +259,10 @@ static void test_reference_self(void **state)
         if (fabs(R[k] - Wc[k]) > worst)
             worst = fabs(R[k] - Wc[k]);
     assert_true(worst < 1e-12);
-    hk_wref_bonemap_free(&map);
+    hkp_wref_bonemap_free(&map);
     hkp_json_free(&rig);
     hkp_json_free(&mw);
-    hk_io_mesh_free(&clean);
+    hkp_io_mesh_free(&clean);
     free(Wb);
     free(Wc);
     free(R);

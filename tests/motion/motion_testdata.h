@@ -98,7 +98,7 @@ static inline int loa1_from_reference(const char *path, double floor_z, hk_joint
     return 0;
 }
 
-/* Forward kinematics written here, independent of hk_motion_fk: world joint positions of frame
+/* Forward kinematics written here, independent of hkp_motion_fk: world joint positions of frame
  * f (pos: 3 * joint_count). BVH convention: a joint sits at its parent's position plus the
  * parent's world rotation applied to offset + its position channels; its own rotation is the
  * product of its rotation channels in file order (degrees). */

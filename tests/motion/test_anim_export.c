@@ -27,7 +27,7 @@ static void make_motion(hk_motion **out)
     hk_motion *src;
     hkp_diag d = {{0}, NULL, NULL};
     if (bvh_path("01_01.bvh", path, sizeof path)) {
-        assert_int_equal(hk_bvh_read_file(path, &mo_alloc, &src, &d), 0);
+        assert_int_equal(hkp_bvh_read_file(path, &mo_alloc, &src, &d), 0);
     } else {
         static const char t[] = "HIERARCHY\nROOT Hips\n{\nOFFSET 0 0 0\nCHANNELS 6 Xposition "
             "Yposition Zposition Zrotation Yrotation Xrotation\nJOINT LeftUpLeg\n{\nOFFSET 1 0 0\n"
@@ -35,18 +35,18 @@ static void make_motion(hk_motion **out)
             "Zrotation Yrotation Xrotation\nJOINT LeftFoot\n{\nOFFSET 0 -4 0\nCHANNELS 3 Zrotation "
             "Yrotation Xrotation\n}\n}\n}\n}\nMOTION\nFrames: 2\nFrame Time: 0.1\n"
             "0 9 0 0 0 0 0 0 0 0 0 0 0 0 0\n0 9 1 10 0 0 30 0 0 0 0 -40 0 0 0\n";
-        assert_int_equal(hk_bvh_read_mem(t, strlen(t), "synthetic.bvh", &mo_alloc, &src, &d), 0);
+        assert_int_equal(hkp_bvh_read_mem(t, strlen(t), "synthetic.bvh", &mo_alloc, &src, &d), 0);
     }
-    hk_map map;
+    hkp_map map;
     hkp_diag err = {{0}, NULL, NULL};
-    assert_int_equal(hk_map_resolve("auto", src, &map, &err), 0);
-    hk_retarget_params p = {0, src->frame_count > 40 ? 39 : -1, 0, 1, 0, NULL};
-    hk_retarget_info info;
-    if (hk_retarget(src, j, 18, &map, &p, &mo_alloc, out, &info, &err)) {
+    assert_int_equal(hkp_map_resolve("auto", src, &map, &err), 0);
+    hkp_retarget_params p = {0, src->frame_count > 40 ? 39 : -1, 0, 1, 0, NULL};
+    hkp_retarget_info info;
+    if (hkp_retarget(src, j, 18, &map, &p, &mo_alloc, out, &info, &err)) {
         print_error("%s\n", err.err);
         fail();
     }
-    hk_map_free(&map);
+    hkp_map_free(&map);
     free(src);
 }
 
@@ -76,8 +76,8 @@ static void write_humanoid(FILE *f, const hk_motion *m, int with_motion)
     for (uint32_t j = 0; j < m->joint_count; j++)
         fprintf(f, "<HAnimJoint USE='hanim_%s' containerField='joints'/>\n", m->joints[j].name);
     if (with_motion) {
-        hk_anim_export_opts o = {"hanim_", NULL, NULL, "Walk", 1, 2};
-        assert_int_equal(hk_anim_x3d_hanim_motion(f, m, &o), 0);
+        hkp_anim_export_opts o = {"hanim_", NULL, NULL, "Walk", 1, 2};
+        assert_int_equal(hkp_anim_x3d_hanim_motion(f, m, &o), 0);
     }
     fputs("</HAnimHumanoid>\n", f);
 }
@@ -94,11 +94,11 @@ static char *write_x3d(const char *dir, const char *name, const hk_motion *m, in
           "<head><component name='HAnim' level='2'/></head>\n<Scene>\n", f);
     write_humanoid(f, m, variant == 1);
     if (variant == 0) {
-        hk_anim_export_opts o = {"hanim_", NULL, NULL, "Walk", 1, 0};
-        hk_anim a;
-        assert_int_equal(hk_anim_build(&a, m), 0);
-        assert_int_equal(hk_anim_x3d_interpolators(f, &a, &o), 0);
-        hk_anim_free(&a);
+        hkp_anim_export_opts o = {"hanim_", NULL, NULL, "Walk", 1, 0};
+        hkp_anim a;
+        assert_int_equal(hkp_anim_build(&a, m), 0);
+        assert_int_equal(hkp_anim_x3d_interpolators(f, &a, &o), 0);
+        hkp_anim_free(&a);
     }
     fputs("</Scene>\n</X3D>\n", f);
     assert_int_equal(fclose(f), 0);
@@ -147,9 +147,9 @@ static void test_x3d_interpolators(void **state)
         }
         if (*kv == ',')
             kv++;
-        hk_quat_from_axis_angle(q, aa, aa[3]);
-        hk_motion_local(m, f, (uint32_t)je, q2, t);
-        assert_true(hk_quat_angle(q, q2) < 1e-5);
+        hkp_quat_from_axis_angle(q, aa, aa[3]);
+        hkp_motion_local(m, f, (uint32_t)je, q2, t);
+        assert_true(hkp_quat_angle(q, q2) < 1e-5);
     }
     free(text);
     if (have_xmllint()) {
@@ -216,11 +216,11 @@ static void test_vrml(void **state)
     char *dir = hk_tmpdir("motion-anim-vrml");
     char *path = hk_path(dir, "anim.wrl");
     FILE *f = fopen(path, "w");
-    hk_anim_export_opts o = {"hanim_", NULL, NULL, "Walk", 1, 0};
-    hk_anim a;
-    assert_int_equal(hk_anim_build(&a, m), 0);
-    assert_int_equal(hk_anim_vrml_interpolators(f, &a, &o), 0);
-    hk_anim_free(&a);
+    hkp_anim_export_opts o = {"hanim_", NULL, NULL, "Walk", 1, 0};
+    hkp_anim a;
+    assert_int_equal(hkp_anim_build(&a, m), 0);
+    assert_int_equal(hkp_anim_vrml_interpolators(f, &a, &o), 0);
+    hkp_anim_free(&a);
     fclose(f);
     size_t n;
     char *text = hk_read_file(path, &n);
@@ -243,11 +243,11 @@ static void test_vrml(void **state)
     /* an unusable motion is refused */
     hk_motion bad = *m;
     bad.frame_count = 0;
-    assert_int_equal(hk_anim_build(&a, &bad), -1);
+    assert_int_equal(hkp_anim_build(&a, &bad), -1);
     assert_null(a.tracks);
     f = fopen(path, "w");
-    assert_int_equal(hk_anim_vrml_interpolators(f, &a, &o), -1);
-    assert_int_equal(hk_anim_x3d_interpolators(f, &a, &o), -1);
+    assert_int_equal(hkp_anim_vrml_interpolators(f, &a, &o), -1);
+    assert_int_equal(hkp_anim_x3d_interpolators(f, &a, &o), -1);
     fclose(f);
     free(path);
     hk_tmpdir_remove(dir);

@@ -66,7 +66,7 @@ static void test_small(void **state)
     (void)state;
     hk_motion *m;
     hkp_diag d = {{0}, NULL, NULL};
-    assert_int_equal(hk_bvh_read_mem(small_bvh, strlen(small_bvh), "small.bvh", &mo_alloc, &m, &d), 0);
+    assert_int_equal(hkp_bvh_read_mem(small_bvh, strlen(small_bvh), "small.bvh", &mo_alloc, &m, &d), 0);
     assert_int_equal(m->joint_count, 3);
     assert_int_equal(m->channel_count, 12);
     assert_int_equal(m->frame_count, 2);
@@ -87,12 +87,12 @@ static void test_small(void **state)
 
     /* frame 0: root at offset + (1,2,3), rotated 90 deg about Z: the spine (0,5,0) points -X */
     double q[12], p[9], e[9];
-    hk_motion_fk(m, 0, q, p, e);
+    hkp_motion_fk(m, 0, q, p, e);
     assert_true(fabs(p[0] - 1) < 1e-12 && fabs(p[1] - 12) < 1e-12 && fabs(p[2] - 3) < 1e-12);
     assert_true(fabs(p[3] - (1 - 5)) < 1e-12 && fabs(p[4] - 12) < 1e-12);
     assert_true(fabs(e[3] - (1 - 8)) < 1e-12); /* spine end site 3 further along -X */
     /* rest pose: offsets only */
-    hk_motion_fk(m, UINT32_MAX, q, p, e);
+    hkp_motion_fk(m, UINT32_MAX, q, p, e);
     assert_true(p[1] == 10 && p[4] == 15 && e[7] == 1);
     free(m);
 }
@@ -111,7 +111,7 @@ static void test_rows_vs_frames(void **state)
         warn_log w = {0, ""};
         hkp_diag d = {{0}, collect_warn, &w};
         hk_motion *m;
-        assert_int_equal(hk_bvh_read_mem(buf, strlen(buf), "rows.bvh", &mo_alloc, &m, &d), 0);
+        assert_int_equal(hkp_bvh_read_mem(buf, strlen(buf), "rows.bvh", &mo_alloc, &m, &d), 0);
         assert_int_equal(m->frame_count, 2);
         assert_int_equal(w.count, 1);
         HK_ASSERT_CONTAINS(w.last, "rows.bvh:8:");
@@ -123,7 +123,7 @@ static void test_rows_vs_frames(void **state)
     warn_log w = {0, ""};
     hkp_diag d = {{0}, collect_warn, &w};
     hk_motion *m;
-    assert_int_equal(hk_bvh_read_mem(buf, strlen(buf), "big.bvh", &mo_alloc, &m, &d), 0);
+    assert_int_equal(hkp_bvh_read_mem(buf, strlen(buf), "big.bvh", &mo_alloc, &m, &d), 0);
     assert_int_equal(m->frame_count, 2);
     free(m);
 }
@@ -133,7 +133,7 @@ static void expect_fail(const char *text, const char *where, const char *hint)
 {
     hk_motion *m;
     hkp_diag d = {{0}, NULL, NULL};
-    int r = hk_bvh_read_mem(text, strlen(text), "bad.bvh", &mo_alloc, &m, &d);
+    int r = hkp_bvh_read_mem(text, strlen(text), "bad.bvh", &mo_alloc, &m, &d);
     if (r == 0) {
         free(m);
         print_error("expected an error for:\n%s\n", text);
@@ -223,9 +223,9 @@ static void roundtrip(const hk_motion *m, const char *tag)
     char *dir = hk_tmpdir(tag);
     char *path = hk_path(dir, "rt.bvh");
     hkp_diag d = {{0}, NULL, NULL};
-    assert_int_equal(hk_bvh_write_file(path, m, 6, &d), 0);
+    assert_int_equal(hkp_bvh_write_file(path, m, 6, &d), 0);
     hk_motion *r;
-    if (hk_bvh_read_file(path, &mo_alloc, &r, &d)) {
+    if (hkp_bvh_read_file(path, &mo_alloc, &r, &d)) {
         print_error("%s\n", d.err);
         fail();
     }
@@ -240,7 +240,7 @@ static void test_roundtrip_small(void **state)
     (void)state;
     hk_motion *m;
     hkp_diag d = {{0}, NULL, NULL};
-    assert_int_equal(hk_bvh_read_mem(small_bvh, strlen(small_bvh), "small.bvh", &mo_alloc, &m, &d), 0);
+    assert_int_equal(hkp_bvh_read_mem(small_bvh, strlen(small_bvh), "small.bvh", &mo_alloc, &m, &d), 0);
     /* values that need all six decimals */
     for (size_t i = 0; i < (size_t)m->channel_count * m->frame_count; i++)
         m->frames[i] += 0.1234567 * (double)(i % 7) - 0.3;
@@ -273,7 +273,7 @@ static void test_debian_files(void **state)
         warn_log w = {0, ""};
         hkp_diag d = {{0}, collect_warn, &w};
         hk_motion *m;
-        if (hk_bvh_read_file(path, &mo_alloc, &m, &d)) {
+        if (hkp_bvh_read_file(path, &mo_alloc, &m, &d)) {
             print_error("%s\n", d.err);
             fail();
         }
@@ -328,7 +328,7 @@ static void test_threejs(void **state)
             HK_SKIP("CMU BVH files absent (apt-get install assimp-testmodels)");
         hk_motion *m;
         hkp_diag d = {{0}, NULL, NULL};
-        assert_int_equal(hk_bvh_read_file(path, &mo_alloc, &m, &d), 0);
+        assert_int_equal(hkp_bvh_read_file(path, &mo_alloc, &m, &d), 0);
         char cmd[2048];
         snprintf(cmd, sizeof cmd, "node '%s' '%s'", script, path);
         hk_cmd_result r = hk_run_shell(cmd);
@@ -348,7 +348,7 @@ static void test_threejs(void **state)
         double *pos = malloc(3 * sizeof(double) * m->joint_count);
         double *end = malloc(3 * sizeof(double) * m->joint_count);
         /* the skeleton's size: the rest pose's bounding box diagonal */
-        hk_motion_fk(m, UINT32_MAX, q, pos, end);
+        hkp_motion_fk(m, UINT32_MAX, q, pos, end);
         double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
         for (uint32_t j = 0; j < m->joint_count; j++)
             for (int k = 0; k < 3; k++) {
@@ -359,7 +359,7 @@ static void test_threejs(void **state)
                            (hi[2] - lo[2]) * (hi[2] - lo[2]));
         double maxerr = 0;
         for (unsigned f = 0; f < nf; f++) {
-            hk_motion_fk(m, f, q, pos, end);
+            hkp_motion_fk(m, f, q, pos, end);
             for (uint32_t j = 0; j < m->joint_count; j++) {
                 for (int pass = 0; pass < 1 + (int)m->joints[j].has_end; pass++) {
                     const double *mine = pass ? end + 3 * j : pos + 3 * j;
@@ -400,10 +400,10 @@ static void test_euler(void **state)
             }
             if (t % 50 == 0)
                 e[1] = (t % 100 == 0) ? 90 : -90; /* gimbal lock */
-            hk_quat_from_euler_deg(q, orders[o], e);
-            assert_int_equal(hk_quat_to_euler_deg(e2, orders[o], q), 0);
-            hk_quat_from_euler_deg(q2, orders[o], e2);
-            if (hk_quat_angle(q, q2) > 1e-6) {
+            hkp_quat_from_euler_deg(q, orders[o], e);
+            assert_int_equal(hkp_quat_to_euler_deg(e2, orders[o], q), 0);
+            hkp_quat_from_euler_deg(q2, orders[o], e2);
+            if (hkp_quat_angle(q, q2) > 1e-6) {
                 print_error("order %d: (%g %g %g) -> (%g %g %g)\n", o, e[0], e[1], e[2], e2[0],
                             e2[1], e2[2]);
                 fail();
@@ -411,7 +411,7 @@ static void test_euler(void **state)
         }
     unsigned bad[3] = {0, 0, 1};
     double e[3], q[4] = {1, 0, 0, 0};
-    assert_int_equal(hk_quat_to_euler_deg(e, bad, q), -1);
+    assert_int_equal(hkp_quat_to_euler_deg(e, bad, q), -1);
 }
 
 int main(void)

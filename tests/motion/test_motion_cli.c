@@ -68,8 +68,8 @@ static void test_roundtrip_cli(void **state)
     char *res = hk_path(out, "out.bvh");
     hk_motion *a, *b;
     hkp_diag d = {{0}, NULL, NULL};
-    assert_int_equal(hk_bvh_read_file(path, &mo_alloc, &a, &d), 0);
-    assert_int_equal(hk_bvh_read_file(res, &mo_alloc, &b, &d), 0);
+    assert_int_equal(hkp_bvh_read_file(path, &mo_alloc, &a, &d), 0);
+    assert_int_equal(hkp_bvh_read_file(res, &mo_alloc, &b, &d), 0);
     assert_int_equal(a->joint_count, b->joint_count);
     assert_int_equal(b->frame_count, 3070); /* the written header agrees with the rows now */
     for (uint32_t j = 0; j < a->joint_count; j++) {
@@ -128,8 +128,8 @@ static void pipeline_check(const char *label, const char *source_stages, const c
     char *res = hk_path(out, "motion.bvh");
     hk_motion *src, *mo;
     hkp_diag d = {{0}, NULL, NULL};
-    assert_int_equal(hk_bvh_read_file(path, &mo_alloc, &src, &d), 0);
-    assert_int_equal(hk_bvh_read_file(res, &mo_alloc, &mo, &d), 0);
+    assert_int_equal(hkp_bvh_read_file(path, &mo_alloc, &src, &d), 0);
+    assert_int_equal(hkp_bvh_read_file(res, &mo_alloc, &mo, &d), 0);
     assert_int_equal(mo->joint_count, 18);
     assert_int_equal(mo->frame_count, 600);
     assert_string_equal(mo->joints[0].name, "humanoid_root");

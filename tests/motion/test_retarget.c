@@ -32,7 +32,7 @@ static void score(const hk_motion *src, const hk_motion *out, angle_stats *st)
     double *q = malloc(7 * sizeof(double) * src->joint_count), *p = q + 4 * src->joint_count;
     double *tp = malloc(3 * sizeof(double) * src->joint_count);
     for (uint32_t f = 0; f < src->frame_count; f += 97) {
-        hk_motion_fk(src, f, q, p, NULL);
+        hkp_motion_fk(src, f, q, p, NULL);
         test_fk(src, f, tp);
         for (uint32_t k = 0; k < 3 * src->joint_count; k++)
             assert_true(fabs(p[k] - tp[k]) < 1e-9 * (1 + fabs(p[k])));
@@ -48,7 +48,7 @@ static int load_cmu(hk_motion **m)
     if (!bvh_path("01_01.bvh", path, sizeof path))
         return -1;
     hkp_diag d = {{0}, NULL, NULL};
-    assert_int_equal(hk_bvh_read_file(path, &mo_alloc, m, &d), 0);
+    assert_int_equal(hkp_bvh_read_file(path, &mo_alloc, m, &d), 0);
     return 0;
 }
 
@@ -56,14 +56,14 @@ static int load_cmu(hk_motion **m)
 static void retarget_and_score(const hk_motion *src, const hk_joint *joints, uint32_t nj,
                                const char *label, double *mean_out, double *max_out)
 {
-    hk_map map;
+    hkp_map map;
     hkp_diag err = {{0}, NULL, NULL};
-    assert_int_equal(hk_map_resolve("auto", src, &map, &err), 0);
+    assert_int_equal(hkp_map_resolve("auto", src, &map, &err), 0);
     assert_string_equal(map.name, "cmu");
-    hk_retarget_params p = {0, -1, 0, 1, 0, NULL};
+    hkp_retarget_params p = {0, -1, 0, 1, 0, NULL};
     hk_motion *out;
-    hk_retarget_info info;
-    if (hk_retarget(src, joints, nj, &map, &p, &mo_alloc, &out, &info, &err)) {
+    hkp_retarget_info info;
+    if (hkp_retarget(src, joints, nj, &map, &p, &mo_alloc, &out, &info, &err)) {
         print_error("%s\n", err.err);
         fail();
     }
@@ -95,7 +95,7 @@ static void retarget_and_score(const hk_motion *src, const hk_joint *joints, uin
     score(src, out, &st);
     double mean2, max2;
     uint32_t bones;
-    assert_int_equal(hk_retarget_bone_angles(src, out, &info, 0, &mean2, &max2, &bones), 0);
+    assert_int_equal(hkp_retarget_bone_angles(src, out, &info, 0, &mean2, &max2, &bones), 0);
     print_message("%-22s scale %.5f, bone angles over %u frames: mean %.4f deg, max %.4f deg "
                   "(stage metric over %u bones: mean %.4f, max %.4f)\n", label, info.scale,
                   out->frame_count, st.mean, st.max, bones, mean2, max2);
@@ -108,13 +108,13 @@ static void retarget_and_score(const hk_motion *src, const hk_joint *joints, uin
     for (uint32_t j = 0; j < nj; j++)
         rest_lowest = fmin(rest_lowest, joints[j].center[1]);
     for (uint32_t f = 0; f < out->frame_count; f += 4) {
-        hk_motion_fk(out, f, q, pp, NULL);
+        hkp_motion_fk(out, f, q, pp, NULL);
         for (uint32_t j = 0; j < nj; j++)
             lowest = fmin(lowest, pp[3 * j + 1]);
     }
     assert_true(fabs(lowest - rest_lowest) < 0.02);
     /* the first frame stands where the skeleton stands (root_xz: first) */
-    hk_motion_fk(out, 0, q, pp, NULL);
+    hkp_motion_fk(out, 0, q, pp, NULL);
     assert_true(fabs(pp[0] - joints[0].center[0]) < 1e-9 && fabs(pp[2] - joints[0].center[2]) < 1e-9);
     free(q);
     if (mean_out)
@@ -122,7 +122,7 @@ static void retarget_and_score(const hk_motion *src, const hk_joint *joints, uin
     if (max_out)
         *max_out = st.max;
     free(out);
-    hk_map_free(&map);
+    hkp_map_free(&map);
 }
 
 static void test_cmu_default_skeleton(void **state)
@@ -201,7 +201,7 @@ static void test_zup_tpose(void **state)
             len += (size_t)snprintf(text + len, sizeof text - len, " 0");
         len += (size_t)snprintf(text + len, sizeof text - len, "\n");
     }
-    if (hk_bvh_read_mem(text, len, "zup.bvh", &mo_alloc, &m, &d)) {
+    if (hkp_bvh_read_mem(text, len, "zup.bvh", &mo_alloc, &m, &d)) {
         print_error("%s\n", d.err);
         fail();
     }
@@ -211,15 +211,15 @@ static void test_zup_tpose(void **state)
     /* channels Z Y X: a Y rotation of +70 deg turns +X towards +Z... we want -Z (down), so -70
      * about Y turns +X to (cos, 0, sin(70))? Rotation about +Y by t: x -> (cos t, 0, -sin t). */
     m->frames[m->channel_count + m->joints[la].first_channel + 1] = 70;
-    hk_map map;
+    hkp_map map;
     hkp_diag err = {{0}, NULL, NULL};
-    assert_int_equal(hk_map_resolve("cmu", m, &map, &err), 0);
+    assert_int_equal(hkp_map_resolve("cmu", m, &map, &err), 0);
     hk_joint j[18];
     loa1_skeleton(j, NULL);
-    hk_retarget_params p = {0, -1, 0, 1, 0, NULL};
+    hkp_retarget_params p = {0, -1, 0, 1, 0, NULL};
     hk_motion *out;
-    hk_retarget_info info;
-    if (hk_retarget(m, j, 18, &map, &p, &mo_alloc, &out, &info, &err)) {
+    hkp_retarget_info info;
+    if (hkp_retarget(m, j, 18, &map, &p, &mo_alloc, &out, &info, &err)) {
         print_error("%s\n", err.err);
         fail();
     }
@@ -229,7 +229,7 @@ static void test_zup_tpose(void **state)
         assert_true(fabs(info.frame[k] - F[k]) < 1e-12);
     double q[4 * 18], pp[3 * 18];
     int he = 13, hw = 14, hs = 12; /* l_elbow, l_radiocarpal, l_shoulder */
-    hk_motion_fk(out, 0, q, pp, NULL);
+    hkp_motion_fk(out, 0, q, pp, NULL);
     double dir[3];
     for (int k = 0; k < 3; k++)
         dir[k] = pp[3 * he + k] - pp[3 * hs + k];
@@ -240,7 +240,7 @@ static void test_zup_tpose(void **state)
     l = sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
     assert_true(dir[0] / l > 0.999);
     /* frame 1: 70 degrees below the horizontal, in the frontal plane */
-    hk_motion_fk(out, 1, q, pp, NULL);
+    hkp_motion_fk(out, 1, q, pp, NULL);
     for (int k = 0; k < 3; k++)
         dir[k] = pp[3 * he + k] - pp[3 * hs + k];
     l = sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
@@ -251,7 +251,7 @@ static void test_zup_tpose(void **state)
     double lift = (out->frames[out->channel_count + 1] - out->frames[1]);
     assert_true(fabs(lift - 5 * info.scale) < 1e-9);
     free(out);
-    hk_map_free(&map);
+    hkp_map_free(&map);
     free(m);
 }
 
@@ -261,71 +261,71 @@ static void test_time_options(void **state)
     hk_motion *m;
     if (load_cmu(&m))
         HK_SKIP("CMU BVH files absent (apt-get install assimp-testmodels)");
-    hk_map map;
+    hkp_map map;
     hkp_diag err = {{0}, NULL, NULL};
-    assert_int_equal(hk_map_resolve("auto", m, &map, &err), 0);
+    assert_int_equal(hkp_map_resolve("auto", m, &map, &err), 0);
     hk_joint j[18];
     loa1_skeleton(j, NULL);
-    hk_retarget_info info;
+    hkp_retarget_info info;
     /* frames 100..339 at 120 Hz resampled to 30 Hz: 60 frames; frame k = source 100 + 4k */
-    hk_retarget_params full = {0, -1, 0, 1, 0, NULL}, part = {100, 339, 30, 1, 0, NULL};
+    hkp_retarget_params full = {0, -1, 0, 1, 0, NULL}, part = {100, 339, 30, 1, 0, NULL};
     hk_motion *a, *b;
-    assert_int_equal(hk_retarget(m, j, 18, &map, &full, &mo_alloc, &a, &info, &err), 0);
-    assert_int_equal(hk_retarget(m, j, 18, &map, &part, &mo_alloc, &b, &info, &err), 0);
+    assert_int_equal(hkp_retarget(m, j, 18, &map, &full, &mo_alloc, &a, &info, &err), 0);
+    assert_int_equal(hkp_retarget(m, j, 18, &map, &part, &mo_alloc, &b, &info, &err), 0);
     assert_int_equal(b->frame_count, 60);
     assert_true(fabs(b->frame_time - 1.0 / 30) < 1e-12);
     double qa[72], pa[54], qb[72], pb[54];
     for (uint32_t k = 0; k < b->frame_count; k++) {
-        hk_motion_fk(a, 100 + 4 * k, qa, pa, NULL);
-        hk_motion_fk(b, k, qb, pb, NULL);
+        hkp_motion_fk(a, 100 + 4 * k, qa, pa, NULL);
+        hkp_motion_fk(b, k, qb, pb, NULL);
         for (int jj = 1; jj < 18; jj++)
             /* 1e-3 rad: the file's frame time .0083333 is not exactly 1/120 s, so the 30 Hz
              * samples fall up to 0.1% of a frame off the source frames */
-            if (hk_quat_angle(qa + 4 * jj, qb + 4 * jj) > 1e-3) {
+            if (hkp_quat_angle(qa + 4 * jj, qb + 4 * jj) > 1e-3) {
                 print_error("frame %u joint %d: %g rad\n", k, jj,
-                            hk_quat_angle(qa + 4 * jj, qb + 4 * jj));
+                            hkp_quat_angle(qa + 4 * jj, qb + 4 * jj));
                 fail();
             }
     }
     free(b);
     /* half speed: twice the frames at the same rate, midpoints interpolated */
-    hk_retarget_params slow = {0, 99, 0, 2, 0, NULL};
-    assert_int_equal(hk_retarget(m, j, 18, &map, &slow, &mo_alloc, &b, &info, &err), 0);
+    hkp_retarget_params slow = {0, 99, 0, 2, 0, NULL};
+    assert_int_equal(hkp_retarget(m, j, 18, &map, &slow, &mo_alloc, &b, &info, &err), 0);
     assert_true(fabs(b->frame_time - 2 * m->frame_time) < 1e-12);
     assert_int_equal(b->frame_count, 100);
     free(b);
-    hk_retarget_params slow2 = {0, 99, 120, 2, 0, NULL};
-    assert_int_equal(hk_retarget(m, j, 18, &map, &slow2, &mo_alloc, &b, &info, &err), 0);
+    hkp_retarget_params slow2 = {0, 99, 120, 2, 0, NULL};
+    assert_int_equal(hkp_retarget(m, j, 18, &map, &slow2, &mo_alloc, &b, &info, &err), 0);
     /* 99 source steps of 2 x 0.0083333 s at 1/120 s: floor(197.9992) + 1 frames */
     assert_int_equal(b->frame_count, (uint32_t)floor(99 * 2 * m->frame_time * 120 + 1e-6) + 1);
-    hk_motion_fk(a, 10, qa, pa, NULL);
-    hk_motion_fk(b, 20, qb, pb, NULL);
+    hkp_motion_fk(a, 10, qa, pa, NULL);
+    hkp_motion_fk(b, 20, qb, pb, NULL);
     for (int jj = 1; jj < 18; jj++)
-        assert_true(hk_quat_angle(qa + 4 * jj, qb + 4 * jj) < 1e-3);
+        assert_true(hkp_quat_angle(qa + 4 * jj, qb + 4 * jj) < 1e-3);
     free(b);
     /* bad range */
-    hk_retarget_params bad = {5000, -1, 0, 1, 0, NULL};
-    assert_int_equal(hk_retarget(m, j, 18, &map, &bad, &mo_alloc, &b, &info, &err), HK_ERR_INPUT);
+    hkp_retarget_params bad = {5000, -1, 0, 1, 0, NULL};
+    assert_int_equal(hkp_retarget(m, j, 18, &map, &bad, &mo_alloc, &b, &info, &err), HK_ERR_INPUT);
     HK_ASSERT_CONTAINS(err.err, "frames 0..2751");
     free(a);
-    hk_map_free(&map);
+    hkp_map_free(&map);
     free(m);
 }
 
 static void test_maps(void **state)
 {
     (void)state;
-    hk_map map;
+    hkp_map map;
     hkp_diag err = {{0}, NULL, NULL};
     /* each shipped table parses and maps the root */
     const char *names[4] = {"cmu", "makehuman", "biovision", "mixamo"};
     for (int i = 0; i < 4; i++) {
-        assert_int_equal(hk_map_resolve(names[i], NULL, &map, &err), 0);
+        assert_int_equal(hkp_map_resolve(names[i], NULL, &map, &err), 0);
         int has_root = 0;
         for (uint32_t r = 0; r < map.count; r++)
             has_root |= !strcmp(map.rows[r].hanim, "humanoid_root");
         assert_true(has_root);
-        hk_map_free(&map);
+        hkp_map_free(&map);
     }
     /* auto: a Mixamo-named and a Poser-named skeleton pick their tables */
     const char *tpl = "HIERARCHY\nROOT %s\n{\nOFFSET 0 0 0\nCHANNELS 3 Xrotation Yrotation "
@@ -342,11 +342,11 @@ static void test_maps(void **state)
                  "Yrotation Zrotation\nJOINT %s\n{\nOFFSET 0 1 0\nCHANNELS 3 Xrotation Yrotation "
                  "Zrotation\n}\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n0 0 0 0 0 0\n",
                  cases[i][0], cases[i][1]);
-        assert_int_equal(hk_bvh_read_mem(b, strlen(b), "m.bvh", &mo_alloc, &m, &d), 0);
-        assert_int_equal(hk_map_resolve("auto", m, &map, &err), 0);
+        assert_int_equal(hkp_bvh_read_mem(b, strlen(b), "m.bvh", &mo_alloc, &m, &d), 0);
+        assert_int_equal(hkp_map_resolve("auto", m, &map, &err), 0);
         assert_string_equal(map.name, cases[i][2]);
-        assert_int_equal(hk_map_find(&map, m, "humanoid_root"), 0);
-        hk_map_free(&map);
+        assert_int_equal(hkp_map_find(&map, m, "humanoid_root"), 0);
+        hkp_map_free(&map);
         free(m);
     }
     (void)tpl;
@@ -355,29 +355,29 @@ static void test_maps(void **state)
     if (bvh_path("Boxing_Toes.bvh", path, sizeof path)) {
         hk_motion *m;
         hkp_diag d = {{0}, NULL, NULL};
-        assert_int_equal(hk_bvh_read_file(path, &mo_alloc, &m, &d), 0);
-        assert_int_equal(hk_map_resolve("auto", m, &map, &err), 0);
+        assert_int_equal(hkp_bvh_read_file(path, &mo_alloc, &m, &d), 0);
+        assert_int_equal(hkp_map_resolve("auto", m, &map, &err), 0);
         assert_string_equal(map.name, "biovision");
         hk_joint j[18];
         loa1_skeleton(j, NULL);
-        hk_retarget_params p = {0, -1, 0, 1, 0, NULL};
+        hkp_retarget_params p = {0, -1, 0, 1, 0, NULL};
         hk_motion *out;
-        hk_retarget_info info;
-        assert_int_equal(hk_retarget(m, j, 18, &map, &p, &mo_alloc, &out, &info, &err), 0);
+        hkp_retarget_info info;
+        assert_int_equal(hkp_retarget(m, j, 18, &map, &p, &mo_alloc, &out, &info, &err), 0);
         double mean, max;
         uint32_t bones;
-        assert_int_equal(hk_retarget_bone_angles(m, out, &info, 0, &mean, &max, &bones), 0);
+        assert_int_equal(hkp_retarget_bone_angles(m, out, &info, 0, &mean, &max, &bones), 0);
         print_message("Boxing_Toes onto H-Anim default: %u mapped, %u bones, mean %.4f max "
                       "%.4f deg\n", info.mapped, bones, mean, max);
         assert_true(mean <= 5 && max <= 15);
         free(out);
-        hk_map_free(&map);
+        hkp_map_free(&map);
         free(m);
     }
     /* table errors name the line */
-    assert_int_equal(hk_map_parse("# c\nHips\thumanoid_root\nbroken line\n", "t.tsv", &map, &err), HK_ERR_INPUT);
+    assert_int_equal(hkp_map_parse("# c\nHips\thumanoid_root\nbroken line\n", "t.tsv", &map, &err), HK_ERR_INPUT);
     HK_ASSERT_CONTAINS(err.err, "t.tsv:3:");
-    assert_int_equal(hk_map_resolve("/nonexistent/table.tsv", NULL, &map, &err), HK_ERR_INPUT);
+    assert_int_equal(hkp_map_resolve("/nonexistent/table.tsv", NULL, &map, &err), HK_ERR_INPUT);
     HK_ASSERT_CONTAINS(err.err, "/nonexistent/table.tsv");
 }
 

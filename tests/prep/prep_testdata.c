@@ -47,13 +47,13 @@ hk_mesh td_view(const td_mesh *m)
     return v;
 }
 
-hk_status td_clean(const td_mesh *m, const hk_clean_params *p, td_mesh *out, hk_clean_stats *st,
+hk_status td_clean(const td_mesh *m, const hkp_clean_params *p, td_mesh *out, hkp_clean_stats *st,
                    hkp_diag *diag)
 {
     memset(out, 0, sizeof *out);
     hk_mesh in = td_view(m), *o = NULL;
     hkp_mesh_alloc alloc = {hkp_mesh_new_malloc, NULL};
-    hk_status rc = hk_clean_mesh(&in, p, &alloc, &o, st, diag);
+    hk_status rc = hkp_clean_mesh(&in, p, &alloc, &o, st, diag);
     if (rc != HK_OK)
         return rc;
     td_mesh r = {o->vertex_count, o->triangle_count, o->positions, o->normals, o->colors,
@@ -149,7 +149,7 @@ int td_load_lnd(const char *path, hk_landmark out[73])
 {
     memset(out, 0, 73 * sizeof *out);
     for (int i = 0; i < 73; i++)
-        snprintf(out[i].name, HK_NAME_MAX, "%s", hk_caesar_landmark_names[i]);
+        snprintf(out[i].name, HK_NAME_MAX, "%s", hkp_caesar_landmark_names[i]);
     char *data = hk_read_file(path, NULL);
     if (!data)
         return -1;
@@ -166,10 +166,10 @@ int td_load_lnd(const char *path, hk_landmark out[73])
         const char *name = line + used;
         int found = -1;
         for (int i = 0; i < 73 && found < 0; i++)
-            if (strcmp(hk_caesar_landmark_names[i], name) == 0)
+            if (strcmp(hkp_caesar_landmark_names[i], name) == 0)
                 found = i;
         for (int i = 0; i < 73 && found < 0; i++)
-            if (strncmp(hk_caesar_landmark_names[i], name, strlen(name)) == 0)
+            if (strncmp(hkp_caesar_landmark_names[i], name, strlen(name)) == 0)
                 found = i;
         if (found < 0) {
             fprintf(stderr, "%s: unknown landmark \"%s\"\n", path, name);

@@ -21,8 +21,8 @@ void td_mesh_free(td_mesh *m);
 /* The const hk_mesh view the cores take. */
 hk_mesh td_view(const td_mesh *m);
 
-/* hk_clean_mesh on m, the result in out (malloc'd through hkp_mesh_new_malloc). */
-hk_status td_clean(const td_mesh *m, const hk_clean_params *p, td_mesh *out, hk_clean_stats *st,
+/* hkp_clean_mesh on m, the result in out (malloc'd through hkp_mesh_new_malloc). */
+hk_status td_clean(const td_mesh *m, const hkp_clean_params *p, td_mesh *out, hkp_clean_stats *st,
                    hkp_diag *diag);
 
 /* scan.ply / clean.ply: binary_little_endian or ascii, float x y z [uchar red green blue],

@@ -33,7 +33,7 @@ typedef struct tmesh {
 
 static uint32_t add_v(tmesh *m, double x, double y, double z)
 {
-    hk_v3_set(m->pos + 3 * m->nv, x, y, z);
+    hkp_v3_set(m->pos + 3 * m->nv, x, y, z);
     for (int k = 0; k < 3; k++)
         m->col[3 * m->nv + (uint32_t)k] = (uint8_t)((m->nv * 7 + (uint32_t)k * 31) & 0xff);
     return m->nv++;
@@ -80,23 +80,23 @@ static double signed_volume(const td_mesh *m)
 {
     double c[3] = {0, 0, 0};
     for (uint32_t v = 0; v < m->vertex_count; v++)
-        hk_v3_add(c, c, m->positions + 3 * v);
-    hk_v3_scale(c, c, 1.0 / m->vertex_count);
+        hkp_v3_add(c, c, m->positions + 3 * v);
+    hkp_v3_scale(c, c, 1.0 / m->vertex_count);
     double vol = 0;
     for (uint32_t t = 0; t < m->triangle_count; t++) {
         const uint32_t *f = m->triangles + 3 * t;
-        vol += hk_tet_volume(c, m->positions + 3 * f[0], m->positions + 3 * f[1],
+        vol += hkp_tet_volume(c, m->positions + 3 * f[0], m->positions + 3 * f[1],
                              m->positions + 3 * f[2]);
     }
     return vol;
 }
 
-static void summarize(const td_mesh *m, hk_topo_summary *s)
+static void summarize(const td_mesh *m, hkp_topo_summary *s)
 {
-    hk_mesh_topo t;
-    assert_int_equal(hk_topo_build(&t, m->vertex_count, m->triangles, m->triangle_count, NULL), 0);
-    assert_int_equal(hk_topo_summarize(&t, s), 0);
-    hk_topo_free(&t);
+    hkp_mesh_topo t;
+    assert_int_equal(hkp_topo_build(&t, m->vertex_count, m->triangles, m->triangle_count, NULL), 0);
+    assert_int_equal(hkp_topo_summarize(&t, s), 0);
+    hkp_topo_free(&t);
 }
 
 /* Every output vertex carries the colour of an input vertex at the same position. */
@@ -105,14 +105,14 @@ static void check_colours(const td_mesh *in, const td_mesh *out)
     for (uint32_t v = 0; v < out->vertex_count; v++) {
         int ok = 0;
         for (uint32_t u = 0; u < in->vertex_count && !ok; u++)
-            ok = hk_v3_dist(in->positions + 3 * u, out->positions + 3 * v) == 0 &&
+            ok = hkp_v3_dist(in->positions + 3 * u, out->positions + 3 * v) == 0 &&
                  memcmp(in->colors + 3 * u, out->colors + 3 * v, 3) == 0;
         assert_true(ok);
     }
 }
 
-static void run_clean(const td_mesh *in, const hk_clean_params *p, td_mesh *out,
-                      hk_clean_stats *st)
+static void run_clean(const td_mesh *in, const hkp_clean_params *p, td_mesh *out,
+                      hkp_clean_stats *st)
 {
     hkp_diag err = {{0}, NULL, NULL};
     hk_status rc = td_clean(in, p, out, st, &err);
@@ -140,15 +140,15 @@ static void test_merge_vertices(void **state)
     add_t(&m, 0, 1, 2);
     add_t(&m, 3, 4, 5);
     td_mesh in = view(&m, 0), out;
-    hk_clean_params p;
-    hk_clean_params_default(&p);
-    hk_clean_stats st;
+    hkp_clean_params p;
+    hkp_clean_params_default(&p);
+    hkp_clean_stats st;
     run_clean(&in, &p, &out, &st);
     assert_int_equal(st.merged_vertices, 2);
     assert_int_equal(st.unreferenced_vertices, 1);
     assert_int_equal(out.vertex_count, 4);
     assert_int_equal(out.triangle_count, 2);
-    hk_topo_summary s;
+    hkp_topo_summary s;
     summarize(&out, &s);
     assert_int_equal(s.components_by_edge, 1);
     assert_int_equal(s.boundary_edges, 4);
@@ -182,15 +182,15 @@ static void test_degenerate_and_duplicate(void **state)
     add_t(&m, m.tri[3], m.tri[4], m.tri[5]); /* duplicate of face 1 */
     add_t(&m, m.tri[6], m.tri[8], m.tri[7]); /* face 2 reversed */
     td_mesh in = view(&m, 0), out;
-    hk_clean_params p;
-    hk_clean_params_default(&p);
-    hk_clean_stats st;
+    hkp_clean_params p;
+    hkp_clean_params_default(&p);
+    hkp_clean_stats st;
     run_clean(&in, &p, &out, &st);
     assert_int_equal(st.degenerate_faces, 2);
     assert_int_equal(st.duplicate_faces, 2);
     assert_int_equal(st.unreferenced_vertices, 3);
     assert_int_equal(out.triangle_count, nt0);
-    hk_topo_summary s;
+    hkp_topo_summary s;
     summarize(&out, &s);
     assert_true(s.closed && s.oriented && s.edge_manifold);
     assert_int_equal(s.euler, 2);
@@ -211,9 +211,9 @@ static void test_debris(void **state)
     add_sphere(&m, c2, 0.9, 10, 16); /* 81%: kept unless keep_largest_only */
     uint32_t second = m.nt - big - small;
     td_mesh in = view(&m, 0), out;
-    hk_clean_params p;
-    hk_clean_params_default(&p);
-    hk_clean_stats st;
+    hkp_clean_params p;
+    hkp_clean_params_default(&p);
+    hkp_clean_stats st;
     run_clean(&in, &p, &out, &st);
     assert_int_equal(st.debris_components, 1);
     assert_int_equal(st.debris_faces, small);
@@ -227,7 +227,7 @@ static void test_debris(void **state)
     assert_int_equal(out.triangle_count, big);
     /* the largest sphere is the one at the origin */
     for (uint32_t v = 0; v < out.vertex_count; v++)
-        assert_true(hk_v3_len(out.positions + 3 * v) < 1.0 + 1e-12);
+        assert_true(hkp_v3_len(out.positions + 3 * v) < 1.0 + 1e-12);
     td_mesh_free(&out);
 
     p.keep_largest_only = 0;
@@ -249,17 +249,17 @@ static void test_nonmanifold_edge(void **state)
     /* a fin on the edge of face 20, sticking out of the surface */
     uint32_t e0 = m.tri[60], e1 = m.tri[61];
     double mid[3], out_pt[3];
-    hk_v3_add(mid, m.pos + 3 * e0, m.pos + 3 * e1);
-    hk_v3_scale(out_pt, mid, 0.5 * 1.5);
+    hkp_v3_add(mid, m.pos + 3 * e0, m.pos + 3 * e1);
+    hkp_v3_scale(out_pt, mid, 0.5 * 1.5);
     uint32_t f = add_v(&m, out_pt[0], out_pt[1], out_pt[2]);
     add_t(&m, e0, e1, f);
     td_mesh in = view(&m, 0), out;
-    hk_topo_summary s;
+    hkp_topo_summary s;
     summarize(&in, &s);
     assert_int_equal(s.nonmanifold_edges, 1);
-    hk_clean_params p;
-    hk_clean_params_default(&p);
-    hk_clean_stats st;
+    hkp_clean_params p;
+    hkp_clean_params_default(&p);
+    hkp_clean_stats st;
     run_clean(&in, &p, &out, &st);
     assert_int_equal(st.nonmanifold_edges_fixed, 1);
     assert_int_equal(st.nonmanifold_faces_removed, 1);
@@ -268,7 +268,7 @@ static void test_nonmanifold_edge(void **state)
     assert_true(s.edge_manifold && s.closed && s.oriented);
     /* the fin vertex is gone */
     for (uint32_t v = 0; v < out.vertex_count; v++)
-        assert_true(hk_v3_len(out.positions + 3 * v) < 1.0 + 1e-12);
+        assert_true(hkp_v3_len(out.positions + 3 * v) < 1.0 + 1e-12);
     td_mesh_free(&out);
 }
 
@@ -294,12 +294,12 @@ static void test_bowtie(void **state)
     add_t(&m, 0, 6, 5);
     add_t(&m, 4, 5, 6);
     td_mesh in = view(&m, 0), out;
-    hk_topo_summary s;
+    hkp_topo_summary s;
     summarize(&in, &s);
     assert_int_equal(s.nonmanifold_vertices, 1);
-    hk_clean_params p;
-    hk_clean_params_default(&p);
-    hk_clean_stats st;
+    hkp_clean_params p;
+    hkp_clean_params_default(&p);
+    hkp_clean_stats st;
     run_clean(&in, &p, &out, &st);
     assert_int_equal(st.nonmanifold_vertices_fixed, 1);
     assert_int_equal(st.vertices_added, 1);
@@ -322,8 +322,8 @@ static void test_orientation(void **state)
     /* outward normals, then flip every third face */
     for (uint32_t v = 0; v < m.nv; v++) {
         double n[3];
-        hk_v3_sub(n, m.pos + 3 * v, c);
-        hk_v3_normalize(n);
+        hkp_v3_sub(n, m.pos + 3 * v, c);
+        hkp_v3_normalize(n);
         for (int k = 0; k < 3; k++)
             m.nrm[3 * v + (uint32_t)k] = (float)n[k];
     }
@@ -336,9 +336,9 @@ static void test_orientation(void **state)
         m.tri[3 * t + 2] = x;
     }
     td_mesh in = view(&m, 1), out;
-    hk_clean_params p;
-    hk_clean_params_default(&p);
-    hk_clean_stats st;
+    hkp_clean_params p;
+    hkp_clean_params_default(&p);
+    hkp_clean_stats st;
     run_clean(&in, &p, &out, &st);
     assert_int_equal(st.flipped_faces, flipped);
     assert_int_equal(st.orientation_conflicts, 0);
@@ -361,7 +361,7 @@ static void test_orientation(void **state)
     assert_true(signed_volume(&out) > 0);
     for (uint32_t v = 0; v < out.vertex_count; v++) {
         double r[3];
-        hk_v3_sub(r, out.positions + 3 * v, c);
+        hkp_v3_sub(r, out.positions + 3 * v, c);
         assert_true(r[0] * out.normals[3 * v] + r[1] * out.normals[3 * v + 1] +
                         r[2] * out.normals[3 * v + 2] > 0);
     }
@@ -374,9 +374,9 @@ static void test_bad_input(void **state)
     double pos[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
     uint32_t tri[3] = {0, 1, 3};
     td_mesh in = {3, 1, pos, NULL, NULL, tri, NULL}, out;
-    hk_clean_params p;
-    hk_clean_params_default(&p);
-    hk_clean_stats st;
+    hkp_clean_params p;
+    hkp_clean_params_default(&p);
+    hkp_clean_stats st;
     hkp_diag err = {{0}, NULL, NULL};
     assert_int_equal(td_clean(&in, &p, &out, &st, &err), HK_ERR_INPUT);
     HK_ASSERT_CONTAINS(err.err, "triangle 0");
@@ -424,10 +424,10 @@ static double torso_outward_fraction(const td_mesh *m)
     for (uint32_t t = 0; t < m->triangle_count; t++) {
         const uint32_t *f = m->triangles + 3 * t;
         double nn[3], cen[3] = {0, 0, 0};
-        hk_tri_normal(nn, m->positions + 3 * f[0], m->positions + 3 * f[1], m->positions + 3 * f[2]);
+        hkp_tri_normal(nn, m->positions + 3 * f[0], m->positions + 3 * f[1], m->positions + 3 * f[2]);
         for (int k = 0; k < 3; k++)
-            hk_v3_add(cen, cen, m->positions + 3 * f[k]);
-        hk_v3_scale(cen, cen, 1.0 / 3);
+            hkp_v3_add(cen, cen, m->positions + 3 * f[k]);
+        hkp_v3_scale(cen, cen, 1.0 / 3);
         if (cen[2] < z0 || cen[2] > z1)
             continue;
         double rx = cen[0] - cx, ry = cen[1] - cy;
@@ -448,11 +448,11 @@ static void test_shared_scans(void **state)
         char path[1024];
         td_mesh in, out;
         assert_int_equal(td_load_ply(td_body_path(path, sizeof path, td_bodies[b], "scan.ply"), &in), 0);
-        hk_topo_summary s0, s;
+        hkp_topo_summary s0, s;
         summarize(&in, &s0);
-        hk_clean_params p;
-        hk_clean_params_default(&p);
-        hk_clean_stats st;
+        hkp_clean_params p;
+        hkp_clean_params_default(&p);
+        hkp_clean_stats st;
         double t0 = hkp_now();
         run_clean(&in, &p, &out, &st);
         double dt = hkp_now() - t0;

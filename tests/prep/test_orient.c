@@ -30,22 +30,22 @@ static int lm_index(const hk_landmark *lm, const char *name)
 }
 
 /* Runs orient and returns transformed copies of the vertices and landmarks. */
-static void orient(const td_mesh *m, const hk_landmark *lm_in, hk_orient_units units,
-                   hk_orient_result *r, double **pos_out, hk_landmark *lm_out)
+static void orient(const td_mesh *m, const hk_landmark *lm_in, hkp_orient_units units,
+                   hkp_orient_result *r, double **pos_out, hk_landmark *lm_out)
 {
-    hk_orient_params p = {units, 0.001, HK_FLOOR_MESH, NULL};
+    hkp_orient_params p = {units, 0.001, HK_FLOOR_MESH, NULL};
     hkp_diag err = {{0}, NULL, NULL};
-    hk_status rc = hk_orient_compute(lm_in, 73, m->positions, m->vertex_count, &p, r, &err);
+    hk_status rc = hkp_orient_compute(lm_in, 73, m->positions, m->vertex_count, &p, r, &err);
     if (rc != HK_OK)
         print_error("orient failed: %s\n", err.err);
     assert_int_equal(rc, HK_OK);
     *pos_out = malloc(3 * (size_t)m->vertex_count * sizeof(double));
     memcpy(*pos_out, m->positions, 3 * (size_t)m->vertex_count * sizeof(double));
-    hk_orient_apply_points(r->mesh_transform, *pos_out, m->vertex_count);
+    hkp_orient_apply_points(r->mesh_transform, *pos_out, m->vertex_count);
     memcpy(lm_out, lm_in, 73 * sizeof *lm_out);
     for (int i = 0; i < 73; i++)
         if (lm_out[i].flags & HK_LANDMARK_PRESENT)
-            hk_orient_apply_points(r->landmark_transform, lm_out[i].point, 1);
+            hkp_orient_apply_points(r->landmark_transform, lm_out[i].point, 1);
 }
 
 static double max_diff(const double *a, const double *b, size_t n)
@@ -59,7 +59,7 @@ static double max_diff(const double *a, const double *b, size_t n)
 static void rot_from_axis_angle(double R[9], const double ax[3], double ang)
 {
     double a[3] = {ax[0], ax[1], ax[2]};
-    hk_v3_normalize(a);
+    hkp_v3_normalize(a);
     double c = cos(ang), s = sin(ang), t = 1 - c;
     double x = a[0], y = a[1], z = a[2];
     double M[9] = {t * x * x + c,     t * x * y - s * z, t * x * z + s * y,
@@ -88,7 +88,7 @@ static void test_bodies(void **state)
         int present = td_load_lnd(td_body_path(path, sizeof path, td_bodies[b], "scan.lnd"), lm);
         assert_true(present >= 71);
         int is_mm = strcmp(td_bodies[b], "armsdown_female_ascii") == 0;
-        hk_orient_result r;
+        hkp_orient_result r;
         double *pos;
         double t0 = hkp_now();
         orient(&m, lm, HK_UNITS_AUTO, &r, &pos, out_lm);
@@ -106,7 +106,7 @@ static void test_bodies(void **state)
         double yaw = strcmp(td_bodies[b], "avg_male") == 0 ? 3.0 * M_PI / 180 : 0;
         double up_err = acos(fmin(1, r.rotation[5])) * 180 / M_PI;
         double front_exp[3] = {sin(yaw), -cos(yaw), 0};
-        double front_err = acos(fmin(1, hk_v3_dot(r.rotation + 6, front_exp))) * 180 / M_PI;
+        double front_err = acos(fmin(1, hkp_v3_dot(r.rotation + 6, front_exp))) * 180 / M_PI;
         int sel = lm_index(out_lm, "Sellion"), cer = lm_index(out_lm, "Cervicale");
         print_message("%-22s units %s (median %.2f mm, other %.0f mm) pairs %u votes %u/%u "
                       "height %.3f m, min y %.4f, Sellion y %.3f, up err %.2f deg, front err %.2f "
@@ -170,18 +170,18 @@ static void test_bodies(void **state)
             m2.positions = malloc(3 * (size_t)m.vertex_count * sizeof(double));
             for (uint32_t v = 0; v < m.vertex_count; v++) {
                 double q[3];
-                hk_m3_mul_v3(q, R, m.positions + 3 * v);
-                hk_v3_madd(m2.positions + 3 * v, q, shifts[k], mscale);
+                hkp_m3_mul_v3(q, R, m.positions + 3 * v);
+                hkp_v3_madd(m2.positions + 3 * v, q, shifts[k], mscale);
             }
             hk_landmark lm2[73], out2[73];
             memcpy(lm2, lm, sizeof lm2);
             for (int i = 0; i < 73; i++)
                 if (lm2[i].flags & HK_LANDMARK_PRESENT) {
                     double q[3];
-                    hk_m3_mul_v3(q, R, lm[i].point);
-                    hk_v3_madd(lm2[i].point, q, shifts[k], 1000.0);
+                    hkp_m3_mul_v3(q, R, lm[i].point);
+                    hkp_v3_madd(lm2[i].point, q, shifts[k], 1000.0);
                 }
-            hk_orient_result r2;
+            hkp_orient_result r2;
             double *pos2;
             orient(&m2, lm2, HK_UNITS_AUTO, &r2, &pos2, out2);
             double d = max_diff(pos, pos2, 3 * (size_t)m.vertex_count);
@@ -199,7 +199,7 @@ static void test_bodies(void **state)
             double f = is_mm ? 0.001 : 1000.0;
             for (size_t i = 0; i < 3 * (size_t)m.vertex_count; i++)
                 m3.positions[i] = m.positions[i] * f;
-            hk_orient_result r3;
+            hkp_orient_result r3;
             double *pos3;
             hk_landmark out3[73];
             orient(&m3, lm, HK_UNITS_AUTO, &r3, &pos3, out3);
@@ -228,7 +228,7 @@ static void test_missing_and_mirrored(void **state)
     assert_int_equal(td_load_ply(td_body_path(path, sizeof path, "avg_male", "scan.ply"), &m), 0);
     assert_int_equal(td_load_lnd(td_body_path(path, sizeof path, "avg_male", "scan.lnd"), lm), 71);
     assert_false(lm[lm_index(lm, "Rt. Tragion")].flags & HK_LANDMARK_PRESENT);
-    hk_orient_result r0, r;
+    hkp_orient_result r0, r;
     double *pos0, *pos;
     orient(&m, lm, HK_UNITS_AUTO, &r0, &pos0, out_lm);
     /* drop the whole head and one ankle: neck and the other foot landmarks still orient it */
@@ -239,7 +239,7 @@ static void test_missing_and_mirrored(void **state)
     for (size_t i = 0; i < sizeof drop / sizeof drop[0]; i++)
         lm2[lm_index(lm2, drop[i])].flags = 0;
     orient(&m, lm2, HK_UNITS_AUTO, &r, &pos, out_lm);
-    double ang = acos(fmin(1, hk_v3_dot(r.rotation + 3, r0.rotation + 3))) * 180 / M_PI;
+    double ang = acos(fmin(1, hkp_v3_dot(r.rotation + 3, r0.rotation + 3))) * 180 / M_PI;
     print_message("up axis change with head landmarks removed: %.2f deg\n", ang);
     assert_true(ang < 3.0);
     free(pos);
@@ -250,11 +250,11 @@ static void test_missing_and_mirrored(void **state)
     memcpy(lm3, lm, sizeof lm3);
     for (int i = 0; i < 73; i++)
         lm3[i].point[0] = -lm3[i].point[0];
-    hk_orient_params p = {HK_UNITS_AUTO, 0.001, HK_FLOOR_MESH, NULL};
+    hkp_orient_params p = {HK_UNITS_AUTO, 0.001, HK_FLOOR_MESH, NULL};
     hkp_diag err = {{0}, NULL, NULL};
     for (uint32_t v = 0; v < m.vertex_count; v++)
         m.positions[3 * v] = -m.positions[3 * v];
-    assert_int_equal(hk_orient_compute(lm3, 73, m.positions, m.vertex_count, &p, &r, &err),
+    assert_int_equal(hkp_orient_compute(lm3, 73, m.positions, m.vertex_count, &p, &r, &err),
                      HK_ERR_INPUT);
     HK_ASSERT_CONTAINS(err.err, "mirrored");
 
@@ -263,7 +263,7 @@ static void test_missing_and_mirrored(void **state)
     memcpy(none, lm, sizeof none);
     for (int i = 0; i < 73; i++)
         none[i].flags = 0;
-    assert_int_equal(hk_orient_compute(none, 73, m.positions, m.vertex_count, &p, &r, &err),
+    assert_int_equal(hkp_orient_compute(none, 73, m.positions, m.vertex_count, &p, &r, &err),
                      HK_ERR_INPUT);
     free(pos0);
     td_mesh_free(&m);

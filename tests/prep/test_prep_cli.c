@@ -60,13 +60,13 @@ static void run_body(const char *body, const char *units)
     char *ply = hk_path(out, "body.ply");
     td_mesh m;
     assert_int_equal(td_load_ply(ply, &m), 0);
-    hk_mesh_topo t;
-    hk_topo_summary s;
-    assert_int_equal(hk_topo_build(&t, m.vertex_count, m.triangles, m.triangle_count, NULL), 0);
-    assert_int_equal(hk_topo_summarize(&t, &s), 0);
+    hkp_mesh_topo t;
+    hkp_topo_summary s;
+    assert_int_equal(hkp_topo_build(&t, m.vertex_count, m.triangles, m.triangle_count, NULL), 0);
+    assert_int_equal(hkp_topo_summarize(&t, &s), 0);
     assert_int_equal(s.components_by_edge, 1);
     assert_true(s.edge_manifold && s.oriented);
-    hk_topo_free(&t);
+    hkp_topo_free(&t);
     double ymin = INFINITY, ymax = -INFINITY;
     for (uint32_t v = 0; v < m.vertex_count; v++) {
         ymin = fmin(ymin, m.positions[3 * v + 1]);

@@ -49,9 +49,9 @@ static inline hk_status stt_run(int qem, const double *pos, const uint8_t *col, 
     hk_mesh in = {sizeof(hk_mesh), flags, nv, nt, (double *)pos, NULL, (uint8_t *)col,
                   (uint32_t *)tri};
     hk_mesh out = {sizeof(hk_mesh), flags, nv, nt, r->positions, NULL, r->colors, r->triangles};
-    hk_simplify_stats st;
-    hk_status s = qem ? hk_qem_simplify(&in, opts, &out, r->source_vertex, &st, err)
-                      : hk_cluster_simplify(&in, opts, &out, r->source_vertex, &st, err);
+    hkp_simplify_stats st;
+    hk_status s = qem ? hkp_qem_simplify(&in, opts, &out, r->source_vertex, &st, err)
+                      : hkp_cluster_simplify(&in, opts, &out, r->source_vertex, &st, err);
     if (s != HK_OK) {
         stt_result_free(r); /* a failed run leaves nothing to free, as the tests expect */
         return s;
@@ -64,14 +64,14 @@ static inline hk_status stt_run(int qem, const double *pos, const uint8_t *col, 
 }
 
 static inline hk_status stt_qem(const double *pos, const uint8_t *col, uint32_t nv,
-                                const uint32_t *tri, uint32_t nt, const hk_qem_opts *o,
+                                const uint32_t *tri, uint32_t nt, const hkp_qem_opts *o,
                                 stt_result *r, hkp_diag *err)
 {
     return stt_run(1, pos, col, nv, tri, nt, o, r, err);
 }
 
 static inline hk_status stt_cluster(const double *pos, const uint8_t *col, uint32_t nv,
-                                    const uint32_t *tri, uint32_t nt, const hk_cluster_opts *o,
+                                    const uint32_t *tri, uint32_t nt, const hkp_cluster_opts *o,
                                     stt_result *r, hkp_diag *err)
 {
     return stt_run(0, pos, col, nv, tri, nt, o, r, err);
@@ -101,19 +101,19 @@ typedef struct stt_topo {
 static inline int stt_topology(const double *pos, uint32_t nv, const uint32_t *tri, uint32_t nt,
                                stt_topo *o)
 {
-    hk_mesh_topo t;
-    hk_topo_summary s;
-    if (hk_topo_build(&t, nv, tri, nt, NULL))
+    hkp_mesh_topo t;
+    hkp_topo_summary s;
+    if (hkp_topo_build(&t, nv, tri, nt, NULL))
         return -1;
-    int rc = hk_topo_summarize(&t, &s);
-    hk_topo_free(&t);
+    int rc = hkp_topo_summarize(&t, &s);
+    hkp_topo_free(&t);
     if (rc)
         return -1;
     o->euler = (long long)s.euler;
     o->components = s.components_by_edge;
     o->boundary_loops = s.boundary_loops;
     hk_mesh m = {sizeof(hk_mesh), 0, nv, nt, (double *)pos, NULL, NULL, (uint32_t *)tri};
-    return hk_measure_defects(&m, &o->nonmanifold_edges, &o->duplicate_faces);
+    return hkp_measure_defects(&m, &o->nonmanifold_edges, &o->duplicate_faces);
 }
 
 typedef struct stt_boundary {
@@ -134,19 +134,19 @@ static inline int stt_boundary_get(const double *pos, uint32_t nv, const uint32_
                                    uint32_t nt, stt_boundary *b)
 {
     memset(b, 0, sizeof(*b));
-    hk_mesh_topo t;
-    if (hk_topo_build(&t, nv, tri, nt, NULL))
+    hkp_mesh_topo t;
+    if (hkp_topo_build(&t, nv, tri, nt, NULL))
         return -1;
     uint8_t *on = calloc(nv ? nv : 1, 1);
     b->sorted = malloc(3 * sizeof(double) * (nv ? nv : 1));
-    hk_topo_loops loops;
-    if (!on || !b->sorted || hk_topo_boundary_loops(&t, &loops)) {
+    hkp_topo_loops loops;
+    if (!on || !b->sorted || hkp_topo_boundary_loops(&t, &loops)) {
         free(on);
-        hk_topo_free(&t);
+        hkp_topo_free(&t);
         return -1;
     }
     b->loops = loops.count;
-    hk_topo_loops_free(&loops);
+    hkp_topo_loops_free(&loops);
     for (uint32_t e = 0; e < t.edge_count; e++)
         if (t.edge_flags[e] & HK_EDGE_BOUNDARY)
             on[t.edge_v[2 * e]] = on[t.edge_v[2 * e + 1]] = 1;
@@ -157,7 +157,7 @@ static inline int stt_boundary_get(const double *pos, uint32_t nv, const uint32_
         }
     qsort(b->sorted, b->count, 3 * sizeof(double), stt_cmp_p3);
     free(on);
-    hk_topo_free(&t);
+    hkp_topo_free(&t);
     return 0;
 }
 
@@ -173,9 +173,9 @@ static inline double stt_color_rms(const stm_mesh *in, const stt_result *r)
     hk_mesh a = {sizeof(hk_mesh), HK_MESH_COLORS, in->nv, in->nt, in->pos, NULL, in->col, in->tri};
     hk_mesh b = {sizeof(hk_mesh), HK_MESH_COLORS, r->vertex_count, r->triangle_count,
                  r->positions, NULL, r->colors, r->triangles};
-    hk_measure_opts o = {50000, 7, 1.0, NULL};
-    hk_measure_result res;
-    if (hk_measure_meshes(&a, &b, &o, &res))
+    hkp_measure_opts o = {50000, 7, 1.0, NULL};
+    hkp_measure_result res;
+    if (hkp_measure_meshes(&a, &b, &o, &res))
         return INFINITY;
     return res.color_rms;
 }

@@ -14,10 +14,10 @@ void stm_free(stm_mesh *m)
     memset(m, 0, sizeof(*m));
 }
 
-static uint32_t midpoint(hk_u64map *map, double *pos, uint32_t *nv, uint32_t a, uint32_t b)
+static uint32_t midpoint(hkp_u64map *map, double *pos, uint32_t *nv, uint32_t a, uint32_t b)
 {
     uint64_t key = a < b ? ((uint64_t)a << 32 | b) : ((uint64_t)b << 32 | a);
-    uint32_t got = hk_u64map_put(map, key, *nv);
+    uint32_t got = hkp_u64map_put(map, key, *nv);
     if (got != *nv)
         return got;
     double *p = pos + 3 * (size_t)*nv;
@@ -64,8 +64,8 @@ int stm_icosphere(stm_mesh *m, int level)
     m->nt = 20;
     memcpy(m->tri, f0, sizeof(f0));
     for (int lv = 0; lv < level; lv++) {
-        hk_u64map map;
-        if (hk_u64map_init(&map, 3 * (size_t)m->nt)) {
+        hkp_u64map map;
+        if (hkp_u64map_init(&map, 3 * (size_t)m->nt)) {
             free(tmp);
             stm_free(m);
             return -1;
@@ -80,7 +80,7 @@ int stm_icosphere(stm_mesh *m, int level)
             memcpy(tmp + 3 * (size_t)n, q, sizeof(q));
             n += 4;
         }
-        hk_u64map_free(&map);
+        hkp_u64map_free(&map);
         memcpy(m->tri, tmp, 3 * (size_t)n * sizeof(uint32_t));
         m->nt = n;
     }

@@ -14,7 +14,7 @@ static void test_cluster_sphere(void **state)
     (void)state;
     stm_mesh m;
     assert_int_equal(stm_icosphere(&m, 6), 0);
-    hk_cluster_opts o = {0.0, 2000};
+    hkp_cluster_opts o = {0.0, 2000};
     stt_result r;
     hkp_diag err = {{0}, NULL, NULL};
     assert_int_equal(stt_cluster(m.pos, NULL, m.nv, m.tri, m.nt, &o, &r, &err),
@@ -39,7 +39,7 @@ static void test_cluster_sphere(void **state)
     stt_result_free(&r);
 
     /* An explicit cell size is used as given; a bad index is reported. */
-    hk_cluster_opts o2 = {0.5, 0};
+    hkp_cluster_opts o2 = {0.5, 0};
     assert_int_equal(stt_cluster(m.pos, NULL, m.nv, m.tri, m.nt, &o2, &r, &err),
                      0);
     assert_true(r.max_error == 0.5);

@@ -25,8 +25,8 @@ static void test_sphere_radius(void **state)
 {
     stm_mesh m;
     assert_int_equal(stm_icosphere(&m, 6), 0); /* 81920 triangles */
-    hk_qem_opts o;
-    hk_qem_opts_default(&o);
+    hkp_qem_opts o;
+    hkp_qem_opts_default(&o);
     o.strategy = strategy_of(state);
     o.ratio = 0.01;
     stt_result r;
@@ -66,8 +66,8 @@ static void test_plane_stays_planar(void **state)
 {
     stm_mesh m;
     assert_int_equal(stm_plane(&m, 200), 0); /* 80000 triangles, 800 boundary vertices */
-    hk_qem_opts o;
-    hk_qem_opts_default(&o);
+    hkp_qem_opts o;
+    hkp_qem_opts_default(&o);
     o.strategy = strategy_of(state);
     o.target_faces = 2500;
     stt_result r;
@@ -141,8 +141,8 @@ static void test_color_edge_sharp(void **state)
         m.col[3 * i + 1] = 0;
         m.col[3 * i + 2] = red ? 0 : 255;
     }
-    hk_qem_opts o;
-    hk_qem_opts_default(&o);
+    hkp_qem_opts o;
+    hkp_qem_opts_default(&o);
     o.strategy = strategy_of(state);
     o.target_faces = 2000;
     stt_result r;
@@ -185,8 +185,8 @@ static stm_mesh holey_mesh(void)
 static void test_holes_and_topology(void **state)
 {
     stm_mesh m = holey_mesh();
-    hk_qem_opts o;
-    hk_qem_opts_default(&o);
+    hkp_qem_opts o;
+    hkp_qem_opts_default(&o);
     o.strategy = strategy_of(state);
     o.target_faces = 1500;
     stt_result r;
@@ -222,8 +222,8 @@ static void test_holes_and_topology(void **state)
 static void test_deterministic(void **state)
 {
     stm_mesh m = holey_mesh();
-    hk_qem_opts o;
-    hk_qem_opts_default(&o);
+    hkp_qem_opts o;
+    hkp_qem_opts_default(&o);
     o.strategy = strategy_of(state);
     o.target_faces = 3000;
     stt_result a, b;
@@ -246,8 +246,8 @@ static void test_deterministic(void **state)
 static void test_output_in_input_order(void **state)
 {
     stm_mesh m = holey_mesh();
-    hk_qem_opts o;
-    hk_qem_opts_default(&o);
+    hkp_qem_opts o;
+    hkp_qem_opts_default(&o);
     o.strategy = strategy_of(state);
     o.target_faces = 2000;
     stt_result r;
@@ -280,8 +280,8 @@ static void test_max_error_stops(void **state)
 {
     stm_mesh m;
     assert_int_equal(stm_icosphere(&m, 5), 0);
-    hk_qem_opts o;
-    hk_qem_opts_default(&o);
+    hkp_qem_opts o;
+    hkp_qem_opts_default(&o);
     o.strategy = strategy_of(state);
     o.target_faces = 100;
     o.max_error = 1e-3;
@@ -300,8 +300,8 @@ static void test_bad_input(void **state)
 {
     double pos[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
     uint32_t tri[6] = {0, 1, 2, 0, 2, 7};
-    hk_qem_opts o;
-    hk_qem_opts_default(&o);
+    hkp_qem_opts o;
+    hkp_qem_opts_default(&o);
     o.strategy = strategy_of(state);
     stt_result r;
     hkp_diag err = {{0}, NULL, NULL};
@@ -332,8 +332,8 @@ static void small_sphere_error(int face_weight, int strategy, uint32_t *small_fa
         s.pos[i] *= 0.05;
     const double off[3] = {3.0, 0.0, 0.0};
     assert_int_equal(stm_append(&m, &s, off), 0);
-    hk_qem_opts o;
-    hk_qem_opts_default(&o);
+    hkp_qem_opts o;
+    hkp_qem_opts_default(&o);
     o.strategy = strategy;
     o.face_weight = face_weight;
     o.target_faces = 2000;

@@ -11,7 +11,7 @@
 #include "hk_isosurface.h"
 #include "mesh_check.h"
 
-static float *sphere_grid(hk_iso_grid *g, uint32_t n, double r, double cx)
+static float *sphere_grid(hkp_iso_grid *g, uint32_t n, double r, double cx)
 {
     float *v = malloc((size_t)n * n * n * sizeof *v);
     double h = 2.4 * r / (n - 1);
@@ -35,10 +35,10 @@ static float *sphere_grid(hk_iso_grid *g, uint32_t n, double r, double cx)
 static void test_sphere(void **state)
 {
     (void)state;
-    hk_iso_grid g;
+    hkp_iso_grid g;
     float *v = sphere_grid(&g, 48, 1.0, 0.3);
-    hk_iso_mesh m;
-    assert_int_equal(hk_isosurface_extract(&g, 0.0f, &m, NULL), HK_OK);
+    hkp_iso_mesh m;
+    assert_int_equal(hkp_isosurface_extract(&g, 0.0f, &m, NULL), HK_OK);
     mesh_stats st = mesh_check(m.positions, m.vertex_count, m.triangles, m.triangle_count);
     assert_true(st.edge_manifold && st.oriented);
     assert_int_equal(st.degenerate, 0);
@@ -54,7 +54,7 @@ static void test_sphere(void **state)
         double r = sqrt((p[0] - 0.3) * (p[0] - 0.3) + p[1] * p[1] + p[2] * p[2]);
         assert_true(fabs(r - 1.0) < 0.3 * g.spacing[0]);
     }
-    hk_iso_mesh_free(&m);
+    hkp_iso_mesh_free(&m);
     free(v);
 }
 
@@ -64,7 +64,7 @@ static void test_touching_border_and_torus(void **state)
     /* a torus cut by the grid border is still closed (virtual outside padding) */
     uint32_t n = 40;
     float *v = malloc((size_t)n * n * n * sizeof *v);
-    hk_iso_grid g = {{n, n, n}, {-1.0, -1.0, -0.3}, {2.0 / (n - 1), 2.0 / (n - 1), 0.6 / (n - 1)},
+    hkp_iso_grid g = {{n, n, n}, {-1.0, -1.0, -0.3}, {2.0 / (n - 1), 2.0 / (n - 1), 0.6 / (n - 1)},
                      v};
     for (uint32_t k = 0; k < n; k++)
         for (uint32_t j = 0; j < n; j++)
@@ -74,25 +74,25 @@ static void test_touching_border_and_torus(void **state)
                 double q = sqrt(x * x + y * y) - 0.6;
                 v[((size_t)k * n + j) * n + i] = (float)(sqrt(q * q + z * z) - 0.35);
             }
-    hk_iso_mesh m;
-    assert_int_equal(hk_isosurface_extract(&g, 0.0f, &m, NULL), HK_OK);
+    hkp_iso_mesh m;
+    assert_int_equal(hkp_isosurface_extract(&g, 0.0f, &m, NULL), HK_OK);
     mesh_stats st = mesh_check(m.positions, m.vertex_count, m.triangles, m.triangle_count);
     assert_true(st.edge_manifold && st.oriented);
     assert_int_equal(st.boundary_edges, 0);
     assert_int_equal(st.components, 1);
     assert_int_equal(st.euler, 0); /* genus 1 */
     assert_true(st.volume > 0);
-    hk_iso_mesh_free(&m);
+    hkp_iso_mesh_free(&m);
 
     /* exact zeros at samples: still non-degenerate and manifold */
     for (size_t i = 0; i < (size_t)n * n * n; i++)
         v[i] = (float)((int)(v[i] * 20.0f)) / 20.0f;
-    assert_int_equal(hk_isosurface_extract(&g, 0.0f, &m, NULL), HK_OK);
+    assert_int_equal(hkp_isosurface_extract(&g, 0.0f, &m, NULL), HK_OK);
     st = mesh_check(m.positions, m.vertex_count, m.triangles, m.triangle_count);
     assert_true(st.edge_manifold && st.oriented);
     assert_int_equal(st.degenerate, 0);
     assert_int_equal(st.boundary_edges, 0);
-    hk_iso_mesh_free(&m);
+    hkp_iso_mesh_free(&m);
     free(v);
 }
 
@@ -101,29 +101,29 @@ static void test_bad_input(void **state)
     (void)state;
     float v[8] = {1, 1, 1, 1, 1, 1, 1, 0};
     v[3] = (float)NAN;
-    hk_iso_grid g = {{2, 2, 2}, {0, 0, 0}, {1, 1, 1}, v};
-    hk_iso_mesh m;
+    hkp_iso_grid g = {{2, 2, 2}, {0, 0, 0}, {1, 1, 1}, v};
+    hkp_iso_mesh m;
     hkp_diag err = {{0}, NULL, NULL};
-    assert_int_equal(hk_isosurface_extract(&g, 0.5f, &m, &err), HK_ERR_INPUT);
+    assert_int_equal(hkp_isosurface_extract(&g, 0.5f, &m, &err), HK_ERR_INPUT);
     assert_non_null(strstr(err.err, "sample 1,1,0"));
-    hk_iso_mesh_free(&m);
+    hkp_iso_mesh_free(&m);
     g.spacing[1] = 0;
     v[3] = 1;
-    assert_int_equal(hk_isosurface_extract(&g, 0.5f, &m, &err), HK_ERR_INPUT);
-    hk_iso_mesh_free(&m);
+    assert_int_equal(hkp_isosurface_extract(&g, 0.5f, &m, &err), HK_ERR_INPUT);
+    hkp_iso_mesh_free(&m);
     /* a single inside sample makes a closed octahedron-like cell cluster */
     g.spacing[1] = 1;
     for (int i = 0; i < 8; i++)
         v[i] = 1;
     v[0] = 0;
-    assert_int_equal(hk_isosurface_extract(&g, 0.5f, &m, &err), HK_OK);
+    assert_int_equal(hkp_isosurface_extract(&g, 0.5f, &m, &err), HK_OK);
     mesh_stats st = mesh_check(m.positions, m.vertex_count, m.triangles, m.triangle_count);
     assert_true(m.triangle_count > 0);
     assert_true(st.edge_manifold && st.oriented);
     assert_int_equal(st.boundary_edges, 0);
     assert_int_equal(st.euler, 2);
     assert_true(st.volume > 0);
-    hk_iso_mesh_free(&m);
+    hkp_iso_mesh_free(&m);
 }
 
 int main(void)

@@ -18,15 +18,15 @@ static const double floor_mm = HK_SYNTH_FLOOR_Z_M * 1000.0;
 
 static int lm(const char *name)
 {
-    int i = hk_caesar_landmark_index(name);
+    int i = hkp_caesar_landmark_index(name);
     assert_true(i >= 0);
     return i;
 }
 
-static void generate(const hk_synth_params *p, hk_synth_body *b)
+static void generate(const hkp_synth_params *p, hkp_synth_body *b)
 {
     hkp_diag err = {{0}, NULL, NULL};
-    int rc = hk_synth_body_generate(p, b, &err);
+    int rc = hkp_synth_body_generate(p, b, &err);
     if (rc)
         print_error("%s\n", err.err);
     assert_int_equal(rc, 0);
@@ -34,7 +34,7 @@ static void generate(const hk_synth_params *p, hk_synth_body *b)
     assert_true(b->vertex_count > 1000);
 }
 
-static double zmax(const hk_synth_body *b)
+static double zmax(const hkp_synth_body *b)
 {
     double z = -1e30;
     for (uint32_t v = 0; v < b->vertex_count; v++)
@@ -43,7 +43,7 @@ static double zmax(const hk_synth_body *b)
     return z;
 }
 
-static double zmin(const hk_synth_body *b)
+static double zmin(const hkp_synth_body *b)
 {
     double z = 1e30;
     for (uint32_t v = 0; v < b->vertex_count; v++)
@@ -55,10 +55,10 @@ static double zmin(const hk_synth_body *b)
 static void test_closed_body(void **state)
 {
     (void)state;
-    hk_synth_params p;
-    hk_synth_params_default(&p);
+    hkp_synth_params p;
+    hkp_synth_params_default(&p);
     p.holes = 0;
-    hk_synth_body b;
+    hkp_synth_body b;
     generate(&p, &b);
     mesh_stats st = mesh_check(b.positions, b.vertex_count, b.triangles, b.triangle_count);
     print_message("closed: V %u F %u, grid %.2f mm, volume %.1f L, euler %ld\n", b.vertex_count,
@@ -77,15 +77,15 @@ static void test_closed_body(void **state)
     /* feet rest on the platform */
     assert_true(zmin(&b) - HK_SYNTH_FLOOR_Z_M >= 0.0);
     assert_true(zmin(&b) - HK_SYNTH_FLOOR_Z_M < 0.005);
-    hk_synth_body_free(&b);
+    hkp_synth_body_free(&b);
 }
 
 static void test_default_body(void **state)
 {
     (void)state;
-    hk_synth_params p;
-    hk_synth_params_default(&p);
-    hk_synth_body b;
+    hkp_synth_params p;
+    hkp_synth_params_default(&p);
+    hkp_synth_body b;
     generate(&p, &b);
     mesh_stats st = mesh_check(b.positions, b.vertex_count, b.triangles, b.triangle_count);
     print_message("holes: V %u F %u (before holes %u), loops %u, holes %u, volume %.1f L\n",
@@ -123,7 +123,7 @@ static void test_default_body(void **state)
         if (d > worst)
             worst = d;
         if (d > 2.0)
-            print_error("%s is %.2f mm off the surface\n", hk_caesar_landmark_names[i], d);
+            print_error("%s is %.2f mm off the surface\n", hkp_caesar_landmark_names[i], d);
         assert_true(d <= 2.0);
     }
     print_message("worst landmark distance %.3f mm\n", worst);
@@ -131,7 +131,7 @@ static void test_default_body(void **state)
     /* anatomical order */
     const double(*L)[3] = (const double(*)[3])b.landmarks_mm;
     for (int i = 0; i < HK_CAESAR_LANDMARK_COUNT; i++) {
-        const char *nm = hk_caesar_landmark_names[i];
+        const char *nm = hkp_caesar_landmark_names[i];
         if (strncmp(nm, "Lt. ", 4) == 0) {
             char rt[80];
             snprintf(rt, sizeof rt, "Rt. %s", nm + 4);
@@ -174,17 +174,17 @@ static void test_default_body(void **state)
     /* everything between the platform and the top of the head */
     for (int i = 0; i < HK_CAESAR_LANDMARK_COUNT; i++)
         assert_true(L[i][2] > floor_mm && L[i][2] < floor_mm + 1750.0);
-    hk_synth_body_free(&b);
+    hkp_synth_body_free(&b);
 }
 
 static void test_determinism_and_seeds(void **state)
 {
     (void)state;
-    hk_synth_params p;
-    hk_synth_params_default(&p);
+    hkp_synth_params p;
+    hkp_synth_params_default(&p);
     p.target_triangles = 30000;
     p.seed = 7;
-    hk_synth_body a, b, c;
+    hkp_synth_body a, b, c;
     generate(&p, &a);
     generate(&p, &b);
     assert_int_equal(a.vertex_count, b.vertex_count);
@@ -200,17 +200,17 @@ static void test_determinism_and_seeds(void **state)
                  memcmp(a.positions, c.positions, sizeof(double) * 3 * a.vertex_count) != 0;
     assert_true(differ);
     assert_true(memcmp(a.landmarks_mm, c.landmarks_mm, sizeof a.landmarks_mm) != 0);
-    hk_synth_body_free(&a);
-    hk_synth_body_free(&b);
-    hk_synth_body_free(&c);
+    hkp_synth_body_free(&a);
+    hkp_synth_body_free(&b);
+    hkp_synth_body_free(&c);
 }
 
 static void test_variants(void **state)
 {
     (void)state;
     /* male, tall, heavy, mm units, yawed, arms further out: still one valid body */
-    hk_synth_params p;
-    hk_synth_params_default(&p);
+    hkp_synth_params p;
+    hkp_synth_params_default(&p);
     p.female = 0;
     p.stature_m = 1.92;
     p.build = 1.3;
@@ -219,7 +219,7 @@ static void test_variants(void **state)
     p.arm_abduction_deg = 35;
     p.target_triangles = 40000;
     p.seed = 3;
-    hk_synth_body b;
+    hkp_synth_body b;
     generate(&p, &b);
     mesh_stats st = mesh_check(b.positions, b.vertex_count, b.triangles, b.triangle_count);
     print_message("male: V %u F %u loops %u volume %.1f L\n", b.vertex_count, b.triangle_count,
@@ -237,30 +237,30 @@ static void test_variants(void **state)
     double fx = sel[0] - nu[0], fy = sel[1] - nu[1];
     double ang = atan2(fx, -fy) * 180.0 / 3.14159265358979;
     assert_true(fabs(ang - 30.0) < 8.0);
-    hk_synth_body_free(&b);
+    hkp_synth_body_free(&b);
 }
 
 static void test_bad_parameters(void **state)
 {
     (void)state;
-    hk_synth_params p;
-    hk_synth_body b;
+    hkp_synth_params p;
+    hkp_synth_body b;
     hkp_diag err = {{0}, NULL, NULL};
-    hk_synth_params_default(&p);
+    hkp_synth_params_default(&p);
     p.stature_m = 0.3;
-    assert_int_not_equal(hk_synth_body_generate(&p, &b, &err), 0);
+    assert_int_not_equal(hkp_synth_body_generate(&p, &b, &err), 0);
     assert_non_null(strstr(err.err, "stature"));
-    hk_synth_body_free(&b);
-    hk_synth_params_default(&p);
+    hkp_synth_body_free(&b);
+    hkp_synth_params_default(&p);
     p.target_triangles = 10;
-    assert_int_not_equal(hk_synth_body_generate(&p, &b, &err), 0);
+    assert_int_not_equal(hkp_synth_body_generate(&p, &b, &err), 0);
     assert_non_null(strstr(err.err, "target_triangles"));
-    hk_synth_body_free(&b);
-    hk_synth_params_default(&p);
+    hkp_synth_body_free(&b);
+    hkp_synth_params_default(&p);
     p.waist_m = 5.0;
-    assert_int_not_equal(hk_synth_body_generate(&p, &b, &err), 0);
+    assert_int_not_equal(hkp_synth_body_generate(&p, &b, &err), 0);
     assert_non_null(strstr(err.err, "waist"));
-    hk_synth_body_free(&b);
+    hkp_synth_body_free(&b);
 }
 
 int main(void)

@@ -159,12 +159,12 @@ static uint32_t tm_sphere(tmesh *m, const double ctr[3], double r)
 
 /* Joints A (root, y = 0.2) and B (y = 1): bone A->B is A's, B's tip bone runs 0.8 of the way
  * to the top (y = 1.8), so the bones mirror each other about y = 1. */
-static void cyl_bones(const tmesh *m, hk_bones *b)
+static void cyl_bones(const tmesh *m, hkp_bones *b)
 {
     hk_joint j[2] = {{"a", -1, 0, {0, 0.2, 0}}, {"b", 0, 0, {0, 1.0, 0}}};
     hk_skeleton sk = {sizeof sk, 2, 1, 0, j};
     hkp_diag err = {{0}, NULL, NULL};
-    assert_int_equal(hk_bones_build(&sk, NULL, m->P, m->V, 0.8, b, &err), 0);
+    assert_int_equal(hkp_bones_build(&sk, NULL, m->P, m->V, 0.8, b, &err), 0);
     assert_int_equal(b->count, 2);
     assert_int_equal(b->items[1].joint, 1);
     assert_true(fabs(b->items[1].b[1] - 1.8) < 1e-12);
@@ -213,25 +213,25 @@ static void check_cylinder(const double *W, double sym_tol, int first, int last,
     assert_true(fabs(W[2 * RV(CYL_RINGS / 2, 0)] - 0.5) < sym_tol);
 }
 
-static const hk_heat_opts heat_defaults = {1e-4, 1e-4, 80, NULL, 3, 3, NULL};
-static const hk_geo_opts geo_defaults = {256, 0.2, 4, 1e-4, NULL, NULL};
+static const hkp_heat_opts heat_defaults = {1e-4, 1e-4, 80, NULL, 3, 3, NULL};
+static const hkp_geo_opts geo_defaults = {256, 0.2, 4, 1e-4, NULL, NULL};
 
 static void test_heat_cylinder(void **state)
 {
     (void)state;
     tmesh m = {0};
     tm_cylinder(&m);
-    hk_bones b;
+    hkp_bones b;
     cyl_bones(&m, &b);
     double *W = malloc((size_t)m.V * 2 * sizeof *W);
-    hk_heat_stats st;
+    hkp_heat_stats st;
     hkp_diag err = {{0}, NULL, NULL};
-    assert_int_equal(hk_heat_weights(m.P, m.V, m.tri, m.T, &b, &heat_defaults, W, &st, &err),
+    assert_int_equal(hkp_heat_weights(m.P, m.V, m.tri, m.T, &b, &heat_defaults, W, &st, &err),
                      0);
     assert_int_equal(st.fallback, 0);
     check_cylinder(W, 1e-5, 0, CYL_RINGS - 1, "heat");
     free(W);
-    hk_bones_free(&b);
+    hkp_bones_free(&b);
     tm_free(&m);
 }
 
@@ -240,12 +240,12 @@ static void test_geodesic_cylinder(void **state)
     (void)state;
     tmesh m = {0};
     tm_cylinder(&m);
-    hk_bones b;
+    hkp_bones b;
     cyl_bones(&m, &b);
     double *W = malloc((size_t)m.V * 2 * sizeof *W);
-    hk_geo_stats st;
+    hkp_geo_stats st;
     hkp_diag err = {{0}, NULL, NULL};
-    assert_int_equal(hk_geodesic_weights(m.P, m.V, m.tri, m.T, &b, &geo_defaults, W, &st, &err),
+    assert_int_equal(hkp_geodesic_weights(m.P, m.V, m.tri, m.T, &b, &geo_defaults, W, &st, &err),
                      0);
     assert_int_equal(st.fallback, 0);
     /* the solid is the cylinder: pi R^2 * 2 in voxels of (2 / 256)^3, within the shell's
@@ -256,7 +256,7 @@ static void test_geodesic_cylinder(void **state)
     assert_true(fabs((double)st.solid_voxels - expect) < 0.08 * expect);
     check_cylinder(W, 1e-5, 4, CYL_RINGS - 5, "geodesic"); /* y 0.2 .. 1.8 */
     free(W);
-    hk_bones_free(&b);
+    hkp_bones_free(&b);
     tm_free(&m);
 }
 
@@ -269,23 +269,23 @@ static void run_extra(int which, int geodesic)
     double c_island[3] = {0.6, 1.0, 0.0}, c_inner[3] = {0.15, 1.4, 0.0};
     uint32_t extra = which == 0 ? tm_sphere(&m, c_island, 0.1) : tm_sphere(&m, c_inner, 0.05);
     assert_int_equal(extra, 642);
-    hk_bones b;
+    hkp_bones b;
     cyl_bones(&m, &b);
     double *W = malloc((size_t)m.V * 2 * sizeof *W);
     hkp_diag err = {{0}, NULL, NULL};
     uint32_t fallback;
     uint8_t *mask = calloc(m.V, 1);
     if (geodesic) {
-        hk_geo_stats st;
-        hk_geo_opts go = geo_defaults;
+        hkp_geo_stats st;
+        hkp_geo_opts go = geo_defaults;
         go.fallback = mask;
-        assert_int_equal(hk_geodesic_weights(m.P, m.V, m.tri, m.T, &b, &go, W, &st, &err), 0);
+        assert_int_equal(hkp_geodesic_weights(m.P, m.V, m.tri, m.T, &b, &go, W, &st, &err), 0);
         fallback = st.fallback;
     } else {
-        hk_heat_stats st;
-        hk_heat_opts ho = heat_defaults;
+        hkp_heat_stats st;
+        hkp_heat_opts ho = heat_defaults;
         ho.fallback = mask;
-        assert_int_equal(hk_heat_weights(m.P, m.V, m.tri, m.T, &b, &ho, W, &st, &err), 0);
+        assert_int_equal(hkp_heat_weights(m.P, m.V, m.tri, m.T, &b, &ho, W, &st, &err), 0);
         fallback = st.fallback;
     }
     print_message("%s, %s: %u fallback vertices of %u\n", which ? "inner surface" : "island",
@@ -333,7 +333,7 @@ static void run_extra(int which, int geodesic)
                 assert_true(W[2 * v] > 0.5f);
         }
     free(W);
-    hk_bones_free(&b);
+    hkp_bones_free(&b);
     tm_free(&m);
 }
 
@@ -361,7 +361,7 @@ static void test_geodesic_inner_surface(void **state)
 /* The synthetic body (open: scanner holes) and its skeleton, as an ABI skeleton. */
 typedef struct body_fix {
     tb_body b;
-    hk_skel skel;
+    hkp_skel skel;
     hk_joint joints[HK_HANIM_MAX_JOINTS];
     hk_skeleton sk;
     hk_landmarks lms;
@@ -370,17 +370,17 @@ typedef struct body_fix {
 static void body_make(body_fix *f)
 {
     assert_int_equal(tb_make(&f->b, 40000), 0);
-    hk_rules r;
+    hkp_rules r;
     hkp_diag err = {{0}, NULL, NULL};
-    assert_int_equal(hk_rules_parse(hk_hanim_joints_default_tsv, "default", &r, &err),
+    assert_int_equal(hkp_rules_parse(hkp_hanim_joints_default_tsv, "default", &r, &err),
                      0);
-    hk_skel_params p = {0, 0.01};
-    const hk_synth_body *s = &f->b.synth;
-    assert_int_equal(hk_skeleton_from_rules(&r, f->b.lm, HK_CAESAR_LANDMARK_COUNT, s->positions,
+    hkp_skel_params p = {0, 0.01};
+    const hkp_synth_body *s = &f->b.synth;
+    assert_int_equal(hkp_skeleton_from_rules(&r, f->b.lm, HK_CAESAR_LANDMARK_COUNT, s->positions,
                                             s->vertex_count, s->triangles, s->triangle_count,
                                             &p, &f->skel, &err),
                      0);
-    hk_rules_free(&r);
+    hkp_rules_free(&r);
     for (uint32_t j = 0; j < f->skel.count; j++) {
         memset(&f->joints[j], 0, sizeof f->joints[j]);
         snprintf(f->joints[j].name, HK_NAME_MAX, "%s", f->skel.joints[j].name);
@@ -392,9 +392,9 @@ static void body_make(body_fix *f)
 }
 
 /* The body scaled by s (mesh, joints and landmarks). */
-static double *body_weights(body_fix *f, double s, uint32_t *J, hk_heat_stats *st, int geodesic)
+static double *body_weights(body_fix *f, double s, uint32_t *J, hkp_heat_stats *st, int geodesic)
 {
-    const hk_synth_body *b = &f->b.synth;
+    const hkp_synth_body *b = &f->b.synth;
     size_t n3 = 3 * (size_t)b->vertex_count;
     double *P = malloc(n3 * sizeof *P);
     for (size_t i = 0; i < n3; i++)
@@ -412,23 +412,23 @@ static double *body_weights(body_fix *f, double s, uint32_t *J, hk_heat_stats *s
     hk_skeleton sk = f->sk;
     sk.joints = jj;
     hk_landmarks lms = {sizeof lms, HK_CAESAR_LANDMARK_COUNT, lm};
-    hk_bones bones;
+    hkp_bones bones;
     hkp_diag err = {{0}, NULL, NULL};
-    assert_int_equal(hk_bones_build(&sk, &lms, P, b->vertex_count, 0.9, &bones, &err),
+    assert_int_equal(hkp_bones_build(&sk, &lms, P, b->vertex_count, 0.9, &bones, &err),
                      0);
     *J = bones.joint_count;
     double *W = malloc((size_t)b->vertex_count * *J * sizeof *W);
-    hk_geo_stats gs;
-    int rc = geodesic ? hk_geodesic_weights(P, b->vertex_count, b->triangles, b->triangle_count,
+    hkp_geo_stats gs;
+    int rc = geodesic ? hkp_geodesic_weights(P, b->vertex_count, b->triangles, b->triangle_count,
                                             &bones, &geo_defaults, W, &gs, &err)
-                      : hk_heat_weights(P, b->vertex_count, b->triangles, b->triangle_count,
+                      : hkp_heat_weights(P, b->vertex_count, b->triangles, b->triangle_count,
                                         &bones, &heat_defaults, W, st, &err);
     if (geodesic)
         st->fallback = gs.fallback;
     if (rc)
         print_error("%s\n", err.err);
     assert_int_equal(rc, 0);
-    hk_bones_free(&bones);
+    hkp_bones_free(&bones);
     free(P);
     return W;
 }
@@ -438,7 +438,7 @@ static void scale_invariant(int geodesic)
     body_fix *f = calloc(1, sizeof *f);
     body_make(f);
     uint32_t J, J2, J3;
-    hk_heat_stats s1, s2, s3;
+    hkp_heat_stats s1, s2, s3;
     double *w1 = body_weights(f, 1, &J, &s1, geodesic);
     double *w2 = body_weights(f, 1000, &J2, &s2, geodesic);
     double *w3 = body_weights(f, 10, &J3, &s3, geodesic);
@@ -506,13 +506,13 @@ static void test_geodesic_respects_gaps(void **state)
                      {"b0", -1, 0, {bx, 0.2, 0}},
                      {"b1", 2, 0, {bx, 1.0, 0}}};
     hk_skeleton sk = {sizeof sk, 4, 1, 0, j};
-    hk_bones b;
+    hkp_bones b;
     hkp_diag err = {{0}, NULL, NULL};
-    assert_int_equal(hk_bones_build(&sk, NULL, m.P, m.V, 0.8, &b, &err), 0);
+    assert_int_equal(hkp_bones_build(&sk, NULL, m.P, m.V, 0.8, &b, &err), 0);
     assert_int_equal(b.count, 4);
     double *W = malloc((size_t)m.V * 4 * sizeof *W);
-    hk_geo_stats st;
-    int rc = hk_geodesic_weights(m.P, m.V, m.tri, m.T, &b, &geo_defaults, W, &st, &err);
+    hkp_geo_stats st;
+    int rc = hkp_geodesic_weights(m.P, m.V, m.tri, m.T, &b, &geo_defaults, W, &st, &err);
     if (rc)
         print_error("%s\n", err.err);
     assert_int_equal(rc, 0);
@@ -528,7 +528,7 @@ static void test_geodesic_respects_gaps(void **state)
         }
     }
     free(W);
-    hk_bones_free(&b);
+    hkp_bones_free(&b);
     tm_free(&m);
 }
 
@@ -544,27 +544,27 @@ static void test_cancel(void **state)
     (void)state;
     tmesh m = {0};
     tm_cylinder(&m);
-    hk_bones b;
+    hkp_bones b;
     cyl_bones(&m, &b);
     double *W = malloc((size_t)m.V * 2 * sizeof *W);
     hkp_diag err = {{0}, NULL, NULL};
     for (int after = 0; after < 3; after++) {
         int left = after;
-        hk_cancel c = {cancel_after, &left};
-        hk_heat_opts ho = heat_defaults;
+        hkp_cancel c = {cancel_after, &left};
+        hkp_heat_opts ho = heat_defaults;
         ho.cancel = &c;
-        hk_heat_stats hs;
-        assert_int_equal(hk_heat_weights(m.P, m.V, m.tri, m.T, &b, &ho, W, &hs, &err),
+        hkp_heat_stats hs;
+        assert_int_equal(hkp_heat_weights(m.P, m.V, m.tri, m.T, &b, &ho, W, &hs, &err),
                          HK_CORE_CANCELLED);
         left = after;
-        hk_geo_opts go = geo_defaults;
+        hkp_geo_opts go = geo_defaults;
         go.cancel = &c;
-        hk_geo_stats gs;
-        assert_int_equal(hk_geodesic_weights(m.P, m.V, m.tri, m.T, &b, &go, W, &gs, &err),
+        hkp_geo_stats gs;
+        assert_int_equal(hkp_geodesic_weights(m.P, m.V, m.tri, m.T, &b, &go, W, &gs, &err),
                          HK_CORE_CANCELLED);
     }
     free(W);
-    hk_bones_free(&b);
+    hkp_bones_free(&b);
     tm_free(&m);
 }
 
@@ -587,10 +587,10 @@ static void test_bones_body(void **state)
     (void)state;
     body_fix *f = calloc(1, sizeof *f);
     body_make(f);
-    const hk_synth_body *b = &f->b.synth;
-    hk_bones bones;
+    const hkp_synth_body *b = &f->b.synth;
+    hkp_bones bones;
     hkp_diag err = {{0}, NULL, NULL};
-    assert_int_equal(hk_bones_build(&f->sk, &f->lms, b->positions, b->vertex_count, 0.9, &bones,
+    assert_int_equal(hkp_bones_build(&f->sk, &f->lms, b->positions, b->vertex_count, 0.9, &bones,
                                     &err),
                      0);
     const hk_skeleton *sk = &f->sk;
@@ -602,7 +602,7 @@ static void test_bones_body(void **state)
         const double *ankle = sk->joints[sk->joints[t].parent].center;
         uint32_t n = 0;
         for (uint32_t i = 0; i < bones.count; i++) {
-            const hk_bone *bn = &bones.items[i];
+            const hkp_bone *bn = &bones.items[i];
             if (bn->joint != (uint32_t)t)
                 continue;
             n++;
@@ -614,7 +614,7 @@ static void test_bones_body(void **state)
     }
     uint32_t jaw = 0, hips = 0;
     for (uint32_t i = 0; i < bones.count; i++) {
-        const hk_bone *bn = &bones.items[i];
+        const hkp_bone *bn = &bones.items[i];
         const double *sb = sk->joints[skull].center;
         if (bn->joint == (uint32_t)skull && bn->b[1] < sb[1] && bn->b[2] > sb[2])
             jaw++;
@@ -627,7 +627,7 @@ static void test_bones_body(void **state)
     }
     assert_int_equal(jaw, 1);
     assert_int_equal(hips, 2);
-    hk_bones_free(&bones);
+    hkp_bones_free(&bones);
     tb_free(&f->b);
     free(f);
 }
@@ -637,47 +637,47 @@ static void test_bad_input(void **state)
     (void)state;
     tmesh m = {0};
     tm_cylinder(&m);
-    hk_bones b;
+    hkp_bones b;
     cyl_bones(&m, &b);
     double *W = malloc((size_t)m.V * 2 * sizeof *W);
     hkp_diag err = {{0}, NULL, NULL};
     m.P[3 * 7 + 1] = NAN;
-    hk_heat_stats hs;
-    assert_int_equal(hk_heat_weights(m.P, m.V, m.tri, m.T, &b, &heat_defaults, W, &hs, &err),
+    hkp_heat_stats hs;
+    assert_int_equal(hkp_heat_weights(m.P, m.V, m.tri, m.T, &b, &heat_defaults, W, &hs, &err),
                      -1);
     assert_string_equal(err.err, "vertex 7 has a non-finite coordinate");
-    hk_geo_stats gs;
+    hkp_geo_stats gs;
     err.err[0] = 0;
-    assert_int_equal(hk_geodesic_weights(m.P, m.V, m.tri, m.T, &b, &geo_defaults, W, &gs, &err),
+    assert_int_equal(hkp_geodesic_weights(m.P, m.V, m.tri, m.T, &b, &geo_defaults, W, &gs, &err),
                      -1);
     assert_string_equal(err.err, "vertex 7 has a non-finite coordinate");
     m.P[3 * 7 + 1] = 0;
     m.tri[5] = m.V;
     err.err[0] = 0;
-    assert_int_equal(hk_heat_weights(m.P, m.V, m.tri, m.T, &b, &heat_defaults, W, &hs, &err),
+    assert_int_equal(hkp_heat_weights(m.P, m.V, m.tri, m.T, &b, &heat_defaults, W, &hs, &err),
                      -1);
     assert_string_equal(err.err, "triangle 1 has a vertex index >= 1314");
     err.err[0] = 0;
-    assert_int_equal(hk_geodesic_weights(m.P, m.V, m.tri, m.T, &b, &geo_defaults, W, &gs, &err),
+    assert_int_equal(hkp_geodesic_weights(m.P, m.V, m.tri, m.T, &b, &geo_defaults, W, &gs, &err),
                      -1);
     assert_string_equal(err.err, "triangle 1 has a vertex index >= 1314");
     m.tri[5] = 0;
-    hk_heat_opts cold = heat_defaults;
+    hkp_heat_opts cold = heat_defaults;
     cold.heat_weight = 0;
     err.err[0] = 0;
-    assert_int_equal(hk_heat_weights(m.P, m.V, m.tri, m.T, &b, &cold, W, &hs, &err), -1);
+    assert_int_equal(hkp_heat_weights(m.P, m.V, m.tri, m.T, &b, &cold, W, &hs, &err), -1);
     assert_string_equal(err.err, "heat_weight 0: expected a positive number");
     cold = heat_defaults;
     cold.search_ratio = 0.5;
-    assert_int_equal(hk_heat_weights(m.P, m.V, m.tri, m.T, &b, &cold, W, &hs, &err), -1);
+    assert_int_equal(hkp_heat_weights(m.P, m.V, m.tri, m.T, &b, &cold, W, &hs, &err), -1);
     assert_string_equal(err.err, "search_ratio 0.5: expected at least 1");
     hk_joint j[2] = {{"a", 1, 0, {0, 0, 0}}, {"b", 0, 0, {0, 1, 0}}};
     hk_skeleton sk = {sizeof sk, 2, 1, 0, j};
-    hk_bones b2;
-    assert_int_equal(hk_bones_build(&sk, NULL, m.P, m.V, 0.9, &b2, &err), -1);
+    hkp_bones b2;
+    assert_int_equal(hkp_bones_build(&sk, NULL, m.P, m.V, 0.9, &b2, &err), -1);
     assert_string_equal(err.err, "joint 0 'a': parent 1 is not an earlier joint");
     free(W);
-    hk_bones_free(&b);
+    hkp_bones_free(&b);
     tm_free(&m);
 }
 

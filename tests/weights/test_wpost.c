@@ -25,11 +25,11 @@ static void test_limit_hand(void **state)
                           0.3, 0.25, 0.2, 0.25, 0,    /* v1: a tie 0.25 / 0.25 (joints 1, 3) */
                           0.27, 0.25, 0.2, 0, 0.28};  /* v2: all below 0.29 */
     double B[15];
-    hk_limit_opts o = {3, 0.0, 0, NULL};
-    hk_limit_stats st;
+    hkp_limit_opts o = {3, 0.0, 0, NULL};
+    hkp_limit_stats st;
     uint32_t bad = 0;
     memcpy(B, A, sizeof A);
-    assert_int_equal(hk_weights_limit(B, 3, 5, &o, NULL, &st, &bad), 0);
+    assert_int_equal(hkp_weights_limit(B, 3, 5, &o, NULL, &st, &bad), 0);
     const double e0[5] = {0, 0.4 / 0.9, 0.3 / 0.9, 0.2 / 0.9, 0};
     const double e1[5] = {0.3 / 0.8, 0.25 / 0.8, 0, 0.25 / 0.8, 0};
     for (int j = 0; j < 5; j++) {
@@ -41,7 +41,7 @@ static void test_limit_hand(void **state)
     /* N = 2 cuts through the tie: the lower joint (1) stays, joint 3 goes */
     memcpy(B, A, sizeof A);
     o.max_influences = 2;
-    assert_int_equal(hk_weights_limit(B, 3, 5, &o, NULL, &st, &bad), 0);
+    assert_int_equal(hkp_weights_limit(B, 3, 5, &o, NULL, &st, &bad), 0);
     assert_true(fabs(B[5] - 0.3 / 0.55) < 1e-15);
     assert_true(fabs(B[6] - 0.25 / 0.55) < 1e-15);
     assert_true(B[8] == 0);
@@ -50,7 +50,7 @@ static void test_limit_hand(void **state)
     memcpy(B, A, sizeof A);
     o.max_influences = 4;
     o.threshold = 0.29;
-    assert_int_equal(hk_weights_limit(B, 3, 5, &o, NULL, &st, &bad), 0);
+    assert_int_equal(hkp_weights_limit(B, 3, 5, &o, NULL, &st, &bad), 0);
     assert_true(fabs(B[1] - 0.4 / 0.7) < 1e-15 && fabs(B[2] - 0.3 / 0.7) < 1e-15);
     assert_true(B[0] == 0 && B[3] == 0 && B[4] == 0);
     assert_true(B[5] == 1.0 && B[6] == 0 && B[8] == 0);
@@ -58,20 +58,20 @@ static void test_limit_hand(void **state)
     /* a vertex with nothing is an error naming it */
     double Z[10] = {1, 0, 0, 0, 0, 0, 0, 0, 0, 0};
     o.threshold = 0;
-    assert_int_equal(hk_weights_limit(Z, 2, 5, &o, NULL, &st, &bad), -1);
+    assert_int_equal(hkp_weights_limit(Z, 2, 5, &o, NULL, &st, &bad), -1);
     assert_int_equal(bad, 1);
 }
 
 static void test_quantize_hand(void **state)
 {
     (void)state;
-    hk_limit_opts o = {8, 0, 8, NULL};
-    hk_limit_stats st;
+    hkp_limit_opts o = {8, 0, 8, NULL};
+    hkp_limit_stats st;
     uint32_t q[8];
     /* 0.5, 0.3, 0.2 x 255 = 127.5, 76.5, 51: floors 127 + 76 + 51 = 254; the one unit left goes
      * to joint 0 (remainder 0.5, never below joint 1's, and ties go to the larger weight) */
     double V[3] = {0.5, 0.3, 0.2};
-    assert_int_equal(hk_weights_limit(V, 1, 3, &o, q, &st, NULL), 0);
+    assert_int_equal(hkp_weights_limit(V, 1, 3, &o, q, &st, NULL), 0);
     assert_int_equal(q[0], 128);
     assert_int_equal(q[1], 76);
     assert_int_equal(q[2], 51);
@@ -79,7 +79,7 @@ static void test_quantize_hand(void **state)
     /* eight equal weights (exact in binary): 0.125 x 255 = 31.875, floors 8 x 31 = 248, seven
      * units for eight equal remainders and weights: the seven lowest joints get them */
     double E[8] = {0.125, 0.125, 0.125, 0.125, 0.125, 0.125, 0.125, 0.125};
-    assert_int_equal(hk_weights_limit(E, 1, 8, &o, q, &st, NULL), 0);
+    assert_int_equal(hkp_weights_limit(E, 1, 8, &o, q, &st, NULL), 0);
     for (int j = 0; j < 7; j++)
         assert_int_equal(q[j], 32);
     assert_int_equal(q[7], 31);
@@ -87,7 +87,7 @@ static void test_quantize_hand(void **state)
      * larger remainders (0.875) */
     double U[5] = {0.125, 0.125, 0.5, 0.125, 0.125};
     o.quantize_bits = 16;
-    assert_int_equal(hk_weights_limit(U, 1, 5, &o, q, &st, NULL), 0);
+    assert_int_equal(hkp_weights_limit(U, 1, 5, &o, q, &st, NULL), 0);
     assert_int_equal(q[0], 8192);
     assert_int_equal(q[1], 8192);
     assert_int_equal(q[2], 32767);
@@ -97,7 +97,7 @@ static void test_quantize_hand(void **state)
     /* a tiny influence rounds to 0 and disappears */
     double T[2] = {1 - 1e-4, 1e-4};
     o.quantize_bits = 8;
-    assert_int_equal(hk_weights_limit(T, 1, 2, &o, q, &st, NULL), 0);
+    assert_int_equal(hkp_weights_limit(T, 1, 2, &o, q, &st, NULL), 0);
     assert_true(T[0] == 1.0 && T[1] == 0);
     assert_int_equal(q[0], 255);
     assert_int_equal(st.dropped, 1);
@@ -128,9 +128,9 @@ static void test_smooth_strip(void **state)
     for (int scheme = 0; scheme < 2; scheme++) {
         double S[2 * N * 2];
         memcpy(S, W, sizeof W);
-        hk_smooth_opts o = {20, 0.5, (uint32_t)scheme, 0, 0, 0, 0, NULL};
-        hk_smooth_stats st;
-        assert_int_equal(hk_weights_smooth(S, 2 * N, 2, P, T, (N - 1) * 2, &o, &st), 0);
+        hkp_smooth_opts o = {20, 0.5, (uint32_t)scheme, 0, 0, 0, 0, NULL};
+        hkp_smooth_stats st;
+        assert_int_equal(hkp_weights_smooth(S, 2 * N, 2, P, T, (N - 1) * 2, &o, &st), 0);
         assert_int_equal(st.smoothed_vertices, 2 * N);
         for (int v = 0; v < 2 * N; v++) {
             assert_true(fabs(S[2 * v] + S[2 * v + 1] - 1) < 1e-12); /* partition of unity */
@@ -148,9 +148,9 @@ static void test_smooth_strip(void **state)
      * rough. rings 0 moves those four only; rings 2 the six columns around the jump. */
     double S[2 * N * 2];
     memcpy(S, W, sizeof W);
-    hk_smooth_opts o = {5, 0.5, HK_SMOOTH_UNIFORM, 1, 0.4, 0, 0, NULL};
-    hk_smooth_stats st;
-    assert_int_equal(hk_weights_smooth(S, 2 * N, 2, P, T, (N - 1) * 2, &o, &st), 0);
+    hkp_smooth_opts o = {5, 0.5, HK_SMOOTH_UNIFORM, 1, 0.4, 0, 0, NULL};
+    hkp_smooth_stats st;
+    assert_int_equal(hkp_weights_smooth(S, 2 * N, 2, P, T, (N - 1) * 2, &o, &st), 0);
     assert_int_equal(st.rough_vertices, 4);
     assert_int_equal(st.smoothed_vertices, 4);
     for (int i = 0; i < N; i++)
@@ -158,7 +158,7 @@ static void test_smooth_strip(void **state)
             assert_true(S[2 * (2 * i)] == W[2 * (2 * i)]);
     o.rings = 2;
     memcpy(S, W, sizeof W);
-    assert_int_equal(hk_weights_smooth(S, 2 * N, 2, P, T, (N - 1) * 2, &o, &st), 0);
+    assert_int_equal(hkp_weights_smooth(S, 2 * N, 2, P, T, (N - 1) * 2, &o, &st), 0);
     assert_int_equal(st.smoothed_vertices, 12);
 }
 
@@ -182,13 +182,13 @@ static void test_cancel(void **state)
         P[3 * v] = v;
         P[3 * v + 1] = v % 3;
     }
-    hk_cancel c = {always, NULL};
-    hk_limit_opts lo = {1, 0, 0, &c};
-    hk_limit_stats ls;
-    assert_int_equal(hk_weights_limit(W, V, 2, &lo, NULL, &ls, NULL), HK_CORE_CANCELLED);
-    hk_smooth_opts so = {3, 0.5, HK_SMOOTH_UNIFORM, 0, 0, 0, 0, &c};
-    hk_smooth_stats ss;
-    assert_int_equal(hk_weights_smooth(W, V, 2, P, T, 1, &so, &ss), HK_CORE_CANCELLED);
+    hkp_cancel c = {always, NULL};
+    hkp_limit_opts lo = {1, 0, 0, &c};
+    hkp_limit_stats ls;
+    assert_int_equal(hkp_weights_limit(W, V, 2, &lo, NULL, &ls, NULL), HK_CORE_CANCELLED);
+    hkp_smooth_opts so = {3, 0.5, HK_SMOOTH_UNIFORM, 0, 0, 0, 0, &c};
+    hkp_smooth_stats ss;
+    assert_int_equal(hkp_weights_smooth(W, V, 2, P, T, 1, &so, &ss), HK_CORE_CANCELLED);
     free(W);
     free(P);
 }

@@ -13,13 +13,13 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         return 0;
     memcpy(buf, data, size);
     buf[size] = 0;
-    hk_io_mesh m;
+    hkp_io_mesh m;
     hkp_diag d = {{0}, NULL, NULL};
-    if (hk_obj_read_mem(buf, size, "fuzz.obj", &m, &d) == 0) {
+    if (hkp_obj_read_mem(buf, size, "fuzz.obj", &m, &d) == 0) {
         for (size_t i = 0; i < 3 * (size_t)m.m.triangle_count; i++)
             if (m.m.triangles[i] >= m.m.vertex_count)
                 abort();
-        hk_io_mesh_free(&m);
+        hkp_io_mesh_free(&m);
     } else if (!d.err[0]) {
         abort();
     }

@@ -9,17 +9,17 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
-    /* The reader wants one NUL past the end, as hk_io_slurp gives. */
+    /* The reader wants one NUL past the end, as hkp_io_slurp gives. */
     uint8_t *buf = malloc(size + 1);
     if (!buf)
         return 0;
     memcpy(buf, data, size);
     buf[size] = 0;
     for (int keep = 0; keep < 2; keep++) {
-        hk_ply_read_opts o = {keep, keep};
-        hk_io_mesh m;
+        hkp_ply_read_opts o = {keep, keep};
+        hkp_io_mesh m;
         hkp_diag d = {{0}, NULL, NULL};
-        fuzz_check_mesh(hk_ply_read_mem(buf, size, "fuzz.ply", &o, &m, &d), &m, &d);
+        fuzz_check_mesh(hkp_ply_read_mem(buf, size, "fuzz.ply", &o, &m, &d), &m, &d);
     }
     free(buf);
     return 0;

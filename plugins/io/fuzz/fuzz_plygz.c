@@ -1,4 +1,4 @@
-/* libFuzzer target: the gzip path of the PLY reader (hk_ply_read_file -> hk_io_slurp -> zlib).
+/* libFuzzer target: the gzip path of the PLY reader (hkp_ply_read_file -> hkp_io_slurp -> zlib).
  * An input that starts with the gzip magic is read as it is (corrupt, truncated or bomb-like
  * streams); any other input is gzip-compressed first, so mutations of a PLY reach the parser
  * through a valid stream. The bytes go through a memfd so the file path is the real one. */
@@ -61,10 +61,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     }
     char path[64];
     snprintf(path, sizeof path, "/proc/self/fd/%d", fd);
-    hk_ply_read_opts o = {1, 1};
-    hk_io_mesh m;
+    hkp_ply_read_opts o = {1, 1};
+    hkp_io_mesh m;
     hkp_diag d = {{0}, NULL, NULL};
-    fuzz_check_mesh(hk_ply_read_file(path, &o, &m, &d), &m, &d);
+    fuzz_check_mesh(hkp_ply_read_file(path, &o, &m, &d), &m, &d);
     close(fd);
     free(bytes);
     return 0;

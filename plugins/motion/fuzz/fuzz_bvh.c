@@ -13,7 +13,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     hk_motion *m;
     hkp_diag d = {{0}, NULL, NULL};
-    if (hk_bvh_read_mem((const char *)data, size, "fuzz.bvh", &mo_alloc, &m, &d) != 0) {
+    if (hkp_bvh_read_mem((const char *)data, size, "fuzz.bvh", &mo_alloc, &m, &d) != 0) {
         if (!d.err[0])
             abort(); /* a failure must say why */
         return 0;
@@ -29,12 +29,12 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     double *q = malloc(7 * sizeof(double) * m->joint_count);
     if (q) {
         uint32_t f = m->frame_count ? m->frame_count - 1 : UINT32_MAX;
-        hk_motion_fk(m, f, q, q + 4 * (size_t)m->joint_count, NULL);
+        hkp_motion_fk(m, f, q, q + 4 * (size_t)m->joint_count, NULL);
         free(q);
     }
     FILE *null = fopen("/dev/null", "w");
     if (null) {
-        hk_bvh_write(null, m, 6);
+        hkp_bvh_write(null, m, 6);
         fclose(null);
     }
     free(m);

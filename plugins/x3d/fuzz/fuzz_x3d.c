@@ -9,13 +9,13 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
-    hk_x3d_humanoid h;
+    hkp_x3d_humanoid h;
     hkp_diag dg = {"", NULL, NULL};
-    int rc = hk_x3d_read("fuzz.x3d", (const char *)data, size, &h, &dg);
+    int rc = hkp_x3d_read("fuzz.x3d", (const char *)data, size, &h, &dg);
     if (rc) {
         if (!dg.err[0])
             abort(); /* a failure must say why */
-        hk_x3d_free(&h);
+        hkp_x3d_free(&h);
         return 0;
     }
     for (uint32_t t = 0; t < 3 * h.triangle_count; t++)
@@ -36,6 +36,6 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                 abort();
         free(sum);
     }
-    hk_x3d_free(&h);
+    hkp_x3d_free(&h);
     return 0;
 }
