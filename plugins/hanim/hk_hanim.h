@@ -203,6 +203,19 @@ int hkp_segment_make_connected(const uint32_t *tris, uint32_t tri_count, uint32_
 int hkp_segment_pieces(const uint32_t *tris, uint32_t tri_count, uint32_t vertex_count,
                       uint32_t segment_count, const uint32_t *vertex_segment, uint32_t *counts);
 
+/* Binary min-heap of (key, v, s) for the Dijkstra-like passes (hk_segment.c): push returns -1
+ * on no memory; pop needs n > 0. Free a with free(). */
+typedef struct hkp_heap_item {
+    double key;
+    uint32_t v, s;
+} hkp_heap_item;
+typedef struct hkp_heap {
+    hkp_heap_item *a;
+    size_t n, cap;
+} hkp_heap;
+int hkp_heap_push(hkp_heap *h, hkp_heap_item it);
+hkp_heap_item hkp_heap_pop(hkp_heap *h);
+
 /* ---- weights (hk_weights.c) --------------------------------------------------------------- */
 /* Both write into weights the caller allocated for the skeleton's joints and the mesh's
  * vertices with room for vertex_count x max_influences entries (rigid: 1 per vertex), and lower

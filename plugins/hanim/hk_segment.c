@@ -659,17 +659,7 @@ static double hkp_seg_dist(const double p[3], const double a[3], const double b[
     return hkp_v3_dist(p, q);
 }
 
-typedef struct hkp_heap_item {
-    double key;
-    uint32_t v, s;
-} hkp_heap_item;
-
-typedef struct hkp_heap {
-    hkp_heap_item *a;
-    size_t n, cap;
-} hkp_heap;
-
-static int hkp_heap_push(hkp_heap *h, hkp_heap_item it)
+int hkp_heap_push(hkp_heap *h, hkp_heap_item it)
 {
     if (h->n == h->cap) {
         size_t nc = h->cap ? 2 * h->cap : 1024;
@@ -691,7 +681,7 @@ static int hkp_heap_push(hkp_heap *h, hkp_heap_item it)
     return 0;
 }
 
-static hkp_heap_item hkp_heap_pop(hkp_heap *h)
+hkp_heap_item hkp_heap_pop(hkp_heap *h)
 {
     hkp_heap_item top = h->a[0], last = h->a[--h->n];
     size_t i = 0;
