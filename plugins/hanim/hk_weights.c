@@ -137,6 +137,21 @@ hk_status hkp_weights_rigid(const hkp_skel *skel, uint32_t vertex_count, const u
     return HK_OK;
 }
 
+/* The S1 side's segment for joint c: that of the nearest ancestor of c whose segment shares
+ * edges with S1 (normally the parent's). Never a sibling's: the thighs meet at the crotch with
+ * as many edges as either has with the sacrum, and blending one thigh into the other hip is
+ * what tore a sliver off the standing leg when a hip flexed. -1 when no ancestor borders S1. */
+static int hkp_cut_partner(const hkp_skel *skel, uint32_t c, int s1, const int *seg_of_joint,
+                           const uint32_t *pair, uint32_t S)
+{
+    for (int p = skel->joints[c].parent; p >= 0; p = skel->joints[p].parent) {
+        int s = seg_of_joint[p];
+        if (s >= 0 && s != s1 && pair[(size_t)s1 * S + (uint32_t)s])
+            return s;
+    }
+    return -1;
+}
+
 hk_status hkp_weights_linear(const hkp_skel *skel, const double *pos, uint32_t vertex_count,
                             const uint32_t *tris, uint32_t tri_count, const uint32_t *vs,
                             uint32_t segment_count, const int *seg_joint, double region,
@@ -164,40 +179,40 @@ hk_status hkp_weights_linear(const hkp_skel *skel, const double *pos, uint32_t v
         return hkp_fail(diag, HK_ERR_NOMEM,
                         "out of memory for the edge table of %u triangles (segment borders)",
                         tri_count);
-    /* edges between each pair of segments, and their midpoints */
     uint32_t S = segment_count;
-    uint32_t *pair = calloc((size_t)S * S, sizeof *pair);
-    double *mid = calloc((size_t)S * S * 3, sizeof *mid);
+    uint32_t *pair = calloc((size_t)S * S, sizeof *pair); /* edges between two segments */
     hkp_vw *vw = calloc(vertex_count ? vertex_count : 1, sizeof *vw);
-    if (!pair || !mid || !vw) {
+    double *dist = malloc((size_t)(vertex_count ? vertex_count : 1) * sizeof *dist);
+    uint32_t *reached = malloc((size_t)(vertex_count ? vertex_count : 1) * sizeof *reached);
+    uint8_t *side = malloc(S ? S : 1); /* per segment: 1 joint c's side, 2 its parent's */
+    uint32_t *ve_off = NULL, *ve = NULL;
+    hkp_heap h = {0};
+    if (!pair || !vw || !dist || !reached || !side || hkp_topo_vertex_edges(&t, &ve_off, &ve)) {
         free(pair);
-        free(mid);
         free(vw);
+        free(dist);
+        free(reached);
+        free(side);
         hkp_topo_free(&t);
         return hkp_fail(diag, HK_ERR_NOMEM,
                         "out of memory for %u x %u segment pairs and %u vertex weights", S, S,
                         vertex_count);
     }
     for (uint32_t e = 0; e < t.edge_count; e++) {
-        uint32_t a = t.edge_v[2 * e], b = t.edge_v[2 * e + 1];
-        uint32_t sa = vs[a], sb = vs[b];
-        if (sa == sb)
-            continue;
-        for (int k = 0; k < 2; k++) {
-            size_t ix = k ? (size_t)sb * S + sa : (size_t)sa * S + sb;
-            pair[ix]++;
-            for (int c = 0; c < 3; c++)
-                mid[3 * ix + c] += 0.5 * (pos[3 * (size_t)a + c] + pos[3 * (size_t)b + c]);
+        uint32_t sa = vs[t.edge_v[2 * e]], sb = vs[t.edge_v[2 * e + 1]];
+        if (sa != sb) {
+            pair[(size_t)sa * S + sb]++;
+            pair[(size_t)sb * S + sa]++;
         }
     }
     for (uint32_t v = 0; v < vertex_count; v++) {
         vw[v].n = 1;
         vw[v].joint[0] = (uint32_t)seg_joint[vs[v]];
         vw[v].w[0] = 1;
+        dist[v] = INFINITY;
     }
-    int cancelled = 0;
-    for (uint32_t c = 0; c < J; c++) {
-        /* each joint is up to three passes over every vertex */
+    int cancelled = 0, nomem = 0;
+    for (uint32_t c = 0; c < J && !nomem; c++) {
         if (hkp_cancel_now(cancel)) {
             cancelled = 1;
             break;
@@ -205,19 +220,7 @@ hk_status hkp_weights_linear(const hkp_skel *skel, const double *pos, uint32_t v
         int s1 = seg_of_joint[c];
         if (skel->joints[c].parent < 0 || s1 < 0)
             continue;
-        /* the segment across the cut: the one S1 shares most edges with, children excluded;
-         * normally the parent joint's segment */
-        int a = -1;
-        uint32_t best = 0;
-        for (uint32_t s = 0; s < S; s++) {
-            int sj = seg_joint[s];
-            if ((int)s == s1 || sj < 0 || skel->joints[sj].parent == (int)c)
-                continue;
-            if (pair[(size_t)s1 * S + s] > best) {
-                best = pair[(size_t)s1 * S + s];
-                a = (int)s;
-            }
-        }
+        int a = hkp_cut_partner(skel, c, s1, seg_of_joint, pair, S);
         if (a < 0)
             continue;
         uint32_t ja = (uint32_t)seg_joint[a];
@@ -237,59 +240,83 @@ hk_status hkp_weights_linear(const hkp_skel *skel, const double *pos, uint32_t v
         double R = region * len;
         if (R <= 0)
             continue;
-        /* the cut: through the mean of the boundary edges, normal from the S2 side to S1 */
-        size_t ix = (size_t)s1 * S + (uint32_t)a;
-        double bp[3];
-        hkp_v3_scale(bp, mid + 3 * ix, 1.0 / pair[ix]);
-        double c1[3] = {0, 0, 0}, c2[3] = {0, 0, 0};
-        uint32_t n1 = 0, n2 = 0;
-        for (uint32_t v = 0; v < vertex_count; v++) {
-            const double *p = pos + 3 * (size_t)v;
-            if (hkp_v3_dist(p, cc) >= R)
+        /* Distance to the cut through the surface, on either side: the cut crosses every S1/S2
+         * edge (S1 to the parent's side) at its midpoint; S1's side spreads over S1, the other over the segments of c's
+         * ancestors (a short S2 such as the sacrum band under the thighs would otherwise end
+         * the blend in a seam at its far border). A sphere around the joint left the armpit's
+         * part of the cut (further from the shoulder centre than R) a hard seam, so the torso
+         * tore off the arm there when it was raised. */
+        memset(side, 0, S);
+        side[s1] = 1;
+        for (int p = skel->joints[c].parent; p >= 0; p = skel->joints[p].parent)
+            if (seg_of_joint[p] >= 0 && seg_of_joint[p] != s1)
+                side[seg_of_joint[p]] = 2;
+        uint32_t nreached = 0;
+        h.n = 0;
+        for (uint32_t e = 0; e < t.edge_count && !nomem; e++) {
+            uint32_t u = t.edge_v[2 * e], w = t.edge_v[2 * e + 1];
+            if (side[vs[u]] + side[vs[w]] != 3)
                 continue;
-            if ((int)vs[v] == s1) {
-                hkp_v3_add(c1, c1, p);
-                n1++;
-            } else if ((int)vs[v] == a) {
-                hkp_v3_add(c2, c2, p);
-                n2++;
+            double half = 0.5 * hkp_v3_dist(pos + 3 * (size_t)u, pos + 3 * (size_t)w);
+            for (int k = 0; k < 2; k++) {
+                uint32_t x = k ? w : u;
+                if (half < dist[x]) {
+                    if (dist[x] == INFINITY)
+                        reached[nreached++] = x;
+                    dist[x] = half;
+                    nomem = hkp_heap_push(&h, (hkp_heap_item){half, x, 0}) != 0;
+                }
             }
         }
-        double nrm[3];
-        if (n1 && n2) {
-            hkp_v3_scale(c1, c1, 1.0 / n1);
-            hkp_v3_scale(c2, c2, 1.0 / n2);
-            hkp_v3_sub(nrm, c1, c2);
-        } else {
-            hkp_v3_sub(nrm, cc, skel->joints[skel->joints[c].parent].center);
-        }
-        if (hkp_v3_normalize(nrm) == 0)
-            continue;
-        for (uint32_t v = 0; v < vertex_count; v++) {
-            const double *p = pos + 3 * (size_t)v;
-            if (((int)vs[v] != s1 && (int)vs[v] != a) || hkp_v3_dist(p, cc) >= R)
+        while (h.n && !nomem) {
+            hkp_heap_item it = hkp_heap_pop(&h);
+            if (it.key > dist[it.v])
                 continue;
-            double d[3];
-            hkp_v3_sub(d, p, bp);
-            double w = 0.5 + 0.5 * hkp_v3_dot(d, nrm) / R;
-            w = w < 0 ? 0 : w > 1 ? 1 : w;
-            if ((int)vs[v] == s1) {
-                if (w < 0.5)
-                    w = 0.5;
-                hkp_vw_move(&vw[v], c, ja, 1.0 - w);
-            } else {
-                if (w > 0.5)
-                    w = 0.5;
-                hkp_vw_move(&vw[v], ja, c, w);
+            for (uint32_t k = ve_off[it.v]; k < ve_off[it.v + 1]; k++) {
+                uint32_t e = ve[k];
+                uint32_t u = t.edge_v[2 * e] + t.edge_v[2 * e + 1] - it.v;
+                if (side[vs[u]] != side[vs[it.v]])
+                    continue;
+                double d = it.key + hkp_v3_dist(pos + 3 * (size_t)u, pos + 3 * (size_t)it.v);
+                if (d >= R || d >= dist[u])
+                    continue;
+                if (dist[u] == INFINITY)
+                    reached[nreached++] = u;
+                dist[u] = d;
+                if (hkp_heap_push(&h, (hkp_heap_item){d, u, 0})) {
+                    nomem = 1;
+                    break;
+                }
             }
+        }
+        /* w_c = 0.5 on the cut, 1 at R inside S1, 0 at R inside S2 */
+        for (uint32_t i = 0; i < nreached; i++) {
+            uint32_t v = reached[i];
+            double f = dist[v] / R;
+            dist[v] = INFINITY;
+            if (f >= 1)
+                continue;
+            if ((int)vs[v] == s1)
+                hkp_vw_move(&vw[v], c, ja, 0.5 - 0.5 * f);
+            else
+                hkp_vw_move(&vw[v], (uint32_t)seg_joint[vs[v]], c, 0.5 - 0.5 * f);
             (*blended)++;
         }
     }
-    int rc = cancelled ? 0 : hkp_vw_pack(vw, vertex_count, J, max_influences, out);
+    int rc = cancelled || nomem ? 0 : hkp_vw_pack(vw, vertex_count, J, max_influences, out);
     free(pair);
-    free(mid);
     free(vw);
+    free(dist);
+    free(reached);
+    free(side);
+    free(ve_off);
+    free(ve);
+    free(h.a);
     hkp_topo_free(&t);
+    if (nomem)
+        return hkp_fail(diag, HK_ERR_NOMEM,
+                        "out of memory for the distances to the segment cuts of %u vertices",
+                        vertex_count);
     if (cancelled || (!rc && hkp_cancel_now(cancel)))
         return HK_ERR_CANCELLED;
     if (rc)
