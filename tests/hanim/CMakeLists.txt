@@ -12,3 +12,6 @@ hk_add_test(test_hanim_cancel SOURCES test_hanim_cancel.c DEPENDS hanimkit hk_al
 # export.gltf's weight limit and exact quantisation.
 hk_add_test(test_gltf_core SOURCES test_gltf_core.c LIBRARIES hk_hanim_core LABELS hanim gltf
             TIMEOUT 60)
+# weights.linear on avg_male posed: no armpit spike, no hip sliver (exit 77 without ../shared).
+hk_add_test(test_hanim_linear_shared SHARED SOURCES test_hanim_linear_shared.c
+            DEPENDS hanimkit hk_all_plugins LABELS hanim weights TIMEOUT 600)
