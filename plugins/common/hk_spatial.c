@@ -35,42 +35,50 @@ struct hkp_tri_index {
 #define HK_SP_LEAF 8
 #define HK_SP_STACK 128
 
+/* The build permutes (centroid, id) records, not ids: the splits then read memory in order
+ * instead of chasing ids into the caller's centroids (perf: the triangle tree of a 210k-vertex
+ * scan took 0.155 s, a third of weights.heat's visibility pass, mostly in cache misses). The
+ * comparisons and swaps are the ones the id version made, so the tree is the same. */
+typedef struct hkp_sp_rec {
+    double c[3];
+    uint32_t id;
+} hkp_sp_rec;
+
 typedef struct hkp_sp_build {
-    const double *cen; /* 3 per item, caller order */
-    const double *lo;  /* item boxes, caller order (== cen for points) */
+    hkp_sp_rec *rec;  /* tree order */
+    const double *lo; /* item boxes, caller order (== centroids for points) */
     const double *hi;
-    uint32_t *ids;
     hkp_sp_node *nodes;
     uint32_t node_count;
 } hkp_sp_build;
 
-static int hkp_sp_less(const hkp_sp_build *b, uint32_t i, uint32_t j, int axis)
+static inline int hkp_sp_less(const hkp_sp_rec *x, const hkp_sp_rec *y, int axis)
 {
-    double x = b->cen[3 * (size_t)i + (uint32_t)axis], y = b->cen[3 * (size_t)j + (uint32_t)axis];
-    return x < y || (x == y && i < j);
+    return x->c[axis] < y->c[axis] || (x->c[axis] == y->c[axis] && x->id < y->id);
 }
 
-/* Quickselect: afterwards ids[k] is the k-th item along axis, smaller ones before it. */
+/* Quickselect: afterwards rec[k] is the k-th item along axis, smaller ones before it. */
 static void hkp_sp_select(hkp_sp_build *b, uint32_t lo, uint32_t hi, uint32_t k, int axis)
 {
-    uint32_t *a = b->ids;
+    hkp_sp_rec *a = b->rec;
     while (hi - lo > 1) {
         uint32_t mid = lo + (hi - lo) / 2;
         /* median of three as pivot, moved to hi-1 */
-        uint32_t x = a[lo], y = a[mid], z = a[hi - 1], piv;
-        if (hkp_sp_less(b, x, y, axis))
-            piv = hkp_sp_less(b, y, z, axis) ? y : (hkp_sp_less(b, x, z, axis) ? z : x);
+        const hkp_sp_rec *x = &a[lo], *y = &a[mid], *z = &a[hi - 1];
+        uint32_t pi;
+        if (hkp_sp_less(x, y, axis))
+            pi = hkp_sp_less(y, z, axis) ? mid : (hkp_sp_less(x, z, axis) ? hi - 1 : lo);
         else
-            piv = hkp_sp_less(b, x, z, axis) ? x : (hkp_sp_less(b, y, z, axis) ? z : y);
-        uint32_t pi = (piv == x) ? lo : (piv == y) ? mid : hi - 1;
+            pi = hkp_sp_less(x, z, axis) ? lo : (hkp_sp_less(y, z, axis) ? hi - 1 : mid);
+        hkp_sp_rec piv = a[pi];
         a[pi] = a[hi - 1];
         a[hi - 1] = piv;
         uint32_t store = lo;
         for (uint32_t i = lo; i < hi - 1; i++)
-            if (hkp_sp_less(b, a[i], piv, axis)) {
-                uint32_t s = a[i];
+            if (hkp_sp_less(&a[i], &piv, axis)) {
+                hkp_sp_rec t = a[i];
                 a[i] = a[store];
-                a[store] = s;
+                a[store] = t;
                 store++;
             }
         a[hi - 1] = a[store];
@@ -103,7 +111,7 @@ static uint32_t hkp_sp_build_node(hkp_sp_build *b, uint32_t begin, uint32_t end,
             n->hi[k] = -INFINITY;
         }
         for (uint32_t i = begin; i < end; i++) {
-            size_t it = b->ids[i];
+            size_t it = b->rec[i].id;
             for (int k = 0; k < 3; k++) {
                 n->lo[k] = hkp_sp_min(n->lo[k], b->lo[3 * it + (size_t)k]);
                 n->hi[k] = hkp_sp_max(n->hi[k], b->hi[3 * it + (size_t)k]);
@@ -115,10 +123,10 @@ static uint32_t hkp_sp_build_node(hkp_sp_build *b, uint32_t begin, uint32_t end,
      * after them (the same values as a scan of its items, at one level's cost). */
     double clo[3] = {INFINITY, INFINITY, INFINITY}, chi[3] = {-INFINITY, -INFINITY, -INFINITY};
     for (uint32_t i = begin; i < end; i++) {
-        size_t it = b->ids[i];
+        const double *c = b->rec[i].c;
         for (int k = 0; k < 3; k++) {
-            clo[k] = hkp_sp_min(clo[k], b->cen[3 * it + (size_t)k]);
-            chi[k] = hkp_sp_max(chi[k], b->cen[3 * it + (size_t)k]);
+            clo[k] = hkp_sp_min(clo[k], c[k]);
+            chi[k] = hkp_sp_max(chi[k], c[k]);
         }
     }
     int axis = 0;
@@ -152,14 +160,27 @@ static int hkp_sp_tree_build(hkp_sp_tree *t, const double *cen, const double *lo
         free(t->ids);
         return -1;
     }
-    for (uint32_t i = 0; i < count; i++)
-        t->ids[i] = i;
     if (count == 0) {
         t->node_count = 0;
         return 0;
     }
-    hkp_sp_build b = {cen, lo, hi, t->ids, t->nodes, 0};
+    hkp_sp_rec *rec = malloc((size_t)count * sizeof *rec);
+    if (!rec) {
+        free(t->nodes);
+        free(t->ids);
+        t->nodes = NULL;
+        t->ids = NULL;
+        return -1;
+    }
+    for (uint32_t i = 0; i < count; i++) {
+        memcpy(rec[i].c, cen + 3 * (size_t)i, sizeof rec[i].c);
+        rec[i].id = i;
+    }
+    hkp_sp_build b = {rec, lo, hi, t->nodes, 0};
     hkp_sp_build_node(&b, 0, count, leaf);
+    for (uint32_t i = 0; i < count; i++)
+        t->ids[i] = rec[i].id;
+    free(rec);
     t->node_count = b.node_count;
     hkp_sp_node *shrunk = realloc(t->nodes, (size_t)t->node_count * sizeof *t->nodes);
     if (shrunk)
@@ -697,21 +718,36 @@ static double hkp_seg_tri_t(const double a[3], const double d[3], const double *
     return t >= 0 && t <= 1 ? t : -1;
 }
 
-/* Whether a + t d, t in [0, 1], meets the box; *t_in receives where it enters. */
-static int hkp_seg_box(const hkp_sp_node *n, const double a[3], const double inv[3], double *t_in)
+/* A segment a + t d, t in [0, 1], set up once for its box tests: 1/d, which slab bound it
+ * meets first, and the axes it runs along a slab's plane (1/d infinite, where the product
+ * with a zero distance would be NaN). */
+typedef struct hkp_seg_ray {
+    double a[3], inv[3];
+    int neg[3], flat[3];
+} hkp_seg_ray;
+
+static void hkp_seg_ray_init(hkp_seg_ray *r, const double a[3], const double d[3])
+{
+    for (int k = 0; k < 3; k++) {
+        r->a[k] = a[k];
+        r->inv[k] = 1.0 / d[k];
+        r->neg[k] = r->inv[k] < 0;
+        r->flat[k] = isinf(r->inv[k]);
+    }
+}
+
+/* Whether the segment meets the box; *t_in receives where it enters. */
+static int hkp_seg_box(const hkp_sp_node *n, const hkp_seg_ray *r, double *t_in)
 {
     double t0 = 0, t1 = 1;
     for (int k = 0; k < 3; k++) {
-        double lo = (n->lo[k] - a[k]) * inv[k], hi = (n->hi[k] - a[k]) * inv[k];
-        if (inv[k] < 0) {
-            double x = lo;
-            lo = hi;
-            hi = x;
+        if (r->flat[k]) {
+            if (r->a[k] < n->lo[k] || r->a[k] > n->hi[k])
+                return 0;
+            continue;
         }
-        if (lo != lo) /* 0 * inf: the segment runs in the slab's plane */
-            lo = -INFINITY;
-        if (hi != hi)
-            hi = INFINITY;
+        double lo = ((r->neg[k] ? n->hi[k] : n->lo[k]) - r->a[k]) * r->inv[k];
+        double hi = ((r->neg[k] ? n->lo[k] : n->hi[k]) - r->a[k]) * r->inv[k];
         t0 = hkp_sp_max(t0, lo);
         t1 = hkp_sp_min(t1, hi);
         if (t0 > t1)
@@ -726,15 +762,15 @@ int hkp_tri_index_segment_hit(const hkp_tri_index *ix, const double a[3], const 
 {
     if (ix->count == 0)
         return 0;
-    double d[3], inv[3];
+    double d[3];
     hkp_v3_sub(d, b, a);
-    for (int k = 0; k < 3; k++)
-        inv[k] = 1.0 / d[k]; /* +-inf for an axis-parallel segment: the slab test handles it */
+    hkp_seg_ray ray;
+    hkp_seg_ray_init(&ray, a, d);
     const hkp_sp_tree *t = &ix->tree;
     uint32_t stack[HK_SP_STACK];
     int sp = 0;
     double t_root;
-    if (!hkp_seg_box(&t->nodes[0], a, inv, &t_root))
+    if (!hkp_seg_box(&t->nodes[0], &ray, &t_root))
         return 0;
     stack[sp++] = 0;
     while (sp > 0) {
@@ -755,8 +791,8 @@ int hkp_tri_index_segment_hit(const hkp_tri_index *ix, const double a[3], const 
         /* children the segment meets, the one it enters first on top: a blocked segment is
          * usually blocked near its start */
         double tl, tr;
-        int hl = hkp_seg_box(&t->nodes[n->left], a, inv, &tl);
-        int hr = hkp_seg_box(&t->nodes[n->right], a, inv, &tr);
+        int hl = hkp_seg_box(&t->nodes[n->left], &ray, &tl);
+        int hr = hkp_seg_box(&t->nodes[n->right], &ray, &tr);
         if (hl && hr) {
             stack[sp++] = tl <= tr ? n->right : n->left;
             stack[sp++] = tl <= tr ? n->left : n->right;
