@@ -182,14 +182,16 @@ hk_status hkp_weights_linear(const hkp_skel *skel, const double *pos, uint32_t v
     uint32_t S = segment_count;
     uint32_t *pair = calloc((size_t)S * S, sizeof *pair); /* edges between two segments */
     hkp_vw *vw = calloc(vertex_count ? vertex_count : 1, sizeof *vw);
+    hkp_vw *give = calloc(vertex_count ? vertex_count : 1, sizeof *give);
     double *dist = malloc((size_t)(vertex_count ? vertex_count : 1) * sizeof *dist);
     uint32_t *reached = malloc((size_t)(vertex_count ? vertex_count : 1) * sizeof *reached);
     uint8_t *side = malloc(S ? S : 1); /* per segment: 1 joint c's side, 2 its parent's */
     uint32_t *ve_off = NULL, *ve = NULL;
     hkp_heap h = {0};
-    if (!pair || !vw || !dist || !reached || !side || hkp_topo_vertex_edges(&t, &ve_off, &ve)) {
+    if (!pair || !vw || !give || !dist || !reached || !side || hkp_topo_vertex_edges(&t, &ve_off, &ve)) {
         free(pair);
         free(vw);
+        free(give);
         free(dist);
         free(reached);
         free(side);
@@ -299,13 +301,30 @@ hk_status hkp_weights_linear(const hkp_skel *skel, const double *pos, uint32_t v
             if ((int)vs[v] == s1)
                 hkp_vw_move(&vw[v], c, ja, 0.5 - 0.5 * f);
             else
-                hkp_vw_move(&vw[v], (uint32_t)seg_joint[vs[v]], c, 0.5 - 0.5 * f);
+            {
+                double *g = hkp_vw_slot(&give[v], c);
+                if (g)
+                    *g += 0.5 - 0.5 * f;
+            }
             (*blended)++;
         }
+    }
+    /* On the parent side of several cuts (the front of the sacrum between the thighs), the
+     * joints across them share at most half of the vertex's own joint, so it stays dominant
+     * on its own side of every cut. */
+    for (uint32_t v = 0; v < vertex_count && !cancelled && !nomem; v++) {
+        double sum = 0;
+        for (uint32_t k = 0; k < give[v].n; k++)
+            sum += give[v].w[k];
+        double scale = sum > 0.5 ? 0.5 / sum : 1;
+        for (uint32_t k = 0; k < give[v].n; k++)
+            hkp_vw_move(&vw[v], (uint32_t)seg_joint[vs[v]], give[v].joint[k],
+                        scale * give[v].w[k]);
     }
     int rc = cancelled || nomem ? 0 : hkp_vw_pack(vw, vertex_count, J, max_influences, out);
     free(pair);
     free(vw);
+    free(give);
     free(dist);
     free(reached);
     free(side);
