@@ -176,12 +176,15 @@ static void test_resume_after_kill9(void **state)
                                    f->manifest, "-o", ref, "-j", "1", "--timeout", "2", NULL);
     HK_ASSERT_EXIT(r, 1);
     hk_cmd_free(&r);
-    /* Killed midway with SIGKILL, then resumed with another -j. */
+    /* Killed midway with SIGKILL, once the first body is complete (an event, not a fixed time:
+     * under load a fixed delay could kill it before any body finished), then resumed with
+     * another -j. */
     char cmd[8192];
     snprintf(cmd, sizeof cmd,
              "%s --plugin-path %s batch %s --manifest %s -o %s -j 1 --timeout 2 -q & pid=$!; "
-             "sleep 1.2; kill -9 $pid; wait $pid; exit 0",
-             HK_TEST_HOST, HK_FX_GOOD, f->pipeline, f->manifest, out);
+             "i=0; while [ ! -e %s/b0/.hanimkit/done.json ] && [ $i -lt 600 ]; do sleep 0.1; "
+             "i=$((i+1)); done; kill -9 $pid; wait $pid; exit 0",
+             HK_TEST_HOST, HK_FX_GOOD, f->pipeline, f->manifest, out, out);
     r = hk_run_shell(cmd);
     hk_cmd_free(&r);
     r = hk_run_hostv("--plugin-path", HK_FX_GOOD, "batch", f->pipeline, "--manifest", f->manifest,

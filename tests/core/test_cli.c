@@ -457,20 +457,32 @@ static void test_atomic_outputs(void **state)
 
 /* A signal during a stage that never polls cancelled(): the stage returns HK_OK, but the run
  * still fails and commits nothing. */
+/* Runs PIPELINE and sends it SIGINT once the hanging stage has created MARK (waiting for
+ * that event, at most 60 s, rather than a fixed delay that loses under load). */
+static hk_cmd_result sigint_once_started(const char *pipeline, const char *mark)
+{
+    char cmd[8192];
+    snprintf(cmd, sizeof cmd,
+             "%s --plugin-path %s run %s & pid=$!; i=0; "
+             "while [ ! -e %s ] && [ $i -lt 1200 ]; do sleep 0.05; i=$((i+1)); done; "
+             "kill -INT $pid; wait $pid",
+             HK_TEST_HOST, FX_GOOD, pipeline, mark);
+    return hk_run_shell(cmd);
+}
+
 static void test_cancel_deaf_last_stage(void **state)
 {
     fixture *f = *state;
     char *outdir = hk_path(f->dir, "cancel_deaf");
     char text[4096];
+    char *mark = hk_path(f->dir, "deaf.started");
     snprintf(text, sizeof text,
              "hanimkit: 1\nstages:\n  - id: test.write\n    options: {path: %s/x.txt}\n"
-             "  - id: test.hang\n    options: {seconds: 2, poll: false}\n",
-             outdir);
+             "  - id: test.hang\n    options: {seconds: 2, poll: false, started: %s}\n",
+             outdir, mark);
     char *pl = pipeline(f, "deaf.yaml", text);
-    char cmd[8192];
-    snprintf(cmd, sizeof cmd, "timeout --preserve-status -s INT 0.5 %s --plugin-path %s run %s",
-             HK_TEST_HOST, FX_GOOD, pl);
-    hk_cmd_result r = hk_run_shell(cmd);
+    hk_cmd_result r = sigint_once_started(pl, mark);
+    free(mark);
     HK_ASSERT_EXIT(r, 1);
     HK_ASSERT_CONTAINS(r.err, "hanimkit: error: stage 'test.hang' was cancelled\n");
     assert_int_equal(count_entries(outdir), 0);
@@ -573,15 +585,14 @@ static void test_cancel_on_sigint(void **state)
     fixture *f = *state;
     char *outdir = hk_path(f->dir, "cancel");
     char text[4096];
+    char *mark = hk_path(f->dir, "hang.started");
     snprintf(text, sizeof text,
              "hanimkit: 1\nstages:\n  - id: test.write\n    options: {path: %s/x.txt}\n"
-             "  - id: test.hang\n",
-             outdir);
+             "  - id: test.hang\n    options: {started: %s}\n",
+             outdir, mark);
     char *pl = pipeline(f, "hang.yaml", text);
-    char cmd[8192];
-    snprintf(cmd, sizeof cmd, "timeout --preserve-status -s INT 1 %s --plugin-path %s run %s",
-             HK_TEST_HOST, FX_GOOD, pl);
-    hk_cmd_result r = hk_run_shell(cmd);
+    hk_cmd_result r = sigint_once_started(pl, mark);
+    free(mark);
     HK_ASSERT_EXIT(r, 1);
     HK_ASSERT_CONTAINS(r.err, "stage 'test.hang' was cancelled");
     assert_int_equal(count_entries(outdir), 0);
