@@ -532,13 +532,16 @@ static void test_dead_temporaries_removed(void **state)
     char text[4096];
     snprintf(text, sizeof text,
              "hanimkit: 1\nstages:\n  - id: test.write\n    options: {path: x.txt}\n"
-             "  - id: test.hang\n    options: {seconds: 60}\n");
+             "  - id: test.hang\n    options: {seconds: 60, started: %s/killed.started}\n",
+             f->dir);
     char *pl = pipeline(f, "killed.yaml", text);
     char cmd[8192];
+    /* killed once the hanging stage has begun, so x.txt's temporary exists */
     snprintf(cmd, sizeof cmd,
-             "%s --plugin-path %s run %s -o %s & pid=$!; sleep 0.7; kill -9 $pid; wait $pid; "
-             "ls -A %s",
-             HK_TEST_HOST, FX_GOOD, pl, outdir, outdir);
+             "%s --plugin-path %s run %s -o %s & pid=$!; i=0; "
+             "while [ ! -e %s/killed.started ] && [ $i -lt 1200 ]; do sleep 0.05; i=$((i+1)); "
+             "done; kill -9 $pid; wait $pid; ls -A %s",
+             HK_TEST_HOST, FX_GOOD, pl, outdir, f->dir, outdir);
     hk_cmd_result r = hk_run_shell(cmd);
     HK_ASSERT_EXIT(r, 0);
     HK_ASSERT_CONTAINS(r.out, ".x.txt.hk-tmp-");
