@@ -3,8 +3,8 @@
 #include "hk_prep.h"
 #include "hk_diag.h"
 
-#include "hk_caesar.h"
 #include "hk_geom.h"
+#include "hk_lmaxes.h"
 #include "hk_spatial.h"
 
 #include <math.h>
@@ -12,74 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-typedef struct hkp_lmset {
-    const hk_landmark *lm;
-    uint32_t count;
-    double scale; /* landmark units -> metres */
-} hkp_lmset;
-
-/* Landmark by canonical name, in metres; 0 when absent. */
-static int hkp_lm(const hkp_lmset *s, const char *name, double out[3])
-{
-    for (uint32_t i = 0; i < s->count; i++)
-        if ((s->lm[i].flags & HK_LANDMARK_PRESENT) && strcmp(s->lm[i].name, name) == 0) {
-            hkp_v3_scale(out, s->lm[i].point, s->scale);
-            return 1;
-        }
-    return 0;
-}
-
-static int hkp_lm_pair(const hkp_lmset *s, const char *base, double lt[3], double rt[3])
-{
-    char a[HK_NAME_MAX], b[HK_NAME_MAX];
-    snprintf(a, sizeof a, "Lt. %s", base);
-    snprintf(b, sizeof b, "Rt. %s", base);
-    return hkp_lm(s, a, lt) && hkp_lm(s, b, rt);
-}
-
-/* Mean of the midline points and of the midpoints of complete Lt./Rt. pairs: a one-sided pair
- * would pull the centre sideways, so it is left out. Returns the number of points used. */
-static uint32_t hkp_lm_centre(const hkp_lmset *s, const char *const *mid, size_t nmid,
-                             const char *const *pairs, size_t npairs, double c[3])
-{
-    uint32_t n = 0;
-    double p[3], q[3];
-    hkp_v3_set(c, 0, 0, 0);
-    for (size_t i = 0; i < nmid; i++)
-        if (hkp_lm(s, mid[i], p)) {
-            hkp_v3_add(c, c, p);
-            n++;
-        }
-    for (size_t i = 0; i < npairs; i++)
-        if (hkp_lm_pair(s, pairs[i], p, q)) {
-            hkp_v3_madd(c, c, p, 0.5);
-            hkp_v3_madd(c, c, q, 0.5);
-            n++;
-        }
-    if (n)
-        hkp_v3_scale(c, c, 1.0 / n);
-    return n;
-}
-
-static const char *const hkp_head_mid[] = {"Sellion", "Supramenton", "Nuchale"};
-static const char *const hkp_head_pairs[] = {"Infraorbitale", "Tragion", "Gonion"};
-static const char *const hkp_neck_mid[] = {"Cervicale", "Suprasternale"};
-static const char *const hkp_neck_pairs[] = {"Acromion", "Clavicale"};
-static const char *const hkp_foot_pairs[] = {"Lateral Malleolus", "Medial Malleolus", "Sphyrion",
-                                            "Metatarsal Phal. I", "Metatarsal Phal. V",
-                                            "Calcaneous, Post."};
-static const char *const hkp_knee_pairs[] = {"Femoral Lateral Epicn", "Femoral Medial Epicn",
-                                            "Knee Crease"};
 static const char *const hkp_ankle_pairs[] = {"Lateral Malleolus", "Medial Malleolus"};
-/* front, back: on the same body level, the first lies in front of the second */
-static const char *const hkp_front_votes[][2] = {
-    {"Sellion", "Nuchale"},           {"Supramenton", "Nuchale"},
-    {"Suprasternale", "Cervicale"},   {"Substernale", "10th Rib Midspine"},
-    {"Lt. ASIS", "Lt. PSIS"},         {"Rt. ASIS", "Rt. PSIS"},
-    {"Lt. Axilla, Ant.", "Lt. Axilla, Post."}, {"Rt. Axilla, Ant.", "Rt. Axilla, Post."},
-    {"Lt. Metatarsal Phal. I", "Lt. Calcaneous, Post."},
-    {"Rt. Metatarsal Phal. I", "Rt. Calcaneous, Post."},
-};
 
 static int hkp_cmp_double(const void *a, const void *b)
 {
@@ -219,70 +152,16 @@ hk_status hkp_orient_compute(const hk_landmark *lm, uint32_t count, const double
         return HK_ERR_CANCELLED;
     r->mesh_scale = r->mesh_units_mm ? 0.001 : 1.0;
 
-    /* ---- up: feet to head ---- */
-    double head[3], foot[3];
-    uint32_t nh = hkp_lm_centre(&s, hkp_head_mid, 3, hkp_head_pairs, 3, head);
-    if (!nh)
-        nh = hkp_lm_centre(&s, hkp_neck_mid, 2, hkp_neck_pairs, 2, head);
-    uint32_t nf = hkp_lm_centre(&s, NULL, 0, hkp_foot_pairs, 6, foot);
-    if (!nf)
-        nf = hkp_lm_centre(&s, NULL, 0, hkp_knee_pairs, 3, foot);
-    if (!nh || !nf) {
-        hkp_errf(diag, "cannot find the up axis: need a head or neck landmark (Sellion, Nuchale, "
-                      "Tragion pair, Cervicale, ...) and a complete Lt./Rt. foot or knee pair "
-                      "(malleoli, Calcaneous, Metatarsal, femoral epicondyles); found %u head "
-                      "and %u foot points",
-                      nh, nf);
-        return HK_ERR_INPUT;
-    }
-    r->up_points = nh + nf;
-    double up[3];
-    hkp_v3_sub(up, head, foot);
-    if (hkp_v3_normalize(up) < 0.3) {
-        hkp_errf(diag, "head and feet landmarks are only %.3f m apart: not a "
-                      "standing body in %s landmark units", hkp_v3_dist(head, foot),
-                      s.scale == 0.001 ? "mm" : "the given");
-        return HK_ERR_INPUT;
-    }
-
-    /* ---- left: every complete Lt./Rt. pair, each with equal weight ---- */
-    double left[3] = {0, 0, 0};
-    for (int i = 0; i < HK_CAESAR_LANDMARK_COUNT; i++) {
-        const char *nm = hkp_caesar_landmark_names[i];
-        double a[3], b[3], d[3];
-        if (strncmp(nm, "Lt. ", 4) != 0 || !hkp_lm_pair(&s, nm + 4, a, b))
-            continue;
-        hkp_v3_sub(d, a, b);
-        if (hkp_v3_normalize(d) == 0)
-            continue;
-        hkp_v3_add(left, left, d);
-        r->left_pairs++;
-    }
-    double raw = hkp_v3_len(left);
-    if (r->left_pairs == 0 || raw < 1e-9) {
-        hkp_errf(diag, "cannot find the left axis: no complete Lt./Rt. landmark "
-                      "pair is present");
-        return HK_ERR_INPUT;
-    }
-    double along = hkp_v3_dot(left, up);
-    r->tilt_deg = asin(fmin(1.0, fabs(along) / raw)) * 57.29577951308232;
-    hkp_v3_madd(left, left, up, -along);
-    if (hkp_v3_normalize(left) < 1e-6 * raw) {
-        hkp_errf(diag, "the Lt./Rt. landmark pairs run along the body's up axis");
-        return HK_ERR_INPUT;
-    }
-    double front[3];
-    hkp_v3_cross(front, left, up);
-
-    /* ---- front: only a consistency check, the axis itself is left x up ---- */
-    for (size_t i = 0; i < sizeof hkp_front_votes / sizeof hkp_front_votes[0]; i++) {
-        double a[3], b[3], d[3];
-        if (!hkp_lm(&s, hkp_front_votes[i][0], a) || !hkp_lm(&s, hkp_front_votes[i][1], b))
-            continue;
-        hkp_v3_sub(d, a, b);
-        r->front_votes++;
-        r->front_votes_agree += hkp_v3_dot(d, front) > 0;
-    }
+    /* ---- the axes: up feet to head, left from the Lt./Rt. pairs, front = left x up ---- */
+    hkp_lm_axes ax;
+    hk_status st = hkp_lm_axes_compute(&s, &ax, diag);
+    if (st != HK_OK)
+        return st;
+    r->up_points = ax.up_points;
+    r->left_pairs = ax.left_pairs;
+    r->tilt_deg = ax.tilt_deg;
+    r->front_votes = ax.front_votes;
+    r->front_votes_agree = ax.front_votes_agree;
     if (r->front_votes && 2 * r->front_votes_agree < r->front_votes) {
         hkp_errf(diag, "the landmarks are mirrored: with Lt. on +X and up +Y, %u of %u front/back "
                       "pairs (Sellion/Nuchale, Suprasternale/Cervicale, ...) put the front on -Z; "
@@ -290,12 +169,9 @@ hk_status hkp_orient_compute(const hk_landmark *lm, uint32_t count, const double
                       r->front_votes - r->front_votes_agree, r->front_votes);
         return HK_ERR_INPUT;
     }
+    const double *up = ax.rotation + 3, *foot = ax.foot;
     double *R = r->rotation;
-    for (int k = 0; k < 3; k++) {
-        R[k] = left[k];
-        R[3 + k] = up[k];
-        R[6 + k] = front[k];
-    }
+    memcpy(R, ax.rotation, sizeof ax.rotation);
 
     /* ---- origin: ankles' midpoint horizontally, floor vertically ---- */
     double ank[3], c[3];
@@ -303,9 +179,9 @@ hk_status hkp_orient_compute(const hk_landmark *lm, uint32_t count, const double
         hkp_v3_copy(ank, foot);
     hkp_m3_mul_v3(c, R, ank);
     double foot_min = INFINITY;
-    for (size_t i = 0; i < sizeof hkp_foot_pairs / sizeof hkp_foot_pairs[0]; i++) {
+    for (size_t i = 0; i < HKP_LM_FOOT_PAIRS; i++) {
         double a[3], b[3];
-        if (hkp_lm_pair(&s, hkp_foot_pairs[i], a, b))
+        if (hkp_lm_pair(&s, hkp_lm_foot_pairs[i], a, b))
             foot_min = fmin(foot_min, fmin(hkp_v3_dot(up, a), hkp_v3_dot(up, b)));
     }
     if (!isfinite(foot_min))
