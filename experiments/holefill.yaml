@@ -9,7 +9,7 @@ pipeline: ../pipelines/fill.yaml
 data: ../../shared/data             # relative to this file; --data DIR overrides it
 bodies:
   glob: ${data}/bodies/*/scan.ply
-  inputs: {truth: "${body_dir}/clean.ply"}
+  inputs: {truth: "${body_dir}/clean.ply", landmarks: "${body_dir}/scan.lnd"}
 variants:
   - name: liepa                     # the base pipeline: the baseline
   - name: volumetric

@@ -1,6 +1,8 @@
 /* hanimkit-render: render.preview, a three-view PNG of the body (see README.md). */
 #include "hk_render.h"
 
+#include "hk_geom.h"
+#include "hk_lmaxes.h"
 #include "hk_normals.h"
 #include "hk_spatial.h"
 #include "hk_wstats.h"
@@ -170,6 +172,171 @@ static int find_pose(hk_ctx *ctx, const hk_host *host, const hk_body *body, cons
     return -1;
 }
 
+/* Metres per unit of a units metadata value; 0 when absent or unknown. */
+static double units_to_m(const char *u)
+{
+    if (!u)
+        return 0;
+    return strcmp(u, "m") == 0 ? 1.0 : strcmp(u, "cm") == 0 ? 0.01 : strcmp(u, "mm") == 0 ? 0.001 : 0;
+}
+
+/* An axis option ("x", "+x", "-y", ...) as a unit vector; 0 when it is none. */
+static int parse_axis(const char *t, double a[3])
+{
+    double sign = 1;
+    if (*t == '+' || *t == '-')
+        sign = *t++ == '-' ? -1 : 1;
+    if (!t[0] || t[1] || t[0] < 'x' || t[0] > 'z')
+        return 0;
+    hkp_v3_set(a, 0, 0, 0);
+    a[t[0] - 'x'] = sign;
+    return 1;
+}
+
+/* How the body's frame turns into the drawing frame (H-Anim: +Y up, facing +Z, the subject's
+ * left +X): R's rows are the body's left, up and front; mesh_to_m and lm_to_m the units. */
+typedef struct view_axes {
+    double R[9];
+    double mesh_to_m, lm_to_m;
+    char why[160];
+} view_axes;
+
+/* The axes from, in order: the up/front options; the frame metadata "hanim" (orient.landmarks,
+ * read.x3d); the landmarks (hk_lmaxes, as orient.landmarks finds them); else +Y up with a
+ * warning. Returns HK_OK or fails with the reason. */
+static hk_status find_axes(hk_ctx *ctx, const hk_host *host, const hk_body *body, view_axes *va)
+{
+    const hk_mesh *m = body->mesh;
+    const hk_landmarks *L = body->landmarks;
+    const char *upo = host->opt_string(ctx, "up"), *fro = host->opt_string(ctx, "front");
+    double up[3] = {0, 1, 0}, front[3] = {0, 0, 1}, left[3];
+    int up_given = strcmp(upo, "auto") != 0, front_given = strcmp(fro, "auto") != 0;
+    if (up_given && !parse_axis(upo, up))
+        HK_FAIL(host, ctx, HK_ERR_INPUT,
+                "option up: '%s' is not one of auto, x, y, z, +x, +y, +z, -x, -y, -z", upo);
+    if (front_given && !parse_axis(fro, front))
+        HK_FAIL(host, ctx, HK_ERR_INPUT,
+                "option front: '%s' is not one of auto, x, y, z, +x, +y, +z, -x, -y, -z", fro);
+    if (front_given && !up_given)
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "option front: '%s' needs an up axis too (option up)",
+                fro);
+    if (up_given && front_given && fabs(hkp_v3_dot(up, front)) > 0.5)
+        HK_FAIL(host, ctx, HK_ERR_INPUT, "options up '%s' and front '%s' are the same axis",
+                upo, fro);
+
+    /* units: drawing in metres keeps pixels_per_metre true, and landmarks from a .lnd (mm) on
+     * a mesh in metres */
+    const char *frame = host->meta_get(ctx, "frame");
+    va->mesh_to_m = units_to_m(host->meta_get(ctx, "units.mesh"));
+    va->lm_to_m = units_to_m(host->meta_get(ctx, "units.landmarks"));
+    uint32_t present = 0;
+    for (uint32_t i = 0; L && i < L->count; i++)
+        present += (L->items[i].flags & HK_LANDMARK_PRESENT) != 0;
+    if (!va->mesh_to_m && va->lm_to_m && present >= 2) {
+        /* a mesh of unknown units: the scale that makes its size the landmarks' size */
+        double lo[3], hi[3], llo[3], lhi[3];
+        hkp_v3_set(lo, INFINITY, INFINITY, INFINITY);
+        hkp_v3_set(hi, -INFINITY, -INFINITY, -INFINITY);
+        memcpy(llo, lo, sizeof lo);
+        memcpy(lhi, hi, sizeof hi);
+        for (uint32_t v = 0; v < m->vertex_count; v++)
+            for (int k = 0; k < 3; k++) {
+                lo[k] = fmin(lo[k], m->positions[3 * (size_t)v + k]);
+                hi[k] = fmax(hi[k], m->positions[3 * (size_t)v + k]);
+            }
+        for (uint32_t i = 0; i < L->count; i++)
+            if (L->items[i].flags & HK_LANDMARK_PRESENT)
+                for (int k = 0; k < 3; k++) {
+                    llo[k] = fmin(llo[k], L->items[i].point[k]);
+                    lhi[k] = fmax(lhi[k], L->items[i].point[k]);
+                }
+        double dm = hkp_v3_dist(lo, hi), dl = hkp_v3_dist(llo, lhi) * va->lm_to_m;
+        static const double cand[3] = {1.0, 0.01, 0.001};
+        double best = INFINITY;
+        for (int c = 0; c < 3; c++)
+            if (dm > 0 && dl > 0 && fabs(log(dm * cand[c] / dl)) < best) {
+                best = fabs(log(dm * cand[c] / dl));
+                va->mesh_to_m = cand[c];
+            }
+        if (va->mesh_to_m)
+            host->log(ctx, HK_LOG_INFO,
+                      "the mesh's units are not known: %g m per unit, from the landmarks' size",
+                      va->mesh_to_m);
+    }
+    if (!va->mesh_to_m)
+        va->mesh_to_m = 1.0;
+    if (!va->lm_to_m)
+        va->lm_to_m = va->mesh_to_m;
+
+    hkp_lm_axes ax;
+    hkp_diag dg = {"", NULL, NULL};
+    int lm_ok = 0;
+    if (present && (!up_given || !front_given) && !(frame && strcmp(frame, "hanim") == 0)) {
+        hkp_lmset ls = {L->items, L->count, va->lm_to_m};
+        lm_ok = hkp_lm_axes_compute(&ls, &ax, &dg) == HK_OK;
+        if (lm_ok && ax.front_votes && 2 * ax.front_votes_agree < ax.front_votes)
+            host->log(ctx, HK_LOG_WARN,
+                      "%u of %u front/back landmark pairs disagree with the front from the "
+                      "Lt./Rt. pairs: mirrored landmarks? drawn as the Lt./Rt. pairs say",
+                      ax.front_votes - ax.front_votes_agree, ax.front_votes);
+    }
+    if (up_given && front_given) {
+        snprintf(va->why, sizeof va->why, "up %s, front %s (options)", upo, fro);
+    } else if (up_given) {
+        /* the landmarks' left, made normal to the given up; without them a fixed rule: left +X
+         * (+Y when up is along X), so up z gives front -y, the CAESAR scanner's frame */
+        if (lm_ok) {
+            hkp_v3_copy(left, ax.rotation);
+            snprintf(va->why, sizeof va->why, "up %s (option), front from the landmarks", upo);
+        } else {
+            hkp_v3_set(left, fabs(up[0]) > 0.5 ? 0 : 1, fabs(up[0]) > 0.5 ? 1 : 0, 0);
+            snprintf(va->why, sizeof va->why,
+                     "up %s (option), front from the rule left = %s", upo,
+                     fabs(up[0]) > 0.5 ? "+y" : "+x");
+        }
+        hkp_v3_madd(left, left, up, -hkp_v3_dot(left, up));
+        if (hkp_v3_normalize(left) < 1e-6)
+            HK_FAIL(host, ctx, HK_ERR_INPUT,
+                    "option up '%s': the landmarks' left axis runs along it", upo);
+        hkp_v3_cross(front, left, up);
+    } else if (frame && strcmp(frame, "hanim") == 0) {
+        snprintf(va->why, sizeof va->why, "+y up, front +z (frame metadata 'hanim')");
+    } else if (lm_ok) {
+        memcpy(up, ax.rotation + 3, sizeof up);
+        memcpy(front, ax.rotation + 6, sizeof front);
+        snprintf(va->why, sizeof va->why,
+                 "up (%.2f %.2f %.2f), front (%.2f %.2f %.2f) from %u landmark points and %u "
+                 "Lt./Rt. pairs",
+                 up[0], up[1], up[2], front[0], front[1], front[2], ax.up_points,
+                 ax.left_pairs);
+    } else {
+        char known[HKP_ERR_MAX + 64];
+        snprintf(known, sizeof known, "%s%s%s; %s%s", frame ? "frame metadata '" : "",
+                 frame ? frame : "no frame metadata", frame ? "'" : "",
+                 present ? "the landmarks do not tell: " : "no landmarks", present ? dg.err : "");
+        host->log(ctx, HK_LOG_WARN,
+                  "nothing says which way the body is up (%s): drawn +Y up, facing +Z; set "
+                  "option up (and front), or run orient.landmarks first",
+                  known);
+        snprintf(va->why, sizeof va->why, "+y up, front +z (nothing else known)");
+    }
+    hkp_v3_cross(left, up, front);
+    for (int k = 0; k < 3; k++) {
+        va->R[k] = left[k];
+        va->R[3 + k] = up[k];
+        va->R[6 + k] = front[k];
+    }
+    return HK_OK;
+}
+
+/* Into the drawing frame: metres, H-Anim axes. */
+static void to_view(const view_axes *va, double unit, const double p[3], double out[3])
+{
+    double q[3];
+    hkp_v3_scale(q, p, unit);
+    hkp_m3_mul_v3(out, va->R, q);
+}
+
 /* M (column-major 4x4) times p. */
 static void transform_point(const double *M, const double p[3], double out[3])
 {
@@ -183,12 +350,12 @@ static hk_status run_preview(hk_ctx *ctx, const hk_host *host, hk_body *body)
     const char *mode = host->opt_string(ctx, "colour");
     uint32_t width = (uint32_t)host->opt_int(ctx, "width");
     uint32_t height = (uint32_t)host->opt_int(ctx, "height");
-    const char *frame = host->meta_get(ctx, "frame");
-    if (frame && strcmp(frame, "hanim") != 0)
-        host->log(ctx, HK_LOG_WARN,
-                  "the body is in the '%s' frame, not the H-Anim one (+Y up, facing +Z): the "
-                  "views will not be front, left and back; run orient.landmarks first",
-                  frame);
+    view_axes va;
+    hk_status ast = find_axes(ctx, host, body, &va);
+    if (ast != HK_OK)
+        return ast;
+    static const double eye[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+    int turn = memcmp(va.R, eye, sizeof eye) != 0 || va.mesh_to_m != 1.0 || va.lm_to_m != 1.0;
 
     /* a pose: the deformer's posed vertices, joints moved by their skinning matrices, each
      * landmark by its nearest rest vertex's displacement */
@@ -204,6 +371,7 @@ static hk_status run_preview(hk_ctx *ctx, const hk_host *host, hk_body *body)
     hk_status st = HK_OK;
     uint8_t *colours = malloc(3 * (nv ? nv : 1));
     float *normals = NULL;
+    double *turned = NULL;
     double *mk_pts = NULL, *jt_pts = NULL;
     uint8_t *mk_rgb = NULL, *rgb = NULL;
     int32_t *jt_par = NULL;
@@ -213,8 +381,15 @@ static hk_status run_preview(hk_ctx *ctx, const hk_host *host, hk_body *body)
     st = vertex_colours(ctx, host, body, mode, colours);
     if (st != HK_OK)
         goto done;
+    if (turn) {
+        if (!(turned = malloc(3 * (nv ? nv : 1) * sizeof *turned)))
+            goto nomem;
+        for (size_t v = 0; v < nv; v++)
+            to_view(&va, va.mesh_to_m, pos + 3 * v, turned + 3 * v);
+        pos = turned;
+    }
     const float *nrm = m->normals;
-    if (pose >= 0 || !(m->normals && (m->flags & HK_MESH_NORMALS))) {
+    if (pose >= 0 || turn || !(m->normals && (m->flags & HK_MESH_NORMALS))) {
         static const double up[3] = {0, 1, 0};
         normals = malloc(3 * (nv ? nv : 1) * sizeof *normals);
         if (!normals ||
@@ -235,15 +410,21 @@ static hk_status run_preview(hk_ctx *ctx, const hk_host *host, hk_body *body)
             if (!(l->flags & HK_LANDMARK_PRESENT))
                 continue;
             double *q = mk_pts + 3 * (size_t)sc.marker_count;
-            memcpy(q, l->point, sizeof l->point);
+            /* in the mesh's units and frame first, where the poses are */
+            hkp_v3_scale(q, l->point, va.lm_to_m / va.mesh_to_m);
             if (pose >= 0) {
                 if (!rest_ix && !(rest_ix = hkp_point_index_build(m->positions, m->vertex_count)))
                     goto nomem;
-                uint32_t v = hkp_point_index_nearest(rest_ix, l->point, INFINITY, NULL);
+                double r[3];
+                hkp_v3_copy(r, q);
+                uint32_t v = hkp_point_index_nearest(rest_ix, r, INFINITY, NULL);
                 if (v != HK_SPATIAL_NONE)
                     for (int k = 0; k < 3; k++)
-                        q[k] += pos[3 * (size_t)v + k] - m->positions[3 * (size_t)v + k];
+                        q[k] += P->positions[((size_t)pose * nv + v) * 3 + k] -
+                                m->positions[3 * (size_t)v + k];
             }
+            if (turn)
+                to_view(&va, va.mesh_to_m, q, q);
             landmark_colour(l->name, mk_rgb + 3 * (size_t)sc.marker_count);
             sc.marker_count++;
         }
@@ -262,6 +443,8 @@ static hk_status run_preview(hk_ctx *ctx, const hk_host *host, hk_body *body)
                                 S->joints[j].center, jt_pts + 3 * (size_t)j);
             else
                 memcpy(jt_pts + 3 * (size_t)j, S->joints[j].center, sizeof S->joints[j].center);
+            if (turn)
+                to_view(&va, va.mesh_to_m, jt_pts + 3 * (size_t)j, jt_pts + 3 * (size_t)j);
             jt_par[j] = S->joints[j].parent;
         }
         sc.joint_count = S->joint_count;
@@ -297,8 +480,9 @@ static hk_status run_preview(hk_ctx *ctx, const hk_host *host, hk_body *body)
     host->metric(ctx, "landmarks_drawn", sc.marker_count, "");
     host->metric(ctx, "joints_drawn", sc.joint_count, "");
     host->log(ctx, HK_LOG_INFO,
-              "%s: %ux%u, front | left | back at %.0f px/m, colour %s, pose %s (%s)", final,
-              width, height, lay.scale, mode, pose >= 0 ? pose_name : "rest", lay.renderer);
+              "%s: %ux%u, front | left | back at %.0f px/m, colour %s, pose %s, %s (%s)", final,
+              width, height, lay.scale, mode, pose >= 0 ? pose_name : "rest", va.why,
+              lay.renderer);
     goto done;
 nomem:
     host->error(ctx, "out of memory for a %ux%u image of %u vertices", width,
@@ -307,6 +491,7 @@ nomem:
 done:
     free(colours);
     free(normals);
+    free(turned);
     free(mk_pts);
     free(mk_rgb);
     free(jt_pts);
@@ -328,6 +513,12 @@ static const hk_option_spec preview_opts[] = {
     HK_OPTION_BOOL("landmarks", "true",
                    "draw the landmarks: left red, right blue, midline green"),
     HK_OPTION_BOOL("skeleton", "true", "draw the joints as dots and the bones as lines"),
+    HK_OPTION_STRING("up", "auto",
+                     "the body's up axis: auto (the frame metadata 'hanim', else the "
+                     "landmarks, else +y) or x, y, z, -x, -y, -z"),
+    HK_OPTION_STRING("front", "auto",
+                     "the way the subject faces, with an up axis: auto (the landmarks, else "
+                     "the rule left = +x) or x, y, z, -x, -y, -z"),
     HK_OPTION_STRING("pose", "",
                      "draw this pose of the body's poses (a test pose or motion frame, after a "
                      "deformer); empty: the rest pose"),
