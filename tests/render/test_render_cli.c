@@ -20,6 +20,7 @@
 #include <string.h>
 
 #define PAPER HK_TEST_SOURCE_DIR "/pipelines/paper.yaml"
+#define FILL HK_TEST_SOURCE_DIR "/pipelines/fill.yaml"
 #define STATS HK_TEST_SOURCE_DIR "/tests/render/png_stats.py"
 #define MAXV 8
 
@@ -229,6 +230,97 @@ static void test_synthetic(void **state)
     hk_tmpdir_remove(dir);
 }
 
+/* A body in its scanner frame (Z up, facing -Y) drawn upright: every view taller than wide,
+ * the midline landmarks (green: head, neck, sternum, spine) in the upper part of the body, the
+ * left ones on the proper side of each view. */
+static void check_upright(const png_stats *s)
+{
+    for (int v = 0; v < 3; v++) {
+        int bw = s->x1[v] - s->x0[v] + 1, bh = s->y1[v] - s->y0[v] + 1;
+        double up = (s->y1[v] - s->c[v][C_GREEN].my) / bh; /* above the soles, fraction */
+        print_message("view %d: %d x %d px, midline landmarks at %.2f of the height, red at "
+                      "x %.0f, blue at x %.0f (centre %.0f)\n",
+                      v, bw, bh, up, s->c[v][C_RED].mx, s->c[v][C_BLUE].mx, centre(s, v));
+        assert_true(bh > 1.3 * bw);
+        assert_true(s->c[v][C_GREEN].count > 20);
+        assert_true(up > 0.55);
+    }
+    double wf = s->x1[0] - s->x0[0], wb = s->x1[2] - s->x0[2];
+    assert_true(s->c[0][C_RED].mx > centre(s, 0) + 0.1 * wf);
+    assert_true(s->c[0][C_BLUE].mx < centre(s, 0) - 0.1 * wf);
+    assert_true(s->c[2][C_RED].mx < centre(s, 2) - 0.1 * wb);
+    assert_true(s->c[2][C_BLUE].mx > centre(s, 2) + 0.1 * wb);
+    assert_true(s->c[1][C_RED].count > 5 * s->c[1][C_BLUE].count);
+}
+
+/* up: auto finds the axes of a body never turned into the H-Anim frame from its landmarks;
+ * up: z without landmarks uses the rule (left +X, so the front is -Y, the scanner's frame);
+ * with neither, the body is drawn +Y up (lying: wider than tall) with a warning. */
+static void test_upright(void **state)
+{
+    (void)state;
+    char *dir = hk_tmpdir("render-upright");
+    char *yaml = file_in(dir, "p.yaml"), *yaml2 = file_in(dir, "q.yaml");
+    assert_int_equal(hk_write_file(yaml,
+                                   "hanimkit: 1\n"
+                                   "stages:\n"
+                                   "  - id: synth.body\n"
+                                   "    options: {target_triangles: 30000}\n"
+                                   "  - id: render.preview\n"
+                                   "    options: {path: auto.png, width: 900, height: 600}\n"
+                                   "  - id: write.ply\n"
+                                   "    options: {path: mesh.ply}\n"),
+                     0);
+    hk_cmd_result r = hk_run_hostv("run", yaml, "-o", dir, NULL);
+    HK_ASSERT_EXIT(r, 0);
+    HK_ASSERT_CONTAINS(r.err, "landmark points and ");
+    hk_cmd_free(&r);
+    char *png = file_in(dir, "auto.png");
+    png_stats s = stats_of(png);
+    check_layout(&s, 900, 600, 0.88);
+    check_upright(&s);
+    free(png);
+
+    /* the mesh alone, read back from the PLY: no landmarks, no frame metadata */
+    char text[2048];
+    char *ply = file_in(dir, "mesh.ply");
+    snprintf(text, sizeof text,
+             "hanimkit: 1\n"
+             "stages:\n"
+             "  - id: read.ply\n"
+             "    options: {path: \"%s\"}\n"
+             "  - id: render.preview\n"
+             "    options: {path: z.png, width: 900, height: 600, up: z}\n"
+             "  - id: render.preview\n"
+             "    label: none\n"
+             "    options: {path: none.png, width: 900, height: 600}\n",
+             ply);
+    assert_int_equal(hk_write_file(yaml2, text), 0);
+    r = hk_run_hostv("run", yaml2, "-o", dir, NULL);
+    HK_ASSERT_EXIT(r, 0);
+    HK_ASSERT_CONTAINS(r.err, "up z (option), front from the rule left = +x");
+    HK_ASSERT_CONTAINS(r.err, "warning: none: nothing says which way the body is up (no frame "
+                              "metadata; no landmarks): drawn +Y up, facing +Z; set option up "
+                              "(and front), or run orient.landmarks first");
+    hk_cmd_free(&r);
+    png = file_in(dir, "z.png");
+    s = stats_of(png);
+    check_layout(&s, 900, 600, 0.88);
+    for (int v = 0; v < 3; v++)
+        assert_true(s.y1[v] - s.y0[v] > 1.3 * (s.x1[v] - s.x0[v]));
+    /* the rule's front is the scanner's -Y: check_layout found the side view the narrow one */
+    free(png);
+    png = file_in(dir, "none.png");
+    s = stats_of(png);
+    print_message("no axes: view 0 %d x %d px\n", s.x1[0] - s.x0[0], s.y1[0] - s.y0[0]);
+    assert_true(s.x1[0] - s.x0[0] > s.y1[0] - s.y0[0]);
+    free(png);
+    free(ply);
+    free(yaml);
+    free(yaml2);
+    hk_tmpdir_remove(dir);
+}
+
 /* Runs SYNTH_HEAD (or a mesh-only head) plus one render stage; expects exit 1 with `msg` and no
  * PNG left behind. */
 static void expect_failure_in(const char *plugin_dir, const char *head, const char *options,
@@ -287,6 +379,15 @@ static void test_errors(void **state)
     expect_failure(MESH_ONLY, "colour: fallback",
                    "colour 'fallback' needs skin weights from a stage that records its "
                    "fallback vertices");
+    expect_failure(MESH_ONLY, "up: w",
+                   "option up: 'w' is not one of auto, x, y, z, +x, +y, +z, -x, -y, -z");
+    expect_failure(MESH_ONLY, "up: \"+\"",
+                   "option up: '+' is not one of auto, x, y, z, +x, +y, +z, -x, -y, -z");
+    expect_failure(MESH_ONLY, "up: z, front: yy",
+                   "option front: 'yy' is not one of auto, x, y, z, +x, +y, +z, -x, -y, -z");
+    expect_failure(MESH_ONLY, "front: -y", "option front: '-y' needs an up axis too (option up)");
+    expect_failure(MESH_ONLY, "up: z, front: -z",
+                   "options up 'z' and front '-z' are the same axis");
 }
 
 /* colour: fallback. Bone heat with a narrow visibility cone leaves many vertices seeing no
@@ -448,6 +549,41 @@ static void test_shared(void **state)
     hk_tmpdir_remove(dir);
 }
 
+/* fill.yaml keeps the scan in its own frame (Z up) and units; its preview is upright from the
+ * landmarks, and from up: z without them. */
+static void test_shared_fill(void **state)
+{
+    (void)state;
+    const char *data = hk_shared_data_dir();
+    assert_non_null(data);
+    char mesh[1024], lnd[1024];
+    snprintf(mesh, sizeof mesh, "mesh=%s/bodies/armsdown_female_ascii/scan.ply", data);
+    snprintf(lnd, sizeof lnd, "landmarks=%s/bodies/armsdown_female_ascii/scan.lnd", data);
+    char *dir = hk_tmpdir("render-fill");
+    hk_cmd_result r = hk_run_hostv("run", FILL, "-i", mesh, "-i", lnd, "-o", dir, NULL);
+    HK_ASSERT_EXIT(r, 0);
+    HK_ASSERT_CONTAINS(r.err, "/preview.png");
+    HK_ASSERT_CONTAINS(r.err, "landmark points and ");
+    hk_cmd_free(&r);
+    char *png = file_in(dir, "preview.png");
+    png_stats s = stats_of(png);
+    check_layout(&s, 1536, 1024, 0.8);
+    check_upright(&s);
+    free(png);
+    char *dir2 = hk_tmpdir("render-fill-z");
+    r = hk_run_hostv("run", FILL, "-i", mesh, "-o", dir2, "--set", "render.preview.up=z", NULL);
+    HK_ASSERT_EXIT(r, 0);
+    hk_cmd_free(&r);
+    png = file_in(dir2, "preview.png");
+    s = stats_of(png);
+    check_layout(&s, 1536, 1024, 0.8);
+    for (int v = 0; v < 3; v++)
+        assert_true(s.y1[v] - s.y0[v] > 1.3 * (s.x1[v] - s.x0[v]));
+    free(png);
+    hk_tmpdir_remove(dir);
+    hk_tmpdir_remove(dir2);
+}
+
 int main(int argc, char **argv)
 {
     hk_cmd_result py = hk_run_shell("python3 -c 'import zlib, struct' 2>&1");
@@ -462,12 +598,14 @@ int main(int argc, char **argv)
             printf("no ../shared/data: skipped\n");
             return 77;
         }
-        const struct CMUnitTest tests[] = {cmocka_unit_test(test_shared)};
+        const struct CMUnitTest tests[] = {cmocka_unit_test(test_shared),
+                                           cmocka_unit_test(test_shared_fill)};
         return cmocka_run_group_tests(tests, NULL, NULL);
     }
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_synthetic),
         cmocka_unit_test(test_errors),
+        cmocka_unit_test(test_upright),
         cmocka_unit_test(test_fallback),
         cmocka_unit_test(test_pose),
         cmocka_unit_test(test_pose_deformed),
