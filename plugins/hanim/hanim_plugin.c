@@ -615,12 +615,30 @@ static hk_status hkp_gltf_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
         const char *ms = host->meta_get(ctx, "source");
         src = ms ? ms : "";
     }
+    /* the weighting stage's fallback vertices, for the viewer's fallback colour mode */
+    uint8_t *fallback = NULL;
+    const char *fbt = host->meta_get(ctx, HKP_WFALLBACK_KEY);
+    if (fbt) {
+        if (!(fallback = malloc(md.vertex_count ? md.vertex_count : 1))) {
+            hkp_model_free(&md);
+            HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for %u vertices", md.vertex_count);
+        }
+        if (hkp_wfallback_decode(fbt, md.vertex_count, fallback) < 0) {
+            host->log(ctx, HK_LOG_WARN,
+                      "%s: the metadata %s was written for another mesh (the mesh changed "
+                      "after the weights): no fallback vertices in the file",
+                      path, HKP_WFALLBACK_KEY);
+            free(fallback);
+            fallback = NULL;
+        }
+    }
     hkp_gltf_opts go = {!strcmp(host->opt_string(ctx, "weights"), "u8") ? 8 : 16,
                        !strcmp(host->opt_string(ctx, "normals"), "byte"),
-                       gltf ? bin_uri : NULL, src, host->opt_string(ctx, "pipeline")};
+                       gltf ? bin_uri : NULL, src, host->opt_string(ctx, "pipeline"), fallback};
     hkp_gltf_out out;
     hk_status rc = hkp_gltf_build(&md, &go, &out, &dg);
     hkp_model_free(&md);
+    free(fallback);
     if (rc)
         HK_FAIL(host, ctx, rc, "%s: %s", path, dg.err);
     if (out.vertices_over_4)

@@ -333,6 +333,14 @@ hk_status hkp_gltf_build(const hkp_model *md, const hkp_gltf_opts *o, hkp_gltf_o
         uint32_t vw = view_add(&g, c, 4 * (size_t)V, 4, GL_ARRAY_BUFFER);
         a_col = acc_add(&g, vw, V, GL_UNSIGNED_BYTE, 1, "VEC3", 3);
     }
+    uint32_t a_fb = 0, n_fb = 0;
+    for (uint32_t v = 0; o->fallback && v < V; v++)
+        n_fb += o->fallback[v] != 0;
+    if (n_fb) {
+        for (uint32_t v = 0; v < V; v++)
+            fbuf[v] = o->fallback[v] ? 1.0f : 0.0f;
+        a_fb = acc_float(&g, fbuf, V, 1, "SCALAR", GL_ARRAY_BUFFER, 0);
+    }
     if (hkp_gltf_skin(md, bits, jbuf, wbuf, out))
         goto nomem;
     uint32_t vj = view_add(&g, jbuf, (size_t)V * 4 * (J <= 256 ? 1 : 2), 0, GL_ARRAY_BUFFER);
@@ -626,7 +634,15 @@ hk_status hkp_gltf_build(const hkp_model *md, const hkp_gltf_opts *o, hkp_gltf_o
         hkp_jsonw_kv_uint(js, "COLOR_0", a_col);
     hkp_jsonw_kv_uint(js, "JOINTS_0", a_jnt);
     hkp_jsonw_kv_uint(js, "WEIGHTS_0", a_wgt);
+    if (n_fb)
+        hkp_jsonw_kv_uint(js, "_HK_FALLBACK", a_fb);
     hkp_jsonw_end_object(js);
+    if (o->fallback) {
+        hkp_jsonw_key(js, "extras");
+        hkp_jsonw_begin_object(js);
+        hkp_jsonw_kv_uint(js, "fallback_vertices", n_fb);
+        hkp_jsonw_end_object(js);
+    }
     hkp_jsonw_kv_uint(js, "indices", a_idx);
     hkp_jsonw_kv_uint(js, "material", 0);
     hkp_jsonw_kv_uint(js, "mode", 4);

@@ -2,7 +2,8 @@
  * NORMAL, COLOR_0, JOINTS_0, WEIGHTS_0 with at most 4 influences, quantised so each vertex's
  * weights sum exactly to the integer maximum), a joint node tree with the H-Anim names and
  * inverseBindMatrices, the sites as named nodes under their joints, the motion as one
- * animation (LINEAR translation/rotation samplers), the viewpoints as camera nodes. */
+ * animation (LINEAR translation/rotation samplers), the viewpoints as camera nodes; with the
+ * weighting stage's record, which vertices got fallback weights (_HK_FALLBACK). */
 #ifndef HK_GLTF_H
 #define HK_GLTF_H
 
@@ -15,6 +16,11 @@ typedef struct hkp_gltf_opts {
     const char *bin_uri;  /* NULL: one .glb buffer; else the external buffer's file name */
     const char *source;   /* extras: the scan the body came from ("" when unknown) */
     const char *pipeline; /* extras: the pipeline that made it */
+    /* the weighting stage's fallback vertices (hk_wstats.h): NULL when it recorded none; else
+     * vertex_count flags, written as the primitive's extras.fallback_vertices (their number)
+     * and, when there are any, the application-specific attribute _HK_FALLBACK (FLOAT, 1 for
+     * a fallback vertex, 0 else) for hanimkit view's fallback colour mode */
+    const unsigned char *fallback;
 } hkp_gltf_opts;
 
 typedef struct hkp_gltf_out {

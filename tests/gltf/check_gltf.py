@@ -15,10 +15,14 @@ shared avg_female scan, and for every body.glb:
   - extras carry the H-Anim version, LOA, source and pipeline; the cameras Front, Side, Back
     (and Follow with the motion) exist.
 Also the .gltf + .bin form (format: gltf), and UNSIGNED_SHORT weights with float normals (core
-glTF without KHR_mesh_quantization) pass the same checks.
+glTF without KHR_mesh_quantization) pass the same checks, and so does a body weighted by
+weights.heat with fallback vertices, whose application-specific attribute _HK_FALLBACK marks
+as many vertices as the weights stage reported (linear weights: extras.fallback_vertices 0, no
+attribute).
 Exit 0 pass, 1 fail, 77 skip (node or tests/gltf/node_modules missing: scripts/setup-node.sh;
 no CMU BVH; no shared data)."""
 import json
+import re
 import os
 import shutil
 import struct
@@ -189,6 +193,29 @@ def main():
         doc = check_weights(c, os.path.join(out, "u16.glb"), os.path.join(out, "body.x3d"),
                             65535, "u16 weights")
         c.check("extensionsRequired" not in doc, "float normals: core glTF, no extension required")
+    # fallback vertices (weights.heat, narrow cone): _HK_FALLBACK, still 0 errors and warnings
+    lin = read_glb(os.path.join(work, "synthetic-paper", "body.glb"))[0]["meshes"][0]["primitives"][0]
+    c.check(lin.get("extras", {}).get("fallback_vertices") == 0 and
+            "_HK_FALLBACK" not in lin["attributes"],
+            f"linear weights: extras.fallback_vertices 0, no _HK_FALLBACK ({lin.get('extras')})")
+    out = os.path.join(work, "heat")
+    r = run([hanimkit, "run", os.path.join(pipelines, "paper.yaml"), "-o", out, "--stage",
+             "weights=weights.heat", "--set", "weights.cone_deg=40"], env=env, timeout=900)
+    m = re.search(r"weights: (\d+) of \d+ vertices see no bone", r.stderr)
+    if c.check(r.returncode == 0 and m, "weights.heat with fallback vertices: hanimkit run exits 0"):
+        glb = os.path.join(out, "body.glb")
+        r = run(["node", os.path.join(HERE, "check_gltf.mjs"), glb, os.path.join(out, "joints.tsv")],
+                timeout=600)
+        print(r.stdout, end="")
+        c.check(r.returncode == 0, "_HK_FALLBACK: validator and three.js checks pass" +
+                ("" if r.returncode == 0 else ": " + r.stderr.strip()[-2000:]))
+        doc, binary = read_glb(glb)
+        prim = doc["meshes"][0]["primitives"][0]
+        flags = [f[0] for f in accessor(doc, binary, prim["attributes"]["_HK_FALLBACK"])]
+        n = int(m.group(1))
+        c.check(sum(1 for f in flags if f == 1.0) == n == prim["extras"]["fallback_vertices"]
+                and all(f in (0.0, 1.0) for f in flags),
+                f"_HK_FALLBACK marks the {n} vertices weights.heat reported")
     # a motion that was not retargeted onto the body is refused, naming the joint and the fix
     bad = os.path.join(work, "raw-motion.yaml")
     with open(bad, "w") as f:
