@@ -100,7 +100,7 @@ const S = {
   ready: false, error: null, gltf: null, mesh: null, bones: [], landmarks: [], joints: [],
   markers: [], vertexCount: 0, rest: null, scanColours: null, colour: null, mode: 'scan',
   rules: null, live: null, planeMeshes: new Map(), selected: null, mixer: null, action: null,
-  clip: null, playing: false, follow: true, lastRoot: null, box: null,
+  clip: null, playing: false, follow: true, lastRoot: null, box: null, fallback: null,
 };
 window.hanimkit = {
   ready: false,
@@ -116,6 +116,7 @@ window.hanimkit = {
     duration: S.clip ? S.clip.duration : 0,
     rules: !!S.rules,
     segments: S.rules ? S.rules.json.segments : [],
+    fallbackVertices: S.fallback ? S.fallback.count : null,
   }),
   screenPosition: (name) => screenPosition(name),
   tooltip: () => ($('hk-tip').style.display === 'none' ? '' : $('hk-tip').textContent),
@@ -225,6 +226,21 @@ function setup(gltf, rulesJson) {
   S.bones.forEach((b, i) => js.add(new Option(b.name, String(i))));
   js.value = String(Math.max(0, S.bones.findIndex((b) => b.name === 'l_shoulder')));
 
+  // the weighting stage's fallback vertices (export.gltf: the primitive's
+  // extras.fallback_vertices, and the attribute _HK_FALLBACK when there are any)
+  const as = gltf.parser.associations.get(S.mesh) || {};
+  const pj = gltf.parser.json.meshes[as.meshes ?? 0].primitives[as.primitives ?? 0];
+  if (pj.extras && Number.isInteger(pj.extras.fallback_vertices)) {
+    const fa = g.attributes._hk_fallback, flags = new Uint8Array(V);
+    let n = 0;
+    for (let v = 0; fa && v < V; v++) n += flags[v] = fa.getX(v) > 0.5 ? 1 : 0;
+    if (n !== pj.extras.fallback_vertices)
+      throw new Error(`the glb says ${pj.extras.fallback_vertices} fallback vertices, its _HK_FALLBACK attribute has ${n}`);
+    S.fallback = { count: n, flags };
+  } else {
+    $('hk-colour').querySelector('option[value=fallback]').disabled = true;
+  }
+
   g.computeBoundingBox();
   S.box = g.boundingBox.clone();
   if (rulesJson) {
@@ -248,6 +264,7 @@ function setup(gltf, rulesJson) {
     `${V} vertices, ${g.index ? g.index.count / 3 : 0} triangles`,
     `${S.bones.length} joints (LOA ${ex.loa ?? '?'}), ${S.landmarks.length} landmarks`,
     S.clip ? `motion ${S.clip.duration.toFixed(2)} s` : 'no motion',
+    S.fallback ? `fallback weights: ${S.fallback.count} vertices` : '',
     ex.source ? `source: ${ex.source}` : '',
   ].filter(Boolean).join('\n');
   setColour('scan');
@@ -311,6 +328,15 @@ function setColour(mode, joint) {
       for (let k = 0; k < si.itemSize; k++)
         if (si.getComponent(v, k) === j) w += sw.getComponent(v, k);
       c.copy(heat(w));
+      col[3 * v] = c.r; col[3 * v + 1] = c.g; col[3 * v + 2] = c.b;
+    }
+  } else if (mode === 'fallback') {
+    if (!S.fallback)
+      throw new Error('the glb has no record of fallback weights (weights.heat, weights.geodesic, weights.linear or weights.rigid before export.gltf)');
+    // as render.preview's colour: fallback, orange the vertices with fallback weights
+    const hit = srgb(1, 120 / 255, 0), rest = srgb(150 / 255, 160 / 255, 175 / 255);
+    for (let v = 0; v < V; v++) {
+      const c = S.fallback.flags[v] ? hit : rest;
       col[3 * v] = c.r; col[3 * v + 1] = c.g; col[3 * v + 2] = c.b;
     }
   } else if (mode === 'segments' || mode === 'planes') {

@@ -22,10 +22,16 @@ WebGL2, through playwright-core (view_check.mjs). Asserts:
     segment.planes accepts it (-i planes=...) and its segmentation is the page's again, with
     the same bound;
   - a body without motion and without segmentation.json: the page loads without playback and
-    editor, with no error.
+    editor, with no error;
+  - the fallback colour: that body weighted by weights.heat with a narrow cone (many vertices
+    see no bone): the weights stage's own count of fallback vertices is the .glb's _HK_FALLBACK
+    attribute's (read here) and the page's; in the fallback colour the canvas shows orange,
+    in the scan colour none; the paper-motion body (linear weights: no fallback) records 0
+    and shows no orange in either.
 Screenshots: WORK_DIR/shots/*.png. Exit 0 pass, 1 fail, 77 skip (no node, no chromium, no
 node_modules: scripts/setup-node.sh; no CMU BVH)."""
 import json
+import re
 import os
 import shutil
 import struct
@@ -235,6 +241,13 @@ def main():
     c.check(hv.get("Cervicale from the back", {}).get("tip", "").startswith("Cervicale ("),
             "from the back it does")
     c.check(hv.get("nothing") == "", "no name away from every marker")
+    c.check(prim.get("extras", {}).get("fallback_vertices") == 0
+            and "_HK_FALLBACK" not in prim["attributes"] and info.get("fallbackVertices") == 0,
+            f"linear weights: the glb records 0 fallback vertices, the page too "
+            f"({prim.get('extras')}, {info.get('fallbackVertices')})")
+    og = d.get("orange", {})
+    c.check(og.get("scan", 1) < 50 and og.get("fallback", 1) < 50,
+            f"linear weights: no orange in the scan or fallback colours ({og})")
     c.check(info.get("animations") == 1 and abs(info.get("duration", 0) - anim_len) < 1e-3,
             f"one clip of the glb's length ({info.get('duration')} vs {anim_len})")
     mo = d.get("motion", [])
@@ -292,8 +305,21 @@ def main():
     bare = os.path.join(work, "bare")
     os.makedirs(bare)
     env = dict(os.environ, HANIMKIT_PLUGIN_PATH="")
-    r = run([hk, "run", os.path.join(pipelines, "paper.yaml"), "-o", bare], env=env, timeout=900)
-    c.check(r.returncode == 0, f"paper.yaml on the synthetic body ({r.returncode})")
+    r = run([hk, "run", os.path.join(pipelines, "paper.yaml"), "-o", bare, "--stage",
+             "weights=weights.heat", "--set", "weights.cone_deg=40"], env=env, timeout=900)
+    c.check(r.returncode == 0, f"paper.yaml with weights.heat on the synthetic body ({r.returncode})")
+    m = re.search(r"weights: (\d+) of (\d+) vertices see no bone", r.stderr)
+    heat_fb = int(m.group(1)) if m else -1
+    c.check(heat_fb > 100, f"weights.heat, cone 40 degrees: {heat_fb} vertices see no bone")
+    bdoc, bbin = read_glb(os.path.join(bare, "body.glb"))
+    bprim = bdoc["meshes"][0]["primitives"][0]
+    flags = (accessor_floats(bdoc, bbin, bprim["attributes"]["_HK_FALLBACK"])
+             if "_HK_FALLBACK" in bprim["attributes"] else [])
+    c.check(sum(1 for f in flags if f == 1.0) == heat_fb
+            and all(f in (0.0, 1.0) for f in flags)
+            and bprim.get("extras", {}).get("fallback_vertices") == heat_fb,
+            f"the glb's _HK_FALLBACK marks those {heat_fb} vertices "
+            f"({sum(1 for f in flags if f == 1.0)}, extras {bprim.get('extras')})")
     os.remove(os.path.join(bare, "segmentation.json"))
     r = run([hk, "view", bare])
     c.check(r.returncode == 0 and "no plane editor" in r.stderr,
@@ -313,6 +339,15 @@ def main():
             f"{d2['console_errors'][:2]}, {i2.get('animations')}, {i2.get('rules')})")
     c.check(d2.get("hover", {}).get("Sellion", {}).get("tip", "").startswith("Sellion ("),
             "and shows landmark names on hover")
+    c.check(i2.get("fallbackVertices") == heat_fb,
+            f"the page knows the {heat_fb} fallback vertices ({i2.get('fallbackVertices')})")
+    o2, p2 = d2.get("orange", {}), d2.get("pixels", {})
+    body_px = p2.get("fallback", {}).get("count", 0)
+    c.check(o2.get("scan", 1) < 50 and o2.get("fallback", 0) > 0.01 * body_px
+            and o2.get("fallback_back", 0) > 0.01 * body_px,
+            f"the fallback colour paints them orange: {o2.get('fallback')} (back "
+            f"{o2.get('fallback_back')}) of {body_px} body pixels, {o2.get('scan')} in the "
+            "scan colour")
     print(f"screenshots: {shots}")
     if c.failed:
         raise SystemExit(f"FAIL: {c.failed} checks failed")

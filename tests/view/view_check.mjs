@@ -4,7 +4,8 @@
 // Prints one JSON object: console errors, what the page reports (info), the canvas pixel
 // statistics per view, hover results, motion samples, and with --edit the live segmentation
 // before/after moving PLANE by DISTANCE metres along its normal and the saved override file
-// (SHOTS_DIR/planes.yaml, through the page's Save button and the browser's download).
+// (SHOTS_DIR/planes.yaml, through the page's Save button and the browser's download), and the
+// orange pixels (this script's own reading of the canvas) in the scan and fallback colours.
 // Screenshots go to SHOTS_DIR/*.png. The Python driver (check_view.py) asserts on all this.
 import { chromium } from 'playwright-core';
 import fs from 'node:fs';
@@ -72,6 +73,32 @@ try {
   await page.screenshot({ path: path.join(shots, 'hover.png') });
   await page.mouse.move(990, 790);
 
+  // orange as render.preview's fallback colour (255, 120, 0) under any light: red well above
+  // green, little blue; skin, hair, the grey of the rest, the markers and the joints are not
+  const orange = () => page.evaluate(() => {
+    const c = document.getElementById('hk-canvas'), t = document.createElement('canvas');
+    t.width = c.width; t.height = c.height;
+    const x = t.getContext('2d');
+    x.drawImage(c, 0, 0);
+    const d = x.getImageData(0, 0, t.width, t.height).data;
+    let n = 0;
+    for (let i = 0; i < d.length; i += 4) {
+      const r = d[i], g = d[i + 1], b = d[i + 2];
+      if (r >= 90 && g >= 0.3 * r && g <= 0.62 * r && b <= 0.25 * r) n++;
+    }
+    return n;
+  });
+  out.orange = { scan: await orange() };
+  if (out.info.fallbackVertices !== null) {
+    await page.evaluate(() => window.hanimkit.setColour('fallback'));
+    out.pixels.fallback = await shot('fallback');
+    out.orange.fallback = await orange();
+    await page.evaluate(() => window.hanimkit.view('back'));
+    out.pixels.fallback_back = await shot('fallback_back');
+    out.orange.fallback_back = await orange();
+    await page.evaluate(() => window.hanimkit.view('front'));
+    await page.evaluate(() => window.hanimkit.setColour('scan'));
+  }
   await page.evaluate(() => window.hanimkit.setColour('weights', 'l_shoulder'));
   out.pixels.weights = await shot('weights_l_shoulder');
   await page.evaluate(() => window.hanimkit.setColour('segments'));
