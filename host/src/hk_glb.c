@@ -308,6 +308,20 @@ int hk_glb_print_info(const hk_glb *g, const char *path, FILE *out, char **err)
                      "without weight\n",
                 entries, w.count ? (double)entries / (double)w.count : 0.0, most, unweighted);
     }
+    /* export.gltf's record of the weighting stage's fallback vertices */
+    const hk_jv *nfb = hk_jv_get(hk_jv_get(prim, "extras"), "fallback_vertices");
+    if (nfb) {
+        size_t n = 0;
+        const hk_jv *fa = hk_jv_get(attr, "_HK_FALLBACK");
+        if (fa) {
+            hk_glb_accessor f;
+            if (hk_glb_accessor_get(g, idx(fa), &f, &e))
+                goto bad;
+            for (size_t i = 0; i < f.count; i++)
+                n += hk_glb_value(&f, i, 0) > 0.5;
+        }
+        fprintf(out, "  fallback: %zu vertices got fallback weights (_HK_FALLBACK)\n", n);
+    }
     const hk_jv *anims = hk_jv_get(g->json, "animations");
     for (size_t a = 0; a < count_of(anims); a++) {
         const hk_jv *an = item(anims, a);

@@ -498,6 +498,28 @@ static void test_shipped_experiments(void **state)
             for (size_t b = 0; b < ok->count; b++)
                 assert_true(ok->items[b]->type == HK_JV_BOOL && ok->items[b]->num != 0);
         }
+        if (!strcmp(n, "holefill.yaml")) {
+            /* fill.yaml writes preview.png: report.html shows each body's per variant (the
+             * first of the 3 repeats) */
+            char *hp = hk_path(out, "report.html");
+            char *text = hk_read_file(hp, NULL);
+            assert_non_null(text);
+            static const char *const runs[] = {
+                "runs/liepa/avg_female/r1", "runs/volumetric/avg_female/r1",
+                "runs/liepa/avg_male/r1", "runs/volumetric/avg_male/r1"};
+            for (size_t i = 0; i < 4; i++) {
+                char want[160];
+                snprintf(want, sizeof want, "<img class=\"preview\" loading=\"lazy\" "
+                                            "src=\"%s/preview.png\"", runs[i]);
+                HK_ASSERT_CONTAINS(text, want);
+                char *rd = hk_path(out, runs[i]), *pp = hk_path(rd, "preview.png");
+                assert_true(hk_file_exists(pp));
+                free(rd);
+                free(pp);
+            }
+            free(text);
+            free(hp);
+        }
         const hk_jv *ms = hk_jv_get(j, "metrics");
         assert_true(ms->count > 0);
         for (size_t m = 0; m < ms->count; m++) {

@@ -181,6 +181,8 @@ def main():
     c.check(f"sites: {len(glb_landmarks)} (landmarks)" in r.stdout,
             f"info: {len(glb_landmarks)} sites")
     c.check(f"motion: 'motion', {anim_len:.3f} s" in r.stdout, f"info: motion {anim_len:.3f} s")
+    c.check("  fallback: 0 vertices got fallback weights (_HK_FALLBACK)" in r.stdout,
+            "info: 0 fallback vertices (linear weights)")
     c.check("at most 4)" in r.stdout or "at most 3)" in r.stdout or "at most 2)" in r.stdout,
             "info: weights with at most 4 per vertex")
     print(r.stdout)
@@ -320,6 +322,9 @@ def main():
             and bprim.get("extras", {}).get("fallback_vertices") == heat_fb,
             f"the glb's _HK_FALLBACK marks those {heat_fb} vertices "
             f"({sum(1 for f in flags if f == 1.0)}, extras {bprim.get('extras')})")
+    r = run([hk, "info", os.path.join(bare, "body.glb")])
+    c.check(f"  fallback: {heat_fb} vertices got fallback weights (_HK_FALLBACK)" in r.stdout,
+            f"hanimkit info body.glb counts them ({r.stdout[-300:]!r})")
     os.remove(os.path.join(bare, "segmentation.json"))
     r = run([hk, "view", bare])
     c.check(r.returncode == 0 and "no plane editor" in r.stderr,
