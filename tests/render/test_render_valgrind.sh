@@ -1,7 +1,8 @@
 #!/bin/sh
 # render.preview and read.x3d under valgrind memcheck: no invalid access, no uninitialised use,
-# no definite or indirect leak. A small skinned synthetic body is rendered (landmarks, skeleton,
-# a weight heat map) and exported, and `hanimkit info` reads the X3D back, then a broken X3D.
+# no definite or indirect leak. A small skinned synthetic body is rendered (in its scanner frame,
+# then oriented with landmarks, skeleton, a weight heat map) and exported, and `hanimkit info`
+# reads the X3D back, then a broken X3D.
 # The host unloads plugins at exit, which unmaps libOSMesa, so valgrind could not name the
 # frames of the allocations OSMesa keeps for the process (valgrind-osmesa.supp); preloading the
 # library keeps it mapped. Usage: test_render_valgrind.sh HOST SOURCE_DIR LIBOSMESA WORK
@@ -18,6 +19,9 @@ hanimkit: 1
 stages:
   - id: synth.body
     options: {target_triangles: 5000}
+  - id: render.preview              # in the scanner frame: turned by the landmarks' axes
+    label: scanner
+    options: {path: s.png, width: 300, height: 200}
   - id: orient.landmarks            # a body this coarse sits ~11 mm off its landmarks
     options: {max_landmark_distance_mm: 0}
   - id: skeleton.landmarks
