@@ -3,6 +3,7 @@
 
 #include "hk_geom.h"
 #include "hk_lmaxes.h"
+#include "hk_measure.h"
 #include "hk_normals.h"
 #include "hk_spatial.h"
 #include "hk_wstats.h"
@@ -232,36 +233,12 @@ static hk_status find_axes(hk_ctx *ctx, const hk_host *host, const hk_body *body
     uint32_t present = 0;
     for (uint32_t i = 0; L && i < L->count; i++)
         present += (L->items[i].flags & HK_LANDMARK_PRESENT) != 0;
-    if (!va->mesh_to_m && va->lm_to_m && present >= 2) {
-        /* a mesh of unknown units: the scale that makes its size the landmarks' size */
-        double lo[3], hi[3], llo[3], lhi[3];
-        hkp_v3_set(lo, INFINITY, INFINITY, INFINITY);
-        hkp_v3_set(hi, -INFINITY, -INFINITY, -INFINITY);
-        memcpy(llo, lo, sizeof lo);
-        memcpy(lhi, hi, sizeof hi);
-        for (uint32_t v = 0; v < m->vertex_count; v++)
-            for (int k = 0; k < 3; k++) {
-                lo[k] = fmin(lo[k], m->positions[3 * (size_t)v + k]);
-                hi[k] = fmax(hi[k], m->positions[3 * (size_t)v + k]);
-            }
-        for (uint32_t i = 0; i < L->count; i++)
-            if (L->items[i].flags & HK_LANDMARK_PRESENT)
-                for (int k = 0; k < 3; k++) {
-                    llo[k] = fmin(llo[k], L->items[i].point[k]);
-                    lhi[k] = fmax(lhi[k], L->items[i].point[k]);
-                }
-        double dm = hkp_v3_dist(lo, hi), dl = hkp_v3_dist(llo, lhi) * va->lm_to_m;
-        static const double cand[3] = {1.0, 0.01, 0.001};
-        double best = INFINITY;
-        for (int c = 0; c < 3; c++)
-            if (dm > 0 && dl > 0 && fabs(log(dm * cand[c] / dl)) < best) {
-                best = fabs(log(dm * cand[c] / dl));
-                va->mesh_to_m = cand[c];
-            }
-        if (va->mesh_to_m)
-            host->log(ctx, HK_LOG_INFO,
-                      "the mesh's units are not known: %g m per unit, from the landmarks' size",
-                      va->mesh_to_m);
+    if (!va->mesh_to_m) {
+        /* the reader did not say: the plugins' one units guess, from the body's size */
+        const char *g = hkp_units_guess(m);
+        va->mesh_to_m = units_to_m(g);
+        host->log(ctx, HK_LOG_INFO, "the mesh's units are not known: %s, from its size",
+                  va->mesh_to_m ? g : "taken as metres");
     }
     if (!va->mesh_to_m)
         va->mesh_to_m = 1.0;

@@ -580,8 +580,29 @@ static void test_shared_fill(void **state)
     for (int v = 0; v < 3; v++)
         assert_true(s.y1[v] - s.y0[v] > 1.3 * (s.x1[v] - s.x0[v]));
     free(png);
+    /* the same scan (mm) without its `comment units` line: the units guessed from its size
+     * put the .lnd (mm) on it, so the body, not stray landmarks, fills the picture */
+    char cmd[4096], nmesh[1200];
+    snprintf(cmd, sizeof cmd,
+             "grep -av '^comment units' '%s/bodies/armsdown_female_ascii/scan.ply' > '%s/nu.ply'",
+             data, dir2);
+    hk_cmd_result g = hk_run_shell(cmd);
+    HK_ASSERT_EXIT(g, 0);
+    hk_cmd_free(&g);
+    snprintf(nmesh, sizeof nmesh, "mesh=%s/nu.ply", dir2);
+    char *dir3 = hk_tmpdir("render-fill-nu");
+    r = hk_run_hostv("run", FILL, "-i", nmesh, "-i", lnd, "-o", dir3, NULL);
+    HK_ASSERT_EXIT(r, 0);
+    HK_ASSERT_CONTAINS(r.err, "render.preview: the mesh's units are not known: mm, from its size");
+    hk_cmd_free(&r);
+    png = file_in(dir3, "preview.png");
+    s = stats_of(png);
+    check_layout(&s, 1536, 1024, 0.8);
+    check_upright(&s);
+    free(png);
     hk_tmpdir_remove(dir);
     hk_tmpdir_remove(dir2);
+    hk_tmpdir_remove(dir3);
 }
 
 int main(int argc, char **argv)
