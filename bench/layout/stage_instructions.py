@@ -7,9 +7,9 @@ machine's load does not enter).
 Runs, under valgrind --tool=callgrind, each build's host and plugins on
   - pipelines/fill.yaml on the shared armsdown_female_ascii scan (read.ply, clean.mesh,
     holefill.liepa, colour.transfer, metrics.closed, write.ply),
-  - pipelines/paper-motion.yaml on the same scan and landmarks with the CMU 01_01.bvh, without
-    render.preview (OSMesa under valgrind takes too long): every stage from read.ply to
-    write.bvh,
+  - pipelines/paper-motion.yaml on the same scan and landmarks with the CMU 01_01.bvh: every
+    stage from read.ply to write.bvh,
+both without render.preview (OSMesa under valgrind takes too long),
 and prints, per stage, the inclusive instruction count of the stage's run function (found from
 the HK_STAGE declarations in plugins/) in both builds and the change, as a Markdown table. The
 outputs of the two runs are compared byte for byte too (a difference is printed).
@@ -92,13 +92,16 @@ def main():
     for p in (scan, lnd, BVH):
         if not os.path.exists(p):
             sys.exit(f"stage_instructions: missing {p}")
-    fill = os.path.join(ROOT, "pipelines", "fill.yaml")
-    pm = os.path.join(work, "paper-motion-nopreview.yaml")
-    text = open(os.path.join(ROOT, "pipelines", "paper-motion.yaml")).read()
-    text = re.sub(r"  - id: render.preview\n    options: [^\n]*\n", "", text)
-    text = re.sub(r"  preview: preview.png\n", "", text)
-    with open(pm, "w") as f:
-        f.write(text)
+    def nopreview(name):
+        path = os.path.join(work, name + "-nopreview.yaml")
+        text = open(os.path.join(ROOT, "pipelines", name + ".yaml")).read()
+        text = re.sub(r"  - id: render.preview\n    options: [^\n]*\n", "", text)
+        text = re.sub(r"  preview: preview.png\n", "", text)
+        with open(path, "w") as f:
+            f.write(text)
+        return path
+    fill = nopreview("fill")
+    pm = nopreview("paper-motion")
     pipes = [("fill", fill, ["-i", "mesh=" + scan]),
              ("paper-motion", pm, ["-i", "mesh=" + scan, "-i", "landmarks=" + lnd,
                                    "-i", "motion=" + BVH])]
