@@ -22,6 +22,7 @@ attribute).
 Exit 0 pass, 1 fail, 77 skip (node or tests/gltf/node_modules missing: scripts/setup-node.sh;
 no CMU BVH; no shared data)."""
 import json
+import math
 import re
 import os
 import shutil
@@ -96,16 +97,21 @@ def check_weights(c, glb, x3d, full, label):
             bad_n += 1
         kept = dict(sorted(r.items(), key=lambda kv: -kv[1])[:4])
         s = sum(kept.values())
+        # the X3D prints 5 significant digits (%.5g): each weight is off by up to half a unit of
+        # its 5th digit, which the rounding to 1/full may add to (largest remainder: < 1 unit)
+        ulp = sum(0.5 * 10.0 ** (math.floor(math.log10(w)) - 4) for w in kept.values() if w > 0)
+        tol = 1.0 + (2 * ulp / s * full if s else 0.0)
         for name in set(kept) | set(got):
             want = kept.get(name, 0.0) / s * full if s else 0.0
             d = abs(got.get(name, 0) - want)
-            worst = max(worst, d)
-            if d >= 1.0:
+            worst = max(worst, d / tol)
+            if d >= tol:
                 bad_w += 1
     c.check(bad_sum == 0, f"{label}: every vertex's weights sum exactly to {full} ({bad_sum} do not)")
     c.check(bad_n == 0, f"{label}: at most 4 joints per vertex")
     c.check(bad_w == 0,
-            f"{label}: weights equal the X3D's within 1/{full} (worst {worst:.3f} units)")
+            f"{label}: weights equal the X3D's within 1/{full} and its printed digits (worst "
+            f"{worst:.3f} of that)")
     return doc
 
 
