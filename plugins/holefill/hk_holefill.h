@@ -45,6 +45,11 @@ typedef struct hkp_liepa_opts {
     int fair_curvature;       /* biharmonic refits keep the outside's mean curvature (0/1) */
     hkp_area_mode fair_areas;
     double island_fraction;   /* open components below this x largest area are removed first */
+    /* Floor (a body standing on a platform): with floor_up a unit vector, no new vertex may lie
+     * more than floor_band (mesh units) below the input's lowest vertex along floor_up: those
+     * beyond are moved onto that plane after fairing (floor_up zero: off). */
+    double floor_up[3];
+    double floor_band;
     const uint8_t *fill_mask; /* NULL, or per input vertex: only loops whose vertices all have
                                  fill_mask[v] != 0 are filled (the rest stay open) */
     const hkp_cancel *cancel;  /* polled per hole and before fairing; NULL: never */
@@ -64,6 +69,7 @@ typedef struct hkp_liepa_stats {
     uint32_t restricted_loops;     /* loops solved in the Delaunay-restricted space */
     uint32_t restricted_fallbacks; /* loops where it had no solution (full programme) */
     uint32_t fair_solves;     /* fairing solves done (fewer than fair_iterations if converged) */
+    uint32_t floor_pinned;    /* new vertices moved onto the floor plane */
     double seconds_topology, seconds_triangulation, seconds_refinement, seconds_fairing;
 } hkp_liepa_stats;
 

@@ -40,6 +40,8 @@ void hkp_liepa_opts_default(hkp_liepa_opts *o)
     o->fair_areas = HK_AREAS_BARYCENTRIC;
     o->island_fraction = 0.01;
     o->fill_mask = NULL;
+    o->floor_up[0] = o->floor_up[1] = o->floor_up[2] = 0;
+    o->floor_band = 0;
     o->cancel = NULL;
 }
 
@@ -1099,6 +1101,35 @@ done:
     return rc;
 }
 
+/* The floor constraint (hkp_liepa_opts.floor_up): a scanner sees nothing under the soles and
+ * nothing within its blind band above the platform, and biharmonic fairing continues the
+ * feet's side walls into a dome below the platform (0.7-4.6 mm below the true sole on the
+ * shared bodies). New vertices beyond the floor plane are moved onto it along up: the patch
+ * rests flat on the floor, as a sole does. (Refairing with them pinned, as an active set, does
+ * not converge: each round's biharmonic continuation of the pinned flat overshoots again
+ * beside it, and the cotangent weights of the flattened triangles degrade.) Returns the
+ * vertices moved. */
+static uint32_t hkp_floor_clamp(hkp_vstore *vs, uint32_t first_new, const hkp_liepa_opts *o)
+{
+    const double *up = o->floor_up;
+    if (!(hkp_v3_dot(up, up) > 0) || first_new == 0)
+        return 0;
+    double lowest = INFINITY;
+    for (uint32_t v = 0; v < first_new; v++)
+        lowest = fmin(lowest, hkp_v3_dot(hkp_P(vs, v), up));
+    const double floor_h = lowest - o->floor_band;
+    uint32_t moved = 0;
+    for (uint32_t v = first_new; v < vs->count; v++) {
+        double *p = vs->pos + 3 * (size_t)v, h = hkp_v3_dot(p, up);
+        if (h < floor_h) {
+            for (int k = 0; k < 3; k++)
+                p[k] += (floor_h - h) * up[k];
+            moved++;
+        }
+    }
+    return moved;
+}
+
 hk_status hkp_liepa_fill(const hk_mesh *in0, const hkp_liepa_opts *o, const hkp_mesh_alloc *alloc,
                         hk_mesh **out, uint32_t **patch_of_triangle, hkp_liepa_stats *st,
                         hkp_diag *diag)
@@ -1357,6 +1388,8 @@ hk_status hkp_liepa_fill(const hk_mesh *in0, const hkp_liepa_opts *o, const hkp_
                              o->fair_areas};
         fr = hkp_fair_vertices_ex(vs.pos, vs.count, sub, (uint32_t)(ns / 3), freev, &fp,
                                  &st->fair_solves, diag);
+        if (!fr)
+            st->floor_pinned = hkp_floor_clamp(&vs, in.vertex_count, o);
         free(sub);
         if (fr) {
             rc = fr == HK_ERR_NOMEM ? -2 : -1;

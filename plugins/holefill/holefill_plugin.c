@@ -50,6 +50,12 @@ static const hk_option_spec hkp_liepa_opt[] = {
                    "vertex areas M of the fairing operator (mixed: Meyer's Voronoi, as CGAL)"),
     HK_OPTION_DOUBLE("island_fraction", "0.01", 0, 1,
                      "open components below this x the largest area are removed before filling"),
+    HK_OPTION_ENUM("floor_up", "auto", "auto|none|x|y|z",
+                   "up axis of a body standing on a platform (auto: +y in the H-Anim frame of "
+                   "orient.landmarks, else none): patches rest on the floor"),
+    HK_OPTION_DOUBLE("floor_band_mm", "4", 0, 1000,
+                     "the scanner's blind band above the platform: new vertices stay above the "
+                     "lowest input vertex minus this"),
 };
 
 static hk_status hkp_liepa_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
@@ -79,6 +85,17 @@ static hk_status hkp_liepa_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
                        ? HK_AREAS_MIXED
                        : HK_AREAS_BARYCENTRIC;
     o.island_fraction = host->opt_double(ctx, "island_fraction");
+    const char *up = host->opt_string(ctx, "floor_up");
+    const char *frame = host->meta_get(ctx, "frame");
+    int axis = strcmp(up, "x") == 0   ? 0
+               : strcmp(up, "y") == 0 ? 1
+               : strcmp(up, "z") == 0 ? 2
+               : strcmp(up, "auto") == 0 && frame && strcmp(frame, "hanim") == 0 ? 1
+                                                                                   : -1;
+    if (axis >= 0) {
+        o.floor_up[axis] = 1;
+        o.floor_band = host->opt_double(ctx, "floor_band_mm") * hkp_units_per_m(ctx, host, m) / 1000;
+    }
     if (host->progress(ctx, 0.0))
         return HK_ERR_CANCELLED;
     hkp_liepa_stats st;
@@ -107,11 +124,15 @@ static hk_status hkp_liepa_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     host->metric(ctx, "restricted_loops", st.restricted_loops, "loops");
     host->metric(ctx, "restricted_fallbacks", st.restricted_fallbacks, "loops");
     host->metric(ctx, "islands_removed", st.islands_removed, "components");
+    host->metric(ctx, "floor_pinned", st.floor_pinned, "vertices");
     host->log(ctx, HK_LOG_INFO,
               "liepa: %u loops, %u filled (largest %u edges), %u left open; +%u vertices, +%u "
               "triangles; %u islands removed (%u triangles), %u chord splits",
               st.loops, st.holes_filled, st.max_patch_edges, st.holes_left, st.new_vertices,
               st.new_triangles, st.islands_removed, st.island_triangles, st.chord_splits);
+    if (st.floor_pinned)
+        host->log(ctx, HK_LOG_INFO, "liepa: %u new vertices moved up onto the floor plane",
+                  st.floor_pinned);
     if (st.forced_chords)
         host->log(ctx, HK_LOG_WARN, "liepa: %u loops needed a chord that repeats an edge",
                   st.forced_chords);
