@@ -253,6 +253,54 @@ static void test_fair_curvature_large_cap(void **state)
     free(m);
 }
 
+/* The floor (floor_up): a unit sphere missing its bottom below z = -0.3 (a sole hole) stands on
+ * a floor 0.3 below its lowest remaining vertex. Unclamped, the fill reaches below that floor;
+ * clamped, the vertices that did are on the floor plane exactly, all others are where the
+ * unclamped fill put them, and the mesh stays closed. */
+static void test_floor_clamp(void **state)
+{
+    (void)state;
+    hk_mesh *m;
+    assert_int_equal(hf_icosphere(&m, 4, 1.0), 0);
+    const double down[3] = {0, 0, -1};
+    hf_cut_cap(m, down, 0.3);
+    double lowest = INFINITY;
+    for (uint32_t v = 0; v < m->vertex_count; v++)
+        lowest = fmin(lowest, m->positions[3 * (size_t)v + 2]);
+    const double floor_z = lowest - 0.3;
+    hkp_liepa_opts o;
+    hkp_liepa_opts_default(&o);
+    hk_mesh *ref, *out;
+    hkp_liepa_stats st;
+    hkp_diag err = {{0}, NULL, NULL};
+    assert_int_equal(hkp_liepa_fill(m, &o, &hf_alloc, &ref, NULL, &st, &err), 0);
+    assert_int_equal(st.floor_pinned, 0);
+    uint32_t below = 0;
+    for (uint32_t v = st.first_new_vertex; v < ref->vertex_count; v++)
+        below += ref->positions[3 * (size_t)v + 2] < floor_z;
+    o.floor_up[2] = 1;
+    o.floor_band = 0.3;
+    assert_int_equal(hkp_liepa_fill(m, &o, &hf_alloc, &out, NULL, &st, &err), 0);
+    assert_int_equal(out->vertex_count, ref->vertex_count);
+    print_message("floor: %u of %u new vertices below the floor unclamped\n", below,
+                  out->vertex_count - st.first_new_vertex);
+    assert_true(below > 10);
+    assert_int_equal(st.floor_pinned, below);
+    for (uint32_t v = 0; v < out->vertex_count; v++) {
+        const double *p = out->positions + 3 * (size_t)v, *q = ref->positions + 3 * (size_t)v;
+        if (q[2] < floor_z) {
+            assert_true(v >= st.first_new_vertex);
+            assert_true(p[0] == q[0] && p[1] == q[1]);
+            assert_true(fabs(p[2] - floor_z) < 1e-12);
+        } else
+            assert_memory_equal(p, q, 3 * sizeof *p);
+    }
+    assert_closed_genus0(out);
+    free(out);
+    free(ref);
+    free(m);
+}
+
 /* fair_areas = mixed (Meyer's Voronoi areas, CGAL's fairing): on the two sphere caps it keeps
  * the barycentric areas' accuracy bound (both measured 0.0028 of the radius) but is a different
  * operator (output differs), still closed genus 0. */
@@ -689,6 +737,7 @@ int main(void)
         cmocka_unit_test(test_mask_iterations_determinism),
         cmocka_unit_test(test_restricted_triangulation),
         cmocka_unit_test(test_fair_refit_tolerance),
+        cmocka_unit_test(test_floor_clamp),
         cmocka_unit_test(test_bad_input),
         cmocka_unit_test(test_volumetric_watertight),
         cmocka_unit_test(test_harmonic_colour_monotone),
