@@ -123,8 +123,48 @@ double hkp_smoothed_perimeter(const double *pts, uint32_t n, double sigma)
     return per;
 }
 
+/* Clips the closed polygon p (n points, x z pairs, room for 2n) to the side of the line
+ * through a and b that holds c (Sutherland-Hodgman); returns the new count. */
+static uint32_t clip_half(double *p, uint32_t n, double *tmp, const double a[2],
+                          const double b[2], const double c[2], uint32_t *removed)
+{
+    double nx = -(b[1] - a[1]), nz = b[0] - a[0];
+    double sc = nx * (c[0] - a[0]) + nz * (c[1] - a[1]);
+    if (sc < 0) {
+        nx = -nx;
+        nz = -nz;
+    }
+    uint32_t m = 0;
+    for (uint32_t i = 0; i < n; i++) {
+        const double *u = p + 2 * i, *v = p + 2 * ((i + 1) % n);
+        double du = nx * (u[0] - a[0]) + nz * (u[1] - a[1]);
+        double dv = nx * (v[0] - a[0]) + nz * (v[1] - a[1]);
+        if (du >= 0) {
+            tmp[2 * m] = u[0];
+            tmp[2 * m + 1] = u[1];
+            m++;
+        } else
+            (*removed)++;
+        if ((du >= 0) != (dv >= 0)) {
+            double t = du / (du - dv);
+            tmp[2 * m] = u[0] + t * (v[0] - u[0]);
+            tmp[2 * m + 1] = u[1] + t * (v[1] - u[1]);
+            m++;
+        }
+    }
+    memcpy(p, tmp, 2 * (size_t)m * sizeof *p);
+    return m;
+}
+
 hk_status hkp_section_girth(const double *pos, const uint32_t *tris, uint32_t nt, double h,
                             double cx, double sigma, hkp_girth *out)
+{
+    return hkp_section_girth_cut(pos, tris, nt, h, cx, sigma, NULL, 0, out);
+}
+
+hk_status hkp_section_girth_cut(const double *pos, const uint32_t *tris, uint32_t nt, double h,
+                                double cx, double sigma, const double (*cuts)[4], uint32_t ncuts,
+                                hkp_girth *out)
 {
     memset(out, 0, sizeof *out);
     out->height = h;
@@ -146,11 +186,15 @@ hk_status hkp_section_girth(const double *pos, const uint32_t *tris, uint32_t nt
     uint32_t *nb = malloc(sizeof(uint32_t) * 2 * 2 * nseg); /* two neighbours per point */
     uint32_t *deg = calloc(2 * (size_t)nseg, sizeof(uint32_t));
     uint32_t *loop = malloc(sizeof(uint32_t) * 2 * nseg);
-    double *hp = malloc(sizeof(double) * 2 * 2 * nseg);
-    double *hull = malloc(sizeof(double) * 2 * (4 * (size_t)nseg + 1));
+    /* the chosen loop (up to 2 nseg points); each of the (at most two) cuts can double it */
+    size_t cap = 2 * (size_t)nseg * (ncuts ? 4 : 1) + 4;
+    double *hp = malloc(sizeof(double) * 2 * cap);
+    double *tmp = malloc(sizeof(double) * 2 * cap);
+    double *hull = malloc(sizeof(double) * 2 * (2 * cap + 1));
     uint8_t *seen = calloc(2 * (size_t)nseg, 1);
     hk_status rc = HK_ERR_NOMEM;
-    if (!pt || !nb || !deg || !loop || !hp || !hull || !seen)
+    uint32_t best_n = 0;
+    if (!pt || !nb || !deg || !loop || !hp || !tmp || !hull || !seen)
         goto done;
     uint32_t np = 0;
     double zmin = INFINITY, zmax = -INFINITY;
@@ -239,23 +283,42 @@ hk_status hkp_section_girth(const double *pos, const uint32_t *tris, uint32_t nt
         best = area;
         for (uint32_t i = 0; i < n; i++)
             memcpy(hp + 2 * i, pt + 2 * loop[i], 2 * sizeof(double));
-        out->ok = 1;
-        out->loop_exact = out->loop = per;
-        if (sigma > 0) {
-            out->loop = hkp_smoothed_perimeter(hp, n, sigma);
-            if (isnan(out->loop)) {
-                rc = HK_ERR_NOMEM;
-                goto done;
+        best_n = n;
+    }
+    if (best_n) {
+        uint32_t n = best_n;
+        const double c[2] = {cx, cz};
+        /* cuts: only the torso's side of each line (an arm fused to the torso) */
+        for (uint32_t k = 0; k < ncuts && k < 2 && n >= 3; k++) {
+            uint32_t removed = 0;
+            n = clip_half(hp, n, tmp, cuts[k], cuts[k] + 2, c, &removed);
+            out->cut += removed > 0;
+        }
+        if (n >= 3) {
+            double per = 0, area2 = 0;
+            for (uint32_t i = 0; i < n; i++) {
+                const double *a = hp + 2 * i, *b = hp + 2 * ((i + 1) % n);
+                per += hypot(b[0] - a[0], b[1] - a[1]);
+                area2 += a[0] * b[1] - b[0] * a[1];
             }
+            out->ok = 1;
+            out->loop_exact = out->loop = per;
+            if (sigma > 0) {
+                out->loop = hkp_smoothed_perimeter(hp, n, sigma);
+                if (isnan(out->loop)) {
+                    rc = HK_ERR_NOMEM;
+                    goto done;
+                }
+            }
+            out->area = 0.5 * fabs(area2);
+            out->xmin = INFINITY;
+            out->xmax = -INFINITY;
+            for (uint32_t i = 0; i < n; i++) {
+                out->xmin = fmin(out->xmin, hp[2 * i]);
+                out->xmax = fmax(out->xmax, hp[2 * i]);
+            }
+            out->hull = hull_perimeter(hp, n, hull);
         }
-        out->area = area;
-        out->xmin = INFINITY;
-        out->xmax = -INFINITY;
-        for (uint32_t i = 0; i < n; i++) {
-            out->xmin = fmin(out->xmin, pt[2 * loop[i]]);
-            out->xmax = fmax(out->xmax, pt[2 * loop[i]]);
-        }
-        out->hull = hull_perimeter(hp, n, hull);
     }
 done:
     hkp_u64map_free(&map);
@@ -264,6 +327,7 @@ done:
     free(deg);
     free(loop);
     free(hp);
+    free(tmp);
     free(hull);
     free(seen);
     return rc;
@@ -337,6 +401,33 @@ hk_status hkp_anthro_compute(const hk_mesh *m, const hk_landmarks *lm, double lo
     const double *ar = find(lm, "Rt. Acromion"), *al = find(lm, "Lt. Acromion");
     if (r->chest.ok && ar && al)
         r->chest_wide = r->chest.xmin < fmin(ar[0], al[0]) || r->chest.xmax > fmax(ar[0], al[0]);
+    /* Then keep the torso's side of each armpit line (Axilla Ant. to Axilla Post. of a side,
+     * projected on the plane): the tape passes under the arm there. */
+    if (r->chest_wide) {
+        static const char *const ax[2][2] = {{"Rt. Axilla, Ant.", "Rt. Axilla, Post."},
+                                             {"Lt. Axilla, Ant.", "Lt. Axilla, Post."}};
+        double cuts[2][4];
+        uint32_t nc = 0;
+        /* only the side whose arm is in the loop (x is the body's left) */
+        const int wide[2] = {r->chest.xmin < ar[0], r->chest.xmax > al[0]};
+        for (int s = 0; s < 2; s++) {
+            const double *a = find(lm, ax[s][0]), *b = find(lm, ax[s][1]);
+            if (wide[s] && a && b && (a[0] != b[0] || a[2] != b[2])) {
+                const double c[4] = {a[0], a[2], b[0], b[2]};
+                memcpy(cuts[nc++], c, sizeof c);
+            }
+        }
+        if (nc) {
+            hkp_girth cut;
+            if (hkp_section_girth_cut(m->positions, m->triangles, m->triangle_count, h, x,
+                                      loop_sigma, (const double (*)[4])cuts, nc, &cut))
+                return HK_ERR_NOMEM;
+            if (cut.ok) {
+                r->chest = cut;
+                r->chest_arm_cut = cut.cut ? (int)nc : 0;
+            }
+        }
+    }
     const double *w = find(lm, "Waist, Preferred, Post.");
     if (w) {
         r->waist_from_preferred = 1;

@@ -22,6 +22,7 @@ typedef struct hkp_girth {
     double xmin, xmax; /* x extent of the loop */
     uint32_t loops; /* closed loops in the whole section */
     uint32_t open;  /* chains that did not close (open mesh or non-manifold edge) */
+    uint32_t cut;   /* cut lines that removed part of the loop (hkp_section_girth_cut) */
 } hkp_girth;
 
 /* Section of the triangles (tris, nt) with the plane y = h; picks the closed loop of largest
@@ -33,6 +34,12 @@ typedef struct hkp_girth {
 hk_status hkp_section_girth(const double *pos, const uint32_t *tris, uint32_t nt, double h,
                             double cx, double sigma, hkp_girth *out);
 
+/* The same, then the chosen loop is clipped to the side holding the centre of each cut line
+ * (cuts[k] = x0 z0 x1 z1: the line through two points): the perimeter then runs along the
+ * line, as a tape bridging under an arm fused to the torso. */
+hk_status hkp_section_girth_cut(const double *pos, const uint32_t *tris, uint32_t nt, double h,
+                                double cx, double sigma, const double (*cuts)[4], uint32_t ncuts,
+                                hkp_girth *out);
 /* Perimeter of the closed polyline pts (n points, x z pairs) after a low-pass filter of width
  * sigma (> 0) along its arc length: resampled evenly at about sigma / 4, then Tukey's twicing of
  * a Gaussian G of that width (2 G - G*G, each G the weighted mean of the neighbours within
@@ -46,6 +53,7 @@ typedef struct hkp_anthro_result {
     double floor_y, top_y, stature; /* min / max y of the used vertices, and their difference */
     hkp_girth chest, waist, hip;
     int chest_wide; /* the chest loop reaches past an acromion's x: an arm touches the torso */
+    int chest_arm_cut; /* then: armpit lines (Axilla Ant.-Post.) that cut the arm off (0-2) */
     int waist_from_preferred;  /* 1: Waist, Preferred, Post.; 0: rib / iliac crest midpoint */
     double arm_length[2];      /* right, left: acromion-radiale-radial styloid path; NaN absent */
     double crotch_height;      /* Crotch landmark y - floor; NaN when absent */

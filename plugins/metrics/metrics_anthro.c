@@ -82,9 +82,16 @@ hk_status hkp_metrics_anthro_run(hk_ctx *ctx, const hk_host *host, hk_body *body
     if (r.chest.ok && find_acromions(body->landmarks))
         host->metric(ctx, "chest_arm_touching", r.chest_wide, "");
     if (r.chest_wide)
+        host->metric(ctx, "chest_arm_cut", r.chest_arm_cut, "lines");
+    if (r.chest_wide && !r.chest_arm_cut)
         host->log(ctx, HK_LOG_WARN,
                   "chest section: the torso loop reaches past the acromions, so an arm touches "
-                  "the torso at the bust points and the chest girths include it");
+                  "the torso at the bust points, and without both Axilla landmarks of a side "
+                  "the chest girths include it");
+    else if (r.chest_wide)
+        host->log(ctx, HK_LOG_INFO,
+                  "chest section: an arm touches the torso at the bust points; cut off along "
+                  "%d armpit line(s) (Axilla Ant. to Post.)", r.chest_arm_cut);
     girth_metrics(host, ctx, "waist", &r.waist, s, r.floor_y);
     girth_metrics(host, ctx, "hip", &r.hip, s, r.floor_y);
     static const char *const arm[2] = {"arm_length_right_mm", "arm_length_left_mm"};

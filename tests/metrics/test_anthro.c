@@ -175,6 +175,69 @@ static void test_prism_body(void **state)
     assert_false(ga.ok);
 }
 
+/* An arm touching the torso at the bust points: the section is one loop, the union of the
+ * torso's circle (radius RT, centre 0) and the arm's (radius RA, centre DA on x). With the
+ * left Axilla Ant./Post. on the two circles' intersection points, the girth is the torso's
+ * circle cut by that chord (the arm's part on the torso's side lies inside the torso circle):
+ * arc R (2 pi - theta) plus chord 2 R sin(theta / 2), theta = 2 acos(x0 / R). */
+static void test_arm_fused_chest(void **state)
+{
+    (void)state;
+    static body b;
+    memset(&b, 0, sizeof b);
+    b.m.positions = b.pos;
+    b.m.triangles = b.tri;
+    enum { NT = 1000, NA = 400, N = NT + NA };
+    const double RT = 0.15, RA = 0.05, DA = 0.19;
+    const double x0 = (DA * DA + RT * RT - RA * RA) / (2 * DA), z0 = sqrt(RT * RT - x0 * x0);
+    /* the union's outline, counter-clockwise in (x, -z): the torso's arc outside the arm,
+     * then the arm's arc outside the torso (not star-shaped: the caps' fans overlap, which
+     * the section at 1.25 does not see) */
+    static double px[N], pz[N];
+    const double a0 = atan2(z0, x0), b0 = atan2(z0, x0 - DA);
+    for (int k = 0; k < NT; k++) {
+        double f = a0 + (2 * PI - 2 * a0) * k / NT;
+        px[k] = RT * cos(f);
+        pz[k] = -RT * sin(f);
+    }
+    for (int k = 0; k < NA; k++) {
+        double f = -b0 + 2 * b0 * k / NA;
+        px[NT + k] = DA + RA * cos(f);
+        pz[NT + k] = -RA * sin(f);
+    }
+    prism(&b, px, pz, N, 0, 0, 0, 1.6, 1);
+    const double theta = 2 * acos(x0 / RT);
+    const double expect = RT * (2 * PI - theta) + 2 * RT * sin(theta / 2);
+    hk_landmark items[6];
+    set_lm(&items[0], "Rt. Thelion/Bustpoint", -0.05, 1.25, 0.15);
+    set_lm(&items[1], "Lt. Thelion/Bustpoint", 0.05, 1.25, 0.15);
+    set_lm(&items[2], "Rt. Acromion", -0.17, 1.45, 0); /* the right arm is clear */
+    set_lm(&items[3], "Lt. Acromion", 0.17, 1.45, 0);
+    set_lm(&items[4], "Lt. Axilla, Ant.", x0, 1.35, z0);
+    set_lm(&items[5], "Lt. Axilla, Post.", x0, 1.33, -z0);
+    hk_landmarks lm = {sizeof lm, 4, items};
+    hkp_anthro_result r;
+    hkp_diag dg = {{0}, NULL, NULL};
+    /* without the armpit landmarks: flagged, not cut, the arm counted */
+    assert_int_equal(hkp_anthro_compute(&b.m, &lm, 0, &r, &dg), HK_OK);
+    assert_true(r.chest.ok && r.chest_wide);
+    assert_int_equal(r.chest_arm_cut, 0);
+    assert_int_equal(r.chest.loops, 1);
+    assert_true(r.chest.loop > expect + 0.05);
+    lm.count = 6;
+    assert_int_equal(hkp_anthro_compute(&b.m, &lm, 0, &r, &dg), HK_OK);
+    print_message("fused arm: loop %.6f hull %.6f, expected %.6f m (whole circle %.6f)\n",
+                  r.chest.loop, r.chest.hull, expect, 2 * PI * RT);
+    assert_true(r.chest_wide);
+    assert_int_equal(r.chest_arm_cut, 1);
+    assert_true(fabs(r.chest.loop - expect) < 2e-5);
+    assert_true(fabs(r.chest.hull - expect) < 2e-5);
+    assert_true(fabs(r.chest.xmax - x0) < 1e-9 && fabs(r.chest.xmin + RT) < 1e-4);
+    /* the filtered loop keeps the cut outline to within the filter's corner rounding */
+    assert_int_equal(hkp_anthro_compute(&b.m, &lm, 0.005, &r, &dg), HK_OK);
+    assert_true(fabs(r.chest.loop_exact - expect) < 2e-5 && fabs(r.chest.loop - expect) < 2e-3);
+}
+
 static void test_open_and_bad(void **state)
 {
     (void)state;
@@ -248,6 +311,7 @@ static void test_smoothed_perimeter(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {cmocka_unit_test(test_prism_body),
+                                       cmocka_unit_test(test_arm_fused_chest),
                                        cmocka_unit_test(test_open_and_bad),
                                        cmocka_unit_test(test_smoothed_perimeter)};
     return hk_test_result(cmocka_run_group_tests(tests, NULL, NULL));
