@@ -146,6 +146,15 @@
     link.href = b.page;
     link.textContent = b.id;
     td.appendChild(link);
+    if (b.view) {
+      var v = document.createElement("a");
+      v.className = "view";
+      v.href = b.view;
+      v.textContent = "3D viewer";
+      v.title = "the animated humanoid of " + b.id;
+      td.appendChild(document.createElement("br"));
+      td.appendChild(v);
+    }
     tr.appendChild(td);
     td = document.createElement("td");
     var s = document.createElement("span");

@@ -13,19 +13,22 @@
 
 #include "hk_cli.h"
 #include "hk_jsonp.h"
+#include "hk_view.h"
 
 /* library.js and library.css (host/library/), embedded at build time by embed_assets.cmake. */
 extern const unsigned char hk_library_js[], hk_library_css[];
 extern const size_t hk_library_js_len, hk_library_css_len;
 
 static const char *const usage_library =
-    "usage: hanimkit library RUNDIR -o SITEDIR [--targets FILE.tsv] [--title TEXT] [-q]\n"
+    "usage: hanimkit library RUNDIR -o SITEDIR [--targets FILE.tsv] [--title TEXT]\n"
+    "                        [--three DIR] [-q]\n"
     "\n"
     "Writes a static web site of a finished batch or experiment folder (its summary.json and\n"
     "the bodies' folders): SITEDIR/index.html, a table of every body with its preview\n"
     "thumbnail, status and body measurements (metrics.anthropometry), sortable and filterable\n"
     "by any metric, and one page per body (SITEDIR/bodies/ID.html) with its preview images,\n"
-    "its measurements and links to its files. The site links the run's files by relative\n"
+    "its measurements and links to its files, and for each body with a .glb its 3D viewer\n"
+    "(SITEDIR/view/ID.html, as hanimkit view writes it). The site links the run's files by relative\n"
     "paths and opens from disk with no server. Files whose content did not change are left\n"
     "alone, so running it again after `batch --resume` rewrites only what changed.\n"
     "\n"
@@ -34,9 +37,11 @@ static const char *const usage_library =
     "  --targets FILE.tsv    reference values per body, shown beside the measurements: a\n"
     "                        tab-separated header 'id' then metric names (stature_mm or\n"
     "                        metrics.anthropometry.stature_mm), one row per body\n"
-    "  --title TEXT          the site's title (default: the run folder's name)\n";
+    "  --title TEXT          the site's title (default: the run folder's name)\n"
+    "  --three DIR           the npm package three for the viewer pages (default as hanimkit\n"
+    "                        view: $HANIMKIT_THREE, the installed copy, or the source tree's)\n";
 
-enum { OPT_TARGETS = HK_OPT_VERB, OPT_TITLE };
+enum { OPT_TARGETS = HK_OPT_VERB, OPT_TITLE, OPT_THREE };
 
 #define ANTHRO "metrics.anthropometry."
 
@@ -62,6 +67,7 @@ enum { NMEASURES = sizeof measures / sizeof measures[0] };
 typedef struct body {
     char *id, *status, *reason, *stderr_tail;
     char *page;  /* "bodies/NAME.html" */
+    char *view;  /* "view/NAME.html", or NULL: no viewer page */
     char *dir;   /* RUNDIR/ID */
     double *v;   /* one per column, NaN when absent */
     double *target;
@@ -75,7 +81,8 @@ struct named {
 };
 
 typedef struct lib {
-    const char *rundir, *sitedir, *targets_path, *title;
+    const char *rundir, *sitedir, *targets_path, *title, *three_arg;
+    char *three; /* the three.js folder, or NULL: no viewer pages */
     char *rel;    /* SITEDIR to RUNDIR, relative, no trailing slash */
     char **cols;  /* metric names */
     size_t ncols;
@@ -159,20 +166,6 @@ static const struct measure *measure_of(const char *col)
         if (!strcmp(col + strlen(ANTHRO), measures[i].key))
             return &measures[i];
     return NULL;
-}
-
-static void html(hk_strbuf *s, const char *t)
-{
-    for (const char *p = t ? t : ""; *p; p++) {
-        switch (*p) {
-        case '&': hk_sb_add(s, "&amp;"); break;
-        case '<': hk_sb_add(s, "&lt;"); break;
-        case '>': hk_sb_add(s, "&gt;"); break;
-        case '"': hk_sb_add(s, "&quot;"); break;
-        case '\'': hk_sb_add(s, "&#39;"); break;
-        default: hk_sb_addn(s, p, 1);
-        }
-    }
 }
 
 /* A relative URL: every byte but the unreserved ones and '/' percent-encoded. */
@@ -526,7 +519,7 @@ static void head(hk_strbuf *s, const char *title, const char *up)
     hk_sb_add(s, "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
                  "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
                  "<title>");
-    html(s, title);
+    hk_sb_add_html(s, title);
     hk_sb_printf(s, "</title>\n<link rel=\"stylesheet\" href=\"%slibrary.css\">\n</head>\n", up);
 }
 
@@ -556,6 +549,7 @@ static char *index_js(const lib *L)
         hk_json_kv_string(&j, "status", b->status);
         hk_json_kv_string(&j, "reason", b->reason);
         hk_json_kv_string(&j, "page", b->page);
+        hk_json_kv_string(&j, "view", b->view ? b->view : "");
         hk_strbuf t = {0};
         if (has_file(b, "preview.png")) {
             url(&t, L->rel);
@@ -586,7 +580,7 @@ static char *index_html(const lib *L)
     hk_strbuf s = {0};
     head(&s, L->title, "");
     hk_sb_add(&s, "<body>\n<header><h1>");
-    html(&s, L->title);
+    hk_sb_add_html(&s, L->title);
     hk_sb_add(&s, "</h1><p id=\"counts\"></p></header>\n"
                   "<form id=\"controls\" onsubmit=\"return false\">\n"
                   "<label>Search id <input id=\"search\" type=\"search\" "
@@ -615,18 +609,25 @@ static char *body_html(const lib *L, const body *b)
     hk_strbuf s = {0};
     head(&s, b->id, "../");
     hk_sb_add(&s, "<body>\n<header><p><a href=\"../index.html\">&larr; ");
-    html(&s, L->title);
+    hk_sb_add_html(&s, L->title);
     hk_sb_add(&s, "</a></p><h1>");
-    html(&s, b->id);
+    hk_sb_add_html(&s, b->id);
     hk_sb_printf(&s, "</h1><p>status <span class=\"status %s\">", strcmp(b->status, "ok") ? "bad" : "ok");
-    html(&s, b->status);
+    hk_sb_add_html(&s, b->status);
     hk_sb_add(&s, "</span>");
     if (b->reason && *b->reason) {
         hk_sb_add(&s, ": <span class=\"reason\">");
-        html(&s, b->reason);
+        hk_sb_add_html(&s, b->reason);
         hk_sb_add(&s, "</span>");
     }
-    hk_sb_add(&s, "</p></header>\n");
+    hk_sb_add(&s, "</p>");
+    if (b->view) {
+        hk_sb_add(&s, "<p><a id=\"viewer\" href=\"../");
+        url(&s, b->view);
+        hk_sb_add(&s, "\">Open the 3D viewer</a> (the animated humanoid, its skeleton and "
+                      "segmentation)</p>");
+    }
+    hk_sb_add(&s, "</header>\n");
     hk_strbuf base = {0};
     hk_sb_add(&base, "../");
     url(&base, L->rel);
@@ -647,9 +648,9 @@ static char *body_html(const lib *L, const body *b)
             hk_sb_printf(&s, "\"><img class=\"preview\" src=\"%s", base.s);
             url(&s, b->files[i]);
             hk_sb_add(&s, "\" alt=\"");
-            html(&s, b->files[i]);
+            hk_sb_add_html(&s, b->files[i]);
             hk_sb_add(&s, "\"></a><figcaption>");
-            html(&s, b->files[i]);
+            hk_sb_add_html(&s, b->files[i]);
             hk_sb_add(&s, "</figcaption></figure>\n");
         }
         hk_sb_add(&s, "</section>\n");
@@ -672,13 +673,13 @@ static char *body_html(const lib *L, const body *b)
                 continue;
             const struct measure *m = measure_of(L->cols[c]);
             hk_sb_add(&s, "<tr data-key=\"");
-            html(&s, L->cols[c]);
+            hk_sb_add_html(&s, L->cols[c]);
             hk_sb_add(&s, "\"><td>");
-            html(&s, m ? m->label : L->cols[c] + strlen(ANTHRO));
+            hk_sb_add_html(&s, m ? m->label : L->cols[c] + strlen(ANTHRO));
             hk_sb_add(&s, "</td><td class=\"num\">");
             fmt_value(&s, b->v[c], L->cols[c]);
             hk_sb_add(&s, "</td><td>");
-            html(&s, unit_of(L->cols[c]));
+            hk_sb_add_html(&s, unit_of(L->cols[c]));
             hk_sb_add(&s, "</td>");
             if (any_target) {
                 hk_sb_add(&s, "<td class=\"num\">");
@@ -689,7 +690,7 @@ static char *body_html(const lib *L, const body *b)
                 hk_sb_add(&s, "</td>");
             }
             hk_sb_add(&s, "<td>");
-            html(&s, m ? m->what : "");
+            hk_sb_add_html(&s, m ? m->what : "");
             hk_sb_add(&s, "</td></tr>\n");
         }
         hk_sb_add(&s, "</tbody></table></section>\n");
@@ -705,7 +706,7 @@ static char *body_html(const lib *L, const body *b)
             hk_sb_printf(&s, "<li><a href=\"%s", base.s);
             url(&s, b->files[i]);
             hk_sb_add(&s, "\" download>");
-            html(&s, b->files[i]);
+            hk_sb_add_html(&s, b->files[i]);
             hk_sb_printf(&s, "</a> <span class=\"size\">%.1f kB</span></li>\n",
                          (double)size / 1024.0);
         }
@@ -718,7 +719,7 @@ static char *body_html(const lib *L, const body *b)
         if (!isfinite(b->v[c]))
             continue;
         hk_sb_add(&s, "<tr><td>");
-        html(&s, L->cols[c]);
+        hk_sb_add_html(&s, L->cols[c]);
         hk_sb_add(&s, "</td><td class=\"num\">");
         hk_sb_printf(&s, "%.9g", b->v[c]);
         hk_sb_add(&s, "</td></tr>\n");
@@ -726,7 +727,7 @@ static char *body_html(const lib *L, const body *b)
     hk_sb_add(&s, "</tbody></table></details></section>\n");
     if (b->stderr_tail && *b->stderr_tail && strcmp(b->status, "ok")) {
         hk_sb_add(&s, "<section><h2>Log</h2><pre>");
-        html(&s, b->stderr_tail);
+        hk_sb_add_html(&s, b->stderr_tail);
         hk_sb_add(&s, "</pre></section>\n");
     }
     hk_sb_add(&s, "</body>\n</html>\n");
@@ -734,21 +735,34 @@ static char *body_html(const lib *L, const body *b)
     return s.s;
 }
 
-/* Pages of bodies that are no longer in the run. */
-static void remove_stale(lib *L)
+static int keeps(const lib *L, const char *rel)
 {
-    char *dir = hk_sprintf("%s/bodies", L->sitedir);
+    for (size_t i = 0; i < L->nb; i++) {
+        const body *b = &L->b[i];
+        if (!strcmp(b->page, rel))
+            return 1;
+        if (b->view) {
+            size_t n = strlen(b->view) - strlen(".html");
+            if (!strcmp(b->view, rel) ||
+                (!strncmp(b->view, rel, n) && !strcmp(rel + n, ".stamp")))
+                return 1;
+        }
+    }
+    return 0;
+}
+
+/* Pages (and viewer stamps) of bodies that are no longer in the run or have no viewer now. */
+static void remove_stale(lib *L, const char *folder)
+{
+    char *dir = hk_sprintf("%s/%s", L->sitedir, folder);
     DIR *d = opendir(dir);
     if (d) {
         struct dirent *e;
         while ((e = readdir(d))) {
-            if (!ends_with(e->d_name, ".html"))
+            if (!ends_with(e->d_name, ".html") && !ends_with(e->d_name, ".stamp"))
                 continue;
-            char *rel = hk_sprintf("bodies/%s", e->d_name);
-            int keep = 0;
-            for (size_t i = 0; i < L->nb && !keep; i++)
-                keep = !strcmp(L->b[i].page, rel);
-            if (!keep) {
+            char *rel = hk_sprintf("%s/%s", folder, e->d_name);
+            if (!keeps(L, rel)) {
                 char *p = hk_sprintf("%s/%s", L->sitedir, rel);
                 if (unlink(p) == 0)
                     L->removed++;
@@ -761,6 +775,69 @@ static void remove_stale(lib *L)
     free(dir);
 }
 
+/* The file of the body's folder named `name`, else the first ending in `suffix`, or NULL. */
+static const char *body_file(const body *b, const char *name, const char *suffix)
+{
+    if (has_file(b, name))
+        return name;
+    for (size_t i = 0; suffix && i < b->nfiles; i++)
+        if (ends_with(b->files[i], suffix))
+            return b->files[i];
+    return NULL;
+}
+
+/* The body's viewer page (hk_view_write), rewritten only when its stamp (hk_view_stamp: the
+ * .glb, the rules, three.js and the viewer itself) changed. A body whose page cannot be made
+ * gets a warning and no viewer, not a failed library. */
+static int put_view(lib *L, body *b)
+{
+    const char *glb = body_file(b, "body.glb", ".glb");
+    if (!L->three || !glb || strcmp(b->status, "ok"))
+        return 0;
+    const char *rules = body_file(b, "segmentation.json", NULL);
+    char *view = hk_sprintf("view/%s", b->page + strlen("bodies/"));
+    char *glb_path = hk_sprintf("%s/%s", b->dir, glb);
+    char *rules_path = rules ? hk_sprintf("%s/%s", b->dir, rules) : NULL;
+    char *out = hk_sprintf("%s/%s", L->sitedir, view);
+    char *title = hk_sprintf("%s: %s", L->title, b->id);
+    char *stamp_rel = hk_sprintf("%.*s.stamp", (int)(strlen(view) - strlen(".html")), view);
+    char *stamp_path = hk_sprintf("%s/%s", L->sitedir, stamp_rel);
+    hk_view_page page = {glb_path, rules_path, L->three, title, out};
+    char *stamp = hk_view_stamp(&page, L->three);
+    char *old = hk_read_text(stamp_path);
+    struct stat st;
+    int rc = 0;
+    if (old && !strcmp(old, stamp) && stat(out, &st) == 0) {
+        L->unchanged += 2;
+        b->view = view;
+        view = NULL;
+    } else {
+        char *err = NULL;
+        char *probe = hk_sprintf("%s/view/.", L->sitedir);
+        hk_mkdirs(probe);
+        free(probe);
+        if (hk_view_write(&page, &err)) {
+            hk_diag(HK_LOG_WARN, "%s: no viewer page: %s", b->id, err);
+            free(err);
+        } else {
+            L->written++;
+            rc = put(L, stamp_rel, stamp, strlen(stamp));
+            b->view = view;
+            view = NULL;
+        }
+    }
+    free(old);
+    free(stamp);
+    free(stamp_path);
+    free(stamp_rel);
+    free(title);
+    free(out);
+    free(rules_path);
+    free(glb_path);
+    free(view);
+    return rc;
+}
+
 static void lib_free(lib *L)
 {
     for (size_t i = 0; i < L->nb; i++) {
@@ -770,6 +847,7 @@ static void lib_free(lib *L)
         free(b->reason);
         free(b->stderr_tail);
         free(b->page);
+        free(b->view);
         free(b->dir);
         free(b->v);
         free(b->target);
@@ -783,6 +861,7 @@ static void lib_free(lib *L)
     free(L->cols);
     free(L->byname);
     free(L->rel);
+    free(L->three);
 }
 
 static int build(lib *L)
@@ -814,6 +893,15 @@ static int build(lib *L)
     L->rel = relative_path(site_real, run_real);
     int rc = put(L, "library.css", hk_library_css, hk_library_css_len) ||
              put(L, "library.js", hk_library_js, hk_library_js_len);
+    char *tried = NULL;
+    L->three = hk_view_find_three(L->three_arg, &tried);
+    if (!L->three)
+        hk_diag(HK_LOG_WARN, "no viewer pages: three.js not found (looked in: %s); run "
+                             "scripts/setup-node.sh, or give --three DIR",
+                tried && *tried ? tried : "nowhere");
+    free(tried);
+    for (size_t i = 0; i < L->nb && !rc; i++)
+        rc = put_view(L, &L->b[i]);
     for (size_t i = 0; i < L->nb && !rc; i++) {
         char *page = body_html(L, &L->b[i]);
         rc = put(L, L->b[i].page, page, strlen(page));
@@ -831,7 +919,8 @@ static int build(lib *L)
     }
     if (rc)
         return HK_EXIT_BAD;
-    remove_stale(L);
+    remove_stale(L, "bodies");
+    remove_stale(L, "view");
     size_t ok = 0;
     for (size_t i = 0; i < L->nb; i++)
         ok += !strcmp(L->b[i].status, "ok");
@@ -848,6 +937,7 @@ static int library_option(void *user, int opt, const char *arg)
     case 'o': L->sitedir = arg; return HK_CLI_GO;
     case OPT_TARGETS: L->targets_path = arg; return HK_CLI_GO;
     case OPT_TITLE: L->title = arg; return HK_CLI_GO;
+    case OPT_THREE: L->three_arg = arg; return HK_CLI_GO;
     default: return HK_CLI_PASS;
     }
 }
@@ -857,6 +947,7 @@ int hk_cmd_library(hk_cli *c, int argc, char **argv)
     static const struct option longopts[] = {{"outdir", required_argument, NULL, 'o'},
                                              {"targets", required_argument, NULL, OPT_TARGETS},
                                              {"title", required_argument, NULL, OPT_TITLE},
+                                             {"three", required_argument, NULL, OPT_THREE},
                                              {NULL, 0, NULL, 0}};
     lib L = {0};
     hk_cli_verb verb = {usage_library, "o:", longopts, HK_CLI_HELP | HK_CLI_LOG, library_option,

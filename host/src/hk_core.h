@@ -18,7 +18,8 @@ void hk_sb_add(hk_strbuf *b, const char *s);
 void hk_sb_addn(hk_strbuf *b, const char *s, size_t n);
 void hk_sb_printf(hk_strbuf *b, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 void hk_sb_free(hk_strbuf *b);
-/* Appends s (NULL: nothing) with &, <, > and " escaped, for XML and HTML text and attributes. */
+/* Appends s (NULL: nothing) with &, <, >, " and ' escaped, for XML and HTML text and
+ * attributes (&#39;, which XML 1.0 and HTML both read, unlike HTML 4's missing &apos;). */
 void hk_sb_add_html(hk_strbuf *b, const char *s);
 /* The whole file as a NUL-terminated string (malloc'd), or NULL when it cannot be opened or
  * read (errno says why; EIO for a read error). */

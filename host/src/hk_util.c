@@ -130,6 +130,7 @@ void hk_sb_add_html(hk_strbuf *b, const char *s)
         case '<': hk_sb_add(b, "&lt;"); break;
         case '>': hk_sb_add(b, "&gt;"); break;
         case '"': hk_sb_add(b, "&quot;"); break;
+        case '\'': hk_sb_add(b, "&#39;"); break; /* single-quoted attributes too */
         default: hk_sb_addn(b, s, 1);
         }
     }

@@ -4,6 +4,7 @@
 #include "hk_view.h"
 
 #include <errno.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -157,6 +158,34 @@ static const char *json_version(const char *pkg_text)
         v[k] = 0;
     }
     return v;
+}
+
+static void stamp_file(hk_strbuf *b, const char *path)
+{
+    struct stat st;
+    if (path && stat(path, &st) == 0)
+        hk_sb_printf(b, "%s %lld %lld.%09ld\n", path, (long long)st.st_size,
+                     (long long)st.st_mtim.tv_sec, (long)st.st_mtim.tv_nsec);
+    else
+        hk_sb_printf(b, "%s -\n", path ? path : "-");
+}
+
+char *hk_view_stamp(const hk_view_page *p, const char *three_dir)
+{
+    uint64_t h = 1469598103934665603ull; /* FNV-1a of the template and the app */
+    for (const char *t = hk_view_html; *t; t++)
+        h = (h ^ (unsigned char)*t) * 1099511628211ull;
+    for (const char *t = hk_view_js; *t; t++)
+        h = (h ^ (unsigned char)*t) * 1099511628211ull;
+    hk_strbuf b = {0};
+    hk_sb_printf(&b, "hanimkit view page 1 %016llx\ntitle %s\nthree %s\n",
+                 (unsigned long long)h, p->title ? p->title : "", three_dir ? three_dir : "-");
+    stamp_file(&b, p->glb_path);
+    stamp_file(&b, p->rules_path);
+    char *pkg = three_dir ? hk_path_join(three_dir, "package.json") : NULL;
+    stamp_file(&b, pkg);
+    free(pkg);
+    return b.s;
 }
 
 int hk_view_write(const hk_view_page *p, char **err)

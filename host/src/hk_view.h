@@ -15,6 +15,12 @@ typedef struct hk_view_page {
 /* Writes the page. Returns 0, or -1 with *err (malloc'd) naming the file and the problem. */
 int hk_view_write(const hk_view_page *p, char **err);
 
+/* A line that changes whenever the page hk_view_write would write changes: the size and mtime
+ * of the .glb, the rules and three's package.json, the three.js folder, the title and a hash of
+ * the compiled-in viewer. A caller writing many pages (hanimkit library) keeps it beside each
+ * page and rewrites only the pages whose stamp differs. Malloc'd. */
+char *hk_view_stamp(const hk_view_page *p, const char *three_dir);
+
 /* The three.js package folder: `given` when set, else $HANIMKIT_THREE, else the installed
  * copy (<datadir>/hanimkit/three), else the source tree's host/viewer/node_modules/three
  * (scripts/setup-node.sh). NULL when none holds the files the page needs; *tried (malloc'd)

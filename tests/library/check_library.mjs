@@ -117,13 +117,18 @@ check(r.stderr.includes("bad2.tsv:1: column 2: 'shoe_size' is no metric of the r
 check(!fs.existsSync(path.join(site, "index.html")), "a failed library run writes no index");
 
 r = run(["library", rundir, "-o", site, "--targets", path.join(work, "targets.tsv")], 0, "library");
-check(/library: 7 bodies \(6 ok, 1 not\), 11 files written, 0 unchanged/.test(r.stderr), "first run writes 11 files (7 pages)");
+// 11 files (css, js, data/index.js, index.html, 7 body pages), and a viewer page and its stamp
+// for each of the 6 ok bodies
+check(/library: 7 bodies \(6 ok, 1 not\), 23 files written, 0 unchanged/.test(r.stderr), "first run writes 23 files (7 body pages, 6 viewer pages)");
+for (const b of bodies)
+  check(fs.existsSync(path.join(site, "view", `${b}.html`)), `viewer page of ${b} written`);
+check(!fs.existsSync(path.join(site, "view", "broken_scan.html")), "no viewer page for the failed body");
 const mtimes = () => fs.readdirSync(site, { recursive: true }).sort()
   .filter((f) => fs.statSync(path.join(site, f)).isFile())
   .map((f) => [f, fs.statSync(path.join(site, f)).mtimeMs]);
 const before = JSON.stringify(mtimes());
 r = run(["library", rundir, "-o", site, "--targets", path.join(work, "targets.tsv")], 0, "library again");
-check(/0 files written, 11 unchanged/.test(r.stderr), "a second run rewrites nothing");
+check(/0 files written, 23 unchanged/.test(r.stderr), "a second run rewrites nothing");
 check(JSON.stringify(mtimes()) === before, "a second run leaves every file's mtime");
 check(fs.readdirSync(site, { recursive: true }).every((f) => !f.includes(".hk-tmp-")),
       "no temporary left in the site");
@@ -134,7 +139,7 @@ fs.writeFileSync(path.join(work, "targets2.tsv"), targets.replace(/^avg_male\t.*
 fs.writeFileSync(pageFile("gone_body"), "<p>old</p>\n");
 const t0s = Object.fromEntries(mtimes());
 r = run(["library", rundir, "-o", site, "--targets", path.join(work, "targets2.tsv")], 0, "library with one target changed");
-check(/1 files written, 10 unchanged, 1 stale pages removed/.test(r.stderr), "only that body's page is rewritten, the stale page removed");
+check(/1 files written, 22 unchanged, 1 stale pages removed/.test(r.stderr), "only that body's page is rewritten, the stale page removed");
 check(!fs.existsSync(pageFile("gone_body")), "the stale page is gone");
 const changed = mtimes().filter(([f, t]) => t0s[f] !== t).map(([f]) => f);
 check(JSON.stringify(changed) === JSON.stringify(["bodies/avg_male.html"]), `changed: ${changed.join(" ")}`);
@@ -153,7 +158,7 @@ page.on("requestfailed", (q) => errors.push(`request failed: ${q.url()} ${q.fail
 
 const allThumbsLoaded = () => page.waitForFunction(() =>
   [...document.querySelectorAll("td.thumb img")].every((i) => i.complete), null, { timeout: 30000 });
-const rowIds = () => page.$$eval("#bodies tbody tr", (trs) => trs.map((t) => t.querySelector("td.id").textContent));
+const rowIds = () => page.$$eval("#bodies tbody tr", (trs) => trs.map((t) => t.querySelector("td.id a").textContent));
 // Every link of the open page must name a file that exists.
 async function checkLinks(what) {
   const hrefs = await page.$$eval("a[href]", (as) => as.map((a) => a.href));
@@ -226,6 +231,35 @@ for (const f of ["body.glb", "body.x3d", "body.wrl", "landmarks.tsv", "joints.ts
 await checkLinks(`${id}'s page`);
 await page.screenshot({ path: path.join(work, "body.png"), fullPage: true });
 
+// The body page and the index card both link the body's viewer.
+const viewHref = await page.$eval("a#viewer", (a) => a.href);
+check(viewHref === pathToFileURL(path.join(site, "view", `${id}.html`)).href, `${id}'s page links its viewer`);
+await page.goBack();
+await page.waitForSelector(`tr[data-id="${id}"] a.view`);
+const noViewer = await page.$$eval('tr[data-id="broken_scan"] a.view', (as) => as.length);
+check(noViewer === 0, "the failed body's card has no viewer link");
+// Following a card opens that body's viewer with no error: the humanoid of the body's own
+// joints.tsv (independent oracle: the batch's file, not the page), skinned, with the plane
+// editor's rules of its segmentation.json.
+const errorsBefore = errors.length;
+await page.click(`tr[data-id="${id}"] a.view`);
+await page.waitForLoadState("load");
+check(page.url() === pathToFileURL(path.join(site, "view", `${id}.html`)).href, `the card opens ${id}'s viewer`);
+await page.waitForFunction(() => window.hanimkit && (window.hanimkit.ready || window.hanimkit.error), null, { timeout: 120000 });
+const vErr = await page.evaluate(() => window.hanimkit.error);
+check(!vErr, `${id}'s viewer ready${vErr ? ": " + vErr : ""}`);
+if (!vErr) {
+  const info = await page.evaluate(() => window.hanimkit.info());
+  const joints = fs.readFileSync(path.join(rundir, id, "joints.tsv"), "utf8").split("\n")
+    .filter((l) => l && !l.startsWith("#")).map((l) => l.split("\t")[0]).filter((n) => n !== "name" && n !== "joint");
+  const missingJ = joints.filter((j) => !info.boneNames.includes(j));
+  check(info.skinnedMeshes >= 1 && info.vertices > 0 && joints.length > 0 && missingJ.length === 0,
+        `${id}'s viewer: ${info.skinnedMeshes} skinned mesh(es), ${info.vertices} vertices, ${info.bones} bones covering the ${joints.length} joints of joints.tsv${missingJ.length ? " (missing " + missingJ.join(" ") + ")" : ""}`);
+  check(info.rules === true, `${id}'s viewer has the plane editor (segmentation.json)`);
+  await page.evaluate(() => new Promise((res) => { let k = 5; const s = () => (k-- > 0 ? requestAnimationFrame(s) : res()); s(); }));
+  await page.screenshot({ path: path.join(work, "viewer.png") });
+}
+check(errors.length === errorsBefore, `${id}'s viewer: no console error${errors.length > errorsBefore ? ": " + errors.slice(errorsBefore).join("; ") : ""}`);
 await page.goBack();
 await page.waitForSelector('tr[data-id="broken_scan"]');
 await page.click('tr[data-id="broken_scan"] td.id a');
