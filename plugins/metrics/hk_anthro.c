@@ -156,6 +156,90 @@ static uint32_t clip_half(double *p, uint32_t n, double *tmp, const double a[2],
     return m;
 }
 
+/* Whether c lies inside the polygon of p's points i, i+1, ..., j (cyclically, n points) closed
+ * by the chord j -> i. */
+static int inside_arc(const double *p, uint32_t n, uint32_t i, uint32_t j, const double c[2])
+{
+    int in = 0;
+    for (uint32_t q = i;; q = (q + 1) % n) {
+        const double *a = p + 2 * q, *b = p + 2 * (q == j ? i : (q + 1) % n);
+        if ((a[1] > c[1]) != (b[1] > c[1]) &&
+            c[0] < a[0] + (c[1] - a[1]) / (b[1] - a[1]) * (b[0] - a[0]))
+            in = !in;
+        if (q == j)
+            break;
+    }
+    return in;
+}
+
+/* The arm's neck: the shortest chord p_i p_j of the loop p (n points) that separates the loop's
+ * point k farthest beyond the armpit line a b from the centre c (the arc without k, closed by
+ * the chord, holds c: not a chord across the mouth of a gap between arm and torso), whose
+ * ends lie within |a - b| of that line and whose two arcs are each at least twice its length
+ * (so not a pair of neighbours). The loop becomes that arc plus the chord. Returns
+ * the new count, n when nothing lies beyond the line, 0 when no chord qualifies. arc: n + 1. */
+static uint32_t cut_neck(double *p, uint32_t n, double *tmp, double *arc, const double a[2],
+                         const double b[2], const double c[2])
+{
+    double nx = -(b[1] - a[1]), nz = b[0] - a[0], len = hypot(nx, nz);
+    if (!(len > 0))
+        return 0;
+    nx /= len;
+    nz /= len;
+    if (nx * (c[0] - a[0]) + nz * (c[1] - a[1]) < 0) {
+        nx = -nx;
+        nz = -nz;
+    }
+    uint32_t k = 0;
+    double dk = INFINITY;
+    arc[0] = 0;
+    for (uint32_t i = 0; i < n; i++) {
+        double d = nx * (p[2 * i] - a[0]) + nz * (p[2 * i + 1] - a[1]);
+        if (d < dk) {
+            dk = d;
+            k = i;
+        }
+        arc[i + 1] = arc[i] + hypot(p[2 * ((i + 1) % n)] - p[2 * i],
+                                    p[2 * ((i + 1) % n) + 1] - p[2 * i + 1]);
+    }
+    if (dk >= 0)
+        return n;
+    const double per = arc[n];
+    double best = INFINITY;
+    uint32_t bi = 0, bj = 0;
+    for (uint32_t i = 0; i < n; i++) {
+        const double *u = p + 2 * i;
+        if (fabs(nx * (u[0] - a[0]) + nz * (u[1] - a[1])) > len)
+            continue;
+        for (uint32_t j = i + 1; j < n; j++) {
+            const double *v = p + 2 * j;
+            double d = hypot(v[0] - u[0], v[1] - u[1]), a1 = arc[j] - arc[i];
+            if (d >= best || a1 < 2 * d || per - a1 < 2 * d ||
+                fabs(nx * (v[0] - a[0]) + nz * (v[1] - a[1])) > len)
+                continue;
+            int k_in = i <= k && k <= j;
+            if (!(k_in ? inside_arc(p, n, j, i, c) : inside_arc(p, n, i, j, c)))
+                continue;
+            best = d;
+            bi = i;
+            bj = j;
+        }
+    }
+    if (!isfinite(best))
+        return 0;
+    /* keep the arc without k: j .. n-1, 0 .. i when k is between i and j, else i .. j */
+    uint32_t m = 0;
+    if (bi <= k && k <= bj) {
+        for (uint32_t q = bj; q != bi; q = (q + 1) % n)
+            memcpy(tmp + 2 * m++, p + 2 * q, 2 * sizeof *p);
+        memcpy(tmp + 2 * m++, p + 2 * bi, 2 * sizeof *p);
+    } else
+        for (uint32_t q = bi; q <= bj; q++)
+            memcpy(tmp + 2 * m++, p + 2 * q, 2 * sizeof *p);
+    memcpy(p, tmp, 2 * (size_t)m * sizeof *p);
+    return m;
+}
+
 hk_status hkp_section_girth(const double *pos, const uint32_t *tris, uint32_t nt, double h,
                             double cx, double sigma, hkp_girth *out)
 {
@@ -190,11 +274,12 @@ hk_status hkp_section_girth_cut(const double *pos, const uint32_t *tris, uint32_
     size_t cap = 2 * (size_t)nseg * (ncuts ? 4 : 1) + 4;
     double *hp = malloc(sizeof(double) * 2 * cap);
     double *tmp = malloc(sizeof(double) * 2 * cap);
+    double *arc = malloc(sizeof(double) * (cap + 1));
     double *hull = malloc(sizeof(double) * 2 * (2 * cap + 1));
     uint8_t *seen = calloc(2 * (size_t)nseg, 1);
     hk_status rc = HK_ERR_NOMEM;
     uint32_t best_n = 0;
-    if (!pt || !nb || !deg || !loop || !hp || !tmp || !hull || !seen)
+    if (!pt || !nb || !deg || !loop || !hp || !tmp || !arc || !hull || !seen)
         goto done;
     uint32_t np = 0;
     double zmin = INFINITY, zmax = -INFINITY;
@@ -288,11 +373,20 @@ hk_status hkp_section_girth_cut(const double *pos, const uint32_t *tris, uint32_
     if (best_n) {
         uint32_t n = best_n;
         const double c[2] = {cx, cz};
-        /* cuts: only the torso's side of each line (an arm fused to the torso) */
+        /* cuts (an arm fused to the torso): at the arm's neck by that armpit line, else only
+         * the torso's side of the line */
         for (uint32_t k = 0; k < ncuts && k < 2 && n >= 3; k++) {
-            uint32_t removed = 0;
-            n = clip_half(hp, n, tmp, cuts[k], cuts[k] + 2, c, &removed);
-            out->cut += removed > 0;
+            uint32_t n2 = cut_neck(hp, n, tmp, arc, cuts[k], cuts[k] + 2, c);
+            if (n2 == n)
+                continue; /* nothing beyond the line */
+            out->cut++;
+            if (n2) {
+                out->neck++;
+                n = n2;
+            } else {
+                uint32_t removed = 0;
+                n = clip_half(hp, n, tmp, cuts[k], cuts[k] + 2, c, &removed);
+            }
         }
         if (n >= 3) {
             double per = 0, area2 = 0;
@@ -328,6 +422,7 @@ done:
     free(loop);
     free(hp);
     free(tmp);
+    free(arc);
     free(hull);
     free(seen);
     return rc;

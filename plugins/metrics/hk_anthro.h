@@ -23,6 +23,7 @@ typedef struct hkp_girth {
     uint32_t loops; /* closed loops in the whole section */
     uint32_t open;  /* chains that did not close (open mesh or non-manifold edge) */
     uint32_t cut;   /* cut lines that removed part of the loop (hkp_section_girth_cut) */
+    uint32_t neck;  /* of those, cut at the arm's neck (the rest: along the line) */
 } hkp_girth;
 
 /* Section of the triangles (tris, nt) with the plane y = h; picks the closed loop of largest
@@ -34,9 +35,12 @@ typedef struct hkp_girth {
 hk_status hkp_section_girth(const double *pos, const uint32_t *tris, uint32_t nt, double h,
                             double cx, double sigma, hkp_girth *out);
 
-/* The same, then the chosen loop is clipped to the side holding the centre of each cut line
- * (cuts[k] = x0 z0 x1 z1: the line through two points): the perimeter then runs along the
- * line, as a tape bridging under an arm fused to the torso. */
+/* The same, then the chosen loop is cut by each of at most two cut lines (cuts[k] = x0 z0 x1
+ * z1: an armpit line through two points) when it reaches beyond it: at the arm's neck (the
+ * shortest chord across the loop between the centre and its point farthest beyond the line,
+ * ends within the two points' distance of the line, both arcs at least twice the chord), else
+ * clipped to the line's side that holds the centre. The perimeter then runs along the chord,
+ * as a tape bridging under an arm fused to the torso. */
 hk_status hkp_section_girth_cut(const double *pos, const uint32_t *tris, uint32_t nt, double h,
                                 double cx, double sigma, const double (*cuts)[4], uint32_t ncuts,
                                 hkp_girth *out);

@@ -90,8 +90,9 @@ hk_status hkp_metrics_anthro_run(hk_ctx *ctx, const hk_host *host, hk_body *body
                   "the chest girths include it");
     else if (r.chest_wide)
         host->log(ctx, HK_LOG_INFO,
-                  "chest section: an arm touches the torso at the bust points; cut off along "
-                  "%d armpit line(s) (Axilla Ant. to Post.)", r.chest_arm_cut);
+                  "chest section: an arm touches the torso at the bust points; cut off by %d "
+                  "armpit line(s) (Axilla Ant. to Post.), %u at the arm's neck",
+                  r.chest_arm_cut, r.chest.neck);
     girth_metrics(host, ctx, "waist", &r.waist, s, r.floor_y);
     girth_metrics(host, ctx, "hip", &r.hip, s, r.floor_y);
     static const char *const arm[2] = {"arm_length_right_mm", "arm_length_left_mm"};

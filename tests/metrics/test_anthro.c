@@ -233,6 +233,14 @@ static void test_arm_fused_chest(void **state)
     assert_true(fabs(r.chest.loop - expect) < 2e-5);
     assert_true(fabs(r.chest.hull - expect) < 2e-5);
     assert_true(fabs(r.chest.xmax - x0) < 1e-9 && fabs(r.chest.xmin + RT) < 1e-4);
+    assert_int_equal(r.chest.neck, 1);
+    /* armpit landmarks 1 cm off the contact, outwards: the cut still finds the neck (a cut
+     * along their line would keep a 1 cm sliver of the arm) */
+    set_lm(&items[4], "Lt. Axilla, Ant.", x0 + 0.01, 1.35, z0);
+    set_lm(&items[5], "Lt. Axilla, Post.", x0 + 0.01, 1.33, -z0);
+    assert_int_equal(hkp_anthro_compute(&b.m, &lm, 0, &r, &dg), HK_OK);
+    assert_int_equal(r.chest.neck, 1);
+    assert_true(fabs(r.chest.loop - expect) < 2e-5 && fabs(r.chest.hull - expect) < 2e-5);
     /* the filtered loop keeps the cut outline to within the filter's corner rounding */
     assert_int_equal(hkp_anthro_compute(&b.m, &lm, 0.005, &r, &dg), HK_OK);
     assert_true(fabs(r.chest.loop_exact - expect) < 2e-5 && fabs(r.chest.loop - expect) < 2e-3);
