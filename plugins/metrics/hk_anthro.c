@@ -5,7 +5,6 @@
 #include "hk_mesh_topo.h"
 
 #include <math.h>
-#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 

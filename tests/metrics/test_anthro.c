@@ -246,6 +246,65 @@ static void test_arm_fused_chest(void **state)
     assert_true(fabs(r.chest.loop_exact - expect) < 2e-5 && fabs(r.chest.loop - expect) < 2e-3);
 }
 
+/* An arm joined to the torso by a short bridge at the back with a gap in front (heavy_male's
+ * case): the torso circle (radius RT) from T1 (-20 deg) counter-clockwise to T2 (-26 deg),
+ * a 1 cm bridge whose sides leave T1 T2 diverging (so T1 T2 is its narrowest chord), the arm
+ * circle's outside, and 8.8 mm of gap between arm and torso in front. The chords across the
+ * gap are shorter than the bridge but close no polygon around the centre; the neck is T1 T2.
+ * Girth: the torso arc plus that chord. */
+static void test_arm_bridge_chest(void **state)
+{
+    (void)state;
+    static body b;
+    memset(&b, 0, sizeof b);
+    b.m.positions = b.pos;
+    b.m.triangles = b.tri;
+    enum { NT = 900, NA = 400, N = NT + NA };
+    const double RT = 0.15, RA = 0.06, L = 0.01, D = PI / 180;
+    const double t1 = -20 * D, t2 = 334 * D;
+    const double T1[2] = {RT * cos(t1), RT * sin(t1)}, T2[2] = {RT * cos(t2), RT * sin(t2)};
+    const double w = hypot(T1[0] - T2[0], T1[1] - T2[1]);
+    const double nn[2] = {(T1[0] - T2[0]) / w, (T1[1] - T2[1]) / w}, u[2] = {nn[1], -nn[0]};
+    const double A1[2] = {T1[0] + L * (u[0] + 0.3 * nn[0]), T1[1] + L * (u[1] + 0.3 * nn[1])};
+    const double A2[2] = {T2[0] + L * (u[0] - 0.3 * nn[0]), T2[1] + L * (u[1] - 0.3 * nn[1])};
+    const double hh = 0.5 * hypot(A1[0] - A2[0], A1[1] - A2[1]), q = sqrt(RA * RA - hh * hh);
+    const double C[2] = {0.5 * (A1[0] + A2[0]) + q * u[0], 0.5 * (A1[1] + A2[1]) + q * u[1]};
+    double a1 = atan2(A1[1] - C[1], A1[0] - C[0]), a2 = atan2(A2[1] - C[1], A2[0] - C[0]);
+    if (a1 < a2)
+        a1 += 2 * PI;
+    static double px[N], pz[N];
+    for (int k = 0; k < NT; k++) { /* T1 .. T2 */
+        double f = t1 + (t2 - t1) * k / (NT - 1);
+        px[k] = RT * cos(f);
+        pz[k] = RT * sin(f);
+    }
+    for (int k = 0; k < NA; k++) { /* A2 .. A1 around the arm's outside */
+        double f = a2 + (a1 - a2) * k / (NA - 1);
+        px[NT + k] = C[0] + RA * cos(f);
+        pz[NT + k] = C[1] + RA * sin(f);
+    }
+    prism(&b, px, pz, N, 0, 0, 0, 1.6, 1);
+    assert_true(hypot(C[0], C[1]) - RT - RA < w); /* the gap is narrower than the neck */
+    const double expect = RT * (t2 - t1) + w;
+    hk_landmark items[6];
+    set_lm(&items[0], "Rt. Thelion/Bustpoint", -0.05, 1.25, 0.15);
+    set_lm(&items[1], "Lt. Thelion/Bustpoint", 0.05, 1.25, 0.15);
+    set_lm(&items[2], "Rt. Acromion", -0.17, 1.45, 0);
+    set_lm(&items[3], "Lt. Acromion", 0.17, 1.45, 0);
+    set_lm(&items[4], "Lt. Axilla, Ant.", 0.16, 1.35, 0.0);
+    set_lm(&items[5], "Lt. Axilla, Post.", 0.15, 1.33, -0.08);
+    hk_landmarks lm = {sizeof lm, 6, items};
+    hkp_anthro_result r;
+    hkp_diag dg = {{0}, NULL, NULL};
+    assert_int_equal(hkp_anthro_compute(&b.m, &lm, 0, &r, &dg), HK_OK);
+    print_message("bridged arm: loop %.6f hull %.6f, expected %.6f m\n", r.chest.loop,
+                  r.chest.hull, expect);
+    assert_true(r.chest_wide);
+    assert_int_equal(r.chest_arm_cut, 1);
+    assert_int_equal(r.chest.neck, 1);
+    assert_true(fabs(r.chest.loop - expect) < 2e-5 && fabs(r.chest.hull - expect) < 2e-5);
+}
+
 static void test_open_and_bad(void **state)
 {
     (void)state;
@@ -320,6 +379,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {cmocka_unit_test(test_prism_body),
                                        cmocka_unit_test(test_arm_fused_chest),
+                                       cmocka_unit_test(test_arm_bridge_chest),
                                        cmocka_unit_test(test_open_and_bad),
                                        cmocka_unit_test(test_smoothed_perimeter)};
     return hk_test_result(cmocka_run_group_tests(tests, NULL, NULL));
