@@ -286,14 +286,14 @@ struct WholeRow { std::string body; uint32_t faces, loops, maxloop; double th, t
 
 static int whole_body(const std::string &dir, const std::string &b, const hkp_tri_index *truth, double scale, WholeRow &row) {
     std::string path = dir + "/bodies/" + b + "/scan.ply";
-    hkp_ply_read_opts po = {0, 0}; hkp_io_mesh im; hkp_diag dg = {};
-    if (hkp_ply_read_file(path.c_str(), &po, &im, &dg)) { std::fprintf(stderr, "%s\n", dg.err); return 1; }
-    hk_mesh pin = im.m; pin.flags = 0; // positions and triangles only
+    hkp_ply_read_opts po = {0, 0}; hk_mesh *im; hkp_io_read_info im_info; hkp_diag dg = {};
+    if (hkp_ply_read_file(path.c_str(), &po, &hkp_mesh_malloc, &im, &im_info, &dg)) { std::fprintf(stderr, "%s\n", dg.err); return 1; }
+    hk_mesh pin = *im; pin.flags = 0; // positions and triangles only
     hkp_clean_params cp; hkp_clean_params_default(&cp);
     hkp_mesh_alloc alloc = {hkp_mesh_new_malloc, nullptr};
     hk_mesh *pm = nullptr; hkp_clean_stats cs; hkp_diag err = {{0}, NULL, NULL};
     if (hkp_clean_mesh(&pin, &cp, &alloc, &pm, &cs, &err) != HK_OK) { std::fprintf(stderr, "%s: %s\n", path.c_str(), err.err); return 1; }
-    hkp_io_mesh_free(&im);
+    std::free(im);
     hk_mesh hm = *pm;
     hkp_liepa_opts o; hkp_liepa_opts_default(&o); o.island_fraction = 0; // CGAL keeps islands too
     if (getenv("HF_EXACT")) o.exact_max = (uint32_t)atoi(getenv("HF_EXACT"));
@@ -329,13 +329,13 @@ int main(int argc, char **argv) {
     std::vector<WholeRow> rows;
     for (auto &b : bodies) {
         std::string path = std::string(argv[1]) + "/bodies/" + b + "/clean.ply";
-        hkp_ply_read_opts po = {0, 0}; hkp_io_mesh im; hkp_diag dg = {};
-        if (hkp_ply_read_file(path.c_str(), &po, &im, &dg)) { std::fprintf(stderr, "%s\n", dg.err); return 1; }
-        double scale = std::string(im.units) == "mm" ? 1.0 : 1000.0; // to mm
+        hkp_ply_read_opts po = {0, 0}; hk_mesh *im; hkp_io_read_info im_info; hkp_diag dg = {};
+        if (hkp_ply_read_file(path.c_str(), &po, &hkp_mesh_malloc, &im, &im_info, &dg)) { std::fprintf(stderr, "%s\n", dg.err); return 1; }
+        double scale = std::string(im_info.units) == "mm" ? 1.0 : 1000.0; // to mm
         Mesh m;
-        m.P.assign(im.m.positions, im.m.positions + 3 * (size_t)im.m.vertex_count);
-        m.T.assign(im.m.triangles, im.m.triangles + 3 * (size_t)im.m.triangle_count);
-        uint32_t nv = im.m.vertex_count;
+        m.P.assign(im->positions, im->positions + 3 * (size_t)im->vertex_count);
+        m.T.assign(im->triangles, im->triangles + 3 * (size_t)im->triangle_count);
+        uint32_t nv = im->vertex_count;
         const double *P = m.P.data();
         double zlo = INFINITY, zhi = -INFINITY;
         for (uint32_t v = 0; v < nv; v++) { zlo = std::fmin(zlo, P[3*v+2]); zhi = std::fmax(zhi, P[3*v+2]); }
@@ -352,11 +352,11 @@ int main(int argc, char **argv) {
         }
         hkp_tri_index *ix = hkp_tri_index_build(m.P.data(), nv, m.T.data(), (uint32_t)(m.T.size() / 3));
         WholeRow row;
-        if (getenv("HF_NO_WHOLE")) { hkp_tri_index_free(ix); hkp_io_mesh_free(&im); continue; }
+        if (getenv("HF_NO_WHOLE")) { hkp_tri_index_free(ix); std::free(im); continue; }
         if (!ix || whole_body(argv[1], b, ix, scale, row)) return 1;
         rows.push_back(row);
         hkp_tri_index_free(ix);
-        hkp_io_mesh_free(&im);
+        std::free(im);
     }
     std::printf("\nWhole body: scan.ply after hk_clean_mesh, every hole filled (ours: one hk_liepa_fill call; CGAL: one call per border cycle); deviation of the new vertices from clean.ply (includes scan noise).\n\n");
     std::printf("| body | faces after clean | holes ours / CGAL | largest loop (edges) | hanimkit time s (whole call) | hanimkit max / RMS mm | CGAL time s: fills / + Surface_mesh build | CGAL max / RMS mm |\n|---|---|---|---|---|---|---|---|\n");

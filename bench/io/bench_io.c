@@ -23,17 +23,18 @@ static int bench_file(const char *label, const char *path, int n)
     double best = 1e30, sum = 0;
     uint32_t nv = 0, nt = 0;
     for (int i = 0; i < n; i++) {
-        hkp_io_mesh m;
+        hk_mesh *m;
+        hkp_io_read_info m_info;
         hkp_diag d = {{0}, NULL, NULL};
         double t0 = hkp_now();
-        if (hkp_ply_read_file(path, &opts, &m, &d)) {
+        if (hkp_ply_read_file(path, &opts, &hkp_mesh_malloc, &m, &m_info, &d)) {
             fprintf(stderr, "%s\n", d.err);
             return -1;
         }
         double t = hkp_now() - t0;
-        nv = m.m.vertex_count;
-        nt = m.m.triangle_count;
-        hkp_io_mesh_free(&m);
+        nv = m->vertex_count;
+        nt = m->triangle_count;
+        free(m);
         best = t < best ? t : best;
         sum += t;
     }

@@ -313,7 +313,7 @@ static int smooth_colors(const hk_mesh *scan, double mm_to_mesh, const double *p
 /* The smooth input of the body whose scan is scan_path: clean.ply beside it, once Loop
  * subdivided, coloured from the scan. Returns 0, 1 when there is no clean.ply, -1 on error. */
 /* outputs of the cores: one malloc'd block each, released with free() */
-static const hkp_mesh_alloc sd_alloc = {hkp_mesh_new_malloc, NULL};
+static const hkp_mesh_alloc sd_alloc = {hkp_mesh_new_malloc, NULL, hkp_mesh_release_malloc};
 
 static int make_smooth(const char *scan_path, const hk_mesh *scan, double scale,
                        hk_mesh **sd_out, uint8_t **rgb)
@@ -327,15 +327,16 @@ static int make_smooth(const char *scan_path, const hk_mesh *scan, double scale,
         return 1;
     fclose(f);
     hkp_diag diag = {{0}, NULL, NULL};
-    hkp_io_mesh clean;
+    hk_mesh *clean;
+    hkp_io_read_info clean_info;
     hkp_ply_read_opts ro = {0, 0};
-    if (hkp_ply_read_file(path, &ro, &clean, &diag)) {
+    if (hkp_ply_read_file(path, &ro, &hkp_mesh_malloc, &clean, &clean_info, &diag)) {
         fprintf(stderr, "bench_simplify: %s\n", diag.err);
         return -1;
     }
-    int rc = hkp_loop_subdivide(clean.m.positions, clean.m.vertex_count, clean.m.triangles,
-                               clean.m.triangle_count, &sd_alloc, sd_out);
-    hkp_io_mesh_free(&clean);
+    int rc = hkp_loop_subdivide(clean->positions, clean->vertex_count, clean->triangles,
+                               clean->triangle_count, &sd_alloc, sd_out);
+    free(clean);
     if (rc) {
         fprintf(stderr, "bench_simplify: %s: Loop subdivision failed (%d)\n", path, rc);
         return -1;
@@ -357,16 +358,17 @@ static int make_smooth(const char *scan_path, const hk_mesh *scan, double scale,
 static int bench_file(const char *path, const bench_opts *o)
 {
     hkp_diag diag = {{0}, NULL, NULL};
-    hkp_io_mesh io;
+    hk_mesh *io;
+    hkp_io_read_info io_info;
     hkp_ply_read_opts ro = {0, 1};
-    if (hkp_ply_read_file(path, &ro, &io, &diag)) {
+    if (hkp_ply_read_file(path, &ro, &hkp_mesh_malloc, &io, &io_info, &diag)) {
         fprintf(stderr, "bench_simplify: %s\n", diag.err);
         return -1;
     }
-    const hk_mesh *in = &io.m;
+    const hk_mesh *in = io;
     /* Figures in mm: the scans are in metres except the ones that say mm. */
-    double scale = strcmp(io.units, "mm") == 0 ? 1.0 : 1000.0;
-    if (!io.units[0] && strstr(path, "ascii"))
+    double scale = strcmp(io_info.units, "mm") == 0 ? 1.0 : 1000.0;
+    if (!io_info.units[0] && strstr(path, "ascii"))
         scale = 1.0;
     char body[128];
     {
@@ -411,7 +413,7 @@ static int bench_file(const char *path, const bench_opts *o)
             free(rgb);
         }
     }
-    hkp_io_mesh_free(&io);
+    free(io);
     return rc;
 }
 

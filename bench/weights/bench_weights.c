@@ -193,7 +193,7 @@ static int load_json(const char *path, hkp_json_doc *d)
 }
 
 /* The reference rows on mesh (H-Anim frame) from clean_h (clean.ply in the same frame). */
-static double *reference_on(const hkp_io_mesh *clean_h, const hkp_io_mesh *mesh,
+static double *reference_on(const hk_mesh *clean_h, const hk_mesh *mesh,
                             const hkp_json_doc *rig, const hkp_json_doc *mw, double *dmax)
 {
     hkp_wref_bonemap map;
@@ -205,16 +205,16 @@ static double *reference_on(const hkp_io_mesh *clean_h, const hkp_io_mesh *mesh,
         fprintf(stderr, "rig: %s\n", err);
         return NULL;
     }
-    uint32_t cv = clean_h->m.vertex_count, nv = mesh->m.vertex_count;
+    uint32_t cv = clean_h->vertex_count, nv = mesh->vertex_count;
     double *Wb = malloc((size_t)HK_WREF_BASE_VERTICES * NJ * sizeof *Wb);
     double *Wc = malloc((size_t)cv * NJ * sizeof *Wc);
     double *R = malloc((size_t)nv * NJ * sizeof *R);
     double dmean;
     int ok = Wb && Wc && R && !hkp_wref_base_weights(mw, "weights", &map, NJ, Wb, err, sizeof err) &&
-             !hkp_wref_subdivided(Wb, HK_WREF_BASE_VERTICES, NJ, cv, clean_h->m.triangles,
-                                 clean_h->m.triangle_count, Wc, err, sizeof err) &&
-             !hkp_wref_transfer(Wc, NJ, clean_h->m.positions, cv, clean_h->m.triangles,
-                               clean_h->m.triangle_count, mesh->m.positions, nv, R, dmax,
+             !hkp_wref_subdivided(Wb, HK_WREF_BASE_VERTICES, NJ, cv, clean_h->triangles,
+                                 clean_h->triangle_count, Wc, err, sizeof err) &&
+             !hkp_wref_transfer(Wc, NJ, clean_h->positions, cv, clean_h->triangles,
+                               clean_h->triangle_count, mesh->positions, nv, R, dmax,
                                &dmean, NULL);
     hkp_wref_bonemap_free(&map);
     free(Wb);
@@ -373,21 +373,22 @@ int main(int argc, char **argv)
                  HK_BENCH_SOURCE_DIR, mesh_path, joints_path, tsv, dir);
         if (run(cmd))
             return 1;
-        hkp_io_mesh mesh, clean_h;
+        hk_mesh *mesh, *clean_h;
+        hkp_io_read_info mesh_info, clean_h_info;
         hkp_diag dg;
         memset(&dg, 0, sizeof dg);
         hkp_ply_read_opts po = {0, 0};
         char ch_path[1200];
         snprintf(ch_path, sizeof ch_path, "%s/clean_h/mesh.ply", dir);
-        if (hkp_ply_read_file(mesh_path, &po, &mesh, &dg) ||
-            hkp_ply_read_file(ch_path, &po, &clean_h, &dg)) {
+        if (hkp_ply_read_file(mesh_path, &po, &hkp_mesh_malloc, &mesh, &mesh_info, &dg) ||
+            hkp_ply_read_file(ch_path, &po, &hkp_mesh_malloc, &clean_h, &clean_h_info, &dg)) {
             fprintf(stderr, "%s\n", dg.err);
             return 1;
         }
-        uint32_t nv = mesh.m.vertex_count;
+        uint32_t nv = mesh->vertex_count;
         double *W = malloc((size_t)nv * NJ * sizeof *W), bt, bcpu, dmax;
         long unw = W ? read_blender(tsv, nv, W, &bt, &bcpu) : -1;
-        double *R = unw >= 0 ? reference_on(&clean_h, &mesh, &rig, &mw, &dmax) : NULL;
+        double *R = unw >= 0 ? reference_on(clean_h, mesh, &rig, &mw, &dmax) : NULL;
         if (!R)
             return 1;
         uint8_t part[NJ];
@@ -413,8 +414,8 @@ int main(int argc, char **argv)
                 label, bt, unw, r->l1, r->agree, dmax);
         free(W);
         free(R);
-        hkp_io_mesh_free(&mesh);
-        hkp_io_mesh_free(&clean_h);
+        free(mesh);
+        free(clean_h);
     }
     lf = fopen("/proc/loadavg", "r");
     if (lf) {

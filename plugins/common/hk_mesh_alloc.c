@@ -28,6 +28,12 @@ hk_mesh *hkp_mesh_new_malloc(void *user, uint32_t vertex_count, uint32_t triangl
     return m;
 }
 
+void hkp_mesh_release_malloc(void *user, hk_mesh *mesh)
+{
+    (void)user;
+    free(mesh);
+}
+
 hk_motion *hkp_motion_new_malloc(void *user, uint32_t joint_count, uint32_t channel_count,
                                  uint32_t frame_count)
 {

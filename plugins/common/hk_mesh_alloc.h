@@ -16,7 +16,17 @@ typedef struct hkp_mesh_alloc {
     hk_mesh *(*mesh_new)(void *user, uint32_t vertex_count, uint32_t triangle_count,
                          uint32_t flags);
     void *user;
+    /* Gives back a mesh from mesh_new that the core will not return (it failed after asking, or
+     * asked again with other counts); NULL when there is nothing to do (the host frees what no
+     * slot holds once the stage returns). */
+    void (*mesh_release)(void *user, hk_mesh *mesh);
 } hkp_mesh_alloc;
+
+static inline void hkp_mesh_release(const hkp_mesh_alloc *alloc, hk_mesh *mesh)
+{
+    if (mesh && alloc->mesh_release)
+        alloc->mesh_release(alloc->user, mesh);
+}
 
 /* user: a hkp_host_ref of the calling stage. */
 static inline hk_mesh *hkp_mesh_new_host(void *user, uint32_t vertex_count,
@@ -29,6 +39,11 @@ static inline hk_mesh *hkp_mesh_new_host(void *user, uint32_t vertex_count,
 /* user: unused. */
 hk_mesh *hkp_mesh_new_malloc(void *user, uint32_t vertex_count, uint32_t triangle_count,
                              uint32_t flags);
+void hkp_mesh_release_malloc(void *user, hk_mesh *mesh);
+
+/* One malloc'd block per mesh (tests, benchmarks, fuzzers): free() it, or hkp_mesh_release. */
+static const hkp_mesh_alloc hkp_mesh_malloc = {hkp_mesh_new_malloc, NULL,
+                                               hkp_mesh_release_malloc};
 
 typedef struct hkp_motion_alloc {
     /* As host->motion_new: zero-filled joints (parent -1 for joint 0, else 0) and frames,

@@ -86,7 +86,7 @@ static hk_status hkp_liepa_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     o.cancel = hkp_cancel_from_host(&ch, host, ctx);
     hkp_diag dg = {{0}, NULL, NULL};
     hkp_host_ref ref = {ctx, host};
-    hkp_mesh_alloc alloc = {hkp_mesh_new_host, &ref};
+    hkp_mesh_alloc alloc = {hkp_mesh_new_host, &ref, NULL};
     hk_mesh *om;
     hk_status rc = hkp_liepa_fill(m, &o, &alloc, &om, NULL, &st, &dg);
     if (rc == HK_ERR_CANCELLED)
@@ -152,7 +152,7 @@ static hk_status hkp_vol_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     hkp_volfill_stats st;
     hkp_diag dg = {{0}, NULL, NULL};
     hkp_host_ref ref = {ctx, host};
-    hkp_mesh_alloc alloc = {hkp_mesh_new_host, &ref};
+    hkp_mesh_alloc alloc = {hkp_mesh_new_host, &ref, NULL};
     hk_mesh *om;
     hk_status rc = hkp_volfill(m, &o, &alloc, &om, &st, &dg);
     if (rc)

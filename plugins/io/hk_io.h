@@ -1,5 +1,5 @@
 /* hk_io: file-format core of the hanimkit-io plugin (PLY, OBJ, CAESAR .lnd, landmark CSV/TSV).
- * Plain functions over malloc'd arrays with no hk_host dependency, so tests and fuzzers can call
+ * Plain functions with no hk_host dependency, so tests and fuzzers can call
  * them directly. Every reader and writer returns an hk_status with a message in diag->err naming
  * the file and the line/element and what was expected (hk_diag.h). */
 #ifndef HK_IO_H
@@ -13,32 +13,16 @@
 #include <stddef.h>
 #include <stdint.h>
 
-/* What a mesh reader learnt beside the mesh. units is "m", "mm" or "" when the file does not
- * say. */
+/* The mesh readers write into one mesh asked from an hkp_mesh_alloc (a stage: host memory, so
+ * nothing is copied into the body; tests, benchmarks and fuzzers: hkp_mesh_malloc, free() it).
+ * *out is NULL on failure (a mesh asked for already is given back through the alloc). What a
+ * reader learnt beside the mesh goes into info (may be NULL): units is "m", "mm" or "" when the
+ * file does not say. */
 typedef struct hkp_io_read_info {
     char units[8];
     uint32_t dropped_faces; /* faces with fewer than 3 corners */
     uint32_t polygons;      /* faces with more than 3 corners (triangulated) */
 } hkp_io_read_info;
-
-/* A reader's working form, arrays malloc'd one by one (free with hkp_io_mesh_free): the counts
- * are known only once the whole file is read (polygons are triangulated, short faces dropped,
- * OBJ grows as it reads). m.flags tells which of normals/colors are set. The *_mem and *_file
- * readers give this form (tests, benchmarks, fuzzers); the *_into readers copy it once into a
- * mesh asked from an hkp_mesh_alloc (a stage: host memory) and free it. */
-typedef struct hkp_io_mesh {
-    hk_mesh m;
-    char units[8];
-    uint32_t dropped_faces;
-    uint32_t polygons;
-} hkp_io_mesh;
-
-void hkp_io_mesh_free(hkp_io_mesh *mesh);
-
-/* Moves a working form into one mesh from alloc (*out; info may be NULL) and frees it, also
- * on failure (HK_ERR_NOMEM, with diag naming `name`). */
-hk_status hkp_io_mesh_deliver(hkp_io_mesh *work, const hkp_mesh_alloc *alloc, hk_mesh **out,
-                             hkp_io_read_info *info, const char *name, hkp_diag *diag);
 
 /* Whole file into a malloc'd buffer (NUL-appended), gunzipped when it starts with the gzip
  * magic. Decompressed data is capped at HK_IO_MAX_FILE bytes. */
@@ -51,14 +35,16 @@ typedef struct hkp_ply_read_opts {
     int keep_colors;
 } hkp_ply_read_opts;
 
-/* buf must have one readable byte past size (a NUL), as hkp_io_slurp gives; name is for messages. */
+/* buf must have one readable byte past size (a NUL), as hkp_io_slurp gives; name is for
+ * messages. The header's counts size the mesh: the vertices exactly, the triangles as the face
+ * count, lowered when short faces are dropped. Only when polygons make more triangles than
+ * there are faces is the mesh asked again at the exact count and the vertices copied once. */
 hk_status hkp_ply_read_mem(const uint8_t *buf, size_t size, const char *name,
-                          const hkp_ply_read_opts *opts, hkp_io_mesh *out, hkp_diag *diag);
-hk_status hkp_ply_read_file(const char *path, const hkp_ply_read_opts *opts, hkp_io_mesh *out,
-                           hkp_diag *diag);
-hk_status hkp_ply_read_file_into(const char *path, const hkp_ply_read_opts *opts,
-                                const hkp_mesh_alloc *alloc, hk_mesh **out, hkp_io_read_info *info,
-                                hkp_diag *diag);
+                           const hkp_ply_read_opts *opts, const hkp_mesh_alloc *alloc,
+                           hk_mesh **out, hkp_io_read_info *info, hkp_diag *diag);
+hk_status hkp_ply_read_file(const char *path, const hkp_ply_read_opts *opts,
+                            const hkp_mesh_alloc *alloc, hk_mesh **out, hkp_io_read_info *info,
+                            hkp_diag *diag);
 
 typedef struct hkp_ply_write_opts {
     int ascii;        /* else binary_little_endian */
@@ -72,11 +58,13 @@ hk_status hkp_ply_write_file(const char *path, const hk_mesh *mesh, const hkp_pl
                             hkp_diag *diag);
 
 /* ---- OBJ ---- */
-hk_status hkp_obj_read_mem(const uint8_t *buf, size_t size, const char *name, hkp_io_mesh *out,
-                          hkp_diag *diag);
-hk_status hkp_obj_read_file(const char *path, hkp_io_mesh *out, hkp_diag *diag);
-hk_status hkp_obj_read_file_into(const char *path, const hkp_mesh_alloc *alloc, hk_mesh **out,
-                                hkp_io_read_info *info, hkp_diag *diag);
+/* OBJ states no counts up front, so the vertices grow in a working array while the file is
+ * parsed and go into the mesh once, at the end. */
+hk_status hkp_obj_read_mem(const uint8_t *buf, size_t size, const char *name,
+                           const hkp_mesh_alloc *alloc, hk_mesh **out, hkp_io_read_info *info,
+                           hkp_diag *diag);
+hk_status hkp_obj_read_file(const char *path, const hkp_mesh_alloc *alloc, hk_mesh **out,
+                            hkp_io_read_info *info, hkp_diag *diag);
 
 typedef struct hkp_obj_write_opts {
     int normals;
@@ -119,10 +107,12 @@ hk_status hkp_lm_write_tsv(const char *path, const hk_landmark *items, uint32_t 
 void hkp_seterr(hkp_diag *diag, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 void hkp_warn(hkp_diag *diag, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 
-/* Growing triangle list with deferred polygon triangulation. */
+/* Triangle list with deferred polygon triangulation. tri grows (malloc'd), or, with fixed set,
+ * is the caller's array of tri_cap triangles, never grown or freed. */
 typedef struct hkp_io_faces {
     uint32_t *tri;
     size_t tri_n, tri_cap; /* in triangles */
+    int fixed;
     uint32_t *poly;        /* corner indices of polygons with > 3 corners */
     size_t poly_n, poly_cap;
     uint32_t *poly_len;    /* corners per polygon */
@@ -131,8 +121,11 @@ typedef struct hkp_io_faces {
 
 int hkp_io_faces_reserve(hkp_io_faces *f, size_t triangles);
 int hkp_io_faces_add(hkp_io_faces *f, const uint32_t *idx, uint32_t n);
-/* Triangulates the polygons against positions and appends them; the triangles move to *tri. */
-int hkp_io_faces_finish(hkp_io_faces *f, const double *positions, uint32_t **tri, uint32_t *count);
+/* The triangles the faces make: one per triangle, n - 2 per polygon of n corners. */
+size_t hkp_io_faces_triangles(const hkp_io_faces *f);
+/* Writes them into dst (room for hkp_io_faces_triangles; may be f->tri): the triangles in file
+ * order, then the polygons triangulated against positions. */
+void hkp_io_faces_write(const hkp_io_faces *f, const double *positions, uint32_t *dst);
 void hkp_io_faces_free(hkp_io_faces *f);
 
 /* Triangulates one simple polygon (ear clipping in its best-fit plane, fan fallback); out gets

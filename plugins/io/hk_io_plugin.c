@@ -5,7 +5,8 @@
 
 #include <string.h>
 
-/* The mesh a reader wrote into host memory goes into the body, with its reference copy. */
+/* The mesh a reader wrote straight into host memory goes into the body, with its reference
+ * copy. */
 static hk_status store_mesh(hk_ctx *ctx, const hk_host *host, hk_body *body, hk_mesh *m,
                             const hkp_io_read_info *io)
 {
@@ -43,10 +44,10 @@ static hk_status run_read_ply(hk_ctx *ctx, const hk_host *host, hk_body *body)
     hkp_host_ref w = {ctx, host};
     hkp_diag diag = {{0}, hkp_warn_to_host, &w};
     hkp_ply_read_opts o = {host->opt_bool(ctx, "keep_normals"), host->opt_bool(ctx, "keep_colors")};
-    hkp_mesh_alloc alloc = {hkp_mesh_new_host, &w};
+    hkp_mesh_alloc alloc = {hkp_mesh_new_host, &w, NULL};
     hk_mesh *m;
     hkp_io_read_info io;
-    hk_status rc = hkp_ply_read_file_into(host->opt_string(ctx, "path"), &o, &alloc, &m, &io, &diag);
+    hk_status rc = hkp_ply_read_file(host->opt_string(ctx, "path"), &o, &alloc, &m, &io, &diag);
     if (rc)
         HK_FAIL(host, ctx, rc == HK_ERR_NOMEM ? HK_ERR_NOMEM : HK_ERR_INPUT, "%s", diag.err);
     hk_status s = store_mesh(ctx, host, body, m, &io);
@@ -60,10 +61,10 @@ static hk_status run_read_obj(hk_ctx *ctx, const hk_host *host, hk_body *body)
 {
     hkp_host_ref w = {ctx, host};
     hkp_diag diag = {{0}, hkp_warn_to_host, &w};
-    hkp_mesh_alloc alloc = {hkp_mesh_new_host, &w};
+    hkp_mesh_alloc alloc = {hkp_mesh_new_host, &w, NULL};
     hk_mesh *m;
     hkp_io_read_info io;
-    hk_status rc = hkp_obj_read_file_into(host->opt_string(ctx, "path"), &alloc, &m, &io, &diag);
+    hk_status rc = hkp_obj_read_file(host->opt_string(ctx, "path"), &alloc, &m, &io, &diag);
     if (rc)
         HK_FAIL(host, ctx, rc == HK_ERR_NOMEM ? HK_ERR_NOMEM : HK_ERR_INPUT, "%s", diag.err);
     return store_mesh(ctx, host, body, m, &io);

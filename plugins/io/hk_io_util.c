@@ -10,45 +10,6 @@
 #include <string.h>
 #include <zlib.h>
 
-void hkp_io_mesh_free(hkp_io_mesh *mesh)
-{
-    if (!mesh)
-        return;
-    free(mesh->m.positions);
-    free(mesh->m.normals);
-    free(mesh->m.colors);
-    free(mesh->m.triangles);
-    memset(mesh, 0, sizeof *mesh);
-}
-
-hk_status hkp_io_mesh_deliver(hkp_io_mesh *work, const hkp_mesh_alloc *alloc, hk_mesh **out,
-                             hkp_io_read_info *info, const char *name, hkp_diag *diag)
-{
-    const hk_mesh *w = &work->m;
-    *out = NULL;
-    hk_mesh *m = alloc->mesh_new(alloc->user, w->vertex_count, w->triangle_count, w->flags);
-    if (!m) {
-        hkp_errf(diag, "%s: out of memory for a mesh of %u vertices", name, w->vertex_count);
-        hkp_io_mesh_free(work);
-        return HK_ERR_NOMEM;
-    }
-    size_t nv = w->vertex_count;
-    memcpy(m->positions, w->positions, 3 * nv * sizeof(double));
-    if (w->flags & HK_MESH_NORMALS)
-        memcpy(m->normals, w->normals, 3 * nv * sizeof(float));
-    if (w->flags & HK_MESH_COLORS)
-        memcpy(m->colors, w->colors, 3 * nv);
-    memcpy(m->triangles, w->triangles, 3 * (size_t)w->triangle_count * sizeof(uint32_t));
-    if (info) {
-        memcpy(info->units, work->units, sizeof info->units);
-        info->dropped_faces = work->dropped_faces;
-        info->polygons = work->polygons;
-    }
-    hkp_io_mesh_free(work);
-    *out = m;
-    return HK_OK;
-}
-
 void hkp_io_landmarks_free(hkp_io_landmarks *lm)
 {
     if (!lm)
@@ -169,6 +130,8 @@ static int grow(void **p, size_t *cap, size_t need, size_t elem)
 
 int hkp_io_faces_reserve(hkp_io_faces *f, size_t triangles)
 {
+    if (f->fixed)
+        return triangles <= f->tri_cap ? 0 : -1;
     void *p = f->tri;
     int r = grow(&p, &f->tri_cap, triangles, 3 * sizeof(uint32_t));
     f->tri = p;
@@ -198,32 +161,30 @@ int hkp_io_faces_add(hkp_io_faces *f, const uint32_t *idx, uint32_t n)
     return 0;
 }
 
-int hkp_io_faces_finish(hkp_io_faces *f, const double *positions, uint32_t **tri, uint32_t *count)
+size_t hkp_io_faces_triangles(const hkp_io_faces *f)
 {
     size_t extra = 0;
     for (size_t i = 0; i < f->npoly; i++)
         extra += f->poly_len[i] - 2;
-    size_t total = f->tri_n + extra;
-    if (total > UINT32_MAX)
-        return -1;
-    if (total > f->tri_cap && hkp_io_faces_reserve(f, total))
-        return -1;
-    size_t at = 0;
+    return f->tri_n + extra;
+}
+
+void hkp_io_faces_write(const hkp_io_faces *f, const double *positions, uint32_t *dst)
+{
+    if (dst != f->tri && f->tri_n)
+        memcpy(dst, f->tri, 3 * f->tri_n * sizeof(uint32_t));
+    size_t at = 0, n = f->tri_n;
     for (size_t i = 0; i < f->npoly; i++) {
-        hkp_io_triangulate(positions, f->poly + at, f->poly_len[i], f->tri + 3 * f->tri_n);
-        f->tri_n += f->poly_len[i] - 2;
+        hkp_io_triangulate(positions, f->poly + at, f->poly_len[i], dst + 3 * n);
+        n += f->poly_len[i] - 2;
         at += f->poly_len[i];
     }
-    *tri = f->tri;
-    *count = (uint32_t)f->tri_n;
-    f->tri = NULL;
-    f->tri_n = f->tri_cap = 0;
-    return 0;
 }
 
 void hkp_io_faces_free(hkp_io_faces *f)
 {
-    free(f->tri);
+    if (!f->fixed)
+        free(f->tri);
     free(f->poly);
     free(f->poly_len);
     memset(f, 0, sizeof *f);

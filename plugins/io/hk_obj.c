@@ -85,11 +85,16 @@ static void show_word(const char *w, size_t len, char *dst, size_t n)
     dst[l] = 0;
 }
 
-hk_status hkp_obj_read_mem(const uint8_t *buf, size_t size, const char *name, hkp_io_mesh *out,
-                          hkp_diag *diag)
+hk_status hkp_obj_read_mem(const uint8_t *buf, size_t size, const char *name,
+                           const hkp_mesh_alloc *alloc, hk_mesh **out, hkp_io_read_info *info,
+                           hkp_diag *diag)
 {
-    memset(out, 0, sizeof *out);
-    out->m.struct_size = sizeof(hk_mesh);
+    *out = NULL;
+    hkp_io_read_info own;
+    if (!info)
+        info = &own;
+    memset(info, 0, sizeof *info);
+    hk_mesh *m = NULL;
     dvec pos = {0}, col = {0}, nrm = {0};
     int32_t *vn_of = NULL; /* normal index of each vertex, -1 when none */
     size_t vn_cap = 0;
@@ -123,23 +128,23 @@ hk_status hkp_obj_read_mem(const uint8_t *buf, size_t size, const char *name, hk
                     show_word(w, wl, shown, sizeof shown);
                     hkp_errf(diag, "%s:%lu: expected a number in 'v x y z', found '%s'",
                              name, line, shown);
-                    goto fail;
+                    goto done;
                 }
                 if (!isfinite(v[n])) {
                     hkp_errf(diag, "%s:%lu: vertex coordinate is %s; expected a finite "
                              "number", name, line, isnan(v[n]) ? "NaN" : "infinite");
-                    goto fail;
+                    goto done;
                 }
                 n++;
             }
             if (n < 3) {
                 hkp_errf(diag, "%s:%lu: expected 'v x y z', got %d numbers", name, line, n);
-                goto fail;
+                goto done;
             }
             size_t vi = pos.n / 3;
             if (vi >= UINT32_MAX) {
                 hkp_errf(diag, "%s:%lu: too many vertices", name, line);
-                goto fail;
+                goto done;
             }
             if (dvec_push(&pos, v, 3))
                 goto oom;
@@ -176,17 +181,17 @@ hk_status hkp_obj_read_mem(const uint8_t *buf, size_t size, const char *name, hk
                     show_word(w, wl, shown, sizeof shown);
                     hkp_errf(diag, "%s:%lu: expected a finite number in 'vn x y z', found "
                              "'%s'", name, line, shown);
-                    goto fail;
+                    goto done;
                 }
                 n++;
             }
             if (n < 3) {
                 hkp_errf(diag, "%s:%lu: expected 'vn x y z', got %d numbers", name, line, n);
-                goto fail;
+                goto done;
             }
             if (nrm.n / 3 >= INT32_MAX) {
                 hkp_errf(diag, "%s:%lu: too many normals", name, line);
-                goto fail;
+                goto done;
             }
             if (dvec_push(&nrm, v, 3))
                 goto oom;
@@ -204,7 +209,7 @@ hk_status hkp_obj_read_mem(const uint8_t *buf, size_t size, const char *name, hk
                     show_word(w, wl, shown, sizeof shown);
                     hkp_errf(diag, "%s:%lu: bad face corner '%s' (expected v, v/vt, v//vn or "
                              "v/vt/vn with integer indices)", name, line, shown);
-                    goto fail;
+                    goto done;
                 }
                 if (sl1) {
                     const char *r = sl1 + 1, *we = w + wl;
@@ -217,27 +222,27 @@ hk_status hkp_obj_read_mem(const uint8_t *buf, size_t size, const char *name, hk
                         hkp_errf(diag, "%s:%lu: bad or out-of-range texture index in face "
                                  "corner '%s' (%zu vt defined so far)", name, line, shown,
                                  nvt);
-                        goto fail;
+                        goto done;
                     }
                     if (sl2 && parse_index(sl2 + 1, (size_t)(we - sl2 - 1), &ni)) {
                         show_word(w, wl, shown, sizeof shown);
                         hkp_errf(diag, "%s:%lu: bad normal index in face corner '%s'", name,
                                  line, shown);
-                        goto fail;
+                        goto done;
                     }
                 }
                 long long abs_v = vi < 0 ? (long long)nv + vi : vi - 1;
                 if (vi == 0 || abs_v < 0 || abs_v >= (long long)nv) {
                     hkp_errf(diag, "%s:%lu: vertex index %lld out of range (%zu vertices "
                              "defined so far)", name, line, vi, nv);
-                    goto fail;
+                    goto done;
                 }
                 if (ni) {
                     long long abs_n = ni < 0 ? (long long)nn + ni : ni - 1;
                     if (abs_n < 0 || abs_n >= (long long)nn) {
                         hkp_errf(diag, "%s:%lu: normal index %lld out of range (%zu normals "
                                  "defined so far)", name, line, ni, nn);
-                        goto fail;
+                        goto done;
                     }
                     vn_of[abs_v] = (int32_t)abs_n;
                 }
@@ -252,11 +257,11 @@ hk_status hkp_obj_read_mem(const uint8_t *buf, size_t size, const char *name, hk
                 corner[n++] = (uint32_t)abs_v;
             }
             if (n < 3) {
-                out->dropped_faces++;
+                info->dropped_faces++;
                 continue;
             }
             if (n > 3)
-                out->polygons++;
+                info->polygons++;
             if (hkp_io_faces_add(&faces, corner, n))
                 goto oom;
         } else if (kl == 2 && !memcmp(kw, "vt", 2)) {
@@ -275,57 +280,55 @@ hk_status hkp_obj_read_mem(const uint8_t *buf, size_t size, const char *name, hk
     size_t nv = pos.n / 3;
     if (unknown > 1)
         hkp_warn(diag, "%s: ignored %zu unknown statements", name, unknown);
-    if (out->dropped_faces)
+    if (info->dropped_faces)
         hkp_warn(diag, "%s: dropped %u faces with fewer than 3 corners", name,
-                 out->dropped_faces);
-    out->m.vertex_count = (uint32_t)nv;
-    out->m.positions = pos.p ? pos.p : malloc(1);
-    pos.p = NULL;
-    if (!out->m.positions)
-        goto oom;
-    if (hkp_io_faces_finish(&faces, out->m.positions, &out->m.triangles, &out->m.triangle_count))
-        goto oom;
-    if (nv && ncolored == nv) {
-        /* Colours in 0..1 are the common convention; some tools write 0..255. */
-        double sc = cmax > 1.0 ? 1.0 : 255.0;
-        out->m.colors = malloc(3 * nv);
-        if (!out->m.colors)
-            goto oom;
-        for (size_t i = 0; i < 3 * nv; i++) {
-            double c = floor(col.p[i] * sc + 0.5);
-            out->m.colors[i] = (uint8_t)(c < 0 ? 0 : c > 255 ? 255 : c);
-        }
-        out->m.flags |= HK_MESH_COLORS;
-    } else if (ncolored) {
+                 info->dropped_faces);
+    int with_c = nv && ncolored == nv;
+    if (!with_c && ncolored)
         hkp_warn(diag, "%s: only %zu of %zu vertices have colours; colours dropped", name,
                  ncolored, nv);
-    }
     size_t with_n = 0;
     for (size_t i = 0; i < nv; i++)
         with_n += vn_of[i] >= 0;
-    if (nv && with_n == nv) {
-        out->m.normals = malloc(3 * nv * sizeof(float));
-        if (!out->m.normals)
-            goto oom;
+    if (with_n && with_n < nv)
+        hkp_warn(diag, "%s: only %zu of %zu vertices have normals; normals dropped", name,
+                 with_n, nv);
+    size_t nt = hkp_io_faces_triangles(&faces);
+    if (nt > UINT32_MAX)
+        goto oom;
+    m = alloc->mesh_new(alloc->user, (uint32_t)nv, (uint32_t)nt,
+                        (with_c ? HK_MESH_COLORS : 0) | (nv && with_n == nv ? HK_MESH_NORMALS : 0));
+    if (!m) {
+        rc = HK_ERR_NOMEM;
+        goto oom;
+    }
+    /* the one copy: OBJ has no counts up front, so pos grew while the file was parsed */
+    if (nv)
+        memcpy(m->positions, pos.p, 3 * nv * sizeof(double));
+    hkp_io_faces_write(&faces, m->positions, m->triangles);
+    if (with_c) {
+        /* Colours in 0..1 are the common convention; some tools write 0..255. */
+        double sc = cmax > 1.0 ? 1.0 : 255.0;
+        for (size_t i = 0; i < 3 * nv; i++) {
+            double c = floor(col.p[i] * sc + 0.5);
+            m->colors[i] = (uint8_t)(c < 0 ? 0 : c > 255 ? 255 : c);
+        }
+    }
+    if (m->normals) {
         for (size_t i = 0; i < nv; i++) {
             const double *q = nrm.p + 3 * (size_t)vn_of[i];
             double l = sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
             if (!(l > 0))
                 l = 1;
             for (int k = 0; k < 3; k++)
-                out->m.normals[3 * i + k] = (float)(q[k] / l);
+                m->normals[3 * i + k] = (float)(q[k] / l);
         }
-        out->m.flags |= HK_MESH_NORMALS;
-    } else if (with_n) {
-        hkp_warn(diag, "%s: only %zu of %zu vertices have normals; normals dropped", name,
-                 with_n, nv);
     }
+    *out = m;
     rc = HK_OK;
     goto done;
 oom:
     hkp_errf(diag, "%s:%lu: out of memory", name, line);
-fail:
-    hkp_io_mesh_free(out);
 done:
     free(pos.p);
     free(col.p);
@@ -336,25 +339,19 @@ done:
     return rc;
 }
 
-hk_status hkp_obj_read_file(const char *path, hkp_io_mesh *out, hkp_diag *diag)
+hk_status hkp_obj_read_file(const char *path, const hkp_mesh_alloc *alloc, hk_mesh **out,
+                            hkp_io_read_info *info, hkp_diag *diag)
 {
     uint8_t *buf;
     size_t size;
-    memset(out, 0, sizeof *out);
+    *out = NULL;
+    if (info)
+        memset(info, 0, sizeof *info);
     if (hkp_io_slurp(path, &buf, &size, diag))
         return HK_ERR_INPUT;
-    hk_status r = hkp_obj_read_mem(buf, size, path, out, diag);
+    hk_status r = hkp_obj_read_mem(buf, size, path, alloc, out, info, diag);
     free(buf);
     return r;
-}
-
-hk_status hkp_obj_read_file_into(const char *path, const hkp_mesh_alloc *alloc, hk_mesh **out,
-                                hkp_io_read_info *info, hkp_diag *diag)
-{
-    hkp_io_mesh w;
-    *out = NULL;
-    hk_status r = hkp_obj_read_file(path, &w, diag);
-    return r ? r : hkp_io_mesh_deliver(&w, alloc, out, info, path, diag);
 }
 
 hk_status hkp_obj_write_file(const char *path, const hk_mesh *m, const hkp_obj_write_opts *o,

@@ -698,7 +698,7 @@ static int bad_index(decoder *d, double v, uint32_t nv)
     return -1;
 }
 
-static int decode_faces(decoder *d, hkp_io_faces *faces, uint32_t nv, hkp_io_mesh *out)
+static int decode_faces(decoder *d, hkp_io_faces *faces, uint32_t nv, hkp_io_read_info *out)
 {
     const pelem *e = d->e;
     if (hkp_io_faces_reserve(faces, (size_t)e->count)) {
@@ -1021,23 +1021,31 @@ static int check_binary_layout(const pheader *h, const uint8_t *buf, size_t size
 }
 
 hk_status hkp_ply_read_mem(const uint8_t *buf, size_t size, const char *name,
-                          const hkp_ply_read_opts *opts, hkp_io_mesh *out, hkp_diag *diag)
+                           const hkp_ply_read_opts *opts, const hkp_mesh_alloc *alloc,
+                           hk_mesh **out, hkp_io_read_info *info, hkp_diag *diag)
 {
-    memset(out, 0, sizeof *out);
-    out->m.struct_size = sizeof(hk_mesh);
+    *out = NULL;
+    hkp_io_read_info own;
+    if (!info)
+        info = &own;
+    memset(info, 0, sizeof *info);
     pheader *h = malloc(sizeof *h);
     if (!h) {
         hkp_errf(diag, "%s: out of memory", name);
         return HK_ERR_INPUT;
     }
     hkp_io_faces faces = {0};
+    hk_mesh *m = NULL;
     hk_status rc = HK_ERR_INPUT;
     if (parse_header(buf, size, name, h, diag))
         goto fail;
-    const pelem *v = NULL;
-    for (uint32_t i = 0; i < h->nelems; i++)
+    const pelem *v = NULL, *fe = NULL;
+    for (uint32_t i = 0; i < h->nelems; i++) {
         if (h->elems[i].kind == K_VERTEX)
             v = &h->elems[i];
+        if (h->elems[i].kind == K_FACE)
+            fe = &h->elems[i];
+    }
     int have[R_COUNT] = {0};
     uint8_t col_float = 0;
     for (uint32_t i = 0; i < v->nprops; i++) {
@@ -1061,19 +1069,21 @@ hk_status hkp_ply_read_mem(const uint8_t *buf, size_t size, const char *name,
         if (d.e->kind != K_OTHER && check_count(&d))
             goto fail;
     }
-    size_t nv = t.nv;
-    out->m.positions = malloc(nv ? 3 * nv * sizeof(double) : 1);
-    if (t.want_n)
-        out->m.normals = malloc(nv ? 3 * nv * sizeof(float) : 1);
-    if (t.want_c)
-        out->m.colors = malloc(nv ? 3 * nv : 1);
-    if (!out->m.positions || (t.want_n && !out->m.normals) || (t.want_c && !out->m.colors)) {
-        hkp_errf(diag, "%s: out of memory for %zu vertices", name, nv);
+    uint32_t flags = (t.want_n ? HK_MESH_NORMALS : 0) | (t.want_c ? HK_MESH_COLORS : 0);
+    uint32_t nf = fe ? (uint32_t)fe->count : 0;
+    m = alloc->mesh_new(alloc->user, t.nv, nf, flags);
+    if (!m) {
+        hkp_errf(diag, "%s: out of memory for a mesh of %u vertices and %u faces", name, t.nv, nf);
+        rc = HK_ERR_NOMEM;
         goto fail;
     }
-    t.pos = out->m.positions;
-    t.nrm = out->m.normals;
-    t.col = out->m.colors;
+    t.pos = m->positions;
+    t.nrm = m->normals;
+    t.col = m->colors;
+    /* a face of 3 corners is one triangle, so they all fit; polygons wait for the vertices */
+    faces.tri = m->triangles;
+    faces.tri_cap = nf;
+    faces.fixed = 1;
     for (uint32_t i = 0; i < h->nelems; i++) {
         d.e = &h->elems[i];
         d.item = 0;
@@ -1081,7 +1091,7 @@ hk_status hkp_ply_read_mem(const uint8_t *buf, size_t size, const char *name,
         if (d.e->kind == K_VERTEX)
             r = decode_vertices(&d, &t);
         else if (d.e->kind == K_FACE)
-            r = decode_faces(&d, &faces, t.nv, out);
+            r = decode_faces(&d, &faces, t.nv, info);
         else {
             if (d.e->count)
                 hkp_warn(diag, "%s: skipping element '%s' (%llu items)", name, d.e->name,
@@ -1094,46 +1104,61 @@ hk_status hkp_ply_read_mem(const uint8_t *buf, size_t size, const char *name,
     if (h->format != F_ASCII && d.p != d.end)
         hkp_warn(diag, "%s: %zu bytes after the last element ignored", name,
                  (size_t)(d.end - d.p));
-    if (hkp_io_faces_finish(&faces, out->m.positions, &out->m.triangles, &out->m.triangle_count)) {
+    size_t nt = hkp_io_faces_triangles(&faces);
+    if (nt > UINT32_MAX) {
         hkp_errf(diag, "%s: too many triangles", name);
         goto fail;
     }
-    if (out->dropped_faces)
+    if (nt > nf) {
+        /* more triangles than faces: only now is the count known */
+        hk_mesh *big = alloc->mesh_new(alloc->user, t.nv, (uint32_t)nt, flags);
+        if (!big) {
+            hkp_errf(diag, "%s: out of memory for a mesh of %u vertices and %zu triangles",
+                     name, t.nv, nt);
+            rc = HK_ERR_NOMEM;
+            goto fail;
+        }
+        size_t nv = t.nv;
+        memcpy(big->positions, m->positions, 3 * nv * sizeof(double));
+        if (t.want_n)
+            memcpy(big->normals, m->normals, 3 * nv * sizeof(float));
+        if (t.want_c)
+            memcpy(big->colors, m->colors, 3 * nv);
+        hkp_io_faces_write(&faces, big->positions, big->triangles);
+        hkp_mesh_release(alloc, m);
+        m = big;
+    } else {
+        hkp_io_faces_write(&faces, m->positions, m->triangles);
+    }
+    m->triangle_count = (uint32_t)nt;
+    if (info->dropped_faces)
         hkp_warn(diag, "%s: dropped %u faces with fewer than 3 corners", name,
-                 out->dropped_faces);
-    out->m.vertex_count = t.nv;
-    out->m.flags = (t.want_n ? HK_MESH_NORMALS : 0) | (t.want_c ? HK_MESH_COLORS : 0);
-    memcpy(out->units, h->units, sizeof out->units);
+                 info->dropped_faces);
+    memcpy(info->units, h->units, sizeof info->units);
+    *out = m;
+    m = NULL;
     rc = HK_OK;
 fail:
     free(h);
     hkp_io_faces_free(&faces);
-    if (rc)
-        hkp_io_mesh_free(out);
+    hkp_mesh_release(alloc, m);
     return rc;
 }
 
-hk_status hkp_ply_read_file(const char *path, const hkp_ply_read_opts *opts, hkp_io_mesh *out,
-                           hkp_diag *diag)
+hk_status hkp_ply_read_file(const char *path, const hkp_ply_read_opts *opts,
+                            const hkp_mesh_alloc *alloc, hk_mesh **out, hkp_io_read_info *info,
+                            hkp_diag *diag)
 {
     uint8_t *buf;
     size_t size;
-    memset(out, 0, sizeof *out);
+    *out = NULL;
+    if (info)
+        memset(info, 0, sizeof *info);
     if (hkp_io_slurp(path, &buf, &size, diag))
         return HK_ERR_INPUT;
-    hk_status r = hkp_ply_read_mem(buf, size, path, opts, out, diag);
+    hk_status r = hkp_ply_read_mem(buf, size, path, opts, alloc, out, info, diag);
     free(buf);
     return r;
-}
-
-hk_status hkp_ply_read_file_into(const char *path, const hkp_ply_read_opts *opts,
-                                const hkp_mesh_alloc *alloc, hk_mesh **out, hkp_io_read_info *info,
-                                hkp_diag *diag)
-{
-    hkp_io_mesh w;
-    *out = NULL;
-    hk_status r = hkp_ply_read_file(path, opts, &w, diag);
-    return r ? r : hkp_io_mesh_deliver(&w, alloc, out, info, path, diag);
 }
 
 /* ---- writer ---- */

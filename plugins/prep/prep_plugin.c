@@ -44,7 +44,7 @@ static hk_status hkp_clean_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     p.orient = host->opt_bool(ctx, "orient_faces");
 
     hkp_host_ref ref = {ctx, host};
-    hkp_mesh_alloc alloc = {hkp_mesh_new_host, &ref};
+    hkp_mesh_alloc alloc = {hkp_mesh_new_host, &ref, NULL};
     hk_mesh *o;
     hkp_clean_stats st;
     hkp_diag dg = {{0}, NULL, NULL};

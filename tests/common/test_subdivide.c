@@ -17,7 +17,7 @@
 #include <string.h>
 
 /* results: one malloc'd block each, released with free() */
-static const hkp_mesh_alloc sd_alloc = {hkp_mesh_new_malloc, NULL};
+static const hkp_mesh_alloc sd_alloc = {hkp_mesh_new_malloc, NULL, hkp_mesh_release_malloc};
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846

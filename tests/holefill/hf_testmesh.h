@@ -6,7 +6,7 @@
 #include "hk_mesh_alloc.h"
 
 /* The cores' outputs in the tests: one malloc'd block each, released with free(). */
-static const hkp_mesh_alloc hf_alloc = {hkp_mesh_new_malloc, NULL};
+static const hkp_mesh_alloc hf_alloc = {hkp_mesh_new_malloc, NULL, hkp_mesh_release_malloc};
 
 /* Unit icosphere (radius r, centre 0) subdivided `levels` times, with colours (grey), into *m
  * (one malloc'd block, released with free()). The functions below lower its counts in place. */

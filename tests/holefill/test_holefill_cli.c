@@ -33,24 +33,25 @@ static double metric(const char *report, const char *name)
 static double ply_volume_m3(const char *path)
 {
     hkp_ply_read_opts po = {0, 0};
-    hkp_io_mesh im;
+    hk_mesh *im;
+    hkp_io_read_info im_info;
     hkp_diag dg;
     memset(&dg, 0, sizeof dg);
-    if (hkp_ply_read_file(path, &po, &im, &dg))
+    if (hkp_ply_read_file(path, &po, &hkp_mesh_malloc, &im, &im_info, &dg))
         fail_msg("%s: %s", path, dg.err);
-    const double *p = im.m.positions;
+    const double *p = im->positions;
     double vol = 0, zmin = p[2], zmax = p[2];
-    for (uint32_t v = 0; v < im.m.vertex_count; v++) {
+    for (uint32_t v = 0; v < im->vertex_count; v++) {
         zmin = p[3 * v + 2] < zmin ? p[3 * v + 2] : zmin;
         zmax = p[3 * v + 2] > zmax ? p[3 * v + 2] : zmax;
     }
-    for (uint32_t t = 0; t < im.m.triangle_count; t++) {
-        const double *a = p + 3 * im.m.triangles[3 * t], *b = p + 3 * im.m.triangles[3 * t + 1],
-                     *c = p + 3 * im.m.triangles[3 * t + 2];
+    for (uint32_t t = 0; t < im->triangle_count; t++) {
+        const double *a = p + 3 * im->triangles[3 * t], *b = p + 3 * im->triangles[3 * t + 1],
+                     *c = p + 3 * im->triangles[3 * t + 2];
         vol += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
                 a[2] * (b[0] * c[1] - b[1] * c[0])) / 6.0;
     }
-    hkp_io_mesh_free(&im);
+    free(im);
     return zmax - zmin > 100 ? vol * 1e-9 : vol;
 }
 

@@ -244,16 +244,17 @@ static void test_scans(void **state)
         char path[4096];
         snprintf(path, sizeof path, "%s/bodies/%s/scan.ply", dir, bodies[i]);
         hkp_ply_read_opts po = {0, 0};
-        hkp_io_mesh im;
+        hk_mesh *im;
+        hkp_io_read_info im_info;
         hkp_diag dg;
         memset(&dg, 0, sizeof dg);
-        if (hkp_ply_read_file(path, &po, &im, &dg))
+        if (hkp_ply_read_file(path, &po, &hkp_mesh_malloc, &im, &im_info, &dg))
             fail_msg("%s: cannot be read (%s)", path, dg.err);
         double tr, tn;
-        compare_timed(im.m.vertex_count, im.m.triangles, im.m.triangle_count, &tr, &tn);
+        compare_timed(im->vertex_count, im->triangles, im->triangle_count, &tr, &tn);
         print_message("%s scan (%u triangles): hash-map build %.3f s, sort-based %.3f s\n",
-                      bodies[i], im.m.triangle_count, tr, tn);
-        hkp_io_mesh_free(&im);
+                      bodies[i], im->triangle_count, tr, tn);
+        free(im);
         done++;
     }
     assert_int_equal(done, 3);

@@ -110,18 +110,19 @@ static void test_pipelines(void **state)
         HK_ASSERT_CONTAINS(text, runs[i].want);
         free(text);
         /* read it back with the core */
-        hkp_io_mesh m;
+        hk_mesh *m;
+        hkp_io_read_info m_info;
         if (strcmp(runs[i].writer, "write.obj") == 0)
-            assert_int_equal(hkp_obj_read_file(res, &m, &d), 0);
+            assert_int_equal(hkp_obj_read_file(res, &hkp_mesh_malloc, &m, &m_info, &d), 0);
         else {
             hkp_ply_read_opts ro = {1, 1};
-            assert_int_equal(hkp_ply_read_file(res, &ro, &m, &d), 0);
-            assert_string_equal(m.units, "mm"); /* units.mesh travelled through meta */
+            assert_int_equal(hkp_ply_read_file(res, &ro, &hkp_mesh_malloc, &m, &m_info, &d), 0);
+            assert_string_equal(m_info.units, "mm"); /* units.mesh travelled through meta */
         }
-        assert_int_equal(m.m.vertex_count, g.vertex_count);
-        assert_int_equal(m.m.triangle_count, g.triangle_count);
-        assert_memory_equal(m.m.triangles, g.triangles, 12 * (size_t)g.triangle_count);
-        hkp_io_mesh_free(&m);
+        assert_int_equal(m->vertex_count, g.vertex_count);
+        assert_int_equal(m->triangle_count, g.triangle_count);
+        assert_memory_equal(m->triangles, g.triangles, 12 * (size_t)g.triangle_count);
+        free(m);
         free(res);
         free(pl);
         free(outdir);

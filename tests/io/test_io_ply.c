@@ -16,10 +16,10 @@
 
 static const hkp_ply_read_opts keep_all = {1, 1};
 
-static int read_ok(const bytebuf *b, hkp_io_mesh *m)
+static int read_ok(const bytebuf *b, hk_mesh **m, hkp_io_read_info *info)
 {
     hkp_diag d = {{0}, NULL, NULL};
-    int r = hkp_ply_read_mem(b->p, b->n, "mem.ply", &keep_all, m, &d);
+    int r = hkp_ply_read_mem(b->p, b->n, "mem.ply", &keep_all, &hkp_mesh_malloc, m, info, &d);
     if (r)
         print_error("unexpected error: %s\n", d.err);
     return r;
@@ -29,11 +29,12 @@ static int read_ok(const bytebuf *b, hkp_io_mesh *m)
 static void expect_err(const bytebuf *b, ...)
 {
     hkp_diag d = {{0}, NULL, NULL};
-    hkp_io_mesh m;
-    int r = hkp_ply_read_mem(b->p, b->n, "bad.ply", &keep_all, &m, &d);
+    hk_mesh *m;
+    hkp_io_read_info m_info;
+    int r = hkp_ply_read_mem(b->p, b->n, "bad.ply", &keep_all, &hkp_mesh_malloc, &m, &m_info, &d);
     if (r == 0) {
-        print_error("expected an error, got %u vertices\n", m.m.vertex_count);
-        hkp_io_mesh_free(&m);
+        print_error("expected an error, got %u vertices\n", m->vertex_count);
+        free(m);
         fail();
     }
     HK_ASSERT_CONTAINS(d.err, "bad.ply");
@@ -55,20 +56,21 @@ static void test_ascii_quad_colors(void **state)
                "element face 1\r\nproperty list uchar int vertex_indices\r\nend_header\r\n"
                "0 0 0 255 0 0\r\n1 0 0 0 255 0\r\n1 1 0 0 0 255\r\n0 1 0 10 20 30\r\n"
                "4 0 1 2 3\r\n");
-    hkp_io_mesh m;
-    assert_int_equal(read_ok(&b, &m), 0);
-    assert_int_equal(m.m.vertex_count, 4);
-    assert_int_equal(m.m.triangle_count, 2);
-    assert_int_equal(m.polygons, 1);
-    assert_true(m.m.flags & HK_MESH_COLORS);
-    assert_false(m.m.flags & HK_MESH_NORMALS);
-    assert_string_equal(m.units, "mm");
-    assert_int_equal(m.m.colors[9], 10);
-    assert_int_equal(m.m.colors[11], 30);
-    assert_true(m.m.positions[6] == 1.0 && m.m.positions[7] == 1.0);
-    assert_true(mesh_area(&m.m) > 0.999 && mesh_area(&m.m) < 1.001);
-    assert_true(all_ccw_z(&m.m));
-    hkp_io_mesh_free(&m);
+    hk_mesh *m;
+    hkp_io_read_info m_info;
+    assert_int_equal(read_ok(&b, &m, &m_info), 0);
+    assert_int_equal(m->vertex_count, 4);
+    assert_int_equal(m->triangle_count, 2);
+    assert_int_equal(m_info.polygons, 1);
+    assert_true(m->flags & HK_MESH_COLORS);
+    assert_false(m->flags & HK_MESH_NORMALS);
+    assert_string_equal(m_info.units, "mm");
+    assert_int_equal(m->colors[9], 10);
+    assert_int_equal(m->colors[11], 30);
+    assert_true(m->positions[6] == 1.0 && m->positions[7] == 1.0);
+    assert_true(mesh_area(m) > 0.999 && mesh_area(m) < 1.001);
+    assert_true(all_ccw_z(m));
+    free(m);
     bb_free(&b);
 }
 
@@ -98,17 +100,18 @@ static void test_all_scalar_types(void **state)
                     bb_value(&b, order, t < 6 ? t : 4, i);
                 if (order == 0)
                     bb_str(&b, "\n");
-                hkp_io_mesh m;
-                if (read_ok(&b, &m)) {
+                hk_mesh *m;
+                hkp_io_read_info m_info;
+                if (read_ok(&b, &m, &m_info)) {
                     print_error("format %s type %s\n", fmt, tn);
                     fail();
                 }
-                assert_int_equal(m.m.vertex_count, 3);
-                assert_int_equal(m.m.triangle_count, 1);
+                assert_int_equal(m->vertex_count, 3);
+                assert_int_equal(m->triangle_count, 1);
                 for (int i = 0; i < 9; i++)
-                    assert_true(m.m.positions[i] == vals[i]);
-                assert_int_equal(m.m.triangles[2], 2);
-                hkp_io_mesh_free(&m);
+                    assert_true(m->positions[i] == vals[i]);
+                assert_int_equal(m->triangles[2], 2);
+                free(m);
                 bb_free(&b);
             }
         }
@@ -143,24 +146,25 @@ static void test_float_colors_alpha_normals(void **state)
         bb_value(&b, 2, 1, 3);
         for (int i = 0; i < 3; i++)
             bb_value(&b, 2, 5, i);
-        hkp_io_mesh m;
-        assert_int_equal(read_ok(&b, &m), 0);
-        assert_true(m.m.flags & HK_MESH_NORMALS);
-        assert_true(m.m.flags & HK_MESH_COLORS);
-        assert_int_equal(m.m.colors[0], 255);
-        assert_int_equal(m.m.colors[1], 128);
-        assert_int_equal(m.m.colors[2], 0);
-        assert_true(fabsf(m.m.normals[2] - 1.0f) < 1e-6f);
-        assert_true(m.m.positions[5] == 0.5);
-        hkp_io_mesh_free(&m);
+        hk_mesh *m;
+        hkp_io_read_info m_info;
+        assert_int_equal(read_ok(&b, &m, &m_info), 0);
+        assert_true(m->flags & HK_MESH_NORMALS);
+        assert_true(m->flags & HK_MESH_COLORS);
+        assert_int_equal(m->colors[0], 255);
+        assert_int_equal(m->colors[1], 128);
+        assert_int_equal(m->colors[2], 0);
+        assert_true(fabsf(m->normals[2] - 1.0f) < 1e-6f);
+        assert_true(m->positions[5] == 0.5);
+        free(m);
         /* keep_normals / keep_colors off */
         hkp_ply_read_opts none = {0, 0};
         hkp_diag d = {{0}, NULL, NULL};
-        assert_int_equal(hkp_ply_read_mem(b.p, b.n, "m.ply", &none, &m, &d), 0);
-        assert_int_equal(m.m.flags, 0);
-        assert_null(m.m.normals);
-        assert_null(m.m.colors);
-        hkp_io_mesh_free(&m);
+        assert_int_equal(hkp_ply_read_mem(b.p, b.n, "m.ply", &none, &hkp_mesh_malloc, &m, &m_info, &d), 0);
+        assert_int_equal(m->flags, 0);
+        assert_null(m->normals);
+        assert_null(m->colors);
+        free(m);
         bb_free(&b);
     }
 }
@@ -221,13 +225,14 @@ static void test_unknown_and_order(void **state)
         }
         bb_value(&b, order, 4, 0);
         bb_value(&b, order, 4, 1);
-        hkp_io_mesh m;
-        assert_int_equal(read_ok(&b, &m), 0);
-        assert_int_equal(m.m.vertex_count, 4);
-        assert_int_equal(m.m.triangle_count, 3);
-        assert_true(m.m.positions[3] == 2 && m.m.positions[4] == 0 && m.m.positions[5] == 3);
-        assert_true(fabs(mesh_area(&m.m) - 6.0) < 1e-9);
-        hkp_io_mesh_free(&m);
+        hk_mesh *m;
+        hkp_io_read_info m_info;
+        assert_int_equal(read_ok(&b, &m, &m_info), 0);
+        assert_int_equal(m->vertex_count, 4);
+        assert_int_equal(m->triangle_count, 3);
+        assert_true(m->positions[3] == 2 && m->positions[4] == 0 && m->positions[5] == 3);
+        assert_true(fabs(mesh_area(m) - 6.0) < 1e-9);
+        free(m);
         bb_free(&b);
     }
 }
@@ -242,14 +247,15 @@ static void test_concave_polygon(void **state)
                "end_header\n"
                "1 1 0\n0 2 0\n0 0 0\n2 0 0\n2 1 0\n1 2 0\n"
                "6 0 5 1 2 3 4\n");
-    hkp_io_mesh m;
-    assert_int_equal(read_ok(&b, &m), 0);
-    assert_int_equal(m.m.triangle_count, 4);
+    hk_mesh *m;
+    hkp_io_read_info m_info;
+    assert_int_equal(read_ok(&b, &m, &m_info), 0);
+    assert_int_equal(m->triangle_count, 4);
     /* L shape area 3; an overlapping fan from vertex 0 would still sum to 3 signed, so check
      * every triangle is counter-clockwise and the unsigned sum is 3 too. */
-    assert_true(all_ccw_z(&m.m));
-    assert_true(fabs(mesh_area(&m.m) - 3.0) < 1e-9);
-    hkp_io_mesh_free(&m);
+    assert_true(all_ccw_z(m));
+    assert_true(fabs(mesh_area(m) - 3.0) < 1e-9);
+    free(m);
     bb_free(&b);
 }
 
@@ -279,13 +285,14 @@ static void test_gzip(void **state)
     write_gz(gz_noext, &b, n);
     const char *paths[2] = {gz, gz_noext};
     for (int k = 0; k < 2; k++) {
-        hkp_io_mesh m;
-        assert_int_equal(hkp_ply_read_file(paths[k], &keep_all, &m, &d), 0);
-        assert_int_equal(m.m.vertex_count, src.vertex_count);
-        assert_int_equal(m.m.triangle_count, src.triangle_count);
-        assert_memory_equal(m.m.triangles, src.triangles, 12 * (size_t)src.triangle_count);
-        assert_string_equal(m.units, "m");
-        hkp_io_mesh_free(&m);
+        hk_mesh *m;
+        hkp_io_read_info m_info;
+        assert_int_equal(hkp_ply_read_file(paths[k], &keep_all, &hkp_mesh_malloc, &m, &m_info, &d), 0);
+        assert_int_equal(m->vertex_count, src.vertex_count);
+        assert_int_equal(m->triangle_count, src.triangle_count);
+        assert_memory_equal(m->triangles, src.triangles, 12 * (size_t)src.triangle_count);
+        assert_string_equal(m_info.units, "m");
+        free(m);
     }
     /* truncated gzip stream */
     char *gzcut = hk_path(dir, "cut.ply.gz");
@@ -294,8 +301,9 @@ static void test_gzip(void **state)
     FILE *f = fopen(gzcut, "wb");
     fwrite(gzraw, 1, gzn / 2, f);
     fclose(f);
-    hkp_io_mesh m;
-    assert_int_not_equal(hkp_ply_read_file(gzcut, &keep_all, &m, &d), 0);
+    hk_mesh *m;
+    hkp_io_read_info m_info;
+    assert_int_not_equal(hkp_ply_read_file(gzcut, &keep_all, &hkp_mesh_malloc, &m, &m_info, &d), 0);
     HK_ASSERT_CONTAINS(d.err, "cut.ply.gz");
     free(gzraw);
     free(gzcut);
@@ -319,28 +327,29 @@ static void test_round_trips(void **state)
         hkp_ply_write_opts wo = {ascii, normals, colors, doubles, "mm"};
         hkp_diag d = {{0}, NULL, NULL};
         assert_int_equal(hkp_ply_write_file(path, &src, &wo, &d), 0);
-        hkp_io_mesh m;
-        assert_int_equal(hkp_ply_read_file(path, &keep_all, &m, &d), 0);
-        assert_int_equal(m.m.vertex_count, src.vertex_count);
-        assert_int_equal(m.m.triangle_count, src.triangle_count);
-        assert_memory_equal(m.m.triangles, src.triangles, 12 * (size_t)src.triangle_count);
+        hk_mesh *m;
+        hkp_io_read_info m_info;
+        assert_int_equal(hkp_ply_read_file(path, &keep_all, &hkp_mesh_malloc, &m, &m_info, &d), 0);
+        assert_int_equal(m->vertex_count, src.vertex_count);
+        assert_int_equal(m->triangle_count, src.triangle_count);
+        assert_memory_equal(m->triangles, src.triangles, 12 * (size_t)src.triangle_count);
         for (size_t i = 0; i < 3 * (size_t)src.vertex_count; i++) {
             double want = doubles ? src.positions[i] : (double)(float)src.positions[i];
-            if (m.m.positions[i] != want) {
+            if (m->positions[i] != want) {
                 print_error("variant %d value %zu: %.17g != %.17g\n", variant, i,
-                            m.m.positions[i], want);
+                            m->positions[i], want);
                 fail();
             }
         }
-        assert_int_equal(!!(m.m.flags & HK_MESH_NORMALS), normals);
-        assert_int_equal(!!(m.m.flags & HK_MESH_COLORS), colors);
+        assert_int_equal(!!(m->flags & HK_MESH_NORMALS), normals);
+        assert_int_equal(!!(m->flags & HK_MESH_COLORS), colors);
         if (normals)
             for (size_t i = 0; i < 3 * (size_t)src.vertex_count; i++)
-                assert_true(fabsf(m.m.normals[i] - src.normals[i]) < 1e-6f);
+                assert_true(fabsf(m->normals[i] - src.normals[i]) < 1e-6f);
         if (colors)
-            assert_memory_equal(m.m.colors, src.colors, 3 * (size_t)src.vertex_count);
-        assert_string_equal(m.units, "mm");
-        hkp_io_mesh_free(&m);
+            assert_memory_equal(m->colors, src.colors, 3 * (size_t)src.vertex_count);
+        assert_string_equal(m_info.units, "mm");
+        free(m);
         free_grid(&src);
     }
     free(path);
@@ -464,8 +473,9 @@ static void test_ascii_values_fit_declared_types(void **state)
         bb_printf(&b, " %d", i);
     bb_str(&b, "\n");
     hkp_diag d = {{0}, NULL, NULL};
-    hkp_io_mesh m;
-    assert_int_equal(hkp_ply_read_mem(b.p, b.n, "bad.ply", &keep_all, &m, &d), HK_ERR_INPUT);
+    hk_mesh *m;
+    hkp_io_read_info m_info;
+    assert_int_equal(hkp_ply_read_mem(b.p, b.n, "bad.ply", &keep_all, &hkp_mesh_malloc, &m, &m_info, &d), HK_ERR_INPUT);
     assert_string_equal(d.err, "bad.ply: element 'face' index 0: property 'vertex_indices': "
                                "list count 300 does not fit its declared type uchar (0 to 255)");
     bb_free(&b);
@@ -479,9 +489,9 @@ static void test_ascii_values_fit_declared_types(void **state)
     for (int i = 0; i < 300; i++)
         bb_printf(&b, " %d", i);
     bb_str(&b, "\n");
-    assert_int_equal(read_ok(&b, &m), 0);
-    assert_int_equal(m.m.triangle_count, 298);
-    hkp_io_mesh_free(&m);
+    assert_int_equal(read_ok(&b, &m, &m_info), 0);
+    assert_int_equal(m->triangle_count, 298);
+    free(m);
     bb_free(&b);
     /* a colour past uchar, and a negative uchar count */
     bb_str(&b, "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
@@ -489,7 +499,7 @@ static void test_ascii_values_fit_declared_types(void **state)
                "property list uchar int vertex_indices\nend_header\n"
                "0 0 0 255\n1 0 0 256\n0 1 0 0\n3 0 1 2\n");
     memset(&d, 0, sizeof d);
-    assert_int_equal(hkp_ply_read_mem(b.p, b.n, "bad.ply", &keep_all, &m, &d), HK_ERR_INPUT);
+    assert_int_equal(hkp_ply_read_mem(b.p, b.n, "bad.ply", &keep_all, &hkp_mesh_malloc, &m, &m_info, &d), HK_ERR_INPUT);
     assert_string_equal(d.err, "bad.ply: element 'vertex' index 1: property 'red': 256 does not "
                                "fit its declared type uchar (0 to 255)");
     bb_free(&b);
@@ -603,18 +613,19 @@ static void test_edge_cases(void **state)
     bytebuf b = {0};
     bb_str(&b, "ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\nproperty float y\n"
                "property float z\nend_header\n");
-    hkp_io_mesh m;
-    assert_int_equal(read_ok(&b, &m), 0);
-    assert_int_equal(m.m.vertex_count, 0);
-    assert_int_equal(m.m.triangle_count, 0);
-    hkp_io_mesh_free(&m);
+    hk_mesh *m;
+    hkp_io_read_info m_info;
+    assert_int_equal(read_ok(&b, &m, &m_info), 0);
+    assert_int_equal(m->vertex_count, 0);
+    assert_int_equal(m->triangle_count, 0);
+    free(m);
     bb_free(&b);
     b = tri_header("ascii", "3", "3");
     bb_str(&b, "0 0 0\n1 0 0\n0 1 0\n2 0 1\n0\n3 0 1 2\n");
-    assert_int_equal(read_ok(&b, &m), 0);
-    assert_int_equal(m.m.triangle_count, 1);
-    assert_int_equal(m.dropped_faces, 2);
-    hkp_io_mesh_free(&m);
+    assert_int_equal(read_ok(&b, &m, &m_info), 0);
+    assert_int_equal(m->triangle_count, 1);
+    assert_int_equal(m_info.dropped_faces, 2);
+    free(m);
     bb_free(&b);
 }
 
@@ -638,32 +649,33 @@ static void test_shared_scans(void **state)
     for (size_t i = 0; i < sizeof scans / sizeof scans[0]; i++) {
         char path[1024];
         snprintf(path, sizeof path, "%s/bodies/%s/scan.ply", data, scans[i].body);
-        hkp_io_mesh m;
+        hk_mesh *m;
+        hkp_io_read_info m_info;
         hkp_diag d = {{0}, NULL, NULL};
-        if (hkp_ply_read_file(path, &keep_all, &m, &d)) {
+        if (hkp_ply_read_file(path, &keep_all, &hkp_mesh_malloc, &m, &m_info, &d)) {
             print_error("%s\n", d.err);
             fail();
         }
-        assert_int_equal(m.m.vertex_count, scans[i].v);
-        assert_int_equal(m.m.triangle_count, scans[i].f);
-        assert_string_equal(m.units, scans[i].units);
-        assert_true(m.m.flags & HK_MESH_COLORS);
+        assert_int_equal(m->vertex_count, scans[i].v);
+        assert_int_equal(m->triangle_count, scans[i].f);
+        assert_string_equal(m_info.units, scans[i].units);
+        assert_true(m->flags & HK_MESH_COLORS);
         /* a standing body: 1.5-1.9 m tall along z */
         double zmin = 1e300, zmax = -1e300;
-        for (uint32_t k = 0; k < m.m.vertex_count; k++) {
-            double z = m.m.positions[3 * (size_t)k + 2];
+        for (uint32_t k = 0; k < m->vertex_count; k++) {
+            double z = m->positions[3 * (size_t)k + 2];
             zmin = z < zmin ? z : zmin;
             zmax = z > zmax ? z : zmax;
         }
         double h = (zmax - zmin) * (strcmp(scans[i].units, "mm") == 0 ? 0.001 : 1.0);
         assert_true(h > 1.4 && h < 1.95);
-        hkp_io_mesh_free(&m);
+        free(m);
         snprintf(path, sizeof path, "%s/bodies/%s/clean.ply", data, scans[i].body);
-        assert_int_equal(hkp_ply_read_file(path, &keep_all, &m, &d), 0);
-        assert_int_equal(m.m.vertex_count, 53514);
-        assert_int_equal(m.m.triangle_count, 107024);
-        assert_false(m.m.flags & HK_MESH_COLORS);
-        hkp_io_mesh_free(&m);
+        assert_int_equal(hkp_ply_read_file(path, &keep_all, &hkp_mesh_malloc, &m, &m_info, &d), 0);
+        assert_int_equal(m->vertex_count, 53514);
+        assert_int_equal(m->triangle_count, 107024);
+        assert_false(m->flags & HK_MESH_COLORS);
+        free(m);
     }
 }
 

@@ -220,15 +220,16 @@ static void test_reference_self(void **state)
     double *Wb = malloc((size_t)HK_WREF_BASE_VERTICES * 18 * sizeof *Wb);
     assert_int_equal(hkp_wref_base_weights(&mw, "skin_weights", &map, 18, Wb, err, sizeof err), 0);
     snprintf(p, sizeof p, "%s/bodies/heavy_male/clean.ply", sd);
-    hkp_io_mesh clean;
+    hk_mesh *clean;
+    hkp_io_read_info clean_info;
     hkp_diag dg;
     memset(&dg, 0, sizeof dg);
     hkp_ply_read_opts po = {0, 0};
-    assert_int_equal(hkp_ply_read_file(p, &po, &clean, &dg), 0);
-    uint32_t nv = clean.m.vertex_count;
+    assert_int_equal(hkp_ply_read_file(p, &po, &hkp_mesh_malloc, &clean, &clean_info, &dg), 0);
+    uint32_t nv = clean->vertex_count;
     double *Wc = malloc((size_t)nv * 18 * sizeof *Wc), *R = malloc((size_t)nv * 18 * sizeof *R);
-    assert_int_equal(hkp_wref_subdivided(Wb, HK_WREF_BASE_VERTICES, 18, nv, clean.m.triangles,
-                                        clean.m.triangle_count, Wc, err, sizeof err),
+    assert_int_equal(hkp_wref_subdivided(Wb, HK_WREF_BASE_VERTICES, 18, nv, clean->triangles,
+                                        clean->triangle_count, Wc, err, sizeof err),
                      0);
     for (uint32_t v = 0; v < nv; v++) {
         double s = 0;
@@ -241,8 +242,8 @@ static void test_reference_self(void **state)
     /* the hand's skin is the hand's: Dactylion (middle finger tip, base vertex 8787) */
     assert_true(Wc[(size_t)8787 * 18 + 14] > 0.99);
     double dmax, dmean;
-    assert_int_equal(hkp_wref_transfer(Wc, 18, clean.m.positions, nv, clean.m.triangles,
-                                      clean.m.triangle_count, clean.m.positions, nv, R, &dmax,
+    assert_int_equal(hkp_wref_transfer(Wc, 18, clean->positions, nv, clean->triangles,
+                                      clean->triangle_count, clean->positions, nv, R, &dmax,
                                       &dmean, NULL),
                      0);
     assert_true(dmax == 0);
@@ -262,7 +263,7 @@ static void test_reference_self(void **state)
     hkp_wref_bonemap_free(&map);
     hkp_json_free(&rig);
     hkp_json_free(&mw);
-    hkp_io_mesh_free(&clean);
+    free(clean);
     free(Wb);
     free(Wc);
     free(R);

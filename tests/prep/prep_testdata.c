@@ -52,7 +52,7 @@ hk_status td_clean(const td_mesh *m, const hkp_clean_params *p, td_mesh *out, hk
 {
     memset(out, 0, sizeof *out);
     hk_mesh in = td_view(m), *o = NULL;
-    hkp_mesh_alloc alloc = {hkp_mesh_new_malloc, NULL};
+    hkp_mesh_alloc alloc = {hkp_mesh_new_malloc, NULL, hkp_mesh_release_malloc};
     hk_status rc = hkp_clean_mesh(&in, p, &alloc, &o, st, diag);
     if (rc != HK_OK)
         return rc;

@@ -49,17 +49,18 @@ static void test_pipeline_on_scan(void **state)
     free(json);
     free(report);
     char *out = hk_path(dir, "simplified.ply");
-    hkp_io_mesh m;
+    hk_mesh *m;
+    hkp_io_read_info m_info;
     hkp_diag diag = {{0}, NULL, NULL};
     hkp_ply_read_opts ro = {1, 1};
-    if (hkp_ply_read_file(out, &ro, &m, &diag)) {
+    if (hkp_ply_read_file(out, &ro, &hkp_mesh_malloc, &m, &m_info, &diag)) {
         print_error("%s\n", diag.err);
         fail();
     }
-    print_message("simplified.ply: %u vertices, %u faces\n", m.m.vertex_count, m.m.triangle_count);
-    assert_true(m.m.triangle_count >= 49500 && m.m.triangle_count <= 50500);
-    assert_true(m.m.flags & HK_MESH_COLORS);
-    hkp_io_mesh_free(&m);
+    print_message("simplified.ply: %u vertices, %u faces\n", m->vertex_count, m->triangle_count);
+    assert_true(m->triangle_count >= 49500 && m->triangle_count <= 50500);
+    assert_true(m->flags & HK_MESH_COLORS);
+    free(m);
     free(out);
 
     /* Bad option value: a clear error and exit 1. */

@@ -7,14 +7,14 @@
 
 #include <stdlib.h>
 
-static inline void fuzz_check_mesh(int rc, hkp_io_mesh *m, const hkp_diag *d)
+static inline void fuzz_check_mesh(int rc, hk_mesh *m, const hkp_diag *d)
 {
     if (rc == 0) {
-        for (size_t i = 0; i < 3 * (size_t)m->m.triangle_count; i++)
-            if (m->m.triangles[i] >= m->m.vertex_count)
+        for (size_t i = 0; i < 3 * (size_t)m->triangle_count; i++)
+            if (m->triangles[i] >= m->vertex_count)
                 abort();
-        hkp_io_mesh_free(m);
-    } else if (!d->err[0]) {
+        free(m);
+    } else if (m || !d->err[0]) {
         abort();
     }
 }

@@ -17,9 +17,11 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     buf[size] = 0;
     for (int keep = 0; keep < 2; keep++) {
         hkp_ply_read_opts o = {keep, keep};
-        hkp_io_mesh m;
+        hk_mesh *m;
         hkp_diag d = {{0}, NULL, NULL};
-        fuzz_check_mesh(hkp_ply_read_mem(buf, size, "fuzz.ply", &o, &m, &d), &m, &d);
+        fuzz_check_mesh(hkp_ply_read_mem(buf, size, "fuzz.ply", &o, &hkp_mesh_malloc, &m, NULL,
+                                         &d),
+                        m, &d);
     }
     free(buf);
     return 0;

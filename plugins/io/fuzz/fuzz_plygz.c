@@ -62,9 +62,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     char path[64];
     snprintf(path, sizeof path, "/proc/self/fd/%d", fd);
     hkp_ply_read_opts o = {1, 1};
-    hkp_io_mesh m;
+    hk_mesh *m;
     hkp_diag d = {{0}, NULL, NULL};
-    fuzz_check_mesh(hkp_ply_read_file(path, &o, &m, &d), &m, &d);
+    fuzz_check_mesh(hkp_ply_read_file(path, &o, &hkp_mesh_malloc, &m, NULL, &d), m, &d);
     close(fd);
     free(bytes);
     return 0;
