@@ -68,14 +68,14 @@ int main(int argc, char **argv)
     p.target_triangles = tris;
     hkp_synth_body b;
     hkp_diag dg = {"", NULL, NULL};
-    if (hkp_synth_body_generate(&p, &b, &dg) != HK_OK) {
+    if (hkp_synth_body_generate(&p, &hkp_mesh_malloc, &b, &dg) != HK_OK) {
         fprintf(stderr, "bench_render: %s\n", dg.err);
-        hkp_synth_body_free(&b);
+        free(b.mesh);
         return 1;
     }
     /* scanner frame (Z up, facing -Y) to H-Anim (Y up, facing +Z), feet at y = 0 */
-    for (uint32_t v = 0; v < b.vertex_count; v++) {
-        double *q = b.positions + 3 * (size_t)v;
+    for (uint32_t v = 0; v < b.mesh->vertex_count; v++) {
+        double *q = b.mesh->positions + 3 * (size_t)v;
         double x = q[0], y = q[1], z = q[2];
         q[0] = x, q[1] = z - HK_SYNTH_FLOOR_Z_M, q[2] = -y;
     }
@@ -87,15 +87,15 @@ int main(int argc, char **argv)
         lm[3 * l + 2] = -q[1] / 1000.0;
         lrgb[3 * l] = 220, lrgb[3 * l + 1] = 30, lrgb[3 * l + 2] = 30;
     }
-    float *nrm = malloc(3 * (size_t)b.vertex_count * sizeof *nrm);
+    float *nrm = malloc(3 * (size_t)b.mesh->vertex_count * sizeof *nrm);
     static const uint32_t sizes[2][2] = {{1024, 1024}, {1536, 1024}};
     uint8_t *rgb = malloc((size_t)1536 * 1024 * 3);
     if (!nrm || !rgb) {
         fprintf(stderr, "bench_render: out of memory\n");
         return 1;
     }
-    printf("body: %u vertices, %u triangles, %d landmarks; %d runs per size\n", b.vertex_count,
-           b.triangle_count, HK_CAESAR_LANDMARK_COUNT, runs);
+    printf("body: %u vertices, %u triangles, %d landmarks; %d runs per size\n",
+           b.mesh->vertex_count, b.mesh->triangle_count, HK_CAESAR_LANDMARK_COUNT, runs);
     for (int si = 0; si < 2; si++) {
         uint32_t w = sizes[si][0], h = sizes[si][1];
         stat3 sn = {0, INFINITY, 0, 0}, sr = sn, sp = sn, st = sn, sc_ = sn;
@@ -103,13 +103,22 @@ int main(int argc, char **argv)
         for (int r = 0; r < runs; r++) {
             double t0 = now(), c0 = cpu();
             static const double up[3] = {0, 1, 0};
-            if (hkp_vertex_normals(b.positions, b.vertex_count, b.triangles, b.triangle_count, up,
-                                  nrm))
+            if (hkp_vertex_normals(b.mesh->positions, b.mesh->vertex_count, b.mesh->triangles,
+                                   b.mesh->triangle_count, up, nrm))
                 return 1;
             double t1 = now();
-            hkp_render_scene sc = {b.vertex_count, b.triangle_count, b.positions, nrm, b.colors,
-                                  b.triangles, HK_CAESAR_LANDMARK_COUNT, lm, lrgb, 0, NULL,
-                                  NULL};
+            hkp_render_scene sc = {b.mesh->vertex_count,
+                                   b.mesh->triangle_count,
+                                   b.mesh->positions,
+                                   nrm,
+                                   b.mesh->colors,
+                                   b.mesh->triangles,
+                                   HK_CAESAR_LANDMARK_COUNT,
+                                   lm,
+                                   lrgb,
+                                   0,
+                                   NULL,
+                                   NULL};
             if (hkp_render_three_views(&sc, w, h, rgb, &lay, &dg)) {
                 fprintf(stderr, "bench_render: %s\n", dg.err);
                 return 1;
@@ -136,6 +145,6 @@ int main(int argc, char **argv)
     }
     free(nrm);
     free(rgb);
-    hkp_synth_body_free(&b);
+    free(b.mesh);
     return 0;
 }

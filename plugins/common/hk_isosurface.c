@@ -1,5 +1,6 @@
 #include "hk_isosurface.h"
 
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -20,6 +21,10 @@ typedef struct iso_case {
 typedef struct iso_tables {
     uint8_t corner[6][4]; /* cube corner mask of each tet vertex */
     iso_case cases[6][16];
+    /* per cube inside mask: triangles of its 6 tets, and crossed lattice edges from corner 0
+     * (every lattice edge starts at the corner 0 of exactly one cube, so these sum to the
+     * vertices) */
+    uint8_t cube_tris[256], cube_verts[256];
 } iso_tables;
 
 static int local_edge(int a, int b)
@@ -118,6 +123,20 @@ static void build_tables(iso_tables *t)
             }
         }
     }
+    for (int inside = 0; inside < 256; inside++) {
+        int tris = 0, verts = 0;
+        for (int k = 0; k < 6; k++) {
+            int m = 0;
+            for (int q = 0; q < 4; q++)
+                if (inside & (1 << t->corner[k][q]))
+                    m |= 1 << q;
+            tris += t->cases[k][m].count == 3 ? 1 : t->cases[k][m].count == 4 ? 2 : 0;
+        }
+        for (int dir = 1; dir < 8; dir++)
+            verts += ((inside ^ (inside >> dir)) & 1) != 0;
+        t->cube_tris[inside] = (uint8_t)tris;
+        t->cube_verts[inside] = (uint8_t)verts;
+    }
 }
 
 typedef struct iso_state {
@@ -126,9 +145,7 @@ typedef struct iso_state {
     float pad; /* value of the virtual outside layer */
     uint32_t px, py;  /* padded layer size: n[0]+2, n[1]+2 */
     int32_t *layer[2]; /* vertex id per (padded sample, lattice direction 1..7), -1 = none */
-    hkp_iso_mesh *out;
-    size_t vcap, tcap;
-    int failed; /* hk_status */
+    hk_mesh *out;      /* sized by the counting pass */
 } iso_state;
 
 static float sample(const iso_state *s, long i, long j, long k)
@@ -147,21 +164,7 @@ static int32_t edge_vertex(iso_state *s, long i, long j, long k, int dz0, int di
     int32_t *cell = &s->layer[dz0][slot];
     if (*cell >= 0)
         return *cell;
-    hkp_iso_mesh *m = s->out;
-    if (m->vertex_count >= 0x7fffffffu) {
-        s->failed = HK_ERR_FAILED;
-        return -1;
-    }
-    if (m->vertex_count == s->vcap) {
-        size_t nc = s->vcap ? s->vcap * 2 : 4096;
-        double *np = realloc(m->positions, nc * 3 * sizeof *np);
-        if (!np) {
-            s->failed = HK_ERR_NOMEM;
-            return -1;
-        }
-        m->positions = np;
-        s->vcap = nc;
-    }
+    hk_mesh *m = s->out;
     long di = dir & 1, dj = (dir >> 1) & 1, dk = (dir >> 2) & 1;
     double va = sample(s, i, j, k), vb = sample(s, i + di, j + dj, k + dk);
     double t = (s->iso - va) / (vb - va);
@@ -181,21 +184,7 @@ static int32_t edge_vertex(iso_state *s, long i, long j, long k, int dz0, int di
 
 static void emit(iso_state *s, int32_t a, int32_t b, int32_t c)
 {
-    hkp_iso_mesh *m = s->out;
-    if (m->triangle_count >= 0xfffffffeu) {
-        s->failed = HK_ERR_FAILED;
-        return;
-    }
-    if (m->triangle_count == s->tcap) {
-        size_t nc = s->tcap ? s->tcap * 2 : 8192;
-        uint32_t *nt = realloc(m->triangles, nc * 3 * sizeof *nt);
-        if (!nt) {
-            s->failed = HK_ERR_NOMEM;
-            return;
-        }
-        m->triangles = nt;
-        s->tcap = nc;
-    }
+    hk_mesh *m = s->out;
     uint32_t *t = m->triangles + 3 * (size_t)m->triangle_count++;
     t[0] = (uint32_t)a;
     t[1] = (uint32_t)b;
@@ -213,10 +202,8 @@ static void set_err(hkp_diag *diag, const char *msg, long i, long j, long k)
     hkp_errf(diag, "%s (sample %ld,%ld,%ld)", msg, i, j, k);
 }
 
-hk_status hkp_isosurface_extract(const hkp_iso_grid *g, float iso, hkp_iso_mesh *out,
-                                hkp_diag *diag)
+static hk_status check_grid(const hkp_iso_grid *g, float iso, hkp_diag *diag, float *vmax_out)
 {
-    memset(out, 0, sizeof *out);
     if (diag)
         diag->err[0] = '\0';
     if (!g || !g->values || g->n[0] == 0 || g->n[1] == 0 || g->n[2] == 0) {
@@ -245,107 +232,191 @@ hk_status hkp_isosurface_extract(const hkp_iso_grid *g, float iso, hkp_iso_mesh 
         if (v > vmax)
             vmax = v;
     }
+    *vmax_out = vmax;
+    return HK_OK;
+}
 
-    iso_tables tab;
-    build_tables(&tab);
-    iso_state s;
-    memset(&s, 0, sizeof s);
-    s.g = g;
-    s.iso = iso;
+static void init_state(iso_state *s, const hkp_iso_grid *g, float iso, float vmax)
+{
+    memset(s, 0, sizeof *s);
+    s->g = g;
+    s->iso = iso;
     double smax = g->spacing[0] > g->spacing[1] ? g->spacing[0] : g->spacing[1];
     if (g->spacing[2] > smax)
         smax = g->spacing[2];
     /* Outside padding: at least as far above iso as the largest inside value is far below
      * it would be; any positive margin works for the topology. */
-    s.pad = (float)(vmax > iso ? vmax : iso + (float)smax);
-    if (!(s.pad > iso))
-        s.pad = iso + 1.0f;
-    s.out = out;
-    s.px = g->n[0] + 2;
-    s.py = g->n[1] + 2;
-    size_t lsz = (size_t)s.px * s.py * 7;
-    s.layer[0] = malloc(lsz * sizeof(int32_t));
-    s.layer[1] = malloc(lsz * sizeof(int32_t));
-    if (!s.layer[0] || !s.layer[1]) {
-        free(s.layer[0]);
-        free(s.layer[1]);
-        return HK_ERR_NOMEM;
-    }
-    memset(s.layer[0], 0xff, lsz * sizeof(int32_t));
-    memset(s.layer[1], 0xff, lsz * sizeof(int32_t));
+    s->pad = (float)(vmax > iso ? vmax : iso + (float)smax);
+    if (!(s->pad > iso))
+        s->pad = iso + 1.0f;
+    s->px = g->n[0] + 2;
+    s->py = g->n[1] + 2;
+}
 
+/* The inside mask of the cube at (i,j,k): bit c set when its corner c is inside. */
+static int cube_mask(const iso_state *s, long i, long j, long k)
+{
+    int inside = 0;
+    for (int c = 0; c < 8; c++)
+        if (sample(s, i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1)) < s->iso)
+            inside |= 1 << c;
+    return inside;
+}
+
+/* The counting pass: the exact output counts, and (when cells is given) every crossed cube in
+ * the extraction order as (padded linear index << 8 | inside mask). */
+static hk_status count_cells(const iso_state *s, const iso_tables *tab, uint64_t **cells,
+                             size_t *ncells, uint64_t *nv, uint64_t *nt)
+{
+    const hkp_iso_grid *g = s->g;
     const long nx = g->n[0], ny = g->n[1], nz = g->n[2];
-    for (long k = -1; k < nz && !s.failed; k++) {
-        for (long j = -1; j < ny && !s.failed; j++) {
-            for (long i = -1; i < nx && !s.failed; i++) {
-                float v[8];
-                int inside = 0;
-                for (int c = 0; c < 8; c++) {
-                    v[c] = sample(&s, i + (c & 1), j + ((c >> 1) & 1), k + ((c >> 2) & 1));
-                    if (v[c] < iso)
-                        inside |= 1 << c;
-                }
+    size_t n = 0, cap = 0;
+    uint64_t v = 0, t = 0;
+    uint64_t *list = NULL;
+    for (long k = -1; k < nz; k++)
+        for (long j = -1; j < ny; j++)
+            for (long i = -1; i < nx; i++) {
+                int inside = cube_mask(s, i, j, k);
                 if (inside == 0 || inside == 255)
                     continue;
-                for (int t = 0; t < 6 && !s.failed; t++) {
-                    const uint8_t *cn = tab.corner[t];
-                    int m = 0;
-                    for (int q = 0; q < 4; q++)
-                        if (inside & (1 << cn[q]))
-                            m |= 1 << q;
-                    const iso_case *cs = &tab.cases[t][m];
-                    if (cs->count == 0)
-                        continue;
-                    int32_t vid[4];
-                    for (int e = 0; e < cs->count; e++) {
-                        int ca = cn[tet_edge[cs->edge[e]][0]], cb = cn[tet_edge[cs->edge[e]][1]];
-                        int lo = (ca & cb) == ca ? ca : cb; /* chain: one contains the other */
-                        int dir = ca ^ cb;
-                        int dz0 = (lo >> 2) & 1;
-                        vid[e] = edge_vertex(&s, i + (lo & 1), j + ((lo >> 1) & 1), k + dz0,
-                                             dz0, dir);
-                        if (vid[e] < 0)
-                            break;
+                v += tab->cube_verts[inside];
+                t += tab->cube_tris[inside];
+                if (!cells)
+                    continue;
+                if (n == cap) {
+                    size_t nc = cap ? 2 * cap : 4096;
+                    uint64_t *q = realloc(list, nc * sizeof *q);
+                    if (!q) {
+                        free(list);
+                        return HK_ERR_NOMEM;
                     }
-                    if (s.failed)
-                        break;
-                    if (cs->count == 3) {
-                        emit(&s, vid[0], vid[1], vid[2]);
-                    } else {
-                        const double *P = out->positions;
-                        double d02 = dist2(P + 3 * (size_t)vid[0], P + 3 * (size_t)vid[2]);
-                        double d13 = dist2(P + 3 * (size_t)vid[1], P + 3 * (size_t)vid[3]);
-                        if (d02 <= d13) {
-                            emit(&s, vid[0], vid[1], vid[2]);
-                            emit(&s, vid[0], vid[2], vid[3]);
-                        } else {
-                            emit(&s, vid[1], vid[2], vid[3]);
-                            emit(&s, vid[1], vid[3], vid[0]);
-                        }
-                    }
+                    list = q;
+                    cap = nc;
                 }
+                uint64_t lin = ((uint64_t)(k + 1) * (uint64_t)s->py + (uint64_t)(j + 1)) *
+                                   (uint64_t)s->px + (uint64_t)(i + 1);
+                list[n++] = lin << 8 | (uint64_t)inside;
             }
-        }
-        /* next slab: this slab's upper layer becomes the lower one */
-        int32_t *tmp = s.layer[0];
-        s.layer[0] = s.layer[1];
-        s.layer[1] = tmp;
-        memset(s.layer[1], 0xff, lsz * sizeof(int32_t));
+    if (cells) {
+        *cells = list;
+        *ncells = n;
     }
-    free(s.layer[0]);
-    free(s.layer[1]);
-    if (s.failed == HK_ERR_FAILED)
-        return hkp_fail(diag, HK_ERR_FAILED, "isosurface: more than 2^32-1 vertices or triangles");
-    if (s.failed)
-        return hkp_fail(diag, HK_ERR_NOMEM, "isosurface: out of memory");
+    *nv = v;
+    *nt = t;
     return HK_OK;
 }
 
-void hkp_iso_mesh_free(hkp_iso_mesh *m)
+hk_status hkp_isosurface_count(const hkp_iso_grid *g, float iso, uint32_t *vertex_count,
+                               uint32_t *triangle_count, hkp_diag *diag)
 {
-    if (!m)
-        return;
-    free(m->positions);
-    free(m->triangles);
-    memset(m, 0, sizeof *m);
+    float vmax;
+    hk_status rc = check_grid(g, iso, diag, &vmax);
+    if (rc)
+        return rc;
+    iso_tables tab;
+    build_tables(&tab);
+    iso_state s;
+    init_state(&s, g, iso, vmax);
+    uint64_t nv, nt;
+    count_cells(&s, &tab, NULL, NULL, &nv, &nt);
+    if (nv >= 0x7fffffffu || nt >= 0xfffffffeu)
+        return hkp_fail(diag, HK_ERR_FAILED, "isosurface: more than 2^32-1 vertices or triangles");
+    *vertex_count = (uint32_t)nv;
+    *triangle_count = (uint32_t)nt;
+    return HK_OK;
+}
+
+hk_status hkp_isosurface_extract(const hkp_iso_grid *g, float iso, const hkp_mesh_alloc *alloc,
+                                 uint32_t flags, hk_mesh **out, hkp_diag *diag)
+{
+    *out = NULL;
+    float vmax;
+    hk_status rc = check_grid(g, iso, diag, &vmax);
+    if (rc)
+        return rc;
+    iso_tables tab;
+    build_tables(&tab);
+    iso_state s;
+    init_state(&s, g, iso, vmax);
+    uint64_t *cells = NULL, nv, nt;
+    size_t ncells = 0;
+    if (count_cells(&s, &tab, &cells, &ncells, &nv, &nt))
+        return hkp_fail(diag, HK_ERR_NOMEM, "isosurface: out of memory");
+    if (nv >= 0x7fffffffu || nt >= 0xfffffffeu) {
+        free(cells);
+        return hkp_fail(diag, HK_ERR_FAILED, "isosurface: more than 2^32-1 vertices or triangles");
+    }
+    size_t lsz = (size_t)s.px * s.py * 7;
+    s.layer[0] = malloc(lsz * sizeof(int32_t));
+    s.layer[1] = malloc(lsz * sizeof(int32_t));
+    hk_mesh *m = NULL;
+    if (s.layer[0] && s.layer[1])
+        m = alloc->mesh_new(alloc->user, (uint32_t)nv, (uint32_t)nt, flags);
+    if (!m) {
+        free(s.layer[0]);
+        free(s.layer[1]);
+        free(cells);
+        return hkp_fail(diag, HK_ERR_NOMEM, "isosurface: out of memory");
+    }
+    /* filled from here on: the counts grow back to what the counting pass found */
+    m->vertex_count = 0;
+    m->triangle_count = 0;
+    s.out = m;
+    long slab = LONG_MIN; /* the slab the layers hold */
+    for (size_t c = 0; c < ncells; c++) {
+        uint64_t lin = cells[c] >> 8;
+        int inside = (int)(cells[c] & 255);
+        long i = (long)(lin % s.px) - 1, j = (long)((lin / s.px) % s.py) - 1;
+        long k = (long)(lin / ((uint64_t)s.px * s.py)) - 1;
+        if (k != slab) {
+            /* next slab: this slab's upper layer becomes the lower one; after a gap neither
+             * holds anything of the new slab */
+            if (k == slab + 1) {
+                int32_t *tmp = s.layer[0];
+                s.layer[0] = s.layer[1];
+                s.layer[1] = tmp;
+            } else {
+                memset(s.layer[0], 0xff, lsz * sizeof(int32_t));
+            }
+            memset(s.layer[1], 0xff, lsz * sizeof(int32_t));
+            slab = k;
+        }
+        for (int t = 0; t < 6; t++) {
+            const uint8_t *cn = tab.corner[t];
+            int mm = 0;
+            for (int q = 0; q < 4; q++)
+                if (inside & (1 << cn[q]))
+                    mm |= 1 << q;
+            const iso_case *cs = &tab.cases[t][mm];
+            if (cs->count == 0)
+                continue;
+            int32_t vid[4];
+            for (int e = 0; e < cs->count; e++) {
+                int ca = cn[tet_edge[cs->edge[e]][0]], cb = cn[tet_edge[cs->edge[e]][1]];
+                int lo = (ca & cb) == ca ? ca : cb; /* chain: one contains the other */
+                int dir = ca ^ cb;
+                int dz0 = (lo >> 2) & 1;
+                vid[e] = edge_vertex(&s, i + (lo & 1), j + ((lo >> 1) & 1), k + dz0, dz0, dir);
+            }
+            if (cs->count == 3) {
+                emit(&s, vid[0], vid[1], vid[2]);
+            } else {
+                const double *P = m->positions;
+                double d02 = dist2(P + 3 * (size_t)vid[0], P + 3 * (size_t)vid[2]);
+                double d13 = dist2(P + 3 * (size_t)vid[1], P + 3 * (size_t)vid[3]);
+                if (d02 <= d13) {
+                    emit(&s, vid[0], vid[1], vid[2]);
+                    emit(&s, vid[0], vid[2], vid[3]);
+                } else {
+                    emit(&s, vid[1], vid[2], vid[3]);
+                    emit(&s, vid[1], vid[3], vid[0]);
+                }
+            }
+        }
+    }
+    free(s.layer[0]);
+    free(s.layer[1]);
+    free(cells);
+    *out = m;
+    return HK_OK;
 }

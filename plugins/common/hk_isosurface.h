@@ -19,6 +19,7 @@
 #define HK_ISOSURFACE_H
 
 #include "hk_diag.h"
+#include "hk_mesh_alloc.h"
 
 #include <stddef.h>
 #include <stdint.h>
@@ -30,24 +31,19 @@ typedef struct hkp_iso_grid {
     const float *values; /* n[0]*n[1]*n[2] finite values, x fastest, then y, then z */
 } hkp_iso_grid;
 
-/* Its own form, not a mesh from an hkp_mesh_alloc: it grows cell by cell, and both callers go
- * on editing it (holefill.volumetric cuts it to its largest component, synth.body cuts holes
- * and colours it) before they ask for their output. */
-typedef struct hkp_iso_mesh {
-    uint32_t vertex_count;
-    uint32_t triangle_count;
-    double *positions;   /* 3 * vertex_count, malloc'd */
-    uint32_t *triangles; /* 3 * triangle_count, malloc'd, CCW seen from outside */
-} hkp_iso_mesh;
+/* Extracts the iso level set of grid into one mesh asked from alloc with its exact counts and
+ * flags (normals and colours, zero-filled, are the caller's to fill): a counting pass over the
+ * grid finds them and lists the crossed cubes, which a second pass meshes. Callers that edit the
+ * result (a largest component, holes) do it in place and lower the counts. Deterministic: the
+ * output order depends only on the grid values. Every triangle has three distinct vertices, no
+ * two triangles share the same vertex set, and every vertex is used. Returns HK_OK with *out
+ * set; HK_ERR_INPUT (zero size, non-positive spacing, a non-finite value: diag->err names the
+ * sample), HK_ERR_NOMEM, or HK_ERR_FAILED (more than 2^32-1 vertices or triangles), *out NULL. */
+hk_status hkp_isosurface_extract(const hkp_iso_grid *grid, float iso, const hkp_mesh_alloc *alloc,
+                                 uint32_t flags, hk_mesh **out, hkp_diag *diag);
 
-/* Extracts the iso level set of grid into out (zeroed first; free with hkp_iso_mesh_free also on
- * failure). Deterministic: the output order depends only on the grid values. Every triangle has
- * three distinct vertices, no two triangles share the same vertex set, and every vertex is used.
- * Returns HK_OK; HK_ERR_INPUT (zero size, non-positive spacing, a non-finite value: diag->err
- * names the sample), HK_ERR_NOMEM, or HK_ERR_FAILED (more than 2^32-1 vertices or triangles). */
-hk_status hkp_isosurface_extract(const hkp_iso_grid *grid, float iso, hkp_iso_mesh *out,
-                                hkp_diag *diag);
-
-void hkp_iso_mesh_free(hkp_iso_mesh *mesh);
+/* The counts hkp_isosurface_extract would give, without the mesh. */
+hk_status hkp_isosurface_count(const hkp_iso_grid *grid, float iso, uint32_t *vertex_count,
+                               uint32_t *triangle_count, hkp_diag *diag);
 
 #endif

@@ -126,8 +126,8 @@ static int hkp_diffuse(hkp_vgrid *g, uint32_t sweeps, uint32_t level_sweeps, flo
     return rc;
 }
 
-/* Keeps the largest edge-connected component of an iso mesh (in place). */
-static int hkp_keep_largest(hkp_iso_mesh *m)
+/* Keeps the largest edge-connected component of a mesh (in place, lowering its counts). */
+static int hkp_keep_largest(hk_mesh *m)
 {
     hkp_mesh_topo t;
     if (hkp_topo_build(&t, m->vertex_count, m->triangles, m->triangle_count, NULL))
@@ -231,7 +231,9 @@ hk_status hkp_volfill(const hk_mesh *in, const hkp_volfill_opts *o, const hkp_me
     hkp_mesh_topo t;
     int topo_ok = 0, rc = -2;
     uint8_t *vb = NULL;
-    hkp_iso_mesh iso = {0};
+    /* keep_original: a scratch surface to project onto; otherwise the output itself */
+    const hkp_mesh_alloc *iso_alloc = o->keep_original ? &hkp_mesh_malloc : alloc;
+    hk_mesh *iso = NULL;
     if (!g.val || !g.known || !adist)
         goto done;
     if (hkp_topo_build(&t, in->vertex_count, in->triangles, in->triangle_count, NULL)) {
@@ -327,17 +329,19 @@ hk_status hkp_volfill(const hk_mesh *in, const hkp_volfill_opts *o, const hkp_me
     st->seconds_diffuse = t2 - t1;
     /* 3. extraction */
     hkp_iso_grid ig = {{g.n[0], g.n[1], g.n[2]}, {origin[0], origin[1], origin[2]}, {h, h, h}, g.val};
-    hk_status is = hkp_isosurface_extract(&ig, 0.0f, &iso, diag);
+    hk_status is = hkp_isosurface_extract(&ig, 0.0f, iso_alloc,
+                                          !o->keep_original && in_col ? HK_MESH_COLORS : 0, &iso,
+                                          diag);
     free(g.val);
     g.val = NULL;
     if (is != HK_OK) {
         rc = is == HK_ERR_NOMEM ? -2 : -1;
         goto done;
     }
-    if (hkp_keep_largest(&iso))
+    if (hkp_keep_largest(iso))
         goto done;
-    st->iso_vertices = iso.vertex_count;
-    st->iso_triangles = iso.triangle_count;
+    st->iso_vertices = iso->vertex_count;
+    st->iso_triangles = iso->triangle_count;
     double t3 = hkp_now();
     st->seconds_extract = t3 - t2;
 
@@ -348,8 +352,8 @@ hk_status hkp_volfill(const hk_mesh *in, const hkp_volfill_opts *o, const hkp_me
         lo2.fairing = HK_FAIR_BIHARMONIC; /* a smooth start, then projected */
         hkp_liepa_stats ls;
         /* the index first: nothing may fail once the output is asked for */
-        hkp_tri_index *ix = hkp_tri_index_build(iso.positions, iso.vertex_count, iso.triangles,
-                                              iso.triangle_count);
+        hkp_tri_index *ix = hkp_tri_index_build(iso->positions, iso->vertex_count, iso->triangles,
+                                              iso->triangle_count);
         if (!ix) {
             rc = -2;
             goto done;
@@ -373,20 +377,14 @@ hk_status hkp_volfill(const hk_mesh *in, const hkp_volfill_opts *o, const hkp_me
                                               in->triangle_count);
         hkp_point_index *px = in_col ? hkp_point_index_build(in->positions, in->vertex_count)
                                     : NULL;
-        hk_mesh *om = NULL;
-        /* the extracted surface (grown cell by cell, then cut to its largest component) is
-         * copied out once its counts are final */
-        if (ix && (!in_col || px))
-            om = alloc->mesh_new(alloc->user, iso.vertex_count, iso.triangle_count,
-                                 in_col ? HK_MESH_COLORS : 0);
-        if (!om) {
+        if (!ix || (in_col && !px)) {
             hkp_tri_index_free(ix);
             hkp_point_index_free(px);
             rc = -2;
             goto done;
         }
-        memcpy(om->positions, iso.positions, 3 * (size_t)iso.vertex_count * sizeof(double));
-        memcpy(om->triangles, iso.triangles, 3 * (size_t)iso.triangle_count * sizeof(uint32_t));
+        hk_mesh *om = iso; /* extracted into the output, cut to its largest component */
+        iso = NULL;
         *out = om;
         for (uint32_t v = 0; v < om->vertex_count; v++) {
             double *p = om->positions + 3 * (size_t)v;
@@ -409,7 +407,7 @@ hk_status hkp_volfill(const hk_mesh *in, const hkp_volfill_opts *o, const hkp_me
 done:
     if (rc == -2)
         hkp_errf(diag, "out of memory");
-    hkp_iso_mesh_free(&iso);
+    hkp_mesh_release(iso_alloc, iso);
     free(adist);
     free(g.val);
     free(g.known);

@@ -610,7 +610,10 @@ static void build_model(model *m, const hkp_synth_params *P)
 
 #define BLOCK 8
 
-static int mesh_model(const model *m, double h, hkp_iso_mesh *out, hkp_diag *diag)
+/* The body's surface at spacing h into a mesh from alloc (normals and colours to fill), or, with
+ * alloc NULL, only its triangle count in *count. */
+static int mesh_model(const model *m, double h, const hkp_mesh_alloc *alloc, hk_mesh **out,
+                      uint32_t *count, hkp_diag *diag)
 {
     double lo[3] = {1e30, 1e30, 1e30}, hi[3] = {-1e30, -1e30, -1e30};
     for (int i = 0; i < m->np; i++)
@@ -677,7 +680,10 @@ static int mesh_model(const model *m, double h, hkp_iso_mesh *out, hkp_diag *dia
                         }
             }
     g.values = v;
-    hk_status st = hkp_isosurface_extract(&g, 0.0f, out, diag);
+    uint32_t nv;
+    hk_status st = alloc ? hkp_isosurface_extract(&g, 0.0f, alloc, HK_MESH_NORMALS | HK_MESH_COLORS,
+                                                  out, diag)
+                         : hkp_isosurface_count(&g, 0.0f, &nv, count, diag);
     free(v);
     return st == HK_OK ? 0 : -1;
 }
@@ -838,7 +844,7 @@ static void place_landmarks(model *m)
  * Mesh utilities
  * ---------------------------------------------------------------------------------------- */
 
-static void tri_centroid_normal(const hkp_iso_mesh *mesh, uint32_t t, double *c, double *nrm)
+static void tri_centroid_normal(const hk_mesh *mesh, uint32_t t, double *c, double *nrm)
 {
     const uint32_t *v = mesh->triangles + 3 * (size_t)t;
     const double *a = mesh->positions + 3 * (size_t)v[0], *b = mesh->positions + 3 * (size_t)v[1],
@@ -852,7 +858,7 @@ static void tri_centroid_normal(const hkp_iso_mesh *mesh, uint32_t t, double *c,
 }
 
 /* Vertex -> kept-triangle lists (CSR). */
-static int build_vt(const hkp_iso_mesh *mesh, const uint8_t *removed, uint32_t **off_out,
+static int build_vt(const hk_mesh *mesh, const uint8_t *removed, uint32_t **off_out,
                     uint32_t **list_out)
 {
     uint32_t nv = mesh->vertex_count, nt = mesh->triangle_count;
@@ -900,7 +906,7 @@ static int share_edge_at(const uint32_t *a, const uint32_t *b, uint32_t v)
 
 /* Removes bow-tie fans (keeps the largest fan at each vertex) and every component but the
  * largest, so the remaining mesh is one edge-manifold, vertex-manifold component. */
-static int cleanup_after_removal(const hkp_iso_mesh *mesh, uint8_t *removed)
+static int cleanup_after_removal(const hk_mesh *mesh, uint8_t *removed)
 {
     uint32_t nv = mesh->vertex_count, nt = mesh->triangle_count;
     for (;;) {
@@ -1014,7 +1020,7 @@ static int armpit_apex(const model *m, double *apex)
     return 0;
 }
 
-static int make_holes(const model *m, double h, uint64_t seed, hkp_iso_mesh *mesh,
+static int make_holes(const model *m, double h, uint64_t seed, hk_mesh *mesh,
                       uint32_t *holes_made)
 {
     const uint32_t nt = mesh->triangle_count, nv = mesh->vertex_count;
@@ -1205,7 +1211,7 @@ static void closest_on_triangle(const double *p, const double *a, const double *
         out[i] = a[i] + ab[i] * v + ac[i] * w;
 }
 
-static void project_to_mesh(const hkp_iso_mesh *mesh, const double *p, double *out)
+static void project_to_mesh(const hk_mesh *mesh, const double *p, double *out)
 {
     double best = 1e30;
     memcpy(out, p, 3 * sizeof *out);
@@ -1238,7 +1244,7 @@ static uint8_t to_u8(double v)
     return (uint8_t)(v + 0.5);
 }
 
-static int colour_mesh(const model *m, const hkp_iso_mesh *mesh, double h, uint64_t seed,
+static int colour_mesh(const model *m, const hk_mesh *mesh, double h, uint64_t seed,
                        const double (*lm)[3], uint8_t *rgb)
 {
     rng r = {seed ^ 0x6a09e667f3bcc909ull};
@@ -1323,17 +1329,6 @@ void hkp_synth_params_default(hkp_synth_params *p)
     p->yaw_deg = 0.0;
 }
 
-void hkp_synth_body_free(hkp_synth_body *b)
-{
-    if (!b)
-        return;
-    free(b->positions);
-    free(b->normals);
-    free(b->colors);
-    free(b->triangles);
-    memset(b, 0, sizeof *b);
-}
-
 static int bad(hkp_diag *diag, const char *what, double v, const char *expected)
 {
     hkp_errf(diag, "option %s = %g is out of range (expected %s)", what, v,
@@ -1341,7 +1336,8 @@ static int bad(hkp_diag *diag, const char *what, double v, const char *expected)
     return -1;
 }
 
-hk_status hkp_synth_body_generate(const hkp_synth_params *P, hkp_synth_body *out, hkp_diag *diag)
+hk_status hkp_synth_body_generate(const hkp_synth_params *P, const hkp_mesh_alloc *alloc,
+                                  hkp_synth_body *out, hkp_diag *diag)
 {
     if (diag)
         diag->err[0] = '\0';
@@ -1376,55 +1372,44 @@ hk_status hkp_synth_body_generate(const hkp_synth_params *P, hkp_synth_body *out
     double target = (double)P->target_triangles * (P->holes ? 1.03 : 1.0);
     double area = 0.58 * P->stature_m * P->stature_m * sqrt(P->build);
     double hc = fmin(sqrt(3.2 * area / target) * 1.7, 0.03 * m->s);
-    hkp_iso_mesh mesh;
-    if (mesh_model(m, hc, &mesh, diag)) {
-        hkp_iso_mesh_free(&mesh);
+    uint32_t coarse = 0;
+    if (mesh_model(m, hc, NULL, NULL, &coarse, diag)) {
         free(m);
         return HK_ERR_INPUT;
     }
-    double h = hc * sqrt((double)mesh.triangle_count / target);
-    hkp_iso_mesh_free(&mesh);
+    double h = hc * sqrt((double)coarse / target);
     if (hkp_cancel_now(P->cancel)) {
         free(m);
         return hkp_fail(diag, HK_ERR_CANCELLED, "cancelled");
     }
     if (h < 0.0015)
         h = 0.0015;
-    if (mesh_model(m, h, &mesh, diag)) {
-        hkp_iso_mesh_free(&mesh);
+    hk_mesh *mesh = NULL;
+    if (mesh_model(m, h, alloc, &mesh, NULL, diag)) {
         free(m);
         return HK_ERR_INPUT;
     }
     if (hkp_cancel_now(P->cancel)) {
-        hkp_iso_mesh_free(&mesh);
+        hkp_mesh_release(alloc, mesh);
         free(m);
         return hkp_fail(diag, HK_ERR_CANCELLED, "cancelled");
     }
     out->grid_spacing_m = h;
-    out->triangles_before_holes = mesh.triangle_count;
+    out->triangles_before_holes = mesh->triangle_count;
     uint64_t seed = P->seed;
-    if (P->holes && make_holes(m, h, seed, &mesh, &out->holes_made)) {
+    if (P->holes && make_holes(m, h, seed, mesh, &out->holes_made)) {
         hkp_errf(diag, "out of memory while cutting holes");
-        hkp_iso_mesh_free(&mesh);
+        hkp_mesh_release(alloc, mesh);
         free(m);
         return HK_ERR_INPUT;
     }
     /* landmarks onto the final mesh (body frame) */
     double lmb[HK_CAESAR_LANDMARK_COUNT][3];
     for (int l = 0; l < HK_CAESAR_LANDMARK_COUNT; l++)
-        project_to_mesh(&mesh, m->lm[l], lmb[l]);
+        project_to_mesh(mesh, m->lm[l], lmb[l]);
 
-    uint32_t nv = mesh.vertex_count, nt = mesh.triangle_count;
-    out->colors = malloc((size_t)nv * 3 + 1);
-    out->normals = calloc((size_t)nv * 3 + 1, sizeof(float));
-    if (!out->colors || !out->normals) {
-        hkp_iso_mesh_free(&mesh);
-        free(m);
-        hkp_synth_body_free(out);
-        hkp_errf(diag, "out of memory for %u vertices", nv);
-        return HK_ERR_INPUT;
-    }
-    colour_mesh(m, &mesh, h, seed, (const double(*)[3])lmb, out->colors);
+    uint32_t nv = mesh->vertex_count, nt = mesh->triangle_count;
+    colour_mesh(m, mesh, h, seed, (const double(*)[3])lmb, mesh->colors);
 
     /* scanner frame: yaw about Z, a small seeded offset, platform at z = -0.700 m */
     rng r = {seed ^ 0xbb67ae8584caa73bull};
@@ -1433,7 +1418,7 @@ hk_status hkp_synth_body_generate(const hkp_synth_params *P, hkp_synth_body *out
     double yaw = P->yaw_deg * PI / 180.0, cy = cos(yaw), sy = sin(yaw);
     double unit = P->units_mm ? 1000.0 : 1.0;
     for (uint32_t v = 0; v < nv; v++) {
-        double *p = mesh.positions + 3 * (size_t)v;
+        double *p = mesh->positions + 3 * (size_t)v;
         double x = cy * p[0] - sy * p[1] + offx, y = sy * p[0] + cy * p[1] + offy;
         double z = p[2] + HK_SYNTH_FLOOR_Z_M;
         set3(p, x * unit, y * unit, z * unit);
@@ -1445,17 +1430,13 @@ hk_status hkp_synth_body_generate(const hkp_synth_params *P, hkp_synth_body *out
     }
     /* area-weighted; a vertex on degenerate faces only faces +Z */
     static const double up_z[3] = {0, 0, 1};
-    if (hkp_vertex_normals(mesh.positions, nv, mesh.triangles, nt, up_z, out->normals)) {
-        hkp_iso_mesh_free(&mesh);
+    if (hkp_vertex_normals(mesh->positions, nv, mesh->triangles, nt, up_z, mesh->normals)) {
+        hkp_mesh_release(alloc, mesh);
         free(m);
-        hkp_synth_body_free(out);
         hkp_errf(diag, "out of memory for %u vertices", nv);
         return HK_ERR_NOMEM;
     }
-    out->vertex_count = nv;
-    out->triangle_count = nt;
-    out->positions = mesh.positions;
-    out->triangles = mesh.triangles;
+    out->mesh = mesh;
     free(m);
     return HK_OK;
 }

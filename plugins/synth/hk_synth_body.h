@@ -11,6 +11,7 @@
 #define HK_SYNTH_BODY_H
 
 #include "hk_diag.h"
+#include "hk_mesh_alloc.h"
 
 #include <stddef.h>
 #include <stdint.h>
@@ -37,12 +38,9 @@ typedef struct hkp_synth_params {
 } hkp_synth_params;
 
 typedef struct hkp_synth_body {
-    uint32_t vertex_count;
-    uint32_t triangle_count;
-    double *positions;   /* 3 * vertex_count, metres or mm (params.units_mm) */
-    float *normals;      /* 3 * vertex_count, unit, area-weighted */
-    uint8_t *colors;     /* 3 * vertex_count, sRGB */
-    uint32_t *triangles; /* 3 * triangle_count, CCW seen from outside */
+    /* from the caller's hkp_mesh_alloc: positions in metres or mm (params.units_mm), unit
+     * area-weighted normals, sRGB colours, triangles CCW seen from outside */
+    hk_mesh *mesh;
     double landmarks_mm[HK_CAESAR_LANDMARK_COUNT][3]; /* hkp_caesar_landmark_names order */
     /* statistics */
     double grid_spacing_m;
@@ -54,11 +52,12 @@ typedef struct hkp_synth_body {
  * 100000 triangles, holes on, metres, yaw 0. */
 void hkp_synth_params_default(hkp_synth_params *p);
 
-/* Builds the body. Returns HK_OK, an error with a message in diag (bad parameter, out of
- * memory), or HK_ERR_CANCELLED when p->cancel said stop; out must be released with
- * hkp_synth_body_free in every case. Same params -> identical output. */
-hk_status hkp_synth_body_generate(const hkp_synth_params *p, hkp_synth_body *out, hkp_diag *diag);
-
-void hkp_synth_body_free(hkp_synth_body *b);
+/* Builds the body, its mesh extracted straight into one mesh from alloc (sized by the
+ * isosurface's counting pass, lowered when holes are cut). Returns HK_OK, an error with a message
+ * in diag (bad parameter, out of memory), or HK_ERR_CANCELLED when p->cancel said stop, with
+ * out->mesh NULL (a mesh asked for already is given back through alloc). Same params ->
+ * identical output. */
+hk_status hkp_synth_body_generate(const hkp_synth_params *p, const hkp_mesh_alloc *alloc,
+                                  hkp_synth_body *out, hkp_diag *diag);
 
 #endif

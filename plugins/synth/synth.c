@@ -45,31 +45,19 @@ static hk_status synth_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     hkp_diag dg = {{0}, NULL, NULL};
     hkp_cancel_host ch;
     p.cancel = hkp_cancel_from_host(&ch, host, ctx);
-    hk_status rc = hkp_synth_body_generate(&p, &b, &dg);
-    if (rc == HK_ERR_CANCELLED) {
-        hkp_synth_body_free(&b);
+    hkp_host_ref ref = {ctx, host};
+    hkp_mesh_alloc alloc = {hkp_mesh_new_host, &ref, NULL};
+    hk_status rc = hkp_synth_body_generate(&p, &alloc, &b, &dg);
+    if (rc == HK_ERR_CANCELLED)
         return HK_ERR_CANCELLED;
-    }
-    if (rc) {
-        hkp_synth_body_free(&b);
+    if (rc)
         HK_FAIL(host, ctx, HK_ERR_INPUT, "%s", dg.err);
-    }
-    if (host->progress(ctx, 0.9)) {
-        hkp_synth_body_free(&b);
+    if (host->progress(ctx, 0.9))
         return HK_ERR_CANCELLED;
-    }
-    hk_mesh *m = host->mesh_new(ctx, b.vertex_count, b.triangle_count,
-                                HK_MESH_NORMALS | HK_MESH_COLORS);
+    hk_mesh *m = b.mesh; /* host memory already */
     hk_landmarks *lm = host->landmarks_new(ctx, HK_CAESAR_LANDMARK_COUNT);
-    if (!m || !lm) {
-        hkp_synth_body_free(&b);
-        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for %u vertices",
-                b.vertex_count);
-    }
-    memcpy(m->positions, b.positions, sizeof(double) * 3 * b.vertex_count);
-    memcpy(m->normals, b.normals, sizeof(float) * 3 * b.vertex_count);
-    memcpy(m->colors, b.colors, 3 * (size_t)b.vertex_count);
-    memcpy(m->triangles, b.triangles, sizeof(uint32_t) * 3 * b.triangle_count);
+    if (!lm)
+        HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory for the landmarks");
     for (uint32_t i = 0; i < HK_CAESAR_LANDMARK_COUNT; i++) {
         hk_landmark *l = &lm->items[i];
         snprintf(l->name, sizeof l->name, "%s", hkp_caesar_landmark_names[i]);
@@ -81,10 +69,8 @@ static hk_status synth_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     body->landmarks = lm;
     if (!body->reference) {
         body->reference = host->mesh_copy(ctx, m);
-        if (!body->reference) {
-            hkp_synth_body_free(&b);
+        if (!body->reference)
             HK_FAIL(host, ctx, HK_ERR_NOMEM, "out of memory copying the mesh");
-        }
     }
     char src[64];
     snprintf(src, sizeof src, "synth.body seed %llu", (unsigned long long)p.seed);
@@ -92,13 +78,12 @@ static hk_status synth_run(hk_ctx *ctx, const hk_host *host, hk_body *body)
     host->meta_set(ctx, "units.landmarks", "mm");
     host->meta_set(ctx, "frame", "scanner");
     host->meta_set(ctx, "source", src);
-    host->metric(ctx, "vertices", b.vertex_count, "");
-    host->metric(ctx, "triangles", b.triangle_count, "");
+    host->metric(ctx, "vertices", m->vertex_count, "");
+    host->metric(ctx, "triangles", m->triangle_count, "");
     host->metric(ctx, "grid_spacing_mm", b.grid_spacing_m * 1000.0, "mm");
     host->metric(ctx, "holes", b.holes_made, "");
     host->log(ctx, HK_LOG_INFO, "%u vertices, %u triangles, grid %.2f mm, %u holes",
-              b.vertex_count, b.triangle_count, b.grid_spacing_m * 1000.0, b.holes_made);
-    hkp_synth_body_free(&b);
+              m->vertex_count, m->triangle_count, b.grid_spacing_m * 1000.0, b.holes_made);
     return HK_OK;
 }
 

@@ -1,6 +1,7 @@
 #include "hanim_testbody.h"
 
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 int tb_make(tb_body *b, uint32_t tri)
@@ -10,12 +11,12 @@ int tb_make(tb_body *b, uint32_t tri)
     hkp_synth_params_default(&p);
     p.target_triangles = tri;
     hkp_diag err = {{0}, NULL, NULL};
-    if (hkp_synth_body_generate(&p, &b->synth, &err)) {
+    if (hkp_synth_body_generate(&p, &hkp_mesh_malloc, &b->synth, &err)) {
         fprintf(stderr, "synth: %s\n", err.err);
         return -1;
     }
-    for (uint32_t v = 0; v < b->synth.vertex_count; v++) {
-        double *q = b->synth.positions + 3 * (size_t)v;
+    for (uint32_t v = 0; v < b->synth.mesh->vertex_count; v++) {
+        double *q = b->synth.mesh->positions + 3 * (size_t)v;
         double x = q[0], y = q[1], z = q[2];
         q[0] = x;
         q[1] = z - HK_SYNTH_FLOOR_Z_M;
@@ -34,5 +35,5 @@ int tb_make(tb_body *b, uint32_t tri)
 
 void tb_free(tb_body *b)
 {
-    hkp_synth_body_free(&b->synth);
+    free(b->synth.mesh);
 }

@@ -56,7 +56,7 @@ static int setup(void **state)
         return -1;
     }
     hkp_skel_params p = {0, 0.01};
-    const hkp_synth_body *s = &f->b.synth;
+    const hk_mesh *s = f->b.synth.mesh;
     int rc = hkp_skeleton_from_rules(&r, f->b.lm, HK_CAESAR_LANDMARK_COUNT, s->positions,
                                     s->vertex_count, s->triangles, s->triangle_count, &p,
                                     &f->skel, &err);
@@ -100,7 +100,7 @@ static void test_skeleton_loa1(void **state)
     for (uint32_t j = 0; j < s->count; j++)
         if (!strcmp(s->joints[j].name, "skullbase") || !strcmp(s->joints[j].name, "l_shoulder"))
             assert_string_equal(s->joints[s->joints[j].parent].name, "vl5");
-    const hkp_synth_body *b = &f->b.synth;
+    const hk_mesh *b = f->b.synth.mesh;
     for (uint32_t j = 0; j < s->count; j++) {
         double w = hkp_winding_number(b->positions, b->triangles, b->triangle_count,
                                      s->joints[j].center);
@@ -254,7 +254,7 @@ static void test_rule_errors(void **state)
 
 static hkp_seg_input seg_input(fx *f)
 {
-    const hkp_synth_body *b = &f->b.synth;
+    const hk_mesh *b = f->b.synth.mesh;
     hkp_seg_input in = {b->positions, b->vertex_count, b->triangles, b->triangle_count, &f->skel,
                        f->b.lm, HK_CAESAR_LANDMARK_COUNT, NULL};
     return in;

@@ -37,24 +37,29 @@ static void test_sphere(void **state)
     (void)state;
     hkp_iso_grid g;
     float *v = sphere_grid(&g, 48, 1.0, 0.3);
-    hkp_iso_mesh m;
-    assert_int_equal(hkp_isosurface_extract(&g, 0.0f, &m, NULL), HK_OK);
-    mesh_stats st = mesh_check(m.positions, m.vertex_count, m.triangles, m.triangle_count);
+    hk_mesh *m;
+    assert_int_equal(hkp_isosurface_extract(&g, 0.0f, &hkp_mesh_malloc, 0, &m, NULL), HK_OK);
+    mesh_stats st = mesh_check(m->positions, m->vertex_count, m->triangles, m->triangle_count);
     assert_true(st.edge_manifold && st.oriented);
     assert_int_equal(st.degenerate, 0);
     assert_int_equal(st.unreferenced, 0);
     assert_int_equal(st.boundary_edges, 0);
     assert_int_equal(st.components, 1);
     assert_int_equal(st.euler, 2);
+    /* the counting pass alone gives what was built */
+    uint32_t cv = 0, ct = 0;
+    assert_int_equal(hkp_isosurface_count(&g, 0.0f, &cv, &ct, NULL), HK_OK);
+    assert_int_equal(cv, m->vertex_count);
+    assert_int_equal(ct, m->triangle_count);
     double exact = 4.0 / 3.0 * 3.14159265358979;
     assert_true(st.volume > 0.97 * exact && st.volume < 1.01 * exact);
     /* every vertex on the sphere within a fraction of the spacing */
-    for (uint32_t i = 0; i < m.vertex_count; i++) {
-        const double *p = m.positions + 3 * (size_t)i;
+    for (uint32_t i = 0; i < m->vertex_count; i++) {
+        const double *p = m->positions + 3 * (size_t)i;
         double r = sqrt((p[0] - 0.3) * (p[0] - 0.3) + p[1] * p[1] + p[2] * p[2]);
         assert_true(fabs(r - 1.0) < 0.3 * g.spacing[0]);
     }
-    hkp_iso_mesh_free(&m);
+    free(m);
     free(v);
 }
 
@@ -74,25 +79,25 @@ static void test_touching_border_and_torus(void **state)
                 double q = sqrt(x * x + y * y) - 0.6;
                 v[((size_t)k * n + j) * n + i] = (float)(sqrt(q * q + z * z) - 0.35);
             }
-    hkp_iso_mesh m;
-    assert_int_equal(hkp_isosurface_extract(&g, 0.0f, &m, NULL), HK_OK);
-    mesh_stats st = mesh_check(m.positions, m.vertex_count, m.triangles, m.triangle_count);
+    hk_mesh *m;
+    assert_int_equal(hkp_isosurface_extract(&g, 0.0f, &hkp_mesh_malloc, 0, &m, NULL), HK_OK);
+    mesh_stats st = mesh_check(m->positions, m->vertex_count, m->triangles, m->triangle_count);
     assert_true(st.edge_manifold && st.oriented);
     assert_int_equal(st.boundary_edges, 0);
     assert_int_equal(st.components, 1);
     assert_int_equal(st.euler, 0); /* genus 1 */
     assert_true(st.volume > 0);
-    hkp_iso_mesh_free(&m);
+    free(m);
 
     /* exact zeros at samples: still non-degenerate and manifold */
     for (size_t i = 0; i < (size_t)n * n * n; i++)
         v[i] = (float)((int)(v[i] * 20.0f)) / 20.0f;
-    assert_int_equal(hkp_isosurface_extract(&g, 0.0f, &m, NULL), HK_OK);
-    st = mesh_check(m.positions, m.vertex_count, m.triangles, m.triangle_count);
+    assert_int_equal(hkp_isosurface_extract(&g, 0.0f, &hkp_mesh_malloc, 0, &m, NULL), HK_OK);
+    st = mesh_check(m->positions, m->vertex_count, m->triangles, m->triangle_count);
     assert_true(st.edge_manifold && st.oriented);
     assert_int_equal(st.degenerate, 0);
     assert_int_equal(st.boundary_edges, 0);
-    hkp_iso_mesh_free(&m);
+    free(m);
     free(v);
 }
 
@@ -102,28 +107,28 @@ static void test_bad_input(void **state)
     float v[8] = {1, 1, 1, 1, 1, 1, 1, 0};
     v[3] = (float)NAN;
     hkp_iso_grid g = {{2, 2, 2}, {0, 0, 0}, {1, 1, 1}, v};
-    hkp_iso_mesh m;
+    hk_mesh *m;
     hkp_diag err = {{0}, NULL, NULL};
-    assert_int_equal(hkp_isosurface_extract(&g, 0.5f, &m, &err), HK_ERR_INPUT);
+    assert_int_equal(hkp_isosurface_extract(&g, 0.5f, &hkp_mesh_malloc, 0, &m, &err), HK_ERR_INPUT);
     assert_non_null(strstr(err.err, "sample 1,1,0"));
-    hkp_iso_mesh_free(&m);
+    assert_null(m);
     g.spacing[1] = 0;
     v[3] = 1;
-    assert_int_equal(hkp_isosurface_extract(&g, 0.5f, &m, &err), HK_ERR_INPUT);
-    hkp_iso_mesh_free(&m);
+    assert_int_equal(hkp_isosurface_extract(&g, 0.5f, &hkp_mesh_malloc, 0, &m, &err), HK_ERR_INPUT);
+    free(m);
     /* a single inside sample makes a closed octahedron-like cell cluster */
     g.spacing[1] = 1;
     for (int i = 0; i < 8; i++)
         v[i] = 1;
     v[0] = 0;
-    assert_int_equal(hkp_isosurface_extract(&g, 0.5f, &m, &err), HK_OK);
-    mesh_stats st = mesh_check(m.positions, m.vertex_count, m.triangles, m.triangle_count);
-    assert_true(m.triangle_count > 0);
+    assert_int_equal(hkp_isosurface_extract(&g, 0.5f, &hkp_mesh_malloc, 0, &m, &err), HK_OK);
+    mesh_stats st = mesh_check(m->positions, m->vertex_count, m->triangles, m->triangle_count);
+    assert_true(m->triangle_count > 0);
     assert_true(st.edge_manifold && st.oriented);
     assert_int_equal(st.boundary_edges, 0);
     assert_int_equal(st.euler, 2);
     assert_true(st.volume > 0);
-    hkp_iso_mesh_free(&m);
+    free(m);
 }
 
 int main(void)

@@ -26,29 +26,29 @@ static int lm(const char *name)
 static void generate(const hkp_synth_params *p, hkp_synth_body *b)
 {
     hkp_diag err = {{0}, NULL, NULL};
-    int rc = hkp_synth_body_generate(p, b, &err);
+    int rc = hkp_synth_body_generate(p, &hkp_mesh_malloc, b, &err);
     if (rc)
         print_error("%s\n", err.err);
     assert_int_equal(rc, 0);
-    assert_non_null(b->positions);
-    assert_true(b->vertex_count > 1000);
+    assert_non_null(b->mesh->positions);
+    assert_true(b->mesh->vertex_count > 1000);
 }
 
 static double zmax(const hkp_synth_body *b)
 {
     double z = -1e30;
-    for (uint32_t v = 0; v < b->vertex_count; v++)
-        if (b->positions[3 * (size_t)v + 2] > z)
-            z = b->positions[3 * (size_t)v + 2];
+    for (uint32_t v = 0; v < b->mesh->vertex_count; v++)
+        if (b->mesh->positions[3 * (size_t)v + 2] > z)
+            z = b->mesh->positions[3 * (size_t)v + 2];
     return z;
 }
 
 static double zmin(const hkp_synth_body *b)
 {
     double z = 1e30;
-    for (uint32_t v = 0; v < b->vertex_count; v++)
-        if (b->positions[3 * (size_t)v + 2] < z)
-            z = b->positions[3 * (size_t)v + 2];
+    for (uint32_t v = 0; v < b->mesh->vertex_count; v++)
+        if (b->mesh->positions[3 * (size_t)v + 2] < z)
+            z = b->mesh->positions[3 * (size_t)v + 2];
     return z;
 }
 
@@ -60,9 +60,11 @@ static void test_closed_body(void **state)
     p.holes = 0;
     hkp_synth_body b;
     generate(&p, &b);
-    mesh_stats st = mesh_check(b.positions, b.vertex_count, b.triangles, b.triangle_count);
-    print_message("closed: V %u F %u, grid %.2f mm, volume %.1f L, euler %ld\n", b.vertex_count,
-                  b.triangle_count, b.grid_spacing_m * 1000, st.volume * 1000, st.euler);
+    mesh_stats st = mesh_check(b.mesh->positions, b.mesh->vertex_count, b.mesh->triangles,
+                               b.mesh->triangle_count);
+    print_message("closed: V %u F %u, grid %.2f mm, volume %.1f L, euler %ld\n",
+                  b.mesh->vertex_count, b.mesh->triangle_count, b.grid_spacing_m * 1000,
+                  st.volume * 1000, st.euler);
     assert_true(st.edge_manifold);
     assert_true(st.oriented);
     assert_int_equal(st.degenerate, 0);
@@ -77,7 +79,7 @@ static void test_closed_body(void **state)
     /* feet rest on the platform */
     assert_true(zmin(&b) - HK_SYNTH_FLOOR_Z_M >= 0.0);
     assert_true(zmin(&b) - HK_SYNTH_FLOOR_Z_M < 0.005);
-    hkp_synth_body_free(&b);
+    free(b.mesh);
 }
 
 static void test_default_body(void **state)
@@ -87,11 +89,12 @@ static void test_default_body(void **state)
     hkp_synth_params_default(&p);
     hkp_synth_body b;
     generate(&p, &b);
-    mesh_stats st = mesh_check(b.positions, b.vertex_count, b.triangles, b.triangle_count);
+    mesh_stats st = mesh_check(b.mesh->positions, b.mesh->vertex_count, b.mesh->triangles,
+                               b.mesh->triangle_count);
     print_message("holes: V %u F %u (before holes %u), loops %u, holes %u, volume %.1f L\n",
-                  b.vertex_count, b.triangle_count, b.triangles_before_holes, st.boundary_loops,
-                  b.holes_made, st.volume * 1000);
-    assert_true(b.triangle_count >= 75000 && b.triangle_count <= 125000);
+                  b.mesh->vertex_count, b.mesh->triangle_count, b.triangles_before_holes,
+                  st.boundary_loops, b.holes_made, st.volume * 1000);
+    assert_true(b.mesh->triangle_count >= 75000 && b.mesh->triangle_count <= 125000);
     assert_true(st.edge_manifold);
     assert_true(st.oriented);
     assert_int_equal(st.degenerate, 0);
@@ -105,10 +108,10 @@ static void test_default_body(void **state)
     assert_true(fabs(stature - 1.75) < 0.0175);
     /* normals and colours present; some white sticker vertices */
     uint32_t white = 0;
-    for (uint32_t v = 0; v < b.vertex_count; v++) {
-        const float *n = b.normals + 3 * (size_t)v;
+    for (uint32_t v = 0; v < b.mesh->vertex_count; v++) {
+        const float *n = b.mesh->normals + 3 * (size_t)v;
         assert_true(fabs(sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]) - 1.0) < 1e-3);
-        const uint8_t *c = b.colors + 3 * (size_t)v;
+        const uint8_t *c = b.mesh->colors + 3 * (size_t)v;
         if (c[0] > 235 && c[1] > 235 && c[2] > 235)
             white++;
     }
@@ -119,7 +122,8 @@ static void test_default_body(void **state)
     for (int i = 0; i < HK_CAESAR_LANDMARK_COUNT; i++) {
         double q[3] = {b.landmarks_mm[i][0] / 1000, b.landmarks_mm[i][1] / 1000,
                        b.landmarks_mm[i][2] / 1000};
-        double d = mesh_distance(b.positions, b.triangles, b.triangle_count, q) * 1000;
+        double d =
+            mesh_distance(b.mesh->positions, b.mesh->triangles, b.mesh->triangle_count, q) * 1000;
         if (d > worst)
             worst = d;
         if (d > 2.0)
@@ -174,7 +178,7 @@ static void test_default_body(void **state)
     /* everything between the platform and the top of the head */
     for (int i = 0; i < HK_CAESAR_LANDMARK_COUNT; i++)
         assert_true(L[i][2] > floor_mm && L[i][2] < floor_mm + 1750.0);
-    hkp_synth_body_free(&b);
+    free(b.mesh);
 }
 
 static void test_determinism_and_seeds(void **state)
@@ -187,22 +191,25 @@ static void test_determinism_and_seeds(void **state)
     hkp_synth_body a, b, c;
     generate(&p, &a);
     generate(&p, &b);
-    assert_int_equal(a.vertex_count, b.vertex_count);
-    assert_int_equal(a.triangle_count, b.triangle_count);
-    assert_memory_equal(a.positions, b.positions, sizeof(double) * 3 * a.vertex_count);
-    assert_memory_equal(a.triangles, b.triangles, sizeof(uint32_t) * 3 * a.triangle_count);
-    assert_memory_equal(a.colors, b.colors, 3 * (size_t)a.vertex_count);
-    assert_memory_equal(a.normals, b.normals, sizeof(float) * 3 * a.vertex_count);
+    assert_int_equal(a.mesh->vertex_count, b.mesh->vertex_count);
+    assert_int_equal(a.mesh->triangle_count, b.mesh->triangle_count);
+    assert_memory_equal(a.mesh->positions, b.mesh->positions,
+                        sizeof(double) * 3 * a.mesh->vertex_count);
+    assert_memory_equal(a.mesh->triangles, b.mesh->triangles,
+                        sizeof(uint32_t) * 3 * a.mesh->triangle_count);
+    assert_memory_equal(a.mesh->colors, b.mesh->colors, 3 * (size_t)a.mesh->vertex_count);
+    assert_memory_equal(a.mesh->normals, b.mesh->normals, sizeof(float) * 3 * a.mesh->vertex_count);
     assert_memory_equal(a.landmarks_mm, b.landmarks_mm, sizeof a.landmarks_mm);
     p.seed = 8;
     generate(&p, &c);
-    int differ = a.vertex_count != c.vertex_count ||
-                 memcmp(a.positions, c.positions, sizeof(double) * 3 * a.vertex_count) != 0;
+    int differ = a.mesh->vertex_count != c.mesh->vertex_count ||
+                 memcmp(a.mesh->positions, c.mesh->positions,
+                        sizeof(double) * 3 * a.mesh->vertex_count) != 0;
     assert_true(differ);
     assert_true(memcmp(a.landmarks_mm, c.landmarks_mm, sizeof a.landmarks_mm) != 0);
-    hkp_synth_body_free(&a);
-    hkp_synth_body_free(&b);
-    hkp_synth_body_free(&c);
+    free(a.mesh);
+    free(b.mesh);
+    free(c.mesh);
 }
 
 static void test_variants(void **state)
@@ -221,10 +228,11 @@ static void test_variants(void **state)
     p.seed = 3;
     hkp_synth_body b;
     generate(&p, &b);
-    mesh_stats st = mesh_check(b.positions, b.vertex_count, b.triangles, b.triangle_count);
-    print_message("male: V %u F %u loops %u volume %.1f L\n", b.vertex_count, b.triangle_count,
-                  st.boundary_loops, st.volume * 1e-6);
-    assert_true(b.triangle_count >= 30000 && b.triangle_count <= 50000);
+    mesh_stats st = mesh_check(b.mesh->positions, b.mesh->vertex_count, b.mesh->triangles,
+                               b.mesh->triangle_count);
+    print_message("male: V %u F %u loops %u volume %.1f L\n", b.mesh->vertex_count,
+                  b.mesh->triangle_count, st.boundary_loops, st.volume * 1e-6);
+    assert_true(b.mesh->triangle_count >= 30000 && b.mesh->triangle_count <= 50000);
     assert_true(st.edge_manifold && st.oriented);
     assert_int_equal(st.components, 1);
     assert_int_equal(st.bowtie, 0);
@@ -237,7 +245,7 @@ static void test_variants(void **state)
     double fx = sel[0] - nu[0], fy = sel[1] - nu[1];
     double ang = atan2(fx, -fy) * 180.0 / 3.14159265358979;
     assert_true(fabs(ang - 30.0) < 8.0);
-    hkp_synth_body_free(&b);
+    free(b.mesh);
 }
 
 static void test_bad_parameters(void **state)
@@ -248,19 +256,19 @@ static void test_bad_parameters(void **state)
     hkp_diag err = {{0}, NULL, NULL};
     hkp_synth_params_default(&p);
     p.stature_m = 0.3;
-    assert_int_not_equal(hkp_synth_body_generate(&p, &b, &err), 0);
+    assert_int_not_equal(hkp_synth_body_generate(&p, &hkp_mesh_malloc, &b, &err), 0);
     assert_non_null(strstr(err.err, "stature"));
-    hkp_synth_body_free(&b);
+    free(b.mesh);
     hkp_synth_params_default(&p);
     p.target_triangles = 10;
-    assert_int_not_equal(hkp_synth_body_generate(&p, &b, &err), 0);
+    assert_int_not_equal(hkp_synth_body_generate(&p, &hkp_mesh_malloc, &b, &err), 0);
     assert_non_null(strstr(err.err, "target_triangles"));
-    hkp_synth_body_free(&b);
+    free(b.mesh);
     hkp_synth_params_default(&p);
     p.waist_m = 5.0;
-    assert_int_not_equal(hkp_synth_body_generate(&p, &b, &err), 0);
+    assert_int_not_equal(hkp_synth_body_generate(&p, &hkp_mesh_malloc, &b, &err), 0);
     assert_non_null(strstr(err.err, "waist"));
-    hkp_synth_body_free(&b);
+    free(b.mesh);
 }
 
 int main(void)

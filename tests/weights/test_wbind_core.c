@@ -375,7 +375,7 @@ static void body_make(body_fix *f)
     assert_int_equal(hkp_rules_parse(hkp_hanim_joints_default_tsv, "default", &r, &err),
                      0);
     hkp_skel_params p = {0, 0.01};
-    const hkp_synth_body *s = &f->b.synth;
+    const hk_mesh *s = f->b.synth.mesh;
     assert_int_equal(hkp_skeleton_from_rules(&r, f->b.lm, HK_CAESAR_LANDMARK_COUNT, s->positions,
                                             s->vertex_count, s->triangles, s->triangle_count,
                                             &p, &f->skel, &err),
@@ -394,7 +394,7 @@ static void body_make(body_fix *f)
 /* The body scaled by s (mesh, joints and landmarks). */
 static double *body_weights(body_fix *f, double s, uint32_t *J, hkp_heat_stats *st, int geodesic)
 {
-    const hkp_synth_body *b = &f->b.synth;
+    const hk_mesh *b = f->b.synth.mesh;
     size_t n3 = 3 * (size_t)b->vertex_count;
     double *P = malloc(n3 * sizeof *P);
     for (size_t i = 0; i < n3; i++)
@@ -444,7 +444,7 @@ static void scale_invariant(int geodesic)
     double *w3 = body_weights(f, 10, &J3, &s3, geodesic);
     assert_int_equal(J, J2);
     assert_int_equal(J, J3);
-    uint32_t V = f->b.synth.vertex_count;
+    uint32_t V = f->b.synth.mesh->vertex_count;
     double e2 = 0, e3 = 0;
     for (size_t i = 0; i < (size_t)V * J; i++) {
         e2 = fmax(e2, fabs(w1[i] - w2[i]));
@@ -587,7 +587,7 @@ static void test_bones_body(void **state)
     (void)state;
     body_fix *f = calloc(1, sizeof *f);
     body_make(f);
-    const hkp_synth_body *b = &f->b.synth;
+    const hk_mesh *b = f->b.synth.mesh;
     hkp_bones bones;
     hkp_diag err = {{0}, NULL, NULL};
     assert_int_equal(hkp_bones_build(&f->sk, &f->lms, b->positions, b->vertex_count, 0.9, &bones,
