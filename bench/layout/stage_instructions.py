@@ -10,6 +10,9 @@ Runs, under valgrind --tool=callgrind, each build's host and plugins on
   - pipelines/paper-motion.yaml on the same scan and landmarks with the CMU 01_01.bvh, without
     render.preview (OSMesa under valgrind takes too long): every stage from read.ply to
     write.bvh,
+  - fill-volumetric: pipelines/fill.yaml with holefill.volumetric in place of holefill.liepa on
+    the synthetic body (synth.body, clean.mesh, holefill.volumetric, colour.transfer,
+    metrics.closed, write.ply),
 and prints, per stage, the inclusive instruction count of the stage's run function (found from
 the HK_STAGE declarations in plugins/) in both builds and the change, as a Markdown table. The
 outputs of the two runs are compared byte for byte too (a difference is printed).
@@ -55,7 +58,9 @@ def stage_functions():
                     i += 1
                 args.append(cur.strip())
                 if len(args) >= 2 and args[0].startswith('"'):
-                    out[args[0].strip('"')] = args[-1]
+                    # the _M forms declare their metrics after the run function
+                    run_fn = args[-2] if m.group(0)[:-1].endswith("_M") else args[-1]
+                    out[args[0].strip('"')] = run_fn
     return out
 
 
@@ -82,6 +87,8 @@ def main():
     ap.add_argument("old")
     ap.add_argument("new")
     ap.add_argument("--work")
+    ap.add_argument("--pipelines", default="fill,paper-motion,fill-volumetric",
+                    help="comma-separated subset to run")
     ap.add_argument("--reuse", action="store_true",
                     help="keep the callgrind files an earlier run left in --work")
     a = ap.parse_args()
@@ -99,9 +106,15 @@ def main():
     text = re.sub(r"  preview: preview.png\n", "", text)
     with open(pm, "w") as f:
         f.write(text)
+    fv = os.path.join(work, "fill-volumetric.yaml")
+    with open(fv, "w") as f:
+        f.write(open(fill).read().replace("- id: holefill.liepa", "- id: holefill.volumetric"))
     pipes = [("fill", fill, ["-i", "mesh=" + scan]),
              ("paper-motion", pm, ["-i", "mesh=" + scan, "-i", "landmarks=" + lnd,
-                                   "-i", "motion=" + BVH])]
+                                   "-i", "motion=" + BVH]),
+             ("fill-volumetric", fv, [])]
+    want = a.pipelines.split(",")
+    pipes = [p for p in pipes if p[0] in want]
     fn = stage_functions()
     print("| pipeline | stage | old (M instr.) | new (M instr.) | change |")
     print("|---|---|---|---|---|")
