@@ -306,21 +306,39 @@ static hk_status count_cells(const iso_state *s, const iso_tables *tab, uint64_t
     return HK_OK;
 }
 
-hk_status hkp_isosurface_count(const hkp_iso_grid *g, float iso, uint32_t *vertex_count,
-                               uint32_t *triangle_count, hkp_diag *diag)
+/* Checks the grid, builds the tables and runs the counting pass (listing the crossed cubes when
+ * cells is given; freed again on failure). */
+static hk_status count_pass(const hkp_iso_grid *g, float iso, iso_tables *tab, iso_state *s,
+                            uint64_t **cells, size_t *ncells, uint64_t *nv, uint64_t *nt,
+                            hkp_diag *diag)
 {
     float vmax;
     hk_status rc = check_grid(g, iso, diag, &vmax);
     if (rc)
         return rc;
-    iso_tables tab;
-    build_tables(&tab);
-    iso_state s;
-    init_state(&s, g, iso, vmax);
-    uint64_t nv, nt;
-    count_cells(&s, &tab, NULL, NULL, &nv, &nt);
-    if (nv >= 0x7fffffffu || nt >= 0xfffffffeu)
+    build_tables(tab);
+    init_state(s, g, iso, vmax);
+    if (count_cells(s, tab, cells, ncells, nv, nt))
+        return hkp_fail(diag, HK_ERR_NOMEM, "isosurface: out of memory");
+    if (*nv >= 0x7fffffffu || *nt >= 0xfffffffeu) {
+        if (cells) {
+            free(*cells);
+            *cells = NULL;
+        }
         return hkp_fail(diag, HK_ERR_FAILED, "isosurface: more than 2^32-1 vertices or triangles");
+    }
+    return HK_OK;
+}
+
+hk_status hkp_isosurface_count(const hkp_iso_grid *g, float iso, uint32_t *vertex_count,
+                               uint32_t *triangle_count, hkp_diag *diag)
+{
+    iso_tables tab;
+    iso_state s;
+    uint64_t nv, nt;
+    hk_status rc = count_pass(g, iso, &tab, &s, NULL, NULL, &nv, &nt, diag);
+    if (rc)
+        return rc;
     *vertex_count = (uint32_t)nv;
     *triangle_count = (uint32_t)nt;
     return HK_OK;
@@ -330,22 +348,13 @@ hk_status hkp_isosurface_extract(const hkp_iso_grid *g, float iso, const hkp_mes
                                  uint32_t flags, hk_mesh **out, hkp_diag *diag)
 {
     *out = NULL;
-    float vmax;
-    hk_status rc = check_grid(g, iso, diag, &vmax);
-    if (rc)
-        return rc;
     iso_tables tab;
-    build_tables(&tab);
     iso_state s;
-    init_state(&s, g, iso, vmax);
     uint64_t *cells = NULL, nv, nt;
     size_t ncells = 0;
-    if (count_cells(&s, &tab, &cells, &ncells, &nv, &nt))
-        return hkp_fail(diag, HK_ERR_NOMEM, "isosurface: out of memory");
-    if (nv >= 0x7fffffffu || nt >= 0xfffffffeu) {
-        free(cells);
-        return hkp_fail(diag, HK_ERR_FAILED, "isosurface: more than 2^32-1 vertices or triangles");
-    }
+    hk_status rc = count_pass(g, iso, &tab, &s, &cells, &ncells, &nv, &nt, diag);
+    if (rc)
+        return rc;
     size_t lsz = (size_t)s.px * s.py * 7;
     s.layer[0] = malloc(lsz * sizeof(int32_t));
     s.layer[1] = malloc(lsz * sizeof(int32_t));
