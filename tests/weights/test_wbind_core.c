@@ -216,36 +216,55 @@ static void check_cylinder(const double *W, double sym_tol, int first, int last,
 static const hkp_heat_opts heat_defaults = {1e-4, 1e-4, 80, NULL, 3, 3, NULL};
 static const hkp_geo_opts geo_defaults = {256, 0.2, 4, 1e-4, NULL, NULL};
 
+/* The fixture of the cylinder tests: the two-bone cylinder, its bones and room for two weight
+ * columns per vertex. */
+typedef struct cylfix {
+    tmesh m;
+    hkp_bones b;
+    double *W;
+} cylfix;
+
+static int cyl_setup(void **state)
+{
+    cylfix *f = calloc(1, sizeof *f);
+    if (!f)
+        return -1;
+    tm_cylinder(&f->m);
+    cyl_bones(&f->m, &f->b);
+    f->W = malloc((size_t)f->m.V * 2 * sizeof *f->W);
+    *state = f;
+    return f->W ? 0 : -1;
+}
+
+static int cyl_teardown(void **state)
+{
+    cylfix *f = *state;
+    free(f->W);
+    hkp_bones_free(&f->b);
+    tm_free(&f->m);
+    free(f);
+    return 0;
+}
+
 static void test_heat_cylinder(void **state)
 {
-    (void)state;
-    tmesh m = {0};
-    tm_cylinder(&m);
-    hkp_bones b;
-    cyl_bones(&m, &b);
-    double *W = malloc((size_t)m.V * 2 * sizeof *W);
+    cylfix *f = *state;
     hkp_heat_stats st;
     hkp_diag err = {{0}, NULL, NULL};
-    assert_int_equal(hkp_heat_weights(m.P, m.V, m.tri, m.T, &b, &heat_defaults, W, &st, &err),
-                     0);
+    assert_int_equal(
+        hkp_heat_weights(f->m.P, f->m.V, f->m.tri, f->m.T, &f->b, &heat_defaults, f->W, &st, &err),
+        0);
     assert_int_equal(st.fallback, 0);
-    check_cylinder(W, 1e-5, 0, CYL_RINGS - 1, "heat");
-    free(W);
-    hkp_bones_free(&b);
-    tm_free(&m);
+    check_cylinder(f->W, 1e-5, 0, CYL_RINGS - 1, "heat");
 }
 
 static void test_geodesic_cylinder(void **state)
 {
-    (void)state;
-    tmesh m = {0};
-    tm_cylinder(&m);
-    hkp_bones b;
-    cyl_bones(&m, &b);
-    double *W = malloc((size_t)m.V * 2 * sizeof *W);
+    cylfix *f = *state;
     hkp_geo_stats st;
     hkp_diag err = {{0}, NULL, NULL};
-    assert_int_equal(hkp_geodesic_weights(m.P, m.V, m.tri, m.T, &b, &geo_defaults, W, &st, &err),
+    assert_int_equal(hkp_geodesic_weights(f->m.P, f->m.V, f->m.tri, f->m.T, &f->b, &geo_defaults,
+                                          f->W, &st, &err),
                      0);
     assert_int_equal(st.fallback, 0);
     /* the solid is the cylinder: pi R^2 * 2 in voxels of (2 / 256)^3, within the shell's
@@ -254,10 +273,7 @@ static void test_geodesic_cylinder(void **state)
     print_message("geodesic: %llu solid voxels, a cylinder of %.0f\n",
                   (unsigned long long)st.solid_voxels, expect);
     assert_true(fabs((double)st.solid_voxels - expect) < 0.08 * expect);
-    check_cylinder(W, 1e-5, 4, CYL_RINGS - 5, "geodesic"); /* y 0.2 .. 1.8 */
-    free(W);
-    hkp_bones_free(&b);
-    tm_free(&m);
+    check_cylinder(f->W, 1e-5, 4, CYL_RINGS - 5, "geodesic"); /* y 0.2 .. 1.8 */
 }
 
 /* extra: 0 a loose island beside the cylinder, 1 a closed inner surface inside it */
@@ -541,12 +557,7 @@ static int cancel_after(void *user)
 /* Both cores stop when the host cancels, whether at once or part of the way through. */
 static void test_cancel(void **state)
 {
-    (void)state;
-    tmesh m = {0};
-    tm_cylinder(&m);
-    hkp_bones b;
-    cyl_bones(&m, &b);
-    double *W = malloc((size_t)m.V * 2 * sizeof *W);
+    cylfix *f = *state;
     hkp_diag err = {{0}, NULL, NULL};
     for (int after = 0; after < 3; after++) {
         int left = after;
@@ -554,18 +565,17 @@ static void test_cancel(void **state)
         hkp_heat_opts ho = heat_defaults;
         ho.cancel = &c;
         hkp_heat_stats hs;
-        assert_int_equal(hkp_heat_weights(m.P, m.V, m.tri, m.T, &b, &ho, W, &hs, &err),
-                         HK_CORE_CANCELLED);
+        assert_int_equal(
+            hkp_heat_weights(f->m.P, f->m.V, f->m.tri, f->m.T, &f->b, &ho, f->W, &hs, &err),
+            HK_CORE_CANCELLED);
         left = after;
         hkp_geo_opts go = geo_defaults;
         go.cancel = &c;
         hkp_geo_stats gs;
-        assert_int_equal(hkp_geodesic_weights(m.P, m.V, m.tri, m.T, &b, &go, W, &gs, &err),
-                         HK_CORE_CANCELLED);
+        assert_int_equal(
+            hkp_geodesic_weights(f->m.P, f->m.V, f->m.tri, f->m.T, &f->b, &go, f->W, &gs, &err),
+            HK_CORE_CANCELLED);
     }
-    free(W);
-    hkp_bones_free(&b);
-    tm_free(&m);
 }
 
 /* Bad input: a clear message, no weights. */
@@ -634,58 +644,56 @@ static void test_bones_body(void **state)
 
 static void test_bad_input(void **state)
 {
-    (void)state;
-    tmesh m = {0};
-    tm_cylinder(&m);
-    hkp_bones b;
-    cyl_bones(&m, &b);
-    double *W = malloc((size_t)m.V * 2 * sizeof *W);
+    cylfix *f = *state;
     hkp_diag err = {{0}, NULL, NULL};
-    m.P[3 * 7 + 1] = NAN;
+    f->m.P[3 * 7 + 1] = NAN;
     hkp_heat_stats hs;
-    assert_int_equal(hkp_heat_weights(m.P, m.V, m.tri, m.T, &b, &heat_defaults, W, &hs, &err),
-                     -1);
+    assert_int_equal(
+        hkp_heat_weights(f->m.P, f->m.V, f->m.tri, f->m.T, &f->b, &heat_defaults, f->W, &hs, &err),
+        -1);
     assert_string_equal(err.err, "vertex 7 has a non-finite coordinate");
     hkp_geo_stats gs;
     err.err[0] = 0;
-    assert_int_equal(hkp_geodesic_weights(m.P, m.V, m.tri, m.T, &b, &geo_defaults, W, &gs, &err),
+    assert_int_equal(hkp_geodesic_weights(f->m.P, f->m.V, f->m.tri, f->m.T, &f->b, &geo_defaults,
+                                          f->W, &gs, &err),
                      -1);
     assert_string_equal(err.err, "vertex 7 has a non-finite coordinate");
-    m.P[3 * 7 + 1] = 0;
-    m.tri[5] = m.V;
+    f->m.P[3 * 7 + 1] = 0;
+    f->m.tri[5] = f->m.V;
     err.err[0] = 0;
-    assert_int_equal(hkp_heat_weights(m.P, m.V, m.tri, m.T, &b, &heat_defaults, W, &hs, &err),
-                     -1);
+    assert_int_equal(
+        hkp_heat_weights(f->m.P, f->m.V, f->m.tri, f->m.T, &f->b, &heat_defaults, f->W, &hs, &err),
+        -1);
     assert_string_equal(err.err, "triangle 1 has a vertex index >= 1314");
     err.err[0] = 0;
-    assert_int_equal(hkp_geodesic_weights(m.P, m.V, m.tri, m.T, &b, &geo_defaults, W, &gs, &err),
+    assert_int_equal(hkp_geodesic_weights(f->m.P, f->m.V, f->m.tri, f->m.T, &f->b, &geo_defaults,
+                                          f->W, &gs, &err),
                      -1);
     assert_string_equal(err.err, "triangle 1 has a vertex index >= 1314");
-    m.tri[5] = 0;
+    f->m.tri[5] = 0;
     hkp_heat_opts cold = heat_defaults;
     cold.heat_weight = 0;
     err.err[0] = 0;
-    assert_int_equal(hkp_heat_weights(m.P, m.V, m.tri, m.T, &b, &cold, W, &hs, &err), -1);
+    assert_int_equal(
+        hkp_heat_weights(f->m.P, f->m.V, f->m.tri, f->m.T, &f->b, &cold, f->W, &hs, &err), -1);
     assert_string_equal(err.err, "heat_weight 0: expected a positive number");
     cold = heat_defaults;
     cold.search_ratio = 0.5;
-    assert_int_equal(hkp_heat_weights(m.P, m.V, m.tri, m.T, &b, &cold, W, &hs, &err), -1);
+    assert_int_equal(
+        hkp_heat_weights(f->m.P, f->m.V, f->m.tri, f->m.T, &f->b, &cold, f->W, &hs, &err), -1);
     assert_string_equal(err.err, "search_ratio 0.5: expected at least 1");
     hk_joint j[2] = {{"a", 1, 0, {0, 0, 0}}, {"b", 0, 0, {0, 1, 0}}};
     hk_skeleton sk = {sizeof sk, 2, 1, 0, j};
     hkp_bones b2;
-    assert_int_equal(hkp_bones_build(&sk, NULL, m.P, m.V, 0.9, &b2, &err), -1);
+    assert_int_equal(hkp_bones_build(&sk, NULL, f->m.P, f->m.V, 0.9, &b2, &err), -1);
     assert_string_equal(err.err, "joint 0 'a': parent 1 is not an earlier joint");
-    free(W);
-    hkp_bones_free(&b);
-    tm_free(&m);
 }
 
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_heat_cylinder),
-        cmocka_unit_test(test_geodesic_cylinder),
+        cmocka_unit_test_setup_teardown(test_heat_cylinder, cyl_setup, cyl_teardown),
+        cmocka_unit_test_setup_teardown(test_geodesic_cylinder, cyl_setup, cyl_teardown),
         cmocka_unit_test(test_heat_island),
         cmocka_unit_test(test_heat_inner_surface),
         cmocka_unit_test(test_geodesic_island),
@@ -694,8 +702,8 @@ int main(void)
         cmocka_unit_test(test_geodesic_scale_invariant),
         cmocka_unit_test(test_geodesic_respects_gaps),
         cmocka_unit_test(test_bones_body),
-        cmocka_unit_test(test_bad_input),
-        cmocka_unit_test(test_cancel),
+        cmocka_unit_test_setup_teardown(test_bad_input, cyl_setup, cyl_teardown),
+        cmocka_unit_test_setup_teardown(test_cancel, cyl_setup, cyl_teardown),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
