@@ -213,17 +213,41 @@ static hkp_pose_result pose_and_measure(const cyl *c, const hk_weights *w, uint3
     return pr;
 }
 
+/* The fixture of the arm tests: the 8-long cylinder (64 x 161) with linear weights in a band of
+ * half-width 0.5 about z = 4. A test may refill wb; the teardown frees what it holds. */
+typedef struct armfix {
+    cyl c;
+    wbuf wb;
+} armfix;
+
+static int arm_setup(void **state)
+{
+    armfix *f = calloc(1, sizeof *f);
+    if (!f)
+        return -1;
+    f->c = cyl_make(1, 8, 64, 161);
+    band b = {4, 0.5, 0};
+    weights_from(&f->wb, &f->c, band_w1, &b);
+    *state = f;
+    return 0;
+}
+
+static int arm_teardown(void **state)
+{
+    armfix *f = *state;
+    wbuf_free(&f->wb);
+    cyl_free(&f->c);
+    free(f);
+    return 0;
+}
+
 static void test_rest(void **state)
 {
-    (void)state;
-    cyl c = cyl_make(1, 8, 64, 161);
-    band b = {4, 0.5, 0};
-    wbuf wb;
-    weights_from(&wb, &c, band_w1, &b);
+    armfix *f = *state;
     const double z[3] = {0, 0, 1};
     for (int dqs = 0; dqs < 2; dqs++) {
         hkp_deform_result all;
-        hkp_pose_result r = pose_and_measure(&c, &wb.w, HK_POSE_REST, z, 0, dqs, NULL, &all);
+        hkp_pose_result r = pose_and_measure(&f->c, &f->wb.w, HK_POSE_REST, z, 0, dqs, NULL, &all);
         assert_true(fabs(r.volume_ratio - 1) < 1e-12);
         assert_true(fabs(r.local_volume_ratio - 1) < 1e-12);
         assert_int_equal(r.self_intersections, 0);
@@ -235,8 +259,8 @@ static void test_rest(void **state)
          * r^2 + (z - 4)^2 <= 4; capped, the polygonal prism between the first and last */
         uint32_t rings = 0;
         double z0 = INFINITY, z1 = -INFINITY;
-        for (uint32_t k = 0; k < c.rings; k++) {
-            double zk = c.len * k / (c.rings - 1);
+        for (uint32_t k = 0; k < f->c.rings; k++) {
+            double zk = f->c.len * k / (f->c.rings - 1);
             if (1 + (zk - 4) * (zk - 4) <= 4) {
                 rings++;
                 z0 = fmin(z0, zk);
@@ -249,65 +273,51 @@ static void test_rest(void **state)
         assert_true(fabs(all.joint_region_volume[1] - vr) < 1e-9 * vr);
         hkp_deform_result_free(&all);
     }
-    wbuf_free(&wb);
-    cyl_free(&c);
 }
 
 static void test_twist_candy_wrapper(void **state)
 {
-    (void)state;
-    cyl c = cyl_make(1, 8, 64, 161);
-    band b = {4, 0.5, 0};
-    wbuf wb;
-    weights_from(&wb, &c, band_w1, &b);
+    armfix *f = *state;
     const double z[3] = {0, 0, 1};
-    hkp_pose_result lbs = pose_and_measure(&c, &wb.w, HK_POSE_TWIST, z, 180, 0, NULL, NULL);
-    hkp_pose_result dqs = pose_and_measure(&c, &wb.w, HK_POSE_TWIST, z, 180, 1, NULL, NULL);
+    hkp_pose_result lbs = pose_and_measure(&f->c, &f->wb.w, HK_POSE_TWIST, z, 180, 0, NULL, NULL);
+    hkp_pose_result dqs = pose_and_measure(&f->c, &f->wb.w, HK_POSE_TWIST, z, 180, 1, NULL, NULL);
     print_message("twist 180: candy-wrapper LBS %.4f DQS %.4f\n", lbs.candy_wrapper,
                   dqs.candy_wrapper);
     assert_true(lbs.candy_wrapper <= 0.05);
     assert_true(dqs.candy_wrapper >= 0.95);
     /* calibration: LBS gives |cos(theta/2)| for the ½/½ slices */
     for (int deg = 30; deg <= 150; deg += 30) {
-        hkp_pose_result r = pose_and_measure(&c, &wb.w, HK_POSE_TWIST, z, deg, 0, NULL, NULL);
+        hkp_pose_result r = pose_and_measure(&f->c, &f->wb.w, HK_POSE_TWIST, z, deg, 0, NULL, NULL);
         assert_true(fabs(r.candy_wrapper - fabs(cos(deg * PI / 360))) < 1e-9);
-        r = pose_and_measure(&c, &wb.w, HK_POSE_TWIST, z, deg, 1, NULL, NULL);
+        r = pose_and_measure(&f->c, &f->wb.w, HK_POSE_TWIST, z, deg, 1, NULL, NULL);
         assert_true(fabs(r.candy_wrapper - 1) < 1e-9);
     }
-    wbuf_free(&wb);
-    cyl_free(&c);
 }
 
 static void test_bend_volume(void **state)
 {
-    (void)state;
-    cyl c = cyl_make(1, 8, 64, 161);
-    band b = {4, 0.5, 0};
-    wbuf wb;
-    weights_from(&wb, &c, band_w1, &b);
+    armfix *f = *state;
     const double x[3] = {1, 0, 0};
-    hkp_pose_result lbs = pose_and_measure(&c, &wb.w, HK_POSE_BEND, x, 90, 0, NULL, NULL);
-    hkp_pose_result dqs = pose_and_measure(&c, &wb.w, HK_POSE_BEND, x, 90, 1, NULL, NULL);
+    hkp_pose_result lbs = pose_and_measure(&f->c, &f->wb.w, HK_POSE_BEND, x, 90, 0, NULL, NULL);
+    hkp_pose_result dqs = pose_and_measure(&f->c, &f->wb.w, HK_POSE_BEND, x, 90, 1, NULL, NULL);
     print_message("bend 90: local volume LBS %.4f DQS %.4f, global LBS %.4f DQS %.4f\n",
                   lbs.local_volume_ratio, dqs.local_volume_ratio, lbs.volume_ratio,
                   dqs.volume_ratio);
     /* the band is narrower than the region (|z - 4| <= 1.73): LBS loses, DQS less */
     assert_true(lbs.local_volume_ratio < 0.95 && dqs.local_volume_ratio > lbs.local_volume_ratio);
     assert_true(lbs.volume_ratio < 1 && dqs.volume_ratio > lbs.volume_ratio);
-    wbuf_free(&wb);
+    wbuf_free(&f->wb);
     /* a band wider than the region: all of it under one map. LBS: det((I + R)/2) =
      * cos^2(45 deg) = 0.5; DQS: a rigid 45 degree turn */
     band wide = {4, 2, 0};
-    weights_from(&wb, &c, band_w1, &wide);
+    weights_from(&f->wb, &f->c, band_w1, &wide);
     for (int deg = 30; deg <= 150; deg += 60) {
-        lbs = pose_and_measure(&c, &wb.w, HK_POSE_BEND, x, deg, 0, NULL, NULL);
-        dqs = pose_and_measure(&c, &wb.w, HK_POSE_BEND, x, deg, 1, NULL, NULL);
+        lbs = pose_and_measure(&f->c, &f->wb.w, HK_POSE_BEND, x, deg, 0, NULL, NULL);
+        dqs = pose_and_measure(&f->c, &f->wb.w, HK_POSE_BEND, x, deg, 1, NULL, NULL);
         double cs = cos(deg * PI / 360);
         assert_true(fabs(lbs.local_volume_ratio - cs * cs) < 1e-9);
         assert_true(fabs(dqs.local_volume_ratio - 1) < 1e-9);
     }
-    wbuf_free(&wb);
-    cyl_free(&c);
 }
 
 /* Weights spread over three joints, as geodesic binding gives them: 0.4 root, 0.4 joint 1,
@@ -944,9 +954,9 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_tritri),
-        cmocka_unit_test(test_rest),
-        cmocka_unit_test(test_twist_candy_wrapper),
-        cmocka_unit_test(test_bend_volume),
+        cmocka_unit_test_setup_teardown(test_rest, arm_setup, arm_teardown),
+        cmocka_unit_test_setup_teardown(test_twist_candy_wrapper, arm_setup, arm_teardown),
+        cmocka_unit_test_setup_teardown(test_bend_volume, arm_setup, arm_teardown),
         cmocka_unit_test(test_spread_weights_volume),
         cmocka_unit_test(test_reference_distances),
         cmocka_unit_test(test_flat_region_no_ratio),
