@@ -76,6 +76,8 @@ hk_status hkp_obj_write_file(const char *path, const hk_mesh *mesh, const hkp_ob
                             hkp_diag *diag);
 
 /* ---- Landmarks ---- */
+/* A working form copied once into the host's landmarks: the count is known only when every row
+ * has been matched (unmatched and repeated rows follow the 73 canonical slots), and it is small. */
 typedef struct hkp_io_landmarks {
     uint32_t count;
     hk_landmark *items; /* malloc'd */
