@@ -1,6 +1,7 @@
 /* hk_mesh_alloc.h: output meshes (and motions) of the cores. A core asks once, with counts that
- * are exact or an upper bound it lowers afterwards, and writes the result straight into the
- * object it gets: in a stage that is host memory (hkp_mesh_new_host, hkp_motion_new_host, so no
+ * are exact or an upper bound it lowers afterwards (again only where no bound is known up front,
+ * e.g. PLY polygons, giving the first back through mesh_release), and writes the result straight
+ * into the object it gets: in a stage that is host memory (hkp_mesh_new_host, hkp_motion_new_host, so no
  * copy into the body follows), in tests and benchmarks one malloc'd block (hkp_mesh_new_malloc,
  * hkp_motion_new_malloc, released with free()). */
 #ifndef HK_MESH_ALLOC_H
