@@ -626,6 +626,18 @@ static void test_edge_cases(void **state)
     assert_int_equal(m->triangle_count, 1);
     assert_int_equal(m_info.dropped_faces, 2);
     free(m);
+    bb_free(&b);    /* a quad where two short faces left room: its two triangles fit the header's 3 faces */
+    b = (bytebuf){0};
+    bb_str(&b, "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+               "property float z\nelement face 3\nproperty list uchar int vertex_indices\n"
+               "end_header\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0\n2 0 1\n4 0 1 2 3\n");
+    assert_int_equal(read_ok(&b, &m, &m_info), 0);
+    assert_int_equal(m->triangle_count, 2);
+    assert_int_equal(m_info.dropped_faces, 2);
+    assert_int_equal(m_info.polygons, 1);
+    assert_true(all_ccw_z(m));
+    assert_true(fabs(mesh_area(m) - 1.0) < 1e-9);
+    free(m);
     bb_free(&b);
 }
 
