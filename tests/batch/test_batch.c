@@ -171,9 +171,10 @@ static void test_resume_after_kill9(void **state)
     fx *f = *state;
     char *ref = hk_path(f->dir, "ref");
     char *out = hk_path(f->dir, "killed");
-    /* Reference: uninterrupted. */
+    /* Reference: uninterrupted. A 5 s timeout for the hanging body leaves the others (0.3 s
+     * each) room to start under load without timing out themselves. */
     hk_cmd_result r = hk_run_hostv("--plugin-path", HK_FX_GOOD, "batch", f->pipeline, "--manifest",
-                                   f->manifest, "-o", ref, "-j", "1", "--timeout", "2", NULL);
+                                   f->manifest, "-o", ref, "-j", "1", "--timeout", "5", NULL);
     HK_ASSERT_EXIT(r, 1);
     hk_cmd_free(&r);
     /* Killed midway with SIGKILL, once the first body is complete (an event, not a fixed time:
@@ -181,14 +182,14 @@ static void test_resume_after_kill9(void **state)
      * another -j. */
     char cmd[8192];
     snprintf(cmd, sizeof cmd,
-             "%s --plugin-path %s batch %s --manifest %s -o %s -j 1 --timeout 2 -q & pid=$!; "
+             "%s --plugin-path %s batch %s --manifest %s -o %s -j 1 --timeout 5 -q & pid=$!; "
              "i=0; while [ ! -e %s/b0/.hanimkit/done.json ] && [ $i -lt 600 ]; do sleep 0.1; "
              "i=$((i+1)); done; kill -9 $pid; wait $pid; exit 0",
              HK_TEST_HOST, HK_FX_GOOD, f->pipeline, f->manifest, out, out);
     r = hk_run_shell(cmd);
     hk_cmd_free(&r);
     r = hk_run_hostv("--plugin-path", HK_FX_GOOD, "batch", f->pipeline, "--manifest", f->manifest,
-                     "-o", out, "-j", "2", "--timeout", "2", "--resume", NULL);
+                     "-o", out, "-j", "2", "--timeout", "5", "--resume", NULL);
     HK_ASSERT_EXIT(r, 1);
     HK_ASSERT_CONTAINS(r.err, "resume: ");
     hk_cmd_free(&r);
