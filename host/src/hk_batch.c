@@ -13,19 +13,9 @@
 
 /* ---- hashing: what a completed body's outputs depend on ------------------------------------ */
 
-static uint64_t fnv(uint64_t h, const void *data, size_t n)
-{
-    const unsigned char *p = data;
-    for (size_t i = 0; i < n; i++) {
-        h ^= p[i];
-        h *= 1099511628211ull;
-    }
-    return h;
-}
-
 static uint64_t fnv_str(uint64_t h, const char *s)
 {
-    return fnv(h, s, strlen(s) + 1);
+    return hk_fnv1a(h, s, strlen(s) + 1);
 }
 
 static int fnv_file(uint64_t *h, const char *path)
@@ -36,7 +26,7 @@ static int fnv_file(uint64_t *h, const char *path)
     unsigned char buf[1 << 16];
     size_t k;
     while ((k = fread(buf, 1, sizeof buf, f)) > 0)
-        *h = fnv(*h, buf, k);
+        *h = hk_fnv1a(*h, buf, k);
     fclose(f);
     return 0;
 }
@@ -56,7 +46,7 @@ char *hk_batch_stage_versions(const hk_pipeline *pl, const hk_registry *reg)
  * the option overrides and the input files' contents. */
 static char *body_key(const hk_batch_job *b)
 {
-    uint64_t h = 1469598103934665603ull;
+    uint64_t h = HK_FNV1A_BASIS;
     h = fnv_str(h, "hanimkit " HANIMKIT_VERSION);
     fnv_file(&h, b->pipeline);
     h = fnv_str(h, b->versions ? b->versions : "");

@@ -21,6 +21,9 @@ void hk_sb_free(hk_strbuf *b);
 /* Appends s (NULL: nothing) with &, <, >, " and ' escaped, for XML and HTML text and
  * attributes (&#39;, which XML 1.0 and HTML both read, unlike HTML 4's missing &apos;). */
 void hk_sb_add_html(hk_strbuf *b, const char *s);
+/* FNV-1a over n bytes, continuing from h (start from HK_FNV1A_BASIS) */
+#define HK_FNV1A_BASIS 1469598103934665603ull
+uint64_t hk_fnv1a(uint64_t h, const void *data, size_t n);
 /* The whole file as a NUL-terminated string (malloc'd), or NULL when it cannot be opened or
  * read (errno says why; EIO for a read error). */
 char *hk_read_text(const char *path);

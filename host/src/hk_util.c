@@ -303,3 +303,13 @@ void hk_diag(hk_log_level level, const char *fmt, ...)
     hk_vdiag(level, NULL, fmt, ap);
     va_end(ap);
 }
+
+uint64_t hk_fnv1a(uint64_t h, const void *data, size_t n)
+{
+    const unsigned char *p = data;
+    for (size_t i = 0; i < n; i++) {
+        h ^= p[i];
+        h *= 1099511628211ull;
+    }
+    return h;
+}

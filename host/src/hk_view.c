@@ -172,11 +172,8 @@ static void stamp_file(hk_strbuf *b, const char *path)
 
 char *hk_view_stamp(const hk_view_page *p, const char *three_dir)
 {
-    uint64_t h = 1469598103934665603ull; /* FNV-1a of the template and the app */
-    for (const char *t = hk_view_html; *t; t++)
-        h = (h ^ (unsigned char)*t) * 1099511628211ull;
-    for (const char *t = hk_view_js; *t; t++)
-        h = (h ^ (unsigned char)*t) * 1099511628211ull;
+    uint64_t h = hk_fnv1a(HK_FNV1A_BASIS, hk_view_html, strlen(hk_view_html));
+    h = hk_fnv1a(h, hk_view_js, strlen(hk_view_js)); /* the template and the app */
     hk_strbuf b = {0};
     hk_sb_printf(&b, "hanimkit view page 1 %016llx\ntitle %s\nthree %s\n",
                  (unsigned long long)h, p->title ? p->title : "", three_dir ? three_dir : "-");
