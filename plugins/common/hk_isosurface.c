@@ -350,7 +350,7 @@ hk_status hkp_isosurface_extract(const hkp_iso_grid *g, float iso, const hkp_mes
     *out = NULL;
     iso_tables tab;
     iso_state s;
-    uint64_t *cells = NULL, nv, nt;
+    uint64_t *cells = NULL, nv = 0, nt = 0; /* set by count_pass; GCC 12 -O3 cannot see it */
     size_t ncells = 0;
     hk_status rc = count_pass(g, iso, &tab, &s, &cells, &ncells, &nv, &nt, diag);
     if (rc)
